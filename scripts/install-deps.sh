@@ -20,5 +20,8 @@ fi
 echo "Installing: ${missing[*]}"
 sudo=""
 if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+# One apt run at a time: concurrent builds on one machine wait for each other here.
+exec 9>/tmp/lightshop-apt.lock
+flock 9
 $sudo apt-get update -q
 DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends "${missing[@]}"
