@@ -6,6 +6,9 @@
 //    without and with the glslang validation that lsc always runs.
 // 2. `lsc` as a process against `glslangValidator` as a process on lsc's own output (the paper's
 //    Figure 2 program, with its scene), median of repeated runs, and their ratio.
+// 3. Scaling: N small functions each called from `main` (N = 2 000, 10 000, 20 000): `lsc` against
+//    `glslangValidator` on lsc's output (children's CPU time, median of 3), and `analyze()` alone.
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -74,6 +77,28 @@ double time_process(const std::string& command) {
   return t;
 }
 
+// CPU seconds (user + system) of `command` as a child process.
+double cpu_of_process(const std::string& command) {
+  auto children = [] {
+    rusage u{};
+    getrusage(RUSAGE_CHILDREN, &u);
+    return u.ru_utime.tv_sec + u.ru_stime.tv_sec + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
+  };
+  double before = children();
+  int status = std::system((command + " >/dev/null 2>&1").c_str());
+  if (status != 0) std::fprintf(stderr, "warning: `%s` exited with %d\n", command.c_str(), status);
+  return children() - before;
+}
+
+std::string many_functions(int n) {
+  std::ostringstream s;
+  for (int i = 0; i < n; ++i) s << "LtFloat f" << i << "(LtFloat x) {\n  return x * " << i << ".0 + 1.0;\n}\n";
+  s << "LtColor main(LtVec2 currentPixel) {\n  LtFloat t = 0.0;\n";
+  for (int i = 0; i < n; ++i) s << "  t += f" << i << "(currentPixel.x);\n";
+  s << "  return LtVec4(t);\n}\n";
+  return s.str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -138,5 +163,34 @@ int main(int argc, char** argv) {
   std::printf("lsc (parse, check, lower, glslang):  %7.2f ms\n", ta * 1e3);
   std::printf("glslangValidator on lsc's output:    %7.2f ms\n", tb * 1e3);
   std::printf("ratio lsc / glslangValidator:        %7.2f  (goal: <= 1.3)\n", ta / tb);
+
+  std::printf("== scaling: N small functions, each called from main (CPU s, median of 3)\n");
+  std::printf("%-8s %10s %18s %8s %14s\n", "N", "lsc", "glslangValidator", "ratio", "analyze() ms");
+  for (int n : {2000, 10000, 20000}) {
+    std::string text = many_functions(n);
+    std::string lsl = "/tmp/compiler_bench_" + std::to_string(::getpid()) + "_many.lsl";
+    {
+      std::ofstream f(lsl);
+      f << text;
+    }
+    std::string compile = lsc + " " + lsl + " -o " + out;
+    std::vector<double> l, g;
+    for (int i = 0; i < 3; ++i) {
+      l.push_back(cpu_of_process(compile));
+      g.push_back(cpu_of_process("glslangValidator -S frag " + out));
+    }
+    std::vector<double> analyses;
+    for (int i = 0; i < 3; ++i) {
+      compiler::SourceManager sources;
+      compiler::FileId id = sources.add("many.lsl", text);
+      auto start = Clock::now();
+      compiler::Analysis analysis = compiler::analyze(sources, id, compiler::CompileOptions{});
+      analyses.push_back(seconds_since(start));
+      if (analysis.symbols.empty()) return 1;
+    }
+    std::remove(lsl.c_str());
+    std::remove(out.c_str());
+    std::printf("%-8d %10.2f %18.2f %8.2f %14.1f\n", n, median(l), median(g), median(l) / median(g), median(analyses) * 1e3);
+  }
   return 0;
 }

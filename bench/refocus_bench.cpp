@@ -1,13 +1,21 @@
 // Refocusing speed: LightShop's compiled §7.2 program against a refocus shader written directly in
-// GLSL (the same maths: thin lens, two-plane quadralinear, border wrap), both drawn by the same
-// renderer in the same process on the same texture, for 1, 16, 64 and 256 lens samples.
-// Prints one line per case and the ratio compiled / hand-written (docs/performance.md).
+// GLSL (the same maths: thin lens, two-plane quadralinear, border wrap), all drawn by the same
+// renderer in the same process from the same light field, for 1, 16, 64 and 256 lens samples.
+// The hand-written shader runs twice: on `GL_RGBA8` views (what people write; the sRGB bytes are
+// filtered as they are, so its colours are not linear) and on `GL_SRGB8_ALPHA8` views (linear
+// light, decoded by the texture unit). Prints one line per case and the ratios compiled /
+// hand-written, and the PSNR of each image against the CPU reference sampler (linear light) at one
+// lens count (docs/performance.md).
 //
-//   refocus_bench LIGHTFIELD.lsf [--size WxH] [--frames N] [--rounds R] [--samples 1,4,8,16] [--backend egl|osmesa]
+//   refocus_bench LIGHTFIELD [--format F] [--size WxH] [--frames N] [--rounds R] [--samples 1,4,8,16]
+//                 [--psnr-samples S] [--backend egl|osmesa]
 //
-// Each case runs R interleaved rounds of N frames per program; the best round's median is kept.
+// Each case runs R interleved rounds of N frames per program; the best round's median is kept.
+// LIGHTSHOP_BENCH_LAYOUT=array|volume and LIGHTSHOP_BENCH_TEXELS=encoded|srgb|linear force
+// LightShop's texture layout and 8-bit texel format.
 //
-// The light field is the examples' `cards.lsf` (16×16 views of 256×256, examples/make-data.sh).
+// The light field is the examples' `cards.lsf` (16×16 views of 256×256, examples/make-data.sh),
+// or any other (`--format hci` for the HCI folder).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -17,7 +25,11 @@
 #include <string>
 #include <vector>
 
+#include <cmath>
+#include <thread>
+
 #include "lightshop/lightfield/io.h"
+#include "lightshop/lightfield/sampler.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/renderer.h"
@@ -141,14 +153,62 @@ double max_difference(const rt::Image& a, const rt::Image& b) {
   return worst;
 }
 
+double psnr(const rt::Image& image, const std::vector<float>& expected) {
+  double sq = 0;
+  for (size_t i = 0; i < expected.size(); ++i) {
+    double e = static_cast<double>(image.rgba[i]) - expected[i];
+    sq += e * e;
+  }
+  double mse = sq / static_cast<double>(expected.size());
+  return mse > 0 ? 10 * std::log10(1.0 / mse) : 999;
+}
+
+// The same refocus on the CPU reference sampler (linear light, double-precision rays, as DESIGN.md
+// §5 defines the thin lens): lens samples at the centres of side×side cells of [-1, 1]².
+std::vector<float> reference(const lf::LightField& field, const sc::CameraFrame& f, int w, int h, int side) {
+  std::vector<float> out(static_cast<size_t>(w) * h * 4);
+  auto add = [](sc::Vec3 x, sc::Vec3 y, double k) { return sc::Vec3{x[0] + k * y[0], x[1] + k * y[1], x[2] + k * y[2]}; };
+  auto len = [](sc::Vec3 x) { return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]); };
+  sc::Vec3 n{f.right[1] * f.up[2] - f.right[2] * f.up[1], f.right[2] * f.up[0] - f.right[0] * f.up[2],
+             f.right[0] * f.up[1] - f.right[1] * f.up[0]};
+  const double nl = len(n);
+  auto rows = [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < w; ++x) {
+        // Output row y counts from the top; the frame's rows from the bottom.
+        sc::Vec3 P = add(add(f.lower_left, f.right, (x + 0.5) / w), f.up, (h - 1 - y + 0.5) / h);
+        sc::Vec3 toP = add(P, f.position, -1);
+        double image_distance = std::abs((toP[0] * n[0] + toP[1] * n[1] + toP[2] * n[2]) / nl);
+        sc::Vec3 F = add(f.position, toP, f.focal_distance / image_distance);
+        double acc[4] = {0, 0, 0, 0};
+        for (int j = 0; j < side; ++j)
+          for (int i = 0; i < side; ++i) {
+            double a = (i + 0.5) / side * 2 - 1, b = (j + 0.5) / side * 2 - 1;
+            sc::Vec3 L = add(add(f.position, f.right, a * f.lens_width / 2 / len(f.right)), f.up,
+                             b * f.lens_height / 2 / len(f.up));
+            sc::Vec3 d = add(F, L, -1);
+            lf::Rgba c = lf::sample(field, lf::Ray{{L[0], L[1], L[2]}, {d[0], d[1], d[2]}});
+            acc[0] += c.r, acc[1] += c.g, acc[2] += c.b, acc[3] += c.a;
+          }
+        for (int k = 0; k < 4; ++k) out[(static_cast<size_t>(y) * w + x) * 4 + k] = static_cast<float>(acc[k] / (side * side));
+      }
+  };
+  std::thread half(rows, 0, h / 2);
+  rows(h / 2, h);
+  half.join();
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help") {
-    std::cerr << "usage: refocus_bench LIGHTFIELD.lsf [--size WxH] [--frames N] [--rounds R] [--samples 1,4,8,16] [--backend egl|osmesa]\n";
+    std::cerr << "usage: refocus_bench LIGHTFIELD [--format F] [--size WxH] [--frames N] [--rounds R] [--samples 1,4,8,16] "
+                 "[--psnr-samples S] [--backend egl|osmesa]\n";
     return 2;
   }
-  int width = 512, height = 512, frames = 3, rounds = 4;
+  int width = 512, height = 512, frames = 3, rounds = 4, psnr_side = 4;
+  std::string format;
   std::vector<int> sides = {1, 4, 8, 16};
   rt::Backend backend = rt::Backend::Egl;
   for (int i = 2; i + 1 < argc; i += 2) {
@@ -157,6 +217,8 @@ int main(int argc, char** argv) {
     else if (a == "--frames") frames = std::max(1, std::atoi(v.c_str()));
     else if (a == "--rounds") rounds = std::max(1, std::atoi(v.c_str()));
     else if (a == "--backend") backend = *rt::parse_backend(v);
+    else if (a == "--format") format = v;
+    else if (a == "--psnr-samples") psnr_side = static_cast<int>(std::lround(std::sqrt(std::atof(v.c_str()))));
     else if (a == "--samples") {
       sides.clear();
       for (size_t p = 0; p < v.size();) {
@@ -171,7 +233,9 @@ int main(int argc, char** argv) {
     setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
     auto context = rt::create_context(backend);
     std::printf("renderer: %s\n", context->description().c_str());
-    lf::LightField field = lf::load(argv[1]);
+    lf::LoadOptions load_options;
+    if (!format.empty()) load_options.format = format;
+    lf::LightField field = lf::load(argv[1], load_options);
     std::printf("light field: %dx%d views of %dx%d, %s\n", field.cols(), field.rows(), field.width(), field.height(),
                 lf::to_string(field.encoding()));
     const lf::TwoPlane& tp = field.geometry().two_plane;
@@ -190,16 +254,25 @@ int main(int argc, char** argv) {
     scene.lightfields.emplace_back();
     sc::CameraFrame f = sc::camera_frame(camera, 1.0);
 
-    rt::Renderer baseline(*context), lightshop(*context);
-    // The baseline samples a 2D array texture, as written; LightShop picks its layout itself
-    // unless LIGHTSHOP_BENCH_LAYOUT=array|volume forces one.
+    // `rgba8`: the hand-written shader on GL_RGBA8 views; `baseline`: the same on GL_SRGB8_ALPHA8.
+    rt::Renderer rgba8(*context), baseline(*context), lightshop(*context);
+    // The hand-written shaders sample a 2D array texture, as written; LightShop picks its layout
+    // and texel format itself unless LIGHTSHOP_BENCH_LAYOUT / LIGHTSHOP_BENCH_TEXELS force them.
+    rgba8.set_texture_layout(rt::TextureLayout::Array);
+    rgba8.set_texel_format(rt::TexelFormat::Raw);
     baseline.set_texture_layout(rt::TextureLayout::Array);
+    baseline.set_texel_format(rt::TexelFormat::Srgb);
     if (const char* layout = std::getenv("LIGHTSHOP_BENCH_LAYOUT"))
       lightshop.set_texture_layout(std::string(layout) == "array" ? rt::TextureLayout::Array : rt::TextureLayout::Volume);
-    baseline.set_scene(scene);
-    lightshop.set_scene(scene);
-    baseline.set_lightfield(0, field);
-    lightshop.set_lightfield(0, field);
+    if (const char* texels = std::getenv("LIGHTSHOP_BENCH_TEXELS")) {
+      std::string t = texels;
+      lightshop.set_texel_format(t == "srgb" ? rt::TexelFormat::Srgb : t == "linear" ? rt::TexelFormat::Linear
+                                  : t == "square" ? rt::TexelFormat::Square : rt::TexelFormat::Encoded);
+    }
+    for (rt::Renderer* r : {&rgba8, &baseline, &lightshop}) {
+      r->set_scene(scene);
+      r->set_lightfield(0, field);
+    }
 
     compiler::ProgramInterface bi;
     bi.lightfields_used = {0};
@@ -216,27 +289,57 @@ int main(int argc, char** argv) {
                    uniform("grid", {double(field.cols()), double(field.rows())}, true),
                    uniform("lensSide", {1.0}, true)};
     compiler::DiagnosticList diagnostics;
-    if (!baseline.set_program_glsl(kBaseline, bi, diagnostics) ||
+    if (!rgba8.set_program_glsl(kBaseline, bi, diagnostics) || !baseline.set_program_glsl(kBaseline, bi, diagnostics) ||
         !lightshop.set_program_source("refocus_bench.lsl", kProgram, diagnostics)) {
       std::cerr << compiler::render_human(diagnostics.all(), lightshop.sources());
       return 1;
     }
-    std::printf("%-13s %12s %12s %12s %12s %9s %9s %10s\n", "lens samples", "hand wall ms", "LS wall ms", "hand cpu ms",
-                "LS cpu ms", "wall ratio", "cpu ratio", "max |diff|");
+    std::printf("CPU ms per frame (process CPU time, llvmpipe's threads included) and wall ms; ratios on CPU time\n");
+    std::printf("%-7s %10s %10s %10s %9s %9s %9s %10s %10s\n", "lens", "RGBA8 cpu", "sRGB cpu", "LS cpu", "RGBA8 wall",
+                "LS wall", "LS/RGBA8", "LS/sRGB", "|LS-sRGB|");
+    // LIGHTSHOP_BENCH_DUMP=FILE writes LightShop's GLSL as the driver gets it (for experiments);
+    // LIGHTSHOP_BENCH_GLSL=FILE draws that file instead, with LightShop's interface.
+    if (const char* dump = std::getenv("LIGHTSHOP_BENCH_DUMP")) {
+      FILE* out = std::fopen(dump, "w");
+      if (out) std::fputs(lightshop.glsl().c_str(), out), std::fclose(out);
+    }
+    if (const char* glsl = std::getenv("LIGHTSHOP_BENCH_GLSL")) {
+      std::string text;
+      if (FILE* in = std::fopen(glsl, "r")) {
+        char buffer[4096];
+        for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, in)) > 0;) text.append(buffer, n);
+        std::fclose(in);
+      }
+      compiler::ProgramInterface li = lightshop.interface();
+      if (!lightshop.set_program_glsl(text, li, diagnostics)) return 1;
+    }
     for (int side : sides) {
+      rgba8.set_uniform("lensSide", {double(side)});
       baseline.set_uniform("lensSide", {double(side)});
       lightshop.set_uniform("stepSize", {2.0 / side});
-      // Interleaved rounds, the best of each kept, so that other load affects both alike.
-      Timing b{1e30, 1e30}, l{1e30, 1e30};
+      // Interleaved rounds, the best of each kept, so that other load affects all alike.
+      Timing r{1e30, 1e30}, b{1e30, 1e30}, l{1e30, 1e30};
+      auto best = [](Timing& into, Timing t) { into = {std::min(into.wall, t.wall), std::min(into.cpu, t.cpu)}; };
       for (int round = 0; round < rounds; ++round) {
-        Timing tb = measure(baseline, width, height, frames), tl = measure(lightshop, width, height, frames);
-        b = {std::min(b.wall, tb.wall), std::min(b.cpu, tb.cpu)};
-        l = {std::min(l.wall, tl.wall), std::min(l.cpu, tl.cpu)};
+        best(r, measure(rgba8, width, height, frames));
+        best(b, measure(baseline, width, height, frames));
+        best(l, measure(lightshop, width, height, frames));
       }
       double diff = max_difference(baseline.read_back(), lightshop.read_back());
-      std::printf("%-13d %12.1f %12.1f %12.1f %12.1f %9.3f %9.3f %10.2e\n", side * side, b.wall, l.wall, b.cpu, l.cpu,
-                  l.wall / b.wall, l.cpu / b.cpu, diff);
+      std::printf("%-7d %10.1f %10.1f %10.1f %9.1f %9.1f %9.3f %9.3f %10.2e\n", side * side, r.cpu, b.cpu, l.cpu, r.wall,
+                  l.wall, l.cpu / r.cpu, l.cpu / b.cpu, diff);
       std::fflush(stdout);
+    }
+    if (psnr_side > 0) {
+      // Accuracy against the CPU reference sampler, which filters linear light exactly.
+      rgba8.set_uniform("lensSide", {double(psnr_side)});
+      baseline.set_uniform("lensSide", {double(psnr_side)});
+      lightshop.set_uniform("stepSize", {2.0 / psnr_side});
+      std::vector<float> expected = reference(field, f, width, height, psnr_side);
+      std::printf("PSNR against the CPU reference (linear light), %d lens samples: hand RGBA8 %.1f dB, hand sRGB %.1f dB, "
+                  "LightShop %.1f dB\n",
+                  psnr_side * psnr_side, psnr(rgba8.render(width, height), expected),
+                  psnr(baseline.render(width, height), expected), psnr(lightshop.render(width, height), expected));
     }
   } catch (const rt::Error& e) {
     std::cerr << "refocus_bench: error[" << e.code() << "]: " << e.what() << "\n";

@@ -22,7 +22,9 @@ constexpr std::string_view kUsage =
     "\n"
     "options:\n"
     "  --stdio           use stdin/stdout (the default and only transport)\n"
-    "  --debounce-ms N   publish diagnostics N ms after the last change (default 150)\n"
+    "  --debounce-ms N   publish diagnostics N ms after the last change of a burst (default:\n"
+    "                    as soon as no message is waiting; changes that arrive during an\n"
+    "                    analysis are checked together)\n"
     "  -h, --help        show this help and exit\n"
     "  --version         show the version and exit\n";
 

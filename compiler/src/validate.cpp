@@ -45,13 +45,22 @@ ValidationResult validate_glsl(const std::string& text, Target target) {
     result.log = shader.getInfoLog();
     return result;
   }
+  // GLSL targets are validated as `glslangValidator` does without `-l`: the parse checks every
+  // statement, type and call. Linking adds only the call-graph checks (recursion, calls without a
+  // body), which the checker guarantees already (it rejects recursion and emits a body for every
+  // function it calls), and glslang's call-graph checks take time quadratic in the number of
+  // functions (10 000 small functions: several seconds). SPIR-V needs the linked stage.
+  if (target != Target::SpirV) {
+    result.ok = true;
+    return result;
+  }
   glslang::TProgram program;
   program.addShader(&shader);
   if (!program.link(messages)) {
     result.log = program.getInfoLog();
     return result;
   }
-  if (target == Target::SpirV) {
+  {
     glslang::SpvOptions options;
     options.disableOptimizer = true;  // deterministic and fast; drivers optimise anyway
     glslang::GlslangToSpv(*program.getIntermediate(EShLangFragment), result.spirv, &options);

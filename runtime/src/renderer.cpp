@@ -1,6 +1,7 @@
 #include "lightshop/runtime/renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lsf.h"
@@ -84,6 +86,7 @@ struct Renderer::Texture {
   unsigned id = 0;
   unsigned target = GL_TEXTURE_2D_ARRAY;  // or GL_TEXTURE_3D: the volume layout
   int kind = 0;  // docs/glsl-interface.md: 0 two-plane colour, 1 sphere-plane colour, 2 ray table
+  int decode = 0;  // encoded bytes in plain GL_RGBA8 the program decodes per fetch (ls_lf_texel): 1 sRGB, 2 square root
   lightfield::Geometry geometry;
   int unit = 0;
 };
@@ -242,6 +245,8 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
       specialisation += "#define LS_LF_" + k + "_VOLUME\n";
     if (auto t = textures_.find(id); t != textures_.end() && t->second->kind == 1)
       specialisation += "#define LS_LF_" + k + "_SPHERE\n";
+    if (auto t = textures_.find(id); t != textures_.end() && t->second->decode)
+      specialisation += "#define LS_LF_" + k + "_DECODE " + std::to_string(t->second->decode) + "\n";
     specialisation += "#define LS_LF_" + k + "_IDENTITY " +
                       std::string(!ref || ref->transform == scene::identity() ? "true" : "false") + "\n";
   }
@@ -440,10 +445,13 @@ void Renderer::upload(int id, const lightfield::LightField& lf) {
     upload_volume(lf, *texture, ref ? ref->wrap : scene::Wrap::Border);
   } else {
     switch (lf.encoding()) {
-      case lightfield::Encoding::rgba8:
-        gl_.TexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_SRGB8_ALPHA8, w, h, layers);
-        gl_.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, w, h, layers, GL_RGBA, GL_UNSIGNED_BYTE, lf.payload().data());
+      case lightfield::Encoding::rgba8: {
+        std::vector<std::byte> scratch;
+        gl_.TexStorage3D(GL_TEXTURE_2D_ARRAY, 1, rgba8_internal_format(*texture), w, h, layers);
+        gl_.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, w, h, layers, GL_RGBA, GL_UNSIGNED_BYTE,
+                          rgba8_texels(lf, scratch).data());
         break;
+      }
       case lightfield::Encoding::bc1:
       case lightfield::Encoding::bc3: {
         // Uploaded as they are: the texture unit decodes S3TC (and sRGB) itself.
@@ -494,6 +502,10 @@ bool Renderer::use_volume(const lightfield::LightField& lf) const {
     return false;
   // S3TC has no 3D form: compressed light fields stay 2D arrays.
   if (lf.encoding() == lightfield::Encoding::bc1 || lf.encoding() == lightfield::Encoding::bc3) return false;
+  // Plain GL_RGBA8 is filtered on llvmpipe's fast 8-bit path in a 2D array, but a 3D texture's
+  // trilinear fetches are not (docs/performance.md): 8-bit data stays a 2D array unless asked.
+  if (layout_ == TextureLayout::Auto && lf.encoding() == lightfield::Encoding::rgba8 && texel_format_ != TexelFormat::Srgb)
+    return false;
   GLint max3d = 0;
   gl_.GetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
   const long long depth = static_cast<long long>(lf.rows()) * (lf.cols() + 2);
@@ -505,28 +517,65 @@ void Renderer::upload_volume(const lightfield::LightField& lf, Texture& texture,
   // outside the row must see: transparent black (border), the edge view (clamp) or the view at
   // the row's other end (repeat).
   const GLsizei w = lf.width(), h = lf.height(), cols = lf.cols(), rows = lf.rows();
-  GLenum internal = GL_SRGB8_ALPHA8, type = GL_UNSIGNED_BYTE;
+  GLenum internal = 0, type = GL_UNSIGNED_BYTE;
+  std::vector<std::byte> scratch;
+  std::span<const std::byte> texels = lf.payload();
+  if (lf.encoding() == lightfield::Encoding::rgba8) {
+    internal = rgba8_internal_format(texture);
+    texels = rgba8_texels(lf, scratch);
+  }
   if (lf.encoding() == lightfield::Encoding::rgba16f) internal = GL_RGBA16F, type = GL_HALF_FLOAT;
   if (lf.encoding() == lightfield::Encoding::rgba32f) internal = GL_RGBA32F, type = GL_FLOAT;
+  const size_t layer_bytes = lf.layer_bytes();
+  auto layer = [&](int c, int r) { return texels.data() + static_cast<size_t>(lf.layer_index(c, r)) * layer_bytes; };
   gl_.BindTexture(GL_TEXTURE_3D, texture.id);
   gl_.TexStorage3D(GL_TEXTURE_3D, 1, internal, w, h, rows * (cols + 2));
-  const std::vector<std::byte> zeros(lf.layer_bytes());
+  const std::vector<std::byte> zeros(layer_bytes);
   auto slice = [&](int z, const void* data) { gl_.TexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, z, w, h, 1, GL_RGBA, type, data); };
   for (int r = 0; r < rows; ++r) {
     const int base = r * (cols + 2);
-    for (int c = 0; c < cols; ++c) slice(base + 1 + c, lf.layer(lf.layer_index(c, r)).data());
+    for (int c = 0; c < cols; ++c) slice(base + 1 + c, layer(c, r));
     const void* left = zeros.data();
     const void* right = zeros.data();
     if (wrap == scene::Wrap::Clamp) {
-      left = lf.layer(lf.layer_index(0, r)).data();
-      right = lf.layer(lf.layer_index(cols - 1, r)).data();
+      left = layer(0, r);
+      right = layer(cols - 1, r);
     } else if (wrap == scene::Wrap::Repeat) {
-      left = lf.layer(lf.layer_index(cols - 1, r)).data();
-      right = lf.layer(lf.layer_index(0, r)).data();
+      left = layer(cols - 1, r);
+      right = layer(0, r);
     }
     slice(base, left);
     slice(base + cols + 1, right);
   }
+}
+
+unsigned Renderer::rgba8_internal_format(Texture& texture) const {
+  switch (texel_format_) {
+    case TexelFormat::Srgb: return GL_SRGB8_ALPHA8;
+    case TexelFormat::Auto:
+    case TexelFormat::Linear:
+    case TexelFormat::Raw: return GL_RGBA8;
+    case TexelFormat::Square: texture.decode = 2; return GL_RGBA8;
+    case TexelFormat::Encoded: texture.decode = 1; return GL_RGBA8;
+  }
+  return GL_RGBA8;
+}
+
+std::span<const std::byte> Renderer::rgba8_texels(const lightfield::LightField& lf, std::vector<std::byte>& scratch) const {
+  if (texel_format_ == TexelFormat::Srgb || texel_format_ == TexelFormat::Encoded || texel_format_ == TexelFormat::Raw)
+    return lf.payload();
+  // Premultiplied sRGB bytes to premultiplied linear (or square-root) bytes; alpha is linear already.
+  std::array<std::byte, 256> to_linear{};
+  for (int v = 0; v < 256; ++v) {
+    float linear = lightfield::srgb8_to_linear(static_cast<std::uint8_t>(v));
+    if (texel_format_ == TexelFormat::Square) linear = std::sqrt(linear);
+    to_linear[v] = static_cast<std::byte>(std::lround(linear * 255.0f));
+  }
+  std::span<const std::byte> in = lf.payload();
+  scratch.resize(in.size());
+  for (size_t i = 0; i < in.size(); ++i)
+    scratch[i] = (i & 3) == 3 ? in[i] : to_linear[static_cast<std::uint8_t>(in[i])];
+  return scratch;
 }
 
 bool Renderer::set_uniform_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics) {

@@ -13,6 +13,13 @@ uniform sampler2DArray ls_lf_tex_@ID@;
 // compiling (docs/glsl-interface.md, "Specialisation"): the driver then folds the mode selection
 // away. Without them the uniforms decide, with the same result.
 vec4 ls_sample_lf_@ID@(LtRay ray) {
+// LS_LF_@ID@_DECODE: the texels are encoded 8-bit values stored as plain GL_RGBA8, decoded per
+// fetch (1: sRGB, 2: square root; ls_lf_texel).
+#ifdef LS_LF_@ID@_DECODE
+  const int decode = LS_LF_@ID@_DECODE;
+#else
+  const int decode = 0;
+#endif
 #ifdef LS_LF_@ID@_SAMPLING
   const int sampling = LS_LF_@ID@_SAMPLING;
   const int wrap = LS_LF_@ID@_WRAP;
@@ -23,17 +30,17 @@ vec4 ls_sample_lf_@ID@(LtRay ray) {
   bool identity = false;
 #endif
 #if defined(LS_LF_@ID@_SPHERE)
-  return ls_lf_sphere(ls_lf_tex_@ID@, ls_lightfield_@ID@, ray, sampling, wrap);
+  return ls_lf_sphere(ls_lf_tex_@ID@, ls_lightfield_@ID@, ray, sampling, wrap, decode);
 #else
 #if !defined(LS_LF_@ID@_SAMPLING) && !defined(LS_LF_@ID@_VOLUME)
-  if (ls_lightfield_@ID@.kind == 1) return ls_lf_sphere(ls_lf_tex_@ID@, ls_lightfield_@ID@, ray, sampling, wrap);
+  if (ls_lightfield_@ID@.kind == 1) return ls_lf_sphere(ls_lf_tex_@ID@, ls_lightfield_@ID@, ray, sampling, wrap, decode);
 #endif
   bool ok;
   vec4 c = ls_lf_coords(ls_lightfield_@ID@, ray, identity, ok);
 #ifdef LS_LF_@ID@_VOLUME
-  vec4 color = ls_lf_blend_volume(ls_lf_vol_@ID@, c.xy, c.zw, ls_lightfield_@ID@.viewsF, sampling, wrap);
+  vec4 color = ls_lf_blend_volume(ls_lf_vol_@ID@, c.xy, c.zw, ls_lightfield_@ID@.viewsF, sampling, wrap, decode);
 #else
-  vec4 color = ls_lf_blend(ls_lf_tex_@ID@, c.xy, c.zw, ls_lightfield_@ID@.viewsF, sampling, wrap);
+  vec4 color = ls_lf_blend(ls_lf_tex_@ID@, c.xy, c.zw, ls_lightfield_@ID@.viewsF, sampling, wrap, decode);
 #endif
   return ok ? color : vec4(0.0);
 #endif

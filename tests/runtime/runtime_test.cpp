@@ -96,8 +96,9 @@ TEST(Render, PinholeAtAViewReproducesThatView) {
         worst = std::max<double>({worst, std::abs(p[0] - t.r), std::abs(p[1] - t.g), std::abs(p[2] - t.b), std::abs(p[3] - t.a)});
       }
     // Rays through texel centres of the view's own camera: no interpolation at all, so only the
-    // sRGB decode (exact in llvmpipe to well under one 8-bit step) can differ.
-    EXPECT_LT(worst, 1.0 / 512) << "view " << col << "," << row;
+    // storage can differ: the default texel format re-quantises the sRGB bytes to linear 8-bit
+    // (at most half a step, 1/510, plus float rounding).
+    EXPECT_LT(worst, 0.5 / 255 + 1e-5) << "view " << col << "," << row;
   }
 }
 
@@ -431,6 +432,39 @@ std::vector<float> read_pfm(const std::filesystem::path& path, int& w, int& h) {
   for (int y = 0; y < h; ++y)
     std::copy_n(&bottom_up[static_cast<size_t>(h - 1 - y) * w], w, &top_down[static_cast<size_t>(y) * w]);
   return top_down;
+}
+
+// The default texel path (8-bit data filtered on the driver's fast path, docs/glsl-interface.md
+// "Texel formats") must stay faithful to linear light on real captures: a thin-lens refocus with
+// 16 lens samples against the CPU reference sampler, which decodes and filters exactly.
+TEST(Data, DefaultTexelPathIsFaithfulToLinearLightOnRealCaptures) {
+  struct Capture {
+    const char* folder;
+    const char* format;
+  };
+  int found = 0;
+  for (Capture capture : {Capture{"stanford-lego-knights-17x17-256", "stanford"}, Capture{"hci-antinous-9x9-512", "hci"}}) {
+    const std::filesystem::path folder = data_folder() / capture.folder;
+    if (!std::filesystem::is_directory(folder)) continue;
+    ++found;
+    lf::LoadOptions options;
+    options.format = capture.format;
+    lf::LightField field = lf::load(folder, options);
+    const lf::TwoPlane& tp = field.geometry().two_plane;
+    // A lens as wide as the camera plane, focused a little beyond the st plane: rays spread over
+    // many views and texels, so both the view blend and the texture filter are exercised.
+    scene::Camera c = camera_on_st(field.geometry(), {0.5 * (tp.uv_min.x + tp.uv_max.x), 0.5 * (tp.uv_min.y + tp.uv_max.y), tp.uv_z});
+    c.lens_width = tp.uv_max.x - tp.uv_min.x;
+    c.lens_height = tp.uv_max.y - tp.uv_min.y;
+    c.focal_distance = (tp.uv_z - tp.st_z) * 1.1;
+    scene::Scene s = one_lightfield_scene(c);
+    const int w = 160, h = 160;
+    rt::Image image = render(s, field, lens_loop(4), w, h);
+    Difference d = compare(image, reference(s, field, w, h, 4));
+    std::printf("%s: PSNR %.1f dB against the CPU reference\n", capture.folder, d.psnr);
+    EXPECT_GT(d.psnr, 45) << capture.folder << ": max " << d.max << " mean " << d.mean;
+  }
+  if (found == 0) GTEST_SKIP() << "the captures are absent from " << data_folder() << " (set LIGHTSHOP_DATA)";
 }
 
 // Refocusing the HCI "antinous" scene at disparity d (shift-and-add through a thin lens whose

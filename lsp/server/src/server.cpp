@@ -271,11 +271,11 @@ void Server::recheck_all(Clock::time_point now) {
 }
 
 void Server::schedule(const std::string& uri, Clock::time_point now) {
-  if (options_.debounce.count() <= 0) {
+  if (options_.debounce && options_.debounce->count() <= 0) {
     publish(uri);
     return;
   }
-  pending_[uri] = now + options_.debounce;
+  pending_[uri] = now + options_.debounce.value_or(std::chrono::milliseconds(0));
 }
 
 std::optional<Clock::time_point> Server::flush(Clock::time_point now) {

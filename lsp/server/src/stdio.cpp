@@ -1,5 +1,6 @@
 // The stdio transport: a reader thread turns stdin into message bodies; the main thread handles
-// them in order and, between messages, publishes the diagnostics whose debounce time has come.
+// them in order and, whenever no message is waiting, publishes the diagnostics that are due: the
+// changes that arrived while the last analysis ran are all applied before the next one.
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
@@ -60,12 +61,20 @@ int run_stdio(ServerOptions options) {
     std::optional<ReadResult> message;
     {
       std::unique_lock<std::mutex> lock(mutex);
-      std::optional<Clock::time_point> due = server.flush(Clock::now());
       auto has_work = [&] { return !queue.empty() || ended; };
-      if (due) {
-        ready.wait_until(lock, *due, has_work);
-      } else {
-        ready.wait(lock, has_work);
+      // Messages first: a burst of changes is applied as a whole, then analysed once.
+      std::optional<Clock::time_point> due;
+      if (queue.empty()) {
+        lock.unlock();
+        due = server.flush(Clock::now());
+        lock.lock();
+      }
+      if (queue.empty()) {
+        if (due) {
+          ready.wait_until(lock, *due, has_work);
+        } else {
+          ready.wait(lock, has_work);
+        }
       }
       if (!queue.empty()) {
         message = std::move(queue.front());

@@ -80,10 +80,26 @@ vec4 ls_lf_coords(LsLightField lf, LtRay ray, bool identity, out bool ok) {
   return vec4(uv * lf.uvToView.xy + lf.uvToView.zw, st * lf.stToTex.xy + lf.stToTex.zw);
 }
 
+// sRGB-encoded premultiplied colour to linear (the exact sRGB curve). Used where the runtime
+// stores 8-bit light fields as plain GL_RGBA8 bytes and the texture unit filters the encoded
+// values (docs/glsl-interface.md, "Texel formats").
+vec4 ls_srgb_decode(vec4 c) {
+  vec3 e = clamp(c.rgb, 0.0, 1.0);
+  vec3 lo = e * (1.0 / 12.92);
+  vec3 hi = pow(e * (1.0 / 1.055) + vec3(0.055 / 1.055), vec3(2.4));
+  return vec4(mix(lo, hi, step(vec3(0.04045), e)), c.a);
+}
+
+// What a fetch returns, per `decode` (a constant when the runtime specialises the program):
+// 0 linear texels as they are, 1 sRGB-encoded texels, 2 square-root-encoded texels (squared).
+vec4 ls_lf_texel(vec4 t, int decode) {
+  return decode == 1 ? ls_srgb_decode(t) : decode == 2 ? vec4(t.rgb * t.rgb, t.a) : t;
+}
+
 // Blends the views around the fractional view index `view` (quadralinear: the 2×2 nearest views,
 // each fetched bilinearly in s,t by the texture unit; nearest: the nearest view), applying the wrap
 // mode to view indices. The texture's own wrap and filter do the s,t half of the contract.
-vec4 ls_lf_blend(sampler2DArray tex, vec2 view, vec2 st, vec2 n, int sampling, int wrap) {
+vec4 ls_lf_blend(sampler2DArray tex, vec2 view, vec2 st, vec2 n, int sampling, int wrap, int decode) {
   // Nearest rounds the index and zeroes the fractions: one code path, no divergent branch.
   float q = sampling == 1 ? 1.0 : 0.0;
   vec2 base = view + vec2(0.5 - 0.5 * q);
@@ -102,8 +118,10 @@ vec4 ls_lf_blend(sampler2DArray tex, vec2 view, vec2 st, vec2 n, int sampling, i
   float wr1 = f.y * valid.w;
   float row0 = idx.y * n.x;
   float row1 = idx.w * n.x;
-  vec4 top = texture(tex, vec3(st, row0 + idx.x)) * wc0 + texture(tex, vec3(st, row0 + idx.z)) * wc1;
-  vec4 bottom = texture(tex, vec3(st, row1 + idx.x)) * wc0 + texture(tex, vec3(st, row1 + idx.z)) * wc1;
+  vec4 top = ls_lf_texel(texture(tex, vec3(st, row0 + idx.x)), decode) * wc0 +
+             ls_lf_texel(texture(tex, vec3(st, row0 + idx.z)), decode) * wc1;
+  vec4 bottom = ls_lf_texel(texture(tex, vec3(st, row1 + idx.x)), decode) * wc0 +
+                ls_lf_texel(texture(tex, vec3(st, row1 + idx.z)), decode) * wc1;
   return top * wr0 + bottom * wr1;
 }
 
@@ -111,7 +129,7 @@ vec4 ls_lf_blend(sampler2DArray tex, vec2 view, vec2 st, vec2 n, int sampling, i
 // views is a run of depth slices [pad, column 0 … column Nu-1, pad] whose pads realise the wrap
 // mode at the row's ends, so one trilinear fetch blends two neighbouring columns and a
 // quadralinear sample costs two fetches instead of four.
-vec4 ls_lf_blend_volume(sampler3D tex, vec2 view, vec2 st, vec2 n, int sampling, int wrap) {
+vec4 ls_lf_blend_volume(sampler3D tex, vec2 view, vec2 st, vec2 n, int sampling, int wrap, int decode) {
   float q = sampling == 1 ? 1.0 : 0.0;
   // Column: wrapped into the padded run; the texture unit interpolates (or, nearest, rounds).
   float c = wrap == 2 ? view.x - n.x * floor(view.x / n.x) : clamp(view.x, -1.0, n.x);
@@ -124,13 +142,14 @@ vec4 ls_lf_blend_volume(sampler3D tex, vec2 view, vec2 st, vec2 n, int sampling,
   rows = wrap == 2 ? rows - n.y * floor((rows + vec2(0.5)) / n.y) : clamp(rows, vec2(0.0), vec2(n.y - 1.0));
   float run = n.x + 2.0;
   vec2 z = (rows * run + vec2(c + 1.5)) / (n.y * run);
-  return texture(tex, vec3(st, z.x)) * ((1.0 - fr) * valid.x) + texture(tex, vec3(st, z.y)) * (fr * valid.y);
+  return ls_lf_texel(texture(tex, vec3(st, z.x)), decode) * ((1.0 - fr) * valid.x) +
+         ls_lf_texel(texture(tex, vec3(st, z.y)), decode) * (fr * valid.y);
 }
 
 // Sphere-plane sampling: the ray's line enters the camera sphere at a point whose longitude and
 // latitude give fractional camera indices; each of the 2×2 (or nearest) cameras is sampled where
 // the ray meets that camera's image plane (through the centre, facing the camera).
-vec4 ls_lf_sphere(sampler2DArray tex, LsLightField lf, LtRay ray, int sampling, int wrap) {
+vec4 ls_lf_sphere(sampler2DArray tex, LsLightField lf, LtRay ray, int sampling, int wrap, int decode) {
   vec3 o = (lf.worldToLocal * vec4(ray.pos, 1.0)).xyz;
   vec3 d = mat3(lf.worldToLocal) * ray.dir;
   vec3 oc = o - lf.sphere.xyz;
@@ -178,7 +197,7 @@ vec4 ls_lf_sphere(sampler2DArray tex, LsLightField lf, LtRay ray, int sampling, 
     vec3 x = o + (dot(lf.sphere.xyz - o, forward) / denom) * d - lf.sphere.xyz;
     vec2 st = vec2(dot(x, right) / lf.extent.x + 0.5, 0.5 - dot(x, up) / lf.extent.y);
     // explicit level: implicit derivatives are undefined in this non-uniform loop
-    color += weight * textureLod(tex, vec3(st, row * n0 + col), 0.0);
+    color += weight * ls_lf_texel(textureLod(tex, vec3(st, row * n0 + col), 0.0), decode);
   }
   return color;
 }
@@ -196,6 +215,13 @@ uniform sampler2DArray ls_lf_tex_0;
 // compiling (docs/glsl-interface.md, "Specialisation"): the driver then folds the mode selection
 // away. Without them the uniforms decide, with the same result.
 vec4 ls_sample_lf_0(LtRay ray) {
+// LS_LF_0_DECODE: the texels are encoded 8-bit values stored as plain GL_RGBA8, decoded per
+// fetch (1: sRGB, 2: square root; ls_lf_texel).
+#ifdef LS_LF_0_DECODE
+  const int decode = LS_LF_0_DECODE;
+#else
+  const int decode = 0;
+#endif
 #ifdef LS_LF_0_SAMPLING
   const int sampling = LS_LF_0_SAMPLING;
   const int wrap = LS_LF_0_WRAP;
@@ -206,17 +232,17 @@ vec4 ls_sample_lf_0(LtRay ray) {
   bool identity = false;
 #endif
 #if defined(LS_LF_0_SPHERE)
-  return ls_lf_sphere(ls_lf_tex_0, ls_lightfield_0, ray, sampling, wrap);
+  return ls_lf_sphere(ls_lf_tex_0, ls_lightfield_0, ray, sampling, wrap, decode);
 #else
 #if !defined(LS_LF_0_SAMPLING) && !defined(LS_LF_0_VOLUME)
-  if (ls_lightfield_0.kind == 1) return ls_lf_sphere(ls_lf_tex_0, ls_lightfield_0, ray, sampling, wrap);
+  if (ls_lightfield_0.kind == 1) return ls_lf_sphere(ls_lf_tex_0, ls_lightfield_0, ray, sampling, wrap, decode);
 #endif
   bool ok;
   vec4 c = ls_lf_coords(ls_lightfield_0, ray, identity, ok);
 #ifdef LS_LF_0_VOLUME
-  vec4 color = ls_lf_blend_volume(ls_lf_vol_0, c.xy, c.zw, ls_lightfield_0.viewsF, sampling, wrap);
+  vec4 color = ls_lf_blend_volume(ls_lf_vol_0, c.xy, c.zw, ls_lightfield_0.viewsF, sampling, wrap, decode);
 #else
-  vec4 color = ls_lf_blend(ls_lf_tex_0, c.xy, c.zw, ls_lightfield_0.viewsF, sampling, wrap);
+  vec4 color = ls_lf_blend(ls_lf_tex_0, c.xy, c.zw, ls_lightfield_0.viewsF, sampling, wrap, decode);
 #endif
   return ok ? color : vec4(0.0);
 #endif
@@ -239,7 +265,7 @@ vec4 ls_main(vec2 currentPixel) {
   }
   return col / float(count);
 }
-#line 243 0
+#line 269 0
 layout(location = 0) out vec4 ls_fragColor;
 void main() {
   ls_fragColor = ls_main(gl_FragCoord.xy);

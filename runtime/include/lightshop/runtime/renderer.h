@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -44,9 +45,21 @@ bool is_supported_image_path(const std::filesystem::path& path);
 inline constexpr int kMaxOutputSide = 8192;
 
 // How colour light fields are stored (docs/glsl-interface.md, "Texture layouts"). Auto: the
-// volume wherever it fits (uncompressed two-plane colour within GL_MAX_3D_TEXTURE_SIZE), else
-// the 2D array. The others force one, for measurements and tests.
+// volume wherever it fits (uncompressed two-plane colour within GL_MAX_3D_TEXTURE_SIZE) and the
+// data is not 8-bit in a plain GL_RGBA8 texel format, else the 2D array. The others force one, for measurements and tests.
 enum class TextureLayout { Auto, Array, Volume };
+
+// How 8-bit (rgba8: premultiplied, sRGB-encoded) colour light fields are stored
+// (docs/glsl-interface.md, "Texel formats"; docs/performance.md has the measurements):
+//   Linear (the default, Auto): the bytes decoded and re-quantised to linear 8-bit at upload, in a
+//     GL_RGBA8 2D array: the texture unit filters linear light on llvmpipe's fast 8-bit path. The
+//     re-quantisation costs precision below linear 1/255 (sRGB bytes 0–12 become 0 or 1/255).
+//   Srgb: GL_SRGB8_ALPHA8; the texture unit decodes every texel before filtering: exact, but on
+//     llvmpipe's float path (1.5–3× slower).
+//   Encoded: GL_RGBA8 holding the sRGB bytes as they are; filtered encoded, decoded per fetch.
+//   Square: the square root of linear light in 8 bits; filtered encoded, squared per fetch.
+//   Raw: GL_RGBA8, never decoded: what a hand-written shader sees (benchmarks only; wrong colour).
+enum class TexelFormat { Auto, Encoded, Srgb, Linear, Square, Raw };
 
 struct FrameState {
   double time = 0.0;
@@ -104,6 +117,8 @@ class Renderer {
   void set_texture_layout(TextureLayout layout) { layout_ = layout; }
   // The layout light field `id` was uploaded in (Array or Volume), if it was.
   std::optional<TextureLayout> texture_layout(int id) const;
+  // Applies to 8-bit light fields uploaded after the call, as set_texture_layout.
+  void set_texel_format(TexelFormat format) { texel_format_ = format; }
 
   // Draws one frame into the FBO of the given size (creating it as needed) and waits for it.
   void draw(int width, int height);
@@ -138,6 +153,10 @@ class Renderer {
   void upload(int id, const lightfield::LightField& lf);
   bool use_volume(const lightfield::LightField& lf) const;
   void upload_volume(const lightfield::LightField& lf, Texture& texture, scene::Wrap wrap);
+  // The GL internal format for 8-bit colour data, and the bytes to upload (a converted copy for
+  // TexelFormat::Linear, else the payload itself).
+  unsigned rgba8_internal_format(Texture& texture) const;
+  std::span<const std::byte> rgba8_texels(const lightfield::LightField& lf, std::vector<std::byte>& scratch) const;
   void bind_uniforms(int width, int height);
   int location(const std::string& name);
   void check_gl(const char* what) const;
@@ -166,6 +185,7 @@ class Renderer {
   int fbo_width_ = 0, fbo_height_ = 0;
   FrameState frame_;
   TextureLayout layout_ = TextureLayout::Auto;
+  TexelFormat texel_format_ = TexelFormat::Auto;
 };
 
 }  // namespace lightshop::runtime

@@ -2,7 +2,8 @@
 // The language server: LSP 3.17 messages in, responses and notifications out. It turns positions
 // into byte offsets, calls the `ide` layer, and turns the answers back into LSP JSON. Transport
 // (stdio, framing, threads) is outside: `handle` takes one message, `send` is called for each one
-// the server emits, and `flush` publishes the diagnostics whose debounce time has come.
+// the server emits, and `flush` publishes the diagnostics that are due (the transport calls it
+// when no message is waiting, so changes that arrive during an analysis are coalesced).
 #include <chrono>
 #include <functional>
 #include <map>
@@ -20,9 +21,12 @@ namespace lightshop::lsp {
 using Clock = std::chrono::steady_clock;
 
 struct ServerOptions {
-  // Diagnostics are published this long after the last change of a burst. 0 publishes at once
-  // (the transcript tests use it to be deterministic).
-  std::chrono::milliseconds debounce{150};
+  // When a change's diagnostics are published. Unset (the default): at the first `flush`, which the
+  // stdio transport calls as soon as it has no message waiting: an idle server analyses a change
+  // at once, and the changes that arrive while an analysis runs are applied together before the
+  // next one. N > 0: N ms after the last change of a burst (`--debounce-ms N`). 0: inside `handle`,
+  // before it returns (deterministic; the transcript tests use it).
+  std::optional<std::chrono::milliseconds> debounce;
   // How often `flush` looks whether a scene file changed on disk (for clients that do not send
   // didChangeWatchedFiles); 0 never looks.
   std::chrono::milliseconds scene_poll{1000};
