@@ -196,7 +196,7 @@ int main(int argc, char** argv) {
   std::string src, out, format, grid, pattern, parameters, encoding, views, size, center,
       parameterization;
   bool json = false, list = false;
-  double viewcone = 40, ior = 1.5, radius = 1;
+  double viewcone = lf::kQuiltViewConeDegrees, ior = 1.5, radius = 1;
   int samples = 3;
 
   auto* info = app.add_subcommand("info", "describe a light field (folder, .lsf or importable source)");
@@ -214,7 +214,7 @@ int main(int argc, char** argv) {
   imp->add_option("--grid", grid, "views as CxR (quilt, grid)");
   imp->add_option("--pattern", pattern, "grid: file names, e.g. img_{row:02}_{col:02}.png");
   imp->add_option("--parameters", parameters, "hci: parameters.cfg (default: SRC/parameters.cfg)");
-  imp->add_option("--viewcone", viewcone, "quilt: view cone in degrees (default 40)");
+  imp->add_option("--viewcone", viewcone, "quilt: view cone in degrees (default 35; quilts LightShop wrote carry their own geometry)");
   imp->add_flag("--fast", g_fast_bc, "bc1/bc3: range fit, ~8x faster, ~2.6 dB lower PSNR");
   imp->add_option("--encoding", encoding, ".lsf output: rgba8 | bc1 | bc3 | rgba16f | rgba32f");
 
@@ -231,7 +231,7 @@ int main(int argc, char** argv) {
   exp->add_option("KIND", export_kind, "quilt")->required()->check(CLI::IsMember({"quilt"}));
   exp->add_option("SRC", src, "light field")->required();
   exp->add_option("-o,--output", out, "output image (the _qs suffix is added)")->required();
-  exp->add_option("--grid", grid, "quilt tiles as CxR (default: near square)");
+  exp->add_option("--grid", grid, "quilt tiles as CxR, C*R = the views of the middle row (default: nearest to square)");
   exp->add_option("--format", format, "import format for sources without a manifest")
       ->check(CLI::IsMember({"stanford", "hci", "quilt", "grid"}));
 

@@ -18,6 +18,7 @@
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/renderer.h"
+#include "outputs.h"
 
 namespace compiler = lightshop::compiler;
 namespace runtime = lightshop::runtime;
@@ -73,6 +74,7 @@ struct Options {
   bool watch = false;
   bool quiet = false;
   bool color = false;
+  lsrender::OutputOptions outputs;  // --depth, --quilt, --viewcone, --shard (outputs.h)
 };
 
 bool parse_int(const std::string& s, int& out) {
@@ -91,32 +93,6 @@ bool parse_double(const std::string& s, double& out) {
   } catch (...) {
     return false;
   }
-}
-
-// The one `%d`/`%0Nd` of a frame pattern, or npos. Anything else with `%` is refused, so the
-// pattern never reaches a printf.
-bool frame_pattern(const std::string& pattern, size_t& at, size_t& length, int& width) {
-  at = std::string::npos;
-  for (size_t i = 0; i < pattern.size(); ++i) {
-    if (pattern[i] != '%') continue;
-    size_t j = i + 1;
-    int w = 0;
-    // `%d` or `%0Nd`: a width without the 0 would mean space padding, which file names never want.
-    if (j < pattern.size() && pattern[j] >= '1' && pattern[j] <= '9') return false;
-    while (j < pattern.size() && pattern[j] >= '0' && pattern[j] <= '9' && j - i < 4) w = w * 10 + (pattern[j++] - '0');
-    if (j >= pattern.size() || pattern[j] != 'd' || at != std::string::npos) return false;
-    at = i;
-    length = j + 1 - i;
-    width = w;
-    i = j;
-  }
-  return at != std::string::npos;
-}
-
-std::string frame_path(const std::string& pattern, size_t at, size_t length, int width, int frame) {
-  std::string number = std::to_string(frame);
-  if (static_cast<int>(number.size()) < width) number.insert(0, static_cast<size_t>(width) - number.size(), '0');
-  return pattern.substr(0, at) + number + pattern.substr(at + length);
 }
 
 void print_diagnostics(const compiler::DiagnosticList& diagnostics, const compiler::SourceManager& sources, bool color) {
@@ -174,7 +150,7 @@ int watch(const Options& o) {
       if (ready && !frozen && !o.output.empty()) {
         renderer.frame().time = o.time;
         try {
-          runtime::write_image(renderer.render(o.width, o.height), o.output);
+          runtime::write_image(renderer.render(o.width, o.height), o.output, o.outputs.depth);
         } catch (const runtime::Error& e) {
           std::cerr << "lsrender: error[" << e.code() << "]: " << e.what() << "\n";
         }
@@ -220,7 +196,7 @@ int run(const Options& o) {
       renderer.draw(o.width, o.height);
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
-    if (!o.output.empty()) runtime::write_image(renderer.read_back(), o.output);
+    if (!o.output.empty()) runtime::write_image(renderer.read_back(), o.output, o.outputs.depth);
     std::vector<double> sorted = ms;
     std::sort(sorted.begin(), sorted.end());
     double median = sorted.size() % 2 ? sorted[sorted.size() / 2]
@@ -230,38 +206,7 @@ int run(const Options& o) {
     return 0;
   }
 
-  if (!o.frames) {
-    renderer.frame().time = o.time;
-    runtime::write_image(renderer.render(o.width, o.height), o.output);
-    return 0;
-  }
-
-  size_t at = 0, length = 0;
-  int width = 0;
-  frame_pattern(o.output, at, length, width);
-  const int first = o.frames->first, last = o.frames->second, total = last - first + 1;
-  int done = 0, skipped = 0;
-  auto start = std::chrono::steady_clock::now();
-  for (int frame = first; frame <= last && !g_stop; ++frame) {
-    std::string path = frame_path(o.output, at, length, width, frame);
-    std::error_code ec;
-    if (!o.overwrite && fs::exists(path, ec)) {
-      ++skipped;
-      continue;
-    }
-    renderer.frame().time = o.time + frame / o.fps;
-    runtime::write_image(renderer.render(o.width, o.height), path);
-    ++done;
-    if (!o.quiet) {
-      double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "lsrender: frame %d (%d/%d) %s, %.2f s/frame\n", frame, done + skipped, total, path.c_str(),
-                   elapsed / done);
-    }
-  }
-  if (!o.quiet && skipped > 0)
-    std::fprintf(stderr, "lsrender: %d frame%s already on disk (use --overwrite to re-render)\n", skipped,
-                 skipped == 1 ? "" : "s");
-  return g_stop ? 1 : 0;
+  return lsrender::write_outputs(renderer, o.outputs, [] { return g_stop != 0; });
 }
 
 }  // namespace
@@ -278,8 +223,12 @@ int main(int argc, char** argv) {
       return true;
     };
     std::string v;
-    if (a == "-h" || a == "--help") {
-      std::cout << kUsage;
+    if (auto parsed = lsrender::parse_output_option(a, i, argc, argv, o.outputs, v); parsed != lsrender::Parsed::NotMine) {
+      if (parsed == lsrender::Parsed::Error) return usage_error(v);
+    } else if (a == "-h" || a == "--help") {
+      std::string usage = kUsage;
+      usage.insert(usage.find("  --backend B"), lsrender::kOutputUsage);
+      std::cout << usage;
       return 0;
     } else if (a == "--version") {
       std::cout << "lsrender " << compiler::version() << "\n";
@@ -347,14 +296,24 @@ int main(int argc, char** argv) {
   if (o.frames) {
     size_t at = 0, length = 0;
     int width = 0;
-    if (o.output.empty() || !frame_pattern(o.output, at, length, width))
+    if (o.output.empty() || !lsrender::frame_pattern(o.output, at, length, width))
       return usage_error("--frames needs -o with one %04d (or %d) where the frame number goes");
     if (o.bench || o.watch) return usage_error("--frames cannot be combined with --bench or --watch");
   } else if (o.output.find('%') != std::string::npos) {
     return usage_error("-o holds a `%` pattern but --frames was not given");
   }
-  if (!o.output.empty()) {
-    fs::path parent = fs::path(o.frames ? o.output.substr(0, o.output.rfind('/') + 1) : o.output).parent_path();
+  o.outputs.output = o.output;
+  o.outputs.width = o.width;
+  o.outputs.height = o.height;
+  o.outputs.time = o.time;
+  o.outputs.frames = o.frames;
+  o.outputs.fps = o.fps;
+  o.outputs.overwrite = o.overwrite;
+  o.outputs.quiet = o.quiet;
+  if (std::string why = lsrender::check_outputs(o.outputs, o.bench > 0 || o.watch); !why.empty()) return usage_error(why);
+  // A sequence makes its folders as it goes; a single image needs its folder.
+  if (!o.output.empty() && !o.frames) {
+    fs::path parent = fs::path(o.output).parent_path();
     std::error_code ec;
     if (!parent.empty() && !fs::is_directory(parent, ec)) {
       std::cerr << "lsrender: error: " << parent.string() << ": no such folder for the output\n";

@@ -15,6 +15,7 @@ namespace lightshop::lightfield::detail {
 struct ImageProbe {
   int width = 0, height = 0, channels = 0;
   bool eight_bit = false;  // uint8 samples: stored as rgba8; anything else as rgba32f
+  std::string quilt_geometry;  // the kQuiltGeometryAttribute text, when the file has one
 };
 
 // Reads the header only. Throws Error naming `path` (missing: io; undecodable: data).
@@ -29,8 +30,10 @@ void decode_image(const std::filesystem::path& path, Encoding encoding, std::byt
 
 // Writes one layer of `lf` (colour: 8-bit straight-alpha sRGB; ray tables: float).
 void write_layer_image(const LightField& lf, int layer, const std::filesystem::path& path);
-// Writes RGBA8 straight-alpha sRGB pixels.
-void write_rgba8_image(const std::filesystem::path& path, int w, int h, const std::uint8_t* rgba);
+// Writes RGBA8 straight-alpha sRGB pixels, with string attributes (name, value) where the format
+// keeps them.
+void write_rgba8_image(const std::filesystem::path& path, int w, int h, const std::uint8_t* rgba,
+                       const std::vector<std::pair<std::string, std::string>>& attributes = {});
 
 std::string pid_suffix();
 

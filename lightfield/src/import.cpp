@@ -427,17 +427,25 @@ Imported import_quilt(const fs::path& src_in, const ImportOptions& options) {
                 std::to_string(p.width) + "x" + std::to_string(p.height) + " is too small for " +
                     std::to_string(qc) + "x" + std::to_string(qr) + " tiles");
   if (!(aspect > 0)) aspect = static_cast<double>(tw) / th;
+  if (!(options.viewcone_degrees > 0 && options.viewcone_degrees < 180))
+    throw Error(ErrorKind::io, codes::usage, src.string(), "the view cone must lie between 0 and 180 degrees");
   const int n = qc * qr;
   Geometry g;
   g.cols = n;
   g.rows = 1;
-  // Horizontal parallax only: one row of cameras. The st plane at distance 1 spans 2 units of
-  // height; the cameras span the view cone seen from its centre.
-  g.two_plane.st_min = {-aspect, -1};
-  g.two_plane.st_max = {aspect, 1};
-  double half_u = std::tan(options.viewcone_degrees / 2 * kPi / 180);
-  g.two_plane.uv_min = {-half_u, 0};
-  g.two_plane.uv_max = {half_u, 0};
+  std::optional<TwoPlane> recorded = parse_quilt_geometry(p.quilt_geometry);
+  if (recorded) {
+    // Written by LightShop: the exact cameras and focus plane it rendered or exported.
+    g.two_plane = *recorded;
+  } else {
+    // Horizontal parallax only: one row of cameras. The st plane at distance 1 spans 2 units of
+    // height; the cameras span the view cone seen from its centre.
+    g.two_plane.st_min = {-aspect, -1};
+    g.two_plane.st_max = {aspect, 1};
+    double half_u = std::tan(options.viewcone_degrees / 2 * kPi / 180);
+    g.two_plane.uv_min = {-half_u, 0};
+    g.two_plane.uv_max = {half_u, 0};
+  }
   // Looking Glass order: view 0 at the bottom-left tile, left to right, then upward; view 0 is
   // the leftmost camera. Spare pixels (sizes not divisible by the grid) lie at the top and right.
   Imported out;
@@ -450,8 +458,11 @@ Imported import_quilt(const fs::path& src_in, const ImportOptions& options) {
   out.manifest.source = {{"format", "quilt"},
                          {"quilt", src.filename().string()},
                          {"tiles", std::to_string(qc) + "x" + std::to_string(qr)},
-                         {"aspect", num(aspect)},
-                         {"viewcone_degrees", num(options.viewcone_degrees)}};
+                         {"aspect", num(aspect)}};
+  if (recorded)
+    out.manifest.source["geometry"] = std::string("recorded in the image (") + kQuiltGeometryAttribute + ")";
+  else
+    out.manifest.source["viewcone_degrees"] = num(options.viewcone_degrees);
   return out;
 }
 
@@ -544,34 +555,38 @@ fs::path export_quilt(const LightField& lf, const fs::path& out_in, int qc, int 
     throw Error(ErrorKind::data, codes::usage, out_in.string(), "a quilt needs a two-plane colour light field");
   const int n = lf.cols(), row = lf.rows() / 2;
   const int tw = lf.width(), th = lf.height();
+  auto fits = [&](int c, int r) {
+    return static_cast<long long>(c) * tw <= kMaxImageSide && static_cast<long long>(r) * th <= kMaxImageSide;
+  };
   if (qc < 1 || qr < 1) {
-    // The near-square quilt with the fewest spare tiles.
+    // The most nearly square layout whose tiles are exactly the views (a prime count is one row).
     double best = 1e300;
-    for (int c = 1; c <= n; ++c) {
-      int r = (n + c - 1) / c;
-      double shape = std::abs(std::log(static_cast<double>(c) * tw / (static_cast<double>(r) * th)));
-      double score = shape + 4.0 * (c * r - n) / n;
-      if (score < best - 1e-12) {
-        best = score;
+    for (int c = n; c >= 1; --c) {
+      if (n % c != 0 || !fits(c, n / c)) continue;
+      double shape = std::abs(std::log(static_cast<double>(c) * tw / (static_cast<double>(n / c) * th)));
+      if (shape < best - 1e-12) {
+        best = shape;
         qc = c;
-        qr = r;
+        qr = n / c;
       }
     }
+    if (qc < 1)
+      throw Error(ErrorKind::data, codes::limit, out_in.string(), "no quilt layout of the views fits 16384 pixels a side");
   }
-  if (qc * qr < n)
+  if (static_cast<long long>(qc) * qr != n)
     throw Error(ErrorKind::io, codes::usage, out_in.string(),
-                std::to_string(qc) + "x" + std::to_string(qr) + " tiles cannot hold " + std::to_string(n) + " views");
-  if (static_cast<long long>(qc) * tw > kMaxImageSide || static_cast<long long>(qr) * th > kMaxImageSide)
+                std::to_string(qc) + "x" + std::to_string(qr) + " tiles are " + std::to_string(qc * qr) +
+                    " views, but the middle row has " + std::to_string(n) +
+                    " (a quilt's view count is its tile count)");
+  if (!fits(qc, qr))
     throw Error(ErrorKind::data, codes::limit, out_in.string(), "the quilt would exceed 16384 pixels a side");
-  double aspect = static_cast<double>(tw) / th;
-  fs::path out = out_in;
-  long long sc_ = 0, sr_ = 0;
-  double sa_ = 0;
-  if (!parse_quilt_suffix(out.stem().string(), sc_, sr_, sa_)) {
-    char b[64];
-    std::snprintf(b, sizeof b, "_qs%dx%da%.4g", qc, qr, aspect);
-    out = out.parent_path() / (out.stem().string() + b + (out.has_extension() ? out.extension().string() : ".png"));
-  }
+  const fs::path out = quilt_path(out_in, qc, qr, static_cast<double>(tw) / th);
+  // The exported row's cameras: one line of views at the row's v.
+  const TwoPlane& src = lf.geometry().two_plane;
+  TwoPlane recorded = src;
+  const double v = lf.rows() > 1 ? src.uv_max.y - row * (src.uv_max.y - src.uv_min.y) / (lf.rows() - 1)
+                                 : 0.5 * (src.uv_min.y + src.uv_max.y);
+  recorded.uv_min.y = recorded.uv_max.y = v;
   const int W = qc * tw, H = qr * th;
   std::vector<std::uint8_t> px(static_cast<std::size_t>(W) * H * 4, 0);
   for (int i = 0; i < n; ++i) {
@@ -585,7 +600,7 @@ fs::path export_quilt(const LightField& lf, const fs::path& out_in, int qc, int 
     // The temporary name keeps the real extension last so the image writer picks the format.
     fs::path t2 = tmp.parent_path() / (tmp.filename().string() + out.extension().string());
     try {
-      detail::write_rgba8_image(t2, W, H, px.data());
+      detail::write_rgba8_image(t2, W, H, px.data(), {{kQuiltGeometryAttribute, format_quilt_geometry(recorded)}});
       fs::rename(t2, tmp);
     } catch (...) {
       std::error_code ec;
@@ -594,6 +609,72 @@ fs::path export_quilt(const LightField& lf, const fs::path& out_in, int qc, int 
     }
   });
   return out;
+}
+
+fs::path quilt_path(const fs::path& out, int cols, int rows, double aspect) {
+  long long c = 0, r = 0;
+  double a = 0;
+  if (parse_quilt_suffix(out.stem().string(), c, r, a)) {
+    if (c != cols || r != rows || std::abs(a - aspect) > 5e-4 * aspect)
+      throw Error(ErrorKind::io, codes::usage, out.string(),
+                  "the name says another quilt layout than the " + std::to_string(cols) + "x" + std::to_string(rows) +
+                      " tiles of aspect " + num(aspect) + " written (leave the `_qs` suffix out to have it added)");
+    return out;
+  }
+  char b[80];
+  std::snprintf(b, sizeof b, "_qs%dx%da%.4g", cols, rows, aspect);
+  return out.parent_path() / (out.stem().string() + b + (out.has_extension() ? out.extension().string() : ".png"));
+}
+
+std::string format_quilt_geometry(const TwoPlane& g) {
+  char b[512];
+  std::snprintf(b, sizeof b, "uv_min=%.17g,%.17g uv_max=%.17g,%.17g uv_z=%.17g st_min=%.17g,%.17g st_max=%.17g,%.17g st_z=%.17g",
+                g.uv_min.x, g.uv_min.y, g.uv_max.x, g.uv_max.y, g.uv_z, g.st_min.x, g.st_min.y, g.st_max.x, g.st_max.y,
+                g.st_z);
+  return b;
+}
+
+std::optional<TwoPlane> parse_quilt_geometry(std::string_view text) {
+  if (text.empty() || text.size() > 1024 || text.back() == ' ') return std::nullopt;
+  const std::string s(text);
+  std::size_t at = 0;
+  // `key=` then `count` comma-separated numbers, then a space or the end.
+  auto field = [&](const char* key, int count, double* v) {
+    const std::size_t k = std::strlen(key);
+    if (s.compare(at, k, key) != 0 || at + k >= s.size() || s[at + k] != '=') return false;
+    at += k + 1;
+    for (int i = 0; i < count; ++i) {
+      if (i > 0) {
+        if (at >= s.size() || s[at] != ',') return false;
+        ++at;
+      }
+      if (at >= s.size() || std::isspace(static_cast<unsigned char>(s[at]))) return false;
+      char* end = nullptr;
+      v[i] = std::strtod(s.c_str() + at, &end);
+      if (end == s.c_str() + at || !std::isfinite(v[i])) return false;
+      at = static_cast<std::size_t>(end - s.c_str());
+    }
+    if (at < s.size()) {
+      if (s[at] != ' ') return false;
+      ++at;
+    }
+    return true;
+  };
+  double uv_min[2], uv_max[2], uv_z, st_min[2], st_max[2], st_z;
+  if (!field("uv_min", 2, uv_min) || !field("uv_max", 2, uv_max) || !field("uv_z", 1, &uv_z) ||
+      !field("st_min", 2, st_min) || !field("st_max", 2, st_max) || !field("st_z", 1, &st_z) || at != s.size())
+    return std::nullopt;
+  if (uv_min[0] > uv_max[0] || uv_min[1] > uv_max[1] || !(st_min[0] < st_max[0]) || !(st_min[1] < st_max[1]) ||
+      uv_z == st_z)
+    return std::nullopt;
+  TwoPlane g;
+  g.uv_min = {uv_min[0], uv_min[1]};
+  g.uv_max = {uv_max[0], uv_max[1]};
+  g.uv_z = uv_z;
+  g.st_min = {st_min[0], st_min[1]};
+  g.st_max = {st_max[0], st_max[1]};
+  g.st_z = st_z;
+  return g;
 }
 
 }  // namespace lightshop::lightfield

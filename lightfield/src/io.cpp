@@ -49,6 +49,9 @@ ImageProbe probe_image(const fs::path& path) {
   p.height = spec.height;
   p.channels = spec.nchannels;
   p.eight_bit = spec.format == OIIO::TypeDesc::UINT8;
+  // Bounded: a hostile header cannot make the probe hold more than a line of text.
+  std::string geometry = spec.get_string_attribute(kQuiltGeometryAttribute);
+  if (geometry.size() <= 4096) p.quilt_geometry = geometry;
   in->close();
   return p;
 }
@@ -126,13 +129,15 @@ void decode_image(const fs::path& path, Encoding encoding, std::byte* dst, int e
   in->close();
 }
 
-void write_rgba8_image(const fs::path& path, int w, int h, const std::uint8_t* rgba) {
+void write_rgba8_image(const fs::path& path, int w, int h, const std::uint8_t* rgba,
+                       const std::vector<std::pair<std::string, std::string>>& attributes) {
   auto out = OIIO::ImageOutput::create(path.string());
   if (!out)
     throw Error(ErrorKind::io, codes::image_write, path.string(),
                 "cannot write this image format: " + OIIO::geterror());
   OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:ColorSpace", "sRGB");
+  for (const auto& [name, value] : attributes) spec.attribute(name, value);
   if (!out->open(path.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba) ||
       !out->close())
     throw Error(ErrorKind::io, codes::image_write, path.string(), "cannot write: " + out->geterror());

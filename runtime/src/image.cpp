@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <cstdio>
 #include <system_error>
 #include <unistd.h>
@@ -19,19 +20,83 @@ std::string extension(const std::filesystem::path& path) {
   return ext;
 }
 
-}  // namespace
+enum class FileType { Png, Jpeg, Tiff, Exr, Other };
 
-bool is_supported_image_path(const std::filesystem::path& path) {
+FileType file_type(const std::filesystem::path& path) {
   const std::string ext = extension(path);
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".exr" || ext == ".tif" || ext == ".tiff";
+  if (ext == ".png") return FileType::Png;
+  if (ext == ".jpg" || ext == ".jpeg") return FileType::Jpeg;
+  if (ext == ".tif" || ext == ".tiff") return FileType::Tiff;
+  if (ext == ".exr") return FileType::Exr;
+  return FileType::Other;
 }
 
-void write_image(const Image& image, const std::filesystem::path& path) {
+ImageDepth resolve(FileType type, ImageDepth depth) {
+  if (depth != ImageDepth::Default) return depth;
+  return type == FileType::Exr ? ImageDepth::Half : ImageDepth::U8;
+}
+
+bool holds(FileType type, ImageDepth depth) {
+  switch (type) {
+    case FileType::Png: return depth == ImageDepth::U8 || depth == ImageDepth::U16;
+    case FileType::Jpeg: return depth == ImageDepth::U8;
+    case FileType::Tiff: return true;
+    case FileType::Exr: return depth == ImageDepth::Half || depth == ImageDepth::Float;
+    case FileType::Other: return false;
+  }
+  return false;
+}
+
+// Linear premultiplied → straight-alpha sRGB in [0, 1] (the integer depths' colour).
+void straight_srgb(const float* p, float out[4]) {
+  const float a = std::clamp(p[3], 0.0f, 1.0f);
+  out[3] = a;
+  for (int k = 0; k < 3; ++k)
+    out[k] = a > 0 ? lightfield::linear_to_srgb(std::clamp(p[k] / a, 0.0f, 1.0f)) : 0.0f;
+}
+
+}  // namespace
+
+std::optional<ImageDepth> parse_image_depth(std::string_view text) {
+  if (text == "8") return ImageDepth::U8;
+  if (text == "16") return ImageDepth::U16;
+  if (text == "half") return ImageDepth::Half;
+  if (text == "float") return ImageDepth::Float;
+  return std::nullopt;
+}
+
+std::string_view image_depth_name(ImageDepth depth) {
+  switch (depth) {
+    case ImageDepth::U8: return "8";
+    case ImageDepth::U16: return "16";
+    case ImageDepth::Half: return "half";
+    case ImageDepth::Float: return "float";
+    case ImageDepth::Default: break;
+  }
+  return "default";
+}
+
+std::string image_depth_error(const std::filesystem::path& path, ImageDepth depth) {
+  const FileType type = file_type(path);
+  if (type == FileType::Other || holds(type, resolve(type, depth))) return "";
+  const char* which = type == FileType::Png    ? "PNG holds 8 or 16"
+                      : type == FileType::Jpeg ? "JPEG holds 8 only"
+                                               : "EXR holds half or float";
+  return "--depth " + std::string(image_depth_name(depth)) + " does not fit `" + path.filename().string() + "`: " + which +
+         " (TIFF holds 8, 16, half or float)";
+}
+
+bool is_supported_image_path(const std::filesystem::path& path) { return file_type(path) != FileType::Other; }
+
+void write_image(const Image& image, const std::filesystem::path& path, ImageDepth requested,
+                 const std::vector<std::pair<std::string, std::string>>& attributes) {
   const std::string ext = extension(path);
-  if (!is_supported_image_path(path))
+  const FileType type = file_type(path);
+  if (type == FileType::Other)
     throw Error(codes::image_write, path.string() + ": unsupported image type `" + ext + "` (use .png, .jpg, .tif or .exr)", 2);
-  const bool exr = ext == ".exr";
-  const bool jpeg = ext == ".jpg" || ext == ".jpeg";
+  if (std::string why = image_depth_error(path, requested); !why.empty()) throw Error(codes::image_write, why, 2);
+  const ImageDepth depth = resolve(type, requested);
+  const bool jpeg = type == FileType::Jpeg;
   const int channels = jpeg ? 3 : 4;
   const size_t pixels = static_cast<size_t>(image.width) * image.height;
 
@@ -43,29 +108,50 @@ void write_image(const Image& image, const std::filesystem::path& path) {
 
   auto out = OIIO::ImageOutput::create(tmp.string());
   if (!out) throw Error(codes::image_write, path.string() + ": no image writer for `" + ext + "`", 2);
-  OIIO::ImageSpec spec(image.width, image.height, channels, exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
+  const OIIO::TypeDesc format = depth == ImageDepth::U8    ? OIIO::TypeDesc::UINT8
+                                : depth == ImageDepth::U16 ? OIIO::TypeDesc::UINT16
+                                : depth == ImageDepth::Half ? OIIO::TypeDesc::HALF
+                                                            : OIIO::TypeDesc::FLOAT;
+  OIIO::ImageSpec spec(image.width, image.height, channels, format);
   if (channels == 4) spec.alpha_channel = 3;
-  bool ok = false;
-  if (exr) {
-    // EXR holds linear, premultiplied ("associated") colour: the frame as it is.
-    spec.attribute("oiio:ColorSpace", "linear");
+  for (const auto& [name, value] : attributes) spec.attribute(name, value);
+  if (type == FileType::Exr) spec.attribute("compression", "zip");
+  if (type == FileType::Tiff) {
     spec.attribute("compression", "zip");
+    // OpenImageIO writes half TIFFs as float unless asked (older readers lack 16-bit floats).
+    if (depth == ImageDepth::Half) spec.attribute("tiff:half", 1);
+  }
+  bool ok = false;
+  if (depth == ImageDepth::Half || depth == ImageDepth::Float) {
+    // Floating-point files hold linear, premultiplied ("associated") colour: the frame as it is,
+    // values above 1 (and, in float, above half's 65504) included.
+    spec.attribute("oiio:ColorSpace", "linear");
     ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, image.rgba.data());
   } else {
-    // 8-bit files: sRGB-encoded, straight alpha (JPEG has no alpha: the colour over black).
+    // Integer files: sRGB-encoded, straight alpha, rounded to the depth (JPEG has no alpha: the
+    // colour over black).
     spec.attribute("oiio:ColorSpace", "sRGB");
     if (channels == 4) spec.attribute("oiio:UnassociatedAlpha", 1);
-    std::vector<unsigned char> bytes(pixels * static_cast<size_t>(channels));
+    const bool eight = depth == ImageDepth::U8;
+    std::vector<unsigned char> bytes(eight ? pixels * static_cast<size_t>(channels) : 0);
+    std::vector<std::uint16_t> words(eight ? 0 : pixels * static_cast<size_t>(channels));
     for (size_t i = 0; i < pixels; ++i) {
       const float* p = &image.rgba[i * 4];
-      lightfield::Rgba c{p[0], p[1], p[2], p[3]};
-      if (jpeg) {
-        for (int k = 0; k < 3; ++k) bytes[i * 3 + k] = lightfield::srgb8_from_linear(std::clamp(p[k], 0.0f, 1.0f));
+      if (eight) {
+        // The 8-bit encoders are exact inverses of the decoders light fields are read with.
+        if (jpeg) {
+          for (int k = 0; k < 3; ++k) bytes[i * 3 + k] = lightfield::srgb8_from_linear(std::clamp(p[k], 0.0f, 1.0f));
+        } else {
+          lightfield::encode_straight_srgb8(lightfield::Rgba{p[0], p[1], p[2], p[3]}, &bytes[i * 4]);
+        }
       } else {
-        lightfield::encode_straight_srgb8(c, &bytes[i * 4]);
+        float c[4];
+        straight_srgb(p, c);
+        for (int k = 0; k < 4; ++k) words[i * 4 + k] = static_cast<std::uint16_t>(c[k] * 65535.0f + 0.5f);
       }
     }
-    ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+    ok = out->open(tmp.string(), spec) &&
+         (eight ? out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) : out->write_image(OIIO::TypeDesc::UINT16, words.data()));
   }
   std::string message = ok ? std::string() : out->geterror();
   ok = out->close() && ok;

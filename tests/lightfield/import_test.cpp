@@ -154,7 +154,7 @@ TEST(ImportQuilt, LookingGlassOrderAndRoundTrip) {
   EXPECT_EQ(f.height(), 256);
   const auto& t = f.geometry().two_plane;
   EXPECT_EQ(t.uv_min.y, t.uv_max.y);  // horizontal parallax only
-  EXPECT_NEAR(t.uv_max.x, std::tan(20 * M_PI / 180), 1e-12);
+  EXPECT_NEAR(t.uv_max.x, std::tan(lf::kQuiltViewConeDegrees / 2 * M_PI / 180), 1e-12);
   EXPECT_EQ(t.st_max.x, 2.0);  // tile aspect 512/256
   int w, h;
   auto rgb = read_rgb8(dir / "example01.png", w, h);

@@ -21,6 +21,13 @@ if(TARGET lsrender AND TARGET lsfield AND TARGET lsc)
   add_dependencies(lsrender_cli_tests lsrender lsc lsfield)
   gtest_discover_tests(lsrender_cli_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES FIXTURES_REQUIRED runtime_examples ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+  # Quilts, sample depths, shards (docs/quilts.md, docs/farm.md).
+  add_executable(lsrender_output_tests outputs_test.cpp)
+  target_link_libraries(lsrender_output_tests PRIVATE lightshop_warnings OpenImageIO::OpenImageIO GTest::gtest_main)
+  target_compile_definitions(lsrender_output_tests PRIVATE LSRENDER_PATH="$<TARGET_FILE:lsrender>"
+                             LSFIELD_PATH="$<TARGET_FILE:lsfield>")
+  add_dependencies(lsrender_output_tests lsrender lsfield)
+  gtest_discover_tests(lsrender_output_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 endif()
 
 # The refocus benchmark still builds and runs (one frame; it asserts nothing about speed).

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lightfield.h"
@@ -16,7 +17,7 @@ struct ImportOptions {
   int grid_cols = 0, grid_rows = 0;   // --grid CxR (quilt, grid)
   std::string pattern;                // grid: file-name pattern, {row} {col} {index}
   std::filesystem::path parameters;   // hci: parameters.cfg (default: SRC/parameters.cfg)
-  double viewcone_degrees = 40;       // quilt: the display's view cone
+  double viewcone_degrees = 35;       // quilt: the display's view cone (kQuiltViewConeDegrees)
   Progress progress;
   int threads = 0;
 };
@@ -38,9 +39,31 @@ Imported import_any(const std::string& format, const std::filesystem::path& src,
 // (input_Cam###.*), or "" when neither is there. Quilts and grids need naming.
 std::string detect_format(const std::filesystem::path& src);
 
+// Looking Glass quilts (docs/lightfield-format.md, "Quilts"). A quilt's view count is its tile
+// count, cols x rows: the name `_qs{cols}x{rows}a{aspect}` says nothing else, so a quilt never
+// has spare tiles.
+
+// The angle the cameras of a quilt span when nothing says otherwise, in degrees: the Looking
+// Glass convention's default, used by `lsfield import quilt` and `lsrender --quilt`.
+inline constexpr double kQuiltViewConeDegrees = 35;
+
+// `out` with the convention's `_qs{cols}x{rows}a{aspect}` inserted before the extension (`.png`
+// when it has none). A name that already holds a suffix is kept when it says the same layout and
+// aspect; another layout is an Error (usage), since the name would lie about the tiles.
+std::filesystem::path quilt_path(const std::filesystem::path& out, int cols, int rows, double aspect);
+
+// Quilts LightShop writes carry their exact two-plane geometry in this image attribute (PNG text
+// chunk, EXR header), so an exported or rendered quilt imports back to the same cameras; without
+// it the importer derives the geometry from the view cone and the aspect.
+inline constexpr const char* kQuiltGeometryAttribute = "LightShop:QuiltGeometry";
+std::string format_quilt_geometry(const TwoPlane& geometry);
+// Nullopt unless `text` is exactly what format_quilt_geometry writes, with finite numbers and
+// non-empty ranges (min <= max) whose planes differ.
+std::optional<TwoPlane> parse_quilt_geometry(std::string_view text);
+
 // A Looking Glass quilt of the light field's middle row of cameras (view 0 bottom-left). Tiles
-// `cols` x `rows` (0: chosen to be near square). Returns the path written: `out` with
-// `_qs{cols}x{rows}a{aspect}` inserted before the extension unless its name already has one.
+// `cols` x `rows`, which must hold exactly the row's views (0: the most nearly square such
+// layout). Returns the path written (quilt_path of `out`).
 std::filesystem::path export_quilt(const LightField& lf, const std::filesystem::path& out,
                                    int cols = 0, int rows = 0);
 

@@ -16,6 +16,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "lightshop/compiler/compiler.h"
@@ -33,10 +35,21 @@ struct Image {
   const float* pixel(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
 };
 
-// Writes PNG/JPEG/TIFF (8-bit sRGB, straight alpha; JPEG composited over black) or EXR (half,
-// linear premultiplied), chosen by the extension. Atomic: a temporary file beside `path` is
-// renamed onto it, so a failed or interrupted write leaves no partial file. Throws Error (R0201).
-void write_image(const Image& image, const std::filesystem::path& path);
+// Sample depth of an image file (`lsrender --depth`). Integer depths hold sRGB-encoded colour with
+// straight alpha; half and float hold linear premultiplied colour, as rendered. Default: 8 for
+// PNG, JPEG and TIFF, half for EXR. PNG takes 8 or 16, TIFF any, EXR half or float, JPEG 8.
+enum class ImageDepth { Default, U8, U16, Half, Float };
+std::optional<ImageDepth> parse_image_depth(std::string_view text);  // "8" | "16" | "half" | "float"
+std::string_view image_depth_name(ImageDepth depth);
+// "" when files of `path`'s type hold `depth`, else a message saying which depths they hold.
+std::string image_depth_error(const std::filesystem::path& path, ImageDepth depth);
+
+// Writes PNG, JPEG (composited over black), TIFF or EXR, chosen by the extension, at `depth`,
+// with string `attributes` (name, value) where the format keeps them (PNG, EXR). Atomic: a
+// temporary file beside `path` is renamed onto it, so a failed or interrupted write leaves no
+// partial file. Throws Error (R0201; 2 for a depth the type cannot hold).
+void write_image(const Image& image, const std::filesystem::path& path, ImageDepth depth = ImageDepth::Default,
+                 const std::vector<std::pair<std::string, std::string>>& attributes = {});
 bool is_supported_image_path(const std::filesystem::path& path);
 
 // Largest output side: a float readback of 8192² is 1 GiB, which is where a mistake is likelier
@@ -97,6 +110,8 @@ class Renderer {
   // `--camera`: camera id 0 (the view programs usually render) becomes the named camera.
   // Accepts a name or an integer id. False (with R0104 in the list) when the scene has none.
   bool set_view_camera(const std::string& name_or_id, compiler::DiagnosticList& diagnostics);
+  // The scene camera that slot 0 renders through (0 unless set_view_camera chose another).
+  int view_camera() const { return view_camera_.value_or(0); }
 
   FrameState& frame() { return frame_; }
 

@@ -1,0 +1,216 @@
+#include "outputs.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+
+#include "lightshop/lightfield/error.h"
+#include "lightshop/lightfield/import.h"
+#include "lightshop/runtime/error.h"
+
+namespace lsrender {
+namespace fs = std::filesystem;
+namespace lf = lightshop::lightfield;
+
+const char* const kOutputUsage =
+    "  --depth D              sample depth: 8 | 16 | half | float (default 8, EXR half); PNG holds\n"
+    "                         8 or 16, TIFF any, EXR half or float, JPEG 8. Integer depths are\n"
+    "                         sRGB with straight alpha, half and float linear premultiplied\n"
+    "  --quilt CxR            render a Looking Glass quilt of C x R views from a horizontal sweep\n"
+    "                         of the view camera (docs/quilts.md); --size is one view; the name\n"
+    "                         gets `_qsCxRaASPECT` before its extension\n"
+    "  --viewcone DEG         with --quilt: the angle the cameras span, degrees (default 35)\n"
+    "  --shard I/N            with --frames A-B: render only frames A+I, A+I+N, ... (0 <= I < N)\n"
+    "  --shard slurm          I and N from the Slurm array task (docs/farm.md)\n";
+
+namespace {
+
+bool parse_int(const std::string& s, int& out) {
+  if (s.empty() || s.size() > 6) return false;
+  for (char c : s)
+    if (c < '0' || c > '9') return false;
+  out = std::stoi(s);
+  return true;
+}
+
+std::string frame_path(const std::string& pattern, size_t at, size_t length, int width, int frame) {
+  std::string number = std::to_string(frame);
+  if (static_cast<int>(number.size()) < width) number.insert(0, static_cast<size_t>(width) - number.size(), '0');
+  return pattern.substr(0, at) + number + pattern.substr(at + length);
+}
+
+// The file an output path names once a quilt's suffix is added.
+fs::path final_path(const OutputOptions& o, const std::string& path) {
+  if (!o.quilt) return path;
+  return lf::quilt_path(path, o.quilt->cols, o.quilt->rows, static_cast<double>(o.width) / o.height);
+}
+
+void write_one(runtime::Renderer& renderer, const OutputOptions& o, const fs::path& path) {
+  if (!o.quilt) {
+    runtime::write_image(renderer.render(o.width, o.height), path, o.depth);
+    return;
+  }
+  runtime::Quilt q = runtime::render_quilt(renderer, o.width, o.height, *o.quilt);
+  runtime::write_image(q.image, path, o.depth, runtime::quilt_attributes(q));
+}
+
+}  // namespace
+
+Parsed parse_output_option(const std::string& a, int& i, int argc, char** argv, OutputOptions& o, std::string& error) {
+  if (a != "--depth" && a != "--quilt" && a != "--viewcone" && a != "--shard") return Parsed::NotMine;
+  if (i + 1 >= argc) {
+    error = a + (a == "--depth"      ? " needs 8, 16, half or float"
+                 : a == "--quilt"    ? " needs CxR, e.g. 8x6"
+                 : a == "--viewcone" ? " needs an angle in degrees"
+                                     : " needs I/N or slurm");
+    return Parsed::Error;
+  }
+  const std::string v = argv[++i];
+  if (a == "--depth") {
+    auto d = runtime::parse_image_depth(v);
+    if (!d) {
+      error = "--depth must be 8, 16, half or float (got `" + v + "`)";
+      return Parsed::Error;
+    }
+    o.depth = *d;
+  } else if (a == "--quilt") {
+    size_t x = v.find('x');
+    int c = 0, r = 0;
+    if (x == std::string::npos || !parse_int(v.substr(0, x), c) || !parse_int(v.substr(x + 1), r) || c < 1 || r < 1) {
+      error = "--quilt must be CxR with positive integers, e.g. 8x6 (got `" + v + "`)";
+      return Parsed::Error;
+    }
+    if (c * static_cast<long long>(r) > lf::kMaxViewsPerSide) {
+      error = "--quilt " + v + " has more than " + std::to_string(lf::kMaxViewsPerSide) + " views";
+      return Parsed::Error;
+    }
+    runtime::QuiltLayout layout;
+    layout.cols = c;
+    layout.rows = r;
+    o.quilt = layout;
+  } else if (a == "--viewcone") {
+    double d = 0;
+    try {
+      size_t used = 0;
+      d = std::stod(v, &used);
+      if (used != v.size()) d = 0;
+    } catch (...) {
+      d = 0;
+    }
+    if (!(d > 0 && d < 180)) {
+      error = "--viewcone must be an angle between 0 and 180 degrees (got `" + v + "`)";
+      return Parsed::Error;
+    }
+    o.viewcone = d;
+  } else {
+    o.shard_text = v;
+  }
+  return Parsed::Yes;
+}
+
+bool frame_pattern(const std::string& pattern, size_t& at, size_t& length, int& width) {
+  at = std::string::npos;
+  for (size_t i = 0; i < pattern.size(); ++i) {
+    if (pattern[i] != '%') continue;
+    size_t j = i + 1;
+    int w = 0;
+    // `%d` or `%0Nd`: a width without the 0 would mean space padding, which file names never want.
+    if (j < pattern.size() && pattern[j] >= '1' && pattern[j] <= '9') return false;
+    while (j < pattern.size() && pattern[j] >= '0' && pattern[j] <= '9' && j - i < 4) w = w * 10 + (pattern[j++] - '0');
+    if (j >= pattern.size() || pattern[j] != 'd' || at != std::string::npos) return false;
+    at = i;
+    length = j + 1 - i;
+    width = w;
+    i = j;
+  }
+  return at != std::string::npos;
+}
+
+std::string check_outputs(OutputOptions& o, bool interactive) {
+  if (o.viewcone && !o.quilt) return "--viewcone applies to --quilt only";
+  if (o.quilt) {
+    if (interactive) return "--quilt cannot be combined with --bench or --watch";
+    o.quilt->view_cone_degrees = o.viewcone.value_or(lf::kQuiltViewConeDegrees);
+    const long long w = static_cast<long long>(o.quilt->cols) * o.width, h = static_cast<long long>(o.quilt->rows) * o.height;
+    // Within what `lsfield import quilt` reads back.
+    if (w > lf::kMaxImageSide || h > lf::kMaxImageSide)
+      return "--quilt " + std::to_string(o.quilt->cols) + "x" + std::to_string(o.quilt->rows) + " of " +
+             std::to_string(o.width) + "x" + std::to_string(o.height) + " views is " + std::to_string(w) + "x" +
+             std::to_string(h) + " pixels, more than " + std::to_string(lf::kMaxImageSide) + " a side";
+  }
+  if (o.shard_text) {
+    if (!o.frames) return "--shard needs --frames A-B";
+    std::string error;
+    auto shard = runtime::parse_shard(*o.shard_text, error);
+    if (!shard) return error;
+    o.shard = *shard;
+  }
+  if (!o.output.empty()) {
+    if (std::string why = runtime::image_depth_error(o.output, o.depth); !why.empty()) return why;
+    if (o.quilt) {
+      // A name that says another layout is refused before anything renders.
+      size_t at = 0, length = 0;
+      int width = 0;
+      std::string probe = o.frames && frame_pattern(o.output, at, length, width) ? frame_path(o.output, at, length, width, 0) : o.output;
+      try {
+        final_path(o, probe);
+      } catch (const lf::Error& e) {
+        return e.file() + ": " + e.message();
+      }
+    }
+  } else if (o.depth != runtime::ImageDepth::Default) {
+    return "--depth needs -o";
+  }
+  return "";
+}
+
+int write_outputs(runtime::Renderer& renderer, const OutputOptions& o, const std::function<bool()>& stop) {
+  if (!o.frames) {
+    renderer.frame().time = o.time;
+    write_one(renderer, o, final_path(o, o.output));
+    return 0;
+  }
+  size_t at = 0, length = 0;
+  int width = 0;
+  frame_pattern(o.output, at, length, width);
+  const std::vector<int> frames = runtime::shard_frames(o.frames->first, o.frames->second, o.shard);
+  const int total = static_cast<int>(frames.size());
+  if (!o.quiet && o.shard.count > 1)
+    std::fprintf(stderr, "lsrender: shard %d/%d: %d of frames %d-%d\n", o.shard.index, o.shard.count, total,
+                 o.frames->first, o.frames->second);
+  int done = 0, skipped = 0;
+  auto start = std::chrono::steady_clock::now();
+  for (int frame : frames) {
+    if (stop()) break;
+    const fs::path path = final_path(o, frame_path(o.output, at, length, width, frame));
+    std::error_code ec;
+    if (!o.overwrite && fs::exists(path, ec)) {
+      ++skipped;
+      continue;
+    }
+    // The sequence's folders are made as needed (`-o 'frames/%04d.png'`).
+    if (path.has_parent_path() && !fs::is_directory(path.parent_path(), ec)) {
+      fs::create_directories(path.parent_path(), ec);
+      if (ec && !fs::is_directory(path.parent_path()))
+        throw runtime::Error(runtime::codes::image_write,
+                             path.parent_path().string() + ": cannot make the folder: " + ec.message(), 2);
+    }
+    renderer.frame().time = o.time + frame / o.fps;
+    write_one(renderer, o, path);
+    ++done;
+    if (!o.quiet) {
+      double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::fprintf(stderr, "lsrender: frame %d (%d/%d) %s, %.2f s/frame\n", frame, done + skipped, total,
+                   path.string().c_str(), elapsed / done);
+    }
+  }
+  if (!o.quiet && skipped > 0)
+    std::fprintf(stderr, "lsrender: %d frame%s already on disk (use --overwrite to re-render)\n", skipped,
+                 skipped == 1 ? "" : "s");
+  if (!o.quiet) std::fprintf(stderr, "lsrender: rendered %d frame%s\n", done, done == 1 ? "" : "s");
+  return stop() ? 1 : 0;
+}
+
+}  // namespace lsrender

@@ -1,0 +1,51 @@
+#pragma once
+// lsrender's outputs: single images, sequences (--frames, --shard) and quilts (--quilt), at a
+// chosen sample depth (--depth). Parsing and the frame loop live here, apart from the rest of
+// the command line; the work itself is the runtime's.
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "lightshop/runtime/quilt.h"
+#include "lightshop/runtime/renderer.h"
+#include "lightshop/runtime/sequence.h"
+
+namespace lsrender {
+
+namespace runtime = lightshop::runtime;
+
+// The lines these options add to `lsrender --help`.
+extern const char* const kOutputUsage;
+
+struct OutputOptions {
+  std::string output;  // -o: a file, or with frames a pattern holding %04d
+  int width = 512, height = 512;  // --size: the image, or one view of a quilt
+  double time = 0;
+  std::optional<std::pair<int, int>> frames;
+  double fps = 24;
+  bool overwrite = false;
+  bool quiet = false;
+  runtime::ImageDepth depth = runtime::ImageDepth::Default;
+  std::optional<runtime::QuiltLayout> quilt;
+  std::optional<double> viewcone;
+  std::optional<std::string> shard_text;
+  runtime::Shard shard;  // resolved by check_outputs
+};
+
+enum class Parsed { NotMine, Yes, Error };
+// Consumes argv[i] (and its value) when it is --quilt, --viewcone, --depth or --shard.
+Parsed parse_output_option(const std::string& arg, int& i, int argc, char** argv, OutputOptions& o, std::string& error);
+
+// The one `%d`/`%0Nd` of a frame pattern; false when there is none, or anything else with `%`.
+bool frame_pattern(const std::string& pattern, size_t& at, size_t& length, int& width);
+
+// Checks the combination once the command line is read and resolves --shard (reading Slurm's
+// variables). "" when fine, else the usage message. `interactive`: --bench or --watch.
+std::string check_outputs(OutputOptions& o, bool interactive);
+
+// Renders and writes the image, quilt or sequence. `stop`: a signal asked to stop after the frame
+// in progress. Returns the exit status. Throws runtime::Error.
+int write_outputs(runtime::Renderer& renderer, const OutputOptions& o, const std::function<bool()>& stop);
+
+}  // namespace lsrender

@@ -1,0 +1,49 @@
+#pragma once
+// Quilts rendered from a program (docs/quilts.md): a horizontal sweep of cameras derived from the
+// view camera as the Looking Glass convention defines it, one tile per camera.
+//
+//   runtime::QuiltLayout layout{8, 6};                 // 48 views, 35° view cone
+//   runtime::Quilt q = runtime::render_quilt(renderer, 420, 560, layout);
+//   runtime::write_image(q.image, lightfield::quilt_path("out.png", 8, 6, 0.75), ImageDepth::Default,
+//                        runtime::quilt_attributes(q));
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lightshop/lightfield/import.h"
+#include "lightshop/lightfield/lightfield.h"
+#include "lightshop/runtime/renderer.h"
+#include "lightshop/scene/scene.h"
+
+namespace lightshop::runtime {
+
+struct QuiltLayout {
+  int cols = 1;
+  int rows = 1;
+  double view_cone_degrees = lightfield::kQuiltViewConeDegrees;  // in (0, 180)
+  int views() const { return cols * rows; }
+};
+
+// The camera of view `index` of `views` (0 the leftmost, views - 1 the rightmost): `center` moved
+// along its image plane's right axis by D·tan(θ), θ = cone·(index/(views − 1) − ½) (0 for a single
+// view), D its focal distance, with the image plane sheared so that the rectangle it shows on the
+// focus plane stays the centre camera's. The lens, the focus distance and the image plane's axes
+// are unchanged.
+scene::CameraFrame quilt_view_camera(const scene::CameraFrame& center, int index, int views, double view_cone_degrees);
+
+struct Quilt {
+  Image image;  // cols·tile_width × rows·tile_height; view 0 the bottom-left tile, then rightward, then up
+  // The views as a one-row two-plane light field in the centre camera's frame (x along `right`,
+  // y along `up`, looking down −z): cameras on z = 0, the focus-plane rectangle at z = −D.
+  lightfield::TwoPlane geometry;
+};
+
+// Renders the program once per view through quilt_view_camera(view camera of `renderer`, …),
+// each view tile_width × tile_height (the look-at form takes its aspect from the tile). The
+// renderer's cameras are restored afterwards.
+Quilt render_quilt(Renderer& renderer, int tile_width, int tile_height, const QuiltLayout& layout);
+
+// The image attributes that let `lsfield import quilt` recover `quilt.geometry` exactly.
+std::vector<std::pair<std::string, std::string>> quilt_attributes(const Quilt& quilt);
+
+}  // namespace lightshop::runtime
