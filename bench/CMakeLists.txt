@@ -1,4 +1,4 @@
-# Benchmarks print figures; they assert nothing (DESIGN.md §7). Results: docs/performance.md.
+# Benchmarks print figures; they assert nothing (docs/architecture.md, "Testing"). Results: docs/performance.md.
 
 # Runtime: compiled refocusing against a hand-written GLSL refocus shader (bench/refocus_bench.cpp).
 if(TARGET lightshop_runtime AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/refocus_bench.cpp)

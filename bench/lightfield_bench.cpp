@@ -1,6 +1,6 @@
 // Light-field data benchmark: load throughput of a packed .lsf against the same light field as a
 // PNG folder (ratio measured in the same run), pack time, and peak memory against the raw size.
-// Prints figures; asserts nothing (DESIGN.md §7). Results: docs/performance.md.
+// Prints figures; asserts nothing (docs/architecture.md, "Testing"). Results: docs/performance.md.
 //
 //   lightfield_bench [SRC] [--format stanford|hci|quilt|grid] [--repeat N] [--no-bc]
 // SRC defaults to the Stanford knights in LIGHTSHOP_DATA or ../shared/data.

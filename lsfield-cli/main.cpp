@@ -1,4 +1,4 @@
-// lsfield: the light-field data tool (DESIGN.md §3). A thin layer over lightshop_lightfield:
+// lsfield: the light-field data tool (docs/cli.md). A thin layer over lightshop_lightfield:
 // argument parsing, progress on a terminal, and exit codes (0 ok, 1 bad data, 2 usage or I/O).
 
 #include <unistd.h>

@@ -1,5 +1,5 @@
 // lsrender: renders a scene and a ray-shading program to an image, a sequence, or a window
-// (DESIGN.md §3). All the work is in the runtime library; this file parses the command line.
+// (docs/cli.md). All the work is in the runtime library; this file parses the command line.
 #include <unistd.h>
 
 #include <algorithm>

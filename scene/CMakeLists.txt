@@ -1,4 +1,4 @@
-# Scene files (DESIGN.md §5): TOML in, cameras / light-field references / uniform values out.
+# Scene files (docs/scene-format.md): TOML in, cameras / light-field references / uniform values out.
 # No GL and no light-field data: `lsc --scene` links it as well as the runtime.
 add_library(lightshop_scene STATIC src/scene.cpp)
 target_include_directories(lightshop_scene PUBLIC include)

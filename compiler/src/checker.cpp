@@ -852,7 +852,7 @@ class Checker {
     if (op == "==" || op == "!=") {
       if (ta == tb) return ta->kind == TypeKind::Void ? nullptr : T.boolean();
       if (numeric(ta) && numeric(tb) && !ta->is_matrix() && !tb->is_matrix()) {
-        // Promote the base, then broadcast a scalar against a vector (DESIGN.md: `dir != 0`).
+        // Promote the base, then broadcast a scalar against a vector (docs/language.md; the paper writes `dir != 0`).
         TypeKind base = (ta->base() == TypeKind::Float || tb->base() == TypeKind::Float) ? TypeKind::Float : TypeKind::Int;
         const Type* pa = T.with_base(ta, base);
         const Type* pb = T.with_base(tb, base);

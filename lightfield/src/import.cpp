@@ -269,7 +269,7 @@ Imported import_stanford(const fs::path& src, const ImportOptions& options) {
   double rms = std::sqrt(ss / static_cast<double>(items.size()));
   // X points right and Y down in the archive's gantry frame (on the Lego Knights, distant content
   // moves with the camera under that reading), so a column order of falling X and a row order of
-  // falling Y are mirrored here to put column 0 left and row 0 on top, as DESIGN.md §4 says.
+  // falling Y are mirrored here to put column 0 left and row 0 on top, as docs/lightfield-format.md says.
   const bool flip_cols = bx < 0, flip_rows = by < 0;
   std::vector<fs::path> files(static_cast<std::size_t>(nr) * nc);
   for (int r = 0; r < nr; ++r)

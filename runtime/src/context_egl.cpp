@@ -1,4 +1,4 @@
-// EGL surfaceless (PLATFORM.md's recipe): no window system and no /dev/dri; rendering goes to FBOs.
+// EGL surfaceless (docs/platform.md): no window system and no /dev/dri; rendering goes to FBOs.
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 

@@ -569,7 +569,7 @@ CameraFrame camera_frame(const Camera& camera, double aspect) {
     return f;
   }
   // Look-at: the image plane one unit in front of the eye, the vertical extent from the fov and
-  // the horizontal one from the output's aspect ratio (DESIGN.md §5, docs/scene-format.md).
+  // the horizontal one from the output's aspect ratio (docs/scene-format.md).
   Vec3 forward = normalize(sub(camera.target, camera.eye));
   Vec3 r = normalize(cross(forward, camera.up_direction));
   Vec3 u = cross(r, forward);

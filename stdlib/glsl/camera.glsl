@@ -1,5 +1,5 @@
 //! requires: interaction
-// Cameras (DESIGN.md §5). `lensRight`, `lensUp` and `focalScale` are derived by the runtime from
+// Cameras (docs/scene-format.md). `lensRight`, `lensUp` and `focalScale` are derived by the runtime from
 // the other fields so that a lens sample costs two multiply-adds and one normalize:
 //   lensRight  = lensSize.x / 2 * normalize(right)
 //   lensUp     = lensSize.y / 2 * normalize(up)

@@ -1,5 +1,5 @@
 //! requires:
-// Light fields (DESIGN.md §4, docs/glsl-interface.md "Light fields"). The first block of fields
+// Light fields (docs/lightfield-format.md, docs/glsl-interface.md "Light fields"). The first block of fields
 // is the light field as the scene and its manifest describe it; the second is derived from it by
 // the runtime so that a sample needs no divisions:
 //   localToWorld = inverse(worldToLocal)

@@ -29,7 +29,7 @@ void expect_near(const lf::Rgba& a, const lf::Rgba& b, float tol, const std::str
 }
 
 // Camera position of two-plane view (col, row) and the st point of pixel centre (x, y), straight
-// from DESIGN.md §4.
+// from docs/lightfield-format.md.
 lf::Vec3 camera(const lf::LightField& f, int c, int r) {
   const auto& t = f.geometry().two_plane;
   return {t.uv_min.x + c * (t.uv_max.x - t.uv_min.x) / (f.cols() - 1),

@@ -1,4 +1,4 @@
-// lsrender as a process (DESIGN.md §3): help, version, usage errors, diagnostics exactly as lsc
+// lsrender as a process (docs/cli.md): help, version, usage errors, diagnostics exactly as lsc
 // prints them, outputs, sequences, --bench, backends, and every example scene.
 #include <sys/wait.h>
 #include <unistd.h>

@@ -132,7 +132,7 @@ inline lf::LightField pattern_lightfield(int cols, int rows, int w, int h) {
 
 inline lf::Ray to_lf(const scene::Vec3& p, const scene::Vec3& d) { return {{p[0], p[1], p[2]}, {d[0], d[1], d[2]}}; }
 
-// The DESIGN.md §5 camera ray, computed independently of camera.glsl (double precision).
+// The camera ray of docs/scene-format.md, computed independently of camera.glsl (double precision).
 inline lf::Ray camera_ray(const scene::CameraFrame& f, double px, double py, int width, int height, double a = 0,
                           double b = 0) {
   auto add = [](scene::Vec3 x, scene::Vec3 y, double s) { return scene::Vec3{x[0] + s * y[0], x[1] + s * y[1], x[2] + s * y[2]}; };

@@ -9,7 +9,7 @@ struct LtRay {
 // program (or another library function) uses it; the runtime skips locations of -1.
 uniform vec2 ls_resolution;
 // library: camera
-// Cameras (DESIGN.md §5). `lensRight`, `lensUp` and `focalScale` are derived by the runtime from
+// Cameras (docs/scene-format.md). `lensRight`, `lensUp` and `focalScale` are derived by the runtime from
 // the other fields so that a lens sample costs two multiply-adds and one normalize:
 //   lensRight  = lensSize.x / 2 * normalize(right)
 //   lensUp     = lensSize.y / 2 * normalize(up)
@@ -43,7 +43,7 @@ LtRay ls_get_ray(int camera, vec2 pixel, vec2 lensSample) {
 // destination (background): result = Fa·a + Fb·b. Each is emitted only when the program uses it.
 vec4 ls_over(vec4 a, vec4 b) { return a + (1.0 - a.a) * b; }
 // library: lf_common
-// Light fields (DESIGN.md §4, docs/glsl-interface.md "Light fields"). The first block of fields
+// Light fields (docs/lightfield-format.md, docs/glsl-interface.md "Light fields"). The first block of fields
 // is the light field as the scene and its manifest describe it; the second is derived from it by
 // the runtime so that a sample needs no divisions:
 //   localToWorld = inverse(worldToLocal)

@@ -1,5 +1,5 @@
 #pragma once
-// Colour conversions (DESIGN.md §4 "Colour"): 8-bit data is sRGB-encoded; arithmetic is linear
+// Colour conversions (docs/lightfield-format.md, "Colour and alpha"): 8-bit data is sRGB-encoded; arithmetic is linear
 // and premultiplied.
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// The light-field data model (DESIGN.md §4, docs/lightfield-format.md).
+// The light-field data model (docs/lightfield-format.md).
 //
 // A LightField is geometry plus one contiguous payload of layers. Layer `row * cols + col` holds
 // the view of camera column `col`, row `row` (row 0 the top row of cameras); ray tables hold two
@@ -35,13 +35,13 @@ bool parse_encoding(const std::string& text, Encoding& out);
 
 // Limits checked before any memory is spent. The reasons: 1024 views a side is beyond any
 // published capture (the Stanford gantry is 17x17); 16384 pixels is the GL texture limit
-// measured on llvmpipe (PLATFORM.md); 2048 is its array-layer limit, so larger light fields
+// measured on llvmpipe (docs/platform.md); 2048 is its array-layer limit, so larger light fields
 // could not be uploaded as one texture anyway, but the data tools accept up to 65536 views.
 inline constexpr int kMaxViewsPerSide = 1024;
 inline constexpr int kMaxViews = 65536;
 inline constexpr int kMaxImageSide = 16384;
 
-// Two-plane geometry in the light field's local frame (DESIGN.md §4).
+// Two-plane geometry in the light field's local frame (docs/lightfield-format.md).
 struct TwoPlane {
   Vec2 uv_min{-1, -1};
   Vec2 uv_max{1, 1};

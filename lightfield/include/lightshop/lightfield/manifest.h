@@ -1,5 +1,5 @@
 #pragma once
-// The `lightfield.toml` manifest (DESIGN.md §4, docs/lightfield-format.md). The same keys, minus
+// The `lightfield.toml` manifest (docs/lightfield-format.md). The same keys, minus
 // `images`, are the metadata block of a packed .lsf file.
 
 #include <map>

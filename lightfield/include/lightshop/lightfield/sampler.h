@@ -1,5 +1,5 @@
 #pragma once
-// The CPU reference sampler, written straight from DESIGN.md §4 (two-plane) and
+// The CPU reference sampler, written straight from docs/lightfield-format.md (two-plane) and
 // docs/lightfield-format.md (sphere-plane, ray tables). The GL renderer is tested against it.
 
 #include "lightshop/lightfield/lightfield.h"

@@ -49,7 +49,7 @@ class Context {
   Gl gl_;
 };
 
-// Wraps the host program's current GL context (embedding, DESIGN.md §6): LightShop loads its
+// Wraps the host program's current GL context (embedding, docs/glsl-interface.md "Host engines"): LightShop loads its
 // entry points through the host's getProcAddress and owns nothing else.
 std::unique_ptr<Context> wrap_current_context(GetProcAddress get);
 

@@ -8,7 +8,7 @@ namespace lightshop::runtime {
 
 class Error : public std::runtime_error {
  public:
-  // `exit_code`: 1 for bad input or a failed render, 2 for usage and I/O errors (DESIGN.md §3).
+  // `exit_code`: 1 for bad input or a failed render, 2 for usage and I/O errors (docs/cli.md).
   Error(std::string code, std::string message, int exit_code = 1)
       : std::runtime_error(message), code_(std::move(code)), exit_code_(exit_code) {}
   const std::string& code() const { return code_; }

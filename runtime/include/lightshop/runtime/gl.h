@@ -1,7 +1,7 @@
 #pragma once
 // OpenGL entry points, loaded through the current backend's getProcAddress (EGL, OSMesa, GLFW).
 // Nothing calls gl* symbols directly: with GLVND's libOpenGL and libOSMesa in one process, direct
-// calls reach the wrong dispatch table (PLATFORM.md), and a loader library is not a dependency.
+// calls reach the wrong dispatch table (docs/platform.md), and a loader library is not a dependency.
 #include <GL/glcorearb.h>
 
 #include <string>

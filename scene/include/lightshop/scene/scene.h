@@ -1,5 +1,5 @@
 #pragma once
-// Scene files (DESIGN.md §5, docs/scene-format.md): cameras, light fields and uniform values read
+// Scene files (docs/scene-format.md): cameras, light fields and uniform values read
 // from TOML. Parsing needs no GL and no light-field data: `lsc --scene` uses it to check names, the
 // runtime to know what to load. Errors are compiler diagnostics (codes S0001…) with spans into the
 // scene file, so they print as `FILE:LINE:COL: error[CODE]: message`.
@@ -29,7 +29,7 @@ std::optional<Mat4> inverse(const Mat4& m);
 Vec3 transform_point(const Mat4& m, const Vec3& p);
 Vec3 transform_direction(const Mat4& m, const Vec3& d);
 
-// The canonical camera of DESIGN.md §5 (the form the shader's LsCamera holds).
+// The canonical camera of docs/scene-format.md (the form the shader's LsCamera holds).
 struct CameraFrame {
   Vec3 position{0.0, 0.0, 0.0};
   Vec3 lower_left{-1.0, -1.0, -1.0};
