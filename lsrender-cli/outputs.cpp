@@ -37,7 +37,8 @@ bool parse_int(const std::string& s, int& out) {
 
 std::string frame_path(const std::string& pattern, size_t at, size_t length, int width, int frame) {
   std::string number = std::to_string(frame);
-  if (static_cast<int>(number.size()) < width) number.insert(0, static_cast<size_t>(width) - number.size(), '0');
+  if (static_cast<int>(number.size()) < width)
+    number.insert(0, static_cast<size_t>(width) - number.size(), '0');
   return pattern.substr(0, at) + number + pattern.substr(at + length);
 }
 
@@ -58,7 +59,8 @@ void write_one(runtime::Renderer& renderer, const OutputOptions& o, const fs::pa
 
 }  // namespace
 
-Parsed parse_output_option(const std::string& a, int& i, int argc, char** argv, OutputOptions& o, std::string& error) {
+Parsed parse_output_option(const std::string& a, int& i, int argc, char** argv, OutputOptions& o,
+                           std::string& error) {
   if (a != "--depth" && a != "--quilt" && a != "--viewcone" && a != "--shard") return Parsed::NotMine;
   if (i + 1 >= argc) {
     error = a + (a == "--depth"      ? " needs 8, 16, half or float"
@@ -78,7 +80,8 @@ Parsed parse_output_option(const std::string& a, int& i, int argc, char** argv, 
   } else if (a == "--quilt") {
     size_t x = v.find('x');
     int c = 0, r = 0;
-    if (x == std::string::npos || !parse_int(v.substr(0, x), c) || !parse_int(v.substr(x + 1), r) || c < 1 || r < 1) {
+    if (x == std::string::npos || !parse_int(v.substr(0, x), c) || !parse_int(v.substr(x + 1), r) || c < 1 ||
+        r < 1) {
       error = "--quilt must be CxR with positive integers, e.g. 8x6 (got `" + v + "`)";
       return Parsed::Error;
     }
@@ -118,7 +121,8 @@ bool frame_pattern(const std::string& pattern, size_t& at, size_t& length, int& 
     int w = 0;
     // `%d` or `%0Nd`: a width without the 0 would mean space padding, which file names never want.
     if (j < pattern.size() && pattern[j] >= '1' && pattern[j] <= '9') return false;
-    while (j < pattern.size() && pattern[j] >= '0' && pattern[j] <= '9' && j - i < 4) w = w * 10 + (pattern[j++] - '0');
+    while (j < pattern.size() && pattern[j] >= '0' && pattern[j] <= '9' && j - i < 4)
+      w = w * 10 + (pattern[j++] - '0');
     if (j >= pattern.size() || pattern[j] != 'd' || at != std::string::npos) return false;
     at = i;
     length = j + 1 - i;
@@ -133,12 +137,13 @@ std::string check_outputs(OutputOptions& o, bool interactive) {
   if (o.quilt) {
     if (interactive) return "--quilt cannot be combined with --bench or --watch";
     o.quilt->view_cone_degrees = o.viewcone.value_or(lf::kQuiltViewConeDegrees);
-    const long long w = static_cast<long long>(o.quilt->cols) * o.width, h = static_cast<long long>(o.quilt->rows) * o.height;
+    const long long w = static_cast<long long>(o.quilt->cols) * o.width,
+                    h = static_cast<long long>(o.quilt->rows) * o.height;
     // Within what `lsfield import quilt` reads back.
     if (w > lf::kMaxImageSide || h > lf::kMaxImageSide)
       return "--quilt " + std::to_string(o.quilt->cols) + "x" + std::to_string(o.quilt->rows) + " of " +
-             std::to_string(o.width) + "x" + std::to_string(o.height) + " views is " + std::to_string(w) + "x" +
-             std::to_string(h) + " pixels, more than " + std::to_string(lf::kMaxImageSide) + " a side";
+             std::to_string(o.width) + "x" + std::to_string(o.height) + " views is " + std::to_string(w) +
+             "x" + std::to_string(h) + " pixels, more than " + std::to_string(lf::kMaxImageSide) + " a side";
   }
   if (o.shard_text) {
     if (!o.frames) return "--shard needs --frames A-B";
@@ -153,7 +158,9 @@ std::string check_outputs(OutputOptions& o, bool interactive) {
       // A name that says another layout is refused before anything renders.
       size_t at = 0, length = 0;
       int width = 0;
-      std::string probe = o.frames && frame_pattern(o.output, at, length, width) ? frame_path(o.output, at, length, width, 0) : o.output;
+      std::string probe = o.frames && frame_pattern(o.output, at, length, width)
+                              ? frame_path(o.output, at, length, width, 0)
+                              : o.output;
       try {
         final_path(o, probe);
       } catch (const lf::Error& e) {

@@ -19,7 +19,7 @@ namespace runtime = lightshop::runtime;
 extern const char* const kOutputUsage;
 
 struct OutputOptions {
-  std::string output;  // -o: a file, or with frames a pattern holding %04d
+  std::string output;             // -o: a file, or with frames a pattern holding %04d
   int width = 512, height = 512;  // --size: the image, or one view of a quilt
   double time = 0;
   std::optional<std::pair<int, int>> frames;
@@ -35,7 +35,8 @@ struct OutputOptions {
 
 enum class Parsed { NotMine, Yes, Error };
 // Consumes argv[i] (and its value) when it is --quilt, --viewcone, --depth or --shard.
-Parsed parse_output_option(const std::string& arg, int& i, int argc, char** argv, OutputOptions& o, std::string& error);
+Parsed parse_output_option(const std::string& arg, int& i, int argc, char** argv, OutputOptions& o,
+                           std::string& error);
 
 // The one `%d`/`%0Nd` of a frame pattern; false when there is none, or anything else with `%`.
 bool frame_pattern(const std::string& pattern, size_t& at, size_t& length, int& width);

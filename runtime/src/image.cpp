@@ -1,11 +1,11 @@
 #include <OpenImageIO/imageio.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
 #include <system_error>
-#include <unistd.h>
 
 #include "lightshop/lightfield/color.h"
 #include "lightshop/runtime/error.h"
@@ -16,7 +16,8 @@ namespace {
 
 std::string extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
@@ -38,11 +39,16 @@ ImageDepth resolve(FileType type, ImageDepth depth) {
 
 bool holds(FileType type, ImageDepth depth) {
   switch (type) {
-    case FileType::Png: return depth == ImageDepth::U8 || depth == ImageDepth::U16;
-    case FileType::Jpeg: return depth == ImageDepth::U8;
-    case FileType::Tiff: return true;
-    case FileType::Exr: return depth == ImageDepth::Half || depth == ImageDepth::Float;
-    case FileType::Other: return false;
+    case FileType::Png:
+      return depth == ImageDepth::U8 || depth == ImageDepth::U16;
+    case FileType::Jpeg:
+      return depth == ImageDepth::U8;
+    case FileType::Tiff:
+      return true;
+    case FileType::Exr:
+      return depth == ImageDepth::Half || depth == ImageDepth::Float;
+    case FileType::Other:
+      return false;
   }
   return false;
 }
@@ -67,11 +73,16 @@ std::optional<ImageDepth> parse_image_depth(std::string_view text) {
 
 std::string_view image_depth_name(ImageDepth depth) {
   switch (depth) {
-    case ImageDepth::U8: return "8";
-    case ImageDepth::U16: return "16";
-    case ImageDepth::Half: return "half";
-    case ImageDepth::Float: return "float";
-    case ImageDepth::Default: break;
+    case ImageDepth::U8:
+      return "8";
+    case ImageDepth::U16:
+      return "16";
+    case ImageDepth::Half:
+      return "half";
+    case ImageDepth::Float:
+      return "float";
+    case ImageDepth::Default:
+      break;
   }
   return "default";
 }
@@ -82,19 +93,23 @@ std::string image_depth_error(const std::filesystem::path& path, ImageDepth dept
   const char* which = type == FileType::Png    ? "PNG holds 8 or 16"
                       : type == FileType::Jpeg ? "JPEG holds 8 only"
                                                : "EXR holds half or float";
-  return "--depth " + std::string(image_depth_name(depth)) + " does not fit `" + path.filename().string() + "`: " + which +
-         " (TIFF holds 8, 16, half or float)";
+  return "--depth " + std::string(image_depth_name(depth)) + " does not fit `" + path.filename().string() +
+         "`: " + which + " (TIFF holds 8, 16, half or float)";
 }
 
-bool is_supported_image_path(const std::filesystem::path& path) { return file_type(path) != FileType::Other; }
+bool is_supported_image_path(const std::filesystem::path& path) {
+  return file_type(path) != FileType::Other;
+}
 
 void write_image(const Image& image, const std::filesystem::path& path, ImageDepth requested,
                  const std::vector<std::pair<std::string, std::string>>& attributes) {
   const std::string ext = extension(path);
   const FileType type = file_type(path);
   if (type == FileType::Other)
-    throw Error(codes::image_write, path.string() + ": unsupported image type `" + ext + "` (use .png, .jpg, .tif or .exr)", 2);
-  if (std::string why = image_depth_error(path, requested); !why.empty()) throw Error(codes::image_write, why, 2);
+    throw Error(codes::image_write,
+                path.string() + ": unsupported image type `" + ext + "` (use .png, .jpg, .tif or .exr)", 2);
+  if (std::string why = image_depth_error(path, requested); !why.empty())
+    throw Error(codes::image_write, why, 2);
   const ImageDepth depth = resolve(type, requested);
   const bool jpeg = type == FileType::Jpeg;
   const int channels = jpeg ? 3 : 4;
@@ -108,8 +123,8 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageDep
 
   auto out = OIIO::ImageOutput::create(tmp.string());
   if (!out) throw Error(codes::image_write, path.string() + ": no image writer for `" + ext + "`", 2);
-  const OIIO::TypeDesc format = depth == ImageDepth::U8    ? OIIO::TypeDesc::UINT8
-                                : depth == ImageDepth::U16 ? OIIO::TypeDesc::UINT16
+  const OIIO::TypeDesc format = depth == ImageDepth::U8     ? OIIO::TypeDesc::UINT8
+                                : depth == ImageDepth::U16  ? OIIO::TypeDesc::UINT16
                                 : depth == ImageDepth::Half ? OIIO::TypeDesc::HALF
                                                             : OIIO::TypeDesc::FLOAT;
   OIIO::ImageSpec spec(image.width, image.height, channels, format);
@@ -140,7 +155,8 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageDep
       if (eight) {
         // The 8-bit encoders are exact inverses of the decoders light fields are read with.
         if (jpeg) {
-          for (int k = 0; k < 3; ++k) bytes[i * 3 + k] = lightfield::srgb8_from_linear(std::clamp(p[k], 0.0f, 1.0f));
+          for (int k = 0; k < 3; ++k)
+            bytes[i * 3 + k] = lightfield::srgb8_from_linear(std::clamp(p[k], 0.0f, 1.0f));
         } else {
           lightfield::encode_straight_srgb8(lightfield::Rgba{p[0], p[1], p[2], p[3]}, &bytes[i * 4]);
         }
@@ -150,15 +166,16 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageDep
         for (int k = 0; k < 4; ++k) words[i * 4 + k] = static_cast<std::uint16_t>(c[k] * 65535.0f + 0.5f);
       }
     }
-    ok = out->open(tmp.string(), spec) &&
-         (eight ? out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) : out->write_image(OIIO::TypeDesc::UINT16, words.data()));
+    ok = out->open(tmp.string(), spec) && (eight ? out->write_image(OIIO::TypeDesc::UINT8, bytes.data())
+                                                 : out->write_image(OIIO::TypeDesc::UINT16, words.data()));
   }
   std::string message = ok ? std::string() : out->geterror();
   ok = out->close() && ok;
   if (!ok) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
-    throw Error(codes::image_write, path.string() + ": cannot write the image" + (message.empty() ? "" : ": " + message), 2);
+    throw Error(codes::image_write,
+                path.string() + ": cannot write the image" + (message.empty() ? "" : ": " + message), 2);
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);

@@ -8,10 +8,18 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-scene::Vec3 add(const scene::Vec3& a, const scene::Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-scene::Vec3 sub(const scene::Vec3& a, const scene::Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-scene::Vec3 mul(const scene::Vec3& a, double k) { return {a[0] * k, a[1] * k, a[2] * k}; }
-double dot(const scene::Vec3& a, const scene::Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+scene::Vec3 add(const scene::Vec3& a, const scene::Vec3& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+scene::Vec3 sub(const scene::Vec3& a, const scene::Vec3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+scene::Vec3 mul(const scene::Vec3& a, double k) {
+  return {a[0] * k, a[1] * k, a[2] * k};
+}
+double dot(const scene::Vec3& a, const scene::Vec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 scene::Vec3 cross(const scene::Vec3& a, const scene::Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
@@ -27,8 +35,10 @@ double image_distance(const scene::CameraFrame& f) {
 
 }  // namespace
 
-scene::CameraFrame quilt_view_camera(const scene::CameraFrame& center, int index, int views, double view_cone_degrees) {
-  const double theta = views > 1 ? view_cone_degrees * kPi / 180 * (static_cast<double>(index) / (views - 1) - 0.5) : 0.0;
+scene::CameraFrame quilt_view_camera(const scene::CameraFrame& center, int index, int views,
+                                     double view_cone_degrees) {
+  const double theta =
+      views > 1 ? view_cone_degrees * kPi / 180 * (static_cast<double>(index) / (views - 1) - 0.5) : 0.0;
   const double focus = center.focal_distance;
   const double offset = focus * std::tan(theta);
   const scene::Vec3 along = mul(unit(center.right), offset);
@@ -72,10 +82,12 @@ Quilt render_quilt(Renderer& renderer, int tile_width, int tile_height, const Qu
     renderer.update_cameras(cameras);
     const Image tile = renderer.render(tile_width, tile_height);
     // Rows top first: view i's tile row, counted from the bottom, is i / cols.
-    const int x0 = (i % layout.cols) * tile_width, y0 = quilt.image.height - (i / layout.cols + 1) * tile_height;
+    const int x0 = (i % layout.cols) * tile_width,
+              y0 = quilt.image.height - (i / layout.cols + 1) * tile_height;
     for (int y = 0; y < tile_height; ++y)
       std::memcpy(&quilt.image.rgba[(static_cast<size_t>(y0 + y) * quilt.image.width + x0) * 4],
-                  &tile.rgba[static_cast<size_t>(y) * tile_width * 4], static_cast<size_t>(tile_width) * 4 * sizeof(float));
+                  &tile.rgba[static_cast<size_t>(y) * tile_width * 4],
+                  static_cast<size_t>(tile_width) * 4 * sizeof(float));
   }
 
   // The geometry in the centre camera's frame: the lens centres span ±D·tan(cone/2) on z = 0, the

@@ -17,12 +17,14 @@ bool parse_count(std::string_view s, long long& out) {
 
 std::optional<Shard> parse_shard(std::string_view text, std::string& error, const Environment& environment) {
   if (text == "slurm") {
-    const Environment get = environment ? environment : Environment([](const char* n) { return std::getenv(n); });
+    const Environment get =
+        environment ? environment : Environment([](const char* n) { return std::getenv(n); });
     long long id = 0, min = 0, count = 0, step = 1;
     auto read = [&](const char* name, long long& out, bool required) {
       const char* v = get(name);
       if (!v) {
-        if (required) error = "--shard slurm: " + std::string(name) + " is not set (is this a Slurm array task?)";
+        if (required)
+          error = "--shard slurm: " + std::string(name) + " is not set (is this a Slurm array task?)";
         return !required;
       }
       if (!parse_count(v, out)) {

@@ -1,9 +1,8 @@
 // Looking Glass quilts: export → import gives back the same views and the same geometry, a
 // quilt never has spare tiles, and names say the layout.
 
-#include <gtest/gtest.h>
-
 #include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 
@@ -94,7 +93,9 @@ TEST(Quilt, ExplicitLayoutsMustHoldExactlyTheViews) {
     lf::export_quilt(f, tmp / "s.png", 4, 2);
     ADD_FAILURE() << "8 tiles for 6 views";
   } catch (const lf::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("4x2 tiles are 8 views, but the middle row has 6"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("4x2 tiles are 8 views, but the middle row has 6"),
+              std::string::npos)
+        << e.what();
   }
   // A name that already says a layout must say the one written.
   EXPECT_EQ(lf::export_quilt(f, tmp / "t_qs6x1a1.png", 6, 1).filename().string(), "t_qs6x1a1.png");
@@ -120,14 +121,16 @@ TEST(Quilt, WithoutRecordedGeometryTheViewConeAndAspectGiveIt) {
   for (int i = 0; i < 4; ++i)
     for (int y = 0; y < 10; ++y)
       for (int x = 0; x < 20; ++x)
-        lf::encode_straight_srgb8(first.lightfield.texel(i, x, y),
-                                  px.data() + 4 * (static_cast<size_t>(20 - (i / 2 + 1) * 10 + y) * 40 + (i % 2) * 20 + x));
+        lf::encode_straight_srgb8(
+            first.lightfield.texel(i, x, y),
+            px.data() + 4 * (static_cast<size_t>(20 - (i / 2 + 1) * 10 + y) * 40 + (i % 2) * 20 + x));
   fs::path plain = tmp / "plain_qs2x2a2.png";
   {
     auto out = OIIO::ImageOutput::create(plain.string());
     ASSERT_TRUE(out);
     OIIO::ImageSpec spec(40, 20, 4, OIIO::TypeDesc::UINT8);
-    ASSERT_TRUE(out->open(plain.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, px.data()) && out->close());
+    ASSERT_TRUE(out->open(plain.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, px.data()) &&
+                out->close());
   }
   lf::Imported back = lf::import_quilt(plain);
   const lf::TwoPlane& g = back.lightfield.geometry().two_plane;
@@ -138,7 +141,8 @@ TEST(Quilt, WithoutRecordedGeometryTheViewConeAndAspectGiveIt) {
   EXPECT_EQ(back.manifest.source.at("viewcone_degrees"), "35");
   lf::ImportOptions wide;
   wide.viewcone_degrees = 60;
-  EXPECT_NEAR(lf::import_quilt(plain, wide).lightfield.geometry().two_plane.uv_max.x, std::tan(M_PI / 6), 1e-12);
+  EXPECT_NEAR(lf::import_quilt(plain, wide).lightfield.geometry().two_plane.uv_max.x, std::tan(M_PI / 6),
+              1e-12);
   expect_row_survives(first.lightfield, 0, back.lightfield);
 }
 
@@ -152,13 +156,14 @@ TEST(Quilt, RecordedGeometryIsParsedStrictly) {
   auto back = lf::parse_quilt_geometry(lf::format_quilt_geometry(g));
   ASSERT_TRUE(back);
   expect_same_two_plane(*back, g);
-  for (const char* bad : {"", "uv_min=0,0", "uv_min=0,0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=-1 extra=1",
-                          "uv_min=0,0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=0",      // one plane
-                          "uv_min=2,0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=-1",      // min > max
-                          "uv_min=0,0 uv_max=1,0 uv_z=nan st_min=-1,-1 st_max=1,1 st_z=-1",
-                          "uv_min=0,0 uv_max=1,0 uv_z=inf st_min=-1,-1 st_max=1,1 st_z=-1",
-                          "uv_min=0, 0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=-1",
-                          "uv_min=0,0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=-1 "})
+  for (const char* bad :
+       {"", "uv_min=0,0", "uv_min=0,0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=-1 extra=1",
+        "uv_min=0,0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=0",   // one plane
+        "uv_min=2,0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=-1",  // min > max
+        "uv_min=0,0 uv_max=1,0 uv_z=nan st_min=-1,-1 st_max=1,1 st_z=-1",
+        "uv_min=0,0 uv_max=1,0 uv_z=inf st_min=-1,-1 st_max=1,1 st_z=-1",
+        "uv_min=0, 0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=-1",
+        "uv_min=0,0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=-1 "})
     EXPECT_FALSE(lf::parse_quilt_geometry(bad)) << bad;
 }
 

@@ -1,6 +1,8 @@
 // lsrender's outputs as a process: quilts against single renders from cameras this test computes
 // itself, sample depths read back with OpenImageIO, sequences split into shards, folders made for
 // sequences, and the usage errors of every new option.
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,9 +14,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <OpenImageIO/imageio.h>
-#include <gtest/gtest.h>
 
 namespace {
 
@@ -49,7 +48,9 @@ struct TempDir {
   fs::path operator/(const std::string& s) const { return path / s; }
 };
 
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
 
 std::string read_bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -99,7 +100,9 @@ std::string num(double v) {
   return b;
 }
 
-std::string vec(const double v[3]) { return "[" + num(v[0]) + ", " + num(v[1]) + ", " + num(v[2]) + "]"; }
+std::string vec(const double v[3]) {
+  return "[" + num(v[0]) + ", " + num(v[1]) + ", " + num(v[2]) + "]";
+}
 
 // A smooth pattern on the plane z = −1 seen along each pixel's ray: every camera sees it
 // differently, and nothing in it jumps at a pixel.
@@ -122,8 +125,11 @@ TEST(LsrenderOutputs, QuiltTilesAreSingleRendersFromTheSweptCameras) {
                                 "\nfov = 40.0\nfocus_distance = 1.5\n");
   write(dir / "plane.lsl", kPlaneShader);
   std::string out;
-  const std::string base = kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "plane.lsl").string();
-  ASSERT_EQ(run(base + " --size 32x24 --quilt 3x2 --viewcone 30 --depth float -o " + (dir / "q.exr").string(), &out), 0)
+  const std::string base =
+      kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "plane.lsl").string();
+  ASSERT_EQ(run(base + " --size 32x24 --quilt 3x2 --viewcone 30 --depth float -o " + (dir / "q.exr").string(),
+                &out),
+            0)
       << out;
   const fs::path quilt_file = dir / "q_qs3x2a1.333.exr";
   ASSERT_TRUE(fs::exists(quilt_file)) << out;
@@ -155,8 +161,9 @@ TEST(LsrenderOutputs, QuiltTilesAreSingleRendersFromTheSweptCameras) {
       lower_left[k] = eye[k] + f[k] - right[k] / 2 - upv[k] / 2 + offset * r[k] * (1 - 1 / focus);
     }
     const std::string name = "view" + std::to_string(i);
-    write(dir / (name + ".toml"), "[[camera]]\nposition = " + vec(position) + "\nlower_left = " + vec(lower_left) +
-                                      "\nright = " + vec(right) + "\nup = " + vec(upv) + "\nfocal_distance = 1.5\n");
+    write(dir / (name + ".toml"), "[[camera]]\nposition = " + vec(position) +
+                                      "\nlower_left = " + vec(lower_left) + "\nright = " + vec(right) +
+                                      "\nup = " + vec(upv) + "\nfocal_distance = 1.5\n");
     ASSERT_EQ(run(kLsrender + " " + (dir / (name + ".toml")).string() + " " + (dir / "plane.lsl").string() +
                       " --size 32x24 --depth float -o " + (dir / (name + ".exr")).string(),
                   &out),
@@ -168,7 +175,8 @@ TEST(LsrenderOutputs, QuiltTilesAreSingleRendersFromTheSweptCameras) {
     for (int y = 0; y < th; ++y)
       for (int x = 0; x < tw; ++x)
         for (int c = 0; c < 4; ++c)
-          worst = std::max(worst, static_cast<double>(std::abs(quilt.at(x0 + x, y0 + y, c) - tiles.back().at(x, y, c))));
+          worst = std::max(
+              worst, static_cast<double>(std::abs(quilt.at(x0 + x, y0 + y, c) - tiles.back().at(x, y, c))));
   }
   EXPECT_LT(worst, 1e-4);
   // The sweep really moves the camera: the outermost views differ.
@@ -178,7 +186,9 @@ TEST(LsrenderOutputs, QuiltTilesAreSingleRendersFromTheSweptCameras) {
   EXPECT_GT(spread, 0.1);
 
   // lsfield imports it: six views in one row, with the cameras and the focus plane recorded.
-  ASSERT_EQ(run(kLsfield + " import quilt " + quilt_file.string() + " -o " + (dir / "q.lsf").string(), &out), 0) << out;
+  ASSERT_EQ(run(kLsfield + " import quilt " + quilt_file.string() + " -o " + (dir / "q.lsf").string(), &out),
+            0)
+      << out;
   ASSERT_EQ(run(kLsfield + " info --json " + (dir / "q.lsf").string(), &out), 0) << out;
   EXPECT_NE(out.find("\"views\": [\n    6,\n    1\n  ]"), std::string::npos) << out;
   EXPECT_NE(out.find("\"st_z\": -1.5"), std::string::npos) << out;
@@ -187,20 +197,24 @@ TEST(LsrenderOutputs, QuiltTilesAreSingleRendersFromTheSweptCameras) {
       << quilt.attribute;
   // On the focus plane the quilt shows what the centre camera shows: st is its image rectangle
   // scaled by the focus distance.
-  EXPECT_NE(quilt.attribute.find("st_min=" + num(-w / 2 * focus).substr(0, 8)), std::string::npos) << quilt.attribute;
+  EXPECT_NE(quilt.attribute.find("st_min=" + num(-w / 2 * focus).substr(0, 8)), std::string::npos)
+      << quilt.attribute;
 }
 
 TEST(LsrenderOutputs, QuiltNamesAndUsageErrors) {
   TempDir dir("quilt-usage");
   write(dir / "scene.toml", "[[camera]]\neye = [0.0, 0.0, 2.0]\n");
   write(dir / "plane.lsl", kPlaneShader);
-  const std::string base = kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "plane.lsl").string();
+  const std::string base =
+      kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "plane.lsl").string();
   std::string out;
   ASSERT_EQ(run(base + " -q --size 8x16 --quilt 4x1 -o " + (dir / "toy.png").string(), &out), 0) << out;
   EXPECT_TRUE(fs::exists(dir / "toy_qs4x1a0.5.png"));
   EXPECT_EQ(read_image(dir / "toy_qs4x1a0.5.png").width, 32);
   // A sequence of quilts: every frame named as a quilt.
-  ASSERT_EQ(run(base + " -q --size 8x8 --quilt 2x2 --frames 1-2 -o " + (dir / "seq/%02d.png").string(), &out), 0) << out;
+  ASSERT_EQ(run(base + " -q --size 8x8 --quilt 2x2 --frames 1-2 -o " + (dir / "seq/%02d.png").string(), &out),
+            0)
+      << out;
   EXPECT_TRUE(fs::exists(dir / "seq/01_qs2x2a1.png"));
   EXPECT_TRUE(fs::exists(dir / "seq/02_qs2x2a1.png"));
   EXPECT_EQ(run(base + " --quilt 4 -o x.png", &out), 2);
@@ -221,7 +235,9 @@ TEST(LsrenderOutputs, QuiltNamesAndUsageErrors) {
 }
 
 // Linear 0.2 in sRGB, from the sRGB definition (IEC 61966-2-1).
-double srgb(double linear) { return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055; }
+double srgb(double linear) {
+  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
+}
 
 TEST(LsrenderOutputs, DepthsHoldWhatTheyPromise) {
   TempDir dir("depth");
@@ -264,8 +280,9 @@ TEST(LsrenderOutputs, DepthsHoldWhatTheyPromise) {
   EXPECT_GT(std::abs(eight[0] - expected), 1.0);
 
   // Depths a type cannot hold are usage errors, before anything renders.
-  for (const char* bad : {"--depth 16 -o x.jpg", "--depth half -o x.png", "--depth float -o x.jpeg", "--depth 8 -o x.exr",
-                          "--depth 16 -o x.exr", "--depth 12 -o x.tif", "--depth -o x.png"}) {
+  for (const char* bad :
+       {"--depth 16 -o x.jpg", "--depth half -o x.png", "--depth float -o x.jpeg", "--depth 8 -o x.exr",
+        "--depth 16 -o x.exr", "--depth 12 -o x.tif", "--depth -o x.png"}) {
     EXPECT_EQ(run(grey + bad, &out), 2) << bad;
     EXPECT_EQ(out.find("Try 'lsrender --help'") == std::string::npos, false) << bad << ": " << out;
   }
@@ -278,8 +295,8 @@ TEST(LsrenderOutputs, ShardsPartitionASequenceAndFoldersAreMade) {
   TempDir dir("shard");
   write(dir / "scene.toml", "[[camera]]\n");
   write(dir / "t.lsl", "LtColor main(LtVec2 p) { return LtVec4(LiTime(), p.x / 8.0, 0.5, 1.0); }\n");
-  const std::string base =
-      kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "t.lsl").string() + " --size 8x8 -q --frames 3-12 ";
+  const std::string base = kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "t.lsl").string() +
+                           " --size 8x8 -q --frames 3-12 ";
   std::string out;
   // One machine, into a folder that does not exist yet.
   ASSERT_EQ(run(base + "-o " + (dir / "all/deeper/%04d.png").string(), &out), 0) << out;
@@ -290,8 +307,8 @@ TEST(LsrenderOutputs, ShardsPartitionASequenceAndFoldersAreMade) {
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names, (std::vector<std::string>{"0004.png", "0007.png", "0010.png"}));
   // Slurm's variables: task 6 of an array 4-6 is shard 2 of 3; task 0 (shard 0) as I/N.
-  ASSERT_EQ(run("SLURM_ARRAY_TASK_ID=6 SLURM_ARRAY_TASK_MIN=4 SLURM_ARRAY_TASK_COUNT=3 " + base + "--shard slurm -o " +
-                    (dir / "sharded/%04d.png").string(),
+  ASSERT_EQ(run("SLURM_ARRAY_TASK_ID=6 SLURM_ARRAY_TASK_MIN=4 SLURM_ARRAY_TASK_COUNT=3 " + base +
+                    "--shard slurm -o " + (dir / "sharded/%04d.png").string(),
                 &out),
             0)
       << out;
@@ -314,18 +331,21 @@ TEST(LsrenderOutputs, ShardsPartitionASequenceAndFoldersAreMade) {
   EXPECT_NE(out.find("3 frames already on disk"), std::string::npos) << out;
   EXPECT_NE(out.find("rendered 0 frames"), std::string::npos) << out;
 
-  for (const char* bad : {"--shard 3/3", "--shard 1/0", "--shard -1/3", "--shard 1", "--shard a/b", "--shard 1/3/4",
-                          "--shard ' 1/3'", "--shard 1/9999999", "--shard slurm", "--shard"}) {
-    EXPECT_EQ(run("env -u SLURM_ARRAY_TASK_ID " + base + bad + " -o " + (dir / "bad/%04d.png").string(), &out), 2) << bad;
+  for (const char* bad :
+       {"--shard 3/3", "--shard 1/0", "--shard -1/3", "--shard 1", "--shard a/b", "--shard 1/3/4",
+        "--shard ' 1/3'", "--shard 1/9999999", "--shard slurm", "--shard"}) {
+    EXPECT_EQ(
+        run("env -u SLURM_ARRAY_TASK_ID " + base + bad + " -o " + (dir / "bad/%04d.png").string(), &out), 2)
+        << bad;
     EXPECT_NE(out.find("error"), std::string::npos) << bad << ": " << out;
   }
-  EXPECT_EQ(run("SLURM_ARRAY_TASK_ID=9 SLURM_ARRAY_TASK_MIN=4 SLURM_ARRAY_TASK_COUNT=3 " + base + "--shard slurm -o " +
-                    (dir / "bad/%04d.png").string(),
+  EXPECT_EQ(run("SLURM_ARRAY_TASK_ID=9 SLURM_ARRAY_TASK_MIN=4 SLURM_ARRAY_TASK_COUNT=3 " + base +
+                    "--shard slurm -o " + (dir / "bad/%04d.png").string(),
                 &out),
             2);
   EXPECT_NE(out.find("task 9 is not one of the 3 tasks"), std::string::npos) << out;
-  EXPECT_EQ(run("SLURM_ARRAY_TASK_ID=x SLURM_ARRAY_TASK_MIN=4 SLURM_ARRAY_TASK_COUNT=3 " + base + "--shard slurm -o " +
-                    (dir / "bad/%04d.png").string(),
+  EXPECT_EQ(run("SLURM_ARRAY_TASK_ID=x SLURM_ARRAY_TASK_MIN=4 SLURM_ARRAY_TASK_COUNT=3 " + base +
+                    "--shard slurm -o " + (dir / "bad/%04d.png").string(),
                 &out),
             2);
   EXPECT_EQ(run(kLsrender + " a.toml b.lsl --shard 0/2 -o x.png", &out), 2);

@@ -29,7 +29,8 @@ struct QuiltLayout {
 // view), D its focal distance, with the image plane sheared so that the rectangle it shows on the
 // focus plane stays the centre camera's. The lens, the focus distance and the image plane's axes
 // are unchanged.
-scene::CameraFrame quilt_view_camera(const scene::CameraFrame& center, int index, int views, double view_cone_degrees);
+scene::CameraFrame quilt_view_camera(const scene::CameraFrame& center, int index, int views,
+                                     double view_cone_degrees);
 
 struct Quilt {
   Image image;  // cols·tile_width × rows·tile_height; view 0 the bottom-left tile, then rightward, then up

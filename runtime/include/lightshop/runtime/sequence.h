@@ -24,7 +24,8 @@ using Environment = std::function<const char*(const char* name)>;
 // `I/N` (0 <= I < N <= kMaxShards) or `slurm`: I = SLURM_ARRAY_TASK_ID − SLURM_ARRAY_TASK_MIN
 // (divided by SLURM_ARRAY_TASK_STEP when the array has a step), N = SLURM_ARRAY_TASK_COUNT.
 // Nullopt with `error` saying what is wrong.
-std::optional<Shard> parse_shard(std::string_view text, std::string& error, const Environment& environment = {});
+std::optional<Shard> parse_shard(std::string_view text, std::string& error,
+                                 const Environment& environment = {});
 
 // The frames of `shard` in first..last, ascending.
 std::vector<int> shard_frames(int first, int last, const Shard& shard);
