@@ -163,8 +163,8 @@ double psnr(const rt::Image& image, const std::vector<float>& expected) {
   return mse > 0 ? 10 * std::log10(1.0 / mse) : 999;
 }
 
-// The same refocus on the CPU reference sampler (linear light, double-precision rays, as DESIGN.md
-// §5 defines the thin lens): lens samples at the centres of side×side cells of [-1, 1]².
+// The same refocus on the CPU reference sampler (linear light, double-precision rays, the thin
+// lens of docs/scene-format.md, "Camera rays"): lens samples at the centres of side×side cells of [-1, 1]².
 std::vector<float> reference(const lf::LightField& field, const sc::CameraFrame& f, int w, int h, int side) {
   std::vector<float> out(static_cast<size_t>(w) * h * 4);
   auto add = [](sc::Vec3 x, sc::Vec3 y, double k) { return sc::Vec3{x[0] + k * y[0], x[1] + k * y[1], x[2] + k * y[2]}; };
