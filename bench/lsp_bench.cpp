@@ -4,7 +4,19 @@
 //   hover, completion, signature help: requests on the analysed document
 // Prints medians and 90th percentiles in milliseconds.
 //   lsp_bench [FUNCTIONS] [ROUNDS]
+//
+// With --client LSP_PATH it is an editor instead: it starts the server as a process with its
+// default settings and speaks to it over pipes (Content-Length framing), as an editor does, and
+// measures what a user feels: (1) one edit to an idle server → the diagnostics for that version;
+// (2) a burst of 5 edits sent at once (a fast typist) → the diagnostics for the last of them,
+// and how many analyses the server published for the burst.
+//   lsp_bench --client build/lsp/lightshop-lsp [FUNCTIONS] [ROUNDS]
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <csignal>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -54,9 +66,150 @@ Stats stats(std::vector<double> v) {
 
 double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
 
+// The server as a child process on two pipes.
+class Child {
+ public:
+  explicit Child(const std::string& path) {
+    int in[2], out[2];
+    if (pipe(in) != 0 || pipe(out) != 0) throw std::runtime_error("pipe failed");
+    pid_ = fork();
+    if (pid_ == 0) {
+      dup2(in[0], 0);
+      dup2(out[1], 1);
+      close(in[1]);
+      close(out[0]);
+      execl(path.c_str(), path.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    close(in[0]);
+    close(out[1]);
+    to_ = in[1];
+    from_ = out[0];
+  }
+  ~Child() {
+    close(to_);
+    close(from_);
+    kill(pid_, SIGTERM);
+    waitpid(pid_, nullptr, 0);
+  }
+  void send(const json& message) {
+    std::string body = message.dump();
+    std::string framed = "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+    for (size_t done = 0; done < framed.size();) {
+      ssize_t n = write(to_, framed.data() + done, framed.size() - done);
+      if (n <= 0) throw std::runtime_error("the server closed its input");
+      done += static_cast<size_t>(n);
+    }
+  }
+  // The next message (blocking, up to 60 s).
+  json receive() {
+    for (;;) {
+      size_t header_end = buffer_.find("\r\n\r\n");
+      if (header_end != std::string::npos) {
+        size_t at = buffer_.find("Content-Length:");
+        size_t length = std::stoul(buffer_.substr(at + 15, header_end - at - 15));
+        if (buffer_.size() >= header_end + 4 + length) {
+          json m = json::parse(buffer_.substr(header_end + 4, length));
+          buffer_.erase(0, header_end + 4 + length);
+          return m;
+        }
+      }
+      pollfd p{from_, POLLIN, 0};
+      if (poll(&p, 1, 60000) <= 0) throw std::runtime_error("the server sent nothing for 60 s");
+      char chunk[65536];
+      ssize_t n = read(from_, chunk, sizeof chunk);
+      if (n <= 0) throw std::runtime_error("the server closed its output");
+      buffer_.append(chunk, static_cast<size_t>(n));
+    }
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int to_ = -1, from_ = -1;
+  std::string buffer_;
+};
+
+int run_client(const std::string& path, int functions, int rounds) {
+  std::string text = document(functions);
+  Child server(path);
+  server.send({{"jsonrpc", "2.0"}, {"id", 1}, {"method", "initialize"}, {"params", {{"capabilities", json::object()}}}});
+  while (!server.receive().contains("result")) {
+  }
+  server.send({{"jsonrpc", "2.0"}, {"method", "initialized"}, {"params", json::object()}});
+  const std::string uri = "file:///bench/generated.lsl";
+  int version = 1;
+  // Waits for the diagnostics of `wanted`; counts the publications on the way.
+  auto diagnostics_for = [&](int wanted, int& publications) {
+    for (;;) {
+      json m = server.receive();
+      if (m.value("method", "") != "textDocument/publishDiagnostics") continue;
+      ++publications;
+      if (m["params"].value("version", -1) == wanted) return m["params"]["diagnostics"].size();
+    }
+  };
+  auto t_open = Clock::now();
+  server.send({{"jsonrpc", "2.0"},
+               {"method", "textDocument/didOpen"},
+               {"params", {{"textDocument", {{"uri", uri}, {"languageId", "lightshop"}, {"version", version}, {"text", text}}}}}});
+  int ignored = 0;
+  diagnostics_for(version, ignored);
+  double open_ms = ms(Clock::now() - t_open);
+  uint32_t line = static_cast<uint32_t>(3 + (functions / 2) * 9 + 1);
+  bool has_x = false;
+  auto edit = [&] {
+    json start = {{"line", line}, {"character", 22}};
+    json end = has_x ? json{{"line", line}, {"character", 23}} : start;
+    server.send({{"jsonrpc", "2.0"},
+                 {"method", "textDocument/didChange"},
+                 {"params", {{"textDocument", {{"uri", uri}, {"version", ++version}}},
+                             {"contentChanges", json::array({{{"range", {{"start", start}, {"end", end}}}, {"text", has_x ? "" : "x"}}})}}}});
+    has_x = !has_x;
+  };
+  std::vector<double> single, burst;
+  std::vector<double> burst_publications;
+  size_t errors_seen = 0;
+  for (int r = 0; r < rounds; ++r) {
+    auto t0 = Clock::now();
+    edit();
+    int publications = 0;
+    errors_seen += diagnostics_for(version, publications);
+    single.push_back(ms(Clock::now() - t0));
+  }
+  for (int r = 0; r < rounds; ++r) {
+    for (int k = 0; k < 4; ++k) edit();
+    auto t0 = Clock::now();
+    edit();
+    int publications = 0;
+    errors_seen += diagnostics_for(version, publications);
+    burst.push_back(ms(Clock::now() - t0));
+    burst_publications.push_back(publications);
+  }
+  server.send({{"jsonrpc", "2.0"}, {"id", 2}, {"method", "shutdown"}, {"params", nullptr}});
+  server.send({{"jsonrpc", "2.0"}, {"method", "exit"}, {"params", nullptr}});
+  Stats a = stats(single), b = stats(burst), p = stats(burst_publications);
+  std::cout << "editor-like client, server process with default settings: " << functions << " functions, "
+            << std::count(text.begin(), text.end(), '\n') << " lines; open → diagnostics " << open_ms << " ms\n";
+  std::cout << "one edit, idle server → its diagnostics: median=" << a.median << " ms p90=" << a.p90 << " ms\n";
+  std::cout << "burst of 5 edits → diagnostics of the last: median=" << b.median << " ms p90=" << b.p90
+            << " ms; analyses published per burst: median=" << p.median << "\n";
+  if (errors_seen == 0) {
+    std::cerr << "the edits produced no diagnostics: the benchmark did not measure what it says\n";
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 2 && std::string(argv[1]) == "--client") {
+    try {
+      return run_client(argv[2], argc > 3 ? std::atoi(argv[3]) : 2000, argc > 4 ? std::atoi(argv[4]) : 21);
+    } catch (const std::exception& e) {
+      std::cerr << "lsp_bench: " << e.what() << "\n";
+      return 1;
+    }
+  }
   int functions = argc > 1 ? std::atoi(argv[1]) : 2000;
   int rounds = argc > 2 ? std::atoi(argv[2]) : 31;
   std::string text = document(functions);

@@ -72,6 +72,22 @@ std::optional<std::vector<double>> parse_values(std::string text, bool& is_bool)
   return values;
 }
 
+// An integer uniform's values must be integers that fit LtInt (32-bit signed): `1.5` is not
+// silently rounded, nor 2147483648 wrapped (docs/language.md, "Limits"). The reason, if one is not.
+std::optional<std::string> integer_value_problem(const compiler::UniformInfo& u, const std::vector<double>& values) {
+  if (!u.is_integer) return std::nullopt;
+  for (double v : values) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.17g", v);
+    if (v != std::trunc(v))
+      return "uniform `" + u.name + "` is " + u.type + ", but " + text + " is not an integer";
+    if (v < -2147483648.0 || v > 2147483647.0)
+      return "uniform `" + u.name + "` is " + u.type + ", but " + text +
+             " is outside its range (-2147483648 to 2147483647)";
+  }
+  return std::nullopt;
+}
+
 // A full-screen triangle; `ls_depth` places it in depth for embedding (0 otherwise).
 const char* kVertexShaderBody =
     "uniform float ls_depth;\n"
@@ -334,6 +350,10 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
             "uniform `" + value.name + "` is " + it->type + " (" + std::to_string(it->components) +
                 (it->components == 1 ? " value" : " values") + "), but the scene gives " +
                 std::to_string(value.values.size()));
+        d.notes.push_back({it->declared_at, true, "declared here"});
+        ok = false;
+      } else if (std::optional<std::string> problem = integer_value_problem(*it, value.values)) {
+        compiler::Diagnostic& d = diagnostics.error(codes::uniform_value, value.span, *problem);
         d.notes.push_back({it->declared_at, true, "declared here"});
         ok = false;
       }
@@ -609,6 +629,11 @@ bool Renderer::set_uniform_text(const std::string& name, const std::string& valu
       d.notes.push_back({it->declared_at, true, "declared here"});
       return false;
     }
+    if (std::optional<std::string> problem = integer_value_problem(*it, *values)) {
+      compiler::Diagnostic& d = diagnostics.error(codes::uniform_value, value_span, *problem);
+      d.notes.push_back({it->declared_at, true, "declared here"});
+      return false;
+    }
   }
   set_uniform(name, std::move(*values));
   return true;
@@ -794,7 +819,8 @@ void Renderer::bind_uniforms(int width, int height) {
     if (static_cast<int>(values.size()) != u.components) values.assign(static_cast<size_t>(u.components), 0.0);
     if (u.is_integer || u.is_bool) {
       std::vector<GLint> iv;
-      for (double d : values) iv.push_back(u.is_bool ? (d != 0.0 ? 1 : 0) : static_cast<GLint>(std::lround(d)));
+      // API callers may pass any double: truncated toward zero, as LtInt(x) is.
+      for (double d : values) iv.push_back(u.is_bool ? (d != 0.0 ? 1 : 0) : static_cast<GLint>(std::clamp(std::trunc(d), -2147483648.0, 2147483647.0)));
       switch (u.components) {
         case 1: gl_.Uniform1iv(loc, 1, iv.data()); break;
         case 2: gl_.Uniform2iv(loc, 1, iv.data()); break;

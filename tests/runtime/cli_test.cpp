@@ -169,6 +169,29 @@ TEST(LsrenderCli, UniformsFromDefaultsSceneAndSet) {
   fs::remove_all(dir);
 }
 
+// LtInt uniforms take integers in range, from --set and [uniforms] alike: 1.5 is not rounded to
+// 2 nor 2147483648 wrapped; the error names the uniform and the value.
+TEST(LsrenderCli, IntegerUniformsRejectFractionsAndOutOfRangeValues) {
+  fs::path dir = temp_dir("intuniforms");
+  write(dir / "scene.toml", "[[camera]]\nname = \"cam\"\n");
+  write(dir / "s.lsl", "uniform LtInt count = 3;\nLtColor main(LtVec2 p) { return LtVec4(LtFloat(count) / 4.0); }\n");
+  std::string base = kLsrender + " --color never " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string() + " --size 4x4";
+  std::string out;
+  ASSERT_EQ(run(base + " --set count=2 -o " + (dir / "ok.exr").string(), &out), 0) << out;
+  int w = 0, h = 0;
+  EXPECT_NEAR(read_image(dir / "ok.exr", w, h)[0], 0.5, 1e-3);
+  EXPECT_EQ(run(base + " --set count=1.5 -o " + (dir / "x.png").string(), &out), 1);
+  EXPECT_NE(out.find("error[R0102]: uniform `count` is LtInt, but 1.5 is not an integer"), std::string::npos) << out;
+  EXPECT_EQ(run(base + " --set count=2147483648 -o " + (dir / "x.png").string(), &out), 1);
+  EXPECT_NE(out.find("uniform `count` is LtInt, but 2147483648 is outside its range"), std::string::npos) << out;
+  write(dir / "scene.toml", "[[camera]]\nname = \"cam\"\n[uniforms]\ncount = 2.7\n");
+  EXPECT_EQ(run(base + " -o " + (dir / "x.png").string(), &out), 1);
+  EXPECT_NE(out.find("scene.toml:4:9: error[R0102]: uniform `count` is LtInt, but 2.7 is not an integer"), std::string::npos)
+      << out;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+  fs::remove_all(dir);
+}
+
 TEST(LsrenderCli, FramesSkipWhatIsOnDiskUnlessOverwrite) {
   fs::path dir = temp_dir("frames");
   write(dir / "scene.toml", kSimpleScene);
