@@ -117,8 +117,18 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageDep
 
   // The temporary keeps the extension, since OpenImageIO picks the writer by it.
   std::filesystem::path tmp = path;
+  // Host and process in the name: tasks on different machines may write the same frame into one
+  // shared folder at once (a resubmitted task while the first still runs), and each must rename
+  // only its own file.
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
   std::string tmp_name = ".";
-  tmp_name.append(path.stem().string()).append(".tmp").append(std::to_string(getpid())).append(ext);
+  tmp_name.append(path.stem().string())
+      .append(".tmp.")
+      .append(host)
+      .append(".")
+      .append(std::to_string(getpid()))
+      .append(ext);
   tmp.replace_filename(tmp_name);
 
   auto out = OIIO::ImageOutput::create(tmp.string());

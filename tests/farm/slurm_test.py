@@ -104,11 +104,12 @@ class Cluster:
                               f"--seed-file={self.path('munge-key', 'munged.seed')}"])
         if not self.wait(lambda: os.path.exists(socket_path), 15):
             return self.failed("munged did not create its socket")
+        # Addresses given, so that nothing depends on the machine's name resolving.
         host = socket.gethostname().split(".")[0]
         cpus = os.cpu_count() or 1
         with open(self.path("slurm.conf"), "w") as f:
             f.write(f"""ClusterName=lightshop
-SlurmctldHost={host}
+SlurmctldHost={host}(127.0.0.1)
 SlurmctldPort={free_port()}
 SlurmdPort={free_port()}
 AuthType=auth/munge
@@ -132,7 +133,7 @@ AccountingStorageType=accounting_storage/none
 MpiDefault=none
 ReturnToService=2
 KillWait=2
-NodeName={host} CPUs={cpus} State=UNKNOWN
+NodeName={host} NodeAddr=127.0.0.1 CPUs={cpus} State=UNKNOWN
 PartitionName=main Nodes={host} Default=YES MaxTime=INFINITE State=UP OverSubscribe=FORCE:{TASKS}
 """)
         conf = self.path("slurm.conf")

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -348,6 +349,22 @@ TEST(LsrenderOutputs, ShardsPartitionASequenceAndFoldersAreMade) {
                     "--shard slurm -o " + (dir / "bad/%04d.png").string(),
                 &out),
             2);
+  // An array with a step (--array=4-8:2): task 8 is the third.
+  ASSERT_EQ(
+      run("SLURM_ARRAY_TASK_ID=8 SLURM_ARRAY_TASK_MIN=4 SLURM_ARRAY_TASK_STEP=2 SLURM_ARRAY_TASK_COUNT=3 " +
+              base + "--shard slurm -o " + (dir / "stepped/%04d.png").string(),
+          &out),
+      0)
+      << out;
+  names.clear();
+  for (const auto& e : fs::directory_iterator(dir / "stepped")) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"0005.png", "0008.png", "0011.png"}));
+  EXPECT_EQ(
+      run("SLURM_ARRAY_TASK_ID=7 SLURM_ARRAY_TASK_MIN=4 SLURM_ARRAY_TASK_STEP=2 SLURM_ARRAY_TASK_COUNT=3 " +
+              base + "--shard slurm -o " + (dir / "bad/%04d.png").string(),
+          &out),
+      2);
   EXPECT_EQ(run(kLsrender + " a.toml b.lsl --shard 0/2 -o x.png", &out), 2);
   EXPECT_NE(out.find("--shard needs --frames A-B"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(dir / "bad"));
