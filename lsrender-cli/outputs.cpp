@@ -200,7 +200,8 @@ int write_outputs(runtime::Renderer& renderer, const OutputOptions& o, const std
     // The sequence's folders are made as needed (`-o 'frames/%04d.png'`).
     if (path.has_parent_path() && !fs::is_directory(path.parent_path(), ec)) {
       fs::create_directories(path.parent_path(), ec);
-      if (ec && !fs::is_directory(path.parent_path()))
+      std::error_code again;
+      if (ec && !fs::is_directory(path.parent_path(), again))  // another task may have made it
         throw runtime::Error(runtime::codes::image_write,
                              path.parent_path().string() + ": cannot make the folder: " + ec.message(), 2);
     }
