@@ -1,5 +1,6 @@
 # The compiler library: lexer, parser, checker, GLSL writer, diagnostics. No GL, no file system.
-file(GLOB LIGHTSHOP_COMPILER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB LIGHTSHOP_COMPILER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/check/*.cpp)
 add_library(lightshop_compiler STATIC ${LIGHTSHOP_COMPILER_SOURCES})
 target_include_directories(lightshop_compiler PUBLIC include PRIVATE src)
 target_compile_definitions(lightshop_compiler PRIVATE LIGHTSHOP_VERSION="${LIGHTSHOP_VERSION_STRING}")

@@ -1,0 +1,102 @@
+// Constant evaluation: folding scalar operators and reading constant initialisers.
+#include <cmath>
+#include <functional>
+
+#include "checker_impl.h"
+
+namespace lightshop::compiler {
+
+double fold_unary(std::string_view op, double v) {
+  return op == "-" ? -v : op == "!" ? (v != 0 ? 0 : 1) : op == "~" ? double(~(long long)v) : v;
+}
+
+// Integer results outside 32 bits are left unfolded (GLSL wraps them; the driver computes them).
+std::optional<double> fold_binary(std::string_view op, double x, double y, bool ints) {
+  double v = 0;
+  bool known = true;
+  if (op == "+")
+    v = x + y;
+  else if (op == "-")
+    v = x - y;
+  else if (op == "*")
+    v = x * y;
+  else if (op == "/") {
+    if (y == 0)
+      known = false;
+    else
+      v = ints ? std::trunc(x / y) : x / y;
+  } else if (op == "%") {
+    if (y == 0)
+      known = false;
+    else
+      v = double((long long)x % (long long)y);
+  } else if (op == "<")
+    v = x < y;
+  else if (op == ">")
+    v = x > y;
+  else if (op == "<=")
+    v = x <= y;
+  else if (op == ">=")
+    v = x >= y;
+  else if (op == "==")
+    v = x == y;
+  else if (op == "!=")
+    v = x != y;
+  else if (op == "&&")
+    v = (x != 0) && (y != 0);
+  else if (op == "||")
+    v = (x != 0) || (y != 0);
+  else if (op == "^^")
+    v = (x != 0) != (y != 0);
+  else if (op == "&")
+    v = double((long long)x & (long long)y);
+  else if (op == "|")
+    v = double((long long)x | (long long)y);
+  else if (op == "^")
+    v = double((long long)x ^ (long long)y);
+  else if (op == "<<")
+    v = (y >= 0 && y < 32)
+            ? double((long long)((unsigned long long)(long long)x << (long long)y) & 0xffffffffLL)
+            : 0;
+  else if (op == ">>")
+    v = (y >= 0 && y < 32) ? double((long long)x >> (long long)y) : 0;
+  else
+    known = false;
+  if (known && (!ints || std::fabs(v) <= 2147483648.0)) return v;
+  return std::nullopt;
+}
+
+double Checker::convert_value(double v, const Type* t) {
+  if (t->kind == TypeKind::Int) return std::trunc(v);
+  if (t->kind == TypeKind::Bool) return v != 0 ? 1 : 0;
+  return v;
+}
+
+// The components of a constant initialiser (for uniform defaults), or empty if unknown.
+std::vector<double> Checker::constant_components(Expr* e, const Type* t) {
+  std::vector<double> out;
+  std::function<bool(Expr*)> collect = [&](Expr* x) -> bool {
+    if (x->checked.has_value) {
+      out.push_back(x->checked.constant_value);
+      return true;
+    }
+    if (x->kind == ExprKind::Construct) {
+      for (Expr* a : x->operands)
+        if (!collect(a)) return false;
+      return true;
+    }
+    return false;
+  };
+  if (!collect(e)) return {};
+  int n = t->components();
+  if (int(out.size()) == n) return out;
+  if (out.size() == 1 && t->is_vector()) return std::vector<double>(size_t(n), out[0]);
+  if (out.size() == 1 && t->is_matrix()) {
+    std::vector<double> m(size_t(n), 0.0);
+    for (int i = 0; i < t->size; ++i) m[size_t(i * t->size + i)] = out[0];
+    return m;
+  }
+  return {};
+}
+
+}  // namespace lightshop::compiler
