@@ -237,7 +237,7 @@ const Type* Checker::binary_result(std::string_view op, Expr* a, Expr* b, bool f
   if (op == "==" || op == "!=") {
     if (ta == tb) return ta->kind == TypeKind::Void ? nullptr : T.boolean();
     if (numeric(ta) && numeric(tb) && !ta->is_matrix() && !tb->is_matrix()) {
-      // Promote the base, then broadcast a scalar against a vector (DESIGN.md: `dir != 0`).
+      // Promote the base, then broadcast a scalar against a vector (docs/language.md; the paper writes `dir != 0`).
       TypeKind base =
           (ta->base() == TypeKind::Float || tb->base() == TypeKind::Float) ? TypeKind::Float : TypeKind::Int;
       const Type* pa = T.with_base(ta, base);
