@@ -1,5 +1,6 @@
 // lsc: the LightShop compiler driver. All the work is in the compiler library; this file only
 // reads files, parses the command line and writes outputs (atomically: temp name, then rename).
+#include <algorithm>
 #include <unistd.h>
 
 #include <cstdio>
@@ -239,6 +240,19 @@ int main(int argc, char** argv) {
   compiler::CompileResult result = compiler::compile(sources, file, options);
   compiler::DiagnosticList all = scene_diagnostics;
   all.append(result.diagnostics);
+  if (result.ok && scene) {
+    // The scene's [uniforms] must fit the program's, as lsrender will insist.
+    for (const lightshop::scene::UniformValue& value : scene->uniforms) {
+      auto it = std::find_if(result.interface.uniforms.begin(), result.interface.uniforms.end(),
+                             [&](const compiler::UniformInfo& u) { return u.name == value.name; });
+      if (it == result.interface.uniforms.end()) continue;  // one scene may serve several programs
+      if (std::optional<std::string> problem = lightshop::scene::uniform_value_problem(*it, value.values)) {
+        compiler::Diagnostic& d = all.error("R0102", value.span, *problem);
+        d.notes.push_back({it->declared_at, true, "declared here"});
+        result.ok = false;
+      }
+    }
+  }
   report(all);
   if (!result.ok) return 1;
   if (options.check_only) return 0;

@@ -72,22 +72,6 @@ std::optional<std::vector<double>> parse_values(std::string text, bool& is_bool)
   return values;
 }
 
-// An integer uniform's values must be integers that fit LtInt (32-bit signed): `1.5` is not
-// silently rounded, nor 2147483648 wrapped (docs/language.md, "Limits"). The reason, if one is not.
-std::optional<std::string> integer_value_problem(const compiler::UniformInfo& u, const std::vector<double>& values) {
-  if (!u.is_integer) return std::nullopt;
-  for (double v : values) {
-    char text[40];
-    std::snprintf(text, sizeof text, "%.17g", v);
-    if (v != std::trunc(v))
-      return "uniform `" + u.name + "` is " + u.type + ", but " + text + " is not an integer";
-    if (v < -2147483648.0 || v > 2147483647.0)
-      return "uniform `" + u.name + "` is " + u.type + ", but " + text +
-             " is outside its range (-2147483648 to 2147483647)";
-  }
-  return std::nullopt;
-}
-
 // A full-screen triangle; `ls_depth` places it in depth for embedding (0 otherwise).
 const char* kVertexShaderBody =
     "uniform float ls_depth;\n"
@@ -352,7 +336,7 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
                 std::to_string(value.values.size()));
         d.notes.push_back({it->declared_at, true, "declared here"});
         ok = false;
-      } else if (std::optional<std::string> problem = integer_value_problem(*it, value.values)) {
+      } else if (std::optional<std::string> problem = scene::uniform_value_problem(*it, value.values)) {
         compiler::Diagnostic& d = diagnostics.error(codes::uniform_value, value.span, *problem);
         d.notes.push_back({it->declared_at, true, "declared here"});
         ok = false;
@@ -629,7 +613,7 @@ bool Renderer::set_uniform_text(const std::string& name, const std::string& valu
       d.notes.push_back({it->declared_at, true, "declared here"});
       return false;
     }
-    if (std::optional<std::string> problem = integer_value_problem(*it, *values)) {
+    if (std::optional<std::string> problem = scene::uniform_value_problem(*it, *values)) {
       compiler::Diagnostic& d = diagnostics.error(codes::uniform_value, value_span, *problem);
       d.notes.push_back({it->declared_at, true, "declared here"});
       return false;

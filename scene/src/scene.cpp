@@ -1,5 +1,7 @@
 #include "lightshop/scene/scene.h"
 
+#include <charconv>
+#include <cstdio>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -754,6 +756,22 @@ compiler::LightFieldContent probe_content(const LightFieldRef& lightfield) {
   } catch (const toml::parse_error&) {
     return compiler::LightFieldContent::Unknown;
   }
+}
+
+std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u, const std::vector<double>& values) {
+  if (static_cast<int>(values.size()) != u.components)
+    return "uniform `" + u.name + "` is " + u.type + " (" + std::to_string(u.components) +
+           (u.components == 1 ? " value" : " values") + "), but " + std::to_string(values.size()) +
+           (values.size() == 1 ? " was given" : " were given");
+  if (!u.is_integer) return std::nullopt;
+  for (double v : values) {
+    char buffer[40];
+    std::string text(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);  // shortest form: 2.7, 2147483648
+    if (v != std::trunc(v)) return "uniform `" + u.name + "` is " + u.type + ", but " + text + " is not an integer";
+    if (v < -2147483648.0 || v > 2147483647.0)
+      return "uniform `" + u.name + "` is " + u.type + ", but " + text + " is outside its range (-2147483648 to 2147483647)";
+  }
+  return std::nullopt;
 }
 
 compiler::SceneSymbols symbols(const Scene& scene, const ContentProbe& content) {

@@ -87,6 +87,24 @@ TEST(LscCli, SceneErrorsUseTheSameFormat) {
   std::filesystem::remove_all(dir);
 }
 
+// The scene's [uniforms] must fit the program's uniforms, as lsrender insists (integers in range
+// for LtInt), so that lsc --scene and lsrender agree.
+TEST(LscCli, SceneUniformValuesMustFitTheProgram) {
+  auto dir = temp_dir();
+  write_file(dir / "s.lsl", "uniform LtInt count = 3;\nLtColor main(LtVec2 p) { return LtVec4(LtFloat(count)); }\n");
+  write_file(dir / "scene.toml", "[[camera]]\n[uniforms]\ncount = 2.7\n");
+  std::string out;
+  std::string command = kLsc + " --color never --check --scene " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string();
+  EXPECT_EQ(run_command(command, &out), 1);
+  EXPECT_NE(out.find("scene.toml:3:9: error[R0102]: uniform `count` is LtInt, but 2.7 is not an integer"), std::string::npos) << out;
+  write_file(dir / "scene.toml", "[[camera]]\n[uniforms]\ncount = 2147483648\n");
+  EXPECT_EQ(run_command(command, &out), 1);
+  EXPECT_NE(out.find("is outside its range"), std::string::npos) << out;
+  write_file(dir / "scene.toml", "[[camera]]\n[uniforms]\ncount = 2\n");
+  EXPECT_EQ(run_command(command, &out), 0) << out;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(LscCli, MaxErrorsTruncates) {
   auto dir = temp_dir();
   write_file(dir / "many.lsl", "LtColor main(LtVec2 p) {\n a = 1;\n b = 1;\n c = 1;\n return LtVec4(0);\n}\n");

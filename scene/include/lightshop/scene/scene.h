@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "lightshop/compiler/compiler.h"
 #include "lightshop/compiler/diagnostics.h"
 #include "lightshop/compiler/scene_symbols.h"
 #include "lightshop/compiler/source.h"
@@ -131,5 +132,11 @@ compiler::SceneSymbols symbols(const Scene& scene, const ContentProbe& content =
 
 // The probe used when none is given: reads only the manifest's top-level keys.
 compiler::LightFieldContent probe_content(const LightFieldRef& lightfield);
+
+// Why `values` (from `[uniforms]` or `--set`) cannot set uniform `u`, if they cannot: the wrong
+// number of values, or, for LtInt uniforms, a value that is not an integer in LtInt's range
+// (-2147483648 to 2147483647; 1.5 is not rounded, 2147483648 not wrapped). `lsc --scene` and
+// `lsrender` both ask this, so they agree (docs/language.md, "Limits").
+std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u, const std::vector<double>& values);
 
 }  // namespace lightshop::scene
