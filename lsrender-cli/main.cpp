@@ -11,9 +11,11 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
+#include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/error.h"
@@ -33,8 +35,15 @@ constexpr const char* kUsage =
     "options:\n"
     "  -o OUT                 output image; with --frames, a pattern holding %04d\n"
     "  --size WxH             output size in pixels (default 512x512)\n"
-    "  --camera NAME          render through this camera (its name or id) as camera 0\n"
+    "  --camera NAME          render through this camera (its name or id) instead of the one the\n"
+    "                         program reads; OLD=NAME when it reads several\n"
     "  --set NAME=VALUE       set a uniform (repeatable): 0.5, true, 1,0,0 or [1, 0, 0]\n"
+    "  --set CAMERA.KEY=VALUE set a camera attribute by its scene-file key (repeatable), e.g.\n"
+    "                         camera0.focal_distance=1.2 or camera0.lens_width=0.3\n"
+    "  --mouse X,Y[,BUTTONS]  LiMouse() for headless renders: pixels from the lower-left;\n"
+    "                         BUTTONS 0-3 (1 left, 2 right, 3 both; default 0)\n"
+    "  --key K                hold key K for LiKeyDown() in headless renders (repeatable): an\n"
+    "                         LI_KEY_* name without the prefix: A, 7, SPACE, LEFT, SHIFT, ...\n"
     "  --time T               seconds, for LiTime() (default 0)\n"
     "  --frames A-B           render frames A..B; frame N has time T + N/fps\n"
     "  --fps F                frames per second for --frames (default 24)\n"
@@ -73,6 +82,8 @@ struct Options {
   bool watch = false;
   bool quiet = false;
   bool color = false;
+  float mouse[4] = {0, 0, 0, 0};
+  std::vector<int> keys;  // LI_KEY_* codes held
 };
 
 bool parse_int(const std::string& s, int& out) {
@@ -123,6 +134,40 @@ void print_diagnostics(const compiler::DiagnosticList& diagnostics, const compil
   if (!diagnostics.all().empty()) std::cerr << compiler::render_human(diagnostics.all(), sources, 20, color);
 }
 
+// `X,Y[,BUTTONS]`: LiMouse()'s xy, then z (left button) and w (right button) from the bits of BUTTONS.
+bool parse_mouse(const std::string& text, float mouse[4]) {
+  std::vector<std::string> parts;
+  size_t begin = 0;
+  for (size_t comma; (comma = text.find(',', begin)) != std::string::npos; begin = comma + 1)
+    parts.push_back(text.substr(begin, comma - begin));
+  parts.push_back(text.substr(begin));
+  double x = 0, y = 0;
+  int buttons = 0;
+  if (parts.size() < 2 || parts.size() > 3 || !parse_double(parts[0], x) || !parse_double(parts[1], y)) return false;
+  if (parts.size() == 3 && (!parse_int(parts[2], buttons) || buttons > 3)) return false;
+  mouse[0] = static_cast<float>(x);
+  mouse[1] = static_cast<float>(y);
+  mouse[2] = buttons & 1 ? 1.0f : 0.0f;
+  mouse[3] = buttons & 2 ? 1.0f : 0.0f;
+  return true;
+}
+
+// Key names are the standard library's LI_KEY_* constants without the prefix.
+constexpr std::string_view kKeyPrefix = "LI_KEY_";
+std::optional<int> key_code(const std::string& name) {
+  for (const compiler::BuiltinInfo& b : compiler::builtin_info())
+    if (b.is_constant && b.name.size() > kKeyPrefix.size() && b.name.starts_with(kKeyPrefix) &&
+        b.name.substr(kKeyPrefix.size()) == name)
+      return static_cast<int>(b.value);
+  return std::nullopt;
+}
+std::string key_names() {
+  std::string names;
+  for (const compiler::BuiltinInfo& b : compiler::builtin_info())
+    if (b.is_constant && b.name.starts_with(kKeyPrefix)) names += (names.empty() ? "" : " ") + b.name.substr(kKeyPrefix.size());
+  return names;
+}
+
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
@@ -135,12 +180,16 @@ fs::file_time_type modified(const fs::path& p) {
 // Loads the scene and the program and applies --camera / --set. False: diagnostics printed.
 bool prepare(runtime::Renderer& r, const Options& o, compiler::DiagnosticList& diagnostics) {
   if (!r.load_scene(o.scene, diagnostics)) return false;
-  if (!o.camera.empty() && !r.set_view_camera(o.camera, diagnostics)) return false;
   if (!r.load_program(o.shader, diagnostics)) return false;
+  // After the program: --camera replaces the camera it reads.
+  if (!o.camera.empty() && !r.set_view_camera(o.camera, diagnostics)) return false;
   r.clear_uniform_overrides();
   bool ok = true;
-  for (const auto& [name, value] : o.sets) ok = r.set_uniform_text(name, value, diagnostics) && ok;
+  for (const auto& [name, value] : o.sets) ok = r.set_text(name, value, diagnostics) && ok;
   diagnostics.append(r.warnings());
+  std::copy(std::begin(o.mouse), std::end(o.mouse), r.frame().mouse);
+  std::fill(std::begin(r.frame().keys), std::end(r.frame().keys), 0u);
+  for (int k : o.keys) r.frame().keys[k / 32] |= 1u << (k % 32);
   return ok;
 }
 
@@ -302,6 +351,16 @@ int main(int argc, char** argv) {
       size_t eq = v.find('=');
       if (eq == std::string::npos || eq == 0) return usage_error("--set must be NAME=VALUE (got `" + v + "`)");
       o.sets.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+    } else if (a == "--mouse") {
+      if (!value(v)) return usage_error("--mouse needs X,Y or X,Y,BUTTONS");
+      if (!parse_mouse(v, o.mouse))
+        return usage_error("--mouse must be X,Y or X,Y,BUTTONS: pixels from the lower-left and 0-3 (1 left, 2 right), "
+                           "e.g. 100,50,1 (got `" + v + "`)");
+    } else if (a == "--key") {
+      if (!value(v)) return usage_error("--key needs a key name such as A or SPACE");
+      std::optional<int> code = key_code(v);
+      if (!code) return usage_error("unknown key `" + v + "` (an LI_KEY_* name without the prefix: " + key_names() + ")");
+      o.keys.push_back(*code);
     } else if (a == "--time") {
       if (!value(v) || !parse_double(v, o.time)) return usage_error("--time needs a number of seconds");
     } else if (a == "--frames") {

@@ -66,12 +66,33 @@ struct Expr {
 
 enum class StmtKind { Error, Block, Declaration, Expression, If, For, While, DoWhile, Break, Continue, Return, Empty };
 
+// Design metadata after a uniform's declarator, OSL's parameter metadata:
+// `[[ float min = 0, float max = 4, string label = "Focus" ]]`. The parser keeps what is written;
+// the checker (metadata.cpp) says what it means.
+struct MetadataEntry {
+  std::string_view type;  // `float`, `int`, `string` or `bool` as written (the checker validates)
+  Span type_span;
+  std::string_view name;
+  Span name_span;
+  enum class Value { Number, String, Bool, Missing } value_kind = Value::Missing;
+  double number = 0;     // Number (a leading `-` applied); Bool: 1 or 0
+  bool is_integer = false;
+  std::string text;      // String: the contents, escapes resolved
+  Span value_span;
+};
+
+struct Metadata {
+  Span span;  // `[[` to `]]`
+  std::vector<MetadataEntry> entries;
+};
+
 struct Declarator {
   std::string_view name;
   Span name_span;
   Expr* array_size = nullptr;  // `a[4]`
   bool is_array = false;
   Expr* init = nullptr;
+  const Metadata* metadata = nullptr;  // `[[ ... ]]` after the declarator
   int symbol = -1;  // checker
 };
 
@@ -139,6 +160,7 @@ struct Module {
   std::pmr::deque<Stmt> stmts{&arena};
   std::deque<FunctionDecl> functions;
   std::deque<GlobalDecl> globals;
+  std::deque<Metadata> metadata;
   Expr* new_expr(ExprKind kind, Span span) {
     exprs.emplace_back(&arena);
     exprs.back().kind = kind;

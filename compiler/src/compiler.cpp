@@ -247,6 +247,7 @@ const std::vector<BuiltinInfo>& builtin_info() {
       BuiltinInfo b;
       b.name = c.name;
       b.is_constant = true;
+      b.value = c.value;
       b.doc = c.doc;
       b.signatures.push_back("const " + c.type->name + " " + c.name);
       out.push_back(b);

@@ -12,6 +12,7 @@ constexpr std::string_view kUnterminatedComment = "E0002";
 constexpr std::string_view kInvalidNumber = "E0003";
 constexpr std::string_view kIdentifierTooLong = "E0004";
 constexpr std::string_view kFileTooLarge = "E0005";
+constexpr std::string_view kUnterminatedString = "E0006";
 
 // E01xx: parsing
 constexpr std::string_view kExpected = "E0100";
@@ -47,6 +48,7 @@ constexpr std::string_view kBreakOutsideLoop = "E0315";
 constexpr std::string_view kNotConstant = "E0316";
 constexpr std::string_view kVoidValue = "E0317";
 constexpr std::string_view kInvalidUniform = "E0318";
+constexpr std::string_view kInvalidMetadata = "E0319";
 
 // E04xx: the scene
 constexpr std::string_view kNoSuchSceneObject = "E0400";
@@ -54,6 +56,7 @@ constexpr std::string_view kWrongSceneKind = "E0401";
 
 // W0xxx: warnings
 constexpr std::string_view kUnusedVariable = "W0001";
+constexpr std::string_view kDefaultOutsideRange = "W0002";
 
 // E9xxx: internal errors (a bug in LightShop, never the program's fault)
 constexpr std::string_view kInternalGlslRejected = "E9000";
@@ -71,6 +74,7 @@ inline constexpr CodeInfo kAllCodes[] = {
     {kInvalidNumber, "lexing", "a malformed number literal"},
     {kIdentifierTooLong, "lexing", "an identifier over the length limit"},
     {kFileTooLarge, "lexing", "a source file over the size limit"},
+    {kUnterminatedString, "lexing", "a `\"` string without its closing `\"` on the same line"},
     {kExpected, "parsing", "the parser expected something else here"},
     {kNestingTooDeep, "parsing", "expressions or blocks nested beyond the limit"},
     {kUnsupported, "parsing", "a GLSL construct LightShop does not have"},
@@ -100,6 +104,7 @@ inline constexpr CodeInfo kAllCodes[] = {
     {kNotConstant, "types", "a value that must be constant but is not"},
     {kVoidValue, "types", "the result of a `void` function used as a value"},
     {kInvalidUniform, "types", "a `uniform` of a type that cannot be a parameter"},
+    {kInvalidMetadata, "types", "design metadata (`[[ ... ]]`) that is unknown, mistyped or contradictory"},
     {kNoSuchSceneObject, "scene", "a camera or light-field id the scene lacks"},
     {kWrongSceneKind, "scene", "a camera where a light field is expected, or the reverse"},
     {kUnusedVariable, "warnings", "a local variable that is never read"},

@@ -30,7 +30,7 @@ bool is_punct(const Token& t, std::string_view text) {
 bool is_word(const Token& t) {
   return t.kind == TokenKind::Identifier || t.kind == TokenKind::Keyword ||
          t.kind == TokenKind::TypeName || t.kind == TokenKind::IntLiteral ||
-         t.kind == TokenKind::FloatLiteral;
+         t.kind == TokenKind::FloatLiteral || t.kind == TokenKind::StringLiteral;
 }
 
 // Operators written with a space on both sides when binary.
@@ -188,6 +188,7 @@ class Formatter {
       case TokenKind::Identifier:
       case TokenKind::IntLiteral:
       case TokenKind::FloatLiteral:
+      case TokenKind::StringLiteral:
         return true;
       case TokenKind::Keyword:
         return t->text == "true" || t->text == "false";

@@ -137,6 +137,7 @@ class Lexer {
       return t;
     }
     if (is_digit(c) || (c == '.' && pos_ + 1 < text_.size() && is_digit(text_[pos_ + 1]))) return number(begin);
+    if (c == '"') return string(begin);
     for (std::string_view p : punct_by_first_char()[static_cast<unsigned char>(c)]) {
       if (std::string_view(text_).substr(pos_, p.size()) == p) {
         pos_ += p.size();
@@ -163,6 +164,22 @@ class Lexer {
     } else what = std::string("`") + static_cast<char>(first) + "`";
     if (++bad_runs_ <= kMaxBadRuns) diagnostics_.error(codes::kInvalidCharacter, t.span, "unexpected " + what + " in program text");
     return t;
+  }
+
+  // `"..."` on one line; `\"` and `\\` are the only escapes (a label needs no more).
+  Token string(size_t begin) {
+    ++pos_;
+    while (pos_ < text_.size() && text_[pos_] != '"' && text_[pos_] != '\n' && text_[pos_] != '\r') {
+      if (text_[pos_] == '\\' && pos_ + 1 < text_.size() && (text_[pos_ + 1] == '"' || text_[pos_ + 1] == '\\')) ++pos_;
+      ++pos_;
+    }
+    if (pos_ >= text_.size() || text_[pos_] != '"') {
+      diagnostics_.error(codes::kUnterminatedString, Span{id_, static_cast<uint32_t>(begin), static_cast<uint32_t>(begin + 1)},
+                         "unterminated string: a string ends with `\"` on the line it starts");
+      return make(TokenKind::StringLiteral, begin);
+    }
+    ++pos_;
+    return make(TokenKind::StringLiteral, begin);
   }
 
   Token number(size_t begin) {

@@ -1,6 +1,7 @@
 // A recursive-descent parser that never gives up. Expressions use precedence climbing with GLSL's
 // precedence table. After an error the parser is in panic mode: it reports nothing more until it
 // has resynchronised at a `;`, a `}` or a statement keyword, so one mistake gives one message.
+#include <cstdlib>
 #include <charconv>
 #include <string>
 
@@ -45,8 +46,17 @@ std::string describe(const Token& t) {
     case TokenKind::FloatLiteral: return "number `" + std::string(t.text) + "`";
     case TokenKind::Keyword: return "keyword `" + std::string(t.text) + "`";
     case TokenKind::TypeName: return "type `" + std::string(t.text) + "`";
+    case TokenKind::StringLiteral: return "string " + std::string(t.text);
     default: return "`" + std::string(t.text) + "`";
   }
+}
+
+// Whether a string token ends with its closing quote (not an escaped one).
+bool is_terminated_string(std::string_view text) {
+  if (text.size() < 2 || text.back() != '"') return false;
+  size_t backslashes = 0;
+  for (size_t i = text.size() - 1; i > 1 && text[i - 1] == '\\'; --i) ++backslashes;
+  return backslashes % 2 == 0;
 }
 
 // Bytes that start no token are dropped (the lexer reported them); a malformed number stays, as an
@@ -298,7 +308,9 @@ class Parser {
   }
 
   void parse_global(GlobalKind kind, const Token& first) {
+    in_uniform_ = kind == GlobalKind::Uniform;
     Stmt* decl = parse_declaration_after_qualifiers(kind == GlobalKind::Constant, first);
+    in_uniform_ = false;
     module_->globals.emplace_back();
     GlobalDecl* g = &module_->globals.back();
     g->kind = kind;
@@ -577,12 +589,107 @@ class Parser {
         expect_punct("]", "to close the array size");
       }
       if (accept_punct("=")) d.init = parse_assignment();
+      if (is_punct("[") && is_punct("[", 1)) d.metadata = parse_metadata();
       s->declarators.push_back(d);
       if (!accept_punct(",")) break;
     }
     expect_punct(";", "after the declaration");
     s->span = span_from(first);
     return s;
+  }
+
+  // `[[ TYPE NAME = VALUE, ... ]]`: kept as written; metadata.cpp checks the names and types.
+  const Metadata* parse_metadata() {
+    const Token& open = advance();
+    advance();
+    module_->metadata.emplace_back();
+    Metadata* m = &module_->metadata.back();
+    if (!in_uniform_)
+      error(codes::kInvalidMetadata, Span{file_, open.span.begin, open.span.end + 1},
+            "design metadata `[[ ... ]]` belongs on `uniform` declarations only");
+    auto closing = [&] { return is_punct("]") && is_punct("]", 1); };
+    auto skip_to_close = [&] {
+      while (!at_end() && !closing() && !is_punct(";")) advance();
+    };
+    bool line_ended = false;  // an unterminated string took the rest of the line (already reported)
+    while (!at_end() && !closing()) {
+      MetadataEntry e;
+      const Token& type = peek();
+      if (type.kind != TokenKind::TypeName && type.kind != TokenKind::Identifier) {
+        error(codes::kExpected, type.span,
+              "expected a metadata entry such as `float min = 0` or `string label = \"...\"`, found " + describe(type));
+        skip_to_close();
+        break;
+      }
+      advance();
+      e.type = type.text;
+      e.type_span = type.span;
+      if (peek().kind != TokenKind::Identifier && peek().kind != TokenKind::Keyword) {
+        error(codes::kExpected, peek().span, "expected the metadata name after `" + std::string(type.text) + "`, found " + describe(peek()));
+        skip_to_close();
+        break;
+      }
+      const Token& name = advance();
+      e.name = name.text;
+      e.name_span = name.span;
+      if (!accept_punct("=")) {
+        error(codes::kExpected, peek().span, "expected `=` and a value after `" + std::string(name.text) + "`, found " + describe(peek()));
+        skip_to_close();
+        break;
+      }
+      const Token& first = peek();
+      bool negative = accept_punct("-");
+      const Token& v = peek();
+      if (v.kind == TokenKind::IntLiteral || v.kind == TokenKind::FloatLiteral) {
+        advance();
+        e.value_kind = MetadataEntry::Value::Number;
+        e.is_integer = v.kind == TokenKind::IntLiteral;
+        e.number = std::strtod(std::string(v.text).c_str(), nullptr);
+        if (e.is_integer && v.text.size() > 1 && (v.text[1] == 'x' || v.text[1] == 'X'))
+          e.number = static_cast<double>(std::strtoll(std::string(v.text).c_str(), nullptr, 16));
+        if (negative) e.number = -e.number;
+      } else if (!negative && v.kind == TokenKind::StringLiteral) {
+        advance();
+        e.value_kind = MetadataEntry::Value::String;
+        std::string_view body = v.text.substr(1, is_terminated_string(v.text) ? v.text.size() - 2 : v.text.size() - 1);
+        for (size_t i = 0; i < body.size(); ++i) {
+          if (body[i] == '\\' && i + 1 < body.size() && (body[i + 1] == '"' || body[i + 1] == '\\')) ++i;
+          e.text += body[i];
+        }
+      } else if (!negative && v.kind == TokenKind::Keyword && (v.text == "true" || v.text == "false")) {
+        advance();
+        e.value_kind = MetadataEntry::Value::Bool;
+        e.number = v.text == "true" ? 1 : 0;
+      } else {
+        error(codes::kExpected, v.span, "expected a number, a string or `true`/`false` as the value of `" +
+                                            std::string(name.text) + "`, found " + describe(v));
+        skip_to_close();
+        break;
+      }
+      e.value_span = span_from(first);
+      m->entries.push_back(std::move(e));
+      if (v.kind == TokenKind::StringLiteral && !is_terminated_string(v.text)) {
+        line_ended = true;
+        break;
+      }
+      if (!accept_punct(",")) break;
+    }
+    if (line_ended) {
+      m->span = span_from(open);
+      panic_ = true;  // say nothing more about this declaration; the next one parses afresh
+      return m;
+    }
+    if (!closing()) {
+      error(codes::kExpected, peek().span, "expected `]]` to close the metadata, found " + describe(peek()));
+      skip_to_close();
+    }
+    if (closing()) {
+      advance();
+      advance();
+      panic_ = false;  // resynchronised at `]]`
+    }
+    m->span = span_from(open);
+    return m;
   }
 
   // ---- expressions ----
@@ -724,7 +831,7 @@ class Parser {
           m->span = span_from(e->span);
         }
         e = m;
-      } else if (is_punct("[")) {
+      } else if (is_punct("[") && !is_punct("[", 1)) {  // `[[` starts design metadata, never an index
         advance();
         Expr* index = parse_expression();
         expect_punct("]", "to close the index");
@@ -824,6 +931,7 @@ class Parser {
   size_t pos_ = 0;
   int depth_ = 0;
   bool panic_ = false;
+  bool in_uniform_ = false;  // parsing a `uniform` declaration (design metadata allowed)
   bool reported_depth_ = false;
   bool reported_end_ = false;
 };

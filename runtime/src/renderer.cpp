@@ -12,6 +12,7 @@
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lsf.h"
 #include "lightshop/runtime/error.h"
+#include "lightshop/scene/camera_attributes.h"
 
 namespace lightshop::runtime {
 
@@ -122,6 +123,7 @@ bool Renderer::load_scene(const std::filesystem::path& path, DiagnosticList& dia
 }
 
 void Renderer::set_scene(scene::Scene s) {
+  camera_bindings_.clear();  // ids may mean other cameras now
   // Textures whose light field is unchanged survive (a `--watch` reload after editing a camera or
   // a transform does not upload the data again); the texture's own filter and wrap depend on
   // sampling and wrap, so those must match too.
@@ -574,7 +576,55 @@ void Renderer::set_uniform(const std::string& name, std::vector<double> values) 
   overrides_.emplace_back(name, std::move(values));
 }
 
-bool Renderer::set_view_camera(const std::string& name_or_id, DiagnosticList& diagnostics) {
+bool Renderer::set_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics) {
+  size_t dot = name.find('.');
+  if (dot == std::string::npos) return set_uniform_text(name, value, diagnostics);
+  std::string text = "--set " + name + "=" + value;
+  compiler::FileId file = sources_->add("<command line>", text);
+  const uint32_t name_begin = 6, attribute_begin = static_cast<uint32_t>(6 + dot + 1);
+  const uint32_t value_begin = static_cast<uint32_t>(6 + name.size() + 1);
+  std::string camera_name = name.substr(0, dot), key = name.substr(dot + 1);
+  std::optional<int> id = camera_id(camera_name);
+  if (!id) {
+    diagnostics.error(codes::camera, Span{file, name_begin, static_cast<uint32_t>(name_begin + dot)},
+                      "the scene has no camera `" + camera_name + "`" + camera_list());
+    return false;
+  }
+  scene::Camera& camera = scene_.cameras[static_cast<size_t>(*id)];
+  const scene::CameraAttribute* attribute = scene::find_camera_attribute(key);
+  const bool look_at = camera.form == scene::Camera::Form::LookAt;
+  if (!attribute || (attribute->form && *attribute->form != camera.form)) {
+    std::string known;
+    for (const scene::CameraAttribute& a : scene::camera_attributes())
+      if (!a.form || *a.form == camera.form) known += (known.empty() ? "" : ", ") + std::string(a.key);
+    std::string why = attribute ? "`" + key + "` belongs to the " + (look_at ? "image-plane" : "look-at") +
+                                      " form, and camera `" + camera_name + "` uses the " +
+                                      (look_at ? "look-at" : "image-plane") + " form"
+                                : "cameras have no attribute `" + key + "`";
+    diagnostics.error(codes::camera_attribute, Span{file, attribute_begin, value_begin - 1},
+                      why + " (it has: " + known + ")");
+    return false;
+  }
+  bool is_bool = false;
+  std::optional<std::vector<double>> values = parse_values(value, is_bool);
+  std::string problem = !values || is_bool ? "`" + key + "` takes " +
+                                                 (attribute->components == 1 ? "a number" : "3 numbers, e.g. 0,0,1") +
+                                                 ", found `" + value + "`"
+                                           : scene::check_camera_value(*attribute, *values);
+  if (problem.empty()) {
+    scene::Camera changed = camera;
+    scene::set_camera_value(changed, *attribute, *values);
+    if (auto geometry = scene::check_camera_geometry(changed)) problem = geometry->message;
+    else camera = std::move(changed);
+  }
+  if (!problem.empty()) {
+    diagnostics.error(codes::camera_attribute, Span{file, value_begin, static_cast<uint32_t>(text.size())}, problem);
+    return false;
+  }
+  return true;
+}
+
+std::optional<int> Renderer::camera_id(const std::string& name_or_id) const {
   int id = -1;
   auto [end, ec] = std::from_chars(name_or_id.data(), name_or_id.data() + name_or_id.size(), id);
   bool numeric = ec == std::errc() && end == name_or_id.data() + name_or_id.size();
@@ -582,17 +632,58 @@ bool Renderer::set_view_camera(const std::string& name_or_id, DiagnosticList& di
     const scene::Camera* c = scene_.find_camera(name_or_id);
     id = c ? c->id : -1;
   }
-  if (id < 0 || id >= static_cast<int>(scene_.cameras.size())) {
-    std::string text = "--camera " + name_or_id;
+  if (id < 0 || id >= static_cast<int>(scene_.cameras.size())) return std::nullopt;
+  return id;
+}
+
+std::string Renderer::camera_list() const {
+  std::string known;
+  for (const auto& c : scene_.cameras) known += (known.empty() ? "" : ", ") + (c.name.empty() ? std::to_string(c.id) : c.name);
+  return known.empty() ? std::string(" (it has none)") : " (it has: " + known + ")";
+}
+
+std::string Renderer::camera_label(int id) const {
+  const scene::Camera* c = id >= 0 && id < static_cast<int>(scene_.cameras.size()) ? &scene_.cameras[size_t(id)] : nullptr;
+  return c && !c->name.empty() ? "`" + c->name + "` (id " + std::to_string(id) + ")" : "id " + std::to_string(id);
+}
+
+bool Renderer::set_view_camera(const std::string& spec, DiagnosticList& diagnostics) {
+  std::string text = "--camera " + spec;
+  size_t eq = spec.find('=');
+  std::string slot_text = eq == std::string::npos ? "" : spec.substr(0, eq);
+  std::string name = eq == std::string::npos ? spec : spec.substr(eq + 1);
+  const uint32_t name_begin = static_cast<uint32_t>(9 + (eq == std::string::npos ? 0 : eq + 1));
+  std::optional<int> source = camera_id(name);
+  if (!source) {
     compiler::FileId file = sources_->add("<command line>", text);
-    std::string known;
-    for (const auto& c : scene_.cameras) known += (known.empty() ? "" : ", ") + (c.name.empty() ? std::to_string(c.id) : c.name);
-    diagnostics.error(codes::camera, Span{file, 9, static_cast<uint32_t>(text.size())},
-                      "the scene has no camera `" + name_or_id + "`" +
-                          (known.empty() ? std::string(" (it has none)") : " (it has: " + known + ")"));
+    diagnostics.error(codes::camera, Span{file, name_begin, static_cast<uint32_t>(text.size())},
+                      "the scene has no camera `" + name + "`" + camera_list());
     return false;
   }
-  view_camera_ = id;
+  // The camera to replace: the one named before `=`, else the one the program reads.
+  int slot = 0;
+  if (!slot_text.empty()) {
+    std::optional<int> s = camera_id(slot_text);
+    if (!s) {
+      compiler::FileId file = sources_->add("<command line>", text);
+      diagnostics.error(codes::camera, Span{file, 9, static_cast<uint32_t>(9 + eq)},
+                        "the scene has no camera `" + slot_text + "`" + camera_list());
+      return false;
+    }
+    slot = *s;
+  } else if (has_program() && interface_.cameras_used.size() > 1) {
+    std::string used;
+    for (size_t i = 0; i < interface_.cameras_used.size(); ++i)
+      used += (i == 0 ? "" : i + 1 == interface_.cameras_used.size() ? " and " : ", ") + camera_label(interface_.cameras_used[i]);
+    compiler::FileId file = sources_->add("<command line>", text);
+    diagnostics.error(codes::camera, Span{file, 9, static_cast<uint32_t>(text.size())},
+                      "the program reads several cameras (" + used + "): say which one `" + name +
+                          "` replaces, as --camera OLD=" + name);
+    return false;
+  } else if (has_program() && interface_.cameras_used.size() == 1) {
+    slot = interface_.cameras_used.front();
+  }
+  camera_bindings_[slot] = *source;
   return true;
 }
 
@@ -624,7 +715,8 @@ void Renderer::bind_uniforms(int width, int height) {
     if (location(prefix + "position") < 0 && location(prefix + "lowerLeft") < 0 && location(prefix + "lensRight") < 0 &&
         location(prefix + "focalScale") < 0)
       continue;
-    int source = i == 0 && view_camera_ ? *view_camera_ : i;
+    auto bound = camera_bindings_.find(i);
+    int source = bound != camera_bindings_.end() ? bound->second : i;
     scene::Camera fallback;
     const scene::Camera& camera = source < static_cast<int>(scene_.cameras.size()) ? scene_.cameras[source] : fallback;
     scene::CameraFrame f = scene::camera_frame(camera, aspect);

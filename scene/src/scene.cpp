@@ -7,11 +7,15 @@
 
 #include <toml++/toml.h>
 
+#include "lightshop/scene/camera_attributes.h"
+#include "vector_math.h"
+
 namespace lightshop::scene {
 namespace {
 
 using compiler::DiagnosticList;
 using compiler::Span;
+using namespace detail;
 
 // A scene with more objects than this is a mistake, not a scene; the limit is checked before any
 // per-object memory is spent. (A shader could not bind that many textures anyway.)
@@ -20,19 +24,6 @@ constexpr size_t kMaxLightFields = 1024;
 constexpr size_t kMaxUniformElements = 16;  // an LtMat4
 
 constexpr double kPi = 3.14159265358979323846;
-
-double length(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 mul(const Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 normalize(const Vec3& v) {
-  double l = length(v);
-  return l > 0.0 ? mul(v, 1.0 / l) : v;
-}
 
 size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<size_t> row(b.size() + 1);
@@ -195,37 +186,29 @@ class Parser {
     return true;
   }
 
-  bool positive(const toml::node& node, std::string_view key, double value, bool allow_zero) {
-    if (value > 0.0 || (allow_zero && value == 0.0)) return true;
-    error("S0007", span(node.source()),
-          "`" + std::string(key) + "` must be " + (allow_zero ? "zero or positive" : "positive") + ", found " +
-              std::to_string(value));
-    return false;
-  }
-
   bool camera(const toml::table& table, Camera& camera) {
-    static const std::vector<std::string_view> kKeys = {
-        "name", "position", "lower_left", "right", "up", "lens_width", "lens_height", "focal_distance",
-        "eye", "target", "fov", "aperture", "focus_distance"};
-    bool ok = check_keys(table, "[[camera]]", kKeys);
+    // The keys, their forms and their ranges come from camera_attributes(), which `--set
+    // CAMERA.ATTRIBUTE=VALUE` and the live window use too.
+    std::vector<std::string_view> keys = camera_attribute_keys();
+    keys.insert(keys.begin(), "name");
+    bool ok = check_keys(table, "[[camera]]", keys);
     camera.declared_at = header_span(table);
     camera.name_span = camera.declared_at;
     ok = read_name(table, camera.name, camera.name_span) && ok;
 
-    static const std::vector<std::string_view> kImagePlane = {"position", "lower_left", "right", "lens_width",
-                                                              "lens_height", "focal_distance"};
-    static const std::vector<std::string_view> kLookAt = {"eye", "target", "fov", "aperture", "focus_distance"};
     const toml::node* first_image_plane = nullptr;
     const toml::node* first_look_at = nullptr;
     std::string_view image_plane_key, look_at_key;
     for (auto&& [key, node] : table) {
-      if (!first_image_plane && std::find(kImagePlane.begin(), kImagePlane.end(), key.str()) != kImagePlane.end()) {
+      const CameraAttribute* a = find_camera_attribute(key.str());
+      if (!a || !a->form) continue;
+      if (!first_image_plane && *a->form == Camera::Form::ImagePlane) {
         first_image_plane = &node;
-        image_plane_key = key.str();
+        image_plane_key = a->key;
       }
-      if (!first_look_at && std::find(kLookAt.begin(), kLookAt.end(), key.str()) != kLookAt.end()) {
+      if (!first_look_at && *a->form == Camera::Form::LookAt) {
         first_look_at = &node;
-        look_at_key = key.str();
+        look_at_key = a->key;
       }
     }
     if (first_image_plane && first_look_at) {
@@ -238,65 +221,37 @@ class Parser {
     }
     camera.form = first_look_at ? Camera::Form::LookAt : Camera::Form::ImagePlane;
 
-    auto vec3 = [&](std::string_view key, Vec3& out) {
-      if (const toml::node* n = table.get(key)) {
-        if (auto v = vector<3>(*n, key)) out = *v; else ok = false;
-      }
-    };
-    auto scalar = [&](std::string_view key, auto& out, bool allow_zero) {
-      if (const toml::node* n = table.get(key)) {
-        std::optional<double> v = number(*n, key);
-        if (v && positive(*n, key, *v, allow_zero)) out = *v; else ok = false;
-      }
-    };
-
-    if (camera.form == Camera::Form::ImagePlane) {
-      vec3("position", camera.position);
-      vec3("lower_left", camera.lower_left);
-      vec3("right", camera.right);
-      vec3("up", camera.up);
-      scalar("lens_width", camera.lens_width, true);
-      scalar("lens_height", camera.lens_height, true);
-      scalar("focal_distance", camera.focal_distance, false);
-      if (!ok) return false;
-      Vec3 normal = cross(camera.right, camera.up);
-      if (length(normal) < 1e-12 * std::max(1.0, length(camera.right) * length(camera.up))) {
-        error("S0007", camera.declared_at, "camera's `right` and `up` must span a plane (they are parallel or zero)");
-        return false;
-      }
-      double distance = std::abs(dot(sub(camera.lower_left, camera.position), normalize(normal)));
-      if (distance < 1e-12) {
-        error("S0007", camera.declared_at, "camera's `position` lies on its image plane");
-        return false;
-      }
-    } else {
-      vec3("eye", camera.eye);
-      vec3("target", camera.target);
-      vec3("up", camera.up_direction);
-      if (const toml::node* n = table.get("fov")) {
-        std::optional<double> v = number(*n, "fov");
-        if (v && (*v <= 0.0 || *v >= 180.0)) {
-          error("S0007", span(n->source()), "`fov` must be between 0 and 180 degrees, found " + std::to_string(*v));
+    for (const CameraAttribute& a : camera_attributes()) {
+      const toml::node* n = table.get(a.key);
+      if (!n) continue;
+      std::vector<double> values;
+      if (a.components == 3) {
+        auto v = vector<3>(*n, a.key);
+        if (!v) {
           ok = false;
-        } else if (v) {
-          camera.fov_degrees = *v;
-        } else {
-          ok = false;
+          continue;
         }
+        values.assign(v->begin(), v->end());
+      } else {
+        std::optional<double> v = number(*n, a.key);
+        if (!v) {
+          ok = false;
+          continue;
+        }
+        values.push_back(*v);
       }
-      scalar("aperture", camera.aperture, true);
-      scalar("focus_distance", camera.focus_distance, false);
-      if (!ok) return false;
-      Vec3 forward = sub(camera.target, camera.eye);
-      if (length(forward) < 1e-12) {
-        error("S0007", camera.declared_at, "camera's `eye` and `target` are the same point");
-        return false;
+      if (std::string problem = check_camera_value(a, values); !problem.empty()) {
+        error("S0007", span(n->source()), problem);
+        ok = false;
+        continue;
       }
-      if (length(cross(forward, camera.up_direction)) < 1e-9 * length(forward) * std::max(1e-30, length(camera.up_direction))) {
-        error("S0007", span(table.get("up") ? table.get("up")->source() : table.source()),
-              "camera's `up` must not be parallel to its view direction");
-        return false;
-      }
+      set_camera_value(camera, a, values);
+    }
+    if (!ok) return false;
+    if (std::optional<CameraProblem> problem = check_camera_geometry(camera)) {
+      const toml::node* blamed = problem->key.empty() ? nullptr : table.get(problem->key);
+      error("S0007", blamed ? span(blamed->source()) : camera.declared_at, problem->message);
+      return false;
     }
     return ok;
   }

@@ -169,6 +169,137 @@ TEST(LsrenderCli, UniformsFromDefaultsSceneAndSet) {
   fs::remove_all(dir);
 }
 
+// Two image-plane cameras; the program reads camera 1 only, with the lens sample (1, 0). For a
+// 1×1 output the pixel centre maps to the image-plane centre, one unit in front of the lens:
+// toImage = (0, 0, -1). A thin lens of width w puts the ray's origin at position + (w/2, 0, 0)
+// and aims it at position + toImage * focal_distance (DESIGN.md §5), so dir.x / dir.z is
+// (w/2) / focal_distance.
+const char* kTwoCameras = R"([[camera]]
+name = "a"
+[[camera]]
+name = "b"
+position = [0, 0, 5]
+lower_left = [-1, -1, 4]
+)";
+const char* kReadsCameraOne = R"(LtColor main(LtVec2 p) {
+  LtRay r = LiGetRay(1, p, LtVec2(1, 0));
+  return LtVec4(r.pos.x, r.pos.z, r.dir.x / r.dir.z, 1);
+}
+)";
+
+TEST(LsrenderCli, CameraAttributesAndRebindingTheCameraTheProgramReads) {
+  fs::path dir = temp_dir("camera-set");
+  write(dir / "scene.toml", kTwoCameras);
+  write(dir / "s.lsl", kReadsCameraOne);
+  std::string base = kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string() + " --size 1x1";
+  auto render = [&](const std::string& options, std::vector<float>& px) {
+    std::string out;
+    fs::path image = dir / "out.exr";
+    fs::remove(image);
+    int status = run(base + " " + options + " -o " + image.string(), &out);
+    int w = 0, h = 0;
+    if (status == 0) px = read_image(image, w, h);
+    return status == 0 && px.size() >= 3 ? std::string() : out;
+  };
+  std::vector<float> px;
+  ASSERT_EQ(render("", px), "");
+  EXPECT_NEAR(px[0], 0.0, 1e-3);  // a pinhole at (0, 0, 5)
+  EXPECT_NEAR(px[1], 5.0, 1e-3);
+  EXPECT_NEAR(px[2], 0.0, 1e-3);
+  // --camera replaces the camera the program reads (id 1), not id 0.
+  ASSERT_EQ(render("--camera a", px), "");
+  EXPECT_NEAR(px[1], 0.0, 1e-3);
+  ASSERT_EQ(render("--camera 0", px), "");
+  EXPECT_NEAR(px[1], 0.0, 1e-3);
+  // A thin lens from the command line, with the scene file's key names.
+  ASSERT_EQ(render("--set b.lens_width=0.5 --set b.focal_distance=2", px), "");
+  EXPECT_NEAR(px[0], 0.25, 1e-3);
+  EXPECT_NEAR(px[1], 5.0, 1e-3);
+  EXPECT_NEAR(px[2], 0.25 / 2.0, 1e-3);
+  ASSERT_EQ(render("--set 1.lens_width=0.5 --set 1.focal_distance=0.5", px), "");  // by id
+  EXPECT_NEAR(px[2], 0.25 / 0.5, 1e-3);
+  ASSERT_EQ(render("--set b.position=0,0,7 --set b.lower_left=[-1,-1,6]", px), "");
+  EXPECT_NEAR(px[1], 7.0, 1e-3);
+
+  std::string out;
+  fs::path x = dir / "x.png";
+  EXPECT_EQ(run(base + " --set b.fov=30 -o " + x.string(), &out), 1);
+  EXPECT_NE(out.find("error[R0105]: `fov` belongs to the look-at form, and camera `b` uses the image-plane form"),
+            std::string::npos) << out;
+  EXPECT_NE(out.find("(it has: position, lower_left, right, up, lens_width, lens_height, focal_distance)"), std::string::npos) << out;
+  EXPECT_EQ(run(base + " --set b.focal_distance=-1 -o " + x.string(), &out), 1);
+  EXPECT_NE(out.find("error[R0105]: `focal_distance` must be positive, found -1"), std::string::npos) << out;
+  EXPECT_EQ(run(base + " --set b.lens_width=wide -o " + x.string(), &out), 1);
+  EXPECT_NE(out.find("error[R0105]: `lens_width` takes a number, found `wide`"), std::string::npos) << out;
+  EXPECT_EQ(run(base + " --set b.right=0,1,0 --set b.up=0,2,0 -o " + x.string(), &out), 1);
+  EXPECT_NE(out.find("must span a plane"), std::string::npos) << out;
+  EXPECT_EQ(run(base + " --set c.fov=30 -o " + x.string(), &out), 1);
+  EXPECT_NE(out.find("error[R0104]: the scene has no camera `c` (it has: a, b)"), std::string::npos) << out;
+  EXPECT_NE(out.find("<command line>:1:7"), std::string::npos) << out;
+
+  // A program reading both cameras: plain --camera is ambiguous, OLD=NEW says which.
+  write(dir / "both.lsl", R"(LtColor main(LtVec2 p) {
+  return LtVec4(LiGetRay(0, p, LtVec2(0)).pos.z, LiGetRay(1, p, LtVec2(0)).pos.z, 0, 1);
+}
+)");
+  std::string both = kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "both.lsl").string() + " --size 1x1";
+  EXPECT_EQ(run(both + " --camera a -o " + x.string(), &out), 1);
+  EXPECT_NE(out.find("the program reads several cameras (`a` (id 0) and `b` (id 1)): say which one `a` replaces, as --camera OLD=a"),
+            std::string::npos) << out;
+  ASSERT_EQ(run(both + " --camera a=b -o " + (dir / "both.exr").string(), &out), 0) << out;
+  int w = 0, h = 0;
+  px = read_image(dir / "both.exr", w, h);
+  ASSERT_GE(px.size(), 3u);
+  EXPECT_NEAR(px[0], 5.0, 1e-3);
+  EXPECT_NEAR(px[1], 5.0, 1e-3);
+  EXPECT_FALSE(fs::exists(x));
+  fs::remove_all(dir);
+}
+
+TEST(LsrenderCli, MouseAndKeysForHeadlessRenders) {
+  fs::path dir = temp_dir("mouse-keys");
+  write(dir / "scene.toml", "[[camera]]\n");
+  write(dir / "s.lsl", R"(LtColor main(LtVec2 p) {
+  LtVec4 m = LiMouse();
+  LtFloat keys = 0;
+  if (LiKeyDown(LI_KEY_A)) keys += 0.5;
+  if (LiKeyDown(LI_KEY_SPACE)) keys += 0.25;
+  if (LiKeyDown(LI_KEY_LEFT)) keys += 0.125;
+  return LtVec4(m.x / 100, m.y / 100, keys, m.z * 0.5 + m.w * 0.25);
+}
+)");
+  std::string base = kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string() + " --size 1x1";
+  std::string out;
+  int w = 0, h = 0;
+  ASSERT_EQ(run(base + " -o " + (dir / "none.exr").string(), &out), 0) << out;
+  auto px = read_image(dir / "none.exr", w, h);
+  ASSERT_EQ(px.size(), 4u);
+  EXPECT_NEAR(px[0], 0.0, 1e-3);
+  EXPECT_NEAR(px[2], 0.0, 1e-3);
+  ASSERT_EQ(run(base + " --mouse 30,40.5,3 --key A --key LEFT -o " + (dir / "held.exr").string(), &out), 0) << out;
+  px = read_image(dir / "held.exr", w, h);
+  ASSERT_EQ(px.size(), 4u);
+  EXPECT_NEAR(px[0], 0.30, 1e-3);
+  EXPECT_NEAR(px[1], 0.405, 1e-3);
+  EXPECT_NEAR(px[2], 0.625, 1e-3);
+  EXPECT_NEAR(px[3], 0.75, 1e-3);  // both buttons
+  ASSERT_EQ(run(base + " --mouse 0,0,2 --key SPACE -o " + (dir / "right.exr").string(), &out), 0) << out;
+  px = read_image(dir / "right.exr", w, h);
+  ASSERT_EQ(px.size(), 4u);
+  EXPECT_NEAR(px[2], 0.25, 1e-3);
+  EXPECT_NEAR(px[3], 0.25, 1e-3);  // the right button only
+
+  EXPECT_EQ(run(base + " --mouse 10 -o x.png", &out), 2);
+  EXPECT_NE(out.find("--mouse must be X,Y or X,Y,BUTTONS"), std::string::npos) << out;
+  EXPECT_EQ(run(base + " --mouse 1,2,4 -o x.png", &out), 2);
+  EXPECT_EQ(run(base + " --mouse 1,nan -o x.png", &out), 2);
+  EXPECT_EQ(run(base + " --key a -o x.png", &out), 2);
+  EXPECT_NE(out.find("unknown key `a` (an LI_KEY_* name without the prefix: BACKSPACE TAB ENTER"), std::string::npos) << out;
+  EXPECT_EQ(run(base + " --key LI_KEY_A -o x.png", &out), 2);
+  EXPECT_EQ(run(base + " --key", &out), 2);
+  fs::remove_all(dir);
+}
+
 TEST(LsrenderCli, FramesSkipWhatIsOnDiskUnlessOverwrite) {
   fs::path dir = temp_dir("frames");
   write(dir / "scene.toml", kSimpleScene);

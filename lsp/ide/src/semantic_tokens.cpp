@@ -23,6 +23,7 @@ std::vector<SemanticToken> semantic_tokens(const Analysis& analysis) {
         break;
       case TokenKind::IntLiteral:
       case TokenKind::FloatLiteral: st.type = TokenType::Number; break;
+      case TokenKind::StringLiteral: st.type = TokenType::String; break;
       case TokenKind::LineComment:
       case TokenKind::BlockComment: st.type = TokenType::Comment; break;
       case TokenKind::Identifier: {

@@ -59,6 +59,7 @@ struct BuiltinInfo {
   std::vector<std::string> signatures;  // "LtRay LiGetRay(LtInt camera, LtVec2 pixel, LtVec2 lensSample)"
   std::string doc;
   bool is_constant = false;
+  double value = 0;  // a constant's value (`LI_KEY_A`: 65)
 };
 const std::vector<BuiltinInfo>& builtin_info();
 

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "lightshop/compiler/diagnostics.h"
@@ -26,6 +28,30 @@ struct CompileOptions {
   bool check_only = false;              // stop after checking
 };
 
+// Design metadata of a uniform, written after its declarator as in OSL:
+// `uniform LtFloat focus = 1.0 [[ float min = 0, float max = 4, string label = "Focus" ]];`
+// (docs/language.md, "Design metadata"). It changes nothing in the generated code: it tells a
+// window which control to show. Every field is optional.
+struct UniformMetadata {
+  std::optional<double> min, max;  // per component for vectors
+  std::optional<double> step;      // increment of a drag or a slider
+  std::string label;               // shown instead of the name
+  std::string help;                // a tooltip
+  std::string widget;              // "slider" | "number" | "color" | "" (chosen by the type)
+  bool empty() const { return !min && !max && !step && label.empty() && help.empty() && widget.empty(); }
+};
+
+// The metadata names the language knows, with their types and documentation (one table: the
+// checker, the language server's completion and hover, and the docs read it).
+struct MetadataKey {
+  std::string_view type;  // "float" | "string"
+  std::string_view name;  // "min"
+  std::string_view doc;
+};
+const std::vector<MetadataKey>& metadata_keys();
+// The values `string widget` takes, with what each shows.
+const std::vector<std::pair<std::string_view, std::string_view>>& metadata_widgets();
+
 // A user `uniform`: what a runtime needs to set it.
 struct UniformInfo {
   std::string name;       // LightShop name (what scene files and --set use)
@@ -35,6 +61,8 @@ struct UniformInfo {
   bool is_integer = false;
   bool is_bool = false;
   std::vector<double> default_value;  // empty when the declaration has no default
+  bool is_color = false;  // declared LtColor, or `string widget = "color"`
+  UniformMetadata metadata;
   Span declared_at;
 };
 

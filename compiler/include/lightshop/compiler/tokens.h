@@ -19,6 +19,7 @@ enum class TokenKind {
   TypeName,      // LtFloat LtVec3 ... and the GLSL spellings float vec3 ...
   IntLiteral,
   FloatLiteral,
+  StringLiteral, // `"..."`, quotes included: only design metadata on uniforms uses strings
   Punct,         // operators and punctuation
 };
 

@@ -94,9 +94,19 @@ class Renderer {
   void set_uniform(const std::string& name, std::vector<double> values);
   void clear_uniform_overrides() { overrides_.clear(); }
 
-  // `--camera`: camera id 0 (the view programs usually render) becomes the named camera.
-  // Accepts a name or an integer id. False (with R0104 in the list) when the scene has none.
-  bool set_view_camera(const std::string& name_or_id, compiler::DiagnosticList& diagnostics);
+  // `--set` syntax for either a uniform (`stepSizeX=0.1`, as set_uniform_text) or a camera
+  // attribute named by its scene-file key (`camera0.focal_distance=1.2`; the camera by name or
+  // id). A camera value changes the loaded scene's camera: load_scene() starts afresh. R0104 for
+  // an unknown camera, R0105 for an attribute the camera lacks or a value it cannot take.
+  bool set_text(const std::string& name, const std::string& value, compiler::DiagnosticList& diagnostics);
+
+  // `--camera NAME` (after load_program): the camera the program reads becomes the named one
+  // (name or id). A program that reads several cameras needs `OLD=NAME`, saying which to replace.
+  // False (with R0104 in the list) when the scene has no such camera or the choice is ambiguous.
+  bool set_view_camera(const std::string& spec, compiler::DiagnosticList& diagnostics);
+  void clear_camera_bindings() { camera_bindings_.clear(); }
+  // The scene's camera with this name or integer id.
+  std::optional<int> camera_id(const std::string& name_or_id) const;
 
   FrameState& frame() { return frame_; }
 
@@ -141,6 +151,8 @@ class Renderer {
   void bind_uniforms(int width, int height);
   int location(const std::string& name);
   void check_gl(const char* what) const;
+  std::string camera_list() const;
+  std::string camera_label(int id) const;
 
   Context& context_;
   const Gl& gl_;
@@ -151,7 +163,7 @@ class Renderer {
   bool has_scene_ = false;
   std::map<int, lightfield::LightField> supplied_;
   std::map<int, std::unique_ptr<Texture>> textures_;
-  std::optional<int> view_camera_;
+  std::map<int, int> camera_bindings_;  // ls_cameras slot -> the scene camera shown there
 
   std::string glsl_;
   compiler::ProgramInterface interface_;

@@ -103,11 +103,11 @@ std::vector<OutlineSymbol> document_symbols(const Analysis& analysis, compiler::
 // The order is the server's legend: keep the two in step (the server derives it from these).
 enum class TokenType {
   Keyword, Type, Function, Variable, Parameter, Property, Number, Comment, Operator, EnumMember,
-  Struct
+  Struct, String
 };
 inline constexpr const char* kTokenTypeNames[] = {
     "keyword", "type", "function", "variable", "parameter", "property",
-    "number",  "comment", "operator", "enumMember", "struct"};
+    "number",  "comment", "operator", "enumMember", "struct", "string"};
 enum TokenModifier : uint32_t {
   kDeclaration = 1u << 0,
   kReadonly = 1u << 1,
