@@ -10,6 +10,7 @@ packages=(
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev libsquish-dev
   libimgui-dev xdotool
   xvfb xauth python3 python3-numpy neovim
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do

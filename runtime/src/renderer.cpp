@@ -647,6 +647,12 @@ std::string Renderer::camera_label(int id) const {
   return c && !c->name.empty() ? "`" + c->name + "` (id " + std::to_string(id) + ")" : "id " + std::to_string(id);
 }
 
+int Renderer::view_camera() const {
+  int slot = interface_.cameras_used.size() == 1 ? interface_.cameras_used.front() : 0;
+  auto bound = camera_bindings_.find(slot);
+  return bound != camera_bindings_.end() ? bound->second : slot;
+}
+
 bool Renderer::set_view_camera(const std::string& spec, DiagnosticList& diagnostics) {
   std::string text = "--camera " + spec;
   size_t eq = spec.find('=');
