@@ -38,6 +38,8 @@ struct SymbolInfo {
   std::vector<std::string> param_spellings;
   // Uniforms
   std::vector<double> default_value;
+  UniformMetadata metadata;  // `[[ ... ]]` (check/metadata.cpp)
+  bool is_color = false;
   // Scene objects
   int scene_id = -1;
 };

@@ -1,5 +1,6 @@
 #include "lightshop/compiler/compiler.h"
 
+#include <cctype>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
@@ -139,6 +140,16 @@ std::string interface_json(const ProgramInterface& iface) {
     ju["components"] = u.components;
     if (u.default_value.empty()) ju["default"] = nullptr;
     else ju["default"] = u.default_value;
+    ju["color"] = u.is_color;
+    // Only what the program declares: a window picks its controls from this.
+    nlohmann::json m = nlohmann::json::object();
+    if (u.metadata.min) m["min"] = *u.metadata.min;
+    if (u.metadata.max) m["max"] = *u.metadata.max;
+    if (u.metadata.step) m["step"] = *u.metadata.step;
+    if (!u.metadata.label.empty()) m["label"] = u.metadata.label;
+    if (!u.metadata.help.empty()) m["help"] = u.metadata.help;
+    if (!u.metadata.widget.empty()) m["widget"] = u.metadata.widget;
+    ju["metadata"] = m;
     uniforms.push_back(ju);
   }
   j["uniforms"] = uniforms;
@@ -172,6 +183,30 @@ const Reference* Analysis::reference_at(uint32_t offset) const {
   return nullptr;
 }
 
+namespace {
+
+// A uniform's metadata as hover text: "**Focus**: Plane in focus. Range 0 to 4, step 0.01."
+std::string describe_metadata(const UniformMetadata& m, bool is_color) {
+  std::ostringstream out;
+  if (!m.label.empty()) out << "**" << m.label << "**";
+  if (!m.help.empty()) out << (m.label.empty() ? "" : ": ") << m.help;
+  std::ostringstream facts;
+  if (m.min && m.max) facts << "range " << *m.min << " to " << *m.max;
+  else if (m.min) facts << "at least " << *m.min;
+  else if (m.max) facts << "at most " << *m.max;
+  if (m.step) facts << (facts.tellp() > 0 ? ", " : "") << "step " << *m.step;
+  if (!m.widget.empty() && m.widget != "color") facts << (facts.tellp() > 0 ? ", " : "") << "shown as a " << m.widget;
+  if (is_color) facts << (facts.tellp() > 0 ? ", " : "") << "shown as a colour";
+  std::string f = facts.str();
+  if (!f.empty()) {
+    f[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(f[0])));
+    out << (out.tellp() > 0 ? "\n\n" : "") << f << ".";
+  }
+  return out.str();
+}
+
+}  // namespace
+
 Analysis analyze(const SourceManager& sources, FileId file, const CompileOptions& options) {
   Analysis a;
   FrontEnd fe = run_front_end(sources, file, options, a.diagnostics);
@@ -194,6 +229,7 @@ Analysis analyze(const SourceManager& sources, FileId file, const CompileOptions
     }
     if (s.declared_at.end > 0 || s.declared_at.begin > 0) out.declared_at = s.declared_at;
     out.name_span = s.declared_at;
+    if (s.kind == SymbolKind::Uniform) out.detail = describe_metadata(s.metadata, s.is_color);
     out.scope = s.scope;
     out.parent = s.function;
     map[i] = int(a.symbols.size());

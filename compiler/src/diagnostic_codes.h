@@ -108,6 +108,7 @@ inline constexpr CodeInfo kAllCodes[] = {
     {kNoSuchSceneObject, "scene", "a camera or light-field id the scene lacks"},
     {kWrongSceneKind, "scene", "a camera where a light field is expected, or the reverse"},
     {kUnusedVariable, "warnings", "a local variable that is never read"},
+    {kDefaultOutsideRange, "warnings", "a uniform's default outside the `min`/`max` its metadata declares"},
     {kInternalGlslRejected, "internal", "glslang rejected the generated GLSL (a LightShop bug)"},
     {kDriverRejected, "internal", "the GL driver rejected a program glslang accepted (reported at the LightShop line)"},
 };

@@ -605,6 +605,8 @@ class Writer {
       u.is_integer = s.type->base() == TypeKind::Int;
       u.is_bool = s.type->base() == TypeKind::Bool;
       u.default_value = s.default_value;
+      u.metadata = s.metadata;
+      u.is_color = s.is_color;
       u.declared_at = s.declared_at;
       iface.uniforms.push_back(u);
     }

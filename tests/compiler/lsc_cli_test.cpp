@@ -78,6 +78,36 @@ TEST(LscCli, WritesOutputsAndChecks) {
   std::filesystem::remove_all(dir);
 }
 
+// --interface reports each uniform's design metadata exactly as written, and whether it is a colour.
+TEST(LscCli, InterfaceReportsUniformMetadata) {
+  auto dir = temp_dir();
+  write_file(dir / "m.lsl", R"(uniform LtFloat focus = 1.0 [[ float min = 0, float max = 4, float step = 0.25, string label = "Focus", string help = "Plane \"in\" focus" ]];
+uniform LtColor tint = LtVec4(1);
+uniform LtVec3 albedo = LtVec3(0.5) [[ string widget = "color" ]];
+uniform LtInt taps = 8 [[ int min = 1, int max = 64, string widget = "slider" ]];
+uniform LtBool on = true;
+LtColor main(LtVec2 p) { return on ? tint * focus * LtFloat(taps) + LtVec4(albedo, 0) : LtVec4(0); }
+)");
+  std::string out;
+  ASSERT_EQ(run_command(kLsc + " " + (dir / "m.lsl").string() + " -o " + (dir / "m.glsl").string() + " --interface " + (dir / "m.json").string(), &out), 0) << out;
+  auto u = nlohmann::json::parse(read_file(dir / "m.json"))["uniforms"];
+  ASSERT_EQ(u.size(), 5u);
+  EXPECT_EQ(u[0]["metadata"], nlohmann::json::parse(R"({"min":0.0,"max":4.0,"step":0.25,"label":"Focus","help":"Plane \"in\" focus"})"));
+  EXPECT_EQ(u[0]["color"], false);
+  EXPECT_EQ(u[1]["metadata"], nlohmann::json::object());
+  EXPECT_EQ(u[1]["color"], true);  // LtColor is a colour without saying so
+  EXPECT_EQ(u[2]["metadata"]["widget"], "color");
+  EXPECT_EQ(u[2]["color"], true);
+  EXPECT_EQ(u[3]["metadata"], nlohmann::json::parse(R"({"min":1.0,"max":64.0,"widget":"slider"})"));
+  EXPECT_EQ(u[4]["color"], false);
+  // Bad metadata is an error with its place; the default outside the range a warning.
+  write_file(dir / "bad.lsl", "uniform LtFloat x = 9.0 [[ float max = 1, float mni = 0 ]];\nLtColor main(LtVec2 p) { return LtVec4(x); }\n");
+  EXPECT_EQ(run_command(kLsc + " --check " + (dir / "bad.lsl").string(), &out), 1);
+  EXPECT_NE(out.find("bad.lsl:1:49: error[E0319]: unknown metadata `mni`; did you mean `min`?"), std::string::npos) << out;
+  EXPECT_NE(out.find("warning[W0002]: the default of `x` (9) is above its `max` (1)"), std::string::npos) << out;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(LscCli, SceneErrorsUseTheSameFormat) {
   auto dir = temp_dir();
   write_file(dir / "scene.toml", "[[camera]]\nname = \"c\"\nfocal_distnce = 2.0\n");

@@ -4,6 +4,7 @@
 #include "../diagnostic_codes.h"
 #include "../front_end_limits.h"
 #include "checker_impl.h"
+#include "metadata.h"
 
 namespace lightshop::compiler {
 
@@ -315,6 +316,9 @@ void Checker::check_declaration(Stmt* decl, SymbolKind kind, bool global) {
       s.value = convert_value(d.init->checked.constant_value, t);
     }
     if (s.kind == SymbolKind::Uniform && d.init) s.default_value = constant_components(d.init, t);
+    if (s.kind == SymbolKind::Uniform && d.metadata && !t->is_error())
+      s.metadata = check_metadata(*d.metadata, *t, d.name, s.default_value, diagnostics_);
+    if (s.kind == SymbolKind::Uniform) s.is_color = !t->is_error() && is_color_uniform(*t, s.type_spelling, s.metadata);
     s.scope =
         global ? Span{id_, 0, uint32_t(file_.text().size())} : Span{id_, d.name_span.begin, scope_end()};
     check_name_allowed(d.name, d.name_span);

@@ -2,6 +2,7 @@
 // the names in scope (locals first), the scene's names, the library, types and keywords.
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <set>
 
 #include "lightshop/ide/ide.h"
@@ -151,6 +152,55 @@ std::string library_detail(const compiler::BuiltinInfo& b) {
 
 }  // namespace
 
+namespace {
+
+bool is_punct_token(const compiler::Token& t, std::string_view p) {
+  return t.kind == compiler::TokenKind::Punct && t.text == p;
+}
+
+// Completion items when `offset` lies inside `[[ ... ]]`, else nullopt.
+std::optional<std::vector<CompletionItem>> metadata_items(const Analysis& analysis, uint32_t offset) {
+  const auto& tokens = analysis.tokens;
+  int last = -1;  // the last significant token before offset
+  for (size_t i = 0; i < tokens.size() && tokens[i].span.end <= offset; ++i)
+    if (tokens[i].kind != compiler::TokenKind::LineComment && tokens[i].kind != compiler::TokenKind::BlockComment)
+      last = static_cast<int>(i);
+  // Walk back to an opening `[[` without meeting `]]` or `;`.
+  int open = -1;
+  for (int i = last; i >= 1; --i) {
+    const compiler::Token& t = tokens[static_cast<size_t>(i)];
+    if (is_punct_token(t, ";") || is_punct_token(t, "{") || is_punct_token(t, "}")) return std::nullopt;
+    if (is_punct_token(t, "]") && is_punct_token(tokens[static_cast<size_t>(i - 1)], "]")) return std::nullopt;
+    if (is_punct_token(t, "[") && is_punct_token(tokens[static_cast<size_t>(i - 1)], "[")) {
+      open = i;
+      break;
+    }
+  }
+  if (open < 0) return std::nullopt;
+  std::vector<CompletionItem> items;
+  const compiler::Token& prev = tokens[static_cast<size_t>(last)];
+  if (is_punct_token(prev, "=") && last >= 1 && tokens[static_cast<size_t>(last - 1)].text == "widget") {
+    for (const auto& [name, doc] : compiler::metadata_widgets())
+      items.push_back({"\"" + std::string(name) + "\"", CompletionKind::Constant, "widget", std::string(doc), "1" + std::string(name)});
+    return items;
+  }
+  if (prev.kind == compiler::TokenKind::TypeName || (prev.kind == compiler::TokenKind::Identifier && prev.text == "string")) {
+    std::string_view type = prev.text == "int" || prev.text == "LtInt" || prev.text == "LtFloat" ? "float" : prev.text;
+    for (const compiler::MetadataKey& k : compiler::metadata_keys())
+      if (k.type == type) items.push_back({std::string(k.name), CompletionKind::Field, std::string(k.type), std::string(k.doc), "1" + std::string(k.name)});
+    return items;
+  }
+  if (last == open || is_punct_token(prev, ",")) {
+    for (const compiler::MetadataKey& k : compiler::metadata_keys())
+      items.push_back({std::string(k.type) + " " + std::string(k.name), CompletionKind::Field, "design metadata",
+                       std::string(k.doc), "1" + std::string(k.name)});
+    return items;
+  }
+  return items;  // after a name or a value: nothing fits but `=`, `,` or `]]`
+}
+
+}  // namespace
+
 Completion complete(const Analysis& analysis, const SourceFile& file, uint32_t offset,
                     const compiler::SceneSymbols* scene) {
   Completion result;
@@ -184,6 +234,13 @@ Completion complete(const Analysis& analysis, const SourceFile& file, uint32_t o
         text[word_at(file, id, end).begin] <= '9')
       return result;
     member_items(analysis, type_ending_at(analysis, end), result.items);
+    return result;
+  }
+
+  // Inside a uniform's design metadata `[[ ... ]]`: the metadata names (after a type, those of
+  // that type), or the widgets after `widget =`.
+  if (std::optional<std::vector<CompletionItem>> items = metadata_items(analysis, word.begin)) {
+    result.items = std::move(*items);
     return result;
   }
 

@@ -3,9 +3,9 @@
 #include <string_view>
 #include <vector>
 
-#include "ast.h"
+#include "../ast.h"
 #include "lightshop/compiler/compiler.h"
-#include "types.h"
+#include "../types.h"
 
 namespace lightshop::compiler {
 

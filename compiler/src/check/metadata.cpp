@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "diagnostic_codes.h"
+#include "../diagnostic_codes.h"
 
 namespace lightshop::compiler {
 
@@ -180,6 +180,7 @@ UniformMetadata check_metadata(const Metadata& metadata, const Type& type, std::
     Diagnostic& d = diagnostics.error(codes::kInvalidMetadata, max_at,
                                       "`max` (" + number_text(*out.max) + ") is less than `min` (" + number_text(*out.min) + ")");
     d.notes.push_back({min_at, true, "`min` given here"});
+    out.min.reset();  // neither bound means anything now (and the default is not judged by them)
     out.max.reset();
   }
   if (out.widget == "slider" && !(out.min && out.max)) {
@@ -189,10 +190,11 @@ UniformMetadata check_metadata(const Metadata& metadata, const Type& type, std::
   if (numeric && !default_value.empty() && (out.min || out.max)) {
     for (double v : default_value) {
       if ((out.min && v < *out.min) || (out.max && v > *out.max)) {
+        const bool below = out.min && v < *out.min;
         diagnostics.add(Diagnostic{Severity::Warning, std::string(codes::kDefaultOutsideRange), metadata.span,
-                                   "the default of " + uniform + " (" + number_text(v) + ") is outside [" +
-                                       (out.min ? number_text(*out.min) : "") + ", " +
-                                       (out.max ? number_text(*out.max) : "") + "]",
+                                   "the default of " + uniform + " (" + number_text(v) + ") is " +
+                                       (below ? "below its `min` (" + number_text(*out.min) + ")"
+                                              : "above its `max` (" + number_text(*out.max) + ")"),
                                    {}});
         break;
       }
