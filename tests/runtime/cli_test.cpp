@@ -14,6 +14,8 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include "processes.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -56,6 +58,13 @@ fs::path temp_dir(const std::string& name) {
 }
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 std::vector<float> read_image(const fs::path& p, int& w, int& h) {
   auto in = OIIO::ImageInput::open(p.string());
@@ -392,39 +401,36 @@ TEST(LsrenderCli, RealLightFieldExamples) {
   }
 }
 
-// --watch: a window (under Xvfb) that re-renders on save; with -o it also writes each render.
+// --watch: a window (under Xvfb) that re-renders on save; with -o it also writes each render. The
+// X server and lsrender end with the test, also when it fails.
 TEST(LsrenderCli, WatchReRendersOnSave) {
-  if (run("command -v xvfb-run >/dev/null") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  if (run("command -v Xvfb >/dev/null") != 0) GTEST_SKIP() << "Xvfb is not installed";
   fs::path dir = temp_dir("watch");
   write(dir / "scene.toml", kSimpleScene);
   write(dir / "s.lsl", kSimpleShader);
   fs::path image = dir / "w.exr";
-  std::string command = "xvfb-run -a " + kLsrender + " --watch " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string() +
-                        " --size 8x8 -o " + image.string() + " >" + (dir / "log.txt").string() + " 2>&1 & echo $!";
-  FILE* p = popen(("MESA_SHADER_CACHE_DISABLE=true " + command).c_str(), "r");
-  ASSERT_TRUE(p);
-  int pid = 0;
-  ASSERT_EQ(std::fscanf(p, "%d", &pid), 1);
-  pclose(p);
+  lightshop::test::VirtualDisplay display;
+  ASSERT_TRUE(display.ok()) << "Xvfb did not start";
+  lightshop::test::ChildProcess lsrender({kLsrender, "--watch", (dir / "scene.toml").string(), (dir / "s.lsl").string(),
+                                          "--size", "8x8", "-o", image.string()},
+                                         {"DISPLAY=" + display.display(), "MESA_SHADER_CACHE_DISABLE=true"},
+                                         (dir / "log.txt").string());
   auto wait_for = [&](auto condition) {
-    for (int i = 0; i < 300 && !condition(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    for (int i = 0; i < 300 && !condition() && lsrender.running(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
     return condition();
   };
   int w, h;
-  bool first = wait_for([&] { return fs::exists(image) && !read_image(image, w, h).empty(); });
-  EXPECT_TRUE(first);
-  if (first) {
-    EXPECT_NEAR(read_image(image, w, h)[0], 0.5, 1e-3);
-    std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a new modification time
-    write(dir / "s.lsl", std::string(kSimpleShader).replace(std::string(kSimpleShader).find("level,"), 6, "0.125,"));
-    EXPECT_TRUE(wait_for([&] {
-      auto px = read_image(image, w, h);
-      return !px.empty() && std::abs(px[0] - 0.125) < 1e-3;
-    })) << "the window did not re-render after the save";
-  }
-  // xvfb-run's shell is the process started; ending its group ends lsrender and Xvfb too.
-  run("kill -TERM -- -$(ps -o pgid= " + std::to_string(pid) + " | tr -d ' ') 2>/dev/null; kill " + std::to_string(pid) +
-      " 2>/dev/null");
+  ASSERT_TRUE(wait_for([&] { return fs::exists(image) && !read_image(image, w, h).empty(); }))
+      << "no first render; log: " << read_text(dir / "log.txt");
+  EXPECT_NEAR(read_image(image, w, h)[0], 0.5, 1e-3);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a new modification time
+  write(dir / "s.lsl", std::string(kSimpleShader).replace(std::string(kSimpleShader).find("level,"), 6, "0.125,"));
+  EXPECT_TRUE(wait_for([&] {
+    auto px = read_image(image, w, h);
+    return !px.empty() && std::abs(px[0] - 0.125) < 1e-3;
+  })) << "the window did not re-render after the save";
+  lsrender.stop();
   fs::remove_all(dir);
 }
 
