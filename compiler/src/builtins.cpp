@@ -3,17 +3,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lightshop/compiler/vocabulary.h"
 #include "lightshop/stdlib/embedded.h"
 
 namespace lightshop::compiler {
 
 std::string BuiltinOverload::signature() const {
-  std::string s = (result ? result->name : "?") + " " + name + "(";
-  for (size_t i = 0; i < params.size(); ++i) {
-    if (i) s += ", ";
-    s += params[i].type->name + " " + params[i].name;
-  }
-  return s + ")";
+  std::vector<SignatureParam> shown;
+  for (const BuiltinParam& p : params) shown.push_back(SignatureParam{"", p.type->name, p.name});
+  return format_signature(result ? result->name : "?", name, shown);
 }
 
 bool Library::has_function(std::string_view name) const { return find(name) != nullptr; }

@@ -12,6 +12,7 @@
 #include "builtins.h"
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
+#include "lightshop/compiler/vocabulary.h"
 
 namespace lightshop::compiler {
 
@@ -64,10 +65,10 @@ struct CheckedProgram {
   std::vector<ExpressionType> expression_types;
 };
 
+// "LtColor f(out LtFloat x, LtColor c)", as hover and the checker's notes show it.
+std::string function_signature(const SymbolInfo& function);
+
 std::unique_ptr<CheckedProgram> check(Module& module, const SourceFile& file, FileId id,
                                       const CompileOptions& options, DiagnosticList& diagnostics);
-
-// "did you mean" support: the closest candidate within an edit distance that scales with length.
-std::string closest_match(std::string_view name, const std::vector<std::string>& candidates);
 
 }  // namespace lightshop::compiler

@@ -185,12 +185,7 @@ Analysis analyze(const SourceManager& sources, FileId file, const CompileOptions
     out.kind = s.kind;
     out.type = !s.type_spelling.empty() ? s.type_spelling : s.type ? s.type->name : "";
     if (s.kind == SymbolKind::Function) {
-      std::string sig = out.type + " " + s.name + "(";
-      for (size_t k = 0; k < s.param_types.size(); ++k) {
-        const std::string& t = k < s.param_spellings.size() ? s.param_spellings[k] : s.param_types[k]->name;
-        sig += (k ? ", " : "") + t + (s.param_names[k].empty() ? "" : " " + s.param_names[k]);
-      }
-      out.type = sig + ")";
+      out.type = function_signature(s);
     }
     if (s.declared_at.end > 0 || s.declared_at.begin > 0) out.declared_at = s.declared_at;
     out.name_span = s.declared_at;
@@ -254,19 +249,6 @@ const std::vector<BuiltinInfo>& builtin_info() {
     return out;
   }();
   return info;
-}
-
-const std::vector<std::string>& keywords() {
-  static const std::vector<std::string> k = {"if", "else", "for", "while", "do", "break", "continue", "return",
-                                             "const", "uniform", "true", "false", "in", "out", "inout"};
-  return k;
-}
-
-const std::vector<std::string>& type_names() {
-  static const std::vector<std::string> t = {"LtBool", "LtInt", "LtFloat", "LtVec2", "LtVec3", "LtVec4", "LtIVec2",
-                                             "LtIVec3", "LtIVec4", "LtBVec2", "LtBVec3", "LtBVec4", "LtMat3", "LtMat4",
-                                             "LtColor", "LtRay", "LtVoid"};
-  return t;
 }
 
 }  // namespace lightshop::compiler

@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "checker.h"
+#include "lightshop/compiler/vocabulary.h"
 
 namespace lightshop::compiler {
 

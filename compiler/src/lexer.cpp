@@ -7,22 +7,12 @@
 #include <vector>
 
 #include "diagnostic_codes.h"
-#include "lightshop/compiler/tokens.h"
 #include "front_end_limits.h"
+#include "lightshop/compiler/tokens.h"
+#include "lightshop/compiler/vocabulary.h"
 
 namespace lightshop::compiler {
 namespace {
-
-constexpr std::array<std::string_view, 27> kKeywords = {
-    "if", "else", "for", "while", "do", "break", "continue", "return", "const", "uniform",
-    "true", "false", "struct", "in", "out", "inout", "discard", "switch", "case", "default",
-    "precision", "highp", "mediump", "lowp", "attribute", "varying", "layout"};
-
-constexpr std::array<std::string_view, 38> kTypeNames = {
-    "LtBool", "LtInt", "LtFloat", "LtVec2", "LtVec3", "LtVec4", "LtIVec2", "LtIVec3", "LtIVec4",
-    "LtBVec2", "LtBVec3", "LtBVec4", "LtMat3", "LtMat4", "LtColor", "LtRay", "LtVoid",
-    "void", "bool", "int", "float", "vec2", "vec3", "vec4", "ivec2", "ivec3", "ivec4",
-    "bvec2", "bvec3", "bvec4", "mat3", "mat4", "uint", "double", "mat2", "sampler2D", "uvec2", "dvec2"};
 
 bool is_ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
@@ -35,12 +25,13 @@ constexpr std::array<std::string_view, 47> kPunct = {
     "&&", "||", "^^", "<<", ">>", "(", ")", "[", "]", "{", "}", ",", ";", ".", "?", ":", "=", "+",
     "-", "*", "/", "%", "<", ">", "!", "~", "&", "|", "^", "#", "@"};
 
-// Keywords and type names in one hash table, built once.
+// Keywords and type names (vocabulary.def) in one hash table, built once.
 TokenKind classify(std::string_view word) {
   static const std::unordered_map<std::string_view, TokenKind> table = [] {
     std::unordered_map<std::string_view, TokenKind> t;
-    for (std::string_view k : kKeywords) t.emplace(k, TokenKind::Keyword);
-    for (std::string_view k : kTypeNames) t.emplace(k, TokenKind::TypeName);
+    for (const std::string& k : keywords()) t.emplace(k, TokenKind::Keyword);
+    for (const std::string& k : reserved_keywords()) t.emplace(k, TokenKind::Keyword);
+    for (const std::string& k : lexer_type_names()) t.emplace(k, TokenKind::TypeName);
     return t;
   }();
   auto it = table.find(word);

@@ -1,11 +1,13 @@
 #include "lightshop/scene/scene.h"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-#include <toml++/toml.h>
+#include "lightshop/compiler/vocabulary.h"
 
 namespace lightshop::scene {
 namespace {
@@ -34,32 +36,10 @@ Vec3 normalize(const Vec3& v) {
   return l > 0.0 ? mul(v, 1.0 / l) : v;
 }
 
-size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 std::string suggestion(std::string_view word, const std::vector<std::string_view>& candidates) {
-  std::string_view best;
-  size_t best_distance = std::max<size_t>(2, word.size() / 3) + 1;
-  for (std::string_view c : candidates) {
-    size_t d = edit_distance(word, c);
-    if (d < best_distance) {
-      best_distance = d;
-      best = c;
-    }
-  }
-  return best.empty() ? std::string() : "; did you mean `" + std::string(best) + "`?";
+  std::string best =
+      compiler::closest_match(word, std::vector<std::string>(candidates.begin(), candidates.end()));
+  return best.empty() ? std::string() : "; did you mean `" + best + "`?";
 }
 
 bool is_identifier(std::string_view s) {
@@ -187,8 +167,9 @@ class Parser {
             "`name` must be an identifier (letters, digits and `_`, not starting with a digit), found \"" + *s + "\"");
       return false;
     }
-    if (s->starts_with("ls_") || s->starts_with("gl_")) {
-      error("S0009", name_span, "`name` must not start with `" + s->substr(0, 3) + "` (reserved for generated code)");
+    // Shaders use the name as a variable: the compiler's rule for user names decides.
+    if (std::string problem = compiler::user_name_problem(*s); !problem.empty()) {
+      error("S0009", name_span, "`name` cannot be used: " + problem);
       return false;
     }
     name = *s;

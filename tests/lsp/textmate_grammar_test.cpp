@@ -46,7 +46,10 @@ ordered_json grammar() {
                                                  "case", "default"};
   static const std::set<std::string> kBoolean = {"true", "false"};
   std::vector<std::string> control, modifiers, booleans;
-  for (const std::string& k : c::keywords()) {
+  // Every word the lexer reads as a keyword: LightShop's and the GLSL ones it reserves.
+  std::vector<std::string> all_keywords = c::keywords();
+  for (const std::string& k : c::reserved_keywords()) all_keywords.push_back(k);
+  for (const std::string& k : all_keywords) {
     if (kControl.count(k)) control.push_back(k);
     else if (kBoolean.count(k)) booleans.push_back(k);
     else modifiers.push_back(k);

@@ -147,7 +147,6 @@ class Checker {
   void report_no_matching_overload(Expr* call, const std::vector<Overload>& overloads);
   void report_ambiguous_call(Expr* call, const std::vector<Overload>& overloads);
   const Type* check_call(Expr* e);
-  std::string user_signature(int f);
 
   // constants.cpp
   static double convert_value(double v, const Type* t);

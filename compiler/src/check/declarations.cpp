@@ -7,17 +7,6 @@
 
 namespace lightshop::compiler {
 
-namespace {
-
-bool is_reserved_library_name(std::string_view n) {
-  auto prefixed = [&](std::string_view p) {
-    return n.size() > p.size() && n.rfind(p, 0) == 0 && n[p.size()] >= 'A' && n[p.size()] <= 'Z';
-  };
-  return prefixed("Li") || prefixed("Lt") || n.rfind("LI_", 0) == 0 || n.rfind("gl_", 0) == 0;
-}
-
-}  // namespace
-
 int Checker::lookup(std::string_view name) const {
   for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
     auto found = it->find(name);
@@ -71,8 +60,7 @@ std::string Checker::spelling(const Type* t, std::string_view written) {
 }
 
 const Type* Checker::unsupported_type(std::string_view n) const {
-  static const char* names[] = {"uint", "double", "mat2", "sampler2D", "uvec2", "dvec2"};
-  for (const char* u : names)
+  for (const std::string& u : unsupported_type_names())
     if (n == u) return program_->types.error();
   return nullptr;
 }
@@ -92,12 +80,9 @@ const Type* Checker::resolve_type(const TypeSyntax& syntax, bool declarator_arra
            "and LtRay");
       return T.error();
     }
-    std::vector<std::string> candidates = {"LtBool",  "LtInt",   "LtFloat", "LtVec2",  "LtVec3",  "LtVec4",
-                                           "LtIVec2", "LtIVec3", "LtIVec4", "LtBVec2", "LtBVec3", "LtBVec4",
-                                           "LtMat3",  "LtMat4",  "LtColor", "LtRay",   "LtVoid"};
     Span s{id_, syntax.span.begin, syntax.span.begin + uint32_t(syntax.name.size())};
     Diagnostic* d = error(codes::kUnknownType, s, "unknown type " + q(syntax.name));
-    std::string m = closest_match(syntax.name, candidates);
+    std::string m = closest_match(syntax.name, type_names());
     if (!m.empty()) help(d, "did you mean " + q(m) + "?");
     return T.error();
   }
@@ -155,10 +140,8 @@ void Checker::collect_function(FunctionDecl& f) {
       s.param_names.push_back(std::string(p.name));
       s.param_spellings.push_back(spelling(pt, p.type.name));
     }
-    if (is_reserved_library_name(f.name)) {
-      error(codes::kReservedName, f.name_span,
-            "names beginning with `Li`, `Lt`, `LI_` or `gl_` are reserved for the library; rename " +
-                q(f.name));
+    if (std::string problem = user_name_problem(f.name); !problem.empty()) {
+      error(codes::kReservedName, f.name_span, problem + "; rename " + q(f.name));
     } else if (program_->library.has_function(f.name)) {
       Diagnostic* d = error(codes::kReservedName, f.name_span,
                             q(f.name) + " is a library function and cannot be redefined");
@@ -261,9 +244,8 @@ void Checker::warn_unused_locals(int function) {
 
 // ---------------------------------------------------------------- globals
 void Checker::check_name_allowed(std::string_view name, Span at) {
-  if (is_reserved_library_name(name))
-    error(codes::kReservedName, at,
-          "names beginning with `Li`, `Lt`, `LI_` or `gl_` are reserved for the library; rename " + q(name));
+  if (std::string problem = user_name_problem(name); !problem.empty())
+    error(codes::kReservedName, at, problem + "; rename " + q(name));
 }
 
 void Checker::check_global(GlobalDecl& g) {

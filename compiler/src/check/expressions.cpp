@@ -1,5 +1,6 @@
 // Expressions: literals, names, operators, assignment, constructors, members, swizzles,
 // indexing. Every expression gets a type; the error type is accepted silently everywhere.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -237,7 +238,8 @@ const Type* Checker::binary_result(std::string_view op, Expr* a, Expr* b, bool f
   if (op == "==" || op == "!=") {
     if (ta == tb) return ta->kind == TypeKind::Void ? nullptr : T.boolean();
     if (numeric(ta) && numeric(tb) && !ta->is_matrix() && !tb->is_matrix()) {
-      // Promote the base, then broadcast a scalar against a vector (docs/language.md; the paper writes `dir != 0`).
+      // Promote the base, then broadcast a scalar against a vector (docs/language.md; the paper writes `dir
+      // != 0`).
       TypeKind base =
           (ta->base() == TypeKind::Float || tb->base() == TypeKind::Float) ? TypeKind::Float : TypeKind::Int;
       const Type* pa = T.with_base(ta, base);
@@ -479,18 +481,18 @@ const Type* Checker::check_member(Expr* e) {
   if (t->is_error()) return set(e, t);
   std::string_view field = e->text;
   if (t->kind == TypeKind::Ray) {
-    if (field == "pos" || field == "dir") {
+    if (std::find(ray_members().begin(), ray_members().end(), field) != ray_members().end()) {
       e->checked.is_lvalue = base->checked.is_lvalue;
       mark_constant(e, false);
       return set(e, T.vector(TypeKind::Float, 3));
     }
     Diagnostic* d = error(codes::kUnknownField, e->name_span, "`LtRay` has no field " + q(field));
-    std::string m = closest_match(field, {"pos", "dir"});
+    std::string m = closest_match(field, ray_members());
     help(d, m.empty() ? "its fields are `pos` and `dir` (both `LtVec3`)" : "did you mean " + q(m) + "?");
     return set(e, T.error());
   }
   if (t->is_vector() || t->is_scalar()) {
-    static const std::string_view sets[3] = {"xyzw", "rgba", "stpq"};
+    const std::vector<std::string>& sets = swizzle_sets();
     int size = t->is_scalar() ? 1 : t->size;
     int which = -1;
     bool repeats = false;
@@ -498,9 +500,9 @@ const Type* Checker::check_member(Expr* e) {
     unsigned seen = 0;
     for (size_t i = 0; ok && i < field.size(); ++i) {
       int found = -1, in_set = -1;
-      for (int s = 0; s < 3 && found < 0; ++s) {
-        size_t p = sets[s].find(field[i]);
-        if (p != std::string_view::npos) {
+      for (int s = 0; s < int(sets.size()) && found < 0; ++s) {
+        size_t p = sets[size_t(s)].find(field[i]);
+        if (p != std::string::npos) {
           found = int(p);
           in_set = s;
         }
@@ -519,7 +521,7 @@ const Type* Checker::check_member(Expr* e) {
       Diagnostic* d =
           error(codes::kUnknownField, e->name_span, q(t->name) + " has no field or swizzle " + q(field));
       help(d, size == 1 ? "a scalar has only `.x`"
-                        : "swizzles use up to four of `" + std::string(sets[0].substr(0, size_t(size))) +
+                        : "swizzles use up to four of `" + sets[0].substr(0, size_t(size)) +
                               "` (or `rgba`, `stpq`), not mixed");
       return set(e, T.error());
     }

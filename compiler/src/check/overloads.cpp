@@ -100,8 +100,8 @@ const Type* Checker::check_call(Expr* e) {
   if (lo != hi) {
     std::vector<Overload> overloads;
     for (auto it = lo; it != hi; ++it)
-      overloads.push_back(Overload{it->second, sym(it->second).param_types, user_signature(it->second),
-                                   sym(it->second).declared_at});
+      overloads.push_back(Overload{it->second, sym(it->second).param_types,
+                                   function_signature(sym(it->second)), sym(it->second).declared_at});
     auto [best, best_cost, ties] = select_overload(overloads, e->operands);
     if (best < 0) {
       if (!any_error) report_no_matching_overload(e, overloads);
@@ -180,17 +180,21 @@ const Type* Checker::check_call(Expr* e) {
   return set(e, o.result);
 }
 
-std::string Checker::user_signature(int f) {
-  const SymbolInfo& s = sym(f);
-  std::string r = s.type->name + " " + s.name + "(";
+std::string function_signature(const SymbolInfo& s) {
+  std::vector<SignatureParam> params;
   for (size_t i = 0; i < s.param_types.size(); ++i) {
-    if (i) r += ", ";
-    if (s.param_qualifiers[i] == ParamQualifier::Out) r += "out ";
-    if (s.param_qualifiers[i] == ParamQualifier::InOut) r += "inout ";
-    r += s.param_types[i]->name;
-    if (!s.param_names[i].empty()) r += " " + s.param_names[i];
+    std::string qualifier = s.param_qualifiers[i] == ParamQualifier::Out     ? "out"
+                            : s.param_qualifiers[i] == ParamQualifier::InOut ? "inout"
+                                                                             : "";
+    const std::string& type = i < s.param_spellings.size() && !s.param_spellings[i].empty()
+                                  ? s.param_spellings[i]
+                                  : s.param_types[i]->name;
+    params.push_back(SignatureParam{qualifier, type, s.param_names[i]});
   }
-  return r + ")";
+  return format_signature(!s.type_spelling.empty() ? s.type_spelling
+                          : s.type                 ? s.type->name
+                                                   : "",
+                          s.name, params);
 }
 
 }  // namespace lightshop::compiler

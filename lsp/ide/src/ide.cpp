@@ -25,16 +25,6 @@ Span word_at(const SourceFile& file, compiler::FileId id, uint32_t offset) {
   return Span{id, begin, end};
 }
 
-bool is_identifier(const std::string& name) {
-  if (name.empty() || (name[0] >= '0' && name[0] <= '9')) return false;
-  for (char c : name)
-    if (!is_word_char(c)) return false;
-  const auto& kw = compiler::keywords();
-  const auto& types = compiler::type_names();
-  return std::find(kw.begin(), kw.end(), name) == kw.end() &&
-         std::find(types.begin(), types.end(), name) == types.end();
-}
-
 const compiler::BuiltinInfo* find_builtin(std::string_view name) {
   // The table is built once and never changes, so views of its names stay valid.
   static const std::unordered_map<std::string_view, const compiler::BuiltinInfo*> by_name = [] {

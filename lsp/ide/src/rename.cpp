@@ -42,19 +42,15 @@ RenameResult rename(const Analysis& analysis, uint32_t offset, const std::string
     result.error = why;
     return result;
   }
-  if (!is_identifier(new_name)) {
-    result.error = "`" + new_name + "` is not a valid name";
-    return result;
-  }
-  if (new_name.rfind("gl_", 0) == 0 || new_name.rfind("ls_", 0) == 0) {
-    result.error = "names starting with `gl_` or `ls_` are reserved";
-    return result;
-  }
   for (const compiler::BuiltinInfo& b : compiler::builtin_info()) {
     if (b.name == new_name) {
       result.error = "`" + new_name + "` is a standard library name";
       return result;
     }
+  }
+  if (std::string problem = compiler::user_name_problem(new_name); !problem.empty()) {
+    result.error = problem;
+    return result;
   }
   if (new_name == target->name) return result;
   int symbol = *symbol_at(analysis, offset);

@@ -8,6 +8,7 @@
 
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/compiler/tokens.h"
+#include "lightshop/compiler/vocabulary.h"
 
 namespace lightshop::compiler {
 
@@ -61,9 +62,5 @@ struct BuiltinInfo {
   bool is_constant = false;
 };
 const std::vector<BuiltinInfo>& builtin_info();
-
-// Language keywords and type names, for completion and syntax colouring.
-const std::vector<std::string>& keywords();
-const std::vector<std::string>& type_names();
 
 }  // namespace lightshop::compiler

@@ -15,11 +15,11 @@ enum class TokenKind {
   LineComment,   // `// ...`
   BlockComment,  // `/* ... */`
   Identifier,
-  Keyword,       // if else for while do break continue return const uniform true false struct void in out inout
-  TypeName,      // LtFloat LtVec3 ... and the GLSL spellings float vec3 ...
+  Keyword,   // keywords() and reserved_keywords() (vocabulary.h)
+  TypeName,  // lexer_type_names(): LtFloat LtVec3 ..., GLSL spellings float vec3 ..., uint ...
   IntLiteral,
   FloatLiteral,
-  Punct,         // operators and punctuation
+  Punct,  // operators and punctuation
 };
 
 struct Token {

@@ -160,7 +160,6 @@ std::string doc_comment(const Analysis& analysis, const Span& declaration_name);
 const compiler::BuiltinInfo* find_builtin(std::string_view name);
 // The identifier-like word around `offset` (may be empty, at `offset`).
 Span word_at(const SourceFile& file, compiler::FileId id, uint32_t offset);
-bool is_identifier(const std::string& name);
 // Index of the token containing `offset`, or the one just before it; -1 when none.
 int token_index_at(const Analysis& analysis, uint32_t offset);
 
