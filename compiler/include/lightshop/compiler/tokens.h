@@ -15,11 +15,12 @@ enum class TokenKind {
   LineComment,   // `// ...`
   BlockComment,  // `/* ... */`
   Identifier,
-  Keyword,   // keywords() and reserved_keywords() (vocabulary.h)
-  TypeName,  // lexer_type_names(): LtFloat LtVec3 ..., GLSL spellings float vec3 ..., uint ...
+  Keyword,        // keywords() and reserved_keywords() (vocabulary.h)
+  TypeName,       // lexer_type_names(): LtFloat LtVec3 ..., GLSL spellings float vec3 ..., uint ...
   IntLiteral,
   FloatLiteral,
-  Punct,  // operators and punctuation
+  StringLiteral,  // `"..."`, quotes included: only design metadata on uniforms uses strings
+  Punct,          // operators and punctuation
 };
 
 struct Token {
