@@ -7,6 +7,8 @@
 
 #include <toml++/toml.h>
 
+#include "lightshop/compiler/vocabulary.h"
+
 #include "lightshop/scene/camera_attributes.h"
 #include "vector_math.h"
 
@@ -25,32 +27,9 @@ constexpr size_t kMaxUniformElements = 16;  // an LtMat4
 
 constexpr double kPi = 3.14159265358979323846;
 
-size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 std::string suggestion(std::string_view word, const std::vector<std::string_view>& candidates) {
-  std::string_view best;
-  size_t best_distance = std::max<size_t>(2, word.size() / 3) + 1;
-  for (std::string_view c : candidates) {
-    size_t d = edit_distance(word, c);
-    if (d < best_distance) {
-      best_distance = d;
-      best = c;
-    }
-  }
-  return best.empty() ? std::string() : "; did you mean `" + std::string(best) + "`?";
+  std::string best = compiler::closest_match(word, std::vector<std::string>(candidates.begin(), candidates.end()));
+  return best.empty() ? std::string() : "; did you mean `" + best + "`?";
 }
 
 bool is_identifier(std::string_view s) {
@@ -178,8 +157,9 @@ class Parser {
             "`name` must be an identifier (letters, digits and `_`, not starting with a digit), found \"" + *s + "\"");
       return false;
     }
-    if (s->starts_with("ls_") || s->starts_with("gl_")) {
-      error("S0009", name_span, "`name` must not start with `" + s->substr(0, 3) + "` (reserved for generated code)");
+    // Shaders use the name as a variable: the compiler's rule for user names decides.
+    if (std::string problem = compiler::user_name_problem(*s); !problem.empty()) {
+      error("S0009", name_span, "`name` cannot be used: " + problem);
       return false;
     }
     name = *s;

@@ -8,6 +8,7 @@
 
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/compiler/tokens.h"
+#include "lightshop/compiler/vocabulary.h"
 
 namespace lightshop::compiler {
 
@@ -62,9 +63,5 @@ struct BuiltinInfo {
   double value = 0;  // a constant's value (`LI_KEY_A`: 65)
 };
 const std::vector<BuiltinInfo>& builtin_info();
-
-// Language keywords and type names, for completion and syntax colouring.
-const std::vector<std::string>& keywords();
-const std::vector<std::string>& type_names();
 
 }  // namespace lightshop::compiler
