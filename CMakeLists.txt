@@ -1,4 +1,18 @@
 cmake_minimum_required(VERSION 3.25)
+
+# `pip install .` over a tree CMake has already built (tests/python/install.sh): the wheel takes
+# that tree's extension module and the package's files; nothing is compiled again.
+if(LIGHTSHOP_PYTHON_PREBUILT)
+  project(LightShop VERSION 0.1.0 LANGUAGES NONE)
+  file(GLOB _ls_module "${LIGHTSHOP_PYTHON_PREBUILT}/python/lightshop/_lightshop*.so")
+  if(NOT _ls_module)
+    message(FATAL_ERROR "${LIGHTSHOP_PYTHON_PREBUILT} has no built Python module (build with pybind11-dev installed)")
+  endif()
+  install(FILES ${_ls_module} DESTINATION lightshop COMPONENT python)
+  install(DIRECTORY python/lightshop/ DESTINATION lightshop COMPONENT python)
+  return()
+endif()
+
 project(LightShop VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -12,6 +26,12 @@ option(LIGHTSHOP_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(LIGHTSHOP_BUILD_TESTS "Build the test suite" ON)
 # Compiler-only builds (no GL, no image libraries): the compiler, lsc and the language server.
 option(LIGHTSHOP_WITH_RUNTIME "Build the light-field library, the runtime, lsfield and lsrender" ON)
+# The libraries link into the Python extension module, a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(SKBUILD)
+  # `pip install .` from source: the libraries and the module only.
+  set(LIGHTSHOP_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -59,6 +79,10 @@ foreach(dir ${LIGHTSHOP_COMPONENTS})
     add_subdirectory(${dir})
   endif()
 endforeach()
+if(LIGHTSHOP_WITH_RUNTIME)
+  add_subdirectory(python)
+  add_subdirectory(examples/host)
+endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

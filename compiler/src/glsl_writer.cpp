@@ -376,8 +376,11 @@ class Writer {
   void footer() {
     map_to_generated();
     line("layout(location = 0) out vec4 ls_fragColor;");
+    // Window coordinates of the output's lower-left corner: a host engine's viewport need not
+    // start at the window's origin (docs/glsl-interface.md, "Host engines").
+    line("uniform vec2 ls_viewport_origin;");
     line("void main() {");
-    line("  ls_fragColor = ls_main(gl_FragCoord.xy);");
+    line("  ls_fragColor = ls_main(gl_FragCoord.xy - ls_viewport_origin);");
     line("}");
   }
 

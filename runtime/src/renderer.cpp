@@ -226,12 +226,9 @@ bool Renderer::map_driver_log(const std::string& log, DiagnosticList& diagnostic
   return mapped;
 }
 
-bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface interface, DiagnosticList& diagnostics) {
-  context_.make_current();
-  // Light fields first: their sampling, wrap and transform specialise the program.
-  if (!ensure_lightfields(interface.lightfields_used, diagnostics)) return false;
+std::string Renderer::specialisation_for(const std::vector<int>& used) const {
   std::string specialisation;
-  for (int id : interface.lightfields_used) {
+  for (int id : used) {
     const scene::LightFieldRef* ref =
         has_scene_ && id >= 0 && id < static_cast<int>(scene_.lightfields.size()) ? &scene_.lightfields[id] : nullptr;
     const std::string k = std::to_string(id);
@@ -245,6 +242,28 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
     specialisation += "#define LS_LF_" + k + "_IDENTITY " +
                       std::string(!ref || ref->transform == scene::identity() ? "true" : "false") + "\n";
   }
+  return specialisation;
+}
+
+bool Renderer::update_scene(scene::Scene s, DiagnosticList& diagnostics) {
+  const std::string before = specialisation_for(interface_.lightfields_used);
+  set_scene(std::move(s));
+  if (!program_) return true;
+  // set_scene dropped the textures whose sampling, wrap or data changed; those, and a changed
+  // specialisation (an identity transform that no longer is one), need the program linked again.
+  bool reload = specialisation_for(interface_.lightfields_used) != before;
+  for (int id : interface_.lightfields_used) reload = reload || !textures_.count(id);
+  if (!reload) return true;
+  std::string glsl = glsl_;
+  compiler::ProgramInterface interface = interface_;
+  return finish_program(std::move(glsl), std::move(interface), diagnostics);
+}
+
+bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface interface, DiagnosticList& diagnostics) {
+  context_.make_current();
+  // Light fields first: their sampling, wrap and transform specialise the program.
+  if (!ensure_lightfields(interface.lightfields_used, diagnostics)) return false;
+  const std::string specialisation = specialisation_for(interface.lightfields_used);
   // The vertex stage uses the fragment shader's own #version line, so one pair serves every target.
   std::string version = "#version 450\n";
   if (glsl.starts_with("#version")) version = glsl.substr(0, glsl.find('\n') + 1);
@@ -604,8 +623,13 @@ int Renderer::location(const std::string& name) {
   return loc;
 }
 
-void Renderer::bind_uniforms(int width, int height) {
-  // Frame state.
+void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) {
+  // Frame state. Pixels count from the output's lower-left corner: the host's viewport origin,
+  // or 0 in the renderer's own framebuffer.
+  if (int loc = location("ls_viewport_origin"); loc >= 0) {
+    float v[2] = {static_cast<float>(origin_x), static_cast<float>(origin_y)};
+    gl_.Uniform2fv(loc, 1, v);
+  }
   if (int loc = location("ls_resolution"); loc >= 0) {
     float v[2] = {static_cast<float>(width), static_cast<float>(height)};
     gl_.Uniform2fv(loc, 1, v);
@@ -821,7 +845,7 @@ void Renderer::draw_into_current_framebuffer(int x, int y, int width, int height
   gl_.Enable(GL_SCISSOR_TEST);
   gl_.Scissor(viewport[0] + x, viewport[1] + y, width, height);
   gl_.UseProgram(program_);
-  bind_uniforms(viewport[2], viewport[3]);
+  bind_uniforms(viewport[2], viewport[3], viewport[0], viewport[1]);
   if (int loc = location("ls_depth"); loc >= 0) gl_.Uniform1fv(loc, 1, &depth);
   gl_.BindVertexArray(vao_);
   gl_.DrawArrays(GL_TRIANGLES, 0, 3);

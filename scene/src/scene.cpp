@@ -350,7 +350,7 @@ class Parser {
           error("S0008", span(rotate->source()), "`rotate` axis must not be zero");
           return std::nullopt;
         }
-        r = axis_angle(normalize(axis), (*v)[0] * kPi / 180.0);
+        r = *rotation(*v);
       } else {
         if (a && a->size() != 3) {
           error("S0003", span(rotate->source()),
@@ -360,9 +360,7 @@ class Parser {
         }
         auto v = vector<3>(*rotate, "rotate");
         if (!v) return std::nullopt;
-        // Euler angles about x, then y, then z (R = Rz·Ry·Rx).
-        r = multiply(axis_angle({0, 0, 1}, (*v)[2] * kPi / 180.0),
-                     multiply(axis_angle({0, 1, 0}, (*v)[1] * kPi / 180.0), axis_angle({1, 0, 0}, (*v)[0] * kPi / 180.0)));
+        r = *rotation(*v);
       }
     }
     if (translate) {
@@ -373,14 +371,6 @@ class Parser {
       t[11] = (*v)[2];
     }
     return multiply(t, multiply(r, s));
-  }
-
-  static Mat4 axis_angle(const Vec3& a, double angle) {
-    double c = std::cos(angle), s = std::sin(angle), k = 1.0 - c;
-    return {c + a[0] * a[0] * k,        a[0] * a[1] * k - a[2] * s, a[0] * a[2] * k + a[1] * s, 0,
-            a[1] * a[0] * k + a[2] * s, c + a[1] * a[1] * k,        a[1] * a[2] * k - a[0] * s, 0,
-            a[2] * a[0] * k - a[1] * s, a[2] * a[1] * k + a[0] * s, c + a[2] * a[2] * k,        0,
-            0,                          0,                          0,                          1};
   }
 
   template <typename E>

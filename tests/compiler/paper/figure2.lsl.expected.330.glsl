@@ -363,6 +363,7 @@ vec4 ls_main(vec2 currentPixel) {
 }
 #line 365 0
 layout(location = 0) out vec4 ls_fragColor;
+uniform vec2 ls_viewport_origin;
 void main() {
-  ls_fragColor = ls_main(gl_FragCoord.xy);
+  ls_fragColor = ls_main(gl_FragCoord.xy - ls_viewport_origin);
 }

@@ -19,7 +19,13 @@
  * to the host's eye as well). Light-field attributes: transform (16, row-major as in scene
  * files), translate (3), rotate (3 or 4), scale (1 or 3), sampling (0 nearest, 1 quadralinear),
  * wrap (0 border, 1 clamp, 2 repeat). Programs name cameras and light fields by their ids, in
- * creation order.
+ * creation order. Translate, rotate and scale apply on top of the current transform (T · current);
+ * transform replaces it.
+ *
+ * Every attribute takes effect at the next LiDraw, whenever it is set: before or after LiProgram,
+ * before or after the first LiDraw. Cameras and transforms cost nothing to change; a changed
+ * sampling or wrap (or a transform that becomes or stops being the identity) links the program
+ * again on the next draw.
  *
  * Every call returns 0 (or an id) on success and -1 on failure; LiGetError() says why. */
 #ifndef LIGHTSHOP_RUNTIME_LIGHTSHOP_H
@@ -47,7 +53,9 @@ int LiUniform(const char* name, const float* values, int count);
 int LiSetTime(float seconds);
 
 /* Draws the program into the framebuffer the host has bound, over the rectangle (x, y, width,
- * height) of its viewport, at normalised device depth `depth` (for the host's depth test). */
+ * height) of its viewport (counted from the viewport's lower-left corner, wherever the viewport
+ * starts), at normalised device depth `depth` (for the host's depth test). The program sees the
+ * whole viewport as its output. */
 int LiDraw(int x, int y, int width, int height, float depth);
 
 const char* LiGetError(void);

@@ -72,6 +72,12 @@ class Renderer {
   const scene::Scene& scene() const { return scene_; }
   // Replaces the cameras only (per frame, in a host engine): no recompilation, no reloading.
   void update_cameras(std::vector<scene::Camera> cameras) { scene_.cameras = std::move(cameras); }
+  // Replaces the whole scene between frames (a host engine's attributes, at any time): cameras,
+  // light-field transforms, sampling and wrap, uniform values. The program stays; it is linked
+  // again only when what specialises it changed (a light field's sampling or wrap, or a transform
+  // that becomes or stops being the identity), and light fields whose texture modes changed are
+  // uploaded again. False, with diagnostics, when one cannot be loaded.
+  bool update_scene(scene::Scene scene, compiler::DiagnosticList& diagnostics);
   // Supplies light field `id` directly (tests, embedding); it replaces what the scene's path
   // would load.
   void set_lightfield(int id, lightfield::LightField lightfield);
@@ -115,10 +121,11 @@ class Renderer {
   }
   // Embedding: draws the program straight into the framebuffer the host has bound, over the
   // rectangle (x, y, width, height) of its viewport (a "3D billboard": the object's screen
-  // bounds), at normalised device depth `depth` so the host's depth test applies. The program
-  // sees the whole viewport (LiResolution() is its size; pixels are gl_FragCoord, window
-  // coordinates, so keep the viewport at the window's origin), and cameras map to the host's view. Blending and depth state are the host's: for premultiplied
-  // output over the host's scene use glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA).
+  // bounds), at normalised device depth `depth` so the host's depth test applies. `x` and `y`
+  // count from the viewport's lower-left corner, wherever the host placed the viewport. The
+  // program sees the whole viewport (LiResolution() is its size, pixel (0, 0) its lower-left
+  // corner), and cameras map to the host's view. Blending and depth state are the host's: for
+  // premultiplied output over the host's scene use glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA).
   void draw_into_current_framebuffer(int x, int y, int width, int height, float depth = 0.0f);
 
   // Copies the last frame onto the current window's back buffer (sRGB-encoded, over black,
@@ -132,13 +139,14 @@ class Renderer {
 
  private:
   struct Texture;
+  std::string specialisation_for(const std::vector<int>& used) const;
   bool finish_program(std::string glsl, compiler::ProgramInterface interface, compiler::DiagnosticList& diagnostics);
   bool map_driver_log(const std::string& log, compiler::DiagnosticList& diagnostics);
   bool ensure_lightfields(const std::vector<int>& used, compiler::DiagnosticList& diagnostics);
   void upload(int id, const lightfield::LightField& lf);
   bool use_volume(const lightfield::LightField& lf) const;
   void upload_volume(const lightfield::LightField& lf, Texture& texture, scene::Wrap wrap);
-  void bind_uniforms(int width, int height);
+  void bind_uniforms(int width, int height, int origin_x = 0, int origin_y = 0);
   int location(const std::string& name);
   void check_gl(const char* what) const;
 

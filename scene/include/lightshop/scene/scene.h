@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -131,5 +132,27 @@ compiler::SceneSymbols symbols(const Scene& scene, const ContentProbe& content =
 
 // The probe used when none is given: reads only the manifest's top-level keys.
 compiler::LightFieldContent probe_content(const LightFieldRef& lightfield);
+
+// `rotate` in degrees: [x, y, z] Euler angles (R = Rz·Ry·Rx) or [angle, axis_x, axis_y, axis_z].
+// nullopt for another count or a zero axis.
+std::optional<Mat4> rotation(std::span<const double> degrees);
+
+// The modeling API (the paper's LiAttributeCam / LiAttributeLF; the C API and the Python package
+// use these): one attribute set from numbers. The names are the scene file's keys, plus
+// `inverse_view_projection` for cameras (16 numbers, column-major as GL keeps them: the image plane
+// becomes the host camera's near plane). Translate, rotate and scale apply on top of the current
+// transform; `transform` (16, row-major) replaces it; `sampling` is 0 (nearest) or 1
+// (quadralinear), `wrap` 0 (border), 1 (clamp) or 2 (repeat). Returns "" on success, else what is
+// wrong, and then changes nothing.
+std::string set_camera_attribute(Camera& camera, std::string_view attribute, std::span<const double> values);
+std::string set_lightfield_attribute(LightFieldRef& lightfield, std::string_view attribute,
+                                     std::span<const double> values);
+// The names set_camera_attribute and set_lightfield_attribute accept.
+const std::vector<std::string_view>& camera_attributes();
+const std::vector<std::string_view>& lightfield_attributes();
+
+// Scene TOML that parse_scene reads back as the same scene: cameras in their own form, transforms
+// as 16 numbers, light-field paths relative to `folder` (where the file will be) when they can be.
+std::string to_toml(const Scene& scene, const std::filesystem::path& folder);
 
 }  // namespace lightshop::scene

@@ -1,0 +1,26 @@
+# The Python package `lightshop`: the extension module lightshop._lightshop (pybind11) over the
+# libraries, and the pure-Python layer in lightshop/. Built when pybind11 and the Python headers are
+# found (Debian: pybind11-dev, python3-dev); `pip install .` builds it through scikit-build-core.
+find_package(Python COMPONENTS Interpreter Development.Module)
+if(Python_FOUND)
+  find_package(pybind11 CONFIG)
+endif()
+if(NOT Python_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "Python package: not built (needs pybind11 and the Python headers)")
+  return()
+endif()
+
+pybind11_add_module(_lightshop MODULE src/module.cpp)
+target_link_libraries(_lightshop PRIVATE lightshop_runtime lightshop_warnings)
+# The static libraries' symbols stay inside the module: only PyInit__lightshop is exported.
+target_link_options(_lightshop PRIVATE -Wl,--exclude-libs,ALL)
+# build/python is an importable tree: the module beside a copy of the package's files.
+set(LIGHTSHOP_PYTHON_TREE ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "")
+set_target_properties(_lightshop PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${LIGHTSHOP_PYTHON_TREE}/lightshop)
+file(GLOB python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lightshop/*)
+add_custom_command(TARGET _lightshop POST_BUILD
+                   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${python_sources} ${LIGHTSHOP_PYTHON_TREE}/lightshop/)
+set(LIGHTSHOP_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "")
+
+install(TARGETS _lightshop LIBRARY DESTINATION lightshop COMPONENT python)
+install(DIRECTORY lightshop/ DESTINATION lightshop COMPONENT python)

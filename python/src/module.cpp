@@ -1,0 +1,672 @@
+// lightshop._lightshop: the Python binding, a thin layer over the compiler, scene, light-field and
+// runtime libraries. Everything it does is a call into them; the Python package (python/lightshop)
+// adds the exceptions, the image type and the documentation.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "lightshop/compiler/compiler.h"
+#include "lightshop/lightfield/color.h"
+#include "lightshop/lightfield/error.h"
+#include "lightshop/lightfield/import.h"
+#include "lightshop/lightfield/io.h"
+#include "lightshop/lightfield/lightfield.h"
+#include "lightshop/lightfield/lsf.h"
+#include "lightshop/runtime/context.h"
+#include "lightshop/runtime/error.h"
+#include "lightshop/runtime/renderer.h"
+#include "lightshop/scene/scene.h"
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+namespace lfl = lightshop::lightfield;
+namespace rt = lightshop::runtime;
+namespace sc = lightshop::scene;
+namespace cc = lightshop::compiler;
+
+namespace {
+
+// ------------------------------------------------------------------ errors
+// Raised as the Python classes of lightshop.errors, which carry the structured fields.
+[[noreturn]] void raise_diagnostics(const char* kind, const std::vector<cc::Diagnostic>& diagnostics,
+                                    const cc::SourceManager& sources) {
+  py::object cls = py::module_::import("lightshop.errors").attr(kind);
+  py::object json = py::module_::import("json").attr("loads")(cc::render_json(diagnostics, sources));
+  PyErr_SetObject(cls.ptr(), cls(cc::render_human(diagnostics, sources), json["diagnostics"]).ptr());
+  throw py::error_already_set();
+}
+
+std::vector<double> numbers(py::handle values) {
+  if (py::isinstance<py::bool_>(values)) return {values.cast<bool>() ? 1.0 : 0.0};
+  if (py::isinstance<py::float_>(values) || py::isinstance<py::int_>(values)) return {values.cast<double>()};
+  py::array_t<double, py::array::c_style | py::array::forcecast> a(py::reinterpret_borrow<py::object>(values));
+  return std::vector<double>(a.data(), a.data() + a.size());
+}
+
+// ------------------------------------------------------------------ light fields
+lfl::Encoding encoding_from(const std::string& name) {
+  lfl::Encoding e;
+  if (!lfl::parse_encoding(name, e)) throw py::value_error("unknown encoding `" + name + "` (rgba8, bc1, bc3, rgba16f, rgba32f)");
+  return e;
+}
+
+// A numpy view of `bytes` that keeps `owner` alive; read-only.
+template <typename T>
+py::array view(std::shared_ptr<const void> owner, const void* data, std::vector<py::ssize_t> shape) {
+  auto* keep = new std::shared_ptr<const void>(std::move(owner));
+  py::capsule base(keep, [](void* p) { delete static_cast<std::shared_ptr<const void>*>(p); });
+  py::array a(py::dtype::of<T>(), shape, {}, data, base);
+  a.attr("setflags")(py::arg("write") = false);
+  return a;
+}
+
+std::vector<py::ssize_t> view_shape(const lfl::LightField& l) {
+  std::vector<py::ssize_t> shape = {l.rows(), l.cols()};
+  if (l.layers_per_view() > 1) shape.push_back(l.layers_per_view());
+  shape.insert(shape.end(), {l.height(), l.width(), 4});
+  return shape;
+}
+
+py::array lightfield_views(const lfl::LightField& l) {
+  auto owner = std::make_shared<lfl::LightField>(l);  // shares the payload, no copy
+  const void* data = owner->payload().data();
+  switch (l.encoding()) {
+    case lfl::Encoding::rgba8: return view<uint8_t>(owner, data, view_shape(l));
+    case lfl::Encoding::rgba16f: {
+      auto shape = view_shape(l);
+      auto* keep = new std::shared_ptr<const void>(owner);
+      py::capsule base(keep, [](void* p) { delete static_cast<std::shared_ptr<const void>*>(p); });
+      py::array a(py::dtype("float16"), shape, {}, data, base);
+      a.attr("setflags")(py::arg("write") = false);
+      return a;
+    }
+    case lfl::Encoding::rgba32f: return view<float>(owner, data, view_shape(l));
+    default: throw py::value_error(std::string("a ") + lfl::to_string(l.encoding()) +
+                                   " light field has no per-texel views; use linear() for decoded colour");
+  }
+}
+
+py::array lightfield_linear(const lfl::LightField& l) {
+  auto owner = std::make_shared<lfl::LightField>(l);
+  std::span<const float> f = owner->rgba32f();  // the payload itself for rgba32f, else decoded once
+  return view<float>(owner, f.data(), view_shape(l));
+}
+
+lfl::TwoPlane two_plane(py::tuple uv_min, py::tuple uv_max, double uv_z, py::tuple st_min, py::tuple st_max,
+                        double st_z) {
+  lfl::TwoPlane t;
+  t.uv_min = {uv_min[0].cast<double>(), uv_min[1].cast<double>()};
+  t.uv_max = {uv_max[0].cast<double>(), uv_max[1].cast<double>()};
+  t.st_min = {st_min[0].cast<double>(), st_min[1].cast<double>()};
+  t.st_max = {st_max[0].cast<double>(), st_max[1].cast<double>()};
+  t.uv_z = uv_z;
+  t.st_z = st_z;
+  return t;
+}
+
+// Bring-your-own views: [rows, cols, H, W, 4], uint8 (rgba8: sRGB-encoded premultiplied, as stored)
+// or float32 (linear premultiplied). Borrowed without a copy when C-contiguous, else copied once.
+lfl::LightField lightfield_from_numpy(py::array views, const lfl::TwoPlane& geometry, bool copy) {
+  if (views.ndim() != 5 || views.shape(4) != 4)
+    throw py::value_error("views must have the shape [rows, cols, height, width, 4]");
+  lfl::Encoding encoding;
+  if (views.dtype().is(py::dtype::of<uint8_t>())) encoding = lfl::Encoding::rgba8;
+  else if (views.dtype().is(py::dtype::of<float>())) encoding = lfl::Encoding::rgba32f;
+  else if (views.dtype().is(py::dtype("float16"))) encoding = lfl::Encoding::rgba16f;
+  else throw py::type_error("views must be uint8 (sRGB-encoded premultiplied), float16 or float32 (linear premultiplied)");
+  const int rows = static_cast<int>(views.shape(0)), cols = static_cast<int>(views.shape(1));
+  const int h = static_cast<int>(views.shape(2)), w = static_cast<int>(views.shape(3));
+  lfl::check_limits("<numpy>", cols, rows, w, h, 1);
+  lfl::Geometry g;
+  g.cols = cols;
+  g.rows = rows;
+  g.two_plane = geometry;
+  const bool contiguous = (views.flags() & py::array::c_style) != 0;
+  if (contiguous && !copy) {
+    // The array stays alive as long as the light field (and its textures' sources) do.
+    auto* ref = new py::object(views);
+    std::shared_ptr<const void> owner(ref, [](const void* p) {
+      py::gil_scoped_acquire gil;
+      delete static_cast<const py::object*>(p);
+    });
+    std::span<const std::byte> bytes(static_cast<const std::byte*>(views.data()), static_cast<size_t>(views.nbytes()));
+    return lfl::LightField(g, lfl::Content::color, encoding, w, h, owner, bytes);
+  }
+  lfl::LightField l(g, lfl::Content::color, encoding, w, h);
+  py::array c = py::array::ensure(views, py::array::c_style);
+  std::memcpy(l.mutable_payload().data(), c.data(), l.payload().size());
+  return l;
+}
+
+// ------------------------------------------------------------------ scenes
+// A scene and the text it came from: compile() and the renderer each parse that text into their
+// own SourceManager, so that every diagnostic's place is in the file that holds it.
+struct PyScene {
+  sc::Scene scene;
+  std::string source_name = "<scene>";
+  std::string source_text;  // the file as read; empty once the scene was edited
+  std::map<int, lfl::LightField> supplied;  // light fields given as data, by id
+
+  void edited() { source_text.clear(); }
+  std::pair<std::string, std::string> text() const {
+    if (!source_text.empty()) return {source_name, source_text};
+    return {source_name == "<scene>" ? source_name : source_name + " (edited)", sc::to_toml(scene, scene.folder)};
+  }
+  // The scene parsed into `sources` (spans point there); the data light fields keep their ids.
+  sc::Scene parsed(cc::SourceManager& sources) const {
+    auto [name, body] = text();
+    cc::DiagnosticList d;
+    cc::FileId file = sources.add(name, body);
+    std::optional<sc::Scene> s = sc::parse_scene(sources, file, scene.folder / "scene.toml", d);
+    if (!s) raise_diagnostics("SceneError", d.all(), sources);
+    // Names the TOML cannot hold (data light fields have no path) come from the original.
+    for (size_t i = 0; i < s->lightfields.size() && i < scene.lightfields.size(); ++i)
+      if (supplied.count(static_cast<int>(i))) s->lightfields[i].path = scene.lightfields[i].path;
+    return *s;
+  }
+
+  int find(py::handle key, bool camera) const {
+    if (py::isinstance<py::int_>(key)) {
+      int id = key.cast<int>();
+      int n = static_cast<int>(camera ? scene.cameras.size() : scene.lightfields.size());
+      if (id < 0 || id >= n) throw py::index_error(std::string(camera ? "no camera " : "no light field ") + std::to_string(id));
+      return id;
+    }
+    std::string name = key.cast<std::string>();
+    if (camera) {
+      if (const sc::Camera* c = scene.find_camera(name)) return c->id;
+      throw py::key_error("no camera `" + name + "`");
+    }
+    if (const sc::LightFieldRef* l = scene.find_lightfield(name)) return l->id;
+    throw py::key_error("no light field `" + name + "`");
+  }
+};
+
+void set_camera(sc::Camera& c, const std::string& attribute, py::handle values) {
+  std::string error = sc::set_camera_attribute(c, attribute, numbers(values));
+  if (!error.empty()) throw py::value_error(error);
+}
+
+void set_lightfield(sc::LightFieldRef& l, const std::string& attribute, py::handle values) {
+  if (attribute == "sampling" && py::isinstance<py::str>(values)) {
+    std::string v = values.cast<std::string>();
+    if (v != "nearest" && v != "quadralinear") throw py::value_error("sampling is \"nearest\" or \"quadralinear\"");
+    l.sampling = v == "nearest" ? sc::Sampling::Nearest : sc::Sampling::Quadralinear;
+    return;
+  }
+  if (attribute == "wrap" && py::isinstance<py::str>(values)) {
+    std::string v = values.cast<std::string>();
+    if (v == "border") l.wrap = sc::Wrap::Border;
+    else if (v == "clamp") l.wrap = sc::Wrap::Clamp;
+    else if (v == "repeat") l.wrap = sc::Wrap::Repeat;
+    else throw py::value_error("wrap is \"border\", \"clamp\" or \"repeat\"");
+    return;
+  }
+  std::string error = sc::set_lightfield_attribute(l, attribute, numbers(values));
+  if (!error.empty()) throw py::value_error(error);
+}
+
+py::tuple vec(const sc::Vec3& v) { return py::make_tuple(v[0], v[1], v[2]); }
+
+py::dict camera_dict(const sc::Camera& c) {
+  py::dict d;
+  d["id"] = c.id;
+  d["name"] = c.name.empty() ? py::object(py::none()) : py::object(py::str(c.name));
+  if (c.form == sc::Camera::Form::ImagePlane) {
+    d["form"] = "image_plane";
+    d["position"] = vec(c.position);
+    d["lower_left"] = vec(c.lower_left);
+    d["right"] = vec(c.right);
+    d["up"] = vec(c.up);
+    d["lens_width"] = c.lens_width;
+    d["lens_height"] = c.lens_height;
+    d["focal_distance"] = c.focal_distance ? py::object(py::float_(*c.focal_distance)) : py::object(py::none());
+  } else {
+    d["form"] = "look_at";
+    d["eye"] = vec(c.eye);
+    d["target"] = vec(c.target);
+    d["up"] = vec(c.up_direction);
+    d["fov"] = c.fov_degrees;
+    d["aperture"] = c.aperture;
+    d["focus_distance"] = c.focus_distance ? py::object(py::float_(*c.focus_distance)) : py::object(py::none());
+  }
+  return d;
+}
+
+py::dict lightfield_dict(const PyScene& s, const sc::LightFieldRef& l) {
+  py::dict d;
+  d["id"] = l.id;
+  d["name"] = l.name.empty() ? py::object(py::none()) : py::object(py::str(l.name));
+  d["path"] = s.supplied.count(l.id) ? py::object(py::none()) : py::object(py::str(l.path.string()));
+  d["format"] = l.format == sc::ImportFormat::None ? py::object(py::none()) : py::object(py::str(std::string(sc::to_string(l.format))));
+  d["sampling"] = std::string(sc::to_string(l.sampling));
+  d["wrap"] = std::string(sc::to_string(l.wrap));
+  py::list m;
+  for (double x : l.transform) m.append(x);
+  d["transform"] = m;
+  return d;
+}
+
+// ------------------------------------------------------------------ compiling
+py::dict interface_dict(const cc::ProgramInterface& i) {
+  return py::module_::import("json").attr("loads")(cc::interface_json(i));
+}
+
+py::dict compile(const std::string& source, const std::string& filename, const PyScene* scene, const std::string& target,
+                 bool validate) {
+  std::optional<cc::Target> t = cc::parse_target(target);
+  if (!t) throw py::value_error("unknown target `" + target + "` (glsl330, glsl450, glsles300, spirv)");
+  cc::SourceManager sources;
+  cc::CompileOptions options;
+  options.target = *t;
+  options.validate = validate;
+  cc::SceneSymbols symbols;
+  if (scene) {
+    sc::Scene parsed = scene->parsed(sources);
+    symbols = sc::symbols(parsed, [&](const sc::LightFieldRef& ref) {
+      auto found = scene->supplied.find(ref.id);
+      if (found != scene->supplied.end())
+        return found->second.content() == lfl::Content::ray_table ? cc::LightFieldContent::RayTable
+                                                                   : cc::LightFieldContent::Color;
+      return sc::probe_content(ref);
+    });
+    options.scene = &symbols;
+  }
+  cc::FileId file = sources.add(filename, source);
+  cc::CompileResult r = cc::compile(sources, file, options);
+  if (!r.ok) raise_diagnostics("CompileError", r.diagnostics.all(), sources);
+  py::dict out;
+  out["glsl"] = r.glsl;
+  out["spirv"] = py::bytes(reinterpret_cast<const char*>(r.spirv.data()), r.spirv.size() * sizeof(uint32_t));
+  out["interface"] = interface_dict(r.interface);
+  out["warnings"] = r.diagnostics.all().empty()
+                        ? py::list()
+                        : py::list(py::module_::import("json").attr("loads")(cc::render_json(r.diagnostics.all(), sources))["diagnostics"]);
+  out["warnings_text"] = r.diagnostics.all().empty() ? std::string() : cc::render_human(r.diagnostics.all(), sources);
+  return out;
+}
+
+// ------------------------------------------------------------------ rendering
+struct PyRenderer {
+  std::unique_ptr<rt::Context> context;
+  std::unique_ptr<rt::Renderer> renderer;
+  int width = 512, height = 512;
+  bool drawn = false;
+
+  PyRenderer(const std::string& backend, int w, int h) : width(w), height(h) {
+    std::optional<rt::Backend> b = rt::parse_backend(backend);
+    if (!b || *b == rt::Backend::Window) throw py::value_error("backend is \"egl\" or \"osmesa\"");
+    context = rt::create_context(*b);
+    renderer = std::make_unique<rt::Renderer>(*context);
+  }
+
+  void fail_on(const cc::DiagnosticList& d, const char* kind) {
+    if (d.has_errors()) raise_diagnostics(kind, d.all(), renderer->sources());
+  }
+
+  void set_scene(const PyScene& s) {
+    context->make_current();
+    sc::Scene parsed = s.parsed(renderer->sources());
+    for (const auto& [id, l] : s.supplied) renderer->set_lightfield(id, l);
+    if (renderer->has_program()) {
+      cc::DiagnosticList d;
+      bool ok = renderer->update_scene(std::move(parsed), d);
+      if (!ok) fail_on(d, "RenderError");
+    } else {
+      renderer->set_scene(std::move(parsed));
+    }
+  }
+
+  void set_program(const std::string& source, const std::string& filename) {
+    context->make_current();
+    cc::DiagnosticList d;
+    if (!renderer->set_program_source(filename, source, d)) {
+      fail_on(d, "CompileError");
+      throw std::runtime_error("the program did not load");
+    }
+  }
+
+  void set_uniform(const std::string& name, py::handle value) {
+    std::vector<double> v = numbers(value);
+    const auto& u = renderer->interface().uniforms;
+    auto it = std::find_if(u.begin(), u.end(), [&](const cc::UniformInfo& i) { return i.name == name; });
+    if (renderer->has_program() && it == u.end()) throw py::key_error("the program has no uniform `" + name + "`");
+    if (it != u.end() && static_cast<int>(v.size()) != it->components)
+      throw py::value_error("uniform `" + name + "` is " + it->type + " (" + std::to_string(it->components) +
+                            " values), but " + std::to_string(v.size()) + " were given");
+    renderer->set_uniform(name, std::move(v));
+  }
+
+  // Camera attributes for the next frames: {camera: {attribute: values}}, camera an id or a name.
+  void set_cameras(py::dict cameras) {
+    sc::Scene s = renderer->scene();
+    for (auto [key, attributes] : cameras) {
+      int id = -1;
+      if (py::isinstance<py::int_>(key)) id = key.cast<int>();
+      else if (const sc::Camera* c = s.find_camera(key.cast<std::string>())) id = c->id;
+      if (id < 0 || id >= static_cast<int>(s.cameras.size())) throw py::key_error("no camera " + py::str(key).cast<std::string>());
+      for (auto [attribute, values] : attributes.cast<py::dict>()) set_camera(s.cameras[id], attribute.cast<std::string>(), values);
+    }
+    cc::DiagnosticList d;
+    if (!renderer->update_scene(std::move(s), d)) fail_on(d, "RenderError");
+  }
+
+  void set_lightfields(py::dict lightfields) {
+    sc::Scene s = renderer->scene();
+    for (auto [key, attributes] : lightfields) {
+      int id = -1;
+      if (py::isinstance<py::int_>(key)) id = key.cast<int>();
+      else if (const sc::LightFieldRef* l = s.find_lightfield(key.cast<std::string>())) id = l->id;
+      if (id < 0 || id >= static_cast<int>(s.lightfields.size()))
+        throw py::key_error("no light field " + py::str(key).cast<std::string>());
+      for (auto [attribute, values] : attributes.cast<py::dict>())
+        set_lightfield(s.lightfields[id], attribute.cast<std::string>(), values);
+    }
+    cc::DiagnosticList d;
+    if (!renderer->update_scene(std::move(s), d)) fail_on(d, "RenderError");
+  }
+
+  // One frame: float32 [H, W, 4] linear premultiplied, rows top first (the vector moves into the array).
+  py::array render(int w, int h) {
+    rt::Image image;
+    {
+      py::gil_scoped_release release;
+      image = renderer->render(w, h);
+    }
+    drawn = true;
+    auto* data = new std::vector<float>(std::move(image.rgba));
+    py::capsule base(data, [](void* p) { delete static_cast<std::vector<float>*>(p); });
+    return py::array_t<float>({static_cast<py::ssize_t>(image.height), static_cast<py::ssize_t>(image.width), py::ssize_t{4}},
+                              data->data(), base);
+  }
+
+  // The frame as the per-frame draw only (no read-back): what the per-frame overhead benchmark times.
+  void draw(int w, int h) {
+    py::gil_scoped_release release;
+    renderer->draw(w, h);
+  }
+};
+
+// Linear premultiplied float → straight-alpha sRGB uint8 (what PNG files hold), by the library's rule.
+py::array to_srgb8(py::array_t<float, py::array::c_style | py::array::forcecast> image) {
+  if (image.ndim() < 1 || image.shape(image.ndim() - 1) != 4) throw py::value_error("the last axis must hold RGBA");
+  std::vector<py::ssize_t> shape(image.shape(), image.shape() + image.ndim());
+  py::array_t<uint8_t> out(shape);
+  const float* in = image.data();
+  uint8_t* o = out.mutable_data();
+  const size_t n = static_cast<size_t>(image.size()) / 4;
+  {
+    py::gil_scoped_release release;
+    for (size_t i = 0; i < n; ++i)
+      lfl::encode_straight_srgb8(lfl::Rgba{in[i * 4], in[i * 4 + 1], in[i * 4 + 2], in[i * 4 + 3]}, &o[i * 4]);
+  }
+  return out;
+}
+
+// PNG/JPEG/TIFF/EXR by extension, atomically (runtime::write_image).
+void write_image(py::array_t<float, py::array::c_style | py::array::forcecast> image, const fs::path& path) {
+  if (image.ndim() != 3 || image.shape(2) != 4) throw py::value_error("the image must have the shape [height, width, 4]");
+  rt::Image i;
+  i.height = static_cast<int>(image.shape(0));
+  i.width = static_cast<int>(image.shape(1));
+  i.rgba.assign(image.data(), image.data() + image.size());
+  rt::write_image(i, path);
+}
+
+py::bytes png_bytes(py::array_t<float, py::array::c_style | py::array::forcecast> image) {
+  fs::path dir = fs::temp_directory_path();
+  fs::path path = dir / ("lightshop-" + std::to_string(::getpid()) + "-" + std::to_string(reinterpret_cast<uintptr_t>(image.data())) + ".png");
+  write_image(image, path);
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  std::error_code ec;
+  fs::remove(path, ec);
+  return py::bytes(s.str());
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_lightshop, m) {
+  m.doc() = "LightShop's libraries (compiler, scenes, light fields, renderer); use the `lightshop` package.";
+
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const lfl::Error& e) {
+      py::object cls = py::module_::import("lightshop.errors").attr("LightFieldError");
+      PyErr_SetObject(cls.ptr(), cls(e.what(), e.code(), e.file(), e.line(), e.column(), e.message()).ptr());
+    } catch (const rt::Error& e) {
+      py::object cls = py::module_::import("lightshop.errors").attr("RenderError");
+      PyErr_SetObject(cls.ptr(), cls(std::string(e.what()), e.code()).ptr());
+    }
+  });
+
+  m.def("version", [] { return std::string(cc::version()); });
+  m.def("compile", &compile, py::arg("source"), py::arg("filename"), py::arg("scene"), py::arg("target"),
+        py::arg("validate"));
+  m.def("to_srgb8", &to_srgb8);
+  m.def("write_image", &write_image);
+  m.def("png_bytes", &png_bytes);
+
+  py::class_<lfl::TwoPlane>(m, "TwoPlane")
+      .def(py::init(&two_plane), py::arg("uv_min") = py::make_tuple(-1.0, -1.0), py::arg("uv_max") = py::make_tuple(1.0, 1.0),
+           py::arg("uv_z") = 0.0, py::arg("st_min") = py::make_tuple(-1.0, -1.0), py::arg("st_max") = py::make_tuple(1.0, 1.0),
+           py::arg("st_z") = -1.0)
+      .def_property("uv_min", [](const lfl::TwoPlane& t) { return py::make_tuple(t.uv_min.x, t.uv_min.y); },
+                    [](lfl::TwoPlane& t, std::pair<double, double> v) { t.uv_min = {v.first, v.second}; })
+      .def_property("uv_max", [](const lfl::TwoPlane& t) { return py::make_tuple(t.uv_max.x, t.uv_max.y); },
+                    [](lfl::TwoPlane& t, std::pair<double, double> v) { t.uv_max = {v.first, v.second}; })
+      .def_property("st_min", [](const lfl::TwoPlane& t) { return py::make_tuple(t.st_min.x, t.st_min.y); },
+                    [](lfl::TwoPlane& t, std::pair<double, double> v) { t.st_min = {v.first, v.second}; })
+      .def_property("st_max", [](const lfl::TwoPlane& t) { return py::make_tuple(t.st_max.x, t.st_max.y); },
+                    [](lfl::TwoPlane& t, std::pair<double, double> v) { t.st_max = {v.first, v.second}; })
+      .def_readwrite("uv_z", &lfl::TwoPlane::uv_z)
+      .def_readwrite("st_z", &lfl::TwoPlane::st_z)
+      .def("__repr__", [](const lfl::TwoPlane& t) {
+        std::ostringstream s;
+        s << "TwoPlane(uv_min=(" << t.uv_min.x << ", " << t.uv_min.y << "), uv_max=(" << t.uv_max.x << ", " << t.uv_max.y
+          << "), uv_z=" << t.uv_z << ", st_min=(" << t.st_min.x << ", " << t.st_min.y << "), st_max=(" << t.st_max.x << ", "
+          << t.st_max.y << "), st_z=" << t.st_z << ")";
+        return s.str();
+      });
+
+  py::class_<lfl::LightField>(m, "LightField")
+      .def_static("open", [](const fs::path& path, const std::string& format, int threads) {
+        lfl::LoadOptions o;
+        o.format = format;
+        o.threads = threads;
+        py::gil_scoped_release release;
+        return lfl::load(path, o);
+      }, py::arg("path"), py::arg("format") = "", py::arg("threads") = 0)
+      .def_static("import_source", [](const std::string& format, const fs::path& src, std::optional<std::pair<int, int>> grid,
+                                      const std::string& pattern, const fs::path& parameters, double viewcone) {
+        lfl::ImportOptions o;
+        if (grid) o.grid_cols = grid->first, o.grid_rows = grid->second;
+        o.pattern = pattern;
+        o.parameters = parameters;
+        o.viewcone_degrees = viewcone;
+        py::gil_scoped_release release;
+        return lfl::import_any(format, src, o).lightfield;
+      }, py::arg("format"), py::arg("source"), py::arg("grid") = std::nullopt, py::arg("pattern") = "",
+         py::arg("parameters") = fs::path(), py::arg("viewcone") = 40.0)
+      .def_static("from_numpy", &lightfield_from_numpy, py::arg("views"), py::arg("geometry"), py::arg("copy") = false)
+      .def_property_readonly("rows", &lfl::LightField::rows)
+      .def_property_readonly("cols", &lfl::LightField::cols)
+      .def_property_readonly("width", &lfl::LightField::width)
+      .def_property_readonly("height", &lfl::LightField::height)
+      .def_property_readonly("encoding", [](const lfl::LightField& l) { return std::string(lfl::to_string(l.encoding())); })
+      .def_property_readonly("content", [](const lfl::LightField& l) { return std::string(lfl::to_string(l.content())); })
+      .def_property_readonly("parameterization", [](const lfl::LightField& l) {
+        return std::string(lfl::to_string(l.geometry().parameterization));
+      })
+      .def_property("geometry", [](const lfl::LightField& l) { return l.geometry().two_plane; },
+                    [](lfl::LightField& l, const lfl::TwoPlane& t) { l.geometry().two_plane = t; })
+      .def("views", &lightfield_views)
+      .def("linear", &lightfield_linear)
+      .def("converted", [](const lfl::LightField& l, const std::string& encoding, bool fast) {
+        py::gil_scoped_release release;
+        return l.converted(encoding_from(encoding), {}, fast);
+      }, py::arg("encoding"), py::arg("fast") = false)
+      .def("pack", [](const lfl::LightField& l, const fs::path& path, const std::string& encoding, bool fast) {
+        lfl::Encoding e = encoding.empty() ? l.encoding() : encoding_from(encoding);
+        py::gil_scoped_release release;
+        lfl::save_lsf(l, path, e, {}, {}, fast);
+      }, py::arg("path"), py::arg("encoding") = "", py::arg("fast") = false)
+      .def("save", [](const lfl::LightField& l, const fs::path& path) {
+        py::gil_scoped_release release;
+        lfl::save(l, path);
+      }, py::arg("path"));
+
+  py::class_<PyScene>(m, "Scene")
+      .def(py::init([](const fs::path& folder) {
+        PyScene s;
+        s.scene.folder = fs::absolute(folder);
+        return s;
+      }), py::arg("folder") = fs::path("."))
+      .def_static("load", [](const fs::path& path) {
+        PyScene s;
+        std::ifstream in(path, std::ios::binary);
+        cc::SourceManager sources;
+        cc::DiagnosticList d;
+        std::optional<sc::Scene> parsed = sc::load_scene(path, sources, d);
+        if (!parsed) raise_diagnostics("SceneError", d.all(), sources);
+        s.scene = *parsed;
+        s.source_name = path.string();
+        s.source_text = sources.file(parsed->file).text();
+        return s;
+      }, py::arg("path"))
+      .def_static("from_toml", [](const std::string& text, const fs::path& folder) {
+        PyScene s;
+        cc::SourceManager sources;
+        cc::DiagnosticList d;
+        cc::FileId file = sources.add("<scene>", text);
+        std::optional<sc::Scene> parsed = sc::parse_scene(sources, file, fs::absolute(folder) / "scene.toml", d);
+        if (!parsed) raise_diagnostics("SceneError", d.all(), sources);
+        s.scene = *parsed;
+        s.source_text = text;
+        return s;
+      }, py::arg("text"), py::arg("folder") = fs::path("."))
+      .def("to_toml", [](const PyScene& s, std::optional<fs::path> folder) {
+        for (const auto& [id, l] : s.supplied)
+          throw py::value_error("light field " + std::to_string(id) + " is data in memory; save it (LightField.save) and add it by path to write the scene");
+        return sc::to_toml(s.scene, folder ? fs::absolute(*folder) : s.scene.folder);
+      }, py::arg("folder") = std::nullopt)
+      .def_property_readonly("folder", [](const PyScene& s) { return s.scene.folder; })
+      .def("add_camera", [](PyScene& s, std::optional<std::string> name) {
+        sc::Camera c;
+        c.id = static_cast<int>(s.scene.cameras.size());
+        if (name) c.name = *name;
+        s.scene.cameras.push_back(c);
+        s.edited();
+        return c.id;
+      }, py::arg("name") = std::nullopt)
+      .def("set_camera", [](PyScene& s, py::handle camera, const std::string& attribute, py::handle values) {
+        set_camera(s.scene.cameras[s.find(camera, true)], attribute, values);
+        s.edited();
+      })
+      .def("add_lightfield", [](PyScene& s, py::handle source, std::optional<std::string> name, std::optional<std::string> format) {
+        sc::LightFieldRef l;
+        l.id = static_cast<int>(s.scene.lightfields.size());
+        if (name) l.name = *name;
+        if (py::isinstance<lfl::LightField>(source)) {
+          s.supplied[l.id] = source.cast<lfl::LightField>();
+          l.path_text = "<data " + std::to_string(l.id) + ">";
+          l.path = s.scene.folder / l.path_text;
+        } else {
+          l.path_text = py::str(source).cast<std::string>();
+          l.path = fs::absolute(s.scene.folder / l.path_text);
+        }
+        if (format) {
+          static const std::map<std::string, sc::ImportFormat> formats = {
+              {"stanford", sc::ImportFormat::Stanford}, {"hci", sc::ImportFormat::Hci},
+              {"quilt", sc::ImportFormat::Quilt}, {"grid", sc::ImportFormat::Grid}};
+          auto f = formats.find(*format);
+          if (f == formats.end()) throw py::value_error("format is stanford, hci, quilt or grid");
+          l.format = f->second;
+        }
+        s.scene.lightfields.push_back(l);
+        s.edited();
+        return l.id;
+      }, py::arg("source"), py::arg("name") = std::nullopt, py::arg("format") = std::nullopt)
+      .def("set_lightfield", [](PyScene& s, py::handle lightfield, const std::string& attribute, py::handle values) {
+        set_lightfield(s.scene.lightfields[s.find(lightfield, false)], attribute, values);
+        s.edited();
+      })
+      .def("set_uniform", [](PyScene& s, const std::string& name, py::handle value) {
+        sc::UniformValue u;
+        u.name = name;
+        u.is_bool = py::isinstance<py::bool_>(value);
+        u.values = numbers(value);
+        u.all_integers = !u.is_bool && py::isinstance<py::int_>(value);
+        if (u.values.empty() || u.values.size() > 16) throw py::value_error("a uniform has 1 to 16 values");
+        auto it = std::find_if(s.scene.uniforms.begin(), s.scene.uniforms.end(), [&](const sc::UniformValue& v) { return v.name == name; });
+        if (it != s.scene.uniforms.end()) *it = u;
+        else s.scene.uniforms.push_back(u);
+        s.edited();
+      })
+      .def_property_readonly("cameras", [](const PyScene& s) {
+        py::list l;
+        for (const sc::Camera& c : s.scene.cameras) l.append(camera_dict(c));
+        return l;
+      })
+      .def_property_readonly("lightfields", [](const PyScene& s) {
+        py::list l;
+        for (const sc::LightFieldRef& r : s.scene.lightfields) l.append(lightfield_dict(s, r));
+        return l;
+      })
+      .def_property_readonly("uniforms", [](const PyScene& s) {
+        py::dict d;
+        for (const sc::UniformValue& u : s.scene.uniforms) {
+          if (u.is_bool) d[py::str(u.name)] = u.values[0] != 0.0;
+          else if (u.values.size() == 1) d[py::str(u.name)] = u.values[0];
+          else d[py::str(u.name)] = py::cast(u.values);
+        }
+        return d;
+      })
+      .def_static("camera_attributes", [] {
+        std::vector<std::string> v(sc::camera_attributes().begin(), sc::camera_attributes().end());
+        return v;
+      })
+      .def_static("lightfield_attributes", [] {
+        std::vector<std::string> v(sc::lightfield_attributes().begin(), sc::lightfield_attributes().end());
+        return v;
+      });
+
+  py::class_<PyRenderer>(m, "Renderer")
+      .def(py::init<const std::string&, int, int>(), py::arg("backend"), py::arg("width"), py::arg("height"))
+      .def_readwrite("width", &PyRenderer::width)
+      .def_readwrite("height", &PyRenderer::height)
+      .def_property_readonly("backend", [](const PyRenderer& r) { return std::string(rt::backend_name(r.context->backend())); })
+      .def_property_readonly("device", [](const PyRenderer& r) { return r.context->description(); })
+      .def("set_scene", &PyRenderer::set_scene)
+      .def("set_program", &PyRenderer::set_program, py::arg("source"), py::arg("filename"))
+      .def_property_readonly("has_program", [](const PyRenderer& r) { return r.renderer->has_program(); })
+      .def_property_readonly("glsl", [](const PyRenderer& r) { return r.renderer->glsl(); })
+      .def_property_readonly("interface", [](const PyRenderer& r) { return interface_dict(r.renderer->interface()); })
+      .def("set_uniform", &PyRenderer::set_uniform)
+      .def("clear_uniforms", [](PyRenderer& r) { r.renderer->clear_uniform_overrides(); })
+      .def("set_cameras", &PyRenderer::set_cameras)
+      .def("set_lightfields", &PyRenderer::set_lightfields)
+      .def("set_view_camera", [](PyRenderer& r, const std::string& camera) {
+        cc::DiagnosticList d;
+        if (!r.renderer->set_view_camera(camera, d)) throw py::key_error(d.all().empty() ? camera : d.all()[0].message);
+      })
+      .def_property("time", [](PyRenderer& r) { return r.renderer->frame().time; },
+                    [](PyRenderer& r, double t) { r.renderer->frame().time = t; })
+      .def("render", &PyRenderer::render)
+      .def("draw", &PyRenderer::draw);
+}

@@ -1,0 +1,232 @@
+// The modeling API's attributes and the scene writer (scene.h): what the C API, the Python
+// package and scene files share, so that an attribute means one thing everywhere.
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "lightshop/scene/scene.h"
+
+namespace lightshop::scene {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Mat4 axis_angle(const Vec3& a, double angle) {
+  double c = std::cos(angle), s = std::sin(angle), k = 1.0 - c;
+  return {c + a[0] * a[0] * k,        a[0] * a[1] * k - a[2] * s, a[0] * a[2] * k + a[1] * s, 0,
+          a[1] * a[0] * k + a[2] * s, c + a[1] * a[1] * k,        a[1] * a[2] * k - a[0] * s, 0,
+          a[2] * a[0] * k - a[1] * s, a[2] * a[1] * k + a[0] * s, c + a[2] * a[2] * k,        0,
+          0,                          0,                          0,                          1};
+}
+
+bool finite(std::span<const double> v) {
+  for (double x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+bool vec3(std::span<const double> v, Vec3& out) {
+  if (v.size() != 3) return false;
+  out = {v[0], v[1], v[2]};
+  return true;
+}
+
+bool scalar(std::span<const double> v, double& out) {
+  if (v.size() != 1) return false;
+  out = v[0];
+  return true;
+}
+
+}  // namespace
+
+std::optional<Mat4> rotation(std::span<const double> v) {
+  if (v.size() == 4) {
+    const double l = std::sqrt(v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
+    if (l == 0.0) return std::nullopt;
+    return axis_angle({v[1] / l, v[2] / l, v[3] / l}, v[0] * kPi / 180.0);
+  }
+  if (v.size() != 3) return std::nullopt;
+  // Euler angles about x, then y, then z (R = Rz·Ry·Rx).
+  return multiply(axis_angle({0, 0, 1}, v[2] * kPi / 180.0),
+                  multiply(axis_angle({0, 1, 0}, v[1] * kPi / 180.0), axis_angle({1, 0, 0}, v[0] * kPi / 180.0)));
+}
+
+const std::vector<std::string_view>& camera_attributes() {
+  static const std::vector<std::string_view> names = {
+      "position", "lower_left", "right", "up", "lens_width", "lens_height", "focal_distance", "eye",
+      "target", "fov", "aperture", "focus_distance", "inverse_view_projection"};
+  return names;
+}
+
+const std::vector<std::string_view>& lightfield_attributes() {
+  static const std::vector<std::string_view> names = {"transform", "translate", "rotate", "scale", "sampling", "wrap"};
+  return names;
+}
+
+std::string set_camera_attribute(Camera& camera, std::string_view a, std::span<const double> v) {
+  if (!finite(v)) return "values of camera attribute `" + std::string(a) + "` must be finite";
+  Camera c = camera;
+  bool ok = false;
+  using Form = Camera::Form;
+  if (a == "position") ok = vec3(v, c.position), c.form = Form::ImagePlane;
+  else if (a == "lower_left") ok = vec3(v, c.lower_left), c.form = Form::ImagePlane;
+  else if (a == "right") ok = vec3(v, c.right), c.form = Form::ImagePlane;
+  // Both forms have `up` (an extent on the image plane, a direction for look-at): it is kept for
+  // both, so that it means the same whether it is set before or after the form's other keys.
+  else if (a == "up") ok = vec3(v, c.up) && vec3(v, c.up_direction);
+  else if (a == "lens_width") ok = scalar(v, c.lens_width) && c.lens_width >= 0;
+  else if (a == "lens_height") ok = scalar(v, c.lens_height) && c.lens_height >= 0;
+  else if (a == "focal_distance") {
+    double d = 0;
+    ok = scalar(v, d) && d > 0;
+    c.focal_distance = d;
+  } else if (a == "eye") ok = vec3(v, c.eye), c.form = Form::LookAt;
+  else if (a == "target") ok = vec3(v, c.target), c.form = Form::LookAt;
+  else if (a == "fov") ok = scalar(v, c.fov_degrees) && c.fov_degrees > 0 && c.fov_degrees < 180, c.form = Form::LookAt;
+  else if (a == "aperture") ok = scalar(v, c.aperture) && c.aperture >= 0, c.form = Form::LookAt;
+  else if (a == "focus_distance") {
+    double d = 0;
+    ok = scalar(v, d) && d > 0;
+    c.focus_distance = d;
+    c.form = Form::LookAt;
+  } else if (a == "inverse_view_projection") {
+    if (v.size() != 16) return "camera attribute `inverse_view_projection` needs 16 numbers";
+    // The near plane's corners in world space: NDC (x, y, -1) through the inverse matrix.
+    ok = true;
+    auto unproject = [&](double x, double y) {
+      double p[4];
+      for (int row = 0; row < 4; ++row)
+        p[row] = v[0 * 4 + row] * x + v[1 * 4 + row] * y + v[2 * 4 + row] * -1.0 + v[3 * 4 + row];
+      if (p[3] == 0 || !std::isfinite(p[3])) ok = false;
+      return Vec3{p[0] / p[3], p[1] / p[3], p[2] / p[3]};
+    };
+    Vec3 ll = unproject(-1, -1), lr = unproject(1, -1), ul = unproject(-1, 1);
+    c.form = Form::ImagePlane;
+    c.lower_left = ll;
+    c.right = {lr[0] - ll[0], lr[1] - ll[1], lr[2] - ll[2]};
+    c.up = {ul[0] - ll[0], ul[1] - ll[1], ul[2] - ll[2]};
+    if (!ok) return "camera attribute `inverse_view_projection` maps the near plane to infinity";
+  } else {
+    std::string known;
+    for (std::string_view n : camera_attributes()) known += (known.empty() ? "" : ", ") + std::string(n);
+    return "unknown camera attribute `" + std::string(a) + "` (known: " + known + ")";
+  }
+  if (!ok) return "bad value for camera attribute `" + std::string(a) + "` (" + std::to_string(v.size()) + " numbers given)";
+  camera = c;
+  return "";
+}
+
+std::string set_lightfield_attribute(LightFieldRef& lf, std::string_view a, std::span<const double> v) {
+  const std::string name(a);
+  if (!finite(v)) return "values of light-field attribute `" + name + "` must be finite";
+  const std::string count = " (" + std::to_string(v.size()) + " numbers given)";
+  Mat4 m = identity();
+  if (a == "transform") {
+    if (v.size() != 16) return "light-field attribute `transform` needs 16 numbers" + count;
+    for (int i = 0; i < 16; ++i) m[i] = v[i];
+    if (!inverse(m)) return "the transform is singular (it has no inverse)";
+    lf.transform = m;
+  } else if (a == "translate") {
+    if (v.size() != 3) return "light-field attribute `translate` needs 3 numbers" + count;
+    m[3] = v[0], m[7] = v[1], m[11] = v[2];
+    lf.transform = multiply(m, lf.transform);
+  } else if (a == "scale") {
+    if (v.size() != 1 && v.size() != 3) return "light-field attribute `scale` needs 1 or 3 numbers" + count;
+    double x = v[0], y = v.size() == 3 ? v[1] : v[0], z = v.size() == 3 ? v[2] : v[0];
+    if (x == 0 || y == 0 || z == 0) return "`scale` must not be zero (the transform would be singular)";
+    m[0] = x, m[5] = y, m[10] = z;
+    lf.transform = multiply(m, lf.transform);
+  } else if (a == "rotate") {
+    std::optional<Mat4> r = rotation(v);
+    if (!r)
+      return "`rotate` needs [x, y, z] Euler angles or [angle, axis_x, axis_y, axis_z] with a non-zero axis, in degrees" +
+             count;
+    lf.transform = multiply(*r, lf.transform);
+  } else if (a == "sampling") {
+    if (v.size() != 1 || (v[0] != 0 && v[0] != 1)) return "`sampling` is 0 (nearest) or 1 (quadralinear)";
+    lf.sampling = v[0] == 0 ? Sampling::Nearest : Sampling::Quadralinear;
+  } else if (a == "wrap") {
+    if (v.size() != 1 || (v[0] != 0 && v[0] != 1 && v[0] != 2)) return "`wrap` is 0 (border), 1 (clamp) or 2 (repeat)";
+    lf.wrap = static_cast<Wrap>(static_cast<int>(v[0]));
+  } else {
+    std::string known;
+    for (std::string_view n : lightfield_attributes()) known += (known.empty() ? "" : ", ") + std::string(n);
+    return "unknown light-field attribute `" + name + "` (known: " + known + ")";
+  }
+  return "";
+}
+
+std::string to_toml(const Scene& scene, const std::filesystem::path& folder) {
+  auto array = [](std::span<const double> v) {
+    toml::array a;
+    for (double x : v) a.push_back(x);
+    return a;
+  };
+  toml::array cameras;
+  for (const Camera& c : scene.cameras) {
+    toml::table t;
+    if (!c.name.empty()) t.insert("name", c.name);
+    if (c.form == Camera::Form::ImagePlane) {
+      t.insert("position", array(c.position));
+      t.insert("lower_left", array(c.lower_left));
+      t.insert("right", array(c.right));
+      t.insert("up", array(c.up));
+      t.insert("lens_width", c.lens_width);
+      t.insert("lens_height", c.lens_height);
+      if (c.focal_distance) t.insert("focal_distance", *c.focal_distance);
+    } else {
+      t.insert("eye", array(c.eye));
+      t.insert("target", array(c.target));
+      t.insert("up", array(c.up_direction));
+      t.insert("fov", c.fov_degrees);
+      t.insert("aperture", c.aperture);
+      if (c.focus_distance) t.insert("focus_distance", *c.focus_distance);
+    }
+    cameras.push_back(std::move(t));
+  }
+  toml::array lightfields;
+  for (const LightFieldRef& lf : scene.lightfields) {
+    toml::table t;
+    if (!lf.name.empty()) t.insert("name", lf.name);
+    std::filesystem::path path = lf.path.empty() ? std::filesystem::path(lf.path_text) : lf.path;
+    if (path.is_absolute() && !folder.empty()) {
+      std::error_code ec;
+      std::filesystem::path relative = std::filesystem::relative(path, std::filesystem::absolute(folder), ec);
+      if (!ec && !relative.empty()) path = relative;
+    }
+    t.insert("path", path.generic_string());
+    if (lf.format != ImportFormat::None) t.insert("format", std::string(to_string(lf.format)));
+    t.insert("sampling", std::string(to_string(lf.sampling)));
+    t.insert("wrap", std::string(to_string(lf.wrap)));
+    if (lf.transform != identity()) t.insert("transform", array(lf.transform));
+    lightfields.push_back(std::move(t));
+  }
+  toml::table uniforms;
+  for (const UniformValue& u : scene.uniforms) {
+    if (u.is_bool && u.values.size() == 1) {
+      uniforms.insert(u.name, u.values[0] != 0.0);
+    } else if (u.values.size() == 1) {
+      if (u.all_integers) uniforms.insert(u.name, static_cast<int64_t>(std::llround(u.values[0])));
+      else uniforms.insert(u.name, u.values[0]);
+    } else {
+      toml::array a;
+      for (double x : u.values) {
+        if (u.all_integers) a.push_back(static_cast<int64_t>(std::llround(x)));
+        else a.push_back(x);
+      }
+      uniforms.insert(u.name, std::move(a));
+    }
+  }
+  toml::table root;
+  if (!cameras.empty()) root.insert("camera", std::move(cameras));
+  if (!lightfields.empty()) root.insert("lightfield", std::move(lightfields));
+  if (!uniforms.empty()) root.insert("uniforms", std::move(uniforms));
+  std::ostringstream out;
+  out << root << "\n";
+  return out.str();
+}
+
+}  // namespace lightshop::scene

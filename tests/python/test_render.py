@@ -1,0 +1,138 @@
+"""Renderer: frames as numpy arrays, judged against analytic expectations (a pinhole at a view
+through the st rectangle sees exactly that view; uniforms and time appear as written)."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import lightshop as ls
+from conftest import pattern_views
+
+PINHOLE = "LtColor main(LtVec2 p) { return LiSampleLF(0, LiGetRay(0, p, LtVec2(0, 0))); }"
+
+
+def view_camera(scene: ls.Scene, g: ls.TwoPlane, rows: int, cols: int, row: int, col: int, camera: int = 0) -> None:
+    """Camera `camera` at view (row, col) on the uv plane, image plane = the st rectangle."""
+    for key, value in view_attributes(g, rows, cols, row, col).items():
+        scene.set_camera(camera, key, value)
+
+
+def view_attributes(g: ls.TwoPlane, rows: int, cols: int, row: int, col: int) -> dict:
+    u = g.uv_min[0] + col * (g.uv_max[0] - g.uv_min[0]) / (cols - 1)
+    v = g.uv_max[1] - row * (g.uv_max[1] - g.uv_min[1]) / (rows - 1)
+    return {"position": (u, v, g.uv_z), "lower_left": (g.st_min[0], g.st_min[1], g.st_z),
+            "right": (g.st_max[0] - g.st_min[0], 0, 0), "up": (0, g.st_max[1] - g.st_min[1], 0)}
+
+
+@pytest.fixture(scope="module")
+def field():
+    views = pattern_views(3, 4, 16, 24)
+    return views, ls.LightField.from_numpy(views)
+
+
+@pytest.fixture(scope="module")
+def renderer(field):
+    views, lf = field
+    s = ls.Scene()
+    s.add_camera()
+    s.add_lightfield(lf, name="pattern")
+    view_camera(s, lf.geometry, 3, 4, 0, 0)
+    return ls.Renderer(s, PINHOLE, width=24, height=16)
+
+
+def test_a_pinhole_at_a_view_sees_that_view(field, renderer):
+    views, lf = field
+    for row, col in [(0, 0), (2, 3), (1, 2)]:
+        image = renderer.render(cameras={0: view_attributes(lf.geometry, 3, 4, row, col)})
+        assert image.shape == (16, 24, 4) and image.dtype == np.float32
+        np.testing.assert_allclose(image, views[row, col], atol=1e-4, err_msg=f"view {row},{col}")
+
+
+def test_uint8_frames_are_srgb_with_straight_alpha(field, renderer):
+    views, lf = field
+    image = renderer.render(dtype="uint8", cameras={0: view_attributes(lf.geometry, 3, 4, 1, 1)})
+    assert image.dtype == np.uint8
+    v = views[1, 1].astype(np.float64)
+    straight = v[..., :3] / v[..., 3:]
+    encoded = np.where(straight <= 0.0031308, straight * 12.92, 1.055 * straight ** (1 / 2.4) - 0.055)
+    expected = np.concatenate([encoded, v[..., 3:]], axis=-1) * 255
+    assert np.abs(image.astype(np.float64) - expected).max() <= 1.0
+
+
+def test_sequences_with_per_frame_cameras(field, renderer):
+    views, lf = field
+    frames = [{"cameras": {0: view_attributes(lf.geometry, 3, 4, r, c)}} for r, c in [(0, 1), (1, 3), (2, 0)]]
+    seq = renderer.render_sequence(frames)
+    assert seq.shape == (3, 16, 24, 4)
+    for frame, (r, c) in zip(seq, [(0, 1), (1, 3), (2, 0)]):
+        np.testing.assert_allclose(frame, views[r, c], atol=1e-4)
+
+
+def test_per_frame_uniforms_and_time():
+    program = """uniform LtFloat level = 0.25;
+uniform LtVec2 pair = LtVec2(0, 0);
+LtColor main(LtVec2 p) { return LtVec4(level, pair.x, LiTime() / 10, 1); }
+"""
+    r = ls.Renderer(program=program, width=8, height=4)
+    first = r.render()
+    np.testing.assert_allclose(first[0, 0], [0.25, 0, 0, 1], atol=1e-6)
+    seq = r.render_sequence([{"uniforms": {"level": 0.5}, "time": 1.0},
+                             {"uniforms": {"pair": (0.75, 0.0)}, "time": 2.5}])
+    np.testing.assert_allclose(seq[0, 2, 3], [0.5, 0.0, 0.1, 1.0], atol=1e-6)
+    np.testing.assert_allclose(seq[1, 2, 3], [0.5, 0.75, 0.25, 1.0], atol=1e-6)
+    timed = r.render_sequence(3, fps=10)
+    np.testing.assert_allclose(timed[:, 0, 0, 2], [0.0, 0.01, 0.02], atol=1e-6)
+    with pytest.raises(KeyError):
+        r.set_uniform("nothing", 1.0)
+    with pytest.raises(ValueError):
+        r.set_uniform("pair", 1.0)
+
+
+def test_light_field_attributes_between_frames(field):
+    views, lf = field
+    s = ls.Scene()
+    s.add_camera()
+    s.add_lightfield(lf)
+    view_camera(s, lf.geometry, 3, 4, 1, 1)
+    r = ls.Renderer(s, PINHOLE, width=24, height=16)
+    np.testing.assert_allclose(r.render(), views[1, 1], atol=1e-4)
+    # Moving the light field by one view step to the right is the camera moving one step left.
+    step = (lf.geometry.uv_max[0] - lf.geometry.uv_min[0]) / 3
+    moved = r.render(lightfields={0: {"translate": (step, 0, 0)}})
+    np.testing.assert_allclose(moved, views[1, 0], atol=1e-4)
+
+
+def test_compile_errors_leave_the_previous_program(renderer, field):
+    views, lf = field
+    with pytest.raises(ls.CompileError) as caught:
+        renderer.set_program("LtColor main(LtVec2 p) { return nope; }")
+    assert caught.value.diagnostics[0].code == "E0200"
+    image = renderer.render(cameras={0: view_attributes(lf.geometry, 3, 4, 0, 0)})
+    np.testing.assert_allclose(image, views[0, 0], atol=1e-4)
+
+
+def test_osmesa_gives_the_egl_image(field):
+    views, lf = field
+    frames = []
+    for backend in ["egl", "osmesa"]:
+        s = ls.Scene()
+        s.add_camera(eye=(0.2, 0.1, 1.0), target=(0, 0, -1), fov=60, aperture=0.2)
+        s.add_lightfield(lf)
+        r = ls.Renderer(s, PINHOLE, backend=backend, width=20, height=20)
+        assert r.backend == backend
+        frames.append(r.render())
+    np.testing.assert_array_equal(frames[0], frames[1])
+
+
+def test_images_show_in_jupyter(renderer, tmp_path):
+    image = renderer.render()
+    png = image._repr_png_()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    assert renderer._repr_png_()[:8] == b"\x89PNG\r\n\x1a\n"
+    ls.write_image(image, tmp_path / "frame.png")
+    assert (tmp_path / "frame.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_bad_backend():
+    with pytest.raises(ValueError):
+        ls.Renderer(backend="vulkan")
