@@ -8,6 +8,7 @@ if(LIGHTSHOP_PYTHON_PREBUILT)
   if(NOT _ls_module)
     message(FATAL_ERROR "${LIGHTSHOP_PYTHON_PREBUILT} has no built Python module (build with pybind11-dev installed)")
   endif()
+  add_custom_target(_lightshop)  # the target pyproject.toml builds: already built
   install(FILES ${_ls_module} DESTINATION lightshop COMPONENT python)
   install(DIRECTORY python/lightshop/ DESTINATION lightshop COMPONENT python)
   return()

@@ -21,6 +21,8 @@
 //   4. Per object and frame: its screen rectangle (the projected corners of its st rectangle) and
 //      its depth (the projected centre), then LiDraw after the opaque polygons, with blending for
 //      premultiplied colour.
+#include <GL/glcorearb.h>
+#define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 """Refocuses the HCI benchmark's "antinous" capture at the depths its ground truth gives, through
 `lightshop`, and plots the focal sweep with matplotlib (docs/images/hci-focal-sweep.png).
 
-For each of four disparities (the 10th, 40th, 70th and 95th percentiles of gt_disp_lowres.pfm) a
+For four disparities evenly spaced between the 5th and 98th percentiles of gt_disp_lowres.pfm a
 thin lens as wide as the camera plane is focused at the depth of that disparity; the panels show
 each refocused image with the pixels whose true disparity is within 0.25 of it outlined, and the
 ground-truth disparity map. The sharp parts of each image are where the outline says.
@@ -69,7 +69,8 @@ def main() -> int:
     baseline = (g.uv_max[0] - g.uv_min[0]) / (field.cols - 1)
     F = g.uv_z - g.st_z
     # A point of disparity d (pixels per view step) is in focus at F / (1 + d · pixel / baseline).
-    disparities = [float(np.percentile(gt, q)) for q in (10, 40, 70, 95)]
+    # Four depths evenly spaced from the far background to the nearest curls.
+    disparities = [float(d) for d in np.linspace(np.percentile(gt, 5), np.percentile(gt, 98), 4)]
 
     scene = ls.Scene()
     scene.add_camera("lens", position=(0, 0, g.uv_z), lower_left=(g.st_min[0], g.st_min[1], g.st_z),
@@ -93,7 +94,7 @@ def main() -> int:
     fig.colorbar(im, ax=axes[-1], fraction=0.046, pad=0.04)
     fig.suptitle("HCI \"antinous\" refocused through lightshop: outlined, the pixels whose true disparity is the focus",
                  fontsize=12)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.9))
     out = pathlib.Path(a.output)
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out)

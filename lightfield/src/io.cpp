@@ -56,7 +56,11 @@ ImageProbe probe_image(const fs::path& path) {
 void decode_image(const fs::path& path, Encoding encoding, std::byte* dst, int expected_w,
                   int expected_h, std::optional<bool> premultiplied, bool color,
                   const std::string& what, const std::string& size_source) {
-  auto in = OIIO::ImageInput::open(path.string());
+  // The samples as the file holds them: OpenImageIO would otherwise premultiply straight-alpha
+  // files (in their encoded values) before the conversion below premultiplies them again.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path.string(), &config);
   if (!in) open_failed(path);
   const OIIO::ImageSpec& spec = in->spec();
   const int w = spec.width, h = spec.height, file_nch = spec.nchannels;
@@ -133,6 +137,8 @@ void write_rgba8_image(const fs::path& path, int w, int h, const std::uint8_t* r
                 "cannot write this image format: " + OIIO::geterror());
   OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:ColorSpace", "sRGB");
+  // The pixels are straight alpha already: OpenImageIO must not divide them by alpha again.
+  spec.attribute("oiio:UnassociatedAlpha", 1);
   if (!out->open(path.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba) ||
       !out->close())
     throw Error(ErrorKind::io, codes::image_write, path.string(), "cannot write: " + out->geterror());

@@ -323,6 +323,7 @@ class Renderer:
                  backend: str = "egl", width: int = 512, height: int = 512, program_name: str = "<program>"):
         self._native = _lightshop.Renderer(backend, width, height)
         self._last: Optional[np.ndarray] = None
+        self._scene: Optional[Scene] = None
         if scene is not None:
             self.scene = scene
         if program is not None:
@@ -354,15 +355,17 @@ class Renderer:
         self._native.height = value
 
     @property
-    def scene(self) -> None:
-        raise AttributeError("the renderer keeps its own copy of the scene; keep the Scene you gave it")
+    def scene(self) -> Optional[Scene]:
+        """The scene last assigned: a :class:`Scene` or a scene file's path (read into a Scene). The
+        renderer takes a copy: edits to the Scene afterwards need assigning it again, and attributes
+        given to :meth:`render` change the renderer's copy only. The program, if any, stays."""
+        return self._scene
 
     @scene.setter
     def scene(self, scene: Union[Scene, PathLike]) -> None:
-        """Sets (or replaces) the scene: a :class:`Scene` or a scene file's path. The program, if
-        one is loaded, stays; edits to a Scene after this need assigning it again."""
         s = scene if isinstance(scene, Scene) else Scene.load(scene)
         self._native.set_scene(s._native)
+        self._scene = s
 
     def set_program(self, source: str, filename: str = "<program>") -> None:
         """Compiles and loads a ray-shading program against the scene; raises :class:`CompileError`.

@@ -52,7 +52,11 @@ namespace {
 std::vector<double> numbers(py::handle values) {
   if (py::isinstance<py::bool_>(values)) return {values.cast<bool>() ? 1.0 : 0.0};
   if (py::isinstance<py::float_>(values) || py::isinstance<py::int_>(values)) return {values.cast<double>()};
-  py::array_t<double, py::array::c_style | py::array::forcecast> a(py::reinterpret_borrow<py::object>(values));
+  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values);
+  if (!a) {
+    PyErr_Clear();
+    throw py::type_error("values must be numbers: a number, a sequence of numbers or an array");
+  }
   return std::vector<double>(a.data(), a.data() + a.size());
 }
 
@@ -63,12 +67,22 @@ lfl::Encoding encoding_from(const std::string& name) {
   return e;
 }
 
-// A numpy view of `bytes` that keeps `owner` alive; read-only.
-template <typename T>
-py::array view(std::shared_ptr<const void> owner, const void* data, std::vector<py::ssize_t> shape) {
+// C-order strides of `shape` for elements of `size` bytes.
+std::vector<py::ssize_t> c_strides(const std::vector<py::ssize_t>& shape, py::ssize_t size) {
+  std::vector<py::ssize_t> strides(shape.size());
+  for (size_t i = shape.size(); i-- > 0;) {
+    strides[i] = size;
+    size *= shape[i];
+  }
+  return strides;
+}
+
+// A read-only numpy view of `data` (C order) that keeps `owner` alive.
+py::array view(py::dtype dtype, std::shared_ptr<const void> owner, const void* data, std::vector<py::ssize_t> shape) {
   auto* keep = new std::shared_ptr<const void>(std::move(owner));
   py::capsule base(keep, [](void* p) { delete static_cast<std::shared_ptr<const void>*>(p); });
-  py::array a(py::dtype::of<T>(), shape, {}, data, base);
+  std::vector<py::ssize_t> strides = c_strides(shape, dtype.itemsize());
+  py::array a(dtype, shape, strides, data, base);
   a.attr("setflags")(py::arg("write") = false);
   return a;
 }
@@ -84,16 +98,9 @@ py::array lightfield_views(const lfl::LightField& l) {
   auto owner = std::make_shared<lfl::LightField>(l);  // shares the payload, no copy
   const void* data = owner->payload().data();
   switch (l.encoding()) {
-    case lfl::Encoding::rgba8: return view<uint8_t>(owner, data, view_shape(l));
-    case lfl::Encoding::rgba16f: {
-      auto shape = view_shape(l);
-      auto* keep = new std::shared_ptr<const void>(owner);
-      py::capsule base(keep, [](void* p) { delete static_cast<std::shared_ptr<const void>*>(p); });
-      py::array a(py::dtype("float16"), shape, {}, data, base);
-      a.attr("setflags")(py::arg("write") = false);
-      return a;
-    }
-    case lfl::Encoding::rgba32f: return view<float>(owner, data, view_shape(l));
+    case lfl::Encoding::rgba8: return view(py::dtype::of<uint8_t>(), owner, data, view_shape(l));
+    case lfl::Encoding::rgba16f: return view(py::dtype("float16"), owner, data, view_shape(l));
+    case lfl::Encoding::rgba32f: return view(py::dtype::of<float>(), owner, data, view_shape(l));
     default: throw py::value_error(std::string("a ") + lfl::to_string(l.encoding()) +
                                    " light field has no per-texel views; use linear() for decoded colour");
   }
@@ -102,7 +109,7 @@ py::array lightfield_views(const lfl::LightField& l) {
 py::array lightfield_linear(const lfl::LightField& l) {
   auto owner = std::make_shared<lfl::LightField>(l);
   std::span<const float> f = owner->rgba32f();  // the payload itself for rgba32f, else decoded once
-  return view<float>(owner, f.data(), view_shape(l));
+  return view(py::dtype::of<float>(), owner, f.data(), view_shape(l));
 }
 
 lfl::TwoPlane two_plane(py::tuple uv_min, py::tuple uv_max, double uv_z, py::tuple st_min, py::tuple st_max,
@@ -389,8 +396,8 @@ struct PyRenderer {
     drawn = true;
     auto* data = new std::vector<float>(std::move(image.rgba));
     py::capsule base(data, [](void* p) { delete static_cast<std::vector<float>*>(p); });
-    return py::array_t<float>({static_cast<py::ssize_t>(image.height), static_cast<py::ssize_t>(image.width), py::ssize_t{4}},
-                              data->data(), base);
+    std::vector<py::ssize_t> shape = {image.height, image.width, 4};
+    return py::array(py::dtype::of<float>(), shape, c_strides(shape, sizeof(float)), data->data(), base);
   }
 
   // The frame as the per-frame draw only (no read-back): what the per-frame overhead benchmark times.

@@ -4,6 +4,11 @@
 
 namespace lightshop::runtime {
 
+const Context*& Context::last_current() {
+  static const Context* current = nullptr;
+  return current;
+}
+
 // Defined in context_egl.cpp, context_osmesa.cpp and context_glfw.cpp, which keep each platform's
 // headers (and osmesa.h's GL/gl.h) away from glcorearb.h.
 std::unique_ptr<Context> create_egl_context();

@@ -23,6 +23,7 @@ class EglContext final : public Context {
     EGLint major = 0, minor = 0;
     if (!eglInitialize(display_, &major, &minor)) fail("eglInitialize");
     initialized_ = true;
+    ++live_contexts();
     if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API)");
     const EGLint config_attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
                                         EGL_NONE};
@@ -41,14 +42,21 @@ class EglContext final : public Context {
   ~EglContext() override {
     if (context_ != EGL_NO_CONTEXT) {
       eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      if (last_current() == this) last_current() = nullptr;
       eglDestroyContext(display_, context_);
     }
-    if (initialized_) eglTerminate(display_);
+    // Every context of the process shares the one surfaceless display, and eglTerminate ends it
+    // for all of them: only the last one (several renderers in a Python session) terminates it.
+    if (initialized_ && --live_contexts() == 0) eglTerminate(display_);
   }
 
   void make_current() override {
+    // EGL skips a context it believes current, even when an OSMesa context has taken Mesa's
+    // dispatch since: releasing first makes it bind again.
+    if (last_current() != this) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
       throw Error(codes::context, "egl: eglMakeCurrent failed (EGL error 0x" + hex(eglGetError()) + ")");
+    last_current() = this;
   }
 
  private:
@@ -57,6 +65,11 @@ class EglContext final : public Context {
     std::string s;
     for (int shift = 12; shift >= 0; shift -= 4) s += digits[(v >> shift) & 0xF];
     return s;
+  }
+
+  static int& live_contexts() {
+    static int count = 0;
+    return count;
   }
 
   EGLDisplay display_ = EGL_NO_DISPLAY;

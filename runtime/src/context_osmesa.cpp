@@ -18,10 +18,15 @@ class OsMesaContext final : public Context {
     load([](const char* name) -> GlProc { return osmesa::get_proc_address(name); });
   }
   ~OsMesaContext() override {
+    if (last_current() == this) last_current() = nullptr;
     if (context_) osmesa::destroy_context(context_);
   }
   void make_current() override {
+    // OSMesa skips binding a context it believes current, even when an EGL context was made
+    // current (and released) since: unbinding first makes it bind its dispatch again.
+    if (last_current() != this) osmesa::make_current(nullptr, nullptr, 0, 0);
     if (!osmesa::make_current(context_, buffer_, 1, 1)) throw Error(codes::context, "osmesa: OSMesaMakeCurrent failed");
+    last_current() = this;
   }
 
  private:

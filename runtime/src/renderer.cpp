@@ -94,7 +94,12 @@ Renderer::Renderer(Context& context)
 }
 
 Renderer::~Renderer() {
-  context_.make_current();
+  // A context that can no longer be made current has taken its objects with it.
+  try {
+    context_.make_current();
+  } catch (const Error&) {
+    return;
+  }
   // Unbound first: a deleted program or VAO that is still current lives on, and a host that
   // restores its own bindings would otherwise meet names that are gone.
   GLint current = 0;

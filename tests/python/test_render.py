@@ -96,10 +96,14 @@ def test_light_field_attributes_between_frames(field):
     view_camera(s, lf.geometry, 3, 4, 1, 1)
     r = ls.Renderer(s, PINHOLE, width=24, height=16)
     np.testing.assert_allclose(r.render(), views[1, 1], atol=1e-4)
-    # Moving the light field by one view step to the right is the camera moving one step left.
+    # Moving the light field one view step (2/3) to the right puts the camera at view (1, 0) of
+    # its local frame, with the image plane 2/3 left of the st rectangle: 8 of the 24 pixels.
     step = (lf.geometry.uv_max[0] - lf.geometry.uv_min[0]) / 3
     moved = r.render(lightfields={0: {"translate": (step, 0, 0)}})
-    np.testing.assert_allclose(moved, views[1, 0], atol=1e-4)
+    np.testing.assert_allclose(moved[:, 8:], views[1, 0][:, :-8], atol=1e-4)
+    assert np.abs(moved[:, :7]).max() < 1e-6, "outside the st rectangle: transparent"
+    back = r.render(lightfields={0: {"transform": np.eye(4).ravel()}})
+    np.testing.assert_allclose(back, views[1, 1], atol=1e-4)
 
 
 def test_compile_errors_leave_the_previous_program(renderer, field):

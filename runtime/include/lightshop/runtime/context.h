@@ -43,6 +43,9 @@ class Context {
   explicit Context(Backend backend) : backend_(backend) {}
   // Loads the table through `get`; throws Error naming the missing entry point.
   void load(GetProcAddress get);
+  // The context that was made current last, of every backend: EGL and OSMesa share Mesa's one
+  // dispatch table, so a context made current after the other's must bind itself afresh.
+  static const Context*& last_current();
 
  private:
   Backend backend_;
