@@ -10,6 +10,7 @@ packages=(
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev libsquish-dev
   xvfb xauth python3 python3-numpy neovim
   python3-dev python3-venv python3-pip pybind11-dev
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do
