@@ -7,6 +7,8 @@ src=$1
 out=$2
 lsfield=$3
 for dir in "$src"/*/; do
+  # Scene folders only (examples/python and examples/host are programs, not scenes).
+  [ -e "$dir/scene.toml" ] || continue
   name=$(basename "$dir")
   mkdir -p "$out/$name"
   cp "$dir"/*.toml "$dir"/*.lsl "$out/$name/"
