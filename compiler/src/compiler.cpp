@@ -1,5 +1,6 @@
 #include "lightshop/compiler/compiler.h"
 
+#include <cctype>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
@@ -139,6 +140,16 @@ std::string interface_json(const ProgramInterface& iface) {
     ju["components"] = u.components;
     if (u.default_value.empty()) ju["default"] = nullptr;
     else ju["default"] = u.default_value;
+    ju["color"] = u.is_color;
+    // Only what the program declares: a window picks its controls from this.
+    nlohmann::json m = nlohmann::json::object();
+    if (u.metadata.min) m["min"] = *u.metadata.min;
+    if (u.metadata.max) m["max"] = *u.metadata.max;
+    if (u.metadata.step) m["step"] = *u.metadata.step;
+    if (!u.metadata.label.empty()) m["label"] = u.metadata.label;
+    if (!u.metadata.help.empty()) m["help"] = u.metadata.help;
+    if (!u.metadata.widget.empty()) m["widget"] = u.metadata.widget;
+    ju["metadata"] = m;
     uniforms.push_back(ju);
   }
   j["uniforms"] = uniforms;
@@ -172,6 +183,30 @@ const Reference* Analysis::reference_at(uint32_t offset) const {
   return nullptr;
 }
 
+namespace {
+
+// A uniform's metadata as hover text: "**Focus**: Plane in focus. Range 0 to 4, step 0.01."
+std::string describe_metadata(const UniformMetadata& m, bool is_color) {
+  std::ostringstream out;
+  if (!m.label.empty()) out << "**" << m.label << "**";
+  if (!m.help.empty()) out << (m.label.empty() ? "" : ": ") << m.help;
+  std::ostringstream facts;
+  if (m.min && m.max) facts << "range " << *m.min << " to " << *m.max;
+  else if (m.min) facts << "at least " << *m.min;
+  else if (m.max) facts << "at most " << *m.max;
+  if (m.step) facts << (facts.tellp() > 0 ? ", " : "") << "step " << *m.step;
+  if (!m.widget.empty() && m.widget != "color") facts << (facts.tellp() > 0 ? ", " : "") << "shown as a " << m.widget;
+  if (is_color) facts << (facts.tellp() > 0 ? ", " : "") << "shown as a colour";
+  std::string f = facts.str();
+  if (!f.empty()) {
+    f[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(f[0])));
+    out << (out.tellp() > 0 ? "\n\n" : "") << f << ".";
+  }
+  return out.str();
+}
+
+}  // namespace
+
 Analysis analyze(const SourceManager& sources, FileId file, const CompileOptions& options) {
   Analysis a;
   FrontEnd fe = run_front_end(sources, file, options, a.diagnostics);
@@ -185,15 +220,11 @@ Analysis analyze(const SourceManager& sources, FileId file, const CompileOptions
     out.kind = s.kind;
     out.type = !s.type_spelling.empty() ? s.type_spelling : s.type ? s.type->name : "";
     if (s.kind == SymbolKind::Function) {
-      std::string sig = out.type + " " + s.name + "(";
-      for (size_t k = 0; k < s.param_types.size(); ++k) {
-        const std::string& t = k < s.param_spellings.size() ? s.param_spellings[k] : s.param_types[k]->name;
-        sig += (k ? ", " : "") + t + (s.param_names[k].empty() ? "" : " " + s.param_names[k]);
-      }
-      out.type = sig + ")";
+      out.type = function_signature(s);
     }
     if (s.declared_at.end > 0 || s.declared_at.begin > 0) out.declared_at = s.declared_at;
     out.name_span = s.declared_at;
+    if (s.kind == SymbolKind::Uniform) out.detail = describe_metadata(s.metadata, s.is_color);
     out.scope = s.scope;
     out.parent = s.function;
     map[i] = int(a.symbols.size());
@@ -247,6 +278,7 @@ const std::vector<BuiltinInfo>& builtin_info() {
       BuiltinInfo b;
       b.name = c.name;
       b.is_constant = true;
+      b.value = c.value;
       b.doc = c.doc;
       b.signatures.push_back("const " + c.type->name + " " + c.name);
       out.push_back(b);
@@ -254,19 +286,6 @@ const std::vector<BuiltinInfo>& builtin_info() {
     return out;
   }();
   return info;
-}
-
-const std::vector<std::string>& keywords() {
-  static const std::vector<std::string> k = {"if", "else", "for", "while", "do", "break", "continue", "return",
-                                             "const", "uniform", "true", "false", "in", "out", "inout"};
-  return k;
-}
-
-const std::vector<std::string>& type_names() {
-  static const std::vector<std::string> t = {"LtBool", "LtInt", "LtFloat", "LtVec2", "LtVec3", "LtVec4", "LtIVec2",
-                                             "LtIVec3", "LtIVec4", "LtBVec2", "LtBVec3", "LtBVec4", "LtMat3", "LtMat4",
-                                             "LtColor", "LtRay", "LtVoid"};
-  return t;
 }
 
 }  // namespace lightshop::compiler

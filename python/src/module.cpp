@@ -645,11 +645,11 @@ PYBIND11_MODULE(_lightshop, m) {
         return d;
       })
       .def_static("camera_attributes", [] {
-        std::vector<std::string> v(sc::camera_attributes().begin(), sc::camera_attributes().end());
+        std::vector<std::string> v(sc::camera_attribute_names().begin(), sc::camera_attribute_names().end());
         return v;
       })
       .def_static("lightfield_attributes", [] {
-        std::vector<std::string> v(sc::lightfield_attributes().begin(), sc::lightfield_attributes().end());
+        std::vector<std::string> v(sc::lightfield_attribute_names().begin(), sc::lightfield_attribute_names().end());
         return v;
       });
 

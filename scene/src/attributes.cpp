@@ -54,14 +54,14 @@ std::optional<Mat4> rotation(std::span<const double> v) {
                   multiply(axis_angle({0, 1, 0}, v[1] * kPi / 180.0), axis_angle({1, 0, 0}, v[0] * kPi / 180.0)));
 }
 
-const std::vector<std::string_view>& camera_attributes() {
+const std::vector<std::string_view>& camera_attribute_names() {
   static const std::vector<std::string_view> names = {
       "position", "lower_left", "right", "up", "lens_width", "lens_height", "focal_distance", "eye",
       "target", "fov", "aperture", "focus_distance", "inverse_view_projection"};
   return names;
 }
 
-const std::vector<std::string_view>& lightfield_attributes() {
+const std::vector<std::string_view>& lightfield_attribute_names() {
   static const std::vector<std::string_view> names = {"transform", "translate", "rotate", "scale", "sampling", "wrap"};
   return names;
 }
@@ -111,7 +111,7 @@ std::string set_camera_attribute(Camera& camera, std::string_view a, std::span<c
     if (!ok) return "camera attribute `inverse_view_projection` maps the near plane to infinity";
   } else {
     std::string known;
-    for (std::string_view n : camera_attributes()) known += (known.empty() ? "" : ", ") + std::string(n);
+    for (std::string_view n : camera_attribute_names()) known += (known.empty() ? "" : ", ") + std::string(n);
     return "unknown camera attribute `" + std::string(a) + "` (known: " + known + ")";
   }
   if (!ok) return "bad value for camera attribute `" + std::string(a) + "` (" + std::to_string(v.size()) + " numbers given)";
@@ -153,7 +153,7 @@ std::string set_lightfield_attribute(LightFieldRef& lf, std::string_view a, std:
     lf.wrap = static_cast<Wrap>(static_cast<int>(v[0]));
   } else {
     std::string known;
-    for (std::string_view n : lightfield_attributes()) known += (known.empty() ? "" : ", ") + std::string(n);
+    for (std::string_view n : lightfield_attribute_names()) known += (known.empty() ? "" : ", ") + std::string(n);
     return "unknown light-field attribute `" + name + "` (known: " + known + ")";
   }
   return "";

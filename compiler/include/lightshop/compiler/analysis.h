@@ -8,6 +8,7 @@
 
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/compiler/tokens.h"
+#include "lightshop/compiler/vocabulary.h"
 
 namespace lightshop::compiler {
 
@@ -59,11 +60,8 @@ struct BuiltinInfo {
   std::vector<std::string> signatures;  // "LtRay LiGetRay(LtInt camera, LtVec2 pixel, LtVec2 lensSample)"
   std::string doc;
   bool is_constant = false;
+  double value = 0;  // a constant's value (`LI_KEY_A`: 65)
 };
 const std::vector<BuiltinInfo>& builtin_info();
-
-// Language keywords and type names, for completion and syntax colouring.
-const std::vector<std::string>& keywords();
-const std::vector<std::string>& type_names();
 
 }  // namespace lightshop::compiler

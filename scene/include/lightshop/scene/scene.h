@@ -148,8 +148,8 @@ std::string set_camera_attribute(Camera& camera, std::string_view attribute, std
 std::string set_lightfield_attribute(LightFieldRef& lightfield, std::string_view attribute,
                                      std::span<const double> values);
 // The names set_camera_attribute and set_lightfield_attribute accept.
-const std::vector<std::string_view>& camera_attributes();
-const std::vector<std::string_view>& lightfield_attributes();
+const std::vector<std::string_view>& camera_attribute_names();
+const std::vector<std::string_view>& lightfield_attribute_names();
 
 // Scene TOML that parse_scene reads back as the same scene: cameras in their own form, transforms
 // as 16 numbers, light-field paths relative to `folder` (where the file will be) when they can be.
