@@ -1,9 +1,19 @@
 # The compiler library: lexer, parser, checker, GLSL writer, diagnostics. No GL, no file system.
 file(GLOB LIGHTSHOP_COMPILER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# OFF (the WebAssembly build, web/): no glslang; generated GLSL is validated by the GL driver that
+# compiles it, and SPIR-V is unavailable (src/without_glslang/validate.cpp).
+option(LIGHTSHOP_GLSLANG_VALIDATION "Validate generated GLSL with glslang in-process" ON)
+if(NOT LIGHTSHOP_GLSLANG_VALIDATION)
+  list(REMOVE_ITEM LIGHTSHOP_COMPILER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/validate.cpp)
+  list(APPEND LIGHTSHOP_COMPILER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/without_glslang/validate.cpp)
+endif()
 add_library(lightshop_compiler STATIC ${LIGHTSHOP_COMPILER_SOURCES})
 target_include_directories(lightshop_compiler PUBLIC include PRIVATE src)
 target_compile_definitions(lightshop_compiler PRIVATE LIGHTSHOP_VERSION="${LIGHTSHOP_VERSION_STRING}")
 target_link_libraries(lightshop_compiler
   PUBLIC lightshop_stdlib
-  PRIVATE lightshop_warnings glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
-          nlohmann_json::nlohmann_json)
+  PRIVATE lightshop_warnings nlohmann_json::nlohmann_json)
+if(LIGHTSHOP_GLSLANG_VALIDATION)
+  target_link_libraries(lightshop_compiler
+    PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
+endif()

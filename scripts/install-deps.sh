@@ -9,6 +9,7 @@ packages=(
   libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev libsquish-dev
   xvfb xauth python3 python3-numpy neovim
+  emscripten chromium
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,80 @@
+# The WebAssembly build of the compiler, the standard library, the scene parser, the light-field
+# manifest parser and the ide layer — the same sources the native tools and the language server
+# build — behind the small C API of api.cpp. Configured by scripts/web.sh with emcmake:
+#   emcmake cmake -S web/wasm -B build/wasm -G Ninja -DCMAKE_BUILD_TYPE=Release
+# glslang is not built for the browser: LIGHTSHOP_GLSLANG_VALIDATION is OFF and the browser's
+# WebGL compiler validates the generated GLSL (docs/web.md).
+cmake_minimum_required(VERSION 3.25)
+project(LightShopWasm LANGUAGES C CXX)
+
+if(NOT EMSCRIPTEN)
+  message(FATAL_ERROR "web/wasm is the WebAssembly build: configure it with emcmake (scripts/web.sh)")
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+get_filename_component(LIGHTSHOP_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+
+# The version, from the one place it is declared.
+file(STRINGS ${LIGHTSHOP_ROOT}/CMakeLists.txt project_line REGEX "^project\\(LightShop VERSION")
+string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" LIGHTSHOP_VERSION_STRING "${project_line}")
+
+# Exceptions are caught (the scene and manifest parsers catch toml++'s parse errors). Debian's
+# Emscripten ships its system libraries prebuilt in a frozen cache, with the JavaScript-based
+# exception support (libc++-except) but not the wasm-EH one, so that is what is used.
+add_compile_options(-sDISABLE_EXCEPTION_CATCHING=0)
+add_link_options(-sDISABLE_EXCEPTION_CATCHING=0)
+
+# What Emscripten 3.1.6's libc++ lacks (compat/memory_resource, compat/float_to_chars.h).
+include_directories(BEFORE SYSTEM ${CMAKE_CURRENT_SOURCE_DIR}/compat)
+
+add_library(lightshop_warnings INTERFACE)
+target_compile_options(lightshop_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers -Werror)
+
+# Header-only libraries from the host's Debian packages, seen through a folder that holds only
+# them, so no other host header can shadow the Emscripten sysroot's.
+set(host_include ${CMAKE_BINARY_DIR}/host-include)
+file(MAKE_DIRECTORY ${host_include})
+foreach(dir toml++ nlohmann)
+  if(NOT EXISTS /usr/include/${dir})
+    message(FATAL_ERROR "/usr/include/${dir} is missing: run scripts/install-deps.sh")
+  endif()
+  file(CREATE_LINK /usr/include/${dir} ${host_include}/${dir} SYMBOLIC)
+endforeach()
+add_library(tomlplusplus::tomlplusplus INTERFACE IMPORTED)
+target_include_directories(tomlplusplus::tomlplusplus SYSTEM INTERFACE ${host_include})
+target_compile_definitions(tomlplusplus::tomlplusplus INTERFACE TOML_HEADER_ONLY=1)
+add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED)
+target_include_directories(nlohmann_json::nlohmann_json SYSTEM INTERFACE ${host_include})
+
+set(LIGHTSHOP_GLSLANG_VALIDATION OFF CACHE BOOL "" FORCE)
+include(${LIGHTSHOP_ROOT}/cmake/EmbedFiles.cmake)
+add_subdirectory(${LIGHTSHOP_ROOT}/stdlib stdlib)
+add_subdirectory(${LIGHTSHOP_ROOT}/compiler compiler)
+add_subdirectory(${LIGHTSHOP_ROOT}/scene scene)
+# Only lightshop_ide and the protocol's positions are built from lsp/ (the server's targets, the
+# only ones that name Threads, are left out of `all`).
+add_library(Threads::Threads INTERFACE IMPORTED)
+add_subdirectory(${LIGHTSHOP_ROOT}/lsp lsp EXCLUDE_FROM_ALL)
+
+# The manifest parser of the light-field library (the rest of it needs image libraries).
+add_library(lightshop_manifest STATIC ${LIGHTSHOP_ROOT}/lightfield/src/manifest.cpp
+                                      ${LIGHTSHOP_ROOT}/lightfield/src/error.cpp)
+target_include_directories(lightshop_manifest PUBLIC ${LIGHTSHOP_ROOT}/lightfield/include)
+target_link_libraries(lightshop_manifest PRIVATE tomlplusplus::tomlplusplus)
+target_compile_options(lightshop_manifest PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/compat/float_to_chars.h)
+
+add_executable(lightshop api.cpp)
+target_link_libraries(lightshop PRIVATE lightshop_ide lightshop_lsp_protocol lightshop_scene lightshop_compiler lightshop_manifest
+                                        nlohmann_json::nlohmann_json lightshop_warnings)
+set(exported _malloc _free _ls_compile _ls_hover _ls_complete _ls_signature_help _ls_map_driver_log
+             _ls_scene _ls_parse_manifest _ls_version)
+list(JOIN exported "," exported)
+target_link_options(lightshop PRIVATE
+  -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createLightShop
+  -sENVIRONMENT=web,worker,node -sALLOW_MEMORY_GROWTH=1 -sFILESYSTEM=0
+  -sEXPORTED_FUNCTIONS=${exported}
+  -sEXPORTED_RUNTIME_METHODS=UTF8ToString,stringToUTF8,lengthBytesUTF8
+  $<$<CONFIG:Release>:-O3>)
+set_target_properties(lightshop PROPERTIES SUFFIX ".mjs")

@@ -1,0 +1,301 @@
+// The WebAssembly API of the compiler (docs/web.md): C functions that take UTF-8 strings and
+// return JSON, wrapped for JavaScript by web/src/compiler.ts. Everything semantic is the same code
+// the native tools and the language server run: compiler::compile and analyze, the scene parser,
+// the ide layer (hover, completion, signature help, quick fixes) and the language server's
+// UTF-16 positions (lsp::LineIndex), so that the page and an editor say the same things.
+//
+// Positions are LSP's: 0-based lines and UTF-16 columns, which is what a browser's strings and
+// CodeMirror count in. Each returned string stays valid until the next call.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "lightshop/compiler/analysis.h"
+#include "lightshop/compiler/compiler.h"
+#include "lightshop/ide/ide.h"
+#include "lightshop/lightfield/error.h"
+#include "lightshop/lightfield/manifest.h"
+#include "lightshop/lsp/line_index.h"
+#include "lightshop/scene/scene.h"
+
+namespace {
+
+using nlohmann::json;
+namespace compiler = lightshop::compiler;
+namespace ide = lightshop::ide;
+namespace lf = lightshop::lightfield;
+namespace scene = lightshop::scene;
+using lightshop::lsp::LineIndex;
+
+constexpr const char* kProgramName = "program.lsl";
+constexpr const char* kSceneName = "scene.toml";
+
+std::string g_result;
+
+const char* give(const json& j) {
+  g_result = j.dump(-1, ' ', false, json::error_handler_t::replace);
+  return g_result.c_str();
+}
+
+// One compilation unit of the page: the program and (optionally) its scene, with the scene's
+// symbols; `kinds` says what each light field holds once the page has loaded it.
+struct Unit {
+  compiler::SourceManager sources;
+  compiler::FileId program = 0;
+  std::optional<compiler::FileId> scene_file;
+  std::optional<scene::Scene> parsed;
+  compiler::SceneSymbols symbols;
+  compiler::DiagnosticList scene_diagnostics;
+  std::vector<LineIndex> lines;  // per file id
+
+  Unit(const char* source, const char* scene_toml, const char* kinds_json) {
+    program = sources.add(kProgramName, source ? source : "");
+    if (scene_toml && *scene_toml) {
+      scene_file = sources.add(kSceneName, scene_toml);
+      parsed = scene::parse_scene(sources, *scene_file, kSceneName, scene_diagnostics);
+      json kinds = json::parse(kinds_json ? kinds_json : "{}", nullptr, false);
+      if (!kinds.is_object()) kinds = json::object();
+      if (parsed)
+        symbols = scene::symbols(*parsed, [&](const scene::LightFieldRef& ref) {
+          auto it = kinds.find(ref.name);
+          if (it == kinds.end() || !it->is_string()) return compiler::LightFieldContent::Unknown;
+          if (*it == "raytable") return compiler::LightFieldContent::RayTable;
+          if (*it == "color") return compiler::LightFieldContent::Color;
+          return compiler::LightFieldContent::Unknown;
+        });
+    }
+    for (size_t id = 0; id < sources.size(); ++id) lines.emplace_back(sources.file(id).text());
+  }
+  const compiler::SceneSymbols* scene_symbols() const { return parsed ? &symbols : nullptr; }
+  compiler::CompileOptions options(bool check_only) const {
+    compiler::CompileOptions o;
+    o.target = compiler::Target::GlslEs300;
+    o.scene = scene_symbols();
+    o.validate = false;
+    o.check_only = check_only;
+    o.line_directives = !check_only;
+    return o;
+  }
+  json position(compiler::FileId file, uint32_t offset) const {
+    auto p = lines.at(file).position(offset);
+    return {{"line", p.line}, {"character", p.character}};
+  }
+  json range(const compiler::Span& span) const {
+    compiler::FileId file = span.file < sources.size() ? span.file : program;
+    return {{"file", file == program ? "program" : "scene"},
+            {"from", position(file, span.begin)},
+            {"to", position(file, span.end)}};
+  }
+  uint32_t offset(int line, int character) const {
+    return lines.at(program).offset({static_cast<uint32_t>(std::max(line, 0)), static_cast<uint32_t>(std::max(character, 0))});
+  }
+};
+
+const char* severity_name(compiler::Severity s) {
+  switch (s) {
+    case compiler::Severity::Error: return "error";
+    case compiler::Severity::Warning: return "warning";
+    case compiler::Severity::Note: return "note";
+  }
+  return "error";
+}
+
+json diagnostics_json(const Unit& unit, const std::vector<compiler::Diagnostic>& diagnostics,
+                      const ide::Analysis* analysis) {
+  json out = json::array();
+  for (const compiler::Diagnostic& d : diagnostics) {
+    json j = unit.range(d.span);
+    j["severity"] = severity_name(d.severity);
+    j["code"] = d.code;
+    j["message"] = d.message;
+    json notes = json::array();
+    for (const compiler::DiagnosticNote& n : d.notes) {
+      json jn = {{"message", n.message}};
+      if (n.has_span) jn["range"] = unit.range(n.span);
+      notes.push_back(jn);
+    }
+    j["notes"] = notes;
+    json fixes = json::array();
+    if (analysis && d.span.file == unit.program) {
+      const compiler::SourceFile& file = unit.sources.file(unit.program);
+      for (const ide::QuickFix& fix : ide::quick_fixes(*analysis, file, unit.program, d.span.begin, d.span.end)) {
+        if (fix.diagnostic_code != d.code || fix.diagnostic_span.begin != d.span.begin) continue;
+        json edits = json::array();
+        for (const ide::TextEdit& e : fix.edits) {
+          json je = unit.range(e.range);
+          je["text"] = e.text;
+          edits.push_back(je);
+        }
+        fixes.push_back({{"title", fix.title}, {"edits", edits}});
+      }
+    }
+    j["fixes"] = fixes;
+    out.push_back(j);
+  }
+  return out;
+}
+
+json interface_object(const compiler::ProgramInterface& iface) {
+  json j = json::parse(compiler::interface_json(iface), nullptr, false);
+  return j.is_discarded() ? json::object() : j;
+}
+
+json vec(const std::array<double, 3>& v) { return json::array({v[0], v[1], v[2]}); }
+
+}  // namespace
+
+extern "C" {
+
+const char* ls_version() { return compiler::version().data(); }
+
+// {ok, glsl, diagnostics, interface}: the program compiled for WebGL2 (`#version 300 es`).
+// Diagnostics come from the scene (its own errors) and the program; each carries the quick fixes
+// the ide layer offers for it.
+const char* ls_compile(const char* source, const char* scene_toml, const char* kinds_json) {
+  Unit unit(source, scene_toml, kinds_json);
+  compiler::CompileResult result = compiler::compile(unit.sources, unit.program, unit.options(false));
+  std::vector<compiler::Diagnostic> all = unit.scene_diagnostics.all();
+  all.insert(all.end(), result.diagnostics.all().begin(), result.diagnostics.all().end());
+  std::optional<compiler::Analysis> analysis;
+  if (!all.empty()) analysis = compiler::analyze(unit.sources, unit.program, unit.options(true));
+  json j;
+  j["ok"] = result.ok && !unit.scene_diagnostics.has_errors();
+  j["glsl"] = result.glsl;
+  j["diagnostics"] = diagnostics_json(unit, all, analysis ? &*analysis : nullptr);
+  j["interface"] = result.ok ? interface_object(result.interface) : json(nullptr);
+  return give(j);
+}
+
+// Turns the WebGL compiler's info log for the program's shader into diagnostics at the program's
+// lines (compiler::map_driver_log, as lsrender does with a desktop driver's log).
+const char* ls_map_driver_log(const char* source, const char* log) {
+  Unit unit(source, nullptr, nullptr);
+  compiler::DiagnosticList mapped = compiler::map_driver_log(log ? log : "", unit.sources, unit.program);
+  return give(diagnostics_json(unit, mapped.all(), nullptr));
+}
+
+const char* ls_hover(const char* source, const char* scene_toml, const char* kinds_json, int line, int character) {
+  Unit unit(source, scene_toml, kinds_json);
+  compiler::Analysis analysis = compiler::analyze(unit.sources, unit.program, unit.options(true));
+  auto h = ide::hover(analysis, unit.sources.file(unit.program), unit.offset(line, character), unit.scene_symbols());
+  if (!h) return give(nullptr);
+  json j = unit.range(h->range);
+  j["markdown"] = h->markdown;
+  return give(j);
+}
+
+const char* ls_complete(const char* source, const char* scene_toml, const char* kinds_json, int line, int character) {
+  Unit unit(source, scene_toml, kinds_json);
+  compiler::Analysis analysis = compiler::analyze(unit.sources, unit.program, unit.options(true));
+  ide::Completion c = ide::complete(analysis, unit.sources.file(unit.program), unit.offset(line, character),
+                                    unit.scene_symbols());
+  static const char* kKinds[] = {"keyword", "type", "function", "variable", "constant", "parameter", "field", "scene"};
+  json items = json::array();
+  for (const ide::CompletionItem& item : c.items)
+    items.push_back({{"label", item.label},
+                     {"kind", kKinds[static_cast<int>(item.kind)]},
+                     {"detail", item.detail},
+                     {"documentation", item.documentation},
+                     {"sortText", item.sort_text}});
+  json j = unit.range(c.replace);
+  j["items"] = items;
+  return give(j);
+}
+
+const char* ls_signature_help(const char* source, const char* scene_toml, const char* kinds_json, int line,
+                              int character) {
+  Unit unit(source, scene_toml, kinds_json);
+  compiler::Analysis analysis = compiler::analyze(unit.sources, unit.program, unit.options(true));
+  auto help = ide::signature_help(analysis, unit.sources.file(unit.program), unit.offset(line, character));
+  if (!help) return give(nullptr);
+  json signatures = json::array();
+  for (const ide::Signature& s : help->signatures) {
+    json params = json::array();
+    for (const ide::SignatureParameter& p : s.parameters) params.push_back({p.label_begin, p.label_end});
+    signatures.push_back({{"label", s.label}, {"documentation", s.documentation}, {"parameters", params}});
+  }
+  return give({{"signatures", signatures},
+               {"activeSignature", help->active_signature},
+               {"activeParameter", help->active_parameter}});
+}
+
+// The scene as the renderer needs it: every camera in the canonical frame for an output of
+// aspect ratio `aspect` (scene::camera_frame, as lsrender computes it), the light fields with
+// their sampling, wrap and transform, and the [uniforms] values. {ok, diagnostics, scene}.
+const char* ls_scene(const char* scene_toml, double aspect) {
+  Unit unit("", scene_toml, nullptr);
+  json j;
+  j["ok"] = unit.parsed.has_value();
+  j["diagnostics"] = diagnostics_json(unit, unit.scene_diagnostics.all(), nullptr);
+  if (!unit.parsed) return give(j);
+  const scene::Scene& s = *unit.parsed;
+  json cameras = json::array();
+  for (const scene::Camera& c : s.cameras) {
+    scene::CameraFrame f = scene::camera_frame(c, aspect);
+    cameras.push_back({{"name", c.name},
+                       {"id", c.id},
+                       {"position", vec(f.position)},
+                       {"lowerLeft", vec(f.lower_left)},
+                       {"right", vec(f.right)},
+                       {"up", vec(f.up)},
+                       {"lensSize", json::array({f.lens_width, f.lens_height})},
+                       {"focalDistance", f.focal_distance}});
+  }
+  json lightfields = json::array();
+  for (const scene::LightFieldRef& l : s.lightfields) {
+    lightfields.push_back({{"name", l.name},
+                           {"id", l.id},
+                           {"path", l.path_text},
+                           {"format", scene::to_string(l.format)},
+                           {"sampling", l.sampling == scene::Sampling::Nearest ? 0 : 1},
+                           {"wrap", static_cast<int>(l.wrap)},
+                           {"transform", l.transform},
+                           {"identity", l.transform == scene::identity()},
+                           {"pathRange", unit.range(l.path_span)}});
+  }
+  json uniforms = json::object();
+  for (const scene::UniformValue& u : s.uniforms) uniforms[u.name] = u.values;
+  j["scene"] = {{"cameras", cameras}, {"lightfields", lightfields}, {"uniforms", uniforms}};
+  return give(j);
+}
+
+// A light-field manifest (lightfield.toml, or an .lsf file's metadata block), parsed and checked
+// by the light-field library: {ok, error, geometry, content, images, premultiplied}.
+const char* ls_parse_manifest(const char* text, const char* name, int require_images) {
+  json j;
+  try {
+    lf::Manifest m = lf::parse_manifest(text ? text : "", name ? name : "lightfield.toml", require_images != 0);
+    const lf::Geometry& g = m.geometry;
+    const lf::TwoPlane& tp = g.two_plane;
+    const lf::SpherePlane& sp = g.sphere;
+    j["ok"] = true;
+    j["content"] = m.content == lf::Content::ray_table ? "raytable" : "color";
+    j["images"] = m.images;
+    j["premultiplied"] = m.premultiplied ? json(*m.premultiplied) : json(nullptr);
+    j["geometry"] = {
+        {"parameterization", g.parameterization == lf::Parameterization::sphere_plane ? "sphere-plane" : "two-plane"},
+        {"cols", g.cols},
+        {"rows", g.rows},
+        {"uvMin", {tp.uv_min.x, tp.uv_min.y}},
+        {"uvMax", {tp.uv_max.x, tp.uv_max.y}},
+        {"uvZ", tp.uv_z},
+        {"stMin", {tp.st_min.x, tp.st_min.y}},
+        {"stMax", {tp.st_max.x, tp.st_max.y}},
+        {"stZ", tp.st_z},
+        {"sphere",
+         {{"center", {sp.center.x, sp.center.y, sp.center.z}},
+          {"radius", sp.radius},
+          {"longitude", {sp.longitude.x, sp.longitude.y}},
+          {"latitude", {sp.latitude.x, sp.latitude.y}},
+          {"imageExtent", {sp.image_extent.x, sp.image_extent.y}}}}};
+    json views = json::array();
+    for (int r = 0; r < g.rows && m.content == lf::Content::color && !m.images.empty(); ++r)
+      for (int c = 0; c < g.cols; ++c) views.push_back(lf::view_file_name(m, c, r));
+    j["viewFiles"] = views;
+  } catch (const lf::Error& e) {
+    j = {{"ok", false}, {"error", e.what()}};
+  }
+  return give(j);
+}
+
+}  // extern "C"
