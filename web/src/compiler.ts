@@ -1,0 +1,136 @@
+// The compiler in WebAssembly (web/wasm/api.cpp): the same C++ as lsc and the language server,
+// behind a small typed API. Positions are LSP's: 0-based lines, UTF-16 columns.
+
+export interface Position { line: number; character: number }
+export interface Range { file: 'program' | 'scene'; from: Position; to: Position }
+export interface Edit extends Range { text: string }
+export interface QuickFix { title: string; edits: Edit[] }
+export interface Note { message: string; range?: Range }
+export interface Diagnostic extends Range {
+  severity: 'error' | 'warning' | 'note';
+  code: string;
+  message: string;
+  notes: Note[];
+  fixes: QuickFix[];
+}
+export interface UniformInfo {
+  name: string;
+  glsl_name: string;
+  type: string;
+  components: number;
+  default: number[] | null;
+  // Metadata (`lsc --interface`), present when the program declares it.
+  min?: number;
+  max?: number;
+  step?: number;
+  label?: string;
+  color?: boolean;
+  [key: string]: unknown;
+}
+export interface ProgramInterface {
+  uniforms: UniformInfo[];
+  cameras_used: number[];
+  lightfields_used: number[];
+  num_cameras: number;
+  uses_time: boolean;
+  uses_resolution: boolean;
+  uses_mouse: boolean;
+  uses_keys: boolean;
+}
+export interface CompileResult {
+  ok: boolean;
+  glsl: string;
+  diagnostics: Diagnostic[];
+  interface: ProgramInterface | null;
+}
+export interface Hover extends Range { markdown: string }
+export interface CompletionItem { label: string; kind: string; detail: string; documentation: string; sortText: string }
+export interface Completion extends Range { items: CompletionItem[] }
+export interface SignatureHelp {
+  signatures: { label: string; documentation: string; parameters: [number, number][] }[];
+  activeSignature: number;
+  activeParameter: number;
+}
+export interface SceneCamera {
+  name: string; id: number;
+  position: number[]; lowerLeft: number[]; right: number[]; up: number[];
+  lensSize: number[]; focalDistance: number;
+}
+export interface SceneLightField {
+  name: string; id: number; path: string; format: string;
+  sampling: number; wrap: number; transform: number[]; identity: boolean; pathRange: Range;
+}
+export interface Scene { cameras: SceneCamera[]; lightfields: SceneLightField[]; uniforms: Record<string, number[]> }
+export interface SceneResult { ok: boolean; diagnostics: Diagnostic[]; scene?: Scene }
+export interface Geometry {
+  parameterization: 'two-plane' | 'sphere-plane';
+  cols: number; rows: number;
+  uvMin: number[]; uvMax: number[]; uvZ: number;
+  stMin: number[]; stMax: number[]; stZ: number;
+  sphere: { center: number[]; radius: number; longitude: number[]; latitude: number[]; imageExtent: number[] };
+}
+export interface Manifest {
+  ok: boolean; error?: string;
+  content: 'color' | 'raytable';
+  images: string; premultiplied: boolean | null;
+  geometry: Geometry;
+  viewFiles: string[];
+}
+// What each light field of the scene holds, by name, once the page knows ("color" | "raytable").
+export type LightFieldKinds = Record<string, string>;
+
+interface Module {
+  _malloc(n: number): number;
+  _free(p: number): void;
+  lengthBytesUTF8(s: string): number;
+  stringToUTF8(s: string, p: number, n: number): void;
+  UTF8ToString(p: number): string;
+  [name: string]: any;
+}
+
+export class Compiler {
+  private constructor(private readonly m: Module) {}
+
+  // `moduleUrl`: where lightshop.mjs (and lightshop.wasm beside it) are served.
+  static async load(moduleUrl: string): Promise<Compiler> {
+    const factory = (await import(/* @vite-ignore */ moduleUrl)).default;
+    return new Compiler(await factory());
+  }
+
+  private call(name: string, ...args: (string | number)[]): any {
+    const allocated: number[] = [];
+    const converted = args.map((a) => {
+      if (typeof a !== 'string') return a;
+      const n = this.m.lengthBytesUTF8(a) + 1;
+      const p = this.m._malloc(n);
+      this.m.stringToUTF8(a, p, n);
+      allocated.push(p);
+      return p;
+    });
+    try {
+      return JSON.parse(this.m.UTF8ToString(this.m['_' + name](...converted)));
+    } finally {
+      allocated.forEach((p) => this.m._free(p));
+    }
+  }
+
+  version(): string { return this.m.UTF8ToString(this.m._ls_version()); }
+  compile(source: string, sceneToml = '', kinds: LightFieldKinds = {}): CompileResult {
+    return this.call('ls_compile', source, sceneToml, JSON.stringify(kinds));
+  }
+  hover(source: string, sceneToml: string, kinds: LightFieldKinds, at: Position): Hover | null {
+    return this.call('ls_hover', source, sceneToml, JSON.stringify(kinds), at.line, at.character);
+  }
+  complete(source: string, sceneToml: string, kinds: LightFieldKinds, at: Position): Completion {
+    return this.call('ls_complete', source, sceneToml, JSON.stringify(kinds), at.line, at.character);
+  }
+  signatureHelp(source: string, sceneToml: string, kinds: LightFieldKinds, at: Position): SignatureHelp | null {
+    return this.call('ls_signature_help', source, sceneToml, JSON.stringify(kinds), at.line, at.character);
+  }
+  // The WebGL compiler's log for the program's shader, as diagnostics at the program's lines.
+  mapDriverLog(source: string, log: string): Diagnostic[] { return this.call('ls_map_driver_log', source, log); }
+  scene(sceneToml: string, aspect: number): SceneResult { return this.call('ls_scene', sceneToml, aspect); }
+  parseManifest(text: string, name: string, requireImages: boolean): Manifest {
+    return this.call('ls_parse_manifest', text, name, requireImages ? 1 : 0);
+  }
+}

@@ -1,0 +1,446 @@
+// The playground: the editor, the render beside it (recompiled as you type, the last good image
+// kept while there are errors), controls for the program's uniforms, orbit and zoom, frame time,
+// the examples, drag and drop of light fields, and share links.
+import type { EditorView } from '@codemirror/view';
+import { Compiler, type CompileResult, type Diagnostic, type LightFieldKinds, type ProgramInterface, type Scene, type SceneCamera, type UniformInfo } from './compiler';
+import { createEditor, showDiagnostics } from './editor';
+import { LightFieldError, loadFolder, loadQuilt, parseLsf, quiltLayout, type ImageDecoder, type LightFieldData } from './lightfield';
+import { Renderer } from './renderer';
+
+interface Example { id: string; title: string; program: string; scene: string; size?: [number, number] }
+
+const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
+
+class Page {
+  compiler!: Compiler;
+  renderer!: Renderer;
+  editor!: EditorView;
+  examples: Example[] = [];
+  example: Example | null = null;
+  sceneToml = '';
+  scene: Scene | null = null;
+  sceneBase = '';
+  kinds: LightFieldKinds = {};
+  width = 384;
+  height = 384;
+  lastResult: CompileResult | null = null;
+  lastDiagnostics: Diagnostic[] = [];
+  lastFrameMs = 0;
+  framesDrawn = 0;
+  compileMs = 0;
+  generation = 0; // bumped on every edit; a render that finishes late for an older text is dropped
+  animating = false;
+  startTime = performance.now();
+  orbit = { yaw: 0, pitch: 0, zoom: 1 };
+  errors: string[] = [];
+  ready!: Promise<void>;
+  private compileTimer = 0;
+
+  async start() {
+    this.renderer = new Renderer(this.glContext());
+    this.compiler = await Compiler.load(new URL('lightshop.mjs', document.baseURI).href);
+    $('version').textContent = `LightShop ${this.compiler.version()}`;
+    this.examples = await (await fetch('examples/index.json')).json();
+    const select = $<HTMLSelectElement>('examples');
+    for (const e of this.examples) select.add(new Option(e.title, e.id));
+    select.onchange = () => this.loadExample(select.value).catch((e) => this.showError(e));
+    const shared = this.readShareLink();
+    const id = shared?.example ?? this.examples[0].id;
+    select.value = id;
+    this.editor = createEditor($('editor'), '', {
+      compiler: this.compiler,
+      scene: () => this.sceneToml,
+      kinds: () => this.kinds,
+      onChange: () => this.scheduleCompile(),
+    });
+    this.setupCanvas();
+    this.setupDrop();
+    $('share').onclick = () => this.share();
+    $<HTMLInputElement>('open-lsf').onchange = (ev) => {
+      const files = (ev.target as HTMLInputElement).files;
+      if (files && files.length) this.dropFiles([...files].map((f) => ({ path: f.name, file: f }))).catch((e) => this.showError(e));
+    };
+    await this.loadExample(id, shared?.program);
+  }
+
+  glContext(): WebGL2RenderingContext {
+    const canvas = $<HTMLCanvasElement>('view');
+    const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true, premultipliedAlpha: true });
+    if (!gl) throw new Error('this browser has no WebGL2');
+    return gl;
+  }
+
+  showError(e: unknown) {
+    const message = e instanceof Error ? e.message : String(e);
+    this.errors.push(message);
+    const box = $('error');
+    box.textContent = message;
+    box.hidden = false;
+  }
+  clearError() { $('error').hidden = true; }
+
+  async loadExample(id: string, program?: string) {
+    const example = this.examples.find((e) => e.id === id);
+    if (!example) throw new Error(`no example \`${id}\``);
+    this.example = example;
+    this.clearError();
+    this.sceneBase = new URL(`examples/${example.id}/`, document.baseURI).href;
+    const [source, toml] = await Promise.all([
+      fetch(new URL(example.program, this.sceneBase)).then((r) => r.text()),
+      fetch(new URL(example.scene, this.sceneBase)).then((r) => r.text()),
+    ]);
+    [this.width, this.height] = example.size ?? [384, 384];
+    this.sceneToml = toml;
+    this.orbit = { yaw: 0, pitch: 0, zoom: 1 };
+    this.renderer.clearLightFields();
+    this.renderer.clearUniforms();
+    this.kinds = {};
+    this.updateScene();
+    // The light fields the scene names, fetched beside it.
+    await Promise.all((this.scene?.lightfields ?? []).map(async (lf) => {
+      const url = new URL(lf.path, this.sceneBase);
+      const response = await fetch(url);
+      if (!response.ok) throw new LightFieldError(`${lf.path}: cannot fetch (${response.status})`);
+      const data = parseLsf(this.compiler, lf.path, await response.arrayBuffer());
+      this.renderer.setLightField(lf.id, data);
+      this.kinds[lf.name] = data.content;
+    }));
+    this.fillDropTargets();
+    const text = program ?? source;
+    this.editor.dispatch({ changes: { from: 0, to: this.editor.state.doc.length, insert: text } });
+    this.compileNow();
+  }
+
+  updateScene() {
+    const r = this.compiler.scene(this.sceneToml, this.width / this.height);
+    if (!r.ok || !r.scene) {
+      this.showError(`scene.toml: ${r.diagnostics.map((d) => `${d.from.line + 1}:${d.from.character + 1}: ${d.message}`).join('; ')}`);
+      return;
+    }
+    this.scene = r.scene;
+    this.renderer.setScene(r.scene);
+    this.applyOrbit();
+  }
+
+  scheduleCompile() {
+    ++this.generation;
+    clearTimeout(this.compileTimer);
+    // Short enough that a diagnostic shows within a keystroke's pause.
+    this.compileTimer = window.setTimeout(() => this.compileNow(), 30);
+  }
+
+  compileNow() {
+    clearTimeout(this.compileTimer);
+    const source = this.editor.state.doc.toString();
+    const t0 = performance.now();
+    const result = this.compiler.compile(source, this.sceneToml, this.kinds);
+    this.compileMs = performance.now() - t0;
+    let diagnostics = result.diagnostics;
+    if (result.ok && result.interface) {
+      try {
+        const linked = this.renderer.setProgram(result.glsl, result.interface);
+        if (!linked.ok) {
+          // The browser's WebGL compiler is the validator of this build: its log, mapped back to
+          // the program's lines by the compiler's driver-log mapping.
+          diagnostics = diagnostics.concat(linked.error ? [] : this.compiler.mapDriverLog(source, linked.log));
+          if (linked.error) this.showError(linked.error);
+        } else {
+          this.clearError();
+          this.lastResult = result;
+          this.buildControls(result.interface);
+          this.animating = result.interface.uses_time;
+          this.render();
+        }
+      } catch (e) {
+        this.showError(e);
+      }
+    }
+    this.lastDiagnostics = diagnostics;
+    showDiagnostics(this.editor, diagnostics);
+    const errors = diagnostics.filter((d) => d.severity === 'error').length;
+    $('status').textContent = errors ? `${errors} error${errors > 1 ? 's' : ''} — showing the last good image` : `compiled in ${this.compileMs.toFixed(1)} ms`;
+    $('status').className = errors ? 'bad' : 'good';
+  }
+
+  render() {
+    if (!this.renderer.hasProgram()) return;
+    const canvas = $<HTMLCanvasElement>('view');
+    if (canvas.width !== this.width || canvas.height !== this.height) {
+      canvas.width = this.width;
+      canvas.height = this.height;
+    }
+    this.renderer.time = (performance.now() - this.startTime) / 1000;
+    try {
+      this.lastFrameMs = this.renderer.draw(this.width, this.height);
+      this.renderer.presentToCanvas();
+      ++this.framesDrawn;
+      $('frame').textContent = `${this.width}×${this.height}, frame ${this.lastFrameMs.toFixed(1)} ms`;
+    } catch (e) {
+      this.showError(e);
+    }
+    if (this.animating) requestAnimationFrame(() => { if (this.animating) this.render(); });
+  }
+
+  // ---- uniform controls, from the program's interface (with its metadata when present)
+  buildControls(iface: ProgramInterface) {
+    const box = $('controls');
+    const key = JSON.stringify(iface.uniforms);
+    if (box.dataset.key === key) return;
+    box.dataset.key = key;
+    box.replaceChildren();
+    for (const u of iface.uniforms) box.appendChild(this.control(u));
+  }
+
+  control(u: UniformInfo): HTMLElement {
+    const row = document.createElement('label');
+    row.className = 'control';
+    const name = document.createElement('span');
+    name.textContent = (u.label as string) || u.name;
+    name.title = `${u.type} ${u.name}`;
+    row.appendChild(name);
+    const value = this.renderer.uniformValue(u.name) ?? [];
+    const set = (values: number[]) => { this.renderer.setUniform(u.name, values); this.render(); };
+    const isColor = u.color === true || u.type === 'LtColor' || (u.type === 'LtVec3' && /colou?r/i.test(u.name));
+    if (isColor && (u.components === 3 || u.components === 4)) {
+      const input = document.createElement('input');
+      input.type = 'color';
+      input.dataset.uniform = u.name;
+      const hex = (x: number) => Math.round(Math.min(1, Math.max(0, x)) * 255).toString(16).padStart(2, '0');
+      input.value = `#${hex(value[0])}${hex(value[1])}${hex(value[2])}`;
+      input.oninput = () => {
+        const v = [1, 3, 5].map((i) => parseInt(input.value.slice(i, i + 2), 16) / 255);
+        set(u.components === 4 ? [...v, this.renderer.uniformValue(u.name)![3]] : v);
+      };
+      row.appendChild(input);
+      return row;
+    }
+    if (u.type === 'LtBool') {
+      const input = document.createElement('input');
+      input.type = 'checkbox';
+      input.dataset.uniform = u.name;
+      input.checked = value[0] !== 0;
+      input.onchange = () => set([input.checked ? 1 : 0]);
+      row.appendChild(input);
+      return row;
+    }
+    const integer = u.type.includes('Int');
+    const inputs: HTMLInputElement[] = [];
+    for (let k = 0; k < u.components; ++k) {
+      const input = document.createElement('input');
+      const ranged = u.components === 1 && typeof u.min === 'number' && typeof u.max === 'number';
+      input.type = ranged ? 'range' : 'number';
+      if (typeof u.min === 'number') input.min = String(u.min);
+      if (typeof u.max === 'number') input.max = String(u.max);
+      input.step = typeof u.step === 'number' ? String(u.step) : integer ? '1' : ranged ? String(((u.max as number) - (u.min as number)) / 200) : 'any';
+      input.value = String(value[k] ?? 0);
+      input.dataset.uniform = u.name;
+      input.oninput = () => {
+        const v = inputs.map((i) => Number(i.value));
+        if (v.every(Number.isFinite)) set(v);
+      };
+      inputs.push(input);
+      row.appendChild(input);
+    }
+    return row;
+  }
+
+  // ---- camera: orbit (drag) and zoom (wheel) of camera 0 around the point it looks at
+  setupCanvas() {
+    const canvas = $<HTMLCanvasElement>('view');
+    let dragging: { x: number; y: number } | null = null;
+    canvas.addEventListener('pointerdown', (e) => { dragging = { x: e.clientX, y: e.clientY }; canvas.setPointerCapture(e.pointerId); });
+    canvas.addEventListener('pointerup', () => { dragging = null; });
+    canvas.addEventListener('pointermove', (e) => {
+      const rect = canvas.getBoundingClientRect();
+      const px = ((e.clientX - rect.left) / rect.width) * this.width;
+      const py = (1 - (e.clientY - rect.top) / rect.height) * this.height;
+      this.renderer.mouse.set([px, py, e.buttons & 1 ? 1 : 0, e.buttons & 2 ? 1 : 0]);
+      if (!dragging) { if (this.lastResult?.interface?.uses_mouse) this.render(); return; }
+      this.orbit.yaw += (e.clientX - dragging.x) * 0.005;
+      this.orbit.pitch = Math.max(-1.2, Math.min(1.2, this.orbit.pitch + (e.clientY - dragging.y) * 0.005));
+      dragging = { x: e.clientX, y: e.clientY };
+      this.applyOrbit();
+      this.render();
+    });
+    canvas.addEventListener('wheel', (e) => {
+      e.preventDefault();
+      this.orbit.zoom = Math.max(0.2, Math.min(5, this.orbit.zoom * Math.exp(e.deltaY * 0.001)));
+      this.applyOrbit();
+      this.render();
+    }, { passive: false });
+    canvas.addEventListener('dblclick', () => { this.orbit = { yaw: 0, pitch: 0, zoom: 1 }; this.applyOrbit(); this.render(); });
+  }
+
+  applyOrbit() {
+    const base = this.scene?.cameras[0];
+    if (!base || (this.orbit.yaw === 0 && this.orbit.pitch === 0 && this.orbit.zoom === 1)) {
+      this.renderer.viewCamera = null;
+      return;
+    }
+    // The pivot: the centre of the image plane carried out to the focal distance.
+    const centre = [0, 1, 2].map((k) => base.lowerLeft[k] + 0.5 * base.right[k] + 0.5 * base.up[k]);
+    const toCentre = [0, 1, 2].map((k) => centre[k] - base.position[k]);
+    const len = Math.hypot(...toCentre);
+    const forward = toCentre.map((x) => x / len);
+    const n = [base.right[1] * base.up[2] - base.right[2] * base.up[1], base.right[2] * base.up[0] - base.right[0] * base.up[2], base.right[0] * base.up[1] - base.right[1] * base.up[0]];
+    const nl = Math.hypot(...n);
+    const imageDistance = Math.abs(toCentre[0] * n[0] + toCentre[1] * n[1] + toCentre[2] * n[2]) / nl;
+    const reach = (base.focalDistance / imageDistance) * len;
+    const pivot = [0, 1, 2].map((k) => base.position[k] + forward[k] * reach);
+    const upAxis = base.up.map((x) => x / Math.hypot(...base.up));
+    const rightAxis = base.right.map((x) => x / Math.hypot(...base.right));
+    const rotate = (v: number[], axis: number[], angle: number) => {
+      const c = Math.cos(angle), s = Math.sin(angle);
+      const d = v[0] * axis[0] + v[1] * axis[1] + v[2] * axis[2];
+      const cross = [axis[1] * v[2] - axis[2] * v[1], axis[2] * v[0] - axis[0] * v[2], axis[0] * v[1] - axis[1] * v[0]];
+      return [0, 1, 2].map((k) => v[k] * c + cross[k] * s + axis[k] * d * (1 - c));
+    };
+    const turn = (v: number[]) => rotate(rotate(v, upAxis, -this.orbit.yaw), rotate(rightAxis, upAxis, -this.orbit.yaw), -this.orbit.pitch);
+    const point = (p: number[]) => {
+      const rel = turn([0, 1, 2].map((k) => p[k] - pivot[k]));
+      return [0, 1, 2].map((k) => pivot[k] + rel[k]);
+    };
+    // Zoom moves the camera toward the pivot; the image plane keeps its place relative to the eye.
+    const position = point(base.position);
+    const lowerLeft = point(base.lowerLeft);
+    const moved = [0, 1, 2].map((k) => (pivot[k] - position[k]) * (1 - this.orbit.zoom));
+    const camera: SceneCamera = {
+      ...base,
+      position: position.map((x, k) => x + moved[k]),
+      lowerLeft: lowerLeft.map((x, k) => x + moved[k]),
+      right: turn(base.right),
+      up: turn(base.up),
+      focalDistance: base.focalDistance * this.orbit.zoom,
+    };
+    this.renderer.viewCamera = camera;
+  }
+
+  // ---- light fields dropped on the page: an .lsf, a folder of views with lightfield.toml, or a quilt
+  fillDropTargets() {
+    const select = $<HTMLSelectElement>('drop-target');
+    select.replaceChildren();
+    for (const lf of this.scene?.lightfields ?? []) select.add(new Option(lf.name, String(lf.id)));
+  }
+
+  setupDrop() {
+    const zone = document.body;
+    zone.addEventListener('dragover', (e) => { e.preventDefault(); zone.classList.add('dragging'); });
+    zone.addEventListener('dragleave', () => zone.classList.remove('dragging'));
+    zone.addEventListener('drop', (e) => {
+      e.preventDefault();
+      zone.classList.remove('dragging');
+      this.collectDropped(e.dataTransfer!).then((files) => this.dropFiles(files)).catch((err) => this.showError(err));
+    });
+  }
+
+  async collectDropped(transfer: DataTransfer): Promise<{ path: string; file: File }[]> {
+    const out: { path: string; file: File }[] = [];
+    const entries = [...transfer.items].map((i) => i.webkitGetAsEntry?.()).filter((x): x is FileSystemEntry => !!x);
+    const walk = async (entry: FileSystemEntry, prefix: string): Promise<void> => {
+      if (entry.isFile) {
+        out.push({ path: prefix + entry.name, file: await new Promise<File>((res, rej) => (entry as FileSystemFileEntry).file(res, rej)) });
+      } else if (entry.isDirectory) {
+        const reader = (entry as FileSystemDirectoryEntry).createReader();
+        for (;;) {
+          const batch = await new Promise<FileSystemEntry[]>((res, rej) => reader.readEntries(res, rej));
+          if (!batch.length) break;
+          for (const child of batch) await walk(child, `${prefix}${entry.name}/`);
+        }
+      }
+    };
+    if (entries.length) for (const e of entries) await walk(e, '');
+    else for (const f of [...transfer.files]) out.push({ path: f.name, file: f });
+    return out;
+  }
+
+  decodeImage: ImageDecoder = async (blob, name) => {
+    let bitmap: ImageBitmap;
+    try {
+      bitmap = await createImageBitmap(blob, { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
+    } catch {
+      throw new LightFieldError(`${name}: not an image this browser can decode`);
+    }
+    // Read back through WebGL, which keeps straight alpha exactly (a 2D canvas premultiplies).
+    const gl = this.renderer.gl;
+    const texture = gl.createTexture()!;
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+    gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.NONE);
+    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE, bitmap);
+    const fbo = gl.createFramebuffer()!;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
+    const rgba = new Uint8Array(bitmap.width * bitmap.height * 4);
+    gl.readPixels(0, 0, bitmap.width, bitmap.height, gl.RGBA, gl.UNSIGNED_BYTE, rgba);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.deleteFramebuffer(fbo);
+    gl.deleteTexture(texture);
+    const result = { width: bitmap.width, height: bitmap.height, rgba };
+    bitmap.close();
+    return result;
+  };
+
+  async dropFiles(files: { path: string; file: File }[]) {
+    this.clearError();
+    const target = Number($<HTMLSelectElement>('drop-target').value || 0);
+    const ref = this.scene?.lightfields[target];
+    if (!ref) throw new LightFieldError('the scene has no light field to replace');
+    let data: LightFieldData;
+    const manifest = files.find((f) => f.path.endsWith('lightfield.toml'));
+    if (manifest) {
+      const folder = manifest.path.slice(0, -'lightfield.toml'.length);
+      const inFolder = new Map(files.filter((f) => f.path.startsWith(folder)).map((f) => [f.path.slice(folder.length), f.file as Blob]));
+      data = await loadFolder(this.compiler, inFolder, this.decodeImage, folder.replace(/\/$/, '') || 'folder');
+    } else if (files.length === 1 && files[0].path.toLowerCase().endsWith('.lsf')) {
+      data = parseLsf(this.compiler, files[0].path, await files[0].file.arrayBuffer());
+    } else if (files.length === 1 && quiltLayout(files[0].path)) {
+      data = await loadQuilt(files[0].file, files[0].path, this.decodeImage);
+    } else {
+      throw new LightFieldError(`${files.map((f) => f.path).join(', ')}: drop an .lsf file, a folder holding lightfield.toml, or a quilt image named *_qs{cols}x{rows}a{aspect}.png`);
+    }
+    this.renderer.setLightField(ref.id, data);
+    this.kinds[ref.name] = data.content;
+    $('dropped').textContent = `${ref.name} ← ${data.name} (${data.geometry.cols}×${data.geometry.rows} views of ${data.width}×${data.height}, ${data.encoding})`;
+    this.compileNow();
+  }
+
+  // ---- share links: the program (and the example it runs on) in the URL's fragment
+  async share() {
+    const bytes = new TextEncoder().encode(this.editor.state.doc.toString());
+    let binary = '';
+    bytes.forEach((b) => { binary += String.fromCharCode(b); });
+    const encoded = btoa(binary).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+    const url = new URL(location.href);
+    url.hash = `example=${encodeURIComponent(this.example?.id ?? '')}&program=${encoded}`;
+    history.replaceState(null, '', url.href);
+    $<HTMLInputElement>('share-url').value = url.href;
+    try { await navigator.clipboard.writeText(url.href); } catch { /* the field shows it */ }
+  }
+
+  readShareLink(): { example?: string; program?: string } | null {
+    const params = new URLSearchParams(location.hash.slice(1));
+    const program = params.get('program');
+    const example = params.get('example') ?? undefined;
+    if (!program && !example) return null;
+    let text: string | undefined;
+    if (program) {
+      try {
+        const binary = atob(program.replace(/-/g, '+').replace(/_/g, '/'));
+        text = new TextDecoder().decode(Uint8Array.from(binary, (c) => c.charCodeAt(0)));
+      } catch {
+        this.showError('the share link does not hold a program (it is not base64)');
+      }
+    }
+    return { example: this.examples.some((e) => e.id === example) ? example : undefined, program: text };
+  }
+}
+
+const page = new Page();
+// For the tests and for people poking at the page from the console.
+(window as any).lightshop = page;
+page.ready = page.start().catch((e) => {
+  page.showError(e);
+  throw e;
+});

@@ -1,0 +1,654 @@
+// A WebGL2 renderer for compiled LightShop programs: docs/glsl-interface.md, implemented as the
+// desktop runtime implements it (runtime/src/renderer.cpp): the same uniforms and derived
+// fields, both texture layouts (2D array and volume), sRGB premultiplied texels, ray tables
+// multiplied by their existence flag, the specialisation defines, a linear premultiplied float
+// frame. Where WebGL2 lacks a desktop feature the difference is made up here, not in the shader:
+// - no GL_CLAMP_TO_BORDER: under `wrap = "border"` each view gets a transparent-black margin (one
+//   texel, or one 4×4 block for S3TC) and stToTex maps the data inside it, which filters exactly
+//   as a transparent border colour does;
+// - S3TC in sRGB needs WEBGL_compressed_texture_s3tc_srgb; without it BC1/BC3 are decoded on the
+//   CPU into SRGB8_ALPHA8;
+// - RGBA32F filtering needs OES_texture_float_linear; without it float data is uploaded as RGBA16F.
+import type { ProgramInterface, Scene, SceneCamera } from './compiler';
+import { decodeBc, layerBytes, type LightFieldData } from './lightfield';
+
+export type TextureLayout = 'auto' | 'array' | 'volume';
+
+export interface ProgramResult {
+  ok: boolean;
+  // The WebGL compiler's info log of the fragment shader (map it with Compiler.mapDriverLog).
+  log: string;
+  // A failure that is not the program's (the vertex stage or linking).
+  error?: string;
+}
+
+interface Texture {
+  texture: WebGLTexture;
+  target: number;
+  kind: number; // 0 two-plane colour, 1 sphere-plane colour, 2 ray table
+  data: LightFieldData;
+  pad: number; // the transparent margin of the border wrap, in texels
+  width: number; // padded
+  height: number;
+  sampling: number;
+  wrap: number;
+  unit: number;
+}
+
+// A full-screen triangle; `ls_depth` places it in depth for embedding (0 otherwise).
+const kVertexBody = `uniform float ls_depth;
+void main() {
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  gl_Position = vec4(p * 2.0 - 1.0, ls_depth, 1.0);
+}
+`;
+// The frame (linear, premultiplied) shown over black, sRGB-encoded, as the desktop window shows it.
+const kPresentFragment = `#version 300 es
+precision highp float;
+uniform highp sampler2D ls_frame;
+out vec4 color;
+vec3 encode(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+void main() {
+  color = vec4(encode(texelFetch(ls_frame, ivec2(gl_FragCoord.xy), 0).rgb), 1.0);
+}
+`;
+
+function unit3(v: number[]): number[] {
+  const l = Math.hypot(v[0], v[1], v[2]);
+  return l > 0 ? [v[0] / l, v[1] / l, v[2] / l] : v;
+}
+
+// Column-major copy of a row-major scene matrix, as uniformMatrix4fv wants it.
+function columnMajor(m: number[]): Float32Array {
+  const r = new Float32Array(16);
+  for (let row = 0; row < 4; ++row) for (let col = 0; col < 4; ++col) r[col * 4 + row] = m[row * 4 + col];
+  return r;
+}
+
+function invert(m: number[]): number[] | null {
+  // General 4×4 inverse (row-major), by cofactors.
+  const a = m, inv = new Array(16);
+  inv[0] = a[5] * a[10] * a[15] - a[5] * a[11] * a[14] - a[9] * a[6] * a[15] + a[9] * a[7] * a[14] + a[13] * a[6] * a[11] - a[13] * a[7] * a[10];
+  inv[4] = -a[4] * a[10] * a[15] + a[4] * a[11] * a[14] + a[8] * a[6] * a[15] - a[8] * a[7] * a[14] - a[12] * a[6] * a[11] + a[12] * a[7] * a[10];
+  inv[8] = a[4] * a[9] * a[15] - a[4] * a[11] * a[13] - a[8] * a[5] * a[15] + a[8] * a[7] * a[13] + a[12] * a[5] * a[11] - a[12] * a[7] * a[9];
+  inv[12] = -a[4] * a[9] * a[14] + a[4] * a[10] * a[13] + a[8] * a[5] * a[14] - a[8] * a[6] * a[13] - a[12] * a[5] * a[10] + a[12] * a[6] * a[9];
+  inv[1] = -a[1] * a[10] * a[15] + a[1] * a[11] * a[14] + a[9] * a[2] * a[15] - a[9] * a[3] * a[14] - a[13] * a[2] * a[11] + a[13] * a[3] * a[10];
+  inv[5] = a[0] * a[10] * a[15] - a[0] * a[11] * a[14] - a[8] * a[2] * a[15] + a[8] * a[3] * a[14] + a[12] * a[2] * a[11] - a[12] * a[3] * a[10];
+  inv[9] = -a[0] * a[9] * a[15] + a[0] * a[11] * a[13] + a[8] * a[1] * a[15] - a[8] * a[3] * a[13] - a[12] * a[1] * a[11] + a[12] * a[3] * a[9];
+  inv[13] = a[0] * a[9] * a[14] - a[0] * a[10] * a[13] - a[8] * a[1] * a[14] + a[8] * a[2] * a[13] + a[12] * a[1] * a[10] - a[12] * a[2] * a[9];
+  inv[2] = a[1] * a[6] * a[15] - a[1] * a[7] * a[14] - a[5] * a[2] * a[15] + a[5] * a[3] * a[14] + a[13] * a[2] * a[7] - a[13] * a[3] * a[6];
+  inv[6] = -a[0] * a[6] * a[15] + a[0] * a[7] * a[14] + a[4] * a[2] * a[15] - a[4] * a[3] * a[14] - a[12] * a[2] * a[7] + a[12] * a[3] * a[6];
+  inv[10] = a[0] * a[5] * a[15] - a[0] * a[7] * a[13] - a[4] * a[1] * a[15] + a[4] * a[3] * a[13] + a[12] * a[1] * a[7] - a[12] * a[3] * a[5];
+  inv[14] = -a[0] * a[5] * a[14] + a[0] * a[6] * a[13] + a[4] * a[1] * a[14] - a[4] * a[2] * a[13] - a[12] * a[1] * a[6] + a[12] * a[2] * a[5];
+  inv[3] = -a[1] * a[6] * a[11] + a[1] * a[7] * a[10] + a[5] * a[2] * a[11] - a[5] * a[3] * a[10] - a[9] * a[2] * a[7] + a[9] * a[3] * a[6];
+  inv[7] = a[0] * a[6] * a[11] - a[0] * a[7] * a[10] - a[4] * a[2] * a[11] + a[4] * a[3] * a[10] + a[8] * a[2] * a[7] - a[8] * a[3] * a[6];
+  inv[11] = -a[0] * a[5] * a[11] + a[0] * a[7] * a[9] + a[4] * a[1] * a[11] - a[4] * a[3] * a[9] - a[8] * a[1] * a[7] + a[8] * a[3] * a[5];
+  inv[15] = a[0] * a[5] * a[10] - a[0] * a[6] * a[9] - a[4] * a[1] * a[10] + a[4] * a[2] * a[9] + a[8] * a[1] * a[6] - a[8] * a[2] * a[5];
+  const det = a[0] * inv[0] + a[1] * inv[4] + a[2] * inv[8] + a[3] * inv[12];
+  if (det === 0) return null;
+  return inv.map((x: number) => x / det);
+}
+
+const kIdentity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+
+// IEEE half from float (round to nearest even), for float data without float filtering.
+const f32 = new Float32Array(1);
+const u32 = new Uint32Array(f32.buffer);
+function toHalf(value: number): number {
+  f32[0] = value;
+  const x = u32[0];
+  const sign = (x >>> 16) & 0x8000;
+  const exp = (x >>> 23) & 0xff;
+  let mant = x & 0x7fffff;
+  if (exp === 0xff) return sign | 0x7c00 | (mant ? 0x200 : 0);
+  let e = exp - 127 + 15;
+  if (e >= 31) return sign | 0x7c00;
+  if (e <= 0) {
+    if (e < -10) return sign;
+    mant |= 0x800000;
+    const shift = 14 - e;
+    let h = mant >>> shift;
+    if ((mant >>> (shift - 1)) & 1 && ((mant & ((1 << (shift - 1)) - 1)) || h & 1)) h++;
+    return sign | h;
+  }
+  let h = (e << 10) | (mant >>> 13);
+  if (mant & 0x1000 && (mant & 0xfff || h & 1)) h++;
+  return sign | h;
+}
+
+function fromHalf(h: number): number {
+  const sign = h & 0x8000 ? -1 : 1, exp = (h >> 10) & 31, mant = h & 1023;
+  if (exp === 0) return sign * mant * 2 ** -24;
+  if (exp === 31) return mant ? NaN : sign * Infinity;
+  return sign * (1 + mant / 1024) * 2 ** (exp - 15);
+}
+
+export class Renderer {
+  readonly gl: WebGL2RenderingContext;
+  private vao: WebGLVertexArrayObject;
+  private program: WebGLProgram | null = null;
+  private iface: ProgramInterface | null = null;
+  private locations = new Map<string, WebGLUniformLocation | null>();
+  private textures = new Map<number, Texture>();
+  private supplied = new Map<number, LightFieldData>();
+  private scene: Scene = { cameras: [], lightfields: [], uniforms: {} };
+  private overrides = new Map<string, number[]>();
+  private fbo: WebGLFramebuffer | null = null;
+  private frame: WebGLTexture | null = null;
+  private frameWidth = 0;
+  private frameHeight = 0;
+  private present: WebGLProgram;
+  private readonly frameFormat: number;
+  private readonly s3tcSrgb: any;
+  private readonly floatLinear: boolean;
+  layout: TextureLayout = 'auto';
+  // Frame state (docs/glsl-interface.md, "Frame state").
+  time = 0;
+  mouse = new Float32Array(4);
+  keys = new Uint32Array(8);
+  // Camera 0's frame, replaced (orbit, zoom) by the page; null: the scene's.
+  viewCamera: SceneCamera | null = null;
+
+  constructor(gl: WebGL2RenderingContext) {
+    this.gl = gl;
+    const colorFloat = gl.getExtension('EXT_color_buffer_float');
+    this.frameFormat = colorFloat ? gl.RGBA32F : gl.RGBA8;
+    this.floatLinear = !!gl.getExtension('OES_texture_float_linear');
+    gl.getExtension('WEBGL_compressed_texture_s3tc');
+    this.s3tcSrgb = gl.getExtension('WEBGL_compressed_texture_s3tc_srgb');
+    this.vao = gl.createVertexArray()!;
+    const present = this.link(`#version 300 es\n${kVertexBody}`, kPresentFragment);
+    if (!present.program) throw new Error(`the present shader did not compile: ${present.log}`);
+    this.present = present.program;
+  }
+
+  capabilities() {
+    return {
+      floatFrame: this.frameFormat === this.gl.RGBA32F,
+      floatLinear: this.floatLinear,
+      s3tcSrgb: !!this.s3tcSrgb,
+      renderer: String(this.gl.getParameter(this.gl.RENDERER)),
+    };
+  }
+
+  setScene(scene: Scene) {
+    // Textures survive when their light field's sampling and wrap are unchanged.
+    for (const [id, t] of this.textures) {
+      const lf = scene.lightfields[id];
+      if (!lf || lf.sampling !== t.sampling || lf.wrap !== t.wrap) this.dropTexture(id);
+    }
+    this.scene = scene;
+  }
+
+  // The data of light field `id` of the scene (fetched or dropped by the page).
+  setLightField(id: number, data: LightFieldData) {
+    this.supplied.set(id, data);
+    this.dropTexture(id);
+  }
+  lightField(id: number): LightFieldData | undefined { return this.supplied.get(id); }
+  clearLightFields() {
+    for (const id of [...this.textures.keys()]) this.dropTexture(id);
+    this.supplied.clear();
+  }
+
+  setUniform(name: string, values: number[]) { this.overrides.set(name, values); }
+  clearUniforms() { this.overrides.clear(); }
+  // What a uniform is set to: an override, else the scene's value, else the program's default.
+  uniformValue(name: string): number[] | undefined {
+    const u = this.iface?.uniforms.find((x) => x.name === name);
+    if (!u) return undefined;
+    for (const v of [this.overrides.get(name), this.scene.uniforms[name], u.default ?? undefined])
+      if (v && v.length === u.components) return v;
+    return new Array(u.components).fill(0);
+  }
+
+  private dropTexture(id: number) {
+    const t = this.textures.get(id);
+    if (t) this.gl.deleteTexture(t.texture);
+    this.textures.delete(id);
+  }
+
+  private link(vertex: string, fragment: string): { program: WebGLProgram | null; log: string; stage?: string } {
+    const gl = this.gl;
+    const compile = (type: number, text: string) => {
+      const s = gl.createShader(type)!;
+      gl.shaderSource(s, text);
+      gl.compileShader(s);
+      return s;
+    };
+    const vs = compile(gl.VERTEX_SHADER, vertex);
+    const fs = compile(gl.FRAGMENT_SHADER, fragment);
+    const program = gl.createProgram()!;
+    gl.attachShader(program, vs);
+    gl.attachShader(program, fs);
+    gl.linkProgram(program);
+    // Status is asked only after linking, so that a browser that compiles in parallel can.
+    let result: { program: WebGLProgram | null; log: string; stage?: string } = { program, log: '' };
+    if (!gl.getProgramParameter(program, gl.LINK_STATUS)) {
+      if (!gl.getShaderParameter(fs, gl.COMPILE_STATUS)) result = { program: null, log: gl.getShaderInfoLog(fs) ?? '', stage: 'fragment' };
+      else if (!gl.getShaderParameter(vs, gl.COMPILE_STATUS)) result = { program: null, log: gl.getShaderInfoLog(vs) ?? '', stage: 'vertex' };
+      else result = { program: null, log: gl.getProgramInfoLog(program) ?? '', stage: 'link' };
+      gl.deleteProgram(program);
+    }
+    gl.deleteShader(vs);
+    gl.deleteShader(fs);
+    return result;
+  }
+
+  // Takes the compiler's `#version 300 es` text and interface. Light fields the program samples
+  // must have been supplied; each is uploaded on first use. The previous program stays in use
+  // when this one fails.
+  setProgram(glsl: string, iface: ProgramInterface): ProgramResult {
+    for (const id of iface.lightfields_used) this.ensureTexture(id);
+    let defines = '';
+    for (const id of iface.lightfields_used) {
+      const ref = this.scene.lightfields[id];
+      const t = this.textures.get(id);
+      defines += `#define LS_LF_${id}_SAMPLING ${ref && ref.sampling === 0 ? 0 : 1}\n`;
+      defines += `#define LS_LF_${id}_WRAP ${ref ? ref.wrap : 0}\n`;
+      if (t && t.target === this.gl.TEXTURE_3D) defines += `#define LS_LF_${id}_VOLUME\n`;
+      if (t && t.kind === 1) defines += `#define LS_LF_${id}_SPHERE\n`;
+      defines += `#define LS_LF_${id}_IDENTITY ${!ref || ref.identity ? 'true' : 'false'}\n`;
+    }
+    const versionEnd = glsl.indexOf('\n') + 1;
+    const version = glsl.startsWith('#version') ? glsl.slice(0, versionEnd) : '#version 300 es\n';
+    const fragment = glsl.startsWith('#version') ? version + defines + glsl.slice(versionEnd) : version + defines + glsl;
+    const vertex = `${version}precision highp float;\nprecision highp int;\n${kVertexBody}`;
+    const linked = this.link(vertex, fragment);
+    if (!linked.program) {
+      if (linked.stage === 'fragment') return { ok: false, log: linked.log };
+      return { ok: false, log: linked.log, error: `the WebGL ${linked.stage} stage failed: ${linked.log}` };
+    }
+    if (this.program) this.gl.deleteProgram(this.program);
+    this.program = linked.program;
+    this.iface = iface;
+    this.locations.clear();
+    return { ok: true, log: '' };
+  }
+
+  hasProgram() { return this.program !== null; }
+  programInterface() { return this.iface; }
+
+  private ensureTexture(id: number) {
+    if (this.textures.has(id)) return;
+    const data = this.supplied.get(id);
+    if (!data) throw new Error(`light field #${id}${this.scene.lightfields[id] ? ` \`${this.scene.lightfields[id].name}\`` : ''} has no data`);
+    this.upload(id, data);
+  }
+
+  private useVolume(lf: LightFieldData): boolean {
+    if (this.layout === 'array') return false;
+    if (lf.content !== 'color' || lf.geometry.parameterization !== 'two-plane') return false;
+    // S3TC has no 3D form: compressed light fields stay 2D arrays.
+    if (lf.encoding === 'bc1' || lf.encoding === 'bc3') return false;
+    const max3d = this.gl.getParameter(this.gl.MAX_3D_TEXTURE_SIZE) as number;
+    const depth = lf.geometry.rows * (lf.geometry.cols + 2);
+    return this.layout === 'volume' || (lf.width <= max3d && lf.height <= max3d && depth <= max3d);
+  }
+
+  private upload(id: number, lf: LightFieldData) {
+    const gl = this.gl;
+    const maxSize = gl.getParameter(gl.MAX_TEXTURE_SIZE) as number;
+    const maxLayers = gl.getParameter(gl.MAX_ARRAY_TEXTURE_LAYERS) as number;
+    const name = lf.name;
+    if (lf.width > maxSize || lf.height > maxSize)
+      throw new Error(`${name}: its views are ${lf.width}x${lf.height}; this WebGL allows ${maxSize} (MAX_TEXTURE_SIZE)`);
+    if (lf.layers > maxLayers)
+      throw new Error(`${name}: it has ${lf.layers} layers; this WebGL allows ${maxLayers} (MAX_ARRAY_TEXTURE_LAYERS)`);
+    const ref = this.scene.lightfields[id];
+    const sampling = ref ? ref.sampling : 1;
+    const wrap = ref ? ref.wrap : 0;
+    const rayTable = lf.content === 'raytable';
+    const kind = rayTable ? 2 : lf.geometry.parameterization === 'sphere-plane' ? 1 : 0;
+    const volume = !rayTable && this.useVolume(lf);
+    let encoding = lf.encoding;
+    let payload = lf.payload;
+    const compressed = encoding === 'bc1' || encoding === 'bc3';
+    if (compressed && !this.s3tcSrgb) {
+      payload = decodeBc(encoding as 'bc1' | 'bc3', payload, lf.width, lf.height, lf.layers);
+      encoding = 'rgba8';
+    }
+    const stillCompressed = encoding === 'bc1' || encoding === 'bc3';
+    // The border margin (sphere-plane light fields sample [0, 1] directly: clamp to edge there).
+    const pad = wrap === 0 && kind !== 1 ? (stillCompressed ? 4 : 1) : 0;
+    const w = lf.width, h = lf.height, W = w + 2 * pad, H = h + 2 * pad;
+
+    // Texel data of one layer in the upload's format, with the margin.
+    let internal: number, format = gl.RGBA, type: number;
+    let bytesPerTexel = 4;
+    let convert: ((layer: Uint8Array) => ArrayBufferView) | null = null;
+    if (rayTable) {
+      internal = this.floatLinear ? gl.RGBA32F : gl.RGBA16F;
+      type = this.floatLinear ? gl.FLOAT : gl.HALF_FLOAT;
+      bytesPerTexel = 16;
+    } else if (encoding === 'rgba8') {
+      internal = gl.SRGB8_ALPHA8; type = gl.UNSIGNED_BYTE; bytesPerTexel = 4;
+    } else if (encoding === 'rgba16f') {
+      internal = gl.RGBA16F; type = gl.HALF_FLOAT; bytesPerTexel = 8;
+    } else if (encoding === 'rgba32f') {
+      internal = this.floatLinear ? gl.RGBA32F : gl.RGBA16F;
+      type = this.floatLinear ? gl.FLOAT : gl.HALF_FLOAT;
+      bytesPerTexel = 16;
+    } else {
+      internal = encoding === 'bc1' ? this.s3tcSrgb.COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT : this.s3tcSrgb.COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT;
+      type = 0;
+    }
+    const srcLayer = layerBytes(encoding, w, h);
+    const layerData = (index: number): Uint8Array => payload.subarray(index * srcLayer, (index + 1) * srcLayer);
+
+    // Ray tables: position and direction multiplied by the existence flag, so that filtering
+    // averages only the rays that exist (warp_lookup.glsl divides by the filtered flag).
+    let rayData: Float32Array | null = null;
+    if (rayTable) {
+      const src = encoding === 'rgba16f'
+        ? Float32Array.from(new Uint16Array(payload.buffer.slice(payload.byteOffset, payload.byteOffset + payload.byteLength)), fromHalf)
+        : new Float32Array(payload.buffer.slice(payload.byteOffset, payload.byteOffset + payload.byteLength));
+      const texels = w * h;
+      for (let view = 0; view < lf.layers / 2; ++view) {
+        const pos = view * 2 * texels * 4, dir = (view * 2 + 1) * texels * 4;
+        for (let t = 0; t < texels; ++t) {
+          const e = src[dir + t * 4 + 3] > 0.5 ? 1 : 0;
+          for (let k = 0; k < 3; ++k) {
+            src[pos + t * 4 + k] *= e;
+            src[dir + t * 4 + k] *= e;
+          }
+          src[pos + t * 4 + 3] = e;
+          src[dir + t * 4 + 3] = e;
+        }
+      }
+      rayData = src;
+    }
+    const floatLayer = (index: number): Float32Array => {
+      if (rayData) return rayData.subarray(index * w * h * 4, (index + 1) * w * h * 4);
+      const l = layerData(index);
+      return new Float32Array(l.buffer.slice(l.byteOffset, l.byteOffset + l.byteLength));
+    };
+    if (type === gl.HALF_FLOAT && (rayTable || encoding === 'rgba32f'))
+      convert = (layer) => Uint16Array.from(layer as unknown as Float32Array, toHalf);
+
+    // One layer as the upload's typed array, with the transparent margin.
+    const uploadLayer = (index: number): ArrayBufferView => {
+      if (stillCompressed) {
+        const src = layerData(index);
+        if (!pad) return src;
+        const block = encoding === 'bc1' ? 8 : 16;
+        const bw = Math.ceil(w / 4), bh = Math.ceil(h / 4), BW = bw + 2, BH = bh + 2;
+        const out = new Uint8Array(BW * BH * block);
+        if (encoding === 'bc1') for (let b = 0; b < BW * BH; ++b) out.fill(0xff, b * 8 + 4, b * 8 + 8); // transparent black
+        for (let by = 0; by < bh; ++by) out.set(src.subarray(by * bw * block, (by + 1) * bw * block), ((by + 1) * BW + 1) * block);
+        return out;
+      }
+      let src: ArrayBufferView;
+      if (rayTable || encoding === 'rgba32f') src = floatLayer(index);
+      else if (encoding === 'rgba16f') { const l = layerData(index); src = new Uint16Array(l.buffer.slice(l.byteOffset, l.byteOffset + l.byteLength)); }
+      else src = layerData(index);
+      if (convert) src = convert(src as Uint8Array);
+      if (!pad) return src;
+      const Ctor = (src as any).constructor;
+      const perTexel = (src as any).length / (w * h);
+      const out = new Ctor(W * H * perTexel);
+      for (let y = 0; y < h; ++y)
+        out.set((src as any).subarray(y * w * perTexel, (y + 1) * w * perTexel), ((y + pad) * W + pad) * perTexel);
+      return out;
+    };
+    void bytesPerTexel;
+
+    const texture = gl.createTexture()!;
+    const target = volume ? gl.TEXTURE_3D : gl.TEXTURE_2D_ARRAY;
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(target, texture);
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+    gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+    gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.NONE);
+    if (volume) {
+      // Each row of views: [pad, column 0 … column Nu-1, pad]; the pads hold what a column index
+      // just outside the row must see: transparent black (border), the edge view (clamp) or the
+      // view at the row's other end (repeat).
+      const cols = lf.geometry.cols, rows = lf.geometry.rows;
+      gl.texStorage3D(gl.TEXTURE_3D, 1, internal, W, H, rows * (cols + 2));
+      const zeros = (() => { const s = uploadLayer(0) as any; return new s.constructor(s.length); })();
+      const slice = (z: number, data: ArrayBufferView) => gl.texSubImage3D(gl.TEXTURE_3D, 0, 0, 0, z, W, H, 1, format, type, data);
+      for (let r = 0; r < rows; ++r) {
+        const base = r * (cols + 2);
+        for (let c = 0; c < cols; ++c) slice(base + 1 + c, uploadLayer(r * cols + c));
+        let left: ArrayBufferView = zeros, right: ArrayBufferView = zeros;
+        if (wrap === 1) { left = uploadLayer(r * cols); right = uploadLayer(r * cols + cols - 1); }
+        if (wrap === 2) { left = uploadLayer(r * cols + cols - 1); right = uploadLayer(r * cols); }
+        slice(base, left);
+        slice(base + cols + 1, right);
+      }
+    } else {
+      gl.texStorage3D(gl.TEXTURE_2D_ARRAY, 1, internal, W, H, lf.layers);
+      for (let layer = 0; layer < lf.layers; ++layer) {
+        const data = uploadLayer(layer);
+        if (stillCompressed) gl.compressedTexSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, layer, W, H, 1, internal, data);
+        else gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, layer, W, H, 1, format, type, data);
+      }
+    }
+    const filter = sampling === 0 ? gl.NEAREST : gl.LINEAR;
+    const mode = wrap === 2 ? gl.REPEAT : gl.CLAMP_TO_EDGE;
+    gl.texParameteri(target, gl.TEXTURE_MIN_FILTER, filter);
+    gl.texParameteri(target, gl.TEXTURE_MAG_FILTER, filter);
+    gl.texParameteri(target, gl.TEXTURE_WRAP_S, mode);
+    gl.texParameteri(target, gl.TEXTURE_WRAP_T, mode);
+    // The volume's depth never leaves its slices; the pads do the views' wrap.
+    if (volume) gl.texParameteri(target, gl.TEXTURE_WRAP_R, gl.CLAMP_TO_EDGE);
+    const error = gl.getError();
+    if (error !== gl.NO_ERROR) {
+      gl.deleteTexture(texture);
+      throw new Error(`${name}: uploading the light field failed (WebGL error 0x${error.toString(16)})`);
+    }
+    this.textures.set(id, { texture, target, kind, data: lf, pad, width: W, height: H, sampling, wrap, unit: 0 });
+  }
+
+  textureLayout(id: number): 'array' | 'volume' | undefined {
+    const t = this.textures.get(id);
+    return t ? (t.target === this.gl.TEXTURE_3D ? 'volume' : 'array') : undefined;
+  }
+
+  private location(name: string): WebGLUniformLocation | null {
+    let loc = this.locations.get(name);
+    if (loc === undefined) {
+      loc = this.gl.getUniformLocation(this.program!, name);
+      this.locations.set(name, loc);
+    }
+    return loc;
+  }
+
+  private bindUniforms(width: number, height: number) {
+    const gl = this.gl, iface = this.iface!;
+    const L = (n: string) => this.location(n);
+    let loc: WebGLUniformLocation | null;
+    if ((loc = L('ls_resolution'))) gl.uniform2f(loc, width, height);
+    if ((loc = L('ls_time'))) gl.uniform1f(loc, this.time);
+    if ((loc = L('ls_mouse'))) gl.uniform4fv(loc, this.mouse);
+    if ((loc = L('ls_keys'))) gl.uniform1uiv(loc, this.keys);
+
+    // Cameras: every slot the shader declares, in the canonical frame for this aspect (the page
+    // passes frames computed by the scene library for the output's aspect).
+    for (let i = 0; i < Math.max(1, iface.num_cameras); ++i) {
+      const prefix = `ls_cameras[${i}].`;
+      const f: SceneCamera = (i === 0 && this.viewCamera) || this.scene.cameras[i] || {
+        name: '', id: i, position: [0, 0, 0], lowerLeft: [-1, -1, -1], right: [2, 0, 0], up: [0, 2, 0], lensSize: [0, 0], focalDistance: 1,
+      };
+      const set3 = (field: string, v: number[]) => { const l = L(prefix + field); if (l) gl.uniform3f(l, v[0], v[1], v[2]); };
+      set3('position', f.position);
+      set3('lowerLeft', f.lowerLeft);
+      set3('right', f.right);
+      set3('up', f.up);
+      const r = unit3(f.right), u = unit3(f.up);
+      set3('lensRight', r.map((x) => (x * f.lensSize[0]) / 2));
+      set3('lensUp', u.map((x) => (x * f.lensSize[1]) / 2));
+      if ((loc = L(prefix + 'lensSize'))) gl.uniform2f(loc, f.lensSize[0], f.lensSize[1]);
+      if ((loc = L(prefix + 'focalDistance'))) gl.uniform1f(loc, f.focalDistance);
+      if ((loc = L(prefix + 'focalScale'))) {
+        const n = unit3([f.right[1] * f.up[2] - f.right[2] * f.up[1], f.right[2] * f.up[0] - f.right[0] * f.up[2], f.right[0] * f.up[1] - f.right[1] * f.up[0]]);
+        const d = [0, 1, 2].map((k) => f.lowerLeft[k] - f.position[k]);
+        const imageDistance = Math.abs(d[0] * n[0] + d[1] * n[1] + d[2] * n[2]);
+        gl.uniform1f(loc, f.focalDistance / imageDistance);
+      }
+    }
+
+    // Light fields: geometry, derived coefficients and the texture unit.
+    let unit = 0;
+    for (const id of iface.lightfields_used) {
+      const t = this.textures.get(id);
+      if (!t) continue;
+      t.unit = unit++;
+      const g = t.data.geometry;
+      const ref = this.scene.lightfields[id];
+      const toWorld = ref ? ref.transform : kIdentity;
+      const toLocal = invert(toWorld) ?? kIdentity;
+      const du = g.uvMax[0] - g.uvMin[0], dv = g.uvMax[1] - g.uvMin[1];
+      const ds = g.stMax[0] - g.stMin[0], dt = g.stMax[1] - g.stMin[1];
+      // A single row or column of views (or a degenerate rectangle) maps every ray to index 0.
+      const ku = g.cols > 1 && du !== 0 ? (g.cols - 1) / du : 0;
+      const kv = g.rows > 1 && dv !== 0 ? (g.rows - 1) / dv : 0;
+      // stToTex maps onto the data inside the border margin: s'' = (s'·w + pad) / W.
+      const sx = t.data.width / t.width, sy = t.data.height / t.height;
+      const ox = t.pad / t.width, oy = t.pad / t.height;
+      const stToTex = [
+        (ds !== 0 ? 1 / ds : 0) * sx, (dt !== 0 ? -1 / dt : 0) * sy,
+        (ds !== 0 ? -g.stMin[0] / ds : 0) * sx + ox, (dt !== 0 ? g.stMax[1] / dt : 0) * sy + oy,
+      ];
+      const w2l = columnMajor(toLocal), l2w = columnMajor(toWorld);
+      for (const base of ['ls_lightfield_', 'ls_raytable_']) {
+        const p = `${base}${id}.`;
+        if ((loc = L(p + 'worldToLocal'))) gl.uniformMatrix4fv(loc, false, w2l);
+        if ((loc = L(p + 'localToWorld'))) gl.uniformMatrix4fv(loc, false, l2w);
+        if ((loc = L(p + 'uvRect'))) gl.uniform4f(loc, g.uvMin[0], g.uvMin[1], g.uvMax[0], g.uvMax[1]);
+        if ((loc = L(p + 'stRect'))) gl.uniform4f(loc, g.stMin[0], g.stMin[1], g.stMax[0], g.stMax[1]);
+        if ((loc = L(p + 'planeZ'))) gl.uniform2f(loc, g.uvZ, g.stZ);
+        if ((loc = L(p + 'views'))) gl.uniform2i(loc, g.cols, g.rows);
+        if ((loc = L(p + 'sampling'))) gl.uniform1i(loc, t.sampling);
+        if ((loc = L(p + 'wrap'))) gl.uniform1i(loc, t.wrap);
+        if ((loc = L(p + 'kind'))) gl.uniform1i(loc, t.kind);
+        if ((loc = L(p + 'uvToView'))) gl.uniform4f(loc, ku, -kv, -g.uvMin[0] * ku, g.uvMax[1] * kv);
+        if ((loc = L(p + 'stToTex'))) gl.uniform4fv(loc, stToTex);
+        if ((loc = L(p + 'viewsF'))) gl.uniform2f(loc, g.cols, g.rows);
+        if (t.kind === 1) {
+          // docs/lightfield-format.md, "Sphere-plane geometry", in radians.
+          const sp = g.sphere, deg = Math.PI / 180;
+          const circle = Math.abs(sp.longitude[1] - sp.longitude[0] - 360) < 1e-9;
+          const lonStep = circle ? (sp.longitude[1] - sp.longitude[0]) / g.cols : g.cols > 1 ? (sp.longitude[1] - sp.longitude[0]) / (g.cols - 1) : 0;
+          const latStep = g.rows > 1 ? (sp.latitude[1] - sp.latitude[0]) / (g.rows - 1) : 0;
+          const lat0 = g.rows > 1 ? sp.latitude[1] : 0.5 * (sp.latitude[0] + sp.latitude[1]);
+          if ((loc = L(p + 'sphere'))) gl.uniform4f(loc, sp.center[0], sp.center[1], sp.center[2], sp.radius);
+          if ((loc = L(p + 'angles'))) gl.uniform4f(loc, sp.longitude[0] * deg, lonStep * deg, lat0 * deg, latStep * deg);
+          if ((loc = L(p + 'extent'))) gl.uniform2f(loc, sp.imageExtent[0], sp.imageExtent[1]);
+          if ((loc = L(p + 'wrapsLongitude'))) gl.uniform1i(loc, circle ? 1 : 0);
+        }
+      }
+      for (const sampler of ['ls_lf_tex_', 'ls_rt_tex_', 'ls_lf_vol_']) if ((loc = L(sampler + id))) gl.uniform1i(loc, t.unit);
+      gl.activeTexture(gl.TEXTURE0 + t.unit);
+      gl.bindTexture(t.target, t.texture);
+    }
+
+    // User uniforms: the program's default, then the scene's value, then the page's.
+    for (const u of iface.uniforms) {
+      const l = L(u.glsl_name);
+      if (!l) continue;
+      const values = this.uniformValue(u.name)!;
+      const integer = u.type.includes('Int') || u.type.includes('Bool') || u.type === 'LtBool';
+      if (integer) {
+        const iv = Int32Array.from(values, (d) => (u.type.includes('Bool') ? (d !== 0 ? 1 : 0) : Math.round(d)));
+        [gl.uniform1iv, gl.uniform2iv, gl.uniform3iv, gl.uniform4iv][u.components - 1]?.call(gl, l, iv);
+      } else {
+        const fv = Float32Array.from(values);
+        if (u.components <= 4) [gl.uniform1fv, gl.uniform2fv, gl.uniform3fv, gl.uniform4fv][u.components - 1].call(gl, l, fv);
+        else if (u.components === 9) gl.uniformMatrix3fv(l, false, fv);
+        else if (u.components === 16) gl.uniformMatrix4fv(l, false, fv);
+      }
+    }
+  }
+
+  // Draws one frame into the float frame buffer; returns the milliseconds until the GPU finished.
+  draw(width: number, height: number): number {
+    const gl = this.gl;
+    if (!this.program) throw new Error('no program to draw');
+    if (!this.fbo || width !== this.frameWidth || height !== this.frameHeight) {
+      if (this.frame) gl.deleteTexture(this.frame);
+      if (this.fbo) gl.deleteFramebuffer(this.fbo);
+      this.frame = gl.createTexture()!;
+      gl.activeTexture(gl.TEXTURE0);
+      gl.bindTexture(gl.TEXTURE_2D, this.frame);
+      gl.texStorage2D(gl.TEXTURE_2D, 1, this.frameFormat, width, height);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+      this.fbo = gl.createFramebuffer()!;
+      gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, this.frame, 0);
+      if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw new Error('the frame buffer is incomplete');
+      this.frameWidth = width;
+      this.frameHeight = height;
+    }
+    const start = performance.now();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
+    gl.viewport(0, 0, width, height);
+    gl.disable(gl.BLEND);
+    gl.disable(gl.DEPTH_TEST);
+    gl.useProgram(this.program);
+    this.bindUniforms(width, height);
+    gl.bindVertexArray(this.vao);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    // A one-pixel read waits for the frame (finish() need not block in a browser).
+    const probe = this.frameFormat === gl.RGBA32F ? new Float32Array(4) : new Uint8Array(4);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, this.frameFormat === gl.RGBA32F ? gl.FLOAT : gl.UNSIGNED_BYTE, probe);
+    return performance.now() - start;
+  }
+
+  // The last frame onto the canvas (the default framebuffer), sRGB-encoded over black.
+  presentToCanvas() {
+    const gl = this.gl;
+    if (!this.frame) return;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.viewport(0, 0, this.frameWidth, this.frameHeight);
+    gl.useProgram(this.present);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D, this.frame);
+    gl.uniform1i(gl.getUniformLocation(this.present, 'ls_frame'), 0);
+    gl.bindVertexArray(this.vao);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+  }
+
+  // The last frame: linear premultiplied RGBA floats, row 0 the top row (as lsrender's images).
+  readBack(): { width: number; height: number; rgba: Float32Array } {
+    const gl = this.gl, w = this.frameWidth, h = this.frameHeight;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
+    const rgba = new Float32Array(w * h * 4);
+    if (this.frameFormat === gl.RGBA32F) {
+      const bottomUp = new Float32Array(w * h * 4);
+      gl.readPixels(0, 0, w, h, gl.RGBA, gl.FLOAT, bottomUp);
+      for (let y = 0; y < h; ++y) rgba.set(bottomUp.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
+    } else {
+      const bottomUp = new Uint8Array(w * h * 4);
+      gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, bottomUp);
+      for (let y = 0; y < h; ++y) for (let i = 0; i < w * 4; ++i) rgba[y * w * 4 + i] = bottomUp[(h - 1 - y) * w * 4 + i] / 255;
+    }
+    return { width: w, height: h, rgba };
+  }
+}
+
+// Straight-alpha sRGB8 from the frame (lsrender's 8-bit PNG encoding, runtime/src/image.cpp).
+export function encodeStraightSrgb8(rgba: Float32Array): Uint8ClampedArray {
+  const out = new Uint8ClampedArray(rgba.length);
+  const enc = (linear: number) => {
+    if (!(linear > 0)) return 0;
+    if (linear >= 1) return 255;
+    const c = linear <= 0.0031308 ? linear * 12.92 : 1.055 * Math.pow(linear, 1 / 2.4) - 0.055;
+    return Math.floor(c * 255 + 0.5);
+  };
+  for (let i = 0; i < rgba.length; i += 4) {
+    const a = Math.min(1, Math.max(0, rgba[i + 3]));
+    if (a <= 0) continue;
+    out[i] = enc(rgba[i] / a);
+    out[i + 1] = enc(rgba[i + 1] / a);
+    out[i + 2] = enc(rgba[i + 2] / a);
+    out[i + 3] = Math.floor(a * 255 + 0.5);
+  }
+  return out;
+}
