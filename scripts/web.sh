@@ -6,9 +6,9 @@
 #   python3 -m http.server -d build/web 8000     then open http://localhost:8000/
 set -euo pipefail
 cd "$(dirname "$0")/.."
-root=$PWD
 ./scripts/install-deps.sh
-out=build/web
+out=${WEB_OUT:-build/web}
+wasm=${WASM_BUILD:-build/wasm}
 lsfield=${LSFIELD:-build/lsfield-cli/lsfield}
 if [ ! -x "$lsfield" ]; then
   echo "web.sh: $lsfield not found: run scripts/build.sh first" >&2
@@ -18,10 +18,10 @@ fi
 # 1. The WebAssembly module. Debian's Emscripten runs its JavaScript optimiser with the system
 #    Node.js, which finds Debian's acorn package only through NODE_PATH.
 export NODE_PATH=/usr/share/nodejs
-if [ ! -f build/wasm/build.ninja ]; then
-  emcmake cmake -S web/wasm -B build/wasm -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+if [ ! -f "$wasm/build.ninja" ]; then
+  emcmake cmake -S web/wasm -B "$wasm" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi
-cmake --build build/wasm --parallel 2
+cmake --build "$wasm" --parallel 2
 
 # 2. npm packages, exactly as the lockfile pins them (again only when the lockfile changed).
 stamp=web/node_modules/.lightshop-lock
@@ -34,7 +34,7 @@ fi
 mkdir -p "$out"
 web/node_modules/.bin/esbuild web/src/page.ts --bundle --format=esm --minify --sourcemap \
   --target=chrome110,firefox115,safari16 --outfile="$out/page.js" --log-level=warning
-cp web/index.html web/style.css build/wasm/lightshop.mjs build/wasm/lightshop.wasm "$out/"
+cp web/index.html web/style.css "$wasm/lightshop.mjs" "$wasm/lightshop.wasm" "$out/"
 
 # 4. The examples: the programs and scenes of examples/, on light fields small enough to ship
 #    (a few MB in all). A light field is made once; delete build/web/examples to remake them.

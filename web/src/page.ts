@@ -5,7 +5,7 @@ import type { EditorView } from '@codemirror/view';
 import { Compiler, type CompileResult, type Diagnostic, type LightFieldKinds, type ProgramInterface, type Scene, type SceneCamera, type UniformInfo } from './compiler';
 import { createEditor, showDiagnostics } from './editor';
 import { LightFieldError, loadFolder, loadQuilt, parseLsf, quiltLayout, type ImageDecoder, type LightFieldData } from './lightfield';
-import { Renderer } from './renderer';
+import { encodeStraightSrgb8, Renderer } from './renderer';
 
 interface Example { id: string; title: string; program: string; scene: string; size?: [number, number] }
 
@@ -30,11 +30,15 @@ class Page {
   compileMs = 0;
   generation = 0; // bumped on every edit; a render that finishes late for an older text is dropped
   animating = false;
+  // When set, LiTime() is this many seconds instead of the time since the page opened.
+  fixedTime: number | null = null;
   startTime = performance.now();
   orbit = { yaw: 0, pitch: 0, zoom: 1 };
   errors: string[] = [];
   ready!: Promise<void>;
-  private compileTimer = 0;
+  // For tests and embedding experiments from the console.
+  modules = { encodeStraightSrgb8 };
+  private compilePending = false;
 
   async start() {
     this.renderer = new Renderer(this.glContext());
@@ -124,13 +128,17 @@ class Page {
 
   scheduleCompile() {
     ++this.generation;
-    clearTimeout(this.compileTimer);
-    // Short enough that a diagnostic shows within a keystroke's pause.
-    this.compileTimer = window.setTimeout(() => this.compileNow(), 30);
+    // At the end of the current task: edits dispatched together compile once, and a diagnostic
+    // shows with the keystroke that caused it (a compile takes a few milliseconds).
+    if (this.compilePending) return;
+    this.compilePending = true;
+    queueMicrotask(() => {
+      this.compilePending = false;
+      this.compileNow();
+    });
   }
 
   compileNow() {
-    clearTimeout(this.compileTimer);
     const source = this.editor.state.doc.toString();
     const t0 = performance.now();
     const result = this.compiler.compile(source, this.sceneToml, this.kinds);
@@ -148,7 +156,7 @@ class Page {
           this.clearError();
           this.lastResult = result;
           this.buildControls(result.interface);
-          this.animating = result.interface.uses_time;
+          this.animating = result.interface.uses_time && this.fixedTime === null;
           this.render();
         }
       } catch (e) {
@@ -169,7 +177,7 @@ class Page {
       canvas.width = this.width;
       canvas.height = this.height;
     }
-    this.renderer.time = (performance.now() - this.startTime) / 1000;
+    this.renderer.time = this.fixedTime ?? (performance.now() - this.startTime) / 1000;
     try {
       this.lastFrameMs = this.renderer.draw(this.width, this.height);
       this.renderer.presentToCanvas();

@@ -1,0 +1,19 @@
+# The browser playground (docs/web.md). web.site runs scripts/web.sh: the compiler built to
+# WebAssembly, the page bundled, the example light fields made by this build's lsfield. Then
+# web.browser drives the page in headless Chromium and compares every example with this build's
+# lsrender (web/tests/browser.test.mjs). It skips (exit 77) only where Chromium cannot start.
+find_program(LIGHTSHOP_NODE node)
+find_program(LIGHTSHOP_EMCC emcc)
+if(NOT LIGHTSHOP_NODE OR NOT LIGHTSHOP_EMCC)
+  message(STATUS "web tests skipped: node or emcc not found (scripts/install-deps.sh installs emscripten)")
+  return()
+endif()
+set(site ${CMAKE_BINARY_DIR}/web)
+add_test(NAME web.site
+         COMMAND ${CMAKE_COMMAND} -E env LSFIELD=$<TARGET_FILE:lsfield> WEB_OUT=${site}
+                 WASM_BUILD=${CMAKE_BINARY_DIR}/wasm ${PROJECT_SOURCE_DIR}/scripts/web.sh)
+set_tests_properties(web.site PROPERTIES FIXTURES_SETUP web_site TIMEOUT 1200)
+add_test(NAME web.browser
+         COMMAND ${LIGHTSHOP_NODE} ${PROJECT_SOURCE_DIR}/web/tests/browser.test.mjs ${site}
+                 $<TARGET_FILE:lsrender> ${CMAKE_BINARY_DIR}/web-test)
+set_tests_properties(web.browser PROPERTIES FIXTURES_REQUIRED web_site SKIP_RETURN_CODE 77 TIMEOUT 900)
