@@ -10,6 +10,7 @@ packages=(
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev libsquish-dev
   xvfb xauth python3 python3-numpy neovim
   emscripten chromium
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do
