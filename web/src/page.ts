@@ -27,6 +27,7 @@ class Page {
   lastDiagnostics: Diagnostic[] = [];
   lastFrameMs = 0;
   framesDrawn = 0;
+  firstImageMs = 0; // from navigation start to the first image on the canvas
   compileMs = 0;
   generation = 0; // bumped on every edit; a render that finishes late for an older text is dropped
   animating = false;
@@ -181,7 +182,7 @@ class Page {
     try {
       this.lastFrameMs = this.renderer.draw(this.width, this.height);
       this.renderer.presentToCanvas();
-      ++this.framesDrawn;
+      if (++this.framesDrawn === 1) this.firstImageMs = performance.now();
       $('frame').textContent = `${this.width}×${this.height}, frame ${this.lastFrameMs.toFixed(1)} ms`;
     } catch (e) {
       this.showError(e);
@@ -231,7 +232,7 @@ class Page {
       row.appendChild(input);
       return row;
     }
-    const integer = u.type.includes('Int');
+    const integer = /^Lt(Int|IVec|BVec)/.test(u.type);
     const inputs: HTMLInputElement[] = [];
     for (let k = 0; k < u.components; ++k) {
       const input = document.createElement('input');

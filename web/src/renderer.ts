@@ -553,9 +553,9 @@ export class Renderer {
       const l = L(u.glsl_name);
       if (!l) continue;
       const values = this.uniformValue(u.name)!;
-      const integer = u.type.includes('Int') || u.type.includes('Bool') || u.type === 'LtBool';
-      if (integer) {
-        const iv = Int32Array.from(values, (d) => (u.type.includes('Bool') ? (d !== 0 ? 1 : 0) : Math.round(d)));
+      const boolean = /^Lt(Bool|BVec)/.test(u.type);
+      if (boolean || /^Lt(Int|IVec)/.test(u.type)) {
+        const iv = Int32Array.from(values, (d) => (boolean ? (d !== 0 ? 1 : 0) : Math.round(d)));
         [gl.uniform1iv, gl.uniform2iv, gl.uniform3iv, gl.uniform4iv][u.components - 1]?.call(gl, l, iv);
       } else {
         const fv = Float32Array.from(values);
