@@ -1,5 +1,6 @@
 # The compiler library: lexer, parser, checker, GLSL writer, diagnostics. No GL, no file system.
-file(GLOB LIGHTSHOP_COMPILER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB LIGHTSHOP_COMPILER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/check/*.cpp)
 # OFF (the WebAssembly build, web/): no glslang; generated GLSL is validated by the GL driver that
 # compiles it, and SPIR-V is unavailable (src/without_glslang/validate.cpp).
 option(LIGHTSHOP_GLSLANG_VALIDATION "Validate generated GLSL with glslang in-process" ON)
