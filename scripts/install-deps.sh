@@ -11,6 +11,7 @@ packages=(
   libimgui-dev xdotool
   xvfb xauth python3 python3-numpy neovim
   python3-dev python3-venv python3-pip pybind11-dev
+  emscripten chromium
   slurm-wlm munge
 )
 missing=()
