@@ -10,6 +10,8 @@ packages=(
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev libsquish-dev
   libimgui-dev xdotool
   xvfb xauth python3 python3-numpy neovim
+  python3-dev python3-venv python3-pip pybind11-dev
+  emscripten chromium
   slurm-wlm munge
 )
 missing=()

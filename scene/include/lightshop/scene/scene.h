@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -138,5 +139,27 @@ compiler::LightFieldContent probe_content(const LightFieldRef& lightfield);
 // (-2147483648 to 2147483647; 1.5 is not rounded, 2147483648 not wrapped). `lsc --scene` and
 // `lsrender` both ask this, so they agree (docs/language.md, "Limits").
 std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u, const std::vector<double>& values);
+
+// `rotate` in degrees: [x, y, z] Euler angles (R = Rz·Ry·Rx) or [angle, axis_x, axis_y, axis_z].
+// nullopt for another count or a zero axis.
+std::optional<Mat4> rotation(std::span<const double> degrees);
+
+// The modeling API (the paper's LiAttributeCam / LiAttributeLF; the C API and the Python package
+// use these): one attribute set from numbers. The names are the scene file's keys, plus
+// `inverse_view_projection` for cameras (16 numbers, column-major as GL keeps them: the image plane
+// becomes the host camera's near plane). Translate, rotate and scale apply on top of the current
+// transform; `transform` (16, row-major) replaces it; `sampling` is 0 (nearest) or 1
+// (quadralinear), `wrap` 0 (border), 1 (clamp) or 2 (repeat). Returns "" on success, else what is
+// wrong, and then changes nothing.
+std::string set_camera_attribute(Camera& camera, std::string_view attribute, std::span<const double> values);
+std::string set_lightfield_attribute(LightFieldRef& lightfield, std::string_view attribute,
+                                     std::span<const double> values);
+// The names set_camera_attribute and set_lightfield_attribute accept.
+const std::vector<std::string_view>& camera_attribute_names();
+const std::vector<std::string_view>& lightfield_attribute_names();
+
+// Scene TOML that parse_scene reads back as the same scene: cameras in their own form, transforms
+// as 16 numbers, light-field paths relative to `folder` (where the file will be) when they can be.
+std::string to_toml(const Scene& scene, const std::filesystem::path& folder);
 
 }  // namespace lightshop::scene
