@@ -690,8 +690,11 @@ std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u,
            (values.size() == 1 ? " was given" : " were given");
   if (!u.is_integer) return std::nullopt;
   for (double v : values) {
+    // 15 significant digits print what a user typed (2.7, 2147483648); std::to_chars for
+    // floating point is missing from the WebAssembly build's C++ library.
     char buffer[40];
-    std::string text(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);  // shortest form: 2.7, 2147483648
+    std::snprintf(buffer, sizeof buffer, "%.15g", v);
+    std::string text(buffer);
     if (v != std::trunc(v)) return "uniform `" + u.name + "` is " + u.type + ", but " + text + " is not an integer";
     if (v < -2147483648.0 || v > 2147483647.0)
       return "uniform `" + u.name + "` is " + u.type + ", but " + text + " is outside its range (-2147483648 to 2147483647)";
