@@ -6,6 +6,7 @@
 
 #include <toml++/toml.h>
 
+#include "lightshop/scene/camera_attributes.h"
 #include "lightshop/scene/scene.h"
 
 namespace lightshop::scene {
@@ -28,18 +29,6 @@ bool finite(std::span<const double> v) {
   return true;
 }
 
-bool vec3(std::span<const double> v, Vec3& out) {
-  if (v.size() != 3) return false;
-  out = {v[0], v[1], v[2]};
-  return true;
-}
-
-bool scalar(std::span<const double> v, double& out) {
-  if (v.size() != 1) return false;
-  out = v[0];
-  return true;
-}
-
 }  // namespace
 
 std::optional<Mat4> rotation(std::span<const double> v) {
@@ -54,10 +43,14 @@ std::optional<Mat4> rotation(std::span<const double> v) {
                   multiply(axis_angle({0, 1, 0}, v[1] * kPi / 180.0), axis_angle({1, 0, 0}, v[0] * kPi / 180.0)));
 }
 
+// The scene file's camera keys (camera_attributes(), the one table the parser, `lsrender --set` and
+// the live window use) and the modeling API's one key more, a host's inverse view-projection.
 const std::vector<std::string_view>& camera_attribute_names() {
-  static const std::vector<std::string_view> names = {
-      "position", "lower_left", "right", "up", "lens_width", "lens_height", "focal_distance", "eye",
-      "target", "fov", "aperture", "focus_distance", "inverse_view_projection"};
+  static const std::vector<std::string_view> names = [] {
+    std::vector<std::string_view> n = camera_attribute_keys();
+    n.push_back("inverse_view_projection");
+    return n;
+  }();
   return names;
 }
 
@@ -66,56 +59,50 @@ const std::vector<std::string_view>& lightfield_attribute_names() {
   return names;
 }
 
+namespace {
+
+// A host's inverse view-projection matrix (column-major, as GL keeps it) as an image-plane camera:
+// the near plane's corners in world space, NDC (x, y, -1) through the inverse matrix.
+std::string set_inverse_view_projection(Camera& camera, std::span<const double> v) {
+  if (v.size() != 16) return "camera attribute `inverse_view_projection` needs 16 numbers";
+  bool ok = true;
+  auto unproject = [&](double x, double y) {
+    double p[4];
+    for (int row = 0; row < 4; ++row)
+      p[row] = v[0 * 4 + row] * x + v[1 * 4 + row] * y + v[2 * 4 + row] * -1.0 + v[3 * 4 + row];
+    if (p[3] == 0 || !std::isfinite(p[3])) ok = false;
+    return Vec3{p[0] / p[3], p[1] / p[3], p[2] / p[3]};
+  };
+  Vec3 ll = unproject(-1, -1), lr = unproject(1, -1), ul = unproject(-1, 1);
+  if (!ok) return "camera attribute `inverse_view_projection` maps the near plane to infinity";
+  camera.form = Camera::Form::ImagePlane;
+  camera.lower_left = ll;
+  camera.right = {lr[0] - ll[0], lr[1] - ll[1], lr[2] - ll[2]};
+  camera.up = {ul[0] - ll[0], ul[1] - ll[1], ul[2] - ll[2]};
+  return "";
+}
+
+}  // namespace
+
 std::string set_camera_attribute(Camera& camera, std::string_view a, std::span<const double> v) {
   if (!finite(v)) return "values of camera attribute `" + std::string(a) + "` must be finite";
-  Camera c = camera;
-  bool ok = false;
-  using Form = Camera::Form;
-  if (a == "position") ok = vec3(v, c.position), c.form = Form::ImagePlane;
-  else if (a == "lower_left") ok = vec3(v, c.lower_left), c.form = Form::ImagePlane;
-  else if (a == "right") ok = vec3(v, c.right), c.form = Form::ImagePlane;
-  // Both forms have `up` (an extent on the image plane, a direction for look-at): it is kept for
-  // both, so that it means the same whether it is set before or after the form's other keys.
-  else if (a == "up") ok = vec3(v, c.up) && vec3(v, c.up_direction);
-  else if (a == "lens_width") ok = scalar(v, c.lens_width) && c.lens_width >= 0;
-  else if (a == "lens_height") ok = scalar(v, c.lens_height) && c.lens_height >= 0;
-  else if (a == "focal_distance") {
-    double d = 0;
-    ok = scalar(v, d) && d > 0;
-    c.focal_distance = d;
-  } else if (a == "eye") ok = vec3(v, c.eye), c.form = Form::LookAt;
-  else if (a == "target") ok = vec3(v, c.target), c.form = Form::LookAt;
-  else if (a == "fov") ok = scalar(v, c.fov_degrees) && c.fov_degrees > 0 && c.fov_degrees < 180, c.form = Form::LookAt;
-  else if (a == "aperture") ok = scalar(v, c.aperture) && c.aperture >= 0, c.form = Form::LookAt;
-  else if (a == "focus_distance") {
-    double d = 0;
-    ok = scalar(v, d) && d > 0;
-    c.focus_distance = d;
-    c.form = Form::LookAt;
-  } else if (a == "inverse_view_projection") {
-    if (v.size() != 16) return "camera attribute `inverse_view_projection` needs 16 numbers";
-    // The near plane's corners in world space: NDC (x, y, -1) through the inverse matrix.
-    ok = true;
-    auto unproject = [&](double x, double y) {
-      double p[4];
-      for (int row = 0; row < 4; ++row)
-        p[row] = v[0 * 4 + row] * x + v[1 * 4 + row] * y + v[2 * 4 + row] * -1.0 + v[3 * 4 + row];
-      if (p[3] == 0 || !std::isfinite(p[3])) ok = false;
-      return Vec3{p[0] / p[3], p[1] / p[3], p[2] / p[3]};
-    };
-    Vec3 ll = unproject(-1, -1), lr = unproject(1, -1), ul = unproject(-1, 1);
-    c.form = Form::ImagePlane;
-    c.lower_left = ll;
-    c.right = {lr[0] - ll[0], lr[1] - ll[1], lr[2] - ll[2]};
-    c.up = {ul[0] - ll[0], ul[1] - ll[1], ul[2] - ll[2]};
-    if (!ok) return "camera attribute `inverse_view_projection` maps the near plane to infinity";
-  } else {
+  if (a == "inverse_view_projection") return set_inverse_view_projection(camera, v);
+  const CameraAttribute* attribute = find_camera_attribute(a);
+  if (!attribute) {
     std::string known;
     for (std::string_view n : camera_attribute_names()) known += (known.empty() ? "" : ", ") + std::string(n);
     return "unknown camera attribute `" + std::string(a) + "` (known: " + known + ")";
   }
-  if (!ok) return "bad value for camera attribute `" + std::string(a) + "` (" + std::to_string(v.size()) + " numbers given)";
-  camera = c;
+  if (std::string problem = check_camera_value(*attribute, v); !problem.empty()) return "camera attribute " + problem;
+  // Setting a key of one form makes the camera that form, as writing it in a scene file does.
+  if (attribute->form) camera.form = *attribute->form;
+  // Both forms have `up` (an extent on the image plane, a direction for look-at): it is kept for
+  // both, so that it means the same whether it is set before or after the form's other keys.
+  if (a == "up") {
+    camera.up = camera.up_direction = {v[0], v[1], v[2]};
+    return "";
+  }
+  set_camera_value(camera, *attribute, v);
   return "";
 }
 

@@ -333,8 +333,13 @@ class Parser {
   }
 
   bool lightfield(const toml::table& table, const std::filesystem::path& folder, LightFieldRef& lf) {
-    static const std::vector<std::string_view> kKeys = {"name", "path", "format", "sampling", "wrap",
-                                                        "transform", "translate", "rotate", "scale"};
+    // The keys a light field has besides its attributes (the modeling API's, which the C API and the
+    // Python package set by the same names).
+    static const std::vector<std::string_view> kKeys = [] {
+      std::vector<std::string_view> keys = {"name", "path", "format"};
+      for (std::string_view a : lightfield_attribute_names()) keys.push_back(a);
+      return keys;
+    }();
     bool ok = check_keys(table, "[[lightfield]]", kKeys);
     lf.declared_at = header_span(table);
     lf.name_span = lf.declared_at;
