@@ -19,6 +19,7 @@ const wasm = fs.readFileSync(path.join(site, 'lightshop.wasm'));
 const glue = fs.readFileSync(path.join(site, 'lightshop.mjs'));
 const page = fs.readFileSync(path.join(site, 'page.js'));
 const gz = (b) => zlib.gzipSync(b, { level: 9 }).length;
+console.log(`load_average ${fs.readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' ')} (1, 5, 15 min)`);
 console.log(`wasm_bytes=${wasm.length} wasm_gzip_bytes=${gz(wasm)} glue_gzip_bytes=${gz(glue)} page_js_gzip_bytes=${gz(page)}`);
 
 const toy = path.join(site, 'examples/toy');
@@ -26,7 +27,7 @@ const kinds = JSON.stringify({ buddha: 'color', flower: 'color', glassBall: 'ray
 let native = null;
 if (fs.existsSync(nativeBench)) {
   const out = execFileSync(nativeBench, [path.join(toy, 'toy.lsl'), path.join(toy, 'scene.toml'), kinds, String(runs)]).toString();
-  native = Number(/median=([0-9.]+)/.exec(out)[1]);
+  native = { median: Number(/median=([0-9.]+)/.exec(out)[1]), min: Number(/min=([0-9.]+)/.exec(out)[1]) };
   console.log(out.trim());
 } else {
   console.log(`(no ${nativeBench}: build it with scripts/build.sh for the native figure)`);
@@ -62,7 +63,7 @@ await withBrowser(site, async ({ url, context }) => {
     return { median: ms[ms.length >> 1], min: ms[0] };
   }, { runs, kinds });
   console.log(`page_compile_ms median=${compile.median.toFixed(3)} min=${compile.min.toFixed(3)} runs=${runs}` +
-              (native ? ` wasm/native=${(compile.median / native).toFixed(2)}` : ''));
+              (native ? ` wasm/native median=${(compile.median / native.median).toFixed(2)} min=${(compile.min / native.min).toFixed(2)}` : ''));
 
   await p.evaluate(() => { window.lightshop.fixedTime = 0; });
   for (const id of await p.evaluate(() => window.lightshop.examples.map((e) => e.id))) {
@@ -76,6 +77,7 @@ await withBrowser(site, async ({ url, context }) => {
     }, id);
     console.log(`frame_ms example=${id} size=${frame.size} median=${frame.median.toFixed(1)}`);
   }
+  console.log(`load_average ${fs.readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' ')} (1, 5, 15 min)`);
   const caps = await p.evaluate(() => window.lightshop.renderer.capabilities());
   console.log(`webgl ${JSON.stringify(caps)}`);
 });

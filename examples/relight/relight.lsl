@@ -1,10 +1,11 @@
 // §7.1: relighting as a weighted sum of light fields lit differently. Light is additive, so in
 // linear premultiplied colour the sum of the two lightings, each scaled and tinted, is the scene
-// under both lights; the weights are uniforms (`--set keyWeight=0.3`).
-uniform LtFloat keyWeight = 1.0;
-uniform LtVec3 keyColor = LtVec3(1, 1, 1);
-uniform LtFloat specularWeight = 1.0;
-uniform LtVec3 specularColor = LtVec3(1, 1, 1);
+// under both lights; the weights are uniforms (`--set keyWeight=0.3`), and their metadata says how
+// a window offers them (sliders for the weights, colour pickers for the tints).
+uniform LtFloat keyWeight = 1.0 [[float min = 0, float max = 2, float step = 0.01, string label = "Key light"]];
+uniform LtVec3 keyColor = LtVec3(1, 1, 1) [[string widget = "color", string label = "Key colour"]];
+uniform LtFloat specularWeight = 1.0 [[float min = 0, float max = 2, float step = 0.01, string label = "Highlight"]];
+uniform LtVec3 specularColor = LtVec3(1, 1, 1) [[string widget = "color", string label = "Highlight colour"]];
 
 LtColor main(LtVec2 currentPixel)
 {

@@ -15,5 +15,5 @@ add_test(NAME web.site
 set_tests_properties(web.site PROPERTIES FIXTURES_SETUP web_site TIMEOUT 1200)
 add_test(NAME web.browser
          COMMAND ${LIGHTSHOP_NODE} ${PROJECT_SOURCE_DIR}/web/tests/browser.test.mjs ${site}
-                 $<TARGET_FILE:lsrender> ${CMAKE_BINARY_DIR}/web-test)
+                 $<TARGET_FILE:lsrender> $<TARGET_FILE:lsfield> ${CMAKE_BINARY_DIR}/web-test)
 set_tests_properties(web.browser PROPERTIES FIXTURES_REQUIRED web_site SKIP_RETURN_CODE 77 TIMEOUT 900)

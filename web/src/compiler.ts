@@ -19,13 +19,19 @@ export interface UniformInfo {
   type: string;
   components: number;
   default: number[] | null;
-  // Metadata (`lsc --interface`), present when the program declares it.
+  // Whether it shows as a colour: declared LtColor, or `string widget = "color"`
+  // (compiler::is_color_uniform).
+  color: boolean;
+  // Design metadata (docs/language.md), only the entries the program declares.
+  metadata: UniformMetadata;
+}
+export interface UniformMetadata {
   min?: number;
   max?: number;
   step?: number;
   label?: string;
-  color?: boolean;
-  [key: string]: unknown;
+  help?: string;
+  widget?: 'slider' | 'number' | 'color';
 }
 export interface ProgramInterface {
   uniforms: UniformInfo[];

@@ -1,13 +1,13 @@
-// The code editor: CodeMirror 6 with the compiler's diagnostics, quick fixes, hover and
-// completion, all from the WebAssembly ide layer (the language server's code).
+// The code editor: CodeMirror 6 with the compiler's diagnostics, quick fixes, hover, completion
+// and signature help, all from the WebAssembly ide layer (the language server's code).
 import { autocompletion, type CompletionContext, type CompletionResult } from '@codemirror/autocomplete';
 import { defaultKeymap, history, historyKeymap, indentWithTab } from '@codemirror/commands';
 import { bracketMatching, HighlightStyle, indentOnInput, StreamLanguage, syntaxHighlighting } from '@codemirror/language';
 import { lintGutter, setDiagnostics, type Diagnostic as CmDiagnostic } from '@codemirror/lint';
-import { EditorState, type Text } from '@codemirror/state';
-import { EditorView, highlightActiveLine, hoverTooltip, keymap, lineNumbers } from '@codemirror/view';
+import { EditorState, StateEffect, StateField, type Text } from '@codemirror/state';
+import { EditorView, highlightActiveLine, hoverTooltip, keymap, lineNumbers, showTooltip, type Tooltip } from '@codemirror/view';
 import { tags } from '@lezer/highlight';
-import type { Compiler, Diagnostic, LightFieldKinds, Position } from './compiler';
+import type { Compiler, Diagnostic, LightFieldKinds, Position, SignatureHelp } from './compiler';
 
 // LSP position (0-based line, UTF-16 column) to a CodeMirror offset (UTF-16), clamped.
 export function offsetOf(doc: Text, p: Position): number {
@@ -80,6 +80,76 @@ export function diagnosticsFor(doc: Text, diagnostics: Diagnostic[]): CmDiagnost
   return out;
 }
 
+// Signature help (`ide::signature_help`), as an editor with a language server shows it: opened by
+// typing `(` or `,` (or Ctrl-Shift-Space), following the cursor through the call's arguments with
+// the active parameter in bold, closed when the cursor leaves the call or on Escape.
+const openSignature = StateEffect.define<boolean>();
+
+function signatureDom(help: SignatureHelp): HTMLElement {
+  const dom = document.createElement('div');
+  dom.className = 'ls-signature';
+  const s = help.signatures[Math.min(Math.max(help.activeSignature, 0), help.signatures.length - 1)];
+  const label = document.createElement('pre');
+  // Parameter ranges are byte offsets into the UTF-8 label.
+  const bytes = new TextEncoder().encode(s.label);
+  const text = (from: number, to: number) => new TextDecoder().decode(bytes.subarray(from, to));
+  const active = s.parameters[help.activeParameter];
+  if (active) {
+    label.append(text(0, active[0]));
+    const b = document.createElement('b');
+    b.textContent = text(active[0], active[1]);
+    label.append(b, text(active[1], bytes.length));
+  } else {
+    label.textContent = s.label;
+  }
+  dom.appendChild(label);
+  if (help.signatures.length > 1) {
+    const more = document.createElement('span');
+    more.className = 'ls-signature-count';
+    more.textContent = `${help.activeSignature + 1} of ${help.signatures.length} overloads`;
+    dom.appendChild(more);
+  }
+  if (s.documentation) {
+    const doc = document.createElement('p');
+    doc.textContent = s.documentation.replace(/`/g, '');
+    dom.appendChild(doc);
+  }
+  return dom;
+}
+
+function signatureHelp(ctx: EditorContext) {
+  const field = StateField.define<Tooltip | null>({
+    create: () => null,
+    update(value, tr) {
+      let open = value !== null;
+      for (const e of tr.effects) if (e.is(openSignature)) open = e.value;
+      if (!open && tr.docChanged && tr.isUserEvent('input')) {
+        tr.changes.iterChanges((_a, _b, _c, _d, inserted) => { if (/[(,]/.test(inserted.toString())) open = true; });
+      }
+      if (!open) return null;
+      if (value && !tr.docChanged && !tr.selection && !tr.effects.length) return value;
+      const sel = tr.state.selection.main;
+      if (!sel.empty) return null;
+      const help = ctx.compiler.signatureHelp(tr.state.doc.toString(), ctx.scene(), ctx.kinds(), positionOf(tr.state.doc, sel.head));
+      if (!help || !help.signatures.length) return null;
+      return { pos: sel.head, above: true, create: () => ({ dom: signatureDom(help) }) };
+    },
+    provide: (f) => showTooltip.from(f),
+  });
+  const keys = keymap.of([
+    { key: 'Mod-Shift-Space', run: (view) => { view.dispatch({ effects: openSignature.of(true) }); return true; } },
+    {
+      key: 'Escape',
+      run: (view) => {
+        if (!view.state.field(field)) return false;
+        view.dispatch({ effects: openSignature.of(false) });
+        return true;
+      },
+    },
+  ]);
+  return [field, keys];
+}
+
 export function createEditor(parent: HTMLElement, text: string, ctx: EditorContext): EditorView {
   const hover = hoverTooltip((view, pos) => {
     const h = ctx.compiler.hover(view.state.doc.toString(), ctx.scene(), ctx.kinds(), positionOf(view.state.doc, pos));
@@ -130,7 +200,7 @@ export function createEditor(parent: HTMLElement, text: string, ctx: EditorConte
       extensions: [
         lineNumbers(), history(), highlightActiveLine(), bracketMatching(), indentOnInput(),
         lightshopSyntax, syntaxHighlighting(highlight), lintGutter(), hover,
-        autocompletion({ override: [complete] }),
+        autocompletion({ override: [complete] }), signatureHelp(ctx),
         keymap.of([...defaultKeymap, ...historyKeymap, indentWithTab]),
         EditorView.updateListener.of((u) => { if (u.docChanged) ctx.onChange(u.state.doc.toString()); }),
         EditorView.theme({}, { dark: true }),

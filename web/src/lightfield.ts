@@ -154,9 +154,63 @@ export function quiltLayout(name: string): { cols: number; rows: number; aspect:
   return { cols: Number(match[1]), rows: Number(match[2]), aspect: Number(match[3]) };
 }
 
+// The text of a PNG's `tEXt`, `zTXt` or `iTXt` chunk named `keyword`, or '' (image attributes
+// such as LightShop:QuiltGeometry; reads chunk headers only, bounded by the file's size).
+export async function pngText(bytes: Uint8Array, keyword: string): Promise<string> {
+  const signature = [137, 80, 78, 71, 13, 10, 26, 10];
+  if (bytes.length < 8 || signature.some((b, i) => bytes[i] !== b)) return '';
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  const latin1 = (a: Uint8Array) => String.fromCharCode(...a);
+  const inflate = async (data: Uint8Array) => {
+    const stream = new Blob([data]).stream().pipeThrough(new DecompressionStream('deflate'));
+    return new Uint8Array(await new Response(stream).arrayBuffer());
+  };
+  for (let at = 8; at + 12 <= bytes.length;) {
+    const length = view.getUint32(at);
+    const type = latin1(bytes.subarray(at + 4, at + 8));
+    if (length > bytes.length - at - 12 || type === 'IEND') break;
+    const data = bytes.subarray(at + 8, at + 8 + length);
+    at += 12 + length;
+    if (type !== 'tEXt' && type !== 'zTXt' && type !== 'iTXt') continue;
+    const end = data.indexOf(0);
+    if (end < 0 || latin1(data.subarray(0, end)) !== keyword) continue;
+    try {
+      if (type === 'tEXt') return latin1(data.subarray(end + 1));
+      if (type === 'zTXt') return latin1(await inflate(data.subarray(end + 2)));
+      // iTXt: compression flag, method, language tag\0, translated keyword\0, UTF-8 text
+      const compressed = data[end + 1] === 1;
+      let p = data.indexOf(0, end + 3);
+      p = p < 0 ? -1 : data.indexOf(0, p + 1);
+      if (p < 0) return '';
+      const text = data.subarray(p + 1);
+      return new TextDecoder().decode(compressed ? await inflate(text) : text);
+    } catch {
+      return '';
+    }
+  }
+  return '';
+}
+
+// The geometry LightShop records in the quilts it writes (lightfield::format_quilt_geometry:
+// `uv_min=U,V uv_max=U,V uv_z=Z st_min=S,T st_max=S,T st_z=Z`), or null when the text is not
+// exactly that (then the convention applies, as in lightfield::parse_quilt_geometry).
+export function parseQuiltGeometry(text: string): Pick<Geometry, 'uvMin' | 'uvMax' | 'uvZ' | 'stMin' | 'stMax' | 'stZ'> | null {
+  if (!text || text.length > 1024) return null;
+  const number = '[-+]?(?:[0-9]+\\.?[0-9]*|\\.[0-9]+)(?:[eE][-+]?[0-9]+)?';
+  const pair = `(${number}),(${number})`;
+  const match = new RegExp(`^uv_min=${pair} uv_max=${pair} uv_z=(${number}) st_min=${pair} st_max=${pair} st_z=(${number})$`).exec(text);
+  if (!match) return null;
+  const v = match.slice(1).map(Number);
+  if (!v.every(Number.isFinite)) return null;
+  return { uvMin: [v[0], v[1]], uvMax: [v[2], v[3]], uvZ: v[4], stMin: [v[5], v[6]], stMax: [v[7], v[8]], stZ: v[9] };
+}
+
 // A Looking Glass quilt, as `lsfield import quilt` reads it: view 0 the bottom-left tile, left to
-// right, then upward; one row of cameras over the display's 40° view cone.
-export async function loadQuilt(file: Blob, name: string, decode: ImageDecoder, viewconeDegrees = 40): Promise<LightFieldData> {
+// right, then upward; one row of cameras. Geometry: what a quilt LightShop wrote records in its
+// LightShop:QuiltGeometry attribute, else the convention (docs/lightfield-format.md, "quilt"): the
+// st plane at z = -1 over [-a, a] x [-1, 1], the cameras over the view cone (35 degrees, the
+// importer's default).
+export async function loadQuilt(file: Blob, name: string, decode: ImageDecoder, viewconeDegrees = 35): Promise<LightFieldData> {
   const layout = quiltLayout(name);
   if (!layout) throw new LightFieldError(`${name}: the quilt layout is unknown: the name lacks \`_qs{cols}x{rows}a{aspect}\``);
   const { cols: qc, rows: qr } = layout;
@@ -168,11 +222,13 @@ export async function loadQuilt(file: Blob, name: string, decode: ImageDecoder, 
   const aspect = layout.aspect > 0 ? layout.aspect : tw / th;
   const n = qc * qr;
   const halfU = Math.tan((viewconeDegrees / 2) * Math.PI / 180);
+  const recorded = parseQuiltGeometry(await pngText(new Uint8Array(await file.arrayBuffer()), 'LightShop:QuiltGeometry'));
   const geometry: Geometry = {
     parameterization: 'two-plane', cols: n, rows: 1,
     uvMin: [-halfU, 0], uvMax: [halfU, 0], uvZ: 0,
     stMin: [-aspect, -1], stMax: [aspect, 1], stZ: -1,
     sphere: { center: [0, 0, 0], radius: 1, longitude: [-180, 180], latitude: [-60, 60], imageExtent: [1, 1] },
+    ...recorded,
   };
   const payload = new Uint8Array(tw * th * 4 * n);
   const tile = new Uint8Array(tw * th * 4);

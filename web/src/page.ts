@@ -200,25 +200,35 @@ class Page {
     for (const u of iface.uniforms) box.appendChild(this.control(u));
   }
 
+  // The control a uniform gets, from the same metadata as the desktop window (docs/language.md,
+  // "Design metadata"): `widget` when given; otherwise a colour picker for a colour (LtColor),
+  // a checkbox for LtBool, a slider when both `min` and `max` are given, else number fields.
   control(u: UniformInfo): HTMLElement {
+    const m = u.metadata ?? {};
     const row = document.createElement('label');
     row.className = 'control';
     const name = document.createElement('span');
-    name.textContent = (u.label as string) || u.name;
-    name.title = `${u.type} ${u.name}`;
+    name.textContent = m.label || u.name;
+    name.title = `${u.type} ${u.name}${m.help ? ` — ${m.help}` : ''}`;
     row.appendChild(name);
+    if (m.help) row.title = m.help;
     const value = this.renderer.uniformValue(u.name) ?? [];
     const set = (values: number[]) => { this.renderer.setUniform(u.name, values); this.render(); };
-    const isColor = u.color === true || u.type === 'LtColor' || (u.type === 'LtVec3' && /colou?r/i.test(u.name));
-    if (isColor && (u.components === 3 || u.components === 4)) {
+    if (u.color && (u.components === 3 || u.components === 4)) {
+      // An LtVec4 colour is premultiplied (as LtColor): the picker edits the straight colour and
+      // keeps the alpha the value has.
       const input = document.createElement('input');
       input.type = 'color';
       input.dataset.uniform = u.name;
+      const alpha = u.components === 4 ? value[3] ?? 1 : 1;
+      const straight = [0, 1, 2].map((k) => (alpha > 0 ? (value[k] ?? 0) / alpha : 0));
       const hex = (x: number) => Math.round(Math.min(1, Math.max(0, x)) * 255).toString(16).padStart(2, '0');
-      input.value = `#${hex(value[0])}${hex(value[1])}${hex(value[2])}`;
+      input.value = `#${straight.map(hex).join('')}`;
       input.oninput = () => {
         const v = [1, 3, 5].map((i) => parseInt(input.value.slice(i, i + 2), 16) / 255);
-        set(u.components === 4 ? [...v, this.renderer.uniformValue(u.name)![3]] : v);
+        if (u.components === 3) return set(v);
+        const a = this.renderer.uniformValue(u.name)?.[3] ?? 1;
+        set([...v.map((x) => x * a), a]);
       };
       row.appendChild(input);
       return row;
@@ -233,14 +243,15 @@ class Page {
       return row;
     }
     const integer = /^Lt(Int|IVec|BVec)/.test(u.type);
+    const bounded = typeof m.min === 'number' && typeof m.max === 'number';
+    const slider = m.widget === 'slider' || (m.widget === undefined && bounded);
     const inputs: HTMLInputElement[] = [];
     for (let k = 0; k < u.components; ++k) {
       const input = document.createElement('input');
-      const ranged = u.components === 1 && typeof u.min === 'number' && typeof u.max === 'number';
-      input.type = ranged ? 'range' : 'number';
-      if (typeof u.min === 'number') input.min = String(u.min);
-      if (typeof u.max === 'number') input.max = String(u.max);
-      input.step = typeof u.step === 'number' ? String(u.step) : integer ? '1' : ranged ? String(((u.max as number) - (u.min as number)) / 200) : 'any';
+      input.type = slider && bounded ? 'range' : 'number';
+      if (typeof m.min === 'number') input.min = String(m.min);
+      if (typeof m.max === 'number') input.max = String(m.max);
+      input.step = typeof m.step === 'number' ? String(m.step) : integer ? '1' : input.type === 'range' ? String((m.max! - m.min!) / 200) : 'any';
       input.value = String(value[k] ?? 0);
       input.dataset.uniform = u.name;
       input.oninput = () => {

@@ -1,13 +1,13 @@
 // The playground in a real browser (headless Chromium, WebGL2 in SwiftShader), against lsrender
 // (EGL on Mesa's llvmpipe) as the independent implementation.
-// usage: node browser.test.mjs SITE LSRENDER OUT   (SITE: build/web from scripts/web.sh)
+// usage: node browser.test.mjs SITE LSRENDER LSFIELD OUT   (SITE: build/web from scripts/web.sh)
 import fs from 'node:fs';
 import path from 'node:path';
 import { openPage, spawnChecked, withBrowser } from './harness.mjs';
 
-const [site, lsrender, out] = process.argv.slice(2);
-if (!site || !lsrender || !out) {
-  console.error('usage: node browser.test.mjs SITE LSRENDER OUT');
+const [site, lsrender, lsfield, out] = process.argv.slice(2);
+if (!site || !lsrender || !lsfield || !out) {
+  console.error('usage: node browser.test.mjs SITE LSRENDER LSFIELD OUT');
   process.exit(2);
 }
 fs.mkdirSync(out, { recursive: true });
@@ -41,6 +41,18 @@ const psnrInPage = `
       const mse = se / x.length;
       return mse === 0 ? Infinity : 10 * Math.log10((255 * 255) / mse);
     },
+    // The largest difference of one channel, in 8-bit steps, and how many pixels differ by more than 2.
+    maxDifference(a, b) {
+      const x = this.overBlack(a), y = this.overBlack(b);
+      let max = 0, over2 = 0;
+      for (let i = 0; i < x.length; i += 4) {
+        let m = 0;
+        for (let k = 0; k < 4; ++k) m = Math.max(m, Math.abs(x[i + k] - y[i + k]));
+        max = Math.max(max, m);
+        if (m > 2.5) ++over2;
+      }
+      return { max: Math.round(max), over2 };
+    },
     async compareWith(pngBase64) {
       const page = window.lightshop;
       const bytes = Uint8Array.from(atob(pngBase64), (c) => c.charCodeAt(0));
@@ -48,7 +60,16 @@ const psnrInPage = `
       const frame = page.renderer.readBack();
       if (ref.width !== frame.width || ref.height !== frame.height) return { psnr: -1, size: [ref.width, ref.height, frame.width, frame.height] };
       const { encodeStraightSrgb8 } = page.modules;
-      return { psnr: this.psnr(encodeStraightSrgb8(frame.rgba), ref.rgba) };
+      const mine = encodeStraightSrgb8(frame.rgba);
+      return { psnr: this.psnr(mine, ref.rgba), difference: this.maxDifference(mine, ref.rgba) };
+    },
+    // The float frame kept, and the largest difference of a later frame from it.
+    keepFrame() { this.kept = window.lightshop.renderer.readBack().rgba.slice(); },
+    maxDifferenceFromKept() {
+      const frame = window.lightshop.renderer.readBack().rgba;
+      let m = 0;
+      for (let i = 0; i < frame.length; ++i) m = Math.max(m, Math.abs(frame[i] - this.kept[i]));
+      return m;
     },
     canvasDigest() {
       const frame = window.lightshop.renderer.readBack().rgba;
@@ -80,7 +101,8 @@ await withBrowser(site, async ({ url, context }) => {
     await page.locator('#view').screenshot({ path: path.join(out, `${e.id}.page.png`) });
     check(`example ${e.id} renders without diagnostics`, state.frames > 0 && state.diagnostics === 0 && state.errors.length === 0,
           JSON.stringify(state));
-    check(`example ${e.id} matches lsrender (PSNR ≥ ${kMinPsnr} dB)`, result.psnr >= kMinPsnr, `PSNR ${result.psnr.toFixed ? result.psnr.toFixed(1) : result.psnr} dB`);
+    check(`example ${e.id} matches lsrender (PSNR ≥ ${kMinPsnr} dB)`, result.psnr >= kMinPsnr, `PSNR ${result.psnr.toFixed ? result.psnr.toFixed(1) : result.psnr} dB; ` +
+          `largest difference ${result.difference?.max} of 255, ${result.difference?.over2} pixels differ by more than 2`);
   }
 
   // ---- the page as a person sees it, for the README
@@ -158,6 +180,40 @@ await withBrowser(site, async ({ url, context }) => {
   const fixed = await page.evaluate(() => ({ frames: window.lightshop.framesDrawn, diagnostics: window.lightshop.lastDiagnostics.length, digest: window.lightshopTest.canvasDigest() }));
   check('fixing it renders', fixed.frames > framesBeforeTyping && fixed.diagnostics === 0 && fixed.digest === before.digest, JSON.stringify(fixed));
 
+  // ---- signature help (ide::signature_help): typing `(` after a library function opens it, `,`
+  // moves the active parameter, Escape closes it; the text is undone afterwards
+  const sig = await page.evaluate(() => {
+    const view = window.lightshop.editor;
+    const text = view.state.doc.toString();
+    const at = text.indexOf('{') + 1;
+    view.focus();
+    view.dispatch({ selection: { anchor: at } });
+    return { at, length: text.length };
+  });
+  await page.keyboard.type('\nLiOver(');
+  await page.waitForSelector('.ls-signature', { timeout: 2000 }).catch(() => {});
+  const opened = await page.evaluate(() => {
+    const el = document.querySelector('.ls-signature');
+    return el ? { label: el.querySelector('pre').textContent, active: el.querySelector('pre b')?.textContent ?? '' } : null;
+  });
+  await page.keyboard.type('a, ');
+  await page.waitForFunction((first) => document.querySelector('.ls-signature pre b')?.textContent !== first, opened?.active, { timeout: 2000 }).catch(() => {});
+  const second = await page.evaluate(() => document.querySelector('.ls-signature pre b')?.textContent ?? '');
+  // Escape closes the topmost popup first: the completion list that typing `a` opened, if any.
+  for (let i = 0; i < 2 && (await page.evaluate(() => !!document.querySelector('.ls-signature'))); ++i) await page.keyboard.press('Escape');
+  const closed = await page.evaluate(() => !document.querySelector('.ls-signature'));
+  check('typing `(` after a function shows its signature, the first parameter active',
+        !!opened && /\bLiOver\(/.test(opened.label) && opened.active.length > 0 && opened.label.includes(opened.active), JSON.stringify(opened));
+  check('typing `,` makes the next parameter active', !!opened && second.length > 0 && second !== opened.active, second);
+  check('Escape closes the signature', closed);
+  await page.evaluate(({ at, length }) => {
+    const view = window.lightshop.editor;
+    view.dispatch({ changes: { from: at, to: at + view.state.doc.length - length, insert: '' } });
+    window.lightshop.compileNow();
+  }, sig);
+  const restored = await page.evaluate(() => ({ diagnostics: window.lightshop.lastDiagnostics.length, digest: window.lightshopTest.canvasDigest() }));
+  check('the program renders again once the typing is undone', restored.diagnostics === 0 && restored.digest === before.digest, JSON.stringify(restored));
+
   // ---- a control changes the image
   const control = page.locator('input[data-uniform="stepSizeX"]');
   await control.fill('0.5');
@@ -165,15 +221,59 @@ await withBrowser(site, async ({ url, context }) => {
   const controlled = await page.evaluate(() => window.lightshopTest.canvasDigest());
   check('a uniform control changes the image', controlled !== fixed.digest);
 
+  // ---- the controls read the program's design metadata, as lsc --interface reports it
+  // (docs/language.md): relight's weights have min/max/step/label, its tints widget = "color";
+  // the toy's `tint` is an LtColor; a `widget = "number"` with min and max stays a number field.
+  const controlsOf = () => page.evaluate(() => [...document.querySelectorAll('#controls input')].map((i) => ({
+    uniform: i.dataset.uniform, type: i.type, min: i.min, max: i.max, step: i.step, value: i.value,
+    label: i.closest('label').querySelector('span').textContent,
+  })));
+  await page.evaluate(() => window.lightshop.loadExample('relight'));
+  const relight = Object.fromEntries((await controlsOf()).map((c) => [c.uniform, c]));
+  const weight = relight.keyWeight;
+  check('a uniform with min, max and step is a slider with them and its label',
+        weight?.type === 'range' && weight.min === '0' && weight.max === '2' && weight.step === '0.01' && weight.label === 'Key light', JSON.stringify(weight));
+  const keyColor = await page.evaluate(() => [...window.lightshop.renderer.uniformValue('keyColor')]
+    .map((x) => Math.round(x * 255).toString(16).padStart(2, '0')).join(''));
+  check('widget = "color" on an LtVec3 is a colour picker showing its value', relight.keyColor?.type === 'color' && relight.keyColor.label === 'Key colour' &&
+        relight.keyColor.value === `#${keyColor}`, JSON.stringify({ control: relight.keyColor, value: keyColor }));
+  const relightDigest = await page.evaluate(() => window.lightshopTest.canvasDigest());
+  await page.evaluate(() => {
+    const slider = document.querySelector('input[data-uniform="keyWeight"]');
+    slider.value = '0.3';
+    slider.dispatchEvent(new Event('input'));
+  });
+  const slid = await page.evaluate(() => ({ digest: window.lightshopTest.canvasDigest(), value: [...window.lightshop.renderer.uniformValue('keyWeight')] }));
+  check('moving the slider sets the uniform and changes the image', slid.digest !== relightDigest && Math.abs(slid.value[0] - 0.3) < 1e-6, JSON.stringify(slid.value));
+  await page.evaluate(() => window.lightshop.loadExample('toy'));
+  const tint = (await controlsOf()).find((c) => c.uniform === 'tint');
+  check('an LtColor uniform is a colour picker (straight colour of its premultiplied value)', tint?.type === 'color' && tint.value === '#ff8080', JSON.stringify(tint));
+  await page.evaluate(() => {
+    const view = window.lightshop.editor;
+    const text = view.state.doc.toString().replace(/uniform LtColor tint = [^;]*;/,
+      'uniform LtColor tint = LtVec4(1, 0.5, 0.5, 1);\nuniform LtFloat gain = 1 [[float min = 0, float max = 4, string widget = "number", string help = "Brightness"]];');
+    view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text } });
+    window.lightshop.compileNow();
+  });
+  const gain = (await controlsOf()).find((c) => c.uniform === 'gain');
+  check('widget = "number" with min and max is a number field bounded by them', gain?.type === 'number' && gain.min === '0' && gain.max === '4', JSON.stringify(gain));
+  await page.evaluate(() => window.lightshop.loadExample('refocus'));
+  await page.evaluate(() => {
+    const input = document.querySelector('input[data-uniform="stepSizeX"]');
+    input.value = '0.5';
+    input.dispatchEvent(new Event('input'));
+  });
+
   // ---- drag and drop: an .lsf loads; a corrupt .lsf and a bad manifest give a readable error
   const drop = (files) => page.evaluate(async (list) => {
     const transfer = new DataTransfer();
     for (const f of list) transfer.items.add(new File([Uint8Array.from(atob(f.data), (c) => c.charCodeAt(0))], f.name));
     window.lightshop.errors.length = 0;
+    const previous = document.getElementById('dropped').textContent;
     document.body.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
     for (let i = 0; i < 200; ++i) {
       await new Promise((r) => setTimeout(r, 20));
-      if (window.lightshop.errors.length || document.getElementById('dropped').textContent.includes(list[0].name)) break;
+      if (window.lightshop.errors.length || document.getElementById('dropped').textContent !== previous) break;
     }
     const box = document.getElementById('error');
     return { error: box.hidden ? '' : box.textContent, dropped: document.getElementById('dropped').textContent, digest: window.lightshopTest.canvasDigest() };
@@ -182,6 +282,58 @@ await withBrowser(site, async ({ url, context }) => {
   const dropped = await drop([{ name: 'statue.lsf', data: statue.toString('base64') }]);
   check('a dropped .lsf loads and renders', dropped.error === '' && dropped.dropped.includes('statue.lsf') && dropped.digest !== controlled,
         JSON.stringify(dropped));
+  // A folder of views with its lightfield.toml, and a Looking Glass quilt, each made by lsfield;
+  // each must render as the same light field packed by lsfield into an .lsf does (the page's
+  // folder and quilt readers against the light-field library's importers).
+  const made = path.join(out, 'dropped');
+  fs.rmSync(made, { recursive: true, force: true });
+  fs.mkdirSync(made, { recursive: true });
+  await spawnChecked(lsfield, ['synth', 'flower', '--views', '5x5', '--size', '48x48', '--samples', '1', '-o', path.join(made, 'flowers')]);
+  await spawnChecked(lsfield, ['pack', path.join(made, 'flowers'), '-o', path.join(made, 'flowers.lsf'), '--encoding', 'rgba8']);
+  const folderFiles = fs.readdirSync(path.join(made, 'flowers')).map((f) => ({ name: f, data: fs.readFileSync(path.join(made, 'flowers', f)).toString('base64') }));
+  const packed = await drop([{ name: 'flowers.lsf', data: fs.readFileSync(path.join(made, 'flowers.lsf')).toString('base64') }]);
+  await page.evaluate(() => window.lightshopTest.keepFrame());
+  const folder = await drop([folderFiles.find((f) => f.name === 'lightfield.toml'), ...folderFiles.filter((f) => f.name !== 'lightfield.toml')]);
+  const folderDifference = await page.evaluate(() => window.lightshopTest.maxDifferenceFromKept());
+  check('a dropped folder of views with its lightfield.toml loads', folder.error === '' && /5×5 views of 48×48/.test(folder.dropped) && packed.error === '',
+        JSON.stringify({ folder, packed: packed.error }));
+  check('the dropped folder renders as its packed .lsf does', folderDifference < 1e-6, `max |difference| ${folderDifference}`);
+  await spawnChecked(lsfield, ['export', 'quilt', path.join(made, 'flowers'), '-o', path.join(made, 'flowers.png'), '--grid', '5x1']);
+  const quiltName = fs.readdirSync(made).find((f) => /_qs\d+x\d+a[0-9.]+\.png$/.test(f));
+  await spawnChecked(lsfield, ['import', 'quilt', path.join(made, quiltName), '-o', path.join(made, 'quilt-views')]);
+  await spawnChecked(lsfield, ['pack', path.join(made, 'quilt-views'), '-o', path.join(made, 'quilt.lsf'), '--encoding', 'rgba8']);
+  const quiltPacked = await drop([{ name: 'quilt.lsf', data: fs.readFileSync(path.join(made, 'quilt.lsf')).toString('base64') }]);
+  await page.evaluate(() => window.lightshopTest.keepFrame());
+  const quilt = await drop([{ name: quiltName, data: fs.readFileSync(path.join(made, quiltName)).toString('base64') }]);
+  const quiltDifference = await page.evaluate(() => window.lightshopTest.maxDifferenceFromKept());
+  check('a dropped Looking Glass quilt loads', quilt.error === '' && /5×1 views of 48×48/.test(quilt.dropped) && quiltPacked.error === '',
+        JSON.stringify({ quilt, quiltName, packed: quiltPacked.error }));
+  check('the dropped quilt renders as lsfield import quilt reads it (its recorded geometry)', quiltDifference < 1e-6, `max |difference| ${quiltDifference}`);
+  // The same quilt without LightShop's geometry attribute: both take the convention (the view cone).
+  const png = fs.readFileSync(path.join(made, quiltName));
+  const chunks = [png.subarray(0, 8)];
+  for (let at = 8; at < png.length;) {
+    const length = png.readUInt32BE(at);
+    const chunk = png.subarray(at, at + 12 + length);
+    if (!(chunk.toString('latin1', 4, 8) === 'tEXt' && chunk.toString('latin1', 8, 8 + 23) === 'LightShop:QuiltGeometry')) chunks.push(chunk);
+    at += 12 + length;
+  }
+  const plainName = quiltName.replace(/^flowers/, 'plain');
+  fs.writeFileSync(path.join(made, plainName), Buffer.concat(chunks));
+  await spawnChecked(lsfield, ['import', 'quilt', path.join(made, plainName), '-o', path.join(made, 'plain-views')]);
+  await spawnChecked(lsfield, ['pack', path.join(made, 'plain-views'), '-o', path.join(made, 'plain.lsf'), '--encoding', 'rgba8']);
+  await drop([{ name: 'plain.lsf', data: fs.readFileSync(path.join(made, 'plain.lsf')).toString('base64') }]);
+  await page.evaluate(() => window.lightshopTest.keepFrame());
+  const plain = await drop([{ name: plainName, data: fs.readFileSync(path.join(made, plainName)).toString('base64') }]);
+  const plainDifference = await page.evaluate(() => window.lightshopTest.maxDifferenceFromKept());
+  check('a quilt without recorded geometry renders as lsfield import quilt reads it (the view cone)', plain.error === '' && plainDifference < 1e-6,
+        `${plain.error} max |difference| ${plainDifference}`);
+  // A folder whose manifest is fine but one view is no image.
+  const brokenView = folderFiles.map((f) => (f === folderFiles.find((g) => g.name.endsWith('.png')) ? { name: f.name, data: Buffer.from('not a png').toString('base64') } : f));
+  const badFolder = await drop([brokenView.find((f) => f.name === 'lightfield.toml'), ...brokenView.filter((f) => f.name !== 'lightfield.toml')]);
+  check('a folder with a view that is no image gives a readable error naming it', /\.png: not an image/.test(badFolder.error), badFolder.error);
+  await drop([{ name: 'statue.lsf', data: statue.toString('base64') }]);
+
   const truncated = await drop([{ name: 'broken.lsf', data: statue.subarray(0, 5000).toString('base64') }]);
   check('a truncated .lsf gives a readable error', /broken\.lsf: .*truncated/.test(truncated.error), truncated.error);
   const garbage = await drop([{ name: 'noise.lsf', data: Buffer.from('this is not a light field at all, but it is long enough'.repeat(4)).toString('base64') }]);
