@@ -47,6 +47,7 @@ find_package(nlohmann_json REQUIRED)
 set(LIGHTSHOP_VERSION_STRING "${PROJECT_VERSION}")
 include(cmake/EmbedFiles.cmake)
 
+add_subdirectory(input)
 add_subdirectory(stdlib)
 add_subdirectory(compiler)
 add_subdirectory(lsc-cli)

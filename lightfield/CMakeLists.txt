@@ -40,7 +40,7 @@ add_library(lightshop_lightfield STATIC ${LIGHTSHOP_LIGHTFIELD_SOURCES})
 target_include_directories(lightshop_lightfield PUBLIC include PRIVATE src)
 target_compile_definitions(lightshop_lightfield PRIVATE LIGHTSHOP_VERSION="${LIGHTSHOP_VERSION_STRING}")
 target_link_libraries(lightshop_lightfield
-  PRIVATE lightshop_warnings OpenImageIO::OpenImageIO lightshop::squish
+  PRIVATE lightshop_input lightshop_warnings OpenImageIO::OpenImageIO lightshop::squish
           tomlplusplus::tomlplusplus Threads::Threads)
 # g++ 12 at -O2/-O3 reports false -Wrestrict errors inside std::string concatenation
 # (GCC bug 105329); the warning stays on for every other target.

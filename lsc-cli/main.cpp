@@ -11,8 +11,12 @@
 #include <sstream>
 #include <string>
 
+#include <sys/stat.h>
+
+#include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/compiler/format.h"
+#include "lightshop/input/read_file.h"
 #include "lightshop/scene/scene.h"
 
 namespace compiler = lightshop::compiler;
@@ -35,8 +39,10 @@ constexpr const char* kUsage =
     "  --interface OUT.json      also write the program's runtime interface as JSON\n"
     "  --no-line-directives      omit #line directives from the GLSL\n"
     "  --no-validate             skip the glslang check (for debugging LightShop itself)\n"
-    "  --format                  print the program reformatted (nothing is compiled)\n"
+    "  --format                  print the program reformatted (nothing is compiled;\n"
+    "                            a program with syntax errors is refused)\n"
     "  --in-place                with --format: rewrite FILE.lsl instead\n"
+    "  --check                   with --format: write nothing; exit 1 if not formatted\n"
     "  --color WHEN              auto (default) | always | never\n"
     "  -h, --help                show this help\n"
     "  --version                 show the version\n"
@@ -48,15 +54,39 @@ int usage_error(const std::string& message) {
   return 2;
 }
 
-std::optional<std::string> read_file(const std::string& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) return std::nullopt;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) return std::nullopt;
-  return s.str();
+// A program is read only from a regular file of at most 16 MiB (the compiler's own limit):
+// never a FIFO, a device or a folder. On failure, says why on stderr.
+std::optional<std::string> read_file(const std::string& path, const char* what) {
+  lightshop::input::ReadResult r = lightshop::input::read_regular_file(path, lightshop::input::kMaxTextFileBytes);
+  if (r) return std::move(r.text);
+  std::cerr << path << ": error: cannot read the " << what << ": " << r.message << "\n";
+  return std::nullopt;
+}
+
+// Standard input, bounded like a file.
+std::optional<std::string> read_stdin() {
+  std::string text;
+  char buffer[65536];
+  while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
+    text.append(buffer, static_cast<size_t>(std::cin.gcount()));
+    if (text.size() > lightshop::input::kMaxTextFileBytes) {
+      std::cerr << "<stdin>: error: cannot read the file: more than 16 MiB\n";
+      return std::nullopt;
+    }
+  }
+  return text;
+}
+
+// Lexing (E00xx) and parsing (E01xx) codes: docs/diagnostics.md.
+bool is_syntax_code(std::string_view code) { return code.rfind("E00", 0) == 0 || code.rfind("E01", 0) == 0; }
+
+// True when `output` names the same file as `input` (also through links): writing it would
+// replace an input.
+bool same_file(const std::string& output, const std::string& input) {
+  if (output.empty() || input.empty() || output == "-" || input == "-") return false;
+  struct stat a{}, b{};
+  if (::stat(output.c_str(), &a) != 0 || ::stat(input.c_str(), &b) != 0) return false;
+  return a.st_dev == b.st_dev && a.st_ino == b.st_ino;
 }
 
 // Writes to a temporary file beside `path`, then renames it over `path`, so a failed or
@@ -169,19 +199,15 @@ int main(int argc, char** argv) {
   }
   if (input.empty()) return usage_error("no input file");
   if (in_place && !format) return usage_error("--in-place only goes with --format");
+  if (in_place && options.check_only) return usage_error("--in-place and --check exclude each other");
+  for (const std::string* out : {&output, &interface_path})
+    for (const std::string* in : {&input, &scene_path})
+      if (same_file(*out, *in))
+        return usage_error("the output '" + *out + "' is the input '" + *in + "'; refusing to overwrite it");
+  if (same_file(output, interface_path)) return usage_error("-o and --interface name the same file");
 
-  std::optional<std::string> text;
-  if (input == "-") {
-    std::ostringstream s;
-    s << std::cin.rdbuf();
-    text = s.str();
-  } else {
-    text = read_file(input);
-  }
-  if (!text) {
-    std::cerr << input << ": error: cannot read the file: " << (fs::exists(input) ? "not a readable file" : "no such file") << "\n";
-    return 2;
-  }
+  std::optional<std::string> text = input == "-" ? read_stdin() : read_file(input, "file");
+  if (!text) return 2;
   compiler::SourceManager sources;
   compiler::FileId file = sources.add(input == "-" ? "<stdin>" : input, std::move(*text));
   bool use_color = color == "always" || (color == "auto" && ::isatty(2) && std::getenv("NO_COLOR") == nullptr);
@@ -198,6 +224,17 @@ int main(int argc, char** argv) {
       report(diagnostics);
       return 1;
     }
+    // The formatter lays out half-written code too (an editor formats as you type); a file is
+    // rewritten only when it parses, so that a typo is never hidden by a re-layout.
+    compiler::DiagnosticList syntax;
+    compiler::Analysis parsed = compiler::analyze(sources, file, options);
+    for (const compiler::Diagnostic& d : parsed.diagnostics.all())
+      if (d.severity == compiler::Severity::Error && is_syntax_code(d.code)) syntax.add(d);
+    if (syntax.has_errors()) {
+      report(syntax);
+      return 1;
+    }
+    if (options.check_only) return formatted == sources.file(file).text() ? 0 : 1;
     if (in_place) {
       if (input == "-") return usage_error("--in-place needs a file, not standard input");
       if (formatted != sources.file(file).text() && !write_atomically(input, formatted)) {
@@ -221,9 +258,11 @@ int main(int argc, char** argv) {
   std::optional<lightshop::scene::Scene> scene;
   compiler::SceneSymbols symbols;
   if (!scene_path.empty()) {
-    std::optional<std::string> scene_text = read_file(scene_path);
-    if (!scene_text) {
-      std::cerr << scene_path << ": error: cannot read the scene file: " << (fs::exists(scene_path) ? "not a readable file" : "no such file") << "\n";
+    // The same limits as lsrender's (lightshop::scene::kMaxSceneBytes, regular files only).
+    std::optional<std::string> scene_text = read_file(scene_path, "scene file");
+    if (!scene_text) return 2;
+    if (scene_text->size() > lightshop::scene::kMaxSceneBytes) {
+      std::cerr << scene_path << ": error: cannot read the scene file: larger than 16 MiB\n";
       return 2;
     }
     compiler::FileId scene_file = sources.add(scene_path, std::move(*scene_text));

@@ -10,7 +10,10 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <vector>
+#include <algorithm>
 
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/import.h"
@@ -67,6 +70,13 @@ bool parse_vec3(const std::string& text, double v[3]) {
   throw lf::Error(lf::ErrorKind::io, lf::codes::usage, "lsfield", msg);
 }
 
+// An output that names an input (the same file or folder, also through a link) would destroy it.
+void refuse_overwriting(const std::string& out, const std::string& in) {
+  std::error_code ec;
+  if (!out.empty() && !in.empty() && fs::equivalent(out, in, ec) && !ec)
+    usage_error("the output `" + out + "` is the input `" + in + "`; refusing to overwrite it");
+}
+
 void pair_option(const std::string& text, const char* what, int& a, int& b) {
   if (!text.empty() && !parse_pair(text, 'x', a, b))
     usage_error(std::string("`") + what + "` must look like 17x17, found `" + text + "`");
@@ -105,6 +115,8 @@ struct Info {
   int width = 0, height = 0;
   std::string encoding;
   std::uint64_t bytes = 0;
+  std::vector<std::string> problems;  // views that are missing or bad, each a whole error line
+  int exit_code = 0;
 };
 
 Info describe(const fs::path& path, const std::string& format) {
@@ -119,10 +131,37 @@ Info describe(const fs::path& path, const std::string& format) {
     info.bytes = li.payload_size;
     return info;
   }
-  if (format.empty() && fs::is_directory(path, ec) && fs::exists(path / "lightfield.toml", ec)) {
-    // Quick: the manifest and the first view's header; views are not decoded.
+  if (format.empty() && fs::is_directory(path, ec) && fs::exists(fs::symlink_status(path / "lightfield.toml", ec))) {
+    // The manifest and every view's header (views are not decoded): each view must exist, be a
+    // regular file, have an image header and the first view's size. Every problem is reported.
     info.manifest = lf::read_manifest((path / "lightfield.toml").string());
-    lf::ImageHeader h = lf::read_image_header(path / lf::view_file_name(info.manifest, 0, 0));
+    const lf::Geometry& g = info.manifest.geometry;
+    const int lpv = info.manifest.content == lf::Content::ray_table ? 2 : 1;
+    std::optional<lf::ImageHeader> first;
+    for (int r = 0; r < g.rows; ++r)
+      for (int c = 0; c < g.cols; ++c)
+        for (int s = 0; s < lpv; ++s) {
+          fs::path view = path / lf::view_file_name(info.manifest, c, r, s);
+          try {
+            lf::ImageHeader vh = lf::read_image_header(view);
+            if (!first) {
+              first = vh;
+            } else if (vh.width != first->width || vh.height != first->height) {
+              throw lf::Error(lf::ErrorKind::data, lf::codes::image_size, view.string(),
+                              "view (col " + std::to_string(c) + ", row " + std::to_string(r) + ") is " +
+                                  std::to_string(vh.width) + "x" + std::to_string(vh.height) + ", the first view " +
+                                  std::to_string(first->width) + "x" + std::to_string(first->height));
+            }
+          } catch (const lf::Error& e) {
+            info.problems.push_back(e.what());
+            info.exit_code = std::max(info.exit_code, e.exit_code());
+          }
+        }
+    if (!first) {
+      info.encoding = "unknown";
+      return info;
+    }
+    lf::ImageHeader h = *first;
     info.width = h.width;
     info.height = h.height;
     lf::Encoding e = info.manifest.content == lf::Content::color && h.eight_bit ? lf::Encoding::rgba8
@@ -171,9 +210,17 @@ int cmd_info(const fs::path& path, bool json, const std::string& format) {
   j["encoding"] = info.encoding;
   j["bytes"] = info.bytes;
   if (!info.manifest.source.empty()) j["source"] = info.manifest.source;
+  // The description is printed even when views are bad: it says what the manifest promises.
+  auto report_problems = [&] {
+    for (const std::string& p : info.problems) std::fprintf(stderr, "%s\n", p.c_str());
+    if (info.problems.size() > 1)
+      std::fprintf(stderr, "lsfield: %zu views are missing or bad\n", info.problems.size());
+    return info.exit_code;
+  };
   if (json) {
     std::cout << j.dump(2) << "\n";
-    return 0;
+    std::cout.flush();
+    return report_problems();
   }
   for (auto& [k, v] : j.items()) {
     if (k == "source") {
@@ -183,7 +230,8 @@ int cmd_info(const fs::path& path, bool json, const std::string& format) {
     if (v.is_null()) continue;
     std::cout << k << ": " << (v.is_string() ? v.get<std::string>() : v.dump()) << "\n";
   }
-  return 0;
+  std::cout.flush();
+  return report_problems();
 }
 
 }  // namespace
@@ -274,6 +322,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    refuse_overwriting(out, src);
     if (*info) return cmd_info(src, json, format);
     if (*imp) {
       lf::ImportOptions o;
@@ -294,7 +343,7 @@ int main(int argc, char** argv) {
       lf::LightField field = lf::load(src, lo);
       lf::Manifest m;
       std::error_code ec;
-      if (fs::exists(fs::path(src) / "lightfield.toml", ec) && format.empty())
+      if (fs::exists(fs::symlink_status(fs::path(src) / "lightfield.toml", ec)) && format.empty())
         m = lf::read_manifest((fs::path(src) / "lightfield.toml").string());
       lf::save_lsf(field, out, encoding_option(encoding, default_encoding(field)), m, progress_for("packing"),
                    g_fast_bc);

@@ -367,6 +367,9 @@ int main(int argc, char** argv) {
       std::cerr << "lsrender: error: " << p.string() << ": " << (fs::exists(p, ec) ? "not a file" : "no such file") << "\n";
       return 2;
     }
+    // An output that is an input (a scene or shader named like an image) would replace it.
+    if (!o.frames && !o.output.empty() && fs::equivalent(o.output, p, ec) && !ec)
+      return usage_error("the output `" + o.output + "` is the input `" + p.string() + "`; refusing to overwrite it");
   }
 
   // A sequence stops after the frame in progress (every finished frame is a whole file) and a

@@ -2,4 +2,4 @@
 # No GL and no light-field data: `lsc --scene` links it as well as the runtime.
 add_library(lightshop_scene STATIC src/scene.cpp)
 target_include_directories(lightshop_scene PUBLIC include)
-target_link_libraries(lightshop_scene PUBLIC lightshop_compiler PRIVATE lightshop_warnings tomlplusplus::tomlplusplus)
+target_link_libraries(lightshop_scene PUBLIC lightshop_compiler PRIVATE lightshop_input lightshop_warnings tomlplusplus::tomlplusplus)

@@ -49,6 +49,9 @@ struct Expr {
   Span name_span;         // Call/Member: the identifier
   ExprList operands;
   TypeSyntax construct_type;  // Construct
+  // Levels of the tree below and including this node; the parser bounds it
+  // (limits::kMaxExpressionDepth) so that nothing recursing over expressions can overflow.
+  int height = 1;
 
   // Filled by the checker.
   struct Checked {

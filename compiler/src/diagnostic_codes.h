@@ -12,6 +12,8 @@ constexpr std::string_view kUnterminatedComment = "E0002";
 constexpr std::string_view kInvalidNumber = "E0003";
 constexpr std::string_view kIdentifierTooLong = "E0004";
 constexpr std::string_view kFileTooLarge = "E0005";
+constexpr std::string_view kNumberTooLong = "E0006";
+constexpr std::string_view kFloatOutOfRange = "E0007";
 
 // E01xx: parsing
 constexpr std::string_view kExpected = "E0100";
@@ -71,8 +73,10 @@ inline constexpr CodeInfo kAllCodes[] = {
     {kInvalidNumber, "lexing", "a malformed number literal"},
     {kIdentifierTooLong, "lexing", "an identifier over the length limit"},
     {kFileTooLarge, "lexing", "a source file over the size limit"},
+    {kNumberTooLong, "lexing", "a number literal over the length limit"},
+    {kFloatOutOfRange, "lexing", "a float literal beyond `LtFloat`'s range"},
     {kExpected, "parsing", "the parser expected something else here"},
-    {kNestingTooDeep, "parsing", "expressions or blocks nested beyond the limit"},
+    {kNestingTooDeep, "parsing", "expressions or blocks nested beyond the limit, or an expression chain too long"},
     {kUnsupported, "parsing", "a GLSL construct LightShop does not have"},
     {kIntegerTooLarge, "parsing", "an integer literal that does not fit 32 bits"},
     {kUnknownName, "names", "a variable or constant that is not declared"},

@@ -13,6 +13,14 @@ constexpr size_t kMaxIdentifierLength = 255;
 // The parser recurses per nesting level; 256 levels keep the stack far below its limit on every
 // platform (including WebAssembly's small default stack) while no real program comes close.
 constexpr int kMaxNestingDepth = 256;
+// Expression trees: the checker and the writer recurse once per level, and the GLSL written for
+// `a + b + c` is parenthesised per operator, which glslang's parser (a 10 000-entry stack) takes
+// up to about 5 000 levels. Loops make chains (`1.0 + 1.0 + ...`, `v.xyzw.xyzw...`) without
+// recursing in the parser, so the tree's height is bounded on its own: 1024 levels.
+constexpr int kMaxExpressionDepth = 1024;
+// Number literals: glslang refuses tokens over 1024 characters, and no float needs more than a
+// few dozen digits (LtFloat holds about 9 significant).
+constexpr size_t kMaxLiteralLength = 256;
 // Array sizes: GLSL implementations reject huge local arrays; this keeps constant folding cheap.
 constexpr long long kMaxArraySize = 65536;
 // After this many errors the checker stops adding more (they would only be cascades).

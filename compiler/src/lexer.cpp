@@ -2,6 +2,8 @@
 // become Error tokens with one diagnostic per run, and the stream always ends with EndOfFile.
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdlib>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -201,6 +203,16 @@ class Lexer {
     Token t = make(is_float ? TokenKind::FloatLiteral : TokenKind::IntLiteral, begin);
     if (bad) {
       diagnostics_.error(codes::kInvalidNumber, t.span, "malformed number `" + std::string(t.text) + "`");
+      t.kind = TokenKind::Error;
+    } else if (t.text.size() > limits::kMaxLiteralLength) {
+      diagnostics_.error(codes::kNumberTooLong, t.span,
+                         "number literal is " + std::to_string(t.text.size()) + " characters long; the limit is " +
+                             std::to_string(limits::kMaxLiteralLength));
+      t.kind = TokenKind::Error;
+    } else if (is_float && std::isinf(std::strtof(std::string(t.text).c_str(), nullptr))) {
+      // GLSL would silently make it infinity; a literal is never meant to be.
+      diagnostics_.error(codes::kFloatOutOfRange, t.span,
+                         "float literal `" + std::string(t.text) + "` is beyond `LtFloat`'s range (about 3.4e38)");
       t.kind = TokenKind::Error;
     }
     return t;

@@ -588,6 +588,26 @@ class Parser {
   // ---- expressions ----
   Expr* error_expr(Span span) { return module_->new_expr(ExprKind::Error, span); }
 
+  // Records the height of `e` from its operands'. A tree taller than kMaxExpressionDepth (a chain
+  // of 20 000 `+` or of 100 000 swizzles) is one error, and the rest of its statement is skipped.
+  Expr* sized(Expr* e) {
+    int height = 0;
+    for (const Expr* operand : e->operands) height = std::max(height, operand->height);
+    e->height = height + 1;
+    if (e->height <= limits::kMaxExpressionDepth) return e;
+    if (!reported_expression_depth_) {
+      reported_expression_depth_ = true;
+      panic_ = false;  // this error is always reported, whatever came before
+      error(codes::kNestingTooDeep, e->name_span.end > e->name_span.begin ? e->name_span : e->span,
+            "this expression is deeper than " + std::to_string(limits::kMaxExpressionDepth) +
+                " levels (each operator, call, index and field access in a chain is one); split it "
+                "with intermediate variables");
+    }
+    panic_ = true;
+    skip_rest_of_statement();
+    return error_expr(e->span);
+  }
+
   Expr* parse_expression() {
     Expr* e = parse_assignment();
     if (is_punct(",")) {
@@ -612,7 +632,7 @@ class Parser {
       e->text = op.text;
       e->name_span = op.span;
       e->operands = {lhs, rhs};
-      return e;
+      return sized(e);
     }
     return lhs;
   }
@@ -633,7 +653,7 @@ class Parser {
     Expr* b = parse_assignment();
     Expr* e = module_->new_expr(ExprKind::Ternary, Span{file_, cond->span.begin, b->span.end});
     e->operands = {cond, a, b};
-    return e;
+    return sized(e);
   }
 
   Expr* parse_binary(int min_precedence) {
@@ -647,7 +667,8 @@ class Parser {
       e->text = op.text;
       e->name_span = op.span;
       e->operands = {lhs, rhs};
-      lhs = e;
+      lhs = sized(e);
+      if (lhs->kind == ExprKind::Error) return lhs;
     }
   }
 
@@ -667,7 +688,7 @@ class Parser {
       e->text = t.text;
       e->name_span = t.span;
       e->operands = {operand};
-      return e;
+      return sized(e);
     }
     if (t.kind == TokenKind::Punct && (t.text == "++" || t.text == "--")) {
       advance();
@@ -676,7 +697,7 @@ class Parser {
       e->text = t.text;
       e->name_span = t.span;
       e->operands = {operand};
-      return e;
+      return sized(e);
     }
     return parse_postfix(parse_primary());
   }
@@ -697,14 +718,8 @@ class Parser {
   }
 
   Expr* parse_postfix(Expr* e) {
-    int chain = 0;
     while (true) {
-      // Long postfix chains grow the tree, not the stack, but are bounded like nesting.
-      if (++chain > limits::kMaxNestingDepth * 64) {
-        report_too_deep();
-        skip_rest_of_statement();
-        return e;
-      }
+      // Long postfix chains grow the tree, not the stack: sized() bounds them.
       if (is_punct(".")) {
         advance();
         if (peek().kind != TokenKind::Identifier) {
@@ -723,21 +738,21 @@ class Parser {
           m->kind = ExprKind::ArrayLength;
           m->span = span_from(e->span);
         }
-        e = m;
+        e = sized(m);
       } else if (is_punct("[")) {
         advance();
         Expr* index = parse_expression();
         expect_punct("]", "to close the index");
         Expr* i = module_->new_expr(ExprKind::Index, span_from(e->span));
         i->operands = {e, index};
-        e = i;
+        e = sized(i);
       } else if (is_punct("++") || is_punct("--")) {
         const Token& op = advance();
         Expr* p = module_->new_expr(ExprKind::PostIncrement, span_from(e->span));
         p->text = op.text;
         p->name_span = op.span;
         p->operands = {e};
-        e = p;
+        e = sized(p);
       } else {
         return e;
       }
@@ -775,7 +790,7 @@ class Parser {
           e->name_span = t.span;
           e->operands = parse_arguments();  // same arena: a move
           e->span = span_from(t);
-          return e;
+          return sized(e);
         }
         Expr* e = module_->new_expr(ExprKind::Name, t.span);
         e->text = t.text;
@@ -795,7 +810,7 @@ class Parser {
         e->name_span = type.span;
         e->operands = parse_arguments();  // same arena: a move
         e->span = span_from(t);
-        return e;
+        return sized(e);
       }
       case TokenKind::Punct:
         if (t.text == "(") {
@@ -825,6 +840,7 @@ class Parser {
   int depth_ = 0;
   bool panic_ = false;
   bool reported_depth_ = false;
+  bool reported_expression_depth_ = false;
   bool reported_end_ = false;
 };
 

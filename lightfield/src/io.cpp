@@ -1,6 +1,7 @@
 #include "lightshop/lightfield/io.h"
 
 #include <OpenImageIO/imageio.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <system_error>
 
 #include "image_decode.h"
+#include "lightshop/input/read_file.h"
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/import.h"
@@ -38,12 +40,38 @@ namespace {
   std::replace(err.begin(), err.end(), '\n', ' ');
   throw Error(ErrorKind::data, codes::image_corrupt, path.string(), "cannot decode: " + err);
 }
+
+// Only regular files are handed to the image decoders: a FIFO would block them, /dev/zero feed
+// them for ever.
+void require_regular(const fs::path& path) {
+  if (input::has_nul(path.native()))
+    throw Error(ErrorKind::io, codes::io, path.string(), "the name contains a NUL character");
+  std::string problem = input::regular_file_problem(path);
+  if (problem.empty()) return;
+  if (problem == "no such file") throw Error(ErrorKind::io, codes::image_missing, path.string(), problem);
+  throw Error(ErrorKind::io, codes::io, path.string(), problem);
+}
+
+// The claimed size against the file's: see kMaxPixelsPerFileByte.
+void check_claimed_size(const fs::path& path, int w, int h) {
+  std::error_code ec;
+  std::uintmax_t bytes = fs::file_size(path, ec);
+  if (ec || w < 1 || h < 1) return;  // the caller's own checks report these
+  const std::uint64_t pixels = static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
+  if (pixels / kMaxPixelsPerFileByte > bytes)
+    throw Error(ErrorKind::data, codes::image_corrupt, path.string(),
+                "claims " + std::to_string(w) + "x" + std::to_string(h) + " pixels but has only " +
+                    std::to_string(bytes) + " bytes (more than " + std::to_string(kMaxPixelsPerFileByte) +
+                    " pixels per byte; no image format compresses that far)");
+}
 }  // namespace
 
 ImageProbe probe_image(const fs::path& path) {
+  require_regular(path);
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) open_failed(path);
   const OIIO::ImageSpec& spec = in->spec();
+  check_claimed_size(path, spec.width, spec.height);
   ImageProbe p;
   p.width = spec.width;
   p.height = spec.height;
@@ -56,9 +84,11 @@ ImageProbe probe_image(const fs::path& path) {
 void decode_image(const fs::path& path, Encoding encoding, std::byte* dst, int expected_w,
                   int expected_h, std::optional<bool> premultiplied, bool color,
                   const std::string& what, const std::string& size_source) {
+  require_regular(path);
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) open_failed(path);
   const OIIO::ImageSpec& spec = in->spec();
+  check_claimed_size(path, spec.width, spec.height);
   const int w = spec.width, h = spec.height, file_nch = spec.nchannels;
   // Only the first four channels are read: an image cannot make us allocate for 64.
   const int nch = std::min(file_nch, 4);
@@ -248,11 +278,12 @@ LightField load_views(const fs::path& folder, const Manifest& m, const LoadOptio
     for (int c = 0; c < g.cols; ++c)
       for (int s = 0; s < lpv; ++s) {
         fs::path f = folder / view_file_name(m, c, r, s);
-        std::error_code ec;
-        if (!fs::is_regular_file(f, ec))
-          throw Error(ErrorKind::io, codes::image_missing, f.string(),
-                      "view (col " + std::to_string(c) + ", row " + std::to_string(r) +
-                          ") is missing (named by " + manifest_name + ")");
+        std::string problem = input::regular_file_problem(f);
+        if (!problem.empty())
+          throw Error(ErrorKind::io, problem == "no such file" ? codes::image_missing : codes::io, f.string(),
+                      "view (col " + std::to_string(c) + ", row " + std::to_string(r) + ") " +
+                          (problem == "no such file" ? std::string("is missing") : problem) + " (named by " +
+                          manifest_name + ")");
         files[static_cast<std::size_t>((r * g.cols + c) * lpv + s)] = f;
       }
   return detail::load_file_list(files, g, m.content, m.premultiplied, options, manifest_name);
@@ -277,7 +308,7 @@ LightField load(const fs::path& path, const LoadOptions& options) {
     return import_any(options.format, path, io).lightfield;
   }
   if (fs::is_directory(st)) {
-    if (fs::exists(path / "lightfield.toml", ec)) return load_folder(path, options);
+    if (fs::exists(fs::symlink_status(path / "lightfield.toml", ec))) return load_folder(path, options);
     if (std::string detected = detect_format(path); !detected.empty()) {
       ImportOptions io;
       io.progress = options.progress;

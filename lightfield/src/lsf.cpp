@@ -21,6 +21,7 @@ namespace {
 
 constexpr unsigned char kMagic[8] = {0x89, 'L', 'S', 'F', '\r', '\n', 0x1A, '\n'};
 constexpr std::uint64_t kMaxMetadata = 1 << 20;  // a manifest is a few hundred bytes
+constexpr std::size_t kLsfReservedOffset = 88;   // bytes 88..127: reserved, zero
 
 // Header fields, little-endian, at fixed offsets (docs/lightfield-format.md).
 struct Header {
@@ -87,7 +88,8 @@ LsfInfo open_and_validate(const fs::path& path, Fd& fd) {
   auto bad = [&](const char* code, const std::string& m) -> Error {
     return Error(ErrorKind::data, code, name, m);
   };
-  fd.fd = ::open(name.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: a FIFO without a writer would block the open; it is refused just below.
+  fd.fd = ::open(name.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd.fd < 0) throw Error(ErrorKind::io, codes::io, name, std::string("cannot open: ") + std::strerror(errno));
   struct stat st{};
   if (::fstat(fd.fd, &st) != 0 || !S_ISREG(st.st_mode))
@@ -122,6 +124,13 @@ LsfInfo open_and_validate(const fs::path& path, Fd& fd) {
   if (h.encoding > static_cast<std::uint32_t>(Encoding::rgba32f))
     throw bad(codes::lsf_header, "unknown encoding " + std::to_string(h.encoding));
   if (h.content > 1) throw bad(codes::lsf_header, "unknown content " + std::to_string(h.content));
+  // Version 1 defines no flags and no reserved field: a file that sets them was written by a
+  // newer or broken writer whose meaning this reader would silently ignore.
+  if (h.flags != 0) throw bad(codes::lsf_header, "unknown flags " + std::to_string(h.flags) + " (version 1 defines none)");
+  for (std::size_t i = kLsfReservedOffset; i < kLsfHeaderSize; ++i)
+    if (b[i] != 0)
+      throw bad(codes::lsf_header, "reserved header byte " + std::to_string(i) + " is " + std::to_string(b[i]) +
+                                       ", must be zero");
   if (h.width < 1 || h.height < 1 || h.width > kMaxImageSide || h.height > kMaxImageSide)
     throw bad(codes::lsf_header, "image size " + std::to_string(h.width) + "x" + std::to_string(h.height) +
                                      " outside 1.." + std::to_string(kMaxImageSide));

@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "lightshop/input/read_file.h"
+#include "lightshop/input/toml_bounds.h"
 #include "lightshop/lightfield/error.h"
 
 namespace lightshop::lightfield {
@@ -117,6 +119,9 @@ std::string fmt_string(const std::string& s) {
 }  // namespace
 
 Manifest parse_manifest(const std::string& text, const std::string& file, bool require_images) {
+  if (auto deep = input::check_toml_depth(text))
+    throw Error(ErrorKind::data, codes::limit, file, deep->message, static_cast<int>(deep->line),
+                static_cast<int>(deep->column));
   toml::table table;
   try {
     table = toml::parse(text, file);
@@ -172,6 +177,18 @@ Manifest parse_manifest(const std::string& text, const std::string& file, bool r
   if (!m.images.empty()) {
     // Every placeholder must be known, and the names must tell the views apart.
     const toml::node* in = table.get("images");
+    // Views live in the light field's folder (or below it): a pattern may not leave it.
+    if (input::has_nul(m.images))
+      r.fail(codes::manifest_value, in, "`images` must not contain a NUL character");
+    if (m.images.front() == '/')
+      r.fail(codes::manifest_value, in, "`images` must be relative to the light field's folder, not absolute");
+    for (std::size_t start = 0; start <= m.images.size();) {
+      std::size_t slash = m.images.find('/', start);
+      if (slash == std::string::npos) slash = m.images.size();
+      if (m.images.compare(start, slash - start, "..") == 0 && slash - start == 2)
+        r.fail(codes::manifest_value, in, "`images` must stay inside the light field's folder (no `..`)");
+      start = slash + 1;
+    }
     bool has_row = false, has_col = false, has_index = false, has_layer = false;
     for (std::size_t i = m.images.find('{'); i != std::string::npos; i = m.images.find('{', i + 1)) {
       std::size_t close = m.images.find('}', i);
@@ -209,6 +226,12 @@ Manifest parse_manifest(const std::string& text, const std::string& file, bool r
       r.fail(codes::manifest_value, table.get("st_max"), "`st_max` must exceed `st_min` in x and y");
     if (t.uv_max.x < t.uv_min.x || t.uv_max.y < t.uv_min.y)
       r.fail(codes::manifest_value, table.get("uv_max"), "`uv_max` must not be below `uv_min`");
+    // Camera positions are spread from uv_min to uv_max: with several views along an axis the
+    // span must be positive (the view spacing is divided by it), one view may sit at a point.
+    if ((g.cols > 1 && !(t.uv_max.x > t.uv_min.x)) || (g.rows > 1 && !(t.uv_max.y > t.uv_min.y)))
+      r.fail(codes::manifest_value, table.get("uv_max") ? table.get("uv_max") : table.get("uv_min"),
+             "`uv_max` must exceed `uv_min` along every axis with more than one view (views are " +
+                 std::to_string(g.cols) + "x" + std::to_string(g.rows) + ")");
     if (t.uv_z == t.st_z)
       r.fail(codes::manifest_value, table.get("st_z"), "`st_z` must differ from `uv_z`");
   } else {
@@ -256,12 +279,14 @@ Manifest parse_manifest(const std::string& text, const std::string& file, bool r
 }
 
 Manifest read_manifest(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ErrorKind::io, codes::io, path, "cannot open the manifest");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw Error(ErrorKind::io, codes::io, path, "cannot read the manifest");
-  return parse_manifest(ss.str(), path, true);
+  // Only a regular file of at most 16 MiB (a manifest is a few hundred bytes): never a FIFO,
+  // /dev/zero or a symlink loop.
+  input::ReadResult read = input::read_regular_file(path, input::kMaxTextFileBytes);
+  if (!read) {
+    const char* code = read.status == input::ReadStatus::too_large ? codes::limit : codes::io;
+    throw Error(ErrorKind::io, code, path, "cannot read the manifest: " + read.message);
+  }
+  return parse_manifest(read.text, path, true);
 }
 
 std::string format_manifest(const Manifest& m) {

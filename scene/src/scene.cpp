@@ -7,6 +7,9 @@
 
 #include <toml++/toml.h>
 
+#include "lightshop/input/read_file.h"
+#include "lightshop/input/toml_bounds.h"
+
 namespace lightshop::scene {
 namespace {
 
@@ -418,6 +421,10 @@ class Parser {
       if (s && s->empty()) {
         error("S0004", lf.path_span, "`path` must not be empty");
         ok = false;
+      } else if (s && input::has_nul(*s)) {
+        // The operating system would see the name only up to the NUL.
+        error("S0003", lf.path_span, "`path` must not contain a NUL character");
+        ok = false;
       } else if (s) {
         lf.path_text = *s;
         std::filesystem::path path(*s);
@@ -625,6 +632,11 @@ std::optional<Scene> parse_scene(const compiler::SourceManager& sources, compile
   Parser parser(source, file, diagnostics);
   size_t errors_before = diagnostics.error_count();
 
+  if (auto deep = input::check_toml_depth(source.text())) {
+    toml::source_position at{static_cast<toml::source_index>(deep->line), static_cast<toml::source_index>(deep->column)};
+    parser.error("S0012", parser.span(toml::source_region{at, at, nullptr}), deep->message);
+    return std::nullopt;
+  }
   toml::table root;
   try {
     root = toml::parse(std::string_view(source.text()), std::string_view(source.path()));
@@ -708,27 +720,12 @@ std::optional<Scene> parse_scene(const compiler::SourceManager& sources, compile
 
 std::optional<Scene> load_scene(const std::filesystem::path& path, compiler::SourceManager& sources,
                                 DiagnosticList& diagnostics) {
-  std::ifstream in(path, std::ios::binary);
-  std::string text;
-  bool ok = false;
-  if (in) {
-    std::error_code ec;
-    auto size = std::filesystem::file_size(path, ec);
-    // A scene file is a few kilobytes; refuse anything absurd before reading it into memory.
-    constexpr uintmax_t kMaxSceneBytes = 16u << 20;
-    if (!ec && size > kMaxSceneBytes) {
-      compiler::FileId id = sources.add(path.string(), "");
-      diagnostics.error("S0011", Span{id, 0, 0}, "scene file is too large (" + std::to_string(size) + " bytes; the limit is 16 MiB)");
-      return std::nullopt;
-    }
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    text = buffer.str();
-    ok = !in.bad();
-  }
-  compiler::FileId id = sources.add(path.string(), ok ? text : std::string());
-  if (!ok) {
-    diagnostics.error("S0011", Span{id, 0, 0}, "cannot read scene file");
+  // A scene file is a few kilobytes: anything but a regular file of at most 16 MiB is refused
+  // before it is read (a FIFO, /dev/zero, a symlink loop).
+  input::ReadResult read = input::read_regular_file(path, kMaxSceneBytes);
+  compiler::FileId id = sources.add(path.string(), read ? std::move(read.text) : std::string());
+  if (!read) {
+    diagnostics.error("S0011", Span{id, 0, 0}, "cannot read the scene file: " + read.message);
     return std::nullopt;
   }
   return parse_scene(sources, id, path, diagnostics);
@@ -741,8 +738,10 @@ compiler::LightFieldContent probe_content(const LightFieldRef& lightfield) {
     // A packed .lsf or a folder to import: only the light-field library can tell.
     return compiler::LightFieldContent::Unknown;
   }
+  input::ReadResult read = input::read_regular_file(manifest, input::kMaxTextFileBytes);
+  if (!read || input::check_toml_depth(read.text)) return compiler::LightFieldContent::Unknown;
   try {
-    toml::table t = toml::parse_file(manifest.string());
+    toml::table t = toml::parse(read.text, manifest.string());
     for (std::string_view key : {"content", "kind", "type"}) {
       if (auto v = t[key].value<std::string>()) {
         if (*v == "rays" || *v == "ray-table" || *v == "ray_table" || *v == "raytable" || *v == "warp")

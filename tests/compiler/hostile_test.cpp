@@ -66,6 +66,48 @@ TEST(Hostile, DeepBlocksAndUnaryChains) {
   expect_clean("LtColor main(LtVec2 p) { " + std::string(100000, '{'));
 }
 
+std::string repeat(const std::string& piece, int n, const std::string& separator = "") {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += (i ? separator : "") + piece;
+  return out;
+}
+
+// Chains are built by loops, not recursion, so the nesting limit alone did not bound them: the
+// checker and the writer recursed 20 000 levels deep and overflowed the stack.
+TEST(Hostile, LongOperatorChainsAreOneLimitError) {
+  for (int n : {20000, 10000}) {
+    CompileOutput sum = compile_text("LtColor main(LtVec2 p) { LtFloat x = " + repeat("1.0", n, " + ") + "; return LtVec4(x); }");
+    EXPECT_EQ(codes_of(sum), std::vector<std::string>{"E0101"}) << sum.human.substr(0, 2000);
+    EXPECT_NE(sum.human.find("deeper than 1024 levels"), std::string::npos) << sum.human.substr(0, 2000);
+  }
+  CompileOutput swizzles = compile_text("LtColor main(LtVec2 p) { LtVec4 v = LtVec4(1.0); LtVec4 w = v" +
+                                        repeat(".xyzw", 100000) + "; return w; }");
+  EXPECT_EQ(codes_of(swizzles), std::vector<std::string>{"E0101"});
+  CompileOutput indexes = compile_text("LtColor main(LtVec2 p) { LtVec4 v = LtVec4(1.0); LtFloat w = v" +
+                                       repeat(".x", 3000) + "; return LtVec4(w); }");
+  EXPECT_EQ(codes_of(indexes), std::vector<std::string>{"E0101"});
+  // Chains nested in parentheses add up: 200 levels of 10-term sums.
+  std::string nested = "1.0";
+  for (int i = 0; i < 200; ++i) nested = "(" + nested + " + " + repeat("1.0", 9, " + ") + ")";
+  CompileOutput deep = compile_text("LtColor main(LtVec2 p) { LtFloat x = " + nested + "; return LtVec4(x); }");
+  EXPECT_EQ(codes_of(deep), std::vector<std::string>{"E0101"});
+  // Below the limit a long chain compiles, and glslang takes its GLSL.
+  CompileOutput fine = compile_text("LtColor main(LtVec2 p) { LtFloat x = " + repeat("1.0", 1000, " + ") + "; return LtVec4(x); }");
+  EXPECT_TRUE(fine.result.ok) << fine.human.substr(0, 2000);
+  CompileOutput fine_swizzles = compile_text("LtColor main(LtVec2 p) { LtVec4 v = LtVec4(1.0); return v" +
+                                             repeat(".wzyx", 1000) + "; }");
+  EXPECT_TRUE(fine_swizzles.result.ok) << fine_swizzles.human.substr(0, 2000);
+}
+
+TEST(Hostile, HugeAndOutOfRangeLiteralsAreUserErrors) {
+  CompileOutput digits = compile_text("LtColor main(LtVec2 p) { LtFloat x = 1." + std::string(1100, '1') + "; return LtVec4(x); }");
+  EXPECT_EQ(codes_of(digits), std::vector<std::string>{"E0006"}) << digits.human.substr(0, 2000);
+  CompileOutput huge = compile_text("LtColor main(LtVec2 p) { LtFloat x = 1e99999; return LtVec4(x); }");
+  EXPECT_EQ(codes_of(huge), std::vector<std::string>{"E0007"}) << huge.human;
+  CompileOutput edge = compile_text("LtColor main(LtVec2 p) { LtFloat x = 3.4e38; LtFloat y = 1e-99999; return LtVec4(x, y, 0, 1); }");
+  EXPECT_TRUE(edge.result.ok) << edge.human;
+}
+
 TEST(Hostile, TenThousandStatements) {
   std::string text = "LtColor main(LtVec2 p) {\n  LtFloat x = 0.0;\n";
   for (int i = 0; i < 10000; ++i) text += "  x += " + std::to_string(i) + ".0;\n";

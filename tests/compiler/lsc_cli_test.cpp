@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/stat.h>
+
 #include <filesystem>
 
 #include "support.h"
@@ -93,6 +95,92 @@ TEST(LscCli, MaxErrorsTruncates) {
   std::string out;
   EXPECT_EQ(run_command(kLsc + " --max-errors 1 " + (dir / "many.lsl").string(), &out), 1);
   EXPECT_NE(out.find("2 more diagnostic(s) not shown"), std::string::npos) << out;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace lightshop::compiler::testing
+
+namespace lightshop::compiler::testing {
+namespace {
+
+const char* kProgram = "LtColor main(LtVec2 p) {\n  return LtVec4(p, 0, 1);\n}\n";
+
+TEST(LscCli, RefusesAnOutputThatIsAnInput) {
+  auto dir = temp_dir() / "same";
+  std::filesystem::create_directories(dir);
+  write_file(dir / "s.lsl", kProgram);
+  write_file(dir / "scene.toml", "[[camera]]\nname = \"cam\"\n");
+  std::filesystem::create_symlink(dir / "s.lsl", dir / "link.lsl");
+  std::string out;
+  const std::string s = (dir / "s.lsl").string();
+  for (const std::string& args :
+       {s + " -o " + s, s + " -o " + (dir / "link.lsl").string(), s + " --output=" + s,
+        s + " --interface " + s, "--scene " + (dir / "scene.toml").string() + " " + s + " -o " + (dir / "scene.toml").string(),
+        "--format " + s + " -o " + s}) {
+    EXPECT_EQ(run_command(kLsc + " " + args, &out), 2) << args;
+    EXPECT_NE(out.find("refusing to overwrite it"), std::string::npos) << out;
+  }
+  EXPECT_EQ(read_file(dir / "s.lsl"), kProgram);
+  EXPECT_EQ(read_file(dir / "scene.toml"), "[[camera]]\nname = \"cam\"\n");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(LscCli, FormatRefusesSyntaxErrorsAndCheckChecks) {
+  auto dir = temp_dir() / "format";
+  std::filesystem::create_directories(dir);
+  const std::string broken = "LtColor main(LtVec2 p) {\n  return LtVec4(p, 0, 1)\n  LtFloat = ;\n}\n";
+  write_file(dir / "broken.lsl", broken);
+  std::string out;
+  EXPECT_EQ(run_command(kLsc + " --format --in-place " + (dir / "broken.lsl").string(), &out), 1);
+  EXPECT_NE(out.find("error[E0100]"), std::string::npos) << out;
+  EXPECT_EQ(read_file(dir / "broken.lsl"), broken) << "a file with syntax errors is never rewritten";
+  EXPECT_EQ(run_command(kLsc + " --format " + (dir / "broken.lsl").string(), &out), 1);
+  // A semantic error does not stop formatting (names are not the formatter's business).
+  write_file(dir / "names.lsl", "LtColor main(LtVec2 p) {\nreturn LtVec4(unknownName);\n}\n");
+  EXPECT_EQ(run_command(kLsc + " --format --in-place " + (dir / "names.lsl").string(), &out), 0) << out;
+  EXPECT_EQ(read_file(dir / "names.lsl"), "LtColor main(LtVec2 p) {\n  return LtVec4(unknownName);\n}\n");
+  // --check: exit 1 when the file is not formatted, 0 when it is; nothing is printed or written.
+  write_file(dir / "ugly.lsl", "LtColor main(LtVec2 p){return LtVec4(p,0,1);}\n");
+  EXPECT_EQ(run_command("(" + kLsc + " --format --check " + (dir / "ugly.lsl").string() + " 2>&1)", &out), 1);
+  EXPECT_EQ(out, "");
+  EXPECT_EQ(read_file(dir / "ugly.lsl"), "LtColor main(LtVec2 p){return LtVec4(p,0,1);}\n");
+  write_file(dir / "tidy.lsl", kProgram);
+  EXPECT_EQ(run_command("(" + kLsc + " --format --check " + (dir / "tidy.lsl").string() + " 2>&1)", &out), 0);
+  EXPECT_EQ(out, "");
+  EXPECT_EQ(run_command(kLsc + " --format --check --in-place " + (dir / "tidy.lsl").string(), &out), 2);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(LscCli, ScenesAndProgramsMustBeRegularFiles) {
+  auto dir = temp_dir() / "special";
+  std::filesystem::create_directories(dir);
+  write_file(dir / "s.lsl", kProgram);
+  std::filesystem::create_symlink("/dev/zero", dir / "zero.toml");
+  std::filesystem::create_symlink("/dev/urandom", dir / "random.toml");
+  std::filesystem::create_symlink(dir / "self.toml", dir / "self.toml");
+  ASSERT_EQ(::mkfifo((dir / "fifo.toml").c_str(), 0600), 0);
+  ASSERT_EQ(::mkfifo((dir / "fifo.lsl").c_str(), 0600), 0);
+  const std::string s = (dir / "s.lsl").string();
+  std::string out;
+  for (const char* name : {"zero.toml", "random.toml", "self.toml", "fifo.toml"}) {
+    EXPECT_EQ(run_command(kLsc + " --scene " + (dir / name).string() + " " + s, &out), 2) << name;
+    EXPECT_NE(out.find("cannot read the scene file: is a"), std::string::npos) << out;
+  }
+  EXPECT_EQ(run_command(kLsc + " " + (dir / "fifo.lsl").string(), &out), 2);
+  EXPECT_NE(out.find("is a FIFO, not a regular file"), std::string::npos) << out;
+  EXPECT_EQ(run_command(kLsc + " " + dir.string(), &out), 2);
+  EXPECT_NE(out.find("is a folder"), std::string::npos) << out;
+  // The scene size limit is lsrender's: 16 MiB.
+  write_file(dir / "big.toml", "# " + std::string((16u << 20), 'x') + "\n");
+  EXPECT_EQ(run_command(kLsc + " --scene " + (dir / "big.toml").string() + " " + s, &out), 2);
+  EXPECT_NE(out.find("is too large"), std::string::npos) << out;
+  // A dotted key 100 000 parts deep is a scene error, not a crash.
+  std::string key = "a";
+  for (int i = 0; i < 100000; ++i) key += ".a";
+  write_file(dir / "deep.toml", key + " = 1\n");
+  EXPECT_EQ(run_command(kLsc + " --scene " + (dir / "deep.toml").string() + " " + s, &out), 1);
+  EXPECT_NE(out.find("deep.toml:1:128: error[S0012]"), std::string::npos) << out.substr(0, 500);
   std::filesystem::remove_all(dir);
 }
 

@@ -144,6 +144,16 @@ TEST(Lsf, TruncatedJunkAndAbsurdHeadersFailCleanly) {
     EXPECT_NE(m.find("meta2.lsf[metadata]:1:"), std::string::npos) << m;
   }
   EXPECT_THROW(lf::load_lsf(tmp / "missing.lsf"), lf::Error);
+  // Version 1 defines no flags and reserves bytes 88..127: a writer that sets them means
+  // something this reader would otherwise silently ignore.
+  EXPECT_NE(patch32("flags.lsf", 84, 1).find("error[LF304]: unknown flags 1"), std::string::npos);
+  for (std::size_t off : {88u, 100u, 127u}) {
+    std::string b = bytes;
+    b[off] = 1;
+    lftest::write_file(tmp / "reserved.lsf", b);
+    std::string r = lsf_error(tmp / "reserved.lsf");
+    EXPECT_NE(r.find("error[LF304]: reserved header byte " + std::to_string(off)), std::string::npos) << r;
+  }
 }
 
 TEST(Lsf, MutatedHeadersNeverCrash) {

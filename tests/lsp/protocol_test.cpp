@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <sstream>
+#include <vector>
 
 #include "lightshop/lsp/document_store.h"
 #include "lightshop/lsp/json_rpc.h"
@@ -33,19 +34,59 @@ TEST(Framing, AcceptsBareNewlinesAndCaseInsensitiveHeaders) {
 }
 
 TEST(Framing, MalformedHeadersAreSkipped) {
+  // After a malformed block the reader skips to the next Content-Length: the garbage and the
+  // header block without a length cost nothing more.
   std::istringstream in("Content-Length: abc\r\n\r\n" + std::string("garbage\r\n\r\n") +
                         "X-Other: 1\r\n\r\n" + frame("{}"));
   MessageReader reader(in);
   ReadResult a = reader.read();
   EXPECT_EQ(a.status, ReadStatus::Malformed);
   EXPECT_NE(a.error.find("Content-Length"), std::string::npos);
-  EXPECT_EQ(reader.read().status, ReadStatus::Malformed);
-  ReadResult c = reader.read();
-  EXPECT_EQ(c.status, ReadStatus::Malformed);
-  EXPECT_EQ(c.error, "missing Content-Length header");
   ReadResult d = reader.read();
   ASSERT_EQ(d.status, ReadStatus::Message);
   EXPECT_EQ(d.body, "{}");
+  EXPECT_EQ(reader.read().status, ReadStatus::EndOfStream);
+}
+
+// Each broken message is followed by good ones, which must all arrive: one malformed header
+// block never breaks the framing for good.
+TEST(Framing, RecoversAfterEveryKindOfBrokenMessage) {
+  const std::string good = frame("{\"id\":1}") + frame("{\"method\":\"exit\"}");
+  const std::string cases[] = {
+      "Content-Length: abc\r\n\r\n{\"id\":0}",                         // bad
+      "Content-Type: x\r\n\r\n{\"id\":0}",                             // missing
+      "Content-Length: 9\r\nContent-Length: 20\r\n\r\n{\"id\":0}",      // duplicated, different
+      "Content-Length: 3\r\n\r\n{\"id\":0, \"long\": \"a body longer than it says\"}",  // body too long
+      "Content-Length: 99999999999999\r\n\r\n{}",                       // over the limit
+      std::string(20000, 'x') + "\r\n\r\n",                              // a header line too long
+      "{\"no\": \"header at all\"}",                                      // a body without a header
+  };
+  for (const std::string& broken : cases) {
+    SCOPED_TRACE(broken.substr(0, 60));
+    std::istringstream in(frame("{\"id\":-1}") + broken + good);
+    MessageReader reader(in);
+    std::vector<std::string> bodies;
+    int malformed = 0;
+    for (;;) {
+      ReadResult r = reader.read();
+      if (r.status == ReadStatus::EndOfStream) break;
+      if (r.status == ReadStatus::Malformed) ++malformed;
+      else bodies.push_back(r.body);
+    }
+    EXPECT_GE(malformed + (bodies.size() == 4 ? 1 : 0), 1) << "the broken message is reported";
+    ASSERT_GE(bodies.size(), 3u);
+    EXPECT_EQ(bodies.front(), "{\"id\":-1}");
+    EXPECT_EQ(bodies[bodies.size() - 2], "{\"id\":1}");
+    EXPECT_EQ(bodies.back(), "{\"method\":\"exit\"}");
+  }
+}
+
+TEST(Framing, EqualDuplicatedLengthsAreOneLength) {
+  std::istringstream in("Content-Length: 2\r\ncontent-length: 2\r\n\r\n{}");
+  MessageReader reader(in);
+  ReadResult a = reader.read();
+  ASSERT_EQ(a.status, ReadStatus::Message);
+  EXPECT_EQ(a.body, "{}");
 }
 
 TEST(Framing, TruncatedBodyIsEndOfStream) {

@@ -169,6 +169,28 @@ for name in os.listdir(folder):
     os.remove(os.path.join(folder, name))
 os.rmdir(folder)
 
+# Every kind of broken framing, with stdin left open: the framing recovers each time, requests
+# are answered, and `shutdown` with `"params": null` then `exit` end the server with 0.
+broken = [
+    b"Content-Length: abc\r\n\r\n{\"jsonrpc\":\"2.0\"}",
+    b"Content-Type: x\r\n\r\n{\"jsonrpc\":\"2.0\"}",
+    b"Content-Length: 9\r\nContent-Length: 30\r\n\r\n{\"jsonrpc\":\"2.0\"}",
+    b"Content-Length: 4\r\n\r\n{\"jsonrpc\":\"2.0\", \"longer\": \"than it says\"}",
+]
+c = Client()
+initialize(c)
+for i, b in enumerate(broken):
+    c.send(b + frame({"jsonrpc": "2.0", "id": 100 + i, "method": "textDocument/documentSymbol",
+                      "params": {"textDocument": {"uri": URI}}}))
+    m, _ = c.wait_for(lambda m: m.get("id") == 100 + i)
+    check(m is not None, "answered after broken framing %d" % i)
+c.send({"jsonrpc": "2.0", "id": 200, "method": "shutdown", "params": None})
+m, _ = c.wait_for(lambda m: m.get("id") == 200)
+check(m is not None and "error" not in m and m.get("result", 1) is None, "shutdown with params null is accepted")
+c.send({"jsonrpc": "2.0", "method": "exit", "params": None})
+check(c.finish() == 0, "exit honoured after broken framing, stdin still open: exit code 0")
+c.p.stdin.close()
+
 # `exit` without `shutdown`: 1.
 c = Client()
 initialize(c)

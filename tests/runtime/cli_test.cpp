@@ -1,5 +1,6 @@
 // lsrender as a process (DESIGN.md §3): help, version, usage errors, diagnostics exactly as lsc
 // prints them, outputs, sequences, --bench, backends, and every example scene.
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -137,6 +138,35 @@ TEST(LsrenderCli, SceneErrorsNameFileLineAndKey) {
             1);
   EXPECT_NE(err.find((dir / "scene.toml").string() + ":4:8: error[R0004]: cannot load light field `lf`"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir / "o.png"));
+  fs::remove_all(dir);
+}
+
+// Hostile inputs: a light field that is a FIFO or /dev/zero, a scene whose first key is dotted
+// 100 000 parts deep, an output that is an input. Each is a clean error, never a hang or crash.
+TEST(LsrenderCli, HostileScenesAndOutputs) {
+  fs::path dir = temp_dir("hostile");
+  write(dir / "lf.lsl", "LtColor main(LtVec2 p) { return LiSampleLF(lf, LiGetRay(0, p, LtVec2(0))); }\n");
+  ASSERT_EQ(::mkfifo((dir / "fifo.lsf").c_str(), 0600), 0);
+  fs::create_symlink("/dev/zero", dir / "zero.lsf");
+  std::string err;
+  for (const char* name : {"fifo.lsf", "zero.lsf"}) {
+    write(dir / "scene.toml", std::string("[[camera]]\n[[lightfield]]\nname = \"lf\"\npath = \"") + name + "\"\n");
+    EXPECT_EQ(run_stderr(kLsrender + " --color never " + (dir / "scene.toml").string() + " " + (dir / "lf.lsl").string() +
+                             " -o " + (dir / "o.png").string(), &err), 1) << name;
+    EXPECT_NE(err.find("error[R0004]: cannot load light field `lf`"), std::string::npos) << err;
+  }
+  std::string key = "a";
+  for (int i = 0; i < 100000; ++i) key += ".a";
+  write(dir / "deep.toml", key + " = 1\n");
+  EXPECT_EQ(run_stderr(kLsrender + " --color never " + (dir / "deep.toml").string() + " " + (dir / "lf.lsl").string() +
+                           " -o " + (dir / "o.png").string(), &err), 1);
+  EXPECT_NE(err.find("deep.toml:1:128: error[S0012]"), std::string::npos) << err.substr(0, 400);
+  EXPECT_FALSE(fs::exists(dir / "o.png"));
+  write(dir / "shader.png", kSimpleShader);
+  write(dir / "scene.toml", "[[camera]]\n");
+  EXPECT_EQ(run_stderr(kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "shader.png").string() + " -o " +
+                           (dir / "shader.png").string(), &err), 2);
+  EXPECT_NE(err.find("refusing to overwrite it"), std::string::npos) << err;
   fs::remove_all(dir);
 }
 

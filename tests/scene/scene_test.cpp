@@ -1,6 +1,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <string>
 
@@ -189,4 +190,65 @@ TEST(Scene, SymbolsSayWhatAManifestHolds) {
   EXPECT_EQ(symbols.find("v")->content, ls::compiler::LightFieldContent::Color);
   EXPECT_EQ(symbols.find("packed")->content, ls::compiler::LightFieldContent::Unknown);
   std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+// Reads `path` through load_scene and returns the only diagnostic's code and message.
+std::string load_error(const std::filesystem::path& path) {
+  ls::compiler::SourceManager sources;
+  ls::compiler::DiagnosticList diagnostics;
+  auto scene = ls::scene::load_scene(path, sources, diagnostics);
+  if (scene) return "loaded";
+  if (diagnostics.all().size() != 1) return "diagnostics: " + std::to_string(diagnostics.all().size());
+  return diagnostics.all()[0].code + " " + diagnostics.all()[0].message;
+}
+
+}  // namespace
+
+// toml++ recursed once per part of a dotted key: 100 000 parts overflowed the stack.
+TEST(SceneErrors, DeeplyDottedKeysAreALimitNotACrash) {
+  std::string key = "a";
+  for (int i = 0; i < 100000; ++i) key += ".a";
+  auto p = parse(key + " = 1\n");
+  EXPECT_EQ(only_error(*p), "1:128 S0012");
+  auto header = parse("[" + key + "]\n");
+  EXPECT_EQ(only_error(*header), "1:129 S0012");
+  // Inline tables and arrays count with the key parts that hold them.
+  std::string nested = "x = ";
+  for (int i = 0; i < 40; ++i) nested += "{ a.b = ";
+  nested += "1";
+  for (int i = 0; i < 40; ++i) nested += " }";
+  auto inline_tables = parse(nested + "\n");
+  ASSERT_FALSE(inline_tables->scene);
+  EXPECT_EQ(inline_tables->diagnostics.all().at(0).code, "S0012");
+  // Dots inside strings, comments and values are not keys.
+  auto fine = parse("# a.b.c.d\n[[camera]]\nposition = [0.5, 0.5, 1.5] # x.y.z\n[[lightfield]]\npath = \"a.b.c.d.e.lsf\"\n");
+  EXPECT_TRUE(fine->scene) << only_error(*fine);
+}
+
+TEST(SceneErrors, OnlyRegularFilesAreRead) {
+  auto dir = std::filesystem::temp_directory_path() / ("lightshop-scene-hostile-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::filesystem::create_symlink("/dev/zero", dir / "zero.toml");
+  std::filesystem::create_symlink("/dev/urandom", dir / "random.toml");
+  std::filesystem::create_symlink(dir / "loop.toml", dir / "loop.toml");
+  ASSERT_EQ(::mkfifo((dir / "fifo.toml").c_str(), 0600), 0);
+  EXPECT_EQ(load_error(dir / "zero.toml"), "S0011 cannot read the scene file: is a device, not a regular file");
+  EXPECT_EQ(load_error(dir / "random.toml"), "S0011 cannot read the scene file: is a device, not a regular file");
+  EXPECT_EQ(load_error(dir / "fifo.toml"), "S0011 cannot read the scene file: is a FIFO, not a regular file");
+  EXPECT_EQ(load_error(dir / "loop.toml"), "S0011 cannot read the scene file: is a symlink loop, not a regular file");
+  EXPECT_EQ(load_error(dir), "S0011 cannot read the scene file: is a folder, not a file");
+  {
+    std::ofstream big(dir / "big.toml");
+    big << "# " << std::string((16u << 20) + 1, 'x') << "\n";
+  }
+  EXPECT_EQ(load_error(dir / "big.toml").substr(0, 42), "S0011 cannot read the scene file: is too l");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SceneErrors, NulInAPathIsRefused) {
+  auto p = parse(std::string("[[lightfield]]\npath = \"a\\u0000b.lsf\"\n"));
+  EXPECT_EQ(only_error(*p), "2:8 S0003");
 }

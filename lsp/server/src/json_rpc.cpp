@@ -1,5 +1,6 @@
 #include "lightshop/lsp/json_rpc.h"
 
+#include <cctype>
 #include <charconv>
 
 namespace lightshop::lsp {
@@ -38,51 +39,120 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
+// A header line is `Name: value` with a token for a name (RFC 7230); anything else is garbage,
+// such as the tail of a body that was longer than its Content-Length said.
+bool is_header_line(std::string_view line) {
+  size_t colon = line.find(':');
+  if (colon == std::string_view::npos || colon == 0) return false;
+  for (size_t i = 0; i < colon; ++i) {
+    unsigned char c = static_cast<unsigned char>(line[i]);
+    if (!(std::isalnum(c) || c == '-' || c == '_')) return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+bool MessageReader::next_line(std::string& line, bool& too_long) {
+  if (pending_is_line_) {
+    pending_is_line_ = false;
+    too_long = false;
+    line = std::move(pending_);
+    pending_.clear();
+    return true;
+  }
+  if (pending_.empty()) return read_line(in_, line, too_long);
+  std::string rest;
+  bool ok = read_line(in_, rest, too_long);
+  line = std::move(pending_) + rest;
+  pending_.clear();
+  if (!ok) line.clear();
+  return ok || !line.empty();
+}
+
+bool MessageReader::skip_to_header() {
+  static constexpr std::string_view kName = "content-length:";
+  size_t matched = 0;
+  int c;
+  while ((c = in_.get()) != std::char_traits<char>::eof()) {
+    char lower = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (lower == kName[matched]) {
+      if (++matched == kName.size()) {
+        pending_ = "Content-Length:";
+        resync_ = false;
+        return true;
+      }
+    } else {
+      matched = lower == kName[0] ? 1 : 0;
+    }
+  }
+  return false;
+}
 
 ReadResult MessageReader::read() {
   ReadResult result;
+  if (resync_ && !skip_to_header()) return result;  // EndOfStream
   std::string line;
   bool too_long = false;
   bool have_length = false;
   bool bad = false;
   size_t length = 0;
   bool saw_header = false;
+  auto malformed = [&](std::string why) {
+    if (!bad) result.error = std::move(why);
+    bad = true;
+  };
   for (;;) {
-    if (!read_line(in_, line, too_long)) return result;  // EndOfStream
+    if (!next_line(line, too_long)) return result;  // EndOfStream
     if (line.empty() && !too_long) {
       if (!saw_header) continue;  // stray blank lines between messages are harmless
       break;
     }
     saw_header = true;
     if (too_long) {
-      bad = true;
-      result.error = "header line too long";
+      malformed("header line too long");
       continue;
+    }
+    if (!is_header_line(line)) {
+      // Garbage before a header (the rest of an over-long body, say): report it, and start the
+      // next message at the Content-Length it hides, if any.
+      std::string lower(line.size(), '\0');
+      for (size_t i = 0; i < line.size(); ++i)
+        lower[i] = static_cast<char>(std::tolower(static_cast<unsigned char>(line[i])));
+      size_t at = lower.find("content-length:");
+      result.error = "malformed header line";
+      result.status = ReadStatus::Malformed;
+      if (at != std::string::npos) {
+        pending_ = line.substr(at);
+        pending_is_line_ = true;
+      } else {
+        resync_ = true;
+      }
+      return result;
     }
     if (iequals_prefix(line, "content-length:")) {
       std::string_view value = trim(std::string_view(line).substr(15));
       size_t parsed = 0;
       auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), parsed);
       if (ec != std::errc() || end != value.data() + value.size() || value.empty()) {
-        bad = true;
-        result.error = "invalid Content-Length: " + std::string(value);
+        malformed("invalid Content-Length: " + std::string(value));
       } else if (parsed > kMaxContentLength) {
-        bad = true;
-        result.error = "Content-Length " + std::to_string(parsed) + " exceeds the limit";
+        malformed("Content-Length " + std::to_string(parsed) + " exceeds the limit");
+      } else if (have_length && parsed != length) {
+        malformed("two different Content-Length headers (" + std::to_string(length) + " and " +
+                  std::to_string(parsed) + ")");
       } else {
         have_length = true;
         length = parsed;
       }
-    } else if (line.find(':') == std::string::npos) {
-      bad = true;
-      result.error = "malformed header line";
     }
     // Other headers (Content-Type) are accepted and ignored.
   }
   if (bad || !have_length) {
     if (!bad) result.error = "missing Content-Length header";
     result.status = ReadStatus::Malformed;
+    // The body's length is unknown or untrustworthy: skip to the next message's header.
+    resync_ = true;
     return result;
   }
   result.body.resize(length);

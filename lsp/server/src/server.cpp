@@ -137,7 +137,8 @@ void Server::handle(const Json& message, Clock::time_point now) {
     return;
   }
   std::string method = message["method"].get<std::string>();
-  Json params = message.contains("params") ? message["params"] : Json::object();
+  // `"params": null` is what some clients send for LSP's `params: void` (shutdown, exit).
+  Json params = message.contains("params") && !message["params"].is_null() ? message["params"] : Json::object();
   if (!params.is_object() && !params.is_array()) {
     if (has_id) send_(make_error(id, error_code::kInvalidParams, "`params` must be an object"));
     return;

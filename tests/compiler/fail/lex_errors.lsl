@@ -4,5 +4,7 @@ LtColor main(LtVec2 currentPixel) {
   LtFloat b = 1e; //~ error[E0003]: malformed number `1e`
   LtFloat c = 0x; //~ error[E0003]: malformed number `0x`
   LtFloat xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx = 2.0; //~ error[E0004]: identifier is 300 characters long
+  LtFloat d = 1e99999; //~ error[E0007]: float literal `1e99999` is beyond `LtFloat`'s range
+  LtFloat e = 1.00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000001; //~ error[E0006]: number literal is 265 characters long
   return LtVec4(a);
 }

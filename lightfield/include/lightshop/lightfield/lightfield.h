@@ -40,6 +40,10 @@ bool parse_encoding(const std::string& text, Encoding& out);
 inline constexpr int kMaxViewsPerSide = 1024;
 inline constexpr int kMaxViews = 65536;
 inline constexpr int kMaxImageSide = 16384;
+// An image file may not claim more pixels than this per byte of file: no format LightShop reads
+// compresses that far (deflate, behind PNG and EXR's zip, stops at 1032:1; GIF's LZW near 2730),
+// so a tiny file that claims 8192x8192 pixels is refused before its pixels are allocated.
+inline constexpr std::uint64_t kMaxPixelsPerFileByte = 4096;
 
 // Two-plane geometry in the light field's local frame (DESIGN.md §4).
 struct TwoPlane {

@@ -118,8 +118,11 @@ struct Scene {
 std::optional<Scene> parse_scene(const compiler::SourceManager& sources, compiler::FileId file,
                                  const std::filesystem::path& path, compiler::DiagnosticList& diagnostics);
 
-// Reads `path` into `sources` and parses it. An unreadable file gives S0011 (with an empty span on a
-// file entry that holds only the path).
+// A scene file is a few kilobytes; larger files are refused before they are read.
+inline constexpr std::size_t kMaxSceneBytes = 16u << 20;
+
+// Reads `path` into `sources` and parses it. An unreadable file (missing, not a regular file, over
+// kMaxSceneBytes) gives S0011 (with an empty span on a file entry that holds only the path).
 std::optional<Scene> load_scene(const std::filesystem::path& path, compiler::SourceManager& sources,
                                 compiler::DiagnosticList& diagnostics);
 

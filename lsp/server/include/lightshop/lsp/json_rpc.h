@@ -41,13 +41,23 @@ struct ReadResult {
   std::string error;  // for Malformed
 };
 
+// Reads framed messages. After a malformed header block (a bad, missing or conflicting
+// Content-Length, a line that is not a header) or a body longer than its Content-Length, the
+// reader resynchronises: it skips bytes up to the next `Content-Length:` and goes on from there,
+// so one broken message costs that message only.
 class MessageReader {
  public:
   explicit MessageReader(std::istream& in) : in_(in) {}
   ReadResult read();
 
  private:
+  bool next_line(std::string& line, bool& too_long);
+  bool skip_to_header();  // false at end of input
+
   std::istream& in_;
+  bool resync_ = false;     // skip to the next Content-Length before reading a header
+  std::string pending_;     // the start of a header line found while skipping
+  bool pending_is_line_ = false;  // pending_ is a whole line (found inside garbage)
 };
 
 // The base protocol's framing of one message.
