@@ -27,7 +27,7 @@ target_link_libraries(lightshop_lsp_server
   PRIVATE lightshop_ide lightshop_warnings Threads::Threads)
 # Scene-aware checking needs the scene library; without it shaders are checked without a scene.
 if(TARGET lightshop_scene)
-  target_link_libraries(lightshop_lsp_server PRIVATE lightshop_scene)
+  target_link_libraries(lightshop_lsp_server PRIVATE lightshop_scene lightshop_input)
   target_compile_definitions(lightshop_lsp_server PRIVATE LIGHTSHOP_LSP_HAVE_SCENE=1)
 endif()
 

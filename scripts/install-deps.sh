@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every package LightShop needs to build and test on Debian 12 (apt). Skips the apt run
-# when everything is already installed, so the other scripts can call it every time.
+# when everything is already installed, so the other scripts can call it every time. Arguments
+# name extra packages a script needs on top (scripts/fuzz.sh: clang and its fuzzer runtime).
 set -euo pipefail
 packages=(
   cmake ninja-build pkg-config g++ ccache
@@ -9,6 +10,8 @@ packages=(
   libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev libsquish-dev
   xvfb xauth python3 python3-numpy neovim
+  spirv-tools
+  "$@"
 )
 missing=()
 for p in "${packages[@]}"; do

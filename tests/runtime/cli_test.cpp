@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +23,7 @@ const std::string kLsrender = LSRENDER_PATH;
 const std::string kLsc = LSC_PATH;
 const fs::path kExamples = EXAMPLES_BUILD_DIR;        // synthetic examples with generated data
 const fs::path kSourceExamples = EXAMPLES_SOURCE_DIR;  // for the real-data examples
+const fs::path kSourceTests = kSourceExamples.parent_path() / "tests";
 
 // Runs a shell command; stdout+stderr into *out; returns the exit status.
 int run(const std::string& command, std::string* out = nullptr) {
@@ -291,27 +293,49 @@ TEST(LsrenderCli, RealLightFieldExamples) {
   }
 }
 
+// Ends a process group when the test leaves its scope, whether it passed or failed.
+struct ProcessGroupGuard {
+  int pgid = 0;
+  ~ProcessGroupGuard() { end(); }
+  void end() {
+    if (pgid <= 0) return;
+    ::kill(-pgid, SIGTERM);
+    for (int i = 0; i < 50 && ::kill(-pgid, 0) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ::kill(-pgid, SIGKILL);
+    pgid = 0;
+  }
+};
+
 // --watch: a window (under Xvfb) that re-renders on save; with -o it also writes each render.
 TEST(LsrenderCli, WatchReRendersOnSave) {
-  if (run("command -v xvfb-run >/dev/null") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  if (run("command -v Xvfb >/dev/null") != 0) GTEST_SKIP() << "Xvfb is not installed";
   fs::path dir = temp_dir("watch");
   write(dir / "scene.toml", kSimpleScene);
   write(dir / "s.lsl", kSimpleShader);
   fs::path image = dir / "w.exr";
-  std::string command = "xvfb-run -a " + kLsrender + " --watch " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string() +
-                        " --size 8x8 -o " + image.string() + " >" + (dir / "log.txt").string() + " 2>&1 & echo $!";
+  // setsid: lsrender, Xvfb and the helper form one process group of their own, which the guard
+  // ends on every way out of this test (with_xvfb.sh picks a free display and ends its Xvfb).
+  std::string command = "setsid " + (kSourceTests / "runtime" / "with_xvfb.sh").string() + " " + kLsrender + " --watch " +
+                        (dir / "scene.toml").string() + " " + (dir / "s.lsl").string() + " --size 8x8 -o " + image.string() +
+                        " >" + (dir / "log.txt").string() + " 2>&1 </dev/null & echo $!";
   FILE* p = popen(("MESA_SHADER_CACHE_DISABLE=true " + command).c_str(), "r");
   ASSERT_TRUE(p);
+  ProcessGroupGuard guard;
   int pid = 0;
-  ASSERT_EQ(std::fscanf(p, "%d", &pid), 1);
+  int got = std::fscanf(p, "%d", &pid);
   pclose(p);
+  ASSERT_EQ(got, 1);
+  guard.pgid = pid;
   auto wait_for = [&](auto condition) {
     for (int i = 0; i < 300 && !condition(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     return condition();
   };
   int w, h;
   bool first = wait_for([&] { return fs::exists(image) && !read_image(image, w, h).empty(); });
-  EXPECT_TRUE(first);
+  EXPECT_TRUE(first) << [&] {
+    std::ifstream log(dir / "log.txt");
+    return std::string(std::istreambuf_iterator<char>(log), {});
+  }();
   if (first) {
     EXPECT_NEAR(read_image(image, w, h)[0], 0.5, 1e-3);
     std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a new modification time
@@ -321,9 +345,8 @@ TEST(LsrenderCli, WatchReRendersOnSave) {
       return !px.empty() && std::abs(px[0] - 0.125) < 1e-3;
     })) << "the window did not re-render after the save";
   }
-  // xvfb-run's shell is the process started; ending its group ends lsrender and Xvfb too.
-  run("kill -TERM -- -$(ps -o pgid= " + std::to_string(pid) + " | tr -d ' ') 2>/dev/null; kill " + std::to_string(pid) +
-      " 2>/dev/null");
+  guard.end();
+  EXPECT_NE(::kill(-pid, 0), 0) << "lsrender --watch and its Xvfb are still running";
   fs::remove_all(dir);
 }
 

@@ -6,6 +6,7 @@
 
 #include "lightshop/lsp/uri.h"
 #ifdef LIGHTSHOP_LSP_HAVE_SCENE
+#include "lightshop/input/read_file.h"
 #include "lightshop/scene/scene.h"
 #endif
 
@@ -120,12 +121,9 @@ const Checked& Workspace::check(const Document& document) {
     if (const Document* open = documents_.find(uri_for(scene_path))) {
       text = open->text();
     } else {
-      std::ifstream in(location->path, std::ios::binary);
-      if (in) {
-        std::ostringstream buffer;
-        buffer << in.rdbuf();
-        text = buffer.str();
-      }
+      // As lsc and lsrender read it: a regular file of at most 16 MiB, never a FIFO or a device.
+      input::ReadResult read = input::read_regular_file(location->path, scene::kMaxSceneBytes);
+      if (read) text = std::move(read.text);
     }
     if (text) {
       compiler::FileId scene_file = checked->sources.add(scene_path, std::move(*text));

@@ -1,0 +1,23 @@
+// Fuzz target: any bytes as a scene file. parse_scene either returns a scene or reports errors
+// (never both, never neither); diagnostics render; a scene gives the compiler its symbols.
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include "lightshop/scene/scene.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  namespace compiler = lightshop::compiler;
+  compiler::SourceManager sources;
+  compiler::DiagnosticList diagnostics;
+  compiler::FileId id = sources.add("fuzz.toml", std::string(reinterpret_cast<const char*>(data), size));
+  std::optional<lightshop::scene::Scene> scene =
+      lightshop::scene::parse_scene(sources, id, "/nonexistent/fuzz/scene.toml", diagnostics);
+  if (scene.has_value() == diagnostics.has_errors()) std::abort();
+  (void)compiler::render_human(diagnostics.all(), sources, 50);
+  (void)compiler::render_json(diagnostics.all(), sources, 50);
+  // Light fields under /nonexistent: the content probe finds no manifest and reads nothing.
+  if (scene) (void)lightshop::scene::symbols(*scene);
+  return 0;
+}

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# The compiler-only configuration (-DLIGHTSHOP_WITH_RUNTIME=OFF: the compiler, lsc, the scene
+# library and the language server; no GL, no image libraries) in ./build-compiler-only, and its
+# tests. scripts/test.sh runs it after the suite; the normal build's ccache makes it quick.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/install-deps.sh
+export CCACHE_BASEDIR="$PWD"
+cmake -S . -B build-compiler-only -G Ninja -DCMAKE_BUILD_TYPE=Release -DLIGHTSHOP_WERROR=ON \
+  -DLIGHTSHOP_WITH_RUNTIME=OFF >/dev/null
+cmake --build build-compiler-only --parallel "$(nproc)"
+# The editor-package and Neovim tests are the normal build's; they do not depend on the runtime.
+ctest --test-dir build-compiler-only --output-on-failure --parallel "$(nproc)" --timeout 600 \
+  -E '^lsp\.(vscode_package|neovim)$'

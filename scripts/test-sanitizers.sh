@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# The suite's hostile-input parts under AddressSanitizer and UndefinedBehaviorSanitizer, in
+# ./build-asan: the compiler, scene, light-field and language-server tests and every fuzz corpus
+# replay (the GL runtime and editor tests are left to the normal build). scripts/test.sh runs it
+# after the normal suite. Budget: about 12 minutes on 2 cores from a cold cache.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/install-deps.sh
+export CCACHE_BASEDIR="$PWD"
+# -O1 without debug information keeps the instrumented build fast; frame pointers keep stacks.
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1" -DLIGHTSHOP_SANITIZE=ON -DLIGHTSHOP_WERROR=ON >/dev/null
+targets=(compiler_tests scene_tests lightfield_tests lsfield lsc lightshop-lsp
+         lsp_protocol_test lsp_format_test lsp_workspace_test lsp_transcript_test lsp_robustness_test
+         compile_fuzz_replay scene_fuzz_replay lsp_fuzz_replay lsf_fuzz_replay manifest_fuzz_replay)
+cmake --build build-asan --parallel "$(nproc)" --target "${targets[@]}"
+export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# Everything those targets run; the light-field tests on real data are the slowest, and stay.
+ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" --timeout 900 \
+  -R '^(fuzz\.|lsp\.(protocol|format|workspace|transcript|robustness|stdio)|Hostile\.|Lexer|Parser|Checker|Fail\.|Golden|Codes|LscCli|Scene|Manifest|Lsf|Cli\.|Geometry|Sampler|Import|Color)'
