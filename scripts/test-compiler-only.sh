@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The compiler-only configuration (-DLIGHTSHOP_WITH_RUNTIME=OFF: the compiler, lsc, the scene
 # library and the language server; no GL, no image libraries) in ./build-compiler-only, and its
-# tests. scripts/test.sh runs it after the suite; the normal build's ccache makes it quick.
+# tests. Run it after scripts/test.sh; the normal build's ccache makes it quick.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh

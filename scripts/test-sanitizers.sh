@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The suite's hostile-input parts under AddressSanitizer and UndefinedBehaviorSanitizer, in
 # ./build-asan: the compiler, scene, light-field and language-server tests and every fuzz corpus
-# replay (the GL runtime and editor tests are left to the normal build). scripts/test.sh runs it
-# after the normal suite. Budget: about 12 minutes on 2 cores from a cold cache.
+# replay (the GL runtime and editor tests are left to the normal build). Run it after
+# scripts/test.sh. Budget: about 12 minutes on 2 cores from a cold cache.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
