@@ -101,9 +101,9 @@ TEST(Hostile, LongOperatorChainsAreOneLimitError) {
 
 TEST(Hostile, HugeAndOutOfRangeLiteralsAreUserErrors) {
   CompileOutput digits = compile_text("LtColor main(LtVec2 p) { LtFloat x = 1." + std::string(1100, '1') + "; return LtVec4(x); }");
-  EXPECT_EQ(codes_of(digits), std::vector<std::string>{"E0006"}) << digits.human.substr(0, 2000);
+  EXPECT_EQ(codes_of(digits), std::vector<std::string>{"E0007"}) << digits.human.substr(0, 2000);
   CompileOutput huge = compile_text("LtColor main(LtVec2 p) { LtFloat x = 1e99999; return LtVec4(x); }");
-  EXPECT_EQ(codes_of(huge), std::vector<std::string>{"E0007"}) << huge.human;
+  EXPECT_EQ(codes_of(huge), std::vector<std::string>{"E0008"}) << huge.human;
   CompileOutput edge = compile_text("LtColor main(LtVec2 p) { LtFloat x = 3.4e38; LtFloat y = 1e-99999; return LtVec4(x, y, 0, 1); }");
   EXPECT_TRUE(edge.result.ok) << edge.human;
 }
