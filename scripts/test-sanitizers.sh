@@ -7,9 +7,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 export CCACHE_BASEDIR="$PWD"
-# -O1 without debug information keeps the instrumented build fast; frame pointers keep stacks.
+# -O1 without debug information keeps the instrumented build fast. Warnings are not errors here:
+# the normal build checks them, and GCC 12 reports false -Wmaybe-uninitialized positives inside
+# libstdc++ (std::regex) under the sanitizers.
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1" \
-  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1" -DLIGHTSHOP_SANITIZE=ON -DLIGHTSHOP_WERROR=ON >/dev/null
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1" -DLIGHTSHOP_SANITIZE=ON -DLIGHTSHOP_WERROR=OFF >/dev/null
 targets=(compiler_tests scene_tests lightfield_tests lsfield lsc lightshop-lsp
          lsp_protocol_test lsp_format_test lsp_workspace_test lsp_transcript_test lsp_robustness_test
          compile_fuzz_replay scene_fuzz_replay lsp_fuzz_replay lsf_fuzz_replay manifest_fuzz_replay)
