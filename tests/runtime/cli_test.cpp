@@ -16,6 +16,8 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include "processes.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -23,7 +25,6 @@ const std::string kLsrender = LSRENDER_PATH;
 const std::string kLsc = LSC_PATH;
 const fs::path kExamples = EXAMPLES_BUILD_DIR;        // synthetic examples with generated data
 const fs::path kSourceExamples = EXAMPLES_SOURCE_DIR;  // for the real-data examples
-const fs::path kSourceTests = kSourceExamples.parent_path() / "tests";
 
 // Runs a shell command; stdout+stderr into *out; returns the exit status.
 int run(const std::string& command, std::string* out = nullptr) {
@@ -59,6 +60,13 @@ fs::path temp_dir(const std::string& name) {
 }
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 std::vector<float> read_image(const fs::path& p, int& w, int& h) {
   auto in = OIIO::ImageInput::open(p.string());
@@ -424,60 +432,36 @@ TEST(LsrenderCli, RealLightFieldExamples) {
   }
 }
 
-// Ends a process group when the test leaves its scope, whether it passed or failed.
-struct ProcessGroupGuard {
-  int pgid = 0;
-  ~ProcessGroupGuard() { end(); }
-  void end() {
-    if (pgid <= 0) return;
-    ::kill(-pgid, SIGTERM);
-    for (int i = 0; i < 50 && ::kill(-pgid, 0) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    ::kill(-pgid, SIGKILL);
-    pgid = 0;
-  }
-};
-
-// --watch: a window (under Xvfb) that re-renders on save; with -o it also writes each render.
+// --watch: a window (under Xvfb) that re-renders on save; with -o it also writes each render. The
+// X server and lsrender end with the test, also when it fails.
 TEST(LsrenderCli, WatchReRendersOnSave) {
   if (run("command -v Xvfb >/dev/null") != 0) GTEST_SKIP() << "Xvfb is not installed";
   fs::path dir = temp_dir("watch");
   write(dir / "scene.toml", kSimpleScene);
   write(dir / "s.lsl", kSimpleShader);
   fs::path image = dir / "w.exr";
-  // setsid: lsrender, Xvfb and the helper form one process group of their own, which the guard
-  // ends on every way out of this test (with_xvfb.sh picks a free display and ends its Xvfb).
-  std::string command = "setsid " + (kSourceTests / "runtime" / "with_xvfb.sh").string() + " " + kLsrender + " --watch " +
-                        (dir / "scene.toml").string() + " " + (dir / "s.lsl").string() + " --size 8x8 -o " + image.string() +
-                        " >" + (dir / "log.txt").string() + " 2>&1 </dev/null & echo $!";
-  FILE* p = popen(("MESA_SHADER_CACHE_DISABLE=true " + command).c_str(), "r");
-  ASSERT_TRUE(p);
-  ProcessGroupGuard guard;
-  int pid = 0;
-  int got = std::fscanf(p, "%d", &pid);
-  pclose(p);
-  ASSERT_EQ(got, 1);
-  guard.pgid = pid;
+  lightshop::test::VirtualDisplay display;
+  ASSERT_TRUE(display.ok()) << "Xvfb did not start";
+  lightshop::test::ChildProcess lsrender({kLsrender, "--watch", (dir / "scene.toml").string(), (dir / "s.lsl").string(),
+                                          "--size", "8x8", "-o", image.string()},
+                                         {"DISPLAY=" + display.display(), "MESA_SHADER_CACHE_DISABLE=true"},
+                                         (dir / "log.txt").string());
   auto wait_for = [&](auto condition) {
-    for (int i = 0; i < 300 && !condition(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    for (int i = 0; i < 300 && !condition() && lsrender.running(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
     return condition();
   };
   int w, h;
-  bool first = wait_for([&] { return fs::exists(image) && !read_image(image, w, h).empty(); });
-  EXPECT_TRUE(first) << [&] {
-    std::ifstream log(dir / "log.txt");
-    return std::string(std::istreambuf_iterator<char>(log), {});
-  }();
-  if (first) {
-    EXPECT_NEAR(read_image(image, w, h)[0], 0.5, 1e-3);
-    std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a new modification time
-    write(dir / "s.lsl", std::string(kSimpleShader).replace(std::string(kSimpleShader).find("level,"), 6, "0.125,"));
-    EXPECT_TRUE(wait_for([&] {
-      auto px = read_image(image, w, h);
-      return !px.empty() && std::abs(px[0] - 0.125) < 1e-3;
-    })) << "the window did not re-render after the save";
-  }
-  guard.end();
-  EXPECT_NE(::kill(-pid, 0), 0) << "lsrender --watch and its Xvfb are still running";
+  ASSERT_TRUE(wait_for([&] { return fs::exists(image) && !read_image(image, w, h).empty(); }))
+      << "no first render; log: " << read_text(dir / "log.txt");
+  EXPECT_NEAR(read_image(image, w, h)[0], 0.5, 1e-3);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a new modification time
+  write(dir / "s.lsl", std::string(kSimpleShader).replace(std::string(kSimpleShader).find("level,"), 6, "0.125,"));
+  EXPECT_TRUE(wait_for([&] {
+    auto px = read_image(image, w, h);
+    return !px.empty() && std::abs(px[0] - 0.125) < 1e-3;
+  })) << "the window did not re-render after the save";
+  lsrender.stop();
   fs::remove_all(dir);
 }
 
