@@ -7,13 +7,9 @@
 
 #include <toml++/toml.h>
 
-<<<<<<< HEAD
+#include "lightshop/compiler/vocabulary.h"
 #include "lightshop/input/read_file.h"
 #include "lightshop/input/toml_bounds.h"
-=======
-#include "lightshop/compiler/vocabulary.h"
-
->>>>>>> main
 #include "lightshop/scene/camera_attributes.h"
 #include "vector_math.h"
 
