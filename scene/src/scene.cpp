@@ -1,5 +1,7 @@
 #include "lightshop/scene/scene.h"
 
+#include <charconv>
+#include <cstdio>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -676,6 +678,25 @@ compiler::LightFieldContent probe_content(const LightFieldRef& lightfield) {
   } catch (const toml::parse_error&) {
     return compiler::LightFieldContent::Unknown;
   }
+}
+
+std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u, const std::vector<double>& values) {
+  if (static_cast<int>(values.size()) != u.components)
+    return "uniform `" + u.name + "` is " + u.type + " (" + std::to_string(u.components) +
+           (u.components == 1 ? " value" : " values") + "), but " + std::to_string(values.size()) +
+           (values.size() == 1 ? " was given" : " were given");
+  if (!u.is_integer) return std::nullopt;
+  for (double v : values) {
+    // 15 significant digits print what a user typed (2.7, 2147483648); std::to_chars for
+    // floating point is missing from the WebAssembly build's C++ library.
+    char buffer[40];
+    std::snprintf(buffer, sizeof buffer, "%.15g", v);
+    std::string text(buffer);
+    if (v != std::trunc(v)) return "uniform `" + u.name + "` is " + u.type + ", but " + text + " is not an integer";
+    if (v < -2147483648.0 || v > 2147483647.0)
+      return "uniform `" + u.name + "` is " + u.type + ", but " + text + " is outside its range (-2147483648 to 2147483647)";
+  }
+  return std::nullopt;
 }
 
 compiler::SceneSymbols symbols(const Scene& scene, const ContentProbe& content) {

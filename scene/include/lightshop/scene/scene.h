@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "lightshop/compiler/compiler.h"
 #include "lightshop/compiler/diagnostics.h"
 #include "lightshop/compiler/scene_symbols.h"
 #include "lightshop/compiler/source.h"
@@ -135,6 +136,12 @@ compiler::SceneSymbols symbols(const Scene& scene, const ContentProbe& content =
 
 // The probe used when none is given: reads only the manifest's top-level keys.
 compiler::LightFieldContent probe_content(const LightFieldRef& lightfield);
+
+// Why `values` (from `[uniforms]` or `--set`) cannot set uniform `u`, if they cannot: the wrong
+// number of values, or, for LtInt uniforms, a value that is not an integer in LtInt's range
+// (-2147483648 to 2147483647; 1.5 is not rounded, 2147483648 not wrapped). `lsc --scene` and
+// `lsrender` both ask this, so they agree (docs/language.md, "Limits").
+std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u, const std::vector<double>& values);
 
 // `rotate` in degrees: [x, y, z] Euler angles (R = Rz·Ry·Rx) or [angle, axis_x, axis_y, axis_z].
 // nullopt for another count or a zero axis.
