@@ -50,6 +50,7 @@ target_include_directories(nlohmann_json::nlohmann_json SYSTEM INTERFACE ${host_
 
 set(LIGHTSHOP_GLSLANG_VALIDATION OFF CACHE BOOL "" FORCE)
 include(${LIGHTSHOP_ROOT}/cmake/EmbedFiles.cmake)
+add_subdirectory(${LIGHTSHOP_ROOT}/input input)
 add_subdirectory(${LIGHTSHOP_ROOT}/stdlib stdlib)
 add_subdirectory(${LIGHTSHOP_ROOT}/compiler compiler)
 add_subdirectory(${LIGHTSHOP_ROOT}/scene scene)
@@ -62,7 +63,7 @@ add_subdirectory(${LIGHTSHOP_ROOT}/lsp lsp EXCLUDE_FROM_ALL)
 add_library(lightshop_manifest STATIC ${LIGHTSHOP_ROOT}/lightfield/src/manifest.cpp
                                       ${LIGHTSHOP_ROOT}/lightfield/src/error.cpp)
 target_include_directories(lightshop_manifest PUBLIC ${LIGHTSHOP_ROOT}/lightfield/include)
-target_link_libraries(lightshop_manifest PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(lightshop_manifest PRIVATE lightshop_input tomlplusplus::tomlplusplus)
 target_compile_options(lightshop_manifest PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/compat/float_to_chars.h)
 
 add_executable(lightshop api.cpp)
