@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite.
+# scripts/test-sanitizers.sh (the hostile-input parts under ASan and UBSan, build-asan/) and
+# scripts/test-compiler-only.sh (-DLIGHTSHOP_WITH_RUNTIME=OFF, build-compiler-only/) run beside it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
