@@ -6,7 +6,8 @@
    one draw and glFinish per frame, after a warm-up). Target: at most 5 % more per frame.
 2. Refocusing the HCI capture: `lightshop` (a 9×9 thin lens whose samples sit on the cameras)
    against a numpy shift-and-add of the same views with bilinear shifts (bench/hci_refocus_numpy.py's
-   maths), the same focus; the two results are compared too. Target: at least 10× faster.
+   maths, separable), the same focus; the two results are compared too, and lightshop's time is
+   split into the first frame, the draw and the read-back. Target: at least 10× faster.
 
 usage: python_bench.py [--build BUILD] [--frames N] [--rounds R]
 (with the package installed, e.g. BUILD/python-venv/bin/python; the HCI part needs ../shared/data)
@@ -48,7 +49,33 @@ def lightshop_frame_ms(scene: pathlib.Path, program: pathlib.Path, size: int, fr
 
 
 def shift_and_add(views: np.ndarray, d: float) -> np.ndarray:
-    """Linear premultiplied views [n, n, h, w, 4] refocused at disparity d (pixels per view step)."""
+    """Linear premultiplied views [n, n, h, w, 4] refocused at disparity d (pixels per view step):
+    each view shifted by d·(index − centre) with bilinear interpolation, clamped at the edges, and
+    averaged. The shift is the same for every pixel of a view, so the interpolation is separable:
+    rows are gathered once per view and columns once per row of the result, which is faster than a
+    2D gather (shift_and_add_2d) and gives the same numbers."""
+    n, _, h, w, _ = views.shape
+    centre = (n - 1) / 2.0
+    xs = np.arange(w, dtype=np.float32)
+    ys = np.arange(h, dtype=np.float32)
+    out = np.zeros((h, w, 4), np.float32)
+    for row in range(n):
+        sy = np.clip(ys - d * (row - centre), 0, h - 1)
+        y0 = np.floor(sy).astype(np.intp)
+        y1 = np.minimum(y0 + 1, h - 1)
+        fy = (sy - y0)[:, None, None]
+        for col in range(n):
+            sx = np.clip(xs - d * (col - centre), 0, w - 1)
+            x0 = np.floor(sx).astype(np.intp)
+            x1 = np.minimum(x0 + 1, w - 1)
+            fx = (sx - x0)[None, :, None]
+            top, bottom = views[row, col][y0], views[row, col][y1]
+            out += (top[:, x0] * (1 - fx) + top[:, x1] * fx) * (1 - fy) + (bottom[:, x0] * (1 - fx) + bottom[:, x1] * fx) * fy
+    return out / (n * n)
+
+
+def shift_and_add_2d(views: np.ndarray, d: float) -> np.ndarray:
+    """The same as shift_and_add with a 2D gather per view (bench/hci_refocus_numpy.py's maths)."""
     n, _, h, w, _ = views.shape
     ys, xs = np.mgrid[0:h, 0:w].astype(np.float32)
     centre = (n - 1) / 2.0
@@ -66,6 +93,18 @@ def shift_and_add(views: np.ndarray, d: float) -> np.ndarray:
             fy = (sy - y0)[..., None]
             out += (img[y0, x0] * (1 - fx) + img[y0, x1] * fx) * (1 - fy) + (img[y1, x0] * (1 - fx) + img[y1, x1] * fx) * fy
     return out / (n * n)
+
+
+def timed(f, rounds: int):
+    """Median wall and process-CPU seconds of `rounds` calls (CPU time includes the GL driver's
+    threads, which waiting for a core on a loaded machine does not inflate), and the last result."""
+    wall, cpu, result = [], [], None
+    for _ in range(rounds):
+        w0, c0 = time.perf_counter(), time.process_time()
+        result = f()
+        wall.append(time.perf_counter() - w0)
+        cpu.append(time.process_time() - c0)
+    return statistics.median(wall), statistics.median(cpu), result
 
 
 # Lens samples exactly on the 9×9 cameras (the lens is as wide as the camera plane).
@@ -99,25 +138,25 @@ def hci_refocus(rounds: int) -> None:
                      lens_width=g.uv_max[0] - g.uv_min[0], lens_height=g.uv_max[1] - g.uv_min[1],
                      focal_distance=F / (1 + d * pixel / baseline))
     scene.add_lightfield(field, wrap="clamp")
+    w0 = time.perf_counter()
     r = ls.Renderer(scene, CAMERA_LENS, width=w, height=h)
-    image = r.render()  # warm-up: upload and shader compilation
-    gpu = []
-    for _ in range(rounds):
-        t0 = time.perf_counter()
-        image = r.render()
-        gpu.append(time.perf_counter() - t0)
+    image = r.render()  # the first frame: texture upload, program link, the driver's shader compile
+    first_s = time.perf_counter() - w0
+    draw_s, draw_cpu, _ = timed(r.draw, rounds)  # the shader alone (one draw, glFinish)
+    gpu_s, gpu_cpu, image = timed(r.render, rounds)  # draw + read-back into numpy
     linear = field.linear()
-    cpu = []
-    for _ in range(max(1, rounds // 3)):
-        t0 = time.perf_counter()
-        reference = shift_and_add(linear, d)
-        cpu.append(time.perf_counter() - t0)
+    cpu_s, cpu_cpu, reference = timed(lambda: shift_and_add(linear, d), max(1, rounds // 3))
+    check = shift_and_add_2d(linear, d)
     diff = np.abs(image - reference)
-    a, b = statistics.median(gpu), statistics.median(cpu)
-    print(f"hci: import {load_s:.2f} s; refocus {w}x{h} from {n}x{n} views at disparity {d}")
-    print(f"hci: lightshop {a * 1000:.1f} ms per image (median of {rounds}, with read-back), "
-          f"numpy shift-and-add {b * 1000:.0f} ms (median of {len(cpu)}): {b / a:.1f}x faster")
-    print(f"hci: same result: max |difference| {diff.max():.4f}, mean {diff.mean():.5f} (linear, 0..1)")
+    print(f"hci: import {load_s:.2f} s; refocus {w}x{h} from {n}x{n} views at disparity {d}; "
+          f"load average {os.getloadavg()[0]:.1f}")
+    print(f"hci: lightshop first frame (upload, link, shader compile) {first_s * 1000:.0f} ms; then per image: "
+          f"draw {draw_s * 1000:.0f} ms, with read-back {gpu_s * 1000:.0f} ms (read-back {max(0.0, gpu_s - draw_s) * 1000:.0f} ms)")
+    print(f"hci: numpy shift-and-add {cpu_s * 1000:.0f} ms (median of {max(1, rounds // 3)}); "
+          f"lightshop {cpu_s / gpu_s:.1f}x faster (wall), {cpu_cpu / gpu_cpu:.1f}x less CPU time "
+          f"({gpu_cpu * 1000:.0f} ms against {cpu_cpu * 1000:.0f} ms)")
+    print(f"hci: same result: max |difference| {diff.max():.4f}, mean {diff.mean():.5f} (linear, 0..1); "
+          f"separable and 2D-gather numpy differ by {np.abs(check - reference).max():.2g}")
 
 
 def main() -> int:

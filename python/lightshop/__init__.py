@@ -139,18 +139,22 @@ class LightField:
 
     @property
     def rows(self) -> int:
+        """Rows of views (the v direction of the camera plane)."""
         return self._native.rows
 
     @property
     def cols(self) -> int:
+        """Views in each row (the u direction of the camera plane)."""
         return self._native.cols
 
     @property
     def width(self) -> int:
+        """Each view's width in pixels."""
         return self._native.width
 
     @property
     def height(self) -> int:
+        """Each view's height in pixels."""
         return self._native.height
 
     @property
@@ -253,6 +257,7 @@ class Scene:
 
     @property
     def folder(self) -> str:
+        """The folder relative paths in the scene resolve against (a scene file's own folder)."""
         return os.fspath(self._native.folder)
 
     def add_camera(self, name: Optional[str] = None, **attributes: Values) -> int:
@@ -287,7 +292,9 @@ class Scene:
 
     @property
     def cameras(self) -> List[Dict[str, Any]]:
-        """Each camera's id, name, form and attributes (a snapshot)."""
+        """Each camera's id, name, form (``"image_plane"`` or ``"look_at"``) and the attributes of its
+        form by their scene-file keys (:attr:`camera_attributes`), defaults resolved: an unset
+        ``focal_distance`` or ``focus_distance`` is the distance the renderer uses. A snapshot."""
         return self._native.cameras
 
     @property
@@ -297,6 +304,7 @@ class Scene:
 
     @property
     def uniforms(self) -> Dict[str, Any]:
+        """The scene's ``[uniforms]`` values by name (a snapshot)."""
         return self._native.uniforms
 
     camera_attributes: List[str] = _lightshop.Scene.camera_attributes()
@@ -331,6 +339,7 @@ class Renderer:
 
     @property
     def backend(self) -> str:
+        """The GL context in use: ``"egl"`` or ``"osmesa"``."""
         return self._native.backend
 
     @property
@@ -340,6 +349,7 @@ class Renderer:
 
     @property
     def width(self) -> int:
+        """The output's width in pixels (the frames render() returns)."""
         return self._native.width
 
     @width.setter
@@ -348,6 +358,7 @@ class Renderer:
 
     @property
     def height(self) -> int:
+        """The output's height in pixels."""
         return self._native.height
 
     @height.setter
@@ -384,6 +395,8 @@ class Renderer:
 
     @property
     def interface(self) -> Dict[str, Any]:
+        """The program's interface, as ``lsc --interface`` writes it (uniforms with their defaults and
+        design metadata, cameras and light fields used, time/resolution/mouse use)."""
         return self._native.interface
 
     def set_uniform(self, name: str, value: Values) -> None:

@@ -39,6 +39,7 @@ class Diagnostic:
 
     @staticmethod
     def from_json(d: dict[str, Any]) -> "Diagnostic":
+        """One entry of the ``diagnostics`` list of ``lsc --diagnostics json`` (docs/diagnostics.md)."""
         notes = [Note(message=n.get("message", ""), file=n.get("file") or None, line=n.get("line", 0),
                       column=n.get("column", 0)) for n in d.get("notes", [])]
         return Diagnostic(severity=d.get("severity", "error"), code=d.get("code", ""), message=d.get("message", ""),

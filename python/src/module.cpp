@@ -28,6 +28,7 @@
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/renderer.h"
+#include "lightshop/scene/camera_attributes.h"
 #include "lightshop/scene/scene.h"
 
 namespace py = pybind11;
@@ -226,29 +227,17 @@ void set_lightfield(sc::LightFieldRef& l, const std::string& attribute, py::hand
   if (!error.empty()) throw py::value_error(error);
 }
 
-py::tuple vec(const sc::Vec3& v) { return py::make_tuple(v[0], v[1], v[2]); }
-
+// A camera's attributes of its form, named and valued as camera_attributes() (the scene file's
+// table) has them, defaults resolved (an unset focal distance is the image plane's).
 py::dict camera_dict(const sc::Camera& c) {
   py::dict d;
   d["id"] = c.id;
   d["name"] = c.name.empty() ? py::object(py::none()) : py::object(py::str(c.name));
-  if (c.form == sc::Camera::Form::ImagePlane) {
-    d["form"] = "image_plane";
-    d["position"] = vec(c.position);
-    d["lower_left"] = vec(c.lower_left);
-    d["right"] = vec(c.right);
-    d["up"] = vec(c.up);
-    d["lens_width"] = c.lens_width;
-    d["lens_height"] = c.lens_height;
-    d["focal_distance"] = c.focal_distance ? py::object(py::float_(*c.focal_distance)) : py::object(py::none());
-  } else {
-    d["form"] = "look_at";
-    d["eye"] = vec(c.eye);
-    d["target"] = vec(c.target);
-    d["up"] = vec(c.up_direction);
-    d["fov"] = c.fov_degrees;
-    d["aperture"] = c.aperture;
-    d["focus_distance"] = c.focus_distance ? py::object(py::float_(*c.focus_distance)) : py::object(py::none());
+  d["form"] = c.form == sc::Camera::Form::ImagePlane ? "image_plane" : "look_at";
+  for (const sc::CameraAttribute& a : sc::camera_attributes()) {
+    if (a.form && *a.form != c.form) continue;
+    std::vector<double> v = sc::camera_value(c, a);
+    d[py::str(std::string(a.key))] = v.size() == 3 ? py::object(py::make_tuple(v[0], v[1], v[2])) : py::object(py::float_(v.at(0)));
   }
   return d;
 }

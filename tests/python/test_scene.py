@@ -58,6 +58,35 @@ def test_bad_attributes_are_value_errors(tmp_path):
         s.set_lightfield("nope", "scale", 1)
 
 
+def test_camera_attributes_are_the_scene_files(tmp_path):
+    # One table (scene/camera_attributes.h) names the keys of scene files, `lsrender --set`, the C API
+    # and this package; the modeling API adds the host's inverse view-projection.
+    scene_keys = {"position", "lower_left", "right", "up", "lens_width", "lens_height", "focal_distance",
+                  "eye", "target", "fov", "aperture", "focus_distance"}
+    assert set(ls.Scene.camera_attributes) == scene_keys | {"inverse_view_projection"}
+    s = ls.Scene(tmp_path)
+    s.add_camera("plane", position=(0, 0, 1), lower_left=(-1, -1, 0), right=(2, 0, 0), up=(0, 2, 0))
+    s.add_camera("look", eye=(0, 0, 3), target=(0, 0, 0), fov=40)
+    plane, look = s.cameras
+    assert set(plane) - {"id", "name", "form"} == {"position", "lower_left", "right", "up", "lens_width", "lens_height", "focal_distance"}
+    assert set(look) - {"id", "name", "form"} == {"eye", "target", "up", "fov", "aperture", "focus_distance"}
+    # Defaults resolved: an unset focal distance is the image plane's distance.
+    assert plane["focal_distance"] == pytest.approx(1.0) and look["fov"] == 40
+    # The table's ranges and messages, as a scene file gets them.
+    for key, value, message in [("fov", 180, "`fov` must be between 0 and 180 degrees, found 180"),
+                                ("lens_width", -1, "`lens_width` must be zero or positive, found -1"),
+                                ("focal_distance", 0, "`focal_distance` must be positive, found 0"),
+                                ("eye", (1, 2), "`eye` must be 3 numbers, found 2 values")]:
+        with pytest.raises(ValueError, match=message):
+            s.set_camera("look", key, value)
+    with pytest.raises(ls.SceneError, match="`fov` must be between 0 and 180 degrees, found 180"):
+        ls.Scene.from_toml("[[camera]]\neye = [0, 0, 3]\ntarget = [0, 0, 0]\nfov = 180\n")
+    # Setting a key of the other form changes the camera's form, as in a scene file.
+    s.set_camera("look", "position", (0, 0, 2))
+    assert s.cameras[1]["form"] == "image_plane"
+    assert set(ls.Scene.lightfield_attributes) == {"transform", "translate", "rotate", "scale", "sampling", "wrap"}
+
+
 def test_toml_round_trip(tmp_path):
     s = ls.Scene(tmp_path)
     s.add_camera("a", position=(0.1, 0.2, 1.0), lower_left=(-1, -1, -1), right=(2, 0, 0), up=(0, 2, 0),
