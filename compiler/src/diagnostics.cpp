@@ -31,7 +31,6 @@ const char* severity_word(Severity s) {
   switch (s) {
     case Severity::Error: return "error";
     case Severity::Warning: return "warning";
-    case Severity::Note: return "note";
   }
   return "error";
 }

@@ -65,7 +65,6 @@ int severity(compiler::Severity s) {
   switch (s) {
     case compiler::Severity::Error: return 1;
     case compiler::Severity::Warning: return 2;
-    case compiler::Severity::Note: return 3;
   }
   return 1;
 }

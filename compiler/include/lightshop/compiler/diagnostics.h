@@ -9,7 +9,7 @@
 
 namespace lightshop::compiler {
 
-enum class Severity { Error, Warning, Note };
+enum class Severity { Error, Warning };
 
 struct DiagnosticNote {
   Span span;
