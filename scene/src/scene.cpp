@@ -1,5 +1,7 @@
 #include "lightshop/scene/scene.h"
 
+#include <charconv>
+#include <cstdio>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -285,7 +287,7 @@ class Parser {
           error("S0008", span(rotate->source()), "`rotate` axis must not be zero");
           return std::nullopt;
         }
-        r = axis_angle(normalize(axis), (*v)[0] * kPi / 180.0);
+        r = *rotation(*v);
       } else {
         if (a && a->size() != 3) {
           error("S0003", span(rotate->source()),
@@ -295,9 +297,7 @@ class Parser {
         }
         auto v = vector<3>(*rotate, "rotate");
         if (!v) return std::nullopt;
-        // Euler angles about x, then y, then z (R = Rz·Ry·Rx).
-        r = multiply(axis_angle({0, 0, 1}, (*v)[2] * kPi / 180.0),
-                     multiply(axis_angle({0, 1, 0}, (*v)[1] * kPi / 180.0), axis_angle({1, 0, 0}, (*v)[0] * kPi / 180.0)));
+        r = *rotation(*v);
       }
     }
     if (translate) {
@@ -308,14 +308,6 @@ class Parser {
       t[11] = (*v)[2];
     }
     return multiply(t, multiply(r, s));
-  }
-
-  static Mat4 axis_angle(const Vec3& a, double angle) {
-    double c = std::cos(angle), s = std::sin(angle), k = 1.0 - c;
-    return {c + a[0] * a[0] * k,        a[0] * a[1] * k - a[2] * s, a[0] * a[2] * k + a[1] * s, 0,
-            a[1] * a[0] * k + a[2] * s, c + a[1] * a[1] * k,        a[1] * a[2] * k - a[0] * s, 0,
-            a[2] * a[0] * k - a[1] * s, a[2] * a[1] * k + a[0] * s, c + a[2] * a[2] * k,        0,
-            0,                          0,                          0,                          1};
   }
 
   template <typename E>
@@ -689,6 +681,25 @@ compiler::LightFieldContent probe_content(const LightFieldRef& lightfield) {
   } catch (const toml::parse_error&) {
     return compiler::LightFieldContent::Unknown;
   }
+}
+
+std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u, const std::vector<double>& values) {
+  if (static_cast<int>(values.size()) != u.components)
+    return "uniform `" + u.name + "` is " + u.type + " (" + std::to_string(u.components) +
+           (u.components == 1 ? " value" : " values") + "), but " + std::to_string(values.size()) +
+           (values.size() == 1 ? " was given" : " were given");
+  if (!u.is_integer) return std::nullopt;
+  for (double v : values) {
+    // 15 significant digits print what a user typed (2.7, 2147483648); std::to_chars for
+    // floating point is missing from the WebAssembly build's C++ library.
+    char buffer[40];
+    std::snprintf(buffer, sizeof buffer, "%.15g", v);
+    std::string text(buffer);
+    if (v != std::trunc(v)) return "uniform `" + u.name + "` is " + u.type + ", but " + text + " is not an integer";
+    if (v < -2147483648.0 || v > 2147483647.0)
+      return "uniform `" + u.name + "` is " + u.type + ", but " + text + " is outside its range (-2147483648 to 2147483647)";
+  }
+  return std::nullopt;
 }
 
 compiler::SceneSymbols symbols(const Scene& scene, const ContentProbe& content) {
