@@ -113,4 +113,14 @@ inline constexpr CodeInfo kAllCodes[] = {
     {kDriverRejected, "internal", "the GL driver rejected a program glslang accepted (reported at the LightShop line)"},
 };
 
+// Codes that no input can produce: they report a LightShop bug, and the coverage test checks
+// that nothing produces them rather than that something does.
+inline constexpr std::string_view kNoInputProduces[] = {kInternalGlslRejected};
+
+constexpr bool no_input_produces(std::string_view code) {
+  for (std::string_view c : kNoInputProduces)
+    if (c == code) return true;
+  return false;
+}
+
 }  // namespace lightshop::compiler::codes

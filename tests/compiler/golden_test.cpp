@@ -1,12 +1,15 @@
 // Golden tests: each golden/*.lsl and paper/*.lsl (but the misprinted *typo* ones) compiles for
-// every GLSL target to exactly its NAME.lsl.expected.TARGET.glsl, and glslang accepts every
-// expected file. LIGHTSHOP_UPDATE_GOLDEN=1 rewrites the expected files instead of comparing.
+// every GLSL target to exactly its NAME.lsl.expected.TARGET.glsl, glslang accepts every expected
+// file, SPIR-V is produced, output is deterministic and `lsc --format` keeps meaning. Each input is
+// its own test (ctest lists one per file), so one failing input does not hide the others.
+// LIGHTSHOP_UPDATE_GOLDEN=1 rewrites the expected files instead of comparing.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
+#include "lightshop/compiler/format.h"
 #include "support.h"
 
 namespace lightshop::compiler::testing {
@@ -19,14 +22,7 @@ struct TargetInfo {
 constexpr TargetInfo kTargets[] = {{Target::Glsl330, "330"}, {Target::Glsl450, "450"}, {Target::GlslEs300, "es300"}};
 
 std::vector<std::filesystem::path> golden_inputs() {
-  std::vector<std::filesystem::path> inputs;
-  for (const char* dir : {"golden", "paper"})
-    for (const auto& entry : std::filesystem::directory_iterator(test_dir() / dir)) {
-      auto p = entry.path();
-      if (p.extension() == ".lsl" && p.filename().string().find("typo") == std::string::npos) inputs.push_back(p);
-    }
-  std::sort(inputs.begin(), inputs.end());
-  return inputs;
+  return lsl_inputs({"golden", "paper"}, Misprints::Exclude);
 }
 
 // The first differing line, not the whole text: expected files are long.
@@ -37,97 +33,89 @@ std::string first_difference(const std::string& got, const std::string& want, co
     bool ha = bool(std::getline(a, la)), hb = bool(std::getline(b, lb));
     if (!ha && !hb) return "outputs differ only in line endings";
     if (!ha || !hb || la != lb)
-      return file.string() + ":" + std::to_string(line) + ": output differs (LIGHTSHOP_UPDATE_GOLDEN=1 rewrites it)\n  expected: " +
+      return file.string() + ":" + std::to_string(line) +
+             ": output differs (LIGHTSHOP_UPDATE_GOLDEN=1 rewrites it)\n  expected: " +
              (hb ? lb : "<end of file>") + "\n  actual:   " + (ha ? la : "<end of file>");
   }
 }
 
-TEST(Golden, EveryInputMatchesItsExpectedGlslForEveryTarget) {
+class Golden : public ::testing::TestWithParam<std::filesystem::path> {};
+
+TEST(GoldenInputs, AreThere) {
+  EXPECT_GE(golden_inputs().size(), 10u);
+}
+
+TEST_P(Golden, MatchesItsExpectedGlslForEveryTarget) {
+  const std::filesystem::path& input = GetParam();
   bool update = std::getenv("LIGHTSHOP_UPDATE_GOLDEN") != nullptr;
-  auto inputs = golden_inputs();
-  ASSERT_GE(inputs.size(), 10u);
-  for (const auto& input : inputs) {
-    std::string text = read_file(input);
-    for (const TargetInfo& t : kTargets) {
-      SCOPED_TRACE(input.filename().string() + " for " + t.suffix);
-      CompileOutput out = compile_text(text, t.target, scene_directive(input, text), input.filename().string());
-      ASSERT_TRUE(out.result.ok) << out.human;
-      EXPECT_EQ(out.result.diagnostics.all().size(), 0u) << out.human;
-      std::filesystem::path expected = input;
-      expected += std::string(".expected.") + t.suffix + ".glsl";
-      if (update) {
-        write_file(expected, out.result.glsl);
-        continue;
-      }
-      ASSERT_TRUE(std::filesystem::exists(expected)) << "missing " << expected << " (run with LIGHTSHOP_UPDATE_GOLDEN=1)";
-      std::string want = read_file(expected);
-      if (out.result.glsl != want) ADD_FAILURE() << first_difference(out.result.glsl, want, expected);
-      std::string log;
-      EXPECT_TRUE(glslang_accepts(want, t.target, &log)) << expected << ":\n" << log;
+  std::string text = read_file(input);
+  for (const TargetInfo& t : kTargets) {
+    SCOPED_TRACE(std::string("target ") + t.suffix);
+    CompileOutput out = compile_text(text, t.target, scene_directive(input, text), input.filename().string());
+    ASSERT_TRUE(out.result.ok) << out.human;
+    EXPECT_EQ(out.result.diagnostics.all().size(), 0u) << out.human;
+    std::filesystem::path expected = input;
+    expected += std::string(".expected.") + t.suffix + ".glsl";
+    if (update) {
+      write_file(expected, out.result.glsl);
+      continue;
     }
+    ASSERT_TRUE(std::filesystem::exists(expected))
+        << "missing " << expected << " (run with LIGHTSHOP_UPDATE_GOLDEN=1)";
+    std::string want = read_file(expected);
+    if (out.result.glsl != want) ADD_FAILURE() << first_difference(out.result.glsl, want, expected);
+    std::string log;
+    EXPECT_TRUE(glslang_accepts(want, t.target, &log)) << expected << ":\n" << log;
   }
 }
 
-TEST(Golden, OutputIsByteIdenticalAcrossRuns) {
-  for (const auto& input : golden_inputs()) {
-    std::string text = read_file(input);
-    auto scene = scene_directive(input, text);
-    CompileOutput a = compile_text(text, Target::Glsl450, scene);
-    CompileOutput b = compile_text(text, Target::Glsl450, scene);
-    EXPECT_EQ(a.result.glsl, b.result.glsl) << input;
-  }
+TEST_P(Golden, OutputIsByteIdenticalAcrossRuns) {
+  const std::filesystem::path& input = GetParam();
+  std::string text = read_file(input);
+  auto scene = scene_directive(input, text);
+  CompileOutput a = compile_text(text, Target::Glsl450, scene);
+  CompileOutput b = compile_text(text, Target::Glsl450, scene);
+  ASSERT_TRUE(a.result.ok) << a.human;
+  EXPECT_EQ(a.result.glsl, b.result.glsl);
 }
 
-TEST(Golden, SpirvIsProducedForEveryInput) {
-  for (const auto& input : golden_inputs()) {
-    std::string text = read_file(input);
-    CompileOutput out = compile_text(text, Target::SpirV, scene_directive(input, text));
-    ASSERT_TRUE(out.result.ok) << input << "\n" << out.human;
-    ASSERT_GT(out.result.spirv.size(), 5u);
-    EXPECT_EQ(out.result.spirv[0], 0x07230203u) << "SPIR-V magic number";
-  }
+TEST_P(Golden, SpirvIsProduced) {
+  const std::filesystem::path& input = GetParam();
+  std::string text = read_file(input);
+  CompileOutput out = compile_text(text, Target::SpirV, scene_directive(input, text));
+  ASSERT_TRUE(out.result.ok) << out.human;
+  ASSERT_GT(out.result.spirv.size(), 5u);
+  EXPECT_EQ(out.result.spirv[0], 0x07230203u) << "SPIR-V magic number";
 }
 
-}  // namespace
-}  // namespace lightshop::compiler::testing
-
-#include "lightshop/compiler/format.h"
-
-namespace lightshop::compiler::testing {
-namespace {
-
-// `lsc --format` keeps meaning: the formatted program compiles to the same GLSL (without line
-// directives, which move), and formatting twice changes nothing.
-TEST(Format, PreservesMeaningAndIsIdempotent) {
-  for (const char* dir : {"golden", "paper"}) {
-    for (const auto& entry : std::filesystem::directory_iterator(test_dir() / dir)) {
-      auto input = entry.path();
-      if (input.extension() != ".lsl" || input.filename().string().find("typo") != std::string::npos) continue;
-      SCOPED_TRACE(input.filename().string());
-      std::string text = read_file(input);
-      SourceManager sources;
-      FileId id = sources.add(input.string(), text);
-      DiagnosticList diagnostics;
-      std::string once = format_source(sources.file(id), id, diagnostics);
-      ASSERT_FALSE(diagnostics.has_errors());
-      FileId id2 = sources.add(input.string(), once);
-      std::string twice = format_source(sources.file(id2), id2, diagnostics);
-      EXPECT_EQ(once, twice);
-      auto glsl = [&](const std::string& source) {
-        SourceManager s;
-        FileId f = s.add(input.filename().string(), source);
-        CompileOptions options;
-        options.line_directives = false;
-        SceneSymbols symbols;
-        return compile(s, f, options).glsl;
-      };
-      auto scene = scene_directive(input, text);
-      if (scene.empty()) {
-        EXPECT_EQ(glsl(text), glsl(once));
-      }
-    }
-  }
+// `lsc --format` keeps meaning: the formatted program compiles, against the input's scene, to the
+// same GLSL (without line directives, which move), and formatting twice changes nothing.
+TEST_P(Golden, FormattingPreservesMeaningAndIsIdempotent) {
+  const std::filesystem::path& input = GetParam();
+  std::string text = read_file(input);
+  SourceManager sources;
+  FileId id = sources.add(input.string(), text);
+  DiagnosticList diagnostics;
+  std::string once = format_source(sources.file(id), id, diagnostics);
+  ASSERT_FALSE(diagnostics.has_errors());
+  FileId id2 = sources.add(input.string(), once);
+  std::string twice = format_source(sources.file(id2), id2, diagnostics);
+  EXPECT_EQ(once, twice);
+  CompileOptions options;
+  options.line_directives = false;
+  auto scene = scene_directive(input, text);
+  CompileOutput before = compile_text_with(text, options, scene, input.filename().string());
+  CompileOutput after = compile_text_with(once, options, scene, input.filename().string());
+  ASSERT_TRUE(before.result.ok) << before.human;
+  ASSERT_TRUE(after.result.ok) << after.human;
+  ASSERT_FALSE(before.result.glsl.empty());
+  EXPECT_EQ(before.result.glsl, after.result.glsl);
 }
+
+INSTANTIATE_TEST_SUITE_P(Inputs, Golden, ::testing::ValuesIn(golden_inputs()),
+                         [](const ::testing::TestParamInfo<std::filesystem::path>& input) {
+                           return test_name_for(input.param);
+                         });
 
 }  // namespace
 }  // namespace lightshop::compiler::testing

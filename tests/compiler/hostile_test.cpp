@@ -14,8 +14,19 @@ void expect_clean(const std::string& text, bool should_fail = true) {
     EXPECT_FALSE(out.result.ok);
     EXPECT_TRUE(out.result.diagnostics.has_errors());
   }
-  // Rendering every diagnostic must work too (spans stay inside the file).
-  EXPECT_FALSE(out.human.empty() && out.result.diagnostics.has_errors());
+  // Every place a diagnostic or note names lies inside its file, so rendering it cannot read
+  // outside the text, and every diagnostic is rendered.
+  for (const Diagnostic& d : out.result.diagnostics.all()) {
+    uint32_t size = uint32_t(out.sources.file(d.span.file).text().size());
+    EXPECT_LE(d.span.begin, d.span.end) << d.code << ": " << d.message;
+    EXPECT_LE(d.span.end, size) << d.code << ": " << d.message;
+    for (const DiagnosticNote& note : d.notes) {
+      if (!note.has_span) continue;
+      EXPECT_LE(note.span.begin, note.span.end) << d.code << " note: " << note.message;
+      EXPECT_LE(note.span.end, uint32_t(out.sources.file(note.span.file).text().size())) << note.message;
+    }
+    EXPECT_NE(out.human.find("[" + d.code + "]"), std::string::npos) << d.code << " is not rendered";
+  }
 }
 
 TEST(Hostile, EmptyAndWhitespaceFiles) {

@@ -2,6 +2,8 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -36,10 +38,15 @@ LexOutput lex_text(const std::string& text) {
 
 CompileOutput compile_text(const std::string& text, Target target, const std::filesystem::path& scene,
                            const std::string& path) {
-  CompileOutput out;
-  FileId id = out.sources.add(path, text);
   CompileOptions options;
   options.target = target;
+  return compile_text_with(text, options, scene, path);
+}
+
+CompileOutput compile_text_with(const std::string& text, CompileOptions options,
+                                const std::filesystem::path& scene, const std::string& path) {
+  CompileOutput out;
+  FileId id = out.sources.add(path, text);
   SceneSymbols symbols;
   DiagnosticList scene_diagnostics;
   if (!scene.empty()) {
@@ -57,6 +64,26 @@ CompileOutput compile_text(const std::string& text, Target target, const std::fi
   out.result.diagnostics = all;
   out.human = render_human(out.result.diagnostics.all(), out.sources);
   return out;
+}
+
+std::vector<std::filesystem::path> lsl_inputs(std::initializer_list<const char*> folders,
+                                              Misprints misprints) {
+  std::vector<std::filesystem::path> inputs;
+  for (const char* folder : folders)
+    for (const auto& entry : std::filesystem::directory_iterator(test_dir() / folder)) {
+      const std::filesystem::path& p = entry.path();
+      bool misprint = p.filename().string().find("typo") != std::string::npos;
+      if (p.extension() == ".lsl" && misprint == (misprints == Misprints::Only)) inputs.push_back(p);
+    }
+  std::sort(inputs.begin(), inputs.end());
+  return inputs;
+}
+
+std::string test_name_for(const std::filesystem::path& input) {
+  std::string name = input.parent_path().filename().string() + "_" + input.stem().string();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
 }
 
 std::vector<std::string> codes_of(const CompileOutput& out) {

@@ -1,6 +1,7 @@
 #pragma once
 // One small helper per phase, so that an API change touches these, not every test.
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,17 @@ struct CompileOutput {
 };
 CompileOutput compile_text(const std::string& text, Target target = Target::Glsl450,
                            const std::filesystem::path& scene = {}, const std::string& path = "test.lsl");
+// The same with every other option given (options.scene is set from `scene`).
+CompileOutput compile_text_with(const std::string& text, CompileOptions options,
+                                const std::filesystem::path& scene, const std::string& path);
+
+// Test inputs: NAME.lsl files of `folders` (relative to test_dir()), sorted; with
+// `misprints`, only the paper's *typo* files, otherwise all but those.
+enum class Misprints { Exclude, Only };
+std::vector<std::filesystem::path> lsl_inputs(std::initializer_list<const char*> folders,
+                                              Misprints misprints);
+// A gtest parameter name for an input: its file name with every non-alphanumeric byte as `_`.
+std::string test_name_for(const std::filesystem::path& input);
 
 // The codes of the diagnostics (errors and warnings) of a compile, in order.
 std::vector<std::string> codes_of(const CompileOutput& out);

@@ -94,8 +94,8 @@ struct Unit {
 const char* severity_name(compiler::Severity s) {
   switch (s) {
     case compiler::Severity::Error: return "error";
-    case compiler::Severity::Warning: return "warning";
-    case compiler::Severity::Note: return "note";
+    case compiler::Severity::Warning:
+      return "warning";
   }
   return "error";
 }

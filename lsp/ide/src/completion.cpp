@@ -50,8 +50,7 @@ std::string vector_type(const VectorShape& shape, size_t n) {
   return shape.prefix + std::to_string(n);
 }
 
-void member_items(const Analysis& analysis, const std::string& type,
-                  std::vector<CompletionItem>& items) {
+void member_items(const std::string& type, std::vector<CompletionItem>& items) {
   if (type == "LtRay") {
     items.push_back({"pos", CompletionKind::Field, "LtVec3", "the ray's origin", "0pos"});
     items.push_back({"dir", CompletionKind::Field, "LtVec3", "the ray's direction", "0dir"});
@@ -79,15 +78,6 @@ void member_items(const Analysis& analysis, const std::string& type,
       }
       ++rank;
     }
-    return;
-  }
-  // A struct: its fields.
-  for (const compiler::Symbol& s : analysis.symbols) {
-    if (s.kind != SymbolKind::StructField || s.parent < 0 ||
-        s.parent >= static_cast<int>(analysis.symbols.size()))
-      continue;
-    if (analysis.symbols[static_cast<size_t>(s.parent)].name != type) continue;
-    items.push_back({s.name, CompletionKind::Field, s.type, s.detail, "0" + s.name});
   }
 }
 
@@ -114,8 +104,8 @@ CompletionKind kind_of(SymbolKind kind) {
     case SymbolKind::Constant: return CompletionKind::Constant;
     case SymbolKind::Parameter: return CompletionKind::Parameter;
     case SymbolKind::Uniform: return CompletionKind::Variable;
-    case SymbolKind::Function: return CompletionKind::Function;
-    case SymbolKind::StructField: return CompletionKind::Field;
+    case SymbolKind::Function:
+      return CompletionKind::Function;
     case SymbolKind::BuiltinFunction: return CompletionKind::Function;
     case SymbolKind::BuiltinConstant: return CompletionKind::Constant;
     case SymbolKind::SceneCamera:
@@ -135,8 +125,8 @@ char rank_of(SymbolKind kind, int parent) {
     case SymbolKind::SceneCamera:
     case SymbolKind::SceneLightField: return '2';
     case SymbolKind::BuiltinFunction:
-    case SymbolKind::BuiltinConstant: return '3';
-    case SymbolKind::StructField: return '1';
+    case SymbolKind::BuiltinConstant:
+      return '3';
   }
   return '5';
 }
@@ -233,7 +223,7 @@ Completion complete(const Analysis& analysis, const SourceFile& file, uint32_t o
         word_at(file, id, end).begin < end && text[word_at(file, id, end).begin] >= '0' &&
         text[word_at(file, id, end).begin] <= '9')
       return result;
-    member_items(analysis, type_ending_at(analysis, end), result.items);
+    member_items(type_ending_at(analysis, end), result.items);
     return result;
   }
 
@@ -279,7 +269,6 @@ Completion complete(const Analysis& analysis, const SourceFile& file, uint32_t o
   for (int index : visible) {
     if (index < 0 || index >= static_cast<int>(analysis.symbols.size())) continue;
     const compiler::Symbol& s = analysis.symbols[static_cast<size_t>(index)];
-    if (s.kind == SymbolKind::StructField) continue;
     // The innermost declaration of a name shadows the others.
     if (!seen.insert(s.name).second) continue;
     CompletionItem item{s.name, kind_of(s.kind), s.type, s.detail,

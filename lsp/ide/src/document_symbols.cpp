@@ -2,7 +2,6 @@
 // parameters are left out (as clangd and rust-analyzer do): they clutter the outline, and a
 // 2,000-function document would send tens of thousands of them after every change.
 #include <algorithm>
-#include <map>
 
 #include "lightshop/ide/ide.h"
 
@@ -59,8 +58,8 @@ OutlineKind outline_kind(SymbolKind kind) {
     case SymbolKind::Function: return OutlineKind::Function;
     case SymbolKind::Constant: return OutlineKind::Constant;
     case SymbolKind::Uniform: return OutlineKind::Uniform;
-    case SymbolKind::Parameter: return OutlineKind::Parameter;
-    case SymbolKind::StructField: return OutlineKind::Field;
+    case SymbolKind::Parameter:
+      return OutlineKind::Parameter;
     default: return OutlineKind::Variable;
   }
 }
@@ -69,23 +68,12 @@ OutlineKind outline_kind(SymbolKind kind) {
 
 std::vector<OutlineSymbol> document_symbols(const Analysis& analysis, compiler::FileId file) {
   const auto& symbols = analysis.symbols;
-  std::map<int, std::vector<int>> children;
-  std::vector<bool> is_struct(symbols.size(), false);
-  for (size_t i = 0; i < symbols.size(); ++i) {
-    const compiler::Symbol& s = symbols[i];
-    if (!s.declared_at || s.name_span.file != file) continue;
-    if (s.kind == SymbolKind::StructField && s.parent >= 0 &&
-        s.parent < static_cast<int>(symbols.size())) {
-      children[s.parent].push_back(static_cast<int>(i));
-      is_struct[static_cast<size_t>(s.parent)] = true;
-    }
-  }
   auto make = [&](int index) {
     const compiler::Symbol& s = symbols[static_cast<size_t>(index)];
     OutlineSymbol o;
     o.name = s.name;
     o.detail = s.type;
-    o.kind = is_struct[static_cast<size_t>(index)] ? OutlineKind::Struct : outline_kind(s.kind);
+    o.kind = outline_kind(s.kind);
     o.selection = s.name_span;
     o.range = declaration_range(analysis, s.name_span);
     if (o.range.begin > o.selection.begin) o.range.begin = o.selection.begin;
@@ -100,15 +88,7 @@ std::vector<OutlineSymbol> document_symbols(const Analysis& analysis, compiler::
     if (s.kind == K::BuiltinFunction || s.kind == K::BuiltinConstant || s.kind == K::SceneCamera ||
         s.kind == K::SceneLightField)
       continue;
-    OutlineSymbol o = make(static_cast<int>(i));
-    for (int child : children[static_cast<int>(i)]) {
-      OutlineSymbol c = make(child);
-      // A child must lie inside its parent's range (LSP requires it).
-      if (c.range.begin < o.range.begin || c.range.end > o.range.end) c.range = c.selection;
-      if (c.selection.begin < o.range.begin || c.selection.end > o.range.end) continue;
-      o.children.push_back(std::move(c));
-    }
-    out.push_back(std::move(o));
+    out.push_back(make(static_cast<int>(i)));
   }
   std::stable_sort(out.begin(), out.end(), [](const OutlineSymbol& a, const OutlineSymbol& b) {
     return a.range.begin < b.range.begin;

@@ -49,8 +49,8 @@ std::string kind_phrase(compiler::SymbolKind kind) {
     case K::Constant: return "constant";
     case K::Parameter: return "parameter";
     case K::Uniform: return "uniform (set by the scene, `--set` or the window)";
-    case K::Function: return "function";
-    case K::StructField: return "field";
+    case K::Function:
+      return "function";
     case K::BuiltinFunction: return "library function";
     case K::BuiltinConstant: return "library constant";
     case K::SceneCamera: return "scene camera";
@@ -99,13 +99,6 @@ std::string symbol_markdown(const Analysis& analysis, const compiler::Symbol& s,
     case K::Constant:
     case K::BuiltinConstant:
       md = code("const " + s.type + " " + s.name);
-      break;
-    case K::StructField:
-      if (s.parent >= 0 && s.parent < static_cast<int>(analysis.symbols.size())) {
-        md = code(s.type + " " + analysis.symbols[static_cast<size_t>(s.parent)].name + "." + s.name);
-      } else {
-        md = code(s.type + " " + s.name);
-      }
       break;
     default:
       md = code(s.type + " " + s.name);

@@ -55,8 +55,9 @@ std::vector<SemanticToken> semantic_tokens(const Analysis& analysis) {
             st.modifiers |= kReadonly;
             break;
           case SymbolKind::Parameter: st.type = TokenType::Parameter; break;
-          case SymbolKind::Function: st.type = TokenType::Function; break;
-          case SymbolKind::StructField: st.type = TokenType::Property; break;
+          case SymbolKind::Function:
+            st.type = TokenType::Function;
+            break;
           case SymbolKind::BuiltinFunction:
             st.type = TokenType::Function;
             st.modifiers |= kDefaultLibrary;

@@ -54,9 +54,8 @@ int symbol_kind(ide::OutlineKind kind) {
     case ide::OutlineKind::Variable: return 13;
     case ide::OutlineKind::Constant: return 14;
     case ide::OutlineKind::Uniform: return 13;
-    case ide::OutlineKind::Parameter: return 13;
-    case ide::OutlineKind::Struct: return 23;
-    case ide::OutlineKind::Field: return 8;
+    case ide::OutlineKind::Parameter:
+      return 13;
   }
   return 13;
 }

@@ -1,8 +1,8 @@
 uniform LtFloat gain = 1.0;
-const LtFloat kHalf = 0.5;
+const LtFloat kHalf = 0.5; //~ note: declared here
 void bump(out LtFloat x) { x = 1.0; }
 LtColor main(LtVec2 currentPixel) {
-  gain = 2.0; //~ error[E0304]: cannot assign to the uniform `gain`: it is read-only
+  gain = 2.0; //~ error[E0304]: cannot assign to the uniform `gain`: it is read-only //~ note: uniforms are set from the scene or `--set`; copy it into a local variable to change it
   kHalf += 1.0; //~ error[E0304]: the constant `kHalf`
   LtVec3 v = LtVec3(0);
   v.xx = LtVec2(1); //~ error[E0304]: the swizzle `xx` repeats a component

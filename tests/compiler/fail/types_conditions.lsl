@@ -3,6 +3,6 @@ LtColor main(LtVec2 currentPixel) {
   if (x) { x = 2.0; } //~ error[E0306]: the condition of `if` must be `LtBool`, found `LtFloat`
   while (currentPixel == currentPixel) { break; }
   for (LtInt i = 0; i; i++) { } //~ error[E0306]: the condition of `for`
-  if (lessThan(currentPixel, LtVec2(1))) { } //~ error[E0306]: found `LtBVec2`
+  if (lessThan(currentPixel, LtVec2(1))) { } //~ error[E0306]: found `LtBVec2` //~ note: use `any(...)` or `all(...)` to reduce a vector of booleans
   return LtVec4(x);
 }

@@ -1,7 +1,7 @@
 LtColor main(LtVec2 currentPixel) {
   LtVec3 a = LtVec3(1);
-  LtVec3 b = a + currentPixel; //~ error[E0303]: operator `+` cannot be applied to `LtVec3` and `LtVec2`
-  LtBool c = a && true; //~ error[E0303]: operator `&&` cannot be applied
+  LtVec3 b = a + currentPixel; //~ error[E0303]: operator `+` cannot be applied to `LtVec3` and `LtVec2` //~ note: the vectors have different sizes; use a swizzle such as `.xyz` to match them
+  LtBool c = a && true; //~ error[E0303]: operator `&&` cannot be applied //~ note: use `any(...)` or `all(...)` on vectors of booleans
   LtFloat f = 1.0 % 2.0; //~ error[E0303]: operator `%` cannot be applied to `LtFloat` and `LtFloat`
   LtInt i = 1;
   i += 0.5; //~ error[E0303]: operator `+=` cannot be applied to `LtInt` and `LtFloat`

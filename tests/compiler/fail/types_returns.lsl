@@ -1,10 +1,10 @@
-LtFloat half(LtFloat x) {
+LtFloat half(LtFloat x) { //~ note: the return type is declared here
   return LtVec2(x); //~ error[E0311]: returning `LtVec2` from a function that returns `LtFloat`
 }
 void nothing() {
   return 1.0; //~ error[E0311]: this function returns `LtVoid`
 }
-LtFloat sometimes(LtFloat x) {
+LtFloat sometimes(LtFloat x) { //~ note: declared to return `LtFloat` here
   if (x > 0.0) {
     return x;
   }

@@ -13,8 +13,15 @@
 namespace lightshop::compiler {
 
 enum class SymbolKind {
-  Variable, Constant, Parameter, Uniform, Function, StructField, BuiltinFunction, BuiltinConstant,
-  SceneCamera, SceneLightField
+  Variable,
+  Constant,
+  Parameter,
+  Uniform,
+  Function,
+  BuiltinFunction,
+  BuiltinConstant,
+  SceneCamera,
+  SceneLightField
 };
 
 struct Symbol {
@@ -25,7 +32,7 @@ struct Symbol {
   std::optional<Span> declared_at;  // absent for built-ins
   Span name_span;         // the identifier in the declaration (== declared_at when present)
   Span scope;             // the region of text where the name is visible
-  int parent = -1;        // for StructField: index of the struct; for locals: the function
+  int parent = -1;        // for locals and parameters: the index of their function
 };
 
 struct Reference {

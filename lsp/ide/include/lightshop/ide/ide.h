@@ -88,7 +88,7 @@ std::optional<RenameTarget> prepare_rename(const Analysis& analysis, uint32_t of
 RenameResult rename(const Analysis& analysis, uint32_t offset, const std::string& new_name);
 
 // ---- document_symbols.cpp
-enum class OutlineKind { Function, Variable, Constant, Uniform, Parameter, Struct, Field };
+enum class OutlineKind { Function, Variable, Constant, Uniform, Parameter };
 struct OutlineSymbol {
   std::string name;
   std::string detail;  // the type or the signature
