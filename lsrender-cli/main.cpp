@@ -7,6 +7,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -17,6 +18,7 @@
 
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
+#include "lightshop/live/window.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/renderer.h"
@@ -24,6 +26,7 @@
 
 namespace compiler = lightshop::compiler;
 namespace runtime = lightshop::runtime;
+namespace live = lightshop::live;
 namespace fs = std::filesystem;
 
 namespace {
@@ -52,8 +55,10 @@ constexpr const char* kUsage =
     "  --backend B            egl (default) | osmesa\n"
     "  --bench N              render N timed frames after a warm-up; the last line printed is\n"
     "                         `frame_ms median=M min=A max=B`\n"
-    "  --watch                show the image in a window and re-render whenever the scene or\n"
-    "                         the shader changes (needs an X display; -o is then optional)\n"
+    "  --watch                the live window (docs/live.md): the shader and scene in an editor,\n"
+    "                         rebuilt as you type or save, parameters, cameras, screenshots\n"
+    "                         (needs an X display; -o is then optional: every full frame is written)\n"
+    "  --captures DIR         with --watch: the folder for screenshots and recordings (default .)\n"
     "  --color WHEN           diagnostics in colour: auto (default) | always | never\n"
     "  -q, --quiet            no progress lines\n"
     "  -h, --help             show this help\n"
@@ -81,6 +86,7 @@ struct Options {
   runtime::Backend backend = runtime::Backend::Egl;
   int bench = 0;
   bool watch = false;
+  fs::path captures;  // --captures: where the window's screenshots go
   bool quiet = false;
   bool color = false;
   float mouse[4] = {0, 0, 0, 0};
@@ -147,12 +153,6 @@ std::string key_names() {
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
-fs::file_time_type modified(const fs::path& p) {
-  std::error_code ec;
-  auto t = fs::last_write_time(p, ec);
-  return ec ? fs::file_time_type::min() : t;
-}
-
 // Loads the scene and the program and applies --camera / --set. False: diagnostics printed.
 bool prepare(runtime::Renderer& r, const Options& o, compiler::DiagnosticList& diagnostics) {
   if (!r.load_scene(o.scene, diagnostics)) return false;
@@ -170,61 +170,20 @@ bool prepare(runtime::Renderer& r, const Options& o, compiler::DiagnosticList& d
 }
 
 int watch(const Options& o) {
-  auto context = runtime::create_context(runtime::Backend::Window, o.width, o.height, "lsrender — " + o.shader.string());
-  runtime::Renderer renderer(*context);
-  auto scene_time = modified(o.scene), shader_time = modified(o.shader);
-  bool ready = false;   // a frame exists
-  bool frozen = false;  // the last reload failed: show the old frame, draw nothing new
-  bool dirty = true;
-  auto start = std::chrono::steady_clock::now();
-  while (!g_stop && context->window_open()) {
-    if (dirty) {
-      dirty = false;
-      compiler::DiagnosticList diagnostics;
-      try {
-        if (prepare(renderer, o, diagnostics)) {
-          ready = true;
-          frozen = false;
-          if (!o.quiet) std::cerr << "lsrender: rendered " << o.shader.string() << "\n";
-        } else {
-          // A failed reload keeps the last good image on screen, unanimated.
-          frozen = true;
-          std::cerr << "lsrender: not re-rendered: fix the errors and save again\n";
-        }
-      } catch (const runtime::Error& e) {
-        frozen = true;
-        std::cerr << "lsrender: error[" << e.code() << "]: " << e.what() << "\n";
-      }
-      print_diagnostics(diagnostics, renderer.sources(), o.color);
-      if (ready && !frozen && !o.output.empty()) {
-        renderer.frame().time = o.time;
-        try {
-          runtime::write_image(renderer.render(o.width, o.height), o.output, o.outputs.depth);
-        } catch (const runtime::Error& e) {
-          std::cerr << "lsrender: error[" << e.code() << "]: " << e.what() << "\n";
-        }
-      }
-    }
-    if (ready) {
-      if (!frozen) {
-        renderer.frame().time = o.time + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        context->input(o.width, o.height, renderer.frame().mouse, renderer.frame().keys);
-        renderer.draw(o.width, o.height);
-      }
-      int w = 0, h = 0;
-      context->window_size(w, h);
-      renderer.present_to_window(w, h);
-    }
-    if (!context->present()) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(ready ? 30 : 100));
-    auto st = modified(o.scene), sh = modified(o.shader);
-    if (st != scene_time || sh != shader_time) {
-      scene_time = st;
-      shader_time = sh;
-      dirty = true;
-    }
-  }
-  return 0;
+  live::WindowOptions w;
+  w.session.scene = o.scene;
+  w.session.shader = o.shader;
+  w.session.sets = o.sets;
+  w.session.camera = o.camera;
+  w.width = o.width;
+  w.height = o.height;
+  w.time = o.time;
+  w.output = o.output;
+  w.depth = o.outputs.depth;
+  w.quiet = o.quiet;
+  if (!o.captures.empty()) w.captures = o.captures;
+  if (const char* probe = std::getenv("LIGHTSHOP_LIVE_PROBE")) w.probe = probe;
+  return live::run_window(w, g_stop);
 }
 
 int run(const Options& o) {
@@ -334,6 +293,9 @@ int main(int argc, char** argv) {
         return usage_error("--bench needs a frame count from 1 to 100000");
     } else if (a == "--watch") {
       o.watch = true;
+    } else if (a == "--captures") {
+      if (!value(v)) return usage_error("--captures needs a folder");
+      o.captures = v;
     } else if (a == "--color") {
       if (!value(color) || (color != "auto" && color != "always" && color != "never"))
         return usage_error("--color must be auto, always or never");

@@ -42,6 +42,7 @@ class GlfwContext final : public Context {
   }
   bool window_open() const override { return !glfwWindowShouldClose(window_); }
   void window_size(int& width, int& height) const override { glfwGetFramebufferSize(window_, &width, &height); }
+  void* native_window() const override { return window_; }
 
   void input(int output_width, int output_height, float mouse[4], uint32_t keys[8]) const override {
     // The frame is shown scaled to fit, centred (Renderer::present_to_window): undo that.

@@ -649,6 +649,26 @@ bool Renderer::set_uniform_text(const std::string& name, const std::string& valu
   return true;
 }
 
+std::vector<double> Renderer::uniform_value(const compiler::UniformInfo& u) const {
+  std::vector<double> values = u.default_value;
+  if (has_scene_)
+    if (const scene::UniformValue* v = scene_.find_uniform(u.name);
+        v && static_cast<int>(v->values.size()) == u.components)
+      values = v->values;
+  for (const auto& [name, v] : overrides_)
+    if (name == u.name && static_cast<int>(v.size()) == u.components) values = v;
+  if (static_cast<int>(values.size()) != u.components) values.assign(static_cast<size_t>(u.components), 0.0);
+  return values;
+}
+
+void Renderer::invalidate_lightfield(int id) {
+  auto it = textures_.find(id);
+  if (it == textures_.end()) return;
+  context_.make_current();
+  gl_.DeleteTextures(1, &it->second->id);
+  textures_.erase(it);
+}
+
 void Renderer::set_uniform(const std::string& name, std::vector<double> values) {
   for (auto& [n, v] : overrides_)
     if (n == name) {
@@ -921,13 +941,7 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
   for (const compiler::UniformInfo& u : interface_.uniforms) {
     int loc = location(u.glsl_name);
     if (loc < 0) continue;
-    std::vector<double> values = u.default_value;
-    if (has_scene_)
-      if (const scene::UniformValue* v = scene_.find_uniform(u.name); v && static_cast<int>(v->values.size()) == u.components)
-        values = v->values;
-    for (const auto& [name, v] : overrides_)
-      if (name == u.name && static_cast<int>(v.size()) == u.components) values = v;
-    if (static_cast<int>(values.size()) != u.components) values.assign(static_cast<size_t>(u.components), 0.0);
+    std::vector<double> values = uniform_value(u);
     if (u.is_integer || u.is_bool) {
       std::vector<GLint> iv;
       // API callers may pass any double: truncated toward zero, as LtInt(x) is.
@@ -1021,17 +1035,25 @@ void Renderer::draw_into_current_framebuffer(int x, int y, int width, int height
 
 void Renderer::present_to_window(int window_width, int window_height) {
   context_.make_current();
-  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
   gl_.Viewport(0, 0, window_width, window_height);
   gl_.ClearColor(0, 0, 0, 1);
   gl_.Clear(GL_COLOR_BUFFER_BIT);
+  present_into(0, 0, window_width, window_height, fbo_width_, fbo_height_);
+}
+
+void Renderer::present_into(int x, int y, int width, int height, int frame_width, int frame_height) {
+  if (!fbo_ || width < 1 || height < 1) return;
+  context_.make_current();
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   // Linear frame values are encoded to sRGB by the window's sRGB-capable framebuffer.
   gl_.Enable(GL_FRAMEBUFFER_SRGB);
-  double scale = std::min(static_cast<double>(window_width) / fbo_width_, static_cast<double>(window_height) / fbo_height_);
-  int w = static_cast<int>(fbo_width_ * scale), h = static_cast<int>(fbo_height_ * scale);
-  int x = (window_width - w) / 2, y = (window_height - h) / 2;
-  gl_.BlitFramebuffer(0, 0, fbo_width_, fbo_height_, x, y, x + w, y + h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  double scale =
+      std::min(static_cast<double>(width) / frame_width, static_cast<double>(height) / frame_height);
+  int w = static_cast<int>(frame_width * scale), h = static_cast<int>(frame_height * scale);
+  int x0 = x + (width - w) / 2, y0 = y + (height - h) / 2;
+  gl_.BlitFramebuffer(0, 0, fbo_width_, fbo_height_, x0, y0, x0 + w, y0 + h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
   gl_.Disable(GL_FRAMEBUFFER_SRGB);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
 }

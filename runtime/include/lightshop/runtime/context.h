@@ -32,6 +32,8 @@ class Context {
   virtual bool present() { return true; }
   virtual bool window_open() const { return false; }
   virtual void window_size(int& width, int& height) const { width = height = 0; }
+  // Window contexts: the GLFWwindow (a user interface drawn over the frame needs it); else null.
+  virtual void* native_window() const { return nullptr; }
   // Window contexts: the cursor (pixels from the lower-left of an output of `output_width` ×
   // `output_height` shown scaled in the window; z, w: left and right buttons) and the key bitset of
   // docs/glsl-interface.md ("Frame state"). Others leave both as they are.

@@ -107,6 +107,9 @@ class Renderer {
   // Supplies light field `id` directly (tests, embedding); it replaces what the scene's path
   // would load.
   void set_lightfield(int id, lightfield::LightField lightfield);
+  // Light field `id`'s data changed on disk: its texture is dropped, and the next update_scene()
+  // or program load reads and uploads it again (the others stay).
+  void invalidate_lightfield(int id);
 
   // Compiles LightShop source with the scene's symbols; a program that fails to compile leaves
   // the previous one in place. Light fields the program uses are loaded here (errors point at the
@@ -125,6 +128,8 @@ class Renderer {
   bool set_uniform_text(const std::string& name, const std::string& value, compiler::DiagnosticList& diagnostics);
   void set_uniform(const std::string& name, std::vector<double> values);
   void clear_uniform_overrides() { overrides_.clear(); }
+  // The value `u` (of the current program) is drawn with: its default, the scene's, an override.
+  std::vector<double> uniform_value(const compiler::UniformInfo& u) const;
 
   // `--set` syntax for either a uniform (`stepSizeX=0.1`, as set_uniform_text) or a camera
   // attribute named by its scene-file key (`camera0.focal_distance=1.2`; the camera by name or
@@ -144,6 +149,7 @@ class Renderer {
   int view_camera() const;
 
   FrameState& frame() { return frame_; }
+  const FrameState& frame() const { return frame_; }
 
   // Applies to light fields uploaded after the call (set it before load_program).
   void set_texture_layout(TextureLayout layout) { layout_ = layout; }
@@ -172,6 +178,12 @@ class Renderer {
   // Copies the last frame onto the current window's back buffer (sRGB-encoded, over black,
   // scaled to fit). Window contexts only.
   void present_to_window(int window_width, int window_height);
+  // Copies the last frame into the rectangle (x, y, width, height) of the window's back buffer
+  // (pixels from its lower-left corner), fitted with the aspect of a frame_width × frame_height
+  // output: a frame drawn at a lower scale fills the same place.
+  void present_into(int x, int y, int width, int height, int frame_width, int frame_height);
+  int frame_width() const { return fbo_width_; }
+  int frame_height() const { return fbo_height_; }
   // The FBO's colour texture (GL_RGBA32F) of the last frame, for windows and host engines.
   unsigned color_texture() const { return color_texture_; }
 

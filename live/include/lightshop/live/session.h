@@ -1,0 +1,138 @@
+#pragma once
+// A live session: the shader and the scene file open as editable text, rebuilt (debounced) as
+// they change — in the window's editor or on disk — with the problems of the last build placed
+// in the text, the parameters of the program's interface, the cameras as moved in the window, and
+// light fields read again when their files change. Testable without a window: it drives a
+// runtime::Renderer on any context.
+//
+//   Session s(renderer, {.scene = "scene.toml", .shader = "shader.lsl"});
+//   s.document(Document::Shader).text += "\n// edited";
+//   s.edited(Document::Shader, now);
+//   if (s.poll(now + 100ms)) renderer.draw(512, 512);   // rebuilt: draw a new frame
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lightshop/compiler/diagnostics.h"
+#include "lightshop/live/parameters.h"
+#include "lightshop/runtime/renderer.h"
+
+namespace lightshop::live {
+
+using Clock = std::chrono::steady_clock;
+
+enum class Document { Shader, Scene };
+inline constexpr Document kDocuments[] = {Document::Shader, Document::Scene};
+
+struct EditorDocument {
+  std::filesystem::path path;
+  std::string text;      // what the editor holds
+  std::string saved;     // what the file held when last read or written
+  bool missing = false;  // the file is gone (deleted or renamed away)
+  uint64_t version = 0;  // increases with every change of `text`
+  bool modified() const { return text != saved; }
+};
+
+// A diagnostic of the last build, placed in one of the documents (or in neither: `document` empty,
+// e.g. a driver failure).
+struct Problem {
+  std::optional<Document> document;
+  compiler::Severity severity = compiler::Severity::Error;
+  std::string code;
+  std::string message;          // with its notes, one per line
+  uint32_t begin = 0, end = 0;  // byte offsets in the text that was built
+  uint32_t line = 1, column = 1;
+  std::string summary;  // `FILE:LINE:COL: error[CODE]: message`
+};
+
+struct SessionOptions {
+  std::filesystem::path scene;
+  std::filesystem::path shader;
+  std::vector<std::pair<std::string, std::string>> sets;  // --set, applied at every build
+  std::string camera;                                     // --camera
+  std::chrono::milliseconds debounce{40};                 // after the last keystroke
+  std::chrono::milliseconds disk_poll{200};               // how often files are looked at
+};
+
+class Session {
+ public:
+  Session(runtime::Renderer& renderer, SessionOptions options);
+
+  EditorDocument& document(Document d) { return d == Document::Shader ? shader_ : scene_; }
+  const EditorDocument& document(Document d) const { return d == Document::Shader ? shader_ : scene_; }
+  // The editor changed the text of `d`: a build follows `debounce` after the last such call.
+  void edited(Document d, Clock::time_point now);
+
+  // Looks at the files (at most every `disk_poll`) and builds when an edit's debounce has passed
+  // or a file changed. True when what is drawn changed (a new program, scene, light field, or a
+  // build that failed): the caller draws (or, when stale(), keeps the last good frame).
+  bool poll(Clock::time_point now);
+  // Builds now from the documents' text: the scene, then the program, then --camera and --set,
+  // then the parameters and cameras changed in the window. False when there were errors.
+  bool build();
+
+  // Writes document `d` atomically. "" on success, else why not.
+  std::string save(Document d);
+  // Writes the parameters' values into the scene file's [uniforms] (the scene document too) and
+  // builds again. "" on success, else why not.
+  std::string save_parameters();
+
+  const std::vector<Problem>& problems() const { return problems_; }
+  size_t error_count() const;
+  // The last build failed: the frame on screen is the last good one.
+  bool stale() const { return stale_; }
+  // A program was built at least once: there is something to draw.
+  bool ready() const { return ready_; }
+  // Counts the successful builds.
+  int generation() const { return generation_; }
+  double last_build_ms() const { return last_build_ms_; }
+
+  Parameters& parameters() { return parameters_; }
+  // Applies a parameter's value to the renderer (after Parameters::set).
+  void apply(const Parameter& p);
+
+  // The scene's cameras as moved in the window.
+  const std::vector<scene::Camera>& cameras() const { return renderer_.scene().cameras; }
+  // The camera shown (the one the program reads, after --camera).
+  int view_camera() const { return renderer_.view_camera(); }
+  // Shows scene camera `id` through the program's camera.
+  bool choose_camera(int id);
+  // Replaces camera `id` (navigation, lens controls); kept across builds until reset_camera().
+  void move_camera(const scene::Camera& camera);
+  void reset_camera(int id);
+
+  // The command line that renders the current state headless (screenshots carry it).
+  std::vector<std::string> lsrender_arguments(int width, int height, double time) const;
+
+ private:
+  bool read(EditorDocument& d);  // from disk; false when missing
+  void look_at_disk();
+  void look_at_lightfields();
+  void add_problems(const compiler::DiagnosticList& diagnostics);
+  std::optional<Document> document_of(compiler::FileId file) const;
+
+  runtime::Renderer& renderer_;
+  SessionOptions options_;
+  EditorDocument shader_, scene_;
+  std::map<Document, std::filesystem::file_time_type> disk_times_;
+  std::map<int, std::pair<std::string, std::string>> lightfield_stamps_;  // id -> (path, stamp)
+  std::optional<Clock::time_point> build_due_;
+  Clock::time_point last_disk_look_{};
+  bool disk_changed_ = true;
+  std::vector<Problem> problems_;
+  std::vector<Problem> disk_problems_;  // missing files, outside edits kept back
+  bool stale_ = false, ready_ = false;
+  int generation_ = 0;
+  double last_build_ms_ = 0;
+  Parameters parameters_;
+  std::map<int, scene::Camera> moved_cameras_;
+  std::optional<int> chosen_camera_;
+  std::map<compiler::FileId, Document> built_files_;
+};
+
+}  // namespace lightshop::live

@@ -1,0 +1,58 @@
+#pragma once
+// The live window (docs/live.md): the shader and scene in an editor, the frame, the parameters,
+// the cameras and a HUD, drawn with Dear ImGui on a GLFW window over a lightshop_live Session.
+#include <csignal>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "lightshop/live/session.h"
+#include "lightshop/runtime/renderer.h"
+
+namespace lightshop::live {
+
+struct WindowOptions {
+  SessionOptions session;
+  int width = 512, height = 512;  // the output (full resolution)
+  int window_width = 1280, window_height = 800;
+  double time = 0;     // LiTime() at the start
+  std::string output;  // when set, every full-resolution frame is also written there (`lsrender --watch -o`)
+  runtime::ImageDepth depth = runtime::ImageDepth::Default;
+  std::filesystem::path captures = ".";  // where screenshots and recordings go
+  bool quiet = false;
+  // A folder the window answers test requests in (LIGHTSHOP_LIVE_PROBE; docs/live.md, "Testing").
+  std::filesystem::path probe;
+  bool draw_ui = true;  // false: the frame alone (the UI benchmark's baseline)
+};
+
+// Per-frame times of the last frame, milliseconds.
+struct FrameTimes {
+  double ui = 0;       // building and drawing the ImGui frame
+  double render = 0;   // drawing the program (0 when no frame was drawn)
+  double present = 0;  // the copy into the window and the buffer swap
+};
+
+class Window {
+ public:
+  explicit Window(WindowOptions options);
+  ~Window();
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+  // One iteration: input, UI, a frame when something changed, present. False once closed.
+  bool frame();
+  const FrameTimes& times() const;
+  Session& session();
+  runtime::Renderer& renderer();
+  // Forces the next frame() to draw the program again (benchmarks).
+  void invalidate();
+
+  struct State;  // (public for the GLFW callback that reaches it through the window's user pointer)
+
+ private:
+  std::unique_ptr<State> s_;
+};
+
+// Runs the window until it is closed or `stop` becomes non-zero. Returns the exit status.
+int run_window(const WindowOptions& options, const volatile std::sig_atomic_t& stop);
+
+}  // namespace lightshop::live

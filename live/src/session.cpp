@@ -1,0 +1,407 @@
+#include "lightshop/live/session.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "lightshop/compiler/analysis.h"
+#include "lightshop/lightfield/io.h"
+#include "lightshop/live/navigation.h"
+#include "lightshop/runtime/error.h"
+#include "lightshop/scene/scene.h"
+
+namespace lightshop::live {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Larger sources are refused before they are read (the editor holds them whole).
+constexpr uintmax_t kMaxDocumentBytes = 8u << 20;
+
+// A light field's files as a comparable stamp: size and time of a file, or of a folder's newest
+// entry (at most kMaxEntries looked at); "" when it is missing.
+std::string stamp(const fs::path& path) {
+  constexpr int kMaxEntries = 4096;
+  std::error_code ec;
+  auto status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) return "";
+  auto ticks = [](fs::file_time_type t) { return std::to_string(t.time_since_epoch().count()); };
+  if (fs::is_regular_file(status))
+    return ticks(fs::last_write_time(path, ec)) + ":" + std::to_string(fs::file_size(path, ec));
+  if (!fs::is_directory(status)) return "other";
+  fs::file_time_type newest = fs::last_write_time(path, ec);
+  int count = 0;
+  for (fs::directory_iterator it(path, ec), end; !ec && it != end && count < kMaxEntries;
+       it.increment(ec), ++count) {
+    std::error_code e;
+    auto t = it->last_write_time(e);
+    if (!e && t > newest) newest = t;
+  }
+  return ticks(newest) + ":" + std::to_string(count);
+}
+
+std::string document_name(Document d) {
+  return d == Document::Shader ? "shader" : "scene file";
+}
+
+}  // namespace
+
+Session::Session(runtime::Renderer& renderer, SessionOptions options)
+    : renderer_(renderer), options_(std::move(options)) {
+  shader_.path = options_.shader;
+  scene_.path = options_.scene;
+  for (Document d : kDocuments) {
+    EditorDocument& doc = document(d);
+    std::error_code ec;
+    disk_times_[d] = fs::last_write_time(doc.path, ec);
+    read(doc);
+  }
+  build_due_ = Clock::time_point{};
+  disk_changed_ = false;
+}
+
+bool Session::read(EditorDocument& d) {
+  std::error_code ec;
+  if (!fs::is_regular_file(d.path, ec)) {
+    d.missing = true;
+    return false;
+  }
+  if (fs::file_size(d.path, ec) > kMaxDocumentBytes) {
+    d.missing = true;
+    return false;
+  }
+  std::ifstream in(d.path, std::ios::binary);
+  if (!in) {
+    d.missing = true;
+    return false;
+  }
+  std::string text;
+  text.resize(kMaxDocumentBytes + 1);
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<size_t>(in.gcount()));
+  d.missing = false;
+  if (d.text != text || d.saved != text) ++d.version;
+  d.text = d.saved = std::move(text);
+  return true;
+}
+
+void Session::edited(Document d, Clock::time_point now) {
+  ++document(d).version;
+  build_due_ = now + options_.debounce;
+}
+
+void Session::look_at_disk() {
+  disk_problems_.clear();
+  for (Document d : kDocuments) {
+    EditorDocument& doc = document(d);
+    std::error_code ec;
+    bool present = fs::is_regular_file(doc.path, ec);
+    auto time = present ? fs::last_write_time(doc.path, ec) : fs::file_time_type::min();
+    if (present && fs::file_size(doc.path, ec) > kMaxDocumentBytes) {
+      Problem p;
+      p.document = d;
+      p.code = "R0002";
+      p.message =
+          doc.path.string() + " is larger than " + std::to_string(kMaxDocumentBytes >> 20) + " MiB: not read";
+      p.summary = doc.path.string() + ": error: " + p.message;
+      disk_problems_.push_back(p);
+      continue;
+    }
+    if (!present) {
+      if (!doc.missing) disk_changed_ = true;
+      doc.missing = true;
+      Problem p;
+      p.document = d;
+      p.severity = compiler::Severity::Warning;
+      p.code = "missing";
+      p.message =
+          "the " + document_name(d) + " " + doc.path.string() +
+          " is missing on disk (deleted or moved): the editor keeps its text; it is read again when it "
+          "reappears, and Ctrl+S writes it back";
+      p.summary = doc.path.string() + ": warning: missing on disk; waiting for it to reappear";
+      disk_problems_.push_back(p);
+      disk_times_[d] = time;
+      continue;
+    }
+    if (time == disk_times_[d] && !doc.missing) continue;
+    disk_times_[d] = time;
+    disk_changed_ = true;
+    if (doc.modified() && !doc.missing) {
+      // Two sets of changes: the editor's are kept, and the file's are not silently lost either.
+      Problem p;
+      p.document = d;
+      p.severity = compiler::Severity::Warning;
+      p.code = "changed";
+      p.message = doc.path.string() +
+                  " changed on disk while it has unsaved edits here: the editor's text is kept; "
+                  "Ctrl+S overwrites the file";
+      p.summary = doc.path.string() + ": warning: changed on disk; unsaved edits kept";
+      disk_problems_.push_back(p);
+      continue;
+    }
+    doc.missing = false;
+    std::string before = doc.text;
+    read(doc);
+  }
+}
+
+void Session::look_at_lightfields() {
+  if (!renderer_.has_program()) return;
+  const scene::Scene& s = renderer_.scene();
+  for (int id : renderer_.interface().lightfields_used) {
+    if (id < 0 || id >= static_cast<int>(s.lightfields.size())) continue;
+    const fs::path& path = s.lightfields[static_cast<size_t>(id)].path;
+    std::string now = stamp(path);
+    auto it = lightfield_stamps_.find(id);
+    if (it == lightfield_stamps_.end() || it->second.first != path.string()) {
+      lightfield_stamps_[id] = {path.string(), now};
+      continue;
+    }
+    if (it->second.second == now) continue;
+    it->second.second = now;
+    renderer_.invalidate_lightfield(id);
+    disk_changed_ = true;
+  }
+}
+
+bool Session::poll(Clock::time_point now) {
+  if (now - last_disk_look_ >= options_.disk_poll) {
+    last_disk_look_ = now;
+    look_at_disk();
+    look_at_lightfields();
+    if (disk_changed_) {
+      disk_changed_ = false;
+      if (!build_due_ || *build_due_ > now) build_due_ = now;
+    }
+  }
+  if (!build_due_ || now < *build_due_) return false;
+  build_due_.reset();
+  build();
+  return true;
+}
+
+std::optional<Document> Session::document_of(compiler::FileId file) const {
+  auto it = built_files_.find(file);
+  if (it == built_files_.end()) return std::nullopt;
+  return it->second;
+}
+
+void Session::add_problems(const compiler::DiagnosticList& diagnostics) {
+  const compiler::SourceManager& sources = renderer_.sources();
+  for (const compiler::Diagnostic& d : diagnostics.all()) {
+    Problem p;
+    p.severity = d.severity;
+    p.code = d.code;
+    p.message = d.message;
+    for (const compiler::DiagnosticNote& n : d.notes) p.message += "\n" + n.message;
+    p.document = document_of(d.span.file);
+    std::string place;
+    if (d.span.file < sources.size()) {
+      const compiler::SourceFile& f = sources.file(d.span.file);
+      compiler::LineColumn lc = f.position(d.span.begin);
+      p.begin = d.span.begin;
+      p.end = std::max(d.span.end, d.span.begin);
+      p.line = lc.line;
+      p.column = lc.column;
+      place = f.path() + ":" + std::to_string(lc.line) + ":" + std::to_string(lc.column) + ": ";
+    }
+    const char* severity = d.severity == compiler::Severity::Error     ? "error"
+                           : d.severity == compiler::Severity::Warning ? "warning"
+                                                                       : "note";
+    p.summary = place + severity + (d.code.empty() ? "" : "[" + d.code + "]") + ": " + d.message;
+    problems_.push_back(std::move(p));
+  }
+}
+
+bool Session::build() {
+  auto t0 = Clock::now();
+  problems_ = disk_problems_;
+  built_files_.clear();
+  compiler::DiagnosticList diagnostics;
+  compiler::SourceManager& sources = renderer_.sources();
+  bool ok = false;
+  try {
+    compiler::FileId scene_file = sources.add(scene_.path.string(), scene_.text);
+    built_files_[scene_file] = Document::Scene;
+    std::optional<scene::Scene> s = scene::parse_scene(sources, scene_file, scene_.path, diagnostics);
+    if (s) {
+      renderer_.set_scene(std::move(*s));
+      built_files_[static_cast<compiler::FileId>(sources.size())] = Document::Shader;
+      ok = renderer_.set_program_source(shader_.path.string(), shader_.text, diagnostics);
+    }
+    if (ok) {
+      if (chosen_camera_) {
+        const auto& used = renderer_.interface().cameras_used;
+        int slot = used.empty() ? 0 : used.front();
+        ok = renderer_.set_view_camera(std::to_string(slot) + "=" + std::to_string(*chosen_camera_),
+                                       diagnostics);
+      } else if (!options_.camera.empty()) {
+        ok = renderer_.set_view_camera(options_.camera, diagnostics);
+      }
+      renderer_.clear_uniform_overrides();
+      for (const auto& [name, value] : options_.sets) ok = renderer_.set_text(name, value, diagnostics) && ok;
+      // Cameras moved in the window win over the file and --set, while the scene has them.
+      std::vector<scene::Camera> cameras = renderer_.scene().cameras;
+      for (auto& [id, camera] : moved_cameras_)
+        if (id < static_cast<int>(cameras.size())) {
+          scene::Camera moved = camera;
+          moved.name = cameras[static_cast<size_t>(id)].name;
+          moved.declared_at = cameras[static_cast<size_t>(id)].declared_at;
+          moved.name_span = cameras[static_cast<size_t>(id)].name_span;
+          cameras[static_cast<size_t>(id)] = moved;
+        }
+      renderer_.update_cameras(std::move(cameras));
+      parameters_.rebind(renderer_.interface(),
+                         [&](const compiler::UniformInfo& u) { return renderer_.uniform_value(u); });
+      for (const Parameter& p : parameters_.list())
+        if (p.changed) renderer_.set_uniform(p.info.name, p.value);
+      diagnostics.append(renderer_.warnings());
+    }
+  } catch (const runtime::Error& e) {
+    ok = false;
+    Problem p;
+    p.code = e.code();
+    p.message = e.what();
+    p.summary = std::string("error[") + e.code() + "]: " + e.what();
+    problems_.push_back(std::move(p));
+  }
+  add_problems(diagnostics);
+  // Light fields the new scene names are watched from now on.
+  if (ok) look_at_lightfields();
+  stale_ = !ok;
+  if (ok) {
+    ready_ = true;
+    ++generation_;
+  }
+  last_build_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  return ok;
+}
+
+size_t Session::error_count() const {
+  return static_cast<size_t>(std::count_if(problems_.begin(), problems_.end(), [](const Problem& p) {
+    return p.severity == compiler::Severity::Error;
+  }));
+}
+
+std::string Session::save(Document d) {
+  EditorDocument& doc = document(d);
+  try {
+    lightfield::write_atomically(doc.path, [&](const fs::path& tmp) {
+      std::ofstream out(tmp, std::ios::binary);
+      out.write(doc.text.data(), static_cast<std::streamsize>(doc.text.size()));
+      out.close();
+      if (!out) throw std::runtime_error(tmp.string() + ": cannot write");
+    });
+  } catch (const std::exception& e) {
+    return doc.path.string() + ": not saved: " + e.what();
+  }
+  doc.saved = doc.text;
+  doc.missing = false;
+  std::error_code ec;
+  disk_times_[d] = fs::last_write_time(doc.path, ec);
+  disk_problems_.erase(std::remove_if(disk_problems_.begin(), disk_problems_.end(),
+                                      [&](const Problem& p) { return p.document == d; }),
+                       disk_problems_.end());
+  build_due_ = Clock::time_point{};
+  return "";
+}
+
+std::string Session::save_parameters() {
+  std::vector<UniformText> values;
+  const scene::Scene& s = renderer_.scene();
+  for (const Parameter& p : parameters_.list()) {
+    bool in_scene = s.find_uniform(p.info.name) != nullptr;
+    if (p.changed || in_scene || p.value != p.info.default_value)
+      values.push_back({p.info.name, format_value(p), p.value});
+  }
+  if (values.empty()) return "";
+  std::string why;
+  std::optional<std::string> text = with_uniforms(scene_.text, scene_.path, values, why);
+  if (!text) return scene_.path.string() + ": parameters not saved: " + why;
+  std::string before = scene_.text;
+  scene_.text = *text;
+  if (std::string error = save(Document::Scene); !error.empty()) {
+    scene_.text = before;
+    return error;
+  }
+  ++scene_.version;
+  parameters_.mark_saved();
+  build();
+  return "";
+}
+
+void Session::apply(const Parameter& p) {
+  renderer_.set_uniform(p.info.name, p.value);
+}
+
+bool Session::choose_camera(int id) {
+  if (id < 0 || id >= static_cast<int>(cameras().size())) return false;
+  chosen_camera_ = id;
+  return build();
+}
+
+void Session::move_camera(const scene::Camera& camera) {
+  moved_cameras_[camera.id] = camera;
+  std::vector<scene::Camera> cams = renderer_.scene().cameras;
+  if (camera.id >= 0 && camera.id < static_cast<int>(cams.size())) {
+    cams[static_cast<size_t>(camera.id)] = camera;
+    renderer_.update_cameras(std::move(cams));
+  }
+}
+
+void Session::reset_camera(int id) {
+  moved_cameras_.erase(id);
+  build();
+}
+
+std::vector<std::string> Session::lsrender_arguments(int width, int height, double time) const {
+  std::vector<std::string> args = {"lsrender", scene_.path.string(), shader_.path.string(), "--size",
+                                   std::to_string(width) + "x" + std::to_string(height)};
+  if (chosen_camera_) {
+    const auto& used = renderer_.interface().cameras_used;
+    args.insert(args.end(), {"--camera", std::to_string(used.empty() ? 0 : used.front()) + "=" +
+                                             std::to_string(*chosen_camera_)});
+  } else if (!options_.camera.empty()) {
+    args.insert(args.end(), {"--camera", options_.camera});
+  }
+  // The camera shown and every moved camera, whole: the file may say something else by now.
+  std::vector<int> ids = {renderer_.view_camera()};
+  for (const auto& [id, camera] : moved_cameras_)
+    if (id != ids.front()) ids.push_back(id);
+  for (int id : ids)
+    if (id >= 0 && id < static_cast<int>(cameras().size()))
+      for (const std::string& a : camera_set_arguments(cameras()[static_cast<size_t>(id)]))
+        args.insert(args.end(), {"--set", a});
+  for (const Parameter& p : parameters_.list()) {
+    std::string v = format_value(p);
+    if (v.starts_with("[")) {  // `--set` takes `1,0,0` as well: no brackets or spaces for a shell
+      std::string plain;
+      for (char c : v.substr(1, v.size() - 2))
+        if (c != ' ') plain += c;
+      v = plain;
+    }
+    args.insert(args.end(), {"--set", p.info.name + "=" + v});
+  }
+  const compiler::ProgramInterface& i = renderer_.interface();
+  if (i.uses_time) args.insert(args.end(), {"--time", std::to_string(time)});
+  if (i.uses_mouse) {
+    const float* m = renderer_.frame().mouse;
+    int buttons = (m[2] != 0 ? 1 : 0) | (m[3] != 0 ? 2 : 0);
+    args.insert(args.end(),
+                {"--mouse", std::to_string(static_cast<int>(m[0])) + "," +
+                                std::to_string(static_cast<int>(m[1])) + "," + std::to_string(buttons)});
+  }
+  if (i.uses_keys) {
+    const uint32_t* keys = renderer_.frame().keys;
+    for (const compiler::BuiltinInfo& b : compiler::builtin_info())
+      if (b.is_constant && b.name.starts_with("LI_KEY_") && b.name.size() > 7) {
+        int code = static_cast<int>(b.value);
+        if (code >= 0 && code < 256 && (keys[code / 32] >> (code % 32) & 1u))
+          args.insert(args.end(), {"--key", b.name.substr(7)});
+      }
+  }
+  return args;
+}
+
+}  // namespace lightshop::live

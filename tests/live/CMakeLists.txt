@@ -1,0 +1,20 @@
+# The live window: the session headless (EGL), and the window under Xvfb with xdotool.
+add_executable(live_session_tests session_test.cpp)
+target_link_libraries(live_session_tests PRIVATE lightshop_live lightshop_warnings GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(live_session_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+
+if(TARGET lsrender)
+  find_package(nlohmann_json REQUIRED)
+  add_executable(live_window_tests window_test.cpp)
+  target_link_libraries(live_window_tests PRIVATE lightshop_warnings nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(live_window_tests PRIVATE LSRENDER_PATH="$<TARGET_FILE:lsrender>"
+                             EXAMPLES_BUILD_DIR="${CMAKE_BINARY_DIR}/tests/runtime/examples"
+                             LIVE_SHOTS_DIR="${CMAKE_CURRENT_BINARY_DIR}/shots")
+  add_dependencies(live_window_tests lsrender)
+  # One window serves the steps of a test in order, so each test is one ctest entry.
+  add_test(NAME live.window COMMAND live_window_tests --gtest_filter=LiveWindow.EditTweakNavigateCapture)
+  add_test(NAME live.window_toy COMMAND live_window_tests --gtest_filter=LiveWindow.ToySceneScreenshot)
+  set_tests_properties(live.window live.window_toy PROPERTIES TIMEOUT 300)
+  set_tests_properties(live.window_toy PROPERTIES FIXTURES_REQUIRED runtime_examples)
+endif()

@@ -1,0 +1,358 @@
+// The live session without a window: builds from the editor's text, problems at their place, the
+// last good frame kept, files deleted and brought back, light fields reloaded, parameters saved
+// into the scene, camera navigation through the attribute table. EGL on llvmpipe.
+#include "lightshop/live/session.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "lightshop/lightfield/lightfield.h"
+#include "lightshop/lightfield/lsf.h"
+#include "lightshop/live/adaptive.h"
+#include "lightshop/live/highlight.h"
+#include "lightshop/live/navigation.h"
+#include "lightshop/live/parameters.h"
+#include "lightshop/runtime/context.h"
+#include "lightshop/scene/camera_attributes.h"
+
+namespace fs = std::filesystem;
+using namespace lightshop;
+using namespace std::chrono_literals;
+
+namespace {
+
+fs::path temp_dir(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / ("live-session-" + name + "-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+constexpr const char* kScene = R"(# a test scene
+[[camera]]
+name = "main"
+eye = [0.0, 0.0, 3.0]
+target = [0.0, 0.0, 0.0]
+fov = 40.0
+
+[[camera]]
+name = "side"
+eye = [3.0, 0.0, 0.0]
+target = [0.0, 0.0, 0.0]
+
+[uniforms]
+gain = 0.5  # kept
+)";
+
+constexpr const char* kShader =
+    R"(uniform LtFloat gain = 0.25 [[ float min = 0, float max = 1, string label = "Gain" ]];
+uniform LtColor tint = LtVec4(1, 1, 1, 1);
+uniform LtBool flip = false;
+uniform LtInt steps = 3 [[ float min = 1, float max = 8 ]];
+LtColor main(LtVec2 currentPixel)
+{
+  LtRay r = LiGetRay(0, currentPixel, LtVec2(0, 0));
+  LtFloat g = flip ? 1.0 - gain : gain;
+  return LtVec4(g * tint.r, 0.5 + 0.5 * r.dir.x, LtFloat(steps) / 8.0, 1);
+}
+)";
+
+struct Fixture {
+  fs::path dir;
+  std::unique_ptr<runtime::Context> context = runtime::create_context(runtime::Backend::Egl);
+  runtime::Renderer renderer{*context};
+  std::unique_ptr<live::Session> session;
+  explicit Fixture(const std::string& name, const std::string& scene = kScene,
+                   const std::string& shader = kShader)
+      : dir(temp_dir(name)) {
+    write(dir / "scene.toml", scene);
+    write(dir / "s.lsl", shader);
+    live::SessionOptions o;
+    o.scene = dir / "scene.toml";
+    o.shader = dir / "s.lsl";
+    o.disk_poll = 0ms;
+    session = std::make_unique<live::Session>(renderer, o);
+  }
+  ~Fixture() { fs::remove_all(dir); }
+  // Polls until a build happened (each poll looks at the disk: disk_poll is 0).
+  bool built(live::Clock::time_point at = live::Clock::now() + 1s) { return session->poll(at); }
+  const float* centre() {
+    image = renderer.render(16, 16);
+    return image.pixel(8, 8);
+  }
+  runtime::Image image;
+};
+
+}  // namespace
+
+TEST(LiveParameters, ControlsFollowTypesAndMetadata) {
+  Fixture f("controls");
+  ASSERT_TRUE(f.built());
+  auto& list = f.session->parameters().list();
+  ASSERT_EQ(list.size(), 4u);
+  EXPECT_EQ(list[0].control, live::Control::Slider);
+  EXPECT_EQ(list[0].label, "Gain");
+  EXPECT_EQ(list[0].value, std::vector<double>{0.5});  // the scene's [uniforms] over the default
+  EXPECT_EQ(list[1].control, live::Control::Color);
+  EXPECT_EQ(list[2].control, live::Control::Checkbox);
+  EXPECT_EQ(list[3].control, live::Control::Slider);
+  EXPECT_TRUE(list[3].info.is_integer);
+  // Clamped to the declared range, integers rounded.
+  f.session->parameters().set(list[0], {7.0});
+  EXPECT_EQ(list[0].value, std::vector<double>{1.0});
+  f.session->parameters().set(list[3], {2.6});
+  EXPECT_EQ(list[3].value, std::vector<double>{3.0});
+}
+
+TEST(LiveSession, ErrorsKeepTheLastFrameAndPointAtTheirPlace) {
+  Fixture f("errors");
+  ASSERT_TRUE(f.built());
+  EXPECT_FALSE(f.session->stale());
+  EXPECT_NEAR(f.centre()[0], 0.5, 1e-3);
+  const int generation = f.session->generation();
+
+  auto& doc = f.session->document(live::Document::Shader);
+  doc.text.replace(doc.text.find("return LtVec4"), 6, "retrun");
+  auto t = live::Clock::now();
+  f.session->edited(live::Document::Shader, t);
+  EXPECT_FALSE(f.session->poll(t + 10ms)) << "built before the debounce";
+  EXPECT_TRUE(f.session->poll(t + 100ms));
+  EXPECT_TRUE(f.session->stale());
+  EXPECT_EQ(f.session->generation(), generation);
+  ASSERT_GE(f.session->error_count(), 1u);
+  const live::Problem& p = f.session->problems().front();
+  EXPECT_EQ(p.document, live::Document::Shader);
+  EXPECT_EQ(p.line, 9u);
+  EXPECT_EQ(std::count(doc.text.begin(), doc.text.begin() + p.begin, '\n'), 8)
+      << "a place on line 9 of the text built";
+  // The renderer still holds the last good program.
+  EXPECT_NEAR(f.centre()[0], 0.5, 1e-3);
+
+  doc.text.replace(doc.text.find("retrun"), 6, "return");
+  f.session->edited(live::Document::Shader, t);
+  EXPECT_TRUE(f.session->poll(t + 100ms));
+  EXPECT_FALSE(f.session->stale());
+  EXPECT_EQ(f.session->generation(), generation + 1);
+  EXPECT_EQ(f.session->error_count(), 0u);
+}
+
+TEST(LiveSession, SceneErrorsArePlacedInTheSceneDocument) {
+  Fixture f("scene-errors");
+  ASSERT_TRUE(f.built());
+  auto& doc = f.session->document(live::Document::Scene);
+  doc.text.replace(doc.text.find("fov = 40.0"), 10, "fov = -4.0");
+  f.session->edited(live::Document::Scene, live::Clock::now());
+  EXPECT_TRUE(f.built());
+  EXPECT_TRUE(f.session->stale());
+  ASSERT_GE(f.session->error_count(), 1u);
+  EXPECT_EQ(f.session->problems().front().document, live::Document::Scene);
+  EXPECT_EQ(f.session->problems().front().line, 6u);
+}
+
+TEST(LiveSession, SaveIsAtomicAndOutsideEditsReload) {
+  Fixture f("save");
+  ASSERT_TRUE(f.built());
+  auto& doc = f.session->document(live::Document::Shader);
+  doc.text += "// saved\n";
+  EXPECT_EQ(f.session->save(live::Document::Shader), "");
+  EXPECT_EQ(read(f.dir / "s.lsl"), doc.text);
+  EXPECT_FALSE(doc.modified());
+  for (const auto& e : fs::directory_iterator(f.dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos);
+
+  // An outside editor writes the file: the document follows (it has no unsaved edits).
+  std::this_thread::sleep_for(20ms);
+  std::string outside = std::string(kShader);
+  outside.replace(outside.find("0.25 [["), 4, "0.75");
+  write(f.dir / "s.lsl", outside);
+  fs::last_write_time(f.dir / "s.lsl", fs::file_time_type::clock::now() + 2s);
+  EXPECT_TRUE(f.built());
+  EXPECT_EQ(doc.text, outside);
+}
+
+TEST(LiveSession, DeletedFileIsReportedAndPickedUpAgain) {
+  Fixture f("deleted");
+  ASSERT_TRUE(f.built());
+  fs::rename(f.dir / "s.lsl", f.dir / "s.lsl.away");
+  EXPECT_TRUE(f.built());
+  EXPECT_TRUE(f.session->document(live::Document::Shader).missing);
+  bool reported = false;
+  for (const live::Problem& p : f.session->problems())
+    reported = reported || (p.document == live::Document::Shader && p.code == "missing");
+  EXPECT_TRUE(reported);
+  EXPECT_FALSE(f.session->stale()) << "the editor's text still builds";
+
+  std::string back = kShader;
+  back.replace(back.find("0.5 + 0.5"), 9, "0.0 + 0.0");
+  write(f.dir / "s.lsl", back);
+  fs::remove(f.dir / "s.lsl.away");
+  EXPECT_TRUE(f.built());
+  EXPECT_FALSE(f.session->document(live::Document::Shader).missing);
+  EXPECT_EQ(f.session->document(live::Document::Shader).text, back);
+  for (const live::Problem& p : f.session->problems()) EXPECT_NE(p.code, "missing");
+  EXPECT_NEAR(f.centre()[1], 0.0, 1e-3);
+}
+
+// A changed light field is read again; one that did not change keeps its texture.
+TEST(LiveSession, ChangedLightFieldsReload) {
+  auto solid = [](float value) {
+    lightfield::Geometry g;
+    lightfield::LightField lf(g, lightfield::Content::color, lightfield::Encoding::rgba32f, 2, 2);
+    auto bytes = lf.mutable_payload();
+    float* p = reinterpret_cast<float*>(bytes.data());
+    for (size_t i = 0; i < bytes.size() / sizeof(float); ++i) p[i] = (i % 4 == 3) ? 1.0f : value;
+    return lf;
+  };
+  fs::path dir = temp_dir("lf-data");
+  lightfield::save_lsf(solid(0.25f), dir / "a.lsf", lightfield::Encoding::rgba32f);
+  lightfield::save_lsf(solid(0.5f), dir / "b.lsf", lightfield::Encoding::rgba32f);
+  std::string scene = "[[camera]]\nposition = [0.0, 0.0, 2.0]\n\n[[lightfield]]\nname = \"a\"\npath = \"" +
+                      (dir / "a.lsf").string() +
+                      "\"\nwrap = \"clamp\"\n\n[[lightfield]]\nname = \"b\"\npath = \"" +
+                      (dir / "b.lsf").string() + "\"\nwrap = \"clamp\"\n";
+  Fixture f("lf", scene,
+            "LtColor main(LtVec2 currentPixel)\n{\n  LtRay r = LiGetRay(0, currentPixel, LtVec2(0, 0));\n"
+            "  return LtVec4(LiSampleLF(a, r).r, LiSampleLF(b, r).r, 0, 1);\n}\n");
+  ASSERT_TRUE(f.built());
+  ASSERT_FALSE(f.session->stale()) << (f.session->problems().empty() ? "" : f.session->problems()[0].summary);
+  EXPECT_NEAR(f.centre()[0], 0.25, 2e-3);
+  EXPECT_NEAR(f.centre()[1], 0.5, 2e-3);
+  EXPECT_FALSE(f.built()) << "nothing changed";
+  lightfield::save_lsf(solid(0.75f), dir / "a.lsf", lightfield::Encoding::rgba32f);
+  fs::last_write_time(dir / "a.lsf", fs::file_time_type::clock::now() + 2s);
+  EXPECT_TRUE(f.built());
+  EXPECT_NEAR(f.centre()[0], 0.75, 2e-3);
+  EXPECT_NEAR(f.centre()[1], 0.5, 2e-3);
+  // A light field that fails to load is a problem at its path in the scene, and the frame is stale.
+  write(dir / "a.lsf", "not a light field");
+  fs::last_write_time(dir / "a.lsf", fs::file_time_type::clock::now() + 4s);
+  EXPECT_TRUE(f.built());
+  EXPECT_TRUE(f.session->stale());
+  ASSERT_GE(f.session->error_count(), 1u);
+  const live::Problem& p = f.session->problems().front();
+  EXPECT_EQ(p.document, live::Document::Scene);
+  EXPECT_EQ(f.session->document(live::Document::Scene).text.substr(p.begin, 1), "\"");
+  fs::remove_all(dir);
+}
+
+TEST(LiveSession, SaveParametersWritesTheSceneUniforms) {
+  Fixture f("save-params");
+  ASSERT_TRUE(f.built());
+  auto& params = f.session->parameters();
+  params.set(*params.find("gain"), {0.875});
+  params.set(*params.find("tint"), {1.0, 0.5, 0.25, 1.0});
+  params.set(*params.find("flip"), {1.0});
+  EXPECT_EQ(f.session->save_parameters(), "");
+  std::string text = read(f.dir / "scene.toml");
+  EXPECT_NE(text.find("gain = 0.875  # kept\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("tint = [1.0, 0.5, 0.25, 1.0]\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("flip = true\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("# a test scene\n"), std::string::npos);
+  EXPECT_FALSE(params.find("gain")->changed);
+  EXPECT_EQ(params.find("gain")->value, std::vector<double>{0.875});
+  // The scene now draws the same: 1 - 0.875 (flip) times tint.r.
+  EXPECT_NEAR(f.centre()[0], 0.125, 1e-3);
+}
+
+TEST(LiveParameters, WithUniformsAddsATableAndRefusesWhatItCannotEdit) {
+  std::string why;
+  auto out =
+      live::with_uniforms("[[camera]]\nposition = [0.0, 0.0, 1.0]\n", "s.toml", {{"x", "2", {2}}}, why);
+  ASSERT_TRUE(out) << why;
+  EXPECT_EQ(*out, "[[camera]]\nposition = [0.0, 0.0, 1.0]\n\n[uniforms]\nx = 2\n");
+  out = live::with_uniforms("uniforms = { x = 1 }\n", "s.toml", {{"x", "2", {2}}}, why);
+  EXPECT_FALSE(out);
+  EXPECT_NE(why.find("inline table"), std::string::npos);
+  // A multi-line array is replaced whole.
+  out = live::with_uniforms("[uniforms]\nv = [\n  1.0,\n  2.0,\n]\nw = 1\n", "s.toml",
+                            {{"v", "[3.0, 4.0]", {3, 4}}}, why);
+  ASSERT_TRUE(out) << why;
+  EXPECT_EQ(*out, "[uniforms]\nv = [3.0, 4.0]\nw = 1\n");
+}
+
+TEST(LiveNavigation, OrbitPanDollyKeepThePivot) {
+  scene::Camera c;
+  c.form = scene::Camera::Form::LookAt;
+  c.eye = {0, 0, 3};
+  c.target = {0, 0, 0};
+  auto o = live::orbit(c, M_PI / 2, 0);
+  ASSERT_TRUE(o);
+  EXPECT_NEAR(o->eye[0], 3, 1e-9);  // a quarter turn about +y: +z goes to +x
+  EXPECT_NEAR(o->eye[2], 0, 1e-9);
+  EXPECT_EQ(o->target, c.target);
+  auto p = live::pan(c, 0.1, 0);
+  ASSERT_TRUE(p);
+  EXPECT_NEAR(p->eye[0], 0.3, 1e-9);
+  EXPECT_NEAR(p->target[0], 0.3, 1e-9);
+  auto d = live::dolly(c, 0.5);
+  ASSERT_TRUE(d);
+  EXPECT_NEAR(d->eye[2], 1.5, 1e-9);
+  // Image-plane cameras turn about the point in focus, their frame turning with them.
+  scene::Camera ip;
+  ip.position = {0, 0, 2};
+  ip.lower_left = {-1, -1, 1};
+  ip.right = {2, 0, 0};
+  ip.up = {0, 2, 0};
+  ip.focal_distance = 2.0;
+  auto q = live::orbit(ip, M_PI, 0);
+  ASSERT_TRUE(q);
+  EXPECT_NEAR(q->position[2], -2, 1e-9);
+  EXPECT_NEAR(q->right[0], -2, 1e-9);
+  EXPECT_NEAR(live::pivot(*q)[2], 0, 1e-9);
+  // Lens attributes through the table; a refused value changes nothing.
+  EXPECT_EQ(live::set_attribute(c, "aperture", 0.25), "");
+  EXPECT_EQ(c.aperture, 0.25);
+  EXPECT_NE(live::set_attribute(c, "aperture", -1), "");
+  EXPECT_EQ(c.aperture, 0.25);
+  EXPECT_EQ(live::lens_keys(ip).focus, "focal_distance");
+}
+
+TEST(LiveAdaptive, LowerScaleWhileInteracting) {
+  live::AdaptiveResolution a(40.0, 250ms);
+  auto t = live::Clock::now();
+  EXPECT_EQ(a.scale(t), 1.0);
+  a.drawn(1.0, 400.0);
+  EXPECT_TRUE(!a.slow());
+  a.interacting(t);
+  EXPECT_EQ(a.scale(t + 10ms), 0.25);  // 400 ms × 0.25² = 25 ms
+  EXPECT_EQ(a.scale(t + 300ms), 1.0);
+  a.drawn(1.0, 900.0);
+  EXPECT_TRUE(a.slow());
+}
+
+TEST(LiveHighlight, ShaderColoursComeFromTheLexer) {
+  std::string text = "uniform LtFloat x = 1.5; // c\nLtColor main(LtVec2 p) { return LiOver(x, x); }";
+  auto styles = live::highlight_shader(text);
+  auto style_of = [&](std::string_view word) {
+    size_t at = text.find(word);
+    for (const auto& s : styles)
+      if (s.begin == at) return s.style;
+    return live::Style::Plain;
+  };
+  EXPECT_EQ(style_of("uniform"), live::Style::Keyword);
+  EXPECT_EQ(style_of("LtFloat"), live::Style::Type);
+  EXPECT_EQ(style_of("1.5"), live::Style::Number);
+  EXPECT_EQ(style_of("// c"), live::Style::Comment);
+  EXPECT_EQ(style_of("LiOver"), live::Style::Builtin);
+  auto toml = live::highlight_toml("[[camera]]\nfov = 40.0 # wide\nname = \"a\"\n");
+  ASSERT_GE(toml.size(), 5u);
+  EXPECT_EQ(toml[0].style, live::Style::Header);
+  EXPECT_EQ(toml[1].style, live::Style::Key);
+  EXPECT_EQ(toml[2].style, live::Style::Number);
+  EXPECT_EQ(toml[3].style, live::Style::Comment);
+}

@@ -1,0 +1,364 @@
+// The live window under Xvfb, driven with real X input (xdotool) and read through its probe
+// (LIGHTSHOP_LIVE_PROBE: the window's pixels and state on request). One window serves the steps
+// in order; the X server and the window end with the test, also when it fails. The window's
+// pictures in docs/live.md are the ones saved here (scripts/live-screenshots.sh copies them).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "../runtime/processes.h"
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wshadow"
+#define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_STATIC
+#include <stb/stb_image.h>
+#pragma GCC diagnostic pop
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace std::chrono_literals;
+
+namespace {
+
+struct Png {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+  const unsigned char* at(int x, int y) const { return &rgb[(static_cast<size_t>(y) * width + x) * 3]; }
+};
+
+Png read_png(const fs::path& path) {
+  Png png;
+  int channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &png.width, &png.height, &channels, 3);
+  if (!data) return png;
+  png.rgb.assign(data, data + static_cast<size_t>(png.width) * png.height * 3);
+  stbi_image_free(data);
+  return png;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+// Largest channel difference over two images of the same size (256 when the sizes differ).
+int max_difference(const Png& a, const Png& b) {
+  if (a.width != b.width || a.height != b.height || a.rgb.empty()) return 256;
+  int worst = 0;
+  for (size_t i = 0; i < a.rgb.size(); ++i) worst = std::max(worst, std::abs(int(a.rgb[i]) - int(b.rgb[i])));
+  return worst;
+}
+
+fs::path shots_dir() {
+  return fs::path(LIVE_SHOTS_DIR);
+}
+
+class LiveWindow {
+ public:
+  LiveWindow(const fs::path& dir, const fs::path& scene, const fs::path& shader, const std::string& size)
+      : dir_(dir), probe_(dir / "probe") {
+    fs::create_directories(probe_);
+    fs::create_directories(dir / "captures");
+    if (!display_.ok()) return;
+    process_ = std::make_unique<lightshop::test::ChildProcess>(
+        std::vector<std::string>{LSRENDER_PATH, "--watch", scene.string(), shader.string(), "--size", size,
+                                 "--captures", (dir / "captures").string()},
+        std::vector<std::string>{"DISPLAY=" + display_.display(), "LIGHTSHOP_LIVE_PROBE=" + probe_.string(),
+                                 "MESA_SHADER_CACHE_DISABLE=true"},
+        (dir / "log.txt").string());
+  }
+  bool ok() const { return display_.ok() && process_; }
+  std::string log() const { return read_text(dir_ / "log.txt"); }
+
+  // The window's state after its next frame (the window's pixels in window.png).
+  json ask() {
+    const std::string token = std::to_string(++token_);
+    write_text(probe_ / "request.tmp", token + "\n");
+    fs::rename(probe_ / "request.tmp", probe_ / "request");
+    for (int i = 0; i < 600 && process_->running(); ++i) {
+      std::this_thread::sleep_for(50ms);
+      std::error_code ec;
+      if (!fs::exists(probe_ / "state.json", ec)) continue;
+      json j = json::parse(read_text(probe_ / "state.json"), nullptr, false);
+      if (!j.is_discarded() && j.value("token", "") == token) return j;
+    }
+    return json();
+  }
+  // Asks until `condition(state)` holds (or about `seconds` pass); the last state.
+  template <class Condition>
+  json wait(Condition condition, double seconds = 30) {
+    auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    json j;
+    do {
+      j = ask();
+      if (j.is_null() || condition(j)) return j;
+      std::this_thread::sleep_for(50ms);
+    } while (std::chrono::steady_clock::now() < end);
+    return j;
+  }
+  Png window() const { return read_png(probe_ / "window.png"); }
+  void keep(const std::string& name) const {
+    fs::create_directories(shots_dir());
+    fs::copy_file(probe_ / "window.png", shots_dir() / name, fs::copy_options::overwrite_existing);
+  }
+  int xdotool(const std::string& args) const {
+    return std::system(("DISPLAY=" + display_.display() + " xdotool " + args + " >/dev/null 2>&1").c_str());
+  }
+  // Screen position of a point of a widget rectangle (fractions of its size).
+  std::pair<int, int> point(const json& state, const std::string& rect, double fx = 0.5,
+                            double fy = 0.5) const {
+    if (rect != "view" && !state["rects"].contains(rect)) {
+      ADD_FAILURE() << "the window has no widget `" << rect << "`";
+      return {0, 0};
+    }
+    const json& r = rect == "view" ? state["view"] : state["rects"][rect];
+    const int wx = state["window"][0], wy = state["window"][1];
+    return {wx + static_cast<int>(r[0].get<double>() + (r[2].get<double>() - r[0].get<double>()) * fx),
+            wy + static_cast<int>(r[1].get<double>() + (r[3].get<double>() - r[1].get<double>()) * fy)};
+  }
+  void move(std::pair<int, int> p) const {
+    xdotool("mousemove " + std::to_string(p.first) + " " + std::to_string(p.second));
+  }
+  // A drag with button `button` from `a` to `b` in small steps (as a hand moves).
+  void drag(std::pair<int, int> a, std::pair<int, int> b, int button) const {
+    move(a);
+    xdotool("mousedown " + std::to_string(button));
+    for (int i = 1; i <= 8; ++i) {
+      move({a.first + (b.first - a.first) * i / 8, a.second + (b.second - a.second) * i / 8});
+      std::this_thread::sleep_for(30ms);
+    }
+    xdotool("mouseup " + std::to_string(button));
+  }
+
+ private:
+  fs::path dir_, probe_;
+  lightshop::test::VirtualDisplay display_;
+  std::unique_ptr<lightshop::test::ChildProcess> process_;
+  int token_ = 0;
+};
+
+// The centre pixel of the view (the frame is fitted there, centred).
+std::array<int, 3> view_centre(const LiveWindow& w, const json& state) {
+  Png png = w.window();
+  if (png.rgb.empty()) return {-1, -1, -1};
+  const int x = (state["view"][0].get<int>() + state["view"][2].get<int>()) / 2;
+  const int y = (state["view"][1].get<int>() + state["view"][3].get<int>()) / 2;
+  const unsigned char* p = png.at(x, y);
+  return {p[0], p[1], p[2]};
+}
+
+// The middle of the view: the frame there, clear of the HUD (top left) and the stale border.
+Png crop_view(const Png& png, const json& state) {
+  Png out;
+  const int vx0 = state["view"][0], vy0 = state["view"][1], vx1 = state["view"][2], vy1 = state["view"][3];
+  const int x0 = vx0 + (vx1 - vx0) * 3 / 10, x1 = vx0 + (vx1 - vx0) * 7 / 10;
+  const int y0 = vy0 + (vy1 - vy0) * 3 / 10, y1 = vy0 + (vy1 - vy0) * 7 / 10;
+  out.width = x1 - x0;
+  out.height = y1 - y0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) out.rgb.insert(out.rgb.end(), png.at(x, y), png.at(x, y) + 3);
+  return out;
+}
+
+int run(const std::string& command) {
+  return std::system(("MESA_SHADER_CACHE_DISABLE=true " + command + " >/dev/null 2>&1").c_str());
+}
+
+constexpr const char* kScene = R"(# the window test's scene: two cameras, no light fields
+[[camera]]
+name = "main"
+eye = [0.0, 0.0, 3.0]
+target = [0.0, 0.0, 0.0]
+fov = 40.0
+
+[[camera]]
+name = "side"
+eye = [3.0, 0.0, 0.0]
+target = [0.0, 0.0, 0.0]
+)";
+
+// Red: the gain slider; green: the view direction (moves with the camera); blue: the K key.
+constexpr const char* kShader =
+    R"(uniform LtFloat gain = 0.25 [[ float min = 0, float max = 1, string label = "gain" ]];
+uniform LtColor tint = LtVec4(1, 1, 1, 1);
+
+LtColor main(LtVec2 currentPixel)
+{
+  LtRay ray = LiGetRay(0, currentPixel, LtVec2(0, 0));
+  LtFloat key = LiKeyDown(LI_KEY_K) ? 1.0 : 0.0;
+  return LtVec4(gain * tint.r, 0.5 + 0.5 * ray.dir.x, key, 1);
+}
+)";
+
+bool has_tools() {
+  return std::system("command -v Xvfb >/dev/null && command -v xdotool >/dev/null") == 0;
+}
+
+}  // namespace
+
+TEST(LiveWindow, EditTweakNavigateCapture) {
+  if (!has_tools()) GTEST_SKIP() << "Xvfb or xdotool is not installed";
+  fs::path dir = fs::temp_directory_path() / ("live-window-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_text(dir / "scene.toml", kScene);
+  write_text(dir / "s.lsl", kShader);
+  LiveWindow w(dir, dir / "scene.toml", dir / "s.lsl", "96x96");
+  ASSERT_TRUE(w.ok()) << "Xvfb did not start";
+
+  json s = w.wait(
+      [](const json& j) {
+        return j["ready"] && j["draws"].get<int>() >= 1 && j["scale"] == 1.0 &&
+               j["rects"].contains("param:gain");
+      },
+      90);
+  ASSERT_FALSE(s.is_null()) << "the window did not answer; log: " << w.log();
+  ASSERT_TRUE(s["ready"]) << w.log();
+  auto start = view_centre(w, s);
+  EXPECT_NEAR(start[0], 137, 2) << "gain 0.25 in sRGB";
+  EXPECT_NEAR(start[1], 188, 2) << "the centre ray looks along -z: 0.5";
+  EXPECT_EQ(start[2], 0);
+
+  {
+    SCOPED_TRACE("dragging the slider to the right raises gain and the red channel");
+    w.drag(w.point(s, "param:gain", 0.3), w.point(s, "param:gain", 0.8), 1);
+    s = w.wait(
+        [](const json& j) { return j["parameters"]["gain"][0].get<double>() > 0.5 && j["scale"] == 1.0; });
+    EXPECT_GT(s["parameters"]["gain"][0].get<double>(), 0.5);
+    EXPECT_GT(view_centre(w, s)[0], start[0] + 40);
+  }
+  {
+    SCOPED_TRACE("a right drag in the view orbits the camera");
+    auto before = view_centre(w, s);
+    auto c = w.point(s, "view");
+    w.drag(c, {c.first + 120, c.second}, 3);
+    s = w.wait(
+        [&](const json& j) { return j["scale"] == 1.0 && std::abs(view_centre(w, j)[1] - before[1]) > 10; },
+        10);
+    EXPECT_GT(std::abs(view_centre(w, s)[1] - before[1]), 10) << "the view did not change";
+    EXPECT_NE(s["command"].get<std::string>().find("main.eye="), std::string::npos);
+  }
+  {
+    SCOPED_TRACE("a key held over the view reaches LiKeyDown");
+    w.move(w.point(s, "view"));
+    w.xdotool("click 1");
+    w.xdotool("keydown k");
+    s = w.wait([&](const json& j) { return view_centre(w, j)[2] > 200; }, 10);
+    EXPECT_GT(view_centre(w, s)[2], 200);
+    EXPECT_TRUE(s["keys"][75 / 32].get<uint32_t>() >> (75 % 32) & 1u);
+    w.xdotool("keyup k");
+    s = w.wait([&](const json& j) { return view_centre(w, j)[2] == 0 && j["scale"] == 1.0; }, 10);
+    EXPECT_EQ(view_centre(w, s)[2], 0);
+  }
+  w.keep("live-window.png");
+  const int generation = s["generation"];
+  {
+    SCOPED_TRACE("typing an error in the editor shows it and keeps the last frame");
+    Png before = crop_view(w.window(), s);
+    w.move(w.point(s, "editor:shader", 0.5, 0.9));
+    w.xdotool("click 1");
+    w.xdotool("key ctrl+End");
+    w.xdotool("type --delay 30 ' oops'");
+    s = w.wait([](const json& j) { return j["stale"] && !j["problems"].empty(); }, 10);
+    ASSERT_TRUE(s["stale"]) << s.dump(1);
+    EXPECT_EQ(s["problems"][0]["document"], "shader");
+    EXPECT_EQ(s["problems"][0]["line"], 10);
+    EXPECT_EQ(s["generation"], generation);
+    EXPECT_LE(max_difference(before, crop_view(w.window(), s)), 0) << "the last good frame changed";
+    w.move(w.point(s, "editor:shader", 0.2, 0.9));  // off the text: the tooltip would hide it
+    s = w.ask();
+    w.keep("live-error.png");
+  }
+  {
+    SCOPED_TRACE("fixing it renders again");
+    for (int i = 0; i < 5; ++i) {
+      w.xdotool("key BackSpace");
+      w.ask();  // a frame between the taps, as between a hand's
+    }
+    s = w.wait([&](const json& j) { return !j["stale"] && j["generation"].get<int>() > generation; }, 10);
+    EXPECT_FALSE(s["stale"]);
+    EXPECT_GT(s["generation"].get<int>(), generation);
+    EXPECT_TRUE(s["problems"].empty()) << s["problems"].dump();
+  }
+  std::string command;
+  fs::path capture;
+  {
+    SCOPED_TRACE("F12 writes a screenshot equal to a headless lsrender of the same state");
+    w.xdotool("key F12");
+    s = w.wait([](const json& j) { return !j["last_capture"].get<std::string>().empty(); }, 10);
+    capture = s["last_capture"].get<std::string>();
+    ASSERT_TRUE(fs::exists(capture)) << s.dump(1);
+    command = s["command"];
+    ASSERT_EQ(command.substr(0, 9), "lsrender ");
+    const std::string out = " -o OUT.png";
+    ASSERT_EQ(command.substr(command.size() - out.size()), out);
+    std::string headless = std::string(LSRENDER_PATH) + command.substr(8, command.size() - 8 - out.size()) +
+                           " -o " + (dir / "headless.png").string();
+    ASSERT_EQ(run(headless), 0) << headless;
+    Png a = read_png(capture), b = read_png(dir / "headless.png");
+    EXPECT_EQ(a.width, 96);
+    EXPECT_LE(max_difference(a, b), 1) << headless;
+  }
+  {
+    SCOPED_TRACE("save parameters writes [uniforms]: the scene alone renders the same as --set did");
+    const double gain = s["parameters"]["gain"][0];
+    w.move(w.point(s, "button:save-parameters"));
+    w.xdotool("click 1");
+    s = w.wait(
+        [](const json& j) {
+          return j["message"].get<std::string>().find("parameters saved") != std::string::npos;
+        },
+        10);
+    std::string scene = read_text(dir / "scene.toml");
+    EXPECT_NE(scene.find("[uniforms]\ngain = "), std::string::npos) << scene;
+    EXPECT_NE(scene.find("# the window test's scene"), std::string::npos);
+    // The camera as moved in the window, with no uniform --set: the values come from the file.
+    std::string cameras;
+    std::istringstream words(command);
+    for (std::string word, last; words >> word; last = word)
+      if (last == "--set" && word.find('.') != std::string::npos && word.find('=') > word.find('.'))
+        cameras += " --set " + word;
+    std::string headless = std::string(LSRENDER_PATH) + " " + (dir / "scene.toml").string() + " " +
+                           (dir / "s.lsl").string() + " --size 96x96" + cameras + " -o " +
+                           (dir / "saved.png").string();
+    ASSERT_EQ(run(headless), 0) << headless;
+    EXPECT_LE(max_difference(read_png(capture), read_png(dir / "saved.png")), 1) << headless << "\n" << scene;
+    (void)gain;
+  }
+  fs::remove_all(dir);
+}
+
+// The picture of the window for docs/live.md: the paper's toy scene (Figure 2's program).
+TEST(LiveWindow, ToySceneScreenshot) {
+  if (!has_tools()) GTEST_SKIP() << "Xvfb or xdotool is not installed";
+  fs::path toy = fs::path(EXAMPLES_BUILD_DIR) / "toy";
+  if (!fs::exists(toy / "data" / "statue.lsf")) GTEST_SKIP() << "the toy example's data is not prepared";
+  fs::path dir = fs::temp_directory_path() / ("live-toy-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  LiveWindow w(dir, toy / "scene.toml", toy / "toy.lsl", "512x512");
+  ASSERT_TRUE(w.ok());
+  json s =
+      w.wait([](const json& j) { return j["ready"] && j["draws"].get<int>() >= 1 && j["scale"] == 1.0; }, 90);
+  ASSERT_TRUE(!s.is_null() && s["ready"]) << w.log();
+  EXPECT_TRUE(s["problems"].empty()) << s["problems"].dump();
+  auto c = view_centre(w, s);
+  EXPECT_GT(c[0] + c[1] + c[2], 60) << "the toy scene is not black at the centre";
+  w.keep("live-toy.png");
+  fs::remove_all(dir);
+}
