@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every package LightShop needs to build and test on Debian 12 (apt). Skips the apt run
-# when everything is already installed, so the other scripts can call it every time.
+# when everything is already installed, so the other scripts can call it every time. Arguments
+# name extra packages a script needs on top (scripts/fuzz.sh: clang and its fuzzer runtime).
 set -euo pipefail
 packages=(
   cmake ninja-build pkg-config g++ ccache
@@ -13,6 +14,8 @@ packages=(
   python3-dev python3-venv python3-pip pybind11-dev
   emscripten chromium
   slurm-wlm munge
+  spirv-tools
+  "$@"
 )
 missing=()
 for p in "${packages[@]}"; do
