@@ -21,3 +21,9 @@ if(TARGET lightshop_lightfield AND TARGET lightshop_ide)
   target_link_libraries(web_compile_bench PRIVATE lightshop_ide lightshop_lsp_protocol lightshop_scene
                         lightshop_compiler lightshop_lightfield nlohmann_json::nlohmann_json lightshop_warnings)
 endif()
+
+# The live window: UI overhead, keystroke to image, fps in the window (bench/live_bench.cpp).
+if(TARGET lightshop_live_ui)
+  add_executable(live_bench live_bench.cpp)
+  target_link_libraries(live_bench PRIVATE lightshop_live_ui lightshop_warnings)
+endif()

@@ -9,7 +9,7 @@ packages=(
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgles-dev mesa-utils
   libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev libsquish-dev
-  libimgui-dev xdotool
+  libimgui-dev libstb-dev xdotool
   xvfb xauth python3 python3-numpy neovim
   python3-dev python3-venv python3-pip pybind11-dev
   emscripten chromium

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <thread>
 
@@ -84,6 +85,7 @@ struct Window::State {
   // Dear ImGui 1.86 reads keys as states at each frame: a key pressed and released between two
   // frames (a quick tap on a slow frame) would be missed. Such keys are held down for one frame.
   std::vector<int> pressed_since_frame, tapped, release_next;
+  Clock::time_point last_activity = Clock::now();  // the last input event or change
 
   void rect(const std::string& name) {
     ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
@@ -95,10 +97,11 @@ struct Window::State {
       text += (text.empty() ? "" : " ") + shell_quote(a);
     return text + " -o OUT.png";
   }
-  scene::Camera* view_camera() {
-    int id = session->view_camera();
-    auto& cams = const_cast<std::vector<scene::Camera>&>(session->cameras());
-    return id >= 0 && id < static_cast<int>(cams.size()) ? &cams[static_cast<size_t>(id)] : nullptr;
+  std::optional<scene::Camera> view_camera() const {
+    const int id = session->view_camera();
+    const auto& cams = session->cameras();
+    if (id < 0 || id >= static_cast<int>(cams.size())) return std::nullopt;
+    return cams[static_cast<size_t>(id)];
   }
   void move(const std::optional<scene::Camera>& moved) {
     if (!moved) return;
@@ -143,7 +146,7 @@ struct Window::State {
     // Camera keys: Alt with the arrows (orbit), Alt+Shift+arrows (pan), Alt+PageUp/PageDown (dolly), Alt+Home
     // (reset).
     if (!io.KeyAlt || io.WantCaptureKeyboard) return;
-    scene::Camera* cam = view_camera();
+    std::optional<scene::Camera> cam = view_camera();
     if (!cam) return;
     auto down = [&](int key) { return glfwGetKey(window, key) == GLFW_PRESS; };
     double h = (down(GLFW_KEY_RIGHT) ? 1 : 0) - (down(GLFW_KEY_LEFT) ? 1 : 0);
@@ -163,7 +166,7 @@ struct Window::State {
     ImGuiIO& io = ImGui::GetIO();
     const ImVec2 m = io.MousePos;
     const bool inside = m.x >= view_x && m.x < view_x + view_w && m.y >= view_y && m.y < view_y + view_h;
-    scene::Camera* cam = view_camera();
+    std::optional<scene::Camera> cam = view_camera();
     if (!cam) return;
     // Right drag orbits, Shift+right or middle drag pans, the wheel dollies; the left button is the program's
     // (LiMouse).
@@ -419,7 +422,7 @@ struct Window::State {
       ImGui::EndCombo();
     }
     rect("combo:camera");
-    scene::Camera* cam = view_camera();
+    std::optional<scene::Camera> cam = view_camera();
     if (!cam) return;
     LensKeys keys = lens_keys(*cam);
     auto number = [&](const std::string& key, float lo, float speed) {
@@ -474,9 +477,6 @@ struct Window::State {
           IM_COL32(255, 80, 60, 255), 0.0f, 0, 3.0f);
     }
     if (!session->ready()) ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "no frame yet");
-    if (announce_slow || (adaptive.slow() && last_scale < 1))
-      ImGui::TextColored(ImVec4(1, 0.85f, 0.3f, 1), "rendering full resolution (about %.1f s)...",
-                         adaptive.full_frame_ms() / 1000);
     ImGui::End();
   }
 
@@ -528,6 +528,7 @@ namespace {
 void remember_taps(GLFWwindow* window, int key, int, int action, int) {
   auto* s = static_cast<Window::State*>(glfwGetWindowUserPointer(window));
   if (!s || key < 0 || key >= 512) return;
+  s->last_activity = Clock::now();
   if (action == GLFW_PRESS) s->pressed_since_frame.push_back(key);
   if (action == GLFW_RELEASE && std::find(s->pressed_since_frame.begin(), s->pressed_since_frame.end(),
                                           key) != s->pressed_since_frame.end())
@@ -622,6 +623,13 @@ bool Window::frame() {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
+  {
+    const ImGuiIO& io = ImGui::GetIO();
+    bool input = io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0 ||
+                 !io.InputQueueCharacters.empty();
+    for (bool down : io.MouseDown) input = input || down;
+    if (input || s.need_draw) s.last_activity = Clock::now();
+  }
   const auto now = Clock::now();
   if (s.options.draw_ui) {
     s.global_keys();
@@ -631,7 +639,6 @@ bool Window::frame() {
     s.hud();
   }
   if (s.session->poll(now)) s.need_draw = true;
-  ImGui::Render();
   auto t_ui = Clock::now();
 
   // The program's input: keys unless the UI has the keyboard, the cursor over the view.
@@ -667,9 +674,26 @@ bool Window::frame() {
   double scale = s.adaptive.scale(now);
   if (!s.need_draw && s.last_scale < 1 && scale >= 1) s.need_draw = true;  // idle again: the full frame
   s.times.render = 0;
-  if (s.need_draw && s.session->ready() && !s.session->stale()) {
-    if (scale >= 1 && s.adaptive.slow() && !s.announce_slow && s.last_scale < 1) {
-      s.announce_slow = true;  // this frame shows the notice; the slow frame follows
+  const bool draw = s.need_draw && s.session->ready() && !s.session->stale();
+  // A slow full frame blocks the window while it draws: a notice is shown (this frame) first.
+  const bool announce = draw && scale >= 1 && s.adaptive.slow() && !s.announce_slow;
+  if (announce && s.options.draw_ui) {
+    char text[96];
+    std::snprintf(text, sizeof text, "rendering %dx%d (about %.1f s)...", s.options.width, s.options.height,
+                  s.adaptive.full_frame_ms() / 1000);
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    const ImVec2 at(s.view_x + (s.view_w - size.x) / 2, s.view_y + s.view_h / 2.0f - size.y);
+    ImDrawList* fg = ImGui::GetForegroundDrawList();
+    fg->AddRectFilled(ImVec2(at.x - 10, at.y - 8), ImVec2(at.x + size.x + 10, at.y + size.y + 8),
+                      IM_COL32(0, 0, 0, 200), 4);
+    fg->AddText(at, IM_COL32(255, 220, 90, 255), text);
+  }
+  auto t_render_ui = Clock::now();
+  ImGui::Render();
+  t_ui += Clock::now() - t_render_ui;
+  if (draw) {
+    if (announce) {
+      s.announce_slow = true;  // the slow frame follows in the next window frame
     } else {
       s.announce_slow = false;
       s.need_draw = false;
@@ -738,16 +762,26 @@ bool Window::frame() {
   return open;
 }
 
+void Window::wait(double seconds) {
+  // Any input ends the wait at once, so an idle window costs next to nothing and stays responsive.
+  if (seconds > 0) glfwWaitEventsTimeout(seconds);
+}
+
+bool Window::busy() const {
+  const State& s = *s_;
+  return s.need_draw || s.dragging || s.recorder.recording() || s.announce_slow ||
+         Clock::now() - s.last_activity < std::chrono::seconds(1);
+}
+
 int run_window(const WindowOptions& options, const volatile std::sig_atomic_t& stop) {
   Window window(options);
   while (!stop) {
     auto t0 = Clock::now();
     if (!window.frame()) break;
-    // Idle frames are cheap: the program is drawn only when something changed; ~60 UI frames a second at
-    // most.
-    auto spent = Clock::now() - t0;
-    if (spent < std::chrono::milliseconds(16))
-      std::this_thread::sleep_for(std::chrono::milliseconds(16) - spent);
+    // About 60 frames a second while something happens; when nothing has for a second, a frame
+    // every 100 ms (the files are still looked at) or at the next input.
+    const double spent = std::chrono::duration<double>(Clock::now() - t0).count();
+    window.wait(window.busy() ? 1.0 / 60 - spent : 0.1);
   }
   return 0;
 }

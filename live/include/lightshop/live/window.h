@@ -45,6 +45,11 @@ class Window {
   runtime::Renderer& renderer();
   // Forces the next frame() to draw the program again (benchmarks).
   void invalidate();
+  // Whether something is going on (a frame to draw, a drag, recent input): frames should follow
+  // quickly. Otherwise the loop may wait() longer.
+  bool busy() const;
+  // Waits up to `seconds` for input (returns at once when some arrives).
+  void wait(double seconds);
 
   struct State;  // (public for the GLFW callback that reaches it through the window's user pointer)
 

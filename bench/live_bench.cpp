@@ -1,0 +1,153 @@
+// The live window's costs (docs/performance.md, "The live window"):
+//   1. UI overhead per frame: a window frame with the Dear ImGui panels minus one without them
+//      (both idle: the program is not drawn again; the copy of the frame and the swap are in both);
+//   2. keystroke to new image for the paper's Figure 2 program on the toy scene: the rebuild after
+//      an edit (parse, compile, GL link) and the first frame after it, headless (EGL), the path a
+//      keystroke takes after the editor's debounce;
+//   3. frames per second of the toy scene in the window at 512² and 1024² (every frame drawn).
+// Needs an X display for 1 and 3: xvfb-run -a -s "-screen 0 1280x800x24" build/bench/live_bench DIR
+// where DIR holds toy/scene.toml with its data (examples/make-data.sh, or build/tests/runtime/examples).
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "lightshop/live/session.h"
+#include "lightshop/live/window.h"
+#include "lightshop/runtime/context.h"
+
+namespace fs = std::filesystem;
+using namespace lightshop;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+live::WindowOptions window_options(const fs::path& toy, int size, bool ui) {
+  live::WindowOptions o;
+  o.session.scene = toy / "scene.toml";
+  o.session.shader = toy / "toy.lsl";
+  o.width = o.height = size;
+  o.quiet = true;
+  o.draw_ui = ui;
+  return o;
+}
+
+// Median wall time of an idle window frame, after the first frames (shader compiles, first draw).
+double idle_frame_ms(const fs::path& toy, bool ui, int frames) {
+  live::Window w(window_options(toy, 512, ui));
+  for (int i = 0; i < 30; ++i) w.frame();
+  std::vector<double> ms;
+  for (int i = 0; i < frames; ++i) {
+    auto t0 = Clock::now();
+    w.frame();
+    ms.push_back(ms_since(t0));
+  }
+  return median(ms);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: live_bench EXAMPLES_DIR [--no-window]\n");
+    return 2;
+  }
+  const fs::path toy = fs::path(argv[1]) / "toy";
+  const bool window = !(argc > 2 && std::string(argv[2]) == "--no-window");
+  std::printf("load average before: %s\n", load_average().c_str());
+
+  {
+    // 2. Keystroke to new image, headless.
+    auto context = runtime::create_context(runtime::Backend::Egl);
+    runtime::Renderer renderer(*context);
+    live::SessionOptions o;
+    o.scene = toy / "scene.toml";
+    o.shader = toy / "toy.lsl";
+    live::Session session(renderer, o);
+    if (!session.build()) {
+      std::fprintf(stderr, "live_bench: the toy scene does not build: %s\n",
+                   session.problems().empty() ? "" : session.problems()[0].summary.c_str());
+      return 1;
+    }
+    renderer.draw(512, 512);
+    std::vector<double> build_ms, frame_ms, total_ms;
+    for (int i = 0; i < 10; ++i) {
+      // A keystroke that changes the program: the tint's default.
+      auto& doc = session.document(live::Document::Shader);
+      size_t at = doc.text.find("LtVec4(1, 0.5, 0.5, 1)");
+      if (at == std::string::npos) return 1;
+      doc.text[at + 10] = i % 2 ? '5' : '6';
+      auto t0 = Clock::now();
+      session.edited(live::Document::Shader, t0);
+      session.build();
+      double b = ms_since(t0);
+      auto t1 = Clock::now();
+      renderer.draw(512, 512);
+      double f = ms_since(t1);
+      build_ms.push_back(b);
+      frame_ms.push_back(f);
+      total_ms.push_back(b + f);
+    }
+    std::printf(
+        "keystroke_to_image_ms median=%.1f (rebuild median=%.1f, first frame 512x512 median=%.1f) + debounce "
+        "%lld\n",
+        median(total_ms), median(build_ms), median(frame_ms),
+        static_cast<long long>(live::SessionOptions{}.debounce.count()));
+    renderer.draw(512, 512);
+    std::vector<double> steady;
+    for (int i = 0; i < 10; ++i) {
+      auto t0 = Clock::now();
+      renderer.draw(512, 512);
+      steady.push_back(ms_since(t0));
+    }
+    std::printf("steady_frame_512_ms median=%.1f (the same program, headless)\n", median(steady));
+  }
+
+  if (window) {
+    // 1. UI overhead at 1280x800.
+    const double with_ui = idle_frame_ms(toy, true, 200), without_ui = idle_frame_ms(toy, false, 200);
+    std::printf(
+        "window 1280x800 idle frame_ms median: with UI %.2f, frame only %.2f -> UI overhead %.2f ms\n",
+        with_ui, without_ui, with_ui - without_ui);
+    // 3. Frames per second of the toy scene in the window, every frame drawn.
+    for (int size : {512, 1024}) {
+      live::Window w(window_options(toy, size, true));
+      for (int i = 0; i < 5; ++i) {
+        w.invalidate();
+        w.frame();
+      }
+      const int frames = size == 512 ? 30 : 15;
+      std::vector<double> render;
+      auto t0 = Clock::now();
+      for (int i = 0; i < frames; ++i) {
+        w.invalidate();
+        w.frame();
+        render.push_back(w.times().render);
+      }
+      const double seconds = ms_since(t0) / 1000;
+      std::printf("window fps %dx%d: %.1f (program draw median %.1f ms)\n", size, size, frames / seconds,
+                  median(render));
+    }
+  }
+  std::printf("load average after: %s\n", load_average().c_str());
+  return 0;
+}
