@@ -5,10 +5,13 @@
 //      an edit (parse, compile, GL link) and the first frame after it, headless (EGL), the path a
 //      keystroke takes after the editor's debounce;
 //   3. frames per second of the toy scene in the window at 512² and 1024² (every frame drawn).
-// Needs an X display for 1 and 3: xvfb-run -a -s "-screen 0 1280x800x24" build/bench/live_bench DIR
+// Needs an X display for 1 and 3 (--window-only runs those, --no-window the rest: GLFW does not start
+// after EGL, nor again after it ended, so each window measurement is a process: MODE ui, frame, 512,
+// 1024): xvfb-run -a -s "-screen 0 1280x800x24" build/bench/live_bench DIR --window-only
 // where DIR holds toy/scene.toml with its data (examples/make-data.sh, or build/tests/runtime/examples).
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -68,14 +71,16 @@ double idle_frame_ms(const fs::path& toy, bool ui, int frames) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: live_bench EXAMPLES_DIR [--no-window]\n");
+    std::fprintf(stderr, "usage: live_bench EXAMPLES_DIR [--no-window | --window-only [ui | frame | 512 | 1024]]\n");
     return 2;
   }
   const fs::path toy = fs::path(argv[1]) / "toy";
-  const bool window = !(argc > 2 && std::string(argv[2]) == "--no-window");
+  // GLFW cannot start in a process that made an EGL context current first: each part can run alone.
+  const std::string only = argc > 2 ? argv[2] : "";
+  const bool window = only != "--no-window", headless = only != "--window-only";
   std::printf("load average before: %s\n", load_average().c_str());
 
-  {
+  if (headless) {
     // 2. Keystroke to new image, headless.
     auto context = runtime::create_context(runtime::Backend::Egl);
     runtime::Renderer renderer(*context);
@@ -90,12 +95,15 @@ int main(int argc, char** argv) {
     }
     renderer.draw(512, 512);
     std::vector<double> build_ms, frame_ms, total_ms;
+    const size_t at = session.document(live::Document::Shader).text.find("LtVec4(1, 0.5, 0.5, 1)");
+    if (at == std::string::npos) {
+      std::fprintf(stderr, "live_bench: toy.lsl has no `LtVec4(1, 0.5, 0.5, 1)` to edit\n");
+      return 1;
+    }
     for (int i = 0; i < 10; ++i) {
       // A keystroke that changes the program: the tint's default.
       auto& doc = session.document(live::Document::Shader);
-      size_t at = doc.text.find("LtVec4(1, 0.5, 0.5, 1)");
-      if (at == std::string::npos) return 1;
-      doc.text[at + 10] = i % 2 ? '5' : '6';
+      doc.text[at + 12] = i % 2 ? '5' : '6';  // 0.5 <-> 0.6
       auto t0 = Clock::now();
       session.edited(live::Document::Shader, t0);
       session.build();
@@ -123,19 +131,24 @@ int main(int argc, char** argv) {
   }
 
   if (window) {
-    // 1. UI overhead at 1280x800.
-    const double with_ui = idle_frame_ms(toy, true, 200), without_ui = idle_frame_ms(toy, false, 200);
-    std::printf(
-        "window 1280x800 idle frame_ms median: with UI %.2f, frame only %.2f -> UI overhead %.2f ms\n",
-        with_ui, without_ui, with_ui - without_ui);
-    // 3. Frames per second of the toy scene in the window, every frame drawn.
-    for (int size : {512, 1024}) {
+    // One window per process: GLFW does not start again in a process that ended it. MODE picks it.
+    const std::string mode = argc > 3 ? argv[3] : "ui";
+    if (mode == "ui") {
+      // 1. UI overhead at 1280x800: an idle frame with the panels, then one with the frame only.
+      const double with_ui = idle_frame_ms(toy, true, 200);
+      std::printf("window 1280x800 idle frame_ms median with UI: %.2f\n", with_ui);
+    } else if (mode == "frame") {
+      const double without_ui = idle_frame_ms(toy, false, 200);
+      std::printf("window 1280x800 idle frame_ms median, frame only: %.2f\n", without_ui);
+    } else {
+      // 3. Frames per second of the toy scene in the window, every frame drawn.
+      const int size = std::atoi(mode.c_str()) > 0 ? std::atoi(mode.c_str()) : 512;
       live::Window w(window_options(toy, size, true));
       for (int i = 0; i < 5; ++i) {
         w.invalidate();
         w.frame();
       }
-      const int frames = size == 512 ? 30 : 15;
+      const int frames = size <= 512 ? 30 : 15;
       std::vector<double> render;
       auto t0 = Clock::now();
       for (int i = 0; i < frames; ++i) {
@@ -144,8 +157,7 @@ int main(int argc, char** argv) {
         render.push_back(w.times().render);
       }
       const double seconds = ms_since(t0) / 1000;
-      std::printf("window fps %dx%d: %.1f (program draw median %.1f ms)\n", size, size, frames / seconds,
-                  median(render));
+      std::printf("window fps %dx%d: %.1f (program draw median %.1f ms)\n", size, size, frames / seconds, median(render));
     }
   }
   std::printf("load average after: %s\n", load_average().c_str());
