@@ -396,7 +396,10 @@ int main(int argc, char** argv) {
   try {
     return run(o);
   } catch (const runtime::Error& e) {
-    std::cerr << "lsrender: error[" << e.code() << "]: " << e.what() << "\n";
+    if (!e.location().empty())
+      std::cerr << e.location() << ": error[" << e.code() << "]: " << e.message() << "\n";
+    else
+      std::cerr << "lsrender: error[" << e.code() << "]: " << e.what() << "\n";
     return e.exit_code();
   } catch (const std::exception& e) {
     std::cerr << "lsrender: error: " << e.what() << "\n";

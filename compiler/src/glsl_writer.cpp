@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <functional>
 #include <set>
+#include <span>
 #include <sstream>
 
 #include "lightshop/stdlib/snippets.h"
@@ -82,6 +83,7 @@ class Writer {
     emit_snippets();
     emit_dispatchers();
     emit_globals();
+    emit_loop_state();
     for (int f : program_.function_order) emit_function(f);
     footer();
     WriterOutput out;
@@ -379,8 +381,10 @@ class Writer {
     // Window coordinates of the output's lower-left corner: a host engine's viewport need not
     // start at the window's origin (docs/glsl-interface.md, "Host engines").
     line("uniform vec2 ls_viewport_origin;");
+    if (loop_count_ > 0) line(std::string("layout(location = 1) out ") + (target_ == Target::GlslEs300 ? "highp " : "") + "int ls_loop_status_out;");
     line("void main() {");
     line("  ls_fragColor = ls_main(gl_FragCoord.xy - ls_viewport_origin);");
+    if (loop_count_ > 0) line("  ls_loop_status_out = ls_loop_status;");
     line("}");
   }
 
@@ -394,7 +398,7 @@ class Writer {
         map_to_source(s->span);
         line("{");
         ++indent_;
-        for (const Stmt* c : s->body) stmt(c);
+        statements(s->body);
         --indent_;
         line("}");
         return;
@@ -424,38 +428,16 @@ class Writer {
         line("}");
         return;
       case StmtKind::While:
-        map_to_source(s->span);
-        line("while (" + expr(s->expr) + ") {");
-        body(s->then_branch);
-        line("}");
-        return;
       case StmtKind::DoWhile:
+      case StmtKind::For: loop(s); return;
+      case StmtKind::Break:
         map_to_source(s->span);
-        line("do {");
-        body(s->then_branch);
-        line("} while (" + expr(s->expr) + ");");
+        line("break;");
         return;
-      case StmtKind::For: {
+      case StmtKind::Continue:
         map_to_source(s->span);
-        std::string init;
-        if (s->init && s->init->kind == StmtKind::Declaration) {
-          for (const Declarator& d : s->init->declarators) {
-            if (d.symbol < 0) continue;
-            const SymbolInfo& sym = program_.symbols[size_t(d.symbol)];
-            init += init.empty() ? sym.type->glsl + " " : ", ";
-            init += sym.glsl_name;
-            if (d.init) init += " = " + expr(d.init);
-          }
-        } else if (s->init && s->init->kind == StmtKind::Expression) {
-          init = expr(s->init->expr);
-        }
-        line("for (" + init + "; " + (s->expr ? expr(s->expr) : "") + "; " + (s->step ? expr(s->step) : "") + ") {");
-        body(s->then_branch);
-        line("}");
+        line("ls_next" + std::to_string(loops_.back().id) + " = true;");
         return;
-      }
-      case StmtKind::Break: map_to_source(s->span); line("break;"); return;
-      case StmtKind::Continue: map_to_source(s->span); line("continue;"); return;
       case StmtKind::Return:
         map_to_source(s->span);
         line(s->expr ? "return " + expr(s->expr) + ";" : "return;");
@@ -465,12 +447,134 @@ class Writer {
 
   void body(const Stmt* s) {
     ++indent_;
-    if (s && s->kind == StmtKind::Block)
-      for (const Stmt* c : s->body) stmt(c);
-    else
-      stmt(s);
+    if (s && s->kind == StmtKind::Block) {
+      statements(s->body);
+    } else if (s) {
+      const Stmt* one[] = {s};
+      statements(one);
+    }
     --indent_;
   }
+
+  // A statement list. Inside a loop whose body has a `continue`, the statements after one that
+  // may continue run only while the loop's continue flag is clear (see loop()).
+  void statements(std::span<const Stmt* const> list) {
+    int guards = 0;
+    for (size_t i = 0; i < list.size(); ++i) {
+      stmt(list[i]);
+      if (i + 1 < list.size() && !loops_.empty() && loops_.back().has_continue && may_continue(list[i])) {
+        line("if (!ls_next" + std::to_string(loops_.back().id) + ") {");
+        ++indent_;
+        ++guards;
+      }
+    }
+    for (; guards > 0; --guards) {
+      --indent_;
+      line("}");
+    }
+  }
+
+  // ---------------------------------------------------------------- loops
+  // Every loop is defined the same on every driver (docs/language.md, "Loops and their limit").
+  // llvmpipe ends every loop once the loops of one invocation together have made 65 535 passes
+  // (one counter per shader, never reset; an ended loop is not reported), so the language has two
+  // counters per pixel: one per loop statement (never reset), which ends the pixel's program at
+  // the iteration past kLoopIterationLimit, and one for the passes of all loops, which ends it at
+  // the pass past kLoopPassLimit, before any driver would. Either records the loop in
+  // ls_loop_status, which main() writes to a second output the runtime reads after the frame;
+  // once a status is recorded every loop ends at its next pass.
+  //
+  // A loop without loops inside makes kIterationsPerPass iterations per pass, its body emitted
+  // that many times, so that it can reach the iteration limit within the pass limit. Loops with
+  // loops inside are emitted once (their bodies would multiply). Each copy of the body is a block
+  // of its own; `continue` becomes a flag that skips the rest of the copy (a GLSL `continue`
+  // would skip the copies after it); `break` leaves the whole loop.
+  static constexpr int kIterationsPerPass = 2;
+  static_assert(kLoopIterationLimit / kIterationsPerPass < kLoopPassLimit, "a lone loop must reach the iteration limit");
+
+  struct LoopScope {
+    int id;
+    bool has_continue;
+  };
+
+  static bool is_loop(const Stmt* s) {
+    return s && (s->kind == StmtKind::While || s->kind == StmtKind::DoWhile || s->kind == StmtKind::For);
+  }
+  // Whether `s` or a statement inside it matches `pred`, looking into nested loops only when
+  // `into_loops`.
+  template <class Pred>
+  static bool any_statement(const Stmt* s, bool into_loops, const Pred& pred) {
+    if (!s) return false;
+    if (pred(s)) return true;
+    for (const Stmt* c : s->body)
+      if ((into_loops || !is_loop(c)) && any_statement(c, into_loops, pred)) return true;
+    for (const Stmt* c : {s->then_branch, s->else_branch})
+      if ((into_loops || !is_loop(c)) && any_statement(c, into_loops, pred)) return true;
+    return false;
+  }
+  static bool is_continue(const Stmt* s) { return s->kind == StmtKind::Continue; }
+  static bool may_continue(const Stmt* s) { return !is_loop(s) && any_statement(s, false, is_continue); }
+  static int count_loops(const Stmt* s) {
+    if (!s) return 0;
+    int n = is_loop(s) ? 1 : 0;
+    for (const Stmt* c : s->body) n += count_loops(c);
+    return n + count_loops(s->init) + count_loops(s->then_branch) + count_loops(s->else_branch);
+  }
+
+  void emit_loop_state() {
+    for (int f : program_.function_order) loop_count_ += count_loops(program_.symbols[size_t(f)].decl->body);
+    if (loop_count_ == 0) return;
+    map_to_generated();
+    line("int ls_loop_status = 0;");
+    line("int ls_loop_passes = 0;");
+    std::string counters;
+    for (int i = 0; i < loop_count_; ++i) counters += (i ? ", ls_n" : "int ls_n") + std::to_string(i) + " = 0";
+    line(counters + ";");
+    line("void ls_loop_stop(int status) {");
+    line("  if (ls_loop_status == 0) ls_loop_status = status;");
+    line("}");
+  }
+
+  void loop(const Stmt* s) {
+    const int id = int(loops_emitted_.size());
+    loops_emitted_.push_back(s->span);
+    const std::string n = std::to_string(id);
+    const bool has_continue = any_statement(s->then_branch, false, is_continue);
+    const bool innermost = !any_statement(s->then_branch, true, is_loop);
+    map_to_source(s->span);
+    line("{");
+    ++indent_;
+    if (s->kind == StmtKind::For && s->init) stmt(s->init);
+    map_to_source(s->span);
+    if (has_continue) line("bool ls_next" + n + " = false;");
+    line("while (true) {");
+    ++indent_;
+    // Counted before the condition: the driver counts the pass that ends the loop too.
+    line("if (++ls_loop_passes > " + std::to_string(kLoopPassLimit) + " || ls_loop_status != 0) { ls_loop_stop(" +
+         std::to_string(loop_status_code(id, LoopStop::Passes)) + "); break; }");
+    for (int copy = 0; copy < (innermost ? kIterationsPerPass : 1); ++copy) {
+      map_to_source(s->span);
+      if (s->kind != StmtKind::DoWhile && s->expr) line("if (!" + paren(s->expr) + ") break;");
+      line("if (++ls_n" + n + " > " + std::to_string(kLoopIterationLimit) + ") { ls_loop_stop(" +
+           std::to_string(loop_status_code(id, LoopStop::Limit)) + "); break; }");
+      if (has_continue) line("ls_next" + n + " = false;");
+      loops_.push_back({id, has_continue});
+      line("{");
+      body(s->then_branch);
+      line("}");
+      loops_.pop_back();
+      map_to_source(s->span);
+      if (s->kind == StmtKind::For && s->step) line(expr(s->step) + ";");
+      if (s->kind == StmtKind::DoWhile) line("if (!" + paren(s->expr) + ") break;");
+    }
+    --indent_;
+    line("}");
+    --indent_;
+    line("}");
+  }
+
+  // An expression in parentheses, once.
+  std::string paren(const Expr* e) { return is_operator(e) && !e->checked.converted_to ? operand(e) : "(" + expr(e) + ")"; }
 
   // ---------------------------------------------------------------- expressions
   static std::string float_literal(std::string_view text) {
@@ -625,6 +729,7 @@ class Writer {
     iface.uses_resolution = used_builtins_.count("LiResolution") > 0 || program_.snippets.count("camera") > 0;
     iface.uses_mouse = used_builtins_.count("LiMouse") > 0;
     iface.uses_keys = used_builtins_.count("LiKeyDown") > 0;
+    iface.loops = loops_emitted_;
     return iface;
   }
 
@@ -639,6 +744,9 @@ class Writer {
   int mapped_line_ = 1;  // the line number the driver assigns to the next line
   bool in_source_ = false;
   std::set<std::string> used_builtins_;
+  int loop_count_ = 0;               // loop statements in the emitted functions
+  std::vector<Span> loops_emitted_;  // by status index
+  std::vector<LoopScope> loops_;     // the loops around the statement being emitted
 };
 
 }  // namespace

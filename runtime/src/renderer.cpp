@@ -15,6 +15,7 @@
 #include "lightshop/lightfield/lsf.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/scene/camera_attributes.h"
+#include "loop_status.h"
 
 namespace lightshop::runtime {
 
@@ -115,6 +116,7 @@ Renderer::~Renderer() {
   if (program_) gl_.DeleteProgram(program_);
   if (vao_) gl_.DeleteVertexArrays(1, &vao_);
   if (color_texture_) gl_.DeleteTextures(1, &color_texture_);
+  if (status_texture_) gl_.DeleteTextures(1, &status_texture_);
   if (fbo_) gl_.DeleteFramebuffers(1, &fbo_);
 }
 
@@ -962,7 +964,15 @@ void Renderer::draw(int width, int height) {
   context_.make_current();
   if (fbo_ == 0 || width != fbo_width_ || height != fbo_height_) {
     if (color_texture_) gl_.DeleteTextures(1, &color_texture_);
+    if (status_texture_) gl_.DeleteTextures(1, &status_texture_);
     if (fbo_) gl_.DeleteFramebuffers(1, &fbo_);
+    // Attachment 1 receives the loop status of programs with loops (docs/language.md).
+    gl_.GenTextures(1, &status_texture_);
+    gl_.ActiveTexture(GL_TEXTURE0);
+    gl_.BindTexture(GL_TEXTURE_2D, status_texture_);
+    gl_.TexStorage2D(GL_TEXTURE_2D, 1, GL_R32I, width, height);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     gl_.GenTextures(1, &color_texture_);
     gl_.ActiveTexture(GL_TEXTURE0);
     gl_.BindTexture(GL_TEXTURE_2D, color_texture_);
@@ -972,6 +982,7 @@ void Renderer::draw(int width, int height) {
     gl_.GenFramebuffers(1, &fbo_);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
     gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_texture_, 0);
+    gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, status_texture_, 0);
     GLenum status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) throw Error(codes::gl, "the RGBA32F framebuffer is incomplete");
     check_gl("creating the framebuffer");
@@ -979,6 +990,9 @@ void Renderer::draw(int width, int height) {
     fbo_height_ = height;
   }
   gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  const bool has_loops = !interface_.loops.empty();
+  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, has_loops ? GLenum(GL_COLOR_ATTACHMENT1) : GLenum(GL_NONE)};
+  gl_.DrawBuffers(2, buffers);
   gl_.Viewport(0, 0, width, height);
   gl_.Disable(GL_BLEND);
   gl_.Disable(GL_DEPTH_TEST);
@@ -988,6 +1002,15 @@ void Renderer::draw(int width, int height) {
   gl_.DrawArrays(GL_TRIANGLES, 0, 3);
   gl_.Finish();
   check_gl("drawing the frame");
+  if (has_loops) {
+    std::vector<int32_t> status(static_cast<size_t>(width) * height);
+    gl_.ReadBuffer(GL_COLOR_ATTACHMENT1);
+    gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl_.ReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_INT, status.data());
+    gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
+    check_gl("reading the loop status back");
+    check_loop_status(status, width, height, interface_, *sources_);
+  }
 }
 
 void Renderer::draw_into_current_framebuffer(int x, int y, int width, int height, float depth) {

@@ -403,6 +403,23 @@ TEST(LsrenderCli, EveryExampleRenders) {
   fs::remove_all(dir);
 }
 
+// The README's refocus with a zero step never ends its outer loop: an error at a loop of the
+// program (the pass limit of docs/language.md comes first), exit 1, no image; never a picture of
+// whatever the driver accumulated before giving up.
+TEST(LsrenderCli, ARunawayLoopIsAnErrorAtTheLoopAndWritesNothing) {
+  fs::path dir = temp_dir("runaway");
+  std::string err;
+  EXPECT_EQ(run_stderr(kLsrender + " --color never " + scene_and("refocus", "refocus.lsl") +
+                           " --set stepSizeX=0 --size 2x2 -o " + (dir / "r.png").string(),
+                       &err),
+            1);
+  EXPECT_NE(err.find("refocus.lsl:11:5: error[R0006]: the loops of this pixel did not finish within 65000 passes"),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(dir / "r.png"));
+  fs::remove_all(dir);
+}
+
 TEST(LsrenderCli, RealLightFieldExamples) {
   const fs::path data = kSourceExamples / ".." / ".." / "shared" / "data";
   for (const char* name : {"hci-refocus", "stanford-refocus"}) {

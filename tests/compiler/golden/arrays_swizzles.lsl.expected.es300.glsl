@@ -10,13 +10,42 @@ struct LtRay {
 };
 #line 2 1
 const int kTaps = 4;
+#line 14 0
+int ls_loop_status = 0;
+int ls_loop_passes = 0;
+int ls_n0 = 0;
+void ls_loop_stop(int status) {
+  if (ls_loop_status == 0) ls_loop_status = status;
+}
 #line 4 1
 float total(float w[4]) {
 #line 6 1
   float s = 0.0;
-  for (int i = 0; i < 4; i++) {
+  {
 #line 7 1
-    s += w[i];
+    int i = 0;
+#line 7 1
+    while (true) {
+      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(2); break; }
+#line 7 1
+      if (!(i < 4)) break;
+      if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
+      {
+#line 7 1
+        s += w[i];
+      }
+#line 7 1
+      i++;
+#line 7 1
+      if (!(i < 4)) break;
+      if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
+      {
+#line 7 1
+        s += w[i];
+      }
+#line 7 1
+      i++;
+    }
   }
 #line 8 1
   return s;
@@ -38,9 +67,11 @@ vec4 ls_main(vec2 currentPixel) {
   m[2][0] = total(w);
   return vec4(m[1] + m[2], offsets[1].x);
 }
-#line 42 0
+#line 71 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
+layout(location = 1) out highp int ls_loop_status_out;
 void main() {
   ls_fragColor = ls_main(gl_FragCoord.xy - ls_viewport_origin);
+  ls_loop_status_out = ls_loop_status;
 }

@@ -4,30 +4,115 @@ struct LtRay {
   vec3 pos;
   vec3 dir;
 };
+int ls_loop_status = 0;
+int ls_loop_passes = 0;
+int ls_n0 = 0, ls_n1 = 0, ls_n2 = 0;
+void ls_loop_stop(int status) {
+  if (ls_loop_status == 0) ls_loop_status = status;
+}
 #line 2 1
 vec4 ls_main(vec2 currentPixel) {
 #line 4 1
   float sum = 0.0;
-  for (int i = 0; i < 10; i++) {
-    if (i == 3) {
+  {
+#line 5 1
+    int i = 0;
+#line 5 1
+    bool ls_next0 = false;
+    while (true) {
+      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(2); break; }
+#line 5 1
+      if (!(i < 10)) break;
+      if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
+      ls_next0 = false;
+      {
 #line 6 1
-      continue;
-    }
+        if (i == 3) {
+#line 6 1
+          ls_next0 = true;
+        }
+        if (!ls_next0) {
 #line 7 1
-    if (i > 7) {
+          if (i > 7) {
 #line 7 1
-      break;
-    }
+            break;
+          }
 #line 8 1
-    sum += float(i);
+          sum += float(i);
+        }
+      }
+#line 5 1
+      i++;
+#line 5 1
+      if (!(i < 10)) break;
+      if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
+      ls_next0 = false;
+      {
+#line 6 1
+        if (i == 3) {
+#line 6 1
+          ls_next0 = true;
+        }
+        if (!ls_next0) {
+#line 7 1
+          if (i > 7) {
+#line 7 1
+            break;
+          }
+#line 8 1
+          sum += float(i);
+        }
+      }
+#line 5 1
+      i++;
+    }
   }
+#line 10 1
   int n = 0;
-  while (n < 5) {
-    n += 2;
+  {
+#line 11 1
+    while (true) {
+      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(4); break; }
+#line 11 1
+      if (!(n < 5)) break;
+      if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
+      {
+#line 12 1
+        n += 2;
+      }
+#line 11 1
+      if (!(n < 5)) break;
+      if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
+      {
+#line 12 1
+        n += 2;
+      }
+#line 11 1
+    }
   }
-  do {
-    n--;
-  } while (n > 0);
+#line 14 1
+  {
+#line 14 1
+    while (true) {
+      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(6); break; }
+#line 14 1
+      if (++ls_n2 > 100000) { ls_loop_stop(5); break; }
+      {
+#line 15 1
+        n--;
+      }
+#line 14 1
+      if (!(n > 0)) break;
+#line 14 1
+      if (++ls_n2 > 100000) { ls_loop_stop(5); break; }
+      {
+#line 15 1
+        n--;
+      }
+#line 14 1
+      if (!(n > 0)) break;
+    }
+  }
   float k = (sum > 10.0) ? 1.0 : 0.5;
   float x = currentPixel.x;
   if (x < 10.0) {
@@ -43,9 +128,11 @@ vec4 ls_main(vec2 currentPixel) {
 #line 26 1
   return vec4(sum, float(n), k, 1.0);
 }
-#line 47 0
+#line 132 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
+layout(location = 1) out int ls_loop_status_out;
 void main() {
   ls_fragColor = ls_main(gl_FragCoord.xy - ls_viewport_origin);
+  ls_loop_status_out = ls_loop_status;
 }

@@ -398,19 +398,53 @@ vec4 ls_sample_lf_dyn(int id, LtRay ray) {
 }
 #line 3 1
 uniform int layer;
+#line 402 0
+int ls_loop_status = 0;
+int ls_loop_passes = 0;
+int ls_n0 = 0;
+void ls_loop_stop(int status) {
+  if (ls_loop_status == 0) ls_loop_status = status;
+}
 #line 5 1
 vec4 ls_main(vec2 currentPixel) {
 #line 7 1
   vec4 col = vec4(0);
-  for (int i = 0; i < 2; i++) {
-    LtRay ray = ls_get_ray(0, currentPixel, vec2(0));
-    col = ls_over(col, ls_sample_lf_dyn(i + layer, ray));
+  {
+#line 8 1
+    int i = 0;
+#line 8 1
+    while (true) {
+      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(2); break; }
+#line 8 1
+      if (!(i < 2)) break;
+      if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
+      {
+#line 9 1
+        LtRay ray = ls_get_ray(0, currentPixel, vec2(0));
+        col = ls_over(col, ls_sample_lf_dyn(i + layer, ray));
+      }
+#line 8 1
+      i++;
+#line 8 1
+      if (!(i < 2)) break;
+      if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
+      {
+#line 9 1
+        LtRay ray = ls_get_ray(0, currentPixel, vec2(0));
+        col = ls_over(col, ls_sample_lf_dyn(i + layer, ray));
+      }
+#line 8 1
+      i++;
+    }
   }
+#line 12 1
   return col;
 }
-#line 412 0
+#line 444 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
+layout(location = 1) out int ls_loop_status_out;
 void main() {
   ls_fragColor = ls_main(gl_FragCoord.xy - ls_viewport_origin);
+  ls_loop_status_out = ls_loop_status;
 }

@@ -8,6 +8,12 @@ struct LtRay {
   vec3 pos;
   vec3 dir;
 };
+int ls_loop_status = 0;
+int ls_loop_passes = 0;
+int ls_n0 = 0;
+void ls_loop_stop(int status) {
+  if (ls_loop_status == 0) ls_loop_status = status;
+}
 #line 4 1
 void split(vec4 c, out vec3 rgb, out float alpha) {
 #line 6 1
@@ -39,17 +45,42 @@ float luminance(vec4 c) {
 vec4 ls_main(vec2 currentPixel) {
 #line 20 1
   vec4 total = vec4(0);
-  for (float i = -1.0; i <= 1.0; i += 0.5) {
-    accumulate(total, vec4(i, 0.5, 0.25, 1.0), weight(vec2(i, 0.5 * i)));
+  {
+#line 21 1
+    float i = -1.0;
+#line 21 1
+    while (true) {
+      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(2); break; }
+#line 21 1
+      if (!(i <= 1.0)) break;
+      if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
+      {
+#line 22 1
+        accumulate(total, vec4(i, 0.5, 0.25, 1.0), weight(vec2(i, 0.5 * i)));
+      }
+#line 21 1
+      i += 0.5;
+#line 21 1
+      if (!(i <= 1.0)) break;
+      if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
+      {
+#line 22 1
+        accumulate(total, vec4(i, 0.5, 0.25, 1.0), weight(vec2(i, 0.5 * i)));
+      }
+#line 21 1
+      i += 0.5;
+    }
   }
   vec3 rgb;
   float alpha;
   split(total, rgb, alpha);
   return vec4(rgb * luminance(total), alpha);
 }
-#line 51 0
+#line 80 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
+layout(location = 1) out highp int ls_loop_status_out;
 void main() {
   ls_fragColor = ls_main(gl_FragCoord.xy - ls_viewport_origin);
+  ls_loop_status_out = ls_loop_status;
 }

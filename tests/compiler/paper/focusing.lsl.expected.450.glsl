@@ -250,6 +250,13 @@ vec4 ls_sample_lf_0(LtRay ray) {
 #line 3 1
 uniform float stepSizeX;
 uniform float stepSizeY;
+#line 254 0
+int ls_loop_status = 0;
+int ls_loop_passes = 0;
+int ls_n0 = 0, ls_n1 = 0;
+void ls_loop_stop(int status) {
+  if (ls_loop_status == 0) ls_loop_status = status;
+}
 #line 6 1
 vec4 ls_main(vec2 currentPixel) {
 #line 8 1
@@ -257,17 +264,58 @@ vec4 ls_main(vec2 currentPixel) {
   float i;
   float j;
   int count = 0;
-  for (i = -1.0; i < 1.0; i += stepSizeX) {
-    for (j = -1.0; j < 1.0; j += stepSizeY) {
-      col += ls_sample_lf_0(ls_get_ray(0, currentPixel, vec2(i, j)));
-      count++;
+  {
+#line 12 1
+    i = -1.0;
+#line 12 1
+    while (true) {
+      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(2); break; }
+#line 12 1
+      if (!(i < 1.0)) break;
+      if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
+      {
+#line 13 1
+        {
+#line 13 1
+          j = -1.0;
+#line 13 1
+          while (true) {
+            if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(4); break; }
+#line 13 1
+            if (!(j < 1.0)) break;
+            if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
+            {
+#line 14 1
+              col += ls_sample_lf_0(ls_get_ray(0, currentPixel, vec2(i, j)));
+              count++;
+            }
+#line 13 1
+            j += stepSizeY;
+#line 13 1
+            if (!(j < 1.0)) break;
+            if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
+            {
+#line 14 1
+              col += ls_sample_lf_0(ls_get_ray(0, currentPixel, vec2(i, j)));
+              count++;
+            }
+#line 13 1
+            j += stepSizeY;
+          }
+        }
+      }
+#line 12 1
+      i += stepSizeX;
     }
   }
+#line 18 1
   return col / float(count);
 }
-#line 269 0
+#line 315 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
+layout(location = 1) out int ls_loop_status_out;
 void main() {
   ls_fragColor = ls_main(gl_FragCoord.xy - ls_viewport_origin);
+  ls_loop_status_out = ls_loop_status;
 }

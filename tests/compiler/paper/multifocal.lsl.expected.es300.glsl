@@ -258,17 +258,63 @@ vec4 ls_sample_lf_0(LtRay ray) {
 #line 4 1
 uniform float stepSize;
 uniform float band;
+#line 262 0
+int ls_loop_status = 0;
+int ls_loop_passes = 0;
+int ls_n0 = 0, ls_n1 = 0;
+void ls_loop_stop(int status) {
+  if (ls_loop_status == 0) ls_loop_status = status;
+}
 #line 8 1
 vec4 refocus(int cam, vec2 pixel) {
 #line 10 1
   vec4 sum = vec4(0, 0, 0, 0);
   int n = 0;
-  for (float i = -1.0; i < 1.0; i += stepSize) {
-    for (float j = -1.0; j < 1.0; j += stepSize) {
-      sum += ls_sample_lf_0(ls_get_ray(cam, pixel, vec2(i, j)));
-      n++;
+  {
+#line 12 1
+    float i = -1.0;
+#line 12 1
+    while (true) {
+      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(2); break; }
+#line 12 1
+      if (!(i < 1.0)) break;
+      if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
+      {
+#line 13 1
+        {
+#line 13 1
+          float j = -1.0;
+#line 13 1
+          while (true) {
+            if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(4); break; }
+#line 13 1
+            if (!(j < 1.0)) break;
+            if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
+            {
+#line 14 1
+              sum += ls_sample_lf_0(ls_get_ray(cam, pixel, vec2(i, j)));
+              n++;
+            }
+#line 13 1
+            j += stepSize;
+#line 13 1
+            if (!(j < 1.0)) break;
+            if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
+            {
+#line 14 1
+              sum += ls_sample_lf_0(ls_get_ray(cam, pixel, vec2(i, j)));
+              n++;
+            }
+#line 13 1
+            j += stepSize;
+          }
+        }
+      }
+#line 12 1
+      i += stepSize;
     }
   }
+#line 18 1
   return sum / float(n);
 }
 #line 22 1
@@ -288,9 +334,11 @@ vec4 ls_main(vec2 currentPixel) {
   col = ls_over(col, refocus(3, currentPixel) * matte(3, currentPixel));
   return col;
 }
-#line 292 0
+#line 338 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
+layout(location = 1) out highp int ls_loop_status_out;
 void main() {
   ls_fragColor = ls_main(gl_FragCoord.xy - ls_viewport_origin);
+  ls_loop_status_out = ls_loop_status;
 }

@@ -66,8 +66,29 @@ struct UniformInfo {
   Span declared_at;
 };
 
+// Loops (docs/language.md, "Loops and their limit"), the same on every driver. In one pixel,
+// every loop statement may run at most kLoopIterationLimit iterations (counted over all the
+// times it starts), and all loops together at most kLoopPassLimit passes (a pass is one
+// iteration, or two for a loop with no loop inside it; the pass that ends a loop counts). The
+// iteration or pass past a limit ends the pixel's program and the render is an error naming
+// the loop. Programs with loops write a status per pixel to `ls_loop_status_out` (output
+// location 1): 0 when every loop finished, else loop_status_code() of the first that did not.
+inline constexpr int kLoopIterationLimit = 100000;
+// Below llvmpipe's 65 535 (which it enforces silently, for all loops of a shader together).
+inline constexpr int kLoopPassLimit = 65000;
+enum class LoopStop {
+  Limit,   // the loop reached kLoopIterationLimit
+  Passes,  // the pixel's loops reached kLoopPassLimit, in a pass of this loop
+};
+inline int loop_status_code(int loop, LoopStop why) { return 2 * loop + (why == LoopStop::Limit ? 1 : 2); }
+// The loop (an index into ProgramInterface::loops) and reason behind a non-zero status.
+inline std::pair<int, LoopStop> decode_loop_status(int status) {
+  return {(status - 1) / 2, (status - 1) % 2 == 0 ? LoopStop::Limit : LoopStop::Passes};
+}
+
 struct ProgramInterface {
   std::vector<UniformInfo> uniforms;
+  std::vector<Span> loops;            // every loop statement emitted, by its status index
   std::vector<int> cameras_used;      // ids whose ls_cameras entries are read
   std::vector<int> lightfields_used;  // ids whose ls_lightfield_K / ls_lf_tex_K are declared
   int num_cameras = 1;                // size of ls_cameras[]

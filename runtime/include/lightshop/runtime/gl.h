@@ -76,6 +76,8 @@ namespace lightshop::runtime {
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                        \
   X(PFNGLDRAWARRAYSPROC, DrawArrays)                                  \
   X(PFNGLREADPIXELSPROC, ReadPixels)                                  \
+  X(PFNGLREADBUFFERPROC, ReadBuffer)                                  \
+  X(PFNGLDRAWBUFFERSPROC, DrawBuffers)                                \
   X(PFNGLFINISHPROC, Finish)                                          \
   X(PFNGLSCISSORPROC, Scissor)                                        \
   X(PFNGLISENABLEDPROC, IsEnabled)

@@ -153,6 +153,8 @@ class Renderer {
   void set_texel_format(TexelFormat format) { texel_format_ = format; }
 
   // Draws one frame into the FBO of the given size (creating it as needed) and waits for it.
+  // Throws Error (R0006, at the loop) when a loop of the program did not finish in some pixel
+  // (docs/language.md, "Loops and their limit"); read_back() then holds no valid frame.
   void draw(int width, int height);
   // Reads the last frame back.
   Image read_back() const;
@@ -218,6 +220,7 @@ class Renderer {
 
   unsigned fbo_ = 0;
   unsigned color_texture_ = 0;
+  unsigned status_texture_ = 0;  // GL_R32I: the loop status per pixel (docs/language.md)
   int fbo_width_ = 0, fbo_height_ = 0;
   FrameState frame_;
   TextureLayout layout_ = TextureLayout::Auto;
