@@ -7,6 +7,7 @@
 
 #include "ast.h"
 #include "checker.h"
+#include "complexity.h"
 #include "diagnostic_codes.h"
 #include "glsl_writer.h"
 #include "lightshop/compiler/analysis.h"
@@ -56,6 +57,7 @@ FrontEnd run_front_end(const SourceManager& sources, FileId file, const CompileO
 CompileResult compile(const SourceManager& sources, FileId file, const CompileOptions& options) {
   CompileResult result;
   FrontEnd fe = run_front_end(sources, file, options, result.diagnostics);
+  if (!result.diagnostics.has_errors()) check_complexity(*fe.program, result.diagnostics);
   if (result.diagnostics.has_errors()) return result;
   WriterOutput out = write_glsl(*fe.module, *fe.program, sources.file(file), options.target, options.line_directives);
   result.interface = std::move(out.interface);

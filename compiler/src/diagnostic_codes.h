@@ -54,6 +54,9 @@ constexpr std::string_view kInvalidMetadata = "E0319";
 constexpr std::string_view kNoSuchSceneObject = "E0400";
 constexpr std::string_view kWrongSceneKind = "E0401";
 
+// E05xx: budgets
+constexpr std::string_view kTooComplex = "E0500";
+
 // W0xxx: warnings
 constexpr std::string_view kUnusedVariable = "W0001";
 constexpr std::string_view kDefaultOutsideRange = "W0002";
@@ -107,6 +110,7 @@ inline constexpr CodeInfo kAllCodes[] = {
     {kInvalidMetadata, "types", "design metadata (`[[ ... ]]`) that is unknown, mistyped or contradictory"},
     {kNoSuchSceneObject, "scene", "a camera or light-field id the scene lacks"},
     {kWrongSceneKind, "scene", "a camera where a light field is expected, or the reverse"},
+    {kTooComplex, "budgets", "a program too large for a GL driver to compile (the complexity budget)"},
     {kUnusedVariable, "warnings", "a local variable that is never read"},
     {kDefaultOutsideRange, "warnings", "a uniform's default outside the `min`/`max` its metadata declares"},
     {kInternalGlslRejected, "internal", "glslang rejected the generated GLSL (a LightShop bug)"},

@@ -15,6 +15,7 @@
 #include "lightshop/lightfield/lsf.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/scene/camera_attributes.h"
+#include "driver_watchdog.h"
 #include "loop_status.h"
 
 namespace lightshop::runtime {
@@ -118,6 +119,11 @@ Renderer::~Renderer() {
   if (color_texture_) gl_.DeleteTextures(1, &color_texture_);
   if (status_texture_) gl_.DeleteTextures(1, &status_texture_);
   if (fbo_) gl_.DeleteFramebuffers(1, &fbo_);
+}
+
+std::string Renderer::program_label() const {
+  if (program_file_) return sources_->file(*program_file_).path();
+  return "the program";
 }
 
 void Renderer::check_gl(const char* what) const {
@@ -303,6 +309,8 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
     }
     return shader;
   };
+  // Bounded in memory and time: the driver cannot be interrupted (docs/language.md, "Complexity budget").
+  DriverWatchdog watchdog("compiling " + program_label(), driver_limits(true));
   unsigned vs = compile_stage(GL_VERTEX_SHADER, vertex, "vertex shader");
   unsigned fs = 0;
   try {
@@ -335,6 +343,7 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
   }
   if (program_) gl_.DeleteProgram(program_);
   program_ = program;
+  first_frame_pending_ = true;
   locations_.clear();
   glsl_ = std::move(glsl);
   interface_ = std::move(interface);
@@ -999,8 +1008,14 @@ void Renderer::draw(int width, int height) {
   gl_.UseProgram(program_);
   bind_uniforms(width, height);
   gl_.BindVertexArray(vao_);
-  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
-  gl_.Finish();
+  {
+    // llvmpipe compiles the program to machine code at its first draw: bounded in memory too.
+    std::optional<DriverWatchdog> watchdog;
+    if (first_frame_pending_) watchdog.emplace("compiling " + program_label() + " at its first frame", driver_limits(false));
+    gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl_.Finish();
+    first_frame_pending_ = false;
+  }
   check_gl("drawing the frame");
   if (has_loops) {
     std::vector<int32_t> status(static_cast<size_t>(width) * height);
@@ -1033,7 +1048,12 @@ void Renderer::draw_into_current_framebuffer(int x, int y, int width, int height
   bind_uniforms(viewport[2], viewport[3], viewport[0], viewport[1]);
   if (int loc = location("ls_depth"); loc >= 0) gl_.Uniform1fv(loc, 1, &depth);
   gl_.BindVertexArray(vao_);
-  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+  {
+    std::optional<DriverWatchdog> watchdog;
+    if (first_frame_pending_) watchdog.emplace("compiling " + program_label() + " at its first frame", driver_limits(false));
+    gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    first_frame_pending_ = false;
+  }
   // The host's state back as it was (textures bound to LightShop's units excepted).
   gl_.Scissor(scissor[0], scissor[1], scissor[2], scissor[3]);
   if (!scissor_was_on) gl_.Disable(GL_SCISSOR_TEST);

@@ -420,6 +420,60 @@ TEST(LsrenderCli, ARunawayLoopIsAnErrorAtTheLoopAndWritesNothing) {
   fs::remove_all(dir);
 }
 
+// A program far past the complexity budget (docs/language.md) is an error before any driver
+// sees it, from lsc and lsrender alike: 500 samples once `hundred` and `ten` are inlined.
+std::string inlined_samples_program() {
+  std::string ten = "LtColor ten(LtVec2 p, LtFloat k) {\n  LtColor c = LtVec4(0, 0, 0, 0);\n";
+  for (int i = 0; i < 10; ++i) ten += "  c += LiSampleLF(cards, LiGetRay(0, p, LtVec2(k, 0." + std::to_string(i) + ")));\n";
+  ten += "  return c / 10.0;\n}\n";
+  std::string hundred = "LtColor hundred(LtVec2 p) {\n  LtColor c = LtVec4(0, 0, 0, 0);\n";
+  for (int i = 0; i < 10; ++i) hundred += "  c += ten(p, 0." + std::to_string(i) + ");\n";
+  hundred += "  return c / 10.0;\n}\n";
+  return ten + hundred +
+         "LtColor main(LtVec2 p) {\n  return (hundred(p) + hundred(p) + hundred(p) + hundred(p) + hundred(p)) / 5.0;\n}\n";
+}
+
+TEST(LsrenderCli, AProgramOverTheComplexityBudgetIsAnErrorBeforeTheDriver) {
+  fs::path dir = temp_dir("budget");
+  write(dir / "big.lsl", inlined_samples_program());
+  const std::string scene = (kExamples / "refocus" / "scene.toml").string();
+  std::string err;
+  EXPECT_EQ(run_stderr(kLsrender + " --color never " + scene + " " + (dir / "big.lsl").string() + " --size 2x2 -o " +
+                           (dir / "big.png").string(),
+                       &err),
+            1);
+  EXPECT_NE(err.find("big.lsl:29:9: error[E0500]: this program is too large for a GL driver to compile"), std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(dir / "big.png"));
+  EXPECT_EQ(run_stderr(kLsc + " --color never --scene " + scene + " " + (dir / "big.lsl").string() + " -o " +
+                           (dir / "big.frag").string(),
+                       &err),
+            1);
+  EXPECT_NE(err.find("big.lsl:29:9: error[E0500]"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "big.frag"));
+  fs::remove_all(dir);
+}
+
+// The driver's compile is bounded in memory: with a bound of 1 MiB (LIGHTSHOP_DRIVER_MEMORY_MB),
+// compiling 40 samples is an error that ends lsrender, with nothing written.
+TEST(LsrenderCli, TheDriversCompileIsBoundedInMemory) {
+  fs::path dir = temp_dir("driverbound");
+  std::string program = "LtColor main(LtVec2 p) {\n  LtColor c = LtVec4(0, 0, 0, 0);\n";
+  for (int i = 0; i < 40; ++i)
+    program += "  c += LiSampleLF(cards, LiGetRay(0, p, LtVec2(" + std::to_string(i % 7) + ".0 / 7.0, 0.5)));\n";
+  write(dir / "forty.lsl", program + "  return c / 40.0;\n}\n");
+  const std::string command = kLsrender + " --color never " + (kExamples / "refocus" / "scene.toml").string() + " " +
+                              (dir / "forty.lsl").string() + " --size 2x2 -o " + (dir / "forty.png").string();
+  std::string err;
+  EXPECT_EQ(run_stderr("LIGHTSHOP_DRIVER_MEMORY_MB=1 " + command, &err), 1);
+  EXPECT_NE(err.find("error[R0007]: the GL driver, compiling "), std::string::npos) << err;
+  EXPECT_NE(err.find("used more than 1 MiB"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "forty.png"));
+  EXPECT_EQ(run_stderr(command, &err), 0) << err;  // within the default bound
+  EXPECT_TRUE(fs::exists(dir / "forty.png"));
+  fs::remove_all(dir);
+}
+
 TEST(LsrenderCli, RealLightFieldExamples) {
   const fs::path data = kSourceExamples / ".." / ".." / "shared" / "data";
   for (const char* name : {"hci-refocus", "stanford-refocus"}) {

@@ -39,6 +39,7 @@ inline constexpr const char* driver = "R0003";         // the driver rejected th
 inline constexpr const char* lightfield = "R0004";     // a light field does not load
 inline constexpr const char* gl_limit = "R0005";       // a light field exceeds a GL limit
 inline constexpr const char* loop_limit = "R0006";     // a loop did not finish within its iteration limit
+inline constexpr const char* driver_limit = "R0007";   // the driver's compile went past its memory or time bound
 inline constexpr const char* unknown_uniform = "R0101";// a value for a uniform the program lacks
 inline constexpr const char* uniform_value = "R0102";  // a value that does not fit the uniform
 inline constexpr const char* set_syntax = "R0103";     // --set NAME=VALUE malformed

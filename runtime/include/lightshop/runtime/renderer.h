@@ -196,6 +196,7 @@ class Renderer {
   void bind_uniforms(int width, int height, int origin_x = 0, int origin_y = 0);
   int location(const std::string& name);
   void check_gl(const char* what) const;
+  std::string program_label() const;  // the program's file, for messages
   std::string camera_list() const;
   std::string camera_label(int id) const;
 
@@ -213,6 +214,7 @@ class Renderer {
   std::string glsl_;
   compiler::ProgramInterface interface_;
   unsigned program_ = 0;
+  bool first_frame_pending_ = false;  // the driver compiles to machine code at the first draw
   unsigned vao_ = 0;
   std::map<std::string, int> locations_;
   std::vector<std::pair<std::string, std::vector<double>>> overrides_;

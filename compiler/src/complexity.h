@@ -1,0 +1,28 @@
+#pragma once
+// The complexity budget (docs/language.md, "Complexity budget"): an estimate of how much code
+// the GL driver compiles for a checked program, made before any driver sees it, so that an
+// absurd program is a clear error (E0500) rather than a driver that exhausts the machine's
+// memory. `lsc` and `lsrender` both compile through compile(), which applies it.
+#include <cstdint>
+
+#include "checker.h"
+#include "lightshop/compiler/diagnostics.h"
+
+namespace lightshop::compiler {
+
+// Units of the estimate: one per expression node and statement, with every call to a user
+// function counted as its whole body (drivers inline every call) and the library's heavy
+// functions at their weight below.
+inline constexpr int64_t kComplexityBudget = 400'000;
+// A quadralinear LiSampleLF is ~1 000 nodes of GLSL once inlined; on llvmpipe each call
+// costs about 4.6 MB of compile memory (400 calls ≈ 2 GB).
+inline constexpr int64_t kSampleLightFieldUnits = 1'000;
+inline constexpr int64_t kGetRayUnits = 40;
+
+// The estimate for `main` (loops as the writer emits them: a loop with no loop inside twice).
+int64_t estimate_complexity(const CheckedProgram& program);
+
+// Adds E0500 at `main` when the estimate exceeds the budget.
+void check_complexity(const CheckedProgram& program, DiagnosticList& diagnostics);
+
+}  // namespace lightshop::compiler
