@@ -159,6 +159,8 @@ class Renderer {
   void set_texel_format(TexelFormat format) { texel_format_ = format; }
 
   // Draws one frame into the FBO of the given size (creating it as needed) and waits for it.
+  // Throws Error (R0006, at the loop) when a loop of the program did not finish in some pixel
+  // (docs/language.md, "Loops and their limit"); read_back() then holds no valid frame.
   void draw(int width, int height);
   // Reads the last frame back.
   Image read_back() const;
@@ -206,6 +208,7 @@ class Renderer {
   void bind_uniforms(int width, int height, int origin_x = 0, int origin_y = 0);
   int location(const std::string& name);
   void check_gl(const char* what) const;
+  std::string program_label() const;  // the program's file, for messages
   std::string camera_list() const;
   std::string camera_label(int id) const;
 
@@ -223,6 +226,7 @@ class Renderer {
   std::string glsl_;
   compiler::ProgramInterface interface_;
   unsigned program_ = 0;
+  bool first_frame_pending_ = false;  // the driver compiles to machine code at the first draw
   unsigned vao_ = 0;
   std::map<std::string, int> locations_;
   std::vector<std::pair<std::string, std::vector<double>>> overrides_;
@@ -230,6 +234,7 @@ class Renderer {
 
   unsigned fbo_ = 0;
   unsigned color_texture_ = 0;
+  unsigned status_texture_ = 0;  // GL_R32I: the loop status per pixel (docs/language.md)
   int fbo_width_ = 0, fbo_height_ = 0;
   FrameState frame_;
   TextureLayout layout_ = TextureLayout::Auto;
