@@ -211,6 +211,16 @@ PartitionName=main Nodes={host} Default=YES MaxTime=INFINITE State=UP OverSubscr
         raise AssertionError(f"job {job} still running after {seconds} s\n{self.logs()}")
 
 
+def is_task_process(pid):
+    """Whether process `pid` is an lsrender (the array task's renderer)."""
+    try:
+        with open(f"/proc/{pid}/cmdline", "rb") as f:
+            argv = [a.decode(errors="replace") for a in f.read().split(b"\0") if a]
+    except OSError:
+        return False
+    return bool(argv) and os.path.basename(argv[0]) == "lsrender"
+
+
 def frame_name(frame):
     return f"{frame:04d}.png"
 
@@ -296,6 +306,7 @@ def main():
         # kill lands between frames rather than a scheduler round-trip later.
         deadline = time.monotonic() + 120
         pids = []
+        task_job = ""
         while time.monotonic() < deadline:
             if not pids:
                 r = subprocess.run(["squeue", "-h", "-j", f"{job}_{KILLED_TASK}", "-t", "R", "-o", "%A"], env=cluster.env,
@@ -307,9 +318,16 @@ def main():
             if pids and len(done_of_task()) >= 3:
                 break
             time.sleep(0.01)
+        if task_job:  # the ids again, now that the task renders: its lsrender may have started since
+            r = subprocess.run(["scontrol", "listpids", task_job], env=cluster.env, capture_output=True, text=True)
+            pids += [int(w[0]) for w in (line.split() for line in r.stdout.splitlines()) if w and w[0].isdigit()]
         seen = done_of_task()
         check(pids and len(seen) >= 3, f"task {KILLED_TASK} never got going (pids {pids}, frames {seen})\n{cluster.logs()}")
         for pid in pids:
+            # Only the task's renderer, checked just before the kill: a listed id may belong to a
+            # step helper, or have ended and been reused by a process of another test beside this one.
+            if pid <= 1 or pid == os.getpid() or not is_task_process(pid):
+                continue
             try:
                 os.kill(pid, signal.SIGKILL)
             except ProcessLookupError:
