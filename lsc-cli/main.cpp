@@ -1,8 +1,9 @@
 // lsc: the LightShop compiler driver. All the work is in the compiler library; this file only
 // reads files, parses the command line and writes outputs (atomically: temp name, then rename).
-#include <algorithm>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -12,12 +13,11 @@
 #include <sstream>
 #include <string>
 
-#include <sys/stat.h>
-
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/compiler/format.h"
 #include "lightshop/input/read_file.h"
+#include "lightshop/scene/discovery.h"
 #include "lightshop/scene/scene.h"
 
 namespace compiler = lightshop::compiler;
@@ -31,7 +31,10 @@ constexpr const char* kUsage =
     "Compiles a LightShop ray-shading program to GLSL (or SPIR-V).\n"
     "\n"
     "options:\n"
-    "  --scene SCENE.toml        check scene names and ids against this scene\n"
+    "  --scene SCENE.toml        check scene names and ids against this scene (default: the\n"
+    "                            scene the shader names on its first line, `// lightshop:\n"
+    "                            scene=PATH`, else scene.toml beside it; lsc says which)\n"
+    "  --no-scene                check without a scene, even where the shader names one\n"
     "  --target T                glsl330 | glsl450 (default) | glsles300 | spirv\n"
     "  -o OUT                    write the output here (default: standard output)\n"
     "  --check                   only check the program; write nothing\n"
@@ -118,7 +121,7 @@ int main(int argc, char** argv) {
   std::string input, output, scene_path, interface_path, diagnostics_format = "human", color = "auto";
   compiler::CompileOptions options;
   size_t max_errors = 20;
-  bool format = false, in_place = false;
+  bool format = false, in_place = false, no_scene = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto value = [&](const char* name) -> std::optional<std::string> {
@@ -137,6 +140,8 @@ int main(int argc, char** argv) {
     } else if (a == "--version") {
       std::cout << "lsc " << compiler::version() << "\n";
       return 0;
+    } else if (is("--no-scene")) {
+      no_scene = true;
     } else if (is("--scene")) {
       auto v = value("--scene");
       if (!v) return usage_error("--scene needs a file");
@@ -258,6 +263,22 @@ int main(int argc, char** argv) {
   compiler::DiagnosticList scene_diagnostics;
   std::optional<lightshop::scene::Scene> scene;
   compiler::SceneSymbols symbols;
+  if (scene_path.empty() && !no_scene) {
+    // The scene the shader names, or the one beside it: the rule the language server and
+    // lsrender follow (scene/discovery.h).
+    std::optional<std::string> shader_path;
+    if (input != "-") shader_path = input;
+    if (std::optional<lightshop::scene::SceneLocation> found =
+            lightshop::scene::find_scene(sources.file(file).text(), shader_path)) {
+      scene_path = found->path.string();
+      for (const std::string* out : {&output, &interface_path})
+        if (same_file(*out, scene_path))
+          return usage_error("the output '" + *out + "' is the scene '" + scene_path +
+                             "'; refusing to overwrite it");
+      if (diagnostics_format != "json")
+        std::cerr << sources.file(file).path() << ": note: " << lightshop::scene::describe(*found) << "\n";
+    }
+  }
   if (!scene_path.empty()) {
     // The same limits as lsrender's (lightshop::scene::kMaxSceneBytes, regular files only).
     std::optional<std::string> scene_text = read_file(scene_path, "scene file");

@@ -22,14 +22,10 @@ add_library(lightshop_lsp_server STATIC
   server/src/stdio.cpp
   server/src/workspace.cpp)
 target_include_directories(lightshop_lsp_server PUBLIC server/include)
+# Shaders are checked against their scene (the scene library finds and parses it).
 target_link_libraries(lightshop_lsp_server
-  PUBLIC lightshop_lsp_protocol lightshop_compiler
-  PRIVATE lightshop_ide lightshop_warnings Threads::Threads)
-# Scene-aware checking needs the scene library; without it shaders are checked without a scene.
-if(TARGET lightshop_scene)
-  target_link_libraries(lightshop_lsp_server PRIVATE lightshop_scene lightshop_input)
-  target_compile_definitions(lightshop_lsp_server PRIVATE LIGHTSHOP_LSP_HAVE_SCENE=1)
-endif()
+  PUBLIC lightshop_lsp_protocol lightshop_compiler lightshop_scene
+  PRIVATE lightshop_ide lightshop_input lightshop_warnings Threads::Threads)
 
 add_executable(lightshop-lsp main.cpp)
 target_link_libraries(lightshop-lsp PRIVATE lightshop_lsp_server lightshop_warnings)

@@ -18,21 +18,27 @@
 
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
+#include "lightshop/input/read_file.h"
 #include "lightshop/live/window.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/renderer.h"
+#include "lightshop/scene/discovery.h"
 #include "outputs.h"
 
 namespace compiler = lightshop::compiler;
 namespace runtime = lightshop::runtime;
 namespace live = lightshop::live;
+namespace input = lightshop::input;
+namespace scene = lightshop::scene;
 namespace fs = std::filesystem;
 
 namespace {
 
 constexpr const char* kUsage =
     "usage: lsrender SCENE.toml SHADER.lsl -o OUT.(png|exr|jpg|tif) [options]\n"
+    "       lsrender SHADER.lsl -o OUT... [options]   (the scene the shader names on its first\n"
+    "       line, `// lightshop: scene=PATH`, else scene.toml beside it)\n"
     "\n"
     "Renders a LightShop scene with a ray-shading program, headless.\n"
     "\n"
@@ -307,9 +313,27 @@ int main(int argc, char** argv) {
       positional.push_back(a);
     }
   }
-  if (positional.size() != 2) return usage_error("expected SCENE.toml and SHADER.lsl");
-  o.scene = positional[0];
-  o.shader = positional[1];
+  if (positional.size() == 1) {
+    // Only the shader: its scene is found as lsc and the language server find it.
+    o.shader = positional[0];
+    input::ReadResult shader = input::read_regular_file(o.shader, input::kMaxTextFileBytes);
+    if (!shader) {
+      std::cerr << "lsrender: error: " << o.shader.string() << ": " << shader.message << "\n";
+      return 2;
+    }
+    std::optional<scene::SceneLocation> found = scene::find_scene(shader.text, o.shader.string());
+    if (!found)
+      return usage_error(
+          "no scene given, and " + o.shader.string() +
+          " names none (`// lightshop: scene=PATH` on its first line) and has no scene.toml beside it");
+    o.scene = found->path;
+    if (!o.quiet) std::cerr << "lsrender: " << scene::describe(*found) << "\n";
+  } else if (positional.size() == 2) {
+    o.scene = positional[0];
+    o.shader = positional[1];
+  } else {
+    return usage_error("expected SCENE.toml and SHADER.lsl (or only SHADER.lsl)");
+  }
   o.color = color == "always" || (color == "auto" && isatty(STDERR_FILENO));
   if (o.output.empty() && o.bench == 0 && !o.watch) return usage_error("-o OUT is required");
   if (!o.output.empty() && !runtime::is_supported_image_path(o.output))

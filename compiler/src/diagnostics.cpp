@@ -36,24 +36,37 @@ const char* severity_word(Severity s) {
 }
 
 // Tabs in the source line are echoed as they are; the caret line copies them so the carets align.
+// Columns count characters, so a multi-byte character takes one caret.
 void render_snippet(std::ostringstream& out, const SourceFile& file, Span span) {
   LineColumn begin = file.position(span.begin);
   std::string_view line = file.line_text(begin.line);
-  // Very long lines (generated or binary text) are not echoed: the location says enough.
+  // Very long lines (generated text, long expressions) are echoed as a window around the span.
   constexpr size_t kMaxEchoedLine = 400;
-  if (line.size() > kMaxEchoedLine) return;
-  out << "  ";
+  constexpr size_t kWindowBefore = 60, kWindowAfter = 100;
+  auto is_continuation = [](char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; };
+  uint32_t line_begin = file.offset(begin.line, 1);
+  size_t at = std::min<size_t>(span.begin - line_begin, line.size());
+  size_t from = 0, to = line.size();
+  if (line.size() > kMaxEchoedLine) {
+    from = at > kWindowBefore ? at - kWindowBefore : 0;
+    to = std::min(line.size(), at + kWindowAfter);
+    while (from > 0 && is_continuation(line[from])) --from;
+    while (to < line.size() && is_continuation(line[to])) ++to;
+  }
+  std::string_view shown = line.substr(from, to - from);
+  out << "  " << (from > 0 ? "..." : "");
   // Control bytes would garble the terminal; show them as `?` (one column each, so the carets
   // still line up).
-  for (char c : line) out << ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f ? '?' : c);
-  out << "\n  ";
-  uint32_t start = begin.column - 1;
-  for (uint32_t i = 0; i < start && i < line.size(); ++i) out << (line[i] == '\t' ? '\t' : ' ');
-  // Carets under the whole span, clipped to the first line.
-  uint32_t line_end_offset = span.begin + static_cast<uint32_t>(line.size() - std::min<size_t>(start, line.size()));
-  uint32_t end = std::min(span.end, line_end_offset);
-  uint32_t width = end > span.begin ? end - span.begin : 1;
-  out << std::string(width, '^') << "\n";
+  for (char c : shown) out << ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f ? '?' : c);
+  out << (to < line.size() ? "..." : "") << "\n  " << (from > 0 ? "   " : "");
+  for (size_t i = from; i < at; ++i)
+    if (!is_continuation(line[i])) out << (line[i] == '\t' ? '\t' : ' ');
+  // Carets under the whole span, clipped to the shown part of its first line.
+  size_t end = std::min<size_t>(std::max<size_t>(span.end, span.begin) - line_begin, to);
+  size_t width = 0;
+  for (size_t i = at; i < end; ++i)
+    if (!is_continuation(line[i])) ++width;
+  out << std::string(std::max<size_t>(width, 1), '^') << "\n";
 }
 
 std::string location(const SourceManager& sources, Span span) {
@@ -120,6 +133,9 @@ std::string render_json(const std::vector<Diagnostic>& diagnostics, const Source
       j["file"] = file.path();
       j["line"] = b.line;
       j["column"] = b.column;
+      // An insertion point (a missing `;`) is given as the one character at it: an empty range is
+      // invisible in most editors.
+      if (d.span.end <= d.span.begin) e = LineColumn{b.line, b.column + 1};
       j["end_line"] = e.line;
       j["end_column"] = e.column;
     } else {

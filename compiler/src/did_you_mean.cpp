@@ -1,37 +1,152 @@
-// "did you mean": the closest candidate to a misspelt name.
+// "did you mean": the closest candidate to a misspelt or misremembered name.
+//
+// Two kinds of slip, tried in this order:
+//  - a misspelling (`LiSampelLF`): edit distance, with a missing `Li`/`Lt` prefix forgiven;
+//  - a misremembered name (`LiGetCameraRay` for `LiGetRay`, `LiCompositeOver` for `LiOver`,
+//    `LiSampleLightField` for `LiSampleLF`): the names share their words, so the candidate whose
+//    words the name contains (or that contains the name's words) is the one meant.
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "lightshop/compiler/vocabulary.h"
 
 namespace lightshop::compiler {
+namespace {
+
+char lower(char c) {
+  return (c >= 'A' && c <= 'Z') ? char(c - 'A' + 'a') : c;
+}
+bool is_upper(char c) {
+  return c >= 'A' && c <= 'Z';
+}
+bool is_lower(char c) {
+  return c >= 'a' && c <= 'z';
+}
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
+
+// Damerau–Levenshtein (optimal string alignment); a case difference costs half.
+double edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<double>> d(a.size() + 1, std::vector<double>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = double(i);
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = double(j);
+  for (size_t i = 1; i <= a.size(); ++i)
+    for (size_t j = 1; j <= b.size(); ++j) {
+      double cost = a[i - 1] == b[j - 1] ? 0 : lower(a[i - 1]) == lower(b[j - 1]) ? 0.5 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+// Lower-case words of an identifier, split at `_`, at lower→upper and letter↔digit changes, and
+// before the last capital of a capital run followed by a lower-case letter:
+// `LiGetCameraRay` → li get camera ray, `LiSampleLF` → li sample lf, `HTTPServer` → http server.
+std::vector<std::string> words_of(std::string_view name) {
+  std::vector<std::string> words;
+  std::string word;
+  auto flush = [&] {
+    if (!word.empty()) words.push_back(word);
+    word.clear();
+  };
+  for (size_t i = 0; i < name.size(); ++i) {
+    char c = name[i];
+    if (c == '_') {
+      flush();
+      continue;
+    }
+    if (i > 0 && !word.empty()) {
+      char p = name[i - 1];
+      bool boundary = (is_upper(c) && (is_lower(p) || is_digit(p))) || (is_digit(c) != is_digit(p)) ||
+                      (is_upper(c) && is_upper(p) && i + 1 < name.size() && is_lower(name[i + 1]));
+      if (boundary) flush();
+    }
+    word += lower(c);
+  }
+  flush();
+  return words;
+}
+
+// The library's namespaces (`Li` functions, `Lt` types) say nothing about which name is meant.
+bool is_namespace_word(const std::string& w) {
+  return w == "li" || w == "lt";
+}
+
+// Equal, or one a prefix of the other of at least three letters (`cam`, `camera`).
+bool words_match(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  const std::string& shorter = a.size() < b.size() ? a : b;
+  const std::string& longer = a.size() < b.size() ? b : a;
+  return shorter.size() >= 3 && longer.compare(0, shorter.size(), shorter) == 0;
+}
+
+// An abbreviation of consecutive words by their initials: `lf` for light field.
+bool abbreviates(const std::string& w, const std::vector<std::string>& in) {
+  if (w.size() < 2 || w.size() > in.size()) return false;
+  for (size_t start = 0; start + w.size() <= in.size(); ++start) {
+    bool all = true;
+    for (size_t k = 0; k < w.size() && all; ++k) all = in[start + k][0] == w[k];
+    if (all) return true;
+  }
+  return false;
+}
+
+// How many of `of`'s words some word of `in` matches.
+size_t matched_words(const std::vector<std::string>& of, const std::vector<std::string>& in,
+                     size_t* content) {
+  size_t n = 0;
+  for (const std::string& w : of)
+    if (std::any_of(in.begin(), in.end(), [&](const std::string& v) { return words_match(w, v); }) ||
+        abbreviates(w, in)) {
+      ++n;
+      if (!is_namespace_word(w)) ++*content;
+    }
+  return n;
+}
+
+}  // namespace
 
 std::string closest_match(std::string_view name, const std::vector<std::string>& candidates) {
-  auto lower = [](char c) { return (c >= 'A' && c <= 'Z') ? char(c - 'A' + 'a') : c; };
-  auto distance = [&](std::string_view a, std::string_view b) {
-    // Damerau–Levenshtein (optimal string alignment), case differences cost half.
-    std::vector<std::vector<double>> d(a.size() + 1, std::vector<double>(b.size() + 1));
-    for (size_t i = 0; i <= a.size(); ++i) d[i][0] = double(i);
-    for (size_t j = 0; j <= b.size(); ++j) d[0][j] = double(j);
-    for (size_t i = 1; i <= a.size(); ++i)
-      for (size_t j = 1; j <= b.size(); ++j) {
-        double cost = a[i - 1] == b[j - 1] ? 0 : lower(a[i - 1]) == lower(b[j - 1]) ? 0.5 : 1;
-        d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-        if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-          d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-      }
-    return d[a.size()][b.size()];
-  };
   if (name.size() > 64) return {};
   std::string best;
   double best_distance = 1e9;
   double limit = std::max(1.0, std::floor(double(name.size()) / 3.0));
   for (const std::string& c : candidates) {
     if (c == name || c.size() > 64) continue;
-    double dist = distance(name, c);
+    double dist = edit_distance(name, c);
     // A missing library prefix (`SampleLF` for `LiSampleLF`) is a common slip: allow it.
     if ((c == "Li" + std::string(name)) || (c == "Lt" + std::string(name))) dist = std::min(dist, 1.0);
     if (dist <= limit && dist < best_distance) {
+      best_distance = dist;
+      best = c;
+    }
+  }
+  if (!best.empty()) return best;
+
+  // No near spelling: look for a candidate made of the name's words, or containing all of them.
+  // The one sharing the most meaningful words wins; ties go to the nearer spelling.
+  std::vector<std::string> name_words = words_of(name);
+  size_t best_shared = 0;
+  for (const std::string& c : candidates) {
+    if (c == name || c.size() > 64) continue;
+    std::vector<std::string> c_words = words_of(c);
+    size_t c_content = 0, name_content = 0;
+    // The candidate's namespace may be left out (`SampleLightField` for `LiSampleLF`).
+    size_t c_namespace_words = size_t(std::count_if(c_words.begin(), c_words.end(), is_namespace_word));
+    bool candidate_inside_name =
+        matched_words(c_words, name_words, &c_content) >= c_words.size() - c_namespace_words &&
+        c_content == c_words.size() - c_namespace_words;
+    bool name_inside_candidate = matched_words(name_words, c_words, &name_content) == name_words.size();
+    if (!candidate_inside_name && !name_inside_candidate) continue;
+    size_t shared = std::max(c_content, name_content);
+    if (shared == 0) continue;
+    double dist = edit_distance(name, c);
+    if (shared > best_shared || (shared == best_shared && dist < best_distance)) {
+      best_shared = shared;
       best_distance = dist;
       best = c;
     }

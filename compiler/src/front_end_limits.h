@@ -13,6 +13,9 @@ constexpr size_t kMaxIdentifierLength = 255;
 // The parser recurses per nesting level; 256 levels keep the stack far below its limit on every
 // platform (including WebAssembly's small default stack) while no real program comes close.
 constexpr int kMaxNestingDepth = 256;
+// `if … else if …` chains are not nesting, but the checker, the writer and glslang recurse along
+// them; 1024 arms open at once keep that within the expression-depth budget below.
+constexpr int kMaxElseIfArms = 1024;
 // Expression trees: the checker and the writer recurse once per level, and the GLSL written for
 // `a + b + c` is parenthesised per operator, which glslang's parser (a 10 000-entry stack) takes
 // up to about 5 000 levels. Loops make chains (`1.0 + 1.0 + ...`, `v.xyzw.xyzw...`) without

@@ -94,6 +94,15 @@ class Lexer {
     }
   }
 
+  static bool is_non_ascii(char c) { return static_cast<unsigned char>(c) >= 0x80; }
+  // A non-ASCII run glued to letters, digits or `_` (`éclat`): a name with a bad character, not
+  // stray bytes between tokens (`1.0 × 2.0`).
+  bool starts_non_ascii_word(size_t at) const {
+    size_t end = at;
+    while (end < text_.size() && is_non_ascii(text_[end])) ++end;
+    return end > at && end < text_.size() && is_ident_char(text_[end]);
+  }
+
   Token make(TokenKind kind, size_t begin) {
     return Token{kind, Span{id_, static_cast<uint32_t>(begin), static_cast<uint32_t>(pos_)},
                  std::string_view(text_).substr(begin, pos_ - begin)};
@@ -117,9 +126,25 @@ class Lexer {
       pos_ = close + 2;
       return make(TokenKind::BlockComment, begin);
     }
-    if (is_ident_start(c)) {
-      while (pos_ < text_.size() && is_ident_char(text_[pos_])) ++pos_;
+    if (is_ident_start(c) || starts_non_ascii_word(pos_)) {
+      // Non-ASCII characters inside a word stay part of it, so `café` is one name with one
+      // error, and its uses still resolve to the same declaration.
+      size_t first_non_ascii = std::string::npos;
+      while (pos_ < text_.size() && (is_ident_char(text_[pos_]) || is_non_ascii(text_[pos_]))) {
+        if (is_non_ascii(text_[pos_]) && first_non_ascii == std::string::npos) first_non_ascii = pos_;
+        ++pos_;
+      }
       Token t = make(TokenKind::Identifier, begin);
+      if (first_non_ascii != std::string::npos) {
+        size_t end = first_non_ascii + 1;
+        while (end < pos_ && (static_cast<unsigned char>(text_[end]) & 0xC0) == 0x80) ++end;
+        ++bad_runs_;
+        diagnostics_.error(codes::kInvalidCharacter,
+                           Span{id_, static_cast<uint32_t>(first_non_ascii), static_cast<uint32_t>(end)},
+                           "names are ASCII letters, digits and `_`: `" + std::string(t.text) +
+                               "` contains `" + text_.substr(first_non_ascii, end - first_non_ascii) + "`");
+        return t;
+      }
       if (t.text.size() > limits::kMaxIdentifierLength) {
         diagnostics_.error(codes::kIdentifierTooLong, t.span,
                            "identifier is " + std::to_string(t.text.size()) + " characters long; the limit is " +

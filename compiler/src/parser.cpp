@@ -75,6 +75,15 @@ class Parser {
         tokens_.push_back(t);
     if (tokens_.empty() || tokens_.back().kind != TokenKind::EndOfFile)
       tokens_.push_back(Token{TokenKind::EndOfFile, Span{file, 0, 0}, {}});
+    // A `/*` without `*/` swallowed the rest of the file: the lexer said so, and whatever it left
+    // open (`}`, `)`) is the same mistake, not another one.
+    for (auto t = tokens.rbegin(); t != tokens.rend(); ++t) {
+      if (t->kind == TokenKind::EndOfFile) continue;
+      if (t->kind == TokenKind::BlockComment &&
+          (t->text.size() < 4 || t->text.substr(t->text.size() - 2) != "*/"))
+        reported_end_ = true;
+      break;
+    }
   }
 
   std::unique_ptr<Module> run() {
@@ -450,27 +459,46 @@ class Parser {
     return s;
   }
 
+  // `if (a) … else if (b) … else …`: a chain, not nesting. An `else if` arm does not count as a
+  // nesting level; the arms open at once (in all chains together) have a limit of their own, so a
+  // flat 300-arm chain is fine while every pass that recurses along a chain stays bounded.
+  Stmt* parse_if() {
+    const Token& first = advance();  // if
+    Stmt* s = module_->new_stmt(StmtKind::If, first.span);
+    expect_punct("(", "after `if`");
+    s->expr = parse_expression();
+    expect_punct(")", "to close the condition");
+    if (panic_) return s;
+    s->then_branch = parse_statement();
+    if (is_keyword("else")) {
+      advance();
+      if (is_keyword("if") && open_else_if_arms_ < limits::kMaxElseIfArms) {
+        ++open_else_if_arms_;
+        s->else_branch = parse_if();
+        --open_else_if_arms_;
+      } else {
+        if (is_keyword("if") && !reported_chain_) {
+          reported_chain_ = true;
+          reported_depth_ = true;  // the arms beyond the limit nest: that is this error again
+          diagnostics_.error(codes::kNestingTooDeep, peek().span,
+                             "this `if … else if` chain has more than " +
+                                 std::to_string(limits::kMaxElseIfArms) +
+                                 " arms; use a lookup (an array) or split it");
+        }
+        s->else_branch = parse_statement();
+      }
+    }
+    s->span = span_from(first);
+    return s;
+  }
+
   Stmt* parse_statement_inner() {
     const Token& first = peek();
     if (is_punct("{")) return parse_block();
     if (accept_punct(";")) return module_->new_stmt(StmtKind::Empty, first.span);
     if (first.kind == TokenKind::Keyword) {
       std::string_view k = first.text;
-      if (k == "if") {
-        advance();
-        Stmt* s = module_->new_stmt(StmtKind::If, first.span);
-        expect_punct("(", "after `if`");
-        s->expr = parse_expression();
-        expect_punct(")", "to close the condition");
-        if (panic_) return s;
-        s->then_branch = parse_statement();
-        if (is_keyword("else")) {
-          advance();
-          s->else_branch = parse_statement();
-        }
-        s->span = span_from(first);
-        return s;
-      }
+      if (k == "if") return parse_if();
       if (k == "while") {
         advance();
         Stmt* s = module_->new_stmt(StmtKind::While, first.span);
@@ -948,6 +976,8 @@ class Parser {
   bool panic_ = false;
   bool in_uniform_ = false;  // parsing a `uniform` declaration (design metadata allowed)
   bool reported_depth_ = false;
+  bool reported_chain_ = false;
+  int open_else_if_arms_ = 0;
   bool reported_expression_depth_ = false;
   bool reported_end_ = false;
 };

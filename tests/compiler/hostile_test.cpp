@@ -83,6 +83,27 @@ std::string repeat(const std::string& piece, int n, const std::string& separator
   return out;
 }
 
+// `else if` arms are a chain, not nesting: a flat 300-arm chain compiles (and glslang takes it);
+// the arms have their own limit, so 100 000 of them are one error, not a stack overflow.
+TEST(Hostile, ElseIfChainsHaveTheirOwnLimit) {
+  auto chain = [](int arms) {
+    std::string s = "LtColor main(LtVec2 p) { LtFloat y = 0.0; if (p.x < 0.0) { y = 0.0; }";
+    for (int i = 1; i < arms; ++i)
+      s += " else if (p.x < " + std::to_string(i) + ".0) { y = " + std::to_string(i) + ".0; }";
+    return s + " else { y = 1.0; } return LtVec4(y); }";
+  };
+  for (int arms : {300, 1024}) {
+    CompileOutput fine = compile_text(chain(arms));
+    EXPECT_TRUE(fine.result.ok) << arms << "\n" << fine.human.substr(0, 2000);
+  }
+  for (int arms : {1026, 100000}) {
+    CompileOutput over = compile_text(chain(arms));
+    EXPECT_EQ(codes_of(over), std::vector<std::string>{"E0101"}) << over.human.substr(0, 2000);
+    EXPECT_NE(over.human.find("chain has more than 1024 arms"), std::string::npos)
+        << over.human.substr(0, 2000);
+  }
+}
+
 // Chains are built by loops, not recursion, so the nesting limit alone did not bound them: the
 // checker and the writer recursed 20 000 levels deep and overflowed the stack.
 TEST(Hostile, LongOperatorChainsAreOneLimitError) {

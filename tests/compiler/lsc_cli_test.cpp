@@ -110,6 +110,65 @@ LtColor main(LtVec2 p) { return on ? tint * focus * LtFloat(taps) + LtVec4(albed
   std::filesystem::remove_all(dir);
 }
 
+// Without --scene, lsc finds the scene as the language server does (the first-line directive,
+// else scene.toml beside the shader) and says which one it used.
+TEST(LscCli, FindsTheShadersSceneAndSaysWhich) {
+  auto dir = temp_dir();
+  std::filesystem::create_directories(dir / "shaders");
+  std::filesystem::create_directories(dir / "scenes");
+  std::filesystem::create_directories(dir / "beside");
+  const std::string scene =
+      "[[camera]]\nname = \"cam\"\n[[lightfield]]\nname = \"knights\"\npath = \"k.lsf\"\n";
+  const std::string body =
+      "LtColor main(LtVec2 p) { return LiSampleLF(knights, LiGetRay(cam, p, LtVec2(0))); }\n";
+  write_file(dir / "scenes/s.toml", scene);
+  write_file(dir / "shaders/a.lsl", "// lightshop: scene=../scenes/s.toml\n" + body);
+  write_file(dir / "beside/scene.toml", scene);
+  write_file(dir / "beside/b.lsl", body);
+  std::string out;
+  std::string a = (dir / "shaders/a.lsl").string();
+  EXPECT_EQ(run_command(kLsc + " --check " + a, &out), 0) << out;
+  EXPECT_NE(out.find(a + ": note: using scene " + (dir / "scenes/s.toml").lexically_normal().string() +
+                     " (named on the shader's first line)"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(run_command(kLsc + " --check " + (dir / "beside/b.lsl").string(), &out), 0) << out;
+  EXPECT_NE(out.find("using scene " + (dir / "beside/scene.toml").string() + " (beside the shader)"),
+            std::string::npos)
+      << out;
+  // JSON output stays one document; --no-scene checks without one.
+  EXPECT_EQ(run_command(kLsc + " --check --diagnostics json " + a, &out), 0) << out;
+  EXPECT_EQ(out.find("note"), std::string::npos) << out;
+  EXPECT_EQ(run_command(kLsc + " --check --no-scene --color never " + a, &out), 1) << out;
+  EXPECT_NE(out.find("unknown name `knights`"), std::string::npos) << out;
+  // A directive naming a file that is not there is an I/O error, not a silent check without it.
+  write_file(dir / "shaders/c.lsl", "// lightshop: scene=missing.toml\n" + body);
+  EXPECT_EQ(run_command(kLsc + " --check " + (dir / "shaders/c.lsl").string(), &out), 2) << out;
+  EXPECT_NE(out.find("missing.toml: error: cannot read the scene file"), std::string::npos) << out;
+  std::filesystem::remove_all(dir);
+}
+
+// A missing `;` is an insertion point: JSON gives it the one character there, so that editors
+// have something to underline.
+TEST(LscCli, JsonGivesAnInsertionPointOneCharacter) {
+  auto dir = temp_dir();
+  write_file(dir / "semi.lsl", "LtColor main(LtVec2 p) {\n  LtFloat x = 1.0\n  return LtVec4(x);\n}\n");
+  std::string out;
+  EXPECT_EQ(run_command("(" + kLsc + " --no-scene --diagnostics json " + (dir / "semi.lsl").string() + " 2>" +
+                            (dir / "d.json").string() + " >/dev/null)",
+                        &out),
+            1);
+  auto j = nlohmann::json::parse(read_file(dir / "d.json"));
+  ASSERT_EQ(j["diagnostics"].size(), 1u) << j.dump();
+  auto d = j["diagnostics"][0];
+  EXPECT_EQ(d["code"], "E0100");
+  EXPECT_EQ(d["line"], 2);
+  EXPECT_EQ(d["column"], 18);
+  EXPECT_EQ(d["end_line"], 2);
+  EXPECT_EQ(d["end_column"], 19);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(LscCli, SceneErrorsUseTheSameFormat) {
   auto dir = temp_dir();
   write_file(dir / "scene.toml", "[[camera]]\nname = \"c\"\nfocal_distnce = 2.0\n");

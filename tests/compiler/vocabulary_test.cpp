@@ -64,6 +64,23 @@ TEST(Vocabulary, HoverAndTheCheckersNotesShowOneSignature) {
   EXPECT_TRUE(found);
 }
 
+// A misremembered name shares its words with the one meant, though its spelling is far off.
+TEST(Vocabulary, SuggestionsMatchWordsPrefixesAndInitials) {
+  const std::vector<std::string> library = {"LiGetRay", "LiOver",  "LiSampleLF", "LiWarpRay", "LiUnder",
+                                            "LiTime",   "LiMouse", "LiKeyDown",  "LiAdd",     "LiMultiply"};
+  EXPECT_EQ(closest_match("LiGetCameraRay", library), "LiGetRay");
+  EXPECT_EQ(closest_match("LiCompositeOver", library), "LiOver");
+  EXPECT_EQ(closest_match("LiSampleLightField", library), "LiSampleLF");
+  EXPECT_EQ(closest_match("SampleLightField", library), "LiSampleLF");
+  EXPECT_EQ(closest_match("LiMult", library), "LiMultiply");
+  EXPECT_EQ(closest_match("LiKey", library), "LiKeyDown");
+  // Sharing one word of two is not enough (`LiGetColor` is not `LiGetRay`).
+  EXPECT_EQ(closest_match("LiKeyPressed", library), "");
+  // The library's namespace alone is no match, and nothing is suggested for an unrelated name.
+  EXPECT_EQ(closest_match("LiBlendTogether", library), "");
+  EXPECT_EQ(closest_match("brightness", library), "");
+}
+
 TEST(Vocabulary, SuggestionsComeFromTheSameLists) {
   EXPECT_EQ(closest_match("LtVce3", type_names()), "LtVec3");
   EXPECT_EQ(closest_match("dri", ray_members()), "dir");

@@ -1,10 +1,13 @@
 // lsrender as a process (docs/cli.md): help, version, usage errors, diagnostics exactly as lsc
 // prints them, outputs, sequences, --bench, backends, and every example scene.
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -12,9 +15,6 @@
 #include <sstream>
 #include <string>
 #include <thread>
-
-#include <OpenImageIO/imageio.h>
-#include <gtest/gtest.h>
 
 #include "processes.h"
 
@@ -404,6 +404,46 @@ TEST(LsrenderCli, EglAndOsMesaWriteIdenticalFiles) {
   ASSERT_EQ(run(base + " --backend osmesa -o " + (dir / "osmesa.exr").string(), &out), 0) << out;
   int w, h;
   EXPECT_EQ(read_image(dir / "egl.exr", w, h), read_image(dir / "osmesa.exr", w, h));
+  fs::remove_all(dir);
+}
+
+// Given only the shader, lsrender finds its scene as lsc and the language server do, says which,
+// and renders exactly what naming the scene renders.
+TEST(LsrenderCli, FindsTheShadersSceneWhenOnlyTheShaderIsGiven) {
+  fs::path dir = temp_dir("discovery");
+  fs::create_directories(dir / "scenes");
+  write(dir / "scenes" / "s.toml", kSimpleScene);
+  write(dir / "named.lsl", std::string("// lightshop: scene=scenes/s.toml\n") + kSimpleShader);
+  std::string out;
+  ASSERT_EQ(
+      run(kLsrender + " " + (dir / "named.lsl").string() + " --size 32x32 -o " + (dir / "found.png").string(),
+          &out),
+      0)
+      << out;
+  EXPECT_NE(out.find("lsrender: using scene " + (dir / "scenes" / "s.toml").string() +
+                     " (named on the shader's first line)"),
+            std::string::npos)
+      << out;
+  ASSERT_EQ(run(kLsrender + " " + (dir / "scenes" / "s.toml").string() + " " + (dir / "named.lsl").string() +
+                    " --size 32x32 -o " + (dir / "given.png").string(),
+                &out),
+            0)
+      << out;
+  int w, h;
+  std::vector<float> found = read_image(dir / "found.png", w, h);
+  ASSERT_FALSE(found.empty());
+  EXPECT_EQ(found, read_image(dir / "given.png", w, h));
+  // The scene's `level = 0.5` (not the default 0.25), sRGB-encoded in the PNG.
+  EXPECT_NEAR(found[0], 1.055 * std::pow(0.5, 1.0 / 2.4) - 0.055, 1.0 / 255.0)
+      << "the scene's uniform value was applied";
+  // No directive and no scene.toml beside it: a usage error that says how to name one.
+  write(dir / "alone.lsl", kSimpleShader);
+  EXPECT_EQ(run(kLsrender + " " + (dir / "alone.lsl").string() + " -o " + (dir / "x.png").string(), &out), 2);
+  EXPECT_NE(
+      out.find("names none (`// lightshop: scene=PATH` on its first line) and has no scene.toml beside it"),
+      std::string::npos)
+      << out;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
   fs::remove_all(dir);
 }
 

@@ -53,6 +53,15 @@ class Checker {
     if (d) d->notes.push_back(DiagnosticNote{Span{}, false, std::move(message)});
   }
   static std::string q(std::string_view s) { return "`" + std::string(s) + "`"; }
+  static bool has_non_ascii(std::string_view s) {
+    for (char c : s)
+      if (static_cast<unsigned char>(c) >= 0x80) return true;
+    return false;
+  }
+  // "1 argument", "2 arguments".
+  static std::string count_of(size_t n, std::string_view noun) {
+    return std::to_string(n) + " " + std::string(noun) + (n == 1 ? "" : "s");
+  }
 
   // Symbols and the references tools navigate by.
   int add_symbol(SymbolInfo s) {

@@ -141,7 +141,7 @@ void Checker::collect_function(FunctionDecl& f) {
       s.param_names.push_back(std::string(p.name));
       s.param_spellings.push_back(spelling(pt, p.type.name));
     }
-    if (std::string problem = user_name_problem(f.name); !problem.empty()) {
+    if (std::string problem = user_name_problem(f.name); !problem.empty() && !has_non_ascii(f.name)) {
       error(codes::kReservedName, f.name_span, problem + "; rename " + q(f.name));
     } else if (program_->library.has_function(f.name)) {
       Diagnostic* d = error(codes::kReservedName, f.name_span,
@@ -245,7 +245,8 @@ void Checker::warn_unused_locals(int function) {
 
 // ---------------------------------------------------------------- globals
 void Checker::check_name_allowed(std::string_view name, Span at) {
-  if (std::string problem = user_name_problem(name); !problem.empty())
+  // A non-ASCII character in a name was reported where it is, by the lexer.
+  if (std::string problem = user_name_problem(name); !problem.empty() && !has_non_ascii(name))
     error(codes::kReservedName, at, problem + "; rename " + q(name));
 }
 

@@ -181,7 +181,7 @@ bool Checker::require_lvalue(Expr* e, const std::string& action) {
                                                          : "";
     if (e->kind == ExprKind::Member && e->checked.swizzle && root->checked.is_lvalue) {
       error(codes::kNotAssignable, e->name_span,
-            action + ": the swizzle " + q(e->text) + " repeats a component");
+            action + " the swizzle " + q(e->text) + ": it repeats a component");
       return false;
     }
     Diagnostic* d =

@@ -70,8 +70,9 @@ void Checker::report_no_matching_overload(Expr* e, const std::vector<Overload>& 
   Diagnostic* d;
   if (one_arity && arity != e->operands.size())
     d = error(codes::kArgumentCount, e->span,
-              q(e->text) + " takes " + std::to_string(arity) + " argument(s) but " +
-                  std::to_string(e->operands.size()) + " were given");
+              q(e->text) + " takes " + count_of(arity, "argument") + " but " +
+                  std::to_string(e->operands.size()) + (e->operands.size() == 1 ? " was" : " were") +
+                  " given");
   else
     d = error(codes::kNoMatchingOverload, e->span,
               "no overload of " + q(e->text) + " takes " + arg_list(e->operands));

@@ -4,46 +4,12 @@
 #include <sstream>
 #include <system_error>
 
-#include "lightshop/lsp/uri.h"
-#ifdef LIGHTSHOP_LSP_HAVE_SCENE
 #include "lightshop/input/read_file.h"
+#include "lightshop/lsp/uri.h"
 #include "lightshop/scene/scene.h"
-#endif
 
 namespace lightshop::lsp {
 namespace fs = std::filesystem;
-
-std::optional<SceneLocation> find_scene(const std::string& shader_text,
-                                        const std::optional<std::string>& shader_path) {
-  // The directive: the first line, `// lightshop: scene=PATH`, spaces optional.
-  std::string_view first(shader_text);
-  first = first.substr(0, first.find('\n'));
-  if (!first.empty() && first.back() == '\r') first.remove_suffix(1);
-  std::string_view rest = first;
-  auto skip = [&](std::string_view word) {
-    while (!rest.empty() && (rest.front() == ' ' || rest.front() == '\t')) rest.remove_prefix(1);
-    if (rest.substr(0, word.size()) != word) return false;
-    rest.remove_prefix(word.size());
-    return true;
-  };
-  std::error_code ec;
-  fs::path folder = shader_path ? fs::path(*shader_path).parent_path() : fs::current_path(ec);
-  if (skip("//") && skip("lightshop:") && skip("scene") && skip("=")) {
-    while (!rest.empty() && (rest.front() == ' ' || rest.front() == '\t')) rest.remove_prefix(1);
-    while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\t')) rest.remove_suffix(1);
-    if (!rest.empty()) {
-      fs::path p(std::string{rest});
-      if (p.is_relative()) p = folder / p;
-      auto path_begin = static_cast<uint32_t>(rest.data() - shader_text.data());
-      return SceneLocation{p.lexically_normal(), true, 0, static_cast<uint32_t>(first.size()),
-                           path_begin, path_begin + static_cast<uint32_t>(rest.size())};
-    }
-  }
-  if (!shader_path) return std::nullopt;
-  fs::path beside = folder / "scene.toml";
-  if (fs::is_regular_file(beside, ec)) return SceneLocation{beside, false, 0, 0, 0, 0};
-  return std::nullopt;
-}
 
 bool is_scene_document(const Document& document) {
   if (document.language_id() == "lightshop-scene") return true;
@@ -59,12 +25,7 @@ std::unique_ptr<SceneCheck> Workspace::check_scene(const Document& document) con
   auto result = std::make_unique<SceneCheck>();
   std::optional<std::string> path = uri_to_path(document.uri());
   compiler::FileId file = result->sources.add(path.value_or(document.uri()), document.text());
-#ifdef LIGHTSHOP_LSP_HAVE_SCENE
-  (void)scene::parse_scene(result->sources, file, fs::path(path.value_or("scene.toml")),
-                           result->diagnostics);
-#else
-  (void)file;
-#endif
+  (void)scene::parse_scene(result->sources, file, fs::path(path.value_or("scene.toml")), result->diagnostics);
   return result;
 }
 
@@ -114,7 +75,6 @@ const Checked& Workspace::check(const Document& document) {
   options.check_only = true;
   options.validate = false;
   options.line_directives = false;
-#ifdef LIGHTSHOP_LSP_HAVE_SCENE
   if (location) {
     std::string scene_path = location->path.string();
     std::optional<std::string> text;
@@ -149,7 +109,6 @@ const Checked& Workspace::check(const Document& document) {
       checked->scene_missing = true;
     }
   }
-#endif
   checked->analysis = compiler::analyze(checked->sources, checked->file, options);
   checked->index = LineIndex(checked->sources.file(checked->file).text());
   slot = std::move(checked);

@@ -6,5 +6,8 @@ LtColor main(LtVec2 currentPixel) {
   LtFloat xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx = 2.0; //~ error[E0004]: identifier is 300 characters long
   LtFloat d = 1e99999; //~ error[E0008]: float literal `1e99999` is beyond `LtFloat`'s range
   LtFloat e = 1.00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000001; //~ error[E0007]: number literal is 265 characters long
-  return LtVec4(a);
+  // A name with a non-ASCII character is still one name: one error at each use, none after.
+  LtFloat café = 1.0; //~ error[E0001]: `café` contains `é`
+  LtFloat f = café * 2.0; //~ error[E0001]: `café` contains `é`
+  return LtVec4(a + f);
 }

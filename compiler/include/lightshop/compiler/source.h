@@ -18,7 +18,7 @@ struct Span {
 
 struct LineColumn {
   uint32_t line = 1;    // 1-based
-  uint32_t column = 1;  // 1-based, in bytes
+  uint32_t column = 1;  // 1-based, in characters (UTF-8 code points), as a reader counts them
 };
 
 class SourceFile {
@@ -30,7 +30,7 @@ class SourceFile {
   // The text of 1-based line `line`, without its newline.
   std::string_view line_text(uint32_t line) const;
   uint32_t line_count() const { return static_cast<uint32_t>(line_starts_.size()); }
-  // Byte offset of a 1-based line and column (clamped to the text).
+  // Byte offset of a 1-based line and column in characters (clamped to the line).
   uint32_t offset(uint32_t line, uint32_t column) const;
 
  private:

@@ -12,23 +12,13 @@
 #include "lightshop/compiler/scene_symbols.h"
 #include "lightshop/compiler/source.h"
 #include "lightshop/lsp/document_store.h"
+#include "lightshop/scene/discovery.h"
 
 namespace lightshop::lsp {
 
-// How a shader finds its scene (docs/editors.md): a first-line directive
-// `// lightshop: scene=PATH` (relative to the shader's folder), else `scene.toml` beside it.
-// Returns the path, or nullopt when there is none; `explicit_directive` tells which way it was
-// found, and `directive` the directive's byte range when there is one.
-struct SceneLocation {
-  std::filesystem::path path;
-  bool from_directive = false;
-  uint32_t directive_begin = 0;
-  uint32_t directive_end = 0;
-  uint32_t path_begin = 0;  // the PATH within the directive
-  uint32_t path_end = 0;
-};
-std::optional<SceneLocation> find_scene(const std::string& shader_text,
-                                        const std::optional<std::string>& shader_path);
+// How a shader finds its scene: one rule for lsc, lsrender and the server (scene/discovery.h).
+using scene::find_scene;
+using scene::SceneLocation;
 
 // A checked document: its own SourceManager (the shader, the scene), the analysis over it.
 struct Checked {
