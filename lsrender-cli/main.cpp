@@ -17,6 +17,7 @@
 
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
+#include "lightshop/input/read_file.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/renderer.h"
@@ -381,8 +382,9 @@ int main(int argc, char** argv) {
   }
   for (const fs::path& p : {o.scene, o.shader}) {
     std::error_code ec;
-    if (!fs::is_regular_file(p, ec)) {
-      std::cerr << "lsrender: error: " << p.string() << ": " << (fs::exists(p, ec) ? "not a file" : "no such file") << "\n";
+    // A FIFO, a device or a symlink loop is refused before anything opens it.
+    if (std::string problem = lightshop::input::regular_file_problem(p); !problem.empty()) {
+      std::cerr << "lsrender: error: " << p.string() << ": " << problem << "\n";
       return 2;
     }
     // An output that is an input (a scene or shader named like an image) would replace it.

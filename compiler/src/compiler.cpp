@@ -74,7 +74,7 @@ CompileResult compile(const SourceManager& sources, FileId file, const CompileOp
     }
     result.spirv = std::move(v.spirv);
   }
-  if (options.target != Target::SpirV && !options.check_only) result.glsl = std::move(out.text);
+  if (!options.check_only) result.glsl = std::move(out.text);
   result.ok = true;
   return result;
 }
@@ -160,6 +160,8 @@ std::string interface_json(const ProgramInterface& iface) {
   j["uses_resolution"] = iface.uses_resolution;
   j["uses_mouse"] = iface.uses_mouse;
   j["uses_keys"] = iface.uses_keys;
+  if (!iface.spirv_locations.empty() || !iface.spirv_bindings.empty())
+    j["spirv"] = {{"locations", iface.spirv_locations}, {"bindings", iface.spirv_bindings}};
   return j.dump(2) + "\n";
 }
 

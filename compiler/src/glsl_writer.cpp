@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "lightshop/stdlib/snippets.h"
+#include "spirv_layout.h"
 
 namespace lightshop::compiler {
 namespace {
@@ -87,6 +88,12 @@ class Writer {
     WriterOutput out;
     out.text = out_.str();
     out.interface = reflect();
+    if (target_ == Target::SpirV) {
+      ExplicitLayout layout = assign_explicit_layout(out.text);
+      out.text = std::move(layout.text);
+      out.interface.spirv_locations = std::move(layout.locations);
+      out.interface.spirv_bindings = std::move(layout.bindings);
+    }
     return out;
   }
 
@@ -335,6 +342,23 @@ class Writer {
         const SymbolInfo& s = program_.symbols[size_t(d.symbol)];
         map_to_source(d.name_span);
         if (g.kind == GlobalKind::Uniform) {
+          const Type* element = s.type->kind == TypeKind::Array ? s.type->element : s.type;
+          if (target_ == Target::SpirV && element->scalar == TypeKind::Bool) {
+            // SPIR-V has no externally visible booleans: the host sets an int (0 or 1) under a
+            // library name, and main() copies it into the program's bool before anything runs.
+            std::string glsl_int = element->is_vector() ? "ivec" + std::to_string(element->size) : "int";
+            std::string carrier = "ls_bool_" + s.glsl_name;
+            std::string suffix =
+                s.type->kind == TypeKind::Array ? "[" + std::to_string(s.type->size) + "]" : "";
+            line("uniform " + glsl_int + " " + carrier + suffix + ";");
+            line(declaration(s.type, s.glsl_name) + ";");
+            std::string convert = element->glsl + "(" + carrier;
+            bool_uniforms_.push_back(s.type->kind == TypeKind::Array
+                                         ? "for (int i = 0; i < " + std::to_string(s.type->size) + "; ++i) " +
+                                               s.glsl_name + "[i] = " + convert + "[i]);"
+                                         : s.glsl_name + " = " + convert + ");");
+            continue;
+          }
           // Defaults are set by the runtime (ES 3.00 has no uniform initialisers).
           line("uniform " + declaration(s.type, s.glsl_name) + ";");
         } else {
@@ -380,6 +404,7 @@ class Writer {
     // start at the window's origin (docs/glsl-interface.md, "Host engines").
     line("uniform vec2 ls_viewport_origin;");
     line("void main() {");
+    for (const std::string& copy : bool_uniforms_) line("  " + copy);
     line("  ls_fragColor = ls_main(gl_FragCoord.xy - ls_viewport_origin);");
     line("}");
   }
@@ -639,6 +664,7 @@ class Writer {
   int mapped_line_ = 1;  // the line number the driver assigns to the next line
   bool in_source_ = false;
   std::set<std::string> used_builtins_;
+  std::vector<std::string> bool_uniforms_;  // SPIR-V: copies of LtBool uniforms, run first in main()
 };
 
 }  // namespace

@@ -37,8 +37,8 @@ ValidationResult validate_glsl(const std::string& text, Target target) {
     shader.setEnvInput(glslang::EShSourceGlsl, EShLangFragment, glslang::EShClientOpenGL, 100);
     shader.setEnvClient(glslang::EShClientOpenGL, glslang::EShTargetOpenGL_450);
     shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
-    shader.setAutoMapLocations(true);
-    shader.setAutoMapBindings(true);
+    // No automatic mapping: the writer gives every uniform its location and every sampler its
+    // binding (spirv_layout.h), as a host loading the SPIR-V must know them.
     messages = EShMessages(EShMsgSpvRules);
   }
   if (!shader.parse(GetDefaultResources(), version, profile, false, false, messages)) {

@@ -78,14 +78,38 @@ TEST(Golden, OutputIsByteIdenticalAcrossRuns) {
   }
 }
 
-TEST(Golden, SpirvIsProducedForEveryInput) {
+// SPIR-V targets OpenGL 4.5 with ARB_gl_spirv (docs/glsl-interface.md, "SPIR-V"): spirv-val
+// accepts every module for that environment, and glslangValidator -G (OpenGL SPIR-V rules, no
+// automatic mapping) accepts the GLSL it was made from, so every uniform has its location and
+// every sampler its binding.
+TEST(Golden, SpirvIsValidForOpenGl45) {
+  auto dir = std::filesystem::temp_directory_path() / ("golden_spirv_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
   for (const auto& input : golden_inputs()) {
     std::string text = read_file(input);
     CompileOutput out = compile_text(text, Target::SpirV, scene_directive(input, text));
     ASSERT_TRUE(out.result.ok) << input << "\n" << out.human;
     ASSERT_GT(out.result.spirv.size(), 5u);
     EXPECT_EQ(out.result.spirv[0], 0x07230203u) << "SPIR-V magic number";
+    auto spv = dir / (input.stem().string() + ".spv");
+    write_file(spv, std::string(reinterpret_cast<const char*>(out.result.spirv.data()),
+                                out.result.spirv.size() * 4));
+    std::string log;
+    EXPECT_EQ(run_command("spirv-val --target-env opengl4.5 " + spv.string(), &log), 0) << input << "\n"
+                                                                                        << log;
+    auto frag = dir / (input.stem().string() + ".frag");
+    write_file(frag, out.result.glsl);
+    EXPECT_EQ(run_command("glslangValidator -G -o " + (dir / "g.spv").string() + " " + frag.string(), &log),
+              0)
+        << input << "\n"
+        << log;
+    EXPECT_FALSE(out.result.interface.spirv_locations.empty()) << input;
+    for (const auto& [name, location] : out.result.interface.spirv_locations)
+      EXPECT_NE(out.result.glsl.find("layout(location = " + std::to_string(location) + ") uniform "),
+                std::string::npos)
+          << name;
   }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

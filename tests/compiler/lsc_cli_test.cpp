@@ -210,12 +210,15 @@ TEST(LscCli, ScenesAndProgramsMustBeRegularFiles) {
   ASSERT_EQ(::mkfifo((dir / "fifo.toml").c_str(), 0600), 0);
   ASSERT_EQ(::mkfifo((dir / "fifo.lsl").c_str(), 0600), 0);
   const std::string s = (dir / "s.lsl").string();
+  // Bounded: a regression that opens a FIFO for reading fails (124) instead of hanging the suite.
+  const std::string lsc = "timeout -k 5 60 " + kLsc;
   std::string out;
   for (const char* name : {"zero.toml", "random.toml", "self.toml", "fifo.toml"}) {
-    EXPECT_EQ(run_command(kLsc + " --scene " + (dir / name).string() + " " + s, &out), 2) << name;
+    EXPECT_EQ(run_command(lsc + " --scene " + (dir / name).string() + " " + s, &out), 2) << name;
     EXPECT_NE(out.find("cannot read the scene file: is a"), std::string::npos) << out;
   }
-  EXPECT_EQ(run_command(kLsc + " " + (dir / "fifo.lsl").string(), &out), 2);
+  EXPECT_NE(out.find("is a FIFO, not a regular file"), std::string::npos) << out;
+  EXPECT_EQ(run_command(lsc + " " + (dir / "fifo.lsl").string(), &out), 2);
   EXPECT_NE(out.find("is a FIFO, not a regular file"), std::string::npos) << out;
   EXPECT_EQ(run_command(kLsc + " " + dir.string(), &out), 2);
   EXPECT_NE(out.find("is a folder"), std::string::npos) << out;

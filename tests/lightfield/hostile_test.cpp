@@ -11,10 +11,14 @@
 
 namespace fs = std::filesystem;
 namespace lf = lightshop::lightfield;
-using lftest::lsfield;
 using lftest::quote;
 
 namespace {
+
+// Every run here may meet a FIFO or a device: bounded, so that a regression fails instead of hanging.
+lftest::RunResult lsfield(const std::string& args) {
+  return lftest::lsfield(args, 60);
+}
 
 const std::string kManifest =
     "parameterization = \"two-plane\"\nviews = [2, 2]\nimages = \"v_{row}_{col}.png\"\n";

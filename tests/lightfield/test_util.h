@@ -79,9 +79,11 @@ inline std::string quote(const std::string& s) {
   return out + "'";
 }
 
-// Runs lsfield with `args` (already quoted where needed).
-inline RunResult lsfield(const std::string& args) {
-  std::string cmd = quote(LSFIELD_EXE) + " " + args + " 2>&1";
+// Runs lsfield with `args` (already quoted where needed). With `timeout_s`, a run that takes
+// longer is killed and fails the test (rc 124) instead of hanging the suite: for FIFOs.
+inline RunResult lsfield(const std::string& args, int timeout_s = 0) {
+  std::string cmd = (timeout_s > 0 ? "timeout -k 5 " + std::to_string(timeout_s) + " " : std::string()) +
+                    quote(LSFIELD_EXE) + " " + args + " 2>&1";
   RunResult r;
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) return r;

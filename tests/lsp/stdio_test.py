@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The server as a process: framing on real pipes, debounced diagnostics, malformed headers
 survived, exit codes, and the command line (--help, --version, unknown options)."""
+import atexit
 import json
 import queue
 import subprocess
@@ -24,8 +25,11 @@ def frame(obj):
 
 
 class Client:
+    started = []  # every server this test starts, ended at exit also when a check raised
+
     def __init__(self, *args):
         self.p = subprocess.Popen([SERVER, *args], stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+        Client.started.append(self.p)
         self.messages = queue.Queue()
         threading.Thread(target=self._read, daemon=True).start()
 
@@ -73,6 +77,14 @@ class Client:
         except subprocess.TimeoutExpired:
             self.p.kill()
             return None
+
+
+@atexit.register
+def end_servers():
+    for p in Client.started:
+        if p.poll() is None:
+            p.kill()
+            p.wait()
 
 
 def initialize(c):

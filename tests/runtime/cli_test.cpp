@@ -155,27 +155,56 @@ TEST(LsrenderCli, SceneErrorsNameFileLineAndKey) {
 // 100 000 parts deep, an output that is an input. Each is a clean error, never a hang or crash.
 TEST(LsrenderCli, HostileScenesAndOutputs) {
   fs::path dir = temp_dir("hostile");
+  // Bounded: a regression that opens a FIFO for reading fails (124) instead of hanging the suite.
+  const std::string lsrender = "timeout -k 5 120 " + kLsrender;
   write(dir / "lf.lsl", "LtColor main(LtVec2 p) { return LiSampleLF(lf, LiGetRay(0, p, LtVec2(0))); }\n");
   ASSERT_EQ(::mkfifo((dir / "fifo.lsf").c_str(), 0600), 0);
   fs::create_symlink("/dev/zero", dir / "zero.lsf");
   std::string err;
+  // The scene itself a FIFO, a device, a symlink to itself; the shader a FIFO.
+  ASSERT_EQ(::mkfifo((dir / "fifo.toml").c_str(), 0600), 0);
+  fs::create_symlink("/dev/zero", dir / "zero.toml");
+  fs::create_symlink("/dev/urandom", dir / "random.toml");
+  fs::create_symlink(dir / "self.toml", dir / "self.toml");
+  for (const char* name : {"fifo.toml", "zero.toml", "random.toml", "self.toml"}) {
+    EXPECT_EQ(run_stderr(lsrender + " --color never " + (dir / name).string() + " " +
+                             (dir / "lf.lsl").string() + " -o " + (dir / "o.png").string(),
+                         &err),
+              2)
+        << name;
+    EXPECT_NE(err.find(name + std::string(": is a")), std::string::npos) << err;
+  }
+  write(dir / "scene.toml", "[[camera]]\n");
+  ASSERT_EQ(::mkfifo((dir / "fifo.lsl").c_str(), 0600), 0);
+  EXPECT_EQ(run_stderr(lsrender + " --color never " + (dir / "scene.toml").string() + " " +
+                           (dir / "fifo.lsl").string() + " -o " + (dir / "o.png").string(),
+                       &err),
+            2);
+  EXPECT_NE(err.find("fifo.lsl: is a FIFO, not a regular file"), std::string::npos) << err;
   for (const char* name : {"fifo.lsf", "zero.lsf"}) {
     write(dir / "scene.toml", std::string("[[camera]]\n[[lightfield]]\nname = \"lf\"\npath = \"") + name + "\"\n");
-    EXPECT_EQ(run_stderr(kLsrender + " --color never " + (dir / "scene.toml").string() + " " + (dir / "lf.lsl").string() +
-                             " -o " + (dir / "o.png").string(), &err), 1) << name;
+    EXPECT_EQ(run_stderr(lsrender + " --color never " + (dir / "scene.toml").string() + " " +
+                             (dir / "lf.lsl").string() + " -o " + (dir / "o.png").string(),
+                         &err),
+              1)
+        << name;
     EXPECT_NE(err.find("error[R0004]: cannot load light field `lf`"), std::string::npos) << err;
   }
   std::string key = "a";
   for (int i = 0; i < 100000; ++i) key += ".a";
   write(dir / "deep.toml", key + " = 1\n");
-  EXPECT_EQ(run_stderr(kLsrender + " --color never " + (dir / "deep.toml").string() + " " + (dir / "lf.lsl").string() +
-                           " -o " + (dir / "o.png").string(), &err), 1);
+  EXPECT_EQ(run_stderr(lsrender + " --color never " + (dir / "deep.toml").string() + " " +
+                           (dir / "lf.lsl").string() + " -o " + (dir / "o.png").string(),
+                       &err),
+            1);
   EXPECT_NE(err.find("deep.toml:1:128: error[S0012]"), std::string::npos) << err.substr(0, 400);
   EXPECT_FALSE(fs::exists(dir / "o.png"));
   write(dir / "shader.png", kSimpleShader);
   write(dir / "scene.toml", "[[camera]]\n");
-  EXPECT_EQ(run_stderr(kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "shader.png").string() + " -o " +
-                           (dir / "shader.png").string(), &err), 2);
+  EXPECT_EQ(run_stderr(lsrender + " " + (dir / "scene.toml").string() + " " + (dir / "shader.png").string() +
+                           " -o " + (dir / "shader.png").string(),
+                       &err),
+            2);
   EXPECT_NE(err.find("refusing to overwrite it"), std::string::npos) << err;
   fs::remove_all(dir);
 }

@@ -2,6 +2,7 @@
 // The compiler library's entry point: LightShop source in, GLSL (or SPIR-V) and diagnostics out.
 // Pure C++: no GL, no file system. glslang validates every text before it is returned.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -68,6 +69,10 @@ struct UniformInfo {
 
 struct ProgramInterface {
   std::vector<UniformInfo> uniforms;
+  // Target::SpirV only: each uniform's explicit location and each sampler's binding, by GLSL
+  // name (a SPIR-V module has no names for a host to look up).
+  std::map<std::string, int> spirv_locations;
+  std::map<std::string, int> spirv_bindings;
   std::vector<int> cameras_used;      // ids whose ls_cameras entries are read
   std::vector<int> lightfields_used;  // ids whose ls_lightfield_K / ls_lf_tex_K are declared
   int num_cameras = 1;                // size of ls_cameras[]
@@ -79,7 +84,7 @@ struct ProgramInterface {
 
 struct CompileResult {
   bool ok = false;
-  std::string glsl;             // empty for SpirV or on failure
+  std::string glsl;             // empty on failure; for SpirV, the GLSL the module was made from
   std::vector<uint32_t> spirv;  // only for Target::SpirV
   ProgramInterface interface;
   DiagnosticList diagnostics;
