@@ -38,7 +38,8 @@ def test_targets(target, first):
 
 def test_spirv_is_a_module():
     r = ls.compile(PROGRAM, target="spirv")
-    assert r.glsl == ""
+    # r.glsl is the GLSL the module was made from, with explicit locations (docs/glsl-interface.md).
+    assert "layout(location = 0) uniform " in r.glsl
     assert struct.unpack("<I", r.spirv[:4])[0] == 0x07230203
 
 
