@@ -1,6 +1,6 @@
 // Golden tests: each golden/*.lsl and paper/*.lsl (but the misprinted *typo* ones) compiles for
 // every GLSL target to exactly its NAME.lsl.expected.TARGET.glsl, glslang accepts every expected
-// file, SPIR-V is produced, output is deterministic and `lsc --format` keeps meaning. Each input is
+// file, SPIR-V is valid for OpenGL 4.5, output is deterministic and `lsc --format` keeps meaning. Each input is
 // its own test (ctest lists one per file), so one failing input does not hide the others.
 // LIGHTSHOP_UPDATE_GOLDEN=1 rewrites the expected files instead of comparing.
 #include <gtest/gtest.h>
@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+
+#include <unistd.h>
 
 #include "lightshop/compiler/format.h"
 #include "support.h"
@@ -79,13 +81,33 @@ TEST_P(Golden, OutputIsByteIdenticalAcrossRuns) {
   EXPECT_EQ(a.result.glsl, b.result.glsl);
 }
 
-TEST_P(Golden, SpirvIsProduced) {
+// SPIR-V targets OpenGL 4.5 with ARB_gl_spirv (docs/glsl-interface.md, "SPIR-V"): spirv-val
+// accepts every module for that environment, and glslangValidator -G (OpenGL SPIR-V rules, no
+// automatic mapping) accepts the GLSL it was made from, so every uniform has its location and
+// every sampler its binding.
+TEST_P(Golden, SpirvIsValidForOpenGl45) {
   const std::filesystem::path& input = GetParam();
   std::string text = read_file(input);
   CompileOutput out = compile_text(text, Target::SpirV, scene_directive(input, text));
   ASSERT_TRUE(out.result.ok) << out.human;
   ASSERT_GT(out.result.spirv.size(), 5u);
   EXPECT_EQ(out.result.spirv[0], 0x07230203u) << "SPIR-V magic number";
+  auto dir = std::filesystem::temp_directory_path() /
+             ("golden_spirv_" + std::to_string(::getpid()) + "_" + test_name_for(input));
+  std::filesystem::create_directories(dir);
+  auto spv = dir / "module.spv";
+  write_file(spv, std::string(reinterpret_cast<const char*>(out.result.spirv.data()), out.result.spirv.size() * 4));
+  std::string log;
+  EXPECT_EQ(run_command("spirv-val --target-env opengl4.5 " + spv.string(), &log), 0) << log;
+  auto frag = dir / "module.frag";
+  write_file(frag, out.result.glsl);
+  EXPECT_EQ(run_command("glslangValidator -G -o " + (dir / "g.spv").string() + " " + frag.string(), &log), 0)
+      << log;
+  std::filesystem::remove_all(dir);
+  EXPECT_FALSE(out.result.interface.spirv_locations.empty());
+  for (const auto& [name, location] : out.result.interface.spirv_locations)
+    EXPECT_NE(out.result.glsl.find("layout(location = " + std::to_string(location) + ") uniform "), std::string::npos)
+        << name;
 }
 
 // `lsc --format` keeps meaning: the formatted program compiles, against the input's scene, to the
