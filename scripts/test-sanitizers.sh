@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # The suite's hostile-input parts under AddressSanitizer and UndefinedBehaviorSanitizer, in
 # ./build-asan: the compiler, scene, light-field and language-server tests and every fuzz corpus
-# replay (the GL runtime and editor tests are left to the normal build). Run it after
-# scripts/test.sh. Budget: about 12 minutes on 2 cores from a cold cache.
+# replay (the GL runtime and editor tests are left to the normal build). The language server's
+# typing test runs on its own folder of half-typed programs only: over the examples and the paper's
+# programs (every prefix of every file) it takes six CPU-minutes under the sanitizers, and the
+# normal build runs it there. Run it after scripts/test.sh. Budget, with scripts/test-compiler-only.sh:
+# 15 minutes on 2 cores from a cold cache (figures in docs/architecture.md, "Builds").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
@@ -19,4 +22,4 @@ cmake --build build-asan --parallel "$(nproc)" --target "${targets[@]}"
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Everything those targets run; the light-field tests on real data are the slowest, and stay.
 ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" --timeout 900 \
-  -R '^(fuzz\.|lsp\.(protocol|format|workspace|transcript|robustness|stdio)|Hostile\.|Lexer|Parser|Checker|Fail\.|Golden|Codes|LscCli|Scene|Manifest|Lsf|Cli\.|Geometry|Sampler|Import|Color)'
+  -R '^(fuzz\.|lsp\.(protocol|format|workspace|transcript|robustness\.own|stdio)|Hostile\.|Lexer|Parser|Checker|Fail\.|Golden|Codes|LscCli|Scene|Manifest|Lsf|Cli\.|Geometry|Sampler|Import|Color)'
