@@ -9,10 +9,14 @@ free ports; its own munge key), then:
      task alone: it renders exactly the missing frames, leaves the others untouched, and the
      sequence is again byte-identical;
   3. scripts/slurm/collect.sh reports missing frames and accepts the complete sequence.
-Every daemon is stopped at the end, also on failure. Exits 77 (skipped) with a message where the
-daemons cannot be started (not root, Slurm or munge missing, or they do not come up).
+Every daemon and job step is stopped at the end, also on failure and on SIGTERM or SIGINT; if the
+test dies without stopping them (SIGKILL), the kernel kills the daemons with it, and the job steps,
+which slurmd detaches, are the test's children (it is a subreaper), so that a time limit ending the
+test's process tree ends them too. Exits 77 (skipped) with a message where the daemons cannot be
+started (not root, Slurm or munge missing, or they do not come up).
 """
 import argparse
+import ctypes
 import os
 import shutil
 import signal
@@ -31,6 +35,40 @@ KILLED_TASK = 3
 def skip(message):
     print(f"SKIPPED: {message}")
     sys.exit(SKIP)
+
+
+LIBC = ctypes.CDLL(None, use_errno=True)
+PR_SET_PDEATHSIG = 1
+PR_SET_CHILD_SUBREAPER = 36
+
+
+def die_with_parent():
+    """In a child before exec: the kernel kills it when this test's process ends, however it ends."""
+    LIBC.prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+
+
+def children():
+    """This process's children, zombies included. The test is a subreaper, so the job steps slurmd
+    detaches (slurmstepd and what it runs) are among them once slurmd is gone, and a time limit that
+    ends this process's tree ends them too."""
+    found = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                stat = f.read()
+        except OSError:
+            continue
+        state, parent = stat[stat.rfind(")") + 2:].split()[:2]
+        if int(parent) == os.getpid():
+            found.append((int(entry), state))
+    return found
+
+
+def stop_on_signal(signum, _frame):
+    # An exception, so that the `finally` that stops the daemons runs.
+    raise SystemExit(128 + signum)
 
 
 def free_port():
@@ -148,7 +186,8 @@ PartitionName=main Nodes={host} Default=YES MaxTime=INFINITE State=UP OverSubscr
 
     def spawn(self, name, argv):
         log = open(self.path("log", name + ".out"), "w")
-        p = subprocess.Popen(argv, stdout=log, stderr=subprocess.STDOUT, env=self.env, start_new_session=True)
+        p = subprocess.Popen(argv, stdout=log, stderr=subprocess.STDOUT, env=self.env, start_new_session=True,
+                             preexec_fn=die_with_parent)
         log.close()
         self.processes.append((name, p))
 
@@ -190,6 +229,14 @@ PartitionName=main Nodes={host} Default=YES MaxTime=INFINITE State=UP OverSubscr
                     p.kill()
                     p.wait()
         self.processes.clear()
+        # Job steps the cancelled jobs left behind, now this process's own.
+        for pid, state in children():
+            try:
+                if state != "Z":
+                    os.kill(pid, signal.SIGKILL)
+                os.waitpid(pid, 0)
+            except (ProcessLookupError, ChildProcessError):
+                pass
 
     def sbatch(self, args, cwd, env):
         # The tasks get the submitter's environment (sbatch --export=ALL): LSRENDER among it.
@@ -251,6 +298,9 @@ def main():
     if missing:
         skip(f"not installed: {', '.join(missing)} (Debian: slurm-wlm munge, scripts/install-deps.sh)")
 
+    signal.signal(signal.SIGTERM, stop_on_signal)
+    signal.signal(signal.SIGINT, stop_on_signal)
+    LIBC.prctl(PR_SET_CHILD_SUBREAPER, 1)
     root = tempfile.mkdtemp(prefix="lightshop-slurm-")
     os.chmod(root, 0o755)
     cluster = Cluster(root)

@@ -7,6 +7,15 @@ include(GoogleTest)
 # Pinned shader cache: results must not depend on what an earlier run left in ~/.cache.
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 
+# processes.h: what a test starts ends with it, also when it fails, crashes or is killed.
+add_executable(processes_helper processes_helper.cpp)
+target_link_libraries(processes_helper PRIVATE lightshop_warnings GTest::gtest_main)
+add_executable(processes_tests processes_test.cpp)
+target_link_libraries(processes_tests PRIVATE lightshop_warnings GTest::gtest_main)
+target_compile_definitions(processes_tests PRIVATE PROCESSES_HELPER_PATH="$<TARGET_FILE:processes_helper>")
+add_dependencies(processes_tests processes_helper)
+gtest_discover_tests(processes_tests DISCOVERY_TIMEOUT 60)
+
 if(TARGET lsrender AND TARGET lsfield AND TARGET lsc)
   set(examples_dir ${CMAKE_CURRENT_BINARY_DIR}/examples)
   # The synthetic examples, copied and given their data once per test run (a fixture).

@@ -1,8 +1,12 @@
 #pragma once
 // Processes a test starts, ended when the test ends — also when it fails (the destructors run on
-// every path out of a test, ASSERTs included). An X server on a free display for window tests.
+// every path out of a test, ASSERTs included) and when the test program dies without running
+// them (a crash, an abort, a kill: the child asked the kernel to kill it when its parent goes).
+// An X server on a free display for window tests.
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,9 +24,13 @@ class ChildProcess {
  public:
   ChildProcess(const std::vector<std::string>& argv, const std::vector<std::string>& environment = {},
                const std::string& log = "/dev/null", int keep_fd = -1) {
+    const pid_t parent = getpid();
     pid_ = fork();
     if (pid_ != 0) return;
     setpgid(0, 0);  // its own group, so that what it starts ends with it
+    // Killed when the thread that started it ends, however it ends; if it already has, now.
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(127);
     for (const std::string& e : environment) putenv(const_cast<char*>(e.c_str()));
     int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (out >= 0) {
@@ -74,7 +82,8 @@ class ChildProcess {
   int pid_ = -1;
 };
 
-// Xvfb on the first free display (it says which through -displayfd), ended with the object.
+// Xvfb on the first free display (it says which through -displayfd), ended with the object. A
+// server that has not named its display within 30 seconds is ended and ok() is false.
 class VirtualDisplay {
  public:
   explicit VirtualDisplay(const std::string& screen = "1280x800x24") {
@@ -85,13 +94,24 @@ class VirtualDisplay {
         std::vector<std::string>{}, "/dev/null", fds[1]);
     close(fds[1]);
     std::string number;
-    char c;
-    while (read(fds[0], &c, 1) == 1 && c != '\n') number += c;
+    char c = 0;
+    pollfd ready{fds[0], POLLIN, 0};
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (std::chrono::steady_clock::now() < end && poll(&ready, 1, 100) >= 0) {
+      if (!(ready.revents & (POLLIN | POLLHUP))) continue;
+      if (read(fds[0], &c, 1) != 1 || c == '\n') break;
+      number += c;
+    }
     close(fds[0]);
-    if (!number.empty()) display_ = ":" + number;
+    if (number.empty() || c != '\n') {
+      server_.reset();
+      return;
+    }
+    display_ = ":" + number;
   }
   bool ok() const { return !display_.empty(); }
   const std::string& display() const { return display_; }  // ":3"
+  int server_pid() const { return server_ ? server_->pid() : -1; }
 
  private:
   std::unique_ptr<ChildProcess> server_;

@@ -1,6 +1,7 @@
 // What the browser tests and the benchmarks share: a static server for build/web on a free port
 // and Debian's Chromium (headless, software WebGL through SwiftShader) driven by playwright-core.
-// Both are always ended, also when a test fails (end() in a finally, and on signals).
+// Both are always ended, also when a test fails (end() in a finally, and on signals), and so
+// are the programs a test runs through spawnChecked.
 import { spawn } from 'node:child_process';
 import http from 'node:http';
 import fs from 'node:fs';
@@ -66,7 +67,7 @@ export async function withBrowser(site, body) {
   }
   const server = await serve(site);
   let browser;
-  const end = async () => { await browser?.close(); await server.close(); };
+  const end = async () => { endRunning(); await browser?.close(); await server.close(); };
   const onSignal = () => { end().finally(() => process.exit(1)); };
   process.once('SIGINT', onSignal);
   process.once('SIGTERM', onSignal);
@@ -95,9 +96,17 @@ export async function openPage(context, url) {
   return { page, problems };
 }
 
+// The programs spawnChecked is running, ended with the browser and the server (on signals too).
+const running = new Set();
+function endRunning() {
+  for (const child of running) child.kill('SIGKILL');
+}
+
 export function spawnChecked(command, args) {
   return new Promise((resolve, reject) => {
     const child = spawn(command, args, { stdio: ['ignore', 'pipe', 'pipe'] });
+    running.add(child);
+    child.on('exit', () => running.delete(child));
     let output = '';
     child.stdout.on('data', (d) => { output += d; });
     child.stderr.on('data', (d) => { output += d; });
