@@ -17,6 +17,9 @@
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/compiler/format.h"
 #include "lightshop/input/read_file.h"
+#ifdef LIGHTSHOP_HAVE_LIGHT_FIELD_CONTENTS
+#include "lightshop/scene/contents.h"
+#endif
 #include "lightshop/scene/discovery.h"
 #include "lightshop/scene/scene.h"
 
@@ -293,7 +296,11 @@ int main(int argc, char** argv) {
       report(scene_diagnostics);
       return 1;
     }
+#ifdef LIGHTSHOP_HAVE_LIGHT_FIELD_CONTENTS
+    symbols = lightshop::scene::symbols(*scene, lightshop::scene::light_field_contents());
+#else
     symbols = lightshop::scene::symbols(*scene);
+#endif
     options.scene = &symbols;
   }
 

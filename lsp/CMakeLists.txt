@@ -26,6 +26,12 @@ target_include_directories(lightshop_lsp_server PUBLIC server/include)
 target_link_libraries(lightshop_lsp_server
   PUBLIC lightshop_lsp_protocol lightshop_compiler lightshop_scene
   PRIVATE lightshop_ide lightshop_input lightshop_warnings Threads::Threads)
+# With the light-field library, scene light fields are checked for what they hold (E0401), as
+# lsrender checks them.
+if(LIGHTSHOP_WITH_RUNTIME)
+  target_link_libraries(lightshop_lsp_server PRIVATE lightshop_scene_contents)
+  target_compile_definitions(lightshop_lsp_server PRIVATE LIGHTSHOP_HAVE_LIGHT_FIELD_CONTENTS=1)
+endif()
 
 add_executable(lightshop-lsp main.cpp)
 target_link_libraries(lightshop-lsp PRIVATE lightshop_lsp_server lightshop_warnings)

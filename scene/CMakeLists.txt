@@ -3,3 +3,10 @@
 add_library(lightshop_scene STATIC src/scene.cpp src/camera_attributes.cpp src/attributes.cpp src/discovery.cpp)
 target_include_directories(lightshop_scene PUBLIC include)
 target_link_libraries(lightshop_scene PUBLIC lightshop_compiler PRIVATE lightshop_input lightshop_warnings tomlplusplus::tomlplusplus)
+
+# The light-field library's answer to "what does this light field hold", as a ContentProbe
+# (contents.h); it needs the light-field library, so it is built with the runtime.
+if(LIGHTSHOP_WITH_RUNTIME)
+  add_library(lightshop_scene_contents STATIC src/contents.cpp)
+  target_link_libraries(lightshop_scene_contents PUBLIC lightshop_scene PRIVATE lightshop_lightfield lightshop_warnings)
+endif()

@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstring>
@@ -15,7 +16,6 @@
 #include <optional>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "lightshop/compiler/compiler.h"
@@ -29,6 +29,7 @@
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/renderer.h"
 #include "lightshop/scene/camera_attributes.h"
+#include "lightshop/scene/contents.h"
 #include "lightshop/scene/scene.h"
 
 namespace py = pybind11;
@@ -272,12 +273,12 @@ py::dict compile(const std::string& source, const std::string& filename, const P
   cc::SceneSymbols symbols;
   if (scene) {
     sc::Scene parsed = scene->parsed(sources);
-    symbols = sc::symbols(parsed, [&](const sc::LightFieldRef& ref) {
+    // Supplied light fields are known exactly; the others as lsrender sees them.
+    symbols = sc::symbols(parsed, [&, on_disk = sc::light_field_contents()](const sc::LightFieldRef& ref) {
       auto found = scene->supplied.find(ref.id);
-      if (found != scene->supplied.end())
-        return found->second.content() == lfl::Content::ray_table ? cc::LightFieldContent::RayTable
-                                                                   : cc::LightFieldContent::Color;
-      return sc::probe_content(ref);
+      if (found == scene->supplied.end()) return on_disk(ref);
+      return found->second.content() == lfl::Content::ray_table ? cc::LightFieldContent::RayTable
+                                                                : cc::LightFieldContent::Color;
     });
     options.scene = &symbols;
   }

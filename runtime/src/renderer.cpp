@@ -3,19 +3,20 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include "driver_watchdog.h"
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lsf.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/scene/camera_attributes.h"
-#include "driver_watchdog.h"
+#include "lightshop/scene/contents.h"
 #include "loop_status.h"
 
 namespace lightshop::runtime {
@@ -187,25 +188,16 @@ bool Renderer::set_program_source(const std::string& name, std::string text, Dia
   compiler::CompileOptions options;
   options.target = compiler::Target::Glsl450;
   if (has_scene_) {
-    // The data's own headers say what a light field holds where the scene's manifest probe cannot
-    // (packed .lsf files); supplied light fields are known exactly.
-    symbols = scene::symbols(scene_, [this](const scene::LightFieldRef& ref) {
-      auto supplied = supplied_.find(ref.id);
-      if (supplied != supplied_.end())
-        return supplied->second.content() == lightfield::Content::ray_table ? compiler::LightFieldContent::RayTable
-                                                                            : compiler::LightFieldContent::Color;
-      // A packed file says what it holds in its header; reading it costs 128 bytes and the metadata.
-      if (lightfield::is_lsf_path(ref.path)) {
-        try {
-          return lightfield::read_lsf_info(ref.path).manifest.content == lightfield::Content::ray_table
+    // Supplied light fields are known exactly; the others as lsc and the language server see
+    // them (scene/contents.h).
+    symbols = scene::symbols(
+        scene_, [this, on_disk = scene::light_field_contents()](const scene::LightFieldRef& ref) {
+          auto supplied = supplied_.find(ref.id);
+          if (supplied == supplied_.end()) return on_disk(ref);
+          return supplied->second.content() == lightfield::Content::ray_table
                      ? compiler::LightFieldContent::RayTable
                      : compiler::LightFieldContent::Color;
-        } catch (const lightfield::Error&) {
-          return compiler::LightFieldContent::Unknown;  // reported when the program loads it
-        }
-      }
-      return scene::probe_content(ref);
-    });
+        });
     options.scene = &symbols;
   }
   compiler::CompileResult result = compiler::compile(*sources_, file, options);

@@ -661,30 +661,6 @@ std::optional<Scene> load_scene(const std::filesystem::path& path, compiler::Sou
   return parse_scene(sources, id, path, diagnostics);
 }
 
-compiler::LightFieldContent probe_content(const LightFieldRef& lightfield) {
-  std::error_code ec;
-  std::filesystem::path manifest = lightfield.path / "lightfield.toml";
-  if (!std::filesystem::is_regular_file(manifest, ec)) {
-    // A packed .lsf or a folder to import: only the light-field library can tell.
-    return compiler::LightFieldContent::Unknown;
-  }
-  input::ReadResult read = input::read_regular_file(manifest, input::kMaxTextFileBytes);
-  if (!read || input::check_toml_depth(read.text)) return compiler::LightFieldContent::Unknown;
-  try {
-    toml::table t = toml::parse(read.text, manifest.string());
-    for (std::string_view key : {"content", "kind", "type"}) {
-      if (auto v = t[key].value<std::string>()) {
-        if (*v == "rays" || *v == "ray-table" || *v == "ray_table" || *v == "raytable" || *v == "warp")
-          return compiler::LightFieldContent::RayTable;
-        return compiler::LightFieldContent::Color;
-      }
-    }
-    return compiler::LightFieldContent::Color;
-  } catch (const toml::parse_error&) {
-    return compiler::LightFieldContent::Unknown;
-  }
-}
-
 std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u, const std::vector<double>& values) {
   if (static_cast<int>(values.size()) != u.components)
     return "uniform `" + u.name + "` is " + u.type + " (" + std::to_string(u.components) +
@@ -718,7 +694,7 @@ compiler::SceneSymbols symbols(const Scene& scene, const ContentProbe& content) 
     result.objects.push_back(std::move(o));
   }
   for (const LightFieldRef& l : scene.lightfields) {
-    compiler::LightFieldContent kind = content ? content(l) : probe_content(l);
+    compiler::LightFieldContent kind = content ? content(l) : compiler::LightFieldContent::Unknown;
     if (l.name.empty()) continue;
     compiler::SceneObject o;
     o.name = l.name;

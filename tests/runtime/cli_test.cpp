@@ -476,6 +476,27 @@ TEST(LsrenderCli, FindsTheShadersSceneWhenOnlyTheShaderIsGiven) {
   fs::remove_all(dir);
 }
 
+// lsc --scene and lsrender tell what a light field holds by the same function: a packed ray table
+// sampled as colours is E0401 in both, with the same message.
+TEST(LsrenderCli, LscAndLsrenderAgreeOnWhatALightFieldHolds) {
+  fs::path dir = temp_dir("contents");
+  write(dir / "s.lsl",
+        "LtColor main(LtVec2 p) { return LiSampleLF(glassBall, LiGetRay(0, p, LtVec2(0))); }\n");
+  std::string scene = (kExamples / "toy" / "scene.toml").string(), from_lsc, from_lsrender;
+  EXPECT_EQ(run(kLsc + " --check --color never --scene " + scene + " " + (dir / "s.lsl").string(), &from_lsc),
+            1);
+  EXPECT_EQ(run(kLsrender + " --color never " + scene + " " + (dir / "s.lsl").string() + " --size 8x8 -o " +
+                    (dir / "x.png").string(),
+                &from_lsrender),
+            1);
+  const std::string message =
+      "error[E0401]: light field `glassBall` is a ray table; sample it with `LiWarpRayLookup`";
+  EXPECT_NE(from_lsc.find(message), std::string::npos) << from_lsc;
+  EXPECT_NE(from_lsrender.find(message), std::string::npos) << from_lsrender;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+  fs::remove_all(dir);
+}
+
 // Every example renders, and each image shows something (coverage and colour where expected).
 TEST(LsrenderCli, EveryExampleRenders) {
   fs::path dir = temp_dir("examples");

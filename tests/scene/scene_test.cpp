@@ -174,22 +174,22 @@ TEST(SceneErrors, UnreadableFile) {
   EXPECT_EQ(diagnostics.all()[0].code, "S0011");
 }
 
-TEST(Scene, SymbolsSayWhatAManifestHolds) {
-  auto dir = std::filesystem::temp_directory_path() / ("lightshop-scene-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir / "rays");
-  std::filesystem::create_directories(dir / "views");
-  std::ofstream(dir / "rays" / "lightfield.toml") << "parameterization = \"two-plane\"\ncontent = \"ray-table\"\n";
-  std::ofstream(dir / "views" / "lightfield.toml") << "parameterization = \"two-plane\"\n";
-  std::string scene_path = (dir / "scene.toml").string();
-  auto p = parse("[[lightfield]]\nname = \"ball\"\npath = \"rays\"\n[[lightfield]]\nname = \"v\"\npath = \"views\"\n"
-                 "[[lightfield]]\nname = \"packed\"\npath = \"x.lsf\"\n",
-                 scene_path);
+// The scene library does not look at light-field data: without a probe (scene/contents.h has the
+// light-field library's) every light field's content is Unknown, never a guess from other keys.
+TEST(Scene, SymbolsLeaveContentToTheProbe) {
+  auto p = parse(
+      "[[lightfield]]\nname = \"ball\"\npath = \"rays\"\n[[lightfield]]\nname = \"packed\"\npath = "
+      "\"x.lsf\"\n");
   ASSERT_TRUE(p->scene);
   auto symbols = ls::scene::symbols(*p->scene);
-  EXPECT_EQ(symbols.find("ball")->content, ls::compiler::LightFieldContent::RayTable);
-  EXPECT_EQ(symbols.find("v")->content, ls::compiler::LightFieldContent::Color);
+  EXPECT_EQ(symbols.find("ball")->content, ls::compiler::LightFieldContent::Unknown);
   EXPECT_EQ(symbols.find("packed")->content, ls::compiler::LightFieldContent::Unknown);
-  std::filesystem::remove_all(dir);
+  auto probed = ls::scene::symbols(*p->scene, [](const ls::scene::LightFieldRef& ref) {
+    return ref.name == "ball" ? ls::compiler::LightFieldContent::RayTable
+                              : ls::compiler::LightFieldContent::Color;
+  });
+  EXPECT_EQ(probed.find("ball")->content, ls::compiler::LightFieldContent::RayTable);
+  EXPECT_EQ(probed.find("packed")->content, ls::compiler::LightFieldContent::Color);
 }
 
 namespace {

@@ -6,6 +6,9 @@
 
 #include "lightshop/input/read_file.h"
 #include "lightshop/lsp/uri.h"
+#ifdef LIGHTSHOP_HAVE_LIGHT_FIELD_CONTENTS
+#include "lightshop/scene/contents.h"
+#endif
 #include "lightshop/scene/scene.h"
 
 namespace lightshop::lsp {
@@ -102,7 +105,11 @@ const Checked& Workspace::check(const Document& document) {
           }
           checked->scene_uniforms[u.name] = u.values.size() == 1 ? joined : "[" + joined + "]";
         }
+#ifdef LIGHTSHOP_HAVE_LIGHT_FIELD_CONTENTS
+        checked->scene = scene::symbols(*parsed, scene::light_field_contents());
+#else
         checked->scene = scene::symbols(*parsed);
+#endif
         options.scene = &*checked->scene;
       }
     } else {

@@ -128,14 +128,11 @@ inline constexpr std::size_t kMaxSceneBytes = 16u << 20;
 std::optional<Scene> load_scene(const std::filesystem::path& path, compiler::SourceManager& sources,
                                 compiler::DiagnosticList& diagnostics);
 
-// What the compiler needs. `content` may say what a light field holds (the runtime knows once it
-// has looked at the data); without it, a light field whose path holds a ray-table manifest is a
-// RayTable, one with any other manifest Color, and anything else Unknown.
+// What the compiler needs. `content` says what each light field holds (scene/contents.h has the
+// light-field library's answer); without it every light field's content is Unknown, so
+// `LiSampleLF` and `LiWarpRayLookup` arguments are not checked against it.
 using ContentProbe = std::function<compiler::LightFieldContent(const LightFieldRef&)>;
 compiler::SceneSymbols symbols(const Scene& scene, const ContentProbe& content = {});
-
-// The probe used when none is given: reads only the manifest's top-level keys.
-compiler::LightFieldContent probe_content(const LightFieldRef& lightfield);
 
 // Why `values` (from `[uniforms]` or `--set`) cannot set uniform `u`, if they cannot: the wrong
 // number of values, or, for LtInt uniforms, a value that is not an integer in LtInt's range
