@@ -212,28 +212,13 @@ bool Renderer::set_program_glsl(std::string glsl, compiler::ProgramInterface int
 }
 
 bool Renderer::map_driver_log(const std::string& log, DiagnosticList& diagnostics) {
-  if (program_file_) {
-    // The compiler's mapping: `#line L 1` makes source string 1 the program's own lines.
-    DiagnosticList mapped = compiler::map_driver_log(log, *sources_, *program_file_);
-    diagnostics.append(mapped);
-    return mapped.has_errors();
-  }
-  bool mapped = false;
-  std::istringstream lines(log);
-  std::string line;
-  while (std::getline(lines, line)) {
-    unsigned file = 0, number = 0, column = 0;
-    char message[512] = {0};
-    if (std::sscanf(line.c_str(), " %u:%u(%u): error: %511[^\n]", &file, &number, &column, message) != 4) continue;
-    if (file >= sources_->size() || number == 0) continue;
-    const compiler::SourceFile& source = sources_->file(file);
-    uint32_t begin = source.offset(number, std::max(1u, column));
-    uint32_t end = source.offset(number, 100000);
-    diagnostics.error(codes::driver, Span{file, begin, std::max(begin, end)},
-                      std::string("the GL driver rejected the generated GLSL here: ") + message);
-    mapped = true;
-  }
-  return mapped;
+  // GLSL given as it is (set_program_glsl) has no LightShop lines to point at: the driver's log
+  // travels whole in the exception instead.
+  if (!program_file_) return false;
+  // The compiler's mapping: `#line L 1` makes source string 1 the program's own lines.
+  DiagnosticList mapped = compiler::map_driver_log(log, *sources_, *program_file_);
+  diagnostics.append(mapped);
+  return mapped.has_errors();
 }
 
 std::string Renderer::specialisation_for(const std::vector<int>& used) const {
