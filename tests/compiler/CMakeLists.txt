@@ -8,7 +8,7 @@ target_include_directories(compiler_tests PRIVATE ${PROJECT_SOURCE_DIR}/compiler
 target_compile_definitions(compiler_tests PRIVATE
   LIGHTSHOP_COMPILER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   LSC_PATH="$<TARGET_FILE:lsc>")
-target_link_libraries(compiler_tests PRIVATE lightshop_compiler lightshop_scene lightshop_warnings GTest::gtest_main
+target_link_libraries(compiler_tests PRIVATE lightshop_compiler lightshop_scene lightshop_test_support lightshop_warnings GTest::gtest_main
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 add_dependencies(compiler_tests lsc)
 include(GoogleTest)

@@ -108,17 +108,4 @@ bool glslang_accepts(const std::string& glsl, Target target, std::string* log) {
   return r.ok;
 }
 
-int run_command(const std::string& command, std::string* output) {
-  std::string full = command + " 2>&1";
-  FILE* pipe = popen(full.c_str(), "r");
-  if (!pipe) return -1;
-  std::string result;
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.append(buffer, n);
-  int status = pclose(pipe);
-  if (output) *output = result;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 }  // namespace lightshop::compiler::testing

@@ -7,6 +7,7 @@
 
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/compiler/tokens.h"
+#include "run_command.h"
 
 namespace lightshop::compiler::testing {
 
@@ -52,7 +53,7 @@ std::filesystem::path scene_directive(const std::filesystem::path& input, const 
 // glslang over a text, as lsc does.
 bool glslang_accepts(const std::string& glsl, Target target, std::string* log = nullptr);
 
-// Runs a command, capturing stdout+stderr; returns the exit status.
-int run_command(const std::string& command, std::string* output);
+// Runs a command, capturing stdout+stderr; returns the exit status (tests/common).
+using ::lightshop::test_support::run_command;
 
 }  // namespace lightshop::compiler::testing

@@ -7,15 +7,16 @@
 
 #include <array>
 #include <cmath>
-#include <span>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "lightshop/lightfield/lightfield.h"
+#include "run_command.h"
 
 namespace lftest {
 
@@ -71,27 +72,16 @@ struct RunResult {
 };
 
 inline std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') out += "'\\''";
-    else out += c;
-  }
-  return out + "'";
+  return lightshop::test_support::shell_quote(s);
 }
 
 // Runs lsfield with `args` (already quoted where needed). With `timeout_s`, a run that takes
 // longer is killed and fails the test (rc 124) instead of hanging the suite: for FIFOs.
 inline RunResult lsfield(const std::string& args, int timeout_s = 0) {
   std::string cmd = (timeout_s > 0 ? "timeout -k 5 " + std::to_string(timeout_s) + " " : std::string()) +
-                    quote(LSFIELD_EXE) + " " + args + " 2>&1";
+                    quote(LSFIELD_EXE) + " " + args;
   RunResult r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  int status = ::pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.rc = lightshop::test_support::run_command(cmd, &r.output);
   return r;
 }
 

@@ -1,7 +1,7 @@
 # Rendering tests (GL through EGL/OSMesa on llvmpipe) and lsrender as a process.
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 add_executable(runtime_tests runtime_test.cpp c_api_test.cpp loops_test.cpp spirv_test.cpp)
-target_link_libraries(runtime_tests PRIVATE lightshop_runtime lightshop_stdlib lightshop_warnings GTest::gtest_main OpenGL::EGL)
+target_link_libraries(runtime_tests PRIVATE lightshop_runtime lightshop_stdlib lightshop_test_support lightshop_warnings GTest::gtest_main OpenGL::EGL)
 target_compile_definitions(runtime_tests PRIVATE LIGHTSHOP_DEFAULT_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 include(GoogleTest)
 # Pinned shader cache: results must not depend on what an earlier run left in ~/.cache.
@@ -24,7 +24,7 @@ if(TARGET lsrender AND TARGET lsfield AND TARGET lsc)
                    $<TARGET_FILE:lsfield>)
   set_tests_properties(runtime.prepare_examples PROPERTIES FIXTURES_SETUP runtime_examples)
   add_executable(lsrender_cli_tests cli_test.cpp)
-  target_link_libraries(lsrender_cli_tests PRIVATE lightshop_warnings OpenImageIO::OpenImageIO GTest::gtest_main)
+  target_link_libraries(lsrender_cli_tests PRIVATE lightshop_test_support lightshop_warnings OpenImageIO::OpenImageIO GTest::gtest_main)
   target_compile_definitions(lsrender_cli_tests PRIVATE LSRENDER_PATH="$<TARGET_FILE:lsrender>" LSC_PATH="$<TARGET_FILE:lsc>"
                              EXAMPLES_BUILD_DIR="${examples_dir}" EXAMPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}/examples")
   add_dependencies(lsrender_cli_tests lsrender lsc lsfield)
@@ -32,7 +32,7 @@ if(TARGET lsrender AND TARGET lsfield AND TARGET lsc)
                        PROPERTIES FIXTURES_REQUIRED runtime_examples ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
   # Quilts, sample depths, shards (docs/quilts.md, docs/farm.md).
   add_executable(lsrender_output_tests outputs_test.cpp)
-  target_link_libraries(lsrender_output_tests PRIVATE lightshop_warnings OpenImageIO::OpenImageIO GTest::gtest_main)
+  target_link_libraries(lsrender_output_tests PRIVATE lightshop_test_support lightshop_warnings OpenImageIO::OpenImageIO GTest::gtest_main)
   target_compile_definitions(lsrender_output_tests PRIVATE LSRENDER_PATH="$<TARGET_FILE:lsrender>"
                              LSFIELD_PATH="$<TARGET_FILE:lsfield>")
   add_dependencies(lsrender_output_tests lsrender lsfield)

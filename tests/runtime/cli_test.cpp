@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "processes.h"
+#include "run_command.h"
 
 namespace {
 
@@ -27,17 +28,9 @@ const fs::path kExamples = EXAMPLES_BUILD_DIR;        // synthetic examples with
 const fs::path kSourceExamples = EXAMPLES_SOURCE_DIR;  // for the real-data examples
 
 // Runs a shell command; stdout+stderr into *out; returns the exit status.
+// Every shader is compiled afresh (no Mesa disk cache), as on a first run.
 int run(const std::string& command, std::string* out = nullptr) {
-  std::string full = "export MESA_SHADER_CACHE_DISABLE=true; " + command + " 2>&1";
-  FILE* pipe = popen(full.c_str(), "r");
-  if (!pipe) return -1;
-  std::string text;
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) text.append(buffer, n);
-  int status = pclose(pipe);
-  if (out) *out = text;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return lightshop::test_support::run_command("export MESA_SHADER_CACHE_DISABLE=true; " + command, out);
 }
 
 // Only stderr of a command.

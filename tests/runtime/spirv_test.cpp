@@ -15,6 +15,7 @@
 
 #include "harness.h"
 #include "lightshop/compiler/compiler.h"
+#include "run_command.h"
 
 namespace lightshop::test {
 namespace {
@@ -43,14 +44,12 @@ std::vector<char> vertex_spirv(std::string& log) {
       << "#version 450\nvoid main() {\n"
          "  vec2 p = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);\n"
          "  gl_Position = vec4(p, 0.0, 1.0);\n}\n";
-  std::string cmd =
-      "glslangValidator -G -o " + (dir / "v.spv").string() + " " + (dir / "v.vert").string() + " 2>&1";
-  if (FILE* p = popen(cmd.c_str(), "r")) {
-    char buf[512];
-    std::string output;
-    while (fgets(buf, sizeof buf, p)) output += buf;
-    if (pclose(p) != 0) log += output;  // it names the file it read even when all is well
-  }
+  std::string output;
+  // It names the file it read even when all is well: its output matters only on failure.
+  if (lightshop::test_support::run_command(
+          "glslangValidator -G -o " + (dir / "v.spv").string() + " " + (dir / "v.vert").string(), &output) !=
+      0)
+    log += output;
   std::ifstream in(dir / "v.spv", std::ios::binary);
   std::vector<char> bytes((std::istreambuf_iterator<char>(in)), {});
   std::filesystem::remove_all(dir);
