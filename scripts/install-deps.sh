@@ -14,7 +14,7 @@ packages=(
   python3-dev python3-venv python3-pip pybind11-dev
   emscripten chromium
   slurm-wlm munge
-  spirv-tools
+  spirv-tools clang-format-14
   "$@"
 )
 missing=()

@@ -9,3 +9,6 @@ foreach(dir ${test_dirs})
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The C++ sources follow .clang-format (files still on .clang-format-pending excepted).
+add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
