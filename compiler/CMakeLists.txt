@@ -7,3 +7,9 @@ target_link_libraries(lightshop_compiler
   PUBLIC lightshop_stdlib
   PRIVATE lightshop_warnings glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           nlohmann_json::nlohmann_json)
+
+# The checked tree's node and symbol types, for the reference interpreter (checked_tree.h). Read
+# only: the tree is the compiler's, and only the compiler builds or changes it.
+add_library(lightshop_compiler_tree INTERFACE)
+target_include_directories(lightshop_compiler_tree INTERFACE src)
+target_link_libraries(lightshop_compiler_tree INTERFACE lightshop_compiler)

@@ -16,6 +16,7 @@
 
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/runtime/context.h"
+#include "lightshop/runtime/cpu_renderer.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/renderer.h"
 
@@ -39,7 +40,10 @@ constexpr const char* kUsage =
     "  --frames A-B           render frames A..B; frame N has time T + N/fps\n"
     "  --fps F                frames per second for --frames (default 24)\n"
     "  --overwrite            with --frames: re-render frames already on disk\n"
-    "  --backend B            egl (default) | osmesa\n"
+    "  --backend B            egl (default) | osmesa | cpu (the reference interpreter, no GL)\n"
+    "  --trace X,Y            print what the program does for pixel X,Y (from the lower-left of\n"
+    "                         the --size output) statement by statement, instead of rendering\n"
+    "  --trace-format F       text (default) | json (for editors)\n"
     "  --bench N              render N timed frames after a warm-up; the last line printed is\n"
     "                         `frame_ms median=M min=A max=B`\n"
     "  --watch                show the image in a window and re-render whenever the scene or\n"
@@ -69,6 +73,9 @@ struct Options {
   double fps = 24;
   bool overwrite = false;
   runtime::Backend backend = runtime::Backend::Egl;
+  bool cpu = false;  // --backend cpu
+  std::optional<std::pair<int, int>> trace;
+  bool trace_json = false;
   int bench = 0;
   bool watch = false;
   bool quiet = false;
@@ -133,7 +140,9 @@ fs::file_time_type modified(const fs::path& p) {
 }
 
 // Loads the scene and the program and applies --camera / --set. False: diagnostics printed.
-bool prepare(runtime::Renderer& r, const Options& o, compiler::DiagnosticList& diagnostics) {
+// `R` is runtime::Renderer (GL) or runtime::CpuRenderer.
+template <typename R>
+bool prepare(R& r, const Options& o, compiler::DiagnosticList& diagnostics) {
   if (!r.load_scene(o.scene, diagnostics)) return false;
   if (!o.camera.empty() && !r.set_view_camera(o.camera, diagnostics)) return false;
   if (!r.load_program(o.shader, diagnostics)) return false;
@@ -202,10 +211,9 @@ int watch(const Options& o) {
   return 0;
 }
 
-int run(const Options& o) {
-  if (o.watch) return watch(o);
-  auto context = runtime::create_context(o.backend);
-  runtime::Renderer renderer(*context);
+// Single images, sequences and --bench, on either backend.
+template <typename R>
+int render(R& renderer, const Options& o, const std::string& description) {
   compiler::DiagnosticList diagnostics;
   bool ok = prepare(renderer, o, diagnostics);
   print_diagnostics(diagnostics, renderer.sources(), o.color);
@@ -225,7 +233,7 @@ int run(const Options& o) {
     std::sort(sorted.begin(), sorted.end());
     double median = sorted.size() % 2 ? sorted[sorted.size() / 2]
                                       : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
-    std::printf("renderer %s\n", context->description().c_str());
+    std::printf("renderer %s\n", description.c_str());
     std::printf("frame_ms median=%.3f min=%.3f max=%.3f\n", median, sorted.front(), sorted.back());
     return 0;
   }
@@ -262,6 +270,26 @@ int run(const Options& o) {
     std::fprintf(stderr, "lsrender: %d frame%s already on disk (use --overwrite to re-render)\n", skipped,
                  skipped == 1 ? "" : "s");
   return g_stop ? 1 : 0;
+}
+
+int run(const Options& o) {
+  if (o.watch) return watch(o);
+  if (o.cpu || o.trace) {
+    runtime::CpuRenderer renderer;
+    if (!o.trace) return render(renderer, o, "cpu (reference interpreter)");
+    compiler::DiagnosticList diagnostics;
+    bool ok = prepare(renderer, o, diagnostics);
+    print_diagnostics(diagnostics, renderer.sources(), o.color);
+    if (!ok) return 1;
+    renderer.frame().time = o.time;
+    lightshop::interp::Tracer t = renderer.trace(o.trace->first, o.trace->second, o.width, o.height);
+    std::cout << (o.trace_json ? lightshop::interp::trace_json(t, renderer.sources())
+                               : lightshop::interp::trace_text(t, renderer.sources(), isatty(STDOUT_FILENO)));
+    return 0;
+  }
+  auto context = runtime::create_context(o.backend);
+  runtime::Renderer renderer(*context);
+  return render(renderer, o, context->description());
 }
 
 }  // namespace
@@ -317,10 +345,21 @@ int main(int argc, char** argv) {
     } else if (a == "--overwrite") {
       o.overwrite = true;
     } else if (a == "--backend") {
-      if (!value(v)) return usage_error("--backend needs egl or osmesa");
+      if (!value(v)) return usage_error("--backend needs egl, osmesa or cpu");
       auto b = runtime::parse_backend(v);
-      if (!b || *b == runtime::Backend::Window) return usage_error("unknown backend `" + v + "` (egl or osmesa)");
-      o.backend = *b;
+      o.cpu = v == "cpu";
+      if (!o.cpu && (!b || *b == runtime::Backend::Window)) return usage_error("unknown backend `" + v + "` (egl, osmesa or cpu)");
+      if (b) o.backend = *b;
+    } else if (a == "--trace") {
+      if (!value(v)) return usage_error("--trace needs X,Y");
+      size_t comma = v.find(',');
+      int x = 0, y = 0;
+      if (comma == std::string::npos || !parse_int(v.substr(0, comma), x) || !parse_int(v.substr(comma + 1), y))
+        return usage_error("--trace must be X,Y with pixel coordinates from the lower-left (got `" + v + "`)");
+      o.trace = {x, y};
+    } else if (a == "--trace-format") {
+      if (!value(v) || (v != "text" && v != "json")) return usage_error("--trace-format must be text or json");
+      o.trace_json = v == "json";
     } else if (a == "--bench") {
       if (!value(v) || !parse_int(v, o.bench) || o.bench < 1 || o.bench > 100000)
         return usage_error("--bench needs a frame count from 1 to 100000");
@@ -341,7 +380,15 @@ int main(int argc, char** argv) {
   o.scene = positional[0];
   o.shader = positional[1];
   o.color = color == "always" || (color == "auto" && isatty(STDERR_FILENO));
-  if (o.output.empty() && o.bench == 0 && !o.watch) return usage_error("-o OUT is required");
+  if (o.trace) {
+    if (o.trace->first >= o.width || o.trace->second >= o.height)
+      return usage_error("--trace " + std::to_string(o.trace->first) + "," + std::to_string(o.trace->second) +
+                         " is outside the " + std::to_string(o.width) + "x" + std::to_string(o.height) + " output");
+    if (!o.output.empty() || o.frames || o.bench || o.watch)
+      return usage_error("--trace prints one pixel's trace; it cannot be combined with -o, --frames, --bench or --watch");
+  }
+  if (o.cpu && o.watch) return usage_error("--watch needs a window: it cannot be combined with --backend cpu");
+  if (o.output.empty() && o.bench == 0 && !o.watch && !o.trace) return usage_error("-o OUT is required");
   if (!o.output.empty() && !runtime::is_supported_image_path(o.output))
     return usage_error("cannot tell the image type of `" + o.output + "` (use .png, .jpg, .tif or .exr)");
   if (o.frames) {

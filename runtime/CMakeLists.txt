@@ -19,5 +19,5 @@ file(GLOB LIGHTSHOP_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_library(lightshop_runtime STATIC ${LIGHTSHOP_RUNTIME_SOURCES})
 target_include_directories(lightshop_runtime PUBLIC include)
 target_link_libraries(lightshop_runtime
-  PUBLIC lightshop_compiler lightshop_scene lightshop_lightfield
+  PUBLIC lightshop_compiler lightshop_scene lightshop_lightfield lightshop_interp
   PRIVATE lightshop_warnings OpenGL::EGL PkgConfig::OSMesa glfw OpenImageIO::OpenImageIO)

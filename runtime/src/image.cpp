@@ -8,7 +8,7 @@
 
 #include "lightshop/lightfield/color.h"
 #include "lightshop/runtime/error.h"
-#include "lightshop/runtime/renderer.h"
+#include "lightshop/runtime/image.h"
 
 namespace lightshop::runtime {
 namespace {

@@ -12,6 +12,7 @@
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lsf.h"
 #include "lightshop/runtime/error.h"
+#include "bindings.h"
 
 namespace lightshop::runtime {
 
@@ -28,46 +29,12 @@ std::array<float, 16> column_major(const scene::Mat4& m) {
   return r;
 }
 
-scene::Vec3 unit(const scene::Vec3& v) {
-  double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  return l > 0 ? scene::Vec3{v[0] / l, v[1] / l, v[2] / l} : v;
-}
-
 std::string trim(std::string s) {
   auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
   while (!s.empty() && space(s.back())) s.pop_back();
   size_t i = 0;
   while (i < s.size() && space(s[i])) ++i;
   return s.substr(i);
-}
-
-// `0.5`, `true`, `1,2,3`, `[1, 2, 3]`, `(1 2 3)`.
-std::optional<std::vector<double>> parse_values(std::string text, bool& is_bool) {
-  text = trim(text);
-  is_bool = false;
-  if (text == "true" || text == "false") {
-    is_bool = true;
-    return std::vector<double>{text == "true" ? 1.0 : 0.0};
-  }
-  if (!text.empty() && (text.front() == '[' || text.front() == '(')) {
-    char close = text.front() == '[' ? ']' : ')';
-    if (text.back() != close) return std::nullopt;
-    text = text.substr(1, text.size() - 2);
-  }
-  for (char& c : text)
-    if (c == ',') c = ' ';
-  std::vector<double> values;
-  std::istringstream in(text);
-  std::string word;
-  while (in >> word) {
-    double v = 0;
-    auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
-    if (ec != std::errc() || end != word.data() + word.size() || !std::isfinite(v)) return std::nullopt;
-    values.push_back(v);
-    if (values.size() > 16) return std::nullopt;
-  }
-  if (values.empty()) return std::nullopt;
-  return values;
 }
 
 // A full-screen triangle; `ls_depth` places it in depth for embedding (0 otherwise).
@@ -169,25 +136,7 @@ bool Renderer::set_program_source(const std::string& name, std::string text, Dia
   compiler::CompileOptions options;
   options.target = compiler::Target::Glsl450;
   if (has_scene_) {
-    // The data's own headers say what a light field holds where the scene's manifest probe cannot
-    // (packed .lsf files); supplied light fields are known exactly.
-    symbols = scene::symbols(scene_, [this](const scene::LightFieldRef& ref) {
-      auto supplied = supplied_.find(ref.id);
-      if (supplied != supplied_.end())
-        return supplied->second.content() == lightfield::Content::ray_table ? compiler::LightFieldContent::RayTable
-                                                                            : compiler::LightFieldContent::Color;
-      // A packed file says what it holds in its header; reading it costs 128 bytes and the metadata.
-      if (lightfield::is_lsf_path(ref.path)) {
-        try {
-          return lightfield::read_lsf_info(ref.path).manifest.content == lightfield::Content::ray_table
-                     ? compiler::LightFieldContent::RayTable
-                     : compiler::LightFieldContent::Color;
-        } catch (const lightfield::Error&) {
-          return compiler::LightFieldContent::Unknown;  // reported when the program loads it
-        }
-      }
-      return scene::probe_content(ref);
-    });
+    symbols = bindings::program_symbols(scene_, supplied_);
     options.scene = &symbols;
   }
   compiler::CompileResult result = compiler::compile(*sources_, file, options);
@@ -309,32 +258,7 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
   // Scene values must fit the uniforms they name; names the program lacks are only warnings, since
   // one scene may serve several programs.
   warnings_.clear();
-  bool ok = true;
-  if (has_scene_) {
-    for (const scene::UniformValue& value : scene_.uniforms) {
-      auto it = std::find_if(interface_.uniforms.begin(), interface_.uniforms.end(),
-                             [&](const compiler::UniformInfo& u) { return u.name == value.name; });
-      if (it == interface_.uniforms.end()) {
-        compiler::Diagnostic d;
-        d.severity = compiler::Severity::Warning;
-        d.code = codes::unknown_uniform;
-        d.span = value.key_span;
-        d.message = "the program has no uniform `" + value.name + "`";
-        warnings_.add(d);
-        continue;
-      }
-      if (static_cast<int>(value.values.size()) != it->components) {
-        compiler::Diagnostic& d = diagnostics.error(
-            codes::uniform_value, value.span,
-            "uniform `" + value.name + "` is " + it->type + " (" + std::to_string(it->components) +
-                (it->components == 1 ? " value" : " values") + "), but the scene gives " +
-                std::to_string(value.values.size()));
-        d.notes.push_back({it->declared_at, true, "declared here"});
-        ok = false;
-      }
-    }
-  }
-  return ok;
+  return !has_scene_ || bindings::check_scene_uniforms(scene_, interface_, diagnostics, warnings_);
 }
 
 bool Renderer::ensure_lightfields(const std::vector<int>& used, DiagnosticList& diagnostics) {
@@ -354,24 +278,20 @@ bool Renderer::ensure_lightfields(const std::vector<int>& used, DiagnosticList& 
     }
     auto existing = textures_.find(id);
     if (existing == textures_.end()) {
-      try {
-        auto supplied = supplied_.find(id);
-        if (supplied != supplied_.end()) {
-          upload(id, supplied->second);
-        } else if (ref) {
-          lightfield::LoadOptions options;
-          options.format = std::string(scene::to_string(ref->format));
-          lightfield::LightField lf = lightfield::load(ref->path, options);
-          upload(id, lf);  // the CPU copy goes out of scope here: peak memory is one copy
-        } else {
-          // Without a scene (or beyond it), the id samples transparent black, as an unknown run-time
-          // id does; `lsc --scene` reports constant ids the scene lacks.
-          lightfield::LightField empty(lightfield::Geometry{}, lightfield::Content::color, lightfield::Encoding::rgba8, 1, 1);
-          upload(id, empty);
+      auto supplied = supplied_.find(id);
+      std::optional<lightfield::LightField> loaded;
+      if (supplied == supplied_.end()) {
+        loaded = bindings::load_lightfield(has_scene_ ? &scene_ : nullptr, id, diagnostics);
+        if (!loaded) {
+          ok = false;
+          continue;
         }
+      }
+      try {
+        // The CPU copy goes out of scope after the upload: peak memory is one copy.
+        upload(id, supplied != supplied_.end() ? supplied->second : *loaded);
       } catch (const lightfield::Error& e) {
-        Span at = ref ? ref->path_span : Span{};
-        compiler::Diagnostic& d = diagnostics.error(codes::lightfield, at, "cannot load light field " + name);
+        compiler::Diagnostic& d = diagnostics.error(codes::lightfield, ref ? ref->path_span : Span{}, "cannot load light field " + name);
         d.notes.push_back({Span{}, false, e.what()});
         ok = false;
         continue;
@@ -530,37 +450,9 @@ void Renderer::upload_volume(const lightfield::LightField& lf, Texture& texture,
 }
 
 bool Renderer::set_uniform_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics) {
-  std::string text = "--set " + name + "=" + value;
-  compiler::FileId file = sources_->add("<command line>", text);
-  Span value_span{file, static_cast<uint32_t>(6 + name.size() + 1), static_cast<uint32_t>(text.size())};
-  bool is_bool = false;
-  std::optional<std::vector<double>> values = parse_values(value, is_bool);
-  if (!values) {
-    diagnostics.error(codes::set_syntax, value_span,
-                      "cannot read `" + value + "` as a value (a number, `true`/`false`, or numbers separated by commas)");
-    return false;
-  }
-  if (has_program()) {
-    auto it = std::find_if(interface_.uniforms.begin(), interface_.uniforms.end(),
-                           [&](const compiler::UniformInfo& u) { return u.name == name; });
-    if (it == interface_.uniforms.end()) {
-      std::string known;
-      for (const auto& u : interface_.uniforms) known += (known.empty() ? "" : ", ") + u.name;
-      diagnostics.error(codes::unknown_uniform, Span{file, 6, static_cast<uint32_t>(6 + name.size())},
-                        "the program has no uniform `" + name + "`" +
-                            (known.empty() ? std::string(" (it declares none)") : " (it declares: " + known + ")"));
-      return false;
-    }
-    if (static_cast<int>(values->size()) != it->components) {
-      compiler::Diagnostic& d = diagnostics.error(
-          codes::uniform_value, value_span,
-          "uniform `" + name + "` is " + it->type + " (" + std::to_string(it->components) +
-              (it->components == 1 ? " value" : " values") + "), but " + std::to_string(values->size()) +
-              (values->size() == 1 ? " was given" : " were given"));
-      d.notes.push_back({it->declared_at, true, "declared here"});
-      return false;
-    }
-  }
+  std::optional<std::vector<double>> values =
+      bindings::uniform_text(*sources_, has_program() ? &interface_ : nullptr, name, value, diagnostics);
+  if (!values) return false;
   set_uniform(name, std::move(*values));
   return true;
 }
@@ -575,24 +467,9 @@ void Renderer::set_uniform(const std::string& name, std::vector<double> values) 
 }
 
 bool Renderer::set_view_camera(const std::string& name_or_id, DiagnosticList& diagnostics) {
-  int id = -1;
-  auto [end, ec] = std::from_chars(name_or_id.data(), name_or_id.data() + name_or_id.size(), id);
-  bool numeric = ec == std::errc() && end == name_or_id.data() + name_or_id.size();
-  if (!numeric) {
-    const scene::Camera* c = scene_.find_camera(name_or_id);
-    id = c ? c->id : -1;
-  }
-  if (id < 0 || id >= static_cast<int>(scene_.cameras.size())) {
-    std::string text = "--camera " + name_or_id;
-    compiler::FileId file = sources_->add("<command line>", text);
-    std::string known;
-    for (const auto& c : scene_.cameras) known += (known.empty() ? "" : ", ") + (c.name.empty() ? std::to_string(c.id) : c.name);
-    diagnostics.error(codes::camera, Span{file, 9, static_cast<uint32_t>(text.size())},
-                      "the scene has no camera `" + name_or_id + "`" +
-                          (known.empty() ? std::string(" (it has none)") : " (it has: " + known + ")"));
-    return false;
-  }
-  view_camera_ = id;
+  std::optional<int> id = bindings::view_camera(*sources_, scene_, name_or_id, diagnostics);
+  if (!id) return false;
+  view_camera_ = *id;
   return true;
 }
 
@@ -624,39 +501,23 @@ void Renderer::bind_uniforms(int width, int height) {
     if (location(prefix + "position") < 0 && location(prefix + "lowerLeft") < 0 && location(prefix + "lensRight") < 0 &&
         location(prefix + "focalScale") < 0)
       continue;
-    int source = i == 0 && view_camera_ ? *view_camera_ : i;
-    scene::Camera fallback;
-    const scene::Camera& camera = source < static_cast<int>(scene_.cameras.size()) ? scene_.cameras[source] : fallback;
-    scene::CameraFrame f = scene::camera_frame(camera, aspect);
-    auto set3 = [&](const char* field, const scene::Vec3& v) {
+    const bindings::CameraUniform c = bindings::camera_uniform(&scene_, i, view_camera_, aspect);
+    auto set = [&](const char* field, int n, const float* v) {
       if (int loc = location(prefix + field); loc >= 0) {
-        float x[3] = {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
-        gl_.Uniform3fv(loc, 1, x);
+        if (n == 3) gl_.Uniform3fv(loc, 1, v);
+        else if (n == 2) gl_.Uniform2fv(loc, 1, v);
+        else gl_.Uniform1fv(loc, 1, v);
       }
     };
-    set3("position", f.position);
-    set3("lowerLeft", f.lower_left);
-    set3("right", f.right);
-    set3("up", f.up);
-    scene::Vec3 r = unit(f.right), u = unit(f.up);
-    set3("lensRight", {r[0] * f.lens_width / 2, r[1] * f.lens_width / 2, r[2] * f.lens_width / 2});
-    set3("lensUp", {u[0] * f.lens_height / 2, u[1] * f.lens_height / 2, u[2] * f.lens_height / 2});
-    if (int loc = location(prefix + "lensSize"); loc >= 0) {
-      float x[2] = {static_cast<float>(f.lens_width), static_cast<float>(f.lens_height)};
-      gl_.Uniform2fv(loc, 1, x);
-    }
-    if (int loc = location(prefix + "focalDistance"); loc >= 0) {
-      float x = static_cast<float>(f.focal_distance);
-      gl_.Uniform1fv(loc, 1, &x);
-    }
-    if (int loc = location(prefix + "focalScale"); loc >= 0) {
-      scene::Vec3 n = unit({f.right[1] * f.up[2] - f.right[2] * f.up[1], f.right[2] * f.up[0] - f.right[0] * f.up[2],
-                            f.right[0] * f.up[1] - f.right[1] * f.up[0]});
-      scene::Vec3 d{f.lower_left[0] - f.position[0], f.lower_left[1] - f.position[1], f.lower_left[2] - f.position[2]};
-      double image_distance = std::abs(d[0] * n[0] + d[1] * n[1] + d[2] * n[2]);
-      float x = static_cast<float>(f.focal_distance / image_distance);
-      gl_.Uniform1fv(loc, 1, &x);
-    }
+    set("position", 3, c.position);
+    set("lowerLeft", 3, c.lower_left);
+    set("right", 3, c.right);
+    set("up", 3, c.up);
+    set("lensRight", 3, c.lens_right);
+    set("lensUp", 3, c.lens_up);
+    set("lensSize", 2, c.lens_size);
+    set("focalDistance", 1, &c.focal_distance);
+    set("focalScale", 1, &c.focal_scale);
   }
 
   // Light fields: geometry, derived coefficients and the texture unit.
@@ -736,13 +597,7 @@ void Renderer::bind_uniforms(int width, int height) {
   for (const compiler::UniformInfo& u : interface_.uniforms) {
     int loc = location(u.glsl_name);
     if (loc < 0) continue;
-    std::vector<double> values = u.default_value;
-    if (has_scene_)
-      if (const scene::UniformValue* v = scene_.find_uniform(u.name); v && static_cast<int>(v->values.size()) == u.components)
-        values = v->values;
-    for (const auto& [name, v] : overrides_)
-      if (name == u.name && static_cast<int>(v.size()) == u.components) values = v;
-    if (static_cast<int>(values.size()) != u.components) values.assign(static_cast<size_t>(u.components), 0.0);
+    std::vector<double> values = bindings::uniform_values(u, has_scene_ ? &scene_ : nullptr, overrides_);
     if (u.is_integer || u.is_bool) {
       std::vector<GLint> iv;
       for (double d : values) iv.push_back(u.is_bool ? (d != 0.0 ? 1 : 0) : static_cast<GLint>(std::lround(d)));

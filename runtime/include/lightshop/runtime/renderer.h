@@ -21,38 +21,16 @@
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/lightfield/lightfield.h"
 #include "lightshop/runtime/context.h"
+#include "lightshop/runtime/frame_state.h"
+#include "lightshop/runtime/image.h"
 #include "lightshop/scene/scene.h"
 
 namespace lightshop::runtime {
-
-// Linear premultiplied RGBA floats, rows top first.
-struct Image {
-  int width = 0;
-  int height = 0;
-  std::vector<float> rgba;
-  const float* pixel(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
-};
-
-// Writes PNG/JPEG/TIFF (8-bit sRGB, straight alpha; JPEG composited over black) or EXR (half,
-// linear premultiplied), chosen by the extension. Atomic: a temporary file beside `path` is
-// renamed onto it, so a failed or interrupted write leaves no partial file. Throws Error (R0201).
-void write_image(const Image& image, const std::filesystem::path& path);
-bool is_supported_image_path(const std::filesystem::path& path);
-
-// Largest output side: a float readback of 8192² is 1 GiB, which is where a mistake is likelier
-// than a wish.
-inline constexpr int kMaxOutputSide = 8192;
 
 // How colour light fields are stored (docs/glsl-interface.md, "Texture layouts"). Auto: the
 // volume wherever it fits (uncompressed two-plane colour within GL_MAX_3D_TEXTURE_SIZE), else
 // the 2D array. The others force one, for measurements and tests.
 enum class TextureLayout { Auto, Array, Volume };
-
-struct FrameState {
-  double time = 0.0;
-  float mouse[4] = {0, 0, 0, 0};
-  uint32_t keys[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-};
 
 class Renderer {
  public:

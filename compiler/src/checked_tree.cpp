@@ -1,0 +1,29 @@
+#include "lightshop/compiler/checked_tree.h"
+
+#include "ast.h"
+#include "checker.h"
+#include "glsl_writer.h"
+
+namespace lightshop::compiler {
+
+CheckedTree::CheckedTree() = default;
+CheckedTree::~CheckedTree() = default;
+
+std::unique_ptr<CheckedTree> check_tree(const SourceManager& sources, FileId file, const CompileOptions& options,
+                                        DiagnosticList& diagnostics) {
+  auto tree = std::make_unique<CheckedTree>();
+  const SourceFile& source = sources.file(file);
+  DiagnosticList local;
+  tree->file = file;
+  tree->tokens = lex(source, file, local);
+  tree->module = parse(tree->tokens, source.text(), file, local);
+  tree->program = check(*tree->module, source, file, options, local);
+  bool failed = local.has_errors();
+  diagnostics.append(local);
+  if (failed) return nullptr;
+  // The interface (uniform defaults, scene objects used) is the writer's; its text is not needed.
+  tree->interface = write_glsl(*tree->module, *tree->program, source, options.target, false).interface;
+  return tree;
+}
+
+}  // namespace lightshop::compiler

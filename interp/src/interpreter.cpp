@@ -1,0 +1,676 @@
+#include "lightshop/interp/interpreter.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+
+#include "library.h"
+#include "lightshop/interp/trace.h"
+#include "values.h"
+
+namespace lightshop::interp {
+
+using compiler::CheckedProgram;
+using compiler::Expr;
+using compiler::ExprKind;
+using compiler::FunctionDecl;
+using compiler::ParamQualifier;
+using compiler::Stmt;
+using compiler::StmtKind;
+using compiler::SymbolInfo;
+using compiler::SymbolKind;
+
+Program::Program(const compiler::SourceManager& sources, std::unique_ptr<compiler::CheckedTree> tree)
+    : sources_(sources), tree_(std::move(tree)) {
+  const auto& overloads = tree_->program->library.overloads;
+  builtin_ops_.reserve(overloads.size());
+  for (const auto& o : overloads) builtin_ops_.push_back(library_op(o.name));
+}
+
+Program::~Program() = default;
+
+std::unique_ptr<Program> Program::compile(const compiler::SourceManager& sources, compiler::FileId file,
+                                          const compiler::CompileOptions& options,
+                                          compiler::DiagnosticList& diagnostics) {
+  auto tree = compiler::check_tree(sources, file, options, diagnostics);
+  if (!tree) return nullptr;
+  return std::unique_ptr<Program>(new Program(sources, std::move(tree)));
+}
+
+namespace {
+
+// Where an assignment writes: a whole value, or some of its lanes (swizzles, vector components,
+// matrix columns, ray fields).
+struct Place {
+  Value* value = nullptr;
+  int count = -1;  // -1: the whole value
+  std::array<int8_t, 16> lanes{};
+};
+
+enum class Flow { Normal, Break, Continue, Return };
+
+int swizzle_index(char c) {
+  switch (c) {
+    case 'x': case 'r': case 's': return 0;
+    case 'y': case 'g': case 't': return 1;
+    case 'z': case 'b': case 'p': return 2;
+    default: return 3;
+  }
+}
+
+// A library call's label in a trace: `LiSampleLF(cards, …)` (its first argument as written when
+// it is a name or a number).
+std::string call_label(const Expr* e) {
+  std::string label(e->text);
+  label += "(";
+  if (!e->operands.empty()) {
+    const Expr* first = e->operands[0];
+    if (first->kind == ExprKind::Name || first->kind == ExprKind::IntLiteral) label += std::string(first->text);
+    else label += "…";
+    if (e->operands.size() > 1) label += ", …";
+  }
+  return label + ")";
+}
+
+// The text of an assignment target as written (`col`, `ray.dir`, `w[i]`).
+std::string target_label(const compiler::SourceManager& sources, const Expr* e) {
+  const std::string& text = sources.file(e->span.file).text();
+  if (e->span.end <= text.size() && e->span.begin < e->span.end) return text.substr(e->span.begin, e->span.end - e->span.begin);
+  return "?";
+}
+
+}  // namespace
+
+struct Machine::Impl {
+  Impl(const Program& p, const Inputs& i)
+      : program(p), checked(*p.tree().program), inputs(i), library{i, std::max(1, p.interface().num_cameras)} {
+    slots.resize(checked.symbols.size());
+    for (size_t s = 0; s < checked.symbols.size(); ++s) {
+      const SymbolInfo& info = checked.symbols[s];
+      if (info.type && (info.kind == SymbolKind::Variable || info.kind == SymbolKind::Constant ||
+                        info.kind == SymbolKind::Parameter || info.kind == SymbolKind::Uniform))
+        slots[s] = make_value(info.type);
+    }
+    // Globals in source order; uniforms are set once, the others at every pixel.
+    for (const compiler::TopLevel& item : p.tree().module->items) {
+      if (item.kind != compiler::TopLevel::Global || !item.global->declaration) continue;
+      for (const compiler::Declarator& d : item.global->declaration->declarators) {
+        if (d.symbol < 0) continue;
+        if (item.global->kind == compiler::GlobalKind::Uniform) set_uniform(d.symbol);
+        else globals.emplace_back(d.symbol, d.init);
+      }
+    }
+  }
+
+  void set_uniform(int symbol) {
+    const SymbolInfo& info = checked.symbols[size_t(symbol)];
+    std::vector<double> values;
+    for (const compiler::UniformInfo& u : program.interface().uniforms)
+      if (u.name == info.name) values = u.default_value;
+    if (auto it = inputs.uniforms.find(info.name); it != inputs.uniforms.end()) values = it->second;
+    Value& v = slots[size_t(symbol)];
+    const int n = lane_count(info.type);
+    if (static_cast<int>(values.size()) != n) values.assign(size_t(n), 0.0);
+    for (int k = 0; k < n; ++k) {
+      switch (info.type->base()) {
+        case TypeKind::Float: v.lanes[k].f = static_cast<float>(values[k]); break;
+        case TypeKind::Int: v.lanes[k].i = static_cast<int32_t>(std::lround(values[k])); break;
+        default: v.lanes[k].i = values[k] != 0.0 ? 1 : 0; break;
+      }
+    }
+  }
+
+  // ------------------------------------------------------------------ values
+  Value convert(Value v, const Type* to) const {
+    if (!to || v.type == to) return v;
+    const TypeKind from_base = v.type->base(), to_base = to->base();
+    Value out = make_value(to);
+    const int n = lane_count(to);
+    if (v.type->is_scalar() && !to->is_scalar()) {
+      const Lane l = convert_lane(v.lanes[0], from_base, to_base);
+      for (int k = 0; k < n; ++k) out.lanes[k] = l;
+    } else {
+      for (int k = 0; k < n; ++k) out.lanes[k] = convert_lane(v.lanes[k], from_base, to_base);
+    }
+    return out;
+  }
+
+  Value scalar(const Type* t, double value) const {
+    Value v = make_value(t);
+    switch (t->kind) {
+      case TypeKind::Float: v.lanes[0].f = static_cast<float>(value); break;
+      case TypeKind::Int: v.lanes[0].i = static_cast<int32_t>(value); break;
+      default: v.lanes[0].i = value != 0 ? 1 : 0; break;
+    }
+    return v;
+  }
+
+  // ------------------------------------------------------------------ expressions
+  Value eval(const Expr* e) {
+    const Type* to = e->checked.converted_to;
+    // A converted constant scalar is the folded value (what the GLSL writer emits as a literal).
+    if (to && to->is_scalar() && e->checked.has_value && e->checked.type && e->checked.type->is_scalar())
+      return scalar(to, e->checked.constant_value);
+    Value v = eval_raw(e);
+    if (to && to != v.type) return convert(std::move(v), to);
+    return v;
+  }
+
+  Value eval_raw(const Expr* e) {
+    switch (e->kind) {
+      case ExprKind::IntLiteral: return scalar(e->checked.type, e->checked.constant_value);
+      case ExprKind::FloatLiteral: {
+        std::string text(e->text);
+        if (!text.empty() && (text.back() == 'f' || text.back() == 'F')) text.pop_back();
+        Value v = make_value(e->checked.type);
+        v.lanes[0].f = std::strtof(text.c_str(), nullptr);
+        return v;
+      }
+      case ExprKind::BoolLiteral: return scalar(e->checked.type, e->text == "true" ? 1 : 0);
+      case ExprKind::ArrayLength: return scalar(e->checked.type, e->checked.constant_value);
+      case ExprKind::Name: {
+        const SymbolInfo& s = checked.symbols[size_t(e->checked.symbol)];
+        if (s.kind == SymbolKind::BuiltinConstant || s.kind == SymbolKind::SceneCamera ||
+            s.kind == SymbolKind::SceneLightField)
+          return scalar(s.type, s.value);
+        return slots[size_t(e->checked.symbol)];
+      }
+      case ExprKind::Unary: return unary(e);
+      case ExprKind::Binary: return binary(e);
+      case ExprKind::Assign: return assign(e);
+      case ExprKind::Ternary: {
+        const bool c = eval(e->operands[0]).lanes[0].i != 0;
+        return eval(e->operands[c ? 1 : 2]);
+      }
+      case ExprKind::Call: return call(e);
+      case ExprKind::Construct: return construct(e);
+      case ExprKind::Member: {
+        Value base = eval(e->operands[0]);
+        Value out = make_value(e->checked.type);
+        if (base.type->kind == TypeKind::Ray) {
+          const int offset = e->text == "dir" ? 3 : 0;
+          for (int k = 0; k < 3; ++k) out.lanes[k] = base.lanes[offset + k];
+          return out;
+        }
+        for (size_t k = 0; k < e->text.size(); ++k) out.lanes[k] = base.lanes[swizzle_index(e->text[k])];
+        return out;
+      }
+      case ExprKind::Index: {
+        Value base = eval(e->operands[0]);
+        const int i = index_of(base.type, eval(e->operands[1]).lanes[0].i);
+        if (base.type->kind == TypeKind::Array) return std::move(base.elements[size_t(i)]);
+        Value out = make_value(e->checked.type);
+        if (base.type->is_matrix()) {
+          const int n = base.type->size;
+          for (int k = 0; k < n; ++k) out.lanes[k] = base.lanes[i * n + k];
+        } else {
+          out.lanes[0] = base.lanes[i];
+        }
+        return out;
+      }
+      case ExprKind::PreIncrement:
+      case ExprKind::PostIncrement: {
+        Place p = place(e->operands[0]);
+        Value old = read(p, e->operands[0]->checked.type);
+        Value next = old;
+        const int n = lane_count(old.type);
+        const bool up = e->text == "++";
+        for (int k = 0; k < n; ++k) {
+          if (old.type->base() == TypeKind::Float) next.lanes[k].f = up ? old.lanes[k].f + 1.0f : old.lanes[k].f - 1.0f;
+          else next.lanes[k].i = up ? wrap_add(old.lanes[k].i, 1) : wrap_sub(old.lanes[k].i, 1);
+        }
+        write(p, next);
+        return e->kind == ExprKind::PreIncrement ? next : old;
+      }
+      case ExprKind::Error: break;
+    }
+    return make_value(e->checked.type);
+  }
+
+  // A run-time index outside the value is undefined in GLSL; the interpreter clamps it.
+  static int index_of(const Type* t, int32_t i) {
+    const int size = t->kind == TypeKind::Array ? t->size : t->size;
+    if (i < 0) return 0;
+    if (i >= size) return size - 1;
+    return i;
+  }
+
+  Value unary(const Expr* e) {
+    Value v = eval(e->operands[0]);
+    const int n = lane_count(v.type);
+    const TypeKind base = v.type->base();
+    for (int k = 0; k < n; ++k) {
+      if (e->text == "-") {
+        if (base == TypeKind::Float) v.lanes[k].f = -v.lanes[k].f;
+        else v.lanes[k].i = wrap_neg(v.lanes[k].i);
+      } else if (e->text == "!") {
+        v.lanes[k].i = v.lanes[k].i ? 0 : 1;
+      } else if (e->text == "~") {
+        v.lanes[k].i = ~v.lanes[k].i;
+      }
+    }
+    return v;
+  }
+
+  // `a op b` on values already converted as the checker said; `result` is the expression's type.
+  Value arithmetic(std::string_view op, const Value& a, const Value& b, const Type* result) {
+    Value out = make_value(result);
+    if (op == "*" && a.type->is_matrix() && b.type->is_matrix()) {
+      matrix_product(a, b, out);
+      return out;
+    }
+    if (op == "*" && a.type->is_matrix() && b.type->is_vector()) {
+      matrix_times_vector(a, b, out);
+      return out;
+    }
+    if (op == "*" && a.type->is_vector() && b.type->is_matrix()) {
+      vector_times_matrix(a, b, out);
+      return out;
+    }
+    const int n = lane_count(result);
+    const bool sa = a.type->is_scalar(), sb = b.type->is_scalar();
+    const bool floats = result->base() == TypeKind::Float;
+    const char c = op[0];
+    const bool two = op.size() == 2;
+    for (int k = 0; k < n; ++k) {
+      const Lane x = a.lanes[sa ? 0 : k], y = b.lanes[sb ? 0 : k];
+      Lane r;
+      r.i = 0;
+      if (floats) {
+        switch (c) {
+          case '+': r.f = x.f + y.f; break;
+          case '-': r.f = x.f - y.f; break;
+          case '*': r.f = x.f * y.f; break;
+          default: r.f = x.f / y.f; break;
+        }
+      } else {
+        switch (c) {
+          case '+': r.i = wrap_add(x.i, y.i); break;
+          case '-': r.i = wrap_sub(x.i, y.i); break;
+          case '*': r.i = wrap_mul(x.i, y.i); break;
+          case '/': r.i = int_div(x.i, y.i); break;
+          case '%': r.i = int_mod(x.i, y.i); break;
+          case '&': r.i = x.i & y.i; break;
+          case '|': r.i = x.i | y.i; break;
+          case '^': r.i = x.i ^ y.i; break;
+          case '<': r.i = two ? shift_left(x.i, y.i) : 0; break;
+          case '>': r.i = two ? shift_right(x.i, y.i) : 0; break;
+          default: break;
+        }
+      }
+      out.lanes[k] = r;
+    }
+    return out;
+  }
+
+  Value binary(const Expr* e) {
+    const std::string_view op = e->text;
+    if (op == "&&" || op == "||") {
+      const bool a = eval(e->operands[0]).lanes[0].i != 0;
+      if (op == "&&" ? !a : a) return scalar(e->checked.type, a ? 1 : 0);
+      return scalar(e->checked.type, eval(e->operands[1]).lanes[0].i != 0 ? 1 : 0);
+    }
+    Value a = eval(e->operands[0]);
+    Value b = eval(e->operands[1]);
+    if (op == "^^") return scalar(e->checked.type, (a.lanes[0].i != 0) != (b.lanes[0].i != 0) ? 1 : 0);
+    if (op == "==" || op == "!=") {
+      const bool eq = lanes_equal(a, b);
+      return scalar(e->checked.type, (op == "==") == eq ? 1 : 0);
+    }
+    if (op == "<" || op == ">" || op == "<=" || op == ">=") {
+      bool r;
+      if (a.type->base() == TypeKind::Float) {
+        const float x = a.lanes[0].f, y = b.lanes[0].f;
+        r = op == "<" ? x < y : op == ">" ? x > y : op == "<=" ? x <= y : x >= y;
+      } else {
+        const int32_t x = a.lanes[0].i, y = b.lanes[0].i;
+        r = op == "<" ? x < y : op == ">" ? x > y : op == "<=" ? x <= y : x >= y;
+      }
+      return scalar(e->checked.type, r ? 1 : 0);
+    }
+    return arithmetic(op, a, b, e->checked.type);
+  }
+
+  Value assign(const Expr* e) {
+    const Expr* lhs = e->operands[0];
+    Value rhs = eval(e->operands[1]);
+    Place p = place(lhs);
+    if (e->text == "=") {
+      write(p, rhs);
+      return rhs;
+    }
+    Value old = read(p, lhs->checked.type);
+    Value next = arithmetic(e->text.substr(0, e->text.size() - 1), old, rhs, lhs->checked.type);
+    write(p, next);
+    return next;
+  }
+
+  // ------------------------------------------------------------------ places
+  Place place(const Expr* e) {
+    switch (e->kind) {
+      case ExprKind::Name: return Place{&slots[size_t(e->checked.symbol)], -1, {}};
+      case ExprKind::Member: {
+        Place p = place(e->operands[0]);
+        const Type* base = e->operands[0]->checked.type;
+        std::array<int8_t, 16> sel{};
+        int n = 0;
+        if (base->kind == TypeKind::Ray) {
+          const int offset = e->text == "dir" ? 3 : 0;
+          for (int k = 0; k < 3; ++k) sel[size_t(n++)] = int8_t(offset + k);
+        } else {
+          for (char c : e->text) sel[size_t(n++)] = int8_t(swizzle_index(c));
+        }
+        return narrow(p, sel, n);
+      }
+      case ExprKind::Index: {
+        Place p = place(e->operands[0]);
+        const Type* base = e->operands[0]->checked.type;
+        const int i = index_of(base, eval(e->operands[1]).lanes[0].i);
+        if (base->kind == TypeKind::Array) return Place{&p.value->elements[size_t(i)], -1, {}};
+        std::array<int8_t, 16> sel{};
+        int n = 0;
+        if (base->is_matrix()) {
+          for (int k = 0; k < base->size; ++k) sel[size_t(n++)] = int8_t(i * base->size + k);
+        } else {
+          sel[size_t(n++)] = int8_t(i);
+        }
+        return narrow(p, sel, n);
+      }
+      default: break;
+    }
+    // Not assignable (the checker prevents this): a scratch place.
+    scratch = eval(e);
+    return Place{&scratch, -1, {}};
+  }
+
+  static Place narrow(const Place& p, const std::array<int8_t, 16>& sel, int n) {
+    Place out{p.value, n, {}};
+    for (int k = 0; k < n; ++k) out.lanes[size_t(k)] = p.count < 0 ? sel[size_t(k)] : p.lanes[size_t(sel[size_t(k)])];
+    return out;
+  }
+
+  Value read(const Place& p, const Type* t) const {
+    if (p.count < 0) return *p.value;
+    Value v = make_value(t);
+    for (int k = 0; k < p.count; ++k) v.lanes[k] = p.value->lanes[size_t(p.lanes[size_t(k)])];
+    return v;
+  }
+
+  static void write(const Place& p, const Value& v) {
+    if (p.count < 0) {
+      *p.value = v;
+      return;
+    }
+    for (int k = 0; k < p.count; ++k) p.value->lanes[size_t(p.lanes[size_t(k)])] = v.lanes[k];
+  }
+
+  // ------------------------------------------------------------------ constructors
+  Value construct(const Expr* e) {
+    const Type* t = e->checked.type;
+    Value out = make_value(t);
+    if (t->kind == TypeKind::Array) {
+      for (size_t i = 0; i < e->operands.size() && i < out.elements.size(); ++i)
+        out.elements[i] = convert(eval(e->operands[i]), t->element);
+      return out;
+    }
+    std::vector<Value> args;
+    args.reserve(e->operands.size());
+    for (const Expr* a : e->operands) args.push_back(eval(a));
+    if (t->kind == TypeKind::Ray) {
+      for (int k = 0; k < 3; ++k) {
+        out.lanes[k] = args[0].lanes[k];
+        out.lanes[3 + k] = args[1].lanes[k];
+      }
+      return out;
+    }
+    const TypeKind base = t->base();
+    const int n = lane_count(t);
+    if (t->is_matrix()) {
+      const int size = t->size;
+      if (args.size() == 1 && args[0].type->is_scalar()) {
+        const float d = convert_lane(args[0].lanes[0], args[0].type->base(), TypeKind::Float).f;
+        for (int c = 0; c < size; ++c) out.lanes[c * size + c].f = d;
+        return out;
+      }
+      if (args.size() == 1 && args[0].type->is_matrix()) {
+        const int from = args[0].type->size;
+        for (int c = 0; c < size; ++c)
+          for (int r = 0; r < size; ++r)
+            out.lanes[c * size + r].f = c < from && r < from ? args[0].lanes[c * from + r].f : (c == r ? 1.0f : 0.0f);
+        return out;
+      }
+    }
+    if (args.size() == 1 && args[0].type->is_scalar()) {
+      const Lane l = convert_lane(args[0].lanes[0], args[0].type->base(), base);
+      for (int k = 0; k < n; ++k) out.lanes[k] = l;
+      return out;
+    }
+    int k = 0;
+    for (const Value& a : args) {
+      const int m = lane_count(a.type);
+      for (int j = 0; j < m && k < n; ++j) out.lanes[k++] = convert_lane(a.lanes[j], a.type->base(), base);
+    }
+    return out;
+  }
+
+  // ------------------------------------------------------------------ calls
+  Value call(const Expr* e) {
+    if (e->checked.builtin >= 0) {
+      const compiler::BuiltinOverload& o = checked.library.overloads[size_t(e->checked.builtin)];
+      std::vector<Value> args;
+      args.reserve(e->operands.size());
+      for (const Expr* a : e->operands) args.push_back(eval(a));
+      Value r = call_library(program.builtin_ops_[size_t(e->checked.builtin)], o, args, library);
+      if (trace_entry && o.is_library) Tracer::note(*trace_entry, call_label(e), r);
+      return r;
+    }
+    const SymbolInfo& f = checked.symbols[size_t(e->checked.symbol)];
+    const FunctionDecl* decl = f.decl;
+    // Arguments: in order, `in` ones by value, `out`/`inout` ones by place (copied back at return).
+    std::vector<Value> values(e->operands.size());
+    std::vector<Place> places(e->operands.size());
+    for (size_t i = 0; i < e->operands.size(); ++i) {
+      const ParamQualifier q = f.param_qualifiers[i];
+      if (q == ParamQualifier::In) {
+        values[i] = eval(e->operands[i]);
+      } else {
+        places[i] = place(e->operands[i]);
+        values[i] = q == ParamQualifier::InOut ? read(places[i], f.param_types[i]) : make_value(f.param_types[i]);
+      }
+    }
+    if (!decl || !decl->body) return make_value(f.type);
+    for (size_t i = 0; i < decl->params.size() && i < values.size(); ++i)
+      if (decl->params[i].symbol >= 0) slots[size_t(decl->params[i].symbol)] = std::move(values[i]);
+    TraceEntry* outer = trace_entry;
+    Value result = make_value(f.type);
+    if (run(decl->body) == Flow::Return) result = std::move(returned);
+    trace_entry = outer;
+    for (size_t i = 0; i < e->operands.size(); ++i)
+      if (f.param_qualifiers[i] != ParamQualifier::In && decl->params[i].symbol >= 0)
+        write(places[i], slots[size_t(decl->params[i].symbol)]);
+    return result;
+  }
+
+  // ------------------------------------------------------------------ statements
+  TraceEntry* begin(const Stmt* s, TraceKind kind, compiler::Span span) {
+    if (!tracer) return nullptr;
+    TraceEntry& entry = tracer->entry(s, span, kind);
+    ++entry.count;
+    trace_entry = &entry;
+    return &entry;
+  }
+
+  // A loop header's span: from the keyword to the end of the header, not the body.
+  static compiler::Span header_span(const Stmt* s) {
+    compiler::Span span = s->span;
+    if (s->then_branch && s->kind != StmtKind::DoWhile && s->then_branch->span.begin > span.begin)
+      span.end = s->then_branch->span.begin;
+    return span;
+  }
+
+  bool condition(const Expr* e, TraceEntry* entry) {
+    const Value v = eval(e);
+    if (entry) Tracer::note(*entry, "condition", v);
+    return v.lanes[0].i != 0;
+  }
+
+  Flow run(const Stmt* s) {
+    switch (s->kind) {
+      case StmtKind::Block:
+        for (const Stmt* child : s->body) {
+          const Flow f = run(child);
+          if (f != Flow::Normal) return f;
+        }
+        return Flow::Normal;
+      case StmtKind::Declaration: {
+        TraceEntry* entry = begin(s, TraceKind::Declaration, s->span);
+        for (const compiler::Declarator& d : s->declarators) {
+          if (d.symbol < 0) continue;
+          const SymbolInfo& info = checked.symbols[size_t(d.symbol)];
+          Value v = d.init ? convert(eval(d.init), info.type) : make_value(info.type);
+          if (entry) {
+            trace_entry = entry;
+            Tracer::note(*entry, info.name, v);
+          }
+          slots[size_t(d.symbol)] = std::move(v);
+        }
+        return Flow::Normal;
+      }
+      case StmtKind::Expression: {
+        TraceEntry* entry = begin(s, TraceKind::Expression, s->span);
+        if (!s->expr) return Flow::Normal;
+        Value v = eval(s->expr);
+        if (entry) {
+          const Expr* e = s->expr;
+          if (e->kind == ExprKind::Assign || e->kind == ExprKind::PreIncrement || e->kind == ExprKind::PostIncrement) {
+            const Expr* target = e->operands[0];
+            Tracer::note(*entry, target_label(program.sources(), target), read_back(target));
+          } else if (e->checked.type && e->checked.type->kind != TypeKind::Void) {
+            Tracer::note(*entry, "value", v);
+          }
+        }
+        return Flow::Normal;
+      }
+      case StmtKind::If: {
+        TraceEntry* entry = begin(s, TraceKind::If, header_span(s));
+        const bool c = condition(s->expr, entry);
+        if (entry && c) ++entry->taken;
+        if (c) return run(s->then_branch);
+        if (s->else_branch) return run(s->else_branch);
+        return Flow::Normal;
+      }
+      case StmtKind::For:
+      case StmtKind::While:
+      case StmtKind::DoWhile: return loop(s);
+      case StmtKind::Break: return Flow::Break;
+      case StmtKind::Continue: return Flow::Continue;
+      case StmtKind::Return: {
+        TraceEntry* entry = begin(s, TraceKind::Return, s->span);
+        if (s->expr) {
+          returned = eval(s->expr);
+          if (entry) Tracer::note(*entry, "returns", returned);
+        }
+        return Flow::Return;
+      }
+      case StmtKind::Empty:
+      case StmtKind::Error: return Flow::Normal;
+    }
+    return Flow::Normal;
+  }
+
+  // The value a traced assignment left in its target (the whole variable for a swizzle or index).
+  Value read_back(const Expr* target) {
+    while (target->kind == ExprKind::Member || target->kind == ExprKind::Index) {
+      if (target->kind == ExprKind::Member && target->operands[0]->checked.type->kind != TypeKind::Ray) break;
+      target = target->operands[0];
+    }
+    if (target->kind == ExprKind::Name) return slots[size_t(target->checked.symbol)];
+    return eval(target);
+  }
+
+  Flow loop(const Stmt* s) {
+    TraceEntry* entry = begin(s, TraceKind::Loop, header_span(s));
+    if (s->kind == StmtKind::For && s->init) {
+      if (entry && s->init->kind == StmtKind::Declaration) {
+        // The loop variable's first value belongs to the loop's line, not to an entry of its own.
+        for (const compiler::Declarator& d : s->init->declarators) {
+          if (d.symbol < 0) continue;
+          const SymbolInfo& info = checked.symbols[size_t(d.symbol)];
+          trace_entry = entry;
+          Value v = d.init ? convert(eval(d.init), info.type) : make_value(info.type);
+          Tracer::note(*entry, info.name, v);
+          slots[size_t(d.symbol)] = std::move(v);
+        }
+      } else {
+        run(s->init);
+      }
+    }
+    int64_t iterations = 0;
+    while (true) {
+      if (s->kind != StmtKind::DoWhile && s->expr) {
+        trace_entry = entry;
+        if (!condition(s->expr, entry)) break;
+      }
+      if (iterations >= kLoopIterationLimit) break;
+      ++iterations;
+      if (entry) ++entry->iterations;
+      const Flow f = s->then_branch ? run(s->then_branch) : Flow::Normal;
+      if (f == Flow::Break) break;
+      if (f == Flow::Return) return f;
+      trace_entry = entry;
+      if (s->kind == StmtKind::For && s->step) {
+        eval(s->step);
+        const Expr* e = s->step;
+        if (entry && (e->kind == ExprKind::Assign || e->kind == ExprKind::PreIncrement || e->kind == ExprKind::PostIncrement))
+          Tracer::note(*entry, target_label(program.sources(), e->operands[0]), read_back(e->operands[0]));
+      }
+      if (s->kind == StmtKind::DoWhile && s->expr && !condition(s->expr, entry)) break;
+    }
+    return Flow::Normal;
+  }
+
+  Color run_pixel(int x, int y, Tracer* t) {
+    tracer = t;
+    trace_entry = nullptr;
+    for (const auto& [symbol, init] : globals) {
+      const SymbolInfo& info = checked.symbols[size_t(symbol)];
+      slots[size_t(symbol)] = init ? convert(eval(init), info.type) : make_value(info.type);
+    }
+    const FunctionDecl* main = checked.main;
+    Color out;
+    if (!main || !main->body) return out;
+    if (!main->params.empty() && main->params[0].symbol >= 0) {
+      Value& p = slots[size_t(main->params[0].symbol)];
+      p.lanes[0].f = static_cast<float>(x) + 0.5f;
+      p.lanes[1].f = static_cast<float>(y) + 0.5f;
+    }
+    if (run(main->body) == Flow::Return) {
+      out = {returned.lanes[0].f, returned.lanes[1].f, returned.lanes[2].f, returned.lanes[3].f};
+    }
+    if (tracer) {
+      tracer->result = out;
+      tracer->x = x;
+      tracer->y = y;
+    }
+    tracer = nullptr;
+    return out;
+  }
+
+  const Program& program;
+  const CheckedProgram& checked;
+  const Inputs& inputs;
+  LibraryContext library;
+  std::vector<Value> slots;
+  std::vector<std::pair<int, const Expr*>> globals;
+  Value returned;
+  Value scratch;
+  Tracer* tracer = nullptr;
+  TraceEntry* trace_entry = nullptr;
+};
+
+Machine::Machine(const Program& program, const Inputs& inputs) : impl_(std::make_unique<Impl>(program, inputs)) {}
+Machine::~Machine() = default;
+Color Machine::run_pixel(int x, int y, Tracer* tracer) { return impl_->run_pixel(x, y, tracer); }
+
+}  // namespace lightshop::interp

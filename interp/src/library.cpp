@@ -1,0 +1,475 @@
+#include "library.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+namespace lightshop::interp {
+namespace {
+
+enum Op {
+  // Li functions
+  kGetRay, kWarpRay, kWarpRayLookup, kSampleLF, kOver, kIn, kOut, kAtop, kXor, kPlus, kTime, kResolution, kMouse,
+  kKeyDown,
+  // angles and trigonometry
+  kRadians, kDegrees, kSin, kCos, kTan, kAsin, kAcos, kAtan, kSinh, kCosh, kTanh, kAsinh, kAcosh, kAtanh,
+  // exponentials
+  kPow, kExp, kLog, kExp2, kLog2, kSqrt, kInversesqrt,
+  // common
+  kAbs, kSign, kFloor, kTrunc, kRound, kRoundEven, kCeil, kFract, kMod, kMin, kMax, kClamp, kMix, kStep, kSmoothstep,
+  kIsnan, kIsinf,
+  // geometry
+  kLength, kDistance, kDot, kCross, kNormalize, kFaceforward, kReflect, kRefract,
+  // matrices
+  kMatrixCompMult, kOuterProduct, kTranspose, kDeterminant, kInverse,
+  // vector relations
+  kLessThan, kLessThanEqual, kGreaterThan, kGreaterThanEqual, kEqual, kNotEqual, kAny, kAll, kNot,
+};
+
+const std::map<std::string, int, std::less<>>& op_names() {
+  static const std::map<std::string, int, std::less<>> names = {
+      {"LiGetRay", kGetRay}, {"LiWarpRay", kWarpRay}, {"LiWarpRayLookup", kWarpRayLookup}, {"LiSampleLF", kSampleLF},
+      {"LiOver", kOver}, {"LiIn", kIn}, {"LiOut", kOut}, {"LiAtop", kAtop}, {"LiXor", kXor}, {"LiPlus", kPlus},
+      {"LiTime", kTime}, {"LiResolution", kResolution}, {"LiMouse", kMouse}, {"LiKeyDown", kKeyDown},
+      {"radians", kRadians}, {"degrees", kDegrees}, {"sin", kSin}, {"cos", kCos}, {"tan", kTan}, {"asin", kAsin},
+      {"acos", kAcos}, {"atan", kAtan}, {"sinh", kSinh}, {"cosh", kCosh}, {"tanh", kTanh}, {"asinh", kAsinh},
+      {"acosh", kAcosh}, {"atanh", kAtanh}, {"pow", kPow}, {"exp", kExp}, {"log", kLog}, {"exp2", kExp2},
+      {"log2", kLog2}, {"sqrt", kSqrt}, {"inversesqrt", kInversesqrt}, {"abs", kAbs}, {"sign", kSign},
+      {"floor", kFloor}, {"trunc", kTrunc}, {"round", kRound}, {"roundEven", kRoundEven}, {"ceil", kCeil},
+      {"fract", kFract}, {"mod", kMod}, {"min", kMin}, {"max", kMax}, {"clamp", kClamp}, {"mix", kMix},
+      {"step", kStep}, {"smoothstep", kSmoothstep}, {"isnan", kIsnan}, {"isinf", kIsinf}, {"length", kLength},
+      {"distance", kDistance}, {"dot", kDot}, {"cross", kCross}, {"normalize", kNormalize},
+      {"faceforward", kFaceforward}, {"reflect", kReflect}, {"refract", kRefract},
+      {"matrixCompMult", kMatrixCompMult}, {"outerProduct", kOuterProduct}, {"transpose", kTranspose},
+      {"determinant", kDeterminant}, {"inverse", kInverse}, {"lessThan", kLessThan},
+      {"lessThanEqual", kLessThanEqual}, {"greaterThan", kGreaterThan}, {"greaterThanEqual", kGreaterThanEqual},
+      {"equal", kEqual}, {"notEqual", kNotEqual}, {"any", kAny}, {"all", kAll}, {"not", kNot},
+  };
+  return names;
+}
+
+// Lane k of `v`, broadcasting a scalar.
+inline float fl(const Value& v, int k) { return v.type->is_scalar() ? v.lanes[0].f : v.lanes[k].f; }
+inline int32_t il(const Value& v, int k) { return v.type->is_scalar() ? v.lanes[0].i : v.lanes[k].i; }
+
+float dot3(const float* a, const float* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+float vdot(const Value& a, const Value& b) {
+  const int n = a.type->components();
+  float s = a.lanes[0].f * b.lanes[0].f;
+  for (int k = 1; k < n; ++k) s += a.lanes[k].f * b.lanes[k].f;
+  return s;
+}
+
+template <typename F>
+Value per_float(const Value& r, int n, F&& f) {
+  Value out = r;
+  for (int k = 0; k < n; ++k) out.lanes[k].f = f(k);
+  return out;
+}
+
+float smooth(float e0, float e1, float x) {
+  float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+// GLSL's min/max/clamp: the comparison decides, as the GLSL definitions (y < x ? y : x).
+inline float fmin_glsl(float x, float y) { return y < x ? y : x; }
+inline float fmax_glsl(float x, float y) { return x < y ? y : x; }
+
+float det3(const float* m) {  // column-major 3x3
+  return m[0] * (m[4] * m[8] - m[7] * m[5]) - m[3] * (m[1] * m[8] - m[7] * m[2]) + m[6] * (m[1] * m[5] - m[4] * m[2]);
+}
+
+// The 3x3 minor of a column-major 4x4 without column c and row r.
+float minor4(const float* m, int c, int r) {
+  float sub[9];
+  int k = 0;
+  for (int cc = 0; cc < 4; ++cc) {
+    if (cc == c) continue;
+    for (int rr = 0; rr < 4; ++rr) {
+      if (rr == r) continue;
+      sub[k++] = m[cc * 4 + rr];
+    }
+  }
+  return det3(sub);
+}
+
+float det4(const float* m) {
+  float d = 0;
+  for (int c = 0; c < 4; ++c) {
+    float cof = minor4(m, c, 0);
+    d += ((c & 1) ? -1.0f : 1.0f) * m[c * 4] * cof;
+  }
+  return d;
+}
+
+void lanes_of(const Value& v, float* out, int n) {
+  for (int i = 0; i < n; ++i) out[i] = v.lanes[i].f;
+}
+
+Value ray_value(const compiler::Type* ray_type, const float pos[3], const float dir[3]) {
+  Value r = make_value(ray_type);
+  for (int i = 0; i < 3; ++i) {
+    r.lanes[i].f = pos[i];
+    r.lanes[3 + i].f = dir[i];
+  }
+  return r;
+}
+
+void transform(const std::array<double, 16>& m, const double in[3], double w, double out[3]) {
+  for (int r = 0; r < 3; ++r) out[r] = m[r * 4] * in[0] + m[r * 4 + 1] * in[1] + m[r * 4 + 2] * in[2] + m[r * 4 + 3] * w;
+}
+
+// The ray in a light field's local frame, as the shader computes it (single precision in, the
+// reference sampler's double precision after).
+lightfield::Ray local_ray(const LightFieldInput& lf, const Value& ray) {
+  double p[3] = {ray.lanes[0].f, ray.lanes[1].f, ray.lanes[2].f}, d[3] = {ray.lanes[3].f, ray.lanes[4].f, ray.lanes[5].f};
+  double lp[3], ld[3];
+  transform(lf.world_to_local, p, 1, lp);
+  transform(lf.world_to_local, d, 0, ld);
+  return {{lp[0], lp[1], lp[2]}, {ld[0], ld[1], ld[2]}};
+}
+
+Value get_ray(const compiler::BuiltinOverload& o, const std::vector<Value>& a, const LibraryContext& c) {
+  const int camera = a[0].lanes[0].i;
+  const float zero[3] = {0, 0, 0};
+  if (camera < 0 || camera >= c.num_cameras) return ray_value(o.result, zero, zero);
+  CameraInput fallback;
+  const CameraInput& cam = camera < static_cast<int>(c.inputs.cameras.size()) ? c.inputs.cameras[camera] : fallback;
+  const float x = a[1].lanes[0].f / static_cast<float>(c.inputs.width);
+  const float y = a[1].lanes[1].f / static_cast<float>(c.inputs.height);
+  const float lx = a[2].lanes[0].f, ly = a[2].lanes[1].f;
+  float pos[3], dir[3];
+  for (int i = 0; i < 3; ++i) {
+    const float to_image = cam.lower_left[i] + x * cam.right[i] + y * cam.up[i] - cam.position[i];
+    const float lens = lx * cam.lens_right[i] + ly * cam.lens_up[i];
+    pos[i] = cam.position[i] + lens;
+    dir[i] = to_image * cam.focal_scale - lens;
+  }
+  const float len = std::sqrt(dot3(dir, dir));
+  for (float& d : dir) d = d / len;
+  return ray_value(o.result, pos, dir);
+}
+
+Value sample_lf(const compiler::BuiltinOverload& o, const std::vector<Value>& a, const LibraryContext& c) {
+  Value out = make_value(o.result);
+  auto it = c.inputs.lightfields.find(a[0].lanes[0].i);
+  if (it == c.inputs.lightfields.end() || !it->second.data ||
+      it->second.data->content() != lightfield::Content::color)
+    return out;
+  lightfield::Rgba s = lightfield::sample(*it->second.data, local_ray(it->second, a[1]), it->second.sampling, it->second.wrap);
+  out.lanes[0].f = s.r;
+  out.lanes[1].f = s.g;
+  out.lanes[2].f = s.b;
+  out.lanes[3].f = s.a;
+  return out;
+}
+
+Value warp_lookup(const compiler::BuiltinOverload& o, const std::vector<Value>& a, const LibraryContext& c) {
+  const float zero[3] = {0, 0, 0};
+  auto it = c.inputs.lightfields.find(a[0].lanes[0].i);
+  if (it == c.inputs.lightfields.end() || !it->second.data ||
+      it->second.data->content() != lightfield::Content::ray_table)
+    return ray_value(o.result, zero, zero);
+  lightfield::RayLookup r = lightfield::lookup_ray(*it->second.data, local_ray(it->second, a[1]), it->second.sampling, it->second.wrap);
+  if (r.valid < 0.5f) return ray_value(o.result, zero, zero);
+  double p[3] = {r.ray.pos.x, r.ray.pos.y, r.ray.pos.z}, d[3] = {r.ray.dir.x, r.ray.dir.y, r.ray.dir.z};
+  double wp[3], wd[3];
+  transform(it->second.local_to_world, p, 1, wp);
+  transform(it->second.local_to_world, d, 0, wd);
+  const float pos[3] = {static_cast<float>(wp[0]), static_cast<float>(wp[1]), static_cast<float>(wp[2])};
+  const float dir[3] = {static_cast<float>(wd[0]), static_cast<float>(wd[1]), static_cast<float>(wd[2])};
+  return ray_value(o.result, pos, dir);
+}
+
+Value warp_ray(const compiler::BuiltinOverload& o, const std::vector<Value>& a) {
+  const Value& m = a[0];
+  const Value& r = a[1];
+  float p[4], pos[3], dir[3];
+  for (int row = 0; row < 4; ++row)
+    p[row] = m.lanes[row].f * r.lanes[0].f + m.lanes[4 + row].f * r.lanes[1].f + m.lanes[8 + row].f * r.lanes[2].f +
+             m.lanes[12 + row].f;
+  for (int i = 0; i < 3; ++i) {
+    pos[i] = p[i] / p[3];
+    dir[i] = m.lanes[i].f * r.lanes[3].f + m.lanes[4 + i].f * r.lanes[4].f + m.lanes[8 + i].f * r.lanes[5].f;
+  }
+  return ray_value(o.result, pos, dir);
+}
+
+Value composite(int op, const compiler::BuiltinOverload& o, const std::vector<Value>& args) {
+  Value out = make_value(o.result);
+  const Value& a = args[0];
+  const Value& b = args[1];
+  const float aa = a.lanes[3].f, ba = b.lanes[3].f;
+  for (int k = 0; k < 4; ++k) {
+    const float x = a.lanes[k].f, y = b.lanes[k].f;
+    float r = 0;
+    switch (op) {
+      case kOver: r = x + (1.0f - aa) * y; break;
+      case kIn: r = ba * x; break;
+      case kOut: r = (1.0f - ba) * x; break;
+      case kAtop: r = ba * x + (1.0f - aa) * y; break;
+      case kXor: r = (1.0f - ba) * x + (1.0f - aa) * y; break;
+      default: r = fmin_glsl(x + y, 1.0f); break;
+    }
+    out.lanes[k].f = r;
+  }
+  return out;
+}
+
+}  // namespace
+
+int library_op(std::string_view name) {
+  auto it = op_names().find(name);
+  return it == op_names().end() ? -1 : it->second;
+}
+
+void matrix_product(const Value& a, const Value& b, Value& out) {
+  const int n = a.type->size;
+  for (int c = 0; c < n; ++c)
+    for (int r = 0; r < n; ++r) {
+      float s = a.lanes[r].f * b.lanes[c * n].f;
+      for (int k = 1; k < n; ++k) s += a.lanes[k * n + r].f * b.lanes[c * n + k].f;
+      out.lanes[c * n + r].f = s;
+    }
+}
+
+void matrix_times_vector(const Value& m, const Value& v, Value& out) {
+  const int n = m.type->size;
+  for (int r = 0; r < n; ++r) {
+    float s = m.lanes[r].f * v.lanes[0].f;
+    for (int k = 1; k < n; ++k) s += m.lanes[k * n + r].f * v.lanes[k].f;
+    out.lanes[r].f = s;
+  }
+}
+
+void vector_times_matrix(const Value& v, const Value& m, Value& out) {
+  const int n = m.type->size;
+  for (int c = 0; c < n; ++c) {
+    float s = v.lanes[0].f * m.lanes[c * n].f;
+    for (int k = 1; k < n; ++k) s += v.lanes[k].f * m.lanes[c * n + k].f;
+    out.lanes[c].f = s;
+  }
+}
+
+Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector<Value>& a, const LibraryContext& c) {
+  const compiler::Type* rt = o.result;
+  Value r = make_value(rt);
+  const int n = lane_count(rt);
+  const bool ints = !a.empty() && a[0].type->base() == TypeKind::Int;
+  auto unary = [&](float (*f)(float)) { return per_float(r, n, [&](int k) { return f(a[0].lanes[k].f); }); };
+  switch (op) {
+    case kGetRay: return get_ray(o, a, c);
+    case kWarpRay: return warp_ray(o, a);
+    case kWarpRayLookup: return warp_lookup(o, a, c);
+    case kSampleLF: return sample_lf(o, a, c);
+    case kOver: case kIn: case kOut: case kAtop: case kXor: case kPlus: return composite(op, o, a);
+    case kTime: r.lanes[0].f = c.inputs.time; return r;
+    case kResolution:
+      r.lanes[0].f = static_cast<float>(c.inputs.width);
+      r.lanes[1].f = static_cast<float>(c.inputs.height);
+      return r;
+    case kMouse:
+      for (int k = 0; k < 4; ++k) r.lanes[k].f = c.inputs.mouse[k];
+      return r;
+    case kKeyDown: {
+      const int key = a[0].lanes[0].i;
+      r.lanes[0].i = key >= 0 && key < 256 && ((c.inputs.keys[key / 32] >> (key % 32)) & 1u) ? 1 : 0;
+      return r;
+    }
+    case kRadians: return per_float(r, n, [&](int k) { return a[0].lanes[k].f * 0.017453292519943295f; });
+    case kDegrees: return per_float(r, n, [&](int k) { return a[0].lanes[k].f * 57.29577951308232f; });
+    case kSin: return unary([](float x) { return std::sin(x); });
+    case kCos: return unary([](float x) { return std::cos(x); });
+    case kTan: return unary([](float x) { return std::tan(x); });
+    case kAsin: return unary([](float x) { return std::asin(x); });
+    case kAcos: return unary([](float x) { return std::acos(x); });
+    case kAtan:
+      if (a.size() == 2) return per_float(r, n, [&](int k) { return std::atan2(a[0].lanes[k].f, a[1].lanes[k].f); });
+      return unary([](float x) { return std::atan(x); });
+    case kSinh: return unary([](float x) { return std::sinh(x); });
+    case kCosh: return unary([](float x) { return std::cosh(x); });
+    case kTanh: return unary([](float x) { return std::tanh(x); });
+    case kAsinh: return unary([](float x) { return std::asinh(x); });
+    case kAcosh: return unary([](float x) { return std::acosh(x); });
+    case kAtanh: return unary([](float x) { return std::atanh(x); });
+    case kPow: return per_float(r, n, [&](int k) { return std::pow(a[0].lanes[k].f, a[1].lanes[k].f); });
+    case kExp: return unary([](float x) { return std::exp(x); });
+    case kLog: return unary([](float x) { return std::log(x); });
+    case kExp2: return unary([](float x) { return std::exp2(x); });
+    case kLog2: return unary([](float x) { return std::log2(x); });
+    case kSqrt: return unary([](float x) { return std::sqrt(x); });
+    case kInversesqrt: return unary([](float x) { return 1.0f / std::sqrt(x); });
+    case kAbs:
+      if (ints) {
+        for (int k = 0; k < n; ++k) r.lanes[k].i = a[0].lanes[k].i < 0 ? wrap_neg(a[0].lanes[k].i) : a[0].lanes[k].i;
+        return r;
+      }
+      return unary([](float x) { return std::fabs(x); });
+    case kSign:
+      if (ints) {
+        for (int k = 0; k < n; ++k) r.lanes[k].i = a[0].lanes[k].i > 0 ? 1 : a[0].lanes[k].i < 0 ? -1 : 0;
+        return r;
+      }
+      return unary([](float x) { return x > 0.0f ? 1.0f : x < 0.0f ? -1.0f : 0.0f; });
+    case kFloor: return unary([](float x) { return std::floor(x); });
+    case kTrunc: return unary([](float x) { return std::trunc(x); });
+    // GLSL lets round() pick either way at halves; like llvmpipe, the interpreter rounds them to even.
+    case kRound: case kRoundEven: return unary([](float x) { return std::nearbyint(x); });
+    case kCeil: return unary([](float x) { return std::ceil(x); });
+    case kFract: return unary([](float x) { return x - std::floor(x); });
+    case kMod:
+      return per_float(r, n, [&](int k) {
+        const float x = a[0].lanes[k].f, y = fl(a[1], k);
+        return x - y * std::floor(x / y);
+      });
+    case kMin: case kMax:
+      if (ints) {
+        for (int k = 0; k < n; ++k) {
+          const int32_t x = a[0].lanes[k].i, y = il(a[1], k);
+          r.lanes[k].i = op == kMin ? (y < x ? y : x) : (x < y ? y : x);
+        }
+        return r;
+      }
+      return per_float(r, n, [&](int k) {
+        return op == kMin ? fmin_glsl(a[0].lanes[k].f, fl(a[1], k)) : fmax_glsl(a[0].lanes[k].f, fl(a[1], k));
+      });
+    case kClamp:
+      if (ints) {
+        for (int k = 0; k < n; ++k) {
+          int32_t x = a[0].lanes[k].i;
+          const int32_t lo = il(a[1], k), hi = il(a[2], k);
+          x = x < lo ? lo : x;
+          r.lanes[k].i = hi < x ? hi : x;
+        }
+        return r;
+      }
+      return per_float(r, n, [&](int k) { return fmin_glsl(fmax_glsl(a[0].lanes[k].f, fl(a[1], k)), fl(a[2], k)); });
+    case kMix:
+      if (a[2].type->base() == TypeKind::Bool)
+        return per_float(r, n, [&](int k) { return a[2].lanes[k].i ? a[1].lanes[k].f : a[0].lanes[k].f; });
+      return per_float(r, n, [&](int k) {
+        const float t = fl(a[2], k);
+        return a[0].lanes[k].f * (1.0f - t) + a[1].lanes[k].f * t;
+      });
+    case kStep: return per_float(r, n, [&](int k) { return a[1].lanes[k].f < fl(a[0], k) ? 0.0f : 1.0f; });
+    case kSmoothstep: return per_float(r, n, [&](int k) { return smooth(fl(a[0], k), fl(a[1], k), a[2].lanes[k].f); });
+    case kIsnan:
+      for (int k = 0; k < n; ++k) r.lanes[k].i = std::isnan(a[0].lanes[k].f) ? 1 : 0;
+      return r;
+    case kIsinf:
+      for (int k = 0; k < n; ++k) r.lanes[k].i = std::isinf(a[0].lanes[k].f) ? 1 : 0;
+      return r;
+    case kLength: r.lanes[0].f = std::sqrt(vdot(a[0], a[0])); return r;
+    case kDistance: {
+      Value d = a[0];
+      for (int k = 0; k < a[0].type->components(); ++k) d.lanes[k].f = a[0].lanes[k].f - a[1].lanes[k].f;
+      r.lanes[0].f = std::sqrt(vdot(d, d));
+      return r;
+    }
+    case kDot: r.lanes[0].f = vdot(a[0], a[1]); return r;
+    case kCross: {
+      const float x0 = a[0].lanes[0].f, x1 = a[0].lanes[1].f, x2 = a[0].lanes[2].f;
+      const float y0 = a[1].lanes[0].f, y1 = a[1].lanes[1].f, y2 = a[1].lanes[2].f;
+      r.lanes[0].f = x1 * y2 - y1 * x2;
+      r.lanes[1].f = x2 * y0 - y2 * x0;
+      r.lanes[2].f = x0 * y1 - y0 * x1;
+      return r;
+    }
+    case kNormalize: {
+      const float len = std::sqrt(vdot(a[0], a[0]));
+      return per_float(r, n, [&](int k) { return a[0].lanes[k].f / len; });
+    }
+    case kFaceforward: {
+      const bool keep = vdot(a[2], a[1]) < 0.0f;
+      return per_float(r, n, [&](int k) { return keep ? a[0].lanes[k].f : -a[0].lanes[k].f; });
+    }
+    case kReflect: {
+      const float d = vdot(a[1], a[0]);
+      return per_float(r, n, [&](int k) { return a[0].lanes[k].f - 2.0f * d * a[1].lanes[k].f; });
+    }
+    case kRefract: {
+      const float d = vdot(a[1], a[0]), eta = a[2].lanes[0].f;
+      const float k2 = 1.0f - eta * eta * (1.0f - d * d);
+      if (k2 < 0.0f) return r;
+      const float s = std::sqrt(k2);
+      return per_float(r, n, [&](int k) { return eta * a[0].lanes[k].f - (eta * d + s) * a[1].lanes[k].f; });
+    }
+    case kMatrixCompMult: return per_float(r, n, [&](int k) { return a[0].lanes[k].f * a[1].lanes[k].f; });
+    case kOuterProduct: {
+      const int m = a[0].type->size;
+      for (int col = 0; col < m; ++col)
+        for (int row = 0; row < m; ++row) r.lanes[col * m + row].f = a[0].lanes[row].f * a[1].lanes[col].f;
+      return r;
+    }
+    case kTranspose: {
+      const int m = rt->size;
+      for (int col = 0; col < m; ++col)
+        for (int row = 0; row < m; ++row) r.lanes[col * m + row].f = a[0].lanes[row * m + col].f;
+      return r;
+    }
+    case kDeterminant: {
+      float m[16];
+      lanes_of(a[0], m, a[0].type->components());
+      r.lanes[0].f = a[0].type->size == 3 ? det3(m) : det4(m);
+      return r;
+    }
+    case kInverse: {
+      float m[16];
+      const int s = rt->size;
+      lanes_of(a[0], m, s * s);
+      if (s == 3) {
+        const float d = det3(m);
+        // adjugate / det, column-major: inv[c][r] = cofactor(r, c) / d
+        for (int col = 0; col < 3; ++col)
+          for (int row = 0; row < 3; ++row) {
+            const int c0 = (row + 1) % 3, c1 = (row + 2) % 3, r0 = (col + 1) % 3, r1 = (col + 2) % 3;
+            const float cof = m[c0 * 3 + r0] * m[c1 * 3 + r1] - m[c1 * 3 + r0] * m[c0 * 3 + r1];
+            r.lanes[col * 3 + row].f = cof / d;
+          }
+      } else {
+        const float d = det4(m);
+        for (int col = 0; col < 4; ++col)
+          for (int row = 0; row < 4; ++row) {
+            // inv[col][row] = (-1)^(row+col) * minor(column=row, row=col) / det
+            const float cof = (((row + col) & 1) ? -1.0f : 1.0f) * minor4(m, row, col);
+            r.lanes[col * 4 + row].f = cof / d;
+          }
+      }
+      return r;
+    }
+    case kLessThan: case kLessThanEqual: case kGreaterThan: case kGreaterThanEqual: case kEqual: case kNotEqual: {
+      const TypeKind base = a[0].type->base();
+      for (int k = 0; k < n; ++k) {
+        bool v = false;
+        if (base == TypeKind::Float) {
+          const float x = a[0].lanes[k].f, y = a[1].lanes[k].f;
+          v = op == kLessThan ? x < y : op == kLessThanEqual ? x <= y : op == kGreaterThan ? x > y
+            : op == kGreaterThanEqual ? x >= y : op == kEqual ? x == y : x != y;
+        } else {
+          const int32_t x = a[0].lanes[k].i, y = a[1].lanes[k].i;
+          v = op == kLessThan ? x < y : op == kLessThanEqual ? x <= y : op == kGreaterThan ? x > y
+            : op == kGreaterThanEqual ? x >= y : op == kEqual ? x == y : x != y;
+        }
+        r.lanes[k].i = v ? 1 : 0;
+      }
+      return r;
+    }
+    case kAny: case kAll: {
+      const int m = a[0].type->components();
+      bool v = op == kAll;
+      for (int k = 0; k < m; ++k) v = op == kAny ? (v || a[0].lanes[k].i) : (v && a[0].lanes[k].i);
+      r.lanes[0].i = v ? 1 : 0;
+      return r;
+    }
+    case kNot:
+      for (int k = 0; k < n; ++k) r.lanes[k].i = a[0].lanes[k].i ? 0 : 1;
+      return r;
+    default: break;
+  }
+  return r;
+}
+
+}  // namespace lightshop::interp

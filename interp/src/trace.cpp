@@ -1,0 +1,222 @@
+#include "lightshop/interp/trace.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "values.h"
+
+namespace lightshop::interp {
+
+namespace {
+
+std::string number(float f) {
+  if (std::isnan(f)) return "NaN";
+  if (std::isinf(f)) return f > 0 ? "inf" : "-inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", static_cast<double>(f));
+  return buf;
+}
+
+std::string lane_text(const Value& v, int k) {
+  switch (v.type->base()) {
+    case TypeKind::Int: return std::to_string(v.lanes[k].i);
+    case TypeKind::Bool: return v.lanes[k].i ? "true" : "false";
+    default: return number(v.lanes[k].f);
+  }
+}
+
+std::string lanes_text(const Value& v, int from, int n) {
+  std::string s = "(";
+  for (int k = 0; k < n; ++k) s += (k ? ", " : "") + (v.type->kind == TypeKind::Ray ? number(v.lanes[from + k].f) : lane_text(v, from + k));
+  return s + ")";
+}
+
+nlohmann::json value_json(const Value& v) {
+  auto lane = [&](int k) -> nlohmann::json {
+    switch (v.type->base()) {
+      case TypeKind::Int: return v.lanes[k].i;
+      case TypeKind::Bool: return v.lanes[k].i != 0;
+      default: {
+        const float f = v.lanes[k].f;
+        if (std::isfinite(f)) return static_cast<double>(f);
+        return std::isnan(f) ? "NaN" : (f > 0 ? "inf" : "-inf");
+      }
+    }
+  };
+  if (v.type->kind == TypeKind::Array) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const Value& e : v.elements) a.push_back(value_json(e));
+    return a;
+  }
+  if (v.type->kind == TypeKind::Ray) {
+    auto vec = [&](int from) {
+      nlohmann::json a = nlohmann::json::array();
+      for (int k = 0; k < 3; ++k) {
+        const float f = v.lanes[from + k].f;
+        a.push_back(std::isfinite(f) ? nlohmann::json(static_cast<double>(f)) : nlohmann::json(number(f)));
+      }
+      return a;
+    };
+    return {{"pos", vec(0)}, {"dir", vec(3)}};
+  }
+  if (v.type->is_scalar()) return lane(0);
+  nlohmann::json a = nlohmann::json::array();
+  for (int k = 0; k < v.type->components(); ++k) a.push_back(lane(k));
+  return a;
+}
+
+const char* kind_name(TraceKind k) {
+  switch (k) {
+    case TraceKind::Declaration: return "declaration";
+    case TraceKind::Expression: return "expression";
+    case TraceKind::If: return "if";
+    case TraceKind::Loop: return "loop";
+    case TraceKind::Return: return "return";
+    case TraceKind::Call: return "call";
+  }
+  return "expression";
+}
+
+// The statement's first line as written, trimmed (and cut at 60 characters).
+std::string source_excerpt(const compiler::SourceManager& sources, compiler::Span span) {
+  const compiler::SourceFile& f = sources.file(span.file);
+  std::string_view line = f.line_text(f.position(span.begin).line);
+  const uint32_t column = f.position(span.begin).column;
+  std::string text(line.substr(std::min<size_t>(line.size(), column - 1)));
+  const size_t limit = span.end > span.begin ? span.end - span.begin : text.size();
+  if (text.size() > limit) text.resize(limit);
+  while (!text.empty() && (text.back() == ' ' || text.back() == '{')) text.pop_back();
+  if (text.size() > 60) text = text.substr(0, 57) + "...";
+  return text;
+}
+
+}  // namespace
+
+std::string format_value(const Value& v) {
+  if (!v.type) return "?";
+  if (v.type->kind == TypeKind::Ray) return "ray(pos " + lanes_text(v, 0, 3) + ", dir " + lanes_text(v, 3, 3) + ")";
+  if (v.type->kind == TypeKind::Array) {
+    std::string s = "[";
+    for (size_t i = 0; i < v.elements.size(); ++i) {
+      if (i == 8) {
+        s += ", …";
+        break;
+      }
+      s += (i ? ", " : "") + format_value(v.elements[i]);
+    }
+    return s + "]";
+  }
+  if (v.type->is_scalar()) return lane_text(v, 0);
+  if (v.type->is_matrix()) {
+    const int n = v.type->size;
+    std::string s = "mat(";
+    for (int c = 0; c < n; ++c) s += (c ? ", " : "") + lanes_text(v, c * n, n);
+    return s + ")";
+  }
+  return lanes_text(v, 0, v.type->components());
+}
+
+TraceEntry& Tracer::entry(const void* key, compiler::Span span, TraceKind kind) {
+  auto [it, inserted] = entries_.try_emplace(key);
+  if (inserted) {
+    it->second.span = span;
+    it->second.kind = kind;
+  }
+  return it->second;
+}
+
+void Tracer::note(TraceEntry& entry, const std::string& label, const Value& value) {
+  for (TracedValue& v : entry.values) {
+    if (v.label != label) continue;
+    if (!lanes_equal(v.first, value)) v.differs = true;
+    v.last = value;
+    ++v.count;
+    return;
+  }
+  entry.values.push_back(TracedValue{label, value, value, 1, false});
+}
+
+std::vector<TraceEntry> Tracer::entries() const {
+  std::vector<TraceEntry> out;
+  out.reserve(entries_.size());
+  for (const auto& [key, e] : entries_) out.push_back(e);
+  std::sort(out.begin(), out.end(), [](const TraceEntry& a, const TraceEntry& b) {
+    if (a.span.file != b.span.file) return a.span.file < b.span.file;
+    return a.span.begin < b.span.begin;
+  });
+  return out;
+}
+
+std::string trace_text(const Tracer& tracer, const compiler::SourceManager& sources, bool color) {
+  const char* dim = color ? "\x1b[2m" : "";
+  const char* bold = color ? "\x1b[1m" : "";
+  const char* cyan = color ? "\x1b[36m" : "";
+  const char* reset = color ? "\x1b[0m" : "";
+  std::ostringstream out;
+  out << bold << "pixel (" << tracer.x << ", " << tracer.y << ")" << reset << " from the lower-left; the program sees currentPixel = ("
+      << number(static_cast<float>(tracer.x) + 0.5f) << ", " << number(static_cast<float>(tracer.y) + 0.5f) << ")\n";
+  std::vector<TraceEntry> entries = tracer.entries();
+  // Indentation follows the source: statements inside loops and branches are indented by their
+  // column.
+  for (const TraceEntry& e : entries) {
+    const compiler::SourceFile& f = sources.file(e.span.file);
+    const compiler::LineColumn at = f.position(e.span.begin);
+    std::string where = f.path();
+    const size_t slash = where.find_last_of('/');
+    if (slash != std::string::npos) where = where.substr(slash + 1);
+    where += ":" + std::to_string(at.line);
+    out << dim << where << reset << std::string(where.size() < 16 ? 16 - where.size() : 1, ' ')
+        << std::string(at.column > 1 ? at.column - 1 : 0, ' ') << source_excerpt(sources, e.span);
+    if (e.kind == TraceKind::Loop) {
+      out << cyan << "   ⟳ " << e.iterations << (e.iterations == 1 ? " iteration" : " iterations");
+      if (e.count > 1) out << " over " << e.count << " entries";
+      out << reset;
+    } else if (e.kind == TraceKind::If) {
+      out << cyan << "   " << e.taken << " of " << e.count << " true" << reset;
+    } else if (e.count > 1) {
+      out << cyan << "   ×" << e.count << reset;
+    }
+    out << "\n";
+    const std::string pad(16 + (at.column > 1 ? at.column - 1 : 0) + 4, ' ');
+    for (const TracedValue& v : e.values) {
+      if (e.kind == TraceKind::If || (e.kind == TraceKind::Loop && v.label == "condition")) continue;
+      out << pad << bold << v.label << reset << " = " << format_value(v.first);
+      if (v.count > 1) {
+        if (v.differs) out << dim << "  …  last " << reset << format_value(v.last);
+        else out << dim << "  (every time)" << reset;
+      }
+      out << "\n";
+    }
+  }
+  const Color& c = tracer.result;
+  out << bold << "result" << reset << " = (" << number(c.r) << ", " << number(c.g) << ", " << number(c.b) << ", "
+      << number(c.a) << ")  linear, premultiplied\n";
+  return out.str();
+}
+
+std::string trace_json(const Tracer& tracer, const compiler::SourceManager& sources) {
+  nlohmann::json j;
+  j["pixel"] = {tracer.x, tracer.y};
+  j["result"] = {tracer.result.r, tracer.result.g, tracer.result.b, tracer.result.a};
+  nlohmann::json entries = nlohmann::json::array();
+  for (const TraceEntry& e : tracer.entries()) {
+    const compiler::SourceFile& f = sources.file(e.span.file);
+    const compiler::LineColumn b = f.position(e.span.begin), end = f.position(e.span.end);
+    nlohmann::json values = nlohmann::json::array();
+    for (const TracedValue& v : e.values)
+      values.push_back({{"label", v.label}, {"first", value_json(v.first)}, {"last", value_json(v.last)}, {"count", v.count}});
+    nlohmann::json entry = {{"file", f.path()}, {"line", b.line}, {"column", b.column}, {"endLine", end.line},
+                            {"endColumn", end.column}, {"kind", kind_name(e.kind)}, {"count", e.count},
+                            {"values", values}};
+    if (e.kind == TraceKind::Loop) entry["iterations"] = e.iterations;
+    if (e.kind == TraceKind::If) entry["taken"] = e.taken;
+    entries.push_back(entry);
+  }
+  j["entries"] = entries;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace lightshop::interp

@@ -1,0 +1,74 @@
+#pragma once
+// The CPU backend (`lsrender --backend cpu`): the same scene, program, uniforms and outputs as
+// the GL renderer, drawn by the reference interpreter on every core. No GL context is created.
+//
+//   CpuRenderer r;
+//   r.load_scene("scene.toml", diagnostics);
+//   r.load_program("shader.lsl", diagnostics);
+//   Image image = r.render(512, 512);
+//   interp::Tracer t = r.trace(256, 256, 512, 512);   // the pixel debugger
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lightshop/compiler/compiler.h"
+#include "lightshop/interp/interpreter.h"
+#include "lightshop/interp/trace.h"
+#include "lightshop/lightfield/lightfield.h"
+#include "lightshop/runtime/frame_state.h"
+#include "lightshop/runtime/image.h"
+#include "lightshop/scene/scene.h"
+
+namespace lightshop::runtime {
+
+class CpuRenderer {
+ public:
+  CpuRenderer();
+  ~CpuRenderer();
+  CpuRenderer(const CpuRenderer&) = delete;
+  CpuRenderer& operator=(const CpuRenderer&) = delete;
+
+  compiler::SourceManager& sources() { return *sources_; }
+  bool load_scene(const std::filesystem::path& path, compiler::DiagnosticList& diagnostics);
+  void set_scene(scene::Scene scene);
+  void set_lightfield(int id, lightfield::LightField lightfield);
+  bool load_program(const std::filesystem::path& path, compiler::DiagnosticList& diagnostics);
+  bool set_program_source(const std::string& name, std::string text, compiler::DiagnosticList& diagnostics);
+  bool has_program() const { return program_ != nullptr; }
+  const compiler::ProgramInterface& interface() const;
+
+  bool set_uniform_text(const std::string& name, const std::string& value, compiler::DiagnosticList& diagnostics);
+  void set_uniform(const std::string& name, std::vector<double> values);
+  void clear_uniform_overrides() { overrides_.clear(); }
+  bool set_view_camera(const std::string& name_or_id, compiler::DiagnosticList& diagnostics);
+  FrameState& frame() { return frame_; }
+  const compiler::DiagnosticList& warnings() const { return warnings_; }
+
+  // Renders on `threads` threads (0: one per core).
+  Image render(int width, int height, int threads = 0);
+  void draw(int width, int height) { last_ = render(width, height); }
+  Image read_back() const { return last_; }
+  // Runs one pixel (from the lower-left) of a width × height output with the pixel debugger on.
+  interp::Tracer trace(int x, int y, int width, int height);
+
+ private:
+  interp::Inputs inputs(int width, int height) const;
+
+  std::unique_ptr<compiler::SourceManager> sources_;
+  scene::Scene scene_;
+  bool has_scene_ = false;
+  std::optional<int> view_camera_;
+  std::map<int, lightfield::LightField> supplied_;
+  std::map<int, lightfield::LightField> loaded_;
+  std::unique_ptr<interp::Program> program_;
+  std::vector<std::pair<std::string, std::vector<double>>> overrides_;
+  compiler::DiagnosticList warnings_;
+  FrameState frame_;
+  Image last_;
+};
+
+}  // namespace lightshop::runtime
