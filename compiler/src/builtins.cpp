@@ -106,11 +106,13 @@ Library load_library(TypeTable& types) {
     std::istringstream tw(tail);
     std::string arrow, glsl, word, snippet;
     BuiltinLowering lowering = BuiltinLowering::Call;
+    bool foldable = true;
     tw >> arrow >> glsl;
     while (tw >> word) {
       if (word.rfind("snippet=", 0) == 0) snippet = word.substr(8);
       else if (word == "lower=value") lowering = BuiltinLowering::Value;
       else if (word == "lower=per_lf") lowering = BuiltinLowering::PerLightField;
+      else if (word == "fold=no") foldable = false;
     }
     Generic g = generic_of(result);
     for (const auto& p : params) {
@@ -132,6 +134,7 @@ Library load_library(TypeTable& types) {
       o.lowering = lowering;
       o.doc = doc;
       o.is_library = name.rfind("Li", 0) == 0;
+      o.foldable = foldable;
       // `min(genF, LtFloat)` at size 1 repeats `min(genF, genF)`: keep the first.
       bool duplicate = false;
       for (const BuiltinOverload& other : lib.overloads) {

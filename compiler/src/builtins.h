@@ -27,6 +27,7 @@ struct BuiltinOverload {
   BuiltinLowering lowering = BuiltinLowering::Call;
   std::string doc;
   bool is_library = false;  // an Li function (not a GLSL math built-in)
+  bool foldable = true;     // GLSL compilers evaluate it on constants (library.def `fold=no`)
   std::string signature() const;  // "LtRay LiGetRay(LtInt camera, LtVec2 pixel, LtVec2 lensSample)"
 };
 

@@ -1189,8 +1189,9 @@ class Checker {
     e->checked.builtin = best;
     if (!o.snippet.empty()) program_->snippets.insert(o.snippet);
     program_->used_builtins.insert(best);
-    // GLSL math on constants is a constant expression; library calls never are.
-    mark_constant(e, all_constant && !o.is_library);
+    // GLSL math on constants is a constant expression; library calls never are, nor the math that
+    // glslang cannot evaluate at compile time (library.def `fold=no`).
+    mark_constant(e, all_constant && !o.is_library && o.foldable);
     return set(e, o.result);
   }
 

@@ -1,6 +1,10 @@
 LtFloat offset = sin(LiTime()); //~ error[E0316]: a global initialiser must be a constant expression
 uniform LtFloat speed = offset; //~ error[E0316]: a uniform's default must be a constant expression
 const LtFloat kNone; //~ error[E0316]: the constant `kNone` needs a value
+// GLSL math glslang cannot evaluate at compile time is not constant (library.def `fold=no`).
+const LtFloat kSinh = sinh(1.0); //~ error[E0316]: a global initialiser must be a constant expression
+LtMat3 kFlip = transpose(LtMat3(1.0)); //~ error[E0316]: a global initialiser must be a constant expression
 LtColor main(LtVec2 currentPixel) {
-  return LtVec4(offset + speed + kNone);
+  const LtFloat local = tanh(0.5) + determinant(inverse(LtMat3(2.0)));  // allowed: read-only, not a constant
+  return LtVec4(offset + speed + kNone + kSinh + kFlip[0][0] + local);
 }

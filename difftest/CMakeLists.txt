@@ -1,0 +1,8 @@
+# Differential testing: a generator of random well-typed programs (no dependencies: text only)
+# and `lsdiff`, which renders each with llvmpipe and with the reference interpreter.
+add_library(lightshop_progen STATIC src/generator.cpp)
+target_include_directories(lightshop_progen PUBLIC include)
+target_link_libraries(lightshop_progen PRIVATE lightshop_warnings)
+
+add_executable(lsdiff src/main.cpp)
+target_link_libraries(lsdiff PRIVATE lightshop_progen lightshop_runtime lightshop_warnings)

@@ -1,0 +1,421 @@
+// lsdiff: differential testing. Random programs (or saved ones) are compiled for every target
+// (glslang validates each; spirv-val the SPIR-V), rendered by llvmpipe through EGL and by the
+// reference interpreter, and compared per pixel. Mismatches are reduced to small programs
+// (docs/debugging.md, "Differential testing").
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "lightshop/compiler/analysis.h"
+#include "lightshop/compiler/compiler.h"
+#include "lightshop/difftest/generator.h"
+#include "lightshop/lightfield/synth.h"
+#include "lightshop/runtime/context.h"
+#include "lightshop/runtime/cpu_renderer.h"
+#include "lightshop/runtime/error.h"
+#include "lightshop/runtime/renderer.h"
+
+namespace compiler = lightshop::compiler;
+namespace difftest = lightshop::difftest;
+namespace lf = lightshop::lightfield;
+namespace rt = lightshop::runtime;
+namespace scene = lightshop::scene;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: lsdiff [--seed S] [--count N] [options]      random programs from seeds S, S+1, ...\n"
+    "       lsdiff --replay FILE.lsl...                  saved programs (regression tests)\n"
+    "\n"
+    "Renders each program with llvmpipe (EGL) and with the reference interpreter and compares\n"
+    "them per pixel; compiles it for every target first (glslang; spirv-val for SPIR-V).\n"
+    "\n"
+    "options:\n"
+    "  --size WxH          image size (default 8x8)\n"
+    "  --tolerance T       largest difference per channel: T + T * |value| (default 0.002)\n"
+    "  --reduce DIR        reduce each mismatch to a small program and save it in DIR\n"
+    "  --coverage          print what the programs used (constructs and library functions)\n"
+    "  --spirv-env ENV     spirv-val's --target-env (default opengl4.5); `none` skips spirv-val\n"
+    "  --spirv-advisory    report spirv-val's findings without failing (the renders still must agree)\n"
+    "  --print             print each program before running it\n"
+    "  -q, --quiet         only the summary\n"
+    "\n"
+    "exit status: 0 every program agreed, 1 a mismatch or a rejected program, 2 usage\n";
+
+struct Options {
+  uint64_t seed = 1;
+  int count = 100;
+  int width = 8, height = 8;
+  double tolerance = 0.002;
+  std::string reduce_dir;
+  bool coverage = false;
+  std::string spirv_env = "opengl4.5";
+  bool print = false;
+  bool quiet = false;
+  bool spirv_advisory = false;
+  std::vector<std::string> replay;
+};
+
+// The scene every program sees (generator.h): two cameras, cards and the glass ball's ray table.
+struct World {
+  scene::Scene scene;
+  lf::LightField cards;
+  lf::LightField ball;
+};
+
+World make_world() {
+  World w;
+  scene::Camera view;
+  view.name = "view";
+  view.id = 0;
+  view.lens_width = 1.0;
+  view.lens_height = 1.0;
+  view.focal_distance = 1.0;
+  scene::Camera ballcam;
+  ballcam.name = "ballcam";
+  ballcam.id = 1;
+  ballcam.position = {0.0, 0.0, 4.0};
+  ballcam.lower_left = {-0.1, -0.1, 3.0};
+  ballcam.right = {0.2, 0.0, 0.0};
+  ballcam.up = {0.0, 0.2, 0.0};
+  w.scene.cameras = {view, ballcam};
+  scene::LightFieldRef cards;
+  cards.name = "cards";
+  cards.id = 0;
+  scene::LightFieldRef ball;
+  ball.name = "ball";
+  ball.id = 1;
+  w.scene.lightfields = {cards, ball};
+  lf::SynthOptions so;
+  so.cols = so.rows = 4;
+  so.width = so.height = 32;
+  so.samples = 1;
+  w.cards = lf::synthesize("refocus", so);
+  lf::SphereWarpOptions wo;
+  wo.cols = wo.rows = 4;
+  wo.width = wo.height = 32;
+  w.ball = lf::warp_sphere(wo);
+  return w;
+}
+
+template <typename R>
+void set_frame(R& r) {
+  r.frame().time = 0.5;
+  r.frame().mouse[0] = 3.5f;
+  r.frame().mouse[1] = 2.5f;
+  r.frame().mouse[2] = 1.0f;
+  r.frame().keys[65 / 32] |= 1u << (65 % 32);  // LI_KEY_A is down
+}
+
+// The errors of a list (warnings such as "never used" are expected in generated programs).
+std::string errors(const compiler::DiagnosticList& list, const compiler::SourceManager& sources) {
+  std::vector<compiler::Diagnostic> only;
+  for (const auto& d : list.all())
+    if (d.severity == compiler::Severity::Error) only.push_back(d);
+  return compiler::render_human(only, sources, 3, false);
+}
+
+struct Verdict {
+  enum Kind { Agree, Mismatch, Rejected, Invalid, SpirvOnly } kind = Agree;
+  std::string detail;
+};
+
+class Tester {
+ public:
+  Tester(const Options& o) : o_(o), world_(make_world()), context_(rt::create_context(rt::Backend::Egl)) {
+    tmp_ = fs::temp_directory_path() / ("lsdiff." + std::to_string(getpid()));
+    fs::create_directories(tmp_);
+    std::string probe = "command -v spirv-val >/dev/null 2>&1";
+    have_spirv_val_ = o.spirv_env != "none" && std::system(probe.c_str()) == 0;
+  }
+  ~Tester() {
+    std::error_code ec;
+    fs::remove_all(tmp_, ec);
+  }
+  bool have_spirv_val() const { return have_spirv_val_; }
+
+  // `text` as program `name`: compiled for every target, then rendered both ways.
+  Verdict run(const std::string& name, const std::string& text, bool check_targets = true) {
+    std::string spirv_failure;
+    compiler::SourceManager sources;
+    compiler::FileId file = sources.add(name, text);
+    compiler::SceneSymbols symbols = scene::symbols(world_.scene, [](const scene::LightFieldRef& ref) {
+      return ref.id == 1 ? compiler::LightFieldContent::RayTable : compiler::LightFieldContent::Color;
+    });
+    if (check_targets) {
+      for (compiler::Target t : {compiler::Target::Glsl330, compiler::Target::Glsl450, compiler::Target::GlslEs300, compiler::Target::SpirV}) {
+        compiler::CompileOptions options;
+        options.target = t;
+        options.scene = &symbols;
+        compiler::CompileResult r = compiler::compile(sources, file, options);
+        if (!r.ok) {
+          bool internal = false;
+          for (const auto& d : r.diagnostics.all()) internal = internal || d.code.rfind("E9", 0) == 0;
+          return {internal ? Verdict::Rejected : Verdict::Invalid,
+                  std::string(compiler::target_name(t)) + ": " + errors(r.diagnostics, sources)};
+        }
+        if (t == compiler::Target::SpirV && have_spirv_val_) {
+          const fs::path spv = tmp_ / "program.spv";
+          {
+            std::ofstream out(spv, std::ios::binary);
+            out.write(reinterpret_cast<const char*>(r.spirv.data()), static_cast<std::streamsize>(r.spirv.size() * 4));
+          }
+          const fs::path log = tmp_ / "spirv-val.log";
+          std::string cmd = "spirv-val --target-env " + o_.spirv_env + " '" + spv.string() + "' > '" + log.string() + "' 2>&1";
+          if (std::system(cmd.c_str()) != 0) {
+            std::ifstream in(log);
+            std::stringstream ss;
+            ss << in.rdbuf();
+            spirv_failure = "spirv-val (" + o_.spirv_env + "): " + ss.str();
+          }
+        }
+      }
+    }
+    rt::Image gl, cpu;
+    try {
+      rt::Renderer g(*context_);
+      g.set_scene(world_.scene);
+      g.set_lightfield(0, world_.cards);
+      g.set_lightfield(1, world_.ball);
+      compiler::DiagnosticList d;
+      if (!g.set_program_source(name, text, d))
+        return {Verdict::Rejected, "GL: " + errors(d, g.sources())};
+      set_frame(g);
+      gl = g.render(o_.width, o_.height);
+      rt::CpuRenderer c;
+      c.set_scene(world_.scene);
+      c.set_lightfield(0, world_.cards);
+      c.set_lightfield(1, world_.ball);
+      compiler::DiagnosticList dc;
+      if (!c.set_program_source(name, text, dc))
+        return {Verdict::Invalid, "interpreter: " + errors(dc, c.sources())};
+      set_frame(c);
+      cpu = c.render(o_.width, o_.height);
+    } catch (const std::exception& e) {
+      return {Verdict::Rejected, std::string("render: ") + e.what()};
+    }
+    Verdict v = compare(gl, cpu);
+    if (v.kind == Verdict::Agree && !spirv_failure.empty())
+      return {o_.spirv_advisory ? Verdict::SpirvOnly : Verdict::Rejected, spirv_failure};
+    return v;
+  }
+
+  Verdict compare(const rt::Image& gl, const rt::Image& cpu) const {
+    int bad = 0;
+    std::string first;
+    for (int y = 0; y < gl.height; ++y)
+      for (int x = 0; x < gl.width; ++x) {
+        const float* a = gl.pixel(x, y);
+        const float* b = cpu.pixel(x, y);
+        for (int k = 0; k < 4; ++k) {
+          const double limit = o_.tolerance + o_.tolerance * std::max(std::fabs(a[k]), std::fabs(b[k]));
+          const bool ok = std::fabs(static_cast<double>(a[k]) - b[k]) <= limit;
+          if (ok) continue;
+          if (bad++ == 0) {
+            char buf[256];
+            std::snprintf(buf, sizeof buf, "pixel (%d, %d) from the lower-left: llvmpipe (%.6g, %.6g, %.6g, %.6g), interpreter (%.6g, %.6g, %.6g, %.6g)",
+                          x, gl.height - 1 - y, a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]);
+            first = buf;
+          }
+          break;
+        }
+      }
+    if (bad == 0) return {};
+    return {Verdict::Mismatch, std::to_string(bad) + " of " + std::to_string(gl.width * gl.height) + " pixels differ; first: " + first};
+  }
+
+  // Delta debugging over lines (statements): removes chunks while the program still compiles
+  // and still mismatches.
+  std::string reduce(const std::string& name, const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    auto join = [](const std::vector<std::string>& v) {
+      std::string s;
+      for (const auto& l : v) s += l + "\n";
+      return s;
+    };
+    auto interesting = [&](const std::vector<std::string>& v) {
+      return run(name, join(v), false).kind == Verdict::Mismatch;
+    };
+    for (size_t chunk = std::max<size_t>(1, lines.size() / 2); chunk >= 1; chunk /= 2) {
+      for (size_t at = 0; at < lines.size();) {
+        std::vector<std::string> trial;
+        for (size_t i = 0; i < lines.size(); ++i)
+          if (i < at || i >= at + chunk) trial.push_back(lines[i]);
+        if (trial.size() < lines.size() && interesting(trial)) lines = std::move(trial);
+        else at += chunk;
+      }
+      if (chunk == 1) break;
+    }
+    return join(lines);
+  }
+
+ private:
+  Options o_;
+  World world_;
+  std::unique_ptr<rt::Context> context_;
+  fs::path tmp_;
+  bool have_spirv_val_ = false;
+};
+
+bool parse_size(const std::string& v, int& w, int& h) {
+  size_t x = v.find('x');
+  if (x == std::string::npos) return false;
+  try {
+    w = std::stoi(v.substr(0, x));
+    h = std::stoi(v.substr(x + 1));
+  } catch (...) {
+    return false;
+  }
+  return w > 0 && h > 0 && w <= 256 && h <= 256;
+}
+
+int usage_error(const std::string& m) {
+  std::cerr << "lsdiff: error: " << m << "\nTry 'lsdiff --help' for more information.\n";
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto value = [&](std::string& out) {
+      if (i + 1 >= argc) return false;
+      out = argv[++i];
+      return true;
+    };
+    std::string v;
+    try {
+      if (a == "-h" || a == "--help") {
+        std::cout << kUsage;
+        return 0;
+      } else if (a == "--seed") {
+        if (!value(v)) return usage_error("--seed needs a number");
+        o.seed = std::stoull(v);
+      } else if (a == "--count") {
+        if (!value(v) || (o.count = std::stoi(v)) < 1) return usage_error("--count needs a positive number");
+      } else if (a == "--size") {
+        if (!value(v) || !parse_size(v, o.width, o.height)) return usage_error("--size must be WxH, at most 256x256");
+      } else if (a == "--tolerance") {
+        if (!value(v) || (o.tolerance = std::stod(v)) < 0) return usage_error("--tolerance needs a number >= 0");
+      } else if (a == "--reduce") {
+        if (!value(o.reduce_dir)) return usage_error("--reduce needs a folder");
+      } else if (a == "--coverage") {
+        o.coverage = true;
+      } else if (a == "--spirv-env") {
+        if (!value(o.spirv_env)) return usage_error("--spirv-env needs an environment (spirv-val --help lists them)");
+      } else if (a == "--spirv-advisory") {
+        o.spirv_advisory = true;
+      } else if (a == "--print") {
+        o.print = true;
+      } else if (a == "-q" || a == "--quiet") {
+        o.quiet = true;
+      } else if (a == "--replay") {
+        while (i + 1 < argc && argv[i + 1][0] != '-') o.replay.push_back(argv[++i]);
+        if (o.replay.empty()) return usage_error("--replay needs program files");
+      } else {
+        return usage_error("unknown argument `" + a + "`");
+      }
+    } catch (...) {
+      return usage_error("cannot read the value of " + a);
+    }
+  }
+
+  try {
+    Tester tester(o);
+    if (!o.quiet && !tester.have_spirv_val() && o.spirv_env != "none")
+      std::cerr << "lsdiff: spirv-val not found: SPIR-V is validated by glslang only\n";
+    int agree = 0, failures = 0, invalid = 0;
+    std::map<std::string, long> coverage;
+    std::map<std::string, int> spirv_findings;  // first line -> programs
+    auto t0 = std::chrono::steady_clock::now();
+    auto report = [&](const std::string& name, const Verdict& v) {
+      if (v.kind == Verdict::Agree) {
+        ++agree;
+        return;
+      }
+      if (v.kind == Verdict::SpirvOnly) {
+        ++agree;
+        std::string first = v.detail.substr(0, v.detail.find('\n'));
+        for (char& c : first)  // one finding whatever the line of the module it is at
+          if (c >= '0' && c <= '9') c = '#';
+        if (spirv_findings[first]++ == 0) std::cerr << name << ": spirv-val (advisory): " << v.detail << "\n";
+        return;
+      }
+      if (v.kind == Verdict::Invalid) ++invalid;
+      else ++failures;
+      const char* what = v.kind == Verdict::Mismatch ? "mismatch" : v.kind == Verdict::Rejected ? "rejected" : "invalid program";
+      std::cerr << name << ": " << what << ": " << v.detail << "\n";
+    };
+    if (!o.replay.empty()) {
+      for (const std::string& path : o.replay) {
+        std::ifstream in(path);
+        if (!in) {
+          std::cerr << "lsdiff: error: " << path << ": cannot read\n";
+          return 2;
+        }
+        std::stringstream ss;
+        ss << in.rdbuf();
+        report(path, tester.run(path, ss.str()));
+      }
+    } else {
+      for (int n = 0; n < o.count; ++n) {
+        const uint64_t seed = o.seed + static_cast<uint64_t>(n);
+        difftest::GeneratedProgram p = difftest::generate_program(seed);
+        for (const auto& [k, c] : p.coverage) coverage[k] += c;
+        const std::string name = "seed-" + std::to_string(seed) + ".lsl";
+        if (o.print) std::cout << "// " << name << "\n" << p.text;
+        Verdict v = tester.run(name, p.text);
+        report(name, v);
+        if (v.kind == Verdict::Mismatch && !o.reduce_dir.empty()) {
+          std::string small = tester.reduce(name, p.text);
+          fs::create_directories(o.reduce_dir);
+          const fs::path out = fs::path(o.reduce_dir) / name;
+          std::ofstream f(out);
+          f << "// reduced by lsdiff from seed " << seed << ": " << v.detail << "\n" << small;
+          std::cerr << "  reduced to " << std::count(small.begin(), small.end(), '\n') << " lines: " << out.string() << "\n";
+        }
+        if (!o.quiet && (n + 1) % 100 == 0) std::cerr << "lsdiff: " << (n + 1) << " programs\n";
+      }
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (o.coverage) {
+      std::vector<std::string> keys = difftest::construct_names();
+      for (const auto& b : compiler::builtin_info())
+        if (!b.is_constant) keys.push_back(b.name);
+      int missing = 0;
+      std::cout << "coverage (uses over " << o.count << " programs):\n";
+      for (const std::string& k : keys) {
+        const long c = coverage.count(k) ? coverage[k] : 0;
+        std::printf("  %-28s %ld\n", k.c_str(), c);
+        if (c == 0) ++missing;
+      }
+      std::cout << "never produced: " << missing << "\n";
+    }
+    for (const auto& [finding, n] : spirv_findings)
+      std::printf("spirv-val (advisory) in %d programs: %s\n", n, finding.c_str());
+    std::printf("lsdiff: %d programs, %d agree, %d mismatched or rejected, %d invalid, %.1f s\n", agree + failures + invalid,
+                agree, failures, invalid, seconds);
+    return failures + invalid > 0 ? 1 : 0;
+  } catch (const rt::Error& e) {
+    std::cerr << "lsdiff: error[" << e.code() << "]: " << e.what() << "\n";
+    return 1;
+  }
+}
