@@ -1,7 +1,7 @@
 # Each component's tests live in their own folder; data-driven suites read files beside them.
 set(test_dirs compiler scene lsp)
 if(LIGHTSHOP_WITH_RUNTIME)
-  list(APPEND test_dirs lightfield runtime)
+  list(APPEND test_dirs lightfield runtime interp difftest)
 endif()
 foreach(dir ${test_dirs})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

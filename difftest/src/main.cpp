@@ -49,6 +49,8 @@ constexpr const char* kUsage =
     "  --tolerance T       largest difference per channel: T + T * |value| (default 0.002)\n"
     "  --reduce DIR        reduce each mismatch to a small program and save it in DIR\n"
     "  --coverage          print what the programs used (constructs and library functions)\n"
+    "  --generate-only     only generate (no compiling or rendering) and print the coverage;\n"
+    "                      exit status 1 when some construct or function was never produced\n"
     "  --spirv-env ENV     spirv-val's --target-env (default opengl4.5); `none` skips spirv-val\n"
     "  --spirv-advisory    report spirv-val's findings without failing (the renders still must agree)\n"
     "  --print             print each program before running it\n"
@@ -67,6 +69,7 @@ struct Options {
   bool print = false;
   bool quiet = false;
   bool spirv_advisory = false;
+  bool generate_only = false;
   std::vector<std::string> replay;
 };
 
@@ -321,6 +324,9 @@ int main(int argc, char** argv) {
         o.coverage = true;
       } else if (a == "--spirv-env") {
         if (!value(o.spirv_env)) return usage_error("--spirv-env needs an environment (spirv-val --help lists them)");
+      } else if (a == "--generate-only") {
+        o.generate_only = true;
+        o.coverage = true;
       } else if (a == "--spirv-advisory") {
         o.spirv_advisory = true;
       } else if (a == "--print") {
@@ -338,6 +344,27 @@ int main(int argc, char** argv) {
     }
   }
 
+  auto print_coverage = [&](const std::map<std::string, long>& coverage) {
+    std::vector<std::string> keys = difftest::construct_names();
+    for (const auto& b : compiler::builtin_info())
+      if (!b.is_constant) keys.push_back(b.name);
+    int missing = 0;
+    std::cout << "coverage (uses over " << o.count << " programs):\n";
+    for (const std::string& k : keys) {
+      auto it = coverage.find(k);
+      const long c = it == coverage.end() ? 0 : it->second;
+      std::printf("  %-28s %ld\n", k.c_str(), c);
+      if (c == 0) ++missing;
+    }
+    std::cout << "never produced: " << missing << "\n";
+    return missing;
+  };
+  if (o.generate_only) {
+    std::map<std::string, long> coverage;
+    for (int n = 0; n < o.count; ++n)
+      for (const auto& [k, c] : difftest::generate_program(o.seed + static_cast<uint64_t>(n)).coverage) coverage[k] += c;
+    return print_coverage(coverage) > 0 ? 1 : 0;
+  }
   try {
     Tester tester(o);
     if (!o.quiet && !tester.have_spirv_val() && o.spirv_env != "none")
@@ -396,19 +423,7 @@ int main(int argc, char** argv) {
       }
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (o.coverage) {
-      std::vector<std::string> keys = difftest::construct_names();
-      for (const auto& b : compiler::builtin_info())
-        if (!b.is_constant) keys.push_back(b.name);
-      int missing = 0;
-      std::cout << "coverage (uses over " << o.count << " programs):\n";
-      for (const std::string& k : keys) {
-        const long c = coverage.count(k) ? coverage[k] : 0;
-        std::printf("  %-28s %ld\n", k.c_str(), c);
-        if (c == 0) ++missing;
-      }
-      std::cout << "never produced: " << missing << "\n";
-    }
+    if (o.coverage) print_coverage(coverage);
     for (const auto& [finding, n] : spirv_findings)
       std::printf("spirv-val (advisory) in %d programs: %s\n", n, finding.c_str());
     std::printf("lsdiff: %d programs, %d agree, %d mismatched or rejected, %d invalid, %.1f s\n", agree + failures + invalid,

@@ -221,6 +221,8 @@ Value composite(int op, const compiler::BuiltinOverload& o, const std::vector<Va
 
 }  // namespace
 
+bool implements_library_function(std::string_view name) { return library_op(name) >= 0; }
+
 int library_op(std::string_view name) {
   auto it = op_names().find(name);
   return it == op_names().end() ? -1 : it->second;

@@ -3,13 +3,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -295,6 +299,68 @@ TEST(LsrenderCli, WatchReRendersOnSave) {
   run("kill -TERM -- -$(ps -o pgid= " + std::to_string(pid) + " | tr -d ' ') 2>/dev/null; kill " + std::to_string(pid) +
       " 2>/dev/null");
   fs::remove_all(dir);
+}
+
+// --backend cpu is the reference interpreter: the same scene, program and outputs, rendered
+// without GL. Compared with llvmpipe's render, within the half-float EXR's and the texture unit's
+// 8-bit filter weights' precision.
+TEST(LsrenderCli, CpuBackendMatchesTheGlBackendOnTheExamples) {
+  fs::path dir = temp_dir("cpu");
+  for (const auto& [example, shader] : std::vector<std::pair<std::string, std::string>>{
+           {"refocus", "refocus.lsl"}, {"toy", "toy.lsl"}, {"warp", "warp.lsl"}, {"orbit", "orbit.lsl"}}) {
+    std::string out;
+    const std::string base = kLsrender + " " + scene_and(example, shader) + " --size 24x20 -q";
+    ASSERT_EQ(run(base + " -o " + (dir / "gl.exr").string(), &out), 0) << out;
+    ASSERT_EQ(run(base + " --backend cpu -o " + (dir / "cpu.exr").string(), &out), 0) << out;
+    int w = 0, h = 0, w2 = 0, h2 = 0;
+    auto gl = read_image(dir / "gl.exr", w, h);
+    auto cpu = read_image(dir / "cpu.exr", w2, h2);
+    ASSERT_EQ(w, w2);
+    ASSERT_EQ(h, h2);
+    ASSERT_EQ(gl.size(), cpu.size());
+    double worst = 0;
+    for (size_t i = 0; i < gl.size(); ++i) worst = std::max(worst, static_cast<double>(std::abs(gl[i] - cpu[i])));
+    EXPECT_LT(worst, 6e-3) << example;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(LsrenderCli, CpuBackendGivesTheSameErrors) {
+  fs::path dir = temp_dir("cpu-errors");
+  write(dir / "scene.toml", kSimpleScene);
+  write(dir / "s.lsl", kSimpleShader);
+  write(dir / "bad.lsl", "LtColor main(LtVec2 p) { return LtVec4(nosuch); }\n");
+  const std::string scene = (dir / "scene.toml").string();
+  for (const std::string& args : {(dir / "s.lsl").string() + " --set nosuch=1", (dir / "s.lsl").string() + " --camera nocam",
+                                  (dir / "bad.lsl").string()}) {
+    std::string gl, cpu;
+    const std::string base = kLsrender + " " + scene + " " + args + " -o " + (dir / "x.png").string();
+    const int gl_status = run_stderr(base, &gl);
+    EXPECT_EQ(run_stderr(base + " --backend cpu", &cpu), gl_status);
+    EXPECT_EQ(gl_status, 1);
+    EXPECT_EQ(cpu, gl);
+  }
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+  std::string out;
+  EXPECT_EQ(run(kLsrender + " " + scene + " " + (dir / "s.lsl").string() + " --backend cpu --watch", &out), 2);
+  fs::remove_all(dir);
+}
+
+TEST(LsrenderCli, TraceShowsEachStatementOfOnePixel) {
+  std::string out;
+  const std::string base = kLsrender + " " + scene_and("refocus", "refocus.lsl") + " --size 64x64 --trace 32,32";
+  ASSERT_EQ(run(base, &out), 0) << out;
+  EXPECT_NE(out.find("pixel (32, 32)"), std::string::npos) << out;
+  EXPECT_NE(out.find("refocus.lsl:10"), std::string::npos) << out;
+  EXPECT_NE(out.find("8 iterations"), std::string::npos) << out;             // the outer loop
+  EXPECT_NE(out.find("64 iterations over 8 entries"), std::string::npos) << out;  // the inner one
+  EXPECT_NE(out.find("LiSampleLF(cards, …) = ("), std::string::npos) << out;
+  EXPECT_NE(out.find("count = 1  …  last 64"), std::string::npos) << out;
+  ASSERT_EQ(run(base + " --trace-format json", &out), 0) << out;
+  EXPECT_NE(out.find("\"kind\": \"loop\""), std::string::npos) << out;
+  EXPECT_NE(out.find("\"iterations\": 64"), std::string::npos) << out;
+  EXPECT_EQ(run(base + " -o x.png", &out), 2);  // a trace renders nothing
+  EXPECT_EQ(run(kLsrender + " " + scene_and("refocus", "refocus.lsl") + " --size 64x64 --trace 64,0", &out), 2);
 }
 
 }  // namespace

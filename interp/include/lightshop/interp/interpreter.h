@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lightshop/compiler/checked_tree.h"
@@ -116,6 +117,9 @@ class Machine {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// Whether the interpreter implements library function `name` (every name of library.def should).
+bool implements_library_function(std::string_view name);
 
 // Formats a value as the trace shows it: `0.25`, `(1, 0, 0.5)`, `ray(pos (0, 0, 1), dir (0, 0, -1))`.
 std::string format_value(const Value& value);

@@ -1,0 +1,18 @@
+# Differential testing: seeded random programs, llvmpipe against the reference interpreter
+# (docs/debugging.md, "Differential testing"), in two halves so that both cores run one; and the
+# reduced programs of past mismatches, replayed.
+if(TARGET lsdiff)
+  foreach(half 0 1)
+    math(EXPR first "1 + ${half} * 250")
+    add_test(NAME difftest.seeded_${half}
+             COMMAND lsdiff --seed ${first} --count 250 --size 8x8 --spirv-advisory -q)
+    set_tests_properties(difftest.seeded_${half} PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" TIMEOUT 600)
+  endforeach()
+  file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.lsl)
+  if(regressions)
+    add_test(NAME difftest.regressions COMMAND lsdiff --spirv-advisory -q --replay ${regressions})
+    set_tests_properties(difftest.regressions PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+  endif()
+  # The generator covers every construct and every library function over the seeded run.
+  add_test(NAME difftest.coverage COMMAND lsdiff --seed 1 --count 500 --generate-only)
+endif()

@@ -1,0 +1,240 @@
+// The reference interpreter against what docs/language.md and GLSL say programs mean: expected
+// values are worked out by hand (float32 where it matters), never taken from the interpreter.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "lightshop/compiler/analysis.h"
+#include "lightshop/interp/interpreter.h"
+#include "lightshop/interp/trace.h"
+
+namespace lightshop::interp {
+namespace {
+
+struct Run {
+  compiler::SourceManager sources;
+  std::unique_ptr<Program> program;
+  std::string errors;
+};
+
+std::unique_ptr<Run> compile(const std::string& text) {
+  auto r = std::make_unique<Run>();
+  compiler::FileId file = r->sources.add("test.lsl", text);
+  compiler::DiagnosticList diagnostics;
+  r->program = Program::compile(r->sources, file, compiler::CompileOptions{}, diagnostics);
+  r->errors = compiler::render_human(diagnostics.all(), r->sources, 5, false);
+  return r;
+}
+
+Color pixel(const std::string& text, int x = 0, int y = 0, Inputs inputs = {}) {
+  auto r = compile(text);
+  EXPECT_TRUE(r->program) << r->errors;
+  if (!r->program) return {};
+  Machine m(*r->program, inputs);
+  return m.run_pixel(x, y);
+}
+
+void expect(const Color& c, float r, float g, float b, float a) {
+  EXPECT_EQ(c.r, r);
+  EXPECT_EQ(c.g, g);
+  EXPECT_EQ(c.b, b);
+  EXPECT_EQ(c.a, a);
+}
+
+TEST(Interpreter, FloatArithmeticIsSinglePrecision) {
+  // 2^24 + 1 is not a float: the sum rounds back to 2^24 (double arithmetic would give 1).
+  expect(pixel("LtColor main(LtVec2 p) { LtFloat x = 16777216.0; x += 1.0; return LtVec4(x - 16777216.0, 0.1 + 0.2, 1.0 / 3.0, 0); }"),
+         0.0f, 0.1f + 0.2f, 1.0f / 3.0f, 0.0f);
+}
+
+TEST(Interpreter, IntegersWrapAndConvertAsGlslSays) {
+  expect(pixel(R"(LtColor main(LtVec2 p) {
+  LtInt a = 2147483647;
+  a += 1;                       // wraps to -2147483648
+  LtInt t = LtInt(-2.7);        // truncation toward zero
+  LtInt s = -7 / 2;             // -3
+  LtInt h = 0x10 << 2 | 1;      // 65
+  return LtVec4(a < 0 ? 1.0 : 0.0, LtFloat(t), LtFloat(s), LtFloat(h ^ 1) + LtFloat(LtBool(0.0)) + LtFloat(true));
+})"),
+         1.0f, -2.0f, -3.0f, 65.0f);
+}
+
+TEST(Interpreter, SwizzlesReadAndWrite) {
+  expect(pixel(R"(LtColor main(LtVec2 p) {
+  LtVec4 v = LtVec4(1, 2, 3, 4);
+  v.zx = LtVec2(10, 20);        // v = (20, 2, 10, 4)
+  v.w += v.r;                   // 24
+  LtFloat two = 2.0;
+  LtVec3 s = two.xxx;           // a scalar swizzle broadcasts
+  return LtVec4(v.x, v.z, v.w, s.y + v.bgra.a);
+})"),
+         20.0f, 10.0f, 24.0f, 26.0f);
+}
+
+TEST(Interpreter, OutAndInoutParametersAreCopiedBackAtReturn) {
+  expect(pixel(R"(
+LtFloat g = 1.0;
+LtVoid split(LtFloat x, out LtFloat a, inout LtFloat b) {
+  a = x * 2.0;
+  b = b + a;
+  if (x > 0.0) return;          // early return still copies back
+  a = -1.0;
+}
+LtColor main(LtVec2 p) {
+  LtFloat a = 100.0, b = 1.0;
+  split(3.0, a, b);
+  g += 1.0;
+  return LtVec4(a, b, g, 0);
+})"),
+         6.0f, 7.0f, 2.0f, 0.0f);
+}
+
+TEST(Interpreter, LoopsBreakContinueAndEarlyReturn) {
+  expect(pixel(R"(
+LtInt first_square_above(LtInt n) {
+  for (LtInt i = 0; i < 100; ++i) {
+    if (i * i > n) return i;
+  }
+  return -1;
+}
+LtColor main(LtVec2 p) {
+  LtInt sum = 0;
+  for (LtInt i = 0; i < 10; i++) {
+    if (i == 2) continue;
+    if (i == 6) break;
+    sum += i;                   // 0 + 1 + 3 + 4 + 5
+  }
+  LtInt w = 0;
+  while (w < 5) w += 2;         // 6
+  LtInt d = 0;
+  do { d++; } while (false);    // the body runs once
+  return LtVec4(LtFloat(sum), LtFloat(w), LtFloat(d), LtFloat(first_square_above(50)));
+})"),
+         13.0f, 6.0f, 1.0f, 8.0f);
+}
+
+TEST(Interpreter, LoopsStopAtTheIterationLimitAsLlvmpipeDoes) {
+  expect(pixel("LtColor main(LtVec2 p) { LtInt n = 0; while (n >= 0) { n++; } return LtVec4(LtFloat(n)); }"),
+         static_cast<float>(kLoopIterationLimit), static_cast<float>(kLoopIterationLimit),
+         static_cast<float>(kLoopIterationLimit), static_cast<float>(kLoopIterationLimit));
+}
+
+TEST(Interpreter, MatricesAreColumnMajor) {
+  expect(pixel(R"(LtColor main(LtVec2 p) {
+  LtMat3 m = LtMat3(1, 2, 3, 4, 5, 6, 7, 8, 9);   // columns (1,2,3), (4,5,6), (7,8,9)
+  LtVec3 a = m * LtVec3(1, 0, 0);                  // the first column
+  LtVec3 b = LtVec3(1, 0, 0) * m;                  // the first row
+  LtMat4 e = LtMat4(LtMat3(2.0));                  // diag(2, 2, 2, 1)
+  return LtVec4(a.y, b.y, m[2][0], e[3][3] + e[1][1] + determinant(LtMat3(2.0)));
+})"),
+         2.0f, 4.0f, 7.0f, 11.0f);
+}
+
+TEST(Interpreter, ConstructorsAndArrays) {
+  expect(pixel(R"(LtColor main(LtVec2 p) {
+  LtFloat w[3] = LtFloat[3](0.5, 1.5, 2.5);
+  w[1] = w[0] + w[2];
+  LtVec4 v = LtVec4(LtVec2(1, 2), 3, 4);
+  LtIVec3 i = LtIVec3(LtVec3(1.9, -1.9, 0.5));
+  LtBVec2 b = LtBVec2(LtVec2(0, 2));
+  return LtVec4(w[1] + LtFloat(w.length()), v.w, LtFloat(i.x + i.y), LtFloat(b.y && !b.x));
+})"),
+         6.0f, 4.0f, 0.0f, 1.0f);
+}
+
+TEST(Interpreter, GlobalsStartOverAtEveryPixelAndThePixelIsItsCentre) {
+  const std::string text = "LtFloat calls = 0.0;\nLtColor main(LtVec2 p) { calls += 1.0; return LtVec4(p, calls, 0); }";
+  auto r = compile(text);
+  ASSERT_TRUE(r->program) << r->errors;
+  Inputs in;
+  Machine m(*r->program, in);
+  m.run_pixel(0, 0);
+  expect(m.run_pixel(3, 5), 3.5f, 5.5f, 1.0f, 0.0f);
+}
+
+TEST(Interpreter, UniformsTakeDefaultsThenInputs) {
+  const std::string text = "uniform LtFloat a = 0.25;\nuniform LtIVec2 b;\nLtColor main(LtVec2 p) { return LtVec4(a, LtFloat(b.x), LtFloat(b.y), 0); }";
+  expect(pixel(text), 0.25f, 0.0f, 0.0f, 0.0f);
+  Inputs in;
+  in.uniforms["a"] = {0.75};
+  in.uniforms["b"] = {3, -4};
+  expect(pixel(text, 0, 0, in), 0.75f, 3.0f, -4.0f, 0.0f);
+}
+
+TEST(Interpreter, LibraryFunctionsFollowTheirDefinitions) {
+  Color c = pixel(R"(LtColor main(LtVec2 p) {
+  LtMat3 m = LtMat3(2, 1, 0, 0, 3, 1, 1, 0, 4);
+  LtMat3 i = inverse(m) * m;
+  LtVec2 r = refract(LtVec2(0.6, -0.8), LtVec2(0, 1), 0.5);
+  return LtVec4(i[0][0] + i[1][0], mod(-1.5, 1.0) + smoothstep(0.0, 2.0, 1.0), atan(1.0, -1.0), r.x);
+})");
+  EXPECT_NEAR(c.r, 1.0f, 1e-6);
+  EXPECT_EQ(c.g, 0.5f + 0.5f);
+  EXPECT_NEAR(c.b, 3 * M_PI / 4, 1e-6);
+  EXPECT_NEAR(c.a, 0.3f, 1e-6);
+  expect(pixel("LtColor main(LtVec2 p) { return LiOver(LtVec4(0.5, 0, 0, 0.5), LtVec4(0, 1, 0, 1)) + LiPlus(LtVec4(0.75), LtVec4(0.5)); }"),
+         1.5f, 1.5f, 1.0f, 2.0f);
+}
+
+TEST(Interpreter, EveryLibraryFunctionIsImplemented) {
+  for (const compiler::BuiltinInfo& b : compiler::builtin_info())
+    if (!b.is_constant) {
+      EXPECT_TRUE(implements_library_function(b.name)) << b.name;
+    }
+}
+
+TEST(Interpreter, CamerasGiveTheRaysOfTheInterfaceContract) {
+  // docs/glsl-interface.md: P = lowerLeft + x/W right + y/H up, a pinhole at the position.
+  Inputs in;
+  in.width = in.height = 2;
+  in.cameras.push_back(CameraInput{});
+  Color c = pixel("LtColor main(LtVec2 p) { LtRay r = LiGetRay(0, p, LtVec2(0)); return LtVec4(r.dir, r.pos.x); }", 1, 1, in);
+  const float d = 1.0f / std::sqrt(0.25f + 0.25f + 1.0f);  // toward (0.5, 0.5, -1)
+  EXPECT_NEAR(c.r, 0.5f * d, 1e-6);
+  EXPECT_NEAR(c.g, 0.5f * d, 1e-6);
+  EXPECT_NEAR(c.b, -d, 1e-6);
+  EXPECT_EQ(c.a, 0.0f);
+  // An id outside the cameras gives the zero ray.
+  expect(pixel("uniform LtInt cam = -1;\nLtColor main(LtVec2 p) { LtRay r = LiGetRay(cam, p, LtVec2(0)); return LtVec4(r.dir, 1); }", 0, 0, in),
+         0, 0, 0, 1);
+}
+
+TEST(Trace, LoopsAreCondensedAndValuesKeptInSourceOrder) {
+  auto r = compile(R"(LtColor main(LtVec2 p) {
+  LtFloat s = 0.0;
+  for (LtInt i = 0; i < 4; ++i) {
+    s += 0.5;
+  }
+  if (s > 1.0) s = 1.0;
+  return LtVec4(s);
+})");
+  ASSERT_TRUE(r->program) << r->errors;
+  Inputs in;
+  Machine m(*r->program, in);
+  Tracer t;
+  m.run_pixel(0, 0, &t);
+  std::vector<TraceEntry> e = t.entries();
+  ASSERT_EQ(e.size(), 6u);
+  EXPECT_EQ(e[0].kind, TraceKind::Declaration);
+  EXPECT_EQ(e[1].kind, TraceKind::Loop);
+  EXPECT_EQ(e[1].iterations, 4);
+  EXPECT_EQ(e[2].count, 4);  // s += 0.5
+  ASSERT_EQ(e[2].values.size(), 1u);
+  EXPECT_EQ(e[2].values[0].label, "s");
+  EXPECT_EQ(e[2].values[0].first.lanes[0].f, 0.5f);
+  EXPECT_EQ(e[2].values[0].last.lanes[0].f, 2.0f);
+  EXPECT_EQ(e[3].kind, TraceKind::If);
+  EXPECT_EQ(e[3].taken, 1);
+  EXPECT_EQ(e[5].kind, TraceKind::Return);
+  EXPECT_EQ(t.result.r, 1.0f);
+  const std::string text = trace_text(t, r->sources);
+  EXPECT_NE(text.find("test.lsl:3"), std::string::npos) << text;
+  EXPECT_NE(text.find("4 iterations"), std::string::npos) << text;
+  EXPECT_NE(text.find("s = 0.5  …  last 2"), std::string::npos) << text;
+  const std::string json = trace_json(t, r->sources);
+  EXPECT_NE(json.find("\"iterations\": 4"), std::string::npos) << json;
+}
+
+}  // namespace
+}  // namespace lightshop::interp
