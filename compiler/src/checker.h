@@ -23,6 +23,9 @@ struct SymbolInfo {
   Span scope;
   bool read_only = false;
   bool has_value = false;  // a constant scalar with a known value
+  // A `const` whose initialiser is a constant expression (a local `const` may have another one:
+  // it is read-only, but naming it is not a constant expression).
+  bool constant_expression = false;
   double value = 0;
   bool used = false;
   int function = -1;  // the function a local belongs to (symbol index), -1 for globals

@@ -400,7 +400,15 @@ int main(int argc, char** argv) {
         }
         std::stringstream ss;
         ss << in.rdbuf();
-        report(path, tester.run(path, ss.str()));
+        const std::string text = ss.str();
+        Verdict v = tester.run(path, text);
+        // A mismatch not yet understood is kept as a test with `// expect: mismatch` at the top:
+        // it passes while it still mismatches, and fails once it agrees (then drop the line).
+        if (text.find("// expect: mismatch") != std::string::npos) {
+          if (v.kind == Verdict::Mismatch) v = {};
+          else if (v.kind == Verdict::Agree) v = {Verdict::Rejected, "agrees now: remove its `// expect: mismatch` line"};
+        }
+        report(path, v);
       }
     } else {
       for (int n = 0; n < o.count; ++n) {

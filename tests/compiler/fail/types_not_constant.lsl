@@ -6,5 +6,6 @@ const LtFloat kSinh = sinh(1.0); //~ error[E0316]: a global initialiser must be 
 LtMat3 kFlip = transpose(LtMat3(1.0)); //~ error[E0316]: a global initialiser must be a constant expression
 LtColor main(LtVec2 currentPixel) {
   const LtFloat local = tanh(0.5) + determinant(inverse(LtMat3(2.0)));  // allowed: read-only, not a constant
-  return LtVec4(offset + speed + kNone + kSinh + kFlip[0][0] + local);
+  const LtFloat copy = local;  // neither is this one
+  return LtVec4(offset + speed + kNone + kSinh + kFlip[0][0] + local + copy);
 }

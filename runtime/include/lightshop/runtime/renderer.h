@@ -16,6 +16,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "lightshop/compiler/compiler.h"
@@ -75,6 +77,8 @@ class Renderer {
   // `--camera`: camera id 0 (the view programs usually render) becomes the named camera.
   // Accepts a name or an integer id. False (with R0104 in the list) when the scene has none.
   bool set_view_camera(const std::string& name_or_id, compiler::DiagnosticList& diagnostics);
+  // The scene camera that slot 0 renders through (0 unless set_view_camera chose another).
+  int view_camera() const { return view_camera_.value_or(0); }
 
   FrameState& frame() { return frame_; }
 
