@@ -7,22 +7,12 @@
 #include <vector>
 
 #include "diagnostic_codes.h"
-#include "lightshop/compiler/tokens.h"
 #include "front_end_limits.h"
+#include "lightshop/compiler/tokens.h"
+#include "lightshop/compiler/vocabulary.h"
 
 namespace lightshop::compiler {
 namespace {
-
-constexpr std::array<std::string_view, 27> kKeywords = {
-    "if", "else", "for", "while", "do", "break", "continue", "return", "const", "uniform",
-    "true", "false", "struct", "in", "out", "inout", "discard", "switch", "case", "default",
-    "precision", "highp", "mediump", "lowp", "attribute", "varying", "layout"};
-
-constexpr std::array<std::string_view, 38> kTypeNames = {
-    "LtBool", "LtInt", "LtFloat", "LtVec2", "LtVec3", "LtVec4", "LtIVec2", "LtIVec3", "LtIVec4",
-    "LtBVec2", "LtBVec3", "LtBVec4", "LtMat3", "LtMat4", "LtColor", "LtRay", "LtVoid",
-    "void", "bool", "int", "float", "vec2", "vec3", "vec4", "ivec2", "ivec3", "ivec4",
-    "bvec2", "bvec3", "bvec4", "mat3", "mat4", "uint", "double", "mat2", "sampler2D", "uvec2", "dvec2"};
 
 bool is_ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
@@ -35,12 +25,13 @@ constexpr std::array<std::string_view, 47> kPunct = {
     "&&", "||", "^^", "<<", ">>", "(", ")", "[", "]", "{", "}", ",", ";", ".", "?", ":", "=", "+",
     "-", "*", "/", "%", "<", ">", "!", "~", "&", "|", "^", "#", "@"};
 
-// Keywords and type names in one hash table, built once.
+// Keywords and type names (vocabulary.def) in one hash table, built once.
 TokenKind classify(std::string_view word) {
   static const std::unordered_map<std::string_view, TokenKind> table = [] {
     std::unordered_map<std::string_view, TokenKind> t;
-    for (std::string_view k : kKeywords) t.emplace(k, TokenKind::Keyword);
-    for (std::string_view k : kTypeNames) t.emplace(k, TokenKind::TypeName);
+    for (const std::string& k : keywords()) t.emplace(k, TokenKind::Keyword);
+    for (const std::string& k : reserved_keywords()) t.emplace(k, TokenKind::Keyword);
+    for (const std::string& k : lexer_type_names()) t.emplace(k, TokenKind::TypeName);
     return t;
   }();
   auto it = table.find(word);
@@ -137,6 +128,7 @@ class Lexer {
       return t;
     }
     if (is_digit(c) || (c == '.' && pos_ + 1 < text_.size() && is_digit(text_[pos_ + 1]))) return number(begin);
+    if (c == '"') return string(begin);
     for (std::string_view p : punct_by_first_char()[static_cast<unsigned char>(c)]) {
       if (std::string_view(text_).substr(pos_, p.size()) == p) {
         pos_ += p.size();
@@ -163,6 +155,22 @@ class Lexer {
     } else what = std::string("`") + static_cast<char>(first) + "`";
     if (++bad_runs_ <= kMaxBadRuns) diagnostics_.error(codes::kInvalidCharacter, t.span, "unexpected " + what + " in program text");
     return t;
+  }
+
+  // `"..."` on one line; `\"` and `\\` are the only escapes (a label needs no more).
+  Token string(size_t begin) {
+    ++pos_;
+    while (pos_ < text_.size() && text_[pos_] != '"' && text_[pos_] != '\n' && text_[pos_] != '\r') {
+      if (text_[pos_] == '\\' && pos_ + 1 < text_.size() && (text_[pos_ + 1] == '"' || text_[pos_ + 1] == '\\')) ++pos_;
+      ++pos_;
+    }
+    if (pos_ >= text_.size() || text_[pos_] != '"') {
+      diagnostics_.error(codes::kUnterminatedString, Span{id_, static_cast<uint32_t>(begin), static_cast<uint32_t>(begin + 1)},
+                         "unterminated string: a string ends with `\"` on the line it starts");
+      return make(TokenKind::StringLiteral, begin);
+    }
+    ++pos_;
+    return make(TokenKind::StringLiteral, begin);
   }
 
   Token number(size_t begin) {

@@ -151,7 +151,8 @@ class Tester {
   }
   bool have_spirv_val() const { return have_spirv_val_; }
 
-  // `text` as program `name`: compiled for every target, then rendered both ways.
+  // `text` as program `name`: compiled for every target (only for GLSL 4.50 with
+  // `check_targets` false, as when reducing), then rendered both ways.
   Verdict run(const std::string& name, const std::string& text, bool check_targets = true) {
     std::string spirv_failure;
     compiler::SourceManager sources;
@@ -159,47 +160,45 @@ class Tester {
     compiler::SceneSymbols symbols = scene::symbols(world_.scene, [](const scene::LightFieldRef& ref) {
       return ref.id == 1 ? compiler::LightFieldContent::RayTable : compiler::LightFieldContent::Color;
     });
-    if (check_targets) {
-      for (compiler::Target t : {compiler::Target::Glsl330, compiler::Target::Glsl450, compiler::Target::GlslEs300, compiler::Target::SpirV}) {
-        compiler::CompileOptions options;
-        options.target = t;
-        options.scene = &symbols;
-        compiler::CompileResult r = compiler::compile(sources, file, options);
-        if (!r.ok) {
-          bool internal = false;
-          for (const auto& d : r.diagnostics.all()) internal = internal || d.code.rfind("E9", 0) == 0;
-          return {internal ? Verdict::Rejected : Verdict::Invalid,
-                  std::string(compiler::target_name(t)) + ": " + errors(r.diagnostics, sources)};
-        }
-        if (t == compiler::Target::SpirV && have_spirv_val_) {
-          const fs::path spv = tmp_ / "program.spv";
-          {
-            std::ofstream out(spv, std::ios::binary);
-            out.write(reinterpret_cast<const char*>(r.spirv.data()), static_cast<std::streamsize>(r.spirv.size() * 4));
-          }
-          const fs::path log = tmp_ / "spirv-val.log";
-          std::string cmd = "spirv-val --target-env " + o_.spirv_env + " '" + spv.string() + "' > '" + log.string() + "' 2>&1";
-          if (std::system(cmd.c_str()) != 0) {
-            std::ifstream in(log);
-            std::stringstream ss;
-            ss << in.rdbuf();
-            spirv_failure = "spirv-val (" + o_.spirv_env + "): " + ss.str();
-          }
-        }
+    // GLSL 4.50 first: llvmpipe runs that text, so it is compiled (and validated) only once.
+    compiler::CompileResult glsl450;
+    std::vector<compiler::Target> targets = {compiler::Target::Glsl450};
+    if (check_targets)
+      targets.insert(targets.end(),
+                     {compiler::Target::Glsl330, compiler::Target::GlslEs300, compiler::Target::SpirV});
+    auto t0 = Clock::now();
+    for (compiler::Target t : targets) {
+      compiler::CompileOptions options;
+      options.target = t;
+      options.scene = &symbols;
+      compiler::CompileResult r = compiler::compile(sources, file, options);
+      if (!r.ok) {
+        bool internal = false;
+        for (const auto& d : r.diagnostics.all()) internal = internal || d.code.rfind("E9", 0) == 0;
+        return {internal ? Verdict::Rejected : Verdict::Invalid,
+                std::string(compiler::target_name(t)) + ": " + errors(r.diagnostics, sources)};
+      }
+      if (t == compiler::Target::Glsl450)
+        glsl450 = std::move(r);
+      else if (t == compiler::Target::SpirV && have_spirv_val_) {
+        auto v0 = Clock::now();
+        spirv_failure = validate_spirv(r.spirv);
+        times_.spirv_val += seconds_since(v0);
       }
     }
+    times_.targets += seconds_since(t0);
     rt::Image gl, cpu;
     try {
-      rt::Renderer g(*context_);
-      g.set_scene(world_.scene);
-      g.set_lightfield(0, world_.cards);
-      g.set_lightfield(1, world_.ball);
+      auto g0 = Clock::now();
+      rt::Renderer& g = gl_renderer();
       compiler::DiagnosticList d;
-      if (!g.set_program_source(name, text, d))
+      if (!g.set_program_glsl(std::move(glsl450.glsl), std::move(glsl450.interface), d))
         return {Verdict::Rejected, "GL: " + errors(d, g.sources())};
       set_frame(g);
       gl = g.render(o_.width, o_.height);
-      rt::CpuRenderer c;
+      times_.llvmpipe += seconds_since(g0);
+      auto c0 = Clock::now();
+      rt::CpuRenderer c;  // cheap, and its sources do not pile up over a long run
       c.set_scene(world_.scene);
       c.set_lightfield(0, world_.cards);
       c.set_lightfield(1, world_.ball);
@@ -207,7 +206,8 @@ class Tester {
       if (!c.set_program_source(name, text, dc))
         return {Verdict::Invalid, "interpreter: " + errors(dc, c.sources())};
       set_frame(c);
-      cpu = c.render(o_.width, o_.height);
+      cpu = c.render(o_.width, o_.height, 1);
+      times_.interpreter += seconds_since(c0);
     } catch (const std::exception& e) {
       return {Verdict::Rejected, std::string("render: ") + e.what()};
     }
@@ -216,6 +216,12 @@ class Tester {
       return {o_.spirv_advisory ? Verdict::SpirvOnly : Verdict::Rejected, spirv_failure};
     return v;
   }
+
+  // Where the time went, summed over every program run.
+  struct Times {
+    double targets = 0, spirv_val = 0, llvmpipe = 0, interpreter = 0;
+  };
+  const Times& times() const { return times_; }
 
   Verdict compare(const rt::Image& gl, const rt::Image& cpu) const {
     int bad = 0;
@@ -230,7 +236,9 @@ class Tester {
           if (ok) continue;
           if (bad++ == 0) {
             char buf[256];
-            std::snprintf(buf, sizeof buf, "pixel (%d, %d) from the lower-left: llvmpipe (%.6g, %.6g, %.6g, %.6g), interpreter (%.6g, %.6g, %.6g, %.6g)",
+            std::snprintf(buf, sizeof buf,
+                          "pixel (%d, %d) from the lower-left: llvmpipe (%.6g, %.6g, %.6g, %.6g), "
+                          "interpreter (%.6g, %.6g, %.6g, %.6g)",
                           x, gl.height - 1 - y, a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]);
             first = buf;
           }
@@ -238,7 +246,8 @@ class Tester {
         }
       }
     if (bad == 0) return {};
-    return {Verdict::Mismatch, std::to_string(bad) + " of " + std::to_string(gl.width * gl.height) + " pixels differ; first: " + first};
+    return {Verdict::Mismatch, std::to_string(bad) + " of " + std::to_string(gl.width * gl.height) +
+                                   " pixels differ; first: " + first};
   }
 
   // Delta debugging over lines (statements): removes chunks while the program still compiles
@@ -260,8 +269,10 @@ class Tester {
         std::vector<std::string> trial;
         for (size_t i = 0; i < lines.size(); ++i)
           if (i < at || i >= at + chunk) trial.push_back(lines[i]);
-        if (trial.size() < lines.size() && interesting(trial)) lines = std::move(trial);
-        else at += chunk;
+        if (trial.size() < lines.size() && interesting(trial))
+          lines = std::move(trial);
+        else
+          at += chunk;
       }
       if (chunk == 1) break;
     }
@@ -269,9 +280,45 @@ class Tester {
   }
 
  private:
+  using Clock = std::chrono::steady_clock;
+  static double seconds_since(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  }
+
+  // One GL renderer for every program: the scene and its light fields are set (and uploaded)
+  // once, and each program replaces the last.
+  rt::Renderer& gl_renderer() {
+    if (!gl_) {
+      gl_ = std::make_unique<rt::Renderer>(*context_);
+      gl_->set_scene(world_.scene);
+      gl_->set_lightfield(0, world_.cards);
+      gl_->set_lightfield(1, world_.ball);
+    }
+    return *gl_;
+  }
+
+  // "" when spirv-val accepts the module, else its findings.
+  std::string validate_spirv(const std::vector<uint32_t>& spirv) const {
+    const fs::path spv = tmp_ / "program.spv";
+    {
+      std::ofstream out(spv, std::ios::binary);
+      out.write(reinterpret_cast<const char*>(spirv.data()), static_cast<std::streamsize>(spirv.size() * 4));
+    }
+    const fs::path log = tmp_ / "spirv-val.log";
+    std::string cmd =
+        "spirv-val --target-env " + o_.spirv_env + " '" + spv.string() + "' > '" + log.string() + "' 2>&1";
+    if (std::system(cmd.c_str()) == 0) return "";
+    std::ifstream in(log);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return "spirv-val (" + o_.spirv_env + "): " + ss.str();
+  }
+
   Options o_;
   World world_;
+  Times times_;
   std::unique_ptr<rt::Context> context_;
+  std::unique_ptr<rt::Renderer> gl_;
   fs::path tmp_;
   bool have_spirv_val_ = false;
 };
@@ -315,15 +362,18 @@ int main(int argc, char** argv) {
       } else if (a == "--count") {
         if (!value(v) || (o.count = std::stoi(v)) < 1) return usage_error("--count needs a positive number");
       } else if (a == "--size") {
-        if (!value(v) || !parse_size(v, o.width, o.height)) return usage_error("--size must be WxH, at most 256x256");
+        if (!value(v) || !parse_size(v, o.width, o.height))
+          return usage_error("--size must be WxH, at most 256x256");
       } else if (a == "--tolerance") {
-        if (!value(v) || (o.tolerance = std::stod(v)) < 0) return usage_error("--tolerance needs a number >= 0");
+        if (!value(v) || (o.tolerance = std::stod(v)) < 0)
+          return usage_error("--tolerance needs a number >= 0");
       } else if (a == "--reduce") {
         if (!value(o.reduce_dir)) return usage_error("--reduce needs a folder");
       } else if (a == "--coverage") {
         o.coverage = true;
       } else if (a == "--spirv-env") {
-        if (!value(o.spirv_env)) return usage_error("--spirv-env needs an environment (spirv-val --help lists them)");
+        if (!value(o.spirv_env))
+          return usage_error("--spirv-env needs an environment (spirv-val --help lists them)");
       } else if (a == "--generate-only") {
         o.generate_only = true;
         o.coverage = true;
@@ -362,7 +412,8 @@ int main(int argc, char** argv) {
   if (o.generate_only) {
     std::map<std::string, long> coverage;
     for (int n = 0; n < o.count; ++n)
-      for (const auto& [k, c] : difftest::generate_program(o.seed + static_cast<uint64_t>(n)).coverage) coverage[k] += c;
+      for (const auto& [k, c] : difftest::generate_program(o.seed + static_cast<uint64_t>(n)).coverage)
+        coverage[k] += c;
     return print_coverage(coverage) > 0 ? 1 : 0;
   }
   try {
@@ -386,9 +437,13 @@ int main(int argc, char** argv) {
         if (spirv_findings[first]++ == 0) std::cerr << name << ": spirv-val (advisory): " << v.detail << "\n";
         return;
       }
-      if (v.kind == Verdict::Invalid) ++invalid;
-      else ++failures;
-      const char* what = v.kind == Verdict::Mismatch ? "mismatch" : v.kind == Verdict::Rejected ? "rejected" : "invalid program";
+      if (v.kind == Verdict::Invalid)
+        ++invalid;
+      else
+        ++failures;
+      const char* what = v.kind == Verdict::Mismatch   ? "mismatch"
+                         : v.kind == Verdict::Rejected ? "rejected"
+                                                       : "invalid program";
       std::cerr << name << ": " << what << ": " << v.detail << "\n";
     };
     if (!o.replay.empty()) {
@@ -405,8 +460,10 @@ int main(int argc, char** argv) {
         // A mismatch not yet understood is kept as a test with `// expect: mismatch` at the top:
         // it passes while it still mismatches, and fails once it agrees (then drop the line).
         if (text.find("// expect: mismatch") != std::string::npos) {
-          if (v.kind == Verdict::Mismatch) v = {};
-          else if (v.kind == Verdict::Agree) v = {Verdict::Rejected, "agrees now: remove its `// expect: mismatch` line"};
+          if (v.kind == Verdict::Mismatch)
+            v = {};
+          else if (v.kind == Verdict::Agree)
+            v = {Verdict::Rejected, "agrees now: remove its `// expect: mismatch` line"};
         }
         report(path, v);
       }
@@ -425,7 +482,8 @@ int main(int argc, char** argv) {
           const fs::path out = fs::path(o.reduce_dir) / name;
           std::ofstream f(out);
           f << "// reduced by lsdiff from seed " << seed << ": " << v.detail << "\n" << small;
-          std::cerr << "  reduced to " << std::count(small.begin(), small.end(), '\n') << " lines: " << out.string() << "\n";
+          std::cerr << "  reduced to " << std::count(small.begin(), small.end(), '\n')
+                    << " lines: " << out.string() << "\n";
         }
         if (!o.quiet && (n + 1) % 100 == 0) std::cerr << "lsdiff: " << (n + 1) << " programs\n";
       }
@@ -434,8 +492,13 @@ int main(int argc, char** argv) {
     if (o.coverage) print_coverage(coverage);
     for (const auto& [finding, n] : spirv_findings)
       std::printf("spirv-val (advisory) in %d programs: %s\n", n, finding.c_str());
-    std::printf("lsdiff: %d programs, %d agree, %d mismatched or rejected, %d invalid, %.1f s\n", agree + failures + invalid,
-                agree, failures, invalid, seconds);
+    std::printf("lsdiff: %d programs, %d agree, %d mismatched or rejected, %d invalid, %.1f s\n",
+                agree + failures + invalid, agree, failures, invalid, seconds);
+    const auto& t = tester.times();
+    std::printf(
+        "lsdiff: time in compiling the targets %.1f s (spirv-val %.1f s), llvmpipe %.1f s, interpreter %.1f "
+        "s\n",
+        t.targets, t.spirv_val, t.llvmpipe, t.interpreter);
     return failures + invalid > 0 ? 1 : 0;
   } catch (const rt::Error& e) {
     std::cerr << "lsdiff: error[" << e.code() << "]: " << e.what() << "\n";

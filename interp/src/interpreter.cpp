@@ -1,5 +1,6 @@
 #include "lightshop/interp/interpreter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -115,7 +116,10 @@ struct Machine::Impl {
     for (int k = 0; k < n; ++k) {
       switch (info.type->base()) {
         case TypeKind::Float: v.lanes[k].f = static_cast<float>(values[k]); break;
-        case TypeKind::Int: v.lanes[k].i = static_cast<int32_t>(std::lround(values[k])); break;
+        // Truncated toward zero and clamped, as the GL renderer binds them (LtInt(x)).
+        case TypeKind::Int:
+          v.lanes[k].i = static_cast<int32_t>(std::clamp(std::trunc(values[k]), -2147483648.0, 2147483647.0));
+          break;
         default: v.lanes[k].i = values[k] != 0.0 ? 1 : 0; break;
       }
     }

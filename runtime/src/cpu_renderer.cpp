@@ -23,6 +23,7 @@ bool CpuRenderer::load_scene(const std::filesystem::path& path, DiagnosticList& 
 }
 
 void CpuRenderer::set_scene(scene::Scene s) {
+  camera_bindings_.clear();  // ids may mean other cameras now
   scene_ = std::move(s);
   has_scene_ = true;
   loaded_.clear();
@@ -56,13 +57,17 @@ bool CpuRenderer::set_program_source(const std::string& name, std::string text, 
   bool ok = true;
   for (int id : program->interface().lightfields_used) {
     if (supplied_.count(id) || loaded_.count(id)) continue;
-    std::optional<lightfield::LightField> lf = bindings::load_lightfield(has_scene_ ? &scene_ : nullptr, id, diagnostics);
-    if (lf) loaded_.emplace(id, std::move(*lf));
-    else ok = false;
+    std::optional<lightfield::LightField> lf =
+        bindings::load_lightfield(has_scene_ ? &scene_ : nullptr, id, diagnostics);
+    if (lf)
+      loaded_.emplace(id, std::move(*lf));
+    else
+      ok = false;
   }
   if (!ok) return false;
   warnings_.clear();
-  if (has_scene_ && !bindings::check_scene_uniforms(scene_, program->interface(), diagnostics, warnings_)) return false;
+  if (has_scene_ && !bindings::check_scene_uniforms(scene_, program->interface(), diagnostics, warnings_))
+    return false;
   program_ = std::move(program);
   return true;
 }
@@ -72,9 +77,10 @@ const compiler::ProgramInterface& CpuRenderer::interface() const {
   return program_ ? program_->interface() : kNone;
 }
 
-bool CpuRenderer::set_uniform_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics) {
-  std::optional<std::vector<double>> values =
-      bindings::uniform_text(*sources_, program_ ? &program_->interface() : nullptr, name, value, diagnostics);
+bool CpuRenderer::set_uniform_text(const std::string& name, const std::string& value,
+                                   DiagnosticList& diagnostics) {
+  std::optional<std::vector<double>> values = bindings::uniform_text(
+      *sources_, program_ ? &program_->interface() : nullptr, name, value, diagnostics);
   if (!values) return false;
   set_uniform(name, std::move(*values));
   return true;
@@ -89,11 +95,22 @@ void CpuRenderer::set_uniform(const std::string& name, std::vector<double> value
   overrides_.emplace_back(name, std::move(values));
 }
 
-bool CpuRenderer::set_view_camera(const std::string& name_or_id, DiagnosticList& diagnostics) {
-  std::optional<int> id = bindings::view_camera(*sources_, scene_, name_or_id, diagnostics);
-  if (!id) return false;
-  view_camera_ = *id;
-  return true;
+bool CpuRenderer::set_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics) {
+  if (name.find('.') == std::string::npos) return set_uniform_text(name, value, diagnostics);
+  return bindings::set_camera_text(*sources_, scene_, name, value, diagnostics);
+}
+
+bool CpuRenderer::set_view_camera(const std::string& spec, DiagnosticList& diagnostics) {
+  return bindings::bind_camera(*sources_, scene_, program_ ? &program_->interface() : nullptr, spec,
+                               camera_bindings_, diagnostics);
+}
+
+std::optional<int> CpuRenderer::camera_id(const std::string& name_or_id) const {
+  return bindings::camera_id(scene_, name_or_id);
+}
+
+int CpuRenderer::view_camera() const {
+  return bindings::view_camera(interface(), camera_bindings_);
 }
 
 interp::Inputs CpuRenderer::inputs(int width, int height) const {
@@ -107,7 +124,7 @@ interp::Inputs CpuRenderer::inputs(int width, int height) const {
   const scene::Scene* scene = has_scene_ ? &scene_ : nullptr;
   const double aspect = static_cast<double>(width) / static_cast<double>(height);
   for (int i = 0; i < std::max(1, iface.num_cameras); ++i) {
-    const bindings::CameraUniform c = bindings::camera_uniform(scene, i, view_camera_, aspect);
+    const bindings::CameraUniform c = bindings::camera_uniform(scene, i, camera_bindings_, aspect);
     interp::CameraInput cam;
     std::copy(c.position, c.position + 3, cam.position);
     std::copy(c.lower_left, c.lower_left + 3, cam.lower_left);
@@ -121,7 +138,9 @@ interp::Inputs CpuRenderer::inputs(int width, int height) const {
   for (int id : iface.lightfields_used) {
     auto s = supplied_.find(id);
     auto l = loaded_.find(id);
-    const lightfield::LightField* data = s != supplied_.end() ? &s->second : l != loaded_.end() ? &l->second : nullptr;
+    const lightfield::LightField* data = s != supplied_.end() ? &s->second
+                                         : l != loaded_.end() ? &l->second
+                                                              : nullptr;
     if (!data) continue;
     interp::LightFieldInput lf;
     lf.data = data;
@@ -130,14 +149,16 @@ interp::Inputs CpuRenderer::inputs(int width, int height) const {
       const scene::Mat4 to_local = scene::inverse(ref.transform).value_or(scene::identity());
       std::copy(ref.transform.begin(), ref.transform.end(), lf.local_to_world.begin());
       std::copy(to_local.begin(), to_local.end(), lf.world_to_local.begin());
-      lf.sampling = ref.sampling == scene::Sampling::Nearest ? lightfield::Sampling::nearest : lightfield::Sampling::quadralinear;
+      lf.sampling = ref.sampling == scene::Sampling::Nearest ? lightfield::Sampling::nearest
+                                                             : lightfield::Sampling::quadralinear;
       lf.wrap = ref.wrap == scene::Wrap::Clamp    ? lightfield::Wrap::clamp
                 : ref.wrap == scene::Wrap::Repeat ? lightfield::Wrap::repeat
                                                   : lightfield::Wrap::border;
     }
     in.lightfields.emplace(id, lf);
   }
-  for (const compiler::UniformInfo& u : iface.uniforms) in.uniforms[u.name] = bindings::uniform_values(u, scene, overrides_);
+  for (const compiler::UniformInfo& u : iface.uniforms)
+    in.uniforms[u.name] = bindings::uniform_values(u, scene, overrides_);
   return in;
 }
 

@@ -1,6 +1,7 @@
 #include "lightshop/runtime/renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lsf.h"
@@ -51,6 +53,7 @@ struct Renderer::Texture {
   unsigned id = 0;
   unsigned target = GL_TEXTURE_2D_ARRAY;  // or GL_TEXTURE_3D: the volume layout
   int kind = 0;  // docs/glsl-interface.md: 0 two-plane colour, 1 sphere-plane colour, 2 ray table
+  int decode = 0;  // encoded bytes in plain GL_RGBA8 the program decodes per fetch (ls_lf_texel): 1 sRGB, 2 square root
   lightfield::Geometry geometry;
   int unit = 0;
 };
@@ -61,7 +64,12 @@ Renderer::Renderer(Context& context)
 }
 
 Renderer::~Renderer() {
-  context_.make_current();
+  // A context that can no longer be made current has taken its objects with it.
+  try {
+    context_.make_current();
+  } catch (const Error&) {
+    return;
+  }
   // Unbound first: a deleted program or VAO that is still current lives on, and a host that
   // restores its own bindings would otherwise meet names that are gone.
   GLint current = 0;
@@ -89,6 +97,7 @@ bool Renderer::load_scene(const std::filesystem::path& path, DiagnosticList& dia
 }
 
 void Renderer::set_scene(scene::Scene s) {
+  camera_bindings_.clear();  // ids may mean other cameras now
   // Textures whose light field is unchanged survive (a `--watch` reload after editing a camera or
   // a transform does not upload the data again); the texture's own filter and wrap depend on
   // sampling and wrap, so those must match too.
@@ -175,12 +184,9 @@ bool Renderer::map_driver_log(const std::string& log, DiagnosticList& diagnostic
   return mapped;
 }
 
-bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface interface, DiagnosticList& diagnostics) {
-  context_.make_current();
-  // Light fields first: their sampling, wrap and transform specialise the program.
-  if (!ensure_lightfields(interface.lightfields_used, diagnostics)) return false;
+std::string Renderer::specialisation_for(const std::vector<int>& used) const {
   std::string specialisation;
-  for (int id : interface.lightfields_used) {
+  for (int id : used) {
     const scene::LightFieldRef* ref =
         has_scene_ && id >= 0 && id < static_cast<int>(scene_.lightfields.size()) ? &scene_.lightfields[id] : nullptr;
     const std::string k = std::to_string(id);
@@ -191,9 +197,33 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
       specialisation += "#define LS_LF_" + k + "_VOLUME\n";
     if (auto t = textures_.find(id); t != textures_.end() && t->second->kind == 1)
       specialisation += "#define LS_LF_" + k + "_SPHERE\n";
+    if (auto t = textures_.find(id); t != textures_.end() && t->second->decode)
+      specialisation += "#define LS_LF_" + k + "_DECODE " + std::to_string(t->second->decode) + "\n";
     specialisation += "#define LS_LF_" + k + "_IDENTITY " +
                       std::string(!ref || ref->transform == scene::identity() ? "true" : "false") + "\n";
   }
+  return specialisation;
+}
+
+bool Renderer::update_scene(scene::Scene s, DiagnosticList& diagnostics) {
+  const std::string before = specialisation_for(interface_.lightfields_used);
+  set_scene(std::move(s));
+  if (!program_) return true;
+  // set_scene dropped the textures whose sampling, wrap or data changed; those, and a changed
+  // specialisation (an identity transform that no longer is one), need the program linked again.
+  bool reload = specialisation_for(interface_.lightfields_used) != before;
+  for (int id : interface_.lightfields_used) reload = reload || !textures_.count(id);
+  if (!reload) return true;
+  std::string glsl = glsl_;
+  compiler::ProgramInterface interface = interface_;
+  return finish_program(std::move(glsl), std::move(interface), diagnostics);
+}
+
+bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface interface, DiagnosticList& diagnostics) {
+  context_.make_current();
+  // Light fields first: their sampling, wrap and transform specialise the program.
+  if (!ensure_lightfields(interface.lightfields_used, diagnostics)) return false;
+  const std::string specialisation = specialisation_for(interface.lightfields_used);
   // The vertex stage uses the fragment shader's own #version line, so one pair serves every target.
   std::string version = "#version 450\n";
   if (glsl.starts_with("#version")) version = glsl.substr(0, glsl.find('\n') + 1);
@@ -360,10 +390,13 @@ void Renderer::upload(int id, const lightfield::LightField& lf) {
     upload_volume(lf, *texture, ref ? ref->wrap : scene::Wrap::Border);
   } else {
     switch (lf.encoding()) {
-      case lightfield::Encoding::rgba8:
-        gl_.TexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_SRGB8_ALPHA8, w, h, layers);
-        gl_.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, w, h, layers, GL_RGBA, GL_UNSIGNED_BYTE, lf.payload().data());
+      case lightfield::Encoding::rgba8: {
+        std::vector<std::byte> scratch;
+        gl_.TexStorage3D(GL_TEXTURE_2D_ARRAY, 1, rgba8_internal_format(*texture), w, h, layers);
+        gl_.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, w, h, layers, GL_RGBA, GL_UNSIGNED_BYTE,
+                          rgba8_texels(lf, scratch).data());
         break;
+      }
       case lightfield::Encoding::bc1:
       case lightfield::Encoding::bc3: {
         // Uploaded as they are: the texture unit decodes S3TC (and sRGB) itself.
@@ -414,6 +447,10 @@ bool Renderer::use_volume(const lightfield::LightField& lf) const {
     return false;
   // S3TC has no 3D form: compressed light fields stay 2D arrays.
   if (lf.encoding() == lightfield::Encoding::bc1 || lf.encoding() == lightfield::Encoding::bc3) return false;
+  // Plain GL_RGBA8 is filtered on llvmpipe's fast 8-bit path in a 2D array, but a 3D texture's
+  // trilinear fetches are not (docs/performance.md): 8-bit data stays a 2D array unless asked.
+  if (layout_ == TextureLayout::Auto && lf.encoding() == lightfield::Encoding::rgba8 && texel_format_ != TexelFormat::Srgb)
+    return false;
   GLint max3d = 0;
   gl_.GetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
   const long long depth = static_cast<long long>(lf.rows()) * (lf.cols() + 2);
@@ -425,28 +462,65 @@ void Renderer::upload_volume(const lightfield::LightField& lf, Texture& texture,
   // outside the row must see: transparent black (border), the edge view (clamp) or the view at
   // the row's other end (repeat).
   const GLsizei w = lf.width(), h = lf.height(), cols = lf.cols(), rows = lf.rows();
-  GLenum internal = GL_SRGB8_ALPHA8, type = GL_UNSIGNED_BYTE;
+  GLenum internal = 0, type = GL_UNSIGNED_BYTE;
+  std::vector<std::byte> scratch;
+  std::span<const std::byte> texels = lf.payload();
+  if (lf.encoding() == lightfield::Encoding::rgba8) {
+    internal = rgba8_internal_format(texture);
+    texels = rgba8_texels(lf, scratch);
+  }
   if (lf.encoding() == lightfield::Encoding::rgba16f) internal = GL_RGBA16F, type = GL_HALF_FLOAT;
   if (lf.encoding() == lightfield::Encoding::rgba32f) internal = GL_RGBA32F, type = GL_FLOAT;
+  const size_t layer_bytes = lf.layer_bytes();
+  auto layer = [&](int c, int r) { return texels.data() + static_cast<size_t>(lf.layer_index(c, r)) * layer_bytes; };
   gl_.BindTexture(GL_TEXTURE_3D, texture.id);
   gl_.TexStorage3D(GL_TEXTURE_3D, 1, internal, w, h, rows * (cols + 2));
-  const std::vector<std::byte> zeros(lf.layer_bytes());
+  const std::vector<std::byte> zeros(layer_bytes);
   auto slice = [&](int z, const void* data) { gl_.TexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, z, w, h, 1, GL_RGBA, type, data); };
   for (int r = 0; r < rows; ++r) {
     const int base = r * (cols + 2);
-    for (int c = 0; c < cols; ++c) slice(base + 1 + c, lf.layer(lf.layer_index(c, r)).data());
+    for (int c = 0; c < cols; ++c) slice(base + 1 + c, layer(c, r));
     const void* left = zeros.data();
     const void* right = zeros.data();
     if (wrap == scene::Wrap::Clamp) {
-      left = lf.layer(lf.layer_index(0, r)).data();
-      right = lf.layer(lf.layer_index(cols - 1, r)).data();
+      left = layer(0, r);
+      right = layer(cols - 1, r);
     } else if (wrap == scene::Wrap::Repeat) {
-      left = lf.layer(lf.layer_index(cols - 1, r)).data();
-      right = lf.layer(lf.layer_index(0, r)).data();
+      left = layer(cols - 1, r);
+      right = layer(0, r);
     }
     slice(base, left);
     slice(base + cols + 1, right);
   }
+}
+
+unsigned Renderer::rgba8_internal_format(Texture& texture) const {
+  switch (texel_format_) {
+    case TexelFormat::Srgb: return GL_SRGB8_ALPHA8;
+    case TexelFormat::Auto:
+    case TexelFormat::Linear:
+    case TexelFormat::Raw: return GL_RGBA8;
+    case TexelFormat::Square: texture.decode = 2; return GL_RGBA8;
+    case TexelFormat::Encoded: texture.decode = 1; return GL_RGBA8;
+  }
+  return GL_RGBA8;
+}
+
+std::span<const std::byte> Renderer::rgba8_texels(const lightfield::LightField& lf, std::vector<std::byte>& scratch) const {
+  if (texel_format_ == TexelFormat::Srgb || texel_format_ == TexelFormat::Encoded || texel_format_ == TexelFormat::Raw)
+    return lf.payload();
+  // Premultiplied sRGB bytes to premultiplied linear (or square-root) bytes; alpha is linear already.
+  std::array<std::byte, 256> to_linear{};
+  for (int v = 0; v < 256; ++v) {
+    float linear = lightfield::srgb8_to_linear(static_cast<std::uint8_t>(v));
+    if (texel_format_ == TexelFormat::Square) linear = std::sqrt(linear);
+    to_linear[v] = static_cast<std::byte>(std::lround(linear * 255.0f));
+  }
+  std::span<const std::byte> in = lf.payload();
+  scratch.resize(in.size());
+  for (size_t i = 0; i < in.size(); ++i)
+    scratch[i] = (i & 3) == 3 ? in[i] : to_linear[static_cast<std::uint8_t>(in[i])];
+  return scratch;
 }
 
 bool Renderer::set_uniform_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics) {
@@ -466,10 +540,18 @@ void Renderer::set_uniform(const std::string& name, std::vector<double> values) 
   overrides_.emplace_back(name, std::move(values));
 }
 
-bool Renderer::set_view_camera(const std::string& name_or_id, DiagnosticList& diagnostics) {
-  std::optional<int> id = bindings::view_camera(*sources_, scene_, name_or_id, diagnostics);
-  if (!id) return false;
-  view_camera_ = *id;
+bool Renderer::set_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics) {
+  if (name.find('.') == std::string::npos) return set_uniform_text(name, value, diagnostics);
+  return bindings::set_camera_text(*sources_, scene_, name, value, diagnostics);
+}
+
+std::optional<int> Renderer::camera_id(const std::string& name_or_id) const { return bindings::camera_id(scene_, name_or_id); }
+
+int Renderer::view_camera() const { return bindings::view_camera(interface_, camera_bindings_); }
+
+bool Renderer::set_view_camera(const std::string& spec, DiagnosticList& diagnostics) {
+  if (!bindings::bind_camera(*sources_, scene_, has_program() ? &interface_ : nullptr, spec, camera_bindings_, diagnostics))
+    return false;
   return true;
 }
 
@@ -481,8 +563,13 @@ int Renderer::location(const std::string& name) {
   return loc;
 }
 
-void Renderer::bind_uniforms(int width, int height) {
-  // Frame state.
+void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) {
+  // Frame state. Pixels count from the output's lower-left corner: the host's viewport origin,
+  // or 0 in the renderer's own framebuffer.
+  if (int loc = location("ls_viewport_origin"); loc >= 0) {
+    float v[2] = {static_cast<float>(origin_x), static_cast<float>(origin_y)};
+    gl_.Uniform2fv(loc, 1, v);
+  }
   if (int loc = location("ls_resolution"); loc >= 0) {
     float v[2] = {static_cast<float>(width), static_cast<float>(height)};
     gl_.Uniform2fv(loc, 1, v);
@@ -501,7 +588,7 @@ void Renderer::bind_uniforms(int width, int height) {
     if (location(prefix + "position") < 0 && location(prefix + "lowerLeft") < 0 && location(prefix + "lensRight") < 0 &&
         location(prefix + "focalScale") < 0)
       continue;
-    const bindings::CameraUniform c = bindings::camera_uniform(&scene_, i, view_camera_, aspect);
+    const bindings::CameraUniform c = bindings::camera_uniform(&scene_, i, camera_bindings_, aspect);
     auto set = [&](const char* field, int n, const float* v) {
       if (int loc = location(prefix + field); loc >= 0) {
         if (n == 3) gl_.Uniform3fv(loc, 1, v);
@@ -600,7 +687,8 @@ void Renderer::bind_uniforms(int width, int height) {
     std::vector<double> values = bindings::uniform_values(u, has_scene_ ? &scene_ : nullptr, overrides_);
     if (u.is_integer || u.is_bool) {
       std::vector<GLint> iv;
-      for (double d : values) iv.push_back(u.is_bool ? (d != 0.0 ? 1 : 0) : static_cast<GLint>(std::lround(d)));
+      // API callers may pass any double: truncated toward zero, as LtInt(x) is.
+      for (double d : values) iv.push_back(u.is_bool ? (d != 0.0 ? 1 : 0) : bindings::integer_uniform(d));
       switch (u.components) {
         case 1: gl_.Uniform1iv(loc, 1, iv.data()); break;
         case 2: gl_.Uniform2iv(loc, 1, iv.data()); break;
@@ -676,7 +764,7 @@ void Renderer::draw_into_current_framebuffer(int x, int y, int width, int height
   gl_.Enable(GL_SCISSOR_TEST);
   gl_.Scissor(viewport[0] + x, viewport[1] + y, width, height);
   gl_.UseProgram(program_);
-  bind_uniforms(viewport[2], viewport[3]);
+  bind_uniforms(viewport[2], viewport[3], viewport[0], viewport[1]);
   if (int loc = location("ls_depth"); loc >= 0) gl_.Uniform1fv(loc, 1, &depth);
   gl_.BindVertexArray(vao_);
   gl_.DrawArrays(GL_TRIANGLES, 0, 3);

@@ -41,10 +41,18 @@ class CpuRenderer {
   bool has_program() const { return program_ != nullptr; }
   const compiler::ProgramInterface& interface() const;
 
-  bool set_uniform_text(const std::string& name, const std::string& value, compiler::DiagnosticList& diagnostics);
+  bool set_uniform_text(const std::string& name, const std::string& value,
+                        compiler::DiagnosticList& diagnostics);
   void set_uniform(const std::string& name, std::vector<double> values);
   void clear_uniform_overrides() { overrides_.clear(); }
-  bool set_view_camera(const std::string& name_or_id, compiler::DiagnosticList& diagnostics);
+  // As Renderer's: `--set` for a uniform or a camera attribute (`camera0.focal_distance=1.2`),
+  // `--camera NAME` / `--camera OLD=NAME` after load_program, and the camera shown.
+  bool set_text(const std::string& name, const std::string& value, compiler::DiagnosticList& diagnostics);
+  bool set_view_camera(const std::string& spec, compiler::DiagnosticList& diagnostics);
+  void clear_camera_bindings() { camera_bindings_.clear(); }
+  std::optional<int> camera_id(const std::string& name_or_id) const;
+  int view_camera() const;
+  const scene::Scene& scene() const { return scene_; }
   FrameState& frame() { return frame_; }
   const compiler::DiagnosticList& warnings() const { return warnings_; }
 
@@ -61,7 +69,7 @@ class CpuRenderer {
   std::unique_ptr<compiler::SourceManager> sources_;
   scene::Scene scene_;
   bool has_scene_ = false;
-  std::optional<int> view_camera_;
+  std::map<int, int> camera_bindings_;  // camera slot the program reads -> the scene camera shown there
   std::map<int, lightfield::LightField> supplied_;
   std::map<int, lightfield::LightField> loaded_;
   std::unique_ptr<interp::Program> program_;

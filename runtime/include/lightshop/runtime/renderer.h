@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -30,9 +31,21 @@
 namespace lightshop::runtime {
 
 // How colour light fields are stored (docs/glsl-interface.md, "Texture layouts"). Auto: the
-// volume wherever it fits (uncompressed two-plane colour within GL_MAX_3D_TEXTURE_SIZE), else
-// the 2D array. The others force one, for measurements and tests.
+// volume wherever it fits (uncompressed two-plane colour within GL_MAX_3D_TEXTURE_SIZE) and the
+// data is not 8-bit in a plain GL_RGBA8 texel format, else the 2D array. The others force one, for measurements and tests.
 enum class TextureLayout { Auto, Array, Volume };
+
+// How 8-bit (rgba8: premultiplied, sRGB-encoded) colour light fields are stored
+// (docs/glsl-interface.md, "Texel formats"; docs/performance.md has the measurements):
+//   Linear (the default, Auto): the bytes decoded and re-quantised to linear 8-bit at upload, in a
+//     GL_RGBA8 2D array: the texture unit filters linear light on llvmpipe's fast 8-bit path. The
+//     re-quantisation costs precision below linear 1/255 (sRGB bytes 0–12 become 0 or 1/255).
+//   Srgb: GL_SRGB8_ALPHA8; the texture unit decodes every texel before filtering: exact, but on
+//     llvmpipe's float path (1.5–3× slower).
+//   Encoded: GL_RGBA8 holding the sRGB bytes as they are; filtered encoded, decoded per fetch.
+//   Square: the square root of linear light in 8 bits; filtered encoded, squared per fetch.
+//   Raw: GL_RGBA8, never decoded: what a hand-written shader sees (benchmarks only; wrong colour).
+enum class TexelFormat { Auto, Encoded, Srgb, Linear, Square, Raw };
 
 class Renderer {
  public:
@@ -52,6 +65,12 @@ class Renderer {
   const scene::Scene& scene() const { return scene_; }
   // Replaces the cameras only (per frame, in a host engine): no recompilation, no reloading.
   void update_cameras(std::vector<scene::Camera> cameras) { scene_.cameras = std::move(cameras); }
+  // Replaces the whole scene between frames (a host engine's attributes, at any time): cameras,
+  // light-field transforms, sampling and wrap, uniform values. The program stays; it is linked
+  // again only when what specialises it changed (a light field's sampling or wrap, or a transform
+  // that becomes or stops being the identity), and light fields whose texture modes changed are
+  // uploaded again. False, with diagnostics, when one cannot be loaded.
+  bool update_scene(scene::Scene scene, compiler::DiagnosticList& diagnostics);
   // Supplies light field `id` directly (tests, embedding); it replaces what the scene's path
   // would load.
   void set_lightfield(int id, lightfield::LightField lightfield);
@@ -74,11 +93,22 @@ class Renderer {
   void set_uniform(const std::string& name, std::vector<double> values);
   void clear_uniform_overrides() { overrides_.clear(); }
 
-  // `--camera`: camera id 0 (the view programs usually render) becomes the named camera.
-  // Accepts a name or an integer id. False (with R0104 in the list) when the scene has none.
-  bool set_view_camera(const std::string& name_or_id, compiler::DiagnosticList& diagnostics);
-  // The scene camera that slot 0 renders through (0 unless set_view_camera chose another).
-  int view_camera() const { return view_camera_.value_or(0); }
+  // `--set` syntax for either a uniform (`stepSizeX=0.1`, as set_uniform_text) or a camera
+  // attribute named by its scene-file key (`camera0.focal_distance=1.2`; the camera by name or
+  // id). A camera value changes the loaded scene's camera: load_scene() starts afresh. R0104 for
+  // an unknown camera, R0105 for an attribute the camera lacks or a value it cannot take.
+  bool set_text(const std::string& name, const std::string& value, compiler::DiagnosticList& diagnostics);
+
+  // `--camera NAME` (after load_program): the camera the program reads becomes the named one
+  // (name or id). A program that reads several cameras needs `OLD=NAME`, saying which to replace.
+  // False (with R0104 in the list) when the scene has no such camera or the choice is ambiguous.
+  bool set_view_camera(const std::string& spec, compiler::DiagnosticList& diagnostics);
+  void clear_camera_bindings() { camera_bindings_.clear(); }
+  // The scene's camera with this name or integer id.
+  std::optional<int> camera_id(const std::string& name_or_id) const;
+  // The scene camera shown through the camera the program reads (its only one, else slot 0),
+  // after --camera: the camera a quilt or the live window moves.
+  int view_camera() const;
 
   FrameState& frame() { return frame_; }
 
@@ -86,6 +116,8 @@ class Renderer {
   void set_texture_layout(TextureLayout layout) { layout_ = layout; }
   // The layout light field `id` was uploaded in (Array or Volume), if it was.
   std::optional<TextureLayout> texture_layout(int id) const;
+  // Applies to 8-bit light fields uploaded after the call, as set_texture_layout.
+  void set_texel_format(TexelFormat format) { texel_format_ = format; }
 
   // Draws one frame into the FBO of the given size (creating it as needed) and waits for it.
   void draw(int width, int height);
@@ -97,10 +129,11 @@ class Renderer {
   }
   // Embedding: draws the program straight into the framebuffer the host has bound, over the
   // rectangle (x, y, width, height) of its viewport (a "3D billboard": the object's screen
-  // bounds), at normalised device depth `depth` so the host's depth test applies. The program
-  // sees the whole viewport (LiResolution() is its size; pixels are gl_FragCoord, window
-  // coordinates, so keep the viewport at the window's origin), and cameras map to the host's view. Blending and depth state are the host's: for premultiplied
-  // output over the host's scene use glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA).
+  // bounds), at normalised device depth `depth` so the host's depth test applies. `x` and `y`
+  // count from the viewport's lower-left corner, wherever the host placed the viewport. The
+  // program sees the whole viewport (LiResolution() is its size, pixel (0, 0) its lower-left
+  // corner), and cameras map to the host's view. Blending and depth state are the host's: for
+  // premultiplied output over the host's scene use glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA).
   void draw_into_current_framebuffer(int x, int y, int width, int height, float depth = 0.0f);
 
   // Copies the last frame onto the current window's back buffer (sRGB-encoded, over black,
@@ -114,13 +147,18 @@ class Renderer {
 
  private:
   struct Texture;
+  std::string specialisation_for(const std::vector<int>& used) const;
   bool finish_program(std::string glsl, compiler::ProgramInterface interface, compiler::DiagnosticList& diagnostics);
   bool map_driver_log(const std::string& log, compiler::DiagnosticList& diagnostics);
   bool ensure_lightfields(const std::vector<int>& used, compiler::DiagnosticList& diagnostics);
   void upload(int id, const lightfield::LightField& lf);
   bool use_volume(const lightfield::LightField& lf) const;
   void upload_volume(const lightfield::LightField& lf, Texture& texture, scene::Wrap wrap);
-  void bind_uniforms(int width, int height);
+  // The GL internal format for 8-bit colour data, and the bytes to upload (a converted copy for
+  // TexelFormat::Linear, else the payload itself).
+  unsigned rgba8_internal_format(Texture& texture) const;
+  std::span<const std::byte> rgba8_texels(const lightfield::LightField& lf, std::vector<std::byte>& scratch) const;
+  void bind_uniforms(int width, int height, int origin_x = 0, int origin_y = 0);
   int location(const std::string& name);
   void check_gl(const char* what) const;
 
@@ -133,7 +171,7 @@ class Renderer {
   bool has_scene_ = false;
   std::map<int, lightfield::LightField> supplied_;
   std::map<int, std::unique_ptr<Texture>> textures_;
-  std::optional<int> view_camera_;
+  std::map<int, int> camera_bindings_;  // ls_cameras slot -> the scene camera shown there
 
   std::string glsl_;
   compiler::ProgramInterface interface_;
@@ -148,6 +186,7 @@ class Renderer {
   int fbo_width_ = 0, fbo_height_ = 0;
   FrameState frame_;
   TextureLayout layout_ = TextureLayout::Auto;
+  TexelFormat texel_format_ = TexelFormat::Auto;
 };
 
 }  // namespace lightshop::runtime

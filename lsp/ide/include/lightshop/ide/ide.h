@@ -103,11 +103,11 @@ std::vector<OutlineSymbol> document_symbols(const Analysis& analysis, compiler::
 // The order is the server's legend: keep the two in step (the server derives it from these).
 enum class TokenType {
   Keyword, Type, Function, Variable, Parameter, Property, Number, Comment, Operator, EnumMember,
-  Struct
+  Struct, String
 };
 inline constexpr const char* kTokenTypeNames[] = {
     "keyword", "type", "function", "variable", "parameter", "property",
-    "number",  "comment", "operator", "enumMember", "struct"};
+    "number",  "comment", "operator", "enumMember", "struct", "string"};
 enum TokenModifier : uint32_t {
   kDeclaration = 1u << 0,
   kReadonly = 1u << 1,
@@ -160,7 +160,6 @@ std::string doc_comment(const Analysis& analysis, const Span& declaration_name);
 const compiler::BuiltinInfo* find_builtin(std::string_view name);
 // The identifier-like word around `offset` (may be empty, at `offset`).
 Span word_at(const SourceFile& file, compiler::FileId id, uint32_t offset);
-bool is_identifier(const std::string& name);
 // Index of the token containing `offset`, or the one just before it; -1 when none.
 int token_index_at(const Analysis& analysis, uint32_t offset);
 
