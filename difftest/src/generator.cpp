@@ -1217,6 +1217,11 @@ class Generator {
     }
     s += signature + " {\n";
     ++indent_;
+    // `out` parameters hold no value on entry (GLSL leaves them undefined): until each is written,
+    // first thing, from values that read none of them, they are out of scope.
+    const std::vector<Var> parameters = scopes_.back();
+    auto is_out = [&](const Var& p) { return f.qualifiers[size_t(std::stoi(p.name.substr(1)))] == 1; };
+    std::erase_if(scopes_.back(), is_out);
     // Helpers may write the global variable (then they are not pure).
     const bool writes_global = rng_.chance(30) && globals_ > 0 && scopes_[0].back().writable;
     if (writes_global) {
@@ -1225,8 +1230,9 @@ class Generator {
       f.pure = false;
       note("global write");
     }
-    for (const Var& p : scopes_.back())
-      if (p.writable && f.qualifiers[size_t(std::stoi(p.name.substr(1)))] == 1) s += indent() + p.name + " = " + value_for(p, 2) + ";\n";
+    for (const Var& p : parameters)
+      if (p.writable && is_out(p)) s += indent() + p.name + " = " + value_for(p, 2) + ";\n";
+    scopes_.back() = parameters;
     const int statements = rng_.range(1, o_.max_statements / 2);
     scopes_.emplace_back();
     early_return_ = f.is_void ? "" : value_for(Var{"", f.result, false, true, 0}, 1);

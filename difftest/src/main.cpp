@@ -290,6 +290,10 @@ class Tester {
   rt::Renderer& gl_renderer() {
     if (!gl_) {
       gl_ = std::make_unique<rt::Renderer>(*context_);
+      // 8-bit colour decoded exactly by the texture unit (GL_SRGB8_ALPHA8), as the reference
+      // sampler decodes it: the default linear 8-bit texels trade precision for speed
+      // (docs/performance.md), which is not what is being compared.
+      gl_->set_texel_format(rt::TexelFormat::Srgb);
       gl_->set_scene(world_.scene);
       gl_->set_lightfield(0, world_.cards);
       gl_->set_lightfield(1, world_.ball);
