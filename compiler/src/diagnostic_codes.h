@@ -13,6 +13,8 @@ constexpr std::string_view kInvalidNumber = "E0003";
 constexpr std::string_view kIdentifierTooLong = "E0004";
 constexpr std::string_view kFileTooLarge = "E0005";
 constexpr std::string_view kUnterminatedString = "E0006";
+constexpr std::string_view kNumberTooLong = "E0007";
+constexpr std::string_view kFloatOutOfRange = "E0008";
 
 // E01xx: parsing
 constexpr std::string_view kExpected = "E0100";
@@ -75,8 +77,10 @@ inline constexpr CodeInfo kAllCodes[] = {
     {kIdentifierTooLong, "lexing", "an identifier over the length limit"},
     {kFileTooLarge, "lexing", "a source file over the size limit"},
     {kUnterminatedString, "lexing", "a `\"` string without its closing `\"` on the same line"},
+    {kNumberTooLong, "lexing", "a number literal over the length limit"},
+    {kFloatOutOfRange, "lexing", "a float literal beyond `LtFloat`'s range"},
     {kExpected, "parsing", "the parser expected something else here"},
-    {kNestingTooDeep, "parsing", "expressions or blocks nested beyond the limit"},
+    {kNestingTooDeep, "parsing", "expressions or blocks nested beyond the limit, or an expression chain too long"},
     {kUnsupported, "parsing", "a GLSL construct LightShop does not have"},
     {kIntegerTooLarge, "parsing", "an integer literal that does not fit 32 bits"},
     {kUnknownName, "names", "a variable or constant that is not declared"},
@@ -112,5 +116,15 @@ inline constexpr CodeInfo kAllCodes[] = {
     {kInternalGlslRejected, "internal", "glslang rejected the generated GLSL (a LightShop bug)"},
     {kDriverRejected, "internal", "the GL driver rejected a program glslang accepted (reported at the LightShop line)"},
 };
+
+// Codes that no input can produce: they report a LightShop bug, and the coverage test checks
+// that nothing produces them rather than that something does.
+inline constexpr std::string_view kNoInputProduces[] = {kInternalGlslRejected};
+
+constexpr bool no_input_produces(std::string_view code) {
+  for (std::string_view c : kNoInputProduces)
+    if (c == code) return true;
+  return false;
+}
 
 }  // namespace lightshop::compiler::codes

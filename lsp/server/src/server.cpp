@@ -54,9 +54,8 @@ int symbol_kind(ide::OutlineKind kind) {
     case ide::OutlineKind::Variable: return 13;
     case ide::OutlineKind::Constant: return 14;
     case ide::OutlineKind::Uniform: return 13;
-    case ide::OutlineKind::Parameter: return 13;
-    case ide::OutlineKind::Struct: return 23;
-    case ide::OutlineKind::Field: return 8;
+    case ide::OutlineKind::Parameter:
+      return 13;
   }
   return 13;
 }
@@ -65,7 +64,6 @@ int severity(compiler::Severity s) {
   switch (s) {
     case compiler::Severity::Error: return 1;
     case compiler::Severity::Warning: return 2;
-    case compiler::Severity::Note: return 3;
   }
   return 1;
 }
@@ -137,7 +135,8 @@ void Server::handle(const Json& message, Clock::time_point now) {
     return;
   }
   std::string method = message["method"].get<std::string>();
-  Json params = message.contains("params") ? message["params"] : Json::object();
+  // `"params": null` is what some clients send for LSP's `params: void` (shutdown, exit).
+  Json params = message.contains("params") && !message["params"].is_null() ? message["params"] : Json::object();
   if (!params.is_object() && !params.is_array()) {
     if (has_id) send_(make_error(id, error_code::kInvalidParams, "`params` must be an object"));
     return;
