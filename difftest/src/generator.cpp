@@ -411,6 +411,10 @@ class Generator {
       case 0: {
         const char* f = rng_.pick(std::vector<const char*>{"sin", "cos", "tanh", "atan"});
         note(f);
+        // A periodic function passes its argument's absolute error on whole: an approximate
+        // argument as large as 43 (pow's few ulps are 1e-5 of it) would come out 0.004 apart
+        // (seed 336). Its arguments stay within ±4, where the error stays that of a small value.
+        if (f[0] == 's' || f[0] == 'c') a = bounded(a, 4);
         return {std::string(f) + "(" + a.s + ")", false, 1.6, 0};
       }
       case 1: {
@@ -623,7 +627,7 @@ class Generator {
       case 1: {  // columns from sin/cos of vectors
         std::string s = name + "(";
         for (int c = 0; c < n; ++c) {
-          E v = gen_float({'f', n}, depth - 1);
+          E v = bounded(gen_float({'f', n}, depth - 1), 4);  // see sin and cos in gen_float
           s += (c ? ", " : "") + std::string(rng_.chance(50) ? "sin(" : "cos(") + v.s + ")";
         }
         note("matrix constructor");
@@ -653,7 +657,7 @@ class Generator {
         return {"matrixCompMult(" + a.s + ", " + b.s + ")", false, a.bound * b.bound, 0};
       }
       case 6: {
-        E a = gen_float({'f', n}, depth - 1), b = gen_float({'f', n}, depth - 1);
+        E a = bounded(gen_float({'f', n}, depth - 1), 4), b = bounded(gen_float({'f', n}, depth - 1), 4);
         note("outerProduct");
         return {"outerProduct(sin(" + a.s + "), cos(" + b.s + "))", false, 1, 0};
       }
@@ -1003,7 +1007,7 @@ class Generator {
     }
     if (t.base == 'm' && rng_.chance(40)) {
       note("matrix column assignment");
-      return indent() + target + "[" + std::to_string(rng_.range(0, t.n - 1)) + "] = sin(" + gen_float({'f', t.n}, depth).s + ");\n";
+      return indent() + target + "[" + std::to_string(rng_.range(0, t.n - 1)) + "] = sin(" + bounded(gen_float({'f', t.n}, depth), 4).s + ");\n";
     }
     if (t.base == 'r' && rng_.chance(50)) {
       note("ray field assignment");
