@@ -4,5 +4,10 @@ add_library(lightshop_progen STATIC src/generator.cpp)
 target_include_directories(lightshop_progen PUBLIC include)
 target_link_libraries(lightshop_progen PRIVATE lightshop_warnings)
 
+# The test-case reducer (reduce.h): it walks the checked tree (its expressions' types and spans).
+add_library(lightshop_reduce STATIC src/reduce.cpp)
+target_include_directories(lightshop_reduce PUBLIC include)
+target_link_libraries(lightshop_reduce PUBLIC lightshop_compiler PRIVATE lightshop_compiler_tree lightshop_warnings)
+
 add_executable(lsdiff src/main.cpp)
-target_link_libraries(lsdiff PRIVATE lightshop_progen lightshop_runtime lightshop_warnings)
+target_link_libraries(lsdiff PRIVATE lightshop_progen lightshop_reduce lightshop_runtime lightshop_warnings)

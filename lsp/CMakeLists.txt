@@ -33,6 +33,7 @@ endif()
 
 add_executable(lightshop-lsp main.cpp)
 target_link_libraries(lightshop-lsp PRIVATE lightshop_lsp_server lightshop_warnings)
+# With the runtime, lsp/tracer/ (added after it) plugs `lightshop/tracePixel` in.
 
 # The latency benchmark (bench/lsp_bench.cpp; results in docs/performance.md).
 add_executable(lsp_bench ${CMAKE_CURRENT_SOURCE_DIR}/../bench/lsp_bench.cpp)

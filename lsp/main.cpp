@@ -7,6 +7,9 @@
 
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/lsp/server.h"
+#ifdef LIGHTSHOP_LSP_HAVE_TRACER
+#include "lightshop/lsp/pixel_tracer.h"
+#endif
 
 namespace {
 
@@ -60,6 +63,9 @@ int main(int argc, char** argv) {
     }
     options.debounce = std::chrono::milliseconds(ms);
   }
+#ifdef LIGHTSHOP_LSP_HAVE_TRACER
+  options.trace_pixel = lightshop::lsp::interpreter_pixel_tracer();
+#endif
   int code = lightshop::lsp::run_stdio(options);
   std::cout.flush();
   std::fflush(stdout);

@@ -56,12 +56,8 @@ void write_one(R& renderer, const OutputOptions& o, const fs::path& path) {
     runtime::write_image(renderer.render(o.width, o.height), path, o.depth);
     return;
   }
-  if constexpr (std::is_same_v<R, runtime::Renderer>) {
-    runtime::Quilt q = runtime::render_quilt(renderer, o.width, o.height, *o.quilt);
-    runtime::write_image(q.image, path, o.depth, runtime::quilt_attributes(q));
-  } else {
-    throw runtime::Error(runtime::codes::image_write, "--quilt needs a GL backend (egl or osmesa)", 2);
-  }
+  runtime::Quilt q = runtime::render_quilt(renderer, o.width, o.height, *o.quilt);
+  runtime::write_image(q.image, path, o.depth, runtime::quilt_attributes(q));
 }
 
 }  // namespace

@@ -47,7 +47,7 @@ std::string check_outputs(OutputOptions& o, bool interactive);
 
 // Renders and writes the image, quilt or sequence. `stop`: a signal asked to stop after the frame
 // in progress. Returns the exit status. Throws runtime::Error.
-// `R` is runtime::Renderer or runtime::CpuRenderer (which has no quilts: they move GL cameras).
+// `R` is runtime::Renderer or runtime::CpuRenderer.
 template <typename R>
 int write_outputs(R& renderer, const OutputOptions& o, const std::function<bool()>& stop);
 

@@ -22,6 +22,7 @@
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/difftest/generator.h"
+#include "lightshop/difftest/reduce.h"
 #include "lightshop/lightfield/synth.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/cpu_renderer.h"
@@ -47,7 +48,10 @@ constexpr const char* kUsage =
     "options:\n"
     "  --size WxH          image size (default 8x8)\n"
     "  --tolerance T       largest difference per channel: T + T * |value| (default 0.002)\n"
-    "  --reduce DIR        reduce each mismatch to a small program and save it in DIR\n"
+    "  --reduce DIR        where each mismatch, reduced to a small program, is saved\n"
+    "                      (default lsdiff-reduced in the current folder)\n"
+    "  --no-reduce         report mismatches without reducing them\n"
+    "  --reduce-trials N   candidates the reducer may try per mismatch (default 3000)\n"
     "  --coverage          print what the programs used (constructs and library functions)\n"
     "  --generate-only     only generate (no compiling or rendering) and print the coverage;\n"
     "                      exit status 1 when some construct or function was never produced\n"
@@ -63,7 +67,8 @@ struct Options {
   int count = 100;
   int width = 8, height = 8;
   double tolerance = 0.002;
-  std::string reduce_dir;
+  std::string reduce_dir = "lsdiff-reduced";
+  int reduce_trials = 3000;
   bool coverage = false;
   std::string spirv_env = "opengl4.5";
   bool print = false;
@@ -132,9 +137,14 @@ std::string errors(const compiler::DiagnosticList& list, const compiler::SourceM
   return compiler::render_human(only, sources, 3, false);
 }
 
+// Loop iterations a pixel may run in the interpreter (its loops, all together): generated programs
+// run at most a few hundred.
+constexpr int64_t kIterationBudget = 100000;
+
 struct Verdict {
   enum Kind { Agree, Mismatch, Rejected, Invalid, SpirvOnly } kind = Agree;
   std::string detail;
+  bool finite = true;  // both images hold finite values only (the generator's programs always do)
 };
 
 class Tester {
@@ -157,9 +167,7 @@ class Tester {
     std::string spirv_failure;
     compiler::SourceManager sources;
     compiler::FileId file = sources.add(name, text);
-    compiler::SceneSymbols symbols = scene::symbols(world_.scene, [](const scene::LightFieldRef& ref) {
-      return ref.id == 1 ? compiler::LightFieldContent::RayTable : compiler::LightFieldContent::Color;
-    });
+    compiler::SceneSymbols symbols = program_symbols();
     // GLSL 4.50 first: llvmpipe runs that text, so it is compiled (and validated) only once.
     compiler::CompileResult glsl450;
     std::vector<compiler::Target> targets = {compiler::Target::Glsl450};
@@ -189,6 +197,25 @@ class Tester {
     times_.targets += seconds_since(t0);
     rt::Image gl, cpu;
     try {
+      // The interpreter first: a program whose loops would run to the iteration limit (a
+      // reducer's candidate that lost a loop's increment) is outside what is compared, and the
+      // budget stops it long before llvmpipe would be asked to run it.
+      auto c0 = Clock::now();
+      rt::CpuRenderer c;  // cheap, and its sources do not pile up over a long run
+      c.set_scene(world_.scene);
+      c.set_lightfield(0, world_.cards);
+      c.set_lightfield(1, world_.ball);
+      c.set_iteration_budget(kIterationBudget);
+      compiler::DiagnosticList dc;
+      if (!c.set_program_source(name, text, dc))
+        return {Verdict::Invalid, "interpreter: " + errors(dc, c.sources())};
+      set_frame(c);
+      cpu = c.render(o_.width, o_.height, 1);
+      times_.interpreter += seconds_since(c0);
+      if (c.last_loop_stats().limit_hits > 0 || c.last_loop_stats().budget_spent_pixels > 0)
+        return {Verdict::Invalid, "a loop runs to the iteration limit (or past " +
+                                      std::to_string(kIterationBudget) +
+                                      " iterations a pixel): outside the programs compared"};
       auto g0 = Clock::now();
       rt::Renderer& g = gl_renderer();
       compiler::DiagnosticList d;
@@ -197,17 +224,6 @@ class Tester {
       set_frame(g);
       gl = g.render(o_.width, o_.height);
       times_.llvmpipe += seconds_since(g0);
-      auto c0 = Clock::now();
-      rt::CpuRenderer c;  // cheap, and its sources do not pile up over a long run
-      c.set_scene(world_.scene);
-      c.set_lightfield(0, world_.cards);
-      c.set_lightfield(1, world_.ball);
-      compiler::DiagnosticList dc;
-      if (!c.set_program_source(name, text, dc))
-        return {Verdict::Invalid, "interpreter: " + errors(dc, c.sources())};
-      set_frame(c);
-      cpu = c.render(o_.width, o_.height, 1);
-      times_.interpreter += seconds_since(c0);
     } catch (const std::exception& e) {
       return {Verdict::Rejected, std::string("render: ") + e.what()};
     }
@@ -225,11 +241,13 @@ class Tester {
 
   Verdict compare(const rt::Image& gl, const rt::Image& cpu) const {
     int bad = 0;
+    bool finite = true;
     std::string first;
     for (int y = 0; y < gl.height; ++y)
       for (int x = 0; x < gl.width; ++x) {
         const float* a = gl.pixel(x, y);
         const float* b = cpu.pixel(x, y);
+        for (int k = 0; k < 4; ++k) finite = finite && std::isfinite(a[k]) && std::isfinite(b[k]);
         for (int k = 0; k < 4; ++k) {
           const double limit = o_.tolerance + o_.tolerance * std::max(std::fabs(a[k]), std::fabs(b[k]));
           const bool ok = std::fabs(static_cast<double>(a[k]) - b[k]) <= limit;
@@ -246,41 +264,36 @@ class Tester {
         }
       }
     if (bad == 0) return {};
-    return {Verdict::Mismatch, std::to_string(bad) + " of " + std::to_string(gl.width * gl.height) +
-                                   " pixels differ; first: " + first};
+    return {Verdict::Mismatch,
+            std::to_string(bad) + " of " + std::to_string(gl.width * gl.height) +
+                " pixels differ; first: " + first,
+            finite};
   }
 
-  // Delta debugging over lines (statements): removes chunks while the program still compiles
-  // and still mismatches.
-  std::string reduce(const std::string& name, const std::string& text) {
-    std::vector<std::string> lines;
-    std::istringstream in(text);
-    for (std::string l; std::getline(in, l);) lines.push_back(l);
-    auto join = [](const std::vector<std::string>& v) {
-      std::string s;
-      for (const auto& l : v) s += l + "\n";
-      return s;
-    };
-    auto interesting = [&](const std::vector<std::string>& v) {
-      return run(name, join(v), false).kind == Verdict::Mismatch;
-    };
-    for (size_t chunk = std::max<size_t>(1, lines.size() / 2); chunk >= 1; chunk /= 2) {
-      for (size_t at = 0; at < lines.size();) {
-        std::vector<std::string> trial;
-        for (size_t i = 0; i < lines.size(); ++i)
-          if (i < at || i >= at + chunk) trial.push_back(lines[i]);
-        if (trial.size() < lines.size() && interesting(trial))
-          lines = std::move(trial);
-        else
-          at += chunk;
-      }
-      if (chunk == 1) break;
-    }
-    return join(lines);
+  // A small program that still mismatches (reduce.h): every candidate is compiled and rendered
+  // both ways, and kept when the two renders still differ with finite values only (a candidate
+  // that made NaN or infinity has left the programs' defined domain: not the same difference).
+  std::string reduce(const std::string& name, const std::string& text, difftest::ReduceStats& stats) {
+    compiler::SceneSymbols symbols = program_symbols();
+    compiler::CompileOptions options;
+    options.scene = &symbols;
+    return difftest::reduce_program(
+        text, options,
+        [&](const std::string& candidate) {
+          const Verdict v = run(name, candidate, false);
+          return v.kind == Verdict::Mismatch && v.finite;
+        },
+        &stats, o_.reduce_trials);
   }
 
  private:
   using Clock = std::chrono::steady_clock;
+
+  compiler::SceneSymbols program_symbols() const {
+    return scene::symbols(world_.scene, [](const scene::LightFieldRef& ref) {
+      return ref.id == 1 ? compiler::LightFieldContent::RayTable : compiler::LightFieldContent::Color;
+    });
+  }
   static double seconds_since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
   }
@@ -373,6 +386,11 @@ int main(int argc, char** argv) {
           return usage_error("--tolerance needs a number >= 0");
       } else if (a == "--reduce") {
         if (!value(o.reduce_dir)) return usage_error("--reduce needs a folder");
+      } else if (a == "--reduce-trials") {
+        if (!value(v) || (o.reduce_trials = std::stoi(v)) < 1)
+          return usage_error("--reduce-trials needs a positive number");
+      } else if (a == "--no-reduce") {
+        o.reduce_dir.clear();
       } else if (a == "--coverage") {
         o.coverage = true;
       } else if (a == "--spirv-env") {
@@ -402,16 +420,19 @@ int main(int argc, char** argv) {
     std::vector<std::string> keys = difftest::construct_names();
     for (const auto& b : compiler::builtin_info())
       if (!b.is_constant) keys.push_back(b.name);
-    int missing = 0;
-    std::cout << "coverage (uses over " << o.count << " programs):\n";
+    std::vector<std::string> missing;
+    std::cout << "coverage (uses over " << o.count << " programs: " << difftest::construct_names().size()
+              << " constructs, then the library's functions):\n";
     for (const std::string& k : keys) {
       auto it = coverage.find(k);
       const long c = it == coverage.end() ? 0 : it->second;
       std::printf("  %-28s %ld\n", k.c_str(), c);
-      if (c == 0) ++missing;
+      if (c == 0) missing.push_back(k);
     }
-    std::cout << "never produced: " << missing << "\n";
-    return missing;
+    std::cout << "never produced: " << missing.size();
+    for (size_t i = 0; i < missing.size(); ++i) std::cout << (i == 0 ? " (" : ", ") << missing[i];
+    std::cout << (missing.empty() ? "\n" : ")\n");
+    return static_cast<int>(missing.size());
   };
   if (o.generate_only) {
     std::map<std::string, long> coverage;
@@ -450,6 +471,33 @@ int main(int argc, char** argv) {
                                                        : "invalid program";
       std::cerr << name << ": " << what << ": " << v.detail << "\n";
     };
+    // Every mismatch is reduced and kept (unless --no-reduce): the small program goes to the
+    // --reduce folder, ready to be moved to tests/difftest/regressions/.
+    int reduced = 0;
+    auto keep_reduced = [&](const std::string& name, const std::string& text, const Verdict& v,
+                            const std::string& origin) {
+      if (o.reduce_dir.empty() || v.kind != Verdict::Mismatch) return;
+      difftest::ReduceStats stats;
+      const auto r0 = std::chrono::steady_clock::now();
+      std::string small = tester.reduce(name, text, stats);
+      const double r_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+      const Verdict now = tester.run(name, small);  // what the small program shows, every target checked
+      fs::create_directories(o.reduce_dir);
+      const fs::path out = fs::path(o.reduce_dir) / fs::path(name).filename();
+      const fs::path temporary = out.string() + ".tmp";
+      {
+        std::ofstream f(temporary);
+        f << "// reduced by lsdiff from " << origin << " (" << std::count(text.begin(), text.end(), '\n')
+          << " lines, " << stats.trials << " candidates tried): " << now.detail << "\n"
+          << small;
+        if (!f) throw rt::Error("R0201", "cannot write " + temporary.string(), 2);
+      }
+      fs::rename(temporary, out);
+      ++reduced;
+      std::cerr << "  reduced to " << std::count(small.begin(), small.end(), '\n') << " lines in "
+                << stats.trials << " trials (" << static_cast<int>(r_seconds) << " s): " << out.string()
+                << "\n";
+    };
     if (!o.replay.empty()) {
       for (const std::string& path : o.replay) {
         std::ifstream in(path);
@@ -468,6 +516,8 @@ int main(int argc, char** argv) {
             v = {};
           else if (v.kind == Verdict::Agree)
             v = {Verdict::Rejected, "agrees now: remove its `// expect: mismatch` line"};
+        } else {
+          keep_reduced(path, text, v, path);
         }
         report(path, v);
       }
@@ -480,15 +530,7 @@ int main(int argc, char** argv) {
         if (o.print) std::cout << "// " << name << "\n" << p.text;
         Verdict v = tester.run(name, p.text);
         report(name, v);
-        if (v.kind == Verdict::Mismatch && !o.reduce_dir.empty()) {
-          std::string small = tester.reduce(name, p.text);
-          fs::create_directories(o.reduce_dir);
-          const fs::path out = fs::path(o.reduce_dir) / name;
-          std::ofstream f(out);
-          f << "// reduced by lsdiff from seed " << seed << ": " << v.detail << "\n" << small;
-          std::cerr << "  reduced to " << std::count(small.begin(), small.end(), '\n')
-                    << " lines: " << out.string() << "\n";
-        }
+        keep_reduced(name, p.text, v, "seed " + std::to_string(seed));
         if (!o.quiet && (n + 1) % 100 == 0) std::cerr << "lsdiff: " << (n + 1) << " programs\n";
       }
     }
@@ -498,6 +540,10 @@ int main(int argc, char** argv) {
       std::printf("spirv-val (advisory) in %d programs: %s\n", n, finding.c_str());
     std::printf("lsdiff: %d programs, %d agree, %d mismatched or rejected, %d invalid, %.1f s\n",
                 agree + failures + invalid, agree, failures, invalid, seconds);
+    if (reduced > 0)
+      std::printf(
+          "lsdiff: %d mismatches reduced into %s: keep them as tests in tests/difftest/regressions/\n",
+          reduced, o.reduce_dir.c_str());
     const auto& t = tester.times();
     std::printf(
         "lsdiff: time in compiling the targets %.1f s (spirv-val %.1f s), llvmpipe %.1f s, interpreter %.1f "

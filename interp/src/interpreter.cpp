@@ -466,7 +466,18 @@ struct Machine::Impl {
       args.reserve(e->operands.size());
       for (const Expr* a : e->operands) args.push_back(eval(a));
       Value r = call_library(program.builtin_ops_[size_t(e->checked.builtin)], o, args, library);
-      if (trace_entry && o.is_library) Tracer::note(*trace_entry, call_label(e), r);
+      if (trace_entry && o.is_library) {
+        Tracer::note(*trace_entry, call_label(e), r);
+        // A sample also says where its ray met the light field's planes.
+        Value uvst = make_value(o.result);
+        if (o.name == "LiSampleLF" && o.result->components() == 4) {
+          float c[4];
+          if (sample_coordinates(args, library, c)) {
+            for (int k = 0; k < 4; ++k) uvst.lanes[k].f = c[k];
+            Tracer::note(*trace_entry, call_label(e) + " at (u,v,s,t)", uvst);
+          }
+        }
+      }
       return r;
     }
     const SymbolInfo& f = checked.symbols[size_t(e->checked.symbol)];
@@ -616,7 +627,14 @@ struct Machine::Impl {
         trace_entry = entry;
         if (!condition(s->expr, entry)) break;
       }
-      if (iterations >= kLoopIterationLimit) break;
+      if (iterations >= kLoopIterationLimit) {
+        ++loop_limit_hits;
+        break;
+      }
+      if (inputs.iteration_budget > 0 && ++pixel_iterations > inputs.iteration_budget) {
+        budget_spent = true;
+        break;
+      }
       ++iterations;
       if (entry) ++entry->iterations;
       const Flow f = s->then_branch ? run(s->then_branch) : Flow::Normal;
@@ -637,6 +655,8 @@ struct Machine::Impl {
   Color run_pixel(int x, int y, Tracer* t) {
     tracer = t;
     trace_entry = nullptr;
+    pixel_iterations = 0;
+    budget_spent = false;
     for (const auto& [symbol, init] : globals) {
       const SymbolInfo& info = checked.symbols[size_t(symbol)];
       slots[size_t(symbol)] = init ? convert(eval(init), info.type) : make_value(info.type);
@@ -670,11 +690,21 @@ struct Machine::Impl {
   Value returned;
   Value scratch;
   Tracer* tracer = nullptr;
+  int64_t pixel_iterations = 0;  // this pixel's, over all loops
+  bool budget_spent = false;     // this pixel's
+  int64_t loop_limit_hits = 0;
+  int64_t budget_spent_pixels = 0;
   TraceEntry* trace_entry = nullptr;
 };
 
 Machine::Machine(const Program& program, const Inputs& inputs) : impl_(std::make_unique<Impl>(program, inputs)) {}
 Machine::~Machine() = default;
-Color Machine::run_pixel(int x, int y, Tracer* tracer) { return impl_->run_pixel(x, y, tracer); }
+Color Machine::run_pixel(int x, int y, Tracer* tracer) {
+  const Color c = impl_->run_pixel(x, y, tracer);
+  if (impl_->budget_spent) ++impl_->budget_spent_pixels;
+  return c;
+}
+int64_t Machine::loop_limit_hits() const { return impl_->loop_limit_hits; }
+int64_t Machine::budget_spent_pixels() const { return impl_->budget_spent_pixels; }
 
 }  // namespace lightshop::interp

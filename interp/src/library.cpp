@@ -167,6 +167,27 @@ Value sample_lf(const compiler::BuiltinOverload& o, const std::vector<Value>& a,
   return out;
 }
 
+}  // namespace
+
+bool sample_coordinates(const std::vector<Value>& a, const LibraryContext& c, float uvst[4]) {
+  auto it = c.inputs.lightfields.find(a[0].lanes[0].i);
+  if (it == c.inputs.lightfields.end() || !it->second.data ||
+      it->second.data->content() != lightfield::Content::color ||
+      it->second.data->geometry().parameterization != lightfield::Parameterization::two_plane)
+    return false;
+  const lightfield::TwoPlane& t = it->second.data->geometry().two_plane;
+  const lightfield::Ray r = local_ray(it->second, a[1]);
+  if (r.dir.z == 0) return false;
+  const double tuv = (t.uv_z - r.pos.z) / r.dir.z, tst = (t.st_z - r.pos.z) / r.dir.z;
+  uvst[0] = static_cast<float>(r.pos.x + tuv * r.dir.x);
+  uvst[1] = static_cast<float>(r.pos.y + tuv * r.dir.y);
+  uvst[2] = static_cast<float>(r.pos.x + tst * r.dir.x);
+  uvst[3] = static_cast<float>(r.pos.y + tst * r.dir.y);
+  return true;
+}
+
+namespace {
+
 Value warp_lookup(const compiler::BuiltinOverload& o, const std::vector<Value>& a, const LibraryContext& c) {
   const float zero[3] = {0, 0, 0};
   auto it = c.inputs.lightfields.find(a[0].lanes[0].i);

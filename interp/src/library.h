@@ -22,6 +22,11 @@ struct LibraryContext {
 Value call_library(int op, const compiler::BuiltinOverload& overload, const std::vector<Value>& args,
                    const LibraryContext& context);
 
+// For the pixel debugger: where LiSampleLF(args[0], args[1]) meets a two-plane light field, as
+// (u, v, s, t) in its local frame (docs/lightfield-format.md). False when the id has no two-plane
+// colour light field or the ray is parallel to its planes.
+bool sample_coordinates(const std::vector<Value>& args, const LibraryContext& context, float uvst[4]);
+
 // Matrix helpers the evaluator's operators share with the library (column-major lanes).
 void matrix_product(const Value& a, const Value& b, Value& out);        // mat * mat
 void matrix_times_vector(const Value& m, const Value& v, Value& out);   // mat * vec

@@ -168,9 +168,11 @@ Image CpuRenderer::render(int width, int height, int threads) {
   image.width = width;
   image.height = height;
   image.rgba.assign(static_cast<size_t>(width) * static_cast<size_t>(height) * 4, 0.0f);
-  const interp::Inputs in = inputs(width, height);
+  interp::Inputs in = inputs(width, height);
+  in.iteration_budget = iteration_budget_;
   int n = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   n = std::min(n, height);
+  std::vector<LoopStats> stats(static_cast<size_t>(n));
   // Rows are interleaved across the threads so that a costly region is shared between them.
   auto work = [&](int first) {
     interp::Machine machine(*program_, in);
@@ -184,11 +186,17 @@ Image CpuRenderer::render(int width, int height, int threads) {
         row[x * 4 + 3] = c.a;
       }
     }
+    stats[static_cast<size_t>(first)] = {machine.loop_limit_hits(), machine.budget_spent_pixels()};
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < n; ++t) pool.emplace_back(work, t);
   work(0);
   for (std::thread& t : pool) t.join();
+  loop_stats_ = {};
+  for (const LoopStats& s : stats) {
+    loop_stats_.limit_hits += s.limit_hits;
+    loop_stats_.budget_spent_pixels += s.budget_spent_pixels;
+  }
   return image;
 }
 

@@ -50,7 +50,11 @@ scene::CameraFrame quilt_view_camera(const scene::CameraFrame& center, int index
   return f;
 }
 
-Quilt render_quilt(Renderer& renderer, int tile_width, int tile_height, const QuiltLayout& layout) {
+namespace {
+
+// Either backend: both take the cameras per frame and say which one the program reads.
+template <typename R>
+Quilt render_quilt_with(R& renderer, int tile_width, int tile_height, const QuiltLayout& layout) {
   const std::vector<scene::Camera> saved = renderer.scene().cameras;
   const int slot = renderer.view_camera();
   std::vector<scene::Camera> cameras = saved;
@@ -63,7 +67,7 @@ Quilt render_quilt(Renderer& renderer, int tile_width, int tile_height, const Qu
   quilt.image.height = layout.rows * tile_height;
   quilt.image.rgba.assign(static_cast<size_t>(quilt.image.width) * quilt.image.height * 4, 0.0f);
   struct Restore {
-    Renderer& r;
+    R& r;
     const std::vector<scene::Camera>& cameras;
     ~Restore() { r.update_cameras(cameras); }
   } restore{renderer, saved};
@@ -104,6 +108,16 @@ Quilt render_quilt(Renderer& renderer, int tile_width, int tile_height, const Qu
                            quilt.geometry.st_min.y + std::sqrt(dot(center.up, center.up)) * scale};
   quilt.geometry.st_z = -focus;
   return quilt;
+}
+
+}  // namespace
+
+Quilt render_quilt(Renderer& renderer, int tile_width, int tile_height, const QuiltLayout& layout) {
+  return render_quilt_with(renderer, tile_width, tile_height, layout);
+}
+
+Quilt render_quilt(CpuRenderer& renderer, int tile_width, int tile_height, const QuiltLayout& layout) {
+  return render_quilt_with(renderer, tile_width, tile_height, layout);
 }
 
 std::vector<std::pair<std::string, std::string>> quilt_attributes(const Quilt& quilt) {

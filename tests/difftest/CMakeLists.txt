@@ -2,15 +2,19 @@
 # (docs/debugging.md, "Differential testing"), in two halves so that both cores run one; and the
 # reduced programs of past mismatches, replayed.
 if(TARGET lsdiff)
+  add_executable(difftest_reduce_test reduce_test.cpp)
+  target_link_libraries(difftest_reduce_test PRIVATE lightshop_reduce lightshop_progen GTest::gtest_main lightshop_warnings)
+  add_test(NAME difftest.reduce COMMAND difftest_reduce_test)
   foreach(half 0 1)
     math(EXPR first "1 + ${half} * 250")
     add_test(NAME difftest.seeded_${half}
-             COMMAND lsdiff --seed ${first} --count 250 --size 8x8 --spirv-advisory -q)
+             COMMAND lsdiff --seed ${first} --count 250 --size 8x8 --spirv-advisory -q
+                     --reduce ${CMAKE_BINARY_DIR}/difftest-reduced --reduce-trials 400)
     set_tests_properties(difftest.seeded_${half} PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" TIMEOUT 600)
   endforeach()
   file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.lsl)
   if(regressions)
-    add_test(NAME difftest.regressions COMMAND lsdiff --spirv-advisory -q --replay ${regressions})
+    add_test(NAME difftest.regressions COMMAND lsdiff --spirv-advisory -q --no-reduce --replay ${regressions})
     set_tests_properties(difftest.regressions PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
   endif()
   # The generator covers every construct and every library function over the seeded run.

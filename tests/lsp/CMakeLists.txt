@@ -23,6 +23,18 @@ foreach(transcript ${LSP_TRANSCRIPTS})
   add_test(NAME lsp.transcript.${name} COMMAND lsp_transcript_test ${transcript})
 endforeach()
 
+# `lightshop/tracePixel` and the inlay hints of a traced pixel, where the interpreter is built.
+if(TARGET lightshop_lsp_tracer)
+  add_executable(lsp_trace_transcript_test transcript_test.cpp)
+  target_link_libraries(lsp_trace_transcript_test PRIVATE lightshop_lsp_server lightshop_lsp_tracer lightshop_warnings)
+  target_compile_definitions(lsp_trace_transcript_test PRIVATE LIGHTSHOP_TRANSCRIPT_TRACER=1)
+  file(GLOB LSP_TRACE_TRANSCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/transcripts-interp/*.transcript)
+  foreach(transcript ${LSP_TRACE_TRANSCRIPTS})
+    get_filename_component(name ${transcript} NAME_WE)
+    add_test(NAME lsp.transcript.${name} COMMAND lsp_trace_transcript_test ${transcript})
+  endforeach()
+endif()
+
 add_executable(lsp_robustness_test robustness_test.cpp)
 target_link_libraries(lsp_robustness_test PRIVATE lightshop_lsp_server lightshop_compiler lightshop_warnings)
 # One test per folder, so that they run in parallel.

@@ -31,6 +31,9 @@
 #include "lightshop/lsp/line_index.h"
 #include "lightshop/lsp/server.h"
 #include "lightshop/lsp/uri.h"
+#ifdef LIGHTSHOP_TRANSCRIPT_TRACER
+#include "lightshop/lsp/pixel_tracer.h"
+#endif
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -143,6 +146,9 @@ int run(const fs::path& path, bool update) {
   std::vector<json> sent;
   lightshop::lsp::ServerOptions options;
   options.debounce = std::chrono::milliseconds(0);
+#ifdef LIGHTSHOP_TRANSCRIPT_TRACER
+  options.trace_pixel = lightshop::lsp::interpreter_pixel_tracer();
+#endif
   lightshop::lsp::Server server([&](const json& m) { sent.push_back(m); }, options);
 
   bool init = sections.empty() || sections.front().kind != "noinit";

@@ -545,6 +545,47 @@ TEST(LsrenderCli, CpuBackendMatchesTheGlBackendOnTheExamples) {
   fs::remove_all(dir);
 }
 
+// Quilts, sequences, shards and sample depths are the backends' common output code: the CPU
+// backend writes the same files, with the same pixels within the GL texture unit's precision.
+TEST(LsrenderCli, CpuBackendWritesTheSameQuiltsSequencesAndShards) {
+  fs::path dir = temp_dir("cpu-outputs");
+  const std::string base = kLsrender + " " + scene_and("refocus", "refocus.lsl") + " -q";
+  for (const std::string backend : {"gl", "cpu"}) {
+    const std::string option = backend == "cpu" ? " --backend cpu" : "";
+    fs::create_directories(dir / backend);
+    std::string out;
+    ASSERT_EQ(
+        run(base + option + " --size 8x6 --quilt 2x2 --depth float -o " + (dir / backend / "q.exr").string(),
+            &out),
+        0)
+        << out;
+    ASSERT_EQ(run(base + option + " --size 4x4 --frames 1-4 --shard 1/2 --depth 16 -o " +
+                      (dir / backend / "seq" / "%02d.png").string(),
+                  &out),
+              0)
+        << out;
+  }
+  int w = 0, h = 0, w2 = 0, h2 = 0;
+  auto gl = read_image(dir / "gl" / "q_qs2x2a1.333.exr", w, h);
+  auto cpu = read_image(dir / "cpu" / "q_qs2x2a1.333.exr", w2, h2);
+  ASSERT_EQ(w, 16);
+  ASSERT_EQ(h, 12);
+  ASSERT_EQ(gl.size(), cpu.size());
+  double worst = 0;
+  for (size_t i = 0; i < gl.size(); ++i)
+    worst = std::max(worst, static_cast<double>(std::abs(gl[i] - cpu[i])));
+  EXPECT_LT(worst, 6e-3);
+  // --shard 1/2 of frames 1-4: frames 2 and 4 only, on both.
+  for (const std::string backend : {"gl", "cpu"}) {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir / backend / "seq"))
+      names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"02.png", "04.png"})) << backend;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(LsrenderCli, CpuBackendGivesTheSameErrors) {
   fs::path dir = temp_dir("cpu-errors");
   write(dir / "scene.toml", kSimpleScene);

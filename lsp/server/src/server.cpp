@@ -1,6 +1,7 @@
 #include "lightshop/lsp/server.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/ide/ide.h"
@@ -206,6 +207,8 @@ Json Server::dispatch(const std::string& method, const Json& params) {
   if (method == "textDocument/formatting") return formatting(params);
   if (method == "textDocument/codeAction") return code_actions(params);
   if (method == "textDocument/documentLink") return document_links(params);
+  if (method == "textDocument/inlayHint") return inlay_hints(params);
+  if (method == "lightshop/tracePixel") return trace_pixel(params);
   throw RequestError{error_code::kMethodNotFound, "unknown method `" + method + "`"};
 }
 
@@ -241,6 +244,7 @@ void Server::notification(const std::string& method, const Json& params, Clock::
     }
     Document* d = documents_.change(uri, version, changes);
     if (!d) return;
+    traces_.erase(uri);  // the values belonged to the text that was traced
     schedule(uri, now);
     if (is_toml(uri)) recheck_all(now);
   } else if (method == "textDocument/didClose") {
@@ -249,6 +253,7 @@ void Server::notification(const std::string& method, const Json& params, Clock::
     documents_.close(uri);
     workspace_.forget(uri);
     pending_.erase(uri);
+    traces_.erase(uri);
     send_(make_notification("textDocument/publishDiagnostics",
                             {{"uri", uri}, {"diagnostics", Json::array()}}));
     if (scene) recheck_all(now);
@@ -470,6 +475,7 @@ Json Server::initialize(const Json& params) {
       {"documentFormattingProvider", true},
       {"codeActionProvider", {{"codeActionKinds", {"quickfix"}}}},
       {"documentLinkProvider", {{"resolveProvider", false}}},
+      {"inlayHintProvider", true},  // a traced pixel's values (`lightshop/tracePixel`)
   };
   return {{"capabilities", capabilities},
           {"serverInfo", {{"name", "lightshop-lsp"}, {"version", std::string(compiler::version())}}}};
@@ -706,6 +712,119 @@ Json Server::document_links(const Json& params) {
     link["target"] = path_to_uri(where->path.string());
     link["tooltip"] = "the scene this shader is checked against";
     out.push_back(std::move(link));
+  }
+  return out;
+}
+
+namespace {
+
+// A value of the pixel debugger's JSON record, short: `0.5`, `(1, 0.25, 0, 1)`, `ray(...)`.
+std::string hint_value(const Json& v) {
+  if (v.is_number_integer()) return std::to_string(v.get<int64_t>());
+  if (v.is_number()) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v.get<double>());
+    return buf;
+  }
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_object())
+    return "ray(" + hint_value(v.value("pos", Json())) + " → " + hint_value(v.value("dir", Json())) + ")";
+  if (v.is_array()) {
+    std::string s = "(";
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + hint_value(v[i]);
+    return s + ")";
+  }
+  return "?";
+}
+
+int64_t integer_field(const Json& params, const char* name, std::optional<int64_t> fallback, int64_t lo,
+                      int64_t hi) {
+  if (!params.contains(name)) {
+    if (fallback) return *fallback;
+    throw RequestError{error_code::kInvalidParams, std::string("missing `") + name + "`"};
+  }
+  const Json& v = params.at(name);
+  if (!v.is_number_integer() || v.get<int64_t>() < lo || v.get<int64_t>() > hi)
+    throw RequestError{error_code::kInvalidParams, std::string("`") + name + "` must be an integer in " +
+                                                       std::to_string(lo) + ".." + std::to_string(hi)};
+  return v.get<int64_t>();
+}
+
+}  // namespace
+
+// `lightshop/tracePixel` {textDocument, x, y, width?, height?}: runs the document's program for
+// pixel (x, y) of a width × height output (from the lower-left; default 512 × 512) and keeps
+// what each statement did as inlay hints at the end of its line, which `textDocument/inlayHint`
+// then returns until the document changes. The result is the pixel, its colour and the hints.
+Json Server::trace_pixel(const Json& params) {
+  const Document& d = document(params);
+  if (!options_.trace_pixel)
+    throw RequestError{error_code::kRequestFailed,
+                       "this server was built without the reference interpreter: it cannot trace"};
+  TraceRequest q;
+  q.width = static_cast<int>(integer_field(params, "width", 512, 1, 8192));
+  q.height = static_cast<int>(integer_field(params, "height", 512, 1, 8192));
+  q.x = static_cast<int>(integer_field(params, "x", std::nullopt, 0, q.width - 1));
+  q.y = static_cast<int>(integer_field(params, "y", std::nullopt, 0, q.height - 1));
+  const Checked& checked = workspace_.check(d);
+  q.shader_path = uri_to_path(d.uri()).value_or(d.uri());
+  q.text = d.text();
+  q.scene_path = checked.scene_path;
+  Json record;
+  try {
+    record = options_.trace_pixel(q);
+  } catch (const std::runtime_error& e) {
+    throw RequestError{error_code::kRequestFailed, e.what()};
+  }
+  // One hint per traced line, at its end: the statements' values in source order.
+  std::map<uint32_t, std::string> by_line;
+  for (const Json& e : record.value("entries", Json::array())) {
+    if (!e.contains("line") || !e["line"].is_number_integer()) continue;
+    const uint32_t line = static_cast<uint32_t>(e["line"].get<int64_t>() - 1);
+    std::string text;
+    const std::string kind = e.value("kind", "");
+    const int64_t count = e.value("count", int64_t{0});
+    if (kind == "loop") {
+      text = "⟳ " + std::to_string(e.value("iterations", int64_t{0})) + " iterations";
+    } else if (kind == "if") {
+      text = std::to_string(e.value("taken", int64_t{0})) + " of " + std::to_string(count) + " true";
+    } else {
+      for (const Json& v : e.value("values", Json::array())) {
+        if (!text.empty()) text += "  ";
+        text += v.value("label", "") + " = " + hint_value(v.value("first", Json()));
+        if (v.value("count", int64_t{1}) > 1 && v.value("last", Json()) != v.value("first", Json()))
+          text += " … " + hint_value(v.value("last", Json()));
+      }
+      if (count > 1) text += "  ×" + std::to_string(count);
+    }
+    if (text.empty()) continue;
+    std::string& line_text = by_line[line];
+    line_text += (line_text.empty() ? "" : "  ") + text;
+  }
+  Json hints = Json::array();
+  for (auto& [line, text] : by_line) {
+    if (line >= d.index().line_count()) continue;
+    if (text.size() > 160) text = text.substr(0, 157) + "...";
+    hints.push_back({{"position", position_json(d.index().position(d.index().line_end(line)))},
+                     {"label", text},
+                     {"paddingLeft", true}});
+  }
+  traces_[d.uri()] = hints;
+  return {{"pixel", {q.x, q.y}}, {"result", record.value("result", Json::array())}, {"hints", hints}};
+}
+
+// The traced pixel's hints within the range asked for (none before a trace).
+Json Server::inlay_hints(const Json& params) {
+  const Document& d = document(params);
+  auto it = traces_.find(d.uri());
+  if (it == traces_.end()) return Json::array();
+  const Json& range = field(params, "range");
+  const Position start = position_of(field(range, "start")), end = position_of(field(range, "end"));
+  Json out = Json::array();
+  for (const Json& h : it->second) {
+    const uint32_t line = h["position"]["line"].get<uint32_t>();
+    if (line >= start.line && line <= end.line) out.push_back(h);
   }
   return out;
 }

@@ -78,6 +78,10 @@ struct Inputs {
   // User uniforms by LightShop name: scalars, vector components, matrices column by column.
   // A uniform without an entry has its default (or 0).
   std::map<std::string, std::vector<double>> uniforms;
+  // Loop iterations one pixel may run over all its loops; 0: no budget. When it is spent the
+  // pixel's loops stop (as at the iteration limit) and the machine says so. For tools that run
+  // programs nobody checked would end soon (the test-case reducer); rendering leaves it at 0.
+  int64_t iteration_budget = 0;
 };
 
 // llvmpipe stops every loop after this many iterations of one loop entry; the interpreter does the
@@ -112,6 +116,10 @@ class Machine {
   ~Machine();
   // The colour of output pixel (x, y), counted from the lower-left (the program sees x+0.5, y+0.5).
   Color run_pixel(int x, int y, Tracer* tracer = nullptr);
+  // Over the machine's pixels so far: loop entries that ran to kLoopIterationLimit, and pixels
+  // that spent Inputs::iteration_budget.
+  int64_t loop_limit_hits() const;
+  int64_t budget_spent_pixels() const;
 
  private:
   struct Impl;

@@ -7,6 +7,7 @@
 //   r.load_program("shader.lsl", diagnostics);
 //   Image image = r.render(512, 512);
 //   interp::Tracer t = r.trace(256, 256, 512, 512);   // the pixel debugger
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -35,6 +36,8 @@ class CpuRenderer {
   compiler::SourceManager& sources() { return *sources_; }
   bool load_scene(const std::filesystem::path& path, compiler::DiagnosticList& diagnostics);
   void set_scene(scene::Scene scene);
+  // Replaces the cameras only (per frame: quilts, host engines); bindings and data stay.
+  void update_cameras(std::vector<scene::Camera> cameras) { scene_.cameras = std::move(cameras); }
   void set_lightfield(int id, lightfield::LightField lightfield);
   bool load_program(const std::filesystem::path& path, compiler::DiagnosticList& diagnostics);
   bool set_program_source(const std::string& name, std::string text, compiler::DiagnosticList& diagnostics);
@@ -58,6 +61,15 @@ class CpuRenderer {
 
   // Renders on `threads` threads (0: one per core).
   Image render(int width, int height, int threads = 0);
+  // interp::Inputs::iteration_budget for the renders that follow (0: none).
+  void set_iteration_budget(int64_t budget) { iteration_budget_ = budget; }
+  // Over the last render: loop entries that ran to the iteration limit, pixels that spent the
+  // budget.
+  struct LoopStats {
+    int64_t limit_hits = 0;
+    int64_t budget_spent_pixels = 0;
+  };
+  const LoopStats& last_loop_stats() const { return loop_stats_; }
   void draw(int width, int height) { last_ = render(width, height); }
   Image read_back() const { return last_; }
   // Runs one pixel (from the lower-left) of a width × height output with the pixel debugger on.
@@ -77,6 +89,8 @@ class CpuRenderer {
   compiler::DiagnosticList warnings_;
   FrameState frame_;
   Image last_;
+  int64_t iteration_budget_ = 0;
+  LoopStats loop_stats_;
 };
 
 }  // namespace lightshop::runtime

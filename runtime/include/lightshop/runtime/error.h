@@ -31,6 +31,7 @@ inline constexpr const char* uniform_value = "R0102";  // a value that does not 
 inline constexpr const char* set_syntax = "R0103";     // --set NAME=VALUE malformed
 inline constexpr const char* camera = "R0104";         // --camera names no camera
 inline constexpr const char* camera_attribute = "R0105";  // --set CAMERA.ATTRIBUTE: no such attribute, or a bad value
+inline constexpr const char* trace_pixel = "R0106";    // a pixel to trace outside the output
 inline constexpr const char* image_write = "R0201";    // the output image cannot be written
 inline constexpr const char* io = "R0202";             // an input file cannot be read
 }  // namespace codes

@@ -12,6 +12,7 @@
 
 #include "lightshop/lightfield/import.h"
 #include "lightshop/lightfield/lightfield.h"
+#include "lightshop/runtime/cpu_renderer.h"
 #include "lightshop/runtime/renderer.h"
 #include "lightshop/scene/scene.h"
 
@@ -43,6 +44,8 @@ struct Quilt {
 // each view tile_width × tile_height (the look-at form takes its aspect from the tile). The
 // renderer's cameras are restored afterwards.
 Quilt render_quilt(Renderer& renderer, int tile_width, int tile_height, const QuiltLayout& layout);
+// The same with the reference interpreter (`--backend cpu`).
+Quilt render_quilt(CpuRenderer& renderer, int tile_width, int tile_height, const QuiltLayout& layout);
 
 // The image attributes that let `lsfield import quilt` recover `quilt.geometry` exactly.
 std::vector<std::pair<std::string, std::string>> quilt_attributes(const Quilt& quilt);

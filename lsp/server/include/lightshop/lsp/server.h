@@ -20,6 +20,18 @@ namespace lightshop::lsp {
 
 using Clock = std::chrono::steady_clock;
 
+// What `lightshop/tracePixel` asks the pixel debugger (docs/editors.md, "Tracing a pixel"): the
+// document's current text, the scene it is checked against, the pixel and the output size.
+struct TraceRequest {
+  std::string shader_path;
+  std::string text;
+  std::optional<std::string> scene_path;
+  int x = 0, y = 0, width = 512, height = 512;
+};
+// Runs it: the pixel debugger's JSON record (interp::trace_json), or throws std::runtime_error
+// with the message to answer. The executable provides it where the interpreter is built in.
+using PixelTracer = std::function<nlohmann::json(const TraceRequest&)>;
+
 struct ServerOptions {
   // When a change's diagnostics are published. Unset (the default): at the first `flush`, which the
   // stdio transport calls as soon as it has no message waiting: an idle server analyses a change
@@ -30,6 +42,8 @@ struct ServerOptions {
   // How often `flush` looks whether a scene file changed on disk (for clients that do not send
   // didChangeWatchedFiles); 0 never looks.
   std::chrono::milliseconds scene_poll{1000};
+  // Unset: `lightshop/tracePixel` is answered with an error saying the server cannot trace.
+  PixelTracer trace_pixel;
 };
 
 class Server {
@@ -73,6 +87,8 @@ class Server {
   Json formatting(const Json& params);
   Json code_actions(const Json& params);
   Json document_links(const Json& params);
+  Json trace_pixel(const Json& params);
+  Json inlay_hints(const Json& params);
 
   struct Target {
     const Document* document;
@@ -90,6 +106,7 @@ class Server {
   DocumentStore documents_;
   Workspace workspace_;
   std::map<std::string, Clock::time_point> pending_;  // uri -> when to publish
+  std::map<std::string, Json> traces_;  // uri -> the inlay hints of its last traced pixel
   Clock::time_point next_scene_poll_{};
   bool initialized_ = false;
   bool shutdown_ = false;
