@@ -506,7 +506,7 @@ class Parser {
         if (accept_punct(";")) {
           s->init = nullptr;
         } else if (starts_declaration()) {
-          s->init = parse_declaration(first);
+          s->init = parse_declaration(peek());  // its span starts at its type, not at `for`
         } else {
           const Token& init_first = peek();
           Stmt* e = module_->new_stmt(StmtKind::Expression, init_first.span);

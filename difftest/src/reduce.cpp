@@ -113,10 +113,18 @@ class Reducer {
 
   std::vector<Edit> statements(const compiler::CheckedTree& tree, const std::string& text) {
     std::vector<Edit> out;
+    std::set<const Stmt*> function_bodies;
+    for (const compiler::TopLevel& item : tree.module->items)
+      if (item.kind == compiler::TopLevel::Function && item.function) function_bodies.insert(item.function->body);
     for (const Stmt& s : tree.module->stmts) {
       if (s.span.end <= s.span.begin || s.kind == StmtKind::Empty || s.kind == StmtKind::Error) continue;
       out.push_back({s.span.begin, s.span.end, ";"});
-      if (s.kind == StmtKind::If) {
+      if (s.kind == StmtKind::Block && !function_bodies.count(&s)) {
+        // A nested block by one of its statements (what is left of a loop once its body is all).
+        for (const Stmt* child : s.body)
+          if (child && child->span.end > child->span.begin)
+            out.push_back({s.span.begin, s.span.end, slice(text, child->span)});
+      } else if (s.kind == StmtKind::If) {
         if (s.then_branch) out.push_back({s.span.begin, s.span.end, slice(text, s.then_branch->span)});
         if (s.else_branch) out.push_back({s.span.begin, s.span.end, slice(text, s.else_branch->span)});
       } else if ((s.kind == StmtKind::For || s.kind == StmtKind::While || s.kind == StmtKind::DoWhile) &&

@@ -14,12 +14,32 @@
 namespace lightshop::difftest {
 namespace {
 
+// The names of the scene generated programs are written against (generator.h).
+compiler::SceneSymbols generator_scene() {
+  using compiler::LightFieldContent;
+  using compiler::SceneObjectKind;
+  compiler::SceneSymbols scene;
+  scene.objects = {{"view", SceneObjectKind::Camera, 0, LightFieldContent::Unknown, {}},
+                   {"ballcam", SceneObjectKind::Camera, 1, LightFieldContent::Unknown, {}},
+                   {"cards", SceneObjectKind::LightField, 0, LightFieldContent::Color, {}},
+                   {"ball", SceneObjectKind::LightField, 1, LightFieldContent::RayTable, {}}};
+  scene.camera_count = 2;
+  scene.lightfield_count = 2;
+  return scene;
+}
+
+compiler::CompileOptions unvalidated() {
+  static const compiler::SceneSymbols scene = generator_scene();
+  compiler::CompileOptions options;
+  options.validate = false;
+  options.scene = &scene;
+  return options;
+}
+
 bool compiles(const std::string& text) {
   compiler::SourceManager sources;
   compiler::FileId file = sources.add("t.lsl", text);
-  compiler::CompileOptions options;
-  options.validate = false;
-  return compiler::compile(sources, file, options).ok;
+  return compiler::compile(sources, file, unvalidated()).ok;
 }
 
 int lines(const std::string& s) {
@@ -46,8 +66,7 @@ LtColor main(LtVec2 currentPixel) {
 )";
   // "Interesting": it compiles and still calls exp.
   ReduceStats stats;
-  compiler::CompileOptions options;
-  options.validate = false;
+  const compiler::CompileOptions options = unvalidated();
   const std::string small = reduce_program(
       program, options,
       [](const std::string& t) { return t.find("exp(") != std::string::npos && compiles(t); }, &stats);
@@ -65,8 +84,7 @@ LtColor main(LtVec2 currentPixel) {
 TEST(Reduce, ShrinksAGeneratedProgramAndStopsAtTheBudget) {
   const std::string program = generate_program(7).text;
   ASSERT_TRUE(compiles(program));
-  compiler::CompileOptions options;
-  options.validate = false;
+  const compiler::CompileOptions options = unvalidated();
   ReduceStats stats;
   // Any compiling program that still returns from main: everything else can go.
   const std::string small = reduce_program(program, options, compiles, &stats);

@@ -113,6 +113,13 @@ const Type* Checker::check_call(Expr* e) {
     }
     SymbolInfo& f = sym(best);
     f.used = true;
+    // A prototype without a definition has nothing to run: GLSL fails at link time, after the
+    // compiler has passed the program on.
+    if (!f.decl->body) {
+      Diagnostic* d = error(codes::kUnknownFunction, e->name_span,
+                            "function " + q(f.name) + " is declared but never defined");
+      note(d, f.declared_at, "declared here, without a body");
+    }
     for (size_t i = 0; i < e->operands.size(); ++i) {
       coerce(e->operands[i], f.param_types[i], "argument");
       if (f.param_qualifiers[i] != ParamQualifier::In) {
