@@ -446,7 +446,10 @@ class Generator {
       }
       case 6: {
         note("pow");
-        E b = gen_float(t, depth - 1);
+        // The exponent is exact: an approximate one passes its error on multiplied by the
+        // result and log(base) (llvmpipe's asin is 2e-4 off; pow(4.75, asin(x)) took it to 3e-3
+        // after a few sums, seed 336 before this rule). The base's relative error only doubles.
+        E b = gen_exact(t, depth - 1);
         return {"pow(abs(" + a.s + ") + 0.5, clamp(" + b.s + ", -2.0, 2.0))", false, 4500, 0};
       }
       case 7: case 8: {

@@ -137,10 +137,6 @@ std::string errors(const compiler::DiagnosticList& list, const compiler::SourceM
   return compiler::render_human(only, sources, 3, false);
 }
 
-// Loop iterations a pixel may run in the interpreter (its loops, all together): generated programs
-// run at most a few hundred.
-constexpr int64_t kIterationBudget = 100000;
-
 struct Verdict {
   enum Kind { Agree, Mismatch, Rejected, Invalid, SpirvOnly } kind = Agree;
   std::string detail;
@@ -196,36 +192,52 @@ class Tester {
     }
     times_.targets += seconds_since(t0);
     rt::Image gl, cpu;
+    // A loop limit (docs/language.md, "Loops and their limit") is an error after the frame, the
+    // same on both: its message names the loop, the pixels and the first of them.
+    std::string gl_stop, cpu_stop;
+    auto loop_stop = [](const rt::Error& e, std::string& into) {
+      if (e.code() != rt::codes::loop_limit) return false;
+      into = e.what();
+      return true;
+    };
     try {
-      // The interpreter first: a program whose loops would run to the iteration limit (a
-      // reducer's candidate that lost a loop's increment) is outside what is compared, and the
-      // budget stops it long before llvmpipe would be asked to run it.
       auto c0 = Clock::now();
       rt::CpuRenderer c;  // cheap, and its sources do not pile up over a long run
       c.set_scene(world_.scene);
       c.set_lightfield(0, world_.cards);
       c.set_lightfield(1, world_.ball);
-      c.set_iteration_budget(kIterationBudget);
       compiler::DiagnosticList dc;
       if (!c.set_program_source(name, text, dc))
         return {Verdict::Invalid, "interpreter: " + errors(dc, c.sources())};
       set_frame(c);
-      cpu = c.render(o_.width, o_.height, 1);
+      try {
+        cpu = c.render(o_.width, o_.height, 1);
+      } catch (const rt::Error& e) {
+        if (!loop_stop(e, cpu_stop)) throw;
+      }
       times_.interpreter += seconds_since(c0);
-      if (c.last_loop_stats().limit_hits > 0 || c.last_loop_stats().budget_spent_pixels > 0)
-        return {Verdict::Invalid, "a loop runs to the iteration limit (or past " +
-                                      std::to_string(kIterationBudget) +
-                                      " iterations a pixel): outside the programs compared"};
       auto g0 = Clock::now();
       rt::Renderer& g = gl_renderer();
       compiler::DiagnosticList d;
       if (!g.set_program_glsl(std::move(glsl450.glsl), std::move(glsl450.interface), d))
         return {Verdict::Rejected, "GL: " + errors(d, g.sources())};
       set_frame(g);
-      gl = g.render(o_.width, o_.height);
+      try {
+        gl = g.render(o_.width, o_.height);
+      } catch (const rt::Error& e) {
+        if (!loop_stop(e, gl_stop)) throw;
+      }
       times_.llvmpipe += seconds_since(g0);
     } catch (const std::exception& e) {
       return {Verdict::Rejected, std::string("render: ") + e.what()};
+    }
+    if (gl_stop != cpu_stop)
+      return {Verdict::Mismatch,
+              "loop limits: llvmpipe " + (gl_stop.empty() ? "finished" : "stopped: " + gl_stop) +
+                  "; interpreter " + (cpu_stop.empty() ? "finished" : "stopped: " + cpu_stop)};
+    if (!gl_stop.empty()) {
+      ++loop_stops_;
+      return {};  // the same error at the same loop: no image to compare
     }
     Verdict v = compare(gl, cpu);
     if (v.kind == Verdict::Agree && !spirv_failure.empty())
@@ -238,6 +250,7 @@ class Tester {
     double targets = 0, spirv_val = 0, llvmpipe = 0, interpreter = 0;
   };
   const Times& times() const { return times_; }
+  int loop_stops() const { return loop_stops_; }
 
   Verdict compare(const rt::Image& gl, const rt::Image& cpu) const {
     int bad = 0;
@@ -334,6 +347,7 @@ class Tester {
   Options o_;
   World world_;
   Times times_;
+  int loop_stops_ = 0;  // programs both stopped with the same loop-limit error
   std::unique_ptr<rt::Context> context_;
   std::unique_ptr<rt::Renderer> gl_;
   fs::path tmp_;
@@ -538,8 +552,10 @@ int main(int argc, char** argv) {
     if (o.coverage) print_coverage(coverage);
     for (const auto& [finding, n] : spirv_findings)
       std::printf("spirv-val (advisory) in %d programs: %s\n", n, finding.c_str());
-    std::printf("lsdiff: %d programs, %d agree, %d mismatched or rejected, %d invalid, %.1f s\n",
-                agree + failures + invalid, agree, failures, invalid, seconds);
+    std::printf(
+        "lsdiff: %d programs, %d agree (%d of them stopped by the same loop limit), %d mismatched or "
+        "rejected, %d invalid, %.1f s\n",
+        agree + failures + invalid, agree, tester.loop_stops(), failures, invalid, seconds);
     if (reduced > 0)
       std::printf(
           "lsdiff: %d mismatches reduced into %s: keep them as tests in tests/difftest/regressions/\n",

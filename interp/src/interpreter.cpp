@@ -7,6 +7,7 @@
 #include <string>
 
 #include "library.h"
+#include "lightshop/compiler/compiler.h"
 #include "lightshop/interp/trace.h"
 #include "values.h"
 
@@ -22,11 +23,37 @@ using compiler::StmtKind;
 using compiler::SymbolInfo;
 using compiler::SymbolKind;
 
+namespace {
+
+bool is_loop(const Stmt* s) {
+  return s && (s->kind == StmtKind::For || s->kind == StmtKind::While || s->kind == StmtKind::DoWhile);
+}
+
+// Whether `s` is or holds a loop statement (the writer's test for a loop's body, which does not
+// look into called functions).
+bool contains_loop(const Stmt* s) {
+  if (!s) return false;
+  if (is_loop(s)) return true;
+  for (const Stmt* c : s->body)
+    if (contains_loop(c)) return true;
+  return contains_loop(s->then_branch) || contains_loop(s->else_branch);
+}
+
+}  // namespace
+
 Program::Program(const compiler::SourceManager& sources, std::unique_ptr<compiler::CheckedTree> tree)
     : sources_(sources), tree_(std::move(tree)) {
   const auto& overloads = tree_->program->library.overloads;
   builtin_ops_.reserve(overloads.size());
   for (const auto& o : overloads) builtin_ops_.push_back(library_op(o.name));
+  // Loops by their span, as the writer lists them, so that a status names the loop GL's would.
+  const std::vector<compiler::Span>& emitted = tree_->interface.loops;
+  for (const Stmt& s : tree_->module->stmts) {
+    if (s.kind != StmtKind::For && s.kind != StmtKind::While && s.kind != StmtKind::DoWhile) continue;
+    for (size_t i = 0; i < emitted.size(); ++i)
+      if (emitted[i].file == s.span.file && emitted[i].begin == s.span.begin && emitted[i].end == s.span.end)
+        loops_[&s] = {static_cast<int>(i), !contains_loop(s.then_branch)};
+  }
 }
 
 Program::~Program() = default;
@@ -50,6 +77,9 @@ struct Place {
 };
 
 enum class Flow { Normal, Break, Continue, Return };
+
+// Thrown when a loop limit ends the pixel's program (caught by run_pixel).
+struct LoopStopped {};
 
 int swizzle_index(char c) {
   switch (c) {
@@ -621,42 +651,55 @@ struct Machine::Impl {
         run(s->init);
       }
     }
-    int64_t iterations = 0;
+    // The shape GL runs (glsl_writer.cpp, loop()): every pass first counts against the pixel's
+    // pass limit (the pass that finds the condition false too); a loop with no loop inside makes
+    // two iterations per pass; every iteration whose condition held counts against the loop's
+    // own limit before its body runs.
+    const auto info = program.loops_.find(s);
+    const int id = info != program.loops_.end() ? info->second.id : -1;
+    const int per_pass = info == program.loops_.end() || info->second.innermost ? 2 : 1;
     while (true) {
-      if (s->kind != StmtKind::DoWhile && s->expr) {
+      if (++loop_passes > compiler::kLoopPassLimit) stop(s, id, compiler::LoopStop::Passes);
+      for (int copy = 0; copy < per_pass; ++copy) {
+        if (s->kind != StmtKind::DoWhile && s->expr) {
+          trace_entry = entry;
+          if (!condition(s->expr, entry)) return Flow::Normal;
+        }
+        if (id >= 0 && ++loop_iterations[size_t(id)] > compiler::kLoopIterationLimit)
+          stop(s, id, compiler::LoopStop::Limit);
+        if (entry) ++entry->iterations;
+        const Flow f = s->then_branch ? run(s->then_branch) : Flow::Normal;
+        if (f == Flow::Break) return Flow::Normal;
+        if (f == Flow::Return) return f;
         trace_entry = entry;
-        if (!condition(s->expr, entry)) break;
+        if (s->kind == StmtKind::For && s->step) {
+          eval(s->step);
+          const Expr* e = s->step;
+          if (entry && (e->kind == ExprKind::Assign || e->kind == ExprKind::PreIncrement ||
+                        e->kind == ExprKind::PostIncrement))
+            Tracer::note(*entry, target_label(program.sources(), e->operands[0]), read_back(e->operands[0]));
+        }
+        if (s->kind == StmtKind::DoWhile && s->expr && !condition(s->expr, entry)) return Flow::Normal;
       }
-      if (iterations >= kLoopIterationLimit) {
-        ++loop_limit_hits;
-        break;
-      }
-      if (inputs.iteration_budget > 0 && ++pixel_iterations > inputs.iteration_budget) {
-        budget_spent = true;
-        break;
-      }
-      ++iterations;
-      if (entry) ++entry->iterations;
-      const Flow f = s->then_branch ? run(s->then_branch) : Flow::Normal;
-      if (f == Flow::Break) break;
-      if (f == Flow::Return) return f;
-      trace_entry = entry;
-      if (s->kind == StmtKind::For && s->step) {
-        eval(s->step);
-        const Expr* e = s->step;
-        if (entry && (e->kind == ExprKind::Assign || e->kind == ExprKind::PreIncrement || e->kind == ExprKind::PostIncrement))
-          Tracer::note(*entry, target_label(program.sources(), e->operands[0]), read_back(e->operands[0]));
-      }
-      if (s->kind == StmtKind::DoWhile && s->expr && !condition(s->expr, entry)) break;
     }
-    return Flow::Normal;
+  }
+
+  // Ends the pixel's program at loop `id` (docs/language.md, "Loops and their limit").
+  [[noreturn]] void stop(const Stmt* s, int id, compiler::LoopStop why) {
+    status = compiler::loop_status_code(std::max(id, 0), why);
+    if (tracer) {
+      tracer->loop_status = status;
+      tracer->stopped_at = header_span(s);
+    }
+    throw LoopStopped{};
   }
 
   Color run_pixel(int x, int y, Tracer* t) {
     tracer = t;
     trace_entry = nullptr;
-    pixel_iterations = 0;
-    budget_spent = false;
+    status = 0;
+    loop_passes = 0;
+    std::fill(loop_iterations.begin(), loop_iterations.end(), 0);
     for (const auto& [symbol, init] : globals) {
       const SymbolInfo& info = checked.symbols[size_t(symbol)];
       slots[size_t(symbol)] = init ? convert(eval(init), info.type) : make_value(info.type);
@@ -669,8 +712,11 @@ struct Machine::Impl {
       p.lanes[0].f = static_cast<float>(x) + 0.5f;
       p.lanes[1].f = static_cast<float>(y) + 0.5f;
     }
-    if (run(main->body) == Flow::Return) {
-      out = {returned.lanes[0].f, returned.lanes[1].f, returned.lanes[2].f, returned.lanes[3].f};
+    try {
+      if (run(main->body) == Flow::Return)
+        out = {returned.lanes[0].f, returned.lanes[1].f, returned.lanes[2].f, returned.lanes[3].f};
+    } catch (const LoopStopped&) {
+      out = {};
     }
     if (tracer) {
       tracer->result = out;
@@ -690,21 +736,20 @@ struct Machine::Impl {
   Value returned;
   Value scratch;
   Tracer* tracer = nullptr;
-  int64_t pixel_iterations = 0;  // this pixel's, over all loops
-  bool budget_spent = false;     // this pixel's
-  int64_t loop_limit_hits = 0;
-  int64_t budget_spent_pixels = 0;
+  // This pixel's loop counters (never reset within a pixel, as GL's) and status.
+  std::vector<int64_t> loop_iterations = std::vector<int64_t>(program.tree().interface.loops.size(), 0);
+  int64_t loop_passes = 0;
+  int status = 0;
   TraceEntry* trace_entry = nullptr;
 };
 
 Machine::Machine(const Program& program, const Inputs& inputs) : impl_(std::make_unique<Impl>(program, inputs)) {}
 Machine::~Machine() = default;
 Color Machine::run_pixel(int x, int y, Tracer* tracer) {
-  const Color c = impl_->run_pixel(x, y, tracer);
-  if (impl_->budget_spent) ++impl_->budget_spent_pixels;
-  return c;
+  return impl_->run_pixel(x, y, tracer);
 }
-int64_t Machine::loop_limit_hits() const { return impl_->loop_limit_hits; }
-int64_t Machine::budget_spent_pixels() const { return impl_->budget_spent_pixels; }
+int Machine::loop_status() const {
+  return impl_->status;
+}
 
 }  // namespace lightshop::interp

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "lightshop/compiler/compiler.h"
 #include "values.h"
 
 namespace lightshop::interp {
@@ -191,6 +192,14 @@ std::string trace_text(const Tracer& tracer, const compiler::SourceManager& sour
       out << "\n";
     }
   }
+  if (tracer.loop_status != 0) {
+    const compiler::SourceFile& f = sources.file(tracer.stopped_at.file);
+    const compiler::LineColumn at = f.position(tracer.stopped_at.begin);
+    out << bold << "stopped" << reset << " at " << f.path() << ":" << at.line << ":" << at.column
+        << ": error[R0006]: "
+        << compiler::loop_stop_message(compiler::decode_loop_status(tracer.loop_status).second)
+        << "; the pixel's program ended there\n";
+  }
   const Color& c = tracer.result;
   out << bold << "result" << reset << " = (" << number(c.r) << ", " << number(c.g) << ", " << number(c.b) << ", "
       << number(c.a) << ")  linear, premultiplied\n";
@@ -216,6 +225,16 @@ std::string trace_json(const Tracer& tracer, const compiler::SourceManager& sour
     entries.push_back(entry);
   }
   j["entries"] = entries;
+  if (tracer.loop_status != 0) {
+    const compiler::SourceFile& f = sources.file(tracer.stopped_at.file);
+    const compiler::LineColumn at = f.position(tracer.stopped_at.begin);
+    j["stopped"] = {
+        {"file", f.path()},
+        {"line", at.line},
+        {"column", at.column},
+        {"code", "R0006"},
+        {"message", compiler::loop_stop_message(compiler::decode_loop_status(tracer.loop_status).second)}};
+  }
   return j.dump(2) + "\n";
 }
 

@@ -15,6 +15,8 @@
 #include "lightshop/lightfield/lsf.h"
 #include "lightshop/runtime/error.h"
 #include "bindings.h"
+#include "driver_watchdog.h"
+#include "loop_status.h"
 
 namespace lightshop::runtime {
 
@@ -81,7 +83,13 @@ Renderer::~Renderer() {
   if (program_) gl_.DeleteProgram(program_);
   if (vao_) gl_.DeleteVertexArrays(1, &vao_);
   if (color_texture_) gl_.DeleteTextures(1, &color_texture_);
+  if (status_texture_) gl_.DeleteTextures(1, &status_texture_);
   if (fbo_) gl_.DeleteFramebuffers(1, &fbo_);
+}
+
+std::string Renderer::program_label() const {
+  if (program_file_) return sources_->file(*program_file_).path();
+  return "the program";
 }
 
 void Renderer::check_gl(const char* what) const {
@@ -249,6 +257,8 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
     }
     return shader;
   };
+  // Bounded in memory and time: the driver cannot be interrupted (docs/language.md, "Complexity budget").
+  DriverWatchdog watchdog("compiling " + program_label(), driver_limits(true));
   unsigned vs = compile_stage(GL_VERTEX_SHADER, vertex, "vertex shader");
   unsigned fs = 0;
   try {
@@ -281,6 +291,7 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
   }
   if (program_) gl_.DeleteProgram(program_);
   program_ = program;
+  first_frame_pending_ = true;
   locations_.clear();
   glsl_ = std::move(glsl);
   interface_ = std::move(interface);
@@ -531,6 +542,18 @@ bool Renderer::set_uniform_text(const std::string& name, const std::string& valu
   return true;
 }
 
+std::vector<double> Renderer::uniform_value(const compiler::UniformInfo& u) const {
+  return bindings::uniform_values(u, has_scene_ ? &scene_ : nullptr, overrides_);
+}
+
+void Renderer::invalidate_lightfield(int id) {
+  auto it = textures_.find(id);
+  if (it == textures_.end()) return;
+  context_.make_current();
+  gl_.DeleteTextures(1, &it->second->id);
+  textures_.erase(it);
+}
+
 void Renderer::set_uniform(const std::string& name, std::vector<double> values) {
   for (auto& [n, v] : overrides_)
     if (n == name) {
@@ -684,7 +707,7 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
   for (const compiler::UniformInfo& u : interface_.uniforms) {
     int loc = location(u.glsl_name);
     if (loc < 0) continue;
-    std::vector<double> values = bindings::uniform_values(u, has_scene_ ? &scene_ : nullptr, overrides_);
+    std::vector<double> values = uniform_value(u);
     if (u.is_integer || u.is_bool) {
       std::vector<GLint> iv;
       // API callers may pass any double: truncated toward zero, as LtInt(x) is.
@@ -719,7 +742,15 @@ void Renderer::draw(int width, int height) {
   context_.make_current();
   if (fbo_ == 0 || width != fbo_width_ || height != fbo_height_) {
     if (color_texture_) gl_.DeleteTextures(1, &color_texture_);
+    if (status_texture_) gl_.DeleteTextures(1, &status_texture_);
     if (fbo_) gl_.DeleteFramebuffers(1, &fbo_);
+    // Attachment 1 receives the loop status of programs with loops (docs/language.md).
+    gl_.GenTextures(1, &status_texture_);
+    gl_.ActiveTexture(GL_TEXTURE0);
+    gl_.BindTexture(GL_TEXTURE_2D, status_texture_);
+    gl_.TexStorage2D(GL_TEXTURE_2D, 1, GL_R32I, width, height);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     gl_.GenTextures(1, &color_texture_);
     gl_.ActiveTexture(GL_TEXTURE0);
     gl_.BindTexture(GL_TEXTURE_2D, color_texture_);
@@ -729,6 +760,7 @@ void Renderer::draw(int width, int height) {
     gl_.GenFramebuffers(1, &fbo_);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
     gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_texture_, 0);
+    gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, status_texture_, 0);
     GLenum status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) throw Error(codes::gl, "the RGBA32F framebuffer is incomplete");
     check_gl("creating the framebuffer");
@@ -736,15 +768,33 @@ void Renderer::draw(int width, int height) {
     fbo_height_ = height;
   }
   gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  const bool has_loops = !interface_.loops.empty();
+  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, has_loops ? GLenum(GL_COLOR_ATTACHMENT1) : GLenum(GL_NONE)};
+  gl_.DrawBuffers(2, buffers);
   gl_.Viewport(0, 0, width, height);
   gl_.Disable(GL_BLEND);
   gl_.Disable(GL_DEPTH_TEST);
   gl_.UseProgram(program_);
   bind_uniforms(width, height);
   gl_.BindVertexArray(vao_);
-  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
-  gl_.Finish();
+  {
+    // llvmpipe compiles the program to machine code at its first draw: bounded in memory too.
+    std::optional<DriverWatchdog> watchdog;
+    if (first_frame_pending_) watchdog.emplace("compiling " + program_label() + " at its first frame", driver_limits(false));
+    gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl_.Finish();
+    first_frame_pending_ = false;
+  }
   check_gl("drawing the frame");
+  if (has_loops) {
+    std::vector<int32_t> status(static_cast<size_t>(width) * height);
+    gl_.ReadBuffer(GL_COLOR_ATTACHMENT1);
+    gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl_.ReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_INT, status.data());
+    gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
+    check_gl("reading the loop status back");
+    check_loop_status(status, width, height, interface_, *sources_);
+  }
 }
 
 void Renderer::draw_into_current_framebuffer(int x, int y, int width, int height, float depth) {
@@ -767,7 +817,12 @@ void Renderer::draw_into_current_framebuffer(int x, int y, int width, int height
   bind_uniforms(viewport[2], viewport[3], viewport[0], viewport[1]);
   if (int loc = location("ls_depth"); loc >= 0) gl_.Uniform1fv(loc, 1, &depth);
   gl_.BindVertexArray(vao_);
-  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+  {
+    std::optional<DriverWatchdog> watchdog;
+    if (first_frame_pending_) watchdog.emplace("compiling " + program_label() + " at its first frame", driver_limits(false));
+    gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    first_frame_pending_ = false;
+  }
   // The host's state back as it was (textures bound to LightShop's units excepted).
   gl_.Scissor(scissor[0], scissor[1], scissor[2], scissor[3]);
   if (!scissor_was_on) gl_.Disable(GL_SCISSOR_TEST);
@@ -778,17 +833,25 @@ void Renderer::draw_into_current_framebuffer(int x, int y, int width, int height
 
 void Renderer::present_to_window(int window_width, int window_height) {
   context_.make_current();
-  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
   gl_.Viewport(0, 0, window_width, window_height);
   gl_.ClearColor(0, 0, 0, 1);
   gl_.Clear(GL_COLOR_BUFFER_BIT);
+  present_into(0, 0, window_width, window_height, fbo_width_, fbo_height_);
+}
+
+void Renderer::present_into(int x, int y, int width, int height, int frame_width, int frame_height) {
+  if (!fbo_ || width < 1 || height < 1) return;
+  context_.make_current();
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   // Linear frame values are encoded to sRGB by the window's sRGB-capable framebuffer.
   gl_.Enable(GL_FRAMEBUFFER_SRGB);
-  double scale = std::min(static_cast<double>(window_width) / fbo_width_, static_cast<double>(window_height) / fbo_height_);
-  int w = static_cast<int>(fbo_width_ * scale), h = static_cast<int>(fbo_height_ * scale);
-  int x = (window_width - w) / 2, y = (window_height - h) / 2;
-  gl_.BlitFramebuffer(0, 0, fbo_width_, fbo_height_, x, y, x + w, y + h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  double scale =
+      std::min(static_cast<double>(width) / frame_width, static_cast<double>(height) / frame_height);
+  int w = static_cast<int>(frame_width * scale), h = static_cast<int>(frame_height * scale);
+  int x0 = x + (width - w) / 2, y0 = y + (height - h) / 2;
+  gl_.BlitFramebuffer(0, 0, fbo_width_, fbo_height_, x0, y0, x0 + w, y0 + h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
   gl_.Disable(GL_FRAMEBUFFER_SRGB);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
 }

@@ -114,10 +114,84 @@ LtColor main(LtVec2 p) {
          13.0f, 6.0f, 1.0f, 8.0f);
 }
 
-TEST(Interpreter, LoopsStopAtTheIterationLimitAsLlvmpipeDoes) {
-  expect(pixel("LtColor main(LtVec2 p) { LtInt n = 0; while (n >= 0) { n++; } return LtVec4(LtFloat(n)); }"),
-         static_cast<float>(kLoopIterationLimit), static_cast<float>(kLoopIterationLimit),
-         static_cast<float>(kLoopIterationLimit), static_cast<float>(kLoopIterationLimit));
+// The loop limits of docs/language.md ("Loops and their limit"), counted by hand from its rules:
+// a pass is one iteration of a loop with a loop inside and two of one without, the pass that
+// finds the condition false counts too, and loops are numbered in source order.
+int loop_status(const std::string& text, Color* out = nullptr) {
+  auto r = compile(text);
+  EXPECT_TRUE(r->program) << r->errors;
+  if (!r->program) return -1;
+  Inputs inputs;
+  Machine m(*r->program, inputs);
+  const Color c = m.run_pixel(0, 0);
+  if (out) *out = c;
+  return m.loop_status();
+}
+
+TEST(Interpreter, LoopsStopAtTheLimitsGlHas) {
+  Color c;
+  // A lone loop runs its 100 000 iterations in 50 001 passes.
+  EXPECT_EQ(loop_status("LtColor main(LtVec2 p) { LtInt n = 0; for (LtInt i = 0; i < 100000; ++i) n++; "
+                        "return LtVec4(LtFloat(n)); }",
+                        &c),
+            0);
+  EXPECT_EQ(c.r, 100000.0f);
+  // The 100 001st iteration ends the pixel: loop 0, its iteration limit (status 2·0 + 1).
+  EXPECT_EQ(
+      loop_status("LtColor main(LtVec2 p) { LtInt n = 0; while (n >= 0) { n++; } return LtVec4(1); }", &c),
+      1);
+  expect(c, 0, 0, 0, 0);
+  EXPECT_EQ(
+      loop_status("LtColor main(LtVec2 p) { LtInt n = 0; do { n++; } while (true); return LtVec4(1); }"), 1);
+  // 300 × 300: 301 outer passes and 300 × 151 inner ones, 45 601 in all, within 65 000.
+  const std::string nested = R"(LtColor main(LtVec2 p) {
+  LtFloat n = 0.0;
+  for (LtInt i = 0; i < OUTER; ++i) {
+    for (LtInt j = 0; j < INNER; ++j) { n += 1.0; }
+  }
+  return LtVec4(n);
+})";
+  auto with = [&](const std::string& outer, const std::string& inner) {
+    std::string t = nested;
+    t.replace(t.find("OUTER"), 5, outer);
+    t.replace(t.find("INNER"), 5, inner);
+    return t;
+  };
+  EXPECT_EQ(loop_status(with("300", "300"), &c), 0);
+  EXPECT_EQ(c.r, 90000.0f);
+  // 30 000 × 2: each outer iteration is 3 passes (its own, the inner pass of two iterations, the
+  // inner pass that ends it); after 21 666 of them (64 998 passes) and one more outer pass, pass
+  // 65 001 is the inner loop's second: loop 1, the pass limit (status 2·1 + 2).
+  EXPECT_EQ(loop_status(with("30000", "2")), 4);
+  // 40 000 × 1: 2 passes per outer iteration (one inner pass runs the iteration and ends the
+  // loop); pass 65 001 is the outer loop's 32 501st: loop 0, the pass limit (2·0 + 2).
+  EXPECT_EQ(loop_status(with("40000", "1")), 2);
+  // 400 × 300 is 120 000 inner iterations: loop 1, its iteration limit (2·1 + 1).
+  EXPECT_EQ(loop_status(with("400", "300")), 3);
+  // The inner loop's iterations count over all its entries: 2 000 × 60 reaches iteration 100 001
+  // in the 1 667th entry, after 53 334 passes: loop 1, its iteration limit (2·1 + 1).
+  EXPECT_EQ(loop_status(R"(LtColor main(LtVec2 p) {
+  LtFloat n = 0.0;
+  for (LtInt i = 0; i < 2000; ++i) {
+    for (LtInt j = 0; j < 60; ++j) { n += 1.0; }
+  }
+  return LtVec4(n);
+})"),
+            3);
+  // A loop in a function is one loop statement however often it is called; a later pixel
+  // starts its counters over.
+  auto r =
+      compile(R"(LtFloat count(LtInt k) { LtFloat n = 0.0; for (LtInt i = 0; i < k; ++i) n += 1.0; return n; }
+LtColor main(LtVec2 p) {
+  LtFloat a = count(60000);
+  return LtVec4(a + count(p.x < 1.0 ? 60000 : 1));
+})");
+  ASSERT_TRUE(r->program) << r->errors;
+  Machine m(*r->program, Inputs{});
+  expect(m.run_pixel(0, 0), 0, 0, 0, 0);
+  EXPECT_EQ(m.loop_status(), 1);
+  EXPECT_EQ(m.run_pixel(1, 0).r, 60001.0f);
+  EXPECT_EQ(m.loop_status(), 0);
 }
 
 TEST(Interpreter, MatricesAreColumnMajor) {

@@ -467,6 +467,77 @@ TEST(LsrenderCli, EveryExampleRenders) {
   fs::remove_all(dir);
 }
 
+// The README's refocus with a zero step never ends its outer loop: an error at a loop of the
+// program (the pass limit of docs/language.md comes first), exit 1, no image; never a picture of
+// whatever the driver accumulated before giving up.
+TEST(LsrenderCli, ARunawayLoopIsAnErrorAtTheLoopAndWritesNothing) {
+  fs::path dir = temp_dir("runaway");
+  std::string err;
+  EXPECT_EQ(run_stderr(kLsrender + " --color never " + scene_and("refocus", "refocus.lsl") +
+                           " --set stepSizeX=0 --size 2x2 -o " + (dir / "r.png").string(),
+                       &err),
+            1);
+  EXPECT_NE(err.find("refocus.lsl:11:5: error[R0006]: the loops of this pixel did not finish within 65000 passes"),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(dir / "r.png"));
+  fs::remove_all(dir);
+}
+
+// A program far past the complexity budget (docs/language.md) is an error before any driver
+// sees it, from lsc and lsrender alike: 500 samples once `hundred` and `ten` are inlined.
+std::string inlined_samples_program() {
+  std::string ten = "LtColor ten(LtVec2 p, LtFloat k) {\n  LtColor c = LtVec4(0, 0, 0, 0);\n";
+  for (int i = 0; i < 10; ++i) ten += "  c += LiSampleLF(cards, LiGetRay(0, p, LtVec2(k, 0." + std::to_string(i) + ")));\n";
+  ten += "  return c / 10.0;\n}\n";
+  std::string hundred = "LtColor hundred(LtVec2 p) {\n  LtColor c = LtVec4(0, 0, 0, 0);\n";
+  for (int i = 0; i < 10; ++i) hundred += "  c += ten(p, 0." + std::to_string(i) + ");\n";
+  hundred += "  return c / 10.0;\n}\n";
+  return ten + hundred +
+         "LtColor main(LtVec2 p) {\n  return (hundred(p) + hundred(p) + hundred(p) + hundred(p) + hundred(p)) / 5.0;\n}\n";
+}
+
+TEST(LsrenderCli, AProgramOverTheComplexityBudgetIsAnErrorBeforeTheDriver) {
+  fs::path dir = temp_dir("budget");
+  write(dir / "big.lsl", inlined_samples_program());
+  const std::string scene = (kExamples / "refocus" / "scene.toml").string();
+  std::string err;
+  EXPECT_EQ(run_stderr(kLsrender + " --color never " + scene + " " + (dir / "big.lsl").string() + " --size 2x2 -o " +
+                           (dir / "big.png").string(),
+                       &err),
+            1);
+  EXPECT_NE(err.find("big.lsl:29:9: error[E0500]: this program is too large for a GL driver to compile"), std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(dir / "big.png"));
+  EXPECT_EQ(run_stderr(kLsc + " --color never --scene " + scene + " " + (dir / "big.lsl").string() + " -o " +
+                           (dir / "big.frag").string(),
+                       &err),
+            1);
+  EXPECT_NE(err.find("big.lsl:29:9: error[E0500]"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "big.frag"));
+  fs::remove_all(dir);
+}
+
+// The driver's compile is bounded in memory: with a bound of 1 MiB (LIGHTSHOP_DRIVER_MEMORY_MB),
+// compiling 40 samples is an error that ends lsrender, with nothing written.
+TEST(LsrenderCli, TheDriversCompileIsBoundedInMemory) {
+  fs::path dir = temp_dir("driverbound");
+  std::string program = "LtColor main(LtVec2 p) {\n  LtColor c = LtVec4(0, 0, 0, 0);\n";
+  for (int i = 0; i < 40; ++i)
+    program += "  c += LiSampleLF(cards, LiGetRay(0, p, LtVec2(" + std::to_string(i % 7) + ".0 / 7.0, 0.5)));\n";
+  write(dir / "forty.lsl", program + "  return c / 40.0;\n}\n");
+  const std::string command = kLsrender + " --color never " + (kExamples / "refocus" / "scene.toml").string() + " " +
+                              (dir / "forty.lsl").string() + " --size 2x2 -o " + (dir / "forty.png").string();
+  std::string err;
+  EXPECT_EQ(run_stderr("LIGHTSHOP_DRIVER_MEMORY_MB=1 " + command, &err), 1);
+  EXPECT_NE(err.find("error[R0007]: the GL driver, compiling "), std::string::npos) << err;
+  EXPECT_NE(err.find("used more than 1 MiB"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "forty.png"));
+  EXPECT_EQ(run_stderr(command, &err), 0) << err;  // within the default bound
+  EXPECT_TRUE(fs::exists(dir / "forty.png"));
+  fs::remove_all(dir);
+}
+
 TEST(LsrenderCli, RealLightFieldExamples) {
   const fs::path data = kSourceExamples / ".." / ".." / "shared" / "data";
   for (const char* name : {"hci-refocus", "stanford-refocus"}) {
@@ -605,6 +676,58 @@ TEST(LsrenderCli, CpuBackendGivesTheSameErrors) {
   EXPECT_FALSE(fs::exists(dir / "x.png"));
   std::string out;
   EXPECT_EQ(run(kLsrender + " " + scene + " " + (dir / "s.lsl").string() + " --backend cpu --watch", &out), 2);
+  fs::remove_all(dir);
+}
+
+// The loop limits (docs/language.md, "Loops and their limit") mean the same in the interpreter
+// as in the generated GLSL on llvmpipe: the same error at the same loop, for the same pixels.
+TEST(LsrenderCli, CpuBackendStopsLoopsWhereGlDoes) {
+  fs::path dir = temp_dir("cpu-loops");
+  write(dir / "scene.toml", kSimpleScene);
+  auto nested = [](int outer, int inner) {
+    return "LtColor main(LtVec2 p) {\n  LtFloat n = 0.0;\n  for (LtInt i = 0; i < " + std::to_string(outer) +
+           "; ++i) {\n    for (LtInt j = 0; j < " + std::to_string(inner) +
+           "; ++j) { n += 1.0; }\n  }\n  return LtVec4(n / 1000000.0);\n}\n";
+  };
+  const std::vector<std::string> programs = {
+      "LtColor main(LtVec2 p) {\n  LtInt n = 0;\n  while (n >= 0) { n++; }\n  return LtVec4(1);\n}\n",
+      nested(30000, 2),  // the pass limit in the inner loop
+      nested(40000, 1),  // the pass limit in the outer loop
+      nested(400, 300),  // the inner loop's iteration limit, over its entries
+      nested(300, 300),  // within both limits
+      // Only the left half of the pixels runs past the limit.
+      "LtColor main(LtVec2 p) {\n  LtInt k = p.x < 2.0 ? 200000 : 10;\n  LtFloat n = 0.0;\n"
+      "  for (LtInt i = 0; i < k; ++i) n += 1.0;\n  return LtVec4(n / 10.0);\n}\n"};
+  int failing = 0;
+  for (size_t i = 0; i < programs.size(); ++i) {
+    const fs::path shader = dir / ("loop" + std::to_string(i) + ".lsl");
+    write(shader, programs[i]);
+    const std::string base = kLsrender + " " + (dir / "scene.toml").string() + " " + shader.string() + " --size 4x4 -o ";
+    std::string gl, cpu;
+    fs::remove(dir / "gl.exr");
+    fs::remove(dir / "cpu.exr");
+    const int gl_status = run_stderr(base + (dir / "gl.exr").string(), &gl);
+    EXPECT_EQ(run_stderr(base + (dir / "cpu.exr").string() + " --backend cpu", &cpu), gl_status) << cpu;
+    EXPECT_EQ(cpu, gl) << programs[i];
+    if (gl_status != 0) {
+      ++failing;
+      EXPECT_NE(gl.find("error[R0006]"), std::string::npos) << gl;
+      EXPECT_FALSE(fs::exists(dir / "cpu.exr"));
+    } else {
+      EXPECT_TRUE(fs::exists(dir / "cpu.exr"));
+    }
+  }
+  EXPECT_EQ(failing, 5);
+  // The pixel debugger says where the pixel's program ended.
+  std::string out;
+  ASSERT_EQ(run(kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "loop1.lsl").string() +
+                    " --size 4x4 --trace 0,0",
+                &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("stopped at " + (dir / "loop1.lsl").string() + ":4:5: error[R0006]: the loops of this pixel"),
+            std::string::npos)
+      << out;
   fs::remove_all(dir);
 }
 

@@ -15,6 +15,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "lightshop/compiler/checked_tree.h"
@@ -78,15 +79,7 @@ struct Inputs {
   // User uniforms by LightShop name: scalars, vector components, matrices column by column.
   // A uniform without an entry has its default (or 0).
   std::map<std::string, std::vector<double>> uniforms;
-  // Loop iterations one pixel may run over all its loops; 0: no budget. When it is spent the
-  // pixel's loops stop (as at the iteration limit) and the machine says so. For tools that run
-  // programs nobody checked would end soon (the test-case reducer); rendering leaves it at 0.
-  int64_t iteration_budget = 0;
 };
-
-// llvmpipe stops every loop after this many iterations of one loop entry; the interpreter does the
-// same, so that a program means one thing on both (docs/debugging.md).
-inline constexpr int64_t kLoopIterationLimit = 65535;
 
 class Tracer;
 
@@ -107,6 +100,13 @@ class Program {
   const compiler::SourceManager& sources_;
   std::unique_ptr<compiler::CheckedTree> tree_;
   std::vector<int> builtin_ops_;  // library overload index -> operation
+  // Every loop statement as GL numbers and emits it (docs/glsl-interface.md): its index in
+  // interface().loops, and whether it runs two iterations per pass (a loop with no loop inside).
+  struct LoopInfo {
+    int id = 0;
+    bool innermost = true;
+  };
+  std::unordered_map<const compiler::Stmt*, LoopInfo> loops_;
 };
 
 // One thread's evaluator of a program under fixed inputs. Not thread-safe: use one per thread.
@@ -115,11 +115,14 @@ class Machine {
   Machine(const Program& program, const Inputs& inputs);
   ~Machine();
   // The colour of output pixel (x, y), counted from the lower-left (the program sees x+0.5, y+0.5).
+  // Loops are bounded as in GL (docs/language.md, "Loops and their limit": compiler::
+  // kLoopIterationLimit iterations per loop statement, compiler::kLoopPassLimit passes of all
+  // loops, each counted per pixel): the iteration or pass past a limit ends the pixel's program,
+  // its colour is then transparent black and loop_status() says which loop stopped it.
   Color run_pixel(int x, int y, Tracer* tracer = nullptr);
-  // Over the machine's pixels so far: loop entries that ran to kLoopIterationLimit, and pixels
-  // that spent Inputs::iteration_budget.
-  int64_t loop_limit_hits() const;
-  int64_t budget_spent_pixels() const;
+  // The last pixel's: 0 when every loop finished, else compiler::loop_status_code() of the loop
+  // that stopped it, the value GL writes to `ls_loop_status_out`.
+  int loop_status() const;
 
  private:
   struct Impl;

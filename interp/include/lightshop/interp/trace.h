@@ -37,6 +37,10 @@ class Tracer {
   std::vector<TraceEntry> entries() const;
   Color result;
   int x = 0, y = 0;
+  // When a loop limit ended the pixel's program: the loop's status (Machine::loop_status()) and
+  // its header; 0 and an empty span otherwise.
+  int loop_status = 0;
+  compiler::Span stopped_at;
 
   // Used by the interpreter.
   TraceEntry& entry(const void* key, compiler::Span span, TraceKind kind);

@@ -59,17 +59,9 @@ class CpuRenderer {
   FrameState& frame() { return frame_; }
   const compiler::DiagnosticList& warnings() const { return warnings_; }
 
-  // Renders on `threads` threads (0: one per core).
+  // Renders on `threads` threads (0: one per core). Throws Error (R0006, at the loop) when a loop
+  // of the program did not finish in some pixel, exactly as Renderer::draw does.
   Image render(int width, int height, int threads = 0);
-  // interp::Inputs::iteration_budget for the renders that follow (0: none).
-  void set_iteration_budget(int64_t budget) { iteration_budget_ = budget; }
-  // Over the last render: loop entries that ran to the iteration limit, pixels that spent the
-  // budget.
-  struct LoopStats {
-    int64_t limit_hits = 0;
-    int64_t budget_spent_pixels = 0;
-  };
-  const LoopStats& last_loop_stats() const { return loop_stats_; }
   void draw(int width, int height) { last_ = render(width, height); }
   Image read_back() const { return last_; }
   // Runs one pixel (from the lower-left) of a width × height output with the pixel debugger on.
@@ -89,8 +81,6 @@ class CpuRenderer {
   compiler::DiagnosticList warnings_;
   FrameState frame_;
   Image last_;
-  int64_t iteration_budget_ = 0;
-  LoopStats loop_stats_;
 };
 
 }  // namespace lightshop::runtime

@@ -74,6 +74,9 @@ class Renderer {
   // Supplies light field `id` directly (tests, embedding); it replaces what the scene's path
   // would load.
   void set_lightfield(int id, lightfield::LightField lightfield);
+  // Light field `id`'s data changed on disk: its texture is dropped, and the next update_scene()
+  // or program load reads and uploads it again (the others stay).
+  void invalidate_lightfield(int id);
 
   // Compiles LightShop source with the scene's symbols; a program that fails to compile leaves
   // the previous one in place. Light fields the program uses are loaded here (errors point at the
@@ -92,6 +95,8 @@ class Renderer {
   bool set_uniform_text(const std::string& name, const std::string& value, compiler::DiagnosticList& diagnostics);
   void set_uniform(const std::string& name, std::vector<double> values);
   void clear_uniform_overrides() { overrides_.clear(); }
+  // The value `u` (of the current program) is drawn with: its default, the scene's, an override.
+  std::vector<double> uniform_value(const compiler::UniformInfo& u) const;
 
   // `--set` syntax for either a uniform (`stepSizeX=0.1`, as set_uniform_text) or a camera
   // attribute named by its scene-file key (`camera0.focal_distance=1.2`; the camera by name or
@@ -111,6 +116,7 @@ class Renderer {
   int view_camera() const;
 
   FrameState& frame() { return frame_; }
+  const FrameState& frame() const { return frame_; }
 
   // Applies to light fields uploaded after the call (set it before load_program).
   void set_texture_layout(TextureLayout layout) { layout_ = layout; }
@@ -120,6 +126,8 @@ class Renderer {
   void set_texel_format(TexelFormat format) { texel_format_ = format; }
 
   // Draws one frame into the FBO of the given size (creating it as needed) and waits for it.
+  // Throws Error (R0006, at the loop) when a loop of the program did not finish in some pixel
+  // (docs/language.md, "Loops and their limit"); read_back() then holds no valid frame.
   void draw(int width, int height);
   // Reads the last frame back.
   Image read_back() const;
@@ -139,6 +147,12 @@ class Renderer {
   // Copies the last frame onto the current window's back buffer (sRGB-encoded, over black,
   // scaled to fit). Window contexts only.
   void present_to_window(int window_width, int window_height);
+  // Copies the last frame into the rectangle (x, y, width, height) of the window's back buffer
+  // (pixels from its lower-left corner), fitted with the aspect of a frame_width × frame_height
+  // output: a frame drawn at a lower scale fills the same place.
+  void present_into(int x, int y, int width, int height, int frame_width, int frame_height);
+  int frame_width() const { return fbo_width_; }
+  int frame_height() const { return fbo_height_; }
   // The FBO's colour texture (GL_RGBA32F) of the last frame, for windows and host engines.
   unsigned color_texture() const { return color_texture_; }
 
@@ -161,6 +175,7 @@ class Renderer {
   void bind_uniforms(int width, int height, int origin_x = 0, int origin_y = 0);
   int location(const std::string& name);
   void check_gl(const char* what) const;
+  std::string program_label() const;  // the program's file, for messages
 
   Context& context_;
   const Gl& gl_;
@@ -176,6 +191,7 @@ class Renderer {
   std::string glsl_;
   compiler::ProgramInterface interface_;
   unsigned program_ = 0;
+  bool first_frame_pending_ = false;  // the driver compiles to machine code at the first draw
   unsigned vao_ = 0;
   std::map<std::string, int> locations_;
   std::vector<std::pair<std::string, std::vector<double>>> overrides_;
@@ -183,6 +199,7 @@ class Renderer {
 
   unsigned fbo_ = 0;
   unsigned color_texture_ = 0;
+  unsigned status_texture_ = 0;  // GL_R32I: the loop status per pixel (docs/language.md)
   int fbo_width_ = 0, fbo_height_ = 0;
   FrameState frame_;
   TextureLayout layout_ = TextureLayout::Auto;
