@@ -2,8 +2,8 @@ LtFloat offset = sin(LiTime()); //~ error[E0316]: a global initialiser must be a
 uniform LtFloat speed = offset; //~ error[E0316]: a uniform's default must be a constant expression //~ note: compute it inside `main` instead, or make the inputs `const`
 const LtFloat kNone; //~ error[E0316]: the constant `kNone` needs a value
 // GLSL math glslang cannot evaluate at compile time is not constant (library.def `fold=no`).
-const LtFloat kSinh = sinh(1.0); //~ error[E0316]: a global initialiser must be a constant expression
-LtMat3 kFlip = transpose(LtMat3(1.0)); //~ error[E0316]: a global initialiser must be a constant expression
+const LtFloat kSinh = sinh(1.0); //~ error[E0316]: a global initialiser must be a constant expression //~ note: compute it inside `main` instead, or make the inputs `const`
+LtMat3 kFlip = transpose(LtMat3(1.0)); //~ error[E0316]: a global initialiser must be a constant expression //~ note: compute it inside `main` instead, or make the inputs `const`
 LtColor main(LtVec2 currentPixel) {
   const LtFloat local = tanh(0.5) + determinant(inverse(LtMat3(2.0)));  // allowed: read-only, not a constant
   const LtFloat copy = local;  // neither is this one
