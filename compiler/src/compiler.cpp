@@ -76,7 +76,7 @@ CompileResult compile(const SourceManager& sources, FileId file, const CompileOp
     }
     result.spirv = std::move(v.spirv);
   }
-  if (options.target != Target::SpirV && !options.check_only) result.glsl = std::move(out.text);
+  if (!options.check_only) result.glsl = std::move(out.text);
   result.ok = true;
   return result;
 }
@@ -165,6 +165,8 @@ std::string interface_json(const ProgramInterface& iface) {
   nlohmann::json loops = nlohmann::json::array();
   for (const Span& s : iface.loops) loops.push_back({{"begin", s.begin}, {"end", s.end}});
   j["loops"] = loops;  // byte offsets of each loop statement, by ls_loop_status_out's index
+  if (!iface.spirv_locations.empty() || !iface.spirv_bindings.empty())
+    j["spirv"] = {{"locations", iface.spirv_locations}, {"bindings", iface.spirv_bindings}};
   return j.dump(2) + "\n";
 }
 
