@@ -10,6 +10,7 @@
 #include "lightshop/lightfield/lsf.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/scene/camera_attributes.h"
+#include "lightshop/scene/contents.h"
 
 namespace lightshop::runtime::bindings {
 
@@ -291,24 +292,13 @@ CameraUniform camera_uniform(const scene::Scene* scene, int slot, const CameraBi
 
 compiler::SceneSymbols program_symbols(const scene::Scene& scene,
                                        const std::map<int, lightfield::LightField>& supplied) {
-  // The data's own headers say what a light field holds where the scene's manifest probe cannot
-  // (packed .lsf files); supplied light fields are known exactly.
-  return scene::symbols(scene, [&supplied](const scene::LightFieldRef& ref) {
+  // Supplied light fields are known exactly; the others as lsc and the language server see them
+  // (scene/contents.h).
+  return scene::symbols(scene, [&supplied, on_disk = scene::light_field_contents()](const scene::LightFieldRef& ref) {
     auto found = supplied.find(ref.id);
-    if (found != supplied.end())
-      return found->second.content() == lightfield::Content::ray_table ? compiler::LightFieldContent::RayTable
-                                                                       : compiler::LightFieldContent::Color;
-    // A packed file says what it holds in its header; reading it costs 128 bytes and the metadata.
-    if (lightfield::is_lsf_path(ref.path)) {
-      try {
-        return lightfield::read_lsf_info(ref.path).manifest.content == lightfield::Content::ray_table
-                   ? compiler::LightFieldContent::RayTable
-                   : compiler::LightFieldContent::Color;
-      } catch (const lightfield::Error&) {
-        return compiler::LightFieldContent::Unknown;  // reported when the program loads it
-      }
-    }
-    return scene::probe_content(ref);
+    if (found == supplied.end()) return on_disk(ref);
+    return found->second.content() == lightfield::Content::ray_table ? compiler::LightFieldContent::RayTable
+                                                                     : compiler::LightFieldContent::Color;
   });
 }
 

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "processes.h"
+#include "run_command.h"
 
 namespace {
 
@@ -30,17 +31,9 @@ const fs::path kExamples = EXAMPLES_BUILD_DIR;        // synthetic examples with
 const fs::path kSourceExamples = EXAMPLES_SOURCE_DIR;  // for the real-data examples
 
 // Runs a shell command; stdout+stderr into *out; returns the exit status.
+// Every shader is compiled afresh (no Mesa disk cache), as on a first run.
 int run(const std::string& command, std::string* out = nullptr) {
-  std::string full = "export MESA_SHADER_CACHE_DISABLE=true; " + command + " 2>&1";
-  FILE* pipe = popen(full.c_str(), "r");
-  if (!pipe) return -1;
-  std::string text;
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) text.append(buffer, n);
-  int status = pclose(pipe);
-  if (out) *out = text;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return lightshop::test_support::run_command("export MESA_SHADER_CACHE_DISABLE=true; " + command, out);
 }
 
 // Only stderr of a command.
@@ -504,6 +497,27 @@ TEST(LsrenderCli, FindsTheShadersSceneWhenOnlyTheShaderIsGiven) {
       out.find("names none (`// lightshop: scene=PATH` on its first line) and has no scene.toml beside it"),
       std::string::npos)
       << out;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+  fs::remove_all(dir);
+}
+
+// lsc --scene and lsrender tell what a light field holds by the same function: a packed ray table
+// sampled as colours is E0401 in both, with the same message.
+TEST(LsrenderCli, LscAndLsrenderAgreeOnWhatALightFieldHolds) {
+  fs::path dir = temp_dir("contents");
+  write(dir / "s.lsl",
+        "LtColor main(LtVec2 p) { return LiSampleLF(glassBall, LiGetRay(0, p, LtVec2(0))); }\n");
+  std::string scene = (kExamples / "toy" / "scene.toml").string(), from_lsc, from_lsrender;
+  EXPECT_EQ(run(kLsc + " --check --color never --scene " + scene + " " + (dir / "s.lsl").string(), &from_lsc),
+            1);
+  EXPECT_EQ(run(kLsrender + " --color never " + scene + " " + (dir / "s.lsl").string() + " --size 8x8 -o " +
+                    (dir / "x.png").string(),
+                &from_lsrender),
+            1);
+  const std::string message =
+      "error[E0401]: light field `glassBall` is a ray table; sample it with `LiWarpRayLookup`";
+  EXPECT_NE(from_lsc.find(message), std::string::npos) << from_lsc;
+  EXPECT_NE(from_lsrender.find(message), std::string::npos) << from_lsrender;
   EXPECT_FALSE(fs::exists(dir / "x.png"));
   fs::remove_all(dir);
 }
