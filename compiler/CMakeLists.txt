@@ -18,3 +18,9 @@ if(LIGHTSHOP_GLSLANG_VALIDATION)
   target_link_libraries(lightshop_compiler
     PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 endif()
+
+# The checked tree's node and symbol types, for the reference interpreter (checked_tree.h). Read
+# only: the tree is the compiler's, and only the compiler builds or changes it.
+add_library(lightshop_compiler_tree INTERFACE)
+target_include_directories(lightshop_compiler_tree INTERFACE src)
+target_link_libraries(lightshop_compiler_tree INTERFACE lightshop_compiler)

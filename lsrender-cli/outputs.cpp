@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
+#include <type_traits>
 
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/import.h"
+#include "lightshop/runtime/cpu_renderer.h"
 #include "lightshop/runtime/error.h"
 
 namespace lsrender {
@@ -48,7 +50,8 @@ fs::path final_path(const OutputOptions& o, const std::string& path) {
   return lf::quilt_path(path, o.quilt->cols, o.quilt->rows, static_cast<double>(o.width) / o.height);
 }
 
-void write_one(runtime::Renderer& renderer, const OutputOptions& o, const fs::path& path) {
+template <typename R>
+void write_one(R& renderer, const OutputOptions& o, const fs::path& path) {
   if (!o.quilt) {
     runtime::write_image(renderer.render(o.width, o.height), path, o.depth);
     return;
@@ -173,7 +176,8 @@ std::string check_outputs(OutputOptions& o, bool interactive) {
   return "";
 }
 
-int write_outputs(runtime::Renderer& renderer, const OutputOptions& o, const std::function<bool()>& stop) {
+template <typename R>
+int write_outputs(R& renderer, const OutputOptions& o, const std::function<bool()>& stop) {
   if (!o.frames) {
     renderer.frame().time = o.time;
     write_one(renderer, o, final_path(o, o.output));
@@ -220,5 +224,8 @@ int write_outputs(runtime::Renderer& renderer, const OutputOptions& o, const std
   if (!o.quiet) std::fprintf(stderr, "lsrender: rendered %d frame%s\n", done, done == 1 ? "" : "s");
   return stop() ? 1 : 0;
 }
+
+template int write_outputs(runtime::Renderer&, const OutputOptions&, const std::function<bool()>&);
+template int write_outputs(runtime::CpuRenderer&, const OutputOptions&, const std::function<bool()>&);
 
 }  // namespace lsrender

@@ -47,6 +47,8 @@ std::string check_outputs(OutputOptions& o, bool interactive);
 
 // Renders and writes the image, quilt or sequence. `stop`: a signal asked to stop after the frame
 // in progress. Returns the exit status. Throws runtime::Error.
-int write_outputs(runtime::Renderer& renderer, const OutputOptions& o, const std::function<bool()>& stop);
+// `R` is runtime::Renderer or runtime::CpuRenderer.
+template <typename R>
+int write_outputs(R& renderer, const OutputOptions& o, const std::function<bool()>& stop);
 
 }  // namespace lsrender

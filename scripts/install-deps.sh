@@ -5,7 +5,7 @@
 set -euo pipefail
 packages=(
   cmake ninja-build pkg-config g++ ccache
-  glslang-dev glslang-tools
+  glslang-dev glslang-tools spirv-tools
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgles-dev mesa-utils
   libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev libsquish-dev

@@ -38,13 +38,7 @@ void check_loop_status(std::span<const int32_t> status, int width, int height,
                       std::to_string(static_cast<long long>(width) * height) +
                       " pixels; the first at x=" + std::to_string(first_x) +
                       ", y=" + std::to_string(first_y) + " from the top left); no image was written";
-  if (why == compiler::LoopStop::Limit)
-    throw Error(codes::loop_limit, location,
-                "this loop did not finish within " + std::to_string(compiler::kLoopIterationLimit) +
-                    " iterations, the limit for a loop in one pixel" + where);
-  throw Error(codes::loop_limit, location,
-              "the loops of this pixel did not finish within " + std::to_string(compiler::kLoopPassLimit) +
-                  " passes in all, the limit for one pixel (this loop made the last)" + where);
+  throw Error(codes::loop_limit, location, compiler::loop_stop_message(why) + where);
 }
 
 }  // namespace lightshop::runtime

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -15,6 +16,8 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "processes.h"
 #include "run_command.h"
@@ -234,24 +237,33 @@ TEST(LsrenderCli, UniformsFromDefaultsSceneAndSet) {
 // LtInt uniforms take integers in range, from --set and [uniforms] alike: 1.5 is not rounded to
 // 2 nor 2147483648 wrapped; the error names the uniform and the value.
 TEST(LsrenderCli, IntegerUniformsRejectFractionsAndOutOfRangeValues) {
-  fs::path dir = temp_dir("intuniforms");
-  write(dir / "scene.toml", "[[camera]]\nname = \"cam\"\n");
-  write(dir / "s.lsl", "uniform LtInt count = 3;\nLtColor main(LtVec2 p) { return LtVec4(LtFloat(count) / 4.0); }\n");
-  std::string base = kLsrender + " --color never " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string() + " --size 4x4";
-  std::string out;
-  ASSERT_EQ(run(base + " --set count=2 -o " + (dir / "ok.exr").string(), &out), 0) << out;
-  int w = 0, h = 0;
-  EXPECT_NEAR(read_image(dir / "ok.exr", w, h)[0], 0.5, 1e-3);
-  EXPECT_EQ(run(base + " --set count=1.5 -o " + (dir / "x.png").string(), &out), 1);
-  EXPECT_NE(out.find("error[R0102]: uniform `count` is LtInt, but 1.5 is not an integer"), std::string::npos) << out;
-  EXPECT_EQ(run(base + " --set count=2147483648 -o " + (dir / "x.png").string(), &out), 1);
-  EXPECT_NE(out.find("uniform `count` is LtInt, but 2147483648 is outside its range"), std::string::npos) << out;
-  write(dir / "scene.toml", "[[camera]]\nname = \"cam\"\n[uniforms]\ncount = 2.7\n");
-  EXPECT_EQ(run(base + " -o " + (dir / "x.png").string(), &out), 1);
-  EXPECT_NE(out.find("scene.toml:4:9: error[R0102]: uniform `count` is LtInt, but 2.7 is not an integer"), std::string::npos)
-      << out;
-  EXPECT_FALSE(fs::exists(dir / "x.png"));
-  fs::remove_all(dir);
+  for (const std::string backend : {"", " --backend cpu"}) {
+    SCOPED_TRACE("backend:" + backend);
+    fs::path dir = temp_dir("intuniforms");
+    write(dir / "scene.toml", "[[camera]]\nname = \"cam\"\n");
+    write(dir / "s.lsl",
+          "uniform LtInt count = 3;\nLtColor main(LtVec2 p) { return LtVec4(LtFloat(count) / 4.0); }\n");
+    std::string base = kLsrender + " --color never " + (dir / "scene.toml").string() + " " +
+                       (dir / "s.lsl").string() + " --size 4x4" + backend;
+    std::string out;
+    ASSERT_EQ(run(base + " --set count=2 -o " + (dir / "ok.exr").string(), &out), 0) << out;
+    int w = 0, h = 0;
+    EXPECT_NEAR(read_image(dir / "ok.exr", w, h)[0], 0.5, 1e-3);
+    EXPECT_EQ(run(base + " --set count=1.5 -o " + (dir / "x.png").string(), &out), 1);
+    EXPECT_NE(out.find("error[R0102]: uniform `count` is LtInt, but 1.5 is not an integer"),
+              std::string::npos)
+        << out;
+    EXPECT_EQ(run(base + " --set count=2147483648 -o " + (dir / "x.png").string(), &out), 1);
+    EXPECT_NE(out.find("uniform `count` is LtInt, but 2147483648 is outside its range"), std::string::npos)
+        << out;
+    write(dir / "scene.toml", "[[camera]]\nname = \"cam\"\n[uniforms]\ncount = 2.7\n");
+    EXPECT_EQ(run(base + " -o " + (dir / "x.png").string(), &out), 1);
+    EXPECT_NE(out.find("scene.toml:4:9: error[R0102]: uniform `count` is LtInt, but 2.7 is not an integer"),
+              std::string::npos)
+        << out;
+    EXPECT_FALSE(fs::exists(dir / "x.png"));
+    fs::remove_all(dir);
+  }
 }
 
 // Two image-plane cameras; the program reads camera 1 only, with the lens sample (1, 0). For a
@@ -272,79 +284,94 @@ const char* kReadsCameraOne = R"(LtColor main(LtVec2 p) {
 }
 )";
 
+// Both backends: the reference interpreter binds cameras exactly as the GL renderer does.
 TEST(LsrenderCli, CameraAttributesAndRebindingTheCameraTheProgramReads) {
-  fs::path dir = temp_dir("camera-set");
-  write(dir / "scene.toml", kTwoCameras);
-  write(dir / "s.lsl", kReadsCameraOne);
-  std::string base = kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string() + " --size 1x1";
-  auto render = [&](const std::string& options, std::vector<float>& px) {
+  for (const std::string backend : {"", " --backend cpu"}) {
+    SCOPED_TRACE("backend:" + backend);
+    fs::path dir = temp_dir("camera-set");
+    write(dir / "scene.toml", kTwoCameras);
+    write(dir / "s.lsl", kReadsCameraOne);
+    std::string base = kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string() +
+                       " --size 1x1" + backend;
+    auto render = [&](const std::string& options, std::vector<float>& px) {
+      std::string out;
+      fs::path image = dir / "out.exr";
+      fs::remove(image);
+      int status = run(base + " " + options + " -o " + image.string(), &out);
+      int w = 0, h = 0;
+      if (status == 0) px = read_image(image, w, h);
+      return status == 0 && px.size() >= 3 ? std::string() : out;
+    };
+    std::vector<float> px;
+    ASSERT_EQ(render("", px), "");
+    EXPECT_NEAR(px[0], 0.0, 1e-3);  // a pinhole at (0, 0, 5)
+    EXPECT_NEAR(px[1], 5.0, 1e-3);
+    EXPECT_NEAR(px[2], 0.0, 1e-3);
+    // --camera replaces the camera the program reads (id 1), not id 0.
+    ASSERT_EQ(render("--camera a", px), "");
+    EXPECT_NEAR(px[1], 0.0, 1e-3);
+    ASSERT_EQ(render("--camera 0", px), "");
+    EXPECT_NEAR(px[1], 0.0, 1e-3);
+    // A thin lens from the command line, with the scene file's key names.
+    ASSERT_EQ(render("--set b.lens_width=0.5 --set b.focal_distance=2", px), "");
+    EXPECT_NEAR(px[0], 0.25, 1e-3);
+    EXPECT_NEAR(px[1], 5.0, 1e-3);
+    EXPECT_NEAR(px[2], 0.25 / 2.0, 1e-3);
+    ASSERT_EQ(render("--set 1.lens_width=0.5 --set 1.focal_distance=0.5", px), "");  // by id
+    EXPECT_NEAR(px[2], 0.25 / 0.5, 1e-3);
+    ASSERT_EQ(render("--set b.position=0,0,7 --set b.lower_left=[-1,-1,6]", px), "");
+    EXPECT_NEAR(px[1], 7.0, 1e-3);
+
     std::string out;
-    fs::path image = dir / "out.exr";
-    fs::remove(image);
-    int status = run(base + " " + options + " -o " + image.string(), &out);
-    int w = 0, h = 0;
-    if (status == 0) px = read_image(image, w, h);
-    return status == 0 && px.size() >= 3 ? std::string() : out;
-  };
-  std::vector<float> px;
-  ASSERT_EQ(render("", px), "");
-  EXPECT_NEAR(px[0], 0.0, 1e-3);  // a pinhole at (0, 0, 5)
-  EXPECT_NEAR(px[1], 5.0, 1e-3);
-  EXPECT_NEAR(px[2], 0.0, 1e-3);
-  // --camera replaces the camera the program reads (id 1), not id 0.
-  ASSERT_EQ(render("--camera a", px), "");
-  EXPECT_NEAR(px[1], 0.0, 1e-3);
-  ASSERT_EQ(render("--camera 0", px), "");
-  EXPECT_NEAR(px[1], 0.0, 1e-3);
-  // A thin lens from the command line, with the scene file's key names.
-  ASSERT_EQ(render("--set b.lens_width=0.5 --set b.focal_distance=2", px), "");
-  EXPECT_NEAR(px[0], 0.25, 1e-3);
-  EXPECT_NEAR(px[1], 5.0, 1e-3);
-  EXPECT_NEAR(px[2], 0.25 / 2.0, 1e-3);
-  ASSERT_EQ(render("--set 1.lens_width=0.5 --set 1.focal_distance=0.5", px), "");  // by id
-  EXPECT_NEAR(px[2], 0.25 / 0.5, 1e-3);
-  ASSERT_EQ(render("--set b.position=0,0,7 --set b.lower_left=[-1,-1,6]", px), "");
-  EXPECT_NEAR(px[1], 7.0, 1e-3);
+    fs::path x = dir / "x.png";
+    EXPECT_EQ(run(base + " --set b.fov=30 -o " + x.string(), &out), 1);
+    EXPECT_NE(
+        out.find("error[R0105]: `fov` belongs to the look-at form, and camera `b` uses the image-plane form"),
+        std::string::npos)
+        << out;
+    EXPECT_NE(out.find("(it has: position, lower_left, right, up, lens_width, lens_height, focal_distance)"),
+              std::string::npos)
+        << out;
+    EXPECT_EQ(run(base + " --set b.focal_distance=-1 -o " + x.string(), &out), 1);
+    EXPECT_NE(out.find("error[R0105]: `focal_distance` must be positive, found -1"), std::string::npos)
+        << out;
+    EXPECT_EQ(run(base + " --set b.lens_width=wide -o " + x.string(), &out), 1);
+    EXPECT_NE(out.find("error[R0105]: `lens_width` takes a number, found `wide`"), std::string::npos) << out;
+    EXPECT_EQ(run(base + " --set b.right=0,1,0 --set b.up=0,2,0 -o " + x.string(), &out), 1);
+    EXPECT_NE(out.find("must span a plane"), std::string::npos) << out;
+    EXPECT_EQ(run(base + " --set c.fov=30 -o " + x.string(), &out), 1);
+    EXPECT_NE(out.find("error[R0104]: the scene has no camera `c` (it has: a, b)"), std::string::npos) << out;
+    EXPECT_NE(out.find("<command line>:1:7"), std::string::npos) << out;
 
-  std::string out;
-  fs::path x = dir / "x.png";
-  EXPECT_EQ(run(base + " --set b.fov=30 -o " + x.string(), &out), 1);
-  EXPECT_NE(out.find("error[R0105]: `fov` belongs to the look-at form, and camera `b` uses the image-plane form"),
-            std::string::npos) << out;
-  EXPECT_NE(out.find("(it has: position, lower_left, right, up, lens_width, lens_height, focal_distance)"), std::string::npos) << out;
-  EXPECT_EQ(run(base + " --set b.focal_distance=-1 -o " + x.string(), &out), 1);
-  EXPECT_NE(out.find("error[R0105]: `focal_distance` must be positive, found -1"), std::string::npos) << out;
-  EXPECT_EQ(run(base + " --set b.lens_width=wide -o " + x.string(), &out), 1);
-  EXPECT_NE(out.find("error[R0105]: `lens_width` takes a number, found `wide`"), std::string::npos) << out;
-  EXPECT_EQ(run(base + " --set b.right=0,1,0 --set b.up=0,2,0 -o " + x.string(), &out), 1);
-  EXPECT_NE(out.find("must span a plane"), std::string::npos) << out;
-  EXPECT_EQ(run(base + " --set c.fov=30 -o " + x.string(), &out), 1);
-  EXPECT_NE(out.find("error[R0104]: the scene has no camera `c` (it has: a, b)"), std::string::npos) << out;
-  EXPECT_NE(out.find("<command line>:1:7"), std::string::npos) << out;
-
-  // A program reading both cameras: plain --camera is ambiguous, OLD=NEW says which.
-  write(dir / "both.lsl", R"(LtColor main(LtVec2 p) {
+    // A program reading both cameras: plain --camera is ambiguous, OLD=NEW says which.
+    write(dir / "both.lsl", R"(LtColor main(LtVec2 p) {
   return LtVec4(LiGetRay(0, p, LtVec2(0)).pos.z, LiGetRay(1, p, LtVec2(0)).pos.z, 0, 1);
 }
 )");
-  std::string both = kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "both.lsl").string() + " --size 1x1";
-  EXPECT_EQ(run(both + " --camera a -o " + x.string(), &out), 1);
-  EXPECT_NE(out.find("the program reads several cameras (`a` (id 0) and `b` (id 1)): say which one `a` replaces, as --camera OLD=a"),
-            std::string::npos) << out;
-  ASSERT_EQ(run(both + " --camera a=b -o " + (dir / "both.exr").string(), &out), 0) << out;
-  int w = 0, h = 0;
-  px = read_image(dir / "both.exr", w, h);
-  ASSERT_GE(px.size(), 3u);
-  EXPECT_NEAR(px[0], 5.0, 1e-3);
-  EXPECT_NEAR(px[1], 5.0, 1e-3);
-  EXPECT_FALSE(fs::exists(x));
-  fs::remove_all(dir);
+    std::string both = kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "both.lsl").string() +
+                       " --size 1x1" + backend;
+    EXPECT_EQ(run(both + " --camera a -o " + x.string(), &out), 1);
+    EXPECT_NE(out.find("the program reads several cameras (`a` (id 0) and `b` (id 1)): say which one `a` "
+                       "replaces, as --camera OLD=a"),
+              std::string::npos)
+        << out;
+    ASSERT_EQ(run(both + " --camera a=b -o " + (dir / "both.exr").string(), &out), 0) << out;
+    int w = 0, h = 0;
+    px = read_image(dir / "both.exr", w, h);
+    ASSERT_GE(px.size(), 3u);
+    EXPECT_NEAR(px[0], 5.0, 1e-3);
+    EXPECT_NEAR(px[1], 5.0, 1e-3);
+    EXPECT_FALSE(fs::exists(x));
+    fs::remove_all(dir);
+  }
 }
 
 TEST(LsrenderCli, MouseAndKeysForHeadlessRenders) {
-  fs::path dir = temp_dir("mouse-keys");
-  write(dir / "scene.toml", "[[camera]]\n");
-  write(dir / "s.lsl", R"(LtColor main(LtVec2 p) {
+  for (const std::string backend : {"", " --backend cpu"}) {
+    SCOPED_TRACE("backend:" + backend);
+    fs::path dir = temp_dir("mouse-keys");
+    write(dir / "scene.toml", "[[camera]]\n");
+    write(dir / "s.lsl", R"(LtColor main(LtVec2 p) {
   LtVec4 m = LiMouse();
   LtFloat keys = 0;
   if (LiKeyDown(LI_KEY_A)) keys += 0.5;
@@ -353,36 +380,41 @@ TEST(LsrenderCli, MouseAndKeysForHeadlessRenders) {
   return LtVec4(m.x / 100, m.y / 100, keys, m.z * 0.5 + m.w * 0.25);
 }
 )");
-  std::string base = kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string() + " --size 1x1";
-  std::string out;
-  int w = 0, h = 0;
-  ASSERT_EQ(run(base + " -o " + (dir / "none.exr").string(), &out), 0) << out;
-  auto px = read_image(dir / "none.exr", w, h);
-  ASSERT_EQ(px.size(), 4u);
-  EXPECT_NEAR(px[0], 0.0, 1e-3);
-  EXPECT_NEAR(px[2], 0.0, 1e-3);
-  ASSERT_EQ(run(base + " --mouse 30,40.5,3 --key A --key LEFT -o " + (dir / "held.exr").string(), &out), 0) << out;
-  px = read_image(dir / "held.exr", w, h);
-  ASSERT_EQ(px.size(), 4u);
-  EXPECT_NEAR(px[0], 0.30, 1e-3);
-  EXPECT_NEAR(px[1], 0.405, 1e-3);
-  EXPECT_NEAR(px[2], 0.625, 1e-3);
-  EXPECT_NEAR(px[3], 0.75, 1e-3);  // both buttons
-  ASSERT_EQ(run(base + " --mouse 0,0,2 --key SPACE -o " + (dir / "right.exr").string(), &out), 0) << out;
-  px = read_image(dir / "right.exr", w, h);
-  ASSERT_EQ(px.size(), 4u);
-  EXPECT_NEAR(px[2], 0.25, 1e-3);
-  EXPECT_NEAR(px[3], 0.25, 1e-3);  // the right button only
+    std::string base = kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string() +
+                       " --size 1x1" + backend;
+    std::string out;
+    int w = 0, h = 0;
+    ASSERT_EQ(run(base + " -o " + (dir / "none.exr").string(), &out), 0) << out;
+    auto px = read_image(dir / "none.exr", w, h);
+    ASSERT_EQ(px.size(), 4u);
+    EXPECT_NEAR(px[0], 0.0, 1e-3);
+    EXPECT_NEAR(px[2], 0.0, 1e-3);
+    ASSERT_EQ(run(base + " --mouse 30,40.5,3 --key A --key LEFT -o " + (dir / "held.exr").string(), &out), 0)
+        << out;
+    px = read_image(dir / "held.exr", w, h);
+    ASSERT_EQ(px.size(), 4u);
+    EXPECT_NEAR(px[0], 0.30, 1e-3);
+    EXPECT_NEAR(px[1], 0.405, 1e-3);
+    EXPECT_NEAR(px[2], 0.625, 1e-3);
+    EXPECT_NEAR(px[3], 0.75, 1e-3);  // both buttons
+    ASSERT_EQ(run(base + " --mouse 0,0,2 --key SPACE -o " + (dir / "right.exr").string(), &out), 0) << out;
+    px = read_image(dir / "right.exr", w, h);
+    ASSERT_EQ(px.size(), 4u);
+    EXPECT_NEAR(px[2], 0.25, 1e-3);
+    EXPECT_NEAR(px[3], 0.25, 1e-3);  // the right button only
 
-  EXPECT_EQ(run(base + " --mouse 10 -o x.png", &out), 2);
-  EXPECT_NE(out.find("--mouse must be X,Y or X,Y,BUTTONS"), std::string::npos) << out;
-  EXPECT_EQ(run(base + " --mouse 1,2,4 -o x.png", &out), 2);
-  EXPECT_EQ(run(base + " --mouse 1,nan -o x.png", &out), 2);
-  EXPECT_EQ(run(base + " --key a -o x.png", &out), 2);
-  EXPECT_NE(out.find("unknown key `a` (an LI_KEY_* name without the prefix: BACKSPACE TAB ENTER"), std::string::npos) << out;
-  EXPECT_EQ(run(base + " --key LI_KEY_A -o x.png", &out), 2);
-  EXPECT_EQ(run(base + " --key", &out), 2);
-  fs::remove_all(dir);
+    EXPECT_EQ(run(base + " --mouse 10 -o x.png", &out), 2);
+    EXPECT_NE(out.find("--mouse must be X,Y or X,Y,BUTTONS"), std::string::npos) << out;
+    EXPECT_EQ(run(base + " --mouse 1,2,4 -o x.png", &out), 2);
+    EXPECT_EQ(run(base + " --mouse 1,nan -o x.png", &out), 2);
+    EXPECT_EQ(run(base + " --key a -o x.png", &out), 2);
+    EXPECT_NE(out.find("unknown key `a` (an LI_KEY_* name without the prefix: BACKSPACE TAB ENTER"),
+              std::string::npos)
+        << out;
+    EXPECT_EQ(run(base + " --key LI_KEY_A -o x.png", &out), 2);
+    EXPECT_EQ(run(base + " --key", &out), 2);
+    fs::remove_all(dir);
+  }
 }
 
 TEST(LsrenderCli, FramesSkipWhatIsOnDiskUnlessOverwrite) {
@@ -640,6 +672,162 @@ TEST(LsrenderCli, WatchReRendersOnSave) {
   })) << "the window did not re-render after the save";
   lsrender.stop();
   fs::remove_all(dir);
+}
+
+// --backend cpu is the reference interpreter: the same scene, program and outputs, rendered
+// without GL. Compared with llvmpipe's render, within the half-float EXR's and the texture unit's
+// 8-bit filter weights' precision.
+TEST(LsrenderCli, CpuBackendMatchesTheGlBackendOnTheExamples) {
+  fs::path dir = temp_dir("cpu");
+  for (const auto& [example, shader] : std::vector<std::pair<std::string, std::string>>{
+           {"refocus", "refocus.lsl"}, {"toy", "toy.lsl"}, {"warp", "warp.lsl"}, {"orbit", "orbit.lsl"}}) {
+    std::string out;
+    const std::string base = kLsrender + " " + scene_and(example, shader) + " --size 24x20 -q";
+    ASSERT_EQ(run(base + " -o " + (dir / "gl.exr").string(), &out), 0) << out;
+    ASSERT_EQ(run(base + " --backend cpu -o " + (dir / "cpu.exr").string(), &out), 0) << out;
+    int w = 0, h = 0, w2 = 0, h2 = 0;
+    auto gl = read_image(dir / "gl.exr", w, h);
+    auto cpu = read_image(dir / "cpu.exr", w2, h2);
+    ASSERT_EQ(w, w2);
+    ASSERT_EQ(h, h2);
+    ASSERT_EQ(gl.size(), cpu.size());
+    double worst = 0;
+    for (size_t i = 0; i < gl.size(); ++i) worst = std::max(worst, static_cast<double>(std::abs(gl[i] - cpu[i])));
+    EXPECT_LT(worst, 6e-3) << example;
+  }
+  fs::remove_all(dir);
+}
+
+// Quilts, sequences, shards and sample depths are the backends' common output code: the CPU
+// backend writes the same files, with the same pixels within the GL texture unit's precision.
+TEST(LsrenderCli, CpuBackendWritesTheSameQuiltsSequencesAndShards) {
+  fs::path dir = temp_dir("cpu-outputs");
+  const std::string base = kLsrender + " " + scene_and("refocus", "refocus.lsl") + " -q";
+  for (const std::string backend : {"gl", "cpu"}) {
+    const std::string option = backend == "cpu" ? " --backend cpu" : "";
+    fs::create_directories(dir / backend);
+    std::string out;
+    ASSERT_EQ(
+        run(base + option + " --size 8x6 --quilt 2x2 --depth float -o " + (dir / backend / "q.exr").string(),
+            &out),
+        0)
+        << out;
+    ASSERT_EQ(run(base + option + " --size 4x4 --frames 1-4 --shard 1/2 --depth 16 -o " +
+                      (dir / backend / "seq" / "%02d.png").string(),
+                  &out),
+              0)
+        << out;
+  }
+  int w = 0, h = 0, w2 = 0, h2 = 0;
+  auto gl = read_image(dir / "gl" / "q_qs2x2a1.333.exr", w, h);
+  auto cpu = read_image(dir / "cpu" / "q_qs2x2a1.333.exr", w2, h2);
+  ASSERT_EQ(w, 16);
+  ASSERT_EQ(h, 12);
+  ASSERT_EQ(gl.size(), cpu.size());
+  double worst = 0;
+  for (size_t i = 0; i < gl.size(); ++i)
+    worst = std::max(worst, static_cast<double>(std::abs(gl[i] - cpu[i])));
+  EXPECT_LT(worst, 6e-3);
+  // --shard 1/2 of frames 1-4: frames 2 and 4 only, on both.
+  for (const std::string backend : {"gl", "cpu"}) {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir / backend / "seq"))
+      names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"02.png", "04.png"})) << backend;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(LsrenderCli, CpuBackendGivesTheSameErrors) {
+  fs::path dir = temp_dir("cpu-errors");
+  write(dir / "scene.toml", kSimpleScene);
+  write(dir / "s.lsl", kSimpleShader);
+  write(dir / "bad.lsl", "LtColor main(LtVec2 p) { return LtVec4(nosuch); }\n");
+  const std::string scene = (dir / "scene.toml").string();
+  for (const std::string& args : {(dir / "s.lsl").string() + " --set nosuch=1", (dir / "s.lsl").string() + " --camera nocam",
+                                  (dir / "s.lsl").string() + " --set nocam.fov=30",
+                                  (dir / "s.lsl").string() + " --set 0.focal_distance=-1", (dir / "bad.lsl").string()}) {
+    std::string gl, cpu;
+    const std::string base = kLsrender + " " + scene + " " + args + " -o " + (dir / "x.png").string();
+    const int gl_status = run_stderr(base, &gl);
+    EXPECT_EQ(run_stderr(base + " --backend cpu", &cpu), gl_status);
+    EXPECT_EQ(gl_status, 1);
+    EXPECT_EQ(cpu, gl);
+  }
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+  std::string out;
+  EXPECT_EQ(run(kLsrender + " " + scene + " " + (dir / "s.lsl").string() + " --backend cpu --watch", &out), 2);
+  fs::remove_all(dir);
+}
+
+// The loop limits (docs/language.md, "Loops and their limit") mean the same in the interpreter
+// as in the generated GLSL on llvmpipe: the same error at the same loop, for the same pixels.
+TEST(LsrenderCli, CpuBackendStopsLoopsWhereGlDoes) {
+  fs::path dir = temp_dir("cpu-loops");
+  write(dir / "scene.toml", kSimpleScene);
+  auto nested = [](int outer, int inner) {
+    return "LtColor main(LtVec2 p) {\n  LtFloat n = 0.0;\n  for (LtInt i = 0; i < " + std::to_string(outer) +
+           "; ++i) {\n    for (LtInt j = 0; j < " + std::to_string(inner) +
+           "; ++j) { n += 1.0; }\n  }\n  return LtVec4(n / 1000000.0);\n}\n";
+  };
+  const std::vector<std::string> programs = {
+      "LtColor main(LtVec2 p) {\n  LtInt n = 0;\n  while (n >= 0) { n++; }\n  return LtVec4(1);\n}\n",
+      nested(30000, 2),  // the pass limit in the inner loop
+      nested(40000, 1),  // the pass limit in the outer loop
+      nested(400, 300),  // the inner loop's iteration limit, over its entries
+      nested(300, 300),  // within both limits
+      // Only the left half of the pixels runs past the limit.
+      "LtColor main(LtVec2 p) {\n  LtInt k = p.x < 2.0 ? 200000 : 10;\n  LtFloat n = 0.0;\n"
+      "  for (LtInt i = 0; i < k; ++i) n += 1.0;\n  return LtVec4(n / 10.0);\n}\n"};
+  int failing = 0;
+  for (size_t i = 0; i < programs.size(); ++i) {
+    const fs::path shader = dir / ("loop" + std::to_string(i) + ".lsl");
+    write(shader, programs[i]);
+    const std::string base = kLsrender + " " + (dir / "scene.toml").string() + " " + shader.string() + " --size 4x4 -o ";
+    std::string gl, cpu;
+    fs::remove(dir / "gl.exr");
+    fs::remove(dir / "cpu.exr");
+    const int gl_status = run_stderr(base + (dir / "gl.exr").string(), &gl);
+    EXPECT_EQ(run_stderr(base + (dir / "cpu.exr").string() + " --backend cpu", &cpu), gl_status) << cpu;
+    EXPECT_EQ(cpu, gl) << programs[i];
+    if (gl_status != 0) {
+      ++failing;
+      EXPECT_NE(gl.find("error[R0006]"), std::string::npos) << gl;
+      EXPECT_FALSE(fs::exists(dir / "cpu.exr"));
+    } else {
+      EXPECT_TRUE(fs::exists(dir / "cpu.exr"));
+    }
+  }
+  EXPECT_EQ(failing, 5);
+  // The pixel debugger says where the pixel's program ended.
+  std::string out;
+  ASSERT_EQ(run(kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "loop1.lsl").string() +
+                    " --size 4x4 --trace 0,0",
+                &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("stopped at " + (dir / "loop1.lsl").string() + ":4:5: error[R0006]: the loops of this pixel"),
+            std::string::npos)
+      << out;
+  fs::remove_all(dir);
+}
+
+TEST(LsrenderCli, TraceShowsEachStatementOfOnePixel) {
+  std::string out;
+  const std::string base = kLsrender + " " + scene_and("refocus", "refocus.lsl") + " --size 64x64 --trace 32,32";
+  ASSERT_EQ(run(base, &out), 0) << out;
+  EXPECT_NE(out.find("pixel (32, 32)"), std::string::npos) << out;
+  EXPECT_NE(out.find("refocus.lsl:10"), std::string::npos) << out;
+  EXPECT_NE(out.find("8 iterations"), std::string::npos) << out;             // the outer loop
+  EXPECT_NE(out.find("64 iterations over 8 entries"), std::string::npos) << out;  // the inner one
+  EXPECT_NE(out.find("LiSampleLF(cards, …) = ("), std::string::npos) << out;
+  EXPECT_NE(out.find("count = 1  …  last 64"), std::string::npos) << out;
+  ASSERT_EQ(run(base + " --trace-format json", &out), 0) << out;
+  EXPECT_NE(out.find("\"kind\": \"loop\""), std::string::npos) << out;
+  EXPECT_NE(out.find("\"iterations\": 64"), std::string::npos) << out;
+  EXPECT_EQ(run(base + " -o x.png", &out), 2);  // a trace renders nothing
+  EXPECT_EQ(run(kLsrender + " " + scene_and("refocus", "refocus.lsl") + " --size 64x64 --trace 64,0", &out), 2);
 }
 
 }  // namespace

@@ -294,6 +294,7 @@ void Checker::check_declaration(Stmt* decl, SymbolKind kind, bool global) {
     s.read_only = s.kind == SymbolKind::Constant || s.kind == SymbolKind::Uniform;
     s.function = global ? -1 : current_function_;
     s.used = global;
+    s.constant_expression = s.kind == SymbolKind::Constant && d.init && d.init->checked.is_constant;
     if (s.kind == SymbolKind::Constant && d.init && d.init->checked.has_value && t->is_scalar()) {
       s.has_value = true;
       s.value = convert_value(d.init->checked.constant_value, t);

@@ -159,7 +159,7 @@ const Type* Checker::check_name(Expr* e) {
   if (info.has_value)
     set_value(e, info.value);
   else
-    e->checked.is_constant = info.kind == SymbolKind::Constant;
+    e->checked.is_constant = info.kind == SymbolKind::Constant && info.constant_expression;
   e->checked.is_lvalue = !info.read_only;
   return set(e, info.type);
 }

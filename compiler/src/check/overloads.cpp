@@ -114,6 +114,13 @@ const Type* Checker::check_call(Expr* e) {
     }
     SymbolInfo& f = sym(best);
     f.used = true;
+    // A prototype without a definition has nothing to run: GLSL fails at link time, after the
+    // compiler has passed the program on.
+    if (!f.decl->body) {
+      Diagnostic* d = error(codes::kUnknownFunction, e->name_span,
+                            "function " + q(f.name) + " is declared but never defined");
+      note(d, f.declared_at, "declared here, without a body");
+    }
     for (size_t i = 0; i < e->operands.size(); ++i) {
       coerce(e->operands[i], f.param_types[i], "argument");
       if (f.param_qualifiers[i] != ParamQualifier::In) {
@@ -176,8 +183,9 @@ const Type* Checker::check_call(Expr* e) {
   e->checked.builtin = best;
   if (!o.snippet.empty()) program_->snippets.insert(o.snippet);
   program_->used_builtins.insert(best);
-  // GLSL math on constants is a constant expression; library calls never are.
-  mark_constant(e, all_constant && !o.is_library);
+  // GLSL math on constants is a constant expression; library calls never are, nor the math that
+  // glslang cannot evaluate at compile time (library.def `fold=no`).
+  mark_constant(e, all_constant && !o.is_library && o.foldable);
   return set(e, o.result);
 }
 

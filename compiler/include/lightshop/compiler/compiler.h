@@ -82,6 +82,14 @@ enum class LoopStop {
   Passes,  // the pixel's loops reached kLoopPassLimit, in a pass of this loop
 };
 inline int loop_status_code(int loop, LoopStop why) { return 2 * loop + (why == LoopStop::Limit ? 1 : 2); }
+// What a stopped loop is told: "this loop did not finish within 100000 iterations, …".
+inline std::string loop_stop_message(LoopStop why) {
+  if (why == LoopStop::Limit)
+    return "this loop did not finish within " + std::to_string(kLoopIterationLimit) +
+           " iterations, the limit for a loop in one pixel";
+  return "the loops of this pixel did not finish within " + std::to_string(kLoopPassLimit) +
+         " passes in all, the limit for one pixel (this loop made the last)";
+}
 // The loop (an index into ProgramInterface::loops) and reason behind a non-zero status.
 inline std::pair<int, LoopStop> decode_loop_status(int status) {
   return {(status - 1) / 2, (status - 1) % 2 == 0 ? LoopStop::Limit : LoopStop::Passes};

@@ -24,38 +24,11 @@
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/lightfield/lightfield.h"
 #include "lightshop/runtime/context.h"
+#include "lightshop/runtime/frame_state.h"
+#include "lightshop/runtime/image.h"
 #include "lightshop/scene/scene.h"
 
 namespace lightshop::runtime {
-
-// Linear premultiplied RGBA floats, rows top first.
-struct Image {
-  int width = 0;
-  int height = 0;
-  std::vector<float> rgba;
-  const float* pixel(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
-};
-
-// Sample depth of an image file (`lsrender --depth`). Integer depths hold sRGB-encoded colour with
-// straight alpha; half and float hold linear premultiplied colour, as rendered. Default: 8 for
-// PNG, JPEG and TIFF, half for EXR. PNG takes 8 or 16, TIFF any, EXR half or float, JPEG 8.
-enum class ImageDepth { Default, U8, U16, Half, Float };
-std::optional<ImageDepth> parse_image_depth(std::string_view text);  // "8" | "16" | "half" | "float"
-std::string_view image_depth_name(ImageDepth depth);
-// "" when files of `path`'s type hold `depth`, else a message saying which depths they hold.
-std::string image_depth_error(const std::filesystem::path& path, ImageDepth depth);
-
-// Writes PNG, JPEG (composited over black), TIFF or EXR, chosen by the extension, at `depth`,
-// with string `attributes` (name, value) where the format keeps them (PNG, EXR). Atomic: a
-// temporary file beside `path` is renamed onto it, so a failed or interrupted write leaves no
-// partial file. Throws Error (R0201; 2 for a depth the type cannot hold).
-void write_image(const Image& image, const std::filesystem::path& path, ImageDepth depth = ImageDepth::Default,
-                 const std::vector<std::pair<std::string, std::string>>& attributes = {});
-bool is_supported_image_path(const std::filesystem::path& path);
-
-// Largest output side: a float readback of 8192² is 1 GiB, which is where a mistake is likelier
-// than a wish.
-inline constexpr int kMaxOutputSide = 8192;
 
 // How colour light fields are stored (docs/glsl-interface.md, "Texture layouts"). Auto: the
 // volume wherever it fits (uncompressed two-plane colour within GL_MAX_3D_TEXTURE_SIZE) and the
@@ -73,12 +46,6 @@ enum class TextureLayout { Auto, Array, Volume };
 //   Square: the square root of linear light in 8 bits; filtered encoded, squared per fetch.
 //   Raw: GL_RGBA8, never decoded: what a hand-written shader sees (benchmarks only; wrong colour).
 enum class TexelFormat { Auto, Encoded, Srgb, Linear, Square, Raw };
-
-struct FrameState {
-  double time = 0.0;
-  float mouse[4] = {0, 0, 0, 0};
-  uint32_t keys[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-};
 
 class Renderer {
  public:
@@ -209,8 +176,6 @@ class Renderer {
   int location(const std::string& name);
   void check_gl(const char* what) const;
   std::string program_label() const;  // the program's file, for messages
-  std::string camera_list() const;
-  std::string camera_label(int id) const;
 
   Context& context_;
   const Gl& gl_;

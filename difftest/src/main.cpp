@@ -1,0 +1,573 @@
+// lsdiff: differential testing. Random programs (or saved ones) are compiled for every target
+// (glslang validates each; spirv-val the SPIR-V), rendered by llvmpipe through EGL and by the
+// reference interpreter, and compared per pixel. Mismatches are reduced to small programs
+// (docs/debugging.md, "Differential testing").
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "lightshop/compiler/analysis.h"
+#include "lightshop/compiler/compiler.h"
+#include "lightshop/difftest/generator.h"
+#include "lightshop/difftest/reduce.h"
+#include "lightshop/lightfield/synth.h"
+#include "lightshop/runtime/context.h"
+#include "lightshop/runtime/cpu_renderer.h"
+#include "lightshop/runtime/error.h"
+#include "lightshop/runtime/renderer.h"
+
+namespace compiler = lightshop::compiler;
+namespace difftest = lightshop::difftest;
+namespace lf = lightshop::lightfield;
+namespace rt = lightshop::runtime;
+namespace scene = lightshop::scene;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: lsdiff [--seed S] [--count N] [options]      random programs from seeds S, S+1, ...\n"
+    "       lsdiff --replay FILE.lsl...                  saved programs (regression tests)\n"
+    "\n"
+    "Renders each program with llvmpipe (EGL) and with the reference interpreter and compares\n"
+    "them per pixel; compiles it for every target first (glslang; spirv-val for SPIR-V).\n"
+    "\n"
+    "options:\n"
+    "  --size WxH          image size (default 8x8)\n"
+    "  --tolerance T       largest difference per channel: T + T * |value| (default 0.002)\n"
+    "  --reduce DIR        where each mismatch, reduced to a small program, is saved\n"
+    "                      (default lsdiff-reduced in the current folder)\n"
+    "  --no-reduce         report mismatches without reducing them\n"
+    "  --reduce-trials N   candidates the reducer may try per mismatch (default 3000)\n"
+    "  --coverage          print what the programs used (constructs and library functions)\n"
+    "  --generate-only     only generate (no compiling or rendering) and print the coverage;\n"
+    "                      exit status 1 when some construct or function was never produced\n"
+    "  --spirv-env ENV     spirv-val's --target-env (default opengl4.5); `none` skips spirv-val\n"
+    "  --spirv-advisory    report spirv-val's findings without failing (the renders still must agree)\n"
+    "  --print             print each program before running it\n"
+    "  -q, --quiet         only the summary\n"
+    "\n"
+    "exit status: 0 every program agreed, 1 a mismatch or a rejected program, 2 usage\n";
+
+struct Options {
+  uint64_t seed = 1;
+  int count = 100;
+  int width = 8, height = 8;
+  double tolerance = 0.002;
+  std::string reduce_dir = "lsdiff-reduced";
+  int reduce_trials = 3000;
+  bool coverage = false;
+  std::string spirv_env = "opengl4.5";
+  bool print = false;
+  bool quiet = false;
+  bool spirv_advisory = false;
+  bool generate_only = false;
+  std::vector<std::string> replay;
+};
+
+// The scene every program sees (generator.h): two cameras, cards and the glass ball's ray table.
+struct World {
+  scene::Scene scene;
+  lf::LightField cards;
+  lf::LightField ball;
+};
+
+World make_world() {
+  World w;
+  scene::Camera view;
+  view.name = "view";
+  view.id = 0;
+  view.lens_width = 1.0;
+  view.lens_height = 1.0;
+  view.focal_distance = 1.0;
+  scene::Camera ballcam;
+  ballcam.name = "ballcam";
+  ballcam.id = 1;
+  ballcam.position = {0.0, 0.0, 4.0};
+  ballcam.lower_left = {-0.1, -0.1, 3.0};
+  ballcam.right = {0.2, 0.0, 0.0};
+  ballcam.up = {0.0, 0.2, 0.0};
+  w.scene.cameras = {view, ballcam};
+  scene::LightFieldRef cards;
+  cards.name = "cards";
+  cards.id = 0;
+  scene::LightFieldRef ball;
+  ball.name = "ball";
+  ball.id = 1;
+  w.scene.lightfields = {cards, ball};
+  lf::SynthOptions so;
+  so.cols = so.rows = 4;
+  so.width = so.height = 32;
+  so.samples = 1;
+  w.cards = lf::synthesize("refocus", so);
+  lf::SphereWarpOptions wo;
+  wo.cols = wo.rows = 4;
+  wo.width = wo.height = 32;
+  w.ball = lf::warp_sphere(wo);
+  return w;
+}
+
+template <typename R>
+void set_frame(R& r) {
+  r.frame().time = 0.5;
+  r.frame().mouse[0] = 3.5f;
+  r.frame().mouse[1] = 2.5f;
+  r.frame().mouse[2] = 1.0f;
+  r.frame().keys[65 / 32] |= 1u << (65 % 32);  // LI_KEY_A is down
+}
+
+// The errors of a list (warnings such as "never used" are expected in generated programs).
+std::string errors(const compiler::DiagnosticList& list, const compiler::SourceManager& sources) {
+  std::vector<compiler::Diagnostic> only;
+  for (const auto& d : list.all())
+    if (d.severity == compiler::Severity::Error) only.push_back(d);
+  return compiler::render_human(only, sources, 3, false);
+}
+
+struct Verdict {
+  enum Kind { Agree, Mismatch, Rejected, Invalid, SpirvOnly } kind = Agree;
+  std::string detail;
+  bool finite = true;  // both images hold finite values only (the generator's programs always do)
+};
+
+class Tester {
+ public:
+  Tester(const Options& o) : o_(o), world_(make_world()), context_(rt::create_context(rt::Backend::Egl)) {
+    tmp_ = fs::temp_directory_path() / ("lsdiff." + std::to_string(getpid()));
+    fs::create_directories(tmp_);
+    std::string probe = "command -v spirv-val >/dev/null 2>&1";
+    have_spirv_val_ = o.spirv_env != "none" && std::system(probe.c_str()) == 0;
+  }
+  ~Tester() {
+    std::error_code ec;
+    fs::remove_all(tmp_, ec);
+  }
+  bool have_spirv_val() const { return have_spirv_val_; }
+
+  // `text` as program `name`: compiled for every target (only for GLSL 4.50 with
+  // `check_targets` false, as when reducing), then rendered both ways.
+  Verdict run(const std::string& name, const std::string& text, bool check_targets = true) {
+    std::string spirv_failure;
+    compiler::SourceManager sources;
+    compiler::FileId file = sources.add(name, text);
+    compiler::SceneSymbols symbols = program_symbols();
+    // GLSL 4.50 first: llvmpipe runs that text, so it is compiled (and validated) only once.
+    compiler::CompileResult glsl450;
+    std::vector<compiler::Target> targets = {compiler::Target::Glsl450};
+    if (check_targets)
+      targets.insert(targets.end(),
+                     {compiler::Target::Glsl330, compiler::Target::GlslEs300, compiler::Target::SpirV});
+    auto t0 = Clock::now();
+    for (compiler::Target t : targets) {
+      compiler::CompileOptions options;
+      options.target = t;
+      options.scene = &symbols;
+      compiler::CompileResult r = compiler::compile(sources, file, options);
+      if (!r.ok) {
+        bool internal = false;
+        for (const auto& d : r.diagnostics.all()) internal = internal || d.code.rfind("E9", 0) == 0;
+        return {internal ? Verdict::Rejected : Verdict::Invalid,
+                std::string(compiler::target_name(t)) + ": " + errors(r.diagnostics, sources)};
+      }
+      if (t == compiler::Target::Glsl450)
+        glsl450 = std::move(r);
+      else if (t == compiler::Target::SpirV && have_spirv_val_) {
+        auto v0 = Clock::now();
+        spirv_failure = validate_spirv(r.spirv);
+        times_.spirv_val += seconds_since(v0);
+      }
+    }
+    times_.targets += seconds_since(t0);
+    rt::Image gl, cpu;
+    // A loop limit (docs/language.md, "Loops and their limit") is an error after the frame, the
+    // same on both: its message names the loop, the pixels and the first of them.
+    std::string gl_stop, cpu_stop;
+    auto loop_stop = [](const rt::Error& e, std::string& into) {
+      if (e.code() != rt::codes::loop_limit) return false;
+      into = e.what();
+      return true;
+    };
+    try {
+      auto c0 = Clock::now();
+      rt::CpuRenderer c;  // cheap, and its sources do not pile up over a long run
+      c.set_scene(world_.scene);
+      c.set_lightfield(0, world_.cards);
+      c.set_lightfield(1, world_.ball);
+      compiler::DiagnosticList dc;
+      if (!c.set_program_source(name, text, dc))
+        return {Verdict::Invalid, "interpreter: " + errors(dc, c.sources())};
+      set_frame(c);
+      try {
+        cpu = c.render(o_.width, o_.height, 1);
+      } catch (const rt::Error& e) {
+        if (!loop_stop(e, cpu_stop)) throw;
+      }
+      times_.interpreter += seconds_since(c0);
+      auto g0 = Clock::now();
+      rt::Renderer& g = gl_renderer();
+      compiler::DiagnosticList d;
+      if (!g.set_program_glsl(std::move(glsl450.glsl), std::move(glsl450.interface), d))
+        return {Verdict::Rejected, "GL: " + errors(d, g.sources())};
+      set_frame(g);
+      try {
+        gl = g.render(o_.width, o_.height);
+      } catch (const rt::Error& e) {
+        if (!loop_stop(e, gl_stop)) throw;
+      }
+      times_.llvmpipe += seconds_since(g0);
+    } catch (const std::exception& e) {
+      return {Verdict::Rejected, std::string("render: ") + e.what()};
+    }
+    if (gl_stop != cpu_stop)
+      return {Verdict::Mismatch,
+              "loop limits: llvmpipe " + (gl_stop.empty() ? "finished" : "stopped: " + gl_stop) +
+                  "; interpreter " + (cpu_stop.empty() ? "finished" : "stopped: " + cpu_stop)};
+    if (!gl_stop.empty()) {
+      ++loop_stops_;
+      return {};  // the same error at the same loop: no image to compare
+    }
+    Verdict v = compare(gl, cpu);
+    if (v.kind == Verdict::Agree && !spirv_failure.empty())
+      return {o_.spirv_advisory ? Verdict::SpirvOnly : Verdict::Rejected, spirv_failure};
+    return v;
+  }
+
+  // Where the time went, summed over every program run.
+  struct Times {
+    double targets = 0, spirv_val = 0, llvmpipe = 0, interpreter = 0;
+  };
+  const Times& times() const { return times_; }
+  int loop_stops() const { return loop_stops_; }
+
+  Verdict compare(const rt::Image& gl, const rt::Image& cpu) const {
+    int bad = 0;
+    bool finite = true;
+    std::string first;
+    for (int y = 0; y < gl.height; ++y)
+      for (int x = 0; x < gl.width; ++x) {
+        const float* a = gl.pixel(x, y);
+        const float* b = cpu.pixel(x, y);
+        for (int k = 0; k < 4; ++k) finite = finite && std::isfinite(a[k]) && std::isfinite(b[k]);
+        for (int k = 0; k < 4; ++k) {
+          const double limit = o_.tolerance + o_.tolerance * std::max(std::fabs(a[k]), std::fabs(b[k]));
+          const bool ok = std::fabs(static_cast<double>(a[k]) - b[k]) <= limit;
+          if (ok) continue;
+          if (bad++ == 0) {
+            char buf[256];
+            std::snprintf(buf, sizeof buf,
+                          "pixel (%d, %d) from the lower-left: llvmpipe (%.6g, %.6g, %.6g, %.6g), "
+                          "interpreter (%.6g, %.6g, %.6g, %.6g)",
+                          x, gl.height - 1 - y, a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]);
+            first = buf;
+          }
+          break;
+        }
+      }
+    if (bad == 0) return {};
+    return {Verdict::Mismatch,
+            std::to_string(bad) + " of " + std::to_string(gl.width * gl.height) +
+                " pixels differ; first: " + first,
+            finite};
+  }
+
+  // A small program that still mismatches (reduce.h): every candidate is compiled and rendered
+  // both ways, and kept when the two renders still differ with finite values only (a candidate
+  // that made NaN or infinity has left the programs' defined domain: not the same difference).
+  std::string reduce(const std::string& name, const std::string& text, difftest::ReduceStats& stats) {
+    compiler::SceneSymbols symbols = program_symbols();
+    compiler::CompileOptions options;
+    options.scene = &symbols;
+    return difftest::reduce_program(
+        text, options,
+        [&](const std::string& candidate) {
+          const Verdict v = run(name, candidate, false);
+          return v.kind == Verdict::Mismatch && v.finite;
+        },
+        &stats, o_.reduce_trials);
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  compiler::SceneSymbols program_symbols() const {
+    return scene::symbols(world_.scene, [](const scene::LightFieldRef& ref) {
+      return ref.id == 1 ? compiler::LightFieldContent::RayTable : compiler::LightFieldContent::Color;
+    });
+  }
+  static double seconds_since(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  }
+
+  // One GL renderer for every program: the scene and its light fields are set (and uploaded)
+  // once, and each program replaces the last.
+  rt::Renderer& gl_renderer() {
+    if (!gl_) {
+      gl_ = std::make_unique<rt::Renderer>(*context_);
+      // 8-bit colour decoded exactly by the texture unit (GL_SRGB8_ALPHA8), as the reference
+      // sampler decodes it: the default linear 8-bit texels trade precision for speed
+      // (docs/performance.md), which is not what is being compared.
+      gl_->set_texel_format(rt::TexelFormat::Srgb);
+      gl_->set_scene(world_.scene);
+      gl_->set_lightfield(0, world_.cards);
+      gl_->set_lightfield(1, world_.ball);
+    }
+    return *gl_;
+  }
+
+  // "" when spirv-val accepts the module, else its findings.
+  std::string validate_spirv(const std::vector<uint32_t>& spirv) const {
+    const fs::path spv = tmp_ / "program.spv";
+    {
+      std::ofstream out(spv, std::ios::binary);
+      out.write(reinterpret_cast<const char*>(spirv.data()), static_cast<std::streamsize>(spirv.size() * 4));
+    }
+    const fs::path log = tmp_ / "spirv-val.log";
+    std::string cmd =
+        "spirv-val --target-env " + o_.spirv_env + " '" + spv.string() + "' > '" + log.string() + "' 2>&1";
+    if (std::system(cmd.c_str()) == 0) return "";
+    std::ifstream in(log);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return "spirv-val (" + o_.spirv_env + "): " + ss.str();
+  }
+
+  Options o_;
+  World world_;
+  Times times_;
+  int loop_stops_ = 0;  // programs both stopped with the same loop-limit error
+  std::unique_ptr<rt::Context> context_;
+  std::unique_ptr<rt::Renderer> gl_;
+  fs::path tmp_;
+  bool have_spirv_val_ = false;
+};
+
+bool parse_size(const std::string& v, int& w, int& h) {
+  size_t x = v.find('x');
+  if (x == std::string::npos) return false;
+  try {
+    w = std::stoi(v.substr(0, x));
+    h = std::stoi(v.substr(x + 1));
+  } catch (...) {
+    return false;
+  }
+  return w > 0 && h > 0 && w <= 256 && h <= 256;
+}
+
+int usage_error(const std::string& m) {
+  std::cerr << "lsdiff: error: " << m << "\nTry 'lsdiff --help' for more information.\n";
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto value = [&](std::string& out) {
+      if (i + 1 >= argc) return false;
+      out = argv[++i];
+      return true;
+    };
+    std::string v;
+    try {
+      if (a == "-h" || a == "--help") {
+        std::cout << kUsage;
+        return 0;
+      } else if (a == "--seed") {
+        if (!value(v)) return usage_error("--seed needs a number");
+        o.seed = std::stoull(v);
+      } else if (a == "--count") {
+        if (!value(v) || (o.count = std::stoi(v)) < 1) return usage_error("--count needs a positive number");
+      } else if (a == "--size") {
+        if (!value(v) || !parse_size(v, o.width, o.height))
+          return usage_error("--size must be WxH, at most 256x256");
+      } else if (a == "--tolerance") {
+        if (!value(v) || (o.tolerance = std::stod(v)) < 0)
+          return usage_error("--tolerance needs a number >= 0");
+      } else if (a == "--reduce") {
+        if (!value(o.reduce_dir)) return usage_error("--reduce needs a folder");
+      } else if (a == "--reduce-trials") {
+        if (!value(v) || (o.reduce_trials = std::stoi(v)) < 1)
+          return usage_error("--reduce-trials needs a positive number");
+      } else if (a == "--no-reduce") {
+        o.reduce_dir.clear();
+      } else if (a == "--coverage") {
+        o.coverage = true;
+      } else if (a == "--spirv-env") {
+        if (!value(o.spirv_env))
+          return usage_error("--spirv-env needs an environment (spirv-val --help lists them)");
+      } else if (a == "--generate-only") {
+        o.generate_only = true;
+        o.coverage = true;
+      } else if (a == "--spirv-advisory") {
+        o.spirv_advisory = true;
+      } else if (a == "--print") {
+        o.print = true;
+      } else if (a == "-q" || a == "--quiet") {
+        o.quiet = true;
+      } else if (a == "--replay") {
+        while (i + 1 < argc && argv[i + 1][0] != '-') o.replay.push_back(argv[++i]);
+        if (o.replay.empty()) return usage_error("--replay needs program files");
+      } else {
+        return usage_error("unknown argument `" + a + "`");
+      }
+    } catch (...) {
+      return usage_error("cannot read the value of " + a);
+    }
+  }
+
+  auto print_coverage = [&](const std::map<std::string, long>& coverage) {
+    std::vector<std::string> keys = difftest::construct_names();
+    for (const auto& b : compiler::builtin_info())
+      if (!b.is_constant) keys.push_back(b.name);
+    std::vector<std::string> missing;
+    std::cout << "coverage (uses over " << o.count << " programs: " << difftest::construct_names().size()
+              << " constructs, then the library's functions):\n";
+    for (const std::string& k : keys) {
+      auto it = coverage.find(k);
+      const long c = it == coverage.end() ? 0 : it->second;
+      std::printf("  %-28s %ld\n", k.c_str(), c);
+      if (c == 0) missing.push_back(k);
+    }
+    std::cout << "never produced: " << missing.size();
+    for (size_t i = 0; i < missing.size(); ++i) std::cout << (i == 0 ? " (" : ", ") << missing[i];
+    std::cout << (missing.empty() ? "\n" : ")\n");
+    return static_cast<int>(missing.size());
+  };
+  if (o.generate_only) {
+    std::map<std::string, long> coverage;
+    for (int n = 0; n < o.count; ++n)
+      for (const auto& [k, c] : difftest::generate_program(o.seed + static_cast<uint64_t>(n)).coverage)
+        coverage[k] += c;
+    return print_coverage(coverage) > 0 ? 1 : 0;
+  }
+  try {
+    Tester tester(o);
+    if (!o.quiet && !tester.have_spirv_val() && o.spirv_env != "none")
+      std::cerr << "lsdiff: spirv-val not found: SPIR-V is validated by glslang only\n";
+    int agree = 0, failures = 0, invalid = 0;
+    std::map<std::string, long> coverage;
+    std::map<std::string, int> spirv_findings;  // first line -> programs
+    auto t0 = std::chrono::steady_clock::now();
+    auto report = [&](const std::string& name, const Verdict& v) {
+      if (v.kind == Verdict::Agree) {
+        ++agree;
+        return;
+      }
+      if (v.kind == Verdict::SpirvOnly) {
+        ++agree;
+        std::string first = v.detail.substr(0, v.detail.find('\n'));
+        for (char& c : first)  // one finding whatever the line of the module it is at
+          if (c >= '0' && c <= '9') c = '#';
+        if (spirv_findings[first]++ == 0) std::cerr << name << ": spirv-val (advisory): " << v.detail << "\n";
+        return;
+      }
+      if (v.kind == Verdict::Invalid)
+        ++invalid;
+      else
+        ++failures;
+      const char* what = v.kind == Verdict::Mismatch   ? "mismatch"
+                         : v.kind == Verdict::Rejected ? "rejected"
+                                                       : "invalid program";
+      std::cerr << name << ": " << what << ": " << v.detail << "\n";
+    };
+    // Every mismatch is reduced and kept (unless --no-reduce): the small program goes to the
+    // --reduce folder, ready to be moved to tests/difftest/regressions/.
+    int reduced = 0;
+    auto keep_reduced = [&](const std::string& name, const std::string& text, const Verdict& v,
+                            const std::string& origin) {
+      if (o.reduce_dir.empty() || v.kind != Verdict::Mismatch) return;
+      difftest::ReduceStats stats;
+      const auto r0 = std::chrono::steady_clock::now();
+      std::string small = tester.reduce(name, text, stats);
+      const double r_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+      const Verdict now = tester.run(name, small);  // what the small program shows, every target checked
+      fs::create_directories(o.reduce_dir);
+      const fs::path out = fs::path(o.reduce_dir) / fs::path(name).filename();
+      const fs::path temporary = out.string() + ".tmp";
+      {
+        std::ofstream f(temporary);
+        f << "// reduced by lsdiff from " << origin << " (" << std::count(text.begin(), text.end(), '\n')
+          << " lines, " << stats.trials << " candidates tried): " << now.detail << "\n"
+          << small;
+        if (!f) throw rt::Error("R0201", "cannot write " + temporary.string(), 2);
+      }
+      fs::rename(temporary, out);
+      ++reduced;
+      std::cerr << "  reduced to " << std::count(small.begin(), small.end(), '\n') << " lines in "
+                << stats.trials << " trials (" << static_cast<int>(r_seconds) << " s): " << out.string()
+                << "\n";
+    };
+    if (!o.replay.empty()) {
+      for (const std::string& path : o.replay) {
+        std::ifstream in(path);
+        if (!in) {
+          std::cerr << "lsdiff: error: " << path << ": cannot read\n";
+          return 2;
+        }
+        std::stringstream ss;
+        ss << in.rdbuf();
+        const std::string text = ss.str();
+        Verdict v = tester.run(path, text);
+        // A mismatch not yet understood is kept as a test with `// expect: mismatch` at the top:
+        // it passes while it still mismatches, and fails once it agrees (then drop the line).
+        if (text.find("// expect: mismatch") != std::string::npos) {
+          if (v.kind == Verdict::Mismatch)
+            v = {};
+          else if (v.kind == Verdict::Agree)
+            v = {Verdict::Rejected, "agrees now: remove its `// expect: mismatch` line"};
+        } else {
+          keep_reduced(path, text, v, path);
+        }
+        report(path, v);
+      }
+    } else {
+      for (int n = 0; n < o.count; ++n) {
+        const uint64_t seed = o.seed + static_cast<uint64_t>(n);
+        difftest::GeneratedProgram p = difftest::generate_program(seed);
+        for (const auto& [k, c] : p.coverage) coverage[k] += c;
+        const std::string name = "seed-" + std::to_string(seed) + ".lsl";
+        if (o.print) std::cout << "// " << name << "\n" << p.text;
+        Verdict v = tester.run(name, p.text);
+        report(name, v);
+        keep_reduced(name, p.text, v, "seed " + std::to_string(seed));
+        if (!o.quiet && (n + 1) % 100 == 0) std::cerr << "lsdiff: " << (n + 1) << " programs\n";
+      }
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (o.coverage) print_coverage(coverage);
+    for (const auto& [finding, n] : spirv_findings)
+      std::printf("spirv-val (advisory) in %d programs: %s\n", n, finding.c_str());
+    std::printf(
+        "lsdiff: %d programs, %d agree (%d of them stopped by the same loop limit), %d mismatched or "
+        "rejected, %d invalid, %.1f s\n",
+        agree + failures + invalid, agree, tester.loop_stops(), failures, invalid, seconds);
+    if (reduced > 0)
+      std::printf(
+          "lsdiff: %d mismatches reduced into %s: keep them as tests in tests/difftest/regressions/\n",
+          reduced, o.reduce_dir.c_str());
+    const auto& t = tester.times();
+    std::printf(
+        "lsdiff: time in compiling the targets %.1f s (spirv-val %.1f s), llvmpipe %.1f s, interpreter %.1f "
+        "s\n",
+        t.targets, t.spirv_val, t.llvmpipe, t.interpreter);
+    return failures + invalid > 0 ? 1 : 0;
+  } catch (const rt::Error& e) {
+    std::cerr << "lsdiff: error[" << e.code() << "]: " << e.what() << "\n";
+    return 1;
+  }
+}
