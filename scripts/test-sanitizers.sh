@@ -20,6 +20,8 @@ targets=(compiler_tests scene_tests lightfield_tests lsfield lsc lightshop-lsp
          compile_fuzz_replay scene_fuzz_replay lsp_fuzz_replay lsf_fuzz_replay manifest_fuzz_replay)
 cmake --build build-asan --parallel "$(nproc)" --target "${targets[@]}"
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# Everything those targets run; the light-field tests on real data are the slowest, and stay.
+# Everything those targets run; the light-field tests on real data are the slowest, and stay. The
+# pixel-trace transcript needs the GL runtime, which this build leaves out: the normal build runs it.
 ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" --timeout 900 \
-  -R '^(fuzz\.|lsp\.(protocol|format|workspace|transcript|robustness\.own|stdio)|Hostile\.|Lexer|Parser|Checker|Fail\.|Golden|Codes|LscCli|Scene|Manifest|Lsf|Cli\.|Geometry|Sampler|Import|Color)'
+  -R '^(fuzz\.|lsp\.(protocol|format|workspace|transcript|robustness\.own|stdio)|Hostile\.|Lexer|Parser|Checker|Fail\.|Golden|Codes|LscCli|Scene|Manifest|Lsf|Cli\.|Geometry|Sampler|Import|Color)' \
+  -E '^lsp\.transcript\.trace_pixel$'
