@@ -936,6 +936,16 @@ class Generator {
       return e.bound > 64 ? "clamp(" + s + ", -64.0, 64.0)" : s;
     }
     if (v.type.base == 'f') return bounded(gen_float(v.type, depth)).s;
+    if (v.type.base == 'm') {
+      // A matrix variable is read as bounded by 1 (var_ref), so what is stored in one must be:
+      // otherwise `m = m + m` in nested loops doubles it on every pass and magnifies the last
+      // bits of an approximate value beyond any tolerance (seed 210238 of the long run). A power
+      // of two scales exactly.
+      E e = gen_matrix(v.type.n, depth);
+      double scale = 1;
+      while (e.bound * scale > 1) scale /= 2;
+      return scale == 1 ? e.s : "(" + e.s + " * " + float_text(scale) + ")";
+    }
     return gen(v.type, true, depth).s;
   }
 
