@@ -14,11 +14,13 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <set>
 #include <span>
 #include <sstream>
 
 #include "lightshop/stdlib/snippets.h"
+#include "ray_hoisting.h"
 #include "spirv_layout.h"
 
 namespace lightshop::compiler {
@@ -569,6 +571,7 @@ class Writer {
     map_to_source(s->span);
     line("{");
     ++indent_;
+    if (loops_.empty()) hoist_rays(s);
     if (s->kind == StmtKind::For && s->init) stmt(s->init);
     map_to_source(s->span);
     if (has_continue) line("bool ls_next" + n + " = false;");
@@ -599,6 +602,38 @@ class Writer {
   }
 
   // An expression in parentheses, once.
+  // The per-pixel halves of the loop's camera rays, computed once before it (ray_hoisting.h).
+  void hoist_rays(const Stmt* s) {
+    HoistedRays rays =
+        find_hoistable_rays(program_, s, [&](const Expr* a, const Expr* b) { return expr(a) == expr(b); });
+    std::vector<std::string> names;
+    for (const Expr* call : rays.pairs) {
+      names.push_back("ls_focal" + std::to_string(focal_count_++));
+      line("vec3 " + names.back() + " = ls_camera_focal(" + expr(call->operands[0]) + ", " +
+           expr(call->operands[1]) + ");");
+    }
+    for (const auto& [call, pair] : rays.pair_of) hoisted_focal_[call] = names[size_t(pair)];
+  }
+
+  // LiGetRay: whole, or its lens half after a hoisted focal point; a ray that goes straight into
+  // LiSampleLF keeps a direction of any length (docs/glsl-interface.md, "Camera rays in loops").
+  std::string get_ray(const Expr* e) {
+    const bool unit = !sampled_rays_.count(e);
+    const Expr* camera = e->operands[0];
+    if (auto h = hoisted_focal_.find(e); h != hoisted_focal_.end())
+      return "ls_lens_ray(" + expr(camera) + ", " + h->second + ", " + expr(e->operands[2]) + ", " +
+             (unit ? "true" : "false") + ")";
+    // Unhoisted, the camera is written twice: only a name that nothing can write, or a literal.
+    const bool fixed_camera =
+        camera->kind == ExprKind::IntLiteral ||
+        (camera->kind == ExprKind::Name && camera->checked.symbol >= 0 &&
+         program_.symbols[size_t(camera->checked.symbol)].kind != SymbolKind::Variable &&
+         program_.symbols[size_t(camera->checked.symbol)].kind != SymbolKind::Parameter);
+    if (unit || !fixed_camera) return "ls_get_ray(" + args(e->operands) + ")";
+    return "ls_lens_ray(" + expr(camera) + ", ls_camera_focal(" + expr(camera) + ", " + expr(e->operands[1]) +
+           "), " + expr(e->operands[2]) + ", false)";
+  }
+
   std::string paren(const Expr* e) { return is_operator(e) && !e->checked.converted_to ? operand(e) : "(" + expr(e) + ")"; }
 
   // ---------------------------------------------------------------- expressions
@@ -708,6 +743,8 @@ class Writer {
     if (e->checked.symbol >= 0) return program_.symbols[size_t(e->checked.symbol)].glsl_name + "(" + args(e->operands) + ")";
     const BuiltinOverload& o = program_.library.overloads[size_t(e->checked.builtin)];
     used_builtins_.insert(o.name);
+    if (o.name == "LiSampleLF" && e->operands.size() == 2) sampled_rays_.insert(e->operands[1]);
+    if (o.name == "LiGetRay" && e->operands.size() == 3) return get_ray(e);
     switch (o.lowering) {
       case BuiltinLowering::Value: return o.glsl;
       case BuiltinLowering::PerLightField: {
@@ -773,6 +810,9 @@ class Writer {
   int loop_count_ = 0;               // loop statements in the emitted functions
   std::vector<Span> loops_emitted_;  // by status index
   std::vector<LoopScope> loops_;     // the loops around the statement being emitted
+  int focal_count_ = 0;              // hoisted focal points so far (ls_focalN)
+  std::map<const Expr*, std::string> hoisted_focal_;  // LiGetRay call → its hoisted focal point
+  std::set<const Expr*> sampled_rays_;                // rays that are LiSampleLF's argument
 };
 
 }  // namespace

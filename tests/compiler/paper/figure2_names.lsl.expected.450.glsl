@@ -29,14 +29,28 @@ struct LsCamera {
 };
 uniform LsCamera ls_cameras[1];
 
-LtRay ls_get_ray(int camera, vec2 pixel, vec2 lensSample) {
-  if (camera < 0 || camera >= 1) return LtRay(vec3(0.0), vec3(0.0));
+// The ray's two halves, so that the compiler can compute the per-pixel half once before a lens
+// loop (docs/glsl-interface.md, "Camera rays in loops"): the focal point relative to the camera's
+// position, F - position, which depends on the pixel only ...
+vec3 ls_camera_focal(int camera, vec2 pixel) {
+  if (camera < 0 || camera >= 1) return vec3(0.0);
   vec2 xy = pixel / ls_resolution;
-  vec3 position = ls_cameras[camera].position;
-  vec3 toImage = ls_cameras[camera].lowerLeft + xy.x * ls_cameras[camera].right + xy.y * ls_cameras[camera].up - position;
+  vec3 toImage = ls_cameras[camera].lowerLeft + xy.x * ls_cameras[camera].right + xy.y * ls_cameras[camera].up - ls_cameras[camera].position;
+  return toImage * ls_cameras[camera].focalScale;
+}
+
+// ... and the ray through lens sample `lensSample` towards it: (L, F - L), normalised when `unit`.
+// A direction of any length serves a ray that goes straight into a light-field sample, whose
+// plane intersections do not depend on it.
+LtRay ls_lens_ray(int camera, vec3 focal, vec2 lensSample, bool unit) {
+  if (camera < 0 || camera >= 1) return LtRay(vec3(0.0), vec3(0.0));
   vec3 lensOffset = lensSample.x * ls_cameras[camera].lensRight + lensSample.y * ls_cameras[camera].lensUp;
-  // F - L with F = position + toImage * focalScale and L = position + lensOffset.
-  return LtRay(position + lensOffset, normalize(toImage * ls_cameras[camera].focalScale - lensOffset));
+  vec3 dir = focal - lensOffset;
+  return LtRay(ls_cameras[camera].position + lensOffset, unit ? normalize(dir) : dir);
+}
+
+LtRay ls_get_ray(int camera, vec2 pixel, vec2 lensSample) {
+  return ls_lens_ray(camera, ls_camera_focal(camera, pixel), lensSample, true);
 }
 // library: compositing
 // Porter–Duff operators on premultiplied colours; `a` is the source (foreground), `b` the
@@ -389,7 +403,7 @@ vec4 ls_main(vec2 currentPixel) {
   col = ls_over(ls_sample_lf_3(ray), col);
   return col;
 }
-#line 393 0
+#line 407 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
 void main() {

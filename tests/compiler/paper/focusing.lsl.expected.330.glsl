@@ -29,14 +29,28 @@ struct LsCamera {
 };
 uniform LsCamera ls_cameras[1];
 
-LtRay ls_get_ray(int camera, vec2 pixel, vec2 lensSample) {
-  if (camera < 0 || camera >= 1) return LtRay(vec3(0.0), vec3(0.0));
+// The ray's two halves, so that the compiler can compute the per-pixel half once before a lens
+// loop (docs/glsl-interface.md, "Camera rays in loops"): the focal point relative to the camera's
+// position, F - position, which depends on the pixel only ...
+vec3 ls_camera_focal(int camera, vec2 pixel) {
+  if (camera < 0 || camera >= 1) return vec3(0.0);
   vec2 xy = pixel / ls_resolution;
-  vec3 position = ls_cameras[camera].position;
-  vec3 toImage = ls_cameras[camera].lowerLeft + xy.x * ls_cameras[camera].right + xy.y * ls_cameras[camera].up - position;
+  vec3 toImage = ls_cameras[camera].lowerLeft + xy.x * ls_cameras[camera].right + xy.y * ls_cameras[camera].up - ls_cameras[camera].position;
+  return toImage * ls_cameras[camera].focalScale;
+}
+
+// ... and the ray through lens sample `lensSample` towards it: (L, F - L), normalised when `unit`.
+// A direction of any length serves a ray that goes straight into a light-field sample, whose
+// plane intersections do not depend on it.
+LtRay ls_lens_ray(int camera, vec3 focal, vec2 lensSample, bool unit) {
+  if (camera < 0 || camera >= 1) return LtRay(vec3(0.0), vec3(0.0));
   vec3 lensOffset = lensSample.x * ls_cameras[camera].lensRight + lensSample.y * ls_cameras[camera].lensUp;
-  // F - L with F = position + toImage * focalScale and L = position + lensOffset.
-  return LtRay(position + lensOffset, normalize(toImage * ls_cameras[camera].focalScale - lensOffset));
+  vec3 dir = focal - lensOffset;
+  return LtRay(ls_cameras[camera].position + lensOffset, unit ? normalize(dir) : dir);
+}
+
+LtRay ls_get_ray(int camera, vec2 pixel, vec2 lensSample) {
+  return ls_lens_ray(camera, ls_camera_focal(camera, pixel), lensSample, true);
 }
 // library: lf_common
 // Light fields (docs/lightfield-format.md, docs/glsl-interface.md "Light fields"). The first block of fields
@@ -250,7 +264,7 @@ vec4 ls_sample_lf_0(LtRay ray) {
 #line 3 1
 uniform float stepSizeX;
 uniform float stepSizeY;
-#line 254 0
+#line 268 0
 int ls_loop_status = 0;
 int ls_loop_passes = 0;
 int ls_n0 = 0, ls_n1 = 0;
@@ -265,6 +279,7 @@ vec4 ls_main(vec2 currentPixel) {
   float j;
   int count = 0;
   {
+    vec3 ls_focal0 = ls_camera_focal(0, currentPixel);
 #line 12 1
     i = -1.0;
 #line 12 1
@@ -286,7 +301,7 @@ vec4 ls_main(vec2 currentPixel) {
             if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
             {
 #line 14 1
-              col += ls_sample_lf_0(ls_get_ray(0, currentPixel, vec2(i, j)));
+              col += ls_sample_lf_0(ls_lens_ray(0, ls_focal0, vec2(i, j), false));
               count++;
             }
 #line 13 1
@@ -296,7 +311,7 @@ vec4 ls_main(vec2 currentPixel) {
             if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
             {
 #line 14 1
-              col += ls_sample_lf_0(ls_get_ray(0, currentPixel, vec2(i, j)));
+              col += ls_sample_lf_0(ls_lens_ray(0, ls_focal0, vec2(i, j), false));
               count++;
             }
 #line 13 1
@@ -311,7 +326,7 @@ vec4 ls_main(vec2 currentPixel) {
 #line 18 1
   return col / float(count);
 }
-#line 315 0
+#line 330 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
 layout(location = 1) out int ls_loop_status_out;

@@ -33,14 +33,28 @@ struct LsCamera {
 };
 uniform LsCamera ls_cameras[4];
 
-LtRay ls_get_ray(int camera, vec2 pixel, vec2 lensSample) {
-  if (camera < 0 || camera >= 4) return LtRay(vec3(0.0), vec3(0.0));
+// The ray's two halves, so that the compiler can compute the per-pixel half once before a lens
+// loop (docs/glsl-interface.md, "Camera rays in loops"): the focal point relative to the camera's
+// position, F - position, which depends on the pixel only ...
+vec3 ls_camera_focal(int camera, vec2 pixel) {
+  if (camera < 0 || camera >= 4) return vec3(0.0);
   vec2 xy = pixel / ls_resolution;
-  vec3 position = ls_cameras[camera].position;
-  vec3 toImage = ls_cameras[camera].lowerLeft + xy.x * ls_cameras[camera].right + xy.y * ls_cameras[camera].up - position;
+  vec3 toImage = ls_cameras[camera].lowerLeft + xy.x * ls_cameras[camera].right + xy.y * ls_cameras[camera].up - ls_cameras[camera].position;
+  return toImage * ls_cameras[camera].focalScale;
+}
+
+// ... and the ray through lens sample `lensSample` towards it: (L, F - L), normalised when `unit`.
+// A direction of any length serves a ray that goes straight into a light-field sample, whose
+// plane intersections do not depend on it.
+LtRay ls_lens_ray(int camera, vec3 focal, vec2 lensSample, bool unit) {
+  if (camera < 0 || camera >= 4) return LtRay(vec3(0.0), vec3(0.0));
   vec3 lensOffset = lensSample.x * ls_cameras[camera].lensRight + lensSample.y * ls_cameras[camera].lensUp;
-  // F - L with F = position + toImage * focalScale and L = position + lensOffset.
-  return LtRay(position + lensOffset, normalize(toImage * ls_cameras[camera].focalScale - lensOffset));
+  vec3 dir = focal - lensOffset;
+  return LtRay(ls_cameras[camera].position + lensOffset, unit ? normalize(dir) : dir);
+}
+
+LtRay ls_get_ray(int camera, vec2 pixel, vec2 lensSample) {
+  return ls_lens_ray(camera, ls_camera_focal(camera, pixel), lensSample, true);
 }
 // library: compositing
 // Porter–Duff operators on premultiplied colours; `a` is the source (foreground), `b` the
@@ -258,7 +272,7 @@ vec4 ls_sample_lf_0(LtRay ray) {
 #line 4 1
 uniform float stepSize;
 uniform float band;
-#line 262 0
+#line 276 0
 int ls_loop_status = 0;
 int ls_loop_passes = 0;
 int ls_n0 = 0, ls_n1 = 0;
@@ -271,6 +285,7 @@ vec4 refocus(int cam, vec2 pixel) {
   vec4 sum = vec4(0, 0, 0, 0);
   int n = 0;
   {
+    vec3 ls_focal0 = ls_camera_focal(cam, pixel);
 #line 12 1
     float i = -1.0;
 #line 12 1
@@ -292,7 +307,7 @@ vec4 refocus(int cam, vec2 pixel) {
             if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
             {
 #line 14 1
-              sum += ls_sample_lf_0(ls_get_ray(cam, pixel, vec2(i, j)));
+              sum += ls_sample_lf_0(ls_lens_ray(cam, ls_focal0, vec2(i, j), false));
               n++;
             }
 #line 13 1
@@ -302,7 +317,7 @@ vec4 refocus(int cam, vec2 pixel) {
             if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
             {
 #line 14 1
-              sum += ls_sample_lf_0(ls_get_ray(cam, pixel, vec2(i, j)));
+              sum += ls_sample_lf_0(ls_lens_ray(cam, ls_focal0, vec2(i, j), false));
               n++;
             }
 #line 13 1
@@ -334,7 +349,7 @@ vec4 ls_main(vec2 currentPixel) {
   col = ls_over(col, refocus(3, currentPixel) * matte(3, currentPixel));
   return col;
 }
-#line 338 0
+#line 353 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
 layout(location = 1) out highp int ls_loop_status_out;
