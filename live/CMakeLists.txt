@@ -2,7 +2,7 @@
 # builds, problems, parameters, camera navigation, adaptive resolution, captures — with no window,
 # so tests drive it headless. lightshop_live_ui: the Dear ImGui front end on a GLFW window.
 add_library(lightshop_live STATIC src/session.cpp src/parameters.cpp src/navigation.cpp src/adaptive.cpp
-            src/capture.cpp src/highlight.cpp)
+            src/capture.cpp src/highlight.cpp src/frame_pixel.cpp)
 target_include_directories(lightshop_live PUBLIC include)
 target_link_libraries(lightshop_live PUBLIC lightshop_runtime PRIVATE lightshop_warnings)
 

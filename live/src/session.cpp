@@ -355,6 +355,20 @@ void Session::reset_camera(int id) {
   build();
 }
 
+namespace {
+
+// A parameter's value as `--set` takes it: `1,0,0` rather than `[1, 0, 0]`, for a shell.
+std::string set_value(const Parameter& p) {
+  std::string v = format_value(p);
+  if (!v.starts_with("[")) return v;
+  std::string plain;
+  for (char c : v.substr(1, v.size() - 2))
+    if (c != ' ') plain += c;
+  return plain;
+}
+
+}  // namespace
+
 std::vector<std::string> Session::lsrender_arguments(int width, int height, double time) const {
   std::vector<std::string> args = {"lsrender", scene_.path.string(), shader_.path.string(), "--size",
                                    std::to_string(width) + "x" + std::to_string(height)};
@@ -373,16 +387,7 @@ std::vector<std::string> Session::lsrender_arguments(int width, int height, doub
     if (id >= 0 && id < static_cast<int>(cameras().size()))
       for (const std::string& a : camera_set_arguments(cameras()[static_cast<size_t>(id)]))
         args.insert(args.end(), {"--set", a});
-  for (const Parameter& p : parameters_.list()) {
-    std::string v = format_value(p);
-    if (v.starts_with("[")) {  // `--set` takes `1,0,0` as well: no brackets or spaces for a shell
-      std::string plain;
-      for (char c : v.substr(1, v.size() - 2))
-        if (c != ' ') plain += c;
-      v = plain;
-    }
-    args.insert(args.end(), {"--set", p.info.name + "=" + v});
-  }
+  for (const Parameter& p : parameters_.list()) args.insert(args.end(), {"--set", p.info.name + "=" + set_value(p)});
   const compiler::ProgramInterface& i = renderer_.interface();
   if (i.uses_time) args.insert(args.end(), {"--time", std::to_string(time)});
   if (i.uses_mouse) {
@@ -402,6 +407,38 @@ std::vector<std::string> Session::lsrender_arguments(int width, int height, doub
       }
   }
   return args;
+}
+
+runtime::PixelTrace Session::trace_pixel(int x, int y, int width, int height, double time) const {
+  runtime::PixelTraceRequest q;
+  q.scene = scene_.path;
+  q.scene_text = scene_.text;
+  q.shader = shader_.path;
+  q.text = shader_.text;
+  // The order of build(): --camera (or the camera chosen), --set, the cameras moved, the
+  // parameters changed.
+  if (chosen_camera_) {
+    const auto& used = renderer_.interface().cameras_used;
+    q.camera = std::to_string(used.empty() ? 0 : used.front()) + "=" + std::to_string(*chosen_camera_);
+  } else {
+    q.camera = options_.camera;
+  }
+  q.sets = options_.sets;
+  for (const auto& [id, camera] : moved_cameras_)
+    if (id >= 0 && id < static_cast<int>(cameras().size()))
+      for (const std::string& a : camera_set_arguments(cameras()[static_cast<size_t>(id)])) {
+        const size_t eq = a.find('=');
+        q.sets.emplace_back(a.substr(0, eq), eq == std::string::npos ? "" : a.substr(eq + 1));
+      }
+  for (const Parameter& p : parameters_.list())
+    if (p.changed) q.sets.emplace_back(p.info.name, set_value(p));
+  q.frame = renderer_.frame();
+  q.frame.time = time;
+  q.x = x;
+  q.y = y;
+  q.width = width;
+  q.height = height;
+  return runtime::trace_pixel(q);
 }
 
 }  // namespace lightshop::live

@@ -19,6 +19,7 @@
 #include "imgui.h"
 #include "lightshop/live/adaptive.h"
 #include "lightshop/live/capture.h"
+#include "lightshop/live/frame_pixel.h"
 #include "lightshop/live/navigation.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/error.h"
@@ -81,6 +82,10 @@ struct Window::State {
   std::map<std::string, std::array<float, 4>> rects;   // widget rectangles, for the probe
   bool dragging = false;
   ImVec2 drag_last{0, 0};
+  // The pixel debugger: Ctrl+click in the view traces that pixel into the Trace tab.
+  std::optional<std::pair<int, int>> traced_pixel;
+  std::string trace_text;
+  bool show_trace = false;  // select the Trace tab at the next frame
   std::string renderer_name;
   // Dear ImGui 1.86 reads keys as states at each frame: a key pressed and released between two
   // frames (a quick tap on a slow frame) would be missed. Such keys are held down for one frame.
@@ -191,6 +196,35 @@ struct Window::State {
     }
     if (inside && !io.WantCaptureMouse && io.MouseWheel != 0)
       move(dolly(*cam, std::pow(kDollyPerWheel, io.MouseWheel)));
+    if (inside && !io.WantCaptureMouse && io.KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Left))
+      trace_at(m.x, m.y);
+  }
+
+  // Traces the output pixel under window point (wx, wy), as `lsrender --trace X,Y` would for
+  // the state shown.
+  void trace_at(double wx, double wy) {
+    const FrameFit fit = fit_frame(view_x, view_y, view_w, view_h, options.width, options.height);
+    std::optional<std::pair<int, int>> pixel = pixel_at(fit, options.width, options.height, wx, wy);
+    if (!pixel) return;
+    traced_pixel = pixel;
+    trace_text = trace_report(
+        session->trace_pixel(pixel->first, pixel->second, options.width, options.height, renderer->frame().time));
+    show_trace = true;
+    message = "traced pixel (" + std::to_string(pixel->first) + ", " + std::to_string(pixel->second) +
+              ") from the lower-left";
+  }
+
+  // A square around the traced pixel (at least 7 window pixels wide).
+  void trace_marker() {
+    if (!traced_pixel) return;
+    const FrameFit fit = fit_frame(view_x, view_y, view_w, view_h, options.width, options.height);
+    const double x = fit.x + traced_pixel->first * fit.scale;
+    const double y = fit.y + (options.height - 1 - traced_pixel->second) * fit.scale;
+    const double pad = std::max(0.0, (7 - fit.scale) / 2);
+    ImGui::GetForegroundDrawList()->AddRect(
+        ImVec2(static_cast<float>(x - pad), static_cast<float>(y - pad)),
+        ImVec2(static_cast<float>(x + fit.scale + pad), static_cast<float>(y + fit.scale + pad)),
+        IM_COL32(255, 220, 90, 255), 0.0f, 0, 2.0f);
   }
 
   void editor_panel(float width, float height) {
@@ -383,6 +417,19 @@ struct Window::State {
         camera_tab();
         ImGui::EndTabItem();
       }
+      if (ImGui::BeginTabItem("Trace", nullptr, show_trace ? ImGuiTabItemFlags_SetSelected : 0)) {
+        if (trace_text.empty()) {
+          ImGui::TextWrapped(
+              "Ctrl+click a pixel of the frame to trace it: every statement the program ran for that "
+              "pixel, in source order, with its values (what lsrender --trace X,Y prints).");
+        } else {
+          ImGui::InputTextMultiline("##trace", trace_text.data(), trace_text.size() + 1,
+                                    ImVec2(-1, -ImGui::GetFrameHeightWithSpacing()), ImGuiInputTextFlags_ReadOnly);
+          rect("text:trace");
+        }
+        ImGui::EndTabItem();
+      }
+      show_trace = false;
       if (ImGui::BeginTabItem("Capture")) {
         if (ImGui::Button("Screenshot (F12)")) screenshot();
         rect("button:screenshot");
@@ -517,6 +564,7 @@ struct Window::State {
     j["editor_active"] = editors[0].active || editors[1].active;
     j["last_capture"] = last_capture;
     j["message"] = message;
+    j["trace"] = trace_text;
     j["command"] = command(options.width, options.height);
     j["times"] = {{"ui_ms", times.ui}, {"render_ms", times.render}, {"present_ms", times.present}};
     return j;
@@ -637,6 +685,7 @@ bool Window::frame() {
     s.editor_panel(editor_w, H);
     s.side_panel(editor_w, H - controls_h, W - editor_w, controls_h);
     s.hud();
+    s.trace_marker();
   }
   if (s.session->poll(now)) s.need_draw = true;
   auto t_ui = Clock::now();
@@ -652,12 +701,9 @@ bool Window::frame() {
   glfwGetCursorPos(s.window, &mx, &my);
   {
     // Fitted in the view as present_into() places it.
-    const double scale = std::min(static_cast<double>(s.view_w) / s.options.width,
-                                  static_cast<double>(s.view_h) / s.options.height);
-    const double ox = s.view_x + (s.view_w - s.options.width * scale) / 2,
-                 oy = s.view_y + (s.view_h - s.options.height * scale) / 2;
-    mouse[0] = static_cast<float>((mx - ox) / scale);
-    mouse[1] = static_cast<float>(s.options.height - (my - oy) / scale);
+    const FrameFit fit = fit_frame(s.view_x, s.view_y, s.view_w, s.view_h, s.options.width, s.options.height);
+    mouse[0] = static_cast<float>((mx - fit.x) / fit.scale);
+    mouse[1] = static_cast<float>(s.options.height - (my - fit.y) / fit.scale);
     if (io.WantCaptureMouse) mouse[2] = mouse[3] = 0;
   }
   const compiler::ProgramInterface& interface = s.renderer->interface();

@@ -20,7 +20,15 @@ PixelTrace trace_pixel(const PixelTraceRequest& q) {
     }
     // The order lsrender uses: scene, program, --camera (it replaces the camera the program
     // reads), then the values.
-    if (!q.scene.empty() && !r.load_scene(q.scene, d)) return t;
+    if (!q.scene.empty() && q.scene_text) {
+      // Paths in it are relative to the file's folder, as when it is read from disk.
+      const compiler::FileId file = r.sources().add(q.scene.string(), *q.scene_text);
+      std::optional<scene::Scene> s = scene::parse_scene(r.sources(), file, q.scene, d);
+      if (!s) return t;
+      r.set_scene(std::move(*s));
+    } else if (!q.scene.empty() && !r.load_scene(q.scene, d)) {
+      return t;
+    }
     const bool loaded =
         q.text ? r.set_program_source(q.shader.string(), *q.text, d) : r.load_program(q.shader, d);
     if (!loaded) return t;

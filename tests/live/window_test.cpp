@@ -295,6 +295,23 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
     EXPECT_GT(s["generation"].get<int>(), generation);
     EXPECT_TRUE(s["problems"].empty()) << s["problems"].dump();
   }
+  {
+    SCOPED_TRACE("Ctrl+click in the view traces that pixel into the Trace tab");
+    w.move(w.point(s, "view"));
+    w.xdotool("keydown ctrl");
+    w.ask();  // a frame with Ctrl down before the click
+    w.xdotool("click 1");
+    w.ask();
+    w.xdotool("keyup ctrl");
+    s = w.wait([](const json& j) { return !j["trace"].get<std::string>().empty(); }, 20);
+    const std::string trace = s["trace"];
+    EXPECT_EQ(trace.rfind("pixel (", 0), 0u) << trace;
+    EXPECT_NE(trace.find("s.lsl:6"), std::string::npos) << trace;  // the ray, with its value
+    EXPECT_NE(trace.find("LiGetRay(0, …) = ray("), std::string::npos) << trace;
+    EXPECT_NE(trace.find("result = ("), std::string::npos) << trace;
+    EXPECT_NE(s["message"].get<std::string>().find("traced pixel"), std::string::npos) << s["message"];
+    EXPECT_TRUE(s["rects"].contains("text:trace"));
+  }
   std::string command;
   fs::path capture;
   {

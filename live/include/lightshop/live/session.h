@@ -20,6 +20,7 @@
 
 #include "lightshop/compiler/diagnostics.h"
 #include "lightshop/live/parameters.h"
+#include "lightshop/runtime/pixel_trace.h"
 #include "lightshop/runtime/renderer.h"
 
 namespace lightshop::live {
@@ -108,6 +109,12 @@ class Session {
 
   // The command line that renders the current state headless (screenshots carry it).
   std::vector<std::string> lsrender_arguments(int width, int height, double time) const;
+
+  // The pixel debugger on pixel (x, y), from the lower-left, of a width × height output, for the
+  // state the window shows: the editors' text (saved or not), --camera and --set, the camera
+  // chosen and moved, the parameters changed, the frame state with LiTime() `time`. What
+  // `lsrender --trace X,Y` prints for that state (docs/debugging.md).
+  runtime::PixelTrace trace_pixel(int x, int y, int width, int height, double time) const;
 
  private:
   bool read(EditorDocument& d);  // from disk; false when missing

@@ -1,0 +1,43 @@
+#include "lightshop/live/frame_pixel.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lightshop/compiler/analysis.h"
+
+namespace lightshop::live {
+
+FrameFit fit_frame(double view_x, double view_y, double view_width, double view_height, int frame_width,
+                   int frame_height) {
+  FrameFit fit;
+  fit.scale = std::min(view_width / frame_width, view_height / frame_height);
+  fit.x = view_x + (view_width - frame_width * fit.scale) / 2;
+  fit.y = view_y + (view_height - frame_height * fit.scale) / 2;
+  return fit;
+}
+
+std::optional<std::pair<int, int>> pixel_at(const FrameFit& fit, int frame_width, int frame_height, double wx,
+                                            double wy) {
+  if (!(fit.scale > 0)) return std::nullopt;
+  const double fx = std::floor((wx - fit.x) / fit.scale), fy = std::floor((wy - fit.y) / fit.scale);
+  if (fx < 0 || fy < 0 || fx >= frame_width || fy >= frame_height) return std::nullopt;
+  // The window counts rows from the top, the program from the bottom.
+  return std::pair<int, int>(static_cast<int>(fx), frame_height - 1 - static_cast<int>(fy));
+}
+
+std::string trace_report(const runtime::PixelTrace& trace) {
+  if (trace.ok) return trace.text();
+  const compiler::SourceManager& sources = trace.renderer->sources();
+  std::string report;
+  for (const compiler::Diagnostic& d : trace.diagnostics.all()) {
+    if (d.severity != compiler::Severity::Error) continue;
+    // A failure with no place in a file (a pixel outside the output) has no source line to show.
+    if (d.span.file < sources.size())
+      report += compiler::render_human({d}, sources, 0, false);
+    else
+      report += "error[" + d.code + "]: " + d.message + "\n";
+  }
+  return report.empty() ? "the pixel cannot be traced\n" : report;
+}
+
+}  // namespace lightshop::live
