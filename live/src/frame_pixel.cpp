@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 #include "lightshop/compiler/analysis.h"
 
@@ -25,8 +26,24 @@ std::optional<std::pair<int, int>> pixel_at(const FrameFit& fit, int frame_width
   return std::pair<int, int>(static_cast<int>(fx), frame_height - 1 - static_cast<int>(fy));
 }
 
+namespace {
+
+// The window's font (Dear ImGui's built-in one) has glyphs for Latin-1 only: the two marks the
+// trace prints beyond it are written in ASCII, so that the panel shows no `?`.
+std::string latin1_marks(std::string text) {
+  static constexpr std::pair<std::string_view, std::string_view> kMarks[] = {{"\u2026", "..."},
+                                                                             {"\u27f3", "->"}};
+  for (const auto& [mark, ascii] : kMarks)
+    for (size_t at = text.find(mark); at != std::string::npos; at = text.find(mark, at + ascii.size()))
+      text.replace(at, mark.size(), ascii);
+  return text;
+}
+
+}  // namespace
+
 std::string trace_report(const runtime::PixelTrace& trace) {
-  if (trace.ok) return trace.text();
+  if (!trace.renderer) return "the pixel cannot be traced\n";  // no request was made
+  if (trace.ok) return latin1_marks(trace.text());
   const compiler::SourceManager& sources = trace.renderer->sources();
   std::string report;
   for (const compiler::Diagnostic& d : trace.diagnostics.all()) {

@@ -387,7 +387,8 @@ std::vector<std::string> Session::lsrender_arguments(int width, int height, doub
     if (id >= 0 && id < static_cast<int>(cameras().size()))
       for (const std::string& a : camera_set_arguments(cameras()[static_cast<size_t>(id)]))
         args.insert(args.end(), {"--set", a});
-  for (const Parameter& p : parameters_.list()) args.insert(args.end(), {"--set", p.info.name + "=" + set_value(p)});
+  for (const Parameter& p : parameters_.list())
+    args.insert(args.end(), {"--set", p.info.name + "=" + set_value(p)});
   const compiler::ProgramInterface& i = renderer_.interface();
   if (i.uses_time) args.insert(args.end(), {"--time", std::to_string(time)});
   if (i.uses_mouse) {

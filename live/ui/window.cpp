@@ -207,8 +207,8 @@ struct Window::State {
     std::optional<std::pair<int, int>> pixel = pixel_at(fit, options.width, options.height, wx, wy);
     if (!pixel) return;
     traced_pixel = pixel;
-    trace_text = trace_report(
-        session->trace_pixel(pixel->first, pixel->second, options.width, options.height, renderer->frame().time));
+    trace_text = trace_report(session->trace_pixel(pixel->first, pixel->second, options.width, options.height,
+                                                   renderer->frame().time));
     show_trace = true;
     message = "traced pixel (" + std::to_string(pixel->first) + ", " + std::to_string(pixel->second) +
               ") from the lower-left";
@@ -394,7 +394,9 @@ struct Window::State {
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                      ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoBringToFrontOnFocus);
     if (ImGui::BeginTabBar("controls")) {
-      if (ImGui::BeginTabItem("Parameters")) {
+      const bool parameters_open = ImGui::BeginTabItem("Parameters");
+      rect("tab:parameters");
+      if (parameters_open) {
         if (session->parameters().list().empty()) ImGui::TextDisabled("The program declares no uniforms.");
         for (Parameter& p : session->parameters().list())
           if (parameter(p)) {
@@ -417,14 +419,18 @@ struct Window::State {
         camera_tab();
         ImGui::EndTabItem();
       }
-      if (ImGui::BeginTabItem("Trace", nullptr, show_trace ? ImGuiTabItemFlags_SetSelected : 0)) {
+      const bool trace_open =
+          ImGui::BeginTabItem("Trace", nullptr, show_trace ? ImGuiTabItemFlags_SetSelected : 0);
+      rect("tab:trace");
+      if (trace_open) {
         if (trace_text.empty()) {
           ImGui::TextWrapped(
               "Ctrl+click a pixel of the frame to trace it: every statement the program ran for that "
               "pixel, in source order, with its values (what lsrender --trace X,Y prints).");
         } else {
           ImGui::InputTextMultiline("##trace", trace_text.data(), trace_text.size() + 1,
-                                    ImVec2(-1, -ImGui::GetFrameHeightWithSpacing()), ImGuiInputTextFlags_ReadOnly);
+                                    ImVec2(-1, -ImGui::GetFrameHeightWithSpacing()),
+                                    ImGuiInputTextFlags_ReadOnly);
           rect("text:trace");
         }
         ImGui::EndTabItem();

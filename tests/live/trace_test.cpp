@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "lightshop/live/frame_pixel.h"
+#include "lightshop/live/navigation.h"
 #include "lightshop/live/session.h"
 #include "lightshop/runtime/context.h"
 
@@ -93,7 +95,7 @@ TEST(LiveTrace, AClickedPixelIsTracedWithTheStateTheWindowShows) {
   runtime::PixelTrace t = f.session->trace_pixel(3, 13, 16, 16, 0.0);
   ASSERT_TRUE(t.ok) << live::trace_report(t);
   const std::vector<float> gl = f.gl_pixel(3, 13);
-  EXPECT_EQ(t.tracer.result.r, 0.75f);      // gain * 2
+  EXPECT_EQ(t.tracer.result.r, 0.75f);       // gain * 2
   EXPECT_EQ(t.tracer.result.b, 13.5f / 16);  // the pixel's centre, from the lower-left
   EXPECT_NEAR(t.tracer.result.g, gl[1], 1e-5);
   EXPECT_NEAR(t.tracer.result.r, gl[0], 1e-6);
@@ -109,17 +111,41 @@ TEST(LiveTrace, AClickedPixelIsTracedWithTheStateTheWindowShows) {
   EXPECT_NEAR(t.tracer.result.g, f.gl_pixel(3, 13)[1], 1e-5);
   EXPECT_LT(t.tracer.result.g, 0.5f);
 
+  // The camera moved in the window (an orbit of the side camera): its ray, not the file's.
+  const float unmoved = t.tracer.result.g;
+  std::optional<scene::Camera> orbited =
+      live::orbit(f.session->cameras().at(static_cast<size_t>(f.session->view_camera())), 0.6, 0.0);
+  ASSERT_TRUE(orbited);
+  f.session->move_camera(*orbited);
+  t = f.session->trace_pixel(3, 13, 16, 16, 0.0);
+  ASSERT_TRUE(t.ok) << live::trace_report(t);
+  EXPECT_NEAR(t.tracer.result.g, f.gl_pixel(3, 13)[1], 1e-5);
+  EXPECT_GT(std::abs(t.tracer.result.g - unmoved), 0.05f);
+
   // Unsaved text is what is traced; an error in it is reported at its place.
   auto& doc = f.session->document(live::Document::Shader);
   doc.text.replace(doc.text.find("gain * 2.0"), 10, "gain * 4.0");
   t = f.session->trace_pixel(3, 13, 16, 16, 0.0);
   ASSERT_TRUE(t.ok) << live::trace_report(t);
   EXPECT_EQ(t.tracer.result.r, 1.5f);
+  // A loop, as the panel writes it: `⟳` and `…` in ASCII (the window's font has no glyph for them).
+  const std::string straight = "  LtFloat g = gain * 4.0;",
+                    loop_text = "  LtFloat g = 0.0;\n  for (LtInt i = 0; i < 3; i++) g += gain;";
+  doc.text.replace(doc.text.find(straight), straight.size(), loop_text);
+  t = f.session->trace_pixel(3, 13, 16, 16, 0.0);
+  ASSERT_TRUE(t.ok) << live::trace_report(t);
+  EXPECT_EQ(t.tracer.result.r, 1.125f);
+  const std::string loop = live::trace_report(t);
+  EXPECT_NE(loop.find("i++)   -> 3 iterations"), std::string::npos) << loop;
+  EXPECT_NE(loop.find("g = 0.375  ...  last 1.125"), std::string::npos) << loop;
+  EXPECT_EQ(loop.find("\u2026"), std::string::npos) << loop;
+  doc.text.replace(doc.text.find(loop_text), loop_text.size(), straight);
   doc.text.replace(doc.text.find("gain * 4.0"), 10, "gian * 4.0");
   t = f.session->trace_pixel(3, 13, 16, 16, 0.0);
   EXPECT_FALSE(t.ok);
   EXPECT_NE(live::trace_report(t).find("s.lsl:5:15: error[E0200]: unknown name `gian`"), std::string::npos)
       << live::trace_report(t);
   // A pixel outside the output.
-  EXPECT_NE(live::trace_report(f.session->trace_pixel(16, 0, 16, 16, 0.0)).find("error[R0106]"), std::string::npos);
+  EXPECT_NE(live::trace_report(f.session->trace_pixel(16, 0, 16, 16, 0.0)).find("error[R0106]"),
+            std::string::npos);
 }

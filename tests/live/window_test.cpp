@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -297,7 +300,29 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
   }
   {
     SCOPED_TRACE("Ctrl+click in the view traces that pixel into the Trace tab");
-    w.move(w.point(s, "view"));
+    // The 96 × 96 frame is fitted into the view and centred: click the middle of output pixel
+    // (20, 70), counted from the lower-left, away from the centre so that a pixel mixed up with
+    // its mirror or its neighbour shows.
+    const int vx0 = s["view"][0], vy0 = s["view"][1], vx1 = s["view"][2], vy1 = s["view"][3];
+    const double scale = std::min((vx1 - vx0) / 96.0, (vy1 - vy0) / 96.0);
+    const double ox = vx0 + (vx1 - vx0 - 96 * scale) / 2, oy = vy0 + (vy1 - vy0 - 96 * scale) / 2;
+    ASSERT_GE(scale, 3) << "the view is too small to click one pixel";
+    const int cx = static_cast<int>(ox + 20.5 * scale), cy = static_cast<int>(oy + (95 - 70 + 0.5) * scale);
+    const int wx = s["window"][0], wy = s["window"][1];
+    // Yellow (the marker's colour) near the point, in the window's pixels.
+    auto yellow_near = [&](const Png& png) {
+      int count = 0;
+      const int r = static_cast<int>(scale) + 8;
+      for (int y = std::max(0, cy - r); y <= std::min(png.height - 1, cy + r); ++y)
+        for (int x = std::max(0, cx - r); x <= std::min(png.width - 1, cx + r); ++x) {
+          const unsigned char* p = png.at(x, y);
+          count +=
+              p[0] > 245 && std::abs(p[1] - 220) <= 10 && std::abs(p[2] - 90) <= 10;  // the frame's blue is 0
+        }
+      return count;
+    };
+    EXPECT_EQ(yellow_near(w.window()), 0) << "a marker before any click";
+    w.move({wx + cx, wy + cy});
     w.xdotool("keydown ctrl");
     w.ask();  // a frame with Ctrl down before the click
     w.xdotool("click 1");
@@ -305,12 +330,36 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
     w.xdotool("keyup ctrl");
     s = w.wait([](const json& j) { return !j["trace"].get<std::string>().empty(); }, 20);
     const std::string trace = s["trace"];
-    EXPECT_EQ(trace.rfind("pixel (", 0), 0u) << trace;
+    EXPECT_EQ(trace.rfind("pixel (20, 70) from the lower-left", 0), 0u) << trace;
+    EXPECT_NE(trace.find("currentPixel = (20.5, 70.5)"), std::string::npos) << trace;
     EXPECT_NE(trace.find("s.lsl:6"), std::string::npos) << trace;  // the ray, with its value
-    EXPECT_NE(trace.find("LiGetRay(0, …) = ray("), std::string::npos) << trace;
-    EXPECT_NE(trace.find("result = ("), std::string::npos) << trace;
-    EXPECT_NE(s["message"].get<std::string>().find("traced pixel"), std::string::npos) << s["message"];
+    EXPECT_NE(trace.find("LiGetRay(0, ...) = ray("), std::string::npos) << trace;
+    EXPECT_NE(trace.find("s.lsl:7"), std::string::npos) << trace;
+    EXPECT_NE(trace.find("key = 0"), std::string::npos) << trace;
+    EXPECT_EQ(s["message"], "traced pixel (20, 70) from the lower-left");
     EXPECT_TRUE(s["rects"].contains("text:trace"));
+    // The traced colour is the one on screen at the click (the window shows it in sRGB): the
+    // gain as dragged and the ray of the camera as orbited.
+    const size_t at = trace.find("\nresult = (");
+    ASSERT_NE(at, std::string::npos) << trace;
+    float r = -1, g = -1, b = -1, a = -1;
+    ASSERT_EQ(std::sscanf(trace.c_str() + at, "\nresult = (%f, %f, %f, %f)", &r, &g, &b, &a), 4) << trace;
+    auto srgb = [](float c) {
+      c = std::clamp(c, 0.0f, 1.0f);
+      return 255 * (c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1 / 2.4f) - 0.055f);
+    };
+    const Png png = w.window();
+    ASSERT_FALSE(png.rgb.empty());
+    const unsigned char* shown = png.at(cx, cy);
+    EXPECT_NEAR(shown[0], srgb(r), 2) << trace;
+    EXPECT_NEAR(shown[1], srgb(g), 2) << trace;
+    EXPECT_NEAR(shown[2], srgb(b), 2) << trace;
+    EXPECT_GT(yellow_near(png), 8) << "no marker around the traced pixel";
+    w.keep("live-trace.png");
+    // Back to the parameters for the steps below.
+    w.move(w.point(s, "tab:parameters"));
+    w.xdotool("click 1");
+    s = w.ask();
   }
   std::string command;
   fs::path capture;

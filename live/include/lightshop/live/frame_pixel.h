@@ -25,7 +25,8 @@ FrameFit fit_frame(double view_x, double view_y, double view_width, double view_
 std::optional<std::pair<int, int>> pixel_at(const FrameFit& fit, int frame_width, int frame_height, double wx,
                                             double wy);
 
-// What the window's Trace panel shows: the trace's text, or the errors that prevent it
+// What the window's Trace panel shows: the trace's text (`lsrender --trace`'s, with `…` and `⟳`
+// written `...` and `->`, which the window's font can show), or the errors that prevent it
 // (`FILE:LINE:COL: error[CODE]: …`, one a line).
 std::string trace_report(const runtime::PixelTrace& trace);
 

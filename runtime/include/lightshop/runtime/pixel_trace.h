@@ -25,9 +25,9 @@
 namespace lightshop::runtime {
 
 struct PixelTraceRequest {
-  std::filesystem::path scene;      // empty: the program is traced without a scene
+  std::filesystem::path scene;            // empty: the program is traced without a scene
   std::optional<std::string> scene_text;  // the scene's text when it is not the file's (an editor's)
-  std::filesystem::path shader;     // the program's file (its name in the record and in messages)
+  std::filesystem::path shader;           // the program's file (its name in the record and in messages)
   std::optional<std::string> text;  // the program's text when it is not the file's (an unsaved editor buffer)
   std::vector<std::pair<std::string, std::string>>
       sets;                       // `--set NAME=VALUE` and `CAMERA.KEY=VALUE`, in order
