@@ -61,9 +61,8 @@ const Type* resolve(TypeTable& types, const std::string& t, int size, ParamTag* 
   return r;
 }
 
-}  // namespace
-
-Library load_library(TypeTable& types) {
+Library parse_library() {
+  TypeTable types;
   Library lib;
   std::istringstream in{std::string(stdlib::library_definition())};
   std::string line;
@@ -150,6 +149,13 @@ Library load_library(TypeTable& types) {
     list.push_back(int(i));
   }
   return lib;
+}
+
+}  // namespace
+
+const Library& standard_library() {
+  static const Library library = parse_library();
+  return library;
 }
 
 }  // namespace lightshop::compiler

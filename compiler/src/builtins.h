@@ -48,7 +48,8 @@ struct Library {
   std::map<std::string, std::vector<int>, std::less<>> by_name;
 };
 
-// Parses the embedded table once per TypeTable (types are interned per compilation).
-Library load_library(TypeTable& types);
+// The embedded table, parsed on first use and shared by every compilation after (its overloads
+// name only the types every TypeTable shares). Never changed once built.
+const Library& standard_library();
 
 }  // namespace lightshop::compiler

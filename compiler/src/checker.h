@@ -50,7 +50,7 @@ struct SymbolInfo {
 
 struct CheckedProgram {
   TypeTable types;
-  Library library;
+  const Library& library = standard_library();
   std::deque<SymbolInfo> symbols;  // a deque: references stay valid while symbols are added
   FunctionDecl* main = nullptr;
   std::vector<int> function_order;  // user function symbols, callees before callers

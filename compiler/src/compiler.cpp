@@ -269,8 +269,7 @@ Analysis analyze(const SourceManager& sources, FileId file, const CompileOptions
 
 const std::vector<BuiltinInfo>& builtin_info() {
   static const std::vector<BuiltinInfo> info = [] {
-    TypeTable types;
-    Library lib = load_library(types);
+    const Library& lib = standard_library();
     std::vector<BuiltinInfo> out;
     for (const BuiltinOverload& o : lib.overloads) {
       if (out.empty() || out.back().name != o.name) {

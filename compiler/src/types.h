@@ -1,5 +1,8 @@
 #pragma once
-// Interned types: each distinct type exists once, so type equality is pointer equality.
+// Interned types: each distinct type exists once, so type equality is pointer equality. The
+// scalars, vectors, matrices and LtRay are built once per process and shared by every TypeTable
+// (so the standard library's overloads, parsed once, name the same types as every compilation);
+// array types are interned per table.
 #include <deque>
 #include <string>
 
@@ -29,12 +32,12 @@ struct Type {
 class TypeTable {
  public:
   TypeTable();
-  const Type* error() const { return error_; }
-  const Type* void_type() const { return void_; }
-  const Type* boolean() const { return bool_; }
-  const Type* integer() const { return int_; }
-  const Type* floating() const { return float_; }
-  const Type* ray() const { return ray_; }
+  const Type* error() const { return shared_.error; }
+  const Type* void_type() const { return shared_.void_type; }
+  const Type* boolean() const { return shared_.boolean; }
+  const Type* integer() const { return shared_.integer; }
+  const Type* floating() const { return shared_.floating; }
+  const Type* ray() const { return shared_.ray; }
   // `n` == 1 gives the scalar.
   const Type* vector(TypeKind scalar, int n) const;
   const Type* matrix(int n) const;
@@ -45,17 +48,23 @@ class TypeTable {
   const Type* by_name(std::string_view name) const;
 
  private:
-  const Type* make(Type t);
-  std::deque<Type> storage_;
-  const Type* error_;
-  const Type* void_;
-  const Type* bool_;
-  const Type* int_;
-  const Type* float_;
-  const Type* ray_;
-  const Type* vectors_[3][3];  // [bool,int,float][2..4]
-  const Type* matrices_[2];    // mat3, mat4
-  std::deque<const Type*> arrays_;
+  // The types every table shares, built on first use and never changed after (so tables on
+  // several threads may share them).
+  struct Shared {
+    Shared();
+    std::deque<Type> storage;
+    const Type* error;
+    const Type* void_type;
+    const Type* boolean;
+    const Type* integer;
+    const Type* floating;
+    const Type* ray;
+    const Type* vectors[3][3];  // [bool,int,float][2..4]
+    const Type* matrices[2];    // mat3, mat4
+  };
+  static const Shared& shared();
+  const Shared& shared_;
+  std::deque<Type> arrays_;  // this table's array types
 };
 
 }  // namespace lightshop::compiler

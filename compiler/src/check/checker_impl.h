@@ -32,7 +32,6 @@ class Checker {
         options_(options),
         diagnostics_(diagnostics),
         program_(std::make_unique<CheckedProgram>()) {
-    program_->library = load_library(program_->types);
     parse_errors_ = diagnostics.has_errors();
   }
 
