@@ -209,32 +209,37 @@ class Writer {
     std::vector<Section> sections;
   };
 
-  static std::vector<Section> split_sections(const std::string& body) {
+  static std::vector<Section> split_sections(std::string_view body) {
     std::vector<Section> out(1);
-    std::istringstream in(body);
-    std::string l;
-    const std::string marker = "//! function:";
-    while (std::getline(in, l)) {
-      if (l.rfind(marker, 0) == 0) {
-        std::string name = l.substr(marker.size());
-        name.erase(0, name.find_first_not_of(" \t"));
-        name.erase(name.find_last_not_of(" \t\r") + 1);
-        out.push_back(Section{name, ""});
+    constexpr std::string_view marker = "//! function:";
+    while (!body.empty()) {
+      size_t eol = body.find('\n');
+      std::string_view l = body.substr(0, eol);
+      body = eol == std::string_view::npos ? std::string_view() : body.substr(eol + 1);
+      if (l.starts_with(marker)) {
+        std::string_view name = l.substr(marker.size());
+        name.remove_prefix(std::min(name.find_first_not_of(" \t"), name.size()));
+        name = name.substr(0, name.find_last_not_of(" \t\r") + 1);
+        out.push_back(Section{std::string(name), ""});
         continue;
       }
-      out.back().text += l + "\n";
+      out.back().text.append(l).push_back('\n');
     }
     return out;
   }
 
-  static void add_identifiers(const std::string& text, std::set<std::string>& names) {
+  // Adds to `needed` each identifier of `text` that names a section (`sections`): the only
+  // names the fixed point below asks about, so the rest are not copied.
+  static void add_section_names(std::string_view text, const std::set<std::string, std::less<>>& sections,
+                                std::set<std::string, std::less<>>& needed) {
     size_t i = 0;
     while (i < text.size()) {
       char c = text[i];
       if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
         size_t b = i;
         while (i < text.size() && (std::isalnum(static_cast<unsigned char>(text[i])) || text[i] == '_')) ++i;
-        names.insert(text.substr(b, i - b));
+        std::string_view name = text.substr(b, i - b);
+        if (sections.count(name) && !needed.count(name)) needed.emplace(name);
       } else {
         ++i;
       }
@@ -287,7 +292,10 @@ class Writer {
     }
 
     // What the program calls, then everything the emitted text names, to a fixed point.
-    std::set<std::string> needed;
+    std::set<std::string, std::less<>> sections, needed;
+    for (const Part& part : parts)
+      for (const Section& sec : part.sections)
+        if (!sec.name.empty()) sections.insert(sec.name);
     for (int b : program_.used_builtins) {
       const BuiltinOverload& o = program_.library.overloads[size_t(b)];
       if (o.lowering != BuiltinLowering::PerLightField) {
@@ -306,7 +314,7 @@ class Writer {
           const Section& sec = parts[p].sections[k];
           if (emitted[p][k] || !(sec.name.empty() || needed.count(sec.name))) continue;
           emitted[p][k] = true;
-          add_identifiers(sec.text, needed);
+          add_section_names(sec.text, sections, needed);
           changed = true;
         }
     }

@@ -1,6 +1,7 @@
 // Expressions: literals, names, operators, assignment, constructors, members, swizzles,
 // indexing. Every expression gets a type; the error type is accepted silently everywhere.
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -9,6 +10,25 @@
 #include "checker_impl.h"
 
 namespace lightshop::compiler {
+namespace {
+
+// An integer literal's value as C reads it (`0x` hexadecimal, a leading `0` octal, otherwise
+// decimal), or nothing when a digit does not belong to that base or the value overflows.
+std::optional<long long> int_literal_value(std::string_view text) {
+  int base = 10;
+  if (text.size() > 1 && text[0] == '0' && (text[1] == 'x' || text[1] == 'X')) {
+    base = 16;
+    text.remove_prefix(2);
+  } else if (text.size() > 1 && text[0] == '0') {
+    base = 8;
+  }
+  long long v = 0;
+  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v, base);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return v;
+}
+
+}  // namespace
 
 std::string Checker::describe_value(Expr* e) {
   if (!e->checked.type) return "a value";
@@ -63,22 +83,13 @@ const Type* Checker::check_expr_inner(Expr* e) {
     case ExprKind::Error:
       return set(e, T.error());
     case ExprKind::IntLiteral: {
-      long long v = 0;
-      bool ok = true;
-      std::string text(e->text);
-      try {
-        size_t used = 0;
-        v = std::stoll(text, &used, 0);
-        ok = used == text.size();
-      } catch (...) {
-        ok = false;
-      }
-      if (!ok || v > 2147483647LL) {
+      std::optional<long long> v = int_literal_value(e->text);
+      if (!v || *v > 2147483647LL) {
         error(codes::kIntegerTooLarge, e->span,
               "integer literal " + q(e->text) + " does not fit in 32 bits (`LtInt`)");
         return set(e, T.error());
       }
-      set_value(e, double(v));
+      set_value(e, double(*v));
       return set(e, T.integer());
     }
     case ExprKind::FloatLiteral: {
