@@ -20,10 +20,14 @@ get_filename_component(LIGHTSHOP_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE
 file(STRINGS ${LIGHTSHOP_ROOT}/CMakeLists.txt project_line REGEX "^project\\(LightShop VERSION")
 string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" LIGHTSHOP_VERSION_STRING "${project_line}")
 
-# Exceptions are caught (the scene and manifest parsers catch toml++'s parse errors). Debian's
-# Emscripten ships its system libraries prebuilt in a frozen cache, with the JavaScript-based
-# exception support (libc++-except) but not the wasm-EH one, so that is what is used.
-add_compile_options(-sDISABLE_EXCEPTION_CATCHING=0)
+# Exceptions are caught where the code catches them: the scene parser and the manifest parser
+# (toml++ throws its parse errors; the light-field library throws lightfield::Error) and
+# manifest_api.cpp. Debian's Emscripten ships its system libraries prebuilt in a frozen cache,
+# with the JavaScript-based exception support (libc++-except) but not the wasm-EH one, and that
+# support makes every call from a function with something to clean up a call through JavaScript
+# (invoke_*): built everywhere, it made the page's compile 3× slower than native. So the
+# compiler, the standard library and the ide layer, which catch nothing, are built without it
+# (EXCEPTION_CATCHING_TARGETS below); an exception could only cross them as an internal error.
 add_link_options(-sDISABLE_EXCEPTION_CATCHING=0)
 
 # What Emscripten 3.1.6's libc++ lacks (compat/memory_resource, compat/float_to_chars.h).
@@ -66,7 +70,13 @@ target_include_directories(lightshop_manifest PUBLIC ${LIGHTSHOP_ROOT}/lightfiel
 target_link_libraries(lightshop_manifest PRIVATE lightshop_input tomlplusplus::tomlplusplus)
 target_compile_options(lightshop_manifest PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/compat/float_to_chars.h)
 
-add_executable(lightshop api.cpp)
+set(EXCEPTION_CATCHING_TARGETS lightshop_scene lightshop_manifest)
+foreach(target ${EXCEPTION_CATCHING_TARGETS})
+  target_compile_options(${target} PRIVATE -sDISABLE_EXCEPTION_CATCHING=0)
+endforeach()
+
+add_executable(lightshop api.cpp manifest_api.cpp)
+set_source_files_properties(manifest_api.cpp PROPERTIES COMPILE_OPTIONS -sDISABLE_EXCEPTION_CATCHING=0)
 target_link_libraries(lightshop PRIVATE lightshop_ide lightshop_lsp_protocol lightshop_scene lightshop_compiler lightshop_manifest
                                         nlohmann_json::nlohmann_json lightshop_warnings)
 set(exported _malloc _free _ls_compile _ls_hover _ls_complete _ls_signature_help _ls_map_driver_log

@@ -5,16 +5,16 @@
 // UTF-16 positions (lsp::LineIndex), so that the page and an editor say the same things.
 //
 // Positions are LSP's: 0-based lines and UTF-16 columns, which is what a browser's strings and
-// CodeMirror count in. Each returned string stays valid until the next call.
-#include <nlohmann/json.hpp>
+// CodeMirror count in. Each returned string stays valid until the next call. The manifest
+// parser's entry, ls_parse_manifest, is in manifest_api.cpp.
+#include "api.h"
+
 #include <optional>
 #include <string>
 
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/ide/ide.h"
-#include "lightshop/lightfield/error.h"
-#include "lightshop/lightfield/manifest.h"
 #include "lightshop/lsp/line_index.h"
 #include "lightshop/scene/scene.h"
 
@@ -23,19 +23,25 @@ namespace {
 using nlohmann::json;
 namespace compiler = lightshop::compiler;
 namespace ide = lightshop::ide;
-namespace lf = lightshop::lightfield;
 namespace scene = lightshop::scene;
 using lightshop::lsp::LineIndex;
 
 constexpr const char* kProgramName = "program.lsl";
 constexpr const char* kSceneName = "scene.toml";
 
-std::string g_result;
+}  // namespace
 
+namespace lightshop::web {
 const char* give(const json& j) {
-  g_result = j.dump(-1, ' ', false, json::error_handler_t::replace);
-  return g_result.c_str();
+  static std::string result;
+  result = j.dump(-1, ' ', false, json::error_handler_t::replace);
+  return result.c_str();
 }
+}  // namespace lightshop::web
+
+namespace {
+
+using lightshop::web::give;
 
 // One compilation unit of the page: the program and (optionally) its scene, with the scene's
 // symbols; `kinds` says what each light field holds once the page has loaded it.
@@ -256,45 +262,6 @@ const char* ls_scene(const char* scene_toml, double aspect) {
   json uniforms = json::object();
   for (const scene::UniformValue& u : s.uniforms) uniforms[u.name] = u.values;
   j["scene"] = {{"cameras", cameras}, {"lightfields", lightfields}, {"uniforms", uniforms}};
-  return give(j);
-}
-
-// A light-field manifest (lightfield.toml, or an .lsf file's metadata block), parsed and checked
-// by the light-field library: {ok, error, geometry, content, images, premultiplied}.
-const char* ls_parse_manifest(const char* text, const char* name, int require_images) {
-  json j;
-  try {
-    lf::Manifest m = lf::parse_manifest(text ? text : "", name ? name : "lightfield.toml", require_images != 0);
-    const lf::Geometry& g = m.geometry;
-    const lf::TwoPlane& tp = g.two_plane;
-    const lf::SpherePlane& sp = g.sphere;
-    j["ok"] = true;
-    j["content"] = m.content == lf::Content::ray_table ? "raytable" : "color";
-    j["images"] = m.images;
-    j["premultiplied"] = m.premultiplied ? json(*m.premultiplied) : json(nullptr);
-    j["geometry"] = {
-        {"parameterization", g.parameterization == lf::Parameterization::sphere_plane ? "sphere-plane" : "two-plane"},
-        {"cols", g.cols},
-        {"rows", g.rows},
-        {"uvMin", {tp.uv_min.x, tp.uv_min.y}},
-        {"uvMax", {tp.uv_max.x, tp.uv_max.y}},
-        {"uvZ", tp.uv_z},
-        {"stMin", {tp.st_min.x, tp.st_min.y}},
-        {"stMax", {tp.st_max.x, tp.st_max.y}},
-        {"stZ", tp.st_z},
-        {"sphere",
-         {{"center", {sp.center.x, sp.center.y, sp.center.z}},
-          {"radius", sp.radius},
-          {"longitude", {sp.longitude.x, sp.longitude.y}},
-          {"latitude", {sp.latitude.x, sp.latitude.y}},
-          {"imageExtent", {sp.image_extent.x, sp.image_extent.y}}}}};
-    json views = json::array();
-    for (int r = 0; r < g.rows && m.content == lf::Content::color && !m.images.empty(); ++r)
-      for (int c = 0; c < g.cols; ++c) views.push_back(lf::view_file_name(m, c, r));
-    j["viewFiles"] = views;
-  } catch (const lf::Error& e) {
-    j = {{"ok", false}, {"error", e.what()}};
-  }
   return give(j);
 }
 
