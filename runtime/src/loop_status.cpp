@@ -28,7 +28,10 @@ void check_loop_status(std::span<const int32_t> status, int width, int height,
 
   auto [loop, why] = compiler::decode_loop_status(first);
   std::string location = "<program>";
-  if (loop >= 0 && loop < static_cast<int>(interface.loops.size())) {
+  // GLSL handed over as it is (Renderer::set_program_glsl) has an interface but no LightShop
+  // source to point at: the error names the program then.
+  if (loop >= 0 && loop < static_cast<int>(interface.loops.size()) &&
+      static_cast<size_t>(interface.loops[static_cast<size_t>(loop)].file) < sources.size()) {
     const compiler::Span span = interface.loops[static_cast<size_t>(loop)];
     const compiler::SourceFile& file = sources.file(span.file);
     const compiler::LineColumn at = file.position(span.begin);

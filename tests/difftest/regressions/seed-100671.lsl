@@ -8,8 +8,8 @@
 // a call in that loop of a helper whose `return` is inside a loop of its own (f0's
 // `for (...) if (...) return ...;`); without any one of them the loop runs once. The smallest
 // form, which llvmpipe (EGL and OSMesa alike) never finishes (R0006) while the interpreter returns
-// 0.125, and which lsdiff then rejects with "render: vector::_M_range_check" instead of
-// reporting a loop-limit mismatch:
+// 0.125 (lsdiff reports it as a loop-limit mismatch: "llvmpipe stopped: <program>: the loops
+// of this pixel did not finish within 65000 passes ..."; interpreter finished):
 //   LtInt f0() { for (LtInt i = 0; i < 2; ++i) { if (true) return 1; } return 2; }
 //   LtColor main(LtVec2 currentPixel) {
 //     LtInt w8 = 0;
