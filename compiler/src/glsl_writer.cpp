@@ -452,16 +452,27 @@ class Writer {
         map_to_source(s->span);
         line(expr(s->expr) + ";");
         return;
-      case StmtKind::If:
-        map_to_source(s->span);
-        line("if (" + expr(s->expr) + ") {");
-        body(s->then_branch);
-        if (s->else_branch) {
+      case StmtKind::If: {
+        // An `else if` chain is written as nested blocks, one arm a level, by a loop rather than
+        // by recursion: a chain may have kMaxElseIfArms arms, deeper than the stack allows frames.
+        int depth = 0;
+        for (const Stmt* arm = s;; arm = arm->else_branch, ++depth, ++indent_) {
+          map_to_source(arm->span);
+          line("if (" + expr(arm->expr) + ") {");
+          body(arm->then_branch);
+          if (!arm->else_branch) break;
           line("} else {");
-          body(s->else_branch);
+          if (arm->else_branch->kind == StmtKind::If) continue;
+          body(arm->else_branch);
+          break;
         }
         line("}");
+        for (; depth > 0; --depth) {
+          --indent_;
+          line("}");
+        }
         return;
+      }
       case StmtKind::While:
       case StmtKind::DoWhile:
       case StmtKind::For: loop(s); return;
