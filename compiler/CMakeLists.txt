@@ -1,6 +1,7 @@
 # The compiler library: lexer, parser, checker, GLSL writer, diagnostics. No GL, no file system.
 file(GLOB LIGHTSHOP_COMPILER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/check/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/check/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/parse/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/write/*.cpp)
 # OFF (the WebAssembly build, web/): no glslang; generated GLSL is validated by the GL driver that
 # compiles it, and SPIR-V is unavailable (src/without_glslang/validate.cpp).
 option(LIGHTSHOP_GLSLANG_VALIDATION "Validate generated GLSL with glslang in-process" ON)

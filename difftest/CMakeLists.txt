@@ -1,6 +1,7 @@
 # Differential testing: a generator of random well-typed programs (no dependencies: text only)
 # and `lsdiff`, which renders each with llvmpipe and with the reference interpreter.
-add_library(lightshop_progen STATIC src/generator.cpp)
+add_library(lightshop_progen STATIC src/generator.cpp src/generate/expressions.cpp
+  src/generate/numeric_expressions.cpp src/generate/statements.cpp)
 target_include_directories(lightshop_progen PUBLIC include)
 target_link_libraries(lightshop_progen PRIVATE lightshop_warnings)
 

@@ -19,6 +19,7 @@ target_link_libraries(lightshop_ide PUBLIC lightshop_compiler PRIVATE lightshop_
 
 add_library(lightshop_lsp_server STATIC
   server/src/server.cpp
+  server/src/document_requests.cpp
   server/src/stdio.cpp
   server/src/workspace.cpp)
 target_include_directories(lightshop_lsp_server PUBLIC server/include)

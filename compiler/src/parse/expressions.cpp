@@ -1,0 +1,285 @@
+// Parsing expressions by precedence climbing with GLSL's precedence table; a tree's height is
+// bounded (sized()), so a chain of 20 000 operators is one error, not a stack overflow.
+#include <string>
+
+#include "parser_impl.h"
+
+namespace lightshop::compiler {
+namespace {
+
+struct BinaryOp {
+  std::string_view op;
+  int precedence;
+};
+
+// Higher binds tighter. Assignment (1) and the conditional (2) are handled separately.
+constexpr BinaryOp kBinaryOps[] = {{"||", 3},  {"^^", 4},  {"&&", 5},  {"|", 6},   {"^", 7},
+                                   {"&", 8},   {"==", 9},  {"!=", 9},  {"<", 10},  {">", 10},
+                                   {"<=", 10}, {">=", 10}, {"<<", 11}, {">>", 11}, {"+", 12},
+                                   {"-", 12},  {"*", 13},  {"/", 13},  {"%", 13}};
+
+int binary_precedence(const Token& t) {
+  if (t.kind != TokenKind::Punct) return -1;
+  for (const BinaryOp& b : kBinaryOps)
+    if (b.op == t.text) return b.precedence;
+  return -1;
+}
+
+bool is_assignment_op(const Token& t) {
+  if (t.kind != TokenKind::Punct) return false;
+  static constexpr std::string_view ops[] = {
+      "=", "+=", "-=", "*=", "/=", "%=", "<<=", ">>=", "&=", "|=", "^="};
+  for (std::string_view o : ops)
+    if (t.text == o) return true;
+  return false;
+}
+
+}  // namespace
+
+// Records the height of `e` from its operands'. A tree taller than kMaxExpressionDepth (a chain
+// of 20 000 `+` or of 100 000 swizzles) is one error, and the rest of its statement is skipped.
+Expr* Parser::sized(Expr* e) {
+  int height = 0;
+  for (const Expr* operand : e->operands) height = std::max(height, operand->height);
+  e->height = height + 1;
+  if (e->height <= limits::kMaxExpressionDepth) return e;
+  if (!reported_expression_depth_) {
+    reported_expression_depth_ = true;
+    panic_ = false;  // this error is always reported, whatever came before
+    error(codes::kNestingTooDeep, e->name_span.end > e->name_span.begin ? e->name_span : e->span,
+          "this expression is deeper than " + std::to_string(limits::kMaxExpressionDepth) +
+              " levels (each operator, call, index and field access in a chain is one); split it "
+              "with intermediate variables");
+  }
+  panic_ = true;
+  skip_rest_of_statement();
+  return error_expr(e->span);
+}
+
+Expr* Parser::parse_expression() {
+  Expr* e = parse_assignment();
+  if (is_punct(",")) {
+    error(codes::kUnsupported, peek().span,
+          "the comma operator is not part of LightShop; use separate statements");
+  }
+  return e;
+}
+
+Expr* Parser::parse_assignment() {
+  DepthGuard guard(*this);
+  if (guard.too_deep()) {
+    Span at = peek().span;
+    report_too_deep();
+    skip_rest_of_statement();
+    return error_expr(at);
+  }
+  Expr* lhs = parse_conditional();
+  if (is_assignment_op(peek())) {
+    const Token& op = advance();
+    Expr* rhs = parse_assignment();
+    Expr* e = module_->new_expr(ExprKind::Assign, Span{file_, lhs->span.begin, rhs->span.end});
+    e->text = op.text;
+    e->name_span = op.span;
+    e->operands = {lhs, rhs};
+    return sized(e);
+  }
+  return lhs;
+}
+
+Expr* Parser::parse_conditional() {
+  Expr* cond = parse_binary(3);
+  if (!is_punct("?")) return cond;
+  advance();
+  DepthGuard guard(*this);
+  if (guard.too_deep()) {
+    Span at = peek().span;
+    report_too_deep();
+    skip_rest_of_statement();
+    return error_expr(at);
+  }
+  Expr* a = parse_assignment();
+  expect_punct(":", "in the conditional expression");
+  Expr* b = parse_assignment();
+  Expr* e = module_->new_expr(ExprKind::Ternary, Span{file_, cond->span.begin, b->span.end});
+  e->operands = {cond, a, b};
+  return sized(e);
+}
+
+Expr* Parser::parse_binary(int min_precedence) {
+  Expr* lhs = parse_unary();
+  while (true) {
+    int prec = binary_precedence(peek());
+    if (prec < min_precedence) return lhs;
+    const Token& op = advance();
+    Expr* rhs = parse_binary(prec + 1);
+    Expr* e = module_->new_expr(ExprKind::Binary, Span{file_, lhs->span.begin, rhs->span.end});
+    e->text = op.text;
+    e->name_span = op.span;
+    e->operands = {lhs, rhs};
+    lhs = sized(e);
+    if (lhs->kind == ExprKind::Error) return lhs;
+  }
+}
+
+Expr* Parser::parse_unary() {
+  DepthGuard guard(*this);
+  if (guard.too_deep()) {
+    Span at = peek().span;
+    report_too_deep();
+    skip_rest_of_statement();
+    return error_expr(at);
+  }
+  const Token& t = peek();
+  if (t.kind == TokenKind::Punct && (t.text == "-" || t.text == "+" || t.text == "!" || t.text == "~")) {
+    advance();
+    Expr* operand = parse_unary();
+    Expr* e = module_->new_expr(ExprKind::Unary, Span{file_, t.span.begin, operand->span.end});
+    e->text = t.text;
+    e->name_span = t.span;
+    e->operands = {operand};
+    return sized(e);
+  }
+  if (t.kind == TokenKind::Punct && (t.text == "++" || t.text == "--")) {
+    advance();
+    Expr* operand = parse_unary();
+    Expr* e = module_->new_expr(ExprKind::PreIncrement, Span{file_, t.span.begin, operand->span.end});
+    e->text = t.text;
+    e->name_span = t.span;
+    e->operands = {operand};
+    return sized(e);
+  }
+  return parse_postfix(parse_primary());
+}
+
+ExprList Parser::parse_arguments() {
+  ExprList args(&module_->arena);
+  advance();  // (
+  if (is_keyword("void") && is_punct(")", 1)) advance();
+  if (!is_punct(")")) {
+    while (true) {
+      args.push_back(parse_assignment());
+      if (!accept_punct(",")) break;
+      if (panic_) break;
+    }
+  }
+  expect_punct(")", "to close the argument list");
+  return args;
+}
+
+Expr* Parser::parse_postfix(Expr* e) {
+  while (true) {
+    // Long postfix chains grow the tree, not the stack: sized() bounds them.
+    if (is_punct(".")) {
+      advance();
+      if (peek().kind != TokenKind::Identifier) {
+        error(codes::kExpected, peek().span, "expected a field name after `.`, found " + describe(peek()));
+        return e;
+      }
+      const Token& name = advance();
+      Expr* m = module_->new_expr(ExprKind::Member, Span{file_, e->span.begin, name.span.end});
+      m->text = name.text;
+      m->name_span = name.span;
+      m->operands = {e};
+      // `.length()` on arrays.
+      if (name.text == "length" && is_punct("(") && is_punct(")", 1)) {
+        advance();
+        advance();
+        m->kind = ExprKind::ArrayLength;
+        m->span = span_from(e->span);
+      }
+      e = sized(m);
+    } else if (is_punct("[") && !is_punct("[", 1)) {  // `[[` starts design metadata, never an index
+      advance();
+      Expr* index = parse_expression();
+      expect_punct("]", "to close the index");
+      Expr* i = module_->new_expr(ExprKind::Index, span_from(e->span));
+      i->operands = {e, index};
+      e = sized(i);
+    } else if (is_punct("++") || is_punct("--")) {
+      const Token& op = advance();
+      Expr* p = module_->new_expr(ExprKind::PostIncrement, span_from(e->span));
+      p->text = op.text;
+      p->name_span = op.span;
+      p->operands = {e};
+      e = sized(p);
+    } else {
+      return e;
+    }
+  }
+}
+
+Expr* Parser::parse_primary() {
+  const Token& t = peek();
+  switch (t.kind) {
+    case TokenKind::IntLiteral: {
+      advance();
+      Expr* e = module_->new_expr(ExprKind::IntLiteral, t.span);
+      e->text = t.text;
+      return e;
+    }
+    case TokenKind::FloatLiteral: {
+      advance();
+      Expr* e = module_->new_expr(ExprKind::FloatLiteral, t.span);
+      e->text = t.text;
+      return e;
+    }
+    case TokenKind::Keyword:
+      if (t.text == "true" || t.text == "false") {
+        advance();
+        Expr* e = module_->new_expr(ExprKind::BoolLiteral, t.span);
+        e->text = t.text;
+        return e;
+      }
+      break;
+    case TokenKind::Identifier: {
+      advance();
+      if (is_punct("(")) {
+        Expr* e = module_->new_expr(ExprKind::Call, t.span);
+        e->text = t.text;
+        e->name_span = t.span;
+        e->operands = parse_arguments();  // same arena: a move
+        e->span = span_from(t);
+        return sized(e);
+      }
+      Expr* e = module_->new_expr(ExprKind::Name, t.span);
+      e->text = t.text;
+      e->name_span = t.span;
+      return e;
+    }
+    case TokenKind::TypeName: {
+      TypeSyntax type = parse_type();
+      if (!is_punct("(")) {
+        error(codes::kExpected, peek().span,
+              "expected `(` after the type `" + std::string(type.name) + "` to construct a value, found " +
+                  describe(peek()));
+        return error_expr(type.span);
+      }
+      Expr* e = module_->new_expr(ExprKind::Construct, t.span);
+      e->construct_type = type;
+      e->text = type.name;
+      e->name_span = type.span;
+      e->operands = parse_arguments();  // same arena: a move
+      e->span = span_from(t);
+      return sized(e);
+    }
+    case TokenKind::Punct:
+      if (t.text == "(") {
+        advance();
+        Expr* inner = parse_expression();
+        expect_punct(")", "to close the parenthesis");
+        // Keep the parenthesised span so diagnostics underline what the user wrote.
+        inner->span = Span{file_, std::min(inner->span.begin, t.span.begin), previous().span.end};
+        return inner;
+      }
+      break;
+    case TokenKind::Error:
+      advance();  // a malformed number, already reported
+      return error_expr(t.span);
+    default:
+      break;
+  }
+  error(codes::kExpected, t.span, "expected an expression, found " + describe(t));
+  return error_expr(t.span);
+}
+
+}  // namespace lightshop::compiler

@@ -1,0 +1,110 @@
+// Keys and the mouse in the live window's view: camera navigation (orbit, pan, dolly), shortcuts,
+// and Ctrl+click, which traces a pixel into the Trace tab.
+#include "window_state.h"
+
+namespace lightshop::live {
+
+namespace {
+
+// Radians of orbit per pixel dragged, and per key-press frame.
+constexpr double kOrbitPerPixel = 0.006, kOrbitPerKey = 0.03;
+constexpr double kPanPerPixel = 0.002, kPanPerKey = 0.02;
+constexpr double kDollyPerWheel = 0.9, kDollyPerKey = 0.97;
+
+}  // namespace
+
+void Window::State::global_keys() {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
+    std::string error = session->save(tab);
+    message = error.empty() ? "saved " + session->document(tab).path.string() : error;
+  }
+  if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) screenshot();
+  // F11 held: a numbered sequence, one frame per window frame.
+  const bool record = glfwGetKey(window, GLFW_KEY_F11) == GLFW_PRESS && session->ready() && !session->stale();
+  if (record && !recorder.recording())
+    recorder.start(options.captures, options.session.shader.stem().string() + "-rec");
+  if (!record && recorder.recording()) {
+    recorder.stop();
+    message = "recorded " + std::to_string(recorder.frames()) + " frames";
+  }
+  // Camera keys: Alt with the arrows (orbit), Alt+Shift+arrows (pan), Alt+PageUp/PageDown (dolly), Alt+Home
+  // (reset).
+  if (!io.KeyAlt || io.WantCaptureKeyboard) return;
+  std::optional<scene::Camera> cam = view_camera();
+  if (!cam) return;
+  auto down = [&](int key) { return glfwGetKey(window, key) == GLFW_PRESS; };
+  double h = (down(GLFW_KEY_RIGHT) ? 1 : 0) - (down(GLFW_KEY_LEFT) ? 1 : 0);
+  double v = (down(GLFW_KEY_UP) ? 1 : 0) - (down(GLFW_KEY_DOWN) ? 1 : 0);
+  if (h != 0 || v != 0)
+    move(io.KeyShift ? pan(*cam, -h * kPanPerKey, -v * kPanPerKey)
+                     : orbit(*cam, -h * kOrbitPerKey, v * kOrbitPerKey));
+  if (down(GLFW_KEY_PAGE_UP)) move(dolly(*cam, kDollyPerKey));
+  if (down(GLFW_KEY_PAGE_DOWN)) move(dolly(*cam, 1 / kDollyPerKey));
+  if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) {
+    session->reset_camera(cam->id);
+    need_draw = true;
+  }
+}
+
+void Window::State::view_mouse() {
+  ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 m = io.MousePos;
+  const bool inside = m.x >= view_x && m.x < view_x + view_w && m.y >= view_y && m.y < view_y + view_h;
+  std::optional<scene::Camera> cam = view_camera();
+  if (!cam) return;
+  // Right drag orbits, Shift+right or middle drag pans, the wheel dollies; the left button is the program's
+  // (LiMouse).
+  const bool orbit_button = ImGui::IsMouseDown(ImGuiMouseButton_Right),
+             pan_button = ImGui::IsMouseDown(ImGuiMouseButton_Middle);
+  if (!dragging && inside && !io.WantCaptureMouse &&
+      (ImGui::IsMouseClicked(ImGuiMouseButton_Right) || ImGui::IsMouseClicked(ImGuiMouseButton_Middle))) {
+    dragging = true;
+    drag_last = m;
+  }
+  if (dragging && !orbit_button && !pan_button) dragging = false;
+  if (dragging) {
+    const double dx = m.x - drag_last.x, dy = m.y - drag_last.y;
+    drag_last = m;
+    if (dx != 0 || dy != 0) {
+      if (pan_button || io.KeyShift)
+        move(pan(*cam, -dx * kPanPerPixel, dy * kPanPerPixel));
+      else
+        move(orbit(*cam, -dx * kOrbitPerPixel, -dy * kOrbitPerPixel));
+    }
+    adaptive.interacting(Clock::now());
+  }
+  if (inside && !io.WantCaptureMouse && io.MouseWheel != 0)
+    move(dolly(*cam, std::pow(kDollyPerWheel, io.MouseWheel)));
+  if (inside && !io.WantCaptureMouse && io.KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Left))
+    trace_at(m.x, m.y);
+}
+
+// Traces the output pixel under window point (wx, wy), as `lsrender --trace X,Y` would for
+// the state shown.
+void Window::State::trace_at(double wx, double wy) {
+  const FrameFit fit = fit_frame(view_x, view_y, view_w, view_h, options.width, options.height);
+  std::optional<std::pair<int, int>> pixel = pixel_at(fit, options.width, options.height, wx, wy);
+  if (!pixel) return;
+  traced_pixel = pixel;
+  trace_text = trace_report(session->trace_pixel(pixel->first, pixel->second, options.width, options.height,
+                                                 renderer->frame().time));
+  show_trace = true;
+  message = "traced pixel (" + std::to_string(pixel->first) + ", " + std::to_string(pixel->second) +
+            ") from the lower-left";
+}
+
+// A square around the traced pixel (at least 7 window pixels wide).
+void Window::State::trace_marker() {
+  if (!traced_pixel) return;
+  const FrameFit fit = fit_frame(view_x, view_y, view_w, view_h, options.width, options.height);
+  const double x = fit.x + traced_pixel->first * fit.scale;
+  const double y = fit.y + (options.height - 1 - traced_pixel->second) * fit.scale;
+  const double pad = std::max(0.0, (7 - fit.scale) / 2);
+  ImGui::GetForegroundDrawList()->AddRect(
+      ImVec2(static_cast<float>(x - pad), static_cast<float>(y - pad)),
+      ImVec2(static_cast<float>(x + fit.scale + pad), static_cast<float>(y + fit.scale + pad)),
+      IM_COL32(255, 220, 90, 255), 0.0f, 0, 2.0f);
+}
+
+}  // namespace lightshop::live
