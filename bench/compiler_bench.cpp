@@ -99,6 +99,21 @@ std::string many_functions(int n) {
   return s.str();
 }
 
+// The median time of `rounds` analyze() runs over `text` (what the language server runs on every
+// change), or -1 when an analysis finds no symbols.
+double median_analysis_seconds(const std::string& name, const std::string& text, int rounds) {
+  std::vector<double> times;
+  for (int i = 0; i < rounds; ++i) {
+    compiler::SourceManager sources;
+    compiler::FileId id = sources.add(name, text);
+    auto start = Clock::now();
+    compiler::Analysis a = compiler::analyze(sources, id, compiler::CompileOptions{});
+    times.push_back(seconds_since(start));
+    if (a.symbols.empty()) return -1;
+  }
+  return median(times);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -128,16 +143,8 @@ int main(int argc, char** argv) {
 
   {
     // What the language server runs on every change.
-    std::vector<double> times;
-    for (int i = 0; i < 5; ++i) {
-      compiler::SourceManager sources;
-      compiler::FileId id = sources.add("generated.lsl", source);
-      auto start = Clock::now();
-      compiler::Analysis a = compiler::analyze(sources, id, compiler::CompileOptions{});
-      times.push_back(seconds_since(start));
-      if (a.symbols.empty()) return 1;
-    }
-    double t = median(times);
+    double t = median_analysis_seconds("generated.lsl", source, 5);
+    if (t < 0) return 1;
     std::printf("%-36s median %8.2f ms   %10.0f lines/s\n", "analyze (for the language server):", t * 1e3, lines / t);
   }
 
@@ -179,18 +186,11 @@ int main(int argc, char** argv) {
       l.push_back(cpu_of_process(compile));
       g.push_back(cpu_of_process("glslangValidator -S frag " + out));
     }
-    std::vector<double> analyses;
-    for (int i = 0; i < 3; ++i) {
-      compiler::SourceManager sources;
-      compiler::FileId id = sources.add("many.lsl", text);
-      auto start = Clock::now();
-      compiler::Analysis analysis = compiler::analyze(sources, id, compiler::CompileOptions{});
-      analyses.push_back(seconds_since(start));
-      if (analysis.symbols.empty()) return 1;
-    }
+    double analysis = median_analysis_seconds("many.lsl", text, 3);
+    if (analysis < 0) return 1;
     std::remove(lsl.c_str());
     std::remove(out.c_str());
-    std::printf("%-8d %10.2f %18.2f %8.2f %14.1f\n", n, median(l), median(g), median(l) / median(g), median(analyses) * 1e3);
+    std::printf("%-8d %10.2f %18.2f %8.2f %14.1f\n", n, median(l), median(g), median(l) / median(g), analysis * 1e3);
   }
   return 0;
 }

@@ -27,6 +27,20 @@ def load_lsf(path):
     return data
 
 
+def shifted(img, xs, ys, dx, dy):
+    """`img` (rows, columns, channels) sampled at (xs - dx, ys - dy): bilinear, clamped at the edges."""
+    h, w = img.shape[:2]
+    sx = np.clip(xs - dx, 0, w - 1)
+    sy = np.clip(ys - dy, 0, h - 1)
+    x0 = np.floor(sx).astype(np.int32)
+    y0 = np.floor(sy).astype(np.int32)
+    x1 = np.minimum(x0 + 1, w - 1)
+    y1 = np.minimum(y0 + 1, h - 1)
+    fx = (sx - x0)[..., None]
+    fy = (sy - y0)[..., None]
+    return (img[y0, x0] * (1 - fx) + img[y0, x1] * fx) * (1 - fy) + (img[y1, x0] * (1 - fx) + img[y1, x1] * fx) * fy
+
+
 def main():
     if len(sys.argv) != 4:
         sys.exit(__doc__)
@@ -47,15 +61,7 @@ def main():
             img[..., :3] = lut[v[..., :3]]
             img[..., 3] = v[..., 3] * (1.0 / 255.0)
             # A point of disparity d sits at x - d·(col - centre), y - d·(row - centre) in this view.
-            sx = np.clip(xs - d * (col - centre), 0, w - 1)
-            sy = np.clip(ys - d * (row - centre), 0, h - 1)
-            x0 = np.floor(sx).astype(np.int32)
-            y0 = np.floor(sy).astype(np.int32)
-            x1 = np.minimum(x0 + 1, w - 1)
-            y1 = np.minimum(y0 + 1, h - 1)
-            fx = (sx - x0)[..., None]
-            fy = (sy - y0)[..., None]
-            out += (img[y0, x0] * (1 - fx) + img[y0, x1] * fx) * (1 - fy) + (img[y1, x0] * (1 - fx) + img[y1, x1] * fx) * fy
+            out += shifted(img, xs, ys, d * (col - centre), d * (row - centre))
     out /= n * n
     np.save(sys.argv[3], out)
 

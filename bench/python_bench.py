@@ -25,6 +25,8 @@ import time
 
 import numpy as np
 
+from hci_refocus_numpy import shifted  # bench/: the directory of this script
+
 import lightshop as ls
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -75,23 +77,14 @@ def shift_and_add(views: np.ndarray, d: float) -> np.ndarray:
 
 
 def shift_and_add_2d(views: np.ndarray, d: float) -> np.ndarray:
-    """The same as shift_and_add with a 2D gather per view (bench/hci_refocus_numpy.py's maths)."""
+    """The same as shift_and_add with a 2D gather per view (bench/hci_refocus_numpy.py's `shifted`)."""
     n, _, h, w, _ = views.shape
     ys, xs = np.mgrid[0:h, 0:w].astype(np.float32)
     centre = (n - 1) / 2.0
     out = np.zeros((h, w, 4), np.float32)
     for row in range(n):
         for col in range(n):
-            img = views[row, col]
-            sx = np.clip(xs - d * (col - centre), 0, w - 1)
-            sy = np.clip(ys - d * (row - centre), 0, h - 1)
-            x0 = np.floor(sx).astype(np.int32)
-            y0 = np.floor(sy).astype(np.int32)
-            x1 = np.minimum(x0 + 1, w - 1)
-            y1 = np.minimum(y0 + 1, h - 1)
-            fx = (sx - x0)[..., None]
-            fy = (sy - y0)[..., None]
-            out += (img[y0, x0] * (1 - fx) + img[y0, x1] * fx) * (1 - fy) + (img[y1, x0] * (1 - fx) + img[y1, x1] * fx) * fy
+            out += shifted(views[row, col], xs, ys, d * (col - centre), d * (row - centre))
     return out / (n * n)
 
 

@@ -10,18 +10,8 @@ if [ ! -x "$lsfield" ]; then
   echo "make-data.sh: $lsfield not found (build LightShop first)" >&2
   exit 2
 fi
-# gen FILE ARGS...: runs `lsfield ARGS... -o FILE` unless FILE exists; written under a temporary
-# name and renamed, so an interrupted run leaves no half-written light field behind.
-gen() {
-  local file=$1
-  shift
-  [ -e "$file" ] && return 0
-  mkdir -p "$(dirname "$file")"
-  local tmp="${file%.lsf}.tmp$$.lsf"
-  "$lsfield" "$@" -o "$tmp"
-  mv "$tmp" "$file"
-  echo "generated $file"
-}
+# gen FILE ARGS...: `lsfield ARGS... -o FILE` unless FILE exists, never leaving half a file.
+source "$here/../scripts/lib/gen-lightfield.sh"
 # 16x16 views of 256x256: the size of the refocusing benchmark (docs/performance.md).
 gen "$out/refocus/data/cards.lsf" synth refocus --views 16x16 --size 256x256 --samples 2
 gen "$out/toy/data/statue.lsf" synth statue --views 9x9 --size 192x192 --samples 2

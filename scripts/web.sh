@@ -39,15 +39,8 @@ cp web/index.html web/style.css "$wasm/lightshop.mjs" "$wasm/lightshop.wasm" "$o
 # 4. The examples: the programs and scenes of examples/, on light fields small enough to ship
 #    (a few MB in all). A light field is made once; delete build/web/examples to remake them.
 ex="$out/examples"
-gen() {
-  local file=$1
-  shift
-  [ -e "$file" ] && return 0
-  mkdir -p "$(dirname "$file")"
-  local tmp="${file%.lsf}.tmp$$.lsf"
-  "$lsfield" "$@" -o "$tmp" >/dev/null
-  mv "$tmp" "$file"
-}
+gen_quiet=1
+source scripts/lib/gen-lightfield.sh
 gen "$ex/refocus/data/cards.lsf" synth refocus --views 8x8 --size 128x128 --samples 2 --encoding bc3 --fast
 gen "$ex/toy/data/statue.lsf" synth statue --views 9x9 --size 128x128 --samples 2 --encoding bc3 --fast
 gen "$ex/toy/data/flower.lsf" synth flower --views 9x9 --size 64x64 --samples 2 --encoding rgba8

@@ -213,6 +213,19 @@ bool parse_quilt_suffix(const std::string& stem, long long& cols, long long& row
   return false;
 }
 
+// The colour views `files` (row-major) loaded into geometry `g`, with the manifest's geometry; the
+// importer adds what its source was.
+Imported load_views(const std::vector<fs::path>& files, const Geometry& g, const ImportOptions& options,
+                    const fs::path& src) {
+  LoadOptions lo;
+  lo.progress = options.progress;
+  lo.threads = options.threads;
+  Imported out;
+  out.lightfield = detail::load_file_list(files, g, Content::color, std::nullopt, lo, src.string());
+  out.manifest.geometry = g;
+  return out;
+}
+
 }  // namespace
 
 Imported import_stanford(const fs::path& src, const ImportOptions& options) {
@@ -289,12 +302,7 @@ Imported import_stanford(const fs::path& src, const ImportOptions& options) {
   } else {
     g.two_plane.uv_min.y = g.two_plane.uv_max.y = 0;
   }
-  LoadOptions lo;
-  lo.progress = options.progress;
-  lo.threads = options.threads;
-  Imported out;
-  out.lightfield = detail::load_file_list(files, g, Content::color, std::nullopt, lo, src.string());
-  out.manifest.geometry = g;
+  Imported out = load_views(files, g, options, src);
   out.manifest.source = {{"format", "stanford"},
                          {"spacing_x", num(sx)},
                          {"spacing_y", num(sy)},
@@ -377,12 +385,7 @@ Imported import_hci(const fs::path& src, const ImportOptions& options) {
   g.two_plane.st_min = {-half_w, -half_h};
   g.two_plane.st_max = {half_w, half_h};
   g.two_plane.st_z = -focus_m;
-  LoadOptions lo;
-  lo.progress = options.progress;
-  lo.threads = options.threads;
-  Imported out;
-  out.lightfield = detail::load_file_list(files, g, Content::color, std::nullopt, lo, src.string());
-  out.manifest.geometry = g;
+  Imported out = load_views(files, g, options, src);
   out.manifest.source = {{"format", "hci"},
                          {"parameters", have_cfg ? cfg_path.string() : std::string("defaults")},
                          {"focal_length_mm", num(focal_mm)},
@@ -515,11 +518,7 @@ Imported import_grid(const fs::path& src, const ImportOptions& options) {
   }
   detail::ImageProbe p = detail::probe_image(files[0]);
   Geometry g = default_two_plane(gc, gr, p.width, p.height);
-  LoadOptions lo;
-  lo.progress = options.progress;
-  lo.threads = options.threads;
-  out.lightfield = detail::load_file_list(files, g, Content::color, std::nullopt, lo, src.string());
-  out.manifest.geometry = g;
+  out = load_views(files, g, options, src);
   out.manifest.source = {{"format", "grid"}};
   if (!options.pattern.empty()) out.manifest.source["pattern"] = options.pattern;
   return out;

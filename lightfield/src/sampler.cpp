@@ -44,19 +44,17 @@ bool finite_index(double& f) {
   return true;
 }
 
-// Adds the (bi)linear or nearest fetch at fractional pixel (xf, yf) of `layer` (and of
-// `layer + 1` into slot 1 when `two`), scaled by `weight`.
-void fetch_image(const LightField& lf, int layer, bool two, double xf, double yf, Sampling sampling,
-                 Wrap wrap, double weight, Acc& acc) {
+// Visits the 1 (nearest) or up to 4 (bilinear) points of a W × H grid around fractional point
+// (xf, yf) as f(x, y, wx, wy), wx and wy its weights along each axis. An index outside the grid
+// follows its axis's wrap mode (border: the point is skipped).
+template <typename F>
+void visit_grid(double xf, double yf, int W, int H, Sampling sampling, Wrap wrap_x, Wrap wrap_y, F&& f) {
   if (!finite_index(xf) || !finite_index(yf)) return;
-  const int W = lf.width(), H = lf.height();
   if (sampling == Sampling::nearest) {
     int x, y;
-    if (!wrap_index(static_cast<long long>(std::floor(xf + 0.5)), W, wrap, x) ||
-        !wrap_index(static_cast<long long>(std::floor(yf + 0.5)), H, wrap, y))
-      return;
-    acc.add(lf.texel(layer, x, y), weight, 0);
-    if (two) acc.add(lf.texel(layer + 1, x, y), weight, 1);
+    if (wrap_index(static_cast<long long>(std::floor(xf + 0.5)), W, wrap_x, x) &&
+        wrap_index(static_cast<long long>(std::floor(yf + 0.5)), H, wrap_y, y))
+      f(x, y, 1.0, 1.0);
     return;
   }
   double x0 = std::floor(xf), y0 = std::floor(yf);
@@ -64,15 +62,24 @@ void fetch_image(const LightField& lf, int layer, bool two, double xf, double yf
   for (int j = 0; j < 2; ++j) {
     double wy = j ? fy : 1 - fy;
     int y;
-    if (wy == 0 || !wrap_index(static_cast<long long>(y0) + j, H, wrap, y)) continue;
+    if (wy == 0 || !wrap_index(static_cast<long long>(y0) + j, H, wrap_y, y)) continue;
     for (int i = 0; i < 2; ++i) {
       double wx = i ? fx : 1 - fx;
       int x;
-      if (wx == 0 || !wrap_index(static_cast<long long>(x0) + i, W, wrap, x)) continue;
-      acc.add(lf.texel(layer, x, y), weight * wx * wy, 0);
-      if (two) acc.add(lf.texel(layer + 1, x, y), weight * wx * wy, 1);
+      if (wx == 0 || !wrap_index(static_cast<long long>(x0) + i, W, wrap_x, x)) continue;
+      f(x, y, wx, wy);
     }
   }
+}
+
+// Adds the (bi)linear or nearest fetch at fractional pixel (xf, yf) of `layer` (and of
+// `layer + 1` into slot 1 when `two`), scaled by `weight`.
+void fetch_image(const LightField& lf, int layer, bool two, double xf, double yf, Sampling sampling,
+                 Wrap wrap, double weight, Acc& acc) {
+  visit_grid(xf, yf, lf.width(), lf.height(), sampling, wrap, wrap, [&](int x, int y, double wx, double wy) {
+    acc.add(lf.texel(layer, x, y), weight * wx * wy, 0);
+    if (two) acc.add(lf.texel(layer + 1, x, y), weight * wx * wy, 1);
+  });
 }
 
 // Visits the 1 (nearest) or up to 4 (quadralinear) views around fractional view (cf, rf).
@@ -80,29 +87,9 @@ void fetch_image(const LightField& lf, int layer, bool two, double xf, double yf
 template <typename F>
 void visit_views(const LightField& lf, double cf, double rf, Sampling sampling, Wrap wrap,
                  bool wrap_cols_circle, F&& f) {
-  if (!finite_index(cf) || !finite_index(rf)) return;
-  const int C = lf.cols(), R = lf.rows();
   const Wrap col_wrap = wrap_cols_circle ? Wrap::repeat : wrap;
-  if (sampling == Sampling::nearest) {
-    int c, r;
-    if (wrap_index(static_cast<long long>(std::floor(cf + 0.5)), C, col_wrap, c) &&
-        wrap_index(static_cast<long long>(std::floor(rf + 0.5)), R, wrap, r))
-      f(c, r, 1.0);
-    return;
-  }
-  double c0 = std::floor(cf), r0 = std::floor(rf);
-  double fc = cf - c0, fr = rf - r0;
-  for (int j = 0; j < 2; ++j) {
-    double wr = j ? fr : 1 - fr;
-    int r;
-    if (wr == 0 || !wrap_index(static_cast<long long>(r0) + j, R, wrap, r)) continue;
-    for (int i = 0; i < 2; ++i) {
-      double wc = i ? fc : 1 - fc;
-      int c;
-      if (wc == 0 || !wrap_index(static_cast<long long>(c0) + i, C, col_wrap, c)) continue;
-      f(c, r, wc * wr);
-    }
-  }
+  visit_grid(cf, rf, lf.cols(), lf.rows(), sampling, col_wrap, wrap,
+             [&](int c, int r, double wc, double wr) { f(c, r, wc * wr); });
 }
 
 void sample_two_plane(const LightField& lf, const Ray& ray, Sampling sampling, Wrap wrap, bool two,

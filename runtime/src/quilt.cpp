@@ -76,12 +76,7 @@ Quilt render_quilt_with(R& renderer, int tile_width, int tile_height, const Quil
     const scene::CameraFrame f = quilt_view_camera(center, i, n, layout.view_cone_degrees);
     scene::Camera& c = cameras[static_cast<size_t>(slot)];
     c.form = scene::Camera::Form::ImagePlane;
-    c.position = f.position;
-    c.lower_left = f.lower_left;
-    c.right = f.right;
-    c.up = f.up;
-    c.lens_width = f.lens_width;
-    c.lens_height = f.lens_height;
+    static_cast<scene::ImagePlaneGeometry&>(c) = f;
     c.focal_distance = f.focal_distance;
     renderer.update_cameras(cameras);
     const Image tile = renderer.render(tile_width, tile_height);

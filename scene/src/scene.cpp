@@ -494,12 +494,7 @@ Vec3 transform_direction(const Mat4& m, const Vec3& d) {
 CameraFrame camera_frame(const Camera& camera, double aspect) {
   CameraFrame f;
   if (camera.form == Camera::Form::ImagePlane) {
-    f.position = camera.position;
-    f.lower_left = camera.lower_left;
-    f.right = camera.right;
-    f.up = camera.up;
-    f.lens_width = camera.lens_width;
-    f.lens_height = camera.lens_height;
+    static_cast<ImagePlaneGeometry&>(f) = camera;
     Vec3 normal = normalize(cross(camera.right, camera.up));
     double image_distance = std::abs(dot(sub(camera.lower_left, camera.position), normal));
     f.focal_distance = camera.focal_distance.value_or(image_distance);

@@ -25,6 +25,18 @@ fs::path make_folder(const lftest::TempDir& tmp, const std::string& name, const 
 void expect_contains(const std::string& haystack, const std::string& needle) {
   EXPECT_NE(haystack.find(needle), std::string::npos) << "missing `" << needle << "` in:\n" << haystack;
 }
+
+// `lsfield pack FOLDER -o out.lsf` in `tmp` is refused with exit status `rc`, saying `says`, and
+// leaves nothing behind: no out.lsf, no temporary file.
+lftest::RunResult expect_pack_refused(const lftest::TempDir& tmp, const fs::path& folder, int rc,
+                                      const std::string& says) {
+  auto r = lsfield("pack " + quote(folder.string()) + " -o " + quote((tmp / "out.lsf").string()));
+  EXPECT_EQ(r.rc, rc) << r.output;
+  expect_contains(r.output, says);
+  EXPECT_FALSE(fs::exists(tmp / "out.lsf"));
+  EXPECT_TRUE(lftest::no_leftovers(tmp.path()));
+  return r;
+}
 }  // namespace
 
 TEST(Cli, HelpVersionAndUsageErrors) {
@@ -94,30 +106,19 @@ TEST(Cli, MissingViewFile) {
   lftest::TempDir tmp;
   fs::path f = make_folder(tmp, "f");
   fs::remove(f / "view_01_02.png");
-  auto r = lsfield("pack " + quote(f.string()) + " -o " + quote((tmp / "out.lsf").string()));
-  EXPECT_EQ(r.rc, 2);
-  expect_contains(r.output, (f / "view_01_02.png").string() + ": error[LF201]");
+  auto r = expect_pack_refused(tmp, f, 2, (f / "view_01_02.png").string() + ": error[LF201]");
   expect_contains(r.output, "col 2, row 1");
-  EXPECT_FALSE(fs::exists(tmp / "out.lsf"));
-  EXPECT_TRUE(lftest::no_leftovers(tmp.path()));
 }
 
 TEST(Cli, CorruptImage) {
   lftest::TempDir tmp;
   fs::path f = make_folder(tmp, "f");
   lftest::write_file(f / "view_00_01.png", "\x89PNG\r\n\x1a\n this is not really a png");
-  auto r = lsfield("pack " + quote(f.string()) + " -o " + quote((tmp / "out.lsf").string()));
-  EXPECT_EQ(r.rc, 1);
-  expect_contains(r.output, (f / "view_00_01.png").string() + ": error[LF202]");
-  EXPECT_FALSE(fs::exists(tmp / "out.lsf"));
+  expect_pack_refused(tmp, f, 1, (f / "view_00_01.png").string() + ": error[LF202]");
   // A truncated image: the header is fine, the data stops.
   std::string png = lftest::read_file(f / "view_01_01.png");
   lftest::write_file(f / "view_00_01.png", png.substr(0, png.size() / 2));
-  r = lsfield("pack " + quote(f.string()) + " -o " + quote((tmp / "out.lsf").string()));
-  EXPECT_EQ(r.rc, 1) << r.output;
-  expect_contains(r.output, (f / "view_00_01.png").string() + ": error[LF202]");
-  EXPECT_FALSE(fs::exists(tmp / "out.lsf"));
-  EXPECT_TRUE(lftest::no_leftovers(tmp.path()));
+  expect_pack_refused(tmp, f, 1, (f / "view_00_01.png").string() + ": error[LF202]");
 }
 
 TEST(Cli, ViewsOfDifferentSizes) {

@@ -9,6 +9,7 @@
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lsf.h"
 #include "lightshop/lightfield/synth.h"
+#include "synthetic.h"
 #include "test_util.h"
 
 namespace {
@@ -16,12 +17,7 @@ namespace lf = lightshop::lightfield;
 namespace fs = std::filesystem;
 
 lf::LightField small_colours() {
-  lf::SynthOptions o;
-  o.cols = 2;
-  o.rows = 2;
-  o.width = o.height = 8;
-  o.samples = 1;
-  return lf::synthesize("toy", o);
+  return lightshop::test_support::synthetic("toy", 2, 2, 8, 8);
 }
 
 lf::LightField small_ray_table() {

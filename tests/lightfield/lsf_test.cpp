@@ -6,6 +6,7 @@
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lsf.h"
 #include "lightshop/lightfield/synth.h"
+#include "synthetic.h"
 #include "test_util.h"
 
 namespace lf = lightshop::lightfield;
@@ -13,13 +14,7 @@ namespace fs = std::filesystem;
 
 namespace {
 lf::LightField small_scene(const char* name = "toy", int views = 3, int size = 24) {
-  lf::SynthOptions o;
-  o.cols = views;
-  o.rows = views - 1;
-  o.width = size;
-  o.height = size + 4;
-  o.samples = 2;
-  return lf::synthesize(name, o);
+  return lightshop::test_support::synthetic(name, views, views - 1, size, size + 4, 2);
 }
 
 std::string lsf_error(const fs::path& p) {

@@ -11,6 +11,7 @@
 #include "lightshop/lightfield/import.h"
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/synth.h"
+#include "synthetic.h"
 #include "test_util.h"
 
 namespace lf = lightshop::lightfield;
@@ -59,13 +60,7 @@ TEST(Quilt, APrimeViewCountRoundTripsWithoutSpareTiles) {
   // Five views a row: no layout but 1x5 or 5x1 holds exactly five (1x5 is nearer square for these
   // 3:2 views); before, it was 2x3 with an empty sixth tile that imported as a sixth, transparent
   // view.
-  lf::SynthOptions o;
-  o.cols = 5;
-  o.rows = 3;
-  o.width = 24;
-  o.height = 16;
-  o.samples = 1;
-  lf::LightField f = lf::synthesize("refocus", o);
+  lf::LightField f = lightshop::test_support::synthetic("refocus", 5, 3, 24, 16);
   lftest::TempDir tmp;
   fs::path written = lf::export_quilt(f, tmp / "cards.png");
   EXPECT_EQ(written.filename().string(), "cards_qs1x5a1.5.png");
@@ -79,13 +74,7 @@ TEST(Quilt, APrimeViewCountRoundTripsWithoutSpareTiles) {
 }
 
 TEST(Quilt, ExplicitLayoutsMustHoldExactlyTheViews) {
-  lf::SynthOptions o;
-  o.cols = 6;
-  o.rows = 1;
-  o.width = 8;
-  o.height = 8;
-  o.samples = 1;
-  lf::LightField f = lf::synthesize("plane", o);
+  lf::LightField f = lightshop::test_support::synthetic("plane", 6, 1, 8, 8);
   lftest::TempDir tmp;
   EXPECT_EQ(lf::export_quilt(f, tmp / "q.png").filename().string(), "q_qs3x2a1.png");
   EXPECT_EQ(lf::export_quilt(f, tmp / "r.png", 2, 3).filename().string(), "r_qs2x3a1.png");
@@ -106,13 +95,7 @@ TEST(Quilt, ExplicitLayoutsMustHoldExactlyTheViews) {
 
 TEST(Quilt, WithoutRecordedGeometryTheViewConeAndAspectGiveIt) {
   // A quilt from elsewhere (no LightShop attribute): the convention's geometry.
-  lf::SynthOptions o;
-  o.cols = 4;
-  o.rows = 1;
-  o.width = 20;
-  o.height = 10;
-  o.samples = 1;
-  lf::LightField f = lf::synthesize("plane", o);
+  lf::LightField f = lightshop::test_support::synthetic("plane", 4, 1, 20, 10);
   lftest::TempDir tmp;
   fs::path written = lf::export_quilt(f, tmp / "q.png", 2, 2);
   // Strip the attribute by re-encoding the pixels.

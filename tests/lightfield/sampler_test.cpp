@@ -4,6 +4,7 @@
 
 #include "lightshop/lightfield/sampler.h"
 #include "lightshop/lightfield/synth.h"
+#include "synthetic.h"
 #include "test_util.h"
 
 namespace lf = lightshop::lightfield;
@@ -11,14 +12,7 @@ namespace lf = lightshop::lightfield;
 namespace {
 lf::LightField scene(const char* name, int cols, int rows, int w, int h,
                      lf::Parameterization p = lf::Parameterization::two_plane) {
-  lf::SynthOptions o;
-  o.cols = cols;
-  o.rows = rows;
-  o.width = w;
-  o.height = h;
-  o.samples = 2;
-  o.parameterization = p;
-  return lf::synthesize(name, o);
+  return lightshop::test_support::synthetic(name, cols, rows, w, h, 2, p);
 }
 
 void expect_near(const lf::Rgba& a, const lf::Rgba& b, float tol, const std::string& what) {

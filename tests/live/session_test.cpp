@@ -20,6 +20,7 @@
 #include "lightshop/live/parameters.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/scene/camera_attributes.h"
+#include "two_cameras.h"
 
 namespace fs = std::filesystem;
 using namespace lightshop;
@@ -43,21 +44,7 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
-constexpr const char* kScene = R"(# a test scene
-[[camera]]
-name = "main"
-eye = [0.0, 0.0, 3.0]
-target = [0.0, 0.0, 0.0]
-fov = 40.0
-
-[[camera]]
-name = "side"
-eye = [3.0, 0.0, 0.0]
-target = [0.0, 0.0, 0.0]
-
-[uniforms]
-gain = 0.5  # kept
-)";
+const std::string kScene = "# a test scene\n" + live_test::kTwoCameras + "\n[uniforms]\ngain = 0.5  # kept\n";
 
 constexpr const char* kShader =
     R"(uniform LtFloat gain = 0.25 [[ float min = 0, float max = 1, string label = "Gain" ]];

@@ -12,6 +12,7 @@
 #include "lightshop/live/navigation.h"
 #include "lightshop/live/session.h"
 #include "lightshop/runtime/context.h"
+#include "two_cameras.h"
 
 namespace fs = std::filesystem;
 using namespace lightshop;
@@ -19,20 +20,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-constexpr const char* kScene = R"([[camera]]
-name = "main"
-eye = [0.0, 0.0, 3.0]
-target = [0.0, 0.0, 0.0]
-fov = 40.0
-
-[[camera]]
-name = "side"
-eye = [3.0, 0.0, 0.0]
-target = [0.0, 0.0, 0.0]
-
-[uniforms]
-gain = 0.5
-)";
+const std::string kScene = live_test::kTwoCameras + "\n[uniforms]\ngain = 0.5\n";
 
 constexpr const char* kShader = R"(uniform LtFloat gain = 0.25 [[ float min = 0, float max = 1 ]];
 LtColor main(LtVec2 currentPixel)

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "../runtime/processes.h"
+#include "two_cameras.h"
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
@@ -182,18 +183,8 @@ int run(const std::string& command) {
   return std::system(("MESA_SHADER_CACHE_DISABLE=true " + command + " >/dev/null 2>&1").c_str());
 }
 
-constexpr const char* kScene = R"(# the window test's scene: two cameras, no light fields
-[[camera]]
-name = "main"
-eye = [0.0, 0.0, 3.0]
-target = [0.0, 0.0, 0.0]
-fov = 40.0
-
-[[camera]]
-name = "side"
-eye = [3.0, 0.0, 0.0]
-target = [0.0, 0.0, 0.0]
-)";
+const std::string kScene =
+    "# the window test's scene: two cameras, no light fields\n" + live_test::kTwoCameras;
 
 // Red: the gain slider; green: the view direction (moves with the camera); blue: the K key.
 constexpr const char* kShader =

@@ -12,6 +12,16 @@
 namespace lightshop::lsp {
 namespace {
 
+// `bytes` frame exactly one message, `body`.
+void expect_one_message(const std::string& bytes, const std::string& body) {
+  std::istringstream in(bytes);
+  MessageReader reader(in);
+  ReadResult a = reader.read();
+  ASSERT_EQ(a.status, ReadStatus::Message);
+  EXPECT_EQ(a.body, body);
+  EXPECT_EQ(reader.read().status, ReadStatus::EndOfStream);
+}
+
 TEST(Framing, ReadsConsecutiveMessages) {
   std::istringstream in(frame("{\"a\":1}") + "Content-Type: application/vscode-jsonrpc; charset=utf-8\r\n" +
                         "Content-Length: 2\r\n\r\n{}");
@@ -26,11 +36,7 @@ TEST(Framing, ReadsConsecutiveMessages) {
 }
 
 TEST(Framing, AcceptsBareNewlinesAndCaseInsensitiveHeaders) {
-  std::istringstream in("content-length: 2\n\n[]");
-  MessageReader reader(in);
-  ReadResult a = reader.read();
-  ASSERT_EQ(a.status, ReadStatus::Message);
-  EXPECT_EQ(a.body, "[]");
+  expect_one_message("content-length: 2\n\n[]", "[]");
 }
 
 TEST(Framing, MalformedHeadersAreSkipped) {
@@ -82,11 +88,7 @@ TEST(Framing, RecoversAfterEveryKindOfBrokenMessage) {
 }
 
 TEST(Framing, EqualDuplicatedLengthsAreOneLength) {
-  std::istringstream in("Content-Length: 2\r\ncontent-length: 2\r\n\r\n{}");
-  MessageReader reader(in);
-  ReadResult a = reader.read();
-  ASSERT_EQ(a.status, ReadStatus::Message);
-  EXPECT_EQ(a.body, "{}");
+  expect_one_message("Content-Length: 2\r\ncontent-length: 2\r\n\r\n{}", "{}");
 }
 
 TEST(Framing, TruncatedBodyIsEndOfStream) {

@@ -18,15 +18,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// 2×2 lens samples at ±0.5, so the lens attributes show in the image (a pinhole when the lens is 0).
-const char* kLensProgram =
-    "LtColor main(LtVec2 p) {\n"
-    "  LtColor c = LtVec4(0, 0, 0, 0);\n"
-    "  for (LtFloat i = -0.5; i < 1; i += 1) for (LtFloat j = -0.5; j < 1; j += 1)\n"
-    "    c += LiSampleLF(0, LiGetRay(0, p, LtVec2(i, j)));\n"
-    "  return c / 4.0;\n"
-    "}\n";
-
 // What the test believes the scene is: the camera and the one light field's attributes.
 struct Model {
   scene::Camera camera;

@@ -26,6 +26,16 @@ namespace lightshop::test {
 namespace lf = lightshop::lightfield;
 namespace rt = lightshop::runtime;
 
+// 2×2 lens samples at ±0.5 through camera 0 into light field 0, so the lens attributes show in
+// the image (a pinhole when the lens is 0).
+inline const char* const kLensProgram =
+    "LtColor main(LtVec2 p) {\n"
+    "  LtColor c = LtVec4(0, 0, 0, 0);\n"
+    "  for (LtFloat i = -0.5; i < 1; i += 1) for (LtFloat j = -0.5; j < 1; j += 1)\n"
+    "    c += LiSampleLF(0, LiGetRay(0, p, LtVec2(i, j)));\n"
+    "  return c / 4.0;\n"
+    "}\n";
+
 inline rt::Context& context(rt::Backend backend = rt::Backend::Egl) {
   static std::unique_ptr<rt::Context> egl, osmesa;
   std::unique_ptr<rt::Context>& slot = backend == rt::Backend::Egl ? egl : osmesa;

@@ -1,6 +1,7 @@
 // Loops are defined the same on every driver (docs/language.md, "Loops and their limit"): they
 // run fully up to the language's limits, whatever the driver's own, and a loop that would run
 // past a limit makes the frame an error at that loop. Expected values are worked out by hand.
+#include <initializer_list>
 #include <string>
 
 #include "harness.h"
@@ -34,6 +35,14 @@ Outcome run(const std::string& program, int size = 2) {
     o.message = e.message();
   }
   return o;
+}
+
+// The frame was stopped by the loop at `location` (R0006), with a message saying each of `says`.
+void expect_stopped_at(const Outcome& o, const std::string& location,
+                       std::initializer_list<const char*> says) {
+  EXPECT_EQ(o.code, "R0006");
+  EXPECT_EQ(o.location, location);
+  for (const char* part : says) EXPECT_NE(o.message.find(part), std::string::npos) << o.message;
 }
 
 // One loop of more iterations than llvmpipe runs (it stops every loop of a shader after 65 535
@@ -83,10 +92,7 @@ TEST(Loops, ContinueBreakAndDoWhileKeepTheirMeaning) {
 TEST(Loops, AnEndlessLoopIsAnErrorAtTheLoop) {
   Outcome o = run(
       "LtColor main(LtVec2 p) {\n  LtFloat a = 0;\n  while (a >= 0) { a += 1; }\n  return LtVec4(a);\n}\n");
-  EXPECT_EQ(o.code, "R0006");
-  EXPECT_EQ(o.location, "loops.lsl:3:3");
-  EXPECT_NE(o.message.find("did not finish within 100000 iterations"), std::string::npos) << o.message;
-  EXPECT_NE(o.message.find("at 4 of 4 pixels"), std::string::npos) << o.message;
+  expect_stopped_at(o, "loops.lsl:3:3", {"did not finish within 100000 iterations", "at 4 of 4 pixels"});
 }
 
 // One iteration past the limit, in one pixel only: the error names that pixel.
@@ -98,10 +104,8 @@ TEST(Loops, OneIterationPastTheLimitIsAnError) {
           "  for (LtInt i = 0; i < n; ++i) { k += 1; }\n"
           "  return LtVec4(LtFloat(k));\n"
           "}\n");
-  EXPECT_EQ(o.code, "R0006");
-  EXPECT_EQ(o.location, "loops.lsl:4:3");
   // Pixel (1.5, 1.5) from the bottom left is x=1, y=0 from the top left of a 2×2 image.
-  EXPECT_NE(o.message.find("at 1 of 4 pixels; the first at x=1, y=0"), std::string::npos) << o.message;
+  expect_stopped_at(o, "loops.lsl:4:3", {"at 1 of 4 pixels; the first at x=1, y=0"});
 }
 
 // Nested loops: the passes of all the loops of a pixel are bounded together, below what llvmpipe
@@ -118,9 +122,7 @@ TEST(Loops, NestedLoopsShareOnePassLimit) {
           "  }\n"
           "  return LtVec4(LtFloat(k));\n"
           "}\n");
-  EXPECT_EQ(o.code, "R0006");
-  EXPECT_NE(o.message.find("did not finish within 65000 passes"), std::string::npos) << o.message;
-  EXPECT_EQ(o.location, "loops.lsl:3:3");
+  expect_stopped_at(o, "loops.lsl:3:3", {"did not finish within 65000 passes"});
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/sampler.h"
 #include "lightshop/lightfield/synth.h"
+#include "synthetic.h"
 
 namespace lightshop::test {
 namespace {
@@ -103,13 +104,7 @@ TEST(Render, PinholeAtAViewReproducesThatView) {
 }
 
 TEST(Render, PlaneOnTheStPlaneRendersExactlyFromAnywhereAndIsNotMirrored) {
-  lf::SynthOptions o;
-  o.cols = 5;
-  o.rows = 5;
-  o.width = 32;
-  o.height = 32;
-  o.samples = 1;
-  lf::LightField l = lf::synthesize("plane", o);
+  lf::LightField l = test_support::synthetic("plane", 5, 5, 32, 32);
   // Left-right and top-bottom asymmetric marks: the checker alone is symmetric.
   {
     auto* px = reinterpret_cast<float*>(l.mutable_payload().data());
@@ -192,13 +187,7 @@ TEST(Render, TranslatedLightFieldAndCameraGiveTheSameImage) {
 }
 
 TEST(Render, ThinLensFocusedOnAPlaneGivesItSharp) {
-  lf::SynthOptions o;
-  o.cols = 5;
-  o.rows = 5;
-  o.width = 32;
-  o.height = 32;
-  o.samples = 1;
-  lf::LightField l = lf::synthesize("plane", o);
+  lf::LightField l = test_support::synthetic("plane", 5, 5, 32, 32);
   scene::Camera c = camera_on_st(l.geometry(), {0.05, -0.05, 0.5});
   c.lens_width = 0.8;
   c.lens_height = 0.8;
@@ -347,12 +336,6 @@ TEST(Output, ImagesAreWrittenAtomicallyAndRejectUnknownTypes) {
   EXPECT_FLOAT_EQ(f[1], 0.25f);
   std::filesystem::remove_all(dir);
 }
-
-}  // namespace
-}  // namespace lightshop::test
-
-namespace lightshop::test {
-namespace {
 
 // LiWarpRayLookup on a `lsfield warp`-style table (the glass ball) against the CPU lookup.
 TEST(Render, RayTableLookupMatchesTheCpuLookup) {
@@ -538,23 +521,11 @@ TEST(Data, HciRefocusIsSharpestWhereTheGroundTruthDisparitySays) {
   }
 }
 
-}  // namespace
-}  // namespace lightshop::test
-
-namespace lightshop::test {
-namespace {
-
 // Sphere-plane light fields (docs/lightfield-format.md) against the CPU sampler, from inside and
 // outside the camera sphere, with the longitudes closing the circle and not.
 TEST(Render, SpherePlaneMatchesTheCpuSampler) {
-  lf::SynthOptions o;
-  o.cols = 12;
-  o.rows = 4;
-  o.width = 32;
-  o.height = 32;
-  o.samples = 1;
-  o.parameterization = lf::Parameterization::sphere_plane;
-  lf::LightField full = lf::synthesize("statue", o);
+  lf::LightField full =
+      test_support::synthetic("statue", 12, 4, 32, 32, 1, lf::Parameterization::sphere_plane);
   lf::LightField partial = full;
   partial.geometry().sphere.longitude = {-60, 60};
   for (const lf::LightField* l : {&full, &partial})
@@ -625,14 +596,7 @@ TEST(Embedding, PaperCallsDrawIntoTheHostFramebuffer) {
   ASSERT_EQ(LiAttributeLF(field, "wrap", &wrap, 1), 0) << LiGetError();
   EXPECT_EQ(LiProgram("LtColor main(LtVec2 p) { return LiSampleLF(0, LiGetRay(7, p, LtVec2(0, 0))) }"), -1);
   EXPECT_NE(std::string(LiGetError()).find("error["), std::string::npos) << LiGetError();
-  const char* program =
-      "LtColor main(LtVec2 p) {\n"
-      "  LtColor c = LtVec4(0, 0, 0, 0);\n"
-      "  for (LtFloat i = -0.5; i < 1; i += 1) for (LtFloat j = -0.5; j < 1; j += 1)\n"
-      "    c += LiSampleLF(0, LiGetRay(0, p, LtVec2(i, j)));\n"
-      "  return c / 4.0;\n"
-      "}\n";
-  ASSERT_EQ(LiProgram(program), 0) << LiGetError();
+  ASSERT_EQ(LiProgram(kLensProgram), 0) << LiGetError();
   // The billboard: the right half of the viewport only.
   ASSERT_EQ(LiDraw(W / 2, 0, W / 2, H, 0.0f), 0) << LiGetError();
   std::vector<float> px(static_cast<size_t>(W) * H * 4);
@@ -670,12 +634,6 @@ TEST(Embedding, PaperCallsDrawIntoTheHostFramebuffer) {
   std::filesystem::remove_all(dir);
 }
 
-}  // namespace
-}  // namespace lightshop::test
-
-namespace lightshop::test {
-namespace {
-
 // Limits are checked before memory is spent, and the message names the light field and the limit.
 TEST(Limits, ALightFieldBeyondTheGlLimitsIsAClearError) {
   lf::Geometry g;
@@ -695,22 +653,10 @@ TEST(Limits, ALightFieldBeyondTheGlLimitsIsAClearError) {
   EXPECT_NE(d.all()[0].message.find("GL_MAX_ARRAY_TEXTURE_LAYERS"), std::string::npos) << d.all()[0].message;
 }
 
-}  // namespace
-}  // namespace lightshop::test
-
-namespace lightshop::test {
-namespace {
-
 // S3TC packs are uploaded as they are (the texture unit decodes them) and sample like the CPU's
 // decode of the same blocks.
 TEST(Render, CompressedPacksAreUploadedCompressedAndSampleLikeTheCpu) {
-  lf::SynthOptions o;
-  o.cols = 4;
-  o.rows = 4;
-  o.width = 32;
-  o.height = 32;
-  o.samples = 1;
-  lf::LightField source = lf::synthesize("toy", o);
+  lf::LightField source = test_support::synthetic("toy", 4, 4, 32, 32);
   scene::Camera c;
   c.form = scene::Camera::Form::LookAt;
   c.eye = {0.1, 0.05, 1.0};

@@ -74,24 +74,17 @@ void Parser::parse_top_level() {
 }
 
 void Parser::synchronize_top_level() {
-  int depth = 0;
   while (!at_end()) {
-    if (is_punct("{"))
-      ++depth;
-    else if (is_punct("}")) {
-      --depth;
-      if (depth <= 0) {
-        advance();
-        break;
-      }
-    } else if (depth == 0 && is_punct(";")) {
-      advance();
-      break;
-    } else if (depth == 0 &&
-               (peek().kind == TokenKind::TypeName || is_keyword("uniform") || is_keyword("const")) &&
-               pos_ > 0) {
+    if (is_punct("{")) {
+      skip_balanced_braces();  // a whole block, with what is inside it
       break;
     }
+    if (is_punct("}") || is_punct(";")) {
+      advance();
+      break;
+    }
+    if ((peek().kind == TokenKind::TypeName || is_keyword("uniform") || is_keyword("const")) && pos_ > 0)
+      break;
     advance();
   }
   panic_ = false;

@@ -56,6 +56,14 @@ Expr* Parser::sized(Expr* e) {
   return error_expr(e->span);
 }
 
+// An expression nested past the limit: the error, once, and the rest of the statement skipped.
+Expr* Parser::too_deep_expression() {
+  Span at = peek().span;
+  report_too_deep();
+  skip_rest_of_statement();
+  return error_expr(at);
+}
+
 Expr* Parser::parse_expression() {
   Expr* e = parse_assignment();
   if (is_punct(",")) {
@@ -67,12 +75,7 @@ Expr* Parser::parse_expression() {
 
 Expr* Parser::parse_assignment() {
   DepthGuard guard(*this);
-  if (guard.too_deep()) {
-    Span at = peek().span;
-    report_too_deep();
-    skip_rest_of_statement();
-    return error_expr(at);
-  }
+  if (guard.too_deep()) return too_deep_expression();
   Expr* lhs = parse_conditional();
   if (is_assignment_op(peek())) {
     const Token& op = advance();
@@ -91,12 +94,7 @@ Expr* Parser::parse_conditional() {
   if (!is_punct("?")) return cond;
   advance();
   DepthGuard guard(*this);
-  if (guard.too_deep()) {
-    Span at = peek().span;
-    report_too_deep();
-    skip_rest_of_statement();
-    return error_expr(at);
-  }
+  if (guard.too_deep()) return too_deep_expression();
   Expr* a = parse_assignment();
   expect_punct(":", "in the conditional expression");
   Expr* b = parse_assignment();
@@ -123,12 +121,7 @@ Expr* Parser::parse_binary(int min_precedence) {
 
 Expr* Parser::parse_unary() {
   DepthGuard guard(*this);
-  if (guard.too_deep()) {
-    Span at = peek().span;
-    report_too_deep();
-    skip_rest_of_statement();
-    return error_expr(at);
-  }
+  if (guard.too_deep()) return too_deep_expression();
   const Token& t = peek();
   if (t.kind == TokenKind::Punct && (t.text == "-" || t.text == "+" || t.text == "!" || t.text == "~")) {
     advance();

@@ -95,6 +95,7 @@ class Parser {
   // ---- expressions (parse/expressions.cpp) ----
   Expr* error_expr(Span span) { return module_->new_expr(ExprKind::Error, span); }
   Expr* sized(Expr* e);
+  Expr* too_deep_expression();
   Expr* parse_expression();
   Expr* parse_assignment();
   Expr* parse_conditional();

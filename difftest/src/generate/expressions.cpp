@@ -100,6 +100,11 @@ E Generator::var_ref(Ty t, bool exact) {
   return e;
 }
 
+E Generator::var_or_literal(Ty t) {
+  E v = var_ref(t, true);
+  return v.s.empty() ? literal(t) : v;
+}
+
 // Exact float scalars and vectors.
 E Generator::gen_exact(Ty t, int depth) {
   if (t.n > 1) {
@@ -361,20 +366,16 @@ E Generator::gen_bool(Ty t, int depth) {
         note(f);
         return {std::string(f) + "(" + a.s + ")", true, 1, 0};
       }
-      default: {
-        E v = var_ref(t, true);
-        return v.s.empty() ? literal(t) : v;
-      }
+      default:
+        return var_or_literal(t);
     }
   }
   const int choice = rng_.range(0, depth > 0 ? 11 : 1);
   switch (choice) {
     case 0:
       return literal(t);
-    case 1: {
-      E v = var_ref(t, true);
-      return v.s.empty() ? literal(t) : v;
-    }
+    case 1:
+      return var_or_literal(t);
     case 2:
     case 3: {
       E a = gen_exact({'f', 1}, depth - 1), b = gen_exact({'f', 1}, depth - 1);

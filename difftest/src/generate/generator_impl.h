@@ -108,6 +108,8 @@ class Generator {
   E gen(Ty t, bool exact, int depth);
   E bounded(E e, double limit = 64);
   E var_ref(Ty t, bool exact);
+  // An exact variable of type `t` that is in scope, else a literal.
+  E var_or_literal(Ty t);
   E gen_exact(Ty t, int depth);
 
   // The pixel: main's parameter, or in helpers a point derived from the frame state.
@@ -124,6 +126,7 @@ class Generator {
   E gen_ray(int depth);
   E gen_matrix(int n, int depth);
   E gen_int(Ty t, int depth);
+  E int_function(Ty t, int depth);
   E gen_bool(Ty t, int depth);
   E call_pure(Ty t, int depth);
 

@@ -260,16 +260,26 @@ E Generator::gen_matrix(int n, int depth) {
   }
 }
 
+// abs, sign, min, max or clamp of int operands of type `t`.
+E Generator::int_function(Ty t, int depth) {
+  E a = gen_int(t, depth - 1);
+  const char* f = rng_.pick(std::vector<const char*>{"abs", "sign", "min", "max", "clamp"});
+  note(std::string("int ") + f);
+  std::string s = std::string(f) == "min" || std::string(f) == "max"
+                      ? std::string(f) + "(" + a.s + ", " + gen_int(t, depth - 1).s + ")"
+                  : std::string(f) == "clamp" ? "clamp(" + a.s + ", -5, 7)"
+                                              : std::string(f) + "(" + a.s + ")";
+  return {s, true, 2147483648.0, 0};
+}
+
 E Generator::gen_int(Ty t, int depth) {
   if (t.n > 1) {
     const int choice = rng_.range(0, depth > 0 ? 5 : 1);
     switch (choice) {
       case 0:
         return literal(t);
-      case 1: {
-        E v = var_ref(t, true);
-        return v.s.empty() ? literal(t) : v;
-      }
+      case 1:
+        return var_or_literal(t);
       case 2: {
         E f = gen_exact({'f', t.n}, depth - 1);
         note("vec to ivec");
@@ -281,16 +291,8 @@ E Generator::gen_int(Ty t, int depth) {
         note(std::string("int operator ") + op);
         return {"(" + a.s + " " + op + " " + b.s + ")", true, 2147483648.0, 0};
       }
-      case 4: {
-        E a = gen_int(t, depth - 1);
-        const char* f = rng_.pick(std::vector<const char*>{"abs", "sign", "min", "max", "clamp"});
-        note(std::string("int ") + f);
-        std::string s = std::string(f) == "min" || std::string(f) == "max"
-                            ? std::string(f) + "(" + a.s + ", " + gen_int(t, depth - 1).s + ")"
-                        : std::string(f) == "clamp" ? "clamp(" + a.s + ", -5, 7)"
-                                                    : std::string(f) + "(" + a.s + ")";
-        return {s, true, 2147483648.0, 0};
-      }
+      case 4:
+        return int_function(t, depth);
       default: {
         E a = gen_int({'i', std::min(4, t.n + rng_.range(0, 4 - t.n))}, depth - 1);
         note("swizzle");
@@ -302,10 +304,8 @@ E Generator::gen_int(Ty t, int depth) {
   switch (choice) {
     case 0:
       return literal(t);
-    case 1: {
-      E v = var_ref(t, true);
-      return v.s.empty() ? literal(t) : v;
-    }
+    case 1:
+      return var_or_literal(t);
     case 2: {
       const std::string what =
           rng_.pick(std::vector<std::string>{"LI_KEY_A", "LI_KEY_SPACE", "cards", "ball", "view", "ballcam"});
@@ -342,16 +342,8 @@ E Generator::gen_int(Ty t, int depth) {
       note("float to int");
       return {"LtInt(" + f.s + ")", true, f.bound, 0};
     }
-    case 9: {
-      E a = gen_int(t, depth - 1);
-      const char* f = rng_.pick(std::vector<const char*>{"abs", "sign", "min", "max", "clamp"});
-      note(std::string("int ") + f);
-      std::string s = std::string(f) == "min" || std::string(f) == "max"
-                          ? std::string(f) + "(" + a.s + ", " + gen_int(t, depth - 1).s + ")"
-                      : std::string(f) == "clamp" ? "clamp(" + a.s + ", -5, 7)"
-                                                  : std::string(f) + "(" + a.s + ")";
-      return {s, true, 2147483648.0, 0};
-    }
+    case 9:
+      return int_function(t, depth);
     case 10: {
       E b = gen_bool({'b', 1}, depth - 1);
       note("bool to int");

@@ -31,29 +31,30 @@ std::optional<Mat4> inverse(const Mat4& m);
 Vec3 transform_point(const Mat4& m, const Vec3& p);
 Vec3 transform_direction(const Mat4& m, const Vec3& d);
 
-// The canonical camera of docs/scene-format.md (the form the shader's LsCamera holds).
-struct CameraFrame {
+// Where a camera's lens and image plane are (docs/scene-format.md): the lens centre, the image
+// plane's lower-left corner and its edges, the lens's extent.
+struct ImagePlaneGeometry {
   Vec3 position{0.0, 0.0, 0.0};
   Vec3 lower_left{-1.0, -1.0, -1.0};
   Vec3 right{2.0, 0.0, 0.0};
   Vec3 up{0.0, 2.0, 0.0};
   double lens_width = 0.0;
   double lens_height = 0.0;
+};
+
+// The canonical camera of docs/scene-format.md (the form the shader's LsCamera holds).
+struct CameraFrame : ImagePlaneGeometry {
   double focal_distance = 1.0;  // always resolved (> 0)
 };
 
-struct Camera {
+// A scene's camera as written: the image-plane form (the fields of ImagePlaneGeometry and an
+// optional focal distance) or the look-at form.
+struct Camera : ImagePlaneGeometry {
   enum class Form { ImagePlane, LookAt };
   std::string name;  // may be empty: then only the id names it
   int id = 0;
   Form form = Form::ImagePlane;
-  // Image-plane form.
-  Vec3 position{0.0, 0.0, 0.0};
-  Vec3 lower_left{-1.0, -1.0, -1.0};
-  Vec3 right{2.0, 0.0, 0.0};
-  Vec3 up{0.0, 2.0, 0.0};
-  double lens_width = 0.0;
-  double lens_height = 0.0;
+  // Image-plane form: the inherited fields, and
   std::optional<double> focal_distance;
   // Look-at form.
   Vec3 eye{0.0, 0.0, 3.0};
