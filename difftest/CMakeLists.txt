@@ -9,5 +9,5 @@ add_library(lightshop_reduce STATIC src/reduce.cpp)
 target_include_directories(lightshop_reduce PUBLIC include)
 target_link_libraries(lightshop_reduce PUBLIC lightshop_compiler PRIVATE lightshop_compiler_tree lightshop_warnings)
 
-add_executable(lsdiff src/main.cpp)
+add_executable(lsdiff src/main.cpp src/gl_worker.cpp)
 target_link_libraries(lsdiff PRIVATE lightshop_progen lightshop_reduce lightshop_runtime lightshop_warnings)

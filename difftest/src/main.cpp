@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "gl_worker.h"
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/difftest/generator.h"
@@ -138,14 +139,19 @@ std::string errors(const compiler::DiagnosticList& list, const compiler::SourceM
 }
 
 struct Verdict {
-  enum Kind { Agree, Mismatch, Rejected, Invalid, SpirvOnly } kind = Agree;
+  enum Kind { Agree, Mismatch, Rejected, DriverCrash, Invalid, SpirvOnly } kind = Agree;
   std::string detail;
   bool finite = true;  // both images hold finite values only (the generator's programs always do)
 };
 
+// A program the driver takes longer than this over is reported as a driver failure: the
+// generator's programs render 8x8 pixels in well under a second.
+constexpr int kGlTimeoutSeconds = 120;
+
 class Tester {
  public:
-  Tester(const Options& o) : o_(o), world_(make_world()), context_(rt::create_context(rt::Backend::Egl)) {
+  Tester(const Options& o)
+      : o_(o), world_(make_world()), gl_([this] { return gl_job(); }, kGlTimeoutSeconds) {
     tmp_ = fs::temp_directory_path() / ("lsdiff." + std::to_string(getpid()));
     fs::create_directories(tmp_);
     std::string probe = "command -v spirv-val >/dev/null 2>&1";
@@ -164,8 +170,6 @@ class Tester {
     compiler::SourceManager sources;
     compiler::FileId file = sources.add(name, text);
     compiler::SceneSymbols symbols = program_symbols();
-    // GLSL 4.50 first: llvmpipe runs that text, so it is compiled (and validated) only once.
-    compiler::CompileResult glsl450;
     std::vector<compiler::Target> targets = {compiler::Target::Glsl450};
     if (check_targets)
       targets.insert(targets.end(),
@@ -182,9 +186,7 @@ class Tester {
         return {internal ? Verdict::Rejected : Verdict::Invalid,
                 std::string(compiler::target_name(t)) + ": " + errors(r.diagnostics, sources)};
       }
-      if (t == compiler::Target::Glsl450)
-        glsl450 = std::move(r);
-      else if (t == compiler::Target::SpirV && have_spirv_val_) {
+      if (t == compiler::Target::SpirV && have_spirv_val_) {
         auto v0 = Clock::now();
         spirv_failure = validate_spirv(r.spirv);
         times_.spirv_val += seconds_since(v0);
@@ -217,17 +219,21 @@ class Tester {
       }
       times_.interpreter += seconds_since(c0);
       auto g0 = Clock::now();
-      rt::Renderer& g = gl_renderer();
-      compiler::DiagnosticList d;
-      if (!g.set_program_glsl(std::move(glsl450.glsl), std::move(glsl450.interface), d))
-        return {Verdict::Rejected, "GL: " + errors(d, g.sources())};
-      set_frame(g);
-      try {
-        gl = g.render(o_.width, o_.height);
-      } catch (const rt::Error& e) {
-        if (!loop_stop(e, gl_stop)) throw;
-      }
+      difftest::GlOutcome g = gl_.run(name, text);
       times_.llvmpipe += seconds_since(g0);
+      switch (g.kind) {
+        case difftest::GlOutcome::Rendered:
+          gl = std::move(g.image);
+          break;
+        case difftest::GlOutcome::LoopStop:
+          gl_stop = g.message;
+          break;
+        case difftest::GlOutcome::Rejected:
+          return {Verdict::Rejected, "GL: " + g.message};
+        case difftest::GlOutcome::Crashed:
+        case difftest::GlOutcome::TimedOut:
+          return {Verdict::DriverCrash, "llvmpipe: " + g.message};
+      }
     } catch (const std::exception& e) {
       return {Verdict::Rejected, std::string("render: ") + e.what()};
     }
@@ -286,7 +292,9 @@ class Tester {
   // A small program that still mismatches (reduce.h): every candidate is compiled and rendered
   // both ways, and kept when the two renders still differ with finite values only (a candidate
   // that made NaN or infinity has left the programs' defined domain: not the same difference).
-  std::string reduce(const std::string& name, const std::string& text, difftest::ReduceStats& stats) {
+  // A driver crash reduces the same way, to a small program that still crashes the driver.
+  std::string reduce(const std::string& name, const std::string& text, Verdict::Kind kind,
+                     difftest::ReduceStats& stats) {
     compiler::SceneSymbols symbols = program_symbols();
     compiler::CompileOptions options;
     options.scene = &symbols;
@@ -294,7 +302,7 @@ class Tester {
         text, options,
         [&](const std::string& candidate) {
           const Verdict v = run(name, candidate, false);
-          return v.kind == Verdict::Mismatch && v.finite;
+          return v.kind == kind && v.finite;
         },
         &stats, o_.reduce_trials);
   }
@@ -311,20 +319,41 @@ class Tester {
     return std::chrono::duration<double>(Clock::now() - t).count();
   }
 
-  // One GL renderer for every program: the scene and its light fields are set (and uploaded)
-  // once, and each program replaces the last.
-  rt::Renderer& gl_renderer() {
-    if (!gl_) {
-      gl_ = std::make_unique<rt::Renderer>(*context_);
-      // 8-bit colour decoded exactly by the texture unit (GL_SRGB8_ALPHA8), as the reference
-      // sampler decodes it: the default linear 8-bit texels trade precision for speed
-      // (docs/performance.md), which is not what is being compared.
-      gl_->set_texel_format(rt::TexelFormat::Srgb);
-      gl_->set_scene(world_.scene);
-      gl_->set_lightfield(0, world_.cards);
-      gl_->set_lightfield(1, world_.ball);
-    }
-    return *gl_;
+  // What the GL worker runs (gl_worker.h), set up in the worker: one renderer for every program,
+  // the scene and its light fields set (and uploaded) once, each program replacing the last.
+  // The program is compiled there for GLSL 4.50 again, as run() compiled it: the worker needs
+  // the text and interface, and a compile costs little beside llvmpipe's.
+  difftest::GlWorker::Job gl_job() {
+    auto context = std::shared_ptr<rt::Context>(rt::create_context(rt::Backend::Egl));
+    auto renderer = std::make_shared<rt::Renderer>(*context);
+    // 8-bit colour decoded exactly by the texture unit (GL_SRGB8_ALPHA8), as the reference
+    // sampler decodes it: the default linear 8-bit texels trade precision for speed
+    // (docs/performance.md), which is not what is being compared.
+    renderer->set_texel_format(rt::TexelFormat::Srgb);
+    renderer->set_scene(world_.scene);
+    renderer->set_lightfield(0, world_.cards);
+    renderer->set_lightfield(1, world_.ball);
+    return [this, context, renderer](const std::string& name, const std::string& text) {
+      using Outcome = difftest::GlOutcome;
+      compiler::SourceManager sources;
+      compiler::FileId file = sources.add(name, text);
+      compiler::SceneSymbols symbols = program_symbols();
+      compiler::CompileOptions options;
+      options.target = compiler::Target::Glsl450;
+      options.scene = &symbols;
+      compiler::CompileResult r = compiler::compile(sources, file, options);
+      if (!r.ok) return Outcome{Outcome::Rejected, errors(r.diagnostics, sources), {}};
+      compiler::DiagnosticList d;
+      if (!renderer->set_program_glsl(std::move(r.glsl), std::move(r.interface), d))
+        return Outcome{Outcome::Rejected, errors(d, renderer->sources()), {}};
+      set_frame(*renderer);
+      try {
+        return Outcome{Outcome::Rendered, {}, renderer->render(o_.width, o_.height)};
+      } catch (const rt::Error& e) {
+        if (e.code() != rt::codes::loop_limit) throw;
+        return Outcome{Outcome::LoopStop, e.what(), {}};
+      }
+    };
   }
 
   // "" when spirv-val accepts the module, else its findings.
@@ -348,8 +377,7 @@ class Tester {
   World world_;
   Times times_;
   int loop_stops_ = 0;  // programs both stopped with the same loop-limit error
-  std::unique_ptr<rt::Context> context_;
-  std::unique_ptr<rt::Renderer> gl_;
+  difftest::GlWorker gl_;
   fs::path tmp_;
   bool have_spirv_val_ = false;
 };
@@ -480,9 +508,10 @@ int main(int argc, char** argv) {
         ++invalid;
       else
         ++failures;
-      const char* what = v.kind == Verdict::Mismatch   ? "mismatch"
-                         : v.kind == Verdict::Rejected ? "rejected"
-                                                       : "invalid program";
+      const char* what = v.kind == Verdict::Mismatch      ? "mismatch"
+                         : v.kind == Verdict::Rejected    ? "rejected"
+                         : v.kind == Verdict::DriverCrash ? "driver crash"
+                                                          : "invalid program";
       std::cerr << name << ": " << what << ": " << v.detail << "\n";
     };
     // Every mismatch is reduced and kept (unless --no-reduce): the small program goes to the
@@ -490,10 +519,10 @@ int main(int argc, char** argv) {
     int reduced = 0;
     auto keep_reduced = [&](const std::string& name, const std::string& text, const Verdict& v,
                             const std::string& origin) {
-      if (o.reduce_dir.empty() || v.kind != Verdict::Mismatch) return;
+      if (o.reduce_dir.empty() || (v.kind != Verdict::Mismatch && v.kind != Verdict::DriverCrash)) return;
       difftest::ReduceStats stats;
       const auto r0 = std::chrono::steady_clock::now();
-      std::string small = tester.reduce(name, text, stats);
+      std::string small = tester.reduce(name, text, v.kind, stats);
       const double r_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
       const Verdict now = tester.run(name, small);  // what the small program shows, every target checked
       fs::create_directories(o.reduce_dir);
@@ -541,7 +570,7 @@ int main(int argc, char** argv) {
         difftest::GeneratedProgram p = difftest::generate_program(seed);
         for (const auto& [k, c] : p.coverage) coverage[k] += c;
         const std::string name = "seed-" + std::to_string(seed) + ".lsl";
-        if (o.print) std::cout << "// " << name << "\n" << p.text;
+        if (o.print) std::cout << "// " << name << "\n" << p.text << std::flush;  // before a crash
         Verdict v = tester.run(name, p.text);
         report(name, v);
         keep_reduced(name, p.text, v, "seed " + std::to_string(seed));
