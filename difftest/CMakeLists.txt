@@ -9,5 +9,10 @@ add_library(lightshop_reduce STATIC src/reduce.cpp)
 target_include_directories(lightshop_reduce PUBLIC include)
 target_link_libraries(lightshop_reduce PUBLIC lightshop_compiler PRIVATE lightshop_compiler_tree lightshop_warnings)
 
-add_executable(lsdiff src/main.cpp src/gl_worker.cpp)
-target_link_libraries(lsdiff PRIVATE lightshop_progen lightshop_reduce lightshop_runtime lightshop_warnings)
+# llvmpipe in a worker process (gl_worker.h): a driver crash ends the worker, not the run.
+add_library(lightshop_gl_worker STATIC src/gl_worker.cpp)
+target_include_directories(lightshop_gl_worker PUBLIC include)
+target_link_libraries(lightshop_gl_worker PUBLIC lightshop_runtime PRIVATE lightshop_warnings)
+
+add_executable(lsdiff src/main.cpp)
+target_link_libraries(lsdiff PRIVATE lightshop_progen lightshop_reduce lightshop_gl_worker lightshop_runtime lightshop_warnings)

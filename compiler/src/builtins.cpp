@@ -103,13 +103,14 @@ Library parse_library() {
     std::istringstream tw(tail);
     std::string arrow, glsl, word, snippet;
     BuiltinLowering lowering = BuiltinLowering::Call;
-    bool foldable = true;
+    bool foldable = true, widen = false;
     tw >> arrow >> glsl;
     while (tw >> word) {
       if (word.rfind("snippet=", 0) == 0) snippet = word.substr(8);
       else if (word == "lower=value") lowering = BuiltinLowering::Value;
       else if (word == "lower=per_lf") lowering = BuiltinLowering::PerLightField;
       else if (word == "fold=no") foldable = false;
+      else if (word == "widen") widen = true;
     }
     Generic g = generic_of(result);
     for (const auto& p : params) {
@@ -132,6 +133,7 @@ Library parse_library() {
       o.doc = doc;
       o.is_library = name.rfind("Li", 0) == 0;
       o.foldable = foldable;
+      o.widen = widen;
       // `min(genF, LtFloat)` at size 1 repeats `min(genF, genF)`: keep the first.
       bool duplicate = false;
       for (const BuiltinOverload& other : lib.overloads) {

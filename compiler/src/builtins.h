@@ -28,6 +28,7 @@ struct BuiltinOverload {
   std::string doc;
   bool is_library = false;  // an Li function (not a GLSL math built-in)
   bool foldable = true;     // GLSL compilers evaluate it on constants (library.def `fold=no`)
+  bool widen = false;       // scalar arguments are written as vectors of the result's size (library.def `widen`)
   std::string signature() const;  // "LtRay LiGetRay(LtInt camera, LtVec2 pixel, LtVec2 lensSample)"
 };
 

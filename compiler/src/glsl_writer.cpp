@@ -700,6 +700,19 @@ class Writer {
     return s;
   }
 
+  // The arguments of a `widen` built-in (library.def): a scalar where the overload takes one is
+  // written as a vector of the result's type, `max(v, vec2(x))` for `max(v, x)`. GLSL defines the
+  // two forms alike; llvmpipe crashed compiling some programs in the scalar form
+  // (docs/debugging.md, "When the driver crashes").
+  std::string widened_args(const ExprList& operands, const BuiltinOverload& o) {
+    std::string s;
+    for (size_t i = 0; i < operands.size(); ++i) {
+      const std::string a = expr(operands[i]);
+      s += (i > 0 ? ", " : "") + (o.params[i].type->is_scalar() ? o.result->glsl + "(" + a + ")" : a);
+    }
+    return s;
+  }
+
   std::string raw_expr(const Expr* e) {
     switch (e->kind) {
       case ExprKind::Error: return "0";
@@ -776,6 +789,7 @@ class Writer {
       }
       case BuiltinLowering::Call: break;
     }
+    if (o.widen && o.result->is_vector()) return o.glsl + "(" + widened_args(e->operands, o) + ")";
     return o.glsl + "(" + args(e->operands) + ")";
   }
 

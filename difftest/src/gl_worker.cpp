@@ -1,4 +1,4 @@
-#include "gl_worker.h"
+#include "lightshop/difftest/gl_worker.h"
 
 #include <poll.h>
 #include <signal.h>

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "gl_worker.h"
+#include "lightshop/difftest/gl_worker.h"
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/difftest/generator.h"
