@@ -19,10 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "lightshop/difftest/gl_worker.h"
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/difftest/generator.h"
+#include "lightshop/difftest/gl_worker.h"
 #include "lightshop/difftest/reduce.h"
 #include "lightshop/lightfield/synth.h"
 #include "lightshop/runtime/context.h"
