@@ -57,7 +57,6 @@ constexpr const char* kUsage =
     "  --generate-only     only generate (no compiling or rendering) and print the coverage;\n"
     "                      exit status 1 when some construct or function was never produced\n"
     "  --spirv-env ENV     spirv-val's --target-env (default opengl4.5); `none` skips spirv-val\n"
-    "  --spirv-advisory    report spirv-val's findings without failing (the renders still must agree)\n"
     "  --print             print each program before running it\n"
     "  -q, --quiet         only the summary\n"
     "\n"
@@ -74,7 +73,6 @@ struct Options {
   std::string spirv_env = "opengl4.5";
   bool print = false;
   bool quiet = false;
-  bool spirv_advisory = false;
   bool generate_only = false;
   std::vector<std::string> replay;
 };
@@ -139,7 +137,7 @@ std::string errors(const compiler::DiagnosticList& list, const compiler::SourceM
 }
 
 struct Verdict {
-  enum Kind { Agree, Mismatch, Rejected, DriverCrash, Invalid, SpirvOnly } kind = Agree;
+  enum Kind { Agree, Mismatch, Rejected, DriverCrash, Invalid } kind = Agree;
   std::string detail;
   bool finite = true;  // both images hold finite values only (the generator's programs always do)
 };
@@ -246,8 +244,7 @@ class Tester {
       return {};  // the same error at the same loop: no image to compare
     }
     Verdict v = compare(gl, cpu);
-    if (v.kind == Verdict::Agree && !spirv_failure.empty())
-      return {o_.spirv_advisory ? Verdict::SpirvOnly : Verdict::Rejected, spirv_failure};
+    if (v.kind == Verdict::Agree && !spirv_failure.empty()) return {Verdict::Rejected, spirv_failure};
     return v;
   }
 
@@ -441,8 +438,6 @@ int main(int argc, char** argv) {
       } else if (a == "--generate-only") {
         o.generate_only = true;
         o.coverage = true;
-      } else if (a == "--spirv-advisory") {
-        o.spirv_advisory = true;
       } else if (a == "--print") {
         o.print = true;
       } else if (a == "-q" || a == "--quiet") {
@@ -489,19 +484,10 @@ int main(int argc, char** argv) {
       std::cerr << "lsdiff: spirv-val not found: SPIR-V is validated by glslang only\n";
     int agree = 0, failures = 0, invalid = 0;
     std::map<std::string, long> coverage;
-    std::map<std::string, int> spirv_findings;  // first line -> programs
     auto t0 = std::chrono::steady_clock::now();
     auto report = [&](const std::string& name, const Verdict& v) {
       if (v.kind == Verdict::Agree) {
         ++agree;
-        return;
-      }
-      if (v.kind == Verdict::SpirvOnly) {
-        ++agree;
-        std::string first = v.detail.substr(0, v.detail.find('\n'));
-        for (char& c : first)  // one finding whatever the line of the module it is at
-          if (c >= '0' && c <= '9') c = '#';
-        if (spirv_findings[first]++ == 0) std::cerr << name << ": spirv-val (advisory): " << v.detail << "\n";
         return;
       }
       if (v.kind == Verdict::Invalid)
@@ -579,8 +565,6 @@ int main(int argc, char** argv) {
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (o.coverage) print_coverage(coverage);
-    for (const auto& [finding, n] : spirv_findings)
-      std::printf("spirv-val (advisory) in %d programs: %s\n", n, finding.c_str());
     std::printf(
         "lsdiff: %d programs, %d agree (%d of them stopped by the same loop limit), %d mismatched or "
         "rejected, %d invalid, %.1f s\n",

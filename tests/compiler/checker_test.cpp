@@ -19,9 +19,13 @@ TEST(Checker, AcceptsGlslConversionsAndBroadcasts) {
 }
 
 TEST(Checker, ResolvesOverloadsToTheExactMatch) {
-  CompileOutput out = compile_text(in_main("LtVec3 a = mix(LtVec3(0), LtVec3(1), 0.5); LtFloat m = max(1, 2.0);"));
+  CompileOutput out = compile_text(
+      in_main("LtVec3 a = mix(LtVec3(0), LtVec3(1), 0.5); LtFloat m = max(1, 2.0); LtFloat s = mix(0.0, 1.0, 0.5);"));
   EXPECT_TRUE(out.result.ok) << out.human;
-  EXPECT_NE(out.result.glsl.find("mix(vec3(0), vec3(1), 0.5)"), std::string::npos) << out.result.glsl;
+  // mix(genF, genF, LtFloat), its scalar written as a vector of the result's size (library.def
+  // `widen`); at size 1 there is nothing to widen.
+  EXPECT_NE(out.result.glsl.find("mix(vec3(0), vec3(1), vec3(0.5))"), std::string::npos) << out.result.glsl;
+  EXPECT_NE(out.result.glsl.find("mix(0.0, 1.0, 0.5)"), std::string::npos) << out.result.glsl;
   EXPECT_NE(out.result.glsl.find("max(1.0, 2.0)"), std::string::npos) << out.result.glsl;
 }
 

@@ -11,13 +11,13 @@ if(TARGET lsdiff)
   foreach(half 0 1)
     math(EXPR first "1 + ${half} * 250")
     add_test(NAME difftest.seeded_${half}
-             COMMAND lsdiff --seed ${first} --count 250 --size 8x8 --spirv-advisory -q
+             COMMAND lsdiff --seed ${first} --count 250 --size 8x8 -q
                      --reduce ${CMAKE_BINARY_DIR}/difftest-reduced --reduce-trials 400)
     set_tests_properties(difftest.seeded_${half} PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" TIMEOUT 600)
   endforeach()
   file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.lsl)
   if(regressions)
-    add_test(NAME difftest.regressions COMMAND lsdiff --spirv-advisory -q --no-reduce --replay ${regressions})
+    add_test(NAME difftest.regressions COMMAND lsdiff -q --no-reduce --replay ${regressions})
     set_tests_properties(difftest.regressions PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
   endif()
   # The generator covers every construct and every library function over the seeded run.

@@ -5,7 +5,7 @@ Starts munged, slurmctld and slurmd from a configuration written into a temporar
 free ports; its own munge key), then:
   1. renders a 48-frame sequence single-machine with lsrender, and the same sequence as an 8-task
      array through scripts/slurm/lsrender-array.sbatch: every frame byte-identical;
-  2. renders it again as an array, kills task 3 half-way (SIGKILL to its processes), resubmits that
+  2. renders it again as an array, kills task 3 after two of its six frames (SIGKILL to its processes), resubmits that
      task alone: it renders exactly the missing frames, leaves the others untouched, and the
      sequence is again byte-identical;
   3. scripts/slurm/collect.sh reports missing frames and accepts the complete sequence.
@@ -315,7 +315,8 @@ def main():
             f.write(SCENE)
         with open(os.path.join(work, "aperture.lsl"), "w") as f:
             f.write(SHADER)
-        common = ["--size", "64x64", "--fps", "24"]
+        # 96x96: at 64x64 a task could render all six of its frames before the kill landed.
+        common = ["--size", "96x96", "--fps", "24"]
         env = dict(os.environ, MESA_SHADER_CACHE_DISABLE="true", LSRENDER=lsrender)
 
         # 1. One machine.
@@ -344,14 +345,14 @@ def main():
                 log = f.read()
             check(f"shard {task}/{TASKS}: 6 of frames 0-47" in log, f"task {task} did not render its shard:\n{log}")
 
-        # 2. Kill task 3 half-way, resubmit it.
+        # 2. Kill task 3 after two of its frames, resubmit it.
         killed_frames = list(range(KILLED_TASK, FRAMES, TASKS))
         out = os.path.join(work, "killed")
         job = cluster.sbatch(["--output=" + os.path.join(work, "killed-%a.log"), array_script, "scene.toml",
                               "aperture.lsl", f"0-{FRAMES - 1}", "killed/%04d.png"] + common, work, env)
         def done_of_task():
             return [f for f in killed_frames if os.path.exists(os.path.join(out, frame_name(f)))]
-        # Half-way: once three of its six frames are on disk, SIGKILL the task's processes (as an
+        # Once two of its six frames are on disk, SIGKILL the task's processes (as an
         # out-of-memory kill or a lost node would), straight from their ids on this node, so that the
         # kill lands between frames rather than a scheduler round-trip later.
         deadline = time.monotonic() + 120
@@ -365,14 +366,14 @@ def main():
                 if task_job:
                     r = subprocess.run(["scontrol", "listpids", task_job], env=cluster.env, capture_output=True, text=True)
                     pids = [int(w[0]) for w in (line.split() for line in r.stdout.splitlines()) if w and w[0].isdigit()]
-            if pids and len(done_of_task()) >= 3:
+            if pids and len(done_of_task()) >= 2:
                 break
             time.sleep(0.01)
         if task_job:  # the ids again, now that the task renders: its lsrender may have started since
             r = subprocess.run(["scontrol", "listpids", task_job], env=cluster.env, capture_output=True, text=True)
             pids += [int(w[0]) for w in (line.split() for line in r.stdout.splitlines()) if w and w[0].isdigit()]
         seen = done_of_task()
-        check(pids and len(seen) >= 3, f"task {KILLED_TASK} never got going (pids {pids}, frames {seen})\n{cluster.logs()}")
+        check(pids and len(seen) >= 2, f"task {KILLED_TASK} never got going (pids {pids}, frames {seen})\n{cluster.logs()}")
         for pid in pids:
             # Only the task's renderer, checked just before the kill: a listed id may belong to a
             # step helper, or have ended and been reused by a process of another test beside this one.
