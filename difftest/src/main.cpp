@@ -318,8 +318,8 @@ class Tester {
 
   // What the GL worker runs (gl_worker.h), set up in the worker: one renderer for every program,
   // the scene and its light fields set (and uploaded) once, each program replacing the last.
-  // The program is compiled there for GLSL 4.50 again, as run() compiled it: the worker needs
-  // the text and interface, and a compile costs little beside llvmpipe's.
+  // The renderer compiles the program from its source, as lsrender does: its errors, and a loop
+  // limit's message, then name the program's file and line, as the interpreter's do.
   difftest::GlWorker::Job gl_job() {
     auto context = std::shared_ptr<rt::Context>(rt::create_context(rt::Backend::Egl));
     auto renderer = std::make_shared<rt::Renderer>(*context);
@@ -332,16 +332,8 @@ class Tester {
     renderer->set_lightfield(1, world_.ball);
     return [this, context, renderer](const std::string& name, const std::string& text) {
       using Outcome = difftest::GlOutcome;
-      compiler::SourceManager sources;
-      compiler::FileId file = sources.add(name, text);
-      compiler::SceneSymbols symbols = program_symbols();
-      compiler::CompileOptions options;
-      options.target = compiler::Target::Glsl450;
-      options.scene = &symbols;
-      compiler::CompileResult r = compiler::compile(sources, file, options);
-      if (!r.ok) return Outcome{Outcome::Rejected, errors(r.diagnostics, sources), {}};
       compiler::DiagnosticList d;
-      if (!renderer->set_program_glsl(std::move(r.glsl), std::move(r.interface), d))
+      if (!renderer->set_program_source(name, text, d))
         return Outcome{Outcome::Rejected, errors(d, renderer->sources()), {}};
       set_frame(*renderer);
       try {
