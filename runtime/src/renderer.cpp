@@ -10,14 +10,13 @@
 #include <sstream>
 
 #include "driver_watchdog.h"
-#include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lsf.h"
 #include "lightshop/runtime/error.h"
 #include "bindings.h"
-#include "driver_watchdog.h"
 #include "loop_status.h"
+#include "renderer_texture.h"
 
 namespace lightshop::runtime {
 
@@ -52,14 +51,6 @@ const char* kVertexShaderBody =
 
 }  // namespace
 
-struct Renderer::Texture {
-  unsigned id = 0;
-  unsigned target = GL_TEXTURE_2D_ARRAY;  // or GL_TEXTURE_3D: the volume layout
-  int kind = 0;  // docs/glsl-interface.md: 0 two-plane colour, 1 sphere-plane colour, 2 ray table
-  int decode = 0;  // encoded bytes in plain GL_RGBA8 the program decodes per fetch (ls_lf_texel): 1 sRGB, 2 square root
-  lightfield::Geometry geometry;
-  int unit = 0;
-};
 
 Renderer::Renderer(Context& context)
     : context_(context), gl_(context.gl()), sources_(std::make_unique<compiler::SourceManager>()) {
@@ -333,191 +324,6 @@ bool Renderer::ensure_lightfields(const std::vector<int>& used, DiagnosticList& 
     existing->second->unit = unit++;
   }
   return ok;
-}
-
-void Renderer::upload(int id, const lightfield::LightField& lf) {
-  context_.make_current();
-  GLint max_size = 0, max_layers = 0;
-  gl_.GetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
-  gl_.GetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &max_layers);
-  if (lf.width() > max_size || lf.height() > max_size)
-    throw Error(codes::gl_limit, "its views are " + std::to_string(lf.width()) + "x" + std::to_string(lf.height()) +
-                                     "; this GL allows " + std::to_string(max_size) + " (GL_MAX_TEXTURE_SIZE)");
-  if (lf.layer_count() > max_layers)
-    throw Error(codes::gl_limit, "it has " + std::to_string(lf.layer_count()) + " layers; this GL allows " +
-                                     std::to_string(max_layers) + " (GL_MAX_ARRAY_TEXTURE_LAYERS)");
-
-  const scene::LightFieldRef* ref =
-      has_scene_ && id >= 0 && id < static_cast<int>(scene_.lightfields.size()) ? &scene_.lightfields[id] : nullptr;
-  auto texture = std::make_unique<Texture>();
-  texture->geometry = lf.geometry();
-  bool ray_table = lf.content() == lightfield::Content::ray_table;
-  texture->kind = ray_table ? 2 : lf.geometry().parameterization == lightfield::Parameterization::sphere_plane ? 1 : 0;
-
-  const bool volume = !ray_table && use_volume(lf);
-  texture->target = volume ? GL_TEXTURE_3D : GL_TEXTURE_2D_ARRAY;
-  gl_.GenTextures(1, &texture->id);
-  gl_.ActiveTexture(GL_TEXTURE0);
-  gl_.BindTexture(texture->target, texture->id);
-  gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  const GLsizei w = lf.width(), h = lf.height(), layers = lf.layer_count();
-  const GLsizei payload_size = static_cast<GLsizei>(lf.payload().size());
-  if (ray_table) {
-    // Position and direction multiplied by the existence flag, so that filtering averages only the
-    // rays that exist (warp_lookup.glsl divides by the filtered flag).
-    std::span<const float> raw = lf.rgba32f();
-    std::vector<float> data(raw.begin(), raw.end());
-    const size_t texels = static_cast<size_t>(w) * h;
-    for (int view = 0; view < lf.geometry().view_count(); ++view) {
-      float* pos = &data[(static_cast<size_t>(view) * 2) * texels * 4];
-      float* dir = &data[(static_cast<size_t>(view) * 2 + 1) * texels * 4];
-      for (size_t t = 0; t < texels; ++t) {
-        float e = dir[t * 4 + 3] > 0.5f ? 1.0f : 0.0f;
-        for (int k = 0; k < 3; ++k) {
-          pos[t * 4 + k] *= e;
-          dir[t * 4 + k] *= e;
-        }
-        pos[t * 4 + 3] = e;
-        dir[t * 4 + 3] = e;
-      }
-    }
-    gl_.TexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RGBA32F, w, h, layers);
-    gl_.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, w, h, layers, GL_RGBA, GL_FLOAT, data.data());
-  } else if (volume) {
-    upload_volume(lf, *texture, ref ? ref->wrap : scene::Wrap::Border);
-  } else {
-    switch (lf.encoding()) {
-      case lightfield::Encoding::rgba8: {
-        std::vector<std::byte> scratch;
-        gl_.TexStorage3D(GL_TEXTURE_2D_ARRAY, 1, rgba8_internal_format(*texture), w, h, layers);
-        gl_.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, w, h, layers, GL_RGBA, GL_UNSIGNED_BYTE,
-                          rgba8_texels(lf, scratch).data());
-        break;
-      }
-      case lightfield::Encoding::bc1:
-      case lightfield::Encoding::bc3: {
-        // Uploaded as they are: the texture unit decodes S3TC (and sRGB) itself.
-        GLenum format = lf.encoding() == lightfield::Encoding::bc1 ? GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT
-                                                                   : GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT;
-        gl_.TexStorage3D(GL_TEXTURE_2D_ARRAY, 1, format, w, h, layers);
-        gl_.CompressedTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, w, h, layers, format, payload_size,
-                                    lf.payload().data());
-        break;
-      }
-      case lightfield::Encoding::rgba16f:
-        gl_.TexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RGBA16F, w, h, layers);
-        gl_.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, w, h, layers, GL_RGBA, GL_HALF_FLOAT, lf.payload().data());
-        break;
-      case lightfield::Encoding::rgba32f:
-        gl_.TexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RGBA32F, w, h, layers);
-        gl_.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, w, h, layers, GL_RGBA, GL_FLOAT, lf.payload().data());
-        break;
-    }
-  }
-  scene::Sampling sampling = ref ? ref->sampling : scene::Sampling::Quadralinear;
-  scene::Wrap wrap = ref ? ref->wrap : scene::Wrap::Border;
-  GLint filter = sampling == scene::Sampling::Nearest ? GL_NEAREST : GL_LINEAR;
-  GLint mode = wrap == scene::Wrap::Clamp ? GL_CLAMP_TO_EDGE : wrap == scene::Wrap::Repeat ? GL_REPEAT : GL_CLAMP_TO_BORDER;
-  const GLenum target = texture->target;
-  gl_.TexParameteri(target, GL_TEXTURE_MIN_FILTER, filter);
-  gl_.TexParameteri(target, GL_TEXTURE_MAG_FILTER, filter);
-  gl_.TexParameteri(target, GL_TEXTURE_WRAP_S, mode);
-  gl_.TexParameteri(target, GL_TEXTURE_WRAP_T, mode);
-  // The volume's depth never leaves its slices; the pads do the views' wrap.
-  if (target == GL_TEXTURE_3D) gl_.TexParameteri(target, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
-  const float border[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-  gl_.TexParameterfv(target, GL_TEXTURE_BORDER_COLOR, border);
-  check_gl("uploading a light field texture");
-  textures_[id] = std::move(texture);
-}
-
-std::optional<TextureLayout> Renderer::texture_layout(int id) const {
-  auto it = textures_.find(id);
-  if (it == textures_.end()) return std::nullopt;
-  return it->second->target == GL_TEXTURE_3D ? TextureLayout::Volume : TextureLayout::Array;
-}
-
-bool Renderer::use_volume(const lightfield::LightField& lf) const {
-  if (layout_ == TextureLayout::Array) return false;
-  if (lf.content() != lightfield::Content::color ||
-      lf.geometry().parameterization != lightfield::Parameterization::two_plane)
-    return false;
-  // S3TC has no 3D form: compressed light fields stay 2D arrays.
-  if (lf.encoding() == lightfield::Encoding::bc1 || lf.encoding() == lightfield::Encoding::bc3) return false;
-  // Plain GL_RGBA8 is filtered on llvmpipe's fast 8-bit path in a 2D array, but a 3D texture's
-  // trilinear fetches are not (docs/performance.md): 8-bit data stays a 2D array unless asked.
-  if (layout_ == TextureLayout::Auto && lf.encoding() == lightfield::Encoding::rgba8 && texel_format_ != TexelFormat::Srgb)
-    return false;
-  GLint max3d = 0;
-  gl_.GetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
-  const long long depth = static_cast<long long>(lf.rows()) * (lf.cols() + 2);
-  return lf.width() <= max3d && lf.height() <= max3d && depth <= max3d;
-}
-
-void Renderer::upload_volume(const lightfield::LightField& lf, Texture& texture, scene::Wrap wrap) {
-  // Each row of views: [pad, column 0 … column Nu-1, pad]; the pads hold what a column index just
-  // outside the row must see: transparent black (border), the edge view (clamp) or the view at
-  // the row's other end (repeat).
-  const GLsizei w = lf.width(), h = lf.height(), cols = lf.cols(), rows = lf.rows();
-  GLenum internal = 0, type = GL_UNSIGNED_BYTE;
-  std::vector<std::byte> scratch;
-  std::span<const std::byte> texels = lf.payload();
-  if (lf.encoding() == lightfield::Encoding::rgba8) {
-    internal = rgba8_internal_format(texture);
-    texels = rgba8_texels(lf, scratch);
-  }
-  if (lf.encoding() == lightfield::Encoding::rgba16f) internal = GL_RGBA16F, type = GL_HALF_FLOAT;
-  if (lf.encoding() == lightfield::Encoding::rgba32f) internal = GL_RGBA32F, type = GL_FLOAT;
-  const size_t layer_bytes = lf.layer_bytes();
-  auto layer = [&](int c, int r) { return texels.data() + static_cast<size_t>(lf.layer_index(c, r)) * layer_bytes; };
-  gl_.BindTexture(GL_TEXTURE_3D, texture.id);
-  gl_.TexStorage3D(GL_TEXTURE_3D, 1, internal, w, h, rows * (cols + 2));
-  const std::vector<std::byte> zeros(layer_bytes);
-  auto slice = [&](int z, const void* data) { gl_.TexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, z, w, h, 1, GL_RGBA, type, data); };
-  for (int r = 0; r < rows; ++r) {
-    const int base = r * (cols + 2);
-    for (int c = 0; c < cols; ++c) slice(base + 1 + c, layer(c, r));
-    const void* left = zeros.data();
-    const void* right = zeros.data();
-    if (wrap == scene::Wrap::Clamp) {
-      left = layer(0, r);
-      right = layer(cols - 1, r);
-    } else if (wrap == scene::Wrap::Repeat) {
-      left = layer(cols - 1, r);
-      right = layer(0, r);
-    }
-    slice(base, left);
-    slice(base + cols + 1, right);
-  }
-}
-
-unsigned Renderer::rgba8_internal_format(Texture& texture) const {
-  switch (texel_format_) {
-    case TexelFormat::Srgb: return GL_SRGB8_ALPHA8;
-    case TexelFormat::Auto:
-    case TexelFormat::Linear:
-    case TexelFormat::Raw: return GL_RGBA8;
-    case TexelFormat::Square: texture.decode = 2; return GL_RGBA8;
-    case TexelFormat::Encoded: texture.decode = 1; return GL_RGBA8;
-  }
-  return GL_RGBA8;
-}
-
-std::span<const std::byte> Renderer::rgba8_texels(const lightfield::LightField& lf, std::vector<std::byte>& scratch) const {
-  if (texel_format_ == TexelFormat::Srgb || texel_format_ == TexelFormat::Encoded || texel_format_ == TexelFormat::Raw)
-    return lf.payload();
-  // Premultiplied sRGB bytes to premultiplied linear (or square-root) bytes; alpha is linear already.
-  std::array<std::byte, 256> to_linear{};
-  for (int v = 0; v < 256; ++v) {
-    float linear = lightfield::srgb8_to_linear(static_cast<std::uint8_t>(v));
-    if (texel_format_ == TexelFormat::Square) linear = std::sqrt(linear);
-    to_linear[v] = static_cast<std::byte>(std::lround(linear * 255.0f));
-  }
-  std::span<const std::byte> in = lf.payload();
-  scratch.resize(in.size());
-  for (size_t i = 0; i < in.size(); ++i)
-    scratch[i] = (i & 3) == 3 ? in[i] : to_linear[static_cast<std::uint8_t>(in[i])];
-  return scratch;
 }
 
 bool Renderer::set_uniform_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics) {

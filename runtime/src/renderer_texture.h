@@ -1,0 +1,18 @@
+#pragma once
+// A light field's GL texture as the renderer keeps it: shared by renderer.cpp (binding and
+// specialisation) and upload.cpp (creating it from the data).
+#include "lightshop/runtime/renderer.h"
+
+namespace lightshop::runtime {
+
+struct Renderer::Texture {
+  unsigned id = 0;
+  unsigned target = GL_TEXTURE_2D_ARRAY;  // or GL_TEXTURE_3D: the volume layout
+  int kind = 0;    // docs/glsl-interface.md: 0 two-plane colour, 1 sphere-plane colour, 2 ray table
+  int decode = 0;  // encoded bytes in plain GL_RGBA8 the program decodes per fetch (ls_lf_texel): 1 sRGB, 2
+                   // square root
+  lightfield::Geometry geometry;
+  int unit = 0;
+};
+
+}  // namespace lightshop::runtime
