@@ -9,7 +9,9 @@ if(LIGHTSHOP_PYTHON_PREBUILT)
     message(FATAL_ERROR "${LIGHTSHOP_PYTHON_PREBUILT} has no built Python module (build with pybind11-dev installed)")
   endif()
   add_custom_target(_lightshop)  # the target pyproject.toml builds: already built
-  install(FILES ${_ls_module} DESTINATION lightshop COMPONENT python)
+  # OpenImageIO's module (lightfield/src/image_codec.cpp) goes beside the extension module.
+  file(GLOB _ls_oiio "${LIGHTSHOP_PYTHON_PREBUILT}/python/lightshop/liblightshop_oiio.so")
+  install(FILES ${_ls_module} ${_ls_oiio} DESTINATION lightshop COMPONENT python)
   install(DIRECTORY python/lightshop/ DESTINATION lightshop COMPONENT python)
   return()
 endif()

@@ -6,6 +6,15 @@ if(TARGET lightshop_runtime AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/refocus_bench
   target_link_libraries(refocus_bench PRIVATE lightshop_runtime lightshop_warnings)
 endif()
 
+# Start-up: the HCI scene's first image, whole processes and where the time goes (bench/startup_bench.cpp).
+if(TARGET lightshop_runtime AND TARGET lsrender AND TARGET lsfield)
+  add_executable(startup_bench startup_bench.cpp)
+  target_compile_definitions(startup_bench PRIVATE LIGHTSHOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             LSRENDER_EXE="$<TARGET_FILE:lsrender>" LSFIELD_EXE="$<TARGET_FILE:lsfield>")
+  target_link_libraries(startup_bench PRIVATE lightshop_runtime lightshop_warnings)
+  add_dependencies(startup_bench lsrender lsfield)
+endif()
+
 # Compiler: throughput on a generated 10 000-line program, and lsc against glslangValidator.
 add_executable(compiler_bench compiler_bench.cpp)
 target_compile_definitions(compiler_bench PRIVATE LIGHTSHOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

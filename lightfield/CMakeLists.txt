@@ -39,8 +39,18 @@ file(GLOB LIGHTSHOP_LIGHTFIELD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 add_library(lightshop_lightfield STATIC ${LIGHTSHOP_LIGHTFIELD_SOURCES})
 target_include_directories(lightshop_lightfield PUBLIC include PRIVATE src)
 target_compile_definitions(lightshop_lightfield PRIVATE LIGHTSHOP_VERSION="${LIGHTSHOP_VERSION_STRING}")
+# OpenImageIO is loaded only when a file other than a PNG is read or written
+# (src/image_codec.cpp): its module is built beside the library, PNG goes through libpng.
+find_package(PNG REQUIRED)
+add_library(lightshop_oiio MODULE oiio/oiio_module.cpp)
+target_include_directories(lightshop_oiio PRIVATE include src)
+target_link_libraries(lightshop_oiio PRIVATE lightshop_warnings OpenImageIO::OpenImageIO)
+set_target_properties(lightshop_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+add_dependencies(lightshop_lightfield lightshop_oiio)
+set_source_files_properties(src/image_codec.cpp PROPERTIES COMPILE_DEFINITIONS
+  "LIGHTSHOP_OIIO_MODULE_NAME=\"$<TARGET_FILE_NAME:lightshop_oiio>\";LIGHTSHOP_OIIO_MODULE_BUILT=\"$<TARGET_FILE:lightshop_oiio>\"")
 target_link_libraries(lightshop_lightfield
-  PRIVATE lightshop_input lightshop_warnings OpenImageIO::OpenImageIO lightshop::squish
+  PRIVATE lightshop_input lightshop_warnings PNG::PNG ${CMAKE_DL_LIBS} lightshop::squish
           tomlplusplus::tomlplusplus Threads::Threads)
 # g++ 12 at -O2/-O3 reports false -Wrestrict errors inside std::string concatenation
 # (GCC bug 105329); the warning stays on for every other target.

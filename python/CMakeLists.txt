@@ -20,9 +20,14 @@ target_link_options(_lightshop PRIVATE -Wl,--exclude-libs,ALL)
 set(LIGHTSHOP_PYTHON_TREE ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "")
 set_target_properties(_lightshop PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${LIGHTSHOP_PYTHON_TREE}/lightshop)
 file(GLOB python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lightshop/*)
+# OpenImageIO's module, loaded the first time a file other than a PNG is read or written, is
+# looked for beside the extension module (lightfield/src/image_codec.cpp).
+add_dependencies(_lightshop lightshop_oiio)
 add_custom_command(TARGET _lightshop POST_BUILD
-                   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${python_sources} ${LIGHTSHOP_PYTHON_TREE}/lightshop/)
+                   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${python_sources} $<TARGET_FILE:lightshop_oiio>
+                           ${LIGHTSHOP_PYTHON_TREE}/lightshop/)
 set(LIGHTSHOP_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "")
 
 install(TARGETS _lightshop LIBRARY DESTINATION lightshop COMPONENT python)
+install(FILES $<TARGET_FILE:lightshop_oiio> DESTINATION lightshop COMPONENT python)
 install(DIRECTORY lightshop/ DESTINATION lightshop COMPONENT python)

@@ -7,7 +7,7 @@ packages=(
   cmake ninja-build pkg-config g++ ccache
   glslang-dev glslang-tools spirv-tools
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgles-dev mesa-utils
-  libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools
+  libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools libpng-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev libsquish-dev
   libimgui-dev libstb-dev xdotool
   xvfb xauth python3 python3-numpy neovim

@@ -1,6 +1,5 @@
 #include "lightshop/lightfield/io.h"
 
-#include <OpenImageIO/imageio.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -11,6 +10,7 @@
 
 #include "image_decode.h"
 #include "lightshop/input/read_file.h"
+#include "lightshop/lightfield/image_codec.h"
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/import.h"
@@ -25,8 +25,7 @@ namespace detail {
 std::string pid_suffix() { return ".tmp-" + std::to_string(::getpid()); }
 
 namespace {
-[[noreturn]] void open_failed(const fs::path& path) {
-  std::string err = OIIO::geterror();
+[[noreturn]] void open_failed(const fs::path& path, std::string err) {
   std::error_code ec;
   if (!fs::exists(path, ec))
     throw Error(ErrorKind::io, codes::image_missing, path.string(), "no such file");
@@ -68,19 +67,19 @@ void check_claimed_size(const fs::path& path, int w, int h) {
 
 ImageProbe probe_image(const fs::path& path) {
   require_regular(path);
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) open_failed(path);
-  const OIIO::ImageSpec& spec = in->spec();
-  check_claimed_size(path, spec.width, spec.height);
   ImageProbe p;
-  p.width = spec.width;
-  p.height = spec.height;
-  p.channels = spec.nchannels;
-  p.eight_bit = spec.format == OIIO::TypeDesc::UINT8;
-  // Bounded: a hostile header cannot make the probe hold more than a line of text.
-  std::string geometry = spec.get_string_attribute(kQuiltGeometryAttribute);
-  if (geometry.size() <= 4096) p.quilt_geometry = geometry;
-  in->close();
+  codec::Outcome done = codec::read(path, [&](const codec::Header& h) {
+    check_claimed_size(path, h.width, h.height);
+    p.width = h.width;
+    p.height = h.height;
+    p.channels = h.channels;
+    p.eight_bit = h.sample == codec::Sample::u8;
+    // Bounded: a hostile header cannot make the probe hold more than a line of text.
+    if (h.quilt_geometry.size() <= 4096) p.quilt_geometry = h.quilt_geometry;
+    return codec::Target{};
+  });
+  if (done.status == codec::Status::no_module) throw Error(ErrorKind::io, codes::io, path.string(), done.message);
+  if (done.status != codec::Status::ok) open_failed(path, done.message);
   return p;
 }
 
@@ -88,49 +87,57 @@ void decode_image(const fs::path& path, Encoding encoding, std::byte* dst, int e
                   int expected_h, std::optional<bool> premultiplied, bool color,
                   const std::string& what, const std::string& size_source) {
   require_regular(path);
-  // The samples as the file holds them: OpenImageIO would otherwise premultiply straight-alpha
-  // files (in their encoded values) before the conversion below premultiplies them again.
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  auto in = OIIO::ImageInput::open(path.string(), &config);
-  if (!in) open_failed(path);
-  const OIIO::ImageSpec& spec = in->spec();
-  check_claimed_size(path, spec.width, spec.height);
-  const int w = spec.width, h = spec.height, file_nch = spec.nchannels;
-  // Only the first four channels are read: an image cannot make us allocate for 64.
-  const int nch = std::min(file_nch, 4);
-  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide || file_nch < 1 || spec.depth != 1)
-    throw Error(ErrorKind::data, codes::image_size, path.string(),
-                what + ": unsupported image size " + std::to_string(w) + "x" + std::to_string(h) +
-                    " with " + std::to_string(file_nch) + " channels");
-  if ((expected_w && w != expected_w) || (expected_h && h != expected_h))
-    throw Error(ErrorKind::data, codes::image_size, path.string(),
-                what + " is " + std::to_string(w) + "x" + std::to_string(h) + ", expected " +
-                    std::to_string(expected_w) + "x" + std::to_string(expected_h) + " (as " +
-                    size_source + ")");
-  const bool float_file = spec.format.basetype == OIIO::TypeDesc::FLOAT ||
-                          spec.format.basetype == OIIO::TypeDesc::HALF ||
-                          spec.format.basetype == OIIO::TypeDesc::DOUBLE;
-  const bool straight = premultiplied ? !*premultiplied : !float_file;
-  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-  auto fail_read = [&] {
-    std::string err = in->geterror();
+  int w = 0, h = 0, nch = 0;
+  bool float_file = false;
+  // The samples as the file holds them, read once the header has passed the checks below.
+  std::vector<std::uint8_t> raw8;
+  std::vector<float> raw32;
+  auto choose = [&](const codec::Header& spec) {
+    check_claimed_size(path, spec.width, spec.height);
+    w = spec.width, h = spec.height;
+    const int file_nch = spec.channels;
+    // Only the first four channels are read: an image cannot make us allocate for 64.
+    nch = std::min(file_nch, 4);
+    if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide || file_nch < 1 || spec.depth != 1)
+      throw Error(ErrorKind::data, codes::image_size, path.string(),
+                  what + ": unsupported image size " + std::to_string(w) + "x" + std::to_string(h) +
+                      " with " + std::to_string(file_nch) + " channels");
+    if ((expected_w && w != expected_w) || (expected_h && h != expected_h))
+      throw Error(ErrorKind::data, codes::image_size, path.string(),
+                  what + " is " + std::to_string(w) + "x" + std::to_string(h) + ", expected " +
+                      std::to_string(expected_w) + "x" + std::to_string(expected_h) + " (as " +
+                      size_source + ")");
+    float_file = spec.sample == codec::Sample::f32 || spec.sample == codec::Sample::half ||
+                 spec.sample == codec::Sample::f64;
+    const std::size_t samples = static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(nch);
+    if (encoding == Encoding::rgba8) {
+      if (!color) throw std::logic_error("ray tables are float");
+      raw8.resize(samples);
+      return codec::Target{nch, false, raw8.data()};
+    }
+    raw32.resize(samples);
+    return codec::Target{nch, true, raw32.data()};
+  };
+  codec::Outcome done = codec::read(path, choose);
+  if (done.status == codec::Status::no_module) throw Error(ErrorKind::io, codes::io, path.string(), done.message);
+  if (done.status == codec::Status::open_failed) open_failed(path, done.message);
+  if (done.status != codec::Status::ok) {
+    std::string err = done.message;
     std::replace(err.begin(), err.end(), '\n', ' ');
     throw Error(ErrorKind::data, codes::image_corrupt, path.string(),
                 what + ": cannot decode: " + (err.empty() ? "read failed" : err));
-  };
+  }
+  const bool straight = premultiplied ? !*premultiplied : !float_file;
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   // Which source channel feeds R, G, B, A (gray and gray+alpha expand; extra channels drop).
   int map[4] = {0, 1, 2, 3};
   if (nch <= 2) map[1] = map[2] = 0, map[3] = nch == 2 ? 1 : -1;
   else if (nch == 3) map[3] = -1;
 
   if (encoding == Encoding::rgba8) {
-    if (!color) throw std::logic_error("ray tables are float");
-    std::vector<std::uint8_t> raw(n * static_cast<std::size_t>(nch));
-    if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::UINT8, raw.data())) fail_read();
     auto* out = reinterpret_cast<std::uint8_t*>(dst);
     for (std::size_t i = 0; i < n; ++i) {
-      const std::uint8_t* s = raw.data() + i * static_cast<std::size_t>(nch);
+      const std::uint8_t* s = raw8.data() + i * static_cast<std::size_t>(nch);
       std::uint8_t p[4] = {s[map[0]], s[map[1]], s[map[2]],
                            map[3] < 0 ? std::uint8_t{255} : s[map[3]]};
       std::uint8_t* o = out + 4 * i;
@@ -145,11 +152,9 @@ void decode_image(const fs::path& path, Encoding encoding, std::byte* dst, int e
       }
     }
   } else {
-    std::vector<float> raw(n * static_cast<std::size_t>(nch));
-    if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, raw.data())) fail_read();
     auto* out = reinterpret_cast<float*>(dst);
     for (std::size_t i = 0; i < n; ++i) {
-      const float* s = raw.data() + i * static_cast<std::size_t>(nch);
+      const float* s = raw32.data() + i * static_cast<std::size_t>(nch);
       float c[4] = {s[map[0]], s[map[1]], s[map[2]], map[3] < 0 ? 1.0f : s[map[3]]};
       if (color) {
         if (!float_file)
@@ -160,23 +165,25 @@ void decode_image(const fs::path& path, Encoding encoding, std::byte* dst, int e
       std::memcpy(out + 4 * i, c, sizeof c);
     }
   }
-  in->close();
 }
 
 void write_rgba8_image(const fs::path& path, int w, int h, const std::uint8_t* rgba,
                        const std::vector<std::pair<std::string, std::string>>& attributes) {
-  auto out = OIIO::ImageOutput::create(path.string());
-  if (!out)
-    throw Error(ErrorKind::io, codes::image_write, path.string(),
-                "cannot write this image format: " + OIIO::geterror());
-  OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:ColorSpace", "sRGB");
+  codec::WriteSpec spec;
+  spec.width = w;
+  spec.height = h;
+  spec.channels = 4;
+  spec.attributes.emplace_back("oiio:ColorSpace", "sRGB");
   // The pixels are straight alpha already: OpenImageIO must not divide them by alpha again.
-  spec.attribute("oiio:UnassociatedAlpha", 1);
-  for (const auto& [name, value] : attributes) spec.attribute(name, value);
-  if (!out->open(path.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba) ||
-      !out->close())
-    throw Error(ErrorKind::io, codes::image_write, path.string(), "cannot write: " + out->geterror());
+  spec.int_attributes.emplace_back("oiio:UnassociatedAlpha", 1);
+  spec.attributes.insert(spec.attributes.end(), attributes.begin(), attributes.end());
+  spec.alpha_channel = 3;
+  codec::Outcome done = codec::write(path, spec, rgba);
+  if (done.status == codec::Status::no_writer)
+    throw Error(ErrorKind::io, codes::image_write, path.string(), "cannot write this image format: " + done.message);
+  if (done.status == codec::Status::no_module) throw Error(ErrorKind::io, codes::image_write, path.string(), done.message);
+  if (done.status != codec::Status::ok)
+    throw Error(ErrorKind::io, codes::image_write, path.string(), "cannot write: " + done.message);
 }
 
 void write_layer_image(const LightField& lf, int layer, const fs::path& path) {
@@ -196,13 +203,18 @@ void write_layer_image(const LightField& lf, int layer, const fs::path& path) {
       Rgba c = lf.texel(layer, x, y);
       std::memcpy(px.data() + 4 * (static_cast<std::size_t>(y) * w + x), &c, 16);
     }
-  auto out = OIIO::ImageOutput::create(path.string());
-  if (!out) throw Error(ErrorKind::io, codes::image_write, path.string(), "cannot write EXR");
-  OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::FLOAT);
-  spec.attribute("compression", "zip");
-  if (!out->open(path.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, px.data()) ||
-      !out->close())
-    throw Error(ErrorKind::io, codes::image_write, path.string(), "cannot write: " + out->geterror());
+  codec::WriteSpec spec;
+  spec.width = w;
+  spec.height = h;
+  spec.channels = 4;
+  spec.sample = spec.pixels = codec::Sample::f32;
+  spec.attributes.emplace_back("compression", "zip");
+  codec::Outcome done = codec::write(path, spec, px.data());
+  if (done.status == codec::Status::no_writer)
+    throw Error(ErrorKind::io, codes::image_write, path.string(), "cannot write EXR");
+  if (done.status == codec::Status::no_module) throw Error(ErrorKind::io, codes::image_write, path.string(), done.message);
+  if (done.status != codec::Status::ok)
+    throw Error(ErrorKind::io, codes::image_write, path.string(), "cannot write: " + done.message);
 }
 
 }  // namespace detail

@@ -1,4 +1,3 @@
-#include <OpenImageIO/imageio.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -8,6 +7,7 @@
 #include <system_error>
 
 #include "lightshop/lightfield/color.h"
+#include "lightshop/lightfield/image_codec.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/image.h"
 
@@ -131,32 +131,35 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageDep
       .append(ext);
   tmp.replace_filename(tmp_name);
 
-  auto out = OIIO::ImageOutput::create(tmp.string());
-  if (!out) throw Error(codes::image_write, path.string() + ": no image writer for `" + ext + "`", 2);
-  const OIIO::TypeDesc format = depth == ImageDepth::U8     ? OIIO::TypeDesc::UINT8
-                                : depth == ImageDepth::U16  ? OIIO::TypeDesc::UINT16
-                                : depth == ImageDepth::Half ? OIIO::TypeDesc::HALF
-                                                            : OIIO::TypeDesc::FLOAT;
-  OIIO::ImageSpec spec(image.width, image.height, channels, format);
+  namespace codec = lightfield::codec;
+  codec::WriteSpec spec;
+  spec.width = image.width;
+  spec.height = image.height;
+  spec.channels = channels;
+  spec.sample = depth == ImageDepth::U8     ? codec::Sample::u8
+                : depth == ImageDepth::U16  ? codec::Sample::u16
+                : depth == ImageDepth::Half ? codec::Sample::half
+                                            : codec::Sample::f32;
   if (channels == 4) spec.alpha_channel = 3;
-  for (const auto& [name, value] : attributes) spec.attribute(name, value);
-  if (type == FileType::Exr) spec.attribute("compression", "zip");
+  spec.attributes = attributes;
+  if (type == FileType::Exr) spec.attributes.emplace_back("compression", "zip");
   if (type == FileType::Tiff) {
-    spec.attribute("compression", "zip");
+    spec.attributes.emplace_back("compression", "zip");
     // OpenImageIO writes half TIFFs as float unless asked (older readers lack 16-bit floats).
-    if (depth == ImageDepth::Half) spec.attribute("tiff:half", 1);
+    if (depth == ImageDepth::Half) spec.int_attributes.emplace_back("tiff:half", 1);
   }
-  bool ok = false;
+  codec::Outcome done;
   if (depth == ImageDepth::Half || depth == ImageDepth::Float) {
     // Floating-point files hold linear, premultiplied ("associated") colour: the frame as it is,
     // values above 1 (and, in float, above half's 65504) included.
-    spec.attribute("oiio:ColorSpace", "linear");
-    ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, image.rgba.data());
+    spec.attributes.emplace_back("oiio:ColorSpace", "linear");
+    spec.pixels = codec::Sample::f32;
+    done = codec::write(tmp, spec, image.rgba.data());
   } else {
     // Integer files: sRGB-encoded, straight alpha, rounded to the depth (JPEG has no alpha: the
     // colour over black).
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    if (channels == 4) spec.attribute("oiio:UnassociatedAlpha", 1);
+    spec.attributes.emplace_back("oiio:ColorSpace", "sRGB");
+    if (channels == 4) spec.int_attributes.emplace_back("oiio:UnassociatedAlpha", 1);
     const bool eight = depth == ImageDepth::U8;
     std::vector<unsigned char> bytes(eight ? pixels * static_cast<size_t>(channels) : 0);
     std::vector<std::uint16_t> words(eight ? 0 : pixels * static_cast<size_t>(channels));
@@ -176,16 +179,17 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageDep
         for (int k = 0; k < 4; ++k) words[i * 4 + k] = static_cast<std::uint16_t>(c[k] * 65535.0f + 0.5f);
       }
     }
-    ok = out->open(tmp.string(), spec) && (eight ? out->write_image(OIIO::TypeDesc::UINT8, bytes.data())
-                                                 : out->write_image(OIIO::TypeDesc::UINT16, words.data()));
+    spec.pixels = eight ? codec::Sample::u8 : codec::Sample::u16;
+    done = codec::write(tmp, spec, eight ? static_cast<const void*>(bytes.data()) : static_cast<const void*>(words.data()));
   }
-  std::string message = ok ? std::string() : out->geterror();
-  ok = out->close() && ok;
-  if (!ok) {
+  if (done.status == codec::Status::no_writer)
+    throw Error(codes::image_write, path.string() + ": no image writer for `" + ext + "`", 2);
+  if (done.status == codec::Status::no_module) throw Error(codes::image_write, path.string() + ": " + done.message, 2);
+  if (done.status != codec::Status::ok) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
     throw Error(codes::image_write,
-                path.string() + ": cannot write the image" + (message.empty() ? "" : ": " + message), 2);
+                path.string() + ": cannot write the image" + (done.message.empty() ? "" : ": " + done.message), 2);
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);

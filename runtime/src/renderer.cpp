@@ -148,7 +148,10 @@ bool Renderer::set_program_source(const std::string& name, std::string text, Dia
     symbols = bindings::program_symbols(scene_, supplied_);
     options.scene = &symbols;
   }
+  times_ = {};
+  const auto start = std::chrono::steady_clock::now();
   compiler::CompileResult result = compiler::compile(*sources_, file, options);
+  times_.program_compile = ms_since(start);
   diagnostics.append(result.diagnostics);
   if (!result.ok) return false;
   return finish_program(std::move(result.glsl), std::move(result.interface), diagnostics);
@@ -236,6 +239,7 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
   };
   // Bounded in memory and time: the driver cannot be interrupted (docs/language.md, "Complexity budget").
   DriverWatchdog watchdog("compiling " + program_label(), driver_limits(true));
+  const auto driver_start = std::chrono::steady_clock::now();
   unsigned vs = compile_stage(GL_VERTEX_SHADER, vertex, "vertex shader");
   unsigned fs = 0;
   try {
@@ -266,6 +270,7 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
     gl_.DeleteProgram(program);
     throw Error(codes::driver, "the GL driver could not link the generated program:\n" + trim(log));
   }
+  times_.driver_compile = ms_since(driver_start);
   if (program_) gl_.DeleteProgram(program_);
   program_ = program;
   first_frame_pending_ = true;
@@ -299,7 +304,9 @@ bool Renderer::ensure_lightfields(const std::vector<int>& used, DiagnosticList& 
       auto supplied = supplied_.find(id);
       std::optional<lightfield::LightField> loaded;
       if (supplied == supplied_.end()) {
+        const auto start = std::chrono::steady_clock::now();
         loaded = bindings::load_lightfield(has_scene_ ? &scene_ : nullptr, id, diagnostics);
+        times_.lightfield_read += ms_since(start);
         if (!loaded) {
           ok = false;
           continue;
@@ -573,8 +580,10 @@ void Renderer::draw(int width, int height) {
     // llvmpipe compiles the program to machine code at its first draw: bounded in memory too.
     std::optional<DriverWatchdog> watchdog;
     if (first_frame_pending_) watchdog.emplace("compiling " + program_label() + " at its first frame", driver_limits(false));
+    const auto start = std::chrono::steady_clock::now();
     gl_.DrawArrays(GL_TRIANGLES, 0, 3);
     gl_.Finish();
+    if (first_frame_pending_) times_.first_draw = ms_since(start);
     first_frame_pending_ = false;
   }
   check_gl("drawing the frame");

@@ -1,6 +1,8 @@
 #pragma once
 // A light field's GL texture as the renderer keeps it: shared by renderer.cpp (binding and
 // specialisation) and upload.cpp (creating it from the data).
+#include <chrono>
+
 #include "lightshop/runtime/renderer.h"
 
 namespace lightshop::runtime {
@@ -14,5 +16,10 @@ struct Renderer::Texture {
   lightfield::Geometry geometry;
   int unit = 0;
 };
+
+// Milliseconds since `start`, for StartupTimes.
+inline double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
 
 }  // namespace lightshop::runtime

@@ -100,8 +100,12 @@ void Renderer::upload(int id, const lightfield::LightField& lf) {
       case lightfield::Encoding::rgba8: {
         std::vector<std::byte> scratch;
         gl_.TexStorage3D(GL_TEXTURE_2D_ARRAY, 1, rgba8_internal_format(*texture), w, h, layers);
-        gl_.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, w, h, layers, GL_RGBA, GL_UNSIGNED_BYTE,
-                          rgba8_texels(lf, scratch).data());
+        auto start = std::chrono::steady_clock::now();
+        const std::byte* texels = rgba8_texels(lf, scratch).data();
+        times_.texel_convert += ms_since(start);
+        start = std::chrono::steady_clock::now();
+        gl_.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, w, h, layers, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+        times_.texture_upload += ms_since(start);
         break;
       }
       case lightfield::Encoding::bc1:

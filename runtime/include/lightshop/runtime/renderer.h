@@ -47,6 +47,17 @@ enum class TextureLayout { Auto, Array, Volume };
 //   Raw: GL_RGBA8, never decoded: what a hand-written shader sees (benchmarks only; wrong colour).
 enum class TexelFormat { Auto, Encoded, Srgb, Linear, Square, Raw };
 
+// Where a program's preparation and its first frame went, in milliseconds (bench/startup_bench
+// prints them; docs/performance.md, "Start-up"). Reset by each new program.
+struct StartupTimes {
+  double program_compile = 0;   // LightShop to GLSL, glslang's validation included
+  double lightfield_read = 0;   // reading, decoding or mapping the light fields it samples
+  double texel_convert = 0;     // 8-bit sRGB to linear bytes, where the texture format asks
+  double texture_upload = 0;    // handing the texels to the driver
+  double driver_compile = 0;    // glCompileShader and glLinkProgram
+  double first_draw = 0;        // the first frame: llvmpipe compiles to machine code, then draws
+};
+
 class Renderer {
  public:
   explicit Renderer(Context& context);
@@ -158,6 +169,7 @@ class Renderer {
 
   // Warnings gathered while binding (unknown uniforms in the scene, etc.).
   const compiler::DiagnosticList& warnings() const { return warnings_; }
+  const StartupTimes& startup_times() const { return times_; }
 
  private:
   struct Texture;
@@ -204,6 +216,7 @@ class Renderer {
   FrameState frame_;
   TextureLayout layout_ = TextureLayout::Auto;
   TexelFormat texel_format_ = TexelFormat::Auto;
+  StartupTimes times_;
 };
 
 }  // namespace lightshop::runtime
