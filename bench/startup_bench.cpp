@@ -10,7 +10,9 @@
 // as a child (`--child FORM`), which does what lsrender does, in its order, and reports its
 // phases; the parent times how long the child took to reach main() (the dynamic loader).
 //
-// usage: startup_bench [--rounds N] [--cold]   (--cold: Mesa's shader cache off in every run)
+// usage: startup_bench [--rounds N] [--cold] [--baseline LSRENDER]
+//   --cold: Mesa's shader cache off in every run; --baseline: another build's lsrender (say, the
+//   last release's) timed on the same commands in the same rounds.
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -159,14 +161,17 @@ int main(int argc, char** argv) {
     }
   }
   int rounds = 7;
+  std::string baseline;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--rounds" && i + 1 < argc)
+    if (a == "--rounds" && i + 1 < argc) {
       rounds = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--cold")
+    } else if (a == "--cold") {
       setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
-    else {
-      std::cerr << "usage: startup_bench [--rounds N] [--cold]\n";
+    } else if (a == "--baseline" && i + 1 < argc) {
+      baseline = argv[++i];
+    } else {
+      std::cerr << "usage: startup_bench [--rounds N] [--cold] [--baseline LSRENDER]\n";
       return 2;
     }
   }
@@ -217,6 +222,14 @@ int main(int argc, char** argv) {
   std::map<std::string, std::map<std::string, std::vector<double>>> phase;
   for (int round = 0; round < rounds; ++round) {
     wall["version"].push_back(run({lsrender, "--version"}, ignored));
+    if (!baseline.empty()) {
+      wall["baseline version"].push_back(run({baseline, "--version"}, ignored));
+      for (const Form& f : forms)
+        if (f.name != "bare")
+          wall["baseline " + f.name].push_back(
+              run({baseline, f.scene.string(), shader.string(), "-q", "-o", (tmp / "baseline.png").string()},
+                  ignored));
+    }
     wall["info"].push_back(run({lsfield, "info", lsf.string()}, ignored));
     for (const Form& f : forms) {
       if (f.name != "bare") {
@@ -255,6 +268,12 @@ int main(int argc, char** argv) {
   std::printf("  %-48s %8.0f\n", "lsrender, packed .lsf", median(wall["lsf"]));
   std::printf("  %-48s %8.0f\n", "floor: lsrender --version (load, relocate, exit)", median(wall["version"]));
   std::printf("  %-48s %8.0f\n", "floor: lsfield info hci.lsf (open, map, check)", median(wall["info"]));
+  if (!baseline.empty()) {
+    std::printf("  baseline %s:\n", baseline.c_str());
+    std::printf("  %-48s %8.0f\n", "  PNG folder", median(wall["baseline png"]));
+    std::printf("  %-48s %8.0f\n", "  packed .lsf", median(wall["baseline lsf"]));
+    std::printf("  %-48s %8.0f\n", "  --version", median(wall["baseline version"]));
+  }
 
   std::printf("\nwhere the first image's time goes (ms; lsrender's steps in its order)\n");
   std::printf("  %-44s %10s %10s %10s\n", "", "PNG folder", ".lsf", "floor");

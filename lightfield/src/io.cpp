@@ -112,6 +112,8 @@ void decode_image(const fs::path& path, Encoding encoding, std::byte* dst, int e
     const std::size_t samples = static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(nch);
     if (encoding == Encoding::rgba8) {
       if (!color) throw std::logic_error("ray tables are float");
+      // RGBA files straight into `dst` (its size is the one just checked), converted in place.
+      if (nch == 4 && expected_w && expected_h) return codec::Target{4, false, dst};
       raw8.resize(samples);
       return codec::Target{nch, false, raw8.data()};
     }
@@ -134,10 +136,20 @@ void decode_image(const fs::path& path, Encoding encoding, std::byte* dst, int e
   if (nch <= 2) map[1] = map[2] = 0, map[3] = nch == 2 ? 1 : -1;
   else if (nch == 3) map[3] = -1;
 
-  if (encoding == Encoding::rgba8) {
+  if (encoding == Encoding::rgba8 && nch == 3) {
+    // Opaque: the stored form of an opaque pixel is its sRGB value, exactly.
     auto* out = reinterpret_cast<std::uint8_t*>(dst);
     for (std::size_t i = 0; i < n; ++i) {
-      const std::uint8_t* s = raw8.data() + i * static_cast<std::size_t>(nch);
+      out[4 * i] = raw8[3 * i];
+      out[4 * i + 1] = raw8[3 * i + 1];
+      out[4 * i + 2] = raw8[3 * i + 2];
+      out[4 * i + 3] = 255;
+    }
+  } else if (encoding == Encoding::rgba8) {
+    auto* out = reinterpret_cast<std::uint8_t*>(dst);
+    const std::uint8_t* in = raw8.empty() ? out : raw8.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint8_t* s = in + i * static_cast<std::size_t>(nch);
       std::uint8_t p[4] = {s[map[0]], s[map[1]], s[map[2]],
                            map[3] < 0 ? std::uint8_t{255} : s[map[3]]};
       std::uint8_t* o = out + 4 * i;

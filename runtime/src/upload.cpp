@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <thread>
 
 #include "lightshop/lightfield/color.h"
@@ -16,7 +17,7 @@ namespace lightshop::runtime {
 namespace {
 
 // out[i] = table[in[i]] for the colour bytes of RGBA texels, alpha copied: a whole texel per
-// step, on both cores (the HCI scene's 81 MiB is a tenth of its start-up on one).
+// step, on both cores.
 void convert_rgb_bytes(const std::uint8_t* in, std::uint8_t* out, size_t bytes,
                        const std::array<std::uint8_t, 256>& table) {
   auto run = [&](size_t begin, size_t end) {
@@ -37,6 +38,20 @@ void convert_rgb_bytes(const std::uint8_t* in, std::uint8_t* out, size_t bytes,
     pool.emplace_back(run, std::min(bytes, t * share), std::min(bytes, (t + 1) * share));
   run(0, std::min(bytes, share));
   for (std::thread& t : pool) t.join();
+}
+
+// The byte map from premultiplied sRGB to premultiplied linear (or square-root) bytes, for the
+// texel formats that upload converted 8-bit data; none for those that upload the bytes as stored.
+std::optional<std::array<std::uint8_t, 256>> linear_table(TexelFormat format) {
+  if (format == TexelFormat::Srgb || format == TexelFormat::Encoded || format == TexelFormat::Raw)
+    return std::nullopt;
+  std::array<std::uint8_t, 256> to_linear{};
+  for (int v = 0; v < 256; ++v) {
+    float linear = lightfield::srgb8_to_linear(static_cast<std::uint8_t>(v));
+    if (format == TexelFormat::Square) linear = std::sqrt(linear);
+    to_linear[v] = static_cast<std::uint8_t>(std::lround(linear * 255.0f));
+  }
+  return to_linear;
 }
 
 }  // namespace
@@ -98,14 +113,33 @@ void Renderer::upload(int id, const lightfield::LightField& lf) {
   } else {
     switch (lf.encoding()) {
       case lightfield::Encoding::rgba8: {
-        std::vector<std::byte> scratch;
         gl_.TexStorage3D(GL_TEXTURE_2D_ARRAY, 1, rgba8_internal_format(*texture), w, h, layers);
-        auto start = std::chrono::steady_clock::now();
-        const std::byte* texels = rgba8_texels(lf, scratch).data();
-        times_.texel_convert += ms_since(start);
-        start = std::chrono::steady_clock::now();
-        gl_.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, w, h, layers, GL_RGBA, GL_UNSIGNED_BYTE, texels);
-        times_.texture_upload += ms_since(start);
+        const std::optional<std::array<std::uint8_t, 256>> table = linear_table(texel_format_);
+        const auto* in = reinterpret_cast<const std::uint8_t*>(lf.payload().data());
+        if (!table) {
+          const auto start = std::chrono::steady_clock::now();
+          gl_.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, w, h, layers, GL_RGBA, GL_UNSIGNED_BYTE, in);
+          times_.texture_upload += ms_since(start);
+          break;
+        }
+        // Converted a few views at a time into one small buffer that stays in the cache, and
+        // uploaded from there: no second copy of the whole light field.
+        const size_t layer_bytes = lf.layer_bytes();
+        constexpr size_t kChunkBytes = size_t{4} << 20;
+        const int per_chunk = static_cast<int>(std::clamp<size_t>(
+            kChunkBytes / std::max<size_t>(layer_bytes, 1), 1, static_cast<size_t>(layers)));
+        std::vector<std::uint8_t> chunk(static_cast<size_t>(per_chunk) * layer_bytes);
+        for (int z = 0; z < layers; z += per_chunk) {
+          const int n = std::min(per_chunk, layers - z);
+          auto start = std::chrono::steady_clock::now();
+          convert_rgb_bytes(in + static_cast<size_t>(z) * layer_bytes, chunk.data(),
+                            static_cast<size_t>(n) * layer_bytes, *table);
+          times_.texel_convert += ms_since(start);
+          start = std::chrono::steady_clock::now();
+          gl_.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, z, w, h, n, GL_RGBA, GL_UNSIGNED_BYTE,
+                            chunk.data());
+          times_.texture_upload += ms_since(start);
+        }
         break;
       }
       case lightfield::Encoding::bc1:
@@ -234,20 +268,12 @@ unsigned Renderer::rgba8_internal_format(Texture& texture) const {
 
 std::span<const std::byte> Renderer::rgba8_texels(const lightfield::LightField& lf,
                                                   std::vector<std::byte>& scratch) const {
-  if (texel_format_ == TexelFormat::Srgb || texel_format_ == TexelFormat::Encoded ||
-      texel_format_ == TexelFormat::Raw)
-    return lf.payload();
-  // Premultiplied sRGB bytes to premultiplied linear (or square-root) bytes; alpha is linear already.
-  std::array<std::uint8_t, 256> to_linear{};
-  for (int v = 0; v < 256; ++v) {
-    float linear = lightfield::srgb8_to_linear(static_cast<std::uint8_t>(v));
-    if (texel_format_ == TexelFormat::Square) linear = std::sqrt(linear);
-    to_linear[v] = static_cast<std::uint8_t>(std::lround(linear * 255.0f));
-  }
+  const std::optional<std::array<std::uint8_t, 256>> table = linear_table(texel_format_);
+  if (!table) return lf.payload();
   std::span<const std::byte> in = lf.payload();
   scratch.resize(in.size());
   convert_rgb_bytes(reinterpret_cast<const std::uint8_t*>(in.data()),
-                    reinterpret_cast<std::uint8_t*>(scratch.data()), in.size(), to_linear);
+                    reinterpret_cast<std::uint8_t*>(scratch.data()), in.size(), *table);
   return scratch;
 }
 
