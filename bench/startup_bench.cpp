@@ -83,19 +83,16 @@ int child(const std::string& form, const fs::path& scene, const fs::path& shader
   phases.emplace_back("link", s.driver_compile);
   phases.emplace_back("prepare_other", prepare - s.program_compile - s.lightfield_read - s.texel_convert -
                                            s.texture_upload - s.driver_compile);
+  // lsrender's first draw is llvmpipe's compile and the frame; drawn here as a 1×1 frame (the
+  // compile, all but nothing of the frame) and then the 512×512 one, to tell them apart.
   t = now_ms();
+  renderer.draw(1, 1);
+  lap("jit");
   renderer.draw(512, 512);
-  const double first = now_ms() - t;
-  t = now_ms();
+  lap("frame");
   rt::write_image(renderer.read_back(), out);
   lap("write");
   phases.emplace_back("end", now_ms());
-  // The frame alone, from a second draw: the first draw's remainder is llvmpipe's compile.
-  t = now_ms();
-  renderer.draw(512, 512);
-  const double frame = now_ms() - t;
-  phases.emplace_back("jit", first - frame);
-  phases.emplace_back("frame", frame);
   for (const auto& [name, ms] : phases) std::printf("%s=%.3f ", name.c_str(), ms);
   std::printf("\n");
   return 0;
