@@ -5,16 +5,19 @@ if(TARGET lsdiff)
   add_executable(difftest_reduce_test reduce_test.cpp)
   target_link_libraries(difftest_reduce_test PRIVATE lightshop_reduce lightshop_progen GTest::gtest_main lightshop_warnings)
   add_test(NAME difftest.reduce COMMAND difftest_reduce_test)
+  add_executable(difftest_gl_worker_test gl_worker_test.cpp)
+  target_link_libraries(difftest_gl_worker_test PRIVATE lightshop_gl_worker GTest::gtest_main lightshop_warnings)
+  add_test(NAME difftest.gl_worker COMMAND difftest_gl_worker_test)
   foreach(half 0 1)
     math(EXPR first "1 + ${half} * 250")
     add_test(NAME difftest.seeded_${half}
-             COMMAND lsdiff --seed ${first} --count 250 --size 8x8 --spirv-advisory -q
+             COMMAND lsdiff --seed ${first} --count 250 --size 8x8 -q
                      --reduce ${CMAKE_BINARY_DIR}/difftest-reduced --reduce-trials 400)
     set_tests_properties(difftest.seeded_${half} PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" TIMEOUT 600)
   endforeach()
   file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.lsl)
   if(regressions)
-    add_test(NAME difftest.regressions COMMAND lsdiff --spirv-advisory -q --no-reduce --replay ${regressions})
+    add_test(NAME difftest.regressions COMMAND lsdiff -q --no-reduce --replay ${regressions})
     set_tests_properties(difftest.regressions PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
   endif()
   # The generator covers every construct and every library function over the seeded run.

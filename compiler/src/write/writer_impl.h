@@ -133,6 +133,7 @@ class Writer {
   std::string operand(const Expr* e);
   std::string expr(const Expr* e);
   std::string args(const ExprList& operands, size_t from = 0);
+  std::string widened_args(const ExprList& operands, const BuiltinOverload& o);
   std::string raw_expr(const Expr* e);
   std::string operand_unary(const Expr* e);
   std::string call(const Expr* e);
