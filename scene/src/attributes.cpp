@@ -156,21 +156,15 @@ std::string to_toml(const Scene& scene, const std::filesystem::path& folder) {
   for (const Camera& c : scene.cameras) {
     toml::table t;
     if (!c.name.empty()) t.insert("name", c.name);
-    if (c.form == Camera::Form::ImagePlane) {
-      t.insert("position", array(c.position));
-      t.insert("lower_left", array(c.lower_left));
-      t.insert("right", array(c.right));
-      t.insert("up", array(c.up));
-      t.insert("lens_width", c.lens_width);
-      t.insert("lens_height", c.lens_height);
-      if (c.focal_distance) t.insert("focal_distance", *c.focal_distance);
-    } else {
-      t.insert("eye", array(c.eye));
-      t.insert("target", array(c.target));
-      t.insert("up", array(c.up_direction));
-      t.insert("fov", c.fov_degrees);
-      t.insert("aperture", c.aperture);
-      if (c.focus_distance) t.insert("focus_distance", *c.focus_distance);
+    // The keys of the camera's form, from the one table of camera attributes.
+    for (const CameraAttribute& a : camera_attributes()) {
+      if (a.form && *a.form != c.form) continue;  // no form: `up`, which both forms have
+      std::optional<std::vector<double>> v = written_camera_value(c, a);
+      if (!v) continue;
+      if (a.components == 3)
+        t.insert(a.key, array(*v));
+      else
+        t.insert(a.key, v->front());
     }
     cameras.push_back(std::move(t));
   }

@@ -113,6 +113,15 @@ std::vector<double> camera_value(const Camera& camera, const CameraAttribute& a)
   return {};
 }
 
+std::optional<std::vector<double>> written_camera_value(const Camera& camera, const CameraAttribute& a) {
+  Camera& c = const_cast<Camera&>(camera);  // the accessors above only take addresses
+  if (const std::optional<double>* o = optional_member(c, a.key)) {
+    if (!*o) return std::nullopt;
+    return std::vector<double>{**o};
+  }
+  return camera_value(camera, a);
+}
+
 std::optional<CameraProblem> check_camera_geometry(const Camera& camera) {
   if (camera.form == Camera::Form::ImagePlane) {
     Vec3 normal = cross(camera.right, camera.up);

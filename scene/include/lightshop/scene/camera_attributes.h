@@ -32,6 +32,10 @@ std::string check_camera_value(const CameraAttribute& attribute, std::span<const
 void set_camera_value(Camera& camera, const CameraAttribute& attribute, std::span<const double> values);
 // The current value, defaults resolved (`focal_distance` without a key: the image-plane distance).
 std::vector<double> camera_value(const Camera& camera, const CameraAttribute& attribute);
+// The value as a scene file holds it: no default resolved, nullopt for an optional attribute
+// that is not set (`focal_distance`, `focus_distance`).
+std::optional<std::vector<double>> written_camera_value(const Camera& camera,
+                                                        const CameraAttribute& attribute);
 
 // Whether the camera as a whole makes sense (its vectors span a plane, the eye is not the target,
 // ...). Empty when it does; else the message and the key to blame (empty: the whole camera).
