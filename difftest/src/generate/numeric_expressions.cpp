@@ -28,7 +28,10 @@ E Generator::gen_float(Ty t, int depth) {
       const char* f = rng_.pick(std::vector<const char*>{"asin", "acos"});
       note(f);
       note("clamp");
-      return {std::string(f) + "(clamp(" + a.s + ", -1.0, 1.0))", false, 3.2, 0};
+      // Within ±0.875, where the slope is at most 2.1: near ±1 it grows without bound, and an
+      // approximate argument (a sample's 8-bit filtering) 0.001 below 1 took acos 0.045 away
+      // from the exact result (seed 306564).
+      return {std::string(f) + "(clamp(" + a.s + ", -0.875, 0.875))", false, 2.7, 0};
     }
     case 2: {
       note("tan");
@@ -48,7 +51,9 @@ E Generator::gen_float(Ty t, int depth) {
     case 5: {
       const char* f = rng_.pick(std::vector<const char*>{"asinh", "acosh", "atanh"});
       note(f);
-      std::string arg = std::string(f) == "acosh"   ? "abs(" + a.s + ") + 1.0"
+      // acosh from 1.125, atanh within ±0.875: where their slopes stay below 2.1 (at 1 and ±1
+      // they grow without bound, as asin's and acos's do).
+      std::string arg = std::string(f) == "acosh"   ? "abs(" + a.s + ") + 1.125"
                         : std::string(f) == "atanh" ? "clamp(" + a.s + ", -0.875, 0.875)"
                                                     : a.s;
       return {std::string(f) + "(" + arg + ")", false, 5.2, 0};
