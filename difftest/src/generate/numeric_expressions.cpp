@@ -118,9 +118,13 @@ E Generator::gen_float(Ty t, int depth) {
         case 2:
           note("refract");
           return {"refract(" + na + ", " + nb + ", 0.625)", false, 3, 0};
-        case 3:
+        case 3: {
+          // faceforward is discontinuous where dot(Nref, I) is 0: both come exact, so that the
+          // sign of the dot product is the same everywhere (seed 310470 had a camera ray for I).
           note("faceforward");
-          return {"faceforward(" + a.s + ", " + b.s + ", " + c.s + ")", false, a.bound, 0};
+          E i = gen_exact(t, depth - 1), nref = gen_exact(t, depth - 1);
+          return {"faceforward(" + a.s + ", " + i.s + ", " + nref.s + ")", false, a.bound, 0};
+        }
         default:
           if (t.n == 3) {
             note("cross");
