@@ -71,6 +71,7 @@ set(LIGHTSHOP_VERSION_STRING "${PROJECT_VERSION}")
 include(cmake/EmbedFiles.cmake)
 
 add_subdirectory(input)
+add_subdirectory(diagnostics)
 add_subdirectory(stdlib)
 add_subdirectory(compiler)
 add_subdirectory(lsc-cli)

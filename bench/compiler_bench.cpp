@@ -104,8 +104,8 @@ std::string many_functions(int n) {
 double median_analysis_seconds(const std::string& name, const std::string& text, int rounds) {
   std::vector<double> times;
   for (int i = 0; i < rounds; ++i) {
-    compiler::SourceManager sources;
-    compiler::FileId id = sources.add(name, text);
+    lightshop::SourceManager sources;
+    lightshop::FileId id = sources.add(name, text);
     auto start = Clock::now();
     compiler::Analysis a = compiler::analyze(sources, id, compiler::CompileOptions{});
     times.push_back(seconds_since(start));
@@ -126,13 +126,13 @@ int main(int argc, char** argv) {
     options.validate = validate;
     std::vector<double> times;
     for (int i = 0; i < 5; ++i) {
-      compiler::SourceManager sources;
-      compiler::FileId id = sources.add("generated.lsl", source);
+      lightshop::SourceManager sources;
+      lightshop::FileId id = sources.add("generated.lsl", source);
       auto start = Clock::now();
       compiler::CompileResult r = compiler::compile(sources, id, options);
       times.push_back(seconds_since(start));
       if (!r.ok) {
-        std::fprintf(stderr, "%s", compiler::render_human(r.diagnostics.all(), sources, 5).c_str());
+        std::fprintf(stderr, "%s", lightshop::render_human(r.diagnostics.all(), sources, 5).c_str());
         return 1;
       }
     }

@@ -274,8 +274,8 @@ int main(int argc, char** argv) {
   // The compiler's part alone: lexing, parsing, checking and the analysis tables.
   std::vector<double> analysis, ide_outline, ide_tokens;
   for (int r = 0; r < std::max(5, rounds / 3); ++r) {
-    lightshop::compiler::SourceManager sources;
-    lightshop::compiler::FileId file = sources.add("generated.lsl", text);
+    lightshop::SourceManager sources;
+    lightshop::FileId file = sources.add("generated.lsl", text);
     lightshop::compiler::CompileOptions compile_options;
     compile_options.check_only = true;
     compile_options.validate = false;

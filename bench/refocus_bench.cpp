@@ -288,10 +288,10 @@ int main(int argc, char** argv) {
                    uniform("planeZ", {tp.uv_z, tp.st_z}),
                    uniform("grid", {double(field.cols()), double(field.rows())}, true),
                    uniform("lensSide", {1.0}, true)};
-    compiler::DiagnosticList diagnostics;
+    lightshop::DiagnosticList diagnostics;
     if (!rgba8.set_program_glsl(kBaseline, bi, diagnostics) || !baseline.set_program_glsl(kBaseline, bi, diagnostics) ||
         !lightshop.set_program_source("refocus_bench.lsl", kProgram, diagnostics)) {
-      std::cerr << compiler::render_human(diagnostics.all(), lightshop.sources());
+      std::cerr << lightshop::render_human(diagnostics.all(), lightshop.sources());
       return 1;
     }
     std::printf("CPU ms per frame (process CPU time, llvmpipe's threads included) and wall ms; ratios on CPU time\n");

@@ -62,7 +62,7 @@ int child(const std::string& form, const fs::path& scene, const fs::path& shader
   auto context = rt::create_context(rt::Backend::Egl);
   lap("context");
   rt::Renderer renderer(*context);
-  lightshop::compiler::DiagnosticList diagnostics;
+  lightshop::DiagnosticList diagnostics;
   bool ok = true;
   if (form == "bare") {
     ok = renderer.set_program_source(
@@ -71,7 +71,7 @@ int child(const std::string& form, const fs::path& scene, const fs::path& shader
     ok = renderer.load_scene(scene, diagnostics) && renderer.load_program(shader, diagnostics);
   }
   if (!ok) {
-    std::cerr << lightshop::compiler::render_human(diagnostics.all(), renderer.sources());
+    std::cerr << lightshop::render_human(diagnostics.all(), renderer.sources());
     return 1;
   }
   const rt::StartupTimes& s = renderer.startup_times();

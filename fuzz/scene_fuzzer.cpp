@@ -9,14 +9,14 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   namespace compiler = lightshop::compiler;
-  compiler::SourceManager sources;
-  compiler::DiagnosticList diagnostics;
-  compiler::FileId id = sources.add("fuzz.toml", std::string(reinterpret_cast<const char*>(data), size));
+  lightshop::SourceManager sources;
+  lightshop::DiagnosticList diagnostics;
+  lightshop::FileId id = sources.add("fuzz.toml", std::string(reinterpret_cast<const char*>(data), size));
   std::optional<lightshop::scene::Scene> scene =
       lightshop::scene::parse_scene(sources, id, "/nonexistent/fuzz/scene.toml", diagnostics);
   if (scene.has_value() == diagnostics.has_errors()) std::abort();
-  (void)compiler::render_human(diagnostics.all(), sources, 50);
-  (void)compiler::render_json(diagnostics.all(), sources, 50);
+  (void)lightshop::render_human(diagnostics.all(), sources, 50);
+  (void)lightshop::render_json(diagnostics.all(), sources, 50);
   // Light fields under /nonexistent: the content probe finds no manifest and reads nothing.
   if (scene) (void)lightshop::scene::symbols(*scene);
   return 0;

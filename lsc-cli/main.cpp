@@ -217,17 +217,17 @@ int main(int argc, char** argv) {
 
   std::optional<std::string> text = input == "-" ? read_stdin() : read_file(input, "file");
   if (!text) return 2;
-  compiler::SourceManager sources;
-  compiler::FileId file = sources.add(input == "-" ? "<stdin>" : input, std::move(*text));
+  lightshop::SourceManager sources;
+  lightshop::FileId file = sources.add(input == "-" ? "<stdin>" : input, std::move(*text));
   bool use_color = color == "always" || (color == "auto" && ::isatty(2) && std::getenv("NO_COLOR") == nullptr);
-  auto report = [&](const compiler::DiagnosticList& list) {
+  auto report = [&](const lightshop::DiagnosticList& list) {
     if (list.all().empty()) return;
-    if (diagnostics_format == "json") std::cerr << compiler::render_json(list.all(), sources, max_errors);
-    else std::cerr << compiler::render_human(list.all(), sources, max_errors, use_color);
+    if (diagnostics_format == "json") std::cerr << lightshop::render_json(list.all(), sources, max_errors);
+    else std::cerr << lightshop::render_human(list.all(), sources, max_errors, use_color);
   };
 
   if (format) {
-    compiler::DiagnosticList diagnostics;
+    lightshop::DiagnosticList diagnostics;
     std::string formatted = compiler::format_source(sources.file(file), file, diagnostics);
     if (diagnostics.has_errors()) {
       report(diagnostics);
@@ -235,10 +235,10 @@ int main(int argc, char** argv) {
     }
     // The formatter lays out half-written code too (an editor formats as you type); a file is
     // rewritten only when it parses, so that a typo is never hidden by a re-layout.
-    compiler::DiagnosticList syntax;
+    lightshop::DiagnosticList syntax;
     compiler::Analysis parsed = compiler::analyze(sources, file, options);
-    for (const compiler::Diagnostic& d : parsed.diagnostics.all())
-      if (d.severity == compiler::Severity::Error && is_syntax_code(d.code)) syntax.add(d);
+    for (const lightshop::Diagnostic& d : parsed.diagnostics.all())
+      if (d.severity == lightshop::Severity::Error && is_syntax_code(d.code)) syntax.add(d);
     if (syntax.has_errors()) {
       report(syntax);
       return 1;
@@ -263,7 +263,7 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  compiler::DiagnosticList scene_diagnostics;
+  lightshop::DiagnosticList scene_diagnostics;
   std::optional<lightshop::scene::Scene> scene;
   compiler::SceneSymbols symbols;
   if (scene_path.empty() && !no_scene) {
@@ -290,7 +290,7 @@ int main(int argc, char** argv) {
       std::cerr << scene_path << ": error: cannot read the scene file: larger than 16 MiB\n";
       return 2;
     }
-    compiler::FileId scene_file = sources.add(scene_path, std::move(*scene_text));
+    lightshop::FileId scene_file = sources.add(scene_path, std::move(*scene_text));
     scene = lightshop::scene::parse_scene(sources, scene_file, scene_path, scene_diagnostics);
     if (!scene) {
       report(scene_diagnostics);
@@ -305,7 +305,7 @@ int main(int argc, char** argv) {
   }
 
   compiler::CompileResult result = compiler::compile(sources, file, options);
-  compiler::DiagnosticList all = scene_diagnostics;
+  lightshop::DiagnosticList all = scene_diagnostics;
   all.append(result.diagnostics);
   if (result.ok && scene) {
     // The scene's [uniforms] must fit the program's, as lsrender will insist.
@@ -314,7 +314,7 @@ int main(int argc, char** argv) {
                              [&](const compiler::UniformInfo& u) { return u.name == value.name; });
       if (it == result.interface.uniforms.end()) continue;  // one scene may serve several programs
       if (std::optional<std::string> problem = lightshop::scene::uniform_value_problem(*it, value.values)) {
-        compiler::Diagnostic& d = all.error("R0102", value.span, *problem);
+        lightshop::Diagnostic& d = all.error("R0102", value.span, *problem);
         d.notes.push_back({it->declared_at, true, "declared here"});
         result.ok = false;
       }

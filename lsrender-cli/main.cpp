@@ -125,8 +125,8 @@ bool parse_double(const std::string& s, double& out) {
   }
 }
 
-void print_diagnostics(const compiler::DiagnosticList& diagnostics, const compiler::SourceManager& sources, bool color) {
-  if (!diagnostics.all().empty()) std::cerr << compiler::render_human(diagnostics.all(), sources, 20, color);
+void print_diagnostics(const lightshop::DiagnosticList& diagnostics, const lightshop::SourceManager& sources, bool color) {
+  if (!diagnostics.all().empty()) std::cerr << lightshop::render_human(diagnostics.all(), sources, 20, color);
 }
 
 // `X,Y[,BUTTONS]`: LiMouse()'s xy, then z (left button) and w (right button) from the bits of BUTTONS.
@@ -169,7 +169,7 @@ void on_signal(int) { g_stop = 1; }
 // Loads the scene and the program and applies --camera / --set. False: diagnostics printed.
 // `R` is runtime::Renderer (GL) or runtime::CpuRenderer.
 template <typename R>
-bool prepare(R& r, const Options& o, compiler::DiagnosticList& diagnostics) {
+bool prepare(R& r, const Options& o, lightshop::DiagnosticList& diagnostics) {
   if (!r.load_scene(o.scene, diagnostics)) return false;
   if (!r.load_program(o.shader, diagnostics)) return false;
   // After the program: --camera replaces the camera it reads.
@@ -204,7 +204,7 @@ int watch(const Options& o) {
 // Single images, sequences and --bench, on either backend.
 template <typename R>
 int render(R& renderer, const Options& o, const std::string& description) {
-  compiler::DiagnosticList diagnostics;
+  lightshop::DiagnosticList diagnostics;
   bool ok = prepare(renderer, o, diagnostics);
   print_diagnostics(diagnostics, renderer.sources(), o.color);
   if (!ok) return 1;
@@ -236,7 +236,7 @@ int run(const Options& o) {
   if (o.cpu || o.trace) {
     runtime::CpuRenderer renderer;
     if (!o.trace) return render(renderer, o, "cpu (reference interpreter)");
-    compiler::DiagnosticList diagnostics;
+    lightshop::DiagnosticList diagnostics;
     bool ok = prepare(renderer, o, diagnostics);
     print_diagnostics(diagnostics, renderer.sources(), o.color);
     if (!ok) return 1;

@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "lightshop/compiler/diagnostics.h"
-#include "lightshop/compiler/source.h"
+#include "lightshop/diagnostics/diagnostics.h"
+#include "lightshop/diagnostics/source.h"
 #include "lightshop/compiler/tokens.h"
 #include "types.h"
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "checker.h"
-#include "lightshop/compiler/diagnostics.h"
+#include "lightshop/diagnostics/diagnostics.h"
 
 namespace lightshop::compiler {
 

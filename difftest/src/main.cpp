@@ -129,11 +129,11 @@ void set_frame(R& r) {
 }
 
 // The errors of a list (warnings such as "never used" are expected in generated programs).
-std::string errors(const compiler::DiagnosticList& list, const compiler::SourceManager& sources) {
-  std::vector<compiler::Diagnostic> only;
+std::string errors(const lightshop::DiagnosticList& list, const lightshop::SourceManager& sources) {
+  std::vector<lightshop::Diagnostic> only;
   for (const auto& d : list.all())
-    if (d.severity == compiler::Severity::Error) only.push_back(d);
-  return compiler::render_human(only, sources, 3, false);
+    if (d.severity == lightshop::Severity::Error) only.push_back(d);
+  return lightshop::render_human(only, sources, 3, false);
 }
 
 struct Verdict {
@@ -165,8 +165,8 @@ class Tester {
   // `check_targets` false, as when reducing), then rendered both ways.
   Verdict run(const std::string& name, const std::string& text, bool check_targets = true) {
     std::string spirv_failure;
-    compiler::SourceManager sources;
-    compiler::FileId file = sources.add(name, text);
+    lightshop::SourceManager sources;
+    lightshop::FileId file = sources.add(name, text);
     compiler::SceneSymbols symbols = program_symbols();
     std::vector<compiler::Target> targets = {compiler::Target::Glsl450};
     if (check_targets)
@@ -206,7 +206,7 @@ class Tester {
       c.set_scene(world_.scene);
       c.set_lightfield(0, world_.cards);
       c.set_lightfield(1, world_.ball);
-      compiler::DiagnosticList dc;
+      lightshop::DiagnosticList dc;
       if (!c.set_program_source(name, text, dc))
         return {Verdict::Invalid, "interpreter: " + errors(dc, c.sources())};
       set_frame(c);
@@ -332,7 +332,7 @@ class Tester {
     renderer->set_lightfield(1, world_.ball);
     return [this, context, renderer](const std::string& name, const std::string& text) {
       using Outcome = difftest::GlOutcome;
-      compiler::DiagnosticList d;
+      lightshop::DiagnosticList d;
       if (!renderer->set_program_source(name, text, d))
         return Outcome{Outcome::Rejected, errors(d, renderer->sources()), {}};
       set_frame(*renderer);

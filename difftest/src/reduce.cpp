@@ -87,9 +87,9 @@ class Reducer {
   std::string edits(std::string text, Candidates candidates) {
     for (bool kept = true; kept && budget_left();) {
       kept = false;
-      compiler::SourceManager sources;
-      compiler::FileId file = sources.add("reduce.lsl", text);
-      compiler::DiagnosticList diagnostics;
+      SourceManager sources;
+      FileId file = sources.add("reduce.lsl", text);
+      DiagnosticList diagnostics;
       std::unique_ptr<compiler::CheckedTree> tree =
           compiler::check_tree(sources, file, options_, diagnostics);
       if (!tree) return text;
@@ -107,7 +107,7 @@ class Reducer {
     return text;
   }
 
-  static std::string slice(const std::string& text, compiler::Span s) {
+  static std::string slice(const std::string& text, Span s) {
     return text.substr(s.begin, s.end - s.begin);
   }
 

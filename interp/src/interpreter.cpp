@@ -41,13 +41,13 @@ bool contains_loop(const Stmt* s) {
 
 }  // namespace
 
-Program::Program(const compiler::SourceManager& sources, std::unique_ptr<compiler::CheckedTree> tree)
+Program::Program(const SourceManager& sources, std::unique_ptr<compiler::CheckedTree> tree)
     : sources_(sources), tree_(std::move(tree)) {
   const auto& overloads = tree_->program->library.overloads;
   builtin_ops_.reserve(overloads.size());
   for (const auto& o : overloads) builtin_ops_.push_back(library_op(o.name));
   // Loops by their span, as the writer lists them, so that a status names the loop GL's would.
-  const std::vector<compiler::Span>& emitted = tree_->interface.loops;
+  const std::vector<Span>& emitted = tree_->interface.loops;
   for (const Stmt& s : tree_->module->stmts) {
     if (s.kind != StmtKind::For && s.kind != StmtKind::While && s.kind != StmtKind::DoWhile) continue;
     for (size_t i = 0; i < emitted.size(); ++i)
@@ -58,9 +58,9 @@ Program::Program(const compiler::SourceManager& sources, std::unique_ptr<compile
 
 Program::~Program() = default;
 
-std::unique_ptr<Program> Program::compile(const compiler::SourceManager& sources, compiler::FileId file,
+std::unique_ptr<Program> Program::compile(const SourceManager& sources, FileId file,
                                           const compiler::CompileOptions& options,
-                                          compiler::DiagnosticList& diagnostics) {
+                                          DiagnosticList& diagnostics) {
   auto tree = compiler::check_tree(sources, file, options, diagnostics);
   if (!tree) return nullptr;
   return std::unique_ptr<Program>(new Program(sources, std::move(tree)));
@@ -105,7 +105,7 @@ std::string call_label(const Expr* e) {
 }
 
 // The text of an assignment target as written (`col`, `ray.dir`, `w[i]`).
-std::string target_label(const compiler::SourceManager& sources, const Expr* e) {
+std::string target_label(const SourceManager& sources, const Expr* e) {
   const std::string& text = sources.file(e->span.file).text();
   if (e->span.end <= text.size() && e->span.begin < e->span.end) return text.substr(e->span.begin, e->span.end - e->span.begin);
   return "?";
@@ -538,7 +538,7 @@ struct Machine::Impl {
   }
 
   // ------------------------------------------------------------------ statements
-  TraceEntry* begin(const Stmt* s, TraceKind kind, compiler::Span span) {
+  TraceEntry* begin(const Stmt* s, TraceKind kind, Span span) {
     if (!tracer) return nullptr;
     TraceEntry& entry = tracer->entry(s, span, kind);
     ++entry.count;
@@ -547,8 +547,8 @@ struct Machine::Impl {
   }
 
   // A loop header's span: from the keyword to the end of the header, not the body.
-  static compiler::Span header_span(const Stmt* s) {
-    compiler::Span span = s->span;
+  static Span header_span(const Stmt* s) {
+    Span span = s->span;
     if (s->then_branch && s->kind != StmtKind::DoWhile && s->then_branch->span.begin > span.begin)
       span.end = s->then_branch->span.begin;
     return span;

@@ -82,8 +82,8 @@ const char* kind_name(TraceKind k) {
 }
 
 // The statement's first line as written, trimmed (and cut at 60 characters).
-std::string source_excerpt(const compiler::SourceManager& sources, compiler::Span span) {
-  const compiler::SourceFile& f = sources.file(span.file);
+std::string source_excerpt(const SourceManager& sources, Span span) {
+  const SourceFile& f = sources.file(span.file);
   std::string_view line = f.line_text(f.position(span.begin).line);
   const uint32_t column = f.position(span.begin).column;
   std::string text(line.substr(std::min<size_t>(line.size(), column - 1)));
@@ -120,7 +120,7 @@ std::string format_value(const Value& v) {
   return lanes_text(v, 0, v.type->components());
 }
 
-TraceEntry& Tracer::entry(const void* key, compiler::Span span, TraceKind kind) {
+TraceEntry& Tracer::entry(const void* key, Span span, TraceKind kind) {
   auto [it, inserted] = entries_.try_emplace(key);
   if (inserted) {
     it->second.span = span;
@@ -151,7 +151,7 @@ std::vector<TraceEntry> Tracer::entries() const {
   return out;
 }
 
-std::string trace_text(const Tracer& tracer, const compiler::SourceManager& sources, bool color) {
+std::string trace_text(const Tracer& tracer, const SourceManager& sources, bool color) {
   const char* dim = color ? "\x1b[2m" : "";
   const char* bold = color ? "\x1b[1m" : "";
   const char* cyan = color ? "\x1b[36m" : "";
@@ -163,8 +163,8 @@ std::string trace_text(const Tracer& tracer, const compiler::SourceManager& sour
   // Indentation follows the source: statements inside loops and branches are indented by their
   // column.
   for (const TraceEntry& e : entries) {
-    const compiler::SourceFile& f = sources.file(e.span.file);
-    const compiler::LineColumn at = f.position(e.span.begin);
+    const SourceFile& f = sources.file(e.span.file);
+    const LineColumn at = f.position(e.span.begin);
     std::string where = f.path();
     const size_t slash = where.find_last_of('/');
     if (slash != std::string::npos) where = where.substr(slash + 1);
@@ -193,8 +193,8 @@ std::string trace_text(const Tracer& tracer, const compiler::SourceManager& sour
     }
   }
   if (tracer.loop_status != 0) {
-    const compiler::SourceFile& f = sources.file(tracer.stopped_at.file);
-    const compiler::LineColumn at = f.position(tracer.stopped_at.begin);
+    const SourceFile& f = sources.file(tracer.stopped_at.file);
+    const LineColumn at = f.position(tracer.stopped_at.begin);
     out << bold << "stopped" << reset << " at " << f.path() << ":" << at.line << ":" << at.column
         << ": error[R0006]: "
         << compiler::loop_stop_message(compiler::decode_loop_status(tracer.loop_status).second)
@@ -206,14 +206,14 @@ std::string trace_text(const Tracer& tracer, const compiler::SourceManager& sour
   return out.str();
 }
 
-std::string trace_json(const Tracer& tracer, const compiler::SourceManager& sources) {
+std::string trace_json(const Tracer& tracer, const SourceManager& sources) {
   nlohmann::json j;
   j["pixel"] = {tracer.x, tracer.y};
   j["result"] = {tracer.result.r, tracer.result.g, tracer.result.b, tracer.result.a};
   nlohmann::json entries = nlohmann::json::array();
   for (const TraceEntry& e : tracer.entries()) {
-    const compiler::SourceFile& f = sources.file(e.span.file);
-    const compiler::LineColumn b = f.position(e.span.begin), end = f.position(e.span.end);
+    const SourceFile& f = sources.file(e.span.file);
+    const LineColumn b = f.position(e.span.begin), end = f.position(e.span.end);
     nlohmann::json values = nlohmann::json::array();
     for (const TracedValue& v : e.values)
       values.push_back({{"label", v.label}, {"first", value_json(v.first)}, {"last", value_json(v.last)}, {"count", v.count}});
@@ -226,8 +226,8 @@ std::string trace_json(const Tracer& tracer, const compiler::SourceManager& sour
   }
   j["entries"] = entries;
   if (tracer.loop_status != 0) {
-    const compiler::SourceFile& f = sources.file(tracer.stopped_at.file);
-    const compiler::LineColumn at = f.position(tracer.stopped_at.begin);
+    const SourceFile& f = sources.file(tracer.stopped_at.file);
+    const LineColumn at = f.position(tracer.stopped_at.begin);
     j["stopped"] = {
         {"file", f.path()},
         {"line", at.line},

@@ -44,13 +44,13 @@ std::string latin1_marks(std::string text) {
 std::string trace_report(const runtime::PixelTrace& trace) {
   if (!trace.renderer) return "the pixel cannot be traced\n";  // no request was made
   if (trace.ok) return latin1_marks(trace.text());
-  const compiler::SourceManager& sources = trace.renderer->sources();
+  const SourceManager& sources = trace.renderer->sources();
   std::string report;
-  for (const compiler::Diagnostic& d : trace.diagnostics.all()) {
-    if (d.severity != compiler::Severity::Error) continue;
+  for (const Diagnostic& d : trace.diagnostics.all()) {
+    if (d.severity != Severity::Error) continue;
     // A failure with no place in a file (a pixel outside the output) has no source line to show.
     if (d.span.file < sources.size())
-      report += compiler::render_human({d}, sources, 0, false);
+      report += render_human({d}, sources, 0, false);
     else
       report += "error[" + d.code + "]: " + d.message + "\n";
   }

@@ -7,8 +7,8 @@
 namespace lightshop::live {
 
 std::vector<Styled> highlight_shader(const std::string& text) {
-  compiler::SourceFile file("", text);
-  compiler::DiagnosticList ignored;  // the build reports them
+  SourceFile file("", text);
+  DiagnosticList ignored;  // the build reports them
   std::vector<Styled> out;
   for (const compiler::Token& t : compiler::lex(file, 0, ignored)) {
     Style style = Style::Plain;

@@ -137,9 +137,9 @@ std::string format_value(const Parameter& p) {
 std::optional<std::string> with_uniforms(const std::string& scene_text, const std::filesystem::path& path,
                                          const std::vector<UniformText>& values, std::string& why) {
   auto parse = [&](const std::string& text) {
-    compiler::SourceManager sources;
-    compiler::DiagnosticList diagnostics;
-    compiler::FileId file = sources.add(path.string(), text);
+    SourceManager sources;
+    DiagnosticList diagnostics;
+    FileId file = sources.add(path.string(), text);
     return scene::parse_scene(sources, file, path, diagnostics);
   };
   std::optional<scene::Scene> before = parse(scene_text);

@@ -113,7 +113,7 @@ void Session::look_at_disk() {
       doc.missing = true;
       Problem p;
       p.document = d;
-      p.severity = compiler::Severity::Warning;
+      p.severity = Severity::Warning;
       p.code = "missing";
       p.message =
           "the " + document_name(d) + " " + doc.path.string() +
@@ -131,7 +131,7 @@ void Session::look_at_disk() {
       // Two sets of changes: the editor's are kept, and the file's are not silently lost either.
       Problem p;
       p.document = d;
-      p.severity = compiler::Severity::Warning;
+      p.severity = Severity::Warning;
       p.code = "changed";
       p.message = doc.path.string() +
                   " changed on disk while it has unsaved edits here: the editor's text is kept; "
@@ -181,34 +181,34 @@ bool Session::poll(Clock::time_point now) {
   return true;
 }
 
-std::optional<Document> Session::document_of(compiler::FileId file) const {
+std::optional<Document> Session::document_of(FileId file) const {
   auto it = built_files_.find(file);
   if (it == built_files_.end()) return std::nullopt;
   return it->second;
 }
 
-void Session::add_problems(const compiler::DiagnosticList& diagnostics) {
-  const compiler::SourceManager& sources = renderer_.sources();
-  for (const compiler::Diagnostic& d : diagnostics.all()) {
+void Session::add_problems(const DiagnosticList& diagnostics) {
+  const SourceManager& sources = renderer_.sources();
+  for (const Diagnostic& d : diagnostics.all()) {
     Problem p;
     p.severity = d.severity;
     p.code = d.code;
     p.message = d.message;
-    for (const compiler::DiagnosticNote& n : d.notes) p.message += "\n" + n.message;
+    for (const DiagnosticNote& n : d.notes) p.message += "\n" + n.message;
     p.document = document_of(d.span.file);
     std::string place;
     if (d.span.file < sources.size()) {
-      const compiler::SourceFile& f = sources.file(d.span.file);
-      compiler::LineColumn lc = f.position(d.span.begin);
+      const SourceFile& f = sources.file(d.span.file);
+      LineColumn lc = f.position(d.span.begin);
       p.begin = d.span.begin;
       p.end = std::max(d.span.end, d.span.begin);
       p.line = lc.line;
       p.column = lc.column;
       place = f.path() + ":" + std::to_string(lc.line) + ":" + std::to_string(lc.column) + ": ";
     }
-    const char* severity = d.severity == compiler::Severity::Error     ? "error"
-                           : d.severity == compiler::Severity::Warning ? "warning"
-                                                                       : "note";
+    const char* severity = d.severity == Severity::Error     ? "error"
+                           : d.severity == Severity::Warning ? "warning"
+                                                             : "note";
     p.summary = place + severity + (d.code.empty() ? "" : "[" + d.code + "]") + ": " + d.message;
     problems_.push_back(std::move(p));
   }
@@ -218,16 +218,16 @@ bool Session::build() {
   auto t0 = Clock::now();
   problems_ = disk_problems_;
   built_files_.clear();
-  compiler::DiagnosticList diagnostics;
-  compiler::SourceManager& sources = renderer_.sources();
+  DiagnosticList diagnostics;
+  SourceManager& sources = renderer_.sources();
   bool ok = false;
   try {
-    compiler::FileId scene_file = sources.add(scene_.path.string(), scene_.text);
+    FileId scene_file = sources.add(scene_.path.string(), scene_.text);
     built_files_[scene_file] = Document::Scene;
     std::optional<scene::Scene> s = scene::parse_scene(sources, scene_file, scene_.path, diagnostics);
     if (s) {
       renderer_.set_scene(std::move(*s));
-      built_files_[static_cast<compiler::FileId>(sources.size())] = Document::Shader;
+      built_files_[static_cast<FileId>(sources.size())] = Document::Shader;
       ok = renderer_.set_program_source(shader_.path.string(), shader_.text, diagnostics);
     }
     if (ok) {
@@ -279,9 +279,8 @@ bool Session::build() {
 }
 
 size_t Session::error_count() const {
-  return static_cast<size_t>(std::count_if(problems_.begin(), problems_.end(), [](const Problem& p) {
-    return p.severity == compiler::Severity::Error;
-  }));
+  return static_cast<size_t>(std::count_if(problems_.begin(), problems_.end(),
+                                           [](const Problem& p) { return p.severity == Severity::Error; }));
 }
 
 std::string Session::save(Document d) {

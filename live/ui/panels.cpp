@@ -33,7 +33,7 @@ void Window::State::editor_panel(float width, float height) {
         std::vector<ui::EditorMark> marks;
         for (const Problem& p : session->problems())
           if (p.document == d && p.code != "missing" && p.code != "changed")
-            marks.push_back({p.begin, p.end, p.severity == compiler::Severity::Error,
+            marks.push_back({p.begin, p.end, p.severity == Severity::Error,
                              p.summary + (p.message.find('\n') != std::string::npos
                                               ? p.message.substr(p.message.find('\n'))
                                               : "")});
@@ -60,8 +60,7 @@ void Window::State::editor_panel(float width, float height) {
   ImGui::BeginChild("problems", ImVec2(0, 0), false);
   int index = 0;
   for (const Problem& p : session->problems()) {
-    ImVec4 c =
-        p.severity == compiler::Severity::Error ? ImVec4(1, 0.45f, 0.45f, 1) : ImVec4(0.95f, 0.8f, 0.3f, 1);
+    ImVec4 c = p.severity == Severity::Error ? ImVec4(1, 0.45f, 0.45f, 1) : ImVec4(0.95f, 0.8f, 0.3f, 1);
     ImGui::PushStyleColor(ImGuiCol_Text, c);
     std::string label = p.summary + "##problem" + std::to_string(index);
     if (ImGui::Selectable(label.c_str()) && p.document) {

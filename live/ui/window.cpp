@@ -83,7 +83,7 @@ json Window::State::state() const {
   for (const Problem& p : session->problems())
     problems.push_back(
         {{"document", p.document ? (*p.document == Document::Shader ? "shader" : "scene") : ""},
-         {"severity", p.severity == compiler::Severity::Error ? "error" : "warning"},
+         {"severity", p.severity == Severity::Error ? "error" : "warning"},
          {"code", p.code},
          {"line", p.line},
          {"column", p.column},

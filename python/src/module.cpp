@@ -43,11 +43,11 @@ namespace {
 
 // ------------------------------------------------------------------ errors
 // Raised as the Python classes of lightshop.errors, which carry the structured fields.
-[[noreturn]] void raise_diagnostics(const char* kind, const std::vector<cc::Diagnostic>& diagnostics,
-                                    const cc::SourceManager& sources) {
+[[noreturn]] void raise_diagnostics(const char* kind, const std::vector<lightshop::Diagnostic>& diagnostics,
+                                    const lightshop::SourceManager& sources) {
   py::object cls = py::module_::import("lightshop.errors").attr(kind);
-  py::object json = py::module_::import("json").attr("loads")(cc::render_json(diagnostics, sources));
-  PyErr_SetObject(cls.ptr(), cls(cc::render_human(diagnostics, sources), json["diagnostics"]).ptr());
+  py::object json = py::module_::import("json").attr("loads")(lightshop::render_json(diagnostics, sources));
+  PyErr_SetObject(cls.ptr(), cls(lightshop::render_human(diagnostics, sources), json["diagnostics"]).ptr());
   throw py::error_already_set();
 }
 
@@ -175,10 +175,10 @@ struct PyScene {
     return {source_name == "<scene>" ? source_name : source_name + " (edited)", sc::to_toml(scene, scene.folder)};
   }
   // The scene parsed into `sources` (spans point there); the data light fields keep their ids.
-  sc::Scene parsed(cc::SourceManager& sources) const {
+  sc::Scene parsed(lightshop::SourceManager& sources) const {
     auto [name, body] = text();
-    cc::DiagnosticList d;
-    cc::FileId file = sources.add(name, body);
+    lightshop::DiagnosticList d;
+    lightshop::FileId file = sources.add(name, body);
     std::optional<sc::Scene> s = sc::parse_scene(sources, file, scene.folder / "scene.toml", d);
     if (!s) raise_diagnostics("SceneError", d.all(), sources);
     // Names the TOML cannot hold (data light fields have no path) come from the original.
@@ -266,7 +266,7 @@ py::dict compile(const std::string& source, const std::string& filename, const P
                  bool validate) {
   std::optional<cc::Target> t = cc::parse_target(target);
   if (!t) throw py::value_error("unknown target `" + target + "` (glsl330, glsl450, glsles300, spirv)");
-  cc::SourceManager sources;
+  lightshop::SourceManager sources;
   cc::CompileOptions options;
   options.target = *t;
   options.validate = validate;
@@ -282,7 +282,7 @@ py::dict compile(const std::string& source, const std::string& filename, const P
     });
     options.scene = &symbols;
   }
-  cc::FileId file = sources.add(filename, source);
+  lightshop::FileId file = sources.add(filename, source);
   cc::CompileResult r = cc::compile(sources, file, options);
   if (!r.ok) raise_diagnostics("CompileError", r.diagnostics.all(), sources);
   py::dict out;
@@ -291,8 +291,8 @@ py::dict compile(const std::string& source, const std::string& filename, const P
   out["interface"] = interface_dict(r.interface);
   out["warnings"] = r.diagnostics.all().empty()
                         ? py::list()
-                        : py::list(py::module_::import("json").attr("loads")(cc::render_json(r.diagnostics.all(), sources))["diagnostics"]);
-  out["warnings_text"] = r.diagnostics.all().empty() ? std::string() : cc::render_human(r.diagnostics.all(), sources);
+                        : py::list(py::module_::import("json").attr("loads")(lightshop::render_json(r.diagnostics.all(), sources))["diagnostics"]);
+  out["warnings_text"] = r.diagnostics.all().empty() ? std::string() : lightshop::render_human(r.diagnostics.all(), sources);
   return out;
 }
 
@@ -310,7 +310,7 @@ struct PyRenderer {
     renderer = std::make_unique<rt::Renderer>(*context);
   }
 
-  void fail_on(const cc::DiagnosticList& d, const char* kind) {
+  void fail_on(const lightshop::DiagnosticList& d, const char* kind) {
     if (d.has_errors()) raise_diagnostics(kind, d.all(), renderer->sources());
   }
 
@@ -319,7 +319,7 @@ struct PyRenderer {
     sc::Scene parsed = s.parsed(renderer->sources());
     for (const auto& [id, l] : s.supplied) renderer->set_lightfield(id, l);
     if (renderer->has_program()) {
-      cc::DiagnosticList d;
+      lightshop::DiagnosticList d;
       bool ok = renderer->update_scene(std::move(parsed), d);
       if (!ok) fail_on(d, "RenderError");
     } else {
@@ -329,7 +329,7 @@ struct PyRenderer {
 
   void set_program(const std::string& source, const std::string& filename) {
     context->make_current();
-    cc::DiagnosticList d;
+    lightshop::DiagnosticList d;
     if (!renderer->set_program_source(filename, source, d)) {
       fail_on(d, "CompileError");
       throw std::runtime_error("the program did not load");
@@ -357,7 +357,7 @@ struct PyRenderer {
       if (id < 0 || id >= static_cast<int>(s.cameras.size())) throw py::key_error("no camera " + py::str(key).cast<std::string>());
       for (auto [attribute, values] : attributes.cast<py::dict>()) set_camera(s.cameras[id], attribute.cast<std::string>(), values);
     }
-    cc::DiagnosticList d;
+    lightshop::DiagnosticList d;
     if (!renderer->update_scene(std::move(s), d)) fail_on(d, "RenderError");
   }
 
@@ -372,7 +372,7 @@ struct PyRenderer {
       for (auto [attribute, values] : attributes.cast<py::dict>())
         set_lightfield(s.lightfields[id], attribute.cast<std::string>(), values);
     }
-    cc::DiagnosticList d;
+    lightshop::DiagnosticList d;
     if (!renderer->update_scene(std::move(s), d)) fail_on(d, "RenderError");
   }
 
@@ -537,8 +537,8 @@ PYBIND11_MODULE(_lightshop, m) {
       .def_static("load", [](const fs::path& path) {
         PyScene s;
         std::ifstream in(path, std::ios::binary);
-        cc::SourceManager sources;
-        cc::DiagnosticList d;
+        lightshop::SourceManager sources;
+        lightshop::DiagnosticList d;
         std::optional<sc::Scene> parsed = sc::load_scene(path, sources, d);
         if (!parsed) raise_diagnostics("SceneError", d.all(), sources);
         s.scene = *parsed;
@@ -548,9 +548,9 @@ PYBIND11_MODULE(_lightshop, m) {
       }, py::arg("path"))
       .def_static("from_toml", [](const std::string& text, const fs::path& folder) {
         PyScene s;
-        cc::SourceManager sources;
-        cc::DiagnosticList d;
-        cc::FileId file = sources.add("<scene>", text);
+        lightshop::SourceManager sources;
+        lightshop::DiagnosticList d;
+        lightshop::FileId file = sources.add("<scene>", text);
         std::optional<sc::Scene> parsed = sc::parse_scene(sources, file, fs::absolute(folder) / "scene.toml", d);
         if (!parsed) raise_diagnostics("SceneError", d.all(), sources);
         s.scene = *parsed;
@@ -659,7 +659,7 @@ PYBIND11_MODULE(_lightshop, m) {
       .def("set_cameras", &PyRenderer::set_cameras)
       .def("set_lightfields", &PyRenderer::set_lightfields)
       .def("set_view_camera", [](PyRenderer& r, const std::string& camera) {
-        cc::DiagnosticList d;
+        lightshop::DiagnosticList d;
         if (!r.renderer->set_view_camera(camera, d)) throw py::key_error(d.all().empty() ? camera : d.all()[0].message);
       })
       .def_property("time", [](PyRenderer& r) { return r.renderer->frame().time; },

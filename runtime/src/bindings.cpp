@@ -14,8 +14,6 @@
 
 namespace lightshop::runtime::bindings {
 
-using compiler::DiagnosticList;
-using compiler::Span;
 
 namespace {
 
@@ -66,12 +64,12 @@ std::optional<std::vector<double>> parse_values(std::string text, bool& is_bool)
   return values;
 }
 
-std::optional<std::vector<double>> uniform_text(compiler::SourceManager& sources,
+std::optional<std::vector<double>> uniform_text(SourceManager& sources,
                                                 const compiler::ProgramInterface* interface,
                                                 const std::string& name, const std::string& value,
                                                 DiagnosticList& diagnostics) {
   std::string text = "--set " + name + "=" + value;
-  compiler::FileId file = sources.add("<command line>", text);
+  FileId file = sources.add("<command line>", text);
   Span value_span{file, static_cast<uint32_t>(6 + name.size() + 1), static_cast<uint32_t>(text.size())};
   bool is_bool = false;
   std::optional<std::vector<double>> values = parse_values(value, is_bool);
@@ -94,7 +92,7 @@ std::optional<std::vector<double>> uniform_text(compiler::SourceManager& sources
       return std::nullopt;
     }
     if (static_cast<int>(values->size()) != it->components) {
-      compiler::Diagnostic& d = diagnostics.error(
+      Diagnostic& d = diagnostics.error(
           codes::uniform_value, value_span,
           "uniform `" + name + "` is " + it->type + " (" + std::to_string(it->components) +
               (it->components == 1 ? " value" : " values") + "), but " + std::to_string(values->size()) +
@@ -103,7 +101,7 @@ std::optional<std::vector<double>> uniform_text(compiler::SourceManager& sources
       return std::nullopt;
     }
     if (std::optional<std::string> problem = scene::uniform_value_problem(*it, *values)) {
-      compiler::Diagnostic& d = diagnostics.error(codes::uniform_value, value_span, *problem);
+      Diagnostic& d = diagnostics.error(codes::uniform_value, value_span, *problem);
       d.notes.push_back({it->declared_at, true, "declared here"});
       return std::nullopt;
     }
@@ -141,11 +139,11 @@ std::string camera_label(const scene::Scene& scene, int id) {
 
 }  // namespace
 
-bool set_camera_text(compiler::SourceManager& sources, scene::Scene& scene, const std::string& name,
+bool set_camera_text(SourceManager& sources, scene::Scene& scene, const std::string& name,
                      const std::string& value, DiagnosticList& diagnostics) {
   const size_t dot = name.find('.');
   std::string text = "--set " + name + "=" + value;
-  compiler::FileId file = sources.add("<command line>", text);
+  FileId file = sources.add("<command line>", text);
   const uint32_t name_begin = 6, attribute_begin = static_cast<uint32_t>(6 + dot + 1);
   const uint32_t value_begin = static_cast<uint32_t>(6 + name.size() + 1);
   std::string camera_name = name.substr(0, dot), key = name.substr(dot + 1);
@@ -193,7 +191,7 @@ bool set_camera_text(compiler::SourceManager& sources, scene::Scene& scene, cons
   return true;
 }
 
-bool bind_camera(compiler::SourceManager& sources, const scene::Scene& scene,
+bool bind_camera(SourceManager& sources, const scene::Scene& scene,
                  const compiler::ProgramInterface* interface, const std::string& spec,
                  CameraBindings& camera_bindings, DiagnosticList& diagnostics) {
   std::string text = "--camera " + spec;
@@ -203,7 +201,7 @@ bool bind_camera(compiler::SourceManager& sources, const scene::Scene& scene,
   const uint32_t name_begin = static_cast<uint32_t>(9 + (eq == std::string::npos ? 0 : eq + 1));
   std::optional<int> source = camera_id(scene, name);
   if (!source) {
-    compiler::FileId file = sources.add("<command line>", text);
+    FileId file = sources.add("<command line>", text);
     diagnostics.error(codes::camera, Span{file, name_begin, static_cast<uint32_t>(text.size())},
                       "the scene has no camera `" + name + "`" + camera_list(scene));
     return false;
@@ -213,7 +211,7 @@ bool bind_camera(compiler::SourceManager& sources, const scene::Scene& scene,
   if (!slot_text.empty()) {
     std::optional<int> s = camera_id(scene, slot_text);
     if (!s) {
-      compiler::FileId file = sources.add("<command line>", text);
+      FileId file = sources.add("<command line>", text);
       diagnostics.error(codes::camera, Span{file, 9, static_cast<uint32_t>(9 + eq)},
                         "the scene has no camera `" + slot_text + "`" + camera_list(scene));
       return false;
@@ -226,7 +224,7 @@ bool bind_camera(compiler::SourceManager& sources, const scene::Scene& scene,
                : i + 1 == interface->cameras_used.size() ? " and "
                                                          : ", ") +
               camera_label(scene, interface->cameras_used[i]);
-    compiler::FileId file = sources.add("<command line>", text);
+    FileId file = sources.add("<command line>", text);
     diagnostics.error(codes::camera, Span{file, 9, static_cast<uint32_t>(text.size())},
                       "the program reads several cameras (" + used + "): say which one `" + name +
                           "` replaces, as --camera OLD=" + name);
@@ -309,8 +307,8 @@ bool check_scene_uniforms(const scene::Scene& scene, const compiler::ProgramInte
     auto it = std::find_if(interface.uniforms.begin(), interface.uniforms.end(),
                            [&](const compiler::UniformInfo& u) { return u.name == value.name; });
     if (it == interface.uniforms.end()) {
-      compiler::Diagnostic d;
-      d.severity = compiler::Severity::Warning;
+      Diagnostic d;
+      d.severity = Severity::Warning;
       d.code = codes::unknown_uniform;
       d.span = value.key_span;
       d.message = "the program has no uniform `" + value.name + "`";
@@ -318,7 +316,7 @@ bool check_scene_uniforms(const scene::Scene& scene, const compiler::ProgramInte
       continue;
     }
     if (static_cast<int>(value.values.size()) != it->components) {
-      compiler::Diagnostic& d = diagnostics.error(
+      Diagnostic& d = diagnostics.error(
           codes::uniform_value, value.span,
           "uniform `" + value.name + "` is " + it->type + " (" + std::to_string(it->components) +
               (it->components == 1 ? " value" : " values") + "), but the scene gives " +
@@ -326,7 +324,7 @@ bool check_scene_uniforms(const scene::Scene& scene, const compiler::ProgramInte
       d.notes.push_back({it->declared_at, true, "declared here"});
       ok = false;
     } else if (std::optional<std::string> problem = scene::uniform_value_problem(*it, value.values)) {
-      compiler::Diagnostic& d = diagnostics.error(codes::uniform_value, value.span, *problem);
+      Diagnostic& d = diagnostics.error(codes::uniform_value, value.span, *problem);
       d.notes.push_back({it->declared_at, true, "declared here"});
       ok = false;
     }
@@ -358,7 +356,7 @@ std::optional<lightfield::LightField> load_lightfield(const scene::Scene* scene,
     options.format = std::string(scene::to_string(ref->format));
     return lightfield::load(ref->path, options);
   } catch (const lightfield::Error& e) {
-    compiler::Diagnostic& d = diagnostics.error(codes::lightfield, ref ? ref->path_span : Span{},
+    Diagnostic& d = diagnostics.error(codes::lightfield, ref ? ref->path_span : Span{},
                                                 "cannot load light field " + lightfield_name(scene, id));
     d.notes.push_back({Span{}, false, e.what()});
     return std::nullopt;

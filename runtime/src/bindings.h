@@ -22,10 +22,10 @@ std::optional<std::vector<double>> parse_values(std::string text, bool& is_bool)
 
 // A `--set NAME=VALUE`: the values, or nullopt with R0103/R0101/R0102 in `diagnostics`.
 // `interface` is the current program's (nullptr: none yet, any name is accepted).
-std::optional<std::vector<double>> uniform_text(compiler::SourceManager& sources,
+std::optional<std::vector<double>> uniform_text(SourceManager& sources,
                                                 const compiler::ProgramInterface* interface,
                                                 const std::string& name, const std::string& value,
-                                                compiler::DiagnosticList& diagnostics);
+                                                DiagnosticList& diagnostics);
 
 // The scene's camera with this name or integer id.
 std::optional<int> camera_id(const scene::Scene& scene, const std::string& name_or_id);
@@ -33,8 +33,8 @@ std::optional<int> camera_id(const scene::Scene& scene, const std::string& name_
 // `--set CAMERA.KEY=VALUE` (`name` holds the dot): changes that camera of `scene` by its
 // scene-file key. False with R0104 (no such camera) or R0105 (an attribute the camera lacks or a
 // value it cannot take) in `diagnostics`.
-bool set_camera_text(compiler::SourceManager& sources, scene::Scene& scene, const std::string& name,
-                     const std::string& value, compiler::DiagnosticList& diagnostics);
+bool set_camera_text(SourceManager& sources, scene::Scene& scene, const std::string& name,
+                     const std::string& value, DiagnosticList& diagnostics);
 
 // Camera slots a program reads -> the scene camera shown there (`--camera`).
 using CameraBindings = std::map<int, int>;
@@ -42,9 +42,9 @@ using CameraBindings = std::map<int, int>;
 // `--camera NAME` or `--camera OLD=NAME` (after the program is loaded; `interface` nullptr when
 // none is): the binding it adds, or false with R0104 in `diagnostics` when the scene has no such
 // camera or the program reads several and the option does not say which one to replace.
-bool bind_camera(compiler::SourceManager& sources, const scene::Scene& scene,
+bool bind_camera(SourceManager& sources, const scene::Scene& scene,
                  const compiler::ProgramInterface* interface, const std::string& spec,
-                 CameraBindings& camera_bindings, compiler::DiagnosticList& diagnostics);
+                 CameraBindings& camera_bindings, DiagnosticList& diagnostics);
 
 // The scene camera shown through the camera the program reads (its only one, else slot 0).
 int view_camera(const compiler::ProgramInterface& interface, const CameraBindings& camera_bindings);
@@ -76,12 +76,12 @@ compiler::SceneSymbols program_symbols(const scene::Scene& scene,
 // Light field `id` as the scene says to load it (transparent black 1×1 where the scene has no
 // such id). nullopt with R0004 in `diagnostics` when it does not load.
 std::optional<lightfield::LightField> load_lightfield(const scene::Scene* scene, int id,
-                                                      compiler::DiagnosticList& diagnostics);
+                                                      DiagnosticList& diagnostics);
 
 // Scene values must fit the uniforms they name (R0102 errors); names the program lacks are only
 // warnings (R0101), since one scene may serve several programs. False on errors.
 bool check_scene_uniforms(const scene::Scene& scene, const compiler::ProgramInterface& interface,
-                          compiler::DiagnosticList& diagnostics, compiler::DiagnosticList& warnings);
+                          DiagnosticList& diagnostics, DiagnosticList& warnings);
 
 // `name` in messages: "`cards`" or "#2".
 std::string lightfield_name(const scene::Scene* scene, int id);

@@ -118,9 +118,9 @@ int LiProgram(const char* source) {
     // since, like the first one.
     s.renderer->set_scene(s.scene);
     s.scene_dirty = false;
-    compiler::DiagnosticList diagnostics;
+    lightshop::DiagnosticList diagnostics;
     if (!s.renderer->set_program_source("<program>", source ? source : "", diagnostics))
-      return fail(compiler::render_human(diagnostics.all(), s.renderer->sources()));
+      return fail(lightshop::render_human(diagnostics.all(), s.renderer->sources()));
     return 0;
   } catch (const std::exception& e) {
     return fail(e.what());
@@ -147,9 +147,9 @@ int LiDraw(int x, int y, int width, int height, float depth) {
     // Attributes change every frame in a game. Cameras and transforms are uniforms; a changed
     // sampling or wrap, or a transform leaving the identity, links the program again.
     if (s.scene_dirty) {
-      compiler::DiagnosticList diagnostics;
+      lightshop::DiagnosticList diagnostics;
       if (!s.renderer->update_scene(s.scene, diagnostics))
-        return fail(compiler::render_human(diagnostics.all(), s.renderer->sources()));
+        return fail(lightshop::render_human(diagnostics.all(), s.renderer->sources()));
       s.scene_dirty = false;
     }
     s.renderer->draw_into_current_framebuffer(x, y, width, height, depth);

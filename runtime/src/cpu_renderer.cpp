@@ -11,9 +11,7 @@
 
 namespace lightshop::runtime {
 
-using compiler::DiagnosticList;
-
-CpuRenderer::CpuRenderer() : sources_(std::make_unique<compiler::SourceManager>()) {}
+CpuRenderer::CpuRenderer() : sources_(std::make_unique<SourceManager>()) {}
 CpuRenderer::~CpuRenderer() = default;
 
 bool CpuRenderer::load_scene(const std::filesystem::path& path, DiagnosticList& diagnostics) {
@@ -44,7 +42,7 @@ bool CpuRenderer::load_program(const std::filesystem::path& path, DiagnosticList
 }
 
 bool CpuRenderer::set_program_source(const std::string& name, std::string text, DiagnosticList& diagnostics) {
-  compiler::FileId file = sources_->add(name, std::move(text));
+  FileId file = sources_->add(name, std::move(text));
   compiler::SceneSymbols symbols;
   compiler::CompileOptions options;
   if (has_scene_) {

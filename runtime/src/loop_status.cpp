@@ -7,7 +7,7 @@
 namespace lightshop::runtime {
 
 void check_loop_status(std::span<const int32_t> status, int width, int height,
-                       const compiler::ProgramInterface& interface, const compiler::SourceManager& sources) {
+                       const compiler::ProgramInterface& interface, const SourceManager& sources) {
   // Scanned top row first, as the image is written, so the pixel named is the first one a
   // viewer reads; the count says how widespread the failure is.
   long long failed = 0;
@@ -32,9 +32,9 @@ void check_loop_status(std::span<const int32_t> status, int width, int height,
   // source to point at: the error names the program then.
   if (loop >= 0 && loop < static_cast<int>(interface.loops.size()) &&
       static_cast<size_t>(interface.loops[static_cast<size_t>(loop)].file) < sources.size()) {
-    const compiler::Span span = interface.loops[static_cast<size_t>(loop)];
-    const compiler::SourceFile& file = sources.file(span.file);
-    const compiler::LineColumn at = file.position(span.begin);
+    const Span span = interface.loops[static_cast<size_t>(loop)];
+    const SourceFile& file = sources.file(span.file);
+    const LineColumn at = file.position(span.begin);
     location = file.path() + ":" + std::to_string(at.line) + ":" + std::to_string(at.column);
   }
   std::string where = " (at " + std::to_string(failed) + " of " +

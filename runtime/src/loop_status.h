@@ -6,7 +6,7 @@
 #include <span>
 
 #include "lightshop/compiler/compiler.h"
-#include "lightshop/compiler/source.h"
+#include "lightshop/diagnostics/source.h"
 
 namespace lightshop::runtime {
 
@@ -14,6 +14,6 @@ namespace lightshop::runtime {
 // (codes::loop_limit) at the loop of the first pixel (from the image's top-left) whose status is
 // not 0; returns when every pixel's loops finished.
 void check_loop_status(std::span<const int32_t> status, int width, int height,
-                       const compiler::ProgramInterface& interface, const compiler::SourceManager& sources);
+                       const compiler::ProgramInterface& interface, const SourceManager& sources);
 
 }  // namespace lightshop::runtime

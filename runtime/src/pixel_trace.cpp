@@ -8,11 +8,11 @@ PixelTrace trace_pixel(const PixelTraceRequest& q) {
   PixelTrace t;
   t.renderer = std::make_unique<CpuRenderer>();
   CpuRenderer& r = *t.renderer;
-  compiler::DiagnosticList& d = t.diagnostics;
+  DiagnosticList& d = t.diagnostics;
   try {
     if (q.width < 1 || q.height < 1 || q.width > kMaxOutputSide || q.height > kMaxOutputSide || q.x < 0 ||
         q.y < 0 || q.x >= q.width || q.y >= q.height) {
-      d.error(codes::trace_pixel, compiler::Span{},
+      d.error(codes::trace_pixel, Span{},
               "pixel (" + std::to_string(q.x) + ", " + std::to_string(q.y) + ") is outside the " +
                   std::to_string(q.width) + "x" + std::to_string(q.height) + " output (at most " +
                   std::to_string(kMaxOutputSide) + " a side)");
@@ -22,7 +22,7 @@ PixelTrace trace_pixel(const PixelTraceRequest& q) {
     // reads), then the values.
     if (!q.scene.empty() && q.scene_text) {
       // Paths in it are relative to the file's folder, as when it is read from disk.
-      const compiler::FileId file = r.sources().add(q.scene.string(), *q.scene_text);
+      const FileId file = r.sources().add(q.scene.string(), *q.scene_text);
       std::optional<scene::Scene> s = scene::parse_scene(r.sources(), file, q.scene, d);
       if (!s) return t;
       r.set_scene(std::move(*s));
@@ -41,7 +41,7 @@ PixelTrace trace_pixel(const PixelTraceRequest& q) {
     t.tracer = r.trace(q.x, q.y, q.width, q.height);
     t.ok = true;
   } catch (const Error& e) {
-    d.error(e.code(), compiler::Span{}, e.what());
+    d.error(e.code(), Span{}, e.what());
   }
   return t;
 }

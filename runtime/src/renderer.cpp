@@ -22,8 +22,6 @@ namespace lightshop::runtime {
 
 namespace {
 
-using compiler::DiagnosticList;
-using compiler::Span;
 
 // Column-major float copy of a row-major scene matrix, as glUniformMatrix4fv wants it.
 std::array<float, 16> column_major(const scene::Mat4& m) {
@@ -53,7 +51,7 @@ const char* kVertexShaderBody =
 
 
 Renderer::Renderer(Context& context)
-    : context_(context), gl_(context.gl()), sources_(std::make_unique<compiler::SourceManager>()) {
+    : context_(context), gl_(context.gl()), sources_(std::make_unique<SourceManager>()) {
   gl_.GenVertexArrays(1, &vao_);
 }
 
@@ -139,7 +137,7 @@ bool Renderer::load_program(const std::filesystem::path& path, DiagnosticList& d
 }
 
 bool Renderer::set_program_source(const std::string& name, std::string text, DiagnosticList& diagnostics) {
-  compiler::FileId file = sources_->add(name, std::move(text));
+  FileId file = sources_->add(name, std::move(text));
   program_file_ = file;
   compiler::SceneSymbols symbols;
   compiler::CompileOptions options;
@@ -316,7 +314,7 @@ bool Renderer::ensure_lightfields(const std::vector<int>& used, DiagnosticList& 
         // The CPU copy goes out of scope after the upload: peak memory is one copy.
         upload(id, supplied != supplied_.end() ? supplied->second : *loaded);
       } catch (const lightfield::Error& e) {
-        compiler::Diagnostic& d = diagnostics.error(codes::lightfield, ref ? ref->path_span : Span{}, "cannot load light field " + name);
+        Diagnostic& d = diagnostics.error(codes::lightfield, ref ? ref->path_span : Span{}, "cannot load light field " + name);
         d.notes.push_back({Span{}, false, e.what()});
         ok = false;
         continue;

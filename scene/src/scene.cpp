@@ -18,8 +18,6 @@
 namespace lightshop::scene {
 namespace {
 
-using compiler::DiagnosticList;
-using compiler::Span;
 using namespace detail;
 
 // A scene with more objects than this is a mistake, not a scene; the limit is checked before any
@@ -62,9 +60,7 @@ std::string_view type_name(const toml::node& node) {
 // Reads one scene file; every helper reports into `diagnostics` and returns whether it succeeded.
 class Parser {
  public:
-  using Diagnostic = compiler::Diagnostic;
-
-  Parser(const compiler::SourceFile& source, compiler::FileId file, DiagnosticList& diagnostics)
+  Parser(const SourceFile& source, FileId file, DiagnosticList& diagnostics)
       : source_(source), file_(file), diagnostics_(diagnostics) {}
 
   Span span(const toml::source_region& region) const {
@@ -424,8 +420,8 @@ class Parser {
   }
 
  private:
-  const compiler::SourceFile& source_;
-  compiler::FileId file_;
+  const SourceFile& source_;
+  FileId file_;
   DiagnosticList& diagnostics_;
 };
 
@@ -551,9 +547,9 @@ const UniformValue* Scene::find_uniform(std::string_view name) const {
   return nullptr;
 }
 
-std::optional<Scene> parse_scene(const compiler::SourceManager& sources, compiler::FileId file,
+std::optional<Scene> parse_scene(const SourceManager& sources, FileId file,
                                  const std::filesystem::path& path, DiagnosticList& diagnostics) {
-  const compiler::SourceFile& source = sources.file(file);
+  const SourceFile& source = sources.file(file);
   Parser parser(source, file, diagnostics);
   size_t errors_before = diagnostics.error_count();
 
@@ -601,7 +597,7 @@ std::optional<Scene> parse_scene(const compiler::SourceManager& sources, compile
     if (name.empty()) return;
     for (const auto& [other, other_at] : names)
       if (other == name) {
-        compiler::Diagnostic& d = diagnostics.error("S0005", at, "duplicate scene name `" + name + "`");
+        Diagnostic& d = diagnostics.error("S0005", at, "duplicate scene name `" + name + "`");
         d.notes.push_back({other_at, true, "first used here"});
         return;
       }
@@ -643,12 +639,12 @@ std::optional<Scene> parse_scene(const compiler::SourceManager& sources, compile
   return scene;
 }
 
-std::optional<Scene> load_scene(const std::filesystem::path& path, compiler::SourceManager& sources,
+std::optional<Scene> load_scene(const std::filesystem::path& path, SourceManager& sources,
                                 DiagnosticList& diagnostics) {
   // A scene file is a few kilobytes: anything but a regular file of at most 16 MiB is refused
   // before it is read (a FIFO, /dev/zero, a symlink loop).
   input::ReadResult read = input::read_regular_file(path, kMaxSceneBytes);
-  compiler::FileId id = sources.add(path.string(), read ? std::move(read.text) : std::string());
+  FileId id = sources.add(path.string(), read ? std::move(read.text) : std::string());
   if (!read) {
     diagnostics.error("S0011", Span{id, 0, 0}, "cannot read the scene file: " + read.message);
     return std::nullopt;

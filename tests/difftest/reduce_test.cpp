@@ -37,8 +37,8 @@ compiler::CompileOptions unvalidated() {
 }
 
 bool compiles(const std::string& text) {
-  compiler::SourceManager sources;
-  compiler::FileId file = sources.add("t.lsl", text);
+  SourceManager sources;
+  FileId file = sources.add("t.lsl", text);
   return compiler::compile(sources, file, unvalidated()).ok;
 }
 

@@ -13,17 +13,17 @@ namespace lightshop::interp {
 namespace {
 
 struct Run {
-  compiler::SourceManager sources;
+  SourceManager sources;
   std::unique_ptr<Program> program;
   std::string errors;
 };
 
 std::unique_ptr<Run> compile(const std::string& text) {
   auto r = std::make_unique<Run>();
-  compiler::FileId file = r->sources.add("test.lsl", text);
-  compiler::DiagnosticList diagnostics;
+  FileId file = r->sources.add("test.lsl", text);
+  DiagnosticList diagnostics;
   r->program = Program::compile(r->sources, file, compiler::CompileOptions{}, diagnostics);
-  r->errors = compiler::render_human(diagnostics.all(), r->sources, 5, false);
+  r->errors = render_human(diagnostics.all(), r->sources, 5, false);
   return r;
 }
 

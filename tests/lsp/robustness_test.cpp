@@ -52,9 +52,9 @@ void fail(const std::string& where, const std::string& what) {
 }
 
 std::vector<std::string> significant_tokens(const std::string& text) {
-  compiler::SourceManager sources;
-  compiler::FileId id = sources.add("t.lsl", text);
-  compiler::DiagnosticList d;
+  lightshop::SourceManager sources;
+  lightshop::FileId id = sources.add("t.lsl", text);
+  lightshop::DiagnosticList d;
   std::vector<std::string> out;
   for (const compiler::Token& t : compiler::lex(sources.file(id), id, d))
     if (t.kind != compiler::TokenKind::LineComment && t.kind != compiler::TokenKind::BlockComment)
@@ -63,12 +63,12 @@ std::vector<std::string> significant_tokens(const std::string& text) {
 }
 
 void check_formatter(const std::string& where, const std::string& text) {
-  compiler::SourceManager sources;
-  compiler::FileId a = sources.add("a.lsl", text);
-  compiler::DiagnosticList d;
+  lightshop::SourceManager sources;
+  lightshop::FileId a = sources.add("a.lsl", text);
+  lightshop::DiagnosticList d;
   std::string once = compiler::format_source(sources.file(a), a, d);
   if (d.has_errors()) return;  // returned unchanged: nothing more to check
-  compiler::FileId b = sources.add("b.lsl", once);
+  lightshop::FileId b = sources.add("b.lsl", once);
   std::string twice = compiler::format_source(sources.file(b), b, d);
   if (once != twice) fail(where, "formatting is not idempotent");
   if (significant_tokens(text) != significant_tokens(once)) fail(where, "formatting changed the tokens");

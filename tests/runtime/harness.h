@@ -88,8 +88,8 @@ inline compiler::UniformInfo uniform(const std::string& name, const std::string&
 
 // Compiles `glsl` into `r`, failing the test with the diagnostics otherwise.
 inline void program(rt::Renderer& r, const std::string& glsl, compiler::ProgramInterface iface) {
-  compiler::DiagnosticList d;
-  ASSERT_TRUE(r.set_program_glsl(glsl, std::move(iface), d)) << compiler::render_human(d.all(), r.sources());
+  DiagnosticList d;
+  ASSERT_TRUE(r.set_program_glsl(glsl, std::move(iface), d)) << render_human(d.all(), r.sources());
 }
 
 // A pinhole (or thin-lens) camera whose image plane is the light field's st rectangle.

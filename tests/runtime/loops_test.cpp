@@ -20,7 +20,7 @@ Outcome run(const std::string& program, int size = 2) {
   scene::Scene s;
   s.cameras.push_back(scene::Camera{});
   r.set_scene(s);
-  compiler::DiagnosticList d;
+  DiagnosticList d;
   Outcome o;
   if (!r.set_program_source("loops.lsl", program, d)) {
     ADD_FAILURE() << "the program does not compile";

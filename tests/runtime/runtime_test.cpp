@@ -645,7 +645,7 @@ TEST(Limits, ALightFieldBeyondTheGlLimitsIsAClearError) {
   rt::Renderer r(context());
   r.set_scene(s);
   r.set_lightfield(0, big);
-  compiler::DiagnosticList d;
+  DiagnosticList d;
   EXPECT_FALSE(r.set_program_glsl(assemble(kPinhole, {0}, 1), interface_for({0}, 1), d));
   ASSERT_EQ(d.all().size(), 1u);
   EXPECT_EQ(d.all()[0].code, "R0005");

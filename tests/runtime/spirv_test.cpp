@@ -134,12 +134,12 @@ class SpirvProgram {
 };
 
 compiler::CompileResult compile_spirv(const std::string& program, std::string& human) {
-  compiler::SourceManager sources;
-  compiler::FileId id = sources.add("s.lsl", program);
+  SourceManager sources;
+  FileId id = sources.add("s.lsl", program);
   compiler::CompileOptions options;
   options.target = compiler::Target::SpirV;
   compiler::CompileResult r = compiler::compile(sources, id, options);
-  human = compiler::render_human(r.diagnostics.all(), sources, 10);
+  human = render_human(r.diagnostics.all(), sources, 10);
   return r;
 }
 

@@ -15,15 +15,15 @@ using ls::scene::Scene;
 namespace {
 
 struct Parsed {
-  ls::compiler::SourceManager sources;
-  ls::compiler::DiagnosticList diagnostics;
+  ls::SourceManager sources;
+  ls::DiagnosticList diagnostics;
   std::optional<Scene> scene;
 };
 
 // One helper for every test, so a change of the API touches only this.
 std::unique_ptr<Parsed> parse(const std::string& text, const std::string& path = "/scenes/demo/scene.toml") {
   auto p = std::make_unique<Parsed>();
-  ls::compiler::FileId id = p->sources.add(path, text);
+  ls::FileId id = p->sources.add(path, text);
   p->scene = ls::scene::parse_scene(p->sources, id, path, p->diagnostics);
   return p;
 }
@@ -75,7 +75,7 @@ count = 3
 flag = true
 tint = [1.0, 0.5, 0.25]
 )");
-  ASSERT_TRUE(p->scene) << ls::compiler::render_human(p->diagnostics.all(), p->sources);
+  ASSERT_TRUE(p->scene) << ls::render_human(p->diagnostics.all(), p->sources);
   const Scene& s = *p->scene;
   ASSERT_EQ(s.cameras.size(), 2u);
   EXPECT_EQ(s.cameras[0].name, "camera0");
@@ -161,13 +161,13 @@ TEST(SceneErrors, SuggestsTheKeyMeant) {
   ASSERT_EQ(p->diagnostics.all().size(), 1u);
   EXPECT_NE(p->diagnostics.all()[0].message.find("did you mean `quadralinear`"), std::string::npos)
       << p->diagnostics.all()[0].message;
-  std::string human = ls::compiler::render_human(p->diagnostics.all(), p->sources);
+  std::string human = ls::render_human(p->diagnostics.all(), p->sources);
   EXPECT_NE(human.find("/scenes/demo/scene.toml:3:12: error[S0006]"), std::string::npos) << human;
 }
 
 TEST(SceneErrors, UnreadableFile) {
-  ls::compiler::SourceManager sources;
-  ls::compiler::DiagnosticList diagnostics;
+  ls::SourceManager sources;
+  ls::DiagnosticList diagnostics;
   auto scene = ls::scene::load_scene("/nonexistent/scene.toml", sources, diagnostics);
   EXPECT_FALSE(scene);
   ASSERT_EQ(diagnostics.all().size(), 1u);
@@ -196,8 +196,8 @@ namespace {
 
 // Reads `path` through load_scene and returns the only diagnostic's code and message.
 std::string load_error(const std::filesystem::path& path) {
-  ls::compiler::SourceManager sources;
-  ls::compiler::DiagnosticList diagnostics;
+  ls::SourceManager sources;
+  ls::DiagnosticList diagnostics;
   auto scene = ls::scene::load_scene(path, sources, diagnostics);
   if (scene) return "loaded";
   if (diagnostics.all().size() != 1) return "diagnostics: " + std::to_string(diagnostics.all().size());

@@ -55,6 +55,7 @@ target_include_directories(nlohmann_json::nlohmann_json SYSTEM INTERFACE ${host_
 set(LIGHTSHOP_GLSLANG_VALIDATION OFF CACHE BOOL "" FORCE)
 include(${LIGHTSHOP_ROOT}/cmake/EmbedFiles.cmake)
 add_subdirectory(${LIGHTSHOP_ROOT}/input input)
+add_subdirectory(${LIGHTSHOP_ROOT}/diagnostics diagnostics)
 add_subdirectory(${LIGHTSHOP_ROOT}/stdlib stdlib)
 add_subdirectory(${LIGHTSHOP_ROOT}/compiler compiler)
 add_subdirectory(${LIGHTSHOP_ROOT}/scene scene)

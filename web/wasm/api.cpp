@@ -46,12 +46,12 @@ using lightshop::web::give;
 // One compilation unit of the page: the program and (optionally) its scene, with the scene's
 // symbols; `kinds` says what each light field holds once the page has loaded it.
 struct Unit {
-  compiler::SourceManager sources;
-  compiler::FileId program = 0;
-  std::optional<compiler::FileId> scene_file;
+  lightshop::SourceManager sources;
+  lightshop::FileId program = 0;
+  std::optional<lightshop::FileId> scene_file;
   std::optional<scene::Scene> parsed;
   compiler::SceneSymbols symbols;
-  compiler::DiagnosticList scene_diagnostics;
+  lightshop::DiagnosticList scene_diagnostics;
   std::vector<LineIndex> lines;  // per file id
 
   Unit(const char* source, const char* scene_toml, const char* kinds_json) {
@@ -82,12 +82,12 @@ struct Unit {
     o.line_directives = !check_only;
     return o;
   }
-  json position(compiler::FileId file, uint32_t offset) const {
+  json position(lightshop::FileId file, uint32_t offset) const {
     auto p = lines.at(file).position(offset);
     return {{"line", p.line}, {"character", p.character}};
   }
-  json range(const compiler::Span& span) const {
-    compiler::FileId file = span.file < sources.size() ? span.file : program;
+  json range(const lightshop::Span& span) const {
+    lightshop::FileId file = span.file < sources.size() ? span.file : program;
     return {{"file", file == program ? "program" : "scene"},
             {"from", position(file, span.begin)},
             {"to", position(file, span.end)}};
@@ -97,25 +97,25 @@ struct Unit {
   }
 };
 
-const char* severity_name(compiler::Severity s) {
+const char* severity_name(lightshop::Severity s) {
   switch (s) {
-    case compiler::Severity::Error: return "error";
-    case compiler::Severity::Warning:
+    case lightshop::Severity::Error: return "error";
+    case lightshop::Severity::Warning:
       return "warning";
   }
   return "error";
 }
 
-json diagnostics_json(const Unit& unit, const std::vector<compiler::Diagnostic>& diagnostics,
+json diagnostics_json(const Unit& unit, const std::vector<lightshop::Diagnostic>& diagnostics,
                       const ide::Analysis* analysis) {
   json out = json::array();
-  for (const compiler::Diagnostic& d : diagnostics) {
+  for (const lightshop::Diagnostic& d : diagnostics) {
     json j = unit.range(d.span);
     j["severity"] = severity_name(d.severity);
     j["code"] = d.code;
     j["message"] = d.message;
     json notes = json::array();
-    for (const compiler::DiagnosticNote& n : d.notes) {
+    for (const lightshop::DiagnosticNote& n : d.notes) {
       json jn = {{"message", n.message}};
       if (n.has_span) jn["range"] = unit.range(n.span);
       notes.push_back(jn);
@@ -123,7 +123,7 @@ json diagnostics_json(const Unit& unit, const std::vector<compiler::Diagnostic>&
     j["notes"] = notes;
     json fixes = json::array();
     if (analysis && d.span.file == unit.program) {
-      const compiler::SourceFile& file = unit.sources.file(unit.program);
+      const lightshop::SourceFile& file = unit.sources.file(unit.program);
       for (const ide::QuickFix& fix : ide::quick_fixes(*analysis, file, unit.program, d.span.begin, d.span.end)) {
         if (fix.diagnostic_code != d.code || fix.diagnostic_span.begin != d.span.begin) continue;
         json edits = json::array();
@@ -160,7 +160,7 @@ const char* ls_version() { return compiler::version().data(); }
 const char* ls_compile(const char* source, const char* scene_toml, const char* kinds_json) {
   Unit unit(source, scene_toml, kinds_json);
   compiler::CompileResult result = compiler::compile(unit.sources, unit.program, unit.options(false));
-  std::vector<compiler::Diagnostic> all = unit.scene_diagnostics.all();
+  std::vector<lightshop::Diagnostic> all = unit.scene_diagnostics.all();
   all.insert(all.end(), result.diagnostics.all().begin(), result.diagnostics.all().end());
   std::optional<compiler::Analysis> analysis;
   if (!all.empty()) analysis = compiler::analyze(unit.sources, unit.program, unit.options(true));
@@ -176,7 +176,7 @@ const char* ls_compile(const char* source, const char* scene_toml, const char* k
 // lines (compiler::map_driver_log, as lsrender does with a desktop driver's log).
 const char* ls_map_driver_log(const char* source, const char* log) {
   Unit unit(source, nullptr, nullptr);
-  compiler::DiagnosticList mapped = compiler::map_driver_log(log ? log : "", unit.sources, unit.program);
+  lightshop::DiagnosticList mapped = compiler::map_driver_log(log ? log : "", unit.sources, unit.program);
   return give(diagnostics_json(unit, mapped.all(), nullptr));
 }
 

@@ -196,7 +196,7 @@ Completion complete(const Analysis& analysis, const SourceFile& file, uint32_t o
   Completion result;
   const std::string& text = file.text();
   offset = std::min<uint32_t>(offset, static_cast<uint32_t>(text.size()));
-  compiler::FileId id = analysis.tokens.empty() ? 0 : analysis.tokens.back().span.file;
+  FileId id = analysis.tokens.empty() ? 0 : analysis.tokens.back().span.file;
   Span word = word_at(file, id, offset);
   result.replace = Span{id, word.begin, offset};
 

@@ -66,7 +66,7 @@ OutlineKind outline_kind(SymbolKind kind) {
 
 }  // namespace
 
-std::vector<OutlineSymbol> document_symbols(const Analysis& analysis, compiler::FileId file) {
+std::vector<OutlineSymbol> document_symbols(const Analysis& analysis, FileId file) {
   const auto& symbols = analysis.symbols;
   auto make = [&](int index) {
     const compiler::Symbol& s = symbols[static_cast<size_t>(index)];

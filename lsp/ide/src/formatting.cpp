@@ -5,8 +5,8 @@
 
 namespace lightshop::ide {
 
-std::vector<TextEdit> format(const SourceFile& file, compiler::FileId id) {
-  compiler::DiagnosticList diagnostics;
+std::vector<TextEdit> format(const SourceFile& file, FileId id) {
+  DiagnosticList diagnostics;
   std::string formatted = compiler::format_source(file, id, diagnostics);
   const std::string& text = file.text();
   if (formatted == text) return {};

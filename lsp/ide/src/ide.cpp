@@ -14,7 +14,7 @@ bool is_word_char(char c) {
 
 }  // namespace
 
-Span word_at(const SourceFile& file, compiler::FileId id, uint32_t offset) {
+Span word_at(const SourceFile& file, FileId id, uint32_t offset) {
   const std::string& text = file.text();
   uint32_t size = static_cast<uint32_t>(text.size());
   offset = std::min(offset, size);

@@ -22,12 +22,12 @@ std::optional<std::string> suggestion(const std::string& text) {
 }  // namespace
 
 std::vector<QuickFix> quick_fixes(const Analysis& analysis, const SourceFile& file,
-                                  compiler::FileId id, uint32_t begin, uint32_t end) {
+                                  FileId id, uint32_t begin, uint32_t end) {
   std::vector<QuickFix> out;
-  for (const compiler::Diagnostic& d : analysis.diagnostics.all()) {
+  for (const Diagnostic& d : analysis.diagnostics.all()) {
     if (d.span.file != id || d.span.end < begin || d.span.begin > end) continue;
     std::optional<std::string> name = suggestion(d.message);
-    for (const compiler::DiagnosticNote& n : d.notes) {
+    for (const DiagnosticNote& n : d.notes) {
       if (name) break;
       name = suggestion(n.message);
     }

@@ -145,7 +145,7 @@ Json Server::references(const Json& params) {
   bool include = params.contains("context") && params["context"].is_object() &&
                  params["context"].value("includeDeclaration", false);
   Json out = Json::array();
-  for (const compiler::Span& s : ide::references(t.checked->analysis, t.offset, include))
+  for (const Span& s : ide::references(t.checked->analysis, t.offset, include))
     out.push_back(location_json(*t.checked, s));
   return out;
 }
@@ -153,7 +153,7 @@ Json Server::references(const Json& params) {
 Json Server::highlights(const Json& params) {
   Target t = target(params);
   Json out = Json::array();
-  for (const compiler::Span& s : ide::highlights(t.checked->analysis, t.offset))
+  for (const Span& s : ide::highlights(t.checked->analysis, t.offset))
     if (s.file == t.checked->file) out.push_back({{"range", range_json(*t.checked, s)}, {"kind", 1}});
   return out;
 }
@@ -172,7 +172,7 @@ Json Server::rename(const Json& params) {
   ide::RenameResult r = ide::rename(t.checked->analysis, t.offset, new_name);
   if (!r.error.empty()) throw RequestError{error_code::kRequestFailed, r.error};
   Json changes = Json::object();
-  for (const compiler::Span& s : r.edits) {
+  for (const Span& s : r.edits) {
     Json loc = location_json(*t.checked, s);
     changes[loc["uri"].get<std::string>()].push_back({{"range", loc["range"]}, {"newText", new_name}});
   }
@@ -292,7 +292,7 @@ Json Server::document_links(const Json& params) {
   const auto& where = checked.scene_location;
   if (where && where->from_directive && !checked.scene_missing) {
     Json link = Json::object();
-    link["range"] = range_json(checked, compiler::Span{checked.file, where->path_begin, where->path_end});
+    link["range"] = range_json(checked, Span{checked.file, where->path_begin, where->path_end});
     link["target"] = path_to_uri(where->path.string());
     link["tooltip"] = "the scene this shader is checked against";
     out.push_back(std::move(link));

@@ -35,11 +35,11 @@ inline Json position_json(Position p) {
   return {{"line", p.line}, {"character", p.character}};
 }
 
-inline int severity(compiler::Severity s) {
+inline int severity(Severity s) {
   switch (s) {
-    case compiler::Severity::Error:
+    case Severity::Error:
       return 1;
-    case compiler::Severity::Warning:
+    case Severity::Warning:
       return 2;
   }
   return 1;

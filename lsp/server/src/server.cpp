@@ -266,7 +266,7 @@ void Server::publish_now(const std::string& uri) {
     // A scene file's own errors, in the scene file.
     std::unique_ptr<SceneCheck> scene = workspace_.check_scene(*d);
     Json diagnostics = Json::array();
-    for (const compiler::Diagnostic& diag : scene->diagnostics.all()) {
+    for (const Diagnostic& diag : scene->diagnostics.all()) {
       Json j = {{"range",
                  {{"start", position_json(d->index().position(diag.span.begin))},
                   {"end", position_json(d->index().position(diag.span.end))}}},
@@ -289,7 +289,7 @@ void Server::publish_now(const std::string& uri) {
   send_(make_notification("textDocument/publishDiagnostics", std::move(params)));
 }
 
-Json Server::range_json(const Checked& checked, const compiler::Span& span) {
+Json Server::range_json(const Checked& checked, const Span& span) {
   if (span.file == checked.file)
     return {{"start", position_json(checked.index.position(span.begin))},
             {"end", position_json(checked.index.position(span.end))}};
@@ -299,7 +299,7 @@ Json Server::range_json(const Checked& checked, const compiler::Span& span) {
           {"end", position_json(index.position(span.end))}};
 }
 
-Json Server::location_json(const Checked& checked, const compiler::Span& span) {
+Json Server::location_json(const Checked& checked, const Span& span) {
   std::string uri =
       span.file == checked.file ? checked.uri : workspace_.uri_for(checked.sources.file(span.file).path());
   return {{"uri", uri}, {"range", range_json(checked, span)}};
@@ -308,33 +308,33 @@ Json Server::location_json(const Checked& checked, const compiler::Span& span) {
 Json Server::diagnostics_json(const Checked& checked, const Document& document) {
   Json out = Json::array();
   const LineIndex& index = document.index();
-  auto range_in_document = [&](const compiler::Span& span) {
+  auto range_in_document = [&](const Span& span) {
     return Json{{"start", position_json(index.position(span.begin))},
                 {"end", position_json(index.position(span.end))}};
   };
-  auto related_location = [&](const compiler::Span& span) {
+  auto related_location = [&](const Span& span) {
     if (span.file == checked.file) return Json{{"uri", document.uri()}, {"range", range_in_document(span)}};
-    const compiler::SourceFile& file = checked.sources.file(span.file);
+    const SourceFile& file = checked.sources.file(span.file);
     return Json{{"uri", workspace_.uri_for(file.path())}, {"range", range_json(checked, span)}};
   };
-  auto convert = [&](const compiler::Diagnostic& d) {
+  auto convert = [&](const Diagnostic& d) {
     Json j;
     std::string message = d.message;
     if (d.span.file == checked.file) {
       j["range"] = range_in_document(d.span);
     } else {
       // A diagnostic in another file (the scene): shown at the top, pointing there.
-      const compiler::SourceFile& file = checked.sources.file(d.span.file);
-      compiler::LineColumn lc = file.position(d.span.begin);
+      const SourceFile& file = checked.sources.file(d.span.file);
+      LineColumn lc = file.position(d.span.begin);
       message =
           file.path() + ":" + std::to_string(lc.line) + ":" + std::to_string(lc.column) + ": " + message;
-      j["range"] = range_in_document(compiler::Span{checked.file, 0, 0});
+      j["range"] = range_in_document(Span{checked.file, 0, 0});
     }
     j["severity"] = severity(d.severity);
     if (!d.code.empty()) j["code"] = d.code;
     j["source"] = "lightshop";
     Json related = Json::array();
-    for (const compiler::DiagnosticNote& note : d.notes) {
+    for (const DiagnosticNote& note : d.notes) {
       if (note.has_span) {
         related.push_back({{"location", related_location(note.span)}, {"message", note.message}});
       } else {
@@ -345,10 +345,10 @@ Json Server::diagnostics_json(const Checked& checked, const Document& document) 
     if (!related.empty()) j["relatedInformation"] = std::move(related);
     return j;
   };
-  for (const compiler::Diagnostic& d : checked.analysis.diagnostics.all()) out.push_back(convert(d));
+  for (const Diagnostic& d : checked.analysis.diagnostics.all()) out.push_back(convert(d));
   if (checked.scene_location) {
     const SceneLocation& where = *checked.scene_location;
-    compiler::Span at{checked.file, where.directive_begin, where.directive_end};
+    Span at{checked.file, where.directive_begin, where.directive_end};
     if (checked.scene_missing) {
       Json j{{"range", range_in_document(at)},
              {"severity", where.from_directive ? 1 : 2},
@@ -357,7 +357,7 @@ Json Server::diagnostics_json(const Checked& checked, const Document& document) 
       out.push_back(std::move(j));
     } else if (checked.scene_diagnostics.has_errors()) {
       Json related = Json::array();
-      for (const compiler::Diagnostic& d : checked.scene_diagnostics.all())
+      for (const Diagnostic& d : checked.scene_diagnostics.all())
         related.push_back({{"location", related_location(d.span)}, {"message", d.message}});
       out.push_back({{"range", range_in_document(at)},
                      {"severity", 2},

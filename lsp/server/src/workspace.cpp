@@ -27,7 +27,7 @@ bool is_scene_document(const Document& document) {
 std::unique_ptr<SceneCheck> Workspace::check_scene(const Document& document) const {
   auto result = std::make_unique<SceneCheck>();
   std::optional<std::string> path = uri_to_path(document.uri());
-  compiler::FileId file = result->sources.add(path.value_or(document.uri()), document.text());
+  FileId file = result->sources.add(path.value_or(document.uri()), document.text());
   (void)scene::parse_scene(result->sources, file, fs::path(path.value_or("scene.toml")), result->diagnostics);
   return result;
 }
@@ -89,7 +89,7 @@ const Checked& Workspace::check(const Document& document) {
       if (read) text = std::move(read.text);
     }
     if (text) {
-      compiler::FileId scene_file = checked->sources.add(scene_path, std::move(*text));
+      FileId scene_file = checked->sources.add(scene_path, std::move(*text));
       checked->scene_file = scene_file;
       checked->scene_path = scene_path;
       std::optional<scene::Scene> parsed =

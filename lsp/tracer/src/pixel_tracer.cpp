@@ -20,8 +20,8 @@ PixelTracer interpreter_pixel_tracer() {
     if (!t.ok) {
       // The first error, as the editor's message (the diagnostics themselves are published).
       std::string message = "the pixel cannot be traced";
-      for (const compiler::Diagnostic& d : t.diagnostics.all())
-        if (d.severity == compiler::Severity::Error) {
+      for (const Diagnostic& d : t.diagnostics.all())
+        if (d.severity == Severity::Error) {
           message = "cannot trace: error[" + d.code + "]: " + d.message;
           break;
         }

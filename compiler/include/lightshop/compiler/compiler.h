@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "lightshop/compiler/diagnostics.h"
+#include "lightshop/diagnostics/diagnostics.h"
 #include "lightshop/compiler/scene_symbols.h"
-#include "lightshop/compiler/source.h"
+#include "lightshop/diagnostics/source.h"
 
 namespace lightshop::compiler {
 

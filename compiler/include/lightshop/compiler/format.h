@@ -5,8 +5,8 @@
 // format_source(format_source(x)) == format_source(x).
 #include <string>
 
-#include "lightshop/compiler/diagnostics.h"
-#include "lightshop/compiler/source.h"
+#include "lightshop/diagnostics/diagnostics.h"
+#include "lightshop/diagnostics/source.h"
 
 namespace lightshop::compiler {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "lightshop/compiler/source.h"
+#include "lightshop/diagnostics/source.h"
 
 namespace lightshop::compiler {
 

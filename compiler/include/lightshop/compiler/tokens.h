@@ -4,8 +4,8 @@
 #include <string_view>
 #include <vector>
 
-#include "lightshop/compiler/diagnostics.h"
-#include "lightshop/compiler/source.h"
+#include "lightshop/diagnostics/diagnostics.h"
+#include "lightshop/diagnostics/source.h"
 
 namespace lightshop::compiler {
 

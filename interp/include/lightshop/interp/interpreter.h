@@ -86,18 +86,18 @@ class Tracer;
 class Program {
  public:
   // Checks the program (as compile() does). nullptr on errors, which are in `diagnostics`.
-  static std::unique_ptr<Program> compile(const compiler::SourceManager& sources, compiler::FileId file,
-                                          const compiler::CompileOptions& options, compiler::DiagnosticList& diagnostics);
+  static std::unique_ptr<Program> compile(const SourceManager& sources, FileId file,
+                                          const compiler::CompileOptions& options, DiagnosticList& diagnostics);
   ~Program();
   const compiler::CheckedTree& tree() const { return *tree_; }
   const compiler::ProgramInterface& interface() const { return tree_->interface; }
-  const compiler::SourceManager& sources() const { return sources_; }
-  compiler::FileId file() const { return tree_->file; }
+  const SourceManager& sources() const { return sources_; }
+  FileId file() const { return tree_->file; }
 
  private:
   friend class Machine;
-  Program(const compiler::SourceManager& sources, std::unique_ptr<compiler::CheckedTree> tree);
-  const compiler::SourceManager& sources_;
+  Program(const SourceManager& sources, std::unique_ptr<compiler::CheckedTree> tree);
+  const SourceManager& sources_;
   std::unique_ptr<compiler::CheckedTree> tree_;
   std::vector<int> builtin_ops_;  // library overload index -> operation
   // Every loop statement as GL numbers and emits it (docs/glsl-interface.md): its index in

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "lightshop/compiler/source.h"
+#include "lightshop/diagnostics/source.h"
 #include "lightshop/interp/interpreter.h"
 
 namespace lightshop::interp {
@@ -23,7 +23,7 @@ struct TracedValue {
 enum class TraceKind { Declaration, Expression, If, Loop, Return, Call };
 
 struct TraceEntry {
-  compiler::Span span;    // the statement (loops: the header up to the body)
+  Span span;    // the statement (loops: the header up to the body)
   TraceKind kind = TraceKind::Expression;
   int64_t count = 0;      // times the statement ran (loops: times entered)
   int64_t iterations = 0; // loops: body runs, over all entries
@@ -40,10 +40,10 @@ class Tracer {
   // When a loop limit ended the pixel's program: the loop's status (Machine::loop_status()) and
   // its header; 0 and an empty span otherwise.
   int loop_status = 0;
-  compiler::Span stopped_at;
+  Span stopped_at;
 
   // Used by the interpreter.
-  TraceEntry& entry(const void* key, compiler::Span span, TraceKind kind);
+  TraceEntry& entry(const void* key, Span span, TraceKind kind);
   static void note(TraceEntry& entry, const std::string& label, const Value& value);
 
  private:
@@ -51,10 +51,10 @@ class Tracer {
 };
 
 // `refocus.lsl:9    col = (0.1, 0.2, 0.3, 1)   ×64 …` — the human form (docs/debugging.md).
-std::string trace_text(const Tracer& tracer, const compiler::SourceManager& sources, bool color = false);
+std::string trace_text(const Tracer& tracer, const SourceManager& sources, bool color = false);
 // The same as JSON, for editors: {"pixel": [x, y], "result": [...], "entries": [{"file", "line",
 // "column", "endLine", "endColumn", "kind", "count", "iterations", "values": [{"label", "first",
 // "last", "count"}]}]}. Values are JSON numbers, arrays of numbers or {"pos", "dir"} objects.
-std::string trace_json(const Tracer& tracer, const compiler::SourceManager& sources);
+std::string trace_json(const Tracer& tracer, const SourceManager& sources);
 
 }  // namespace lightshop::interp

@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "lightshop/compiler/diagnostics.h"
+#include "lightshop/diagnostics/diagnostics.h"
 #include "lightshop/live/parameters.h"
 #include "lightshop/runtime/pixel_trace.h"
 #include "lightshop/runtime/renderer.h"
@@ -43,7 +43,7 @@ struct EditorDocument {
 // e.g. a driver failure).
 struct Problem {
   std::optional<Document> document;
-  compiler::Severity severity = compiler::Severity::Error;
+  Severity severity = Severity::Error;
   std::string code;
   std::string message;          // with its notes, one per line
   uint32_t begin = 0, end = 0;  // byte offsets in the text that was built
@@ -120,8 +120,8 @@ class Session {
   bool read(EditorDocument& d);  // from disk; false when missing
   void look_at_disk();
   void look_at_lightfields();
-  void add_problems(const compiler::DiagnosticList& diagnostics);
-  std::optional<Document> document_of(compiler::FileId file) const;
+  void add_problems(const DiagnosticList& diagnostics);
+  std::optional<Document> document_of(FileId file) const;
 
   runtime::Renderer& renderer_;
   SessionOptions options_;
@@ -139,7 +139,7 @@ class Session {
   Parameters parameters_;
   std::map<int, scene::Camera> moved_cameras_;
   std::optional<int> chosen_camera_;
-  std::map<compiler::FileId, Document> built_files_;
+  std::map<FileId, Document> built_files_;
 };
 
 }  // namespace lightshop::live

@@ -33,31 +33,30 @@ class CpuRenderer {
   CpuRenderer(const CpuRenderer&) = delete;
   CpuRenderer& operator=(const CpuRenderer&) = delete;
 
-  compiler::SourceManager& sources() { return *sources_; }
-  bool load_scene(const std::filesystem::path& path, compiler::DiagnosticList& diagnostics);
+  SourceManager& sources() { return *sources_; }
+  bool load_scene(const std::filesystem::path& path, DiagnosticList& diagnostics);
   void set_scene(scene::Scene scene);
   // Replaces the cameras only (per frame: quilts, host engines); bindings and data stay.
   void update_cameras(std::vector<scene::Camera> cameras) { scene_.cameras = std::move(cameras); }
   void set_lightfield(int id, lightfield::LightField lightfield);
-  bool load_program(const std::filesystem::path& path, compiler::DiagnosticList& diagnostics);
-  bool set_program_source(const std::string& name, std::string text, compiler::DiagnosticList& diagnostics);
+  bool load_program(const std::filesystem::path& path, DiagnosticList& diagnostics);
+  bool set_program_source(const std::string& name, std::string text, DiagnosticList& diagnostics);
   bool has_program() const { return program_ != nullptr; }
   const compiler::ProgramInterface& interface() const;
 
-  bool set_uniform_text(const std::string& name, const std::string& value,
-                        compiler::DiagnosticList& diagnostics);
+  bool set_uniform_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics);
   void set_uniform(const std::string& name, std::vector<double> values);
   void clear_uniform_overrides() { overrides_.clear(); }
   // As Renderer's: `--set` for a uniform or a camera attribute (`camera0.focal_distance=1.2`),
   // `--camera NAME` / `--camera OLD=NAME` after load_program, and the camera shown.
-  bool set_text(const std::string& name, const std::string& value, compiler::DiagnosticList& diagnostics);
-  bool set_view_camera(const std::string& spec, compiler::DiagnosticList& diagnostics);
+  bool set_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics);
+  bool set_view_camera(const std::string& spec, DiagnosticList& diagnostics);
   void clear_camera_bindings() { camera_bindings_.clear(); }
   std::optional<int> camera_id(const std::string& name_or_id) const;
   int view_camera() const;
   const scene::Scene& scene() const { return scene_; }
   FrameState& frame() { return frame_; }
-  const compiler::DiagnosticList& warnings() const { return warnings_; }
+  const DiagnosticList& warnings() const { return warnings_; }
 
   // Renders on `threads` threads (0: one per core). Throws Error (R0006, at the loop) when a loop
   // of the program did not finish in some pixel, exactly as Renderer::draw does.
@@ -70,7 +69,7 @@ class CpuRenderer {
  private:
   interp::Inputs inputs(int width, int height) const;
 
-  std::unique_ptr<compiler::SourceManager> sources_;
+  std::unique_ptr<SourceManager> sources_;
   scene::Scene scene_;
   bool has_scene_ = false;
   std::map<int, int> camera_bindings_;  // camera slot the program reads -> the scene camera shown there
@@ -78,7 +77,7 @@ class CpuRenderer {
   std::map<int, lightfield::LightField> loaded_;
   std::unique_ptr<interp::Program> program_;
   std::vector<std::pair<std::string, std::vector<double>>> overrides_;
-  compiler::DiagnosticList warnings_;
+  DiagnosticList warnings_;
   FrameState frame_;
   Image last_;
 };

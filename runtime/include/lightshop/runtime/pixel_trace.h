@@ -41,7 +41,7 @@ struct PixelTrace {
   bool ok = false;
   std::unique_ptr<CpuRenderer> renderer;  // its sources() are the files the record refers to
   interp::Tracer tracer;
-  compiler::DiagnosticList diagnostics;  // the errors when !ok; the scene's warnings either way
+  DiagnosticList diagnostics;  // the errors when !ok; the scene's warnings either way
   std::string text(bool color = false) const {
     return interp::trace_text(tracer, renderer->sources(), color);
   }

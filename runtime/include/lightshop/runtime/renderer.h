@@ -66,11 +66,11 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // The files diagnostics refer to (scene and shader).
-  compiler::SourceManager& sources() { return *sources_; }
-  const compiler::SourceManager& sources() const { return *sources_; }
+  SourceManager& sources() { return *sources_; }
+  const SourceManager& sources() const { return *sources_; }
 
   // Reads and parses a scene file. Light fields are not loaded yet. False on errors.
-  bool load_scene(const std::filesystem::path& path, compiler::DiagnosticList& diagnostics);
+  bool load_scene(const std::filesystem::path& path, DiagnosticList& diagnostics);
   // A scene already parsed from this renderer's sources().
   void set_scene(scene::Scene scene);
   const scene::Scene& scene() const { return scene_; }
@@ -81,7 +81,7 @@ class Renderer {
   // again only when what specialises it changed (a light field's sampling or wrap, or a transform
   // that becomes or stops being the identity), and light fields whose texture modes changed are
   // uploaded again. False, with diagnostics, when one cannot be loaded.
-  bool update_scene(scene::Scene scene, compiler::DiagnosticList& diagnostics);
+  bool update_scene(scene::Scene scene, DiagnosticList& diagnostics);
   // Supplies light field `id` directly (tests, embedding); it replaces what the scene's path
   // would load.
   void set_lightfield(int id, lightfield::LightField lightfield);
@@ -92,18 +92,18 @@ class Renderer {
   // Compiles LightShop source with the scene's symbols; a program that fails to compile leaves
   // the previous one in place. Light fields the program uses are loaded here (errors point at the
   // scene's `path`).
-  bool load_program(const std::filesystem::path& path, compiler::DiagnosticList& diagnostics);
-  bool set_program_source(const std::string& name, std::string text, compiler::DiagnosticList& diagnostics);
+  bool load_program(const std::filesystem::path& path, DiagnosticList& diagnostics);
+  bool set_program_source(const std::string& name, std::string text, DiagnosticList& diagnostics);
   // Hand-written GLSL with the interface it implements (benchmarks, tests, host engines). The
   // text must follow docs/glsl-interface.md.
-  bool set_program_glsl(std::string glsl, compiler::ProgramInterface interface, compiler::DiagnosticList& diagnostics);
+  bool set_program_glsl(std::string glsl, compiler::ProgramInterface interface, DiagnosticList& diagnostics);
   const std::string& glsl() const { return glsl_; }
   const compiler::ProgramInterface& interface() const { return interface_; }
   bool has_program() const { return program_ != 0; }
 
   // Uniform values, applied in order over the program's defaults: the scene's [uniforms], then
   // these. `set_uniform_text` parses `--set` syntax: `0.5`, `true`, `1,2,3` or `[1, 2, 3]`.
-  bool set_uniform_text(const std::string& name, const std::string& value, compiler::DiagnosticList& diagnostics);
+  bool set_uniform_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics);
   void set_uniform(const std::string& name, std::vector<double> values);
   void clear_uniform_overrides() { overrides_.clear(); }
   // The value `u` (of the current program) is drawn with: its default, the scene's, an override.
@@ -113,12 +113,12 @@ class Renderer {
   // attribute named by its scene-file key (`camera0.focal_distance=1.2`; the camera by name or
   // id). A camera value changes the loaded scene's camera: load_scene() starts afresh. R0104 for
   // an unknown camera, R0105 for an attribute the camera lacks or a value it cannot take.
-  bool set_text(const std::string& name, const std::string& value, compiler::DiagnosticList& diagnostics);
+  bool set_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics);
 
   // `--camera NAME` (after load_program): the camera the program reads becomes the named one
   // (name or id). A program that reads several cameras needs `OLD=NAME`, saying which to replace.
   // False (with R0104 in the list) when the scene has no such camera or the choice is ambiguous.
-  bool set_view_camera(const std::string& spec, compiler::DiagnosticList& diagnostics);
+  bool set_view_camera(const std::string& spec, DiagnosticList& diagnostics);
   void clear_camera_bindings() { camera_bindings_.clear(); }
   // The scene's camera with this name or integer id.
   std::optional<int> camera_id(const std::string& name_or_id) const;
@@ -168,15 +168,15 @@ class Renderer {
   unsigned color_texture() const { return color_texture_; }
 
   // Warnings gathered while binding (unknown uniforms in the scene, etc.).
-  const compiler::DiagnosticList& warnings() const { return warnings_; }
+  const DiagnosticList& warnings() const { return warnings_; }
   const StartupTimes& startup_times() const { return times_; }
 
  private:
   struct Texture;
   std::string specialisation_for(const std::vector<int>& used) const;
-  bool finish_program(std::string glsl, compiler::ProgramInterface interface, compiler::DiagnosticList& diagnostics);
-  bool map_driver_log(const std::string& log, compiler::DiagnosticList& diagnostics);
-  bool ensure_lightfields(const std::vector<int>& used, compiler::DiagnosticList& diagnostics);
+  bool finish_program(std::string glsl, compiler::ProgramInterface interface, DiagnosticList& diagnostics);
+  bool map_driver_log(const std::string& log, DiagnosticList& diagnostics);
+  bool ensure_lightfields(const std::vector<int>& used, DiagnosticList& diagnostics);
   void upload(int id, const lightfield::LightField& lf);
   bool use_volume(const lightfield::LightField& lf) const;
   void upload_volume(const lightfield::LightField& lf, Texture& texture, scene::Wrap wrap);
@@ -191,9 +191,9 @@ class Renderer {
 
   Context& context_;
   const Gl& gl_;
-  std::unique_ptr<compiler::SourceManager> sources_;
+  std::unique_ptr<SourceManager> sources_;
   // The LightShop program behind the current shader (absent for raw GLSL): driver messages map to it.
-  std::optional<compiler::FileId> program_file_;
+  std::optional<FileId> program_file_;
   scene::Scene scene_;
   bool has_scene_ = false;
   std::map<int, lightfield::LightField> supplied_;
@@ -207,7 +207,7 @@ class Renderer {
   unsigned vao_ = 0;
   std::map<std::string, int> locations_;
   std::vector<std::pair<std::string, std::vector<double>>> overrides_;
-  compiler::DiagnosticList warnings_;
+  DiagnosticList warnings_;
 
   unsigned fbo_ = 0;
   unsigned color_texture_ = 0;

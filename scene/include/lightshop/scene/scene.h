@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "lightshop/compiler/compiler.h"
-#include "lightshop/compiler/diagnostics.h"
+#include "lightshop/diagnostics/diagnostics.h"
 #include "lightshop/compiler/scene_symbols.h"
-#include "lightshop/compiler/source.h"
+#include "lightshop/diagnostics/source.h"
 
 namespace lightshop::scene {
 
@@ -64,8 +64,8 @@ struct Camera : ImagePlaneGeometry {
   double aperture = 0.0;
   std::optional<double> focus_distance;
 
-  compiler::Span declared_at;  // the [[camera]] header
-  compiler::Span name_span;    // the name value (== declared_at when unnamed)
+  Span declared_at;  // the [[camera]] header
+  Span name_span;    // the name value (== declared_at when unnamed)
 };
 
 // The canonical frame of `camera` for an output of aspect ratio width/height (the look-at form's
@@ -90,9 +90,9 @@ struct LightFieldRef {
   Wrap wrap = Wrap::Border;
   Mat4 transform = identity();      // local-to-world
 
-  compiler::Span declared_at;
-  compiler::Span name_span;
-  compiler::Span path_span;         // the path value, for load errors
+  Span declared_at;
+  Span name_span;
+  Span path_span;         // the path value, for load errors
 };
 
 struct UniformValue {
@@ -100,12 +100,12 @@ struct UniformValue {
   std::vector<double> values;  // a scalar, or an array's elements (matrices column by column)
   bool is_bool = false;
   bool all_integers = false;   // every element was written as a TOML integer
-  compiler::Span span;         // the value
-  compiler::Span key_span;
+  Span span;         // the value
+  Span key_span;
 };
 
 struct Scene {
-  compiler::FileId file = 0;
+  FileId file = 0;
   std::filesystem::path folder;  // relative paths are resolved against this
   std::vector<Camera> cameras;
   std::vector<LightFieldRef> lightfields;
@@ -118,16 +118,16 @@ struct Scene {
 
 // Parses the scene text already added to `sources` as `file`; `path` is the scene file's path on
 // disk (for resolving relative paths). Returns nullopt when there were errors (all reported).
-std::optional<Scene> parse_scene(const compiler::SourceManager& sources, compiler::FileId file,
-                                 const std::filesystem::path& path, compiler::DiagnosticList& diagnostics);
+std::optional<Scene> parse_scene(const SourceManager& sources, FileId file,
+                                 const std::filesystem::path& path, DiagnosticList& diagnostics);
 
 // A scene file is a few kilobytes; larger files are refused before they are read.
 inline constexpr std::size_t kMaxSceneBytes = 16u << 20;
 
 // Reads `path` into `sources` and parses it. An unreadable file (missing, not a regular file, over
 // kMaxSceneBytes) gives S0011 (with an empty span on a file entry that holds only the path).
-std::optional<Scene> load_scene(const std::filesystem::path& path, compiler::SourceManager& sources,
-                                compiler::DiagnosticList& diagnostics);
+std::optional<Scene> load_scene(const std::filesystem::path& path, SourceManager& sources,
+                                DiagnosticList& diagnostics);
 
 // What the compiler needs. `content` says what each light field holds (scene/contents.h has the
 // light-field library's answer); without it every light field's content is Unknown, so

@@ -10,13 +10,11 @@
 
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/scene_symbols.h"
-#include "lightshop/compiler/source.h"
+#include "lightshop/diagnostics/source.h"
 
 namespace lightshop::ide {
 
 using compiler::Analysis;
-using compiler::SourceFile;
-using compiler::Span;
 
 // ---- hover.cpp
 struct Hover {
@@ -97,7 +95,7 @@ struct OutlineSymbol {
   Span selection;  // the name
   std::vector<OutlineSymbol> children;
 };
-std::vector<OutlineSymbol> document_symbols(const Analysis& analysis, compiler::FileId file);
+std::vector<OutlineSymbol> document_symbols(const Analysis& analysis, FileId file);
 
 // ---- semantic_tokens.cpp
 // The order is the server's legend: keep the two in step (the server derives it from these).
@@ -137,7 +135,7 @@ struct TextEdit {
 };
 // Edits that turn the file into its formatted form (none when it already is, or cannot be:
 // files with lexical errors are left alone).
-std::vector<TextEdit> format(const SourceFile& file, compiler::FileId id);
+std::vector<TextEdit> format(const SourceFile& file, FileId id);
 
 // ---- quick_fix.cpp
 // Fixes the compiler suggests: a "did you mean `X`?" on a diagnostic replaces the name it
@@ -150,7 +148,7 @@ struct QuickFix {
 };
 // The fixes for diagnostics that overlap [begin, end].
 std::vector<QuickFix> quick_fixes(const Analysis& analysis, const SourceFile& file,
-                                  compiler::FileId id, uint32_t begin, uint32_t end);
+                                  FileId id, uint32_t begin, uint32_t end);
 
 // ---- shared helpers (ide.cpp)
 // The comment written just above a declaration (consecutive `//` lines or one `/* */` block,
@@ -159,7 +157,7 @@ std::string doc_comment(const Analysis& analysis, const Span& declaration_name);
 // The library entry named `name` (functions and constants), or null.
 const compiler::BuiltinInfo* find_builtin(std::string_view name);
 // The identifier-like word around `offset` (may be empty, at `offset`).
-Span word_at(const SourceFile& file, compiler::FileId id, uint32_t offset);
+Span word_at(const SourceFile& file, FileId id, uint32_t offset);
 // Index of the token containing `offset`, or the one just before it; -1 when none.
 int token_index_at(const Analysis& analysis, uint32_t offset);
 

@@ -97,8 +97,8 @@ class Server {
   };
   const Document& document(const Json& params);
   Target target(const Json& params);
-  Json range_json(const Checked& checked, const compiler::Span& span);
-  Json location_json(const Checked& checked, const compiler::Span& span);
+  Json range_json(const Checked& checked, const Span& span);
+  Json location_json(const Checked& checked, const Span& span);
   Json diagnostics_json(const Checked& checked, const Document& document);
 
   Send send_;

@@ -10,7 +10,7 @@
 
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/scene_symbols.h"
-#include "lightshop/compiler/source.h"
+#include "lightshop/diagnostics/source.h"
 #include "lightshop/lsp/document_store.h"
 #include "lightshop/scene/discovery.h"
 
@@ -25,13 +25,13 @@ struct Checked {
   std::string uri;
   int version = 0;
   std::string scene_stamp;  // what the scene was when this was computed
-  compiler::SourceManager sources;
-  compiler::FileId file = 0;
-  std::optional<compiler::FileId> scene_file;
+  SourceManager sources;
+  FileId file = 0;
+  std::optional<FileId> scene_file;
   std::optional<std::string> scene_path;
   std::optional<compiler::SceneSymbols> scene;
   std::map<std::string, std::string> scene_uniforms;  // name -> the value the scene gives it
-  compiler::DiagnosticList scene_diagnostics;  // errors in the scene file itself
+  DiagnosticList scene_diagnostics;  // errors in the scene file itself
   bool scene_missing = false;                 // a directive names a file that is not there
   std::optional<SceneLocation> scene_location;
   compiler::Analysis analysis;
@@ -40,8 +40,8 @@ struct Checked {
 
 // A scene file's own errors (for the scene file open in an editor).
 struct SceneCheck {
-  compiler::SourceManager sources;
-  compiler::DiagnosticList diagnostics;
+  SourceManager sources;
+  DiagnosticList diagnostics;
 };
 
 // Whether an open TOML document is a scene file: by its language id (`lightshop-scene`, as the

@@ -1,8 +1,8 @@
-#include "lightshop/compiler/source.h"
+#include "lightshop/diagnostics/source.h"
 
 #include <algorithm>
 
-namespace lightshop::compiler {
+namespace lightshop {
 namespace {
 
 // UTF-8 continuation bytes (10xxxxxx) belong to the character before them.
@@ -55,4 +55,4 @@ FileId SourceManager::add(std::string path, std::string text) {
   return static_cast<FileId>(files_.size() - 1);
 }
 
-}  // namespace lightshop::compiler
+}  // namespace lightshop

@@ -5,9 +5,9 @@
 #include <string_view>
 #include <vector>
 
-#include "lightshop/compiler/source.h"
+#include "lightshop/diagnostics/source.h"
 
-namespace lightshop::compiler {
+namespace lightshop {
 
 enum class Severity { Error, Warning };
 
@@ -48,4 +48,4 @@ std::string render_human(const std::vector<Diagnostic>& diagnostics, const Sourc
 std::string render_json(const std::vector<Diagnostic>& diagnostics, const SourceManager& sources,
                         size_t max_errors = 0);
 
-}  // namespace lightshop::compiler
+}  // namespace lightshop

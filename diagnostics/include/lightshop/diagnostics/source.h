@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-namespace lightshop::compiler {
+namespace lightshop {
 
 using FileId = uint32_t;
 
@@ -50,4 +50,4 @@ class SourceManager {
   std::vector<std::unique_ptr<SourceFile>> files_;
 };
 
-}  // namespace lightshop::compiler
+}  // namespace lightshop

@@ -1,9 +1,9 @@
-#include "lightshop/compiler/diagnostics.h"
+#include "lightshop/diagnostics/diagnostics.h"
 
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-namespace lightshop::compiler {
+namespace lightshop {
 
 Diagnostic& DiagnosticList::add(Diagnostic diagnostic) {
   diagnostics_.push_back(std::move(diagnostic));
@@ -176,4 +176,4 @@ std::string render_json(const std::vector<Diagnostic>& diagnostics, const Source
   return doc.dump() + "\n";
 }
 
-}  // namespace lightshop::compiler
+}  // namespace lightshop
