@@ -42,9 +42,10 @@ if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
-# Warnings every LightShop target uses; third-party headers are included as SYSTEM.
+# Warnings every LightShop target uses; third-party headers are included as SYSTEM. Clang (the
+# fuzz build's compiler) has no -Wshadow=local.
 add_library(lightshop_warnings INTERFACE)
-target_compile_options(lightshop_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
+target_compile_options(lightshop_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>
   -Wno-missing-field-initializers
   # GCC 12 reports false -Wrestrict positives inside libstdc++ string concatenation (GCC bug 105329).
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>

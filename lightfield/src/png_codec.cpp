@@ -169,7 +169,8 @@ std::optional<Outcome> write_png(const std::filesystem::path& path, const WriteS
       return std::nullopt;
     }
     // A name set twice keeps its first place, as in an ImageSpec.
-    auto same = std::find_if(text.begin(), text.end(), [&](const auto& p) { return p.first == name; });
+    auto same =
+        std::find_if(text.begin(), text.end(), [&name = name](const auto& p) { return p.first == name; });
     if (same != text.end())
       same->second = value;
     else
