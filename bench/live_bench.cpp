@@ -1,9 +1,10 @@
 // The live window's costs (docs/performance.md, "The live window"):
 //   1. UI overhead per frame: a window frame with the Dear ImGui panels minus one without them
 //      (both idle: the program is not drawn again; the copy of the frame and the swap are in both);
-//   2. keystroke to new image for the paper's Figure 2 program on the toy scene: the rebuild after
-//      an edit (parse, compile, GL link) and the first frame after it, headless (EGL), the path a
-//      keystroke takes after the editor's debounce;
+//   2. keystroke to new image for the paper's Figure 2 program on the toy scene, headless (EGL),
+//      the path a keystroke takes after the editor's debounce: the preview (the reference
+//      interpreter at the window's preview size), then the rebuild (parse, compile, GL link) and the
+//      first frame after it;
 //   3. frames per second of the toy scene in the window at 512² and 1024² (every frame drawn).
 // Needs an X display for 1 and 3 (--window-only runs those, --no-window the rest: GLFW does not start
 // after EGL, nor again after it ended, so each window measurement is a process: MODE ui, frame, 512,
@@ -84,9 +85,11 @@ int main(int argc, char** argv) {
     // 2. Keystroke to new image, headless.
     auto context = runtime::create_context(runtime::Backend::Egl);
     runtime::Renderer renderer(*context);
-    live::SessionOptions o;
+    // The window's preview settings (docs/live.md, "Previews").
+    live::SessionOptions o = live::WindowOptions{}.session;
     o.scene = toy / "scene.toml";
     o.shader = toy / "toy.lsl";
+    o.output_width = o.output_height = 512;
     live::Session session(renderer, o);
     if (!session.build()) {
       std::fprintf(stderr, "live_bench: the toy scene does not build: %s\n",
@@ -94,7 +97,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     renderer.draw(512, 512);
-    std::vector<double> build_ms, frame_ms, total_ms;
+    std::vector<double> preview_ms, build_ms, frame_ms, total_ms;
+    int preview_w = 0, preview_h = 0;
     const size_t at = session.document(live::Document::Shader).text.find("LtVec4(1, 0.5, 0.5, 1)");
     if (at == std::string::npos) {
       std::fprintf(stderr, "live_bench: toy.lsl has no `LtVec4(1, 0.5, 0.5, 1)` to edit\n");
@@ -104,22 +108,36 @@ int main(int argc, char** argv) {
       // A keystroke that changes the program: the tint's default.
       auto& doc = session.document(live::Document::Shader);
       doc.text[at + 12] = i % 2 ? '5' : '6';  // 0.5 <-> 0.6
+      // As the window's loop does it: the poll after the debounce draws the preview, the next
+      // one builds, and the frame after that is the driver's first draw of the new program.
+      auto tp = Clock::now();
+      session.edited(live::Document::Shader, tp);
+      const int previews = session.previews();
+      session.poll(tp + o.debounce);
+      if (session.previews() == previews || !session.preview()) {
+        std::fprintf(stderr, "live_bench: the edit was not previewed\n");
+        return 1;
+      }
+      preview_ms.push_back(ms_since(tp));
+      preview_w = session.preview()->image.width;
+      preview_h = session.preview()->image.height;
       auto t0 = Clock::now();
-      session.edited(live::Document::Shader, t0);
-      session.build();
+      session.poll(t0 + o.debounce);
       double b = ms_since(t0);
       auto t1 = Clock::now();
       renderer.draw(512, 512);
       double f = ms_since(t1);
       build_ms.push_back(b);
       frame_ms.push_back(f);
-      total_ms.push_back(b + f);
+      total_ms.push_back(preview_ms.back() + b + f);
     }
+    std::printf("keystroke_to_preview_ms median=%.1f (the reference interpreter at %dx%d) + debounce %lld\n",
+                median(preview_ms), preview_w, preview_h, static_cast<long long>(o.debounce.count()));
     std::printf(
-        "keystroke_to_image_ms median=%.1f (rebuild median=%.1f, first frame 512x512 median=%.1f) + debounce "
-        "%lld\n",
-        median(total_ms), median(build_ms), median(frame_ms),
-        static_cast<long long>(live::SessionOptions{}.debounce.count()));
+        "keystroke_to_image_ms median=%.1f (preview, then rebuild median=%.1f, first frame 512x512 "
+        "median=%.1f) + "
+        "debounce %lld\n",
+        median(total_ms), median(build_ms), median(frame_ms), static_cast<long long>(o.debounce.count()));
     renderer.draw(512, 512);
     std::vector<double> steady;
     for (int i = 0; i < 10; ++i) {

@@ -1,6 +1,7 @@
 #include "lightshop/live/session.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -18,6 +19,11 @@ namespace {
 
 // Larger sources are refused before they are read (the editor holds them whole).
 constexpr uintmax_t kMaxDocumentBytes = 8u << 20;
+
+// A preview's time (checking the program and drawing it), and the pixels of the draw that
+// measures the program's cost first (docs/live.md, "Previews").
+constexpr double kPreviewBudgetMs = 60;
+constexpr int kPreviewProbePixels = 16 * 16;
 
 // A light field's files as a comparable stamp: size and time of a file, or of a folder's newest
 // entry (at most kMaxEntries looked at); "" when it is missing.
@@ -176,9 +182,97 @@ bool Session::poll(Clock::time_point now) {
     }
   }
   if (!build_due_ || now < *build_due_) return false;
+  if (options_.preview_pixels > 0 && ready_ && shader_.version != built_shader_version_ &&
+      shader_.version != previewed_version_) {
+    previewed_version_ = shader_.version;
+    // Shown first: the build (and the driver's compile at its first frame) follows at the next poll.
+    if (draw_preview()) return true;
+  }
   build_due_.reset();
   build();
   return true;
+}
+
+template <class R>
+bool Session::bind_view(R& r, compiler::DiagnosticList& diagnostics) const {
+  bool ok = true;
+  if (chosen_camera_) {
+    const auto& used = r.interface().cameras_used;
+    int slot = used.empty() ? 0 : used.front();
+    ok = r.set_view_camera(std::to_string(slot) + "=" + std::to_string(*chosen_camera_), diagnostics);
+  } else if (!options_.camera.empty()) {
+    ok = r.set_view_camera(options_.camera, diagnostics);
+  }
+  r.clear_uniform_overrides();
+  for (const auto& [name, value] : options_.sets) ok = r.set_text(name, value, diagnostics) && ok;
+  // Cameras moved in the window win over the file and --set, while the scene has them.
+  std::vector<scene::Camera> cameras = r.scene().cameras;
+  for (auto& [id, camera] : moved_cameras_)
+    if (id < static_cast<int>(cameras.size())) {
+      scene::Camera moved = camera;
+      moved.name = cameras[static_cast<size_t>(id)].name;
+      moved.declared_at = cameras[static_cast<size_t>(id)].declared_at;
+      moved.name_span = cameras[static_cast<size_t>(id)].name_span;
+      cameras[static_cast<size_t>(id)] = moved;
+    }
+  r.update_cameras(std::move(cameras));
+  return ok;
+}
+
+bool Session::prepare_preview_scene() {
+  if (preview_renderer_ && preview_scene_text_ == scene_.text) return true;
+  preview_renderer_.reset();
+  auto r = std::make_unique<runtime::CpuRenderer>();
+  compiler::DiagnosticList diagnostics;
+  const compiler::FileId file = r->sources().add(scene_.path.string(), scene_.text);
+  std::optional<scene::Scene> s = scene::parse_scene(r->sources(), file, scene_.path, diagnostics);
+  if (!s) return false;
+  r->set_scene(std::move(*s));
+  preview_renderer_ = std::move(r);
+  preview_scene_text_ = scene_.text;
+  return true;
+}
+
+bool Session::draw_preview() {
+  const auto t0 = Clock::now();
+  try {
+    if (!prepare_preview_scene()) return false;
+    runtime::CpuRenderer& r = *preview_renderer_;
+    compiler::DiagnosticList diagnostics;
+    if (!r.set_program_source(shader_.path.string(), shader_.text, diagnostics)) return false;
+    r.clear_camera_bindings();
+    if (!bind_view(r, diagnostics)) return false;
+    for (const Parameter& p : parameters_.list())
+      if (p.changed) r.set_uniform(p.info.name, p.value);
+    r.frame() = renderer_.frame();
+    // The output's aspect at `pixels` pixels, never larger than the output.
+    const double w = std::max(1, options_.output_width), h = std::max(1, options_.output_height);
+    auto draw = [&](double pixels) {
+      const double scale = std::min(1.0, std::sqrt(pixels / (w * h)));
+      return r.render(std::max(1, static_cast<int>(std::lround(w * scale))),
+                      std::max(1, static_cast<int>(std::lround(h * scale))));
+    };
+    // A program's cost per pixel is known only once it runs (a 256-sample lens loop costs a
+    // hundred times a pinhole's), so a tiny draw measures it, and the preview gets as many pixels
+    // as the rest of the time budget buys, up to preview_pixels.
+    const double first_pixels = std::min<double>(kPreviewProbePixels, options_.preview_pixels);
+    Preview p;
+    const auto t1 = Clock::now();
+    p.image = draw(first_pixels);
+    const double probe_ms = std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
+    const double left_ms =
+        kPreviewBudgetMs - std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    const double affordable = left_ms > 0 ? first_pixels * left_ms / std::max(probe_ms, 0.01) : 0;
+    const double pixels = std::min<double>(options_.preview_pixels, affordable);
+    if (pixels >= 2 * first_pixels) p.image = draw(pixels);
+    p.shader_version = shader_.version;
+    p.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    preview_ = std::move(p);
+    ++previews_;
+    return true;
+  } catch (const runtime::Error&) {
+    return false;  // a loop limit or a light field that cannot be read: the build reports it
+  }
 }
 
 std::optional<Document> Session::document_of(compiler::FileId file) const {
@@ -231,27 +325,7 @@ bool Session::build() {
       ok = renderer_.set_program_source(shader_.path.string(), shader_.text, diagnostics);
     }
     if (ok) {
-      if (chosen_camera_) {
-        const auto& used = renderer_.interface().cameras_used;
-        int slot = used.empty() ? 0 : used.front();
-        ok = renderer_.set_view_camera(std::to_string(slot) + "=" + std::to_string(*chosen_camera_),
-                                       diagnostics);
-      } else if (!options_.camera.empty()) {
-        ok = renderer_.set_view_camera(options_.camera, diagnostics);
-      }
-      renderer_.clear_uniform_overrides();
-      for (const auto& [name, value] : options_.sets) ok = renderer_.set_text(name, value, diagnostics) && ok;
-      // Cameras moved in the window win over the file and --set, while the scene has them.
-      std::vector<scene::Camera> cameras = renderer_.scene().cameras;
-      for (auto& [id, camera] : moved_cameras_)
-        if (id < static_cast<int>(cameras.size())) {
-          scene::Camera moved = camera;
-          moved.name = cameras[static_cast<size_t>(id)].name;
-          moved.declared_at = cameras[static_cast<size_t>(id)].declared_at;
-          moved.name_span = cameras[static_cast<size_t>(id)].name_span;
-          cameras[static_cast<size_t>(id)] = moved;
-        }
-      renderer_.update_cameras(std::move(cameras));
+      ok = bind_view(renderer_, diagnostics);
       parameters_.rebind(renderer_.interface(),
                          [&](const compiler::UniformInfo& u) { return renderer_.uniform_value(u); });
       for (const Parameter& p : parameters_.list())
@@ -270,6 +344,7 @@ bool Session::build() {
   // Light fields the new scene names are watched from now on.
   if (ok) look_at_lightfields();
   stale_ = !ok;
+  built_shader_version_ = shader_.version;
   if (ok) {
     ready_ = true;
     ++generation_;

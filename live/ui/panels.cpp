@@ -306,6 +306,12 @@ void Window::State::hud() {
     ImGui::TextColored(ImVec4(0.6f, 0.8f, 1, 1), "(drawing %dx%d)", w, h);
   }
   ImGui::TextUnformatted(renderer_name.c_str());
+  if (showing_preview && session->preview()) {
+    const Preview& p = *session->preview();
+    ImGui::TextColored(ImVec4(0.6f, 0.8f, 1, 1),
+                       "PREVIEW %dx%d (reference interpreter, %.0f ms): building...", p.image.width,
+                       p.image.height, p.ms);
+  }
   if (session->stale()) {
     ImGui::TextColored(ImVec4(1, 0.35f, 0.35f, 1), "STALE: the last good frame; fix the errors to render");
     // A frame around the stale image, over everything.

@@ -64,6 +64,53 @@ void Window::State::screenshot() {
   }
 }
 
+void Window::State::show_preview(const Preview& preview) {
+  const runtime::Gl& gl = context->gl();
+  const runtime::Image& image = preview.image;
+  if (image.width < 1 || image.height < 1) return;
+  if (!preview_texture || image.width != preview_width || image.height != preview_height) {
+    // Immutable storage: a new size gets a new texture.
+    if (preview_texture) gl.DeleteTextures(1, &preview_texture);
+    if (!preview_framebuffer) gl.GenFramebuffers(1, &preview_framebuffer);
+    gl.GenTextures(1, &preview_texture);
+    gl.BindTexture(GL_TEXTURE_2D, preview_texture);
+    gl.TexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA32F, image.width, image.height);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, preview_framebuffer);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, preview_texture, 0);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    preview_width = image.width;
+    preview_height = image.height;
+  }
+  // The image's top row first; GL's bottom row first.
+  std::vector<float> bottom_up(image.rgba.size());
+  const size_t row = static_cast<size_t>(image.width) * 4;
+  for (int y = 0; y < image.height; ++y)
+    std::copy_n(&image.rgba[static_cast<size_t>(image.height - 1 - y) * row], row,
+                &bottom_up[static_cast<size_t>(y) * row]);
+  gl.BindTexture(GL_TEXTURE_2D, preview_texture);
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGBA, GL_FLOAT, bottom_up.data());
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+  showing_preview = true;
+}
+
+void Window::State::present_preview(int x, int y, int width, int height) {
+  if (!preview_framebuffer || width < 1 || height < 1) return;
+  const runtime::Gl& gl = context->gl();
+  // Fitted as Renderer::present_into fits the full frame, so the preview covers the same pixels.
+  const double scale =
+      std::min(static_cast<double>(width) / options.width, static_cast<double>(height) / options.height);
+  const int w = static_cast<int>(options.width * scale), h = static_cast<int>(options.height * scale);
+  const int x0 = x + (width - w) / 2, y0 = y + (height - h) / 2;
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, preview_framebuffer);
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  gl.Enable(GL_FRAMEBUFFER_SRGB);  // linear values, encoded by the window's sRGB framebuffer
+  gl.BlitFramebuffer(0, 0, preview_width, preview_height, x0, y0, x0 + w, y0 + h, GL_COLOR_BUFFER_BIT,
+                     GL_LINEAR);
+  gl.Disable(GL_FRAMEBUFFER_SRGB);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 json Window::State::state() const {
   json j;
   j["frames"] = frames;
@@ -71,6 +118,8 @@ json Window::State::state() const {
   j["generation"] = session->generation();
   j["stale"] = session->stale();
   j["ready"] = session->ready();
+  j["previews"] = session->previews();
+  j["showing_preview"] = showing_preview;
   j["scale"] = last_scale;
   int wx = 0, wy = 0;
   glfwGetWindowPos(window, &wx, &wy);
@@ -123,6 +172,8 @@ void remember_taps(GLFWwindow* window, int key, int, int action, int) {
 Window::Window(WindowOptions options) : s_(std::make_unique<State>()) {
   State& s = *s_;
   s.options = std::move(options);
+  s.options.session.output_width = s.options.width;
+  s.options.session.output_height = s.options.height;
   s.context =
       runtime::create_context(runtime::Backend::Window, s.options.window_width, s.options.window_height,
                               "LightShop — " + s.options.session.shader.filename().string());
@@ -143,6 +194,9 @@ Window::Window(WindowOptions options) : s_(std::make_unique<State>()) {
 }
 
 Window::~Window() {
+  const runtime::Gl& gl = s_->context->gl();
+  if (s_->preview_texture) gl.DeleteTextures(1, &s_->preview_texture);
+  if (s_->preview_framebuffer) gl.DeleteFramebuffers(1, &s_->preview_framebuffer);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
@@ -223,7 +277,16 @@ bool Window::frame() {
     s.hud();
     s.trace_marker();
   }
-  if (s.session->poll(now)) s.need_draw = true;
+  const int previews = s.session->previews();
+  if (s.session->poll(now)) {
+    if (s.session->previews() != previews && s.session->preview()) {
+      // A preview of the edit: shown now; the program is built at the next poll.
+      s.show_preview(*s.session->preview());
+    } else {
+      s.need_draw = true;
+    }
+  }
+  if (s.session->stale()) s.showing_preview = false;  // the last good frame, marked stale
   auto t_ui = Clock::now();
 
   // The program's input: keys unless the UI has the keyboard, the cursor over the view.
@@ -285,6 +348,7 @@ bool Window::frame() {
       try {
         s.renderer->draw(w, h);
         s.drawn_once = true;
+        s.showing_preview = false;
         ++s.draws;
         if (scale >= 1 && !s.options.output.empty())
           runtime::write_image(s.renderer->read_back(), s.options.output, s.options.depth);
@@ -316,7 +380,10 @@ bool Window::frame() {
   // Window coordinates are top-left, framebuffer bottom-left (and may be scaled on HiDPI).
   const double sx = static_cast<double>(fb_w) / std::max(1, win_w),
                sy = static_cast<double>(fb_h) / std::max(1, win_h);
-  if (s.drawn_once)
+  if (s.showing_preview)
+    s.present_preview(static_cast<int>(s.view_x * sx), static_cast<int>((H - s.view_y - s.view_h) * sy),
+                      static_cast<int>(s.view_w * sx), static_cast<int>(s.view_h * sy));
+  else if (s.drawn_once)
     s.renderer->present_into(
         static_cast<int>(s.view_x * sx), static_cast<int>((H - s.view_y - s.view_h) * sy),
         static_cast<int>(s.view_w * sx), static_cast<int>(s.view_h * sy), s.options.width, s.options.height);

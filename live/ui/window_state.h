@@ -69,6 +69,12 @@ struct Window::State {
   // frames (a quick tap on a slow frame) would be missed. Such keys are held down for one frame.
   std::vector<int> pressed_since_frame, tapped, release_next;
   Clock::time_point last_activity = Clock::now();  // the last input event or change
+  // The session's last preview (docs/live.md, "Previews"), in a texture of its own, shown instead
+  // of the renderer's frame from its arrival until the GL renderer draws again.
+  unsigned preview_texture = 0, preview_framebuffer = 0;
+  int preview_width = 0, preview_height = 0;
+  int shown_previews = 0;
+  bool showing_preview = false;
 
   // window.cpp
   void rect(const std::string& name);
@@ -76,6 +82,9 @@ struct Window::State {
   std::optional<scene::Camera> view_camera() const;
   void move(const std::optional<scene::Camera>& moved);
   void screenshot();
+  void show_preview(const Preview& preview);
+  // Blits the frame (`preview`: the preview) fitted into the view rectangle, in framebuffer pixels.
+  void present_preview(int x, int y, int width, int height);
   // Keys and the mouse in the view (input.cpp).
   void global_keys();
   void view_mouse();

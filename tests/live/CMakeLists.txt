@@ -1,6 +1,6 @@
 # The live window: the session headless (EGL), and the window under Xvfb with xdotool.
 add_executable(live_session_tests session_test.cpp trace_test.cpp)
-target_link_libraries(live_session_tests PRIVATE lightshop_live lightshop_warnings GTest::gtest_main)
+target_link_libraries(live_session_tests PRIVATE lightshop_live lightshop_test_support lightshop_warnings GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(live_session_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 

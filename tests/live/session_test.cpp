@@ -20,6 +20,7 @@
 #include "lightshop/live/parameters.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/scene/camera_attributes.h"
+#include "synthetic.h"
 #include "two_cameras.h"
 
 namespace fs = std::filesystem;
@@ -65,11 +66,10 @@ struct Fixture {
   runtime::Renderer renderer{*context};
   std::unique_ptr<live::Session> session;
   explicit Fixture(const std::string& name, const std::string& scene = kScene,
-                   const std::string& shader = kShader)
+                   const std::string& shader = kShader, live::SessionOptions o = {})
       : dir(temp_dir(name)) {
     write(dir / "scene.toml", scene);
     write(dir / "s.lsl", shader);
-    live::SessionOptions o;
     o.scene = dir / "scene.toml";
     o.shader = dir / "s.lsl";
     o.disk_poll = 0ms;
@@ -235,6 +235,71 @@ TEST(LiveSession, ChangedLightFieldsReload) {
   EXPECT_EQ(p.document, live::Document::Scene);
   EXPECT_EQ(f.session->document(live::Document::Scene).text.substr(p.begin, 1), "\"");
   fs::remove_all(dir);
+}
+
+// A shader edit is first drawn by the reference interpreter, in the state the window shows (a
+// moved camera, a parameter changed), small and with the output's aspect; the GL build follows at
+// the next poll and draws the same picture: two implementations, compared pixel by pixel.
+TEST(LiveSession, EditsArePreviewedByTheInterpreterFirst) {
+  fs::path data = temp_dir("preview-data");
+  lightfield::save_lsf(test_support::synthetic("statue", 4, 4, 32, 32), data / "statue.lsf",
+                       lightfield::Encoding::rgba32f);
+  const std::string scene =
+      "[[camera]]\nname = \"main\"\neye = [0.0, 0.0, 2.5]\ntarget = [0.0, 0.0, 0.0]\n\n"
+      "[[lightfield]]\nname = \"statue\"\npath = \"" +
+      (data / "statue.lsf").string() + "\"\n";
+  const std::string shader =
+      "uniform LtFloat gain = 1;\nLtColor main(LtVec2 currentPixel)\n{\n"
+      "  LtRay r = LiGetRay(main, currentPixel, LtVec2(0, 0));\n"
+      "  return LiSampleLF(statue, r) * gain * 0.5 + LtVec4(0, 0, 0, 0.5);\n}\n";
+  live::SessionOptions o;
+  o.preview_pixels = 24 * 12;
+  o.output_width = 48;
+  o.output_height = 24;
+  Fixture f("preview", scene, shader, o);
+  ASSERT_TRUE(f.built());
+  ASSERT_FALSE(f.session->stale()) << f.session->problems()[0].summary;
+  EXPECT_EQ(f.session->previews(), 0) << "the first build is not previewed";
+  const int generation = f.session->generation();
+
+  scene::Camera moved = f.session->cameras()[0];
+  moved.eye = {0.3, 0.2, 2.2};
+  f.session->move_camera(moved);
+  live::Parameter& gain = f.session->parameters().list()[0];
+  f.session->parameters().set(gain, {0.8});
+  f.session->apply(gain);
+
+  auto& doc = f.session->document(live::Document::Shader);
+  doc.text.replace(doc.text.find("* 0.5"), 5, "* 0.75");
+  auto t = live::Clock::now();
+  f.session->edited(live::Document::Shader, t);
+  ASSERT_TRUE(f.session->poll(t + 100ms));
+  EXPECT_EQ(f.session->previews(), 1);
+  EXPECT_EQ(f.session->generation(), generation) << "the preview comes before the build";
+  ASSERT_TRUE(f.session->preview());
+  const runtime::Image preview = f.session->preview()->image;
+  EXPECT_LE(preview.width * preview.height, o.preview_pixels);
+  EXPECT_NEAR(static_cast<double>(preview.width) / preview.height, 2.0, 0.2) << "the output's aspect";
+
+  ASSERT_TRUE(f.session->poll(t + 100ms));
+  EXPECT_EQ(f.session->generation(), generation + 1);
+  EXPECT_EQ(f.session->previews(), 1);
+  const runtime::Image gl = f.renderer.render(preview.width, preview.height);
+  float difference = 0, low = 1, high = 0;
+  for (size_t i = 0; i < gl.rgba.size(); ++i) {
+    difference = std::max(difference, std::abs(gl.rgba[i] - preview.rgba[i]));
+    if (i % 4 == 0) low = std::min(low, gl.rgba[i]), high = std::max(high, gl.rgba[i]);
+  }
+  EXPECT_LE(difference, 3e-3f) << "the preview and the GL frame differ";
+  EXPECT_GT(high - low, 0.1f) << "the frame is flat: the comparison shows nothing";
+
+  // An edit with an error is not previewed: the build reports it, and the last frame stays.
+  doc.text += "oops";
+  f.session->edited(live::Document::Shader, t);
+  ASSERT_TRUE(f.session->poll(t + 100ms));
+  EXPECT_EQ(f.session->previews(), 1);
+  EXPECT_TRUE(f.session->stale());
+  fs::remove_all(data);
 }
 
 TEST(LiveSession, SaveParametersWritesTheSceneUniforms) {

@@ -261,6 +261,7 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
   }
   w.keep("live-window.png");
   const int generation = s["generation"];
+  const int previews = s["previews"];
   {
     SCOPED_TRACE("typing an error in the editor shows it and keeps the last frame");
     Png before = crop_view(w.window(), s);
@@ -273,6 +274,7 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
     EXPECT_EQ(s["problems"][0]["document"], "shader");
     EXPECT_EQ(s["problems"][0]["line"], 10);
     EXPECT_EQ(s["generation"], generation);
+    EXPECT_EQ(s["previews"], previews) << "a program with errors was previewed";
     EXPECT_LE(max_difference(before, crop_view(w.window(), s)), 0) << "the last good frame changed";
     w.move(w.point(s, "editor:shader", 0.2, 0.9));  // off the text: the tooltip would hide it
     s = w.ask();
@@ -288,6 +290,8 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
     EXPECT_FALSE(s["stale"]);
     EXPECT_GT(s["generation"].get<int>(), generation);
     EXPECT_TRUE(s["problems"].empty()) << s["problems"].dump();
+    EXPECT_GT(s["previews"].get<int>(), previews) << "the fixed program was not previewed first";
+    EXPECT_FALSE(s["showing_preview"]) << "the preview stayed after the GL frame";
   }
   {
     SCOPED_TRACE("Ctrl+click in the view traces that pixel into the Trace tab");

@@ -20,6 +20,8 @@
 
 #include "lightshop/compiler/diagnostics.h"
 #include "lightshop/live/parameters.h"
+#include "lightshop/runtime/cpu_renderer.h"
+#include "lightshop/runtime/image.h"
 #include "lightshop/runtime/pixel_trace.h"
 #include "lightshop/runtime/renderer.h"
 
@@ -58,6 +60,18 @@ struct SessionOptions {
   std::string camera;                                     // --camera
   std::chrono::milliseconds debounce{40};                 // after the last keystroke
   std::chrono::milliseconds disk_poll{200};               // how often files are looked at
+  // Previews (docs/live.md, "Previews"): a shader edit is first drawn by the reference interpreter
+  // at about this many pixels, the output's aspect kept, before the GL build whose first frame
+  // makes the driver compile the program (seconds on llvmpipe for a big one). 0: no previews.
+  int preview_pixels = 0;
+  int output_width = 512, output_height = 512;  // the full frame, whose aspect a preview keeps
+};
+
+// A shader edit drawn by the reference interpreter before the GL renderer has it.
+struct Preview {
+  runtime::Image image;         // linear premultiplied, top row first
+  uint64_t shader_version = 0;  // the shader text it shows
+  double ms = 0;                // checking the program and drawing it
 };
 
 class Session {
@@ -92,6 +106,11 @@ class Session {
   // Counts the successful builds.
   int generation() const { return generation_; }
   double last_build_ms() const { return last_build_ms_; }
+  // The last preview, when it shows a newer text than the program built: drawn instead of the
+  // last frame until a build of that text (or a later one) is drawn.
+  const std::optional<Preview>& preview() const { return preview_; }
+  // Counts the previews drawn.
+  int previews() const { return previews_; }
 
   Parameters& parameters() { return parameters_; }
   // Applies a parameter's value to the renderer (after Parameters::set).
@@ -121,6 +140,15 @@ class Session {
   void look_at_disk();
   void look_at_lightfields();
   void add_problems(const compiler::DiagnosticList& diagnostics);
+  // Draws the documents' text with the reference interpreter into preview_; false (and nothing
+  // drawn) when it has errors, which the build that follows reports, or stops at a loop limit.
+  bool draw_preview();
+  // The scene parsed from `scene_.text` for the preview renderer; false on errors.
+  bool prepare_preview_scene();
+  // What the window changed, applied to a renderer (GL or CPU) after its program is set:
+  // --camera or the camera chosen, --set, the cameras moved. False on errors.
+  template <class R>
+  bool bind_view(R& r, compiler::DiagnosticList& diagnostics) const;
   std::optional<Document> document_of(compiler::FileId file) const;
 
   runtime::Renderer& renderer_;
@@ -140,6 +168,14 @@ class Session {
   std::map<int, scene::Camera> moved_cameras_;
   std::optional<int> chosen_camera_;
   std::map<compiler::FileId, Document> built_files_;
+  uint64_t built_shader_version_ = 0;  // the shader text of the last build
+  // The previews' renderer, kept while the scene text stays the same so that its light fields
+  // are read once.
+  std::unique_ptr<runtime::CpuRenderer> preview_renderer_;
+  std::string preview_scene_text_;
+  std::optional<Preview> preview_;
+  uint64_t previewed_version_ = 0;  // the last shader text a preview was tried for
+  int previews_ = 0;
 };
 
 }  // namespace lightshop::live

@@ -12,7 +12,7 @@
 namespace lightshop::live {
 
 struct WindowOptions {
-  SessionOptions session;
+  SessionOptions session{.preview_pixels = 128 * 128};
   int width = 512, height = 512;  // the output (full resolution)
   int window_width = 1280, window_height = 800;
   double time = 0;     // LiTime() at the start
