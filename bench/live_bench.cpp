@@ -45,26 +45,36 @@ std::string load_average() {
   return a + " " + b + " " + c;
 }
 
-live::WindowOptions window_options(const fs::path& toy, int size, bool ui) {
+live::WindowOptions window_options(const fs::path& toy, int size, bool ui, bool every_frame = false) {
   live::WindowOptions o;
   o.session.scene = toy / "scene.toml";
   o.session.shader = toy / "toy.lsl";
   o.width = o.height = size;
   o.quiet = true;
   o.draw_ui = ui;
+  o.present_every_frame = every_frame;
   return o;
 }
 
 // Median wall time of an idle window frame, after the first frames (shader compiles, first draw).
-double idle_frame_ms(const fs::path& toy, bool ui, int frames) {
-  live::Window w(window_options(toy, 512, ui));
+// `every_frame`: presented even when nothing changed, the cost of a UI that changes every frame.
+double idle_frame_ms(const fs::path& toy, bool ui, bool every_frame, int frames) {
+  live::Window w(window_options(toy, 512, ui, every_frame));
   for (int i = 0; i < 30; ++i) w.frame();
-  std::vector<double> ms;
+  std::vector<double> ms, ui_ms, present_ms;
+  int presented = 0;
   for (int i = 0; i < frames; ++i) {
     auto t0 = Clock::now();
     w.frame();
     ms.push_back(ms_since(t0));
+    ui_ms.push_back(w.times().ui);
+    present_ms.push_back(w.times().present);
+    presented += w.times().presented ? 1 : 0;
   }
+  std::printf(
+      "  %d of %d frames presented; the window's own split, medians: ui %.2f ms (ImGui build and draw "
+      "calls), present %.2f ms (frame copy, rasterising the draws, swap)\n",
+      presented, frames, median(ui_ms), median(present_ms));
   return median(ms);
 }
 
@@ -72,7 +82,9 @@ double idle_frame_ms(const fs::path& toy, bool ui, int frames) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: live_bench EXAMPLES_DIR [--no-window | --window-only [ui | frame | 512 | 1024]]\n");
+    std::fprintf(stderr,
+                 "usage: live_bench EXAMPLES_DIR [--no-window | --window-only [ui | frame | ui-every | "
+                 "frame-every | 512 | 1024]]\n");
     return 2;
   }
   const fs::path toy = fs::path(argv[1]) / "toy";
@@ -151,13 +163,14 @@ int main(int argc, char** argv) {
   if (window) {
     // One window per process: GLFW does not start again in a process that ended it. MODE picks it.
     const std::string mode = argc > 3 ? argv[3] : "ui";
-    if (mode == "ui") {
-      // 1. UI overhead at 1280x800: an idle frame with the panels, then one with the frame only.
-      const double with_ui = idle_frame_ms(toy, true, 200);
-      std::printf("window 1280x800 idle frame_ms median with UI: %.2f\n", with_ui);
-    } else if (mode == "frame") {
-      const double without_ui = idle_frame_ms(toy, false, 200);
-      std::printf("window 1280x800 idle frame_ms median, frame only: %.2f\n", without_ui);
+    // 1. UI overhead at 1280x800: idle frames with the panels and with the frame only, presented
+    // when something changed (ui, frame: the window's behaviour) or every frame (ui-every,
+    // frame-every: a UI that changes every frame, as while typing or dragging).
+    if (mode == "ui" || mode == "frame" || mode == "ui-every" || mode == "frame-every") {
+      const bool with_ui = mode.starts_with("ui"), every = mode.ends_with("every");
+      const double ms = idle_frame_ms(toy, with_ui, every, 200);
+      std::printf("window 1280x800 idle frame_ms median, %s, %s: %.2f\n", with_ui ? "with UI" : "frame only",
+                  every ? "presented every frame" : "presented when changed", ms);
     } else {
       // 3. Frames per second of the toy scene in the window, every frame drawn.
       const int size = std::atoi(mode.c_str()) > 0 ? std::atoi(mode.c_str()) : 512;

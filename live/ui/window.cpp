@@ -111,6 +111,28 @@ void Window::State::present_preview(int x, int y, int width, int height) {
   gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+bool Window::State::ui_changed(const ImDrawData* data) {
+  ui_bytes.clear();
+  auto put = [&](const void* p, size_t n) {
+    const char* c = static_cast<const char*>(p);
+    ui_bytes.insert(ui_bytes.end(), c, c + n);
+  };
+  if (data && data->Valid)
+    for (int i = 0; i < data->CmdListsCount; ++i) {
+      const ImDrawList* list = data->CmdLists[i];
+      put(list->VtxBuffer.Data, static_cast<size_t>(list->VtxBuffer.Size) * sizeof(ImDrawVert));
+      put(list->IdxBuffer.Data, static_cast<size_t>(list->IdxBuffer.Size) * sizeof(ImDrawIdx));
+      for (const ImDrawCmd& cmd : list->CmdBuffer) {
+        put(&cmd.ClipRect, sizeof cmd.ClipRect);
+        put(&cmd.TextureId, sizeof cmd.TextureId);
+        put(&cmd.VtxOffset, sizeof cmd.VtxOffset);
+        put(&cmd.IdxOffset, sizeof cmd.IdxOffset);
+        put(&cmd.ElemCount, sizeof cmd.ElemCount);
+      }
+    }
+  return ui_bytes != presented_ui_bytes;
+}
+
 json Window::State::state() const {
   json j;
   j["frames"] = frames;
@@ -119,6 +141,7 @@ json Window::State::state() const {
   j["stale"] = session->stale();
   j["ready"] = session->ready();
   j["previews"] = session->previews();
+  j["presents"] = presents;
   j["showing_preview"] = showing_preview;
   j["scale"] = last_scale;
   int wx = 0, wy = 0;
@@ -189,6 +212,10 @@ Window::Window(WindowOptions options) : s_(std::make_unique<State>()) {
   ImGui::StyleColorsDark();
   glfwSetWindowUserPointer(s.window, &s);
   glfwSetKeyCallback(s.window, remember_taps);
+  glfwSetWindowRefreshCallback(s.window, [](GLFWwindow* window) {
+    if (auto* state = static_cast<Window::State*>(glfwGetWindowUserPointer(window)))
+      state->must_present = true;
+  });
   ImGui_ImplGlfw_InitForOpenGL(s.window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
 }
@@ -282,6 +309,7 @@ bool Window::frame() {
     if (s.session->previews() != previews && s.session->preview()) {
       // A preview of the edit: shown now; the program is built at the next poll.
       s.show_preview(*s.session->preview());
+      s.must_present = true;
     } else {
       s.need_draw = true;
     }
@@ -349,6 +377,7 @@ bool Window::frame() {
         s.renderer->draw(w, h);
         s.drawn_once = true;
         s.showing_preview = false;
+        s.must_present = true;
         ++s.draws;
         if (scale >= 1 && !s.options.output.empty())
           runtime::write_image(s.renderer->read_back(), s.options.output, s.options.depth);
@@ -372,6 +401,24 @@ bool Window::frame() {
     }
   }
 
+  // Nothing new to show: the picture on screen stays, and the frame costs the UI's build only.
+  const bool ui_changed = s.options.draw_ui && s.ui_changed(ImGui::GetDrawData());
+  const bool changed = ui_changed || s.must_present || s.options.present_every_frame || probing ||
+                       s.showing_preview != s.presented_preview || fb_w != s.presented_fb_w ||
+                       fb_h != s.presented_fb_h;
+  s.times.presented = changed;
+  if (!changed) {
+    ++s.frames;
+    s.times.ui = std::chrono::duration<double, std::milli>(t_ui - t0).count();
+    s.times.present = 0;
+    return s.context->window_open();
+  }
+  s.must_present = false;
+  s.presented_preview = s.showing_preview;
+  s.presented_fb_w = fb_w;
+  s.presented_fb_h = fb_h;
+  std::swap(s.presented_ui_bytes, s.ui_bytes);
+  ++s.presents;
   auto p0 = Clock::now();
   gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
   gl.Viewport(0, 0, fb_w, fb_h);

@@ -75,6 +75,14 @@ struct Window::State {
   int preview_width = 0, preview_height = 0;
   int shown_previews = 0;
   bool showing_preview = false;
+  // A frame whose picture would be the one on screen is not drawn or presented again: on a
+  // software GL driver, rasterising the panels and swapping cost tens of milliseconds. The UI's
+  // draw lists of the last presented frame, as bytes, tell whether it changed.
+  std::vector<char> ui_bytes, presented_ui_bytes;
+  bool presented_preview = false;
+  int presented_fb_w = 0, presented_fb_h = 0;
+  bool must_present = true;  // exposed, resized, a new frame or preview: draw and present
+  int presents = 0;
 
   // window.cpp
   void rect(const std::string& name);
@@ -85,6 +93,8 @@ struct Window::State {
   void show_preview(const Preview& preview);
   // Blits the frame (`preview`: the preview) fitted into the view rectangle, in framebuffer pixels.
   void present_preview(int x, int y, int width, int height);
+  // Whether ImGui's draw data for this frame differs from the last presented one's.
+  bool ui_changed(const ImDrawData* data);
   // Keys and the mouse in the view (input.cpp).
   void global_keys();
   void view_mouse();

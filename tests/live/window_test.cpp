@@ -260,6 +260,16 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
     EXPECT_EQ(view_centre(w, s)[2], 0);
   }
   w.keep("live-window.png");
+  {
+    SCOPED_TRACE("an idle window looks at its files but draws and presents nothing new");
+    const json a = w.ask();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    const json b = w.ask();
+    const int frames = b["frames"].get<int>() - a["frames"].get<int>();
+    const int presents = b["presents"].get<int>() - a["presents"].get<int>();
+    EXPECT_GE(frames, 5) << "the loop stopped";
+    EXPECT_LE(presents, 2) << "idle frames were presented (" << presents << " of " << frames << ")";
+  }
   const int generation = s["generation"];
   const int previews = s["previews"];
   {

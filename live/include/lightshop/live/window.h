@@ -23,13 +23,17 @@ struct WindowOptions {
   // A folder the window answers test requests in (LIGHTSHOP_LIVE_PROBE; docs/live.md, "Testing").
   std::filesystem::path probe;
   bool draw_ui = true;  // false: the frame alone (the UI benchmark's baseline)
+  // Draw and present every frame, even when the picture would not change (benchmarks: the cost of
+  // a UI that changes every frame, as while typing or dragging).
+  bool present_every_frame = false;
 };
 
 // Per-frame times of the last frame, milliseconds.
 struct FrameTimes {
-  double ui = 0;       // building and drawing the ImGui frame
-  double render = 0;   // drawing the program (0 when no frame was drawn)
-  double present = 0;  // the copy into the window and the buffer swap
+  double ui = 0;           // building and drawing the ImGui frame
+  double render = 0;       // drawing the program (0 when no frame was drawn)
+  double present = 0;      // the copy into the window and the buffer swap (0 when nothing changed)
+  bool presented = false;  // whether this frame was drawn and presented
 };
 
 class Window {
