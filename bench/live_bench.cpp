@@ -58,12 +58,16 @@ live::WindowOptions window_options(const fs::path& toy, int size, bool ui, bool 
 
 // Median wall time of an idle window frame, after the first frames (shader compiles, first draw).
 // `every_frame`: presented even when nothing changed, the cost of a UI that changes every frame.
-double idle_frame_ms(const fs::path& toy, bool ui, bool every_frame, int frames) {
+// `typing`: a letter of the shader's first line changes before every frame, as a typist's edit
+// shows in the editor (the text only: no build follows).
+double idle_frame_ms(const fs::path& toy, bool ui, bool every_frame, int frames, bool typing = false) {
   live::Window w(window_options(toy, 512, ui, every_frame));
   for (int i = 0; i < 30; ++i) w.frame();
+  std::string& text = w.session().document(live::Document::Shader).text;
   std::vector<double> ms, ui_ms, present_ms;
   int presented = 0;
   for (int i = 0; i < frames; ++i) {
+    if (typing && text.size() > 3) text[3] = i % 2 ? 'T' : 't';
     auto t0 = Clock::now();
     w.frame();
     ms.push_back(ms_since(t0));
@@ -164,9 +168,12 @@ int main(int argc, char** argv) {
     // One window per process: GLFW does not start again in a process that ended it. MODE picks it.
     const std::string mode = argc > 3 ? argv[3] : "ui";
     // 1. UI overhead at 1280x800: idle frames with the panels and with the frame only, presented
-    // when something changed (ui, frame: the window's behaviour) or every frame (ui-every,
-    // frame-every: a UI that changes every frame, as while typing or dragging).
-    if (mode == "ui" || mode == "frame" || mode == "ui-every" || mode == "frame-every") {
+    // when something changed (ui, frame: the window's behaviour) or drawn whole and presented every
+    // frame (ui-every, frame-every); and frames while a letter changes in the editor (typing).
+    if (mode == "typing") {
+      const double ms = idle_frame_ms(toy, true, false, 200, true);
+      std::printf("window 1280x800 frame_ms median with UI, a letter typed before every frame: %.2f\n", ms);
+    } else if (mode == "ui" || mode == "frame" || mode == "ui-every" || mode == "frame-every") {
       const bool with_ui = mode.starts_with("ui"), every = mode.ends_with("every");
       const double ms = idle_frame_ms(toy, with_ui, every, 200);
       std::printf("window 1280x800 idle frame_ms median, %s, %s: %.2f\n", with_ui ? "with UI" : "frame only",

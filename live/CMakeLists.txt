@@ -10,7 +10,7 @@ find_package(PkgConfig REQUIRED)
 find_package(glfw3 REQUIRED)
 # Debian's libimgui-dev: the library with its GLFW and OpenGL 3 backends, and stb (PNG writing).
 pkg_check_modules(imgui REQUIRED IMPORTED_TARGET imgui)
-add_library(lightshop_live_ui STATIC ui/window.cpp ui/input.cpp ui/panels.cpp ui/editor.cpp ui/probe.cpp)
+add_library(lightshop_live_ui STATIC ui/window.cpp ui/input.cpp ui/panels.cpp ui/editor.cpp ui/probe.cpp ui/damage.cpp)
 target_include_directories(lightshop_live_ui PRIVATE ui)
 target_link_libraries(lightshop_live_ui PUBLIC lightshop_live
   PRIVATE lightshop_warnings PkgConfig::imgui glfw nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})

@@ -94,7 +94,7 @@ void Window::State::show_preview(const Preview& preview) {
   showing_preview = true;
 }
 
-void Window::State::present_preview(int x, int y, int width, int height) {
+void Window::State::present_preview(int x, int y, int width, int height, unsigned target) {
   if (!preview_framebuffer || width < 1 || height < 1) return;
   const runtime::Gl& gl = context->gl();
   // Fitted as Renderer::present_into fits the full frame, so the preview covers the same pixels.
@@ -103,7 +103,7 @@ void Window::State::present_preview(int x, int y, int width, int height) {
   const int w = static_cast<int>(options.width * scale), h = static_cast<int>(options.height * scale);
   const int x0 = x + (width - w) / 2, y0 = y + (height - h) / 2;
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, preview_framebuffer);
-  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
   gl.Enable(GL_FRAMEBUFFER_SRGB);  // linear values, encoded by the window's sRGB framebuffer
   gl.BlitFramebuffer(0, 0, preview_width, preview_height, x0, y0, x0 + w, y0 + h, GL_COLOR_BUFFER_BIT,
                      GL_LINEAR);
@@ -111,26 +111,72 @@ void Window::State::present_preview(int x, int y, int width, int height) {
   gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-bool Window::State::ui_changed(const ImDrawData* data) {
-  ui_bytes.clear();
-  auto put = [&](const void* p, size_t n) {
-    const char* c = static_cast<const char*>(p);
-    ui_bytes.insert(ui_bytes.end(), c, c + n);
-  };
-  if (data && data->Valid)
-    for (int i = 0; i < data->CmdListsCount; ++i) {
-      const ImDrawList* list = data->CmdLists[i];
-      put(list->VtxBuffer.Data, static_cast<size_t>(list->VtxBuffer.Size) * sizeof(ImDrawVert));
-      put(list->IdxBuffer.Data, static_cast<size_t>(list->IdxBuffer.Size) * sizeof(ImDrawIdx));
-      for (const ImDrawCmd& cmd : list->CmdBuffer) {
-        put(&cmd.ClipRect, sizeof cmd.ClipRect);
-        put(&cmd.TextureId, sizeof cmd.TextureId);
-        put(&cmd.VtxOffset, sizeof cmd.VtxOffset);
-        put(&cmd.IdxOffset, sizeof cmd.IdxOffset);
-        put(&cmd.ElemCount, sizeof cmd.ElemCount);
-      }
+void Window::State::draw_picture(const std::vector<ui::Rect>& dirty, int fb_w, int fb_h, int win_w,
+                                 int win_h) {
+  const runtime::Gl& gl = context->gl();
+  if (!picture_framebuffer || picture_w != fb_w || picture_h != fb_h) {
+    if (picture_texture) gl.DeleteTextures(1, &picture_texture);
+    if (!picture_framebuffer) gl.GenFramebuffers(1, &picture_framebuffer);
+    gl.GenTextures(1, &picture_texture);
+    gl.BindTexture(GL_TEXTURE_2D, picture_texture);
+    // sRGB as the window's framebuffer: the frame's linear values are encoded on the way in.
+    gl.TexStorage2D(GL_TEXTURE_2D, 1, GL_SRGB8_ALPHA8, fb_w, fb_h);
+    gl.BindTexture(GL_TEXTURE_2D, 0);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, picture_framebuffer);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, picture_texture, 0);
+    picture_w = fb_w;
+    picture_h = fb_h;
+  }
+  // Window coordinates are top-left, framebuffer bottom-left (and may be scaled on HiDPI).
+  const double sx = static_cast<double>(fb_w) / std::max(1, win_w),
+               sy = static_cast<double>(fb_h) / std::max(1, win_h);
+  const ui::Rect view{view_x, view_y, view_w, view_h};
+  ImDrawData* data = options.draw_ui ? ImGui::GetDrawData() : nullptr;
+  std::vector<ImVec4> clips;
+  for (const ui::Rect& r : dirty) {
+    const int x0 = static_cast<int>(std::floor(r.x * sx)),
+              x1 = static_cast<int>(std::ceil((r.x + r.width) * sx));
+    const int y0 = static_cast<int>(std::floor(r.y * sy)),
+              y1 = static_cast<int>(std::ceil((r.y + r.height) * sy));
+    gl.BindFramebuffer(GL_FRAMEBUFFER, picture_framebuffer);
+    gl.Viewport(0, 0, fb_w, fb_h);
+    gl.Enable(GL_SCISSOR_TEST);
+    gl.Scissor(x0, fb_h - y1, x1 - x0, y1 - y0);
+    gl.ClearColor(0.08f, 0.08f, 0.09f, 1);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    if (r.intersects(view)) {
+      const int vx = static_cast<int>(view_x * sx), vy = static_cast<int>((win_h - view_y - view_h) * sy);
+      const int vw = static_cast<int>(view_w * sx), vh = static_cast<int>(view_h * sy);
+      if (showing_preview)
+        present_preview(vx, vy, vw, vh, picture_framebuffer);
+      else if (drawn_once)
+        renderer->present_into(vx, vy, vw, vh, options.width, options.height, picture_framebuffer);
     }
-  return ui_bytes != presented_ui_bytes;
+    gl.Disable(GL_SCISSOR_TEST);
+    if (data && data->Valid) {
+      // The panels, clipped to the rectangle: commands outside it are skipped by the backend.
+      clips.clear();
+      const ImVec4 limit(data->DisplayPos.x + r.x, data->DisplayPos.y + r.y,
+                         data->DisplayPos.x + r.x + r.width, data->DisplayPos.y + r.y + r.height);
+      for (int l = 0; l < data->CmdListsCount; ++l)
+        for (ImDrawCmd& cmd : data->CmdLists[l]->CmdBuffer) {
+          clips.push_back(cmd.ClipRect);
+          cmd.ClipRect = ImVec4(std::max(cmd.ClipRect.x, limit.x), std::max(cmd.ClipRect.y, limit.y),
+                                std::min(cmd.ClipRect.z, limit.z), std::min(cmd.ClipRect.w, limit.w));
+        }
+      gl.BindFramebuffer(GL_FRAMEBUFFER, picture_framebuffer);
+      ImGui_ImplOpenGL3_RenderDrawData(data);
+      size_t i = 0;
+      for (int l = 0; l < data->CmdListsCount; ++l)
+        for (ImDrawCmd& cmd : data->CmdLists[l]->CmdBuffer) cmd.ClipRect = clips[i++];
+    }
+  }
+  // The whole picture to the window, as it is (no sRGB conversion on a copy between sRGB buffers
+  // with GL_FRAMEBUFFER_SRGB off).
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, picture_framebuffer);
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  gl.BlitFramebuffer(0, 0, fb_w, fb_h, 0, 0, fb_w, fb_h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 json Window::State::state() const {
@@ -224,6 +270,8 @@ Window::~Window() {
   const runtime::Gl& gl = s_->context->gl();
   if (s_->preview_texture) gl.DeleteTextures(1, &s_->preview_texture);
   if (s_->preview_framebuffer) gl.DeleteFramebuffers(1, &s_->preview_framebuffer);
+  if (s_->picture_texture) gl.DeleteTextures(1, &s_->picture_texture);
+  if (s_->picture_framebuffer) gl.DeleteFramebuffers(1, &s_->picture_framebuffer);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
@@ -309,7 +357,7 @@ bool Window::frame() {
     if (s.session->previews() != previews && s.session->preview()) {
       // A preview of the edit: shown now; the program is built at the next poll.
       s.show_preview(*s.session->preview());
-      s.must_present = true;
+      s.view_changed = true;
     } else {
       s.need_draw = true;
     }
@@ -377,7 +425,7 @@ bool Window::frame() {
         s.renderer->draw(w, h);
         s.drawn_once = true;
         s.showing_preview = false;
-        s.must_present = true;
+        s.view_changed = true;
         ++s.draws;
         if (scale >= 1 && !s.options.output.empty())
           runtime::write_image(s.renderer->read_back(), s.options.output, s.options.depth);
@@ -401,42 +449,28 @@ bool Window::frame() {
     }
   }
 
-  // Nothing new to show: the picture on screen stays, and the frame costs the UI's build only.
-  const bool ui_changed = s.options.draw_ui && s.ui_changed(ImGui::GetDrawData());
-  const bool changed = ui_changed || s.must_present || s.options.present_every_frame || probing ||
-                       s.showing_preview != s.presented_preview || fb_w != s.presented_fb_w ||
-                       fb_h != s.presented_fb_h;
-  s.times.presented = changed;
-  if (!changed) {
+  // Only what changed is drawn again; nothing new to show: the picture on screen stays, and the
+  // frame costs the UI's build only.
+  std::vector<ui::Rect> marked;
+  if (s.view_changed || s.showing_preview != s.presented_preview)
+    marked.push_back({s.view_x, s.view_y, s.view_w, s.view_h});
+  const bool all =
+      s.must_present || s.options.present_every_frame || fb_w != s.picture_w || fb_h != s.picture_h;
+  const std::vector<ui::Rect> dirty =
+      s.damage.update(s.options.draw_ui ? ImGui::GetDrawData() : nullptr, win_w, win_h, marked, all);
+  s.times.presented = !dirty.empty() || probing;
+  if (!s.times.presented) {
     ++s.frames;
     s.times.ui = std::chrono::duration<double, std::milli>(t_ui - t0).count();
     s.times.present = 0;
     return s.context->window_open();
   }
-  s.must_present = false;
+  s.must_present = s.view_changed = false;
   s.presented_preview = s.showing_preview;
-  s.presented_fb_w = fb_w;
-  s.presented_fb_h = fb_h;
-  std::swap(s.presented_ui_bytes, s.ui_bytes);
   ++s.presents;
   auto p0 = Clock::now();
-  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-  gl.Viewport(0, 0, fb_w, fb_h);
-  gl.ClearColor(0.08f, 0.08f, 0.09f, 1);
-  gl.Clear(GL_COLOR_BUFFER_BIT);
-  // Window coordinates are top-left, framebuffer bottom-left (and may be scaled on HiDPI).
-  const double sx = static_cast<double>(fb_w) / std::max(1, win_w),
-               sy = static_cast<double>(fb_h) / std::max(1, win_h);
-  if (s.showing_preview)
-    s.present_preview(static_cast<int>(s.view_x * sx), static_cast<int>((H - s.view_y - s.view_h) * sy),
-                      static_cast<int>(s.view_w * sx), static_cast<int>(s.view_h * sy));
-  else if (s.drawn_once)
-    s.renderer->present_into(
-        static_cast<int>(s.view_x * sx), static_cast<int>((H - s.view_y - s.view_h) * sy),
-        static_cast<int>(s.view_w * sx), static_cast<int>(s.view_h * sy), s.options.width, s.options.height);
-  auto t_ui2 = Clock::now();
-  if (s.options.draw_ui) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  auto t_ui3 = Clock::now();
+  // Drawing the changed rectangles (the panels' rasterising included) and the swap.
+  s.draw_picture(dirty, fb_w, fb_h, win_w, win_h);
   ++s.frames;
   if (probing) {
     try {
@@ -447,8 +481,8 @@ bool Window::frame() {
   }
   bool open = s.context->present();
   auto t1 = Clock::now();
-  s.times.ui = std::chrono::duration<double, std::milli>((t_ui - t0) + (t_ui3 - t_ui2)).count();
-  s.times.present = std::chrono::duration<double, std::milli>((t_ui2 - p0) + (t1 - t_ui3)).count();
+  s.times.ui = std::chrono::duration<double, std::milli>(t_ui - t0).count();
+  s.times.present = std::chrono::duration<double, std::milli>(t1 - p0).count();
   ++s.fps_frames;
   if (t1 - s.fps_since > std::chrono::milliseconds(500)) {
     s.fps = s.fps_frames / std::chrono::duration<double>(t1 - s.fps_since).count();

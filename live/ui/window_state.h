@@ -16,6 +16,7 @@
 
 #include "backends/imgui_impl_glfw.h"
 #include "backends/imgui_impl_opengl3.h"
+#include "damage.h"
 #include "editor.h"
 #include "imgui.h"
 #include "lightshop/live/adaptive.h"
@@ -75,13 +76,15 @@ struct Window::State {
   int preview_width = 0, preview_height = 0;
   int shown_previews = 0;
   bool showing_preview = false;
-  // A frame whose picture would be the one on screen is not drawn or presented again: on a
-  // software GL driver, rasterising the panels and swapping cost tens of milliseconds. The UI's
-  // draw lists of the last presented frame, as bytes, tell whether it changed.
-  std::vector<char> ui_bytes, presented_ui_bytes;
+  // Only what changed is drawn again (damage.h): the window's picture is kept in a framebuffer of
+  // its own, whose changed rectangles are redrawn and which is then copied to the window. A frame
+  // whose picture would be the one on screen is neither drawn nor presented.
+  ui::Damage damage;
+  unsigned picture_texture = 0, picture_framebuffer = 0;
+  int picture_w = 0, picture_h = 0;
   bool presented_preview = false;
-  int presented_fb_w = 0, presented_fb_h = 0;
-  bool must_present = true;  // exposed, resized, a new frame or preview: draw and present
+  bool must_present = true;   // exposed or new: draw everything and present
+  bool view_changed = false;  // a new frame or preview: draw the view again
   int presents = 0;
 
   // window.cpp
@@ -92,9 +95,9 @@ struct Window::State {
   void screenshot();
   void show_preview(const Preview& preview);
   // Blits the frame (`preview`: the preview) fitted into the view rectangle, in framebuffer pixels.
-  void present_preview(int x, int y, int width, int height);
-  // Whether ImGui's draw data for this frame differs from the last presented one's.
-  bool ui_changed(const ImDrawData* data);
+  void present_preview(int x, int y, int width, int height, unsigned target);
+  // Draws the rectangles `dirty` (window pixels) of the picture again and copies it to the window.
+  void draw_picture(const std::vector<ui::Rect>& dirty, int fb_w, int fb_h, int win_w, int win_h);
   // Keys and the mouse in the view (input.cpp).
   void global_keys();
   void view_mouse();

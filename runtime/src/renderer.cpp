@@ -641,11 +641,12 @@ void Renderer::present_to_window(int window_width, int window_height) {
   present_into(0, 0, window_width, window_height, fbo_width_, fbo_height_);
 }
 
-void Renderer::present_into(int x, int y, int width, int height, int frame_width, int frame_height) {
+void Renderer::present_into(int x, int y, int width, int height, int frame_width, int frame_height,
+                            unsigned target) {
   if (!fbo_ || width < 1 || height < 1) return;
   context_.make_current();
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
   // Linear frame values are encoded to sRGB by the window's sRGB-capable framebuffer.
   gl_.Enable(GL_FRAMEBUFFER_SRGB);
   double scale =

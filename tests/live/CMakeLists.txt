@@ -4,6 +4,14 @@ target_link_libraries(live_session_tests PRIVATE lightshop_live lightshop_test_s
 include(GoogleTest)
 gtest_discover_tests(live_session_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 
+# The window's damage tracking, on hand-made Dear ImGui draw data (no window).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(imgui REQUIRED IMPORTED_TARGET imgui)
+add_executable(live_damage_tests damage_test.cpp ${PROJECT_SOURCE_DIR}/live/ui/damage.cpp)
+target_include_directories(live_damage_tests PRIVATE ${PROJECT_SOURCE_DIR}/live/ui)
+target_link_libraries(live_damage_tests PRIVATE PkgConfig::imgui lightshop_warnings GTest::gtest_main)
+gtest_discover_tests(live_damage_tests DISCOVERY_TIMEOUT 60)
+
 if(TARGET lsrender)
   find_package(nlohmann_json REQUIRED)
   add_executable(live_window_tests window_test.cpp)

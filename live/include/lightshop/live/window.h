@@ -30,9 +30,9 @@ struct WindowOptions {
 
 // Per-frame times of the last frame, milliseconds.
 struct FrameTimes {
-  double ui = 0;           // building and drawing the ImGui frame
+  double ui = 0;           // building the ImGui frame (its drawing is in `present`)
   double render = 0;       // drawing the program (0 when no frame was drawn)
-  double present = 0;      // the copy into the window and the buffer swap (0 when nothing changed)
+  double present = 0;      // drawing what changed, the copy into the window, the swap (0: nothing changed)
   bool presented = false;  // whether this frame was drawn and presented
 };
 

@@ -158,10 +158,12 @@ class Renderer {
   // Copies the last frame onto the current window's back buffer (sRGB-encoded, over black,
   // scaled to fit). Window contexts only.
   void present_to_window(int window_width, int window_height);
-  // Copies the last frame into the rectangle (x, y, width, height) of the window's back buffer
-  // (pixels from its lower-left corner), fitted with the aspect of a frame_width × frame_height
-  // output: a frame drawn at a lower scale fills the same place.
-  void present_into(int x, int y, int width, int height, int frame_width, int frame_height);
+  // Copies the last frame into the rectangle (x, y, width, height) of the window's back buffer, or
+  // of the sRGB framebuffer `target` (pixels from its lower-left corner), fitted with the aspect
+  // of a frame_width × frame_height output: a frame drawn at a lower scale fills the same place.
+  // The scissor test, when enabled, limits what is written.
+  void present_into(int x, int y, int width, int height, int frame_width, int frame_height,
+                    unsigned target = 0);
   int frame_width() const { return fbo_width_; }
   int frame_height() const { return fbo_height_; }
   // The FBO's colour texture (GL_RGBA32F) of the last frame, for windows and host engines.
