@@ -33,6 +33,7 @@ namespace live = lightshop::live;
 namespace input = lightshop::input;
 namespace scene = lightshop::scene;
 namespace fs = std::filesystem;
+using lsrender::parse_int;
 
 namespace {
 
@@ -106,14 +107,6 @@ struct Options {
   std::vector<int> keys;  // LI_KEY_* codes held
   lsrender::OutputOptions outputs;  // --depth, --quilt, --viewcone, --shard (outputs.h)
 };
-
-bool parse_int(const std::string& s, int& out) {
-  if (s.empty() || s.size() > 9) return false;
-  for (char c : s)
-    if (c < '0' || c > '9') return false;
-  out = std::stoi(s);
-  return true;
-}
 
 bool parse_double(const std::string& s, double& out) {
   try {

@@ -27,15 +27,15 @@ const char* const kOutputUsage =
     "  --shard I/N            with --frames A-B: render only frames A+I, A+I+N, ... (0 <= I < N)\n"
     "  --shard slurm          I and N from the Slurm array task (docs/farm.md)\n";
 
-namespace {
-
-bool parse_int(const std::string& s, int& out) {
-  if (s.empty() || s.size() > 6) return false;
+bool parse_int(const std::string& s, int& out, size_t max_digits) {
+  if (s.empty() || s.size() > max_digits) return false;
   for (char c : s)
     if (c < '0' || c > '9') return false;
   out = std::stoi(s);
   return true;
 }
+
+namespace {
 
 std::string frame_path(const std::string& pattern, size_t at, size_t length, int width, int frame) {
   std::string number = std::to_string(frame);
@@ -83,8 +83,8 @@ Parsed parse_output_option(const std::string& a, int& i, int argc, char** argv, 
   } else if (a == "--quilt") {
     size_t x = v.find('x');
     int c = 0, r = 0;
-    if (x == std::string::npos || !parse_int(v.substr(0, x), c) || !parse_int(v.substr(x + 1), r) || c < 1 ||
-        r < 1) {
+    if (x == std::string::npos || !parse_int(v.substr(0, x), c, 6) || !parse_int(v.substr(x + 1), r, 6) ||
+        c < 1 || r < 1) {
       error = "--quilt must be CxR with positive integers, e.g. 8x6 (got `" + v + "`)";
       return Parsed::Error;
     }

@@ -33,6 +33,10 @@ struct OutputOptions {
   runtime::Shard shard;  // resolved by check_outputs
 };
 
+// A non-negative decimal integer of at most `max_digits` digits (no sign, no spaces), the form
+// every count and size on lsrender's command line takes.
+bool parse_int(const std::string& s, int& out, size_t max_digits = 9);
+
 enum class Parsed { NotMine, Yes, Error };
 // Consumes argv[i] (and its value) when it is --quilt, --viewcone, --depth or --shard.
 Parsed parse_output_option(const std::string& arg, int& i, int argc, char** argv, OutputOptions& o,

@@ -1,5 +1,6 @@
 #include "builtins.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -99,18 +100,50 @@ Library parse_library() {
       size_t sp = param.find(' ');
       params.emplace_back(param.substr(0, sp), trim(param.substr(sp + 1)));
     }
-    // tail: "=> glsl [snippet=S] [lower=L]"
+    // tail: "=> glsl [snippet=S] [lower=L] [holds=H] [uses=U] [cost=N] [fold=no] [widen]"
     std::istringstream tw(tail);
     std::string arrow, glsl, word, snippet;
     BuiltinLowering lowering = BuiltinLowering::Call;
+    LightFieldUse holds = LightFieldUse::None;
+    FrameInput uses = FrameInput::None;
+    int64_t cost = 0;
     bool foldable = true, widen = false;
     tw >> arrow >> glsl;
     while (tw >> word) {
-      if (word.rfind("snippet=", 0) == 0) snippet = word.substr(8);
-      else if (word == "lower=value") lowering = BuiltinLowering::Value;
-      else if (word == "lower=per_lf") lowering = BuiltinLowering::PerLightField;
-      else if (word == "fold=no") foldable = false;
-      else if (word == "widen") widen = true;
+      if (word.rfind("snippet=", 0) == 0)
+        snippet = word.substr(8);
+      else if (word == "lower=value")
+        lowering = BuiltinLowering::Value;
+      else if (word == "lower=per_lf")
+        lowering = BuiltinLowering::PerLightField;
+      else if (word == "lower=camera_ray")
+        lowering = BuiltinLowering::CameraRay;
+      else if (word == "holds=color")
+        holds = LightFieldUse::Color;
+      else if (word == "holds=rays")
+        holds = LightFieldUse::Rays;
+      else if (word == "uses=time")
+        uses = FrameInput::Time;
+      else if (word == "uses=resolution")
+        uses = FrameInput::Resolution;
+      else if (word == "uses=mouse")
+        uses = FrameInput::Mouse;
+      else if (word == "uses=keys")
+        uses = FrameInput::Keys;
+      else if (word.rfind("cost=", 0) == 0)
+        cost = std::stoll(word.substr(5));
+      else if (word == "fold=no")
+        foldable = false;
+      else if (word == "widen")
+        widen = true;
+      else
+        throw std::logic_error("library.def: unknown attribute `" + word + "` of " + name);
+    }
+    if ((lowering == BuiltinLowering::PerLightField) != (holds != LightFieldUse::None))
+      throw std::logic_error("library.def: " + name + ": `holds` goes with `lower=per_lf`, and only with it");
+    if (holds != LightFieldUse::None) {
+      lib.snippet_holds[snippet] = holds;
+      lib.lookup_cost = std::max(lib.lookup_cost, cost);
     }
     Generic g = generic_of(result);
     for (const auto& p : params) {
@@ -134,6 +167,9 @@ Library parse_library() {
       o.is_library = name.rfind("Li", 0) == 0;
       o.foldable = foldable;
       o.widen = widen;
+      o.holds = holds;
+      o.uses = uses;
+      o.cost = cost;
       // `min(genF, LtFloat)` at size 1 repeats `min(genF, genF)`: keep the first.
       bool duplicate = false;
       for (const BuiltinOverload& other : lib.overloads) {

@@ -1,6 +1,7 @@
 #pragma once
 // The standard library's signatures, read from stdlib/library.def (embedded) and expanded into
 // concrete overloads over the interned types.
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -10,7 +11,11 @@
 namespace lightshop::compiler {
 
 enum class ParamTag { None, Camera, LightField };
-enum class BuiltinLowering { Call, Value, PerLightField };
+enum class BuiltinLowering { Call, Value, PerLightField, CameraRay };
+// What the light field a per-light-field function reads must hold (library.def `holds`).
+enum class LightFieldUse { None, Color, Rays };
+// The frame input a function reads (library.def `uses`), reported in the program interface.
+enum class FrameInput { None, Time, Resolution, Mouse, Keys };
 
 struct BuiltinParam {
   const Type* type = nullptr;
@@ -29,6 +34,9 @@ struct BuiltinOverload {
   bool is_library = false;  // an Li function (not a GLSL math built-in)
   bool foldable = true;     // GLSL compilers evaluate it on constants (library.def `fold=no`)
   bool widen = false;       // scalar arguments are written as vectors of the result's size (library.def `widen`)
+  LightFieldUse holds = LightFieldUse::None;  // library.def `holds`
+  FrameInput uses = FrameInput::None;         // library.def `uses`
+  int64_t cost = 0;                           // weight in the complexity estimate (library.def `cost`)
   std::string signature() const;  // "LtRay LiGetRay(LtInt camera, LtVec2 pixel, LtVec2 lensSample)"
 };
 
@@ -47,6 +55,11 @@ struct Library {
   const std::vector<int>* find(std::string_view name) const;
   std::vector<std::string> names;  // distinct function names, in table order
   std::map<std::string, std::vector<int>, std::less<>> by_name;
+  // The snippet of the per-light-field function that reads light fields holding `use`: it is
+  // instantiated for those light fields only (other per-light-field snippets serve them all).
+  std::map<std::string, LightFieldUse, std::less<>> snippet_holds;
+  // The weight of one light-field lookup, as the complexity note states it.
+  int64_t lookup_cost = 0;
 };
 
 // The embedded table, parsed on first use and shared by every compilation after (its overloads

@@ -56,14 +56,13 @@ class Estimator {
       if (e->checked.symbol >= 0) {
         n += of(e->checked.symbol);
       } else if (e->checked.builtin >= 0) {
-        const std::string& name = program_.library.overloads[size_t(e->checked.builtin)].name;
+        const BuiltinOverload& o = program_.library.overloads[size_t(e->checked.builtin)];
         // A run-time light-field id dispatches over every light field of the scene.
         const bool constant_id = !e->operands.empty() && e->operands[0]->checked.has_value;
-        const int64_t fields = constant_id ? 1 : std::max(1, program_.num_lightfields);
-        if (name == "LiSampleLF" || name == "LiWarpRayLookup")
-          n += kSampleLightFieldUnits * fields;
-        else if (name == "LiGetRay")
-          n += kGetRayUnits;
+        const int64_t fields = o.lowering != BuiltinLowering::PerLightField || constant_id
+                                   ? 1
+                                   : std::max(1, program_.num_lightfields);
+        n += o.cost * fields;
       }
     }
     return saturate(n);
@@ -101,7 +100,7 @@ void check_complexity(const CheckedProgram& program, DiagnosticList& diagnostics
           " units once every call is inlined, over the budget of " + thousands(kComplexityBudget));
   d.notes.push_back(
       DiagnosticNote{Span{}, false,
-                     "each LiSampleLF call counts " + thousands(kSampleLightFieldUnits) +
+                     "each LiSampleLF call counts " + thousands(program.library.lookup_cost) +
                          " (per light field when its id is computed at run time), a call to your own "
                          "function its whole body; sample in a loop instead of writing calls out "
                          "(docs/language.md, \"Complexity budget\")"});

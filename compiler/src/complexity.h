@@ -12,12 +12,9 @@ namespace lightshop::compiler {
 
 // Units of the estimate: one per expression node and statement, with every call to a user
 // function counted as its whole body (drivers inline every call) and the library's heavy
-// functions at their weight below.
+// functions at their `cost` in library.def (a quadralinear LiSampleLF is ~1 000 nodes of GLSL
+// once inlined; on llvmpipe each call costs about 4.6 MB of compile memory, 400 calls ≈ 2 GB).
 inline constexpr int64_t kComplexityBudget = 400'000;
-// A quadralinear LiSampleLF is ~1 000 nodes of GLSL once inlined; on llvmpipe each call
-// costs about 4.6 MB of compile memory (400 calls ≈ 2 GB).
-inline constexpr int64_t kSampleLightFieldUnits = 1'000;
-inline constexpr int64_t kGetRayUnits = 40;
 
 // The estimate for `main` (loops as the writer emits them: a loop with no loop inside twice).
 int64_t estimate_complexity(const CheckedProgram& program);

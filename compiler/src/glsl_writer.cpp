@@ -250,12 +250,15 @@ void Writer::emit_snippets() {
       parts.push_back(Part{"// library: " + name, split_sections(stdlib::instantiate(*s, parameters))});
       continue;
     }
-    std::set<int> ids = name == "warp_lookup" ? lightfield_ids(true) : lightfield_ids(false);
-    if (name != "warp_lookup" && name != "sample_lf") {
-      // Helpers instantiated per light field serve every light field the program touches.
-      std::set<int> both = lightfield_ids(true);
-      for (int i : lightfield_ids(false)) both.insert(i);
-      ids = both;
+    // The snippet of a function that reads one kind of light field serves the light fields of
+    // that kind; helpers instantiated per light field serve every light field the program touches.
+    std::set<int> ids;
+    if (auto holds = program_.library.snippet_holds.find(name);
+        holds != program_.library.snippet_holds.end()) {
+      ids = lightfield_ids(holds->second == LightFieldUse::Rays);
+    } else {
+      ids = lightfield_ids(true);
+      for (int i : lightfield_ids(false)) ids.insert(i);
     }
     for (int id : ids) {
       parameters.lightfield_id = id;
@@ -275,7 +278,7 @@ void Writer::emit_snippets() {
       needed.insert(o.glsl);
       continue;
     }
-    for (int id : lightfield_ids(o.name == "LiWarpRayLookup")) needed.insert(o.glsl + std::to_string(id));
+    for (int id : lightfield_ids(o.holds == LightFieldUse::Rays)) needed.insert(o.glsl + std::to_string(id));
   }
   std::vector<std::vector<bool>> emitted(parts.size());
   for (size_t p = 0; p < parts.size(); ++p) emitted[p].assign(parts[p].sections.size(), false);

@@ -3,9 +3,9 @@
 namespace lightshop::compiler {
 namespace {
 
-bool is_library_call(const CheckedProgram& program, const Expr* e, std::string_view name) {
+bool is_camera_ray(const CheckedProgram& program, const Expr* e) {
   return e->kind == ExprKind::Call && e->checked.symbol < 0 && e->checked.builtin >= 0 &&
-         program.library.overloads[size_t(e->checked.builtin)].name == name;
+         program.library.overloads[size_t(e->checked.builtin)].lowering == BuiltinLowering::CameraRay;
 }
 
 // The variable an lvalue expression writes (`a`, `a.xy`, `a[i].x`), or -1.
@@ -107,7 +107,7 @@ void collect_written(const CheckedProgram& program, const Stmt* s, std::set<int>
 
 void collect_ray_calls(const CheckedProgram& program, const Stmt* s, std::vector<const Expr*>& calls) {
   each_stmt_expr(s, [&](const Expr* e) {
-    if (is_library_call(program, e, "LiGetRay") && e->operands.size() == 3) calls.push_back(e);
+    if (is_camera_ray(program, e) && e->operands.size() == 3) calls.push_back(e);
   });
 }
 

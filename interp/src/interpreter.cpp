@@ -500,7 +500,7 @@ struct Machine::Impl {
         Tracer::note(*trace_entry, call_label(e), r);
         // A sample also says where its ray met the light field's planes.
         Value uvst = make_value(o.result);
-        if (o.name == "LiSampleLF" && o.result->components() == 4) {
+        if (o.holds == compiler::LightFieldUse::Color && o.result->components() == 4) {
           float c[4];
           if (sample_coordinates(args, library, c)) {
             for (int k = 0; k < 4; ++k) uvst.lanes[k].f = c[k];

@@ -8,43 +8,39 @@
 namespace lightshop::interp {
 namespace {
 
+// Every library function the interpreter implements, by its library.def name: the one list the
+// operation codes and the name lookup are both made from (interp_test checks it against
+// library.def).
+#define LIGHTSHOP_INTERP_OPERATIONS(X) \
+  /* Li functions */ \
+  X(LiGetRay) X(LiWarpRay) X(LiWarpRayLookup) X(LiSampleLF) X(LiOver) X(LiIn) X(LiOut) X(LiAtop) X(LiXor) \
+  X(LiPlus) X(LiTime) X(LiResolution) X(LiMouse) X(LiKeyDown) \
+  /* angles and trigonometry */ \
+  X(radians) X(degrees) X(sin) X(cos) X(tan) X(asin) X(acos) X(atan) X(sinh) X(cosh) X(tanh) X(asinh) \
+  X(acosh) X(atanh) \
+  /* exponentials */ \
+  X(pow) X(exp) X(log) X(exp2) X(log2) X(sqrt) X(inversesqrt) \
+  /* common */ \
+  X(abs) X(sign) X(floor) X(trunc) X(round) X(roundEven) X(ceil) X(fract) X(mod) X(min) X(max) X(clamp) \
+  X(mix) X(step) X(smoothstep) X(isnan) X(isinf) \
+  /* geometry */ \
+  X(length) X(distance) X(dot) X(cross) X(normalize) X(faceforward) X(reflect) X(refract) \
+  /* matrices */ \
+  X(matrixCompMult) X(outerProduct) X(transpose) X(determinant) X(inverse) \
+  /* vector relations */ \
+  X(lessThan) X(lessThanEqual) X(greaterThan) X(greaterThanEqual) X(equal) X(notEqual) X(any) X(all) X(not)
+
 enum Op {
-  // Li functions
-  kGetRay, kWarpRay, kWarpRayLookup, kSampleLF, kOver, kIn, kOut, kAtop, kXor, kPlus, kTime, kResolution, kMouse,
-  kKeyDown,
-  // angles and trigonometry
-  kRadians, kDegrees, kSin, kCos, kTan, kAsin, kAcos, kAtan, kSinh, kCosh, kTanh, kAsinh, kAcosh, kAtanh,
-  // exponentials
-  kPow, kExp, kLog, kExp2, kLog2, kSqrt, kInversesqrt,
-  // common
-  kAbs, kSign, kFloor, kTrunc, kRound, kRoundEven, kCeil, kFract, kMod, kMin, kMax, kClamp, kMix, kStep, kSmoothstep,
-  kIsnan, kIsinf,
-  // geometry
-  kLength, kDistance, kDot, kCross, kNormalize, kFaceforward, kReflect, kRefract,
-  // matrices
-  kMatrixCompMult, kOuterProduct, kTranspose, kDeterminant, kInverse,
-  // vector relations
-  kLessThan, kLessThanEqual, kGreaterThan, kGreaterThanEqual, kEqual, kNotEqual, kAny, kAll, kNot,
+#define LIGHTSHOP_OP_CODE(name) op_##name,
+  LIGHTSHOP_INTERP_OPERATIONS(LIGHTSHOP_OP_CODE)
+#undef LIGHTSHOP_OP_CODE
 };
 
 const std::map<std::string, int, std::less<>>& op_names() {
   static const std::map<std::string, int, std::less<>> names = {
-      {"LiGetRay", kGetRay}, {"LiWarpRay", kWarpRay}, {"LiWarpRayLookup", kWarpRayLookup}, {"LiSampleLF", kSampleLF},
-      {"LiOver", kOver}, {"LiIn", kIn}, {"LiOut", kOut}, {"LiAtop", kAtop}, {"LiXor", kXor}, {"LiPlus", kPlus},
-      {"LiTime", kTime}, {"LiResolution", kResolution}, {"LiMouse", kMouse}, {"LiKeyDown", kKeyDown},
-      {"radians", kRadians}, {"degrees", kDegrees}, {"sin", kSin}, {"cos", kCos}, {"tan", kTan}, {"asin", kAsin},
-      {"acos", kAcos}, {"atan", kAtan}, {"sinh", kSinh}, {"cosh", kCosh}, {"tanh", kTanh}, {"asinh", kAsinh},
-      {"acosh", kAcosh}, {"atanh", kAtanh}, {"pow", kPow}, {"exp", kExp}, {"log", kLog}, {"exp2", kExp2},
-      {"log2", kLog2}, {"sqrt", kSqrt}, {"inversesqrt", kInversesqrt}, {"abs", kAbs}, {"sign", kSign},
-      {"floor", kFloor}, {"trunc", kTrunc}, {"round", kRound}, {"roundEven", kRoundEven}, {"ceil", kCeil},
-      {"fract", kFract}, {"mod", kMod}, {"min", kMin}, {"max", kMax}, {"clamp", kClamp}, {"mix", kMix},
-      {"step", kStep}, {"smoothstep", kSmoothstep}, {"isnan", kIsnan}, {"isinf", kIsinf}, {"length", kLength},
-      {"distance", kDistance}, {"dot", kDot}, {"cross", kCross}, {"normalize", kNormalize},
-      {"faceforward", kFaceforward}, {"reflect", kReflect}, {"refract", kRefract},
-      {"matrixCompMult", kMatrixCompMult}, {"outerProduct", kOuterProduct}, {"transpose", kTranspose},
-      {"determinant", kDeterminant}, {"inverse", kInverse}, {"lessThan", kLessThan},
-      {"lessThanEqual", kLessThanEqual}, {"greaterThan", kGreaterThan}, {"greaterThanEqual", kGreaterThanEqual},
-      {"equal", kEqual}, {"notEqual", kNotEqual}, {"any", kAny}, {"all", kAll}, {"not", kNot},
+#define LIGHTSHOP_OP_NAME(name) {#name, op_##name},
+      LIGHTSHOP_INTERP_OPERATIONS(LIGHTSHOP_OP_NAME)
+#undef LIGHTSHOP_OP_NAME
   };
   return names;
 }
@@ -228,11 +224,11 @@ Value composite(int op, const compiler::BuiltinOverload& o, const std::vector<Va
     const float x = a.lanes[k].f, y = b.lanes[k].f;
     float r = 0;
     switch (op) {
-      case kOver: r = x + (1.0f - aa) * y; break;
-      case kIn: r = ba * x; break;
-      case kOut: r = (1.0f - ba) * x; break;
-      case kAtop: r = ba * x + (1.0f - aa) * y; break;
-      case kXor: r = (1.0f - ba) * x + (1.0f - aa) * y; break;
+      case op_LiOver: r = x + (1.0f - aa) * y; break;
+      case op_LiIn: r = ba * x; break;
+      case op_LiOut: r = (1.0f - ba) * x; break;
+      case op_LiAtop: r = ba * x + (1.0f - aa) * y; break;
+      case op_LiXor: r = (1.0f - ba) * x + (1.0f - aa) * y; break;
       default: r = fmin_glsl(x + y, 1.0f); break;
     }
     out.lanes[k].f = r;
@@ -284,82 +280,82 @@ Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector
   const bool ints = !a.empty() && a[0].type->base() == TypeKind::Int;
   auto unary = [&](float (*f)(float)) { return per_float(r, n, [&](int k) { return f(a[0].lanes[k].f); }); };
   switch (op) {
-    case kGetRay: return get_ray(o, a, c);
-    case kWarpRay: return warp_ray(o, a);
-    case kWarpRayLookup: return warp_lookup(o, a, c);
-    case kSampleLF: return sample_lf(o, a, c);
-    case kOver: case kIn: case kOut: case kAtop: case kXor: case kPlus: return composite(op, o, a);
-    case kTime: r.lanes[0].f = c.inputs.time; return r;
-    case kResolution:
+    case op_LiGetRay: return get_ray(o, a, c);
+    case op_LiWarpRay: return warp_ray(o, a);
+    case op_LiWarpRayLookup: return warp_lookup(o, a, c);
+    case op_LiSampleLF: return sample_lf(o, a, c);
+    case op_LiOver: case op_LiIn: case op_LiOut: case op_LiAtop: case op_LiXor: case op_LiPlus: return composite(op, o, a);
+    case op_LiTime: r.lanes[0].f = c.inputs.time; return r;
+    case op_LiResolution:
       r.lanes[0].f = static_cast<float>(c.inputs.width);
       r.lanes[1].f = static_cast<float>(c.inputs.height);
       return r;
-    case kMouse:
+    case op_LiMouse:
       for (int k = 0; k < 4; ++k) r.lanes[k].f = c.inputs.mouse[k];
       return r;
-    case kKeyDown: {
+    case op_LiKeyDown: {
       const int key = a[0].lanes[0].i;
       r.lanes[0].i = key >= 0 && key < 256 && ((c.inputs.keys[key / 32] >> (key % 32)) & 1u) ? 1 : 0;
       return r;
     }
-    case kRadians: return per_float(r, n, [&](int k) { return a[0].lanes[k].f * 0.017453292519943295f; });
-    case kDegrees: return per_float(r, n, [&](int k) { return a[0].lanes[k].f * 57.29577951308232f; });
-    case kSin: return unary([](float x) { return std::sin(x); });
-    case kCos: return unary([](float x) { return std::cos(x); });
-    case kTan: return unary([](float x) { return std::tan(x); });
-    case kAsin: return unary([](float x) { return std::asin(x); });
-    case kAcos: return unary([](float x) { return std::acos(x); });
-    case kAtan:
+    case op_radians: return per_float(r, n, [&](int k) { return a[0].lanes[k].f * 0.017453292519943295f; });
+    case op_degrees: return per_float(r, n, [&](int k) { return a[0].lanes[k].f * 57.29577951308232f; });
+    case op_sin: return unary([](float x) { return std::sin(x); });
+    case op_cos: return unary([](float x) { return std::cos(x); });
+    case op_tan: return unary([](float x) { return std::tan(x); });
+    case op_asin: return unary([](float x) { return std::asin(x); });
+    case op_acos: return unary([](float x) { return std::acos(x); });
+    case op_atan:
       if (a.size() == 2) return per_float(r, n, [&](int k) { return std::atan2(a[0].lanes[k].f, a[1].lanes[k].f); });
       return unary([](float x) { return std::atan(x); });
-    case kSinh: return unary([](float x) { return std::sinh(x); });
-    case kCosh: return unary([](float x) { return std::cosh(x); });
-    case kTanh: return unary([](float x) { return std::tanh(x); });
-    case kAsinh: return unary([](float x) { return std::asinh(x); });
-    case kAcosh: return unary([](float x) { return std::acosh(x); });
-    case kAtanh: return unary([](float x) { return std::atanh(x); });
-    case kPow: return per_float(r, n, [&](int k) { return std::pow(a[0].lanes[k].f, a[1].lanes[k].f); });
-    case kExp: return unary([](float x) { return std::exp(x); });
-    case kLog: return unary([](float x) { return std::log(x); });
-    case kExp2: return unary([](float x) { return std::exp2(x); });
-    case kLog2: return unary([](float x) { return std::log2(x); });
-    case kSqrt: return unary([](float x) { return std::sqrt(x); });
-    case kInversesqrt: return unary([](float x) { return 1.0f / std::sqrt(x); });
-    case kAbs:
+    case op_sinh: return unary([](float x) { return std::sinh(x); });
+    case op_cosh: return unary([](float x) { return std::cosh(x); });
+    case op_tanh: return unary([](float x) { return std::tanh(x); });
+    case op_asinh: return unary([](float x) { return std::asinh(x); });
+    case op_acosh: return unary([](float x) { return std::acosh(x); });
+    case op_atanh: return unary([](float x) { return std::atanh(x); });
+    case op_pow: return per_float(r, n, [&](int k) { return std::pow(a[0].lanes[k].f, a[1].lanes[k].f); });
+    case op_exp: return unary([](float x) { return std::exp(x); });
+    case op_log: return unary([](float x) { return std::log(x); });
+    case op_exp2: return unary([](float x) { return std::exp2(x); });
+    case op_log2: return unary([](float x) { return std::log2(x); });
+    case op_sqrt: return unary([](float x) { return std::sqrt(x); });
+    case op_inversesqrt: return unary([](float x) { return 1.0f / std::sqrt(x); });
+    case op_abs:
       if (ints) {
         for (int k = 0; k < n; ++k) r.lanes[k].i = a[0].lanes[k].i < 0 ? wrap_neg(a[0].lanes[k].i) : a[0].lanes[k].i;
         return r;
       }
       return unary([](float x) { return std::fabs(x); });
-    case kSign:
+    case op_sign:
       if (ints) {
         for (int k = 0; k < n; ++k) r.lanes[k].i = a[0].lanes[k].i > 0 ? 1 : a[0].lanes[k].i < 0 ? -1 : 0;
         return r;
       }
       return unary([](float x) { return x > 0.0f ? 1.0f : x < 0.0f ? -1.0f : 0.0f; });
-    case kFloor: return unary([](float x) { return std::floor(x); });
-    case kTrunc: return unary([](float x) { return std::trunc(x); });
+    case op_floor: return unary([](float x) { return std::floor(x); });
+    case op_trunc: return unary([](float x) { return std::trunc(x); });
     // GLSL lets round() pick either way at halves; like llvmpipe, the interpreter rounds them to even.
-    case kRound: case kRoundEven: return unary([](float x) { return std::nearbyint(x); });
-    case kCeil: return unary([](float x) { return std::ceil(x); });
-    case kFract: return unary([](float x) { return x - std::floor(x); });
-    case kMod:
+    case op_round: case op_roundEven: return unary([](float x) { return std::nearbyint(x); });
+    case op_ceil: return unary([](float x) { return std::ceil(x); });
+    case op_fract: return unary([](float x) { return x - std::floor(x); });
+    case op_mod:
       return per_float(r, n, [&](int k) {
         const float x = a[0].lanes[k].f, y = fl(a[1], k);
         return x - y * std::floor(x / y);
       });
-    case kMin: case kMax:
+    case op_min: case op_max:
       if (ints) {
         for (int k = 0; k < n; ++k) {
           const int32_t x = a[0].lanes[k].i, y = il(a[1], k);
-          r.lanes[k].i = op == kMin ? (y < x ? y : x) : (x < y ? y : x);
+          r.lanes[k].i = op == op_min ? (y < x ? y : x) : (x < y ? y : x);
         }
         return r;
       }
       return per_float(r, n, [&](int k) {
-        return op == kMin ? fmin_glsl(a[0].lanes[k].f, fl(a[1], k)) : fmax_glsl(a[0].lanes[k].f, fl(a[1], k));
+        return op == op_min ? fmin_glsl(a[0].lanes[k].f, fl(a[1], k)) : fmax_glsl(a[0].lanes[k].f, fl(a[1], k));
       });
-    case kClamp:
+    case op_clamp:
       if (ints) {
         for (int k = 0; k < n; ++k) {
           int32_t x = a[0].lanes[k].i;
@@ -370,30 +366,30 @@ Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector
         return r;
       }
       return per_float(r, n, [&](int k) { return fmin_glsl(fmax_glsl(a[0].lanes[k].f, fl(a[1], k)), fl(a[2], k)); });
-    case kMix:
+    case op_mix:
       if (a[2].type->base() == TypeKind::Bool)
         return per_float(r, n, [&](int k) { return a[2].lanes[k].i ? a[1].lanes[k].f : a[0].lanes[k].f; });
       return per_float(r, n, [&](int k) {
         const float t = fl(a[2], k);
         return a[0].lanes[k].f * (1.0f - t) + a[1].lanes[k].f * t;
       });
-    case kStep: return per_float(r, n, [&](int k) { return a[1].lanes[k].f < fl(a[0], k) ? 0.0f : 1.0f; });
-    case kSmoothstep: return per_float(r, n, [&](int k) { return smooth(fl(a[0], k), fl(a[1], k), a[2].lanes[k].f); });
-    case kIsnan:
+    case op_step: return per_float(r, n, [&](int k) { return a[1].lanes[k].f < fl(a[0], k) ? 0.0f : 1.0f; });
+    case op_smoothstep: return per_float(r, n, [&](int k) { return smooth(fl(a[0], k), fl(a[1], k), a[2].lanes[k].f); });
+    case op_isnan:
       for (int k = 0; k < n; ++k) r.lanes[k].i = std::isnan(a[0].lanes[k].f) ? 1 : 0;
       return r;
-    case kIsinf:
+    case op_isinf:
       for (int k = 0; k < n; ++k) r.lanes[k].i = std::isinf(a[0].lanes[k].f) ? 1 : 0;
       return r;
-    case kLength: r.lanes[0].f = std::sqrt(vdot(a[0], a[0])); return r;
-    case kDistance: {
+    case op_length: r.lanes[0].f = std::sqrt(vdot(a[0], a[0])); return r;
+    case op_distance: {
       Value d = a[0];
       for (int k = 0; k < a[0].type->components(); ++k) d.lanes[k].f = a[0].lanes[k].f - a[1].lanes[k].f;
       r.lanes[0].f = std::sqrt(vdot(d, d));
       return r;
     }
-    case kDot: r.lanes[0].f = vdot(a[0], a[1]); return r;
-    case kCross: {
+    case op_dot: r.lanes[0].f = vdot(a[0], a[1]); return r;
+    case op_cross: {
       const float x0 = a[0].lanes[0].f, x1 = a[0].lanes[1].f, x2 = a[0].lanes[2].f;
       const float y0 = a[1].lanes[0].f, y1 = a[1].lanes[1].f, y2 = a[1].lanes[2].f;
       r.lanes[0].f = x1 * y2 - y1 * x2;
@@ -401,45 +397,45 @@ Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector
       r.lanes[2].f = x0 * y1 - y0 * x1;
       return r;
     }
-    case kNormalize: {
+    case op_normalize: {
       const float len = std::sqrt(vdot(a[0], a[0]));
       return per_float(r, n, [&](int k) { return a[0].lanes[k].f / len; });
     }
-    case kFaceforward: {
+    case op_faceforward: {
       const bool keep = vdot(a[2], a[1]) < 0.0f;
       return per_float(r, n, [&](int k) { return keep ? a[0].lanes[k].f : -a[0].lanes[k].f; });
     }
-    case kReflect: {
+    case op_reflect: {
       const float d = vdot(a[1], a[0]);
       return per_float(r, n, [&](int k) { return a[0].lanes[k].f - 2.0f * d * a[1].lanes[k].f; });
     }
-    case kRefract: {
+    case op_refract: {
       const float d = vdot(a[1], a[0]), eta = a[2].lanes[0].f;
       const float k2 = 1.0f - eta * eta * (1.0f - d * d);
       if (k2 < 0.0f) return r;
       const float s = std::sqrt(k2);
       return per_float(r, n, [&](int k) { return eta * a[0].lanes[k].f - (eta * d + s) * a[1].lanes[k].f; });
     }
-    case kMatrixCompMult: return per_float(r, n, [&](int k) { return a[0].lanes[k].f * a[1].lanes[k].f; });
-    case kOuterProduct: {
+    case op_matrixCompMult: return per_float(r, n, [&](int k) { return a[0].lanes[k].f * a[1].lanes[k].f; });
+    case op_outerProduct: {
       const int m = a[0].type->size;
       for (int col = 0; col < m; ++col)
         for (int row = 0; row < m; ++row) r.lanes[col * m + row].f = a[0].lanes[row].f * a[1].lanes[col].f;
       return r;
     }
-    case kTranspose: {
+    case op_transpose: {
       const int m = rt->size;
       for (int col = 0; col < m; ++col)
         for (int row = 0; row < m; ++row) r.lanes[col * m + row].f = a[0].lanes[row * m + col].f;
       return r;
     }
-    case kDeterminant: {
+    case op_determinant: {
       float m[16];
       lanes_of(a[0], m, a[0].type->components());
       r.lanes[0].f = a[0].type->size == 3 ? det3(m) : det4(m);
       return r;
     }
-    case kInverse: {
+    case op_inverse: {
       float m[16];
       const int s = rt->size;
       lanes_of(a[0], m, s * s);
@@ -463,31 +459,31 @@ Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector
       }
       return r;
     }
-    case kLessThan: case kLessThanEqual: case kGreaterThan: case kGreaterThanEqual: case kEqual: case kNotEqual: {
+    case op_lessThan: case op_lessThanEqual: case op_greaterThan: case op_greaterThanEqual: case op_equal: case op_notEqual: {
       const TypeKind base = a[0].type->base();
       for (int k = 0; k < n; ++k) {
         bool v = false;
         if (base == TypeKind::Float) {
           const float x = a[0].lanes[k].f, y = a[1].lanes[k].f;
-          v = op == kLessThan ? x < y : op == kLessThanEqual ? x <= y : op == kGreaterThan ? x > y
-            : op == kGreaterThanEqual ? x >= y : op == kEqual ? x == y : x != y;
+          v = op == op_lessThan ? x < y : op == op_lessThanEqual ? x <= y : op == op_greaterThan ? x > y
+            : op == op_greaterThanEqual ? x >= y : op == op_equal ? x == y : x != y;
         } else {
           const int32_t x = a[0].lanes[k].i, y = a[1].lanes[k].i;
-          v = op == kLessThan ? x < y : op == kLessThanEqual ? x <= y : op == kGreaterThan ? x > y
-            : op == kGreaterThanEqual ? x >= y : op == kEqual ? x == y : x != y;
+          v = op == op_lessThan ? x < y : op == op_lessThanEqual ? x <= y : op == op_greaterThan ? x > y
+            : op == op_greaterThanEqual ? x >= y : op == op_equal ? x == y : x != y;
         }
         r.lanes[k].i = v ? 1 : 0;
       }
       return r;
     }
-    case kAny: case kAll: {
+    case op_any: case op_all: {
       const int m = a[0].type->components();
-      bool v = op == kAll;
-      for (int k = 0; k < m; ++k) v = op == kAny ? (v || a[0].lanes[k].i) : (v && a[0].lanes[k].i);
+      bool v = op == op_all;
+      for (int k = 0; k < m; ++k) v = op == op_any ? (v || a[0].lanes[k].i) : (v && a[0].lanes[k].i);
       r.lanes[0].i = v ? 1 : 0;
       return r;
     }
-    case kNot:
+    case op_not:
       for (int k = 0; k < n; ++k) r.lanes[k].i = a[0].lanes[k].i ? 0 : 1;
       return r;
     default: break;

@@ -33,12 +33,16 @@ std::array<float, 16> column_major(const scene::Mat4& m) {
   return r;
 }
 
-std::string trim(std::string s) {
-  auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
-  while (!s.empty() && space(s.back())) s.pop_back();
-  size_t i = 0;
-  while (i < s.size() && space(s[i])) ++i;
-  return s.substr(i);
+// A shader's or program's info log: the characters the driver wrote (not the terminating NUL),
+// without the line breaks drivers leave at the end.
+template <class GetLog>
+std::string info_log(GLint length, GetLog&& get_log) {
+  std::string log(static_cast<size_t>(std::max(length, 1)), '\0');
+  GLsizei written = 0;
+  get_log(static_cast<GLsizei>(log.size()), &written, log.data());
+  log.resize(static_cast<size_t>(std::clamp<GLsizei>(written, 0, static_cast<GLsizei>(log.size()))));
+  while (!log.empty() && (log.back() == '\n' || log.back() == '\r' || log.back() == ' ')) log.pop_back();
+  return log;
 }
 
 // A full-screen triangle; `ls_depth` places it in depth for embedding (0 otherwise).
@@ -230,10 +234,11 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
     if (!ok) {
       GLint length = 0;
       gl_.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-      std::string log(static_cast<size_t>(std::max(length, 1)), '\0');
-      gl_.GetShaderInfoLog(shader, length, nullptr, log.data());
+      std::string log = info_log(length, [&](GLsizei size, GLsizei* written, char* into) {
+        gl_.GetShaderInfoLog(shader, size, written, into);
+      });
       gl_.DeleteShader(shader);
-      throw Error(codes::driver, std::string("the GL driver rejected the ") + what + ":\n" + trim(log));
+      throw Error(codes::driver, std::string("the GL driver rejected the ") + what + ":\n" + log);
     }
     return shader;
   };
@@ -265,10 +270,11 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
   if (!linked) {
     GLint length = 0;
     gl_.GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<size_t>(std::max(length, 1)), '\0');
-    gl_.GetProgramInfoLog(program, length, nullptr, log.data());
+    std::string log = info_log(length, [&](GLsizei size, GLsizei* written, char* into) {
+      gl_.GetProgramInfoLog(program, size, written, into);
+    });
     gl_.DeleteProgram(program);
-    throw Error(codes::driver, "the GL driver could not link the generated program:\n" + trim(log));
+    throw Error(codes::driver, "the GL driver could not link the generated program:\n" + log);
   }
   times_.driver_compile = ms_since(driver_start);
   if (program_) gl_.DeleteProgram(program_);

@@ -141,12 +141,19 @@ TEST(ImportHci, ParametersThatDisagreeAreAnError) {
   EXPECT_EQ(message, (tmp / "p.cfg").string() + ":7:1: error[LF402]: `extrinsics.baseline_mm` must be a positive number");
 }
 
-TEST(ImportQuilt, LookingGlassOrderAndRoundTrip) {
-  LF_REQUIRE_DATASET(dir, "lookingglass-quilt-4x8");
+namespace {
+// The Looking Glass example quilt's layout: 4 columns and 8 rows of tiles.
+lf::ImportOptions example_quilt_layout() {
   lf::ImportOptions o;
   o.grid_cols = 4;
   o.grid_rows = 8;
-  lf::Imported im = lf::import_quilt(dir / "example01.png", o);
+  return o;
+}
+}  // namespace
+
+TEST(ImportQuilt, LookingGlassOrderAndRoundTrip) {
+  LF_REQUIRE_DATASET(dir, "lookingglass-quilt-4x8");
+  lf::Imported im = lf::import_quilt(dir / "example01.png", example_quilt_layout());
   const lf::LightField& f = im.lightfield;
   EXPECT_EQ(f.cols(), 32);
   EXPECT_EQ(f.rows(), 1);
@@ -173,9 +180,7 @@ TEST(ImportQuilt, LookingGlassOrderAndRoundTrip) {
 
 TEST(ImportGrid, FolderAndTiledImage) {
   LF_REQUIRE_DATASET(dir, "lookingglass-quilt-4x8");
-  lf::ImportOptions o;
-  o.grid_cols = 4;
-  o.grid_rows = 8;
+  lf::ImportOptions o = example_quilt_layout();
   // A tiled image: row-major from the top-left.
   lf::Imported im = lf::import_grid(dir / "example01.png", o);
   int w, h;

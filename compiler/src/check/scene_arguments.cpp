@@ -6,6 +6,16 @@
 #include "checker_impl.h"
 
 namespace lightshop::compiler {
+namespace {
+
+// The library function that reads light fields holding `use` (library.def `holds`).
+std::string reader_of(const Library& library, LightFieldUse use) {
+  for (const BuiltinOverload& o : library.overloads)
+    if (o.holds == use) return o.name;
+  return "?";
+}
+
+}  // namespace
 
 void Checker::declare_scene_and_library() {
   // Library constants and scene objects live in the outermost scope.
@@ -58,7 +68,7 @@ void Checker::check_scene_argument(Expr* call, const BuiltinOverload& o, size_t 
   if (p.tag == ParamTag::None) return;
   Expr* arg = call->operands[i];
   bool camera = p.tag == ParamTag::Camera;
-  bool is_warp = o.lowering == BuiltinLowering::PerLightField && o.name == "LiWarpRayLookup";
+  bool is_warp = o.holds == LightFieldUse::Rays;
   if (!arg->checked.has_value) {
     if (camera)
       program_->dynamic_camera = true;
@@ -103,17 +113,16 @@ void Checker::check_scene_argument(Expr* call, const BuiltinOverload& o, size_t 
     for (const SceneObject& so : options_.scene->objects) {
       if (so.kind != SceneObjectKind::LightField || so.id != id) continue;
       if (is_warp && so.content == LightFieldContent::Color) {
-        Diagnostic* d =
-            error(codes::kWrongSceneKind, arg->span,
-                  "light field " + q(so.name) +
-                      " holds colours, but `LiWarpRayLookup` needs a ray table (made by `lsfield warp`)");
+        Diagnostic* d = error(codes::kWrongSceneKind, arg->span,
+                              "light field " + q(so.name) + " holds colours, but " + q(o.name) +
+                                  " needs a ray table (made by `lsfield warp`)");
         if (so.declared_at) note(d, *so.declared_at, "the scene declares it here");
         return;
       }
       if (!is_warp && so.content == LightFieldContent::RayTable) {
-        Diagnostic* d =
-            error(codes::kWrongSceneKind, arg->span,
-                  "light field " + q(so.name) + " is a ray table; sample it with `LiWarpRayLookup`");
+        Diagnostic* d = error(codes::kWrongSceneKind, arg->span,
+                              "light field " + q(so.name) + " is a ray table; sample it with " +
+                                  q(reader_of(program_->library, LightFieldUse::Rays)));
         if (so.declared_at) note(d, *so.declared_at, "the scene declares it here");
         return;
       }

@@ -138,10 +138,11 @@ std::string Writer::call(const Expr* e) {
   if (e->checked.symbol >= 0)
     return program_.symbols[size_t(e->checked.symbol)].glsl_name + "(" + args(e->operands) + ")";
   const BuiltinOverload& o = program_.library.overloads[size_t(e->checked.builtin)];
-  used_builtins_.insert(o.name);
-  if (o.name == "LiSampleLF" && e->operands.size() == 2) sampled_rays_.insert(e->operands[1]);
-  if (o.name == "LiGetRay" && e->operands.size() == 3) return get_ray(e);
+  if (o.holds == LightFieldUse::Color && e->operands.size() == 2) sampled_rays_.insert(e->operands[1]);
   switch (o.lowering) {
+    case BuiltinLowering::CameraRay:
+      if (e->operands.size() == 3) return get_ray(e);
+      break;
     case BuiltinLowering::Value:
       return o.glsl;
     case BuiltinLowering::PerLightField: {

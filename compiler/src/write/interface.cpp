@@ -30,10 +30,24 @@ ProgramInterface Writer::reflect() {
   for (int i : lightfield_ids(true)) lfs.insert(i);
   iface.lightfields_used.assign(lfs.begin(), lfs.end());
   iface.num_cameras = program_.num_cameras;
-  iface.uses_time = used_builtins_.count("LiTime") > 0;
-  iface.uses_resolution = used_builtins_.count("LiResolution") > 0 || program_.snippets.count("camera") > 0;
-  iface.uses_mouse = used_builtins_.count("LiMouse") > 0;
-  iface.uses_keys = used_builtins_.count("LiKeyDown") > 0;
+  for (int b : program_.used_builtins) {
+    switch (program_.library.overloads[size_t(b)].uses) {
+      case FrameInput::Time:
+        iface.uses_time = true;
+        break;
+      case FrameInput::Resolution:
+        iface.uses_resolution = true;
+        break;
+      case FrameInput::Mouse:
+        iface.uses_mouse = true;
+        break;
+      case FrameInput::Keys:
+        iface.uses_keys = true;
+        break;
+      case FrameInput::None:
+        break;
+    }
+  }
   iface.loops = loops_emitted_;
   return iface;
 }

@@ -151,7 +151,6 @@ class Writer {
   int output_line_ = 0;  // lines written so far
   int mapped_line_ = 1;  // the line number the driver assigns to the next line
   bool in_source_ = false;
-  std::set<std::string> used_builtins_;
   std::vector<std::string> bool_uniforms_;  // SPIR-V: copies of LtBool uniforms, run first in main()
   int loop_count_ = 0;                      // loop statements in the emitted functions
   std::vector<Span> loops_emitted_;         // by status index
