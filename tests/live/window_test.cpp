@@ -260,7 +260,18 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
     EXPECT_EQ(view_centre(w, s)[2], 0);
   }
   w.keep("live-window.png");
+  {
+    SCOPED_TRACE("an idle window looks at its files but draws and presents nothing new");
+    const json a = w.ask();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    const json b = w.ask();
+    const int frames = b["frames"].get<int>() - a["frames"].get<int>();
+    const int presents = b["presents"].get<int>() - a["presents"].get<int>();
+    EXPECT_GE(frames, 5) << "the loop stopped";
+    EXPECT_LE(presents, 2) << "idle frames were presented (" << presents << " of " << frames << ")";
+  }
   const int generation = s["generation"];
+  const int previews = s["previews"];
   {
     SCOPED_TRACE("typing an error in the editor shows it and keeps the last frame");
     Png before = crop_view(w.window(), s);
@@ -273,6 +284,7 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
     EXPECT_EQ(s["problems"][0]["document"], "shader");
     EXPECT_EQ(s["problems"][0]["line"], 10);
     EXPECT_EQ(s["generation"], generation);
+    EXPECT_EQ(s["previews"], previews) << "a program with errors was previewed";
     EXPECT_LE(max_difference(before, crop_view(w.window(), s)), 0) << "the last good frame changed";
     w.move(w.point(s, "editor:shader", 0.2, 0.9));  // off the text: the tooltip would hide it
     s = w.ask();
@@ -288,6 +300,8 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
     EXPECT_FALSE(s["stale"]);
     EXPECT_GT(s["generation"].get<int>(), generation);
     EXPECT_TRUE(s["problems"].empty()) << s["problems"].dump();
+    EXPECT_GT(s["previews"].get<int>(), previews) << "the fixed program was not previewed first";
+    EXPECT_FALSE(s["showing_preview"]) << "the preview stayed after the GL frame";
   }
   {
     SCOPED_TRACE("Ctrl+click in the view traces that pixel into the Trace tab");
