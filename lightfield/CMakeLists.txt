@@ -49,7 +49,9 @@ set_target_properties(lightshop_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden VIS
 add_dependencies(lightshop_lightfield lightshop_oiio)
 set_source_files_properties(src/image_codec.cpp PROPERTIES COMPILE_DEFINITIONS
   "LIGHTSHOP_OIIO_MODULE_NAME=\"$<TARGET_FILE_NAME:lightshop_oiio>\";LIGHTSHOP_OIIO_MODULE_BUILT=\"$<TARGET_FILE:lightshop_oiio>\"")
+# Its codes (error.h) are named from the registry of lightshop_diagnostics.
 target_link_libraries(lightshop_lightfield
+  PUBLIC lightshop_diagnostics
   PRIVATE lightshop_input lightshop_warnings PNG::PNG ${CMAKE_DL_LIBS} lightshop::squish
           tomlplusplus::tomlplusplus Threads::Threads)
 # g++ 12 at -O2/-O3 reports false -Wrestrict errors inside std::string concatenation

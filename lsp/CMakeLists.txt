@@ -18,6 +18,7 @@ target_include_directories(lightshop_ide PUBLIC ide/include)
 target_link_libraries(lightshop_ide PUBLIC lightshop_compiler PRIVATE lightshop_warnings)
 
 add_library(lightshop_lsp_server STATIC server/src/server.cpp server/src/document_requests.cpp
+            server/src/diagnostic_json.cpp
             server/src/stdio.cpp server/src/workspace.cpp)
 target_include_directories(lightshop_lsp_server PUBLIC server/include)
 # Shaders are checked against their scene (the scene library finds and parses it).

@@ -169,6 +169,20 @@ std::string render_json(const std::vector<Diagnostic>& diagnostics, const Source
       notes.push_back(nj);
     }
     j["notes"] = notes;
+    nlohmann::json fixes = nlohmann::json::array();
+    for (const DiagnosticFix& f : d.fixes) {
+      if (f.span.file >= sources.size()) continue;
+      const SourceFile& file = sources.file(f.span.file);
+      LineColumn b = file.position(f.span.begin);
+      LineColumn e = file.position(f.span.end);
+      fixes.push_back({{"file", file.path()},
+                       {"line", b.line},
+                       {"column", b.column},
+                       {"end_line", e.line},
+                       {"end_column", e.column},
+                       {"replacement", f.replacement}});
+    }
+    if (!fixes.empty()) j["fixes"] = fixes;
     list.push_back(j);
   }
   nlohmann::json doc;

@@ -511,7 +511,7 @@ int main(int argc, char** argv) {
         f << "// reduced by lsdiff from " << origin << " (" << std::count(text.begin(), text.end(), '\n')
           << " lines, " << stats.trials << " candidates tried): " << now.detail << "\n"
           << small;
-        if (!f) throw rt::Error("R0201", "cannot write " + temporary.string(), 2);
+        if (!f) throw rt::Error(rt::codes::image_write, "cannot write " + temporary.string(), 2);
       }
       fs::rename(temporary, out);
       ++reduced;

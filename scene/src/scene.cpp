@@ -1,14 +1,15 @@
 #include "lightshop/scene/scene.h"
 
-#include <charconv>
-#include <cstdio>
+#include <toml++/toml.h>
+
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
-#include <toml++/toml.h>
-
+#include "codes.h"
 #include "lightshop/compiler/vocabulary.h"
 #include "lightshop/input/read_file.h"
 #include "lightshop/input/toml_bounds.h"
@@ -28,8 +29,10 @@ constexpr size_t kMaxUniformElements = 16;  // an LtMat4
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string suggestion(std::string_view word, const std::vector<std::string_view>& candidates) {
-  std::string best = compiler::closest_match(word, std::vector<std::string>(candidates.begin(), candidates.end()));
+std::string closest(std::string_view word, const std::vector<std::string_view>& candidates) {
+  return compiler::closest_match(word, std::vector<std::string>(candidates.begin(), candidates.end()));
+}
+std::string did_you_mean(const std::string& best) {
   return best.empty() ? std::string() : "; did you mean `" + best + "`?";
 }
 
@@ -97,8 +100,12 @@ class Parser {
     for (auto&& [key, node] : table) {
       (void)node;
       if (std::find(allowed.begin(), allowed.end(), key.str()) != allowed.end()) continue;
-      error("S0002", span(key.source()),
-            "unknown key `" + std::string(key.str()) + "` in " + std::string(where) + suggestion(key.str(), allowed));
+      std::string best = closest(key.str(), allowed);
+      Span at = span(key.source());
+      Diagnostic& d = diagnostics_.error(
+          codes::kUnknownKey, at,
+          "unknown key `" + std::string(key.str()) + "` in " + std::string(where) + did_you_mean(best));
+      if (!best.empty()) d.fixes.push_back(DiagnosticFix{at, best});
       ok = false;
     }
     return ok;
@@ -109,12 +116,12 @@ class Parser {
     if (node.is_floating_point()) {
       double v = *node.value<double>();
       if (!std::isfinite(v)) {
-        error("S0003", span(node.source()), "`" + std::string(key) + "` must be a finite number");
+        error(codes::kWrongType, span(node.source()), "`" + std::string(key) + "` must be a finite number");
         return std::nullopt;
       }
       return v;
     }
-    error("S0003", span(node.source()),
+    error(codes::kWrongType, span(node.source()),
           "`" + std::string(key) + "` must be a number, found " + std::string(type_name(node)));
     return std::nullopt;
   }
@@ -124,8 +131,9 @@ class Parser {
     const toml::array* array = node.as_array();
     if (!array || array->size() != N) {
       std::string found = array ? "an array of " + std::to_string(array->size()) : std::string(type_name(node));
-      error("S0003", span(node.source()),
-            "`" + std::string(key) + "` must be an array of " + std::to_string(N) + " numbers, found " + found);
+      error(
+          codes::kWrongType, span(node.source()),
+          "`" + std::string(key) + "` must be an array of " + std::to_string(N) + " numbers, found " + found);
       return std::nullopt;
     }
     std::array<double, N> result{};
@@ -139,7 +147,7 @@ class Parser {
 
   std::optional<std::string> string(const toml::node& node, std::string_view key) {
     if (const auto* s = node.as_string()) return s->get();
-    error("S0003", span(node.source()),
+    error(codes::kWrongType, span(node.source()),
           "`" + std::string(key) + "` must be a string, found " + std::string(type_name(node)));
     return std::nullopt;
   }
@@ -152,13 +160,14 @@ class Parser {
     if (!s) return false;
     name_span = span(node->source());
     if (!is_identifier(*s)) {
-      error("S0009", name_span,
-            "`name` must be an identifier (letters, digits and `_`, not starting with a digit), found \"" + *s + "\"");
+      error(codes::kInvalidName, name_span,
+            "`name` must be an identifier (letters, digits and `_`, not starting with a digit), found \"" +
+                *s + "\"");
       return false;
     }
     // Shaders use the name as a variable: the compiler's rule for user names decides.
     if (std::string problem = compiler::user_name_problem(*s); !problem.empty()) {
-      error("S0009", name_span, "`name` cannot be used: " + problem);
+      error(codes::kInvalidName, name_span, "`name` cannot be used: " + problem);
       return false;
     }
     name = *s;
@@ -191,10 +200,10 @@ class Parser {
       }
     }
     if (first_image_plane && first_look_at) {
-      Diagnostic& d = diagnostics_.error(
-          "S0007", span(first_look_at->source()),
-          "camera mixes the look-at form (`" + std::string(look_at_key) + "`) with the image-plane form (`" +
-              std::string(image_plane_key) + "`)");
+      Diagnostic& d =
+          diagnostics_.error(codes::kInvalidCamera, span(first_look_at->source()),
+                             "camera mixes the look-at form (`" + std::string(look_at_key) +
+                                 "`) with the image-plane form (`" + std::string(image_plane_key) + "`)");
       d.notes.push_back({span(first_image_plane->source()), true, "image-plane key here"});
       return false;
     }
@@ -220,7 +229,7 @@ class Parser {
         values.push_back(*v);
       }
       if (std::string problem = check_camera_value(a, values); !problem.empty()) {
-        error("S0007", span(n->source()), problem);
+        error(codes::kInvalidCamera, span(n->source()), problem);
         ok = false;
         continue;
       }
@@ -229,7 +238,7 @@ class Parser {
     if (!ok) return false;
     if (std::optional<CameraProblem> problem = check_camera_geometry(camera)) {
       const toml::node* blamed = problem->key.empty() ? nullptr : table.get(problem->key);
-      error("S0007", blamed ? span(blamed->source()) : camera.declared_at, problem->message);
+      error(codes::kInvalidCamera, blamed ? span(blamed->source()) : camera.declared_at, problem->message);
       return false;
     }
     return ok;
@@ -242,14 +251,16 @@ class Parser {
     const toml::node* scale = table.get("scale");
     if (matrix && (translate || rotate || scale)) {
       const toml::node* other = translate ? translate : rotate ? rotate : scale;
-      error("S0008", span(other->source()), "give either `transform` or `translate`/`rotate`/`scale`, not both");
+      error(codes::kInvalidTransform, span(other->source()),
+            "give either `transform` or `translate`/`rotate`/`scale`, not both");
       return std::nullopt;
     }
     if (matrix) {
       auto m = vector<16>(*matrix, "transform");
       if (!m) return std::nullopt;
       if (!inverse(*m)) {
-        error("S0008", span(matrix->source()), "`transform` is singular (it has no inverse)");
+        error(codes::kInvalidTransform, span(matrix->source()),
+              "`transform` is singular (it has no inverse)");
         return std::nullopt;
       }
       return *m;
@@ -267,7 +278,8 @@ class Parser {
         k = *v;
       }
       if (k[0] == 0.0 || k[1] == 0.0 || k[2] == 0.0) {
-        error("S0008", span(scale->source()), "`scale` must not be zero (the transform would be singular)");
+        error(codes::kInvalidTransform, span(scale->source()),
+              "`scale` must not be zero (the transform would be singular)");
         return std::nullopt;
       }
       s[0] = k[0];
@@ -281,14 +293,15 @@ class Parser {
         if (!v) return std::nullopt;
         Vec3 axis{(*v)[1], (*v)[2], (*v)[3]};
         if (length(axis) == 0.0) {
-          error("S0008", span(rotate->source()), "`rotate` axis must not be zero");
+          error(codes::kInvalidTransform, span(rotate->source()), "`rotate` axis must not be zero");
           return std::nullopt;
         }
         r = *rotation(*v);
       } else {
         if (a && a->size() != 3) {
-          error("S0003", span(rotate->source()),
-                "`rotate` must be [x, y, z] Euler angles or [angle, axis_x, axis_y, axis_z], in degrees; found an array of " +
+          error(codes::kWrongType, span(rotate->source()),
+                "`rotate` must be [x, y, z] Euler angles or [angle, axis_x, axis_y, axis_z], in degrees; "
+                "found an array of " +
                     std::to_string(a->size()));
           return std::nullopt;
         }
@@ -324,8 +337,12 @@ class Parser {
       names.push_back(name);
       list += (list.empty() ? "" : ", ") + std::string(name);
     }
-    error("S0006", span(node->source()),
-          "unknown " + std::string(key) + " \"" + *s + "\" (expected one of: " + list + ")" + suggestion(*s, names));
+    std::string best = closest(*s, names);
+    Span at = span(node->source());
+    Diagnostic& d = diagnostics_.error(codes::kUnknownValue, at,
+                                       "unknown " + std::string(key) + " \"" + *s +
+                                           "\" (expected one of: " + list + ")" + did_you_mean(best));
+    if (!best.empty()) d.fixes.push_back(DiagnosticFix{at, "\"" + best + "\""});
     return false;
   }
 
@@ -345,11 +362,11 @@ class Parser {
       std::optional<std::string> s = string(*p, "path");
       lf.path_span = span(p->source());
       if (s && s->empty()) {
-        error("S0004", lf.path_span, "`path` must not be empty");
+        error(codes::kMissingKey, lf.path_span, "`path` must not be empty");
         ok = false;
       } else if (s && input::has_nul(*s)) {
         // The operating system would see the name only up to the NUL.
-        error("S0003", lf.path_span, "`path` must not contain a NUL character");
+        error(codes::kWrongType, lf.path_span, "`path` must not contain a NUL character");
         ok = false;
       } else if (s) {
         lf.path_text = *s;
@@ -359,8 +376,9 @@ class Parser {
         ok = false;
       }
     } else {
-      error("S0004", lf.declared_at, "light field" + (lf.name.empty() ? std::string() : " `" + lf.name + "`") +
-                                         " has no `path` (a folder with lightfield.toml, a .lsf file, or a folder to import)");
+      error(codes::kMissingKey, lf.declared_at,
+            "light field" + (lf.name.empty() ? std::string() : " `" + lf.name + "`") +
+                " has no `path` (a folder with lightfield.toml, a .lsf file, or a folder to import)");
       ok = false;
     }
     ok = choice<ImportFormat>(table, "format",
@@ -380,7 +398,7 @@ class Parser {
     u.key_span = span(key.source());
     u.span = span(node.source());
     if (!is_identifier(u.name)) {
-      error("S0009", u.key_span, "uniform name `" + u.name + "` is not an identifier");
+      error(codes::kInvalidName, u.key_span, "uniform name `" + u.name + "` is not an identifier");
       return false;
     }
     if (node.is_boolean()) {
@@ -397,14 +415,16 @@ class Parser {
     }
     if (const toml::array* a = node.as_array()) {
       if (a->empty() || a->size() > kMaxUniformElements) {
-        error("S0010", u.span, "uniform `" + u.name + "` must have 1 to 16 elements, found " + std::to_string(a->size()));
+        error(codes::kInvalidUniformValue, u.span,
+              "uniform `" + u.name + "` must have 1 to 16 elements, found " + std::to_string(a->size()));
         return false;
       }
       u.all_integers = true;
       for (const toml::node& element : *a) {
         if (!element.is_number()) {
-          error("S0010", span(element.source()),
-                "uniform `" + u.name + "` elements must be numbers, found " + std::string(type_name(element)));
+          error(
+              codes::kInvalidUniformValue, span(element.source()),
+              "uniform `" + u.name + "` elements must be numbers, found " + std::string(type_name(element)));
           return false;
         }
         u.all_integers = u.all_integers && element.is_integer();
@@ -414,8 +434,9 @@ class Parser {
       }
       return true;
     }
-    error("S0010", u.span,
-          "uniform `" + u.name + "` must be a number, a boolean or an array of numbers, found " + std::string(type_name(node)));
+    error(codes::kInvalidUniformValue, u.span,
+          "uniform `" + u.name + "` must be a number, a boolean or an array of numbers, found " +
+              std::string(type_name(node)));
     return false;
   }
 
@@ -555,7 +576,7 @@ std::optional<Scene> parse_scene(const SourceManager& sources, FileId file,
 
   if (auto deep = input::check_toml_depth(source.text())) {
     toml::source_position at{static_cast<toml::source_index>(deep->line), static_cast<toml::source_index>(deep->column)};
-    parser.error("S0012", parser.span(toml::source_region{at, at, nullptr}), deep->message);
+    parser.error(codes::kLimit, parser.span(toml::source_region{at, at, nullptr}), deep->message);
     return std::nullopt;
   }
   toml::table root;
@@ -563,7 +584,7 @@ std::optional<Scene> parse_scene(const SourceManager& sources, FileId file,
     root = toml::parse(std::string_view(source.text()), std::string_view(source.path()));
   } catch (const toml::parse_error& e) {
     Span at = parser.span(e.source());
-    parser.error("S0001", at, "invalid TOML: " + std::string(e.description()));
+    parser.error(codes::kInvalidToml, at, "invalid TOML: " + std::string(e.description()));
     return std::nullopt;
   }
 
@@ -578,14 +599,15 @@ std::optional<Scene> parse_scene(const SourceManager& sources, FileId file,
     if (!node) return nullptr;
     const toml::array* array = node->as_array();
     if (!array || !array->is_array_of_tables()) {
-      parser.error("S0003", parser.span(node->source()),
-                   "`" + std::string(key) + "` must be an array of tables (write `[[" + std::string(key) + "]]`)");
+      parser.error(
+          codes::kWrongType, parser.span(node->source()),
+          "`" + std::string(key) + "` must be an array of tables (write `[[" + std::string(key) + "]]`)");
       return nullptr;
     }
     if (array->size() > limit) {
-      parser.error("S0012", parser.span(node->source()),
-                   "too many `[[" + std::string(key) + "]]` entries: " + std::to_string(array->size()) + " (the limit is " +
-                       std::to_string(limit) + ")");
+      parser.error(codes::kLimit, parser.span(node->source()),
+                   "too many `[[" + std::string(key) + "]]` entries: " + std::to_string(array->size()) +
+                       " (the limit is " + std::to_string(limit) + ")");
       return nullptr;
     }
     return array;
@@ -597,7 +619,7 @@ std::optional<Scene> parse_scene(const SourceManager& sources, FileId file,
     if (name.empty()) return;
     for (const auto& [other, other_at] : names)
       if (other == name) {
-        Diagnostic& d = diagnostics.error("S0005", at, "duplicate scene name `" + name + "`");
+        Diagnostic& d = diagnostics.error(codes::kDuplicateName, at, "duplicate scene name `" + name + "`");
         d.notes.push_back({other_at, true, "first used here"});
         return;
       }
@@ -631,7 +653,8 @@ std::optional<Scene> parse_scene(const SourceManager& sources, FileId file,
         if (parser.uniform(key, value, u)) scene.uniforms.push_back(std::move(u));
       }
     } else {
-      parser.error("S0003", parser.span(node->source()), "`uniforms` must be a table (write `[uniforms]`)");
+      parser.error(codes::kWrongType, parser.span(node->source()),
+                   "`uniforms` must be a table (write `[uniforms]`)");
     }
   }
 
@@ -646,7 +669,7 @@ std::optional<Scene> load_scene(const std::filesystem::path& path, SourceManager
   input::ReadResult read = input::read_regular_file(path, kMaxSceneBytes);
   FileId id = sources.add(path.string(), read ? std::move(read.text) : std::string());
   if (!read) {
-    diagnostics.error("S0011", Span{id, 0, 0}, "cannot read the scene file: " + read.message);
+    diagnostics.error(codes::kUnreadable, Span{id, 0, 0}, "cannot read the scene file: " + read.message);
     return std::nullopt;
   }
   return parse_scene(sources, id, path, diagnostics);

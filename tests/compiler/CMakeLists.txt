@@ -1,6 +1,6 @@
 # Compiler tests. Data-driven suites read the files beside them:
 #   golden/*.lsl, paper/*.lsl  -> NAME.lsl.expected.{330,450,es300}.glsl (LIGHTSHOP_UPDATE_GOLDEN=1 rewrites)
-#   fail/*.lsl, paper/*typo*   -> diagnostics annotated on the lines they refer to (`//~ error[CODE]: text`)
+#   fail/*.lsl, paper/*typo*   -> diagnostics annotated on the lines they refer to (`//~ error[CODE]@COL: text`)
 add_executable(compiler_tests
   support.cpp lexer_test.cpp parser_test.cpp checker_test.cpp golden_test.cpp fail_test.cpp hostile_test.cpp
   codes_test.cpp lsc_cli_test.cpp vocabulary_test.cpp)

@@ -288,3 +288,13 @@ TEST(Cli, RealDatasetsEndToEnd) {
     EXPECT_EQ(j["source"]["format"], "hci");
   }
 }
+
+// An output image of a type no writer knows: LF204, exit status 2, nothing left behind.
+TEST(Cli, AnOutputImageThatCannotBeWrittenIsRefused) {
+  lftest::TempDir tmp;
+  fs::path folder = make_folder(tmp, "toy");
+  auto r = lsfield("export quilt " + quote(folder.string()) + " -o " + quote((tmp / "q.xyz").string()));
+  EXPECT_EQ(r.rc, 2) << r.output;
+  expect_contains(r.output, "error[LF204]");
+  EXPECT_TRUE(lftest::no_leftovers(tmp.path()));
+}

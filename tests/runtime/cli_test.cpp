@@ -346,5 +346,23 @@ TEST(LsrenderCli, MouseAndKeysForHeadlessRenders) {
   }
 }
 
+// Runtime failures name their codes: an output that is a folder (R0201, exit status 2), and a
+// window (--watch) where no window system answers (R0001).
+TEST(LsrenderCli, RuntimeFailuresNameTheirCodes) {
+  fs::path dir = temp_dir("runtime-codes");
+  write(dir / "scene.toml", kSimpleScene);
+  write(dir / "s.lsl", kSimpleShader);
+  fs::create_directories(dir / "folder.png");
+  std::string inputs = " --color never " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string();
+  std::string err;
+  EXPECT_EQ(run_stderr(kLsrender + inputs + " -o " + (dir / "folder.png").string(), &err), 2);
+  EXPECT_NE(err.find("error[R0201]"), std::string::npos) << err;
+  EXPECT_EQ(run_stderr("env -u DISPLAY -u WAYLAND_DISPLAY timeout -k 5 60 " + kLsrender + inputs + " --watch",
+                       &err),
+            1);
+  EXPECT_NE(err.find("error[R0001]"), std::string::npos) << err;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace lsrender_cli_test

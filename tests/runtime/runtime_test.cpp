@@ -1,11 +1,12 @@
 // Rendering tests: the GL path against the light-field library's CPU reference sampler and
 // against analytic expectations, with tolerances. Never against pictures this renderer made.
+#include <OpenImageIO/imageio.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
-
-#include <OpenImageIO/imageio.h>
+#include <functional>
 
 #include "harness.h"
 #include "lightshop/lightfield/io.h"
@@ -632,6 +633,31 @@ TEST(Embedding, PaperCallsDrawIntoTheHostFramebuffer) {
   gl.DeleteFramebuffers(1, &fbo);
   gl.DeleteTextures(1, &texture);
   std::filesystem::remove_all(dir);
+}
+
+// The code of a renderer call's failure, thrown or reported; "" when it succeeds.
+std::string code_of_failure(const std::function<bool(DiagnosticList&)>& call) {
+  DiagnosticList d;
+  try {
+    if (call(d)) return "";
+  } catch (const rt::Error& e) {
+    return e.code();
+  }
+  return d.all().empty() ? "?" : d.all()[0].code;
+}
+
+// GLSL the driver rejects (a host's own text; lsc's never is) is R0003; a program file that
+// cannot be read is R0202.
+TEST(Errors, DriverRejectionAndUnreadableProgramNameTheirCodes) {
+  rt::Renderer r(context());
+  r.set_scene(one_lightfield_scene(scene::Camera{}));
+  EXPECT_EQ(code_of_failure([&](DiagnosticList& d) {
+              return r.set_program_glsl("#version 450\nvoid main() { this is not GLSL }\n",
+                                        interface_for({}, 1), d);
+            }),
+            "R0003");
+  EXPECT_EQ(code_of_failure([&](DiagnosticList& d) { return r.load_program("/nonexistent/shader.lsl", d); }),
+            "R0202");
 }
 
 // Limits are checked before memory is spent, and the message names the light field and the limit.

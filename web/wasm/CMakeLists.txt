@@ -68,7 +68,7 @@ add_subdirectory(${LIGHTSHOP_ROOT}/lsp lsp EXCLUDE_FROM_ALL)
 add_library(lightshop_manifest STATIC ${LIGHTSHOP_ROOT}/lightfield/src/manifest.cpp
                                       ${LIGHTSHOP_ROOT}/lightfield/src/error.cpp)
 target_include_directories(lightshop_manifest PUBLIC ${LIGHTSHOP_ROOT}/lightfield/include)
-target_link_libraries(lightshop_manifest PRIVATE lightshop_input tomlplusplus::tomlplusplus)
+target_link_libraries(lightshop_manifest PUBLIC lightshop_diagnostics PRIVATE lightshop_input tomlplusplus::tomlplusplus)
 target_compile_options(lightshop_manifest PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/compat/float_to_chars.h)
 
 set(EXCEPTION_CATCHING_TARGETS lightshop_scene lightshop_manifest)

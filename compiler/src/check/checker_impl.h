@@ -51,6 +51,11 @@ class Checker {
   void help(Diagnostic* d, std::string message) {
     if (d) d->notes.push_back(DiagnosticNote{Span{}, false, std::move(message)});
   }
+  // "did you mean `X`?": the note, and the fix that puts X in place of the name at `name`.
+  void suggest(Diagnostic* d, Span name, const std::string& replacement) {
+    help(d, "did you mean " + q(replacement) + "?");
+    if (d) d->fixes.push_back(DiagnosticFix{name, replacement});
+  }
   static std::string q(std::string_view s) { return "`" + std::string(s) + "`"; }
   static bool has_non_ascii(std::string_view s) {
     for (char c : s)

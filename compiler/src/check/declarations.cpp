@@ -84,7 +84,7 @@ const Type* Checker::resolve_type(const TypeSyntax& syntax, bool declarator_arra
     Span s{id_, syntax.span.begin, syntax.span.begin + uint32_t(syntax.name.size())};
     Diagnostic* d = error(codes::kUnknownType, s, "unknown type " + q(syntax.name));
     std::string m = closest_match(syntax.name, type_names());
-    if (!m.empty()) help(d, "did you mean " + q(m) + "?");
+    if (!m.empty()) suggest(d, s, m);
     return T.error();
   }
   if (t->kind == TypeKind::Void && !allow_void) {

@@ -160,7 +160,7 @@ const Type* Checker::check_name(Expr* e) {
     Diagnostic* d = error(codes::kUnknownName, e->span, "unknown name " + q(e->text));
     std::vector<std::string> names = visible_names();
     std::string m = closest_match(e->text, names);
-    if (!m.empty()) help(d, "did you mean " + q(m) + "?");
+    if (!m.empty()) suggest(d, e->span, m);
     return set(e, T.error());
   }
   SymbolInfo& info = sym(s);
@@ -499,7 +499,10 @@ const Type* Checker::check_member(Expr* e) {
     }
     Diagnostic* d = error(codes::kUnknownField, e->name_span, "`LtRay` has no field " + q(field));
     std::string m = closest_match(field, ray_members());
-    help(d, m.empty() ? "its fields are `pos` and `dir` (both `LtVec3`)" : "did you mean " + q(m) + "?");
+    if (m.empty())
+      help(d, "its fields are `pos` and `dir` (both `LtVec3`)");
+    else
+      suggest(d, e->name_span, m);
     return set(e, T.error());
   }
   if (t->is_vector() || t->is_scalar()) {

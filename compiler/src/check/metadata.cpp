@@ -37,8 +37,8 @@ std::string number_text(double v) {
   return s.str();
 }
 
-// "min" -> "`min`", with a close match as a suggestion.
-std::string suggestion(std::string_view word) {
+// The metadata key closest to a misspelt one ("mni" -> "min"), or "" when none is close.
+std::string_view closest_key(std::string_view word) {
   std::string_view best;
   size_t best_distance = 3;
   for (const MetadataKey& k : metadata_keys()) {
@@ -59,7 +59,7 @@ std::string suggestion(std::string_view word) {
       best = k.name;
     }
   }
-  return best.empty() ? "" : "; did you mean `" + std::string(best) + "`?";
+  return best;
 }
 
 bool is_float_type(std::string_view t) { return t == "float" || t == "LtFloat"; }
@@ -86,8 +86,13 @@ UniformMetadata check_metadata(const Metadata& metadata, const Type& type, std::
     if (key == metadata_keys().end()) {
       std::string known;
       for (const MetadataKey& k : metadata_keys()) known += (known.empty() ? "" : ", ") + std::string(k.name);
-      diagnostics.error(codes::kInvalidMetadata, e.name_span,
-                        "unknown metadata `" + std::string(e.name) + "`" + suggestion(e.name) + " (known: " + known + ")");
+      std::string_view best = closest_key(e.name);
+      Diagnostic& d = diagnostics.error(
+          codes::kInvalidMetadata, e.name_span,
+          "unknown metadata `" + std::string(e.name) + "`" +
+              (best.empty() ? std::string() : "; did you mean `" + std::string(best) + "`?") +
+              " (known: " + known + ")");
+      if (!best.empty()) d.fixes.push_back(DiagnosticFix{e.name_span, std::string(best)});
       continue;
     }
     auto previous = std::find_if(seen.begin(), seen.end(), [&](const MetadataEntry* p) { return p->name == e.name; });

@@ -148,7 +148,7 @@ const Type* Checker::check_call(Expr* e) {
     std::vector<std::string> names = lib.names;
     for (const auto& [n, i] : functions_) names.push_back(n);
     std::string m = closest_match(e->text, names);
-    if (!m.empty()) help(d, "did you mean " + q(m) + "?");
+    if (!m.empty()) suggest(d, e->name_span, m);
     return set(e, T.error());
   }
   if (any_error) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "diagnostic_json.h"
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/ide/ide.h"
 #include "lightshop/lsp/json_rpc.h"
@@ -265,17 +266,10 @@ void Server::publish_now(const std::string& uri) {
     if (!is_scene_document(*d)) return;
     // A scene file's own errors, in the scene file.
     std::unique_ptr<SceneCheck> scene = workspace_.check_scene(*d);
+    DiagnosticTarget target{scene->sources, 0, d->index(), [&](FileId) { return uri; }};
     Json diagnostics = Json::array();
-    for (const Diagnostic& diag : scene->diagnostics.all()) {
-      Json j = {{"range",
-                 {{"start", position_json(d->index().position(diag.span.begin))},
-                  {"end", position_json(d->index().position(diag.span.end))}}},
-                {"severity", severity(diag.severity)},
-                {"source", "lightshop"},
-                {"message", diag.message}};
-      if (!diag.code.empty()) j["code"] = diag.code;
-      diagnostics.push_back(std::move(j));
-    }
+    for (const Diagnostic& diag : scene->diagnostics.all())
+      diagnostics.push_back(lsp_diagnostic(target, diag));
     send_(make_notification(
         "textDocument/publishDiagnostics",
         {{"uri", uri}, {"version", d->version()}, {"diagnostics", std::move(diagnostics)}}));
@@ -289,63 +283,26 @@ void Server::publish_now(const std::string& uri) {
   send_(make_notification("textDocument/publishDiagnostics", std::move(params)));
 }
 
+DiagnosticTarget Server::target_of(const Checked& checked, const LineIndex& index, const std::string& uri) {
+  return {checked.sources, checked.file, index, [this, &checked, uri](FileId file) {
+            return file == checked.file ? uri : workspace_.uri_for(checked.sources.file(file).path());
+          }};
+}
+
 Json Server::range_json(const Checked& checked, const Span& span) {
-  if (span.file == checked.file)
-    return {{"start", position_json(checked.index.position(span.begin))},
-            {"end", position_json(checked.index.position(span.end))}};
-  // Other files (the scene) are rarely asked about: their index is made when needed.
-  LineIndex index(checked.sources.file(span.file).text());
-  return {{"start", position_json(index.position(span.begin))},
-          {"end", position_json(index.position(span.end))}};
+  return lsp_range(target_of(checked, checked.index, checked.uri), span);
 }
 
 Json Server::location_json(const Checked& checked, const Span& span) {
-  std::string uri =
-      span.file == checked.file ? checked.uri : workspace_.uri_for(checked.sources.file(span.file).path());
-  return {{"uri", uri}, {"range", range_json(checked, span)}};
+  return lsp_location(target_of(checked, checked.index, checked.uri), span);
 }
 
 Json Server::diagnostics_json(const Checked& checked, const Document& document) {
   Json out = Json::array();
-  const LineIndex& index = document.index();
-  auto range_in_document = [&](const Span& span) {
-    return Json{{"start", position_json(index.position(span.begin))},
-                {"end", position_json(index.position(span.end))}};
-  };
-  auto related_location = [&](const Span& span) {
-    if (span.file == checked.file) return Json{{"uri", document.uri()}, {"range", range_in_document(span)}};
-    const SourceFile& file = checked.sources.file(span.file);
-    return Json{{"uri", workspace_.uri_for(file.path())}, {"range", range_json(checked, span)}};
-  };
-  auto convert = [&](const Diagnostic& d) {
-    Json j;
-    std::string message = d.message;
-    if (d.span.file == checked.file) {
-      j["range"] = range_in_document(d.span);
-    } else {
-      // A diagnostic in another file (the scene): shown at the top, pointing there.
-      const SourceFile& file = checked.sources.file(d.span.file);
-      LineColumn lc = file.position(d.span.begin);
-      message =
-          file.path() + ":" + std::to_string(lc.line) + ":" + std::to_string(lc.column) + ": " + message;
-      j["range"] = range_in_document(Span{checked.file, 0, 0});
-    }
-    j["severity"] = severity(d.severity);
-    if (!d.code.empty()) j["code"] = d.code;
-    j["source"] = "lightshop";
-    Json related = Json::array();
-    for (const DiagnosticNote& note : d.notes) {
-      if (note.has_span) {
-        related.push_back({{"location", related_location(note.span)}, {"message", note.message}});
-      } else {
-        message += "\n" + note.message;
-      }
-    }
-    j["message"] = message;
-    if (!related.empty()) j["relatedInformation"] = std::move(related);
-    return j;
-  };
-  for (const Diagnostic& d : checked.analysis.diagnostics.all()) out.push_back(convert(d));
+  DiagnosticTarget target = target_of(checked, document.index(), document.uri());
+  auto range_in_document = [&](const Span& span) { return lsp_range(target, span); };
+  auto related_location = [&](const Span& span) { return lsp_location(target, span); };
+  for (const Diagnostic& d : checked.analysis.diagnostics.all()) out.push_back(lsp_diagnostic(target, d));
   if (checked.scene_location) {
     const SceneLocation& where = *checked.scene_location;
     Span at{checked.file, where.directive_begin, where.directive_end};

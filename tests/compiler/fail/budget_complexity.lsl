@@ -21,6 +21,6 @@ LtColor hundred(LtVec2 p) {
           ten(p, 0.7) + ten(p, 0.8) + ten(p, 0.9)) / 10.0;
 }
 
-LtColor main(LtVec2 p) { //~ error[E0500]: this program is too large for a GL driver to compile: about //~ note: each LiSampleLF call counts 1 000
+LtColor main(LtVec2 p) { //~ error[E0500]@9: this program is too large for a GL driver to compile: about //~ note: each LiSampleLF call counts 1 000
   return (hundred(p) + hundred(p) + hundred(p) + hundred(p) + hundred(p)) / 5.0;
 }

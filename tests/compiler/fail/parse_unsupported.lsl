@@ -1,11 +1,11 @@
 // GLSL constructs LightShop leaves out.
-struct Light { LtVec3 position; }; //~ error[E0102]: `struct` declarations are not part of LightShop
+struct Light { LtVec3 position; }; //~ error[E0102]@1: `struct` declarations are not part of LightShop
 LtColor main(LtVec2 currentPixel) {
   LtInt k = 1;
-  switch (k) { } //~ error[E0102]: `switch` is not part of LightShop
+  switch (k) { } //~ error[E0102]@3: `switch` is not part of LightShop
   LtInt i = 0, j = 1;
-  i++, j++; //~ error[E0102]: the comma operator
+  i++, j++; //~ error[E0102]@6: the comma operator
   return LtVec4(LtFloat(i + j));
 }
-#define TWO 2.0 //~ error[E0102]: preprocessor directives are not supported
+#define TWO 2.0 //~ error[E0102]@1: preprocessor directives are not supported
 LtFloat half(LtFloat x) { return x * 0.5; }

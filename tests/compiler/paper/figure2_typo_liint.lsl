@@ -2,7 +2,7 @@
 // Figure 2 with the paper's `LiInt` for `LtInt`.
 LtColor main(LtVec2 currentPixel)
 {
-  LiInt ball = 2; //~ error[E0202]: unknown type `LiInt` //~ note: did you mean `LtInt`?
+  LiInt ball = 2; //~ error[E0202]@3: unknown type `LiInt` //~ note: did you mean `LtInt`?
   LtColor col = LtVec4(0, 0, 0, 0);
   LtRay ray = LiGetRay(0, currentPixel, LtVec2(0, 0));
   LtRay warpedRay = LiWarpRayLookup(ball, ray);

@@ -11,7 +11,7 @@ LtColor main(LtVec2 currentPixel)
   LtInt count = 0;
   for (i = -1; i < 1; i += stepSizeX) {
     for (j = -1; j < 1; j += stepSizeY) {
-      col += SampleLF(0, LiGetRay(0, currentPixel, LtVec2(i, j))); //~ error[E0201]: unknown function `SampleLF` //~ note: did you mean `LiSampleLF`?
+      col += SampleLF(0, LiGetRay(0, currentPixel, LtVec2(i, j))); //~ error[E0201]@14: unknown function `SampleLF` //~ note: did you mean `LiSampleLF`?
       count++;
     }
   }

@@ -17,12 +17,20 @@ struct DiagnosticNote {
   std::string message;
 };
 
+// A change that fixes the diagnostic, as data (editors apply it; nothing parses it back out of a
+// message): replace the text of `span` with `replacement`, e.g. a misspelt name with the one meant.
+struct DiagnosticFix {
+  Span span;
+  std::string replacement;
+};
+
 struct Diagnostic {
   Severity severity = Severity::Error;
   std::string code;  // e.g. "E0201"; see diagnostic_codes.h and docs/diagnostics.md
   Span span;
   std::string message;
   std::vector<DiagnosticNote> notes;
+  std::vector<DiagnosticFix> fixes;  // each with a note that says it in words
 };
 
 class DiagnosticList {
@@ -44,7 +52,8 @@ class DiagnosticList {
 // notes. `max_errors` (0 = no limit) truncates the list with a final line saying how many were left.
 std::string render_human(const std::vector<Diagnostic>& diagnostics, const SourceManager& sources,
                          size_t max_errors = 0, bool color = false);
-// {"diagnostics":[{"file","line","column","end_line","end_column","severity","code","message","notes":[...]}]}
+// {"diagnostics":[{"file","line","column","end_line","end_column","severity","code","message","notes":[...]}]},
+// with "fixes":[{"file","line","column","end_line","end_column","replacement"}] where there are any.
 std::string render_json(const std::vector<Diagnostic>& diagnostics, const SourceManager& sources,
                         size_t max_errors = 0);
 

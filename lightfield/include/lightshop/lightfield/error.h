@@ -35,25 +35,12 @@ class Error : public std::runtime_error {
   int column_;
 };
 
-// Diagnostic codes, grouped by phase. Stable: scripts and tests match on them.
+// Diagnostic codes (LF), expanded from the one registry,
+// diagnostics/include/lightshop/diagnostics/codes.def, where each is declared with its meaning
+// (docs/diagnostics.md lists them). Stable: scripts and tests match on them.
 namespace codes {
-inline constexpr const char* manifest_syntax = "LF101";      // TOML does not parse
-inline constexpr const char* manifest_key = "LF102";         // missing or unknown key
-inline constexpr const char* manifest_type = "LF103";        // a key has the wrong type
-inline constexpr const char* manifest_value = "LF104";       // a value is out of range
-inline constexpr const char* image_missing = "LF201";        // a view file does not exist
-inline constexpr const char* image_corrupt = "LF202";        // a view does not decode
-inline constexpr const char* image_size = "LF203";           // views of different sizes
-inline constexpr const char* image_write = "LF204";          // an output image cannot be written
-inline constexpr const char* lsf_magic = "LF301";            // not a .lsf file
-inline constexpr const char* lsf_version = "LF302";          // unsupported version
-inline constexpr const char* lsf_truncated = "LF303";        // sizes disagree with the file
-inline constexpr const char* lsf_header = "LF304";           // an impossible header value
-inline constexpr const char* import_layout = "LF401";        // file names do not form a grid
-inline constexpr const char* import_parameters = "LF402";    // bad parameters.cfg
-inline constexpr const char* io = "LF501";                   // a file or folder cannot be used
-inline constexpr const char* limit = "LF502";                // a size beyond the limits below
-inline constexpr const char* usage = "LF503";                // a bad argument
+#define LIGHTSHOP_LIGHTFIELD_CODE(name, code, phase, meaning) inline constexpr const char* name = code;
+#include "lightshop/diagnostics/codes.def"
 }  // namespace codes
 
 }  // namespace lightshop::lightfield

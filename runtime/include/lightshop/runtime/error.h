@@ -31,23 +31,12 @@ class Error : public std::runtime_error {
   int exit_code_;
 };
 
-// Runtime diagnostic codes (docs/glsl-interface.md lists them with the scene's S-codes).
+// Runtime diagnostic codes (R), expanded from the one registry,
+// diagnostics/include/lightshop/diagnostics/codes.def, where each is declared with its meaning
+// (docs/diagnostics.md lists them).
 namespace codes {
-inline constexpr const char* context = "R0001";        // no GL context on the backend
-inline constexpr const char* gl = "R0002";             // a GL call failed (names the call)
-inline constexpr const char* driver = "R0003";         // the driver rejected the generated GLSL
-inline constexpr const char* lightfield = "R0004";     // a light field does not load
-inline constexpr const char* gl_limit = "R0005";       // a light field exceeds a GL limit
-inline constexpr const char* loop_limit = "R0006";     // a loop did not finish within its iteration limit
-inline constexpr const char* driver_limit = "R0007";   // the driver's compile went past its memory or time bound
-inline constexpr const char* unknown_uniform = "R0101";// a value for a uniform the program lacks
-inline constexpr const char* uniform_value = "R0102";  // a value that does not fit the uniform
-inline constexpr const char* set_syntax = "R0103";     // --set NAME=VALUE malformed
-inline constexpr const char* camera = "R0104";         // --camera names no camera
-inline constexpr const char* camera_attribute = "R0105";  // --set CAMERA.ATTRIBUTE: no such attribute, or a bad value
-inline constexpr const char* trace_pixel = "R0106";    // a pixel to trace outside the output
-inline constexpr const char* image_write = "R0201";    // the output image cannot be written
-inline constexpr const char* io = "R0202";             // an input file cannot be read
+#define LIGHTSHOP_RUNTIME_CODE(name, code, phase, meaning) inline constexpr const char* name = code;
+#include "lightshop/diagnostics/codes.def"
 }  // namespace codes
 
 }  // namespace lightshop::runtime

@@ -138,8 +138,8 @@ struct TextEdit {
 std::vector<TextEdit> format(const SourceFile& file, FileId id);
 
 // ---- quick_fix.cpp
-// Fixes the compiler suggests: a "did you mean `X`?" on a diagnostic replaces the name it
-// points at with X.
+// The fixes the compiler attaches to its diagnostics (a misspelt name replaced by the one meant),
+// as edits.
 struct QuickFix {
   std::string title;
   std::vector<TextEdit> edits;

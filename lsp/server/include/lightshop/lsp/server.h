@@ -18,6 +18,8 @@
 
 namespace lightshop::lsp {
 
+struct DiagnosticTarget;  // diagnostic_json.h
+
 using Clock = std::chrono::steady_clock;
 
 // What `lightshop/tracePixel` asks the pixel debugger (docs/editors.md, "Tracing a pixel"): the
@@ -97,6 +99,8 @@ class Server {
   };
   const Document& document(const Json& params);
   Target target(const Json& params);
+  // The one conversion's view of a checked shader shown in a document (diagnostic_json.h).
+  DiagnosticTarget target_of(const Checked& checked, const LineIndex& index, const std::string& uri);
   Json range_json(const Checked& checked, const Span& span);
   Json location_json(const Checked& checked, const Span& span);
   Json diagnostics_json(const Checked& checked, const Document& document);
