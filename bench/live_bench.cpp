@@ -12,9 +12,9 @@
 // where DIR holds toy/scene.toml with its data (examples/make-data.sh, or build/tests/runtime/examples).
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -60,7 +60,9 @@ live::WindowOptions window_options(const fs::path& toy, int size, bool ui, bool 
 // `every_frame`: presented even when nothing changed, the cost of a UI that changes every frame.
 // `typing`: a letter of the shader's first line changes before every frame, as a typist's edit
 // shows in the editor (the text only: no build follows).
-double idle_frame_ms(const fs::path& toy, bool ui, bool every_frame, int frames, bool typing = false) {
+// `swap_only`: nothing changes, but every frame copies its picture to the window and swaps.
+double idle_frame_ms(const fs::path& toy, bool ui, bool every_frame, int frames, bool typing = false,
+                     bool swap_only = false) {
   live::Window w(window_options(toy, 512, ui, every_frame));
   for (int i = 0; i < 30; ++i) w.frame();
   std::string& text = w.session().document(live::Document::Shader).text;
@@ -68,6 +70,7 @@ double idle_frame_ms(const fs::path& toy, bool ui, bool every_frame, int frames,
   int presented = 0;
   for (int i = 0; i < frames; ++i) {
     if (typing && text.size() > 3) text[3] = i % 2 ? 'T' : 't';
+    if (swap_only) w.present_again();
     auto t0 = Clock::now();
     w.frame();
     ms.push_back(ms_since(t0));
@@ -169,8 +172,14 @@ int main(int argc, char** argv) {
     const std::string mode = argc > 3 ? argv[3] : "ui";
     // 1. UI overhead at 1280x800: idle frames with the panels and with the frame only, presented
     // when something changed (ui, frame: the window's behaviour) or drawn whole and presented every
-    // frame (ui-every, frame-every); and frames while a letter changes in the editor (typing).
-    if (mode == "typing") {
+    // frame (ui-every, frame-every); frames while a letter changes in the editor (typing); and frames
+    // that draw nothing but copy and swap (swap): typing minus swap is what the panels cost.
+    if (mode == "swap") {
+      const double ms = idle_frame_ms(toy, true, false, 200, false, true);
+      std::printf(
+          "window 1280x800 frame_ms median with UI, nothing drawn, the picture copied and swapped: %.2f\n",
+          ms);
+    } else if (mode == "typing") {
       const double ms = idle_frame_ms(toy, true, false, 200, true);
       std::printf("window 1280x800 frame_ms median with UI, a letter typed before every frame: %.2f\n", ms);
     } else if (mode == "ui" || mode == "frame" || mode == "ui-every" || mode == "frame-every") {
@@ -195,7 +204,8 @@ int main(int argc, char** argv) {
         render.push_back(w.times().render);
       }
       const double seconds = ms_since(t0) / 1000;
-      std::printf("window fps %dx%d: %.1f (program draw median %.1f ms)\n", size, size, frames / seconds, median(render));
+      std::printf("window fps %dx%d: %.1f (program draw median %.1f ms)\n", size, size, frames / seconds,
+                  median(render));
     }
   }
   std::printf("load average after: %s\n", load_average().c_str());

@@ -299,7 +299,11 @@ void Window::State::hud() {
                    ImGuiWindowFlags_NoNav);
   int w = std::max(1, static_cast<int>(std::lround(options.width * last_scale)));
   int h = std::max(1, static_cast<int>(std::lround(options.height * last_scale)));
-  ImGui::Text("frame %.1f ms  %.0f fps", last_draw_ms, fps);
+  // Frames are presented only when something changed: an idle window has no frame rate.
+  if (fps >= 0.5)
+    ImGui::Text("frame %.1f ms  %.0f fps", last_draw_ms, fps);
+  else
+    ImGui::Text("frame %.1f ms  idle", last_draw_ms);
   ImGui::Text("output %dx%d", options.width, options.height);
   if (last_scale < 1) {
     ImGui::SameLine();

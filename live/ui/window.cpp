@@ -289,6 +289,9 @@ runtime::Renderer& Window::renderer() {
 void Window::invalidate() {
   s_->need_draw = true;
 }
+void Window::present_again() {
+  s_->present_again = true;
+}
 
 bool Window::frame() {
   State& s = *s_;
@@ -458,9 +461,12 @@ bool Window::frame() {
       s.must_present || s.options.present_every_frame || fb_w != s.picture_w || fb_h != s.picture_h;
   const std::vector<ui::Rect> dirty =
       s.damage.update(s.options.draw_ui ? ImGui::GetDrawData() : nullptr, win_w, win_h, marked, all);
-  s.times.presented = !dirty.empty() || probing;
+  s.times.presented = !dirty.empty() || probing || s.present_again;
+  s.present_again = false;
   if (!s.times.presented) {
     ++s.frames;
+    // Nothing presented for a second: the HUD says idle rather than an old frame rate.
+    if (s.fps > 0 && Clock::now() - s.fps_since > std::chrono::seconds(1)) s.fps = 0;
     s.times.ui = std::chrono::duration<double, std::milli>(t_ui - t0).count();
     s.times.present = 0;
     return s.context->window_open();
@@ -485,7 +491,9 @@ bool Window::frame() {
   s.times.present = std::chrono::duration<double, std::milli>(t1 - p0).count();
   ++s.fps_frames;
   if (t1 - s.fps_since > std::chrono::milliseconds(500)) {
-    s.fps = s.fps_frames / std::chrono::duration<double>(t1 - s.fps_since).count();
+    // Over a second since the last count: the window was idle in between, not slow.
+    const double elapsed = std::chrono::duration<double>(t1 - s.fps_since).count();
+    s.fps = elapsed < 1.0 ? s.fps_frames / elapsed : 0;
     s.fps_frames = 0;
     s.fps_since = t1;
   }

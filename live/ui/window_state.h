@@ -83,8 +83,9 @@ struct Window::State {
   unsigned picture_texture = 0, picture_framebuffer = 0;
   int picture_w = 0, picture_h = 0;
   bool presented_preview = false;
-  bool must_present = true;   // exposed or new: draw everything and present
-  bool view_changed = false;  // a new frame or preview: draw the view again
+  bool must_present = true;    // exposed or new: draw everything and present
+  bool view_changed = false;   // a new frame or preview: draw the view again
+  bool present_again = false;  // copy and swap even when nothing changed (Window::present_again)
   int presents = 0;
 
   // window.cpp

@@ -268,7 +268,8 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
     const int frames = b["frames"].get<int>() - a["frames"].get<int>();
     const int presents = b["presents"].get<int>() - a["presents"].get<int>();
     EXPECT_GE(frames, 5) << "the loop stopped";
-    EXPECT_LE(presents, 2) << "idle frames were presented (" << presents << " of " << frames << ")";
+    // The two probes' frames, and the one whose HUD turns to "idle".
+    EXPECT_LE(presents, 3) << "idle frames were presented (" << presents << " of " << frames << ")";
   }
   const int generation = s["generation"];
   const int previews = s["previews"];
@@ -424,9 +425,17 @@ TEST(LiveWindow, ToySceneScreenshot) {
   fs::create_directories(dir);
   LiveWindow w(dir, toy / "scene.toml", toy / "toy.lsl", "512x512");
   ASSERT_TRUE(w.ok());
-  json s =
-      w.wait([](const json& j) { return j["ready"] && j["draws"].get<int>() >= 1 && j["scale"] == 1.0; }, 90);
+  // The panels of a frame are laid out before that frame's build: the picture is taken once the
+  // parameter of the program's `tint` is there, a frame later, tab labels and HUD included.
+  json s = w.wait(
+      [](const json& j) {
+        return j["ready"] && j["draws"].get<int>() >= 1 && j["scale"] == 1.0 &&
+               j["rects"].contains("param:tint");
+      },
+      90);
   ASSERT_TRUE(!s.is_null() && s["ready"]) << w.log();
+  EXPECT_TRUE(s["rects"].contains("param:tint")) << "the program's parameter has no control";
+  s = w.ask();
   EXPECT_TRUE(s["problems"].empty()) << s["problems"].dump();
   auto c = view_centre(w, s);
   EXPECT_GT(c[0] + c[1] + c[2], 60) << "the toy scene is not black at the centre";

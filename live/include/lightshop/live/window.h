@@ -49,6 +49,9 @@ class Window {
   runtime::Renderer& renderer();
   // Forces the next frame() to draw the program again (benchmarks).
   void invalidate();
+  // Makes the next frame() copy its picture to the window and swap, drawing nothing again
+  // (benchmarks: what presenting costs, whatever changed).
+  void present_again();
   // Whether something is going on (a frame to draw, a drag, recent input): frames should follow
   // quickly. Otherwise the loop may wait() longer.
   bool busy() const;
