@@ -1,11 +1,13 @@
 #include "builtins.h"
 
 #include <algorithm>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "lightshop/compiler/vocabulary.h"
 #include "lightshop/stdlib/embedded.h"
+#include "lightshop/stdlib/snippets.h"
 
 namespace lightshop::compiler {
 
@@ -180,6 +182,20 @@ Library parse_library() {
       }
       if (!duplicate) lib.overloads.push_back(std::move(o));
     }
+  }
+  // Every snippet the table names, and every one those require, must exist: the writer could
+  // not print the program otherwise, so this is refused before any program is checked.
+  std::vector<std::string> pending;
+  for (const BuiltinOverload& o : lib.overloads)
+    if (!o.snippet.empty()) pending.push_back(o.snippet);
+  std::set<std::string> seen;
+  while (!pending.empty()) {
+    std::string name = std::move(pending.back());
+    pending.pop_back();
+    if (!seen.insert(name).second) continue;
+    const stdlib::Snippet* s = stdlib::find_snippet(name);
+    if (!s) throw std::logic_error("library.def: no snippet stdlib/glsl/" + name + ".glsl");
+    pending.insert(pending.end(), s->requires_.begin(), s->requires_.end());
   }
   for (size_t i = 0; i < lib.overloads.size(); ++i) {
     auto& list = lib.by_name[lib.overloads[i].name];

@@ -21,8 +21,8 @@ std::unique_ptr<CheckedTree> check_tree(const SourceManager& sources, FileId fil
   bool failed = local.has_errors();
   diagnostics.append(local);
   if (failed) return nullptr;
-  // The interface (uniform defaults, scene objects used) is the writer's; its text is not needed.
-  tree->interface = write_glsl(*tree->module, *tree->program, source, options.target, false).interface;
+  // The interface (uniform defaults, scene objects used) comes from checking; nothing is written.
+  tree->interface = program_interface(*tree->program, GlslNames(*tree->program), options);
   return tree;
 }
 

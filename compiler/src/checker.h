@@ -30,7 +30,6 @@ struct SymbolInfo {
   double value = 0;
   bool used = false;
   int function = -1;  // the function a local belongs to (symbol index), -1 for globals
-  std::string glsl_name;
   // Functions
   FunctionDecl* decl = nullptr;     // the definition (or the prototype when there is none)
   std::vector<const Type*> param_types;

@@ -1,9 +1,11 @@
 #include "lightshop/compiler/compiler.h"
 
+#include <algorithm>
 #include <cctype>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
+#include <stdexcept>
 
 #include "ast.h"
 #include "checker.h"
@@ -59,12 +61,22 @@ CompileResult compile(const SourceManager& sources, FileId file, const CompileOp
   FrontEnd fe = run_front_end(sources, file, options, result.diagnostics);
   if (!result.diagnostics.has_errors()) check_complexity(*fe.program, result.diagnostics);
   if (result.diagnostics.has_errors()) return result;
-  WriterOutput out = write_glsl(*fe.module, *fe.program, sources.file(file), options.target, options.line_directives);
-  result.interface = std::move(out.interface);
+  const GlslNames names(*fe.program);
+  result.interface = program_interface(*fe.program, names, options);
   if (options.check_only && !options.validate) {
     result.ok = true;
     return result;
   }
+  WriterOutput out = write_glsl(*fe.module, *fe.program, names, sources.file(file), options);
+  // The loop statuses the runtime decodes name the interface's loops.
+  auto same_span = [](const Span& a, const Span& b) {
+    return a.file == b.file && a.begin == b.begin && a.end == b.end;
+  };
+  if (!std::equal(out.loops.begin(), out.loops.end(), result.interface.loops.begin(),
+                  result.interface.loops.end(), same_span))
+    throw std::logic_error("the writer emitted other loops than the program interface lists");
+  result.interface.spirv_locations = std::move(out.spirv_locations);
+  result.interface.spirv_bindings = std::move(out.spirv_bindings);
   if (options.validate || options.target == Target::SpirV) {
     ValidationResult v = validate_glsl(out.text, options.target);
     if (!v.ok) {

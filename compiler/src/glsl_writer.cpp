@@ -1,67 +1,10 @@
-// The GLSL writer's driver, its namer and the sections of a program: header, library snippets,
+// The GLSL writer's driver and the sections of a program: header, library snippets,
 // dispatchers, globals, functions (write/writer_impl.h says how the writer is divided).
 #include "write/writer_impl.h"
 
 namespace lightshop::compiler {
-namespace {
-
-// GLSL keywords (all versions, including reserved ones) and built-in function names that a user
-// name must not collide with.
-const std::set<std::string, std::less<>>& reserved_words() {
-  static const std::set<std::string, std::less<>> words = [] {
-    const char* list[] = {
-        "attribute", "const", "uniform", "varying", "buffer", "shared", "coherent", "volatile", "restrict",
-        "readonly", "writeonly", "atomic_uint", "layout", "centroid", "flat", "smooth", "noperspective",
-        "patch", "sample", "break", "continue", "do", "for", "while", "switch", "case", "default", "if",
-        "else", "subroutine", "in", "out", "inout", "float", "double", "int", "void", "bool", "true", "false",
-        "invariant", "precise", "discard", "return", "mat2", "mat3", "mat4", "dmat2", "dmat3", "dmat4",
-        "mat2x2", "mat2x3", "mat2x4", "mat3x2", "mat3x3", "mat3x4", "mat4x2", "mat4x3", "mat4x4", "vec2",
-        "vec3", "vec4", "ivec2", "ivec3", "ivec4", "bvec2", "bvec3", "bvec4", "dvec2", "dvec3", "dvec4",
-        "uint", "uvec2", "uvec3", "uvec4", "lowp", "mediump", "highp", "precision", "struct", "common",
-        "partition", "active", "asm", "class", "union", "enum", "typedef", "template", "this", "resource",
-        "goto", "inline", "noinline", "public", "static", "extern", "external", "interface", "long", "short",
-        "half", "fixed", "unsigned", "superp", "input", "output", "hvec2", "hvec3", "hvec4", "fvec2", "fvec3",
-        "fvec4", "sampler3DRect", "filter", "sizeof", "cast", "namespace", "using", "main", "texture",
-        "texture2D", "textureLod", "textureGrad", "texelFetch", "textureSize", "textureOffset", "textureProj",
-        "dFdx", "dFdy", "fwidth", "sampler2D", "sampler3D", "samplerCube", "sampler2DArray", "isampler2D",
-        "usampler2D", "image2D", "fma", "frexp", "ldexp", "modf", "floatBitsToInt", "intBitsToFloat",
-        "packUnorm2x16", "unpackUnorm2x16", "packHalf2x16", "unpackHalf2x16", "bitCount", "findLSB",
-        "findMSB", "barrier", "emit", "EmitVertex", "interpolateAtCentroid", "LtRay", "mix", "step", "any",
-        "all", "not", "equal", "notEqual", "length", "distance", "dot", "cross", "normalize",
-        // The rest of GLSL 4.50's and ES 3.00's built-in functions and opaque types: redefining
-        // or overloading a built-in is an error in ES, so no user name may take one.
-        "atomicAdd", "atomicAnd", "atomicCompSwap", "atomicCounter", "atomicCounterDecrement",
-        "atomicCounterIncrement", "atomicExchange", "atomicMax", "atomicMin", "atomicOr", "atomicXor",
-        "bitfieldExtract", "bitfieldInsert", "bitfieldReverse", "dFdxCoarse", "dFdxFine", "dFdyCoarse",
-        "dFdyFine", "EmitStreamVertex", "EndPrimitive", "EndStreamPrimitive", "floatBitsToUint",
-        "fwidthCoarse", "fwidthFine", "groupMemoryBarrier", "imageAtomicAdd", "imageAtomicAnd",
-        "imageAtomicCompSwap", "imageAtomicExchange", "imageAtomicMax", "imageAtomicMin", "imageAtomicOr",
-        "imageAtomicXor", "imageLoad", "imageSamples", "imageSize", "imageStore", "imulExtended",
-        "interpolateAtOffset", "interpolateAtSample", "memoryBarrier", "memoryBarrierAtomicCounter",
-        "memoryBarrierBuffer", "memoryBarrierImage", "memoryBarrierShared", "noise1", "noise2", "noise3",
-        "noise4", "packDouble2x32", "packSnorm2x16", "packSnorm4x8", "packUnorm4x8", "texelFetchOffset",
-        "textureGather", "textureGatherOffset", "textureGatherOffsets", "textureGradOffset",
-        "textureLodOffset", "textureProjGrad", "textureProjGradOffset", "textureProjLod",
-        "textureProjLodOffset", "textureProjOffset", "textureQueryLevels", "textureQueryLod",
-        "textureSamples", "uaddCarry", "uintBitsToFloat", "umulExtended", "unpackDouble2x32",
-        "unpackSnorm2x16", "unpackSnorm4x8", "unpackUnorm4x8", "usubBorrow", "texture1D", "texture3D",
-        "textureCube", "shadow1D", "shadow2D", "texture2DLod", "texture2DProj", "texture2DProjLod",
-        "textureCubeLod", "ftransform", "sampler1D", "sampler2DShadow", "samplerCubeShadow",
-        "sampler2DArrayShadow", "sampler2DMS", "samplerBuffer", "sampler2DRect", "sampler1DArray",
-        "isampler3D", "usampler3D", "isamplerCube", "isampler2DArray", "usampler2DArray",
-        "samplerExternalOES", "image3D", "imageCube", "image2DArray", "iimage2D", "uimage2D", "subroutine",
-        "demote", "terminateInvocation"};
-    std::set<std::string, std::less<>> s;
-    for (const char* w : list) s.insert(w);
-    return s;
-  }();
-  return words;
-}
-
-}  // namespace
 
 WriterOutput Writer::run() {
-  name_symbols();
   header();
   emit_snippets();
   emit_dispatchers();
@@ -71,42 +14,14 @@ WriterOutput Writer::run() {
   footer();
   WriterOutput out;
   out.text = out_.str();
-  out.interface = reflect();
+  out.loops = std::move(loops_emitted_);
   if (target_ == Target::SpirV) {
     ExplicitLayout layout = assign_explicit_layout(out.text);
     out.text = std::move(layout.text);
-    out.interface.spirv_locations = std::move(layout.locations);
-    out.interface.spirv_bindings = std::move(layout.bindings);
+    out.spirv_locations = std::move(layout.locations);
+    out.spirv_bindings = std::move(layout.bindings);
   }
   return out;
-}
-
-bool Writer::safe_name(const std::string& n) {
-  if (n.rfind("gl_", 0) == 0 || n.rfind("ls", 0) == 0 || n.find("__") != std::string::npos) return false;
-  if (!n.empty() && n.back() == '_') return false;
-  return !reserved_words().count(n);
-}
-
-void Writer::name_symbols() {
-  std::set<std::string> library_names;
-  for (const BuiltinOverload& o : program_.library.overloads) library_names.insert(o.name);
-  for (SymbolInfo& s : program_.symbols) {
-    if (s.kind == SymbolKind::BuiltinConstant || s.kind == SymbolKind::SceneCamera ||
-        s.kind == SymbolKind::SceneLightField)
-      continue;
-    if (s.kind == SymbolKind::Function && s.name == "main" && s.decl == program_.main) {
-      s.glsl_name = "ls_main";
-      continue;
-    }
-    if (safe_name(s.name) && !library_names.count(s.name)) {
-      s.glsl_name = s.name;
-    } else {
-      std::string n = s.name;
-      for (size_t p = n.find("__"); p != std::string::npos; p = n.find("__", p)) n.replace(p, 2, "_x_");
-      if (!n.empty() && n.back() == '_') n += "x";
-      s.glsl_name = "lsu_" + n;
-    }
-  }
 }
 
 void Writer::line(const std::string& text) {
@@ -174,11 +89,11 @@ std::string Writer::base_name(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-std::set<int> Writer::lightfield_ids(bool warp) const {
-  std::set<int> ids = warp ? program_.warp_lf_ids : program_.sample_lf_ids;
-  bool dynamic = warp ? program_.dynamic_warp_lf : program_.dynamic_sample_lf;
+std::set<int> lightfield_ids(const CheckedProgram& program, bool warp) {
+  std::set<int> ids = warp ? program.warp_lf_ids : program.sample_lf_ids;
+  bool dynamic = warp ? program.dynamic_warp_lf : program.dynamic_sample_lf;
   if (dynamic)
-    for (int i = 0; i < program_.num_lightfields; ++i) ids.insert(i);
+    for (int i = 0; i < program.num_lightfields; ++i) ids.insert(i);
   return ids;
 }
 
@@ -239,11 +154,10 @@ void Writer::emit_snippets() {
 
   std::vector<Part> parts;
   for (const std::string& name : order) {
+    // standard_library() has made sure that every snippet it names, and every one those
+    // require, exists: this cannot fail for a checked program.
     const stdlib::Snippet* s = stdlib::find_snippet(name);
-    if (!s) {
-      parts.push_back(Part{"// missing library snippet: " + name, {}});
-      continue;
-    }
+    if (!s) throw std::logic_error("the standard library has no snippet `" + name + "`");
     stdlib::SnippetParameters parameters;
     parameters.num_cameras = program_.num_cameras;
     if (!s->per_lightfield) {
@@ -255,13 +169,15 @@ void Writer::emit_snippets() {
     std::set<int> ids;
     if (auto holds = program_.library.snippet_holds.find(name);
         holds != program_.library.snippet_holds.end()) {
-      ids = lightfield_ids(holds->second == LightFieldUse::Rays);
+      ids = lightfield_ids(program_, holds->second == LightFieldUse::Rays);
     } else {
-      ids = lightfield_ids(true);
-      for (int i : lightfield_ids(false)) ids.insert(i);
+      ids = lightfield_ids(program_, true);
+      for (int i : lightfield_ids(program_, false)) ids.insert(i);
     }
     for (int id : ids) {
       parameters.lightfield_id = id;
+      auto layout = layouts_.find(id);
+      parameters.layout = layout == layouts_.end() ? nullptr : &layout->second;
       parts.push_back(Part{"// library: " + name + " for light field " + std::to_string(id),
                            split_sections(stdlib::instantiate(*s, parameters))});
     }
@@ -278,7 +194,8 @@ void Writer::emit_snippets() {
       needed.insert(o.glsl);
       continue;
     }
-    for (int id : lightfield_ids(o.holds == LightFieldUse::Rays)) needed.insert(o.glsl + std::to_string(id));
+    for (int id : lightfield_ids(program_, o.holds == LightFieldUse::Rays))
+      needed.insert(o.glsl + std::to_string(id));
   }
   std::vector<std::vector<bool>> emitted(parts.size());
   for (size_t p = 0; p < parts.size(); ++p) emitted[p].assign(parts[p].sections.size(), false);
@@ -304,14 +221,14 @@ void Writer::emit_snippets() {
 void Writer::emit_dispatchers() {
   if (program_.dynamic_sample_lf) {
     line("vec4 ls_sample_lf_dyn(int id, LtRay ray) {");
-    for (int i : lightfield_ids(false))
+    for (int i : lightfield_ids(program_, false))
       line("  if (id == " + std::to_string(i) + ") return ls_sample_lf_" + std::to_string(i) + "(ray);");
     line("  return vec4(0.0);");
     line("}");
   }
   if (program_.dynamic_warp_lf) {
     line("LtRay ls_warp_lookup_dyn(int id, LtRay ray) {");
-    for (int i : lightfield_ids(true))
+    for (int i : lightfield_ids(program_, true))
       line("  if (id == " + std::to_string(i) + ") return ls_warp_lookup_" + std::to_string(i) + "(ray);");
     line("  return LtRay(vec3(0.0), vec3(0.0));");
     line("}");
@@ -335,24 +252,25 @@ void Writer::emit_globals() {
           // SPIR-V has no externally visible booleans: the host sets an int (0 or 1) under a
           // library name, and main() copies it into the program's bool before anything runs.
           std::string glsl_int = element->is_vector() ? "ivec" + std::to_string(element->size) : "int";
-          std::string carrier = "ls_bool_" + s.glsl_name;
+          const std::string& name = names_[d.symbol];
+          std::string carrier = "ls_bool_" + name;
           std::string suffix =
               s.type->kind == TypeKind::Array ? "[" + std::to_string(s.type->size) + "]" : "";
           line("uniform " + glsl_int + " " + carrier + suffix + ";");
-          line(declaration(s.type, s.glsl_name) + ";");
+          line(declaration(s.type, name) + ";");
           std::string convert = element->glsl + "(" + carrier;
           bool_uniforms_.push_back(s.type->kind == TypeKind::Array
                                        ? "for (int i = 0; i < " + std::to_string(s.type->size) + "; ++i) " +
-                                             s.glsl_name + "[i] = " + convert + "[i]);"
-                                       : s.glsl_name + " = " + convert + ");");
+                                             name + "[i] = " + convert + "[i]);"
+                                       : name + " = " + convert + ");");
           continue;
         }
         // Defaults are set by the runtime (ES 3.00 has no uniform initialisers).
-        line("uniform " + declaration(s.type, s.glsl_name) + ";");
+        line("uniform " + declaration(s.type, names_[d.symbol]) + ";");
       } else {
         bool constant =
             d.init && d.init->checked.is_constant && (g.kind == GlobalKind::Constant || decl->is_const);
-        std::string text = (constant ? "const " : "") + declaration(s.type, s.glsl_name);
+        std::string text = (constant ? "const " : "") + declaration(s.type, names_[d.symbol]);
         if (d.init) text += " = " + expr(d.init);
         line(text + ";");
       }
@@ -369,7 +287,7 @@ void Writer::emit_function(int f) {
   const SymbolInfo& s = program_.symbols[size_t(f)];
   const FunctionDecl& d = *s.decl;
   map_to_source(d.span);
-  std::string sig = s.type->glsl + " " + s.glsl_name + "(";
+  std::string sig = s.type->glsl + " " + names_[f] + "(";
   for (size_t i = 0; i < d.params.size(); ++i) {
     if (i) sig += ", ";
     const Param& p = d.params[i];
@@ -377,8 +295,7 @@ void Writer::emit_function(int f) {
       sig += "out ";
     else if (p.qualifier == ParamQualifier::InOut)
       sig += "inout ";
-    std::string pname =
-        p.symbol >= 0 ? program_.symbols[size_t(p.symbol)].glsl_name : "ls_unused" + std::to_string(i);
+    std::string pname = p.symbol >= 0 ? names_[p.symbol] : "ls_unused" + std::to_string(i);
     sig += declaration(s.param_types[i], pname);
   }
   line(sig + ") {");
@@ -405,9 +322,9 @@ void Writer::footer() {
   line("}");
 }
 
-WriterOutput write_glsl(const Module& module, CheckedProgram& program, const SourceFile& file, Target target,
-                        bool line_directives) {
-  return Writer(module, program, file, target, line_directives).run();
+WriterOutput write_glsl(const Module& module, const CheckedProgram& program, const GlslNames& names,
+                        const SourceFile& file, const CompileOptions& options) {
+  return Writer(module, program, names, file, options).run();
 }
 
 }  // namespace lightshop::compiler

@@ -145,25 +145,56 @@ bool Renderer::load_program(const std::filesystem::path& path, DiagnosticList& d
 bool Renderer::set_program_source(const std::string& name, std::string text, DiagnosticList& diagnostics) {
   compiler::FileId file = sources_->add(name, std::move(text));
   program_file_ = file;
-  compiler::SceneSymbols symbols;
+  program_symbols_.reset();
+  if (has_scene_) program_symbols_ = bindings::program_symbols(scene_, supplied_);
+  times_ = {};
+  // Checked first (no GLSL validated) for the light fields it uses; those are loaded, and the
+  // program is written and validated for them as they are stored: the text glslang checks is the
+  // text the driver compiles.
+  const auto start = std::chrono::steady_clock::now();
+  compiler::CompileOptions options = program_options({});
+  options.check_only = true;
+  options.validate = false;
+  compiler::CompileResult checked = compiler::compile(*sources_, file, options);
+  times_.program_compile = ms_since(start);
+  diagnostics.append(checked.diagnostics);
+  if (!checked.ok) return false;
+  context_.make_current();
+  if (!ensure_lightfields(checked.interface.lightfields_used, diagnostics)) return false;
+  return compile_for_lightfields(checked.interface.lightfields_used, diagnostics);
+}
+
+compiler::CompileOptions Renderer::program_options(const std::vector<int>& used) const {
   compiler::CompileOptions options;
   options.target = compiler::Target::Glsl450;
-  if (has_scene_) {
-    symbols = bindings::program_symbols(scene_, supplied_);
-    options.scene = &symbols;
-  }
-  times_ = {};
+  if (program_symbols_) options.scene = &*program_symbols_;
+  options.lightfield_layouts = layouts_for(used);
+  return options;
+}
+
+bool Renderer::compile_for_lightfields(const std::vector<int>& used, DiagnosticList& diagnostics) {
   const auto start = std::chrono::steady_clock::now();
-  compiler::CompileResult result = compiler::compile(*sources_, file, options);
-  times_.program_compile = ms_since(start);
-  diagnostics.append(result.diagnostics);
-  if (!result.ok) return false;
+  compiler::CompileResult result = compiler::compile(*sources_, *program_file_, program_options(used));
+  times_.program_compile += ms_since(start);
+  // The check before reported the program's warnings; only a failure here is news.
+  if (!result.ok) {
+    diagnostics.append(result.diagnostics);
+    return false;
+  }
   return finish_program(std::move(result.glsl), std::move(result.interface), diagnostics);
 }
 
 bool Renderer::set_program_glsl(std::string glsl, compiler::ProgramInterface interface, DiagnosticList& diagnostics) {
   program_file_.reset();
+  program_symbols_.reset();
   return finish_program(std::move(glsl), std::move(interface), diagnostics);
+}
+
+std::optional<std::map<int, compiler::LightFieldLayout>> Renderer::prepare_lightfields(
+    const std::vector<int>& ids, DiagnosticList& diagnostics) {
+  context_.make_current();
+  if (!ensure_lightfields(ids, diagnostics)) return std::nullopt;
+  return layouts_for(ids);
 }
 
 bool Renderer::map_driver_log(const std::string& log, DiagnosticList& diagnostics) {
@@ -176,88 +207,98 @@ bool Renderer::map_driver_log(const std::string& log, DiagnosticList& diagnostic
   return mapped.has_errors();
 }
 
-std::string Renderer::specialisation_for(const std::vector<int>& used) const {
-  std::string specialisation;
+std::map<int, compiler::LightFieldLayout> Renderer::layouts_for(const std::vector<int>& used) const {
+  std::map<int, compiler::LightFieldLayout> layouts;
   for (int id : used) {
     const scene::LightFieldRef* ref =
         has_scene_ && id >= 0 && id < static_cast<int>(scene_.lightfields.size()) ? &scene_.lightfields[id] : nullptr;
-    const std::string k = std::to_string(id);
-    specialisation += "#define LS_LF_" + k + "_SAMPLING " +
-                      (ref && ref->sampling == scene::Sampling::Nearest ? "0" : "1") + "\n";
-    specialisation += "#define LS_LF_" + k + "_WRAP " + std::to_string(ref ? static_cast<int>(ref->wrap) : 0) + "\n";
-    if (auto t = textures_.find(id); t != textures_.end() && t->second->target == GL_TEXTURE_3D)
-      specialisation += "#define LS_LF_" + k + "_VOLUME\n";
-    if (auto t = textures_.find(id); t != textures_.end() && t->second->kind == 1)
-      specialisation += "#define LS_LF_" + k + "_SPHERE\n";
-    if (auto t = textures_.find(id); t != textures_.end() && t->second->decode)
-      specialisation += "#define LS_LF_" + k + "_DECODE " + std::to_string(t->second->decode) + "\n";
-    specialisation += "#define LS_LF_" + k + "_IDENTITY " +
-                      std::string(!ref || ref->transform == scene::identity() ? "true" : "false") + "\n";
+    compiler::LightFieldLayout& l = layouts[id];
+    l.sampling = ref && ref->sampling == scene::Sampling::Nearest ? 0 : 1;
+    l.wrap = ref ? static_cast<int>(ref->wrap) : 0;
+    l.identity = !ref || ref->transform == scene::identity();
+    if (auto t = textures_.find(id); t != textures_.end()) {
+      l.volume = t->second->target == GL_TEXTURE_3D;
+      l.sphere = t->second->kind == 1;
+      l.decode = t->second->decode;
+    }
   }
-  return specialisation;
+  return layouts;
 }
 
 bool Renderer::update_scene(scene::Scene s, DiagnosticList& diagnostics) {
-  const std::string before = specialisation_for(interface_.lightfields_used);
+  const std::vector<int> used = interface_.lightfields_used;
+  const auto before = layouts_for(used);
   set_scene(std::move(s));
   if (!program_) return true;
   // set_scene dropped the textures whose sampling, wrap or data changed; those, and a changed
-  // specialisation (an identity transform that no longer is one), need the program linked again.
-  bool reload = specialisation_for(interface_.lightfields_used) != before;
-  for (int id : interface_.lightfields_used) reload = reload || !textures_.count(id);
+  // layout (an identity transform that no longer is one), need the program written and linked
+  // again.
+  bool reload = layouts_for(used) != before;
+  for (int id : used) reload = reload || !textures_.count(id);
   if (!reload) return true;
-  std::string glsl = glsl_;
-  compiler::ProgramInterface interface = interface_;
-  return finish_program(std::move(glsl), std::move(interface), diagnostics);
+  if (!program_file_) {
+    std::string glsl = glsl_;
+    compiler::ProgramInterface interface = interface_;
+    return finish_program(std::move(glsl), std::move(interface), diagnostics);
+  }
+  context_.make_current();
+  if (!ensure_lightfields(used, diagnostics)) return false;
+  return compile_for_lightfields(used, diagnostics);
 }
 
 bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface interface, DiagnosticList& diagnostics) {
   context_.make_current();
-  // Light fields first: their sampling, wrap and transform specialise the program.
   if (!ensure_lightfields(interface.lightfields_used, diagnostics)) return false;
-  const std::string specialisation = specialisation_for(interface.lightfields_used);
+  // The driver compiles the text as it is, so it must have been written for the light fields as
+  // they are stored (a program compiled here always is; GLSL given as it is must be).
+  const auto stored = layouts_for(interface.lightfields_used);
+  for (const auto& [id, layout] : stored) {
+    auto written = interface.lightfield_layouts.find(id);
+    const bool fits = written != interface.lightfield_layouts.end() ? written->second == layout
+                                                                    : !layout.volume && layout.decode == 0;
+    if (!fits)
+      throw Error(codes::driver,
+                  "the GLSL was not written for light field " + std::to_string(id) +
+                      " as it is stored (its layout, texel decoding or modes differ); write it "
+                      "for the layouts Renderer::prepare_lightfields() returns");
+  }
   // The vertex stage uses the fragment shader's own #version line, so one pair serves every target.
   std::string version = "#version 450\n";
   if (glsl.starts_with("#version")) version = glsl.substr(0, glsl.find('\n') + 1);
-  std::string fragment = glsl;
-  if (!specialisation.empty()) fragment.insert(glsl.starts_with("#version") ? version.size() : 0, specialisation);
+  const std::string& fragment = glsl;
   if (version.find(" es") != std::string::npos) version += "precision highp float;\nprecision highp int;\n";
   std::string vertex = version + kVertexShaderBody;
 
-  auto compile_stage = [&](GLenum stage, const std::string& text, const char* what) -> unsigned {
+  // The shader, or 0 with the driver's log in `log`.
+  auto compile_stage = [&](GLenum stage, const std::string& text, std::string& log) -> unsigned {
     unsigned shader = gl_.CreateShader(stage);
     const char* source = text.c_str();
     gl_.ShaderSource(shader, 1, &source, nullptr);
     gl_.CompileShader(shader);
     GLint ok = 0;
     gl_.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-      GLint length = 0;
-      gl_.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-      std::string log = info_log(length, [&](GLsizei size, GLsizei* written, char* into) {
-        gl_.GetShaderInfoLog(shader, size, written, into);
-      });
-      gl_.DeleteShader(shader);
-      throw Error(codes::driver, std::string("the GL driver rejected the ") + what + ":\n" + log);
-    }
-    return shader;
+    if (ok) return shader;
+    GLint length = 0;
+    gl_.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    log = info_log(length, [&](GLsizei size, GLsizei* written, char* into) {
+      gl_.GetShaderInfoLog(shader, size, written, into);
+    });
+    gl_.DeleteShader(shader);
+    return 0;
   };
   // Bounded in memory and time: the driver cannot be interrupted (docs/language.md, "Complexity budget").
   DriverWatchdog watchdog("compiling " + program_label(), driver_limits(true));
   const auto driver_start = std::chrono::steady_clock::now();
-  unsigned vs = compile_stage(GL_VERTEX_SHADER, vertex, "vertex shader");
-  unsigned fs = 0;
-  try {
-    fs = compile_stage(GL_FRAGMENT_SHADER, fragment, "generated fragment shader");
-  } catch (const Error& e) {
+  std::string log;
+  unsigned vs = compile_stage(GL_VERTEX_SHADER, vertex, log);
+  if (!vs) throw Error(codes::driver, "the GL driver rejected the vertex shader:\n" + log);
+  unsigned fs = compile_stage(GL_FRAGMENT_SHADER, fragment, log);
+  if (!fs) {
     gl_.DeleteShader(vs);
     // The generated GLSL carries `#line L 1` (source string 1 is the program), so a driver
-    // message `1:LINE(COL): error: …` points back at the LightShop line. The log follows the
-    // exception's first line.
-    std::string log = e.what();
-    log = log.find('\n') == std::string::npos ? log : log.substr(log.find('\n') + 1);
-    if (!map_driver_log(log, diagnostics)) throw;
-    return false;
+    // message `1:LINE(COL): error: …` points back at the LightShop line.
+    if (map_driver_log(log, diagnostics)) return false;
+    throw Error(codes::driver, "the GL driver rejected the generated fragment shader:\n" + log);
   }
   unsigned program = gl_.CreateProgram();
   gl_.AttachShader(program, vs);
@@ -270,7 +311,7 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
   if (!linked) {
     GLint length = 0;
     gl_.GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    std::string log = info_log(length, [&](GLsizei size, GLsizei* written, char* into) {
+    log = info_log(length, [&](GLsizei size, GLsizei* written, char* into) {
       gl_.GetProgramInfoLog(program, size, written, into);
     });
     gl_.DeleteProgram(program);

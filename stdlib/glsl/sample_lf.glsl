@@ -1,5 +1,6 @@
 //! requires: lf_common
 //! per: lightfield
+@LAYOUT@
 uniform LsLightField ls_lightfield_@ID@;
 // The runtime picks the texture layout per light field (docs/glsl-interface.md, "Texture
 // layouts") and says which by defining LS_LF_@ID@_VOLUME; the 2D array is the default.
@@ -9,9 +10,9 @@ uniform sampler3D ls_lf_vol_@ID@;
 uniform sampler2DArray ls_lf_tex_@ID@;
 #endif
 
-// The runtime may define LS_LF_@ID@_SAMPLING, LS_LF_@ID@_WRAP and LS_LF_@ID@_IDENTITY before
-// compiling (docs/glsl-interface.md, "Specialisation"): the driver then folds the mode selection
-// away. Without them the uniforms decide, with the same result.
+// LS_LF_@ID@_SAMPLING, LS_LF_@ID@_WRAP and LS_LF_@ID@_IDENTITY, written above from the layout in
+// the compile options (docs/glsl-interface.md, "Specialisation"), let the driver fold the mode
+// selection away. Without them the uniforms decide, with the same result.
 vec4 ls_sample_lf_@ID@(LtRay ray) {
 // LS_LF_@ID@_DECODE: the texels are encoded 8-bit values stored as plain GL_RGBA8, decoded per
 // fetch (1: sRGB, 2: square root; ls_lf_texel).

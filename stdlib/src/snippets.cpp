@@ -66,8 +66,21 @@ const Snippet* find_snippet(std::string_view name) {
   return nullptr;
 }
 
+// The defines a `@LAYOUT@` line stands for (docs/glsl-interface.md, "Specialisation").
+static std::string layout_defines(const LightFieldLayout* layout) {
+  if (!layout) return "";
+  std::string d = "#define LS_LF_@ID@_SAMPLING " + std::to_string(layout->sampling) + "\n";
+  d += "#define LS_LF_@ID@_WRAP " + std::to_string(layout->wrap) + "\n";
+  d += std::string("#define LS_LF_@ID@_IDENTITY ") + (layout->identity ? "true" : "false") + "\n";
+  if (layout->volume) d += "#define LS_LF_@ID@_VOLUME\n";
+  if (layout->sphere) d += "#define LS_LF_@ID@_SPHERE\n";
+  if (layout->decode) d += "#define LS_LF_@ID@_DECODE " + std::to_string(layout->decode) + "\n";
+  return d;
+}
+
 std::string instantiate(const Snippet& snippet, const SnippetParameters& parameters) {
   std::string text(snippet.body);
+  replace_all(text, "@LAYOUT@\n", layout_defines(parameters.layout));
   replace_all(text, "@ID@", std::to_string(parameters.lightfield_id));
   replace_all(text, "@NUM_CAMERAS@", std::to_string(parameters.num_cameras));
   return text;

@@ -49,8 +49,10 @@ inline rt::Context& context(rt::Backend backend = rt::Backend::Egl) {
 
 // `user` defines `vec4 user_main(vec2 pixel)` (and any uniforms). Every shared snippet is
 // emitted, then the per-light-field ones for each id in `lightfields`.
+// With `layouts`, each light field's snippets are written for its layout (prepare_lightfields()).
 inline std::string assemble(const std::string& user, const std::vector<int>& lightfields, int num_cameras,
-                            bool ray_tables = false) {
+                            bool ray_tables = false,
+                            const std::map<int, stdlib::LightFieldLayout>* layouts = nullptr) {
   std::string glsl = "#version 450\nstruct LtRay { vec3 pos; vec3 dir; };\n";
   stdlib::SnippetParameters p;
   p.num_cameras = num_cameras;
@@ -58,6 +60,7 @@ inline std::string assemble(const std::string& user, const std::vector<int>& lig
     glsl += stdlib::instantiate(*stdlib::find_snippet(name), p);
   for (int id : lightfields) {
     p.lightfield_id = id;
+    p.layout = layouts && layouts->count(id) ? &layouts->at(id) : nullptr;
     glsl += stdlib::instantiate(*stdlib::find_snippet("sample_lf"), p);
     if (ray_tables) glsl += stdlib::instantiate(*stdlib::find_snippet("warp_lookup"), p);
   }
@@ -89,6 +92,19 @@ inline compiler::UniformInfo uniform(const std::string& name, const std::string&
 // Compiles `glsl` into `r`, failing the test with the diagnostics otherwise.
 inline void program(rt::Renderer& r, const std::string& glsl, compiler::ProgramInterface iface) {
   compiler::DiagnosticList d;
+  ASSERT_TRUE(r.set_program_glsl(glsl, std::move(iface), d)) << compiler::render_human(d.all(), r.sources());
+}
+
+// Loads the light fields `iface` uses into `r`, then gives it `user` assembled for them as they
+// are stored, failing the test otherwise.
+inline void program_for(rt::Renderer& r, const std::string& user, compiler::ProgramInterface iface,
+                        bool ray_tables = false) {
+  compiler::DiagnosticList d;
+  std::optional<std::map<int, stdlib::LightFieldLayout>> layouts =
+      r.prepare_lightfields(iface.lightfields_used, d);
+  ASSERT_TRUE(layouts) << compiler::render_human(d.all(), r.sources());
+  iface.lightfield_layouts = *layouts;
+  const std::string glsl = assemble(user, iface.lightfields_used, iface.num_cameras, ray_tables, &*layouts);
   ASSERT_TRUE(r.set_program_glsl(glsl, std::move(iface), d)) << compiler::render_human(d.all(), r.sources());
 }
 

@@ -50,8 +50,7 @@ rt::Image render(const scene::Scene& s, const lf::LightField& l, const std::stri
   r.set_scene(s);
   r.set_lightfield(0, l);
   rt::Image image;
-  program(r, assemble(user, {0}, static_cast<int>(std::max<size_t>(1, s.cameras.size()))),
-          interface_for({0}, static_cast<int>(std::max<size_t>(1, s.cameras.size()))));
+  program_for(r, user, interface_for({0}, static_cast<int>(std::max<size_t>(1, s.cameras.size()))));
   if (!r.has_program()) return image;
   if (layout != rt::TextureLayout::Auto) {
     EXPECT_EQ(r.texture_layout(0), layout);
@@ -225,7 +224,7 @@ vec4 user_main(vec2 pixel) {
   rt::Renderer r(context());
   compiler::ProgramInterface iface = interface_for({}, 1);
   iface.uniforms = {uniform("colorA", "LtColor", 4), uniform("colorB", "LtColor", 4)};
-  program(r, assemble(user, {}, 1), iface);
+  program_for(r, user, iface);
   const std::array<std::array<float, 4>, 4> mattes = {{{0.5f, 0.25f, 0.1f, 0.5f}, {0.9f, 0.0f, 0.3f, 0.9f},
                                                        {0.0f, 0.0f, 0.0f, 0.0f}, {0.2f, 0.6f, 0.4f, 1.0f}}};
   for (const auto& a : mattes)
@@ -277,7 +276,7 @@ TEST(Render, PremultipliedEdgesHaveNoHalos) {
   rt::Renderer r(context());
   r.set_scene(one_lightfield_scene(c));
   r.set_lightfield(0, l);
-  program(r, assemble(kPinhole, {0}, 1), interface_for({0}, 1));
+  program_for(r, kPinhole, interface_for({0}, 1));
   rt::Image image = r.render(16, 16);
   auto path = std::filesystem::temp_directory_path() / ("lightshop-halo-" + std::to_string(getpid()) + ".png");
   rt::write_image(image, path);
@@ -368,9 +367,9 @@ vec4 user_main(vec2 pixel) {
   rt::Renderer r(context());
   r.set_scene(s);
   r.set_lightfield(0, table);
-  program(r, assemble(dir_program, {0}, 1, true), interface_for({0}, 1));
+  program_for(r, dir_program, interface_for({0}, 1), true);
   rt::Image dirs = r.render(w, h);
-  program(r, assemble(pos_program, {0}, 1, true), interface_for({0}, 1));
+  program_for(r, pos_program, interface_for({0}, 1), true);
   rt::Image positions = r.render(w, h);
 
   scene::CameraFrame f = scene::camera_frame(c, 1.0);
@@ -490,7 +489,7 @@ TEST(Data, HciRefocusIsSharpestWhereTheGroundTruthDisparitySays) {
     s.cameras[0].focal_distance = focal_distance(ds[k]);
     r.set_scene(s);
     r.set_lightfield(0, field);
-    program(r, assemble(lens_loop(9), {0}, 1), interface_for({0}, 1));
+    program_for(r, lens_loop(9), interface_for({0}, 1));
     rt::Image image = r.render(W, H);
     luminance[k].resize(static_cast<size_t>(W) * H);
     for (size_t i = 0; i < luminance[k].size(); ++i)
@@ -669,13 +668,49 @@ TEST(Render, CompressedPacksAreUploadedCompressedAndSampleLikeTheCpu) {
     rt::Renderer r(context());
     r.set_scene(s);
     r.set_lightfield(0, packed);
-    program(r, assemble(kPinhole, {0}, 1), interface_for({0}, 1));
+    program_for(r, kPinhole, interface_for({0}, 1));
     EXPECT_EQ(r.texture_layout(0), rt::TextureLayout::Array) << "S3TC has no 3D form";
     rt::Image image = r.render(40, 40);
     Difference d = compare(image, reference(s, packed, 40, 40, 1));
     // BC endpoints interpolate with a decoder-specific rounding; sRGB decode order differs too.
     EXPECT_GT(d.psnr, 36) << lf::to_string(e) << " max " << d.max;
   }
+}
+
+TEST(Render, TheDriverCompilesExactlyTheTextTheCompilerValidated) {
+  lf::LightField l = test_support::synthetic("plane", 5, 5, 32, 32);
+  scene::Scene s = one_lightfield_scene(camera_on_st(l.geometry(), view_position(l.geometry(), 2, 2)),
+                                        scene::Sampling::Nearest, scene::Wrap::Clamp);
+  rt::Renderer r(context());
+  r.set_texture_layout(rt::TextureLayout::Volume);
+  r.set_scene(s);
+  r.set_lightfield(0, l);
+  compiler::DiagnosticList d;
+  const std::string source =
+      "LtColor main(LtVec2 p) { return LiSampleLF(0, LiGetRay(0, p, LtVec2(0.0))); }\n";
+  ASSERT_TRUE(r.set_program_source("exact.lsl", source, d)) << compiler::render_human(d.all(), r.sources());
+  ASSERT_EQ(r.texture_layout(0), rt::TextureLayout::Volume);
+  // The program was written for the light field as it is stored...
+  const std::map<int, compiler::LightFieldLayout> layouts = r.interface().lightfield_layouts;
+  ASSERT_EQ(layouts.count(0), 1u);
+  EXPECT_TRUE(layouts.at(0).volume);
+  EXPECT_EQ(layouts.at(0).sampling, 0);
+  EXPECT_EQ(layouts.at(0).wrap, static_cast<int>(scene::Wrap::Clamp));
+  EXPECT_NE(r.glsl().find("#define LS_LF_0_VOLUME\n"), std::string::npos);
+  // ...and the driver got the compiler's own, validated, text for those layouts, nothing added.
+  compiler::SourceManager sources;
+  compiler::CompileOptions options;
+  options.lightfield_layouts = layouts;
+  compiler::CompileResult again = compiler::compile(sources, sources.add("exact.lsl", source), options);
+  ASSERT_TRUE(again.ok);
+  EXPECT_EQ(r.glsl(), again.glsl);
+  // A scene update that changes the layout writes the program again for the new one.
+  s.lightfields[0].sampling = scene::Sampling::Quadralinear;
+  ASSERT_TRUE(r.update_scene(s, d)) << compiler::render_human(d.all(), r.sources());
+  EXPECT_EQ(r.interface().lightfield_layouts.at(0).sampling, 1);
+  EXPECT_NE(r.glsl().find("#define LS_LF_0_SAMPLING 1\n"), std::string::npos);
+  // GLSL given as it is that was not written for the volume layout is refused, not sampled wrong.
+  EXPECT_THROW(r.set_program_glsl(assemble(kPinhole, {0}, 1), interface_for({0}, 1), d), rt::Error);
 }
 
 }  // namespace

@@ -27,7 +27,6 @@ void Checker::declare_scene_and_library() {
     s.read_only = true;
     s.has_value = true;
     s.value = c.value;
-    s.glsl_name = c.name;
     scopes_.front().emplace(c.name, add_symbol(s));
   }
   if (options_.scene) {

@@ -75,7 +75,7 @@ std::string Writer::raw_expr(const Expr* e) {
       if (s.kind == SymbolKind::BuiltinConstant || s.kind == SymbolKind::SceneCamera ||
           s.kind == SymbolKind::SceneLightField)
         return number(s.value, s.type);
-      return s.glsl_name;
+      return names_[e->checked.symbol];
     }
     case ExprKind::Unary:
       return std::string(e->text) + operand_unary(e->operands[0]);
@@ -135,8 +135,7 @@ std::string Writer::operand_unary(const Expr* e) {
 }
 
 std::string Writer::call(const Expr* e) {
-  if (e->checked.symbol >= 0)
-    return program_.symbols[size_t(e->checked.symbol)].glsl_name + "(" + args(e->operands) + ")";
+  if (e->checked.symbol >= 0) return names_[e->checked.symbol] + "(" + args(e->operands) + ")";
   const BuiltinOverload& o = program_.library.overloads[size_t(e->checked.builtin)];
   if (o.holds == LightFieldUse::Color && e->operands.size() == 2) sampled_rays_.insert(e->operands[1]);
   switch (o.lowering) {

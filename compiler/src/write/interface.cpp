@@ -1,17 +1,35 @@
 // The program interface a runtime binds: uniforms with their defaults and the scene objects,
-// light fields and built-ins the written program uses.
-#include "writer_impl.h"
+// light fields and built-ins the program uses. Made from the checked program and the namer
+// alone: nothing here depends on printing.
+#include "../glsl_writer.h"
 
 namespace lightshop::compiler {
+namespace {
 
-ProgramInterface Writer::reflect() {
+bool is_loop(const Stmt* s) {
+  return s && (s->kind == StmtKind::While || s->kind == StmtKind::DoWhile || s->kind == StmtKind::For);
+}
+
+// Loop statements in the order the writer emits them: functions in emission order, each loop
+// before the loops inside it.
+void collect_loops(const Stmt* s, std::vector<Span>& loops) {
+  if (!s) return;
+  if (is_loop(s)) loops.push_back(s->span);
+  for (const Stmt* c : s->body) collect_loops(c, loops);
+  for (const Stmt* c : {s->init, s->then_branch, s->else_branch}) collect_loops(c, loops);
+}
+
+}  // namespace
+
+ProgramInterface program_interface(const CheckedProgram& program, const GlslNames& names,
+                                   const CompileOptions& options) {
   ProgramInterface iface;
-  for (int i : program_.global_order) {
-    const SymbolInfo& s = program_.symbols[size_t(i)];
+  for (int i : program.global_order) {
+    const SymbolInfo& s = program.symbols[size_t(i)];
     if (s.kind != SymbolKind::Uniform || s.type->is_error()) continue;
     UniformInfo u;
     u.name = s.name;
-    u.glsl_name = s.glsl_name;
+    u.glsl_name = names[i];
     u.type = s.type->name;
     u.components = s.type->components();
     u.is_integer = s.type->base() == TypeKind::Int;
@@ -22,16 +40,19 @@ ProgramInterface Writer::reflect() {
     u.declared_at = s.declared_at;
     iface.uniforms.push_back(u);
   }
-  if (program_.dynamic_camera)
-    for (int i = 0; i < program_.num_cameras; ++i) iface.cameras_used.push_back(i);
+  if (program.dynamic_camera)
+    for (int i = 0; i < program.num_cameras; ++i) iface.cameras_used.push_back(i);
   else
-    iface.cameras_used.assign(program_.camera_ids.begin(), program_.camera_ids.end());
-  std::set<int> lfs = lightfield_ids(false);
-  for (int i : lightfield_ids(true)) lfs.insert(i);
+    iface.cameras_used.assign(program.camera_ids.begin(), program.camera_ids.end());
+  std::set<int> lfs = lightfield_ids(program, false);
+  for (int i : lightfield_ids(program, true)) lfs.insert(i);
   iface.lightfields_used.assign(lfs.begin(), lfs.end());
-  iface.num_cameras = program_.num_cameras;
-  for (int b : program_.used_builtins) {
-    switch (program_.library.overloads[size_t(b)].uses) {
+  for (int id : lfs)
+    if (auto layout = options.lightfield_layouts.find(id); layout != options.lightfield_layouts.end())
+      iface.lightfield_layouts.emplace(id, layout->second);
+  iface.num_cameras = program.num_cameras;
+  for (int b : program.used_builtins) {
+    switch (program.library.overloads[size_t(b)].uses) {
       case FrameInput::Time:
         iface.uses_time = true;
         break;
@@ -48,7 +69,7 @@ ProgramInterface Writer::reflect() {
         break;
     }
   }
-  iface.loops = loops_emitted_;
+  for (int f : program.function_order) collect_loops(program.symbols[size_t(f)].decl->body, iface.loops);
   return iface;
 }
 

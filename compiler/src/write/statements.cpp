@@ -24,7 +24,7 @@ void Writer::stmt(const Stmt* s) {
         const SymbolInfo& sym = program_.symbols[size_t(d.symbol)];
         map_to_source(d.name_span);
         bool constant = s->is_const && d.init && d.init->checked.is_constant;
-        std::string text = (constant ? "const " : "") + declaration(sym.type, sym.glsl_name);
+        std::string text = (constant ? "const " : "") + declaration(sym.type, names_[d.symbol]);
         if (d.init) text += " = " + expr(d.init);
         line(text + ";");
       }

@@ -11,9 +11,10 @@
 //
 // The writer's state, shared by the files that print one part each: glsl_writer.cpp (naming, the
 // text helpers and the sections of the program: header, library snippets, globals, functions),
-// write/statements.cpp (statements, loops and their limits, ray hoisting), write/expressions.cpp
-// and write/interface.cpp (the ProgramInterface a runtime binds). Only glsl_writer.cpp's
-// write_glsl() constructs it.
+// write/statements.cpp (statements, loops and their limits, ray hoisting) and
+// write/expressions.cpp. It reads a const checked program and the namer's side map
+// (write/names.h); the ProgramInterface is made from the program alone (write/interface.cpp).
+// Only glsl_writer.cpp's write_glsl() constructs it.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -23,6 +24,7 @@
 #include <set>
 #include <span>
 #include <sstream>
+#include <stdexcept>
 
 #include "../glsl_writer.h"
 #include "../ray_hoisting.h"
@@ -33,14 +35,18 @@ namespace lightshop::compiler {
 
 class Writer {
  public:
-  Writer(const Module& module, CheckedProgram& program, const SourceFile& file, Target target, bool lines)
-      : module_(module), program_(program), file_(file), target_(target), lines_(lines) {}
+  Writer(const Module& module, const CheckedProgram& program, const GlslNames& names, const SourceFile& file,
+         const CompileOptions& options)
+      : module_(module),
+        program_(program),
+        names_(names),
+        file_(file),
+        target_(options.target),
+        lines_(options.line_directives),
+        layouts_(options.lightfield_layouts) {}
   WriterOutput run();
 
  private:
-  // ---------------------------------------------------------------- naming (glsl_writer.cpp)
-  static bool safe_name(const std::string& n);
-  void name_symbols();
   // ---------------------------------------------------------------- text helpers (glsl_writer.cpp)
   void line(const std::string& text);
   void raw(const std::string& text);
@@ -50,7 +56,6 @@ class Writer {
   // (glsl_writer.cpp)
   void header();
   static std::string base_name(const std::string& path);
-  std::set<int> lightfield_ids(bool warp) const;
 
   // A snippet body may be divided into sections by `//! function: NAME` lines; the text before
   // the first section is always emitted, a section only when NAME is used: called by the
@@ -137,15 +142,13 @@ class Writer {
   std::string raw_expr(const Expr* e);
   std::string operand_unary(const Expr* e);
   std::string call(const Expr* e);
-  // ---------------------------------------------------------------- the program interface
-  // (write/interface.cpp)
-  ProgramInterface reflect();
-
   const Module& module_;
-  CheckedProgram& program_;
+  const CheckedProgram& program_;
+  const GlslNames& names_;
   const SourceFile& file_;
   Target target_;
   bool lines_;
+  const std::map<int, LightFieldLayout>& layouts_;  // by light-field id (CompileOptions)
   std::ostringstream out_;
   int indent_ = 0;
   int output_line_ = 0;  // lines written so far

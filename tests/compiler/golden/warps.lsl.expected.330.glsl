@@ -229,9 +229,9 @@ uniform sampler3D ls_lf_vol_0;
 uniform sampler2DArray ls_lf_tex_0;
 #endif
 
-// The runtime may define LS_LF_0_SAMPLING, LS_LF_0_WRAP and LS_LF_0_IDENTITY before
-// compiling (docs/glsl-interface.md, "Specialisation"): the driver then folds the mode selection
-// away. Without them the uniforms decide, with the same result.
+// LS_LF_0_SAMPLING, LS_LF_0_WRAP and LS_LF_0_IDENTITY, written above from the layout in
+// the compile options (docs/glsl-interface.md, "Specialisation"), let the driver fold the mode
+// selection away. Without them the uniforms decide, with the same result.
 vec4 ls_sample_lf_0(LtRay ray) {
 // LS_LF_0_DECODE: the texels are encoded 8-bit values stored as plain GL_RGBA8, decoded per
 // fetch (1: sRGB, 2: square root; ls_lf_texel).
@@ -275,9 +275,9 @@ uniform sampler3D ls_lf_vol_1;
 uniform sampler2DArray ls_lf_tex_1;
 #endif
 
-// The runtime may define LS_LF_1_SAMPLING, LS_LF_1_WRAP and LS_LF_1_IDENTITY before
-// compiling (docs/glsl-interface.md, "Specialisation"): the driver then folds the mode selection
-// away. Without them the uniforms decide, with the same result.
+// LS_LF_1_SAMPLING, LS_LF_1_WRAP and LS_LF_1_IDENTITY, written above from the layout in
+// the compile options (docs/glsl-interface.md, "Specialisation"), let the driver fold the mode
+// selection away. Without them the uniforms decide, with the same result.
 vec4 ls_sample_lf_1(LtRay ray) {
 // LS_LF_1_DECODE: the texels are encoded 8-bit values stored as plain GL_RGBA8, decoded per
 // fetch (1: sRGB, 2: square root; ls_lf_texel).

@@ -12,6 +12,7 @@
 #include "lightshop/compiler/diagnostics.h"
 #include "lightshop/compiler/scene_symbols.h"
 #include "lightshop/compiler/source.h"
+#include "lightshop/stdlib/snippets.h"
 
 namespace lightshop::compiler {
 
@@ -21,12 +22,19 @@ enum class Target { Glsl330, Glsl450, GlslEs300, SpirV };
 std::optional<Target> parse_target(std::string_view name);
 std::string_view target_name(Target target);
 
+// How a runtime stores and samples a light field (docs/glsl-interface.md, "Specialisation").
+using LightFieldLayout = stdlib::LightFieldLayout;
+
 struct CompileOptions {
   Target target = Target::Glsl450;
   const SceneSymbols* scene = nullptr;  // when set, scene names and constant ids are checked
   bool line_directives = true;          // emit `#line` so driver messages map to LightShop lines
   bool validate = true;                 // run glslang over the output (an internal error if it fails)
   bool check_only = false;              // stop after checking
+  // By light-field id: how the runtime stores each light field, so that the text is written for
+  // it (Tint's writer options). Light fields without an entry are sampled through their uniforms.
+  // glslang validates the text as written: what the driver compiles is exactly what was checked.
+  std::map<int, LightFieldLayout> lightfield_layouts;
 };
 
 // Design metadata of a uniform, written after its declarator as in OSL:
@@ -104,6 +112,10 @@ struct ProgramInterface {
   std::map<std::string, int> spirv_bindings;
   std::vector<int> cameras_used;      // ids whose ls_cameras entries are read
   std::vector<int> lightfields_used;  // ids whose ls_lightfield_K / ls_lf_tex_K are declared
+  // The layouts the text was written for (CompileOptions::lightfield_layouts, for the light fields
+  // used): a runtime must store each light field so; one without an entry as a 2D array of texels
+  // that need no decoding.
+  std::map<int, LightFieldLayout> lightfield_layouts;
   int num_cameras = 1;                // size of ls_cameras[]
   bool uses_time = false;
   bool uses_resolution = false;

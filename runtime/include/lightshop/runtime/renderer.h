@@ -95,8 +95,16 @@ class Renderer {
   bool load_program(const std::filesystem::path& path, compiler::DiagnosticList& diagnostics);
   bool set_program_source(const std::string& name, std::string text, compiler::DiagnosticList& diagnostics);
   // Hand-written GLSL with the interface it implements (benchmarks, tests, host engines). The
-  // text must follow docs/glsl-interface.md.
+  // text must follow docs/glsl-interface.md and is compiled as it is: it must be written for the
+  // light fields as they are stored (interface.lightfield_layouts, from prepare_lightfields();
+  // a light field without an entry must be stored as a 2D array of texels that need no decoding),
+  // else Error R0003 names the light field.
   bool set_program_glsl(std::string glsl, compiler::ProgramInterface interface, compiler::DiagnosticList& diagnostics);
+  // Loads light fields `ids` as a program load would and says how each is stored: the layouts a
+  // program for them must be written for (docs/glsl-interface.md, "Specialisation"). nullopt,
+  // with diagnostics, when one cannot be loaded.
+  std::optional<std::map<int, compiler::LightFieldLayout>> prepare_lightfields(
+      const std::vector<int>& ids, compiler::DiagnosticList& diagnostics);
   const std::string& glsl() const { return glsl_; }
   const compiler::ProgramInterface& interface() const { return interface_; }
   bool has_program() const { return program_ != 0; }
@@ -173,7 +181,12 @@ class Renderer {
 
  private:
   struct Texture;
-  std::string specialisation_for(const std::vector<int>& used) const;
+  // How light fields `used` are stored now (their scene entries and textures).
+  std::map<int, compiler::LightFieldLayout> layouts_for(const std::vector<int>& used) const;
+  // The compile options of the current LightShop program, written for light fields `used` as stored.
+  compiler::CompileOptions program_options(const std::vector<int>& used) const;
+  // Compiles the current LightShop program for its light fields as they are stored, then links it.
+  bool compile_for_lightfields(const std::vector<int>& used, compiler::DiagnosticList& diagnostics);
   bool finish_program(std::string glsl, compiler::ProgramInterface interface, compiler::DiagnosticList& diagnostics);
   bool map_driver_log(const std::string& log, compiler::DiagnosticList& diagnostics);
   bool ensure_lightfields(const std::vector<int>& used, compiler::DiagnosticList& diagnostics);
@@ -194,6 +207,9 @@ class Renderer {
   std::unique_ptr<compiler::SourceManager> sources_;
   // The LightShop program behind the current shader (absent for raw GLSL): driver messages map to it.
   std::optional<compiler::FileId> program_file_;
+  // The scene symbols it was checked against: it is written again for new layouts with these, so
+  // a scene update changes how it samples, never whether it compiles.
+  std::optional<compiler::SceneSymbols> program_symbols_;
   scene::Scene scene_;
   bool has_scene_ = false;
   std::map<int, lightfield::LightField> supplied_;

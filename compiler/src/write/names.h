@@ -1,0 +1,23 @@
+#pragma once
+// The GLSL writer's namer (naga's single namer): the GLSL name of every symbol of a checked
+// program, kept beside the checker's tables rather than in them, so that naming never changes
+// the program. The writer and the program interface both read it.
+#include <string>
+#include <vector>
+
+#include "../checker.h"
+
+namespace lightshop::compiler {
+
+class GlslNames {
+ public:
+  explicit GlslNames(const CheckedProgram& program);
+  // The GLSL name of symbol `symbol`; empty for library constants and scene objects, which are
+  // written as their values.
+  const std::string& operator[](int symbol) const { return names_[size_t(symbol)]; }
+
+ private:
+  std::vector<std::string> names_;  // by symbol index
+};
+
+}  // namespace lightshop::compiler

@@ -1,0 +1,109 @@
+// The writer's contract with a runtime: the text is written for the light-field layouts in the
+// compile options (and validated so), and the program interface comes from checking alone.
+#include <gtest/gtest.h>
+
+#include "support.h"
+
+namespace lightshop::compiler::testing {
+namespace {
+
+const char* kTwoLightFields = R"(
+uniform LtFloat texture = 0.5;
+LtColor main(LtVec2 currentPixel) {
+  LtRay ray = LiGetRay(0, currentPixel, LtVec2(0.0));
+  LtColor c = LtColor(0.0);
+  for (LtInt i = 0; i < 2; i++) c += (LiSampleLF(0, ray) + LiSampleLF(1, ray)) * texture;
+  while (c.a > 2.0) c *= 0.5;
+  return c * LiTime();
+}
+)";
+
+CompileOptions with_layouts(std::map<int, LightFieldLayout> layouts, Target target = Target::Glsl450) {
+  CompileOptions options;
+  options.target = target;
+  options.lightfield_layouts = std::move(layouts);
+  return options;
+}
+
+TEST(Writer, WritesEachLightFieldForItsLayoutAndValidatesThatText) {
+  LightFieldLayout volume;
+  volume.sampling = 0;
+  volume.wrap = 2;
+  volume.identity = false;
+  volume.volume = true;
+  volume.decode = 1;
+  const std::map<int, LightFieldLayout> layouts = {{0, volume}, {1, LightFieldLayout{}}};
+  for (Target target : {Target::Glsl330, Target::Glsl450, Target::GlslEs300, Target::SpirV}) {
+    SCOPED_TRACE(std::string(target_name(target)));
+    CompileOutput out = compile_text_with(kTwoLightFields, with_layouts(layouts, target), {}, "two.lsl");
+    ASSERT_TRUE(out.result.ok) << out.human;
+    const std::string& glsl = out.result.glsl;
+    // The defines stand at the head of the light field's own code, before anything reads them.
+    const size_t lf0 = glsl.find("// library: sample_lf for light field 0\n");
+    ASSERT_NE(lf0, std::string::npos) << glsl;
+    const std::string head =
+        "// library: sample_lf for light field 0\n#define LS_LF_0_SAMPLING 0\n#define LS_LF_0_WRAP 2\n"
+        "#define LS_LF_0_IDENTITY false\n#define LS_LF_0_VOLUME\n#define LS_LF_0_DECODE 1\n";
+    EXPECT_EQ(glsl.substr(lf0, head.size()), head);
+    EXPECT_NE(
+        glsl.find(
+            "// library: sample_lf for light field 1\n#define LS_LF_1_SAMPLING 1\n#define LS_LF_1_WRAP 0\n"
+            "#define LS_LF_1_IDENTITY true\n"),
+        std::string::npos)
+        << glsl;
+    EXPECT_EQ(glsl.find("#define LS_LF_1_VOLUME"), std::string::npos);
+    EXPECT_EQ(glsl.find("#define LS_LF_1_DECODE"), std::string::npos);
+    // glslang accepted the text with the defines: the text a driver gets is the text checked.
+    EXPECT_TRUE(glslang_accepts(glsl, target));
+    EXPECT_EQ(out.result.interface.lightfield_layouts, layouts);
+  }
+}
+
+TEST(Writer, WithoutLayoutsTheUniformsDecideAndNothingIsDefined) {
+  CompileOutput out = compile_text(kTwoLightFields);
+  ASSERT_TRUE(out.result.ok) << out.human;
+  EXPECT_EQ(out.result.glsl.find("#define"), std::string::npos) << out.result.glsl;
+  EXPECT_TRUE(out.result.interface.lightfield_layouts.empty());
+}
+
+TEST(Writer, ALayoutForALightFieldTheProgramDoesNotReadIsNotWritten) {
+  CompileOutput out =
+      compile_text_with("LtColor main(LtVec2 p) { return LiSampleLF(1, LiGetRay(0, p, LtVec2(0.0))); }\n",
+                        with_layouts({{0, LightFieldLayout{}}, {1, LightFieldLayout{}}}), {}, "one.lsl");
+  ASSERT_TRUE(out.result.ok) << out.human;
+  EXPECT_EQ(out.result.glsl.find("LS_LF_0_"), std::string::npos);
+  EXPECT_NE(out.result.glsl.find("#define LS_LF_1_SAMPLING 1\n"), std::string::npos);
+  EXPECT_EQ(out.result.interface.lightfield_layouts.size(), 1u);
+  EXPECT_EQ(out.result.interface.lightfield_layouts.count(1), 1u);
+}
+
+TEST(Writer, TheInterfaceComesFromCheckingAlone) {
+  CompileOptions check = with_layouts({{0, LightFieldLayout{}}});
+  check.check_only = true;
+  check.validate = false;
+  CompileOutput checked = compile_text_with(kTwoLightFields, check, {}, "two.lsl");
+  CompileOutput written =
+      compile_text_with(kTwoLightFields, with_layouts({{0, LightFieldLayout{}}}), {}, "two.lsl");
+  ASSERT_TRUE(checked.result.ok && written.result.ok) << checked.human << written.human;
+  EXPECT_TRUE(checked.result.glsl.empty());
+  const ProgramInterface &a = checked.result.interface, &b = written.result.interface;
+  ASSERT_EQ(a.uniforms.size(), 1u);
+  // `texture` is a GLSL built-in: the namer's side map renames it, and the interface says so.
+  EXPECT_EQ(a.uniforms[0].glsl_name, "lsu_texture");
+  EXPECT_NE(written.result.glsl.find("uniform float lsu_texture;"), std::string::npos);
+  EXPECT_EQ(b.uniforms[0].glsl_name, "lsu_texture");
+  EXPECT_EQ(a.lightfields_used, (std::vector<int>{0, 1}));
+  EXPECT_EQ(b.lightfields_used, a.lightfields_used);
+  EXPECT_EQ(a.lightfield_layouts, b.lightfield_layouts);
+  // Two loops, in the order their statuses number them.
+  ASSERT_EQ(a.loops.size(), 2u);
+  ASSERT_EQ(b.loops.size(), 2u);
+  EXPECT_LT(a.loops[0].begin, a.loops[1].begin);
+  for (size_t i = 0; i < 2; ++i) EXPECT_EQ(a.loops[i].begin, b.loops[i].begin);
+  EXPECT_TRUE(a.uses_time && b.uses_time);
+  EXPECT_TRUE(a.uses_resolution && b.uses_resolution);  // LiGetRay reads the resolution
+  EXPECT_FALSE(a.uses_mouse || a.uses_keys);
+}
+
+}  // namespace
+}  // namespace lightshop::compiler::testing
