@@ -17,7 +17,8 @@ set(LIGHTSHOP_VOCABULARY_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/vocabulary.cpp
 list(REMOVE_ITEM LIGHTSHOP_COMPILER_SOURCES ${LIGHTSHOP_VOCABULARY_SOURCES})
 add_library(lightshop_vocabulary STATIC ${LIGHTSHOP_VOCABULARY_SOURCES})
 target_include_directories(lightshop_vocabulary PUBLIC include PRIVATE src)
-target_link_libraries(lightshop_vocabulary PUBLIC lightshop_diagnostics PRIVATE lightshop_warnings)
+# The plain types in compiler.h name the standard library's snippet types, so its headers come too.
+target_link_libraries(lightshop_vocabulary PUBLIC lightshop_diagnostics lightshop_stdlib PRIVATE lightshop_warnings)
 
 add_library(lightshop_compiler STATIC ${LIGHTSHOP_COMPILER_SOURCES})
 target_include_directories(lightshop_compiler PUBLIC include PRIVATE src)

@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "lightshop/diagnostics/diagnostics.h"
 #include "lightshop/compiler/scene_symbols.h"
+#include "lightshop/diagnostics/diagnostics.h"
 #include "lightshop/diagnostics/source.h"
 #include "lightshop/stdlib/snippets.h"
 

@@ -103,8 +103,8 @@ class Renderer {
   // Loads light fields `ids` as a program load would and says how each is stored: the layouts a
   // program for them must be written for (docs/glsl-interface.md, "Specialisation"). nullopt,
   // with diagnostics, when one cannot be loaded.
-  std::optional<std::map<int, compiler::LightFieldLayout>> prepare_lightfields(
-      const std::vector<int>& ids, DiagnosticList& diagnostics);
+  std::optional<std::map<int, compiler::LightFieldLayout>> prepare_lightfields(const std::vector<int>& ids,
+                                                                               DiagnosticList& diagnostics);
   const std::string& glsl() const { return glsl_; }
   const compiler::ProgramInterface& interface() const { return interface_; }
   bool has_program() const { return program_ != 0; }
