@@ -590,19 +590,20 @@ void Renderer::draw(int width, int height) {
     if (color_texture_) gl_.DeleteTextures(1, &color_texture_);
     if (status_texture_) gl_.DeleteTextures(1, &status_texture_);
     if (fbo_) gl_.DeleteFramebuffers(1, &fbo_);
+    // An attachment: one level, read back texel for texel.
+    auto attachment = [&](GLenum internal_format) {
+      unsigned texture = 0;
+      gl_.GenTextures(1, &texture);
+      gl_.ActiveTexture(GL_TEXTURE0);
+      gl_.BindTexture(GL_TEXTURE_2D, texture);
+      gl_.TexStorage2D(GL_TEXTURE_2D, 1, internal_format, width, height);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      return texture;
+    };
     // Attachment 1 receives the loop status of programs with loops (docs/language.md).
-    gl_.GenTextures(1, &status_texture_);
-    gl_.ActiveTexture(GL_TEXTURE0);
-    gl_.BindTexture(GL_TEXTURE_2D, status_texture_);
-    gl_.TexStorage2D(GL_TEXTURE_2D, 1, GL_R32I, width, height);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    gl_.GenTextures(1, &color_texture_);
-    gl_.ActiveTexture(GL_TEXTURE0);
-    gl_.BindTexture(GL_TEXTURE_2D, color_texture_);
-    gl_.TexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA32F, width, height);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    status_texture_ = attachment(GL_R32I);
+    color_texture_ = attachment(GL_RGBA32F);
     gl_.GenFramebuffers(1, &fbo_);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
     gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_texture_, 0);

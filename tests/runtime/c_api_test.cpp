@@ -26,37 +26,6 @@ struct Model {
   lf::Wrap wrap = lf::Wrap::border;
 };
 
-// A host framebuffer of W×H RGBA32F texels, cleared to a colour LightShop never produces.
-struct HostTarget {
-  static constexpr int W = 48, H = 40;
-  const rt::Gl& gl;
-  unsigned texture = 0, fbo = 0;
-  explicit HostTarget(const rt::Gl& g) : gl(g) {
-    gl.GenTextures(1, &texture);
-    gl.BindTexture(GL_TEXTURE_2D, texture);
-    gl.TexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA32F, W, H);
-    gl.GenFramebuffers(1, &fbo);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
-  }
-  ~HostTarget() {
-    gl.DeleteFramebuffers(1, &fbo);
-    gl.DeleteTextures(1, &texture);
-  }
-  void clear() {
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    gl.Viewport(0, 0, W, H);
-    gl.ClearColor(0.25f, 0.5f, 0.75f, 1.0f);
-    gl.Clear(GL_COLOR_BUFFER_BIT);
-  }
-  std::vector<float> read() {  // rows bottom-up
-    std::vector<float> px(static_cast<size_t>(W) * H * 4);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    gl.ReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, px.data());
-    return px;
-  }
-};
-
 // The CPU image of `m` over the output rectangle (ox, oy, w, h) of the target, bottom-up rows.
 std::vector<float> expected(const Model& m, const lf::LightField& l, int w, int h) {
   scene::CameraFrame f = scene::camera_frame(m.camera, static_cast<double>(w) / h);

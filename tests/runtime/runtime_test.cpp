@@ -562,17 +562,9 @@ namespace {
 TEST(Embedding, PaperCallsDrawIntoTheHostFramebuffer) {
   rt::Context& host = context();
   const rt::Gl& gl = host.gl();
-  const int W = 48, H = 40;
-  unsigned texture = 0, fbo = 0;
-  gl.GenTextures(1, &texture);
-  gl.BindTexture(GL_TEXTURE_2D, texture);
-  gl.TexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA32F, W, H);
-  gl.GenFramebuffers(1, &fbo);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-  gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
-  gl.Viewport(0, 0, W, H);
-  gl.ClearColor(0.25f, 0.5f, 0.75f, 1.0f);
-  gl.Clear(GL_COLOR_BUFFER_BIT);
+  HostTarget framebuffer(gl);
+  const int W = HostTarget::W, H = HostTarget::H;
+  framebuffer.clear();
 
   lf::LightField l = pattern_lightfield(4, 4, 24, 24);
   auto dir = std::filesystem::temp_directory_path() / ("lightshop-embed-" + std::to_string(getpid()));
@@ -598,9 +590,7 @@ TEST(Embedding, PaperCallsDrawIntoTheHostFramebuffer) {
   ASSERT_EQ(LiProgram(kLensProgram), 0) << LiGetError();
   // The billboard: the right half of the viewport only.
   ASSERT_EQ(LiDraw(W / 2, 0, W / 2, H, 0.0f), 0) << LiGetError();
-  std::vector<float> px(static_cast<size_t>(W) * H * 4);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-  gl.ReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, px.data());
+  std::vector<float> px = framebuffer.read();
   LiShutdown();
 
   // Expected: the CPU sampler for the same camera and lens samples, on the right half.
@@ -628,8 +618,6 @@ TEST(Embedding, PaperCallsDrawIntoTheHostFramebuffer) {
       for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(p[k] - acc[k]));
     }
   EXPECT_LT(worst, 0.02);
-  gl.DeleteFramebuffers(1, &fbo);
-  gl.DeleteTextures(1, &texture);
   std::filesystem::remove_all(dir);
 }
 

@@ -9,56 +9,13 @@
 namespace lightshop::compiler {
 namespace {
 
-// GLSL keywords (all versions, including reserved ones) and built-in function names that a user
-// name must not collide with.
+// The GLSL words of write/glsl_words.def.
 const std::set<std::string, std::less<>>& reserved_words() {
-  static const std::set<std::string, std::less<>> words = [] {
-    const char* list[] = {
-        "attribute", "const", "uniform", "varying", "buffer", "shared", "coherent", "volatile", "restrict",
-        "readonly", "writeonly", "atomic_uint", "layout", "centroid", "flat", "smooth", "noperspective",
-        "patch", "sample", "break", "continue", "do", "for", "while", "switch", "case", "default", "if",
-        "else", "subroutine", "in", "out", "inout", "float", "double", "int", "void", "bool", "true", "false",
-        "invariant", "precise", "discard", "return", "mat2", "mat3", "mat4", "dmat2", "dmat3", "dmat4",
-        "mat2x2", "mat2x3", "mat2x4", "mat3x2", "mat3x3", "mat3x4", "mat4x2", "mat4x3", "mat4x4", "vec2",
-        "vec3", "vec4", "ivec2", "ivec3", "ivec4", "bvec2", "bvec3", "bvec4", "dvec2", "dvec3", "dvec4",
-        "uint", "uvec2", "uvec3", "uvec4", "lowp", "mediump", "highp", "precision", "struct", "common",
-        "partition", "active", "asm", "class", "union", "enum", "typedef", "template", "this", "resource",
-        "goto", "inline", "noinline", "public", "static", "extern", "external", "interface", "long", "short",
-        "half", "fixed", "unsigned", "superp", "input", "output", "hvec2", "hvec3", "hvec4", "fvec2", "fvec3",
-        "fvec4", "sampler3DRect", "filter", "sizeof", "cast", "namespace", "using", "main", "texture",
-        "texture2D", "textureLod", "textureGrad", "texelFetch", "textureSize", "textureOffset", "textureProj",
-        "dFdx", "dFdy", "fwidth", "sampler2D", "sampler3D", "samplerCube", "sampler2DArray", "isampler2D",
-        "usampler2D", "image2D", "fma", "frexp", "ldexp", "modf", "floatBitsToInt", "intBitsToFloat",
-        "packUnorm2x16", "unpackUnorm2x16", "packHalf2x16", "unpackHalf2x16", "bitCount", "findLSB",
-        "findMSB", "barrier", "emit", "EmitVertex", "interpolateAtCentroid", "LtRay", "mix", "step", "any",
-        "all", "not", "equal", "notEqual", "length", "distance", "dot", "cross", "normalize",
-        // The rest of GLSL 4.50's and ES 3.00's built-in functions and opaque types: redefining
-        // or overloading a built-in is an error in ES, so no user name may take one.
-        "atomicAdd", "atomicAnd", "atomicCompSwap", "atomicCounter", "atomicCounterDecrement",
-        "atomicCounterIncrement", "atomicExchange", "atomicMax", "atomicMin", "atomicOr", "atomicXor",
-        "bitfieldExtract", "bitfieldInsert", "bitfieldReverse", "dFdxCoarse", "dFdxFine", "dFdyCoarse",
-        "dFdyFine", "EmitStreamVertex", "EndPrimitive", "EndStreamPrimitive", "floatBitsToUint",
-        "fwidthCoarse", "fwidthFine", "groupMemoryBarrier", "imageAtomicAdd", "imageAtomicAnd",
-        "imageAtomicCompSwap", "imageAtomicExchange", "imageAtomicMax", "imageAtomicMin", "imageAtomicOr",
-        "imageAtomicXor", "imageLoad", "imageSamples", "imageSize", "imageStore", "imulExtended",
-        "interpolateAtOffset", "interpolateAtSample", "memoryBarrier", "memoryBarrierAtomicCounter",
-        "memoryBarrierBuffer", "memoryBarrierImage", "memoryBarrierShared", "noise1", "noise2", "noise3",
-        "noise4", "packDouble2x32", "packSnorm2x16", "packSnorm4x8", "packUnorm4x8", "texelFetchOffset",
-        "textureGather", "textureGatherOffset", "textureGatherOffsets", "textureGradOffset",
-        "textureLodOffset", "textureProjGrad", "textureProjGradOffset", "textureProjLod",
-        "textureProjLodOffset", "textureProjOffset", "textureQueryLevels", "textureQueryLod",
-        "textureSamples", "uaddCarry", "uintBitsToFloat", "umulExtended", "unpackDouble2x32",
-        "unpackSnorm2x16", "unpackSnorm4x8", "unpackUnorm4x8", "usubBorrow", "texture1D", "texture3D",
-        "textureCube", "shadow1D", "shadow2D", "texture2DLod", "texture2DProj", "texture2DProjLod",
-        "textureCubeLod", "ftransform", "sampler1D", "sampler2DShadow", "samplerCubeShadow",
-        "sampler2DArrayShadow", "sampler2DMS", "samplerBuffer", "sampler2DRect", "sampler1DArray",
-        "isampler3D", "usampler3D", "isamplerCube", "isampler2DArray", "usampler2DArray",
-        "samplerExternalOES", "image3D", "imageCube", "image2DArray", "iimage2D", "uimage2D", "subroutine",
-        "demote", "terminateInvocation"};
-    std::set<std::string, std::less<>> s;
-    for (const char* w : list) s.insert(w);
-    return s;
-  }();
+  static const std::set<std::string, std::less<>> words = {
+#define LIGHTSHOP_GLSL_WORD(spelling) spelling,
+#include "glsl_words.def"
+#undef LIGHTSHOP_GLSL_WORD
+  };
   return words;
 }
 
