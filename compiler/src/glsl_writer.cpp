@@ -312,13 +312,34 @@ void Writer::footer() {
   // Window coordinates of the output's lower-left corner: a host engine's viewport need not
   // start at the window's origin (docs/glsl-interface.md, "Host engines").
   line("uniform vec2 ls_viewport_origin;");
-  if (loop_count_ > 0)
+  const bool to_buffer = loop_status_ == LoopStatusOutput::StorageBuffer;
+  if (loop_count_ > 0 && !to_buffer)
     line(std::string("layout(location = 1) out ") + (target_ == Target::GlslEs300 ? "highp " : "") +
          "int ls_loop_status_out;");
+  if (loop_count_ > 0 && to_buffer) {
+    // The status of a pixel whose loops did not all finish, kept so that the runtime reads back
+    // the same answer as from an attachment: the count of such pixels, and per status the first
+    // such pixel in reading order (the row from the top × width + the column).
+    line("layout(std430, binding = " + std::to_string(kLoopStatusBinding) +
+         ") buffer ls_loop_status_block {");
+    line("  uint ls_loop_failed;");
+    line("  uint ls_loop_first[" + std::to_string(2 * loop_count_) + "];");
+    line("};");
+    line("uniform ivec2 ls_loop_status_extent;");
+  }
   line("void main() {");
   for (const std::string& copy : bool_uniforms_) line("  " + copy);
   line("  ls_fragColor = ls_main(gl_FragCoord.xy - ls_viewport_origin);");
-  if (loop_count_ > 0) line("  ls_loop_status_out = ls_loop_status;");
+  if (loop_count_ > 0 && !to_buffer) line("  ls_loop_status_out = ls_loop_status;");
+  if (loop_count_ > 0 && to_buffer) {
+    line("  if (ls_loop_status != 0) {");
+    line("    ivec2 ls_p = ivec2(gl_FragCoord.xy - ls_viewport_origin);");
+    line("    atomicAdd(ls_loop_failed, 1u);");
+    line(
+        "    atomicMin(ls_loop_first[ls_loop_status - 1], uint((ls_loop_status_extent.y - 1 - ls_p.y) * "
+        "ls_loop_status_extent.x + ls_p.x));");
+    line("  }");
+  }
   line("}");
 }
 

@@ -1,7 +1,5 @@
 // The paper's C calls (include/lightshop/runtime/lightshop.h) over the C++ runtime: a scene built
 // call by call, one renderer on the host's context.
-#include "lightshop/runtime/lightshop.h"
-
 #include <exception>
 #include <memory>
 #include <string>
@@ -9,7 +7,9 @@
 
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/error.h"
+#include "lightshop/runtime/lightshop.h"
 #include "lightshop/runtime/renderer.h"
+#include "loop_status.h"
 
 namespace {
 
@@ -49,6 +49,10 @@ int LiInit(LiGetProcAddress get_proc_address) {
     s.renderer.reset();
     s.context = runtime::wrap_current_context(reinterpret_cast<runtime::GetProcAddress>(get_proc_address));
     s.renderer = std::make_unique<runtime::Renderer>(*s.context);
+    // LiDraw draws into the host's framebuffer: loops report through a storage buffer where the
+    // context has them (OpenGL 4.3), else they are bounded but not reported.
+    if (runtime::LoopStatusBuffer::supported(s.context->gl()))
+      s.renderer->set_loop_status_output(compiler::LoopStatusOutput::StorageBuffer);
     s.scene = scene::Scene{};
     s.scene_dirty = true;
     return 0;

@@ -192,7 +192,8 @@ Image CpuRenderer::render(int width, int height, int threads) {
   for (int t = 1; t < n; ++t) pool.emplace_back(work, t);
   work(0);
   for (std::thread& t : pool) t.join();
-  check_loop_status(status, width, height, program_->interface(), *sources_);
+  check_loop_status(scan_loop_status(status, width, height), static_cast<long long>(width) * height,
+                    program_->interface(), *sources_);
   return image;
 }
 

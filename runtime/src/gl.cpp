@@ -8,6 +8,9 @@ std::string Gl::load(GetProcAddress get) {
   if (!fn) return "gl" #fn;
   LIGHTSHOP_GL_FUNCTIONS(LIGHTSHOP_GL_LOAD)
 #undef LIGHTSHOP_GL_LOAD
+#define LIGHTSHOP_GL_LOAD_OPTIONAL(type, fn) fn = reinterpret_cast<type>(get("gl" #fn));
+  LIGHTSHOP_GL_OPTIONAL_FUNCTIONS(LIGHTSHOP_GL_LOAD_OPTIONAL)
+#undef LIGHTSHOP_GL_LOAD_OPTIONAL
   return "";
 }
 

@@ -64,8 +64,10 @@ Renderer::~Renderer() {
   try {
     context_.make_current();
   } catch (const Error&) {
+    if (loop_status_buffer_) loop_status_buffer_->forget();
     return;
   }
+  loop_status_buffer_.reset();
   // Unbound first: a deleted program or VAO that is still current lives on, and a host that
   // restores its own bindings would otherwise meet names that are gone.
   GLint current = 0;
@@ -165,6 +167,7 @@ bool Renderer::set_program_source(const std::string& name, std::string text, Dia
 compiler::CompileOptions Renderer::program_options(const std::vector<int>& used) const {
   compiler::CompileOptions options;
   options.target = compiler::Target::Glsl450;
+  options.loop_status = loop_status_output_;
   if (program_symbols_) options.scene = &*program_symbols_;
   options.lightfield_layouts = layouts_for(used);
   return options;
@@ -441,6 +444,10 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
     float v[2] = {static_cast<float>(width), static_cast<float>(height)};
     gl_.Uniform2fv(loc, 1, v);
   }
+  if (int loc = location("ls_loop_status_extent"); loc >= 0) {
+    const int v[2] = {width, height};
+    gl_.Uniform2iv(loc, 1, v);
+  }
   if (int loc = location("ls_time"); loc >= 0) {
     float t = static_cast<float>(frame_.time);
     gl_.Uniform1fv(loc, 1, &t);
@@ -614,7 +621,10 @@ void Renderer::draw(int width, int height) {
   }
   gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
   const bool has_loops = !interface_.loops.empty();
-  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, has_loops ? GLenum(GL_COLOR_ATTACHMENT1) : GLenum(GL_NONE)};
+  const bool loops_to_buffer =
+      has_loops && interface_.loop_status == compiler::LoopStatusOutput::StorageBuffer;
+  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0,
+                             has_loops && !loops_to_buffer ? GLenum(GL_COLOR_ATTACHMENT1) : GLenum(GL_NONE)};
   gl_.DrawBuffers(2, buffers);
   gl_.Viewport(0, 0, width, height);
   gl_.Disable(GL_BLEND);
@@ -622,6 +632,7 @@ void Renderer::draw(int width, int height) {
   gl_.UseProgram(program_);
   bind_uniforms(width, height);
   gl_.BindVertexArray(vao_);
+  if (loops_to_buffer) loop_status_buffer().bind(static_cast<int>(interface_.loops.size()));
   {
     // llvmpipe compiles the program to machine code at its first draw: bounded in memory too.
     std::optional<DriverWatchdog> watchdog;
@@ -633,15 +644,25 @@ void Renderer::draw(int width, int height) {
     first_frame_pending_ = false;
   }
   check_gl("drawing the frame");
-  if (has_loops) {
+  const long long pixels = static_cast<long long>(width) * height;
+  if (loops_to_buffer) {
+    const LoopStatusReport report = loop_status_buffer().read(width);
+    check_gl("reading the loop status back");
+    check_loop_status(report, pixels, interface_, *sources_);
+  } else if (has_loops) {
     std::vector<int32_t> status(static_cast<size_t>(width) * height);
     gl_.ReadBuffer(GL_COLOR_ATTACHMENT1);
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
     gl_.ReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_INT, status.data());
     gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
     check_gl("reading the loop status back");
-    check_loop_status(status, width, height, interface_, *sources_);
+    check_loop_status(scan_loop_status(status, width, height), pixels, interface_, *sources_);
   }
+}
+
+LoopStatusBuffer& Renderer::loop_status_buffer() {
+  if (!loop_status_buffer_) loop_status_buffer_ = std::make_unique<LoopStatusBuffer>(gl_);
+  return *loop_status_buffer_;
 }
 
 void Renderer::draw_into_current_framebuffer(int x, int y, int width, int height, float depth) {
@@ -664,18 +685,28 @@ void Renderer::draw_into_current_framebuffer(int x, int y, int width, int height
   bind_uniforms(viewport[2], viewport[3], viewport[0], viewport[1]);
   if (int loc = location("ls_depth"); loc >= 0) gl_.Uniform1fv(loc, 1, &depth);
   gl_.BindVertexArray(vao_);
+  // A host's draw buffer 1 is GL_NONE or its own: loops report through a storage buffer.
+  const bool loops_to_buffer =
+      !interface_.loops.empty() && interface_.loop_status == compiler::LoopStatusOutput::StorageBuffer;
+  if (loops_to_buffer) loop_status_buffer().bind(static_cast<int>(interface_.loops.size()));
   {
     std::optional<DriverWatchdog> watchdog;
     if (first_frame_pending_) watchdog.emplace("compiling " + program_label() + " at its first frame", driver_limits(false));
     gl_.DrawArrays(GL_TRIANGLES, 0, 3);
     first_frame_pending_ = false;
   }
+  LoopStatusReport report;
+  if (loops_to_buffer) report = loop_status_buffer().read(viewport[2]);
   // The host's state back as it was (textures bound to LightShop's units excepted).
   gl_.Scissor(scissor[0], scissor[1], scissor[2], scissor[3]);
   if (!scissor_was_on) gl_.Disable(GL_SCISSOR_TEST);
   gl_.BindVertexArray(static_cast<GLuint>(previous_vao));
   gl_.UseProgram(static_cast<GLuint>(previous_program));
   check_gl("drawing into the host's framebuffer");
+  // The pixels drawn: the rectangle, within the viewport.
+  const long long drawn_width = std::max(0, std::min(x + width, viewport[2]) - std::max(x, 0));
+  const long long drawn_height = std::max(0, std::min(y + height, viewport[3]) - std::max(y, 0));
+  check_loop_status(report, drawn_width * drawn_height, interface_, *sources_);
 }
 
 void Renderer::present_to_window(int window_width, int window_height) {

@@ -374,5 +374,66 @@ TEST_F(CApi, ViewportsNeedNotStartAtTheWindowsOrigin) {
   EXPECT_LT(worst, 0.02);
 }
 
+// A loop that does not finish in some pixel is reported by LiDraw too, though the host's
+// framebuffer has no attachment for the status (its draw buffer 1 is GL_NONE): the error names
+// the loop, counts the pixels of the rectangle that stopped and gives the first in reading order,
+// as lsrender does. The host's storage-buffer binding is left as it was.
+TEST_F(CApi, LoopsThatDoNotFinishAreReportedInTheHostsFramebuffer) {
+  rt::Context& host = context();
+  const rt::Gl& gl = host.gl();
+  HostTarget target(gl);
+  GLint draw_buffer_1 = -1;
+  gl.GetIntegerv(GL_DRAW_BUFFER1, &draw_buffer_1);
+  ASSERT_EQ(draw_buffer_1, GL_NONE) << "the host must have no attachment for the status";
+  unsigned host_buffer = 0;
+  gl.GenBuffers(1, &host_buffer);
+  gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, host_buffer);
+  gl.BufferData(GL_SHADER_STORAGE_BUFFER, 64, nullptr, GL_STATIC_DRAW);
+  gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, host_buffer);
+
+  ASSERT_EQ(LiInit([](const char* name) -> LiProc { return eglGetProcAddress(name); }), 0) << LiGetError();
+  ASSERT_EQ(LiCamera(), 0);
+  // Pixels whose centres lie right of x = 30 and above y = 20 (from the bottom) run one iteration
+  // past the limit: columns 30–47 of rows 20–39.
+  ASSERT_EQ(LiProgram("LtColor main(LtVec2 p) {\n"
+                      "  LtInt n = p.x > 30.0 && p.y > 20.0 ? 100001 : 10;\n"
+                      "  LtInt k = 0;\n"
+                      "  for (LtInt i = 0; i < n; ++i) { k += 1; }\n"
+                      "  return LtVec4(LtFloat(k) / 100.0);\n"
+                      "}\n"),
+            0)
+      << LiGetError();
+  const int W = HostTarget::W, H = HostTarget::H;
+  target.clear();
+  EXPECT_NE(LiDraw(0, 0, W, H, 0.0f), 0);
+  std::string error = LiGetError();
+  EXPECT_NE(error.find("<program>:4:3"), std::string::npos) << error;
+  EXPECT_NE(error.find("did not finish within 100000 iterations"), std::string::npos) << error;
+  // 18 × 20 pixels; the first read is in row 39, the top one.
+  EXPECT_NE(error.find("at 360 of 1920 pixels; the first at x=30, y=0 from the top left"), std::string::npos)
+      << error;
+
+  // Only the rectangle's pixels count: columns 30–39 of rows 20–29; row 29 is 10 from the top.
+  target.clear();
+  EXPECT_NE(LiDraw(0, 0, 40, 30, 0.0f), 0);
+  error = LiGetError();
+  EXPECT_NE(error.find("at 100 of 1200 pixels; the first at x=30, y=10 from the top left"), std::string::npos)
+      << error;
+
+  // Outside the stopping pixels, the same program draws and reports nothing.
+  target.clear();
+  EXPECT_EQ(LiDraw(0, 0, 30, H, 0.0f), 0) << LiGetError();
+  std::vector<float> px = target.read();
+  EXPECT_FLOAT_EQ(px[0], 0.1f);  // ten iterations
+
+  GLint bound = 0;
+  gl.GetIntegeri_v(GL_SHADER_STORAGE_BUFFER_BINDING, 0, &bound);
+  EXPECT_EQ(static_cast<unsigned>(bound), host_buffer);
+  gl.GetIntegerv(GL_SHADER_STORAGE_BUFFER_BINDING, &bound);
+  EXPECT_EQ(static_cast<unsigned>(bound), host_buffer);
+  LiShutdown();
+  gl.DeleteBuffers(1, &host_buffer);
+}
+
 }  // namespace
 }  // namespace lightshop::test

@@ -70,6 +70,7 @@ ProgramInterface program_interface(const CheckedProgram& program, const GlslName
     }
   }
   for (int f : program.function_order) collect_loops(program.symbols[size_t(f)].decl->body, iface.loops);
+  iface.loop_status = options.loop_status;
   return iface;
 }
 

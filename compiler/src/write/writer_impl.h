@@ -42,6 +42,7 @@ class Writer {
         names_(names),
         file_(file),
         target_(options.target),
+        loop_status_(options.loop_status),
         lines_(options.line_directives),
         layouts_(options.lightfield_layouts) {}
   WriterOutput run();
@@ -147,6 +148,7 @@ class Writer {
   const GlslNames& names_;
   const SourceFile& file_;
   Target target_;
+  LoopStatusOutput loop_status_;
   bool lines_;
   const std::map<int, LightFieldLayout>& layouts_;  // by light-field id (CompileOptions)
   std::ostringstream out_;

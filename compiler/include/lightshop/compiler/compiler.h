@@ -25,8 +25,19 @@ std::string_view target_name(Target target);
 // How a runtime stores and samples a light field (docs/glsl-interface.md, "Specialisation").
 using LightFieldLayout = stdlib::LightFieldLayout;
 
+// Where a program with loops puts its loop status (docs/glsl-interface.md, "Loop status").
+//   Attachment: `ls_loop_status_out`, output location 1, one status per pixel; the runtime's own
+//     framebuffer has an R32I attachment for it. Every target.
+//   StorageBuffer: the block `ls_loop_status_block` at storage-buffer binding
+//     kLoopStatusBinding, for drawing into a framebuffer that is not the runtime's (a host
+//     engine's, whose draw buffer 1 is GL_NONE or its own). GLSL 4.50 and SPIR-V only: glslang
+//     rejects it for the other targets, an internal error.
+enum class LoopStatusOutput { Attachment, StorageBuffer };
+inline constexpr int kLoopStatusBinding = 0;
+
 struct CompileOptions {
   Target target = Target::Glsl450;
+  LoopStatusOutput loop_status = LoopStatusOutput::Attachment;
   const SceneSymbols* scene = nullptr;  // when set, scene names and constant ids are checked
   bool line_directives = true;          // emit `#line` so driver messages map to LightShop lines
   bool validate = true;                 // run glslang over the output (an internal error if it fails)
@@ -106,6 +117,7 @@ inline std::pair<int, LoopStop> decode_loop_status(int status) {
 struct ProgramInterface {
   std::vector<UniformInfo> uniforms;
   std::vector<Span> loops;            // every loop statement emitted, by its status index
+  LoopStatusOutput loop_status = LoopStatusOutput::Attachment;  // where `loops` report (as compiled)
   // Target::SpirV only: each uniform's explicit location and each sampler's binding, by GLSL
   // name (a SPIR-V module has no names for a host to look up).
   std::map<std::string, int> spirv_locations;

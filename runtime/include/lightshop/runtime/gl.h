@@ -82,15 +82,30 @@ namespace lightshop::runtime {
   X(PFNGLSCISSORPROC, Scissor)                                        \
   X(PFNGLISENABLEDPROC, IsEnabled)
 
+// Entry points some contexts lack (OpenGL 4.3's storage buffers, for a host engine's framebuffer:
+// docs/glsl-interface.md, "Loop status"): loaded when present, null otherwise.
+#define LIGHTSHOP_GL_OPTIONAL_FUNCTIONS(X)       \
+  X(PFNGLGENBUFFERSPROC, GenBuffers)             \
+  X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)       \
+  X(PFNGLBINDBUFFERPROC, BindBuffer)             \
+  X(PFNGLBINDBUFFERBASEPROC, BindBufferBase)     \
+  X(PFNGLBINDBUFFERRANGEPROC, BindBufferRange)   \
+  X(PFNGLBUFFERDATAPROC, BufferData)             \
+  X(PFNGLGETBUFFERSUBDATAPROC, GetBufferSubData) \
+  X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)       \
+  X(PFNGLGETINTEGER64I_VPROC, GetInteger64i_v)   \
+  X(PFNGLGETINTEGERI_VPROC, GetIntegeri_v)
+
 using GlProc = void (*)();
 using GetProcAddress = GlProc (*)(const char* name);
 
 struct Gl {
 #define LIGHTSHOP_GL_MEMBER(type, name) type name = nullptr;
   LIGHTSHOP_GL_FUNCTIONS(LIGHTSHOP_GL_MEMBER)
+  LIGHTSHOP_GL_OPTIONAL_FUNCTIONS(LIGHTSHOP_GL_MEMBER)
 #undef LIGHTSHOP_GL_MEMBER
 
-  // Loads every entry point; returns the name of the first one missing, or "" on success.
+  // Loads every entry point; returns the name of the first required one missing, or "" on success.
   std::string load(GetProcAddress get);
 };
 

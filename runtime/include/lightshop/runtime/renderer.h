@@ -30,6 +30,8 @@
 
 namespace lightshop::runtime {
 
+class LoopStatusBuffer;
+
 // How colour light fields are stored (docs/glsl-interface.md, "Texture layouts"). Auto: the
 // volume wherever it fits (uncompressed two-plane colour within GL_MAX_3D_TEXTURE_SIZE) and the
 // data is not 8-bit in a plain GL_RGBA8 texel format, else the 2D array. The others force one, for measurements and tests.
@@ -144,6 +146,12 @@ class Renderer {
   // Applies to 8-bit light fields uploaded after the call, as set_texture_layout.
   void set_texel_format(TexelFormat format) { texel_format_ = format; }
 
+  // Where programs compiled after the call report their loops (docs/glsl-interface.md, "Loop
+  // status"): the default attachment serves the renderer's own framebuffer; a host engine that
+  // draws with draw_into_current_framebuffer() needs StorageBuffer (OpenGL 4.3) for its loops to
+  // be reported, since its draw buffer 1 is GL_NONE or its own.
+  void set_loop_status_output(compiler::LoopStatusOutput output) { loop_status_output_ = output; }
+
   // Draws one frame into the FBO of the given size (creating it as needed) and waits for it.
   // Throws Error (R0006, at the loop) when a loop of the program did not finish in some pixel
   // (docs/language.md, "Loops and their limit"); read_back() then holds no valid frame.
@@ -157,7 +165,10 @@ class Renderer {
   // Embedding: draws the program straight into the framebuffer the host has bound, over the
   // rectangle (x, y, width, height) of its viewport (a "3D billboard": the object's screen
   // bounds), at normalised device depth `depth` so the host's depth test applies. `x` and `y`
-  // count from the viewport's lower-left corner, wherever the host placed the viewport. The
+  // count from the viewport's lower-left corner, wherever the host placed the viewport. Throws
+  // Error (R0006) after the draw when a loop did not finish in a pixel of the rectangle, for
+  // programs compiled with set_loop_status_output(StorageBuffer) (else loops are bounded but not
+  // reported). The
   // program sees the whole viewport (LiResolution() is its size, pixel (0, 0) its lower-left
   // corner), and cameras map to the host's view. Blending and depth state are the host's: for
   // premultiplied output over the host's scene use glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA).
@@ -203,6 +214,7 @@ class Renderer {
   int location(const std::string& name);
   void check_gl(const char* what) const;
   std::string program_label() const;  // the program's file, for messages
+  LoopStatusBuffer& loop_status_buffer();  // made at its first use
 
   Context& context_;
   const Gl& gl_;
@@ -230,6 +242,8 @@ class Renderer {
   unsigned fbo_ = 0;
   unsigned color_texture_ = 0;
   unsigned status_texture_ = 0;  // GL_R32I: the loop status per pixel (docs/language.md)
+  compiler::LoopStatusOutput loop_status_output_ = compiler::LoopStatusOutput::Attachment;
+  std::unique_ptr<LoopStatusBuffer> loop_status_buffer_;
   int fbo_width_ = 0, fbo_height_ = 0;
   FrameState frame_;
   TextureLayout layout_ = TextureLayout::Auto;
