@@ -15,6 +15,12 @@ if(TARGET lightshop_runtime AND TARGET lsrender AND TARGET lsfield)
   add_dependencies(startup_bench lsrender lsfield)
 endif()
 
+# The complexity budget's weights against the driver's memory and compile time (bench/budget_bench.cpp).
+if(TARGET lightshop_runtime)
+  add_executable(budget_bench budget_bench.cpp)
+  target_link_libraries(budget_bench PRIVATE lightshop_runtime lightshop_warnings)
+endif()
+
 # Compiler: throughput on a generated 10 000-line program, and lsc against glslangValidator.
 add_executable(compiler_bench compiler_bench.cpp)
 target_compile_definitions(compiler_bench PRIVATE LIGHTSHOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -59,10 +59,12 @@ FrontEnd run_front_end(const SourceManager& sources, FileId file, const CompileO
 CompileResult compile(const SourceManager& sources, FileId file, const CompileOptions& options) {
   CompileResult result;
   FrontEnd fe = run_front_end(sources, file, options, result.diagnostics);
-  if (!result.diagnostics.has_errors()) check_complexity(*fe.program, result.diagnostics);
+  int64_t complexity = 0;
+  if (!result.diagnostics.has_errors()) complexity = check_complexity(*fe.program, result.diagnostics);
   if (result.diagnostics.has_errors()) return result;
   const GlslNames names(*fe.program);
   result.interface = program_interface(*fe.program, names, options);
+  result.interface.complexity = complexity;
   if (options.check_only && !options.validate) {
     result.ok = true;
     return result;

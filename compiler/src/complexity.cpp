@@ -91,9 +91,9 @@ int64_t estimate_complexity(const CheckedProgram& program) {
   return Estimator(program).of(program.main->symbol);
 }
 
-void check_complexity(const CheckedProgram& program, DiagnosticList& diagnostics) {
+int64_t check_complexity(const CheckedProgram& program, DiagnosticList& diagnostics) {
   const int64_t estimate = estimate_complexity(program);
-  if (estimate <= kComplexityBudget) return;
+  if (estimate <= kComplexityBudget) return estimate;
   Diagnostic& d = diagnostics.error(
       codes::kTooComplex, program.main->name_span,
       "this program is too large for a GL driver to compile: about " + thousands(estimate) +
@@ -104,6 +104,7 @@ void check_complexity(const CheckedProgram& program, DiagnosticList& diagnostics
                          " (per light field when its id is computed at run time), a call to your own "
                          "function its whole body; sample in a loop instead of writing calls out "
                          "(docs/language.md, \"Complexity budget\")"});
+  return estimate;
 }
 
 }  // namespace lightshop::compiler

@@ -14,12 +14,12 @@ namespace lightshop::compiler {
 // function counted as its whole body (drivers inline every call) and the library's heavy
 // functions at their `cost` in library.def (a quadralinear LiSampleLF is ~1 000 nodes of GLSL
 // once inlined; on llvmpipe each call costs about 4.6 MB of compile memory, 400 calls ≈ 2 GB).
-inline constexpr int64_t kComplexityBudget = 400'000;
+// The budget itself, kComplexityBudget, is public (compiler.h).
 
 // The estimate for `main` (loops as the writer emits them: a loop with no loop inside twice).
 int64_t estimate_complexity(const CheckedProgram& program);
 
-// Adds E0500 at `main` when the estimate exceeds the budget.
-void check_complexity(const CheckedProgram& program, DiagnosticList& diagnostics);
+// Adds E0500 at `main` when the estimate exceeds the budget; returns the estimate.
+int64_t check_complexity(const CheckedProgram& program, DiagnosticList& diagnostics);
 
 }  // namespace lightshop::compiler

@@ -114,6 +114,10 @@ inline std::pair<int, LoopStop> decode_loop_status(int status) {
   return {(status - 1) / 2, (status - 1) % 2 == 0 ? LoopStop::Limit : LoopStop::Passes};
 }
 
+// The complexity budget (docs/language.md, "Complexity budget"): a program whose estimate, in
+// units once every call is inlined, exceeds it is error E0500 before any driver sees it.
+inline constexpr int64_t kComplexityBudget = 400'000;
+
 struct ProgramInterface {
   std::vector<UniformInfo> uniforms;
   std::vector<Span> loops;            // every loop statement emitted, by its status index
@@ -129,6 +133,7 @@ struct ProgramInterface {
   // that need no decoding.
   std::map<int, LightFieldLayout> lightfield_layouts;
   int num_cameras = 1;                // size of ls_cameras[]
+  int64_t complexity = 0;             // the estimate the budget was checked against, in units
   bool uses_time = false;
   bool uses_resolution = false;
   bool uses_mouse = false;

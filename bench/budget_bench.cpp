@@ -1,0 +1,255 @@
+// The complexity budget's weights against what the GL driver spends (docs/language.md,
+// "Complexity budget"; docs/performance.md, "Calibrating the complexity budget"). The budget
+// counts units: one per expression node and statement, library calls at their `cost` in
+// stdlib/library.def, user functions at their whole body. It is right when a unit costs the
+// driver about the same whatever the program is made of. This benchmark measures that: for each
+// family of programs (plain arithmetic, LiSampleLF calls, LiGetRay calls, calls to a user
+// function, loops) it compiles two sizes in fresh processes and prints the driver's peak memory
+// and compile time per thousand units, the estimate's own units beside them.
+//
+// Each program runs in a child process (this program with `--child FILE`), which creates a GL
+// context, compiles the program as lsrender does and draws one 1×1 frame (llvmpipe compiles to
+// machine code at the first draw); the parent reads the child's peak resident memory from
+// wait4() and subtracts that of a program that returns a constant colour.
+//
+// usage: budget_bench [--units N] [--rounds R]
+//   --units: the larger size of each family, in estimated units (default 60 000; the smaller is
+//   half); --rounds: runs per size, the median kept (default 1).
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "lightshop/lightfield/synth.h"
+#include "lightshop/runtime/context.h"
+#include "lightshop/runtime/error.h"
+#include "lightshop/runtime/renderer.h"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+namespace lf = lightshop::lightfield;
+namespace rt = lightshop::runtime;
+
+namespace {
+
+// One family: a program of `n` items.
+struct Family {
+  const char* name;
+  const char* item;  // what one item is, for the table
+  std::function<std::string(int n)> program;
+};
+
+std::string lens(int i) {
+  return std::to_string((i % 97) / 97.0 - 0.5);
+}
+
+const std::vector<Family>& families() {
+  static const std::vector<Family> all = {
+      {"arithmetic", "x = x * 1.0001 + p.x * 0.5;",
+       [](int n) {
+         std::string s = "LtColor main(LtVec2 p) {\n  LtFloat x = p.y;\n";
+         for (int i = 0; i < n; ++i) s += "  x = x * 1.0001 + p.x * " + lens(i) + ";\n";
+         return s + "  return LtColor(x, 0.0, 0.0, 1.0);\n}\n";
+       }},
+      {"LiSampleLF", "c += LiSampleLF(0, LtRay(...));",
+       [](int n) {
+         std::string s = "LtColor main(LtVec2 p) {\n  LtColor c = LtColor(0.0);\n";
+         for (int i = 0; i < n; ++i)
+           s += "  c += LiSampleLF(0, LtRay(LtVec3(p.x * 0.01, p.y * 0.01, 2.0), LtVec3(" + lens(i) +
+                ", 0.0, -1.0)));\n";
+         return s + "  return c;\n}\n";
+       }},
+      {"LiGetRay", "x += LiGetRay(0, p, LtVec2(a, 0.0)).dir.x;",
+       [](int n) {
+         std::string s = "LtColor main(LtVec2 p) {\n  LtFloat x = 0.0;\n";
+         for (int i = 0; i < n; ++i) s += "  x += LiGetRay(0, p, LtVec2(" + lens(i) + ", 0.0)).dir.x;\n";
+         return s + "  return LtColor(x, 0.0, 0.0, 1.0);\n}\n";
+       }},
+      {"user call", "x = f(x); (f: 8 operations)",
+       [](int n) {
+         std::string s =
+             "LtFloat f(LtFloat v) {\n  LtFloat a = v * 1.0001 + 0.25;\n  return a * a * 0.5 + v * 0.75;\n}\n"
+             "LtColor main(LtVec2 p) {\n  LtFloat x = p.x;\n";
+         for (int i = 0; i < n; ++i) s += "  x = f(x);\n";
+         return s + "  return LtColor(x, 0.0, 0.0, 1.0);\n}\n";
+       }},
+      {"loop", "for (i < n) { x = x * 1.0001 + 0.5; }",
+       [](int n) {
+         std::string s = "uniform LtInt count = 3;\nLtColor main(LtVec2 p) {\n  LtFloat x = p.x;\n";
+         for (int i = 0; i < n; ++i)
+           s += "  for (LtInt i = 0; i < count; ++i) { x = x * 1.0001 + " + lens(i) + "; }\n";
+         return s + "  return LtColor(x, 0.0, 0.0, 1.0);\n}\n";
+       }},
+  };
+  return all;
+}
+
+const char* kConstant = "LtColor main(LtVec2 p) {\n  return LtColor(0.5, 0.25, 0.0, 1.0);\n}\n";
+
+// The child: one program compiled and drawn as lsrender would; prints `units=… compile_ms=…`.
+int child(const fs::path& file) {
+  try {
+    auto context = rt::create_context(rt::Backend::Egl, 1, 1);
+    rt::Renderer renderer(*context);
+    lightshop::scene::Scene scene;
+    lightshop::scene::Camera camera;
+    camera.position = {0, 0, 2};
+    camera.lower_left = {-1, -1, 0};
+    camera.right = {2, 0, 0};
+    camera.up = {0, 2, 0};
+    scene.cameras.push_back(camera);
+    scene.lightfields.emplace_back();
+    renderer.set_scene(scene);
+    lf::SynthOptions small;
+    small.cols = small.rows = 2;
+    small.width = small.height = 8;
+    small.samples = 1;
+    renderer.set_lightfield(0, lf::synthesize(lf::synth_scenes().front().name, small));
+    lightshop::DiagnosticList diagnostics;
+    if (!renderer.load_program(file, diagnostics)) {
+      std::cerr << lightshop::render_human(diagnostics.all(), renderer.sources());
+      return 1;
+    }
+    renderer.draw(1, 1);
+    const rt::StartupTimes& t = renderer.startup_times();
+    std::printf("units=%lld compile_ms=%.1f\n", static_cast<long long>(renderer.interface().complexity),
+                t.driver_compile + t.first_draw);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 1;
+  }
+}
+
+struct Run {
+  long long units = 0;
+  double compile_ms = 0;
+  double peak_mb = 0;
+  bool ok = false;
+};
+
+Run spawn(const std::string& self, const fs::path& file) {
+  int fds[2];
+  if (pipe(fds) != 0) return {};
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addclose(&actions, fds[0]);
+  std::string path = file.string();
+  std::vector<char*> args = {const_cast<char*>(self.c_str()), const_cast<char*>("--child"), path.data(),
+                             nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(fds[1]);
+  Run run;
+  std::string out;
+  char buffer[256];
+  for (ssize_t got; rc == 0 && (got = read(fds[0], buffer, sizeof buffer)) > 0;)
+    out.append(buffer, size_t(got));
+  close(fds[0]);
+  if (rc != 0) return run;
+  int status = 0;
+  rusage usage{};
+  if (wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return run;
+  run.peak_mb = usage.ru_maxrss / 1024.0;  // kilobytes on Linux
+  run.ok = std::sscanf(out.c_str(), "units=%lld compile_ms=%lf", &run.units, &run.compile_ms) == 2;
+  return run;
+}
+
+Run median_of(const std::string& self, const fs::path& file, int rounds) {
+  std::vector<Run> runs;
+  for (int r = 0; r < rounds; ++r) {
+    Run run = spawn(self, file);
+    if (!run.ok) return run;
+    runs.push_back(run);
+  }
+  std::sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) { return a.peak_mb < b.peak_mb; });
+  return runs[runs.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--child") return child(argv[2]);
+  long long target_units = 60000;
+  int rounds = 1;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--units" && i + 1 < argc)
+      target_units = std::atoll(argv[++i]);
+    else if (a == "--rounds" && i + 1 < argc)
+      rounds = std::max(1, std::atoi(argv[++i]));
+    else {
+      std::cerr << "usage: budget_bench [--units N] [--rounds R]\n";
+      return 2;
+    }
+  }
+  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+  const std::string self = fs::canonical("/proc/self/exe").string();
+  const fs::path dir = fs::temp_directory_path() / ("budget_bench." + std::to_string(getpid()));
+  fs::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    fs::path p = dir / name;
+    std::ofstream(p) << text;
+    return p;
+  };
+
+  const Run floor = median_of(self, write("constant.lsl", kConstant), rounds);
+  if (!floor.ok) {
+    std::cerr << "budget_bench: the constant-colour program did not run\n";
+    return 1;
+  }
+  std::printf("floor (a constant colour): %.0f MB peak, %.1f ms driver compile; budget %lld units\n",
+              floor.peak_mb, floor.compile_ms,
+              static_cast<long long>(lightshop::compiler::kComplexityBudget));
+  std::printf("%-11s %9s %8s %8s %9s %9s %10s %10s %10s\n", "family", "units/it", "items", "units", "MB",
+              "ms", "MB/kunit", "ms/kunit", "vs arith");
+  double arithmetic_mb_per_kunit = 0;
+  for (const Family& f : families()) {
+    // Units per item from a program of 100 items, then two sizes: half the target, the target.
+    Run probe = median_of(self, write("probe.lsl", f.program(100)), 1);
+    if (!probe.ok) {
+      std::fprintf(stderr, "budget_bench: %s did not run\n", f.name);
+      return 1;
+    }
+    const double per_item = static_cast<double>(probe.units) / 100.0;
+    const int large = std::max(2, static_cast<int>(target_units / per_item));
+    const int small = large / 2;
+    Run a = median_of(self, write("small.lsl", f.program(small)), rounds);
+    Run b = median_of(self, write("large.lsl", f.program(large)), rounds);
+    if (!a.ok || !b.ok) {
+      std::fprintf(stderr, "budget_bench: %s at %d or %d items did not run\n", f.name, small, large);
+      return 1;
+    }
+    // The slope between the two sizes: what one more thousand units costs.
+    const double kunits = static_cast<double>(b.units - a.units) / 1000.0;
+    const double mb = (b.peak_mb - a.peak_mb) / kunits;
+    const double ms = (b.compile_ms - a.compile_ms) / kunits;
+    if (arithmetic_mb_per_kunit == 0) arithmetic_mb_per_kunit = mb;
+    for (const Run* r : {&a, &b})
+      std::printf("%-11s %9.1f %8d %8lld %9.0f %9.0f %10s %10s %10s\n", f.name, per_item,
+                  r == &a ? small : large, r->units, r->peak_mb - floor.peak_mb,
+                  r->compile_ms - floor.compile_ms, r == &a ? "" : std::to_string(mb).substr(0, 6).c_str(),
+                  r == &a ? "" : std::to_string(ms).substr(0, 6).c_str(),
+                  r == &a ? "" : std::to_string(mb / arithmetic_mb_per_kunit).substr(0, 5).c_str());
+  }
+  std::printf(
+      "MB/kunit and ms/kunit: the driver's extra peak memory and compile time per 1 000 estimated\n"
+      "units between the two sizes; 'vs arith' near 1 for every family means the weights are right\n");
+  fs::remove_all(dir);
+  return 0;
+}
