@@ -1,6 +1,8 @@
 // Language server latency on a generated 2,000-function document, in process (building and
 // serialising the JSON included; the pipe and the debounce delay not):
-//   change → diagnostics: one incremental edit, then the analysis and publishDiagnostics
+//   change → diagnostics: one incremental edit, then the analysis and publishDiagnostics, with
+//     the default one-body re-check and with `whole_file` (every change analyses the whole file)
+//   compiler::analyze_edit against compiler::analyze on the same one-function edit
 //   hover, completion, signature help: requests on the analysed document
 // Prints medians and 90th percentiles in milliseconds.
 //   lsp_bench [FUNCTIONS] [ROUNDS]
@@ -9,7 +11,8 @@
 // default settings and speaks to it over pipes (Content-Length framing), as an editor does, and
 // measures what a user feels: (1) one edit to an idle server → the diagnostics for that version;
 // (2) a burst of 5 edits sent at once (a fast typist) → the diagnostics for the last of them,
-// and how many analyses the server published for the burst.
+// and how many analyses the server published for the burst. It runs the server twice: with its
+// default settings, then with `--whole-file` (the whole file analysed after every change).
 //   lsp_bench --client build/lsp/lightshop-lsp [FUNCTIONS] [ROUNDS]
 #include <poll.h>
 #include <sys/wait.h>
@@ -69,7 +72,7 @@ double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(
 // The server as a child process on two pipes.
 class Child {
  public:
-  explicit Child(const std::string& path) {
+  Child(const std::string& path, const char* option) {
     int in[2], out[2];
     if (pipe(in) != 0 || pipe(out) != 0) throw std::runtime_error("pipe failed");
     pid_ = fork();
@@ -78,7 +81,7 @@ class Child {
       dup2(out[1], 1);
       close(in[1]);
       close(out[0]);
-      execl(path.c_str(), path.c_str(), static_cast<char*>(nullptr));
+      execl(path.c_str(), path.c_str(), option, static_cast<char*>(nullptr));
       _exit(127);
     }
     close(in[0]);
@@ -129,9 +132,9 @@ class Child {
   std::string buffer_;
 };
 
-int run_client(const std::string& path, int functions, int rounds) {
+int run_client(const std::string& path, int functions, int rounds, const char* option) {
   std::string text = document(functions);
-  Child server(path);
+  Child server(path, option);
   server.send({{"jsonrpc", "2.0"}, {"id", 1}, {"method", "initialize"}, {"params", {{"capabilities", json::object()}}}});
   while (!server.receive().contains("result")) {
   }
@@ -187,8 +190,9 @@ int run_client(const std::string& path, int functions, int rounds) {
   server.send({{"jsonrpc", "2.0"}, {"id", 2}, {"method", "shutdown"}, {"params", nullptr}});
   server.send({{"jsonrpc", "2.0"}, {"method", "exit"}, {"params", nullptr}});
   Stats a = stats(single), b = stats(burst), p = stats(burst_publications);
-  std::cout << "editor-like client, server process with default settings: " << functions << " functions, "
-            << std::count(text.begin(), text.end(), '\n') << " lines; open → diagnostics " << open_ms << " ms\n";
+  std::cout << "editor-like client, server process with " << (option ? option : "default settings") << ": "
+            << functions << " functions, " << std::count(text.begin(), text.end(), '\n')
+            << " lines; open → diagnostics " << open_ms << " ms\n";
   std::cout << "one edit, idle server → its diagnostics: median=" << a.median << " ms p90=" << a.p90 << " ms\n";
   std::cout << "burst of 5 edits → diagnostics of the last: median=" << b.median << " ms p90=" << b.p90
             << " ms; analyses published per burst: median=" << p.median << "\n";
@@ -204,7 +208,9 @@ int run_client(const std::string& path, int functions, int rounds) {
 int main(int argc, char** argv) {
   if (argc > 2 && std::string(argv[1]) == "--client") {
     try {
-      return run_client(argv[2], argc > 3 ? std::atoi(argv[3]) : 2000, argc > 4 ? std::atoi(argv[4]) : 21);
+      int functions = argc > 3 ? std::atoi(argv[3]) : 2000, rounds = argc > 4 ? std::atoi(argv[4]) : 21;
+      int status = run_client(argv[2], functions, rounds, nullptr);
+      return status != 0 ? status : run_client(argv[2], functions, rounds, "--whole-file");
     } catch (const std::exception& e) {
       std::cerr << "lsp_bench: " << e.what() << "\n";
       return 1;
@@ -271,8 +277,62 @@ int main(int argc, char** argv) {
     request("textDocument/signatureHelp", {{"textDocument", doc}, {"position", {{"line", line + 3}, {"character", 21}}}});
     signature.push_back(ms(Clock::now() - t3));
   }
-  // The compiler's part alone: lexing, parsing, checking and the analysis tables.
-  std::vector<double> analysis, ide_outline, ide_tokens;
+  // The same changes on a server that analyses the whole file after each (ServerOptions::whole_file).
+  std::vector<double> change_whole_file;
+  {
+    lightshop::lsp::ServerOptions whole_file = options;
+    whole_file.whole_file = true;
+    lightshop::lsp::Server other([&](const json&) {}, whole_file);
+    other.handle({{"jsonrpc", "2.0"},
+                  {"id", 1},
+                  {"method", "initialize"},
+                  {"params", {{"capabilities", json::object()}}}});
+    other.handle({{"jsonrpc", "2.0"}, {"method", "initialized"}, {"params", json::object()}});
+    other.handle(
+        {{"jsonrpc", "2.0"},
+         {"method", "textDocument/didOpen"},
+         {"params",
+          {{"textDocument", {{"uri", uri}, {"languageId", "lightshop"}, {"version", 1}, {"text", text}}}}}});
+    for (int r = 0; r < rounds; ++r) {
+      json start = {{"line", line}, {"character", 22}};
+      json end = r % 2 == 1 ? json{{"line", line}, {"character", 23}} : start;
+      json change_params = {
+          {"textDocument", {{"uri", uri}, {"version", r + 2}}},
+          {"contentChanges",
+           json::array({{{"range", {{"start", start}, {"end", end}}}, {"text", r % 2 == 0 ? "x" : ""}}})}};
+      auto t0 = Clock::now();
+      other.handle({{"jsonrpc", "2.0"}, {"method", "textDocument/didChange"}, {"params", change_params}});
+      change_whole_file.push_back(ms(Clock::now() - t0));
+    }
+  }
+  // The compiler's part alone: lexing, parsing, checking and the analysis tables, for the whole
+  // file and for the same one-function edit (`gain` → `gainx` in the middle function).
+  std::vector<double> analysis, analysis_edit, ide_outline, ide_tokens;
+  {
+    const size_t at = text.find("gain + p.x * " + std::to_string(functions / 2) + ".0");
+    const std::string edited = text.substr(0, at + 4) + "x" + text.substr(at + 4);
+    lightshop::compiler::CompileOptions compile_options;
+    compile_options.check_only = true;
+    compile_options.validate = false;
+    lightshop::SourceManager before_sources;
+    lightshop::FileId before_file = before_sources.add("generated.lsl", text);
+    lightshop::compiler::Analysis before =
+        lightshop::compiler::analyze(before_sources, before_file, compile_options);
+    lightshop::SourceManager after_sources;
+    lightshop::FileId after_file = after_sources.add("generated.lsl", edited);
+    for (int r = 0; r < rounds; ++r) {
+      std::string why;
+      auto t = Clock::now();
+      lightshop::compiler::TextEdit edit = lightshop::compiler::text_edit_between(text, edited);
+      lightshop::compiler::Analysis a =
+          lightshop::compiler::analyze_edit(after_sources, after_file, compile_options, before, edit, &why);
+      analysis_edit.push_back(ms(Clock::now() - t));
+      if (!why.empty()) {
+        std::cerr << "lsp_bench: the edit was not re-checked alone (" << why << ")\n";
+        return 1;
+      }
+    }
+  }
   for (int r = 0; r < std::max(5, rounds / 3); ++r) {
     lightshop::SourceManager sources;
     lightshop::FileId file = sources.add("generated.lsl", text);
@@ -304,8 +364,13 @@ int main(int argc, char** argv) {
   Stats c = stats(change), h = stats(hover), k = stats(completion), s = stats(signature);
   std::cout << "document: " << functions << " functions, " << lines << " lines, " << text.size()
             << " bytes; " << rounds << " rounds; open (first analysis) " << open_ms << " ms\n";
-  std::cout << "change_to_diagnostics_ms median=" << c.median << " p90=" << c.p90 << "\n";
-  std::cout << "  of which compiler::analyze median=" << a.median << " p90=" << a.p90 << "\n";
+  Stats cw = stats(change_whole_file), ae = stats(analysis_edit);
+  std::cout << "change_to_diagnostics_ms (one function re-checked, the default) median=" << c.median
+            << " p90=" << c.p90 << "\n";
+  std::cout << "change_to_diagnostics_ms (whole file, whole_file) median=" << cw.median << " p90=" << cw.p90
+            << "\n";
+  std::cout << "compiler::analyze_edit (one function) median=" << ae.median << " p90=" << ae.p90 << "\n";
+  std::cout << "compiler::analyze (whole file) median=" << a.median << " p90=" << a.p90 << "\n";
   std::cout << "hover_ms median=" << h.median << " p90=" << h.p90 << "\n";
   std::cout << "completion_ms median=" << k.median << " p90=" << k.p90 << "\n";
   std::cout << "signature_help_ms median=" << s.median << " p90=" << s.p90 << "\n";

@@ -14,7 +14,7 @@
 namespace {
 
 constexpr std::string_view kUsage =
-    "usage: lightshop-lsp [--stdio] [--debounce-ms N]\n"
+    "usage: lightshop-lsp [--stdio] [--debounce-ms N] [--whole-file]\n"
     "\n"
     "The LightShop language server: speaks the Language Server Protocol (3.17) on stdin and\n"
     "stdout. Editors start it themselves; see docs/editors.md for VS Code and Neovim.\n"
@@ -28,6 +28,8 @@ constexpr std::string_view kUsage =
     "  --debounce-ms N   publish diagnostics N ms after the last change of a burst (default:\n"
     "                    as soon as no message is waiting; changes that arrive during an\n"
     "                    analysis are checked together)\n"
+    "  --whole-file      analyse the whole file after every change (by default an edit inside\n"
+    "                    one function body re-checks that body alone); for comparisons\n"
     "  -h, --help        show this help and exit\n"
     "  --version         show the version and exit\n";
 
@@ -46,6 +48,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (arg == "--stdio") continue;
+    if (arg == "--whole-file") {
+      options.whole_file = true;
+      continue;
+    }
     std::string value;
     if (arg == "--debounce-ms" && i + 1 < argc) {
       value = argv[++i];

@@ -23,5 +23,5 @@ export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktra
 # Everything those targets run; the light-field tests on real data are the slowest, and stay. The
 # pixel-trace transcript needs the GL runtime, which this build leaves out: the normal build runs it.
 ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" --timeout 900 \
-  -R '^(fuzz\.|lsp\.(protocol|format|workspace|transcript|robustness\.own|stdio)|Hostile\.|Lexer|Parser|Checker|Fail\.|Golden|Codes|LscCli|Scene|Manifest|Lsf|Cli\.|Geometry|Sampler|Import|Color)' \
+  -R '^(fuzz\.|AnalyzeEdit\.|lsp\.(protocol|format|workspace|transcript|robustness\.own|stdio)|Hostile\.|Lexer|Parser|Checker|Fail\.|Golden|Codes|LscCli|Scene|Manifest|Lsf|Cli\.|Geometry|Sampler|Import|Color)' \
   -E '^lsp\.transcript\.trace_pixel$'

@@ -184,5 +184,9 @@ struct Module {
 // `text` is the file's text (the parser looks at line breaks when it recovers).
 std::unique_ptr<Module> parse(const std::vector<Token>& tokens, std::string_view text, FileId file,
                               DiagnosticList& diagnostics);
+// The same, parsing only the function body whose `{` is at offset `body_at`: the others are
+// empty blocks over their balanced braces (the declarations a body is checked against).
+std::unique_ptr<Module> parse_one_body(const std::vector<Token>& tokens, std::string_view text, FileId file,
+                                       uint32_t body_at, DiagnosticList& diagnostics);
 
 }  // namespace lightshop::compiler

@@ -72,7 +72,37 @@ struct CheckedProgram {
 // "LtColor f(out LtFloat x, LtColor c)", as hover and the checker's notes show it.
 std::string function_signature(const SymbolInfo& function);
 
+// What checking one function body added to the program, kept so that after an edit inside that
+// body alone only it is checked again (analyze_edit): one entry per function item (prototypes
+// included, with `checked` false), in source order. Everything whole-program is recomputed from
+// these: the call graph (recursion), `main`'s checks, and the unused-variable warnings, which a
+// full check shows only while no error precedes them.
+struct FunctionFacts {
+  bool checked = false;                       // the item is a definition whose body was checked
+  Span body;                                  // `{` to `}`
+  int symbol = -1;                            // the function's symbol
+  uint32_t first_local = 0, local_count = 0;  // its parameters and locals among the symbols
+  std::vector<Diagnostic> diagnostics;        // what the body check reported, in order
+  std::vector<Diagnostic> unused;             // its W0001 warnings, shown when no error precedes
+  std::vector<std::pair<int, Span>> calls;    // the user functions it calls, in source order
+};
+
+// Checking one body for real and replaying the facts of all the others: `facts` are in the
+// previous text's offsets; positions of `file` at or after `edit_end` move by `delta`.
+struct BodyReplay {
+  const std::vector<FunctionFacts>* facts = nullptr;
+  size_t checked_item = 0;  // index among the function items of the one checked
+  FileId file;
+  uint32_t edit_end = 0;
+  int64_t delta = 0;
+  Span shift(Span s) const;
+  Diagnostic shift(Diagnostic d) const;
+};
+
+// `facts`, when given, receives one FunctionFacts per function item.
 std::unique_ptr<CheckedProgram> check(Module& module, const SourceFile& file, FileId id,
-                                      const CompileOptions& options, DiagnosticList& diagnostics);
+                                      const CompileOptions& options, DiagnosticList& diagnostics,
+                                      std::vector<FunctionFacts>* facts = nullptr,
+                                      const BodyReplay* replay = nullptr);
 
 }  // namespace lightshop::compiler

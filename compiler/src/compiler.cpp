@@ -1,7 +1,6 @@
 #include "lightshop/compiler/compiler.h"
 
 #include <algorithm>
-#include <cctype>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
@@ -12,7 +11,6 @@
 #include "complexity.h"
 #include "diagnostic_codes.h"
 #include "glsl_writer.h"
-#include "lightshop/compiler/analysis.h"
 #include "validate.h"
 
 namespace lightshop::compiler {
@@ -180,130 +178,6 @@ std::string interface_json(const ProgramInterface& iface) {
   if (!iface.spirv_locations.empty() || !iface.spirv_bindings.empty())
     j["spirv"] = {{"locations", iface.spirv_locations}, {"bindings", iface.spirv_bindings}};
   return j.dump(2) + "\n";
-}
-
-// ---------------------------------------------------------------- analysis for tools
-
-std::vector<int> Analysis::visible_at(uint32_t offset) const {
-  std::vector<int> out;
-  for (size_t i = 0; i < symbols.size(); ++i) {
-    const Symbol& s = symbols[i];
-    bool global = s.kind == SymbolKind::Function || s.kind == SymbolKind::BuiltinFunction ||
-                  s.kind == SymbolKind::BuiltinConstant || s.kind == SymbolKind::SceneCamera ||
-                  s.kind == SymbolKind::SceneLightField;
-    if (global || (offset >= s.scope.begin && offset <= s.scope.end)) out.push_back(int(i));
-  }
-  return out;
-}
-
-const Reference* Analysis::reference_at(uint32_t offset) const {
-  for (const Reference& r : references)
-    if (offset >= r.span.begin && offset <= r.span.end) return &r;
-  return nullptr;
-}
-
-namespace {
-
-// A uniform's metadata as hover text: "**Focus**: Plane in focus. Range 0 to 4, step 0.01."
-std::string describe_metadata(const UniformMetadata& m, bool is_color) {
-  std::ostringstream out;
-  if (!m.label.empty()) out << "**" << m.label << "**";
-  if (!m.help.empty()) out << (m.label.empty() ? "" : ": ") << m.help;
-  std::ostringstream facts;
-  if (m.min && m.max) facts << "range " << *m.min << " to " << *m.max;
-  else if (m.min) facts << "at least " << *m.min;
-  else if (m.max) facts << "at most " << *m.max;
-  if (m.step) facts << (facts.tellp() > 0 ? ", " : "") << "step " << *m.step;
-  if (!m.widget.empty() && m.widget != "color") facts << (facts.tellp() > 0 ? ", " : "") << "shown as a " << m.widget;
-  if (is_color) facts << (facts.tellp() > 0 ? ", " : "") << "shown as a colour";
-  std::string f = facts.str();
-  if (!f.empty()) {
-    f[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(f[0])));
-    out << (out.tellp() > 0 ? "\n\n" : "") << f << ".";
-  }
-  return out.str();
-}
-
-}  // namespace
-
-Analysis analyze(const SourceManager& sources, FileId file, const CompileOptions& options) {
-  Analysis a;
-  FrontEnd fe = run_front_end(sources, file, options, a.diagnostics);
-  a.tokens = std::move(fe.tokens);
-  CheckedProgram& p = *fe.program;
-  std::vector<int> map(p.symbols.size(), -1);
-  for (size_t i = 0; i < p.symbols.size(); ++i) {
-    const SymbolInfo& s = p.symbols[i];
-    Symbol out;
-    out.name = s.name;
-    out.kind = s.kind;
-    out.type = !s.type_spelling.empty() ? s.type_spelling : s.type ? s.type->name : "";
-    if (s.kind == SymbolKind::Function) {
-      out.type = function_signature(s);
-    }
-    if (s.declared_at.end > 0 || s.declared_at.begin > 0) out.declared_at = s.declared_at;
-    out.name_span = s.declared_at;
-    if (s.kind == SymbolKind::Uniform) out.detail = describe_metadata(s.metadata, s.is_color);
-    out.scope = s.scope;
-    out.parent = s.function;
-    map[i] = int(a.symbols.size());
-    a.symbols.push_back(out);
-  }
-  for (Reference r : p.references) {
-    if (r.symbol < 0 || size_t(r.symbol) >= map.size()) continue;
-    r.symbol = map[size_t(r.symbol)];
-    a.references.push_back(r);
-  }
-  // Library functions as symbols too (one per name), so hover and completion see them.
-  for (const BuiltinInfo& b : builtin_info()) {
-    if (b.is_constant) continue;
-    Symbol s;
-    s.name = b.name;
-    s.kind = SymbolKind::BuiltinFunction;
-    s.type = b.signatures.empty() ? "" : b.signatures.front();
-    s.detail = b.doc;
-    a.symbols.push_back(s);
-  }
-  auto by_position = [](const Reference& x, const Reference& y) { return x.span.begin < y.span.begin; };
-  if (!std::is_sorted(a.references.begin(), a.references.end(), by_position))
-    std::stable_sort(a.references.begin(), a.references.end(), by_position);
-  // The checker records them in pre-order: by position, the outermost first among those that
-  // start at one place. Error-typed expressions left an empty slot.
-  a.expression_types = std::move(p.expression_types);
-  std::erase_if(a.expression_types, [](const ExpressionType& x) { return x.type.empty(); });
-  auto outer_first = [](const ExpressionType& x, const ExpressionType& y) {
-    return x.span.begin != y.span.begin ? x.span.begin < y.span.begin : x.span.end > y.span.end;
-  };
-  if (!std::is_sorted(a.expression_types.begin(), a.expression_types.end(), outer_first))
-    std::stable_sort(a.expression_types.begin(), a.expression_types.end(), outer_first);
-  return a;
-}
-
-const std::vector<BuiltinInfo>& builtin_info() {
-  static const std::vector<BuiltinInfo> info = [] {
-    const Library& lib = standard_library();
-    std::vector<BuiltinInfo> out;
-    for (const BuiltinOverload& o : lib.overloads) {
-      if (out.empty() || out.back().name != o.name) {
-        BuiltinInfo b;
-        b.name = o.name;
-        b.doc = o.doc;
-        out.push_back(b);
-      }
-      out.back().signatures.push_back(o.signature());
-    }
-    for (const BuiltinConstant& c : lib.constants) {
-      BuiltinInfo b;
-      b.name = c.name;
-      b.is_constant = true;
-      b.value = c.value;
-      b.doc = c.doc;
-      b.signatures.push_back("const " + c.type->name + " " + c.name);
-      out.push_back(b);
-    }
-    return out;
-  }();
-  return info;
 }
 
 }  // namespace lightshop::compiler

@@ -53,12 +53,18 @@ const std::array<std::vector<std::string_view>, 256>& punct_by_first_char() {
 
 class Lexer {
  public:
-  Lexer(const SourceFile& file, FileId id, DiagnosticList& diagnostics)
-      : text_(file.text()), id_(id), diagnostics_(diagnostics) {}
+  // Lexes `file`'s text from `begin` to `end` (the whole file by default), as if the text ended
+  // there; spans and views stay those of the whole file.
+  Lexer(const SourceFile& file, FileId id, DiagnosticList& diagnostics, size_t begin = 0,
+        size_t end = std::string::npos)
+      : text_(std::string_view(file.text()).substr(0, end)),
+        id_(id),
+        diagnostics_(diagnostics),
+        pos_(begin) {}
 
   std::vector<Token> run() {
     std::vector<Token> tokens;
-    if (text_.size() > limits::kMaxFileBytes) {
+    if (pos_ == 0 && text_.size() > limits::kMaxFileBytes) {
       diagnostics_.error(codes::kFileTooLarge, Span{id_, 0, 0},
                          "file is " + std::to_string(text_.size()) + " bytes; the limit is " +
                              std::to_string(limits::kMaxFileBytes));
@@ -66,7 +72,7 @@ class Lexer {
       return tokens;
     }
     // A rough guess keeps reallocations down on large inputs.
-    tokens.reserve(text_.size() / 4 + 1);
+    tokens.reserve((text_.size() - pos_) / 4 + 1);
     while (true) {
       skip_whitespace();
       if (pos_ >= text_.size()) break;
@@ -105,7 +111,7 @@ class Lexer {
 
   Token make(TokenKind kind, size_t begin) {
     return Token{kind, Span{id_, static_cast<uint32_t>(begin), static_cast<uint32_t>(pos_)},
-                 std::string_view(text_).substr(begin, pos_ - begin)};
+                 text_.substr(begin, pos_ - begin)};
   }
 
   Token next() {
@@ -117,7 +123,7 @@ class Lexer {
     }
     if (c == '/' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '*') {
       size_t close = text_.find("*/", pos_ + 2);
-      if (close == std::string::npos) {
+      if (close == std::string_view::npos) {
         pos_ = text_.size();
         diagnostics_.error(codes::kUnterminatedComment, Span{id_, static_cast<uint32_t>(begin), static_cast<uint32_t>(begin + 2)},
                            "unterminated block comment");
@@ -142,7 +148,8 @@ class Lexer {
         diagnostics_.error(codes::kInvalidCharacter,
                            Span{id_, static_cast<uint32_t>(first_non_ascii), static_cast<uint32_t>(end)},
                            "names are ASCII letters, digits and `_`: `" + std::string(t.text) +
-                               "` contains `" + text_.substr(first_non_ascii, end - first_non_ascii) + "`");
+                               "` contains `" +
+                               std::string(text_.substr(first_non_ascii, end - first_non_ascii)) + "`");
         return t;
       }
       if (t.text.size() > limits::kMaxIdentifierLength) {
@@ -157,7 +164,7 @@ class Lexer {
     if (is_digit(c) || (c == '.' && pos_ + 1 < text_.size() && is_digit(text_[pos_ + 1]))) return number(begin);
     if (c == '"') return string(begin);
     for (std::string_view p : punct_by_first_char()[static_cast<unsigned char>(c)]) {
-      if (std::string_view(text_).substr(pos_, p.size()) == p) {
+      if (text_.substr(pos_, p.size()) == p) {
         pos_ += p.size();
         return make(TokenKind::Punct, begin);
       }
@@ -254,7 +261,7 @@ class Lexer {
   // Runs of stray bytes reported before the lexer gives up on the file.
   static constexpr int kMaxBadRuns = 20;
 
-  const std::string& text_;
+  std::string_view text_;
   FileId id_;
   DiagnosticList& diagnostics_;
   size_t pos_ = 0;
@@ -265,6 +272,11 @@ class Lexer {
 
 std::vector<Token> lex(const SourceFile& file, FileId id, DiagnosticList& diagnostics) {
   return Lexer(file, id, diagnostics).run();
+}
+
+std::vector<Token> lex_range(const SourceFile& file, FileId id, uint32_t begin, uint32_t end,
+                             DiagnosticList& diagnostics) {
+  return Lexer(file, id, diagnostics, begin, end).run();
 }
 
 }  // namespace lightshop::compiler

@@ -178,4 +178,11 @@ std::unique_ptr<Module> parse(const std::vector<Token>& tokens, std::string_view
   return Parser(tokens, text, file, diagnostics).run();
 }
 
+std::unique_ptr<Module> parse_one_body(const std::vector<Token>& tokens, std::string_view text, FileId file,
+                                       uint32_t body_at, DiagnosticList& diagnostics) {
+  Parser parser(tokens, text, file, diagnostics);
+  parser.parse_only_body_at(body_at);
+  return parser.run();
+}
+
 }  // namespace lightshop::compiler

@@ -36,6 +36,10 @@ class Checker {
   }
 
   std::unique_ptr<CheckedProgram> run();
+  void record_facts(std::vector<FunctionFacts>* facts, const BodyReplay* replay) {
+    facts_ = facts;
+    replay_ = replay;
+  }
 
  private:
   using Scope = std::map<std::string, int, std::less<>>;
@@ -123,6 +127,7 @@ class Checker {
   const Type* array_of(const Type* element, Expr* size, Span at);
   void collect_function(FunctionDecl& f);
   void check_function(FunctionDecl& f);
+  void replay_function(const FunctionFacts& previous);  // checker.cpp
   void warn_unused_locals(int function);
   void check_name_allowed(std::string_view name, Span at);
   void check_global(GlobalDecl& g);
@@ -192,6 +197,8 @@ class Checker {
   int loop_depth_ = 0;
   bool parse_errors_ = false;  // lexing or parsing already failed
   std::vector<int> locals_;    // the current function's local variables
+  std::vector<FunctionFacts>* facts_ = nullptr;  // receives each body's facts (analyze_edit)
+  const BodyReplay* replay_ = nullptr;           // the bodies not checked again
 };
 
 }  // namespace lightshop::compiler

@@ -187,6 +187,14 @@ void Checker::check_function(FunctionDecl& f) {
   if (!f.body) return;
   SymbolInfo& fs = sym(f.symbol);
   if (fs.decl != &f) return;  // a prototype
+  FunctionFacts* facts = facts_ ? &facts_->back() : nullptr;
+  size_t diagnostics_before = diagnostics_.all().size();
+  if (facts) {
+    facts->checked = true;
+    facts->body = f.body->span;
+    facts->symbol = f.symbol;
+    facts->first_local = uint32_t(program_->symbols.size());
+  }
   current_function_ = f.symbol;
   current_return_ = fs.type;
   scopes_.emplace_back();
@@ -222,25 +230,37 @@ void Checker::check_function(FunctionDecl& f) {
                           "function " + q(f.name) + " can reach its end without returning a value");
     note(d, f.name_span, "declared to return " + q(fs.type->name) + " here");
   }
+  if (facts) {
+    facts->diagnostics.assign(diagnostics_.all().begin() + std::ptrdiff_t(diagnostics_before),
+                              diagnostics_.all().end());
+    if (auto calls = calls_.find(f.symbol); calls != calls_.end()) facts->calls = calls->second;
+  }
   warn_unused_locals(f.symbol);
+  if (facts) facts->local_count = uint32_t(program_->symbols.size()) - facts->first_local;
   current_function_ = -1;
 }
 
 // Warnings only when there are no errors: an error often makes a variable look unused.
+// The warnings are kept in the body's facts either way (analyze_edit shows them when a later edit
+// removes the errors before them).
 void Checker::warn_unused_locals(int function) {
   std::vector<int> locals;
   locals.swap(locals_);
-  if (diagnostics_.has_errors()) return;
+  if (diagnostics_.has_errors() && !facts_) return;
+  std::vector<Diagnostic> unused;
   for (int index : locals) {
     const SymbolInfo& s = sym(index);
     if (s.function == function && s.kind == SymbolKind::Variable && !s.used && !s.name.empty() &&
         s.name[0] != '_')
-      diagnostics_.add(Diagnostic{Severity::Warning,
+      unused.push_back(Diagnostic{Severity::Warning,
                                   std::string(codes::kUnusedVariable),
                                   s.declared_at,
                                   "variable " + q(s.name) + " is never used",
                                   {}});
   }
+  if (!diagnostics_.has_errors())
+    for (const Diagnostic& d : unused) diagnostics_.add(d);
+  if (facts_) facts_->back().unused = std::move(unused);
 }
 
 // ---------------------------------------------------------------- globals

@@ -172,7 +172,13 @@ void Parser::parse_function() {
     synchronize_top_level();
     return;
   }
-  f->body = parse_block();
+  if (only_body_at_ && peek().span.begin != *only_body_at_) {
+    const Token& open = peek();
+    skip_balanced_braces();
+    f->body = module_->new_stmt(StmtKind::Block, span_from(open));
+  } else {
+    f->body = parse_block();
+  }
   f->span = span_from(first);
   module_->items.push_back(TopLevel{TopLevel::Function, f, nullptr, f->span});
 }

@@ -7,6 +7,7 @@
 // a `}` or a statement keyword, so one mistake gives one message. Only parser.cpp's parse()
 // constructs it.
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +25,9 @@ class Parser {
  public:
   Parser(const std::vector<Token>& tokens, std::string_view text, FileId file, DiagnosticList& diagnostics);
   std::unique_ptr<Module> run();
+  // Parses only the function body whose `{` is at `offset`; every other body becomes an empty
+  // block spanning its balanced braces (analyze_edit checks the spans against the last parse).
+  void parse_only_body_at(uint32_t offset) { only_body_at_ = offset; }
 
  private:
   // ---- token helpers ----
@@ -119,6 +123,7 @@ class Parser {
   int open_else_if_arms_ = 0;
   bool reported_expression_depth_ = false;
   bool reported_end_ = false;
+  std::optional<uint32_t> only_body_at_;
 };
 
 }  // namespace lightshop::compiler

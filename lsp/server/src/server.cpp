@@ -22,7 +22,9 @@ bool is_toml(const std::string& uri) {
 }  // namespace
 
 Server::Server(Send send, ServerOptions options)
-    : send_(std::move(send)), options_(options), workspace_(documents_) {}
+    : send_(std::move(send)), options_(options), workspace_(documents_) {
+  workspace_.set_whole_file(options_.whole_file);
+}
 
 void Server::handle_raw(std::string_view body, Clock::time_point now) {
   Json message = Json::parse(body, nullptr, /*allow_exceptions=*/false);

@@ -116,7 +116,18 @@ const Checked& Workspace::check(const Document& document) {
       checked->scene_missing = true;
     }
   }
-  checked->analysis = compiler::analyze(checked->sources, checked->file, options);
+  // After an edit inside one function body only that body is checked again (compiler::analyze_edit
+  // falls back to the whole file for any other change).
+  const Checked* before = slot.get();
+  if (before && !whole_file_ && before->scene_stamp == stamp &&
+      before->scene_missing == checked->scene_missing) {
+    const std::string& old_text = before->sources.file(before->file).text();
+    compiler::TextEdit edit = compiler::text_edit_between(old_text, document.text());
+    checked->analysis =
+        compiler::analyze_edit(checked->sources, checked->file, options, before->analysis, edit);
+  } else {
+    checked->analysis = compiler::analyze(checked->sources, checked->file, options);
+  }
   checked->index = LineIndex(checked->sources.file(checked->file).text());
   slot = std::move(checked);
   return *slot;

@@ -32,5 +32,10 @@ struct Token {
 // Lexes the whole file. Errors (bad characters, unterminated comments, over-long identifiers,
 // oversized files) are added to `diagnostics`; lexing always reaches EndOfFile.
 std::vector<Token> lex(const SourceFile& file, FileId id, DiagnosticList& diagnostics);
+// Lexes only [begin, end) of the file, as if the text ended at `end` (the file-size limit is the
+// caller's to check); ends with an EndOfFile token at `end`. Re-lexes one function body after an
+// edit (analyze_edit).
+std::vector<Token> lex_range(const SourceFile& file, FileId id, uint32_t begin, uint32_t end,
+                             DiagnosticList& diagnostics);
 
 }  // namespace lightshop::compiler

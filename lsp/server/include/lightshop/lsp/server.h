@@ -46,6 +46,9 @@ struct ServerOptions {
   std::chrono::milliseconds scene_poll{1000};
   // Unset: `lightshop/tracePixel` is answered with an error saying the server cannot trace.
   PixelTracer trace_pixel;
+  // Every change analyses the whole file (`--whole-file`), instead of re-checking only the
+  // function body an edit lies inside (compiler::analyze_edit). For comparisons.
+  bool whole_file = false;
 };
 
 class Server {

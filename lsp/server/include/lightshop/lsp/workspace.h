@@ -62,12 +62,15 @@ class Workspace {
   void scenes_changed() { ++scene_generation_; }
   // Path to a URI through the open documents, else a file:// URI.
   std::string uri_for(const std::string& path) const;
+  // Whether every change analyses the whole file (ServerOptions::whole_file).
+  void set_whole_file(bool whole_file) { whole_file_ = whole_file; }
 
  private:
   std::string scene_stamp(const std::optional<SceneLocation>& location) const;
   DocumentStore& documents_;
   std::map<std::string, std::unique_ptr<Checked>> cache_;
   int scene_generation_ = 0;
+  bool whole_file_ = false;
 };
 
 }  // namespace lightshop::lsp
