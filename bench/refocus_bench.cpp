@@ -298,7 +298,9 @@ int main(int argc, char** argv) {
     std::printf("%-7s %10s %10s %10s %9s %9s %9s %10s %10s\n", "lens", "RGBA8 cpu", "sRGB cpu", "LS cpu", "RGBA8 wall",
                 "LS wall", "LS/RGBA8", "LS/sRGB", "|LS-sRGB|");
     // LIGHTSHOP_BENCH_DUMP=FILE writes LightShop's GLSL as the driver gets it (for experiments);
-    // LIGHTSHOP_BENCH_GLSL=FILE draws that file instead, with LightShop's interface.
+    // LIGHTSHOP_BENCH_GLSL=FILE draws that file instead, with LightShop's interface;
+    // LIGHTSHOP_BENCH_NO_STATUS=1 then leaves the loop status unattached and unread (for measuring
+    // its cost with a file that does not write it).
     if (const char* dump = std::getenv("LIGHTSHOP_BENCH_DUMP")) {
       FILE* out = std::fopen(dump, "w");
       if (out) std::fputs(lightshop.glsl().c_str(), out), std::fclose(out);
@@ -311,6 +313,7 @@ int main(int argc, char** argv) {
         std::fclose(in);
       }
       compiler::ProgramInterface li = lightshop.interface();
+      if (std::getenv("LIGHTSHOP_BENCH_NO_STATUS")) li.loops.clear();
       if (!lightshop.set_program_glsl(text, li, diagnostics)) return 1;
     }
     for (int side : sides) {

@@ -123,8 +123,11 @@ void Writer::emit_loop_state() {
   std::string counters;
   for (int i = 0; i < loop_count_; ++i) counters += (i ? ", ls_n" : "int ls_n") + std::to_string(i) + " = 0";
   line(counters + ";");
+  // A stop also spends the pixel's passes, so that every loop still running ends at its next
+  // pass by the pass check alone (one comparison a pass, not two).
   line("void ls_loop_stop(int status) {");
   line("  if (ls_loop_status == 0) ls_loop_status = status;");
+  line("  ls_loop_passes = " + std::to_string(kLoopPassLimit) + ";");
   line("}");
 }
 
@@ -143,15 +146,20 @@ void Writer::loop(const Stmt* s) {
   if (has_continue) line("bool ls_next" + n + " = false;");
   line("while (true) {");
   ++indent_;
-  // Counted before the condition: the driver counts the pass that ends the loop too.
-  line("if (++ls_loop_passes > " + std::to_string(kLoopPassLimit) +
-       " || ls_loop_status != 0) { ls_loop_stop(" + std::to_string(loop_status_code(id, LoopStop::Passes)) +
-       "); break; }");
+  // Counted before the condition: the driver counts the pass that ends the loop too. After a
+  // stop (ls_loop_stop) the count is at the limit, so this ends every loop still running.
+  line("if (++ls_loop_passes > " + std::to_string(kLoopPassLimit) + ") { ls_loop_stop(" +
+       std::to_string(loop_status_code(id, LoopStop::Passes)) + "); break; }");
+  // A loop with a loop inside makes one iteration a pass, and the pass check above comes first:
+  // it cannot reach the iteration limit before the pass limit (kLoopPassLimit is below
+  // kLoopIterationLimit), so it needs no iteration counter.
+  static_assert(kLoopPassLimit < kLoopIterationLimit);
   for (int copy = 0; copy < (innermost ? kIterationsPerPass : 1); ++copy) {
     map_to_source(s->span);
     if (s->kind != StmtKind::DoWhile && s->expr) line("if (!" + paren(s->expr) + ") break;");
-    line("if (++ls_n" + n + " > " + std::to_string(kLoopIterationLimit) + ") { ls_loop_stop(" +
-         std::to_string(loop_status_code(id, LoopStop::Limit)) + "); break; }");
+    if (innermost)
+      line("if (++ls_n" + n + " > " + std::to_string(kLoopIterationLimit) + ") { ls_loop_stop(" +
+           std::to_string(loop_status_code(id, LoopStop::Limit)) + "); break; }");
     if (has_continue) line("ls_next" + n + " = false;");
     loops_.push_back({id, has_continue});
     line("{");

@@ -12,6 +12,7 @@ int ls_loop_passes = 0;
 int ls_n0 = 0;
 void ls_loop_stop(int status) {
   if (ls_loop_status == 0) ls_loop_status = status;
+  ls_loop_passes = 65000;
 }
 #line 4 1
 float total(float w[4]) {
@@ -22,7 +23,7 @@ float total(float w[4]) {
     int i = 0;
 #line 7 1
     while (true) {
-      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(2); break; }
+      if (++ls_loop_passes > 65000) { ls_loop_stop(2); break; }
 #line 7 1
       if (!(i < 4)) break;
       if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
@@ -63,7 +64,7 @@ vec4 ls_main(vec2 currentPixel) {
   m[2][0] = total(w);
   return vec4(m[1] + m[2], offsets[1].x);
 }
-#line 67 0
+#line 68 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
 layout(location = 1) out int ls_loop_status_out;

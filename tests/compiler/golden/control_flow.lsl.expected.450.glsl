@@ -9,6 +9,7 @@ int ls_loop_passes = 0;
 int ls_n0 = 0, ls_n1 = 0, ls_n2 = 0;
 void ls_loop_stop(int status) {
   if (ls_loop_status == 0) ls_loop_status = status;
+  ls_loop_passes = 65000;
 }
 #line 2 1
 vec4 ls_main(vec2 currentPixel) {
@@ -20,7 +21,7 @@ vec4 ls_main(vec2 currentPixel) {
 #line 5 1
     bool ls_next0 = false;
     while (true) {
-      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(2); break; }
+      if (++ls_loop_passes > 65000) { ls_loop_stop(2); break; }
 #line 5 1
       if (!(i < 10)) break;
       if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
@@ -72,7 +73,7 @@ vec4 ls_main(vec2 currentPixel) {
   {
 #line 11 1
     while (true) {
-      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(4); break; }
+      if (++ls_loop_passes > 65000) { ls_loop_stop(4); break; }
 #line 11 1
       if (!(n < 5)) break;
       if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
@@ -94,7 +95,7 @@ vec4 ls_main(vec2 currentPixel) {
   {
 #line 14 1
     while (true) {
-      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(6); break; }
+      if (++ls_loop_passes > 65000) { ls_loop_stop(6); break; }
 #line 14 1
       if (++ls_n2 > 100000) { ls_loop_stop(5); break; }
       {
@@ -128,7 +129,7 @@ vec4 ls_main(vec2 currentPixel) {
 #line 26 1
   return vec4(sum, float(n), k, 1.0);
 }
-#line 132 0
+#line 133 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
 layout(location = 1) out int ls_loop_status_out;

@@ -418,6 +418,7 @@ int ls_loop_passes = 0;
 int ls_n0 = 0;
 void ls_loop_stop(int status) {
   if (ls_loop_status == 0) ls_loop_status = status;
+  ls_loop_passes = 65000;
 }
 #line 5 1
 vec4 ls_main(vec2 currentPixel) {
@@ -429,7 +430,7 @@ vec4 ls_main(vec2 currentPixel) {
     int i = 0;
 #line 8 1
     while (true) {
-      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(2); break; }
+      if (++ls_loop_passes > 65000) { ls_loop_stop(2); break; }
 #line 8 1
       if (!(i < 2)) break;
       if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
@@ -455,7 +456,7 @@ vec4 ls_main(vec2 currentPixel) {
 #line 12 1
   return col;
 }
-#line 459 0
+#line 460 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
 layout(location = 1) out int ls_loop_status_out;

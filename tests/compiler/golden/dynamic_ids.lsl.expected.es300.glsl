@@ -422,6 +422,7 @@ int ls_loop_passes = 0;
 int ls_n0 = 0;
 void ls_loop_stop(int status) {
   if (ls_loop_status == 0) ls_loop_status = status;
+  ls_loop_passes = 65000;
 }
 #line 5 1
 vec4 ls_main(vec2 currentPixel) {
@@ -433,7 +434,7 @@ vec4 ls_main(vec2 currentPixel) {
     int i = 0;
 #line 8 1
     while (true) {
-      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(2); break; }
+      if (++ls_loop_passes > 65000) { ls_loop_stop(2); break; }
 #line 8 1
       if (!(i < 2)) break;
       if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
@@ -459,7 +460,7 @@ vec4 ls_main(vec2 currentPixel) {
 #line 12 1
   return col;
 }
-#line 463 0
+#line 464 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
 layout(location = 1) out highp int ls_loop_status_out;

@@ -9,6 +9,7 @@ int ls_loop_passes = 0;
 int ls_n0 = 0;
 void ls_loop_stop(int status) {
   if (ls_loop_status == 0) ls_loop_status = status;
+  ls_loop_passes = 65000;
 }
 #line 4 1
 void split(vec4 c, out vec3 rgb, out float alpha) {
@@ -46,7 +47,7 @@ vec4 ls_main(vec2 currentPixel) {
     float i = -1.0;
 #line 21 1
     while (true) {
-      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(2); break; }
+      if (++ls_loop_passes > 65000) { ls_loop_stop(2); break; }
 #line 21 1
       if (!(i <= 1.0)) break;
       if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
@@ -72,7 +73,7 @@ vec4 ls_main(vec2 currentPixel) {
   split(total, rgb, alpha);
   return vec4(rgb * luminance(total), alpha);
 }
-#line 76 0
+#line 77 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
 layout(location = 1) out int ls_loop_status_out;

@@ -315,6 +315,7 @@ int ls_loop_passes = 0;
 int ls_n0 = 0, ls_n1 = 0, ls_n2 = 0, ls_n3 = 0, ls_n4 = 0;
 void ls_loop_stop(int status) {
   if (ls_loop_status == 0) ls_loop_status = status;
+  ls_loop_passes = 65000;
 }
 #line 6 1
 void nudge(inout vec2 q) {
@@ -334,10 +335,9 @@ vec4 ls_main(vec2 currentPixel) {
     int j = 0;
 #line 13 1
     while (true) {
-      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(2); break; }
+      if (++ls_loop_passes > 65000) { ls_loop_stop(2); break; }
 #line 13 1
       if (!(j < 3)) break;
-      if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
       {
 #line 14 1
         {
@@ -345,7 +345,7 @@ vec4 ls_main(vec2 currentPixel) {
           int i = 0;
 #line 14 1
           while (true) {
-            if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(4); break; }
+            if (++ls_loop_passes > 65000) { ls_loop_stop(4); break; }
 #line 14 1
             if (!(i < 3)) break;
             if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
@@ -387,7 +387,7 @@ vec4 ls_main(vec2 currentPixel) {
     int k = 0;
 #line 23 1
     while (true) {
-      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(6); break; }
+      if (++ls_loop_passes > 65000) { ls_loop_stop(6); break; }
 #line 23 1
       if (!(k < 2)) break;
       if (++ls_n2 > 100000) { ls_loop_stop(5); break; }
@@ -416,7 +416,7 @@ vec4 ls_main(vec2 currentPixel) {
     int k = 0;
 #line 27 1
     while (true) {
-      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(8); break; }
+      if (++ls_loop_passes > 65000) { ls_loop_stop(8); break; }
 #line 27 1
       if (!(k < 2)) break;
       if (++ls_n3 > 100000) { ls_loop_stop(7); break; }
@@ -445,7 +445,7 @@ vec4 ls_main(vec2 currentPixel) {
     int c = 0;
 #line 32 1
     while (true) {
-      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(10); break; }
+      if (++ls_loop_passes > 65000) { ls_loop_stop(10); break; }
 #line 32 1
       if (!(c < 1)) break;
       if (++ls_n4 > 100000) { ls_loop_stop(9); break; }

@@ -270,6 +270,7 @@ int ls_loop_passes = 0;
 int ls_n0 = 0, ls_n1 = 0;
 void ls_loop_stop(int status) {
   if (ls_loop_status == 0) ls_loop_status = status;
+  ls_loop_passes = 65000;
 }
 #line 6 1
 vec4 ls_main(vec2 currentPixel) {
@@ -284,10 +285,9 @@ vec4 ls_main(vec2 currentPixel) {
     i = -1.0;
 #line 12 1
     while (true) {
-      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(2); break; }
+      if (++ls_loop_passes > 65000) { ls_loop_stop(2); break; }
 #line 12 1
       if (!(i < 1.0)) break;
-      if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
       {
 #line 13 1
         {
@@ -295,7 +295,7 @@ vec4 ls_main(vec2 currentPixel) {
           j = -1.0;
 #line 13 1
           while (true) {
-            if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(4); break; }
+            if (++ls_loop_passes > 65000) { ls_loop_stop(4); break; }
 #line 13 1
             if (!(j < 1.0)) break;
             if (++ls_n1 > 100000) { ls_loop_stop(3); break; }

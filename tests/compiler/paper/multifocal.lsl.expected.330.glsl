@@ -274,6 +274,7 @@ int ls_loop_passes = 0;
 int ls_n0 = 0, ls_n1 = 0;
 void ls_loop_stop(int status) {
   if (ls_loop_status == 0) ls_loop_status = status;
+  ls_loop_passes = 65000;
 }
 #line 8 1
 vec4 refocus(int cam, vec2 pixel) {
@@ -286,10 +287,9 @@ vec4 refocus(int cam, vec2 pixel) {
     float i = -1.0;
 #line 12 1
     while (true) {
-      if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(2); break; }
+      if (++ls_loop_passes > 65000) { ls_loop_stop(2); break; }
 #line 12 1
       if (!(i < 1.0)) break;
-      if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
       {
 #line 13 1
         {
@@ -297,7 +297,7 @@ vec4 refocus(int cam, vec2 pixel) {
           float j = -1.0;
 #line 13 1
           while (true) {
-            if (++ls_loop_passes > 65000 || ls_loop_status != 0) { ls_loop_stop(4); break; }
+            if (++ls_loop_passes > 65000) { ls_loop_stop(4); break; }
 #line 13 1
             if (!(j < 1.0)) break;
             if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
