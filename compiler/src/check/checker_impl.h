@@ -195,8 +195,8 @@ class Checker {
   int current_function_ = -1;
   const Type* current_return_ = nullptr;
   int loop_depth_ = 0;
-  bool parse_errors_ = false;  // lexing or parsing already failed
-  std::vector<int> locals_;    // the current function's local variables
+  bool parse_errors_ = false;                    // lexing or parsing already failed
+  std::vector<int> locals_;                      // the current function's local variables
   std::vector<FunctionFacts>* facts_ = nullptr;  // receives each body's facts (analyze_edit)
   const BodyReplay* replay_ = nullptr;           // the bodies not checked again
 };
