@@ -4,7 +4,7 @@
 // stdlib/library.def, user functions at their whole body. It is right when a unit costs the
 // driver about the same whatever the program is made of. This benchmark measures that: for each
 // family of programs (plain arithmetic, LiSampleLF calls, LiGetRay calls, calls to a user
-// function, loops) it compiles two sizes in fresh processes and prints the driver's peak memory
+// function) it compiles two sizes in fresh processes and prints the driver's peak memory
 // and compile time per thousand units, the estimate's own units beside them.
 //
 // Each program runs in a child process (this program with `--child FILE`), which creates a GL
@@ -12,9 +12,12 @@
 // machine code at the first draw); the parent reads the child's peak resident memory from
 // wait4() and subtracts that of a program that returns a constant colour.
 //
-// usage: budget_bench [--units N] [--rounds R]
+// usage: budget_bench [--units N] [--rounds R] [--child-seconds S]
 //   --units: the larger size of each family, in estimated units (default 60 000; the smaller is
-//   half); --rounds: runs per size, the median kept (default 1).
+//   half); --rounds: runs per size, the median kept (default 1); --child-seconds: a program whose
+//   compile and frame take longer is ended and reported (default 120). Last, the compile time of
+//   8 to 16 loops one after another, which grows by a factor per loop.
+#include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -86,15 +89,17 @@ const std::vector<Family>& families() {
          for (int i = 0; i < n; ++i) s += "  x = f(x);\n";
          return s + "  return LtColor(x, 0.0, 0.0, 1.0);\n}\n";
        }},
-      {"loop", "for (i < n) { x = x * 1.0001 + 0.5; }",
-       [](int n) {
-         std::string s = "uniform LtInt count = 3;\nLtColor main(LtVec2 p) {\n  LtFloat x = p.x;\n";
-         for (int i = 0; i < n; ++i)
-           s += "  for (LtInt i = 0; i < count; ++i) { x = x * 1.0001 + " + lens(i) + "; }\n";
-         return s + "  return LtColor(x, 0.0, 0.0, 1.0);\n}\n";
-       }},
   };
   return all;
+}
+
+// `n` loops one after another, each of three iterations: llvmpipe's compile time grows by a
+// factor for every loop added (docs/performance.md), which no per-unit weight can model.
+std::string sequential_loops(int n) {
+  std::string s = "uniform LtInt count = 3;\nLtColor main(LtVec2 p) {\n  LtFloat x = p.x;\n";
+  for (int i = 0; i < n; ++i)
+    s += "  for (LtInt i = 0; i < count; ++i) { x = x * 1.0001 + " + lens(i) + "; }\n";
+  return s + "  return LtColor(x, 0.0, 0.0, 1.0);\n}\n";
 }
 
 const char* kConstant = "LtColor main(LtVec2 p) {\n  return LtColor(0.5, 0.25, 0.0, 1.0);\n}\n";
@@ -139,7 +144,10 @@ struct Run {
   double compile_ms = 0;
   double peak_mb = 0;
   bool ok = false;
+  bool timed_out = false;
 };
+
+int g_child_seconds = 120;
 
 Run spawn(const std::string& self, const fs::path& file) {
   int fds[2];
@@ -156,15 +164,31 @@ Run spawn(const std::string& self, const fs::path& file) {
   posix_spawn_file_actions_destroy(&actions);
   close(fds[1]);
   Run run;
-  std::string out;
-  char buffer[256];
-  for (ssize_t got; rc == 0 && (got = read(fds[0], buffer, sizeof buffer)) > 0;)
-    out.append(buffer, size_t(got));
-  close(fds[0]);
-  if (rc != 0) return run;
+  if (rc != 0) {
+    close(fds[0]);
+    return run;
+  }
   int status = 0;
   rusage usage{};
-  if (wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return run;
+  // A child past the time limit is ended and reported as such.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(g_child_seconds);
+  pid_t waited = 0;
+  while ((waited = wait4(pid, &status, WNOHANG, &usage)) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(pid, SIGKILL);
+      wait4(pid, &status, 0, &usage);
+      close(fds[0]);
+      run.timed_out = true;
+      return run;
+    }
+    usleep(20000);
+  }
+  // The child's one line fits in the pipe, so it is read once the child has ended.
+  std::string out;
+  char buffer[256];
+  for (ssize_t got; (got = read(fds[0], buffer, sizeof buffer)) > 0;) out.append(buffer, size_t(got));
+  close(fds[0]);
+  if (waited != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return run;
   run.peak_mb = usage.ru_maxrss / 1024.0;  // kilobytes on Linux
   run.ok = std::sscanf(out.c_str(), "units=%lld compile_ms=%lf", &run.units, &run.compile_ms) == 2;
   return run;
@@ -193,8 +217,10 @@ int main(int argc, char** argv) {
       target_units = std::atoll(argv[++i]);
     else if (a == "--rounds" && i + 1 < argc)
       rounds = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--child-seconds" && i + 1 < argc)
+      g_child_seconds = std::max(1, std::atoi(argv[++i]));
     else {
-      std::cerr << "usage: budget_bench [--units N] [--rounds R]\n";
+      std::cerr << "usage: budget_bench [--units N] [--rounds R] [--child-seconds S]\n";
       return 2;
     }
   }
@@ -246,6 +272,21 @@ int main(int argc, char** argv) {
                   r->compile_ms - floor.compile_ms, r == &a ? "" : std::to_string(mb).substr(0, 6).c_str(),
                   r == &a ? "" : std::to_string(ms).substr(0, 6).c_str(),
                   r == &a ? "" : std::to_string(mb / arithmetic_mb_per_kunit).substr(0, 5).c_str());
+  }
+  // Loops: the driver's compile time against the number of loops, one after another.
+  std::printf("\n%-11s %8s %9s %9s\n", "loops", "units", "MB", "ms");
+  for (int n : {8, 10, 12, 14, 16}) {
+    Run r = median_of(self, write("loops.lsl", sequential_loops(n)), 1);
+    if (r.timed_out) {
+      std::printf("%-11d  over %d s: ended\n", n, g_child_seconds);
+      break;
+    }
+    if (!r.ok) {
+      std::fprintf(stderr, "budget_bench: %d loops did not run\n", n);
+      return 1;
+    }
+    std::printf("%-11d %8lld %9.0f %9.0f\n", n, r.units, r.peak_mb - floor.peak_mb,
+                r.compile_ms - floor.compile_ms);
   }
   std::printf(
       "MB/kunit and ms/kunit: the driver's extra peak memory and compile time per 1 000 estimated\n"
