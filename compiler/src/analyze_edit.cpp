@@ -56,9 +56,6 @@ Analysis analyze_edit(const SourceManager& sources, FileId file, const CompileOp
   const AnalysisFacts* facts = previous.facts.get();
   if (!facts || facts->file != file) return full("there is no previous analysis of this file");
   if (!same_scene(facts->scene, options.scene)) return full("the scene changed");
-  if (!facts->front_end_clean) return full("the previous text did not lex and parse cleanly");
-  if (facts->error_count >= limits::kMaxStoredErrors)
-    return full("the previous text reached the error limit");
   const SourceFile& source = sources.file(file);
   const std::string& text = source.text();
   const int64_t delta = int64_t(edit.inserted) - (int64_t(edit.end) - int64_t(edit.begin));
@@ -66,6 +63,18 @@ Analysis analyze_edit(const SourceManager& sources, FileId file, const CompileOp
       int64_t(facts->text_size) + delta != int64_t(text.size()))
     return full("the edit does not lead from the previous text to this one");
   if (text.size() > limits::kMaxFileBytes) return full("the file is over the size limit");
+  if (edit.begin == edit.end && edit.inserted == 0) {
+    // The same text (changes that undid each other): the same analysis, its tokens viewing this
+    // copy of the text.
+    Analysis same = previous;
+    for (Token& t : same.tokens)
+      if (t.kind != TokenKind::EndOfFile)
+        t.text = std::string_view(text).substr(t.span.begin, t.span.end - t.span.begin);
+    return same;
+  }
+  if (!facts->front_end_clean) return full("the previous text did not lex and parse cleanly");
+  if (facts->error_count >= limits::kMaxStoredErrors)
+    return full("the previous text reached the error limit");
 
   // The body the edit lies inside, braces excluded.
   size_t k = facts->functions.size();

@@ -2,6 +2,7 @@
 #include "lightshop/compiler/vocabulary.h"
 
 #include <iterator>
+#include <unordered_map>
 
 namespace lightshop::compiler {
 
@@ -72,12 +73,6 @@ bool is_word_char(char c) {
   return is_word_start(c) || (c >= '0' && c <= '9');
 }
 
-bool contains(const std::vector<std::string>& words, std::string_view w) {
-  for (const std::string& x : words)
-    if (x == w) return true;
-  return false;
-}
-
 }  // namespace
 
 std::string user_name_problem(std::string_view name) {
@@ -86,8 +81,17 @@ std::string user_name_problem(std::string_view name) {
     return q + " is not a name: a name starts with a letter or `_`";
   for (char c : name)
     if (!is_word_char(c)) return q + " is not a name: a name has only letters, digits and `_`";
-  if (contains(keywords(), name) || contains(reserved_keywords(), name)) return q + " is a keyword";
-  if (contains(lexer_type_names(), name)) return q + " is a type name";
+  // Keywords before type names (a word that is both is reported as a keyword); one hash lookup,
+  // as the checker asks this of every name it declares.
+  static const std::unordered_map<std::string_view, bool> is_keyword = [] {
+    std::unordered_map<std::string_view, bool> words;
+    for (const std::string& k : keywords()) words.emplace(k, true);
+    for (const std::string& k : reserved_keywords()) words.emplace(k, true);
+    for (const std::string& k : lexer_type_names()) words.emplace(k, false);
+    return words;
+  }();
+  if (auto word = is_keyword.find(name); word != is_keyword.end())
+    return q + (word->second ? " is a keyword" : " is a type name");
   struct Prefix {
     std::string_view text;
     bool capital;

@@ -329,6 +329,7 @@ TEST(AnalyzeEdit, ReChecksOneBodyOnlyForAnEditInsideIt) {
     return why;
   };
   EXPECT_EQ(try_edit("x * 2.0", "x * 3.0"), "");
+  EXPECT_EQ(try_edit("x * 2.0", "x * 2.0"), "");               // changes that undid each other
   EXPECT_EQ(try_edit("return x * 2.0;", "return f(x);"), "");  // recursion, found from the facts
   EXPECT_EQ(try_edit("f(currentPixel.x)", "g(currentPixel.x)"), "");
   EXPECT_NE(try_edit("LtFloat x)", "LtFloat y)"), "");                            // a signature

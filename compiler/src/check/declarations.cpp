@@ -175,7 +175,7 @@ void Checker::collect_function(FunctionDecl& f) {
       reference(f.name_span, existing, true);
       return;
     }
-    int index = add_symbol(s);
+    int index = add_symbol(std::move(s));
     f.symbol = index;
     functions_.emplace(std::string(f.name), index);
     reference(f.name_span, index, true);
@@ -211,7 +211,7 @@ void Checker::check_function(FunctionDecl& f) {
     s.read_only = p.is_const;
     s.function = f.symbol;
     s.used = true;  // parameters are part of the signature; never warn
-    int index = add_symbol(s);
+    int index = add_symbol(std::move(s));
     p.symbol = index;
     check_name_allowed(p.name, p.name_span);
     declare(p.name, index, p.name_span);
@@ -326,7 +326,7 @@ void Checker::check_declaration(Stmt* decl, SymbolKind kind, bool global) {
     s.scope =
         global ? Span{id_, 0, uint32_t(file_.text().size())} : Span{id_, d.name_span.begin, scope_end()};
     check_name_allowed(d.name, d.name_span);
-    int index = add_symbol(s);
+    int index = add_symbol(std::move(s));
     if (!global) locals_.push_back(index);
     d.symbol = index;
     declare(d.name, index, d.name_span);

@@ -82,7 +82,8 @@ TextEdit text_edit_between(std::string_view before, std::string_view after);
 // body is lexed, parsed and checked again, against the unchanged declarations; its tokens,
 // symbols, references, types and diagnostics are spliced into `previous` with the later offsets
 // moved, and what is whole-program (recursion, `main`, unused-variable warnings) is recomputed
-// from every body's facts. Anything else is analyze(). `previous` must be this file's analysis
+// from every body's facts; an empty edit (changes that undid each other) gives `previous` again.
+// Anything else is analyze(). `previous` must be this file's analysis
 // with the same options; `full_because`, when given, receives why the whole file was analysed
 // (empty when one body was).
 Analysis analyze_edit(const SourceManager& sources, FileId file, const CompileOptions& options,
