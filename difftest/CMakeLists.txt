@@ -16,4 +16,4 @@ target_include_directories(lightshop_gl_worker PUBLIC include)
 target_link_libraries(lightshop_gl_worker PUBLIC lightshop_runtime PRIVATE lightshop_warnings)
 
 add_executable(lsdiff src/main.cpp)
-target_link_libraries(lsdiff PRIVATE lightshop_progen lightshop_reduce lightshop_gl_worker lightshop_runtime lightshop_warnings)
+target_link_libraries(lsdiff PRIVATE lightshop_progen lightshop_reduce lightshop_gl_worker lightshop_runtime lightshop_input lightshop_warnings)

@@ -16,6 +16,7 @@
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/compiler/format.h"
+#include "lightshop/input/command_line.h"
 #include "lightshop/input/read_file.h"
 #ifdef LIGHTSHOP_HAVE_LIGHT_FIELD_CONTENTS
 #include "lightshop/scene/contents.h"
@@ -125,18 +126,11 @@ int main(int argc, char** argv) {
   compiler::CompileOptions options;
   size_t max_errors = 20;
   bool format = false, in_place = false, no_scene = false;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto value = [&](const char* name) -> std::optional<std::string> {
-      std::string prefix = std::string(name) + "=";
-      if (a.rfind(prefix, 0) == 0) return a.substr(prefix.size());
-      if (a == name) {
-        if (i + 1 >= argc) return std::nullopt;
-        return std::string(argv[++i]);
-      }
-      return std::nullopt;
-    };
-    auto is = [&](const char* name) { return a == name || a.rfind(std::string(name) + "=", 0) == 0; };
+  lightshop::input::CommandLine args(argc, argv);
+  while (args.next()) {
+    const std::string a = args.current();
+    auto value = [&](const char* name) { return args.value(name); };
+    auto is = [&](const char* name) { return args.is(name); };
     if (a == "-h" || a == "--help") {
       std::cout << kUsage;
       return 0;
@@ -157,8 +151,7 @@ int main(int argc, char** argv) {
       options.target = *t;
     } else if (a == "-o" || (a.rfind("-o", 0) == 0 && a.size() > 2 && a[2] != '-')) {
       if (a == "-o") {
-        if (i + 1 >= argc) return usage_error("-o needs a file");
-        output = argv[++i];
+        if (!args.take_value(output)) return usage_error("-o needs a file");
       } else {
         output = a.substr(2);
       }

@@ -18,6 +18,7 @@
 
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
+#include "lightshop/input/command_line.h"
 #include "lightshop/input/read_file.h"
 #include "lightshop/live/window.h"
 #include "lightshop/runtime/context.h"
@@ -250,15 +251,13 @@ int main(int argc, char** argv) {
   Options o;
   std::vector<std::string> positional;
   std::string color = "auto";
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto value = [&](std::string& out) {
-      if (i + 1 >= argc) return false;
-      out = argv[++i];
-      return true;
-    };
+  lightshop::input::CommandLine args(argc, argv);
+  while (args.next()) {
+    const std::string a = args.current();
+    auto value = [&](std::string& out) { return args.take_value(out); };
     std::string v;
-    if (auto parsed = lsrender::parse_output_option(a, i, argc, argv, o.outputs, v); parsed != lsrender::Parsed::NotMine) {
+    if (auto parsed = lsrender::parse_output_option(args, o.outputs, v);
+        parsed != lsrender::Parsed::NotMine) {
       if (parsed == lsrender::Parsed::Error) return usage_error(v);
     } else if (a == "-h" || a == "--help") {
       std::string usage = kUsage;

@@ -62,17 +62,17 @@ void write_one(R& renderer, const OutputOptions& o, const fs::path& path) {
 
 }  // namespace
 
-Parsed parse_output_option(const std::string& a, int& i, int argc, char** argv, OutputOptions& o,
-                           std::string& error) {
+Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::string& error) {
+  const std::string a = args.current();
   if (a != "--depth" && a != "--quilt" && a != "--viewcone" && a != "--shard") return Parsed::NotMine;
-  if (i + 1 >= argc) {
+  std::string v;
+  if (!args.take_value(v)) {
     error = a + (a == "--depth"      ? " needs 8, 16, half or float"
                  : a == "--quilt"    ? " needs CxR, e.g. 8x6"
                  : a == "--viewcone" ? " needs an angle in degrees"
                                      : " needs I/N or slurm");
     return Parsed::Error;
   }
-  const std::string v = argv[++i];
   if (a == "--depth") {
     auto d = runtime::parse_image_depth(v);
     if (!d) {

@@ -7,12 +7,14 @@
 #include <string>
 #include <utility>
 
+#include "lightshop/input/command_line.h"
 #include "lightshop/runtime/quilt.h"
 #include "lightshop/runtime/renderer.h"
 #include "lightshop/runtime/sequence.h"
 
 namespace lsrender {
 
+namespace input = lightshop::input;
 namespace runtime = lightshop::runtime;
 
 // The lines these options add to `lsrender --help`.
@@ -38,9 +40,8 @@ struct OutputOptions {
 bool parse_int(const std::string& s, int& out, size_t max_digits = 9);
 
 enum class Parsed { NotMine, Yes, Error };
-// Consumes argv[i] (and its value) when it is --quilt, --viewcone, --depth or --shard.
-Parsed parse_output_option(const std::string& arg, int& i, int argc, char** argv, OutputOptions& o,
-                           std::string& error);
+// Consumes the current argument (and its value) when it is --quilt, --viewcone, --depth or --shard.
+Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::string& error);
 
 // The one `%d`/`%0Nd` of a frame pattern; false when there is none, or anything else with `%`.
 bool frame_pattern(const std::string& pattern, size_t& at, size_t& length, int& width);

@@ -116,6 +116,12 @@ struct Stmt {
   Stmt* else_branch = nullptr;
 };
 
+// A statement no pass has anything to do with: none (an absent `for` initialiser or `else`), one
+// the parser already reported, or `;`. Each pass over statements skips these first, in one way.
+inline bool does_nothing(const Stmt* s) {
+  return s == nullptr || s->kind == StmtKind::Error || s->kind == StmtKind::Empty;
+}
+
 enum class ParamQualifier { In, Out, InOut };
 
 struct Param {

@@ -24,19 +24,18 @@
 #include "lightshop/difftest/generator.h"
 #include "lightshop/difftest/gl_worker.h"
 #include "lightshop/difftest/reduce.h"
+#include "lightshop/input/command_line.h"
 #include "lightshop/lightfield/synth.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/cpu_renderer.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/renderer.h"
 
-namespace compiler = lightshop::compiler;
-namespace difftest = lightshop::difftest;
-namespace lf = lightshop::lightfield;
-namespace rt = lightshop::runtime;
-namespace scene = lightshop::scene;
 namespace fs = std::filesystem;
 
+// lsdiff is the difftest library's own tool: its code lives in the library's namespace, where the
+// other libraries' namespaces are named as they are.
+namespace lightshop::difftest {
 namespace {
 
 constexpr const char* kUsage =
@@ -80,8 +79,8 @@ struct Options {
 // The scene every program sees (generator.h): two cameras, cards and the glass ball's ray table.
 struct World {
   scene::Scene scene;
-  lf::LightField cards;
-  lf::LightField ball;
+  lightfield::LightField cards;
+  lightfield::LightField ball;
 };
 
 World make_world() {
@@ -107,15 +106,15 @@ World make_world() {
   ball.name = "ball";
   ball.id = 1;
   w.scene.lightfields = {cards, ball};
-  lf::SynthOptions so;
+  lightfield::SynthOptions so;
   so.cols = so.rows = 4;
   so.width = so.height = 32;
   so.samples = 1;
-  w.cards = lf::synthesize("refocus", so);
-  lf::SphereWarpOptions wo;
+  w.cards = lightfield::synthesize("refocus", so);
+  lightfield::SphereWarpOptions wo;
   wo.cols = wo.rows = 4;
   wo.width = wo.height = 32;
-  w.ball = lf::warp_sphere(wo);
+  w.ball = lightfield::warp_sphere(wo);
   return w;
 }
 
@@ -191,18 +190,18 @@ class Tester {
       }
     }
     times_.targets += seconds_since(t0);
-    rt::Image gl, cpu;
+    runtime::Image gl, cpu;
     // A loop limit (docs/language.md, "Loops and their limit") is an error after the frame, the
     // same on both: its message names the loop, the pixels and the first of them.
     std::string gl_stop, cpu_stop;
-    auto loop_stop = [](const rt::Error& e, std::string& into) {
-      if (e.code() != rt::codes::loop_limit) return false;
+    auto loop_stop = [](const runtime::Error& e, std::string& into) {
+      if (e.code() != runtime::codes::loop_limit) return false;
       into = e.what();
       return true;
     };
     try {
       auto c0 = Clock::now();
-      rt::CpuRenderer c;  // cheap, and its sources do not pile up over a long run
+      runtime::CpuRenderer c;  // cheap, and its sources do not pile up over a long run
       c.set_scene(world_.scene);
       c.set_lightfield(0, world_.cards);
       c.set_lightfield(1, world_.ball);
@@ -212,7 +211,7 @@ class Tester {
       set_frame(c);
       try {
         cpu = c.render(o_.width, o_.height, 1);
-      } catch (const rt::Error& e) {
+      } catch (const runtime::Error& e) {
         if (!loop_stop(e, cpu_stop)) throw;
       }
       times_.interpreter += seconds_since(c0);
@@ -255,7 +254,7 @@ class Tester {
   const Times& times() const { return times_; }
   int loop_stops() const { return loop_stops_; }
 
-  Verdict compare(const rt::Image& gl, const rt::Image& cpu) const {
+  Verdict compare(const runtime::Image& gl, const runtime::Image& cpu) const {
     int bad = 0;
     bool finite = true;
     std::string first;
@@ -321,12 +320,12 @@ class Tester {
   // The renderer compiles the program from its source, as lsrender does: its errors, and a loop
   // limit's message, then name the program's file and line, as the interpreter's do.
   difftest::GlWorker::Job gl_job() {
-    auto context = std::shared_ptr<rt::Context>(rt::create_context(rt::Backend::Egl));
-    auto renderer = std::make_shared<rt::Renderer>(*context);
+    auto context = std::shared_ptr<runtime::Context>(runtime::create_context(runtime::Backend::Egl));
+    auto renderer = std::make_shared<runtime::Renderer>(*context);
     // 8-bit colour decoded exactly by the texture unit (GL_SRGB8_ALPHA8), as the reference
     // sampler decodes it: the default linear 8-bit texels trade precision for speed
     // (docs/performance.md), which is not what is being compared.
-    renderer->set_texel_format(rt::TexelFormat::Srgb);
+    renderer->set_texel_format(runtime::TexelFormat::Srgb);
     renderer->set_scene(world_.scene);
     renderer->set_lightfield(0, world_.cards);
     renderer->set_lightfield(1, world_.ball);
@@ -338,8 +337,8 @@ class Tester {
       set_frame(*renderer);
       try {
         return Outcome{Outcome::Rendered, {}, renderer->render(o_.width, o_.height)};
-      } catch (const rt::Error& e) {
-        if (e.code() != rt::codes::loop_limit) throw;
+      } catch (const runtime::Error& e) {
+        if (e.code() != runtime::codes::loop_limit) throw;
         return Outcome{Outcome::LoopStop, e.what(), {}};
       }
     };
@@ -390,15 +389,12 @@ int usage_error(const std::string& m) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int lsdiff_main(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto value = [&](std::string& out) {
-      if (i + 1 >= argc) return false;
-      out = argv[++i];
-      return true;
-    };
+  lightshop::input::CommandLine args(argc, argv);
+  while (args.next()) {
+    const std::string a = args.current();
+    auto value = [&](std::string& out) { return args.take_value(out); };
     std::string v;
     try {
       if (a == "-h" || a == "--help") {
@@ -435,7 +431,8 @@ int main(int argc, char** argv) {
       } else if (a == "-q" || a == "--quiet") {
         o.quiet = true;
       } else if (a == "--replay") {
-        while (i + 1 < argc && argv[i + 1][0] != '-') o.replay.push_back(argv[++i]);
+        for (const std::string* next; (next = args.peek()) && next->rfind('-', 0) != 0;)
+          args.take_value(o.replay.emplace_back());
         if (o.replay.empty()) return usage_error("--replay needs program files");
       } else {
         return usage_error("unknown argument `" + a + "`");
@@ -511,7 +508,7 @@ int main(int argc, char** argv) {
         f << "// reduced by lsdiff from " << origin << " (" << std::count(text.begin(), text.end(), '\n')
           << " lines, " << stats.trials << " candidates tried): " << now.detail << "\n"
           << small;
-        if (!f) throw rt::Error(rt::codes::image_write, "cannot write " + temporary.string(), 2);
+        if (!f) throw runtime::Error(runtime::codes::image_write, "cannot write " + temporary.string(), 2);
       }
       fs::rename(temporary, out);
       ++reduced;
@@ -571,8 +568,14 @@ int main(int argc, char** argv) {
         "s\n",
         t.targets, t.spirv_val, t.llvmpipe, t.interpreter);
     return failures + invalid > 0 ? 1 : 0;
-  } catch (const rt::Error& e) {
+  } catch (const runtime::Error& e) {
     std::cerr << "lsdiff: error[" << e.code() << "]: " << e.what() << "\n";
     return 1;
   }
+}
+
+}  // namespace lightshop::difftest
+
+int main(int argc, char** argv) {
+  return lightshop::difftest::lsdiff_main(argc, argv);
 }

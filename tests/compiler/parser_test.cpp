@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "ast.h"
 #include "support.h"
 
@@ -46,13 +48,17 @@ std::string expression(const std::string& source) {
 }
 
 TEST(Parser, FollowsGlslPrecedence) {
-  EXPECT_EQ(expression("a = b + c * d"), "(a = (b + (c * d)))");
-  EXPECT_EQ(expression("a || b && c == d < e + f"), "(a || (b && (c == (d < (e + f)))))");
-  EXPECT_EQ(expression("a = b = c"), "(a = (b = c))");
-  EXPECT_EQ(expression("-a.x * b"), "((-a.x) * b)");
-  EXPECT_EQ(expression("a ? b : c ? d : e"), "(a ? b : (c ? d : e))");
-  EXPECT_EQ(expression("a & b | c ^ d"), "((a & b) | (c ^ d))");
-  EXPECT_EQ(expression("a - b - c"), "((a - b) - c)");
+  // Each expression as written, and as the parser groups it.
+  const std::pair<const char*, const char*> groupings[] = {
+      {"a = b + c * d", "(a = (b + (c * d)))"},
+      {"a || b && c == d < e + f", "(a || (b && (c == (d < (e + f)))))"},
+      {"a = b = c", "(a = (b = c))"},
+      {"-a.x * b", "((-a.x) * b)"},
+      {"a ? b : c ? d : e", "(a ? b : (c ? d : e))"},
+      {"a & b | c ^ d", "((a & b) | (c ^ d))"},
+      {"a - b - c", "((a - b) - c)"},
+  };
+  for (const auto& [written, grouped] : groupings) EXPECT_EQ(expression(written), grouped);
 }
 
 TEST(Parser, ParsesDeclarationsWithUnknownTypes) {

@@ -103,16 +103,8 @@ LtColor main(LtVec2 currentPixel)
 }
 """
 
-SCENE = """[[camera]]
-name = "lens"
-position = [0.0, 0.0, 0.0]
-lower_left = [-1.0, -1.0, -1.0]
-right = [2.0, 0.0, 0.0]
-up = [0.0, 2.0, 0.0]
-lens_width = 0.5
-lens_height = 0.5
-focal_distance = 0.6
-"""
+# The scene beside this file: one thin-lens camera.
+SCENE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scene.toml")
 
 
 class Cluster:
@@ -311,8 +303,7 @@ def main():
             skip(f"the Slurm daemons cannot start here: {cluster.why}\n{logs}")
         work = os.path.join(root, "work")
         os.makedirs(work)
-        with open(os.path.join(work, "scene.toml"), "w") as f:
-            f.write(SCENE)
+        shutil.copyfile(SCENE, os.path.join(work, "scene.toml"))
         with open(os.path.join(work, "aperture.lsl"), "w") as f:
             f.write(SHADER)
         # 96x96: at 64x64 a task could render all six of its frames before the kill landed.

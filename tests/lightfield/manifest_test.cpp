@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/manifest.h"
@@ -112,18 +114,17 @@ std::string error_of(const std::string& text) {
 
 TEST(Manifest, ErrorsNameFileLineAndKey) {
   const std::string head = "parameterization = \"two-plane\"\nimages = \"v{index}.png\"\n";
-  EXPECT_EQ(error_of(head + "views = [0, 3]\n"),
-            "lf/lightfield.toml:3:10: error[LF104]: `views` columns = 0 outside 1..1024");
-  EXPECT_EQ(error_of(head + "views = [4, 3000000000]\n"),
-            "lf/lightfield.toml:3:13: error[LF104]: `views` rows = 3000000000 outside 1..1024");
-  EXPECT_EQ(error_of(head + "views = [1000, 1000]\n"),
-            "lf/lightfield.toml:3:9: error[LF104]: `views` 1000x1000 exceeds the limit of 65536 views");
-  EXPECT_EQ(error_of(head + "views = [2, 2]\nst_z = \"far\"\n"),
-            "lf/lightfield.toml:4:8: error[LF103]: `st_z` must be a number");
-  EXPECT_EQ(error_of(head + "views = [2, 2]\nuv_min = [1]\n"),
-            "lf/lightfield.toml:4:10: error[LF103]: `uv_min` must be an array of 2 numbers");
-  EXPECT_EQ(error_of(head + "views = [2, 2]\ncolumns = 3\n"),
-            "lf/lightfield.toml:4:11: error[LF102]: unknown key `columns`");
+  // What follows `head`, and the error it gets.
+  const std::pair<const char*, const char*> after_head[] = {
+      {"views = [0, 3]\n", "3:10: error[LF104]: `views` columns = 0 outside 1..1024"},
+      {"views = [4, 3000000000]\n", "3:13: error[LF104]: `views` rows = 3000000000 outside 1..1024"},
+      {"views = [1000, 1000]\n", "3:9: error[LF104]: `views` 1000x1000 exceeds the limit of 65536 views"},
+      {"views = [2, 2]\nst_z = \"far\"\n", "4:8: error[LF103]: `st_z` must be a number"},
+      {"views = [2, 2]\nuv_min = [1]\n", "4:10: error[LF103]: `uv_min` must be an array of 2 numbers"},
+      {"views = [2, 2]\ncolumns = 3\n", "4:11: error[LF102]: unknown key `columns`"},
+  };
+  for (const auto& [text, error] : after_head)
+    EXPECT_EQ(error_of(head + text), std::string("lf/lightfield.toml:") + error) << text;
   EXPECT_EQ(error_of(head), "lf/lightfield.toml: error[LF102]: missing key `views`");
   EXPECT_EQ(error_of("views = [2, 2]\n"), "lf/lightfield.toml: error[LF102]: missing key `parameterization`");
   EXPECT_NE(error_of(head + "views = [2, 2\n").find("lf/lightfield.toml:3:15: error[LF101]"), std::string::npos)

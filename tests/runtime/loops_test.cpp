@@ -1,8 +1,10 @@
 // Loops are defined the same on every driver (docs/language.md, "Loops and their limit"): they
 // run fully up to the language's limits, whatever the driver's own, and a loop that would run
 // past a limit makes the frame an error at that loop. Expected values are worked out by hand.
+#include <cmath>
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "harness.h"
 
@@ -37,6 +39,15 @@ Outcome run(const std::string& program, int size = 2) {
   return o;
 }
 
+// The top-left pixel of `program`, which must run to its end with no loop stopped (NaN where it
+// does not, so that every comparison with it fails too).
+std::vector<float> finished_pixel(const std::string& program) {
+  Outcome o = run(program);
+  EXPECT_TRUE(o.code.empty()) << o.location << ": " << o.message;
+  if (o.pixel.empty()) o.pixel.assign(4, std::nanf(""));
+  return o.pixel;
+}
+
 // The frame was stopped by the loop at `location` (R0006), with a message saying each of `says`.
 void expect_stopped_at(const Outcome& o, const std::string& location,
                        std::initializer_list<const char*> says) {
@@ -56,11 +67,10 @@ TEST(Loops, ALoopRunsEveryIterationUpToTheLimit) {
       "  while (m < 20000) { m += 1; }\n"
       "  return LtVec4(LtFloat(k) / 200000.0, LtFloat(m) / 80000.0, 0, 1);\n"
       "}\n";
-  Outcome o = run(program);
-  ASSERT_TRUE(o.code.empty()) << o.location << ": " << o.message;
-  EXPECT_FLOAT_EQ(o.pixel[0], 0.5f);  // 100 000 iterations
+  const std::vector<float> pixel = finished_pixel(program);
+  EXPECT_FLOAT_EQ(pixel[0], 0.5f);  // 100 000 iterations
   // Two iterations per pass: 50 001 + 10 001 passes, within the pixel's 65 000.
-  EXPECT_FLOAT_EQ(o.pixel[1], 0.25f);
+  EXPECT_FLOAT_EQ(pixel[1], 0.25f);
 }
 
 // `continue`, `break` and do-while keep their meaning in the emitted loops (which make two
@@ -81,12 +91,11 @@ TEST(Loops, ContinueBreakAndDoWhileKeepTheirMeaning) {
       "  while (true) { w += 1; if (w == 7) break; }\n"
       "  return LtVec4(LtFloat(k) / 1000.0, LtFloat(m) / 1000.0, LtFloat(w) / 100.0, 1);\n"
       "}\n";
-  Outcome o = run(program);
-  ASSERT_TRUE(o.code.empty()) << o.location << ": " << o.message;
+  const std::vector<float> pixel = finished_pixel(program);
   // i = 0, 1, 2, 4, 5, 6, 7: k = 25 plus 2 × 10 for each of those seven iterations.
-  EXPECT_NEAR(o.pixel[0], 0.165f, 1e-6);
-  EXPECT_NEAR(o.pixel[1], 0.105f, 1e-6);  // m = 1, 2, 3, 4, then 5 + 100
-  EXPECT_NEAR(o.pixel[2], 0.07f, 1e-6);
+  EXPECT_NEAR(pixel[0], 0.165f, 1e-6);
+  EXPECT_NEAR(pixel[1], 0.105f, 1e-6);  // m = 1, 2, 3, 4, then 5 + 100
+  EXPECT_NEAR(pixel[2], 0.07f, 1e-6);
 }
 
 TEST(Loops, AnEndlessLoopIsAnErrorAtTheLoop) {

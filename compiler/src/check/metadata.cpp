@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "../diagnostic_codes.h"
+#include "lightshop/compiler/vocabulary.h"
 
 namespace lightshop::compiler {
 
@@ -37,29 +38,12 @@ std::string number_text(double v) {
   return s.str();
 }
 
-// The metadata key closest to a misspelt one ("mni" -> "min"), or "" when none is close.
-std::string_view closest_key(std::string_view word) {
-  std::string_view best;
-  size_t best_distance = 3;
-  for (const MetadataKey& k : metadata_keys()) {
-    // Small edit distance (the names are short).
-    std::vector<size_t> row(k.name.size() + 1);
-    for (size_t j = 0; j <= k.name.size(); ++j) row[j] = j;
-    for (size_t i = 1; i <= word.size(); ++i) {
-      size_t diagonal = row[0];
-      row[0] = i;
-      for (size_t j = 1; j <= k.name.size(); ++j) {
-        size_t above = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (word[i - 1] == k.name[j - 1] ? 0 : 1)});
-        diagonal = above;
-      }
-    }
-    if (row[k.name.size()] < best_distance) {
-      best_distance = row[k.name.size()];
-      best = k.name;
-    }
-  }
-  return best;
+// The metadata key closest to a misspelt one ("mni" -> "min"), or "" when none is close: the
+// language's one "did you mean" over the key names.
+std::string closest_key(std::string_view word) {
+  std::vector<std::string> names;
+  for (const MetadataKey& k : metadata_keys()) names.emplace_back(k.name);
+  return closest_match(word, names);
 }
 
 bool is_float_type(std::string_view t) { return t == "float" || t == "LtFloat"; }
@@ -86,13 +70,12 @@ UniformMetadata check_metadata(const Metadata& metadata, const Type& type, std::
     if (key == metadata_keys().end()) {
       std::string known;
       for (const MetadataKey& k : metadata_keys()) known += (known.empty() ? "" : ", ") + std::string(k.name);
-      std::string_view best = closest_key(e.name);
+      std::string best = closest_key(e.name);
       Diagnostic& d = diagnostics.error(
           codes::kInvalidMetadata, e.name_span,
           "unknown metadata `" + std::string(e.name) + "`" +
-              (best.empty() ? std::string() : "; did you mean `" + std::string(best) + "`?") +
-              " (known: " + known + ")");
-      if (!best.empty()) d.fixes.push_back(DiagnosticFix{e.name_span, std::string(best)});
+              (best.empty() ? std::string() : "; did you mean `" + best + "`?") + " (known: " + known + ")");
+      if (!best.empty()) d.fixes.push_back(DiagnosticFix{e.name_span, best});
       continue;
     }
     auto previous = std::find_if(seen.begin(), seen.end(), [&](const MetadataEntry* p) { return p->name == e.name; });

@@ -24,11 +24,8 @@ bool Checker::always_returns(const Stmt* s) {
 
 // ---------------------------------------------------------------- statements
 void Checker::check_stmt(Stmt* s) {
-  if (!s) return;
+  if (does_nothing(s)) return;
   switch (s->kind) {
-    case StmtKind::Error:
-    case StmtKind::Empty:
-      return;
     case StmtKind::Block:
       scopes_.emplace_back();
       block_end_.push_back(s->span.end);
@@ -95,6 +92,9 @@ void Checker::check_stmt(Stmt* s) {
       }
       return;
     }
+    case StmtKind::Error:
+    case StmtKind::Empty:
+      return;  // does_nothing(s): not reached
   }
 }
 

@@ -5,11 +5,8 @@
 namespace lightshop::compiler {
 
 void Writer::stmt(const Stmt* s) {
-  if (!s) return;
+  if (does_nothing(s)) return;
   switch (s->kind) {
-    case StmtKind::Error:
-    case StmtKind::Empty:
-      return;
     case StmtKind::Block:
       map_to_source(s->span);
       line("{");
@@ -71,6 +68,9 @@ void Writer::stmt(const Stmt* s) {
       map_to_source(s->span);
       line(s->expr ? "return " + expr(s->expr) + ";" : "return;");
       return;
+    case StmtKind::Error:
+    case StmtKind::Empty:
+      return;  // does_nothing(s): not reached
   }
 }
 

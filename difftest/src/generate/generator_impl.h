@@ -127,6 +127,7 @@ class Generator {
   E gen_matrix(int n, int depth);
   E gen_int(Ty t, int depth);
   E int_function(Ty t, int depth);
+  E int_operator(const E& a, const E& b);
   E gen_bool(Ty t, int depth);
   E call_pure(Ty t, int depth);
 

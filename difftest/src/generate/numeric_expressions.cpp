@@ -281,14 +281,20 @@ E Generator::int_function(Ty t, int depth) {
   return {s, true, 2147483648.0, 0};
 }
 
+// An arithmetic or bitwise operator over two int operands (wrapping, so unbounded).
+E Generator::int_operator(const E& a, const E& b) {
+  const char* op = rng_.pick(std::vector<const char*>{"+", "-", "*", "&", "|", "^"});
+  note(std::string("int operator ") + op);
+  return {"(" + a.s + " " + op + " " + b.s + ")", true, 2147483648.0, 0};
+}
+
 E Generator::gen_int(Ty t, int depth) {
+  // Choices 0 and 1 (a literal, a variable) are open to every shape; at depth 0 nothing else is.
+  const int choice = t.n > 1 ? rng_.range(0, depth > 0 ? 5 : 1) : rng_.range(0, depth > 0 ? 15 : 2);
+  if (choice == 0) return literal(t);
+  if (choice == 1) return var_or_literal(t);
   if (t.n > 1) {
-    const int choice = rng_.range(0, depth > 0 ? 5 : 1);
     switch (choice) {
-      case 0:
-        return literal(t);
-      case 1:
-        return var_or_literal(t);
       case 2: {
         E f = gen_exact({'f', t.n}, depth - 1);
         note("vec to ivec");
@@ -296,9 +302,7 @@ E Generator::gen_int(Ty t, int depth) {
       }
       case 3: {
         E a = gen_int(t, depth - 1), b = gen_int(rng_.chance(30) ? Ty{'i', 1} : t, depth - 1);
-        const char* op = rng_.pick(std::vector<const char*>{"+", "-", "*", "&", "|", "^"});
-        note(std::string("int operator ") + op);
-        return {"(" + a.s + " " + op + " " + b.s + ")", true, 2147483648.0, 0};
+        return int_operator(a, b);
       }
       case 4:
         return int_function(t, depth);
@@ -309,12 +313,7 @@ E Generator::gen_int(Ty t, int depth) {
       }
     }
   }
-  const int choice = rng_.range(0, depth > 0 ? 15 : 2);
   switch (choice) {
-    case 0:
-      return literal(t);
-    case 1:
-      return var_or_literal(t);
     case 2: {
       const std::string what =
           rng_.pick(std::vector<std::string>{"LI_KEY_A", "LI_KEY_SPACE", "cards", "ball", "view", "ballcam"});
@@ -324,9 +323,7 @@ E Generator::gen_int(Ty t, int depth) {
     case 3:
     case 4: {
       E a = gen_int(t, depth - 1), b = gen_int(t, depth - 1);
-      const char* op = rng_.pick(std::vector<const char*>{"+", "-", "*", "&", "|", "^"});
-      note(std::string("int operator ") + op);
-      return {"(" + a.s + " " + op + " " + b.s + ")", true, 2147483648.0, 0};
+      return int_operator(a, b);
     }
     case 5: {
       E a = gen_int(t, depth - 1), b = gen_int(t, depth - 1);
