@@ -4,7 +4,7 @@
 add_library(lightshop_live STATIC src/session.cpp src/parameters.cpp src/navigation.cpp src/adaptive.cpp
             src/capture.cpp src/highlight.cpp src/frame_pixel.cpp)
 target_include_directories(lightshop_live PUBLIC include)
-target_link_libraries(lightshop_live PUBLIC lightshop_runtime PRIVATE lightshop_warnings)
+target_link_libraries(lightshop_live PUBLIC lightshop_runtime PRIVATE lightshop_input lightshop_warnings)
 
 find_package(PkgConfig REQUIRED)
 find_package(glfw3 REQUIRED)

@@ -95,12 +95,34 @@ class Lexer {
   }
 
   static bool is_non_ascii(char c) { return static_cast<unsigned char>(c) >= 0x80; }
-  // A non-ASCII run glued to letters, digits or `_` (`éclat`): a name with a bad character, not
-  // stray bytes between tokens (`1.0 × 2.0`).
+  // A non-ASCII run glued to letters, digits or `_` (`éclat`), or one that begins with a letter
+  // of another script (`é`, `λ`, `名`): a name with a bad character, lexed as a name so that the
+  // parse goes on; not stray bytes between tokens (`1.0 × 2.0`).
   bool starts_non_ascii_word(size_t at) const {
     size_t end = at;
     while (end < text_.size() && is_non_ascii(text_[end])) ++end;
-    return end > at && end < text_.size() && is_ident_char(text_[end]);
+    return end > at && ((end < text_.size() && is_ident_char(text_[end])) || is_non_ascii_letter(at));
+  }
+  // Whether the UTF-8 character at `at` lies in a block of letters: Latin-1's and Latin Extended
+  // (but `×` and `÷`), IPA, Greek to Greek Extended (the scripts of Europe, Asia and Africa),
+  // Glagolitic to Coptic, kana to Hangul, compatibility ideographs, Arabic forms, the full-width
+  // Latin letters, and the planes beyond the first. Punctuation, symbols, arrows and mathematical
+  // operators (U+2000–U+2BFF, U+3000–U+303F) are not letters.
+  bool is_non_ascii_letter(size_t at) const {
+    const unsigned char b0 = static_cast<unsigned char>(text_[at]);
+    const int length = b0 >= 0xF0 ? 4 : b0 >= 0xE0 ? 3 : b0 >= 0xC0 ? 2 : 0;
+    if (length == 0 || at + size_t(length) > text_.size()) return false;
+    uint32_t cp = b0 & (0x7F >> length);
+    for (int k = 1; k < length; ++k) {
+      const unsigned char b = static_cast<unsigned char>(text_[at + size_t(k)]);
+      if ((b & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (b & 0x3F);
+    }
+    if (cp >= 0xC0 && cp <= 0x24F) return cp != 0xD7 && cp != 0xF7;
+    return (cp >= 0x250 && cp <= 0x2AF) || (cp >= 0x370 && cp <= 0x1FFF) || (cp >= 0x2C00 && cp <= 0x2DFF) ||
+           (cp >= 0x3040 && cp <= 0xD7FF) || (cp >= 0xF900 && cp <= 0xFDFF) ||
+           (cp >= 0xFE70 && cp <= 0xFEFF) || (cp >= 0xFF21 && cp <= 0xFF3A) ||
+           (cp >= 0xFF41 && cp <= 0xFF5A) || (cp >= 0x10000 && cp <= 0x10FFFF);
   }
 
   Token make(TokenKind kind, size_t begin) {
@@ -139,10 +161,13 @@ class Lexer {
         size_t end = first_non_ascii + 1;
         while (end < pos_ && (static_cast<unsigned char>(text_[end]) & 0xC0) == 0x80) ++end;
         ++bad_runs_;
+        const std::string bad = text_.substr(first_non_ascii, end - first_non_ascii);
         diagnostics_.error(codes::kInvalidCharacter,
                            Span{id_, static_cast<uint32_t>(first_non_ascii), static_cast<uint32_t>(end)},
-                           "names are ASCII letters, digits and `_`: `" + std::string(t.text) +
-                               "` contains `" + text_.substr(first_non_ascii, end - first_non_ascii) + "`");
+                           t.text == bad
+                               ? "`" + bad + "` is not a name: names are ASCII letters, digits and `_`"
+                               : "names are ASCII letters, digits and `_`: `" + std::string(t.text) +
+                                     "` contains `" + bad + "`");
         return t;
       }
       if (t.text.size() > limits::kMaxIdentifierLength) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "lightshop/compiler/analysis.h"
+#include "lightshop/input/read_file.h"
 #include "lightshop/lightfield/io.h"
 #include "lightshop/live/navigation.h"
 #include "lightshop/runtime/error.h"
@@ -15,10 +16,26 @@ namespace lightshop::live {
 
 namespace fs = std::filesystem;
 
+// The codes of programs and scenes, from the one registry.
+namespace registry {
+#define LIGHTSHOP_PROGRAM_CODE(name, code, phase, meaning) \
+  inline constexpr std::string_view program_##name = code;
+#define LIGHTSHOP_SCENE_CODE(name, code, phase, meaning) \
+  inline constexpr std::string_view scene_##name = code;
+#include "lightshop/diagnostics/codes.def"
+}  // namespace registry
+
 namespace {
 
-// Larger sources are refused before they are read (the editor holds them whole).
-constexpr uintmax_t kMaxDocumentBytes = 8u << 20;
+// Larger sources are refused before they are read (the editor holds them whole): the limit every
+// reader of programs and scenes has, so the editor refuses only what lsc and lsrender refuse too.
+constexpr uintmax_t kMaxDocumentBytes = input::kMaxTextFileBytes;
+
+// A document over that limit gets the limit's own code: the compiler's for a program (E0005),
+// the scene library's for a scene (S0011).
+std::string_view too_large_code(Document d) {
+  return d == Document::Shader ? registry::program_kFileTooLarge : registry::scene_kUnreadable;
+}
 
 // A preview's time (checking the program and drawing it), and the pixels of the draw that
 // measures the program's cost first (docs/live.md, "Previews").
@@ -107,11 +124,14 @@ void Session::look_at_disk() {
     if (present && fs::file_size(doc.path, ec) > kMaxDocumentBytes) {
       Problem p;
       p.document = d;
-      p.code = "R0002";
+      p.code = std::string(too_large_code(d));
       p.message =
           doc.path.string() + " is larger than " + std::to_string(kMaxDocumentBytes >> 20) + " MiB: not read";
       p.summary = doc.path.string() + ": error: " + p.message;
       disk_problems_.push_back(p);
+      // A build shows the problem (and a file that shrinks back is read at its next change).
+      if (time != disk_times_[d]) disk_changed_ = true;
+      disk_times_[d] = time;
       continue;
     }
     if (!present) {

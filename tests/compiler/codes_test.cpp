@@ -27,10 +27,6 @@ namespace {
 
 // Codes only a bug in LightShop produces: no input may, and none does.
 const std::set<std::string> kOnlyABugProduces = {std::string(codes::kInternalGlslRejected)};
-// Codes no test produces yet, with why. A test that comes to produce one fails this one until it
-// leaves the list, which only shrinks.
-const std::map<std::string, std::string> kNoTestProducesYet = {
-    {"R0002", "a GL call that fails after the renderer's own checks needs a driver fault"}};
 
 // The codes a file of the fail suites cannot carry, produced here from the inputs they need.
 std::set<std::string> codes_of_inputs_a_file_cannot_hold() {
@@ -89,10 +85,6 @@ TEST(Codes, EveryCodeIsProducedByATest) {
     std::string code(info.code);
     if (kOnlyABugProduces.count(code)) {
       EXPECT_FALSE(seen.count(code)) << code << " is said to come only from a bug, but a test produced it";
-      continue;
-    }
-    if (kNoTestProducesYet.count(code)) {
-      EXPECT_FALSE(seen.count(code)) << code << " is produced by a test now: take it off kNoTestProducesYet";
       continue;
     }
     EXPECT_TRUE(seen.count(code)) << "no test produces " << code << " (" << info.meaning << ")";

@@ -1,32 +1,48 @@
 // Hostile input: every case must end in a clean error or a success, never a crash or a hang.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <string_view>
 
 #include "support.h"
 
 namespace lightshop::compiler::testing {
 namespace {
 
-void expect_clean(const std::string& text, bool should_fail = true) {
+// UTF-8 characters (bytes that do not continue one) in `line`.
+uint32_t characters(std::string_view line) {
+  return uint32_t(std::count_if(line.begin(), line.end(), [](char c) { return (c & 0xC0) != 0x80; }));
+}
+
+// Checks every diagnostic `text` gets and returns how many there were.
+size_t expect_clean(const std::string& text, bool should_fail = true) {
   CompileOutput out = compile_text(text);
   if (should_fail) {
     EXPECT_FALSE(out.result.ok);
     EXPECT_TRUE(out.result.diagnostics.has_errors());
   }
   // Every place a diagnostic or note names lies inside its file, so rendering it cannot read
-  // outside the text, and every diagnostic is rendered.
+  // outside the text, and every diagnostic is rendered at its place: `FILE:LINE:COL` of the span's
+  // first byte, a column at most one past the end of its line.
   for (const Diagnostic& d : out.result.diagnostics.all()) {
-    uint32_t size = uint32_t(out.sources.file(d.span.file).text().size());
+    const SourceFile& file = out.sources.file(d.span.file);
     EXPECT_LE(d.span.begin, d.span.end) << d.code << ": " << d.message;
-    EXPECT_LE(d.span.end, size) << d.code << ": " << d.message;
+    EXPECT_LE(d.span.end, uint32_t(file.text().size())) << d.code << ": " << d.message;
     for (const DiagnosticNote& note : d.notes) {
       if (!note.has_span) continue;
       EXPECT_LE(note.span.begin, note.span.end) << d.code << " note: " << note.message;
       EXPECT_LE(note.span.end, uint32_t(out.sources.file(note.span.file).text().size())) << note.message;
     }
-    EXPECT_NE(out.human.find("[" + d.code + "]"), std::string::npos) << d.code << " is not rendered";
+    const LineColumn at = file.position(d.span.begin);
+    EXPECT_LE(at.line, file.line_count()) << d.code << ": " << d.message;
+    EXPECT_LE(at.column, characters(file.line_text(at.line)) + 1) << d.code << ": " << d.message;
+    const std::string place = file.path() + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                              ": " + (d.severity == Severity::Error ? "error" : "warning") + "[" + d.code +
+                              "]";
+    EXPECT_NE(out.human.find(place), std::string::npos) << place << " is not rendered:\n" << out.human;
   }
+  return out.result.diagnostics.all().size();
 }
 
 TEST(Hostile, EmptyAndWhitespaceFiles) {
@@ -36,14 +52,17 @@ TEST(Hostile, EmptyAndWhitespaceFiles) {
 
 TEST(Hostile, RandomBytes) {
   std::mt19937 rng(1234);
+  size_t checked = 0;
   for (int round = 0; round < 200; ++round) {
     std::string text(size_t(rng() % 400), '\0');
     for (char& c : text) c = char(rng() % 256);
-    expect_clean(text, false);
+    checked += expect_clean(text, false);
   }
+  EXPECT_GT(checked, 200u) << "random bytes should get diagnostics to check";
 }
 
 TEST(Hostile, RandomTokens) {
+  size_t checked = 0;
   const char* pieces[] = {"LtColor", "main", "(", ")", "{", "}", ";", "LtVec2", "p", "return", "=", "+", "if", "for",
                           "1", "2.5", ",", "[", "]", ".", "xyz", "LiSampleLF", "LiGetRay", "while", "else", "?", ":"};
   std::mt19937 rng(42);
@@ -51,8 +70,9 @@ TEST(Hostile, RandomTokens) {
     std::string text;
     int n = int(rng() % 60);
     for (int i = 0; i < n; ++i) text += std::string(pieces[rng() % (sizeof pieces / sizeof *pieces)]) + " ";
-    expect_clean(text, false);
+    checked += expect_clean(text, false);
   }
+  EXPECT_GT(checked, 300u) << "random tokens should get diagnostics to check";
 }
 
 TEST(Hostile, NulBytes) { expect_clean(std::string("LtColor main(LtVec2 p) {\0 return LtVec4(0); }", 46)); }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -193,6 +194,24 @@ TEST(LiveSession, DeletedFileIsReportedAndPickedUpAgain) {
   EXPECT_EQ(f.session->document(live::Document::Shader).text, back);
   for (const live::Problem& p : f.session->problems()) EXPECT_NE(p.code, "missing");
   EXPECT_NEAR(f.centre()[1], 0.0, 1e-3);
+}
+
+// A document grown past the size limit every reader of programs and scenes has is refused before
+// it is read, with that limit's code: E0005 for the program, S0011 for the scene.
+TEST(LiveSession, OversizedDocumentsGetTheSizeLimitsCodes) {
+  Fixture f("oversized");
+  ASSERT_TRUE(f.built());
+  const std::string shader_text = f.session->document(live::Document::Shader).text;
+  for (const char* name : {"s.lsl", "scene.toml"}) fs::resize_file(f.dir / name, (16u << 20) + 1);  // sparse
+  f.built();
+  std::map<live::Document, std::string> codes;
+  for (const live::Problem& p : f.session->problems()) {
+    if (p.document) codes[*p.document] = p.code;
+    EXPECT_NE(p.message.find("is larger than 16 MiB: not read"), std::string::npos) << p.message;
+  }
+  EXPECT_EQ(codes[live::Document::Shader], "E0005");
+  EXPECT_EQ(codes[live::Document::Scene], "S0011");
+  EXPECT_EQ(f.session->document(live::Document::Shader).text, shader_text) << "the editor's text is kept";
 }
 
 // A changed light field is read again; one that did not change keeps its texture.

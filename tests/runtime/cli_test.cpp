@@ -198,8 +198,8 @@ TEST(LsrenderCli, IntegerUniformsRejectFractionsAndOutOfRangeValues) {
 // Two image-plane cameras; the program reads camera 1 only, with the lens sample (1, 0). For a
 // 1×1 output the pixel centre maps to the image-plane centre, one unit in front of the lens:
 // toImage = (0, 0, -1). A thin lens of width w puts the ray's origin at position + (w/2, 0, 0)
-// and aims it at position + toImage * focal_distance (DESIGN.md §5), so dir.x / dir.z is
-// (w/2) / focal_distance.
+// and aims it at position + toImage * focal_distance (docs/scene-format.md, "Camera rays"), so
+// dir.x / dir.z is (w/2) / focal_distance.
 const char* kTwoCameras = R"([[camera]]
 name = "a"
 [[camera]]

@@ -647,6 +647,34 @@ TEST(Errors, DriverRejectionAndUnreadableProgramNameTheirCodes) {
             "R0202");
 }
 
+// A GL call that fails is R0002 and says what was being done: here the host's framebuffer has no
+// attachment, so the draw into it fails (GL_INVALID_FRAMEBUFFER_OPERATION) after every check of
+// LightShop's own has passed.
+TEST(Errors, AFailingGlCallIsR0002AndNamesWhatWasBeingDone) {
+  rt::Context& host = context();
+  const rt::Gl& gl = host.gl();
+  rt::Renderer r(host);
+  scene::Scene s;
+  s.cameras.push_back(scene::Camera{});
+  r.set_scene(s);
+  program(r, assemble("vec4 user_main(vec2 pixel) { return vec4(1.0); }\n", {}, 1), interface_for({}, 1));
+  unsigned incomplete = 0;
+  gl.GenFramebuffers(1, &incomplete);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, incomplete);
+  gl.Viewport(0, 0, 8, 8);
+  std::string code, message;
+  try {
+    r.draw_into_current_framebuffer(0, 0, 8, 8);
+  } catch (const rt::Error& e) {
+    code = e.code();
+    message = e.message();
+  }
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  gl.DeleteFramebuffers(1, &incomplete);
+  EXPECT_EQ(code, "R0002") << message;
+  EXPECT_EQ(message, "drawing into the host's framebuffer failed: GL_INVALID_FRAMEBUFFER_OPERATION");
+}
+
 // Limits are checked before memory is spent, and the message names the light field and the limit.
 TEST(Limits, ALightFieldBeyondTheGlLimitsIsAClearError) {
   lf::Geometry g;

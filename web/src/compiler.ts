@@ -33,10 +33,24 @@ export interface UniformMetadata {
   help?: string;
   widget?: 'slider' | 'number' | 'color';
 }
+// How a light field is stored and sampled (compiler::LightFieldLayout): the compile options carry
+// one per light field (CompileOptions::lightfield_layouts), and the text is written for them.
+export interface LightFieldLayout {
+  sampling: number; // 0 nearest, 1 quadralinear
+  wrap: number; // 0 border, 1 clamp, 2 repeat
+  identity: boolean; // the scene transform is the identity
+  volume: boolean; // a 3D texture, else a 2D array of views
+  sphere: boolean; // a sphere-plane light field
+  decode: number; // 8-bit texels decoded per fetch: 0 none, 1 sRGB, 2 square root
+}
+export type LightFieldLayouts = Record<string, LightFieldLayout>;
 export interface ProgramInterface {
   uniforms: UniformInfo[];
   cameras_used: number[];
   lightfields_used: number[];
+  // The layouts the text was written for, by light-field id (absent in an interface from an older
+  // lsc: then every light field is taken to be a 2D array of texels that need no decoding).
+  lightfield_layouts?: LightFieldLayouts;
   num_cameras: number;
   uses_time: boolean;
   uses_resolution: boolean;
@@ -121,8 +135,10 @@ export class Compiler {
   }
 
   version(): string { return this.m.UTF8ToString(this.m._ls_version()); }
-  compile(source: string, sceneToml = '', kinds: LightFieldKinds = {}): CompileResult {
-    return this.call('ls_compile', source, sceneToml, JSON.stringify(kinds));
+  // `layouts`: how the renderer stores each light field (Renderer.layouts()), so that the text is
+  // written for them and the renderer links it unchanged.
+  compile(source: string, sceneToml = '', kinds: LightFieldKinds = {}, layouts: LightFieldLayouts = {}): CompileResult {
+    return this.call('ls_compile', source, sceneToml, JSON.stringify(kinds), JSON.stringify(layouts));
   }
   hover(source: string, sceneToml: string, kinds: LightFieldKinds, at: Position): Hover | null {
     return this.call('ls_hover', source, sceneToml, JSON.stringify(kinds), at.line, at.character);

@@ -142,7 +142,7 @@ class Page {
   compileNow() {
     const source = this.editor.state.doc.toString();
     const t0 = performance.now();
-    const result = this.compiler.compile(source, this.sceneToml, this.kinds);
+    const result = this.compiler.compile(source, this.sceneToml, this.kinds, this.renderer.layouts());
     this.compileMs = performance.now() - t0;
     let diagnostics = result.diagnostics;
     if (result.ok && result.interface) {

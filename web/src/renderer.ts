@@ -1,15 +1,15 @@
 // A WebGL2 renderer for compiled LightShop programs: docs/glsl-interface.md, implemented as the
 // desktop runtime implements it (runtime/src/renderer.cpp): the same uniforms and derived
 // fields, both texture layouts (2D array and volume), sRGB premultiplied texels, ray tables
-// multiplied by their existence flag, the specialisation defines, a linear premultiplied float
-// frame. Where WebGL2 lacks a desktop feature the difference is made up here, not in the shader:
+// multiplied by their existence flag, programs written for the light fields as stored (layouts(),
+// the compile options' lightfield_layouts), a linear premultiplied float frame. Where WebGL2 lacks a desktop feature the difference is made up here, not in the shader:
 // - no GL_CLAMP_TO_BORDER: under `wrap = "border"` each view gets a transparent-black margin (one
 //   texel, or one 4×4 block for S3TC) and stToTex maps the data inside it, which filters exactly
 //   as a transparent border colour does;
 // - S3TC in sRGB needs WEBGL_compressed_texture_s3tc_srgb; without it BC1/BC3 are decoded on the
 //   CPU into SRGB8_ALPHA8;
 // - RGBA32F filtering needs OES_texture_float_linear; without it float data is uploaded as RGBA16F.
-import type { ProgramInterface, Scene, SceneCamera } from './compiler';
+import type { LightFieldLayout, LightFieldLayouts, ProgramInterface, Scene, SceneCamera } from './compiler';
 import { decodeBc, layerBytes, type LightFieldData } from './lightfield';
 
 export type TextureLayout = 'auto' | 'array' | 'volume';
@@ -238,24 +238,47 @@ export class Renderer {
     return result;
   }
 
-  // Takes the compiler's `#version 300 es` text and interface. Light fields the program samples
-  // must have been supplied; each is uploaded on first use. The previous program stays in use
-  // when this one fails.
+  // How each light field of the scene is (or, once uploaded, will be) stored and sampled, by id:
+  // what the compiler writes the program for (Compiler.compile's `layouts`, the compile options'
+  // lightfield_layouts), as the desktop runtime's Renderer::layouts_for says it.
+  layouts(): LightFieldLayouts {
+    const layouts: LightFieldLayouts = {};
+    this.scene.lightfields.forEach((ref, id) => {
+      const t = this.textures.get(id);
+      const data = t ? t.data : this.supplied.get(id);
+      const colour = !!data && data.content !== 'raytable';
+      layouts[id] = {
+        sampling: ref.sampling === 0 ? 0 : 1,
+        wrap: ref.wrap,
+        identity: ref.identity,
+        volume: t ? t.target === this.gl.TEXTURE_3D : colour && this.useVolume(data!),
+        sphere: t ? t.kind === 1 : colour && data!.geometry.parameterization === 'sphere-plane',
+        decode: 0, // WebGL decodes sRGB in the texture unit (SRGB8_ALPHA8)
+      };
+    });
+    return layouts;
+  }
+
+  // Takes the compiler's `#version 300 es` text and interface, written for the light fields as
+  // layouts() says they are stored; the text is linked as it is, with nothing added. Light fields
+  // the program samples must have been supplied; each is uploaded on first use. The previous
+  // program stays in use when this one fails.
   setProgram(glsl: string, iface: ProgramInterface): ProgramResult {
     for (const id of iface.lightfields_used) this.ensureTexture(id);
-    let defines = '';
+    const stored = this.layouts();
     for (const id of iface.lightfields_used) {
-      const ref = this.scene.lightfields[id];
-      const t = this.textures.get(id);
-      defines += `#define LS_LF_${id}_SAMPLING ${ref && ref.sampling === 0 ? 0 : 1}\n`;
-      defines += `#define LS_LF_${id}_WRAP ${ref ? ref.wrap : 0}\n`;
-      if (t && t.target === this.gl.TEXTURE_3D) defines += `#define LS_LF_${id}_VOLUME\n`;
-      if (t && t.kind === 1) defines += `#define LS_LF_${id}_SPHERE\n`;
-      defines += `#define LS_LF_${id}_IDENTITY ${!ref || ref.identity ? 'true' : 'false'}\n`;
+      const written = iface.lightfield_layouts?.[id];
+      const layout = stored[id];
+      if (!layout) continue;
+      const fits = written
+        ? (Object.keys(layout) as (keyof LightFieldLayout)[]).every((k) => written[k] === layout[k])
+        : !layout.volume && layout.decode === 0;
+      if (!fits)
+        throw new Error(`the GLSL was not written for light field ${id} as it is stored (its layout or modes differ); ` +
+                        'compile it with Renderer.layouts()');
     }
-    const versionEnd = glsl.indexOf('\n') + 1;
-    const version = glsl.startsWith('#version') ? glsl.slice(0, versionEnd) : '#version 300 es\n';
-    const fragment = glsl.startsWith('#version') ? version + defines + glsl.slice(versionEnd) : version + defines + glsl;
+    const version = glsl.startsWith('#version') ? glsl.slice(0, glsl.indexOf('\n') + 1) : '#version 300 es\n';
+    const fragment = glsl.startsWith('#version') ? glsl : version + glsl;
     const vertex = `${version}precision highp float;\nprecision highp int;\n${kVertexBody}`;
     const linked = this.link(vertex, fragment);
     if (!linked.program) {

@@ -9,6 +9,8 @@
 // parser's entry, ls_parse_manifest, is in manifest_api.cpp.
 #include "api.h"
 
+#include <algorithm>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -141,9 +143,51 @@ json diagnostics_json(const Unit& unit, const std::vector<lightshop::Diagnostic>
   return out;
 }
 
+// The layout of a light field as JSON: {sampling, wrap, identity, volume, sphere, decode}.
+json layout_object(const compiler::LightFieldLayout& l) {
+  return {{"sampling", l.sampling}, {"wrap", l.wrap},     {"identity", l.identity},
+          {"volume", l.volume},     {"sphere", l.sphere}, {"decode", l.decode}};
+}
+
+// `{"ID": layout, ...}`: how the page stores each light field (renderer.ts, Renderer.layouts()),
+// for CompileOptions::lightfield_layouts. Entries that are not objects are left out.
+std::map<int, compiler::LightFieldLayout> parse_layouts(const char* layouts_json) {
+  std::map<int, compiler::LightFieldLayout> layouts;
+  json j = json::parse(layouts_json ? layouts_json : "{}", nullptr, false);
+  if (!j.is_object()) return layouts;
+  for (const auto& [key, value] : j.items()) {
+    if (!value.is_object() || key.empty() || key.size() > 4 ||
+        key.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    // Read without exceptions (the wasm build ignores them): a value of another type is the default.
+    auto number = [&](const char* name, int otherwise) {
+      auto it = value.find(name);
+      return it != value.end() && it->is_number_integer() ? it->get<int>() : otherwise;
+    };
+    auto flag = [&](const char* name, bool otherwise) {
+      auto it = value.find(name);
+      return it != value.end() && it->is_boolean() ? it->get<bool>() : otherwise;
+    };
+    compiler::LightFieldLayout& l = layouts[std::stoi(key)];
+    l.sampling = number("sampling", 1) == 0 ? 0 : 1;
+    l.wrap = std::clamp(number("wrap", 0), 0, 2);
+    l.identity = flag("identity", true);
+    l.volume = flag("volume", false);
+    l.sphere = flag("sphere", false);
+    l.decode = std::clamp(number("decode", 0), 0, 2);
+  }
+  return layouts;
+}
+
+// The interface as lsc writes it, with the layouts the text was written for.
 json interface_object(const compiler::ProgramInterface& iface) {
   json j = json::parse(compiler::interface_json(iface), nullptr, false);
-  return j.is_discarded() ? json::object() : j;
+  if (j.is_discarded()) return json::object();
+  json layouts = json::object();
+  for (const auto& [id, layout] : iface.lightfield_layouts)
+    layouts[std::to_string(id)] = layout_object(layout);
+  j["lightfield_layouts"] = layouts;
+  return j;
 }
 
 json vec(const std::array<double, 3>& v) { return json::array({v[0], v[1], v[2]}); }
@@ -154,12 +198,17 @@ extern "C" {
 
 const char* ls_version() { return compiler::version().data(); }
 
-// {ok, glsl, diagnostics, interface}: the program compiled for WebGL2 (`#version 300 es`).
-// Diagnostics come from the scene (its own errors) and the program; each carries the quick fixes
-// the ide layer offers for it.
-const char* ls_compile(const char* source, const char* scene_toml, const char* kinds_json) {
+// {ok, glsl, diagnostics, interface}: the program compiled for WebGL2 (`#version 300 es`), for
+// the light fields as the page stores them (`layouts`, CompileOptions::lightfield_layouts, as the
+// native runtime compiles): the text the page links is the compiler's, unchanged. Diagnostics
+// come from the scene (its own errors) and the program; each carries the quick fixes the ide
+// layer offers for it.
+const char* ls_compile(const char* source, const char* scene_toml, const char* kinds_json,
+                       const char* layouts_json) {
   Unit unit(source, scene_toml, kinds_json);
-  compiler::CompileResult result = compiler::compile(unit.sources, unit.program, unit.options(false));
+  compiler::CompileOptions options = unit.options(false);
+  options.lightfield_layouts = parse_layouts(layouts_json);
+  compiler::CompileResult result = compiler::compile(unit.sources, unit.program, options);
   std::vector<lightshop::Diagnostic> all = unit.scene_diagnostics.all();
   all.insert(all.end(), result.diagnostics.all().begin(), result.diagnostics.all().end());
   std::optional<compiler::Analysis> analysis;

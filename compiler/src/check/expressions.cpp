@@ -160,7 +160,13 @@ const Type* Checker::check_name(Expr* e) {
     Diagnostic* d = error(codes::kUnknownName, e->span, "unknown name " + q(e->text));
     std::vector<std::string> names = visible_names();
     std::string m = closest_match(e->text, names);
-    if (!m.empty()) suggest(d, e->span, m);
+    if (!m.empty())
+      suggest(d, e->span, m);
+    else if (!options_.scene)
+      help(d,
+           "names of cameras and light fields come from a scene, and this program was checked without one: a "
+           "scene is given by `--scene SCENE.toml`, else named on the shader's first line (`// lightshop: "
+           "scene=PATH`), else found as `scene.toml` beside the shader");
     return set(e, T.error());
   }
   SymbolInfo& info = sym(s);

@@ -9,5 +9,9 @@ LtColor main(LtVec2 currentPixel) {
   // A name with a non-ASCII character is still one name: one error at each use, none after.
   LtFloat café = 1.0; //~ error[E0001]@14: `café` contains `é`
   LtFloat f = café * 2.0; //~ error[E0001]@18: `café` contains `é`
-  return LtVec4(a + f);
+  // So is a name of letters of another script alone; a symbol between numbers is not a name.
+  LtFloat é = 1.0; //~ error[E0001]@11: `é` is not a name
+  LtFloat g = é + é; //~ error[E0001]@15: `é` is not a name //~ error[E0001]@19: `é` is not a name
+  LtFloat h = 1.0 × 2.0; //~ error[E0001]@19: unexpected non-ASCII character //~ error[E0100]@18: expected `;`
+  return LtVec4(a + f + g + h);
 }
