@@ -155,7 +155,9 @@ std::map<int, compiler::LightFieldLayout> parse_layouts(const char* layouts_json
   std::map<int, compiler::LightFieldLayout> layouts;
   json j = json::parse(layouts_json ? layouts_json : "{}", nullptr, false);
   if (!j.is_object()) return layouts;
-  for (const auto& [key, value] : j.items()) {
+  for (auto entry = j.begin(); entry != j.end(); ++entry) {
+    const std::string& key = entry.key();
+    const json& value = entry.value();
     if (!value.is_object() || key.empty() || key.size() > 4 ||
         key.find_first_not_of("0123456789") != std::string::npos)
       continue;
