@@ -1,6 +1,7 @@
 // Start-up of the HCI scene (examples/hci-refocus): the wall time from exec to the first image
 // written, with where it goes, for both forms of the light field — the PNG folder imported on the
-// fly and a packed .lsf — against the floors a user meets whatever they run: a process that
+// fly (with the import cache warm, empty, and off: docs/lightfield-format.md, "The import cache")
+// and a packed .lsf — against the floors a user meets whatever they run: a process that
 // links the same libraries and exits (`lsrender --version`), opening the .lsf (`lsfield info`),
 // and LightShop's own floor (the GL context, a constant-colour program, one 512×512 frame
 // written). docs/performance.md, "Start-up", has the figures and how to read them.
@@ -209,31 +210,56 @@ int main(int argc, char** argv) {
       std::getenv("MESA_SHADER_CACHE_DISABLE") ? "Mesa's shader cache off" : "Mesa's shader cache as it is");
   std::printf("load average before: %s; %d rounds, medians\n", load_average().c_str(), rounds);
 
+  // The import cache: a folder of this run's own, filled once before the rounds (the warm case);
+  // the first run's case gets an empty folder every round; the third case turns it off.
+  const fs::path cache = tmp / "cache", empty_cache = tmp / "empty-cache";
   struct Form {
     std::string name, label;
     fs::path scene;
+    std::string cache_dir;  // LIGHTSHOP_CACHE_DIR; "" turns the cache off
   };
-  const std::vector<Form> forms = {
-      {"png", "PNG folder", scene_png}, {"lsf", ".lsf", scene_lsf}, {"bare", "floor", {}}};
+  const std::vector<Form> forms = {{"png", "PNG, cached", scene_png, cache.string()},
+                                   {"png-fill", "PNG, 1st run", scene_png, empty_cache.string()},
+                                   {"png-off", "PNG, no cache", scene_png, ""},
+                                   {"lsf", ".lsf", scene_lsf, cache.string()},
+                                   {"bare", "floor", {}, cache.string()}};
+  auto use_cache = [&](const Form& f) {
+    if (f.name == "png-fill") fs::remove_all(empty_cache);
+    if (f.cache_dir.empty()) {
+      setenv("LIGHTSHOP_CACHE_DISABLE", "true", 1);
+    } else {
+      unsetenv("LIGHTSHOP_CACHE_DISABLE");
+      setenv("LIGHTSHOP_CACHE_DIR", f.cache_dir.c_str(), 1);
+    }
+  };
+  use_cache(forms[0]);
+  const fs::path prime = tmp / "prime.png";
+  if (run({lsrender, scene_png.string(), shader.string(), "-q", "-o", prime.string()}, ignored) < 0) {
+    std::cerr << "startup_bench: the first lsrender run failed\n";
+    return 1;
+  }
   std::map<std::string, std::vector<double>> wall;
   std::map<std::string, std::map<std::string, std::vector<double>>> phase;
   for (int round = 0; round < rounds; ++round) {
+    use_cache(forms[0]);
     wall["version"].push_back(run({lsrender, "--version"}, ignored));
     if (!baseline.empty()) {
       wall["baseline version"].push_back(run({baseline, "--version"}, ignored));
       for (const Form& f : forms)
-        if (f.name != "bare")
+        if (f.name == "png-off" || f.name == "lsf")
           wall["baseline " + f.name].push_back(
               run({baseline, f.scene.string(), shader.string(), "-q", "-o", (tmp / "baseline.png").string()},
                   ignored));
     }
     wall["info"].push_back(run({lsfield, "info", lsf.string()}, ignored));
     for (const Form& f : forms) {
+      use_cache(f);
       if (f.name != "bare") {
         const fs::path out = tmp / ("lsrender-" + f.name + ".png");
         wall[f.name].push_back(
             run({lsrender, f.scene.string(), shader.string(), "-q", "-o", out.string()}, ignored));
       }
+      use_cache(f);
       std::string text;
       double spawned = 0;
       const fs::path out = tmp / ("child-" + f.name + ".png");
@@ -261,24 +287,28 @@ int main(int argc, char** argv) {
     }
 
   std::printf("\nwhole processes, exec to exit (ms)\n");
-  std::printf("  %-48s %8.0f\n", "lsrender, PNG folder imported on the fly", median(wall["png"]));
+  std::printf("  %-48s %8.0f\n", "lsrender, PNG folder, import cache warm", median(wall["png"]));
+  std::printf("  %-48s %8.0f\n", "lsrender, PNG folder, first run (cache filled)", median(wall["png-fill"]));
+  std::printf("  %-48s %8.0f\n", "lsrender, PNG folder, import cache off", median(wall["png-off"]));
   std::printf("  %-48s %8.0f\n", "lsrender, packed .lsf", median(wall["lsf"]));
   std::printf("  %-48s %8.0f\n", "floor: lsrender --version (load, relocate, exit)", median(wall["version"]));
   std::printf("  %-48s %8.0f\n", "floor: lsfield info hci.lsf (open, map, check)", median(wall["info"]));
   if (!baseline.empty()) {
     std::printf("  baseline %s:\n", baseline.c_str());
-    std::printf("  %-48s %8.0f\n", "  PNG folder", median(wall["baseline png"]));
+    std::printf("  %-48s %8.0f\n", "  PNG folder", median(wall["baseline png-off"]));
     std::printf("  %-48s %8.0f\n", "  packed .lsf", median(wall["baseline lsf"]));
     std::printf("  %-48s %8.0f\n", "  --version", median(wall["baseline version"]));
   }
 
   std::printf("\nwhere the first image's time goes (ms; lsrender's steps in its order)\n");
-  std::printf("  %-44s %10s %10s %10s\n", "", "PNG folder", ".lsf", "floor");
+  std::printf("  %-44s", "");
+  for (const Form& f : forms) std::printf(" %13s", f.label.c_str());
+  std::printf("\n");
   const std::vector<std::pair<const char*, const char*>> rows = {
       {"process start", "process start (dynamic loading to main)"},
       {"context", "EGL context (Mesa, LLVM)"},
       {"compile", "LightShop compile + glslang validation"},
-      {"read", "light field: read + decode / map"},
+      {"read", "light field: read + decode / map (+ cache)"},
       {"convert", "texels: sRGB bytes to linear bytes"},
       {"upload", "texture upload"},
       {"link", "driver compile + link"},
@@ -289,7 +319,7 @@ int main(int argc, char** argv) {
       {"first image", "exec to first image written"}};
   for (const auto& [key, label] : rows) {
     std::printf("  %-44s", label);
-    for (const Form& f : forms) std::printf(" %10.1f", median(phase[f.name][key]));
+    for (const Form& f : forms) std::printf(" %13.1f", median(phase[f.name][key]));
     std::printf("\n");
   }
   std::printf("\nload average after: %s\n", load_average().c_str());

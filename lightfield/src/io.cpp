@@ -10,6 +10,7 @@
 
 #include "image_decode.h"
 #include "lightshop/input/read_file.h"
+#include "lightshop/lightfield/cache.h"
 #include "lightshop/lightfield/image_codec.h"
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/error.h"
@@ -330,26 +331,39 @@ LightField load_folder(const fs::path& folder, const LoadOptions& options) {
   return load_views(folder, m, options);
 }
 
+namespace {
+
+// An import through the import cache: a hit maps the entry; a miss imports, then stores the
+// result when the source did not change meanwhile (the key is taken again after the import).
+LightField import_cached(const std::string& format, const fs::path& path, const LoadOptions& options) {
+  ImportOptions io;
+  io.progress = options.progress;
+  io.threads = options.threads;
+  const CacheSettings settings = options.cache ? cache_settings_from_environment() : CacheSettings{};
+  if (settings.dir.empty()) return import_any(format, path, io).lightfield;
+  bool settled = false;
+  const std::optional<std::string> key = import_cache_key(format, path, settled);
+  if (key) {
+    if (std::optional<LightField> hit = cache_lookup(settings, *key)) return std::move(*hit);
+  }
+  LightField lf = import_any(format, path, io).lightfield;
+  bool settled_after = false;
+  if (key && settled && import_cache_key(format, path, settled_after) == key) cache_store(settings, *key, lf);
+  return lf;
+}
+
+}  // namespace
+
 LightField load(const fs::path& path, const LoadOptions& options) {
   std::error_code ec;
   fs::file_status st = fs::status(path, ec);
   if (ec || !fs::exists(st))
     throw Error(ErrorKind::io, codes::io, path.string(), "no such file or folder");
   if (fs::is_regular_file(st) && is_lsf_path(path)) return load_lsf(path);
-  if (!options.format.empty()) {
-    ImportOptions io;
-    io.progress = options.progress;
-    io.threads = options.threads;
-    return import_any(options.format, path, io).lightfield;
-  }
+  if (!options.format.empty()) return import_cached(options.format, path, options);
   if (fs::is_directory(st)) {
     if (fs::exists(fs::symlink_status(path / "lightfield.toml", ec))) return load_folder(path, options);
-    if (std::string detected = detect_format(path); !detected.empty()) {
-      ImportOptions io;
-      io.progress = options.progress;
-      io.threads = options.threads;
-      return import_any(detected, path, io).lightfield;
-    }
+    if (std::string detected = detect_format(path); !detected.empty()) return import_cached(detected, path, options);
     // Opening the folder distinguishes "unreadable" from "not a light field".
     fs::directory_iterator it(path, ec);
     if (ec)

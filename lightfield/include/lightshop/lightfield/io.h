@@ -20,6 +20,9 @@ struct LoadOptions {
   std::string format;
   Progress progress;
   int threads = 0;  // 0: std::thread::hardware_concurrency()
+  // Sources that need importing go through the import cache (cache.h) unless this is false or
+  // the environment turns it off.
+  bool cache = true;
 };
 
 // A folder with lightfield.toml, a .lsf file, or (with options.format) a source to import.
