@@ -250,14 +250,20 @@ PartitionName=main Nodes={host} Default=YES MaxTime=INFINITE State=UP OverSubscr
         raise AssertionError(f"job {job} still running after {seconds} s\n{self.logs()}")
 
 
-def is_task_process(pid):
-    """Whether process `pid` is an lsrender (the array task's renderer)."""
+def is_task_process(pid, task):
+    """Whether process `pid` is the renderer of array task `task`: an lsrender whose environment
+    says it belongs to that task. A listed id can belong to another task's step by the time it is
+    checked (the tasks share this one node), and killing that one would lose a frame the test
+    expects to find."""
     try:
         with open(f"/proc/{pid}/cmdline", "rb") as f:
             argv = [a.decode(errors="replace") for a in f.read().split(b"\0") if a]
+        with open(f"/proc/{pid}/environ", "rb") as f:
+            environment = f.read().split(b"\0")
     except OSError:
         return False
-    return bool(argv) and os.path.basename(argv[0]) == "lsrender"
+    return (bool(argv) and os.path.basename(argv[0]) == "lsrender"
+            and f"SLURM_ARRAY_TASK_ID={task}".encode() in environment)
 
 
 def frame_name(frame):
@@ -368,7 +374,7 @@ def main():
         for pid in pids:
             # Only the task's renderer, checked just before the kill: a listed id may belong to a
             # step helper, or have ended and been reused by a process of another test beside this one.
-            if pid <= 1 or pid == os.getpid() or not is_task_process(pid):
+            if pid <= 1 or pid == os.getpid() or not is_task_process(pid, KILLED_TASK):
                 continue
             try:
                 os.kill(pid, signal.SIGKILL)
