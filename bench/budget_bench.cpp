@@ -12,11 +12,15 @@
 // machine code at the first draw); the parent reads the child's peak resident memory from
 // wait4() and subtracts that of a program that returns a constant colour.
 //
-// usage: budget_bench [--units N] [--rounds R] [--child-seconds S]
-//   --units: the larger size of each family, in estimated units (default 60 000; the smaller is
-//   half); --rounds: runs per size, the median kept (default 1); --child-seconds: a program whose
-//   compile and frame take longer is ended and reported (default 120). Last, the compile time of
-//   8 to 16 loops one after another, which grows by a factor per loop.
+// usage: budget_bench [--units N] [--rounds R] [--child-seconds S] [--loops]
+//   --loops: only the loop shapes; --units: the larger size of each family, in estimated units (default 60
+//   000; the smaller is half); --rounds: runs per size, the median kept (default 1); --child-seconds: a
+//   program whose compile and frame take longer is ended and reported (default 120). Last, the compile time
+//   of 8 to 16 loops in several shapes (one after another, in a function called n times, nested...), compiled
+//   past the loop limit (E0501): it grows by a factor per loop in some shapes only.
+// `budget_bench --child FILE [--past-limits]` is one child run (prints units and compile_ms);
+// LIGHTSHOP_BENCH_DUMP=FILE writes the GLSL the driver gets, LIGHTSHOP_BENCH_GLSL=FILE draws that
+// file instead (LP_NUM_THREADS=0 steadies the times).
 #include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -93,19 +97,82 @@ const std::vector<Family>& families() {
   return all;
 }
 
-// `n` loops one after another, each of three iterations: llvmpipe's compile time grows by a
-// factor for every loop added (docs/performance.md), which no per-unit weight can model.
-std::string sequential_loops(int n) {
-  std::string s = "uniform LtInt count = 3;\nLtColor main(LtVec2 p) {\n  LtFloat x = p.x;\n";
-  for (int i = 0; i < n; ++i)
-    s += "  for (LtInt i = 0; i < count; ++i) { x = x * 1.0001 + " + lens(i) + "; }\n";
-  return s + "  return LtColor(x, 0.0, 0.0, 1.0);\n}\n";
+// Loop shapes: `n` loops laid out in one way. llvmpipe's compile time grows by a factor for every
+// loop added one after another outside other loops, and for every level of nesting, which no
+// per-unit weight can model (docs/language.md, "Loops one after another and nested").
+struct LoopShape {
+  const char* name;
+  std::function<std::string(int n)> program;
+};
+
+std::string loop_program(const std::string& globals, const std::string& body) {
+  return "uniform LtInt count = 3;\n" + globals + "LtColor main(LtVec2 p) {\n  LtFloat x = p.x;\n" + body +
+         "  return LtColor(x, 0.0, 0.0, 1.0);\n}\n";
+}
+
+std::string one_loop(int i, const std::string& bound) {
+  return "for (LtInt i = 0; i < " + bound + "; ++i) { x = x * 1.0001 + " + lens(i) + "; }";
+}
+
+const std::vector<LoopShape>& loop_shapes() {
+  static const std::vector<LoopShape> all = {
+      {"in a row, uniform count",
+       [](int n) {
+         std::string body;
+         for (int i = 0; i < n; ++i) body += "  " + one_loop(i, "count") + "\n";
+         return loop_program("", body);
+       }},
+      {"in a row, constant count",
+       [](int n) {
+         std::string body;
+         for (int i = 0; i < n; ++i) body += "  " + one_loop(i, "3") + "\n";
+         return loop_program("", body);
+       }},
+      {"in a row, computed count",
+       [](int n) {
+         std::string body;
+         for (int i = 0; i < n; ++i) body += "  " + one_loop(i, "LtInt(p.x) % 4 + 2") + "\n";
+         return loop_program("", body);
+       }},
+      {"a function's loop, n calls",
+       [](int n) {
+         std::string body;
+         for (int i = 0; i < n; ++i) body += "  x = f(x, " + lens(i) + ");\n";
+         return loop_program(
+             "LtFloat f(LtFloat x, LtFloat k) {\n  for (LtInt i = 0; i < count; ++i) { x = x * 1.0001 + k; "
+             "}\n"
+             "  return x;\n}\n",
+             body);
+       }},
+      {"n/2 nested pairs in a row",
+       [](int n) {
+         std::string body;
+         for (int i = 0; i < n / 2; ++i)
+           body += "  for (LtInt j = 0; j < count; ++j) { " + one_loop(i, "count") + " }\n";
+         return loop_program("", body);
+       }},
+      {"in a row inside one loop",
+       [](int n) {
+         std::string body = "  for (LtInt j = 0; j < count; ++j) {\n";
+         for (int i = 0; i < n; ++i) body += "    " + one_loop(i, "count") + "\n";
+         return loop_program("", body + "  }\n");
+       }},
+      {"nested n deep (count 2)",
+       [](int n) {
+         std::string body;
+         for (int i = 0; i < n; ++i)
+           body += "  for (LtInt i" + std::to_string(i) + " = 0; i" + std::to_string(i) +
+                   " < count - 1; ++i" + std::to_string(i) + ")\n";
+         return loop_program("", body + "    x = x * 1.0001 + 0.1;\n");
+       }},
+  };
+  return all;
 }
 
 const char* kConstant = "LtColor main(LtVec2 p) {\n  return LtColor(0.5, 0.25, 0.0, 1.0);\n}\n";
 
 // The child: one program compiled and drawn as lsrender would; prints `units=… compile_ms=…`.
-int child(const fs::path& file) {
+int child(const fs::path& file, bool past_limits) {
   try {
     auto context = rt::create_context(rt::Backend::Egl, 1, 1);
     rt::Renderer renderer(*context);
@@ -124,9 +191,38 @@ int child(const fs::path& file) {
     small.samples = 1;
     renderer.set_lightfield(0, lf::synthesize(lf::synth_scenes().front().name, small));
     lightshop::DiagnosticList diagnostics;
-    if (!renderer.load_program(file, diagnostics)) {
+    if (past_limits) {
+      // Compiled here without the loop limit (E0501), to measure what the driver does past it.
+      std::ifstream in(file);
+      std::stringstream text;
+      text << in.rdbuf();
+      lightshop::SourceManager sources;
+      lightshop::compiler::CompileOptions options;
+      options.loop_limits = false;
+      lightshop::compiler::CompileResult r =
+          lightshop::compiler::compile(sources, sources.add(file.string(), text.str()), options);
+      if (!r.ok || !renderer.set_program_glsl(r.glsl, r.interface, diagnostics)) {
+        std::cerr << lightshop::render_human(r.diagnostics.all(), sources)
+                  << lightshop::render_human(diagnostics.all(), renderer.sources());
+        return 1;
+      }
+    } else if (!renderer.load_program(file, diagnostics)) {
       std::cerr << lightshop::render_human(diagnostics.all(), renderer.sources());
       return 1;
+    }
+    // LIGHTSHOP_BENCH_DUMP=FILE writes the GLSL as the driver gets it; LIGHTSHOP_BENCH_GLSL=FILE
+    // draws that file instead, with the program's interface (for measuring edited generated code,
+    // docs/performance.md).
+    if (const char* dump = std::getenv("LIGHTSHOP_BENCH_DUMP")) std::ofstream(dump) << renderer.glsl();
+    if (const char* glsl = std::getenv("LIGHTSHOP_BENCH_GLSL")) {
+      std::ifstream in(glsl);
+      std::stringstream text;
+      text << in.rdbuf();
+      if (!in || !renderer.set_program_glsl(text.str(), renderer.interface(), diagnostics)) {
+        std::cerr << "budget_bench: " << glsl << " did not compile\n"
+                  << lightshop::render_human(diagnostics.all(), renderer.sources());
+        return 1;
+      }
     }
     renderer.draw(1, 1);
     const rt::StartupTimes& t = renderer.startup_times();
@@ -149,7 +245,7 @@ struct Run {
 
 int g_child_seconds = 120;
 
-Run spawn(const std::string& self, const fs::path& file) {
+Run spawn(const std::string& self, const fs::path& file, bool past_limits = false) {
   int fds[2];
   if (pipe(fds) != 0) return {};
   posix_spawn_file_actions_t actions;
@@ -157,8 +253,9 @@ Run spawn(const std::string& self, const fs::path& file) {
   posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
   posix_spawn_file_actions_addclose(&actions, fds[0]);
   std::string path = file.string();
-  std::vector<char*> args = {const_cast<char*>(self.c_str()), const_cast<char*>("--child"), path.data(),
-                             nullptr};
+  std::vector<char*> args = {const_cast<char*>(self.c_str()), const_cast<char*>("--child"), path.data()};
+  if (past_limits) args.push_back(const_cast<char*>("--past-limits"));
+  args.push_back(nullptr);
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -208,19 +305,23 @@ Run median_of(const std::string& self, const fs::path& file, int rounds) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 3 && std::string(argv[1]) == "--child") return child(argv[2]);
+  if (argc >= 3 && std::string(argv[1]) == "--child")
+    return child(argv[2], argc == 4 && std::string(argv[3]) == "--past-limits");
   long long target_units = 60000;
   int rounds = 1;
+  bool loops_only = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--units" && i + 1 < argc)
       target_units = std::atoll(argv[++i]);
     else if (a == "--rounds" && i + 1 < argc)
       rounds = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--loops")
+      loops_only = true;
     else if (a == "--child-seconds" && i + 1 < argc)
       g_child_seconds = std::max(1, std::atoi(argv[++i]));
     else {
-      std::cerr << "usage: budget_bench [--units N] [--rounds R] [--child-seconds S]\n";
+      std::cerr << "usage: budget_bench [--units N] [--rounds R] [--child-seconds S] [--loops]\n";
       return 2;
     }
   }
@@ -245,7 +346,7 @@ int main(int argc, char** argv) {
   std::printf("%-11s %9s %8s %8s %9s %9s %10s %10s %10s\n", "family", "units/it", "items", "units", "MB",
               "ms", "MB/kunit", "ms/kunit", "vs arith");
   double arithmetic_mb_per_kunit = 0;
-  for (const Family& f : families()) {
+  for (const Family& f : loops_only ? std::vector<Family>{} : families()) {
     // Units per item from a program of 100 items, then two sizes: half the target, the target.
     Run probe = median_of(self, write("probe.lsl", f.program(100)), 1);
     if (!probe.ok) {
@@ -273,20 +374,33 @@ int main(int argc, char** argv) {
                   r == &a ? "" : std::to_string(ms).substr(0, 6).c_str(),
                   r == &a ? "" : std::to_string(mb / arithmetic_mb_per_kunit).substr(0, 5).c_str());
   }
-  // Loops: the driver's compile time against the number of loops, one after another.
-  std::printf("\n%-11s %8s %9s %9s\n", "loops", "units", "MB", "ms");
-  for (int n : {8, 10, 12, 14, 16}) {
-    Run r = median_of(self, write("loops.lsl", sequential_loops(n)), 1);
-    if (r.timed_out) {
-      std::printf("%-11d  over %d s: ended\n", n, g_child_seconds);
-      break;
+  // Loops: the driver's compile time against the number of loops, shape by shape, compiled past
+  // the loop limit (E0501) to show why it is where it is. A shape stops at its first size past
+  // --child-seconds.
+  std::printf(
+      "\ndriver compile and first frame, ms above the floor, against the number of loops n (limit %lld "
+      "in a row, %d deep)\n%-28s",
+      static_cast<long long>(lightshop::compiler::kLoopsInSequenceLimit),
+      lightshop::compiler::kLoopNestingLimit, "shape");
+  const std::vector<int> sizes = {8, 10, 12, 13, 14, 16};
+  for (int n : sizes) std::printf(" %8d", n);
+  std::printf("\n");
+  for (const LoopShape& shape : loop_shapes()) {
+    std::printf("%-28s", shape.name);
+    for (int n : sizes) {
+      Run r = spawn(self, write("loops.lsl", shape.program(n)), true);
+      if (r.timed_out) {
+        std::printf(" %8s", ">limit");
+        break;
+      }
+      if (!r.ok) {
+        std::fprintf(stderr, "\nbudget_bench: %s, %d loops, did not run\n", shape.name, n);
+        return 1;
+      }
+      std::printf(" %8.0f", r.compile_ms - floor.compile_ms);
+      std::fflush(stdout);
     }
-    if (!r.ok) {
-      std::fprintf(stderr, "budget_bench: %d loops did not run\n", n);
-      return 1;
-    }
-    std::printf("%-11d %8lld %9.0f %9.0f\n", n, r.units, r.peak_mb - floor.peak_mb,
-                r.compile_ms - floor.compile_ms);
+    std::printf("\n");
   }
   std::printf(
       "MB/kunit and ms/kunit: the driver's extra peak memory and compile time per 1 000 estimated\n"

@@ -1,13 +1,20 @@
 #include "complexity.h"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "diagnostic_codes.h"
 
 namespace lightshop::compiler {
 namespace {
+
+struct LoopShape {
+  int64_t outside = 0;  // loops with no loop inside that run outside every loop, once inlined
+  int depth = 0;        // the deepest nesting of loops, once inlined
+};
 
 class Estimator {
  public:
@@ -16,12 +23,22 @@ class Estimator {
     for (int f : program.function_order) {
       const FunctionDecl* d = program.symbols[size_t(f)].decl;
       cost_[f] = d && d->body ? statement(d->body) : 1;
+      if (d && d->body) loop_shapes_[f] = loop_shape(d->body);
     }
   }
   int64_t of(int function) const {
     auto it = cost_.find(function);
     return it == cost_.end() ? 0 : it->second;
   }
+  LoopShape loops_of(int function) const {
+    auto it = loop_shapes_.find(function);
+    return it == loop_shapes_.end() ? LoopShape{} : it->second;
+  }
+  // The loops inside a loop statement (its body, condition and step), once inlined.
+  LoopShape inside(const Stmt* loop) const {
+    return combine({loop_shape(loop->then_branch), loop_shape(loop->expr), loop_shape(loop->step)});
+  }
+  const FunctionDecl* declaration(int function) const { return program_.symbols[size_t(function)].decl; }
 
  private:
   static bool is_loop(const Stmt* s) {
@@ -71,8 +88,67 @@ class Estimator {
   // Far past the budget is as good as infinite; keeps deep call chains from overflowing.
   static int64_t saturate(int64_t v) { return std::min<int64_t>(v, int64_t(1) << 50); }
 
+  // How the loops of a statement lie once every call is inlined (docs/language.md, "Loops
+  // one after another and nested"): those it runs outside every loop that have no loop inside,
+  // and how deep its loops nest.
+  LoopShape loop_shape(const Stmt* s) const {
+    if (does_nothing(s)) return {};
+    if (is_loop(s)) {
+      const LoopShape inside = this->inside(s);
+      const LoopShape before = loop_shape(s->init);  // a `for` initialiser runs once, before the loop
+      return {before.outside + (inside.depth == 0 ? 1 : 0), std::max(before.depth, 1 + inside.depth)};
+    }
+    std::vector<LoopShape> parts;
+    for (const Stmt* c : s->body) parts.push_back(loop_shape(c));
+    for (const Declarator& d : s->declarators) parts.push_back(loop_shape(d.init));
+    for (const Stmt* c : {s->init, s->then_branch, s->else_branch}) parts.push_back(loop_shape(c));
+    for (const Expr* e : {s->expr, s->step}) parts.push_back(loop_shape(e));
+    return combine(parts);
+  }
+  LoopShape loop_shape(const Expr* e) const {
+    if (!e) return {};
+    std::vector<LoopShape> parts;
+    for (const Expr* o : e->operands) parts.push_back(loop_shape(o));
+    if (e->kind == ExprKind::Call && e->checked.symbol >= 0) parts.push_back(loops_of(e->checked.symbol));
+    return combine(parts);
+  }
+  static LoopShape combine(const std::vector<LoopShape>& parts) {
+    LoopShape all;
+    for (const LoopShape& p : parts) {
+      all.outside = saturate(all.outside + p.outside);
+      all.depth = std::max(all.depth, p.depth);
+    }
+    return all;
+  }
+
   const CheckedProgram& program_;
   std::map<int, int64_t> cost_;
+  std::map<int, LoopShape> loop_shapes_;
+};
+
+// The statements and calls of a function body that run outside every loop, in source order, for
+// finding the loop that goes past a limit: `loop` sees each loop statement outside loops, `call`
+// each call of a user function outside loops; either returns true to stop the walk.
+struct OutsideLoops {
+  std::function<bool(const Stmt*)> loop;
+  std::function<bool(const Expr*)> call;
+
+  bool walk(const Stmt* s) const {
+    if (does_nothing(s)) return false;
+    if (s->kind == StmtKind::While || s->kind == StmtKind::DoWhile || s->kind == StmtKind::For)
+      return walk(s->init) || loop(s);
+    for (const Stmt* c : s->body)
+      if (walk(c)) return true;
+    for (const Declarator& d : s->declarators)
+      if (walk(d.init)) return true;
+    return walk(s->init) || walk(s->expr) || walk(s->step) || walk(s->then_branch) || walk(s->else_branch);
+  }
+  bool walk(const Expr* e) const {
+    if (!e) return false;
+    for (const Expr* o : e->operands)
+      if (walk(o)) return true;
+    return e->kind == ExprKind::Call && e->checked.symbol >= 0 && call(e);
+  }
 };
 
 std::string thousands(int64_t v) {
@@ -105,6 +181,61 @@ int64_t check_complexity(const CheckedProgram& program, DiagnosticList& diagnost
                          "function its whole body; sample in a loop instead of writing calls out "
                          "(docs/language.md, \"Complexity budget\")"});
   return estimate;
+}
+
+bool check_loop_shape(const CheckedProgram& program, DiagnosticList& diagnostics) {
+  if (!program.main || program.main->symbol < 0) return true;
+  const Estimator estimator(program);
+  const LoopShape shape = estimator.loops_of(program.main->symbol);
+  if (shape.outside <= kLoopsInSequenceLimit && shape.depth <= kLoopNestingLimit) return true;
+  // The loop to point at, found by walking the program as the driver sees it (every call
+  // inlined) outside loops; `calls` are the calls, from main inwards, that lead to it.
+  const bool too_many = shape.outside > kLoopsInSequenceLimit;
+  int64_t before = 0;  // loops with no loop inside met so far
+  const Stmt* culprit = nullptr;
+  std::vector<const Expr*> calls;
+  std::function<bool(const Stmt*)> search = [&](const Stmt* body) {
+    OutsideLoops walker;
+    walker.loop = [&](const Stmt* loop) {
+      const LoopShape inside = estimator.inside(loop);
+      if (too_many ? inside.depth == 0 && ++before > kLoopsInSequenceLimit
+                   : 1 + inside.depth > kLoopNestingLimit)
+        culprit = loop;
+      return culprit != nullptr;
+    };
+    walker.call = [&](const Expr* call) {
+      const LoopShape callee = estimator.loops_of(call->checked.symbol);
+      if (too_many ? before + callee.outside <= kLoopsInSequenceLimit : callee.depth <= kLoopNestingLimit) {
+        before += callee.outside;
+        return false;
+      }
+      calls.push_back(call);
+      return search(estimator.declaration(call->checked.symbol)->body);
+    };
+    return walker.walk(body);
+  };
+  search(program.main->body);
+  Span at = culprit ? culprit->span : program.main->name_span;
+  Diagnostic& d =
+      too_many
+          ? diagnostics.error(codes::kTooManyLoops, at,
+                              "this program has " + thousands(shape.outside) +
+                                  " loops outside any other loop once every call is inlined (counting only "
+                                  "loops with no loop inside), over the limit of " +
+                                  std::to_string(kLoopsInSequenceLimit) + "; this is the first past it")
+          : diagnostics.error(codes::kTooManyLoops, at,
+                              "this loop nests loops " + std::to_string(shape.depth) +
+                                  " deep once every call is inlined, over the limit of " +
+                                  std::to_string(kLoopNestingLimit));
+  for (const Expr* call : calls)
+    d.notes.push_back(DiagnosticNote{call->span, true, "in the function called here"});
+  d.notes.push_back(DiagnosticNote{
+      Span{}, false,
+      too_many ? "a GL driver's compile time grows by a factor for each loop one after another; put them "
+                 "in one loop, or inside a loop (docs/language.md, \"Loops one after another and nested\")"
+               : "a GL driver's compile time grows by a factor for each level of loop nesting "
+                 "(docs/language.md, \"Loops one after another and nested\")"});
+  return false;
 }
 
 }  // namespace lightshop::compiler

@@ -19,6 +19,12 @@ namespace lightshop::compiler {
 // The estimate for `main` (loops as the writer emits them: a loop with no loop inside twice).
 int64_t estimate_complexity(const CheckedProgram& program);
 
+// Adds E0501 at the loop past a limit when, once every call is inlined, more loops with no loop
+// inside run outside every loop than kLoopsInSequenceLimit, or loops nest deeper than
+// kLoopNestingLimit: a GL driver's compile time grows by a factor per loop there (llvmpipe's
+// LLVM follows its one loop counter from loop to loop). Returns whether the program is within.
+bool check_loop_shape(const CheckedProgram& program, DiagnosticList& diagnostics);
+
 // Adds E0500 at `main` when the estimate exceeds the budget; returns the estimate.
 int64_t check_complexity(const CheckedProgram& program, DiagnosticList& diagnostics);
 

@@ -144,8 +144,14 @@ std::string Generator::main_function() {
 }  // namespace generate
 
 GeneratedProgram generate_program(uint64_t seed, const GeneratorOptions& options) {
-  generate::Generator g(seed, options);
-  return g.run(seed);
+  GeneratedProgram program;
+  for (uint64_t attempt = 0; attempt < kGeneratorTries; ++attempt) {
+    // The first try is the seed's own program, so seeds that need no retry are unchanged.
+    generate::Generator g(attempt == 0 ? seed : seed ^ (attempt * 0x9E3779B97F4A7C15ull), options);
+    program = g.run(seed);
+    if (!options.accept || options.accept(program.text)) break;
+  }
+  return program;
 }
 
 const std::vector<std::string>& construct_names() {

@@ -21,6 +21,7 @@
 
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
+#include "lightshop/diagnostics/codes.h"
 #include "lightshop/difftest/generator.h"
 #include "lightshop/difftest/gl_worker.h"
 #include "lightshop/difftest/reduce.h"
@@ -82,6 +83,14 @@ struct World {
   lightfield::LightField cards;
   lightfield::LightField ball;
 };
+
+// The names programs are checked against: camera `view` and `ballcam`, light fields `cards` (a
+// colour light field) and `ball` (a ray table).
+compiler::SceneSymbols scene_symbols(const scene::Scene& scene) {
+  return scene::symbols(scene, [](const scene::LightFieldRef& ref) {
+    return ref.id == 1 ? compiler::LightFieldContent::RayTable : compiler::LightFieldContent::Color;
+  });
+}
 
 World make_world() {
   World w;
@@ -306,11 +315,7 @@ class Tester {
  private:
   using Clock = std::chrono::steady_clock;
 
-  compiler::SceneSymbols program_symbols() const {
-    return scene::symbols(world_.scene, [](const scene::LightFieldRef& ref) {
-      return ref.id == 1 ? compiler::LightFieldContent::RayTable : compiler::LightFieldContent::Color;
-    });
-  }
+  compiler::SceneSymbols program_symbols() const { return scene_symbols(world_.scene); }
   static double seconds_since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
   }
@@ -460,10 +465,28 @@ int lsdiff_main(int argc, char** argv) {
     std::cout << (missing.empty() ? "\n" : ")\n");
     return static_cast<int>(missing.size());
   };
+  // A program past the compiler's limits is generated again (generator.h): a random program
+  // can have more loops one after another than a driver compiles in reasonable time.
+  const compiler::SceneSymbols symbols = scene_symbols(make_world().scene);
+  difftest::GeneratorOptions generator_options;
+  generator_options.accept = [&symbols](const std::string& text) {
+    SourceManager sources;
+    compiler::CompileOptions options;
+    options.scene = &symbols;
+    options.check_only = true;
+    options.validate = false;
+    const compiler::CompileResult r = compiler::compile(sources, sources.add("generated.lsl", text), options);
+    // The compiler's budgets (E0500, E0501) are the codes of phase "budgets" in the registry.
+    for (const auto& d : r.diagnostics.all())
+      for (const codes::CodeInfo& c : codes::kAll)
+        if (c.code == d.code && c.phase == "budgets") return false;
+    return true;
+  };
   if (o.generate_only) {
     std::map<std::string, long> coverage;
     for (int n = 0; n < o.count; ++n)
-      for (const auto& [k, c] : difftest::generate_program(o.seed + static_cast<uint64_t>(n)).coverage)
+      for (const auto& [k, c] :
+           difftest::generate_program(o.seed + static_cast<uint64_t>(n), generator_options).coverage)
         coverage[k] += c;
     return print_coverage(coverage) > 0 ? 1 : 0;
   }
@@ -542,7 +565,7 @@ int lsdiff_main(int argc, char** argv) {
     } else {
       for (int n = 0; n < o.count; ++n) {
         const uint64_t seed = o.seed + static_cast<uint64_t>(n);
-        difftest::GeneratedProgram p = difftest::generate_program(seed);
+        difftest::GeneratedProgram p = difftest::generate_program(seed, generator_options);
         for (const auto& [k, c] : p.coverage) coverage[k] += c;
         const std::string name = "seed-" + std::to_string(seed) + ".lsl";
         if (o.print) std::cout << "// " << name << "\n" << p.text << std::flush;  // before a crash

@@ -42,6 +42,9 @@ struct CompileOptions {
   bool line_directives = true;          // emit `#line` so driver messages map to LightShop lines
   bool validate = true;                 // run glslang over the output (an internal error if it fails)
   bool check_only = false;              // stop after checking
+  // E0501, loops one after another and nested (docs/language.md). Off only to measure what a
+  // driver does past the limit (bench/budget_bench); lsc, lsrender and the runtime keep it on.
+  bool loop_limits = true;
   // By light-field id: how the runtime stores each light field, so that the text is written for
   // it (Tint's writer options). Light fields without an entry are sampled through their uniforms.
   // glslang validates the text as written: what the driver compiles is exactly what was checked.
@@ -117,6 +120,11 @@ inline std::pair<int, LoopStop> decode_loop_status(int status) {
 // The complexity budget (docs/language.md, "Complexity budget"): a program whose estimate, in
 // units once every call is inlined, exceeds it is error E0500 before any driver sees it.
 inline constexpr int64_t kComplexityBudget = 400'000;
+// Loops one after another and nested (docs/language.md): once every call is inlined, at most this
+// many loops with no loop inside run outside every loop, and loops nest at most this deep; past
+// either it is error E0501 before any driver sees the program.
+inline constexpr int64_t kLoopsInSequenceLimit = 12;
+inline constexpr int kLoopNestingLimit = 12;
 
 struct ProgramInterface {
   std::vector<UniformInfo> uniforms;

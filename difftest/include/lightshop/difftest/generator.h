@@ -13,6 +13,7 @@
 //   any implementation (dyadic literals, pixel coordinates, integers and sums and products of
 //   these within 22 significant bits); transcendental results never decide control flow.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -24,7 +25,13 @@ struct GeneratorOptions {
   int max_statements = 8;       // per block
   int max_block_depth = 3;
   int max_expression_depth = 3;
+  // When set, a program it refuses is generated again from seeds derived from this one (the same
+  // seed always gives the same program), up to kGeneratorTries programs in all. lsdiff passes the
+  // compiler's checks that a random program can fail however well-typed it is: the complexity
+  // budget and the loops one after another and nested (docs/language.md, "Limits").
+  std::function<bool(const std::string& text)> accept;
 };
+inline constexpr int kGeneratorTries = 16;
 
 struct GeneratedProgram {
   std::string text;
