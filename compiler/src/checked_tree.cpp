@@ -2,6 +2,7 @@
 
 #include "ast.h"
 #include "checker.h"
+#include "complexity.h"
 #include "glsl_writer.h"
 
 namespace lightshop::compiler {
@@ -21,6 +22,8 @@ std::unique_ptr<CheckedTree> check_tree(const SourceManager& sources, FileId fil
   bool failed = local.has_errors();
   diagnostics.append(local);
   if (failed) return nullptr;
+  // Loops run as the writer would emit them (loop_shape.h); the budget is compile()'s to enforce.
+  estimate_complexity(*tree->program);
   // The interface (uniform defaults, scene objects used) comes from checking; nothing is written.
   tree->interface = program_interface(*tree->program, GlslNames(*tree->program), options);
   return tree;

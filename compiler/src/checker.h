@@ -6,6 +6,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "ast.h"
@@ -64,6 +65,9 @@ struct CheckedProgram {
   bool dynamic_camera = false;
   int num_cameras = 1;
   int num_lightfields = 1;
+  // Every loop statement's iterations per pass (loop_shape.h), decided with the complexity
+  // estimate, which weighs its body (estimate_complexity).
+  std::unordered_map<const Stmt*, int> iterations_per_pass;
   // For tools.
   std::vector<Reference> references;
   std::vector<ExpressionType> expression_types;

@@ -3,15 +3,19 @@
 #include <algorithm>
 #include <map>
 #include <string>
+#include <unordered_map>
 
 #include "diagnostic_codes.h"
+#include "loop_shape.h"
 
 namespace lightshop::compiler {
 namespace {
 
 class Estimator {
  public:
-  explicit Estimator(const CheckedProgram& program) : program_(program) {
+  // Records each loop's iterations per pass in `shapes`.
+  Estimator(const CheckedProgram& program, std::unordered_map<const Stmt*, int>& shapes)
+      : program_(program), shapes_(shapes) {
     // Callees come before callers, so each call finds its callee's cost already known.
     for (int f : program.function_order) {
       const FunctionDecl* d = program.symbols[size_t(f)].decl;
@@ -24,17 +28,6 @@ class Estimator {
   }
 
  private:
-  static bool is_loop(const Stmt* s) {
-    return s && (s->kind == StmtKind::While || s->kind == StmtKind::DoWhile || s->kind == StmtKind::For);
-  }
-  static bool contains_loop(const Stmt* s) {
-    if (!s) return false;
-    if (is_loop(s)) return true;
-    for (const Stmt* c : s->body)
-      if (contains_loop(c)) return true;
-    return contains_loop(s->init) || contains_loop(s->then_branch) || contains_loop(s->else_branch);
-  }
-
   int64_t statement(const Stmt* s) {
     if (!s) return 0;
     int64_t n = 1;
@@ -42,9 +35,13 @@ class Estimator {
     for (const Declarator& d : s->declarators) n += expression(d.init);
     n += expression(s->expr) + expression(s->step) + statement(s->init) + statement(s->else_branch);
     int64_t body = statement(s->then_branch);
-    // The writer emits the body of a loop with no loop inside twice (docs/language.md).
-    if (is_loop(s) && !contains_loop(s->then_branch))
-      body = 2 * (body + expression(s->expr) + expression(s->step));
+    // The writer emits a light loop's body, condition and step twice (loop_shape.h).
+    if (is_loop(s)) {
+      const int64_t pass = body + expression(s->expr) + expression(s->step);
+      const int per_pass = decide_iterations_per_pass(s, pass);
+      shapes_[s] = per_pass;
+      if (per_pass > 1) body = saturate(per_pass * pass);
+    }
     return saturate(n + body);
   }
 
@@ -72,6 +69,7 @@ class Estimator {
   static int64_t saturate(int64_t v) { return std::min<int64_t>(v, int64_t(1) << 50); }
 
   const CheckedProgram& program_;
+  std::unordered_map<const Stmt*, int>& shapes_;
   std::map<int, int64_t> cost_;
 };
 
@@ -86,12 +84,14 @@ std::string thousands(int64_t v) {
 
 }  // namespace
 
-int64_t estimate_complexity(const CheckedProgram& program) {
+int64_t estimate_complexity(CheckedProgram& program) {
+  program.iterations_per_pass.clear();
+  const Estimator estimator(program, program.iterations_per_pass);
   if (!program.main || program.main->symbol < 0) return 0;
-  return Estimator(program).of(program.main->symbol);
+  return estimator.of(program.main->symbol);
 }
 
-int64_t check_complexity(const CheckedProgram& program, DiagnosticList& diagnostics) {
+int64_t check_complexity(CheckedProgram& program, DiagnosticList& diagnostics) {
   const int64_t estimate = estimate_complexity(program);
   if (estimate <= kComplexityBudget) return estimate;
   Diagnostic& d = diagnostics.error(

@@ -16,10 +16,12 @@ namespace lightshop::compiler {
 // once inlined; on llvmpipe each call costs about 4.6 MB of compile memory, 400 calls ≈ 2 GB).
 // The budget itself, kComplexityBudget, is public (compiler.h).
 
-// The estimate for `main` (loops as the writer emits them: a loop with no loop inside twice).
-int64_t estimate_complexity(const CheckedProgram& program);
+// The estimate for `main` (loops as the writer emits them: a light loop's body twice). Also
+// decides every loop's iterations per pass (loop_shape.h), which depend on its body's weight,
+// into program.iterations_per_pass.
+int64_t estimate_complexity(CheckedProgram& program);
 
 // Adds E0500 at `main` when the estimate exceeds the budget; returns the estimate.
-int64_t check_complexity(const CheckedProgram& program, DiagnosticList& diagnostics);
+int64_t check_complexity(CheckedProgram& program, DiagnosticList& diagnostics);
 
 }  // namespace lightshop::compiler

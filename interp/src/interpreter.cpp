@@ -9,6 +9,7 @@
 #include "library.h"
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/interp/trace.h"
+#include "loop_shape.h"
 #include "values.h"
 
 namespace lightshop::interp {
@@ -23,24 +24,6 @@ using compiler::StmtKind;
 using compiler::SymbolInfo;
 using compiler::SymbolKind;
 
-namespace {
-
-bool is_loop(const Stmt* s) {
-  return s && (s->kind == StmtKind::For || s->kind == StmtKind::While || s->kind == StmtKind::DoWhile);
-}
-
-// Whether `s` is or holds a loop statement (the writer's test for a loop's body, which does not
-// look into called functions).
-bool contains_loop(const Stmt* s) {
-  if (!s) return false;
-  if (is_loop(s)) return true;
-  for (const Stmt* c : s->body)
-    if (contains_loop(c)) return true;
-  return contains_loop(s->then_branch) || contains_loop(s->else_branch);
-}
-
-}  // namespace
-
 Program::Program(const SourceManager& sources, std::unique_ptr<compiler::CheckedTree> tree)
     : sources_(sources), tree_(std::move(tree)) {
   const auto& overloads = tree_->program->library.overloads;
@@ -49,10 +32,10 @@ Program::Program(const SourceManager& sources, std::unique_ptr<compiler::Checked
   // Loops by their span, as the writer lists them, so that a status names the loop GL's would.
   const std::vector<Span>& emitted = tree_->interface.loops;
   for (const Stmt& s : tree_->module->stmts) {
-    if (s.kind != StmtKind::For && s.kind != StmtKind::While && s.kind != StmtKind::DoWhile) continue;
+    if (!compiler::is_loop(&s)) continue;
     for (size_t i = 0; i < emitted.size(); ++i)
       if (emitted[i].file == s.span.file && emitted[i].begin == s.span.begin && emitted[i].end == s.span.end)
-        loops_[&s] = {static_cast<int>(i), !contains_loop(s.then_branch)};
+        loops_[&s] = {static_cast<int>(i), compiler::iterations_per_pass(*tree_->program, &s)};
   }
 }
 
@@ -651,13 +634,14 @@ struct Machine::Impl {
         run(s->init);
       }
     }
-    // The shape GL runs (glsl_writer.cpp, loop()): every pass first counts against the pixel's
-    // pass limit (the pass that finds the condition false too); a loop with no loop inside makes
-    // two iterations per pass; every iteration whose condition held counts against the loop's
-    // own limit before its body runs.
+    // The shape GL runs (write/statements.cpp, loop()): every pass first counts against the
+    // pixel's pass limit (the pass that finds the condition false too); a light loop makes two
+    // iterations per pass (loop_shape.h decides for both); every iteration whose condition held
+    // counts against the loop's own limit before its body runs.
     const auto info = program.loops_.find(s);
     const int id = info != program.loops_.end() ? info->second.id : -1;
-    const int per_pass = info == program.loops_.end() || info->second.innermost ? 2 : 1;
+    const int per_pass = info != program.loops_.end() ? info->second.iterations_per_pass
+                                                      : compiler::iterations_per_pass(checked, s);
     while (true) {
       if (++loop_passes > compiler::kLoopPassLimit) stop(s, id, compiler::LoopStop::Passes);
       for (int copy = 0; copy < per_pass; ++copy) {

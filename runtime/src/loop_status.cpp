@@ -1,6 +1,7 @@
 #include "loop_status.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <limits>
 #include <string>
 #include <vector>
@@ -59,6 +60,17 @@ bool LoopStatusBuffer::supported(const Gl& gl) {
   gl.GetIntegerv(GL_MAJOR_VERSION, &major);
   gl.GetIntegerv(GL_MINOR_VERSION, &minor);
   return major > 4 || (major == 4 && minor >= 3);
+}
+
+compiler::LoopStatusOutput own_frame_loop_status(const Gl& gl) {
+  const char* forced = std::getenv("LIGHTSHOP_LOOP_STATUS");
+  const std::string choice = forced ? forced : "";
+  if (choice == "attachment") return compiler::LoopStatusOutput::Attachment;
+  if (!choice.empty())
+    throw Error(codes::gl,
+                "LIGHTSHOP_LOOP_STATUS is \"" + choice + "\": the only value it takes is \"attachment\"", 2);
+  return LoopStatusBuffer::supported(gl) ? compiler::LoopStatusOutput::StorageBuffer
+                                         : compiler::LoopStatusOutput::Attachment;
 }
 
 void LoopStatusBuffer::bind(int loops) {

@@ -29,6 +29,14 @@ LoopStatusReport scan_loop_status(std::span<const int32_t> status, int width, in
 void check_loop_status(const LoopStatusReport& report, long long pixels,
                        const compiler::ProgramInterface& interface, const SourceManager& sources);
 
+// Where the runtime's own frames (Renderer::draw) report their loops: the storage buffer where
+// the context has one (its store is made only by the pixels that stopped, where the attachment
+// costs every pixel a store), else the attachment. The renderer's shaders are GLSL 4.50, so a
+// context that runs them has OpenGL 4.3's storage buffers; the attachment remains for GLSL
+// handed over with an interface that asks for it, and LIGHTSHOP_LOOP_STATUS=attachment forces it
+// (docs/glsl-interface.md, "Loop status"). Another value is an Error.
+compiler::LoopStatusOutput own_frame_loop_status(const Gl& gl);
+
 // The storage-buffer form: the block the compiler declares for LoopStatusOutput::StorageBuffer
 // (a count, then per status the first pixel's index in reading order), bound at
 // compiler::kLoopStatusBinding around one draw. The host's binding there is put back after.

@@ -53,9 +53,11 @@ const char* kVertexShaderBody =
 
 }  // namespace
 
-
 Renderer::Renderer(Context& context)
-    : context_(context), gl_(context.gl()), sources_(std::make_unique<SourceManager>()) {
+    : context_(context),
+      gl_(context.gl()),
+      sources_(std::make_unique<SourceManager>()),
+      loop_status_output_(own_frame_loop_status(gl_)) {
   gl_.GenVertexArrays(1, &vao_);
 }
 

@@ -105,5 +105,53 @@ TEST(Writer, TheInterfaceComesFromCheckingAlone) {
   EXPECT_FALSE(a.uses_mouse || a.uses_keys);
 }
 
+// A function of `lines` statements of arithmetic, about 12 units of the complexity estimate each.
+std::string arithmetic_function(int lines) {
+  std::string f = "LtFloat work(LtFloat x) {\n";
+  for (int i = 0; i < lines; ++i) f += "  x = x * 0.5 + x * 0.25 + 0.125;\n";
+  return f + "  return x;\n}\n";
+}
+
+size_t occurrences(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// A loop with no loop inside makes two iterations a pass (its body written twice, with an
+// iteration counter) while its body is light; from kHeavyLoopBody units on, one iteration a
+// pass and no counter, and the complexity estimate counts the body once (docs/language.md,
+// "Loops and their limit").
+TEST(Writer, AHeavyLoopMakesOneIterationAPass) {
+  auto program = [](int lines, bool loop) {
+    return arithmetic_function(lines) + "LtColor main(LtVec2 p) {\n  LtFloat x = p.x;\n" +
+           (loop ? "  for (LtInt i = 0; i < 3; ++i) { x = work(x); }\n" : "  x = work(x);\n") +
+           "  return LtVec4(x);\n}\n";
+  };
+  CompileOutput light = compile_text(program(10, true)), heavy = compile_text(program(100, true));
+  CompileOutput light_once = compile_text(program(10, false)), heavy_once = compile_text(program(100, false));
+  ASSERT_TRUE(light.result.ok && heavy.result.ok && light_once.result.ok && heavy_once.result.ok)
+      << light.human << heavy.human;
+  EXPECT_EQ(occurrences(light.result.glsl, "x = work(x);"), 2u);
+  EXPECT_EQ(occurrences(light.result.glsl, "if (++ls_n0 > 100000)"), 2u);
+  EXPECT_EQ(occurrences(heavy.result.glsl, "x = work(x);"), 1u);
+  EXPECT_EQ(occurrences(heavy.result.glsl, "++ls_n0"), 0u);
+  // The loop's own statements are a few units: the body counts twice in the light loop, once
+  // in the heavy one.
+  const int64_t light_body = light_once.result.interface.complexity;
+  const int64_t heavy_body = heavy_once.result.interface.complexity;
+  ASSERT_LT(light_body, kHeavyLoopBody);
+  ASSERT_GE(heavy_body, kHeavyLoopBody);
+  EXPECT_GT(light.result.interface.complexity, 2 * light_body - 20);
+  EXPECT_LT(heavy.result.interface.complexity, heavy_body + 20);
+  // A light-field sample is heavy by itself.
+  CompileOutput sampled = compile_text_with(
+      "LtColor main(LtVec2 p) {\n  LtColor c = LtVec4(0);\n"
+      "  for (LtInt i = 0; i < 4; ++i) { c += LiSampleLF(0, LiGetRay(0, p, LtVec2(0))); }\n  return c;\n}\n",
+      with_layouts({{0, LightFieldLayout{}}}), {}, "sampled.lsl");
+  ASSERT_TRUE(sampled.result.ok) << sampled.human;
+  EXPECT_EQ(occurrences(sampled.result.glsl, "++ls_n0"), 0u);
+}
+
 }  // namespace
 }  // namespace lightshop::compiler::testing

@@ -194,6 +194,24 @@ LtColor main(LtVec2 p) {
   EXPECT_EQ(m.loop_status(), 0);
 }
 
+// A heavy loop (a body of kHeavyLoopBody units or more: any LiSampleLF) makes one iteration a
+// pass, as GL's does: 64 999 iterations and the pass that ends the loop are 65 000 passes; one
+// more iteration reaches pass 65 001, loop 0's pass limit (2·0 + 2). The same light loop runs
+// two iterations a pass and finishes. (Light field 0 is absent: it samples transparent black.)
+TEST(Interpreter, AHeavyLoopMakesOneIterationAPass) {
+  auto with = [](const std::string& n, const std::string& body) {
+    return "LtColor main(LtVec2 p) { LtColor c = LtVec4(0); LtInt n = 0; for (LtInt i = 0; i < " + n +
+           "; ++i) { " + body + " n++; } return c + LtVec4(LtFloat(n)); }";
+  };
+  const std::string sample = "c += LiSampleLF(0, LiGetRay(0, p, LtVec2(0)));";
+  Color c;
+  EXPECT_EQ(loop_status(with("64999", sample), &c), 0);
+  EXPECT_EQ(c.r, 64999.0f);
+  EXPECT_EQ(loop_status(with("65000", sample)), 2);
+  EXPECT_EQ(loop_status(with("65000", "c += LtVec4(0);"), &c), 0);
+  EXPECT_EQ(c.r, 65000.0f);
+}
+
 TEST(Interpreter, MatricesAreColumnMajor) {
   expect(pixel(R"(LtColor main(LtVec2 p) {
   LtMat3 m = LtMat3(1, 2, 3, 4, 5, 6, 7, 8, 9);   // columns (1,2,3), (4,5,6), (7,8,9)

@@ -2,7 +2,9 @@
 // run fully up to the language's limits, whatever the driver's own, and a loop that would run
 // past a limit makes the frame an error at that loop. Expected values are worked out by hand.
 #include <cmath>
+#include <cstdlib>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,8 +19,11 @@ struct Outcome {
   std::string code, location, message;
 };
 
-Outcome run(const std::string& program, int size = 2) {
+// `output` chooses where the loops report; by default the renderer's own choice.
+Outcome run(const std::string& program, int size = 2,
+            std::optional<compiler::LoopStatusOutput> output = std::nullopt) {
   rt::Renderer r(context());
+  if (output) r.set_loop_status_output(*output);
   scene::Scene s;
   s.cameras.push_back(scene::Camera{});
   r.set_scene(s);
@@ -132,6 +137,71 @@ TEST(Loops, NestedLoopsShareOnePassLimit) {
           "  return LtVec4(LtFloat(k));\n"
           "}\n");
   expect_stopped_at(o, "loops.lsl:3:3", {"did not finish within 65000 passes"});
+}
+
+// A heavy loop (a body of at least kHeavyLoopBody units of the complexity estimate, here about
+// 1 200 of arithmetic in a function) makes one iteration a pass: 64 999 iterations and the pass
+// that ends the loop are the pixel's 65 000 passes; one more iteration is past the pass limit.
+TEST(Loops, AHeavyLoopMakesOneIterationAPass) {
+  std::string work = "LtFloat work(LtFloat x) {\n";
+  for (int i = 0; i < 100; ++i) work += "  x = x * 0.5 + x * 0.25 + 0.125;\n";
+  work += "  return x;\n}\n";
+  auto with = [&](const char* n) {
+    return work + "LtColor main(LtVec2 p) {\n  LtFloat x = 0;\n  LtInt k = 0;\n  for (LtInt i = 0; i < " + n +
+           "; ++i) { x = work(x); k++; }\n  return LtVec4(LtFloat(k) / 65536.0, x, 0, 1);\n}\n";
+  };
+  Outcome finished = run(with("64999"), 1);
+  ASSERT_TRUE(finished.code.empty()) << finished.location << ": " << finished.message;
+  EXPECT_FLOAT_EQ(finished.pixel[0], 64999.0f / 65536.0f);
+  // `work` takes lines 1-103; the loop is line 107.
+  expect_stopped_at(run(with("65000"), 1), "loops.lsl:107:3",
+                    {"did not finish within 65000 passes", "at 1 of 1 pixels"});
+}
+
+// The renderer's own frames report through a storage buffer where the context has one, else
+// through the R32I attachment: each runaway loop is reported the same either way (the loop, the
+// first pixel from the top left, the count).
+TEST(Loops, BothStatusOutputsReportTheSame) {
+  const std::string endless_in_one_pixel =
+      "LtColor main(LtVec2 p) {\n"
+      "  LtFloat a = 0;\n"
+      "  for (LtInt i = 0; i < 3; ++i) { a += 1; }\n"
+      "  while (p.x > 2.0 && p.y < 1.0 && a >= 0) { a += 1; }\n"
+      "  return LtVec4(a);\n"
+      "}\n";
+  const std::string nested_runaway_in_some =
+      "LtColor main(LtVec2 p) {\n"
+      "  LtInt k = 0;\n"
+      "  LtInt n = p.y > 1.0 ? 60000 : 10;\n"
+      "  for (LtInt i = 0; i < n; ++i) {\n"
+      "    for (LtInt j = 0; j < 1; ++j) { k += 1; }\n"
+      "  }\n"
+      "  return LtVec4(LtFloat(k));\n"
+      "}\n";
+  for (const std::string& program : {endless_in_one_pixel, nested_runaway_in_some}) {
+    const Outcome attachment = run(program, 3, compiler::LoopStatusOutput::Attachment);
+    const Outcome buffer = run(program, 3, compiler::LoopStatusOutput::StorageBuffer);
+    EXPECT_EQ(attachment.code, "R0006");
+    EXPECT_EQ(buffer.code, attachment.code);
+    EXPECT_EQ(buffer.location, attachment.location);
+    EXPECT_EQ(buffer.message, attachment.message);
+  }
+  // Worked out: pixel (2.5, 0.5) alone, x=2, y=2 from the top left; the rows y > 1 (two of three).
+  expect_stopped_at(run(endless_in_one_pixel, 3), "loops.lsl:4:3",
+                    {"at 1 of 9 pixels; the first at x=2, y=2"});
+  expect_stopped_at(run(nested_runaway_in_some, 3), "loops.lsl:4:3",
+                    {"65000 passes", "at 6 of 9 pixels; the first at x=0, y=0"});
+}
+
+// LIGHTSHOP_LOOP_STATUS=attachment forces the attachment; any other value is an error.
+TEST(Loops, TheEnvironmentForcesTheAttachment) {
+  EXPECT_EQ(rt::Renderer(context()).loop_status_output(), compiler::LoopStatusOutput::StorageBuffer)
+      << "the test context has OpenGL 4.5";
+  ::setenv("LIGHTSHOP_LOOP_STATUS", "attachment", 1);
+  EXPECT_EQ(rt::Renderer(context()).loop_status_output(), compiler::LoopStatusOutput::Attachment);
+  ::setenv("LIGHTSHOP_LOOP_STATUS", "ssbo", 1);
+  EXPECT_THROW(rt::Renderer r(context()), rt::Error);
+  ::unsetenv("LIGHTSHOP_LOOP_STATUS");
 }
 
 }  // namespace

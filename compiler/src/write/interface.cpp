@@ -2,13 +2,10 @@
 // light fields and built-ins the program uses. Made from the checked program and the namer
 // alone: nothing here depends on printing.
 #include "../glsl_writer.h"
+#include "../loop_shape.h"
 
 namespace lightshop::compiler {
 namespace {
-
-bool is_loop(const Stmt* s) {
-  return s && (s->kind == StmtKind::While || s->kind == StmtKind::DoWhile || s->kind == StmtKind::For);
-}
 
 // Loop statements in the order the writer emits them: functions in emission order, each loop
 // before the loops inside it.

@@ -103,10 +103,6 @@ void Writer::statements(std::span<const Stmt* const> list) {
   }
 }
 
-bool Writer::is_loop(const Stmt* s) {
-  return s && (s->kind == StmtKind::While || s->kind == StmtKind::DoWhile || s->kind == StmtKind::For);
-}
-
 int Writer::count_loops(const Stmt* s) {
   if (!s) return 0;
   int n = is_loop(s) ? 1 : 0;
@@ -136,7 +132,7 @@ void Writer::loop(const Stmt* s) {
   loops_emitted_.push_back(s->span);
   const std::string n = std::to_string(id);
   const bool has_continue = any_statement(s->then_branch, false, is_continue);
-  const bool innermost = !any_statement(s->then_branch, true, is_loop);
+  const int per_pass = iterations_per_pass(program_, s);
   map_to_source(s->span);
   line("{");
   ++indent_;
@@ -150,14 +146,13 @@ void Writer::loop(const Stmt* s) {
   // stop (ls_loop_stop) the count is at the limit, so this ends every loop still running.
   line("if (++ls_loop_passes > " + std::to_string(kLoopPassLimit) + ") { ls_loop_stop(" +
        std::to_string(loop_status_code(id, LoopStop::Passes)) + "); break; }");
-  // A loop with a loop inside makes one iteration a pass, and the pass check above comes first:
-  // it cannot reach the iteration limit before the pass limit (kLoopPassLimit is below
-  // kLoopIterationLimit), so it needs no iteration counter.
-  static_assert(kLoopPassLimit < kLoopIterationLimit);
-  for (int copy = 0; copy < (innermost ? kIterationsPerPass : 1); ++copy) {
+  // A loop of one iteration a pass (a loop inside, or a heavy body) is ended by the pass check
+  // above, which comes first, before it could reach its iteration limit (loop_shape.h): it needs
+  // no iteration counter.
+  for (int copy = 0; copy < per_pass; ++copy) {
     map_to_source(s->span);
     if (s->kind != StmtKind::DoWhile && s->expr) line("if (!" + paren(s->expr) + ") break;");
-    if (innermost)
+    if (per_pass > 1)
       line("if (++ls_n" + n + " > " + std::to_string(kLoopIterationLimit) + ") { ls_loop_stop(" +
            std::to_string(loop_status_code(id, LoopStop::Limit)) + "); break; }");
     if (has_continue) line("ls_next" + n + " = false;");

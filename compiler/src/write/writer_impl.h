@@ -27,6 +27,7 @@
 #include <stdexcept>
 
 #include "../glsl_writer.h"
+#include "../loop_shape.h"
 #include "../ray_hoisting.h"
 #include "../spirv_layout.h"
 #include "lightshop/stdlib/snippets.h"
@@ -95,20 +96,16 @@ class Writer {
   // ls_loop_status, which main() writes to a second output the runtime reads after the frame;
   // once a status is recorded every loop ends at its next pass.
   //
-  // A loop without loops inside makes kIterationsPerPass iterations per pass, its body emitted
-  // that many times, so that it can reach the iteration limit within the pass limit. Loops with
-  // loops inside are emitted once (their bodies would multiply). Each copy of the body is a block
-  // of its own; `continue` becomes a flag that skips the rest of the copy (a GLSL `continue`
-  // would skip the copies after it); `break` leaves the whole loop.
-  static constexpr int kIterationsPerPass = 2;
-  static_assert(kLoopIterationLimit / kIterationsPerPass < kLoopPassLimit,
-                "a lone loop must reach the iteration limit");
+  // A light loop (no loop inside, a body lighter than kHeavyLoopBody) makes two iterations per
+  // pass, its body emitted twice, so that it can reach the iteration limit within the pass limit;
+  // other loops are emitted once (loop_shape.h decides). Each copy of the body is a block of its
+  // own; `continue` becomes a flag that skips the rest of the copy (a GLSL `continue` would skip
+  // the copies after it); `break` leaves the whole loop.
 
   struct LoopScope {
     int id;
     bool has_continue;
   };
-  static bool is_loop(const Stmt* s);
   // Whether `s` or a statement inside it matches `pred`, looking into nested loops only when
   // `into_loops`.
   template <class Pred>

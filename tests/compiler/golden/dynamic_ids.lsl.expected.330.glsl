@@ -433,17 +433,6 @@ vec4 ls_main(vec2 currentPixel) {
       if (++ls_loop_passes > 65000) { ls_loop_stop(2); break; }
 #line 8 1
       if (!(i < 2)) break;
-      if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
-      {
-#line 9 1
-        LtRay ray = ls_lens_ray(0, ls_focal0, vec2(0), true);
-        col = ls_over(col, ls_sample_lf_dyn(i + layer, ray));
-      }
-#line 8 1
-      i++;
-#line 8 1
-      if (!(i < 2)) break;
-      if (++ls_n0 > 100000) { ls_loop_stop(1); break; }
       {
 #line 9 1
         LtRay ray = ls_lens_ray(0, ls_focal0, vec2(0), true);
@@ -456,7 +445,7 @@ vec4 ls_main(vec2 currentPixel) {
 #line 12 1
   return col;
 }
-#line 460 0
+#line 449 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
 layout(location = 1) out int ls_loop_status_out;

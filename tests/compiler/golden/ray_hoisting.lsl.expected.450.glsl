@@ -348,21 +348,6 @@ vec4 ls_main(vec2 currentPixel) {
             if (++ls_loop_passes > 65000) { ls_loop_stop(4); break; }
 #line 14 1
             if (!(i < 3)) break;
-            if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
-            {
-#line 15 1
-              vec2 lens = (aperture * vec2(i - 1, j - 1)) / 2.0;
-              col += ls_sample_lf_0(ls_lens_ray(0, ls_focal0, lens, false));
-              col += ls_sample_lf_1(ls_lens_ray(0, ls_focal0, -lens, false));
-#line 19 1
-              LtRay r = ls_lens_ray(0, ls_focal0, lens, true);
-              col.a += (r.dir.z * 0.0);
-            }
-#line 14 1
-            i++;
-#line 14 1
-            if (!(i < 3)) break;
-            if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
             {
 #line 15 1
               vec2 lens = (aperture * vec2(i - 1, j - 1)) / 2.0;
@@ -390,17 +375,6 @@ vec4 ls_main(vec2 currentPixel) {
       if (++ls_loop_passes > 65000) { ls_loop_stop(6); break; }
 #line 23 1
       if (!(k < 2)) break;
-      if (++ls_n2 > 100000) { ls_loop_stop(5); break; }
-      {
-#line 24 1
-        moved.y += 1.0;
-        col += ls_sample_lf_0(ls_lens_ray(0, ls_camera_focal(0, moved), vec2(0), false));
-      }
-#line 23 1
-      k++;
-#line 23 1
-      if (!(k < 2)) break;
-      if (++ls_n2 > 100000) { ls_loop_stop(5); break; }
       {
 #line 24 1
         moved.y += 1.0;
@@ -419,17 +393,6 @@ vec4 ls_main(vec2 currentPixel) {
       if (++ls_loop_passes > 65000) { ls_loop_stop(8); break; }
 #line 27 1
       if (!(k < 2)) break;
-      if (++ls_n3 > 100000) { ls_loop_stop(7); break; }
-      {
-#line 28 1
-        nudge(moved);
-        col += ls_sample_lf_0(ls_lens_ray(0, ls_camera_focal(0, moved), vec2(0), false));
-      }
-#line 27 1
-      k++;
-#line 27 1
-      if (!(k < 2)) break;
-      if (++ls_n3 > 100000) { ls_loop_stop(7); break; }
       {
 #line 28 1
         nudge(moved);
@@ -448,16 +411,6 @@ vec4 ls_main(vec2 currentPixel) {
       if (++ls_loop_passes > 65000) { ls_loop_stop(10); break; }
 #line 32 1
       if (!(c < 1)) break;
-      if (++ls_n4 > 100000) { ls_loop_stop(9); break; }
-      {
-#line 32 1
-        col += ls_sample_lf_0(ls_get_ray(c, currentPixel, vec2(0)));
-      }
-#line 32 1
-      c++;
-#line 32 1
-      if (!(c < 1)) break;
-      if (++ls_n4 > 100000) { ls_loop_stop(9); break; }
       {
 #line 32 1
         col += ls_sample_lf_0(ls_get_ray(c, currentPixel, vec2(0)));
@@ -470,7 +423,7 @@ vec4 ls_main(vec2 currentPixel) {
   col += ls_sample_lf_1(ls_lens_ray(0, ls_camera_focal(0, currentPixel), vec2(0), false));
   return col / 20.0;
 }
-#line 474 0
+#line 427 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
 layout(location = 1) out int ls_loop_status_out;

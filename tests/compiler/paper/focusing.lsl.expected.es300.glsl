@@ -302,17 +302,6 @@ vec4 ls_main(vec2 currentPixel) {
             if (++ls_loop_passes > 65000) { ls_loop_stop(4); break; }
 #line 13 1
             if (!(j < 1.0)) break;
-            if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
-            {
-#line 14 1
-              col += ls_sample_lf_0(ls_lens_ray(0, ls_focal0, vec2(i, j), false));
-              count++;
-            }
-#line 13 1
-            j += stepSizeY;
-#line 13 1
-            if (!(j < 1.0)) break;
-            if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
             {
 #line 14 1
               col += ls_sample_lf_0(ls_lens_ray(0, ls_focal0, vec2(i, j), false));
@@ -330,7 +319,7 @@ vec4 ls_main(vec2 currentPixel) {
 #line 18 1
   return col / float(count);
 }
-#line 334 0
+#line 323 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
 layout(location = 1) out highp int ls_loop_status_out;

@@ -304,17 +304,6 @@ vec4 refocus(int cam, vec2 pixel) {
             if (++ls_loop_passes > 65000) { ls_loop_stop(4); break; }
 #line 13 1
             if (!(j < 1.0)) break;
-            if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
-            {
-#line 14 1
-              sum += ls_sample_lf_0(ls_lens_ray(cam, ls_focal0, vec2(i, j), false));
-              n++;
-            }
-#line 13 1
-            j += stepSize;
-#line 13 1
-            if (!(j < 1.0)) break;
-            if (++ls_n1 > 100000) { ls_loop_stop(3); break; }
             {
 #line 14 1
               sum += ls_sample_lf_0(ls_lens_ray(cam, ls_focal0, vec2(i, j), false));
@@ -349,7 +338,7 @@ vec4 ls_main(vec2 currentPixel) {
   col = ls_over(col, refocus(3, currentPixel) * matte(3, currentPixel));
   return col;
 }
-#line 353 0
+#line 342 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
 layout(location = 1) out highp int ls_loop_status_out;

@@ -89,13 +89,18 @@ struct UniformInfo {
 // Loops (docs/language.md, "Loops and their limit"), the same on every driver. In one pixel,
 // every loop statement may run at most kLoopIterationLimit iterations (counted over all the
 // times it starts), and all loops together at most kLoopPassLimit passes (a pass is one
-// iteration, or two for a loop with no loop inside it; the pass that ends a loop counts). The
+// iteration, or two for a light loop: one with no loop inside whose body weighs less than
+// kHeavyLoopBody units of the complexity estimate; the pass that ends a loop counts). The
 // iteration or pass past a limit ends the pixel's program and the render is an error naming
 // the loop. Programs with loops write a status per pixel to `ls_loop_status_out` (output
 // location 1): 0 when every loop finished, else loop_status_code() of the first that did not.
 inline constexpr int kLoopIterationLimit = 100000;
 // Below llvmpipe's 65 535 (which it enforces silently, for all loops of a shader together).
 inline constexpr int kLoopPassLimit = 65000;
+// A loop body (condition and step included, every call inlined) of at least this many units of
+// the complexity estimate is heavy: a loop with no loop inside makes two iterations a pass only
+// when its body is lighter. Any LiSampleLF or LiWarpRayLookup weighs this much.
+inline constexpr int64_t kHeavyLoopBody = 1000;
 enum class LoopStop {
   Limit,   // the loop reached kLoopIterationLimit
   Passes,  // the pixel's loops reached kLoopPassLimit, in a pass of this loop

@@ -101,10 +101,10 @@ class Program {
   std::unique_ptr<compiler::CheckedTree> tree_;
   std::vector<int> builtin_ops_;  // library overload index -> operation
   // Every loop statement as GL numbers and emits it (docs/glsl-interface.md): its index in
-  // interface().loops, and whether it runs two iterations per pass (a loop with no loop inside).
+  // interface().loops, and the iterations it makes per pass (the compiler's decision).
   struct LoopInfo {
     int id = 0;
-    bool innermost = true;
+    int iterations_per_pass = 1;
   };
   std::unordered_map<const compiler::Stmt*, LoopInfo> loops_;
 };

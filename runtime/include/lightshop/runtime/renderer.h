@@ -147,10 +147,13 @@ class Renderer {
   void set_texel_format(TexelFormat format) { texel_format_ = format; }
 
   // Where programs compiled after the call report their loops (docs/glsl-interface.md, "Loop
-  // status"): the default attachment serves the renderer's own framebuffer; a host engine that
-  // draws with draw_into_current_framebuffer() needs StorageBuffer (OpenGL 4.3) for its loops to
-  // be reported, since its draw buffer 1 is GL_NONE or its own.
+  // status"). By default a storage buffer where the context has them (OpenGL 4.3), which costs
+  // only the pixels whose loops stopped a store, else the R32I attachment of the renderer's own
+  // framebuffer (LIGHTSHOP_LOOP_STATUS=attachment forces it). A host engine that draws with
+  // draw_into_current_framebuffer() needs StorageBuffer for its loops to be reported, since its
+  // draw buffer 1 is GL_NONE or its own.
   void set_loop_status_output(compiler::LoopStatusOutput output) { loop_status_output_ = output; }
+  compiler::LoopStatusOutput loop_status_output() const { return loop_status_output_; }
 
   // Draws one frame into the FBO of the given size (creating it as needed) and waits for it.
   // Throws Error (R0006, at the loop) when a loop of the program did not finish in some pixel
@@ -219,6 +222,7 @@ class Renderer {
   Context& context_;
   const Gl& gl_;
   std::unique_ptr<SourceManager> sources_;
+  compiler::LoopStatusOutput loop_status_output_;  // own_frame_loop_status() unless set
   // The LightShop program behind the current shader (absent for raw GLSL): driver messages map to it.
   std::optional<FileId> program_file_;
   // The scene symbols it was checked against: it is written again for new layouts with these, so
@@ -242,7 +246,6 @@ class Renderer {
   unsigned fbo_ = 0;
   unsigned color_texture_ = 0;
   unsigned status_texture_ = 0;  // GL_R32I: the loop status per pixel (docs/language.md)
-  compiler::LoopStatusOutput loop_status_output_ = compiler::LoopStatusOutput::Attachment;
   std::unique_ptr<LoopStatusBuffer> loop_status_buffer_;
   int fbo_width_ = 0, fbo_height_ = 0;
   FrameState frame_;
