@@ -403,6 +403,11 @@ int main(int argc, char** argv) {
       std::cerr << "lsrender: error: " << parent.string() << ": no such folder for the output\n";
       return 2;
     }
+    if (std::string why = runtime::existing_non_file(o.output); !why.empty()) {
+      std::cerr << "lsrender: error[" << runtime::codes::image_write << "]: " << o.output << ": " << why
+                << "\n";
+      return 2;
+    }
   }
   for (const fs::path& p : {o.scene, o.shader}) {
     std::error_code ec;

@@ -20,4 +20,4 @@ add_library(lightshop_runtime STATIC ${LIGHTSHOP_RUNTIME_SOURCES})
 target_include_directories(lightshop_runtime PUBLIC include)
 target_link_libraries(lightshop_runtime
   PUBLIC lightshop_compiler lightshop_scene lightshop_scene_contents lightshop_lightfield lightshop_interp
-  PRIVATE lightshop_warnings OpenGL::EGL PkgConfig::OSMesa glfw)
+  PRIVATE lightshop_input lightshop_warnings OpenGL::EGL PkgConfig::OSMesa glfw)

@@ -233,9 +233,13 @@ void write_layer_image(const LightField& lf, int layer, const fs::path& path) {
 }  // namespace detail
 
 void write_atomically(const fs::path& path, const std::function<void(const fs::path&)>& write) {
+  std::error_code ec;
+  // A folder, FIFO or device of that name would fail only at the rename, after all the work.
+  if (const fs::file_status st = fs::status(path, ec); fs::exists(st) && !fs::is_regular_file(st))
+    throw Error(ErrorKind::io, codes::io, path.string(),
+                input::regular_file_problem(path) + "; the output can only replace a regular file");
   fs::path tmp = path;
   tmp += detail::pid_suffix();
-  std::error_code ec;
   try {
     write(tmp);
   } catch (...) {
@@ -243,9 +247,9 @@ void write_atomically(const fs::path& path, const std::function<void(const fs::p
     throw;
   }
   fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove_all(tmp, ec);
-    throw Error(ErrorKind::io, codes::io, path.string(), "cannot write: " + ec.message());
+  if (const std::error_code renamed = ec) {
+    fs::remove_all(tmp, ec);  // overwrites ec: the message is the rename's
+    throw Error(ErrorKind::io, codes::io, path.string(), "cannot write: " + renamed.message());
   }
 }
 
@@ -429,10 +433,10 @@ void save_folder(const LightField& lf, const fs::path& folder, Manifest manifest
   bool had_old = fs::exists(folder, ec);
   if (had_old) fs::rename(folder, old, ec);
   fs::rename(tmp, folder, ec);
-  if (ec) {
+  if (const std::error_code renamed = ec) {
     if (had_old) fs::rename(old, folder, ec);
     fs::remove_all(tmp, ec);
-    throw Error(ErrorKind::io, codes::io, folder.string(), "cannot create: " + ec.message());
+    throw Error(ErrorKind::io, codes::io, folder.string(), "cannot create: " + renamed.message());
   }
   if (had_old) fs::remove_all(old, ec);
 }

@@ -1,3 +1,5 @@
+#include "lightshop/runtime/image.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -6,10 +8,10 @@
 #include <cstdio>
 #include <system_error>
 
+#include "lightshop/input/read_file.h"
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/image_codec.h"
 #include "lightshop/runtime/error.h"
-#include "lightshop/runtime/image.h"
 
 namespace lightshop::runtime {
 namespace {
@@ -101,6 +103,13 @@ bool is_supported_image_path(const std::filesystem::path& path) {
   return file_type(path) != FileType::Other;
 }
 
+std::string existing_non_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status) || std::filesystem::is_regular_file(status)) return "";
+  return input::regular_file_problem(path) + "; an image can only replace a regular file";
+}
+
 void write_image(const Image& image, const std::filesystem::path& path, ImageDepth requested,
                  const std::vector<std::pair<std::string, std::string>>& attributes) {
   const std::string ext = extension(path);
@@ -110,6 +119,10 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageDep
                 path.string() + ": unsupported image type `" + ext + "` (use .png, .jpg, .tif or .exr)", 2);
   if (std::string why = image_depth_error(path, requested); !why.empty())
     throw Error(codes::image_write, why, 2);
+  // A folder, FIFO or device of that name would otherwise be found only at the final rename (whose
+  // error says little), after the whole frame was rendered and encoded.
+  if (std::string why = existing_non_file(path); !why.empty())
+    throw Error(codes::image_write, path.string() + ": " + why, 2);
   const ImageDepth depth = resolve(type, requested);
   const bool jpeg = type == FileType::Jpeg;
   const int channels = jpeg ? 3 : 4;
@@ -193,9 +206,9 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageDep
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw Error(codes::image_write, path.string() + ": cannot write the image: " + ec.message(), 2);
+  if (const std::error_code renamed = ec) {
+    std::filesystem::remove(tmp, ec);  // overwrites ec: the message is the rename's
+    throw Error(codes::image_write, path.string() + ": cannot write the image: " + renamed.message(), 2);
   }
 }
 

@@ -196,3 +196,17 @@ TEST(Hostile, PackRefusesToOverwriteItsInput) {
   r = lsfield("import grid " + quote((tmp / "a.lsf").string()) + " --grid 1x1 -o " + quote((tmp / "a.lsf").string()));
   EXPECT_EQ(r.rc, 2) << r.output;
 }
+
+TEST(Hostile, OutputsThatAreNotRegularFilesAreRefusedInWords) {
+  lftest::TempDir tmp;
+  fs::path f = make_folder(tmp, "f");
+  fs::create_directory(tmp / "folder.lsf");
+  ASSERT_EQ(::mkfifo((tmp / "fifo.lsf").c_str(), 0600), 0);
+  for (const char* name : {"folder.lsf", "fifo.lsf"}) {
+    auto r = lsfield("pack " + quote(f.string()) + " -o " + quote((tmp / name).string()));
+    EXPECT_EQ(r.rc, 2) << r.output;
+    expect_contains(r.output, name + std::string(": error[LF501]: is a"));
+    expect_contains(r.output, "the output can only replace a regular file");
+  }
+  EXPECT_TRUE(fs::is_empty(tmp / "folder.lsf"));
+}

@@ -346,17 +346,23 @@ TEST(LsrenderCli, MouseAndKeysForHeadlessRenders) {
   }
 }
 
-// Runtime failures name their codes: an output that is a folder (R0201, exit status 2), and a
+// Runtime failures name their codes: an output that is a folder or a FIFO (R0201, exit status 2), and a
 // window (--watch) where no window system answers (R0001).
 TEST(LsrenderCli, RuntimeFailuresNameTheirCodes) {
   fs::path dir = temp_dir("runtime-codes");
   write(dir / "scene.toml", kSimpleScene);
   write(dir / "s.lsl", kSimpleShader);
   fs::create_directories(dir / "folder.png");
+  ASSERT_EQ(::mkfifo((dir / "fifo.png").c_str(), 0600), 0);
   std::string inputs = " --color never " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string();
   std::string err;
-  EXPECT_EQ(run_stderr(kLsrender + inputs + " -o " + (dir / "folder.png").string(), &err), 2);
-  EXPECT_NE(err.find("error[R0201]"), std::string::npos) << err;
+  // Refused before rendering, in words (the final rename would fail only after the frame).
+  for (const char* name : {"folder.png", "fifo.png"}) {
+    EXPECT_EQ(run_stderr("timeout -k 5 60 " + kLsrender + inputs + " -o " + (dir / name).string(), &err), 2);
+    EXPECT_NE(err.find("error[R0201]: " + (dir / name).string() + ": is a"), std::string::npos) << err;
+    EXPECT_NE(err.find("an image can only replace a regular file"), std::string::npos) << err;
+  }
+  EXPECT_TRUE(fs::is_empty(dir / "folder.png"));
   EXPECT_EQ(run_stderr("env -u DISPLAY -u WAYLAND_DISPLAY timeout -k 5 60 " + kLsrender + inputs + " --watch",
                        &err),
             1);

@@ -33,6 +33,9 @@ std::string image_depth_error(const std::filesystem::path& path, ImageDepth dept
 void write_image(const Image& image, const std::filesystem::path& path, ImageDepth depth = ImageDepth::Default,
                  const std::vector<std::pair<std::string, std::string>>& attributes = {});
 bool is_supported_image_path(const std::filesystem::path& path);
+// "" when `path` is absent or a regular file, else why an image cannot be written there ("is a
+// folder, not a regular file; …"): checked by write_image, and by lsrender before it renders.
+std::string existing_non_file(const std::filesystem::path& path);
 
 // Largest output side: a float readback of 8192² is 1 GiB, which is where a mistake is likelier
 // than a wish.
