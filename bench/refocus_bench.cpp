@@ -12,7 +12,8 @@
 //
 // Each case runs R interleved rounds of N frames per program; the best round's median is kept.
 // LIGHTSHOP_BENCH_LAYOUT=array|volume and LIGHTSHOP_BENCH_TEXELS=encoded|srgb|linear force
-// LightShop's texture layout and 8-bit texel format.
+// LightShop's texture layout and 8-bit texel format. Figures repeat within about 1 % only with
+// LP_NUM_THREADS=0 (llvmpipe renders in the calling thread; docs/performance.md).
 //
 // The light field is the examples' `cards.lsf` (16×16 views of 256×256, examples/make-data.sh),
 // or any other (`--format hci` for the HCI folder).
@@ -294,6 +295,10 @@ int main(int argc, char** argv) {
       std::cerr << lightshop::render_human(diagnostics.all(), lightshop.sources());
       return 1;
     }
+    // The runtime's choice (LIGHTSHOP_LOOP_STATUS=attachment forces the attachment).
+    std::printf("loop status: %s\n", lightshop.loop_status_output() == compiler::LoopStatusOutput::StorageBuffer
+                                          ? "storage buffer"
+                                          : "R32I attachment");
     std::printf("CPU ms per frame (process CPU time, llvmpipe's threads included) and wall ms; ratios on CPU time\n");
     std::printf("%-7s %10s %10s %10s %9s %9s %9s %10s %10s\n", "lens", "RGBA8 cpu", "sRGB cpu", "LS cpu", "RGBA8 wall",
                 "LS wall", "LS/RGBA8", "LS/sRGB", "|LS-sRGB|");

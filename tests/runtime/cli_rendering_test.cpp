@@ -149,7 +149,9 @@ TEST(LsrenderCli, EveryExampleRenders) {
 
 // The README's refocus with a zero step never ends its outer loop: an error at a loop of the
 // program (the pass limit of docs/language.md comes first), exit 1, no image; never a picture of
-// whatever the driver accumulated before giving up.
+// whatever the driver accumulated before giving up. Each outer iteration is 10 passes (its own,
+// and the heavy lens loop's 8 iterations and the pass that ends it): after 6 500 of them, pass
+// 65 001 is the outer loop's.
 TEST(LsrenderCli, ARunawayLoopIsAnErrorAtTheLoopAndWritesNothing) {
   fs::path dir = temp_dir("runaway");
   std::string err;
@@ -158,7 +160,7 @@ TEST(LsrenderCli, ARunawayLoopIsAnErrorAtTheLoopAndWritesNothing) {
                        &err),
             1);
   EXPECT_NE(
-      err.find("refocus.lsl:11:5: error[R0006]: the loops of this pixel did not finish within 65000 passes"),
+      err.find("refocus.lsl:10:3: error[R0006]: the loops of this pixel did not finish within 65000 passes"),
       std::string::npos)
       << err;
   EXPECT_FALSE(fs::exists(dir / "r.png"));
