@@ -100,7 +100,7 @@ const std::vector<Family>& families() {
 // Loop shapes: `n` loops laid out in one way. llvmpipe's compile time grows by a factor for every
 // loop added one after another outside other loops, and for every level of nesting, which no
 // per-unit weight can model (docs/language.md, "Loops one after another and nested").
-struct LoopShape {
+struct LoopLayout {
   const char* name;
   std::function<std::string(int n)> program;
 };
@@ -114,8 +114,8 @@ std::string one_loop(int i, const std::string& bound) {
   return "for (LtInt i = 0; i < " + bound + "; ++i) { x = x * 1.0001 + " + lens(i) + "; }";
 }
 
-const std::vector<LoopShape>& loop_shapes() {
-  static const std::vector<LoopShape> all = {
+const std::vector<LoopLayout>& loop_layouts() {
+  static const std::vector<LoopLayout> all = {
       {"in a row, uniform count",
        [](int n) {
          std::string body;
@@ -385,7 +385,7 @@ int main(int argc, char** argv) {
   const std::vector<int> sizes = {8, 10, 12, 13, 14, 16};
   for (int n : sizes) std::printf(" %8d", n);
   std::printf("\n");
-  for (const LoopShape& shape : loop_shapes()) {
+  for (const LoopLayout& shape : loop_layouts()) {
     std::printf("%-28s", shape.name);
     for (int n : sizes) {
       Run r = spawn(self, write("loops.lsl", shape.program(n)), true);

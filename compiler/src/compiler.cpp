@@ -60,7 +60,7 @@ CompileResult compile(const SourceManager& sources, FileId file, const CompileOp
   int64_t complexity = 0;
   if (!result.diagnostics.has_errors()) {
     complexity = check_complexity(*fe.program, result.diagnostics);
-    if (options.loop_limits) check_loop_shape(*fe.program, result.diagnostics);
+    if (options.loop_limits) check_loop_limits(*fe.program, result.diagnostics);
   }
   if (result.diagnostics.has_errors()) return result;
   const GlslNames names(*fe.program);

@@ -4,54 +4,32 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "diagnostic_codes.h"
+#include "loop_shape.h"
 
 namespace lightshop::compiler {
 namespace {
 
-struct LoopShape {
-  int64_t outside = 0;  // loops with no loop inside that run outside every loop, once inlined
-  int depth = 0;        // the deepest nesting of loops, once inlined
-};
-
 class Estimator {
  public:
-  explicit Estimator(const CheckedProgram& program) : program_(program) {
+  // Records each loop's iterations per pass in `shapes`.
+  Estimator(const CheckedProgram& program, std::unordered_map<const Stmt*, int>& shapes)
+      : program_(program), shapes_(shapes) {
     // Callees come before callers, so each call finds its callee's cost already known.
     for (int f : program.function_order) {
       const FunctionDecl* d = program.symbols[size_t(f)].decl;
       cost_[f] = d && d->body ? statement(d->body) : 1;
-      if (d && d->body) loop_shapes_[f] = loop_shape(d->body);
     }
   }
   int64_t of(int function) const {
     auto it = cost_.find(function);
     return it == cost_.end() ? 0 : it->second;
   }
-  LoopShape loops_of(int function) const {
-    auto it = loop_shapes_.find(function);
-    return it == loop_shapes_.end() ? LoopShape{} : it->second;
-  }
-  // The loops inside a loop statement (its body, condition and step), once inlined.
-  LoopShape inside(const Stmt* loop) const {
-    return combine({loop_shape(loop->then_branch), loop_shape(loop->expr), loop_shape(loop->step)});
-  }
-  const FunctionDecl* declaration(int function) const { return program_.symbols[size_t(function)].decl; }
 
  private:
-  static bool is_loop(const Stmt* s) {
-    return s && (s->kind == StmtKind::While || s->kind == StmtKind::DoWhile || s->kind == StmtKind::For);
-  }
-  static bool contains_loop(const Stmt* s) {
-    if (!s) return false;
-    if (is_loop(s)) return true;
-    for (const Stmt* c : s->body)
-      if (contains_loop(c)) return true;
-    return contains_loop(s->init) || contains_loop(s->then_branch) || contains_loop(s->else_branch);
-  }
-
   int64_t statement(const Stmt* s) {
     if (!s) return 0;
     int64_t n = 1;
@@ -59,9 +37,13 @@ class Estimator {
     for (const Declarator& d : s->declarators) n += expression(d.init);
     n += expression(s->expr) + expression(s->step) + statement(s->init) + statement(s->else_branch);
     int64_t body = statement(s->then_branch);
-    // The writer emits the body of a loop with no loop inside twice (docs/language.md).
-    if (is_loop(s) && !contains_loop(s->then_branch))
-      body = 2 * (body + expression(s->expr) + expression(s->step));
+    // The writer emits a light loop's body, condition and step twice (loop_shape.h).
+    if (is_loop(s)) {
+      const int64_t pass = body + expression(s->expr) + expression(s->step);
+      const int per_pass = decide_iterations_per_pass(s, pass);
+      shapes_[s] = per_pass;
+      if (per_pass > 1) body = saturate(per_pass * pass);
+    }
     return saturate(n + body);
   }
 
@@ -88,42 +70,71 @@ class Estimator {
   // Far past the budget is as good as infinite; keeps deep call chains from overflowing.
   static int64_t saturate(int64_t v) { return std::min<int64_t>(v, int64_t(1) << 50); }
 
-  // How the loops of a statement lie once every call is inlined (docs/language.md, "Loops
-  // one after another and nested"): those it runs outside every loop that have no loop inside,
-  // and how deep its loops nest.
-  LoopShape loop_shape(const Stmt* s) const {
+  const CheckedProgram& program_;
+  std::unordered_map<const Stmt*, int>& shapes_;
+  std::map<int, int64_t> cost_;
+};
+
+// How the loops of each function lie once every call is inlined (docs/language.md, "Loops one
+// after another and nested"): those it runs outside every loop that have no loop inside, and how
+// deep its loops nest. llvmpipe's compile time grows by a factor per loop in both.
+struct LoopLayout {
+  int64_t in_a_row = 0;  // loops with no loop inside that run outside every loop, once inlined
+  int depth = 0;         // the deepest nesting of loops, once inlined
+};
+
+class LoopLayouts {
+ public:
+  explicit LoopLayouts(const CheckedProgram& program) : program_(program) {
+    // Callees come before callers, so each call finds its callee's layout already known.
+    for (int f : program.function_order) {
+      const FunctionDecl* d = program.symbols[size_t(f)].decl;
+      if (d && d->body) layouts_[f] = layout(d->body);
+    }
+  }
+  LoopLayout of(int function) const {
+    auto it = layouts_.find(function);
+    return it == layouts_.end() ? LoopLayout{} : it->second;
+  }
+  // The loops inside a loop statement (its body, condition and step), once inlined.
+  LoopLayout inside(const Stmt* loop) const {
+    return combine({layout(loop->then_branch), layout(loop->expr), layout(loop->step)});
+  }
+  const FunctionDecl* declaration(int function) const { return program_.symbols[size_t(function)].decl; }
+
+ private:
+  LoopLayout layout(const Stmt* s) const {
     if (does_nothing(s)) return {};
     if (is_loop(s)) {
-      const LoopShape inside = this->inside(s);
-      const LoopShape before = loop_shape(s->init);  // a `for` initialiser runs once, before the loop
-      return {before.outside + (inside.depth == 0 ? 1 : 0), std::max(before.depth, 1 + inside.depth)};
+      const LoopLayout in = inside(s);
+      const LoopLayout before = layout(s->init);  // a `for` initialiser runs once, before the loop
+      return {before.in_a_row + (in.depth == 0 ? 1 : 0), std::max(before.depth, 1 + in.depth)};
     }
-    std::vector<LoopShape> parts;
-    for (const Stmt* c : s->body) parts.push_back(loop_shape(c));
-    for (const Declarator& d : s->declarators) parts.push_back(loop_shape(d.init));
-    for (const Stmt* c : {s->init, s->then_branch, s->else_branch}) parts.push_back(loop_shape(c));
-    for (const Expr* e : {s->expr, s->step}) parts.push_back(loop_shape(e));
+    std::vector<LoopLayout> parts;
+    for (const Stmt* c : s->body) parts.push_back(layout(c));
+    for (const Declarator& d : s->declarators) parts.push_back(layout(d.init));
+    for (const Stmt* c : {s->init, s->then_branch, s->else_branch}) parts.push_back(layout(c));
+    for (const Expr* e : {s->expr, s->step}) parts.push_back(layout(e));
     return combine(parts);
   }
-  LoopShape loop_shape(const Expr* e) const {
+  LoopLayout layout(const Expr* e) const {
     if (!e) return {};
-    std::vector<LoopShape> parts;
-    for (const Expr* o : e->operands) parts.push_back(loop_shape(o));
-    if (e->kind == ExprKind::Call && e->checked.symbol >= 0) parts.push_back(loops_of(e->checked.symbol));
+    std::vector<LoopLayout> parts;
+    for (const Expr* o : e->operands) parts.push_back(layout(o));
+    if (e->kind == ExprKind::Call && e->checked.symbol >= 0) parts.push_back(of(e->checked.symbol));
     return combine(parts);
   }
-  static LoopShape combine(const std::vector<LoopShape>& parts) {
-    LoopShape all;
-    for (const LoopShape& p : parts) {
-      all.outside = saturate(all.outside + p.outside);
+  static LoopLayout combine(const std::vector<LoopLayout>& parts) {
+    LoopLayout all;
+    for (const LoopLayout& p : parts) {
+      all.in_a_row = std::min<int64_t>(all.in_a_row + p.in_a_row, int64_t(1) << 50);
       all.depth = std::max(all.depth, p.depth);
     }
     return all;
   }
 
   const CheckedProgram& program_;
-  std::map<int, int64_t> cost_;
-  std::map<int, LoopShape> loop_shapes_;
+  std::map<int, LoopLayout> layouts_;
 };
 
 // The statements and calls of a function body that run outside every loop, in source order, for
@@ -135,8 +146,7 @@ struct OutsideLoops {
 
   bool walk(const Stmt* s) const {
     if (does_nothing(s)) return false;
-    if (s->kind == StmtKind::While || s->kind == StmtKind::DoWhile || s->kind == StmtKind::For)
-      return walk(s->init) || loop(s);
+    if (is_loop(s)) return walk(s->init) || loop(s);
     for (const Stmt* c : s->body)
       if (walk(c)) return true;
     for (const Declarator& d : s->declarators)
@@ -162,12 +172,14 @@ std::string thousands(int64_t v) {
 
 }  // namespace
 
-int64_t estimate_complexity(const CheckedProgram& program) {
+int64_t estimate_complexity(CheckedProgram& program) {
+  program.iterations_per_pass.clear();
+  const Estimator estimator(program, program.iterations_per_pass);
   if (!program.main || program.main->symbol < 0) return 0;
-  return Estimator(program).of(program.main->symbol);
+  return estimator.of(program.main->symbol);
 }
 
-int64_t check_complexity(const CheckedProgram& program, DiagnosticList& diagnostics) {
+int64_t check_complexity(CheckedProgram& program, DiagnosticList& diagnostics) {
   const int64_t estimate = estimate_complexity(program);
   if (estimate <= kComplexityBudget) return estimate;
   Diagnostic& d = diagnostics.error(
@@ -183,34 +195,34 @@ int64_t check_complexity(const CheckedProgram& program, DiagnosticList& diagnost
   return estimate;
 }
 
-bool check_loop_shape(const CheckedProgram& program, DiagnosticList& diagnostics) {
+bool check_loop_limits(const CheckedProgram& program, DiagnosticList& diagnostics) {
   if (!program.main || program.main->symbol < 0) return true;
-  const Estimator estimator(program);
-  const LoopShape shape = estimator.loops_of(program.main->symbol);
-  if (shape.outside <= kLoopsInSequenceLimit && shape.depth <= kLoopNestingLimit) return true;
+  const LoopLayouts layouts(program);
+  const LoopLayout all = layouts.of(program.main->symbol);
+  if (all.in_a_row <= kLoopsInSequenceLimit && all.depth <= kLoopNestingLimit) return true;
   // The loop to point at, found by walking the program as the driver sees it (every call
   // inlined) outside loops; `calls` are the calls, from main inwards, that lead to it.
-  const bool too_many = shape.outside > kLoopsInSequenceLimit;
+  const bool too_many = all.in_a_row > kLoopsInSequenceLimit;
   int64_t before = 0;  // loops with no loop inside met so far
   const Stmt* culprit = nullptr;
   std::vector<const Expr*> calls;
   std::function<bool(const Stmt*)> search = [&](const Stmt* body) {
     OutsideLoops walker;
     walker.loop = [&](const Stmt* loop) {
-      const LoopShape inside = estimator.inside(loop);
+      const LoopLayout inside = layouts.inside(loop);
       if (too_many ? inside.depth == 0 && ++before > kLoopsInSequenceLimit
                    : 1 + inside.depth > kLoopNestingLimit)
         culprit = loop;
       return culprit != nullptr;
     };
     walker.call = [&](const Expr* call) {
-      const LoopShape callee = estimator.loops_of(call->checked.symbol);
-      if (too_many ? before + callee.outside <= kLoopsInSequenceLimit : callee.depth <= kLoopNestingLimit) {
-        before += callee.outside;
+      const LoopLayout callee = layouts.of(call->checked.symbol);
+      if (too_many ? before + callee.in_a_row <= kLoopsInSequenceLimit : callee.depth <= kLoopNestingLimit) {
+        before += callee.in_a_row;
         return false;
       }
       calls.push_back(call);
-      return search(estimator.declaration(call->checked.symbol)->body);
+      return search(layouts.declaration(call->checked.symbol)->body);
     };
     return walker.walk(body);
   };
@@ -219,12 +231,12 @@ bool check_loop_shape(const CheckedProgram& program, DiagnosticList& diagnostics
   Diagnostic& d =
       too_many
           ? diagnostics.error(codes::kTooManyLoops, at,
-                              "this program has " + thousands(shape.outside) +
+                              "this program has " + thousands(all.in_a_row) +
                                   " loops outside any other loop once every call is inlined (counting only "
                                   "loops with no loop inside), over the limit of " +
                                   std::to_string(kLoopsInSequenceLimit) + "; this is the first past it")
           : diagnostics.error(codes::kTooManyLoops, at,
-                              "this loop nests loops " + std::to_string(shape.depth) +
+                              "this loop nests loops " + std::to_string(all.depth) +
                                   " deep once every call is inlined, over the limit of " +
                                   std::to_string(kLoopNestingLimit));
   for (const Expr* call : calls)
