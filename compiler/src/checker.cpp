@@ -30,6 +30,7 @@ std::unique_ptr<CheckedProgram> Checker::run() {
   }
   check_main();
   check_recursion_and_order();
+  check_evaluation_order();
   finish_scene_counts();
   return std::move(program_);
 }
@@ -55,6 +56,7 @@ void Checker::replay_function(const FunctionFacts& previous) {
   if (f.checked && f.symbol >= 0) {
     auto& calls = calls_[f.symbol];
     calls.insert(calls.end(), f.calls.begin(), f.calls.end());
+    replay_evaluation_order(f.symbol, previous.order);
   }
   for (const Diagnostic& d : previous.unused) f.unused.push_back(replay_->shift(d));
   if (!diagnostics_.has_errors())

@@ -72,11 +72,38 @@ struct CheckedProgram {
 // "LtColor f(out LtFloat x, LtColor c)", as hover and the checker's notes show it.
 std::string function_signature(const SymbolInfo& function);
 
+// What the evaluation-order check (check/evaluation_order.cpp) keeps of one body, so that it can
+// be decided once the whole program's calls are known, also for bodies analyze_edit does not
+// check again. A conflict is a pair of accesses, in operands whose order the language does not
+// fix, that touch one variable with at least one write; an access that is a call of a user
+// function stands for every global the call reads or writes, which only the call graph says.
+struct OrderAccess {
+  std::string variable;  // empty for a call
+  int global = -1;       // the global variable's symbol, -1 for a local or a call
+  int call = -1;         // the user function called, -1 for a variable
+  bool write = false;
+  Span span;
+};
+struct OrderConflict {
+  OrderAccess first, second;
+  uint32_t expression = 0;  // which full expression of the body: one error per variable in each
+  bool too_large = false;   // the expression was past the limit of comparisons (first: its span)
+};
+struct GlobalAccess {
+  int global = -1;
+  bool write = false;
+  Span span;  // its first such access in the body
+};
+struct OrderFacts {
+  std::vector<OrderConflict> conflicts;
+  std::vector<GlobalAccess> globals;
+};
+
 // What checking one function body added to the program, kept so that after an edit inside that
 // body alone only it is checked again (analyze_edit): one entry per function item (prototypes
 // included, with `checked` false), in source order. Everything whole-program is recomputed from
-// these: the call graph (recursion), `main`'s checks, and the unused-variable warnings, which a
-// full check shows only while no error precedes them.
+// these: the call graph (recursion), `main`'s checks, the evaluation-order errors, and the
+// unused-variable warnings, which a full check shows only while no error precedes them.
 struct FunctionFacts {
   bool checked = false;                       // the item is a definition whose body was checked
   Span body;                                  // `{` to `}`
@@ -85,6 +112,7 @@ struct FunctionFacts {
   std::vector<Diagnostic> diagnostics;        // what the body check reported, in order
   std::vector<Diagnostic> unused;             // its W0001 warnings, shown when no error precedes
   std::vector<std::pair<int, Span>> calls;    // the user functions it calls, in source order
+  OrderFacts order;                           // what the evaluation-order check needs of it
 };
 
 // Checking one body for real and replaying the facts of all the others: `facts` are in the

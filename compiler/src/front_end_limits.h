@@ -28,5 +28,9 @@ constexpr size_t kMaxLiteralLength = 256;
 constexpr long long kMaxArraySize = 65536;
 // After this many errors the checker stops adding more (they would only be cascades).
 constexpr size_t kMaxStoredErrors = 1000;
+// Comparisons of accesses the evaluation-order check makes in one expression (check/
+// evaluation_order.cpp); past it the expression is refused (E0320), not left unchecked. Programs
+// people write need a few hundred; a balanced sum of about 2 000 distinct variables reaches it.
+constexpr size_t kMaxOrderComparisons = size_t(1) << 20;
 
 }  // namespace lightshop::compiler::limits

@@ -88,6 +88,7 @@ std::string Generator::function(int index) {
   const std::vector<Var> parameters = scopes_.back();
   auto is_out = [&](const Var& p) { return f.qualifiers[size_t(std::stoi(p.name.substr(1)))] == 1; };
   std::erase_if(scopes_.back(), is_out);
+  writes_global_ = false;
   // Helpers may write the global variable (then they are not pure).
   const bool writes_global = rng_.chance(30) && globals_ > 0 && scopes_[0].back().writable;
   if (writes_global) {
@@ -113,6 +114,7 @@ std::string Generator::function(int index) {
     s += indent() + "return " + value_for(Var{"", f.result, false, true, 0}, o_.max_expression_depth) + ";\n";
   }
   early_return_.clear();
+  if (writes_global_) f.pure = false;
   --indent_;
   scopes_.resize(1);
   s += "}\n";

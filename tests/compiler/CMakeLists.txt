@@ -3,7 +3,8 @@
 #   fail/*.lsl, paper/*typo*   -> diagnostics annotated on the lines they refer to (`//~ error[CODE]@COL: text`)
 add_executable(compiler_tests
   support.cpp lexer_test.cpp parser_test.cpp checker_test.cpp golden_test.cpp fail_test.cpp hostile_test.cpp
-  codes_test.cpp lsc_cli_test.cpp vocabulary_test.cpp writer_test.cpp analyze_edit_test.cpp)
+  codes_test.cpp lsc_cli_test.cpp vocabulary_test.cpp writer_test.cpp analyze_edit_test.cpp
+  evaluation_order_test.cpp)
 target_include_directories(compiler_tests PRIVATE ${PROJECT_SOURCE_DIR}/compiler/src)
 target_compile_definitions(compiler_tests PRIVATE
   LIGHTSHOP_COMPILER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

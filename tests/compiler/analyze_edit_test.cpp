@@ -338,5 +338,39 @@ TEST(AnalyzeEdit, ReChecksOneBodyOnlyForAnEditInsideIt) {
   EXPECT_NE(try_edit("x * 2.0;\n}", "x * 2.0;\n}\nconst LtFloat k = 1.0;"), "");  // a new global
 }
 
+// The evaluation-order check decides from the whole program's calls: an edit in one body changes
+// the errors of another, and the one-body path, which replays that other body, must agree.
+TEST(AnalyzeEdit, ReplaysTheEvaluationOrderOfBodiesNotCheckedAgain) {
+  const std::string text =
+      "LtFloat g = 1.0;\n"
+      "LtFloat f0() {\n  g = 2.0;\n  return 1.0;\n}\n"
+      "LtFloat f1() {\n  return f0();\n}\n"
+      "LtColor main(LtVec2 currentPixel) {\n  LtFloat x = g + f1();\n  return LtVec4(x);\n}\n";
+  CompileOptions options;
+  options.check_only = true;
+  options.validate = false;
+  SourceManager sources;
+  FileId file = sources.add("t.lsl", text);
+  Analysis previous = analyze(sources, file, options);
+  ASSERT_EQ(previous.diagnostics.all().size(), 1u);
+  EXPECT_EQ(previous.diagnostics.all()[0].code, "E0320");
+  auto edited = [&](const std::string& from, const std::string& to, size_t errors) {
+    std::string next = text;
+    next.replace(next.find(from), from.size(), to);
+    SourceManager s;
+    FileId id = s.add("t.lsl", next);
+    std::string why;
+    Analysis a = analyze_edit(s, id, options, previous, text_edit_between(text, next), &why);
+    EXPECT_EQ(why, "") << next;
+    EXPECT_EQ(difference(a, analyze(s, id, options)), "") << next;
+    EXPECT_EQ(a.diagnostics.error_count(), errors) << next;
+  };
+  edited("g = 2.0;", "LtFloat l = g;", 0);                      // f0 no longer writes g
+  edited("g = 2.0;", "LtFloat local = 2.0;\n  g = local;", 1);  // the write moves
+  edited("return f0();", "return 1.0;", 0);                     // f1 no longer calls f0
+  edited("g + f1()", "g + f1() + f1()", 1);                     // main, replaying f0 and f1
+  edited("g + f1()", "f1()", 0);
+}
+
 }  // namespace
 }  // namespace lightshop::compiler

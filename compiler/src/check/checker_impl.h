@@ -1,9 +1,9 @@
 #pragma once
 // The checker's state, shared by the files that check one concern each (Carbon's check/, Tint's
 // resolver): declarations.cpp, statements.cpp, expressions.cpp, overloads.cpp, constants.cpp,
-// scene_arguments.cpp, call_graph.cpp and main_function.cpp. One pass over the tree after the
-// functions and globals have been collected (so functions may be used before their definition).
-// Only checker.cpp's check() constructs it.
+// scene_arguments.cpp, call_graph.cpp, main_function.cpp and evaluation_order.cpp. One pass over
+// the tree after the functions and globals have been collected (so functions may be used before
+// their definition). Only checker.cpp's check() constructs it.
 #include <map>
 #include <memory>
 #include <optional>
@@ -181,6 +181,11 @@ class Checker {
   // main_function.cpp
   void check_main();
 
+  // evaluation_order.cpp
+  void collect_evaluation_order(FunctionDecl& f);
+  void replay_evaluation_order(int function, const OrderFacts& previous);
+  void check_evaluation_order();
+
   Module& module_;
   const SourceFile& file_;
   FileId id_;
@@ -192,6 +197,7 @@ class Checker {
   std::multimap<std::string, int> functions_;
   std::map<int, std::vector<std::pair<int, Span>>> calls_;
   std::set<int> reported_recursion_;
+  std::vector<std::pair<int, OrderFacts>> order_bodies_;  // each checked body's, in source order
   int current_function_ = -1;
   const Type* current_return_ = nullptr;
   int loop_depth_ = 0;

@@ -230,6 +230,7 @@ void Checker::check_function(FunctionDecl& f) {
                           "function " + q(f.name) + " can reach its end without returning a value");
     note(d, f.name_span, "declared to return " + q(fs.type->name) + " here");
   }
+  collect_evaluation_order(f);
   if (facts) {
     facts->diagnostics.assign(diagnostics_.all().begin() + std::ptrdiff_t(diagnostics_before),
                               diagnostics_.all().end());

@@ -83,7 +83,7 @@ struct Function {
   bool is_void = false;
   std::vector<Ty> params;
   std::vector<int> qualifiers;  // 0 in, 1 out, 2 inout
-  bool pure = true;             // no out parameters, no writes to globals
+  bool pure = true;             // no out parameters, no writes to globals, none through calls
 };
 
 inline const char* kSwizzle[3] = {"xyzw", "rgba", "stpq"};
@@ -160,6 +160,11 @@ class Generator {
   int indent_ = 0;
   int loop_depth_ = 0;
   bool accumulating_ = false;
+  // The helper being written may write a global: it assigns one, passes one as an `out` argument
+  // or calls a helper that is not pure. Such a helper is not pure, and so never called inside an
+  // expression, where its write would meet the expression's reads in an order the language does
+  // not fix (docs/language.md, "Evaluation order").
+  bool writes_global_ = false;
   std::string early_return_;
 };
 

@@ -72,7 +72,11 @@ std::string Generator::declaration(int depth) {
 const Var* Generator::writable_var(std::function<bool(const Var&)> ok) {
   auto vars = visible([&](const Var& v) { return v.writable && (!ok || ok(v)); });
   if (vars.empty()) return nullptr;
-  return rng_.pick(vars);
+  const Var* v = rng_.pick(vars);
+  // The globals are the first scope (conservatively: the caller may not use `v` after all).
+  for (const Var& g : scopes_[0])
+    if (&g == v) writes_global_ = true;
+  return v;
 }
 
 std::string Generator::target_of(const Var& v) {
@@ -284,6 +288,7 @@ std::string Generator::call_statement() {
   for (const Function& f : functions_) fs.push_back(&f);
   if (fs.empty()) return assignment(o_.max_expression_depth);
   const Function* f = rng_.pick(fs);
+  if (!f->pure) writes_global_ = true;  // perhaps only an `out` argument: conservatively
   std::string args;
   for (size_t i = 0; i < f->params.size(); ++i) {
     std::string a;
