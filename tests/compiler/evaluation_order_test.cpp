@@ -152,7 +152,8 @@ TEST(EvaluationOrder, RefusesAnExpressionTooLargeToCheck) {
   CompileOutput out = compile_text("LtColor main(LtVec2 currentPixel) {\n" + declarations +
                                    "  return LtVec4(" + balanced(0, 4096) + ");\n}\n");
   ASSERT_EQ(codes_of(out), std::vector<std::string>{"E0320"}) << out.human;
-  EXPECT_NE(out.human.find("this expression is too large to check the order of its operands"), std::string::npos)
+  EXPECT_NE(out.human.find("this expression is too large to check the order of its operands"),
+            std::string::npos)
       << out.human;
   // An eighth as many compare within the limit.
   declarations.clear();

@@ -344,9 +344,10 @@ void Checker::check_evaluation_order() {
     std::set<std::pair<uint32_t, std::string>> reported;  // (expression, variable)
     for (const OrderConflict& c : order.conflicts) {
       if (c.too_large) {
-        Diagnostic* d = error(codes::kUnsequenced, c.first.span,
-                              "this expression is too large to check the order of its operands (over " +
-                                  std::to_string(limits::kMaxOrderComparisons) + " comparisons of their accesses)");
+        Diagnostic* d =
+            error(codes::kUnsequenced, c.first.span,
+                  "this expression is too large to check the order of its operands (over " +
+                      std::to_string(limits::kMaxOrderComparisons) + " comparisons of their accesses)");
         help(d, "split it into several statements");
         continue;
       }
