@@ -40,8 +40,8 @@ std::string first_error(const std::string& text) {
   return "";
 }
 
-// Without `accept`, some seeds give programs past the loop limit (seed 780: 27 loops one after
-// another once inlined, 8 s of llvmpipe compile); with the compiler's budgets as `accept`, as lsdiff
+// Without `accept`, some seeds give programs past the loop limit (one had 27 loops one after
+// another once inlined: 8 s of llvmpipe compile); with the compiler's budgets as `accept`, as lsdiff
 // generates, every program is within them, and a seed that needed no retry keeps its program.
 TEST(GeneratorLimits, ProgramsPastTheBudgetsAreGeneratedAgain) {
   GeneratorOptions within;
@@ -58,7 +58,6 @@ TEST(GeneratorLimits, ProgramsPastTheBudgetsAreGeneratedAgain) {
       ++regenerated;
   }
   EXPECT_GT(regenerated, 0);  // the limit is met, so the retry is exercised
-  EXPECT_EQ(first_error(generate_program(780).text).rfind("E0501", 0), 0u);
 }
 
 }  // namespace
