@@ -593,28 +593,26 @@ void Renderer::draw(int width, int height) {
     throw Error(codes::gl_limit, "output size " + std::to_string(width) + "x" + std::to_string(height) +
                                      " is outside 1.." + std::to_string(kMaxOutputSide), 2);
   context_.make_current();
+  // An attachment: one level, read back texel for texel.
+  auto attachment = [&](GLenum internal_format) {
+    unsigned texture = 0;
+    gl_.GenTextures(1, &texture);
+    gl_.ActiveTexture(GL_TEXTURE0);
+    gl_.BindTexture(GL_TEXTURE_2D, texture);
+    gl_.TexStorage2D(GL_TEXTURE_2D, 1, internal_format, width, height);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    return texture;
+  };
   if (fbo_ == 0 || width != fbo_width_ || height != fbo_height_) {
     if (color_texture_) gl_.DeleteTextures(1, &color_texture_);
     if (status_texture_) gl_.DeleteTextures(1, &status_texture_);
+    status_texture_ = 0;
     if (fbo_) gl_.DeleteFramebuffers(1, &fbo_);
-    // An attachment: one level, read back texel for texel.
-    auto attachment = [&](GLenum internal_format) {
-      unsigned texture = 0;
-      gl_.GenTextures(1, &texture);
-      gl_.ActiveTexture(GL_TEXTURE0);
-      gl_.BindTexture(GL_TEXTURE_2D, texture);
-      gl_.TexStorage2D(GL_TEXTURE_2D, 1, internal_format, width, height);
-      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-      return texture;
-    };
-    // Attachment 1 receives the loop status of programs with loops (docs/language.md).
-    status_texture_ = attachment(GL_R32I);
     color_texture_ = attachment(GL_RGBA32F);
     gl_.GenFramebuffers(1, &fbo_);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
     gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_texture_, 0);
-    gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, status_texture_, 0);
     GLenum status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) throw Error(codes::gl, "the RGBA32F framebuffer is incomplete");
     check_gl("creating the framebuffer");
@@ -625,6 +623,16 @@ void Renderer::draw(int width, int height) {
   const bool has_loops = !interface_.loops.empty();
   const bool loops_to_buffer =
       has_loops && interface_.loop_status == compiler::LoopStatusOutput::StorageBuffer;
+  // Attachment 1 receives the loop status of programs that write it there (docs/language.md),
+  // made only when one does: the storage buffer needs none, and at 8192² it would hold 256 MiB.
+  // Before bind_uniforms, which binds the light fields' texture units after this one.
+  if (has_loops && !loops_to_buffer && !status_texture_) {
+    status_texture_ = attachment(GL_R32I);
+    gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, status_texture_, 0);
+    if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw Error(codes::gl, "the framebuffer with the loop-status attachment is incomplete");
+    check_gl("creating the loop-status attachment");
+  }
   const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0,
                              has_loops && !loops_to_buffer ? GLenum(GL_COLOR_ATTACHMENT1) : GLenum(GL_NONE)};
   gl_.DrawBuffers(2, buffers);
