@@ -226,8 +226,15 @@ int child(const fs::path& file, bool past_limits) {
     }
     renderer.draw(1, 1);
     const rt::StartupTimes& t = renderer.startup_times();
-    std::printf("units=%lld compile_ms=%.1f\n", static_cast<long long>(renderer.interface().complexity),
-                t.driver_compile + t.first_draw);
+    // A second frame, timed as the first was: equal times say the first frame compiled nothing
+    // (llvmpipe compiled the program at the one pixel drawn before it).
+    const auto start = std::chrono::steady_clock::now();
+    renderer.draw(1, 1);
+    const double next_frame =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::printf("units=%lld compile_ms=%.1f frame_ms=%.2f next_frame_ms=%.2f\n",
+                static_cast<long long>(renderer.interface().complexity),
+                t.driver_compile + t.first_draw_compile + t.first_draw, t.first_draw, next_frame);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";
@@ -238,6 +245,7 @@ int child(const fs::path& file, bool past_limits) {
 struct Run {
   long long units = 0;
   double compile_ms = 0;
+  double frame_ms = 0, next_frame_ms = 0;  // the first frame after the compile, and the next
   double peak_mb = 0;
   bool ok = false;
   bool timed_out = false;
@@ -287,7 +295,8 @@ Run spawn(const std::string& self, const fs::path& file, bool past_limits = fals
   close(fds[0]);
   if (waited != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return run;
   run.peak_mb = usage.ru_maxrss / 1024.0;  // kilobytes on Linux
-  run.ok = std::sscanf(out.c_str(), "units=%lld compile_ms=%lf", &run.units, &run.compile_ms) == 2;
+  run.ok = std::sscanf(out.c_str(), "units=%lld compile_ms=%lf frame_ms=%lf next_frame_ms=%lf", &run.units,
+                       &run.compile_ms, &run.frame_ms, &run.next_frame_ms) == 4;
   return run;
 }
 
@@ -384,15 +393,19 @@ int main(int argc, char** argv) {
       lightshop::compiler::kLoopNestingLimit, "shape");
   const std::vector<int> sizes = {8, 10, 12, 13, 14, 16};
   for (int n : sizes) std::printf(" %8d", n);
-  std::printf("\n");
+  std::printf("   first/next frame ms\n");
   for (const LoopLayout& shape : loop_layouts()) {
     std::printf("%-28s", shape.name);
-    for (int n : sizes) {
+    Run last;
+    for (size_t k = 0; k < sizes.size(); ++k) {
+      const int n = sizes[k];
       Run r = spawn(self, write("loops.lsl", shape.program(n)), true);
       if (r.timed_out) {
         std::printf(" %8s", ">limit");
+        for (size_t rest = k + 1; rest < sizes.size(); ++rest) std::printf(" %8s", "");
         break;
       }
+      last = r;
       if (!r.ok) {
         std::fprintf(stderr, "\nbudget_bench: %s, %d loops, did not run\n", shape.name, n);
         return 1;
@@ -400,7 +413,7 @@ int main(int argc, char** argv) {
       std::printf(" %8.0f", r.compile_ms - floor.compile_ms);
       std::fflush(stdout);
     }
-    std::printf("\n");
+    std::printf("   %.2f / %.2f\n", last.frame_ms, last.next_frame_ms);
   }
   std::printf(
       "MB/kunit and ms/kunit: the driver's extra peak memory and compile time per 1 000 estimated\n"

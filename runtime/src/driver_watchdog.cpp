@@ -38,6 +38,13 @@ double environment_number(const char* name, double fallback) {
   return end && *end == '\0' && v >= 0 ? v : fallback;
 }
 
+// 120, 0.3: as a user would write the bound.
+std::string seconds_text(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", seconds);
+  return text;
+}
+
 }  // namespace
 
 DriverLimits driver_limits(bool timed) {
@@ -76,7 +83,7 @@ void DriverWatchdog::watch() {
     if (limits_.memory_bytes > 0 && grown > limits_.memory_bytes)
       problem = "used more than " + std::to_string(limits_.memory_bytes >> 20) + " MiB";
     else if (limits_.seconds > 0 && elapsed > limits_.seconds)
-      problem = "took more than " + std::to_string(static_cast<long long>(limits_.seconds)) + " s";
+      problem = "took more than " + seconds_text(limits_.seconds) + " s";
     if (problem.empty()) continue;
     // The driver cannot be interrupted: end the process before the machine runs out of memory.
     std::string message = std::string("lsrender: error[") + codes::driver_limit + "]: the GL driver, " +

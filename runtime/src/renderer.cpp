@@ -642,11 +642,13 @@ void Renderer::draw(int width, int height) {
   gl_.UseProgram(program_);
   bind_uniforms(width, height);
   gl_.BindVertexArray(vao_);
+  if (first_frame_pending_) compile_at_one_pixel(loops_to_buffer, width);
   if (loops_to_buffer) loop_status_buffer().bind(static_cast<int>(interface_.loops.size()));
   {
-    // llvmpipe compiles the program to machine code at its first draw: bounded in memory too.
+    // The frame itself is bounded in memory (a big render may rightly take long).
     std::optional<DriverWatchdog> watchdog;
-    if (first_frame_pending_) watchdog.emplace("compiling " + program_label() + " at its first frame", driver_limits(false));
+    if (first_frame_pending_)
+      watchdog.emplace("drawing the first frame of " + program_label(), driver_limits(false));
     const auto start = std::chrono::steady_clock::now();
     gl_.DrawArrays(GL_TRIANGLES, 0, 3);
     gl_.Finish();
@@ -668,6 +670,29 @@ void Renderer::draw(int width, int height) {
     check_gl("reading the loop status back");
     check_loop_status(scan_loop_status(status, width, height), pixels, interface_, *sources_);
   }
+}
+
+// llvmpipe compiles a program to machine code at its first draw, for the state it is drawn with.
+// One pixel drawn first in the same state, under the timed watchdog, bounds that compile in time
+// as well as memory without timing the frame's rendering (docs/language.md, "Complexity budget");
+// the frame then finds the program compiled. The pixel is drawn again by the frame, and its loop
+// status, written to the buffer here, is read and dropped, so the frame reports only its own.
+void Renderer::compile_at_one_pixel(bool loops_to_buffer, int width) {
+  DriverWatchdog watchdog("compiling " + program_label() + " at its first frame", driver_limits(true));
+  const auto start = std::chrono::steady_clock::now();
+  if (loops_to_buffer) loop_status_buffer().bind(static_cast<int>(interface_.loops.size()));
+  const bool scissor_was_on = gl_.IsEnabled(GL_SCISSOR_TEST);
+  GLint scissor[4] = {0, 0, 0, 0};
+  gl_.GetIntegerv(GL_SCISSOR_BOX, scissor);
+  gl_.Enable(GL_SCISSOR_TEST);
+  gl_.Scissor(0, 0, 1, 1);
+  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+  gl_.Finish();
+  gl_.Scissor(scissor[0], scissor[1], scissor[2], scissor[3]);
+  if (!scissor_was_on) gl_.Disable(GL_SCISSOR_TEST);
+  if (loops_to_buffer) loop_status_buffer().read(width);
+  times_.first_draw_compile = ms_since(start);
+  check_gl("compiling the program at its first frame");
 }
 
 LoopStatusBuffer& Renderer::loop_status_buffer() {

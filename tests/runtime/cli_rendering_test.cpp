@@ -226,6 +226,33 @@ TEST(LsrenderCli, TheDriversCompileIsBoundedInMemory) {
   fs::remove_all(dir);
 }
 
+// The driver's compile to machine code at the first frame is bounded in time too (R0007), without
+// timing the frame: twelve loops in a row and a nest twelve deep, within the loop limits
+// (docs/language.md), take llvmpipe about a second to compile; with a bound of 0.3 s
+// (LIGHTSHOP_DRIVER_SECONDS) that is an error naming the first frame's compile, not a wait.
+TEST(LsrenderCli, TheDriversFirstFrameCompileIsBoundedInTime) {
+  fs::path dir = temp_dir("driverseconds");
+  std::string program = "uniform LtInt count = 2;\nLtColor main(LtVec2 p) {\n  LtFloat x = p.x;\n";
+  for (int i = 0; i < 12; ++i)
+    program +=
+        "  for (LtInt i = 0; i < count; ++i) { x = x * 1.0001 + " + std::to_string(i) + ".0 / 16.0; }\n";
+  for (int i = 0; i < 12; ++i)
+    program += "  for (LtInt i" + std::to_string(i) + " = 0; i" + std::to_string(i) + " < count; ++i" +
+               std::to_string(i) + ")\n";
+  write(dir / "loops.lsl", program + "    x = x * 0.5 + 0.25;\n  return LtColor(x, x, x, 1.0);\n}\n");
+  const std::string command = kLsrender + " --color never " +
+                              (kExamples / "refocus" / "scene.toml").string() + " " +
+                              (dir / "loops.lsl").string() + " --size 2x2 -o " + (dir / "loops.png").string();
+  std::string err;
+  EXPECT_EQ(run_stderr("LIGHTSHOP_DRIVER_SECONDS=0.3 " + command, &err), 1);
+  EXPECT_NE(err.find("error[R0007]: the GL driver, compiling "), std::string::npos) << err;
+  EXPECT_NE(err.find("at its first frame, took more than 0.3 s"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "loops.png"));
+  EXPECT_EQ(run_stderr(command, &err), 0) << err;  // within the default bound
+  EXPECT_TRUE(fs::exists(dir / "loops.png"));
+  fs::remove_all(dir);
+}
+
 TEST(LsrenderCli, RealLightFieldExamples) {
   const fs::path data = kSourceExamples / ".." / ".." / "shared" / "data";
   for (const char* name : {"hci-refocus", "stanford-refocus"}) {

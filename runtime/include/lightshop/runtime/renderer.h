@@ -57,7 +57,10 @@ struct StartupTimes {
   double texel_convert = 0;     // 8-bit sRGB to linear bytes, where the texture format asks
   double texture_upload = 0;    // handing the texels to the driver
   double driver_compile = 0;    // glCompileShader and glLinkProgram
-  double first_draw = 0;        // the first frame: llvmpipe compiles to machine code, then draws
+  // llvmpipe's compile to machine code, at one pixel drawn before the first frame (timed by the
+  // driver watchdog, R0007), and the first frame itself, which finds the program compiled.
+  double first_draw_compile = 0;
+  double first_draw = 0;
 };
 
 class Renderer {
@@ -218,6 +221,7 @@ class Renderer {
   void check_gl(const char* what) const;
   std::string program_label() const;  // the program's file, for messages
   LoopStatusBuffer& loop_status_buffer();  // made at its first use
+  void compile_at_one_pixel(bool loops_to_buffer, int width);  // before a program's first frame
 
   Context& context_;
   const Gl& gl_;
