@@ -40,7 +40,7 @@ std::string_view too_large_code(Document d) {
 // A preview's time (checking the program and drawing it), and the pixels of the draw that
 // measures the program's cost first (docs/live.md, "Previews").
 constexpr double kPreviewBudgetMs = 60;
-constexpr int kPreviewProbePixels = 16 * 16;
+constexpr int kPreviewProbePixels = 64 * 64;  // never smaller: 16 × 16 shows nothing recognisable
 
 // A light field's files as a comparable stamp: size and time of a file, or of a folder's newest
 // entry (at most kMaxEntries looked at); "" when it is missing.
@@ -368,9 +368,31 @@ bool Session::build() {
   if (ok) {
     ready_ = true;
     ++generation_;
+    good_shader_text_ = shader_.text;
+    good_scene_text_ = scene_.text;
+    good_scene_ = renderer_.scene();
+  } else if (good_scene_) {
+    // The renderer keeps the last good program; its scene and view go back with it.
+    try {
+      renderer_.set_scene(*good_scene_);
+      DiagnosticList ignored;
+      bind_view(renderer_, ignored);
+      for (const Parameter& p : parameters_.list())
+        if (p.changed) renderer_.set_uniform(p.info.name, p.value);
+    } catch (const runtime::Error&) {
+    }
   }
   last_build_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   return ok;
+}
+
+void Session::report_failure(const runtime::Error& e) {
+  Problem p;
+  p.code = e.code();
+  p.message = e.what();
+  p.summary = std::string("error[") + e.code() + "]: " + e.what();
+  problems_.push_back(std::move(p));
+  stale_ = true;
 }
 
 size_t Session::error_count() const {
@@ -463,8 +485,10 @@ std::string set_value(const Parameter& p) {
 
 }  // namespace
 
-std::vector<std::string> Session::lsrender_arguments(int width, int height, double time) const {
-  std::vector<std::string> args = {"lsrender", scene_.path.string(), shader_.path.string(), "--size",
+std::vector<std::string> Session::lsrender_arguments(int width, int height, double time,
+                                                     const fs::path& scene, const fs::path& shader) const {
+  std::vector<std::string> args = {"lsrender", (scene.empty() ? scene_.path : scene).string(),
+                                   (shader.empty() ? shader_.path : shader).string(), "--size",
                                    std::to_string(width) + "x" + std::to_string(height)};
   if (chosen_camera_) {
     const auto& used = renderer_.interface().cameras_used;

@@ -20,13 +20,28 @@ void Window::State::global_keys() {
     message = error.empty() ? "saved " + session->document(tab).path.string() : error;
   }
   if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) screenshot();
-  // F11 held: a numbered sequence, one frame per window frame.
+  // F11 held: a numbered sequence, one frame each time the renderer has drawn the last.
   const bool record = glfwGetKey(window, GLFW_KEY_F11) == GLFW_PRESS && session->ready() && !session->stale();
   if (record && !recorder.recording())
     recorder.start(options.captures, options.session.shader.stem().string() + "-rec");
   if (!record && recorder.recording()) {
     recorder.stop();
     message = "recorded " + std::to_string(recorder.frames()) + " frames";
+  }
+  if (recorder.recording() && !recording_frame) {
+    recording_frame = true;
+    change(
+        [this](Session& s, runtime::Renderer& r) {
+          recording_frame = false;
+          if (!recorder.recording() || s.stale()) return;
+          try {
+            recorder.frame(r, options.width, options.height, command(options.width, options.height));
+          } catch (const runtime::Error& e) {
+            message = std::string("recording stopped: ") + e.what();
+            recorder.stop();
+          }
+        },
+        true);
   }
   // Camera keys: Alt with the arrows (orbit), Alt+Shift+arrows (pan), Alt+PageUp/PageDown (dolly), Alt+Home
   // (reset).
@@ -41,10 +56,7 @@ void Window::State::global_keys() {
                      : orbit(*cam, -h * kOrbitPerKey, v * kOrbitPerKey));
   if (down(GLFW_KEY_PAGE_UP)) move(dolly(*cam, kDollyPerKey));
   if (down(GLFW_KEY_PAGE_DOWN)) move(dolly(*cam, 1 / kDollyPerKey));
-  if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) {
-    session->reset_camera(cam->id);
-    need_draw = true;
-  }
+  if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) reset_camera(cam->id);
 }
 
 void Window::State::view_mouse() {
@@ -72,7 +84,7 @@ void Window::State::view_mouse() {
       else
         move(orbit(*cam, -dx * kOrbitPerPixel, -dy * kOrbitPerPixel));
     }
-    adaptive.interacting(Clock::now());
+    interacting = true;
   }
   if (inside && !io.WantCaptureMouse && io.MouseWheel != 0)
     move(dolly(*cam, std::pow(kDollyPerWheel, io.MouseWheel)));

@@ -165,7 +165,7 @@ bool Window::State::parameter(Parameter& p) {
   }
   if (ImGui::IsItemHovered() && !p.info.metadata.help.empty())
     ImGui::SetTooltip("%s", p.info.metadata.help.c_str());
-  if (ImGui::IsItemActive()) adaptive.interacting(Clock::now());
+  if (ImGui::IsItemActive()) interacting = true;
   ImGui::PopID();
   if (changed) session->parameters().set(p, v);
   return changed;
@@ -183,16 +183,17 @@ void Window::State::side_panel(float x, float y, float width, float height) {
     if (parameters_open) {
       if (session->parameters().list().empty()) ImGui::TextDisabled("The program declares no uniforms.");
       for (Parameter& p : session->parameters().list())
-        if (parameter(p)) {
-          session->apply(p);
-          need_draw = true;
-        }
+        if (parameter(p))
+          change([name = p.info.name](Session& s, runtime::Renderer&) {
+            if (Parameter* q = s.parameters().find(name)) s.apply(*q);
+          });
       ImGui::Spacing();
       if (ImGui::Button("Save parameters")) {
-        std::string error = session->save_parameters();
-        message =
-            error.empty() ? "parameters saved to " + options.session.scene.string() + " [uniforms]" : error;
-        need_draw = true;
+        change([this](Session& s, runtime::Renderer&) {
+          std::string error = s.save_parameters();
+          message =
+              error.empty() ? "parameters saved to " + options.session.scene.string() + " [uniforms]" : error;
+        });
       }
       rect("button:save-parameters");
       if (ImGui::IsItemHovered())
@@ -253,8 +254,8 @@ void Window::State::camera_tab() {
   if (ImGui::BeginCombo("camera", preview.c_str())) {
     for (const scene::Camera& c : cams)
       if (ImGui::Selectable(camera_label(c).c_str(), c.id == current)) {
-        session->choose_camera(c.id);
-        need_draw = true;
+        moving.reset();
+        change([id = c.id](Session& s, runtime::Renderer&) { s.choose_camera(id); });
       }
     ImGui::EndCombo();
   }
@@ -269,14 +270,13 @@ void Window::State::camera_tab() {
       if (set_attribute(changed, key, f).empty()) move(changed);
     }
     rect("camera:" + key);
-    if (ImGui::IsItemActive()) adaptive.interacting(Clock::now());
+    if (ImGui::IsItemActive()) interacting = true;
   };
   number(keys.focus, 1e-3f, 0.005f);
   for (const std::string& k : keys.lens) number(k, 0.0f, 0.002f);
   if (cam->form == scene::Camera::Form::LookAt) number("fov", 1.0f, 0.1f);
   if (ImGui::Button("Reset camera (Alt+Home)")) {
-    session->reset_camera(cam->id);
-    need_draw = true;
+    reset_camera(cam->id);
   }
   rect("button:reset-camera");
   ImGui::TextWrapped(
@@ -296,15 +296,19 @@ void Window::State::hud() {
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_AlwaysAutoResize |
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
                    ImGuiWindowFlags_NoNav);
-  int w = std::max(1, static_cast<int>(std::lround(options.width * last_scale)));
-  int h = std::max(1, static_cast<int>(std::lround(options.height * last_scale)));
+  int w = std::max(1, static_cast<int>(std::lround(options.width * shown_scale)));
+  int h = std::max(1, static_cast<int>(std::lround(options.height * shown_scale)));
   // Frames are presented only when something changed: an idle window has no frame rate.
+  const double frame_ms = worker->last_frame_ms();
   if (fps >= 0.5)
-    ImGui::Text("frame %.1f ms  %.0f fps", last_draw_ms, fps);
+    ImGui::Text("frame %.1f ms  %.0f fps", frame_ms, fps);
   else
-    ImGui::Text("frame %.1f ms  idle", last_draw_ms);
+    ImGui::Text("frame %.1f ms  idle", frame_ms);
+  if (worker->drawing())
+    ImGui::TextColored(ImVec4(1, 0.86f, 0.35f, 1), "rendering %.0f%% (about %.1f s a frame)",
+                       100 * worker->progress(), worker->full_frame_ms() / 1000);
   ImGui::Text("output %dx%d", options.width, options.height);
-  if (last_scale < 1) {
+  if (shown_scale < 1) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(0.6f, 0.8f, 1, 1), "(drawing %dx%d)", w, h);
   }

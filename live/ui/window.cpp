@@ -2,11 +2,26 @@
 // shows comes from the Session (lightshop_live); this file and its neighbours (window_state.h)
 // only lay it out and turn input into session calls. Here: the frame loop, captures and the
 // probe's view of the window.
+#include <fstream>
+
+#include "lightshop/lightfield/io.h"
 #include "window_state.h"
 
 namespace lightshop::live {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+std::string shell_quote(const std::string& s);
+
+}  // namespace
+
+std::string command_text(const std::vector<std::string>& args) {
+  std::string text;
+  for (const std::string& a : args) text += (text.empty() ? "" : " ") + shell_quote(a);
+  return text + " -o OUT.png";
+}
 
 namespace {
 
@@ -28,24 +43,32 @@ void Window::State::rect(const std::string& name) {
 }
 
 std::string Window::State::command(int width, int height) const {
-  std::string text;
-  for (const std::string& a : session->lsrender_arguments(width, height, renderer->frame().time))
-    text += (text.empty() ? "" : " ") + shell_quote(a);
-  return text + " -o OUT.png";
+  return command_text(session->lsrender_arguments(width, height, renderer->frame().time));
 }
 
 std::optional<scene::Camera> Window::State::view_camera() const {
   const int id = session->view_camera();
+  if (moving && moving->id == id) return moving;
   const auto& cams = session->cameras();
   if (id < 0 || id >= static_cast<int>(cams.size())) return std::nullopt;
   return cams[static_cast<size_t>(id)];
 }
 
+void Window::State::change(std::function<void(Session&, runtime::Renderer&)> f, bool redraw) {
+  worker->post(std::move(f), redraw, interacting);
+}
+
 void Window::State::move(const std::optional<scene::Camera>& moved) {
   if (!moved) return;
-  session->move_camera(*moved);
-  adaptive.interacting(Clock::now());
-  need_draw = true;
+  // Shown here at once and applied by the worker in order: a drag over a slow frame loses nothing.
+  moving = *moved;
+  interacting = true;
+  change([camera = *moved](Session& s, runtime::Renderer&) { s.move_camera(camera); });
+}
+
+void Window::State::reset_camera(int id) {
+  moving.reset();
+  change([id](Session& s, runtime::Renderer&) { s.reset_camera(id); });
 }
 
 void Window::State::screenshot() {
@@ -53,33 +76,63 @@ void Window::State::screenshot() {
     message = "no frame yet: nothing to capture";
     return;
   }
-  fs::path path = next_numbered(options.captures, options.session.shader.stem().string());
-  try {
-    write_screenshot(*renderer, options.width, options.height, path, command(options.width, options.height));
-    last_capture = path.string();
-    message = "screenshot " + path.string();
-    if (!options.quiet) std::cerr << "lsrender: wrote " << path.string() << "\n";
-  } catch (const runtime::Error& e) {
-    message = std::string("screenshot failed: ") + e.what();
+  std::error_code ec;
+  fs::create_directories(options.captures, ec);
+  if (ec) {
+    message = "screenshot failed: cannot create " + options.captures.string() + ": " + ec.message();
+    return;
   }
+  // On the renderer's thread, for the state on screen: the last good build's text (written beside
+  // the screenshot when it is not what the files hold) and the cameras as shown.
+  change(
+      [this](Session& s, runtime::Renderer& r) {
+        const fs::path path = next_numbered(options.captures, options.session.shader.stem().string());
+        try {
+          fs::path shader_copy, scene_copy;
+          auto keep = [&](Document d, const fs::path& copy) {
+            if (s.built_text(d) == s.document(d).saved && !s.document(d).missing) return fs::path();
+            lightfield::write_atomically(copy, [&](const fs::path& tmp) {
+              std::ofstream out(tmp, std::ios::binary);
+              out << s.built_text(d);
+              out.close();
+              if (!out) throw runtime::Error(runtime::codes::io, tmp.string() + ": cannot write");
+            });
+            return copy;
+          };
+          shader_copy = keep(Document::Shader, fs::path(path).replace_extension(".lsl"));
+          // Beside the scene file, whose relative paths (light fields) it keeps.
+          const fs::path scene = options.session.scene;
+          scene_copy = keep(Document::Scene, scene.parent_path() / (scene.stem().string() + "." +
+                                                                    path.stem().string() + ".toml"));
+          const std::string text = command_text(
+              s.lsrender_arguments(options.width, options.height, r.frame().time, scene_copy, shader_copy));
+          write_screenshot(r, options.width, options.height, path, text);
+          last_capture = path.string();
+          last_capture_command = text;
+          message = "screenshot " + path.string();
+          if (!options.quiet) std::cerr << "lsrender: wrote " << path.string() << "\n";
+        } catch (const std::exception& e) {
+          message = std::string("screenshot failed: ") + e.what();
+        }
+      },
+      false);
 }
 
-void Window::State::show_preview(const Preview& preview) {
+void Window::State::upload(Shown& into, const runtime::Image& image) {
   const runtime::Gl& gl = context->gl();
-  const runtime::Image& image = preview.image;
   if (image.width < 1 || image.height < 1) return;
-  if (!preview_texture || image.width != preview_width || image.height != preview_height) {
+  if (!into.texture || image.width != into.width || image.height != into.height) {
     // Immutable storage: a new size gets a new texture.
-    if (preview_texture) gl.DeleteTextures(1, &preview_texture);
-    if (!preview_framebuffer) gl.GenFramebuffers(1, &preview_framebuffer);
-    gl.GenTextures(1, &preview_texture);
-    gl.BindTexture(GL_TEXTURE_2D, preview_texture);
+    if (into.texture) gl.DeleteTextures(1, &into.texture);
+    if (!into.framebuffer) gl.GenFramebuffers(1, &into.framebuffer);
+    gl.GenTextures(1, &into.texture);
+    gl.BindTexture(GL_TEXTURE_2D, into.texture);
     gl.TexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA32F, image.width, image.height);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, preview_framebuffer);
-    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, preview_texture, 0);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, into.framebuffer);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, into.texture, 0);
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-    preview_width = image.width;
-    preview_height = image.height;
+    into.width = image.width;
+    into.height = image.height;
   }
   // The image's top row first; GL's bottom row first.
   std::vector<float> bottom_up(image.rgba.size());
@@ -87,26 +140,25 @@ void Window::State::show_preview(const Preview& preview) {
   for (int y = 0; y < image.height; ++y)
     std::copy_n(&image.rgba[static_cast<size_t>(image.height - 1 - y) * row], row,
                 &bottom_up[static_cast<size_t>(y) * row]);
-  gl.BindTexture(GL_TEXTURE_2D, preview_texture);
+  gl.BindTexture(GL_TEXTURE_2D, into.texture);
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
   gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGBA, GL_FLOAT, bottom_up.data());
   gl.BindTexture(GL_TEXTURE_2D, 0);
-  showing_preview = true;
 }
 
-void Window::State::present_preview(int x, int y, int width, int height, unsigned target) {
-  if (!preview_framebuffer || width < 1 || height < 1) return;
+void Window::State::present(const Shown& shown, int x, int y, int width, int height, unsigned target) {
+  if (!shown.framebuffer || width < 1 || height < 1) return;
   const runtime::Gl& gl = context->gl();
-  // Fitted as Renderer::present_into fits the full frame, so the preview covers the same pixels.
+  // Fitted with the output's aspect, so that a frame at a lower scale or a preview covers the same
+  // pixels as the full frame.
   const double scale =
       std::min(static_cast<double>(width) / options.width, static_cast<double>(height) / options.height);
   const int w = static_cast<int>(options.width * scale), h = static_cast<int>(options.height * scale);
   const int x0 = x + (width - w) / 2, y0 = y + (height - h) / 2;
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, preview_framebuffer);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, shown.framebuffer);
   gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
   gl.Enable(GL_FRAMEBUFFER_SRGB);  // linear values, encoded by the window's sRGB framebuffer
-  gl.BlitFramebuffer(0, 0, preview_width, preview_height, x0, y0, x0 + w, y0 + h, GL_COLOR_BUFFER_BIT,
-                     GL_LINEAR);
+  gl.BlitFramebuffer(0, 0, shown.width, shown.height, x0, y0, x0 + w, y0 + h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
   gl.Disable(GL_FRAMEBUFFER_SRGB);
   gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
 }
@@ -114,16 +166,16 @@ void Window::State::present_preview(int x, int y, int width, int height, unsigne
 void Window::State::draw_picture(const std::vector<ui::Rect>& dirty, int fb_w, int fb_h, int win_w,
                                  int win_h) {
   const runtime::Gl& gl = context->gl();
-  if (!picture_framebuffer || picture_w != fb_w || picture_h != fb_h) {
-    if (picture_texture) gl.DeleteTextures(1, &picture_texture);
-    if (!picture_framebuffer) gl.GenFramebuffers(1, &picture_framebuffer);
-    gl.GenTextures(1, &picture_texture);
-    gl.BindTexture(GL_TEXTURE_2D, picture_texture);
+  if (!window_framebuffer || picture_w != fb_w || picture_h != fb_h) {
+    if (window_texture) gl.DeleteTextures(1, &window_texture);
+    if (!window_framebuffer) gl.GenFramebuffers(1, &window_framebuffer);
+    gl.GenTextures(1, &window_texture);
+    gl.BindTexture(GL_TEXTURE_2D, window_texture);
     // sRGB as the window's framebuffer: the frame's linear values are encoded on the way in.
     gl.TexStorage2D(GL_TEXTURE_2D, 1, GL_SRGB8_ALPHA8, fb_w, fb_h);
     gl.BindTexture(GL_TEXTURE_2D, 0);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, picture_framebuffer);
-    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, picture_texture, 0);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, window_framebuffer);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, window_texture, 0);
     picture_w = fb_w;
     picture_h = fb_h;
   }
@@ -138,7 +190,7 @@ void Window::State::draw_picture(const std::vector<ui::Rect>& dirty, int fb_w, i
               x1 = static_cast<int>(std::ceil((r.x + r.width) * sx));
     const int y0 = static_cast<int>(std::floor(r.y * sy)),
               y1 = static_cast<int>(std::ceil((r.y + r.height) * sy));
-    gl.BindFramebuffer(GL_FRAMEBUFFER, picture_framebuffer);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, window_framebuffer);
     gl.Viewport(0, 0, fb_w, fb_h);
     gl.Enable(GL_SCISSOR_TEST);
     gl.Scissor(x0, fb_h - y1, x1 - x0, y1 - y0);
@@ -148,9 +200,9 @@ void Window::State::draw_picture(const std::vector<ui::Rect>& dirty, int fb_w, i
       const int vx = static_cast<int>(view_x * sx), vy = static_cast<int>((win_h - view_y - view_h) * sy);
       const int vw = static_cast<int>(view_w * sx), vh = static_cast<int>(view_h * sy);
       if (showing_preview)
-        present_preview(vx, vy, vw, vh, picture_framebuffer);
-      else if (drawn_once)
-        renderer->present_into(vx, vy, vw, vh, options.width, options.height, picture_framebuffer);
+        present(preview, vx, vy, vw, vh, window_framebuffer);
+      else if (has_picture)
+        present(picture, vx, vy, vw, vh, window_framebuffer);
     }
     gl.Disable(GL_SCISSOR_TEST);
     if (data && data->Valid) {
@@ -164,7 +216,7 @@ void Window::State::draw_picture(const std::vector<ui::Rect>& dirty, int fb_w, i
           cmd.ClipRect = ImVec4(std::max(cmd.ClipRect.x, limit.x), std::max(cmd.ClipRect.y, limit.y),
                                 std::min(cmd.ClipRect.z, limit.z), std::min(cmd.ClipRect.w, limit.w));
         }
-      gl.BindFramebuffer(GL_FRAMEBUFFER, picture_framebuffer);
+      gl.BindFramebuffer(GL_FRAMEBUFFER, window_framebuffer);
       ImGui_ImplOpenGL3_RenderDrawData(data);
       size_t i = 0;
       for (int l = 0; l < data->CmdListsCount; ++l)
@@ -173,10 +225,29 @@ void Window::State::draw_picture(const std::vector<ui::Rect>& dirty, int fb_w, i
   }
   // The whole picture to the window, as it is (no sRGB conversion on a copy between sRGB buffers
   // with GL_FRAMEBUFFER_SRGB off).
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, picture_framebuffer);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, window_framebuffer);
   gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   gl.BlitFramebuffer(0, 0, fb_w, fb_h, 0, 0, fb_w, fb_h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void Window::State::build_ui(float editor_w, float controls_h, float W, float H) {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGuiIO& io = ImGui::GetIO();
+  io.DeltaTime = std::max(io.DeltaTime, 1e-5f);  // passes in one frame follow each other closely
+  ImGui::NewFrame();
+  bool input =
+      io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0 || !io.InputQueueCharacters.empty();
+  for (bool down : io.MouseDown) input = input || down;
+  if (input) last_activity = Clock::now();
+  if (!options.draw_ui) return;
+  global_keys();
+  view_mouse();
+  editor_panel(editor_w, H);
+  side_panel(editor_w, H - controls_h, W - editor_w, controls_h);
+  hud();
+  trace_marker();
 }
 
 json Window::State::state() const {
@@ -184,12 +255,20 @@ json Window::State::state() const {
   j["frames"] = frames;
   j["draws"] = draws;
   j["generation"] = session->generation();
+  j["worker_draws"] = worker->draws();
+  j["abandoned"] = worker->abandoned();
+  j["rendering"] = worker->drawing();
+  j["progress"] = worker->drawing() ? worker->progress() : 1.0;
+  j["picture_complete"] = picture_complete;
+  j["last_capture_command"] = last_capture_command;
   j["stale"] = session->stale();
   j["ready"] = session->ready();
   j["previews"] = session->previews();
   j["presents"] = presents;
+  j["ui_passes"] = ui_passes;
+  j["keys_queued"] = keys.size();
   j["showing_preview"] = showing_preview;
-  j["scale"] = last_scale;
+  j["scale"] = shown_scale;
   int wx = 0, wy = 0;
   glfwGetWindowPos(window, &wx, &wy);
   j["window"] = {wx, wy};
@@ -211,10 +290,10 @@ json Window::State::state() const {
   for (const Parameter& p : session->parameters().list()) params[p.info.name] = p.value;
   j["parameters"] = params;
   json keys = json::array();
-  for (uint32_t k : renderer->frame().keys) keys.push_back(k);
+  for (uint32_t k : worker->frame_state().keys) keys.push_back(k);
   j["keys"] = keys;
-  j["mouse"] = {renderer->frame().mouse[0], renderer->frame().mouse[1], renderer->frame().mouse[2],
-                renderer->frame().mouse[3]};
+  const runtime::FrameState& input = worker->frame_state();
+  j["mouse"] = {input.mouse[0], input.mouse[1], input.mouse[2], input.mouse[3]};
   j["camera"] = session->view_camera();
   j["editor_active"] = editors[0].active || editors[1].active;
   j["last_capture"] = last_capture;
@@ -226,16 +305,28 @@ json Window::State::state() const {
 }
 
 namespace {
-// Installed before ImGui's own callback, which calls it first and then records the key's state.
-void remember_taps(GLFWwindow* window, int key, int, int action, int) {
+// The keyboard goes through the queue (key_queue.h), not straight into Dear ImGui's key states.
+void queue_key(GLFWwindow* window, int key, int, int action, int) {
   auto* s = static_cast<Window::State*>(glfwGetWindowUserPointer(window));
-  if (!s || key < 0 || key >= 512) return;
+  if (!s) return;
   s->last_activity = Clock::now();
-  if (action == GLFW_PRESS) s->pressed_since_frame.push_back(key);
-  if (action == GLFW_RELEASE && std::find(s->pressed_since_frame.begin(), s->pressed_since_frame.end(),
-                                          key) != s->pressed_since_frame.end())
-    s->tapped.push_back(key);
+  s->keys.push({action == GLFW_PRESS    ? ui::KeyEvent::Press
+                : action == GLFW_REPEAT ? ui::KeyEvent::Repeat
+                                        : ui::KeyEvent::Release,
+                key, 0});
 }
+void queue_character(GLFWwindow* window, unsigned int c) {
+  auto* s = static_cast<Window::State*>(glfwGetWindowUserPointer(window));
+  if (!s) return;
+  s->last_activity = Clock::now();
+  s->keys.push({ui::KeyEvent::Character, 0, c});
+}
+void add_character(void* io, uint32_t c) {
+  static_cast<ImGuiIO*>(io)->AddInputCharacter(c);
+}
+// A burst typed during one slow frame is applied in at most this many passes a window frame; the
+// rest waits for the next frame, so that the window keeps drawing.
+constexpr int kMaxPassesPerFrame = 64;
 }  // namespace
 
 Window::Window(WindowOptions options) : s_(std::make_unique<State>()) {
@@ -247,31 +338,48 @@ Window::Window(WindowOptions options) : s_(std::make_unique<State>()) {
       runtime::create_context(runtime::Backend::Window, s.options.window_width, s.options.window_height,
                               "LightShop — " + s.options.session.shader.filename().string());
   s.window = static_cast<GLFWwindow*>(s.context->native_window());
-  s.renderer = std::make_unique<runtime::Renderer>(*s.context);
-  s.session = std::make_unique<Session>(*s.renderer, s.options.session);
+  WorkerOptions w;
+  w.session = s.options.session;
+  w.width = s.options.width;
+  w.height = s.options.height;
+  w.output = s.options.output;
+  w.depth = s.options.depth;
+  // glfwPostEmptyEvent may be called from any thread: the window's wait ends when a picture comes.
+  w.wake = [] { glfwPostEmptyEvent(); };
+  s.worker = std::make_unique<RenderWorker>(std::move(w));
+  s.session = &s.worker->session();
+  s.renderer = &s.worker->renderer();
   s.probe = ui::Probe(s.options.probe);
-  s.renderer_name = s.context->description();
+  s.renderer_name = s.worker->renderer_name();
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // the layout is computed, and nothing is written into the working folder
   ImGui::StyleColorsDark();
   glfwSetWindowUserPointer(s.window, &s);
-  glfwSetKeyCallback(s.window, remember_taps);
   glfwSetWindowRefreshCallback(s.window, [](GLFWwindow* window) {
     if (auto* state = static_cast<Window::State*>(glfwGetWindowUserPointer(window)))
       state->must_present = true;
   });
   ImGui_ImplGlfw_InitForOpenGL(s.window, true);
+  // After the backend's own callbacks: keys and characters are queued, not applied as they come.
+  glfwSetKeyCallback(s.window, queue_key);
+  glfwSetCharCallback(s.window, queue_character);
+  // Repeats are the window system's (GLFW_REPEAT, queued), never counted from a frame's length.
+  io.KeyRepeatDelay = 1e6f;
   ImGui_ImplOpenGL3_Init("#version 330");
 }
 
 Window::~Window() {
+  glfwSetWindowUserPointer(s_->window, nullptr);
+  s_->worker.reset();  // the renderer's thread ends first: posted changes refer to the state
   const runtime::Gl& gl = s_->context->gl();
-  if (s_->preview_texture) gl.DeleteTextures(1, &s_->preview_texture);
-  if (s_->preview_framebuffer) gl.DeleteFramebuffers(1, &s_->preview_framebuffer);
-  if (s_->picture_texture) gl.DeleteTextures(1, &s_->picture_texture);
-  if (s_->picture_framebuffer) gl.DeleteFramebuffers(1, &s_->picture_framebuffer);
+  for (State::Shown* shown : {&s_->preview, &s_->picture}) {
+    if (shown->texture) gl.DeleteTextures(1, &shown->texture);
+    if (shown->framebuffer) gl.DeleteFramebuffers(1, &shown->framebuffer);
+  }
+  if (s_->window_texture) gl.DeleteTextures(1, &s_->window_texture);
+  if (s_->window_framebuffer) gl.DeleteFramebuffers(1, &s_->window_framebuffer);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
@@ -280,24 +388,30 @@ Window::~Window() {
 const FrameTimes& Window::times() const {
   return s_->times;
 }
+std::unique_lock<std::mutex> Window::lock() {
+  return s_->worker->lock();
+}
 Session& Window::session() {
   return *s_->session;
 }
-runtime::Renderer& Window::renderer() {
+const runtime::Renderer& Window::renderer() const {
   return *s_->renderer;
 }
 void Window::invalidate() {
-  s_->need_draw = true;
+  auto lock = s_->worker->lock();
+  s_->worker->request_draw();
 }
 void Window::present_again() {
   s_->present_again = true;
+}
+int Window::pictures() const {
+  return s_->draws;
 }
 
 bool Window::frame() {
   State& s = *s_;
   const runtime::Gl& gl = s.context->gl();
   auto t0 = Clock::now();
-  const bool probing = s.probe.take_request();
   int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
   s.context->window_size(fb_w, fb_h);
   glfwGetWindowSize(s.window, &win_w, &win_h);
@@ -306,6 +420,17 @@ bool Window::frame() {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     return s.context->window_open();
   }
+  // The renderer's thread holds the lock only to build (a program's front end) or to start a
+  // frame: meanwhile the picture on screen stays, input waits in its queue, and the next frame
+  // comes as soon as the lock is free. The window never waits for a frame or the driver.
+  std::unique_lock<std::mutex> lock = s.worker->try_lock();
+  if (!lock) {
+    ++s.frames;
+    s.times = FrameTimes{};
+    s.times.ui = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    return s.context->window_open();
+  }
+  const bool probing = s.probe.take_request();
 
   // Layout: the editor on the left, the frame on the right above the controls.
   const float W = static_cast<float>(win_w), H = static_cast<float>(win_h);
@@ -316,60 +441,51 @@ bool Window::frame() {
   s.view_w = std::max(1, static_cast<int>(W - editor_w));
   s.view_h = std::max(1, static_cast<int>(H - controls_h));
 
-  {
+  // The UI passes: one for the frame, and one more for each keystroke still queued.
+  s.interacting = false;
+  for (int passes = 1;; ++passes) {
     ImGuiIO& io = ImGui::GetIO();
-    std::vector<int> released = std::move(s.release_next), later;
-    s.release_next.clear();
-    for (int key : released) io.KeysDown[key] = false;
-    for (int key : s.tapped) {
-      // A key released this frame needs a frame up before it can be seen pressed again.
-      if (std::find(released.begin(), released.end(), key) != released.end()) {
-        later.push_back(key);
-      } else if (!io.KeysDown[key]) {
-        io.KeysDown[key] = true;
-        s.release_next.push_back(key);
-      }
-    }
-    s.tapped = std::move(later);
-    s.pressed_since_frame.clear();
+    s.keys.apply_next(io.KeysDown, add_character, &io);
     io.KeyCtrl = io.KeysDown[GLFW_KEY_LEFT_CONTROL] || io.KeysDown[GLFW_KEY_RIGHT_CONTROL];
     io.KeyShift = io.KeysDown[GLFW_KEY_LEFT_SHIFT] || io.KeysDown[GLFW_KEY_RIGHT_SHIFT];
     io.KeyAlt = io.KeysDown[GLFW_KEY_LEFT_ALT] || io.KeysDown[GLFW_KEY_RIGHT_ALT];
+    io.KeySuper = io.KeysDown[GLFW_KEY_LEFT_SUPER] || io.KeysDown[GLFW_KEY_RIGHT_SUPER];
+    s.build_ui(editor_w, controls_h, W, H);
+    ++s.ui_passes;
+    if (s.keys.empty() || passes >= kMaxPassesPerFrame) break;
+    ImGui::EndFrame();
   }
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
-  ImGui::NewFrame();
-  {
-    const ImGuiIO& io = ImGui::GetIO();
-    bool input = io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0 ||
-                 !io.InputQueueCharacters.empty();
-    for (bool down : io.MouseDown) input = input || down;
-    if (input || s.need_draw) s.last_activity = Clock::now();
+
+  // What the renderer's thread handed over: the newest picture, or a preview of a newer edit.
+  if (std::optional<Picture> p = s.worker->take_picture()) {
+    s.upload(s.picture, p->image);
+    s.has_picture = true;
+    s.picture_complete = p->complete;
+    s.picture_progress = p->progress;
+    s.shown_scale = p->scale;
+    if (p->complete) ++s.draws;
+    if (p->generation > s.preview_generation) s.showing_preview = false;
+    s.view_changed = true;
   }
-  const auto now = Clock::now();
-  if (s.options.draw_ui) {
-    s.global_keys();
-    s.view_mouse();
-    s.editor_panel(editor_w, H);
-    s.side_panel(editor_w, H - controls_h, W - editor_w, controls_h);
-    s.hud();
-    s.trace_marker();
+  // A preview of a text already built (the build came before this frame) is not shown: the
+  // picture of that build follows.
+  if (s.session->previews() != s.shown_previews && s.session->preview() &&
+      s.session->preview()->shader_version > s.session->built_shader_version()) {
+    s.shown_previews = s.session->previews();
+    s.upload(s.preview, s.session->preview()->image);
+    s.preview_generation = s.session->generation();
+    s.showing_preview = true;
+    s.view_changed = true;
   }
-  const int previews = s.session->previews();
-  if (s.session->poll(now)) {
-    if (s.session->previews() != previews && s.session->preview()) {
-      // A preview of the edit: shown now; the program is built at the next poll.
-      s.show_preview(*s.session->preview());
-      s.view_changed = true;
-    } else {
-      s.need_draw = true;
-    }
+  if (s.session->stale() && s.showing_preview) {
+    s.showing_preview = false;  // the last good frame, marked stale
+    s.view_changed = true;
   }
-  if (s.session->stale()) s.showing_preview = false;  // the last good frame, marked stale
+  if (s.worker->busy()) s.last_activity = Clock::now();
   auto t_ui = Clock::now();
 
   // The program's input: keys unless the UI has the keyboard, the cursor over the view.
-  runtime::FrameState& fs = s.renderer->frame();
+  runtime::FrameState& fs = s.worker->frame_state();
   ImGuiIO& io = ImGui::GetIO();
   float mouse[4] = {0, 0, 0, 0};
   uint32_t keys[8] = {0, 0, 0, 0, 0, 0, 0, 0};
@@ -378,7 +494,7 @@ bool Window::frame() {
   double mx = 0, my = 0;
   glfwGetCursorPos(s.window, &mx, &my);
   {
-    // Fitted in the view as present_into() places it.
+    // Fitted in the view as the picture is placed.
     const FrameFit fit = fit_frame(s.view_x, s.view_y, s.view_w, s.view_h, s.options.width, s.options.height);
     mouse[0] = static_cast<float>((mx - fit.x) / fit.scale);
     mouse[1] = static_cast<float>(s.options.height - (my - fit.y) / fit.scale);
@@ -389,68 +505,18 @@ bool Window::frame() {
   if (animated && s.renderer->has_program()) {
     bool input_changed = !std::equal(std::begin(keys), std::end(keys), std::begin(fs.keys)) ||
                          !std::equal(std::begin(mouse), std::end(mouse), std::begin(fs.mouse));
-    if (interface.uses_time || input_changed) s.need_draw = true;
+    // Time moves on: the next frame is wanted when the renderer has finished the last one.
+    if (input_changed || (interface.uses_time && !s.worker->drawing())) s.worker->request_draw();
   }
   std::copy(std::begin(keys), std::end(keys), std::begin(fs.keys));
   std::copy(std::begin(mouse), std::end(mouse), std::begin(fs.mouse));
-  fs.time = s.options.time + std::chrono::duration<double>(now - s.start).count();
+  fs.time = s.options.time + std::chrono::duration<double>(Clock::now() - s.start).count();
 
-  double scale = s.adaptive.scale(now);
-  if (!s.need_draw && s.last_scale < 1 && scale >= 1) s.need_draw = true;  // idle again: the full frame
-  s.times.render = 0;
-  const bool draw = s.need_draw && s.session->ready() && !s.session->stale();
-  // A slow full frame blocks the window while it draws: a notice is shown (this frame) first.
-  const bool announce = draw && scale >= 1 && s.adaptive.slow() && !s.announce_slow;
-  if (announce && s.options.draw_ui) {
-    char text[96];
-    std::snprintf(text, sizeof text, "rendering %dx%d (about %.1f s)...", s.options.width, s.options.height,
-                  s.adaptive.full_frame_ms() / 1000);
-    const ImVec2 size = ImGui::CalcTextSize(text);
-    const ImVec2 at(s.view_x + (s.view_w - size.x) / 2, s.view_y + s.view_h / 2.0f - size.y);
-    ImDrawList* fg = ImGui::GetForegroundDrawList();
-    fg->AddRectFilled(ImVec2(at.x - 10, at.y - 8), ImVec2(at.x + size.x + 10, at.y + size.y + 8),
-                      IM_COL32(0, 0, 0, 200), 4);
-    fg->AddText(at, IM_COL32(255, 220, 90, 255), text);
-  }
   auto t_render_ui = Clock::now();
   ImGui::Render();
   t_ui += Clock::now() - t_render_ui;
-  if (draw) {
-    if (announce) {
-      s.announce_slow = true;  // the slow frame follows in the next window frame
-    } else {
-      s.announce_slow = false;
-      s.need_draw = false;
-      const int w = std::max(1, static_cast<int>(std::lround(s.options.width * scale)));
-      const int h = std::max(1, static_cast<int>(std::lround(s.options.height * scale)));
-      auto r0 = Clock::now();
-      try {
-        s.renderer->draw(w, h);
-        s.drawn_once = true;
-        s.showing_preview = false;
-        s.view_changed = true;
-        ++s.draws;
-        if (scale >= 1 && !s.options.output.empty())
-          runtime::write_image(s.renderer->read_back(), s.options.output, s.options.depth);
-      } catch (const runtime::Error& e) {
-        s.message = std::string("error[") + e.code() + "]: " + e.what();
-      }
-      s.last_draw_ms = std::chrono::duration<double, std::milli>(Clock::now() - r0).count();
-      s.times.render = s.last_draw_ms;
-      s.adaptive.drawn(scale, s.last_draw_ms);
-      s.last_scale = scale;
-    }
-  }
-  if (s.recorder.recording() && s.session->ready() && !s.session->stale()) {
-    try {
-      s.recorder.frame(*s.renderer, s.options.width, s.options.height,
-                       s.command(s.options.width, s.options.height));
-      s.need_draw = true;  // the recorder drew at full resolution: the window's frame is redrawn
-    } catch (const runtime::Error& e) {
-      s.message = std::string("recording stopped: ") + e.what();
-      s.recorder.stop();
-    }
-  }
+  const std::optional<json> probe_state = probing ? std::optional<json>(s.state()) : std::nullopt;
+  lock.unlock();
 
   // Only what changed is drawn again; nothing new to show: the picture on screen stays, and the
   // frame costs the UI's build only.
@@ -461,6 +527,7 @@ bool Window::frame() {
       s.must_present || s.options.present_every_frame || fb_w != s.picture_w || fb_h != s.picture_h;
   const std::vector<ui::Rect> dirty =
       s.damage.update(s.options.draw_ui ? ImGui::GetDrawData() : nullptr, win_w, win_h, marked, all);
+  s.times.render = 0;
   s.times.presented = !dirty.empty() || probing || s.present_again;
   s.present_again = false;
   if (!s.times.presented) {
@@ -478,9 +545,9 @@ bool Window::frame() {
   // Drawing the changed rectangles (the panels' rasterising included) and the swap.
   s.draw_picture(dirty, fb_w, fb_h, win_w, win_h);
   ++s.frames;
-  if (probing) {
+  if (probe_state) {
     try {
-      s.probe.answer(gl, fb_w, fb_h, s.state());
+      s.probe.answer(gl, fb_w, fb_h, *probe_state);
     } catch (const std::exception& e) {
       std::cerr << "lsrender: probe: " << e.what() << "\n";
     }
@@ -501,13 +568,14 @@ bool Window::frame() {
 }
 
 void Window::wait(double seconds) {
-  // Any input ends the wait at once, so an idle window costs next to nothing and stays responsive.
+  // Any input (or a picture from the renderer's thread) ends the wait at once, so an idle window
+  // costs next to nothing and stays responsive.
   if (seconds > 0) glfwWaitEventsTimeout(seconds);
 }
 
 bool Window::busy() const {
   const State& s = *s_;
-  return s.need_draw || s.dragging || s.recorder.recording() || s.announce_slow ||
+  return s.dragging || s.recorder.recording() || !s.keys.empty() ||
          Clock::now() - s.last_activity < std::chrono::seconds(1);
 }
 

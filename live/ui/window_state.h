@@ -19,10 +19,12 @@
 #include "damage.h"
 #include "editor.h"
 #include "imgui.h"
+#include "key_queue.h"
 #include "lightshop/live/adaptive.h"
 #include "lightshop/live/capture.h"
 #include "lightshop/live/frame_pixel.h"
 #include "lightshop/live/navigation.h"
+#include "lightshop/live/render_worker.h"
 #include "lightshop/live/window.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/error.h"
@@ -32,31 +34,36 @@ namespace lightshop::live {
 
 using nlohmann::json;
 
+// The shell command of lsrender's arguments, quoted, with ` -o OUT.png`.
+std::string command_text(const std::vector<std::string>& args);
+
 struct Window::State {
   WindowOptions options;
-  std::unique_ptr<runtime::Context> context;
-  std::unique_ptr<runtime::Renderer> renderer;
-  std::unique_ptr<Session> session;
+  std::unique_ptr<runtime::Context> context;  // the window's, for the panels and the picture only
+  // The renderer and the session, on a thread of their own (render_worker.h): `session` and
+  // `renderer` are the worker's, used under its lock, which each frame holds for its UI passes.
+  std::unique_ptr<RenderWorker> worker;
+  Session* session = nullptr;
+  const runtime::Renderer* renderer = nullptr;
   GLFWwindow* window = nullptr;
-  AdaptiveResolution adaptive;
-  Recorder recorder;
+  Recorder recorder;             // used on the worker's thread, under the lock
+  bool recording_frame = false;  // a recorded frame is posted and not drawn yet
+  bool interacting = false;      // a drag or a held control this frame: frames at a lower scale
+  // The camera as moved in this window, ahead of the worker (which applies the moves in order).
+  std::optional<scene::Camera> moving;
   ui::Probe probe{""};
   ui::EditorState editors[2];
   Document tab = Document::Shader;
   std::optional<Document> select_tab;
   FrameTimes times;
   Clock::time_point start = Clock::now();
-  bool need_draw = true;
-  bool drawn_once = false;
-  double last_scale = 1.0;
-  double last_draw_ms = 0;
-  bool announce_slow = false;  // a slow full frame comes next: say so first
-  int frames = 0, draws = 0;
+  double shown_scale = 1.0;   // of the picture shown
+  int frames = 0, draws = 0;  // window frames; pictures of the renderer shown whole
   double fps = 0;
   Clock::time_point fps_since = Clock::now();
   int fps_frames = 0;
   std::string message;  // the last action's outcome (saved, screenshot, ...)
-  std::string last_capture;
+  std::string last_capture, last_capture_command;
   int view_x = 0, view_y = 0, view_w = 1, view_h = 1;  // window pixels, top-left origin
   std::map<std::string, std::array<float, 4>> rects;   // widget rectangles, for the probe
   bool dragging = false;
@@ -66,21 +73,26 @@ struct Window::State {
   std::string trace_text;
   bool show_trace = false;  // select the Trace tab at the next frame
   std::string renderer_name;
-  // Dear ImGui 1.86 reads keys as states at each frame: a key pressed and released between two
-  // frames (a quick tap on a slow frame) would be missed. Such keys are held down for one frame.
-  std::vector<int> pressed_since_frame, tapped, release_next;
+  // Keys and characters in the order they came, applied one keystroke a UI pass (key_queue.h).
+  ui::KeyQueue keys;
+  int ui_passes = 0;                               // UI passes run, for the probe
   Clock::time_point last_activity = Clock::now();  // the last input event or change
-  // The session's last preview (docs/live.md, "Previews"), in a texture of its own, shown instead
-  // of the renderer's frame from its arrival until the GL renderer draws again.
-  unsigned preview_texture = 0, preview_framebuffer = 0;
-  int preview_width = 0, preview_height = 0;
-  int shown_previews = 0;
+  // The renderer's last picture, and the session's last preview (docs/live.md, "Previews"), each in
+  // a texture of its own; the preview is shown from its arrival until a picture of a later build.
+  struct Shown {
+    unsigned texture = 0, framebuffer = 0;
+    int width = 0, height = 0;
+  };
+  Shown picture, preview;
+  bool has_picture = false, picture_complete = false;
+  double picture_progress = 0;
+  int shown_previews = 0, preview_generation = 0;
   bool showing_preview = false;
   // Only what changed is drawn again (damage.h): the window's picture is kept in a framebuffer of
   // its own, whose changed rectangles are redrawn and which is then copied to the window. A frame
   // whose picture would be the one on screen is neither drawn nor presented.
   ui::Damage damage;
-  unsigned picture_texture = 0, picture_framebuffer = 0;
+  unsigned window_texture = 0, window_framebuffer = 0;
   int picture_w = 0, picture_h = 0;
   bool presented_preview = false;
   bool must_present = true;    // exposed or new: draw everything and present
@@ -89,14 +101,20 @@ struct Window::State {
   int presents = 0;
 
   // window.cpp
+  // One pass of the panels over Dear ImGui's frame (input applied first, nothing rendered).
+  void build_ui(float editor_w, float controls_h, float W, float H);
   void rect(const std::string& name);
   std::string command(int width, int height) const;
   std::optional<scene::Camera> view_camera() const;
   void move(const std::optional<scene::Camera>& moved);
+  void reset_camera(int id);
+  // Runs `f` on the renderer's thread before its next frame (render_worker.h).
+  void change(std::function<void(Session&, runtime::Renderer&)> f, bool redraw = true);
   void screenshot();
-  void show_preview(const Preview& preview);
-  // Blits the frame (`preview`: the preview) fitted into the view rectangle, in framebuffer pixels.
-  void present_preview(int x, int y, int width, int height, unsigned target);
+  // Puts `image` (linear premultiplied, top row first) into `into`'s texture.
+  void upload(Shown& into, const runtime::Image& image);
+  // Blits `shown` fitted into the view rectangle, in framebuffer pixels.
+  void present(const Shown& shown, int x, int y, int width, int height, unsigned target);
   // Draws the rectangles `dirty` (window pixels) of the picture again and copies it to the window.
   void draw_picture(const std::vector<ui::Rect>& dirty, int fb_w, int fb_h, int win_w, int win_h);
   // Keys and the mouse in the view (input.cpp).

@@ -5,7 +5,9 @@
 namespace lightshop::runtime {
 
 const Context*& Context::last_current() {
-  static const Context* current = nullptr;
+  // Per thread, as GL's current context is: the live window draws its panels on one thread and
+  // renders on another.
+  static thread_local const Context* current = nullptr;
   return current;
 }
 

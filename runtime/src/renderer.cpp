@@ -587,11 +587,17 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
   }
 }
 
-void Renderer::draw(int width, int height) {
+void Renderer::draw_region(int width, int height, int x, int y, int region_width, int region_height) {
   if (!program_) throw Error(codes::gl, "no program to draw");
   if (width < 1 || height < 1 || width > kMaxOutputSide || height > kMaxOutputSide)
     throw Error(codes::gl_limit, "output size " + std::to_string(width) + "x" + std::to_string(height) +
                                      " is outside 1.." + std::to_string(kMaxOutputSide), 2);
+  x = std::clamp(x, 0, width);
+  y = std::clamp(y, 0, height);
+  region_width = std::clamp(region_width, 0, width - x);
+  region_height = std::clamp(region_height, 0, height - y);
+  if (region_width < 1 || region_height < 1) return;
+  const bool whole = x == 0 && y == 0 && region_width == width && region_height == height;
   context_.make_current();
   // An attachment: one level, read back texel for texel.
   auto attachment = [&](GLenum internal_format) {
@@ -642,8 +648,13 @@ void Renderer::draw(int width, int height) {
   gl_.UseProgram(program_);
   bind_uniforms(width, height);
   gl_.BindVertexArray(vao_);
+  gl_.Disable(GL_SCISSOR_TEST);
   if (first_frame_pending_) compile_at_one_pixel(loops_to_buffer, width);
   if (loops_to_buffer) loop_status_buffer().bind(static_cast<int>(interface_.loops.size()));
+  if (!whole) {
+    gl_.Enable(GL_SCISSOR_TEST);
+    gl_.Scissor(x, y, region_width, region_height);
+  }
   {
     // The frame itself is bounded in memory (a big render may rightly take long).
     std::optional<DriverWatchdog> watchdog;
@@ -655,8 +666,9 @@ void Renderer::draw(int width, int height) {
     if (first_frame_pending_) times_.first_draw = ms_since(start);
     first_frame_pending_ = false;
   }
+  if (!whole) gl_.Disable(GL_SCISSOR_TEST);
   check_gl("drawing the frame");
-  const long long pixels = static_cast<long long>(width) * height;
+  const long long pixels = static_cast<long long>(region_width) * region_height;
   if (loops_to_buffer) {
     const LoopStatusReport report = loop_status_buffer().read(width);
     check_gl("reading the loop status back");

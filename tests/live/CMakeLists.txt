@@ -26,3 +26,9 @@ if(TARGET lsrender)
   set_tests_properties(live.window live.window_toy PROPERTIES TIMEOUT 300)
   set_tests_properties(live.window_toy PROPERTIES FIXTURES_REQUIRED runtime_examples)
 endif()
+
+# The window's key queue against Dear ImGui's text widget (no window).
+add_executable(live_key_queue_tests key_queue_test.cpp ${PROJECT_SOURCE_DIR}/live/ui/key_queue.cpp)
+target_include_directories(live_key_queue_tests PRIVATE ${PROJECT_SOURCE_DIR}/live/ui)
+target_link_libraries(live_key_queue_tests PRIVATE PkgConfig::imgui lightshop_warnings GTest::gtest_main)
+gtest_discover_tests(live_key_queue_tests DISCOVERY_TIMEOUT 60)

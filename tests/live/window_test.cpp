@@ -297,7 +297,12 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
       w.xdotool("key BackSpace");
       w.ask();  // a frame between the taps, as between a hand's
     }
-    s = w.wait([&](const json& j) { return !j["stale"] && j["generation"].get<int>() > generation; }, 10);
+    // The build comes first, its picture from the renderer's thread after it.
+    s = w.wait(
+        [&](const json& j) {
+          return !j["stale"] && j["generation"].get<int>() > generation && !j["showing_preview"];
+        },
+        10);
     EXPECT_FALSE(s["stale"]);
     EXPECT_GT(s["generation"].get<int>(), generation);
     EXPECT_TRUE(s["problems"].empty()) << s["problems"].dump();

@@ -21,6 +21,7 @@
 #include "lightshop/diagnostics/diagnostics.h"
 #include "lightshop/live/parameters.h"
 #include "lightshop/runtime/cpu_renderer.h"
+#include "lightshop/runtime/error.h"
 #include "lightshop/runtime/image.h"
 #include "lightshop/runtime/pixel_trace.h"
 #include "lightshop/runtime/renderer.h"
@@ -91,6 +92,15 @@ class Session {
   // then the parameters and cameras changed in the window. False when there were errors.
   bool build();
 
+  // A frame of the last build failed at the driver or in a loop (the live window's renderer
+  // reports it): a problem in the list with the driver's message, and the view stale (the last
+  // good frame, marked) until the next good build.
+  void report_failure(const runtime::Error& error);
+  // The text of document `d` that the last good build was made from (what the frame shows).
+  const std::string& built_text(Document d) const {
+    return d == Document::Shader ? good_shader_text_ : good_scene_text_;
+  }
+
   // Writes document `d` atomically. "" on success, else why not.
   std::string save(Document d);
   // Writes the parameters' values into the scene file's [uniforms] (the scene document too) and
@@ -109,6 +119,8 @@ class Session {
   // The last preview, when it shows a newer text than the program built: drawn instead of the
   // last frame until a build of that text (or a later one) is drawn.
   const std::optional<Preview>& preview() const { return preview_; }
+  // The shader text (its version) that the last build was made from.
+  uint64_t built_shader_version() const { return built_shader_version_; }
   // Counts the previews drawn.
   int previews() const { return previews_; }
 
@@ -127,7 +139,11 @@ class Session {
   void reset_camera(int id);
 
   // The command line that renders the current state headless (screenshots carry it).
-  std::vector<std::string> lsrender_arguments(int width, int height, double time) const;
+  // `scene` and `shader`, when not empty, name files holding the built text in place of the
+  // documents' own (a screenshot of unsaved edits writes the text beside it).
+  std::vector<std::string> lsrender_arguments(int width, int height, double time,
+                                              const std::filesystem::path& scene = {},
+                                              const std::filesystem::path& shader = {}) const;
 
   // The pixel debugger on pixel (x, y), from the lower-left, of a width × height output, for the
   // state the window shows: the editors' text (saved or not), --camera and --set, the camera
@@ -169,6 +185,10 @@ class Session {
   std::optional<int> chosen_camera_;
   std::map<FileId, Document> built_files_;
   uint64_t built_shader_version_ = 0;  // the shader text of the last build
+  // The last good build: its texts, and its scene, put back when a later build fails so that the
+  // renderer keeps drawing (and describing) the frame on screen.
+  std::string good_shader_text_, good_scene_text_;
+  std::optional<scene::Scene> good_scene_;
   // The previews' renderer, kept while the scene text stays the same so that its light fields
   // are read once.
   std::unique_ptr<runtime::CpuRenderer> preview_renderer_;

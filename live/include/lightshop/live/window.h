@@ -4,6 +4,7 @@
 #include <csignal>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "lightshop/live/session.h"
@@ -45,8 +46,13 @@ class Window {
   // One iteration: input, UI, a frame when something changed, present. False once closed.
   bool frame();
   const FrameTimes& times() const;
+  // The session and the renderer run on a thread of their own (render_worker.h): use them under
+  // lock() only.
+  std::unique_lock<std::mutex> lock();
   Session& session();
-  runtime::Renderer& renderer();
+  const runtime::Renderer& renderer() const;
+  // Pictures of the renderer shown whole so far.
+  int pictures() const;
   // Forces the next frame() to draw the program again (benchmarks).
   void invalidate();
   // Makes the next frame() copy its picture to the window and swap, drawing nothing again

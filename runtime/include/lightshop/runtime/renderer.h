@@ -161,7 +161,13 @@ class Renderer {
   // Draws one frame into the FBO of the given size (creating it as needed) and waits for it.
   // Throws Error (R0006, at the loop) when a loop of the program did not finish in some pixel
   // (docs/language.md, "Loops and their limit"); read_back() then holds no valid frame.
-  void draw(int width, int height);
+  void draw(int width, int height) { draw_region(width, height, 0, 0, width, height); }
+  // Draws only the rectangle (x, y, region_width, region_height) of a width × height frame,
+  // counted from its lower-left corner, into the same FBO: the other pixels keep what the last
+  // draws of that size left there. Drawn band by band, a frame that takes seconds shows as it
+  // goes and can be abandoned between bands (the live window); the bands together give the
+  // pixels draw() gives. Loops are reported for the pixels of the rectangle.
+  void draw_region(int width, int height, int x, int y, int region_width, int region_height);
   // Reads the last frame back.
   Image read_back() const;
   Image render(int width, int height) {
