@@ -187,6 +187,7 @@ int watch(const Options& o) {
   w.width = o.width;
   w.height = o.height;
   w.time = o.time;
+  w.refine = o.outputs.accumulate;
   w.output = o.output;
   w.depth = o.outputs.depth;
   w.quiet = o.quiet;

@@ -9,6 +9,7 @@
 
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/import.h"
+#include "lightshop/runtime/accumulate.h"
 #include "lightshop/runtime/cpu_renderer.h"
 #include "lightshop/runtime/error.h"
 
@@ -24,6 +25,8 @@ const char* const kOutputUsage =
     "                         of the view camera (docs/quilts.md); --size is one view; the name\n"
     "                         gets `_qsCxRaASPECT` before its extension\n"
     "  --viewcone DEG         with --quilt: the angle the cameras span, degrees (default 35)\n"
+    "  --accumulate N         a program that reads LiFrameIndex() is drawn N times (frames 0..N-1)\n"
+    "                         and the frames averaged (default 256; 1 to 4096; docs/language.md)\n"
     "  --shard I/N            with --frames A-B: render only frames A+I, A+I+N, ... (0 <= I < N)\n"
     "  --shard slurm          I and N from the Slurm array task (docs/farm.md)\n";
 
@@ -53,10 +56,13 @@ fs::path final_path(const OutputOptions& o, const std::string& path) {
 template <typename R>
 void write_one(R& renderer, const OutputOptions& o, const fs::path& path) {
   if (!o.quilt) {
-    runtime::write_image(renderer.render(o.width, o.height), path, o.depth);
+    runtime::write_image(runtime::render_accumulated(renderer, o.width, o.height, o.accumulate), path,
+                         o.depth);
     return;
   }
-  runtime::Quilt q = runtime::render_quilt(renderer, o.width, o.height, *o.quilt);
+  runtime::QuiltLayout layout = *o.quilt;
+  layout.frames = o.accumulate;
+  runtime::Quilt q = runtime::render_quilt(renderer, o.width, o.height, layout);
   runtime::write_image(q.image, path, o.depth, runtime::quilt_attributes(q));
 }
 
@@ -64,13 +70,15 @@ void write_one(R& renderer, const OutputOptions& o, const fs::path& path) {
 
 Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::string& error) {
   const std::string a = args.current();
-  if (a != "--depth" && a != "--quilt" && a != "--viewcone" && a != "--shard") return Parsed::NotMine;
+  if (a != "--depth" && a != "--quilt" && a != "--viewcone" && a != "--shard" && a != "--accumulate")
+    return Parsed::NotMine;
   std::string v;
   if (!args.take_value(v)) {
-    error = a + (a == "--depth"      ? " needs 8, 16, half or float"
-                 : a == "--quilt"    ? " needs CxR, e.g. 8x6"
-                 : a == "--viewcone" ? " needs an angle in degrees"
-                                     : " needs I/N or slurm");
+    error = a + (a == "--depth"        ? " needs 8, 16, half or float"
+                 : a == "--quilt"      ? " needs CxR, e.g. 8x6"
+                 : a == "--viewcone"   ? " needs an angle in degrees"
+                 : a == "--accumulate" ? " needs a number of frames, e.g. 256"
+                                       : " needs I/N or slurm");
     return Parsed::Error;
   }
   if (a == "--depth") {
@@ -110,6 +118,14 @@ Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::stri
       return Parsed::Error;
     }
     o.viewcone = d;
+  } else if (a == "--accumulate") {
+    int n = 0;
+    if (!parse_int(v, n, 6) || !runtime::frame_count_error(n).empty()) {
+      error = "--accumulate needs a number of frames from 1 to " + std::to_string(runtime::kMaxFrameCount) +
+              " (got `" + v + "`)";
+      return Parsed::Error;
+    }
+    o.accumulate = n;
   } else {
     o.shard_text = v;
   }

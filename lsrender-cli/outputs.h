@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "lightshop/input/command_line.h"
+#include "lightshop/runtime/accumulate.h"
 #include "lightshop/runtime/quilt.h"
 #include "lightshop/runtime/renderer.h"
 #include "lightshop/runtime/sequence.h"
@@ -32,7 +33,9 @@ struct OutputOptions {
   std::optional<runtime::QuiltLayout> quilt;
   std::optional<double> viewcone;
   std::optional<std::string> shard_text;
-  runtime::Shard shard;  // resolved by check_outputs
+  int accumulate =
+      runtime::kDefaultFrameCount;  // --accumulate: frames averaged for a program that reads LiFrameIndex()
+  runtime::Shard shard;             // resolved by check_outputs
 };
 
 // A non-negative decimal integer of at most `max_digits` digits (no sign, no spaces), the form
@@ -40,7 +43,8 @@ struct OutputOptions {
 bool parse_int(const std::string& s, int& out, size_t max_digits = 9);
 
 enum class Parsed { NotMine, Yes, Error };
-// Consumes the current argument (and its value) when it is --quilt, --viewcone, --depth or --shard.
+// Consumes the current argument (and its value) when it is --quilt, --viewcone, --depth, --shard
+// or --accumulate.
 Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::string& error);
 
 // The one `%d`/`%0Nd` of a frame pattern; false when there is none, or anything else with `%`.

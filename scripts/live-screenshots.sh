@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 shots=build/tests/live/shots
-for name in live-toy.png live-window.png live-error.png live-trace.png; do
+for name in live-toy.png live-window.png live-error.png live-trace.png live-refine-early.png live-refine-done.png; do
   if [[ ! -f "$shots/$name" ]]; then
     echo "live-screenshots: $shots/$name is missing: run ctest -R 'live\\.window' first" >&2
     exit 1

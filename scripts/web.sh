@@ -52,7 +52,9 @@ for entry in "toy|Figure 3: the toy scene" "refocus|Refocusing (§7.2)" "multifo
              "relight|Relighting (§7.1)" "warp|A procedural warp (§7.1)"; do
   id=${entry%%|*}
   title=${entry#*|}
-  program=$(cd "examples/$id" && ls *.lsl | head -1)
+  # The program named as its folder (refocus/refocus.lsl), else the first.
+  program="$id.lsl"
+  [ -e "examples/$id/$program" ] || program=$(cd "examples/$id" && ls *.lsl | head -1)
   mkdir -p "$ex/$id"
   cp "examples/$id/$program" "examples/$id/scene.toml" "$ex/$id/"
   index+="$sep{\"id\":\"$id\",\"title\":\"$title\",\"program\":\"$program\",\"scene\":\"scene.toml\"}"

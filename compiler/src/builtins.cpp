@@ -132,6 +132,8 @@ Library parse_library() {
         uses = FrameInput::Mouse;
       else if (word == "uses=keys")
         uses = FrameInput::Keys;
+      else if (word == "uses=frame")
+        uses = FrameInput::Frame;
       else if (word.rfind("cost=", 0) == 0)
         cost = std::stoll(word.substr(5));
       else if (word == "fold=no")

@@ -15,7 +15,7 @@ enum class BuiltinLowering { Call, Value, PerLightField, CameraRay };
 // What the light field a per-light-field function reads must hold (library.def `holds`).
 enum class LightFieldUse { None, Color, Rays };
 // The frame input a function reads (library.def `uses`), reported in the program interface.
-enum class FrameInput { None, Time, Resolution, Mouse, Keys };
+enum class FrameInput { None, Time, Resolution, Mouse, Keys, Frame };
 
 struct BuiltinParam {
   const Type* type = nullptr;

@@ -177,6 +177,7 @@ std::string interface_json(const ProgramInterface& iface) {
   j["uses_resolution"] = iface.uses_resolution;
   j["uses_mouse"] = iface.uses_mouse;
   j["uses_keys"] = iface.uses_keys;
+  j["uses_frame"] = iface.uses_frame;
   nlohmann::json loops = nlohmann::json::array();
   for (const Span& s : iface.loops) loops.push_back({{"begin", s.begin}, {"end", s.end}});
   j["loops"] = loops;  // byte offsets of each loop statement, by ls_loop_status_out's index

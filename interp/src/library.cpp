@@ -14,7 +14,8 @@ namespace {
 #define LIGHTSHOP_INTERP_OPERATIONS(X) \
   /* Li functions */ \
   X(LiGetRay) X(LiWarpRay) X(LiWarpRayLookup) X(LiSampleLF) X(LiOver) X(LiIn) X(LiOut) X(LiAtop) X(LiXor) \
-  X(LiPlus) X(LiTime) X(LiResolution) X(LiMouse) X(LiKeyDown) \
+  X(LiPlus) X(LiTime) X(LiResolution) X(LiMouse) X(LiKeyDown) X(LiFrameIndex) X(LiFrameCount) X(LiRandom) \
+  X(LiRandom2) X(LiLensSample) \
   /* angles and trigonometry */ \
   X(radians) X(degrees) X(sin) X(cos) X(tan) X(asin) X(acos) X(atan) X(sinh) X(cosh) X(tanh) X(asinh) \
   X(acosh) X(atanh) \
@@ -48,6 +49,48 @@ const std::map<std::string, int, std::less<>>& op_names() {
 // Lane k of `v`, broadcasting a scalar.
 inline float fl(const Value& v, int k) { return v.type->is_scalar() ? v.lanes[0].f : v.lanes[k].f; }
 inline int32_t il(const Value& v, int k) { return v.type->is_scalar() ? v.lanes[0].i : v.lanes[k].i; }
+
+// stdlib/glsl/random.glsl, bit for bit: GLSL's unsigned arithmetic is modulo 2^32, as uint32_t's.
+void pcg3d(uint32_t v[3]) {
+  for (int k = 0; k < 3; ++k) v[k] = v[k] * 1664525u + 1013904223u;
+  v[0] += v[1] * v[2];
+  v[1] += v[2] * v[0];
+  v[2] += v[0] * v[1];
+  for (int k = 0; k < 3; ++k) v[k] ^= v[k] >> 16u;
+  v[0] += v[1] * v[2];
+  v[1] += v[2] * v[0];
+  v[2] += v[0] * v[1];
+}
+
+void random_words(const float pixel[2], int32_t index, uint32_t v[3]) {
+  for (int k = 0; k < 2; ++k) {
+    float f = std::clamp(std::floor(pixel[k]), -2147483520.0f, 2147483520.0f);
+    if (std::isnan(f)) f = 0;
+    v[k] = static_cast<uint32_t>(static_cast<int32_t>(f));
+  }
+  v[2] = static_cast<uint32_t>(index);
+  pcg3d(v);
+}
+
+float lens_coordinate(uint32_t bits_value, int bits) {
+  const float half_width = 1.0f / static_cast<float>(1 << bits);  // exact: a power of two
+  return (static_cast<float>(bits_value) * 2.0f + 1.0f) * half_width - 1.0f;
+}
+
+void lens_sample(int32_t index, int32_t count, float out[2]) {
+  const int bits = count >= 4096 ? 6 : count >= 1024 ? 5 : count >= 256 ? 4 : count >= 64 ? 3 : count >= 16 ? 2 : count >= 4 ? 1 : 0;
+  const uint32_t cells = 1u << (2 * bits);
+  const uint32_t c = static_cast<uint32_t>(index) & (cells - 1u);
+  uint32_t r = 0;  // the 2b bits of c, reversed
+  for (int i = 0; i < 2 * bits; ++i) r |= ((c >> i) & 1u) << (2 * bits - 1 - i);
+  uint32_t x = 0, y = 0;
+  for (int i = 0; i < bits; ++i) {
+    x |= ((r >> (2 * i)) & 1u) << i;
+    y |= ((r >> (2 * i + 1)) & 1u) << i;
+  }
+  out[0] = lens_coordinate(x, bits);
+  out[1] = lens_coordinate(y, bits);
+}
 
 float dot3(const float* a, const float* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
@@ -293,6 +336,22 @@ Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector
     case op_LiMouse:
       for (int k = 0; k < 4; ++k) r.lanes[k].f = c.inputs.mouse[k];
       return r;
+    case op_LiFrameIndex: r.lanes[0].i = c.inputs.frame_index; return r;
+    case op_LiFrameCount: r.lanes[0].i = c.inputs.frame_count; return r;
+    case op_LiRandom: case op_LiRandom2: {
+      const float pixel[2] = {a[0].lanes[0].f, a[0].lanes[1].f};
+      uint32_t v[3];
+      random_words(pixel, a[1].lanes[0].i, v);
+      for (int k = 0; k < (op == op_LiRandom ? 1 : 2); ++k) r.lanes[k].f = static_cast<float>(v[k] >> 8u) * (1.0f / 16777216.0f);
+      return r;
+    }
+    case op_LiLensSample: {
+      float xy[2];
+      lens_sample(a[0].lanes[0].i, a[1].lanes[0].i, xy);
+      r.lanes[0].f = xy[0];
+      r.lanes[1].f = xy[1];
+      return r;
+    }
     case op_LiKeyDown: {
       const int key = a[0].lanes[0].i;
       r.lanes[0].i = key >= 0 && key < 256 && ((c.inputs.keys[key / 32] >> (key % 32)) & 1u) ? 1 : 0;

@@ -1,6 +1,9 @@
 #include "lightshop/live/capture.h"
 
+#include <algorithm>
 #include <cstdio>
+
+#include "lightshop/runtime/accumulate.h"
 
 namespace lightshop::live {
 
@@ -22,7 +25,10 @@ fs::path next_numbered(const fs::path& folder, const std::string& stem) {
 
 void write_screenshot(runtime::Renderer& renderer, int width, int height, const fs::path& path,
                       const std::string& command) {
-  runtime::Image image = renderer.render(width, height);
+  // A program that reads LiFrameIndex() is captured refined, as `lsrender --accumulate N` of the
+  // embedded command renders it (N the count the window refines with).
+  runtime::Image image =
+      runtime::render_accumulated(renderer, width, height, std::max(1, renderer.frame().frame_count));
   runtime::write_image(image, path, runtime::ImageDepth::U8, {{"lsrender", command}});
 }
 

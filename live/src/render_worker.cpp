@@ -59,13 +59,19 @@ std::optional<Picture> RenderWorker::take_picture() {
   return std::move(picture_);
 }
 
-void RenderWorker::publish(double scale, bool complete, double progress, double ms,
-                           std::unique_lock<std::mutex>& lock) {
-  // Read back without the lock: the renderer's frame is the worker's alone.
-  lock.unlock();
+void RenderWorker::publish(const runtime::Image* image, double scale, bool complete, double progress,
+                           double ms, std::unique_lock<std::mutex>& lock) {
   Picture p;
-  p.image = renderer_->read_back();
-  lock.lock();
+  if (image) {
+    p.image = *image;
+  } else {
+    // Read back without the lock: the renderer's frame is the worker's alone.
+    lock.unlock();
+    p.image = renderer_->read_back();
+    lock.lock();
+  }
+  p.refined = refined_;
+  p.refine_count = refine_count_;
   p.scale = scale;
   p.complete = complete;
   p.progress = progress;
@@ -77,14 +83,37 @@ void RenderWorker::publish(double scale, bool complete, double progress, double 
   if (options_.wake) options_.wake();
 }
 
-bool RenderWorker::draw_frame(double scale, std::unique_lock<std::mutex>& lock) {
+bool RenderWorker::draw_picture(double scale, std::unique_lock<std::mutex>& lock) {
+  const int count = renderer_->interface().uses_frame ? options_.refine : 1;
+  refined_ = 0;
+  refine_count_ = count > 1 ? count : 0;
+  drawing_ = true;
+  progress_ = 0;
+  // A refinement is one picture: anything newer asked for between its frames starts it over.
+  const uint64_t asked = requests_;
+  refinement_start_ = Clock::now();
+  bool drawn = true;
+  for (int k = 0; k < count && drawn; ++k) {
+    if (k > 0 && (requests_ != asked || stop_ || session_->build_due(Clock::now()))) {
+      ++abandoned_;
+      drawn = false;
+      break;
+    }
+    drawn = draw_frame(scale, k, count, lock);
+  }
+  drawing_ = false;
+  return drawn;
+}
+
+bool RenderWorker::draw_frame(double scale, int index, int count, std::unique_lock<std::mutex>& lock) {
   const int w = std::max(1, static_cast<int>(std::lround(options_.width * scale)));
   const int h = std::max(1, static_cast<int>(std::lround(options_.height * scale)));
   renderer_->frame() = frame_;
+  renderer_->frame().frame_index = index;
+  renderer_->frame().frame_count = count;
+  const bool refining = count > 1;
   const uint64_t asked = requests_;
   const auto t0 = Clock::now();
-  drawing_ = true;
-  progress_ = 0;
   lock.unlock();
   // Bands from the top of the picture down, each about band_ms: the first (a few rows, or the
   // whole frame when the program is cheap) measures the rest.
@@ -104,9 +133,11 @@ bool RenderWorker::draw_frame(double scale, std::unique_lock<std::mutex>& lock) 
       // The next bands sized from this one's time per row.
       rows = std::clamp(static_cast<int>(band * options_.band_ms / std::max(band_ms, 1e-3)), 1, h);
       lock.lock();
-      const bool newer = requests_ != asked || stop_;
-      progress_ = 1.0 - static_cast<double>(top) / h;
-      const bool show = top > 0 && ms_since(last_progress) >= options_.progress_ms;
+      const bool newer = requests_ != asked || stop_ || session_->build_due(Clock::now());
+      const double band_progress = 1.0 - static_cast<double>(top) / h;
+      progress_ = (index + band_progress) / count;
+      // Bands of a refinement's later frames are not shown: the mean so far is the better picture.
+      const bool show = top > 0 && index == 0 && ms_since(last_progress) >= options_.progress_ms;
       if (newer && top > 0) {
         abandoned = true;
         ++abandoned_;
@@ -114,31 +145,45 @@ bool RenderWorker::draw_frame(double scale, std::unique_lock<std::mutex>& lock) 
         break;
       }
       if (show) {
-        publish(scale, false, progress_, ms_since(t0), lock);
+        publish(nullptr, scale, false, progress_, ms_since(t0), lock);
         last_progress = Clock::now();
       }
       lock.unlock();
     }
   } catch (const runtime::Error& e) {
     lock.lock();
-    drawing_ = false;
     message_ = std::string("error[") + e.code() + "]: " + e.what();
     session_->report_failure(e);
     if (options_.wake) options_.wake();
     return false;
   }
   lock.lock();
-  drawing_ = false;
   if (abandoned) return false;
   last_frame_ms_ = ms_since(t0);
   adaptive_.drawn(scale, last_frame_ms_);
   last_scale_ = scale;
   message_.clear();
-  ++draws_;
-  publish(scale, true, 1, last_frame_ms_, lock);
-  if (scale >= 1 && !options_.output.empty()) {
+  const bool last = index + 1 == count;
+  std::optional<runtime::Image> mean;
+  if (refining) {
+    lock.unlock();
+    runtime::Image frame = renderer_->read_back();
+    lock.lock();
+    if (index == 0) accumulator_.reset(frame.width, frame.height);
+    accumulator_.add(frame);
+    refined_ = index + 1;
+    progress_ = static_cast<double>(refined_) / count;
+    // The first frame at once, then the mean as often as a partial frame would be shown.
+    if (!(last || index == 0 || ms_since(last_refinement_publish_) >= options_.progress_ms)) return true;
+    mean = accumulator_.mean();
+    last_refinement_publish_ = Clock::now();
+  }
+  if (last) ++draws_;
+  publish(mean ? &*mean : nullptr, scale, last, refining ? progress_ : 1,
+          ms_since(refining ? refinement_start_ : t0), lock);
+  if (last && scale >= 1 && !options_.output.empty()) {
     try {
-      runtime::write_image(renderer_->read_back(), options_.output, options_.depth);
+      runtime::write_image(mean ? *mean : renderer_->read_back(), options_.output, options_.depth);
     } catch (const runtime::Error& e) {
       message_ = std::string("error[") + e.code() + "]: " + e.what();
     }
@@ -184,7 +229,7 @@ void RenderWorker::run() {
     if (!draw_wanted_ && last_scale_ < 1 && scale >= 1) draw_wanted_ = true;  // idle again: the full frame
     if (draw_wanted_ && session_->ready() && !session_->stale()) {
       draw_wanted_ = false;
-      if (!draw_frame(scale, lock)) {
+      if (!draw_picture(scale, lock)) {
         // Abandoned for something newer (or failed): whatever asked for it is handled next.
         continue;
       }

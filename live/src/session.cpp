@@ -509,6 +509,8 @@ std::vector<std::string> Session::lsrender_arguments(int width, int height, doub
     args.insert(args.end(), {"--set", p.info.name + "=" + set_value(p)});
   const compiler::ProgramInterface& i = renderer_.interface();
   if (i.uses_time) args.insert(args.end(), {"--time", std::to_string(time)});
+  if (i.uses_frame)
+    args.insert(args.end(), {"--accumulate", std::to_string(std::max(1, renderer_.frame().frame_count))});
   if (i.uses_mouse) {
     const float* m = renderer_.frame().mouse;
     int buttons = (m[2] != 0 ? 1 : 0) | (m[3] != 0 ? 2 : 0);

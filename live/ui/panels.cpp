@@ -304,9 +304,17 @@ void Window::State::hud() {
     ImGui::Text("frame %.1f ms  %.0f fps", frame_ms, fps);
   else
     ImGui::Text("frame %.1f ms  idle", frame_ms);
-  if (worker->drawing())
+  if (worker->drawing() && worker->refine_count() > 0) {
+    // A refinement: frames of one sample each, averaged; the estimate from the last frame's time.
+    const int left = worker->refine_count() - worker->refined();
+    ImGui::TextColored(ImVec4(1, 0.86f, 0.35f, 1), "refining %d/%d frames (about %.1f s to go)",
+                       worker->refined(), worker->refine_count(), left * worker->last_frame_ms() / 1000);
+  } else if (worker->drawing()) {
     ImGui::TextColored(ImVec4(1, 0.86f, 0.35f, 1), "rendering %.0f%% (about %.1f s a frame)",
                        100 * worker->progress(), worker->full_frame_ms() / 1000);
+  } else if (worker->refine_count() > 0 && worker->refined() == worker->refine_count()) {
+    ImGui::Text("refined: %d frames averaged", worker->refine_count());
+  }
   ImGui::Text("output %dx%d", options.width, options.height);
   if (shown_scale < 1) {
     ImGui::SameLine();

@@ -260,6 +260,9 @@ json Window::State::state() const {
   j["rendering"] = worker->drawing();
   j["progress"] = worker->drawing() ? worker->progress() : 1.0;
   j["picture_complete"] = picture_complete;
+  j["picture_generation"] = picture_generation;
+  j["refined"] = worker->refined();
+  j["refine_count"] = worker->refine_count();
   j["last_capture_command"] = last_capture_command;
   j["stale"] = session->stale();
   j["ready"] = session->ready();
@@ -344,6 +347,7 @@ Window::Window(WindowOptions options) : s_(std::make_unique<State>()) {
   w.height = s.options.height;
   w.output = s.options.output;
   w.depth = s.options.depth;
+  w.refine = s.options.refine;
   // glfwPostEmptyEvent may be called from any thread: the window's wait ends when a picture comes.
   w.wake = [] { glfwPostEmptyEvent(); };
   s.worker = std::make_unique<RenderWorker>(std::move(w));
@@ -407,6 +411,11 @@ void Window::present_again() {
 int Window::pictures() const {
   return s_->draws;
 }
+Window::Shown Window::shown() const {
+  const State& s = *s_;
+  if (s.showing_preview) return {s.preview_shader_version, true, false};
+  return {s.picture_shader_version, false, s.picture_complete};
+}
 
 bool Window::frame() {
   State& s = *s_;
@@ -461,19 +470,22 @@ bool Window::frame() {
     s.upload(s.picture, p->image);
     s.has_picture = true;
     s.picture_complete = p->complete;
+    s.picture_generation = p->generation;
     s.picture_progress = p->progress;
     s.shown_scale = p->scale;
     if (p->complete) ++s.draws;
-    if (p->generation > s.preview_generation) s.showing_preview = false;
+    s.picture_shader_version = p->shader_version;
+    // The program's own picture replaces the preview of its text.
+    if (p->shader_version >= s.preview_shader_version) s.showing_preview = false;
     s.view_changed = true;
   }
-  // A preview of a text already built (the build came before this frame) is not shown: the
-  // picture of that build follows.
+  // A preview of a text newer than the picture shown: the window shows it while the build and the
+  // driver's compile at its first frame go on; one the picture has caught up with is not shown.
   if (s.session->previews() != s.shown_previews && s.session->preview() &&
-      s.session->preview()->shader_version > s.session->built_shader_version()) {
+      s.session->preview()->shader_version > s.picture_shader_version) {
     s.shown_previews = s.session->previews();
+    s.preview_shader_version = s.session->preview()->shader_version;
     s.upload(s.preview, s.session->preview()->image);
-    s.preview_generation = s.session->generation();
     s.showing_preview = true;
     s.view_changed = true;
   }

@@ -85,8 +85,11 @@ struct Window::State {
   };
   Shown picture, preview;
   bool has_picture = false, picture_complete = false;
+  int picture_generation = 0;  // the build the picture shows
   double picture_progress = 0;
-  int shown_previews = 0, preview_generation = 0;
+  int shown_previews = 0;
+  // The shader text (Document::version) the picture and the preview show.
+  uint64_t picture_shader_version = 0, preview_shader_version = 0;
   bool showing_preview = false;
   // Only what changed is drawn again (damage.h): the window's picture is kept in a framebuffer of
   // its own, whose changed rectangles are redrawn and which is then copied to the window. A frame

@@ -117,6 +117,8 @@ interp::Inputs CpuRenderer::inputs(int width, int height) const {
   in.width = width;
   in.height = height;
   in.time = static_cast<float>(frame_.time);
+  in.frame_index = frame_.frame_index;
+  in.frame_count = frame_.frame_count;
   std::copy(std::begin(frame_.mouse), std::end(frame_.mouse), in.mouse);
   std::copy(std::begin(frame_.keys), std::end(frame_.keys), in.keys);
   const compiler::ProgramInterface& iface = interface();

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "lightshop/runtime/accumulate.h"
+
 namespace lightshop::runtime {
 namespace {
 
@@ -79,7 +81,7 @@ Quilt render_quilt_with(R& renderer, int tile_width, int tile_height, const Quil
     static_cast<scene::ImagePlaneGeometry&>(c) = f;
     c.focal_distance = f.focal_distance;
     renderer.update_cameras(cameras);
-    const Image tile = renderer.render(tile_width, tile_height);
+    const Image tile = render_accumulated(renderer, tile_width, tile_height, layout.frames);
     // Rows top first: view i's tile row, counted from the bottom, is i / cols.
     const int x0 = (i % layout.cols) * tile_width,
               y0 = quilt.image.height - (i / layout.cols + 1) * tile_height;

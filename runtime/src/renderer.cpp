@@ -455,6 +455,8 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
     gl_.Uniform1fv(loc, 1, &t);
   }
   if (int loc = location("ls_mouse"); loc >= 0) gl_.Uniform4fv(loc, 1, frame_.mouse);
+  if (int loc = location("ls_frame_index"); loc >= 0) gl_.Uniform1i(loc, frame_.frame_index);
+  if (int loc = location("ls_frame_count"); loc >= 0) gl_.Uniform1i(loc, frame_.frame_count);
   if (int loc = location("ls_keys"); loc >= 0) gl_.Uniform1uiv(loc, 8, frame_.keys);
 
   // Cameras: every slot the shader declares, converted to the canonical frame for this aspect.

@@ -14,3 +14,7 @@ bool ls_key_down(int key) {
   if (key < 0 || key >= 256) return false;
   return ((ls_keys[key / 32] >> uint(key - (key / 32) * 32)) & 1u) != 0u;
 }
+//! function: ls_frame_index
+uniform int ls_frame_index;
+//! function: ls_frame_count
+uniform int ls_frame_count;

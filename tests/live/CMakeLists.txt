@@ -18,13 +18,20 @@ if(TARGET lsrender)
   target_link_libraries(live_window_tests PRIVATE lightshop_warnings nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(live_window_tests PRIVATE LSRENDER_PATH="$<TARGET_FILE:lsrender>"
                              EXAMPLES_BUILD_DIR="${CMAKE_BINARY_DIR}/tests/runtime/examples"
+                             EXAMPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}/examples"
                              LIVE_SHOTS_DIR="${CMAKE_CURRENT_BINARY_DIR}/shots")
   add_dependencies(live_window_tests lsrender)
   # One window serves the steps of a test in order, so each test is one ctest entry.
   add_test(NAME live.window COMMAND live_window_tests --gtest_filter=LiveWindow.EditTweakNavigateCapture)
   add_test(NAME live.window_toy COMMAND live_window_tests --gtest_filter=LiveWindow.ToySceneScreenshot)
-  set_tests_properties(live.window live.window_toy PROPERTIES TIMEOUT 300)
-  set_tests_properties(live.window_toy PROPERTIES FIXTURES_REQUIRED runtime_examples)
+  add_test(NAME live.window_typing COMMAND live_window_tests --gtest_filter=LiveWindow.TypingLikePeople)
+  # The same on a busy machine: two CPU-bound processes beside the window.
+  add_test(NAME live.window_typing_busy COMMAND live_window_tests --gtest_filter=LiveWindow.TypingLikePeople)
+  set_tests_properties(live.window_typing_busy PROPERTIES ENVIRONMENT "LIVE_TEST_LOAD=2")
+  add_test(NAME live.window_refine COMMAND live_window_tests --gtest_filter=LiveWindow.RefinementReachesTheLoopsImage)
+  set_tests_properties(live.window live.window_toy live.window_typing live.window_typing_busy live.window_refine
+                       PROPERTIES TIMEOUT 300)
+  set_tests_properties(live.window_toy live.window_refine PROPERTIES FIXTURES_REQUIRED runtime_examples)
 endif()
 
 # The window's key queue against Dear ImGui's text widget (no window).

@@ -447,3 +447,159 @@ TEST(LiveWindow, ToySceneScreenshot) {
   w.keep("live-toy.png");
   fs::remove_all(dir);
 }
+
+// Typing as people type: bursts of keys 8 ms apart (faster than the window draws), Return and
+// BackSpace inside them, a hold, and twenty edits in a row, valid and invalid, each valid one
+// drawn by GL and each invalid one shown. LIVE_TEST_LOAD=N runs N CPU-bound processes beside it
+// (the live.window_typing_busy entry), where the keys used to be lost.
+TEST(LiveWindow, TypingLikePeople) {
+  if (!has_tools()) GTEST_SKIP() << "Xvfb or xdotool is not installed";
+  std::vector<std::unique_ptr<lightshop::test::ChildProcess>> load;
+  if (const char* n = std::getenv("LIVE_TEST_LOAD"))
+    for (int i = 0; i < std::atoi(n); ++i)
+      load.push_back(std::make_unique<lightshop::test::ChildProcess>(
+          std::vector<std::string>{"sh", "-c", "while :; do :; done"}));
+  fs::path dir = fs::temp_directory_path() / ("live-typing-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_text(dir / "scene.toml", kScene);
+  write_text(dir / "s.lsl", kShader);
+  LiveWindow w(dir, dir / "scene.toml", dir / "s.lsl", "256x256");
+  ASSERT_TRUE(w.ok()) << "Xvfb did not start";
+  json s = w.wait([](const json& j) { return j["ready"] && j["draws"].get<int>() >= 1; }, 90);
+  ASSERT_FALSE(s.is_null()) << w.log();
+  w.move(w.point(s, "editor:shader", 0.5, 0.9));
+  w.xdotool("click 1");
+  w.xdotool("key ctrl+End");
+  std::string intended = kShader;
+  // 8 ms a key, with Return pressed between the lines as a keyboard sends it (`xdotool type`
+  // sends a newline as Linefeed, a key no keyboard has, and takes the rest of its command line as
+  // text, so each line and each Return is a run of its own, started right after the last).
+  auto type = [&](const std::string& text) {
+    size_t from = 0;
+    for (size_t nl = text.find('\n'); from <= text.size(); nl = text.find('\n', from)) {
+      const std::string line = text.substr(from, nl == std::string::npos ? std::string::npos : nl - from);
+      if (!line.empty()) w.xdotool("type --delay 8 '" + line + "'");
+      if (nl == std::string::npos) break;
+      w.xdotool("key Return");
+      from = nl + 1;
+    }
+  };
+  auto saved = [&]() {
+    w.xdotool("key ctrl+s");
+    w.wait([&](const json&) { return read_text(dir / "s.lsl") == intended; }, 20);
+    return read_text(dir / "s.lsl");
+  };
+  {
+    SCOPED_TRACE("eight lines typed 8 ms a key, Return included, arrive as eight lines");
+    std::string typed;
+    for (int i = 0; i < 8; ++i) typed += "uniform LtFloat k" + std::to_string(i) + " = 0.1;\n";
+    type(typed);
+    intended += typed;
+    EXPECT_EQ(saved(), intended);
+  }
+  {
+    SCOPED_TRACE("a thousand keys in bursts: twenty lines of 49 characters and Return, capitals included");
+    std::string typed;
+    for (int i = 0; i < 20; ++i) {
+      std::string line = "// burst " + std::to_string(10 + i) + " ";
+      while (line.size() < 49) line += "The Quick Brown Fox 123 ";
+      typed += line.substr(0, 49) + "\n";
+    }
+    type(typed);
+    intended += typed;
+    EXPECT_EQ(saved(), intended);
+  }
+  {
+    SCOPED_TRACE("three BackSpaces 12 ms apart delete three characters; two short holds two");
+    w.xdotool("key --delay 12 BackSpace BackSpace BackSpace");
+    intended.resize(intended.size() - 3);
+    w.xdotool("keydown BackSpace sleep 0.15 keyup BackSpace keydown BackSpace sleep 0.15 keyup BackSpace");
+    intended.resize(intended.size() - 2);
+    EXPECT_EQ(saved(), intended);
+    type("0.1;\n");
+    intended += "0.1;\n";
+    EXPECT_EQ(saved(), intended);
+  }
+  {
+    SCOPED_TRACE("twenty edits in a row: each valid one is drawn, each invalid one shown");
+    int drawn = 0, shown = 0;
+    for (int i = 0; i < 20; ++i) {
+      const json before = w.ask();
+      const int generation = before["generation"];
+      if (i % 4 == 3) {
+        w.xdotool("type --delay 8 'oops'");
+        s = w.wait([](const json& j) { return j["stale"] && !j["problems"].empty(); }, 20);
+        shown += !s.is_null() && s["stale"] ? 1 : 0;
+        w.xdotool("key --delay 8 BackSpace BackSpace BackSpace BackSpace");
+        s = w.wait([&](const json& j) { return !j["stale"]; }, 20);
+        EXPECT_TRUE(!s.is_null() && !s["stale"]) << "edit " << i << ": the fix did not build";
+        continue;
+      }
+      const std::string line = "uniform LtFloat e" + std::to_string(i) + " = 0.5;\n";
+      type(line);
+      intended += line;
+      s = w.wait(
+          [&](const json& j) {
+            return j["generation"].get<int>() > generation && j["picture_generation"] == j["generation"] &&
+                   j["picture_complete"] && !j["stale"];
+          },
+          20);
+      const bool ok = !s.is_null() && s["picture_generation"] == s["generation"] &&
+                      s["generation"].get<int>() > generation;
+      drawn += ok ? 1 : 0;
+      EXPECT_TRUE(ok) << "edit " << i << " was not drawn: " << s.dump(1);
+      EXPECT_TRUE(s["problems"].empty()) << s["problems"].dump();
+    }
+    EXPECT_EQ(drawn, 15);
+    EXPECT_EQ(shown, 5);
+    EXPECT_EQ(saved(), intended);
+  }
+  fs::remove_all(dir);
+}
+
+// Progressive refinement: the refocus written one lens sample per frame shows a picture at once
+// and refines to the mean of 256 frames, as the HUD and the probe say; F12 then captures the
+// refined picture, its embedded command renders it, and it is the 16×16 loop's image.
+TEST(LiveWindow, RefinementReachesTheLoopsImage) {
+  if (!has_tools()) GTEST_SKIP() << "Xvfb or xdotool is not installed";
+  fs::path refocus = fs::path(EXAMPLES_BUILD_DIR) / "refocus";
+  if (!fs::exists(refocus / "data" / "cards.lsf"))
+    GTEST_SKIP() << "the refocus example's data is not prepared";
+  fs::path dir = fs::temp_directory_path() / ("live-refine-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy_file(fs::path(EXAMPLES_SOURCE_DIR) / "refocus" / "refocus-progressive.lsl", dir / "p.lsl");
+  LiveWindow w(dir, refocus / "scene.toml", dir / "p.lsl", "128x128");
+  ASSERT_TRUE(w.ok());
+  json s = w.wait([](const json& j) { return j["ready"] && j["refined"].get<int>() >= 1; }, 90);
+  ASSERT_FALSE(s.is_null()) << w.log();
+  EXPECT_EQ(s["refine_count"], 256);
+  if (s["refined"].get<int>() < 256) w.keep("live-refine-early.png");
+  s = w.wait([](const json& j) { return j["refined"] == 256 && j["picture_complete"] && !j["rendering"]; },
+             120);
+  ASSERT_EQ(s["refined"], 256) << s.dump(1);
+  // The scene's [uniforms] are refocus.lsl's, so it warns about them; nothing worse.
+  for (const json& p : s["problems"]) EXPECT_NE(p["severity"], "error") << p.dump();
+  w.keep("live-refine-done.png");
+  w.xdotool("key F12");
+  s = w.wait([](const json& j) { return !j["last_capture"].get<std::string>().empty(); }, 10);
+  const fs::path capture = s["last_capture"].get<std::string>();
+  ASSERT_TRUE(fs::exists(capture)) << s.dump(1);
+  const std::string command = s["command"], out = " -o OUT.png";
+  EXPECT_NE(command.find("--accumulate 256"), std::string::npos) << command;
+  ASSERT_EQ(command.substr(command.size() - out.size()), out);
+  const std::string headless = std::string(LSRENDER_PATH) +
+                               command.substr(8, command.size() - 8 - out.size()) + " -o " +
+                               (dir / "headless.png").string();
+  ASSERT_EQ(run(headless), 0) << headless;
+  EXPECT_LE(max_difference(read_png(capture), read_png(dir / "headless.png")), 1) << headless;
+  // The loop itself, 16×16 lens samples, headless.
+  const std::string loop = std::string(LSRENDER_PATH) + " " + (refocus / "scene.toml").string() + " " +
+                           (fs::path(EXAMPLES_SOURCE_DIR) / "refocus" / "refocus.lsl").string() +
+                           " --size 128x128 --set stepSizeX=0.125 --set stepSizeY=0.125 -o " +
+                           (dir / "loop.png").string();
+  ASSERT_EQ(run(loop), 0) << loop;
+  EXPECT_LE(max_difference(read_png(capture), read_png(dir / "loop.png")), 1);
+  fs::remove_all(dir);
+}

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -365,3 +366,161 @@ TEST(LsrenderOutputs, ShardsPartitionASequenceAndFoldersAreMade) {
 }
 
 }  // namespace
+
+// Progressive refinement (docs/language.md, "Progressive refinement"): the refocus loop written
+// one lens sample per frame and averaged gives the loop's image; the interpreter averages the
+// same frames; the random numbers are the pcg3d hash's (values from an independent
+// implementation of Jarzynski and Olano's definition); the lens cells cover the grid once each.
+const char* kLoopRefocus = R"(uniform LtFloat stepSize = 0.125;
+LtColor main(LtVec2 p)
+{
+  LtColor col = LtVec4(0, 0, 0, 0);
+  LtFloat count = 0;
+  for (LtFloat i = -1; i < 1; i += stepSize)
+    for (LtFloat j = -1; j < 1; j += stepSize) {
+      col += LiSampleLF(0, LiGetRay(0, p, LtVec2(i + stepSize / 2, j + stepSize / 2)));
+      count += 1;
+    }
+  return col / count;
+}
+)";
+const char* kFrameRefocus = R"(LtColor main(LtVec2 p)
+{
+  return LiSampleLF(0, LiGetRay(0, p, LiLensSample(LiFrameIndex(), LiFrameCount())));
+}
+)";
+const char* kRefocusScene = R"([[camera]]
+position = [0.0, 0.0, 0.0]
+lower_left = [-1.0, -1.0, -1.0]
+right = [2.0, 0.0, 0.0]
+up = [0.0, 2.0, 0.0]
+lens_width = 1.0
+lens_height = 1.0
+focal_distance = 0.7
+
+[[lightfield]]
+path = "cards.lsf"
+)";
+
+double psnr(const Pixels& a, const Pixels& b) {
+  EXPECT_EQ(a.values.size(), b.values.size());
+  if (a.values.size() != b.values.size() || a.values.empty()) return 0;
+  double se = 0;
+  for (size_t i = 0; i < a.values.size(); ++i)
+    se += (a.values[i] - b.values[i]) * double(a.values[i] - b.values[i]);
+  const double mse = se / a.values.size();
+  return mse > 0 ? 10 * std::log10(1.0 / mse) : 999;
+}
+
+TEST(LsrenderOutputs, AccumulatedFramesReachTheLoopsImage) {
+  TempDir dir("accumulate");
+  std::string out;
+  ASSERT_EQ(
+      run(kLsfield + " synth refocus --views 8x8 --size 64x64 -o " + (dir / "cards.lsf").string(), &out), 0)
+      << out;
+  write(dir / "scene.toml", kRefocusScene);
+  write(dir / "loop.lsl", kLoopRefocus);
+  write(dir / "frames.lsl", kFrameRefocus);
+  const std::string scene = (dir / "scene.toml").string();
+  auto render = [&](const std::string& shader, const std::string& options, const std::string& name) {
+    EXPECT_EQ(run(kLsrender + " " + scene + " " + (dir / shader).string() +
+                      " -q --size 96x96 --depth float " + options + " -o " + (dir / name).string(),
+                  &out),
+              0)
+        << out;
+    return read_image(dir / name);
+  };
+  const Pixels loop = render("loop.lsl", "", "loop.exr");
+  const Pixels frames = render("frames.lsl", "", "frames.exr");  // 256 frames by default
+  const double full = psnr(loop, frames);
+  std::printf("256 averaged frames against the 16x16 loop: %.1f dB\n", full);
+  EXPECT_GE(full, 45);
+  // Fewer frames are a coarser picture of the same thing.
+  const Pixels four = render("frames.lsl", "--accumulate 4", "four.exr");
+  const double coarse = psnr(loop, four);
+  std::printf("4 averaged frames against the loop: %.1f dB\n", coarse);
+  EXPECT_LT(coarse, full - 10);
+  EXPECT_GT(coarse, 15);
+  // The same average in the reference interpreter.
+  const Pixels gl16 = render("frames.lsl", "--accumulate 16 --size 24x24", "gl16.exr");
+  const Pixels cpu16 = render("frames.lsl", "--accumulate 16 --size 24x24 --backend cpu", "cpu16.exr");
+  EXPECT_GE(psnr(gl16, cpu16), 60);
+  // A program that does not read the frame index is drawn once: --accumulate changes nothing.
+  const Pixels loop4 = render("loop.lsl", "--accumulate 4", "loop4.exr");
+  EXPECT_EQ(loop4.values, loop.values);
+
+  for (const char* bad : {"0", "4097", "x", "-3", ""}) {
+    EXPECT_EQ(run(kLsrender + " " + scene + " " + (dir / "frames.lsl").string() + " --accumulate '" + bad +
+                      "' -o " + (dir / "bad.png").string(),
+                  &out),
+              2)
+        << bad;
+    EXPECT_NE(out.find("--accumulate needs a number of frames from 1 to 4096"), std::string::npos) << out;
+  }
+  EXPECT_FALSE(fs::exists(dir / "bad.png"));
+}
+
+TEST(LsrenderOutputs, RandomNumbersAndLensCellsAreDefinedBitForBit) {
+  TempDir dir("random");
+  write(dir / "scene.toml", "[[camera]]\neye = [0.0, 0.0, 2.0]\n");
+  // Pixel (5, 9) from the lower-left, index 3; and (-1, 2) floored from (-0.5, 2.5), index 7.
+  write(dir / "random.lsl",
+        "LtColor main(LtVec2 p) { return LtVec4(LiRandom2(p, 3), LiRandom(LtVec2(-0.5, 2.5), 7),\n"
+        "  LiRandom2(LtVec2(-0.5, 2.5), 7).y); }\n");
+  // One lens cell of a 16×16 grid per pixel: index x + 16·y.
+  write(dir / "cells.lsl",
+        "LtColor main(LtVec2 p) { LtInt k = LtInt(p.x) + 16 * LtInt(p.y);\n"
+        "  return LtVec4(LiLensSample(k, 256), LiLensSample(k + 256, 300)); }\n");
+  for (const char* backend : {"egl", "cpu"}) {
+    SCOPED_TRACE(backend);
+    std::string out;
+    for (const char* name : {"random", "cells"})
+      ASSERT_EQ(run(kLsrender + " " + (dir / "scene.toml").string() + " " +
+                        (dir / (std::string(name) + ".lsl")).string() +
+                        " -q --size 16x16 --depth float --backend " + backend + " -o " +
+                        (dir / (std::string(name) + ".exr")).string(),
+                    &out),
+                0)
+          << out;
+    const Pixels r = read_image(dir / "random.exr");
+    ASSERT_EQ(r.width, 16);
+    const int row = 16 - 1 - 9;  // rows top first
+    EXPECT_EQ(r.at(5, row, 0), 7003268.0f / 16777216.0f);
+    EXPECT_EQ(r.at(5, row, 1), 16538043.0f / 16777216.0f);
+    EXPECT_EQ(r.at(0, 0, 2), 3520229.0f / 16777216.0f);
+    EXPECT_EQ(r.at(0, 0, 3), 15618422.0f / 16777216.0f);
+    // Spread: the mean of 256 numbers from distinct pixels is near ½.
+    double mean = 0;
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x) mean += r.at(x, y, 0) / 256.0;
+    EXPECT_NEAR(mean, 0.5, 0.06);
+
+    const Pixels c = read_image(dir / "cells.exr");
+    std::set<std::pair<int, int>> cells;
+    std::vector<std::pair<int, int>> order(256);
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x) {
+        const int row_of = 16 - 1 - y;
+        // The centre of cell (a, b) is -1 + (2a + 1)/16: exactly representable, so exact.
+        const float u = c.at(x, row_of, 0), v = c.at(x, row_of, 1);
+        const int a = static_cast<int>(std::lround((u + 1) * 8 - 0.5)),
+                  b = static_cast<int>(std::lround((v + 1) * 8 - 0.5));
+        EXPECT_EQ(u, -1 + (2 * a + 1) / 16.0f);
+        EXPECT_EQ(v, -1 + (2 * b + 1) / 16.0f);
+        cells.insert({a, b});
+        order[static_cast<size_t>(x + 16 * y)] = {a, b};
+        // 300 rounds down to 256, and the index is taken modulo the cells.
+        EXPECT_EQ(c.at(x, row_of, 2), u);
+        EXPECT_EQ(c.at(x, row_of, 3), v);
+      }
+    EXPECT_EQ(cells.size(), 256u) << "every cell once";
+    // Each prefix of 4^k indices holds one cell of every 2^k × 2^k block.
+    for (int k = 1; k <= 4; ++k) {
+      const int n = 1 << (2 * k), block = 16 >> k;
+      std::set<std::pair<int, int>> blocks;
+      for (int i = 0; i < n; ++i)
+        blocks.insert({order[size_t(i)].first / block, order[size_t(i)].second / block});
+      EXPECT_EQ(blocks.size(), static_cast<size_t>(n)) << "prefix of " << n;
+    }
+  }
+}

@@ -9,6 +9,7 @@
 #include <functional>
 
 #include "harness.h"
+#include "lightshop/runtime/accumulate.h"
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/sampler.h"
 #include "lightshop/lightfield/synth.h"
@@ -753,6 +754,37 @@ TEST(Render, TheDriverCompilesExactlyTheTextTheCompilerValidated) {
   EXPECT_NE(r.glsl().find("#define LS_LF_0_SAMPLING 1\n"), std::string::npos);
   // GLSL given as it is that was not written for the volume layout is refused, not sampled wrong.
   EXPECT_THROW(r.set_program_glsl(assemble(kPinhole, {0}, 1), interface_for({0}, 1), d), rt::Error);
+}
+
+}  // namespace
+}  // namespace lightshop::test
+
+namespace lightshop::test {
+namespace {
+
+// Progressive refinement's limits and mean (runtime/accumulate.h): every entry point refuses the
+// same counts with R0107, before anything is drawn; the mean is the plain average.
+TEST(Accumulate, FrameCountsOutsideTheLimitAreRefusedAndTheMeanIsTheAverage) {
+  rt::Renderer renderer(context());
+  for (int count : {0, -1, rt::kMaxFrameCount + 1}) {
+    std::string code;
+    try {
+      rt::render_accumulated(renderer, 4, 4, count);
+    } catch (const rt::Error& e) {
+      code = e.code();
+    }
+    EXPECT_EQ(code, "R0107") << count;
+    EXPECT_FALSE(rt::frame_count_error(count).empty());
+  }
+  EXPECT_TRUE(rt::frame_count_error(1).empty());
+  EXPECT_TRUE(rt::frame_count_error(rt::kMaxFrameCount).empty());
+  rt::Image a{1, 1, {0.25f, 0.5f, 1.0f, 1.0f}}, b{1, 1, {0.75f, 0.0f, 0.0f, 1.0f}};
+  rt::Accumulator sum;
+  sum.reset(1, 1);
+  sum.add(a);
+  sum.add(b);
+  EXPECT_EQ(sum.count(), 2);
+  EXPECT_EQ(sum.mean().rgba, (std::vector<float>{0.5f, 0.25f, 0.5f, 1.0f}));
 }
 
 }  // namespace

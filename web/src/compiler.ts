@@ -56,6 +56,9 @@ export interface ProgramInterface {
   uses_resolution: boolean;
   uses_mouse: boolean;
   uses_keys: boolean;
+  // LiFrameIndex() or LiFrameCount(): drawn once per frame index and averaged (docs/language.md,
+  // "Progressive refinement").
+  uses_frame: boolean;
 }
 export interface CompileResult {
   ok: boolean;

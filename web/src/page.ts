@@ -171,23 +171,50 @@ class Page {
     $('status').className = errors ? 'bad' : 'good';
   }
 
+  // Progressive refinement (docs/language.md): a program that reads LiFrameIndex() is drawn this
+  // many times, one frame per animation frame, and the mean shown as it grows; any new render()
+  // starts it over. As runtime::kDefaultFrameCount (runtime/include/lightshop/runtime/accumulate.h).
+  refineCount = 256;
+  refined = 0;
+  private refinement = 0;
+
   render() {
     if (!this.renderer.hasProgram()) return;
+    if (this.lastResult?.interface?.uses_frame) {
+      const run = ++this.refinement;
+      this.refined = 0;
+      const step = (k: number) => {
+        if (run !== this.refinement || !this.renderer.hasProgram()) return;
+        this.drawFrame(k, this.refineCount);
+        if (this.refined < this.refineCount && k + 1 < this.refineCount) requestAnimationFrame(() => step(k + 1));
+      };
+      step(0);
+      return;
+    }
+    this.drawFrame(0, 1);
+    if (this.animating) requestAnimationFrame(() => { if (this.animating) this.render(); });
+  }
+
+  private drawFrame(index: number, count: number) {
     const canvas = $<HTMLCanvasElement>('view');
     if (canvas.width !== this.width || canvas.height !== this.height) {
       canvas.width = this.width;
       canvas.height = this.height;
     }
     this.renderer.time = this.fixedTime ?? (performance.now() - this.startTime) / 1000;
+    this.renderer.frameIndex = index;
+    this.renderer.frameCount = count;
     try {
       this.lastFrameMs = this.renderer.draw(this.width, this.height);
+      if (count > 1) this.refined = this.renderer.accumulate(index === 0);
       this.renderer.presentToCanvas();
       if (++this.framesDrawn === 1) this.firstImageMs = performance.now();
-      $('frame').textContent = `${this.width}×${this.height}, frame ${this.lastFrameMs.toFixed(1)} ms`;
+      const refining = count > 1 ? (this.refined < count ? `, refining ${this.refined}/${count} frames` : `, refined: ${count} frames averaged`) : '';
+      $('frame').textContent = `${this.width}×${this.height}, frame ${this.lastFrameMs.toFixed(1)} ms${refining}`;
     } catch (e) {
+      this.refinement++;  // a failed frame ends the refinement
       this.showError(e);
     }
-    if (this.animating) requestAnimationFrame(() => { if (this.animating) this.render(); });
   }
 
   // ---- uniform controls, from the program's interface (with its metadata when present)

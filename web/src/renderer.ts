@@ -149,6 +149,12 @@ export class Renderer {
   time = 0;
   mouse = new Float32Array(4);
   keys = new Uint32Array(8);
+  // LiFrameIndex() and LiFrameCount(): the frame being averaged, and how many are.
+  frameIndex = 0;
+  frameCount = 1;
+  // The running sum of a refinement's frames, bottom row first as GL reads them.
+  private sum: Float64Array | null = null;
+  private summed = 0;
   // Camera 0's frame, replaced (orbit, zoom) by the page; null: the scene's.
   viewCamera: SceneCamera | null = null;
 
@@ -490,6 +496,8 @@ export class Renderer {
     if ((loc = L('ls_time'))) gl.uniform1f(loc, this.time);
     if ((loc = L('ls_mouse'))) gl.uniform4fv(loc, this.mouse);
     if ((loc = L('ls_keys'))) gl.uniform1uiv(loc, this.keys);
+    if ((loc = L('ls_frame_index'))) gl.uniform1i(loc, this.frameIndex);
+    if ((loc = L('ls_frame_count'))) gl.uniform1i(loc, this.frameCount);
 
     // Cameras: every slot the shader declares, in the canonical frame for this aspect (the page
     // passes frames computed by the scene library for the output's aspect).
@@ -622,6 +630,30 @@ export class Renderer {
     const probe = this.frameFormat === gl.RGBA32F ? new Float32Array(4) : new Uint8Array(4);
     gl.readPixels(0, 0, 1, 1, gl.RGBA, this.frameFormat === gl.RGBA32F ? gl.FLOAT : gl.UNSIGNED_BYTE, probe);
     return performance.now() - start;
+  }
+
+  // Adds the frame just drawn to the running mean of a refinement (the first frame starts it) and
+  // puts the mean into the frame, so that presentToCanvas() and readBack() show the mean.
+  // Returns how many frames the mean holds.
+  accumulate(first: boolean): number {
+    const gl = this.gl, w = this.frameWidth, h = this.frameHeight, n = w * h * 4;
+    const float = this.frameFormat === gl.RGBA32F;
+    const pixels = float ? new Float32Array(n) : new Uint8Array(n);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
+    gl.readPixels(0, 0, w, h, gl.RGBA, float ? gl.FLOAT : gl.UNSIGNED_BYTE, pixels);
+    if (first || !this.sum || this.sum.length !== n) {
+      this.sum = new Float64Array(n);
+      this.summed = 0;
+    }
+    const scale = float ? 1 : 1 / 255;
+    for (let i = 0; i < n; ++i) this.sum[i] += pixels[i] * scale;
+    ++this.summed;
+    const mean = float ? new Float32Array(n) : new Uint8Array(n);
+    for (let i = 0; i < n; ++i) mean[i] = float ? this.sum[i] / this.summed : Math.round((this.sum[i] / this.summed) * 255);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D, this.frame);
+    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, w, h, gl.RGBA, float ? gl.FLOAT : gl.UNSIGNED_BYTE, mean);
+    return this.summed;
   }
 
   // The last frame onto the canvas (the default framebuffer), sRGB-encoded over black.

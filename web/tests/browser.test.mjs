@@ -105,6 +105,36 @@ await withBrowser(site, async ({ url, context }) => {
           `largest difference ${result.difference?.max} of 255, ${result.difference?.over2} pixels differ by more than 2`);
   }
 
+  // ---- progressive refinement: the refocus written one lens sample per frame is drawn 256 times
+  // and averaged, as lsrender averages it (docs/language.md, "Progressive refinement")
+  {
+    await page.evaluate(() => window.lightshop.loadExample('refocus'));
+    const program = 'LtColor main(LtVec2 currentPixel)\n{\n' +
+      '  return LiSampleLF(cards, LiGetRay(0, currentPixel, LiLensSample(LiFrameIndex(), LiFrameCount())));\n}\n';
+    await page.evaluate((text) => {
+      const view = window.lightshop.editor;
+      view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text } });
+      window.lightshop.compileNow();
+    }, program);
+    let refined = 0;
+    for (let i = 0; i < 1200 && refined < 256; ++i) {
+      await wait(100);
+      refined = await page.evaluate(() => window.lightshop.refined);
+    }
+    const label = await page.evaluate(() => document.getElementById('frame').textContent);
+    check('a program that reads LiFrameIndex() refines over 256 frames, and says so', refined === 256 && /refined: 256 frames averaged/.test(label),
+          `${refined} frames; ${label}`);
+    const size = await page.evaluate(() => [window.lightshop.width, window.lightshop.height]);
+    const programFile = path.join(out, 'refocus-progressive.lsl');
+    fs.writeFileSync(programFile, program);
+    const reference = path.join(out, 'refocus-progressive.lsrender.png');
+    await spawnChecked(lsrender, [path.join(site, 'examples', 'refocus', 'scene.toml'), programFile, '-o', reference,
+                                  '--size', `${size[0]}x${size[1]}`]);
+    const result = await page.evaluate((b64) => window.lightshopTest.compareWith(b64), fs.readFileSync(reference).toString('base64'));
+    check(`the refined picture matches lsrender --accumulate 256 (PSNR ≥ ${kMinPsnr} dB)`, result.psnr >= kMinPsnr,
+          `PSNR ${result.psnr.toFixed ? result.psnr.toFixed(1) : result.psnr} dB`);
+  }
+
   // ---- the page as a person sees it, for the README
   await page.evaluate(() => window.lightshop.loadExample('toy'));
   await page.screenshot({ path: path.join(out, 'playground.png') });

@@ -62,6 +62,9 @@ ProgramInterface program_interface(const CheckedProgram& program, const GlslName
       case FrameInput::Keys:
         iface.uses_keys = true;
         break;
+      case FrameInput::Frame:
+        iface.uses_frame = true;
+        break;
       case FrameInput::None:
         break;
     }

@@ -115,6 +115,18 @@ E Generator::gen_exact(Ty t, int depth) {
       case 1: {
         E v = var_ref(t, true);
         if (!v.s.empty()) return v;
+        if (t.n == 2 && rng_.chance(25)) {
+          // Lens cells: centres (2k + 1) / 2^b - 1, b <= 6.
+          note("LiLensSample");
+          return {
+              "LiLensSample(" + gen_int({'i', 1}, depth - 1).s + ", " + gen_int({'i', 1}, depth - 1).s + ")",
+              true, 1, 7};
+        }
+        if (t.n == 2 && rng_.chance(25)) {
+          // 24-bit fractions in [0, 1): exact floats, the same bits everywhere.
+          note("LiRandom2");
+          return {"LiRandom2(" + pixel() + ", " + gen_int({'i', 1}, depth - 1).s + ")", true, 1, 24};
+        }
         if (t.n == 2) {
           note("currentPixel");
           return {pixel(), true, 16.5, 2};
@@ -161,6 +173,10 @@ E Generator::gen_exact(Ty t, int depth) {
       return v.s.empty() ? (t.n == 1 ? float_literal() : literal(t)) : v;
     }
     case 2:
+      if (t.n == 1 && rng_.chance(20)) {
+        note("LiRandom");
+        return {"LiRandom(" + pixel() + ", " + gen_int({'i', 1}, depth - 1).s + ")", true, 1, 24};
+      }
       if (t.n == 1) {
         note("currentPixel");
         return {"(" + pixel() + ")." + (rng_.chance(50) ? "x" : "y"), true, 16.5, 2};

@@ -316,8 +316,12 @@ E Generator::gen_int(Ty t, int depth) {
   switch (choice) {
     case 2: {
       const std::string what =
-          rng_.pick(std::vector<std::string>{"LI_KEY_A", "LI_KEY_SPACE", "cards", "ball", "view", "ballcam"});
-      note(what.rfind("LI_", 0) == 0 ? "library constant" : "scene name");
+          rng_.pick(std::vector<std::string>{"LI_KEY_A", "LI_KEY_SPACE", "cards", "ball", "view", "ballcam",
+                                             "LiFrameIndex()", "LiFrameCount()"});
+      if (what.back() == ')')
+        note(what.substr(0, what.size() - 2));
+      else
+        note(what.rfind("LI_", 0) == 0 ? "library constant" : "scene name");
       return {what, true, 100, 0};
     }
     case 3:

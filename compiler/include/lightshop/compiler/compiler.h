@@ -151,6 +151,9 @@ struct ProgramInterface {
   bool uses_resolution = false;
   bool uses_mouse = false;
   bool uses_keys = false;
+  // LiFrameIndex() or LiFrameCount(): the program is refined by averaging frames
+  // (docs/language.md, "Progressive refinement").
+  bool uses_frame = false;
 };
 
 struct CompileResult {

@@ -74,6 +74,7 @@ struct Inputs {
   float time = 0;
   float mouse[4] = {0, 0, 0, 0};
   uint32_t keys[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  int frame_index = 0, frame_count = 1;  // LiFrameIndex(), LiFrameCount()
   std::vector<CameraInput> cameras;          // slot i is ls_cameras[i]; missing slots are the default camera
   std::map<int, LightFieldInput> lightfields;  // by id; an id without an entry samples transparent black
   // User uniforms by LightShop name: scalars, vector components, matrices column by column.

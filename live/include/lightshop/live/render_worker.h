@@ -24,6 +24,7 @@
 
 #include "lightshop/live/adaptive.h"
 #include "lightshop/live/session.h"
+#include "lightshop/runtime/accumulate.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/renderer.h"
 
@@ -35,8 +36,12 @@ struct WorkerOptions {
   int width = 512, height = 512;  // the output at full resolution
   // A frame is drawn in bands of about this many milliseconds each (the first band measures).
   double band_ms = 25;
-  // A partial frame is handed over at most this often while a frame draws.
+  // A partial frame is handed over at most this often while a frame draws, and the running mean
+  // of a refinement at most this often.
   double progress_ms = 100;
+  // Frames averaged for a program that reads LiFrameIndex() (progressive refinement,
+  // runtime/accumulate.h): the first shows at once, each next one refines the mean.
+  int refine = runtime::kDefaultFrameCount;
   // Every full-resolution frame is also written there (`lsrender --watch -o`), when set.
   std::string output;
   runtime::ImageDepth depth = runtime::ImageDepth::Default;
@@ -48,10 +53,14 @@ struct WorkerOptions {
 // A frame handed over: linear premultiplied RGBA, top row first.
 struct Picture {
   runtime::Image image;
-  double scale = 1;       // of the output's side
-  bool complete = false;  // every band drawn (else the bands drawn so far, over the last frame)
-  double progress = 0;    // the fraction of bands drawn
-  int generation = 0;     // the session's build it shows
+  double scale = 1;  // of the output's side
+  // Every band drawn and, for a refined program, every frame averaged (else the bands drawn so
+  // far, over the last frame, or the mean of the frames drawn so far).
+  bool complete = false;
+  double progress = 0;  // the fraction of bands (of a refinement: of frames) drawn
+  int refined = 0;      // of a refined program: the frames averaged, of `refine_count`
+  int refine_count = 0;
+  int generation = 0;  // the session's build it shows
   uint64_t shader_version = 0;
   double ms = 0;  // drawing it (so far)
 };
@@ -82,6 +91,9 @@ class RenderWorker {
   // Under lock(): what the worker is doing, for the HUD.
   bool drawing() const { return drawing_; }
   double progress() const { return progress_; }
+  // Under lock(): of a refined program, the frames averaged so far and how many will be.
+  int refined() const { return refined_; }
+  int refine_count() const { return refine_count_; }
   double last_frame_ms() const { return last_frame_ms_; }
   double full_frame_ms() const { return adaptive_.full_frame_ms(); }
   int draws() const { return draws_; }                     // frames drawn whole
@@ -95,9 +107,14 @@ class RenderWorker {
 
  private:
   void run();
-  // One frame at `scale`, band by band; false when abandoned.
-  bool draw_frame(double scale, std::unique_lock<std::mutex>& lock);
-  void publish(double scale, bool complete, double progress, double ms, std::unique_lock<std::mutex>& lock);
+  // The picture at `scale`: one frame, or for a program that reads LiFrameIndex() the mean of
+  // options_.refine frames; false when abandoned or failed.
+  bool draw_picture(double scale, std::unique_lock<std::mutex>& lock);
+  // Frame `index` of `count` at `scale`, band by band; false when abandoned or failed.
+  bool draw_frame(double scale, int index, int count, std::unique_lock<std::mutex>& lock);
+  // Hands `image` over (or, when null, the renderer's frame, read back without the lock).
+  void publish(const runtime::Image* image, double scale, bool complete, double progress, double ms,
+               std::unique_lock<std::mutex>& lock);
 
   WorkerOptions options_;
   std::mutex mutex_;
@@ -113,6 +130,9 @@ class RenderWorker {
   bool drawing_ = false;
   double progress_ = 0, last_frame_ms_ = 0, last_scale_ = 1;
   int draws_ = 0, abandoned_ = 0;
+  int refined_ = 0, refine_count_ = 0;
+  runtime::Accumulator accumulator_;
+  Clock::time_point refinement_start_{}, last_refinement_publish_{};
   std::optional<Picture> picture_;
   uint64_t picture_serial_ = 0, taken_serial_ = 0;
   std::string message_, renderer_name_, failure_;

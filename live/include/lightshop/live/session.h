@@ -88,6 +88,9 @@ class Session {
   // or a file changed. True when what is drawn changed (a new program, scene, light field, or a
   // build that failed): the caller draws (or, when stale(), keeps the last good frame).
   bool poll(Clock::time_point now);
+  // Whether an edit's debounce has passed, so that the next poll() builds: a frame of the old text
+  // in progress is abandoned for it.
+  bool build_due(Clock::time_point now) const { return build_due_ && now >= *build_due_; }
   // Builds now from the documents' text: the scene, then the program, then --camera and --set,
   // then the parameters and cameras changed in the window. False when there were errors.
   bool build();

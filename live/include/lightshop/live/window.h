@@ -8,6 +8,7 @@
 #include <string>
 
 #include "lightshop/live/session.h"
+#include "lightshop/runtime/accumulate.h"
 #include "lightshop/runtime/renderer.h"
 
 namespace lightshop::live {
@@ -16,7 +17,9 @@ struct WindowOptions {
   SessionOptions session{.preview_pixels = 128 * 128};
   int width = 512, height = 512;  // the output (full resolution)
   int window_width = 1280, window_height = 800;
-  double time = 0;     // LiTime() at the start
+  double time = 0;  // LiTime() at the start
+  // Frames averaged for a program that reads LiFrameIndex() (`lsrender --watch --accumulate N`).
+  int refine = runtime::kDefaultFrameCount;
   std::string output;  // when set, every full-resolution frame is also written there (`lsrender --watch -o`)
   runtime::ImageDepth depth = runtime::ImageDepth::Default;
   std::filesystem::path captures = ".";  // where screenshots and recordings go
@@ -53,6 +56,15 @@ class Window {
   const runtime::Renderer& renderer() const;
   // Pictures of the renderer shown whole so far.
   int pictures() const;
+  // What the view shows now (benchmarks): the shader text it was made from (Document::version),
+  // and whether it is a preview, a finished picture (every band; every frame of a refinement),
+  // or the bands or frames drawn so far.
+  struct Shown {
+    uint64_t shader_version = 0;
+    bool preview = false;
+    bool complete = false;
+  };
+  Shown shown() const;
   // Forces the next frame() to draw the program again (benchmarks).
   void invalidate();
   // Makes the next frame() copy its picture to the window and swap, drawing nothing again

@@ -12,6 +12,7 @@
 
 #include "lightshop/lightfield/import.h"
 #include "lightshop/lightfield/lightfield.h"
+#include "lightshop/runtime/accumulate.h"
 #include "lightshop/runtime/cpu_renderer.h"
 #include "lightshop/runtime/renderer.h"
 #include "lightshop/scene/scene.h"
@@ -22,6 +23,8 @@ struct QuiltLayout {
   int cols = 1;
   int rows = 1;
   double view_cone_degrees = lightfield::kQuiltViewConeDegrees;  // in (0, 180)
+  // Frames averaged per view for a program that reads LiFrameIndex() (runtime/accumulate.h).
+  int frames = kDefaultFrameCount;
   int views() const { return cols * rows; }
 };
 
