@@ -136,7 +136,7 @@ int responsiveness(const fs::path& examples, const std::string& mode) {
   o.quiet = true;
   live::Window w(o);
   auto start = Clock::now();
-  while (w.pictures() < 1 && ms_since(start) < 180000) {
+  while ((w.pictures() < 1 || w.shown().scale < 1) && ms_since(start) < 180000) {
     w.frame();
     w.wait(0.005);
   }
@@ -192,7 +192,7 @@ int responsiveness(const fs::path& examples, const std::string& mode) {
       w.frame();
       const live::Window::Shown s = w.shown();
       if (first < 0 && s.shader_version >= version) first = ms_since(t0);
-      if (!s.preview && s.complete && s.shader_version >= version) break;
+      if (!s.preview && s.complete && s.scale >= 1 && s.shader_version >= version) break;
       w.wait(0.001);
     }
     first_ms.push_back(first);

@@ -3,7 +3,12 @@
 namespace lightshop::live {
 
 double AdaptiveResolution::scale(Clock::time_point now) const {
-  if (!has_input_ || now - last_input_ >= settle_ || full_ms_ <= 0) return 1.0;
+  if (!has_input_ || now - last_input_ >= settle_) return 1.0;
+  return fitting_scale();
+}
+
+double AdaptiveResolution::fitting_scale() const {
+  if (full_ms_ <= 0) return 1.0;
   // Time grows with the pixel count: a scale s costs about s² of a full frame.
   for (double s : {1.0, 0.75, 0.5, 0.375, 0.25})
     if (full_ms_ * s * s <= budget_ms_) return s;

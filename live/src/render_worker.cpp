@@ -225,10 +225,21 @@ void RenderWorker::run() {
     const bool previewed = session_->previews() != previews;
     // After a preview the build follows at the next poll, before any frame.
     if (previewed && !rebuilt) continue;
-    const double scale = adaptive_.scale(Clock::now());
+    // A program just built is drawn first at the scale that fits the frame budget, then at once
+    // whole: the edit shows within a frame's budget after the driver's compile, however slow the
+    // program's full frame.
+    if (rebuilt) coarse_first_ = true;
+    double scale = adaptive_.scale(Clock::now());
     if (!draw_wanted_ && last_scale_ < 1 && scale >= 1) draw_wanted_ = true;  // idle again: the full frame
     if (draw_wanted_ && session_->ready() && !session_->stale()) {
       draw_wanted_ = false;
+      if (coarse_first_) {
+        coarse_first_ = false;
+        if (adaptive_.fitting_scale() < scale) {
+          scale = adaptive_.fitting_scale();
+          draw_wanted_ = true;  // the whole frame follows
+        }
+      }
       if (!draw_picture(scale, lock)) {
         // Abandoned for something newer (or failed): whatever asked for it is handled next.
         continue;

@@ -41,6 +41,8 @@ std::string_view too_large_code(Document d) {
 // measures the program's cost first (docs/live.md, "Previews").
 constexpr double kPreviewBudgetMs = 60;
 constexpr int kPreviewProbePixels = 64 * 64;  // never smaller: 16 × 16 shows nothing recognisable
+// A preview is skipped when the last one took this much longer than the last driver compile.
+constexpr double kPreviewMarginMs = 50;
 
 // A light field's files as a comparable stamp: size and time of a file, or of a folder's newest
 // entry (at most kMaxEntries looked at); "" when it is missing.
@@ -202,8 +204,14 @@ bool Session::poll(Clock::time_point now) {
     }
   }
   if (!build_due_ || now < *build_due_) return false;
+  // A preview is worth drawing while the driver's compile is slow next to it: the last preview
+  // took `preview_->ms`, the last program's compile `first_draw_compile`. Where the interpreter is
+  // the slower (a loop of many lens samples compiles quickly and interprets slowly), the build
+  // goes first and its first frame, drawn small, is the quicker picture.
+  const double compile_ms = renderer_.startup_times().first_draw_compile;
+  const bool preview_slower = preview_ && compile_ms > 0 && preview_->ms > compile_ms + kPreviewMarginMs;
   if (options_.preview_pixels > 0 && ready_ && shader_.version != built_shader_version_ &&
-      shader_.version != previewed_version_) {
+      shader_.version != previewed_version_ && !preview_slower) {
     previewed_version_ = shader_.version;
     // Shown first: the build (and the driver's compile at its first frame) follows at the next poll.
     if (draw_preview()) return true;

@@ -413,8 +413,8 @@ int Window::pictures() const {
 }
 Window::Shown Window::shown() const {
   const State& s = *s_;
-  if (s.showing_preview) return {s.preview_shader_version, true, false};
-  return {s.picture_shader_version, false, s.picture_complete};
+  if (s.showing_preview) return {s.preview_shader_version, true, false, 0};
+  return {s.picture_shader_version, false, s.picture_complete, s.shown_scale};
 }
 
 bool Window::frame() {

@@ -402,8 +402,13 @@ TEST(LiveAdaptive, LowerScaleWhileInteracting) {
   a.interacting(t);
   EXPECT_EQ(a.scale(t + 10ms), 0.25);  // 400 ms × 0.25² = 25 ms
   EXPECT_EQ(a.scale(t + 300ms), 1.0);
+  // A program just rebuilt is drawn first at the scale that fits, input or not.
+  EXPECT_EQ(a.fitting_scale(), 0.25);
   a.drawn(1.0, 900.0);
   EXPECT_TRUE(a.slow());
+  EXPECT_EQ(a.fitting_scale(), 0.125);  // 900 ms × 0.25² = 56 ms: too much
+  live::AdaptiveResolution fresh;
+  EXPECT_EQ(fresh.fitting_scale(), 1.0);  // nothing measured yet
 }
 
 TEST(LiveHighlight, ShaderColoursComeFromTheLexer) {

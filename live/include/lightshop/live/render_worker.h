@@ -126,7 +126,8 @@ class RenderWorker {
   AdaptiveResolution adaptive_;
   std::vector<std::function<void(Session&, runtime::Renderer&)>> changes_;
   bool draw_wanted_ = true;
-  uint64_t requests_ = 0;  // counts what was asked for: a frame in progress is abandoned when it moves
+  bool coarse_first_ = false;  // the next frame is a rebuilt program's: drawn small first
+  uint64_t requests_ = 0;      // counts what was asked for: a frame in progress is abandoned when it moves
   bool drawing_ = false;
   double progress_ = 0, last_frame_ms_ = 0, last_scale_ = 1;
   int draws_ = 0, abandoned_ = 0;

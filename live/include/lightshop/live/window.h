@@ -57,12 +57,13 @@ class Window {
   // Pictures of the renderer shown whole so far.
   int pictures() const;
   // What the view shows now (benchmarks): the shader text it was made from (Document::version),
-  // and whether it is a preview, a finished picture (every band; every frame of a refinement),
-  // or the bands or frames drawn so far.
+  // whether it is a preview, a finished picture (every band; every frame of a refinement) or the
+  // bands or frames drawn so far, and the scale it was drawn at.
   struct Shown {
     uint64_t shader_version = 0;
     bool preview = false;
     bool complete = false;
+    double scale = 1;  // of the output's side
   };
   Shown shown() const;
   // Forces the next frame() to draw the program again (benchmarks).
