@@ -28,10 +28,13 @@ from .errors import (CompileError, Diagnostic, DiagnosticsError, LightFieldError
 __all__ = [
     "compile", "CompiledProgram", "LightField", "TwoPlane", "Scene", "Renderer", "Image", "to_srgb8", "write_image",
     "LightShopError", "DiagnosticsError", "CompileError", "SceneError", "LightFieldError", "RenderError",
-    "Diagnostic", "Note", "__version__",
+    "Diagnostic", "Note", "__version__", "DEFAULT_FRAME_COUNT", "MAX_FRAME_COUNT",
 ]
 
 __version__: str = _lightshop.version()
+# Progressive refinement's frame counts (docs/language.md), the runtime's own.
+DEFAULT_FRAME_COUNT: int = _lightshop.DEFAULT_FRAME_COUNT
+MAX_FRAME_COUNT: int = _lightshop.MAX_FRAME_COUNT
 
 PathLike = Union[str, "os.PathLike[str]"]
 Values = Union[float, int, bool, Sequence[float], np.ndarray]
@@ -427,9 +430,14 @@ class Renderer:
     def render(self, width: Optional[int] = None, height: Optional[int] = None, *, dtype: str = "float32",
                time: Optional[float] = None, uniforms: Optional[Mapping[str, Values]] = None,
                cameras: Optional[CameraAttributes] = None,
-               lightfields: Optional[Mapping[Union[int, str], Mapping[str, Union[Values, str]]]] = None) -> Image:
+               lightfields: Optional[Mapping[Union[int, str], Mapping[str, Union[Values, str]]]] = None,
+               accumulate: Optional[int] = None) -> Image:
         """One frame, ``[height, width, 4]``. ``time``, ``uniforms``, ``cameras`` ({camera: {attribute:
-        values}}) and ``lightfields`` apply from this frame on."""
+        values}}) and ``lightfields`` apply from this frame on. A program that reads
+        ``LiFrameIndex()`` is drawn ``accumulate`` times (default ``DEFAULT_FRAME_COUNT``, 256; 1 to
+        ``MAX_FRAME_COUNT``) and the frames averaged, as ``lsrender --accumulate`` does
+        (docs/language.md, "Progressive refinement"); a count outside raises ``RenderError``
+        (R0107)."""
         if time is not None:
             self.time = time
         for name, value in (uniforms or {}).items():
@@ -438,7 +446,10 @@ class Renderer:
             self._native.set_cameras(dict(cameras))
         if lightfields:
             self._native.set_lightfields(dict(lightfields))
-        frame = self._native.render(width or self.width, height or self.height)
+        frames = DEFAULT_FRAME_COUNT if accumulate is None else accumulate
+        if isinstance(frames, bool) or not isinstance(frames, int):
+            raise TypeError("accumulate is a number of frames")
+        frame = self._native.render(width or self.width, height or self.height, frames)
         self._last = frame
         if dtype == "uint8":
             frame = to_srgb8(frame)

@@ -25,6 +25,7 @@
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lightfield.h"
 #include "lightshop/lightfield/lsf.h"
+#include "lightshop/runtime/accumulate.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/renderer.h"
@@ -377,11 +378,12 @@ struct PyRenderer {
   }
 
   // One frame: float32 [H, W, 4] linear premultiplied, rows top first (the vector moves into the array).
-  py::array render(int w, int h) {
+  // A program that reads LiFrameIndex() is the mean of `frames` frames (runtime/accumulate.h).
+  py::array render(int w, int h, int frames) {
     rt::Image image;
     {
       py::gil_scoped_release release;
-      image = renderer->render(w, h);
+      image = rt::render_accumulated(*renderer, w, h, frames);
     }
     drawn = true;
     auto* data = new std::vector<float>(std::move(image.rgba));
@@ -453,6 +455,8 @@ PYBIND11_MODULE(_lightshop, m) {
   });
 
   m.def("version", [] { return std::string(cc::version()); });
+  m.attr("DEFAULT_FRAME_COUNT") = rt::kDefaultFrameCount;
+  m.attr("MAX_FRAME_COUNT") = rt::kMaxFrameCount;
   m.def("compile", &compile, py::arg("source"), py::arg("filename"), py::arg("scene"), py::arg("target"),
         py::arg("validate"));
   m.def("to_srgb8", &to_srgb8);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "lightshop/runtime/accumulate.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/lightshop.h"
@@ -141,6 +142,18 @@ int LiUniform(const char* name, const float* v, int count) {
 int LiSetTime(float seconds) {
   if (!ready()) return -1;
   state().renderer->frame().time = seconds;
+  return 0;
+}
+
+int LiSetFrame(int index, int count) {
+  if (!ready()) return -1;
+  if (std::string why = lightshop::runtime::frame_count_error(count); !why.empty())
+    return fail(std::string("error[") + lightshop::runtime::codes::frame_count + "]: " + why);
+  if (index < 0 || index >= count)
+    return fail(std::string("error[") + lightshop::runtime::codes::frame_count + "]: the frame index must be between 0 and " +
+                std::to_string(count - 1) + " (got " + std::to_string(index) + ")");
+  state().renderer->frame().frame_index = index;
+  state().renderer->frame().frame_count = count;
   return 0;
 }
 

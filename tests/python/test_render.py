@@ -88,6 +88,24 @@ LtColor main(LtVec2 p) { return LtVec4(level, pair.x, LiTime() / 10, 1); }
         r.set_uniform("pair", 1.0)
 
 
+def test_frames_are_averaged_for_programs_that_read_the_frame_index():
+    # Frame k of N draws k / (N - 1): the mean of 0, 1/3, 2/3, 1 is exactly 1/2, and of the 256
+    # default frames too; a program without LiFrameIndex() is drawn once whatever the count.
+    program = "LtColor main(LtVec2 p) { LtFloat n = LtFloat(max(LiFrameCount() - 1, 1));\n" \
+              "  return LtVec4(LtFloat(LiFrameIndex()) / n, LtFloat(LiFrameCount()) / 256.0, 0, 1); }\n"
+    r = ls.Renderer(program=program, width=4, height=2)
+    np.testing.assert_allclose(r.render(accumulate=4)[1, 3], [0.5, 4 / 256, 0, 1], atol=1e-6)
+    assert ls.DEFAULT_FRAME_COUNT == 256
+    np.testing.assert_allclose(r.render()[0, 0], [0.5, 1.0, 0, 1], atol=1e-6)
+    np.testing.assert_allclose(r.render(accumulate=1)[0, 0], [0.0, 1 / 256, 0, 1], atol=1e-6)
+    for bad in (0, ls.MAX_FRAME_COUNT + 1):
+        with pytest.raises(ls.RenderError) as e:
+            r.render(accumulate=bad)
+        assert e.value.code == "R0107"
+    with pytest.raises(TypeError):
+        r.render(accumulate=2.5)
+
+
 def test_light_field_attributes_between_frames(field):
     views, lf = field
     s = ls.Scene()

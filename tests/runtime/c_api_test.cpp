@@ -5,6 +5,7 @@
 #include <EGL/egl.h>
 #include <unistd.h>
 
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <functional>
@@ -341,6 +342,36 @@ INSTANTIATE_TEST_SUITE_P(Attributes, CApiAttribute, ::testing::Range<size_t>(0, 
 
 // The viewport may start anywhere in the window: the program sees it as its whole output, and the
 // rectangle counts from its lower-left corner.
+// LiSetFrame gives the program its frame index and count (LiFrameIndex(), LiFrameCount()), and
+// refuses counts outside 1 to 4096 with R0107, as lsrender --accumulate and Python do.
+TEST_F(CApi, TheFrameIndexAndCountReachTheProgram) {
+  rt::Context& host = context();
+  HostTarget target(host.gl());
+  ASSERT_EQ(LiInit([](const char* name) -> LiProc { return eglGetProcAddress(name); }), 0) << LiGetError();
+  ASSERT_EQ(LiCamera(), 0);
+  ASSERT_EQ(LiProgram("LtColor main(LtVec2 p) { return LtVec4(LtFloat(LiFrameIndex()) / 8.0, "
+                      "LtFloat(LiFrameCount()) / 8.0, 0, 1); }"),
+            0)
+      << LiGetError();
+  auto centre = [&] {
+    std::vector<float> px = target.read();
+    const size_t at = (static_cast<size_t>(HostTarget::H / 2) * HostTarget::W + HostTarget::W / 2) * 4;
+    return std::array<float, 2>{px[at], px[at + 1]};
+  };
+  target.clear();
+  ASSERT_EQ(LiDraw(0, 0, HostTarget::W, HostTarget::H, 0.0f), 0) << LiGetError();
+  EXPECT_EQ(centre(), (std::array<float, 2>{0.0f, 0.125f})) << "index 0 of 1 until set";
+  ASSERT_EQ(LiSetFrame(3, 8), 0) << LiGetError();
+  target.clear();
+  ASSERT_EQ(LiDraw(0, 0, HostTarget::W, HostTarget::H, 0.0f), 0) << LiGetError();
+  EXPECT_EQ(centre(), (std::array<float, 2>{0.375f, 1.0f}));
+  for (auto [index, count] : {std::pair{0, 0}, {0, 4097}, {8, 8}, {-1, 4}}) {
+    EXPECT_EQ(LiSetFrame(index, count), -1);
+    EXPECT_NE(std::string(LiGetError()).find("error[R0107]"), std::string::npos) << LiGetError();
+  }
+  LiShutdown();
+}
+
 TEST_F(CApi, ViewportsNeedNotStartAtTheWindowsOrigin) {
   rt::Context& host = context();
   const rt::Gl& gl = host.gl();

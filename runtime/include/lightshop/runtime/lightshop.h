@@ -51,6 +51,11 @@ int LiAttributeLF(int lightfield, const char* attribute, const float* values, in
 int LiProgram(const char* source);
 int LiUniform(const char* name, const float* values, int count);
 int LiSetTime(float seconds);
+/* LiFrameIndex() and LiFrameCount() for the next draws (docs/language.md, "Progressive
+ * refinement"): a host refines a program that reads them by drawing index 0 … count − 1 and
+ * averaging (e.g. blending each draw with weight 1 / count). count is 1 to 4096 (R0107 in
+ * LiGetError() otherwise), index 0 … count − 1; 0 and 1 until set. */
+int LiSetFrame(int index, int count);
 
 /* Draws the program into the framebuffer the host has bound, over the rectangle (x, y, width,
  * height) of its viewport (counted from the viewport's lower-left corner, wherever the viewport
