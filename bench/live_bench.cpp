@@ -115,7 +115,8 @@ std::string read_text(const fs::path& p) {
 int responsiveness(const fs::path& examples, const std::string& mode) {
   const fs::path refocus = examples / "refocus";
   const bool progressive = mode == "progressive";
-  std::string text = read_text(refocus / (progressive ? "refocus-progressive.lsl" : "refocus.lsl"));
+  const fs::path folder = progressive ? examples / "refocus-progressive" : refocus;
+  std::string text = read_text(folder / (progressive ? "refocus-progressive.lsl" : "refocus.lsl"));
   const std::string ret =
       progressive ? "return LiSampleLF(cards, LiGetRay(0, currentPixel, lens));" : "return col / count;";
   const size_t at = text.find(ret);
@@ -129,7 +130,7 @@ int responsiveness(const fs::path& examples, const std::string& mode) {
   fs::create_directories(dir);
   std::ofstream(dir / "refocus.lsl") << text;
   live::WindowOptions o;
-  o.session.scene = refocus / "scene.toml";
+  o.session.scene = folder / "scene.toml";
   o.session.shader = dir / "refocus.lsl";
   if (mode == "refocus256") o.session.sets = {{"stepSizeX", "0.125"}, {"stepSizeY", "0.125"}};
   o.width = o.height = 512;
@@ -225,7 +226,8 @@ int refinement(const fs::path& examples) {
   auto t0 = Clock::now();
   const runtime::Image loop = renderer.render(512, 512);
   const double loop_ms = ms_since(t0);
-  if (!renderer.load_program(refocus / "refocus-progressive.lsl", diagnostics)) return 1;
+  if (!renderer.load_program(examples / "refocus-progressive" / "refocus-progressive.lsl", diagnostics))
+    return 1;
   renderer.draw(512, 512);
   runtime::Accumulator sum;
   sum.reset(512, 512);

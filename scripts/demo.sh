@@ -23,6 +23,7 @@ render() {  # render EXAMPLE SHADER [lsrender options...]
   fi
 }
 render refocus refocus.lsl
+render refocus-progressive refocus-progressive.lsl
 render multifocal multifocal.lsl
 render toy toy.lsl
 render relight relight.lsl

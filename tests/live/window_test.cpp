@@ -564,13 +564,15 @@ TEST(LiveWindow, TypingLikePeople) {
 TEST(LiveWindow, RefinementReachesTheLoopsImage) {
   if (!has_tools()) GTEST_SKIP() << "Xvfb or xdotool is not installed";
   fs::path refocus = fs::path(EXAMPLES_BUILD_DIR) / "refocus";
+  fs::path progressive = fs::path(EXAMPLES_BUILD_DIR) / "refocus-progressive";
   if (!fs::exists(refocus / "data" / "cards.lsf"))
     GTEST_SKIP() << "the refocus example's data is not prepared";
   fs::path dir = fs::temp_directory_path() / ("live-refine-" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  fs::copy_file(fs::path(EXAMPLES_SOURCE_DIR) / "refocus" / "refocus-progressive.lsl", dir / "p.lsl");
-  LiveWindow w(dir, refocus / "scene.toml", dir / "p.lsl", "128x128");
+  fs::copy_file(fs::path(EXAMPLES_SOURCE_DIR) / "refocus-progressive" / "refocus-progressive.lsl",
+                dir / "p.lsl");
+  LiveWindow w(dir, progressive / "scene.toml", dir / "p.lsl", "128x128");
   ASSERT_TRUE(w.ok());
   json s = w.wait([](const json& j) { return j["ready"] && j["refined"].get<int>() >= 1; }, 90);
   ASSERT_FALSE(s.is_null()) << w.log();
@@ -579,8 +581,7 @@ TEST(LiveWindow, RefinementReachesTheLoopsImage) {
   s = w.wait([](const json& j) { return j["refined"] == 256 && j["picture_complete"] && !j["rendering"]; },
              120);
   ASSERT_EQ(s["refined"], 256) << s.dump(1);
-  // The scene's [uniforms] are refocus.lsl's, so it warns about them; nothing worse.
-  for (const json& p : s["problems"]) EXPECT_NE(p["severity"], "error") << p.dump();
+  EXPECT_TRUE(s["problems"].empty()) << s["problems"].dump();
   w.keep("live-refine-done.png");
   w.xdotool("key F12");
   s = w.wait([](const json& j) { return !j["last_capture"].get<std::string>().empty(); }, 10);

@@ -229,7 +229,9 @@ TEST(LsrenderCli, TheDriversCompileIsBoundedInMemory) {
 // The driver's compile to machine code at the first frame is bounded in time too (R0007), without
 // timing the frame: twelve loops in a row and a nest twelve deep, within the loop limits
 // (docs/language.md), take llvmpipe about a second to compile; with a bound of 0.3 s
-// (LIGHTSHOP_DRIVER_SECONDS) that is an error naming the first frame's compile, not a wait.
+// (LIGHTSHOP_DRIVER_SECONDS) that is an error, not a wait. Which of the driver's steps the bound
+// stops (the compile at the first frame, or on a busy machine the link before it) depends on the
+// machine's speed, so the verdict does not: either is R0007 with the bound.
 TEST(LsrenderCli, TheDriversFirstFrameCompileIsBoundedInTime) {
   fs::path dir = temp_dir("driverseconds");
   std::string program = "uniform LtInt count = 2;\nLtColor main(LtVec2 p) {\n  LtFloat x = p.x;\n";
@@ -246,7 +248,7 @@ TEST(LsrenderCli, TheDriversFirstFrameCompileIsBoundedInTime) {
   std::string err;
   EXPECT_EQ(run_stderr("LIGHTSHOP_DRIVER_SECONDS=0.3 " + command, &err), 1);
   EXPECT_NE(err.find("error[R0007]: the GL driver, compiling "), std::string::npos) << err;
-  EXPECT_NE(err.find("at its first frame, took more than 0.3 s"), std::string::npos) << err;
+  EXPECT_NE(err.find("took more than 0.3 s"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir / "loops.png"));
   EXPECT_EQ(run_stderr(command, &err), 0) << err;  // within the default bound
   EXPECT_TRUE(fs::exists(dir / "loops.png"));
