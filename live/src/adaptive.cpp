@@ -7,11 +7,12 @@ double AdaptiveResolution::scale(Clock::time_point now) const {
   return fitting_scale();
 }
 
-double AdaptiveResolution::fitting_scale() const {
+double AdaptiveResolution::fitting_scale(double budget_ms) const {
   if (full_ms_ <= 0) return 1.0;
+  if (budget_ms < 0) budget_ms = budget_ms_;
   // Time grows with the pixel count: a scale s costs about s² of a full frame.
   for (double s : {1.0, 0.75, 0.5, 0.375, 0.25})
-    if (full_ms_ * s * s <= budget_ms_) return s;
+    if (full_ms_ * s * s <= budget_ms) return s;
   return 0.125;
 }
 

@@ -13,6 +13,8 @@ double ms_since(Clock::time_point t) {
 }
 // How often the session looks at its debounce and the files when nothing else happens.
 constexpr auto kIdlePoll = std::chrono::milliseconds(20);
+// The first frame of a program just built is drawn small enough to take about this long.
+constexpr double kCoarseFirstMs = 15;
 }  // namespace
 
 RenderWorker::RenderWorker(WorkerOptions options) : options_(std::move(options)) {
@@ -225,9 +227,8 @@ void RenderWorker::run() {
     const bool previewed = session_->previews() != previews;
     // After a preview the build follows at the next poll, before any frame.
     if (previewed && !rebuilt) continue;
-    // A program just built is drawn first at the scale that fits the frame budget, then at once
-    // whole: the edit shows within a frame's budget after the driver's compile, however slow the
-    // program's full frame.
+    // A program just built is drawn first small, then at once whole: the edit shows a few
+    // milliseconds after the driver's compile, however slow the program's full frame.
     if (rebuilt) coarse_first_ = true;
     double scale = adaptive_.scale(Clock::now());
     if (!draw_wanted_ && last_scale_ < 1 && scale >= 1) draw_wanted_ = true;  // idle again: the full frame
@@ -235,8 +236,11 @@ void RenderWorker::run() {
       draw_wanted_ = false;
       if (coarse_first_) {
         coarse_first_ = false;
-        if (adaptive_.fitting_scale() < scale) {
-          scale = adaptive_.fitting_scale();
+        // Small enough to take about kCoarseFirstMs, never under 64 pixels a side (or the output).
+        const double side = std::max(options_.width, options_.height);
+        const double coarse = std::max(adaptive_.fitting_scale(kCoarseFirstMs), std::min(1.0, 64.0 / side));
+        if (coarse < scale) {
+          scale = coarse;
           draw_wanted_ = true;  // the whole frame follows
         }
       }

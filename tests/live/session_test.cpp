@@ -404,6 +404,7 @@ TEST(LiveAdaptive, LowerScaleWhileInteracting) {
   EXPECT_EQ(a.scale(t + 300ms), 1.0);
   // A program just rebuilt is drawn first at the scale that fits, input or not.
   EXPECT_EQ(a.fitting_scale(), 0.25);
+  EXPECT_EQ(a.fitting_scale(15), 0.125);  // 400 ms × 0.125² = 6 ms
   a.drawn(1.0, 900.0);
   EXPECT_TRUE(a.slow());
   EXPECT_EQ(a.fitting_scale(), 0.125);  // 900 ms × 0.25² = 56 ms: too much

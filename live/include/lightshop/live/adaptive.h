@@ -22,9 +22,9 @@ class AdaptiveResolution {
   // been idle for `settle`, else the largest of 1, 3/4, 1/2, 3/8, 1/4, 1/8 whose estimated time
   // fits the budget.
   double scale(Clock::time_point now) const;
-  // The largest of those scales whose estimated time fits the budget, input or not (1 before the
-  // first frame): a program just rebuilt is drawn at it first, so that the edit shows at once.
-  double fitting_scale() const;
+  // The largest of those scales whose estimated time fits `budget_ms` (the frame budget when
+  // negative), input or not; 1 before the first frame.
+  double fitting_scale(double budget_ms = -1) const;
   // A frame at `scale` took `ms` (draw and finish): the estimate of a full frame follows it.
   void drawn(double scale, double ms);
   // Estimated milliseconds of a full-resolution frame (0 before the first frame).
