@@ -29,9 +29,11 @@ if(TARGET lsrender)
   add_test(NAME live.window_typing_busy COMMAND live_window_tests --gtest_filter=LiveWindow.TypingLikePeople)
   set_tests_properties(live.window_typing_busy PROPERTIES ENVIRONMENT "LIVE_TEST_LOAD=2")
   add_test(NAME live.window_refine COMMAND live_window_tests --gtest_filter=LiveWindow.RefinementReachesTheLoopsImage)
+  add_test(NAME live.window_heavy COMMAND live_window_tests --gtest_filter=LiveWindow.HeavyFramesLeaveTheWindowAnswering)
   set_tests_properties(live.window live.window_toy live.window_typing live.window_typing_busy live.window_refine
-                       PROPERTIES TIMEOUT 300)
-  set_tests_properties(live.window_toy live.window_refine PROPERTIES FIXTURES_REQUIRED runtime_examples)
+                       live.window_heavy PROPERTIES TIMEOUT 300)
+  set_tests_properties(live.window_toy live.window_refine live.window_heavy PROPERTIES FIXTURES_REQUIRED
+                       runtime_examples)
 endif()
 
 # The window's key queue against Dear ImGui's text widget (no window).

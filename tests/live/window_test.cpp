@@ -604,3 +604,62 @@ TEST(LiveWindow, RefinementReachesTheLoopsImage) {
   EXPECT_LE(max_difference(read_png(capture), read_png(dir / "loop.png")), 1);
   fs::remove_all(dir);
 }
+
+// Heavy frames (the refocus loop with 32×32 lens samples, seconds a frame on llvmpipe) leave the
+// window answering: probe round trips come back while a frame is in progress, a burst typed then
+// arrives whole, and the edit abandons the frame of the old text and is drawn.
+TEST(LiveWindow, HeavyFramesLeaveTheWindowAnswering) {
+  if (!has_tools()) GTEST_SKIP() << "Xvfb or xdotool is not installed";
+  const fs::path cards = fs::path(EXAMPLES_BUILD_DIR) / "refocus" / "data" / "cards.lsf";
+  if (!fs::exists(cards)) GTEST_SKIP() << "the refocus example's data is not prepared";
+  fs::path dir = fs::temp_directory_path() / ("live-heavy-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string scene = read_text(fs::path(EXAMPLES_SOURCE_DIR) / "refocus-progressive" / "scene.toml");
+  const std::string relative = "\"../refocus/data/cards.lsf\"";
+  ASSERT_NE(scene.find(relative), std::string::npos);
+  scene.replace(scene.find(relative), relative.size(), "\"" + cards.string() + "\"");
+  write_text(dir / "scene.toml", scene);
+  std::string program = read_text(fs::path(EXAMPLES_SOURCE_DIR) / "refocus" / "refocus.lsl");
+  for (size_t at; (at = program.find("= 0.25;")) != std::string::npos;) program.replace(at, 7, "= 0.0625;");
+  // Reading the time, the program is drawn again and again: there is always a frame in progress.
+  const std::string ret = "return col / count;";
+  ASSERT_NE(program.find(ret), std::string::npos);
+  program.replace(program.find(ret), ret.size(), "return col / count + LtVec4(0.0 * LiTime());");
+  write_text(dir / "heavy.lsl", program);
+  LiveWindow w(dir, dir / "scene.toml", dir / "heavy.lsl", "384x384");
+  ASSERT_TRUE(w.ok());
+  json s = w.wait([](const json& j) { return j["ready"] && j["draws"].get<int>() >= 1; }, 180);
+  ASSERT_TRUE(!s.is_null() && s["draws"].get<int>() >= 1) << w.log();
+  {
+    SCOPED_TRACE("probe round trips while a frame draws");
+    int mid_frame = 0;
+    for (int i = 0; i < 10; ++i) {
+      s = w.ask();
+      ASSERT_FALSE(s.is_null()) << w.log();
+      if (s["rendering"] && s["progress"].get<double>() < 1) ++mid_frame;
+    }
+    EXPECT_GE(mid_frame, 5) << "the window did not answer while frames drew";
+  }
+  {
+    SCOPED_TRACE("a burst typed while a frame draws arrives whole, and its edit is drawn");
+    s = w.wait([](const json& j) { return j["rendering"].get<bool>(); }, 60);
+    const int abandoned = s["abandoned"], generation = s["generation"];
+    w.move(w.point(s, "editor:shader", 0.5, 0.9));
+    w.xdotool("click 1");
+    w.xdotool("key ctrl+End");
+    w.xdotool("type --delay 8 '// typed while a frame draws'");
+    s = w.wait([&](const json& j) { return j["generation"].get<int>() > generation; }, 60);
+    EXPECT_GT(s["generation"].get<int>(), generation) << "the edit was not built";
+    EXPECT_GT(s["abandoned"].get<int>(), abandoned) << "the frame of the old text was not abandoned";
+    w.xdotool("key ctrl+s");
+    s = w.wait(
+        [&](const json&) {
+          return read_text(dir / "heavy.lsl").find("// typed while a frame draws") != std::string::npos;
+        },
+        20);
+    EXPECT_NE(read_text(dir / "heavy.lsl").find("}\n// typed while a frame draws"), std::string::npos)
+        << read_text(dir / "heavy.lsl");
+  }
+  fs::remove_all(dir);
+}
