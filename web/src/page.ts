@@ -176,23 +176,84 @@ class Page {
   // starts it over. As runtime::kDefaultFrameCount (runtime/include/lightshop/runtime/accumulate.h).
   refineCount = 256;
   refined = 0;
-  private refinement = 0;
+  private refinement = 0; // counts the pictures asked for: a frame or refinement of an older one stops
 
   render() {
     if (!this.renderer.hasProgram()) return;
+    const run = ++this.refinement;  // a newer picture abandons the one in progress
+    this.drawing = false;
     if (this.lastResult?.interface?.uses_frame) {
-      const run = ++this.refinement;
       this.refined = 0;
+      this.drawing = true;
       const step = (k: number) => {
         if (run !== this.refinement || !this.renderer.hasProgram()) return;
         this.drawFrame(k, this.refineCount);
-        if (this.refined < this.refineCount && k + 1 < this.refineCount) requestAnimationFrame(() => step(k + 1));
+        const more = run === this.refinement && this.refined < this.refineCount && k + 1 < this.refineCount;
+        if (run === this.refinement) this.drawing = more;
+        if (more) requestAnimationFrame(() => step(k + 1));
       };
       step(0);
       return;
     }
-    this.drawFrame(0, 1);
-    if (this.animating) requestAnimationFrame(() => { if (this.animating) this.render(); });
+    this.drawBanded(run);
+  }
+
+  // A frame of the program in bands of about kBandMs, one band an animation frame, from the top
+  // down; a newer render() abandons it. A frame that took less than kBandMs last time is one band,
+  // drawn at once. The canvas shows the bands drawn so far over the frame before.
+  private static readonly kBandMs = 25;
+  drawing = false; // bands of a frame, or frames of a refinement, are left to draw
+  drawnGeneration = -1; // the edit (generation) the last finished frame shows
+
+  // Resolves once the picture asked for last is finished: its bands drawn, its refinement done.
+  settled(): Promise<void> {
+    return new Promise((resolve) => {
+      const look = () => (this.drawing ? requestAnimationFrame(look) : resolve());
+      look();
+    });
+  }
+
+  private drawBanded(run: number) {
+    const width = this.width, height = this.height, generation = this.generation;
+    const canvas = $<HTMLCanvasElement>('view');
+    if (canvas.width !== width || canvas.height !== height) {
+      canvas.width = width;
+      canvas.height = height;
+    }
+    this.renderer.time = this.fixedTime ?? (performance.now() - this.startTime) / 1000;
+    this.renderer.frameIndex = 0;
+    this.renderer.frameCount = 1;
+    const last = this.lastFrameMs;
+    let rows = last > Page.kBandMs ? Math.max(1, Math.floor((height * Page.kBandMs) / last)) : height;
+    let top = height, total = 0;
+    const band = () => {
+      if (run !== this.refinement || !this.renderer.hasProgram()) return;
+      try {
+        const n = Math.min(rows, top);
+        const ms = this.renderer.drawBand(width, height, top - n, n);
+        top -= n;
+        total += ms;
+        rows = Math.max(1, Math.floor((n * Page.kBandMs) / Math.max(ms, 0.01)));
+        this.renderer.presentToCanvas();
+      } catch (e) {
+        this.drawing = false;
+        this.refinement++;
+        this.showError(e);
+        return;
+      }
+      this.drawing = top > 0;  // (a newer render() returned above: this run is the newest)
+      if (top > 0) {
+        $('frame').textContent = `${width}×${height}, drawing ${Math.round((100 * (height - top)) / height)}%`;
+        requestAnimationFrame(band);
+        return;
+      }
+      this.lastFrameMs = total;
+      this.drawnGeneration = generation;
+      if (++this.framesDrawn === 1) this.firstImageMs = performance.now();
+      $('frame').textContent = `${width}×${height}, frame ${total.toFixed(1)} ms`;
+      if (this.animating) requestAnimationFrame(() => { if (this.animating) this.render(); });
+    };
+    band();
   }
 
   private drawFrame(index: number, count: number) {
@@ -213,6 +274,7 @@ class Page {
       $('frame').textContent = `${this.width}×${this.height}, frame ${this.lastFrameMs.toFixed(1)} ms${refining}`;
     } catch (e) {
       this.refinement++;  // a failed frame ends the refinement
+      this.drawing = false;
       this.showError(e);
     }
   }

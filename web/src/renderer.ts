@@ -599,6 +599,13 @@ export class Renderer {
 
   // Draws one frame into the float frame buffer; returns the milliseconds until the GPU finished.
   draw(width: number, height: number): number {
+    return this.drawBand(width, height, 0, height);
+  }
+
+  // Draws rows y … y + rows − 1 (from the bottom) of a width × height frame into the frame buffer,
+  // which keeps the other rows: a heavy frame drawn band by band over several animation frames
+  // leaves the page answering. Returns the milliseconds until the GPU finished.
+  drawBand(width: number, height: number, y: number, rows: number): number {
     const gl = this.gl;
     if (!this.program) throw new Error('no program to draw');
     if (!this.fbo || width !== this.frameWidth || height !== this.frameHeight) {
@@ -625,10 +632,16 @@ export class Renderer {
     gl.useProgram(this.program);
     this.bindUniforms(width, height);
     gl.bindVertexArray(this.vao);
+    const whole = y <= 0 && rows >= height;
+    if (!whole) {
+      gl.enable(gl.SCISSOR_TEST);
+      gl.scissor(0, y, width, rows);
+    }
     gl.drawArrays(gl.TRIANGLES, 0, 3);
-    // A one-pixel read waits for the frame (finish() need not block in a browser).
+    if (!whole) gl.disable(gl.SCISSOR_TEST);
+    // A one-pixel read inside the band waits for it (finish() need not block in a browser).
     const probe = this.frameFormat === gl.RGBA32F ? new Float32Array(4) : new Uint8Array(4);
-    gl.readPixels(0, 0, 1, 1, gl.RGBA, this.frameFormat === gl.RGBA32F ? gl.FLOAT : gl.UNSIGNED_BYTE, probe);
+    gl.readPixels(0, Math.max(0, y), 1, 1, gl.RGBA, this.frameFormat === gl.RGBA32F ? gl.FLOAT : gl.UNSIGNED_BYTE, probe);
     return performance.now() - start;
   }
 

@@ -82,6 +82,12 @@ const psnrInPage = `
 await withBrowser(site, async ({ url, context }) => {
   const { page, problems } = await openPage(context, url);
   await page.evaluate(psnrInPage);
+  // What the page shows once the picture asked for last is finished (frames are drawn in bands
+  // over animation frames, and refinements frame by frame).
+  const settled = async (fn, arg) => {
+    await page.evaluate(() => window.lightshop.settled());
+    return page.evaluate(fn, arg);
+  };
 
   // ---- every example renders and matches lsrender's image of the same scene
   // lsrender renders LiTime() = 0 unless told otherwise.
@@ -89,7 +95,7 @@ await withBrowser(site, async ({ url, context }) => {
   const examples = await page.evaluate(() => window.lightshop.examples);
   for (const e of examples) {
     await page.evaluate((id) => window.lightshop.loadExample(id), e.id);
-    const state = await page.evaluate(() => ({
+    const state = await settled(() => ({
       frames: window.lightshop.framesDrawn, errors: window.lightshop.errors.slice(),
       diagnostics: window.lightshop.lastDiagnostics.length, size: [window.lightshop.width, window.lightshop.height],
     }));
@@ -135,13 +141,58 @@ await withBrowser(site, async ({ url, context }) => {
           `PSNR ${result.psnr.toFixed ? result.psnr.toFixed(1) : result.psnr} dB`);
   }
 
+  // ---- heavy frames leave the page answering: drawn in bands, one an animation frame; edits in a
+  // row are each drawn; a burst typed over the frames arrives whole
+  {
+    await page.evaluate(() => window.lightshop.loadExample('refocus'));
+    const heavy = (k) => 'uniform LtFloat heavyStep = 0.5;\nLtColor main(LtVec2 p)\n{\n  LtColor col = LtVec4(0, 0, 0, 0);\n' +
+      '  LtFloat count = 0;\n  for (LtFloat i = -1; i < 1; i += heavyStep)\n    for (LtFloat j = -1; j < 1; j += heavyStep) {\n' +
+      '      col += LiSampleLF(cards, LiGetRay(0, p, LtVec2(i + heavyStep / 2, j + heavyStep / 2)));\n      count += 1;\n    }\n' +
+      `  return col / count * ${k};\n}\n`;
+    const edit = (text) => page.evaluate((t) => {
+      const view = window.lightshop.editor;
+      view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: t } });
+      window.lightshop.compileNow();
+      return window.lightshop.generation;
+    }, text);
+    const drawnBy = async (generation, seconds) => {
+      for (let i = 0; i < seconds * 10; ++i) {
+        if (await page.evaluate((g) => window.lightshop.drawnGeneration >= g, generation)) return true;
+        await wait(100);
+      }
+      return false;
+    };
+    await drawnBy(await edit(heavy('1.0')), 120);
+    const frameMs = await page.evaluate(() => window.lightshop.lastFrameMs);
+    let drawn = 0;
+    for (let i = 0; i < 5; ++i) if (await drawnBy(await edit(heavy(`0.9${i}`)), 120)) ++drawn;
+    check('five heavy edits in a row are each drawn', drawn === 5, `${drawn} of 5; a frame takes ${frameMs.toFixed(0)} ms`);
+    await edit(heavy('0.8'));
+    let midFrame = 0;
+    for (let i = 0; i < 10; ++i) {
+      if (await page.evaluate(() => window.lightshop.drawing)) ++midFrame;
+      await wait(10);
+    }
+    check('the page answers while a heavy frame draws in bands', frameMs < 100 || midFrame >= 3,
+          `${midFrame} of 10 answers came mid-frame; a frame takes ${frameMs.toFixed(0)} ms`);
+    await page.locator('.cm-content').click();
+    await page.keyboard.press('Control+End');
+    const burst = '\n// typed over the frames, 8 ms a key';
+    await page.keyboard.type(burst, { delay: 8 });
+    const typedText = await page.evaluate(() => window.lightshop.editor.state.doc.toString());
+    check('a burst typed over heavy frames arrives whole', typedText === heavy('0.8') + burst.slice(1) || typedText.endsWith(burst),
+          JSON.stringify(typedText.slice(-60)));
+    const settled = await drawnBy(await page.evaluate(() => window.lightshop.generation), 120);
+    check('the last edit of the burst is drawn', settled);
+  }
+
   // ---- the page as a person sees it, for the README
   await page.evaluate(() => window.lightshop.loadExample('toy'));
   await page.screenshot({ path: path.join(out, 'playground.png') });
 
   // ---- typing an error shows a diagnostic at its line, soon, and keeps the last image
   await page.evaluate(() => window.lightshop.loadExample('refocus'));
-  const before = await page.evaluate(() => ({ frames: window.lightshop.framesDrawn, digest: window.lightshopTest.canvasDigest() }));
+  const before = await settled(() => ({ frames: window.lightshop.framesDrawn, digest: window.lightshopTest.canvasDigest() }));
   const source = await page.evaluate(() => window.lightshop.editor.state.doc.toString());
   const lines = source.split('\n');
   const errorLine = lines.findIndex((l) => l.includes('LiSampleLF'));
@@ -207,7 +258,7 @@ await withBrowser(site, async ({ url, context }) => {
     view.dispatch({ changes: d.fixes[0].edits.map((e) => ({ from: at(e.from), to: at(e.to), insert: e.text })) });
   });
   for (let i = 0; i < 100 && (await page.evaluate((f) => window.lightshop.framesDrawn === f, framesBeforeTyping)); ++i) await wait(20);
-  const fixed = await page.evaluate(() => ({ frames: window.lightshop.framesDrawn, diagnostics: window.lightshop.lastDiagnostics.length, digest: window.lightshopTest.canvasDigest() }));
+  const fixed = await settled(() => ({ frames: window.lightshop.framesDrawn, diagnostics: window.lightshop.lastDiagnostics.length, digest: window.lightshopTest.canvasDigest() }));
   check('fixing it renders', fixed.frames > framesBeforeTyping && fixed.diagnostics === 0 && fixed.digest === before.digest, JSON.stringify(fixed));
 
   // ---- signature help (ide::signature_help): typing `(` after a library function opens it, `,`
@@ -241,14 +292,14 @@ await withBrowser(site, async ({ url, context }) => {
     view.dispatch({ changes: { from: at, to: at + view.state.doc.length - length, insert: '' } });
     window.lightshop.compileNow();
   }, sig);
-  const restored = await page.evaluate(() => ({ diagnostics: window.lightshop.lastDiagnostics.length, digest: window.lightshopTest.canvasDigest() }));
+  const restored = await settled(() => ({ diagnostics: window.lightshop.lastDiagnostics.length, digest: window.lightshopTest.canvasDigest() }));
   check('the program renders again once the typing is undone', restored.diagnostics === 0 && restored.digest === before.digest, JSON.stringify(restored));
 
   // ---- a control changes the image
   const control = page.locator('input[data-uniform="stepSizeX"]');
   await control.fill('0.5');
   await control.dispatchEvent('input');
-  const controlled = await page.evaluate(() => window.lightshopTest.canvasDigest());
+  const controlled = await settled(() => window.lightshopTest.canvasDigest());
   check('a uniform control changes the image', controlled !== fixed.digest);
 
   // ---- the controls read the program's design metadata, as lsc --interface reports it
@@ -267,13 +318,13 @@ await withBrowser(site, async ({ url, context }) => {
     .map((x) => Math.round(x * 255).toString(16).padStart(2, '0')).join(''));
   check('widget = "color" on an LtVec3 is a colour picker showing its value', relight.keyColor?.type === 'color' && relight.keyColor.label === 'Key colour' &&
         relight.keyColor.value === `#${keyColor}`, JSON.stringify({ control: relight.keyColor, value: keyColor }));
-  const relightDigest = await page.evaluate(() => window.lightshopTest.canvasDigest());
+  const relightDigest = await settled(() => window.lightshopTest.canvasDigest());
   await page.evaluate(() => {
     const slider = document.querySelector('input[data-uniform="keyWeight"]');
     slider.value = '0.3';
     slider.dispatchEvent(new Event('input'));
   });
-  const slid = await page.evaluate(() => ({ digest: window.lightshopTest.canvasDigest(), value: [...window.lightshop.renderer.uniformValue('keyWeight')] }));
+  const slid = await settled(() => ({ digest: window.lightshopTest.canvasDigest(), value: [...window.lightshop.renderer.uniformValue('keyWeight')] }));
   check('moving the slider sets the uniform and changes the image', slid.digest !== relightDigest && Math.abs(slid.value[0] - 0.3) < 1e-6, JSON.stringify(slid.value));
   await page.evaluate(() => window.lightshop.loadExample('toy'));
   const tint = (await controlsOf()).find((c) => c.uniform === 'tint');
@@ -305,6 +356,7 @@ await withBrowser(site, async ({ url, context }) => {
       await new Promise((r) => setTimeout(r, 20));
       if (window.lightshop.errors.length || document.getElementById('dropped').textContent !== previous) break;
     }
+    await window.lightshop.settled();
     const box = document.getElementById('error');
     return { error: box.hidden ? '' : box.textContent, dropped: document.getElementById('dropped').textContent, digest: window.lightshopTest.canvasDigest() };
   }, files);
@@ -322,9 +374,9 @@ await withBrowser(site, async ({ url, context }) => {
   await spawnChecked(lsfield, ['pack', path.join(made, 'flowers'), '-o', path.join(made, 'flowers.lsf'), '--encoding', 'rgba8']);
   const folderFiles = fs.readdirSync(path.join(made, 'flowers')).map((f) => ({ name: f, data: fs.readFileSync(path.join(made, 'flowers', f)).toString('base64') }));
   const packed = await drop([{ name: 'flowers.lsf', data: fs.readFileSync(path.join(made, 'flowers.lsf')).toString('base64') }]);
-  await page.evaluate(() => window.lightshopTest.keepFrame());
+  await settled(() => window.lightshopTest.keepFrame());
   const folder = await drop([folderFiles.find((f) => f.name === 'lightfield.toml'), ...folderFiles.filter((f) => f.name !== 'lightfield.toml')]);
-  const folderDifference = await page.evaluate(() => window.lightshopTest.maxDifferenceFromKept());
+  const folderDifference = await settled(() => window.lightshopTest.maxDifferenceFromKept());
   check('a dropped folder of views with its lightfield.toml loads', folder.error === '' && /5×5 views of 48×48/.test(folder.dropped) && packed.error === '',
         JSON.stringify({ folder, packed: packed.error }));
   check('the dropped folder renders as its packed .lsf does', folderDifference < 1e-6, `max |difference| ${folderDifference}`);
@@ -333,9 +385,9 @@ await withBrowser(site, async ({ url, context }) => {
   await spawnChecked(lsfield, ['import', 'quilt', path.join(made, quiltName), '-o', path.join(made, 'quilt-views')]);
   await spawnChecked(lsfield, ['pack', path.join(made, 'quilt-views'), '-o', path.join(made, 'quilt.lsf'), '--encoding', 'rgba8']);
   const quiltPacked = await drop([{ name: 'quilt.lsf', data: fs.readFileSync(path.join(made, 'quilt.lsf')).toString('base64') }]);
-  await page.evaluate(() => window.lightshopTest.keepFrame());
+  await settled(() => window.lightshopTest.keepFrame());
   const quilt = await drop([{ name: quiltName, data: fs.readFileSync(path.join(made, quiltName)).toString('base64') }]);
-  const quiltDifference = await page.evaluate(() => window.lightshopTest.maxDifferenceFromKept());
+  const quiltDifference = await settled(() => window.lightshopTest.maxDifferenceFromKept());
   check('a dropped Looking Glass quilt loads', quilt.error === '' && /5×1 views of 48×48/.test(quilt.dropped) && quiltPacked.error === '',
         JSON.stringify({ quilt, quiltName, packed: quiltPacked.error }));
   check('the dropped quilt renders as lsfield import quilt reads it (its recorded geometry)', quiltDifference < 1e-6, `max |difference| ${quiltDifference}`);
@@ -353,9 +405,9 @@ await withBrowser(site, async ({ url, context }) => {
   await spawnChecked(lsfield, ['import', 'quilt', path.join(made, plainName), '-o', path.join(made, 'plain-views')]);
   await spawnChecked(lsfield, ['pack', path.join(made, 'plain-views'), '-o', path.join(made, 'plain.lsf'), '--encoding', 'rgba8']);
   await drop([{ name: 'plain.lsf', data: fs.readFileSync(path.join(made, 'plain.lsf')).toString('base64') }]);
-  await page.evaluate(() => window.lightshopTest.keepFrame());
+  await settled(() => window.lightshopTest.keepFrame());
   const plain = await drop([{ name: plainName, data: fs.readFileSync(path.join(made, plainName)).toString('base64') }]);
-  const plainDifference = await page.evaluate(() => window.lightshopTest.maxDifferenceFromKept());
+  const plainDifference = await settled(() => window.lightshopTest.maxDifferenceFromKept());
   check('a quilt without recorded geometry renders as lsfield import quilt reads it (the view cone)', plain.error === '' && plainDifference < 1e-6,
         `${plain.error} max |difference| ${plainDifference}`);
   // A folder whose manifest is fine but one view is no image.
@@ -370,7 +422,7 @@ await withBrowser(site, async ({ url, context }) => {
   check('a file that is no .lsf gives a readable error', /noise\.lsf: not a packed light field/.test(garbage.error), garbage.error);
   const manifest = await drop([{ name: 'lightfield.toml', data: Buffer.from('views = [4, "x"]\nimages = "v{index}.png"\n').toString('base64') }]);
   check('a bad manifest gives a readable error naming the file', /lightfield\.toml/.test(manifest.error) && manifest.error.length > 20, manifest.error);
-  check('the page is still there after the bad files', (await page.evaluate(() => window.lightshopTest.canvasDigest())) === dropped.digest);
+  check('the page is still there after the bad files', (await settled(() => window.lightshopTest.canvasDigest())) === dropped.digest);
 
   // ---- a share link carries the program
   await page.evaluate(() => window.lightshop.share());
