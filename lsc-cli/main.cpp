@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -18,6 +17,7 @@
 #include "lightshop/compiler/format.h"
 #include "lightshop/input/command_line.h"
 #include "lightshop/input/read_file.h"
+#include "lightshop/input/write_file.h"
 #ifdef LIGHTSHOP_HAVE_LIGHT_FIELD_CONTENTS
 #include "lightshop/scene/contents.h"
 #endif
@@ -28,6 +28,13 @@ namespace compiler = lightshop::compiler;
 namespace fs = std::filesystem;
 
 namespace {
+
+// The program codes by name, from the one registry (as compiler/src/diagnostic_codes.h has them);
+// lsc reports E0600 itself.
+namespace codes {
+#define LIGHTSHOP_PROGRAM_CODE(name, code, phase, meaning) inline constexpr std::string_view name = code;
+#include "lightshop/diagnostics/codes.def"
+}  // namespace codes
 
 constexpr const char* kUsage =
     "usage: lsc [options] FILE.lsl\n"
@@ -97,26 +104,18 @@ bool same_file(const std::string& output, const std::string& input) {
   return a.st_dev == b.st_dev && a.st_ino == b.st_ino;
 }
 
-// Writes to a temporary file beside `path`, then renames it over `path`, so a failed or
-// interrupted run never leaves a partial output.
-bool write_atomically(const std::string& path, const std::string& bytes) {
-  std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return false;
-    out.write(bytes.data(), std::streamsize(bytes.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(tmp.c_str());
-      return false;
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
+// An output that cannot be written, in the form lsrender and lsfield use:
+// `lsc: error[E0600]: PATH: why`. Exit status 2.
+int output_error(const std::string& path, const std::string& why) {
+  std::cerr << "lsc: error[" << codes::kOutputUnwritable << "]: " << path << ": " << why << "\n";
+  return 2;
+}
+
+// Writes `bytes` to `path` by the rule every tool writes by (input/write_file.h): atomically, and
+// only where nothing or a regular file is.
+int write_output(const std::string& path, const std::string& bytes) {
+  std::string why = lightshop::input::write_file_atomically(path, bytes);
+  return why.empty() ? 0 : output_error(path, why);
 }
 
 }  // namespace
@@ -207,6 +206,11 @@ int main(int argc, char** argv) {
       if (same_file(*out, *in))
         return usage_error("the output '" + *out + "' is the input '" + *in + "'; refusing to overwrite it");
   if (same_file(output, interface_path)) return usage_error("-o and --interface name the same file");
+  // Before any work: a device, FIFO or folder at an output's path is found now, not after the
+  // compile.
+  for (const std::string* out : {&output, &interface_path})
+    if (!out->empty() && *out != "-" && !options.check_only)
+      if (std::string why = lightshop::input::output_problem(*out); !why.empty()) return output_error(*out, why);
 
   std::optional<std::string> text = input == "-" ? read_stdin() : read_file(input, "file");
   if (!text) return 2;
@@ -239,19 +243,9 @@ int main(int argc, char** argv) {
     if (options.check_only) return formatted == sources.file(file).text() ? 0 : 1;
     if (in_place) {
       if (input == "-") return usage_error("--in-place needs a file, not standard input");
-      if (formatted != sources.file(file).text() && !write_atomically(input, formatted)) {
-        std::cerr << input << ": error: cannot write the file\n";
-        return 2;
-      }
-      return 0;
+      return formatted == sources.file(file).text() ? 0 : write_output(input, formatted);
     }
-    if (!output.empty()) {
-      if (!write_atomically(output, formatted)) {
-        std::cerr << output << ": error: cannot write the file\n";
-        return 2;
-      }
-      return 0;
-    }
+    if (!output.empty() && output != "-") return write_output(output, formatted);
     std::cout << formatted;
     return 0;
   }
@@ -317,10 +311,9 @@ int main(int argc, char** argv) {
   if (!result.ok) return 1;
   if (options.check_only) return 0;
 
-  if (!interface_path.empty() && !write_atomically(interface_path, compiler::interface_json(result.interface))) {
-    std::cerr << interface_path << ": error: cannot write the file\n";
-    return 2;
-  }
+  if (!interface_path.empty())
+    if (int status = write_output(interface_path, compiler::interface_json(result.interface)); status != 0)
+      return status;
   std::string bytes;
   if (options.target == compiler::Target::SpirV) {
     bytes.assign(reinterpret_cast<const char*>(result.spirv.data()), result.spirv.size() * sizeof(uint32_t));
@@ -336,9 +329,5 @@ int main(int argc, char** argv) {
     std::cout.flush();
     return std::cout ? 0 : 2;
   }
-  if (!write_atomically(output, bytes)) {
-    std::cerr << output << ": error: cannot write the file\n";
-    return 2;
-  }
-  return 0;
+  return write_output(output, bytes);
 }

@@ -1,5 +1,6 @@
 // lsrender: renders a scene and a ray-shading program to an image, a sequence, or a window
 // (docs/cli.md). All the work is in the runtime library; this file parses the command line.
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -10,22 +11,26 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/input/command_line.h"
 #include "lightshop/input/read_file.h"
+#include "lightshop/input/write_file.h"
 #include "lightshop/live/window.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/cpu_renderer.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/renderer.h"
 #include "lightshop/scene/discovery.h"
+#include "lightshop/scene/scene.h"
 #include "outputs.h"
 
 namespace compiler = lightshop::compiler;
@@ -155,6 +160,35 @@ std::string key_names() {
   for (const compiler::BuiltinInfo& b : compiler::builtin_info())
     if (b.is_constant && b.name.starts_with(kKeyPrefix)) names += (names.empty() ? "" : " ") + b.name.substr(kKeyPrefix.size());
   return names;
+}
+
+// The files the run reads, by identity (device and inode, so that a link or another name of one
+// is found too): the scene, the shader, and each light field of the scene (its file, or the files
+// in its folder: the views and the manifest of a folder light field, an HCI folder's views and
+// parameters.cfg). A scene that does not load gives only the first two; the render reports it.
+using FileIdentity = std::pair<dev_t, ino_t>;
+std::map<FileIdentity, fs::path> input_files(const Options& o) {
+  std::map<FileIdentity, fs::path> files;
+  auto add = [&](const fs::path& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0) files.emplace(FileIdentity{st.st_dev, st.st_ino}, path);
+  };
+  add(o.scene);
+  add(o.shader);
+  lightshop::SourceManager sources;
+  lightshop::DiagnosticList ignored;
+  std::optional<lightshop::scene::Scene> scene = lightshop::scene::load_scene(o.scene, sources, ignored);
+  if (!scene) return files;
+  for (const lightshop::scene::LightFieldRef& lf : scene->lightfields) {
+    std::error_code ec;
+    if (!fs::is_directory(lf.path, ec)) {
+      add(lf.path);
+      continue;
+    }
+    for (fs::directory_iterator it(lf.path, ec), end; !ec && it != end; it.increment(ec))
+      if (it->is_regular_file(ec)) add(it->path());
+  }
+  return files;
 }
 
 volatile std::sig_atomic_t g_stop = 0;
@@ -404,22 +438,31 @@ int main(int argc, char** argv) {
       std::cerr << "lsrender: error: " << parent.string() << ": no such folder for the output\n";
       return 2;
     }
-    if (std::string why = runtime::existing_non_file(o.output); !why.empty()) {
-      std::cerr << "lsrender: error[" << runtime::codes::image_write << "]: " << o.output << ": " << why
-                << "\n";
-      return 2;
-    }
   }
   for (const fs::path& p : {o.scene, o.shader}) {
-    std::error_code ec;
     // A FIFO, a device or a symlink loop is refused before anything opens it.
     if (std::string problem = lightshop::input::regular_file_problem(p); !problem.empty()) {
       std::cerr << "lsrender: error: " << p.string() << ": " << problem << "\n";
       return 2;
     }
-    // An output that is an input (a scene or shader named like an image) would replace it.
-    if (!o.frames && !o.output.empty() && fs::equivalent(o.output, p, ec) && !ec)
-      return usage_error("the output `" + o.output + "` is the input `" + p.string() + "`; refusing to overwrite it");
+  }
+  if (!o.output.empty()) {
+    // Every file the run would write is checked before anything renders: a folder, FIFO or
+    // device there, a name too long for its temporary file, or one of the inputs (the scene,
+    // the shader, a light field's files) it would replace.
+    const std::map<FileIdentity, fs::path> inputs = input_files(o);
+    for (const fs::path& out : lsrender::output_paths(o.outputs)) {
+      if (std::string why = lightshop::input::output_problem(out); !why.empty()) {
+        std::cerr << "lsrender: error[" << runtime::codes::image_write << "]: " << out.string() << ": " << why
+                  << "\n";
+        return 2;
+      }
+      struct stat st {};
+      if (::stat(out.c_str(), &st) != 0) continue;  // nothing there: no input either
+      if (auto in = inputs.find(FileIdentity{st.st_dev, st.st_ino}); in != inputs.end())
+        return usage_error("the output `" + out.string() + "` is the input `" + in->second.string() +
+                           "`; refusing to overwrite it");
+    }
   }
 
   // A sequence stops after the frame in progress (every finished frame is a whole file) and a

@@ -192,16 +192,25 @@ std::string check_outputs(OutputOptions& o, bool interactive) {
   return "";
 }
 
-template <typename R>
-int write_outputs(R& renderer, const OutputOptions& o, const std::function<bool()>& stop) {
-  if (!o.frames) {
-    renderer.frame().time = o.time;
-    write_one(renderer, o, final_path(o, o.output));
-    return 0;
-  }
+std::vector<fs::path> output_paths(const OutputOptions& o) {
+  if (!o.frames) return {final_path(o, o.output)};
   size_t at = 0, length = 0;
   int width = 0;
   frame_pattern(o.output, at, length, width);
+  std::vector<fs::path> paths;
+  for (int frame : runtime::shard_frames(o.frames->first, o.frames->second, o.shard))
+    paths.push_back(final_path(o, frame_path(o.output, at, length, width, frame)));
+  return paths;
+}
+
+template <typename R>
+int write_outputs(R& renderer, const OutputOptions& o, const std::function<bool()>& stop) {
+  const std::vector<fs::path> paths = output_paths(o);
+  if (!o.frames) {
+    renderer.frame().time = o.time;
+    write_one(renderer, o, paths.front());
+    return 0;
+  }
   const std::vector<int> frames = runtime::shard_frames(o.frames->first, o.frames->second, o.shard);
   const int total = static_cast<int>(frames.size());
   if (!o.quiet && o.shard.count > 1)
@@ -209,11 +218,14 @@ int write_outputs(R& renderer, const OutputOptions& o, const std::function<bool(
                  o.frames->first, o.frames->second);
   int done = 0, skipped = 0;
   auto start = std::chrono::steady_clock::now();
-  for (int frame : frames) {
+  for (size_t i = 0; i < frames.size(); ++i) {
     if (stop()) break;
-    const fs::path path = final_path(o, frame_path(o.output, at, length, width, frame));
+    const int frame = frames[i];
+    const fs::path& path = paths[i];
     std::error_code ec;
-    if (!o.overwrite && fs::exists(path, ec)) {
+    // Only a file counts as a frame on disk: a folder or FIFO of its name is refused by
+    // write_image (and by lsrender before it renders anything).
+    if (!o.overwrite && fs::is_regular_file(path, ec)) {
       ++skipped;
       continue;
     }

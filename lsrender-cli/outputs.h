@@ -2,10 +2,12 @@
 // lsrender's outputs: single images, sequences (--frames, --shard) and quilts (--quilt), at a
 // chosen sample depth (--depth). Parsing and the frame loop live here, apart from the rest of
 // the command line; the work itself is the runtime's.
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "lightshop/input/command_line.h"
 #include "lightshop/runtime/accumulate.h"
@@ -53,6 +55,10 @@ bool frame_pattern(const std::string& pattern, size_t& at, size_t& length, int& 
 // Checks the combination once the command line is read and resolves --shard (reading Slurm's
 // variables). "" when fine, else the usage message. `interactive`: --bench or --watch.
 std::string check_outputs(OutputOptions& o, bool interactive);
+
+// Every file the run writes, in order, after check_outputs: the image (or quilt, with its suffix),
+// or this shard's frames.
+std::vector<std::filesystem::path> output_paths(const OutputOptions& o);
 
 // Renders and writes the image, quilt or sequence. `stop`: a signal asked to stop after the frame
 // in progress. Returns the exit status. Throws runtime::Error.

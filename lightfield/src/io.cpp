@@ -10,6 +10,7 @@
 
 #include "image_decode.h"
 #include "lightshop/input/read_file.h"
+#include "lightshop/input/write_file.h"
 #include "lightshop/lightfield/cache.h"
 #include "lightshop/lightfield/image_codec.h"
 #include "lightshop/lightfield/color.h"
@@ -234,19 +235,19 @@ void write_layer_image(const LightField& lf, int layer, const fs::path& path) {
 
 void write_atomically(const fs::path& path, const std::function<void(const fs::path&)>& write) {
   std::error_code ec;
-  // A folder, FIFO or device of that name would fail only at the rename, after all the work.
-  if (const fs::file_status st = fs::status(path, ec); fs::exists(st) && !fs::is_regular_file(st))
-    throw Error(ErrorKind::io, codes::io, path.string(),
-                input::regular_file_problem(path) + "; the output can only replace a regular file");
-  fs::path tmp = path;
-  tmp += detail::pid_suffix();
+  // A folder, FIFO or device of that name would fail only at the rename (or be replaced by it),
+  // after all the work; a symlink is followed (input::output_problem).
+  if (std::string problem = input::output_problem(path); !problem.empty())
+    throw Error(ErrorKind::io, codes::io, path.string(), problem);
+  const fs::path destination = input::output_destination(path);
+  const fs::path tmp = input::temporary_sibling(destination);
   try {
     write(tmp);
   } catch (...) {
     fs::remove_all(tmp, ec);
     throw;
   }
-  fs::rename(tmp, path, ec);
+  fs::rename(tmp, destination, ec);
   if (const std::error_code renamed = ec) {
     fs::remove_all(tmp, ec);  // overwrites ec: the message is the rename's
     throw Error(ErrorKind::io, codes::io, path.string(), "cannot write: " + renamed.message());

@@ -1,14 +1,12 @@
 #include "lightshop/runtime/image.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
 #include <system_error>
 
-#include "lightshop/input/read_file.h"
+#include "lightshop/input/write_file.h"
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/image_codec.h"
 #include "lightshop/runtime/error.h"
@@ -103,13 +101,6 @@ bool is_supported_image_path(const std::filesystem::path& path) {
   return file_type(path) != FileType::Other;
 }
 
-std::string existing_non_file(const std::filesystem::path& path) {
-  std::error_code ec;
-  const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status) || std::filesystem::is_regular_file(status)) return "";
-  return input::regular_file_problem(path) + "; an image can only replace a regular file";
-}
-
 void write_image(const Image& image, const std::filesystem::path& path, ImageDepth requested,
                  const std::vector<std::pair<std::string, std::string>>& attributes) {
   const std::string ext = extension(path);
@@ -119,30 +110,17 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageDep
                 path.string() + ": unsupported image type `" + ext + "` (use .png, .jpg, .tif or .exr)", 2);
   if (std::string why = image_depth_error(path, requested); !why.empty())
     throw Error(codes::image_write, why, 2);
-  // A folder, FIFO or device of that name would otherwise be found only at the final rename (whose
-  // error says little), after the whole frame was rendered and encoded.
-  if (std::string why = existing_non_file(path); !why.empty())
+  // A folder, FIFO or device of that name would otherwise be found only at the final rename (or
+  // be replaced by it), after the whole frame was rendered and encoded.
+  if (std::string why = input::output_problem(path); !why.empty())
     throw Error(codes::image_write, path.string() + ": " + why, 2);
   const ImageDepth depth = resolve(type, requested);
   const bool jpeg = type == FileType::Jpeg;
   const int channels = jpeg ? 3 : 4;
   const size_t pixels = static_cast<size_t>(image.width) * image.height;
 
-  // The temporary keeps the extension, since OpenImageIO picks the writer by it.
-  std::filesystem::path tmp = path;
-  // Host and process in the name: tasks on different machines may write the same frame into one
-  // shared folder at once (a resubmitted task while the first still runs), and each must rename
-  // only its own file.
-  char host[256] = {};
-  if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
-  std::string tmp_name = ".";
-  tmp_name.append(path.stem().string())
-      .append(".tmp.")
-      .append(host)
-      .append(".")
-      .append(std::to_string(getpid()))
-      .append(ext);
-  tmp.replace_filename(tmp_name);
+  const std::filesystem::path destination = input::output_destination(path);
+  const std::filesystem::path tmp = input::temporary_sibling(destination);
 
   namespace codec = lightfield::codec;
   codec::WriteSpec spec;
@@ -205,7 +183,7 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageDep
                 path.string() + ": cannot write the image" + (done.message.empty() ? "" : ": " + done.message), 2);
   }
   std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
+  std::filesystem::rename(tmp, destination, ec);
   if (const std::error_code renamed = ec) {
     std::filesystem::remove(tmp, ec);  // overwrites ec: the message is the rename's
     throw Error(codes::image_write, path.string() + ": cannot write the image: " + renamed.message(), 2);

@@ -8,6 +8,7 @@
 #include "lightshop/diagnostics/codes.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <map>
@@ -41,6 +42,20 @@ std::set<std::string> codes_of_inputs_a_file_cannot_hold() {
   SourceManager sources;
   FileId id = sources.add("shader.lsl", "LtColor main(LtVec2 p) {\n  return LtVec4(0);\n}\n");
   add(map_driver_log("1:2(3): error: the driver dislikes this\n", sources, id));
+  // An output lsc cannot write (a folder where the file would go), which lsc reports itself.
+  {
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("codes_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir / "out.glsl");
+    write_file(dir / "s.lsl", "LtColor main(LtVec2 p) { return LtVec4(0); }\n");
+    std::string out;
+    run_command(std::string(LSC_PATH) + " " + (dir / "s.lsl").string() + " -o " + (dir / "out.glsl").string(),
+                &out);
+    static const std::regex reported(R"(error\[([A-Z]+[0-9]+)\])");
+    for (std::sregex_iterator it(out.begin(), out.end(), reported), end; it != end; ++it)
+      codes.insert((*it)[1]);
+    std::filesystem::remove_all(dir);
+  }
   // A scene file that cannot be read (a file that is missing).
   DiagnosticList scene_diagnostics;
   scene::load_scene(test_dir() / "no-such-scene.toml", sources, scene_diagnostics);

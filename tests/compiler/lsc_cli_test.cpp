@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 
 #include <filesystem>
+#include <vector>
 
 #include "support.h"
 
@@ -231,6 +232,65 @@ TEST(LscCli, RefusesAnOutputThatIsAnInput) {
   EXPECT_EQ(read_file(dir / "s.lsl"), kProgram);
   EXPECT_EQ(read_file(dir / "scene.toml"), "[[camera]]\nname = \"cam\"\n");
   std::filesystem::remove_all(dir);
+}
+
+// lsc writes by the rule every tool writes by (input/write_file.h): never through a folder, FIFO
+// or device (renaming a file over /dev/null once replaced the device node), refused before any
+// work as `lsc: error[E0600]: PATH: why`; a symlink is followed, and the file it names replaced.
+TEST(LscCli, OutputsThatAreNotRegularFilesAreRefused) {
+  namespace fs = std::filesystem;
+  auto dir = temp_dir() / "outputs";
+  fs::create_directories(dir);
+  write_file(dir / "s.lsl", kProgram);
+  ASSERT_EQ(::mkfifo((dir / "fifo.glsl").c_str(), 0600), 0);
+  fs::create_directory(dir / "folder.glsl");
+  // A device is reached only through a link here: should the rule break, the link is what the
+  // rename replaces, never the node.
+  fs::create_symlink("/dev/null", dir / "null.glsl");
+  fs::create_symlink(dir / "nowhere.glsl", dir / "dangling.glsl");
+  const std::string s = (dir / "s.lsl").string();
+  const std::string lsc = "timeout -k 5 60 " + kLsc;
+  std::string out;
+  struct Refusal {
+    std::string args, path, why;
+  };
+  const std::string fifo = (dir / "fifo.glsl").string(), folder = (dir / "folder.glsl").string(),
+                    null = (dir / "null.glsl").string(), dangling = (dir / "dangling.glsl").string();
+  for (const Refusal& r : std::vector<Refusal>{
+           {s + " -o " + fifo, fifo, "is a FIFO, not a regular file"},
+           {s + " -o " + folder, folder, "is a folder, not a file"},
+           {s + " -o " + null, null, "is a device, not a regular file"},
+           {s + " --interface " + null, null, "is a device, not a regular file"},
+           {s + " --target spirv -o " + fifo, fifo, "is a FIFO, not a regular file"},
+           {"--format " + s + " -o " + fifo, fifo, "is a FIFO, not a regular file"},
+           {s + " -o " + dangling, dangling, "is a symlink that names no file"}}) {
+    EXPECT_EQ(run_command(lsc + " " + r.args, &out), 2) << r.args;
+    EXPECT_NE(out.find("lsc: error[E0600]: " + r.path + ": " + r.why), std::string::npos) << r.args << "\n" << out;
+  }
+  EXPECT_TRUE(fs::is_symlink(dir / "null.glsl"));
+  EXPECT_TRUE(fs::is_fifo(dir / "fifo.glsl"));
+  EXPECT_TRUE(fs::is_empty(dir / "folder.glsl"));
+  EXPECT_FALSE(fs::exists(dir / "nowhere.glsl"));
+  // A link to a regular file: the file is replaced and the link stays.
+  write_file(dir / "real.glsl", "old\n");
+  fs::create_symlink(dir / "real.glsl", dir / "link.glsl");
+  EXPECT_EQ(run_command(kLsc + " " + s + " -o " + (dir / "link.glsl").string(), &out), 0) << out;
+  EXPECT_TRUE(fs::is_symlink(dir / "link.glsl"));
+  EXPECT_NE(read_file(dir / "real.glsl").find("void main"), std::string::npos);
+  // A name whose temporary sibling would exceed the file system's 255 bytes is refused before
+  // the compile, not at the write; one that fits is written.
+  const std::string long_name = (dir / (std::string(246, 'n') + ".glsl")).string();
+  EXPECT_EQ(run_command(kLsc + " " + s + " -o " + long_name, &out), 2);
+  EXPECT_NE(out.find("lsc: error[E0600]: " + long_name + ": the name is too long for the temporary file"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(run_command(kLsc + " " + s + " -o " + (dir / (std::string(200, 'n') + ".glsl")).string(), &out), 0)
+      << out;
+  std::size_t left = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir))
+    left += e.path().filename().string().find(".tmp") != std::string::npos;
+  EXPECT_EQ(left, 0u) << "no temporary file is left behind";
+  fs::remove_all(dir);
 }
 
 TEST(LscCli, FormatRefusesSyntaxErrorsAndCheckChecks) {

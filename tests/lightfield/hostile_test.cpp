@@ -206,7 +206,7 @@ TEST(Hostile, OutputsThatAreNotRegularFilesAreRefusedInWords) {
     auto r = lsfield("pack " + quote(f.string()) + " -o " + quote((tmp / name).string()));
     EXPECT_EQ(r.rc, 2) << r.output;
     expect_contains(r.output, name + std::string(": error[LF501]: is a"));
-    expect_contains(r.output, "the output can only replace a regular file");
+    expect_contains(r.output, "an output can only replace a regular file");
   }
   EXPECT_TRUE(fs::is_empty(tmp / "folder.lsf"));
 }

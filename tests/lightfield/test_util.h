@@ -98,7 +98,7 @@ inline std::string read_file(const fs::path& p) {
 // No temporary or partial outputs left in `dir` (the atomic-write contract).
 inline bool no_leftovers(const fs::path& dir) {
   for (auto& e : fs::directory_iterator(dir))
-    if (e.path().filename().string().find(".tmp-") != std::string::npos) return false;
+    if (e.path().filename().string().find(".tmp") != std::string::npos) return false;
   return true;
 }
 

@@ -360,7 +360,7 @@ TEST(LsrenderCli, RuntimeFailuresNameTheirCodes) {
   for (const char* name : {"folder.png", "fifo.png"}) {
     EXPECT_EQ(run_stderr("timeout -k 5 60 " + kLsrender + inputs + " -o " + (dir / name).string(), &err), 2);
     EXPECT_NE(err.find("error[R0201]: " + (dir / name).string() + ": is a"), std::string::npos) << err;
-    EXPECT_NE(err.find("an image can only replace a regular file"), std::string::npos) << err;
+    EXPECT_NE(err.find("an output can only replace a regular file"), std::string::npos) << err;
   }
   EXPECT_TRUE(fs::is_empty(dir / "folder.png"));
   EXPECT_EQ(run_stderr("env -u DISPLAY -u WAYLAND_DISPLAY timeout -k 5 60 " + kLsrender + inputs + " --watch",

@@ -3,6 +3,7 @@
 // sequences, and the usage errors of every new option.
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -523,4 +524,102 @@ TEST(LsrenderOutputs, RandomNumbersAndLensCellsAreDefinedBitForBit) {
       EXPECT_EQ(blocks.size(), static_cast<size_t>(n)) << "prefix of " << n;
     }
   }
+}
+
+namespace {
+
+const char* kLightFieldShader =
+    "LtColor main(LtVec2 p) { return LiSampleLF(lf, LiGetRay(0, p, LtVec2(0))); }\n";
+
+// The files of `folder` whose names end in `extension`, sorted.
+std::vector<fs::path> files_in(const fs::path& folder, const std::string& extension) {
+  std::vector<fs::path> files;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder))
+    if (e.path().extension() == extension) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
+// An output never replaces an input, and the light fields a scene reads are inputs: the view
+// images of a folder light field, a quilt PNG, also when reached through a link or named by
+// --quilt's suffix.
+TEST(LsrenderOutputs, OutputsNeverReplaceTheLightFieldsTheSceneReads) {
+  TempDir dir("lf-inputs");
+  std::string out;
+  ASSERT_EQ(run(kLsfield + " synth toy --views 2x2 --size 8x8 --samples 1 -o " + (dir / "lf").string(), &out),
+            0)
+      << out;
+  write(dir / "scene.toml", "[[camera]]\n[[lightfield]]\nname = \"lf\"\npath = \"lf\"\n");
+  write(dir / "lf.lsl", kLightFieldShader);
+  const std::string base = kLsrender + " --backend cpu --size 8x8 " + (dir / "scene.toml").string() + " " +
+                           (dir / "lf.lsl").string();
+  const std::vector<fs::path> views = files_in(dir / "lf", ".png");
+  ASSERT_FALSE(views.empty());
+  const std::string before = read_bytes(views.front());
+  fs::create_symlink(views.front(), dir / "link.png");
+  for (const fs::path& output : {views.front(), views.back(), dir / "link.png"}) {
+    EXPECT_EQ(run(base + " -o " + output.string(), &out), 2) << output;
+    EXPECT_NE(out.find("is the input `" + (dir / "lf").string()), std::string::npos) << out;
+    EXPECT_NE(out.find("refusing to overwrite it"), std::string::npos) << out;
+  }
+  EXPECT_EQ(read_bytes(views.front()), before);
+
+  // A quilt that a scene reads back, named as it is or by the suffix --quilt adds.
+  ASSERT_EQ(run(base + " -q --quilt 2x1 -o " + (dir / "q.png").string(), &out), 0) << out;
+  const fs::path quilt = dir / "q_qs2x1a1.png";
+  ASSERT_TRUE(fs::exists(quilt)) << out;
+  const std::string quilt_before = read_bytes(quilt);
+  write(dir / "quilt.toml",
+        "[[camera]]\n[[lightfield]]\nname = \"lf\"\npath = \"q_qs2x1a1.png\"\nformat = \"quilt\"\n");
+  const std::string quilt_base = kLsrender + " --backend cpu --size 8x8 " + (dir / "quilt.toml").string() +
+                                 " " + (dir / "lf.lsl").string();
+  for (const std::string& args : {" -o " + quilt.string(), " --quilt 2x1 -o " + (dir / "q.png").string()}) {
+    EXPECT_EQ(run(quilt_base + args, &out), 2) << args;
+    EXPECT_NE(out.find("the output `" + quilt.string() + "` is the input"), std::string::npos) << out;
+  }
+  EXPECT_EQ(read_bytes(quilt), quilt_before);
+}
+
+// A frame counts as on disk only when a file is there: a folder or a FIFO at its path is an
+// error before anything renders. A name that fits the file system but not with the temporary
+// file's suffix (`.NAME.tmp.HOST.PID.EXT`) is refused before rendering, not after.
+TEST(LsrenderOutputs, FramesOnDiskAreFilesAndNamesFitTheirTemporaries) {
+  TempDir dir("frame-paths");
+  write(dir / "scene.toml", "[[camera]]\n");
+  write(dir / "t.lsl", "LtColor main(LtVec2 p) { return LtVec4(LiTime(), p.x / 8.0, 0.5, 1.0); }\n");
+  const std::string base = "timeout -k 5 120 " + kLsrender + " --backend cpu " +
+                           (dir / "scene.toml").string() + " " + (dir / "t.lsl").string() + " --size 8x8 -q ";
+  std::string out;
+  fs::create_directories(dir / "f" / "0002.png");
+  ASSERT_EQ(::mkfifo((dir / "f" / "0003.png").c_str(), 0600), 0);
+  EXPECT_EQ(run(base + "--frames 1-4 -o " + (dir / "f/%04d.png").string(), &out), 2);
+  EXPECT_NE(out.find("error[R0201]: " + (dir / "f/0002.png").string() + ": is a folder, not a file"),
+            std::string::npos)
+      << out;
+  fs::remove(dir / "f" / "0002.png");
+  EXPECT_EQ(run(base + "--frames 1-4 -o " + (dir / "f/%04d.png").string(), &out), 2);
+  EXPECT_NE(out.find("error[R0201]: " + (dir / "f/0003.png").string() + ": is a FIFO, not a regular file"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(files_in(dir / "f", ".png").size(), 1u) << "nothing rendered: only the FIFO is there";
+
+  // 248 and 255 bytes: within NAME_MAX, beyond it with the temporary suffix.
+  for (size_t length : {248u, 255u}) {
+    const std::string name = std::string(length - 8, 'n') + "%04d.png";
+    EXPECT_EQ(run(base + "--frames 1-2 -o " + (dir / "g" / name).string(), &out), 2) << length;
+    EXPECT_NE(out.find("the name is too long for the temporary file"), std::string::npos) << out;
+    const std::string single = (dir / (std::string(length - 4, 'n') + ".png")).string();
+    EXPECT_EQ(run(base + "-o " + single, &out), 2) << length;
+    EXPECT_NE(out.find("error[R0201]: " + single + ": the name is too long for the temporary file"),
+              std::string::npos)
+        << out;
+  }
+  EXPECT_FALSE(fs::exists(dir / "g"));
+  // A name that fits is written.
+  EXPECT_EQ(
+      run(base + "--frames 1-2 -o " + (dir / "g" / (std::string(200, 'n') + "%04d.png")).string(), &out), 0)
+      << out;
+  EXPECT_EQ(files_in(dir / "g", ".png").size(), 2u);
 }

@@ -29,13 +29,11 @@ std::string image_depth_error(const std::filesystem::path& path, ImageDepth dept
 // Writes PNG, JPEG (composited over black), TIFF or EXR, chosen by the extension, at `depth`,
 // with string `attributes` (name, value) where the format keeps them (PNG, EXR). Atomic: a
 // temporary file beside `path` is renamed onto it, so a failed or interrupted write leaves no
-// partial file. Throws Error (R0201; 2 for a depth the type cannot hold).
+// partial file, and only where nothing or a regular file is (input::output_problem). Throws
+// Error (R0201; 2 for a depth the type cannot hold).
 void write_image(const Image& image, const std::filesystem::path& path, ImageDepth depth = ImageDepth::Default,
                  const std::vector<std::pair<std::string, std::string>>& attributes = {});
 bool is_supported_image_path(const std::filesystem::path& path);
-// "" when `path` is absent or a regular file, else why an image cannot be written there ("is a
-// folder, not a regular file; …"): checked by write_image, and by lsrender before it renders.
-std::string existing_non_file(const std::filesystem::path& path);
 
 // Largest output side: a float readback of 8192² is 1 GiB, which is where a mistake is likelier
 // than a wish.
