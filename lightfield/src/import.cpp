@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "image_decode.h"
+#include "lightshop/input/read_file.h"
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/error.h"
 
@@ -97,7 +98,9 @@ LightField split_tiles(const fs::path& src, const Geometry& g, int tw, int th, i
   return lf;
 }
 
-// parameters.cfg of the HCI benchmark: an INI file.
+// parameters.cfg of the HCI benchmark: an INI file of a few dozen lines, so a megabyte is far
+// more than any holds.
+constexpr std::size_t kMaxParametersBytes = 1u << 20;
 struct Cfg {
   std::map<std::string, std::pair<std::string, int>> values;  // "section.key" -> (value, line)
   std::string file;
@@ -115,8 +118,10 @@ struct Cfg {
 };
 
 Cfg read_cfg(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(ErrorKind::io, codes::io, path.string(), "cannot open");
+  // A regular file only, and bounded: a FIFO would hang the import, /dev/zero grow it for ever.
+  input::ReadResult read = input::read_regular_file(path, kMaxParametersBytes);
+  if (!read) throw Error(ErrorKind::io, codes::io, path.string(), read.message);
+  std::istringstream in(std::move(read.text));
   Cfg cfg;
   cfg.file = path.string();
   std::string line, section;

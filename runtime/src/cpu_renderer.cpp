@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "bindings.h"
+#include "lightshop/input/read_file.h"
 #include "lightshop/runtime/error.h"
 #include "loop_status.h"
 
@@ -34,11 +35,10 @@ void CpuRenderer::set_lightfield(int id, lightfield::LightField lightfield) {
 }
 
 bool CpuRenderer::load_program(const std::filesystem::path& path, DiagnosticList& diagnostics) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(codes::io, path.string() + ": cannot read the program", 2);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return set_program_source(path.string(), text.str(), diagnostics);
+  // Bounded, regular files only, as lsc reads programs (a FIFO would hang the read).
+  input::ReadResult read = input::read_regular_file(path, input::kMaxTextFileBytes);
+  if (!read) throw Error(codes::io, path.string() + ": cannot read the program: " + read.message, 2);
+  return set_program_source(path.string(), std::move(read.text), diagnostics);
 }
 
 bool CpuRenderer::set_program_source(const std::string& name, std::string text, DiagnosticList& diagnostics) {

@@ -13,6 +13,7 @@
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lsf.h"
+#include "lightshop/input/read_file.h"
 #include "lightshop/runtime/error.h"
 #include "bindings.h"
 #include "loop_status.h"
@@ -137,11 +138,10 @@ void Renderer::set_lightfield(int id, lightfield::LightField lightfield) {
 }
 
 bool Renderer::load_program(const std::filesystem::path& path, DiagnosticList& diagnostics) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(codes::io, path.string() + ": cannot read the program", 2);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return set_program_source(path.string(), text.str(), diagnostics);
+  // Bounded, regular files only, as lsc reads programs (a FIFO would hang the read).
+  input::ReadResult read = input::read_regular_file(path, input::kMaxTextFileBytes);
+  if (!read) throw Error(codes::io, path.string() + ": cannot read the program: " + read.message, 2);
+  return set_program_source(path.string(), std::move(read.text), diagnostics);
 }
 
 bool Renderer::set_program_source(const std::string& name, std::string text, DiagnosticList& diagnostics) {

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/manifest.h"
@@ -209,4 +212,45 @@ TEST(Hostile, OutputsThatAreNotRegularFilesAreRefusedInWords) {
     expect_contains(r.output, "an output can only replace a regular file");
   }
   EXPECT_TRUE(fs::is_empty(tmp / "folder.lsf"));
+}
+
+// An HCI folder's parameters.cfg (or the file --parameters names) is read like every other input:
+// a regular file only, and bounded. A FIFO would hang `info` and `import`, /dev/zero grow without
+// end, and a folder would read as a file with no keys ("missing key").
+TEST(Hostile, HciParametersThatAreNotRegularFilesAreRefused) {
+  lftest::TempDir tmp;
+  fs::path views = make_folder(tmp, "views");
+  fs::path hci = tmp / "hci";
+  fs::create_directory(hci);
+  std::vector<fs::path> pngs;
+  for (const fs::directory_entry& e : fs::directory_iterator(views))
+    if (e.path().extension() == ".png") pngs.push_back(e.path());
+  std::sort(pngs.begin(), pngs.end());
+  int camera = 0;
+  for (const fs::path& view : pngs) {
+    char name[32];
+    std::snprintf(name, sizeof name, "input_Cam%03d.png", camera++);
+    fs::copy_file(view, hci / name);
+  }
+  ASSERT_GT(camera, 0);
+  const fs::path cfg = hci / "parameters.cfg";
+  ASSERT_EQ(::mkfifo(cfg.c_str(), 0600), 0);
+  for (const std::string& command : {"info " + quote(hci.string()),
+                                     "import hci " + quote(hci.string()) + " -o " + quote((tmp / "out").string())}) {
+    auto r = lsfield(command);
+    EXPECT_EQ(r.rc, 2) << command << "\n" << r.output;
+    expect_contains(r.output, "parameters.cfg: error[LF501]: is a FIFO, not a regular file");
+  }
+  fs::remove(cfg);
+  fs::create_symlink("/dev/zero", cfg);
+  auto r = lsfield("import hci " + quote(hci.string()) + " -o " + quote((tmp / "out").string()));
+  EXPECT_EQ(r.rc, 2) << r.output;
+  expect_contains(r.output, "parameters.cfg: error[LF501]: is a device, not a regular file");
+  fs::remove(cfg);
+  fs::create_directory(tmp / "settings");
+  r = lsfield("import hci " + quote(hci.string()) + " --parameters " + quote((tmp / "settings").string()) + " -o " +
+              quote((tmp / "out").string()));
+  EXPECT_EQ(r.rc, 2) << r.output;
+  expect_contains(r.output, "settings: error[LF501]: is a folder, not a file");
+  EXPECT_FALSE(fs::exists(tmp / "out"));
 }
