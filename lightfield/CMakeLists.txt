@@ -44,7 +44,7 @@ target_compile_definitions(lightshop_lightfield PRIVATE LIGHTSHOP_VERSION="${LIG
 find_package(PNG REQUIRED)
 add_library(lightshop_oiio MODULE oiio/oiio_module.cpp)
 target_include_directories(lightshop_oiio PRIVATE include src)
-target_link_libraries(lightshop_oiio PRIVATE lightshop_warnings OpenImageIO::OpenImageIO)
+target_link_libraries(lightshop_oiio PRIVATE lightshop_input lightshop_warnings OpenImageIO::OpenImageIO)
 set_target_properties(lightshop_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 add_dependencies(lightshop_lightfield lightshop_oiio)
 set_source_files_properties(src/image_codec.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -3,10 +3,15 @@
 // so that a process that never meets one does not load OpenImageIO at all.
 #include "oiio_module.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <string>
+#include <string_view>
+#include <vector>
 
+#include "lightshop/input/write_file.h"
 #include "lightshop/lightfield/import.h"
 
 namespace lightshop::lightfield::codec {
@@ -75,10 +80,22 @@ Outcome write(const std::filesystem::path& path, const WriteSpec& w, const void*
   if (w.alpha_channel >= 0) spec.alpha_channel = w.alpha_channel;
   for (const auto& [name, value] : w.attributes) spec.attribute(name, value);
   for (const auto& [name, value] : w.int_attributes) spec.attribute(name, value);
+  // A JPEG is encoded in memory, then written here: libjpeg meeting a full disk ends the process
+  // (with its own message, its partial file left behind). The other writers report the error
+  // (and OpenImageIO 2.4's TIFF writer cannot write to memory).
+  std::vector<unsigned char> encoded;
+  OIIO::Filesystem::IOVecOutput memory(encoded);
+  const bool in_memory =
+      std::string_view(out->format_name()) == "jpeg" && out->supports("ioproxy") && out->set_ioproxy(&memory);
   bool ok = out->open(path.string(), spec) && out->write_image(type_of(w.pixels), data);
   std::string message = ok ? std::string() : out->geterror();
   ok = out->close() && ok;
   if (!ok) return {Status::write_failed, message.empty() ? out->geterror() : message};
+  if (in_memory)
+    if (std::string failure = input::write_bytes(
+            path, std::string_view(reinterpret_cast<const char*>(encoded.data()), encoded.size()));
+        !failure.empty())
+      return {Status::write_failed, failure};
   return {};
 }
 

@@ -623,3 +623,36 @@ TEST(LsrenderOutputs, FramesOnDiskAreFilesAndNamesFitTheirTemporaries) {
       << out;
   EXPECT_EQ(files_in(dir / "g", ".png").size(), 2u);
 }
+
+// A write that fails at the disk (each format onto a full file system: a tmpfs of 16 KiB in a
+// mount namespace of this test's own) gives LightShop's error and leaves no temporary file;
+// libjpeg would end the process itself. Skipped where no unprivileged mount namespace can be made.
+TEST(LsrenderOutputs, AWriteOntoAFullDiskLeavesNoTemporaryFile) {
+  TempDir dir("full-disk");
+  fs::create_directories(dir / "full");
+  if (run("unshare --user --map-root-user --mount sh -c 'mount -t tmpfs -o size=16k tmpfs " +
+          (dir / "full").string() + "'") != 0)
+    GTEST_SKIP() << "no mount namespace to make a full file system in";
+  write(dir / "scene.toml", "[[camera]]\n");
+  // Noise: a JPEG of it is far larger than the file system.
+  write(dir / "noise.lsl",
+        "LtColor main(LtVec2 p) {\n  LtFloat n = fract(sin(dot(p, LtVec2(12.9898, 78.233))) * 43758.5453);\n"
+        "  return LtVec4(n, fract(n * 7.0), fract(n * 13.0), 1);\n}\n");
+  const std::string render = kLsrender + " --backend cpu --size 512x512 " + (dir / "scene.toml").string() +
+                             " " + (dir / "noise.lsl").string();
+  std::string out;
+  for (const char* name : {"out.jpg", "out.tif", "out.exr", "out.png"}) {
+    const std::string target = (dir / "full" / name).string();
+    // The listing is taken inside the namespace, where the file system is.
+    const int status =
+        run("unshare --user --map-root-user --mount sh -c 'mount -t tmpfs -o size=16k tmpfs " +
+                (dir / "full").string() + " && " + render + " -o " + target +
+                "; status=$?; echo listing:; ls -A " + (dir / "full").string() + "; exit $status'",
+            &out);
+    EXPECT_EQ(status, 2) << out;
+    EXPECT_NE(out.find("lsrender: error[R0201]: " + target + ": cannot write the image"), std::string::npos)
+        << out;
+    const std::string listing = out.substr(out.find("listing:") + 8);
+    EXPECT_EQ(listing.find_first_not_of(" \n"), std::string::npos) << "left behind:" << listing;
+  }
+}
