@@ -600,17 +600,9 @@ fs::path export_quilt(const LightField& lf, const fs::path& out_in, int qc, int 
       for (int x = 0; x < tw; ++x)
         encode_straight_srgb8(lf.texel(layer, x, y), px.data() + 4 * (static_cast<std::size_t>(y0 + y) * W + x0 + x));
   }
+  // The temporary file keeps the extension (input::temporary_sibling), which picks the writer.
   write_atomically(out, [&](const fs::path& tmp) {
-    // The temporary name keeps the real extension last so the image writer picks the format.
-    fs::path t2 = tmp.parent_path() / (tmp.filename().string() + out.extension().string());
-    try {
-      detail::write_rgba8_image(t2, W, H, px.data(), {{kQuiltGeometryAttribute, format_quilt_geometry(recorded)}});
-      fs::rename(t2, tmp);
-    } catch (...) {
-      std::error_code ec;
-      fs::remove(t2, ec);
-      throw;
-    }
+    detail::write_rgba8_image(tmp, W, H, px.data(), {{kQuiltGeometryAttribute, format_quilt_geometry(recorded)}});
   });
   return out;
 }
