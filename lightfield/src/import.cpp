@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "image_decode.h"
+#include "lightshop/input/read_file.h"
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/error.h"
 
@@ -97,7 +98,9 @@ LightField split_tiles(const fs::path& src, const Geometry& g, int tw, int th, i
   return lf;
 }
 
-// parameters.cfg of the HCI benchmark: an INI file.
+// parameters.cfg of the HCI benchmark: an INI file of a few dozen lines, so a megabyte is far
+// more than any holds.
+constexpr std::size_t kMaxParametersBytes = 1u << 20;
 struct Cfg {
   std::map<std::string, std::pair<std::string, int>> values;  // "section.key" -> (value, line)
   std::string file;
@@ -115,8 +118,10 @@ struct Cfg {
 };
 
 Cfg read_cfg(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(ErrorKind::io, codes::io, path.string(), "cannot open");
+  // A regular file only, and bounded: a FIFO would hang the import, /dev/zero grow it for ever.
+  input::ReadResult read = input::read_regular_file(path, kMaxParametersBytes);
+  if (!read) throw Error(ErrorKind::io, codes::io, path.string(), read.message);
+  std::istringstream in(std::move(read.text));
   Cfg cfg;
   cfg.file = path.string();
   std::string line, section;
@@ -595,17 +600,9 @@ fs::path export_quilt(const LightField& lf, const fs::path& out_in, int qc, int 
       for (int x = 0; x < tw; ++x)
         encode_straight_srgb8(lf.texel(layer, x, y), px.data() + 4 * (static_cast<std::size_t>(y0 + y) * W + x0 + x));
   }
+  // The temporary file keeps the extension (input::temporary_sibling), which picks the writer.
   write_atomically(out, [&](const fs::path& tmp) {
-    // The temporary name keeps the real extension last so the image writer picks the format.
-    fs::path t2 = tmp.parent_path() / (tmp.filename().string() + out.extension().string());
-    try {
-      detail::write_rgba8_image(t2, W, H, px.data(), {{kQuiltGeometryAttribute, format_quilt_geometry(recorded)}});
-      fs::rename(t2, tmp);
-    } catch (...) {
-      std::error_code ec;
-      fs::remove(t2, ec);
-      throw;
-    }
+    detail::write_rgba8_image(tmp, W, H, px.data(), {{kQuiltGeometryAttribute, format_quilt_geometry(recorded)}});
   });
   return out;
 }
