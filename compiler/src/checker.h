@@ -57,6 +57,8 @@ struct CheckedProgram {
   std::vector<int> global_order;    // global variable/const/uniform symbols in source order
   std::set<std::string> snippets;   // library snippets the program needs
   std::set<int> used_builtins;      // indices into library.overloads of the overloads called
+  // An integer `/`, `%`, `/=` or `%=` that is not folded: the writer emits kIntegerDivisionGlsl.
+  bool divides_integers = false;
   std::set<int> sample_lf_ids;      // constant ids given to LiSampleLF
   std::set<int> warp_lf_ids;        // constant ids given to LiWarpRayLookup
   bool dynamic_sample_lf = false;

@@ -7,6 +7,10 @@ namespace lightshop::compiler {
 WriterOutput Writer::run() {
   header();
   emit_snippets();
+  if (program_.divides_integers) {
+    map_to_generated();
+    raw(std::string(kIntegerDivisionGlsl));
+  }
   emit_dispatchers();
   emit_globals();
   emit_loop_state();
@@ -267,6 +271,10 @@ void Writer::emit_globals() {
         }
         // Defaults are set by the runtime (ES 3.00 has no uniform initialisers).
         line("uniform " + declaration(s.type, names_[d.symbol]) + ";");
+      } else if (d.init && !glsl_constant(d.init)) {
+        deferred_globals_.insert(d.symbol);
+        deferred_initialisers_.push_back(names_[d.symbol] + " = " + expr(d.init) + ";");
+        line(declaration(s.type, names_[d.symbol]) + ";");
       } else {
         bool constant =
             d.init && d.init->checked.is_constant && (g.kind == GlobalKind::Constant || decl->is_const);
@@ -329,6 +337,7 @@ void Writer::footer() {
   }
   line("void main() {");
   for (const std::string& copy : bool_uniforms_) line("  " + copy);
+  for (const std::string& init : deferred_initialisers_) line("  " + init);
   line("  ls_fragColor = ls_main(gl_FragCoord.xy - ls_viewport_origin);");
   if (loop_count_ > 0 && !to_buffer) line("  ls_loop_status_out = ls_loop_status;");
   if (loop_count_ > 0 && to_buffer) {

@@ -306,8 +306,8 @@ struct Machine::Impl {
           case '+': r.i = wrap_add(x.i, y.i); break;
           case '-': r.i = wrap_sub(x.i, y.i); break;
           case '*': r.i = wrap_mul(x.i, y.i); break;
-          case '/': r.i = int_div(x.i, y.i); break;
-          case '%': r.i = int_mod(x.i, y.i); break;
+          case '/': r.i = divide_ints(x.i, y.i); break;
+          case '%': r.i = remainder_ints(x.i, y.i); break;
           case '&': r.i = x.i & y.i; break;
           case '|': r.i = x.i | y.i; break;
           case '^': r.i = x.i ^ y.i; break;

@@ -6,6 +6,7 @@
 
 #include "ast.h"
 #include "checker.h"
+#include "integer_division.h"
 #include "lightshop/interp/interpreter.h"
 
 namespace lightshop::interp {
@@ -32,16 +33,9 @@ inline int32_t wrap_add(int32_t a, int32_t b) { return static_cast<int32_t>(stat
 inline int32_t wrap_sub(int32_t a, int32_t b) { return static_cast<int32_t>(static_cast<uint32_t>(a) - static_cast<uint32_t>(b)); }
 inline int32_t wrap_mul(int32_t a, int32_t b) { return static_cast<int32_t>(static_cast<uint32_t>(a) * static_cast<uint32_t>(b)); }
 inline int32_t wrap_neg(int32_t a) { return static_cast<int32_t>(0u - static_cast<uint32_t>(a)); }
-// GLSL leaves division by zero undefined; the interpreter gives 0 (and INT_MIN / -1 wraps).
-inline int32_t int_div(int32_t a, int32_t b) {
-  if (b == 0) return 0;
-  if (b == -1) return wrap_neg(a);
-  return a / b;
-}
-inline int32_t int_mod(int32_t a, int32_t b) {
-  if (b == 0 || b == -1) return 0;
-  return a % b;
-}
+// LightShop's integer division and remainder, defined for every operand (integer_division.h).
+using compiler::divide_ints;
+using compiler::remainder_ints;
 // Shift counts outside [0, 31] are undefined in GLSL; the interpreter uses the low five bits.
 inline int32_t shift_left(int32_t a, int32_t b) { return static_cast<int32_t>(static_cast<uint32_t>(a) << (b & 31)); }
 inline int32_t shift_right(int32_t a, int32_t b) { return a >> (b & 31); }

@@ -168,6 +168,24 @@ TEST(Hostile, TenThousandStatements) {
   EXPECT_TRUE(out.result.ok) << out.human.substr(0, 2000);
 }
 
+// Integer division by constants GLSL leaves undefined is folded by the language's rule, in the
+// compiler's own process too (docs/language.md, "Operators"): no trap, and array sizes follow.
+TEST(Hostile, ConstantIntegerDivisionThatGlslLeavesUndefinedIsFoldedByTheRule) {
+  CompileOutput out = compile_text(
+      "const LtInt kLo = -2147483647 - 1;\n"
+      "LtColor main(LtVec2 p) {\n"
+      "  LtFloat a[kLo / -1 + 2147483647 + 3];\n"
+      "  LtFloat b[1 + 7 / 0 + 7 % 0 + kLo % -1];\n"
+      "  a[a.length() - 1] = 1.0;\n"
+      "  b[0] = 1.0;\n"
+      "  return LtVec4(a[1] + b[0] + LtFloat(b.length()));\n"
+      "}\n");
+  ASSERT_TRUE(out.result.ok) << out.human;
+  // `a` has two elements and `b` one: a[1] is in range, b[1] would not be.
+  EXPECT_NE(out.result.glsl.find("float a[2]"), std::string::npos) << out.result.glsl;
+  EXPECT_NE(out.result.glsl.find("float b[1]"), std::string::npos) << out.result.glsl;
+}
+
 TEST(Hostile, TenThousandErrorsAreCapped) {
   std::string text = "LtColor main(LtVec2 p) {\n";
   for (int i = 0; i < 10000; ++i) text += "  undefined" + std::to_string(i) + " = 1;\n";

@@ -1,6 +1,6 @@
 # Rendering tests (GL through EGL/OSMesa on llvmpipe) and lsrender as a process.
 find_package(OpenGL REQUIRED COMPONENTS EGL)
-add_executable(runtime_tests runtime_test.cpp c_api_test.cpp loops_test.cpp spirv_test.cpp)
+add_executable(runtime_tests runtime_test.cpp arithmetic_test.cpp c_api_test.cpp loops_test.cpp spirv_test.cpp)
 target_link_libraries(runtime_tests PRIVATE lightshop_runtime lightshop_stdlib lightshop_test_support lightshop_warnings GTest::gtest_main OpenGL::EGL
                       OpenImageIO::OpenImageIO)  # an independent reader of what the runtime writes
 target_compile_definitions(runtime_tests PRIVATE LIGHTSHOP_DEFAULT_DATA="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -15,6 +15,7 @@
 
 #include "../checker.h"
 #include "../front_end_limits.h"
+#include "../integer_division.h"
 
 namespace lightshop::compiler {
 

@@ -3,12 +3,19 @@
 #include <functional>
 
 #include "checker_impl.h"
+#include "integer_division.h"
 
 namespace lightshop::compiler {
 
 double fold_unary(std::string_view op, double v) {
   return op == "-" ? -v : op == "!" ? (v != 0 ? 0 : 1) : op == "~" ? double(~(long long)v) : v;
 }
+
+namespace {
+bool in_int32(double v) {
+  return v >= -2147483648.0 && v <= 2147483647.0 && v == std::trunc(v);
+}
+}  // namespace
 
 // Integer results outside 32 bits are left unfolded (GLSL wraps them; the driver computes them).
 std::optional<double> fold_binary(std::string_view op, double x, double y, bool ints) {
@@ -20,16 +27,22 @@ std::optional<double> fold_binary(std::string_view op, double x, double y, bool 
     v = x - y;
   else if (op == "*")
     v = x * y;
-  else if (op == "/") {
+  else if (op == "/" && ints) {
+    // Folded by the rule every backend runs (integer_division.h), never a trapping division.
+    if (in_int32(x) && in_int32(y))
+      v = divide_ints(int32_t(x), int32_t(y));
+    else
+      known = false;
+  } else if (op == "/") {
     if (y == 0)
       known = false;
     else
-      v = ints ? std::trunc(x / y) : x / y;
+      v = x / y;
   } else if (op == "%") {
-    if (y == 0)
-      known = false;
+    if (in_int32(x) && in_int32(y))
+      v = remainder_ints(int32_t(x), int32_t(y));
     else
-      v = double((long long)x % (long long)y);
+      known = false;
   } else if (op == "<")
     v = x < y;
   else if (op == ">")

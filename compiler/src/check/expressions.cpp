@@ -350,6 +350,7 @@ const Type* Checker::check_binary(Expr* e) {
   } else {
     mark_constant(e, constant);
   }
+  if (divides_integers(e->text, r) && !e->checked.has_value) program_->divides_integers = true;
   return set(e, r);
 }
 
@@ -373,6 +374,7 @@ const Type* Checker::check_assign(Expr* e) {
           "operator " + q(e->text) + " cannot be applied to " + q(tl->name) + " and " + q(tr->name));
     return set(e, T.error());
   }
+  if (divides_integers(op, tl)) program_->divides_integers = true;
   return set(e, tl);
 }
 

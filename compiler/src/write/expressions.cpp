@@ -80,8 +80,18 @@ std::string Writer::raw_expr(const Expr* e) {
     case ExprKind::Unary:
       return std::string(e->text) + operand_unary(e->operands[0]);
     case ExprKind::Binary:
+      if (divides_integers(e->text, e->checked.type)) {
+        // Folded by the checker with the same rule when constant; a literal keeps constant
+        // initialisers constant expressions in GLSL.
+        if (e->checked.has_value) return number(e->checked.constant_value, e->checked.type);
+        return integer_division(e->text == "/" ? "ls_div" : "ls_mod", e);
+      }
       return operand(e->operands[0]) + " " + std::string(e->text) + " " + operand(e->operands[1]);
     case ExprKind::Assign:
+      if (e->text == "/=" || e->text == "%=") {
+        if (divides_integers(e->text.substr(0, 1), e->checked.type))
+          return integer_division(e->text == "/=" ? "ls_div_assign" : "ls_mod_assign", e);
+      }
       return expr(e->operands[0]) + " " + std::string(e->text) + " " + operand(e->operands[1]);
     case ExprKind::Ternary:
       return operand(e->operands[0]) + " ? " + operand(e->operands[1]) + " : " + operand(e->operands[2]);
@@ -113,6 +123,30 @@ std::string Writer::raw_expr(const Expr* e) {
       return call(e);
   }
   return "0";
+}
+
+// An integer `/` or `%` (or `/=`, `%=`) through kIntegerDivisionGlsl, whose functions take two
+// operands of the result's type: a scalar operand of a vector division is widened.
+std::string Writer::integer_division(std::string_view function, const Expr* e) {
+  const Type* t = e->checked.type;
+  auto widened = [&](const Expr* o) {
+    const std::string s = expr(o);
+    const Type* ot = o->checked.converted_to ? o->checked.converted_to : o->checked.type;
+    return t->is_vector() && ot->is_scalar() ? t->glsl + "(" + s + ")" : s;
+  };
+  return std::string(function) + "(" + widened(e->operands[0]) + ", " + widened(e->operands[1]) + ")";
+}
+
+// Whether GLSL takes `e` as a constant expression: an integer division that is not folded is a
+// call of kIntegerDivisionGlsl, and a global whose initialiser holds one is set in main()
+// (deferred_globals_), so it is no constant either.
+bool Writer::glsl_constant(const Expr* e) const {
+  if (!e) return true;
+  if (e->kind == ExprKind::Binary && divides_integers(e->text, e->checked.type)) return e->checked.has_value;
+  if (e->kind == ExprKind::Name && deferred_globals_.count(e->checked.symbol)) return false;
+  for (const Expr* o : e->operands)
+    if (!glsl_constant(o)) return false;
+  return true;
 }
 
 // Unary and postfix operands: anything but a primary gets parentheses.

@@ -20,7 +20,7 @@ void Writer::stmt(const Stmt* s) {
         if (d.symbol < 0) continue;
         const SymbolInfo& sym = program_.symbols[size_t(d.symbol)];
         map_to_source(d.name_span);
-        bool constant = s->is_const && d.init && d.init->checked.is_constant;
+        bool constant = s->is_const && d.init && d.init->checked.is_constant && glsl_constant(d.init);
         std::string text = (constant ? "const " : "") + declaration(sym.type, names_[d.symbol]);
         if (d.init) text += " = " + expr(d.init);
         line(text + ";");

@@ -27,6 +27,7 @@
 #include <stdexcept>
 
 #include "../glsl_writer.h"
+#include "../integer_division.h"
 #include "../loop_shape.h"
 #include "../ray_hoisting.h"
 #include "../spirv_layout.h"
@@ -140,6 +141,8 @@ class Writer {
   std::string raw_expr(const Expr* e);
   std::string operand_unary(const Expr* e);
   std::string call(const Expr* e);
+  std::string integer_division(std::string_view function, const Expr* e);
+  bool glsl_constant(const Expr* e) const;
   const Module& module_;
   const CheckedProgram& program_;
   const GlslNames& names_;
@@ -154,10 +157,14 @@ class Writer {
   int mapped_line_ = 1;  // the line number the driver assigns to the next line
   bool in_source_ = false;
   std::vector<std::string> bool_uniforms_;  // SPIR-V: copies of LtBool uniforms, run first in main()
-  int loop_count_ = 0;                      // loop statements in the emitted functions
-  std::vector<Span> loops_emitted_;         // by status index
-  std::vector<LoopScope> loops_;            // the loops around the statement being emitted
-  int focal_count_ = 0;                     // hoisted focal points so far (ls_focalN)
+  // Globals whose constant initialiser is no GLSL constant expression (glsl_constant), set in
+  // main() after the copies above, in source order, before the program runs.
+  std::set<int> deferred_globals_;
+  std::vector<std::string> deferred_initialisers_;
+  int loop_count_ = 0;                                // loop statements in the emitted functions
+  std::vector<Span> loops_emitted_;                   // by status index
+  std::vector<LoopScope> loops_;                      // the loops around the statement being emitted
+  int focal_count_ = 0;                               // hoisted focal points so far (ls_focalN)
   std::map<const Expr*, std::string> hoisted_focal_;  // LiGetRay call → its hoisted focal point
   std::set<const Expr*> sampled_rays_;                // rays that are LiSampleLF's argument
 };
