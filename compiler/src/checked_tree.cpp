@@ -19,11 +19,12 @@ std::unique_ptr<CheckedTree> check_tree(const SourceManager& sources, FileId fil
   tree->tokens = lex(source, file, local);
   tree->module = parse(tree->tokens, source.text(), file, local);
   tree->program = check(*tree->module, source, file, options, local);
+  // The budgets compile() applies, so that the interpreter refuses what GL refuses. The estimate
+  // also decides how loops run, as the writer would emit them (loop_shape.h).
+  if (!local.has_errors()) check_budgets(*tree->program, options, local);
   bool failed = local.has_errors();
   diagnostics.append(local);
   if (failed) return nullptr;
-  // Loops run as the writer would emit them (loop_shape.h); the budget is compile()'s to enforce.
-  estimate_complexity(*tree->program);
   // The interface (uniform defaults, scene objects used) comes from checking; nothing is written.
   tree->interface = program_interface(*tree->program, GlslNames(*tree->program), options);
   return tree;

@@ -58,10 +58,7 @@ CompileResult compile(const SourceManager& sources, FileId file, const CompileOp
   CompileResult result;
   FrontEnd fe = run_front_end(sources, file, options, result.diagnostics);
   int64_t complexity = 0;
-  if (!result.diagnostics.has_errors()) {
-    complexity = check_complexity(*fe.program, result.diagnostics);
-    if (options.loop_limits) check_loop_limits(*fe.program, result.diagnostics);
-  }
+  if (!result.diagnostics.has_errors()) complexity = check_budgets(*fe.program, options, result.diagnostics);
   if (result.diagnostics.has_errors()) return result;
   const GlslNames names(*fe.program);
   result.interface = program_interface(*fe.program, names, options);

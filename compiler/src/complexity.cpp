@@ -161,6 +161,89 @@ struct OutsideLoops {
   }
 };
 
+// What each function holds once its calls are made, as drivers inline them: how many functions
+// are active at once (itself included) and how many scalars its variables and those of the
+// deepest-holding chain of calls below it take, with the call that leads down each.
+struct CallChain {
+  int depth = 1;
+  const Expr* deepest_call = nullptr;
+  int64_t scalars = 0;
+  const Expr* heaviest_call = nullptr;
+};
+
+int64_t scalars_of(const Type* t) {
+  if (!t) return 0;
+  if (t->kind == TypeKind::Array) return int64_t(t->size) * scalars_of(t->element);
+  if (t->kind == TypeKind::Ray) return 6;  // pos and dir
+  return t->components();
+}
+
+class CallChains {
+ public:
+  explicit CallChains(const CheckedProgram& program) {
+    std::map<int, int64_t> own;  // each function's parameters and locals
+    for (const SymbolInfo& s : program.symbols)
+      if (s.kind == SymbolKind::Variable || s.kind == SymbolKind::Constant ||
+          s.kind == SymbolKind::Parameter) {
+        if (s.function >= 0)
+          own[s.function] += scalars_of(s.type);
+        else
+          globals_ += scalars_of(s.type);
+      }
+    // Callees come before callers, so each call finds its callee's chain already known.
+    for (int f : program.function_order) {
+      CallChain& chain = chains_[f];
+      chain.scalars = own[f];
+      const FunctionDecl* d = program.symbols[size_t(f)].decl;
+      if (d && d->body) calls_in(d->body, chain, own[f]);
+    }
+  }
+  CallChain of(int function) const {
+    auto it = chains_.find(function);
+    return it == chains_.end() ? CallChain{} : it->second;
+  }
+  int64_t globals() const { return globals_; }
+
+ private:
+  void calls_in(const Stmt* s, CallChain& chain, int64_t own) {
+    if (!s) return;
+    for (const Stmt* c : s->body) calls_in(c, chain, own);
+    for (const Declarator& d : s->declarators) calls_in(d.init, chain, own);
+    for (const Stmt* c : {s->init, s->then_branch, s->else_branch}) calls_in(c, chain, own);
+    for (const Expr* e : {s->expr, s->step}) calls_in(e, chain, own);
+  }
+  void calls_in(const Expr* e, CallChain& chain, int64_t own) {
+    if (!e) return;
+    for (const Expr* o : e->operands) calls_in(o, chain, own);
+    if (e->kind != ExprKind::Call || e->checked.symbol < 0) return;
+    const CallChain callee = of(e->checked.symbol);
+    if (1 + callee.depth > chain.depth) {
+      chain.depth = 1 + callee.depth;
+      chain.deepest_call = e;
+    }
+    // Saturated far past the limit, so that a long chain of heavy functions cannot overflow.
+    const int64_t held = std::min<int64_t>(own + callee.scalars, int64_t(1) << 50);
+    if (held > chain.scalars) {
+      chain.scalars = held;
+      chain.heaviest_call = e;
+    }
+  }
+
+  std::map<int, CallChain> chains_;
+  int64_t globals_ = 0;
+};
+
+// The calls from `main` down the chain that `next` follows, for the notes of a diagnostic;
+// at most `shown` of them, since a chain past the limit may be thousands long.
+std::vector<const Expr*> chain_from_main(const CheckedProgram& program, const CallChains& chains,
+                                         const Expr* CallChain::*next, size_t shown) {
+  std::vector<const Expr*> calls;
+  for (const Expr* call = chains.of(program.main->symbol).*next; call && calls.size() < shown;
+       call = chains.of(call->checked.symbol).*next)
+    calls.push_back(call);
+  return calls;
+}
+
 std::string thousands(int64_t v) {
   std::string digits = std::to_string(v), out;
   for (size_t i = 0; i < digits.size(); ++i) {
@@ -248,6 +331,56 @@ bool check_loop_limits(const CheckedProgram& program, DiagnosticList& diagnostic
                : "a GL driver's compile time grows by a factor for each level of loop nesting "
                  "(docs/language.md, \"Loops one after another and nested\")"});
   return false;
+}
+
+bool check_call_chains(const CheckedProgram& program, DiagnosticList& diagnostics) {
+  if (!program.main || program.main->symbol < 0) return true;
+  const CallChains chains(program);
+  const CallChain all = chains.of(program.main->symbol);
+  bool within = true;
+  // Enough calls to see where the chain goes; its length is in the message.
+  constexpr size_t kCallsShown = 8;
+  if (all.depth > kCallDepthLimit) {
+    within = false;
+    Diagnostic& d = diagnostics.error(codes::kCallsTooDeep, all.deepest_call->span,
+                                      "this call starts a chain of " + thousands(all.depth) +
+                                          " functions active at once, `main` included, "
+                                          "over the limit of " +
+                                          std::to_string(kCallDepthLimit));
+    for (const Expr* call : chain_from_main(program, chains, &CallChain::deepest_call, kCallsShown + 1))
+      if (call != all.deepest_call)
+        d.notes.push_back(DiagnosticNote{call->span, true, "which makes this call"});
+    d.notes.push_back(DiagnosticNote{
+        Span{}, false,
+        "a GL driver inlines every call into its caller and the interpreter recurses per call; "
+        "do the work in fewer levels of calls (docs/language.md, \"Limits\")"});
+  }
+  const int64_t scalars = std::min<int64_t>(chains.globals() + all.scalars, int64_t(1) << 50);
+  // A chain past the depth limit holds its parameters too: one mistake, one message.
+  if (within && scalars > kVariableScalarLimit) {
+    within = false;
+    Diagnostic& d = diagnostics.error(
+        codes::kTooManyScalars, program.main->name_span,
+        "the variables of one pixel hold " + thousands(scalars) +
+            " scalars at once (the globals, and the parameters and locals of each function along the "
+            "chain of calls that holds most), over the limit of " +
+            thousands(kVariableScalarLimit));
+    for (const Expr* call : chain_from_main(program, chains, &CallChain::heaviest_call, kCallsShown))
+      d.notes.push_back(DiagnosticNote{call->span, true, "in the function called here"});
+    d.notes.push_back(DiagnosticNote{
+        Span{}, false,
+        "an array counts every element; a GL driver keeps every pixel's variables in registers and "
+        "scratch memory (docs/language.md, \"Limits\")"});
+  }
+  return within;
+}
+
+int64_t check_budgets(CheckedProgram& program, const CompileOptions& options, DiagnosticList& diagnostics) {
+  // Call chains first: the complexity estimate and the loop layout walk them.
+  if (!check_call_chains(program, diagnostics)) return 0;
+  const int64_t estimate = check_complexity(program, diagnostics);
+  if (options.loop_limits) check_loop_limits(program, diagnostics);
+  return estimate;
 }
 
 }  // namespace lightshop::compiler

@@ -2,7 +2,11 @@
 // The complexity budget (docs/language.md, "Complexity budget"): an estimate of how much code
 // the GL driver compiles for a checked program, made before any driver sees it, so that an
 // absurd program is a clear error (E0500) rather than a driver that exhausts the machine's
-// memory. `lsc` and `lsrender` both compile through compile(), which applies it.
+// memory. With it, the other budgets of docs/language.md ("Limits"): loops one after another
+// and nested (E0501), calls nested (E0502) and the scalars a pixel's variables hold (E0503).
+// compile() (lsc, lsrender's GL backend) and check_tree() (the interpreter, and so lsrender's
+// CPU backend, the language server's pixel trace and the live window's preview) both apply them
+// through check_budgets().
 #include <cstdint>
 
 #include "checker.h"
@@ -29,5 +33,16 @@ bool check_loop_limits(const CheckedProgram& program, DiagnosticList& diagnostic
 
 // Adds E0500 at `main` when the estimate exceeds the budget; returns the estimate.
 int64_t check_complexity(CheckedProgram& program, DiagnosticList& diagnostics);
+
+// Adds E0502 at the call from `main` that starts a chain of more than kCallDepthLimit functions
+// active at once, and E0503 at `main` when its variables hold more than kVariableScalarLimit
+// scalars at once. Returns whether the program is within both.
+bool check_call_chains(const CheckedProgram& program, DiagnosticList& diagnostics);
+
+// Every budget of docs/language.md ("Limits"), in the order compile() and check_tree() apply
+// them, so that every backend refuses the same programs: the call chains, the complexity
+// budget, then the loop limits when options.loop_limits. Returns the complexity estimate (0 when
+// the call chains are past their limits, which it then does not estimate).
+int64_t check_budgets(CheckedProgram& program, const CompileOptions& options, DiagnosticList& diagnostics);
 
 }  // namespace lightshop::compiler

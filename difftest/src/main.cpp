@@ -476,7 +476,7 @@ int lsdiff_main(int argc, char** argv) {
     options.check_only = true;
     options.validate = false;
     const compiler::CompileResult r = compiler::compile(sources, sources.add("generated.lsl", text), options);
-    // The compiler's budgets (E0500, E0501) are the codes of phase "budgets" in the registry.
+    // The compiler's budgets (E0500 to E0503) are the codes of phase "budgets" in the registry.
     for (const auto& d : r.diagnostics.all())
       for (const codes::CodeInfo& c : codes::kAll)
         if (c.code == d.code && c.phase == "budgets") return false;

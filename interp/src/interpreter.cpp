@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "library.h"
@@ -472,6 +473,15 @@ struct Machine::Impl {
   }
 
   // ------------------------------------------------------------------ calls
+  // Counts a call of a user function while it runs (`main` is not counted: it is not called).
+  struct ActiveCall {
+    explicit ActiveCall(int& n) : count(n) { ++count; }
+    ~ActiveCall() { --count; }
+    ActiveCall(const ActiveCall&) = delete;
+    ActiveCall& operator=(const ActiveCall&) = delete;
+    int& count;
+  };
+
   Value call(const Expr* e) {
     if (e->checked.builtin >= 0) {
       const compiler::BuiltinOverload& o = checked.library.overloads[size_t(e->checked.builtin)];
@@ -508,6 +518,13 @@ struct Machine::Impl {
       }
     }
     if (!decl || !decl->body) return make_value(f.type);
+    // Each call recurses on the machine stack here. The front end refuses deeper chains (E0502),
+    // so this holds for every checked program; the check keeps a tree that somehow was not from
+    // overflowing the stack.
+    if (active_calls + 1 >= compiler::kCallDepthLimit)
+      throw std::logic_error("the interpreter was given calls nested past the limit of " +
+                             std::to_string(compiler::kCallDepthLimit) + " functions (E0502)");
+    const ActiveCall active(active_calls);
     for (size_t i = 0; i < decl->params.size() && i < values.size(); ++i)
       if (decl->params[i].symbol >= 0) slots[size_t(decl->params[i].symbol)] = std::move(values[i]);
     TraceEntry* outer = trace_entry;
@@ -725,6 +742,7 @@ struct Machine::Impl {
   int64_t loop_passes = 0;
   int status = 0;
   TraceEntry* trace_entry = nullptr;
+  int active_calls = 0;  // user functions running now, below `main`
 };
 
 Machine::Machine(const Program& program, const Inputs& inputs) : impl_(std::make_unique<Impl>(program, inputs)) {}

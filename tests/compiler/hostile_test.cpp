@@ -168,6 +168,21 @@ TEST(Hostile, TenThousandStatements) {
   EXPECT_TRUE(out.result.ok) << out.human.substr(0, 2000);
 }
 
+// A chain of 20 000 functions, each calling the next, once took a GL driver gigabytes and
+// overflowed the interpreter's stack: it is one E0502 at the call from `main`, with a few notes.
+TEST(Hostile, TwentyThousandNestedCallsAreOneLimitError) {
+  std::string text = "LtFloat f0(LtFloat x) { return x + 1.0; }\n";
+  for (int i = 1; i < 20000; ++i)
+    text += "LtFloat f" + std::to_string(i) + "(LtFloat x) { return f" + std::to_string(i - 1) + "(x) * 0.5; }\n";
+  text += "LtColor main(LtVec2 p) { return LtVec4(f19999(p.x)); }\n";
+  ASSERT_EQ(expect_clean(text), 1u);
+  const CompileOutput out = compile_text(text);
+  const Diagnostic& d = out.result.diagnostics.all()[0];
+  EXPECT_EQ(d.code, "E0502");
+  EXPECT_NE(d.message.find("a chain of 20 001 functions"), std::string::npos) << d.message;
+  EXPECT_LE(d.notes.size(), 10u);
+}
+
 // Integer division by constants GLSL leaves undefined is folded by the language's rule, in the
 // compiler's own process too (docs/language.md, "Operators"): no trap, and array sizes follow.
 TEST(Hostile, ConstantIntegerDivisionThatGlslLeavesUndefinedIsFoldedByTheRule) {

@@ -60,6 +60,43 @@ TEST(Interpreter, IntegersWrapAndConvertAsGlslSays) {
          1.0f, -2.0f, -3.0f, 65.0f);
 }
 
+// Division by the language's rule (docs/language.md, "Operators"), not C++'s, which traps.
+TEST(Interpreter, IntegerDivisionIsDefinedForEveryOperand) {
+  expect(pixel(R"(uniform LtInt zero = 0;
+LtColor main(LtVec2 p) {
+  LtInt lo = -2147483647 - 1 + zero;
+  LtIVec2 v = LtIVec2(lo, 7);
+  v /= LtIVec2(-1, zero);       // (-2147483648, 0)
+  LtInt r = lo % (zero - 1);    // 0
+  return LtVec4(LtFloat(v.x), LtFloat(v.y), LtFloat(r + 9 % zero), LtFloat(-7 % 2));
+})"),
+         -2147483648.0f, 0.0f, 0.0f, -1.0f);
+}
+
+// The interpreter refuses, before running anything, what the front end's budgets refuse for GL
+// (docs/language.md, "Limits"): a chain of calls that would recurse past the limit on its stack
+// (E0502), and variables past the scalar limit (E0503).
+TEST(Interpreter, ProgramsPastTheBudgetsAreRefusedBeforeRunning) {
+  std::string chain = "LtFloat f0(LtFloat x) { return x; }\n";
+  for (int i = 1; i < 5000; ++i)
+    chain += "LtFloat f" + std::to_string(i) + "(LtFloat x) { return f" + std::to_string(i - 1) + "(x); }\n";
+  auto deep = compile(chain + "LtColor main(LtVec2 p) { return LtVec4(f4999(p.x)); }\n");
+  EXPECT_FALSE(deep->program);
+  EXPECT_NE(deep->errors.find("error[E0502]"), std::string::npos) << deep->errors;
+  auto big = compile("const LtFloat kTable[65536] = LtFloat[65536](" + [] {
+    std::string zeros = "0.0";
+    for (int i = 1; i < 65536; ++i) zeros += ", 0.0";
+    return zeros;
+  }() + ");\nLtColor main(LtVec2 p) { return LtVec4(kTable[1]); }\n");
+  EXPECT_FALSE(big->program);
+  EXPECT_NE(big->errors.find("error[E0503]"), std::string::npos) << big->errors;
+  // At the limit, 64 functions active at once, the program runs.
+  std::string limit = "LtFloat f0(LtFloat x) { return x + 1.0; }\n";
+  for (int i = 1; i < 63; ++i)
+    limit += "LtFloat f" + std::to_string(i) + "(LtFloat x) { return f" + std::to_string(i - 1) + "(x) + 1.0; }\n";
+  expect(pixel(limit + "LtColor main(LtVec2 p) { return LtVec4(f62(0.0)); }\n"), 63.0f, 63.0f, 63.0f, 63.0f);
+}
+
 TEST(Interpreter, SwizzlesReadAndWrite) {
   expect(pixel(R"(LtColor main(LtVec2 p) {
   LtVec4 v = LtVec4(1, 2, 3, 4);

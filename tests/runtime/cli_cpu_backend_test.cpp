@@ -3,6 +3,10 @@
 // and traces one pixel.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "cli_test_support.h"
 
 namespace lsrender_cli_test {
@@ -95,6 +99,42 @@ TEST(LsrenderCli, CpuBackendGivesTheSameErrors) {
   std::string out;
   EXPECT_EQ(run(kLsrender + " " + scene + " " + (dir / "s.lsl").string() + " --backend cpu --watch", &out),
             2);
+  fs::remove_all(dir);
+}
+
+// The budgets (docs/language.md, "Limits") are the front end's, so the interpreter refuses what
+// GL refuses, before it runs anything: the complexity budget (E0500), loops one after another
+// (E0501), calls nested (E0502) and the scalars a pixel's variables hold (E0503).
+TEST(LsrenderCli, CpuBackendRefusesWhatTheBudgetsRefuse) {
+  fs::path dir = temp_dir("cpu-budgets");
+  write(dir / "scene.toml", kSimpleScene);
+  // Each function calls the one before twice: 2^18 copies of f0 once inlined.
+  std::string doubling = "LtFloat f0(LtFloat x) { return x * x + 1.0; }\n";
+  for (int i = 1; i <= 18; ++i)
+    doubling += "LtFloat f" + std::to_string(i) + "(LtFloat x) { return f" + std::to_string(i - 1) +
+                "(x) + f" + std::to_string(i - 1) + "(x + 1.0); }\n";
+  write(dir / "complex.lsl", doubling + "LtColor main(LtVec2 p) { return LtVec4(f18(p.x)); }\n");
+  std::string loops = "LtColor main(LtVec2 p) {\n  LtFloat s = 0.0;\n";
+  for (int i = 0; i < 13; ++i) loops += "  for (LtInt i = 0; i < 2; ++i) s += 1.0;\n";
+  write(dir / "loops.lsl", loops + "  return LtVec4(s);\n}\n");
+  std::string chain = "LtFloat f0(LtFloat x) { return x; }\n";
+  for (int i = 1; i < 100; ++i)
+    chain += "LtFloat f" + std::to_string(i) + "(LtFloat x) { return f" + std::to_string(i - 1) + "(x); }\n";
+  write(dir / "deep.lsl", chain + "LtColor main(LtVec2 p) { return LtVec4(f99(p.x)); }\n");
+  write(dir / "array.lsl",
+        "LtColor main(LtVec2 p) {\n  LtMat4 a[65536];\n  a[1] = LtMat4(p.x);\n  return a[1][0];\n}\n");
+  for (const auto& [file, code] : std::vector<std::pair<std::string, std::string>>{
+           {"complex.lsl", "E0500"}, {"loops.lsl", "E0501"}, {"deep.lsl", "E0502"}, {"array.lsl", "E0503"}}) {
+    SCOPED_TRACE(file);
+    std::string gl, cpu;
+    const std::string base = kLsrender + " --color never " + (dir / "scene.toml").string() + " " +
+                             (dir / file).string() + " --size 2x2 -o " + (dir / "x.png").string();
+    EXPECT_EQ(run_stderr(base, &gl), 1);
+    EXPECT_EQ(run_stderr(base + " --backend cpu", &cpu), 1);
+    EXPECT_NE(cpu.find("error[" + code + "]"), std::string::npos) << cpu;
+    EXPECT_EQ(cpu, gl);
+    EXPECT_FALSE(fs::exists(dir / "x.png"));
+  }
   fs::remove_all(dir);
 }
 

@@ -26,8 +26,9 @@ struct CheckedTree {
   ProgramInterface interface;  // what compile() reports for this program
 };
 
-// Lexes, parses and checks `file` as compile() does. Returns nullptr when there were errors (all
-// in `diagnostics`).
+// Lexes, parses and checks `file` as compile() does, budgets included (E0500 to E0503), so that
+// whatever runs the tree refuses what GL refuses. Returns nullptr when there were errors (all in
+// `diagnostics`).
 std::unique_ptr<CheckedTree> check_tree(const SourceManager& sources, FileId file, const CompileOptions& options,
                                         DiagnosticList& diagnostics);
 

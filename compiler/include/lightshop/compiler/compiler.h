@@ -130,6 +130,18 @@ inline constexpr int64_t kComplexityBudget = 400'000;
 // either it is error E0501 before any driver sees the program.
 inline constexpr int64_t kLoopsInSequenceLimit = 12;
 inline constexpr int kLoopNestingLimit = 12;
+// Calls nested (docs/language.md, "Limits"): at most this many functions are active at once,
+// `main` included; past it is error E0502 before any backend runs the program. GL drivers inline
+// every call into its caller, one level at a time (Mesa took gigabytes for a chain of 3 000),
+// and the reference interpreter recurses on its stack per call.
+inline constexpr int kCallDepthLimit = 64;
+// The scalars (an LtVec3 is three, an LtMat4 16, an LtRay six) that a pixel's variables hold at
+// once: the globals, and along the deepest chain of calls every parameter and local of each
+// function (an array counts all its elements); past it is error E0503 before any backend runs the
+// program. A GL driver keeps them per pixel in registers and scratch memory (llvmpipe on its
+// stack, eight pixels at a time: 64 KiB × 8 here), and a huge array made drivers run out of
+// memory after minutes.
+inline constexpr int64_t kVariableScalarLimit = 16384;
 
 struct ProgramInterface {
   std::vector<UniformInfo> uniforms;
