@@ -376,7 +376,8 @@ bool check_call_chains(const CheckedProgram& program, DiagnosticList& diagnostic
 }
 
 int64_t check_budgets(CheckedProgram& program, const CompileOptions& options, DiagnosticList& diagnostics) {
-  // Call chains first: the complexity estimate and the loop layout walk them.
+  // Call chains first: finding the loop past a loop limit follows calls recursively, which a
+  // chain past the depth limit would take past the stack, and such a program gets that one error.
   if (!check_call_chains(program, diagnostics)) return 0;
   const int64_t estimate = check_complexity(program, diagnostics);
   if (options.loop_limits) check_loop_limits(program, diagnostics);

@@ -25,6 +25,8 @@ constexpr int kMaxExpressionDepth = 1024;
 // few dozen digits (LtFloat holds about 9 significant).
 constexpr size_t kMaxLiteralLength = 256;
 // Array sizes: GLSL implementations reject huge local arrays; this keeps constant folding cheap.
+// What the variables of a pixel hold in all is bounded by kVariableScalarLimit (E0503, compiler.h),
+// which a big array meets first.
 constexpr long long kMaxArraySize = 65536;
 // After this many errors the checker stops adding more (they would only be cascades).
 constexpr size_t kMaxStoredErrors = 1000;

@@ -138,9 +138,8 @@ inline constexpr int kCallDepthLimit = 64;
 // The scalars (an LtVec3 is three, an LtMat4 16, an LtRay six) that a pixel's variables hold at
 // once: the globals, and along the deepest chain of calls every parameter and local of each
 // function (an array counts all its elements); past it is error E0503 before any backend runs the
-// program. A GL driver keeps them per pixel in registers and scratch memory (llvmpipe on its
-// stack, eight pixels at a time: 64 KiB × 8 here), and a huge array made drivers run out of
-// memory after minutes.
+// program. A GL driver keeps them per pixel in registers and scratch memory, and a huge array
+// (`LtMat4 a[65536]`, 4 MiB a pixel) made drivers run out of memory after minutes.
 inline constexpr int64_t kVariableScalarLimit = 16384;
 
 struct ProgramInterface {
