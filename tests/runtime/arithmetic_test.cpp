@@ -67,6 +67,13 @@ TEST(IntegerDivision, ConstantOperandsThatGlslLeavesUndefinedFollowTheRule) {
       "  return LtVec4(sized[0], LtFloat(kLo % -1), LtFloat(sized.length()), LtFloat(-7 % 2));\n"
       "}\n",
       {-2147483648.0f, 0.0f, 1.0f, -1.0f});
+  // Globals whose initialisers divide vectors, which the generated code sets in main().
+  expect_both(
+      "const LtIVec2 kHalf = LtIVec2(7, -9) / 2;\n"
+      "const LtIVec2 kRest = kHalf % LtIVec2(2, 0);\n"
+      "LtColor main(LtVec2 p) { return LtVec4(LtFloat(kHalf.x), LtFloat(kHalf.y), LtFloat(kRest.x), "
+      "LtFloat(kRest.y)); }\n",
+      {3.0f, -4.0f, 1.0f, 0.0f});
 }
 
 TEST(IntegerDivision, RunTimeOperandsVectorsAndCompoundAssignmentsFollowTheRule) {
