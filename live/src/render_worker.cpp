@@ -72,13 +72,11 @@ void RenderWorker::publish(const runtime::Image* image, double scale, bool compl
     p.image = renderer_->read_back();
     lock.lock();
   }
-  p.refined = refined_;
-  p.refine_count = refine_count_;
   p.scale = scale;
   p.complete = complete;
   p.progress = progress;
   p.generation = session_->generation();
-  p.shader_version = session_->document(Document::Shader).version;
+  p.shader_version = session_->built_shader_version();  // the text drawn, not the text typed since
   p.ms = ms;
   picture_ = std::move(p);
   ++picture_serial_;

@@ -215,14 +215,7 @@ class Page {
 
   private drawBanded(run: number) {
     const width = this.width, height = this.height, generation = this.generation;
-    const canvas = $<HTMLCanvasElement>('view');
-    if (canvas.width !== width || canvas.height !== height) {
-      canvas.width = width;
-      canvas.height = height;
-    }
-    this.renderer.time = this.fixedTime ?? (performance.now() - this.startTime) / 1000;
-    this.renderer.frameIndex = 0;
-    this.renderer.frameCount = 1;
+    this.beginFrame(0, 1);
     const last = this.lastFrameMs;
     let rows = last > Page.kBandMs ? Math.max(1, Math.floor((height * Page.kBandMs) / last)) : height;
     let top = height, total = 0;
@@ -256,7 +249,8 @@ class Page {
     band();
   }
 
-  private drawFrame(index: number, count: number) {
+  // The canvas at the output's size and the frame state of frame `index` of `count`.
+  private beginFrame(index: number, count: number) {
     const canvas = $<HTMLCanvasElement>('view');
     if (canvas.width !== this.width || canvas.height !== this.height) {
       canvas.width = this.width;
@@ -265,6 +259,10 @@ class Page {
     this.renderer.time = this.fixedTime ?? (performance.now() - this.startTime) / 1000;
     this.renderer.frameIndex = index;
     this.renderer.frameCount = count;
+  }
+
+  private drawFrame(index: number, count: number) {
+    this.beginFrame(index, count);
     try {
       this.lastFrameMs = this.renderer.draw(this.width, this.height);
       if (count > 1) this.refined = this.renderer.accumulate(index === 0);

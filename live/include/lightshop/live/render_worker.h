@@ -58,9 +58,7 @@ struct Picture {
   // far, over the last frame, or the mean of the frames drawn so far).
   bool complete = false;
   double progress = 0;  // the fraction of bands (of a refinement: of frames) drawn
-  int refined = 0;      // of a refined program: the frames averaged, of `refine_count`
-  int refine_count = 0;
-  int generation = 0;  // the session's build it shows
+  int generation = 0;   // the session's build it shows
   uint64_t shader_version = 0;
   double ms = 0;  // drawing it (so far)
 };
