@@ -15,6 +15,8 @@
 #include <vector>
 #include <algorithm>
 
+#include "lightshop/lightfield/depth.h"
+#include "lightshop/lightfield/depth_estimate.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/import.h"
 #include "lightshop/lightfield/io.h"
@@ -115,9 +117,42 @@ struct Info {
   int width = 0, height = 0;
   std::string encoding;
   std::uint64_t bytes = 0;
+  nlohmann::ordered_json depth;       // null: no depth
   std::vector<std::string> problems;  // views that are missing or bad, each a whole error line
   int exit_code = 0;
 };
+
+// What a light field's depth holds: per view known or not, the range of the finite values.
+nlohmann::ordered_json depth_summary(const lf::LightField& field, const std::string& stored) {
+  double lo = INFINITY, hi = -INFINITY;
+  long long unknown = 0, nothing = 0;
+  int views_known = 0;
+  for (int v = 0; v < field.cols() * field.rows(); ++v) {
+    bool known = false;
+    for (float d : field.view_depth(v)) {
+      if (std::isnan(d)) {
+        ++unknown;
+        continue;
+      }
+      known = true;
+      if (std::isinf(d)) {
+        ++nothing;
+        continue;
+      }
+      lo = std::min(lo, static_cast<double>(d));
+      hi = std::max(hi, static_cast<double>(d));
+    }
+    views_known += known ? 1 : 0;
+  }
+  nlohmann::ordered_json j;
+  j["stored"] = stored;
+  j["views_with_depth"] = views_known;
+  j["min"] = lo <= hi ? nlohmann::json(lo) : nlohmann::json();
+  j["max"] = lo <= hi ? nlohmann::json(hi) : nlohmann::json();
+  j["unknown_pixels"] = unknown;
+  j["empty_pixels"] = nothing;
+  return j;
+}
 
 Info describe(const fs::path& path, const std::string& format) {
   Info info;
@@ -129,6 +164,7 @@ Info describe(const fs::path& path, const std::string& format) {
     info.height = li.height;
     info.encoding = lf::to_string(li.encoding);
     info.bytes = li.payload_size;
+    if (li.has_depth) info.depth = depth_summary(lf::load_lsf(path), "plane");
     return info;
   }
   if (format.empty() && fs::is_directory(path, ec) && fs::exists(fs::symlink_status(path / "lightfield.toml", ec))) {
@@ -161,6 +197,8 @@ Info describe(const fs::path& path, const std::string& format) {
       info.encoding = "unknown";
       return info;
     }
+    if (!info.manifest.depth.empty())
+      info.depth = {{"stored", info.manifest.depth}, {"scale", info.manifest.depth_scale}};
     lf::ImageHeader h = *first;
     info.width = h.width;
     info.height = h.height;
@@ -181,6 +219,7 @@ Info describe(const fs::path& path, const std::string& format) {
   info.height = field.height();
   info.encoding = lf::to_string(field.encoding());
   info.bytes = field.payload().size();
+  if (field.has_depth()) info.depth = depth_summary(field, "imported");
   return info;
 }
 
@@ -209,6 +248,7 @@ int cmd_info(const fs::path& path, bool json, const std::string& format) {
   }
   j["encoding"] = info.encoding;
   j["bytes"] = info.bytes;
+  j["depth"] = info.depth;
   if (!info.manifest.source.empty()) j["source"] = info.manifest.source;
   // The description is printed even when views are bad: it says what the manifest promises.
   auto report_problems = [&] {
@@ -225,6 +265,12 @@ int cmd_info(const fs::path& path, bool json, const std::string& format) {
   for (auto& [k, v] : j.items()) {
     if (k == "source") {
       for (auto& [sk, sv] : v.items()) std::cout << "source." << sk << ": " << sv.get<std::string>() << "\n";
+      continue;
+    }
+    if (k == "depth") {
+      if (v.is_null()) std::cout << "depth: none\n";
+      for (auto& [dk, dv] : v.items())
+        std::cout << "depth." << dk << ": " << (dv.is_string() ? dv.get<std::string>() : dv.dump()) << "\n";
       continue;
     }
     if (v.is_null()) continue;
@@ -295,6 +341,19 @@ int main(int argc, char** argv) {
   synth->add_option("--samples", samples, "samples per pixel side (default 3)");
   synth->add_flag("--fast", g_fast_bc, "bc1/bc3: range fit, ~8x faster, ~2.6 dB lower PSNR");
   synth->add_option("--encoding", encoding, ".lsf output encoding");
+
+  std::string disparity_range;
+  double depth_step = 0.05;
+  int threads = 0;
+  auto* depth = app.add_subcommand("depth", "estimate depth: per-view depth (.lsf, folder) or the centre view's disparity (.pfm)");
+  depth->add_option("SRC", src, "light field (two-plane, colour)")->required();
+  depth->add_option("-o,--output", out, "output .lsf or folder (with depth), or .pfm (centre disparity, HCI convention)")->required();
+  depth->add_option("--disparity", disparity_range, "MIN,MAX pixels per view step searched (default -4,4)");
+  depth->add_option("--step", depth_step, "disparity step between labels (default 0.05)");
+  depth->add_option("--threads", threads, "worker threads (default: every core)");
+  depth->add_option("--format", format, "import format for sources without a manifest")
+      ->check(CLI::IsMember({"stanford", "hci", "quilt", "grid"}));
+  depth->add_option("--encoding", encoding, ".lsf output encoding");
 
   std::string warp_kind;
   auto* warp = app.add_subcommand("warp", "build a ray-valued lookup table");
@@ -375,6 +434,44 @@ int main(int argc, char** argv) {
       lf::LightField field = lf::synthesize(scene, o);
       lf::Manifest m;
       m.source = {{"format", "synth"}, {"scene", scene}};
+      write_output(field, out, m, encoding);
+      return 0;
+    }
+    if (*depth) {
+      lf::DepthEstimateOptions o;
+      if (!disparity_range.empty()) {
+        auto comma = disparity_range.find(',');
+        char* e1 = nullptr;
+        char* e2 = nullptr;
+        std::string a = disparity_range.substr(0, comma), b = comma == std::string::npos ? "" : disparity_range.substr(comma + 1);
+        o.disparity_min = std::strtod(a.c_str(), &e1);
+        o.disparity_max = std::strtod(b.c_str(), &e2);
+        if (comma == std::string::npos || a.empty() || b.empty() || *e1 || *e2)
+          usage_error("`--disparity` must look like -4,4, found `" + disparity_range + "`");
+      }
+      o.step = depth_step;
+      o.threads = threads;
+      if (threads < 0 || threads > 256) usage_error("`--threads` must be 0..256");
+      const bool pfm = fs::path(out).extension() == ".pfm";
+      if (!pfm && !encoding.empty() && !lf::is_lsf_path(out)) usage_error("--encoding applies to .lsf outputs only");
+      lf::LoadOptions lo;
+      lo.format = format;
+      lo.progress = progress_for("loading");
+      lf::LightField field = lf::load(src, lo);
+      if (::isatty(2))
+        o.progress = [](const std::string& stage, int done, int total) {
+          std::fprintf(stderr, "\r%s %d/%d", stage.c_str(), done, total);
+          if (done == total) std::fputc('\n', stderr);
+          std::fflush(stderr);
+        };
+      lf::DisparityMap d = lf::estimate_disparity(field, o);
+      if (pfm) {
+        lf::write_pfm(out, d.width, d.height, d.values);
+        return 0;
+      }
+      field.set_depth(lf::depth_from_centre_disparity(field, d), "lsfield depth");
+      lf::Manifest m;
+      m.source = {{"depth", "estimated (lsfield depth)"}};
       write_output(field, out, m, encoding);
       return 0;
     }

@@ -21,7 +21,7 @@ namespace lightshop::lightfield {
 namespace {
 
 // Raised when an importer's output for the same files changes, so that older entries miss.
-constexpr int kImporterVersion = 1;
+constexpr int kImporterVersion = 2;  // 2: HCI imports carry the ground truth as depth
 // The [source] note of an entry that holds its whole key (the file name is only its hash).
 constexpr const char* kKeyNote = "import_cache_key";
 // Well below the .lsf metadata limit (1 MiB): about 10 000 source files.

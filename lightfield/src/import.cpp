@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
 #include "image_decode.h"
 #include "lightshop/input/read_file.h"
 #include "lightshop/lightfield/color.h"
+#include "lightshop/lightfield/depth.h"
 #include "lightshop/lightfield/error.h"
 
 namespace fs = std::filesystem;
@@ -231,6 +233,50 @@ Imported load_views(const std::vector<fs::path>& files, const Geometry& g, const
   return out;
 }
 
+// The benchmark's ground truth as depth: `gt_disp_lowres.pfm` is the centre view's disparity
+// (camera cols*rows/2, as the benchmark's get_center_cam), `gt_disp_lowres_Cam###.pfm` a view's
+// own where present. Disparity becomes depth through the imported geometry (depth.h), which is
+// the benchmark's disp2depth. Views without a file get NaN (unknown). Returns what was read,
+// for the [source] notes, or "" when nothing was.
+std::string hci_depth(LightField& lf, const fs::path& src) {
+  const int views = lf.cols() * lf.rows();
+  const int centre = views / 2;
+  std::vector<std::pair<int, fs::path>> maps;
+  std::error_code ec;
+  for (int v = 0; v < views; ++v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "gt_disp_lowres_Cam%03d.pfm", v);
+    if (fs::exists(src / b, ec)) maps.emplace_back(v, src / b);
+  }
+  bool centre_file = false;
+  if (std::none_of(maps.begin(), maps.end(), [&](const auto& m) { return m.first == centre; }) &&
+      fs::exists(src / "gt_disp_lowres.pfm", ec)) {
+    maps.emplace_back(centre, src / "gt_disp_lowres.pfm");
+    centre_file = true;
+  }
+  if (maps.empty()) return "";
+  const DisparityGeometry dg = disparity_geometry(lf.geometry(), lf.width(), lf.height());
+  const std::size_t n = static_cast<std::size_t>(lf.width()) * static_cast<std::size_t>(lf.height());
+  std::vector<float> depth(n * static_cast<std::size_t>(views), std::numeric_limits<float>::quiet_NaN());
+  for (const auto& [v, path] : maps) {
+    DepthMap d = read_depth_map(path, 1, lf.width(), lf.height());
+    for (std::size_t i = 0; i < n; ++i) {
+      const float disp = d.values[i];
+      if (std::isnan(disp)) continue;
+      const double z = depth_from_disparity(dg, disp);
+      if (!(z > 0))
+        throw Error(ErrorKind::data, codes::depth_value, path.string(),
+                    "disparity " + std::to_string(disp) + " at pixel (" + std::to_string(i % lf.width()) + ", " +
+                        std::to_string(i / lf.width()) + ") puts the point behind the cameras (the limit is " +
+                        std::to_string(-dg.step_over_pixel) + " with this geometry)");
+      depth[static_cast<std::size_t>(v) * n + i] = static_cast<float>(z);
+    }
+  }
+  lf.set_depth(std::move(depth), src.string());
+  if (centre_file && maps.size() == 1) return "gt_disp_lowres.pfm (centre view " + std::to_string(centre) + ")";
+  return std::to_string(maps.size()) + " disparity maps (gt_disp_lowres*.pfm)";
+}
+
 }  // namespace
 
 Imported import_stanford(const fs::path& src, const ImportOptions& options) {
@@ -391,12 +437,14 @@ Imported import_hci(const fs::path& src, const ImportOptions& options) {
   g.two_plane.st_max = {half_w, half_h};
   g.two_plane.st_z = -focus_m;
   Imported out = load_views(files, g, options, src);
+  std::string depth_note = hci_depth(out.lightfield, src);
   out.manifest.source = {{"format", "hci"},
                          {"parameters", have_cfg ? cfg_path.string() : std::string("defaults")},
                          {"focal_length_mm", num(focal_mm)},
                          {"sensor_size_mm", num(sensor_mm)},
                          {"baseline_mm", num(baseline_mm)},
                          {"focus_distance_m", num(focus_m)}};
+  if (!depth_note.empty()) out.manifest.source["depth"] = depth_note;
   return out;
 }
 

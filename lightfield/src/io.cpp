@@ -14,6 +14,7 @@
 #include "lightshop/lightfield/cache.h"
 #include "lightshop/lightfield/image_codec.h"
 #include "lightshop/lightfield/color.h"
+#include "lightshop/lightfield/depth.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/import.h"
 #include "lightshop/lightfield/lsf.h"
@@ -327,7 +328,33 @@ LightField load_views(const fs::path& folder, const Manifest& m, const LoadOptio
                           manifest_name + ")");
         files[static_cast<std::size_t>((r * g.cols + c) * lpv + s)] = f;
       }
-  return detail::load_file_list(files, g, m.content, m.premultiplied, options, manifest_name);
+  std::vector<fs::path> depth_files;
+  if (!m.depth.empty()) {
+    for (int r = 0; r < g.rows; ++r)
+      for (int c = 0; c < g.cols; ++c) {
+        fs::path f = folder / depth_file_name(m, c, r);
+        std::string problem = input::regular_file_problem(f);
+        if (!problem.empty())
+          throw Error(ErrorKind::io, problem == "no such file" ? codes::image_missing : codes::io, f.string(),
+                      "depth map of view (col " + std::to_string(c) + ", row " + std::to_string(r) + ") " +
+                          (problem == "no such file" ? std::string("is missing") : problem) + " (named by " +
+                          manifest_name + ")");
+        depth_files.push_back(f);
+      }
+  }
+  LightField lf = detail::load_file_list(files, g, m.content, m.premultiplied, options, manifest_name);
+  if (!depth_files.empty()) {
+    const std::size_t n = static_cast<std::size_t>(lf.width()) * static_cast<std::size_t>(lf.height());
+    std::vector<float> depth(n * depth_files.size());
+    detail::parallel_for(static_cast<int>(depth_files.size()), options.threads, [&](int v) {
+      const fs::path& f = depth_files[static_cast<std::size_t>(v)];
+      DepthMap dm = read_depth_map(f, m.depth_scale, lf.width(), lf.height());
+      check_depth_values(f.string(), dm.values, dm.width);
+      std::copy(dm.values.begin(), dm.values.end(), depth.begin() + static_cast<std::ptrdiff_t>(n * v));
+    });
+    lf.set_depth(std::move(depth), manifest_name);
+  }
+  return lf;
 }
 
 LightField load_folder(const fs::path& folder, const LoadOptions& options) {
@@ -392,6 +419,7 @@ Manifest manifest_for(const LightField& lf) {
     m.images = lf.content() == Content::color ? "view_{row:04}_{col:04}.png"
                                               : "ray_{row:04}_{col:04}_{layer}.exr";
   }
+  if (lf.has_depth()) m.depth = lf.cols() > 100 || lf.rows() > 100 ? "depth_{row:04}_{col:04}.pfm" : "depth_{row:02}_{col:02}.pfm";
   return m;
 }
 
@@ -421,6 +449,10 @@ void save_folder(const LightField& lf, const fs::path& folder, Manifest manifest
               lf, l, tmp / view_file_name(m, view % lf.cols(), view / lf.cols(), l % lf.layers_per_view()));
         },
         progress);
+    if (lf.has_depth())
+      detail::parallel_for(lf.cols() * lf.rows(), 0, [&](int v) {
+        write_pfm(tmp / depth_file_name(m, v % lf.cols(), v / lf.cols()), lf.width(), lf.height(), lf.view_depth(v));
+      });
     std::ofstream out(tmp / "lightfield.toml", std::ios::binary);
     out << format_manifest(m);
     out.close();

@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "lightshop/lightfield/color.h"
+#include "lightshop/lightfield/depth.h"
 #include "lightshop/lightfield/error.h"
 #include "parallel.h"
 
@@ -204,6 +205,7 @@ LightField LightField::converted(Encoding target, const std::function<void(int, 
                 std::string("ray tables need a float encoding (rgba16f or rgba32f), not ") +
                     to_string(target));
   LightField out(geometry_, content_, target, width_, height_);
+  out.depth_ = depth_;
   if (target == encoding_) {
     std::memcpy(out.writable_, bytes_.data(), bytes_.size());
     return out;
@@ -257,6 +259,29 @@ LightField LightField::converted(Encoding target, const std::function<void(int, 
       },
       progress);
   return out;
+}
+
+std::span<const float> LightField::depth() const {
+  if (!depth_) return {};
+  return *depth_;
+}
+
+std::span<const float> LightField::view_depth(int view) const {
+  if (!depth_ || view < 0 || view >= geometry_.view_count()) return {};
+  const std::size_t n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  return std::span<const float>(*depth_).subspan(static_cast<std::size_t>(view) * n, n);
+}
+
+void LightField::set_depth(std::vector<float> values, const std::string& source) {
+  if (content_ != Content::color)
+    throw Error(ErrorKind::data, codes::depth_value, source, "a ray table carries no depth");
+  const std::size_t n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) *
+                        static_cast<std::size_t>(geometry_.view_count());
+  if (values.size() != n)
+    throw Error(ErrorKind::data, codes::depth_size, source,
+                std::to_string(values.size()) + " depth values for " + std::to_string(n) + " pixels");
+  check_depth_values(source, values);
+  depth_ = std::make_shared<const std::vector<float>>(std::move(values));
 }
 
 }  // namespace lightshop::lightfield

@@ -21,7 +21,8 @@ namespace {
 
 constexpr unsigned char kMagic[8] = {0x89, 'L', 'S', 'F', '\r', '\n', 0x1A, '\n'};
 constexpr std::uint64_t kMaxMetadata = 1 << 20;  // a manifest is a few hundred bytes
-constexpr std::size_t kLsfReservedOffset = 88;   // bytes 88..127: reserved, zero
+constexpr std::size_t kLsfReservedOffset = 88;   // version 1: bytes 88..127 reserved, zero
+constexpr std::size_t kLsfDepthFieldsEnd = 104;  // version 2: depth offset and size at 88, 96
 
 // Header fields, little-endian, at fixed offsets (docs/lightfield-format.md).
 struct Header {
@@ -29,6 +30,7 @@ struct Header {
   std::uint64_t file_size, metadata_offset, metadata_size, payload_offset, payload_size,
       layer_stride;
   std::uint32_t encoding, width, height, layers, content, flags;
+  std::uint64_t depth_offset, depth_size;  // version 2
 };
 
 template <typename T>
@@ -58,6 +60,8 @@ Header decode_header(const unsigned char* b) {
   h.layers = get<std::uint32_t>(b + 76);
   h.content = get<std::uint32_t>(b + 80);
   h.flags = get<std::uint32_t>(b + 84);
+  h.depth_offset = get<std::uint64_t>(b + 88);
+  h.depth_size = get<std::uint64_t>(b + 96);
   return h;
 }
 
@@ -104,8 +108,9 @@ LsfInfo open_and_validate(const fs::path& path, Fd& fd) {
   }
   if (std::memcmp(b, kMagic, 8) != 0) throw bad(codes::lsf_magic, "not a packed light field (.lsf): bad magic");
   Header h = decode_header(b);
-  if (h.version != kLsfVersion)
+  if (h.version != kLsfVersionWithoutDepth && h.version != kLsfVersion)
     throw bad(codes::lsf_version, "version " + std::to_string(h.version) + " is not supported (this build reads " +
+                                      std::to_string(kLsfVersionWithoutDepth) + " and " +
                                       std::to_string(kLsfVersion) + ")");
   if (h.header_size != kLsfHeaderSize) throw bad(codes::lsf_header, "bad header size " + std::to_string(h.header_size));
   if (h.file_size != actual)
@@ -124,10 +129,18 @@ LsfInfo open_and_validate(const fs::path& path, Fd& fd) {
   if (h.encoding > static_cast<std::uint32_t>(Encoding::rgba32f))
     throw bad(codes::lsf_header, "unknown encoding " + std::to_string(h.encoding));
   if (h.content > 1) throw bad(codes::lsf_header, "unknown content " + std::to_string(h.content));
-  // Version 1 defines no flags and no reserved field: a file that sets them was written by a
-  // newer or broken writer whose meaning this reader would silently ignore.
-  if (h.flags != 0) throw bad(codes::lsf_header, "unknown flags " + std::to_string(h.flags) + " (version 1 defines none)");
-  for (std::size_t i = kLsfReservedOffset; i < kLsfHeaderSize; ++i)
+  // Version 1 defines no flags and no reserved field, version 2 the depth flag and its two
+  // fields: a file that sets more was written by a newer or broken writer whose meaning this
+  // reader would silently ignore.
+  const bool v2 = h.version == kLsfVersion;
+  const std::uint32_t known_flags = v2 ? kLsfFlagDepth : 0;
+  if (h.flags & ~known_flags)
+    throw bad(codes::lsf_header, "unknown flags " + std::to_string(h.flags) + " (version " +
+                                     std::to_string(h.version) + (v2 ? " defines only 1, depth)" : " defines none)"));
+  const bool has_depth = (h.flags & kLsfFlagDepth) != 0;
+  if (!has_depth && (h.depth_offset != 0 || h.depth_size != 0) && v2)
+    throw bad(codes::lsf_header, "depth fields set without the depth flag");
+  for (std::size_t i = v2 ? kLsfDepthFieldsEnd : kLsfReservedOffset; i < kLsfHeaderSize; ++i)
     if (b[i] != 0)
       throw bad(codes::lsf_header, "reserved header byte " + std::to_string(i) + " is " + std::to_string(b[i]) +
                                        ", must be zero");
@@ -144,6 +157,16 @@ LsfInfo open_and_validate(const fs::path& path, Fd& fd) {
   if (h.payload_size != lb * h.layers)
     throw bad(codes::lsf_truncated, "payload is " + std::to_string(h.payload_size) + " bytes, expected " +
                                         std::to_string(lb * h.layers));
+  if (has_depth) {
+    const std::uint64_t expected = static_cast<std::uint64_t>(h.width) * h.height * h.layers * 4;
+    if (h.content != 0) throw bad(codes::lsf_header, "a ray table cannot carry a depth plane");
+    if (h.depth_offset % kLsfPayloadAlignment != 0 || !fits(h.depth_offset, h.depth_size) ||
+        h.depth_offset < h.payload_offset + h.payload_size)
+      throw bad(codes::lsf_truncated, "depth plane outside the file, misaligned or over the payload");
+    if (h.depth_size != expected)
+      throw bad(codes::lsf_truncated, "depth plane is " + std::to_string(h.depth_size) + " bytes, expected " +
+                                          std::to_string(expected) + " (one float per pixel of every view)");
+  }
   std::string meta(h.metadata_size, '\0');
   if (!read_exact(fd.fd, meta.data(), meta.size(), h.metadata_offset))
     throw Error(ErrorKind::io, codes::io, name, "cannot read the metadata");
@@ -165,6 +188,9 @@ LsfInfo open_and_validate(const fs::path& path, Fd& fd) {
   info.width = static_cast<int>(h.width);
   info.height = static_cast<int>(h.height);
   info.layers = static_cast<int>(h.layers);
+  info.has_depth = has_depth;
+  info.depth_offset = h.depth_offset;
+  info.depth_size = h.depth_size;
   return info;
 }
 
@@ -175,6 +201,15 @@ struct Mapping {
     if (base) ::munmap(base, size);
   }
 };
+
+// The depth plane, read (copied) rather than mapped: a depth map is a quarter of an rgba32f
+// payload at most, and its values are checked once here.
+std::vector<float> read_depth_plane(int fd, const LsfInfo& info, const std::string& name) {
+  std::vector<float> depth(static_cast<std::size_t>(info.depth_size / 4));
+  if (!read_exact(fd, depth.data(), static_cast<std::size_t>(info.depth_size), info.depth_offset))
+    throw Error(ErrorKind::io, codes::io, name, "cannot read the depth plane");
+  return depth;
+}
 
 }  // namespace
 
@@ -197,8 +232,10 @@ LightField load_lsf(const fs::path& path) {
   // Loading is followed by reading everything (an upload or a conversion): read ahead.
   ::madvise(p, map->size, MADV_WILLNEED | MADV_SEQUENTIAL);
   auto* payload = static_cast<const std::byte*>(p) + info.payload_offset;
-  return LightField(info.manifest.geometry, info.manifest.content, info.encoding, info.width,
-                    info.height, map, {payload, static_cast<std::size_t>(info.payload_size)});
+  LightField lf(info.manifest.geometry, info.manifest.content, info.encoding, info.width,
+                info.height, map, {payload, static_cast<std::size_t>(info.payload_size)});
+  if (info.has_depth) lf.set_depth(read_depth_plane(fd.fd, info, path.string()), path.string() + "[depth]");
+  return lf;
 }
 
 void save_lsf(const LightField& source, const fs::path& path, Encoding encoding,
@@ -222,11 +259,16 @@ void save_lsf(const LightField& source, const fs::path& path, Encoding encoding,
   const std::uint64_t payload_off =
       (meta_off + meta.size() + kLsfPayloadAlignment - 1) / kLsfPayloadAlignment * kLsfPayloadAlignment;
   const std::uint64_t payload_size = lf->payload().size();
+  const bool depth = source.has_depth();
+  const std::uint64_t depth_off =
+      (payload_off + payload_size + kLsfPayloadAlignment - 1) / kLsfPayloadAlignment * kLsfPayloadAlignment;
+  const std::uint64_t depth_size = depth ? source.depth().size() * sizeof(float) : 0;
+  const std::uint64_t file_size = depth ? depth_off + depth_size : payload_off + payload_size;
   unsigned char h[kLsfHeaderSize] = {};
   std::memcpy(h, kMagic, 8);
-  put<std::uint32_t>(h + 8, kLsfVersion);
+  put<std::uint32_t>(h + 8, depth ? kLsfVersion : kLsfVersionWithoutDepth);
   put<std::uint32_t>(h + 12, kLsfHeaderSize);
-  put<std::uint64_t>(h + 16, payload_off + payload_size);
+  put<std::uint64_t>(h + 16, file_size);
   put<std::uint64_t>(h + 24, meta_off);
   put<std::uint64_t>(h + 32, meta.size());
   put<std::uint64_t>(h + 40, payload_off);
@@ -237,6 +279,11 @@ void save_lsf(const LightField& source, const fs::path& path, Encoding encoding,
   put<std::uint32_t>(h + 72, static_cast<std::uint32_t>(lf->height()));
   put<std::uint32_t>(h + 76, static_cast<std::uint32_t>(lf->layer_count()));
   put<std::uint32_t>(h + 80, lf->content() == Content::ray_table ? 1u : 0u);
+  if (depth) {
+    put<std::uint32_t>(h + 84, kLsfFlagDepth);
+    put<std::uint64_t>(h + 88, depth_off);
+    put<std::uint64_t>(h + 96, depth_size);
+  }
   write_atomically(path, [&](const fs::path& tmp) {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) throw Error(ErrorKind::io, codes::io, path.string(), std::string("cannot create: ") + std::strerror(errno));
@@ -245,6 +292,11 @@ void save_lsf(const LightField& source, const fs::path& path, Encoding encoding,
               std::fwrite(meta.data(), 1, meta.size(), f) == meta.size() &&
               std::fwrite(pad.data(), 1, pad.size(), f) == pad.size() &&
               std::fwrite(lf->payload().data(), 1, payload_size, f) == payload_size;
+    if (ok && depth) {
+      std::vector<unsigned char> gap(static_cast<std::size_t>(depth_off - payload_off - payload_size), 0);
+      ok = std::fwrite(gap.data(), 1, gap.size(), f) == gap.size() &&
+           std::fwrite(source.depth().data(), 1, depth_size, f) == depth_size;
+    }
     ok = (std::fclose(f) == 0) && ok;
     if (!ok) throw Error(ErrorKind::io, codes::io, path.string(), std::string("cannot write: ") + std::strerror(errno));
   });

@@ -174,45 +174,61 @@ Manifest parse_manifest(const std::string& text, const std::string& file, bool r
   if (require_images && m.images.empty())
     r.fail(codes::manifest_value, table.get("images"), "`images` must not be empty");
 
-  if (!m.images.empty()) {
-    // Every placeholder must be known, and the names must tell the views apart.
-    const toml::node* in = table.get("images");
+  // Every placeholder must be known, and the names must tell the views apart.
+  auto check_pattern = [&](const std::string& pattern, const char* key, bool allow_layer) {
+    const toml::node* in = table.get(key);
+    const std::string k = std::string("`") + key + "`";
     // Views live in the light field's folder (or below it): a pattern may not leave it.
-    if (input::has_nul(m.images))
-      r.fail(codes::manifest_value, in, "`images` must not contain a NUL character");
-    if (m.images.front() == '/')
-      r.fail(codes::manifest_value, in, "`images` must be relative to the light field's folder, not absolute");
-    for (std::size_t start = 0; start <= m.images.size();) {
-      std::size_t slash = m.images.find('/', start);
-      if (slash == std::string::npos) slash = m.images.size();
-      if (m.images.compare(start, slash - start, "..") == 0 && slash - start == 2)
-        r.fail(codes::manifest_value, in, "`images` must stay inside the light field's folder (no `..`)");
+    if (input::has_nul(pattern))
+      r.fail(codes::manifest_value, in, k + " must not contain a NUL character");
+    if (pattern.front() == '/')
+      r.fail(codes::manifest_value, in, k + " must be relative to the light field's folder, not absolute");
+    for (std::size_t start = 0; start <= pattern.size();) {
+      std::size_t slash = pattern.find('/', start);
+      if (slash == std::string::npos) slash = pattern.size();
+      if (pattern.compare(start, slash - start, "..") == 0 && slash - start == 2)
+        r.fail(codes::manifest_value, in, k + " must stay inside the light field's folder (no `..`)");
       start = slash + 1;
     }
     bool has_row = false, has_col = false, has_index = false, has_layer = false;
-    for (std::size_t i = m.images.find('{'); i != std::string::npos; i = m.images.find('{', i + 1)) {
-      std::size_t close = m.images.find('}', i);
-      if (close == std::string::npos) r.fail(codes::manifest_value, in, "`images` has an unclosed `{`");
-      std::string field = m.images.substr(i + 1, close - i - 1);
+    for (std::size_t i = pattern.find('{'); i != std::string::npos; i = pattern.find('{', i + 1)) {
+      std::size_t close = pattern.find('}', i);
+      if (close == std::string::npos) r.fail(codes::manifest_value, in, k + " has an unclosed `{`");
+      std::string field = pattern.substr(i + 1, close - i - 1);
       std::string name = field.substr(0, field.find(':'));
       if (field.size() > name.size()) {
         std::string spec = field.substr(name.size() + 1);
         if (spec.size() < 2 || spec.size() > 3 || spec[0] != '0' ||
             spec.find_first_not_of("0123456789") != std::string::npos)
-          r.fail(codes::manifest_value, in, "`images`: the format of `{" + field + "}` must be `:0N`");
+          r.fail(codes::manifest_value, in, k + ": the format of `{" + field + "}` must be `:0N`");
       }
       if (name == "row") has_row = true;
       else if (name == "col") has_col = true;
       else if (name == "index") has_index = true;
       else if (name == "layer") has_layer = true;
-      else r.fail(codes::manifest_value, in, "`images`: unknown placeholder `{" + field + "}` (row, col, index, layer)");
+      else r.fail(codes::manifest_value, in, k + ": unknown placeholder `{" + field + "}` (row, col, index, layer)");
     }
     bool distinct = has_index || ((has_row || g.rows == 1) && (has_col || g.cols == 1));
     if (!distinct)
-      r.fail(codes::manifest_value, in, "`images` must contain {index}, or {row} and {col}, to name each view");
-    if (m.content == Content::ray_table && !has_layer)
-      r.fail(codes::manifest_value, in, "`images` of a ray table must contain {layer} (pos, dir)");
+      r.fail(codes::manifest_value, in, k + " must contain {index}, or {row} and {col}, to name each view");
+    if (allow_layer && m.content == Content::ray_table && !has_layer)
+      r.fail(codes::manifest_value, in, k + " of a ray table must contain {layer} (pos, dir)");
+    if (!allow_layer && has_layer)
+      r.fail(codes::manifest_value, in, k + " names one map per view: no {layer}");
+  };
+  if (!m.images.empty()) check_pattern(m.images, "images", true);
+  m.depth = r.string("depth", "");
+  if (const toml::node* dn = table.get("depth")) {
+    if (m.depth.empty()) r.fail(codes::manifest_value, dn, "`depth` must not be empty");
+    if (m.content != Content::color) r.fail(codes::manifest_value, dn, "a ray table carries no depth");
+    check_pattern(m.depth, "depth", false);
   }
+  if (const toml::node* sn = r.get("depth_scale")) {
+    m.depth_scale = r.as_number(sn, "depth_scale");
+    if (!(m.depth_scale > 0)) r.fail(codes::manifest_value, sn, "`depth_scale` must be positive");
+    if (m.depth.empty()) r.fail(codes::manifest_key, sn, "`depth_scale` without `depth`");
+  }
+
 
   if (g.parameterization == Parameterization::two_plane) {
     TwoPlane& t = g.two_plane;
@@ -297,6 +313,10 @@ std::string format_manifest(const Manifest& m) {
   if (m.content != Content::color) o << "content = \"" << to_string(m.content) << "\"\n";
   o << "views = [" << g.cols << ", " << g.rows << "]                        # columns, rows\n";
   if (!m.images.empty()) o << "images = " << fmt_string(m.images) << "\n";
+  if (!m.depth.empty()) {
+    o << "depth = " << fmt_string(m.depth) << "\n";
+    if (m.depth_scale != 1) o << "depth_scale = " << fmt_double(m.depth_scale) << "\n";
+  }
   if (g.parameterization == Parameterization::two_plane) {
     const TwoPlane& t = g.two_plane;
     o << "uv_min = " << fmt_vec2(t.uv_min) << "\n";
@@ -322,7 +342,14 @@ std::string format_manifest(const Manifest& m) {
 }
 
 std::string view_file_name(const Manifest& m, int col, int row, int sublayer) {
-  const std::string& p = m.images;
+  return pattern_file_name(m.images, m.geometry.cols, col, row, sublayer);
+}
+
+std::string depth_file_name(const Manifest& m, int col, int row) {
+  return pattern_file_name(m.depth, m.geometry.cols, col, row, 0);
+}
+
+std::string pattern_file_name(const std::string& p, int cols, int col, int row, int sublayer) {
   std::string out;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p[i] != '{') {
@@ -343,7 +370,7 @@ std::string view_file_name(const Manifest& m, int col, int row, int sublayer) {
     std::string value;
     if (name == "row") value = std::to_string(row);
     else if (name == "col") value = std::to_string(col);
-    else if (name == "index") value = std::to_string(row * m.geometry.cols + col);
+    else if (name == "index") value = std::to_string(row * cols + col);
     else if (name == "layer") value = sublayer == 0 ? "pos" : "dir";
     else value = "{" + field + "}";
     if (!spec.empty() && spec[0] == '0') {

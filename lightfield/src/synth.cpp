@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "lightshop/lightfield/error.h"
 #include "parallel.h"
@@ -99,6 +100,13 @@ struct Scene {
 };
 
 const V kLight = norm({-0.4, 0.7, 0.6});
+
+// The first surface ray o + t d meets, t > 0 (h.prim null where it meets none).
+Hit first_hit(const Scene& s, V o, V d) {
+  Hit h;
+  for (const Prim& p : s.prims) intersect(p, o, d, h);
+  return h;
+}
 
 // Linear premultiplied colour of one ray.
 Rgba shade(const Scene& s, V o, V d) {
@@ -247,6 +255,8 @@ LightField synthesize(const std::string& name, const SynthOptions& o) {
   LightField lf(g, Content::color, Encoding::rgba32f, o.width, o.height);
   auto* out = reinterpret_cast<float*>(lf.mutable_payload().data());
   const int W = o.width, H = o.height, S = o.samples;
+  // Exact depth: the pixel centre's ray, to the first surface it meets, along the camera's axis.
+  std::vector<float> depth(o.depth ? static_cast<std::size_t>(W) * H * g.view_count() : 0);
   detail::parallel_for(
       g.view_count(), o.threads,
       [&](int view) {
@@ -286,9 +296,27 @@ LightField synthesize(const std::string& name, const SynthOptions& o) {
               }
             float* p = dst + (static_cast<std::size_t>(y) * W + x) * 4;
             for (int k = 0; k < 4; ++k) p[k] = static_cast<float>(acc[k] / (S * S));
+            if (o.depth) {
+              V target, axis;
+              const double fx = (x + 0.5) / W, fy = (y + 0.5) / H;
+              if (g.parameterization == Parameterization::two_plane) {
+                target = {t.st_min.x + fx * (t.st_max.x - t.st_min.x), t.st_max.y - fy * (t.st_max.y - t.st_min.y),
+                          t.st_z};
+                axis = {0, 0, t.st_z < t.uv_z ? -1.0 : 1.0};
+              } else {
+                const SpherePlane& sp = g.sphere;
+                target = from(sp.center) + from(cam.right) * ((fx - 0.5) * sp.image_extent.x) +
+                         from(cam.up) * ((0.5 - fy) * sp.image_extent.y);
+                axis = from(cam.forward);
+              }
+              Hit h = first_hit(scene, eye, target - eye);
+              depth[(static_cast<std::size_t>(view) * H + y) * W + x] =
+                  h.prim ? static_cast<float>(dot(h.p - eye, axis)) : std::numeric_limits<float>::infinity();
+            }
           }
       },
       o.progress);
+  if (o.depth) lf.set_depth(std::move(depth), "synth");
   return lf;
 }
 

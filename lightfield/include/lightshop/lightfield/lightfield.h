@@ -140,6 +140,18 @@ class LightField {
   LightField converted(Encoding encoding, const std::function<void(int, int)>& progress = {},
                        bool fast_bc = false) const;
 
+  // Optional depth per view (docs/lightfield-format.md, "Depth"): for each view in view order,
+  // width x height float32 values, image row 0 the top row, each the distance along that
+  // camera's axis to what the pixel sees. NaN: unknown; +infinity: the pixel sees nothing.
+  // Colour light fields only. Shared between copies, like the payload; kept by `converted`.
+  bool has_depth() const { return depth_ != nullptr; }
+  std::span<const float> depth() const;
+  std::span<const float> view_depth(int view) const;
+  // Throws Error (codes::depth_value) when `values` is not view_count x width x height values
+  // accepted by check_depth_values (depth.h), or the light field is a ray table.
+  void set_depth(std::vector<float> values, const std::string& source = "depth");
+  void clear_depth() { depth_.reset(); }
+
  private:
   struct Cache;
   Geometry geometry_;
@@ -150,6 +162,7 @@ class LightField {
   std::span<const std::byte> bytes_;
   std::byte* writable_ = nullptr;
   std::shared_ptr<Cache> cache_;
+  std::shared_ptr<const std::vector<float>> depth_;
 };
 
 }  // namespace lightshop::lightfield

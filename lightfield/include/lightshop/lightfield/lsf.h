@@ -11,7 +11,12 @@
 
 namespace lightshop::lightfield {
 
-inline constexpr std::uint32_t kLsfVersion = 1;
+// Version 2 adds the depth plane (docs/lightfield-format.md, "Depth"); a file without depth is
+// written as version 1, which every reader reads. This build reads both.
+inline constexpr std::uint32_t kLsfVersion = 2;
+inline constexpr std::uint32_t kLsfVersionWithoutDepth = 1;
+// Header flag (version 2): the file carries a depth plane.
+inline constexpr std::uint32_t kLsfFlagDepth = 1;
 inline constexpr std::uint32_t kLsfHeaderSize = 128;
 // The payload starts on a page boundary so a mapping hands aligned memory to the GL driver.
 inline constexpr std::uint64_t kLsfPayloadAlignment = 4096;
@@ -23,12 +28,17 @@ struct LsfInfo {
   std::uint64_t payload_size = 0;
   Encoding encoding = Encoding::rgba8;
   int width = 0, height = 0, layers = 0;
+  // The depth plane: float32, one width x height map per view, after the payload.
+  bool has_depth = false;
+  std::uint64_t depth_offset = 0;
+  std::uint64_t depth_size = 0;
   Manifest manifest;
 };
 
 // Reads and validates the header and metadata only (every size against the file size).
 LsfInfo read_lsf_info(const std::filesystem::path& path);
-// Maps the file; the returned light field borrows the mapping.
+// Maps the file; the returned light field borrows the mapping. A depth plane is read (copied)
+// and checked with check_depth_values.
 LightField load_lsf(const std::filesystem::path& path);
 // Writes `lf` in `encoding` (converted as needed), atomically.
 // `fast_bc`: see LightField::converted.

@@ -20,6 +20,9 @@ struct SynthOptions {
   int width = 128, height = 128;
   Parameterization parameterization = Parameterization::two_plane;
   int samples = 4;  // per pixel side: samples^2 stratified samples give antialiased alpha
+  // Exact depth per view (LightField::depth): each pixel centre's ray to the first surface it
+  // meets, along the camera's axis; +infinity where it meets none.
+  bool depth = true;
   Progress progress;
   int threads = 0;
 };
