@@ -190,6 +190,19 @@ class LightField:
         read-only and without a copy: uint8 for rgba8, float16 for rgba16f, float32 for rgba32f."""
         return self._native.views()
 
+    @property
+    def depth(self) -> Optional[np.ndarray]:
+        """The depth per view (docs/lightfield-format.md, "Depth") as float32 ``[rows, cols, height,
+        width]``, read-only and without a copy, or None when the light field has none: each value the
+        distance along that view's camera axis to what the pixel sees; NaN unknown, +inf nothing there.
+        Assign an array of that shape (copied, checked: negative depths raise
+        :class:`LightFieldError` LF603) or None."""
+        return self._native.depth()
+
+    @depth.setter
+    def depth(self, value: Optional[np.ndarray]) -> None:
+        self._native.set_depth(None if value is None else np.asarray(value, dtype=np.float32))
+
     def linear(self) -> np.ndarray:
         """Linear premultiplied float32 ``[rows, cols, height, width, 4]``: the payload itself for
         rgba32f, else decoded once (and kept with the light field)."""

@@ -115,6 +115,30 @@ py::array lightfield_linear(const lfl::LightField& l) {
   return view(py::dtype::of<float>(), owner, f.data(), view_shape(l));
 }
 
+// The depth per view as [rows, cols, height, width] float32, read-only, no copy; None without.
+py::object lightfield_depth(const lfl::LightField& l) {
+  if (!l.has_depth()) return py::none();
+  auto owner = std::make_shared<lfl::LightField>(l);  // shares the depth, no copy
+  return view(py::dtype::of<float>(), owner, owner->depth().data(), {l.rows(), l.cols(), l.height(), l.width()});
+}
+
+// Sets (a copy of) the depth per view, checked as every entry point checks it
+// (LightField::set_depth); None removes it.
+void set_lightfield_depth(lfl::LightField& l, py::object values) {
+  if (values.is_none()) {
+    l.clear_depth();
+    return;
+  }
+  auto a = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(values);
+  if (!a) throw py::type_error("depth must be a float array [rows, cols, height, width]");
+  const std::vector<py::ssize_t> want = {l.rows(), l.cols(), l.height(), l.width()};
+  if (a.ndim() != 4 || !std::equal(want.begin(), want.end(), a.shape()))
+    throw py::value_error("depth must have the shape [rows, cols, height, width] = [" + std::to_string(l.rows()) +
+                          ", " + std::to_string(l.cols()) + ", " + std::to_string(l.height()) + ", " +
+                          std::to_string(l.width()) + "]");
+  l.set_depth(std::vector<float>(a.data(), a.data() + a.size()), "depth");
+}
+
 lfl::TwoPlane two_plane(py::tuple uv_min, py::tuple uv_max, double uv_z, py::tuple st_min, py::tuple st_max,
                         double st_z) {
   lfl::TwoPlane t;
@@ -517,6 +541,8 @@ PYBIND11_MODULE(_lightshop, m) {
       .def_property("geometry", [](const lfl::LightField& l) { return l.geometry().two_plane; },
                     [](lfl::LightField& l, const lfl::TwoPlane& t) { l.geometry().two_plane = t; })
       .def("views", &lightfield_views)
+      .def("depth", &lightfield_depth)
+      .def("set_depth", &set_lightfield_depth)
       .def("linear", &lightfield_linear)
       .def("converted", [](const lfl::LightField& l, const std::string& encoding, bool fast) {
         py::gil_scoped_release release;

@@ -87,6 +87,7 @@ TEST(Lsf, RayTableNeedsFloat) {
 TEST(Lsf, TruncatedJunkAndAbsurdHeadersFailCleanly) {
   lftest::TempDir tmp;
   lf::LightField a = small_scene().converted(lf::Encoding::rgba8);
+  a.clear_depth();  // a version 1 file (tests/lightfield/depth_test.cpp covers version 2)
   fs::path good = tmp / "good.lsf";
   lf::save_lsf(a, good, lf::Encoding::rgba8);
   std::string bytes = lftest::read_file(good);
