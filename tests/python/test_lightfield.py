@@ -97,3 +97,27 @@ def test_import_hci_and_stanford():
     if knights.exists():
         k = ls.LightField.open(knights, format="stanford")
         assert (k.rows, k.cols) == (17, 17)
+
+
+def test_depth_is_numpy_and_round_trips_through_a_pack(tmp_path):
+    field = ls.LightField.from_numpy(pattern_views(2, 3, 4, 5))
+    assert field.depth is None
+    depth = np.arange(2 * 3 * 4 * 5, dtype=np.float32).reshape(2, 3, 4, 5) * 0.5
+    depth[0, 0, 0, 0] = np.nan
+    depth[1, 2, 3, 4] = np.inf
+    field.depth = depth
+    got = field.depth
+    assert got.shape == (2, 3, 4, 5) and got.dtype == np.float32 and not got.flags.writeable
+    np.testing.assert_array_equal(got, depth)
+    field.pack(tmp_path / "d.lsf")
+    back = ls.LightField.open(tmp_path / "d.lsf")
+    np.testing.assert_array_equal(back.depth, depth)
+    # One validator: a negative depth is refused here as in files (LF603), a wrong shape too.
+    bad = depth.copy()
+    bad[0, 1, 2, 3] = -1
+    with pytest.raises(ls.LightFieldError, match="LF603"):
+        field.depth = bad
+    with pytest.raises(ValueError):
+        field.depth = depth[:, :, :2]
+    field.depth = None
+    assert field.depth is None
