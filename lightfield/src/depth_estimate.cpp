@@ -1,5 +1,7 @@
 #include "lightshop/lightfield/depth_estimate.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -189,6 +191,19 @@ DisparityMap estimate_disparity(const LightField& lf, const DepthEstimateOptions
   if (cols * rows < 2)
     throw Error(ErrorKind::data, codes::depth_estimate, "", "one view: nothing to compare it with");
 
+  // Memory, before any is spent: the cross's grey views, and per thread the four half-arm costs,
+  // two slices, the best-label records and the guided filter's scratch (about 16 maps).
+  const int threads = detail::thread_count(o.threads, labels);
+  {
+    const double maps = (cols + rows + 4) + 16.0 * threads;
+    const double bytes = maps * static_cast<double>(w) * h * sizeof(float);
+    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+    if (pages > 0 && page > 0 && bytes > static_cast<double>(pages) * static_cast<double>(page))
+      throw Error(ErrorKind::data, codes::limit, "",
+                  "estimating depth needs about " +
+                      std::to_string(static_cast<long long>(bytes / (1 << 20))) +
+                      " MiB, more than this machine's memory (fewer --threads need less)");
+  }
   // The cross: the centre row and the centre column, split into four half-arms.
   Image centre = grey_view(lf, centre_view);
   std::vector<Image> images;
@@ -207,7 +222,6 @@ DisparityMap estimate_disparity(const LightField& lf, const DepthEstimateOptions
   const std::size_t n = static_cast<std::size_t>(w) * h;
   const GuidedFilter gf(centre, w, h, kGuidedRadius, kGuidedEps);
 
-  const int threads = detail::thread_count(o.threads, labels);
   struct Best {
     Image cost, before, after;
     std::vector<int> label;
