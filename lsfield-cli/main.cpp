@@ -14,7 +14,9 @@
 #include <string>
 #include <vector>
 #include <algorithm>
+#include <memory>
 
+#include "lightshop/input/progress.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/import.h"
 #include "lightshop/lightfield/io.h"
@@ -27,15 +29,20 @@ namespace lf = lightshop::lightfield;
 
 namespace {
 
-// Progress goes to stderr only when it is a terminal, so logs and tests stay clean.
+bool g_quiet = false;  // -q: no progress and no `wrote FILE`
+
+// Progress goes to stderr only when it is a terminal and the run is not quiet, so logs and tests
+// stay clean (input/progress.h, the reporter lsrender uses too).
 lf::Progress progress_for(const std::string& label) {
-  if (!::isatty(2)) return {};
-  return [label](int done, int total) {
-    std::fprintf(stderr, "\r%s %d/%d", label.c_str(), done, total);
-    if (done == total) std::fputc('\n', stderr);
-    std::fflush(stderr);
+  auto progress = std::make_shared<lightshop::input::Progress>("lsfield", label, g_quiet);
+  if (!progress->active()) return {};
+  return [progress](int done, int total) {
+    progress->update(done, total);
+    if (done == total) progress->done();
   };
 }
+
+void report_written(const fs::path& path) { lightshop::input::report_written("lsfield", path, g_quiet); }
 
 // "17x9": two decimal numbers of at most six digits around `sep`.
 bool parse_pair(const std::string& text, char sep, int& a, int& b) {
@@ -105,6 +112,7 @@ void write_output(const lf::LightField& field, const fs::path& out, const lf::Ma
     if (!encoding.empty()) usage_error("--encoding applies to .lsf outputs only");
     lf::save_folder(field, out, m, progress_for("writing"));
   }
+  report_written(out);
 }
 
 nlohmann::json vec(lf::Vec2 v) { return nlohmann::json::array({v.x, v.y}); }
@@ -240,6 +248,8 @@ int main(int argc, char** argv) {
   CLI::App app{"lsfield: import, pack, inspect and synthesise light fields"};
   app.set_version_flag("--version", std::string("lsfield ") + LIGHTSHOP_VERSION);
   app.require_subcommand(1);
+  app.add_flag("-q,--quiet", g_quiet, "no progress and no `wrote FILE` lines");
+  app.fallthrough();  // -q after the subcommand too
 
   std::string src, out, format, grid, pattern, parameters, encoding, views, size, center,
       parameterization;
@@ -347,6 +357,7 @@ int main(int argc, char** argv) {
         m = lf::read_manifest((fs::path(src) / "lightfield.toml").string());
       lf::save_lsf(field, out, encoding_option(encoding, default_encoding(field)), m, progress_for("packing"),
                    g_fast_bc);
+      report_written(out);
       return 0;
     }
     if (*exp) {

@@ -45,13 +45,15 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: lsrender SCENE.toml SHADER.lsl -o OUT.(png|exr|jpg|tif) [options]\n"
+    "       lsrender SCENE.toml SHADER.lsl --frames A-B -o OUT.(mp4|webm|gif) [options]\n"
     "       lsrender SHADER.lsl -o OUT... [options]   (the scene the shader names on its first\n"
     "       line, `// lightshop: scene=PATH`, else scene.toml beside it)\n"
     "\n"
     "Renders a LightShop scene with a ray-shading program, headless.\n"
     "\n"
     "options:\n"
-    "  -o OUT                 output image; with --frames, a pattern holding %04d\n"
+    "  -o OUT                 output image; with --frames, a pattern holding %04d, or one video\n"
+    "                         file (.mp4 H.264, .webm VP9, .gif; docs/animation.md)\n"
     "  --size WxH             output size in pixels (default 512x512)\n"
     "  --camera NAME          render through this camera (its name or id) instead of the one the\n"
     "                         program reads; OLD=NAME when it reads several\n"
@@ -410,9 +412,13 @@ int main(int argc, char** argv) {
   }
   if (o.cpu && o.watch) return usage_error("--watch needs a window: it cannot be combined with --backend cpu");
   if (o.output.empty() && o.bench == 0 && !o.watch && !o.trace) return usage_error("-o OUT is required");
-  if (!o.output.empty() && !runtime::is_supported_image_path(o.output))
-    return usage_error("cannot tell the image type of `" + o.output + "` (use .png, .jpg, .tif or .exr)");
-  if (o.frames) {
+  const bool video = !o.output.empty() && runtime::video_format(o.output);
+  if (!o.output.empty() && !video && !runtime::is_supported_image_path(o.output))
+    return usage_error("cannot tell the image type of `" + o.output +
+                       "` (use .png, .jpg, .tif or .exr, or .mp4, .webm or .gif for a video)");
+  if (video) {
+    if (o.bench || o.watch || o.trace) return usage_error("a video output cannot be combined with --bench or --watch");
+  } else if (o.frames) {
     size_t at = 0, length = 0;
     int width = 0;
     if (o.output.empty() || !lsrender::frame_pattern(o.output, at, length, width))
@@ -430,8 +436,8 @@ int main(int argc, char** argv) {
   o.outputs.overwrite = o.overwrite;
   o.outputs.quiet = o.quiet;
   if (std::string why = lsrender::check_outputs(o.outputs, o.bench > 0 || o.watch); !why.empty()) return usage_error(why);
-  // A sequence makes its folders as it goes; a single image needs its folder.
-  if (!o.output.empty() && !o.frames) {
+  // A sequence makes its folders as it goes; a single image or a video needs its folder.
+  if (!o.output.empty() && (!o.frames || video)) {
     fs::path parent = fs::path(o.output).parent_path();
     std::error_code ec;
     if (!parent.empty() && !fs::is_directory(parent, ec)) {

@@ -7,6 +7,7 @@
 #include <system_error>
 #include <type_traits>
 
+#include "lightshop/input/progress.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/import.h"
 #include "lightshop/runtime/accumulate.h"
@@ -16,6 +17,7 @@
 namespace lsrender {
 namespace fs = std::filesystem;
 namespace lf = lightshop::lightfield;
+namespace scene = lightshop::scene;
 
 const char* const kOutputUsage =
     "  --depth D              sample depth: 8 | 16 | half | float (default 8, EXR half); PNG holds\n"
@@ -24,9 +26,12 @@ const char* const kOutputUsage =
     "  --quilt CxR            render a Looking Glass quilt of C x R views from a horizontal sweep\n"
     "                         of the view camera (docs/quilts.md); --size is one view; the name\n"
     "                         gets `_qsCxRaASPECT` before its extension\n"
-    "  --viewcone DEG         with --quilt: the angle the cameras span, degrees (default 35)\n"
+    "  --viewcone DEG         with --quilt: the angle the cameras span, degrees (default 35); `fit`:\n"
+    "                         the widest that keeps them on the sampled light fields' camera planes\n"
     "  --accumulate N         a program that reads LiFrameIndex() is drawn N times (frames 0..N-1)\n"
     "                         and the frames averaged (default 256; 1 to 4096; docs/language.md)\n"
+    "  --quality Q            a video's quality, 0 (smallest) to 100 (best; default 65: H.264 CRF 18,\n"
+    "                         VP9 CRF 22); GIF has none (docs/animation.md)\n"
     "  --shard I/N            with --frames A-B: render only frames A+I, A+I+N, ... (0 <= I < N)\n"
     "  --shard slurm          I and N from the Slurm array task (docs/farm.md)\n";
 
@@ -53,24 +58,62 @@ fs::path final_path(const OutputOptions& o, const std::string& path) {
   return lf::quilt_path(path, o.quilt->cols, o.quilt->rows, static_cast<double>(o.width) / o.height);
 }
 
+// One frame's image, or its quilt (with the views' progress on a terminal).
 template <typename R>
-void write_one(R& renderer, const OutputOptions& o, const fs::path& path) {
-  if (!o.quilt) {
-    runtime::write_image(runtime::render_accumulated(renderer, o.width, o.height, o.accumulate), path,
-                         o.depth);
-    return;
-  }
+runtime::Quilt render_one(R& renderer, const OutputOptions& o) {
+  if (!o.quilt) return {runtime::render_accumulated(renderer, o.width, o.height, o.accumulate), {}};
   runtime::QuiltLayout layout = *o.quilt;
   layout.frames = o.accumulate;
-  runtime::Quilt q = runtime::render_quilt(renderer, o.width, o.height, layout);
-  runtime::write_image(q.image, path, o.depth, runtime::quilt_attributes(q));
+  input::Progress progress("lsrender", "quilt view", o.quiet);
+  return runtime::render_quilt(renderer, o.width, o.height, layout,
+                               [&](int done, int views) { progress.update(done, views); });
+}
+
+template <typename R>
+void write_one(R& renderer, const OutputOptions& o, const fs::path& path) {
+  runtime::Quilt q = render_one(renderer, o);
+  const auto attributes =
+      o.quilt ? runtime::quilt_attributes(q) : std::vector<std::pair<std::string, std::string>>{};
+  runtime::write_image(q.image, path, o.depth, attributes);
+}
+
+// The frames of the range, each rendered and handed to one encoder; the file appears when the
+// last is in. A stop (Ctrl-C) abandons it: a video is one file, so half of one is none.
+template <typename R>
+int write_video(R& renderer, const OutputOptions& o, const fs::path& path,
+                const std::function<bool()>& stop) {
+  const int first = o.frames->first, last = o.frames->second;
+  runtime::VideoOptions v;
+  v.width = o.quilt ? o.quilt->cols * o.width : o.width;
+  v.height = o.quilt ? o.quilt->rows * o.height : o.height;
+  v.fps = o.fps;
+  v.quality = o.quality.value_or(runtime::kDefaultVideoQuality);
+  runtime::VideoWriter video(path, v);
+  input::Progress progress("lsrender", "encoding " + path.string() + ", frame", o.quiet);
+  for (int frame = first; frame <= last; ++frame) {
+    if (stop()) {
+      progress.done();
+      std::fprintf(stderr, "lsrender: stopped after %d of %d frames; %s not written\n", video.frames(),
+                   last - first + 1, path.string().c_str());
+      return 1;
+    }
+    renderer.frame().time = o.time + frame / o.fps;
+    progress.done();  // a quilt's views draw their own line
+    video.add(render_one(renderer, o).image);
+    progress.update(frame - first + 1, last - first + 1);
+  }
+  video.finish();
+  progress.done();
+  input::report_written("lsrender", video.destination(), o.quiet);
+  return 0;
 }
 
 }  // namespace
 
 Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::string& error) {
   const std::string a = args.current();
-  if (a != "--depth" && a != "--quilt" && a != "--viewcone" && a != "--shard" && a != "--accumulate")
+  if (a != "--depth" && a != "--quilt" && a != "--viewcone" && a != "--shard" && a != "--accumulate" &&
+      a != "--quality")
     return Parsed::NotMine;
   std::string v;
   if (!args.take_value(v)) {
@@ -78,6 +121,7 @@ Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::stri
                  : a == "--quilt"      ? " needs CxR, e.g. 8x6"
                  : a == "--viewcone"   ? " needs an angle in degrees"
                  : a == "--accumulate" ? " needs a number of frames, e.g. 256"
+                 : a == "--quality"    ? " needs a number from 0 to 100"
                                        : " needs I/N or slurm");
     return Parsed::Error;
   }
@@ -104,7 +148,11 @@ Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::stri
     layout.cols = c;
     layout.rows = r;
     o.quilt = layout;
+  } else if (a == "--viewcone" && v == "fit") {
+    o.viewcone_fit = true;
+    o.viewcone.reset();
   } else if (a == "--viewcone") {
+    o.viewcone_fit = false;
     double d = 0;
     try {
       size_t used = 0;
@@ -114,7 +162,7 @@ Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::stri
       d = 0;
     }
     if (!(d > 0 && d < 180)) {
-      error = "--viewcone must be an angle between 0 and 180 degrees (got `" + v + "`)";
+      error = "--viewcone must be an angle between 0 and 180 degrees, or `fit` (got `" + v + "`)";
       return Parsed::Error;
     }
     o.viewcone = d;
@@ -126,6 +174,14 @@ Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::stri
       return Parsed::Error;
     }
     o.accumulate = n;
+  } else if (a == "--quality") {
+    int q = 0;
+    if (!parse_int(v, q, 3) || q > runtime::kMaxVideoQuality) {
+      error = "--quality must be a whole number from 0 to " + std::to_string(runtime::kMaxVideoQuality) +
+              " (got `" + v + "`)";
+      return Parsed::Error;
+    }
+    o.quality = q;
   } else {
     o.shard_text = v;
   }
@@ -151,11 +207,47 @@ bool frame_pattern(const std::string& pattern, size_t& at, size_t& length, int& 
   return at != std::string::npos;
 }
 
+std::optional<runtime::VideoFormat> video_output(const OutputOptions& o) {
+  return o.output.empty() ? std::nullopt : runtime::video_format(o.output);
+}
+
+namespace {
+
+// The rules a video output adds; "" when fine.
+std::string check_video(const OutputOptions& o) {
+  const std::optional<runtime::VideoFormat> format = video_output(o);
+  if (!format) return o.quality ? "--quality applies to a video output (-o .mp4, .webm or .gif) only" : "";
+  if (std::string why = runtime::video_support(); !why.empty()) return why;
+  if (!o.frames) return "a video needs --frames A-B (e.g. --frames 1-96 --fps 24)";
+  if (o.output.find('%') != std::string::npos)
+    return "a video is one file: -o names it without a `%` frame number";
+  if (o.shard_text)
+    return "--shard splits a sequence of image files between machines; a video is one file. Render the "
+           "shards as images (-o 'frames/%04d.png') and join them with scripts/slurm/collect.sh "
+           "(docs/farm.md)";
+  if (o.overwrite) return "--overwrite applies to image sequences; a video is always written whole";
+  if (o.depth != runtime::ImageDepth::Default)
+    return "--depth applies to images; a video's frames are 8-bit sRGB";
+  const long long count = static_cast<long long>(o.frames->second) - o.frames->first + 1;
+  if (count > runtime::kMaxVideoFrames)
+    return "--frames " + std::to_string(o.frames->first) + "-" + std::to_string(o.frames->second) + " is " +
+           std::to_string(count) + " frames, more than a video's limit of " +
+           std::to_string(runtime::kMaxVideoFrames);
+  runtime::VideoOptions v;
+  v.width = o.quilt ? o.quilt->cols * o.width : o.width;
+  v.height = o.quilt ? o.quilt->rows * o.height : o.height;
+  v.fps = o.fps;
+  v.quality = o.quality.value_or(runtime::kDefaultVideoQuality);
+  return runtime::video_options_error(*format, v);
+}
+
+}  // namespace
+
 std::string check_outputs(OutputOptions& o, bool interactive) {
-  if (o.viewcone && !o.quilt) return "--viewcone applies to --quilt only";
+  if ((o.viewcone || o.viewcone_fit) && !o.quilt) return "--viewcone applies to --quilt only";
   if (o.quilt) {
     if (interactive) return "--quilt cannot be combined with --bench or --watch";
-    o.quilt->view_cone_degrees = o.viewcone.value_or(lf::kQuiltViewConeDegrees);
+    o.quilt->view_cone_degrees = o.viewcone.value_or(lf::kQuiltViewConeDegrees);  // `fit`: set once loaded
     const long long w = static_cast<long long>(o.quilt->cols) * o.width,
                     h = static_cast<long long>(o.quilt->rows) * o.height;
     // Within what `lsfield import quilt` reads back.
@@ -171,13 +263,14 @@ std::string check_outputs(OutputOptions& o, bool interactive) {
     if (!shard) return error;
     o.shard = *shard;
   }
+  if (std::string why = check_video(o); !why.empty()) return why;
   if (!o.output.empty()) {
     if (std::string why = runtime::image_depth_error(o.output, o.depth); !why.empty()) return why;
     if (o.quilt) {
       // A name that says another layout is refused before anything renders.
       size_t at = 0, length = 0;
       int width = 0;
-      std::string probe = o.frames && frame_pattern(o.output, at, length, width)
+      std::string probe = o.frames && !video_output(o) && frame_pattern(o.output, at, length, width)
                               ? frame_path(o.output, at, length, width, 0)
                               : o.output;
       try {
@@ -193,7 +286,7 @@ std::string check_outputs(OutputOptions& o, bool interactive) {
 }
 
 std::vector<fs::path> output_paths(const OutputOptions& o) {
-  if (!o.frames) return {final_path(o, o.output)};
+  if (!o.frames || video_output(o)) return {final_path(o, o.output)};
   size_t at = 0, length = 0;
   int width = 0;
   frame_pattern(o.output, at, length, width);
@@ -203,12 +296,77 @@ std::vector<fs::path> output_paths(const OutputOptions& o) {
   return paths;
 }
 
+namespace {
+
+// A quilt's view cone against the camera planes of the light fields the program samples: the one
+// `--viewcone fit` asks for, or a warning when the cone given (or the default) sweeps the lens
+// off a plane (docs/quilts.md, "Real captures").
 template <typename R>
-int write_outputs(R& renderer, const OutputOptions& o, const std::function<bool()>& stop) {
+void check_view_cone(const R& renderer, OutputOptions& o) {
+  const std::vector<scene::Camera>& cameras = renderer.scene().cameras;
+  const size_t slot = static_cast<size_t>(renderer.view_camera());
+  const scene::Camera camera = slot < cameras.size() ? cameras[slot] : scene::Camera{};
+  const scene::CameraFrame center = scene::camera_frame(camera, static_cast<double>(o.width) / o.height);
+  const std::vector<runtime::ViewConeFit> fits =
+      runtime::view_cone_fits(center, renderer.scene(), renderer.sampled_colour_geometries());
+  const runtime::ViewConeFit* tightest = nullptr;
+  for (const runtime::ViewConeFit& f : fits)
+    if (!tightest || f.view_cone_degrees < tightest->view_cone_degrees) tightest = &f;
+  auto named = [](const runtime::ViewConeFit& f) {
+    return f.name.empty() ? "light field " + std::to_string(f.lightfield) : "light field `" + f.name + "`";
+  };
+  char numbers[256];
+  if (o.viewcone_fit) {
+    if (!tightest)
+      throw runtime::Error(
+          runtime::codes::view_cone,
+          "--viewcone fit: the view camera's lens centre lies on the camera plane of no light "
+          "field the program samples, so no cone follows from them; give the cone in degrees",
+          2);
+    if (!(tightest->view_cone_degrees > 1e-6))
+      throw runtime::Error(
+          runtime::codes::view_cone,
+          "--viewcone fit: the view camera sits on the edge of " + named(*tightest) +
+              "'s camera plane, so every sweep leaves it; move the camera inside, or give the "
+              "cone in degrees",
+          2);
+    o.quilt->view_cone_degrees = tightest->view_cone_degrees;
+    std::snprintf(numbers, sizeof numbers,
+                  "%.4g° (±%.4g along the camera's right axis at focus distance %.4g)",
+                  tightest->view_cone_degrees, tightest->half_width, center.focal_distance);
+    if (!o.quiet)
+      std::fprintf(stderr, "lsrender: --viewcone fit: %s, from %s\n", numbers, named(*tightest).c_str());
+    return;
+  }
+  if (!tightest || o.quilt->view_cone_degrees <= tightest->view_cone_degrees * (1 + 1e-9)) return;
+  const double reach =
+      center.focal_distance * std::tan(o.quilt->view_cone_degrees * 3.14159265358979323846 / 360);
+  std::snprintf(
+      numbers, sizeof numbers,
+      "the quilt's %.4g° view cone moves the lens ±%.4g along the camera's right axis, past the camera "
+      "plane of ",
+      o.quilt->view_cone_degrees, reach);
+  std::string message = numbers + named(*tightest);
+  std::snprintf(
+      numbers, sizeof numbers,
+      " (±%.4g around the view camera): the outer views see beyond the capture; --viewcone %.4g (or "
+      "--viewcone fit) keeps the sweep on it",
+      tightest->half_width, tightest->view_cone_degrees);
+  std::fprintf(stderr, "lsrender: warning[%s]: %s%s\n", runtime::codes::view_cone, message.c_str(), numbers);
+}
+
+}  // namespace
+
+template <typename R>
+int write_outputs(R& renderer, const OutputOptions& given, const std::function<bool()>& stop) {
+  OutputOptions o = given;
+  if (o.quilt) check_view_cone(renderer, o);
   const std::vector<fs::path> paths = output_paths(o);
+  if (video_output(o)) return write_video(renderer, o, paths.front(), stop);
   if (!o.frames) {
     renderer.frame().time = o.time;
     write_one(renderer, o, paths.front());
+    input::report_written("lsrender", paths.front(), o.quiet);
     return 0;
   }
   const std::vector<int> frames = runtime::shard_frames(o.frames->first, o.frames->second, o.shard);

@@ -1,7 +1,7 @@
 #pragma once
-// lsrender's outputs: single images, sequences (--frames, --shard) and quilts (--quilt), at a
-// chosen sample depth (--depth). Parsing and the frame loop live here, apart from the rest of
-// the command line; the work itself is the runtime's.
+// lsrender's outputs: single images, sequences (--frames, --shard), videos (--frames with -o
+// .mp4/.webm/.gif, --quality) and quilts (--quilt), at a chosen sample depth (--depth). Parsing and the frame
+// loop live here, apart from the rest of the command line; the work itself is the runtime's.
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -14,6 +14,7 @@
 #include "lightshop/runtime/quilt.h"
 #include "lightshop/runtime/renderer.h"
 #include "lightshop/runtime/sequence.h"
+#include "lightshop/runtime/video.h"
 
 namespace lsrender {
 
@@ -34,7 +35,9 @@ struct OutputOptions {
   runtime::ImageDepth depth = runtime::ImageDepth::Default;
   std::optional<runtime::QuiltLayout> quilt;
   std::optional<double> viewcone;
+  bool viewcone_fit = false;  // --viewcone fit: from the light fields' camera planes, once loaded
   std::optional<std::string> shard_text;
+  std::optional<int> quality;  // --quality, for a video
   int accumulate =
       runtime::kDefaultFrameCount;  // --accumulate: frames averaged for a program that reads LiFrameIndex()
   runtime::Shard shard;             // resolved by check_outputs
@@ -45,12 +48,15 @@ struct OutputOptions {
 bool parse_int(const std::string& s, int& out, size_t max_digits = 9);
 
 enum class Parsed { NotMine, Yes, Error };
-// Consumes the current argument (and its value) when it is --quilt, --viewcone, --depth, --shard
-// or --accumulate.
+// Consumes the current argument (and its value) when it is --quilt, --viewcone, --depth, --shard,
+// --accumulate or --quality.
 Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::string& error);
 
 // The one `%d`/`%0Nd` of a frame pattern; false when there is none, or anything else with `%`.
 bool frame_pattern(const std::string& pattern, size_t& at, size_t& length, int& width);
+
+// The video -o names (.mp4, .webm, .gif), if it names one: the frames then go to one file.
+std::optional<runtime::VideoFormat> video_output(const OutputOptions& o);
 
 // Checks the combination once the command line is read and resolves --shard (reading Slurm's
 // variables). "" when fine, else the usage message. `interactive`: --bench or --watch.

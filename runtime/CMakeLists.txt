@@ -21,3 +21,18 @@ target_include_directories(lightshop_runtime PUBLIC include)
 target_link_libraries(lightshop_runtime
   PUBLIC lightshop_compiler lightshop_scene lightshop_scene_contents lightshop_lightfield lightshop_interp
   PRIVATE lightshop_input lightshop_warnings OpenGL::EGL PkgConfig::OSMesa glfw)
+
+# Video files (runtime/src/video.cpp) through FFmpeg's libraries, when they are installed: without
+# them the rest builds and a video output is refused with R0203. LIGHTSHOP_WITH_VIDEO=OFF leaves
+# them out even when present.
+option(LIGHTSHOP_WITH_VIDEO "Encode MP4, WebM and GIF outputs through FFmpeg's libraries when found" ON)
+if(LIGHTSHOP_WITH_VIDEO)
+  pkg_check_modules(FFmpeg IMPORTED_TARGET GLOBAL libavcodec libavformat libavutil libswscale)
+endif()
+if(FFmpeg_FOUND)
+  target_link_libraries(lightshop_runtime PRIVATE PkgConfig::FFmpeg)
+  target_compile_definitions(lightshop_runtime PRIVATE LIGHTSHOP_HAVE_FFMPEG=1)
+  message(STATUS "Video output: FFmpeg ${FFmpeg_libavcodec_VERSION}")
+else()
+  message(STATUS "Video output: off (FFmpeg's libavcodec, libavformat, libswscale not found)")
+endif()

@@ -10,6 +10,7 @@ packages=(
   libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools libpng-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev libsquish-dev
   libimgui-dev libstb-dev xdotool
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   xvfb xauth python3 python3-numpy neovim
   python3-dev python3-venv python3-pip pybind11-dev
   emscripten chromium

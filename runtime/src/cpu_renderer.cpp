@@ -209,3 +209,20 @@ interp::Tracer CpuRenderer::trace(int x, int y, int width, int height) {
 }
 
 }  // namespace lightshop::runtime
+
+namespace lightshop::runtime {
+
+std::map<int, lightfield::Geometry> CpuRenderer::sampled_colour_geometries() const {
+  std::map<int, lightfield::Geometry> out;
+  for (int id : interface().lightfields_used) {
+    const lightfield::LightField* lf = nullptr;
+    if (auto s = supplied_.find(id); s != supplied_.end())
+      lf = &s->second;
+    else if (auto l = loaded_.find(id); l != loaded_.end())
+      lf = &l->second;
+    if (lf && lf->content() == lightfield::Content::color) out.emplace(id, lf->geometry());
+  }
+  return out;
+}
+
+}  // namespace lightshop::runtime

@@ -1,7 +1,10 @@
 #include "lightshop/runtime/quilt.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <optional>
 
 #include "lightshop/runtime/accumulate.h"
 
@@ -56,7 +59,8 @@ namespace {
 
 // Either backend: both take the cameras per frame and say which one the program reads.
 template <typename R>
-Quilt render_quilt_with(R& renderer, int tile_width, int tile_height, const QuiltLayout& layout) {
+Quilt render_quilt_with(R& renderer, int tile_width, int tile_height, const QuiltLayout& layout,
+                        const QuiltProgress& progress) {
   const std::vector<scene::Camera> saved = renderer.scene().cameras;
   const int slot = renderer.view_camera();
   std::vector<scene::Camera> cameras = saved;
@@ -89,6 +93,7 @@ Quilt render_quilt_with(R& renderer, int tile_width, int tile_height, const Quil
       std::memcpy(&quilt.image.rgba[(static_cast<size_t>(y0 + y) * quilt.image.width + x0) * 4],
                   &tile.rgba[static_cast<size_t>(y) * tile_width * 4],
                   static_cast<size_t>(tile_width) * 4 * sizeof(float));
+    if (progress) progress(i + 1, n);
   }
 
   // The geometry in the centre camera's frame: the lens centres span ±D·tan(cone/2) on z = 0, the
@@ -109,12 +114,55 @@ Quilt render_quilt_with(R& renderer, int tile_width, int tile_height, const Quil
 
 }  // namespace
 
-Quilt render_quilt(Renderer& renderer, int tile_width, int tile_height, const QuiltLayout& layout) {
-  return render_quilt_with(renderer, tile_width, tile_height, layout);
+Quilt render_quilt(Renderer& renderer, int tile_width, int tile_height, const QuiltLayout& layout,
+                   const QuiltProgress& progress) {
+  return render_quilt_with(renderer, tile_width, tile_height, layout, progress);
 }
 
-Quilt render_quilt(CpuRenderer& renderer, int tile_width, int tile_height, const QuiltLayout& layout) {
-  return render_quilt_with(renderer, tile_width, tile_height, layout);
+Quilt render_quilt(CpuRenderer& renderer, int tile_width, int tile_height, const QuiltLayout& layout,
+                   const QuiltProgress& progress) {
+  return render_quilt_with(renderer, tile_width, tile_height, layout, progress);
+}
+
+std::vector<ViewConeFit> view_cone_fits(const scene::CameraFrame& center, const scene::Scene& scene,
+                                        const std::map<int, lightfield::Geometry>& sampled) {
+  std::vector<ViewConeFit> fits;
+  const double focus = center.focal_distance;
+  if (!(focus > 0)) return fits;
+  for (const auto& [id, g] : sampled) {
+    if (g.parameterization != lightfield::Parameterization::two_plane) continue;
+    const lightfield::TwoPlane& tp = g.two_plane;
+    scene::Mat4 to_world = scene::identity();
+    std::string name;
+    if (id >= 0 && id < static_cast<int>(scene.lightfields.size())) {
+      to_world = scene.lightfields[static_cast<size_t>(id)].transform;
+      name = scene.lightfields[static_cast<size_t>(id)].name;
+    }
+    const std::optional<scene::Mat4> to_local = scene::inverse(to_world);
+    if (!to_local) continue;
+    // The lens centre and the sweep's direction (a unit step in the world) in the light field's frame.
+    const scene::Vec3 p = scene::transform_point(*to_local, center.position);
+    const scene::Vec3 r = scene::transform_direction(*to_local, unit(center.right));
+    const double width = std::max(tp.uv_max.x - tp.uv_min.x, tp.uv_max.y - tp.uv_min.y);
+    // "On the plane": within a thousandth of the distance between the planes (or of the plane's size).
+    const double tolerance = 1e-3 * std::max({std::abs(tp.st_z - tp.uv_z), width, 1e-9});
+    if (std::abs(p[2] - tp.uv_z) > tolerance) continue;
+    const double lo[2] = {tp.uv_min.x, tp.uv_min.y}, hi[2] = {tp.uv_max.x, tp.uv_max.y};
+    if (p[0] < lo[0] - tolerance || p[0] > hi[0] + tolerance || p[1] < lo[1] - tolerance ||
+        p[1] > hi[1] + tolerance)
+      continue;
+    // The sweep p ± x·r stays in the rectangle (and on the plane) for |x| up to `half`.
+    double half = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 2; ++k)
+      if (std::abs(r[static_cast<size_t>(k)]) > 1e-12)
+        half = std::min(half, std::min(hi[k] - p[static_cast<size_t>(k)], p[static_cast<size_t>(k)] - lo[k]) /
+                                  std::abs(r[static_cast<size_t>(k)]));
+    if (std::abs(r[2]) > 1e-12) half = std::min(half, tolerance / std::abs(r[2]));
+    half = std::max(half, 0.0);
+    if (!std::isfinite(half)) continue;
+    fits.push_back({id, name, half, 2 * std::atan(half / focus) * 180 / kPi});
+  }
+  return fits;
 }
 
 std::vector<std::pair<std::string, std::string>> quilt_attributes(const Quilt& quilt) {

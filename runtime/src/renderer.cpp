@@ -801,3 +801,15 @@ Image Renderer::read_back() const {
 }
 
 }  // namespace lightshop::runtime
+
+namespace lightshop::runtime {
+
+std::map<int, lightfield::Geometry> Renderer::sampled_colour_geometries() const {
+  std::map<int, lightfield::Geometry> out;
+  for (int id : interface_.lightfields_used)
+    if (auto found = textures_.find(id); found != textures_.end() && found->second->kind != 2)
+      out.emplace(id, found->second->geometry);
+  return out;
+}
+
+}  // namespace lightshop::runtime

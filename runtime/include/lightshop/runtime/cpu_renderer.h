@@ -43,6 +43,8 @@ class CpuRenderer {
   bool set_program_source(const std::string& name, std::string text, DiagnosticList& diagnostics);
   bool has_program() const { return program_ != nullptr; }
   const compiler::ProgramInterface& interface() const;
+  // The geometry of each colour light field (not a ray table) the current program samples, by id.
+  std::map<int, lightfield::Geometry> sampled_colour_geometries() const;
 
   bool set_uniform_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics);
   void set_uniform(const std::string& name, std::vector<double> values);

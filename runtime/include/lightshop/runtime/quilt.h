@@ -6,6 +6,8 @@
 //   runtime::Quilt q = runtime::render_quilt(renderer, 420, 560, layout);
 //   runtime::write_image(q.image, lightfield::quilt_path("out.png", 8, 6, 0.75), ImageDepth::Default,
 //                        runtime::quilt_attributes(q));
+#include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -45,10 +47,31 @@ struct Quilt {
 
 // Renders the program once per view through quilt_view_camera(view camera of `renderer`, …),
 // each view tile_width × tile_height (the look-at form takes its aspect from the tile). The
-// renderer's cameras are restored afterwards.
-Quilt render_quilt(Renderer& renderer, int tile_width, int tile_height, const QuiltLayout& layout);
+// renderer's cameras are restored afterwards. `progress(done, views)` is called after each view.
+using QuiltProgress = std::function<void(int done, int views)>;
+Quilt render_quilt(Renderer& renderer, int tile_width, int tile_height, const QuiltLayout& layout,
+                   const QuiltProgress& progress = {});
 // The same with the reference interpreter (`--backend cpu`).
-Quilt render_quilt(CpuRenderer& renderer, int tile_width, int tile_height, const QuiltLayout& layout);
+Quilt render_quilt(CpuRenderer& renderer, int tile_width, int tile_height, const QuiltLayout& layout,
+                   const QuiltProgress& progress = {});
+
+// How far a quilt's sweep may move the view camera and keep its lens centre on a light field's
+// camera plane (the uv rectangle a capture's cameras spanned). A real capture is small: HCI's
+// 9×9 views span ±0.12 m, where the default 35° cone at a focus distance of 7.45 moves the lens
+// ±2.35 m, and the outer views sample nothing but the plane's edge.
+struct ViewConeFit {
+  int lightfield = 0;            // its id in the scene
+  std::string name;              // its scene name ("" when the scene has none)
+  double half_width = 0;         // the largest offset each way along the camera's right axis
+  double view_cone_degrees = 0;  // 2·atan(half_width / D): the widest cone that stays on the plane
+};
+
+// The fits of the two-plane colour light fields in `sampled` (by id, as the renderers'
+// sampled_colour_geometries() give them; their transforms from `scene`) whose camera plane holds
+// the lens centre of `center`. Light fields the camera is not on (one looked at from afar) have
+// no fit. Ordered by id.
+std::vector<ViewConeFit> view_cone_fits(const scene::CameraFrame& center, const scene::Scene& scene,
+                                        const std::map<int, lightfield::Geometry>& sampled);
 
 // The image attributes that let `lsfield import quilt` recover `quilt.geometry` exactly.
 std::vector<std::pair<std::string, std::string>> quilt_attributes(const Quilt& quilt);

@@ -112,6 +112,8 @@ class Renderer {
                                                                                DiagnosticList& diagnostics);
   const std::string& glsl() const { return glsl_; }
   const compiler::ProgramInterface& interface() const { return interface_; }
+  // The geometry of each colour light field (not a ray table) the current program samples, by id.
+  std::map<int, lightfield::Geometry> sampled_colour_geometries() const;
   bool has_program() const { return program_ != 0; }
 
   // Uniform values, applied in order over the program's defaults: the scene's [uniforms], then
