@@ -38,6 +38,14 @@ if(TARGET lsrender AND TARGET lsfield AND TARGET lsc)
                              LSFIELD_PATH="$<TARGET_FILE:lsfield>")
   add_dependencies(lsrender_output_tests lsrender lsfield)
   gtest_discover_tests(lsrender_output_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+  # Videos checked with ffprobe and ffmpeg, quilt view cones against a camera plane, progress lines
+  # (docs/animation.md, docs/quilts.md).
+  add_executable(lsrender_video_tests video_test.cpp)
+  target_link_libraries(lsrender_video_tests PRIVATE lightshop_test_support lightshop_warnings OpenImageIO::OpenImageIO GTest::gtest_main)
+  target_compile_definitions(lsrender_video_tests PRIVATE LSRENDER_PATH="$<TARGET_FILE:lsrender>"
+                             LSFIELD_PATH="$<TARGET_FILE:lsfield>")
+  add_dependencies(lsrender_video_tests lsrender lsfield)
+  gtest_discover_tests(lsrender_video_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 endif()
 
 # The refocus benchmark still builds and runs (one frame; it asserts nothing about speed).
