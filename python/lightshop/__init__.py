@@ -27,6 +27,7 @@ from .errors import (CompileError, Diagnostic, DiagnosticsError, LightFieldError
 
 __all__ = [
     "compile", "CompiledProgram", "LightField", "TwoPlane", "Scene", "Renderer", "Image", "to_srgb8", "write_image",
+    "write_video", "DEFAULT_VIDEO_QUALITY",
     "LightShopError", "DiagnosticsError", "CompileError", "SceneError", "LightFieldError", "RenderError",
     "Diagnostic", "Note", "__version__", "DEFAULT_FRAME_COUNT", "MAX_FRAME_COUNT",
 ]
@@ -74,6 +75,34 @@ def write_image(image: np.ndarray, path: PathLike) -> None:
     """Writes a float32 linear premultiplied ``[H, W, 4]`` image as PNG/JPEG/TIFF (8-bit sRGB) or EXR
     (linear half float), chosen by the extension, atomically (as ``lsrender -o`` does)."""
     _lightshop.write_image(np.asarray(image, dtype=np.float32), os.fspath(path))
+
+
+#: ``quality`` of :func:`write_video` unless given (H.264 CRF 18, VP9 CRF 22; docs/animation.md).
+DEFAULT_VIDEO_QUALITY: int = _lightshop.DEFAULT_VIDEO_QUALITY
+
+
+def write_video(frames: Iterable[np.ndarray], path: PathLike, *, fps: float = 24.0,
+                quality: Optional[int] = None) -> str:
+    """Encodes float32 linear premultiplied ``[H, W, 4]`` frames (an iterable, or one
+    ``[n, H, W, 4]`` array) into an MP4 (H.264), WebM (VP9) or GIF chosen by the extension, as
+    ``lsrender --frames A-B -o out.mp4`` does (docs/animation.md): yuv420p tagged BT.709, or a
+    palette per frame; ``quality`` 0-100. Frames are encoded as they come, so a generator never
+    holds the whole video. Atomic: nothing is written unless every frame is. Returns the file
+    written. Raises :class:`RenderError` (R0203) for what lsrender refuses (an odd size for MP4 or
+    WebM, a rate or quality out of range, a build without FFmpeg)."""
+    writer = None
+    for frame in frames:
+        f = np.asarray(frame, dtype=np.float32)
+        if f.ndim != 3 or f.shape[2] != 4:
+            raise ValueError("a frame must have the shape [height, width, 4]")
+        if writer is None:
+            writer = _lightshop.VideoWriter(os.fspath(path), int(f.shape[1]), int(f.shape[0]), float(fps),
+                                            DEFAULT_VIDEO_QUALITY if quality is None else int(quality))
+        writer.add(f)
+    if writer is None:
+        raise ValueError("write_video needs at least one frame")
+    writer.finish()
+    return os.fspath(writer.path)
 
 
 # ----------------------------------------------------------------------------- compiling
@@ -467,6 +496,16 @@ class Renderer:
         if not out:
             return np.zeros((0, height or self.height, width or self.width, 4), dtype=np.uint8 if dtype == "uint8" else np.float32)
         return np.stack(out)
+
+    def render_video(self, path: PathLike, frames: Union[int, Iterable[Mapping[str, Any]]], *, fps: float = 24.0,
+                     quality: Optional[int] = None, width: Optional[int] = None,
+                     height: Optional[int] = None) -> str:
+        """Renders frames as :meth:`render_sequence` does (a count, frame i at time i/fps, or one
+        dict of :meth:`render`'s keywords per frame) straight into a video file (:func:`write_video`:
+        ``.mp4``, ``.webm`` or ``.gif``), one frame in memory at a time. Returns the file written."""
+        specs: Iterable[Mapping[str, Any]] = ({"time": i / fps} for i in range(frames)) if isinstance(frames, int) else frames
+        return write_video((np.asarray(self.render(width, height, **dict(spec))) for spec in specs), path, fps=fps,
+                           quality=quality)
 
     def draw(self, width: Optional[int] = None, height: Optional[int] = None) -> None:
         """Draws a frame and waits for it, without reading it back (for timing)."""

@@ -29,6 +29,7 @@
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/renderer.h"
+#include "lightshop/runtime/video.h"
 #include "lightshop/scene/camera_attributes.h"
 #include "lightshop/scene/contents.h"
 #include "lightshop/scene/scene.h"
@@ -461,6 +462,33 @@ PYBIND11_MODULE(_lightshop, m) {
         py::arg("validate"));
   m.def("to_srgb8", &to_srgb8);
   m.def("write_image", &write_image);
+  // Videos through the one encoder lsrender uses (runtime/video.h): it validates sizes, rates
+  // and qualities, so Python refuses what lsrender refuses.
+  m.def("video_support", &rt::video_support);
+  m.attr("DEFAULT_VIDEO_QUALITY") = rt::kDefaultVideoQuality;
+  py::class_<rt::VideoWriter>(m, "VideoWriter")
+      .def(py::init([](const fs::path& path, int width, int height, double fps, int quality) {
+             rt::VideoOptions o;
+             o.width = width;
+             o.height = height;
+             o.fps = fps;
+             o.quality = quality;
+             return std::make_unique<rt::VideoWriter>(path, o);
+           }),
+           py::arg("path"), py::arg("width"), py::arg("height"), py::arg("fps"), py::arg("quality"))
+      .def("add",
+           [](rt::VideoWriter& w, py::array_t<float, py::array::c_style | py::array::forcecast> image) {
+             if (image.ndim() != 3 || image.shape(2) != 4)
+               throw py::value_error("a frame must have the shape [height, width, 4]");
+             rt::Image i;
+             i.height = static_cast<int>(image.shape(0));
+             i.width = static_cast<int>(image.shape(1));
+             i.rgba.assign(image.data(), image.data() + image.size());
+             w.add(i);
+           })
+      .def("finish", &rt::VideoWriter::finish)
+      .def_property_readonly("frames", &rt::VideoWriter::frames)
+      .def_property_readonly("path", [](const rt::VideoWriter& w) { return w.destination(); });
   m.def("png_bytes", &png_bytes);
 
   py::class_<lfl::TwoPlane>(m, "TwoPlane")
