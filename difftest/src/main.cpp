@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,15 +18,19 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
+#include "lightshop/compiler/vocabulary.h"
 #include "lightshop/diagnostics/codes.h"
 #include "lightshop/difftest/generator.h"
 #include "lightshop/difftest/gl_worker.h"
 #include "lightshop/difftest/reduce.h"
 #include "lightshop/input/command_line.h"
+#include "lightshop/input/read_file.h"
+#include "lightshop/input/write_file.h"
 #include "lightshop/lightfield/synth.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/cpu_renderer.h"
@@ -392,6 +397,18 @@ int usage_error(const std::string& m) {
   return 2;
 }
 
+// The whole of `text` as a number of type T (`1e3` is not a seed, `nan` not a tolerance).
+template <typename T>
+bool whole_number(const std::string& text, T& out) {
+  T v{};
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size()) return false;
+  if constexpr (std::is_floating_point_v<T>)
+    if (!std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+
 }  // namespace
 
 int lsdiff_main(int argc, char** argv) {
@@ -406,21 +423,21 @@ int lsdiff_main(int argc, char** argv) {
         std::cout << kUsage;
         return 0;
       } else if (a == "--seed") {
-        if (!value(v)) return usage_error("--seed needs a number");
-        o.seed = std::stoull(v);
+        if (!value(v) || !whole_number(v, o.seed)) return usage_error("--seed needs a whole number >= 0");
       } else if (a == "--count") {
-        if (!value(v) || (o.count = std::stoi(v)) < 1) return usage_error("--count needs a positive number");
+        if (!value(v) || !whole_number(v, o.count) || o.count < 1)
+          return usage_error("--count needs a positive whole number");
       } else if (a == "--size") {
         if (!value(v) || !parse_size(v, o.width, o.height))
           return usage_error("--size must be WxH, at most 256x256");
       } else if (a == "--tolerance") {
-        if (!value(v) || (o.tolerance = std::stod(v)) < 0)
-          return usage_error("--tolerance needs a number >= 0");
+        if (!value(v) || !whole_number(v, o.tolerance) || o.tolerance < 0)
+          return usage_error("--tolerance needs a finite number >= 0");
       } else if (a == "--reduce") {
         if (!value(o.reduce_dir)) return usage_error("--reduce needs a folder");
       } else if (a == "--reduce-trials") {
-        if (!value(v) || (o.reduce_trials = std::stoi(v)) < 1)
-          return usage_error("--reduce-trials needs a positive number");
+        if (!value(v) || !whole_number(v, o.reduce_trials) || o.reduce_trials < 1)
+          return usage_error("--reduce-trials needs a positive whole number");
       } else if (a == "--no-reduce") {
         o.reduce_dir.clear();
       } else if (a == "--coverage") {
@@ -440,11 +457,20 @@ int lsdiff_main(int argc, char** argv) {
           args.take_value(o.replay.emplace_back());
         if (o.replay.empty()) return usage_error("--replay needs program files");
       } else {
-        return usage_error("unknown argument `" + a + "`");
+        return usage_error("unknown argument `" + a + "`" + compiler::option_suggestion(a, kUsage));
       }
     } catch (...) {
       return usage_error("cannot read the value of " + a);
     }
+  }
+
+  // The --reduce folder is made when the first mismatch is kept: what is at its path already must
+  // be a folder (a file, device or FIFO there is refused now, before any program runs).
+  if (!o.reduce_dir.empty()) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(o.reduce_dir, ec);
+    if (fs::exists(st) && !fs::is_directory(st))
+      return usage_error("--reduce " + o.reduce_dir + ": is not a folder");
   }
 
   auto print_coverage = [&](const std::map<std::string, long>& coverage) {
@@ -523,17 +549,19 @@ int lsdiff_main(int argc, char** argv) {
       std::string small = tester.reduce(name, text, v.kind, stats);
       const double r_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
       const Verdict now = tester.run(name, small);  // what the small program shows, every target checked
-      fs::create_directories(o.reduce_dir);
+      std::error_code made;
+      fs::create_directories(o.reduce_dir, made);
+      if (made || !fs::is_directory(o.reduce_dir, made))
+        throw runtime::Error(runtime::codes::image_write, "cannot make the folder " + o.reduce_dir, 2);
       const fs::path out = fs::path(o.reduce_dir) / fs::path(name).filename();
       const fs::path temporary = out.string() + ".tmp";
-      {
-        std::ofstream f(temporary);
-        f << "// reduced by lsdiff from " << origin << " (" << std::count(text.begin(), text.end(), '\n')
-          << " lines, " << stats.trials << " candidates tried): " << now.detail << "\n"
-          << small;
-        if (!f) throw runtime::Error(runtime::codes::image_write, "cannot write " + temporary.string(), 2);
-      }
-      fs::rename(temporary, out);
+      std::ostringstream f;
+      f << "// reduced by lsdiff from " << origin << " (" << std::count(text.begin(), text.end(), '\n')
+        << " lines, " << stats.trials << " candidates tried): " << now.detail << "\n"
+        << small;
+      // The output rule of every tool (input/write_file.h): a temporary file renamed onto it.
+      if (std::string problem = lightshop::input::write_file_atomically(out, f.str()); !problem.empty())
+        throw runtime::Error(runtime::codes::image_write, out.string() + ": " + problem, 2);
       ++reduced;
       std::cerr << "  reduced to " << std::count(small.begin(), small.end(), '\n') << " lines in "
                 << stats.trials << " trials (" << static_cast<int>(r_seconds) << " s): " << out.string()
@@ -541,14 +569,15 @@ int lsdiff_main(int argc, char** argv) {
     };
     if (!o.replay.empty()) {
       for (const std::string& path : o.replay) {
-        std::ifstream in(path);
+        // The reader of every tool: a regular file within the program size limit, so /dev/zero
+        // or a FIFO is refused at once rather than read for ever.
+        lightshop::input::ReadResult in =
+            lightshop::input::read_regular_file(path, lightshop::input::kMaxTextFileBytes);
         if (!in) {
-          std::cerr << "lsdiff: error: " << path << ": cannot read\n";
+          std::cerr << "lsdiff: error: " << path << ": " << in.message << "\n";
           return 2;
         }
-        std::stringstream ss;
-        ss << in.rdbuf();
-        const std::string text = ss.str();
+        const std::string text = std::move(in.text);
         Verdict v = tester.run(path, text);
         // A mismatch not yet understood is kept as a test with `// expect: mismatch` at the top:
         // it passes while it still mismatches, and fails once it agrees (then drop the line).
