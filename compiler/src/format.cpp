@@ -54,6 +54,7 @@ class Formatter {
       const Token& t = tokens_[i];
       if (t.kind == TokenKind::EndOfFile) break;
       breaks_before_ = i == 0 ? 0 : count_breaks(tokens_[i - 1].span.end, t.span.begin);
+      next_ = i + 1 < tokens_.size() ? &tokens_[i + 1] : nullptr;
       if (is_comment(t)) {
         comment(t);
       } else {
@@ -133,11 +134,15 @@ class Formatter {
         out_.append(static_cast<size_t>(indent_ * kIndentWidth), ' ');
       }
       continuation_ = false;
+    } else if (is_punct(t, "{") && indent_ == 0 && last_ && is_punct(*last_, ")")) {
+      // A function's body opens on the line after its signature, as in every example.
+      new_line(0, false);
     } else if (is_punct(t, "{")) {
       if (!at_line_start_) emit(" ");
     } else if (breaks_before_ > 0 && !out_.empty()) {
-      // A line break inside a statement is kept, as a continuation line.
-      new_line(kContinuationWidth);
+      // A line break inside a statement is kept, as a continuation line: indented by at least
+      // kContinuationWidth, or as far as the original aligned it (a matrix's rows under its first).
+      new_line(std::max(kContinuationWidth, original_column(t) - indent_ * kIndentWidth));
       continuation_ = true;
     } else if (space_before(t) || (comment_gap_ && !at_line_start_)) {
       emit(" ");
@@ -181,6 +186,13 @@ class Formatter {
     last_ = &t;
   }
 
+  // The column `t` starts at in the original text (0: the line's first).
+  int original_column(const Token& t) const {
+    size_t line = text_.rfind('\n', t.span.begin == 0 ? 0 : t.span.begin - 1);
+    size_t start = line == std::string_view::npos ? 0 : line + 1;
+    return static_cast<int>(t.span.begin - std::min<size_t>(start, t.span.begin));
+  }
+
   // Whether the token before ends an operand (so that a following `-` is binary).
   static bool ends_value(const Token* t) {
     if (!t) return false;
@@ -207,6 +219,8 @@ class Formatter {
     if (last_unary_) return false;
     if (p == "(" || p == "[" || p == ".") return false;
     if (c == ")" || c == "]" || c == "," || c == ";" || c == ".") return false;
+    // Metadata (`LtVec3(1, 1, 1) [[string widget = "color"]]`) stands apart from its declaration.
+    if (c == "[" && next_ && next_->kind == TokenKind::Punct && next_->text == "[") return true;
     if (c == "(" || c == "[") {
       // Calls, constructors and indexing hug their operand; keywords (`if (`) do not.
       if (prev.kind == TokenKind::Identifier || prev.kind == TokenKind::TypeName) return false;
@@ -240,6 +254,7 @@ class Formatter {
   const std::vector<Token>& tokens_;
   std::string out_;
   const Token* last_ = nullptr;      // the previous token that is not a comment
+  const Token* next_ = nullptr;      // the token after the current one (a comment included)
   size_t breaks_before_ = 0;
   int indent_ = 0;
   bool at_line_start_ = true;

@@ -1,7 +1,7 @@
 // The multi-focal composite of §7.2: four refocused layers, each seen through a camera focused
 // at another depth and matted to one horizontal band of the image, composited with LiOver.
 uniform LtFloat stepSize = 0.25;
-uniform LtFloat band = 0.25;   // height of each layer's band, as a fraction of the image
+uniform LtFloat band = 0.25; // height of each layer's band, as a fraction of the image
 
 // Refocus through camera `cam` by summing lens samples.
 LtColor refocus(LtInt cam, LtVec2 pixel)

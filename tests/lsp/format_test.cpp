@@ -30,17 +30,34 @@ void expect_format(const std::string& input, const std::string& expected) {
 TEST(Format, BracesIndentationAndSpacing) {
   expect_format(
       "LtColor main (LtVec2 currentPixel)\n{\n    LtColor col=LtVec4(0,0,0,0);\nreturn col*2.0;}\n",
-      "LtColor main(LtVec2 currentPixel) {\n  LtColor col = LtVec4(0, 0, 0, 0);\n  return col * 2.0;\n}\n");
+      "LtColor main(LtVec2 currentPixel)\n{\n  LtColor col = LtVec4(0, 0, 0, 0);\n  return col * 2.0;\n}\n");
+}
+
+TEST(Format, AFunctionsBodyOpensOnTheLineAfterItsSignatureAsInTheExamples) {
+  expect_format("LtColor main(LtVec2 p) {\n  if (p.x > 0) {\n    return LtColor(1);\n  }\n  return LtColor(0);\n}\n",
+                "LtColor main(LtVec2 p)\n{\n  if (p.x > 0) {\n    return LtColor(1);\n  }\n  return LtColor(0);\n}\n");
+  // Every example is laid out so already: formatting it changes nothing.
+  namespace fs = std::filesystem;
+  int checked = 0;
+  for (const auto& e : fs::recursive_directory_iterator(LIGHTSHOP_SOURCE_DIR "/examples")) {
+    if (!e.is_regular_file() || e.path().extension() != ".lsl") continue;
+    std::ifstream in(e.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_EQ(format(text.str()), text.str()) << e.path();
+    ++checked;
+  }
+  EXPECT_GT(checked, 5);
 }
 
 TEST(Format, ForLoopsKeepTheirSemicolons) {
   expect_format("void f(){for(LtInt i=0;i<4;i++){g(i);}}",
-                "void f() {\n  for (LtInt i = 0; i < 4; i++) {\n    g(i);\n  }\n}\n");
+                "void f()\n{\n  for (LtInt i = 0; i < 4; i++) {\n    g(i);\n  }\n}\n");
 }
 
 TEST(Format, UnaryAndBinaryOperators) {
   expect_format("LtFloat f(LtFloat x){return -x*-2.0+!b-(+y)-a[0]++ - --c;}",
-                "LtFloat f(LtFloat x) {\n  return -x * -2.0 + !b - (+y) - a[0]++ - --c;\n}\n");
+                "LtFloat f(LtFloat x)\n{\n  return -x * -2.0 + !b - (+y) - a[0]++ - --c;\n}\n");
   expect_format("LtFloat y = a>b?a:b;", "LtFloat y = a > b ? a : b;\n");
   expect_format("x+=1;y-=2;z*=3;w/=4;", "x += 1;\ny -= 2;\nz *= 3;\nw /= 4;\n");
   expect_format("b = (a&&c)||!d;", "b = (a && c) || !d;\n");
@@ -48,23 +65,23 @@ TEST(Format, UnaryAndBinaryOperators) {
 
 TEST(Format, ElseChainsAndStructs) {
   expect_format("void f(){if(a){x=1;}\nelse if(b){x=2;}else{x=3;}}",
-                "void f() {\n  if (a) {\n    x = 1;\n  } else if (b) {\n    x = 2;\n  } else {\n    x = 3;\n  }\n}\n");
+                "void f()\n{\n  if (a) {\n    x = 1;\n  } else if (b) {\n    x = 2;\n  } else {\n    x = 3;\n  }\n}\n");
   expect_format("struct S{LtFloat a;LtRay r;};", "struct S {\n  LtFloat a;\n  LtRay r;\n};\n");
 }
 
 TEST(Format, CommentsAreKept) {
   expect_format("// lightshop: scene=scene.toml\nuniform LtFloat s=0.25;   // step\n/* block\n   comment */\nvoid f(){ // opens\n  // inside\n  x=1; /* trailing */\n}\n",
-                "// lightshop: scene=scene.toml\nuniform LtFloat s = 0.25; // step\n/* block\n   comment */\nvoid f() { // opens\n  // inside\n  x = 1; /* trailing */\n}\n");
+                "// lightshop: scene=scene.toml\nuniform LtFloat s = 0.25; // step\n/* block\n   comment */\nvoid f()\n{ // opens\n  // inside\n  x = 1; /* trailing */\n}\n");
 }
 
 TEST(Format, BlankLinesCollapseToOne) {
   expect_format("LtFloat a;\n\n\n\nLtFloat b;\nvoid f() {\n\n  x = 1;\n\n\n  y = 2;\n\n}\n",
-                "LtFloat a;\n\nLtFloat b;\nvoid f() {\n  x = 1;\n\n  y = 2;\n}\n");
+                "LtFloat a;\n\nLtFloat b;\nvoid f()\n{\n  x = 1;\n\n  y = 2;\n}\n");
 }
 
 TEST(Format, ContinuationLinesAreKept) {
   expect_format("void f() {\n  col = LiOver(a,\n b);\n}\n",
-                "void f() {\n  col = LiOver(a,\n      b);\n}\n");
+                "void f()\n{\n  col = LiOver(a,\n      b);\n}\n");
 }
 
 TEST(Format, LexicalErrorsLeaveTheTextAlone) {
