@@ -12,9 +12,11 @@
 #include <sstream>
 #include <string>
 
+#include "lightshop/compiler/vocabulary.h"
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/compiler/format.h"
+#include "lightshop/compiler/tokens.h"
 #include "lightshop/input/command_line.h"
 #include "lightshop/input/read_file.h"
 #include "lightshop/input/write_file.h"
@@ -192,7 +194,7 @@ int main(int argc, char** argv) {
       if (!input.empty()) return usage_error("more than one input file");
       input = a;
     } else if (!a.empty() && a[0] == '-') {
-      return usage_error("unknown option '" + a + "'");
+      return usage_error("unknown option '" + a + "'" + compiler::option_suggestion(a, kUsage));
     } else {
       if (!input.empty()) return usage_error("more than one input file ('" + input + "' and '" + a + "')");
       input = a;
@@ -201,6 +203,11 @@ int main(int argc, char** argv) {
   if (input.empty()) return usage_error("no input file");
   if (in_place && !format) return usage_error("--in-place only goes with --format");
   if (in_place && options.check_only) return usage_error("--in-place and --check exclude each other");
+  // --check writes nothing, so an output asked for beside it is a contradiction, not ignored.
+  if (options.check_only && !interface_path.empty())
+    return usage_error("--interface writes a file and --check writes nothing; drop one of them");
+  if (options.check_only && !output.empty() && output != "-")
+    return usage_error("-o writes a file and --check writes nothing; drop one of them");
   for (const std::string* out : {&output, &interface_path})
     for (const std::string* in : {&input, &scene_path})
       if (same_file(*out, *in))
@@ -212,16 +219,29 @@ int main(int argc, char** argv) {
     if (!out->empty() && *out != "-" && !options.check_only)
       if (std::string why = lightshop::input::output_problem(*out); !why.empty()) return output_error(*out, why);
 
+  lightshop::SourceManager sources;
+  bool use_color = color == "always" || (color == "auto" && ::isatty(2) && std::getenv("NO_COLOR") == nullptr);
+  // With --diagnostics json the list is printed even when empty (`{"diagnostics":[]}`), so that
+  // a reader always finds a document.
+  auto report = [&](const lightshop::DiagnosticList& list) {
+    if (diagnostics_format == "json") std::cerr << lightshop::render_json(list.all(), sources, max_errors);
+    else if (!list.all().empty()) std::cerr << lightshop::render_human(list.all(), sources, max_errors, use_color);
+  };
+  if (input != "-" && lightshop::input::regular_file_problem(input).empty()) {
+    // A program over the size limit is the program's error (E0005, exit 1), as lsrender reports
+    // it, found before the file is read.
+    std::error_code ec;
+    const std::uintmax_t bytes = fs::file_size(input, ec);
+    if (!ec && bytes > lightshop::input::kMaxTextFileBytes) {
+      lightshop::DiagnosticList too_large;
+      compiler::report_program_too_large(too_large, sources.add(input, ""), bytes);
+      report(too_large);
+      return 1;
+    }
+  }
   std::optional<std::string> text = input == "-" ? read_stdin() : read_file(input, "file");
   if (!text) return 2;
-  lightshop::SourceManager sources;
   lightshop::FileId file = sources.add(input == "-" ? "<stdin>" : input, std::move(*text));
-  bool use_color = color == "always" || (color == "auto" && ::isatty(2) && std::getenv("NO_COLOR") == nullptr);
-  auto report = [&](const lightshop::DiagnosticList& list) {
-    if (list.all().empty()) return;
-    if (diagnostics_format == "json") std::cerr << lightshop::render_json(list.all(), sources, max_errors);
-    else std::cerr << lightshop::render_human(list.all(), sources, max_errors, use_color);
-  };
 
   if (format) {
     lightshop::DiagnosticList diagnostics;
@@ -300,7 +320,7 @@ int main(int argc, char** argv) {
       auto it = std::find_if(result.interface.uniforms.begin(), result.interface.uniforms.end(),
                              [&](const compiler::UniformInfo& u) { return u.name == value.name; });
       if (it == result.interface.uniforms.end()) continue;  // one scene may serve several programs
-      if (std::optional<std::string> problem = lightshop::scene::uniform_value_problem(*it, value.values)) {
+      if (std::optional<std::string> problem = lightshop::scene::uniform_value_problem(*it, value.values, value.is_bool)) {
         lightshop::Diagnostic& d = all.error("R0102", value.span, *problem);
         d.notes.push_back({it->declared_at, true, "declared here"});
         result.ok = false;

@@ -154,4 +154,32 @@ std::string closest_match(std::string_view name, const std::vector<std::string>&
   return best;
 }
 
+std::vector<std::string> options_in_usage(std::string_view usage) {
+  std::vector<std::string> options;
+  auto option_char = [](char c) { return is_lower(c) || is_upper(c) || is_digit(c) || c == '-'; };
+  for (size_t i = 0; i < usage.size(); ++i) {
+    // An option starts with `-` after a space, `[`, `|`, `(` or a line's start.
+    if (usage[i] != '-' || (i > 0 && usage[i - 1] != ' ' && usage[i - 1] != '[' && usage[i - 1] != '|' &&
+                            usage[i - 1] != '(' && usage[i - 1] != '\n' && usage[i - 1] != ','))
+      continue;
+    size_t end = i + 1;
+    while (end < usage.size() && option_char(usage[end])) ++end;
+    std::string option(usage.substr(i, end - i));
+    while (!option.empty() && option.back() == '-') option.pop_back();
+    const bool named =
+        option.size() >= 2 && option != "--" &&
+        (is_lower(option[1]) || is_upper(option[1]) || (option.size() > 2 && option[1] == '-'));
+    if (named && std::find(options.begin(), options.end(), option) == options.end())
+      options.push_back(option);
+    i = end;
+  }
+  return options;
+}
+
+std::string option_suggestion(std::string_view option, std::string_view usage) {
+  std::string_view name = option.substr(0, option.find('='));
+  std::string best = closest_match(name, options_in_usage(usage));
+  return best.empty() || best == name ? std::string() : "; did you mean `" + best + "`?";
+}
+
 }  // namespace lightshop::compiler

@@ -65,12 +65,13 @@ class Lexer {
   std::vector<Token> run() {
     std::vector<Token> tokens;
     if (pos_ == 0 && text_.size() > limits::kMaxFileBytes) {
-      diagnostics_.error(codes::kFileTooLarge, Span{id_, 0, 0},
-                         "file is " + std::to_string(text_.size()) + " bytes; the limit is " +
-                             std::to_string(limits::kMaxFileBytes));
+      report_program_too_large(diagnostics_, id_, text_.size());
       tokens.push_back(Token{TokenKind::EndOfFile, Span{id_, 0, 0}, {}});
       return tokens;
     }
+    // A UTF-8 byte order mark, which some editors write at the start of a file, is no character
+    // of the program.
+    if (pos_ == 0 && text_.starts_with("\xEF\xBB\xBF")) pos_ = 3;
     // A rough guess keeps reallocations down on large inputs.
     tokens.reserve((text_.size() - pos_) / 4 + 1);
     while (true) {
@@ -293,6 +294,12 @@ class Lexer {
 };
 
 }  // namespace
+
+void report_program_too_large(DiagnosticList& diagnostics, FileId file, uintmax_t bytes) {
+  diagnostics.error(codes::kFileTooLarge, Span{file, 0, 0},
+                    "file is " + std::to_string(bytes) + " bytes; the limit is " +
+                        std::to_string(limits::kMaxFileBytes));
+}
 
 std::vector<Token> lex(const SourceFile& file, FileId id, DiagnosticList& diagnostics) {
   return Lexer(file, id, diagnostics).run();

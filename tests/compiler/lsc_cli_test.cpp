@@ -212,7 +212,7 @@ TEST(LscCli, MaxErrorsTruncates) {
 namespace lightshop::compiler::testing {
 namespace {
 
-const char* kProgram = "LtColor main(LtVec2 p) {\n  return LtVec4(p, 0, 1);\n}\n";
+const char* kProgram = "LtColor main(LtVec2 p)\n{\n  return LtVec4(p, 0, 1);\n}\n";
 
 TEST(LscCli, RefusesAnOutputThatIsAnInput) {
   auto dir = temp_dir() / "same";
@@ -306,7 +306,7 @@ TEST(LscCli, FormatRefusesSyntaxErrorsAndCheckChecks) {
   // A semantic error does not stop formatting (names are not the formatter's business).
   write_file(dir / "names.lsl", "LtColor main(LtVec2 p) {\nreturn LtVec4(unknownName);\n}\n");
   EXPECT_EQ(run_command(kLsc + " --format --in-place " + (dir / "names.lsl").string(), &out), 0) << out;
-  EXPECT_EQ(read_file(dir / "names.lsl"), "LtColor main(LtVec2 p) {\n  return LtVec4(unknownName);\n}\n");
+  EXPECT_EQ(read_file(dir / "names.lsl"), "LtColor main(LtVec2 p)\n{\n  return LtVec4(unknownName);\n}\n");
   // --check: exit 1 when the file is not formatted, 0 when it is; nothing is printed or written.
   write_file(dir / "ugly.lsl", "LtColor main(LtVec2 p){return LtVec4(p,0,1);}\n");
   EXPECT_EQ(run_command("(" + kLsc + " --format --check " + (dir / "ugly.lsl").string() + " 2>&1)", &out), 1);
@@ -351,6 +351,89 @@ TEST(LscCli, ScenesAndProgramsMustBeRegularFiles) {
   write_file(dir / "deep.toml", key + " = 1\n");
   EXPECT_EQ(run_command(kLsc + " --scene " + (dir / "deep.toml").string() + " " + s, &out), 1);
   EXPECT_NE(out.find("deep.toml:1:128: error[S0012]"), std::string::npos) << out.substr(0, 500);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(LscCli, JsonDiagnosticsAreADocumentEvenWhenEmpty) {
+  auto dir = temp_dir();
+  write_file(dir / "clean.lsl", kProgram);
+  std::string out;
+  EXPECT_EQ(run_command("(" + kLsc + " --no-scene --check --diagnostics json " + (dir / "clean.lsl").string() +
+                            " 2>&1)",
+                        &out),
+            0);
+  EXPECT_EQ(nlohmann::json::parse(out), nlohmann::json::parse(R"({"diagnostics":[]})")) << out;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(LscCli, AnOutputBesideCheckIsAUsageError) {
+  auto dir = temp_dir();
+  write_file(dir / "clean.lsl", kProgram);
+  std::string out;
+  // --check writes nothing, so --interface (or -o) with it is a contradiction, not silently dropped.
+  EXPECT_EQ(run_command(kLsc + " --no-scene --check --interface " + (dir / "i.json").string() + " " +
+                            (dir / "clean.lsl").string(),
+                        &out),
+            2);
+  EXPECT_NE(out.find("lsc: error: --interface writes a file and --check writes nothing"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "i.json"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(LscCli, AnUnknownOptionGetsTheClosestKnownOne) {
+  std::string out;
+  EXPECT_EQ(run_command(kLsc + " --chek x.lsl", &out), 2);
+  EXPECT_NE(out.find("unknown option '--chek'; did you mean `--check`?"), std::string::npos) << out;
+  EXPECT_EQ(run_command(kLsc + " --diagnostic=json x.lsl", &out), 2);
+  EXPECT_NE(out.find("did you mean `--diagnostics`?"), std::string::npos) << out;
+  EXPECT_EQ(run_command(kLsc + " --zzzzzz x.lsl", &out), 2);
+  EXPECT_EQ(out.find("did you mean"), std::string::npos) << out;
+}
+
+TEST(LscCli, AProgramOverTheSizeLimitIsE0005AsInLsrender) {
+  auto dir = temp_dir();
+  write_file(dir / "big.lsl", std::string(kProgram) + std::string((16u << 20) + 1 - std::string(kProgram).size(), ' '));
+  ASSERT_EQ(std::filesystem::file_size(dir / "big.lsl"), (16u << 20) + 1);
+  std::string out;
+  EXPECT_EQ(run_command(kLsc + " --no-scene --check " + (dir / "big.lsl").string(), &out), 1);
+  EXPECT_NE(out.find((dir / "big.lsl").string() + ":1:1: error[E0005]: file is 16777217 bytes; the limit is 16777216"),
+            std::string::npos)
+      << out.substr(0, 400);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(LscCli, AByteOrderMarkIsSkipped) {
+  auto dir = temp_dir();
+  write_file(dir / "bom.lsl", "\xEF\xBB\xBF" + std::string(kProgram));
+  std::string out;
+  EXPECT_EQ(run_command(kLsc + " --no-scene --check " + (dir / "bom.lsl").string(), &out), 0) << out;
+  EXPECT_TRUE(out.empty()) << out;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(LscCli, FormatInPlaceWritesThroughASymlink) {
+  auto dir = temp_dir() / "link";
+  std::filesystem::create_directories(dir);
+  write_file(dir / "target.lsl", "LtColor main(LtVec2 p){return LtVec4(p,0,1);}\n");
+  std::filesystem::create_symlink("target.lsl", dir / "link.lsl");
+  std::string out;
+  EXPECT_EQ(run_command(kLsc + " --format --in-place " + (dir / "link.lsl").string(), &out), 0) << out;
+  // The documented output rule: the link is followed, the file it names replaced, the link kept.
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "link.lsl"));
+  EXPECT_EQ(std::filesystem::read_symlink(dir / "link.lsl"), "target.lsl");
+  EXPECT_EQ(read_file(dir / "target.lsl"), kProgram);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(LscCli, GlslSamplingFunctionsPointToLiSampleLF) {
+  auto dir = temp_dir();
+  for (const char* call : {"texture(t, p)", "texelFetch(t, LtIVec2(0, 0), 0)", "texture2D(t, p)"}) {
+    write_file(dir / "glsl.lsl", "LtColor main(LtVec2 p)\n{\n  LtInt t = 0;\n  return " + std::string(call) + ";\n}\n");
+    std::string out;
+    EXPECT_EQ(run_command(kLsc + " --no-scene --check " + (dir / "glsl.lsl").string(), &out), 1);
+    EXPECT_NE(out.find("error[E0"), std::string::npos) << out;
+    EXPECT_NE(out.find("`LiSampleLF(lightField, ray)`"), std::string::npos) << call << "\n" << out;
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -1,5 +1,8 @@
 // Calls: overload resolution for user and library functions (GLSL 4.x rules) and the report
 // when no overload matches.
+#include <algorithm>
+#include <iterator>
+
 #include "../diagnostic_codes.h"
 #include "checker_impl.h"
 
@@ -145,6 +148,18 @@ const Type* Checker::check_call(Expr* e) {
   const std::vector<int>& ids = found ? *found : kNone;
   if (ids.empty()) {
     Diagnostic* d = error(codes::kUnknownFunction, e->name_span, "unknown function " + q(e->text));
+    // GLSL's sampling functions have no textures to read here: a program reads its light fields
+    // through the library.
+    static constexpr std::string_view kGlslSampling[] = {
+        "texture",    "texture2D",        "texture3D",     "textureCube", "texture2DLod",
+        "textureLod", "textureGrad",      "textureOffset", "textureProj", "textureGather",
+        "texelFetch", "texelFetchOffset", "textureSize",   "shadow2D",    "textureQueryLod"};
+    if (std::find(std::begin(kGlslSampling), std::end(kGlslSampling), e->text) != std::end(kGlslSampling)) {
+      help(d,
+           "a program has no GLSL textures to sample: it reads a light field with "
+           "`LiSampleLF(lightField, ray)` (docs/language.md)");
+      return set(e, T.error());
+    }
     std::vector<std::string> names = lib.names;
     for (const auto& [n, i] : functions_) names.push_back(n);
     std::string m = closest_match(e->text, names);

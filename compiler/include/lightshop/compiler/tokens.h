@@ -1,6 +1,7 @@
 #pragma once
 // The lexer's output. Comments are kept as tokens (the formatter and the language server need
 // them); the parser skips them.
+#include <cstdint>
 #include <string_view>
 #include <vector>
 
@@ -29,7 +30,11 @@ struct Token {
   std::string_view text;  // view into the SourceFile's text
 };
 
-// Lexes the whole file. Errors (bad characters, unterminated comments, over-long identifiers,
+// A program file over the size limit (16 MiB): E0005 at its start, as the lexer reports it.
+// Readers that refuse such a file before reading it (lsc, lsrender) report it so.
+void report_program_too_large(DiagnosticList& diagnostics, FileId file, uintmax_t bytes);
+
+// Lexes the whole file, a UTF-8 byte order mark at its start skipped. Errors (bad characters, unterminated comments, over-long identifiers,
 // oversized files) are added to `diagnostics`; lexing always reaches EndOfFile.
 std::vector<Token> lex(const SourceFile& file, FileId id, DiagnosticList& diagnostics);
 // Lexes only [begin, end) of the file, as if the text ended at `end` (the file-size limit is the

@@ -43,4 +43,10 @@ std::string format_signature(std::string_view result, std::string_view name,
 // "did you mean": the closest candidate to a misspelt name, or "" when none is close.
 std::string closest_match(std::string_view name, const std::vector<std::string>& candidates);
 
+// The options a tool's --help text lists (`--size`, `-o`), each once, in order: the one list a
+// tool's "did you mean" for an unknown option is chosen from, so it never falls out of date.
+std::vector<std::string> options_in_usage(std::string_view usage);
+// "; did you mean `--size`?" for an unknown option close to one `usage` lists (`--sise`), else "".
+std::string option_suggestion(std::string_view option, std::string_view usage);
+
 }  // namespace lightshop::compiler
