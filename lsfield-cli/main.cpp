@@ -15,6 +15,7 @@
 #include <vector>
 #include <algorithm>
 
+#include "lightshop/compiler/vocabulary.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/import.h"
 #include "lightshop/lightfield/io.h"
@@ -26,6 +27,48 @@ namespace fs = std::filesystem;
 namespace lf = lightshop::lightfield;
 
 namespace {
+
+// The help, laid out as lsc's and lsrender's are; the parser (CLI11) below takes the same options.
+constexpr const char* kUsage =
+    "usage: lsfield info PATH [--json] [--format F]\n"
+    "       lsfield import stanford|hci|quilt|grid SRC -o OUT [options]\n"
+    "       lsfield pack SRC -o OUT.lsf [--encoding E] [--format F] [--fast]\n"
+    "       lsfield export quilt SRC -o OUT.png [--grid CxR] [--format F]\n"
+    "       lsfield synth NAME -o OUT [--views CxR] [--size WxH] [options] | synth --list\n"
+    "       lsfield warp sphere -o OUT [--ior N] [--radius R] [--center X,Y,Z] [--coverage K] [options]\n"
+    "\n"
+    "Imports, packs, inspects and synthesises light fields (docs/lightfield-format.md).\n"
+    "\n"
+    "options:\n"
+    "  -o, --output OUT       output folder or .lsf (pack: .lsf; export: an image, the _qs\n"
+    "                         suffix added)\n"
+    "  --json                 info: one JSON document on standard output\n"
+    "  --format F             stanford | hci | quilt | grid: how to read a source without a\n"
+    "                         manifest (info, pack, export)\n"
+    "  --grid CxR             import quilt|grid: the views; export: the quilt's tiles (default:\n"
+    "                         nearest to square)\n"
+    "  --pattern P            import grid: file names, e.g. img_{row:02}_{col:02}.png\n"
+    "  --parameters FILE      import hci: parameters.cfg (default: SRC/parameters.cfg)\n"
+    "  --viewcone DEG         import quilt: view cone in degrees (default 35; quilts LightShop\n"
+    "                         wrote carry their own geometry)\n"
+    "  --encoding E           .lsf output: rgba8 | bc1 | bc3 | rgba16f | rgba32f\n"
+    "  --fast                 bc1/bc3: range fit, ~8x faster, ~2.6 dB lower PSNR\n"
+    "  --views CxR            synth (default 9x9), warp (default 8x8): the views\n"
+    "  --size WxH             synth, warp: each view's size (default 128x128)\n"
+    "  --parameterization P   synth: two-plane (default) | sphere-plane\n"
+    "  --samples N            synth: samples per pixel side (default 3)\n"
+    "  --list                 synth: list the scenes\n"
+    "  --ior N                warp: index of refraction (default 1.5)\n"
+    "  --radius R             warp: ball radius (default 1)\n"
+    "  --center X,Y,Z         warp: ball centre (default 0,0,0)\n"
+    "  --coverage K           warp: the table's reach in radii: its st plane, through the\n"
+    "                         centre, spans K radii each side, its uv plane 4 radii in front\n"
+    "                         1.6 K (default 1.25; from 1 to 16). Raise it for cameras closer\n"
+    "                         than about 4 radii, which see the ball cut by straight edges\n"
+    "  -h, --help             show this help\n"
+    "  --version              show the version\n"
+    "\n"
+    "exit status: 0 success, 1 the light field has errors, 2 usage or I/O error\n";
 
 // Progress goes to stderr only when it is a terminal, so logs and tests stay clean.
 lf::Progress progress_for(const std::string& label) {
@@ -306,18 +349,31 @@ int main(int argc, char** argv) {
   warp->add_option("--views", views, "CxR (default 8x8)");
   warp->add_option("--size", size, "WxH (default 128x128)");
   warp->add_option("--encoding", encoding, ".lsf output: rgba16f (default) | rgba32f");
+  double coverage = lf::SphereWarpOptions{}.coverage;
+  warp->add_option("--coverage", coverage, "st half-width in radii (default 1.25)");
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << kUsage;
+    return 0;
+  } catch (const CLI::CallForAllHelp&) {
+    std::cout << kUsage;
+    return 0;
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::string msg = e.what();
-    std::fprintf(stderr, "lsfield: error[%s]: %s\nRun with --help for usage.\n", lf::codes::usage, msg.c_str());
+    // An option no subcommand knows: the closest one the help lists.
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a.size() > 1 && a[0] == '-' && msg.find(a) != std::string::npos) {
+        msg += lightshop::compiler::option_suggestion(a, kUsage);
+        break;
+      }
+    }
+    std::fprintf(stderr, "lsfield: error[%s]: %s\nTry 'lsfield --help' for more information.\n", lf::codes::usage,
+                 msg.c_str());
     return 2;
   }
 
@@ -332,6 +388,7 @@ int main(int argc, char** argv) {
       o.viewcone_degrees = viewcone;
       o.progress = progress_for("importing");
       lf::Imported r = lf::import_any(format, src, o);
+      for (const std::string& w : r.warnings) std::fprintf(stderr, "%s\n", w.c_str());
       write_output(r.lightfield, out, r.manifest, encoding);
       return 0;
     }
@@ -384,6 +441,7 @@ int main(int argc, char** argv) {
       pair_option(size, "--size", o.width, o.height);
       o.ior = ior;
       o.radius = radius;
+      o.coverage = coverage;
       if (!center.empty()) {
         double c[3];
         if (!parse_vec3(center, c)) usage_error("`--center` must look like x,y,z, found `" + center + "`");

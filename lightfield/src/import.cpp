@@ -391,6 +391,12 @@ Imported import_hci(const fs::path& src, const ImportOptions& options) {
   g.two_plane.st_max = {half_w, half_h};
   g.two_plane.st_z = -focus_m;
   Imported out = load_views(files, g, options, src);
+  if (!have_cfg)
+    out.warnings.push_back(src.string() + ": warning: no parameters.cfg, so the benchmark's usual values are used: " +
+                           "focal_length_mm = " + num(focal_mm) + ", sensor_size_mm = " + num(sensor_mm) +
+                           ", baseline_mm = " + num(baseline_mm) + ", focus_distance_m = " + num(focus_m) +
+                           ", " + std::to_string(nc) + "x" + std::to_string(nr) +
+                           " cameras (give --parameters FILE for others)");
   out.manifest.source = {{"format", "hci"},
                          {"parameters", have_cfg ? cfg_path.string() : std::string("defaults")},
                          {"focal_length_mm", num(focal_mm)},
@@ -441,7 +447,21 @@ Imported import_quilt(const fs::path& src_in, const ImportOptions& options) {
   Geometry g;
   g.cols = n;
   g.rows = 1;
-  std::optional<TwoPlane> recorded = parse_quilt_geometry(p.quilt_geometry);
+  std::optional<TwoPlane> recorded;
+  if (!p.quilt_geometry.empty()) {
+    // A geometry the image records is taken as it is or refused: never replaced by the view
+    // cone's in silence, nor written to a light field the manifest rules then refuse.
+    recorded = parse_quilt_geometry(p.quilt_geometry);
+    std::string why;
+    if (!recorded)
+      why = "is malformed, not finite or degenerate (want `uv_min=U,V uv_max=U,V uv_z=Z st_min=S,T st_max=S,T "
+            "st_z=Z`, finite, st_max above st_min, uv_z apart from st_z)";
+    else if (n > 1 && !(recorded->uv_max.x > recorded->uv_min.x))
+      why = "puts all " + std::to_string(n) + " cameras at one point (`uv_max` must exceed `uv_min` in x)";
+    if (!why.empty())
+      throw Error(ErrorKind::data, codes::manifest_value, src.string(),
+                  std::string("the geometry recorded in the image (") + kQuiltGeometryAttribute + ") " + why);
+  }
   if (recorded) {
     // Written by LightShop: the exact cameras and focus plane it rendered or exported.
     g.two_plane = *recorded;

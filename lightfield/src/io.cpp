@@ -76,8 +76,9 @@ ImageProbe probe_image(const fs::path& path) {
     p.height = h.height;
     p.channels = h.channels;
     p.eight_bit = h.sample == codec::Sample::u8;
-    // Bounded: a hostile header cannot make the probe hold more than a line of text.
-    if (h.quilt_geometry.size() <= 4096) p.quilt_geometry = h.quilt_geometry;
+    // Bounded: a hostile header cannot make the probe hold more than a line of text (a longer
+    // one is kept cut, so that it is refused as malformed rather than taken for none).
+    p.quilt_geometry = h.quilt_geometry.substr(0, 4097);
     return codec::Target{};
   });
   if (done.status == codec::Status::no_module) throw Error(ErrorKind::io, codes::io, path.string(), done.message);

@@ -308,6 +308,8 @@ LightField warp_sphere(const SphereWarpOptions& o) {
   check_limits("warp", o.cols, o.rows, o.width, o.height, 2);
   if (!(o.radius > 0) || !(o.ior > 0) || !std::isfinite(o.radius) || !std::isfinite(o.ior))
     throw Error(ErrorKind::io, codes::usage, "warp", "radius and ior must be positive numbers");
+  if (!(o.coverage >= 1 && o.coverage <= 16))
+    throw Error(ErrorKind::io, codes::usage, "warp", "coverage must be a number from 1 to 16 (radii)");
   const V c = from(o.center);
   const double R = o.radius;
   Geometry g;
@@ -316,11 +318,12 @@ LightField warp_sphere(const SphereWarpOptions& o) {
   double aspect = static_cast<double>(o.height) / o.width;
   TwoPlane& t = g.two_plane;
   t.st_z = c.z;
-  t.st_min = {c.x - 1.25 * R, c.y - 1.25 * R * aspect};
-  t.st_max = {c.x + 1.25 * R, c.y + 1.25 * R * aspect};
+  const double K = o.coverage;
+  t.st_min = {c.x - K * R, c.y - K * R * aspect};
+  t.st_max = {c.x + K * R, c.y + K * R * aspect};
   t.uv_z = c.z + 4 * R;
-  t.uv_min = {c.x - 2 * R, c.y - 2 * R};
-  t.uv_max = {c.x + 2 * R, c.y + 2 * R};
+  t.uv_min = {c.x - 1.6 * K * R, c.y - 1.6 * K * R};
+  t.uv_max = {c.x + 1.6 * K * R, c.y + 1.6 * K * R};
   LightField lf(g, Content::ray_table, Encoding::rgba32f, o.width, o.height);
   auto* out = reinterpret_cast<float*>(lf.mutable_payload().data());
   const int W = o.width, H = o.height;

@@ -298,3 +298,64 @@ TEST(Cli, AnOutputImageThatCannotBeWrittenIsRefused) {
   expect_contains(r.output, "error[LF204]");
   EXPECT_TRUE(lftest::no_leftovers(tmp.path()));
 }
+
+// The help is laid out as lsc's and lsrender's (usage lines, a sentence, the options, the exit
+// statuses), for `lsfield --help` and a subcommand's alike; a misspelt option gets the closest.
+TEST(Cli, HelpIsLaidOutAsTheOtherToolsAndUnknownOptionsGetTheClosest) {
+  for (const char* args : {"--help", "warp --help", "import --help"}) {
+    auto r = lsfield(args);
+    EXPECT_EQ(r.rc, 0) << args;
+    EXPECT_EQ(r.output.rfind("usage: lsfield info PATH", 0), 0u) << r.output;
+    expect_contains(r.output, "\noptions:\n");
+    expect_contains(r.output, "  --coverage K ");
+    expect_contains(r.output, "\nexit status: 0 success, 1 the light field has errors, 2 usage or I/O error\n");
+  }
+  auto r = lsfield("warp sphere -o x.lsf --raduis 2");
+  EXPECT_EQ(r.rc, 2);
+  expect_contains(r.output, "did you mean `--radius`?");
+  expect_contains(r.output, "Try 'lsfield --help' for more information.");
+}
+
+// An HCI folder without parameters.cfg is imported with the benchmark's usual values, and says so
+// with the values it used.
+TEST(Cli, HciWithoutParametersSaysWhichDefaultsItUses) {
+  lftest::TempDir tmp;
+  auto folder = make_folder(tmp, "views", "12x12");
+  fs::path hci = tmp / "hci";
+  fs::create_directories(hci);
+  // make_folder's 3x2 views: four of them make a 2x2 HCI grid.
+  int cam = 0;
+  for (const auto& e : fs::directory_iterator(folder)) {
+    if (e.path().extension() != ".png" || cam == 4) continue;
+    char name[32];
+    std::snprintf(name, sizeof name, "input_Cam%03d.png", cam++);
+    fs::copy_file(e.path(), hci / name);
+  }
+  ASSERT_EQ(cam, 4);
+  auto r = lsfield("import hci " + quote(hci.string()) + " -o " + quote((tmp / "out.lsf").string()));
+  EXPECT_EQ(r.rc, 0) << r.output;
+  expect_contains(r.output, hci.string() + ": warning: no parameters.cfg, so the benchmark's usual values are used: "
+                                           "focal_length_mm = 100, sensor_size_mm = 35, baseline_mm = 30, "
+                                           "focus_distance_m = 10, 2x2 cameras");
+  EXPECT_TRUE(fs::exists(tmp / "out.lsf"));
+}
+
+// --coverage widens the table's planes (st ± K radii, uv ± 1.6 K radii); outside 1..16 it is a
+// usage error.
+TEST(Cli, WarpCoverageSetsTheTablesPlanes) {
+  lftest::TempDir tmp;
+  auto r = lsfield("warp sphere --radius 0.5 --views 2x2 --size 8x8 --coverage 3 -o " + quote((tmp / "w.lsf").string()));
+  ASSERT_EQ(r.rc, 0) << r.output;
+  r = lsfield("info --json " + quote((tmp / "w.lsf").string()));
+  ASSERT_EQ(r.rc, 0) << r.output;
+  auto j = nlohmann::json::parse(r.output);
+  EXPECT_DOUBLE_EQ(j["st_max"][0].get<double>(), 1.5);   // 3 radii of 0.5
+  EXPECT_DOUBLE_EQ(j["uv_max"][0].get<double>(), 2.4);   // 1.6 * 3 * 0.5
+  EXPECT_DOUBLE_EQ(j["uv_z"].get<double>(), 2.0);        // 4 radii in front, as by default
+  for (const char* k : {"0.5", "17", "nan"}) {
+    r = lsfield(std::string("warp sphere --views 2x2 --size 8x8 --coverage ") + k + " -o " +
+                quote((tmp / "x.lsf").string()));
+    EXPECT_EQ(r.rc, 2) << k << "\n" << r.output;
+  }
+  EXPECT_FALSE(fs::exists(tmp / "x.lsf"));
+}

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "lightshop/lightfield/error.h"
+#include "lightshop/lightfield/image_codec.h"
 #include "lightshop/lightfield/import.h"
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lsf.h"
@@ -176,6 +177,45 @@ TEST(ImportQuilt, LookingGlassOrderAndRoundTrip) {
   ASSERT_EQ(again.lightfield.payload().size(), f.payload().size());
   EXPECT_EQ(std::memcmp(again.lightfield.payload().data(), f.payload().data(), f.payload().size()), 0);
   EXPECT_TRUE(lftest::no_leftovers(tmp.path()));
+}
+
+// A quilt's recorded geometry is taken or refused with a clear error: never replaced by the view
+// cone's, nor written into a light field whose manifest would then be refused.
+TEST(ImportQuilt, ARecordedGeometryThatIsNotFiniteOrDegenerateIsRefused) {
+  lftest::TempDir tmp;
+  const int w = 8, h = 4;  // 2x1 tiles of 4x4
+  std::vector<std::uint8_t> px(static_cast<size_t>(w) * h * 4, 200);
+  auto quilt = [&](const std::string& name, const std::string& geometry) {
+    lf::codec::WriteSpec spec;
+    spec.width = w;
+    spec.height = h;
+    spec.channels = 4;
+    spec.alpha_channel = 3;
+    spec.sample = spec.pixels = lf::codec::Sample::u8;
+    spec.attributes = {{lf::kQuiltGeometryAttribute, geometry}};
+    const fs::path path = tmp / (name + "_qs2x1a1.png");
+    EXPECT_EQ(lf::codec::write(path, spec, px.data()).status, lf::codec::Status::ok);
+    return path;
+  };
+  const std::string good = "uv_min=-1,0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=-2";
+  lf::Imported ok = lf::import_quilt(quilt("good", good));
+  EXPECT_EQ(ok.lightfield.geometry().two_plane.st_z, -2);
+  for (const std::string& bad : {std::string("uv_min=-1,0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=nan"),
+                                 std::string("uv_min=-1,0 uv_max=1,0 uv_z=0 st_min=1,-1 st_max=1,1 st_z=-2"),
+                                 std::string("uv_min=-1,0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=0"),
+                                 std::string("uv_min=0,0 uv_max=0,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=-2"),
+                                 std::string("cols=2 rows=1")}) {
+    SCOPED_TRACE(bad);
+    try {
+      lf::import_quilt(quilt("bad", bad));
+      ADD_FAILURE() << "accepted";
+    } catch (const lf::Error& e) {
+      EXPECT_NE(std::string(e.what()).find("the geometry recorded in the image (LightShop:QuiltGeometry)"),
+                std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("LF104"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(ImportGrid, FolderAndTiledImage) {

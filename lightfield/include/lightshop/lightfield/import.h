@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 #include <string_view>
 
 #include "lightshop/lightfield/io.h"
@@ -25,6 +26,9 @@ struct ImportOptions {
 struct Imported {
   LightField lightfield;
   Manifest manifest;  // geometry plus the [source] notes of the import
+  // What the import assumed and the user should know ("no parameters.cfg: the defaults are
+  // used: …"), each "PATH: warning: …"; the tools print them on standard error.
+  std::vector<std::string> warnings;
 };
 
 Imported import_stanford(const std::filesystem::path& src, const ImportOptions& = {});

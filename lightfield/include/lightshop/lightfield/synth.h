@@ -34,13 +34,18 @@ struct SphereWarpOptions {
   Vec3 center{0, 0, 0};
   int cols = 8, rows = 8;
   int width = 128, height = 128;
+  // The table's reach, in radii: the st plane spans centre ± coverage·R, the uv plane ± 1.6
+  // coverage·R. A ray outside them is not in the table, so a camera closer than about 4 radii
+  // sees the ball cut by straight edges at the default; from 1 (the ball alone) to 16.
+  double coverage = 1.25;
   Progress progress;
   int threads = 0;
 };
 
 // The paper's glass ball as a ray table: each table ray, refracted through a sphere; dir.w = 0
-// where it misses. Geometry: st plane through the centre spanning centre ± 1.25 R, uv plane at
-// centre.z + 4 R spanning centre ± 2 R (docs/lightfield-format.md, "Ray tables").
+// where it misses. Geometry: st plane through the centre spanning centre ± coverage·R (1.25 R by
+// default), uv plane at centre.z + 4 R spanning centre ± 1.6 coverage·R (2 R)
+// (docs/lightfield-format.md, "Ray tables").
 LightField warp_sphere(const SphereWarpOptions& options = {});
 
 }  // namespace lightshop::lightfield
