@@ -19,6 +19,8 @@
 #include <utility>
 #include <vector>
 
+#include "lightshop/compiler/tokens.h"
+#include "lightshop/compiler/vocabulary.h"
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/input/command_line.h"
@@ -203,8 +205,7 @@ bool prepare(R& r, const Options& o, lightshop::DiagnosticList& diagnostics) {
   // After the program: --camera replaces the camera it reads.
   if (!o.camera.empty() && !r.set_view_camera(o.camera, diagnostics)) return false;
   r.clear_uniform_overrides();
-  bool ok = true;
-  for (const auto& [name, value] : o.sets) ok = r.set_text(name, value, diagnostics) && ok;
+  bool ok = r.set_texts(o.sets, diagnostics);
   diagnostics.append(r.warnings());
   std::copy(std::begin(o.mouse), std::end(o.mouse), r.frame().mouse);
   std::fill(std::begin(r.frame().keys), std::end(r.frame().keys), 0u);
@@ -247,7 +248,11 @@ int render(R& renderer, const Options& o, const std::string& description) {
       renderer.draw(o.width, o.height);
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
-    if (!o.output.empty()) runtime::write_image(renderer.read_back(), o.output, o.outputs.depth);
+    if (!o.output.empty()) {
+      const runtime::Image image = renderer.read_back();
+      runtime::write_image(image, o.output, o.outputs.depth);
+      lsrender::warn_alpha_dropped(image, o.output);
+    }
     std::vector<double> sorted = ms;
     std::sort(sorted.begin(), sorted.end());
     double median = sorted.size() % 2 ? sorted[sorted.size() / 2]
@@ -374,7 +379,7 @@ int main(int argc, char** argv) {
     } else if (a == "-q" || a == "--quiet") {
       o.quiet = true;
     } else if (a.size() > 1 && a[0] == '-') {
-      return usage_error("unknown option `" + a + "`");
+      return usage_error("unknown option `" + a + "`" + lightshop::compiler::option_suggestion(a, std::string(kUsage) + lsrender::kOutputUsage));
     } else {
       positional.push_back(a);
     }
@@ -383,6 +388,16 @@ int main(int argc, char** argv) {
     // Only the shader: its scene is found as lsc and the language server find it.
     o.shader = positional[0];
     input::ReadResult shader = input::read_regular_file(o.shader, input::kMaxTextFileBytes);
+    if (shader.status == input::ReadStatus::too_large) {
+      // The program's error, E0005, as lsc and a render with the scene given report it.
+      lightshop::SourceManager sources;
+      lightshop::DiagnosticList too_large;
+      std::error_code ec;
+      lightshop::compiler::report_program_too_large(too_large, sources.add(o.shader.string(), ""),
+                                                    fs::file_size(o.shader, ec));
+      std::cerr << lightshop::render_human(too_large.all(), sources);
+      return 1;
+    }
     if (!shader) {
       std::cerr << "lsrender: error: " << o.shader.string() << ": " << shader.message << "\n";
       return 2;
@@ -397,6 +412,12 @@ int main(int argc, char** argv) {
   } else if (positional.size() == 2) {
     o.scene = positional[0];
     o.shader = positional[1];
+    // A program where the scene goes (the order swapped) would be read as TOML, and its first
+    // line reported as a TOML error.
+    if (o.scene.extension() == ".lsl")
+      return usage_error("`" + o.scene.string() + "` is a program, where the scene goes: the order is SCENE.toml SHADER.lsl" +
+                         (o.shader.extension() == ".toml" ? " (here: " + o.shader.string() + " " + o.scene.string() + ")"
+                                                          : std::string()));
   } else {
     return usage_error("expected SCENE.toml and SHADER.lsl (or only SHADER.lsl)");
   }

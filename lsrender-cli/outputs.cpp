@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <system_error>
 #include <type_traits>
 
@@ -53,17 +54,32 @@ fs::path final_path(const OutputOptions& o, const std::string& path) {
   return lf::quilt_path(path, o.quilt->cols, o.quilt->rows, static_cast<double>(o.width) / o.height);
 }
 
+}  // namespace
+
+void warn_alpha_dropped(const runtime::Image& image, const fs::path& path) {
+  static bool warned = false;  // once a run: a sequence's frames would all say it
+  if (warned) return;
+  if (std::string w = runtime::alpha_dropped_warning(image, path); !w.empty()) {
+    std::cerr << "lsrender: warning: " << w << "\n";
+    warned = true;
+  }
+}
+
+namespace {
+
 template <typename R>
 void write_one(R& renderer, const OutputOptions& o, const fs::path& path) {
   if (!o.quilt) {
-    runtime::write_image(runtime::render_accumulated(renderer, o.width, o.height, o.accumulate), path,
-                         o.depth);
+    const runtime::Image image = runtime::render_accumulated(renderer, o.width, o.height, o.accumulate);
+    runtime::write_image(image, path, o.depth);
+    warn_alpha_dropped(image, path);
     return;
   }
   runtime::QuiltLayout layout = *o.quilt;
   layout.frames = o.accumulate;
   runtime::Quilt q = runtime::render_quilt(renderer, o.width, o.height, layout);
   runtime::write_image(q.image, path, o.depth, runtime::quilt_attributes(q));
+  warn_alpha_dropped(q.image, path);
 }
 
 }  // namespace

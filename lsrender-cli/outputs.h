@@ -23,6 +23,9 @@ namespace runtime = lightshop::runtime;
 // The lines these options add to `lsrender --help`.
 extern const char* const kOutputUsage;
 
+// Prints, once a run, that a JPEG output drops the alpha of `image` (runtime::alpha_dropped_warning).
+void warn_alpha_dropped(const runtime::Image& image, const std::filesystem::path& path);
+
 struct OutputOptions {
   std::string output;             // -o: a file, or with frames a pattern holding %04d
   int width = 512, height = 512;  // --size: the image, or one view of a quilt

@@ -232,7 +232,7 @@ bool Session::bind_view(R& r, DiagnosticList& diagnostics) const {
     ok = r.set_view_camera(options_.camera, diagnostics);
   }
   r.clear_uniform_overrides();
-  for (const auto& [name, value] : options_.sets) ok = r.set_text(name, value, diagnostics) && ok;
+  ok = r.set_texts(options_.sets, diagnostics) && ok;
   // Cameras moved in the window win over the file and --set, while the scene has them.
   std::vector<scene::Camera> cameras = r.scene().cameras;
   for (auto& [id, camera] : moved_cameras_)

@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
+#include <set>
 #include <sstream>
 
+#include "lightshop/compiler/tokens.h"
+#include "lightshop/input/read_file.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lsf.h"
@@ -36,32 +40,64 @@ void set3(float* out, const scene::Vec3& v) {
 
 }  // namespace
 
-std::optional<std::vector<double>> parse_values(std::string text, bool& is_bool) {
+ParsedValues parse_values(std::string text) {
+  ParsedValues result;
   text = trim(text);
-  is_bool = false;
   if (text == "true" || text == "false") {
-    is_bool = true;
-    return std::vector<double>{text == "true" ? 1.0 : 0.0};
+    result.is_bool = true;
+    result.values = {text == "true" ? 1.0 : 0.0};
+    return result;
   }
+  auto fail = [&](std::string why) {
+    result.values.clear();
+    result.problem = std::move(why);
+    return result;
+  };
   if (!text.empty() && (text.front() == '[' || text.front() == '(')) {
     char close = text.front() == '[' ? ']' : ')';
-    if (text.back() != close) return std::nullopt;
-    text = text.substr(1, text.size() - 2);
+    if (text.back() != close) return fail(std::string("a `") + text.front() + "` without its `" + close + "`");
+    text = trim(text.substr(1, text.size() - 2));
   }
-  for (char& c : text)
-    if (c == ',') c = ' ';
-  std::vector<double> values;
-  std::istringstream in(text);
-  std::string word;
-  while (in >> word) {
+  if (text.empty()) return fail("no value");
+  // Elements are separated by a comma or by spaces; a comma with nothing before or after it
+  // is an element left out (`1,,3`), not a separator to skip.
+  auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  size_t i = 0;
+  while (i < text.size()) {
+    if (text[i] == ',') return fail("an empty element (two commas, or a comma at an end)");
+    size_t end = i;
+    while (end < text.size() && text[end] != ',' && !space(text[end])) ++end;
+    const std::string word = text.substr(i, end - i);
     double v = 0;
-    auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
-    if (ec != std::errc() || end != word.data() + word.size() || !std::isfinite(v)) return std::nullopt;
-    values.push_back(v);
-    if (values.size() > 16) return std::nullopt;
+    auto [stop, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
+    if (word == "true" || word == "false")
+      return fail("`" + word + "` among numbers (a boolean is a value of its own)");
+    if (ec == std::errc::result_out_of_range || (ec == std::errc() && stop == word.data() + word.size() &&
+                                                 std::isfinite(v) &&
+                                                 std::abs(v) > double(std::numeric_limits<float>::max())))
+      return fail("`" + word + "` is beyond a 32-bit float's range (it would be infinite)");
+    if (ec != std::errc() || stop != word.data() + word.size()) return fail("`" + word + "` is not a number");
+    if (!std::isfinite(v)) return fail("`" + word + "` is not a finite number");
+    result.values.push_back(v);
+    if (result.values.size() > 16) return fail("more than 16 numbers");
+    i = end;
+    while (i < text.size() && space(text[i])) ++i;
+    if (i < text.size() && text[i] == ',') {
+      ++i;
+      while (i < text.size() && space(text[i])) ++i;
+      if (i == text.size() || text[i] == ',') return fail("an empty element (two commas, or a comma at an end)");
+    }
   }
-  if (values.empty()) return std::nullopt;
-  return values;
+  return result;
+}
+
+void set_override(Overrides& overrides, const std::string& name, std::vector<double> values) {
+  for (auto& [n, v] : overrides)
+    if (n == name) {
+      v = std::move(values);
+      return;
+    }
+  overrides.emplace_back(name, std::move(values));
 }
 
 std::optional<std::vector<double>> uniform_text(SourceManager& sources,
@@ -71,14 +107,14 @@ std::optional<std::vector<double>> uniform_text(SourceManager& sources,
   std::string text = "--set " + name + "=" + value;
   FileId file = sources.add("<command line>", text);
   Span value_span{file, static_cast<uint32_t>(6 + name.size() + 1), static_cast<uint32_t>(text.size())};
-  bool is_bool = false;
-  std::optional<std::vector<double>> values = parse_values(value, is_bool);
-  if (!values) {
-    diagnostics.error(
-        codes::set_syntax, value_span,
-        "cannot read `" + value + "` as a value (a number, `true`/`false`, or numbers separated by commas)");
+  ParsedValues parsed = parse_values(value);
+  if (!parsed.problem.empty()) {
+    diagnostics.error(codes::set_syntax, value_span,
+                      "cannot read `" + value + "` as a value: " + parsed.problem +
+                          " (a number, `true`/`false`, or numbers separated by commas)");
     return std::nullopt;
   }
+  std::optional<std::vector<double>> values = std::move(parsed.values);
   if (interface) {
     auto it = std::find_if(interface->uniforms.begin(), interface->uniforms.end(),
                            [&](const compiler::UniformInfo& u) { return u.name == name; });
@@ -100,13 +136,28 @@ std::optional<std::vector<double>> uniform_text(SourceManager& sources,
       d.notes.push_back({it->declared_at, true, "declared here"});
       return std::nullopt;
     }
-    if (std::optional<std::string> problem = scene::uniform_value_problem(*it, *values)) {
+    if (std::optional<std::string> problem = scene::uniform_value_problem(*it, *values, parsed.is_bool)) {
       Diagnostic& d = diagnostics.error(codes::uniform_value, value_span, *problem);
       d.notes.push_back({it->declared_at, true, "declared here"});
       return std::nullopt;
     }
   }
   return values;
+}
+
+std::optional<std::string> read_program(SourceManager& sources, const std::filesystem::path& path,
+                                        DiagnosticList& diagnostics) {
+  // Bounded, regular files only, as lsc reads programs (a FIFO would hang the read).
+  input::ReadResult read = input::read_regular_file(path, input::kMaxTextFileBytes);
+  if (read.status == input::ReadStatus::too_large) {
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    compiler::report_program_too_large(diagnostics, sources.add(path.string(), ""),
+                                       ec ? input::kMaxTextFileBytes + 1 : bytes);
+    return std::nullopt;
+  }
+  if (!read) throw Error(codes::io, path.string() + ": cannot read the program: " + read.message, 2);
+  return std::move(read.text);
 }
 
 std::optional<int> camera_id(const scene::Scene& scene, const std::string& name_or_id) {
@@ -139,19 +190,25 @@ std::string camera_label(const scene::Scene& scene, int id) {
 
 }  // namespace
 
-bool set_camera_text(SourceManager& sources, scene::Scene& scene, const std::string& name,
-                     const std::string& value, DiagnosticList& diagnostics) {
+namespace {
+
+// `--set CAMERA.KEY=VALUE` into `scene`'s camera, each value checked alone; the camera as a whole
+// is checked by the caller. The camera's id, or nullopt with the error in `diagnostics`.
+// `value_span`: where the value is, for a later error about the camera.
+std::optional<int> set_camera_attribute(SourceManager& sources, scene::Scene& scene, const std::string& name,
+                                        const std::string& value, DiagnosticList& diagnostics, Span& value_span) {
   const size_t dot = name.find('.');
   std::string text = "--set " + name + "=" + value;
   FileId file = sources.add("<command line>", text);
   const uint32_t name_begin = 6, attribute_begin = static_cast<uint32_t>(6 + dot + 1);
   const uint32_t value_begin = static_cast<uint32_t>(6 + name.size() + 1);
+  value_span = Span{file, value_begin, static_cast<uint32_t>(text.size())};
   std::string camera_name = name.substr(0, dot), key = name.substr(dot + 1);
   std::optional<int> id = camera_id(scene, camera_name);
   if (!id) {
     diagnostics.error(codes::camera, Span{file, name_begin, static_cast<uint32_t>(name_begin + dot)},
                       "the scene has no camera `" + camera_name + "`" + camera_list(scene));
-    return false;
+    return std::nullopt;
   }
   scene::Camera& camera = scene.cameras[static_cast<size_t>(*id)];
   const scene::CameraAttribute* attribute = scene::find_camera_attribute(key);
@@ -166,27 +223,82 @@ bool set_camera_text(SourceManager& sources, scene::Scene& scene, const std::str
                                 : "cameras have no attribute `" + key + "`";
     diagnostics.error(codes::camera_attribute, Span{file, attribute_begin, value_begin - 1},
                       why + " (it has: " + known + ")");
-    return false;
+    return std::nullopt;
   }
-  bool is_bool = false;
-  std::optional<std::vector<double>> values = parse_values(value, is_bool);
-  std::string problem = !values || is_bool
-                            ? "`" + key + "` takes " +
-                                  (attribute->components == 1 ? "a number" : "3 numbers, e.g. 0,0,1") +
-                                  ", found `" + value + "`"
-                            : scene::check_camera_value(*attribute, *values);
-  if (problem.empty()) {
-    scene::Camera changed = camera;
-    scene::set_camera_value(changed, *attribute, *values);
-    if (auto geometry = scene::check_camera_geometry(changed))
-      problem = geometry->message;
-    else
-      camera = std::move(changed);
-  }
+  ParsedValues parsed = parse_values(value);
+  const std::string takes = "`" + key + "` takes " +
+                            (attribute->components == 1 ? std::string("a number")
+                                                        : std::to_string(attribute->components) + " numbers, e.g. 0,0,1");
+  std::string problem = !parsed.problem.empty() ? takes + ", found `" + value + "`: " + parsed.problem
+                        : parsed.is_bool        ? takes + ", found `" + value + "`"
+                                                : scene::check_camera_value(*attribute, parsed.values);
   if (!problem.empty()) {
-    diagnostics.error(codes::camera_attribute, Span{file, value_begin, static_cast<uint32_t>(text.size())},
-                      problem);
+    diagnostics.error(codes::camera_attribute, value_span, problem);
+    return std::nullopt;
+  }
+  scene::set_camera_value(camera, *attribute, parsed.values);
+  return id;
+}
+
+}  // namespace
+
+bool set_camera_text(SourceManager& sources, scene::Scene& scene, const std::string& name,
+                     const std::string& value, DiagnosticList& diagnostics) {
+  Overrides none;
+  return apply_sets(sources, scene, nullptr, {}, {{name, value}}, none, diagnostics);
+}
+
+bool apply_sets(SourceManager& sources, scene::Scene& scene, const compiler::ProgramInterface* interface,
+                const CameraBindings& camera_bindings, const Sets& sets, Overrides& overrides,
+                DiagnosticList& diagnostics) {
+  bool ok = true;
+  const std::vector<scene::Camera> before = scene.cameras;
+  std::map<int, Span> changed;  // camera id -> the last value set on it
+  for (const auto& [name, value] : sets) {
+    if (name.find('.') == std::string::npos) {
+      std::optional<std::vector<double>> values = uniform_text(sources, interface, name, value, diagnostics);
+      if (values)
+        set_override(overrides, name, std::move(*values));
+      else
+        ok = false;
+      continue;
+    }
+    Span value_span;
+    if (std::optional<int> id = set_camera_attribute(sources, scene, name, value, diagnostics, value_span))
+      changed[*id] = value_span;
+    else
+      ok = false;
+  }
+  // Each camera is checked as a whole once all its values are in: two values that only together
+  // make a camera that makes sense (a new image plane's corner and its edges) are taken together.
+  for (const auto& [id, span] : changed)
+    if (auto geometry = scene::check_camera_geometry(scene.cameras[static_cast<size_t>(id)])) {
+      diagnostics.error(codes::camera_attribute, span,
+                        "camera " + camera_label(scene, id) + " no longer makes sense: " + geometry->message);
+      ok = false;
+    }
+  if (!ok) {
+    scene.cameras = before;
     return false;
+  }
+  if (interface) {
+    std::set<int> shown;
+    for (int slot : interface->cameras_used) {
+      auto bound = camera_bindings.find(slot);
+      shown.insert(bound != camera_bindings.end() ? bound->second : slot);
+    }
+    for (const auto& [id, span] : changed)
+      if (!shown.count(id)) {
+        std::string read;
+        for (int s : shown) read += (read.empty() ? "" : ", ") + camera_label(scene, s);
+        Diagnostic d;
+        d.severity = Severity::Warning;
+        d.code = codes::camera_attribute;
+        d.span = span;
+        d.message = "the program never reads camera " + camera_label(scene, id) + ", so this value changes nothing" +
+                    (read.empty() ? std::string(" (it reads no camera)") : " (it reads " + read + ")");
+        diagnostics.add(std::move(d));
+      }
   }
   return true;
 }
@@ -323,7 +435,7 @@ bool check_scene_uniforms(const scene::Scene& scene, const compiler::ProgramInte
               std::to_string(value.values.size()));
       d.notes.push_back({it->declared_at, true, "declared here"});
       ok = false;
-    } else if (std::optional<std::string> problem = scene::uniform_value_problem(*it, value.values)) {
+    } else if (std::optional<std::string> problem = scene::uniform_value_problem(*it, value.values, value.is_bool)) {
       Diagnostic& d = diagnostics.error(codes::uniform_value, value.span, *problem);
       d.notes.push_back({it->declared_at, true, "declared here"});
       ok = false;

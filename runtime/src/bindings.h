@@ -3,6 +3,7 @@
 // cameras' shader form, the scene symbols a program is checked against and the light fields it
 // loads. The GL renderer and the CPU renderer share these, so both mean one thing.
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
@@ -17,8 +18,18 @@ namespace lightshop::runtime::bindings {
 
 using Overrides = std::vector<std::pair<std::string, std::vector<double>>>;
 
-// `0.5`, `true`, `1,2,3`, `[1, 2, 3]`, `(1 2 3)`.
-std::optional<std::vector<double>> parse_values(std::string text, bool& is_bool);
+// `0.5`, `true`, `1,2,3`, `[1, 2, 3]`, `(1 2 3)`: 1 to 16 finite numbers within a 32-bit float's
+// range (`1e39` is refused as `inf` is), separated by commas or spaces, with no element left out
+// (`1,,3`), or one boolean. `problem` says why not (then `values` is empty).
+struct ParsedValues {
+  std::vector<double> values;
+  bool is_bool = false;  // written `true` or `false`
+  std::string problem;
+};
+ParsedValues parse_values(std::string text);
+
+// Sets uniform `name` in `overrides`, replacing an earlier value.
+void set_override(Overrides& overrides, const std::string& name, std::vector<double> values);
 
 // A `--set NAME=VALUE`: the values, or nullopt with R0103/R0101/R0102 in `diagnostics`.
 // `interface` is the current program's (nullptr: none yet, any name is accepted).
@@ -26,6 +37,12 @@ std::optional<std::vector<double>> uniform_text(SourceManager& sources,
                                                 const compiler::ProgramInterface* interface,
                                                 const std::string& name, const std::string& value,
                                                 DiagnosticList& diagnostics);
+
+// A program file's text, read as lsc reads it (a regular file of at most 16 MiB): nullopt with
+// E0005 in `diagnostics` for a larger one (the program's error, as the compiler reports it); an
+// Error (R0202, exit status 2) for a file that cannot be read.
+std::optional<std::string> read_program(SourceManager& sources, const std::filesystem::path& path,
+                                        DiagnosticList& diagnostics);
 
 // The scene's camera with this name or integer id.
 std::optional<int> camera_id(const scene::Scene& scene, const std::string& name_or_id);
@@ -38,6 +55,16 @@ bool set_camera_text(SourceManager& sources, scene::Scene& scene, const std::str
 
 // Camera slots a program reads -> the scene camera shown there (`--camera`).
 using CameraBindings = std::map<int, int>;
+
+// Every `--set NAME=VALUE` and `--set CAMERA.KEY=VALUE` of one command line, in order: uniforms
+// into `overrides` (as uniform_text), camera attributes into `scene` (as set_camera_text), each
+// changed camera checked as a whole once, after all of them, so values that only together make a
+// camera that makes sense are taken. On an error nothing of the cameras changes. A camera the
+// program (`interface`, through `camera_bindings`) never reads gets a warning, in `diagnostics`.
+using Sets = std::vector<std::pair<std::string, std::string>>;
+bool apply_sets(SourceManager& sources, scene::Scene& scene, const compiler::ProgramInterface* interface,
+                const CameraBindings& camera_bindings, const Sets& sets, Overrides& overrides,
+                DiagnosticList& diagnostics);
 
 // `--camera NAME` or `--camera OLD=NAME` (after the program is loaded; `interface` nullptr when
 // none is): the binding it adds, or false with R0104 in `diagnostics` when the scene has no such

@@ -36,9 +36,9 @@ void CpuRenderer::set_lightfield(int id, lightfield::LightField lightfield) {
 
 bool CpuRenderer::load_program(const std::filesystem::path& path, DiagnosticList& diagnostics) {
   // Bounded, regular files only, as lsc reads programs (a FIFO would hang the read).
-  input::ReadResult read = input::read_regular_file(path, input::kMaxTextFileBytes);
-  if (!read) throw Error(codes::io, path.string() + ": cannot read the program: " + read.message, 2);
-  return set_program_source(path.string(), std::move(read.text), diagnostics);
+  std::optional<std::string> text = bindings::read_program(*sources_, path, diagnostics);
+  if (!text) return false;
+  return set_program_source(path.string(), std::move(*text), diagnostics);
 }
 
 bool CpuRenderer::set_program_source(const std::string& name, std::string text, DiagnosticList& diagnostics) {
@@ -86,17 +86,17 @@ bool CpuRenderer::set_uniform_text(const std::string& name, const std::string& v
 }
 
 void CpuRenderer::set_uniform(const std::string& name, std::vector<double> values) {
-  for (auto& [n, v] : overrides_)
-    if (n == name) {
-      v = std::move(values);
-      return;
-    }
-  overrides_.emplace_back(name, std::move(values));
+  bindings::set_override(overrides_, name, std::move(values));
 }
 
 bool CpuRenderer::set_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics) {
-  if (name.find('.') == std::string::npos) return set_uniform_text(name, value, diagnostics);
-  return bindings::set_camera_text(*sources_, scene_, name, value, diagnostics);
+  return set_texts({{name, value}}, diagnostics);
+}
+
+bool CpuRenderer::set_texts(const std::vector<std::pair<std::string, std::string>>& sets,
+                            DiagnosticList& diagnostics) {
+  return bindings::apply_sets(*sources_, scene_, program_ ? &program_->interface() : nullptr,
+                              camera_bindings_, sets, overrides_, diagnostics);
 }
 
 bool CpuRenderer::set_view_camera(const std::string& spec, DiagnosticList& diagnostics) {

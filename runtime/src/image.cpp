@@ -101,6 +101,16 @@ bool is_supported_image_path(const std::filesystem::path& path) {
   return file_type(path) != FileType::Other;
 }
 
+std::string alpha_dropped_warning(const Image& image, const std::filesystem::path& path) {
+  if (file_type(path) != FileType::Jpeg) return "";
+  const size_t pixels = static_cast<size_t>(image.width) * image.height;
+  size_t translucent = 0;
+  for (size_t i = 0; i < pixels; ++i) translucent += image.rgba[i * 4 + 3] < 1.0f;
+  if (translucent == 0) return "";
+  return path.string() + ": JPEG holds no alpha: " + std::to_string(translucent) + " of " + std::to_string(pixels) +
+         " pixels are not opaque and are written over black (.png, .tif or .exr keep alpha)";
+}
+
 void write_image(const Image& image, const std::filesystem::path& path, ImageDepth requested,
                  const std::vector<std::pair<std::string, std::string>>& attributes) {
   const std::string ext = extension(path);

@@ -12,7 +12,8 @@ namespace lightshop::runtime {
 
 LoopStatusReport scan_loop_status(std::span<const int32_t> status, int width, int height) {
   // Scanned top row first, as the image is written, so the pixel named is the first one a
-  // viewer reads; the count says how widespread the failure is.
+  // viewer reads (its y counted from the lower left, as --trace and currentPixel count); the
+  // count says how widespread the failure is.
   LoopStatusReport report;
   for (int y = 0; y < height; ++y) {
     const int32_t* row = &status[static_cast<size_t>(height - 1 - y) * static_cast<size_t>(width)];
@@ -21,7 +22,7 @@ LoopStatusReport scan_loop_status(std::span<const int32_t> status, int width, in
       if (report.failed++ == 0) {
         report.status = row[x];
         report.x = x;
-        report.y = y;
+        report.y = height - 1 - y;
       }
     }
   }
@@ -44,7 +45,7 @@ void check_loop_status(const LoopStatusReport& report, long long pixels,
   }
   std::string where = " (at " + std::to_string(report.failed) + " of " + std::to_string(pixels) +
                       " pixels; the first at x=" + std::to_string(report.x) +
-                      ", y=" + std::to_string(report.y) + " from the top left); no image was written";
+                      ", y=" + std::to_string(report.y) + " from the lower left); no image was written";
   throw Error(codes::loop_limit, location, compiler::loop_stop_message(why) + where);
 }
 
@@ -89,7 +90,7 @@ void LoopStatusBuffer::bind(int loops) {
   gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, compiler::kLoopStatusBinding, buffer_);
 }
 
-LoopStatusReport LoopStatusBuffer::read(int width) {
+LoopStatusReport LoopStatusBuffer::read(int width, int height) {
   std::vector<uint32_t> words(1 + 2 * static_cast<size_t>(loops_));
   gl_.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, buffer_);
@@ -115,7 +116,7 @@ LoopStatusReport LoopStatusBuffer::read(int width) {
     }
   const auto w = static_cast<uint32_t>(std::max(1, width));
   report.x = static_cast<int>(first % w);
-  report.y = static_cast<int>(first / w);
+  report.y = height - 1 - static_cast<int>(first / w);
   return report;
 }
 

@@ -13,8 +13,9 @@
 
 namespace lightshop::runtime {
 
-// What a frame's loops reported: how many pixels stopped, and the first in reading order (from
-// the output's top-left corner) with its status (compiler::decode_loop_status).
+// What a frame's loops reported: how many pixels stopped, and the first in reading order (the
+// top row first, as an image is read) with its status (compiler::decode_loop_status); x and y
+// count from the output's lower-left corner, as `--trace`, `--mouse` and `currentPixel` do.
 struct LoopStatusReport {
   long long failed = 0;
   int32_t status = 0;
@@ -54,7 +55,7 @@ class LoopStatusBuffer {
   void bind(int loops);
   // After the draw: waits for it, reads the block for an output `width` pixels wide, and puts
   // the host's binding back.
-  LoopStatusReport read(int width);
+  LoopStatusReport read(int width, int height);
   // The context is gone and its objects with it: nothing to delete.
   void forget() { buffer_ = 0; }
 

@@ -33,8 +33,7 @@ PixelTrace trace_pixel(const PixelTraceRequest& q) {
         q.text ? r.set_program_source(q.shader.string(), *q.text, d) : r.load_program(q.shader, d);
     if (!loaded) return t;
     if (!q.camera.empty() && !r.set_view_camera(q.camera, d)) return t;
-    bool ok = true;
-    for (const auto& [name, value] : q.sets) ok = r.set_text(name, value, d) && ok;
+    bool ok = r.set_texts(q.sets, d);
     d.append(r.warnings());
     if (!ok) return t;
     r.frame() = q.frame;

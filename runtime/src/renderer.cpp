@@ -139,9 +139,9 @@ void Renderer::set_lightfield(int id, lightfield::LightField lightfield) {
 
 bool Renderer::load_program(const std::filesystem::path& path, DiagnosticList& diagnostics) {
   // Bounded, regular files only, as lsc reads programs (a FIFO would hang the read).
-  input::ReadResult read = input::read_regular_file(path, input::kMaxTextFileBytes);
-  if (!read) throw Error(codes::io, path.string() + ": cannot read the program: " + read.message, 2);
-  return set_program_source(path.string(), std::move(read.text), diagnostics);
+  std::optional<std::string> text = bindings::read_program(*sources_, path, diagnostics);
+  if (!text) return false;
+  return set_program_source(path.string(), std::move(*text), diagnostics);
 }
 
 bool Renderer::set_program_source(const std::string& name, std::string text, DiagnosticList& diagnostics) {
@@ -404,17 +404,15 @@ void Renderer::invalidate_lightfield(int id) {
 }
 
 void Renderer::set_uniform(const std::string& name, std::vector<double> values) {
-  for (auto& [n, v] : overrides_)
-    if (n == name) {
-      v = std::move(values);
-      return;
-    }
-  overrides_.emplace_back(name, std::move(values));
+  bindings::set_override(overrides_, name, std::move(values));
 }
 
 bool Renderer::set_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics) {
-  if (name.find('.') == std::string::npos) return set_uniform_text(name, value, diagnostics);
-  return bindings::set_camera_text(*sources_, scene_, name, value, diagnostics);
+  return set_texts({{name, value}}, diagnostics);
+}
+
+bool Renderer::set_texts(const std::vector<std::pair<std::string, std::string>>& sets, DiagnosticList& diagnostics) {
+  return bindings::apply_sets(*sources_, scene_, has_program() ? &interface_ : nullptr, camera_bindings_, sets, overrides_, diagnostics);
 }
 
 std::optional<int> Renderer::camera_id(const std::string& name_or_id) const { return bindings::camera_id(scene_, name_or_id); }
@@ -672,7 +670,7 @@ void Renderer::draw_region(int width, int height, int x, int y, int region_width
   check_gl("drawing the frame");
   const long long pixels = static_cast<long long>(region_width) * region_height;
   if (loops_to_buffer) {
-    const LoopStatusReport report = loop_status_buffer().read(width);
+    const LoopStatusReport report = loop_status_buffer().read(width, height);
     check_gl("reading the loop status back");
     check_loop_status(report, pixels, interface_, *sources_);
   } else if (has_loops) {
@@ -704,7 +702,7 @@ void Renderer::compile_at_one_pixel(bool loops_to_buffer, int width) {
   gl_.Finish();
   gl_.Scissor(scissor[0], scissor[1], scissor[2], scissor[3]);
   if (!scissor_was_on) gl_.Disable(GL_SCISSOR_TEST);
-  if (loops_to_buffer) loop_status_buffer().read(width);
+  if (loops_to_buffer) loop_status_buffer().read(width, 1);  // the one pixel's report is not asked for
   times_.first_draw_compile = ms_since(start);
   check_gl("compiling the program at its first frame");
 }
@@ -745,7 +743,7 @@ void Renderer::draw_into_current_framebuffer(int x, int y, int width, int height
     first_frame_pending_ = false;
   }
   LoopStatusReport report;
-  if (loops_to_buffer) report = loop_status_buffer().read(viewport[2]);
+  if (loops_to_buffer) report = loop_status_buffer().read(viewport[2], viewport[3]);
   // The host's state back as it was (textures bound to LightShop's units excepted).
   gl_.Scissor(scissor[0], scissor[1], scissor[2], scissor[3]);
   if (!scissor_was_on) gl_.Disable(GL_SCISSOR_TEST);

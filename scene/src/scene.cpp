@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "codes.h"
@@ -675,21 +676,38 @@ std::optional<Scene> load_scene(const std::filesystem::path& path, SourceManager
   return parse_scene(sources, id, path, diagnostics);
 }
 
-std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u, const std::vector<double>& values) {
+std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u, const std::vector<double>& values,
+                                                 bool given_as_bool) {
   if (static_cast<int>(values.size()) != u.components)
     return "uniform `" + u.name + "` is " + u.type + " (" + std::to_string(u.components) +
            (u.components == 1 ? " value" : " values") + "), but " + std::to_string(values.size()) +
            (values.size() == 1 ? " was given" : " were given");
-  if (!u.is_integer) return std::nullopt;
-  for (double v : values) {
+  auto text = [](double v) {
     // 15 significant digits print what a user typed (2.7, 2147483648); std::to_chars for
     // floating point is missing from the WebAssembly build's C++ library.
     char buffer[40];
     std::snprintf(buffer, sizeof buffer, "%.15g", v);
-    std::string text(buffer);
-    if (v != std::trunc(v)) return "uniform `" + u.name + "` is " + u.type + ", but " + text + " is not an integer";
-    if (v < -2147483648.0 || v > 2147483647.0)
-      return "uniform `" + u.name + "` is " + u.type + ", but " + text + " is outside its range (-2147483648 to 2147483647)";
+    return std::string(buffer);
+  };
+  if (u.is_bool) {
+    for (double v : values)
+      if (v != 0.0 && v != 1.0)
+        return "uniform `" + u.name + "` is " + u.type + ": true or false (or 1 or 0), but " + text(v) +
+               " was given";
+    return std::nullopt;
+  }
+  if (given_as_bool) return "uniform `" + u.name + "` is " + u.type + ", a number, but a boolean was given";
+  for (double v : values) {
+    if (!std::isfinite(v)) return "uniform `" + u.name + "` is " + u.type + ", but " + text(v) + " is not a finite number";
+    if (u.is_integer) {
+      if (v != std::trunc(v)) return "uniform `" + u.name + "` is " + u.type + ", but " + text(v) + " is not an integer";
+      if (v < -2147483648.0 || v > 2147483647.0)
+        return "uniform `" + u.name + "` is " + u.type + ", but " + text(v) +
+               " is outside its range (-2147483648 to 2147483647)";
+    } else if (std::abs(v) > static_cast<double>(std::numeric_limits<float>::max())) {
+      return "uniform `" + u.name + "` is " + u.type + ", but " + text(v) +
+             " is outside a 32-bit float's range (it would be infinite)";
+    }
   }
   return std::nullopt;
 }

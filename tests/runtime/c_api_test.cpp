@@ -440,15 +440,15 @@ TEST_F(CApi, LoopsThatDoNotFinishAreReportedInTheHostsFramebuffer) {
   std::string error = LiGetError();
   EXPECT_NE(error.find("<program>:4:3"), std::string::npos) << error;
   EXPECT_NE(error.find("did not finish within 100000 iterations"), std::string::npos) << error;
-  // 18 × 20 pixels; the first read is in row 39, the top one.
-  EXPECT_NE(error.find("at 360 of 1920 pixels; the first at x=30, y=0 from the top left"), std::string::npos)
+  // 18 × 20 pixels; the first read is in row 39 from the bottom, the top one.
+  EXPECT_NE(error.find("at 360 of 1920 pixels; the first at x=30, y=39 from the lower left"), std::string::npos)
       << error;
 
-  // Only the rectangle's pixels count: columns 30–39 of rows 20–29; row 29 is 10 from the top.
+  // Only the rectangle's pixels count: columns 30–39 of rows 20–29; the first read is row 29.
   target.clear();
   EXPECT_NE(LiDraw(0, 0, 40, 30, 0.0f), 0);
   error = LiGetError();
-  EXPECT_NE(error.find("at 100 of 1200 pixels; the first at x=30, y=10 from the top left"), std::string::npos)
+  EXPECT_NE(error.find("at 100 of 1200 pixels; the first at x=30, y=29 from the lower left"), std::string::npos)
       << error;
 
   // Outside the stopping pixels, the same program draws and reports nothing.

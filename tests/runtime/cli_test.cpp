@@ -295,6 +295,144 @@ TEST(LsrenderCli, CameraAttributesAndRebindingTheCameraTheProgramReads) {
   }
 }
 
+// The rules of a --set value (docs/cli.md, "Values"), the same for every entry point that parses
+// one (bindings::parse_values and scene::uniform_value_problem).
+TEST(LsrenderCli, SetValuesAreReadByOneRule) {
+  fs::path dir = temp_dir("set-values");
+  write(dir / "scene.toml", kTwoCameras);
+  write(dir / "s.lsl", R"(uniform LtFloat gain = 1.0;
+uniform LtBool on = true;
+uniform LtVec3 tint = LtVec3(1, 1, 1);
+LtColor main(LtVec2 p) {
+  LtRay r = LiGetRay(1, p, LtVec2(0));
+  return LtVec4(tint * gain * r.pos.z, on ? 1.0 : 0.5);
+}
+)");
+  const std::string base = kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string() +
+                           " --size 1x1 --backend cpu -o " + (dir / "x.exr").string();
+  struct Case {
+    const char* set;
+    const char* says;  // "" when the value is taken
+  };
+  const Case cases[] = {
+      {"gain=1e39", "error[R0103]: cannot read `1e39` as a value: `1e39` is beyond a 32-bit float's range"},
+      {"gain=-1e39", "beyond a 32-bit float's range"},
+      {"gain=inf", "error[R0103]"},
+      {"gain=true", "error[R0102]: uniform `gain` is LtFloat, a number, but a boolean was given"},
+      {"on=2", "error[R0102]: uniform `on` is LtBool: true or false (or 1 or 0), but 2 was given"},
+      {"on=0.5", "but 0.5 was given"},
+      {"on=-1", "but -1 was given"},
+      {"tint=1,,3", "error[R0103]: cannot read `1,,3` as a value: an empty element"},
+      {"tint=1,2,", "an empty element"},
+      {"tint=,1,2", "an empty element"},
+      {"tint=[1, true, 3]", "error[R0103]"},
+      {"b.lens_width=1e39", "error[R0105]: `lens_width` takes a number, found `1e39`"},
+      {"gain=3.4e38", ""},
+      {"on=true", ""},
+      {"on=0", ""},
+      {"tint=[1, 2, 3]", ""},
+      {"tint=1 2 3", ""},
+  };
+  for (const Case& c : cases) {
+    std::string out;
+    const int status = run(base + " --set '" + c.set + "'", &out);
+    if (*c.says) {
+      EXPECT_EQ(status, 1) << c.set << "\n" << out;
+      EXPECT_NE(out.find(c.says), std::string::npos) << c.set << "\n" << out;
+    } else {
+      EXPECT_EQ(status, 0) << c.set << "\n" << out;
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// A camera is checked as a whole once every --set is in: values that only together make a
+// camera that makes sense are taken; a camera the program never reads gets a warning.
+TEST(LsrenderCli, CameraValuesAreAppliedTogetherThenChecked) {
+  fs::path dir = temp_dir("set-together");
+  write(dir / "scene.toml", kTwoCameras);
+  write(dir / "s.lsl", kReadsCameraOne);
+  const std::string base = kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string() +
+                           " --size 1x1 --backend cpu -o " + (dir / "x.exr").string();
+  std::string out;
+  // `right` alone parallel to `up` is degenerate; with the new `up` after it, a rotated plane.
+  EXPECT_EQ(run(base + " --set b.right=0,2,0", &out), 1);
+  EXPECT_NE(out.find("must span a plane"), std::string::npos) << out;
+  EXPECT_EQ(run(base + " --set b.right=0,2,0 --set b.up=-2,0,0", &out), 0) << out;
+  EXPECT_EQ(out.find("warning"), std::string::npos) << out;
+  // Camera `a` is not the one the program reads.
+  EXPECT_EQ(run(base + " --set a.lens_width=0.5", &out), 0) << out;
+  EXPECT_NE(
+      out.find("warning[R0105]: the program never reads camera `a` (id 0), so this value changes nothing "
+               "(it reads `b` (id 1))"),
+      std::string::npos)
+      << out;
+  // Through --camera it is: no warning.
+  EXPECT_EQ(run(base + " --camera a --set a.lens_width=0.5", &out), 0) << out;
+  EXPECT_EQ(out.find("warning"), std::string::npos) << out;
+  fs::remove_all(dir);
+}
+
+// A program over 16 MiB is the program's error, E0005 (exit 1), as lsc reports it: with the scene
+// given or found, on either backend.
+TEST(LsrenderCli, AProgramOverTheSizeLimitIsE0005AsInLsc) {
+  fs::path dir = temp_dir("big");
+  write(dir / "scene.toml", kSimpleScene);
+  write(dir / "big.lsl",
+        std::string(kSimpleShader) + std::string((16u << 20) + 1 - std::string(kSimpleShader).size(), ' '));
+  const std::string says =
+      (dir / "big.lsl").string() + ":1:1: error[E0005]: file is 16777217 bytes; the limit is 16777216";
+  std::string out;
+  for (const std::string& args :
+       {(dir / "scene.toml").string() + " " + (dir / "big.lsl").string(),
+        (dir / "scene.toml").string() + " " + (dir / "big.lsl").string() + " --backend cpu",
+        (dir / "big.lsl").string()}) {
+    EXPECT_EQ(run(kLsrender + " " + args + " -o " + (dir / "x.png").string(), &out), 1) << args;
+    EXPECT_NE(out.find(says), std::string::npos) << args << "\n" << out.substr(0, 400);
+  }
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+  fs::remove_all(dir);
+}
+
+TEST(LsrenderCli, NewcomersSlipsGetAPointer) {
+  fs::path dir = temp_dir("newcomer");
+  write(dir / "scene.toml", kSimpleScene);
+  write(dir / "s.lsl", kSimpleShader);
+  std::string out;
+  // The program and the scene swapped.
+  EXPECT_EQ(run(kLsrender + " " + (dir / "s.lsl").string() + " " + (dir / "scene.toml").string() + " -o " +
+                    (dir / "x.png").string(),
+                &out),
+            2);
+  EXPECT_NE(out.find("is a program, where the scene goes: the order is SCENE.toml SHADER.lsl"),
+            std::string::npos)
+      << out;
+  // A misspelt option, also one of the output options.
+  EXPECT_EQ(run(kLsrender + " --sise 8x8 a.toml b.lsl -o x.png", &out), 2);
+  EXPECT_NE(out.find("unknown option `--sise`; did you mean `--size`?"), std::string::npos) << out;
+  EXPECT_EQ(run(kLsrender + " --quilts 2x2 a.toml b.lsl -o x.png", &out), 2);
+  EXPECT_NE(out.find("did you mean `--quilt`?"), std::string::npos) << out;
+  // A JPEG cannot hold alpha: said once, and the image is still written.
+  write(dir / "half.lsl", "LtColor main(LtVec2 p) { return LtVec4(0.5, 0.5, 0.5, 0.5); }\n");
+  EXPECT_EQ(run(kLsrender + " --backend cpu --size 4x2 " + (dir / "scene.toml").string() + " " +
+                    (dir / "half.lsl").string() + " -o " + (dir / "half.jpg").string(),
+                &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("lsrender: warning: " + (dir / "half.jpg").string() +
+                     ": JPEG holds no alpha: 8 of 8 pixels are not opaque"),
+            std::string::npos)
+      << out;
+  EXPECT_TRUE(fs::exists(dir / "half.jpg"));
+  EXPECT_EQ(run(kLsrender + " --backend cpu --size 4x2 " + (dir / "scene.toml").string() + " " +
+                    (dir / "s.lsl").string() + " -o " + (dir / "opaque.jpg").string(),
+                &out),
+            0)
+      << out;
+  EXPECT_EQ(out.find("JPEG holds no alpha"), std::string::npos) << out;
+  fs::remove_all(dir);
+}
+
 TEST(LsrenderCli, MouseAndKeysForHeadlessRenders) {
   for (const std::string backend : {"", " --backend cpu"}) {
     SCOPED_TRACE("backend:" + backend);

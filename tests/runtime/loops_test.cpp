@@ -118,8 +118,8 @@ TEST(Loops, OneIterationPastTheLimitIsAnError) {
           "  for (LtInt i = 0; i < n; ++i) { k += 1; }\n"
           "  return LtVec4(LtFloat(k));\n"
           "}\n");
-  // Pixel (1.5, 1.5) from the bottom left is x=1, y=0 from the top left of a 2×2 image.
-  expect_stopped_at(o, "loops.lsl:4:3", {"at 1 of 4 pixels; the first at x=1, y=0"});
+  // Pixel (1.5, 1.5): x=1, y=1 counted from the lower left, as currentPixel counts.
+  expect_stopped_at(o, "loops.lsl:4:3", {"at 1 of 4 pixels; the first at x=1, y=1 from the lower left"});
 }
 
 // Nested loops: the passes of all the loops of a pixel are bounded together, below what llvmpipe
@@ -160,7 +160,7 @@ TEST(Loops, AHeavyLoopMakesOneIterationAPass) {
 
 // The renderer's own frames report through a storage buffer where the context has one, else
 // through the R32I attachment: each runaway loop is reported the same either way (the loop, the
-// first pixel from the top left, the count).
+// first pixel read, the count).
 TEST(Loops, BothStatusOutputsReportTheSame) {
   const std::string endless_in_one_pixel =
       "LtColor main(LtVec2 p) {\n"
@@ -186,11 +186,12 @@ TEST(Loops, BothStatusOutputsReportTheSame) {
     EXPECT_EQ(buffer.location, attachment.location);
     EXPECT_EQ(buffer.message, attachment.message);
   }
-  // Worked out: pixel (2.5, 0.5) alone, x=2, y=2 from the top left; the rows y > 1 (two of three).
+  // Worked out: pixel (2.5, 0.5) alone, x=2, y=0 from the lower left; the rows y > 1 (two of
+  // three), the first read being the top one, y=2.
   expect_stopped_at(run(endless_in_one_pixel, 3), "loops.lsl:4:3",
-                    {"at 1 of 9 pixels; the first at x=2, y=2"});
+                    {"at 1 of 9 pixels; the first at x=2, y=0 from the lower left"});
   expect_stopped_at(run(nested_runaway_in_some, 3), "loops.lsl:4:3",
-                    {"65000 passes", "at 6 of 9 pixels; the first at x=0, y=0"});
+                    {"65000 passes", "at 6 of 9 pixels; the first at x=0, y=2 from the lower left"});
 }
 
 // LIGHTSHOP_LOOP_STATUS=attachment forces the attachment; any other value is an error.

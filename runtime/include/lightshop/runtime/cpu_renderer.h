@@ -50,6 +50,10 @@ class CpuRenderer {
   // As Renderer's: `--set` for a uniform or a camera attribute (`camera0.focal_distance=1.2`),
   // `--camera NAME` / `--camera OLD=NAME` after load_program, and the camera shown.
   bool set_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics);
+  // Every `--set` of a command line at once, in order: each value checked as set_text checks it,
+  // but a camera as a whole only after all of them, so two values that only together make a
+  // camera that makes sense are taken; a camera the program never reads gets a warning.
+  bool set_texts(const std::vector<std::pair<std::string, std::string>>& sets, DiagnosticList& diagnostics);
   bool set_view_camera(const std::string& spec, DiagnosticList& diagnostics);
   void clear_camera_bindings() { camera_bindings_.clear(); }
   std::optional<int> camera_id(const std::string& name_or_id) const;

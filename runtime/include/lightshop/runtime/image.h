@@ -34,6 +34,9 @@ std::string image_depth_error(const std::filesystem::path& path, ImageDepth dept
 void write_image(const Image& image, const std::filesystem::path& path, ImageDepth depth = ImageDepth::Default,
                  const std::vector<std::pair<std::string, std::string>>& attributes = {});
 bool is_supported_image_path(const std::filesystem::path& path);
+// "" unless `path` is a JPEG and `image` has pixels that are not opaque (alpha < 1), which a JPEG
+// cannot hold: then the warning to print, naming the file and how many pixels lose their alpha.
+std::string alpha_dropped_warning(const Image& image, const std::filesystem::path& path);
 
 // Largest output side: a float readback of 8192² is 1 GiB, which is where a mistake is likelier
 // than a wish.

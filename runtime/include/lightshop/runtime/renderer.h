@@ -127,6 +127,10 @@ class Renderer {
   // id). A camera value changes the loaded scene's camera: load_scene() starts afresh. R0104 for
   // an unknown camera, R0105 for an attribute the camera lacks or a value it cannot take.
   bool set_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics);
+  // Every `--set` of a command line at once, in order: each value checked as set_text checks it,
+  // but a camera as a whole only after all of them, so two values that only together make a
+  // camera that makes sense are taken; a camera the program never reads gets a warning.
+  bool set_texts(const std::vector<std::pair<std::string, std::string>>& sets, DiagnosticList& diagnostics);
 
   // `--camera NAME` (after load_program): the camera the program reads becomes the named one
   // (name or id). A program that reads several cameras needs `OLD=NAME`, saying which to replace.

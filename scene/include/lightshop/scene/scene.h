@@ -136,10 +136,13 @@ using ContentProbe = std::function<compiler::LightFieldContent(const LightFieldR
 compiler::SceneSymbols symbols(const Scene& scene, const ContentProbe& content = {});
 
 // Why `values` (from `[uniforms]` or `--set`) cannot set uniform `u`, if they cannot: the wrong
-// number of values, or, for LtInt uniforms, a value that is not an integer in LtInt's range
-// (-2147483648 to 2147483647; 1.5 is not rounded, 2147483648 not wrapped). `lsc --scene` and
-// `lsrender` both ask this, so they agree (docs/language.md, "Limits").
-std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u, const std::vector<double>& values);
+// number of values; for LtBool uniforms a value other than true or false (1 or 0); for LtInt
+// uniforms a value that is not an integer in LtInt's range (-2147483648 to 2147483647; 1.5 is not
+// rounded, 2147483648 not wrapped); for the others a boolean (`given_as_bool`: the value was
+// written `true`/`false`) or a number beyond a 32-bit float's range (1e39 would be infinite).
+// `lsc --scene` and `lsrender` both ask this, so they agree (docs/language.md, "Limits").
+std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u, const std::vector<double>& values,
+                                                 bool given_as_bool = false);
 
 // `rotate` in degrees: [x, y, z] Euler angles (R = Rz·Ry·Rx) or [angle, axis_x, axis_y, axis_z].
 // nullopt for another count or a zero axis.
