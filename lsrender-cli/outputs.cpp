@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <system_error>
 #include <type_traits>
 
@@ -58,6 +59,19 @@ fs::path final_path(const OutputOptions& o, const std::string& path) {
   return lf::quilt_path(path, o.quilt->cols, o.quilt->rows, static_cast<double>(o.width) / o.height);
 }
 
+}  // namespace
+
+void warn_alpha_dropped(const runtime::Image& image, const fs::path& path) {
+  static bool warned = false;  // once a run: a sequence's frames would all say it
+  if (warned) return;
+  if (std::string w = runtime::alpha_dropped_warning(image, path); !w.empty()) {
+    std::cerr << "lsrender: warning: " << w << "\n";
+    warned = true;
+  }
+}
+
+namespace {
+
 // One frame's image, or its quilt (with the views' progress on a terminal).
 template <typename R>
 runtime::Quilt render_one(R& renderer, const OutputOptions& o) {
@@ -75,6 +89,7 @@ void write_one(R& renderer, const OutputOptions& o, const fs::path& path) {
   const auto attributes =
       o.quilt ? runtime::quilt_attributes(q) : std::vector<std::pair<std::string, std::string>>{};
   runtime::write_image(q.image, path, o.depth, attributes);
+  warn_alpha_dropped(q.image, path);
 }
 
 // The frames of the range, each rendered and handed to one encoder; the file appears when the
