@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "lightshop/input/read_file.h"
+#include "lightshop/input/temporaries.h"
 
 namespace lightshop::input {
 namespace {
@@ -85,10 +86,10 @@ std::string write_bytes(const std::filesystem::path& path, std::string_view byte
 std::string write_file_atomically(const std::filesystem::path& output, std::string_view bytes) {
   if (std::string problem = output_problem(output); !problem.empty()) return problem;
   const std::filesystem::path path = output_destination(output);
-  const std::filesystem::path tmp = temporary_sibling(path);
-  std::string failure = write_bytes(tmp, bytes);
-  if (failure.empty() && std::rename(tmp.c_str(), path.c_str()) != 0) failure = std::strerror(errno);
-  if (!failure.empty()) ::unlink(tmp.c_str());
+  Temporary tmp(temporary_sibling(path), TemporaryKind::file);
+  std::string failure = write_bytes(tmp.path(), bytes);
+  if (failure.empty() && std::rename(tmp.path().c_str(), path.c_str()) != 0) failure = std::strerror(errno);
+  if (failure.empty()) tmp.release();
   return failure.empty() ? "" : "cannot write: " + failure;
 }
 

@@ -104,7 +104,9 @@ void evict(const CacheSettings& settings) {
     const std::string name = it->path().filename().string();
     const fs::file_time_type used = it->last_write_time(e2);
     if (e2) continue;
-    if (name.find(".lsf.tmp-") != std::string::npos) {
+    // A temporary of a writer that died (input::temporary_sibling: `.STEM.tmp.HOST.PID.lsf`).
+    if (name.size() > 1 && name[0] == '.' && name.find(".tmp.") != std::string::npos &&
+        it->path().extension() == ".lsf") {
       if (used < stale) remove_quietly(it->path());
       continue;
     }

@@ -35,8 +35,6 @@ void write_layer_image(const LightField& lf, int layer, const std::filesystem::p
 void write_rgba8_image(const std::filesystem::path& path, int w, int h, const std::uint8_t* rgba,
                        const std::vector<std::pair<std::string, std::string>>& attributes = {});
 
-std::string pid_suffix();
-
 // Decodes `files` (one per layer, in layer order) in parallel into a new light field; all must
 // have the size of the first. `source_name` names the origin in limit errors.
 LightField load_file_list(const std::vector<std::filesystem::path>& files, const Geometry& g,

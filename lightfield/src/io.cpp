@@ -10,6 +10,7 @@
 
 #include "image_decode.h"
 #include "lightshop/input/read_file.h"
+#include "lightshop/input/temporaries.h"
 #include "lightshop/input/write_file.h"
 #include "lightshop/lightfield/cache.h"
 #include "lightshop/lightfield/image_codec.h"
@@ -23,8 +24,6 @@ namespace fs = std::filesystem;
 
 namespace lightshop::lightfield {
 namespace detail {
-
-std::string pid_suffix() { return ".tmp-" + std::to_string(::getpid()); }
 
 namespace {
 [[noreturn]] void open_failed(const fs::path& path, std::string err) {
@@ -240,18 +239,12 @@ void write_atomically(const fs::path& path, const std::function<void(const fs::p
   if (std::string problem = input::output_problem(path); !problem.empty())
     throw Error(ErrorKind::io, codes::io, path.string(), problem);
   const fs::path destination = input::output_destination(path);
-  const fs::path tmp = input::temporary_sibling(destination);
-  try {
-    write(tmp);
-  } catch (...) {
-    fs::remove_all(tmp, ec);
-    throw;
-  }
-  fs::rename(tmp, destination, ec);
-  if (const std::error_code renamed = ec) {
-    fs::remove_all(tmp, ec);  // overwrites ec: the message is the rename's
-    throw Error(ErrorKind::io, codes::io, path.string(), "cannot write: " + renamed.message());
-  }
+  // Removed on every way out but the rename, a signal's included.
+  input::Temporary tmp(input::temporary_sibling(destination), input::TemporaryKind::file);
+  write(tmp.path());
+  fs::rename(tmp.path(), destination, ec);
+  if (ec) throw Error(ErrorKind::io, codes::io, path.string(), "cannot write: " + ec.message());
+  tmp.release();
 }
 
 ImageHeader read_image_header(const fs::path& path) {
@@ -407,12 +400,14 @@ void save_folder(const LightField& lf, const fs::path& folder, Manifest manifest
       throw Error(ErrorKind::io, codes::io, folder.string(),
                   "exists and is not a light-field folder; refusing to replace it");
   }
-  fs::path tmp = folder;
-  tmp += detail::pid_suffix();
+  // Hidden and named like a temporary file (input::temporary_sibling), removed on every way out
+  // but the replacement, a signal's included.
+  input::Temporary temporary(input::temporary_sibling(folder), input::TemporaryKind::folder);
+  const fs::path& tmp = temporary.path();
   fs::remove_all(tmp, ec);
   if (!fs::create_directories(tmp, ec) || ec)
     throw Error(ErrorKind::io, codes::io, tmp.string(), "cannot create the folder: " + ec.message());
-  try {
+  {
     detail::parallel_for(
         lf.layer_count(), 0,
         [&](int l) {
@@ -425,21 +420,11 @@ void save_folder(const LightField& lf, const fs::path& folder, Manifest manifest
     out << format_manifest(m);
     out.close();
     if (!out) throw Error(ErrorKind::io, codes::io, (tmp / "lightfield.toml").string(), "cannot write");
-  } catch (...) {
-    fs::remove_all(tmp, ec);
-    throw;
   }
-  fs::path old = folder;
-  old += ".old" + detail::pid_suffix();
-  bool had_old = fs::exists(folder, ec);
-  if (had_old) fs::rename(folder, old, ec);
-  fs::rename(tmp, folder, ec);
-  if (const std::error_code renamed = ec) {
-    if (had_old) fs::rename(old, folder, ec);
-    fs::remove_all(tmp, ec);
-    throw Error(ErrorKind::io, codes::io, folder.string(), "cannot create: " + renamed.message());
-  }
-  if (had_old) fs::remove_all(old, ec);
+  // The old folder, if any, is exchanged with the new one in one step: never missing.
+  if (std::string failed = input::replace_folder(tmp, folder); !failed.empty())
+    throw Error(ErrorKind::io, codes::io, folder.string(), "cannot create: " + failed);
+  temporary.release();
 }
 
 void save(const LightField& lf, const fs::path& path, const Manifest& manifest,

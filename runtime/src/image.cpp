@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <system_error>
 
+#include "lightshop/input/temporaries.h"
 #include "lightshop/input/write_file.h"
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/image_codec.h"
@@ -120,7 +121,9 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageDep
   const size_t pixels = static_cast<size_t>(image.width) * image.height;
 
   const std::filesystem::path destination = input::output_destination(path);
-  const std::filesystem::path tmp = input::temporary_sibling(destination);
+  // Removed on every way out but the rename, a signal's included.
+  input::Temporary temporary(input::temporary_sibling(destination), input::TemporaryKind::file);
+  const std::filesystem::path& tmp = temporary.path();
 
   namespace codec = lightfield::codec;
   codec::WriteSpec spec;
@@ -176,18 +179,13 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageDep
   if (done.status == codec::Status::no_writer)
     throw Error(codes::image_write, path.string() + ": no image writer for `" + ext + "`", 2);
   if (done.status == codec::Status::no_module) throw Error(codes::image_write, path.string() + ": " + done.message, 2);
-  if (done.status != codec::Status::ok) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
+  if (done.status != codec::Status::ok)
     throw Error(codes::image_write,
                 path.string() + ": cannot write the image" + (done.message.empty() ? "" : ": " + done.message), 2);
-  }
   std::error_code ec;
   std::filesystem::rename(tmp, destination, ec);
-  if (const std::error_code renamed = ec) {
-    std::filesystem::remove(tmp, ec);  // overwrites ec: the message is the rename's
-    throw Error(codes::image_write, path.string() + ": cannot write the image: " + renamed.message(), 2);
-  }
+  if (ec) throw Error(codes::image_write, path.string() + ": cannot write the image: " + ec.message(), 2);
+  temporary.release();
 }
 
 }  // namespace lightshop::runtime

@@ -2,7 +2,7 @@
 # ../shared/data beside the checkout; tests that need them skip when they are absent.
 file(GLOB LIGHTFIELD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(lightfield_tests ${LIGHTFIELD_TEST_SOURCES})
-target_link_libraries(lightfield_tests PRIVATE lightshop_lightfield lightshop_test_support lightshop_warnings
+target_link_libraries(lightfield_tests PRIVATE lightshop_lightfield lightshop_input lightshop_test_support lightshop_warnings
                       GTest::gtest_main Threads::Threads)
 target_compile_definitions(lightfield_tests PRIVATE
   LIGHTSHOP_DEFAULT_DATA="${PROJECT_SOURCE_DIR}/../shared/data"

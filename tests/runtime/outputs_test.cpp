@@ -3,6 +3,7 @@
 // sequences, and the usage errors of every new option.
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,6 +17,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "run_command.h"
@@ -655,4 +657,66 @@ TEST(LsrenderOutputs, AWriteOntoAFullDiskLeavesNoTemporaryFile) {
     const std::string listing = out.substr(out.find("listing:") + 8);
     EXPECT_EQ(listing.find_first_not_of(" \n"), std::string::npos) << "left behind:" << listing;
   }
+}
+
+// lsrender killed by SIGTERM or SIGINT while it writes an image (its hidden temporary file is on
+// disk): the exit status is the signal's, and no temporary is left beside the output, which is
+// the old image as it was or the new one complete.
+TEST(LsrenderOutputs, AKillWhileWritingLeavesNoTemporaryAndTheOutputWhole) {
+  TempDir dir("killed");
+  write(dir / "scene.toml", "[[camera]]\n");
+  write(dir / "noise.lsl",
+        "LtColor main(LtVec2 p) {\n  LtFloat n = fract(sin(dot(p, LtVec2(12.9898, 78.233))) * 43758.5453);\n"
+        "  return LtVec4(n, fract(n * 7.0), fract(n * 13.0), 1);\n}\n");
+  const fs::path out = dir / "out.png";
+  write(out, "old");
+  auto temporaries = [&] {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(dir.path))
+      n += e.path().filename().string().find(".tmp.") != std::string::npos;
+    return n;
+  };
+  int caught = 0;
+  for (int signal : {SIGTERM, SIGINT}) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      for (int s : {SIGINT, SIGTERM, SIGHUP}) ::signal(s, SIG_DFL);
+      const std::string scene = (dir / "scene.toml").string(), shader = (dir / "noise.lsl").string();
+      ::execl(kLsrender.c_str(), kLsrender.c_str(), "--backend", "cpu", "--size", "1024x1024", "--depth",
+              "16", "-q", scene.c_str(), shader.c_str(), "-o", out.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    int status = 0;
+    bool ended = false;
+    // Polls (no deadline asserted) until the temporary file is there or the process has ended.
+    while (temporaries() == 0) {
+      if (::waitpid(child, &status, WNOHANG) == child) {
+        ended = true;
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    if (!ended) {
+      // Stopped first, so that a temporary seen now is one the signal finds mid-write.
+      ::kill(child, SIGSTOP);
+      ASSERT_EQ(::waitpid(child, &status, WUNTRACED), child);
+      const bool mid_write = WIFSTOPPED(status) && temporaries() > 0;
+      caught += mid_write;
+      ::kill(child, signal);
+      ::kill(child, SIGCONT);
+      ASSERT_EQ(::waitpid(child, &status, 0), child);
+      if (mid_write) {
+        ASSERT_TRUE(WIFSIGNALED(status)) << "exit " << WEXITSTATUS(status);
+        EXPECT_EQ(WTERMSIG(status), signal);
+      }
+    }
+    EXPECT_EQ(temporaries(), 0) << "signal " << signal;
+    const std::string now = read_bytes(out);
+    if (now != "old") {
+      EXPECT_EQ(read_image(out).width, 1024);  // the new one, complete
+      write(out, "old");
+    }
+  }
+  EXPECT_GT(caught, 0) << "every render had written its image before the signal";
 }
