@@ -12,7 +12,6 @@
 #include <climits>
 #include <cstdio>
 #include <cstring>
-#include <mutex>
 #include <system_error>
 
 namespace lightshop::input {
@@ -113,8 +112,9 @@ bool copy_path(char (&into)[PATH_MAX], const std::filesystem::path& path) {
 // Registers; -1 when every slot is taken or the path is too long to hold.
 int register_slot(const std::filesystem::path& path, Action action,
                   const std::filesystem::path& target = {}) {
-  static std::once_flag installed;
-  std::call_once(installed, install_handler);
+  // At every registration, not once: a program that reset a signal to its default action since
+  // (a child after fork) gets the handler back; one that handles or ignores it keeps its own.
+  install_handler();
   std::error_code ec;
   // Absolute: the handler must find it whatever the working folder is by then.
   const std::filesystem::path where = std::filesystem::absolute(path, ec);

@@ -5,8 +5,8 @@
 // arrives meanwhile removes every registered temporary and then ends the process by the same
 // signal, so its exit status is the signal's (130 for SIGINT in a shell) and nothing is left.
 //
-// The handler is installed at the first registration, for each of the three signals only where
-// the process still has the default action: a program that handles or ignores one itself (the
+// The handler is installed at each registration, for each of the three signals only where the
+// process has the default action then: a program that handles or ignores one itself (the
 // Python interpreter's SIGINT becomes KeyboardInterrupt once the call returns; `nohup` ignores
 // SIGHUP) keeps its own behaviour. The handler is async-signal-safe: it only unlinks, removes and
 // renames paths registered beforehand (and the entries of a registered folder, which are flat).
