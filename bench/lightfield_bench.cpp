@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
       png_cold.push_back(now() - t0);
     }
     double lw = median(lsf_warm), lc = median(lsf_cold), pw = median(png_warm), pc = median(png_cold);
-    std::printf("load .lsf (mmap + read every page), page cache warm: %.4f s = %.0f MB/s\n", lw, mb / lw);
+    std::printf("load .lsf (read into memory + read every page), page cache warm: %.4f s = %.0f MB/s\n", lw, mb / lw);
     std::printf("load .lsf, file evicted from the page cache:          %.4f s = %.0f MB/s\n", lc, mb / lc);
     std::printf("load PNG folder (2 decode threads), warm:             %.3f s = %.0f MB/s\n", pw, mb / pw);
     std::printf("load PNG folder, evicted:                             %.3f s = %.0f MB/s\n", pc, mb / pc);

@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <limits>
 
 #include "image_decode.h"
@@ -168,11 +169,17 @@ LsfInfo open_and_validate(const fs::path& path, Fd& fd) {
   return info;
 }
 
-struct Mapping {
-  void* base = nullptr;
+// The payload, read into memory the light field owns. Not mapped: a mapped file that another
+// process truncates or rewrites while it is in use turns the next access to a vanished page into
+// SIGBUS, in this library or inside a GL driver's upload where no guard could catch it, and a
+// rewrite in place changes the pixels under a render. Reading costs one copy from the page cache
+// (docs/lightfield-format.md has the figures), and loading is followed by reading everything
+// anyway (an upload or a conversion); the file may change or vanish afterwards without effect.
+struct Payload {
+  void* base = MAP_FAILED;
   std::size_t size = 0;
-  ~Mapping() {
-    if (base) ::munmap(base, size);
+  ~Payload() {
+    if (base != MAP_FAILED) ::munmap(base, size);
   }
 };
 
@@ -188,17 +195,24 @@ LsfInfo read_lsf_info(const fs::path& path) {
 LightField load_lsf(const fs::path& path) {
   Fd fd;
   LsfInfo info = open_and_validate(path, fd);
-  auto map = std::make_shared<Mapping>();
-  map->size = static_cast<std::size_t>(info.file_size);
-  void* p = ::mmap(nullptr, map->size, PROT_READ, MAP_PRIVATE, fd.fd, 0);
-  if (p == MAP_FAILED)
-    throw Error(ErrorKind::io, codes::io, path.string(), std::string("cannot map: ") + std::strerror(errno));
-  map->base = p;
-  // Loading is followed by reading everything (an upload or a conversion): read ahead.
-  ::madvise(p, map->size, MADV_WILLNEED | MADV_SEQUENTIAL);
-  auto* payload = static_cast<const std::byte*>(p) + info.payload_offset;
+  auto payload = std::make_shared<Payload>();
+  const auto size = static_cast<std::size_t>(info.payload_size);
+  payload->size = std::max<std::size_t>(size, 1);
+  // Anonymous memory, page-aligned as the payload is in the file (for the GL driver), in huge
+  // pages where the system has them: one fault per 4 KiB page made the read 4x slower (85 MB:
+  // 120-140 ms, in 2 MiB pages 35 ms; docs/performance.md).
+  payload->base = ::mmap(nullptr, payload->size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (payload->base == MAP_FAILED)
+    throw Error(ErrorKind::io, codes::limit, path.string(), "cannot allocate " + std::to_string(size) + " bytes");
+  ::madvise(payload->base, payload->size, MADV_HUGEPAGE);
+  auto* bytes = static_cast<std::byte*>(payload->base);
+  ::posix_fadvise(fd.fd, static_cast<off_t>(info.payload_offset), static_cast<off_t>(size), POSIX_FADV_SEQUENTIAL);
+  // A file cut short since it was validated reads short: an error, never a signal.
+  if (!read_exact(fd.fd, bytes, size, info.payload_offset))
+    throw Error(ErrorKind::data, codes::lsf_truncated, path.string(),
+                "truncated or changed while it was read (" + std::to_string(size) + " bytes of payload expected)");
   return LightField(info.manifest.geometry, info.manifest.content, info.encoding, info.width,
-                    info.height, map, {payload, static_cast<std::size_t>(info.payload_size)});
+                    info.height, payload, {bytes, size});
 }
 
 void save_lsf(const LightField& source, const fs::path& path, Encoding encoding,

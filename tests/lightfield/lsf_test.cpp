@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
+#include <vector>
 
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/io.h"
@@ -178,4 +180,37 @@ TEST(Lsf, MutatedHeadersNeverCrash) {
   }
   EXPECT_GT(rejected, 0);
   std::printf("%d mutated files loaded, %d rejected\n", loaded, rejected);
+}
+
+// A pack truncated or rewritten while a light field loaded from it is in use: the light field
+// keeps the data read at the load (its own memory, not a mapping that SIGBUS would end the
+// process through), and a load of what is left is refused with LF303.
+TEST(Lsf, APackTruncatedOrRewrittenInUseKeepsTheDataReadAndNeverRaisesASignal) {
+  lftest::TempDir tmp;
+  const fs::path path = tmp / "in-use.lsf";
+  const lf::LightField original = lightshop::test_support::synthetic("toy", 3, 3, 64, 48).converted(lf::Encoding::rgba8);
+  lf::save_lsf(original, path, lf::Encoding::rgba8);
+  lf::LightField loaded = lf::load_lsf(path);
+  fs::resize_file(path, 4096);  // the payload's pages gone
+  ASSERT_EQ(loaded.payload().size(), original.payload().size());
+  EXPECT_EQ(std::memcmp(loaded.payload().data(), original.payload().data(), original.payload().size()), 0);
+  EXPECT_EQ(loaded.texel(8, 63, 47).a, original.texel(8, 63, 47).a);
+  try {
+    lf::load_lsf(path);
+    ADD_FAILURE() << "a truncated pack loaded";
+  } catch (const lf::Error& e) {
+    EXPECT_EQ(e.code(), "LF303") << e.what();
+  }
+  // Rewritten in place, same size: the loaded copy does not change under its user.
+  lf::save_lsf(original, path, lf::Encoding::rgba8);
+  lf::LightField again = lf::load_lsf(path);
+  {
+    std::FILE* f = std::fopen(path.c_str(), "r+b");
+    ASSERT_NE(f, nullptr);
+    std::fseek(f, static_cast<long>(fs::file_size(path) - 4096), SEEK_SET);
+    const std::vector<unsigned char> zeros(4096, 0);
+    std::fwrite(zeros.data(), 1, zeros.size(), f);
+    std::fclose(f);
+  }
+  EXPECT_EQ(std::memcmp(again.payload().data(), original.payload().data(), original.payload().size()), 0);
 }

@@ -38,7 +38,7 @@ CacheSettings cache_settings_from_environment();
 std::optional<std::string> import_cache_key(const std::string& format, const std::filesystem::path& src,
                                             bool& settled);
 
-// The entry for `key`, mapped, or nullopt. An entry that is damaged (truncated, not a .lsf, or
+// The entry for `key`, loaded, or nullopt. An entry that is damaged (truncated, not a .lsf, or
 // for another key) is removed.
 std::optional<LightField> cache_lookup(const CacheSettings& settings, const std::string& key);
 

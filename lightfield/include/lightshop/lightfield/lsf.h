@@ -1,6 +1,7 @@
 #pragma once
-// Packed light fields: one `.lsf` file (layout in docs/lightfield-format.md). Loaded with mmap;
-// the payload is used in place.
+// Packed light fields: one `.lsf` file (layout in docs/lightfield-format.md). The payload is read
+// into page-aligned memory the light field owns, never mapped: a pack truncated or rewritten while
+// in use cannot end the process with SIGBUS.
 
 #include <cstdint>
 #include <filesystem>
@@ -28,7 +29,7 @@ struct LsfInfo {
 
 // Reads and validates the header and metadata only (every size against the file size).
 LsfInfo read_lsf_info(const std::filesystem::path& path);
-// Maps the file; the returned light field borrows the mapping.
+// Reads the file (LF303 when it is cut short while read); the light field owns the payload.
 LightField load_lsf(const std::filesystem::path& path);
 // Writes `lf` in `encoding` (converted as needed), atomically.
 // `fast_bc`: see LightField::converted.
