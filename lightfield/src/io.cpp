@@ -388,8 +388,15 @@ Manifest manifest_for(const LightField& lf) {
   return m;
 }
 
+void check_writable_geometry(const LightField& lf, const fs::path& path) {
+  if (std::optional<GeometryProblem> problem = geometry_problem(lf.geometry()))
+    throw Error(ErrorKind::data, codes::manifest_value, path.string(),
+                "the light field's geometry cannot be written: " + problem->message);
+}
+
 void save_folder(const LightField& lf, const fs::path& folder, Manifest manifest,
                  const Progress& progress) {
+  check_writable_geometry(lf, folder);
   Manifest m = manifest_for(lf);
   m.source = manifest.source;
   std::error_code ec;

@@ -217,6 +217,7 @@ LightField load_lsf(const fs::path& path) {
 
 void save_lsf(const LightField& source, const fs::path& path, Encoding encoding,
               const Manifest& extra, const std::function<void(int, int)>& progress, bool fast_bc) {
+  check_writable_geometry(source, path);
   LightField converted_storage;
   const LightField* lf = &source;
   if (source.encoding() != encoding) {

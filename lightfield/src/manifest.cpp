@@ -222,36 +222,22 @@ Manifest parse_manifest(const std::string& text, const std::string& file, bool r
     t.st_min = r.vec2("st_min", t.st_min);
     t.st_max = r.vec2("st_max", t.st_max);
     t.st_z = r.number("st_z", t.st_z);
-    if (!(t.st_max.x > t.st_min.x) || !(t.st_max.y > t.st_min.y))
-      r.fail(codes::manifest_value, table.get("st_max"), "`st_max` must exceed `st_min` in x and y");
-    if (t.uv_max.x < t.uv_min.x || t.uv_max.y < t.uv_min.y)
-      r.fail(codes::manifest_value, table.get("uv_max"), "`uv_max` must not be below `uv_min`");
-    // Camera positions are spread from uv_min to uv_max: with several views along an axis the
-    // span must be positive (the view spacing is divided by it), one view may sit at a point.
-    if ((g.cols > 1 && !(t.uv_max.x > t.uv_min.x)) || (g.rows > 1 && !(t.uv_max.y > t.uv_min.y)))
-      r.fail(codes::manifest_value, table.get("uv_max") ? table.get("uv_max") : table.get("uv_min"),
-             "`uv_max` must exceed `uv_min` along every axis with more than one view (views are " +
-                 std::to_string(g.cols) + "x" + std::to_string(g.rows) + ")");
-    if (t.uv_z == t.st_z)
-      r.fail(codes::manifest_value, table.get("st_z"), "`st_z` must differ from `uv_z`");
   } else {
     SpherePlane& s = g.sphere;
     s.center = r.vec3("center", s.center);
     const toml::node* rn = r.get("radius");
     if (!rn) r.fail(codes::manifest_key, nullptr, "missing key `radius`");
     s.radius = r.as_number(rn, "radius");
-    if (!(s.radius > 0)) r.fail(codes::manifest_value, rn, "`radius` must be positive");
     s.longitude = r.vec2("longitude", s.longitude);
     s.latitude = r.vec2("latitude", s.latitude);
     s.image_extent = r.vec2("image_extent", {s.radius, s.radius});
-    if (!(s.longitude.y > s.longitude.x) || s.longitude.y - s.longitude.x > 360)
-      r.fail(codes::manifest_value, table.get("longitude"),
-             "`longitude` must be [min, max] with 0 < max - min <= 360");
-    if (!(s.latitude.y >= s.latitude.x) || s.latitude.x < -90 || s.latitude.y > 90)
-      r.fail(codes::manifest_value, table.get("latitude"),
-             "`latitude` must be [min, max] within -90..90");
-    if (!(s.image_extent.x > 0 && s.image_extent.y > 0))
-      r.fail(codes::manifest_value, table.get("image_extent"), "`image_extent` must be positive");
+  }
+  // The values one by one are checked above (finite numbers); together, by the rule every
+  // writer shares (geometry_problem).
+  if (std::optional<GeometryProblem> problem = geometry_problem(g)) {
+    const toml::node* at = table.get(problem->key);
+    if (!at && problem->key == "uv_max") at = table.get("uv_min");
+    r.fail(codes::manifest_value, at, problem->message);
   }
 
   if (const toml::node* pm = r.get("premultiplied")) {

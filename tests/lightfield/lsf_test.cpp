@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <vector>
@@ -213,4 +214,25 @@ TEST(Lsf, APackTruncatedOrRewrittenInUseKeepsTheDataReadAndNeverRaisesASignal) {
     std::fclose(f);
   }
   EXPECT_EQ(std::memcmp(again.payload().data(), original.payload().data(), original.payload().size()), 0);
+}
+
+// A geometry no reader takes (NaN, a degenerate plane) is refused by the writers before anything
+// is written, with the manifest's own message: nothing writes a file `lsfield info` refuses.
+TEST(Lsf, WritersRefuseAGeometryTheReadersRefuse) {
+  lftest::TempDir tmp;
+  lf::LightField l = small_scene();
+  l.geometry().two_plane.uv_z = std::nan("");
+  for (const char* name : {"bad.lsf", "bad-folder"}) {
+    try {
+      lf::save(l, tmp / name);
+      ADD_FAILURE() << name << " was written";
+    } catch (const lf::Error& e) {
+      EXPECT_EQ(e.code(), "LF104") << e.what();
+      EXPECT_NE(std::string(e.what()).find("`uv_z` must be finite"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(tmp / name));
+  }
+  l.geometry().two_plane.uv_z = l.geometry().two_plane.st_z;
+  EXPECT_THROW(lf::save_lsf(l, tmp / "flat.lsf", lf::Encoding::rgba8), lf::Error);
+  EXPECT_TRUE(lftest::no_leftovers(tmp.path()));
 }

@@ -58,6 +58,10 @@ struct ImageHeader {
 };
 ImageHeader read_image_header(const std::filesystem::path& path);
 
+// LF104 when `lf`'s geometry is one no reader takes (geometry_problem): the writers
+// (save_folder, save_lsf) check it before anything is written.
+void check_writable_geometry(const LightField& lf, const std::filesystem::path& path);
+
 // Writes a file atomically: `write` gets a temporary path beside `path`, which is renamed onto
 // `path` when `write` returns, and removed when it throws.
 void write_atomically(const std::filesystem::path& path,

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -77,6 +78,17 @@ struct Geometry {
   int view_count() const { return cols * rows; }
 };
 
+// Why `g` is no geometry a light field can have, if it is not: the manifest key at fault and the
+// reason (a value not finite; st_max not above st_min; uv_max below uv_min, or not above it
+// along an axis of several views; uv_z equal to st_z; a sphere of no radius, a longitude span
+// outside 0..360, a latitude outside -90..90, an image extent not positive). The manifest reader
+// and the Python package both ask it, so nothing builds or writes a light field a reader refuses.
+struct GeometryProblem {
+  std::string key;
+  std::string message;
+};
+std::optional<GeometryProblem> geometry_problem(const Geometry& g);
+
 // Camera frame of sphere-plane camera (col, row): position, unit right/up image-plane axes and
 // the unit forward axis (toward the centre).
 struct SphereCamera {
@@ -97,7 +109,7 @@ class LightField {
   LightField() = default;
   // A zero-filled light field (rgba8 or rgba32f are typical for building one).
   LightField(const Geometry& g, Content content, Encoding encoding, int width, int height);
-  // One that borrows `bytes` (e.g. a mapped .lsf payload) and keeps `owner` alive.
+  // One that borrows `bytes` (e.g. a .lsf payload, or an array of the caller) and keeps `owner` alive.
   LightField(const Geometry& g, Content content, Encoding encoding, int width, int height,
              std::shared_ptr<const void> owner, std::span<const std::byte> bytes);
 
