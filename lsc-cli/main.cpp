@@ -300,11 +300,7 @@ int main(int argc, char** argv) {
       auto it = std::find_if(result.interface.uniforms.begin(), result.interface.uniforms.end(),
                              [&](const compiler::UniformInfo& u) { return u.name == value.name; });
       if (it == result.interface.uniforms.end()) continue;  // one scene may serve several programs
-      if (std::optional<std::string> problem = lightshop::scene::uniform_value_problem(*it, value.values)) {
-        lightshop::Diagnostic& d = all.error("R0102", value.span, *problem);
-        d.notes.push_back({it->declared_at, true, "declared here"});
-        result.ok = false;
-      }
+      if (!lightshop::scene::check_uniform_value(*it, value.values, value.span, all)) result.ok = false;
     }
   }
   report(all);

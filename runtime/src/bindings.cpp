@@ -83,30 +83,25 @@ std::optional<std::vector<double>> uniform_text(SourceManager& sources,
     auto it = std::find_if(interface->uniforms.begin(), interface->uniforms.end(),
                            [&](const compiler::UniformInfo& u) { return u.name == name; });
     if (it == interface->uniforms.end()) {
-      std::string known;
-      for (const auto& u : interface->uniforms) known += (known.empty() ? "" : ", ") + u.name;
-      diagnostics.error(
-          codes::unknown_uniform, Span{file, 6, static_cast<uint32_t>(6 + name.size())},
-          "the program has no uniform `" + name + "`" +
-              (known.empty() ? std::string(" (it declares none)") : " (it declares: " + known + ")"));
+      diagnostics.error(codes::unknown_uniform, Span{file, 6, static_cast<uint32_t>(6 + name.size())},
+                        scene::unknown_uniform_message(*interface, name));
       return std::nullopt;
     }
-    if (static_cast<int>(values->size()) != it->components) {
-      Diagnostic& d = diagnostics.error(
-          codes::uniform_value, value_span,
-          "uniform `" + name + "` is " + it->type + " (" + std::to_string(it->components) +
-              (it->components == 1 ? " value" : " values") + "), but " + std::to_string(values->size()) +
-              (values->size() == 1 ? " was given" : " were given"));
-      d.notes.push_back({it->declared_at, true, "declared here"});
-      return std::nullopt;
-    }
-    if (std::optional<std::string> problem = scene::uniform_value_problem(*it, *values)) {
-      Diagnostic& d = diagnostics.error(codes::uniform_value, value_span, *problem);
-      d.notes.push_back({it->declared_at, true, "declared here"});
-      return std::nullopt;
-    }
+    if (!scene::check_uniform_value(*it, *values, value_span, diagnostics)) return std::nullopt;
   }
   return values;
+}
+
+bool check_uniform_values(const compiler::ProgramInterface* interface, const std::string& name,
+                          const std::vector<double>& values, DiagnosticList& diagnostics) {
+  if (!interface) return true;
+  auto it = std::find_if(interface->uniforms.begin(), interface->uniforms.end(),
+                         [&](const compiler::UniformInfo& u) { return u.name == name; });
+  if (it == interface->uniforms.end()) {
+    diagnostics.error(codes::unknown_uniform, Span{}, scene::unknown_uniform_message(*interface, name));
+    return false;
+  }
+  return scene::check_uniform_value(*it, values, Span{}, diagnostics);
 }
 
 std::optional<int> camera_id(const scene::Scene& scene, const std::string& name_or_id) {
@@ -154,38 +149,23 @@ bool set_camera_text(SourceManager& sources, scene::Scene& scene, const std::str
     return false;
   }
   scene::Camera& camera = scene.cameras[static_cast<size_t>(*id)];
-  const scene::CameraAttribute* attribute = scene::find_camera_attribute(key);
-  const bool look_at = camera.form == scene::Camera::Form::LookAt;
-  if (!attribute || (attribute->form && *attribute->form != camera.form)) {
-    std::string known;
-    for (const scene::CameraAttribute& a : scene::camera_attributes())
-      if (!a.form || *a.form == camera.form) known += (known.empty() ? "" : ", ") + std::string(a.key);
-    std::string why = attribute ? "`" + key + "` belongs to the " + (look_at ? "image-plane" : "look-at") +
-                                      " form, and camera `" + camera_name + "` uses the " +
-                                      (look_at ? "look-at" : "image-plane") + " form"
-                                : "cameras have no attribute `" + key + "`";
-    diagnostics.error(codes::camera_attribute, Span{file, attribute_begin, value_begin - 1},
-                      why + " (it has: " + known + ")");
+  if (std::optional<std::string> problem = scene::camera_key_problem(camera, key)) {
+    diagnostics.error(codes::camera_attribute, Span{file, attribute_begin, value_begin - 1}, *problem);
     return false;
   }
+  const scene::CameraAttribute* attribute = scene::find_camera_attribute(key);
   bool is_bool = false;
   std::optional<std::vector<double>> values = parse_values(value, is_bool);
-  std::string problem = !values || is_bool
-                            ? "`" + key + "` takes " +
-                                  (attribute->components == 1 ? "a number" : "3 numbers, e.g. 0,0,1") +
-                                  ", found `" + value + "`"
-                            : scene::check_camera_value(*attribute, *values);
-  if (problem.empty()) {
-    scene::Camera changed = camera;
-    scene::set_camera_value(changed, *attribute, *values);
-    if (auto geometry = scene::check_camera_geometry(changed))
-      problem = geometry->message;
-    else
-      camera = std::move(changed);
-  }
-  if (!problem.empty()) {
+  std::optional<scene::CameraChangeProblem> problem;
+  if (!values || is_bool)
+    problem = scene::CameraChangeProblem{false, "`" + key + "` takes " +
+                                                    (attribute->components == 1 ? "a number" : "3 numbers, e.g. 0,0,1") +
+                                                    ", found `" + value + "`"};
+  else
+    problem = scene::change_camera(camera, key, *values);
+  if (problem) {
     diagnostics.error(codes::camera_attribute, Span{file, value_begin, static_cast<uint32_t>(text.size())},
-                      problem);
+                      problem->message);
     return false;
   }
   return true;
@@ -315,19 +295,7 @@ bool check_scene_uniforms(const scene::Scene& scene, const compiler::ProgramInte
       warnings.add(d);
       continue;
     }
-    if (static_cast<int>(value.values.size()) != it->components) {
-      Diagnostic& d = diagnostics.error(
-          codes::uniform_value, value.span,
-          "uniform `" + value.name + "` is " + it->type + " (" + std::to_string(it->components) +
-              (it->components == 1 ? " value" : " values") + "), but the scene gives " +
-              std::to_string(value.values.size()));
-      d.notes.push_back({it->declared_at, true, "declared here"});
-      ok = false;
-    } else if (std::optional<std::string> problem = scene::uniform_value_problem(*it, value.values)) {
-      Diagnostic& d = diagnostics.error(codes::uniform_value, value.span, *problem);
-      d.notes.push_back({it->declared_at, true, "declared here"});
-      ok = false;
-    }
+    if (!scene::check_uniform_value(*it, value.values, value.span, diagnostics)) ok = false;
   }
   return ok;
 }

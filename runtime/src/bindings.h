@@ -27,6 +27,12 @@ std::optional<std::vector<double>> uniform_text(SourceManager& sources,
                                                 const std::string& name, const std::string& value,
                                                 DiagnosticList& diagnostics);
 
+// Values a host sets uniform `name` to (the C API, the Python package): by the rule `--set` applies,
+// without the text. False with R0101 (a uniform the program lacks) or R0102 in `diagnostics`;
+// `interface` nullptr: none yet, any name is accepted.
+bool check_uniform_values(const compiler::ProgramInterface* interface, const std::string& name,
+                          const std::vector<double>& values, DiagnosticList& diagnostics);
+
 // The scene's camera with this name or integer id.
 std::optional<int> camera_id(const scene::Scene& scene, const std::string& name_or_id);
 

@@ -135,7 +135,10 @@ int LiProgram(const char* source) {
 int LiUniform(const char* name, const float* v, int count) {
   if (!ready()) return -1;
   if (!name || !v || count < 1 || count > 16) return fail("LiUniform needs a name and 1 to 16 values");
-  state().renderer->set_uniform(name, std::vector<double>(v, v + count));
+  // Checked as `lsrender --set` checks: an LtInt set to 1.5 is refused, not truncated.
+  lightshop::DiagnosticList diagnostics;
+  if (!state().renderer->set_uniform_values(name, std::vector<double>(v, v + count), diagnostics))
+    return fail(lightshop::render_human(diagnostics.all(), state().renderer->sources()));
   return 0;
 }
 

@@ -85,6 +85,14 @@ bool CpuRenderer::set_uniform_text(const std::string& name, const std::string& v
   return true;
 }
 
+bool CpuRenderer::set_uniform_values(const std::string& name, std::vector<double> values,
+                                     DiagnosticList& diagnostics) {
+  if (!bindings::check_uniform_values(program_ ? &program_->interface() : nullptr, name, values, diagnostics))
+    return false;
+  set_uniform(name, std::move(values));
+  return true;
+}
+
 void CpuRenderer::set_uniform(const std::string& name, std::vector<double> values) {
   for (auto& [n, v] : overrides_)
     if (n == name) {

@@ -391,6 +391,12 @@ bool Renderer::set_uniform_text(const std::string& name, const std::string& valu
   return true;
 }
 
+bool Renderer::set_uniform_values(const std::string& name, std::vector<double> values, DiagnosticList& diagnostics) {
+  if (!bindings::check_uniform_values(has_program() ? &interface_ : nullptr, name, values, diagnostics)) return false;
+  set_uniform(name, std::move(values));
+  return true;
+}
+
 std::vector<double> Renderer::uniform_value(const compiler::UniformInfo& u) const {
   return bindings::uniform_values(u, has_scene_ ? &scene_ : nullptr, overrides_);
 }

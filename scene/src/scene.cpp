@@ -23,8 +23,6 @@ using namespace detail;
 
 // A scene with more objects than this is a mistake, not a scene; the limit is checked before any
 // per-object memory is spent. (A shader could not bind that many textures anyway.)
-constexpr size_t kMaxCameras = 1024;
-constexpr size_t kMaxLightFields = 1024;
 constexpr size_t kMaxUniformElements = 16;  // an LtMat4
 
 constexpr double kPi = 3.14159265358979323846;
@@ -159,15 +157,8 @@ class Parser {
     std::optional<std::string> s = string(*node, "name");
     if (!s) return false;
     name_span = span(node->source());
-    if (!is_identifier(*s)) {
-      error(codes::kInvalidName, name_span,
-            "`name` must be an identifier (letters, digits and `_`, not starting with a digit), found \"" +
-                *s + "\"");
-      return false;
-    }
-    // Shaders use the name as a variable: the compiler's rule for user names decides.
-    if (std::string problem = compiler::user_name_problem(*s); !problem.empty()) {
-      error(codes::kInvalidName, name_span, "`name` cannot be used: " + problem);
+    if (std::string problem = object_name_problem(*s); !problem.empty()) {
+      error(codes::kInvalidName, name_span, problem);
       return false;
     }
     name = *s;
@@ -680,8 +671,9 @@ std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u,
     return "uniform `" + u.name + "` is " + u.type + " (" + std::to_string(u.components) +
            (u.components == 1 ? " value" : " values") + "), but " + std::to_string(values.size()) +
            (values.size() == 1 ? " was given" : " were given");
-  if (!u.is_integer) return std::nullopt;
   for (double v : values) {
+    if (!std::isfinite(v)) return "uniform `" + u.name + "` is " + u.type + ", but its values must be finite numbers";
+    if (!u.is_integer) continue;
     // 15 significant digits print what a user typed (2.7, 2147483648); std::to_chars for
     // floating point is missing from the WebAssembly build's C++ library.
     char buffer[40];
@@ -691,6 +683,61 @@ std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u,
     if (v < -2147483648.0 || v > 2147483647.0)
       return "uniform `" + u.name + "` is " + u.type + ", but " + text + " is outside its range (-2147483648 to 2147483647)";
   }
+  return std::nullopt;
+}
+
+bool check_uniform_value(const compiler::UniformInfo& u, const std::vector<double>& values, Span at,
+                         DiagnosticList& diagnostics) {
+  std::optional<std::string> problem = uniform_value_problem(u, values);
+  if (!problem) return true;
+  Diagnostic& d = diagnostics.error(value_codes::uniform_value, at, *problem);
+  d.notes.push_back({u.declared_at, true, "declared here"});
+  return false;
+}
+
+std::string unknown_uniform_message(const compiler::ProgramInterface& interface, const std::string& name) {
+  std::string known;
+  for (const auto& u : interface.uniforms) known += (known.empty() ? "" : ", ") + u.name;
+  return "the program has no uniform `" + name + "`" +
+         (known.empty() ? std::string(" (it declares none)") : " (it declares: " + known + ")");
+}
+
+std::string object_name_problem(std::string_view name) {
+  if (!is_identifier(name))
+    return "`name` must be an identifier (letters, digits and `_`, not starting with a digit), found \"" +
+           std::string(name) + "\"";
+  // Shaders use the name as a variable: the compiler's rule for user names decides.
+  if (std::string problem = compiler::user_name_problem(std::string(name)); !problem.empty())
+    return "`name` cannot be used: " + problem;
+  return "";
+}
+
+std::optional<std::string> camera_key_problem(const Camera& camera, std::string_view key) {
+  const CameraAttribute* attribute = find_camera_attribute(key);
+  if (attribute && (!attribute->form || *attribute->form == camera.form)) return std::nullopt;
+  const bool look_at = camera.form == Camera::Form::LookAt;
+  std::string known;
+  for (const CameraAttribute& a : camera_attributes())
+    if (!a.form || *a.form == camera.form) known += (known.empty() ? "" : ", ") + std::string(a.key);
+  const std::string label = camera.name.empty() ? std::to_string(camera.id) : camera.name;
+  std::string why = attribute ? "`" + std::string(key) + "` belongs to the " + (look_at ? "image-plane" : "look-at") +
+                                    " form, and camera `" + label + "` uses the " +
+                                    (look_at ? "look-at" : "image-plane") + " form"
+                              : "cameras have no attribute `" + std::string(key) + "`";
+  return why + " (it has: " + known + ")";
+}
+
+std::optional<CameraChangeProblem> change_camera(Camera& camera, std::string_view key, std::span<const double> values) {
+  if (std::optional<std::string> problem = camera_key_problem(camera, key)) return CameraChangeProblem{true, *problem};
+  const CameraAttribute& attribute = *find_camera_attribute(key);
+  std::string problem = check_camera_value(attribute, values);
+  if (problem.empty()) {
+    Camera changed = camera;
+    set_camera_value(changed, attribute, values);
+    if (auto geometry = check_camera_geometry(changed)) problem = geometry->message;
+    else camera = std::move(changed);
+  }
+  if (!problem.empty()) return CameraChangeProblem{false, problem};
   return std::nullopt;
 }
 

@@ -189,6 +189,10 @@ TEST(LscCli, SceneUniformValuesMustFitTheProgram) {
   std::string command = kLsc + " --color never --check --scene " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string();
   EXPECT_EQ(run_command(command, &out), 1);
   EXPECT_NE(out.find("scene.toml:3:9: error[R0102]: uniform `count` is LtInt, but 2.7 is not an integer"), std::string::npos) << out;
+  // The value named in the contract's drift: refused by lsc as by lsrender, C and Python.
+  write_file(dir / "scene.toml", "[[camera]]\n[uniforms]\ncount = 1.5\n");
+  EXPECT_EQ(run_command(command, &out), 1);
+  EXPECT_NE(out.find("error[R0102]: uniform `count` is LtInt, but 1.5 is not an integer"), std::string::npos) << out;
   write_file(dir / "scene.toml", "[[camera]]\n[uniforms]\ncount = 2147483648\n");
   EXPECT_EQ(run_command(command, &out), 1);
   EXPECT_NE(out.find("is outside its range"), std::string::npos) << out;

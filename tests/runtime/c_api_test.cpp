@@ -9,6 +9,9 @@
 #include <cctype>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <string>
+#include <vector>
 
 #include "harness.h"
 #include "lightshop/lightfield/io.h"
@@ -464,6 +467,36 @@ TEST_F(CApi, LoopsThatDoNotFinishAreReportedInTheHostsFramebuffer) {
   EXPECT_EQ(static_cast<unsigned>(bound), host_buffer);
   LiShutdown();
   gl.DeleteBuffers(1, &host_buffer);
+}
+
+// LiUniform checks values as `lsrender --set` does, by the same check: an LtInt set to 1.5 (or
+// 2**31, or NaN) is refused with R0102 instead of truncated, a uniform the program lacks with
+// R0101 and the list of those it declares; an accepted value reaches the program.
+TEST_F(CApi, LiUniformRefusesWhatLsrenderSetRefuses) {
+  rt::Context& host = context();
+  HostTarget target(host.gl());
+  ASSERT_EQ(LiInit([](const char* name) -> LiProc { return eglGetProcAddress(name); }), 0) << LiGetError();
+  ASSERT_EQ(LiCamera(), 0);
+  ASSERT_EQ(LiProgram("uniform LtInt count = 1;\n"
+                      "LtColor main(LtVec2 p) { return LtVec4(LtFloat(count) / 8.0, 0, 0, 1); }"),
+            0)
+      << LiGetError();
+  for (float bad : {1.5f, 2147483648.0f, std::numeric_limits<float>::quiet_NaN()}) {
+    EXPECT_EQ(LiUniform("count", &bad, 1), -1) << bad;
+    EXPECT_NE(std::string(LiGetError()).find("error[R0102]: uniform `count` is LtInt"), std::string::npos)
+        << LiGetError();
+  }
+  const float two = 2;
+  EXPECT_EQ(LiUniform("counts", &two, 1), -1);
+  EXPECT_NE(std::string(LiGetError()).find("error[R0101]: the program has no uniform `counts` (it declares: count)"),
+            std::string::npos)
+      << LiGetError();
+  ASSERT_EQ(LiUniform("count", &two, 1), 0) << LiGetError();
+  target.clear();
+  ASSERT_EQ(LiDraw(0, 0, HostTarget::W, HostTarget::H, 0.0f), 0) << LiGetError();
+  const std::vector<float> px = target.read();
+  EXPECT_FLOAT_EQ(px[0], 0.25f);
+  LiShutdown();
 }
 
 }  // namespace

@@ -46,6 +46,9 @@ class CpuRenderer {
 
   bool set_uniform_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics);
   void set_uniform(const std::string& name, std::vector<double> values);
+  // A host's values (the C API, the Python package), checked as `--set` values are: false with
+  // R0101 or R0102 in `diagnostics`, and nothing set.
+  bool set_uniform_values(const std::string& name, std::vector<double> values, DiagnosticList& diagnostics);
   void clear_uniform_overrides() { overrides_.clear(); }
   // As Renderer's: `--set` for a uniform or a camera attribute (`camera0.focal_distance=1.2`),
   // `--camera NAME` / `--camera OLD=NAME` after load_program, and the camera shown.

@@ -49,6 +49,10 @@ int LiAttributeLF(int lightfield, const char* attribute, const float* values, in
 /* Compiles a ray-shading program against the cameras and light fields created so far and loads
  * the light fields it uses. Diagnostics are in LiGetError(), in the compiler's format. */
 int LiProgram(const char* source);
+/* A uniform's values, checked as `lsrender --set` checks them (one check for every entry point):
+ * -1 with the diagnostic in LiGetError() for a uniform the program lacks (R0101) or values it
+ * cannot take (R0102: the wrong count, a non-finite value, an LtInt that is not an integer in
+ * its range). */
 int LiUniform(const char* name, const float* values, int count);
 int LiSetTime(float seconds);
 /* LiFrameIndex() and LiFrameCount() for the next draws (docs/language.md, "Progressive

@@ -118,6 +118,9 @@ class Renderer {
   // these. `set_uniform_text` parses `--set` syntax: `0.5`, `true`, `1,2,3` or `[1, 2, 3]`.
   bool set_uniform_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics);
   void set_uniform(const std::string& name, std::vector<double> values);
+  // A host's values (the C API, the Python package), checked as `--set` values are: false with
+  // R0101 or R0102 in `diagnostics`, and nothing set.
+  bool set_uniform_values(const std::string& name, std::vector<double> values, DiagnosticList& diagnostics);
   void clear_uniform_overrides() { overrides_.clear(); }
   // The value `u` (of the current program) is drawn with: its default, the scene's, an override.
   std::vector<double> uniform_value(const compiler::UniformInfo& u) const;

@@ -141,6 +141,36 @@ compiler::SceneSymbols symbols(const Scene& scene, const ContentProbe& content =
 // `lsrender` both ask this, so they agree (docs/language.md, "Limits").
 std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u, const std::vector<double>& values);
 
+// The one check of a uniform's values, whatever sets them (a scene's `[uniforms]` against the
+// program, `lsrender --set`, `lsc --scene`, the C API, the Python package, the live window):
+// false with R0102 at `at`, and a note at the declaration, when uniform_value_problem says so.
+bool check_uniform_value(const compiler::UniformInfo& u, const std::vector<double>& values, Span at,
+                         DiagnosticList& diagnostics);
+
+// "the program has no uniform `NAME` (it declares: a, b)": what every entry point says of a
+// uniform the program lacks (R0101).
+std::string unknown_uniform_message(const compiler::ProgramInterface& interface, const std::string& name);
+
+// A change to one camera of a loaded scene by its scene-file key (`lsrender --set CAMERA.KEY=VALUE`,
+// the live window, Python's Renderer.set_camera, the C API's LiCameraSet...): refused (R0105) for
+// a key the camera's form lacks (its form is kept: a look-at camera has no `focal_distance`), a
+// value out of range, or a camera the change would make impossible; otherwise made. Unlike
+// set_camera_attribute, the modeling call that builds a camera, it never changes the form.
+struct CameraChangeProblem {
+  bool at_key;  // the key is refused (else the value)
+  std::string message;
+};
+std::optional<CameraChangeProblem> change_camera(Camera& camera, std::string_view key, std::span<const double> values);
+// The first of those checks alone: why `key` cannot be set on `camera`, if it cannot.
+std::optional<std::string> camera_key_problem(const Camera& camera, std::string_view key);
+
+// Limits of a scene's objects and the rule for their names, the same for a scene file and for
+// the modeling API (C, Python): at most this many cameras and light fields; a name is an
+// identifier the compiler accepts as a user name ("" when `name` may be used, else why not).
+inline constexpr std::size_t kMaxCameras = 1024;
+inline constexpr std::size_t kMaxLightFields = 1024;
+std::string object_name_problem(std::string_view name);
+
 // `rotate` in degrees: [x, y, z] Euler angles (R = Rz·Ry·Rx) or [angle, axis_x, axis_y, axis_z].
 // nullopt for another count or a zero axis.
 std::optional<Mat4> rotation(std::span<const double> degrees);
