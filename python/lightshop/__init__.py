@@ -23,11 +23,12 @@ import numpy as np
 
 from . import _lightshop
 from .errors import (CompileError, Diagnostic, DiagnosticsError, LightFieldError, LightShopError, Note, RenderError,
-                     SceneError)
+                     SceneError, SettingError, UnknownNameError)
 
 __all__ = [
     "compile", "CompiledProgram", "LightField", "TwoPlane", "Scene", "Renderer", "Image", "to_srgb8", "write_image",
     "LightShopError", "DiagnosticsError", "CompileError", "SceneError", "LightFieldError", "RenderError",
+    "SettingError", "UnknownNameError",
     "Diagnostic", "Note", "__version__", "DEFAULT_FRAME_COUNT", "MAX_FRAME_COUNT",
 ]
 
@@ -119,7 +120,8 @@ class LightField:
 
     @staticmethod
     def open(path: PathLike, format: Optional[str] = None, threads: int = 0) -> "LightField":
-        """Opens a folder with ``lightfield.toml`` or a ``.lsf`` pack (mapped, not copied); with
+        """Opens a folder with ``lightfield.toml`` or a ``.lsf`` pack (read in one piece;
+        truncating or rewriting the file afterwards does not affect it); with
         ``format`` ("stanford", "hci", "quilt", "grid") imports the folder on the fly."""
         return LightField(_lightshop.LightField.open(os.fspath(path), format or "", threads))
 
@@ -250,13 +252,12 @@ class Scene:
         return self._native.to_toml(os.fspath(folder) if folder is not None else None)
 
     def save(self, path: PathLike) -> None:
-        """Writes the scene file (atomically: a temporary file beside it, then renamed)."""
+        """Writes the scene file by the rule every LightShop tool writes by (the same C++ helper): a
+        temporary file beside it, then renamed onto it; only where nothing or a regular file is (a
+        FIFO, a device or a folder raises ``OSError``); a symlink is followed."""
         path = os.fspath(path)
         text = self.to_toml(os.path.dirname(os.path.abspath(path)))
-        tmp = f"{path}.tmp{os.getpid()}"
-        with open(tmp, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(tmp, path)
+        _lightshop.write_text(path, text)
 
     @property
     def folder(self) -> str:
@@ -388,8 +389,8 @@ class Renderer:
 
     def load_program(self, path: PathLike) -> None:
         """:meth:`set_program` with a file's text (diagnostics name the file)."""
-        with open(path, encoding="utf-8") as f:
-            self.set_program(f.read(), os.fspath(path))
+        # Read as the command-line tools read: a FIFO or a device raises OSError at once.
+        self.set_program(_lightshop.read_text(os.fspath(path)), os.fspath(path))
 
     @property
     def glsl(self) -> str:

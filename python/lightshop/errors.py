@@ -89,3 +89,18 @@ class RenderError(LightShopError):
     def __init__(self, message: str, code: str):
         super().__init__(message)
         self.code = code
+
+
+class SettingError(RenderError, ValueError):
+    """A uniform or camera value the renderer refuses, by the rule ``lsrender --set`` applies (one
+    check in the C++ libraries for every entry point): ``code`` R0102 for a uniform's value (an
+    ``LtInt`` set to 1.5, 2**31 or NaN), R0105 for a camera key its form lacks or a value it cannot
+    take. A ``ValueError`` too."""
+
+
+class UnknownNameError(RenderError, KeyError):
+    """A uniform the program does not declare (``code`` R0101; the message lists those it does) or
+    a camera the scene lacks (R0104). A ``KeyError`` too."""
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else ""

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,8 @@
 #include <vector>
 
 #include "lightshop/compiler/compiler.h"
+#include "lightshop/input/read_file.h"
+#include "lightshop/input/write_file.h"
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/import.h"
@@ -49,6 +52,16 @@ namespace {
   py::object cls = py::module_::import("lightshop.errors").attr(kind);
   py::object json = py::module_::import("json").attr("loads")(lightshop::render_json(diagnostics, sources));
   PyErr_SetObject(cls.ptr(), cls(lightshop::render_human(diagnostics, sources), json["diagnostics"]).ptr());
+  throw py::error_already_set();
+}
+
+// A value the renderer refuses, by the rule `lsrender --set` applies: lightshop.errors.SettingError
+// (a ValueError) or, for a name the program or scene lacks, UnknownNameError (a KeyError), with the
+// diagnostic's code (R0101, R0102, R0104, R0105).
+[[noreturn]] void raise_refused(const std::string& code, const std::string& message) {
+  const bool unknown = code == rt::codes::unknown_uniform || code == rt::codes::camera;
+  py::object cls = py::module_::import("lightshop.errors").attr(unknown ? "UnknownNameError" : "SettingError");
+  PyErr_SetObject(cls.ptr(), cls(message, code).ptr());
   throw py::error_already_set();
 }
 
@@ -124,6 +137,10 @@ lfl::TwoPlane two_plane(py::tuple uv_min, py::tuple uv_max, double uv_z, py::tup
   t.st_max = {st_max[0].cast<double>(), st_max[1].cast<double>()};
   t.uv_z = uv_z;
   t.st_z = st_z;
+  // The rule a manifest is read by (one view: the uv span is checked again with the views).
+  lfl::Geometry g;
+  g.two_plane = t;
+  if (std::optional<lfl::GeometryProblem> problem = lfl::geometry_problem(g)) throw py::value_error(problem->message);
   return t;
 }
 
@@ -144,6 +161,8 @@ lfl::LightField lightfield_from_numpy(py::array views, const lfl::TwoPlane& geom
   g.cols = cols;
   g.rows = rows;
   g.two_plane = geometry;
+  // What lsfield would refuse to read is never built (nor packed, nor saved).
+  if (std::optional<lfl::GeometryProblem> problem = lfl::geometry_problem(g)) throw py::value_error(problem->message);
   const bool contiguous = (views.flags() & py::array::c_style) != 0;
   if (contiguous && !copy) {
     // The array stays alive as long as the light field (and its textures' sources) do.
@@ -204,6 +223,17 @@ struct PyScene {
     throw py::key_error("no light field `" + name + "`");
   }
 };
+
+// A camera or light field added by the modeling API: the scene file's limit and name rule.
+void check_new_object(const PyScene& s, const std::optional<std::string>& name, std::size_t count, std::size_t limit,
+                      const char* what) {
+  if (count >= limit)
+    throw py::value_error(std::string("a scene has at most ") + std::to_string(limit) + " " + what);
+  if (!name) return;
+  if (std::string problem = sc::object_name_problem(*name); !problem.empty()) throw py::value_error(problem);
+  if (s.scene.find_camera(*name) || s.scene.find_lightfield(*name))
+    throw py::value_error("duplicate scene name `" + *name + "`");
+}
 
 void set_camera(sc::Camera& c, const std::string& attribute, py::handle values) {
   std::string error = sc::set_camera_attribute(c, attribute, numbers(values));
@@ -338,14 +368,10 @@ struct PyRenderer {
   }
 
   void set_uniform(const std::string& name, py::handle value) {
-    std::vector<double> v = numbers(value);
-    const auto& u = renderer->interface().uniforms;
-    auto it = std::find_if(u.begin(), u.end(), [&](const cc::UniformInfo& i) { return i.name == name; });
-    if (renderer->has_program() && it == u.end()) throw py::key_error("the program has no uniform `" + name + "`");
-    if (it != u.end() && static_cast<int>(v.size()) != it->components)
-      throw py::value_error("uniform `" + name + "` is " + it->type + " (" + std::to_string(it->components) +
-                            " values), but " + std::to_string(v.size()) + " were given");
-    renderer->set_uniform(name, std::move(v));
+    // The check `lsrender --set` makes (an LtInt refuses 1.5, 2**31 and NaN), not a copy of it.
+    lightshop::DiagnosticList d;
+    if (!renderer->set_uniform_values(name, numbers(value), d))
+      raise_refused(d.all().front().code, d.all().front().message);
   }
 
   // Camera attributes for the next frames: {camera: {attribute: values}}, camera an id or a name.
@@ -355,8 +381,18 @@ struct PyRenderer {
       int id = -1;
       if (py::isinstance<py::int_>(key)) id = key.cast<int>();
       else if (const sc::Camera* c = s.find_camera(key.cast<std::string>())) id = c->id;
-      if (id < 0 || id >= static_cast<int>(s.cameras.size())) throw py::key_error("no camera " + py::str(key).cast<std::string>());
-      for (auto [attribute, values] : attributes.cast<py::dict>()) set_camera(s.cameras[id], attribute.cast<std::string>(), values);
+      if (id < 0 || id >= static_cast<int>(s.cameras.size()))
+        raise_refused(rt::codes::camera, "the scene has no camera `" + py::str(key).cast<std::string>() + "`");
+      for (auto [attribute, values] : attributes.cast<py::dict>()) {
+        const std::string a = attribute.cast<std::string>();
+        // A host's matrix makes an image-plane camera (the modeling call); a scene-file key
+        // changes the loaded camera as `lsrender --set` does, its form kept (R0105 otherwise).
+        if (a == "inverse_view_projection") {
+          set_camera(s.cameras[id], a, values);
+        } else if (std::optional<sc::CameraChangeProblem> problem = sc::change_camera(s.cameras[id], a, numbers(values))) {
+          raise_refused(rt::codes::camera_attribute, problem->message);
+        }
+      }
     }
     lightshop::DiagnosticList d;
     if (!renderer->update_scene(std::move(s), d)) fail_on(d, "RenderError");
@@ -425,6 +461,31 @@ void write_image(py::array_t<float, py::array::c_style | py::array::forcecast> i
   rt::write_image(i, path);
 }
 
+// Text files through the rule every tool reads and writes by (input/): only a regular file of at
+// most 16 MiB is read (a FIFO is refused at once, never waited on); a write goes to a temporary
+// file beside the output and is renamed onto it.
+std::string read_text(const fs::path& path) {
+  lightshop::input::ReadResult r = lightshop::input::read_regular_file(path, lightshop::input::kMaxTextFileBytes);
+  if (!r) {
+    PyErr_SetString(r.status == lightshop::input::ReadStatus::missing ? PyExc_FileNotFoundError : PyExc_OSError,
+                     (path.string() + ": " + r.message).c_str());
+    throw py::error_already_set();
+  }
+  return std::move(r.text);
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::string failure;
+  {
+    py::gil_scoped_release release;
+    failure = lightshop::input::write_file_atomically(path, text);
+  }
+  if (!failure.empty()) {
+    PyErr_SetString(PyExc_OSError, (path.string() + ": " + failure).c_str());
+    throw py::error_already_set();
+  }
+}
+
 py::bytes png_bytes(py::array_t<float, py::array::c_style | py::array::forcecast> image) {
   fs::path dir = fs::temp_directory_path();
   fs::path path = dir / ("lightshop-" + std::to_string(::getpid()) + "-" + std::to_string(reinterpret_cast<uintptr_t>(image.data())) + ".png");
@@ -462,6 +523,8 @@ PYBIND11_MODULE(_lightshop, m) {
   m.def("to_srgb8", &to_srgb8);
   m.def("write_image", &write_image);
   m.def("png_bytes", &png_bytes);
+  m.def("read_text", &read_text);
+  m.def("write_text", &write_text);
 
   py::class_<lfl::TwoPlane>(m, "TwoPlane")
       .def(py::init(&two_plane), py::arg("uv_min") = py::make_tuple(-1.0, -1.0), py::arg("uv_max") = py::make_tuple(1.0, 1.0),
@@ -515,7 +578,13 @@ PYBIND11_MODULE(_lightshop, m) {
         return std::string(lfl::to_string(l.geometry().parameterization));
       })
       .def_property("geometry", [](const lfl::LightField& l) { return l.geometry().two_plane; },
-                    [](lfl::LightField& l, const lfl::TwoPlane& t) { l.geometry().two_plane = t; })
+                    [](lfl::LightField& l, const lfl::TwoPlane& t) {
+                      lfl::Geometry g = l.geometry();
+                      g.two_plane = t;
+                      if (std::optional<lfl::GeometryProblem> problem = lfl::geometry_problem(g))
+                        throw py::value_error(problem->message);
+                      l.geometry() = g;
+                    })
       .def("views", &lightfield_views)
       .def("linear", &lightfield_linear)
       .def("converted", [](const lfl::LightField& l, const std::string& encoding, bool fast) {
@@ -540,7 +609,6 @@ PYBIND11_MODULE(_lightshop, m) {
       }), py::arg("folder") = fs::path("."))
       .def_static("load", [](const fs::path& path) {
         PyScene s;
-        std::ifstream in(path, std::ios::binary);
         lightshop::SourceManager sources;
         lightshop::DiagnosticList d;
         std::optional<sc::Scene> parsed = sc::load_scene(path, sources, d);
@@ -568,6 +636,7 @@ PYBIND11_MODULE(_lightshop, m) {
       }, py::arg("folder") = std::nullopt)
       .def_property_readonly("folder", [](const PyScene& s) { return s.scene.folder; })
       .def("add_camera", [](PyScene& s, std::optional<std::string> name) {
+        check_new_object(s, name, s.scene.cameras.size(), sc::kMaxCameras, "cameras");
         sc::Camera c;
         c.id = static_cast<int>(s.scene.cameras.size());
         if (name) c.name = *name;
@@ -580,6 +649,7 @@ PYBIND11_MODULE(_lightshop, m) {
         s.edited();
       })
       .def("add_lightfield", [](PyScene& s, py::handle source, std::optional<std::string> name, std::optional<std::string> format) {
+        check_new_object(s, name, s.scene.lightfields.size(), sc::kMaxLightFields, "light fields");
         sc::LightFieldRef l;
         l.id = static_cast<int>(s.scene.lightfields.size());
         if (name) l.name = *name;
@@ -614,6 +684,8 @@ PYBIND11_MODULE(_lightshop, m) {
         u.values = numbers(value);
         u.all_integers = !u.is_bool && py::isinstance<py::int_>(value);
         if (u.values.empty() || u.values.size() > 16) throw py::value_error("a uniform has 1 to 16 values");
+        for (double v : u.values)
+          if (!std::isfinite(v)) throw py::value_error("uniform `" + name + "`: values must be finite numbers");
         auto it = std::find_if(s.scene.uniforms.begin(), s.scene.uniforms.end(), [&](const sc::UniformValue& v) { return v.name == name; });
         if (it != s.scene.uniforms.end()) *it = u;
         else s.scene.uniforms.push_back(u);
