@@ -119,28 +119,11 @@ std::optional<std::vector<double>> uniform_text(SourceManager& sources,
     auto it = std::find_if(interface->uniforms.begin(), interface->uniforms.end(),
                            [&](const compiler::UniformInfo& u) { return u.name == name; });
     if (it == interface->uniforms.end()) {
-      std::string known;
-      for (const auto& u : interface->uniforms) known += (known.empty() ? "" : ", ") + u.name;
-      diagnostics.error(
-          codes::unknown_uniform, Span{file, 6, static_cast<uint32_t>(6 + name.size())},
-          "the program has no uniform `" + name + "`" +
-              (known.empty() ? std::string(" (it declares none)") : " (it declares: " + known + ")"));
+      diagnostics.error(codes::unknown_uniform, Span{file, 6, static_cast<uint32_t>(6 + name.size())},
+                        scene::unknown_uniform_message(*interface, name));
       return std::nullopt;
     }
-    if (static_cast<int>(values->size()) != it->components) {
-      Diagnostic& d = diagnostics.error(
-          codes::uniform_value, value_span,
-          "uniform `" + name + "` is " + it->type + " (" + std::to_string(it->components) +
-              (it->components == 1 ? " value" : " values") + "), but " + std::to_string(values->size()) +
-              (values->size() == 1 ? " was given" : " were given"));
-      d.notes.push_back({it->declared_at, true, "declared here"});
-      return std::nullopt;
-    }
-    if (std::optional<std::string> problem = scene::uniform_value_problem(*it, *values, parsed.is_bool)) {
-      Diagnostic& d = diagnostics.error(codes::uniform_value, value_span, *problem);
-      d.notes.push_back({it->declared_at, true, "declared here"});
-      return std::nullopt;
-    }
+    if (!scene::check_uniform_value(*it, *values, value_span, diagnostics, parsed.is_bool)) return std::nullopt;
   }
   return values;
 }
@@ -158,6 +141,18 @@ std::optional<std::string> read_program(SourceManager& sources, const std::files
   }
   if (!read) throw Error(codes::io, path.string() + ": cannot read the program: " + read.message, 2);
   return std::move(read.text);
+}
+
+bool check_uniform_values(const compiler::ProgramInterface* interface, const std::string& name,
+                          const std::vector<double>& values, DiagnosticList& diagnostics) {
+  if (!interface) return true;
+  auto it = std::find_if(interface->uniforms.begin(), interface->uniforms.end(),
+                         [&](const compiler::UniformInfo& u) { return u.name == name; });
+  if (it == interface->uniforms.end()) {
+    diagnostics.error(codes::unknown_uniform, Span{}, scene::unknown_uniform_message(*interface, name));
+    return false;
+  }
+  return scene::check_uniform_value(*it, values, Span{}, diagnostics);
 }
 
 std::optional<int> camera_id(const scene::Scene& scene, const std::string& name_or_id) {
@@ -211,20 +206,11 @@ std::optional<int> set_camera_attribute(SourceManager& sources, scene::Scene& sc
     return std::nullopt;
   }
   scene::Camera& camera = scene.cameras[static_cast<size_t>(*id)];
-  const scene::CameraAttribute* attribute = scene::find_camera_attribute(key);
-  const bool look_at = camera.form == scene::Camera::Form::LookAt;
-  if (!attribute || (attribute->form && *attribute->form != camera.form)) {
-    std::string known;
-    for (const scene::CameraAttribute& a : scene::camera_attributes())
-      if (!a.form || *a.form == camera.form) known += (known.empty() ? "" : ", ") + std::string(a.key);
-    std::string why = attribute ? "`" + key + "` belongs to the " + (look_at ? "image-plane" : "look-at") +
-                                      " form, and camera `" + camera_name + "` uses the " +
-                                      (look_at ? "look-at" : "image-plane") + " form"
-                                : "cameras have no attribute `" + key + "`";
-    diagnostics.error(codes::camera_attribute, Span{file, attribute_begin, value_begin - 1},
-                      why + " (it has: " + known + ")");
+  if (std::optional<std::string> problem = scene::camera_key_problem(camera, key)) {
+    diagnostics.error(codes::camera_attribute, Span{file, attribute_begin, value_begin - 1}, *problem);
     return std::nullopt;
   }
+  const scene::CameraAttribute* attribute = scene::find_camera_attribute(key);
   ParsedValues parsed = parse_values(value);
   const std::string takes = "`" + key + "` takes " +
                             (attribute->components == 1 ? std::string("a number")
@@ -427,19 +413,7 @@ bool check_scene_uniforms(const scene::Scene& scene, const compiler::ProgramInte
       warnings.add(d);
       continue;
     }
-    if (static_cast<int>(value.values.size()) != it->components) {
-      Diagnostic& d = diagnostics.error(
-          codes::uniform_value, value.span,
-          "uniform `" + value.name + "` is " + it->type + " (" + std::to_string(it->components) +
-              (it->components == 1 ? " value" : " values") + "), but the scene gives " +
-              std::to_string(value.values.size()));
-      d.notes.push_back({it->declared_at, true, "declared here"});
-      ok = false;
-    } else if (std::optional<std::string> problem = scene::uniform_value_problem(*it, value.values, value.is_bool)) {
-      Diagnostic& d = diagnostics.error(codes::uniform_value, value.span, *problem);
-      d.notes.push_back({it->declared_at, true, "declared here"});
-      ok = false;
-    }
+    if (!scene::check_uniform_value(*it, value.values, value.span, diagnostics, value.is_bool)) ok = false;
   }
   return ok;
 }
