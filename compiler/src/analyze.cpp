@@ -7,6 +7,7 @@
 #include "analyze_facts.h"
 #include "ast.h"
 #include "checker.h"
+#include "complexity.h"
 #include "lightshop/compiler/analysis.h"
 
 namespace lightshop::compiler {
@@ -106,6 +107,9 @@ Analysis analyze(const SourceManager& sources, FileId file, const CompileOptions
   std::unique_ptr<CheckedProgram> program =
       check(*module, source, file, options, a.diagnostics, &facts->functions);
   CheckedProgram& p = *program;
+  // The budgets compile() applies (E0500–E0503), so that an editor shows what lsc and every
+  // backend refuse.
+  if (!a.diagnostics.has_errors()) check_budgets(p, options, a.diagnostics);
   facts->error_count = a.diagnostics.error_count();
   facts->declared_symbols = uint32_t(p.symbols.size());
   size_t function_item = 0;

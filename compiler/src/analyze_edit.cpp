@@ -20,6 +20,7 @@
 
 #include "analyze_facts.h"
 #include "ast.h"
+#include "complexity.h"
 #include "front_end_limits.h"
 
 namespace lightshop::compiler {
@@ -215,6 +216,20 @@ Analysis analyze_edit(const SourceManager& sources, FileId file, const CompileOp
     a.expression_types.insert(a.expression_types.end(), body.begin(), body.end());
     for (auto it = hi; it != old.end(); ++it)
       a.expression_types.push_back(ExpressionType{replay.shift(it->span), it->type});
+  }
+  // The budgets (E0500–E0503) follow calls through every body, which a one-body check does not
+  // hold: for a program without errors they are applied to the whole tree, as analyze() and
+  // compile() apply them (the cost of a whole front end; NEEDS.md, 4).
+  if (!diagnostics.has_errors()) {
+    DiagnosticList whole;
+    std::vector<Token> tokens = lex(source, file, whole);
+    std::unique_ptr<Module> tree = parse(tokens, text, file, whole);
+    std::unique_ptr<CheckedProgram> checked = check(*tree, source, file, options, whole);
+    if (!whole.has_errors()) {
+      DiagnosticList budgets;
+      check_budgets(*checked, options, budgets);
+      diagnostics.append(budgets);
+    }
   }
   a.diagnostics = std::move(diagnostics);
 

@@ -64,6 +64,8 @@ enum class Flow { Normal, Break, Continue, Return };
 
 // Thrown when a loop limit ends the pixel's program (caught by run_pixel).
 struct LoopStopped {};
+// Thrown when a traced pixel reaches the trace's step limit (interp::kTraceStepLimit).
+struct TraceStopped {};
 
 int swizzle_index(char c) {
   switch (c) {
@@ -166,6 +168,7 @@ struct Machine::Impl {
 
   // ------------------------------------------------------------------ expressions
   Value eval(const Expr* e) {
+    if (tracer && !tracer->step()) throw TraceStopped{};
     const Type* to = e->checked.converted_to;
     // A converted constant scalar is the folded value (what the GLSL writer emits as a literal).
     if (to && to->is_scalar() && e->checked.has_value && e->checked.type && e->checked.type->is_scalar())
@@ -192,7 +195,9 @@ struct Machine::Impl {
         if (s.kind == SymbolKind::BuiltinConstant || s.kind == SymbolKind::SceneCamera ||
             s.kind == SymbolKind::SceneLightField)
           return scalar(s.type, s.value);
-        return slots[size_t(e->checked.symbol)];
+        const Value& v = slots[size_t(e->checked.symbol)];
+        if (tracer && !v.elements.empty() && !tracer->step(int64_t(v.elements.size()))) throw TraceStopped{};
+        return v;
       }
       case ExprKind::Unary: return unary(e);
       case ExprKind::Binary: return binary(e);
@@ -215,6 +220,9 @@ struct Machine::Impl {
         return out;
       }
       case ExprKind::Index: {
+        // An element of an array variable is read where it is, without a copy of the array.
+        if (e->operands[0]->checked.type->kind == TypeKind::Array)
+          if (const Value* element = reference(e)) return *element;
         Value base = eval(e->operands[0]);
         const int i = index_of(base.type, eval(e->operands[1]).lanes[0].i);
         if (base.type->kind == TypeKind::Array) return std::move(base.elements[size_t(i)]);
@@ -244,6 +252,27 @@ struct Machine::Impl {
       case ExprKind::Error: break;
     }
     return make_value(e->checked.type);
+  }
+
+  // The value an expression names in place, when it is a variable or an element of an array
+  // variable (indices evaluated in order, as eval() would); nullptr otherwise.
+  const Value* reference(const Expr* e) {
+    if (e->kind == ExprKind::Name) {
+      const SymbolInfo& s = checked.symbols[size_t(e->checked.symbol)];
+      if (s.kind == SymbolKind::BuiltinConstant || s.kind == SymbolKind::SceneCamera ||
+          s.kind == SymbolKind::SceneLightField)
+        return nullptr;
+      return &slots[size_t(e->checked.symbol)];
+    }
+    if (e->kind == ExprKind::Index && e->operands[0]->checked.type->kind == TypeKind::Array) {
+      const Expr* array = e->operands[0];
+      if (array->checked.converted_to && array->checked.converted_to != array->checked.type) return nullptr;
+      const Value* base = reference(array);
+      if (!base) return nullptr;
+      const int i = index_of(base->type, eval(e->operands[1]).lanes[0].i);
+      return &base->elements[size_t(i)];
+    }
+    return nullptr;
   }
 
   // A run-time index outside the value is undefined in GLSL; the interpreter clamps it.
@@ -488,16 +517,17 @@ struct Machine::Impl {
       std::vector<Value> args;
       args.reserve(e->operands.size());
       for (const Expr* a : e->operands) args.push_back(eval(a));
+      if (tracer && !tracer->step(o.cost)) throw TraceStopped{};
       Value r = call_library(program.builtin_ops_[size_t(e->checked.builtin)], o, args, library);
       if (trace_entry && o.is_library) {
-        Tracer::note(*trace_entry, call_label(e), r);
+        tracer->note(*trace_entry, call_label(e), r);
         // A sample also says where its ray met the light field's planes.
         Value uvst = make_value(o.result);
         if (o.holds == compiler::LightFieldUse::Color && o.result->components() == 4) {
           float c[4];
           if (sample_coordinates(args, library, c)) {
             for (int k = 0; k < 4; ++k) uvst.lanes[k].f = c[k];
-            Tracer::note(*trace_entry, call_label(e) + " at (u,v,s,t)", uvst);
+            tracer->note(*trace_entry, call_label(e) + " at (u,v,s,t)", uvst);
           }
         }
       }
@@ -540,10 +570,10 @@ struct Machine::Impl {
   // ------------------------------------------------------------------ statements
   TraceEntry* begin(const Stmt* s, TraceKind kind, Span span) {
     if (!tracer) return nullptr;
-    TraceEntry& entry = tracer->entry(s, span, kind);
-    ++entry.count;
-    trace_entry = &entry;
-    return &entry;
+    TraceEntry* entry = tracer->entry(s, span, kind);
+    if (entry) ++entry->count;
+    trace_entry = entry;
+    return entry;
   }
 
   // A loop header's span: from the keyword to the end of the header, not the body.
@@ -556,11 +586,12 @@ struct Machine::Impl {
 
   bool condition(const Expr* e, TraceEntry* entry) {
     const Value v = eval(e);
-    if (entry) Tracer::note(*entry, "condition", v);
+    if (entry) tracer->note(*entry, "condition", v);
     return v.lanes[0].i != 0;
   }
 
   Flow run(const Stmt* s) {
+    if (tracer && !tracer->step()) throw TraceStopped{};
     switch (s->kind) {
       case StmtKind::Block:
         for (const Stmt* child : s->body) {
@@ -576,7 +607,7 @@ struct Machine::Impl {
           Value v = d.init ? convert(eval(d.init), info.type) : make_value(info.type);
           if (entry) {
             trace_entry = entry;
-            Tracer::note(*entry, info.name, v);
+            tracer->note(*entry, info.name, v);
           }
           slots[size_t(d.symbol)] = std::move(v);
         }
@@ -590,9 +621,9 @@ struct Machine::Impl {
           const Expr* e = s->expr;
           if (e->kind == ExprKind::Assign || e->kind == ExprKind::PreIncrement || e->kind == ExprKind::PostIncrement) {
             const Expr* target = e->operands[0];
-            Tracer::note(*entry, target_label(program.sources(), target), read_back(target));
+            tracer->note(*entry, target_label(program.sources(), target), read_back(target));
           } else if (e->checked.type && e->checked.type->kind != TypeKind::Void) {
-            Tracer::note(*entry, "value", v);
+            tracer->note(*entry, "value", v);
           }
         }
         return Flow::Normal;
@@ -614,7 +645,7 @@ struct Machine::Impl {
         TraceEntry* entry = begin(s, TraceKind::Return, s->span);
         if (s->expr) {
           returned = eval(s->expr);
-          if (entry) Tracer::note(*entry, "returns", returned);
+          if (entry) tracer->note(*entry, "returns", returned);
         }
         return Flow::Return;
       }
@@ -624,14 +655,17 @@ struct Machine::Impl {
     return Flow::Normal;
   }
 
-  // The value a traced assignment left in its target (the whole variable for a swizzle or index).
-  Value read_back(const Expr* target) {
+  // The value a traced assignment left in its target (the whole variable for a swizzle or index),
+  // where it is: the trace records what it keeps of it (kTraceValueScalars), never a copy of a
+  // whole array per step.
+  const Value& read_back(const Expr* target) {
     while (target->kind == ExprKind::Member || target->kind == ExprKind::Index) {
       if (target->kind == ExprKind::Member && target->operands[0]->checked.type->kind != TypeKind::Ray) break;
       target = target->operands[0];
     }
     if (target->kind == ExprKind::Name) return slots[size_t(target->checked.symbol)];
-    return eval(target);
+    scratch = eval(target);
+    return scratch;
   }
 
   Flow loop(const Stmt* s) {
@@ -644,7 +678,7 @@ struct Machine::Impl {
           const SymbolInfo& info = checked.symbols[size_t(d.symbol)];
           trace_entry = entry;
           Value v = d.init ? convert(eval(d.init), info.type) : make_value(info.type);
-          Tracer::note(*entry, info.name, v);
+          tracer->note(*entry, info.name, v);
           slots[size_t(d.symbol)] = std::move(v);
         }
       } else {
@@ -678,7 +712,7 @@ struct Machine::Impl {
           const Expr* e = s->step;
           if (entry && (e->kind == ExprKind::Assign || e->kind == ExprKind::PreIncrement ||
                         e->kind == ExprKind::PostIncrement))
-            Tracer::note(*entry, target_label(program.sources(), e->operands[0]), read_back(e->operands[0]));
+            tracer->note(*entry, target_label(program.sources(), e->operands[0]), read_back(e->operands[0]));
         }
         if (s->kind == StmtKind::DoWhile && s->expr && !condition(s->expr, entry)) return Flow::Normal;
       }
@@ -718,6 +752,10 @@ struct Machine::Impl {
         out = {returned.lanes[0].f, returned.lanes[1].f, returned.lanes[2].f, returned.lanes[3].f};
     } catch (const LoopStopped&) {
       out = {};
+    } catch (const TraceStopped&) {
+      // Only a traced run counts steps; its record says where it was stopped.
+      out = {};
+      if (tracer) tracer->steps_truncated = true;
     }
     if (tracer) {
       tracer->result = out;

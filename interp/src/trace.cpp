@@ -108,6 +108,8 @@ std::string format_value(const Value& v) {
       }
       s += (i ? ", " : "") + format_value(v.elements[i]);
     }
+    // A recorded array may hold only its first elements (kTraceValueScalars).
+    if (v.elements.size() <= 8 && v.elements.size() < static_cast<size_t>(v.type->size)) s += ", …";
     return s + "]";
   }
   if (v.type->is_scalar()) return lane_text(v, 0);
@@ -120,24 +122,96 @@ std::string format_value(const Value& v) {
   return lanes_text(v, 0, v.type->components());
 }
 
-TraceEntry& Tracer::entry(const void* key, Span span, TraceKind kind) {
-  auto [it, inserted] = entries_.try_emplace(key);
-  if (inserted) {
-    it->second.span = span;
-    it->second.kind = kind;
+namespace {
+
+// `value` as recorded: at most `budget` scalars, an array by its first elements. Sets
+// `truncated` when something was left out.
+Value bounded_copy(const Value& value, int& budget, bool& truncated) {
+  if (value.type->kind != TypeKind::Array) {
+    budget -= std::max(1, lane_count(value.type));
+    return value;
   }
-  return it->second;
+  Value out;
+  out.type = value.type;
+  for (const Value& e : value.elements) {
+    if (budget <= 0) {
+      truncated = true;
+      break;
+    }
+    out.elements.push_back(bounded_copy(e, budget, truncated));
+  }
+  return out;
 }
 
-void Tracer::note(TraceEntry& entry, const std::string& label, const Value& value) {
+// Whether `value`'s recorded part equals `recorded` (which bounded_copy made from a value of its
+// type), and, with `into`, copies that part over `into` element by element (no allocation).
+bool same_recorded(const Value& recorded, const Value& value) {
+  if (value.type->kind != TypeKind::Array) return lanes_equal(recorded, value);
+  for (size_t i = 0; i < recorded.elements.size() && i < value.elements.size(); ++i)
+    if (!same_recorded(recorded.elements[i], value.elements[i])) return false;
+  return true;
+}
+
+void assign_recorded(Value& recorded, const Value& value) {
+  if (value.type->kind != TypeKind::Array) {
+    recorded = value;
+    return;
+  }
+  for (size_t i = 0; i < recorded.elements.size() && i < value.elements.size(); ++i)
+    assign_recorded(recorded.elements[i], value.elements[i]);
+}
+
+// Labels are source text (an assignment's target as written): cut like the excerpts.
+std::string bounded_label(std::string_view label) {
+  if (label.size() <= 60) return std::string(label);
+  return std::string(label.substr(0, 57)) + "...";
+}
+
+}  // namespace
+
+TraceEntry* Tracer::entry(const void* key, Span span, TraceKind kind) {
+  auto it = entries_.find(key);
+  if (it != entries_.end()) return &it->second;
+  if (recorded_ >= kTraceRecordedValues) {
+    values_truncated = true;
+    return nullptr;
+  }
+  ++recorded_;
+  TraceEntry& e = entries_[key];
+  e.span = span;
+  e.kind = kind;
+  return &e;
+}
+
+void Tracer::note(TraceEntry& entry, std::string_view raw_label, const Value& value) {
+  const std::string label = bounded_label(raw_label);
   for (TracedValue& v : entry.values) {
     if (v.label != label) continue;
-    if (!lanes_equal(v.first, value)) v.differs = true;
-    v.last = value;
+    if (!v.differs && !same_recorded(v.first, value)) v.differs = true;
+    assign_recorded(v.last, value);
     ++v.count;
     return;
   }
-  entry.values.push_back(TracedValue{label, value, value, 1, false});
+  if (recorded_ >= kTraceRecordedValues) {
+    values_truncated = true;
+    return;
+  }
+  ++recorded_;
+  int budget = kTraceValueScalars;
+  bool truncated = false;
+  Value first = bounded_copy(value, budget, truncated);
+  entry.values.push_back(TracedValue{label, first, first, 1, false, truncated});
+}
+
+static std::string truncation_message(const Tracer& tracer) {
+  std::string m;
+  if (tracer.steps_truncated)
+    m = "the pixel's program was stopped after " + std::to_string(kTraceStepLimit) +
+        " steps (the trace's limit); the record shows what ran until then";
+  if (tracer.values_truncated)
+    m += std::string(m.empty() ? "" : "; ") + "the record holds its first " +
+         std::to_string(kTraceRecordedValues) + " statements and values, the later ones are left out";
+  return m;
 }
 
 std::vector<TraceEntry> Tracer::entries() const {
@@ -200,6 +274,8 @@ std::string trace_text(const Tracer& tracer, const SourceManager& sources, bool 
         << compiler::loop_stop_message(compiler::decode_loop_status(tracer.loop_status).second)
         << "; the pixel's program ended there\n";
   }
+  if (tracer.truncated())
+    out << bold << "trace truncated" << reset << ": " << truncation_message(tracer) << " (docs/debugging.md)\n";
   const Color& c = tracer.result;
   out << bold << "result" << reset << " = (" << number(c.r) << ", " << number(c.g) << ", " << number(c.b) << ", "
       << number(c.a) << ")  linear, premultiplied\n";
@@ -215,8 +291,12 @@ std::string trace_json(const Tracer& tracer, const SourceManager& sources) {
     const SourceFile& f = sources.file(e.span.file);
     const LineColumn b = f.position(e.span.begin), end = f.position(e.span.end);
     nlohmann::json values = nlohmann::json::array();
-    for (const TracedValue& v : e.values)
-      values.push_back({{"label", v.label}, {"first", value_json(v.first)}, {"last", value_json(v.last)}, {"count", v.count}});
+    for (const TracedValue& v : e.values) {
+      nlohmann::json value = {
+          {"label", v.label}, {"first", value_json(v.first)}, {"last", value_json(v.last)}, {"count", v.count}};
+      if (v.truncated) value["truncated"] = true;
+      values.push_back(std::move(value));
+    }
     nlohmann::json entry = {{"file", f.path()}, {"line", b.line}, {"column", b.column}, {"endLine", end.line},
                             {"endColumn", end.column}, {"kind", kind_name(e.kind)}, {"count", e.count},
                             {"values", values}};
@@ -235,6 +315,10 @@ std::string trace_json(const Tracer& tracer, const SourceManager& sources) {
         {"code", "R0006"},
         {"message", compiler::loop_stop_message(compiler::decode_loop_status(tracer.loop_status).second)}};
   }
+  if (tracer.truncated())
+    j["truncated"] = {{"values", tracer.values_truncated},
+                      {"steps", tracer.steps_truncated},
+                      {"message", "trace truncated: " + truncation_message(tracer)}};
   return j.dump(2) + "\n";
 }
 

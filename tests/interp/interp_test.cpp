@@ -365,5 +365,81 @@ TEST(Trace, LoopsAreCondensedAndValuesKeptInSourceOrder) {
   EXPECT_NE(json.find("\"iterations\": 4"), std::string::npos) << json;
 }
 
+// A recorded value keeps at most kTraceValueScalars scalars: filling a large local array in a loop
+// records its first elements (the last value is what they hold at the end), not the array per
+// step; the pixel's result is the program's, and the outputs say the value is cut.
+TEST(Trace, ALargeArrayIsRecordedByItsFirstElements) {
+  auto r = compile(R"(LtColor main(LtVec2 p) {
+  LtVec4 a[2048];
+  for (LtInt i = 0; i < 2048; ++i) {
+    a[i] = LtVec4(LtFloat(i));
+  }
+  return a[2047] / 2047.0;
+})");
+  ASSERT_TRUE(r->program) << r->errors;
+  Inputs in;
+  Machine m(*r->program, in);
+  Tracer t;
+  m.run_pixel(0, 0, &t);
+  EXPECT_EQ(t.result.r, 1.0f);
+  EXPECT_FALSE(t.truncated());
+  std::vector<TraceEntry> e = t.entries();
+  ASSERT_EQ(e.size(), 4u);
+  EXPECT_EQ(e[2].count, 2048);  // a[i] = ...
+  ASSERT_EQ(e[2].values.size(), 1u);
+  const TracedValue& v = e[2].values[0];
+  EXPECT_EQ(v.label, "a[i]");
+  EXPECT_TRUE(v.truncated);
+  ASSERT_EQ(v.last.elements.size(), size_t(kTraceValueScalars / 4));
+  EXPECT_EQ(v.first.elements[1].lanes[0].f, 0.0f);  // after the first step, a[1] is still 0
+  EXPECT_EQ(v.last.elements[1].lanes[0].f, 1.0f);
+  EXPECT_TRUE(v.differs);
+  EXPECT_NE(trace_json(t, r->sources).find("\"truncated\": true"), std::string::npos);
+  EXPECT_NE(trace_text(t, r->sources).find("(7, 7, 7, 7), …]"), std::string::npos) << trace_text(t, r->sources);
+}
+
+// A pixel within every budget can still run for very long (loops within their limits, each a
+// long body): the traced run stops after kTraceStepLimit steps and the record says so, in text
+// and JSON alike; the same pixel untraced runs to its end.
+TEST(Trace, ATracedRunStopsAtTheStepLimit) {
+  std::string body;
+  for (int i = 0; i < 100; ++i) body += "    s += 1.0;\n";
+  auto r = compile("LtColor main(LtVec2 p) {\n  LtFloat s = 0.0;\n  for (LtInt i = 0; i < 60000; ++i) {\n" + body +
+                   "  }\n  return LtVec4(s / 6000000.0);\n}\n");
+  ASSERT_TRUE(r->program) << r->errors;
+  Inputs in;
+  Machine m(*r->program, in);
+  Tracer t;
+  const Color traced = m.run_pixel(0, 0, &t);
+  EXPECT_TRUE(t.steps_truncated);
+  EXPECT_EQ(traced.a, 0.0f);
+  std::vector<TraceEntry> e = t.entries();
+  ASSERT_GE(e.size(), 3u);
+  EXPECT_GT(e[1].iterations, 0);
+  EXPECT_LT(e[1].iterations, 60000);
+  EXPECT_NE(trace_text(t, r->sources).find("trace truncated: the pixel's program was stopped after 10000000 steps"),
+            std::string::npos);
+  EXPECT_NE(trace_json(t, r->sources).find("\"steps\": true"), std::string::npos);
+  EXPECT_EQ(m.run_pixel(0, 0).a, 1.0f);
+}
+
+// The record holds at most kTraceRecordedValues statements and values: a long program's later
+// statements are left out, and the record says so.
+TEST(Trace, TheRecordIsBounded) {
+  std::string text = "LtColor main(LtVec2 p) {\n";
+  for (int i = 0; i < 5000; ++i) text += "  LtFloat v" + std::to_string(i) + " = p.x;\n";
+  auto r = compile(text + "  return LtVec4(v4999);\n}\n");
+  ASSERT_TRUE(r->program) << r->errors;
+  Inputs in;
+  Machine m(*r->program, in);
+  Tracer t;
+  EXPECT_EQ(m.run_pixel(0, 0, &t).r, 0.5f);
+  EXPECT_TRUE(t.values_truncated);
+  size_t recorded = 0;
+  for (const TraceEntry& e : t.entries()) recorded += 1 + e.values.size();
+  EXPECT_EQ(recorded, size_t(kTraceRecordedValues));
+  EXPECT_NE(trace_text(t, r->sources).find("trace truncated: the record holds its first 4096"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace lightshop::interp

@@ -115,6 +115,29 @@ TEST(Framing, WriterFramesAndReplacesInvalidUtf8) {
   EXPECT_TRUE(nlohmann::json::accept(r.body));
 }
 
+TEST(ParseMessage, LoneSurrogatesAndBytesThatAreNotUtf8AreReplacementCharacters) {
+  // A lone high or low surrogate, escaped, and a raw byte that is not UTF-8, each in a string.
+  nlohmann::json m = parse_message(R"({"a":"x\ud800y","b":"\udc00","c":"\ud800\ud800z"})");
+  ASSERT_FALSE(m.is_discarded());
+  EXPECT_EQ(m["a"], "x\xEF\xBF\xBDy");
+  EXPECT_EQ(m["b"], "\xEF\xBF\xBD");
+  EXPECT_EQ(m["c"], "\xEF\xBF\xBD\xEF\xBF\xBDz");
+  nlohmann::json raw = parse_message(std::string("{\"t\":\"a\xff\xc3\"}"));
+  ASSERT_FALSE(raw.is_discarded());
+  EXPECT_EQ(raw["t"], "a\xEF\xBF\xBD\xEF\xBF\xBD");
+}
+
+TEST(ParseMessage, WellFormedTextIsUnchanged) {
+  // A surrogate pair, escaped backslashes before a `u`, and multi-byte UTF-8 are kept as they are.
+  nlohmann::json m = parse_message(R"({"a":"\ud83d\ude00","b":"\\ud800","c":"é€😀"})");
+  ASSERT_FALSE(m.is_discarded());
+  EXPECT_EQ(m["a"], "\xF0\x9F\x98\x80");
+  EXPECT_EQ(m["b"], "\\ud800");
+  EXPECT_EQ(m["c"], "é€😀");
+  EXPECT_TRUE(parse_message("{\"a\":").is_discarded());
+  EXPECT_TRUE(parse_message("\"\\u12\"").is_discarded());
+}
+
 TEST(LineIndex, AsciiRoundTrip) {
   std::string text = "ab\ncd\r\nef\rg";
   LineIndex index(text);

@@ -126,14 +126,24 @@ class OrderWalker {
   }
 
   Accesses unsequenced(const std::vector<Accesses>& parts) {
-    for (size_t i = 0; i < parts.size(); ++i)
-      for (size_t j = i + 1; j < parts.size(); ++j) {
-        if (!spend(parts[i].size() * parts[j].size())) break;
-        for (const OrderAccess& a : parts[i])
-          for (const OrderAccess& b : parts[j]) pair(a, b);
+    // Only the parts that access something pair up: a call of 100 000 literal arguments makes no
+    // comparison, and one of 100 000 variables stops at the comparison limit (the expression is
+    // then refused), so the work is linear in the operands up to that limit.
+    std::vector<const Accesses*> accessing;
+    for (const Accesses& p : parts)
+      if (!p.empty()) accessing.push_back(&p);
+    bool within = true;
+    for (size_t i = 0; i < accessing.size() && within; ++i)
+      for (size_t j = i + 1; j < accessing.size(); ++j) {
+        if (!spend(accessing[i]->size() * accessing[j]->size())) {
+          within = false;
+          break;
+        }
+        for (const OrderAccess& a : *accessing[i])
+          for (const OrderAccess& b : *accessing[j]) pair(a, b);
       }
     Accesses all;
-    for (const Accesses& p : parts) add_all(all, p);
+    for (const Accesses* p : accessing) add_all(all, *p);
     return all;
   }
 

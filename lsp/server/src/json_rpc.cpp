@@ -165,6 +165,119 @@ ReadResult MessageReader::read() {
   return result;
 }
 
+namespace {
+
+int hex_digit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+// The code unit of a `\uXXXX` escape at body[at] (the backslash), or -1.
+int escaped_unit(std::string_view body, size_t at) {
+  if (at + 6 > body.size() || body[at] != '\\' || body[at + 1] != 'u') return -1;
+  int unit = 0;
+  for (size_t k = 2; k < 6; ++k) {
+    const int d = hex_digit(body[at + k]);
+    if (d < 0) return -1;
+    unit = unit * 16 + d;
+  }
+  return unit;
+}
+
+// The length of the well-formed UTF-8 sequence at body[at], or 0 (RFC 3629: no overlong forms,
+// no surrogates, nothing past U+10FFFF).
+size_t utf8_length(std::string_view body, size_t at) {
+  const auto byte = [&](size_t k) { return static_cast<unsigned char>(body[at + k]); };
+  const unsigned char c = byte(0);
+  size_t n;
+  unsigned char lo = 0x80, hi = 0xBF;
+  if (c < 0x80) return 1;
+  if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c >= 0xE0 && c <= 0xEF) {
+    n = 3;
+    if (c == 0xE0) lo = 0xA0;
+    if (c == 0xED) hi = 0x9F;
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    n = 4;
+    if (c == 0xF0) lo = 0x90;
+    if (c == 0xF4) hi = 0x8F;
+  } else {
+    return 0;
+  }
+  if (at + n > body.size()) return 0;
+  if (byte(1) < lo || byte(1) > hi) return 0;
+  for (size_t k = 2; k < n; ++k)
+    if (byte(k) < 0x80 || byte(k) > 0xBF) return 0;
+  return n;
+}
+
+// The body with what parse_message() reads as U+FFFD replaced by its escape; the body itself
+// when there is none (the common case costs one scan).
+std::string_view repaired(std::string_view body, std::string& storage) {
+  bool changed = false;
+  bool in_string = false;
+  size_t copied = 0;  // body[0, copied) is in storage already
+  auto replace = [&](size_t at, size_t length) {
+    if (!changed) storage.reserve(body.size() + 16);
+    changed = true;
+    storage.append(body.substr(copied, at - copied));
+    storage.append("\\ufffd");
+    copied = at + length;
+  };
+  for (size_t i = 0; i < body.size();) {
+    const char c = body[i];
+    if (!in_string) {
+      if (c == '"') in_string = true;
+      ++i;
+      continue;
+    }
+    if (c == '"') {
+      in_string = false;
+      ++i;
+    } else if (c == '\\') {
+      const int unit = escaped_unit(body, i);
+      if (unit < 0) {
+        i += i + 1 < body.size() ? 2 : 1;  // another escape (or a malformed one: the parser says)
+      } else if (unit >= 0xD800 && unit <= 0xDBFF) {
+        const int low = escaped_unit(body, i + 6);
+        if (low >= 0xDC00 && low <= 0xDFFF) {
+          i += 12;
+        } else {
+          replace(i, 6);
+          i += 6;
+        }
+      } else if (unit >= 0xDC00 && unit <= 0xDFFF) {
+        replace(i, 6);
+        i += 6;
+      } else {
+        i += 6;
+      }
+    } else if (static_cast<unsigned char>(c) >= 0x80) {
+      const size_t n = utf8_length(body, i);
+      if (n == 0) {
+        replace(i, 1);
+        ++i;
+      } else {
+        i += n;
+      }
+    } else {
+      ++i;
+    }
+  }
+  if (!changed) return body;
+  storage.append(body.substr(copied));
+  return storage;
+}
+
+}  // namespace
+
+nlohmann::json parse_message(std::string_view body) {
+  std::string storage;
+  return nlohmann::json::parse(repaired(body, storage), nullptr, /*allow_exceptions=*/false);
+}
+
 std::string frame(std::string_view body) {
   std::string out = "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n";
   out.append(body);

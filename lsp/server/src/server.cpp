@@ -27,7 +27,7 @@ Server::Server(Send send, ServerOptions options)
 }
 
 void Server::handle_raw(std::string_view body, Clock::time_point now) {
-  Json message = Json::parse(body, nullptr, /*allow_exceptions=*/false);
+  Json message = parse_message(body);
   if (message.is_discarded()) {
     send_(make_error(nullptr, error_code::kParseError, "the message is not valid JSON"));
     return;

@@ -42,7 +42,7 @@ int run_stdio(ServerOptions options) {
         return;
       }
       if (r.status == ReadStatus::Message && r.body.find("$/cancelRequest") != std::string::npos) {
-        nlohmann::json cancel = nlohmann::json::parse(r.body, nullptr, false);
+        nlohmann::json cancel = parse_message(r.body);
         if (cancel.is_object() && cancel.value("method", "") == "$/cancelRequest" &&
             cancel.contains("params") && cancel["params"].is_object() && cancel["params"].contains("id"))
         {
@@ -87,7 +87,7 @@ int run_stdio(ServerOptions options) {
     if (message->status == ReadStatus::Malformed) {
       server.malformed(message->error);
     } else {
-      nlohmann::json parsed = nlohmann::json::parse(message->body, nullptr, false);
+      nlohmann::json parsed = parse_message(message->body);
       bool was_cancelled = false;
       if (parsed.is_object() && parsed.contains("id") && parsed.contains("method")) {
         std::lock_guard<std::mutex> lock(mutex);

@@ -2,9 +2,16 @@
 // The pixel debugger's record: what each statement of a program did for one pixel. Statements
 // that run many times (in loops, in functions called from loops) are condensed into one entry
 // with their count and their first and last values.
+//
+// The record is bounded whatever the program (docs/debugging.md, "Limits of a trace"), so that
+// `lsrender --trace`, its JSON and the language server's trace all end promptly in bounded
+// memory: a recorded value keeps at most kTraceValueScalars scalars (an array its first
+// elements), the record at most kTraceRecordedValues values, and the traced run at most
+// kTraceStepLimit steps. Past a bound the record says it is truncated.
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lightshop/diagnostics/source.h"
@@ -12,12 +19,27 @@
 
 namespace lightshop::interp {
 
+// Scalars one recorded value keeps: an array past it is recorded by its first elements (and
+// compared by them), so that noting an assignment to one element of a large array costs no copy
+// of the array.
+inline constexpr int kTraceValueScalars = 32;
+// Values (and entries) one record holds; the statements and labels first met past it are not
+// recorded. It bounds the text, the JSON and the language server's answer alike (a value is at
+// most about a kilobyte of JSON: a few MB in all).
+inline constexpr int kTraceRecordedValues = 4096;
+// Steps (expressions evaluated, statements run, a library function counted at its cost in
+// library.def, an array copied at its number of elements) one traced pixel may take; past it the
+// pixel's program is stopped and the record shows what ran until then. About a second of the
+// interpreter's time: a pixel that needs more than this is far beyond what a GL frame runs.
+inline constexpr int64_t kTraceStepLimit = 10'000'000;
+
 struct TracedValue {
   std::string label;  // `col`, `ray.dir`, `LiSampleLF(cards, …)`, `condition`
   Value first;
   Value last;
   int64_t count = 0;
-  bool differs = false;  // some later value differed from the first
+  bool differs = false;    // some later value differed from the first
+  bool truncated = false;  // first and last hold only the first elements of an array
 };
 
 enum class TraceKind { Declaration, Expression, If, Loop, Return, Call };
@@ -41,20 +63,36 @@ class Tracer {
   // its header; 0 and an empty span otherwise.
   int loop_status = 0;
   Span stopped_at;
+  // Whether the record reached kTraceRecordedValues (statements or values left out), and whether
+  // the run reached kTraceStepLimit (the pixel's program was stopped; `result` is then
+  // transparent black, as for a loop limit).
+  bool values_truncated = false;
+  bool steps_truncated = false;
+  bool truncated() const { return values_truncated || steps_truncated; }
 
-  // Used by the interpreter.
-  TraceEntry& entry(const void* key, Span span, TraceKind kind);
-  static void note(TraceEntry& entry, const std::string& label, const Value& value);
+  // Used by the interpreter. entry() is nullptr for a statement first met once the record is
+  // full.
+  TraceEntry* entry(const void* key, Span span, TraceKind kind);
+  void note(TraceEntry& entry, std::string_view label, const Value& value);
+  // Counts `n` steps of the traced run; false once past kTraceStepLimit.
+  bool step(int64_t n = 1) {
+    steps_ += n;
+    return steps_ <= kTraceStepLimit;
+  }
 
  private:
   std::map<const void*, TraceEntry> entries_;
+  int64_t recorded_ = 0;  // entries and values held
+  int64_t steps_ = 0;
 };
 
 // `refocus.lsl:9    col = (0.1, 0.2, 0.3, 1)   ×64 …` — the human form (docs/debugging.md).
 std::string trace_text(const Tracer& tracer, const SourceManager& sources, bool color = false);
 // The same as JSON, for editors: {"pixel": [x, y], "result": [...], "entries": [{"file", "line",
 // "column", "endLine", "endColumn", "kind", "count", "iterations", "values": [{"label", "first",
-// "last", "count"}]}]}. Values are JSON numbers, arrays of numbers or {"pos", "dir"} objects.
+// "last", "count"}]}]}. Values are JSON numbers, arrays of numbers or {"pos", "dir"} objects; a
+// value recorded by its first elements has "truncated": true, and a truncated record has
+// "truncated": {"values": bool, "steps": bool, "message"}.
 std::string trace_json(const Tracer& tracer, const SourceManager& sources);
 
 }  // namespace lightshop::interp

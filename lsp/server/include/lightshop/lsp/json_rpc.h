@@ -74,6 +74,12 @@ class MessageWriter {
   std::mutex mutex_;
 };
 
+// Parses one message body leniently: inside strings, an escaped lone UTF-16 surrogate (`"\ud800"`,
+// which clients send for a half-deleted emoji) and a byte that is not UTF-8 are read as U+FFFD
+// (one UTF-16 unit, as the surrogate was, so the document's positions stay in step with the
+// client's). Anything else that is not JSON is discarded (is_discarded()).
+nlohmann::json parse_message(std::string_view body);
+
 nlohmann::json make_response(const nlohmann::json& id, nlohmann::json result);
 nlohmann::json make_error(const nlohmann::json& id, int code, std::string message);
 nlohmann::json make_notification(std::string method, nlohmann::json params);
