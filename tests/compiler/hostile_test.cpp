@@ -151,6 +151,29 @@ TEST(Hostile, LongOperatorChainsAreOneLimitError) {
   EXPECT_TRUE(fine_swizzles.result.ok) << fine_swizzles.human.substr(0, 2000);
 }
 
+// Calls and constructors with very many arguments (200 000, 1 MB of text) are one clear error, in
+// time linear in the arguments: the evaluation-order check pairs only the operands that access a
+// variable, up to its comparison limit (a quadratic walk over every pair took minutes).
+TEST(Hostile, CallsWithVeryManyArgumentsAreOneError) {
+  const int n = 200000;
+  const std::string f = "LtFloat f(LtFloat x) { return x; }\n";
+  CompileOutput literals =
+      compile_text(f + "LtColor main(LtVec2 p) { LtFloat s = f(" + repeat("1.0", n, ", ") + "); return LtVec4(s); }");
+  EXPECT_EQ(codes_of(literals), std::vector<std::string>{"E0305"}) << literals.human.substr(0, 2000);
+  CompileOutput names = compile_text(f + "LtColor main(LtVec2 p) { LtFloat x = 1.0; LtFloat s = max(" +
+                                     repeat("f(x)", n, ", ") + "); return LtVec4(s); }");
+  // (and past the comparison limit, E0320 says the expression is too large to check)
+  EXPECT_EQ(codes_of(names), (std::vector<std::string>{"E0305", "E0320"})) << names.human.substr(0, 2000);
+  CompileOutput constructor = compile_text("LtColor main(LtVec2 p) { LtFloat x = 1.0; return LtVec4(" +
+                                           repeat("x++", n, ", ") + "); }");
+  ASSERT_FALSE(codes_of(constructor).empty());
+  EXPECT_EQ(codes_of(constructor)[0], "E0307") << constructor.human.substr(0, 2000);
+  for (const std::string& code : codes_of(constructor)) EXPECT_TRUE(code == "E0307" || code == "E0320") << code;
+  // Within the arity, unsequenced writes are still found.
+  CompileOutput writes = compile_text("LtColor main(LtVec2 p) { LtFloat x = 1.0; return LtVec4(x++, x++, x, x); }");
+  EXPECT_EQ(codes_of(writes), std::vector<std::string>{"E0320"}) << writes.human.substr(0, 2000);
+}
+
 TEST(Hostile, HugeAndOutOfRangeLiteralsAreUserErrors) {
   CompileOutput digits = compile_text("LtColor main(LtVec2 p) { LtFloat x = 1." + std::string(1100, '1') + "; return LtVec4(x); }");
   EXPECT_EQ(codes_of(digits), std::vector<std::string>{"E0007"}) << digits.human.substr(0, 2000);

@@ -215,5 +215,33 @@ initialize(c)
 c.p.stdin.close()
 check(c.finish() == 1, "end of input: exit code 1")
 
+# A pixel trace that would run for long is bounded (docs/debugging.md, "Limits of a trace"): it
+# is answered, its record marked truncated, and the edit, shutdown and exit sent behind it are
+# all honoured.
+SLOW_URI = "file:///nonexistent/lightshop-stdio-test/slow.lsl"
+SLOW = ("LtColor main(LtVec2 p) {\n  LtFloat s = 0.0;\n  for (LtInt i = 0; i < 60000; ++i) {\n" +
+        "    s += 1.0;\n" * 100 + "  }\n  return LtVec4(s);\n}\n")
+c = Client()
+initialize(c)
+c.send({"jsonrpc": "2.0", "method": "textDocument/didOpen", "params": {"textDocument": {
+    "uri": SLOW_URI, "languageId": "lightshop", "version": 1, "text": SLOW}}})
+c.send(b"".join([
+    frame({"jsonrpc": "2.0", "id": 300, "method": "lightshop/tracePixel",
+           "params": {"textDocument": {"uri": SLOW_URI}, "x": 0, "y": 0, "width": 4, "height": 4}}),
+    frame({"jsonrpc": "2.0", "method": "textDocument/didChange", "params": {
+        "textDocument": {"uri": SLOW_URI, "version": 2}, "contentChanges": [{"text": BROKEN}]}}),
+    frame({"jsonrpc": "2.0", "id": 302, "method": "textDocument/hover", "params": {
+        "textDocument": {"uri": SLOW_URI}, "position": {"line": 1, "character": 17}}}),
+    frame({"jsonrpc": "2.0", "id": 301, "method": "shutdown"}),
+    frame({"jsonrpc": "2.0", "method": "exit"})]))
+m, seen = c.wait_for(lambda m: m.get("id") == 301, timeout=120)
+trace = [x for x in seen if x.get("id") == 300]
+check(len(trace) == 1 and trace[0].get("result", {}).get("truncated", {}).get("steps") is True,
+      "a long trace is answered, marked truncated at the step limit")
+hover = [x for x in seen if x.get("id") == 302]
+check(len(hover) == 1 and "error" not in hover[0], "a request behind a long trace is answered")
+check(m is not None and m.get("result", 1) is None, "shutdown behind a long trace is answered")
+check(c.finish(timeout=120) == 0, "exit behind a long trace: exit code 0")
+
 print("%d passed, %d failed" % (0 if failures else 1, 1 if failures else 0))
 sys.exit(1 if failures else 0)

@@ -340,7 +340,8 @@ int64_t integer_field(const Json& params, const char* name, std::optional<int64_
 // `lightshop/tracePixel` {textDocument, x, y, width?, height?}: runs the document's program for
 // pixel (x, y) of a width × height output (from the lower-left; default 512 × 512) and keeps
 // what each statement did as inlay hints at the end of its line, which `textDocument/inlayHint`
-// then returns until the document changes. The result is the pixel, its colour and the hints.
+// then returns until the document changes. The result is the pixel, its colour and the hints (and
+// `truncated` when the record reached the trace's limits).
 Json Server::trace_pixel(const Json& params) {
   const Document& d = document(params);
   if (!options_.trace_pixel)
@@ -395,7 +396,10 @@ Json Server::trace_pixel(const Json& params) {
                      {"paddingLeft", true}});
   }
   traces_[d.uri()] = hints;
-  return {{"pixel", {q.x, q.y}}, {"result", record.value("result", Json::array())}, {"hints", hints}};
+  Json result = {{"pixel", {q.x, q.y}}, {"result", record.value("result", Json::array())}, {"hints", hints}};
+  // A record cut at the trace's limits (docs/debugging.md, "Limits of a trace") says so.
+  if (record.contains("truncated")) result["truncated"] = record["truncated"];
+  return result;
 }
 
 // The traced pixel's hints within the range asked for (none before a trace).
