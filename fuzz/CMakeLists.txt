@@ -5,11 +5,20 @@
 #   manifest  any bytes as lightfield.toml                  corpus/manifest
 #   scene     any bytes as a scene file                     corpus/scene
 #   lsp       any bytes as the language server's stdin      corpus/lsp
+#   trace     a program and a pixel as lightshop/tracePixel corpus/trace
+#   cpu       a scene and a program on the CPU backend      corpus/cpu
 # In every test build, NAME_fuzz_replay runs the committed corpus as the test fuzz.NAME.
 set(LIGHTSHOP_FUZZ_TARGETS compile:lightshop_compiler scene:lightshop_scene
     lsp:lightshop_lsp_server)
 if(TARGET lightshop_lightfield)
   list(APPEND LIGHTSHOP_FUZZ_TARGETS lsf:lightshop_lightfield manifest:lightshop_lightfield)
+endif()
+# The interpreter's entry points: only where the runtime is built.
+if(TARGET lightshop_lsp_tracer)
+  list(APPEND LIGHTSHOP_FUZZ_TARGETS trace:lightshop_lsp_tracer)
+endif()
+if(TARGET lightshop_runtime)
+  list(APPEND LIGHTSHOP_FUZZ_TARGETS cpu:lightshop_runtime)
 endif()
 foreach(entry ${LIGHTSHOP_FUZZ_TARGETS})
   string(REPLACE ":" ";" parts ${entry})

@@ -17,11 +17,13 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1" -DLIGHTSHOP_SANITIZE=ON -DLIGHTSHOP_WERROR=OFF >/dev/null
 targets=(compiler_tests scene_tests lightfield_tests lsfield lsc lightshop-lsp
          lsp_protocol_test lsp_format_test lsp_workspace_test lsp_transcript_test lsp_robustness_test
-         compile_fuzz_replay scene_fuzz_replay lsp_fuzz_replay lsf_fuzz_replay manifest_fuzz_replay)
+         compile_fuzz_replay scene_fuzz_replay lsp_fuzz_replay lsf_fuzz_replay manifest_fuzz_replay
+         trace_fuzz_replay cpu_fuzz_replay)
 cmake --build build-asan --parallel "$(nproc)" --target "${targets[@]}"
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Everything those targets run; the light-field tests on real data are the slowest, and stay. The
-# pixel-trace transcript needs the GL runtime, which this build leaves out: the normal build runs it.
+# pixel-trace transcript's test binary is left out (the normal build runs it); the interpreter's
+# hostile entry points run here through the trace and CPU fuzz replays.
 ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" --timeout 900 \
   -R '^(fuzz\.|AnalyzeEdit\.|lsp\.(protocol|format|workspace|transcript|robustness\.own|stdio)|Hostile\.|Lexer|Parser|Checker|Fail\.|Golden|Codes|LscCli|Scene|Manifest|Lsf|Cli\.|Geometry|Sampler|Import|Color)' \
   -E '^lsp\.transcript\.trace_pixel$'

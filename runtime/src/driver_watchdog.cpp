@@ -76,7 +76,12 @@ DriverWatchdog::~DriverWatchdog() {
 
 void DriverWatchdog::watch() {
   std::unique_lock<std::mutex> lock(mutex_);
-  while (!wake_.wait_for(lock, std::chrono::milliseconds(20), [this] { return done_; })) {
+  // The bounds are looked at once at the start, then every 20 ms: a bound already past when the
+  // driver starts (a test's LIGHTSHOP_DRIVER_SECONDS=0.000001) stops it whatever the machine's
+  // speed.
+  for (bool first = true;
+       first || !wake_.wait_for(lock, std::chrono::milliseconds(20), [this] { return done_; });
+       first = false) {
     const int64_t grown = resident_bytes() - base_bytes_;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     std::string problem;

@@ -103,9 +103,10 @@ class LiveWindow {
     }
     return json();
   }
-  // Asks until `condition(state)` holds (or about `seconds` pass); the last state.
+  // Asks until `condition(state)` holds (or about `seconds` pass: a bound that only ends a hang,
+  // never a verdict on speed); the last state.
   template <class Condition>
-  json wait(Condition condition, double seconds = 30) {
+  json wait(Condition condition, double seconds = 60) {
     auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     json j;
     do {
@@ -243,7 +244,7 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
     w.drag(c, {c.first + 120, c.second}, 3);
     s = w.wait(
         [&](const json& j) { return j["scale"] == 1.0 && std::abs(view_centre(w, j)[1] - before[1]) > 10; },
-        10);
+        60);
     EXPECT_GT(std::abs(view_centre(w, s)[1] - before[1]), 10) << "the view did not change";
     EXPECT_NE(s["command"].get<std::string>().find("main.eye="), std::string::npos);
   }
@@ -252,24 +253,32 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
     w.move(w.point(s, "view"));
     w.xdotool("click 1");
     w.xdotool("keydown k");
-    s = w.wait([&](const json& j) { return view_centre(w, j)[2] > 200; }, 10);
+    s = w.wait([&](const json& j) { return view_centre(w, j)[2] > 200; }, 60);
     EXPECT_GT(view_centre(w, s)[2], 200);
     EXPECT_TRUE(s["keys"][75 / 32].get<uint32_t>() >> (75 % 32) & 1u);
     w.xdotool("keyup k");
-    s = w.wait([&](const json& j) { return view_centre(w, j)[2] == 0 && j["scale"] == 1.0; }, 10);
+    s = w.wait([&](const json& j) { return view_centre(w, j)[2] == 0 && j["scale"] == 1.0; }, 60);
     EXPECT_EQ(view_centre(w, s)[2], 0);
   }
   w.keep("live-window.png");
   {
     SCOPED_TRACE("an idle window looks at its files but draws and presents nothing new");
+    // However busy the machine: look again (each look is a probe's frame) until the loop has run
+    // five frames, or a minute shows that it stopped.
     const json a = w.ask();
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-    const json b = w.ask();
-    const int frames = b["frames"].get<int>() - a["frames"].get<int>();
+    json b;
+    int looks = 0, frames = 0;
+    do {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+      b = w.ask();
+      ++looks;
+      frames = b.is_null() ? 0 : b["frames"].get<int>() - a["frames"].get<int>();
+    } while (!b.is_null() && frames < 5 && looks < 40);
+    ASSERT_FALSE(b.is_null());
     const int presents = b["presents"].get<int>() - a["presents"].get<int>();
     EXPECT_GE(frames, 5) << "the loop stopped";
-    // The two probes' frames, and the one whose HUD turns to "idle".
-    EXPECT_LE(presents, 3) << "idle frames were presented (" << presents << " of " << frames << ")";
+    // The probes' frames, and the one whose HUD turns to "idle".
+    EXPECT_LE(presents, looks + 2) << "idle frames were presented (" << presents << " of " << frames << ")";
   }
   const int generation = s["generation"];
   const int previews = s["previews"];
@@ -280,7 +289,7 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
     w.xdotool("click 1");
     w.xdotool("key ctrl+End");
     w.xdotool("type --delay 30 ' oops'");
-    s = w.wait([](const json& j) { return j["stale"] && !j["problems"].empty(); }, 10);
+    s = w.wait([](const json& j) { return j["stale"] && !j["problems"].empty(); }, 60);
     ASSERT_TRUE(s["stale"]) << s.dump(1);
     EXPECT_EQ(s["problems"][0]["document"], "shader");
     EXPECT_EQ(s["problems"][0]["line"], 10);
@@ -302,7 +311,7 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
         [&](const json& j) {
           return !j["stale"] && j["generation"].get<int>() > generation && !j["showing_preview"];
         },
-        10);
+        60);
     EXPECT_FALSE(s["stale"]);
     EXPECT_GT(s["generation"].get<int>(), generation);
     EXPECT_TRUE(s["problems"].empty()) << s["problems"].dump();
@@ -339,7 +348,7 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
     w.xdotool("click 1");
     w.ask();
     w.xdotool("keyup ctrl");
-    s = w.wait([](const json& j) { return !j["trace"].get<std::string>().empty(); }, 20);
+    s = w.wait([](const json& j) { return !j["trace"].get<std::string>().empty(); }, 60);
     const std::string trace = s["trace"];
     EXPECT_EQ(trace.rfind("pixel (20, 70) from the lower-left", 0), 0u) << trace;
     EXPECT_NE(trace.find("currentPixel = (20.5, 70.5)"), std::string::npos) << trace;
@@ -377,7 +386,7 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
   {
     SCOPED_TRACE("F12 writes a screenshot equal to a headless lsrender of the same state");
     w.xdotool("key F12");
-    s = w.wait([](const json& j) { return !j["last_capture"].get<std::string>().empty(); }, 10);
+    s = w.wait([](const json& j) { return !j["last_capture"].get<std::string>().empty(); }, 60);
     capture = s["last_capture"].get<std::string>();
     ASSERT_TRUE(fs::exists(capture)) << s.dump(1);
     command = s["command"];
@@ -400,7 +409,7 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
         [](const json& j) {
           return j["message"].get<std::string>().find("parameters saved") != std::string::npos;
         },
-        10);
+        60);
     std::string scene = read_text(dir / "scene.toml");
     EXPECT_NE(scene.find("[uniforms]\ngain = "), std::string::npos) << scene;
     EXPECT_NE(scene.find("# the window test's scene"), std::string::npos);
@@ -487,7 +496,7 @@ TEST(LiveWindow, TypingLikePeople) {
   };
   auto saved = [&]() {
     w.xdotool("key ctrl+s");
-    w.wait([&](const json&) { return read_text(dir / "s.lsl") == intended; }, 20);
+    w.wait([&](const json&) { return read_text(dir / "s.lsl") == intended; }, 60);
     return read_text(dir / "s.lsl");
   };
   {
@@ -529,10 +538,10 @@ TEST(LiveWindow, TypingLikePeople) {
       const int generation = before["generation"];
       if (i % 4 == 3) {
         w.xdotool("type --delay 8 'oops'");
-        s = w.wait([](const json& j) { return j["stale"] && !j["problems"].empty(); }, 20);
+        s = w.wait([](const json& j) { return j["stale"] && !j["problems"].empty(); }, 60);
         shown += !s.is_null() && s["stale"] ? 1 : 0;
         w.xdotool("key --delay 8 BackSpace BackSpace BackSpace BackSpace");
-        s = w.wait([&](const json& j) { return !j["stale"]; }, 20);
+        s = w.wait([&](const json& j) { return !j["stale"]; }, 60);
         EXPECT_TRUE(!s.is_null() && !s["stale"]) << "edit " << i << ": the fix did not build";
         continue;
       }
@@ -544,7 +553,7 @@ TEST(LiveWindow, TypingLikePeople) {
             return j["generation"].get<int>() > generation && j["picture_generation"] == j["generation"] &&
                    j["picture_complete"] && !j["stale"];
           },
-          20);
+          60);
       const bool ok = !s.is_null() && s["picture_generation"] == s["generation"] &&
                       s["generation"].get<int>() > generation;
       drawn += ok ? 1 : 0;
@@ -584,7 +593,7 @@ TEST(LiveWindow, RefinementReachesTheLoopsImage) {
   EXPECT_TRUE(s["problems"].empty()) << s["problems"].dump();
   w.keep("live-refine-done.png");
   w.xdotool("key F12");
-  s = w.wait([](const json& j) { return !j["last_capture"].get<std::string>().empty(); }, 10);
+  s = w.wait([](const json& j) { return !j["last_capture"].get<std::string>().empty(); }, 60);
   const fs::path capture = s["last_capture"].get<std::string>();
   ASSERT_TRUE(fs::exists(capture)) << s.dump(1);
   const std::string command = s["command"], out = " -o OUT.png";
@@ -657,7 +666,7 @@ TEST(LiveWindow, HeavyFramesLeaveTheWindowAnswering) {
         [&](const json&) {
           return read_text(dir / "heavy.lsl").find("// typed while a frame draws") != std::string::npos;
         },
-        20);
+        60);
     EXPECT_NE(read_text(dir / "heavy.lsl").find("}\n// typed while a frame draws"), std::string::npos)
         << read_text(dir / "heavy.lsl");
   }

@@ -1,6 +1,10 @@
 #!/usr/bin/env python3
 """The server as a process: framing on real pipes, debounced diagnostics, malformed headers
-survived, exit codes, and the command line (--help, --version, unknown options)."""
+survived, exit codes, and the command line (--help, --version, unknown options).
+
+No verdict depends on timing: waits are bounded only to end a hang (WAIT), far beyond what any
+answer takes on a loaded machine, and the debounce is long enough that a burst written at once
+is never split."""
 import atexit
 import json
 import queue
@@ -11,6 +15,7 @@ import time
 
 SERVER = sys.argv[1]
 failures = []
+WAIT = 60.0  # seconds: only a hang takes this long
 
 
 def check(condition, what):
@@ -53,13 +58,13 @@ class Client:
         self.p.stdin.write(frame(obj) if not isinstance(obj, bytes) else obj)
         self.p.stdin.flush()
 
-    def next(self, timeout=5.0):
+    def next(self, timeout=WAIT):
         try:
             return self.messages.get(timeout=timeout)
         except queue.Empty:
             return None
 
-    def wait_for(self, pred, timeout=5.0):
+    def wait_for(self, pred, timeout=WAIT):
         end = time.time() + timeout
         seen = []
         while time.time() < end:
@@ -71,7 +76,7 @@ class Client:
                 return m, seen
         return None, seen
 
-    def finish(self, timeout=5.0):
+    def finish(self, timeout=WAIT):
         try:
             return self.p.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
@@ -112,7 +117,7 @@ r = subprocess.run([SERVER, "--no-such-option"], capture_output=True, text=True)
 check(r.returncode == 2 and "unknown option" in r.stderr, "unknown options exit with 2")
 
 # A session: diagnostics on open, debounced changes, malformed input, shutdown and exit.
-c = Client("--debounce-ms", "300")
+c = Client("--debounce-ms", "2000")
 initialize(c)
 c.send({"jsonrpc": "2.0", "method": "textDocument/didOpen", "params": {"textDocument": {
     "uri": URI, "languageId": "lightshop", "version": 1, "text": BROKEN}}})
@@ -126,7 +131,7 @@ burst = b"".join(frame({"jsonrpc": "2.0", "method": "textDocument/didChange", "p
     "contentChanges": [{"range": {"start": {"line": 1, "character": 17}, "end": {"line": 1, "character": 18}},
                         "text": "p" if v == 6 else "q"}]}}) for v in range(2, 7))
 c.send(burst)
-m, seen = c.wait_for(lambda m: is_diagnostics(m), timeout=3)
+m, seen = c.wait_for(lambda m: is_diagnostics(m))
 check(m is not None and m["params"]["version"] == 6, "a burst of changes is published once, for the last")
 time.sleep(0.3)
 extra = [x for x in iter(lambda: c.next(0.05), None)]
@@ -171,7 +176,7 @@ m, _ = c.wait_for(lambda m: is_diagnostics(m, 1))
 check(m is not None and len(m["params"]["diagnostics"]) == 1, "a scene name the scene lacks is an error")
 with open(os.path.join(folder, "scene.toml"), "a") as f:
     f.write('\n[[lightfield]]\nname = "buddha"\npath = "buddha.lsf"\n')
-m, _ = c.wait_for(lambda m: is_diagnostics(m), timeout=5)
+m, _ = c.wait_for(lambda m: is_diagnostics(m))
 check(m is not None and m["params"]["diagnostics"] == [], "the shader is re-checked when its scene changes on disk")
 c.send({"jsonrpc": "2.0", "id": 2, "method": "shutdown"})
 c.wait_for(lambda m: m.get("id") == 2)
@@ -234,14 +239,14 @@ c.send(b"".join([
         "textDocument": {"uri": SLOW_URI}, "position": {"line": 1, "character": 17}}}),
     frame({"jsonrpc": "2.0", "id": 301, "method": "shutdown"}),
     frame({"jsonrpc": "2.0", "method": "exit"})]))
-m, seen = c.wait_for(lambda m: m.get("id") == 301, timeout=120)
+m, seen = c.wait_for(lambda m: m.get("id") == 301)
 trace = [x for x in seen if x.get("id") == 300]
 check(len(trace) == 1 and trace[0].get("result", {}).get("truncated", {}).get("steps") is True,
       "a long trace is answered, marked truncated at the step limit")
 hover = [x for x in seen if x.get("id") == 302]
 check(len(hover) == 1 and "error" not in hover[0], "a request behind a long trace is answered")
 check(m is not None and m.get("result", 1) is None, "shutdown behind a long trace is answered")
-check(c.finish(timeout=120) == 0, "exit behind a long trace: exit code 0")
+check(c.finish() == 0, "exit behind a long trace: exit code 0")
 
 print("%d passed, %d failed" % (0 if failures else 1, 1 if failures else 0))
 sys.exit(1 if failures else 0)

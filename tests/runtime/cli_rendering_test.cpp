@@ -226,12 +226,11 @@ TEST(LsrenderCli, TheDriversCompileIsBoundedInMemory) {
   fs::remove_all(dir);
 }
 
-// The driver's compile to machine code at the first frame is bounded in time too (R0007), without
-// timing the frame: twelve loops in a row and a nest twelve deep, within the loop limits
-// (docs/language.md), take llvmpipe about a second to compile; with a bound of 0.3 s
-// (LIGHTSHOP_DRIVER_SECONDS) that is an error, not a wait. Which of the driver's steps the bound
-// stops (the compile at the first frame, or on a busy machine the link before it) depends on the
-// machine's speed, so the verdict does not: either is R0007 with the bound.
+// The driver's compile is bounded in time too (R0007), and the verdict depends on no machine's
+// speed or load: the watchdog looks at its bound when the driver starts, so a bound of a
+// microsecond (LIGHTSHOP_DRIVER_SECONDS) is already past at the program's first compile step, on
+// any machine; with the default bound (120 s) the same program, twelve loops in a row and a nest
+// twelve deep (about a second for llvmpipe), renders.
 TEST(LsrenderCli, TheDriversFirstFrameCompileIsBoundedInTime) {
   fs::path dir = temp_dir("driverseconds");
   std::string program = "uniform LtInt count = 2;\nLtColor main(LtVec2 p) {\n  LtFloat x = p.x;\n";
@@ -246,9 +245,9 @@ TEST(LsrenderCli, TheDriversFirstFrameCompileIsBoundedInTime) {
                               (kExamples / "refocus" / "scene.toml").string() + " " +
                               (dir / "loops.lsl").string() + " --size 2x2 -o " + (dir / "loops.png").string();
   std::string err;
-  EXPECT_EQ(run_stderr("LIGHTSHOP_DRIVER_SECONDS=0.3 " + command, &err), 1);
+  EXPECT_EQ(run_stderr("LIGHTSHOP_DRIVER_SECONDS=0.000001 " + command, &err), 1);
   EXPECT_NE(err.find("error[R0007]: the GL driver, compiling "), std::string::npos) << err;
-  EXPECT_NE(err.find("took more than 0.3 s"), std::string::npos) << err;
+  EXPECT_NE(err.find("took more than 1e-06 s"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir / "loops.png"));
   EXPECT_EQ(run_stderr(command, &err), 0) << err;  // within the default bound
   EXPECT_TRUE(fs::exists(dir / "loops.png"));

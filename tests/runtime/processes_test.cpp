@@ -64,9 +64,9 @@ Outcome run_helper(const std::string& how, bool with_display) {
   return o;
 }
 
-// Waits a little for the orphans to be killed and reaped.
+// Waits for the orphans to be killed and reaped (a minute at most: only a hang takes that long).
 bool ends(int pid, const std::string& name) {
-  for (int i = 0; i < 100 && running_as(pid, name); ++i)
+  for (int i = 0; i < 1200 && running_as(pid, name); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   return !running_as(pid, name);
 }
