@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang, ASan + UBSan) into ./build-fuzz and fuzzes them.
 #   scripts/fuzz.sh                     every target for 60 s each
-#   scripts/fuzz.sh scene 300           one target (compile | lsf | manifest | scene | lsp) for 300 s
+#   scripts/fuzz.sh scene 300           one target (compile | lsf | manifest | scene | lsp | trace | cpu) for 300 s
 #   scripts/fuzz.sh lsf -runs=1000000   or for a number of executions (any libFuzzer flag)
 # Each run starts from the committed corpus (fuzz/corpus/TARGET; the compiler also from every test
 # program) in a scratch copy, so the committed corpus stays small. Crashes are written to the
@@ -9,7 +9,7 @@
 # build replays it as the test fuzz.TARGET).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-targets=(compile lsf manifest scene lsp)
+targets=(compile lsf manifest scene lsp trace cpu)
 if [ $# -gt 0 ] && [[ " ${targets[*]} " == *" $1 "* ]]; then targets=("$1"); shift; fi
 limit=${1:--max_total_time=60}
 [[ "$limit" =~ ^[0-9]+$ ]] && limit="-max_total_time=$limit"
