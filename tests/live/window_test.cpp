@@ -288,7 +288,9 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
     w.move(w.point(s, "editor:shader", 0.5, 0.9));
     w.xdotool("click 1");
     w.xdotool("key ctrl+End");
-    w.xdotool("type --delay 30 ' oops'");
+    // Every prefix of what is typed is an error (a leading space alone would be a valid program,
+    // which a loaded machine's debounce may build between two keys).
+    w.xdotool("type --delay 30 'oops'");
     s = w.wait([](const json& j) { return j["stale"] && !j["problems"].empty(); }, 60);
     ASSERT_TRUE(s["stale"]) << s.dump(1);
     EXPECT_EQ(s["problems"][0]["document"], "shader");
@@ -302,7 +304,7 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
   }
   {
     SCOPED_TRACE("fixing it renders again");
-    for (int i = 0; i < 5; ++i) {
+    for (int i = 0; i < 4; ++i) {
       w.xdotool("key BackSpace");
       w.ask();  // a frame between the taps, as between a hand's
     }
