@@ -144,7 +144,7 @@ Value bounded_copy(const Value& value, int& budget, bool& truncated) {
 }
 
 // Whether `value`'s recorded part equals `recorded` (which bounded_copy made from a value of its
-// type), and, with `into`, copies that part over `into` element by element (no allocation).
+// type); assign_recorded copies that part over `recorded`, element by element (no allocation).
 bool same_recorded(const Value& recorded, const Value& value) {
   if (value.type->kind != TypeKind::Array) return lanes_equal(recorded, value);
   for (size_t i = 0; i < recorded.elements.size() && i < value.elements.size(); ++i)
