@@ -23,6 +23,7 @@ for t in "${targets[@]}"; do
   work=$(mktemp -d)
   cp fuzz/corpus/"$t"/* "$work"/
   if [ "$t" = compile ]; then cp tests/compiler/golden/*.lsl tests/compiler/fail/*.lsl tests/compiler/paper/*.lsl "$work"/; fi
+  if [ "$t" = cpu ]; then cp tests/compiler/golden/*.lsl "$work"/; fi
   echo "== $t"
   ./build-fuzz/fuzz/"$t"_fuzzer "$work" "$limit" -max_len=8192 -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 "${@:2}" \
     2>&1 | grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss|==[0-9]+==ERROR|SUMMARY|artifact_prefix|Test unit written)" || true
