@@ -309,10 +309,10 @@ int main(int argc, char** argv) {
   info->add_option("--format", format, "import format for sources without a manifest")
       ->check(CLI::IsMember({"stanford", "hci", "quilt", "grid"}));
 
-  auto* imp = app.add_subcommand("import", "convert a Stanford, HCI, quilt or image-grid source");
-  imp->add_option("FORMAT", format, "stanford | hci | quilt | grid")
+  auto* imp = app.add_subcommand("import", "convert a Stanford, HCI, quilt, image-grid or RGB-D source");
+  imp->add_option("FORMAT", format, "stanford | hci | quilt | grid | rgbd")
       ->required()
-      ->check(CLI::IsMember({"stanford", "hci", "quilt", "grid"}));
+      ->check(CLI::IsMember({"stanford", "hci", "quilt", "grid", "rgbd"}));
   imp->add_option("SRC", src, "source folder or image")->required();
   imp->add_option("-o,--output", out, "output folder or .lsf")->required();
   imp->add_option("--grid", grid, "views as CxR (quilt, grid)");
@@ -321,6 +321,20 @@ int main(int argc, char** argv) {
   imp->add_option("--viewcone", viewcone, "quilt: view cone in degrees (default 35; quilts LightShop wrote carry their own geometry)");
   imp->add_flag("--fast", g_fast_bc, "bc1/bc3: range fit, ~8x faster, ~2.6 dB lower PSNR");
   imp->add_option("--encoding", encoding, ".lsf output: rgba8 | bc1 | bc3 | rgba16f | rgba32f");
+  // rgbd (docs/depth.md, "RGB-D in"); the defaults are RgbdOptions'.
+  const lf::RgbdOptions rgbd_defaults;
+  std::string rgbd_depth, depth_curve;
+  double baseline = rgbd_defaults.baseline, fov = rgbd_defaults.fov_degrees, focus = rgbd_defaults.focus,
+         near_depth = rgbd_defaults.near_depth, far_depth = rgbd_defaults.far_depth;
+  imp->add_option("--depth", rgbd_depth, "rgbd: the depth map as its own image (default: the photo's right half)");
+  imp->add_option("--views", views, "rgbd: CxR views (default 9x9)");
+  imp->add_option("--baseline", baseline, "rgbd: width and height of the camera rectangle (default 0.1)");
+  imp->add_option("--fov", fov, "rgbd: the photo's horizontal field of view, degrees (default 60)");
+  imp->add_option("--focus", focus, "rgbd: distance of the zero-parallax plane (default: the depth of mid grey)");
+  imp->add_option("--near", near_depth, "rgbd: the depth white maps to (default 0.75)");
+  imp->add_option("--far", far_depth, "rgbd: the depth black maps to (default 1.5)");
+  imp->add_option("--depth-curve", depth_curve, "rgbd: inverse (grey linear in 1/depth, default) | linear")
+      ->check(CLI::IsMember({"inverse", "linear"}));
 
   auto* pack = app.add_subcommand("pack", "pack a light field into one .lsf file");
   pack->add_option("SRC", src, "light field")->required();
@@ -399,6 +413,21 @@ int main(int argc, char** argv) {
       o.pattern = pattern;
       o.parameters = parameters;
       o.viewcone_degrees = viewcone;
+      if (format == "rgbd") {
+        if (imp->count("--focus") && focus == 0) usage_error("`--focus` must be a positive number");
+        o.rgbd.depth = rgbd_depth;
+        pair_option(views, "--views", o.rgbd.cols, o.rgbd.rows);
+        o.rgbd.baseline = baseline;
+        o.rgbd.fov_degrees = fov;
+        o.rgbd.focus = imp->count("--focus") ? focus : 0;
+        o.rgbd.near_depth = near_depth;
+        o.rgbd.far_depth = far_depth;
+        o.rgbd.linear = depth_curve == "linear";
+        refuse_overwriting(out, rgbd_depth);
+      } else {
+        for (const char* name : {"--depth", "--views", "--baseline", "--fov", "--focus", "--near", "--far", "--depth-curve"})
+          if (imp->count(name)) usage_error(std::string("`") + name + "` applies to `import rgbd` only");
+      }
       o.progress = progress_for("importing");
       lf::Imported r = lf::import_any(format, src, o);
       write_output(r.lightfield, out, r.manifest, encoding);

@@ -29,6 +29,7 @@ render toy toy.lsl
 render relight relight.lsl
 render warp warp.lsl --time 0.5
 render orbit orbit.lsl --time 0.6
+render crossing crossing.lsl --camera back
 if [ -d ../shared/data/hci-antinous-9x9-512 ]; then
   render hci-refocus refocus.lsl --camera near
 else

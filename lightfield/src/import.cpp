@@ -598,8 +598,9 @@ Imported import_any(const std::string& format, const fs::path& src, const Import
   if (format == "hci") return import_hci(src, options);
   if (format == "quilt") return import_quilt(src, options);
   if (format == "grid") return import_grid(src, options);
+  if (format == "rgbd") return import_rgbd(src, options);
   throw Error(ErrorKind::io, codes::usage, src.string(),
-              "unknown import format `" + format + "` (stanford, hci, quilt or grid)");
+              "unknown import format `" + format + "` (stanford, hci, quilt, grid or rgbd)");
 }
 
 fs::path export_quilt(const LightField& lf, const fs::path& out_in, int qc, int qr) {

@@ -32,6 +32,7 @@ struct Material {
   double scale = 4;       // pattern frequency
   double specular = 0;    // Blinn-Phong weight
   bool highlight_only = false;  // only the specular highlight, over transparency
+  bool two_sided = false;       // lit alike from both sides (cards seen from behind)
 };
 
 // Ellipsoids (spheres when the radii agree), vertical cylinders and z-facing rectangles cover
@@ -139,7 +140,8 @@ Rgba shade(const Scene& s, V o, V d) {
     }
     if (alt) base = m.color2;
   }
-  double diffuse = 0.25 + 0.75 * std::fmax(0.0, dot(h.n, kLight));
+  const double facing = m.two_sided ? std::abs(dot(h.n, kLight)) : std::fmax(0.0, dot(h.n, kLight));
+  double diffuse = 0.25 + 0.75 * facing;
   V c = base * diffuse + V{1, 1, 1} * spec;
   return {static_cast<float>(c.x), static_cast<float>(c.y), static_cast<float>(c.z), 1.0f};
 }
@@ -172,6 +174,18 @@ void add_flower(Scene& s, V at) {
     s.prims.push_back({Prim::ellipsoid, c, {rx, ry, 0.03}, petal});
   }
   s.prims.push_back({Prim::ellipsoid, at, {0.07, 0.07, 0.05}, mat({0.95, 0.8, 0.1})});
+}
+
+// The crossing scene's two cards (docs/depth.md, "Visibility that changes with the view"): square,
+// facing +z, lit from both sides, A in front of B and offset up-left, so that from the front A
+// hides part of B and from behind B hides part of A.
+void add_crossing_card(Scene& s, bool a) {
+  Material m = mat(a ? V{0.9, 0.25, 0.1} : V{0.1, 0.35, 0.9});
+  m.pattern = Pattern::checker;
+  m.color2 = a ? V{0.95, 0.65, 0.2} : V{0.3, 0.8, 0.95};
+  m.scale = 5;
+  m.two_sided = true;
+  s.prims.push_back({Prim::rect, a ? V{-0.2, 0.1, -0.75} : V{0.2, -0.1, -1.25}, {0.45, 0.45, 0}, m});
 }
 
 Scene build(const std::string& name) {
@@ -213,6 +227,13 @@ Scene build(const std::string& name) {
     a.color2 = {0.1, 0.3, 0.8};
     a.scale = 2.5;
     s.prims.push_back({Prim::rect, {0, 0, -1}, {1.0, 1.0, 0}, a});
+  } else if (name == "crossing") {
+    add_crossing_card(s, true);
+    add_crossing_card(s, false);
+  } else if (name == "crossing-a") {
+    add_crossing_card(s, true);
+  } else if (name == "crossing-b") {
+    add_crossing_card(s, false);
   } else {
     throw Error(ErrorKind::io, codes::usage, "", "unknown scene `" + name + "` (see `lsfield synth --list`)");
   }
@@ -229,6 +250,9 @@ const std::vector<SynthScene>& synth_scenes() {
       {"toy", "the paper's toy scene from stand-ins: figure, flower, glossy ball"},
       {"refocus", "three patterned cards at z = -0.7, -1.0 (the st plane) and -1.6"},
       {"plane", "a checkered plane lying exactly on the st plane (renders exactly from anywhere)"},
+      {"crossing", "two cards that pass in front of each other as the camera orbits: crossing-a and crossing-b together"},
+      {"crossing-a", "the crossing scene's front card alone: orange, 0.9 square, centre (-0.2, 0.1, -0.75)"},
+      {"crossing-b", "the crossing scene's back card alone: blue, 0.9 square, centre (0.2, -0.1, -1.25)"},
   };
   return scenes;
 }

@@ -13,11 +13,25 @@
 
 namespace lightshop::lightfield {
 
+// `lsfield import rgbd` (docs/depth.md, "RGB-D in"): one photo and its depth map, reprojected into
+// a light field of cols x rows views. The defaults are the documented ones.
+struct RgbdOptions {
+  std::filesystem::path depth;  // the depth map as its own image; empty: the photo is side by side
+  int cols = 9, rows = 9;
+  double baseline = 0.1;     // the camera rectangle's width and height (each axis with > 1 camera)
+  double fov_degrees = 60;   // the photo's horizontal field of view
+  double focus = 0;          // the st plane's distance (zero parallax); 0: where mid grey lies
+  double near_depth = 0.75;  // the depth white (1) maps to
+  double far_depth = 1.5;    // the depth black (0) maps to
+  bool linear = false;       // grey linear in depth; by default linear in 1 / depth (disparity)
+};
+
 struct ImportOptions {
   int grid_cols = 0, grid_rows = 0;   // --grid CxR (quilt, grid)
   std::string pattern;                // grid: file-name pattern, {row} {col} {index}
   std::filesystem::path parameters;   // hci: parameters.cfg (default: SRC/parameters.cfg)
   double viewcone_degrees = 35;       // quilt: the display's view cone (kQuiltViewConeDegrees)
+  RgbdOptions rgbd;                   // rgbd
   Progress progress;
   int threads = 0;
 };
@@ -31,7 +45,12 @@ Imported import_stanford(const std::filesystem::path& src, const ImportOptions& 
 Imported import_hci(const std::filesystem::path& src, const ImportOptions& = {});
 Imported import_quilt(const std::filesystem::path& src, const ImportOptions& = {});
 Imported import_grid(const std::filesystem::path& src, const ImportOptions& = {});
-// By format name: "stanford", "hci", "quilt" or "grid".
+// A colour photo with a depth map (side by side in the Looking Glass RGB-D convention, colour
+// left and depth right, near = white; or options.rgbd.depth), forward-warped into each view with
+// a z-buffer; what the photo does not see is transparent with depth +infinity. Two-plane, with a
+// depth per view.
+Imported import_rgbd(const std::filesystem::path& src, const ImportOptions& = {});
+// By format name: "stanford", "hci", "quilt", "grid" or "rgbd".
 Imported import_any(const std::string& format, const std::filesystem::path& src,
                     const ImportOptions& = {});
 
