@@ -88,6 +88,8 @@ bool intersect(const Prim& pr, V o, V d, Hit& h) {
       double t = (pr.center.z - o.z) / d.z;
       if (t <= 1e-9 || t >= h.t) return false;
       V p = o + d * t;
+      // On the plane exactly: a z one rounding off would flip the 3D checker's z cell at random.
+      p.z = pr.center.z;
       if (std::abs(p.x - pr.center.x) > pr.radii.x || std::abs(p.y - pr.center.y) > pr.radii.y) return false;
       h = {t, {0, 0, d.z < 0 ? 1.0 : -1.0}, p, &pr};
       return true;
