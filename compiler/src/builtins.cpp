@@ -124,6 +124,8 @@ Library parse_library() {
         holds = LightFieldUse::Color;
       else if (word == "holds=rays")
         holds = LightFieldUse::Rays;
+      else if (word == "holds=depth")
+        holds = LightFieldUse::Depth;
       else if (word == "uses=time")
         uses = FrameInput::Time;
       else if (word == "uses=resolution")

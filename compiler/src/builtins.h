@@ -13,7 +13,7 @@ namespace lightshop::compiler {
 enum class ParamTag { None, Camera, LightField };
 enum class BuiltinLowering { Call, Value, PerLightField, CameraRay };
 // What the light field a per-light-field function reads must hold (library.def `holds`).
-enum class LightFieldUse { None, Color, Rays };
+enum class LightFieldUse { None, Color, Rays, Depth };
 // The frame input a function reads (library.def `uses`), reported in the program interface.
 enum class FrameInput { None, Time, Resolution, Mouse, Keys, Frame };
 

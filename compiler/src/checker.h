@@ -61,8 +61,12 @@ struct CheckedProgram {
   bool divides_integers = false;
   std::set<int> sample_lf_ids;      // constant ids given to LiSampleLF
   std::set<int> warp_lf_ids;        // constant ids given to LiWarpRayLookup
+  // Constant ids given to LiSampleDepth: also in sample_lf_ids, since its snippet reads the light
+  // field's uniforms as LiSampleLF's does (docs/glsl-interface.md, "Depth").
+  std::set<int> depth_lf_ids;
   bool dynamic_sample_lf = false;
   bool dynamic_warp_lf = false;
+  bool dynamic_depth_lf = false;
   std::set<int> camera_ids;
   bool dynamic_camera = false;
   int num_cameras = 1;

@@ -169,6 +169,7 @@ std::string interface_json(const ProgramInterface& iface) {
   j["uniforms"] = uniforms;
   j["cameras_used"] = iface.cameras_used;
   j["lightfields_used"] = iface.lightfields_used;
+  j["lightfields_depth"] = iface.lightfields_depth;
   j["num_cameras"] = iface.num_cameras;
   j["uses_time"] = iface.uses_time;
   j["uses_resolution"] = iface.uses_resolution;

@@ -101,6 +101,14 @@ std::set<int> lightfield_ids(const CheckedProgram& program, bool warp) {
   return ids;
 }
 
+std::set<int> lightfield_ids(const CheckedProgram& program, LightFieldUse use) {
+  if (use != LightFieldUse::Depth) return lightfield_ids(program, use == LightFieldUse::Rays);
+  std::set<int> ids = program.depth_lf_ids;
+  if (program.dynamic_depth_lf)
+    for (int i = 0; i < program.num_lightfields; ++i) ids.insert(i);
+  return ids;
+}
+
 std::vector<Writer::Section> Writer::split_sections(std::string_view body) {
   std::vector<Section> out(1);
   constexpr std::string_view marker = "//! function:";
@@ -173,7 +181,7 @@ void Writer::emit_snippets() {
     std::set<int> ids;
     if (auto holds = program_.library.snippet_holds.find(name);
         holds != program_.library.snippet_holds.end()) {
-      ids = lightfield_ids(program_, holds->second == LightFieldUse::Rays);
+      ids = lightfield_ids(program_, holds->second);
     } else {
       ids = lightfield_ids(program_, true);
       for (int i : lightfield_ids(program_, false)) ids.insert(i);
@@ -198,8 +206,7 @@ void Writer::emit_snippets() {
       needed.insert(o.glsl);
       continue;
     }
-    for (int id : lightfield_ids(program_, o.holds == LightFieldUse::Rays))
-      needed.insert(o.glsl + std::to_string(id));
+    for (int id : lightfield_ids(program_, o.holds)) needed.insert(o.glsl + std::to_string(id));
   }
   std::vector<std::vector<bool>> emitted(parts.size());
   for (size_t p = 0; p < parts.size(); ++p) emitted[p].assign(parts[p].sections.size(), false);
@@ -228,6 +235,13 @@ void Writer::emit_dispatchers() {
     for (int i : lightfield_ids(program_, false))
       line("  if (id == " + std::to_string(i) + ") return ls_sample_lf_" + std::to_string(i) + "(ray);");
     line("  return vec4(0.0);");
+    line("}");
+  }
+  if (program_.dynamic_depth_lf) {
+    line("float ls_sample_depth_dyn(int id, LtRay ray) {");
+    for (int i : lightfield_ids(program_, LightFieldUse::Depth))
+      line("  if (id == " + std::to_string(i) + ") return ls_sample_depth_" + std::to_string(i) + "(ray);");
+    line("  return ls_no_depth;");
     line("}");
   }
   if (program_.dynamic_warp_lf) {

@@ -27,5 +27,7 @@ ProgramInterface program_interface(const CheckedProgram& program, const GlslName
 // The light fields the program's calls read: those of ray tables (`warp`) or of colours
 // (library.def `holds`), every one of the scene's for a run-time id.
 std::set<int> lightfield_ids(const CheckedProgram& program, bool warp);
+// The light fields a function reading `use` serves (Depth: those whose depth texture is declared).
+std::set<int> lightfield_ids(const CheckedProgram& program, LightFieldUse use);
 
 }  // namespace lightshop::compiler

@@ -77,11 +77,13 @@ struct Options {
   std::vector<std::string> replay;
 };
 
-// The scene every program sees (generator.h): two cameras, cards and the glass ball's ray table.
+// The scene every program sees (generator.h): two cameras, cards, the glass ball's ray table and a
+// flat light field with depth.
 struct World {
   scene::Scene scene;
   lightfield::LightField cards;
   lightfield::LightField ball;
+  lightfield::LightField flat;
 };
 
 // The names programs are checked against: camera `view` and `ballcam`, light fields `cards` (a
@@ -114,12 +116,19 @@ World make_world() {
   scene::LightFieldRef ball;
   ball.name = "ball";
   ball.id = 1;
-  w.scene.lightfields = {cards, ball};
+  // `flat`: synth's plane on the st plane, exact depth everywhere; clamped, so that every ray
+  // meets a depth (LiSampleDepth is then continuous in the ray, and tolerances apply).
+  scene::LightFieldRef flat;
+  flat.name = "flat";
+  flat.id = 2;
+  flat.wrap = scene::Wrap::Clamp;
+  w.scene.lightfields = {cards, ball, flat};
   lightfield::SynthOptions so;
   so.cols = so.rows = 4;
   so.width = so.height = 32;
   so.samples = 1;
   w.cards = lightfield::synthesize("refocus", so);
+  w.flat = lightfield::synthesize("plane", so);
   lightfield::SphereWarpOptions wo;
   wo.cols = wo.rows = 4;
   wo.width = wo.height = 32;
@@ -214,6 +223,7 @@ class Tester {
       c.set_scene(world_.scene);
       c.set_lightfield(0, world_.cards);
       c.set_lightfield(1, world_.ball);
+      c.set_lightfield(2, world_.flat);
       lightshop::DiagnosticList dc;
       if (!c.set_program_source(name, text, dc))
         return {Verdict::Invalid, "interpreter: " + errors(dc, c.sources())};
@@ -334,6 +344,7 @@ class Tester {
     renderer->set_scene(world_.scene);
     renderer->set_lightfield(0, world_.cards);
     renderer->set_lightfield(1, world_.ball);
+    renderer->set_lightfield(2, world_.flat);
     return [this, context, renderer](const std::string& name, const std::string& text) {
       using Outcome = difftest::GlOutcome;
       lightshop::DiagnosticList d;

@@ -1,6 +1,7 @@
 #include "library.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <string>
@@ -8,12 +9,15 @@
 namespace lightshop::interp {
 namespace {
 
+// LI_NO_DEPTH of library.def, as single precision holds it.
+constexpr float kNoDepth = 1e30f;
+
 // Every library function the interpreter implements, by its library.def name: the one list the
 // operation codes and the name lookup are both made from (interp_test checks it against
 // library.def).
 #define LIGHTSHOP_INTERP_OPERATIONS(X) \
   /* Li functions */ \
-  X(LiGetRay) X(LiWarpRay) X(LiWarpRayLookup) X(LiSampleLF) X(LiOver) X(LiIn) X(LiOut) X(LiAtop) X(LiXor) \
+  X(LiGetRay) X(LiWarpRay) X(LiWarpRayLookup) X(LiSampleLF) X(LiSampleDepth) X(LiOverByDepth) X(LiOver) X(LiIn) X(LiOut) X(LiAtop) X(LiXor) \
   X(LiPlus) X(LiTime) X(LiResolution) X(LiMouse) X(LiKeyDown) X(LiFrameIndex) X(LiFrameCount) X(LiRandom) \
   X(LiRandom2) X(LiLensSample) \
   /* angles and trigonometry */ \
@@ -206,6 +210,46 @@ Value sample_lf(const compiler::BuiltinOverload& o, const std::vector<Value>& a,
   return out;
 }
 
+// stdlib/glsl/sample_depth.glsl through the reference sampler: +infinity there is LI_NO_DEPTH.
+Value sample_depth(const compiler::BuiltinOverload& o, const std::vector<Value>& a, const LibraryContext& c) {
+  Value out = make_value(o.result);
+  out.lanes[0].f = kNoDepth;
+  auto it = c.inputs.lightfields.find(a[0].lanes[0].i);
+  if (it == c.inputs.lightfields.end() || !it->second.data) return out;
+  const double t = lightfield::sample_depth(*it->second.data, local_ray(it->second, a[1]), it->second.sampling,
+                                            it->second.wrap);
+  if (std::isfinite(t)) out.lanes[0].f = static_cast<float>(t);
+  return out;
+}
+
+// stdlib/glsl/depth_compositing.glsl, comparison for comparison: the same adjacent swaps (only
+// when the later depth is strictly nearer), then `over` from the back.
+Value over_by_depth(const compiler::BuiltinOverload& o, const std::vector<Value>& a) {
+  const size_t n = a.size() / 2;
+  std::array<std::array<float, 4>, 4> col{};
+  std::array<float, 4> depth{};
+  for (size_t k = 0; k < n; ++k) {
+    for (int i = 0; i < 4; ++i) col[k][size_t(i)] = a[2 * k].lanes[i].f;
+    depth[k] = a[2 * k + 1].lanes[0].f;
+  }
+  auto order = [&](size_t i) {
+    if (depth[i + 1] < depth[i]) {
+      std::swap(col[i], col[i + 1]);
+      std::swap(depth[i], depth[i + 1]);
+    }
+  };
+  for (size_t pass = n - 1; pass > 0; --pass)
+    for (size_t i = 0; i < pass; ++i) order(i);
+  std::array<float, 4> acc = col[n - 1];
+  for (size_t k = n - 1; k-- > 0;) {
+    const float alpha = col[k][3];
+    for (int i = 0; i < 4; ++i) acc[size_t(i)] = col[k][size_t(i)] + (1.0f - alpha) * acc[size_t(i)];
+  }
+  Value out = make_value(o.result);
+  for (int i = 0; i < 4; ++i) out.lanes[i].f = acc[size_t(i)];
+  return out;
+}
+
 }  // namespace
 
 bool sample_coordinates(const std::vector<Value>& a, const LibraryContext& c, float uvst[4]) {
@@ -327,6 +371,8 @@ Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector
     case op_LiWarpRay: return warp_ray(o, a);
     case op_LiWarpRayLookup: return warp_lookup(o, a, c);
     case op_LiSampleLF: return sample_lf(o, a, c);
+    case op_LiSampleDepth: return sample_depth(o, a, c);
+    case op_LiOverByDepth: return over_by_depth(o, a);
     case op_LiOver: case op_LiIn: case op_LiOut: case op_LiAtop: case op_LiXor: case op_LiPlus: return composite(op, o, a);
     case op_LiTime: r.lanes[0].f = c.inputs.time; return r;
     case op_LiResolution:

@@ -1,6 +1,8 @@
 #include "lightshop/lightfield/sampler.h"
 
 #include <cmath>
+#include <limits>
+#include <span>
 
 namespace lightshop::lightfield {
 namespace {
@@ -158,6 +160,37 @@ Rgba sample(const LightField& lf, const Ray& ray, Sampling sampling, Wrap wrap) 
   else
     sample_sphere(lf, ray, sampling, wrap, acc);
   return acc.get(0);
+}
+
+double sample_depth(const LightField& lf, const Ray& ray, Sampling sampling, Wrap wrap) {
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  if (!lf.has_depth() || lf.geometry().parameterization != Parameterization::two_plane) return kNone;
+  const TwoPlane& t = lf.geometry().two_plane;
+  const Vec3& o = ray.pos;
+  const Vec3& d = ray.dir;
+  if (d.z == 0) return kNone;
+  // The coordinates of sample_two_plane.
+  double tuv = (t.uv_z - o.z) / d.z, tst = (t.st_z - o.z) / d.z;
+  double u = o.x + tuv * d.x, v = o.y + tuv * d.y;
+  double s = o.x + tst * d.x, tt = o.y + tst * d.y;
+  const int C = lf.cols(), R = lf.rows();
+  double cf = C > 1 && t.uv_max.x > t.uv_min.x ? (u - t.uv_min.x) / (t.uv_max.x - t.uv_min.x) * (C - 1) : 0;
+  double rf = R > 1 && t.uv_max.y > t.uv_min.y ? (t.uv_max.y - v) / (t.uv_max.y - t.uv_min.y) * (R - 1) : 0;
+  double xf = (s - t.st_min.x) / (t.st_max.x - t.st_min.x) * lf.width() - 0.5;
+  double yf = (t.st_max.y - tt) / (t.st_max.y - t.st_min.y) * lf.height() - 0.5;
+  double sum = 0, weight = 0;
+  visit_views(lf, cf, rf, sampling, wrap, false, [&](int c, int r, double w) {
+    std::span<const float> map = lf.view_depth(r * C + c);
+    visit_grid(xf, yf, lf.width(), lf.height(), sampling, wrap, wrap, [&](int x, int y, double wx, double wy) {
+      const float z = map[static_cast<size_t>(y) * static_cast<size_t>(lf.width()) + static_cast<size_t>(x)];
+      if (!std::isfinite(z)) return;
+      sum += w * wx * wy * z;
+      weight += w * wx * wy;
+    });
+  });
+  if (!(weight >= 0.5)) return kNone;
+  const double sign = t.st_z > t.uv_z ? 1.0 : t.st_z < t.uv_z ? -1.0 : 0.0;
+  return (t.uv_z + sign * (sum / weight) - o.z) / d.z;
 }
 
 RayLookup lookup_ray(const LightField& table, const Ray& ray, Sampling sampling, Wrap wrap) {

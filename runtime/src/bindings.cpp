@@ -288,6 +288,14 @@ CameraUniform camera_uniform(const scene::Scene* scene, int slot, const CameraBi
   return c;
 }
 
+std::string depth_problem(const lightfield::LightField& lf) {
+  if (lf.content() != lightfield::Content::color) return "is a ray table: it has no depth";
+  if (!lf.has_depth()) return "has no depth, but the program reads its depth";
+  if (lf.geometry().parameterization != lightfield::Parameterization::two_plane)
+    return "is sphere-plane: depth is read from two-plane light fields only";
+  return "";
+}
+
 compiler::SceneSymbols program_symbols(const scene::Scene& scene,
                                        const std::map<int, lightfield::LightField>& supplied) {
   // Supplied light fields are known exactly; the others as lsc and the language server see them

@@ -78,6 +78,14 @@ compiler::SceneSymbols program_symbols(const scene::Scene& scene,
 std::optional<lightfield::LightField> load_lightfield(const scene::Scene* scene, int id,
                                                       DiagnosticList& diagnostics);
 
+// Why a program cannot read light field `lf`'s depth ("has no depth", "is sphere-plane: ..."), or
+// "" when it can (R0008; docs/depth.md, "Depth in programs").
+std::string depth_problem(const lightfield::LightField& lf);
+// The note R0008 carries: where depth comes from.
+inline constexpr const char* kDepthHelp =
+    "depth comes from `lsfield synth` (exact), `lsfield depth SRC -o OUT.lsf` (estimated), a manifest's "
+    "`depth` pattern or `lsfield import hci` (docs/depth.md)";
+
 // Scene values must fit the uniforms they name (R0102 errors); names the program lacks are only
 // warnings (R0101), since one scene may serve several programs. False on errors.
 bool check_scene_uniforms(const scene::Scene& scene, const compiler::ProgramInterface& interface,

@@ -64,6 +64,22 @@ bool CpuRenderer::set_program_source(const std::string& name, std::string text, 
       ok = false;
   }
   if (!ok) return false;
+  // The light fields whose depth it reads must have depth (R0008), as on GL.
+  for (int id : program->interface().lightfields_depth) {
+    auto s = supplied_.find(id);
+    const lightfield::LightField& lf = s != supplied_.end() ? s->second : loaded_.at(id);
+    if (std::string problem = bindings::depth_problem(lf); !problem.empty()) {
+      const scene::LightFieldRef* ref = has_scene_ && id < static_cast<int>(scene_.lightfields.size())
+                                            ? &scene_.lightfields[size_t(id)]
+                                            : nullptr;
+      Diagnostic& d = diagnostics.error(
+          codes::lightfield_depth, ref ? ref->path_span : Span{},
+          "light field " + bindings::lightfield_name(has_scene_ ? &scene_ : nullptr, id) + " " + problem);
+      d.notes.push_back({Span{}, false, bindings::kDepthHelp});
+      ok = false;
+    }
+  }
+  if (!ok) return false;
   warnings_.clear();
   if (has_scene_ && !bindings::check_scene_uniforms(scene_, program->interface(), diagnostics, warnings_))
     return false;

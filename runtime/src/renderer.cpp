@@ -78,7 +78,7 @@ Renderer::~Renderer() {
   if (program_ && static_cast<unsigned>(current) == program_) gl_.UseProgram(0);
   gl_.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &current);
   if (vao_ && static_cast<unsigned>(current) == vao_) gl_.BindVertexArray(0);
-  for (auto& [id, texture] : textures_) gl_.DeleteTextures(1, &texture->id);
+  for (auto& [id, texture] : textures_) delete_texture(*texture);
   if (program_) gl_.DeleteProgram(program_);
   if (vao_) gl_.DeleteVertexArrays(1, &vao_);
   if (color_texture_) gl_.DeleteTextures(1, &color_texture_);
@@ -120,7 +120,7 @@ void Renderer::set_scene(scene::Scene s) {
     if (keep) {
       ++it;
     } else {
-      gl_.DeleteTextures(1, &it->second->id);
+      delete_texture(*it->second);
       it = textures_.erase(it);
     }
   }
@@ -132,9 +132,15 @@ void Renderer::set_lightfield(int id, lightfield::LightField lightfield) {
   supplied_[id] = std::move(lightfield);
   auto it = textures_.find(id);
   if (it != textures_.end()) {
-    gl_.DeleteTextures(1, &it->second->id);
+    delete_texture(*it->second);
     textures_.erase(it);
   }
+}
+
+void Renderer::delete_texture(Texture& texture) {
+  gl_.DeleteTextures(1, &texture.id);
+  if (texture.depth_id) gl_.DeleteTextures(1, &texture.depth_id);
+  texture.id = texture.depth_id = 0;
 }
 
 bool Renderer::load_program(const std::filesystem::path& path, DiagnosticList& diagnostics) {
@@ -162,7 +168,8 @@ bool Renderer::set_program_source(const std::string& name, std::string text, Dia
   diagnostics.append(checked.diagnostics);
   if (!checked.ok) return false;
   context_.make_current();
-  if (!ensure_lightfields(checked.interface.lightfields_used, diagnostics)) return false;
+  if (!ensure_lightfields(checked.interface.lightfields_used, checked.interface.lightfields_depth, diagnostics))
+    return false;
   return compile_for_lightfields(checked.interface.lightfields_used, diagnostics);
 }
 
@@ -194,9 +201,9 @@ bool Renderer::set_program_glsl(std::string glsl, compiler::ProgramInterface int
 }
 
 std::optional<std::map<int, compiler::LightFieldLayout>> Renderer::prepare_lightfields(
-    const std::vector<int>& ids, DiagnosticList& diagnostics) {
+    const std::vector<int>& ids, DiagnosticList& diagnostics, const std::vector<int>& depth) {
   context_.make_current();
-  if (!ensure_lightfields(ids, diagnostics)) return std::nullopt;
+  if (!ensure_lightfields(ids, depth, diagnostics)) return std::nullopt;
   return layouts_for(ids);
 }
 
@@ -245,13 +252,13 @@ bool Renderer::update_scene(scene::Scene s, DiagnosticList& diagnostics) {
     return finish_program(std::move(glsl), std::move(interface), diagnostics);
   }
   context_.make_current();
-  if (!ensure_lightfields(used, diagnostics)) return false;
+  if (!ensure_lightfields(used, interface_.lightfields_depth, diagnostics)) return false;
   return compile_for_lightfields(used, diagnostics);
 }
 
 bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface interface, DiagnosticList& diagnostics) {
   context_.make_current();
-  if (!ensure_lightfields(interface.lightfields_used, diagnostics)) return false;
+  if (!ensure_lightfields(interface.lightfields_used, interface.lightfields_depth, diagnostics)) return false;
   // The driver compiles the text as it is, so it must have been written for the light fields as
   // they are stored (a program compiled here always is; GLSL given as it is must be).
   const auto stored = layouts_for(interface.lightfields_used);
@@ -334,7 +341,8 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
   return !has_scene_ || bindings::check_scene_uniforms(scene_, interface_, diagnostics, warnings_);
 }
 
-bool Renderer::ensure_lightfields(const std::vector<int>& used, DiagnosticList& diagnostics) {
+bool Renderer::ensure_lightfields(const std::vector<int>& used, const std::vector<int>& depth,
+                                  DiagnosticList& diagnostics) {
   bool ok = true;
   GLint max_units = 16;
   gl_.GetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &max_units);
@@ -349,7 +357,14 @@ bool Renderer::ensure_lightfields(const std::vector<int>& used, DiagnosticList& 
                                        " light fields; this GL allows " + std::to_string(max_units) +
                                        " textures (GL_MAX_TEXTURE_IMAGE_UNITS)");
     }
+    const bool with_depth = std::find(depth.begin(), depth.end(), id) != depth.end();
     auto existing = textures_.find(id);
+    // A texture made before the program read the light field's depth is made again with it.
+    if (existing != textures_.end() && with_depth && !existing->second->depth_id) {
+      delete_texture(*existing->second);
+      textures_.erase(existing);
+      existing = textures_.end();
+    }
     if (existing == textures_.end()) {
       auto supplied = supplied_.find(id);
       std::optional<lightfield::LightField> loaded;
@@ -362,9 +377,19 @@ bool Renderer::ensure_lightfields(const std::vector<int>& used, DiagnosticList& 
           continue;
         }
       }
+      const lightfield::LightField& lf = supplied != supplied_.end() ? supplied->second : *loaded;
+      if (with_depth) {
+        if (std::string problem = bindings::depth_problem(lf); !problem.empty()) {
+          Diagnostic& d = diagnostics.error(codes::lightfield_depth, ref ? ref->path_span : Span{},
+                                            "light field " + name + " " + problem);
+          d.notes.push_back({Span{}, false, bindings::kDepthHelp});
+          ok = false;
+          continue;
+        }
+      }
       try {
         // The CPU copy goes out of scope after the upload: peak memory is one copy.
-        upload(id, supplied != supplied_.end() ? supplied->second : *loaded);
+        upload(id, lf, with_depth);
       } catch (const lightfield::Error& e) {
         Diagnostic& d = diagnostics.error(codes::lightfield, ref ? ref->path_span : Span{}, "cannot load light field " + name);
         d.notes.push_back({Span{}, false, e.what()});
@@ -379,6 +404,13 @@ bool Renderer::ensure_lightfields(const std::vector<int>& used, DiagnosticList& 
       existing = textures_.find(id);
     }
     existing->second->unit = unit++;
+    if (existing->second->depth_id) {
+      if (unit >= max_units)
+        throw Error(codes::gl_limit, "the program samples light fields and their depth in " + std::to_string(unit + 1) +
+                                         " textures; this GL allows " + std::to_string(max_units) +
+                                         " (GL_MAX_TEXTURE_IMAGE_UNITS)");
+      existing->second->depth_unit = unit++;
+    }
   }
   return ok;
 }
@@ -399,7 +431,7 @@ void Renderer::invalidate_lightfield(int id) {
   auto it = textures_.find(id);
   if (it == textures_.end()) return;
   context_.make_current();
-  gl_.DeleteTextures(1, &it->second->id);
+  delete_texture(*it->second);
   textures_.erase(it);
 }
 
@@ -556,6 +588,11 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
       if (int loc = location(sampler + std::to_string(id)); loc >= 0) gl_.Uniform1i(loc, texture->unit);
     gl_.ActiveTexture(GL_TEXTURE0 + texture->unit);
     gl_.BindTexture(texture->target, texture->id);
+    if (texture->depth_id) {
+      if (int loc = location("ls_lf_depth_" + std::to_string(id)); loc >= 0) gl_.Uniform1i(loc, texture->depth_unit);
+      gl_.ActiveTexture(GL_TEXTURE0 + texture->depth_unit);
+      gl_.BindTexture(GL_TEXTURE_2D_ARRAY, texture->depth_id);
+    }
   }
 
   // User uniforms: the program's default, then the scene's value, then overrides.

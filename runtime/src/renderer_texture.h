@@ -15,6 +15,10 @@ struct Renderer::Texture {
                    // square root
   lightfield::Geometry geometry;
   int unit = 0;
+  // The depth texture (docs/glsl-interface.md, "Depth"), made when a program reads the light
+  // field's depth: a GL_RG32F 2D array of (depth · e, e) per view; 0 when there is none.
+  unsigned depth_id = 0;
+  int depth_unit = 0;
 };
 
 // Milliseconds since `start`, for StartupTimes.

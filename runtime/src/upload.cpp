@@ -56,7 +56,7 @@ std::optional<std::array<std::uint8_t, 256>> linear_table(TexelFormat format) {
 
 }  // namespace
 
-void Renderer::upload(int id, const lightfield::LightField& lf) {
+void Renderer::upload(int id, const lightfield::LightField& lf, bool with_depth) {
   context_.make_current();
   GLint max_size = 0, max_layers = 0;
   gl_.GetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
@@ -180,7 +180,35 @@ void Renderer::upload(int id, const lightfield::LightField& lf) {
   const float border[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   gl_.TexParameterfv(target, GL_TEXTURE_BORDER_COLOR, border);
   check_gl("uploading a light field texture");
+  if (with_depth) {
+    upload_depth(lf, *texture);
+    for (GLenum name : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
+      gl_.TexParameteri(GL_TEXTURE_2D_ARRAY, name, filter);
+    gl_.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, mode);
+    gl_.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, mode);
+    gl_.TexParameterfv(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_BORDER_COLOR, border);
+    check_gl("uploading a light field's depth");
+  }
   textures_[id] = std::move(texture);
+}
+
+void Renderer::upload_depth(const lightfield::LightField& lf, Texture& texture) {
+  // (depth · e, e) per texel, e = 1 for a finite depth (sample_depth.glsl): one view at a time
+  // through a buffer of one view, so that the whole light field is never copied.
+  const GLsizei w = lf.width(), h = lf.height(), views = lf.geometry().view_count();
+  gl_.GenTextures(1, &texture.depth_id);
+  gl_.BindTexture(GL_TEXTURE_2D_ARRAY, texture.depth_id);
+  gl_.TexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RG32F, w, h, views);
+  std::vector<float> view(static_cast<size_t>(w) * static_cast<size_t>(h) * 2);
+  for (int v = 0; v < views; ++v) {
+    std::span<const float> map = lf.view_depth(v);
+    for (size_t i = 0; i < map.size(); ++i) {
+      const bool known = std::isfinite(map[i]);
+      view[i * 2] = known ? map[i] : 0.0f;
+      view[i * 2 + 1] = known ? 1.0f : 0.0f;
+    }
+    gl_.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, v, w, h, 1, GL_RG, GL_FLOAT, view.data());
+  }
 }
 
 std::optional<TextureLayout> Renderer::texture_layout(int id) const {

@@ -56,3 +56,14 @@ if(TARGET refocus_bench AND TARGET lsfield)
   set_tests_properties(runtime.refocus_bench_runs PROPERTIES FIXTURES_REQUIRED runtime_examples
                        ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 endif()
+
+# Depth in programs (LiSampleDepth, LiOverByDepth, R0008) and out of lsrender (--focus-at, --aov
+# depth, --rgbd), against synth's exact depth (docs/depth.md).
+if(TARGET lsrender AND TARGET lsfield)
+  add_executable(depth_lang_tests depth_lang_test.cpp)
+  target_link_libraries(depth_lang_tests PRIVATE lightshop_runtime lightshop_test_support lightshop_warnings OpenGL::EGL
+                        OpenImageIO::OpenImageIO GTest::gtest_main)
+  target_compile_definitions(depth_lang_tests PRIVATE LSRENDER_PATH="$<TARGET_FILE:lsrender>" LSFIELD_PATH="$<TARGET_FILE:lsfield>")
+  add_dependencies(depth_lang_tests lsrender lsfield)
+  gtest_discover_tests(depth_lang_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+endif()

@@ -75,6 +75,7 @@ void Checker::check_scene_argument(Expr* call, const BuiltinOverload& o, size_t 
       program_->dynamic_warp_lf = true;
     else
       program_->dynamic_sample_lf = true;
+    if (o.holds == LightFieldUse::Depth) program_->dynamic_depth_lf = true;
     return;
   }
   int id = int(arg->checked.constant_value);
@@ -133,6 +134,7 @@ void Checker::check_scene_argument(Expr* call, const BuiltinOverload& o, size_t 
     program_->warp_lf_ids.insert(id);
   else
     program_->sample_lf_ids.insert(id);
+  if (o.holds == LightFieldUse::Depth) program_->depth_lf_ids.insert(id);
 }
 
 }  // namespace lightshop::compiler

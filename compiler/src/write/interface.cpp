@@ -44,6 +44,8 @@ ProgramInterface program_interface(const CheckedProgram& program, const GlslName
   std::set<int> lfs = lightfield_ids(program, false);
   for (int i : lightfield_ids(program, true)) lfs.insert(i);
   iface.lightfields_used.assign(lfs.begin(), lfs.end());
+  std::set<int> depth = lightfield_ids(program, LightFieldUse::Depth);
+  iface.lightfields_depth.assign(depth.begin(), depth.end());
   for (int id : lfs)
     if (auto layout = options.lightfield_layouts.find(id); layout != options.lightfield_layouts.end())
       iface.lightfield_layouts.emplace(id, layout->second);

@@ -314,6 +314,15 @@ E Generator::gen_color(int depth) {
     E a = gen_color(depth - 1), b = gen_color(depth - 1);
     return {std::string(f) + "(" + a.s + ", " + b.s + ")", false, 4, 0};
   }
+  if (depth > 0 && rng_.chance(10)) {
+    // Depths exact, so that both sides sort alike (equal ones keep their order on both).
+    note("LiOverByDepth");
+    const int n = rng_.range(2, 4);
+    std::string s = "LiOverByDepth(";
+    for (int k = 0; k < n; ++k)
+      s += (k ? ", " : "") + gen_color(depth - 1).s + ", " + gen_exact({'f', 1}, 0).s;
+    return {s + ")", false, 4, 0};
+  }
   note("LiSampleLF");
   return {"LiSampleLF(" + std::string(rng_.chance(50) ? "cards" : "0") + ", " + sampling_ray(depth) + ")",
           false, 1, 0};

@@ -161,6 +161,14 @@ E Generator::gen_float(Ty t, int depth) {
         return {"(" + r.s + ")." + (rng_.chance(50) ? "pos" : "dir"), false, 8, 0};
       }
       if (t.n == 4) return gen_color(depth);
+      if (t.n == 1 && rng_.chance(25)) {
+        // The flat light field's depth: a plane 1 from the cameras, met by every such ray within
+        // a few units.
+        note("LiSampleDepth");
+        return {
+            "LiSampleDepth(" + std::string(rng_.chance(50) ? "flat" : "2") + ", " + sampling_ray(depth) + ")",
+            false, 8, 0};
+      }
       if (t.n == 1) {
         E c = gen_color(depth);
         note("swizzle");

@@ -152,6 +152,9 @@ struct ProgramInterface {
   std::map<std::string, int> spirv_bindings;
   std::vector<int> cameras_used;      // ids whose ls_cameras entries are read
   std::vector<int> lightfields_used;  // ids whose ls_lightfield_K / ls_lf_tex_K are declared
+  // Ids whose depth texture ls_lf_depth_K is declared (LiSampleDepth; docs/glsl-interface.md,
+  // "Depth"): each is also in lightfields_used, and must have depth when bound.
+  std::vector<int> lightfields_depth;
   // The layouts the text was written for (CompileOptions::lightfield_layouts, for the light fields
   // used): a runtime must store each light field so; one without an entry as a 2D array of texels
   // that need no decoding.

@@ -41,7 +41,8 @@ struct GeneratedProgram {
 
 // The scene every generated program is checked and rendered against (`lsdiff` builds it):
 // camera `view` (id 0, a thin lens over a light field of cards) and `ballcam` (id 1, looking into
-// the glass ball's ray table), colour light field `cards` (id 0) and ray table `ball` (id 1).
+// the glass ball's ray table), colour light field `cards` (id 0), ray table `ball` (id 1) and
+// `flat` (id 2, synth's plane with its exact depth, wrap clamp), whose depth programs read.
 GeneratedProgram generate_program(uint64_t seed, const GeneratorOptions& options = {});
 
 // Every construct the generator knows: the keys a coverage report lists (with the library's

@@ -25,6 +25,14 @@ struct RayLookup {
 RayLookup lookup_ray(const LightField& table, const Ray& ray,
                      Sampling sampling = Sampling::quadralinear, Wrap wrap = Wrap::border);
 
+// The depth a ray meets (LiSampleDepth; docs/language.md, "Depth"): the ray parameter t of the
+// point the depth maps put on the ray, `ray.pos + t * ray.dir`, with the depths of the views and
+// texels `sample` blends blended with the same weights, over the finite ones only. +infinity where
+// less than half of the blend's weight has a finite depth, for rays parallel to the planes, and
+// for light fields without depth or not two-plane. The ray is in the light field's local frame.
+double sample_depth(const LightField& lf, const Ray& ray, Sampling sampling = Sampling::quadralinear,
+                    Wrap wrap = Wrap::border);
+
 // A pinhole ray from `eye` toward point `target` (helpers for tests and tools).
 Ray ray_through(const Vec3& eye, const Vec3& target);
 

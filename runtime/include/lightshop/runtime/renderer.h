@@ -108,8 +108,10 @@ class Renderer {
   // Loads light fields `ids` as a program load would and says how each is stored: the layouts a
   // program for them must be written for (docs/glsl-interface.md, "Specialisation"). nullopt,
   // with diagnostics, when one cannot be loaded.
+  // `depth`: those of them whose depth the program reads (ProgramInterface::lightfields_depth).
   std::optional<std::map<int, compiler::LightFieldLayout>> prepare_lightfields(const std::vector<int>& ids,
-                                                                               DiagnosticList& diagnostics);
+                                                                               DiagnosticList& diagnostics,
+                                                                               const std::vector<int>& depth = {});
   const std::string& glsl() const { return glsl_; }
   const compiler::ProgramInterface& interface() const { return interface_; }
   // The geometry of each colour light field (not a ray table) the current program samples, by id.
@@ -216,8 +218,12 @@ class Renderer {
   bool compile_for_lightfields(const std::vector<int>& used, DiagnosticList& diagnostics);
   bool finish_program(std::string glsl, compiler::ProgramInterface interface, DiagnosticList& diagnostics);
   bool map_driver_log(const std::string& log, DiagnosticList& diagnostics);
-  bool ensure_lightfields(const std::vector<int>& used, DiagnosticList& diagnostics);
-  void upload(int id, const lightfield::LightField& lf);
+  // Loads and uploads light fields `used` (and the depth textures of those in `depth`, which must
+  // have depth: R0008) and gives each its texture units.
+  bool ensure_lightfields(const std::vector<int>& used, const std::vector<int>& depth, DiagnosticList& diagnostics);
+  void upload(int id, const lightfield::LightField& lf, bool with_depth);
+  void upload_depth(const lightfield::LightField& lf, Texture& texture);
+  void delete_texture(Texture& texture);
   bool use_volume(const lightfield::LightField& lf) const;
   void upload_volume(const lightfield::LightField& lf, Texture& texture, scene::Wrap wrap);
   // The GL internal format for 8-bit colour data, and the bytes to upload (a converted copy for
