@@ -413,7 +413,7 @@ int main(int argc, char** argv) {
   if (o.cpu && o.watch) return usage_error("--watch needs a window: it cannot be combined with --backend cpu");
   if (o.output.empty() && o.bench == 0 && !o.watch && !o.trace) return usage_error("-o OUT is required");
   const bool video = !o.output.empty() && runtime::video_format(o.output);
-  if (!o.output.empty() && !video && !runtime::is_supported_image_path(o.output))
+  if (!o.output.empty() && !video && !o.outputs.aov_depth && !runtime::is_supported_image_path(o.output))
     return usage_error("cannot tell the image type of `" + o.output +
                        "` (use .png, .jpg, .tif or .exr, or .mp4, .webm or .gif for a video)");
   if (video) {

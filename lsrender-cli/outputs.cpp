@@ -11,6 +11,7 @@
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/import.h"
 #include "lightshop/runtime/accumulate.h"
+#include "lightshop/runtime/camera_depth.h"
 #include "lightshop/runtime/cpu_renderer.h"
 #include "lightshop/runtime/error.h"
 
@@ -33,7 +34,13 @@ const char* const kOutputUsage =
     "  --quality Q            a video's quality, 0 (smallest) to 100 (best; default 65: H.264 CRF 18,\n"
     "                         VP9 CRF 22); GIF has none (docs/animation.md)\n"
     "  --shard I/N            with --frames A-B: render only frames A+I, A+I+N, ... (0 <= I < N)\n"
-    "  --shard slurm          I and N from the Slurm array task (docs/farm.md)\n";
+    "  --shard slurm          I and N from the Slurm array task (docs/farm.md)\n"
+    "  --focus-at X,Y         focus the view camera at the depth seen through pixel X,Y (from the\n"
+    "                         lower-left, as --trace), then render (docs/depth.md)\n"
+    "  --aov depth            -o FILE.exr or FILE.pfm is the depth the camera's rays meet, one\n"
+    "                         float channel, +inf where nothing (docs/depth.md)\n"
+    "  --rgbd                 -o holds colour and depth side by side (Looking Glass RGB-D: depth\n"
+    "                         on the right, nearest white)\n";
 
 bool parse_int(const std::string& s, int& out, size_t max_digits) {
   if (s.empty() || s.size() > max_digits) return false;
@@ -56,6 +63,29 @@ std::string frame_path(const std::string& pattern, size_t at, size_t length, int
 fs::path final_path(const OutputOptions& o, const std::string& path) {
   if (!o.quilt) return path;
   return lf::quilt_path(path, o.quilt->cols, o.quilt->rows, static_cast<double>(o.width) / o.height);
+}
+
+// --focus-at X,Y: the view camera's focal distance set to the depth its ray through the pixel's
+// centre meets (docs/depth.md, "Depth out").
+template <typename R>
+void focus_at(R& renderer, const OutputOptions& o, const runtime::CameraDepth& depth, int camera) {
+  const auto [x, y] = *o.focus_at;
+  const double t = depth.at(renderer.scene(), camera, o.width, o.height, x, y);
+  const std::string where = "--focus-at " + std::to_string(x) + "," + std::to_string(y);
+  if (!std::isfinite(t))
+    throw runtime::Error(runtime::codes::lightfield_depth,
+                         where +
+                             ": the camera's ray through that pixel meets no depth in the light fields the "
+                             "program samples");
+  std::vector<scene::Camera> cameras = renderer.scene().cameras;
+  if (camera < 0 || camera >= static_cast<int>(cameras.size()))
+    throw runtime::Error(runtime::codes::camera, where + ": the scene has no camera to focus");
+  const double distance =
+      runtime::CameraDepth::focal_distance(renderer.scene(), camera, o.width, o.height, x, y, t);
+  runtime::set_focal_distance(cameras[size_t(camera)], distance);
+  renderer.update_cameras(std::move(cameras));
+  if (!o.quiet)
+    std::fprintf(stderr, "lsrender: %s: depth %.6g, focal distance %.6g\n", where.c_str(), t, distance);
 }
 
 // One frame's image, or its quilt (with the views' progress on a terminal).
@@ -112,6 +142,34 @@ int write_video(R& renderer, const OutputOptions& o, const fs::path& path,
 
 Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::string& error) {
   const std::string a = args.current();
+  if (a == "--rgbd") {
+    o.rgbd = true;
+    return Parsed::Yes;
+  }
+  if (a == "--focus-at" || a == "--aov") {
+    std::string v;
+    if (!args.take_value(v)) {
+      error = a == "--aov" ? "--aov needs `depth`" : "--focus-at needs X,Y";
+      return Parsed::Error;
+    }
+    if (a == "--aov") {
+      if (v != "depth") {
+        error = "--aov must be `depth` (got `" + v + "`)";
+        return Parsed::Error;
+      }
+      o.aov_depth = true;
+      return Parsed::Yes;
+    }
+    const size_t comma = v.find(',');
+    int x = 0, y = 0;
+    if (comma == std::string::npos || !parse_int(v.substr(0, comma), x) ||
+        !parse_int(v.substr(comma + 1), y)) {
+      error = "--focus-at must be X,Y with pixel coordinates from the lower-left (got `" + v + "`)";
+      return Parsed::Error;
+    }
+    o.focus_at = {x, y};
+    return Parsed::Yes;
+  }
   if (a != "--depth" && a != "--quilt" && a != "--viewcone" && a != "--shard" && a != "--accumulate" &&
       a != "--quality")
     return Parsed::NotMine;
@@ -264,6 +322,26 @@ std::string check_outputs(OutputOptions& o, bool interactive) {
     o.shard = *shard;
   }
   if (std::string why = check_video(o); !why.empty()) return why;
+  if (o.focus_at || o.aov_depth || o.rgbd) {
+    const std::string which = o.focus_at ? "--focus-at" : o.aov_depth ? "--aov depth" : "--rgbd";
+    if (interactive) return which + " cannot be combined with --bench or --watch";
+    if (o.focus_at && (o.focus_at->first >= o.width || o.focus_at->second >= o.height))
+      return "--focus-at " + std::to_string(o.focus_at->first) + "," + std::to_string(o.focus_at->second) +
+             " is outside the " + std::to_string(o.width) + "x" + std::to_string(o.height) + " output";
+    if ((o.aov_depth || o.rgbd) && (o.frames || o.quilt))
+      return std::string(o.aov_depth ? "--aov depth" : "--rgbd") +
+             " writes one image: it cannot be combined with --frames or --quilt";
+    if (o.aov_depth && o.rgbd) return "--aov depth and --rgbd are two outputs: give one";
+    std::string ext = fs::path(o.output).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (o.aov_depth) {
+      if (ext != ".exr" && ext != ".pfm") return "--aov depth writes .exr or .pfm (got `" + o.output + "`)";
+      if (o.depth != runtime::ImageDepth::Default) return "--aov depth writes float: --depth does not apply";
+      return "";
+    }
+    if (o.rgbd && ext != ".png" && ext != ".tif" && ext != ".tiff")
+      return "--rgbd writes .png or .tif (got `" + o.output + "`)";
+  }
   if (!o.output.empty()) {
     if (std::string why = runtime::image_depth_error(o.output, o.depth); !why.empty()) return why;
     if (o.quilt) {
@@ -360,9 +438,32 @@ void check_view_cone(const R& renderer, OutputOptions& o) {
 template <typename R>
 int write_outputs(R& renderer, const OutputOptions& given, const std::function<bool()>& stop) {
   OutputOptions o = given;
+  std::optional<runtime::CameraDepth> depth;
+  if (o.focus_at || o.aov_depth || o.rgbd) {
+    lightshop::DiagnosticList diagnostics;
+    depth = runtime::CameraDepth::load(renderer.scene(), renderer.interface().lightfields_used, diagnostics);
+    if (!depth) {
+      const lightshop::Diagnostic& d = diagnostics.all().front();
+      throw runtime::Error(d.code, d.message + (d.notes.empty() ? "" : "; " + d.notes.front().message));
+    }
+  }
+  const int camera = renderer.view_camera();
+  if (o.focus_at) focus_at(renderer, o, *depth, camera);
   if (o.quilt) check_view_cone(renderer, o);
   const std::vector<fs::path> paths = output_paths(o);
   if (video_output(o)) return write_video(renderer, o, paths.front(), stop);
+  if (o.aov_depth || o.rgbd) {
+    renderer.frame().time = o.time;
+    const runtime::DepthImage map = depth->image(renderer.scene(), camera, o.width, o.height);
+    if (o.aov_depth) {
+      runtime::write_depth_image(map, paths.front());
+    } else {
+      const runtime::Image colour = runtime::render_accumulated(renderer, o.width, o.height, o.accumulate);
+      runtime::write_image(runtime::rgbd_image(colour, map), paths.front(), o.depth);
+    }
+    input::report_written("lsrender", paths.front(), o.quiet);
+    return 0;
+  }
   if (!o.frames) {
     renderer.frame().time = o.time;
     write_one(renderer, o, paths.front());

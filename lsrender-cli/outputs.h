@@ -41,6 +41,11 @@ struct OutputOptions {
   int accumulate =
       runtime::kDefaultFrameCount;  // --accumulate: frames averaged for a program that reads LiFrameIndex()
   runtime::Shard shard;             // resolved by check_outputs
+  // Depth (docs/depth.md, "Depth out"): --focus-at X,Y (pixels from the lower left), --aov depth
+  // (-o is the depth map, .exr or .pfm) and --rgbd (-o holds colour and depth side by side).
+  std::optional<std::pair<int, int>> focus_at;
+  bool aov_depth = false;
+  bool rgbd = false;
 };
 
 // A non-negative decimal integer of at most `max_digits` digits (no sign, no spaces), the form
@@ -49,7 +54,7 @@ bool parse_int(const std::string& s, int& out, size_t max_digits = 9);
 
 enum class Parsed { NotMine, Yes, Error };
 // Consumes the current argument (and its value) when it is --quilt, --viewcone, --depth, --shard,
-// --accumulate or --quality.
+// --accumulate, --quality, --focus-at, --aov or --rgbd.
 Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::string& error);
 
 // The one `%d`/`%0Nd` of a frame pattern; false when there is none, or anything else with `%`.
