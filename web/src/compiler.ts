@@ -48,6 +48,8 @@ export interface ProgramInterface {
   uniforms: UniformInfo[];
   cameras_used: number[];
   lightfields_used: number[];
+  // Ids whose depth the program reads (LiSampleDepth; docs/glsl-interface.md, "Depth").
+  lightfields_depth?: number[];
   // The layouts the text was written for, by light-field id (absent in an interface from an older
   // lsc: then every light field is taken to be a 2D array of texels that need no decoding).
   lightfield_layouts?: LightFieldLayouts;

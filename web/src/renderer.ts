@@ -270,6 +270,10 @@ export class Renderer {
   // the program samples must have been supplied; each is uploaded on first use. The previous
   // program stays in use when this one fails.
   setProgram(glsl: string, iface: ProgramInterface): ProgramResult {
+    // The page uploads no depth textures yet: a program that reads depth is refused, not drawn
+    // with an unbound sampler (R0008's meaning, docs/depth.md).
+    if (iface.lightfields_depth?.length)
+      return { ok: false, log: '', error: 'error[R0008]: the page does not read light fields\' depth yet (LiSampleDepth); render the program with lsrender' };
     for (const id of iface.lightfields_used) this.ensureTexture(id);
     const stored = this.layouts();
     for (const id of iface.lightfields_used) {
