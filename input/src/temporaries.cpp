@@ -40,7 +40,13 @@ void remove_folder_entries(const char* folder) {
   alignas(8) char buffer[8192];
   for (;;) {
     // getdents64 is a plain system call (readdir allocates, so it is not async-signal-safe).
+#ifdef __EMSCRIPTEN__
+    // The page's WebAssembly build has no signals to clean up after.
+    const long n = 0;
+    (void)buffer;
+#else
     const long n = ::syscall(SYS_getdents64, fd, buffer, sizeof buffer);
+#endif
     if (n <= 0) break;
     for (long at = 0; at < n;) {
       struct Entry {
@@ -174,7 +180,13 @@ std::string replace_folder(const std::filesystem::path& temporary, const std::fi
     if (::rename(temporary.c_str(), folder.c_str()) != 0) return std::strerror(errno);
     return "";
   }
+#ifdef __EMSCRIPTEN__
+  // No renameat2 in the page's WebAssembly build: the rename-aside path below.
+  errno = ENOSYS;
+  if (false) {
+#else
   if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, folder.c_str(), RENAME_EXCHANGE) == 0) {
+#endif
     // The old folder now bears the temporary's name, which is still registered for removal.
     remove_now(temporary, TemporaryKind::folder);
     return "";

@@ -50,44 +50,6 @@ std::size_t layer_bytes(Encoding e, int w, int h) {
   return 0;
 }
 
-std::optional<GeometryProblem> geometry_problem(const Geometry& g) {
-  auto finite = [](std::initializer_list<double> v) {
-    for (double x : v)
-      if (!std::isfinite(x)) return false;
-    return true;
-  };
-  if (g.parameterization == Parameterization::two_plane) {
-    const TwoPlane& t = g.two_plane;
-    const std::pair<const char*, bool> values[] = {
-        {"uv_min", finite({t.uv_min.x, t.uv_min.y})}, {"uv_max", finite({t.uv_max.x, t.uv_max.y})},
-        {"uv_z", finite({t.uv_z})},                   {"st_min", finite({t.st_min.x, t.st_min.y})},
-        {"st_max", finite({t.st_max.x, t.st_max.y})}, {"st_z", finite({t.st_z})}};
-    for (const auto& [key, ok] : values)
-      if (!ok) return GeometryProblem{key, "`" + std::string(key) + "` must be finite"};
-    if (!(t.st_max.x > t.st_min.x) || !(t.st_max.y > t.st_min.y))
-      return GeometryProblem{"st_max", "`st_max` must exceed `st_min` in x and y"};
-    if (t.uv_max.x < t.uv_min.x || t.uv_max.y < t.uv_min.y)
-      return GeometryProblem{"uv_max", "`uv_max` must not be below `uv_min`"};
-    // Camera positions are spread from uv_min to uv_max: with several views along an axis the
-    // span must be positive (the view spacing is divided by it), one view may sit at a point.
-    if ((g.cols > 1 && !(t.uv_max.x > t.uv_min.x)) || (g.rows > 1 && !(t.uv_max.y > t.uv_min.y)))
-      return GeometryProblem{"uv_max", "`uv_max` must exceed `uv_min` along every axis with more than one view (views are " +
-                                           std::to_string(g.cols) + "x" + std::to_string(g.rows) + ")"};
-    if (t.uv_z == t.st_z) return GeometryProblem{"st_z", "`st_z` must differ from `uv_z`"};
-    return std::nullopt;
-  }
-  const SpherePlane& s = g.sphere;
-  if (!finite({s.center.x, s.center.y, s.center.z})) return GeometryProblem{"center", "`center` must be finite"};
-  if (!(s.radius > 0) || !std::isfinite(s.radius)) return GeometryProblem{"radius", "`radius` must be positive"};
-  if (!(s.longitude.y > s.longitude.x) || s.longitude.y - s.longitude.x > 360 || !finite({s.longitude.x, s.longitude.y}))
-    return GeometryProblem{"longitude", "`longitude` must be [min, max] with 0 < max - min <= 360"};
-  if (!(s.latitude.y >= s.latitude.x) || s.latitude.x < -90 || s.latitude.y > 90)
-    return GeometryProblem{"latitude", "`latitude` must be [min, max] within -90..90"};
-  if (!(s.image_extent.x > 0 && s.image_extent.y > 0) || !finite({s.image_extent.x, s.image_extent.y}))
-    return GeometryProblem{"image_extent", "`image_extent` must be positive"};
-  return std::nullopt;
-}
-
 void check_limits(const std::string& file, int cols, int rows, int w, int h, int layers_per_view) {
   auto fail = [&](const std::string& m) { throw Error(ErrorKind::data, codes::limit, file, m); };
   if (cols < 1 || rows < 1 || cols > kMaxViewsPerSide || rows > kMaxViewsPerSide)

@@ -20,9 +20,10 @@ compiler::SceneSymbols generator_scene() {
   scene.objects = {{"view", SceneObjectKind::Camera, 0, LightFieldContent::Unknown, {}},
                    {"ballcam", SceneObjectKind::Camera, 1, LightFieldContent::Unknown, {}},
                    {"cards", SceneObjectKind::LightField, 0, LightFieldContent::Color, {}},
-                   {"ball", SceneObjectKind::LightField, 1, LightFieldContent::RayTable, {}}};
+                   {"ball", SceneObjectKind::LightField, 1, LightFieldContent::RayTable, {}},
+                   {"flat", SceneObjectKind::LightField, 2, LightFieldContent::Color, {}}};
   scene.camera_count = 2;
-  scene.lightfield_count = 2;
+  scene.lightfield_count = 3;
   return scene;
 }
 

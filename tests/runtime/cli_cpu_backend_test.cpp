@@ -168,7 +168,12 @@ TEST(LsrenderCli, CpuBackendStopsLoopsWhereGlDoes) {
     fs::remove(dir / "cpu.exr");
     const int gl_status = run_stderr(base + (dir / "gl.exr").string(), &gl);
     EXPECT_EQ(run_stderr(base + (dir / "cpu.exr").string() + " --backend cpu", &cpu), gl_status) << cpu;
-    EXPECT_EQ(cpu, gl) << programs[i];
+    // The same words, but for the `wrote FILE` line, which names each run's own output.
+    const auto without_written = [](std::string text) {
+      const auto at = text.find("lsrender: wrote ");
+      return at == std::string::npos ? text : text.substr(0, at);
+    };
+    EXPECT_EQ(without_written(cpu), without_written(gl)) << programs[i];
     if (gl_status != 0) {
       ++failing;
       EXPECT_NE(gl.find("error[R0006]"), std::string::npos) << gl;

@@ -27,7 +27,8 @@ const kMaxViewsPerSide = 1024;
 const kMaxViews = 65536;
 const kMaxImageSide = 16384;
 const kHeaderSize = 128;
-const kVersion = 1;
+const kVersionWithoutDepth = 1;
+const kVersion = 2;
 const kPayloadAlignment = 4096;
 const kMaxMetadata = 1 << 20;
 const kMagic = [0x89, 0x4c, 0x53, 0x46, 0x0d, 0x0a, 0x1a, 0x0a];
@@ -62,7 +63,10 @@ export function parseLsf(compiler: Compiler, name: string, buffer: ArrayBuffer):
   const metaOffset = u64(24), metaSize = u64(32), payloadOffset = u64(40), payloadSize = u64(48);
   const layerStride = u64(56), encodingIndex = u32(64), width = u32(68), height = u32(72);
   const layers = u32(76), content = u32(80);
-  if (version !== kVersion) throw bad(`version ${version} is not supported (this build reads ${kVersion})`);
+  // Version 2 adds an optional depth plane after the payload (docs/lightfield-format.md, "Depth"),
+  // which the page does not read: programs that read depth are refused before any light field loads.
+  if (version !== kVersionWithoutDepth && version !== kVersion)
+    throw bad(`version ${version} is not supported (this build reads ${kVersionWithoutDepth} and ${kVersion})`);
   if (headerSize !== kHeaderSize) throw bad(`bad header size ${headerSize}`);
   if (fileSize !== actual)
     throw bad(`the header records ${fileSize} bytes but the file has ${actual}${actual < fileSize ? ' (truncated)' : ''}`);
