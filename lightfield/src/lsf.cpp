@@ -302,15 +302,14 @@ void save_lsf(const LightField& source, const fs::path& path, Encoding encoding,
   write_atomically(path, [&](const fs::path& tmp) {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) throw Error(ErrorKind::io, codes::io, path.string(), std::string("cannot create: ") + std::strerror(errno));
+    // fwrite of nothing is skipped: an empty vector's data() may be null, which fwrite may not take.
+    auto put_bytes = [f](const void* data, std::size_t size) { return size == 0 || std::fwrite(data, 1, size, f) == size; };
     std::vector<unsigned char> pad(static_cast<std::size_t>(payload_off - meta_off - meta.size()), 0);
-    bool ok = std::fwrite(h, 1, sizeof h, f) == sizeof h &&
-              std::fwrite(meta.data(), 1, meta.size(), f) == meta.size() &&
-              std::fwrite(pad.data(), 1, pad.size(), f) == pad.size() &&
-              std::fwrite(lf->payload().data(), 1, payload_size, f) == payload_size;
+    bool ok = put_bytes(h, sizeof h) && put_bytes(meta.data(), meta.size()) && put_bytes(pad.data(), pad.size()) &&
+              put_bytes(lf->payload().data(), payload_size);
     if (ok && depth) {
       std::vector<unsigned char> gap(static_cast<std::size_t>(depth_off - payload_off - payload_size), 0);
-      ok = std::fwrite(gap.data(), 1, gap.size(), f) == gap.size() &&
-           std::fwrite(source.depth().data(), 1, depth_size, f) == depth_size;
+      ok = put_bytes(gap.data(), gap.size()) && put_bytes(source.depth().data(), depth_size);
     }
     ok = (std::fclose(f) == 0) && ok;
     if (!ok) throw Error(ErrorKind::io, codes::io, path.string(), std::string("cannot write: ") + std::strerror(errno));
