@@ -44,8 +44,14 @@ add_test(NAME lsp.robustness.paper COMMAND lsp_robustness_test ${PROJECT_SOURCE_
 
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
+  # Whether the server was built with `lightshop/tracePixel` (only with the runtime's interpreter).
+  if(TARGET lightshop_lsp_tracer)
+    set(lsp_tracer with-tracer)
+  else()
+    set(lsp_tracer without-tracer)
+  endif()
   add_test(NAME lsp.stdio COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/stdio_test.py
-    $<TARGET_FILE:lightshop-lsp>)
+    $<TARGET_FILE:lightshop-lsp> ${lsp_tracer})
 endif()
 
 # A real client: headless Neovim (skipped when nvim is not installed).

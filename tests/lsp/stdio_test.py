@@ -14,6 +14,8 @@ import threading
 import time
 
 SERVER = sys.argv[1]
+# "with-tracer": the server answers lightshop/tracePixel (built with the interpreter).
+HAS_TRACER = len(sys.argv) > 2 and sys.argv[2] == "with-tracer"
 failures = []
 WAIT = 60.0  # seconds: only a hang takes this long
 
@@ -241,8 +243,12 @@ c.send(b"".join([
     frame({"jsonrpc": "2.0", "method": "exit"})]))
 m, seen = c.wait_for(lambda m: m.get("id") == 301)
 trace = [x for x in seen if x.get("id") == 300]
-check(len(trace) == 1 and trace[0].get("result", {}).get("truncated", {}).get("steps") is True,
-      "a long trace is answered, marked truncated at the step limit")
+if HAS_TRACER:
+    check(len(trace) == 1 and trace[0].get("result", {}).get("truncated", {}).get("steps") is True,
+          "a long trace is answered, marked truncated at the step limit")
+else:
+    check(len(trace) == 1 and trace[0].get("error", {}).get("code") == -32601,
+          "a server built without the interpreter answers a trace with 'method not found'")
 hover = [x for x in seen if x.get("id") == 302]
 check(len(hover) == 1 and "error" not in hover[0], "a request behind a long trace is answered")
 check(m is not None and m.get("result", 1) is None, "shutdown behind a long trace is answered")
