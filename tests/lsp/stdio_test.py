@@ -247,8 +247,8 @@ if HAS_TRACER:
     check(len(trace) == 1 and trace[0].get("result", {}).get("truncated", {}).get("steps") is True,
           "a long trace is answered, marked truncated at the step limit")
 else:
-    check(len(trace) == 1 and trace[0].get("error", {}).get("code") == -32601,
-          "a server built without the interpreter answers a trace with 'method not found'")
+    check(len(trace) == 1 and trace[0].get("error", {}).get("code") == -32803,
+          "a server built without the interpreter answers a trace with an error that it cannot trace")
 hover = [x for x in seen if x.get("id") == 302]
 check(len(hover) == 1 and "error" not in hover[0], "a request behind a long trace is answered")
 check(m is not None and m.get("result", 1) is None, "shutdown behind a long trace is answered")
