@@ -30,6 +30,7 @@ render relight relight.lsl
 render warp warp.lsl --time 0.5
 render orbit orbit.lsl --time 0.6
 render crossing crossing.lsl --camera back
+render all-in-focus all-in-focus.lsl
 if [ -d ../shared/data/hci-antinous-9x9-512 ]; then
   render hci-refocus refocus.lsl --camera near
 else
