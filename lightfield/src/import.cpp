@@ -16,19 +16,15 @@
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/depth.h"
 #include "lightshop/lightfield/error.h"
+#include "import_text.h"
 
 namespace fs = std::filesystem;
 
 namespace lightshop::lightfield {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+using import_detail::kPi;
+using import_detail::num;
 
 // The regular files of a folder, sorted by name; io errors name the folder.
 std::vector<fs::path> list_folder(const fs::path& src) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "image_decode.h"
+#include "import_text.h"
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/image_codec.h"
@@ -22,13 +23,8 @@ namespace fs = std::filesystem;
 namespace lightshop::lightfield {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+using import_detail::kPi;
+using import_detail::num;
 
 [[noreturn]] void usage(const fs::path& src, const std::string& message) {
   throw Error(ErrorKind::io, codes::usage, src.string(), message);
