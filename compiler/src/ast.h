@@ -11,6 +11,7 @@
 #include "lightshop/diagnostics/diagnostics.h"
 #include "lightshop/diagnostics/source.h"
 #include "lightshop/compiler/tokens.h"
+#include "operators.h"
 #include "types.h"
 
 namespace lightshop::compiler {
@@ -32,7 +33,7 @@ enum class ExprKind {
   Construct,  // Type(args), Type[N](args)
   Member,     // base.name (fields, swizzles, .length)
   Index,      // base[index]
-  PostIncrement, PreIncrement,  // op is "++" or "--"
+  PostIncrement, PreIncrement,  // op is Increment or Decrement
   ArrayLength  // base.length()
 };
 
@@ -46,6 +47,9 @@ struct Expr {
   ExprKind kind = ExprKind::Error;
   Span span;
   std::string_view text;  // literal text, name, operator, member name
+  // Unary, Binary, the increments: the operator; Assign: the compound's operator (`+=` is Add),
+  // Op::None for a plain `=`.
+  Op op = Op::None;
   Span name_span;         // Call/Member: the identifier
   ExprList operands;
   TypeSyntax construct_type;  // Construct

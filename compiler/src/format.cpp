@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lightshop/compiler/tokens.h"
+#include "operators.h"
 
 namespace lightshop::compiler {
 namespace {
@@ -33,16 +34,13 @@ bool is_word(const Token& t) {
          t.kind == TokenKind::FloatLiteral || t.kind == TokenKind::StringLiteral;
 }
 
-// Operators written with a space on both sides when binary.
+// Operators written with a space on both sides when binary: the binary operators, every
+// assignment, and the conditional's `?` and `:` (operators.def).
 bool is_binary_operator(std::string_view p) {
-  static constexpr std::string_view kOps[] = {
-      "=",  "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "<<=", ">>=", "==", "!=", "<",
-      ">",  "<=", ">=", "&&", "||", "^^", "+",  "-",  "*",  "/",   "%",   "&",  "|",  "^",
-      "<<", ">>", "?",  ":"};
-  return std::find(std::begin(kOps), std::end(kOps), p) != std::end(kOps);
+  return p == "?" || p == ":" || binary_operator(p) || assignment_operator(p);
 }
 
-bool can_be_unary(std::string_view p) { return p == "-" || p == "+" || p == "!" || p == "~"; }
+bool can_be_unary(std::string_view p) { return unary_operator(p).has_value(); }
 
 class Formatter {
  public:

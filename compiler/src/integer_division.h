@@ -12,13 +12,14 @@
 #include <cstdint>
 #include <string_view>
 
+#include "operators.h"
 #include "types.h"
 
 namespace lightshop::compiler {
 
 // `/` or `%` with an integer result (scalar or vector): divided by the rule above.
-inline bool divides_integers(std::string_view op, const Type* result) {
-  return (op == "/" || op == "%") && result && result->base() == TypeKind::Int;
+inline bool divides_integers(Op op, const Type* result) {
+  return (op == Op::Divide || op == Op::Remainder) && result && result->base() == TypeKind::Int;
 }
 
 inline int32_t divide_ints(int32_t a, int32_t b) {

@@ -19,6 +19,8 @@ using compiler::CheckedProgram;
 using compiler::Expr;
 using compiler::ExprKind;
 using compiler::FunctionDecl;
+using compiler::Op;
+using compiler::OpClass;
 using compiler::ParamQualifier;
 using compiler::Stmt;
 using compiler::StmtKind;
@@ -241,7 +243,7 @@ struct Machine::Impl {
         Value old = read(p, e->operands[0]->checked.type);
         Value next = old;
         const int n = lane_count(old.type);
-        const bool up = e->text == "++";
+        const bool up = e->op == Op::Increment;
         for (int k = 0; k < n; ++k) {
           if (old.type->base() == TypeKind::Float) next.lanes[k].f = up ? old.lanes[k].f + 1.0f : old.lanes[k].f - 1.0f;
           else next.lanes[k].i = up ? wrap_add(old.lanes[k].i, 1) : wrap_sub(old.lanes[k].i, 1);
@@ -288,61 +290,60 @@ struct Machine::Impl {
     const int n = lane_count(v.type);
     const TypeKind base = v.type->base();
     for (int k = 0; k < n; ++k) {
-      if (e->text == "-") {
-        if (base == TypeKind::Float) v.lanes[k].f = -v.lanes[k].f;
-        else v.lanes[k].i = wrap_neg(v.lanes[k].i);
-      } else if (e->text == "!") {
-        v.lanes[k].i = v.lanes[k].i ? 0 : 1;
-      } else if (e->text == "~") {
-        v.lanes[k].i = ~v.lanes[k].i;
+      switch (e->op) {
+        case Op::Negate:
+          if (base == TypeKind::Float) v.lanes[k].f = -v.lanes[k].f;
+          else v.lanes[k].i = wrap_neg(v.lanes[k].i);
+          break;
+        case Op::LogicalNot: v.lanes[k].i = v.lanes[k].i ? 0 : 1; break;
+        case Op::BitNot: v.lanes[k].i = ~v.lanes[k].i; break;
+        default: break;  // unary `+`
       }
     }
     return v;
   }
 
   // `a op b` on values already converted as the checker said; `result` is the expression's type.
-  Value arithmetic(std::string_view op, const Value& a, const Value& b, const Type* result) {
+  Value arithmetic(Op op, const Value& a, const Value& b, const Type* result) {
     Value out = make_value(result);
-    if (op == "*" && a.type->is_matrix() && b.type->is_matrix()) {
+    if (op == Op::Multiply && a.type->is_matrix() && b.type->is_matrix()) {
       matrix_product(a, b, out);
       return out;
     }
-    if (op == "*" && a.type->is_matrix() && b.type->is_vector()) {
+    if (op == Op::Multiply && a.type->is_matrix() && b.type->is_vector()) {
       matrix_times_vector(a, b, out);
       return out;
     }
-    if (op == "*" && a.type->is_vector() && b.type->is_matrix()) {
+    if (op == Op::Multiply && a.type->is_vector() && b.type->is_matrix()) {
       vector_times_matrix(a, b, out);
       return out;
     }
     const int n = lane_count(result);
     const bool sa = a.type->is_scalar(), sb = b.type->is_scalar();
     const bool floats = result->base() == TypeKind::Float;
-    const char c = op[0];
-    const bool two = op.size() == 2;
     for (int k = 0; k < n; ++k) {
       const Lane x = a.lanes[sa ? 0 : k], y = b.lanes[sb ? 0 : k];
       Lane r;
       r.i = 0;
       if (floats) {
-        switch (c) {
-          case '+': r.f = x.f + y.f; break;
-          case '-': r.f = x.f - y.f; break;
-          case '*': r.f = x.f * y.f; break;
+        switch (op) {
+          case Op::Add: r.f = x.f + y.f; break;
+          case Op::Subtract: r.f = x.f - y.f; break;
+          case Op::Multiply: r.f = x.f * y.f; break;
           default: r.f = x.f / y.f; break;
         }
       } else {
-        switch (c) {
-          case '+': r.i = wrap_add(x.i, y.i); break;
-          case '-': r.i = wrap_sub(x.i, y.i); break;
-          case '*': r.i = wrap_mul(x.i, y.i); break;
-          case '/': r.i = divide_ints(x.i, y.i); break;
-          case '%': r.i = remainder_ints(x.i, y.i); break;
-          case '&': r.i = x.i & y.i; break;
-          case '|': r.i = x.i | y.i; break;
-          case '^': r.i = x.i ^ y.i; break;
-          case '<': r.i = two ? shift_left(x.i, y.i) : 0; break;
-          case '>': r.i = two ? shift_right(x.i, y.i) : 0; break;
+        switch (op) {
+          case Op::Add: r.i = wrap_add(x.i, y.i); break;
+          case Op::Subtract: r.i = wrap_sub(x.i, y.i); break;
+          case Op::Multiply: r.i = wrap_mul(x.i, y.i); break;
+          case Op::Divide: r.i = divide_ints(x.i, y.i); break;
+          case Op::Remainder: r.i = remainder_ints(x.i, y.i); break;
+          case Op::BitAnd: r.i = x.i & y.i; break;
+          case Op::BitOr: r.i = x.i | y.i; break;
+          case Op::BitXor: r.i = x.i ^ y.i; break;
+          case Op::ShiftLeft: r.i = shift_left(x.i, y.i); break;
+          case Op::ShiftRight: r.i = shift_right(x.i, y.i); break;
           default: break;
         }
       }
@@ -351,44 +352,46 @@ struct Machine::Impl {
     return out;
   }
 
+  template <typename T>
+  static bool compare(Op op, T x, T y) {
+    switch (op) {
+      case Op::Less: return x < y;
+      case Op::Greater: return x > y;
+      case Op::LessEqual: return x <= y;
+      default: return x >= y;
+    }
+  }
+
   Value binary(const Expr* e) {
-    const std::string_view op = e->text;
-    if (op == "&&" || op == "||") {
+    const Op op = e->op;
+    if (op == Op::LogicalAnd || op == Op::LogicalOr) {
       const bool a = eval(e->operands[0]).lanes[0].i != 0;
-      if (op == "&&" ? !a : a) return scalar(e->checked.type, a ? 1 : 0);
+      if (op == Op::LogicalAnd ? !a : a) return scalar(e->checked.type, a ? 1 : 0);
       return scalar(e->checked.type, eval(e->operands[1]).lanes[0].i != 0 ? 1 : 0);
     }
     Value a = eval(e->operands[0]);
     Value b = eval(e->operands[1]);
-    if (op == "^^") return scalar(e->checked.type, (a.lanes[0].i != 0) != (b.lanes[0].i != 0) ? 1 : 0);
-    if (op == "==" || op == "!=") {
-      const bool eq = lanes_equal(a, b);
-      return scalar(e->checked.type, (op == "==") == eq ? 1 : 0);
+    switch (compiler::op_class(op)) {
+      case OpClass::Logical:  // `^^`; `&&` and `||` short-circuit above
+        return scalar(e->checked.type, (a.lanes[0].i != 0) != (b.lanes[0].i != 0) ? 1 : 0);
+      case OpClass::Equality: return scalar(e->checked.type, (op == Op::Equal) == lanes_equal(a, b) ? 1 : 0);
+      case OpClass::Relational:
+        if (a.type->base() == TypeKind::Float) return scalar(e->checked.type, compare(op, a.lanes[0].f, b.lanes[0].f));
+        return scalar(e->checked.type, compare(op, a.lanes[0].i, b.lanes[0].i));
+      default: return arithmetic(op, a, b, e->checked.type);
     }
-    if (op == "<" || op == ">" || op == "<=" || op == ">=") {
-      bool r;
-      if (a.type->base() == TypeKind::Float) {
-        const float x = a.lanes[0].f, y = b.lanes[0].f;
-        r = op == "<" ? x < y : op == ">" ? x > y : op == "<=" ? x <= y : x >= y;
-      } else {
-        const int32_t x = a.lanes[0].i, y = b.lanes[0].i;
-        r = op == "<" ? x < y : op == ">" ? x > y : op == "<=" ? x <= y : x >= y;
-      }
-      return scalar(e->checked.type, r ? 1 : 0);
-    }
-    return arithmetic(op, a, b, e->checked.type);
   }
 
   Value assign(const Expr* e) {
     const Expr* lhs = e->operands[0];
     Value rhs = eval(e->operands[1]);
     Place p = place(lhs);
-    if (e->text == "=") {
+    if (e->op == Op::None) {
       write(p, rhs);
       return rhs;
     }
     Value old = read(p, lhs->checked.type);
-    Value next = arithmetic(e->text.substr(0, e->text.size() - 1), old, rhs, lhs->checked.type);
+    Value next = arithmetic(e->op, old, rhs, lhs->checked.type);
     write(p, next);
     return next;
   }

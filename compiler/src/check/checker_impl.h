@@ -20,8 +20,8 @@
 namespace lightshop::compiler {
 
 // Constant evaluation of scalar operators (constants.cpp). `ints`: both operands are `LtInt`.
-double fold_unary(std::string_view op, double v);
-std::optional<double> fold_binary(std::string_view op, double x, double y, bool ints);
+double fold_unary(Op op, double v);
+std::optional<double> fold_binary(Op op, double x, double y, bool ints);
 
 class Checker {
  public:
@@ -149,7 +149,7 @@ class Checker {
   const Type* check_name(Expr* e);
   bool require_lvalue(Expr* e, const std::string& action);
   const Type* check_unary(Expr* e);
-  const Type* binary_result(std::string_view op, Expr* a, Expr* b, bool for_compound = false);
+  const Type* binary_result(Op op, Expr* a, Expr* b, bool for_compound = false);
   const Type* check_binary(Expr* e);
   const Type* check_assign(Expr* e);
   std::string describe_target(Expr* lhs);

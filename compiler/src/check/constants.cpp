@@ -7,8 +7,17 @@
 
 namespace lightshop::compiler {
 
-double fold_unary(std::string_view op, double v) {
-  return op == "-" ? -v : op == "!" ? (v != 0 ? 0 : 1) : op == "~" ? double(~(long long)v) : v;
+double fold_unary(Op op, double v) {
+  switch (op) {
+    case Op::Negate:
+      return -v;
+    case Op::LogicalNot:
+      return v != 0 ? 0 : 1;
+    case Op::BitNot:
+      return double(~(long long)v);
+    default:
+      return v;
+  }
 }
 
 namespace {
@@ -18,63 +27,86 @@ bool in_int32(double v) {
 }  // namespace
 
 // Integer results outside 32 bits are left unfolded (GLSL wraps them; the driver computes them).
-std::optional<double> fold_binary(std::string_view op, double x, double y, bool ints) {
+std::optional<double> fold_binary(Op op, double x, double y, bool ints) {
   double v = 0;
   bool known = true;
-  if (op == "+")
-    v = x + y;
-  else if (op == "-")
-    v = x - y;
-  else if (op == "*")
-    v = x * y;
-  else if (op == "/" && ints) {
-    // Folded by the rule every backend runs (integer_division.h), never a trapping division.
-    if (in_int32(x) && in_int32(y))
-      v = divide_ints(int32_t(x), int32_t(y));
-    else
+  switch (op) {
+    case Op::Add:
+      v = x + y;
+      break;
+    case Op::Subtract:
+      v = x - y;
+      break;
+    case Op::Multiply:
+      v = x * y;
+      break;
+    case Op::Divide:
+      if (ints) {
+        // Folded by the rule every backend runs (integer_division.h), never a trapping division.
+        if (in_int32(x) && in_int32(y))
+          v = divide_ints(int32_t(x), int32_t(y));
+        else
+          known = false;
+      } else if (y == 0) {
+        known = false;
+      } else {
+        v = x / y;
+      }
+      break;
+    case Op::Remainder:
+      if (in_int32(x) && in_int32(y))
+        v = remainder_ints(int32_t(x), int32_t(y));
+      else
+        known = false;
+      break;
+    case Op::Less:
+      v = x < y;
+      break;
+    case Op::Greater:
+      v = x > y;
+      break;
+    case Op::LessEqual:
+      v = x <= y;
+      break;
+    case Op::GreaterEqual:
+      v = x >= y;
+      break;
+    case Op::Equal:
+      v = x == y;
+      break;
+    case Op::NotEqual:
+      v = x != y;
+      break;
+    case Op::LogicalAnd:
+      v = (x != 0) && (y != 0);
+      break;
+    case Op::LogicalOr:
+      v = (x != 0) || (y != 0);
+      break;
+    case Op::LogicalXor:
+      v = (x != 0) != (y != 0);
+      break;
+    case Op::BitAnd:
+      v = double((long long)x & (long long)y);
+      break;
+    case Op::BitOr:
+      v = double((long long)x | (long long)y);
+      break;
+    case Op::BitXor:
+      v = double((long long)x ^ (long long)y);
+      break;
+    case Op::ShiftLeft:
+      v = (y >= 0 && y < 32)
+              ? double((long long)((unsigned long long)(long long)x << (long long)y) & 0xffffffffLL)
+              : 0;
+      break;
+    case Op::ShiftRight:
+      v = (y >= 0 && y < 32) ? double((long long)x >> (long long)y) : 0;
+      break;
+    default:
       known = false;
-  } else if (op == "/") {
-    if (y == 0)
-      known = false;
-    else
-      v = x / y;
-  } else if (op == "%") {
-    if (in_int32(x) && in_int32(y))
-      v = remainder_ints(int32_t(x), int32_t(y));
-    else
-      known = false;
-  } else if (op == "<")
-    v = x < y;
-  else if (op == ">")
-    v = x > y;
-  else if (op == "<=")
-    v = x <= y;
-  else if (op == ">=")
-    v = x >= y;
-  else if (op == "==")
-    v = x == y;
-  else if (op == "!=")
-    v = x != y;
-  else if (op == "&&")
-    v = (x != 0) && (y != 0);
-  else if (op == "||")
-    v = (x != 0) || (y != 0);
-  else if (op == "^^")
-    v = (x != 0) != (y != 0);
-  else if (op == "&")
-    v = double((long long)x & (long long)y);
-  else if (op == "|")
-    v = double((long long)x | (long long)y);
-  else if (op == "^")
-    v = double((long long)x ^ (long long)y);
-  else if (op == "<<")
-    v = (y >= 0 && y < 32)
-            ? double((long long)((unsigned long long)(long long)x << (long long)y) & 0xffffffffLL)
-            : 0;
-  else if (op == ">>")
-    v = (y >= 0 && y < 32) ? double((long long)x >> (long long)y) : 0;
-  else
-    known = false;
+      break;
+  }
   if (known && (!ints || std::fabs(v) <= 2147483648.0)) return v;
   return std::nullopt;
 }

@@ -178,7 +178,7 @@ class OrderWalker {
         if (auto a = variable(e, false)) r.push_back(*a);
         return r;
       case ExprKind::Binary:
-        if (e->text == "&&" || e->text == "||") {
+        if (e->op == Op::LogicalAnd || e->op == Op::LogicalOr) {
           for (const Expr* o : e->operands) add_all(r, expr(o));
           return r;
         }
@@ -194,7 +194,7 @@ class OrderWalker {
         return unsequenced(parts);
       }
       case ExprKind::Assign:
-        return assignment(e->operands[0], e->operands[1], e->text != "=", e->operands[0]->span);
+        return assignment(e->operands[0], e->operands[1], e->op != Op::None, e->operands[0]->span);
       case ExprKind::PreIncrement:
       case ExprKind::PostIncrement:
         return assignment(e->operands[0], nullptr, true, e->span);

@@ -130,7 +130,8 @@ const Type* Checker::check_expr_inner(Expr* e) {
               q(e->text) + " needs a numeric variable, found " + q(t->name));
         return set(e, T.error());
       }
-      require_lvalue(e->operands[0], "cannot " + std::string(e->text == "++" ? "increment" : "decrement"));
+      require_lvalue(e->operands[0],
+                     "cannot " + std::string(e->op == Op::Increment ? "increment" : "decrement"));
       return set(e, t);
     }
     case ExprKind::ArrayLength: {
@@ -219,17 +220,26 @@ const Type* Checker::check_unary(Expr* e) {
   Expr* x = e->operands[0];
   const Type* t = check_expr(x);
   if (t->is_error()) return set(e, t);
-  std::string_view op = e->text;
+  const Op op = e->op;
   bool ok = false;
-  if (op == "-" || op == "+")
-    ok = (t->base() == TypeKind::Int || t->base() == TypeKind::Float) &&
-         (t->is_scalar() || t->is_vector() || t->is_matrix());
-  else if (op == "!")
-    ok = t == T.boolean();
-  else if (op == "~")
-    ok = t->base() == TypeKind::Int && (t->is_scalar() || t->is_vector());
+  switch (op) {
+    case Op::Negate:
+    case Op::UnaryPlus:
+      ok = (t->base() == TypeKind::Int || t->base() == TypeKind::Float) &&
+           (t->is_scalar() || t->is_vector() || t->is_matrix());
+      break;
+    case Op::LogicalNot:
+      ok = t == T.boolean();
+      break;
+    case Op::BitNot:
+      ok = t->base() == TypeKind::Int && (t->is_scalar() || t->is_vector());
+      break;
+    default:
+      break;
+  }
   if (!ok) {
-    error(codes::kInvalidOperands, e->span, "unary " + q(op) + " cannot be applied to " + q(t->name));
+    error(codes::kInvalidOperands, e->span,
+          "unary " + q(operator_spelling(op)) + " cannot be applied to " + q(t->name));
     return set(e, T.error());
   }
   if (x->checked.has_value) {
@@ -242,7 +252,7 @@ const Type* Checker::check_unary(Expr* e) {
 
 // The type of `a op b` with GLSL's rules, after int→float promotion. Records the conversions
 // on the operands. nullptr when the operator does not apply.
-const Type* Checker::binary_result(std::string_view op, Expr* a, Expr* b, bool for_compound) {
+const Type* Checker::binary_result(Op op, Expr* a, Expr* b, bool for_compound) {
   TypeTable& T = program_->types;
   const Type* ta = a->checked.type;
   const Type* tb = b->checked.type;
@@ -250,9 +260,9 @@ const Type* Checker::binary_result(std::string_view op, Expr* a, Expr* b, bool f
     return (t->base() == TypeKind::Int || t->base() == TypeKind::Float) &&
            (t->is_scalar() || t->is_vector() || t->is_matrix());
   };
-  if (op == "&&" || op == "||" || op == "^^")
-    return ta == T.boolean() && tb == T.boolean() ? T.boolean() : nullptr;
-  if (op == "==" || op == "!=") {
+  const OpClass op_kind = op_class(op);
+  if (op_kind == OpClass::Logical) return ta == T.boolean() && tb == T.boolean() ? T.boolean() : nullptr;
+  if (op_kind == OpClass::Equality) {
     if (ta == tb) return ta->kind == TypeKind::Void ? nullptr : T.boolean();
     if (numeric(ta) && numeric(tb) && !ta->is_matrix() && !tb->is_matrix()) {
       // Promote the base, then broadcast a scalar against a vector (docs/language.md; the paper writes `dir
@@ -283,19 +293,18 @@ const Type* Checker::binary_result(std::string_view op, Expr* a, Expr* b, bool f
     }
     return nullptr;
   }
-  bool bitwise = op == "&" || op == "|" || op == "^" || op == "<<" || op == ">>" || op == "%";
-  if (bitwise) {
+  if (op_kind == OpClass::Bitwise || op_kind == OpClass::Shift || op_kind == OpClass::Remainder) {
     if (ta->base() != TypeKind::Int || tb->base() != TypeKind::Int || ta->is_matrix() || tb->is_matrix())
       return nullptr;
     if (!(ta->is_scalar() || ta->is_vector()) || !(tb->is_scalar() || tb->is_vector())) return nullptr;
-    if (op == "<<" || op == ">>") return (tb->is_scalar() || tb == ta) ? ta : nullptr;
+    if (op_kind == OpClass::Shift) return (tb->is_scalar() || tb == ta) ? ta : nullptr;
     if (ta == tb) return ta;
     if (ta->is_vector() && tb->is_scalar()) return ta;
     if (tb->is_vector() && ta->is_scalar() && !for_compound) return tb;
     return nullptr;
   }
   if (!numeric(ta) || !numeric(tb)) return nullptr;
-  bool relational = op == "<" || op == ">" || op == "<=" || op == ">=";
+  const bool relational = op_kind == OpClass::Relational;
   TypeKind base =
       (ta->base() == TypeKind::Float || tb->base() == TypeKind::Float) ? TypeKind::Float : TypeKind::Int;
   const Type* pa = ta->is_matrix() ? ta : T.with_base(ta, base);
@@ -308,14 +317,14 @@ const Type* Checker::binary_result(std::string_view op, Expr* a, Expr* b, bool f
   };
   if (relational) return pa->is_scalar() && pb->is_scalar() ? commit(T.boolean()) : nullptr;
   if (pa == pb) {
-    if (pa->is_matrix() && op == "*") return commit(pa);  // matrix product
+    if (pa->is_matrix() && op == Op::Multiply) return commit(pa);  // matrix product
     return commit(pa);
   }
   if (pa->is_scalar() && (pb->is_vector() || pb->is_matrix())) return for_compound ? nullptr : commit(pb);
   if (pb->is_scalar() && (pa->is_vector() || pa->is_matrix())) return commit(pa);
-  if (op == "*" && pa->is_matrix() && pb->is_vector() && pb->size == pa->size)
+  if (op == Op::Multiply && pa->is_matrix() && pb->is_vector() && pb->size == pa->size)
     return for_compound ? nullptr : commit(pb);
-  if (op == "*" && pa->is_vector() && pb->is_matrix() && pa->size == pb->size) return commit(pa);
+  if (op == Op::Multiply && pa->is_vector() && pb->is_matrix() && pa->size == pb->size) return commit(pa);
   return nullptr;
 }
 
@@ -326,12 +335,12 @@ const Type* Checker::check_binary(Expr* e) {
   const Type* ta = check_expr(a);
   const Type* tb = check_expr(b);
   if (ta->is_error() || tb->is_error()) return set(e, T.error());
-  const Type* r = binary_result(e->text, a, b);
+  const Type* r = binary_result(e->op, a, b);
   if (!r) {
     Diagnostic* d =
         error(codes::kInvalidOperands, e->name_span,
               "operator " + q(e->text) + " cannot be applied to " + q(ta->name) + " and " + q(tb->name));
-    if ((e->text == "&&" || e->text == "||") && (ta->is_vector() || tb->is_vector()))
+    if ((e->op == Op::LogicalAnd || e->op == Op::LogicalOr) && (ta->is_vector() || tb->is_vector()))
       help(d, "use `any(...)` or `all(...)` on vectors of booleans");
     else if (ta->is_vector() && tb->is_vector() && ta->size != tb->size)
       help(d, "the vectors have different sizes; use a swizzle such as `.xyz` to match them");
@@ -342,7 +351,7 @@ const Type* Checker::check_binary(Expr* e) {
     double x = a->checked.constant_value, y = b->checked.constant_value;
     bool ints = (a->checked.converted_to ? a->checked.converted_to : ta)->base() == TypeKind::Int &&
                 (b->checked.converted_to ? b->checked.converted_to : tb)->base() == TypeKind::Int;
-    std::optional<double> v = fold_binary(e->text, x, y, ints);
+    std::optional<double> v = fold_binary(e->op, x, y, ints);
     if (v)
       set_value(e, *v);
     else
@@ -350,7 +359,7 @@ const Type* Checker::check_binary(Expr* e) {
   } else {
     mark_constant(e, constant);
   }
-  if (divides_integers(e->text, r) && !e->checked.has_value) program_->divides_integers = true;
+  if (divides_integers(e->op, r) && !e->checked.has_value) program_->divides_integers = true;
   return set(e, r);
 }
 
@@ -362,19 +371,18 @@ const Type* Checker::check_assign(Expr* e) {
   const Type* tr = check_expr(rhs);
   if (tl->is_error() || tr->is_error()) return set(e, tl->is_error() ? tl : tr);
   if (!require_lvalue(lhs, "cannot assign to")) return set(e, T.error());
-  if (e->text == "=") {
+  if (e->op == Op::None) {
     coerce(rhs, tl, "cannot assign this value to " + describe_target(lhs));
     return set(e, tl);
   }
-  std::string op(e->text.substr(0, e->text.size() - 1));
-  const Type* r = binary_result(op, lhs, rhs, /*for_compound=*/true);
+  const Type* r = binary_result(e->op, lhs, rhs, /*for_compound=*/true);
   lhs->checked.converted_to = nullptr;  // the target itself is never converted
   if (!r || r != tl) {
     error(codes::kInvalidOperands, e->name_span,
           "operator " + q(e->text) + " cannot be applied to " + q(tl->name) + " and " + q(tr->name));
     return set(e, T.error());
   }
-  if (divides_integers(op, tl)) program_->divides_integers = true;
+  if (divides_integers(e->op, tl)) program_->divides_integers = true;
   return set(e, tl);
 }
 

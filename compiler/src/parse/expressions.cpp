@@ -1,5 +1,6 @@
 // Parsing expressions by precedence climbing with GLSL's precedence table; a tree's height is
 // bounded (sized()), so a chain of 20 000 operators is one error, not a stack overflow.
+#include <optional>
 #include <string>
 
 #include "parser_impl.h"
@@ -7,31 +8,26 @@
 namespace lightshop::compiler {
 namespace {
 
-struct BinaryOp {
-  std::string_view op;
-  int precedence;
-};
-
-// Higher binds tighter. Assignment (1) and the conditional (2) are handled separately.
-constexpr BinaryOp kBinaryOps[] = {{"||", 3},  {"^^", 4},  {"&&", 5},  {"|", 6},   {"^", 7},
-                                   {"&", 8},   {"==", 9},  {"!=", 9},  {"<", 10},  {">", 10},
-                                   {"<=", 10}, {">=", 10}, {"<<", 11}, {">>", 11}, {"+", 12},
-                                   {"-", 12},  {"*", 13},  {"/", 13},  {"%", 13}};
-
-int binary_precedence(const Token& t) {
-  if (t.kind != TokenKind::Punct) return -1;
-  for (const BinaryOp& b : kBinaryOps)
-    if (b.op == t.text) return b.precedence;
-  return -1;
+// Precedences from operators.def: higher binds tighter. Assignment (1) and the conditional (2)
+// are handled separately.
+std::optional<Op> binary_op(const Token& t) {
+  if (t.kind != TokenKind::Punct) return std::nullopt;
+  return binary_operator(t.text);
 }
 
-bool is_assignment_op(const Token& t) {
-  if (t.kind != TokenKind::Punct) return false;
-  static constexpr std::string_view ops[] = {
-      "=", "+=", "-=", "*=", "/=", "%=", "<<=", ">>=", "&=", "|=", "^="};
-  for (std::string_view o : ops)
-    if (t.text == o) return true;
-  return false;
+std::optional<Op> assignment_op(const Token& t) {
+  if (t.kind != TokenKind::Punct) return std::nullopt;
+  return assignment_operator(t.text);
+}
+
+std::optional<Op> prefix_op(const Token& t) {
+  if (t.kind != TokenKind::Punct) return std::nullopt;
+  return unary_operator(t.text);
+}
+
+std::optional<Op> increment_op(const Token& t) {
+  if (t.kind != TokenKind::Punct) return std::nullopt;
+  return increment_operator(t.text);
 }
 
 }  // namespace
@@ -77,11 +73,12 @@ Expr* Parser::parse_assignment() {
   DepthGuard guard(*this);
   if (guard.too_deep()) return too_deep_expression();
   Expr* lhs = parse_conditional();
-  if (is_assignment_op(peek())) {
+  if (std::optional<Op> compound = assignment_op(peek())) {
     const Token& op = advance();
     Expr* rhs = parse_assignment();
     Expr* e = module_->new_expr(ExprKind::Assign, Span{file_, lhs->span.begin, rhs->span.end});
     e->text = op.text;
+    e->op = *compound;
     e->name_span = op.span;
     e->operands = {lhs, rhs};
     return sized(e);
@@ -106,12 +103,14 @@ Expr* Parser::parse_conditional() {
 Expr* Parser::parse_binary(int min_precedence) {
   Expr* lhs = parse_unary();
   while (true) {
-    int prec = binary_precedence(peek());
+    const std::optional<Op> binary = binary_op(peek());
+    const int prec = binary ? precedence(*binary) : -1;
     if (prec < min_precedence) return lhs;
     const Token& op = advance();
     Expr* rhs = parse_binary(prec + 1);
     Expr* e = module_->new_expr(ExprKind::Binary, Span{file_, lhs->span.begin, rhs->span.end});
     e->text = op.text;
+    e->op = *binary;
     e->name_span = op.span;
     e->operands = {lhs, rhs};
     lhs = sized(e);
@@ -123,20 +122,22 @@ Expr* Parser::parse_unary() {
   DepthGuard guard(*this);
   if (guard.too_deep()) return too_deep_expression();
   const Token& t = peek();
-  if (t.kind == TokenKind::Punct && (t.text == "-" || t.text == "+" || t.text == "!" || t.text == "~")) {
+  if (std::optional<Op> prefix = prefix_op(t)) {
     advance();
     Expr* operand = parse_unary();
     Expr* e = module_->new_expr(ExprKind::Unary, Span{file_, t.span.begin, operand->span.end});
     e->text = t.text;
+    e->op = *prefix;
     e->name_span = t.span;
     e->operands = {operand};
     return sized(e);
   }
-  if (t.kind == TokenKind::Punct && (t.text == "++" || t.text == "--")) {
+  if (std::optional<Op> increment = increment_op(t)) {
     advance();
     Expr* operand = parse_unary();
     Expr* e = module_->new_expr(ExprKind::PreIncrement, Span{file_, t.span.begin, operand->span.end});
     e->text = t.text;
+    e->op = *increment;
     e->name_span = t.span;
     e->operands = {operand};
     return sized(e);
@@ -188,10 +189,11 @@ Expr* Parser::parse_postfix(Expr* e) {
       Expr* i = module_->new_expr(ExprKind::Index, span_from(e->span));
       i->operands = {e, index};
       e = sized(i);
-    } else if (is_punct("++") || is_punct("--")) {
+    } else if (std::optional<Op> increment = increment_op(peek())) {
       const Token& op = advance();
       Expr* p = module_->new_expr(ExprKind::PostIncrement, span_from(e->span));
       p->text = op.text;
+      p->op = *increment;
       p->name_span = op.span;
       p->operands = {e};
       e = sized(p);

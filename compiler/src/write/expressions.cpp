@@ -78,27 +78,28 @@ std::string Writer::raw_expr(const Expr* e) {
       return names_[e->checked.symbol];
     }
     case ExprKind::Unary:
-      return std::string(e->text) + operand_unary(e->operands[0]);
+      return std::string(operator_spelling(e->op)) + operand_unary(e->operands[0]);
     case ExprKind::Binary:
-      if (divides_integers(e->text, e->checked.type)) {
+      if (divides_integers(e->op, e->checked.type)) {
         // Folded by the checker with the same rule when constant; a literal keeps constant
         // initialisers constant expressions in GLSL.
         if (e->checked.has_value) return number(e->checked.constant_value, e->checked.type);
-        return integer_division(e->text == "/" ? "ls_div" : "ls_mod", e);
+        return integer_division(e->op == Op::Divide ? "ls_div" : "ls_mod", e);
       }
-      return operand(e->operands[0]) + " " + std::string(e->text) + " " + operand(e->operands[1]);
+      return operand(e->operands[0]) + " " + std::string(operator_spelling(e->op)) + " " +
+             operand(e->operands[1]);
     case ExprKind::Assign:
-      if (e->text == "/=" || e->text == "%=") {
-        if (divides_integers(e->text.substr(0, 1), e->checked.type))
-          return integer_division(e->text == "/=" ? "ls_div_assign" : "ls_mod_assign", e);
-      }
-      return expr(e->operands[0]) + " " + std::string(e->text) + " " + operand(e->operands[1]);
+      if (divides_integers(e->op, e->checked.type))
+        return integer_division(e->op == Op::Divide ? "ls_div_assign" : "ls_mod_assign", e);
+      return expr(e->operands[0]) + " " +
+             (e->op == Op::None ? "=" : std::string(operator_spelling(e->op)) + "=") + " " +
+             operand(e->operands[1]);
     case ExprKind::Ternary:
       return operand(e->operands[0]) + " ? " + operand(e->operands[1]) + " : " + operand(e->operands[2]);
     case ExprKind::PreIncrement:
-      return std::string(e->text) + operand_unary(e->operands[0]);
+      return std::string(operator_spelling(e->op)) + operand_unary(e->operands[0]);
     case ExprKind::PostIncrement:
-      return operand_unary(e->operands[0]) + std::string(e->text);
+      return operand_unary(e->operands[0]) + std::string(operator_spelling(e->op));
     case ExprKind::ArrayLength:
       return std::to_string((long long)e->checked.constant_value);
     case ExprKind::Index:
@@ -142,7 +143,7 @@ std::string Writer::integer_division(std::string_view function, const Expr* e) {
 // (deferred_globals_), so it is no constant either.
 bool Writer::glsl_constant(const Expr* e) const {
   if (!e) return true;
-  if (e->kind == ExprKind::Binary && divides_integers(e->text, e->checked.type)) return e->checked.has_value;
+  if (e->kind == ExprKind::Binary && divides_integers(e->op, e->checked.type)) return e->checked.has_value;
   if (e->kind == ExprKind::Name && deferred_globals_.count(e->checked.symbol)) return false;
   for (const Expr* o : e->operands)
     if (!glsl_constant(o)) return false;
