@@ -1,7 +1,7 @@
 # Benchmarks print figures; they assert nothing (docs/architecture.md, "Testing"). Results: docs/performance.md.
 
 # Runtime: compiled refocusing against a hand-written GLSL refocus shader (bench/refocus_bench.cpp).
-if(TARGET lightshop_runtime AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/refocus_bench.cpp)
+if(TARGET lightshop_runtime)
   add_executable(refocus_bench refocus_bench.cpp)
   target_link_libraries(refocus_bench PRIVATE lightshop_runtime lightshop_warnings)
 endif()

@@ -7,13 +7,7 @@ if(NOT TARGET PkgConfig::OSMesa)
   pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET GLOBAL osmesa)
 endif()
 find_package(glfw3 REQUIRED)
-if(NOT TARGET OpenImageIO::OpenImageIO)
-  find_package(OpenImageIO CONFIG REQUIRED)
-  # Debian's target names /usr/include/opencv4, which is absent without libopencv-core-dev.
-  get_target_property(_ls_oiio_dirs OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
-  list(FILTER _ls_oiio_dirs EXCLUDE REGEX "opencv")
-  set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_ls_oiio_dirs}")
-endif()
+# OpenImageIO::OpenImageIO is found (and made global) by lightfield/, which comes first.
 
 file(GLOB LIGHTSHOP_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(lightshop_runtime STATIC ${LIGHTSHOP_RUNTIME_SOURCES})

@@ -5,9 +5,7 @@ if(LIGHTSHOP_WITH_RUNTIME)
 endif()
 add_subdirectory(common)
 foreach(dir ${test_dirs})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()
 
 # The C++ sources follow .clang-format (files still on .clang-format-pending excepted).
