@@ -92,7 +92,8 @@ double cpu_of_process(const std::string& command) {
 
 std::string many_functions(int n) {
   std::ostringstream s;
-  for (int i = 0; i < n; ++i) s << "LtFloat f" << i << "(LtFloat x) {\n  return x * " << i << ".0 + 1.0;\n}\n";
+  for (int i = 0; i < n; ++i)
+    s << "LtFloat f" << i << "(LtFloat x) {\n  return x * " << i << ".0 + 1.0;\n}\n";
   s << "LtColor main(LtVec2 currentPixel) {\n  LtFloat t = 0.0;\n";
   for (int i = 0; i < n; ++i) s << "  t += f" << i << "(currentPixel.x);\n";
   s << "  return LtVec4(t);\n}\n";
@@ -145,7 +146,8 @@ int main(int argc, char** argv) {
     // What the language server runs on every change.
     double t = median_analysis_seconds("generated.lsl", source, 5);
     if (t < 0) return 1;
-    std::printf("%-36s median %8.2f ms   %10.0f lines/s\n", "analyze (for the language server):", t * 1e3, lines / t);
+    std::printf("%-36s median %8.2f ms   %10.0f lines/s\n", "analyze (for the language server):", t * 1e3,
+                lines / t);
   }
 
   // lsc against glslangValidator, both as processes.
@@ -190,7 +192,8 @@ int main(int argc, char** argv) {
     if (analysis < 0) return 1;
     std::remove(lsl.c_str());
     std::remove(out.c_str());
-    std::printf("%-8d %10.2f %18.2f %8.2f %14.1f\n", n, median(l), median(g), median(l) / median(g), analysis * 1e3);
+    std::printf("%-8d %10.2f %18.2f %8.2f %14.1f\n", n, median(l), median(g), median(l) / median(g),
+                analysis * 1e3);
   }
   return 0;
 }

@@ -69,7 +69,7 @@ std::pair<double, double> in_child(const std::function<void()>& f) {
     ::_exit(0);
   }
   int status = 0;
-  struct rusage ru{};
+  struct rusage ru {};
   ::wait4(pid, &status, 0, &ru);
   return {static_cast<double>(ru.ru_maxrss) / 1024.0, now() - t0};
 }
@@ -87,10 +87,14 @@ int main(int argc, char** argv) {
   bool bc = true;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--format" && i + 1 < argc) format = argv[++i];
-    else if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--no-bc") bc = false;
-    else src = a;
+    if (a == "--format" && i + 1 < argc)
+      format = argv[++i];
+    else if (a == "--repeat" && i + 1 < argc)
+      repeat = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--no-bc")
+      bc = false;
+    else
+      src = a;
   }
   if (src.empty()) {
     const char* env = std::getenv("LIGHTSHOP_DATA");
@@ -138,34 +142,54 @@ int main(int argc, char** argv) {
       t0 = now();
       lf::save_lsf(field, bc1, lf::Encoding::bc1, {}, {}, true);
       double pack_bc1_fast = now() - t0;
-      std::printf("pack bc1 .lsf: %.2f s; pack bc3 .lsf: %.2f s (libsquish cluster fit); bc1 --fast (range fit): %.2f s\n",
-                  pack_bc1, pack_bc3, pack_bc1_fast);
+      std::printf(
+          "pack bc1 .lsf: %.2f s; pack bc3 .lsf: %.2f s (libsquish cluster fit); bc1 --fast (range fit): "
+          "%.2f s\n",
+          pack_bc1, pack_bc3, pack_bc1_fast);
     }
 
     const double mb = static_cast<double>(field.payload().size()) / 1e6;
     std::vector<double> lsf_warm, lsf_cold, png_warm, png_cold;
     for (int i = 0; i < repeat; ++i) {
       t0 = now();
-      { lf::LightField l = lf::load_lsf(lsf); volatile auto s = touch(l.payload()); (void)s; }
+      {
+        lf::LightField l = lf::load_lsf(lsf);
+        volatile auto s = touch(l.payload());
+        (void)s;
+      }
       lsf_warm.push_back(now() - t0);
       evict(lsf);
       t0 = now();
-      { lf::LightField l = lf::load_lsf(lsf); volatile auto s = touch(l.payload()); (void)s; }
+      {
+        lf::LightField l = lf::load_lsf(lsf);
+        volatile auto s = touch(l.payload());
+        (void)s;
+      }
       lsf_cold.push_back(now() - t0);
       t0 = now();
-      { lf::LightField l = lf::load_folder(folder); volatile auto s = touch(l.payload()); (void)s; }
+      {
+        lf::LightField l = lf::load_folder(folder);
+        volatile auto s = touch(l.payload());
+        (void)s;
+      }
       png_warm.push_back(now() - t0);
       evict_folder(folder);
       t0 = now();
-      { lf::LightField l = lf::load_folder(folder); volatile auto s = touch(l.payload()); (void)s; }
+      {
+        lf::LightField l = lf::load_folder(folder);
+        volatile auto s = touch(l.payload());
+        (void)s;
+      }
       png_cold.push_back(now() - t0);
     }
     double lw = median(lsf_warm), lc = median(lsf_cold), pw = median(png_warm), pc = median(png_cold);
-    std::printf("load .lsf (read into memory + read every page), page cache warm: %.4f s = %.0f MB/s\n", lw, mb / lw);
+    std::printf("load .lsf (read into memory + read every page), page cache warm: %.4f s = %.0f MB/s\n", lw,
+                mb / lw);
     std::printf("load .lsf, file evicted from the page cache:          %.4f s = %.0f MB/s\n", lc, mb / lc);
     std::printf("load PNG folder (2 decode threads), warm:             %.3f s = %.0f MB/s\n", pw, mb / pw);
     std::printf("load PNG folder, evicted:                             %.3f s = %.0f MB/s\n", pc, mb / pc);
-    std::printf("ratio .lsf / PNG folder: %.0fx warm, %.0fx evicted (medians of %d)\n", pw / lw, pc / lc, repeat);
+    std::printf("ratio .lsf / PNG folder: %.0fx warm, %.0fx evicted (medians of %d)\n", pw / lw, pc / lc,
+                repeat);
     {
       // Plain sequential read of the same file as the disk's reference speed.
       evict(lsf);
@@ -195,7 +219,8 @@ int main(int argc, char** argv) {
     (void)t_lsf;
     (void)t_png;
     std::printf("peak RSS of a child process that loads and reads everything: base %.1f MiB\n", rss_base);
-    std::printf("  load .lsf: %.1f MiB = base + %.2f x raw (mapped pages)\n", rss_lsf, (rss_lsf - rss_base) / raw_mib);
+    std::printf("  load .lsf: %.1f MiB = base + %.2f x raw (mapped pages)\n", rss_lsf,
+                (rss_lsf - rss_base) / raw_mib);
     std::printf("  load PNG folder: %.1f MiB = base + %.2f x raw\n", rss_png, (rss_png - rss_base) / raw_mib);
     fs::remove_all(tmp);
   } catch (const lf::Error& e) {

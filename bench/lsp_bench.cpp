@@ -19,14 +19,13 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <csignal>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/ide/ide.h"
@@ -41,8 +40,11 @@ std::string document(int functions) {
   std::string s = "uniform LtFloat gain = 1.0;\nuniform LtVec3 tint = LtVec3(1.0, 0.5, 0.5);\n\n";
   for (int i = 0; i < functions; ++i) {
     std::string n = std::to_string(i);
-    s += "LtFloat f" + n + "(LtFloat x, LtVec2 p) {\n"
-         "  LtFloat y = x * gain + p.x * " + n + ".0;\n"
+    s += "LtFloat f" + n +
+         "(LtFloat x, LtVec2 p) {\n"
+         "  LtFloat y = x * gain + p.x * " +
+         n +
+         ".0;\n"
          "  LtVec3 c = tint * y;\n"
          "  if (y > 0.5) {\n"
          "    y = clamp(y, 0.0, 1.0) + dot(c, c);\n"
@@ -67,7 +69,9 @@ Stats stats(std::vector<double> v) {
   return {v[v.size() / 2], v[std::min(v.size() - 1, v.size() * 9 / 10)]};
 }
 
-double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+double ms(Clock::duration d) {
+  return std::chrono::duration<double, std::milli>(d).count();
+}
 
 // The server as a child process on two pipes.
 class Child {
@@ -135,7 +139,10 @@ class Child {
 int run_client(const std::string& path, int functions, int rounds, const char* option) {
   std::string text = document(functions);
   Child server(path, option);
-  server.send({{"jsonrpc", "2.0"}, {"id", 1}, {"method", "initialize"}, {"params", {{"capabilities", json::object()}}}});
+  server.send({{"jsonrpc", "2.0"},
+               {"id", 1},
+               {"method", "initialize"},
+               {"params", {{"capabilities", json::object()}}}});
   while (!server.receive().contains("result")) {
   }
   server.send({{"jsonrpc", "2.0"}, {"method", "initialized"}, {"params", json::object()}});
@@ -153,7 +160,9 @@ int run_client(const std::string& path, int functions, int rounds, const char* o
   auto t_open = Clock::now();
   server.send({{"jsonrpc", "2.0"},
                {"method", "textDocument/didOpen"},
-               {"params", {{"textDocument", {{"uri", uri}, {"languageId", "lightshop"}, {"version", version}, {"text", text}}}}}});
+               {"params",
+                {{"textDocument",
+                  {{"uri", uri}, {"languageId", "lightshop"}, {"version", version}, {"text", text}}}}}});
   int ignored = 0;
   diagnostics_for(version, ignored);
   double open_ms = ms(Clock::now() - t_open);
@@ -164,8 +173,10 @@ int run_client(const std::string& path, int functions, int rounds, const char* o
     json end = has_x ? json{{"line", line}, {"character", 23}} : start;
     server.send({{"jsonrpc", "2.0"},
                  {"method", "textDocument/didChange"},
-                 {"params", {{"textDocument", {{"uri", uri}, {"version", ++version}}},
-                             {"contentChanges", json::array({{{"range", {{"start", start}, {"end", end}}}, {"text", has_x ? "" : "x"}}})}}}});
+                 {"params",
+                  {{"textDocument", {{"uri", uri}, {"version", ++version}}},
+                   {"contentChanges", json::array({{{"range", {{"start", start}, {"end", end}}},
+                                                    {"text", has_x ? "" : "x"}}})}}}});
     has_x = !has_x;
   };
   std::vector<double> single, burst;
@@ -193,7 +204,8 @@ int run_client(const std::string& path, int functions, int rounds, const char* o
   std::cout << "editor-like client, server process with " << (option ? option : "default settings") << ": "
             << functions << " functions, " << std::count(text.begin(), text.end(), '\n')
             << " lines; open → diagnostics " << open_ms << " ms\n";
-  std::cout << "one edit, idle server → its diagnostics: median=" << a.median << " ms p90=" << a.p90 << " ms\n";
+  std::cout << "one edit, idle server → its diagnostics: median=" << a.median << " ms p90=" << a.p90
+            << " ms\n";
   std::cout << "burst of 5 edits → diagnostics of the last: median=" << b.median << " ms p90=" << b.p90
             << " ms; analyses published per burst: median=" << p.median << "\n";
   if (errors_seen == 0) {
@@ -246,9 +258,11 @@ int main(int argc, char** argv) {
   server.handle({{"jsonrpc", "2.0"}, {"method", "initialized"}, {"params", json::object()}});
   const std::string uri = "file:///bench/generated.lsl";
   auto open_start = Clock::now();
-  server.handle({{"jsonrpc", "2.0"},
-                 {"method", "textDocument/didOpen"},
-                 {"params", {{"textDocument", {{"uri", uri}, {"languageId", "lightshop"}, {"version", 1}, {"text", text}}}}}});
+  server.handle(
+      {{"jsonrpc", "2.0"},
+       {"method", "textDocument/didOpen"},
+       {"params",
+        {{"textDocument", {{"uri", uri}, {"languageId", "lightshop"}, {"version", 1}, {"text", text}}}}}});
   double open_ms = ms(Clock::now() - open_start);
 
   // The middle function's `gain` becomes `gainx` (an error) and back, alternately.
@@ -259,7 +273,8 @@ int main(int argc, char** argv) {
     json start = {{"line", line}, {"character", 22}};
     json change_params = {
         {"textDocument", {{"uri", uri}, {"version", r + 2}}},
-        {"contentChanges", json::array({{{"range", {{"start", start}, {"end", start}}}, {"text", r % 2 == 0 ? "x" : ""}}})}};
+        {"contentChanges",
+         json::array({{{"range", {{"start", start}, {"end", start}}}, {"text", r % 2 == 0 ? "x" : ""}}})}};
     if (r % 2 == 1) {
       change_params["contentChanges"][0]["range"]["end"] = {{"line", line}, {"character", 23}};
     }
@@ -271,10 +286,12 @@ int main(int argc, char** argv) {
     request("textDocument/hover", {{"textDocument", doc}, {"position", {{"line", line}, {"character", 18}}}});
     hover.push_back(ms(Clock::now() - t1));
     auto t2 = Clock::now();
-    request("textDocument/completion", {{"textDocument", doc}, {"position", {{"line", line + 1}, {"character", 14}}}});
+    request("textDocument/completion",
+            {{"textDocument", doc}, {"position", {{"line", line + 1}, {"character", 14}}}});
     completion.push_back(ms(Clock::now() - t2));
     auto t3 = Clock::now();
-    request("textDocument/signatureHelp", {{"textDocument", doc}, {"position", {{"line", line + 3}, {"character", 21}}}});
+    request("textDocument/signatureHelp",
+            {{"textDocument", doc}, {"position", {{"line", line + 3}, {"character", 21}}}});
     signature.push_back(ms(Clock::now() - t3));
   }
   // The same changes on a server that analyses the whole file after each (ServerOptions::whole_file).
@@ -362,8 +379,8 @@ int main(int argc, char** argv) {
   }
   Stats st = stats(tokens), os = stats(outline);
   Stats c = stats(change), h = stats(hover), k = stats(completion), s = stats(signature);
-  std::cout << "document: " << functions << " functions, " << lines << " lines, " << text.size()
-            << " bytes; " << rounds << " rounds; open (first analysis) " << open_ms << " ms\n";
+  std::cout << "document: " << functions << " functions, " << lines << " lines, " << text.size() << " bytes; "
+            << rounds << " rounds; open (first analysis) " << open_ms << " ms\n";
   Stats cw = stats(change_whole_file), ae = stats(analysis_edit);
   std::cout << "change_to_diagnostics_ms (one function re-checked, the default) median=" << c.median
             << " p90=" << c.p90 << "\n";
@@ -374,10 +391,10 @@ int main(int argc, char** argv) {
   std::cout << "hover_ms median=" << h.median << " p90=" << h.p90 << "\n";
   std::cout << "completion_ms median=" << k.median << " p90=" << k.p90 << "\n";
   std::cout << "signature_help_ms median=" << s.median << " p90=" << s.p90 << "\n";
-  std::cout << "semantic_tokens_ms median=" << st.median << " p90=" << st.p90
-            << " (ide layer " << stats(ide_tokens).median << ")\n";
-  std::cout << "document_symbols_ms median=" << os.median << " p90=" << os.p90
-            << " (ide layer " << stats(ide_outline).median << ")\n";
+  std::cout << "semantic_tokens_ms median=" << st.median << " p90=" << st.p90 << " (ide layer "
+            << stats(ide_tokens).median << ")\n";
+  std::cout << "document_symbols_ms median=" << os.median << " p90=" << os.p90 << " (ide layer "
+            << stats(ide_outline).median << ")\n";
   if (published_errors == 0) {
     std::cerr << "the edits produced no diagnostics: the benchmark did not measure what it says\n";
     return 1;

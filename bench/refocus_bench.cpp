@@ -19,15 +19,14 @@
 // or any other (`--format hci` for the HCI folder).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <iostream>
 #include <string>
-#include <vector>
-
-#include <cmath>
 #include <thread>
+#include <vector>
 
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/sampler.h"
@@ -150,7 +149,8 @@ Timing measure(rt::Renderer& r, int w, int h, int frames) {
 
 double max_difference(const rt::Image& a, const rt::Image& b) {
   double worst = 0;
-  for (size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, static_cast<double>(std::abs(a.rgba[i] - b.rgba[i])));
+  for (size_t i = 0; i < a.rgba.size(); ++i)
+    worst = std::max(worst, static_cast<double>(std::abs(a.rgba[i] - b.rgba[i])));
   return worst;
 }
 
@@ -168,7 +168,9 @@ double psnr(const rt::Image& image, const std::vector<float>& expected) {
 // lens of docs/scene-format.md, "Camera rays"): lens samples at the centres of side×side cells of [-1, 1]².
 std::vector<float> reference(const lf::LightField& field, const sc::CameraFrame& f, int w, int h, int side) {
   std::vector<float> out(static_cast<size_t>(w) * h * 4);
-  auto add = [](sc::Vec3 x, sc::Vec3 y, double k) { return sc::Vec3{x[0] + k * y[0], x[1] + k * y[1], x[2] + k * y[2]}; };
+  auto add = [](sc::Vec3 x, sc::Vec3 y, double k) {
+    return sc::Vec3{x[0] + k * y[0], x[1] + k * y[1], x[2] + k * y[2]};
+  };
   auto len = [](sc::Vec3 x) { return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]); };
   sc::Vec3 n{f.right[1] * f.up[2] - f.right[2] * f.up[1], f.right[2] * f.up[0] - f.right[0] * f.up[2],
              f.right[0] * f.up[1] - f.right[1] * f.up[0]};
@@ -191,7 +193,8 @@ std::vector<float> reference(const lf::LightField& field, const sc::CameraFrame&
             lf::Rgba c = lf::sample(field, lf::Ray{{L[0], L[1], L[2]}, {d[0], d[1], d[2]}});
             acc[0] += c.r, acc[1] += c.g, acc[2] += c.b, acc[3] += c.a;
           }
-        for (int k = 0; k < 4; ++k) out[(static_cast<size_t>(y) * w + x) * 4 + k] = static_cast<float>(acc[k] / (side * side));
+        for (int k = 0; k < 4; ++k)
+          out[(static_cast<size_t>(y) * w + x) * 4 + k] = static_cast<float>(acc[k] / (side * side));
       }
   };
   std::thread half(rows, 0, h / 2);
@@ -204,7 +207,8 @@ std::vector<float> reference(const lf::LightField& field, const sc::CameraFrame&
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help") {
-    std::cerr << "usage: refocus_bench LIGHTFIELD [--format F] [--size WxH] [--frames N] [--rounds R] [--samples 1,4,8,16] "
+    std::cerr << "usage: refocus_bench LIGHTFIELD [--format F] [--size WxH] [--frames N] [--rounds R] "
+                 "[--samples 1,4,8,16] "
                  "[--psnr-samples S] [--backend egl|osmesa]\n";
     return 2;
   }
@@ -214,12 +218,18 @@ int main(int argc, char** argv) {
   rt::Backend backend = rt::Backend::Egl;
   for (int i = 2; i + 1 < argc; i += 2) {
     std::string a = argv[i], v = argv[i + 1];
-    if (a == "--size") std::sscanf(v.c_str(), "%dx%d", &width, &height);
-    else if (a == "--frames") frames = std::max(1, std::atoi(v.c_str()));
-    else if (a == "--rounds") rounds = std::max(1, std::atoi(v.c_str()));
-    else if (a == "--backend") backend = *rt::parse_backend(v);
-    else if (a == "--format") format = v;
-    else if (a == "--psnr-samples") psnr_side = static_cast<int>(std::lround(std::sqrt(std::atof(v.c_str()))));
+    if (a == "--size")
+      std::sscanf(v.c_str(), "%dx%d", &width, &height);
+    else if (a == "--frames")
+      frames = std::max(1, std::atoi(v.c_str()));
+    else if (a == "--rounds")
+      rounds = std::max(1, std::atoi(v.c_str()));
+    else if (a == "--backend")
+      backend = *rt::parse_backend(v);
+    else if (a == "--format")
+      format = v;
+    else if (a == "--psnr-samples")
+      psnr_side = static_cast<int>(std::lround(std::sqrt(std::atof(v.c_str()))));
     else if (a == "--samples") {
       sides.clear();
       for (size_t p = 0; p < v.size();) {
@@ -237,8 +247,8 @@ int main(int argc, char** argv) {
     lf::LoadOptions load_options;
     if (!format.empty()) load_options.format = format;
     lf::LightField field = lf::load(argv[1], load_options);
-    std::printf("light field: %dx%d views of %dx%d, %s\n", field.cols(), field.rows(), field.width(), field.height(),
-                lf::to_string(field.encoding()));
+    std::printf("light field: %dx%d views of %dx%d, %s\n", field.cols(), field.rows(), field.width(),
+                field.height(), lf::to_string(field.encoding()));
     const lf::TwoPlane& tp = field.geometry().two_plane;
 
     // The refocus camera of examples/refocus: a lens as wide as the camera plane, focused on st.
@@ -264,11 +274,14 @@ int main(int argc, char** argv) {
     baseline.set_texture_layout(rt::TextureLayout::Array);
     baseline.set_texel_format(rt::TexelFormat::Srgb);
     if (const char* layout = std::getenv("LIGHTSHOP_BENCH_LAYOUT"))
-      lightshop.set_texture_layout(std::string(layout) == "array" ? rt::TextureLayout::Array : rt::TextureLayout::Volume);
+      lightshop.set_texture_layout(std::string(layout) == "array" ? rt::TextureLayout::Array
+                                                                  : rt::TextureLayout::Volume);
     if (const char* texels = std::getenv("LIGHTSHOP_BENCH_TEXELS")) {
       std::string t = texels;
-      lightshop.set_texel_format(t == "srgb" ? rt::TexelFormat::Srgb : t == "linear" ? rt::TexelFormat::Linear
-                                  : t == "square" ? rt::TexelFormat::Square : rt::TexelFormat::Encoded);
+      lightshop.set_texel_format(t == "srgb"     ? rt::TexelFormat::Srgb
+                                 : t == "linear" ? rt::TexelFormat::Linear
+                                 : t == "square" ? rt::TexelFormat::Square
+                                                 : rt::TexelFormat::Encoded);
     }
     for (rt::Renderer* r : {&rgba8, &baseline, &lightshop}) {
       r->set_scene(scene);
@@ -290,18 +303,21 @@ int main(int argc, char** argv) {
                    uniform("grid", {double(field.cols()), double(field.rows())}, true),
                    uniform("lensSide", {1.0}, true)};
     lightshop::DiagnosticList diagnostics;
-    if (!rgba8.set_program_glsl(kBaseline, bi, diagnostics) || !baseline.set_program_glsl(kBaseline, bi, diagnostics) ||
+    if (!rgba8.set_program_glsl(kBaseline, bi, diagnostics) ||
+        !baseline.set_program_glsl(kBaseline, bi, diagnostics) ||
         !lightshop.set_program_source("refocus_bench.lsl", kProgram, diagnostics)) {
       std::cerr << lightshop::render_human(diagnostics.all(), lightshop.sources());
       return 1;
     }
     // The runtime's choice (LIGHTSHOP_LOOP_STATUS=attachment forces the attachment).
-    std::printf("loop status: %s\n", lightshop.loop_status_output() == compiler::LoopStatusOutput::StorageBuffer
-                                          ? "storage buffer"
-                                          : "R32I attachment");
-    std::printf("CPU ms per frame (process CPU time, llvmpipe's threads included) and wall ms; ratios on CPU time\n");
-    std::printf("%-7s %10s %10s %10s %9s %9s %9s %10s %10s\n", "lens", "RGBA8 cpu", "sRGB cpu", "LS cpu", "RGBA8 wall",
-                "LS wall", "LS/RGBA8", "LS/sRGB", "|LS-sRGB|");
+    std::printf("loop status: %s\n",
+                lightshop.loop_status_output() == compiler::LoopStatusOutput::StorageBuffer
+                    ? "storage buffer"
+                    : "R32I attachment");
+    std::printf(
+        "CPU ms per frame (process CPU time, llvmpipe's threads included) and wall ms; ratios on CPU time\n");
+    std::printf("%-7s %10s %10s %10s %9s %9s %9s %10s %10s\n", "lens", "RGBA8 cpu", "sRGB cpu", "LS cpu",
+                "RGBA8 wall", "LS wall", "LS/RGBA8", "LS/sRGB", "|LS-sRGB|");
     // LIGHTSHOP_BENCH_DUMP=FILE writes LightShop's GLSL as the driver gets it (for experiments);
     // LIGHTSHOP_BENCH_GLSL=FILE draws that file instead, with LightShop's interface;
     // LIGHTSHOP_BENCH_NO_STATUS=1 then leaves the loop status unattached and unread (for measuring
@@ -327,15 +343,17 @@ int main(int argc, char** argv) {
       lightshop.set_uniform("stepSize", {2.0 / side});
       // Interleaved rounds, the best of each kept, so that other load affects all alike.
       Timing r{1e30, 1e30}, b{1e30, 1e30}, l{1e30, 1e30};
-      auto best = [](Timing& into, Timing t) { into = {std::min(into.wall, t.wall), std::min(into.cpu, t.cpu)}; };
+      auto best = [](Timing& into, Timing t) {
+        into = {std::min(into.wall, t.wall), std::min(into.cpu, t.cpu)};
+      };
       for (int round = 0; round < rounds; ++round) {
         best(r, measure(rgba8, width, height, frames));
         best(b, measure(baseline, width, height, frames));
         best(l, measure(lightshop, width, height, frames));
       }
       double diff = max_difference(baseline.read_back(), lightshop.read_back());
-      std::printf("%-7d %10.1f %10.1f %10.1f %9.1f %9.1f %9.3f %9.3f %10.2e\n", side * side, r.cpu, b.cpu, l.cpu, r.wall,
-                  l.wall, l.cpu / r.cpu, l.cpu / b.cpu, diff);
+      std::printf("%-7d %10.1f %10.1f %10.1f %9.1f %9.1f %9.3f %9.3f %10.2e\n", side * side, r.cpu, b.cpu,
+                  l.cpu, r.wall, l.wall, l.cpu / r.cpu, l.cpu / b.cpu, diff);
       std::fflush(stdout);
     }
     if (psnr_side > 0) {
@@ -344,10 +362,12 @@ int main(int argc, char** argv) {
       baseline.set_uniform("lensSide", {double(psnr_side)});
       lightshop.set_uniform("stepSize", {2.0 / psnr_side});
       std::vector<float> expected = reference(field, f, width, height, psnr_side);
-      std::printf("PSNR against the CPU reference (linear light), %d lens samples: hand RGBA8 %.1f dB, hand sRGB %.1f dB, "
-                  "LightShop %.1f dB\n",
-                  psnr_side * psnr_side, psnr(rgba8.render(width, height), expected),
-                  psnr(baseline.render(width, height), expected), psnr(lightshop.render(width, height), expected));
+      std::printf(
+          "PSNR against the CPU reference (linear light), %d lens samples: hand RGBA8 %.1f dB, hand sRGB "
+          "%.1f dB, "
+          "LightShop %.1f dB\n",
+          psnr_side * psnr_side, psnr(rgba8.render(width, height), expected),
+          psnr(baseline.render(width, height), expected), psnr(lightshop.render(width, height), expected));
     }
   } catch (const rt::Error& e) {
     std::cerr << "refocus_bench: error[" << e.code() << "]: " << e.what() << "\n";

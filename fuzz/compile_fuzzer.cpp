@@ -13,7 +13,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   lightshop::SourceManager sources;
   lightshop::FileId id = sources.add("fuzz.lsl", std::string(reinterpret_cast<const char*>(data), size));
   compiler::CompileOptions options;
-  options.target = (size % 3 == 0) ? compiler::Target::Glsl330 : (size % 3 == 1) ? compiler::Target::GlslEs300 : compiler::Target::Glsl450;
+  options.target = (size % 3 == 0)   ? compiler::Target::Glsl330
+                   : (size % 3 == 1) ? compiler::Target::GlslEs300
+                                     : compiler::Target::Glsl450;
   compiler::CompileResult result = compiler::compile(sources, id, options);
   (void)lightshop::render_human(result.diagnostics.all(), sources, 50);
   (void)lightshop::render_json(result.diagnostics.all(), sources, 50);

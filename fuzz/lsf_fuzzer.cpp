@@ -15,7 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   namespace lf = lightshop::lightfield;
   // An in-memory regular file: no disk traffic, and the path form the library opens.
   static int fd = ::memfd_create("fuzz.lsf", 0);
-  if (fd < 0 || ::ftruncate(fd, 0) != 0 || ::pwrite(fd, data, size, 0) != static_cast<ssize_t>(size)) return 0;
+  if (fd < 0 || ::ftruncate(fd, 0) != 0 || ::pwrite(fd, data, size, 0) != static_cast<ssize_t>(size))
+    return 0;
   const std::string path = "/proc/self/fd/" + std::to_string(fd);
   try {
     lf::LsfInfo info = lf::read_lsf_info(path);

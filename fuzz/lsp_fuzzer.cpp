@@ -21,8 +21,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   lsp::ServerOptions options;
   options.debounce = std::chrono::milliseconds(0);
   options.scene_poll = std::chrono::milliseconds(0);
-  lsp::Server server([](const nlohmann::json& m) { (void)m.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); },
-                     options);
+  lsp::Server server(
+      [](const nlohmann::json& m) { (void)m.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); },
+      options);
   lsp::MessageReader reader(in);
   const auto now = lsp::Clock::now();
   for (int messages = 0; messages < 64; ++messages) {
@@ -32,8 +33,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       server.malformed(r.error);
     } else {
       nlohmann::json parsed = nlohmann::json::parse(r.body, nullptr, false);
-      if (parsed.is_discarded()) server.handle_raw(r.body, now);
-      else server.handle(parsed, now);
+      if (parsed.is_discarded())
+        server.handle_raw(r.body, now);
+      else
+        server.handle(parsed, now);
     }
     (void)server.flush(now);
     if (server.exit_requested()) break;

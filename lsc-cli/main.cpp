@@ -12,11 +12,11 @@
 #include <sstream>
 #include <string>
 
-#include "lightshop/compiler/vocabulary.h"
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/compiler/format.h"
 #include "lightshop/compiler/tokens.h"
+#include "lightshop/compiler/vocabulary.h"
 #include "lightshop/input/command_line.h"
 #include "lightshop/input/read_file.h"
 #include "lightshop/input/write_file.h"
@@ -67,14 +67,16 @@ constexpr const char* kUsage =
     "exit status: 0 success, 1 the program has errors, 2 usage or I/O error\n";
 
 int usage_error(const std::string& message) {
-  std::cerr << "lsc: error: " << message << "\n" << "Try 'lsc --help' for more information.\n";
+  std::cerr << "lsc: error: " << message << "\n"
+            << "Try 'lsc --help' for more information.\n";
   return 2;
 }
 
 // A program is read only from a regular file of at most 16 MiB (the compiler's own limit):
 // never a FIFO, a device or a folder. On failure, says why on stderr.
 std::optional<std::string> read_file(const std::string& path, const char* what) {
-  lightshop::input::ReadResult r = lightshop::input::read_regular_file(path, lightshop::input::kMaxTextFileBytes);
+  lightshop::input::ReadResult r =
+      lightshop::input::read_regular_file(path, lightshop::input::kMaxTextFileBytes);
   if (r) return std::move(r.text);
   std::cerr << path << ": error: cannot read the " << what << ": " << r.message << "\n";
   return std::nullopt;
@@ -95,13 +97,16 @@ std::optional<std::string> read_stdin() {
 }
 
 // Lexing (E00xx) and parsing (E01xx) codes: docs/diagnostics.md.
-bool is_syntax_code(std::string_view code) { return code.rfind("E00", 0) == 0 || code.rfind("E01", 0) == 0; }
+bool is_syntax_code(std::string_view code) {
+  return code.rfind("E00", 0) == 0 || code.rfind("E01", 0) == 0;
+}
 
 // True when `output` names the same file as `input` (also through links): writing it would
 // replace an input.
 bool same_file(const std::string& output, const std::string& input) {
   if (output.empty() || input.empty() || output == "-" || input == "-") return false;
-  struct stat a{}, b{};
+  struct stat a {
+  }, b{};
   if (::stat(output.c_str(), &a) != 0 || ::stat(input.c_str(), &b) != 0) return false;
   return a.st_dev == b.st_dev && a.st_ino == b.st_ino;
 }
@@ -148,7 +153,8 @@ int main(int argc, char** argv) {
       auto v = value("--target");
       if (!v) return usage_error("--target needs a value");
       auto t = compiler::parse_target(*v);
-      if (!t) return usage_error("unknown target '" + *v + "' (expected glsl330, glsl450, glsles300 or spirv)");
+      if (!t)
+        return usage_error("unknown target '" + *v + "' (expected glsl330, glsl450, glsles300 or spirv)");
       options.target = *t;
     } else if (a == "-o" || (a.rfind("-o", 0) == 0 && a.size() > 2 && a[2] != '-')) {
       if (a == "-o") {
@@ -164,7 +170,8 @@ int main(int argc, char** argv) {
       options.check_only = true;
     } else if (is("--diagnostics")) {
       auto v = value("--diagnostics");
-      if (!v || (*v != "human" && *v != "json")) return usage_error("--diagnostics must be 'human' or 'json'");
+      if (!v || (*v != "human" && *v != "json"))
+        return usage_error("--diagnostics must be 'human' or 'json'");
       diagnostics_format = *v;
     } else if (is("--max-errors")) {
       auto v = value("--max-errors");
@@ -188,7 +195,8 @@ int main(int argc, char** argv) {
       in_place = true;
     } else if (is("--color")) {
       auto v = value("--color");
-      if (!v || (*v != "auto" && *v != "always" && *v != "never")) return usage_error("--color must be auto, always or never");
+      if (!v || (*v != "auto" && *v != "always" && *v != "never"))
+        return usage_error("--color must be auto, always or never");
       color = *v;
     } else if (a == "-") {
       if (!input.empty()) return usage_error("more than one input file");
@@ -217,15 +225,19 @@ int main(int argc, char** argv) {
   // compile.
   for (const std::string* out : {&output, &interface_path})
     if (!out->empty() && *out != "-" && !options.check_only)
-      if (std::string why = lightshop::input::output_problem(*out); !why.empty()) return output_error(*out, why);
+      if (std::string why = lightshop::input::output_problem(*out); !why.empty())
+        return output_error(*out, why);
 
   lightshop::SourceManager sources;
-  bool use_color = color == "always" || (color == "auto" && ::isatty(2) && std::getenv("NO_COLOR") == nullptr);
+  bool use_color =
+      color == "always" || (color == "auto" && ::isatty(2) && std::getenv("NO_COLOR") == nullptr);
   // With --diagnostics json the list is printed even when empty (`{"diagnostics":[]}`), so that
   // a reader always finds a document.
   auto report = [&](const lightshop::DiagnosticList& list) {
-    if (diagnostics_format == "json") std::cerr << lightshop::render_json(list.all(), sources, max_errors);
-    else if (!list.all().empty()) std::cerr << lightshop::render_human(list.all(), sources, max_errors, use_color);
+    if (diagnostics_format == "json")
+      std::cerr << lightshop::render_json(list.all(), sources, max_errors);
+    else if (!list.all().empty())
+      std::cerr << lightshop::render_human(list.all(), sources, max_errors, use_color);
   };
   if (input != "-" && lightshop::input::regular_file_problem(input).empty()) {
     // A program over the size limit is the program's error (E0005, exit 1), as lsrender reports
@@ -320,7 +332,8 @@ int main(int argc, char** argv) {
       auto it = std::find_if(result.interface.uniforms.begin(), result.interface.uniforms.end(),
                              [&](const compiler::UniformInfo& u) { return u.name == value.name; });
       if (it == result.interface.uniforms.end()) continue;  // one scene may serve several programs
-      if (!lightshop::scene::check_uniform_value(*it, value.values, value.span, all, value.is_bool)) result.ok = false;
+      if (!lightshop::scene::check_uniform_value(*it, value.values, value.span, all, value.is_bool))
+        result.ok = false;
     }
   }
   report(all);

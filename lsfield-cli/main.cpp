@@ -4,22 +4,22 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-#include <algorithm>
-#include <memory>
 
+#include "lightshop/compiler/vocabulary.h"
 #include "lightshop/input/progress.h"
 #include "lightshop/lightfield/depth.h"
 #include "lightshop/lightfield/depth_estimate.h"
-#include "lightshop/compiler/vocabulary.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/import.h"
 #include "lightshop/lightfield/io.h"
@@ -100,7 +100,9 @@ lf::Progress progress_for(const std::string& label) {
   };
 }
 
-void report_written(const fs::path& path) { lightshop::input::report_written("lsfield", path, g_quiet); }
+void report_written(const fs::path& path) {
+  lightshop::input::report_written("lsfield", path, g_quiet);
+}
 
 // "17x9": two decimal numbers of at most six digits around `sep`.
 bool parse_pair(const std::string& text, char sep, int& a, int& b) {
@@ -173,8 +175,12 @@ void write_output(const lf::LightField& field, const fs::path& out, const lf::Ma
   report_written(out);
 }
 
-nlohmann::json vec(lf::Vec2 v) { return nlohmann::json::array({v.x, v.y}); }
-nlohmann::json vec(lf::Vec3 v) { return nlohmann::json::array({v.x, v.y, v.z}); }
+nlohmann::json vec(lf::Vec2 v) {
+  return nlohmann::json::array({v.x, v.y});
+}
+nlohmann::json vec(lf::Vec3 v) {
+  return nlohmann::json::array({v.x, v.y, v.z});
+}
 
 struct Info {
   lf::Manifest manifest;
@@ -231,7 +237,8 @@ Info describe(const fs::path& path, const std::string& format) {
     if (li.has_depth) info.depth = depth_summary(lf::load_lsf(path), "plane");
     return info;
   }
-  if (format.empty() && fs::is_directory(path, ec) && fs::exists(fs::symlink_status(path / "lightfield.toml", ec))) {
+  if (format.empty() && fs::is_directory(path, ec) &&
+      fs::exists(fs::symlink_status(path / "lightfield.toml", ec))) {
     // The manifest and every view's header (views are not decoded): each view must exist, be a
     // regular file, have an image header and the first view's size. Every problem is reported.
     info.manifest = lf::read_manifest((path / "lightfield.toml").string());
@@ -249,8 +256,9 @@ Info describe(const fs::path& path, const std::string& format) {
             } else if (vh.width != first->width || vh.height != first->height) {
               throw lf::Error(lf::ErrorKind::data, lf::codes::image_size, view.string(),
                               "view (col " + std::to_string(c) + ", row " + std::to_string(r) + ") is " +
-                                  std::to_string(vh.width) + "x" + std::to_string(vh.height) + ", the first view " +
-                                  std::to_string(first->width) + "x" + std::to_string(first->height));
+                                  std::to_string(vh.width) + "x" + std::to_string(vh.height) +
+                                  ", the first view " + std::to_string(first->width) + "x" +
+                                  std::to_string(first->height));
             }
           } catch (const lf::Error& e) {
             info.problems.push_back(e.what());
@@ -267,7 +275,7 @@ Info describe(const fs::path& path, const std::string& format) {
     info.width = h.width;
     info.height = h.height;
     lf::Encoding e = info.manifest.content == lf::Content::color && h.eight_bit ? lf::Encoding::rgba8
-                                                                               : lf::Encoding::rgba32f;
+                                                                                : lf::Encoding::rgba32f;
     info.encoding = lf::to_string(e);
     info.bytes = lf::layer_bytes(e, h.width, h.height) *
                  static_cast<std::uint64_t>(info.manifest.geometry.view_count()) *
@@ -353,8 +361,7 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", g_quiet, "no progress and no `wrote FILE` lines");
   app.fallthrough();  // -q after the subcommand too
 
-  std::string src, out, format, grid, pattern, parameters, encoding, views, size, center,
-      parameterization;
+  std::string src, out, format, grid, pattern, parameters, encoding, views, size, center, parameterization;
   bool json = false, list = false;
   double viewcone = lf::kQuiltViewConeDegrees, ior = 1.5, radius = 1;
   int samples = 3;
@@ -374,7 +381,9 @@ int main(int argc, char** argv) {
   imp->add_option("--grid", grid, "views as CxR (quilt, grid)");
   imp->add_option("--pattern", pattern, "grid: file names, e.g. img_{row:02}_{col:02}.png");
   imp->add_option("--parameters", parameters, "hci: parameters.cfg (default: SRC/parameters.cfg)");
-  imp->add_option("--viewcone", viewcone, "quilt: view cone in degrees (default 35; quilts LightShop wrote carry their own geometry)");
+  imp->add_option(
+      "--viewcone", viewcone,
+      "quilt: view cone in degrees (default 35; quilts LightShop wrote carry their own geometry)");
   imp->add_flag("--fast", g_fast_bc, "bc1/bc3: range fit, ~8x faster, ~2.6 dB lower PSNR");
   imp->add_option("--encoding", encoding, ".lsf output: rgba8 | bc1 | bc3 | rgba16f | rgba32f");
   // rgbd (docs/depth.md, "RGB-D in"); the defaults are RgbdOptions'.
@@ -382,11 +391,13 @@ int main(int argc, char** argv) {
   std::string rgbd_depth, depth_curve;
   double baseline = rgbd_defaults.baseline, fov = rgbd_defaults.fov_degrees, focus = rgbd_defaults.focus,
          near_depth = rgbd_defaults.near_depth, far_depth = rgbd_defaults.far_depth;
-  imp->add_option("--depth", rgbd_depth, "rgbd: the depth map as its own image (default: the photo's right half)");
+  imp->add_option("--depth", rgbd_depth,
+                  "rgbd: the depth map as its own image (default: the photo's right half)");
   imp->add_option("--views", views, "rgbd: CxR views (default 9x9)");
   imp->add_option("--baseline", baseline, "rgbd: width and height of the camera rectangle (default 0.1)");
   imp->add_option("--fov", fov, "rgbd: the photo's horizontal field of view, degrees (default 60)");
-  imp->add_option("--focus", focus, "rgbd: distance of the zero-parallax plane (default: the depth of mid grey)");
+  imp->add_option("--focus", focus,
+                  "rgbd: distance of the zero-parallax plane (default: the depth of mid grey)");
   imp->add_option("--near", near_depth, "rgbd: the depth white maps to (default 0.75)");
   imp->add_option("--far", far_depth, "rgbd: the depth black maps to (default 1.5)");
   imp->add_option("--depth-curve", depth_curve, "rgbd: inverse (grey linear in 1/depth, default) | linear")
@@ -405,7 +416,8 @@ int main(int argc, char** argv) {
   exp->add_option("KIND", export_kind, "quilt")->required()->check(CLI::IsMember({"quilt"}));
   exp->add_option("SRC", src, "light field")->required();
   exp->add_option("-o,--output", out, "output image (the _qs suffix is added)")->required();
-  exp->add_option("--grid", grid, "quilt tiles as CxR, C*R = the views of the middle row (default: nearest to square)");
+  exp->add_option("--grid", grid,
+                  "quilt tiles as CxR, C*R = the views of the middle row (default: nearest to square)");
   exp->add_option("--format", format, "import format for sources without a manifest")
       ->check(CLI::IsMember({"stanford", "hci", "quilt", "grid"}));
 
@@ -425,9 +437,13 @@ int main(int argc, char** argv) {
   std::string disparity_range;
   double depth_step = 0.05;
   int threads = 0;
-  auto* depth = app.add_subcommand("depth", "estimate depth: per-view depth (.lsf, folder) or the centre view's disparity (.pfm)");
+  auto* depth = app.add_subcommand(
+      "depth", "estimate depth: per-view depth (.lsf, folder) or the centre view's disparity (.pfm)");
   depth->add_option("SRC", src, "light field (two-plane, colour)")->required();
-  depth->add_option("-o,--output", out, "output .lsf or folder (with depth), or .pfm (centre disparity, HCI convention)")->required();
+  depth
+      ->add_option("-o,--output", out,
+                   "output .lsf or folder (with depth), or .pfm (centre disparity, HCI convention)")
+      ->required();
   depth->add_option("--disparity", disparity_range, "MIN,MAX pixels per view step searched (default -4,4)");
   depth->add_option("--step", depth_step, "disparity step between labels (default 0.05)");
   depth->add_option("--threads", threads, "worker threads (default: every core)");
@@ -468,8 +484,8 @@ int main(int argc, char** argv) {
         break;
       }
     }
-    std::fprintf(stderr, "lsfield: error[%s]: %s\nTry 'lsfield --help' for more information.\n", lf::codes::usage,
-                 msg.c_str());
+    std::fprintf(stderr, "lsfield: error[%s]: %s\nTry 'lsfield --help' for more information.\n",
+                 lf::codes::usage, msg.c_str());
     return 2;
   }
 
@@ -494,7 +510,8 @@ int main(int argc, char** argv) {
         o.rgbd.linear = depth_curve == "linear";
         refuse_overwriting(out, rgbd_depth);
       } else {
-        for (const char* name : {"--depth", "--views", "--baseline", "--fov", "--focus", "--near", "--far", "--depth-curve"})
+        for (const char* name :
+             {"--depth", "--views", "--baseline", "--fov", "--focus", "--near", "--far", "--depth-curve"})
           if (imp->count(name)) usage_error(std::string("`") + name + "` applies to `import rgbd` only");
       }
       o.progress = progress_for("importing");
@@ -553,7 +570,8 @@ int main(int argc, char** argv) {
         auto comma = disparity_range.find(',');
         char* e1 = nullptr;
         char* e2 = nullptr;
-        std::string a = disparity_range.substr(0, comma), b = comma == std::string::npos ? "" : disparity_range.substr(comma + 1);
+        std::string a = disparity_range.substr(0, comma),
+                    b = comma == std::string::npos ? "" : disparity_range.substr(comma + 1);
         o.disparity_min = std::strtod(a.c_str(), &e1);
         o.disparity_max = std::strtod(b.c_str(), &e2);
         if (comma == std::string::npos || a.empty() || b.empty() || *e1 || *e2)
@@ -563,7 +581,8 @@ int main(int argc, char** argv) {
       o.threads = threads;
       if (threads < 0 || threads > 256) usage_error("`--threads` must be 0..256");
       const bool pfm = fs::path(out).extension() == ".pfm";
-      if (!pfm && !encoding.empty() && !lf::is_lsf_path(out)) usage_error("--encoding applies to .lsf outputs only");
+      if (!pfm && !encoding.empty() && !lf::is_lsf_path(out))
+        usage_error("--encoding applies to .lsf outputs only");
       lf::LoadOptions lo;
       lo.format = format;
       lo.progress = progress_for("loading");
@@ -571,7 +590,8 @@ int main(int argc, char** argv) {
       // The estimate reports its stages ("cost", "smooth"); each gets a line of its own.
       auto stage_progress = std::make_shared<std::pair<std::string, lf::Progress>>();
       o.progress = [stage_progress](const std::string& stage, int done, int total) {
-        if (stage_progress->first != stage) *stage_progress = {stage, progress_for("estimating depth: " + stage)};
+        if (stage_progress->first != stage)
+          *stage_progress = {stage, progress_for("estimating depth: " + stage)};
         if (stage_progress->second) stage_progress->second(done, total);
       };
       lf::DisparityMap d = lf::estimate_disparity(field, o);

@@ -19,10 +19,10 @@
 #include <utility>
 #include <vector>
 
-#include "lightshop/compiler/tokens.h"
-#include "lightshop/compiler/vocabulary.h"
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
+#include "lightshop/compiler/tokens.h"
+#include "lightshop/compiler/vocabulary.h"
 #include "lightshop/input/command_line.h"
 #include "lightshop/input/read_file.h"
 #include "lightshop/input/write_file.h"
@@ -114,7 +114,7 @@ struct Options {
   bool quiet = false;
   bool color = false;
   float mouse[4] = {0, 0, 0, 0};
-  std::vector<int> keys;  // LI_KEY_* codes held
+  std::vector<int> keys;            // LI_KEY_* codes held
   lsrender::OutputOptions outputs;  // --depth, --quilt, --viewcone, --shard (outputs.h)
 };
 
@@ -128,7 +128,8 @@ bool parse_double(const std::string& s, double& out) {
   }
 }
 
-void print_diagnostics(const lightshop::DiagnosticList& diagnostics, const lightshop::SourceManager& sources, bool color) {
+void print_diagnostics(const lightshop::DiagnosticList& diagnostics, const lightshop::SourceManager& sources,
+                       bool color) {
   if (!diagnostics.all().empty()) std::cerr << lightshop::render_human(diagnostics.all(), sources, 20, color);
 }
 
@@ -141,7 +142,8 @@ bool parse_mouse(const std::string& text, float mouse[4]) {
   parts.push_back(text.substr(begin));
   double x = 0, y = 0;
   int buttons = 0;
-  if (parts.size() < 2 || parts.size() > 3 || !parse_double(parts[0], x) || !parse_double(parts[1], y)) return false;
+  if (parts.size() < 2 || parts.size() > 3 || !parse_double(parts[0], x) || !parse_double(parts[1], y))
+    return false;
   if (parts.size() == 3 && (!parse_int(parts[2], buttons) || buttons > 3)) return false;
   mouse[0] = static_cast<float>(x);
   mouse[1] = static_cast<float>(y);
@@ -162,7 +164,8 @@ std::optional<int> key_code(const std::string& name) {
 std::string key_names() {
   std::string names;
   for (const compiler::BuiltinInfo& b : compiler::builtin_info())
-    if (b.is_constant && b.name.starts_with(kKeyPrefix)) names += (names.empty() ? "" : " ") + b.name.substr(kKeyPrefix.size());
+    if (b.is_constant && b.name.starts_with(kKeyPrefix))
+      names += (names.empty() ? "" : " ") + b.name.substr(kKeyPrefix.size());
   return names;
 }
 
@@ -196,7 +199,9 @@ std::map<FileIdentity, fs::path> input_files(const Options& o) {
 }
 
 volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
+void on_signal(int) {
+  g_stop = 1;
+}
 
 // Loads the scene and the program and applies --camera / --set. False: diagnostics printed.
 // `R` is runtime::Renderer (GL) or runtime::CpuRenderer.
@@ -314,28 +319,33 @@ int main(int argc, char** argv) {
     } else if (a == "--size") {
       if (!value(v)) return usage_error("--size needs WxH");
       size_t x = v.find('x');
-      if (x == std::string::npos || !parse_int(v.substr(0, x), o.width) || !parse_int(v.substr(x + 1), o.height) ||
-          o.width < 1 || o.height < 1)
+      if (x == std::string::npos || !parse_int(v.substr(0, x), o.width) ||
+          !parse_int(v.substr(x + 1), o.height) || o.width < 1 || o.height < 1)
         return usage_error("--size must be WxH with positive integers, e.g. 512x512 (got `" + v + "`)");
       if (o.width > runtime::kMaxOutputSide || o.height > runtime::kMaxOutputSide)
-        return usage_error("--size " + v + " is larger than the limit of " + std::to_string(runtime::kMaxOutputSide) +
-                           " pixels a side");
+        return usage_error("--size " + v + " is larger than the limit of " +
+                           std::to_string(runtime::kMaxOutputSide) + " pixels a side");
     } else if (a == "--camera") {
       if (!value(o.camera)) return usage_error("--camera needs a camera name");
     } else if (a == "--set") {
       if (!value(v)) return usage_error("--set needs NAME=VALUE");
       size_t eq = v.find('=');
-      if (eq == std::string::npos || eq == 0) return usage_error("--set must be NAME=VALUE (got `" + v + "`)");
+      if (eq == std::string::npos || eq == 0)
+        return usage_error("--set must be NAME=VALUE (got `" + v + "`)");
       o.sets.emplace_back(v.substr(0, eq), v.substr(eq + 1));
     } else if (a == "--mouse") {
       if (!value(v)) return usage_error("--mouse needs X,Y or X,Y,BUTTONS");
       if (!parse_mouse(v, o.mouse))
-        return usage_error("--mouse must be X,Y or X,Y,BUTTONS: pixels from the lower-left and 0-3 (1 left, 2 right), "
-                           "e.g. 100,50,1 (got `" + v + "`)");
+        return usage_error(
+            "--mouse must be X,Y or X,Y,BUTTONS: pixels from the lower-left and 0-3 (1 left, 2 right), "
+            "e.g. 100,50,1 (got `" +
+            v + "`)");
     } else if (a == "--key") {
       if (!value(v)) return usage_error("--key needs a key name such as A or SPACE");
       std::optional<int> code = key_code(v);
-      if (!code) return usage_error("unknown key `" + v + "` (an LI_KEY_* name without the prefix: " + key_names() + ")");
+      if (!code)
+        return usage_error("unknown key `" + v + "` (an LI_KEY_* name without the prefix: " + key_names() +
+                           ")");
       o.keys.push_back(*code);
     } else if (a == "--time") {
       if (!value(v) || !parse_double(v, o.time)) return usage_error("--time needs a number of seconds");
@@ -343,29 +353,34 @@ int main(int argc, char** argv) {
       if (!value(v)) return usage_error("--frames needs A-B");
       size_t dash = v.find('-');
       int first = 0, last = 0;
-      if (dash == std::string::npos || !parse_int(v.substr(0, dash), first) || !parse_int(v.substr(dash + 1), last) ||
-          last < first)
+      if (dash == std::string::npos || !parse_int(v.substr(0, dash), first) ||
+          !parse_int(v.substr(dash + 1), last) || last < first)
         return usage_error("--frames must be A-B with 0 <= A <= B (got `" + v + "`)");
       o.frames = {first, last};
     } else if (a == "--fps") {
-      if (!value(v) || !parse_double(v, o.fps) || o.fps <= 0) return usage_error("--fps needs a positive number");
+      if (!value(v) || !parse_double(v, o.fps) || o.fps <= 0)
+        return usage_error("--fps needs a positive number");
     } else if (a == "--overwrite") {
       o.overwrite = true;
     } else if (a == "--backend") {
       if (!value(v)) return usage_error("--backend needs egl, osmesa or cpu");
       auto b = runtime::parse_backend(v);
       o.cpu = v == "cpu";
-      if (!o.cpu && (!b || *b == runtime::Backend::Window)) return usage_error("unknown backend `" + v + "` (egl, osmesa or cpu)");
+      if (!o.cpu && (!b || *b == runtime::Backend::Window))
+        return usage_error("unknown backend `" + v + "` (egl, osmesa or cpu)");
       if (b) o.backend = *b;
     } else if (a == "--trace") {
       if (!value(v)) return usage_error("--trace needs X,Y");
       size_t comma = v.find(',');
       int x = 0, y = 0;
-      if (comma == std::string::npos || !parse_int(v.substr(0, comma), x) || !parse_int(v.substr(comma + 1), y))
-        return usage_error("--trace must be X,Y with pixel coordinates from the lower-left (got `" + v + "`)");
+      if (comma == std::string::npos || !parse_int(v.substr(0, comma), x) ||
+          !parse_int(v.substr(comma + 1), y))
+        return usage_error("--trace must be X,Y with pixel coordinates from the lower-left (got `" + v +
+                           "`)");
       o.trace = {x, y};
     } else if (a == "--trace-format") {
-      if (!value(v) || (v != "text" && v != "json")) return usage_error("--trace-format must be text or json");
+      if (!value(v) || (v != "text" && v != "json"))
+        return usage_error("--trace-format must be text or json");
       o.trace_json = v == "json";
     } else if (a == "--bench") {
       if (!value(v) || !parse_int(v, o.bench) || o.bench < 1 || o.bench > 100000)
@@ -381,7 +396,9 @@ int main(int argc, char** argv) {
     } else if (a == "-q" || a == "--quiet") {
       o.quiet = true;
     } else if (a.size() > 1 && a[0] == '-') {
-      return usage_error("unknown option `" + a + "`" + lightshop::compiler::option_suggestion(a, std::string(kUsage) + lsrender::kOutputUsage));
+      return usage_error(
+          "unknown option `" + a + "`" +
+          lightshop::compiler::option_suggestion(a, std::string(kUsage) + lsrender::kOutputUsage));
     } else {
       positional.push_back(a);
     }
@@ -417,9 +434,11 @@ int main(int argc, char** argv) {
     // A program where the scene goes (the order swapped) would be read as TOML, and its first
     // line reported as a TOML error.
     if (o.scene.extension() == ".lsl")
-      return usage_error("`" + o.scene.string() + "` is a program, where the scene goes: the order is SCENE.toml SHADER.lsl" +
-                         (o.shader.extension() == ".toml" ? " (here: " + o.shader.string() + " " + o.scene.string() + ")"
-                                                          : std::string()));
+      return usage_error("`" + o.scene.string() +
+                         "` is a program, where the scene goes: the order is SCENE.toml SHADER.lsl" +
+                         (o.shader.extension() == ".toml"
+                              ? " (here: " + o.shader.string() + " " + o.scene.string() + ")"
+                              : std::string()));
   } else {
     return usage_error("expected SCENE.toml and SHADER.lsl (or only SHADER.lsl)");
   }
@@ -427,18 +446,22 @@ int main(int argc, char** argv) {
   if (o.trace) {
     if (o.trace->first >= o.width || o.trace->second >= o.height)
       return usage_error("--trace " + std::to_string(o.trace->first) + "," + std::to_string(o.trace->second) +
-                         " is outside the " + std::to_string(o.width) + "x" + std::to_string(o.height) + " output");
+                         " is outside the " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                         " output");
     if (!o.output.empty() || o.frames || o.bench || o.watch)
-      return usage_error("--trace prints one pixel's trace; it cannot be combined with -o, --frames, --bench or --watch");
+      return usage_error(
+          "--trace prints one pixel's trace; it cannot be combined with -o, --frames, --bench or --watch");
   }
-  if (o.cpu && o.watch) return usage_error("--watch needs a window: it cannot be combined with --backend cpu");
+  if (o.cpu && o.watch)
+    return usage_error("--watch needs a window: it cannot be combined with --backend cpu");
   if (o.output.empty() && o.bench == 0 && !o.watch && !o.trace) return usage_error("-o OUT is required");
   const bool video = !o.output.empty() && runtime::video_format(o.output);
   if (!o.output.empty() && !video && !o.outputs.aov_depth && !runtime::is_supported_image_path(o.output))
     return usage_error("cannot tell the image type of `" + o.output +
                        "` (use .png, .jpg, .tif or .exr, or .mp4, .webm or .gif for a video)");
   if (video) {
-    if (o.bench || o.watch || o.trace) return usage_error("a video output cannot be combined with --bench or --watch");
+    if (o.bench || o.watch || o.trace)
+      return usage_error("a video output cannot be combined with --bench or --watch");
   } else if (o.frames) {
     size_t at = 0, length = 0;
     int width = 0;
@@ -456,7 +479,8 @@ int main(int argc, char** argv) {
   o.outputs.fps = o.fps;
   o.outputs.overwrite = o.overwrite;
   o.outputs.quiet = o.quiet;
-  if (std::string why = lsrender::check_outputs(o.outputs, o.bench > 0 || o.watch); !why.empty()) return usage_error(why);
+  if (std::string why = lsrender::check_outputs(o.outputs, o.bench > 0 || o.watch); !why.empty())
+    return usage_error(why);
   // A sequence makes its folders as it goes; a single image or a video needs its folder.
   if (!o.output.empty() && (!o.frames || video)) {
     fs::path parent = fs::path(o.output).parent_path();

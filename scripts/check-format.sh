@@ -1,8 +1,6 @@
 #!/usr/bin/env bash
-# Checks that the C++ sources follow .clang-format (clang-format 14). Files not yet reformatted
-# are listed in .clang-format-pending: they are reformatted when next changed in earnest and
-# taken off the list, which only shrinks. Every other file, and every new one, must be formatted.
-# `--fix` formats the files it would reject (and takes formatted files off the list).
+# Checks that every C++ source follows .clang-format (clang-format 14), with no exemptions.
+# `--fix` formats the files it would reject.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 format=$(command -v clang-format-14 || command -v clang-format || true)
@@ -17,21 +15,10 @@ if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
 else
   mapfile -t files < <(find . -path ./build -prune -o \( -name '*.cpp' -o -name '*.h' \) -print | sed 's|^\./||' | sort)
 fi
-declare -A pending=()
-if [ -f .clang-format-pending ]; then
-  while IFS= read -r line; do
-    [[ -z "$line" || "$line" == \#* ]] || pending["$line"]=1
-  done < .clang-format-pending
-fi
 bad=0
-formatted_pending=()
 for f in "${files[@]}"; do
   [ -f "$f" ] || continue
-  if "$format" --dry-run -Werror "$f" >/dev/null 2>&1; then
-    [ -n "${pending[$f]:-}" ] && formatted_pending+=("$f")
-    continue
-  fi
-  [ -n "${pending[$f]:-}" ] && continue
+  "$format" --dry-run -Werror "$f" >/dev/null 2>&1 && continue
   if $fix; then
     "$format" -i "$f"
     echo "formatted $f"
@@ -40,11 +27,4 @@ for f in "${files[@]}"; do
     bad=1
   fi
 done
-if [ ${#formatted_pending[@]} -gt 0 ]; then
-  if $fix; then
-    for f in "${formatted_pending[@]}"; do sed -i "\|^$f\$|d" .clang-format-pending; echo "off the pending list: $f"; done
-  else
-    echo "note: now formatted, take off .clang-format-pending: ${formatted_pending[*]}"
-  fi
-fi
 exit $bad

@@ -8,5 +8,5 @@ foreach(dir ${test_dirs})
   add_subdirectory(${dir})
 endforeach()
 
-# The C++ sources follow .clang-format (files still on .clang-format-pending excepted).
+# Every C++ source follows .clang-format.
 add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)

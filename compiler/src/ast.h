@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
+#include "lightshop/compiler/tokens.h"
 #include "lightshop/diagnostics/diagnostics.h"
 #include "lightshop/diagnostics/source.h"
-#include "lightshop/compiler/tokens.h"
 #include "operators.h"
 #include "types.h"
 
@@ -22,19 +22,28 @@ struct SymbolInfo;  // checker.h
 
 struct TypeSyntax {
   Span span;
-  std::string_view name;     // empty for an error
+  std::string_view name;       // empty for an error
   Expr* array_size = nullptr;  // `LtFloat[4]`
   bool is_array = false;
 };
 
 enum class ExprKind {
-  Error, IntLiteral, FloatLiteral, BoolLiteral, Name, Unary, Binary, Assign, Ternary,
+  Error,
+  IntLiteral,
+  FloatLiteral,
+  BoolLiteral,
+  Name,
+  Unary,
+  Binary,
+  Assign,
+  Ternary,
   Call,       // name(args)
   Construct,  // Type(args), Type[N](args)
   Member,     // base.name (fields, swizzles, .length)
   Index,      // base[index]
-  PostIncrement, PreIncrement,  // op is Increment or Decrement
-  ArrayLength  // base.length()
+  PostIncrement,
+  PreIncrement,  // op is Increment or Decrement
+  ArrayLength    // base.length()
 };
 
 // Nodes live in their Module's arena (a monotonic buffer): allocating is a pointer bump and
@@ -50,7 +59,7 @@ struct Expr {
   // Unary, Binary, the increments: the operator; Assign: the compound's operator (`+=` is Add),
   // Op::None for a plain `=`.
   Op op = Op::None;
-  Span name_span;         // Call/Member: the identifier
+  Span name_span;  // Call/Member: the identifier
   ExprList operands;
   TypeSyntax construct_type;  // Construct
   // Levels of the tree below and including this node; the parser bounds it
@@ -71,7 +80,20 @@ struct Expr {
   } checked;
 };
 
-enum class StmtKind { Error, Block, Declaration, Expression, If, For, While, DoWhile, Break, Continue, Return, Empty };
+enum class StmtKind {
+  Error,
+  Block,
+  Declaration,
+  Expression,
+  If,
+  For,
+  While,
+  DoWhile,
+  Break,
+  Continue,
+  Return,
+  Empty
+};
 
 // Design metadata after a uniform's declarator, OSL's parameter metadata:
 // `[[ float min = 0, float max = 4, string label = "Focus" ]]`. The parser keeps what is written;
@@ -82,9 +104,9 @@ struct MetadataEntry {
   std::string_view name;
   Span name_span;
   enum class Value { Number, String, Bool, Missing } value_kind = Value::Missing;
-  double number = 0;     // Number (a leading `-` applied); Bool: 1 or 0
+  double number = 0;  // Number (a leading `-` applied); Bool: 1 or 0
   bool is_integer = false;
-  std::string text;      // String: the contents, escapes resolved
+  std::string text;  // String: the contents, escapes resolved
   Span value_span;
 };
 
@@ -100,7 +122,7 @@ struct Declarator {
   bool is_array = false;
   Expr* init = nullptr;
   const Metadata* metadata = nullptr;  // `[[ ... ]]` after the declarator
-  int symbol = -1;  // checker
+  int symbol = -1;                     // checker
 };
 
 struct Stmt {
@@ -113,9 +135,9 @@ struct Stmt {
   TypeSyntax type;
   std::pmr::vector<Declarator> declarators;
   // Expression / Return / conditions
-  Expr* expr = nullptr;  // Expression, Return value, If/While/DoWhile/For condition
-  Stmt* init = nullptr;  // For
-  Expr* step = nullptr;  // For
+  Expr* expr = nullptr;         // Expression, Return value, If/While/DoWhile/For condition
+  Stmt* init = nullptr;         // For
+  Expr* step = nullptr;         // For
   Stmt* then_branch = nullptr;  // If; loop bodies
   Stmt* else_branch = nullptr;
 };
@@ -189,7 +211,6 @@ struct Module {
 };
 
 // Parses the tokens (comments are skipped). Always returns a module; errors are diagnosed.
-
 
 // `text` is the file's text (the parser looks at line breaks when it recovers).
 std::unique_ptr<Module> parse(const std::vector<Token>& tokens, std::string_view text, FileId file,

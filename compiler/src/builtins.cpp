@@ -17,7 +17,9 @@ std::string BuiltinOverload::signature() const {
   return format_signature(result ? result->name : "?", name, shown);
 }
 
-bool Library::has_function(std::string_view name) const { return find(name) != nullptr; }
+bool Library::has_function(std::string_view name) const {
+  return find(name) != nullptr;
+}
 
 const std::vector<int>* Library::find(std::string_view name) const {
   auto it = by_name.find(name);

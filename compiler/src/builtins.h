@@ -33,7 +33,7 @@ struct BuiltinOverload {
   std::string doc;
   bool is_library = false;  // an Li function (not a GLSL math built-in)
   bool foldable = true;     // GLSL compilers evaluate it on constants (library.def `fold=no`)
-  bool widen = false;       // scalar arguments are written as vectors of the result's size (library.def `widen`)
+  bool widen = false;  // scalar arguments are written as vectors of the result's size (library.def `widen`)
   LightFieldUse holds = LightFieldUse::None;  // library.def `holds`
   FrameInput uses = FrameInput::None;         // library.def `uses`
   int64_t cost = 0;                           // weight in the complexity estimate (library.def `cost`)

@@ -10,8 +10,8 @@ namespace lightshop::compiler {
 CheckedTree::CheckedTree() = default;
 CheckedTree::~CheckedTree() = default;
 
-std::unique_ptr<CheckedTree> check_tree(const SourceManager& sources, FileId file, const CompileOptions& options,
-                                        DiagnosticList& diagnostics) {
+std::unique_ptr<CheckedTree> check_tree(const SourceManager& sources, FileId file,
+                                        const CompileOptions& options, DiagnosticList& diagnostics) {
   auto tree = std::make_unique<CheckedTree>();
   const SourceFile& source = sources.file(file);
   DiagnosticList local;

@@ -32,7 +32,7 @@ struct SymbolInfo {
   bool used = false;
   int function = -1;  // the function a local belongs to (symbol index), -1 for globals
   // Functions
-  FunctionDecl* decl = nullptr;     // the definition (or the prototype when there is none)
+  FunctionDecl* decl = nullptr;  // the definition (or the prototype when there is none)
   std::vector<const Type*> param_types;
   std::vector<ParamQualifier> param_qualifiers;
   std::vector<std::string> param_names;
@@ -59,8 +59,8 @@ struct CheckedProgram {
   std::set<int> used_builtins;      // indices into library.overloads of the overloads called
   // An integer `/`, `%`, `/=` or `%=` that is not folded: the writer emits kIntegerDivisionGlsl.
   bool divides_integers = false;
-  std::set<int> sample_lf_ids;      // constant ids given to LiSampleLF
-  std::set<int> warp_lf_ids;        // constant ids given to LiWarpRayLookup
+  std::set<int> sample_lf_ids;  // constant ids given to LiSampleLF
+  std::set<int> warp_lf_ids;    // constant ids given to LiWarpRayLookup
   // Constant ids given to LiSampleDepth: also in sample_lf_ids, since its snippet reads the light
   // field's uniforms as LiSampleLF's does (docs/glsl-interface.md, "Depth").
   std::set<int> depth_lf_ids;

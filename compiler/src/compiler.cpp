@@ -25,15 +25,21 @@ std::optional<Target> parse_target(std::string_view name) {
 
 std::string_view target_name(Target target) {
   switch (target) {
-    case Target::Glsl330: return "glsl330";
-    case Target::Glsl450: return "glsl450";
-    case Target::GlslEs300: return "glsles300";
-    case Target::SpirV: return "spirv";
+    case Target::Glsl330:
+      return "glsl330";
+    case Target::Glsl450:
+      return "glsl450";
+    case Target::GlslEs300:
+      return "glsles300";
+    case Target::SpirV:
+      return "spirv";
   }
   return "glsl450";
 }
 
-std::string_view version() { return LIGHTSHOP_VERSION; }
+std::string_view version() {
+  return LIGHTSHOP_VERSION;
+}
 
 namespace {
 
@@ -43,7 +49,8 @@ struct FrontEnd {
   std::unique_ptr<CheckedProgram> program;
 };
 
-FrontEnd run_front_end(const SourceManager& sources, FileId file, const CompileOptions& options, DiagnosticList& diagnostics) {
+FrontEnd run_front_end(const SourceManager& sources, FileId file, const CompileOptions& options,
+                       DiagnosticList& diagnostics) {
   FrontEnd fe;
   const SourceFile& source = sources.file(file);
   fe.tokens = lex(source, file, diagnostics);
@@ -82,7 +89,9 @@ CompileResult compile(const SourceManager& sources, FileId file, const CompileOp
     if (!v.ok) {
       Diagnostic& d = result.diagnostics.error(codes::kInternalGlslRejected, Span{file, 0, 0},
                                                "internal error: the generated GLSL was rejected by glslang");
-      d.notes.push_back(DiagnosticNote{Span{}, false, "this is a bug in LightShop, not in your program; please report it with the program"});
+      d.notes.push_back(DiagnosticNote{
+          Span{}, false,
+          "this is a bug in LightShop, not in your program; please report it with the program"});
       d.notes.push_back(DiagnosticNote{Span{}, false, "glslang said: " + v.log});
       return result;
     }
@@ -97,7 +106,8 @@ DiagnosticList map_driver_log(const std::string& log, const SourceManager& sourc
   const SourceFile& source = sources.file(file);
   DiagnosticList out;
   // string:line(column) or string(line), as the drivers print them.
-  static const std::regex location(R"((?:ERROR|WARNING|error|warning)?:?\s*(\d+)(?::(\d+)(?:\((\d+)\))?|\((\d+)\))\s*:?\s*(.*))");
+  static const std::regex location(
+      R"((?:ERROR|WARNING|error|warning)?:?\s*(\d+)(?::(\d+)(?:\((\d+)\))?|\((\d+)\))\s*:?\s*(.*))");
   std::istringstream lines(log);
   std::string line;
   std::vector<std::string> unplaced;
@@ -118,17 +128,22 @@ DiagnosticList map_driver_log(const std::string& log, const SourceManager& sourc
     }
     Diagnostic d;
     d.code = std::string(codes::kDriverRejected);
-    d.severity = line.find("arning") != std::string::npos && line.find("rror") == std::string::npos ? Severity::Warning : Severity::Error;
+    d.severity = line.find("arning") != std::string::npos && line.find("rror") == std::string::npos
+                     ? Severity::Warning
+                     : Severity::Error;
     d.message = "the GL driver rejected this line: " + message;
     // Columns of the generated text do not map back to the program; the line does: underline it.
     uint32_t begin = source.offset(uint32_t(line_number), 1);
     std::string_view text = source.line_text(uint32_t(line_number));
     size_t indent = text.find_first_not_of(" \t");
     if (indent == std::string_view::npos) indent = 0;
-    d.span = Span{file, begin + uint32_t(indent), begin + uint32_t(std::max<size_t>(text.size(), indent + 1))};
-    d.notes.push_back(DiagnosticNote{Span{}, false, "reported by the driver at line " + std::to_string(line_number) +
-                                                    (column ? ", column " + std::to_string(column) : "")});
-    d.notes.push_back(DiagnosticNote{Span{}, false, "this is a bug in LightShop: glslang accepted the program; please report it"});
+    d.span =
+        Span{file, begin + uint32_t(indent), begin + uint32_t(std::max<size_t>(text.size(), indent + 1))};
+    d.notes.push_back(DiagnosticNote{Span{}, false,
+                                     "reported by the driver at line " + std::to_string(line_number) +
+                                         (column ? ", column " + std::to_string(column) : "")});
+    d.notes.push_back(DiagnosticNote{
+        Span{}, false, "this is a bug in LightShop: glslang accepted the program; please report it"});
     out.add(d);
   }
   if (!unplaced.empty()) {
@@ -137,7 +152,8 @@ DiagnosticList map_driver_log(const std::string& log, const SourceManager& sourc
     d.span = Span{file, 0, 0};
     d.message = "the GL driver rejected the generated GLSL";
     for (const std::string& u : unplaced) d.notes.push_back(DiagnosticNote{Span{}, false, u});
-    d.notes.push_back(DiagnosticNote{Span{}, false, "this is a bug in LightShop: glslang accepted the program; please report it"});
+    d.notes.push_back(DiagnosticNote{
+        Span{}, false, "this is a bug in LightShop: glslang accepted the program; please report it"});
     out.add(d);
   }
   return out;
@@ -152,8 +168,10 @@ std::string interface_json(const ProgramInterface& iface) {
     ju["glsl_name"] = u.glsl_name;
     ju["type"] = u.type;
     ju["components"] = u.components;
-    if (u.default_value.empty()) ju["default"] = nullptr;
-    else ju["default"] = u.default_value;
+    if (u.default_value.empty())
+      ju["default"] = nullptr;
+    else
+      ju["default"] = u.default_value;
     ju["color"] = u.is_color;
     // Only what the program declares: a window picks its controls from this.
     nlohmann::json m = nlohmann::json::object();

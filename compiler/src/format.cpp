@@ -29,9 +29,9 @@ bool is_punct(const Token& t, std::string_view text) {
 }
 
 bool is_word(const Token& t) {
-  return t.kind == TokenKind::Identifier || t.kind == TokenKind::Keyword ||
-         t.kind == TokenKind::TypeName || t.kind == TokenKind::IntLiteral ||
-         t.kind == TokenKind::FloatLiteral || t.kind == TokenKind::StringLiteral;
+  return t.kind == TokenKind::Identifier || t.kind == TokenKind::Keyword || t.kind == TokenKind::TypeName ||
+         t.kind == TokenKind::IntLiteral || t.kind == TokenKind::FloatLiteral ||
+         t.kind == TokenKind::StringLiteral;
 }
 
 // Operators written with a space on both sides when binary: the binary operators, every
@@ -40,12 +40,13 @@ bool is_binary_operator(std::string_view p) {
   return p == "?" || p == ":" || binary_operator(p) || assignment_operator(p);
 }
 
-bool can_be_unary(std::string_view p) { return unary_operator(p).has_value(); }
+bool can_be_unary(std::string_view p) {
+  return unary_operator(p).has_value();
+}
 
 class Formatter {
  public:
-  Formatter(std::string_view text, const std::vector<Token>& tokens)
-      : text_(text), tokens_(tokens) {}
+  Formatter(std::string_view text, const std::vector<Token>& tokens) : text_(text), tokens_(tokens) {}
 
   std::string run() {
     for (size_t i = 0; i < tokens_.size(); ++i) {
@@ -67,8 +68,7 @@ class Formatter {
 
  private:
   size_t count_breaks(uint32_t begin, uint32_t end) const {
-    return static_cast<size_t>(
-        std::count(text_.begin() + begin, text_.begin() + std::max(begin, end), '\n'));
+    return static_cast<size_t>(std::count(text_.begin() + begin, text_.begin() + std::max(begin, end), '\n'));
   }
 
   void new_line(int extra_indent = 0, bool allow_blank = true) {
@@ -91,8 +91,7 @@ class Formatter {
   void comment(const Token& t) {
     std::string_view s = t.text;
     if (t.kind == TokenKind::LineComment) {
-      while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t'))
-        s.remove_suffix(1);
+      while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
     }
     if (out_.empty()) {
       emit(s);
@@ -118,9 +117,9 @@ class Formatter {
     bool close_brace = is_punct(t, "}");
     if (close_brace) indent_ = std::max(0, indent_ - 1);
 
-    bool joins_close = joined_close_ && (is_punct(t, ";") || is_punct(t, ",") || is_punct(t, ")") ||
-                                         (t.kind == TokenKind::Keyword &&
-                                          (t.text == "else" || t.text == "while")));
+    bool joins_close =
+        joined_close_ && (is_punct(t, ";") || is_punct(t, ",") || is_punct(t, ")") ||
+                          (t.kind == TokenKind::Keyword && (t.text == "else" || t.text == "while")));
     if (joins_close) {
       if (t.kind == TokenKind::Keyword) emit(" ");
     } else if (close_brace || need_break_) {
@@ -251,8 +250,8 @@ class Formatter {
   std::string_view text_;
   const std::vector<Token>& tokens_;
   std::string out_;
-  const Token* last_ = nullptr;      // the previous token that is not a comment
-  const Token* next_ = nullptr;      // the token after the current one (a comment included)
+  const Token* last_ = nullptr;  // the previous token that is not a comment
+  const Token* next_ = nullptr;  // the token after the current one (a comment included)
   size_t breaks_before_ = 0;
   int indent_ = 0;
   bool at_line_start_ = true;

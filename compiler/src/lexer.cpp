@@ -16,16 +16,24 @@
 namespace lightshop::compiler {
 namespace {
 
-bool is_ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-bool is_ident_char(char c) { return is_ident_start(c) || is_digit(c); }
-bool is_hex(char c) { return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F'); }
+bool is_ident_start(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
+bool is_ident_char(char c) {
+  return is_ident_start(c) || is_digit(c);
+}
+bool is_hex(char c) {
+  return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
+}
 
 // Longest punctuators first so that maximal munch works by scanning this list in order.
 constexpr std::array<std::string_view, 47> kPunct = {
     "<<=", ">>=", "++", "--", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "==", "!=", "<=", ">=",
-    "&&", "||", "^^", "<<", ">>", "(", ")", "[", "]", "{", "}", ",", ";", ".", "?", ":", "=", "+",
-    "-", "*", "/", "%", "<", ">", "!", "~", "&", "|", "^", "#", "@"};
+    "&&",  "||",  "^^", "<<", ">>", "(",  ")",  "[",  "]",  "{",  "}",  ",",  ";",  ".",  "?",  ":",
+    "=",   "+",   "-",  "*",  "/",  "%",  "<",  ">",  "!",  "~",  "&",  "|",  "^",  "#",  "@"};
 
 // Keywords and type names (vocabulary.def) in one hash table, built once.
 TokenKind classify(std::string_view word) {
@@ -96,8 +104,10 @@ class Lexer {
   void skip_whitespace() {
     while (pos_ < text_.size()) {
       char c = text_[pos_];
-      if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v') ++pos_;
-      else break;
+      if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v')
+        ++pos_;
+      else
+        break;
     }
   }
 
@@ -148,7 +158,8 @@ class Lexer {
       size_t close = text_.find("*/", pos_ + 2);
       if (close == std::string_view::npos) {
         pos_ = text_.size();
-        diagnostics_.error(codes::kUnterminatedComment, Span{id_, static_cast<uint32_t>(begin), static_cast<uint32_t>(begin + 2)},
+        diagnostics_.error(codes::kUnterminatedComment,
+                           Span{id_, static_cast<uint32_t>(begin), static_cast<uint32_t>(begin + 2)},
                            "unterminated block comment");
         return make(TokenKind::BlockComment, begin);
       }
@@ -179,14 +190,16 @@ class Lexer {
       }
       if (t.text.size() > limits::kMaxIdentifierLength) {
         diagnostics_.error(codes::kIdentifierTooLong, t.span,
-                           "identifier is " + std::to_string(t.text.size()) + " characters long; the limit is " +
+                           "identifier is " + std::to_string(t.text.size()) +
+                               " characters long; the limit is " +
                                std::to_string(limits::kMaxIdentifierLength));
         return t;  // still an identifier, so the parse goes on as the user meant it
       }
       t.kind = classify(t.text);
       return t;
     }
-    if (is_digit(c) || (c == '.' && pos_ + 1 < text_.size() && is_digit(text_[pos_ + 1]))) return number(begin);
+    if (is_digit(c) || (c == '.' && pos_ + 1 < text_.size() && is_digit(text_[pos_ + 1])))
+      return number(begin);
     if (c == '"') return string(begin);
     for (std::string_view p : punct_by_first_char()[static_cast<unsigned char>(c)]) {
       if (text_.substr(pos_, p.size()) == p) {
@@ -197,22 +210,27 @@ class Lexer {
     // A run of bytes that start no token: one diagnostic for the run.
     while (pos_ < text_.size()) {
       char b = text_[pos_];
-      bool starts_token = is_ident_char(b) || b == ' ' || b == '\t' || b == '\n' || b == '\r' ||
-                          std::any_of(kPunct.begin(), kPunct.end(), [&](std::string_view p) { return p[0] == b; });
+      bool starts_token =
+          is_ident_char(b) || b == ' ' || b == '\t' || b == '\n' || b == '\r' ||
+          std::any_of(kPunct.begin(), kPunct.end(), [&](std::string_view p) { return p[0] == b; });
       if (starts_token && pos_ > begin) break;
       ++pos_;
     }
     Token t = make(TokenKind::Error, begin);
     unsigned char first = static_cast<unsigned char>(t.text[0]);
     std::string what;
-    if (first == 0) what = "NUL byte";
-    else if (first >= 0x80) what = "non-ASCII character";
+    if (first == 0)
+      what = "NUL byte";
+    else if (first >= 0x80)
+      what = "non-ASCII character";
     else if (first < 0x20 || first == 0x7f) {
       char buf[8];
       std::snprintf(buf, sizeof buf, "0x%02X", first);
       what = std::string("control character ") + buf;
-    } else what = std::string("`") + static_cast<char>(first) + "`";
-    if (++bad_runs_ <= kMaxBadRuns) diagnostics_.error(codes::kInvalidCharacter, t.span, "unexpected " + what + " in program text");
+    } else
+      what = std::string("`") + static_cast<char>(first) + "`";
+    if (++bad_runs_ <= kMaxBadRuns)
+      diagnostics_.error(codes::kInvalidCharacter, t.span, "unexpected " + what + " in program text");
     return t;
   }
 
@@ -220,11 +238,14 @@ class Lexer {
   Token string(size_t begin) {
     ++pos_;
     while (pos_ < text_.size() && text_[pos_] != '"' && text_[pos_] != '\n' && text_[pos_] != '\r') {
-      if (text_[pos_] == '\\' && pos_ + 1 < text_.size() && (text_[pos_ + 1] == '"' || text_[pos_ + 1] == '\\')) ++pos_;
+      if (text_[pos_] == '\\' && pos_ + 1 < text_.size() &&
+          (text_[pos_ + 1] == '"' || text_[pos_ + 1] == '\\'))
+        ++pos_;
       ++pos_;
     }
     if (pos_ >= text_.size() || text_[pos_] != '"') {
-      diagnostics_.error(codes::kUnterminatedString, Span{id_, static_cast<uint32_t>(begin), static_cast<uint32_t>(begin + 1)},
+      diagnostics_.error(codes::kUnterminatedString,
+                         Span{id_, static_cast<uint32_t>(begin), static_cast<uint32_t>(begin + 1)},
                          "unterminated string: a string ends with `\"` on the line it starts");
       return make(TokenKind::StringLiteral, begin);
     }
@@ -271,13 +292,14 @@ class Lexer {
       t.kind = TokenKind::Error;
     } else if (t.text.size() > limits::kMaxLiteralLength) {
       diagnostics_.error(codes::kNumberTooLong, t.span,
-                         "number literal is " + std::to_string(t.text.size()) + " characters long; the limit is " +
-                             std::to_string(limits::kMaxLiteralLength));
+                         "number literal is " + std::to_string(t.text.size()) +
+                             " characters long; the limit is " + std::to_string(limits::kMaxLiteralLength));
       t.kind = TokenKind::Error;
     } else if (is_float && std::isinf(std::strtof(std::string(t.text).c_str(), nullptr))) {
       // GLSL would silently make it infinity; a literal is never meant to be.
-      diagnostics_.error(codes::kFloatOutOfRange, t.span,
-                         "float literal `" + std::string(t.text) + "` is beyond `LtFloat`'s range (about 3.4e38)");
+      diagnostics_.error(
+          codes::kFloatOutOfRange, t.span,
+          "float literal `" + std::string(t.text) + "` is beyond `LtFloat`'s range (about 3.4e38)");
       t.kind = TokenKind::Error;
     }
     return t;
@@ -296,9 +318,9 @@ class Lexer {
 }  // namespace
 
 void report_program_too_large(DiagnosticList& diagnostics, FileId file, uintmax_t bytes) {
-  diagnostics.error(codes::kFileTooLarge, Span{file, 0, 0},
-                    "file is " + std::to_string(bytes) + " bytes; the limit is " +
-                        std::to_string(limits::kMaxFileBytes));
+  diagnostics.error(
+      codes::kFileTooLarge, Span{file, 0, 0},
+      "file is " + std::to_string(bytes) + " bytes; the limit is " + std::to_string(limits::kMaxFileBytes));
 }
 
 std::vector<Token> lex(const SourceFile& file, FileId id, DiagnosticList& diagnostics) {

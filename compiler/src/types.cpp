@@ -6,15 +6,21 @@ int Type::components() const {
   switch (kind) {
     case TypeKind::Bool:
     case TypeKind::Int:
-    case TypeKind::Float: return 1;
-    case TypeKind::Vector: return size;
-    case TypeKind::Matrix: return size * size;
-    default: return 0;
+    case TypeKind::Float:
+      return 1;
+    case TypeKind::Vector:
+      return size;
+    case TypeKind::Matrix:
+      return size * size;
+    default:
+      return 0;
   }
 }
 
 namespace {
-int base_index(TypeKind k) { return k == TypeKind::Bool ? 0 : k == TypeKind::Int ? 1 : 2; }
+int base_index(TypeKind k) {
+  return k == TypeKind::Bool ? 0 : k == TypeKind::Int ? 1 : 2;
+}
 }  // namespace
 
 TypeTable::Shared::Shared() {

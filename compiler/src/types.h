@@ -19,7 +19,9 @@ struct Type {
   std::string glsl;                   // GLSL spelling: "vec3", "float[4]"
 
   bool is_error() const { return kind == TypeKind::Error; }
-  bool is_scalar() const { return kind == TypeKind::Bool || kind == TypeKind::Int || kind == TypeKind::Float; }
+  bool is_scalar() const {
+    return kind == TypeKind::Bool || kind == TypeKind::Int || kind == TypeKind::Float;
+  }
   bool is_numeric_scalar() const { return kind == TypeKind::Int || kind == TypeKind::Float; }
   bool is_vector() const { return kind == TypeKind::Vector; }
   bool is_matrix() const { return kind == TypeKind::Matrix; }

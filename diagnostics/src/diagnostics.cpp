@@ -29,8 +29,10 @@ namespace {
 
 const char* severity_word(Severity s) {
   switch (s) {
-    case Severity::Error: return "error";
-    case Severity::Warning: return "warning";
+    case Severity::Error:
+      return "error";
+    case Severity::Warning:
+      return "warning";
   }
   return "error";
 }
@@ -98,8 +100,8 @@ std::string render_human(const std::vector<Diagnostic>& diagnostics, const Sourc
     if (d.span.file < sources.size()) render_snippet(out, sources.file(d.span.file), d.span);
     for (const DiagnosticNote& n : d.notes) {
       if (n.has_span) {
-        out << bold << location(sources, n.span) << ": " << reset << cyan << "note" << reset << ": " << n.message
-            << "\n";
+        out << bold << location(sources, n.span) << ": " << reset << cyan << "note" << reset << ": "
+            << n.message << "\n";
         if (n.span.file < sources.size() && n.span.file != d.span.file) {
           // Notes in another file (a scene) show their line too, so the reader need not open it.
           render_snippet(out, sources.file(n.span.file), n.span);
@@ -107,13 +109,14 @@ std::string render_human(const std::vector<Diagnostic>& diagnostics, const Sourc
       } else {
         // A note about the diagnostic as a whole (a suggestion) carries its location, so every
         // line has the `FILE:LINE:COL:` form that editors parse.
-        out << bold << location(sources, d.span) << ": " << reset << cyan << "note" << reset << ": " << n.message << "\n";
+        out << bold << location(sources, d.span) << ": " << reset << cyan << "note" << reset << ": "
+            << n.message << "\n";
       }
     }
   }
   if (max_errors != 0 && diagnostics.size() > shown)
-    out << "note: " << diagnostics.size() - shown << " more diagnostic(s) not shown (--max-errors " << max_errors
-        << ")\n";
+    out << "note: " << diagnostics.size() - shown << " more diagnostic(s) not shown (--max-errors "
+        << max_errors << ")\n";
   if (errors > 0) out << errors << (errors == 1 ? " error" : " errors") << " generated\n";
   return out.str();
 }

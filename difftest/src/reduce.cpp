@@ -107,15 +107,14 @@ class Reducer {
     return text;
   }
 
-  static std::string slice(const std::string& text, Span s) {
-    return text.substr(s.begin, s.end - s.begin);
-  }
+  static std::string slice(const std::string& text, Span s) { return text.substr(s.begin, s.end - s.begin); }
 
   std::vector<Edit> statements(const compiler::CheckedTree& tree, const std::string& text) {
     std::vector<Edit> out;
     std::set<const Stmt*> function_bodies;
     for (const compiler::TopLevel& item : tree.module->items)
-      if (item.kind == compiler::TopLevel::Function && item.function) function_bodies.insert(item.function->body);
+      if (item.kind == compiler::TopLevel::Function && item.function)
+        function_bodies.insert(item.function->body);
     for (const Stmt& s : tree.module->stmts) {
       if (s.span.end <= s.span.begin || s.kind == StmtKind::Empty || s.kind == StmtKind::Error) continue;
       out.push_back({s.span.begin, s.span.end, ";"});

@@ -39,33 +39,33 @@
 #include "lightshop/runtime/lightshop.h"
 
 // The GL entry points this program uses, loaded through GLFW (no loader library).
-#define HOST_GL(X)                                                   \
-  X(PFNGLCLEARCOLORPROC, ClearColor)                                 \
-  X(PFNGLCLEARPROC, Clear)                                           \
-  X(PFNGLENABLEPROC, Enable)                                         \
-  X(PFNGLDISABLEPROC, Disable)                                       \
-  X(PFNGLDEPTHFUNCPROC, DepthFunc)                                   \
-  X(PFNGLDEPTHMASKPROC, DepthMask)                                   \
-  X(PFNGLBLENDFUNCPROC, BlendFunc)                                   \
-  X(PFNGLVIEWPORTPROC, Viewport)                                     \
-  X(PFNGLCREATESHADERPROC, CreateShader)                             \
-  X(PFNGLSHADERSOURCEPROC, ShaderSource)                             \
-  X(PFNGLCOMPILESHADERPROC, CompileShader)                           \
-  X(PFNGLGETSHADERIVPROC, GetShaderiv)                               \
-  X(PFNGLGETSHADERINFOLOGPROC, GetShaderInfoLog)                     \
-  X(PFNGLCREATEPROGRAMPROC, CreateProgram)                           \
-  X(PFNGLATTACHSHADERPROC, AttachShader)                             \
-  X(PFNGLLINKPROGRAMPROC, LinkProgram)                               \
-  X(PFNGLUSEPROGRAMPROC, UseProgram)                                 \
-  X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)                 \
-  X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                     \
-  X(PFNGLUNIFORM3FVPROC, Uniform3fv)                                 \
-  X(PFNGLUNIFORM1IPROC, Uniform1i)                                   \
-  X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                       \
-  X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                       \
-  X(PFNGLDRAWARRAYSPROC, DrawArrays)                                 \
-  X(PFNGLREADPIXELSPROC, ReadPixels)                                 \
-  X(PFNGLPIXELSTOREIPROC, PixelStorei)                               \
+#define HOST_GL(X)                                   \
+  X(PFNGLCLEARCOLORPROC, ClearColor)                 \
+  X(PFNGLCLEARPROC, Clear)                           \
+  X(PFNGLENABLEPROC, Enable)                         \
+  X(PFNGLDISABLEPROC, Disable)                       \
+  X(PFNGLDEPTHFUNCPROC, DepthFunc)                   \
+  X(PFNGLDEPTHMASKPROC, DepthMask)                   \
+  X(PFNGLBLENDFUNCPROC, BlendFunc)                   \
+  X(PFNGLVIEWPORTPROC, Viewport)                     \
+  X(PFNGLCREATESHADERPROC, CreateShader)             \
+  X(PFNGLSHADERSOURCEPROC, ShaderSource)             \
+  X(PFNGLCOMPILESHADERPROC, CompileShader)           \
+  X(PFNGLGETSHADERIVPROC, GetShaderiv)               \
+  X(PFNGLGETSHADERINFOLOGPROC, GetShaderInfoLog)     \
+  X(PFNGLCREATEPROGRAMPROC, CreateProgram)           \
+  X(PFNGLATTACHSHADERPROC, AttachShader)             \
+  X(PFNGLLINKPROGRAMPROC, LinkProgram)               \
+  X(PFNGLUSEPROGRAMPROC, UseProgram)                 \
+  X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation) \
+  X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)     \
+  X(PFNGLUNIFORM3FVPROC, Uniform3fv)                 \
+  X(PFNGLUNIFORM1IPROC, Uniform1i)                   \
+  X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)       \
+  X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)       \
+  X(PFNGLDRAWARRAYSPROC, DrawArrays)                 \
+  X(PFNGLREADPIXELSPROC, ReadPixels)                 \
+  X(PFNGLPIXELSTOREIPROC, PixelStorei)               \
   X(PFNGLFINISHPROC, Finish)
 
 namespace gl {
@@ -73,11 +73,11 @@ namespace gl {
 HOST_GL(HOST_GL_DECLARE)
 #undef HOST_GL_DECLARE
 bool load() {
-#define HOST_GL_LOAD(type, name)                                               \
-  name = reinterpret_cast<type>(glfwGetProcAddress("gl" #name));               \
-  if (!name) {                                                                 \
+#define HOST_GL_LOAD(type, name)                                             \
+  name = reinterpret_cast<type>(glfwGetProcAddress("gl" #name));             \
+  if (!name) {                                                               \
     std::fprintf(stderr, "host: error: the GL context lacks gl%s\n", #name); \
-    return false;                                                              \
+    return false;                                                            \
   }
   HOST_GL(HOST_GL_LOAD)
 #undef HOST_GL_LOAD
@@ -93,12 +93,24 @@ using Mat4 = std::array<float, 16>;
 struct Vec3 {
   float x = 0, y = 0, z = 0;
 };
-Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Vec3 operator*(Vec3 a, float s) { return {a.x * s, a.y * s, a.z * s}; }
-Vec3 cross(Vec3 a, Vec3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-float dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-Vec3 normalize(Vec3 a) { return a * (1.0f / std::sqrt(dot(a, a))); }
+Vec3 operator+(Vec3 a, Vec3 b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+Vec3 operator-(Vec3 a, Vec3 b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+Vec3 operator*(Vec3 a, float s) {
+  return {a.x * s, a.y * s, a.z * s};
+}
+Vec3 cross(Vec3 a, Vec3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+float dot(Vec3 a, Vec3 b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+Vec3 normalize(Vec3 a) {
+  return a * (1.0f / std::sqrt(dot(a, a)));
+}
 
 Mat4 multiply(const Mat4& a, const Mat4& b) {
   Mat4 r{};
@@ -121,7 +133,8 @@ Mat4 perspective(float fovy_degrees, float aspect, float n, float f) {
 
 Mat4 look_at(Vec3 eye, Vec3 target, Vec3 up) {
   Vec3 f = normalize(target - eye), s = normalize(cross(f, up)), u = cross(s, f);
-  return {s.x, u.x, -f.x, 0, s.y, u.y, -f.y, 0, s.z, u.z, -f.z, 0, -dot(s, eye), -dot(u, eye), dot(f, eye), 1};
+  return {s.x, u.x, -f.x, 0, s.y,          u.y,          -f.y,        0,
+          s.z, u.z, -f.z, 0, -dot(s, eye), -dot(u, eye), dot(f, eye), 1};
 }
 
 Mat4 model(Vec3 at, float size, float angle) {
@@ -132,22 +145,38 @@ Mat4 model(Vec3 at, float size, float angle) {
 // General inverse (cofactors), for the inverse view-projection LightShop's camera takes.
 Mat4 inverse(const Mat4& m) {
   Mat4 inv;
-  inv[0] = m[5] * m[10] * m[15] - m[5] * m[11] * m[14] - m[9] * m[6] * m[15] + m[9] * m[7] * m[14] + m[13] * m[6] * m[11] - m[13] * m[7] * m[10];
-  inv[4] = -m[4] * m[10] * m[15] + m[4] * m[11] * m[14] + m[8] * m[6] * m[15] - m[8] * m[7] * m[14] - m[12] * m[6] * m[11] + m[12] * m[7] * m[10];
-  inv[8] = m[4] * m[9] * m[15] - m[4] * m[11] * m[13] - m[8] * m[5] * m[15] + m[8] * m[7] * m[13] + m[12] * m[5] * m[11] - m[12] * m[7] * m[9];
-  inv[12] = -m[4] * m[9] * m[14] + m[4] * m[10] * m[13] + m[8] * m[5] * m[14] - m[8] * m[6] * m[13] - m[12] * m[5] * m[10] + m[12] * m[6] * m[9];
-  inv[1] = -m[1] * m[10] * m[15] + m[1] * m[11] * m[14] + m[9] * m[2] * m[15] - m[9] * m[3] * m[14] - m[13] * m[2] * m[11] + m[13] * m[3] * m[10];
-  inv[5] = m[0] * m[10] * m[15] - m[0] * m[11] * m[14] - m[8] * m[2] * m[15] + m[8] * m[3] * m[14] + m[12] * m[2] * m[11] - m[12] * m[3] * m[10];
-  inv[9] = -m[0] * m[9] * m[15] + m[0] * m[11] * m[13] + m[8] * m[1] * m[15] - m[8] * m[3] * m[13] - m[12] * m[1] * m[11] + m[12] * m[3] * m[9];
-  inv[13] = m[0] * m[9] * m[14] - m[0] * m[10] * m[13] - m[8] * m[1] * m[14] + m[8] * m[2] * m[13] + m[12] * m[1] * m[10] - m[12] * m[2] * m[9];
-  inv[2] = m[1] * m[6] * m[15] - m[1] * m[7] * m[14] - m[5] * m[2] * m[15] + m[5] * m[3] * m[14] + m[13] * m[2] * m[7] - m[13] * m[3] * m[6];
-  inv[6] = -m[0] * m[6] * m[15] + m[0] * m[7] * m[14] + m[4] * m[2] * m[15] - m[4] * m[3] * m[14] - m[12] * m[2] * m[7] + m[12] * m[3] * m[6];
-  inv[10] = m[0] * m[5] * m[15] - m[0] * m[7] * m[13] - m[4] * m[1] * m[15] + m[4] * m[3] * m[13] + m[12] * m[1] * m[7] - m[12] * m[3] * m[5];
-  inv[14] = -m[0] * m[5] * m[14] + m[0] * m[6] * m[13] + m[4] * m[1] * m[14] - m[4] * m[2] * m[13] - m[12] * m[1] * m[6] + m[12] * m[2] * m[5];
-  inv[3] = -m[1] * m[6] * m[11] + m[1] * m[7] * m[10] + m[5] * m[2] * m[11] - m[5] * m[3] * m[10] - m[9] * m[2] * m[7] + m[9] * m[3] * m[6];
-  inv[7] = m[0] * m[6] * m[11] - m[0] * m[7] * m[10] - m[4] * m[2] * m[11] + m[4] * m[3] * m[10] + m[8] * m[2] * m[7] - m[8] * m[3] * m[6];
-  inv[11] = -m[0] * m[5] * m[11] + m[0] * m[7] * m[9] + m[4] * m[1] * m[11] - m[4] * m[3] * m[9] - m[8] * m[1] * m[7] + m[8] * m[3] * m[5];
-  inv[15] = m[0] * m[5] * m[10] - m[0] * m[6] * m[9] - m[4] * m[1] * m[10] + m[4] * m[2] * m[9] + m[8] * m[1] * m[6] - m[8] * m[2] * m[5];
+  inv[0] = m[5] * m[10] * m[15] - m[5] * m[11] * m[14] - m[9] * m[6] * m[15] + m[9] * m[7] * m[14] +
+           m[13] * m[6] * m[11] - m[13] * m[7] * m[10];
+  inv[4] = -m[4] * m[10] * m[15] + m[4] * m[11] * m[14] + m[8] * m[6] * m[15] - m[8] * m[7] * m[14] -
+           m[12] * m[6] * m[11] + m[12] * m[7] * m[10];
+  inv[8] = m[4] * m[9] * m[15] - m[4] * m[11] * m[13] - m[8] * m[5] * m[15] + m[8] * m[7] * m[13] +
+           m[12] * m[5] * m[11] - m[12] * m[7] * m[9];
+  inv[12] = -m[4] * m[9] * m[14] + m[4] * m[10] * m[13] + m[8] * m[5] * m[14] - m[8] * m[6] * m[13] -
+            m[12] * m[5] * m[10] + m[12] * m[6] * m[9];
+  inv[1] = -m[1] * m[10] * m[15] + m[1] * m[11] * m[14] + m[9] * m[2] * m[15] - m[9] * m[3] * m[14] -
+           m[13] * m[2] * m[11] + m[13] * m[3] * m[10];
+  inv[5] = m[0] * m[10] * m[15] - m[0] * m[11] * m[14] - m[8] * m[2] * m[15] + m[8] * m[3] * m[14] +
+           m[12] * m[2] * m[11] - m[12] * m[3] * m[10];
+  inv[9] = -m[0] * m[9] * m[15] + m[0] * m[11] * m[13] + m[8] * m[1] * m[15] - m[8] * m[3] * m[13] -
+           m[12] * m[1] * m[11] + m[12] * m[3] * m[9];
+  inv[13] = m[0] * m[9] * m[14] - m[0] * m[10] * m[13] - m[8] * m[1] * m[14] + m[8] * m[2] * m[13] +
+            m[12] * m[1] * m[10] - m[12] * m[2] * m[9];
+  inv[2] = m[1] * m[6] * m[15] - m[1] * m[7] * m[14] - m[5] * m[2] * m[15] + m[5] * m[3] * m[14] +
+           m[13] * m[2] * m[7] - m[13] * m[3] * m[6];
+  inv[6] = -m[0] * m[6] * m[15] + m[0] * m[7] * m[14] + m[4] * m[2] * m[15] - m[4] * m[3] * m[14] -
+           m[12] * m[2] * m[7] + m[12] * m[3] * m[6];
+  inv[10] = m[0] * m[5] * m[15] - m[0] * m[7] * m[13] - m[4] * m[1] * m[15] + m[4] * m[3] * m[13] +
+            m[12] * m[1] * m[7] - m[12] * m[3] * m[5];
+  inv[14] = -m[0] * m[5] * m[14] + m[0] * m[6] * m[13] + m[4] * m[1] * m[14] - m[4] * m[2] * m[13] -
+            m[12] * m[1] * m[6] + m[12] * m[2] * m[5];
+  inv[3] = -m[1] * m[6] * m[11] + m[1] * m[7] * m[10] + m[5] * m[2] * m[11] - m[5] * m[3] * m[10] -
+           m[9] * m[2] * m[7] + m[9] * m[3] * m[6];
+  inv[7] = m[0] * m[6] * m[11] - m[0] * m[7] * m[10] - m[4] * m[2] * m[11] + m[4] * m[3] * m[10] +
+           m[8] * m[2] * m[7] - m[8] * m[3] * m[6];
+  inv[11] = -m[0] * m[5] * m[11] + m[0] * m[7] * m[9] + m[4] * m[1] * m[11] - m[4] * m[3] * m[9] -
+            m[8] * m[1] * m[7] + m[8] * m[3] * m[5];
+  inv[15] = m[0] * m[5] * m[10] - m[0] * m[6] * m[9] - m[4] * m[1] * m[10] + m[4] * m[2] * m[9] +
+            m[8] * m[1] * m[6] - m[8] * m[2] * m[5];
   const float det = m[0] * inv[0] + m[1] * inv[4] + m[2] * inv[8] + m[3] * inv[12];
   for (float& x : inv) x /= det;
   return inv;
@@ -229,8 +258,8 @@ struct Cube {
 std::vector<Cube> cubes(double t) {
   const float s = static_cast<float>(t);
   return {
-      {{-0.55f, -0.15f, 0.05f}, 0.3f, {0.9f, 0.1f, 0.1f}},   // red: in front of the statue's plane
-      {{0.6f, 0.05f, -1.2f}, 0.45f, {0.1f, 0.85f, 0.15f}},   // green: behind the flower's plane
+      {{-0.55f, -0.15f, 0.05f}, 0.3f, {0.9f, 0.1f, 0.1f}},  // red: in front of the statue's plane
+      {{0.6f, 0.05f, -1.2f}, 0.45f, {0.1f, 0.85f, 0.15f}},  // green: behind the flower's plane
       {{std::sin(s) * 2.0f, -0.25f, -2.5f + std::cos(s) * 0.8f}, 0.5f, {0.95f, 0.7f, 0.1f}},
       {{-2.2f, -0.25f + 0.3f * std::sin(2 * s), -1.5f}, 0.5f, {0.2f, 0.4f, 0.95f}},
       {{2.4f, 0.1f, -0.5f + std::sin(0.7f * s)}, 0.4f, {0.8f, 0.3f, 0.9f}},
@@ -246,7 +275,9 @@ struct Object {
 
 // Local geometry of the synthetic light fields (docs/lightfield-format.md defaults): the st
 // rectangle [-1, 1]² at z = -1, where the figures stand.
-Vec3 local_to_world(const Object& o, Vec3 p) { return o.at + p * o.scale; }
+Vec3 local_to_world(const Object& o, Vec3 p) {
+  return o.at + p * o.scale;
+}
 
 // A run-time light-field id, so one program serves every object (a uniform, not a recompile).
 const char* kProgram =
@@ -299,7 +330,8 @@ bool check(int result, const char* what) {
 // One frame into the current viewport (vx, vy, vw, vh): polygons, then the light fields.
 bool draw_frame(Host& h, double t, int vx, int vy, int vw, int vh, bool polygons, bool lightfields) {
   gl::Viewport(vx, vy, vw, vh);
-  const Vec3 forward{std::sin(h.yaw) * std::cos(h.pitch), std::sin(h.pitch), -std::cos(h.yaw) * std::cos(h.pitch)};
+  const Vec3 forward{std::sin(h.yaw) * std::cos(h.pitch), std::sin(h.pitch),
+                     -std::cos(h.yaw) * std::cos(h.pitch)};
   const Mat4 view = look_at(h.eye, h.eye + forward, {0, 1, 0});
   const Mat4 projection = perspective(50.0f, static_cast<float>(vw) / vh, 0.1f, 50.0f);
   const Mat4 vp = multiply(projection, view);
@@ -338,8 +370,10 @@ bool draw_frame(Host& h, double t, int vx, int vy, int vw, int vh, bool polygons
   gl::Enable(GL_BLEND);
   gl::BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   std::vector<std::pair<Rect, int>> order;
-  for (size_t k = 0; k < h.objects.size(); ++k) order.push_back({billboard(h.objects[k], vp, vw, vh), static_cast<int>(k)});
-  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first.depth > b.first.depth; });
+  for (size_t k = 0; k < h.objects.size(); ++k)
+    order.push_back({billboard(h.objects[k], vp, vw, vh), static_cast<int>(k)});
+  std::sort(order.begin(), order.end(),
+            [](const auto& a, const auto& b) { return a.first.depth > b.first.depth; });
   for (const auto& [rect, k] : order) {
     if (!rect.visible) continue;
     const float id = static_cast<float>(k);
@@ -357,7 +391,8 @@ bool write_pam(const std::string& path, int w, int h) {
   gl::ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
   std::ofstream out(path, std::ios::binary);
   out << "P7\nWIDTH " << w << "\nHEIGHT " << h << "\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\nENDHDR\n";
-  for (int y = h - 1; y >= 0; --y) out.write(reinterpret_cast<const char*>(&px[static_cast<size_t>(y) * w * 4]), w * 4);
+  for (int y = h - 1; y >= 0; --y)
+    out.write(reinterpret_cast<const char*>(&px[static_cast<size_t>(y) * w * 4]), w * 4);
   return static_cast<bool>(out);
 }
 
@@ -367,8 +402,8 @@ double median(std::vector<double> v) {
 }
 
 int usage() {
-  std::fprintf(stderr,
-               "usage: host STATUE.lsf FLOWER.lsf [--size WxH] [--bench FRAMES | --probe OUT | --frames N]\n");
+  std::fprintf(
+      stderr, "usage: host STATUE.lsf FLOWER.lsf [--size WxH] [--bench FRAMES | --probe OUT | --frames N]\n");
   return 2;
 }
 
@@ -380,12 +415,18 @@ int main(int argc, char** argv) {
   int bench = 0, frames = 0, width = 640, height = 400;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--bench" && i + 1 < argc) bench = std::atoi(argv[++i]);
-    else if (a == "--frames" && i + 1 < argc) frames = std::atoi(argv[++i]);
-    else if (a == "--probe" && i + 1 < argc) probe = argv[++i];
-    else if (a == "--size" && i + 1 < argc && std::sscanf(argv[++i], "%dx%d", &width, &height) == 2) continue;
-    else if (!a.empty() && a[0] == '-') return usage();
-    else paths.push_back(a);
+    if (a == "--bench" && i + 1 < argc)
+      bench = std::atoi(argv[++i]);
+    else if (a == "--frames" && i + 1 < argc)
+      frames = std::atoi(argv[++i]);
+    else if (a == "--probe" && i + 1 < argc)
+      probe = argv[++i];
+    else if (a == "--size" && i + 1 < argc && std::sscanf(argv[++i], "%dx%d", &width, &height) == 2)
+      continue;
+    else if (!a.empty() && a[0] == '-')
+      return usage();
+    else
+      paths.push_back(a);
   }
   if (paths.size() < 2 || width < 16 || height < 16 || width > 4096 || height > 4096) return usage();
 
@@ -422,12 +463,14 @@ int main(int argc, char** argv) {
   // LightShop on the host's context: one camera, the objects, one program.
   if (!check(LiInit(reinterpret_cast<LiGetProcAddress>(glfwGetProcAddress)), "LiInit")) return 1;
   LiCamera();
-  h.objects = {{paths[0].c_str(), {-0.55f, 0.05f, 0.0f}, 0.45f}, {paths[1].c_str(), {0.6f, 0.05f, 0.0f}, 0.45f}};
+  h.objects = {{paths[0].c_str(), {-0.55f, 0.05f, 0.0f}, 0.45f},
+               {paths[1].c_str(), {0.6f, 0.05f, 0.0f}, 0.45f}};
   for (const Object& o : h.objects) {
     int id = LiLightField(o.path);
     const float at[3] = {o.at.x, o.at.y, o.at.z}, clamp = 1;
     if (!check(id, o.path) || !check(LiAttributeLF(id, "scale", &o.scale, 1), "scale") ||
-        !check(LiAttributeLF(id, "translate", at, 3), "translate") || !check(LiAttributeLF(id, "wrap", &clamp, 1), "wrap"))
+        !check(LiAttributeLF(id, "translate", at, 3), "translate") ||
+        !check(LiAttributeLF(id, "wrap", &clamp, 1), "wrap"))
       return 1;
   }
   if (!check(LiProgram(kProgram), "LiProgram")) return 1;
@@ -450,9 +493,10 @@ int main(int argc, char** argv) {
       int vx, vy, vw, vh;
     };
     // The last two: the same half-size view at the window's origin and a quarter in from it.
-    for (Pass p : {Pass{"polygons", true, false, 0, 0, fw, fh}, Pass{"lightfields", false, true, 0, 0, fw, fh},
-                   Pass{"both", true, true, 0, 0, fw, fh}, Pass{"corner", true, true, 0, 0, fw / 2, fh / 2},
-                   Pass{"inset", true, true, fw / 4, fh / 4, fw / 2, fh / 2}}) {
+    for (Pass p :
+         {Pass{"polygons", true, false, 0, 0, fw, fh}, Pass{"lightfields", false, true, 0, 0, fw, fh},
+          Pass{"both", true, true, 0, 0, fw, fh}, Pass{"corner", true, true, 0, 0, fw / 2, fh / 2},
+          Pass{"inset", true, true, fw / 4, fh / 4, fw / 2, fh / 2}}) {
       clear(p.polygons ? 1.0f : 0.0f);
       if (!draw_frame(h, 0.0, p.vx, p.vy, p.vw, p.vh, p.polygons, p.lightfields)) status = 1;
       gl::Finish();
@@ -475,11 +519,13 @@ int main(int argc, char** argv) {
         if (!draw_frame(h, t, 0, 0, fw, fh, true, with)) status = 1;
         glfwSwapBuffers(h.window);
         gl::Finish();
-        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         glfwPollEvents();
       }
-      std::printf("frame_ms %s light fields: median=%.2f min=%.2f (%dx%d, %d frames)\n", with ? "with" : "without",
-                  median(ms), *std::min_element(ms.begin(), ms.end()), fw, fh, bench);
+      std::printf("frame_ms %s light fields: median=%.2f min=%.2f (%dx%d, %d frames)\n",
+                  with ? "with" : "without", median(ms), *std::min_element(ms.begin(), ms.end()), fw, fh,
+                  bench);
     }
   } else {
     // The game loop: fly with WASD/arrows, Q/E; L toggles the light fields.
@@ -514,8 +560,9 @@ int main(int argc, char** argv) {
       ms.push_back(dt * 1000.0);
       if (now - report > 1.0) {
         char title[160];
-        std::snprintf(title, sizeof title, "LightShop in a host program: %.1f ms a frame (%s light fields; L toggles)",
-                      median(ms), show ? "with" : "without");
+        std::snprintf(title, sizeof title,
+                      "LightShop in a host program: %.1f ms a frame (%s light fields; L toggles)", median(ms),
+                      show ? "with" : "without");
         glfwSetWindowTitle(h.window, title);
         ms.clear();
         report = now;

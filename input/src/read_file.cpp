@@ -40,11 +40,13 @@ struct Fd {
 
 }  // namespace
 
-bool has_nul(const std::string& path) { return path.find('\0') != std::string::npos; }
+bool has_nul(const std::string& path) {
+  return path.find('\0') != std::string::npos;
+}
 
 std::string regular_file_problem(const std::filesystem::path& path) {
   if (has_nul(path.native())) return "the name contains a NUL byte";
-  struct stat st{};
+  struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return open_failure(errno).message;
   if (!S_ISREG(st.st_mode)) return kind_of(st.st_mode);
   return "";
@@ -55,15 +57,17 @@ ReadResult read_regular_file(const std::filesystem::path& path, std::size_t max_
   // O_NONBLOCK: opening a FIFO that has no writer would otherwise wait for ever.
   Fd f{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
   if (f.fd < 0) return open_failure(errno);
-  struct stat st{};
-  if (::fstat(f.fd, &st) != 0) return failure(ReadStatus::unreadable, std::string("cannot stat: ") + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(f.fd, &st) != 0)
+    return failure(ReadStatus::unreadable, std::string("cannot stat: ") + std::strerror(errno));
   if (!S_ISREG(st.st_mode))
     return failure(S_ISDIR(st.st_mode) ? ReadStatus::folder : ReadStatus::not_regular, kind_of(st.st_mode));
   auto too_large = [&](unsigned long long size) {
     return failure(ReadStatus::too_large, "is too large (" + std::to_string(size) + " bytes; the limit is " +
                                               std::to_string(max_bytes >> 20) + " MiB)");
   };
-  if (static_cast<unsigned long long>(st.st_size) > max_bytes) return too_large(static_cast<unsigned long long>(st.st_size));
+  if (static_cast<unsigned long long>(st.st_size) > max_bytes)
+    return too_large(static_cast<unsigned long long>(st.st_size));
   ReadResult r;
   r.text.resize(static_cast<std::size_t>(st.st_size));
   std::size_t have = 0;

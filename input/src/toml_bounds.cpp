@@ -12,16 +12,16 @@ std::optional<TomlDepthError> check_toml_depth(std::string_view text, int max_de
   };
   std::vector<Open> stack;
   Mode mode = Mode::key;
-  int section = 0;    // parts of the last [table] header
-  int key_parts = 1;  // parts of the key being read
+  int section = 0;      // parts of the last [table] header
+  int key_parts = 1;    // parts of the key being read
   int value_depth = 0;  // depth of the value after `=`
   std::size_t line = 1, line_start = 0;
 
   auto base = [&] { return stack.empty() ? section : stack.back().depth; };
   auto fail = [&](std::size_t at, int depth) -> std::optional<TomlDepthError> {
     return TomlDepthError{line, at - line_start + 1,
-                          "keys, tables and arrays nest " + std::to_string(depth) + " levels deep here (the limit is " +
-                              std::to_string(max_depth) + ")"};
+                          "keys, tables and arrays nest " + std::to_string(depth) +
+                              " levels deep here (the limit is " + std::to_string(max_depth) + ")"};
   };
 
   std::size_t i = 0;

@@ -71,10 +71,20 @@ struct TraceStopped {};
 
 int swizzle_index(char c) {
   switch (c) {
-    case 'x': case 'r': case 's': return 0;
-    case 'y': case 'g': case 't': return 1;
-    case 'z': case 'b': case 'p': return 2;
-    default: return 3;
+    case 'x':
+    case 'r':
+    case 's':
+      return 0;
+    case 'y':
+    case 'g':
+    case 't':
+      return 1;
+    case 'z':
+    case 'b':
+    case 'p':
+      return 2;
+    default:
+      return 3;
   }
 }
 
@@ -85,8 +95,10 @@ std::string call_label(const Expr* e) {
   label += "(";
   if (!e->operands.empty()) {
     const Expr* first = e->operands[0];
-    if (first->kind == ExprKind::Name || first->kind == ExprKind::IntLiteral) label += std::string(first->text);
-    else label += "…";
+    if (first->kind == ExprKind::Name || first->kind == ExprKind::IntLiteral)
+      label += std::string(first->text);
+    else
+      label += "…";
     if (e->operands.size() > 1) label += ", …";
   }
   return label + ")";
@@ -95,7 +107,8 @@ std::string call_label(const Expr* e) {
 // The text of an assignment target as written (`col`, `ray.dir`, `w[i]`).
 std::string target_label(const SourceManager& sources, const Expr* e) {
   const std::string& text = sources.file(e->span.file).text();
-  if (e->span.end <= text.size() && e->span.begin < e->span.end) return text.substr(e->span.begin, e->span.end - e->span.begin);
+  if (e->span.end <= text.size() && e->span.begin < e->span.end)
+    return text.substr(e->span.begin, e->span.end - e->span.begin);
   return "?";
 }
 
@@ -103,7 +116,10 @@ std::string target_label(const SourceManager& sources, const Expr* e) {
 
 struct Machine::Impl {
   Impl(const Program& p, const Inputs& i)
-      : program(p), checked(*p.tree().program), inputs(i), library{i, std::max(1, p.interface().num_cameras)} {
+      : program(p),
+        checked(*p.tree().program),
+        inputs(i),
+        library{i, std::max(1, p.interface().num_cameras)} {
     slots.resize(checked.symbols.size());
     for (size_t s = 0; s < checked.symbols.size(); ++s) {
       const SymbolInfo& info = checked.symbols[s];
@@ -116,8 +132,10 @@ struct Machine::Impl {
       if (item.kind != compiler::TopLevel::Global || !item.global->declaration) continue;
       for (const compiler::Declarator& d : item.global->declaration->declarators) {
         if (d.symbol < 0) continue;
-        if (item.global->kind == compiler::GlobalKind::Uniform) set_uniform(d.symbol);
-        else globals.emplace_back(d.symbol, d.init);
+        if (item.global->kind == compiler::GlobalKind::Uniform)
+          set_uniform(d.symbol);
+        else
+          globals.emplace_back(d.symbol, d.init);
       }
     }
   }
@@ -133,12 +151,16 @@ struct Machine::Impl {
     if (static_cast<int>(values.size()) != n) values.assign(size_t(n), 0.0);
     for (int k = 0; k < n; ++k) {
       switch (info.type->base()) {
-        case TypeKind::Float: v.lanes[k].f = static_cast<float>(values[k]); break;
+        case TypeKind::Float:
+          v.lanes[k].f = static_cast<float>(values[k]);
+          break;
         // Truncated toward zero and clamped, as the GL renderer binds them (LtInt(x)).
         case TypeKind::Int:
           v.lanes[k].i = static_cast<int32_t>(std::clamp(std::trunc(values[k]), -2147483648.0, 2147483647.0));
           break;
-        default: v.lanes[k].i = values[k] != 0.0 ? 1 : 0; break;
+        default:
+          v.lanes[k].i = values[k] != 0.0 ? 1 : 0;
+          break;
       }
     }
   }
@@ -161,9 +183,15 @@ struct Machine::Impl {
   Value scalar(const Type* t, double value) const {
     Value v = make_value(t);
     switch (t->kind) {
-      case TypeKind::Float: v.lanes[0].f = static_cast<float>(value); break;
-      case TypeKind::Int: v.lanes[0].i = static_cast<int32_t>(value); break;
-      default: v.lanes[0].i = value != 0 ? 1 : 0; break;
+      case TypeKind::Float:
+        v.lanes[0].f = static_cast<float>(value);
+        break;
+      case TypeKind::Int:
+        v.lanes[0].i = static_cast<int32_t>(value);
+        break;
+      default:
+        v.lanes[0].i = value != 0 ? 1 : 0;
+        break;
     }
     return v;
   }
@@ -182,7 +210,8 @@ struct Machine::Impl {
 
   Value eval_raw(const Expr* e) {
     switch (e->kind) {
-      case ExprKind::IntLiteral: return scalar(e->checked.type, e->checked.constant_value);
+      case ExprKind::IntLiteral:
+        return scalar(e->checked.type, e->checked.constant_value);
       case ExprKind::FloatLiteral: {
         std::string text(e->text);
         if (!text.empty() && (text.back() == 'f' || text.back() == 'F')) text.pop_back();
@@ -190,8 +219,10 @@ struct Machine::Impl {
         v.lanes[0].f = std::strtof(text.c_str(), nullptr);
         return v;
       }
-      case ExprKind::BoolLiteral: return scalar(e->checked.type, e->text == "true" ? 1 : 0);
-      case ExprKind::ArrayLength: return scalar(e->checked.type, e->checked.constant_value);
+      case ExprKind::BoolLiteral:
+        return scalar(e->checked.type, e->text == "true" ? 1 : 0);
+      case ExprKind::ArrayLength:
+        return scalar(e->checked.type, e->checked.constant_value);
       case ExprKind::Name: {
         const SymbolInfo& s = checked.symbols[size_t(e->checked.symbol)];
         if (s.kind == SymbolKind::BuiltinConstant || s.kind == SymbolKind::SceneCamera ||
@@ -201,15 +232,20 @@ struct Machine::Impl {
         if (tracer && !v.elements.empty() && !tracer->step(int64_t(v.elements.size()))) throw TraceStopped{};
         return v;
       }
-      case ExprKind::Unary: return unary(e);
-      case ExprKind::Binary: return binary(e);
-      case ExprKind::Assign: return assign(e);
+      case ExprKind::Unary:
+        return unary(e);
+      case ExprKind::Binary:
+        return binary(e);
+      case ExprKind::Assign:
+        return assign(e);
       case ExprKind::Ternary: {
         const bool c = eval(e->operands[0]).lanes[0].i != 0;
         return eval(e->operands[c ? 1 : 2]);
       }
-      case ExprKind::Call: return call(e);
-      case ExprKind::Construct: return construct(e);
+      case ExprKind::Call:
+        return call(e);
+      case ExprKind::Construct:
+        return construct(e);
       case ExprKind::Member: {
         Value base = eval(e->operands[0]);
         Value out = make_value(e->checked.type);
@@ -245,13 +281,16 @@ struct Machine::Impl {
         const int n = lane_count(old.type);
         const bool up = e->op == Op::Increment;
         for (int k = 0; k < n; ++k) {
-          if (old.type->base() == TypeKind::Float) next.lanes[k].f = up ? old.lanes[k].f + 1.0f : old.lanes[k].f - 1.0f;
-          else next.lanes[k].i = up ? wrap_add(old.lanes[k].i, 1) : wrap_sub(old.lanes[k].i, 1);
+          if (old.type->base() == TypeKind::Float)
+            next.lanes[k].f = up ? old.lanes[k].f + 1.0f : old.lanes[k].f - 1.0f;
+          else
+            next.lanes[k].i = up ? wrap_add(old.lanes[k].i, 1) : wrap_sub(old.lanes[k].i, 1);
         }
         write(p, next);
         return e->kind == ExprKind::PreIncrement ? next : old;
       }
-      case ExprKind::Error: break;
+      case ExprKind::Error:
+        break;
     }
     return make_value(e->checked.type);
   }
@@ -292,12 +331,19 @@ struct Machine::Impl {
     for (int k = 0; k < n; ++k) {
       switch (e->op) {
         case Op::Negate:
-          if (base == TypeKind::Float) v.lanes[k].f = -v.lanes[k].f;
-          else v.lanes[k].i = wrap_neg(v.lanes[k].i);
+          if (base == TypeKind::Float)
+            v.lanes[k].f = -v.lanes[k].f;
+          else
+            v.lanes[k].i = wrap_neg(v.lanes[k].i);
           break;
-        case Op::LogicalNot: v.lanes[k].i = v.lanes[k].i ? 0 : 1; break;
-        case Op::BitNot: v.lanes[k].i = ~v.lanes[k].i; break;
-        default: break;  // unary `+`
+        case Op::LogicalNot:
+          v.lanes[k].i = v.lanes[k].i ? 0 : 1;
+          break;
+        case Op::BitNot:
+          v.lanes[k].i = ~v.lanes[k].i;
+          break;
+        default:
+          break;  // unary `+`
       }
     }
     return v;
@@ -327,24 +373,53 @@ struct Machine::Impl {
       r.i = 0;
       if (floats) {
         switch (op) {
-          case Op::Add: r.f = x.f + y.f; break;
-          case Op::Subtract: r.f = x.f - y.f; break;
-          case Op::Multiply: r.f = x.f * y.f; break;
-          default: r.f = x.f / y.f; break;
+          case Op::Add:
+            r.f = x.f + y.f;
+            break;
+          case Op::Subtract:
+            r.f = x.f - y.f;
+            break;
+          case Op::Multiply:
+            r.f = x.f * y.f;
+            break;
+          default:
+            r.f = x.f / y.f;
+            break;
         }
       } else {
         switch (op) {
-          case Op::Add: r.i = wrap_add(x.i, y.i); break;
-          case Op::Subtract: r.i = wrap_sub(x.i, y.i); break;
-          case Op::Multiply: r.i = wrap_mul(x.i, y.i); break;
-          case Op::Divide: r.i = divide_ints(x.i, y.i); break;
-          case Op::Remainder: r.i = remainder_ints(x.i, y.i); break;
-          case Op::BitAnd: r.i = x.i & y.i; break;
-          case Op::BitOr: r.i = x.i | y.i; break;
-          case Op::BitXor: r.i = x.i ^ y.i; break;
-          case Op::ShiftLeft: r.i = shift_left(x.i, y.i); break;
-          case Op::ShiftRight: r.i = shift_right(x.i, y.i); break;
-          default: break;
+          case Op::Add:
+            r.i = wrap_add(x.i, y.i);
+            break;
+          case Op::Subtract:
+            r.i = wrap_sub(x.i, y.i);
+            break;
+          case Op::Multiply:
+            r.i = wrap_mul(x.i, y.i);
+            break;
+          case Op::Divide:
+            r.i = divide_ints(x.i, y.i);
+            break;
+          case Op::Remainder:
+            r.i = remainder_ints(x.i, y.i);
+            break;
+          case Op::BitAnd:
+            r.i = x.i & y.i;
+            break;
+          case Op::BitOr:
+            r.i = x.i | y.i;
+            break;
+          case Op::BitXor:
+            r.i = x.i ^ y.i;
+            break;
+          case Op::ShiftLeft:
+            r.i = shift_left(x.i, y.i);
+            break;
+          case Op::ShiftRight:
+            r.i = shift_right(x.i, y.i);
+            break;
+          default:
+            break;
         }
       }
       out.lanes[k] = r;
@@ -355,10 +430,14 @@ struct Machine::Impl {
   template <typename T>
   static bool compare(Op op, T x, T y) {
     switch (op) {
-      case Op::Less: return x < y;
-      case Op::Greater: return x > y;
-      case Op::LessEqual: return x <= y;
-      default: return x >= y;
+      case Op::Less:
+        return x < y;
+      case Op::Greater:
+        return x > y;
+      case Op::LessEqual:
+        return x <= y;
+      default:
+        return x >= y;
     }
   }
 
@@ -374,11 +453,14 @@ struct Machine::Impl {
     switch (compiler::op_class(op)) {
       case OpClass::Logical:  // `^^`; `&&` and `||` short-circuit above
         return scalar(e->checked.type, (a.lanes[0].i != 0) != (b.lanes[0].i != 0) ? 1 : 0);
-      case OpClass::Equality: return scalar(e->checked.type, (op == Op::Equal) == lanes_equal(a, b) ? 1 : 0);
+      case OpClass::Equality:
+        return scalar(e->checked.type, (op == Op::Equal) == lanes_equal(a, b) ? 1 : 0);
       case OpClass::Relational:
-        if (a.type->base() == TypeKind::Float) return scalar(e->checked.type, compare(op, a.lanes[0].f, b.lanes[0].f));
+        if (a.type->base() == TypeKind::Float)
+          return scalar(e->checked.type, compare(op, a.lanes[0].f, b.lanes[0].f));
         return scalar(e->checked.type, compare(op, a.lanes[0].i, b.lanes[0].i));
-      default: return arithmetic(op, a, b, e->checked.type);
+      default:
+        return arithmetic(op, a, b, e->checked.type);
     }
   }
 
@@ -399,7 +481,8 @@ struct Machine::Impl {
   // ------------------------------------------------------------------ places
   Place place(const Expr* e) {
     switch (e->kind) {
-      case ExprKind::Name: return Place{&slots[size_t(e->checked.symbol)], -1, {}};
+      case ExprKind::Name:
+        return Place{&slots[size_t(e->checked.symbol)], -1, {}};
       case ExprKind::Member: {
         Place p = place(e->operands[0]);
         const Type* base = e->operands[0]->checked.type;
@@ -427,7 +510,8 @@ struct Machine::Impl {
         }
         return narrow(p, sel, n);
       }
-      default: break;
+      default:
+        break;
     }
     // Not assignable (the checker prevents this): a scratch place.
     scratch = eval(e);
@@ -436,7 +520,8 @@ struct Machine::Impl {
 
   static Place narrow(const Place& p, const std::array<int8_t, 16>& sel, int n) {
     Place out{p.value, n, {}};
-    for (int k = 0; k < n; ++k) out.lanes[size_t(k)] = p.count < 0 ? sel[size_t(k)] : p.lanes[size_t(sel[size_t(k)])];
+    for (int k = 0; k < n; ++k)
+      out.lanes[size_t(k)] = p.count < 0 ? sel[size_t(k)] : p.lanes[size_t(sel[size_t(k)])];
     return out;
   }
 
@@ -487,7 +572,8 @@ struct Machine::Impl {
         const int from = args[0].type->size;
         for (int c = 0; c < size; ++c)
           for (int r = 0; r < size; ++r)
-            out.lanes[c * size + r].f = c < from && r < from ? args[0].lanes[c * from + r].f : (c == r ? 1.0f : 0.0f);
+            out.lanes[c * size + r].f =
+                c < from && r < from ? args[0].lanes[c * from + r].f : (c == r ? 1.0f : 0.0f);
         return out;
       }
     }
@@ -547,7 +633,8 @@ struct Machine::Impl {
         values[i] = eval(e->operands[i]);
       } else {
         places[i] = place(e->operands[i]);
-        values[i] = q == ParamQualifier::InOut ? read(places[i], f.param_types[i]) : make_value(f.param_types[i]);
+        values[i] =
+            q == ParamQualifier::InOut ? read(places[i], f.param_types[i]) : make_value(f.param_types[i]);
       }
     }
     if (!decl || !decl->body) return make_value(f.type);
@@ -622,7 +709,8 @@ struct Machine::Impl {
         Value v = eval(s->expr);
         if (entry) {
           const Expr* e = s->expr;
-          if (e->kind == ExprKind::Assign || e->kind == ExprKind::PreIncrement || e->kind == ExprKind::PostIncrement) {
+          if (e->kind == ExprKind::Assign || e->kind == ExprKind::PreIncrement ||
+              e->kind == ExprKind::PostIncrement) {
             const Expr* target = e->operands[0];
             tracer->note(*entry, target_label(program.sources(), target), read_back(target));
           } else if (e->checked.type && e->checked.type->kind != TypeKind::Void) {
@@ -641,9 +729,12 @@ struct Machine::Impl {
       }
       case StmtKind::For:
       case StmtKind::While:
-      case StmtKind::DoWhile: return loop(s);
-      case StmtKind::Break: return Flow::Break;
-      case StmtKind::Continue: return Flow::Continue;
+      case StmtKind::DoWhile:
+        return loop(s);
+      case StmtKind::Break:
+        return Flow::Break;
+      case StmtKind::Continue:
+        return Flow::Continue;
       case StmtKind::Return: {
         TraceEntry* entry = begin(s, TraceKind::Return, s->span);
         if (s->expr) {
@@ -653,7 +744,8 @@ struct Machine::Impl {
         return Flow::Return;
       }
       case StmtKind::Empty:
-      case StmtKind::Error: return Flow::Normal;
+      case StmtKind::Error:
+        return Flow::Normal;
     }
     return Flow::Normal;
   }
@@ -786,7 +878,8 @@ struct Machine::Impl {
   int active_calls = 0;  // user functions running now, below `main`
 };
 
-Machine::Machine(const Program& program, const Inputs& inputs) : impl_(std::make_unique<Impl>(program, inputs)) {}
+Machine::Machine(const Program& program, const Inputs& inputs)
+    : impl_(std::make_unique<Impl>(program, inputs)) {}
 Machine::~Machine() = default;
 Color Machine::run_pixel(int x, int y, Tracer* tracer) {
   return impl_->run_pixel(x, y, tracer);

@@ -15,6 +15,7 @@ constexpr float kNoDepth = 1e30f;
 // Every library function the interpreter implements, by its library.def name: the one list the
 // operation codes and the name lookup are both made from (interp_test checks it against
 // library.def).
+// clang-format off
 #define LIGHTSHOP_INTERP_OPERATIONS(X) \
   /* Li functions */ \
   X(LiGetRay) X(LiWarpRay) X(LiWarpRayLookup) X(LiSampleLF) X(LiSampleDepth) X(LiOverByDepth) X(LiOver) X(LiIn) X(LiOut) X(LiAtop) X(LiXor) \
@@ -34,6 +35,7 @@ constexpr float kNoDepth = 1e30f;
   X(matrixCompMult) X(outerProduct) X(transpose) X(determinant) X(inverse) \
   /* vector relations */ \
   X(lessThan) X(lessThanEqual) X(greaterThan) X(greaterThanEqual) X(equal) X(notEqual) X(any) X(all) X(not)
+// clang-format on
 
 enum Op {
 #define LIGHTSHOP_OP_CODE(name) op_##name,
@@ -51,8 +53,12 @@ const std::map<std::string, int, std::less<>>& op_names() {
 }
 
 // Lane k of `v`, broadcasting a scalar.
-inline float fl(const Value& v, int k) { return v.type->is_scalar() ? v.lanes[0].f : v.lanes[k].f; }
-inline int32_t il(const Value& v, int k) { return v.type->is_scalar() ? v.lanes[0].i : v.lanes[k].i; }
+inline float fl(const Value& v, int k) {
+  return v.type->is_scalar() ? v.lanes[0].f : v.lanes[k].f;
+}
+inline int32_t il(const Value& v, int k) {
+  return v.type->is_scalar() ? v.lanes[0].i : v.lanes[k].i;
+}
 
 // stdlib/glsl/random.glsl, bit for bit: GLSL's unsigned arithmetic is modulo 2^32, as uint32_t's.
 void pcg3d(uint32_t v[3]) {
@@ -82,7 +88,13 @@ float lens_coordinate(uint32_t bits_value, int bits) {
 }
 
 void lens_sample(int32_t index, int32_t count, float out[2]) {
-  const int bits = count >= 4096 ? 6 : count >= 1024 ? 5 : count >= 256 ? 4 : count >= 64 ? 3 : count >= 16 ? 2 : count >= 4 ? 1 : 0;
+  const int bits = count >= 4096   ? 6
+                   : count >= 1024 ? 5
+                   : count >= 256  ? 4
+                   : count >= 64   ? 3
+                   : count >= 16   ? 2
+                   : count >= 4    ? 1
+                                   : 0;
   const uint32_t cells = 1u << (2 * bits);
   const uint32_t c = static_cast<uint32_t>(index) & (cells - 1u);
   uint32_t r = 0;  // the 2b bits of c, reversed
@@ -96,7 +108,9 @@ void lens_sample(int32_t index, int32_t count, float out[2]) {
   out[1] = lens_coordinate(y, bits);
 }
 
-float dot3(const float* a, const float* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+float dot3(const float* a, const float* b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 float vdot(const Value& a, const Value& b) {
   const int n = a.type->components();
@@ -118,11 +132,16 @@ float smooth(float e0, float e1, float x) {
 }
 
 // GLSL's min/max/clamp: the comparison decides, as the GLSL definitions (y < x ? y : x).
-inline float fmin_glsl(float x, float y) { return y < x ? y : x; }
-inline float fmax_glsl(float x, float y) { return x < y ? y : x; }
+inline float fmin_glsl(float x, float y) {
+  return y < x ? y : x;
+}
+inline float fmax_glsl(float x, float y) {
+  return x < y ? y : x;
+}
 
 float det3(const float* m) {  // column-major 3x3
-  return m[0] * (m[4] * m[8] - m[7] * m[5]) - m[3] * (m[1] * m[8] - m[7] * m[2]) + m[6] * (m[1] * m[5] - m[4] * m[2]);
+  return m[0] * (m[4] * m[8] - m[7] * m[5]) - m[3] * (m[1] * m[8] - m[7] * m[2]) +
+         m[6] * (m[1] * m[5] - m[4] * m[2]);
 }
 
 // The 3x3 minor of a column-major 4x4 without column c and row r.
@@ -162,13 +181,15 @@ Value ray_value(const compiler::Type* ray_type, const float pos[3], const float 
 }
 
 void transform(const std::array<double, 16>& m, const double in[3], double w, double out[3]) {
-  for (int r = 0; r < 3; ++r) out[r] = m[r * 4] * in[0] + m[r * 4 + 1] * in[1] + m[r * 4 + 2] * in[2] + m[r * 4 + 3] * w;
+  for (int r = 0; r < 3; ++r)
+    out[r] = m[r * 4] * in[0] + m[r * 4 + 1] * in[1] + m[r * 4 + 2] * in[2] + m[r * 4 + 3] * w;
 }
 
 // The ray in a light field's local frame, as the shader computes it (single precision in, the
 // reference sampler's double precision after).
 lightfield::Ray local_ray(const LightFieldInput& lf, const Value& ray) {
-  double p[3] = {ray.lanes[0].f, ray.lanes[1].f, ray.lanes[2].f}, d[3] = {ray.lanes[3].f, ray.lanes[4].f, ray.lanes[5].f};
+  double p[3] = {ray.lanes[0].f, ray.lanes[1].f, ray.lanes[2].f},
+         d[3] = {ray.lanes[3].f, ray.lanes[4].f, ray.lanes[5].f};
   double lp[3], ld[3];
   transform(lf.world_to_local, p, 1, lp);
   transform(lf.world_to_local, d, 0, ld);
@@ -180,7 +201,8 @@ Value get_ray(const compiler::BuiltinOverload& o, const std::vector<Value>& a, c
   const float zero[3] = {0, 0, 0};
   if (camera < 0 || camera >= c.num_cameras) return ray_value(o.result, zero, zero);
   CameraInput fallback;
-  const CameraInput& cam = camera < static_cast<int>(c.inputs.cameras.size()) ? c.inputs.cameras[camera] : fallback;
+  const CameraInput& cam =
+      camera < static_cast<int>(c.inputs.cameras.size()) ? c.inputs.cameras[camera] : fallback;
   const float x = a[1].lanes[0].f / static_cast<float>(c.inputs.width);
   const float y = a[1].lanes[1].f / static_cast<float>(c.inputs.height);
   const float lx = a[2].lanes[0].f, ly = a[2].lanes[1].f;
@@ -202,7 +224,8 @@ Value sample_lf(const compiler::BuiltinOverload& o, const std::vector<Value>& a,
   if (it == c.inputs.lightfields.end() || !it->second.data ||
       it->second.data->content() != lightfield::Content::color)
     return out;
-  lightfield::Rgba s = lightfield::sample(*it->second.data, local_ray(it->second, a[1]), it->second.sampling, it->second.wrap);
+  lightfield::Rgba s =
+      lightfield::sample(*it->second.data, local_ray(it->second, a[1]), it->second.sampling, it->second.wrap);
   out.lanes[0].f = s.r;
   out.lanes[1].f = s.g;
   out.lanes[2].f = s.b;
@@ -216,8 +239,8 @@ Value sample_depth(const compiler::BuiltinOverload& o, const std::vector<Value>&
   out.lanes[0].f = kNoDepth;
   auto it = c.inputs.lightfields.find(a[0].lanes[0].i);
   if (it == c.inputs.lightfields.end() || !it->second.data) return out;
-  const double t = lightfield::sample_depth(*it->second.data, local_ray(it->second, a[1]), it->second.sampling,
-                                            it->second.wrap);
+  const double t = lightfield::sample_depth(*it->second.data, local_ray(it->second, a[1]),
+                                            it->second.sampling, it->second.wrap);
   if (std::isfinite(t)) out.lanes[0].f = static_cast<float>(t);
   return out;
 }
@@ -277,7 +300,8 @@ Value warp_lookup(const compiler::BuiltinOverload& o, const std::vector<Value>& 
   if (it == c.inputs.lightfields.end() || !it->second.data ||
       it->second.data->content() != lightfield::Content::ray_table)
     return ray_value(o.result, zero, zero);
-  lightfield::RayLookup r = lightfield::lookup_ray(*it->second.data, local_ray(it->second, a[1]), it->second.sampling, it->second.wrap);
+  lightfield::RayLookup r = lightfield::lookup_ray(*it->second.data, local_ray(it->second, a[1]),
+                                                   it->second.sampling, it->second.wrap);
   if (r.valid < 0.5f) return ray_value(o.result, zero, zero);
   double p[3] = {r.ray.pos.x, r.ray.pos.y, r.ray.pos.z}, d[3] = {r.ray.dir.x, r.ray.dir.y, r.ray.dir.z};
   double wp[3], wd[3];
@@ -293,8 +317,8 @@ Value warp_ray(const compiler::BuiltinOverload& o, const std::vector<Value>& a) 
   const Value& r = a[1];
   float p[4], pos[3], dir[3];
   for (int row = 0; row < 4; ++row)
-    p[row] = m.lanes[row].f * r.lanes[0].f + m.lanes[4 + row].f * r.lanes[1].f + m.lanes[8 + row].f * r.lanes[2].f +
-             m.lanes[12 + row].f;
+    p[row] = m.lanes[row].f * r.lanes[0].f + m.lanes[4 + row].f * r.lanes[1].f +
+             m.lanes[8 + row].f * r.lanes[2].f + m.lanes[12 + row].f;
   for (int i = 0; i < 3; ++i) {
     pos[i] = p[i] / p[3];
     dir[i] = m.lanes[i].f * r.lanes[3].f + m.lanes[4 + i].f * r.lanes[4].f + m.lanes[8 + i].f * r.lanes[5].f;
@@ -311,12 +335,24 @@ Value composite(int op, const compiler::BuiltinOverload& o, const std::vector<Va
     const float x = a.lanes[k].f, y = b.lanes[k].f;
     float r = 0;
     switch (op) {
-      case op_LiOver: r = x + (1.0f - aa) * y; break;
-      case op_LiIn: r = ba * x; break;
-      case op_LiOut: r = (1.0f - ba) * x; break;
-      case op_LiAtop: r = ba * x + (1.0f - aa) * y; break;
-      case op_LiXor: r = (1.0f - ba) * x + (1.0f - aa) * y; break;
-      default: r = fmin_glsl(x + y, 1.0f); break;
+      case op_LiOver:
+        r = x + (1.0f - aa) * y;
+        break;
+      case op_LiIn:
+        r = ba * x;
+        break;
+      case op_LiOut:
+        r = (1.0f - ba) * x;
+        break;
+      case op_LiAtop:
+        r = ba * x + (1.0f - aa) * y;
+        break;
+      case op_LiXor:
+        r = (1.0f - ba) * x + (1.0f - aa) * y;
+        break;
+      default:
+        r = fmin_glsl(x + y, 1.0f);
+        break;
     }
     out.lanes[k].f = r;
   }
@@ -325,7 +361,9 @@ Value composite(int op, const compiler::BuiltinOverload& o, const std::vector<Va
 
 }  // namespace
 
-bool implements_library_function(std::string_view name) { return library_op(name) >= 0; }
+bool implements_library_function(std::string_view name) {
+  return library_op(name) >= 0;
+}
 
 int library_op(std::string_view name) {
   auto it = op_names().find(name);
@@ -360,21 +398,36 @@ void vector_times_matrix(const Value& v, const Value& m, Value& out) {
   }
 }
 
-Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector<Value>& a, const LibraryContext& c) {
+Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector<Value>& a,
+                   const LibraryContext& c) {
   const compiler::Type* rt = o.result;
   Value r = make_value(rt);
   const int n = lane_count(rt);
   const bool ints = !a.empty() && a[0].type->base() == TypeKind::Int;
   auto unary = [&](float (*f)(float)) { return per_float(r, n, [&](int k) { return f(a[0].lanes[k].f); }); };
   switch (op) {
-    case op_LiGetRay: return get_ray(o, a, c);
-    case op_LiWarpRay: return warp_ray(o, a);
-    case op_LiWarpRayLookup: return warp_lookup(o, a, c);
-    case op_LiSampleLF: return sample_lf(o, a, c);
-    case op_LiSampleDepth: return sample_depth(o, a, c);
-    case op_LiOverByDepth: return over_by_depth(o, a);
-    case op_LiOver: case op_LiIn: case op_LiOut: case op_LiAtop: case op_LiXor: case op_LiPlus: return composite(op, o, a);
-    case op_LiTime: r.lanes[0].f = c.inputs.time; return r;
+    case op_LiGetRay:
+      return get_ray(o, a, c);
+    case op_LiWarpRay:
+      return warp_ray(o, a);
+    case op_LiWarpRayLookup:
+      return warp_lookup(o, a, c);
+    case op_LiSampleLF:
+      return sample_lf(o, a, c);
+    case op_LiSampleDepth:
+      return sample_depth(o, a, c);
+    case op_LiOverByDepth:
+      return over_by_depth(o, a);
+    case op_LiOver:
+    case op_LiIn:
+    case op_LiOut:
+    case op_LiAtop:
+    case op_LiXor:
+    case op_LiPlus:
+      return composite(op, o, a);
+    case op_LiTime:
+      r.lanes[0].f = c.inputs.time;
+      return r;
     case op_LiResolution:
       r.lanes[0].f = static_cast<float>(c.inputs.width);
       r.lanes[1].f = static_cast<float>(c.inputs.height);
@@ -382,13 +435,19 @@ Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector
     case op_LiMouse:
       for (int k = 0; k < 4; ++k) r.lanes[k].f = c.inputs.mouse[k];
       return r;
-    case op_LiFrameIndex: r.lanes[0].i = c.inputs.frame_index; return r;
-    case op_LiFrameCount: r.lanes[0].i = c.inputs.frame_count; return r;
-    case op_LiRandom: case op_LiRandom2: {
+    case op_LiFrameIndex:
+      r.lanes[0].i = c.inputs.frame_index;
+      return r;
+    case op_LiFrameCount:
+      r.lanes[0].i = c.inputs.frame_count;
+      return r;
+    case op_LiRandom:
+    case op_LiRandom2: {
       const float pixel[2] = {a[0].lanes[0].f, a[0].lanes[1].f};
       uint32_t v[3];
       random_words(pixel, a[1].lanes[0].i, v);
-      for (int k = 0; k < (op == op_LiRandom ? 1 : 2); ++k) r.lanes[k].f = static_cast<float>(v[k] >> 8u) * (1.0f / 16777216.0f);
+      for (int k = 0; k < (op == op_LiRandom ? 1 : 2); ++k)
+        r.lanes[k].f = static_cast<float>(v[k] >> 8u) * (1.0f / 16777216.0f);
       return r;
     }
     case op_LiLensSample: {
@@ -403,32 +462,54 @@ Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector
       r.lanes[0].i = key >= 0 && key < 256 && ((c.inputs.keys[key / 32] >> (key % 32)) & 1u) ? 1 : 0;
       return r;
     }
-    case op_radians: return per_float(r, n, [&](int k) { return a[0].lanes[k].f * 0.017453292519943295f; });
-    case op_degrees: return per_float(r, n, [&](int k) { return a[0].lanes[k].f * 57.29577951308232f; });
-    case op_sin: return unary([](float x) { return std::sin(x); });
-    case op_cos: return unary([](float x) { return std::cos(x); });
-    case op_tan: return unary([](float x) { return std::tan(x); });
-    case op_asin: return unary([](float x) { return std::asin(x); });
-    case op_acos: return unary([](float x) { return std::acos(x); });
+    case op_radians:
+      return per_float(r, n, [&](int k) { return a[0].lanes[k].f * 0.017453292519943295f; });
+    case op_degrees:
+      return per_float(r, n, [&](int k) { return a[0].lanes[k].f * 57.29577951308232f; });
+    case op_sin:
+      return unary([](float x) { return std::sin(x); });
+    case op_cos:
+      return unary([](float x) { return std::cos(x); });
+    case op_tan:
+      return unary([](float x) { return std::tan(x); });
+    case op_asin:
+      return unary([](float x) { return std::asin(x); });
+    case op_acos:
+      return unary([](float x) { return std::acos(x); });
     case op_atan:
-      if (a.size() == 2) return per_float(r, n, [&](int k) { return std::atan2(a[0].lanes[k].f, a[1].lanes[k].f); });
+      if (a.size() == 2)
+        return per_float(r, n, [&](int k) { return std::atan2(a[0].lanes[k].f, a[1].lanes[k].f); });
       return unary([](float x) { return std::atan(x); });
-    case op_sinh: return unary([](float x) { return std::sinh(x); });
-    case op_cosh: return unary([](float x) { return std::cosh(x); });
-    case op_tanh: return unary([](float x) { return std::tanh(x); });
-    case op_asinh: return unary([](float x) { return std::asinh(x); });
-    case op_acosh: return unary([](float x) { return std::acosh(x); });
-    case op_atanh: return unary([](float x) { return std::atanh(x); });
-    case op_pow: return per_float(r, n, [&](int k) { return std::pow(a[0].lanes[k].f, a[1].lanes[k].f); });
-    case op_exp: return unary([](float x) { return std::exp(x); });
-    case op_log: return unary([](float x) { return std::log(x); });
-    case op_exp2: return unary([](float x) { return std::exp2(x); });
-    case op_log2: return unary([](float x) { return std::log2(x); });
-    case op_sqrt: return unary([](float x) { return std::sqrt(x); });
-    case op_inversesqrt: return unary([](float x) { return 1.0f / std::sqrt(x); });
+    case op_sinh:
+      return unary([](float x) { return std::sinh(x); });
+    case op_cosh:
+      return unary([](float x) { return std::cosh(x); });
+    case op_tanh:
+      return unary([](float x) { return std::tanh(x); });
+    case op_asinh:
+      return unary([](float x) { return std::asinh(x); });
+    case op_acosh:
+      return unary([](float x) { return std::acosh(x); });
+    case op_atanh:
+      return unary([](float x) { return std::atanh(x); });
+    case op_pow:
+      return per_float(r, n, [&](int k) { return std::pow(a[0].lanes[k].f, a[1].lanes[k].f); });
+    case op_exp:
+      return unary([](float x) { return std::exp(x); });
+    case op_log:
+      return unary([](float x) { return std::log(x); });
+    case op_exp2:
+      return unary([](float x) { return std::exp2(x); });
+    case op_log2:
+      return unary([](float x) { return std::log2(x); });
+    case op_sqrt:
+      return unary([](float x) { return std::sqrt(x); });
+    case op_inversesqrt:
+      return unary([](float x) { return 1.0f / std::sqrt(x); });
     case op_abs:
       if (ints) {
-        for (int k = 0; k < n; ++k) r.lanes[k].i = a[0].lanes[k].i < 0 ? wrap_neg(a[0].lanes[k].i) : a[0].lanes[k].i;
+        for (int k = 0; k < n; ++k)
+          r.lanes[k].i = a[0].lanes[k].i < 0 ? wrap_neg(a[0].lanes[k].i) : a[0].lanes[k].i;
         return r;
       }
       return unary([](float x) { return std::fabs(x); });
@@ -438,18 +519,25 @@ Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector
         return r;
       }
       return unary([](float x) { return x > 0.0f ? 1.0f : x < 0.0f ? -1.0f : 0.0f; });
-    case op_floor: return unary([](float x) { return std::floor(x); });
-    case op_trunc: return unary([](float x) { return std::trunc(x); });
+    case op_floor:
+      return unary([](float x) { return std::floor(x); });
+    case op_trunc:
+      return unary([](float x) { return std::trunc(x); });
     // GLSL lets round() pick either way at halves; like llvmpipe, the interpreter rounds them to even.
-    case op_round: case op_roundEven: return unary([](float x) { return std::nearbyint(x); });
-    case op_ceil: return unary([](float x) { return std::ceil(x); });
-    case op_fract: return unary([](float x) { return x - std::floor(x); });
+    case op_round:
+    case op_roundEven:
+      return unary([](float x) { return std::nearbyint(x); });
+    case op_ceil:
+      return unary([](float x) { return std::ceil(x); });
+    case op_fract:
+      return unary([](float x) { return x - std::floor(x); });
     case op_mod:
       return per_float(r, n, [&](int k) {
         const float x = a[0].lanes[k].f, y = fl(a[1], k);
         return x - y * std::floor(x / y);
       });
-    case op_min: case op_max:
+    case op_min:
+    case op_max:
       if (ints) {
         for (int k = 0; k < n; ++k) {
           const int32_t x = a[0].lanes[k].i, y = il(a[1], k);
@@ -458,7 +546,8 @@ Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector
         return r;
       }
       return per_float(r, n, [&](int k) {
-        return op == op_min ? fmin_glsl(a[0].lanes[k].f, fl(a[1], k)) : fmax_glsl(a[0].lanes[k].f, fl(a[1], k));
+        return op == op_min ? fmin_glsl(a[0].lanes[k].f, fl(a[1], k))
+                            : fmax_glsl(a[0].lanes[k].f, fl(a[1], k));
       });
     case op_clamp:
       if (ints) {
@@ -470,7 +559,8 @@ Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector
         }
         return r;
       }
-      return per_float(r, n, [&](int k) { return fmin_glsl(fmax_glsl(a[0].lanes[k].f, fl(a[1], k)), fl(a[2], k)); });
+      return per_float(
+          r, n, [&](int k) { return fmin_glsl(fmax_glsl(a[0].lanes[k].f, fl(a[1], k)), fl(a[2], k)); });
     case op_mix:
       if (a[2].type->base() == TypeKind::Bool)
         return per_float(r, n, [&](int k) { return a[2].lanes[k].i ? a[1].lanes[k].f : a[0].lanes[k].f; });
@@ -478,22 +568,28 @@ Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector
         const float t = fl(a[2], k);
         return a[0].lanes[k].f * (1.0f - t) + a[1].lanes[k].f * t;
       });
-    case op_step: return per_float(r, n, [&](int k) { return a[1].lanes[k].f < fl(a[0], k) ? 0.0f : 1.0f; });
-    case op_smoothstep: return per_float(r, n, [&](int k) { return smooth(fl(a[0], k), fl(a[1], k), a[2].lanes[k].f); });
+    case op_step:
+      return per_float(r, n, [&](int k) { return a[1].lanes[k].f < fl(a[0], k) ? 0.0f : 1.0f; });
+    case op_smoothstep:
+      return per_float(r, n, [&](int k) { return smooth(fl(a[0], k), fl(a[1], k), a[2].lanes[k].f); });
     case op_isnan:
       for (int k = 0; k < n; ++k) r.lanes[k].i = std::isnan(a[0].lanes[k].f) ? 1 : 0;
       return r;
     case op_isinf:
       for (int k = 0; k < n; ++k) r.lanes[k].i = std::isinf(a[0].lanes[k].f) ? 1 : 0;
       return r;
-    case op_length: r.lanes[0].f = std::sqrt(vdot(a[0], a[0])); return r;
+    case op_length:
+      r.lanes[0].f = std::sqrt(vdot(a[0], a[0]));
+      return r;
     case op_distance: {
       Value d = a[0];
       for (int k = 0; k < a[0].type->components(); ++k) d.lanes[k].f = a[0].lanes[k].f - a[1].lanes[k].f;
       r.lanes[0].f = std::sqrt(vdot(d, d));
       return r;
     }
-    case op_dot: r.lanes[0].f = vdot(a[0], a[1]); return r;
+    case op_dot:
+      r.lanes[0].f = vdot(a[0], a[1]);
+      return r;
     case op_cross: {
       const float x0 = a[0].lanes[0].f, x1 = a[0].lanes[1].f, x2 = a[0].lanes[2].f;
       const float y0 = a[1].lanes[0].f, y1 = a[1].lanes[1].f, y2 = a[1].lanes[2].f;
@@ -521,7 +617,8 @@ Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector
       const float s = std::sqrt(k2);
       return per_float(r, n, [&](int k) { return eta * a[0].lanes[k].f - (eta * d + s) * a[1].lanes[k].f; });
     }
-    case op_matrixCompMult: return per_float(r, n, [&](int k) { return a[0].lanes[k].f * a[1].lanes[k].f; });
+    case op_matrixCompMult:
+      return per_float(r, n, [&](int k) { return a[0].lanes[k].f * a[1].lanes[k].f; });
     case op_outerProduct: {
       const int m = a[0].type->size;
       for (int col = 0; col < m; ++col)
@@ -564,24 +661,38 @@ Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector
       }
       return r;
     }
-    case op_lessThan: case op_lessThanEqual: case op_greaterThan: case op_greaterThanEqual: case op_equal: case op_notEqual: {
+    case op_lessThan:
+    case op_lessThanEqual:
+    case op_greaterThan:
+    case op_greaterThanEqual:
+    case op_equal:
+    case op_notEqual: {
       const TypeKind base = a[0].type->base();
       for (int k = 0; k < n; ++k) {
         bool v = false;
         if (base == TypeKind::Float) {
           const float x = a[0].lanes[k].f, y = a[1].lanes[k].f;
-          v = op == op_lessThan ? x < y : op == op_lessThanEqual ? x <= y : op == op_greaterThan ? x > y
-            : op == op_greaterThanEqual ? x >= y : op == op_equal ? x == y : x != y;
+          v = op == op_lessThan           ? x < y
+              : op == op_lessThanEqual    ? x <= y
+              : op == op_greaterThan      ? x > y
+              : op == op_greaterThanEqual ? x >= y
+              : op == op_equal            ? x == y
+                                          : x != y;
         } else {
           const int32_t x = a[0].lanes[k].i, y = a[1].lanes[k].i;
-          v = op == op_lessThan ? x < y : op == op_lessThanEqual ? x <= y : op == op_greaterThan ? x > y
-            : op == op_greaterThanEqual ? x >= y : op == op_equal ? x == y : x != y;
+          v = op == op_lessThan           ? x < y
+              : op == op_lessThanEqual    ? x <= y
+              : op == op_greaterThan      ? x > y
+              : op == op_greaterThanEqual ? x >= y
+              : op == op_equal            ? x == y
+                                          : x != y;
         }
         r.lanes[k].i = v ? 1 : 0;
       }
       return r;
     }
-    case op_any: case op_all: {
+    case op_any:
+    case op_all: {
       const int m = a[0].type->components();
       bool v = op == op_all;
       for (int k = 0; k < m; ++k) v = op == op_any ? (v || a[0].lanes[k].i) : (v && a[0].lanes[k].i);
@@ -591,7 +702,8 @@ Value call_library(int op, const compiler::BuiltinOverload& o, const std::vector
     case op_not:
       for (int k = 0; k < n; ++k) r.lanes[k].i = a[0].lanes[k].i ? 0 : 1;
       return r;
-    default: break;
+    default:
+      break;
   }
   return r;
 }

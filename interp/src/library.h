@@ -28,8 +28,8 @@ Value call_library(int op, const compiler::BuiltinOverload& overload, const std:
 bool sample_coordinates(const std::vector<Value>& args, const LibraryContext& context, float uvst[4]);
 
 // Matrix helpers the evaluator's operators share with the library (column-major lanes).
-void matrix_product(const Value& a, const Value& b, Value& out);        // mat * mat
-void matrix_times_vector(const Value& m, const Value& v, Value& out);   // mat * vec
-void vector_times_matrix(const Value& v, const Value& m, Value& out);   // vec * mat
+void matrix_product(const Value& a, const Value& b, Value& out);       // mat * mat
+void matrix_times_vector(const Value& m, const Value& v, Value& out);  // mat * vec
+void vector_times_matrix(const Value& v, const Value& m, Value& out);  // vec * mat
 
 }  // namespace lightshop::interp

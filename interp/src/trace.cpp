@@ -23,23 +23,30 @@ std::string number(float f) {
 
 std::string lane_text(const Value& v, int k) {
   switch (v.type->base()) {
-    case TypeKind::Int: return std::to_string(v.lanes[k].i);
-    case TypeKind::Bool: return v.lanes[k].i ? "true" : "false";
-    default: return number(v.lanes[k].f);
+    case TypeKind::Int:
+      return std::to_string(v.lanes[k].i);
+    case TypeKind::Bool:
+      return v.lanes[k].i ? "true" : "false";
+    default:
+      return number(v.lanes[k].f);
   }
 }
 
 std::string lanes_text(const Value& v, int from, int n) {
   std::string s = "(";
-  for (int k = 0; k < n; ++k) s += (k ? ", " : "") + (v.type->kind == TypeKind::Ray ? number(v.lanes[from + k].f) : lane_text(v, from + k));
+  for (int k = 0; k < n; ++k)
+    s += (k ? ", " : "") +
+         (v.type->kind == TypeKind::Ray ? number(v.lanes[from + k].f) : lane_text(v, from + k));
   return s + ")";
 }
 
 nlohmann::json value_json(const Value& v) {
   auto lane = [&](int k) -> nlohmann::json {
     switch (v.type->base()) {
-      case TypeKind::Int: return v.lanes[k].i;
-      case TypeKind::Bool: return v.lanes[k].i != 0;
+      case TypeKind::Int:
+        return v.lanes[k].i;
+      case TypeKind::Bool:
+        return v.lanes[k].i != 0;
       default: {
         const float f = v.lanes[k].f;
         if (std::isfinite(f)) return static_cast<double>(f);
@@ -71,12 +78,18 @@ nlohmann::json value_json(const Value& v) {
 
 const char* kind_name(TraceKind k) {
   switch (k) {
-    case TraceKind::Declaration: return "declaration";
-    case TraceKind::Expression: return "expression";
-    case TraceKind::If: return "if";
-    case TraceKind::Loop: return "loop";
-    case TraceKind::Return: return "return";
-    case TraceKind::Call: return "call";
+    case TraceKind::Declaration:
+      return "declaration";
+    case TraceKind::Expression:
+      return "expression";
+    case TraceKind::If:
+      return "if";
+    case TraceKind::Loop:
+      return "loop";
+    case TraceKind::Return:
+      return "return";
+    case TraceKind::Call:
+      return "call";
   }
   return "expression";
 }
@@ -98,7 +111,8 @@ std::string source_excerpt(const SourceManager& sources, Span span) {
 
 std::string format_value(const Value& v) {
   if (!v.type) return "?";
-  if (v.type->kind == TypeKind::Ray) return "ray(pos " + lanes_text(v, 0, 3) + ", dir " + lanes_text(v, 3, 3) + ")";
+  if (v.type->kind == TypeKind::Ray)
+    return "ray(pos " + lanes_text(v, 0, 3) + ", dir " + lanes_text(v, 3, 3) + ")";
   if (v.type->kind == TypeKind::Array) {
     std::string s = "[";
     for (size_t i = 0; i < v.elements.size(); ++i) {
@@ -231,8 +245,10 @@ std::string trace_text(const Tracer& tracer, const SourceManager& sources, bool 
   const char* cyan = color ? "\x1b[36m" : "";
   const char* reset = color ? "\x1b[0m" : "";
   std::ostringstream out;
-  out << bold << "pixel (" << tracer.x << ", " << tracer.y << ")" << reset << " from the lower-left; the program sees currentPixel = ("
-      << number(static_cast<float>(tracer.x) + 0.5f) << ", " << number(static_cast<float>(tracer.y) + 0.5f) << ")\n";
+  out << bold << "pixel (" << tracer.x << ", " << tracer.y << ")" << reset
+      << " from the lower-left; the program sees currentPixel = ("
+      << number(static_cast<float>(tracer.x) + 0.5f) << ", " << number(static_cast<float>(tracer.y) + 0.5f)
+      << ")\n";
   std::vector<TraceEntry> entries = tracer.entries();
   // Indentation follows the source: statements inside loops and branches are indented by their
   // column.
@@ -260,8 +276,10 @@ std::string trace_text(const Tracer& tracer, const SourceManager& sources, bool 
       if (e.kind == TraceKind::If || (e.kind == TraceKind::Loop && v.label == "condition")) continue;
       out << pad << bold << v.label << reset << " = " << format_value(v.first);
       if (v.count > 1) {
-        if (v.differs) out << dim << "  …  last " << reset << format_value(v.last);
-        else out << dim << "  (every time)" << reset;
+        if (v.differs)
+          out << dim << "  …  last " << reset << format_value(v.last);
+        else
+          out << dim << "  (every time)" << reset;
       }
       out << "\n";
     }
@@ -275,10 +293,11 @@ std::string trace_text(const Tracer& tracer, const SourceManager& sources, bool 
         << "; the pixel's program ended there\n";
   }
   if (tracer.truncated())
-    out << bold << "trace truncated" << reset << ": " << truncation_message(tracer) << " (docs/debugging.md)\n";
+    out << bold << "trace truncated" << reset << ": " << truncation_message(tracer)
+        << " (docs/debugging.md)\n";
   const Color& c = tracer.result;
-  out << bold << "result" << reset << " = (" << number(c.r) << ", " << number(c.g) << ", " << number(c.b) << ", "
-      << number(c.a) << ")  linear, premultiplied\n";
+  out << bold << "result" << reset << " = (" << number(c.r) << ", " << number(c.g) << ", " << number(c.b)
+      << ", " << number(c.a) << ")  linear, premultiplied\n";
   return out.str();
 }
 
@@ -292,14 +311,16 @@ std::string trace_json(const Tracer& tracer, const SourceManager& sources) {
     const LineColumn b = f.position(e.span.begin), end = f.position(e.span.end);
     nlohmann::json values = nlohmann::json::array();
     for (const TracedValue& v : e.values) {
-      nlohmann::json value = {
-          {"label", v.label}, {"first", value_json(v.first)}, {"last", value_json(v.last)}, {"count", v.count}};
+      nlohmann::json value = {{"label", v.label},
+                              {"first", value_json(v.first)},
+                              {"last", value_json(v.last)},
+                              {"count", v.count}};
       if (v.truncated) value["truncated"] = true;
       values.push_back(std::move(value));
     }
-    nlohmann::json entry = {{"file", f.path()}, {"line", b.line}, {"column", b.column}, {"endLine", end.line},
-                            {"endColumn", end.column}, {"kind", kind_name(e.kind)}, {"count", e.count},
-                            {"values", values}};
+    nlohmann::json entry = {{"file", f.path()},    {"line", b.line},          {"column", b.column},
+                            {"endLine", end.line}, {"endColumn", end.column}, {"kind", kind_name(e.kind)},
+                            {"count", e.count},    {"values", values}};
     if (e.kind == TraceKind::Loop) entry["iterations"] = e.iterations;
     if (e.kind == TraceKind::If) entry["taken"] = e.taken;
     entries.push_back(entry);

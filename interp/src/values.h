@@ -17,7 +17,8 @@ using compiler::TypeKind;
 inline Value make_value(const Type* t) {
   Value v;
   v.type = t;
-  if (t && t->kind == TypeKind::Array) v.elements.assign(static_cast<size_t>(t->size), make_value(t->element));
+  if (t && t->kind == TypeKind::Array)
+    v.elements.assign(static_cast<size_t>(t->size), make_value(t->element));
   return v;
 }
 
@@ -29,16 +30,28 @@ inline int lane_count(const Type* t) {
 }
 
 // 32-bit integer arithmetic that wraps (GLSL) without C++'s undefined behaviour.
-inline int32_t wrap_add(int32_t a, int32_t b) { return static_cast<int32_t>(static_cast<uint32_t>(a) + static_cast<uint32_t>(b)); }
-inline int32_t wrap_sub(int32_t a, int32_t b) { return static_cast<int32_t>(static_cast<uint32_t>(a) - static_cast<uint32_t>(b)); }
-inline int32_t wrap_mul(int32_t a, int32_t b) { return static_cast<int32_t>(static_cast<uint32_t>(a) * static_cast<uint32_t>(b)); }
-inline int32_t wrap_neg(int32_t a) { return static_cast<int32_t>(0u - static_cast<uint32_t>(a)); }
+inline int32_t wrap_add(int32_t a, int32_t b) {
+  return static_cast<int32_t>(static_cast<uint32_t>(a) + static_cast<uint32_t>(b));
+}
+inline int32_t wrap_sub(int32_t a, int32_t b) {
+  return static_cast<int32_t>(static_cast<uint32_t>(a) - static_cast<uint32_t>(b));
+}
+inline int32_t wrap_mul(int32_t a, int32_t b) {
+  return static_cast<int32_t>(static_cast<uint32_t>(a) * static_cast<uint32_t>(b));
+}
+inline int32_t wrap_neg(int32_t a) {
+  return static_cast<int32_t>(0u - static_cast<uint32_t>(a));
+}
 // LightShop's integer division and remainder, defined for every operand (integer_division.h).
 using compiler::divide_ints;
 using compiler::remainder_ints;
 // Shift counts outside [0, 31] are undefined in GLSL; the interpreter uses the low five bits.
-inline int32_t shift_left(int32_t a, int32_t b) { return static_cast<int32_t>(static_cast<uint32_t>(a) << (b & 31)); }
-inline int32_t shift_right(int32_t a, int32_t b) { return a >> (b & 31); }
+inline int32_t shift_left(int32_t a, int32_t b) {
+  return static_cast<int32_t>(static_cast<uint32_t>(a) << (b & 31));
+}
+inline int32_t shift_right(int32_t a, int32_t b) {
+  return a >> (b & 31);
+}
 
 // float -> int: truncation toward zero; values outside the range are undefined in GLSL, here
 // they saturate (NaN gives 0).
@@ -55,10 +68,17 @@ inline Lane convert_lane(Lane l, TypeKind from, TypeKind to) {
   out.i = 0;
   if (from == to) return l;
   switch (to) {
-    case TypeKind::Float: out.f = from == TypeKind::Int ? static_cast<float>(l.i) : (l.i ? 1.0f : 0.0f); break;
-    case TypeKind::Int: out.i = from == TypeKind::Float ? float_to_int(l.f) : (l.i ? 1 : 0); break;
-    case TypeKind::Bool: out.i = from == TypeKind::Float ? (l.f != 0.0f ? 1 : 0) : (l.i != 0 ? 1 : 0); break;
-    default: break;
+    case TypeKind::Float:
+      out.f = from == TypeKind::Int ? static_cast<float>(l.i) : (l.i ? 1.0f : 0.0f);
+      break;
+    case TypeKind::Int:
+      out.i = from == TypeKind::Float ? float_to_int(l.f) : (l.i ? 1 : 0);
+      break;
+    case TypeKind::Bool:
+      out.i = from == TypeKind::Float ? (l.f != 0.0f ? 1 : 0) : (l.i != 0 ? 1 : 0);
+      break;
+    default:
+      break;
   }
   return out;
 }

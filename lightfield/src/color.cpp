@@ -30,7 +30,9 @@ const std::array<float, 256>& decode_table() {
 }
 }  // namespace
 
-float srgb8_to_linear(std::uint8_t v) { return decode_table()[v]; }
+float srgb8_to_linear(std::uint8_t v) {
+  return decode_table()[v];
+}
 
 std::uint8_t srgb8_from_linear(float linear) {
   if (!(linear > 0)) return 0;  // also NaN
@@ -68,7 +70,11 @@ void encode_straight_srgb8(const Rgba& c, std::uint8_t out[4]) {
   out[3] = static_cast<std::uint8_t>(a * 255.0f + 0.5f);
 }
 
-float half_to_float(std::uint16_t h) { return imath_half_to_float(h); }
-std::uint16_t float_to_half(float f) { return imath_float_to_half(f); }
+float half_to_float(std::uint16_t h) {
+  return imath_half_to_float(h);
+}
+std::uint16_t float_to_half(float f) {
+  return imath_float_to_half(f);
+}
 
 }  // namespace lightshop::lightfield

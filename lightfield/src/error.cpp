@@ -2,8 +2,8 @@
 
 namespace lightshop::lightfield {
 namespace {
-std::string format(const std::string& code, const std::string& file, const std::string& message,
-                   int line, int column) {
+std::string format(const std::string& code, const std::string& file, const std::string& message, int line,
+                   int column) {
   // Built with append(): g++ 12 reports a false -Wrestrict for `"x" + std::string` here.
   std::string out = file.empty() ? std::string("lsfield") : file;
   if (line > 0) {
@@ -15,8 +15,7 @@ std::string format(const std::string& code, const std::string& file, const std::
 }
 }  // namespace
 
-Error::Error(ErrorKind kind, std::string code, std::string file, std::string message, int line,
-             int column)
+Error::Error(ErrorKind kind, std::string code, std::string file, std::string message, int line, int column)
     : std::runtime_error(format(code, file, message, line, column)),
       kind_(kind),
       code_(std::move(code)),

@@ -2,21 +2,21 @@
 
 #include <algorithm>
 #include <cctype>
-#include <initializer_list>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <sstream>
 
 #include "image_decode.h"
+#include "import_text.h"
 #include "lightshop/input/read_file.h"
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/depth.h"
 #include "lightshop/lightfield/error.h"
-#include "import_text.h"
 
 namespace fs = std::filesystem;
 
@@ -81,7 +81,8 @@ LightField split_tiles(const fs::path& src, const Geometry& g, int tw, int th, i
   Encoding enc = p.eight_bit ? Encoding::rgba8 : Encoding::rgba32f;
   std::size_t bpp = enc == Encoding::rgba8 ? 4 : 16;
   std::vector<std::byte> whole(static_cast<std::size_t>(p.width) * p.height * bpp);
-  detail::decode_image(src, enc, whole.data(), p.width, p.height, std::nullopt, true, "image", "its header says");
+  detail::decode_image(src, enc, whole.data(), p.width, p.height, std::nullopt, true, "image",
+                       "its header says");
   LightField lf(g, Content::color, enc, tw, th);
   auto out = lf.mutable_payload();
   for (int i = 0; i < count; ++i) {
@@ -109,8 +110,8 @@ struct Cfg {
     char* end = nullptr;
     double v = std::strtod(it->second.first.c_str(), &end);
     if (end == it->second.first.c_str() || !std::isfinite(v) || v <= 0)
-      throw Error(ErrorKind::data, codes::import_parameters, file,
-                  "`" + key + "` must be a positive number", it->second.second, 1);
+      throw Error(ErrorKind::data, codes::import_parameters, file, "`" + key + "` must be a positive number",
+                  it->second.second, 1);
     return v;
   }
 };
@@ -161,7 +162,8 @@ struct Scan {
   bool uint(long long& v) {
     std::size_t start = i;
     v = 0;
-    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])) && i - start < 9) v = v * 10 + (s[i++] - '0');
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])) && i - start < 9)
+      v = v * 10 + (s[i++] - '0');
     return i > start && !(i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])));
   }
   // -?digits(.digits*)? or .digits
@@ -170,7 +172,8 @@ struct Scan {
     if (i < s.size() && s[i] == '-') ++i;
     std::size_t digits = 0;
     while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++digits;
-    if (i < s.size() && s[i] == '.' && i + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[i + 1]))) {
+    if (i < s.size() && s[i] == '.' && i + 1 < s.size() &&
+        std::isdigit(static_cast<unsigned char>(s[i + 1]))) {
       ++i;
       while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++digits;
     }
@@ -211,7 +214,8 @@ bool parse_hci_name(const std::string& n, long long& cam) {
 bool parse_quilt_suffix(const std::string& stem, long long& cols, long long& rows, double& aspect) {
   for (std::size_t p = stem.find("_qs"); p != std::string::npos; p = stem.find("_qs", p + 1)) {
     Scan sc{stem, p + 3};
-    if (sc.uint(cols) && sc.lit("x") && sc.uint(rows) && sc.lit("a") && sc.number(aspect) && aspect > 0) return true;
+    if (sc.uint(cols) && sc.lit("x") && sc.uint(rows) && sc.lit("a") && sc.number(aspect) && aspect > 0)
+      return true;
   }
   return false;
 }
@@ -262,21 +266,27 @@ std::string hci_depth(LightField& lf, const fs::path& src) {
       const double z = depth_from_disparity(dg, disp);
       if (!(z > 0))
         throw Error(ErrorKind::data, codes::depth_value, path.string(),
-                    "disparity " + std::to_string(disp) + " at pixel (" + std::to_string(i % lf.width()) + ", " +
-                        std::to_string(i / lf.width()) + ") puts the point behind the cameras (the limit is " +
+                    "disparity " + std::to_string(disp) + " at pixel (" + std::to_string(i % lf.width()) +
+                        ", " + std::to_string(i / lf.width()) +
+                        ") puts the point behind the cameras (the limit is " +
                         std::to_string(-dg.step_over_pixel) + " with this geometry)");
       depth[static_cast<std::size_t>(v) * n + i] = static_cast<float>(z);
     }
   }
   lf.set_depth(std::move(depth), src.string());
-  if (centre_file && maps.size() == 1) return "gt_disp_lowres.pfm (centre view " + std::to_string(centre) + ")";
+  if (centre_file && maps.size() == 1)
+    return "gt_disp_lowres.pfm (centre view " + std::to_string(centre) + ")";
   return std::to_string(maps.size()) + " disparity maps (gt_disp_lowres*.pfm)";
 }
 
 }  // namespace
 
 Imported import_stanford(const fs::path& src, const ImportOptions& options) {
-  struct Item { int rr, cc; double y, x; fs::path path; };
+  struct Item {
+    int rr, cc;
+    double y, x;
+    fs::path path;
+  };
   std::vector<Item> items;
   int nr = 0, nc = 0;
   for (const fs::path& f : list_folder(src)) {
@@ -365,7 +375,8 @@ Imported import_hci(const fs::path& src, const ImportOptions& options) {
   for (const fs::path& f : list_folder(src)) {
     long long i = 0;
     if (parse_hci_name(f.filename().string(), i)) {
-      if (i >= kMaxViews) throw Error(ErrorKind::data, codes::limit, f.string(), "camera index beyond the limit");
+      if (i >= kMaxViews)
+        throw Error(ErrorKind::data, codes::limit, f.string(), "camera index beyond the limit");
       cams[static_cast<int>(i)] = f;
     }
   }
@@ -389,8 +400,8 @@ Imported import_hci(const fs::path& src, const ImportOptions& options) {
     nr = static_cast<int>(cfg.number("extrinsics.num_cams_y"));
     if (nc * nr != n)
       throw Error(ErrorKind::data, codes::import_parameters, cfg_path.string(),
-                  "says " + std::to_string(nc) + "x" + std::to_string(nr) + " cameras but " +
-                      src.string() + " holds " + std::to_string(n) + " views");
+                  "says " + std::to_string(nc) + "x" + std::to_string(nr) + " cameras but " + src.string() +
+                      " holds " + std::to_string(n) + " views");
   } else if (nc * nr != n) {
     throw Error(ErrorKind::data, codes::import_layout, src.string(),
                 std::to_string(n) + " views do not form a square grid; give --parameters FILE");
@@ -401,7 +412,8 @@ Imported import_hci(const fs::path& src, const ImportOptions& options) {
     if (it == cams.end()) {
       char b[32];
       std::snprintf(b, sizeof b, "input_Cam%03d.png", i);
-      throw Error(ErrorKind::io, codes::image_missing, (src / b).string(), "view " + std::to_string(i) + " is missing");
+      throw Error(ErrorKind::io, codes::image_missing, (src / b).string(),
+                  "view " + std::to_string(i) + " is missing");
     }
     files.push_back(it->second);
   }
@@ -434,11 +446,11 @@ Imported import_hci(const fs::path& src, const ImportOptions& options) {
   g.two_plane.st_z = -focus_m;
   Imported out = load_views(files, g, options, src);
   if (!have_cfg)
-    out.warnings.push_back(src.string() + ": warning: no parameters.cfg, so the benchmark's usual values are used: " +
-                           "focal_length_mm = " + num(focal_mm) + ", sensor_size_mm = " + num(sensor_mm) +
-                           ", baseline_mm = " + num(baseline_mm) + ", focus_distance_m = " + num(focus_m) +
-                           ", " + std::to_string(nc) + "x" + std::to_string(nr) +
-                           " cameras (give --parameters FILE for others)");
+    out.warnings.push_back(
+        src.string() + ": warning: no parameters.cfg, so the benchmark's usual values are used: " +
+        "focal_length_mm = " + num(focal_mm) + ", sensor_size_mm = " + num(sensor_mm) +
+        ", baseline_mm = " + num(baseline_mm) + ", focus_distance_m = " + num(focus_m) + ", " +
+        std::to_string(nc) + "x" + std::to_string(nr) + " cameras (give --parameters FILE for others)");
   std::string depth_note = hci_depth(out.lightfield, src);
   out.manifest.source = {{"format", "hci"},
                          {"parameters", have_cfg ? cfg_path.string() : std::string("defaults")},
@@ -486,7 +498,8 @@ Imported import_quilt(const fs::path& src_in, const ImportOptions& options) {
                     std::to_string(qc) + "x" + std::to_string(qr) + " tiles");
   if (!(aspect > 0)) aspect = static_cast<double>(tw) / th;
   if (!(options.viewcone_degrees > 0 && options.viewcone_degrees < 180))
-    throw Error(ErrorKind::io, codes::usage, src.string(), "the view cone must lie between 0 and 180 degrees");
+    throw Error(ErrorKind::io, codes::usage, src.string(),
+                "the view cone must lie between 0 and 180 degrees");
   const int n = qc * qr;
   Geometry g;
   g.cols = n;
@@ -498,8 +511,9 @@ Imported import_quilt(const fs::path& src_in, const ImportOptions& options) {
     recorded = parse_quilt_geometry(p.quilt_geometry);
     std::string why;
     if (!recorded)
-      why = "is malformed, not finite or degenerate (want `uv_min=U,V uv_max=U,V uv_z=Z st_min=S,T st_max=S,T "
-            "st_z=Z`, finite, st_max above st_min, uv_z apart from st_z)";
+      why =
+          "is malformed, not finite or degenerate (want `uv_min=U,V uv_max=U,V uv_z=Z st_min=S,T st_max=S,T "
+          "st_z=Z`, finite, st_max above st_min, uv_z apart from st_z)";
     else if (n > 1 && !(recorded->uv_max.x > recorded->uv_min.x))
       why = "puts all " + std::to_string(n) + " cameras at one point (`uv_max` must exceed `uv_min` in x)";
     if (!why.empty())
@@ -621,7 +635,8 @@ Imported import_any(const std::string& format, const fs::path& src, const Import
 
 fs::path export_quilt(const LightField& lf, const fs::path& out_in, int qc, int qr) {
   if (lf.content() != Content::color || lf.geometry().parameterization != Parameterization::two_plane)
-    throw Error(ErrorKind::data, codes::usage, out_in.string(), "a quilt needs a two-plane colour light field");
+    throw Error(ErrorKind::data, codes::usage, out_in.string(),
+                "a quilt needs a two-plane colour light field");
   const int n = lf.cols(), row = lf.rows() / 2;
   const int tw = lf.width(), th = lf.height();
   auto fits = [&](int c, int r) {
@@ -640,7 +655,8 @@ fs::path export_quilt(const LightField& lf, const fs::path& out_in, int qc, int 
       }
     }
     if (qc < 1)
-      throw Error(ErrorKind::data, codes::limit, out_in.string(), "no quilt layout of the views fits 16384 pixels a side");
+      throw Error(ErrorKind::data, codes::limit, out_in.string(),
+                  "no quilt layout of the views fits 16384 pixels a side");
   }
   if (static_cast<long long>(qc) * qr != n)
     throw Error(ErrorKind::io, codes::usage, out_in.string(),
@@ -663,11 +679,13 @@ fs::path export_quilt(const LightField& lf, const fs::path& out_in, int qc, int 
     int layer = lf.layer_index(i, row);
     for (int y = 0; y < th; ++y)
       for (int x = 0; x < tw; ++x)
-        encode_straight_srgb8(lf.texel(layer, x, y), px.data() + 4 * (static_cast<std::size_t>(y0 + y) * W + x0 + x));
+        encode_straight_srgb8(lf.texel(layer, x, y),
+                              px.data() + 4 * (static_cast<std::size_t>(y0 + y) * W + x0 + x));
   }
   // The temporary file keeps the extension (input::temporary_sibling), which picks the writer.
   write_atomically(out, [&](const fs::path& tmp) {
-    detail::write_rgba8_image(tmp, W, H, px.data(), {{kQuiltGeometryAttribute, format_quilt_geometry(recorded)}});
+    detail::write_rgba8_image(tmp, W, H, px.data(),
+                              {{kQuiltGeometryAttribute, format_quilt_geometry(recorded)}});
   });
   return out;
 }
@@ -678,20 +696,24 @@ fs::path quilt_path(const fs::path& out, int cols, int rows, double aspect) {
   if (parse_quilt_suffix(out.stem().string(), c, r, a)) {
     if (c != cols || r != rows || std::abs(a - aspect) > 5e-4 * aspect)
       throw Error(ErrorKind::io, codes::usage, out.string(),
-                  "the name says another quilt layout than the " + std::to_string(cols) + "x" + std::to_string(rows) +
-                      " tiles of aspect " + num(aspect) + " written (leave the `_qs` suffix out to have it added)");
+                  "the name says another quilt layout than the " + std::to_string(cols) + "x" +
+                      std::to_string(rows) + " tiles of aspect " + num(aspect) +
+                      " written (leave the `_qs` suffix out to have it added)");
     return out;
   }
   char b[80];
   std::snprintf(b, sizeof b, "_qs%dx%da%.4g", cols, rows, aspect);
-  return out.parent_path() / (out.stem().string() + b + (out.has_extension() ? out.extension().string() : ".png"));
+  return out.parent_path() /
+         (out.stem().string() + b + (out.has_extension() ? out.extension().string() : ".png"));
 }
 
 std::string format_quilt_geometry(const TwoPlane& g) {
   char b[512];
-  std::snprintf(b, sizeof b, "uv_min=%.17g,%.17g uv_max=%.17g,%.17g uv_z=%.17g st_min=%.17g,%.17g st_max=%.17g,%.17g st_z=%.17g",
-                g.uv_min.x, g.uv_min.y, g.uv_max.x, g.uv_max.y, g.uv_z, g.st_min.x, g.st_min.y, g.st_max.x, g.st_max.y,
-                g.st_z);
+  std::snprintf(
+      b, sizeof b,
+      "uv_min=%.17g,%.17g uv_max=%.17g,%.17g uv_z=%.17g st_min=%.17g,%.17g st_max=%.17g,%.17g st_z=%.17g",
+      g.uv_min.x, g.uv_min.y, g.uv_max.x, g.uv_max.y, g.uv_z, g.st_min.x, g.st_min.y, g.st_max.x, g.st_max.y,
+      g.st_z);
   return b;
 }
 
@@ -723,10 +745,11 @@ std::optional<TwoPlane> parse_quilt_geometry(std::string_view text) {
   };
   double uv_min[2], uv_max[2], uv_z, st_min[2], st_max[2], st_z;
   if (!field("uv_min", 2, uv_min) || !field("uv_max", 2, uv_max) || !field("uv_z", 1, &uv_z) ||
-      !field("st_min", 2, st_min) || !field("st_max", 2, st_max) || !field("st_z", 1, &st_z) || at != s.size())
+      !field("st_min", 2, st_min) || !field("st_max", 2, st_max) || !field("st_z", 1, &st_z) ||
+      at != s.size())
     return std::nullopt;
-  if (uv_min[0] > uv_max[0] || uv_min[1] > uv_max[1] || !(st_min[0] < st_max[0]) || !(st_min[1] < st_max[1]) ||
-      uv_z == st_z)
+  if (uv_min[0] > uv_max[0] || uv_min[1] > uv_max[1] || !(st_min[0] < st_max[0]) ||
+      !(st_min[1] < st_max[1]) || uv_z == st_z)
     return std::nullopt;
   TwoPlane g;
   g.uv_min = {uv_min[0], uv_min[1]};

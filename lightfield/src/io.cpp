@@ -13,10 +13,10 @@
 #include "lightshop/input/temporaries.h"
 #include "lightshop/input/write_file.h"
 #include "lightshop/lightfield/cache.h"
-#include "lightshop/lightfield/image_codec.h"
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/depth.h"
 #include "lightshop/lightfield/error.h"
+#include "lightshop/lightfield/image_codec.h"
 #include "lightshop/lightfield/import.h"
 #include "lightshop/lightfield/lsf.h"
 #include "parallel.h"
@@ -29,8 +29,7 @@ namespace detail {
 namespace {
 [[noreturn]] void open_failed(const fs::path& path, std::string err) {
   std::error_code ec;
-  if (!fs::exists(path, ec))
-    throw Error(ErrorKind::io, codes::image_missing, path.string(), "no such file");
+  if (!fs::exists(path, ec)) throw Error(ErrorKind::io, codes::image_missing, path.string(), "no such file");
   if (fs::is_directory(path, ec))
     throw Error(ErrorKind::io, codes::io, path.string(), "is a folder, not an image");
   {
@@ -81,14 +80,15 @@ ImageProbe probe_image(const fs::path& path) {
     p.quilt_geometry = h.quilt_geometry.substr(0, 4097);
     return codec::Target{};
   });
-  if (done.status == codec::Status::no_module) throw Error(ErrorKind::io, codes::io, path.string(), done.message);
+  if (done.status == codec::Status::no_module)
+    throw Error(ErrorKind::io, codes::io, path.string(), done.message);
   if (done.status != codec::Status::ok) open_failed(path, done.message);
   return p;
 }
 
-void decode_image(const fs::path& path, Encoding encoding, std::byte* dst, int expected_w,
-                  int expected_h, std::optional<bool> premultiplied, bool color,
-                  const std::string& what, const std::string& size_source) {
+void decode_image(const fs::path& path, Encoding encoding, std::byte* dst, int expected_w, int expected_h,
+                  std::optional<bool> premultiplied, bool color, const std::string& what,
+                  const std::string& size_source) {
   require_regular(path);
   int w = 0, h = 0, nch = 0;
   bool float_file = false;
@@ -108,11 +108,12 @@ void decode_image(const fs::path& path, Encoding encoding, std::byte* dst, int e
     if ((expected_w && w != expected_w) || (expected_h && h != expected_h))
       throw Error(ErrorKind::data, codes::image_size, path.string(),
                   what + " is " + std::to_string(w) + "x" + std::to_string(h) + ", expected " +
-                      std::to_string(expected_w) + "x" + std::to_string(expected_h) + " (as " +
-                      size_source + ")");
+                      std::to_string(expected_w) + "x" + std::to_string(expected_h) + " (as " + size_source +
+                      ")");
     float_file = spec.sample == codec::Sample::f32 || spec.sample == codec::Sample::half ||
                  spec.sample == codec::Sample::f64;
-    const std::size_t samples = static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(nch);
+    const std::size_t samples =
+        static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(nch);
     if (encoding == Encoding::rgba8) {
       if (!color) throw std::logic_error("ray tables are float");
       // RGBA files straight into `dst` (its size is the one just checked), converted in place.
@@ -124,7 +125,8 @@ void decode_image(const fs::path& path, Encoding encoding, std::byte* dst, int e
     return codec::Target{nch, true, raw32.data()};
   };
   codec::Outcome done = codec::read(path, choose);
-  if (done.status == codec::Status::no_module) throw Error(ErrorKind::io, codes::io, path.string(), done.message);
+  if (done.status == codec::Status::no_module)
+    throw Error(ErrorKind::io, codes::io, path.string(), done.message);
   if (done.status == codec::Status::open_failed) open_failed(path, done.message);
   if (done.status != codec::Status::ok) {
     std::string err = done.message;
@@ -136,8 +138,10 @@ void decode_image(const fs::path& path, Encoding encoding, std::byte* dst, int e
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   // Which source channel feeds R, G, B, A (gray and gray+alpha expand; extra channels drop).
   int map[4] = {0, 1, 2, 3};
-  if (nch <= 2) map[1] = map[2] = 0, map[3] = nch == 2 ? 1 : -1;
-  else if (nch == 3) map[3] = -1;
+  if (nch <= 2)
+    map[1] = map[2] = 0, map[3] = nch == 2 ? 1 : -1;
+  else if (nch == 3)
+    map[3] = -1;
 
   if (encoding == Encoding::rgba8 && nch == 3) {
     // Opaque: the stored form of an opaque pixel is its sRGB value, exactly.
@@ -153,8 +157,7 @@ void decode_image(const fs::path& path, Encoding encoding, std::byte* dst, int e
     const std::uint8_t* in = raw8.empty() ? out : raw8.data();
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint8_t* s = in + i * static_cast<std::size_t>(nch);
-      std::uint8_t p[4] = {s[map[0]], s[map[1]], s[map[2]],
-                           map[3] < 0 ? std::uint8_t{255} : s[map[3]]};
+      std::uint8_t p[4] = {s[map[0]], s[map[1]], s[map[2]], map[3] < 0 ? std::uint8_t{255} : s[map[3]]};
       std::uint8_t* o = out + 4 * i;
       // Opaque pixels (and stored-form files) need no conversion: the stored form of an
       // opaque pixel is its sRGB value, exactly.
@@ -195,8 +198,10 @@ void write_rgba8_image(const fs::path& path, int w, int h, const std::uint8_t* r
   spec.alpha_channel = 3;
   codec::Outcome done = codec::write(path, spec, rgba);
   if (done.status == codec::Status::no_writer)
-    throw Error(ErrorKind::io, codes::image_write, path.string(), "cannot write this image format: " + done.message);
-  if (done.status == codec::Status::no_module) throw Error(ErrorKind::io, codes::image_write, path.string(), done.message);
+    throw Error(ErrorKind::io, codes::image_write, path.string(),
+                "cannot write this image format: " + done.message);
+  if (done.status == codec::Status::no_module)
+    throw Error(ErrorKind::io, codes::image_write, path.string(), done.message);
   if (done.status != codec::Status::ok)
     throw Error(ErrorKind::io, codes::image_write, path.string(), "cannot write: " + done.message);
 }
@@ -227,7 +232,8 @@ void write_layer_image(const LightField& lf, int layer, const fs::path& path) {
   codec::Outcome done = codec::write(path, spec, px.data());
   if (done.status == codec::Status::no_writer)
     throw Error(ErrorKind::io, codes::image_write, path.string(), "cannot write EXR");
-  if (done.status == codec::Status::no_module) throw Error(ErrorKind::io, codes::image_write, path.string(), done.message);
+  if (done.status == codec::Status::no_module)
+    throw Error(ErrorKind::io, codes::image_write, path.string(), done.message);
   if (done.status != codec::Status::ok)
     throw Error(ErrorKind::io, codes::image_write, path.string(), "cannot write: " + done.message);
 }
@@ -258,8 +264,8 @@ std::vector<float> read_image_rgba(const fs::path& path, int& width, int& height
                                    std::optional<bool> premultiplied, bool color) {
   detail::ImageProbe p = detail::probe_image(path);
   std::vector<float> out(static_cast<std::size_t>(p.width) * p.height * 4);
-  detail::decode_image(path, Encoding::rgba32f, reinterpret_cast<std::byte*>(out.data()), p.width,
-                       p.height, premultiplied, color, "image", "its header says");
+  detail::decode_image(path, Encoding::rgba32f, reinterpret_cast<std::byte*>(out.data()), p.width, p.height,
+                       premultiplied, color, "image", "its header says");
   width = p.width;
   height = p.height;
   return out;
@@ -279,9 +285,9 @@ LightField load_file_list(const std::vector<fs::path>& files, const Geometry& g,
   std::size_t total = layer_bytes(enc, first.width, first.height) * static_cast<std::size_t>(layers);
   long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
   if (pages > 0 && page > 0 && total > static_cast<std::size_t>(pages) * static_cast<std::size_t>(page))
-    throw Error(ErrorKind::data, codes::limit, source_name,
-                "the light field needs " + std::to_string(total >> 20) +
-                    " MiB, more than this machine's memory");
+    throw Error(
+        ErrorKind::data, codes::limit, source_name,
+        "the light field needs " + std::to_string(total >> 20) + " MiB, more than this machine's memory");
   LightField lf(g, content, enc, first.width, first.height);
   auto payload = lf.mutable_payload();
   const std::size_t lb = lf.layer_bytes();
@@ -290,11 +296,11 @@ LightField load_file_list(const std::vector<fs::path>& files, const Geometry& g,
       layers, options.threads,
       [&](int l) {
         int view = l / lpv;
-        std::string what = "view (col " + std::to_string(view % g.cols) + ", row " +
-                           std::to_string(view / g.cols) + ")";
+        std::string what =
+            "view (col " + std::to_string(view % g.cols) + ", row " + std::to_string(view / g.cols) + ")";
         detail::decode_image(files[static_cast<std::size_t>(l)], enc,
-                             payload.data() + static_cast<std::size_t>(l) * lb, first.width,
-                             first.height, premultiplied, color, what, size_source);
+                             payload.data() + static_cast<std::size_t>(l) * lb, first.width, first.height,
+                             premultiplied, color, what, size_source);
       },
       options.progress);
   return lf;
@@ -383,17 +389,16 @@ LightField import_cached(const std::string& format, const fs::path& path, const 
 LightField load(const fs::path& path, const LoadOptions& options) {
   std::error_code ec;
   fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st))
-    throw Error(ErrorKind::io, codes::io, path.string(), "no such file or folder");
+  if (ec || !fs::exists(st)) throw Error(ErrorKind::io, codes::io, path.string(), "no such file or folder");
   if (fs::is_regular_file(st) && is_lsf_path(path)) return load_lsf(path);
   if (!options.format.empty()) return import_cached(options.format, path, options);
   if (fs::is_directory(st)) {
     if (fs::exists(fs::symlink_status(path / "lightfield.toml", ec))) return load_folder(path, options);
-    if (std::string detected = detect_format(path); !detected.empty()) return import_cached(detected, path, options);
+    if (std::string detected = detect_format(path); !detected.empty())
+      return import_cached(detected, path, options);
     // Opening the folder distinguishes "unreadable" from "not a light field".
     fs::directory_iterator it(path, ec);
-    if (ec)
-      throw Error(ErrorKind::io, codes::io, path.string(), "cannot read the folder: " + ec.message());
+    if (ec) throw Error(ErrorKind::io, codes::io, path.string(), "cannot read the folder: " + ec.message());
     throw Error(ErrorKind::io, codes::io, path.string(),
                 "no lightfield.toml here, and the file names are neither Stanford's nor "
                 "HCI's; import the folder first (`lsfield import stanford|hci|quilt|grid`) "
@@ -407,13 +412,17 @@ Manifest manifest_for(const LightField& lf) {
   Manifest m;
   m.geometry = lf.geometry();
   m.content = lf.content();
-  if (lf.content() == Content::color) m.images = "view_{row:02}_{col:02}.png";
-  else m.images = "ray_{row:02}_{col:02}_{layer}.exr";
+  if (lf.content() == Content::color)
+    m.images = "view_{row:02}_{col:02}.png";
+  else
+    m.images = "ray_{row:02}_{col:02}_{layer}.exr";
   if (lf.cols() > 100 || lf.rows() > 100) {
-    m.images = lf.content() == Content::color ? "view_{row:04}_{col:04}.png"
-                                              : "ray_{row:04}_{col:04}_{layer}.exr";
+    m.images =
+        lf.content() == Content::color ? "view_{row:04}_{col:04}.png" : "ray_{row:04}_{col:04}_{layer}.exr";
   }
-  if (lf.has_depth()) m.depth = lf.cols() > 100 || lf.rows() > 100 ? "depth_{row:04}_{col:04}.pfm" : "depth_{row:02}_{col:02}.pfm";
+  if (lf.has_depth())
+    m.depth =
+        lf.cols() > 100 || lf.rows() > 100 ? "depth_{row:04}_{col:04}.pfm" : "depth_{row:02}_{col:02}.pfm";
   return m;
 }
 
@@ -423,8 +432,7 @@ void check_writable_geometry(const LightField& lf, const fs::path& path) {
                 "the light field's geometry cannot be written: " + problem->message);
 }
 
-void save_folder(const LightField& lf, const fs::path& folder, Manifest manifest,
-                 const Progress& progress) {
+void save_folder(const LightField& lf, const fs::path& folder, Manifest manifest, const Progress& progress) {
   check_writable_geometry(lf, folder);
   Manifest m = manifest_for(lf);
   m.source = manifest.source;
@@ -454,7 +462,8 @@ void save_folder(const LightField& lf, const fs::path& folder, Manifest manifest
         progress);
     if (lf.has_depth())
       detail::parallel_for(lf.cols() * lf.rows(), 0, [&](int v) {
-        write_pfm(tmp / depth_file_name(m, v % lf.cols(), v / lf.cols()), lf.width(), lf.height(), lf.view_depth(v));
+        write_pfm(tmp / depth_file_name(m, v % lf.cols(), v / lf.cols()), lf.width(), lf.height(),
+                  lf.view_depth(v));
       });
     std::ofstream out(tmp / "lightfield.toml", std::ios::binary);
     out << format_manifest(m);
@@ -467,10 +476,11 @@ void save_folder(const LightField& lf, const fs::path& folder, Manifest manifest
   temporary.release();
 }
 
-void save(const LightField& lf, const fs::path& path, const Manifest& manifest,
-          const Progress& progress) {
-  if (path.extension() == ".lsf") save_lsf(lf, path, lf.encoding(), manifest, progress);
-  else save_folder(lf, path, manifest, progress);
+void save(const LightField& lf, const fs::path& path, const Manifest& manifest, const Progress& progress) {
+  if (path.extension() == ".lsf")
+    save_lsf(lf, path, lf.encoding(), manifest, progress);
+  else
+    save_folder(lf, path, manifest, progress);
 }
 
 }  // namespace lightshop::lightfield

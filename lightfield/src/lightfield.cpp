@@ -16,20 +16,26 @@ namespace lightshop::lightfield {
 const char* to_string(Parameterization p) {
   return p == Parameterization::two_plane ? "two-plane" : "sphere-plane";
 }
-const char* to_string(Content c) { return c == Content::color ? "color" : "ray-table"; }
+const char* to_string(Content c) {
+  return c == Content::color ? "color" : "ray-table";
+}
 const char* to_string(Encoding e) {
   switch (e) {
-    case Encoding::rgba8: return "rgba8";
-    case Encoding::bc1: return "bc1";
-    case Encoding::bc3: return "bc3";
-    case Encoding::rgba16f: return "rgba16f";
-    case Encoding::rgba32f: return "rgba32f";
+    case Encoding::rgba8:
+      return "rgba8";
+    case Encoding::bc1:
+      return "bc1";
+    case Encoding::bc3:
+      return "bc3";
+    case Encoding::rgba16f:
+      return "rgba16f";
+    case Encoding::rgba32f:
+      return "rgba32f";
   }
   return "?";
 }
 bool parse_encoding(const std::string& text, Encoding& out) {
-  for (Encoding e : {Encoding::rgba8, Encoding::bc1, Encoding::bc3, Encoding::rgba16f,
-                     Encoding::rgba32f}) {
+  for (Encoding e : {Encoding::rgba8, Encoding::bc1, Encoding::bc3, Encoding::rgba16f, Encoding::rgba32f}) {
     if (text == to_string(e)) {
       out = e;
       return true;
@@ -41,11 +47,16 @@ bool parse_encoding(const std::string& text, Encoding& out) {
 std::size_t layer_bytes(Encoding e, int w, int h) {
   auto W = static_cast<std::size_t>(w), H = static_cast<std::size_t>(h);
   switch (e) {
-    case Encoding::rgba8: return W * H * 4;
-    case Encoding::bc1: return ((W + 3) / 4) * ((H + 3) / 4) * 8;
-    case Encoding::bc3: return ((W + 3) / 4) * ((H + 3) / 4) * 16;
-    case Encoding::rgba16f: return W * H * 8;
-    case Encoding::rgba32f: return W * H * 16;
+    case Encoding::rgba8:
+      return W * H * 4;
+    case Encoding::bc1:
+      return ((W + 3) / 4) * ((H + 3) / 4) * 8;
+    case Encoding::bc3:
+      return ((W + 3) / 4) * ((H + 3) / 4) * 16;
+    case Encoding::rgba16f:
+      return W * H * 8;
+    case Encoding::rgba32f:
+      return W * H * 16;
   }
   return 0;
 }
@@ -53,8 +64,8 @@ std::size_t layer_bytes(Encoding e, int w, int h) {
 void check_limits(const std::string& file, int cols, int rows, int w, int h, int layers_per_view) {
   auto fail = [&](const std::string& m) { throw Error(ErrorKind::data, codes::limit, file, m); };
   if (cols < 1 || rows < 1 || cols > kMaxViewsPerSide || rows > kMaxViewsPerSide)
-    fail("view counts " + std::to_string(cols) + "x" + std::to_string(rows) +
-         " outside 1.." + std::to_string(kMaxViewsPerSide));
+    fail("view counts " + std::to_string(cols) + "x" + std::to_string(rows) + " outside 1.." +
+         std::to_string(kMaxViewsPerSide));
   if (static_cast<long long>(cols) * rows * layers_per_view > kMaxViews)
     fail(std::to_string(static_cast<long long>(cols) * rows) + " views exceed the limit of " +
          std::to_string(kMaxViews));
@@ -70,16 +81,14 @@ bool sphere_wraps_longitude(const SpherePlane& s) {
 SphereCamera sphere_camera(const SpherePlane& s, int cols, int rows, int col, int row) {
   constexpr double kDeg = 3.14159265358979323846 / 180.0;
   double lon_step = sphere_wraps_longitude(s) ? (s.longitude.y - s.longitude.x) / cols
-                    : cols > 1              ? (s.longitude.y - s.longitude.x) / (cols - 1)
-                                            : 0;
+                    : cols > 1                ? (s.longitude.y - s.longitude.x) / (cols - 1)
+                                              : 0;
   double lat_step = rows > 1 ? (s.latitude.y - s.latitude.x) / (rows - 1) : 0;
   double lon = (s.longitude.x + col * lon_step) * kDeg;
-  double lat = (rows > 1 ? s.latitude.y - row * lat_step : 0.5 * (s.latitude.x + s.latitude.y)) *
-               kDeg;
+  double lat = (rows > 1 ? s.latitude.y - row * lat_step : 0.5 * (s.latitude.x + s.latitude.y)) * kDeg;
   Vec3 n{std::cos(lat) * std::sin(lon), std::sin(lat), std::cos(lat) * std::cos(lon)};
   SphereCamera c;
-  c.position = {s.center.x + s.radius * n.x, s.center.y + s.radius * n.y,
-                s.center.z + s.radius * n.z};
+  c.position = {s.center.x + s.radius * n.x, s.center.y + s.radius * n.y, s.center.z + s.radius * n.z};
   c.forward = {-n.x, -n.y, -n.z};
   // The longitude tangent is defined at the poles too, unlike cross(forward, y).
   c.right = {std::cos(lon), 0, -std::sin(lon)};
@@ -98,8 +107,8 @@ struct LightField::Cache {
 
 LightField::LightField(const Geometry& g, Content content, Encoding encoding, int width, int height)
     : geometry_(g), content_(content), encoding_(encoding), width_(width), height_(height) {
-  std::size_t total = lightfield::layer_bytes(encoding, width, height) *
-                      static_cast<std::size_t>(layer_count());
+  std::size_t total =
+      lightfield::layer_bytes(encoding, width, height) * static_cast<std::size_t>(layer_count());
   auto storage = std::shared_ptr<std::byte[]>(new std::byte[total]());
   writable_ = storage.get();
   bytes_ = {storage.get(), total};
@@ -151,17 +160,19 @@ Rgba bc_texel(const std::byte* layer, int w, int x, int y, bool bc1) {
 
 Rgba LightField::texel(int layer_index, int x, int y) const {
   const std::byte* base = bytes_.data() + static_cast<std::size_t>(layer_index) * layer_bytes();
-  std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
-                  static_cast<std::size_t>(x);
+  std::size_t i =
+      static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
   switch (encoding_) {
     case Encoding::rgba8:
       return decode_premultiplied_srgb8(reinterpret_cast<const std::uint8_t*>(base + 4 * i));
-    case Encoding::bc1: return bc_texel(base, width_, x, y, true);
-    case Encoding::bc3: return bc_texel(base, width_, x, y, false);
+    case Encoding::bc1:
+      return bc_texel(base, width_, x, y, true);
+    case Encoding::bc3:
+      return bc_texel(base, width_, x, y, false);
     case Encoding::rgba16f: {
       const std::byte* p = base + 8 * i;
-      return {half_to_float(load_u16(p)), half_to_float(load_u16(p + 2)),
-              half_to_float(load_u16(p + 4)), half_to_float(load_u16(p + 6))};
+      return {half_to_float(load_u16(p)), half_to_float(load_u16(p + 2)), half_to_float(load_u16(p + 4)),
+              half_to_float(load_u16(p + 6))};
     }
     case Encoding::rgba32f: {
       Rgba c;
@@ -199,11 +210,10 @@ std::span<const float> LightField::rgba32f() const {
 
 LightField LightField::converted(Encoding target, const std::function<void(int, int)>& progress,
                                  bool fast_bc) const {
-  if (content_ == Content::ray_table &&
-      !(target == Encoding::rgba16f || target == Encoding::rgba32f))
-    throw Error(ErrorKind::data, codes::usage, "",
-                std::string("ray tables need a float encoding (rgba16f or rgba32f), not ") +
-                    to_string(target));
+  if (content_ == Content::ray_table && !(target == Encoding::rgba16f || target == Encoding::rgba32f))
+    throw Error(
+        ErrorKind::data, codes::usage, "",
+        std::string("ray tables need a float encoding (rgba16f or rgba32f), not ") + to_string(target));
   LightField out(geometry_, content_, target, width_, height_);
   out.depth_ = depth_;
   if (target == encoding_) {
@@ -249,7 +259,9 @@ LightField LightField::converted(Encoding target, const std::function<void(int, 
                 std::memcpy(dst + 8 * i, hv, 8);
                 break;
               }
-              case Encoding::rgba32f: std::memcpy(dst + 16 * i, &c, 16); break;
+              case Encoding::rgba32f:
+                std::memcpy(dst + 16 * i, &c, 16);
+                break;
             }
           }
         }

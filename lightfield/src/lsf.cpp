@@ -5,10 +5,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <algorithm>
 #include <limits>
 
 #include "image_decode.h"
@@ -28,8 +28,7 @@ constexpr std::size_t kLsfDepthFieldsEnd = 104;  // version 2: depth offset and 
 // Header fields, little-endian, at fixed offsets (docs/lightfield-format.md).
 struct Header {
   std::uint32_t version, header_size;
-  std::uint64_t file_size, metadata_offset, metadata_size, payload_offset, payload_size,
-      layer_stride;
+  std::uint64_t file_size, metadata_offset, metadata_size, payload_offset, payload_size, layer_stride;
   std::uint32_t encoding, width, height, layers, content, flags;
   std::uint64_t depth_offset, depth_size;  // version 2
 };
@@ -95,32 +94,33 @@ LsfInfo open_and_validate(const fs::path& path, Fd& fd) {
   };
   // O_NONBLOCK: a FIFO without a writer would block the open; it is refused just below.
   fd.fd = ::open(name.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd.fd < 0) throw Error(ErrorKind::io, codes::io, name, std::string("cannot open: ") + std::strerror(errno));
-  struct stat st{};
+  if (fd.fd < 0)
+    throw Error(ErrorKind::io, codes::io, name, std::string("cannot open: ") + std::strerror(errno));
+  struct stat st {};
   if (::fstat(fd.fd, &st) != 0 || !S_ISREG(st.st_mode))
     throw Error(ErrorKind::io, codes::io, name, "not a regular file");
   const auto actual = static_cast<std::uint64_t>(st.st_size);
   unsigned char b[kLsfHeaderSize];
   if (actual < kLsfHeaderSize || !read_exact(fd.fd, b, kLsfHeaderSize, 0)) {
     if (actual >= 8 && read_exact(fd.fd, b, 8, 0) && std::memcmp(b, kMagic, 8) == 0)
-      throw bad(codes::lsf_truncated, "truncated: " + std::to_string(actual) +
-                                          " bytes, shorter than the header");
+      throw bad(codes::lsf_truncated,
+                "truncated: " + std::to_string(actual) + " bytes, shorter than the header");
     throw bad(codes::lsf_magic, "not a packed light field (.lsf): too short");
   }
-  if (std::memcmp(b, kMagic, 8) != 0) throw bad(codes::lsf_magic, "not a packed light field (.lsf): bad magic");
+  if (std::memcmp(b, kMagic, 8) != 0)
+    throw bad(codes::lsf_magic, "not a packed light field (.lsf): bad magic");
   Header h = decode_header(b);
   if (h.version != kLsfVersionWithoutDepth && h.version != kLsfVersion)
-    throw bad(codes::lsf_version, "version " + std::to_string(h.version) + " is not supported (this build reads " +
-                                      std::to_string(kLsfVersionWithoutDepth) + " and " +
-                                      std::to_string(kLsfVersion) + ")");
-  if (h.header_size != kLsfHeaderSize) throw bad(codes::lsf_header, "bad header size " + std::to_string(h.header_size));
+    throw bad(codes::lsf_version,
+              "version " + std::to_string(h.version) + " is not supported (this build reads " +
+                  std::to_string(kLsfVersionWithoutDepth) + " and " + std::to_string(kLsfVersion) + ")");
+  if (h.header_size != kLsfHeaderSize)
+    throw bad(codes::lsf_header, "bad header size " + std::to_string(h.header_size));
   if (h.file_size != actual)
     throw bad(codes::lsf_truncated, "the header records " + std::to_string(h.file_size) +
                                         " bytes but the file has " + std::to_string(actual) +
                                         (actual < h.file_size ? " (truncated)" : ""));
-  auto fits = [&](std::uint64_t off, std::uint64_t size) {
-    return off <= actual && size <= actual - off;
-  };
+  auto fits = [&](std::uint64_t off, std::uint64_t size) { return off <= actual && size <= actual - off; };
   if (h.metadata_offset < kLsfHeaderSize || h.metadata_size > kMaxMetadata ||
       !fits(h.metadata_offset, h.metadata_size))
     throw bad(codes::lsf_truncated, "metadata block outside the file");
@@ -137,24 +137,26 @@ LsfInfo open_and_validate(const fs::path& path, Fd& fd) {
   const std::uint32_t known_flags = v2 ? kLsfFlagDepth : 0;
   if (h.flags & ~known_flags)
     throw bad(codes::lsf_header, "unknown flags " + std::to_string(h.flags) + " (version " +
-                                     std::to_string(h.version) + (v2 ? " defines only 1, depth)" : " defines none)"));
+                                     std::to_string(h.version) +
+                                     (v2 ? " defines only 1, depth)" : " defines none)"));
   const bool has_depth = (h.flags & kLsfFlagDepth) != 0;
   if (!has_depth && (h.depth_offset != 0 || h.depth_size != 0) && v2)
     throw bad(codes::lsf_header, "depth fields set without the depth flag");
   for (std::size_t i = v2 ? kLsfDepthFieldsEnd : kLsfReservedOffset; i < kLsfHeaderSize; ++i)
     if (b[i] != 0)
-      throw bad(codes::lsf_header, "reserved header byte " + std::to_string(i) + " is " + std::to_string(b[i]) +
-                                       ", must be zero");
+      throw bad(codes::lsf_header, "reserved header byte " + std::to_string(i) + " is " +
+                                       std::to_string(b[i]) + ", must be zero");
   if (h.width < 1 || h.height < 1 || h.width > kMaxImageSide || h.height > kMaxImageSide)
     throw bad(codes::lsf_header, "image size " + std::to_string(h.width) + "x" + std::to_string(h.height) +
                                      " outside 1.." + std::to_string(kMaxImageSide));
   if (h.layers < 1 || h.layers > static_cast<std::uint32_t>(kMaxViews))
-    throw bad(codes::lsf_header, "layer count " + std::to_string(h.layers) + " outside 1.." +
-                                     std::to_string(kMaxViews));
+    throw bad(codes::lsf_header,
+              "layer count " + std::to_string(h.layers) + " outside 1.." + std::to_string(kMaxViews));
   auto enc = static_cast<Encoding>(h.encoding);
   std::uint64_t lb = layer_bytes(enc, static_cast<int>(h.width), static_cast<int>(h.height));
   if (h.layer_stride != lb)
-    throw bad(codes::lsf_header, "layer stride " + std::to_string(h.layer_stride) + ", expected " + std::to_string(lb));
+    throw bad(codes::lsf_header,
+              "layer stride " + std::to_string(h.layer_stride) + ", expected " + std::to_string(lb));
   if (h.payload_size != lb * h.layers)
     throw bad(codes::lsf_truncated, "payload is " + std::to_string(h.payload_size) + " bytes, expected " +
                                         std::to_string(lb * h.layers));
@@ -220,7 +222,9 @@ std::vector<float> read_depth_plane(int fd, const LsfInfo& info, const std::stri
 
 }  // namespace
 
-bool is_lsf_path(const fs::path& path) { return path.extension() == ".lsf"; }
+bool is_lsf_path(const fs::path& path) {
+  return path.extension() == ".lsf";
+}
 
 LsfInfo read_lsf_info(const fs::path& path) {
   Fd fd;
@@ -238,22 +242,25 @@ LightField load_lsf(const fs::path& path) {
   // 120-140 ms, in 2 MiB pages 35 ms; docs/performance.md).
   payload->base = ::mmap(nullptr, payload->size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (payload->base == MAP_FAILED)
-    throw Error(ErrorKind::io, codes::limit, path.string(), "cannot allocate " + std::to_string(size) + " bytes");
+    throw Error(ErrorKind::io, codes::limit, path.string(),
+                "cannot allocate " + std::to_string(size) + " bytes");
   ::madvise(payload->base, payload->size, MADV_HUGEPAGE);
   auto* bytes = static_cast<std::byte*>(payload->base);
-  ::posix_fadvise(fd.fd, static_cast<off_t>(info.payload_offset), static_cast<off_t>(size), POSIX_FADV_SEQUENTIAL);
+  ::posix_fadvise(fd.fd, static_cast<off_t>(info.payload_offset), static_cast<off_t>(size),
+                  POSIX_FADV_SEQUENTIAL);
   // A file cut short since it was validated reads short: an error, never a signal.
   if (!read_exact(fd.fd, bytes, size, info.payload_offset))
-    throw Error(ErrorKind::data, codes::lsf_truncated, path.string(),
-                "truncated or changed while it was read (" + std::to_string(size) + " bytes of payload expected)");
-  LightField lf(info.manifest.geometry, info.manifest.content, info.encoding, info.width, info.height, payload,
-                {bytes, size});
+    throw Error(
+        ErrorKind::data, codes::lsf_truncated, path.string(),
+        "truncated or changed while it was read (" + std::to_string(size) + " bytes of payload expected)");
+  LightField lf(info.manifest.geometry, info.manifest.content, info.encoding, info.width, info.height,
+                payload, {bytes, size});
   if (info.has_depth) lf.set_depth(read_depth_plane(fd.fd, info, path.string()), path.string() + "[depth]");
   return lf;
 }
 
-void save_lsf(const LightField& source, const fs::path& path, Encoding encoding,
-              const Manifest& extra, const std::function<void(int, int)>& progress, bool fast_bc) {
+void save_lsf(const LightField& source, const fs::path& path, Encoding encoding, const Manifest& extra,
+              const std::function<void(int, int)>& progress, bool fast_bc) {
   check_writable_geometry(source, path);
   LightField converted_storage;
   const LightField* lf = &source;
@@ -267,9 +274,8 @@ void save_lsf(const LightField& source, const fs::path& path, Encoding encoding,
   m.source = extra.source;
   // Informational copies of header fields first: top-level TOML keys must precede [source].
   std::string meta = "# informational; the binary header is authoritative\nencoding = \"" +
-                     std::string(to_string(encoding)) + "\"\nimage_size = [" +
-                     std::to_string(lf->width()) + ", " + std::to_string(lf->height()) + "]\n" +
-                     format_manifest(m);
+                     std::string(to_string(encoding)) + "\"\nimage_size = [" + std::to_string(lf->width()) +
+                     ", " + std::to_string(lf->height()) + "]\n" + format_manifest(m);
   const std::uint64_t meta_off = kLsfHeaderSize;
   const std::uint64_t payload_off =
       (meta_off + meta.size() + kLsfPayloadAlignment - 1) / kLsfPayloadAlignment * kLsfPayloadAlignment;
@@ -301,18 +307,24 @@ void save_lsf(const LightField& source, const fs::path& path, Encoding encoding,
   }
   write_atomically(path, [&](const fs::path& tmp) {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw Error(ErrorKind::io, codes::io, path.string(), std::string("cannot create: ") + std::strerror(errno));
+    if (!f)
+      throw Error(ErrorKind::io, codes::io, path.string(),
+                  std::string("cannot create: ") + std::strerror(errno));
     // fwrite of nothing is skipped: an empty vector's data() may be null, which fwrite may not take.
-    auto put_bytes = [f](const void* data, std::size_t size) { return size == 0 || std::fwrite(data, 1, size, f) == size; };
+    auto put_bytes = [f](const void* data, std::size_t size) {
+      return size == 0 || std::fwrite(data, 1, size, f) == size;
+    };
     std::vector<unsigned char> pad(static_cast<std::size_t>(payload_off - meta_off - meta.size()), 0);
-    bool ok = put_bytes(h, sizeof h) && put_bytes(meta.data(), meta.size()) && put_bytes(pad.data(), pad.size()) &&
-              put_bytes(lf->payload().data(), payload_size);
+    bool ok = put_bytes(h, sizeof h) && put_bytes(meta.data(), meta.size()) &&
+              put_bytes(pad.data(), pad.size()) && put_bytes(lf->payload().data(), payload_size);
     if (ok && depth) {
       std::vector<unsigned char> gap(static_cast<std::size_t>(depth_off - payload_off - payload_size), 0);
       ok = put_bytes(gap.data(), gap.size()) && put_bytes(source.depth().data(), depth_size);
     }
     ok = (std::fclose(f) == 0) && ok;
-    if (!ok) throw Error(ErrorKind::io, codes::io, path.string(), std::string("cannot write: ") + std::strerror(errno));
+    if (!ok)
+      throw Error(ErrorKind::io, codes::io, path.string(),
+                  std::string("cannot write: ") + std::strerror(errno));
   });
 }
 

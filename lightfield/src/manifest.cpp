@@ -51,9 +51,12 @@ class Reader {
 
   double as_number(const toml::node* n, const std::string& key) const {
     double v = 0;
-    if (n->is_floating_point()) v = n->as_floating_point()->get();
-    else if (n->is_integer()) v = static_cast<double>(n->as_integer()->get());
-    else fail(codes::manifest_type, n, "`" + key + "` must be a number");
+    if (n->is_floating_point())
+      v = n->as_floating_point()->get();
+    else if (n->is_integer())
+      v = static_cast<double>(n->as_integer()->get());
+    else
+      fail(codes::manifest_type, n, "`" + key + "` must be a number");
     if (!std::isfinite(v)) fail(codes::manifest_value, n, "`" + key + "` must be finite");
     return v;
   }
@@ -106,7 +109,9 @@ std::string fmt_double(double v) {
   return s;
 }
 
-std::string fmt_vec2(Vec2 v) { return "[" + fmt_double(v.x) + ", " + fmt_double(v.y) + "]"; }
+std::string fmt_vec2(Vec2 v) {
+  return "[" + fmt_double(v.x) + ", " + fmt_double(v.y) + "]";
+}
 std::string fmt_vec3(Vec3 v) {
   return "[" + fmt_double(v.x) + ", " + fmt_double(v.y) + ", " + fmt_double(v.z) + "]";
 }
@@ -128,10 +133,12 @@ std::optional<GeometryProblem> geometry_problem(const Geometry& g) {
   };
   if (g.parameterization == Parameterization::two_plane) {
     const TwoPlane& t = g.two_plane;
-    const std::pair<const char*, bool> values[] = {
-        {"uv_min", finite({t.uv_min.x, t.uv_min.y})}, {"uv_max", finite({t.uv_max.x, t.uv_max.y})},
-        {"uv_z", finite({t.uv_z})},                   {"st_min", finite({t.st_min.x, t.st_min.y})},
-        {"st_max", finite({t.st_max.x, t.st_max.y})}, {"st_z", finite({t.st_z})}};
+    const std::pair<const char*, bool> values[] = {{"uv_min", finite({t.uv_min.x, t.uv_min.y})},
+                                                   {"uv_max", finite({t.uv_max.x, t.uv_max.y})},
+                                                   {"uv_z", finite({t.uv_z})},
+                                                   {"st_min", finite({t.st_min.x, t.st_min.y})},
+                                                   {"st_max", finite({t.st_max.x, t.st_max.y})},
+                                                   {"st_z", finite({t.st_z})}};
     for (const auto& [key, ok] : values)
       if (!ok) return GeometryProblem{key, "`" + std::string(key) + "` must be finite"};
     if (!(t.st_max.x > t.st_min.x) || !(t.st_max.y > t.st_min.y))
@@ -141,15 +148,19 @@ std::optional<GeometryProblem> geometry_problem(const Geometry& g) {
     // Camera positions are spread from uv_min to uv_max: with several views along an axis the
     // span must be positive (the view spacing is divided by it), one view may sit at a point.
     if ((g.cols > 1 && !(t.uv_max.x > t.uv_min.x)) || (g.rows > 1 && !(t.uv_max.y > t.uv_min.y)))
-      return GeometryProblem{"uv_max", "`uv_max` must exceed `uv_min` along every axis with more than one view (views are " +
-                                           std::to_string(g.cols) + "x" + std::to_string(g.rows) + ")"};
+      return GeometryProblem{
+          "uv_max", "`uv_max` must exceed `uv_min` along every axis with more than one view (views are " +
+                        std::to_string(g.cols) + "x" + std::to_string(g.rows) + ")"};
     if (t.uv_z == t.st_z) return GeometryProblem{"st_z", "`st_z` must differ from `uv_z`"};
     return std::nullopt;
   }
   const SpherePlane& s = g.sphere;
-  if (!finite({s.center.x, s.center.y, s.center.z})) return GeometryProblem{"center", "`center` must be finite"};
-  if (!(s.radius > 0) || !std::isfinite(s.radius)) return GeometryProblem{"radius", "`radius` must be positive"};
-  if (!(s.longitude.y > s.longitude.x) || s.longitude.y - s.longitude.x > 360 || !finite({s.longitude.x, s.longitude.y}))
+  if (!finite({s.center.x, s.center.y, s.center.z}))
+    return GeometryProblem{"center", "`center` must be finite"};
+  if (!(s.radius > 0) || !std::isfinite(s.radius))
+    return GeometryProblem{"radius", "`radius` must be positive"};
+  if (!(s.longitude.y > s.longitude.x) || s.longitude.y - s.longitude.x > 360 ||
+      !finite({s.longitude.x, s.longitude.y}))
     return GeometryProblem{"longitude", "`longitude` must be [min, max] with 0 < max - min <= 360"};
   if (!(s.latitude.y >= s.latitude.x) || s.latitude.x < -90 || s.latitude.y > 90)
     return GeometryProblem{"latitude", "`latitude` must be [min, max] within -90..90"};
@@ -175,11 +186,12 @@ Manifest parse_manifest(const std::string& text, const std::string& file, bool r
 
   const toml::node* pnode = r.get("parameterization");
   if (!pnode) r.fail(codes::manifest_key, nullptr, "missing key `parameterization`");
-  if (!pnode->is_string())
-    r.fail(codes::manifest_type, pnode, "`parameterization` must be a string");
+  if (!pnode->is_string()) r.fail(codes::manifest_type, pnode, "`parameterization` must be a string");
   std::string p = pnode->as_string()->get();
-  if (p == "two-plane") g.parameterization = Parameterization::two_plane;
-  else if (p == "sphere-plane") g.parameterization = Parameterization::sphere_plane;
+  if (p == "two-plane")
+    g.parameterization = Parameterization::two_plane;
+  else if (p == "sphere-plane")
+    g.parameterization = Parameterization::sphere_plane;
   else
     r.fail(codes::manifest_value, pnode,
            "`parameterization` must be \"two-plane\" or \"sphere-plane\", found \"" + p + "\"");
@@ -187,9 +199,12 @@ Manifest parse_manifest(const std::string& text, const std::string& file, bool r
   if (const toml::node* c = r.get("content")) {
     if (!c->is_string()) r.fail(codes::manifest_type, c, "`content` must be a string");
     std::string v = c->as_string()->get();
-    if (v == "color") m.content = Content::color;
-    else if (v == "ray-table") m.content = Content::ray_table;
-    else r.fail(codes::manifest_value, c, "`content` must be \"color\" or \"ray-table\"");
+    if (v == "color")
+      m.content = Content::color;
+    else if (v == "ray-table")
+      m.content = Content::ray_table;
+    else
+      r.fail(codes::manifest_value, c, "`content` must be \"color\" or \"ray-table\"");
   }
 
   const toml::array* views = r.array("views", 2, true);
@@ -200,13 +215,13 @@ Manifest parse_manifest(const std::string& text, const std::string& file, bool r
     vc[i] = n->as_integer()->get();
     if (vc[i] < 1 || vc[i] > kMaxViewsPerSide)
       r.fail(codes::manifest_value, n,
-             "`views` " + std::string(i == 0 ? "columns" : "rows") + " = " +
-                 std::to_string(vc[i]) + " outside 1.." + std::to_string(kMaxViewsPerSide));
+             "`views` " + std::string(i == 0 ? "columns" : "rows") + " = " + std::to_string(vc[i]) +
+                 " outside 1.." + std::to_string(kMaxViewsPerSide));
   }
   if (vc[0] * vc[1] > kMaxViews)
     r.fail(codes::manifest_value, views,
-           "`views` " + std::to_string(vc[0]) + "x" + std::to_string(vc[1]) +
-               " exceeds the limit of " + std::to_string(kMaxViews) + " views");
+           "`views` " + std::to_string(vc[0]) + "x" + std::to_string(vc[1]) + " exceeds the limit of " +
+               std::to_string(kMaxViews) + " views");
   g.cols = static_cast<int>(vc[0]);
   g.rows = static_cast<int>(vc[1]);
 
@@ -219,8 +234,7 @@ Manifest parse_manifest(const std::string& text, const std::string& file, bool r
     const toml::node* in = table.get(key);
     const std::string k = std::string("`") + key + "`";
     // Views live in the light field's folder (or below it): a pattern may not leave it.
-    if (input::has_nul(pattern))
-      r.fail(codes::manifest_value, in, k + " must not contain a NUL character");
+    if (input::has_nul(pattern)) r.fail(codes::manifest_value, in, k + " must not contain a NUL character");
     if (pattern.front() == '/')
       r.fail(codes::manifest_value, in, k + " must be relative to the light field's folder, not absolute");
     for (std::size_t start = 0; start <= pattern.size();) {
@@ -242,11 +256,17 @@ Manifest parse_manifest(const std::string& text, const std::string& file, bool r
             spec.find_first_not_of("0123456789") != std::string::npos)
           r.fail(codes::manifest_value, in, k + ": the format of `{" + field + "}` must be `:0N`");
       }
-      if (name == "row") has_row = true;
-      else if (name == "col") has_col = true;
-      else if (name == "index") has_index = true;
-      else if (name == "layer") has_layer = true;
-      else r.fail(codes::manifest_value, in, k + ": unknown placeholder `{" + field + "}` (row, col, index, layer)");
+      if (name == "row")
+        has_row = true;
+      else if (name == "col")
+        has_col = true;
+      else if (name == "index")
+        has_index = true;
+      else if (name == "layer")
+        has_layer = true;
+      else
+        r.fail(codes::manifest_value, in,
+               k + ": unknown placeholder `{" + field + "}` (row, col, index, layer)");
     }
     bool distinct = has_index || ((has_row || g.rows == 1) && (has_col || g.cols == 1));
     if (!distinct)
@@ -268,7 +288,6 @@ Manifest parse_manifest(const std::string& text, const std::string& file, bool r
     if (!(m.depth_scale > 0)) r.fail(codes::manifest_value, sn, "`depth_scale` must be positive");
     if (m.depth.empty()) r.fail(codes::manifest_key, sn, "`depth_scale` without `depth`");
   }
-
 
   if (g.parameterization == Parameterization::two_plane) {
     TwoPlane& t = g.two_plane;
@@ -306,9 +325,12 @@ Manifest parse_manifest(const std::string& text, const std::string& file, bool r
     for (auto&& [k, v] : *st) {
       std::ostringstream os;
       v.visit([&](auto&& val) {
-        if constexpr (toml::is_string<decltype(val)>) os << val.get();
-        else if constexpr (toml::is_value<decltype(val)>) os << val;
-        else r.fail(codes::manifest_type, &val, "`source` values must be plain values");
+        if constexpr (toml::is_string<decltype(val)>)
+          os << val.get();
+        else if constexpr (toml::is_value<decltype(val)>)
+          os << val;
+        else
+          r.fail(codes::manifest_type, &val, "`source` values must be plain values");
       });
       m.source[std::string(k.str())] = os.str();
     }
@@ -394,11 +416,16 @@ std::string pattern_file_name(const std::string& p, int cols, int col, int row, 
       spec = field.substr(colon + 1);
     }
     std::string value;
-    if (name == "row") value = std::to_string(row);
-    else if (name == "col") value = std::to_string(col);
-    else if (name == "index") value = std::to_string(row * cols + col);
-    else if (name == "layer") value = sublayer == 0 ? "pos" : "dir";
-    else value = "{" + field + "}";
+    if (name == "row")
+      value = std::to_string(row);
+    else if (name == "col")
+      value = std::to_string(col);
+    else if (name == "index")
+      value = std::to_string(row * cols + col);
+    else if (name == "layer")
+      value = sublayer == 0 ? "pos" : "dir";
+    else
+      value = "{" + field + "}";
     if (!spec.empty() && spec[0] == '0') {
       int width = std::atoi(spec.c_str() + 1);
       if (static_cast<int>(value.size()) < width)

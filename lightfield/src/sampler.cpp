@@ -9,9 +9,15 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Vec3 madd(const Vec3& o, const Vec3& d, double t) { return {o.x + t * d.x, o.y + t * d.y, o.z + t * d.z}; }
+double dot(const Vec3& a, const Vec3& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+Vec3 sub(const Vec3& a, const Vec3& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+Vec3 madd(const Vec3& o, const Vec3& d, double t) {
+  return {o.x + t * d.x, o.y + t * d.y, o.z + t * d.z};
+}
 
 struct Acc {
   float v[8] = {};
@@ -31,9 +37,14 @@ bool wrap_index(long long i, int n, Wrap wrap, int& out) {
     return true;
   }
   switch (wrap) {
-    case Wrap::border: return false;
-    case Wrap::clamp: out = i < 0 ? 0 : n - 1; return true;
-    case Wrap::repeat: out = static_cast<int>(((i % n) + n) % n); return true;
+    case Wrap::border:
+      return false;
+    case Wrap::clamp:
+      out = i < 0 ? 0 : n - 1;
+      return true;
+    case Wrap::repeat:
+      out = static_cast<int>(((i % n) + n) % n);
+      return true;
   }
   return false;
 }
@@ -122,7 +133,7 @@ void sample_sphere(const LightField& lf, const Ray& ray, Sampling sampling, Wrap
   Vec3 oc = sub(o, s.center);
   double b = dot(oc, d), c = dot(oc, oc) - s.radius * s.radius;
   double disc = b * b - a * c;
-  if (disc < 0) return;  // misses the camera sphere
+  if (disc < 0) return;                   // misses the camera sphere
   double t = (-b - std::sqrt(disc)) / a;  // where the ray's line enters the sphere
   Vec3 n = sub(madd(o, d, t), s.center);
   double len = std::sqrt(dot(n, n));
@@ -181,12 +192,14 @@ double sample_depth(const LightField& lf, const Ray& ray, Sampling sampling, Wra
   double sum = 0, weight = 0;
   visit_views(lf, cf, rf, sampling, wrap, false, [&](int c, int r, double w) {
     std::span<const float> map = lf.view_depth(r * C + c);
-    visit_grid(xf, yf, lf.width(), lf.height(), sampling, wrap, wrap, [&](int x, int y, double wx, double wy) {
-      const float z = map[static_cast<size_t>(y) * static_cast<size_t>(lf.width()) + static_cast<size_t>(x)];
-      if (!std::isfinite(z)) return;
-      sum += w * wx * wy * z;
-      weight += w * wx * wy;
-    });
+    visit_grid(xf, yf, lf.width(), lf.height(), sampling, wrap, wrap,
+               [&](int x, int y, double wx, double wy) {
+                 const float z =
+                     map[static_cast<size_t>(y) * static_cast<size_t>(lf.width()) + static_cast<size_t>(x)];
+                 if (!std::isfinite(z)) return;
+                 sum += w * wx * wy * z;
+                 weight += w * wx * wy;
+               });
   });
   if (!(weight >= 0.5)) return kNone;
   const double sign = t.st_z > t.uv_z ? 1.0 : t.st_z < t.uv_z ? -1.0 : 0.0;

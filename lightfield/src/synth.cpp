@@ -13,15 +13,25 @@ namespace {
 struct V {
   double x = 0, y = 0, z = 0;
 };
-V operator+(V a, V b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-V operator-(V a, V b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V operator*(V a, double s) { return {a.x * s, a.y * s, a.z * s}; }
-double dot(V a, V b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+V operator+(V a, V b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+V operator-(V a, V b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+V operator*(V a, double s) {
+  return {a.x * s, a.y * s, a.z * s};
+}
+double dot(V a, V b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 V norm(V a) {
   double l = std::sqrt(dot(a, a));
   return l > 0 ? a * (1 / l) : a;
 }
-V from(const Vec3& v) { return {v.x, v.y, v.z}; }
+V from(const Vec3& v) {
+  return {v.x, v.y, v.z};
+}
 
 enum class Pattern { plain, checker, stripes, rings };
 
@@ -29,8 +39,8 @@ struct Material {
   V color{0.8, 0.8, 0.8};
   V color2{0.1, 0.1, 0.1};
   Pattern pattern = Pattern::plain;
-  double scale = 4;       // pattern frequency
-  double specular = 0;    // Blinn-Phong weight
+  double scale = 4;             // pattern frequency
+  double specular = 0;          // Blinn-Phong weight
   bool highlight_only = false;  // only the specular highlight, over transparency
   bool two_sided = false;       // lit alike from both sides (cards seen from behind)
 };
@@ -40,7 +50,7 @@ struct Material {
 struct Prim {
   enum Kind { ellipsoid, cylinder, rect } kind;
   V center;
-  V radii;   // ellipsoid radii; cylinder (radius, half height, -); rect (half width, half height, -)
+  V radii;  // ellipsoid radii; cylinder (radius, half height, -); rect (half width, half height, -)
   Material mat;
 };
 
@@ -132,13 +142,17 @@ Rgba shade(const Scene& s, V o, V d) {
       case Pattern::checker:
         alt = (static_cast<long long>(std::floor(q.x * m.scale)) +
                static_cast<long long>(std::floor(q.y * m.scale)) +
-               static_cast<long long>(std::floor(q.z * m.scale))) & 1;
+               static_cast<long long>(std::floor(q.z * m.scale))) &
+              1;
         break;
-      case Pattern::stripes: alt = static_cast<long long>(std::floor(q.y * m.scale)) & 1; break;
+      case Pattern::stripes:
+        alt = static_cast<long long>(std::floor(q.y * m.scale)) & 1;
+        break;
       case Pattern::rings:
         alt = static_cast<long long>(std::floor(std::sqrt(q.x * q.x + q.y * q.y) * m.scale)) & 1;
         break;
-      case Pattern::plain: break;
+      case Pattern::plain:
+        break;
     }
     if (alt) base = m.color2;
   }
@@ -252,7 +266,8 @@ const std::vector<SynthScene>& synth_scenes() {
       {"toy", "the paper's toy scene from stand-ins: figure, flower, glossy ball"},
       {"refocus", "three patterned cards at z = -0.7, -1.0 (the st plane) and -1.6"},
       {"plane", "a checkered plane lying exactly on the st plane (renders exactly from anywhere)"},
-      {"crossing", "two cards that pass in front of each other as the camera orbits: crossing-a and crossing-b together"},
+      {"crossing",
+       "two cards that pass in front of each other as the camera orbits: crossing-a and crossing-b together"},
       {"crossing-a", "the crossing scene's front card alone: orange, 0.9 square, centre (-0.2, 0.1, -0.75)"},
       {"crossing-b", "the crossing scene's back card alone: blue, 0.9 square, centre (0.2, -0.1, -1.25)"},
   };
@@ -292,8 +307,10 @@ LightField synthesize(const std::string& name, const SynthOptions& o) {
         SphereCamera cam{};
         const TwoPlane& t = g.two_plane;
         if (g.parameterization == Parameterization::two_plane) {
-          double u = g.cols > 1 ? t.uv_min.x + col * (t.uv_max.x - t.uv_min.x) / (g.cols - 1) : 0.5 * (t.uv_min.x + t.uv_max.x);
-          double v = g.rows > 1 ? t.uv_max.y - row * (t.uv_max.y - t.uv_min.y) / (g.rows - 1) : 0.5 * (t.uv_min.y + t.uv_max.y);
+          double u = g.cols > 1 ? t.uv_min.x + col * (t.uv_max.x - t.uv_min.x) / (g.cols - 1)
+                                : 0.5 * (t.uv_min.x + t.uv_max.x);
+          double v = g.rows > 1 ? t.uv_max.y - row * (t.uv_max.y - t.uv_min.y) / (g.rows - 1)
+                                : 0.5 * (t.uv_min.y + t.uv_max.y);
           eye = {u, v, t.uv_z};
         } else {
           cam = sphere_camera(g.sphere, g.cols, g.rows, col, row);
@@ -326,8 +343,8 @@ LightField synthesize(const std::string& name, const SynthOptions& o) {
               V target, axis;
               const double fx = (x + 0.5) / W, fy = (y + 0.5) / H;
               if (g.parameterization == Parameterization::two_plane) {
-                target = {t.st_min.x + fx * (t.st_max.x - t.st_min.x), t.st_max.y - fy * (t.st_max.y - t.st_min.y),
-                          t.st_z};
+                target = {t.st_min.x + fx * (t.st_max.x - t.st_min.x),
+                          t.st_max.y - fy * (t.st_max.y - t.st_min.y), t.st_z};
                 axis = {0, 0, t.st_z < t.uv_z ? -1.0 : 1.0};
               } else {
                 const SpherePlane& sp = g.sphere;

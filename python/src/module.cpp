@@ -61,7 +61,8 @@ namespace {
 // diagnostic's code (R0101, R0102, R0104, R0105).
 [[noreturn]] void raise_refused(const std::string& code, const std::string& message) {
   const bool unknown = code == rt::codes::unknown_uniform || code == rt::codes::camera;
-  py::object cls = py::module_::import("lightshop.errors").attr(unknown ? "UnknownNameError" : "SettingError");
+  py::object cls =
+      py::module_::import("lightshop.errors").attr(unknown ? "UnknownNameError" : "SettingError");
   PyErr_SetObject(cls.ptr(), cls(message, code).ptr());
   throw py::error_already_set();
 }
@@ -80,7 +81,8 @@ std::vector<double> numbers(py::handle values) {
 // ------------------------------------------------------------------ light fields
 lfl::Encoding encoding_from(const std::string& name) {
   lfl::Encoding e;
-  if (!lfl::parse_encoding(name, e)) throw py::value_error("unknown encoding `" + name + "` (rgba8, bc1, bc3, rgba16f, rgba32f)");
+  if (!lfl::parse_encoding(name, e))
+    throw py::value_error("unknown encoding `" + name + "` (rgba8, bc1, bc3, rgba16f, rgba32f)");
   return e;
 }
 
@@ -95,7 +97,8 @@ std::vector<py::ssize_t> c_strides(const std::vector<py::ssize_t>& shape, py::ss
 }
 
 // A read-only numpy view of `data` (C order) that keeps `owner` alive.
-py::array view(py::dtype dtype, std::shared_ptr<const void> owner, const void* data, std::vector<py::ssize_t> shape) {
+py::array view(py::dtype dtype, std::shared_ptr<const void> owner, const void* data,
+               std::vector<py::ssize_t> shape) {
   auto* keep = new std::shared_ptr<const void>(std::move(owner));
   py::capsule base(keep, [](void* p) { delete static_cast<std::shared_ptr<const void>*>(p); });
   std::vector<py::ssize_t> strides = c_strides(shape, dtype.itemsize());
@@ -115,11 +118,15 @@ py::array lightfield_views(const lfl::LightField& l) {
   auto owner = std::make_shared<lfl::LightField>(l);  // shares the payload, no copy
   const void* data = owner->payload().data();
   switch (l.encoding()) {
-    case lfl::Encoding::rgba8: return view(py::dtype::of<uint8_t>(), owner, data, view_shape(l));
-    case lfl::Encoding::rgba16f: return view(py::dtype("float16"), owner, data, view_shape(l));
-    case lfl::Encoding::rgba32f: return view(py::dtype::of<float>(), owner, data, view_shape(l));
-    default: throw py::value_error(std::string("a ") + lfl::to_string(l.encoding()) +
-                                   " light field has no per-texel views; use linear() for decoded colour");
+    case lfl::Encoding::rgba8:
+      return view(py::dtype::of<uint8_t>(), owner, data, view_shape(l));
+    case lfl::Encoding::rgba16f:
+      return view(py::dtype("float16"), owner, data, view_shape(l));
+    case lfl::Encoding::rgba32f:
+      return view(py::dtype::of<float>(), owner, data, view_shape(l));
+    default:
+      throw py::value_error(std::string("a ") + lfl::to_string(l.encoding()) +
+                            " light field has no per-texel views; use linear() for decoded colour");
   }
 }
 
@@ -133,7 +140,8 @@ py::array lightfield_linear(const lfl::LightField& l) {
 py::object lightfield_depth(const lfl::LightField& l) {
   if (!l.has_depth()) return py::none();
   auto owner = std::make_shared<lfl::LightField>(l);  // shares the depth, no copy
-  return view(py::dtype::of<float>(), owner, owner->depth().data(), {l.rows(), l.cols(), l.height(), l.width()});
+  return view(py::dtype::of<float>(), owner, owner->depth().data(),
+              {l.rows(), l.cols(), l.height(), l.width()});
 }
 
 // Sets (a copy of) the depth per view, checked as every entry point checks it
@@ -147,9 +155,9 @@ void set_lightfield_depth(lfl::LightField& l, py::object values) {
   if (!a) throw py::type_error("depth must be a float array [rows, cols, height, width]");
   const std::vector<py::ssize_t> want = {l.rows(), l.cols(), l.height(), l.width()};
   if (a.ndim() != 4 || !std::equal(want.begin(), want.end(), a.shape()))
-    throw py::value_error("depth must have the shape [rows, cols, height, width] = [" + std::to_string(l.rows()) +
-                          ", " + std::to_string(l.cols()) + ", " + std::to_string(l.height()) + ", " +
-                          std::to_string(l.width()) + "]");
+    throw py::value_error("depth must have the shape [rows, cols, height, width] = [" +
+                          std::to_string(l.rows()) + ", " + std::to_string(l.cols()) + ", " +
+                          std::to_string(l.height()) + ", " + std::to_string(l.width()) + "]");
   l.set_depth(std::vector<float>(a.data(), a.data() + a.size()), "depth");
 }
 
@@ -165,7 +173,8 @@ lfl::TwoPlane two_plane(py::tuple uv_min, py::tuple uv_max, double uv_z, py::tup
   // The rule a manifest is read by (one view: the uv span is checked again with the views).
   lfl::Geometry g;
   g.two_plane = t;
-  if (std::optional<lfl::GeometryProblem> problem = lfl::geometry_problem(g)) throw py::value_error(problem->message);
+  if (std::optional<lfl::GeometryProblem> problem = lfl::geometry_problem(g))
+    throw py::value_error(problem->message);
   return t;
 }
 
@@ -175,10 +184,15 @@ lfl::LightField lightfield_from_numpy(py::array views, const lfl::TwoPlane& geom
   if (views.ndim() != 5 || views.shape(4) != 4)
     throw py::value_error("views must have the shape [rows, cols, height, width, 4]");
   lfl::Encoding encoding;
-  if (views.dtype().is(py::dtype::of<uint8_t>())) encoding = lfl::Encoding::rgba8;
-  else if (views.dtype().is(py::dtype::of<float>())) encoding = lfl::Encoding::rgba32f;
-  else if (views.dtype().is(py::dtype("float16"))) encoding = lfl::Encoding::rgba16f;
-  else throw py::type_error("views must be uint8 (sRGB-encoded premultiplied), float16 or float32 (linear premultiplied)");
+  if (views.dtype().is(py::dtype::of<uint8_t>()))
+    encoding = lfl::Encoding::rgba8;
+  else if (views.dtype().is(py::dtype::of<float>()))
+    encoding = lfl::Encoding::rgba32f;
+  else if (views.dtype().is(py::dtype("float16")))
+    encoding = lfl::Encoding::rgba16f;
+  else
+    throw py::type_error(
+        "views must be uint8 (sRGB-encoded premultiplied), float16 or float32 (linear premultiplied)");
   const int rows = static_cast<int>(views.shape(0)), cols = static_cast<int>(views.shape(1));
   const int h = static_cast<int>(views.shape(2)), w = static_cast<int>(views.shape(3));
   lfl::check_limits("<numpy>", cols, rows, w, h, 1);
@@ -187,7 +201,8 @@ lfl::LightField lightfield_from_numpy(py::array views, const lfl::TwoPlane& geom
   g.rows = rows;
   g.two_plane = geometry;
   // What lsfield would refuse to read is never built (nor packed, nor saved).
-  if (std::optional<lfl::GeometryProblem> problem = lfl::geometry_problem(g)) throw py::value_error(problem->message);
+  if (std::optional<lfl::GeometryProblem> problem = lfl::geometry_problem(g))
+    throw py::value_error(problem->message);
   const bool contiguous = (views.flags() & py::array::c_style) != 0;
   if (contiguous && !copy) {
     // The array stays alive as long as the light field (and its textures' sources) do.
@@ -196,7 +211,8 @@ lfl::LightField lightfield_from_numpy(py::array views, const lfl::TwoPlane& geom
       py::gil_scoped_acquire gil;
       delete static_cast<const py::object*>(p);
     });
-    std::span<const std::byte> bytes(static_cast<const std::byte*>(views.data()), static_cast<size_t>(views.nbytes()));
+    std::span<const std::byte> bytes(static_cast<const std::byte*>(views.data()),
+                                     static_cast<size_t>(views.nbytes()));
     return lfl::LightField(g, lfl::Content::color, encoding, w, h, owner, bytes);
   }
   lfl::LightField l(g, lfl::Content::color, encoding, w, h);
@@ -211,13 +227,14 @@ lfl::LightField lightfield_from_numpy(py::array views, const lfl::TwoPlane& geom
 struct PyScene {
   sc::Scene scene;
   std::string source_name = "<scene>";
-  std::string source_text;  // the file as read; empty once the scene was edited
+  std::string source_text;                  // the file as read; empty once the scene was edited
   std::map<int, lfl::LightField> supplied;  // light fields given as data, by id
 
   void edited() { source_text.clear(); }
   std::pair<std::string, std::string> text() const {
     if (!source_text.empty()) return {source_name, source_text};
-    return {source_name == "<scene>" ? source_name : source_name + " (edited)", sc::to_toml(scene, scene.folder)};
+    return {source_name == "<scene>" ? source_name : source_name + " (edited)",
+            sc::to_toml(scene, scene.folder)};
   }
   // The scene parsed into `sources` (spans point there); the data light fields keep their ids.
   sc::Scene parsed(lightshop::SourceManager& sources) const {
@@ -236,7 +253,8 @@ struct PyScene {
     if (py::isinstance<py::int_>(key)) {
       int id = key.cast<int>();
       int n = static_cast<int>(camera ? scene.cameras.size() : scene.lightfields.size());
-      if (id < 0 || id >= n) throw py::index_error(std::string(camera ? "no camera " : "no light field ") + std::to_string(id));
+      if (id < 0 || id >= n)
+        throw py::index_error(std::string(camera ? "no camera " : "no light field ") + std::to_string(id));
       return id;
     }
     std::string name = key.cast<std::string>();
@@ -250,8 +268,8 @@ struct PyScene {
 };
 
 // A camera or light field added by the modeling API: the scene file's limit and name rule.
-void check_new_object(const PyScene& s, const std::optional<std::string>& name, std::size_t count, std::size_t limit,
-                      const char* what) {
+void check_new_object(const PyScene& s, const std::optional<std::string>& name, std::size_t count,
+                      std::size_t limit, const char* what) {
   if (count >= limit)
     throw py::value_error(std::string("a scene has at most ") + std::to_string(limit) + " " + what);
   if (!name) return;
@@ -268,16 +286,21 @@ void set_camera(sc::Camera& c, const std::string& attribute, py::handle values) 
 void set_lightfield(sc::LightFieldRef& l, const std::string& attribute, py::handle values) {
   if (attribute == "sampling" && py::isinstance<py::str>(values)) {
     std::string v = values.cast<std::string>();
-    if (v != "nearest" && v != "quadralinear") throw py::value_error("sampling is \"nearest\" or \"quadralinear\"");
+    if (v != "nearest" && v != "quadralinear")
+      throw py::value_error("sampling is \"nearest\" or \"quadralinear\"");
     l.sampling = v == "nearest" ? sc::Sampling::Nearest : sc::Sampling::Quadralinear;
     return;
   }
   if (attribute == "wrap" && py::isinstance<py::str>(values)) {
     std::string v = values.cast<std::string>();
-    if (v == "border") l.wrap = sc::Wrap::Border;
-    else if (v == "clamp") l.wrap = sc::Wrap::Clamp;
-    else if (v == "repeat") l.wrap = sc::Wrap::Repeat;
-    else throw py::value_error("wrap is \"border\", \"clamp\" or \"repeat\"");
+    if (v == "border")
+      l.wrap = sc::Wrap::Border;
+    else if (v == "clamp")
+      l.wrap = sc::Wrap::Clamp;
+    else if (v == "repeat")
+      l.wrap = sc::Wrap::Repeat;
+    else
+      throw py::value_error("wrap is \"border\", \"clamp\" or \"repeat\"");
     return;
   }
   std::string error = sc::set_lightfield_attribute(l, attribute, numbers(values));
@@ -294,7 +317,8 @@ py::dict camera_dict(const sc::Camera& c) {
   for (const sc::CameraAttribute& a : sc::camera_attributes()) {
     if (a.form && *a.form != c.form) continue;
     std::vector<double> v = sc::camera_value(c, a);
-    d[py::str(std::string(a.key))] = v.size() == 3 ? py::object(py::make_tuple(v[0], v[1], v[2])) : py::object(py::float_(v.at(0)));
+    d[py::str(std::string(a.key))] =
+        v.size() == 3 ? py::object(py::make_tuple(v[0], v[1], v[2])) : py::object(py::float_(v.at(0)));
   }
   return d;
 }
@@ -304,7 +328,9 @@ py::dict lightfield_dict(const PyScene& s, const sc::LightFieldRef& l) {
   d["id"] = l.id;
   d["name"] = l.name.empty() ? py::object(py::none()) : py::object(py::str(l.name));
   d["path"] = s.supplied.count(l.id) ? py::object(py::none()) : py::object(py::str(l.path.string()));
-  d["format"] = l.format == sc::ImportFormat::None ? py::object(py::none()) : py::object(py::str(std::string(sc::to_string(l.format))));
+  d["format"] = l.format == sc::ImportFormat::None
+                    ? py::object(py::none())
+                    : py::object(py::str(std::string(sc::to_string(l.format))));
   d["sampling"] = std::string(sc::to_string(l.sampling));
   d["wrap"] = std::string(sc::to_string(l.wrap));
   py::list m;
@@ -318,8 +344,8 @@ py::dict interface_dict(const cc::ProgramInterface& i) {
   return py::module_::import("json").attr("loads")(cc::interface_json(i));
 }
 
-py::dict compile(const std::string& source, const std::string& filename, const PyScene* scene, const std::string& target,
-                 bool validate) {
+py::dict compile(const std::string& source, const std::string& filename, const PyScene* scene,
+                 const std::string& target, bool validate) {
   std::optional<cc::Target> t = cc::parse_target(target);
   if (!t) throw py::value_error("unknown target `" + target + "` (glsl330, glsl450, glsles300, spirv)");
   lightshop::SourceManager sources;
@@ -347,8 +373,10 @@ py::dict compile(const std::string& source, const std::string& filename, const P
   out["interface"] = interface_dict(r.interface);
   out["warnings"] = r.diagnostics.all().empty()
                         ? py::list()
-                        : py::list(py::module_::import("json").attr("loads")(lightshop::render_json(r.diagnostics.all(), sources))["diagnostics"]);
-  out["warnings_text"] = r.diagnostics.all().empty() ? std::string() : lightshop::render_human(r.diagnostics.all(), sources);
+                        : py::list(py::module_::import("json").attr("loads")(
+                              lightshop::render_json(r.diagnostics.all(), sources))["diagnostics"]);
+  out["warnings_text"] =
+      r.diagnostics.all().empty() ? std::string() : lightshop::render_human(r.diagnostics.all(), sources);
   return out;
 }
 
@@ -404,17 +432,21 @@ struct PyRenderer {
     sc::Scene s = renderer->scene();
     for (auto [key, attributes] : cameras) {
       int id = -1;
-      if (py::isinstance<py::int_>(key)) id = key.cast<int>();
-      else if (const sc::Camera* c = s.find_camera(key.cast<std::string>())) id = c->id;
+      if (py::isinstance<py::int_>(key))
+        id = key.cast<int>();
+      else if (const sc::Camera* c = s.find_camera(key.cast<std::string>()))
+        id = c->id;
       if (id < 0 || id >= static_cast<int>(s.cameras.size()))
-        raise_refused(rt::codes::camera, "the scene has no camera `" + py::str(key).cast<std::string>() + "`");
+        raise_refused(rt::codes::camera,
+                      "the scene has no camera `" + py::str(key).cast<std::string>() + "`");
       for (auto [attribute, values] : attributes.cast<py::dict>()) {
         const std::string a = attribute.cast<std::string>();
         // A host's matrix makes an image-plane camera (the modeling call); a scene-file key
         // changes the loaded camera as `lsrender --set` does, its form kept (R0105 otherwise).
         if (a == "inverse_view_projection") {
           set_camera(s.cameras[id], a, values);
-        } else if (std::optional<sc::CameraChangeProblem> problem = sc::change_camera(s.cameras[id], a, numbers(values))) {
+        } else if (std::optional<sc::CameraChangeProblem> problem =
+                       sc::change_camera(s.cameras[id], a, numbers(values))) {
           raise_refused(rt::codes::camera_attribute, problem->message);
         }
       }
@@ -427,8 +459,10 @@ struct PyRenderer {
     sc::Scene s = renderer->scene();
     for (auto [key, attributes] : lightfields) {
       int id = -1;
-      if (py::isinstance<py::int_>(key)) id = key.cast<int>();
-      else if (const sc::LightFieldRef* l = s.find_lightfield(key.cast<std::string>())) id = l->id;
+      if (py::isinstance<py::int_>(key))
+        id = key.cast<int>();
+      else if (const sc::LightFieldRef* l = s.find_lightfield(key.cast<std::string>()))
+        id = l->id;
       if (id < 0 || id >= static_cast<int>(s.lightfields.size()))
         throw py::key_error("no light field " + py::str(key).cast<std::string>());
       for (auto [attribute, values] : attributes.cast<py::dict>())
@@ -462,7 +496,8 @@ struct PyRenderer {
 
 // Linear premultiplied float → straight-alpha sRGB uint8 (what PNG files hold), by the library's rule.
 py::array to_srgb8(py::array_t<float, py::array::c_style | py::array::forcecast> image) {
-  if (image.ndim() < 1 || image.shape(image.ndim() - 1) != 4) throw py::value_error("the last axis must hold RGBA");
+  if (image.ndim() < 1 || image.shape(image.ndim() - 1) != 4)
+    throw py::value_error("the last axis must hold RGBA");
   std::vector<py::ssize_t> shape(image.shape(), image.shape() + image.ndim());
   py::array_t<uint8_t> out(shape);
   const float* in = image.data();
@@ -471,14 +506,16 @@ py::array to_srgb8(py::array_t<float, py::array::c_style | py::array::forcecast>
   {
     py::gil_scoped_release release;
     for (size_t i = 0; i < n; ++i)
-      lfl::encode_straight_srgb8(lfl::Rgba{in[i * 4], in[i * 4 + 1], in[i * 4 + 2], in[i * 4 + 3]}, &o[i * 4]);
+      lfl::encode_straight_srgb8(lfl::Rgba{in[i * 4], in[i * 4 + 1], in[i * 4 + 2], in[i * 4 + 3]},
+                                 &o[i * 4]);
   }
   return out;
 }
 
 // PNG/JPEG/TIFF/EXR by extension, atomically (runtime::write_image).
 void write_image(py::array_t<float, py::array::c_style | py::array::forcecast> image, const fs::path& path) {
-  if (image.ndim() != 3 || image.shape(2) != 4) throw py::value_error("the image must have the shape [height, width, 4]");
+  if (image.ndim() != 3 || image.shape(2) != 4)
+    throw py::value_error("the image must have the shape [height, width, 4]");
   rt::Image i;
   i.height = static_cast<int>(image.shape(0));
   i.width = static_cast<int>(image.shape(1));
@@ -490,10 +527,12 @@ void write_image(py::array_t<float, py::array::c_style | py::array::forcecast> i
 // most 16 MiB is read (a FIFO is refused at once, never waited on); a write goes to a temporary
 // file beside the output and is renamed onto it.
 std::string read_text(const fs::path& path) {
-  lightshop::input::ReadResult r = lightshop::input::read_regular_file(path, lightshop::input::kMaxTextFileBytes);
+  lightshop::input::ReadResult r =
+      lightshop::input::read_regular_file(path, lightshop::input::kMaxTextFileBytes);
   if (!r) {
-    PyErr_SetString(r.status == lightshop::input::ReadStatus::missing ? PyExc_FileNotFoundError : PyExc_OSError,
-                     (path.string() + ": " + r.message).c_str());
+    PyErr_SetString(
+        r.status == lightshop::input::ReadStatus::missing ? PyExc_FileNotFoundError : PyExc_OSError,
+        (path.string() + ": " + r.message).c_str());
     throw py::error_already_set();
   }
   return std::move(r.text);
@@ -513,7 +552,8 @@ void write_text(const fs::path& path, const std::string& text) {
 
 py::bytes png_bytes(py::array_t<float, py::array::c_style | py::array::forcecast> image) {
   fs::path dir = fs::temp_directory_path();
-  fs::path path = dir / ("lightshop-" + std::to_string(::getpid()) + "-" + std::to_string(reinterpret_cast<uintptr_t>(image.data())) + ".png");
+  fs::path path = dir / ("lightshop-" + std::to_string(::getpid()) + "-" +
+                         std::to_string(reinterpret_cast<uintptr_t>(image.data())) + ".png");
   write_image(image, path);
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
@@ -579,197 +619,269 @@ PYBIND11_MODULE(_lightshop, m) {
   m.def("write_text", &write_text);
 
   py::class_<lfl::TwoPlane>(m, "TwoPlane")
-      .def(py::init(&two_plane), py::arg("uv_min") = py::make_tuple(-1.0, -1.0), py::arg("uv_max") = py::make_tuple(1.0, 1.0),
-           py::arg("uv_z") = 0.0, py::arg("st_min") = py::make_tuple(-1.0, -1.0), py::arg("st_max") = py::make_tuple(1.0, 1.0),
+      .def(py::init(&two_plane), py::arg("uv_min") = py::make_tuple(-1.0, -1.0),
+           py::arg("uv_max") = py::make_tuple(1.0, 1.0), py::arg("uv_z") = 0.0,
+           py::arg("st_min") = py::make_tuple(-1.0, -1.0), py::arg("st_max") = py::make_tuple(1.0, 1.0),
            py::arg("st_z") = -1.0)
-      .def_property("uv_min", [](const lfl::TwoPlane& t) { return py::make_tuple(t.uv_min.x, t.uv_min.y); },
-                    [](lfl::TwoPlane& t, std::pair<double, double> v) { t.uv_min = {v.first, v.second}; })
-      .def_property("uv_max", [](const lfl::TwoPlane& t) { return py::make_tuple(t.uv_max.x, t.uv_max.y); },
-                    [](lfl::TwoPlane& t, std::pair<double, double> v) { t.uv_max = {v.first, v.second}; })
-      .def_property("st_min", [](const lfl::TwoPlane& t) { return py::make_tuple(t.st_min.x, t.st_min.y); },
-                    [](lfl::TwoPlane& t, std::pair<double, double> v) { t.st_min = {v.first, v.second}; })
-      .def_property("st_max", [](const lfl::TwoPlane& t) { return py::make_tuple(t.st_max.x, t.st_max.y); },
-                    [](lfl::TwoPlane& t, std::pair<double, double> v) { t.st_max = {v.first, v.second}; })
+      .def_property(
+          "uv_min", [](const lfl::TwoPlane& t) { return py::make_tuple(t.uv_min.x, t.uv_min.y); },
+          [](lfl::TwoPlane& t, std::pair<double, double> v) {
+            t.uv_min = {v.first, v.second};
+          })
+      .def_property(
+          "uv_max", [](const lfl::TwoPlane& t) { return py::make_tuple(t.uv_max.x, t.uv_max.y); },
+          [](lfl::TwoPlane& t, std::pair<double, double> v) {
+            t.uv_max = {v.first, v.second};
+          })
+      .def_property(
+          "st_min", [](const lfl::TwoPlane& t) { return py::make_tuple(t.st_min.x, t.st_min.y); },
+          [](lfl::TwoPlane& t, std::pair<double, double> v) {
+            t.st_min = {v.first, v.second};
+          })
+      .def_property(
+          "st_max", [](const lfl::TwoPlane& t) { return py::make_tuple(t.st_max.x, t.st_max.y); },
+          [](lfl::TwoPlane& t, std::pair<double, double> v) {
+            t.st_max = {v.first, v.second};
+          })
       .def_readwrite("uv_z", &lfl::TwoPlane::uv_z)
       .def_readwrite("st_z", &lfl::TwoPlane::st_z)
       .def("__repr__", [](const lfl::TwoPlane& t) {
         std::ostringstream s;
-        s << "TwoPlane(uv_min=(" << t.uv_min.x << ", " << t.uv_min.y << "), uv_max=(" << t.uv_max.x << ", " << t.uv_max.y
-          << "), uv_z=" << t.uv_z << ", st_min=(" << t.st_min.x << ", " << t.st_min.y << "), st_max=(" << t.st_max.x << ", "
-          << t.st_max.y << "), st_z=" << t.st_z << ")";
+        s << "TwoPlane(uv_min=(" << t.uv_min.x << ", " << t.uv_min.y << "), uv_max=(" << t.uv_max.x << ", "
+          << t.uv_max.y << "), uv_z=" << t.uv_z << ", st_min=(" << t.st_min.x << ", " << t.st_min.y
+          << "), st_max=(" << t.st_max.x << ", " << t.st_max.y << "), st_z=" << t.st_z << ")";
         return s.str();
       });
 
   py::class_<lfl::LightField>(m, "LightField")
-      .def_static("open", [](const fs::path& path, const std::string& format, int threads) {
-        lfl::LoadOptions o;
-        o.format = format;
-        o.threads = threads;
-        py::gil_scoped_release release;
-        return lfl::load(path, o);
-      }, py::arg("path"), py::arg("format") = "", py::arg("threads") = 0)
-      .def_static("import_source", [](const std::string& format, const fs::path& src, std::optional<std::pair<int, int>> grid,
-                                      const std::string& pattern, const fs::path& parameters, double viewcone) {
-        lfl::ImportOptions o;
-        if (grid) o.grid_cols = grid->first, o.grid_rows = grid->second;
-        o.pattern = pattern;
-        o.parameters = parameters;
-        o.viewcone_degrees = viewcone;
-        py::gil_scoped_release release;
-        return lfl::import_any(format, src, o).lightfield;
-      }, py::arg("format"), py::arg("source"), py::arg("grid") = std::nullopt, py::arg("pattern") = "",
-         py::arg("parameters") = fs::path(), py::arg("viewcone") = 40.0)
-      .def_static("from_numpy", &lightfield_from_numpy, py::arg("views"), py::arg("geometry"), py::arg("copy") = false)
+      .def_static(
+          "open",
+          [](const fs::path& path, const std::string& format, int threads) {
+            lfl::LoadOptions o;
+            o.format = format;
+            o.threads = threads;
+            py::gil_scoped_release release;
+            return lfl::load(path, o);
+          },
+          py::arg("path"), py::arg("format") = "", py::arg("threads") = 0)
+      .def_static(
+          "import_source",
+          [](const std::string& format, const fs::path& src, std::optional<std::pair<int, int>> grid,
+             const std::string& pattern, const fs::path& parameters, double viewcone) {
+            lfl::ImportOptions o;
+            if (grid) o.grid_cols = grid->first, o.grid_rows = grid->second;
+            o.pattern = pattern;
+            o.parameters = parameters;
+            o.viewcone_degrees = viewcone;
+            py::gil_scoped_release release;
+            return lfl::import_any(format, src, o).lightfield;
+          },
+          py::arg("format"), py::arg("source"), py::arg("grid") = std::nullopt, py::arg("pattern") = "",
+          py::arg("parameters") = fs::path(), py::arg("viewcone") = 40.0)
+      .def_static("from_numpy", &lightfield_from_numpy, py::arg("views"), py::arg("geometry"),
+                  py::arg("copy") = false)
       .def_property_readonly("rows", &lfl::LightField::rows)
       .def_property_readonly("cols", &lfl::LightField::cols)
       .def_property_readonly("width", &lfl::LightField::width)
       .def_property_readonly("height", &lfl::LightField::height)
-      .def_property_readonly("encoding", [](const lfl::LightField& l) { return std::string(lfl::to_string(l.encoding())); })
-      .def_property_readonly("content", [](const lfl::LightField& l) { return std::string(lfl::to_string(l.content())); })
-      .def_property_readonly("parameterization", [](const lfl::LightField& l) {
-        return std::string(lfl::to_string(l.geometry().parameterization));
-      })
-      .def_property("geometry", [](const lfl::LightField& l) { return l.geometry().two_plane; },
-                    [](lfl::LightField& l, const lfl::TwoPlane& t) {
-                      lfl::Geometry g = l.geometry();
-                      g.two_plane = t;
-                      if (std::optional<lfl::GeometryProblem> problem = lfl::geometry_problem(g))
-                        throw py::value_error(problem->message);
-                      l.geometry() = g;
-                    })
+      .def_property_readonly(
+          "encoding", [](const lfl::LightField& l) { return std::string(lfl::to_string(l.encoding())); })
+      .def_property_readonly(
+          "content", [](const lfl::LightField& l) { return std::string(lfl::to_string(l.content())); })
+      .def_property_readonly(
+          "parameterization",
+          [](const lfl::LightField& l) { return std::string(lfl::to_string(l.geometry().parameterization)); })
+      .def_property(
+          "geometry", [](const lfl::LightField& l) { return l.geometry().two_plane; },
+          [](lfl::LightField& l, const lfl::TwoPlane& t) {
+            lfl::Geometry g = l.geometry();
+            g.two_plane = t;
+            if (std::optional<lfl::GeometryProblem> problem = lfl::geometry_problem(g))
+              throw py::value_error(problem->message);
+            l.geometry() = g;
+          })
       .def("views", &lightfield_views)
       .def("depth", &lightfield_depth)
       .def("set_depth", &set_lightfield_depth)
       .def("linear", &lightfield_linear)
-      .def("converted", [](const lfl::LightField& l, const std::string& encoding, bool fast) {
-        py::gil_scoped_release release;
-        return l.converted(encoding_from(encoding), {}, fast);
-      }, py::arg("encoding"), py::arg("fast") = false)
-      .def("pack", [](const lfl::LightField& l, const fs::path& path, const std::string& encoding, bool fast) {
-        lfl::Encoding e = encoding.empty() ? l.encoding() : encoding_from(encoding);
-        py::gil_scoped_release release;
-        lfl::save_lsf(l, path, e, {}, {}, fast);
-      }, py::arg("path"), py::arg("encoding") = "", py::arg("fast") = false)
-      .def("save", [](const lfl::LightField& l, const fs::path& path) {
-        py::gil_scoped_release release;
-        lfl::save(l, path);
-      }, py::arg("path"));
+      .def(
+          "converted",
+          [](const lfl::LightField& l, const std::string& encoding, bool fast) {
+            py::gil_scoped_release release;
+            return l.converted(encoding_from(encoding), {}, fast);
+          },
+          py::arg("encoding"), py::arg("fast") = false)
+      .def(
+          "pack",
+          [](const lfl::LightField& l, const fs::path& path, const std::string& encoding, bool fast) {
+            lfl::Encoding e = encoding.empty() ? l.encoding() : encoding_from(encoding);
+            py::gil_scoped_release release;
+            lfl::save_lsf(l, path, e, {}, {}, fast);
+          },
+          py::arg("path"), py::arg("encoding") = "", py::arg("fast") = false)
+      .def(
+          "save",
+          [](const lfl::LightField& l, const fs::path& path) {
+            py::gil_scoped_release release;
+            lfl::save(l, path);
+          },
+          py::arg("path"));
 
   py::class_<PyScene>(m, "Scene")
       .def(py::init([](const fs::path& folder) {
-        PyScene s;
-        s.scene.folder = fs::absolute(folder);
-        return s;
-      }), py::arg("folder") = fs::path("."))
-      .def_static("load", [](const fs::path& path) {
-        PyScene s;
-        lightshop::SourceManager sources;
-        lightshop::DiagnosticList d;
-        std::optional<sc::Scene> parsed = sc::load_scene(path, sources, d);
-        if (!parsed) raise_diagnostics("SceneError", d.all(), sources);
-        s.scene = *parsed;
-        s.source_name = path.string();
-        s.source_text = sources.file(parsed->file).text();
-        return s;
-      }, py::arg("path"))
-      .def_static("from_toml", [](const std::string& text, const fs::path& folder) {
-        PyScene s;
-        lightshop::SourceManager sources;
-        lightshop::DiagnosticList d;
-        lightshop::FileId file = sources.add("<scene>", text);
-        std::optional<sc::Scene> parsed = sc::parse_scene(sources, file, fs::absolute(folder) / "scene.toml", d);
-        if (!parsed) raise_diagnostics("SceneError", d.all(), sources);
-        s.scene = *parsed;
-        s.source_text = text;
-        return s;
-      }, py::arg("text"), py::arg("folder") = fs::path("."))
-      .def("to_toml", [](const PyScene& s, std::optional<fs::path> folder) {
-        for (const auto& [id, l] : s.supplied)
-          throw py::value_error("light field " + std::to_string(id) + " is data in memory; save it (LightField.save) and add it by path to write the scene");
-        return sc::to_toml(s.scene, folder ? fs::absolute(*folder) : s.scene.folder);
-      }, py::arg("folder") = std::nullopt)
+             PyScene s;
+             s.scene.folder = fs::absolute(folder);
+             return s;
+           }),
+           py::arg("folder") = fs::path("."))
+      .def_static(
+          "load",
+          [](const fs::path& path) {
+            PyScene s;
+            lightshop::SourceManager sources;
+            lightshop::DiagnosticList d;
+            std::optional<sc::Scene> parsed = sc::load_scene(path, sources, d);
+            if (!parsed) raise_diagnostics("SceneError", d.all(), sources);
+            s.scene = *parsed;
+            s.source_name = path.string();
+            s.source_text = sources.file(parsed->file).text();
+            return s;
+          },
+          py::arg("path"))
+      .def_static(
+          "from_toml",
+          [](const std::string& text, const fs::path& folder) {
+            PyScene s;
+            lightshop::SourceManager sources;
+            lightshop::DiagnosticList d;
+            lightshop::FileId file = sources.add("<scene>", text);
+            std::optional<sc::Scene> parsed =
+                sc::parse_scene(sources, file, fs::absolute(folder) / "scene.toml", d);
+            if (!parsed) raise_diagnostics("SceneError", d.all(), sources);
+            s.scene = *parsed;
+            s.source_text = text;
+            return s;
+          },
+          py::arg("text"), py::arg("folder") = fs::path("."))
+      .def(
+          "to_toml",
+          [](const PyScene& s, std::optional<fs::path> folder) {
+            for (const auto& [id, l] : s.supplied)
+              throw py::value_error(
+                  "light field " + std::to_string(id) +
+                  " is data in memory; save it (LightField.save) and add it by path to write the scene");
+            return sc::to_toml(s.scene, folder ? fs::absolute(*folder) : s.scene.folder);
+          },
+          py::arg("folder") = std::nullopt)
       .def_property_readonly("folder", [](const PyScene& s) { return s.scene.folder; })
-      .def("add_camera", [](PyScene& s, std::optional<std::string> name) {
-        check_new_object(s, name, s.scene.cameras.size(), sc::kMaxCameras, "cameras");
-        sc::Camera c;
-        c.id = static_cast<int>(s.scene.cameras.size());
-        if (name) c.name = *name;
-        s.scene.cameras.push_back(c);
-        s.edited();
-        return c.id;
-      }, py::arg("name") = std::nullopt)
-      .def("set_camera", [](PyScene& s, py::handle camera, const std::string& attribute, py::handle values) {
-        set_camera(s.scene.cameras[s.find(camera, true)], attribute, values);
-        s.edited();
-      })
-      .def("add_lightfield", [](PyScene& s, py::handle source, std::optional<std::string> name, std::optional<std::string> format) {
-        check_new_object(s, name, s.scene.lightfields.size(), sc::kMaxLightFields, "light fields");
-        sc::LightFieldRef l;
-        l.id = static_cast<int>(s.scene.lightfields.size());
-        if (name) l.name = *name;
-        if (py::isinstance<lfl::LightField>(source)) {
-          s.supplied[l.id] = source.cast<lfl::LightField>();
-          l.path_text = "<data " + std::to_string(l.id) + ">";
-          l.path = s.scene.folder / l.path_text;
-        } else {
-          l.path_text = py::str(source).cast<std::string>();
-          l.path = fs::absolute(s.scene.folder / l.path_text);
-        }
-        if (format) {
-          static const std::map<std::string, sc::ImportFormat> formats = {
-              {"stanford", sc::ImportFormat::Stanford}, {"hci", sc::ImportFormat::Hci},
-              {"quilt", sc::ImportFormat::Quilt}, {"grid", sc::ImportFormat::Grid}};
-          auto f = formats.find(*format);
-          if (f == formats.end()) throw py::value_error("format is stanford, hci, quilt or grid");
-          l.format = f->second;
-        }
-        s.scene.lightfields.push_back(l);
-        s.edited();
-        return l.id;
-      }, py::arg("source"), py::arg("name") = std::nullopt, py::arg("format") = std::nullopt)
-      .def("set_lightfield", [](PyScene& s, py::handle lightfield, const std::string& attribute, py::handle values) {
-        set_lightfield(s.scene.lightfields[s.find(lightfield, false)], attribute, values);
-        s.edited();
-      })
-      .def("set_uniform", [](PyScene& s, const std::string& name, py::handle value) {
-        sc::UniformValue u;
-        u.name = name;
-        u.is_bool = py::isinstance<py::bool_>(value);
-        u.values = numbers(value);
-        u.all_integers = !u.is_bool && py::isinstance<py::int_>(value);
-        if (u.values.empty() || u.values.size() > 16) throw py::value_error("a uniform has 1 to 16 values");
-        for (double v : u.values)
-          if (!std::isfinite(v)) throw py::value_error("uniform `" + name + "`: values must be finite numbers");
-        auto it = std::find_if(s.scene.uniforms.begin(), s.scene.uniforms.end(), [&](const sc::UniformValue& v) { return v.name == name; });
-        if (it != s.scene.uniforms.end()) *it = u;
-        else s.scene.uniforms.push_back(u);
-        s.edited();
-      })
-      .def_property_readonly("cameras", [](const PyScene& s) {
-        py::list l;
-        for (const sc::Camera& c : s.scene.cameras) l.append(camera_dict(c));
-        return l;
-      })
-      .def_property_readonly("lightfields", [](const PyScene& s) {
-        py::list l;
-        for (const sc::LightFieldRef& r : s.scene.lightfields) l.append(lightfield_dict(s, r));
-        return l;
-      })
-      .def_property_readonly("uniforms", [](const PyScene& s) {
-        py::dict d;
-        for (const sc::UniformValue& u : s.scene.uniforms) {
-          if (u.is_bool) d[py::str(u.name)] = u.values[0] != 0.0;
-          else if (u.values.size() == 1) d[py::str(u.name)] = u.values[0];
-          else d[py::str(u.name)] = py::cast(u.values);
-        }
-        return d;
-      })
-      .def_static("camera_attributes", [] {
-        std::vector<std::string> v(sc::camera_attribute_names().begin(), sc::camera_attribute_names().end());
-        return v;
-      })
+      .def(
+          "add_camera",
+          [](PyScene& s, std::optional<std::string> name) {
+            check_new_object(s, name, s.scene.cameras.size(), sc::kMaxCameras, "cameras");
+            sc::Camera c;
+            c.id = static_cast<int>(s.scene.cameras.size());
+            if (name) c.name = *name;
+            s.scene.cameras.push_back(c);
+            s.edited();
+            return c.id;
+          },
+          py::arg("name") = std::nullopt)
+      .def("set_camera",
+           [](PyScene& s, py::handle camera, const std::string& attribute, py::handle values) {
+             set_camera(s.scene.cameras[s.find(camera, true)], attribute, values);
+             s.edited();
+           })
+      .def(
+          "add_lightfield",
+          [](PyScene& s, py::handle source, std::optional<std::string> name,
+             std::optional<std::string> format) {
+            check_new_object(s, name, s.scene.lightfields.size(), sc::kMaxLightFields, "light fields");
+            sc::LightFieldRef l;
+            l.id = static_cast<int>(s.scene.lightfields.size());
+            if (name) l.name = *name;
+            if (py::isinstance<lfl::LightField>(source)) {
+              s.supplied[l.id] = source.cast<lfl::LightField>();
+              l.path_text = "<data " + std::to_string(l.id) + ">";
+              l.path = s.scene.folder / l.path_text;
+            } else {
+              l.path_text = py::str(source).cast<std::string>();
+              l.path = fs::absolute(s.scene.folder / l.path_text);
+            }
+            if (format) {
+              static const std::map<std::string, sc::ImportFormat> formats = {
+                  {"stanford", sc::ImportFormat::Stanford},
+                  {"hci", sc::ImportFormat::Hci},
+                  {"quilt", sc::ImportFormat::Quilt},
+                  {"grid", sc::ImportFormat::Grid}};
+              auto f = formats.find(*format);
+              if (f == formats.end()) throw py::value_error("format is stanford, hci, quilt or grid");
+              l.format = f->second;
+            }
+            s.scene.lightfields.push_back(l);
+            s.edited();
+            return l.id;
+          },
+          py::arg("source"), py::arg("name") = std::nullopt, py::arg("format") = std::nullopt)
+      .def("set_lightfield",
+           [](PyScene& s, py::handle lightfield, const std::string& attribute, py::handle values) {
+             set_lightfield(s.scene.lightfields[s.find(lightfield, false)], attribute, values);
+             s.edited();
+           })
+      .def("set_uniform",
+           [](PyScene& s, const std::string& name, py::handle value) {
+             sc::UniformValue u;
+             u.name = name;
+             u.is_bool = py::isinstance<py::bool_>(value);
+             u.values = numbers(value);
+             u.all_integers = !u.is_bool && py::isinstance<py::int_>(value);
+             if (u.values.empty() || u.values.size() > 16)
+               throw py::value_error("a uniform has 1 to 16 values");
+             for (double v : u.values)
+               if (!std::isfinite(v))
+                 throw py::value_error("uniform `" + name + "`: values must be finite numbers");
+             auto it = std::find_if(s.scene.uniforms.begin(), s.scene.uniforms.end(),
+                                    [&](const sc::UniformValue& v) { return v.name == name; });
+             if (it != s.scene.uniforms.end())
+               *it = u;
+             else
+               s.scene.uniforms.push_back(u);
+             s.edited();
+           })
+      .def_property_readonly("cameras",
+                             [](const PyScene& s) {
+                               py::list l;
+                               for (const sc::Camera& c : s.scene.cameras) l.append(camera_dict(c));
+                               return l;
+                             })
+      .def_property_readonly("lightfields",
+                             [](const PyScene& s) {
+                               py::list l;
+                               for (const sc::LightFieldRef& r : s.scene.lightfields)
+                                 l.append(lightfield_dict(s, r));
+                               return l;
+                             })
+      .def_property_readonly("uniforms",
+                             [](const PyScene& s) {
+                               py::dict d;
+                               for (const sc::UniformValue& u : s.scene.uniforms) {
+                                 if (u.is_bool)
+                                   d[py::str(u.name)] = u.values[0] != 0.0;
+                                 else if (u.values.size() == 1)
+                                   d[py::str(u.name)] = u.values[0];
+                                 else
+                                   d[py::str(u.name)] = py::cast(u.values);
+                               }
+                               return d;
+                             })
+      .def_static("camera_attributes",
+                  [] {
+                    std::vector<std::string> v(sc::camera_attribute_names().begin(),
+                                               sc::camera_attribute_names().end());
+                    return v;
+                  })
       .def_static("lightfield_attributes", [] {
-        std::vector<std::string> v(sc::lightfield_attribute_names().begin(), sc::lightfield_attribute_names().end());
+        std::vector<std::string> v(sc::lightfield_attribute_names().begin(),
+                                   sc::lightfield_attribute_names().end());
         return v;
       });
 
@@ -777,23 +889,28 @@ PYBIND11_MODULE(_lightshop, m) {
       .def(py::init<const std::string&, int, int>(), py::arg("backend"), py::arg("width"), py::arg("height"))
       .def_readwrite("width", &PyRenderer::width)
       .def_readwrite("height", &PyRenderer::height)
-      .def_property_readonly("backend", [](const PyRenderer& r) { return std::string(rt::backend_name(r.context->backend())); })
+      .def_property_readonly(
+          "backend", [](const PyRenderer& r) { return std::string(rt::backend_name(r.context->backend())); })
       .def_property_readonly("device", [](const PyRenderer& r) { return r.context->description(); })
       .def("set_scene", &PyRenderer::set_scene)
       .def("set_program", &PyRenderer::set_program, py::arg("source"), py::arg("filename"))
       .def_property_readonly("has_program", [](const PyRenderer& r) { return r.renderer->has_program(); })
       .def_property_readonly("glsl", [](const PyRenderer& r) { return r.renderer->glsl(); })
-      .def_property_readonly("interface", [](const PyRenderer& r) { return interface_dict(r.renderer->interface()); })
+      .def_property_readonly("interface",
+                             [](const PyRenderer& r) { return interface_dict(r.renderer->interface()); })
       .def("set_uniform", &PyRenderer::set_uniform)
       .def("clear_uniforms", [](PyRenderer& r) { r.renderer->clear_uniform_overrides(); })
       .def("set_cameras", &PyRenderer::set_cameras)
       .def("set_lightfields", &PyRenderer::set_lightfields)
-      .def("set_view_camera", [](PyRenderer& r, const std::string& camera) {
-        lightshop::DiagnosticList d;
-        if (!r.renderer->set_view_camera(camera, d)) throw py::key_error(d.all().empty() ? camera : d.all()[0].message);
-      })
-      .def_property("time", [](PyRenderer& r) { return r.renderer->frame().time; },
-                    [](PyRenderer& r, double t) { r.renderer->frame().time = t; })
+      .def("set_view_camera",
+           [](PyRenderer& r, const std::string& camera) {
+             lightshop::DiagnosticList d;
+             if (!r.renderer->set_view_camera(camera, d))
+               throw py::key_error(d.all().empty() ? camera : d.all()[0].message);
+           })
+      .def_property(
+          "time", [](PyRenderer& r) { return r.renderer->frame().time; },
+          [](PyRenderer& r, double t) { r.renderer->frame().time = t; })
       .def("render", &PyRenderer::render)
       .def("draw", &PyRenderer::draw);
 }

@@ -18,7 +18,6 @@
 
 namespace lightshop::runtime::bindings {
 
-
 namespace {
 
 std::string trim(std::string s) {
@@ -55,7 +54,8 @@ ParsedValues parse_values(std::string text) {
   };
   if (!text.empty() && (text.front() == '[' || text.front() == '(')) {
     char close = text.front() == '[' ? ']' : ')';
-    if (text.back() != close) return fail(std::string("a `") + text.front() + "` without its `" + close + "`");
+    if (text.back() != close)
+      return fail(std::string("a `") + text.front() + "` without its `" + close + "`");
     text = trim(text.substr(1, text.size() - 2));
   }
   if (text.empty()) return fail("no value");
@@ -72,9 +72,9 @@ ParsedValues parse_values(std::string text) {
     auto [stop, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
     if (word == "true" || word == "false")
       return fail("`" + word + "` among numbers (a boolean is a value of its own)");
-    if (ec == std::errc::result_out_of_range || (ec == std::errc() && stop == word.data() + word.size() &&
-                                                 std::isfinite(v) &&
-                                                 std::abs(v) > double(std::numeric_limits<float>::max())))
+    if (ec == std::errc::result_out_of_range ||
+        (ec == std::errc() && stop == word.data() + word.size() && std::isfinite(v) &&
+         std::abs(v) > double(std::numeric_limits<float>::max())))
       return fail("`" + word + "` is beyond a 32-bit float's range (it would be infinite)");
     if (ec != std::errc() || stop != word.data() + word.size()) return fail("`" + word + "` is not a number");
     if (!std::isfinite(v)) return fail("`" + word + "` is not a finite number");
@@ -85,7 +85,8 @@ ParsedValues parse_values(std::string text) {
     if (i < text.size() && text[i] == ',') {
       ++i;
       while (i < text.size() && space(text[i])) ++i;
-      if (i == text.size() || text[i] == ',') return fail("an empty element (two commas, or a comma at an end)");
+      if (i == text.size() || text[i] == ',')
+        return fail("an empty element (two commas, or a comma at an end)");
     }
   }
   return result;
@@ -123,7 +124,8 @@ std::optional<std::vector<double>> uniform_text(SourceManager& sources,
                         scene::unknown_uniform_message(*interface, name));
       return std::nullopt;
     }
-    if (!scene::check_uniform_value(*it, *values, value_span, diagnostics, parsed.is_bool)) return std::nullopt;
+    if (!scene::check_uniform_value(*it, *values, value_span, diagnostics, parsed.is_bool))
+      return std::nullopt;
   }
   return values;
 }
@@ -191,7 +193,8 @@ namespace {
 // is checked by the caller. The camera's id, or nullopt with the error in `diagnostics`.
 // `value_span`: where the value is, for a later error about the camera.
 std::optional<int> set_camera_attribute(SourceManager& sources, scene::Scene& scene, const std::string& name,
-                                        const std::string& value, DiagnosticList& diagnostics, Span& value_span) {
+                                        const std::string& value, DiagnosticList& diagnostics,
+                                        Span& value_span) {
   const size_t dot = name.find('.');
   std::string text = "--set " + name + "=" + value;
   FileId file = sources.add("<command line>", text);
@@ -212,9 +215,10 @@ std::optional<int> set_camera_attribute(SourceManager& sources, scene::Scene& sc
   }
   const scene::CameraAttribute* attribute = scene::find_camera_attribute(key);
   ParsedValues parsed = parse_values(value);
-  const std::string takes = "`" + key + "` takes " +
-                            (attribute->components == 1 ? std::string("a number")
-                                                        : std::to_string(attribute->components) + " numbers, e.g. 0,0,1");
+  const std::string takes =
+      "`" + key + "` takes " +
+      (attribute->components == 1 ? std::string("a number")
+                                  : std::to_string(attribute->components) + " numbers, e.g. 0,0,1");
   std::string problem = !parsed.problem.empty() ? takes + ", found `" + value + "`: " + parsed.problem
                         : parsed.is_bool        ? takes + ", found `" + value + "`"
                                                 : scene::check_camera_value(*attribute, parsed.values);
@@ -281,7 +285,8 @@ bool apply_sets(SourceManager& sources, scene::Scene& scene, const compiler::Pro
         d.severity = Severity::Warning;
         d.code = codes::camera_attribute;
         d.span = span;
-        d.message = "the program never reads camera " + camera_label(scene, id) + ", so this value changes nothing" +
+        d.message = "the program never reads camera " + camera_label(scene, id) +
+                    ", so this value changes nothing" +
                     (read.empty() ? std::string(" (it reads no camera)") : " (it reads " + read + ")");
         diagnostics.add(std::move(d));
       }
@@ -398,7 +403,8 @@ compiler::SceneSymbols program_symbols(const scene::Scene& scene,
                                        const std::map<int, lightfield::LightField>& supplied) {
   // Supplied light fields are known exactly; the others as lsc and the language server see them
   // (scene/contents.h).
-  return scene::symbols(scene, [&supplied, on_disk = scene::light_field_contents()](const scene::LightFieldRef& ref) {
+  return scene::symbols(scene, [&supplied,
+                                on_disk = scene::light_field_contents()](const scene::LightFieldRef& ref) {
     auto found = supplied.find(ref.id);
     if (found == supplied.end()) return on_disk(ref);
     return found->second.content() == lightfield::Content::ray_table ? compiler::LightFieldContent::RayTable
@@ -451,7 +457,7 @@ std::optional<lightfield::LightField> load_lightfield(const scene::Scene* scene,
     return lightfield::load(ref->path, options);
   } catch (const lightfield::Error& e) {
     Diagnostic& d = diagnostics.error(codes::lightfield, ref ? ref->path_span : Span{},
-                                                "cannot load light field " + lightfield_name(scene, id));
+                                      "cannot load light field " + lightfield_name(scene, id));
     d.notes.push_back({Span{}, false, e.what()});
     return std::nullopt;
   }

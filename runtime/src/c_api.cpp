@@ -81,10 +81,12 @@ int LiCamera(void) {
 int LiAttributeCam(int camera, const char* attribute, const float* v, int count) {
   if (!ready()) return -1;
   State& s = state();
-  if (camera < 0 || camera >= static_cast<int>(s.scene.cameras.size())) return fail("no camera " + std::to_string(camera));
+  if (camera < 0 || camera >= static_cast<int>(s.scene.cameras.size()))
+    return fail("no camera " + std::to_string(camera));
   if (!v || count < 1 || count > 16) return fail("camera attribute needs 1 to 16 values");
   const std::vector<double> values(v, v + count);
-  std::string error = scene::set_camera_attribute(s.scene.cameras[camera], attribute ? attribute : "", values);
+  std::string error =
+      scene::set_camera_attribute(s.scene.cameras[camera], attribute ? attribute : "", values);
   if (!error.empty()) return fail(error);
   s.scene_dirty = true;
   return 0;
@@ -109,7 +111,8 @@ int LiAttributeLF(int lightfield, const char* attribute, const float* v, int cou
     return fail("no light field " + std::to_string(lightfield));
   if (!v || count < 1 || count > 16) return fail("light-field attribute needs 1 to 16 values");
   const std::vector<double> values(v, v + count);
-  std::string error = scene::set_lightfield_attribute(s.scene.lightfields[lightfield], attribute ? attribute : "", values);
+  std::string error =
+      scene::set_lightfield_attribute(s.scene.lightfields[lightfield], attribute ? attribute : "", values);
   if (!error.empty()) return fail(error);
   s.scene_dirty = true;
   return 0;
@@ -153,8 +156,9 @@ int LiSetFrame(int index, int count) {
   if (std::string why = lightshop::runtime::frame_count_error(count); !why.empty())
     return fail(std::string("error[") + lightshop::runtime::codes::frame_count + "]: " + why);
   if (index < 0 || index >= count)
-    return fail(std::string("error[") + lightshop::runtime::codes::frame_count + "]: the frame index must be between 0 and " +
-                std::to_string(count - 1) + " (got " + std::to_string(index) + ")");
+    return fail(std::string("error[") + lightshop::runtime::codes::frame_count +
+                "]: the frame index must be between 0 and " + std::to_string(count - 1) + " (got " +
+                std::to_string(index) + ")");
   state().renderer->frame().frame_index = index;
   state().renderer->frame().frame_count = count;
   return 0;
@@ -179,6 +183,8 @@ int LiDraw(int x, int y, int width, int height, float depth) {
   }
 }
 
-const char* LiGetError(void) { return state().error.c_str(); }
+const char* LiGetError(void) {
+  return state().error.c_str();
+}
 
 }  // extern "C"

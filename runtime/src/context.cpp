@@ -26,16 +26,20 @@ std::optional<Backend> parse_backend(std::string_view name) {
 
 std::string_view backend_name(Backend backend) {
   switch (backend) {
-    case Backend::Egl: return "egl";
-    case Backend::OsMesa: return "osmesa";
-    default: return "window";
+    case Backend::Egl:
+      return "egl";
+    case Backend::OsMesa:
+      return "osmesa";
+    default:
+      return "window";
   }
 }
 
 void Context::load(GetProcAddress get) {
   std::string missing = gl_.load(get);
   if (!missing.empty())
-    throw Error(codes::context, std::string(backend_name(backend_)) + ": the GL entry point " + missing + " is missing");
+    throw Error(codes::context,
+                std::string(backend_name(backend_)) + ": the GL entry point " + missing + " is missing");
 }
 
 std::string Context::description() const {
@@ -54,13 +58,18 @@ class HostContext final : public Context {
 };
 }  // namespace
 
-std::unique_ptr<Context> wrap_current_context(GetProcAddress get) { return std::make_unique<HostContext>(get); }
+std::unique_ptr<Context> wrap_current_context(GetProcAddress get) {
+  return std::make_unique<HostContext>(get);
+}
 
 std::unique_ptr<Context> create_context(Backend backend, int width, int height, const std::string& title) {
   switch (backend) {
-    case Backend::Egl: return create_egl_context();
-    case Backend::OsMesa: return create_osmesa_context();
-    default: return create_glfw_context(width, height, title);
+    case Backend::Egl:
+      return create_egl_context();
+    case Backend::OsMesa:
+      return create_osmesa_context();
+    default:
+      return create_glfw_context(width, height, title);
   }
 }
 

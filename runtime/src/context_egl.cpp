@@ -12,8 +12,8 @@ class EglContext final : public Context {
  public:
   EglContext() : Context(Backend::Egl) {
     auto fail = [](const std::string& what) {
-      throw Error(codes::context, "egl: " + what + " failed (EGL error 0x" + hex(eglGetError()) +
-                                      "); try --backend osmesa");
+      throw Error(codes::context,
+                  "egl: " + what + " failed (EGL error 0x" + hex(eglGetError()) + "); try --backend osmesa");
     };
     auto get_platform_display =
         reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
@@ -25,13 +25,18 @@ class EglContext final : public Context {
     initialized_ = true;
     ++live_contexts();
     if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API)");
-    const EGLint config_attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                        EGL_NONE};
+    const EGLint config_attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+                                        EGL_OPENGL_BIT, EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;
-    if (!eglChooseConfig(display_, config_attributes, &config, 1, &count) || count < 1) fail("eglChooseConfig");
-    const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                                         EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+    if (!eglChooseConfig(display_, config_attributes, &config, 1, &count) || count < 1)
+      fail("eglChooseConfig");
+    const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                         4,
+                                         EGL_CONTEXT_MINOR_VERSION,
+                                         5,
+                                         EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                         EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                          EGL_NONE};
     context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, context_attributes);
     if (context_ == EGL_NO_CONTEXT) fail("eglCreateContext(OpenGL 4.5 core)");
@@ -79,6 +84,8 @@ class EglContext final : public Context {
 
 }  // namespace
 
-std::unique_ptr<Context> create_egl_context() { return std::make_unique<EglContext>(); }
+std::unique_ptr<Context> create_egl_context() {
+  return std::make_unique<EglContext>();
+}
 
 }  // namespace lightshop::runtime

@@ -15,7 +15,8 @@ namespace {
 class GlfwContext final : public Context {
  public:
   GlfwContext(int width, int height, const std::string& title) : Context(Backend::Window) {
-    if (!glfwInit()) throw Error(codes::context, "window: glfwInit failed (is there an X server? try xvfb-run -a)");
+    if (!glfwInit())
+      throw Error(codes::context, "window: glfwInit failed (is there an X server? try xvfb-run -a)");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -41,7 +42,9 @@ class GlfwContext final : public Context {
     return !glfwWindowShouldClose(window_);
   }
   bool window_open() const override { return !glfwWindowShouldClose(window_); }
-  void window_size(int& width, int& height) const override { glfwGetFramebufferSize(window_, &width, &height); }
+  void window_size(int& width, int& height) const override {
+    glfwGetFramebufferSize(window_, &width, &height);
+  }
   void* native_window() const override { return window_; }
 
   void input(int output_width, int output_height, float mouse[4], uint32_t keys[8]) const override {
@@ -53,7 +56,8 @@ class GlfwContext final : public Context {
     glfwGetCursorPos(window_, &cx, &cy);
     if (ww > 0 && wh > 0 && output_width > 0 && output_height > 0) {
       double px = cx * fw / ww, py = (wh - cy) * fh / wh;  // framebuffer pixels from the lower-left
-      double scale = std::min(static_cast<double>(fw) / output_width, static_cast<double>(fh) / output_height);
+      double scale =
+          std::min(static_cast<double>(fw) / output_width, static_cast<double>(fh) / output_height);
       double ox = (fw - output_width * scale) / 2, oy = (fh - output_height * scale) / 2;
       mouse[0] = static_cast<float>((px - ox) / scale);
       mouse[1] = static_cast<float>((py - oy) / scale);
@@ -65,11 +69,13 @@ class GlfwContext final : public Context {
     // Printable keys: GLFW's codes are ASCII (letters upper case), as LI_KEY_* are.
     for (int k = GLFW_KEY_SPACE; k <= GLFW_KEY_GRAVE_ACCENT; ++k)
       if (glfwGetKey(window_, k) == GLFW_PRESS) set(k);
-    const std::pair<int, int> named[] = {
-        {GLFW_KEY_ENTER, 13},       {GLFW_KEY_TAB, 9},           {GLFW_KEY_ESCAPE, 27},       {GLFW_KEY_BACKSPACE, 8},
-        {GLFW_KEY_LEFT, 128},       {GLFW_KEY_RIGHT, 129},       {GLFW_KEY_UP, 130},          {GLFW_KEY_DOWN, 131},
-        {GLFW_KEY_LEFT_SHIFT, 132}, {GLFW_KEY_RIGHT_SHIFT, 132}, {GLFW_KEY_LEFT_CONTROL, 133}, {GLFW_KEY_RIGHT_CONTROL, 133},
-        {GLFW_KEY_LEFT_ALT, 134},   {GLFW_KEY_RIGHT_ALT, 134}};
+    const std::pair<int, int> named[] = {{GLFW_KEY_ENTER, 13},         {GLFW_KEY_TAB, 9},
+                                         {GLFW_KEY_ESCAPE, 27},        {GLFW_KEY_BACKSPACE, 8},
+                                         {GLFW_KEY_LEFT, 128},         {GLFW_KEY_RIGHT, 129},
+                                         {GLFW_KEY_UP, 130},           {GLFW_KEY_DOWN, 131},
+                                         {GLFW_KEY_LEFT_SHIFT, 132},   {GLFW_KEY_RIGHT_SHIFT, 132},
+                                         {GLFW_KEY_LEFT_CONTROL, 133}, {GLFW_KEY_RIGHT_CONTROL, 133},
+                                         {GLFW_KEY_LEFT_ALT, 134},     {GLFW_KEY_RIGHT_ALT, 134}};
     for (auto [glfw, code] : named)
       if (glfwGetKey(window_, glfw) == GLFW_PRESS) set(code);
   }

@@ -25,7 +25,8 @@ class OsMesaContext final : public Context {
     // OSMesa skips binding a context it believes current, even when an EGL context was made
     // current (and released) since: unbinding first makes it bind its dispatch again.
     if (last_current() != this) osmesa::make_current(nullptr, nullptr, 0, 0);
-    if (!osmesa::make_current(context_, buffer_, 1, 1)) throw Error(codes::context, "osmesa: OSMesaMakeCurrent failed");
+    if (!osmesa::make_current(context_, buffer_, 1, 1))
+      throw Error(codes::context, "osmesa: OSMesaMakeCurrent failed");
     last_current() = this;
   }
 
@@ -36,6 +37,8 @@ class OsMesaContext final : public Context {
 
 }  // namespace
 
-std::unique_ptr<Context> create_osmesa_context() { return std::make_unique<OsMesaContext>(); }
+std::unique_ptr<Context> create_osmesa_context() {
+  return std::make_unique<OsMesaContext>();
+}
 
 }  // namespace lightshop::runtime

@@ -3,8 +3,8 @@
 namespace lightshop::runtime {
 
 std::string Gl::load(GetProcAddress get) {
-#define LIGHTSHOP_GL_LOAD(type, fn)                                   \
-  fn = reinterpret_cast<type>(get("gl" #fn));                   \
+#define LIGHTSHOP_GL_LOAD(type, fn)           \
+  fn = reinterpret_cast<type>(get("gl" #fn)); \
   if (!fn) return "gl" #fn;
   LIGHTSHOP_GL_FUNCTIONS(LIGHTSHOP_GL_LOAD)
 #undef LIGHTSHOP_GL_LOAD
@@ -16,13 +16,20 @@ std::string Gl::load(GetProcAddress get) {
 
 const char* gl_error_name(GLenum error) {
   switch (error) {
-    case GL_NO_ERROR: return "GL_NO_ERROR";
-    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
-    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
-    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
-    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
-    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
-    default: return "GL error";
+    case GL_NO_ERROR:
+      return "GL_NO_ERROR";
+    case GL_INVALID_ENUM:
+      return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE:
+      return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION:
+      return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION:
+      return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY:
+      return "GL_OUT_OF_MEMORY";
+    default:
+      return "GL error";
   }
 }
 

@@ -108,7 +108,8 @@ std::string alpha_dropped_warning(const Image& image, const std::filesystem::pat
   size_t translucent = 0;
   for (size_t i = 0; i < pixels; ++i) translucent += image.rgba[i * 4 + 3] < 1.0f;
   if (translucent == 0) return "";
-  return path.string() + ": JPEG holds no alpha: " + std::to_string(translucent) + " of " + std::to_string(pixels) +
+  return path.string() + ": JPEG holds no alpha: " + std::to_string(translucent) + " of " +
+         std::to_string(pixels) +
          " pixels are not opaque and are written over black (.png, .tif or .exr keep alpha)";
 }
 
@@ -184,14 +185,17 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageDep
       }
     }
     spec.pixels = eight ? codec::Sample::u8 : codec::Sample::u16;
-    done = codec::write(tmp, spec, eight ? static_cast<const void*>(bytes.data()) : static_cast<const void*>(words.data()));
+    done = codec::write(
+        tmp, spec, eight ? static_cast<const void*>(bytes.data()) : static_cast<const void*>(words.data()));
   }
   if (done.status == codec::Status::no_writer)
     throw Error(codes::image_write, path.string() + ": no image writer for `" + ext + "`", 2);
-  if (done.status == codec::Status::no_module) throw Error(codes::image_write, path.string() + ": " + done.message, 2);
+  if (done.status == codec::Status::no_module)
+    throw Error(codes::image_write, path.string() + ": " + done.message, 2);
   if (done.status != codec::Status::ok)
-    throw Error(codes::image_write,
-                path.string() + ": cannot write the image" + (done.message.empty() ? "" : ": " + done.message), 2);
+    throw Error(
+        codes::image_write,
+        path.string() + ": cannot write the image" + (done.message.empty() ? "" : ": " + done.message), 2);
   std::error_code ec;
   std::filesystem::rename(tmp, destination, ec);
   if (ec) throw Error(codes::image_write, path.string() + ": cannot write the image: " + ec.message(), 2);

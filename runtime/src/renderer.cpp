@@ -9,20 +9,19 @@
 #include <fstream>
 #include <sstream>
 
+#include "bindings.h"
 #include "driver_watchdog.h"
+#include "lightshop/input/read_file.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lsf.h"
-#include "lightshop/input/read_file.h"
 #include "lightshop/runtime/error.h"
-#include "bindings.h"
 #include "loop_status.h"
 #include "renderer_texture.h"
 
 namespace lightshop::runtime {
 
 namespace {
-
 
 // Column-major float copy of a row-major scene matrix, as glUniformMatrix4fv wants it.
 std::array<float, 16> column_major(const scene::Mat4& m) {
@@ -110,7 +109,8 @@ void Renderer::set_scene(scene::Scene s) {
   // sampling and wrap, so those must match too.
   for (auto it = textures_.begin(); it != textures_.end();) {
     const int id = it->first;
-    bool keep = has_scene_ && id < static_cast<int>(scene_.lightfields.size()) && id < static_cast<int>(s.lightfields.size());
+    bool keep = has_scene_ && id < static_cast<int>(scene_.lightfields.size()) &&
+                id < static_cast<int>(s.lightfields.size());
     if (keep) {
       const scene::LightFieldRef &a = scene_.lightfields[id], &b = s.lightfields[id];
       // Supplied data does not come from the scene's path.
@@ -168,7 +168,8 @@ bool Renderer::set_program_source(const std::string& name, std::string text, Dia
   diagnostics.append(checked.diagnostics);
   if (!checked.ok) return false;
   context_.make_current();
-  if (!ensure_lightfields(checked.interface.lightfields_used, checked.interface.lightfields_depth, diagnostics))
+  if (!ensure_lightfields(checked.interface.lightfields_used, checked.interface.lightfields_depth,
+                          diagnostics))
     return false;
   return compile_for_lightfields(checked.interface.lightfields_used, diagnostics);
 }
@@ -194,7 +195,8 @@ bool Renderer::compile_for_lightfields(const std::vector<int>& used, DiagnosticL
   return finish_program(std::move(result.glsl), std::move(result.interface), diagnostics);
 }
 
-bool Renderer::set_program_glsl(std::string glsl, compiler::ProgramInterface interface, DiagnosticList& diagnostics) {
+bool Renderer::set_program_glsl(std::string glsl, compiler::ProgramInterface interface,
+                                DiagnosticList& diagnostics) {
   program_file_.reset();
   program_symbols_.reset();
   return finish_program(std::move(glsl), std::move(interface), diagnostics);
@@ -221,7 +223,8 @@ std::map<int, compiler::LightFieldLayout> Renderer::layouts_for(const std::vecto
   std::map<int, compiler::LightFieldLayout> layouts;
   for (int id : used) {
     const scene::LightFieldRef* ref =
-        has_scene_ && id >= 0 && id < static_cast<int>(scene_.lightfields.size()) ? &scene_.lightfields[id] : nullptr;
+        has_scene_ && id >= 0 && id < static_cast<int>(scene_.lightfields.size()) ? &scene_.lightfields[id]
+                                                                                  : nullptr;
     compiler::LightFieldLayout& l = layouts[id];
     l.sampling = ref && ref->sampling == scene::Sampling::Nearest ? 0 : 1;
     l.wrap = ref ? static_cast<int>(ref->wrap) : 0;
@@ -256,7 +259,8 @@ bool Renderer::update_scene(scene::Scene s, DiagnosticList& diagnostics) {
   return compile_for_lightfields(used, diagnostics);
 }
 
-bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface interface, DiagnosticList& diagnostics) {
+bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface interface,
+                              DiagnosticList& diagnostics) {
   context_.make_current();
   if (!ensure_lightfields(interface.lightfields_used, interface.lightfields_depth, diagnostics)) return false;
   // The driver compiles the text as it is, so it must have been written for the light fields as
@@ -349,7 +353,8 @@ bool Renderer::ensure_lightfields(const std::vector<int>& used, const std::vecto
   int unit = 0;
   for (int id : used) {
     const scene::LightFieldRef* ref =
-        has_scene_ && id >= 0 && id < static_cast<int>(scene_.lightfields.size()) ? &scene_.lightfields[id] : nullptr;
+        has_scene_ && id >= 0 && id < static_cast<int>(scene_.lightfields.size()) ? &scene_.lightfields[id]
+                                                                                  : nullptr;
     std::string name = ref && !ref->name.empty() ? std::string("`").append(ref->name).append("`")
                                                  : std::string("#").append(std::to_string(id));
     if (unit >= max_units) {
@@ -391,7 +396,8 @@ bool Renderer::ensure_lightfields(const std::vector<int>& used, const std::vecto
         // The CPU copy goes out of scope after the upload: peak memory is one copy.
         upload(id, lf, with_depth);
       } catch (const lightfield::Error& e) {
-        Diagnostic& d = diagnostics.error(codes::lightfield, ref ? ref->path_span : Span{}, "cannot load light field " + name);
+        Diagnostic& d = diagnostics.error(codes::lightfield, ref ? ref->path_span : Span{},
+                                          "cannot load light field " + name);
         d.notes.push_back({Span{}, false, e.what()});
         ok = false;
         continue;
@@ -406,16 +412,17 @@ bool Renderer::ensure_lightfields(const std::vector<int>& used, const std::vecto
     existing->second->unit = unit++;
     if (existing->second->depth_id) {
       if (unit >= max_units)
-        throw Error(codes::gl_limit, "the program samples light fields and their depth in " + std::to_string(unit + 1) +
-                                         " textures; this GL allows " + std::to_string(max_units) +
-                                         " (GL_MAX_TEXTURE_IMAGE_UNITS)");
+        throw Error(codes::gl_limit, "the program samples light fields and their depth in " +
+                                         std::to_string(unit + 1) + " textures; this GL allows " +
+                                         std::to_string(max_units) + " (GL_MAX_TEXTURE_IMAGE_UNITS)");
       existing->second->depth_unit = unit++;
     }
   }
   return ok;
 }
 
-bool Renderer::set_uniform_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics) {
+bool Renderer::set_uniform_text(const std::string& name, const std::string& value,
+                                DiagnosticList& diagnostics) {
   std::optional<std::vector<double>> values =
       bindings::uniform_text(*sources_, has_program() ? &interface_ : nullptr, name, value, diagnostics);
   if (!values) return false;
@@ -423,8 +430,10 @@ bool Renderer::set_uniform_text(const std::string& name, const std::string& valu
   return true;
 }
 
-bool Renderer::set_uniform_values(const std::string& name, std::vector<double> values, DiagnosticList& diagnostics) {
-  if (!bindings::check_uniform_values(has_program() ? &interface_ : nullptr, name, values, diagnostics)) return false;
+bool Renderer::set_uniform_values(const std::string& name, std::vector<double> values,
+                                  DiagnosticList& diagnostics) {
+  if (!bindings::check_uniform_values(has_program() ? &interface_ : nullptr, name, values, diagnostics))
+    return false;
   set_uniform(name, std::move(values));
   return true;
 }
@@ -449,16 +458,23 @@ bool Renderer::set_text(const std::string& name, const std::string& value, Diagn
   return set_texts({{name, value}}, diagnostics);
 }
 
-bool Renderer::set_texts(const std::vector<std::pair<std::string, std::string>>& sets, DiagnosticList& diagnostics) {
-  return bindings::apply_sets(*sources_, scene_, has_program() ? &interface_ : nullptr, camera_bindings_, sets, overrides_, diagnostics);
+bool Renderer::set_texts(const std::vector<std::pair<std::string, std::string>>& sets,
+                         DiagnosticList& diagnostics) {
+  return bindings::apply_sets(*sources_, scene_, has_program() ? &interface_ : nullptr, camera_bindings_,
+                              sets, overrides_, diagnostics);
 }
 
-std::optional<int> Renderer::camera_id(const std::string& name_or_id) const { return bindings::camera_id(scene_, name_or_id); }
+std::optional<int> Renderer::camera_id(const std::string& name_or_id) const {
+  return bindings::camera_id(scene_, name_or_id);
+}
 
-int Renderer::view_camera() const { return bindings::view_camera(interface_, camera_bindings_); }
+int Renderer::view_camera() const {
+  return bindings::view_camera(interface_, camera_bindings_);
+}
 
 bool Renderer::set_view_camera(const std::string& spec, DiagnosticList& diagnostics) {
-  if (!bindings::bind_camera(*sources_, scene_, has_program() ? &interface_ : nullptr, spec, camera_bindings_, diagnostics))
+  if (!bindings::bind_camera(*sources_, scene_, has_program() ? &interface_ : nullptr, spec, camera_bindings_,
+                             diagnostics))
     return false;
   return true;
 }
@@ -499,15 +515,18 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
   const double aspect = static_cast<double>(width) / static_cast<double>(height);
   for (int i = 0; i < std::max(1, interface_.num_cameras); ++i) {
     const std::string prefix = "ls_cameras[" + std::to_string(i) + "].";
-    if (location(prefix + "position") < 0 && location(prefix + "lowerLeft") < 0 && location(prefix + "lensRight") < 0 &&
-        location(prefix + "focalScale") < 0)
+    if (location(prefix + "position") < 0 && location(prefix + "lowerLeft") < 0 &&
+        location(prefix + "lensRight") < 0 && location(prefix + "focalScale") < 0)
       continue;
     const bindings::CameraUniform c = bindings::camera_uniform(&scene_, i, camera_bindings_, aspect);
     auto set = [&](const char* field, int n, const float* v) {
       if (int loc = location(prefix + field); loc >= 0) {
-        if (n == 3) gl_.Uniform3fv(loc, 1, v);
-        else if (n == 2) gl_.Uniform2fv(loc, 1, v);
-        else gl_.Uniform1fv(loc, 1, v);
+        if (n == 3)
+          gl_.Uniform3fv(loc, 1, v);
+        else if (n == 2)
+          gl_.Uniform2fv(loc, 1, v);
+        else
+          gl_.Uniform1fv(loc, 1, v);
       }
     };
     set("position", 3, c.position);
@@ -529,7 +548,8 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
     const lightfield::Geometry& g = texture->geometry;
     const lightfield::TwoPlane& tp = g.two_plane;
     scene::Mat4 to_world = scene::identity();
-    if (has_scene_ && id < static_cast<int>(scene_.lightfields.size())) to_world = scene_.lightfields[id].transform;
+    if (has_scene_ && id < static_cast<int>(scene_.lightfields.size()))
+      to_world = scene_.lightfields[id].transform;
     scene::Mat4 to_local = scene::inverse(to_world).value_or(scene::identity());
     int sampling = 1, wrap = 0;
     if (has_scene_ && id < static_cast<int>(scene_.lightfields.size())) {
@@ -541,9 +561,10 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
     // A single row or column of views (or a degenerate rectangle) maps every ray to index 0.
     const double ku = g.cols > 1 && du != 0 ? (g.cols - 1) / du : 0.0;
     const double kv = g.rows > 1 && dv != 0 ? (g.rows - 1) / dv : 0.0;
-    const float uv_to_view[4] = {static_cast<float>(ku), static_cast<float>(-kv), static_cast<float>(-tp.uv_min.x * ku),
-                                 static_cast<float>(tp.uv_max.y * kv)};
-    const float st_to_tex[4] = {static_cast<float>(ds != 0 ? 1 / ds : 0), static_cast<float>(dt != 0 ? -1 / dt : 0),
+    const float uv_to_view[4] = {static_cast<float>(ku), static_cast<float>(-kv),
+                                 static_cast<float>(-tp.uv_min.x * ku), static_cast<float>(tp.uv_max.y * kv)};
+    const float st_to_tex[4] = {static_cast<float>(ds != 0 ? 1 / ds : 0),
+                                static_cast<float>(dt != 0 ? -1 / dt : 0),
                                 static_cast<float>(ds != 0 ? -tp.st_min.x / ds : 0),
                                 static_cast<float>(dt != 0 ? tp.st_max.y / dt : 0)};
     const float uv_rect[4] = {static_cast<float>(tp.uv_min.x), static_cast<float>(tp.uv_min.y),
@@ -556,8 +577,10 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
     const auto w2l = column_major(to_local), l2w = column_major(to_world);
     for (const char* base : {"ls_lightfield_", "ls_raytable_"}) {
       const std::string prefix = base + std::to_string(id) + ".";
-      if (int loc = location(prefix + "worldToLocal"); loc >= 0) gl_.UniformMatrix4fv(loc, 1, GL_FALSE, w2l.data());
-      if (int loc = location(prefix + "localToWorld"); loc >= 0) gl_.UniformMatrix4fv(loc, 1, GL_FALSE, l2w.data());
+      if (int loc = location(prefix + "worldToLocal"); loc >= 0)
+        gl_.UniformMatrix4fv(loc, 1, GL_FALSE, w2l.data());
+      if (int loc = location(prefix + "localToWorld"); loc >= 0)
+        gl_.UniformMatrix4fv(loc, 1, GL_FALSE, l2w.data());
       if (int loc = location(prefix + "uvRect"); loc >= 0) gl_.Uniform4fv(loc, 1, uv_rect);
       if (int loc = location(prefix + "stRect"); loc >= 0) gl_.Uniform4fv(loc, 1, st_rect);
       if (int loc = location(prefix + "planeZ"); loc >= 0) gl_.Uniform2fv(loc, 1, plane_z);
@@ -573,15 +596,18 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
         const lightfield::SpherePlane& sp = g.sphere;
         constexpr double kDeg = 3.14159265358979323846 / 180.0;
         const bool circle = lightfield::sphere_wraps_longitude(sp);
-        const double lon_step = circle ? (sp.longitude.y - sp.longitude.x) / g.cols
-                                : g.cols > 1 ? (sp.longitude.y - sp.longitude.x) / (g.cols - 1) : 0.0;
+        const double lon_step = circle       ? (sp.longitude.y - sp.longitude.x) / g.cols
+                                : g.cols > 1 ? (sp.longitude.y - sp.longitude.x) / (g.cols - 1)
+                                             : 0.0;
         const double lat_step = g.rows > 1 ? (sp.latitude.y - sp.latitude.x) / (g.rows - 1) : 0.0;
         const double lat0 = g.rows > 1 ? sp.latitude.y : 0.5 * (sp.latitude.x + sp.latitude.y);
         const float sphere[4] = {static_cast<float>(sp.center.x), static_cast<float>(sp.center.y),
                                  static_cast<float>(sp.center.z), static_cast<float>(sp.radius)};
-        const float angles[4] = {static_cast<float>(sp.longitude.x * kDeg), static_cast<float>(lon_step * kDeg),
-                                 static_cast<float>(lat0 * kDeg), static_cast<float>(lat_step * kDeg)};
-        const float extent[2] = {static_cast<float>(sp.image_extent.x), static_cast<float>(sp.image_extent.y)};
+        const float angles[4] = {static_cast<float>(sp.longitude.x * kDeg),
+                                 static_cast<float>(lon_step * kDeg), static_cast<float>(lat0 * kDeg),
+                                 static_cast<float>(lat_step * kDeg)};
+        const float extent[2] = {static_cast<float>(sp.image_extent.x),
+                                 static_cast<float>(sp.image_extent.y)};
         if (int loc = location(prefix + "sphere"); loc >= 0) gl_.Uniform4fv(loc, 1, sphere);
         if (int loc = location(prefix + "angles"); loc >= 0) gl_.Uniform4fv(loc, 1, angles);
         if (int loc = location(prefix + "extent"); loc >= 0) gl_.Uniform2fv(loc, 1, extent);
@@ -593,7 +619,8 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
     gl_.ActiveTexture(GL_TEXTURE0 + texture->unit);
     gl_.BindTexture(texture->target, texture->id);
     if (texture->depth_id) {
-      if (int loc = location("ls_lf_depth_" + std::to_string(id)); loc >= 0) gl_.Uniform1i(loc, texture->depth_unit);
+      if (int loc = location("ls_lf_depth_" + std::to_string(id)); loc >= 0)
+        gl_.Uniform1i(loc, texture->depth_unit);
       gl_.ActiveTexture(GL_TEXTURE0 + texture->depth_unit);
       gl_.BindTexture(GL_TEXTURE_2D_ARRAY, texture->depth_id);
     }
@@ -609,22 +636,44 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
       // API callers may pass any double: truncated toward zero, as LtInt(x) is.
       for (double d : values) iv.push_back(u.is_bool ? (d != 0.0 ? 1 : 0) : bindings::integer_uniform(d));
       switch (u.components) {
-        case 1: gl_.Uniform1iv(loc, 1, iv.data()); break;
-        case 2: gl_.Uniform2iv(loc, 1, iv.data()); break;
-        case 3: gl_.Uniform3iv(loc, 1, iv.data()); break;
-        case 4: gl_.Uniform4iv(loc, 1, iv.data()); break;
-        default: break;
+        case 1:
+          gl_.Uniform1iv(loc, 1, iv.data());
+          break;
+        case 2:
+          gl_.Uniform2iv(loc, 1, iv.data());
+          break;
+        case 3:
+          gl_.Uniform3iv(loc, 1, iv.data());
+          break;
+        case 4:
+          gl_.Uniform4iv(loc, 1, iv.data());
+          break;
+        default:
+          break;
       }
     } else {
       std::vector<float> fv(values.begin(), values.end());
       switch (u.components) {
-        case 1: gl_.Uniform1fv(loc, 1, fv.data()); break;
-        case 2: gl_.Uniform2fv(loc, 1, fv.data()); break;
-        case 3: gl_.Uniform3fv(loc, 1, fv.data()); break;
-        case 4: gl_.Uniform4fv(loc, 1, fv.data()); break;
-        case 9: gl_.UniformMatrix3fv(loc, 1, GL_FALSE, fv.data()); break;
-        case 16: gl_.UniformMatrix4fv(loc, 1, GL_FALSE, fv.data()); break;
-        default: break;
+        case 1:
+          gl_.Uniform1fv(loc, 1, fv.data());
+          break;
+        case 2:
+          gl_.Uniform2fv(loc, 1, fv.data());
+          break;
+        case 3:
+          gl_.Uniform3fv(loc, 1, fv.data());
+          break;
+        case 4:
+          gl_.Uniform4fv(loc, 1, fv.data());
+          break;
+        case 9:
+          gl_.UniformMatrix3fv(loc, 1, GL_FALSE, fv.data());
+          break;
+        case 16:
+          gl_.UniformMatrix4fv(loc, 1, GL_FALSE, fv.data());
+          break;
+        default:
+          break;
       }
     }
   }
@@ -633,8 +682,10 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
 void Renderer::draw_region(int width, int height, int x, int y, int region_width, int region_height) {
   if (!program_) throw Error(codes::gl, "no program to draw");
   if (width < 1 || height < 1 || width > kMaxOutputSide || height > kMaxOutputSide)
-    throw Error(codes::gl_limit, "output size " + std::to_string(width) + "x" + std::to_string(height) +
-                                     " is outside 1.." + std::to_string(kMaxOutputSide), 2);
+    throw Error(codes::gl_limit,
+                "output size " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1.." +
+                    std::to_string(kMaxOutputSide),
+                2);
   x = std::clamp(x, 0, width);
   y = std::clamp(y, 0, height);
   region_width = std::clamp(region_width, 0, width - x);
@@ -781,7 +832,8 @@ void Renderer::draw_into_current_framebuffer(int x, int y, int width, int height
   if (loops_to_buffer) loop_status_buffer().bind(static_cast<int>(interface_.loops.size()));
   {
     std::optional<DriverWatchdog> watchdog;
-    if (first_frame_pending_) watchdog.emplace("compiling " + program_label() + " at its first frame", driver_limits(false));
+    if (first_frame_pending_)
+      watchdog.emplace("compiling " + program_label() + " at its first frame", driver_limits(false));
     gl_.DrawArrays(GL_TRIANGLES, 0, 3);
     first_frame_pending_ = false;
   }
@@ -837,7 +889,8 @@ Image Renderer::read_back() const {
   check_gl("reading the frame back");
   const size_t row = static_cast<size_t>(fbo_width_) * 4;
   for (int y = 0; y < fbo_height_; ++y)
-    std::copy_n(&bottom_up[static_cast<size_t>(fbo_height_ - 1 - y) * row], row, &image.rgba[static_cast<size_t>(y) * row]);
+    std::copy_n(&bottom_up[static_cast<size_t>(fbo_height_ - 1 - y) * row], row,
+                &image.rgba[static_cast<size_t>(y) * row]);
   return image;
 }
 

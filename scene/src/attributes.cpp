@@ -1,10 +1,10 @@
 // The modeling API's attributes and the scene writer (scene.h): what the C API, the Python
 // package and scene files share, so that an attribute means one thing everywhere.
+#include <toml++/toml.h>
+
 #include <charconv>
 #include <cmath>
 #include <sstream>
-
-#include <toml++/toml.h>
 
 #include "lightshop/scene/camera_attributes.h"
 #include "lightshop/scene/scene.h"
@@ -17,10 +17,22 @@ constexpr double kPi = 3.14159265358979323846;
 
 Mat4 axis_angle(const Vec3& a, double angle) {
   double c = std::cos(angle), s = std::sin(angle), k = 1.0 - c;
-  return {c + a[0] * a[0] * k,        a[0] * a[1] * k - a[2] * s, a[0] * a[2] * k + a[1] * s, 0,
-          a[1] * a[0] * k + a[2] * s, c + a[1] * a[1] * k,        a[1] * a[2] * k - a[0] * s, 0,
-          a[2] * a[0] * k - a[1] * s, a[2] * a[1] * k + a[0] * s, c + a[2] * a[2] * k,        0,
-          0,                          0,                          0,                          1};
+  return {c + a[0] * a[0] * k,
+          a[0] * a[1] * k - a[2] * s,
+          a[0] * a[2] * k + a[1] * s,
+          0,
+          a[1] * a[0] * k + a[2] * s,
+          c + a[1] * a[1] * k,
+          a[1] * a[2] * k - a[0] * s,
+          0,
+          a[2] * a[0] * k - a[1] * s,
+          a[2] * a[1] * k + a[0] * s,
+          c + a[2] * a[2] * k,
+          0,
+          0,
+          0,
+          0,
+          1};
 }
 
 bool finite(std::span<const double> v) {
@@ -39,8 +51,9 @@ std::optional<Mat4> rotation(std::span<const double> v) {
   }
   if (v.size() != 3) return std::nullopt;
   // Euler angles about x, then y, then z (R = Rz·Ry·Rx).
-  return multiply(axis_angle({0, 0, 1}, v[2] * kPi / 180.0),
-                  multiply(axis_angle({0, 1, 0}, v[1] * kPi / 180.0), axis_angle({1, 0, 0}, v[0] * kPi / 180.0)));
+  return multiply(
+      axis_angle({0, 0, 1}, v[2] * kPi / 180.0),
+      multiply(axis_angle({0, 1, 0}, v[1] * kPi / 180.0), axis_angle({1, 0, 0}, v[0] * kPi / 180.0)));
 }
 
 // The scene file's camera keys (camera_attributes(), the one table the parser, `lsrender --set` and
@@ -55,7 +68,8 @@ const std::vector<std::string_view>& camera_attribute_names() {
 }
 
 const std::vector<std::string_view>& lightfield_attribute_names() {
-  static const std::vector<std::string_view> names = {"transform", "translate", "rotate", "scale", "sampling", "wrap"};
+  static const std::vector<std::string_view> names = {"transform", "translate", "rotate",
+                                                      "scale",     "sampling",  "wrap"};
   return names;
 }
 
@@ -93,7 +107,8 @@ std::string set_camera_attribute(Camera& camera, std::string_view a, std::span<c
     for (std::string_view n : camera_attribute_names()) known += (known.empty() ? "" : ", ") + std::string(n);
     return "unknown camera attribute `" + std::string(a) + "` (known: " + known + ")";
   }
-  if (std::string problem = check_camera_value(*attribute, v); !problem.empty()) return "camera attribute " + problem;
+  if (std::string problem = check_camera_value(*attribute, v); !problem.empty())
+    return "camera attribute " + problem;
   // Setting a key of one form makes the camera that form, as writing it in a scene file does.
   if (attribute->form) camera.form = *attribute->form;
   // Both forms have `up` (an extent on the image plane, a direction for look-at): it is kept for
@@ -129,18 +144,21 @@ std::string set_lightfield_attribute(LightFieldRef& lf, std::string_view a, std:
   } else if (a == "rotate") {
     std::optional<Mat4> r = rotation(v);
     if (!r)
-      return "`rotate` needs [x, y, z] Euler angles or [angle, axis_x, axis_y, axis_z] with a non-zero axis, in degrees" +
+      return "`rotate` needs [x, y, z] Euler angles or [angle, axis_x, axis_y, axis_z] with a non-zero axis, "
+             "in degrees" +
              count;
     lf.transform = multiply(*r, lf.transform);
   } else if (a == "sampling") {
     if (v.size() != 1 || (v[0] != 0 && v[0] != 1)) return "`sampling` is 0 (nearest) or 1 (quadralinear)";
     lf.sampling = v[0] == 0 ? Sampling::Nearest : Sampling::Quadralinear;
   } else if (a == "wrap") {
-    if (v.size() != 1 || (v[0] != 0 && v[0] != 1 && v[0] != 2)) return "`wrap` is 0 (border), 1 (clamp) or 2 (repeat)";
+    if (v.size() != 1 || (v[0] != 0 && v[0] != 1 && v[0] != 2))
+      return "`wrap` is 0 (border), 1 (clamp) or 2 (repeat)";
     lf.wrap = static_cast<Wrap>(static_cast<int>(v[0]));
   } else {
     std::string known;
-    for (std::string_view n : lightfield_attribute_names()) known += (known.empty() ? "" : ", ") + std::string(n);
+    for (std::string_view n : lightfield_attribute_names())
+      known += (known.empty() ? "" : ", ") + std::string(n);
     return "unknown light-field attribute `" + name + "` (known: " + known + ")";
   }
   return "";
@@ -190,13 +208,17 @@ std::string to_toml(const Scene& scene, const std::filesystem::path& folder) {
     if (u.is_bool && u.values.size() == 1) {
       uniforms.insert(u.name, u.values[0] != 0.0);
     } else if (u.values.size() == 1) {
-      if (u.all_integers) uniforms.insert(u.name, static_cast<int64_t>(std::llround(u.values[0])));
-      else uniforms.insert(u.name, u.values[0]);
+      if (u.all_integers)
+        uniforms.insert(u.name, static_cast<int64_t>(std::llround(u.values[0])));
+      else
+        uniforms.insert(u.name, u.values[0]);
     } else {
       toml::array a;
       for (double x : u.values) {
-        if (u.all_integers) a.push_back(static_cast<int64_t>(std::llround(x)));
-        else a.push_back(x);
+        if (u.all_integers)
+          a.push_back(static_cast<int64_t>(std::llround(x)));
+        else
+          a.push_back(x);
       }
       uniforms.insert(u.name, std::move(a));
     }

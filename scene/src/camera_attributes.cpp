@@ -60,9 +60,12 @@ std::string check_camera_value(const CameraAttribute& a, std::span<const double>
     if (!std::isfinite(v)) return key + " must be finite";
   double v = values[0];
   switch (a.range) {
-    case Range::Any: return "";
-    case Range::NonNegative: return v >= 0.0 ? "" : key + " must be zero or positive, found " + number_text(v);
-    case Range::Positive: return v > 0.0 ? "" : key + " must be positive, found " + number_text(v);
+    case Range::Any:
+      return "";
+    case Range::NonNegative:
+      return v >= 0.0 ? "" : key + " must be zero or positive, found " + number_text(v);
+    case Range::Positive:
+      return v > 0.0 ? "" : key + " must be positive, found " + number_text(v);
     case Range::Degrees:
       return v > 0.0 && v < 180.0 ? "" : key + " must be between 0 and 180 degrees, found " + number_text(v);
   }
@@ -133,7 +136,8 @@ std::optional<CameraProblem> check_camera_geometry(const Camera& camera) {
   }
   Vec3 forward = sub(camera.target, camera.eye);
   if (length(forward) < 1e-12) return CameraProblem{"camera's `eye` and `target` are the same point", ""};
-  if (length(cross(forward, camera.up_direction)) < 1e-9 * length(forward) * std::max(1e-30, length(camera.up_direction)))
+  if (length(cross(forward, camera.up_direction)) <
+      1e-9 * length(forward) * std::max(1e-30, length(camera.up_direction)))
     return CameraProblem{"camera's `up` must not be parallel to its view direction", "up"};
   return std::nullopt;
 }

@@ -46,16 +46,26 @@ bool is_identifier(std::string_view s) {
 
 std::string_view type_name(const toml::node& node) {
   switch (node.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    default: return "nothing";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    default:
+      return "nothing";
   }
 }
 
@@ -81,7 +91,9 @@ class Parser {
     return s;
   }
 
-  void error(std::string_view code, Span at, std::string message) { diagnostics_.error(code, at, std::move(message)); }
+  void error(std::string_view code, Span at, std::string message) {
+    diagnostics_.error(code, at, std::move(message));
+  }
 
   // Header span of an array-of-tables element: toml++ records the `[[name]]` line as the table's
   // region begin.
@@ -94,7 +106,8 @@ class Parser {
     return s;
   }
 
-  bool check_keys(const toml::table& table, std::string_view where, const std::vector<std::string_view>& allowed) {
+  bool check_keys(const toml::table& table, std::string_view where,
+                  const std::vector<std::string_view>& allowed) {
     bool ok = true;
     for (auto&& [key, node] : table) {
       (void)node;
@@ -129,7 +142,8 @@ class Parser {
   std::optional<std::array<double, N>> vector(const toml::node& node, std::string_view key) {
     const toml::array* array = node.as_array();
     if (!array || array->size() != N) {
-      std::string found = array ? "an array of " + std::to_string(array->size()) : std::string(type_name(node));
+      std::string found =
+          array ? "an array of " + std::to_string(array->size()) : std::string(type_name(node));
       error(
           codes::kWrongType, span(node.source()),
           "`" + std::string(key) + "` must be an array of " + std::to_string(N) + " numbers, found " + found);
@@ -313,8 +327,8 @@ class Parser {
   }
 
   template <typename E>
-  bool choice(const toml::table& table, std::string_view key, const std::vector<std::pair<std::string_view, E>>& options,
-              E& out) {
+  bool choice(const toml::table& table, std::string_view key,
+              const std::vector<std::pair<std::string_view, E>>& options, E& out) {
     const toml::node* node = table.get(key);
     if (!node) return true;
     std::optional<std::string> s = string(*node, key);
@@ -374,14 +388,24 @@ class Parser {
       ok = false;
     }
     ok = choice<ImportFormat>(table, "format",
-                              {{"stanford", ImportFormat::Stanford}, {"hci", ImportFormat::Hci},
-                               {"quilt", ImportFormat::Quilt}, {"grid", ImportFormat::Grid}},
-                              lf.format) && ok;
-    ok = choice<Sampling>(table, "sampling", {{"quadralinear", Sampling::Quadralinear}, {"nearest", Sampling::Nearest}},
-                          lf.sampling) && ok;
-    ok = choice<Wrap>(table, "wrap", {{"border", Wrap::Border}, {"clamp", Wrap::Clamp}, {"repeat", Wrap::Repeat}},
-                      lf.wrap) && ok;
-    if (std::optional<Mat4> m = transform(table)) lf.transform = *m; else ok = false;
+                              {{"stanford", ImportFormat::Stanford},
+                               {"hci", ImportFormat::Hci},
+                               {"quilt", ImportFormat::Quilt},
+                               {"grid", ImportFormat::Grid}},
+                              lf.format) &&
+         ok;
+    ok = choice<Sampling>(table, "sampling",
+                          {{"quadralinear", Sampling::Quadralinear}, {"nearest", Sampling::Nearest}},
+                          lf.sampling) &&
+         ok;
+    ok =
+        choice<Wrap>(table, "wrap",
+                     {{"border", Wrap::Border}, {"clamp", Wrap::Clamp}, {"repeat", Wrap::Repeat}}, lf.wrap) &&
+        ok;
+    if (std::optional<Mat4> m = transform(table))
+      lf.transform = *m;
+    else
+      ok = false;
     return ok;
   }
 
@@ -440,7 +464,9 @@ class Parser {
 
 }  // namespace
 
-Mat4 identity() { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
+Mat4 identity() {
+  return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+}
 
 Mat4 multiply(const Mat4& a, const Mat4& b) {
   Mat4 r{};
@@ -488,7 +514,8 @@ std::optional<Mat4> inverse(const Mat4& m) {
 
 Vec3 transform_point(const Mat4& m, const Vec3& p) {
   Vec3 r;
-  for (int i = 0; i < 3; ++i) r[i] = m[i * 4] * p[0] + m[i * 4 + 1] * p[1] + m[i * 4 + 2] * p[2] + m[i * 4 + 3];
+  for (int i = 0; i < 3; ++i)
+    r[i] = m[i * 4] * p[0] + m[i * 4 + 1] * p[1] + m[i * 4 + 2] * p[2] + m[i * 4 + 3];
   double w = m[12] * p[0] + m[13] * p[1] + m[14] * p[2] + m[15];
   if (w != 1.0 && w != 0.0) r = mul(r, 1.0 / w);
   return r;
@@ -526,21 +553,31 @@ CameraFrame camera_frame(const Camera& camera, double aspect) {
   return f;
 }
 
-std::string_view to_string(Sampling sampling) { return sampling == Sampling::Nearest ? "nearest" : "quadralinear"; }
+std::string_view to_string(Sampling sampling) {
+  return sampling == Sampling::Nearest ? "nearest" : "quadralinear";
+}
 std::string_view to_string(Wrap wrap) {
   switch (wrap) {
-    case Wrap::Clamp: return "clamp";
-    case Wrap::Repeat: return "repeat";
-    default: return "border";
+    case Wrap::Clamp:
+      return "clamp";
+    case Wrap::Repeat:
+      return "repeat";
+    default:
+      return "border";
   }
 }
 std::string_view to_string(ImportFormat format) {
   switch (format) {
-    case ImportFormat::Stanford: return "stanford";
-    case ImportFormat::Hci: return "hci";
-    case ImportFormat::Quilt: return "quilt";
-    case ImportFormat::Grid: return "grid";
-    default: return "";
+    case ImportFormat::Stanford:
+      return "stanford";
+    case ImportFormat::Hci:
+      return "hci";
+    case ImportFormat::Quilt:
+      return "quilt";
+    case ImportFormat::Grid:
+      return "grid";
+    default:
+      return "";
   }
 }
 
@@ -560,14 +597,15 @@ const UniformValue* Scene::find_uniform(std::string_view name) const {
   return nullptr;
 }
 
-std::optional<Scene> parse_scene(const SourceManager& sources, FileId file,
-                                 const std::filesystem::path& path, DiagnosticList& diagnostics) {
+std::optional<Scene> parse_scene(const SourceManager& sources, FileId file, const std::filesystem::path& path,
+                                 DiagnosticList& diagnostics) {
   const SourceFile& source = sources.file(file);
   Parser parser(source, file, diagnostics);
   size_t errors_before = diagnostics.error_count();
 
   if (auto deep = input::check_toml_depth(source.text())) {
-    toml::source_position at{static_cast<toml::source_index>(deep->line), static_cast<toml::source_index>(deep->column)};
+    toml::source_position at{static_cast<toml::source_index>(deep->line),
+                             static_cast<toml::source_index>(deep->column)};
     parser.error(codes::kLimit, parser.span(toml::source_region{at, at, nullptr}), deep->message);
     return std::nullopt;
   }
@@ -667,8 +705,8 @@ std::optional<Scene> load_scene(const std::filesystem::path& path, SourceManager
   return parse_scene(sources, id, path, diagnostics);
 }
 
-std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u, const std::vector<double>& values,
-                                                 bool given_as_bool) {
+std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u,
+                                                 const std::vector<double>& values, bool given_as_bool) {
   if (static_cast<int>(values.size()) != u.components)
     return "uniform `" + u.name + "` is " + u.type + " (" + std::to_string(u.components) +
            (u.components == 1 ? " value" : " values") + "), but " + std::to_string(values.size()) +
@@ -689,9 +727,11 @@ std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u,
   }
   if (given_as_bool) return "uniform `" + u.name + "` is " + u.type + ", a number, but a boolean was given";
   for (double v : values) {
-    if (!std::isfinite(v)) return "uniform `" + u.name + "` is " + u.type + ", but " + text(v) + " is not a finite number";
+    if (!std::isfinite(v))
+      return "uniform `" + u.name + "` is " + u.type + ", but " + text(v) + " is not a finite number";
     if (u.is_integer) {
-      if (v != std::trunc(v)) return "uniform `" + u.name + "` is " + u.type + ", but " + text(v) + " is not an integer";
+      if (v != std::trunc(v))
+        return "uniform `" + u.name + "` is " + u.type + ", but " + text(v) + " is not an integer";
       if (v < -2147483648.0 || v > 2147483647.0)
         return "uniform `" + u.name + "` is " + u.type + ", but " + text(v) +
                " is outside its range (-2147483648 to 2147483647)";
@@ -737,22 +777,26 @@ std::optional<std::string> camera_key_problem(const Camera& camera, std::string_
   for (const CameraAttribute& a : camera_attributes())
     if (!a.form || *a.form == camera.form) known += (known.empty() ? "" : ", ") + std::string(a.key);
   const std::string label = camera.name.empty() ? std::to_string(camera.id) : camera.name;
-  std::string why = attribute ? "`" + std::string(key) + "` belongs to the " + (look_at ? "image-plane" : "look-at") +
-                                    " form, and camera `" + label + "` uses the " +
-                                    (look_at ? "look-at" : "image-plane") + " form"
+  std::string why = attribute ? "`" + std::string(key) + "` belongs to the " +
+                                    (look_at ? "image-plane" : "look-at") + " form, and camera `" + label +
+                                    "` uses the " + (look_at ? "look-at" : "image-plane") + " form"
                               : "cameras have no attribute `" + std::string(key) + "`";
   return why + " (it has: " + known + ")";
 }
 
-std::optional<CameraChangeProblem> change_camera(Camera& camera, std::string_view key, std::span<const double> values) {
-  if (std::optional<std::string> problem = camera_key_problem(camera, key)) return CameraChangeProblem{true, *problem};
+std::optional<CameraChangeProblem> change_camera(Camera& camera, std::string_view key,
+                                                 std::span<const double> values) {
+  if (std::optional<std::string> problem = camera_key_problem(camera, key))
+    return CameraChangeProblem{true, *problem};
   const CameraAttribute& attribute = *find_camera_attribute(key);
   std::string problem = check_camera_value(attribute, values);
   if (problem.empty()) {
     Camera changed = camera;
     set_camera_value(changed, attribute, values);
-    if (auto geometry = check_camera_geometry(changed)) problem = geometry->message;
-    else camera = std::move(changed);
+    if (auto geometry = check_camera_geometry(changed))
+      problem = geometry->message;
+    else
+      camera = std::move(changed);
   }
   if (!problem.empty()) return CameraChangeProblem{false, problem};
   return std::nullopt;

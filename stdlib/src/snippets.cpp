@@ -24,7 +24,9 @@ Snippet parse(const EmbeddedFile& file) {
   std::string_view rest = file.contents;
   while (rest.starts_with(kHeaderPrefix)) {
     size_t eol = rest.find('\n');
-    std::string_view line = rest.substr(kHeaderPrefix.size(), eol == std::string_view::npos ? std::string_view::npos : eol - kHeaderPrefix.size());
+    std::string_view line =
+        rest.substr(kHeaderPrefix.size(),
+                    eol == std::string_view::npos ? std::string_view::npos : eol - kHeaderPrefix.size());
     rest = eol == std::string_view::npos ? std::string_view() : rest.substr(eol + 1);
     size_t colon = line.find(':');
     if (colon == std::string_view::npos) continue;
@@ -54,7 +56,8 @@ const std::vector<Snippet>& snippets() {
     std::vector<Snippet> result;
     for (const EmbeddedFile& file : embedded_files())
       if (file.name.ends_with(".glsl")) result.push_back(parse(file));
-    std::sort(result.begin(), result.end(), [](const Snippet& a, const Snippet& b) { return a.name < b.name; });
+    std::sort(result.begin(), result.end(),
+              [](const Snippet& a, const Snippet& b) { return a.name < b.name; });
     return result;
   }();
   return all;

@@ -1,15 +1,14 @@
 // Golden tests: each golden/*.lsl and paper/*.lsl (but the misprinted *typo* ones) compiles for
 // every GLSL target to exactly its NAME.lsl.expected.TARGET.glsl, glslang accepts every expected
-// file, SPIR-V is valid for OpenGL 4.5, output is deterministic and `lsc --format` keeps meaning. Each input is
-// its own test (ctest lists one per file), so one failing input does not hide the others.
+// file, SPIR-V is valid for OpenGL 4.5, output is deterministic and `lsc --format` keeps meaning. Each input
+// is its own test (ctest lists one per file), so one failing input does not hide the others.
 // LIGHTSHOP_UPDATE_GOLDEN=1 rewrites the expected files instead of comparing.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
-
-#include <unistd.h>
 
 #include "lightshop/compiler/format.h"
 #include "support.h"
@@ -21,14 +20,16 @@ struct TargetInfo {
   Target target;
   const char* suffix;
 };
-constexpr TargetInfo kTargets[] = {{Target::Glsl330, "330"}, {Target::Glsl450, "450"}, {Target::GlslEs300, "es300"}};
+constexpr TargetInfo kTargets[] = {
+    {Target::Glsl330, "330"}, {Target::Glsl450, "450"}, {Target::GlslEs300, "es300"}};
 
 std::vector<std::filesystem::path> golden_inputs() {
   return lsl_inputs({"golden", "paper"}, Misprints::Exclude);
 }
 
 // The first differing line, not the whole text: expected files are long.
-std::string first_difference(const std::string& got, const std::string& want, const std::filesystem::path& file) {
+std::string first_difference(const std::string& got, const std::string& want,
+                             const std::filesystem::path& file) {
   std::istringstream a(got), b(want);
   std::string la, lb;
   for (int line = 1;; ++line) {
@@ -96,7 +97,8 @@ TEST_P(Golden, SpirvIsValidForOpenGl45) {
              ("golden_spirv_" + std::to_string(::getpid()) + "_" + test_name_for(input));
   std::filesystem::create_directories(dir);
   auto spv = dir / "module.spv";
-  write_file(spv, std::string(reinterpret_cast<const char*>(out.result.spirv.data()), out.result.spirv.size() * 4));
+  write_file(
+      spv, std::string(reinterpret_cast<const char*>(out.result.spirv.data()), out.result.spirv.size() * 4));
   std::string log;
   EXPECT_EQ(run_command("spirv-val --target-env opengl4.5 " + spv.string(), &log), 0) << log;
   auto frag = dir / "module.frag";
@@ -106,7 +108,8 @@ TEST_P(Golden, SpirvIsValidForOpenGl45) {
   std::filesystem::remove_all(dir);
   EXPECT_FALSE(out.result.interface.spirv_locations.empty());
   for (const auto& [name, location] : out.result.interface.spirv_locations)
-    EXPECT_NE(out.result.glsl.find("layout(location = " + std::to_string(location) + ") uniform "), std::string::npos)
+    EXPECT_NE(out.result.glsl.find("layout(location = " + std::to_string(location) + ") uniform "),
+              std::string::npos)
         << name;
 }
 

@@ -63,8 +63,9 @@ TEST(Hostile, RandomBytes) {
 
 TEST(Hostile, RandomTokens) {
   size_t checked = 0;
-  const char* pieces[] = {"LtColor", "main", "(", ")", "{", "}", ";", "LtVec2", "p", "return", "=", "+", "if", "for",
-                          "1", "2.5", ",", "[", "]", ".", "xyz", "LiSampleLF", "LiGetRay", "while", "else", "?", ":"};
+  const char* pieces[] = {"LtColor", "main", "(",   ")",          "{",        "}",     ";",    "LtVec2", "p",
+                          "return",  "=",    "+",   "if",         "for",      "1",     "2.5",  ",",      "[",
+                          "]",       ".",    "xyz", "LiSampleLF", "LiGetRay", "while", "else", "?",      ":"};
   std::mt19937 rng(42);
   for (int round = 0; round < 300; ++round) {
     std::string text;
@@ -75,25 +76,30 @@ TEST(Hostile, RandomTokens) {
   EXPECT_GT(checked, 300u) << "random tokens should get diagnostics to check";
 }
 
-TEST(Hostile, NulBytes) { expect_clean(std::string("LtColor main(LtVec2 p) {\0 return LtVec4(0); }", 46)); }
+TEST(Hostile, NulBytes) {
+  expect_clean(std::string("LtColor main(LtVec2 p) {\0 return LtVec4(0); }", 46));
+}
 
 TEST(Hostile, HugeIdentifier) {
-  CompileOutput out = compile_text("LtColor main(LtVec2 p) { LtFloat " + std::string(100000, 'a') + " = 1.0; return LtVec4(0); }");
+  CompileOutput out = compile_text("LtColor main(LtVec2 p) { LtFloat " + std::string(100000, 'a') +
+                                   " = 1.0; return LtVec4(0); }");
   EXPECT_FALSE(out.result.ok);
   EXPECT_EQ(codes_of(out).at(0), "E0004");
 }
 
 TEST(Hostile, DeepParentheses) {
-  std::string text = "LtColor main(LtVec2 p) { LtFloat x = " + std::string(100000, '(') + "1.0" + std::string(100000, ')') +
-                     "; return LtVec4(x); }";
+  std::string text = "LtColor main(LtVec2 p) { LtFloat x = " + std::string(100000, '(') + "1.0" +
+                     std::string(100000, ')') + "; return LtVec4(x); }";
   CompileOutput out = compile_text(text);
   EXPECT_FALSE(out.result.ok);
   EXPECT_EQ(codes_of(out), std::vector<std::string>{"E0101"});
 }
 
 TEST(Hostile, DeepBlocksAndUnaryChains) {
-  expect_clean("LtColor main(LtVec2 p) { " + std::string(100000, '{') + std::string(100000, '}') + " return LtVec4(0); }");
-  expect_clean("LtColor main(LtVec2 p) { LtFloat x = " + std::string(100000, '-') + "1.0; return LtVec4(x); }");
+  expect_clean("LtColor main(LtVec2 p) { " + std::string(100000, '{') + std::string(100000, '}') +
+               " return LtVec4(0); }");
+  expect_clean("LtColor main(LtVec2 p) { LtFloat x = " + std::string(100000, '-') +
+               "1.0; return LtVec4(x); }");
   expect_clean("LtColor main(LtVec2 p) { " + std::string(100000, '{'));
 }
 
@@ -128,7 +134,8 @@ TEST(Hostile, ElseIfChainsHaveTheirOwnLimit) {
 // checker and the writer recursed 20 000 levels deep and overflowed the stack.
 TEST(Hostile, LongOperatorChainsAreOneLimitError) {
   for (int n : {20000, 10000}) {
-    CompileOutput sum = compile_text("LtColor main(LtVec2 p) { LtFloat x = " + repeat("1.0", n, " + ") + "; return LtVec4(x); }");
+    CompileOutput sum = compile_text("LtColor main(LtVec2 p) { LtFloat x = " + repeat("1.0", n, " + ") +
+                                     "; return LtVec4(x); }");
     EXPECT_EQ(codes_of(sum), std::vector<std::string>{"E0101"}) << sum.human.substr(0, 2000);
     EXPECT_NE(sum.human.find("deeper than 1024 levels"), std::string::npos) << sum.human.substr(0, 2000);
   }
@@ -141,10 +148,12 @@ TEST(Hostile, LongOperatorChainsAreOneLimitError) {
   // Chains nested in parentheses add up: 200 levels of 10-term sums.
   std::string nested = "1.0";
   for (int i = 0; i < 200; ++i) nested = "(" + nested + " + " + repeat("1.0", 9, " + ") + ")";
-  CompileOutput deep = compile_text("LtColor main(LtVec2 p) { LtFloat x = " + nested + "; return LtVec4(x); }");
+  CompileOutput deep =
+      compile_text("LtColor main(LtVec2 p) { LtFloat x = " + nested + "; return LtVec4(x); }");
   EXPECT_EQ(codes_of(deep), std::vector<std::string>{"E0101"});
   // Below the limit a long chain compiles, and glslang takes its GLSL.
-  CompileOutput fine = compile_text("LtColor main(LtVec2 p) { LtFloat x = " + repeat("1.0", 1000, " + ") + "; return LtVec4(x); }");
+  CompileOutput fine = compile_text("LtColor main(LtVec2 p) { LtFloat x = " + repeat("1.0", 1000, " + ") +
+                                    "; return LtVec4(x); }");
   EXPECT_TRUE(fine.result.ok) << fine.human.substr(0, 2000);
   CompileOutput fine_swizzles = compile_text("LtColor main(LtVec2 p) { LtVec4 v = LtVec4(1.0); return v" +
                                              repeat(".wzyx", 1000) + "; }");
@@ -157,8 +166,8 @@ TEST(Hostile, LongOperatorChainsAreOneLimitError) {
 TEST(Hostile, CallsWithVeryManyArgumentsAreOneError) {
   const int n = 200000;
   const std::string f = "LtFloat f(LtFloat x) { return x; }\n";
-  CompileOutput literals =
-      compile_text(f + "LtColor main(LtVec2 p) { LtFloat s = f(" + repeat("1.0", n, ", ") + "); return LtVec4(s); }");
+  CompileOutput literals = compile_text(f + "LtColor main(LtVec2 p) { LtFloat s = f(" +
+                                        repeat("1.0", n, ", ") + "); return LtVec4(s); }");
   EXPECT_EQ(codes_of(literals), std::vector<std::string>{"E0305"}) << literals.human.substr(0, 2000);
   CompileOutput names = compile_text(f + "LtColor main(LtVec2 p) { LtFloat x = 1.0; LtFloat s = max(" +
                                      repeat("f(x)", n, ", ") + "); return LtVec4(s); }");
@@ -168,18 +177,22 @@ TEST(Hostile, CallsWithVeryManyArgumentsAreOneError) {
                                            repeat("x++", n, ", ") + "); }");
   ASSERT_FALSE(codes_of(constructor).empty());
   EXPECT_EQ(codes_of(constructor)[0], "E0307") << constructor.human.substr(0, 2000);
-  for (const std::string& code : codes_of(constructor)) EXPECT_TRUE(code == "E0307" || code == "E0320") << code;
+  for (const std::string& code : codes_of(constructor))
+    EXPECT_TRUE(code == "E0307" || code == "E0320") << code;
   // Within the arity, unsequenced writes are still found.
-  CompileOutput writes = compile_text("LtColor main(LtVec2 p) { LtFloat x = 1.0; return LtVec4(x++, x++, x, x); }");
+  CompileOutput writes =
+      compile_text("LtColor main(LtVec2 p) { LtFloat x = 1.0; return LtVec4(x++, x++, x, x); }");
   EXPECT_EQ(codes_of(writes), std::vector<std::string>{"E0320"}) << writes.human.substr(0, 2000);
 }
 
 TEST(Hostile, HugeAndOutOfRangeLiteralsAreUserErrors) {
-  CompileOutput digits = compile_text("LtColor main(LtVec2 p) { LtFloat x = 1." + std::string(1100, '1') + "; return LtVec4(x); }");
+  CompileOutput digits = compile_text("LtColor main(LtVec2 p) { LtFloat x = 1." + std::string(1100, '1') +
+                                      "; return LtVec4(x); }");
   EXPECT_EQ(codes_of(digits), std::vector<std::string>{"E0007"}) << digits.human.substr(0, 2000);
   CompileOutput huge = compile_text("LtColor main(LtVec2 p) { LtFloat x = 1e99999; return LtVec4(x); }");
   EXPECT_EQ(codes_of(huge), std::vector<std::string>{"E0008"}) << huge.human;
-  CompileOutput edge = compile_text("LtColor main(LtVec2 p) { LtFloat x = 3.4e38; LtFloat y = 1e-99999; return LtVec4(x, y, 0, 1); }");
+  CompileOutput edge = compile_text(
+      "LtColor main(LtVec2 p) { LtFloat x = 3.4e38; LtFloat y = 1e-99999; return LtVec4(x, y, 0, 1); }");
   EXPECT_TRUE(edge.result.ok) << edge.human;
 }
 
@@ -196,7 +209,8 @@ TEST(Hostile, TenThousandStatements) {
 TEST(Hostile, TwentyThousandNestedCallsAreOneLimitError) {
   std::string text = "LtFloat f0(LtFloat x) { return x + 1.0; }\n";
   for (int i = 1; i < 20000; ++i)
-    text += "LtFloat f" + std::to_string(i) + "(LtFloat x) { return f" + std::to_string(i - 1) + "(x) * 0.5; }\n";
+    text +=
+        "LtFloat f" + std::to_string(i) + "(LtFloat x) { return f" + std::to_string(i - 1) + "(x) * 0.5; }\n";
   text += "LtColor main(LtVec2 p) { return LtVec4(f19999(p.x)); }\n";
   ASSERT_EQ(expect_clean(text), 1u);
   const CompileOutput out = compile_text(text);

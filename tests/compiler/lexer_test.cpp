@@ -16,10 +16,10 @@ TEST(Lexer, ClassifiesNumbersKeywordsAndTypes) {
   LexOutput out = lex_text("1 1.5 .5 1e3 2.0f 0x1F if LtVec3 vec3 foo");
   std::vector<TokenKind> kinds;
   for (const Token& t : out.tokens) kinds.push_back(t.kind);
-  std::vector<TokenKind> want = {TokenKind::IntLiteral, TokenKind::FloatLiteral, TokenKind::FloatLiteral,
+  std::vector<TokenKind> want = {TokenKind::IntLiteral,   TokenKind::FloatLiteral, TokenKind::FloatLiteral,
                                  TokenKind::FloatLiteral, TokenKind::FloatLiteral, TokenKind::IntLiteral,
-                                 TokenKind::Keyword, TokenKind::TypeName, TokenKind::TypeName,
-                                 TokenKind::Identifier, TokenKind::EndOfFile};
+                                 TokenKind::Keyword,      TokenKind::TypeName,     TokenKind::TypeName,
+                                 TokenKind::Identifier,   TokenKind::EndOfFile};
   EXPECT_EQ(kinds, want);
 }
 
@@ -51,7 +51,8 @@ TEST(Lexer, ReportsMalformedNumbersAndUnterminatedComments) {
 }
 
 TEST(Lexer, AlwaysEndsWithEndOfFile) {
-  for (const std::string& text : std::vector<std::string>{"", " ", "/*", "\x01\x02", "a", std::string("\0\0", 2)}) {
+  for (const std::string& text :
+       std::vector<std::string>{"", " ", "/*", "\x01\x02", "a", std::string("\0\0", 2)}) {
     LexOutput out = lex_text(text);
     ASSERT_FALSE(out.tokens.empty());
     EXPECT_EQ(out.tokens.back().kind, TokenKind::EndOfFile);

@@ -1,10 +1,9 @@
 // lsc as a process: exit codes, help, version, usage errors, outputs and diagnostics formats.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-
 #include <sys/stat.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "support.h"
@@ -36,18 +35,26 @@ TEST(LscCli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(run_command(kLsc + " --target glsl999 x.lsl", &out), 2);
   EXPECT_EQ(run_command(kLsc + " /nonexistent/file.lsl", &out), 2);
   EXPECT_NE(out.find("/nonexistent/file.lsl: error: cannot read the file"), std::string::npos);
-  EXPECT_EQ(run_command(kLsc + " --scene /nonexistent.toml " + (test_dir() / "golden/basics.lsl").string(), &out), 2);
+  EXPECT_EQ(
+      run_command(kLsc + " --scene /nonexistent.toml " + (test_dir() / "golden/basics.lsl").string(), &out),
+      2);
 }
 
 TEST(LscCli, ProgramErrorsExitWithOneInTheContractFormat) {
   auto dir = temp_dir();
   write_file(dir / "bad.lsl", "LtColor main(LtVec2 p) {\n  return LtVec4(undefinedThing);\n}\n");
   std::string out;
-  EXPECT_EQ(run_command(kLsc + " " + (dir / "bad.lsl").string() + " -o " + (dir / "bad.glsl").string(), &out), 1);
-  EXPECT_NE(out.find((dir / "bad.lsl").string() + ":2:17: error[E0200]: unknown name `undefinedThing`"), std::string::npos) << out;
+  EXPECT_EQ(run_command(kLsc + " " + (dir / "bad.lsl").string() + " -o " + (dir / "bad.glsl").string(), &out),
+            1);
+  EXPECT_NE(out.find((dir / "bad.lsl").string() + ":2:17: error[E0200]: unknown name `undefinedThing`"),
+            std::string::npos)
+      << out;
   EXPECT_NE(out.find("                ^^^^^^^^^^^^^^"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "bad.glsl")) << "no output on failure";
-  EXPECT_EQ(run_command("(" + kLsc + " --diagnostics json " + (dir / "bad.lsl").string() + " 2>" + (dir / "d.json").string() + " >/dev/null)", &out), 1);
+  EXPECT_EQ(run_command("(" + kLsc + " --diagnostics json " + (dir / "bad.lsl").string() + " 2>" +
+                            (dir / "d.json").string() + " >/dev/null)",
+                        &out),
+            1);
   auto j = nlohmann::json::parse(read_file(dir / "d.json"));
   ASSERT_EQ(j["diagnostics"].size(), 1u);
   auto d = j["diagnostics"][0];
@@ -66,17 +73,24 @@ TEST(LscCli, WritesOutputsAndChecks) {
   std::string input = (test_dir() / "paper/figure2.lsl").string();
   std::string scene = (test_dir() / "paper/toy_scene.toml").string();
   std::string out;
-  EXPECT_EQ(run_command(kLsc + " --scene " + scene + " " + input + " -o " + (dir / "f.glsl").string() + " --interface " +
-                            (dir / "f.json").string(), &out), 0) << out;
+  EXPECT_EQ(run_command(kLsc + " --scene " + scene + " " + input + " -o " + (dir / "f.glsl").string() +
+                            " --interface " + (dir / "f.json").string(),
+                        &out),
+            0)
+      << out;
   EXPECT_TRUE(glslang_accepts(read_file(dir / "f.glsl"), Target::Glsl450));
   auto iface = nlohmann::json::parse(read_file(dir / "f.json"));
   EXPECT_EQ(iface["lightfields_used"], nlohmann::json::array({0, 1, 2, 3}));
   EXPECT_EQ(run_command(kLsc + " --check --scene " + scene + " " + input, &out), 0);
   EXPECT_TRUE(out.empty()) << out;
-  EXPECT_EQ(run_command(kLsc + " --target spirv --scene " + scene + " " + input + " -o " + (dir / "f.spv").string(), &out), 0);
+  EXPECT_EQ(
+      run_command(kLsc + " --target spirv --scene " + scene + " " + input + " -o " + (dir / "f.spv").string(),
+                  &out),
+      0);
   EXPECT_GT(std::filesystem::file_size(dir / "f.spv"), 100u);
   // The same input gives byte-identical output.
-  EXPECT_EQ(run_command(kLsc + " --scene " + scene + " " + input + " -o " + (dir / "g.glsl").string(), &out), 0);
+  EXPECT_EQ(run_command(kLsc + " --scene " + scene + " " + input + " -o " + (dir / "g.glsl").string(), &out),
+            0);
   EXPECT_EQ(read_file(dir / "f.glsl"), read_file(dir / "g.glsl"));
   std::filesystem::remove_all(dir);
 }
@@ -84,7 +98,9 @@ TEST(LscCli, WritesOutputsAndChecks) {
 // --interface reports each uniform's design metadata exactly as written, and whether it is a colour.
 TEST(LscCli, InterfaceReportsUniformMetadata) {
   auto dir = temp_dir();
-  write_file(dir / "m.lsl", R"(uniform LtFloat focus = 1.0 [[ float min = 0, float max = 4, float step = 0.25, string label = "Focus", string help = "Plane \"in\" focus" ]];
+  write_file(
+      dir / "m.lsl",
+      R"(uniform LtFloat focus = 1.0 [[ float min = 0, float max = 4, float step = 0.25, string label = "Focus", string help = "Plane \"in\" focus" ]];
 uniform LtColor tint = LtVec4(1);
 uniform LtVec3 albedo = LtVec3(0.5) [[ string widget = "color" ]];
 uniform LtInt taps = 8 [[ int min = 1, int max = 64, string widget = "slider" ]];
@@ -92,10 +108,16 @@ uniform LtBool on = true;
 LtColor main(LtVec2 p) { return on ? tint * focus * LtFloat(taps) + LtVec4(albedo, 0) : LtVec4(0); }
 )");
   std::string out;
-  ASSERT_EQ(run_command(kLsc + " " + (dir / "m.lsl").string() + " -o " + (dir / "m.glsl").string() + " --interface " + (dir / "m.json").string(), &out), 0) << out;
+  ASSERT_EQ(run_command(kLsc + " " + (dir / "m.lsl").string() + " -o " + (dir / "m.glsl").string() +
+                            " --interface " + (dir / "m.json").string(),
+                        &out),
+            0)
+      << out;
   auto u = nlohmann::json::parse(read_file(dir / "m.json"))["uniforms"];
   ASSERT_EQ(u.size(), 5u);
-  EXPECT_EQ(u[0]["metadata"], nlohmann::json::parse(R"({"min":0.0,"max":4.0,"step":0.25,"label":"Focus","help":"Plane \"in\" focus"})"));
+  EXPECT_EQ(u[0]["metadata"],
+            nlohmann::json::parse(
+                R"({"min":0.0,"max":4.0,"step":0.25,"label":"Focus","help":"Plane \"in\" focus"})"));
   EXPECT_EQ(u[0]["color"], false);
   EXPECT_EQ(u[1]["metadata"], nlohmann::json::object());
   EXPECT_EQ(u[1]["color"], true);  // LtColor is a colour without saying so
@@ -104,10 +126,15 @@ LtColor main(LtVec2 p) { return on ? tint * focus * LtFloat(taps) + LtVec4(albed
   EXPECT_EQ(u[3]["metadata"], nlohmann::json::parse(R"({"min":1.0,"max":64.0,"widget":"slider"})"));
   EXPECT_EQ(u[4]["color"], false);
   // Bad metadata is an error with its place; the default outside the range a warning.
-  write_file(dir / "bad.lsl", "uniform LtFloat x = 9.0 [[ float max = 1, float mni = 0 ]];\nLtColor main(LtVec2 p) { return LtVec4(x); }\n");
+  write_file(dir / "bad.lsl",
+             "uniform LtFloat x = 9.0 [[ float max = 1, float mni = 0 ]];\nLtColor main(LtVec2 p) { return "
+             "LtVec4(x); }\n");
   EXPECT_EQ(run_command(kLsc + " --check " + (dir / "bad.lsl").string(), &out), 1);
-  EXPECT_NE(out.find("bad.lsl:1:49: error[E0319]: unknown metadata `mni`; did you mean `min`?"), std::string::npos) << out;
-  EXPECT_NE(out.find("warning[W0002]: the default of `x` (9) is above its `max` (1)"), std::string::npos) << out;
+  EXPECT_NE(out.find("bad.lsl:1:49: error[E0319]: unknown metadata `mni`; did you mean `min`?"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("warning[W0002]: the default of `x` (9) is above its `max` (1)"), std::string::npos)
+      << out;
   std::filesystem::remove_all(dir);
 }
 
@@ -174,7 +201,10 @@ TEST(LscCli, SceneErrorsUseTheSameFormat) {
   auto dir = temp_dir();
   write_file(dir / "scene.toml", "[[camera]]\nname = \"c\"\nfocal_distnce = 2.0\n");
   std::string out;
-  EXPECT_EQ(run_command(kLsc + " --scene " + (dir / "scene.toml").string() + " " + (test_dir() / "golden/basics.lsl").string(), &out), 1);
+  EXPECT_EQ(run_command(kLsc + " --scene " + (dir / "scene.toml").string() + " " +
+                            (test_dir() / "golden/basics.lsl").string(),
+                        &out),
+            1);
   EXPECT_NE(out.find((dir / "scene.toml").string() + ":3:1: error[S0002]"), std::string::npos) << out;
   std::filesystem::remove_all(dir);
 }
@@ -183,16 +213,21 @@ TEST(LscCli, SceneErrorsUseTheSameFormat) {
 // for LtInt), so that lsc --scene and lsrender agree.
 TEST(LscCli, SceneUniformValuesMustFitTheProgram) {
   auto dir = temp_dir();
-  write_file(dir / "s.lsl", "uniform LtInt count = 3;\nLtColor main(LtVec2 p) { return LtVec4(LtFloat(count)); }\n");
+  write_file(dir / "s.lsl",
+             "uniform LtInt count = 3;\nLtColor main(LtVec2 p) { return LtVec4(LtFloat(count)); }\n");
   write_file(dir / "scene.toml", "[[camera]]\n[uniforms]\ncount = 2.7\n");
   std::string out;
-  std::string command = kLsc + " --color never --check --scene " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string();
+  std::string command = kLsc + " --color never --check --scene " + (dir / "scene.toml").string() + " " +
+                        (dir / "s.lsl").string();
   EXPECT_EQ(run_command(command, &out), 1);
-  EXPECT_NE(out.find("scene.toml:3:9: error[R0102]: uniform `count` is LtInt, but 2.7 is not an integer"), std::string::npos) << out;
+  EXPECT_NE(out.find("scene.toml:3:9: error[R0102]: uniform `count` is LtInt, but 2.7 is not an integer"),
+            std::string::npos)
+      << out;
   // The value named in the contract's drift: refused by lsc as by lsrender, C and Python.
   write_file(dir / "scene.toml", "[[camera]]\n[uniforms]\ncount = 1.5\n");
   EXPECT_EQ(run_command(command, &out), 1);
-  EXPECT_NE(out.find("error[R0102]: uniform `count` is LtInt, but 1.5 is not an integer"), std::string::npos) << out;
+  EXPECT_NE(out.find("error[R0102]: uniform `count` is LtInt, but 1.5 is not an integer"), std::string::npos)
+      << out;
   write_file(dir / "scene.toml", "[[camera]]\n[uniforms]\ncount = 2147483648\n");
   EXPECT_EQ(run_command(command, &out), 1);
   EXPECT_NE(out.find("is outside its range"), std::string::npos) << out;
@@ -203,7 +238,8 @@ TEST(LscCli, SceneUniformValuesMustFitTheProgram) {
 
 TEST(LscCli, MaxErrorsTruncates) {
   auto dir = temp_dir();
-  write_file(dir / "many.lsl", "LtColor main(LtVec2 p) {\n a = 1;\n b = 1;\n c = 1;\n return LtVec4(0);\n}\n");
+  write_file(dir / "many.lsl",
+             "LtColor main(LtVec2 p) {\n a = 1;\n b = 1;\n c = 1;\n return LtVec4(0);\n}\n");
   std::string out;
   EXPECT_EQ(run_command(kLsc + " --max-errors 1 " + (dir / "many.lsl").string(), &out), 1);
   EXPECT_NE(out.find("2 more diagnostic(s) not shown"), std::string::npos) << out;
@@ -228,7 +264,8 @@ TEST(LscCli, RefusesAnOutputThatIsAnInput) {
   const std::string s = (dir / "s.lsl").string();
   for (const std::string& args :
        {s + " -o " + s, s + " -o " + (dir / "link.lsl").string(), s + " --output=" + s,
-        s + " --interface " + s, "--scene " + (dir / "scene.toml").string() + " " + s + " -o " + (dir / "scene.toml").string(),
+        s + " --interface " + s,
+        "--scene " + (dir / "scene.toml").string() + " " + s + " -o " + (dir / "scene.toml").string(),
         "--format " + s + " -o " + s}) {
     EXPECT_EQ(run_command(kLsc + " " + args, &out), 2) << args;
     EXPECT_NE(out.find("refusing to overwrite it"), std::string::npos) << out;
@@ -260,16 +297,17 @@ TEST(LscCli, OutputsThatAreNotRegularFilesAreRefused) {
   };
   const std::string fifo = (dir / "fifo.glsl").string(), folder = (dir / "folder.glsl").string(),
                     null = (dir / "null.glsl").string(), dangling = (dir / "dangling.glsl").string();
-  for (const Refusal& r : std::vector<Refusal>{
-           {s + " -o " + fifo, fifo, "is a FIFO, not a regular file"},
-           {s + " -o " + folder, folder, "is a folder, not a file"},
-           {s + " -o " + null, null, "is a device, not a regular file"},
-           {s + " --interface " + null, null, "is a device, not a regular file"},
-           {s + " --target spirv -o " + fifo, fifo, "is a FIFO, not a regular file"},
-           {"--format " + s + " -o " + fifo, fifo, "is a FIFO, not a regular file"},
-           {s + " -o " + dangling, dangling, "is a symlink that names no file"}}) {
+  for (const Refusal& r :
+       std::vector<Refusal>{{s + " -o " + fifo, fifo, "is a FIFO, not a regular file"},
+                            {s + " -o " + folder, folder, "is a folder, not a file"},
+                            {s + " -o " + null, null, "is a device, not a regular file"},
+                            {s + " --interface " + null, null, "is a device, not a regular file"},
+                            {s + " --target spirv -o " + fifo, fifo, "is a FIFO, not a regular file"},
+                            {"--format " + s + " -o " + fifo, fifo, "is a FIFO, not a regular file"},
+                            {s + " -o " + dangling, dangling, "is a symlink that names no file"}}) {
     EXPECT_EQ(run_command(lsc + " " + r.args, &out), 2) << r.args;
-    EXPECT_NE(out.find("lsc: error[E0600]: " + r.path + ": " + r.why), std::string::npos) << r.args << "\n" << out;
+    EXPECT_NE(out.find("lsc: error[E0600]: " + r.path + ": " + r.why), std::string::npos) << r.args << "\n"
+                                                                                          << out;
   }
   EXPECT_TRUE(fs::is_symlink(dir / "null.glsl"));
   EXPECT_TRUE(fs::is_fifo(dir / "fifo.glsl"));
@@ -288,7 +326,8 @@ TEST(LscCli, OutputsThatAreNotRegularFilesAreRefused) {
   EXPECT_NE(out.find("lsc: error[E0600]: " + long_name + ": the name is too long for the temporary file"),
             std::string::npos)
       << out;
-  EXPECT_EQ(run_command(kLsc + " " + s + " -o " + (dir / (std::string(200, 'n') + ".glsl")).string(), &out), 0)
+  EXPECT_EQ(run_command(kLsc + " " + s + " -o " + (dir / (std::string(200, 'n') + ".glsl")).string(), &out),
+            0)
       << out;
   std::size_t left = 0;
   for (const fs::directory_entry& e : fs::directory_iterator(dir))
@@ -362,8 +401,8 @@ TEST(LscCli, JsonDiagnosticsAreADocumentEvenWhenEmpty) {
   auto dir = temp_dir();
   write_file(dir / "clean.lsl", kProgram);
   std::string out;
-  EXPECT_EQ(run_command("(" + kLsc + " --no-scene --check --diagnostics json " + (dir / "clean.lsl").string() +
-                            " 2>&1)",
+  EXPECT_EQ(run_command("(" + kLsc + " --no-scene --check --diagnostics json " +
+                            (dir / "clean.lsl").string() + " 2>&1)",
                         &out),
             0);
   EXPECT_EQ(nlohmann::json::parse(out), nlohmann::json::parse(R"({"diagnostics":[]})")) << out;
@@ -379,7 +418,8 @@ TEST(LscCli, AnOutputBesideCheckIsAUsageError) {
                             (dir / "clean.lsl").string(),
                         &out),
             2);
-  EXPECT_NE(out.find("lsc: error: --interface writes a file and --check writes nothing"), std::string::npos) << out;
+  EXPECT_NE(out.find("lsc: error: --interface writes a file and --check writes nothing"), std::string::npos)
+      << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "i.json"));
   std::filesystem::remove_all(dir);
 }
@@ -396,11 +436,13 @@ TEST(LscCli, AnUnknownOptionGetsTheClosestKnownOne) {
 
 TEST(LscCli, AProgramOverTheSizeLimitIsE0005AsInLsrender) {
   auto dir = temp_dir();
-  write_file(dir / "big.lsl", std::string(kProgram) + std::string((16u << 20) + 1 - std::string(kProgram).size(), ' '));
+  write_file(dir / "big.lsl",
+             std::string(kProgram) + std::string((16u << 20) + 1 - std::string(kProgram).size(), ' '));
   ASSERT_EQ(std::filesystem::file_size(dir / "big.lsl"), (16u << 20) + 1);
   std::string out;
   EXPECT_EQ(run_command(kLsc + " --no-scene --check " + (dir / "big.lsl").string(), &out), 1);
-  EXPECT_NE(out.find((dir / "big.lsl").string() + ":1:1: error[E0005]: file is 16777217 bytes; the limit is 16777216"),
+  EXPECT_NE(out.find((dir / "big.lsl").string() +
+                     ":1:1: error[E0005]: file is 16777217 bytes; the limit is 16777216"),
             std::string::npos)
       << out.substr(0, 400);
   std::filesystem::remove_all(dir);
@@ -432,7 +474,8 @@ TEST(LscCli, FormatInPlaceWritesThroughASymlink) {
 TEST(LscCli, GlslSamplingFunctionsPointToLiSampleLF) {
   auto dir = temp_dir();
   for (const char* call : {"texture(t, p)", "texelFetch(t, LtIVec2(0, 0), 0)", "texture2D(t, p)"}) {
-    write_file(dir / "glsl.lsl", "LtColor main(LtVec2 p)\n{\n  LtInt t = 0;\n  return " + std::string(call) + ";\n}\n");
+    write_file(dir / "glsl.lsl",
+               "LtColor main(LtVec2 p)\n{\n  LtInt t = 0;\n  return " + std::string(call) + ";\n}\n");
     std::string out;
     EXPECT_EQ(run_command(kLsc + " --no-scene --check " + (dir / "glsl.lsl").string(), &out), 1);
     EXPECT_NE(out.find("error[E0"), std::string::npos) << out;

@@ -26,17 +26,23 @@ Parsed parse_text(const std::string& text) {
 std::string show(const Expr* e) {
   switch (e->kind) {
     case ExprKind::Binary:
-    case ExprKind::Assign: return "(" + show(e->operands[0]) + " " + std::string(e->text) + " " + show(e->operands[1]) + ")";
-    case ExprKind::Unary: return "(" + std::string(e->text) + show(e->operands[0]) + ")";
-    case ExprKind::Ternary: return "(" + show(e->operands[0]) + " ? " + show(e->operands[1]) + " : " + show(e->operands[2]) + ")";
-    case ExprKind::Member: return show(e->operands[0]) + "." + std::string(e->text);
+    case ExprKind::Assign:
+      return "(" + show(e->operands[0]) + " " + std::string(e->text) + " " + show(e->operands[1]) + ")";
+    case ExprKind::Unary:
+      return "(" + std::string(e->text) + show(e->operands[0]) + ")";
+    case ExprKind::Ternary:
+      return "(" + show(e->operands[0]) + " ? " + show(e->operands[1]) + " : " + show(e->operands[2]) + ")";
+    case ExprKind::Member:
+      return show(e->operands[0]) + "." + std::string(e->text);
     case ExprKind::Call: {
       std::string s = std::string(e->text) + "(";
       for (size_t i = 0; i < e->operands.size(); ++i) s += (i ? ", " : "") + show(e->operands[i]);
       return s + ")";
     }
-    case ExprKind::Error: return "<error>";
-    default: return std::string(e->text);
+    case ExprKind::Error:
+      return "<error>";
+    default:
+      return std::string(e->text);
   }
 }
 

@@ -25,7 +25,9 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
   out << text;
 }
 
-std::filesystem::path test_dir() { return LIGHTSHOP_COMPILER_TEST_DIR; }
+std::filesystem::path test_dir() {
+  return LIGHTSHOP_COMPILER_TEST_DIR;
+}
 
 LexOutput lex_text(const std::string& text) {
   LexOutput out;

@@ -44,7 +44,8 @@ void expect(const Color& c, float r, float g, float b, float a) {
 
 TEST(Interpreter, FloatArithmeticIsSinglePrecision) {
   // 2^24 + 1 is not a float: the sum rounds back to 2^24 (double arithmetic would give 1).
-  expect(pixel("LtColor main(LtVec2 p) { LtFloat x = 16777216.0; x += 1.0; return LtVec4(x - 16777216.0, 0.1 + 0.2, 1.0 / 3.0, 0); }"),
+  expect(pixel("LtColor main(LtVec2 p) { LtFloat x = 16777216.0; x += 1.0; return LtVec4(x - 16777216.0, 0.1 "
+               "+ 0.2, 1.0 / 3.0, 0); }"),
          0.0f, 0.1f + 0.2f, 1.0f / 3.0f, 0.0f);
 }
 
@@ -93,7 +94,8 @@ TEST(Interpreter, ProgramsPastTheBudgetsAreRefusedBeforeRunning) {
   // At the limit, 64 functions active at once, the program runs.
   std::string limit = "LtFloat f0(LtFloat x) { return x + 1.0; }\n";
   for (int i = 1; i < 63; ++i)
-    limit += "LtFloat f" + std::to_string(i) + "(LtFloat x) { return f" + std::to_string(i - 1) + "(x) + 1.0; }\n";
+    limit +=
+        "LtFloat f" + std::to_string(i) + "(LtFloat x) { return f" + std::to_string(i - 1) + "(x) + 1.0; }\n";
   expect(pixel(limit + "LtColor main(LtVec2 p) { return LtVec4(f62(0.0)); }\n"), 63.0f, 63.0f, 63.0f, 63.0f);
 }
 
@@ -273,7 +275,8 @@ TEST(Interpreter, ConstructorsAndArrays) {
 }
 
 TEST(Interpreter, GlobalsStartOverAtEveryPixelAndThePixelIsItsCentre) {
-  const std::string text = "LtFloat calls = 0.0;\nLtColor main(LtVec2 p) { calls += 1.0; return LtVec4(p, calls, 0); }";
+  const std::string text =
+      "LtFloat calls = 0.0;\nLtColor main(LtVec2 p) { calls += 1.0; return LtVec4(p, calls, 0); }";
   auto r = compile(text);
   ASSERT_TRUE(r->program) << r->errors;
   Inputs in;
@@ -283,7 +286,9 @@ TEST(Interpreter, GlobalsStartOverAtEveryPixelAndThePixelIsItsCentre) {
 }
 
 TEST(Interpreter, UniformsTakeDefaultsThenInputs) {
-  const std::string text = "uniform LtFloat a = 0.25;\nuniform LtIVec2 b;\nLtColor main(LtVec2 p) { return LtVec4(a, LtFloat(b.x), LtFloat(b.y), 0); }";
+  const std::string text =
+      "uniform LtFloat a = 0.25;\nuniform LtIVec2 b;\nLtColor main(LtVec2 p) { return LtVec4(a, "
+      "LtFloat(b.x), LtFloat(b.y), 0); }";
   expect(pixel(text), 0.25f, 0.0f, 0.0f, 0.0f);
   Inputs in;
   in.uniforms["a"] = {0.75};
@@ -302,7 +307,8 @@ TEST(Interpreter, LibraryFunctionsFollowTheirDefinitions) {
   EXPECT_EQ(c.g, 0.5f + 0.5f);
   EXPECT_NEAR(c.b, 3 * M_PI / 4, 1e-6);
   EXPECT_NEAR(c.a, 0.3f, 1e-6);
-  expect(pixel("LtColor main(LtVec2 p) { return LiOver(LtVec4(0.5, 0, 0, 0.5), LtVec4(0, 1, 0, 1)) + LiPlus(LtVec4(0.75), LtVec4(0.5)); }"),
+  expect(pixel("LtColor main(LtVec2 p) { return LiOver(LtVec4(0.5, 0, 0, 0.5), LtVec4(0, 1, 0, 1)) + "
+               "LiPlus(LtVec4(0.75), LtVec4(0.5)); }"),
          1.5f, 1.5f, 1.0f, 2.0f);
 }
 
@@ -318,14 +324,18 @@ TEST(Interpreter, CamerasGiveTheRaysOfTheInterfaceContract) {
   Inputs in;
   in.width = in.height = 2;
   in.cameras.push_back(CameraInput{});
-  Color c = pixel("LtColor main(LtVec2 p) { LtRay r = LiGetRay(0, p, LtVec2(0)); return LtVec4(r.dir, r.pos.x); }", 1, 1, in);
+  Color c =
+      pixel("LtColor main(LtVec2 p) { LtRay r = LiGetRay(0, p, LtVec2(0)); return LtVec4(r.dir, r.pos.x); }",
+            1, 1, in);
   const float d = 1.0f / std::sqrt(0.25f + 0.25f + 1.0f);  // toward (0.5, 0.5, -1)
   EXPECT_NEAR(c.r, 0.5f * d, 1e-6);
   EXPECT_NEAR(c.g, 0.5f * d, 1e-6);
   EXPECT_NEAR(c.b, -d, 1e-6);
   EXPECT_EQ(c.a, 0.0f);
   // An id outside the cameras gives the zero ray.
-  expect(pixel("uniform LtInt cam = -1;\nLtColor main(LtVec2 p) { LtRay r = LiGetRay(cam, p, LtVec2(0)); return LtVec4(r.dir, 1); }", 0, 0, in),
+  expect(pixel("uniform LtInt cam = -1;\nLtColor main(LtVec2 p) { LtRay r = LiGetRay(cam, p, LtVec2(0)); "
+               "return LtVec4(r.dir, 1); }",
+               0, 0, in),
          0, 0, 0, 1);
 }
 
@@ -395,7 +405,8 @@ TEST(Trace, ALargeArrayIsRecordedByItsFirstElements) {
   EXPECT_EQ(v.last.elements[1].lanes[0].f, 1.0f);
   EXPECT_TRUE(v.differs);
   EXPECT_NE(trace_json(t, r->sources).find("\"truncated\": true"), std::string::npos);
-  EXPECT_NE(trace_text(t, r->sources).find("(7, 7, 7, 7), …]"), std::string::npos) << trace_text(t, r->sources);
+  EXPECT_NE(trace_text(t, r->sources).find("(7, 7, 7, 7), …]"), std::string::npos)
+      << trace_text(t, r->sources);
 }
 
 // A pixel within every budget can still run for very long (loops within their limits, each a
@@ -404,8 +415,8 @@ TEST(Trace, ALargeArrayIsRecordedByItsFirstElements) {
 TEST(Trace, ATracedRunStopsAtTheStepLimit) {
   std::string body;
   for (int i = 0; i < 100; ++i) body += "    s += 1.0;\n";
-  auto r = compile("LtColor main(LtVec2 p) {\n  LtFloat s = 0.0;\n  for (LtInt i = 0; i < 60000; ++i) {\n" + body +
-                   "  }\n  return LtVec4(s / 6000000.0);\n}\n");
+  auto r = compile("LtColor main(LtVec2 p) {\n  LtFloat s = 0.0;\n  for (LtInt i = 0; i < 60000; ++i) {\n" +
+                   body + "  }\n  return LtVec4(s / 6000000.0);\n}\n");
   ASSERT_TRUE(r->program) << r->errors;
   Inputs in;
   Machine m(*r->program, in);
@@ -417,8 +428,9 @@ TEST(Trace, ATracedRunStopsAtTheStepLimit) {
   ASSERT_GE(e.size(), 3u);
   EXPECT_GT(e[1].iterations, 0);
   EXPECT_LT(e[1].iterations, 60000);
-  EXPECT_NE(trace_text(t, r->sources).find("trace truncated: the pixel's program was stopped after 10000000 steps"),
-            std::string::npos);
+  EXPECT_NE(
+      trace_text(t, r->sources).find("trace truncated: the pixel's program was stopped after 10000000 steps"),
+      std::string::npos);
   EXPECT_NE(trace_json(t, r->sources).find("\"steps\": true"), std::string::npos);
   EXPECT_EQ(m.run_pixel(0, 0).a, 1.0f);
 }
@@ -438,7 +450,8 @@ TEST(Trace, TheRecordIsBounded) {
   size_t recorded = 0;
   for (const TraceEntry& e : t.entries()) recorded += 1 + e.values.size();
   EXPECT_EQ(recorded, size_t(kTraceRecordedValues));
-  EXPECT_NE(trace_text(t, r->sources).find("trace truncated: the record holds its first 4096"), std::string::npos);
+  EXPECT_NE(trace_text(t, r->sources).find("trace truncated: the record holds its first 4096"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -17,7 +17,8 @@ using lftest::quote;
 namespace {
 // A small synthetic folder light field to break in various ways.
 fs::path make_folder(const lftest::TempDir& tmp, const std::string& name, const std::string& size = "12x10") {
-  auto r = lsfield("synth toy --views 3x2 --size " + size + " --samples 1 -o " + quote((tmp / name).string()));
+  auto r =
+      lsfield("synth toy --views 3x2 --size " + size + " --samples 1 -o " + quote((tmp / name).string()));
   EXPECT_EQ(r.rc, 0) << r.output;
   return tmp / name;
 }
@@ -55,16 +56,22 @@ TEST(Cli, HelpVersionAndUsageErrors) {
   EXPECT_EQ(lsfield("pack a -o b.png").rc, 2);
   r = lsfield("synth --list");
   EXPECT_EQ(r.rc, 0);
-  for (const char* s : {"statue", "flower", "highlight", "toy", "refocus", "plane"}) expect_contains(r.output, s);
+  for (const char* s : {"statue", "flower", "highlight", "toy", "refocus", "plane"})
+    expect_contains(r.output, s);
 }
 
 TEST(Cli, SynthAndWarpAreDeterministic) {
   lftest::TempDir tmp;
   for (const char* n : {"a", "b"}) {
-    EXPECT_EQ(lsfield("synth toy --views 3x2 --size 16x12 -o " + quote((tmp / (std::string(n) + ".lsf")).string())).rc, 0);
+    EXPECT_EQ(
+        lsfield("synth toy --views 3x2 --size 16x12 -o " + quote((tmp / (std::string(n) + ".lsf")).string()))
+            .rc,
+        0);
     EXPECT_EQ(lsfield("synth refocus --views 2x2 --size 8x8 -o " + quote((tmp / n).string())).rc, 0);
     EXPECT_EQ(lsfield("warp sphere --ior 1.4 --radius 0.5 --center 0,0,-1 --views 2x2 --size 8x8 -o " +
-                      quote((tmp / (std::string("w") + n + ".lsf")).string())).rc, 0);
+                      quote((tmp / (std::string("w") + n + ".lsf")).string()))
+                  .rc,
+              0);
   }
   EXPECT_EQ(lftest::read_file(tmp / "a.lsf"), lftest::read_file(tmp / "b.lsf"));
   EXPECT_EQ(lftest::read_file(tmp / "wa.lsf"), lftest::read_file(tmp / "wb.lsf"));
@@ -126,10 +133,11 @@ TEST(Cli, ViewsOfDifferentSizes) {
   fs::path f = make_folder(tmp, "f");
   fs::path g = make_folder(tmp, "g", "13x10");
   fs::copy_file(g / "view_01_00.png", f / "view_01_00.png", fs::copy_options::overwrite_existing);
-  auto r = lsfield("import grid " + quote(f.string()) + " --grid 3x2 --pattern 'view_{row:02}_{col:02}.png' -o " +
-                   quote((tmp / "out").string()));
+  auto r = lsfield("import grid " + quote(f.string()) +
+                   " --grid 3x2 --pattern 'view_{row:02}_{col:02}.png' -o " + quote((tmp / "out").string()));
   EXPECT_EQ(r.rc, 1);
-  expect_contains(r.output, (f / "view_01_00.png").string() + ": error[LF203]: view (col 0, row 1) is 13x10, expected 12x10");
+  expect_contains(r.output, (f / "view_01_00.png").string() +
+                                ": error[LF203]: view (col 0, row 1) is 13x10, expected 12x10");
   EXPECT_FALSE(fs::exists(tmp / "out"));
   EXPECT_TRUE(lftest::no_leftovers(tmp.path()));
 }
@@ -176,8 +184,9 @@ TEST(Cli, TruncatedAndJunkLsf) {
   lftest::write_file(tmp / "junk.lsf", "PK\x03\x04 definitely a zip file");
   for (const char* name : {"cut.lsf", "junk.lsf"}) {
     fs::path p = tmp / name;
-    for (const std::string& cmd : {"info " + quote(p.string()), "pack " + quote(p.string()) + " -o " + quote((tmp / "o.lsf").string()),
-                                   "export quilt " + quote(p.string()) + " -o " + quote((tmp / "q.png").string())}) {
+    for (const std::string& cmd :
+         {"info " + quote(p.string()), "pack " + quote(p.string()) + " -o " + quote((tmp / "o.lsf").string()),
+          "export quilt " + quote(p.string()) + " -o " + quote((tmp / "q.png").string())}) {
       auto r = lsfield(cmd);
       EXPECT_EQ(r.rc, 1) << cmd << "\n" << r.output;
       expect_contains(r.output, p.string() + ": error[LF30");
@@ -196,10 +205,12 @@ TEST(Cli, UnreadableOrWrongFolders) {
   r = lsfield("pack " + quote((tmp / "plain").string()) + " -o " + quote((tmp / "o.lsf").string()));
   EXPECT_EQ(r.rc, 2);
   expect_contains(r.output, "no lightfield.toml here");
-  r = lsfield("import stanford " + quote((tmp / "plain").string()) + " -o " + quote((tmp / "o.lsf").string()));
+  r = lsfield("import stanford " + quote((tmp / "plain").string()) + " -o " +
+              quote((tmp / "o.lsf").string()));
   EXPECT_EQ(r.rc, 1);
   expect_contains(r.output, (tmp / "plain").string() + ": error[LF401]");
-  r = lsfield("import stanford " + quote((tmp / "nothing").string()) + " -o " + quote((tmp / "o.lsf").string()));
+  r = lsfield("import stanford " + quote((tmp / "nothing").string()) + " -o " +
+              quote((tmp / "o.lsf").string()));
   EXPECT_EQ(r.rc, 2);
   if (::geteuid() != 0) {  // permissions do not stop root
     fs::path f = make_folder(tmp, "locked");
@@ -236,7 +247,8 @@ TEST(Cli, StanfordNamesWithAHole) {
       std::snprintf(src, sizeof src, "view_%02d_%02d.png", r, c);
       fs::copy_file(f / src, tmp / "s" / name);
     }
-  auto r = lsfield("import stanford " + quote((tmp / "s").string()) + " -o " + quote((tmp / "o.lsf").string()));
+  auto r =
+      lsfield("import stanford " + quote((tmp / "s").string()) + " -o " + quote((tmp / "o.lsf").string()));
   EXPECT_EQ(r.rc, 2);
   expect_contains(r.output, "out_01_01_*: error[LF201]: view (row 1, column 1) is missing from the 3x2 grid");
   EXPECT_FALSE(fs::exists(tmp / "o.lsf"));
@@ -245,10 +257,12 @@ TEST(Cli, StanfordNamesWithAHole) {
 TEST(Cli, QuiltNeedsALayout) {
   LF_REQUIRE_DATASET(dir, "lookingglass-quilt-4x8");
   lftest::TempDir tmp;
-  auto r = lsfield("import quilt " + quote((dir / "example01.png").string()) + " -o " + quote((tmp / "q.lsf").string()));
+  auto r = lsfield("import quilt " + quote((dir / "example01.png").string()) + " -o " +
+                   quote((tmp / "q.lsf").string()));
   EXPECT_EQ(r.rc, 2);
   expect_contains(r.output, "example01.png: error[LF503]: the quilt layout is unknown");
-  r = lsfield("import quilt " + quote((dir / "example01.png").string()) + " --grid 4x8 -o " + quote((tmp / "q.lsf").string()));
+  r = lsfield("import quilt " + quote((dir / "example01.png").string()) + " --grid 4x8 -o " +
+              quote((tmp / "q.lsf").string()));
   ASSERT_EQ(r.rc, 0) << r.output;
   r = lsfield("export quilt " + quote((tmp / "q.lsf").string()) + " -o " + quote((tmp / "out.png").string()));
   ASSERT_EQ(r.rc, 0) << r.output;
@@ -278,8 +292,8 @@ TEST(Cli, RealDatasetsEndToEnd) {
   auto hci = lftest::dataset("hci-antinous-9x9-512");
   auto params = lftest::dataset("hci-parameters");
   if (hci && params) {
-    r = lsfield("import hci " + quote(hci->string()) + " --parameters " + quote((*params / "dino.cfg").string()) +
-                " -o " + quote((tmp / "h.lsf").string()));
+    r = lsfield("import hci " + quote(hci->string()) + " --parameters " +
+                quote((*params / "dino.cfg").string()) + " -o " + quote((tmp / "h.lsf").string()));
     ASSERT_EQ(r.rc, 0) << r.output;
     j = nlohmann::json::parse(lsfield("info --json " + quote((tmp / "h.lsf").string())).output);
     EXPECT_EQ(j["encoding"], "rgba8");
@@ -308,7 +322,8 @@ TEST(Cli, HelpIsLaidOutAsTheOtherToolsAndUnknownOptionsGetTheClosest) {
     EXPECT_EQ(r.output.rfind("usage: lsfield info PATH", 0), 0u) << r.output;
     expect_contains(r.output, "\noptions:\n");
     expect_contains(r.output, "  --coverage K ");
-    expect_contains(r.output, "\nexit status: 0 success, 1 the light field has errors, 2 usage or I/O error\n");
+    expect_contains(r.output,
+                    "\nexit status: 0 success, 1 the light field has errors, 2 usage or I/O error\n");
   }
   auto r = lsfield("warp sphere -o x.lsf --raduis 2");
   EXPECT_EQ(r.rc, 2);
@@ -334,9 +349,10 @@ TEST(Cli, HciWithoutParametersSaysWhichDefaultsItUses) {
   ASSERT_EQ(cam, 4);
   auto r = lsfield("import hci " + quote(hci.string()) + " -o " + quote((tmp / "out.lsf").string()));
   EXPECT_EQ(r.rc, 0) << r.output;
-  expect_contains(r.output, hci.string() + ": warning: no parameters.cfg, so the benchmark's usual values are used: "
-                                           "focal_length_mm = 100, sensor_size_mm = 35, baseline_mm = 30, "
-                                           "focus_distance_m = 10, 2x2 cameras");
+  expect_contains(r.output, hci.string() +
+                                ": warning: no parameters.cfg, so the benchmark's usual values are used: "
+                                "focal_length_mm = 100, sensor_size_mm = 35, baseline_mm = 30, "
+                                "focus_distance_m = 10, 2x2 cameras");
   EXPECT_TRUE(fs::exists(tmp / "out.lsf"));
 }
 
@@ -344,14 +360,15 @@ TEST(Cli, HciWithoutParametersSaysWhichDefaultsItUses) {
 // usage error.
 TEST(Cli, WarpCoverageSetsTheTablesPlanes) {
   lftest::TempDir tmp;
-  auto r = lsfield("warp sphere --radius 0.5 --views 2x2 --size 8x8 --coverage 3 -o " + quote((tmp / "w.lsf").string()));
+  auto r = lsfield("warp sphere --radius 0.5 --views 2x2 --size 8x8 --coverage 3 -o " +
+                   quote((tmp / "w.lsf").string()));
   ASSERT_EQ(r.rc, 0) << r.output;
   r = lsfield("info --json " + quote((tmp / "w.lsf").string()));
   ASSERT_EQ(r.rc, 0) << r.output;
   auto j = nlohmann::json::parse(r.output);
-  EXPECT_DOUBLE_EQ(j["st_max"][0].get<double>(), 1.5);   // 3 radii of 0.5
-  EXPECT_DOUBLE_EQ(j["uv_max"][0].get<double>(), 2.4);   // 1.6 * 3 * 0.5
-  EXPECT_DOUBLE_EQ(j["uv_z"].get<double>(), 2.0);        // 4 radii in front, as by default
+  EXPECT_DOUBLE_EQ(j["st_max"][0].get<double>(), 1.5);  // 3 radii of 0.5
+  EXPECT_DOUBLE_EQ(j["uv_max"][0].get<double>(), 2.4);  // 1.6 * 3 * 0.5
+  EXPECT_DOUBLE_EQ(j["uv_z"].get<double>(), 2.0);       // 4 radii in front, as by default
   for (const char* k : {"0.5", "17", "nan"}) {
     r = lsfield(std::string("warp sphere --views 2x2 --size 8x8 --coverage ") + k + " -o " +
                 quote((tmp / "x.lsf").string()));

@@ -39,8 +39,8 @@ double reprojection_error(const lf::LightField& f, const std::vector<float>& dis
   const auto& t = f.geometry().two_plane;
   const int W = f.width(), H = f.height();
   const double b = (t.uv_max.x - t.uv_min.x) / (f.cols() - 1);  // baseline
-  const double px = (t.st_max.x - t.st_min.x) / W;               // st units per pixel
-  const double F = t.uv_z - t.st_z;                              // distance to the st plane
+  const double px = (t.st_max.x - t.st_min.x) / W;              // st units per pixel
+  const double F = t.uv_z - t.st_z;                             // distance to the st plane
   const lf::Vec3 centre{0, 0, t.uv_z};
   lf::Vec3 other{t.uv_min.x + cam_c * b, t.uv_max.y - cam_r * b, t.uv_z};
   double err = 0;
@@ -75,8 +75,9 @@ TEST(Geometry, HciDisparityReprojects) {
     double right = reprojection_error(im.lightfield, disp, c, r, 1);
     double wrong = reprojection_error(im.lightfield, disp, c, r, -1);
     double none = reprojection_error(im.lightfield, disp, c, r, 0);
-    std::printf("camera (%d, %d): mean |error| %.4f with the disparity, %.4f with it negated, %.4f ignoring it\n",
-                c, r, right, wrong, none);
+    std::printf(
+        "camera (%d, %d): mean |error| %.4f with the disparity, %.4f with it negated, %.4f ignoring it\n", c,
+        r, right, wrong, none);
     EXPECT_LT(right, 0.5 * wrong);
     EXPECT_LT(right, 0.5 * none);
     EXPECT_LT(right, 0.03);

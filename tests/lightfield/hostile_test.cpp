@@ -48,10 +48,11 @@ fs::path make_folder(const lftest::TempDir& tmp, const std::string& name) {
 // A 69-byte PNG whose header claims 8192x8192 RGBA pixels (valid chunks and CRCs).
 std::string lying_png() {
   static const unsigned char bytes[] = {
-      0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44, 0x52, 0x00, 0x00,
-      0x20, 0x00, 0x00, 0x00, 0x20, 0x00, 0x08, 0x06, 0x00, 0x00, 0x00, 0x72, 0xaa, 0xca, 0x59, 0x00, 0x00, 0x00,
-      0x0c, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9c, 0x63, 0x60, 0xa0, 0x0c, 0x00, 0x00, 0x00, 0x40, 0x00, 0x01, 0xb7,
-      0x34, 0x7c, 0xef, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+      0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48,
+      0x44, 0x52, 0x00, 0x00, 0x20, 0x00, 0x00, 0x00, 0x20, 0x00, 0x08, 0x06, 0x00, 0x00,
+      0x00, 0x72, 0xaa, 0xca, 0x59, 0x00, 0x00, 0x00, 0x0c, 0x49, 0x44, 0x41, 0x54, 0x78,
+      0x9c, 0x63, 0x60, 0xa0, 0x0c, 0x00, 0x00, 0x00, 0x40, 0x00, 0x01, 0xb7, 0x34, 0x7c,
+      0xef, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
   return std::string(reinterpret_cast<const char*>(bytes), sizeof bytes);
 }
 
@@ -102,7 +103,8 @@ TEST(Hostile, ManifestsThatAreNotRegularFilesAreRefused) {
     fs::create_directories(tmp / "dev");
     fs::create_symlink(target, tmp / "dev" / "lightfield.toml");
     for (const char* cmd : {"info ", "pack "}) {
-      auto r = lsfield(cmd + quote((tmp / "dev").string()) + (std::string(cmd) == "pack " ? " -o " + quote((tmp / "o.lsf").string()) : ""));
+      auto r = lsfield(cmd + quote((tmp / "dev").string()) +
+                       (std::string(cmd) == "pack " ? " -o " + quote((tmp / "o.lsf").string()) : ""));
       EXPECT_EQ(r.rc, 2) << r.output;
       expect_contains(r.output, "cannot read the manifest: is a device, not a regular file");
     }
@@ -142,9 +144,11 @@ TEST(Hostile, ViewsThatAreNotRegularFiles) {
   // `info` checks every view, reports each problem, and fails.
   r = lsfield("info " + quote(f.string()));
   EXPECT_EQ(r.rc, 2) << r.output;
-  expect_contains(r.output, (f / "view_00_01.png").string() + ": error[LF501]: is a FIFO, not a regular file");
+  expect_contains(r.output,
+                  (f / "view_00_01.png").string() + ": error[LF501]: is a FIFO, not a regular file");
   expect_contains(r.output, (f / "view_01_00.png").string() + ": error[LF501]: is a folder, not a file");
-  expect_contains(r.output, (f / "view_01_02.png").string() + ": error[LF501]: is a device, not a regular file");
+  expect_contains(r.output,
+                  (f / "view_01_02.png").string() + ": error[LF501]: is a device, not a regular file");
   expect_contains(r.output, "3 views are missing or bad");
   expect_contains(r.output, "views: [3,2]");
 }
@@ -162,7 +166,8 @@ TEST(Hostile, InfoChecksEveryView) {
   EXPECT_EQ(r.rc, 1) << r.output;
   expect_contains(r.output, (f / "view_01_02.png").string() + ": error[LF202]");
   fs::copy_file(tmp / "f" / "view_00_00.png", f / "view_01_02.png", fs::copy_options::overwrite_existing);
-  EXPECT_EQ(lsfield("synth toy --views 1x1 --size 8x8 --samples 1 -o " + quote((tmp / "small").string())).rc, 0);
+  EXPECT_EQ(lsfield("synth toy --views 1x1 --size 8x8 --samples 1 -o " + quote((tmp / "small").string())).rc,
+            0);
   fs::copy_file(tmp / "small" / "view_00_00.png", f / "view_00_01.png", fs::copy_options::overwrite_existing);
   r = lsfield("info " + quote(f.string()));
   EXPECT_EQ(r.rc, 1) << r.output;
@@ -196,7 +201,8 @@ TEST(Hostile, PackRefusesToOverwriteItsInput) {
   fs::create_symlink(tmp / "a.lsf", tmp / "link.lsf");
   r = lsfield("pack " + quote((tmp / "a.lsf").string()) + " -o " + quote((tmp / "link.lsf").string()));
   EXPECT_EQ(r.rc, 2) << r.output;
-  r = lsfield("import grid " + quote((tmp / "a.lsf").string()) + " --grid 1x1 -o " + quote((tmp / "a.lsf").string()));
+  r = lsfield("import grid " + quote((tmp / "a.lsf").string()) + " --grid 1x1 -o " +
+              quote((tmp / "a.lsf").string()));
   EXPECT_EQ(r.rc, 2) << r.output;
 }
 
@@ -235,8 +241,9 @@ TEST(Hostile, HciParametersThatAreNotRegularFilesAreRefused) {
   ASSERT_GT(camera, 0);
   const fs::path cfg = hci / "parameters.cfg";
   ASSERT_EQ(::mkfifo(cfg.c_str(), 0600), 0);
-  for (const std::string& command : {"info " + quote(hci.string()),
-                                     "import hci " + quote(hci.string()) + " -o " + quote((tmp / "out").string())}) {
+  for (const std::string& command :
+       {"info " + quote(hci.string()),
+        "import hci " + quote(hci.string()) + " -o " + quote((tmp / "out").string())}) {
     auto r = lsfield(command);
     EXPECT_EQ(r.rc, 2) << command << "\n" << r.output;
     expect_contains(r.output, "parameters.cfg: error[LF501]: is a FIFO, not a regular file");
@@ -248,8 +255,8 @@ TEST(Hostile, HciParametersThatAreNotRegularFilesAreRefused) {
   expect_contains(r.output, "parameters.cfg: error[LF501]: is a device, not a regular file");
   fs::remove(cfg);
   fs::create_directory(tmp / "settings");
-  r = lsfield("import hci " + quote(hci.string()) + " --parameters " + quote((tmp / "settings").string()) + " -o " +
-              quote((tmp / "out").string()));
+  r = lsfield("import hci " + quote(hci.string()) + " --parameters " + quote((tmp / "settings").string()) +
+              " -o " + quote((tmp / "out").string()));
   EXPECT_EQ(r.rc, 2) << r.output;
   expect_contains(r.output, "settings: error[LF501]: is a folder, not a file");
   EXPECT_FALSE(fs::exists(tmp / "out"));

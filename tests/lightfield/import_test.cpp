@@ -1,15 +1,15 @@
 // Imports of the real datasets in ../shared/data: geometry and pixels. Pixels are compared with
 // the files as OpenImageIO decodes them (8-bit opaque views are stored as their sRGB bytes).
 
-#include <gtest/gtest.h>
+#include "lightshop/lightfield/import.h"
 
 #include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
 
 #include <cstring>
 
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/image_codec.h"
-#include "lightshop/lightfield/import.h"
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lsf.h"
 #include "test_util.h"
@@ -129,8 +129,10 @@ TEST(ImportHci, AntinousWithParametersCfg) {
 TEST(ImportHci, ParametersThatDisagreeAreAnError) {
   LF_REQUIRE_DATASET(dir, "hci-antinous-9x9-512");
   lftest::TempDir tmp;
-  lftest::write_file(tmp / "p.cfg", "[intrinsics]\nfocal_length_mm = 100\nsensor_size_mm = 35\n"
-                                     "[extrinsics]\nnum_cams_x = 7\nnum_cams_y = 7\nbaseline_mm = -3\nfocus_distance_m = 2\n");
+  lftest::write_file(
+      tmp / "p.cfg",
+      "[intrinsics]\nfocal_length_mm = 100\nsensor_size_mm = 35\n"
+      "[extrinsics]\nnum_cams_x = 7\nnum_cams_y = 7\nbaseline_mm = -3\nfocus_distance_m = 2\n");
   lf::ImportOptions o;
   o.parameters = tmp / "p.cfg";
   std::string message;
@@ -139,7 +141,8 @@ TEST(ImportHci, ParametersThatDisagreeAreAnError) {
   } catch (const lf::Error& e) {
     message = e.what();
   }
-  EXPECT_EQ(message, (tmp / "p.cfg").string() + ":7:1: error[LF402]: `extrinsics.baseline_mm` must be a positive number");
+  EXPECT_EQ(message, (tmp / "p.cfg").string() +
+                         ":7:1: error[LF402]: `extrinsics.baseline_mm` must be a positive number");
 }
 
 namespace {
@@ -166,9 +169,9 @@ TEST(ImportQuilt, LookingGlassOrderAndRoundTrip) {
   EXPECT_EQ(t.st_max.x, 2.0);  // tile aspect 512/256
   int w, h;
   auto rgb = read_rgb8(dir / "example01.png", w, h);
-  expect_view_equals(f, 0, 0, rgb, w, 0, 2048 - 256);       // view 0: bottom-left
-  expect_view_equals(f, 5, 0, rgb, w, 512, 2048 - 512);     // second tile row from the bottom
-  expect_view_equals(f, 31, 0, rgb, w, 1536, 0);            // last view: top-right
+  expect_view_equals(f, 0, 0, rgb, w, 0, 2048 - 256);    // view 0: bottom-left
+  expect_view_equals(f, 5, 0, rgb, w, 512, 2048 - 512);  // second tile row from the bottom
+  expect_view_equals(f, 31, 0, rgb, w, 1536, 0);         // last view: top-right
   // Export and import again: the name carries the layout, the pixels survive.
   lftest::TempDir tmp;
   fs::path written = lf::export_quilt(f, tmp / "q.png");
@@ -200,11 +203,12 @@ TEST(ImportQuilt, ARecordedGeometryThatIsNotFiniteOrDegenerateIsRefused) {
   const std::string good = "uv_min=-1,0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=-2";
   lf::Imported ok = lf::import_quilt(quilt("good", good));
   EXPECT_EQ(ok.lightfield.geometry().two_plane.st_z, -2);
-  for (const std::string& bad : {std::string("uv_min=-1,0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=nan"),
-                                 std::string("uv_min=-1,0 uv_max=1,0 uv_z=0 st_min=1,-1 st_max=1,1 st_z=-2"),
-                                 std::string("uv_min=-1,0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=0"),
-                                 std::string("uv_min=0,0 uv_max=0,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=-2"),
-                                 std::string("cols=2 rows=1")}) {
+  for (const std::string& bad :
+       {std::string("uv_min=-1,0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=nan"),
+        std::string("uv_min=-1,0 uv_max=1,0 uv_z=0 st_min=1,-1 st_max=1,1 st_z=-2"),
+        std::string("uv_min=-1,0 uv_max=1,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=0"),
+        std::string("uv_min=0,0 uv_max=0,0 uv_z=0 st_min=-1,-1 st_max=1,1 st_z=-2"),
+        std::string("cols=2 rows=1")}) {
     SCOPED_TRACE(bad);
     try {
       lf::import_quilt(quilt("bad", bad));
@@ -233,11 +237,15 @@ TEST(ImportGrid, FolderAndTiledImage) {
   fs::remove(tmp / "g" / "lightfield.toml");
   o.pattern = "view_{row:02}_{col:02}.png";
   lf::Imported g = lf::import_grid(tmp / "g", o);
-  EXPECT_EQ(std::memcmp(g.lightfield.payload().data(), im.lightfield.payload().data(), im.lightfield.payload().size()), 0);
+  EXPECT_EQ(std::memcmp(g.lightfield.payload().data(), im.lightfield.payload().data(),
+                        im.lightfield.payload().size()),
+            0);
   // Without a pattern: all images in name order, which is row-major here too.
   o.pattern.clear();
   lf::Imported g2 = lf::import_grid(tmp / "g", o);
-  EXPECT_EQ(std::memcmp(g2.lightfield.payload().data(), im.lightfield.payload().data(), im.lightfield.payload().size()), 0);
+  EXPECT_EQ(std::memcmp(g2.lightfield.payload().data(), im.lightfield.payload().data(),
+                        im.lightfield.payload().size()),
+            0);
 }
 
 namespace {

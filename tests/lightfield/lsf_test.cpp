@@ -1,3 +1,5 @@
+#include "lightshop/lightfield/lsf.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/io.h"
-#include "lightshop/lightfield/lsf.h"
 #include "lightshop/lightfield/synth.h"
 #include "synthetic.h"
 #include "test_util.h"
@@ -190,7 +191,8 @@ TEST(Lsf, MutatedHeadersNeverCrash) {
 TEST(Lsf, APackTruncatedOrRewrittenInUseKeepsTheDataReadAndNeverRaisesASignal) {
   lftest::TempDir tmp;
   const fs::path path = tmp / "in-use.lsf";
-  const lf::LightField original = lightshop::test_support::synthetic("toy", 3, 3, 64, 48).converted(lf::Encoding::rgba8);
+  const lf::LightField original =
+      lightshop::test_support::synthetic("toy", 3, 3, 64, 48).converted(lf::Encoding::rgba8);
   lf::save_lsf(original, path, lf::Encoding::rgba8);
   lf::LightField loaded = lf::load_lsf(path);
   fs::resize_file(path, 4096);  // the payload's pages gone

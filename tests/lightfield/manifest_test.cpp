@@ -1,10 +1,11 @@
+#include "lightshop/lightfield/manifest.h"
+
 #include <gtest/gtest.h>
 
 #include <utility>
 
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/error.h"
-#include "lightshop/lightfield/manifest.h"
 #include "test_util.h"
 
 namespace lf = lightshop::lightfield;
@@ -93,7 +94,8 @@ premultiplied = false
 )";
   lf::Manifest m = lf::parse_manifest(text, "lightfield.toml", true);
   EXPECT_EQ(lf::view_file_name(m, 3, 12), "view_12_03.png");
-  lf::Manifest d = lf::parse_manifest("parameterization = \"two-plane\"\nviews = [2, 3]\nimages = \"a{index}.png\"\n", "x", true);
+  lf::Manifest d = lf::parse_manifest(
+      "parameterization = \"two-plane\"\nviews = [2, 3]\nimages = \"a{index}.png\"\n", "x", true);
   EXPECT_EQ(d.geometry.two_plane.st_z, -1.0);
   EXPECT_EQ(d.geometry.two_plane.uv_min, (lf::Vec2{-1, -1}));
   EXPECT_EQ(lf::view_file_name(d, 1, 2), "a5.png");
@@ -127,15 +129,18 @@ TEST(Manifest, ErrorsNameFileLineAndKey) {
     EXPECT_EQ(error_of(head + text), std::string("lf/lightfield.toml:") + error) << text;
   EXPECT_EQ(error_of(head), "lf/lightfield.toml: error[LF102]: missing key `views`");
   EXPECT_EQ(error_of("views = [2, 2]\n"), "lf/lightfield.toml: error[LF102]: missing key `parameterization`");
-  EXPECT_NE(error_of(head + "views = [2, 2\n").find("lf/lightfield.toml:3:15: error[LF101]"), std::string::npos)
+  EXPECT_NE(error_of(head + "views = [2, 2\n").find("lf/lightfield.toml:3:15: error[LF101]"),
+            std::string::npos)
       << error_of(head + "views = [2, 2\n");
   EXPECT_EQ(error_of("parameterization = \"sphere-plane\"\nimages = \"a{index}.png\"\nviews = [2, 2]\n"),
             "lf/lightfield.toml: error[LF102]: missing key `radius`");
   EXPECT_EQ(error_of(head + "views = [2, 2]\nimages2 = 1\n").substr(0, 25), "lf/lightfield.toml:4:11: ");
   EXPECT_EQ(error_of("parameterization = \"two-plane\"\nviews = [2, 2]\nimages = \"v{row}.png\"\n"),
-            "lf/lightfield.toml:3:10: error[LF104]: `images` must contain {index}, or {row} and {col}, to name each view");
+            "lf/lightfield.toml:3:10: error[LF104]: `images` must contain {index}, or {row} and {col}, to "
+            "name each view");
   EXPECT_EQ(error_of("parameterization = \"two-plane\"\nviews = [2, 2]\nimages = \"v{view}.png\"\n"),
-            "lf/lightfield.toml:3:10: error[LF104]: `images`: unknown placeholder `{view}` (row, col, index, layer)");
+            "lf/lightfield.toml:3:10: error[LF104]: `images`: unknown placeholder `{view}` (row, col, index, "
+            "layer)");
   EXPECT_EQ(error_of("parameterization = \"two-plane\"\nviews = [3, 1]\nimages = \"v{col}.png\"\n"), "");
 }
 

@@ -1,8 +1,9 @@
+#include "lightshop/lightfield/sampler.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "lightshop/lightfield/sampler.h"
 #include "lightshop/lightfield/synth.h"
 #include "synthetic.h"
 #include "test_util.h"
@@ -68,7 +69,8 @@ TEST(Sampler, PlaneOnTheStPlaneRendersExactlyFromAnywhere) {
         lf::Rgba e;
         for (int j = 0; j < 2; ++j)
           for (int i = 0; i < 2; ++i) {
-            int xi = std::clamp(int(x0) + i, 0, f.width() - 1), yi = std::clamp(int(y0) + j, 0, f.height() - 1);
+            int xi = std::clamp(int(x0) + i, 0, f.width() - 1),
+                yi = std::clamp(int(y0) + j, 0, f.height() - 1);
             double w = (i ? fx : 1 - fx) * (j ? fy : 1 - fy);
             lf::Rgba t = f.texel(0, xi, yi);
             e.r += float(w * t.r);
@@ -88,7 +90,8 @@ TEST(Sampler, WrapModesAndDegenerateRays) {
   // Through the st plane outside its rectangle: border is transparent black, clamp the edge.
   lf::Vec3 eye = camera(f, 1, 1);
   lf::Vec3 outside = {5, 0.1, -1};
-  EXPECT_EQ(lf::sample(f, lf::ray_through(eye, outside), lf::Sampling::nearest, lf::Wrap::border), lf::Rgba{});
+  EXPECT_EQ(lf::sample(f, lf::ray_through(eye, outside), lf::Sampling::nearest, lf::Wrap::border),
+            lf::Rgba{});
   lf::Rgba clamped = lf::sample(f, lf::ray_through(eye, outside), lf::Sampling::nearest, lf::Wrap::clamp);
   EXPECT_EQ(clamped, f.texel(f.layer_index(1, 1), 7, 3));
   // Repeat: one st period to the right is the same texel.
@@ -96,7 +99,8 @@ TEST(Sampler, WrapModesAndDegenerateRays) {
   EXPECT_EQ(lf::sample(f, lf::ray_through(eye, q), lf::Sampling::nearest, lf::Wrap::repeat),
             lf::sample(f, lf::ray_through(eye, p), lf::Sampling::nearest, lf::Wrap::repeat));
   // Eye outside the camera rectangle with border: no views, transparent black.
-  EXPECT_EQ(lf::sample(f, lf::ray_through({3, 0, 0}, p), lf::Sampling::quadralinear, lf::Wrap::border), lf::Rgba{});
+  EXPECT_EQ(lf::sample(f, lf::ray_through({3, 0, 0}, p), lf::Sampling::quadralinear, lf::Wrap::border),
+            lf::Rgba{});
   // Huge coordinates stay finite and harmless.
   lf::Rgba huge = lf::sample(f, {{1e300, 1e300, 0}, {1, 1, 1e-300}});
   EXPECT_TRUE(std::isfinite(huge.r));
@@ -110,7 +114,8 @@ TEST(Sampler, QuadralinearBlendsNeighbouringViews) {
     lf::Vec3 p = st_point(f, x, 7);
     lf::Rgba got = lf::sample(f, lf::ray_through(mid, p));
     lf::Rgba ta = f.texel(f.layer_index(0, 1), x, 7), tb = f.texel(f.layer_index(1, 1), x, 7);
-    expect_near(got, {(ta.r + tb.r) / 2, (ta.g + tb.g) / 2, (ta.b + tb.b) / 2, (ta.a + tb.a) / 2}, 1e-5f, "mid");
+    expect_near(got, {(ta.r + tb.r) / 2, (ta.g + tb.g) / 2, (ta.b + tb.b) / 2, (ta.a + tb.a) / 2}, 1e-5f,
+                "mid");
   }
 }
 
@@ -123,7 +128,8 @@ TEST(Sampler, SpherePlanePinholeAtACameraReturnsItsView) {
       for (int y = 0; y < 16; y += 3)
         for (int x = 0; x < 16; x += 3) {
           double a = ((x + 0.5) / 16 - 0.5) * s.image_extent.x, b = (0.5 - (y + 0.5) / 16) * s.image_extent.y;
-          lf::Vec3 target = {s.center.x + a * cam.right.x + b * cam.up.x, s.center.y + a * cam.right.y + b * cam.up.y,
+          lf::Vec3 target = {s.center.x + a * cam.right.x + b * cam.up.x,
+                             s.center.y + a * cam.right.y + b * cam.up.y,
                              s.center.z + a * cam.right.z + b * cam.up.z};
           lf::Ray ray = lf::ray_through(cam.position, target);
           lf::Rgba want = f.texel(f.layer_index(c, r), x, y);

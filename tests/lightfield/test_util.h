@@ -39,10 +39,10 @@ inline std::optional<fs::path> dataset(const std::string& name) {
   return *d / name;
 }
 
-#define LF_REQUIRE_DATASET(var, name)                                                      \
-  auto var##_opt = ::lftest::dataset(name);                                                \
-  if (!var##_opt) GTEST_SKIP() << "dataset " << name                                       \
-                               << " not found (set LIGHTSHOP_DATA or put it in ../shared/data)"; \
+#define LF_REQUIRE_DATASET(var, name)                                                                    \
+  auto var##_opt = ::lftest::dataset(name);                                                              \
+  if (!var##_opt)                                                                                        \
+    GTEST_SKIP() << "dataset " << name << " not found (set LIGHTSHOP_DATA or put it in ../shared/data)"; \
   const std::filesystem::path var = *var##_opt
 
 // A fresh scratch folder per test, removed afterwards.

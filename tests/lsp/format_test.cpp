@@ -1,12 +1,13 @@
 // The formatter (compiler/src/format.cpp): its layout rules, that it keeps comments, that it is
 // idempotent and keeps every token, and that a file that does not lex is left alone.
+#include "lightshop/compiler/format.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "lightshop/compiler/format.h"
 #include "lightshop/compiler/tokens.h"
 
 namespace lightshop::compiler {
@@ -34,8 +35,9 @@ TEST(Format, BracesIndentationAndSpacing) {
 }
 
 TEST(Format, AFunctionsBodyOpensOnTheLineAfterItsSignatureAsInTheExamples) {
-  expect_format("LtColor main(LtVec2 p) {\n  if (p.x > 0) {\n    return LtColor(1);\n  }\n  return LtColor(0);\n}\n",
-                "LtColor main(LtVec2 p)\n{\n  if (p.x > 0) {\n    return LtColor(1);\n  }\n  return LtColor(0);\n}\n");
+  expect_format(
+      "LtColor main(LtVec2 p) {\n  if (p.x > 0) {\n    return LtColor(1);\n  }\n  return LtColor(0);\n}\n",
+      "LtColor main(LtVec2 p)\n{\n  if (p.x > 0) {\n    return LtColor(1);\n  }\n  return LtColor(0);\n}\n");
   // Every example is laid out so already: formatting it changes nothing.
   namespace fs = std::filesystem;
   int checked = 0;
@@ -64,14 +66,18 @@ TEST(Format, UnaryAndBinaryOperators) {
 }
 
 TEST(Format, ElseChainsAndStructs) {
-  expect_format("void f(){if(a){x=1;}\nelse if(b){x=2;}else{x=3;}}",
-                "void f()\n{\n  if (a) {\n    x = 1;\n  } else if (b) {\n    x = 2;\n  } else {\n    x = 3;\n  }\n}\n");
+  expect_format(
+      "void f(){if(a){x=1;}\nelse if(b){x=2;}else{x=3;}}",
+      "void f()\n{\n  if (a) {\n    x = 1;\n  } else if (b) {\n    x = 2;\n  } else {\n    x = 3;\n  }\n}\n");
   expect_format("struct S{LtFloat a;LtRay r;};", "struct S {\n  LtFloat a;\n  LtRay r;\n};\n");
 }
 
 TEST(Format, CommentsAreKept) {
-  expect_format("// lightshop: scene=scene.toml\nuniform LtFloat s=0.25;   // step\n/* block\n   comment */\nvoid f(){ // opens\n  // inside\n  x=1; /* trailing */\n}\n",
-                "// lightshop: scene=scene.toml\nuniform LtFloat s = 0.25; // step\n/* block\n   comment */\nvoid f()\n{ // opens\n  // inside\n  x = 1; /* trailing */\n}\n");
+  expect_format(
+      "// lightshop: scene=scene.toml\nuniform LtFloat s=0.25;   // step\n/* block\n   comment */\nvoid f(){ "
+      "// opens\n  // inside\n  x=1; /* trailing */\n}\n",
+      "// lightshop: scene=scene.toml\nuniform LtFloat s = 0.25; // step\n/* block\n   comment */\nvoid "
+      "f()\n{ // opens\n  // inside\n  x = 1; /* trailing */\n}\n");
 }
 
 TEST(Format, BlankLinesCollapseToOne) {
@@ -80,8 +86,7 @@ TEST(Format, BlankLinesCollapseToOne) {
 }
 
 TEST(Format, ContinuationLinesAreKept) {
-  expect_format("void f() {\n  col = LiOver(a,\n b);\n}\n",
-                "void f()\n{\n  col = LiOver(a,\n      b);\n}\n");
+  expect_format("void f() {\n  col = LiOver(a,\n b);\n}\n", "void f()\n{\n  col = LiOver(a,\n      b);\n}\n");
 }
 
 TEST(Format, LexicalErrorsLeaveTheTextAlone) {

@@ -59,13 +59,13 @@ TEST(Framing, MalformedHeadersAreSkipped) {
 TEST(Framing, RecoversAfterEveryKindOfBrokenMessage) {
   const std::string good = frame("{\"id\":1}") + frame("{\"method\":\"exit\"}");
   const std::string cases[] = {
-      "Content-Length: abc\r\n\r\n{\"id\":0}",                         // bad
-      "Content-Type: x\r\n\r\n{\"id\":0}",                             // missing
-      "Content-Length: 9\r\nContent-Length: 20\r\n\r\n{\"id\":0}",      // duplicated, different
+      "Content-Length: abc\r\n\r\n{\"id\":0}",                      // bad
+      "Content-Type: x\r\n\r\n{\"id\":0}",                          // missing
+      "Content-Length: 9\r\nContent-Length: 20\r\n\r\n{\"id\":0}",  // duplicated, different
       "Content-Length: 3\r\n\r\n{\"id\":0, \"long\": \"a body longer than it says\"}",  // body too long
-      "Content-Length: 99999999999999\r\n\r\n{}",                       // over the limit
-      std::string(20000, 'x') + "\r\n\r\n",                              // a header line too long
-      "{\"no\": \"header at all\"}",                                      // a body without a header
+      "Content-Length: 99999999999999\r\n\r\n{}",                                       // over the limit
+      std::string(20000, 'x') + "\r\n\r\n",  // a header line too long
+      "{\"no\": \"header at all\"}",         // a body without a header
   };
   for (const std::string& broken : cases) {
     SCOPED_TRACE(broken.substr(0, 60));
@@ -76,8 +76,10 @@ TEST(Framing, RecoversAfterEveryKindOfBrokenMessage) {
     for (;;) {
       ReadResult r = reader.read();
       if (r.status == ReadStatus::EndOfStream) break;
-      if (r.status == ReadStatus::Malformed) ++malformed;
-      else bodies.push_back(r.body);
+      if (r.status == ReadStatus::Malformed)
+        ++malformed;
+      else
+        bodies.push_back(r.body);
     }
     EXPECT_GE(malformed + (bodies.size() == 4 ? 1 : 0), 1) << "the broken message is reported";
     ASSERT_GE(bodies.size(), 3u);
@@ -163,7 +165,7 @@ TEST(LineIndex, Utf16Columns) {
   EXPECT_EQ(index.position(9), (Position{0, 4}));
   EXPECT_EQ(index.position(10), (Position{0, 5}));
   EXPECT_EQ(index.offset(Position{0, 4}), 9u);
-  EXPECT_EQ(index.offset(Position{0, 3}), 5u);  // inside the surrogate pair: the code point start
+  EXPECT_EQ(index.offset(Position{0, 3}), 5u);     // inside the surrogate pair: the code point start
   EXPECT_EQ(index.position(3), (Position{0, 1}));  // inside "€": its start
   EXPECT_EQ(utf16_length(text), 6u);
 }
@@ -174,7 +176,9 @@ TEST(LineIndex, Clamping) {
   EXPECT_EQ(index.offset(Position{0, 99}), 3u);
   EXPECT_EQ(index.offset(Position{7, 0}), 6u);
   EXPECT_EQ(index.position(100), (Position{1, 2}));
-  std::string bad = "a\xff\xfe" "b";
+  std::string bad =
+      "a\xff\xfe"
+      "b";
   LineIndex bad_index(bad);
   EXPECT_EQ(bad_index.position(4), (Position{0, 4}));
 }
@@ -182,9 +186,9 @@ TEST(LineIndex, Clamping) {
 TEST(DocumentStore, IncrementalEdits) {
   DocumentStore store;
   store.open("file:///a.lsl", "lightshop", 1, "LtFloat x;\nLtFloat y;\n");
-  Document* doc = store.change("file:///a.lsl", 2,
-                               {TextChange{Range{{0, 8}, {0, 9}}, "width"},
-                                TextChange{Range{{1, 0}, {1, 0}}, "const "}});
+  Document* doc =
+      store.change("file:///a.lsl", 2,
+                   {TextChange{Range{{0, 8}, {0, 9}}, "width"}, TextChange{Range{{1, 0}, {1, 0}}, "const "}});
   ASSERT_NE(doc, nullptr);
   EXPECT_EQ(doc->text(), "LtFloat width;\nconst LtFloat y;\n");
   EXPECT_EQ(doc->version(), 2);

@@ -7,19 +7,18 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <chrono>
 #include <filesystem>
-#include <random>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "lightshop/compiler/format.h"
 #include "lightshop/compiler/tokens.h"
@@ -100,9 +99,11 @@ void type_in(const fs::path& file) {
   request("initialize", {{"capabilities", json::object()}});
   server.handle({{"jsonrpc", "2.0"}, {"method", "initialized"}, {"params", json::object()}});
   std::string uri = lightshop::lsp::path_to_uri(fs::absolute(file).string());
-  server.handle({{"jsonrpc", "2.0"},
-                 {"method", "textDocument/didOpen"},
-                 {"params", {{"textDocument", {{"uri", uri}, {"languageId", "lightshop"}, {"version", 0}, {"text", ""}}}}}});
+  server.handle(
+      {{"jsonrpc", "2.0"},
+       {"method", "textDocument/didOpen"},
+       {"params",
+        {{"textDocument", {{"uri", uri}, {"languageId", "lightshop"}, {"version", 0}, {"text", ""}}}}}});
   std::string typed;
   int version = 0;
   for (size_t i = 0; i < text.size();) {
@@ -130,7 +131,8 @@ void type_in(const fs::path& file) {
     request("textDocument/definition", {{"textDocument", doc}, {"position", cursor}});
     // The heavier whole-document requests on every few characters and at the end.
     if (i % 7 == 0 || i == text.size()) {
-      request("textDocument/references", {{"textDocument", doc}, {"position", cursor}, {"context", {{"includeDeclaration", true}}}});
+      request("textDocument/references",
+              {{"textDocument", doc}, {"position", cursor}, {"context", {{"includeDeclaration", true}}}});
       request("textDocument/prepareRename", {{"textDocument", doc}, {"position", cursor}});
       request("textDocument/rename", {{"textDocument", doc}, {"position", cursor}, {"newName", "renamed"}});
       request("textDocument/documentSymbol", {{"textDocument", doc}});
@@ -169,7 +171,8 @@ void type_in(const fs::path& file) {
     request("textDocument/signatureHelp", {{"textDocument", doc}, {"position", cursor}});
     request("textDocument/semanticTokens/full", {{"textDocument", doc}});
     request("textDocument/documentSymbol", {{"textDocument", doc}});
-    request("textDocument/codeAction", {{"textDocument", doc}, {"range", {{"start", cursor}, {"end", cursor}}}});
+    request("textDocument/codeAction",
+            {{"textDocument", doc}, {"range", {{"start", cursor}, {"end", cursor}}}});
     check_formatter(current, broken);
   }
   // Back to the whole program for the hovers below.
@@ -180,7 +183,8 @@ void type_in(const fs::path& file) {
   lightshop::lsp::LineIndex index(text);
   for (uint32_t o = 0; o < text.size(); o += 3) {
     lightshop::lsp::Position p = index.position(o);
-    request("textDocument/hover", {{"textDocument", {{"uri", uri}}}, {"position", {{"line", p.line}, {"character", p.character}}}});
+    request("textDocument/hover",
+            {{"textDocument", {{"uri", uri}}}, {"position", {{"line", p.line}, {"character", p.character}}}});
   }
 }
 

@@ -22,11 +22,10 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "lightshop/lsp/line_index.h"
 #include "lightshop/lsp/server.h"
@@ -36,9 +35,9 @@
 #endif
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 using lightshop::lsp::LineIndex;
 using lightshop::lsp::Position;
+using nlohmann::json;
 
 namespace {
 
@@ -153,8 +152,12 @@ int run(const fs::path& path, bool update) {
 
   bool init = sections.empty() || sections.front().kind != "noinit";
   if (init) {
-    server.handle({{"jsonrpc", "2.0"}, {"id", 0}, {"method", "initialize"},
-                   {"params", {{"capabilities", json::object()}, {"rootUri", lightshop::lsp::path_to_uri(root_text)}}}});
+    server.handle(
+        {{"jsonrpc", "2.0"},
+         {"id", 0},
+         {"method", "initialize"},
+         {"params",
+          {{"capabilities", json::object()}, {"rootUri", lightshop::lsp::path_to_uri(root_text)}}}});
     server.handle({{"jsonrpc", "2.0"}, {"method", "initialized"}, {"params", json::object()}});
     sent.clear();
   }
@@ -162,9 +165,7 @@ int run(const fs::path& path, bool update) {
   std::map<std::string, Position> markers;
   int failures = 0;
   std::string rewritten = preamble;
-  auto normalise = [&](const json& m) {
-    return json::parse(replace_all(m.dump(), root_text, "$ROOT"));
-  };
+  auto normalise = [&](const json& m) { return json::parse(replace_all(m.dump(), root_text, "$ROOT")); };
   for (size_t i = 0; i < sections.size(); ++i) {
     Section& s = sections[i];
     std::string header = "%% " + s.kind + (s.arg.empty() ? "" : " " + s.arg);
@@ -180,18 +181,20 @@ int run(const fs::path& path, bool update) {
         std::string language = file.extension() == ".toml" ? "toml" : "lightshop";
         server.handle({{"jsonrpc", "2.0"},
                        {"method", "textDocument/didOpen"},
-                       {"params", {{"textDocument", {{"uri", lightshop::lsp::path_to_uri(file.string())},
-                                                     {"languageId", language},
-                                                     {"version", 1},
-                                                     {"text", text}}}}}});
+                       {"params",
+                        {{"textDocument",
+                          {{"uri", lightshop::lsp::path_to_uri(file.string())},
+                           {"languageId", language},
+                           {"version", 1},
+                           {"text", text}}}}}});
       }
       rewritten += header + "\n" + s.body;
     } else if (s.kind == "send") {
       std::string body = s.body;
       for (const auto& [name, pos] : markers)
         body = replace_all(body, "$pos(" + name + ")",
-                           "{\"line\":" + std::to_string(pos.line) + ",\"character\":" +
-                               std::to_string(pos.character) + "}");
+                           "{\"line\":" + std::to_string(pos.line) +
+                               ",\"character\":" + std::to_string(pos.character) + "}");
       for (size_t at = body.find("$uri("); at != std::string::npos; at = body.find("$uri(")) {
         size_t end = body.find(')', at);
         std::string name = body.substr(at + 5, end - at - 5);

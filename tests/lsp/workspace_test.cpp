@@ -1,12 +1,13 @@
 // How a shader finds its scene (docs/editors.md): the first-line directive, else scene.toml
 // beside it, else none.
+#include "lightshop/lsp/workspace.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "lightshop/lsp/document_store.h"
-#include "lightshop/lsp/workspace.h"
 
 namespace lightshop::lsp {
 namespace {
@@ -14,13 +15,15 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(FindScene, Directive) {
-  auto s = find_scene("// lightshop: scene=../scenes/toy.toml\nLtColor main", std::string("/work/shaders/a.lsl"));
+  auto s =
+      find_scene("// lightshop: scene=../scenes/toy.toml\nLtColor main", std::string("/work/shaders/a.lsl"));
   ASSERT_TRUE(s);
   EXPECT_TRUE(s->from_directive);
   EXPECT_EQ(s->path, fs::path("/work/scenes/toy.toml"));
   EXPECT_EQ(s->directive_begin, 0u);
   EXPECT_EQ(s->directive_end, 38u);
-  EXPECT_EQ(std::string("// lightshop: scene=../scenes/toy.toml").substr(s->path_begin, s->path_end - s->path_begin),
+  EXPECT_EQ(std::string("// lightshop: scene=../scenes/toy.toml")
+                .substr(s->path_begin, s->path_end - s->path_begin),
             "../scenes/toy.toml");
 }
 

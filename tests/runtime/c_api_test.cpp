@@ -66,10 +66,22 @@ scene::Mat4 translation(double x, double y, double z) {
 // Rodrigues' rotation of `degrees` about the unit axis (x, y, z), row-major.
 scene::Mat4 rotation(double degrees, double x, double y, double z) {
   const double a = degrees * kPi / 180, c = std::cos(a), s = std::sin(a), t = 1 - c;
-  return {t * x * x + c,     t * x * y - s * z, t * x * z + s * y, 0,
-          t * x * y + s * z, t * y * y + c,     t * y * z - s * x, 0,
-          t * x * z - s * y, t * y * z + s * x, t * z * z + c,     0,
-          0,                 0,                 0,                 1};
+  return {t * x * x + c,
+          t * x * y - s * z,
+          t * x * z + s * y,
+          0,
+          t * x * y + s * z,
+          t * y * y + c,
+          t * y * z - s * x,
+          0,
+          t * x * z - s * y,
+          t * y * z + s * x,
+          t * z * z + c,
+          0,
+          0,
+          0,
+          0,
+          1};
 }
 
 scene::Mat4 scaling(double x, double y, double z) {
@@ -78,8 +90,12 @@ scene::Mat4 scaling(double x, double y, double z) {
   return m;
 }
 
-int set_cam(const char* name, std::vector<float> v) { return LiAttributeCam(0, name, v.data(), static_cast<int>(v.size())); }
-int set_lf(const char* name, std::vector<float> v) { return LiAttributeLF(0, name, v.data(), static_cast<int>(v.size())); }
+int set_cam(const char* name, std::vector<float> v) {
+  return LiAttributeCam(0, name, v.data(), static_cast<int>(v.size()));
+}
+int set_lf(const char* name, std::vector<float> v) {
+  return LiAttributeLF(0, name, v.data(), static_cast<int>(v.size()));
+}
 
 // The two base cameras: look-at and image-plane, both with a lens.
 void look_at_base(Model& m) {
@@ -116,10 +132,22 @@ void image_plane_base(Model& m) {
 // corners are eye + (±n·aspect, ±n, −n).
 std::vector<float> inverse_view_projection(scene::Vec3 eye, double aspect, double n, double f) {
   // P⁻¹ of the GL perspective matrix (tan(fov/2) = 1), then the view's inverse (a translation).
-  scene::Mat4 p_inv = {aspect, 0, 0, 0,  //
-                       0, 1, 0, 0,       //
-                       0, 0, 0, -1,      //
-                       0, 0, -(f - n) / (2 * f * n), (f + n) / (2 * f * n)};
+  scene::Mat4 p_inv = {aspect,
+                       0,
+                       0,
+                       0,  //
+                       0,
+                       1,
+                       0,
+                       0,  //
+                       0,
+                       0,
+                       0,
+                       -1,  //
+                       0,
+                       0,
+                       -(f - n) / (2 * f * n),
+                       (f + n) / (2 * f * n)};
   scene::Mat4 m = scene::multiply(translation(eye[0], eye[1], eye[2]), p_inv);
   std::vector<float> column_major(16);
   for (int row = 0; row < 4; ++row)
@@ -129,9 +157,9 @@ std::vector<float> inverse_view_projection(scene::Vec3 eye, double aspect, doubl
 
 struct Case {
   const char* attribute;
-  std::function<void(Model&)> base;      // sets the base scene through the API and in the model
-  std::function<void(Model&)> change;    // one change of the attribute, through the API and in the model
-  std::function<void(Model&)> restore;   // back to the base value (absolute attributes)
+  std::function<void(Model&)> base;     // sets the base scene through the API and in the model
+  std::function<void(Model&)> change;   // one change of the attribute, through the API and in the model
+  std::function<void(Model&)> restore;  // back to the base value (absolute attributes)
 };
 
 std::vector<Case> cases() {
@@ -165,7 +193,8 @@ std::vector<Case> cases() {
   std::vector<Case> all = {
       // Look-at cameras.
       {"eye", look_at_base, cam3("eye", &C::eye, {-0.15, 0.05, 1.1}), cam3("eye", &C::eye, {0.2, 0.1, 1.0})},
-      {"target", look_at_base, cam3("target", &C::target, {0.15, -0.1, -1.0}), cam3("target", &C::target, {0, 0, -1})},
+      {"target", look_at_base, cam3("target", &C::target, {0.15, -0.1, -1.0}),
+       cam3("target", &C::target, {0, 0, -1})},
       {"up (look-at)", look_at_base,
        [](Model& m) {
          ASSERT_EQ(set_cam("up", {0.3f, 1.0f, 0.0f}), 0) << LiGetError();
@@ -184,9 +213,12 @@ std::vector<Case> cases() {
        cam3("position", &C::position, {0.1, 0.0, 1.0})},
       {"lower_left", image_plane_base, cam3("lower_left", &C::lower_left, {-0.8, -1.1, -1.0}),
        cam3("lower_left", &C::lower_left, {-1, -1, -1})},
-      {"right", image_plane_base, cam3("right", &C::right, {1.6, 0.2, 0.0}), cam3("right", &C::right, {2, 0, 0})},
-      {"up (image plane)", image_plane_base, cam3("up", &C::up, {0.0, 1.5, 0.1}), cam3("up", &C::up, {0, 2, 0})},
-      {"lens_width", image_plane_base, cam1("lens_width", &C::lens_width, 1.2), cam1("lens_width", &C::lens_width, 0.2)},
+      {"right", image_plane_base, cam3("right", &C::right, {1.6, 0.2, 0.0}),
+       cam3("right", &C::right, {2, 0, 0})},
+      {"up (image plane)", image_plane_base, cam3("up", &C::up, {0.0, 1.5, 0.1}),
+       cam3("up", &C::up, {0, 2, 0})},
+      {"lens_width", image_plane_base, cam1("lens_width", &C::lens_width, 1.2),
+       cam1("lens_width", &C::lens_width, 0.2)},
       {"lens_height", image_plane_base, cam1("lens_height", &C::lens_height, 1.2),
        cam1("lens_height", &C::lens_height, 0.2)},
       {"focal_distance", image_plane_base, cam_opt("focal_distance", &C::focal_distance, 1.4),
@@ -194,7 +226,8 @@ std::vector<Case> cases() {
       {"inverse_view_projection", image_plane_base,
        [](Model& m) {
          const double aspect = double(HostTarget::W) / HostTarget::H, n = 0.5;
-         ASSERT_EQ(set_cam("inverse_view_projection", inverse_view_projection({0.1, 0.0, 1.0}, aspect, n, 10)), 0)
+         ASSERT_EQ(
+             set_cam("inverse_view_projection", inverse_view_projection({0.1, 0.0, 1.0}, aspect, n, 10)), 0)
              << LiGetError();
          m.camera.lower_left = {0.1 - n * aspect, -n, 1.0 - n};
          m.camera.right = {2 * n * aspect, 0, 0};
@@ -209,8 +242,8 @@ std::vector<Case> cases() {
          m.camera.up = {0, 2, 0};
        }},
       // Light fields. The base transform is the identity, which the runtime specialises for.
-      {"transform", look_at_base, lf_transform(scene::multiply(translation(0.1, -0.05, -0.2), rotation(10, 0, 0, 1))),
-       identity},
+      {"transform", look_at_base,
+       lf_transform(scene::multiply(translation(0.1, -0.05, -0.2), rotation(10, 0, 0, 1))), identity},
       {"translate", look_at_base,
        [](Model& m) {
          ASSERT_EQ(set_lf("translate", {0.15f, -0.05f, 0.2f}), 0) << LiGetError();
@@ -221,7 +254,8 @@ std::vector<Case> cases() {
        [](Model& m) {
          ASSERT_EQ(set_lf("rotate", {0.0f, 8.0f, 12.0f}), 0) << LiGetError();
          // R = Rz · Ry · Rx (docs/scene-format.md).
-         m.transform = scene::multiply(scene::multiply(rotation(12, 0, 0, 1), rotation(8, 0, 1, 0)), m.transform);
+         m.transform =
+             scene::multiply(scene::multiply(rotation(12, 0, 0, 1), rotation(8, 0, 1, 0)), m.transform);
        },
        identity},
       {"rotate (angle, axis)", look_at_base,
@@ -320,7 +354,8 @@ TEST_P(CApiAttribute, TakesEffectAtTheNextDrawWheneverItIsSet) {
     draw_and_check("first draw");
     c.change(m);
     // The change must be visible at all, or the test could not fail.
-    ASSERT_GT(max_difference(expected(m, field, W, H), base), 0.05) << "the change does not show in the image";
+    ASSERT_GT(max_difference(expected(m, field, W, H), base), 0.05)
+        << "the change does not show in the image";
     draw_and_check("after a change between draws");
     ASSERT_EQ(LiProgram(kLensProgram), 0) << LiGetError();
     draw_and_check("after LiProgram again");
@@ -337,8 +372,10 @@ INSTANTIATE_TEST_SUITE_P(Attributes, CApiAttribute, ::testing::Range<size_t>(0, 
                          [](const ::testing::TestParamInfo<size_t>& param) {
                            std::string name;
                            for (char ch : std::string(cases()[param.param].attribute))
-                             if (std::isalnum(static_cast<unsigned char>(ch))) name += ch;
-                             else if (!name.empty() && name.back() != '_') name += '_';
+                             if (std::isalnum(static_cast<unsigned char>(ch)))
+                               name += ch;
+                             else if (!name.empty() && name.back() != '_')
+                               name += '_';
                            while (!name.empty() && name.back() == '_') name.pop_back();
                            return name;
                          });
@@ -444,14 +481,16 @@ TEST_F(CApi, LoopsThatDoNotFinishAreReportedInTheHostsFramebuffer) {
   EXPECT_NE(error.find("<program>:4:3"), std::string::npos) << error;
   EXPECT_NE(error.find("did not finish within 100000 iterations"), std::string::npos) << error;
   // 18 × 20 pixels; the first read is in row 39 from the bottom, the top one.
-  EXPECT_NE(error.find("at 360 of 1920 pixels; the first at x=30, y=39 from the lower left"), std::string::npos)
+  EXPECT_NE(error.find("at 360 of 1920 pixels; the first at x=30, y=39 from the lower left"),
+            std::string::npos)
       << error;
 
   // Only the rectangle's pixels count: columns 30–39 of rows 20–29; the first read is row 29.
   target.clear();
   EXPECT_NE(LiDraw(0, 0, 40, 30, 0.0f), 0);
   error = LiGetError();
-  EXPECT_NE(error.find("at 100 of 1200 pixels; the first at x=30, y=29 from the lower left"), std::string::npos)
+  EXPECT_NE(error.find("at 100 of 1200 pixels; the first at x=30, y=29 from the lower left"),
+            std::string::npos)
       << error;
 
   // Outside the stopping pixels, the same program draws and reports nothing.
@@ -488,7 +527,8 @@ TEST_F(CApi, LiUniformRefusesWhatLsrenderSetRefuses) {
   }
   const float two = 2;
   EXPECT_EQ(LiUniform("counts", &two, 1), -1);
-  EXPECT_NE(std::string(LiGetError()).find("error[R0101]: the program has no uniform `counts` (it declares: count)"),
+  EXPECT_NE(std::string(LiGetError())
+                .find("error[R0101]: the program has no uniform `counts` (it declares: count)"),
             std::string::npos)
       << LiGetError();
   ASSERT_EQ(LiUniform("count", &two, 1), 0) << LiGetError();

@@ -3,14 +3,14 @@
 // standard-library snippets the way docs/glsl-interface.md describes (so these tests exercise the
 // runtime and the snippets without depending on the compiler), scenes built in code, and image
 // comparisons.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/lightfield.h"
@@ -187,12 +187,16 @@ inline lf::LightField pattern_lightfield(int cols, int rows, int w, int h) {
   return l;
 }
 
-inline lf::Ray to_lf(const scene::Vec3& p, const scene::Vec3& d) { return {{p[0], p[1], p[2]}, {d[0], d[1], d[2]}}; }
+inline lf::Ray to_lf(const scene::Vec3& p, const scene::Vec3& d) {
+  return {{p[0], p[1], p[2]}, {d[0], d[1], d[2]}};
+}
 
 // The camera ray of docs/scene-format.md, computed independently of camera.glsl (double precision).
-inline lf::Ray camera_ray(const scene::CameraFrame& f, double px, double py, int width, int height, double a = 0,
-                          double b = 0) {
-  auto add = [](scene::Vec3 x, scene::Vec3 y, double s) { return scene::Vec3{x[0] + s * y[0], x[1] + s * y[1], x[2] + s * y[2]}; };
+inline lf::Ray camera_ray(const scene::CameraFrame& f, double px, double py, int width, int height,
+                          double a = 0, double b = 0) {
+  auto add = [](scene::Vec3 x, scene::Vec3 y, double s) {
+    return scene::Vec3{x[0] + s * y[0], x[1] + s * y[1], x[2] + s * y[2]};
+  };
   auto len = [](scene::Vec3 x) { return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]); };
   scene::Vec3 P = add(add(f.lower_left, f.right, px / width), f.up, py / height);
   scene::Vec3 n{f.right[1] * f.up[2] - f.right[2] * f.up[1], f.right[2] * f.up[0] - f.right[0] * f.up[2],
@@ -201,7 +205,8 @@ inline lf::Ray camera_ray(const scene::CameraFrame& f, double px, double py, int
   scene::Vec3 toP = add(P, f.position, -1);
   double image_distance = std::abs((toP[0] * n[0] + toP[1] * n[1] + toP[2] * n[2]) / nl);
   scene::Vec3 F = add(f.position, toP, f.focal_distance / image_distance);
-  scene::Vec3 L = add(add(f.position, f.right, a * f.lens_width / 2 / len(f.right)), f.up, b * f.lens_height / 2 / len(f.up));
+  scene::Vec3 L = add(add(f.position, f.right, a * f.lens_width / 2 / len(f.right)), f.up,
+                      b * f.lens_height / 2 / len(f.up));
   scene::Vec3 d = add(F, L, -1);
   double dl = len(d);
   return to_lf(L, {d[0] / dl, d[1] / dl, d[2] / dl});

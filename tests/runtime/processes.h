@@ -89,9 +89,10 @@ class VirtualDisplay {
   explicit VirtualDisplay(const std::string& screen = "1280x800x24") {
     int fds[2];
     if (pipe(fds) != 0) return;
-    server_ = std::make_unique<ChildProcess>(
-        std::vector<std::string>{"Xvfb", "-displayfd", std::to_string(fds[1]), "-nolisten", "tcp", "-screen", "0", screen},
-        std::vector<std::string>{}, "/dev/null", fds[1]);
+    server_ =
+        std::make_unique<ChildProcess>(std::vector<std::string>{"Xvfb", "-displayfd", std::to_string(fds[1]),
+                                                                "-nolisten", "tcp", "-screen", "0", screen},
+                                       std::vector<std::string>{}, "/dev/null", fds[1]);
     close(fds[1]);
     std::string number;
     char c = 0;

@@ -9,10 +9,10 @@
 #include <functional>
 
 #include "harness.h"
-#include "lightshop/runtime/accumulate.h"
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/sampler.h"
 #include "lightshop/lightfield/synth.h"
+#include "lightshop/runtime/accumulate.h"
 #include "synthetic.h"
 
 namespace lightshop::test {
@@ -28,12 +28,14 @@ std::string lens_loop(int n) {
          "; ++j)\n    for (int i = 0; i < " + std::to_string(n) + "; ++i) {\n      vec2 l = " +
          (n == 1 ? std::string("vec2(0.0)")
                  : "vec2(-1.0) + 2.0 * vec2(float(i), float(j)) / " + std::to_string(n - 1) + ".0") +
-         ";\n      c += ls_sample_lf_0(ls_get_ray(0, pixel, l));\n    }\n  return c / " + std::to_string(n * n) +
-         ".0;\n}\n";
+         ";\n      c += ls_sample_lf_0(ls_get_ray(0, pixel, l));\n    }\n  return c / " +
+         std::to_string(n * n) + ".0;\n}\n";
 }
 
-scene::Scene one_lightfield_scene(const scene::Camera& camera, scene::Sampling sampling = scene::Sampling::Quadralinear,
-                                  scene::Wrap wrap = scene::Wrap::Border, scene::Mat4 transform = scene::identity()) {
+scene::Scene one_lightfield_scene(const scene::Camera& camera,
+                                  scene::Sampling sampling = scene::Sampling::Quadralinear,
+                                  scene::Wrap wrap = scene::Wrap::Border,
+                                  scene::Mat4 transform = scene::identity()) {
   scene::Scene s;
   s.cameras.push_back(camera);
   scene::LightFieldRef ref;
@@ -62,7 +64,8 @@ rt::Image render(const scene::Scene& s, const lf::LightField& l, const std::stri
 
 // CPU reference image of a pinhole or lens-sampled camera.
 std::vector<float> reference(const scene::Scene& s, const lf::LightField& l, int w, int h, int lens_n,
-                             lf::Sampling sampling = lf::Sampling::quadralinear, lf::Wrap wrap = lf::Wrap::border) {
+                             lf::Sampling sampling = lf::Sampling::quadralinear,
+                             lf::Wrap wrap = lf::Wrap::border) {
   scene::CameraFrame f = scene::camera_frame(s.cameras[0], static_cast<double>(w) / h);
   scene::Mat4 to_local = *scene::inverse(s.lightfields[0].transform);
   std::vector<float> out(static_cast<size_t>(w) * h * 4);
@@ -71,7 +74,8 @@ std::vector<float> reference(const scene::Scene& s, const lf::LightField& l, int
       double acc[4] = {0, 0, 0, 0};
       for (int j = 0; j < lens_n; ++j)
         for (int i = 0; i < lens_n; ++i) {
-          double a = lens_n == 1 ? 0 : -1 + 2.0 * i / (lens_n - 1), b = lens_n == 1 ? 0 : -1 + 2.0 * j / (lens_n - 1);
+          double a = lens_n == 1 ? 0 : -1 + 2.0 * i / (lens_n - 1),
+                 b = lens_n == 1 ? 0 : -1 + 2.0 * j / (lens_n - 1);
           // Output row y counts from the bottom; the image rows are stored top first.
           lf::Ray ray = camera_ray(f, x + 0.5, (h - 1 - y) + 0.5, w, h, a, b);
           scene::Vec3 p = scene::transform_point(to_local, {ray.pos.x, ray.pos.y, ray.pos.z});
@@ -79,7 +83,8 @@ std::vector<float> reference(const scene::Scene& s, const lf::LightField& l, int
           lf::Rgba c = lf::sample(l, to_lf(p, d), sampling, wrap);
           acc[0] += c.r, acc[1] += c.g, acc[2] += c.b, acc[3] += c.a;
         }
-      for (int k = 0; k < 4; ++k) out[(static_cast<size_t>(y) * w + x) * 4 + k] = static_cast<float>(acc[k] / (lens_n * lens_n));
+      for (int k = 0; k < 4; ++k)
+        out[(static_cast<size_t>(y) * w + x) * 4 + k] = static_cast<float>(acc[k] / (lens_n * lens_n));
     }
   return out;
 }
@@ -95,7 +100,8 @@ TEST(Render, PinholeAtAViewReproducesThatView) {
       for (int x = 0; x < l.width(); ++x) {
         lf::Rgba t = l.texel(l.layer_index(col, row), x, y);
         const float* p = image.pixel(x, y);
-        worst = std::max<double>({worst, std::abs(p[0] - t.r), std::abs(p[1] - t.g), std::abs(p[2] - t.b), std::abs(p[3] - t.a)});
+        worst = std::max<double>(
+            {worst, std::abs(p[0] - t.r), std::abs(p[1] - t.g), std::abs(p[2] - t.b), std::abs(p[3] - t.a)});
       }
     // Rays through texel centres of the view's own camera: no interpolation at all, so only the
     // storage can differ: the default texel format re-quantises the sRGB bytes to linear 8-bit
@@ -119,14 +125,16 @@ TEST(Render, PlaneOnTheStPlaneRendersExactlyFromAnywhereAndIsNotMirrored) {
   for (scene::Vec3 eye : {scene::Vec3{0, 0, 0}, scene::Vec3{0.31, -0.22, 0}, scene::Vec3{-0.2, 0.4, 1.5}}) {
     // Rays from a far eye cross the uv plane outside the views; every view of a plane on the st
     // plane is the same image, so clamping the view index keeps the answer exact.
-    scene::Scene s = one_lightfield_scene(camera_on_st(l.geometry(), eye), scene::Sampling::Quadralinear, scene::Wrap::Clamp);
+    scene::Scene s = one_lightfield_scene(camera_on_st(l.geometry(), eye), scene::Sampling::Quadralinear,
+                                          scene::Wrap::Clamp);
     rt::Image image = render(s, l, kPinhole, 32, 32);
     double worst = 0;
     for (int y = 0; y < 32; ++y)
       for (int x = 0; x < 32; ++x) {
         lf::Rgba t = l.texel(0, x, y);
         const float* p = image.pixel(x, y);
-        worst = std::max<double>({worst, std::abs(p[0] - t.r), std::abs(p[1] - t.g), std::abs(p[2] - t.b), std::abs(p[3] - t.a)});
+        worst = std::max<double>(
+            {worst, std::abs(p[0] - t.r), std::abs(p[1] - t.g), std::abs(p[2] - t.b), std::abs(p[3] - t.a)});
       }
     EXPECT_LT(worst, 1e-3) << "eye " << eye[0] << "," << eye[1] << "," << eye[2];
     // The red mark is in the image's top-left corner: not mirrored in either axis.
@@ -148,20 +156,24 @@ TEST(Render, MatchesTheCpuSamplerForEveryWrapAndSamplingMode) {
   c.aperture = 0.6;
   c.focus_distance = 1.8;
   for (auto layout : {rt::TextureLayout::Array, rt::TextureLayout::Volume})
-  for (auto sampling : {scene::Sampling::Quadralinear, scene::Sampling::Nearest})
-    for (auto wrap : {scene::Wrap::Border, scene::Wrap::Clamp, scene::Wrap::Repeat}) {
-      SCOPED_TRACE(layout == rt::TextureLayout::Array ? "2D array layout" : "volume layout");
-      scene::Scene s = one_lightfield_scene(c, sampling, wrap);
-      rt::Image image = render(s, l, lens_loop(3), 48, 40, rt::Backend::Egl, layout);
-      std::vector<float> expected =
-          reference(s, l, 48, 40, 3, sampling == scene::Sampling::Nearest ? lf::Sampling::nearest : lf::Sampling::quadralinear,
-                    wrap == scene::Wrap::Border ? lf::Wrap::border : wrap == scene::Wrap::Clamp ? lf::Wrap::clamp : lf::Wrap::repeat);
-      Difference d = compare(image, expected);
-      // Float rounding at cell boundaries can pick a different nearest texel or view for a few
-      // rays; interpolation differs by the texture unit's weight precision.
-      EXPECT_GT(d.psnr, 40) << to_string(sampling) << " " << to_string(wrap) << " max " << d.max << " mean " << d.mean;
-      EXPECT_LT(d.mean, 2e-3) << to_string(sampling) << " " << to_string(wrap);
-    }
+    for (auto sampling : {scene::Sampling::Quadralinear, scene::Sampling::Nearest})
+      for (auto wrap : {scene::Wrap::Border, scene::Wrap::Clamp, scene::Wrap::Repeat}) {
+        SCOPED_TRACE(layout == rt::TextureLayout::Array ? "2D array layout" : "volume layout");
+        scene::Scene s = one_lightfield_scene(c, sampling, wrap);
+        rt::Image image = render(s, l, lens_loop(3), 48, 40, rt::Backend::Egl, layout);
+        std::vector<float> expected = reference(
+            s, l, 48, 40, 3,
+            sampling == scene::Sampling::Nearest ? lf::Sampling::nearest : lf::Sampling::quadralinear,
+            wrap == scene::Wrap::Border  ? lf::Wrap::border
+            : wrap == scene::Wrap::Clamp ? lf::Wrap::clamp
+                                         : lf::Wrap::repeat);
+        Difference d = compare(image, expected);
+        // Float rounding at cell boundaries can pick a different nearest texel or view for a few
+        // rays; interpolation differs by the texture unit's weight precision.
+        EXPECT_GT(d.psnr, 40) << to_string(sampling) << " " << to_string(wrap) << " max " << d.max << " mean "
+                              << d.mean;
+        EXPECT_LT(d.mean, 2e-3) << to_string(sampling) << " " << to_string(wrap);
+      }
 }
 
 TEST(Render, TranslatedLightFieldAndCameraGiveTheSameImage) {
@@ -182,8 +194,9 @@ TEST(Render, TranslatedLightFieldAndCameraGiveTheSameImage) {
   scene::Camera c2 = c;
   c2.eye = {c.eye[0] + 3.0, c.eye[1] - 2.0, c.eye[2] + 5.0};
   c2.target = {c.target[0] + 3.0, c.target[1] - 2.0, c.target[2] + 5.0};
-  rt::Image shifted = render(one_lightfield_scene(c2, scene::Sampling::Quadralinear, scene::Wrap::Border, moved), l,
-                             lens_loop(2), 32, 32);
+  rt::Image shifted =
+      render(one_lightfield_scene(c2, scene::Sampling::Quadralinear, scene::Wrap::Border, moved), l,
+             lens_loop(2), 32, 32);
   EXPECT_GT(compare(shifted, expected).psnr, 40);
 }
 
@@ -202,7 +215,8 @@ TEST(Render, ThinLensFocusedOnAPlaneGivesItSharp) {
   rt::Image blurred = render(clamped(c), l, lens_loop(4), 32, 32);
   scene::Camera pinhole = c;
   pinhole.lens_width = pinhole.lens_height = 0;
-  std::vector<float> expected = reference(clamped(pinhole), l, 32, 32, 1, lf::Sampling::quadralinear, lf::Wrap::clamp);
+  std::vector<float> expected =
+      reference(clamped(pinhole), l, 32, 32, 1, lf::Sampling::quadralinear, lf::Wrap::clamp);
   Difference ds = compare(sharp, expected), db = compare(blurred, expected);
   EXPECT_GT(ds.psnr, 45) << "max " << ds.max;
   EXPECT_LT(db.psnr, ds.psnr - 10);
@@ -227,8 +241,10 @@ vec4 user_main(vec2 pixel) {
   compiler::ProgramInterface iface = interface_for({}, 1);
   iface.uniforms = {uniform("colorA", "LtColor", 4), uniform("colorB", "LtColor", 4)};
   program_for(r, user, iface);
-  const std::array<std::array<float, 4>, 4> mattes = {{{0.5f, 0.25f, 0.1f, 0.5f}, {0.9f, 0.0f, 0.3f, 0.9f},
-                                                       {0.0f, 0.0f, 0.0f, 0.0f}, {0.2f, 0.6f, 0.4f, 1.0f}}};
+  const std::array<std::array<float, 4>, 4> mattes = {{{0.5f, 0.25f, 0.1f, 0.5f},
+                                                       {0.9f, 0.0f, 0.3f, 0.9f},
+                                                       {0.0f, 0.0f, 0.0f, 0.0f},
+                                                       {0.2f, 0.6f, 0.4f, 1.0f}}};
   for (const auto& a : mattes)
     for (const auto& b : mattes) {
       r.set_uniform("colorA", {a[0], a[1], a[2], a[3]});
@@ -271,7 +287,8 @@ TEST(Render, PremultipliedEdgesHaveNoHalos) {
   for (int layer = 0; layer < 4; ++layer)
     for (int y = 4; y < 12; ++y)
       for (int x = 4; x < 12; ++x)
-        for (int k = 0; k < 4; ++k) bytes[((static_cast<size_t>(layer) * 16 + y) * 16 + x) * 4 + k] = std::byte{255};
+        for (int k = 0; k < 4; ++k)
+          bytes[((static_cast<size_t>(layer) * 16 + y) * 16 + x) * 4 + k] = std::byte{255};
   scene::Camera c = camera_on_st(l.geometry(), {0.013, -0.021, 0});
   c.lower_left[0] += 0.06;  // a fraction of a texel (2/16 wide)
   c.lower_left[1] -= 0.04;
@@ -280,7 +297,8 @@ TEST(Render, PremultipliedEdgesHaveNoHalos) {
   r.set_lightfield(0, l);
   program_for(r, kPinhole, interface_for({0}, 1));
   rt::Image image = r.render(16, 16);
-  auto path = std::filesystem::temp_directory_path() / ("lightshop-halo-" + std::to_string(getpid()) + ".png");
+  auto path =
+      std::filesystem::temp_directory_path() / ("lightshop-halo-" + std::to_string(getpid()) + ".png");
   rt::write_image(image, path);
   OIIO::ImageSpec straight;
   straight.attribute("oiio:UnassociatedAlpha", 1);  // read the file's own (straight) values
@@ -390,8 +408,10 @@ vec4 user_main(vec2 pixel) {
       ++both;
       const float* d = dirs.pixel(x, y);
       const float* p = positions.pixel(x, y);
-      worst_dir = std::max({worst_dir, std::abs(d[0] - ref.ray.dir.x), std::abs(d[1] - ref.ray.dir.y), std::abs(d[2] - ref.ray.dir.z)});
-      worst_pos = std::max({worst_pos, std::abs(p[0] - ref.ray.pos.x), std::abs(p[1] - ref.ray.pos.y), std::abs(p[2] - ref.ray.pos.z)});
+      worst_dir = std::max({worst_dir, std::abs(d[0] - ref.ray.dir.x), std::abs(d[1] - ref.ray.dir.y),
+                            std::abs(d[2] - ref.ray.dir.z)});
+      worst_pos = std::max({worst_pos, std::abs(p[0] - ref.ray.pos.x), std::abs(p[1] - ref.ray.pos.y),
+                            std::abs(p[2] - ref.ray.pos.z)});
     }
   EXPECT_GT(hits, w * h / 5) << "the ball should fill a good part of the view";
   EXPECT_LE(disagree, w * h / 100);
@@ -410,7 +430,8 @@ std::vector<float> read_pfm(const std::filesystem::path& path, int& w, int& h) {
   in.get();
   if (magic != "Pf" || w <= 0 || h <= 0 || scale >= 0) return {};
   std::vector<float> bottom_up(static_cast<size_t>(w) * h);
-  in.read(reinterpret_cast<char*>(bottom_up.data()), static_cast<std::streamsize>(bottom_up.size() * sizeof(float)));
+  in.read(reinterpret_cast<char*>(bottom_up.data()),
+          static_cast<std::streamsize>(bottom_up.size() * sizeof(float)));
   if (!in) return {};
   std::vector<float> top_down(bottom_up.size());
   for (int y = 0; y < h; ++y)
@@ -427,7 +448,8 @@ TEST(Data, DefaultTexelPathIsFaithfulToLinearLightOnRealCaptures) {
     const char* format;
   };
   int found = 0;
-  for (Capture capture : {Capture{"stanford-lego-knights-17x17-256", "stanford"}, Capture{"hci-antinous-9x9-512", "hci"}}) {
+  for (Capture capture :
+       {Capture{"stanford-lego-knights-17x17-256", "stanford"}, Capture{"hci-antinous-9x9-512", "hci"}}) {
     const std::filesystem::path folder = data_folder() / capture.folder;
     if (!std::filesystem::is_directory(folder)) continue;
     ++found;
@@ -437,7 +459,8 @@ TEST(Data, DefaultTexelPathIsFaithfulToLinearLightOnRealCaptures) {
     const lf::TwoPlane& tp = field.geometry().two_plane;
     // A lens as wide as the camera plane, focused a little beyond the st plane: rays spread over
     // many views and texels, so both the view blend and the texture filter are exercised.
-    scene::Camera c = camera_on_st(field.geometry(), {0.5 * (tp.uv_min.x + tp.uv_max.x), 0.5 * (tp.uv_min.y + tp.uv_max.y), tp.uv_z});
+    scene::Camera c = camera_on_st(
+        field.geometry(), {0.5 * (tp.uv_min.x + tp.uv_max.x), 0.5 * (tp.uv_min.y + tp.uv_max.y), tp.uv_z});
     c.lens_width = tp.uv_max.x - tp.uv_min.x;
     c.lens_height = tp.uv_max.y - tp.uv_min.y;
     c.focal_distance = (tp.uv_z - tp.st_z) * 1.1;
@@ -481,8 +504,8 @@ TEST(Data, HciRefocusIsSharpestWhereTheGroundTruthDisparitySays) {
   ASSERT_GT(ds[2] - ds[0], 1.0) << "the disparities should be spread";
 
   rt::Renderer r(context());
-  scene::Scene s = one_lightfield_scene(camera_on_st(field.geometry(), {0, 0, tp.uv_z}), scene::Sampling::Quadralinear,
-                                        scene::Wrap::Clamp);
+  scene::Scene s = one_lightfield_scene(camera_on_st(field.geometry(), {0, 0, tp.uv_z}),
+                                        scene::Sampling::Quadralinear, scene::Wrap::Clamp);
   const int W = field.width(), H = field.height();
   std::array<std::vector<float>, 3> luminance;
   for (size_t k = 0; k < ds.size(); ++k) {
@@ -495,7 +518,8 @@ TEST(Data, HciRefocusIsSharpestWhereTheGroundTruthDisparitySays) {
     rt::Image image = r.render(W, H);
     luminance[k].resize(static_cast<size_t>(W) * H);
     for (size_t i = 0; i < luminance[k].size(); ++i)
-      luminance[k][i] = 0.2126f * image.rgba[i * 4] + 0.7152f * image.rgba[i * 4 + 1] + 0.0722f * image.rgba[i * 4 + 2];
+      luminance[k][i] =
+          0.2126f * image.rgba[i * 4] + 0.7152f * image.rgba[i * 4 + 1] + 0.0722f * image.rgba[i * 4 + 2];
   }
   // Sharpness of each refocused image over the pixels whose disparity is within 0.3 of each d:
   // the mean squared Laplacian, which defocus blur lowers.
@@ -517,7 +541,8 @@ TEST(Data, HciRefocusIsSharpestWhereTheGroundTruthDisparitySays) {
     for (size_t k = 0; k < ds.size(); ++k) {
       if (k == region) continue;
       EXPECT_GT(sharpness[region], 1.2 * sharpness[k])
-          << "pixels of disparity " << ds[region] << " should be sharpest focused at " << ds[region] << ", not " << ds[k];
+          << "pixels of disparity " << ds[region] << " should be sharpest focused at " << ds[region]
+          << ", not " << ds[k];
     }
   }
 }
@@ -538,11 +563,13 @@ TEST(Render, SpherePlaneMatchesTheCpuSampler) {
       c.fov_degrees = 35;
       scene::Scene s = one_lightfield_scene(c, sampling, scene::Wrap::Border);
       rt::Image image = render(s, *l, kPinhole, 40, 40);
-      std::vector<float> expected = reference(s, *l, 40, 40, 1,
-                                              sampling == scene::Sampling::Nearest ? lf::Sampling::nearest : lf::Sampling::quadralinear,
-                                              lf::Wrap::border);
+      std::vector<float> expected =
+          reference(s, *l, 40, 40, 1,
+                    sampling == scene::Sampling::Nearest ? lf::Sampling::nearest : lf::Sampling::quadralinear,
+                    lf::Wrap::border);
       Difference d = compare(image, expected);
-      EXPECT_GT(d.psnr, 38) << (l == &full ? "full circle " : "partial ") << to_string(sampling) << " max " << d.max;
+      EXPECT_GT(d.psnr, 38) << (l == &full ? "full circle " : "partial ") << to_string(sampling) << " max "
+                            << d.max;
       double coverage = 0;
       for (size_t i = 3; i < expected.size(); i += 4) coverage += expected[i];
       EXPECT_GT(coverage, 40) << "the figure should be in view";
@@ -614,7 +641,8 @@ TEST(Embedding, PaperCallsDrawIntoTheHostFramebuffer) {
       double acc[4] = {0, 0, 0, 0};
       for (double a : {-0.5, 0.5})
         for (double b : {-0.5, 0.5}) {
-          lf::Rgba s = lf::sample(l, camera_ray(f, x + 0.5, y + 0.5, W, H, a, b), lf::Sampling::quadralinear, lf::Wrap::clamp);
+          lf::Rgba s = lf::sample(l, camera_ray(f, x + 0.5, y + 0.5, W, H, a, b), lf::Sampling::quadralinear,
+                                  lf::Wrap::clamp);
           acc[0] += s.r / 4, acc[1] += s.g / 4, acc[2] += s.b / 4, acc[3] += s.a / 4;
         }
       for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(p[k] - acc[k]));

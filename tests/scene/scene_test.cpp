@@ -1,13 +1,13 @@
+#include "lightshop/scene/scene.h"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <string>
-
-#include <gtest/gtest.h>
-
-#include "lightshop/scene/scene.h"
 
 namespace ls = lightshop;
 using ls::scene::Scene;
@@ -147,7 +147,8 @@ TEST(SceneErrors, PointAtTheKey) {
   EXPECT_EQ(only_error(*parse("[[camera]]\nname = \"a\"\nfocal_distnce = 2.0\n")), "3:1 S0002");
   EXPECT_EQ(only_error(*parse("[[camera]]\nposition = [0, 0]\n")), "2:12 S0003");
   EXPECT_EQ(only_error(*parse("[[lightfield]]\nname = \"x\"\n")), "1:1 S0004");
-  EXPECT_EQ(only_error(*parse("[[camera]]\nname = \"a\"\n[[lightfield]]\nname = \"a\"\npath = \"p\"\n")), "4:8 S0005");
+  EXPECT_EQ(only_error(*parse("[[camera]]\nname = \"a\"\n[[lightfield]]\nname = \"a\"\npath = \"p\"\n")),
+            "4:8 S0005");
   EXPECT_EQ(only_error(*parse("[[lightfield]]\npath = \"p\"\nwrap = \"mirror\"\n")), "3:8 S0006");
   EXPECT_EQ(only_error(*parse("[[camera]]\neye = [0, 0, 1]\nlower_left = [0, 0, 0]\n")), "2:7 S0007");
   EXPECT_EQ(only_error(*parse("[[lightfield]]\npath = \"p\"\nscale = 0\n")), "3:9 S0008");
@@ -223,22 +224,28 @@ TEST(SceneErrors, DeeplyDottedKeysAreALimitNotACrash) {
   ASSERT_FALSE(inline_tables->scene);
   EXPECT_EQ(inline_tables->diagnostics.all().at(0).code, "S0012");
   // Dots inside strings, comments and values are not keys.
-  auto fine = parse("# a.b.c.d\n[[camera]]\nposition = [0.5, 0.5, 1.5] # x.y.z\n[[lightfield]]\npath = \"a.b.c.d.e.lsf\"\n");
+  auto fine = parse(
+      "# a.b.c.d\n[[camera]]\nposition = [0.5, 0.5, 1.5] # x.y.z\n[[lightfield]]\npath = "
+      "\"a.b.c.d.e.lsf\"\n");
   EXPECT_TRUE(fine->scene) << only_error(*fine);
 }
 
 TEST(SceneErrors, OnlyRegularFilesAreRead) {
-  auto dir = std::filesystem::temp_directory_path() / ("lightshop-scene-hostile-" + std::to_string(::getpid()));
+  auto dir =
+      std::filesystem::temp_directory_path() / ("lightshop-scene-hostile-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   std::filesystem::create_symlink("/dev/zero", dir / "zero.toml");
   std::filesystem::create_symlink("/dev/urandom", dir / "random.toml");
   std::filesystem::create_symlink(dir / "loop.toml", dir / "loop.toml");
   ASSERT_EQ(::mkfifo((dir / "fifo.toml").c_str(), 0600), 0);
-  EXPECT_EQ(load_error(dir / "zero.toml"), "S0011 cannot read the scene file: is a device, not a regular file");
-  EXPECT_EQ(load_error(dir / "random.toml"), "S0011 cannot read the scene file: is a device, not a regular file");
+  EXPECT_EQ(load_error(dir / "zero.toml"),
+            "S0011 cannot read the scene file: is a device, not a regular file");
+  EXPECT_EQ(load_error(dir / "random.toml"),
+            "S0011 cannot read the scene file: is a device, not a regular file");
   EXPECT_EQ(load_error(dir / "fifo.toml"), "S0011 cannot read the scene file: is a FIFO, not a regular file");
-  EXPECT_EQ(load_error(dir / "loop.toml"), "S0011 cannot read the scene file: is a symlink loop, not a regular file");
+  EXPECT_EQ(load_error(dir / "loop.toml"),
+            "S0011 cannot read the scene file: is a symlink loop, not a regular file");
   EXPECT_EQ(load_error(dir), "S0011 cannot read the scene file: is a folder, not a file");
   {
     std::ofstream big(dir / "big.toml");

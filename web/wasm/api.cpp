@@ -95,13 +95,15 @@ struct Unit {
             {"to", position(file, span.end)}};
   }
   uint32_t offset(int line, int character) const {
-    return lines.at(program).offset({static_cast<uint32_t>(std::max(line, 0)), static_cast<uint32_t>(std::max(character, 0))});
+    return lines.at(program).offset(
+        {static_cast<uint32_t>(std::max(line, 0)), static_cast<uint32_t>(std::max(character, 0))});
   }
 };
 
 const char* severity_name(lightshop::Severity s) {
   switch (s) {
-    case lightshop::Severity::Error: return "error";
+    case lightshop::Severity::Error:
+      return "error";
     case lightshop::Severity::Warning:
       return "warning";
   }
@@ -126,7 +128,8 @@ json diagnostics_json(const Unit& unit, const std::vector<lightshop::Diagnostic>
     json fixes = json::array();
     if (analysis && d.span.file == unit.program) {
       const lightshop::SourceFile& file = unit.sources.file(unit.program);
-      for (const ide::QuickFix& fix : ide::quick_fixes(*analysis, file, unit.program, d.span.begin, d.span.end)) {
+      for (const ide::QuickFix& fix :
+           ide::quick_fixes(*analysis, file, unit.program, d.span.begin, d.span.end)) {
         if (fix.diagnostic_code != d.code || fix.diagnostic_span.begin != d.span.begin) continue;
         json edits = json::array();
         for (const ide::TextEdit& e : fix.edits) {
@@ -192,13 +195,17 @@ json interface_object(const compiler::ProgramInterface& iface) {
   return j;
 }
 
-json vec(const std::array<double, 3>& v) { return json::array({v[0], v[1], v[2]}); }
+json vec(const std::array<double, 3>& v) {
+  return json::array({v[0], v[1], v[2]});
+}
 
 }  // namespace
 
 extern "C" {
 
-const char* ls_version() { return compiler::version().data(); }
+const char* ls_version() {
+  return compiler::version().data();
+}
 
 // {ok, glsl, diagnostics, interface}: the program compiled for WebGL2 (`#version 300 es`), for
 // the light fields as the page stores them (`layouts`, CompileOptions::lightfield_layouts, as the
@@ -231,22 +238,26 @@ const char* ls_map_driver_log(const char* source, const char* log) {
   return give(diagnostics_json(unit, mapped.all(), nullptr));
 }
 
-const char* ls_hover(const char* source, const char* scene_toml, const char* kinds_json, int line, int character) {
+const char* ls_hover(const char* source, const char* scene_toml, const char* kinds_json, int line,
+                     int character) {
   Unit unit(source, scene_toml, kinds_json);
   compiler::Analysis analysis = compiler::analyze(unit.sources, unit.program, unit.options(true));
-  auto h = ide::hover(analysis, unit.sources.file(unit.program), unit.offset(line, character), unit.scene_symbols());
+  auto h = ide::hover(analysis, unit.sources.file(unit.program), unit.offset(line, character),
+                      unit.scene_symbols());
   if (!h) return give(nullptr);
   json j = unit.range(h->range);
   j["markdown"] = h->markdown;
   return give(j);
 }
 
-const char* ls_complete(const char* source, const char* scene_toml, const char* kinds_json, int line, int character) {
+const char* ls_complete(const char* source, const char* scene_toml, const char* kinds_json, int line,
+                        int character) {
   Unit unit(source, scene_toml, kinds_json);
   compiler::Analysis analysis = compiler::analyze(unit.sources, unit.program, unit.options(true));
   ide::Completion c = ide::complete(analysis, unit.sources.file(unit.program), unit.offset(line, character),
                                     unit.scene_symbols());
-  static const char* kKinds[] = {"keyword", "type", "function", "variable", "constant", "parameter", "field", "scene"};
+  static const char* kKinds[] = {"keyword",  "type",      "function", "variable",
+                                 "constant", "parameter", "field",    "scene"};
   json items = json::array();
   for (const ide::CompletionItem& item : c.items)
     items.push_back({{"label", item.label},

@@ -323,7 +323,8 @@ void Checker::check_declaration(Stmt* decl, SymbolKind kind, bool global) {
     if (s.kind == SymbolKind::Uniform && d.init) s.default_value = constant_components(d.init, t);
     if (s.kind == SymbolKind::Uniform && d.metadata && !t->is_error())
       s.metadata = check_metadata(*d.metadata, *t, d.name, s.default_value, diagnostics_);
-    if (s.kind == SymbolKind::Uniform) s.is_color = !t->is_error() && is_color_uniform(*t, s.type_spelling, s.metadata);
+    if (s.kind == SymbolKind::Uniform)
+      s.is_color = !t->is_error() && is_color_uniform(*t, s.type_spelling, s.metadata);
     s.scope =
         global ? Span{id_, 0, uint32_t(file_.text().size())} : Span{id_, d.name_span.begin, scope_end()};
     check_name_allowed(d.name, d.name_span);

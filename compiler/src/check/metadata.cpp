@@ -46,14 +46,19 @@ std::string closest_key(std::string_view word) {
   return closest_match(word, names);
 }
 
-bool is_float_type(std::string_view t) { return t == "float" || t == "LtFloat"; }
-bool is_int_type(std::string_view t) { return t == "int" || t == "LtInt"; }
+bool is_float_type(std::string_view t) {
+  return t == "float" || t == "LtFloat";
+}
+bool is_int_type(std::string_view t) {
+  return t == "int" || t == "LtInt";
+}
 
 }  // namespace
 
 bool is_color_uniform(const Type& type, std::string_view spelling, const UniformMetadata& metadata) {
   if (metadata.widget == "color") return true;
-  return metadata.widget.empty() && spelling == "LtColor" && type.is_vector() && type.scalar == TypeKind::Float;
+  return metadata.widget.empty() && spelling == "LtColor" && type.is_vector() &&
+         type.scalar == TypeKind::Float;
 }
 
 UniformMetadata check_metadata(const Metadata& metadata, const Type& type, std::string_view name,
@@ -78,7 +83,8 @@ UniformMetadata check_metadata(const Metadata& metadata, const Type& type, std::
       if (!best.empty()) d.fixes.push_back(DiagnosticFix{e.name_span, best});
       continue;
     }
-    auto previous = std::find_if(seen.begin(), seen.end(), [&](const MetadataEntry* p) { return p->name == e.name; });
+    auto previous =
+        std::find_if(seen.begin(), seen.end(), [&](const MetadataEntry* p) { return p->name == e.name; });
     if (previous != seen.end()) {
       Diagnostic& d = diagnostics.error(codes::kInvalidMetadata, e.name_span,
                                         "metadata `" + std::string(e.name) + "` is given twice");
@@ -90,28 +96,31 @@ UniformMetadata check_metadata(const Metadata& metadata, const Type& type, std::
     if (is_number_key) {
       if (!is_float_type(e.type) && !is_int_type(e.type)) {
         diagnostics.error(codes::kInvalidMetadata, e.type_span,
-                          "`" + std::string(e.name) + "` is a number: write `float " + std::string(e.name) + "` (or `int` for an LtInt uniform)");
+                          "`" + std::string(e.name) + "` is a number: write `float " + std::string(e.name) +
+                              "` (or `int` for an LtInt uniform)");
         continue;
       }
       if (e.value_kind != MetadataEntry::Value::Number) {
-        diagnostics.error(codes::kInvalidMetadata, e.value_span, "`" + std::string(e.name) + "` must be a number");
+        diagnostics.error(codes::kInvalidMetadata, e.value_span,
+                          "`" + std::string(e.name) + "` must be a number");
         continue;
       }
       if (is_int_type(e.type) && !e.is_integer) {
-        diagnostics.error(codes::kInvalidMetadata, e.value_span,
-                          "`int " + std::string(e.name) + "` must be an integer, found " + number_text(e.number));
+        diagnostics.error(
+            codes::kInvalidMetadata, e.value_span,
+            "`int " + std::string(e.name) + "` must be an integer, found " + number_text(e.number));
         continue;
       }
       if (!numeric) {
         diagnostics.error(codes::kInvalidMetadata, e.name_span,
-                          "`" + std::string(e.name) + "` applies to numbers and vectors of numbers, and " + uniform +
-                              " is " + type.name);
+                          "`" + std::string(e.name) + "` applies to numbers and vectors of numbers, and " +
+                              uniform + " is " + type.name);
         continue;
       }
       if (integer && e.number != std::floor(e.number)) {
         diagnostics.error(codes::kInvalidMetadata, e.value_span,
-                          uniform + " is " + type.name + ", so `" + std::string(e.name) + "` must be a whole number, found " +
-                              number_text(e.number));
+                          uniform + " is " + type.name + ", so `" + std::string(e.name) +
+                              "` must be a whole number, found " + number_text(e.number));
         continue;
       }
       if (e.name == "min") {
@@ -122,7 +131,8 @@ UniformMetadata check_metadata(const Metadata& metadata, const Type& type, std::
         max_at = e.value_span;
       } else {
         if (e.number <= 0) {
-          diagnostics.error(codes::kInvalidMetadata, e.value_span, "`step` must be positive, found " + number_text(e.number));
+          diagnostics.error(codes::kInvalidMetadata, e.value_span,
+                            "`step` must be positive, found " + number_text(e.number));
           continue;
         }
         out.step = e.number;
@@ -131,23 +141,29 @@ UniformMetadata check_metadata(const Metadata& metadata, const Type& type, std::
     }
     // Strings.
     if (e.type != "string") {
-      diagnostics.error(codes::kInvalidMetadata, e.type_span,
-                        "`" + std::string(e.name) + "` is a string: write `string " + std::string(e.name) + " = \"...\"`");
+      diagnostics.error(
+          codes::kInvalidMetadata, e.type_span,
+          "`" + std::string(e.name) + "` is a string: write `string " + std::string(e.name) + " = \"...\"`");
       continue;
     }
     if (e.value_kind != MetadataEntry::Value::String) {
-      diagnostics.error(codes::kInvalidMetadata, e.value_span, "`" + std::string(e.name) + "` must be a string in `\"...\"`");
+      diagnostics.error(codes::kInvalidMetadata, e.value_span,
+                        "`" + std::string(e.name) + "` must be a string in `\"...\"`");
       continue;
     }
-    if (e.name == "label") out.label = e.text;
-    else if (e.name == "help") out.help = e.text;
+    if (e.name == "label")
+      out.label = e.text;
+    else if (e.name == "help")
+      out.help = e.text;
     else {
       auto w = std::find_if(metadata_widgets().begin(), metadata_widgets().end(),
                             [&](const auto& p) { return p.first == e.text; });
       if (w == metadata_widgets().end()) {
         std::string known;
-        for (const auto& p : metadata_widgets()) known += (known.empty() ? "\"" : ", \"") + std::string(p.first) + "\"";
-        diagnostics.error(codes::kInvalidMetadata, e.value_span, "unknown widget \"" + e.text + "\" (known: " + known + ")");
+        for (const auto& p : metadata_widgets())
+          known += (known.empty() ? "\"" : ", \"") + std::string(p.first) + "\"";
+        diagnostics.error(codes::kInvalidMetadata, e.value_span,
+                          "unknown widget \"" + e.text + "\" (known: " + known + ")");
         continue;
       }
       if (e.text == "color" && !(type.is_vector() && type.scalar == TypeKind::Float && type.size >= 3)) {
@@ -165,8 +181,9 @@ UniformMetadata check_metadata(const Metadata& metadata, const Type& type, std::
     }
   }
   if (out.min && out.max && *out.min > *out.max) {
-    Diagnostic& d = diagnostics.error(codes::kInvalidMetadata, max_at,
-                                      "`max` (" + number_text(*out.max) + ") is less than `min` (" + number_text(*out.min) + ")");
+    Diagnostic& d = diagnostics.error(
+        codes::kInvalidMetadata, max_at,
+        "`max` (" + number_text(*out.max) + ") is less than `min` (" + number_text(*out.min) + ")");
     d.notes.push_back({min_at, true, "`min` given here"});
     out.min.reset();  // neither bound means anything now (and the default is not judged by them)
     out.max.reset();
@@ -179,7 +196,9 @@ UniformMetadata check_metadata(const Metadata& metadata, const Type& type, std::
     for (double v : default_value) {
       if ((out.min && v < *out.min) || (out.max && v > *out.max)) {
         const bool below = out.min && v < *out.min;
-        diagnostics.add(Diagnostic{Severity::Warning, std::string(codes::kDefaultOutsideRange), metadata.span,
+        diagnostics.add(Diagnostic{Severity::Warning,
+                                   std::string(codes::kDefaultOutsideRange),
+                                   metadata.span,
                                    "the default of " + uniform + " (" + number_text(v) + ") is " +
                                        (below ? "below its `min` (" + number_text(*out.min) + ")"
                                               : "above its `max` (" + number_text(*out.max) + ")"),

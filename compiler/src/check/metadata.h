@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "../ast.h"
-#include "lightshop/compiler/compiler.h"
 #include "../types.h"
+#include "lightshop/compiler/compiler.h"
 
 namespace lightshop::compiler {
 

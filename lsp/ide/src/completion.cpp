@@ -12,7 +12,9 @@ namespace {
 
 using compiler::SymbolKind;
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
 
 // Components and element type of a vector type; 0 when not a vector.
 struct VectorShape {
@@ -67,13 +69,12 @@ void member_items(const std::string& type, std::vector<CompletionItem>& items) {
         if (n == 1) {
           for (char c : letters) {
             std::string label(1, c);
-            items.push_back({label, CompletionKind::Field, shape.scalar, "",
-                             std::to_string(rank) + label});
+            items.push_back({label, CompletionKind::Field, shape.scalar, "", std::to_string(rank) + label});
           }
         } else {
           std::string label = letters.substr(0, n);
-          items.push_back({label, CompletionKind::Field, vector_type(shape, n), "swizzle",
-                           std::to_string(rank) + label});
+          items.push_back(
+              {label, CompletionKind::Field, vector_type(shape, n), "swizzle", std::to_string(rank) + label});
         }
       }
       ++rank;
@@ -100,16 +101,23 @@ std::string type_ending_at(const Analysis& analysis, uint32_t end) {
 
 CompletionKind kind_of(SymbolKind kind) {
   switch (kind) {
-    case SymbolKind::Variable: return CompletionKind::Variable;
-    case SymbolKind::Constant: return CompletionKind::Constant;
-    case SymbolKind::Parameter: return CompletionKind::Parameter;
-    case SymbolKind::Uniform: return CompletionKind::Variable;
+    case SymbolKind::Variable:
+      return CompletionKind::Variable;
+    case SymbolKind::Constant:
+      return CompletionKind::Constant;
+    case SymbolKind::Parameter:
+      return CompletionKind::Parameter;
+    case SymbolKind::Uniform:
+      return CompletionKind::Variable;
     case SymbolKind::Function:
       return CompletionKind::Function;
-    case SymbolKind::BuiltinFunction: return CompletionKind::Function;
-    case SymbolKind::BuiltinConstant: return CompletionKind::Constant;
+    case SymbolKind::BuiltinFunction:
+      return CompletionKind::Function;
+    case SymbolKind::BuiltinConstant:
+      return CompletionKind::Constant;
     case SymbolKind::SceneCamera:
-    case SymbolKind::SceneLightField: return CompletionKind::Scene;
+    case SymbolKind::SceneLightField:
+      return CompletionKind::Scene;
   }
   return CompletionKind::Variable;
 }
@@ -117,13 +125,17 @@ CompletionKind kind_of(SymbolKind kind) {
 // Locals, then the file's globals, then the scene, then the library, then types and keywords.
 char rank_of(SymbolKind kind, int parent) {
   switch (kind) {
-    case SymbolKind::Parameter: return '0';
+    case SymbolKind::Parameter:
+      return '0';
     case SymbolKind::Variable:
-    case SymbolKind::Constant: return parent >= 0 ? '0' : '1';
+    case SymbolKind::Constant:
+      return parent >= 0 ? '0' : '1';
     case SymbolKind::Uniform:
-    case SymbolKind::Function: return '1';
+    case SymbolKind::Function:
+      return '1';
     case SymbolKind::SceneCamera:
-    case SymbolKind::SceneLightField: return '2';
+    case SymbolKind::SceneLightField:
+      return '2';
     case SymbolKind::BuiltinFunction:
     case SymbolKind::BuiltinConstant:
       return '3';
@@ -153,14 +165,16 @@ std::optional<std::vector<CompletionItem>> metadata_items(const Analysis& analys
   const auto& tokens = analysis.tokens;
   int last = -1;  // the last significant token before offset
   for (size_t i = 0; i < tokens.size() && tokens[i].span.end <= offset; ++i)
-    if (tokens[i].kind != compiler::TokenKind::LineComment && tokens[i].kind != compiler::TokenKind::BlockComment)
+    if (tokens[i].kind != compiler::TokenKind::LineComment &&
+        tokens[i].kind != compiler::TokenKind::BlockComment)
       last = static_cast<int>(i);
   // Walk back to an opening `[[` without meeting `]]` or `;`.
   int open = -1;
   for (int i = last; i >= 1; --i) {
     const compiler::Token& t = tokens[static_cast<size_t>(i)];
     if (is_punct_token(t, ";") || is_punct_token(t, "{") || is_punct_token(t, "}")) return std::nullopt;
-    if (is_punct_token(t, "]") && is_punct_token(tokens[static_cast<size_t>(i - 1)], "]")) return std::nullopt;
+    if (is_punct_token(t, "]") && is_punct_token(tokens[static_cast<size_t>(i - 1)], "]"))
+      return std::nullopt;
     if (is_punct_token(t, "[") && is_punct_token(tokens[static_cast<size_t>(i - 1)], "[")) {
       open = i;
       break;
@@ -171,19 +185,24 @@ std::optional<std::vector<CompletionItem>> metadata_items(const Analysis& analys
   const compiler::Token& prev = tokens[static_cast<size_t>(last)];
   if (is_punct_token(prev, "=") && last >= 1 && tokens[static_cast<size_t>(last - 1)].text == "widget") {
     for (const auto& [name, doc] : compiler::metadata_widgets())
-      items.push_back({"\"" + std::string(name) + "\"", CompletionKind::Constant, "widget", std::string(doc), "1" + std::string(name)});
+      items.push_back({"\"" + std::string(name) + "\"", CompletionKind::Constant, "widget", std::string(doc),
+                       "1" + std::string(name)});
     return items;
   }
-  if (prev.kind == compiler::TokenKind::TypeName || (prev.kind == compiler::TokenKind::Identifier && prev.text == "string")) {
-    std::string_view type = prev.text == "int" || prev.text == "LtInt" || prev.text == "LtFloat" ? "float" : prev.text;
+  if (prev.kind == compiler::TokenKind::TypeName ||
+      (prev.kind == compiler::TokenKind::Identifier && prev.text == "string")) {
+    std::string_view type =
+        prev.text == "int" || prev.text == "LtInt" || prev.text == "LtFloat" ? "float" : prev.text;
     for (const compiler::MetadataKey& k : compiler::metadata_keys())
-      if (k.type == type) items.push_back({std::string(k.name), CompletionKind::Field, std::string(k.type), std::string(k.doc), "1" + std::string(k.name)});
+      if (k.type == type)
+        items.push_back({std::string(k.name), CompletionKind::Field, std::string(k.type), std::string(k.doc),
+                         "1" + std::string(k.name)});
     return items;
   }
   if (last == open || is_punct_token(prev, ",")) {
     for (const compiler::MetadataKey& k : compiler::metadata_keys())
-      items.push_back({std::string(k.type) + " " + std::string(k.name), CompletionKind::Field, "design metadata",
-                       std::string(k.doc), "1" + std::string(k.name)});
+      items.push_back({std::string(k.type) + " " + std::string(k.name), CompletionKind::Field,
+                       "design metadata", std::string(k.doc), "1" + std::string(k.name)});
     return items;
   }
   return items;  // after a name or a value: nothing fits but `=`, `,` or `]]`
@@ -219,9 +238,8 @@ Completion complete(const Analysis& analysis, const SourceFile& file, uint32_t o
     uint32_t end = before - 1;
     while (end > 0 && is_space(text[end - 1])) --end;
     // `1.` is a number being typed, not a member access.
-    if (end > 0 && text[end - 1] >= '0' && text[end - 1] <= '9' &&
-        word_at(file, id, end).begin < end && text[word_at(file, id, end).begin] >= '0' &&
-        text[word_at(file, id, end).begin] <= '9')
+    if (end > 0 && text[end - 1] >= '0' && text[end - 1] <= '9' && word_at(file, id, end).begin < end &&
+        text[word_at(file, id, end).begin] >= '0' && text[word_at(file, id, end).begin] <= '9')
       return result;
     member_items(type_ending_at(analysis, end), result.items);
     return result;
@@ -283,8 +301,7 @@ Completion complete(const Analysis& analysis, const SourceFile& file, uint32_t o
     if ((s.kind == SymbolKind::SceneCamera || s.kind == SymbolKind::SceneLightField)) {
       item.detail = s.kind == SymbolKind::SceneCamera ? "scene camera" : "scene light field";
       if (scene)
-        if (const compiler::SceneObject* o = scene->find(s.name))
-          item.detail += " " + std::to_string(o->id);
+        if (const compiler::SceneObject* o = scene->find(s.name)) item.detail += " " + std::to_string(o->id);
     }
     result.items.push_back(std::move(item));
   }
@@ -292,10 +309,10 @@ Completion complete(const Analysis& analysis, const SourceFile& file, uint32_t o
     for (const compiler::SceneObject& o : scene->objects) {
       if (o.name.empty() || !seen.insert(o.name).second) continue;
       bool camera = o.kind == compiler::SceneObjectKind::Camera;
-      result.items.push_back({o.name, CompletionKind::Scene,
-                              std::string(camera ? "scene camera " : "scene light field ") +
-                                  std::to_string(o.id),
-                              "", "2" + o.name});
+      result.items.push_back(
+          {o.name, CompletionKind::Scene,
+           std::string(camera ? "scene camera " : "scene light field ") + std::to_string(o.id), "",
+           "2" + o.name});
     }
   }
   for (const compiler::BuiltinInfo& b : compiler::builtin_info()) {

@@ -22,9 +22,8 @@ Span declaration_range(const Analysis& analysis, const Span& name) {
   int i = token_index_at(analysis, name.begin);
   if (i < 0) return name;
   auto qualifier = [](const compiler::Token& t) {
-    return t.kind == TokenKind::Keyword &&
-           (t.text == "const" || t.text == "uniform" || t.text == "in" || t.text == "out" ||
-            t.text == "inout" || t.text == "struct");
+    return t.kind == TokenKind::Keyword && (t.text == "const" || t.text == "uniform" || t.text == "in" ||
+                                            t.text == "out" || t.text == "inout" || t.text == "struct");
   };
   int first = i;
   if (first > 0 && (tokens[static_cast<size_t>(first - 1)].kind == TokenKind::TypeName ||
@@ -55,12 +54,16 @@ Span declaration_range(const Analysis& analysis, const Span& name) {
 
 OutlineKind outline_kind(SymbolKind kind) {
   switch (kind) {
-    case SymbolKind::Function: return OutlineKind::Function;
-    case SymbolKind::Constant: return OutlineKind::Constant;
-    case SymbolKind::Uniform: return OutlineKind::Uniform;
+    case SymbolKind::Function:
+      return OutlineKind::Function;
+    case SymbolKind::Constant:
+      return OutlineKind::Constant;
+    case SymbolKind::Uniform:
+      return OutlineKind::Uniform;
     case SymbolKind::Parameter:
       return OutlineKind::Parameter;
-    default: return OutlineKind::Variable;
+    default:
+      return OutlineKind::Variable;
   }
 }
 

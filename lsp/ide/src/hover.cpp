@@ -7,7 +7,9 @@
 namespace lightshop::ide {
 namespace {
 
-std::string code(const std::string& s) { return "```lightshop\n" + s + "\n```"; }
+std::string code(const std::string& s) {
+  return "```lightshop\n" + s + "\n```";
+}
 
 // What the language's own types are, for hovering over a type name.
 const char* type_description(std::string_view name) {
@@ -24,8 +26,7 @@ const char* type_description(std::string_view name) {
       {"LtVec4", "a vector of 4 floats (`.xyzw`, `.rgba`); interchangeable with `LtColor`"},
       {"LtMat3", "a 3×3 float matrix, column-major"},
       {"LtMat4", "a 4×4 float matrix, column-major"},
-      {"LtColor",
-       "an RGBA colour in linear, premultiplied form; interchangeable with `LtVec4`"},
+      {"LtColor", "an RGBA colour in linear, premultiplied form; interchangeable with `LtVec4`"},
       {"LtRay", "a ray: `pos` (origin) and `dir` (direction), both `LtVec3`"},
   };
   for (const Entry& e : kTypes)
@@ -45,16 +46,24 @@ std::string builtin_markdown(const compiler::BuiltinInfo& b) {
 std::string kind_phrase(compiler::SymbolKind kind) {
   using K = compiler::SymbolKind;
   switch (kind) {
-    case K::Variable: return "variable";
-    case K::Constant: return "constant";
-    case K::Parameter: return "parameter";
-    case K::Uniform: return "uniform (set by the scene, `--set` or the window)";
+    case K::Variable:
+      return "variable";
+    case K::Constant:
+      return "constant";
+    case K::Parameter:
+      return "parameter";
+    case K::Uniform:
+      return "uniform (set by the scene, `--set` or the window)";
     case K::Function:
       return "function";
-    case K::BuiltinFunction: return "library function";
-    case K::BuiltinConstant: return "library constant";
-    case K::SceneCamera: return "scene camera";
-    case K::SceneLightField: return "scene light field";
+    case K::BuiltinFunction:
+      return "library function";
+    case K::BuiltinConstant:
+      return "library constant";
+    case K::SceneCamera:
+      return "scene camera";
+    case K::SceneLightField:
+      return "scene light field";
   }
   return "";
 }
@@ -125,13 +134,14 @@ std::optional<Hover> hover(const Analysis& analysis, const SourceFile& file, uin
     const compiler::Token& t = analysis.tokens[static_cast<size_t>(ti)];
     if (offset < t.span.end || (offset == t.span.end && offset > t.span.begin)) token = &t;
   }
-  if (token && (token->kind == compiler::TokenKind::LineComment ||
-                token->kind == compiler::TokenKind::BlockComment))
+  if (token &&
+      (token->kind == compiler::TokenKind::LineComment || token->kind == compiler::TokenKind::BlockComment))
     return std::nullopt;
 
   const compiler::Reference* ref = analysis.reference_at(offset);
   if (ref && ref->symbol >= 0 && ref->symbol < static_cast<int>(analysis.symbols.size()))
-    return Hover{ref->span, symbol_markdown(analysis, analysis.symbols[static_cast<size_t>(ref->symbol)], scene)};
+    return Hover{ref->span,
+                 symbol_markdown(analysis, analysis.symbols[static_cast<size_t>(ref->symbol)], scene)};
 
   // Library names the checker did not record as references (constants, calls it could not
   // resolve) are still described by the library's table.

@@ -1,9 +1,9 @@
 // Helpers shared by the features.
+#include "lightshop/ide/ide.h"
+
 #include <algorithm>
 #include <string_view>
 #include <unordered_map>
-
-#include "lightshop/ide/ide.h"
 
 namespace lightshop::ide {
 namespace {

@@ -42,9 +42,8 @@ std::vector<Span> references(const Analysis& analysis, uint32_t offset, bool inc
             out.end());
   if (!include_declaration && s.declared_at) {
     const Span& d = s.name_span;
-    std::erase_if(out, [&](const Span& x) {
-      return x.file == d.file && x.begin == d.begin && x.end == d.end;
-    });
+    std::erase_if(out,
+                  [&](const Span& x) { return x.file == d.file && x.begin == d.begin && x.end == d.end; });
   }
   return out;
 }

@@ -5,8 +5,7 @@
 
 namespace lightshop::ide {
 
-std::optional<RenameTarget> prepare_rename(const Analysis& analysis, uint32_t offset,
-                                           std::string* why) {
+std::optional<RenameTarget> prepare_rename(const Analysis& analysis, uint32_t offset, std::string* why) {
   auto refuse = [&](std::string message) -> std::optional<RenameTarget> {
     if (why) *why = std::move(message);
     return std::nullopt;
@@ -58,11 +57,9 @@ RenameResult rename(const Analysis& analysis, uint32_t offset, const std::string
   // The new name must not capture or be captured by another declaration visible at any use.
   for (const Span& span : spans) {
     for (int other : analysis.visible_at(span.begin)) {
-      if (other == symbol || other < 0 || other >= static_cast<int>(analysis.symbols.size()))
-        continue;
+      if (other == symbol || other < 0 || other >= static_cast<int>(analysis.symbols.size())) continue;
       if (analysis.symbols[static_cast<size_t>(other)].name == new_name) {
-        result.error = "`" + new_name + "` is already declared where `" + target->name +
-                       "` is used";
+        result.error = "`" + new_name + "` is already declared where `" + target->name + "` is used";
         return result;
       }
     }
@@ -70,8 +67,7 @@ RenameResult rename(const Analysis& analysis, uint32_t offset, const std::string
   // Uses of another symbol of the new name inside the renamed symbol's scope would be captured.
   const compiler::Symbol& s = analysis.symbols[static_cast<size_t>(symbol)];
   for (const compiler::Reference& r : analysis.references) {
-    if (r.symbol == symbol || r.symbol < 0 || r.symbol >= static_cast<int>(analysis.symbols.size()))
-      continue;
+    if (r.symbol == symbol || r.symbol < 0 || r.symbol >= static_cast<int>(analysis.symbols.size())) continue;
     if (analysis.symbols[static_cast<size_t>(r.symbol)].name != new_name) continue;
     if (r.span.file == s.scope.file && r.span.begin >= s.scope.begin && r.span.end <= s.scope.end) {
       result.error = "`" + new_name + "` is already used in the scope of `" + target->name + "`";

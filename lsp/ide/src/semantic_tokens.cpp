@@ -16,16 +16,24 @@ std::vector<SemanticToken> semantic_tokens(const Analysis& analysis) {
     SemanticToken st{t.span, TokenType::Variable, 0};
     bool emit = true;
     switch (t.kind) {
-      case TokenKind::Keyword: st.type = TokenType::Keyword; break;
+      case TokenKind::Keyword:
+        st.type = TokenType::Keyword;
+        break;
       case TokenKind::TypeName:
         st.type = TokenType::Type;
         st.modifiers = kDefaultLibrary;
         break;
       case TokenKind::IntLiteral:
-      case TokenKind::FloatLiteral: st.type = TokenType::Number; break;
-      case TokenKind::StringLiteral: st.type = TokenType::String; break;
+      case TokenKind::FloatLiteral:
+        st.type = TokenType::Number;
+        break;
+      case TokenKind::StringLiteral:
+        st.type = TokenType::String;
+        break;
       case TokenKind::LineComment:
-      case TokenKind::BlockComment: st.type = TokenType::Comment; break;
+      case TokenKind::BlockComment:
+        st.type = TokenType::Comment;
+        break;
       case TokenKind::Identifier: {
         while (r < refs.size() && refs[r].span.begin < t.span.begin) ++r;
         const compiler::Reference* ref =
@@ -45,7 +53,9 @@ std::vector<SemanticToken> semantic_tokens(const Analysis& analysis) {
         const compiler::Symbol& s = analysis.symbols[static_cast<size_t>(ref->symbol)];
         if (ref->is_declaration) st.modifiers |= kDeclaration;
         switch (s.kind) {
-          case SymbolKind::Variable: st.type = TokenType::Variable; break;
+          case SymbolKind::Variable:
+            st.type = TokenType::Variable;
+            break;
           case SymbolKind::Constant:
             st.type = TokenType::Variable;
             st.modifiers |= kReadonly;
@@ -54,7 +64,9 @@ std::vector<SemanticToken> semantic_tokens(const Analysis& analysis) {
             st.type = TokenType::Variable;
             st.modifiers |= kReadonly;
             break;
-          case SymbolKind::Parameter: st.type = TokenType::Parameter; break;
+          case SymbolKind::Parameter:
+            st.type = TokenType::Parameter;
+            break;
           case SymbolKind::Function:
             st.type = TokenType::Function;
             break;
@@ -74,7 +86,9 @@ std::vector<SemanticToken> semantic_tokens(const Analysis& analysis) {
         }
         break;
       }
-      default: emit = false; break;
+      default:
+        emit = false;
+        break;
     }
     if (t.kind != TokenKind::LineComment && t.kind != TokenKind::BlockComment) previous = &t;
     if (emit && t.span.end > t.span.begin) out.push_back(st);

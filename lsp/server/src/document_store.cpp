@@ -26,22 +26,22 @@ void Document::apply(int version, const std::vector<TextChange>& changes) {
   version_ = version;
 }
 
-Document& DocumentStore::open(std::string uri, std::string language_id, int version,
-                              std::string text) {
+Document& DocumentStore::open(std::string uri, std::string language_id, int version, std::string text) {
   auto doc = std::make_unique<Document>(uri, std::move(language_id), version, std::move(text));
   Document& ref = *doc;
   documents_[std::move(uri)] = std::move(doc);
   return ref;
 }
 
-Document* DocumentStore::change(const std::string& uri, int version,
-                                const std::vector<TextChange>& changes) {
+Document* DocumentStore::change(const std::string& uri, int version, const std::vector<TextChange>& changes) {
   Document* doc = find(uri);
   if (doc) doc->apply(version, changes);
   return doc;
 }
 
-void DocumentStore::close(const std::string& uri) { documents_.erase(uri); }
+void DocumentStore::close(const std::string& uri) {
+  documents_.erase(uri);
+}
 
 Document* DocumentStore::find(const std::string& uri) {
   auto it = documents_.find(uri);

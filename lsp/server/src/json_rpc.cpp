@@ -194,7 +194,8 @@ size_t utf8_length(std::string_view body, size_t at) {
   size_t n;
   unsigned char lo = 0x80, hi = 0xBF;
   if (c < 0x80) return 1;
-  if (c >= 0xC2 && c <= 0xDF) n = 2;
+  if (c >= 0xC2 && c <= 0xDF)
+    n = 2;
   else if (c >= 0xE0 && c <= 0xEF) {
     n = 3;
     if (c == 0xE0) lo = 0xA0;
@@ -303,9 +304,7 @@ nlohmann::json make_response(const nlohmann::json& id, nlohmann::json result) {
 }
 
 nlohmann::json make_error(const nlohmann::json& id, int code, std::string message) {
-  return {{"jsonrpc", "2.0"},
-          {"id", id},
-          {"error", {{"code", code}, {"message", std::move(message)}}}};
+  return {{"jsonrpc", "2.0"}, {"id", id}, {"error", {{"code", code}, {"message", std::move(message)}}}};
 }
 
 nlohmann::json make_notification(std::string method, nlohmann::json params) {

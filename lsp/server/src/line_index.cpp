@@ -14,7 +14,9 @@ uint32_t sequence_length(unsigned char lead) {
   return 1;
 }
 
-bool is_continuation(unsigned char byte) { return (byte & 0xC0) == 0x80; }
+bool is_continuation(unsigned char byte) {
+  return (byte & 0xC0) == 0x80;
+}
 
 // Length of the valid sequence at `i` (1 for malformed bytes, so that every byte is accounted for).
 uint32_t valid_length(std::string_view text, size_t i) {
@@ -49,8 +51,8 @@ LineIndex::LineIndex(std::string_view text) : text_(text) {
 }
 
 uint32_t LineIndex::line_end(uint32_t line) const {
-  uint32_t end = line + 1 < line_starts_.size() ? line_starts_[line + 1]
-                                                : static_cast<uint32_t>(text_.size());
+  uint32_t end =
+      line + 1 < line_starts_.size() ? line_starts_[line + 1] : static_cast<uint32_t>(text_.size());
   uint32_t start = line_starts_[line];
   if (end > start && text_[end - 1] == '\n') --end;
   if (end > start && text_[end - 1] == '\r') --end;

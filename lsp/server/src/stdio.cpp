@@ -44,8 +44,7 @@ int run_stdio(ServerOptions options) {
       if (r.status == ReadStatus::Message && r.body.find("$/cancelRequest") != std::string::npos) {
         nlohmann::json cancel = parse_message(r.body);
         if (cancel.is_object() && cancel.value("method", "") == "$/cancelRequest" &&
-            cancel.contains("params") && cancel["params"].is_object() && cancel["params"].contains("id"))
-        {
+            cancel.contains("params") && cancel["params"].is_object() && cancel["params"].contains("id")) {
           // Cancels of requests already answered are never erased: keep the set bounded.
           if (cancelled.size() > 1024) cancelled.clear();
           cancelled.insert(cancel["params"]["id"].dump());

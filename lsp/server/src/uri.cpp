@@ -44,8 +44,8 @@ std::string path_to_uri(std::string_view path) {
   std::string uri = "file://";
   for (char c : path) {
     auto u = static_cast<unsigned char>(c);
-    bool plain = (u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') || (u >= '0' && u <= '9') ||
-                 u == '/' || u == '-' || u == '_' || u == '.' || u == '~';
+    bool plain = (u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') || (u >= '0' && u <= '9') || u == '/' ||
+                 u == '-' || u == '_' || u == '.' || u == '~';
     if (plain) {
       uri.push_back(c);
     } else {

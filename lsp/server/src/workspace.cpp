@@ -44,14 +44,13 @@ std::string Workspace::scene_stamp(const std::optional<SceneLocation>& location)
   std::string path = location->path.string();
   std::string uri = uri_for(path);
   if (const Document* d = documents_.find(uri))
-    return "open:" + path + "@" + std::to_string(d->version()) + "#" +
-           std::to_string(scene_generation_);
+    return "open:" + path + "@" + std::to_string(d->version()) + "#" + std::to_string(scene_generation_);
   std::error_code ec;
   auto time = fs::last_write_time(location->path, ec);
   auto size = ec ? 0 : fs::file_size(location->path, ec);
   if (ec) return "missing:" + path + "#" + std::to_string(scene_generation_);
-  return "disk:" + path + "@" + std::to_string(time.time_since_epoch().count()) + ":" +
-         std::to_string(size) + "#" + std::to_string(scene_generation_);
+  return "disk:" + path + "@" + std::to_string(time.time_since_epoch().count()) + ":" + std::to_string(size) +
+         "#" + std::to_string(scene_generation_);
 }
 
 bool Workspace::scene_is_stale(const Document& document) const {
@@ -99,8 +98,10 @@ const Checked& Workspace::check(const Document& document) {
           std::string joined;
           for (size_t k = 0; k < u.values.size(); ++k) {
             std::ostringstream value;
-            if (u.is_bool) value << (u.values[k] != 0 ? "true" : "false");
-            else value << u.values[k];
+            if (u.is_bool)
+              value << (u.values[k] != 0 ? "true" : "false");
+            else
+              value << u.values[k];
             joined += (k ? ", " : "") + value.str();
           }
           checked->scene_uniforms[u.name] = u.values.size() == 1 ? joined : "[" + joined + "]";

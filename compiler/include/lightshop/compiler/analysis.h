@@ -29,12 +29,12 @@ enum class SymbolKind {
 struct Symbol {
   std::string name;
   SymbolKind kind = SymbolKind::Variable;
-  std::string type;       // "LtVec3"; for functions the full signature "LtColor f(LtRay r)"
-  std::string detail;     // documentation (library functions) or empty
+  std::string type;                 // "LtVec3"; for functions the full signature "LtColor f(LtRay r)"
+  std::string detail;               // documentation (library functions) or empty
   std::optional<Span> declared_at;  // absent for built-ins
-  Span name_span;         // the identifier in the declaration (== declared_at when present)
-  Span scope;             // the region of text where the name is visible
-  int parent = -1;        // for locals and parameters: the index of their function
+  Span name_span;                   // the identifier in the declaration (== declared_at when present)
+  Span scope;                       // the region of text where the name is visible
+  int parent = -1;                  // for locals and parameters: the index of their function
 };
 
 struct Reference {
@@ -55,7 +55,7 @@ struct AnalysisFacts;
 struct Analysis {
   std::vector<Token> tokens;  // including comments
   std::vector<Symbol> symbols;
-  std::vector<Reference> references;          // sorted by span.begin
+  std::vector<Reference> references;             // sorted by span.begin
   std::vector<ExpressionType> expression_types;  // innermost-last for equal begins
   DiagnosticList diagnostics;
   std::shared_ptr<const AnalysisFacts> facts;

@@ -29,7 +29,7 @@ struct CheckedTree {
 // Lexes, parses and checks `file` as compile() does, budgets included (E0500 to E0503), so that
 // whatever runs the tree refuses what GL refuses. Returns nullptr when there were errors (all in
 // `diagnostics`).
-std::unique_ptr<CheckedTree> check_tree(const SourceManager& sources, FileId file, const CompileOptions& options,
-                                        DiagnosticList& diagnostics);
+std::unique_ptr<CheckedTree> check_tree(const SourceManager& sources, FileId file,
+                                        const CompileOptions& options, DiagnosticList& diagnostics);
 
 }  // namespace lightshop::compiler

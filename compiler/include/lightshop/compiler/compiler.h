@@ -84,7 +84,7 @@ struct UniformInfo {
   bool is_integer = false;
   bool is_bool = false;
   std::vector<double> default_value;  // empty when the declaration has no default
-  bool is_color = false;  // declared LtColor, or `string widget = "color"`
+  bool is_color = false;              // declared LtColor, or `string widget = "color"`
   UniformMetadata metadata;
   Span declared_at;
 };
@@ -108,7 +108,9 @@ enum class LoopStop {
   Limit,   // the loop reached kLoopIterationLimit
   Passes,  // the pixel's loops reached kLoopPassLimit, in a pass of this loop
 };
-inline int loop_status_code(int loop, LoopStop why) { return 2 * loop + (why == LoopStop::Limit ? 1 : 2); }
+inline int loop_status_code(int loop, LoopStop why) {
+  return 2 * loop + (why == LoopStop::Limit ? 1 : 2);
+}
 // What a stopped loop is told: "this loop did not finish within 100000 iterations, …".
 inline std::string loop_stop_message(LoopStop why) {
   if (why == LoopStop::Limit)
@@ -144,7 +146,7 @@ inline constexpr int64_t kVariableScalarLimit = 16384;
 
 struct ProgramInterface {
   std::vector<UniformInfo> uniforms;
-  std::vector<Span> loops;            // every loop statement emitted, by its status index
+  std::vector<Span> loops;  // every loop statement emitted, by its status index
   LoopStatusOutput loop_status = LoopStatusOutput::Attachment;  // where `loops` report (as compiled)
   // Target::SpirV only: each uniform's explicit location and each sampler's binding, by GLSL
   // name (a SPIR-V module has no names for a host to look up).
@@ -159,8 +161,8 @@ struct ProgramInterface {
   // used): a runtime must store each light field so; one without an entry as a 2D array of texels
   // that need no decoding.
   std::map<int, LightFieldLayout> lightfield_layouts;
-  int num_cameras = 1;                // size of ls_cameras[]
-  int64_t complexity = 0;             // the estimate the budget was checked against, in units
+  int num_cameras = 1;     // size of ls_cameras[]
+  int64_t complexity = 0;  // the estimate the budget was checked against, in units
   bool uses_time = false;
   bool uses_resolution = false;
   bool uses_mouse = false;

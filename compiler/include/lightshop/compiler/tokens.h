@@ -16,8 +16,8 @@ enum class TokenKind {
   LineComment,   // `// ...`
   BlockComment,  // `/* ... */`
   Identifier,
-  Keyword,        // keywords() and reserved_keywords() (vocabulary.h)
-  TypeName,       // lexer_type_names(): LtFloat LtVec3 ..., GLSL spellings float vec3 ..., uint ...
+  Keyword,   // keywords() and reserved_keywords() (vocabulary.h)
+  TypeName,  // lexer_type_names(): LtFloat LtVec3 ..., GLSL spellings float vec3 ..., uint ...
   IntLiteral,
   FloatLiteral,
   StringLiteral,  // `"..."`, quotes included: only design metadata on uniforms uses strings
@@ -34,8 +34,9 @@ struct Token {
 // Readers that refuse such a file before reading it (lsc, lsrender) report it so.
 void report_program_too_large(DiagnosticList& diagnostics, FileId file, uintmax_t bytes);
 
-// Lexes the whole file, a UTF-8 byte order mark at its start skipped. Errors (bad characters, unterminated comments, over-long identifiers,
-// oversized files) are added to `diagnostics`; lexing always reaches EndOfFile.
+// Lexes the whole file, a UTF-8 byte order mark at its start skipped. Errors (bad characters, unterminated
+// comments, over-long identifiers, oversized files) are added to `diagnostics`; lexing always reaches
+// EndOfFile.
 std::vector<Token> lex(const SourceFile& file, FileId id, DiagnosticList& diagnostics);
 // Lexes only [begin, end) of the file, as if the text ended at `end` (the file-size limit is the
 // caller's to check); ends with an EndOfFile token at `end`. Re-lexes one function body after an

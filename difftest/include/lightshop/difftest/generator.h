@@ -21,8 +21,8 @@
 namespace lightshop::difftest {
 
 struct GeneratorOptions {
-  int max_functions = 3;        // helper functions besides main
-  int max_statements = 8;       // per block
+  int max_functions = 3;   // helper functions besides main
+  int max_statements = 8;  // per block
   int max_block_depth = 3;
   int max_expression_depth = 3;
   // When set, a program it refuses is generated again from seeds derived from this one (the same

@@ -75,7 +75,7 @@ struct Inputs {
   float mouse[4] = {0, 0, 0, 0};
   uint32_t keys[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   int frame_index = 0, frame_count = 1;  // LiFrameIndex(), LiFrameCount()
-  std::vector<CameraInput> cameras;          // slot i is ls_cameras[i]; missing slots are the default camera
+  std::vector<CameraInput> cameras;      // slot i is ls_cameras[i]; missing slots are the default camera
   std::map<int, LightFieldInput> lightfields;  // by id; an id without an entry samples transparent black
   // User uniforms by LightShop name: scalars, vector components, matrices column by column.
   // A uniform without an entry has its default (or 0).
@@ -88,7 +88,8 @@ class Program {
  public:
   // Checks the program (as compile() does). nullptr on errors, which are in `diagnostics`.
   static std::unique_ptr<Program> compile(const SourceManager& sources, FileId file,
-                                          const compiler::CompileOptions& options, DiagnosticList& diagnostics);
+                                          const compiler::CompileOptions& options,
+                                          DiagnosticList& diagnostics);
   ~Program();
   const compiler::CheckedTree& tree() const { return *tree_; }
   const compiler::ProgramInterface& interface() const { return tree_->interface; }

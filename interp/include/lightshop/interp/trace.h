@@ -45,11 +45,11 @@ struct TracedValue {
 enum class TraceKind { Declaration, Expression, If, Loop, Return, Call };
 
 struct TraceEntry {
-  Span span;    // the statement (loops: the header up to the body)
+  Span span;  // the statement (loops: the header up to the body)
   TraceKind kind = TraceKind::Expression;
-  int64_t count = 0;      // times the statement ran (loops: times entered)
-  int64_t iterations = 0; // loops: body runs, over all entries
-  int64_t taken = 0;      // if: times the condition was true
+  int64_t count = 0;       // times the statement ran (loops: times entered)
+  int64_t iterations = 0;  // loops: body runs, over all entries
+  int64_t taken = 0;       // if: times the condition was true
   std::vector<TracedValue> values;
 };
 

@@ -1,6 +1,6 @@
 #pragma once
-// Colour conversions (docs/lightfield-format.md, "Colour and alpha"): 8-bit data is sRGB-encoded; arithmetic is linear
-// and premultiplied.
+// Colour conversions (docs/lightfield-format.md, "Colour and alpha"): 8-bit data is sRGB-encoded; arithmetic
+// is linear and premultiplied.
 
 #include <cstdint>
 

@@ -9,8 +9,8 @@
 namespace lightshop::lightfield {
 
 enum class ErrorKind {
-  data = 1,   // the input is malformed: exit status 1
-  io = 2,     // a file is missing or unreadable, or the command line is wrong: exit status 2
+  data = 1,  // the input is malformed: exit status 1
+  io = 2,    // a file is missing or unreadable, or the command line is wrong: exit status 2
 };
 
 class Error : public std::runtime_error {

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <vector>
 #include <string_view>
+#include <vector>
 
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lightfield.h"
@@ -28,11 +28,11 @@ struct RgbdOptions {
 };
 
 struct ImportOptions {
-  int grid_cols = 0, grid_rows = 0;   // --grid CxR (quilt, grid)
-  std::string pattern;                // grid: file-name pattern, {row} {col} {index}
-  std::filesystem::path parameters;   // hci: parameters.cfg (default: SRC/parameters.cfg)
-  double viewcone_degrees = 35;       // quilt: the display's view cone (kQuiltViewConeDegrees)
-  RgbdOptions rgbd;                   // rgbd
+  int grid_cols = 0, grid_rows = 0;  // --grid CxR (quilt, grid)
+  std::string pattern;               // grid: file-name pattern, {row} {col} {index}
+  std::filesystem::path parameters;  // hci: parameters.cfg (default: SRC/parameters.cfg)
+  double viewcone_degrees = 35;      // quilt: the display's view cone (kQuiltViewConeDegrees)
+  RgbdOptions rgbd;                  // rgbd
   Progress progress;
   int threads = 0;
 };
@@ -55,8 +55,7 @@ Imported import_grid(const std::filesystem::path& src, const ImportOptions& = {}
 // depth per view.
 Imported import_rgbd(const std::filesystem::path& src, const ImportOptions& = {});
 // By format name: "stanford", "hci", "quilt", "grid" or "rgbd".
-Imported import_any(const std::string& format, const std::filesystem::path& src,
-                    const ImportOptions& = {});
+Imported import_any(const std::string& format, const std::filesystem::path& src, const ImportOptions& = {});
 
 // Recognises a source folder by its file names: "stanford" (out_RR_CC_Y_X.*), "hci"
 // (input_Cam###.*), or "" when neither is there. Quilts and grids need naming.
@@ -87,7 +86,7 @@ std::optional<TwoPlane> parse_quilt_geometry(std::string_view text);
 // A Looking Glass quilt of the light field's middle row of cameras (view 0 bottom-left). Tiles
 // `cols` x `rows`, which must hold exactly the row's views (0: the most nearly square such
 // layout). Returns the path written (quilt_path of `out`).
-std::filesystem::path export_quilt(const LightField& lf, const std::filesystem::path& out,
-                                   int cols = 0, int rows = 0);
+std::filesystem::path export_quilt(const LightField& lf, const std::filesystem::path& out, int cols = 0,
+                                   int rows = 0);
 
 }  // namespace lightshop::lightfield

@@ -22,8 +22,8 @@ struct RayLookup {
   Ray ray;
   float valid = 0;
 };
-RayLookup lookup_ray(const LightField& table, const Ray& ray,
-                     Sampling sampling = Sampling::quadralinear, Wrap wrap = Wrap::border);
+RayLookup lookup_ray(const LightField& table, const Ray& ray, Sampling sampling = Sampling::quadralinear,
+                     Wrap wrap = Wrap::border);
 
 // The depth a ray meets (LiSampleDepth; docs/language.md, "Depth"): the ray parameter t of the
 // point the depth maps put on the ray, `ray.pos + t * ray.dir`, with the depths of the views and

@@ -54,8 +54,8 @@ class Context {
   Gl gl_;
 };
 
-// Wraps the host program's current GL context (embedding, docs/glsl-interface.md "Host engines"): LightShop loads its
-// entry points through the host's getProcAddress and owns nothing else.
+// Wraps the host program's current GL context (embedding, docs/glsl-interface.md "Host engines"): LightShop
+// loads its entry points through the host's getProcAddress and owns nothing else.
 std::unique_ptr<Context> wrap_current_context(GetProcAddress get);
 
 // Creates a GL 4.5 core context on `backend` and makes it current. Throws Error (R0001) saying

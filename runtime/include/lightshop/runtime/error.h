@@ -10,7 +10,10 @@ class Error : public std::runtime_error {
  public:
   // `exit_code`: 1 for bad input or a failed render, 2 for usage and I/O errors (docs/cli.md).
   Error(std::string code, std::string message, int exit_code = 1)
-      : std::runtime_error(message), code_(std::move(code)), message_(std::move(message)), exit_code_(exit_code) {}
+      : std::runtime_error(message),
+        code_(std::move(code)),
+        message_(std::move(message)),
+        exit_code_(exit_code) {}
   // A failure found while running a program, at a place in it (`FILE:LINE:COL`, a loop that did
   // not finish): what() is "LOCATION: MESSAGE", for callers that print one string.
   Error(std::string code, std::string location, std::string message)

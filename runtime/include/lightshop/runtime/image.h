@@ -31,7 +31,8 @@ std::string image_depth_error(const std::filesystem::path& path, ImageDepth dept
 // temporary file beside `path` is renamed onto it, so a failed or interrupted write leaves no
 // partial file, and only where nothing or a regular file is (input::output_problem). Throws
 // Error (R0201; 2 for a depth the type cannot hold).
-void write_image(const Image& image, const std::filesystem::path& path, ImageDepth depth = ImageDepth::Default,
+void write_image(const Image& image, const std::filesystem::path& path,
+                 ImageDepth depth = ImageDepth::Default,
                  const std::vector<std::pair<std::string, std::string>>& attributes = {});
 bool is_supported_image_path(const std::filesystem::path& path);
 // "" unless `path` is a JPEG and `image` has pixels that are not opaque (alpha < 1), which a JPEG

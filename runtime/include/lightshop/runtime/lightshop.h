@@ -1,4 +1,5 @@
-/* The paper's modeling calls (docs/glsl-interface.md, "Host engines"), for embedding LightShop in a host OpenGL program.
+/* The paper's modeling calls (docs/glsl-interface.md, "Host engines"), for embedding LightShop in a host
+ * OpenGL program.
  *
  *   LiInit(my_get_proc_address);                   // the host's GL context is current
  *   int cam = LiCamera();

@@ -34,7 +34,8 @@ class LoopStatusBuffer;
 
 // How colour light fields are stored (docs/glsl-interface.md, "Texture layouts"). Auto: the
 // volume wherever it fits (uncompressed two-plane colour within GL_MAX_3D_TEXTURE_SIZE) and the
-// data is not 8-bit in a plain GL_RGBA8 texel format, else the 2D array. The others force one, for measurements and tests.
+// data is not 8-bit in a plain GL_RGBA8 texel format, else the 2D array. The others force one, for
+// measurements and tests.
 enum class TextureLayout { Auto, Array, Volume };
 
 // How 8-bit (rgba8: premultiplied, sRGB-encoded) colour light fields are stored
@@ -52,11 +53,11 @@ enum class TexelFormat { Auto, Encoded, Srgb, Linear, Square, Raw };
 // Where a program's preparation and its first frame went, in milliseconds (bench/startup_bench
 // prints them; docs/performance.md, "Start-up"). Reset by each new program.
 struct StartupTimes {
-  double program_compile = 0;   // LightShop to GLSL, glslang's validation included
-  double lightfield_read = 0;   // reading, decoding or mapping the light fields it samples
-  double texel_convert = 0;     // 8-bit sRGB to linear bytes, where the texture format asks
-  double texture_upload = 0;    // handing the texels to the driver
-  double driver_compile = 0;    // glCompileShader and glLinkProgram
+  double program_compile = 0;  // LightShop to GLSL, glslang's validation included
+  double lightfield_read = 0;  // reading, decoding or mapping the light fields it samples
+  double texel_convert = 0;    // 8-bit sRGB to linear bytes, where the texture format asks
+  double texture_upload = 0;   // handing the texels to the driver
+  double driver_compile = 0;   // glCompileShader and glLinkProgram
   // llvmpipe's compile to machine code, at one pixel drawn before the first frame (timed by the
   // driver watchdog, R0007), and the first frame itself, which finds the program compiled.
   double first_draw_compile = 0;
@@ -109,9 +110,8 @@ class Renderer {
   // program for them must be written for (docs/glsl-interface.md, "Specialisation"). nullopt,
   // with diagnostics, when one cannot be loaded.
   // `depth`: those of them whose depth the program reads (ProgramInterface::lightfields_depth).
-  std::optional<std::map<int, compiler::LightFieldLayout>> prepare_lightfields(const std::vector<int>& ids,
-                                                                               DiagnosticList& diagnostics,
-                                                                               const std::vector<int>& depth = {});
+  std::optional<std::map<int, compiler::LightFieldLayout>> prepare_lightfields(
+      const std::vector<int>& ids, DiagnosticList& diagnostics, const std::vector<int>& depth = {});
   const std::string& glsl() const { return glsl_; }
   const compiler::ProgramInterface& interface() const { return interface_; }
   // The geometry of each colour light field (not a ray table) the current program samples, by id.
@@ -227,7 +227,8 @@ class Renderer {
   bool map_driver_log(const std::string& log, DiagnosticList& diagnostics);
   // Loads and uploads light fields `used` (and the depth textures of those in `depth`, which must
   // have depth: R0008) and gives each its texture units.
-  bool ensure_lightfields(const std::vector<int>& used, const std::vector<int>& depth, DiagnosticList& diagnostics);
+  bool ensure_lightfields(const std::vector<int>& used, const std::vector<int>& depth,
+                          DiagnosticList& diagnostics);
   void upload(int id, const lightfield::LightField& lf, bool with_depth);
   void upload_depth(const lightfield::LightField& lf, Texture& texture);
   void delete_texture(Texture& texture);
@@ -236,12 +237,13 @@ class Renderer {
   // The GL internal format for 8-bit colour data, and the bytes to upload (a converted copy for
   // TexelFormat::Linear, else the payload itself).
   unsigned rgba8_internal_format(Texture& texture) const;
-  std::span<const std::byte> rgba8_texels(const lightfield::LightField& lf, std::vector<std::byte>& scratch) const;
+  std::span<const std::byte> rgba8_texels(const lightfield::LightField& lf,
+                                          std::vector<std::byte>& scratch) const;
   void bind_uniforms(int width, int height, int origin_x = 0, int origin_y = 0);
   int location(const std::string& name);
   void check_gl(const char* what) const;
-  std::string program_label() const;  // the program's file, for messages
-  LoopStatusBuffer& loop_status_buffer();  // made at its first use
+  std::string program_label() const;                           // the program's file, for messages
+  LoopStatusBuffer& loop_status_buffer();                      // made at its first use
   void compile_at_one_pixel(bool loops_to_buffer, int width);  // before a program's first frame
 
   Context& context_;

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "lightshop/compiler/compiler.h"
-#include "lightshop/diagnostics/diagnostics.h"
 #include "lightshop/compiler/scene_symbols.h"
+#include "lightshop/diagnostics/diagnostics.h"
 #include "lightshop/diagnostics/source.h"
 
 namespace lightshop::scene {
@@ -83,24 +83,24 @@ std::string_view to_string(ImportFormat format);
 struct LightFieldRef {
   std::string name;
   int id = 0;
-  std::string path_text;            // as written in the file
-  std::filesystem::path path;       // resolved against the scene file's folder
+  std::string path_text;       // as written in the file
+  std::filesystem::path path;  // resolved against the scene file's folder
   ImportFormat format = ImportFormat::None;
   Sampling sampling = Sampling::Quadralinear;
   Wrap wrap = Wrap::Border;
-  Mat4 transform = identity();      // local-to-world
+  Mat4 transform = identity();  // local-to-world
 
   Span declared_at;
   Span name_span;
-  Span path_span;         // the path value, for load errors
+  Span path_span;  // the path value, for load errors
 };
 
 struct UniformValue {
   std::string name;
   std::vector<double> values;  // a scalar, or an array's elements (matrices column by column)
   bool is_bool = false;
-  bool all_integers = false;   // every element was written as a TOML integer
-  Span span;         // the value
+  bool all_integers = false;  // every element was written as a TOML integer
+  Span span;                  // the value
   Span key_span;
 };
 
@@ -118,8 +118,8 @@ struct Scene {
 
 // Parses the scene text already added to `sources` as `file`; `path` is the scene file's path on
 // disk (for resolving relative paths). Returns nullopt when there were errors (all reported).
-std::optional<Scene> parse_scene(const SourceManager& sources, FileId file,
-                                 const std::filesystem::path& path, DiagnosticList& diagnostics);
+std::optional<Scene> parse_scene(const SourceManager& sources, FileId file, const std::filesystem::path& path,
+                                 DiagnosticList& diagnostics);
 
 // A scene file is a few kilobytes; larger files are refused before they are read.
 inline constexpr std::size_t kMaxSceneBytes = 16u << 20;
@@ -141,7 +141,8 @@ compiler::SceneSymbols symbols(const Scene& scene, const ContentProbe& content =
 // rounded, 2147483648 not wrapped); for the others a boolean (`given_as_bool`: the value was
 // written `true`/`false`) or a number beyond a 32-bit float's range (1e39 would be infinite).
 // `lsc --scene` and `lsrender` both ask this, so they agree (docs/language.md, "Limits").
-std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u, const std::vector<double>& values,
+std::optional<std::string> uniform_value_problem(const compiler::UniformInfo& u,
+                                                 const std::vector<double>& values,
                                                  bool given_as_bool = false);
 
 // The one check of a uniform's values, whatever sets them (a scene's `[uniforms]` against the
@@ -163,7 +164,8 @@ struct CameraChangeProblem {
   bool at_key;  // the key is refused (else the value)
   std::string message;
 };
-std::optional<CameraChangeProblem> change_camera(Camera& camera, std::string_view key, std::span<const double> values);
+std::optional<CameraChangeProblem> change_camera(Camera& camera, std::string_view key,
+                                                 std::span<const double> values);
 // The first of those checks alone: why `key` cannot be set on `camera`, if it cannot.
 std::optional<std::string> camera_key_problem(const Camera& camera, std::string_view key);
 

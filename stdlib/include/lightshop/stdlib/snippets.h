@@ -13,10 +13,10 @@
 namespace lightshop::stdlib {
 
 struct Snippet {
-  std::string name;                   // file name without ".glsl"
-  std::vector<std::string> requires_; // names of snippets this one needs
-  bool per_lightfield = false;        // instantiated per light-field id
-  std::string_view body;              // the text after the header
+  std::string name;                    // file name without ".glsl"
+  std::vector<std::string> requires_;  // names of snippets this one needs
+  bool per_lightfield = false;         // instantiated per light-field id
+  std::string_view body;               // the text after the header
 };
 
 // All snippets, sorted by name. Parsed once from the embedded files.

@@ -100,12 +100,22 @@ std::vector<OutlineSymbol> document_symbols(const Analysis& analysis, FileId fil
 // ---- semantic_tokens.cpp
 // The order is the server's legend: keep the two in step (the server derives it from these).
 enum class TokenType {
-  Keyword, Type, Function, Variable, Parameter, Property, Number, Comment, Operator, EnumMember,
-  Struct, String
+  Keyword,
+  Type,
+  Function,
+  Variable,
+  Parameter,
+  Property,
+  Number,
+  Comment,
+  Operator,
+  EnumMember,
+  Struct,
+  String
 };
-inline constexpr const char* kTokenTypeNames[] = {
-    "keyword", "type", "function", "variable", "parameter", "property",
-    "number",  "comment", "operator", "enumMember", "struct", "string"};
+inline constexpr const char* kTokenTypeNames[] = {"keyword",   "type",       "function", "variable",
+                                                  "parameter", "property",   "number",   "comment",
+                                                  "operator",  "enumMember", "struct",   "string"};
 enum TokenModifier : uint32_t {
   kDeclaration = 1u << 0,
   kReadonly = 1u << 1,
@@ -147,8 +157,8 @@ struct QuickFix {
   Span diagnostic_span;
 };
 // The fixes for diagnostics that overlap [begin, end].
-std::vector<QuickFix> quick_fixes(const Analysis& analysis, const SourceFile& file,
-                                  FileId id, uint32_t begin, uint32_t end);
+std::vector<QuickFix> quick_fixes(const Analysis& analysis, const SourceFile& file, FileId id, uint32_t begin,
+                                  uint32_t end);
 
 // ---- shared helpers (ide.cpp)
 // The comment written just above a declaration (consecutive `//` lines or one `/* */` block,

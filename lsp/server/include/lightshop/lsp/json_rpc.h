@@ -3,11 +3,10 @@
 #include <cstddef>
 #include <istream>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 namespace lightshop::lsp {
 
@@ -55,8 +54,8 @@ class MessageReader {
   bool skip_to_header();  // false at end of input
 
   std::istream& in_;
-  bool resync_ = false;     // skip to the next Content-Length before reading a header
-  std::string pending_;     // the start of a header line found while skipping
+  bool resync_ = false;           // skip to the next Content-Length before reading a header
+  std::string pending_;           // the start of a header line found while skipping
   bool pending_is_line_ = false;  // pending_ is a whole line (found inside garbage)
 };
 

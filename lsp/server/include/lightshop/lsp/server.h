@@ -7,11 +7,10 @@
 #include <chrono>
 #include <functional>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 #include "lightshop/lsp/document_store.h"
 #include "lightshop/lsp/workspace.h"
@@ -113,7 +112,7 @@ class Server {
   DocumentStore documents_;
   Workspace workspace_;
   std::map<std::string, Clock::time_point> pending_;  // uri -> when to publish
-  std::map<std::string, Json> traces_;  // uri -> the inlay hints of its last traced pixel
+  std::map<std::string, Json> traces_;                // uri -> the inlay hints of its last traced pixel
   Clock::time_point next_scene_poll_{};
   bool initialized_ = false;
   bool shutdown_ = false;

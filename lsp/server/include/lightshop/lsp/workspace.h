@@ -31,8 +31,8 @@ struct Checked {
   std::optional<std::string> scene_path;
   std::optional<compiler::SceneSymbols> scene;
   std::map<std::string, std::string> scene_uniforms;  // name -> the value the scene gives it
-  DiagnosticList scene_diagnostics;  // errors in the scene file itself
-  bool scene_missing = false;                 // a directive names a file that is not there
+  DiagnosticList scene_diagnostics;                   // errors in the scene file itself
+  bool scene_missing = false;                         // a directive names a file that is not there
   std::optional<SceneLocation> scene_location;
   compiler::Analysis analysis;
   LineIndex index;  // of the shader's text as analysed
