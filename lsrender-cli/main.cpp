@@ -16,6 +16,7 @@
 #include <string>
 #include <string_view>
 #include <thread>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -98,6 +99,7 @@ struct Options {
   fs::path shader;
   std::string output;
   int width = 512, height = 512;
+  bool size_given = false;  // --size (the panel's size is the calibration's)
   std::string camera;
   std::vector<std::pair<std::string, std::string>> sets;
   double time = 0;
@@ -236,6 +238,10 @@ int watch(const Options& o) {
 // Single images, sequences and --bench, on either backend.
 template <typename R>
 int render(R& renderer, const Options& o, const std::string& description) {
+  if constexpr (std::is_same_v<R, runtime::Renderer>)
+    if (o.outputs.calibration)  // before the program loads: it is written with display rays
+      renderer.set_display(runtime::DisplayRays{
+          *o.outputs.calibration, o.outputs.viewcone.value_or(o.outputs.calibration->view_cone_degrees)});
   lightshop::DiagnosticList diagnostics;
   bool ok = prepare(renderer, o, diagnostics);
   print_diagnostics(diagnostics, renderer.sources(), o.color);
@@ -312,6 +318,7 @@ int main(int argc, char** argv) {
     } else if (a == "-o") {
       if (!value(o.output)) return usage_error("-o needs a file name");
     } else if (a == "--size") {
+      o.size_given = true;
       if (!value(v)) return usage_error("--size needs WxH");
       size_t x = v.find('x');
       if (x == std::string::npos || !parse_int(v.substr(0, x), o.width) || !parse_int(v.substr(x + 1), o.height) ||
@@ -447,6 +454,20 @@ int main(int argc, char** argv) {
     if (o.bench || o.watch) return usage_error("--frames cannot be combined with --bench or --watch");
   } else if (o.output.find('%') != std::string::npos) {
     return usage_error("-o holds a `%` pattern but --frames was not given");
+  }
+  if (!o.outputs.display.empty()) {
+    if (o.size_given) return usage_error("--display renders at the panel's size (the calibration's screenW x screenH): --size does not apply");
+    if (o.cpu || o.trace) return usage_error("--display needs a GL backend (egl or osmesa): it cannot be combined with --backend cpu or --trace");
+    if (o.watch) return usage_error("--display renders the panel headless: it cannot be combined with --watch");
+    try {
+      o.outputs.calibration = runtime::load_display_calibration(o.outputs.display);
+    } catch (const runtime::Error& e) {
+      std::cerr << (e.location().empty() ? std::string("lsrender") : e.location()) << ": error[" << e.code()
+                << "]: " << e.message() << "\n";
+      return e.exit_code();
+    }
+    o.width = o.outputs.calibration->screen_width;
+    o.height = o.outputs.calibration->screen_height;
   }
   o.outputs.output = o.output;
   o.outputs.width = o.width;

@@ -41,7 +41,10 @@ const char* const kOutputUsage =
     "  --aov depth            -o FILE.exr or FILE.pfm is the depth the camera's rays meet, one\n"
     "                         float channel, +inf where nothing (docs/depth.md)\n"
     "  --rgbd                 -o holds colour and depth side by side (Looking Glass RGB-D: depth\n"
-    "                         on the right, nearest white)\n";
+    "                         on the right, nearest white)\n"
+    "  --display FILE         the panel image of a Looking Glass from its calibration (visual.json):\n"
+    "                         every subpixel's own ray, no quilt (docs/quilts.md); the size is the\n"
+    "                         panel's; --viewcone DEG replaces the calibration's viewCone\n";
 
 bool parse_int(const std::string& s, int& out, size_t max_digits) {
   if (s.empty() || s.size() > max_digits) return false;
@@ -105,6 +108,8 @@ void focus_at(R& renderer, const OutputOptions& o, const runtime::CameraDepth& d
 // One frame's image, or its quilt (with the views' progress on a terminal).
 template <typename R>
 runtime::Quilt render_one(R& renderer, const OutputOptions& o) {
+  if constexpr (std::is_same_v<R, runtime::Renderer>)
+    if (o.calibration) return {runtime::render_panel(renderer, *o.calibration, o.accumulate), {}};
   if (!o.quilt) return {runtime::render_accumulated(renderer, o.width, o.height, o.accumulate), {}};
   runtime::QuiltLayout layout = *o.quilt;
   layout.frames = o.accumulate;
@@ -186,7 +191,7 @@ Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::stri
     return Parsed::Yes;
   }
   if (a != "--depth" && a != "--quilt" && a != "--viewcone" && a != "--shard" && a != "--accumulate" &&
-      a != "--quality")
+      a != "--quality" && a != "--display")
     return Parsed::NotMine;
   std::string v;
   if (!args.take_value(v)) {
@@ -195,10 +200,13 @@ Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::stri
                  : a == "--viewcone"   ? " needs an angle in degrees"
                  : a == "--accumulate" ? " needs a number of frames, e.g. 256"
                  : a == "--quality"    ? " needs a number from 0 to 100"
+                 : a == "--display"    ? " needs a calibration file (a Looking Glass visual.json)"
                                        : " needs I/N or slurm");
     return Parsed::Error;
   }
-  if (a == "--depth") {
+  if (a == "--display") {
+    o.display = v;
+  } else if (a == "--depth") {
     auto d = runtime::parse_image_depth(v);
     if (!d) {
       error = "--depth must be 8, 16, half or float (got `" + v + "`)";
@@ -317,7 +325,16 @@ std::string check_video(const OutputOptions& o) {
 }  // namespace
 
 std::string check_outputs(OutputOptions& o, bool interactive) {
-  if ((o.viewcone || o.viewcone_fit) && !o.quilt) return "--viewcone applies to --quilt only";
+  if (!o.display.empty()) {
+    if (o.quilt) return "--display renders the panel itself, no quilt: it cannot be combined with --quilt";
+    if (interactive) return "--display cannot be combined with --bench";
+    if (o.viewcone_fit)
+      return "--viewcone fit applies to --quilt only; with --display give the cone in degrees";
+    if (o.focus_at || o.aov_depth || o.rgbd)
+      return "--display cannot be combined with --focus-at, --aov depth or --rgbd";
+  }
+  if ((o.viewcone || o.viewcone_fit) && !o.quilt && o.display.empty())
+    return "--viewcone applies to --quilt and --display only";
   if (o.quilt) {
     if (interactive) return "--quilt cannot be combined with --bench or --watch";
     o.quilt->view_cone_degrees = o.viewcone.value_or(lf::kQuiltViewConeDegrees);  // `fit`: set once loaded

@@ -11,6 +11,7 @@
 
 #include "lightshop/input/command_line.h"
 #include "lightshop/runtime/accumulate.h"
+#include "lightshop/runtime/display.h"
 #include "lightshop/runtime/quilt.h"
 #include "lightshop/runtime/renderer.h"
 #include "lightshop/runtime/sequence.h"
@@ -49,6 +50,10 @@ struct OutputOptions {
   std::optional<std::pair<int, int>> focus_at;
   bool aov_depth = false;
   bool rgbd = false;
+  // --display visual.json (docs/quilts.md, "The panel render"): the panel image of a Looking Glass,
+  // ray by ray from its calibration, loaded once the command line is read; the size is the panel's.
+  std::string display;
+  std::optional<runtime::DisplayCalibration> calibration;
 };
 
 // A non-negative decimal integer of at most `max_digits` digits (no sign, no spaces), the form
@@ -57,7 +62,7 @@ bool parse_int(const std::string& s, int& out, size_t max_digits = 9);
 
 enum class Parsed { NotMine, Yes, Error };
 // Consumes the current argument (and its value) when it is --quilt, --viewcone, --depth, --shard,
-// --accumulate, --quality, --focus-at, --aov or --rgbd.
+// --accumulate, --quality, --focus-at, --aov, --rgbd or --display.
 Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::string& error);
 
 // The one `%d`/`%0Nd` of a frame pattern; false when there is none, or anything else with `%`.

@@ -172,6 +172,8 @@ void Writer::emit_snippets() {
     if (!s) throw std::logic_error("the standard library has no snippet `" + name + "`");
     stdlib::SnippetParameters parameters;
     parameters.num_cameras = program_.num_cameras;
+    parameters.display_rays = display_rays_;
+    if (display_rays_ && name == "camera") display_setup_ = true;
     if (!s->per_lightfield) {
       parts.push_back(Part{"// library: " + name, split_sections(stdlib::instantiate(*s, parameters))});
       continue;
@@ -352,6 +354,7 @@ void Writer::footer() {
   line("void main() {");
   for (const std::string& copy : bool_uniforms_) line("  " + copy);
   for (const std::string& init : deferred_initialisers_) line("  " + init);
+  if (display_setup_) line("  ls_display_setup(gl_FragCoord.xy - ls_viewport_origin);");
   line("  ls_fragColor = ls_main(gl_FragCoord.xy - ls_viewport_origin);");
   if (loop_count_ > 0 && !to_buffer) line("  ls_loop_status_out = ls_loop_status;");
   if (loop_count_ > 0 && to_buffer) {

@@ -179,6 +179,7 @@ compiler::CompileOptions Renderer::program_options(const std::vector<int>& used)
   options.loop_status = loop_status_output_;
   if (program_symbols_) options.scene = &*program_symbols_;
   options.lightfield_layouts = layouts_for(used);
+  options.display_rays = display_.has_value();
   return options;
 }
 
@@ -471,6 +472,35 @@ int Renderer::location(const std::string& name) {
   return loc;
 }
 
+// The display rays' uniforms (stdlib/glsl/display_rays.part): the calibration as the vendor's
+// shader derives it, and the axis the view camera's lens moves along, D · normalize(right).
+void Renderer::bind_display(double aspect) {
+  const DisplayCalibration& c = display_->calibration;
+  const int slot = interface_.cameras_used.size() == 1 ? interface_.cameras_used.front() : 0;
+  const bindings::CameraUniform cam = bindings::camera_uniform(&scene_, slot, camera_bindings_, aspect);
+  const double rl = std::sqrt(double(cam.right[0]) * cam.right[0] + double(cam.right[1]) * cam.right[1] +
+                              double(cam.right[2]) * cam.right[2]);
+  float axis[3] = {0, 0, 0};
+  if (rl > 0)
+    for (int k = 0; k < 3; ++k) axis[k] = static_cast<float>(cam.focal_distance * cam.right[k] / rl);
+  if (int loc = location("ls_display_slot"); loc >= 0) gl_.Uniform1i(loc, slot);
+  if (int loc = location("ls_display_axis"); loc >= 0) gl_.Uniform3fv(loc, 1, axis);
+  const float lens[4] = {static_cast<float>(c.lens_pitch()), static_cast<float>(c.tilt()), static_cast<float>(c.center),
+                         static_cast<float>(c.subpixel_step())};
+  if (int loc = location("ls_display_lens"); loc >= 0) gl_.Uniform4fv(loc, 1, lens);
+  const float screen[2] = {static_cast<float>(c.screen_width), static_cast<float>(c.screen_height)};
+  if (int loc = location("ls_display_screen"); loc >= 0) gl_.Uniform2fv(loc, 1, screen);
+  const int mode[4] = {display_->subpixel, c.inv_view ? 1 : 0, c.cell_pattern, static_cast<int>(c.cells.size())};
+  if (int loc = location("ls_display_mode"); loc >= 0) gl_.Uniform4iv(loc, 1, mode);
+  float cells[6 * kMaxDisplayCells] = {};
+  for (size_t i = 0; i < c.cells.size() && i < static_cast<size_t>(kMaxDisplayCells); ++i)
+    for (size_t k = 0; k < 6; ++k)
+      cells[i * 6 + k] = static_cast<float>(c.cells[i][k] / (k % 2 == 0 ? c.screen_width : c.screen_height));
+  if (int loc = location("ls_display_cells[0]"); loc >= 0) gl_.Uniform1fv(loc, 6 * kMaxDisplayCells, cells);
+  const float cone = static_cast<float>(display_->view_cone_degrees * 3.14159265358979323846 / 180.0);
+  if (int loc = location("ls_display_cone"); loc >= 0) gl_.Uniform1fv(loc, 1, &cone);
+}
+
 void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) {
   // Frame state. Pixels count from the output's lower-left corner: the host's viewport origin,
   // or 0 in the renderer's own framebuffer.
@@ -520,6 +550,8 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
     set("focalDistance", 1, &c.focal_distance);
     set("focalScale", 1, &c.focal_scale);
   }
+
+  if (display_) bind_display(aspect);
 
   // Light fields: geometry, derived coefficients and the texture unit.
   for (int id : interface_.lightfields_used) {

@@ -18,6 +18,7 @@ struct LsCamera {
   float focalScale;
 };
 uniform LsCamera ls_cameras[@NUM_CAMERAS@];
+@DISPLAY@
 
 // The ray's two halves, so that the compiler can compute the per-pixel half once before a lens
 // loop (docs/glsl-interface.md, "Camera rays in loops"): the focal point relative to the camera's
@@ -26,7 +27,7 @@ vec3 ls_camera_focal(int camera, vec2 pixel) {
   if (camera < 0 || camera >= @NUM_CAMERAS@) return vec3(0.0);
   vec2 xy = pixel / ls_resolution;
   vec3 toImage = ls_cameras[camera].lowerLeft + xy.x * ls_cameras[camera].right + xy.y * ls_cameras[camera].up - ls_cameras[camera].position;
-  return toImage * ls_cameras[camera].focalScale;
+  return toImage * ls_cameras[camera].focalScale@DISPLAY_FOCAL@;
 }
 
 // ... and the ray through lens sample `lensSample` towards it: (L, F - L), normalised when `unit`.
@@ -36,7 +37,7 @@ LtRay ls_lens_ray(int camera, vec3 focal, vec2 lensSample, bool unit) {
   if (camera < 0 || camera >= @NUM_CAMERAS@) return LtRay(vec3(0.0), vec3(0.0));
   vec3 lensOffset = lensSample.x * ls_cameras[camera].lensRight + lensSample.y * ls_cameras[camera].lensUp;
   vec3 dir = focal - lensOffset;
-  return LtRay(ls_cameras[camera].position + lensOffset, unit ? normalize(dir) : dir);
+  return LtRay(ls_cameras[camera].position + lensOffset@DISPLAY_POSITION@, unit ? normalize(dir) : dir);
 }
 
 LtRay ls_get_ray(int camera, vec2 pixel, vec2 lensSample) {

@@ -82,6 +82,15 @@ std::string instantiate(const Snippet& snippet, const SnippetParameters& paramet
   std::string text(snippet.body);
   replace_all(text, "@LAYOUT@\n", layout_defines(parameters.layout));
   replace_all(text, "@ID@", std::to_string(parameters.lightfield_id));
+  // Display rays (docs/glsl-interface.md, "Display rays"): without them the placeholders vanish
+  // and the text is the camera snippet as it always was.
+  std::string display;
+  if (parameters.display_rays)
+    for (const EmbeddedFile& file : embedded_files())
+      if (file.name == "display_rays.part") display = std::string(file.contents);
+  replace_all(text, "@DISPLAY@\n", display);
+  replace_all(text, "@DISPLAY_FOCAL@", parameters.display_rays ? " - ls_display_shift(camera)" : "");
+  replace_all(text, "@DISPLAY_POSITION@", parameters.display_rays ? " + ls_display_shift(camera)" : "");
   replace_all(text, "@NUM_CAMERAS@", std::to_string(parameters.num_cameras));
   return text;
 }

@@ -46,6 +46,13 @@ if(TARGET lsrender AND TARGET lsfield AND TARGET lsc)
                              LSFIELD_PATH="$<TARGET_FILE:lsfield>")
   add_dependencies(lsrender_video_tests lsrender lsfield)
   gtest_discover_tests(lsrender_video_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+  # Panels rendered ray by ray from a Looking Glass calibration (docs/quilts.md, "The panel render").
+  add_executable(lsrender_display_tests display_test.cpp)
+  target_link_libraries(lsrender_display_tests PRIVATE lightshop_test_support lightshop_warnings OpenImageIO::OpenImageIO GTest::gtest_main)
+  target_compile_definitions(lsrender_display_tests PRIVATE LSRENDER_PATH="$<TARGET_FILE:lsrender>"
+                             DISPLAY_CALIBRATION="${PROJECT_SOURCE_DIR}/tests/data/display/visual.json")
+  add_dependencies(lsrender_display_tests lsrender)
+  gtest_discover_tests(lsrender_display_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 endif()
 
 # The refocus benchmark still builds and runs (one frame; it asserts nothing about speed).

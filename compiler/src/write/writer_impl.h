@@ -46,7 +46,8 @@ class Writer {
         target_(options.target),
         loop_status_(options.loop_status),
         lines_(options.line_directives),
-        layouts_(options.lightfield_layouts) {}
+        layouts_(options.lightfield_layouts),
+        display_rays_(options.display_rays) {}
   WriterOutput run();
 
  private:
@@ -151,6 +152,8 @@ class Writer {
   LoopStatusOutput loop_status_;
   bool lines_;
   const std::map<int, LightFieldLayout>& layouts_;  // by light-field id (CompileOptions)
+  bool display_rays_ = false;                       // CompileOptions::display_rays
+  bool display_setup_ = false;  // display_rays_ and the camera snippet is emitted: main sets the ray up
   std::ostringstream out_;
   int indent_ = 0;
   int output_line_ = 0;  // lines written so far

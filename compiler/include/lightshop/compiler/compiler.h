@@ -49,6 +49,11 @@ struct CompileOptions {
   // it (Tint's writer options). Light fields without an entry are sampled through their uniforms.
   // glslang validates the text as written: what the driver compiles is exactly what was checked.
   std::map<int, LightFieldLayout> lightfield_layouts;
+  // Rays for a lenticular display (docs/quilts.md, "The panel render"): the lens of one camera
+  // slot moves per pixel to the view of the subpixel being drawn, from the `ls_display_*`
+  // uniforms the runtime sets (docs/glsl-interface.md, "Display rays"). Off, the text is the
+  // same as without the option.
+  bool display_rays = false;
 };
 
 // Design metadata of a uniform, written after its declarator as in OSL:

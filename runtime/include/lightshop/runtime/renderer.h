@@ -24,6 +24,7 @@
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/lightfield/lightfield.h"
 #include "lightshop/runtime/context.h"
+#include "lightshop/runtime/display.h"
 #include "lightshop/runtime/frame_state.h"
 #include "lightshop/runtime/image.h"
 #include "lightshop/scene/scene.h"
@@ -153,6 +154,15 @@ class Renderer {
   FrameState& frame() { return frame_; }
   const FrameState& frame() const { return frame_; }
 
+  // Display rays (runtime/display.h, docs/quilts.md "The panel render"): programs compiled after
+  // the call (set it before load_program) are written with CompileOptions::display_rays, and each
+  // frame moves the view camera's lens per pixel to the view of `rays.subpixel`. nullopt: none.
+  void set_display(std::optional<DisplayRays> rays) { display_ = std::move(rays); }
+  void set_display_subpixel(int subpixel) {
+    if (display_) display_->subpixel = subpixel;
+  }
+  const std::optional<DisplayRays>& display() const { return display_; }
+
   // Applies to light fields uploaded after the call (set it before load_program).
   void set_texture_layout(TextureLayout layout) { layout_ = layout; }
   // The layout light field `id` was uploaded in (Array or Volume), if it was.
@@ -238,6 +248,7 @@ class Renderer {
   unsigned rgba8_internal_format(Texture& texture) const;
   std::span<const std::byte> rgba8_texels(const lightfield::LightField& lf, std::vector<std::byte>& scratch) const;
   void bind_uniforms(int width, int height, int origin_x = 0, int origin_y = 0);
+  void bind_display(double aspect);
   int location(const std::string& name);
   void check_gl(const char* what) const;
   std::string program_label() const;  // the program's file, for messages
@@ -258,6 +269,7 @@ class Renderer {
   std::map<int, lightfield::LightField> supplied_;
   std::map<int, std::unique_ptr<Texture>> textures_;
   std::map<int, int> camera_bindings_;  // ls_cameras slot -> the scene camera shown there
+  std::optional<DisplayRays> display_;  // set_display()
 
   std::string glsl_;
   compiler::ProgramInterface interface_;

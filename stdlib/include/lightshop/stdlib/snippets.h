@@ -44,6 +44,7 @@ struct SnippetParameters {
   int lightfield_id = 0;
   int num_cameras = 1;
   const LightFieldLayout* layout = nullptr;  // per-light-field snippets: the light field's, if known
+  bool display_rays = false;  // the camera snippet with display rays (CompileOptions::display_rays)
 };
 
 // The snippet's body with its placeholders replaced.

@@ -1,0 +1,75 @@
+#pragma once
+// Lenticular displays (docs/quilts.md, "The panel render"): a Looking Glass's calibration, as its
+// tools write it (`visual.json`), and the panel image rendered from it ray by ray: every subpixel
+// shows the ray of its own view, shaded by the program, with no quilt in between.
+//
+//   runtime::DisplayCalibration cal = runtime::load_display_calibration("visual.json");
+//   renderer.set_display(runtime::DisplayRays{cal, cal.view_cone_degrees});  // before load_program
+//   runtime::Image panel = runtime::render_panel(renderer, cal);            // screenW × screenH
+#include <array>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lightshop/runtime/image.h"
+
+namespace lightshop::runtime {
+
+class Renderer;
+
+// At most this many subpixel cells (the vendor's shader holds 60 floats, 6 a cell).
+inline constexpr int kMaxDisplayCells = 10;
+// The largest panel side: the largest image lsrender writes.
+inline constexpr int kMaxDisplaySide = kMaxOutputSide;
+
+struct DisplayCalibration {
+  std::string serial;             // "" when the file has none
+  double pitch = 0;               // lenticules per inch
+  double slope = 0;               // the lenticules' slope, pixels down per pixel across (not 0)
+  double center = 0;              // the view at the panel's lower-left corner, in lenticules
+  double view_cone_degrees = 40;  // viewCone
+  bool inv_view = true;           // invView: views run right to left within a lenticule
+  double dpi = 0;                 // pixels per inch
+  int screen_width = 0, screen_height = 0;
+  bool flip_x = false;   // flipImageX: the subpixel step and the tilt change sign
+  int cell_pattern = 0;  // CellPatternMode 0–4
+  // subpixelCells: per cell, the R, G and B offsets (x, y) in pixels.
+  std::vector<std::array<double, 6>> cells;
+
+  // What the vendor's shader derives from them, per panel width: the lenticules across the panel's
+  // width along the lens (pitch · screenW / DPI · cos(atan(1 / slope))), the tilt
+  // (screenH / (screenW · slope), negated by flipImageX) and the subpixel step (1 / (3 · screenW),
+  // negated by flipImageX).
+  double lens_pitch() const;
+  double tilt() const;
+  double subpixel_step() const;
+};
+
+// Parses and validates a calibration: the JSON object Looking Glass tools write, each number as
+// `{"value": N}` (a bare number is taken too). Throws Error (R0109, at FILE:LINE:COL for JSON
+// syntax, else at FILE naming the key) for anything else. `file` names the text in messages.
+DisplayCalibration parse_display_calibration(std::string_view text, const std::string& file);
+// Reads a regular file of at most 1 MiB (R0202, exit status 2, otherwise) and parses it.
+DisplayCalibration load_display_calibration(const std::filesystem::path& path);
+
+// The view of subpixel `subpixel` (0 R, 1 G, 2 B) of panel pixel (x, y), counted from the
+// lower-left, in [0, 1]: 0 is the leftmost camera of the view cone, 1 the rightmost. The same
+// arithmetic as the shader's (display_rays.part) and the vendor's, in double precision.
+double display_view(const DisplayCalibration& calibration, int x, int y, int subpixel);
+
+// What a renderer needs to draw display rays.
+struct DisplayRays {
+  DisplayCalibration calibration;
+  double view_cone_degrees = 40;  // the calibration's viewCone unless the command line says otherwise
+  int subpixel = 0;               // the subpixel being drawn (render_panel sets it)
+};
+
+// Renders the panel: the program three times at screenW × screenH, once per subpixel, each
+// pixel's ray that of its subpixel's view (CompileOptions::display_rays); the panel takes red
+// from the first, green from the second, blue from the third, over black (alpha 1), as the
+// panel shows it. The renderer must have been given set_display() before its program was loaded.
+// A program that reads LiFrameIndex() is averaged over `frames` per subpixel (runtime/accumulate.h).
+Image render_panel(Renderer& renderer, const DisplayCalibration& calibration, int frames = 1);
+
+}  // namespace lightshop::runtime
