@@ -131,7 +131,8 @@ void check_origins(const Pixels& panel, const Cal& cal, double cone_degrees) {
       }
   // float32 arithmetic on the GPU against double here: far below one view's step.
   EXPECT_LT(worst, 2e-3);
-  EXPECT_GT(hi - lo, 1.0);  // the views really span the cone
+  // The views really span the cone: ±D·tan(cone/2), nearly all of it.
+  EXPECT_GT(hi - lo, 0.95 * 2 * 2.0 * std::tan(cone_degrees / 2 * M_PI / 180));
 }
 
 TEST(LsrenderDisplay, EachSubpixelShadesTheRayOfItsOwnView) {

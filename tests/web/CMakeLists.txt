@@ -17,3 +17,12 @@ add_test(NAME web.browser
          COMMAND ${LIGHTSHOP_NODE} ${PROJECT_SOURCE_DIR}/web/tests/browser.test.mjs ${site}
                  $<TARGET_FILE:lsrender> $<TARGET_FILE:lsfield> ${CMAKE_BINARY_DIR}/web-test)
 set_tests_properties(web.browser PROPERTIES FIXTURES_REQUIRED web_site SKIP_RETURN_CODE 77 TIMEOUT 900)
+# The panel render against the vendor's interleaving: @lookingglass/webxr's lenticular shader (a
+# development dependency of the page, installed by web.site's npm ci) on LightShop's quilt, in
+# headless Chromium, against lsrender --display (docs/quilts.md, "Against the vendor's quilt shader").
+add_test(NAME web.display
+         COMMAND ${LIGHTSHOP_NODE} ${PROJECT_SOURCE_DIR}/web/tests/display.test.mjs $<TARGET_FILE:lsrender>
+                 ${PROJECT_SOURCE_DIR}/tests/data/display/visual.json ${PROJECT_SOURCE_DIR}/tests/data/display/scene.toml
+                 ${PROJECT_SOURCE_DIR}/tests/data/display/spheres.lsl ${CMAKE_BINARY_DIR}/web-display-test)
+set_tests_properties(web.display PROPERTIES FIXTURES_REQUIRED web_site SKIP_RETURN_CODE 77 TIMEOUT 300
+                     ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
