@@ -26,3 +26,7 @@ add_test(NAME web.display
                  ${PROJECT_SOURCE_DIR}/tests/data/display/spheres.lsl ${CMAKE_BINARY_DIR}/web-display-test)
 set_tests_properties(web.display PROPERTIES FIXTURES_REQUIRED web_site SKIP_RETURN_CODE 77 TIMEOUT 300
                      ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+# The page's WebM recording: the button, the download parsed as EBML (docs/web.md, "Record WebM").
+add_test(NAME web.record
+         COMMAND ${LIGHTSHOP_NODE} ${PROJECT_SOURCE_DIR}/web/tests/record.test.mjs ${site} ${CMAKE_BINARY_DIR}/web-record-test)
+set_tests_properties(web.record PROPERTIES FIXTURES_REQUIRED web_site SKIP_RETURN_CODE 77 TIMEOUT 300)

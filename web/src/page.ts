@@ -61,6 +61,7 @@ class Page {
     this.setupCanvas();
     this.setupDrop();
     $('share').onclick = () => this.share();
+    $('record').onclick = () => (this.recording ? this.stopRecording() : this.startRecording());
     $<HTMLInputElement>('open-lsf').onchange = (ev) => {
       const files = (ev.target as HTMLInputElement).files;
       if (files && files.length) this.dropFiles([...files].map((f) => ({ path: f.name, file: f }))).catch((e) => this.showError(e));
@@ -511,6 +512,63 @@ class Page {
     this.kinds[ref.name] = data.content;
     $('dropped').textContent = `${ref.name} ← ${data.name} (${data.geometry.cols}×${data.geometry.rows} views of ${data.width}×${data.height}, ${data.encoding})`;
     this.compileNow();
+  }
+
+  // ---- recording: the canvas as WebM (MediaRecorder on canvas.captureStream), saved as a download
+  recording: { recorder: MediaRecorder; chunks: Blob[]; frame: number; stopped: Promise<Blob> } | null = null;
+  lastRecording: Blob | null = null; // the last recording, for tests and the console
+
+  startRecording() {
+    if (this.recording) return;
+    if (typeof MediaRecorder === 'undefined') {
+      this.showError('this browser cannot record video (no MediaRecorder)');
+      return;
+    }
+    const canvas = $<HTMLCanvasElement>('view');
+    // A frame per display refresh, requested by hand: the canvas is only drawn when its picture
+    // changes, and a stream fed by draws alone would hold a still view as one frame.
+    const stream = canvas.captureStream(0);
+    const track = stream.getVideoTracks()[0] as CanvasCaptureMediaStreamTrack;
+    const type = ['video/webm;codecs=vp9', 'video/webm;codecs=vp8', 'video/webm'].find((t) => MediaRecorder.isTypeSupported(t));
+    if (!type) {
+      this.showError('this browser cannot record WebM');
+      return;
+    }
+    const recorder = new MediaRecorder(stream, { mimeType: type, videoBitsPerSecond: 8_000_000 });
+    const chunks: Blob[] = [];
+    recorder.ondataavailable = (e) => { if (e.data.size > 0) chunks.push(e.data); };
+    const stopped = new Promise<Blob>((resolve) => {
+      recorder.onstop = () => resolve(new Blob(chunks, { type: 'video/webm' }));
+    });
+    const tick = () => {
+      if (!this.recording) return;
+      track.requestFrame();
+      this.recording.frame = requestAnimationFrame(tick);
+    };
+    this.recording = { recorder, chunks, frame: 0, stopped };
+    recorder.start(250);
+    tick();
+    $('record').textContent = 'Stop recording';
+  }
+
+  async stopRecording(): Promise<Blob | null> {
+    const r = this.recording;
+    if (!r) return null;
+    cancelAnimationFrame(r.frame);
+    this.recording = null;
+    r.recorder.stop();
+    r.recorder.stream.getTracks().forEach((t) => t.stop());
+    const blob = await r.stopped;
+    this.lastRecording = blob;
+    $('record').textContent = 'Record WebM';
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = `lightshop-${this.example?.id ?? 'view'}.webm`;
+    document.body.appendChild(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+    return blob;
   }
 
   // ---- share links: the program (and the example it runs on) in the URL's fragment
