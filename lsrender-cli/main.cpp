@@ -81,6 +81,8 @@ constexpr const char* kUsage =
     "                         rebuilt as you type or save, parameters, cameras, screenshots\n"
     "                         (needs an X display; -o is then optional: every full frame is written)\n"
     "  --captures DIR         with --watch: the folder for screenshots and recordings (default .)\n"
+    "  --monitor N            with --display and --watch: the panel fullscreen on monitor N (0 the\n"
+    "                         primary), pixel for pixel, until Escape (docs/quilts.md)\n"
     "  --color WHEN           diagnostics in colour: auto (default) | always | never\n"
     "  -q, --quiet            no progress lines\n"
     "  -h, --help             show this help\n"
@@ -100,6 +102,7 @@ struct Options {
   std::string output;
   int width = 512, height = 512;
   bool size_given = false;  // --size (the panel's size is the calibration's)
+  int monitor = -1;         // --monitor: with --display --watch, the monitor the panel fills
   std::string camera;
   std::vector<std::pair<std::string, std::string>> sets;
   double time = 0;
@@ -273,7 +276,34 @@ int render(R& renderer, const Options& o, const std::string& description) {
   return lsrender::write_outputs(renderer, o.outputs, [] { return g_stop != 0; });
 }
 
+// --display --watch: the panel, fullscreen on its monitor, until the window closes, Escape, or a
+// signal (docs/quilts.md, "On the display").
+int panel_window(const Options& o) {
+  const runtime::DisplayCalibration& cal = *o.outputs.calibration;
+  const int monitor = std::max(0, o.monitor);
+  auto context = runtime::create_fullscreen_context(monitor, "LightShop panel");
+  runtime::Renderer renderer(*context);
+  renderer.set_display(runtime::DisplayRays{cal, o.outputs.viewcone.value_or(cal.view_cone_degrees)});
+  lightshop::DiagnosticList diagnostics;
+  bool ok = prepare(renderer, o, diagnostics);
+  print_diagnostics(diagnostics, renderer.sources(), o.color);
+  if (!ok) return 1;
+  int ww = 0, wh = 0;
+  context->window_size(ww, wh);
+  if (ww != cal.screen_width || wh != cal.screen_height)
+    std::fprintf(stderr,
+                 "lsrender: warning: monitor %d is %dx%d, the calibration's panel %dx%d: the panel is scaled to "
+                 "fit, and its pixels are not the lenticules' (--monitor N picks the display)\n",
+                 monitor, ww, wh, cal.screen_width, cal.screen_height);
+  if (!o.quiet)
+    std::fprintf(stderr, "lsrender: the panel on monitor %d (%dx%d); Escape or Ctrl-C ends it\n", monitor, ww, wh);
+  const int shown = runtime::show_panel(renderer, *context, cal, [] { return g_stop != 0; });
+  if (!o.quiet) std::fprintf(stderr, "lsrender: showed %d frame%s of the panel\n", shown, shown == 1 ? "" : "s");
+  return 0;
+}
+
 int run(const Options& o) {
+  if (o.watch && o.outputs.calibration) return panel_window(o);
   if (o.watch) return watch(o);
   if (o.cpu || o.trace) {
     runtime::CpuRenderer renderer;
@@ -379,6 +409,9 @@ int main(int argc, char** argv) {
         return usage_error("--bench needs a frame count from 1 to 100000");
     } else if (a == "--watch") {
       o.watch = true;
+    } else if (a == "--monitor") {
+      if (!value(v) || !parse_int(v, o.monitor, 3))
+        return usage_error("--monitor needs a monitor number (0 the primary)");
     } else if (a == "--captures") {
       if (!value(v)) return usage_error("--captures needs a folder");
       o.captures = v;
@@ -458,7 +491,8 @@ int main(int argc, char** argv) {
   if (!o.outputs.display.empty()) {
     if (o.size_given) return usage_error("--display renders at the panel's size (the calibration's screenW x screenH): --size does not apply");
     if (o.cpu || o.trace) return usage_error("--display needs a GL backend (egl or osmesa): it cannot be combined with --backend cpu or --trace");
-    if (o.watch) return usage_error("--display renders the panel headless: it cannot be combined with --watch");
+    if (o.watch && !o.output.empty())
+      return usage_error("--display --watch shows the panel on its monitor: -o does not apply (render it without --watch)");
     try {
       o.outputs.calibration = runtime::load_display_calibration(o.outputs.display);
     } catch (const runtime::Error& e) {
@@ -469,6 +503,8 @@ int main(int argc, char** argv) {
     o.width = o.outputs.calibration->screen_width;
     o.height = o.outputs.calibration->screen_height;
   }
+  if (o.monitor >= 0 && (!o.watch || o.outputs.display.empty()))
+    return usage_error("--monitor applies to --display with --watch (the panel's window)");
   o.outputs.output = o.output;
   o.outputs.width = o.width;
   o.outputs.height = o.height;
@@ -477,7 +513,10 @@ int main(int argc, char** argv) {
   o.outputs.fps = o.fps;
   o.outputs.overwrite = o.overwrite;
   o.outputs.quiet = o.quiet;
-  if (std::string why = lsrender::check_outputs(o.outputs, o.bench > 0 || o.watch); !why.empty()) return usage_error(why);
+  // The panel's window (--display --watch) is no live window: the outputs' checks see a still render.
+  if (std::string why = lsrender::check_outputs(o.outputs, o.bench > 0 || (o.watch && o.outputs.display.empty()));
+      !why.empty())
+    return usage_error(why);
   // A sequence makes its folders as it goes; a single image or a video needs its folder.
   if (!o.output.empty() && (!o.frames || video)) {
     fs::path parent = fs::path(o.output).parent_path();

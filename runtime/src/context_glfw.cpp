@@ -4,6 +4,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <string>
 #include <utility>
 
 #include "lightshop/runtime/context.h"
@@ -14,14 +15,33 @@ namespace {
 
 class GlfwContext final : public Context {
  public:
-  GlfwContext(int width, int height, const std::string& title) : Context(Backend::Window) {
+  // `monitor` >= 0: fullscreen on that monitor at its current mode (width and height unused).
+  GlfwContext(int width, int height, const std::string& title, int monitor = -1) : Context(Backend::Window) {
     if (!glfwInit()) throw Error(codes::context, "window: glfwInit failed (is there an X server? try xvfb-run -a)");
+    GLFWmonitor* on = nullptr;
+    if (monitor >= 0) {
+      int count = 0;
+      GLFWmonitor** monitors = glfwGetMonitors(&count);
+      if (!monitors || monitor >= count) {
+        glfwTerminate();
+        throw Error(codes::context, "window: no monitor " + std::to_string(monitor) + " (there " +
+                                        (count == 1 ? "is 1" : "are " + std::to_string(count)) + ", from 0)");
+      }
+      on = monitors[monitor];
+      const GLFWvidmode* mode = glfwGetVideoMode(on);
+      width = mode->width;
+      height = mode->height;
+      glfwWindowHint(GLFW_RED_BITS, mode->redBits);
+      glfwWindowHint(GLFW_GREEN_BITS, mode->greenBits);
+      glfwWindowHint(GLFW_BLUE_BITS, mode->blueBits);
+      glfwWindowHint(GLFW_REFRESH_RATE, mode->refreshRate);
+    }
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_TRUE);
-    window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+    window_ = glfwCreateWindow(width, height, title.c_str(), on, nullptr);
     if (!window_) {
       glfwTerminate();
       throw Error(codes::context, "window: glfwCreateWindow(OpenGL 4.5 core) failed");
@@ -84,4 +104,10 @@ std::unique_ptr<Context> create_glfw_context(int width, int height, const std::s
   return std::make_unique<GlfwContext>(width, height, title);
 }
 
+}  // namespace lightshop::runtime
+
+namespace lightshop::runtime {
+std::unique_ptr<Context> create_fullscreen_context(int monitor, const std::string& title) {
+  return std::make_unique<GlfwContext>(0, 0, title, monitor < 0 ? 0 : monitor);
+}
 }  // namespace lightshop::runtime

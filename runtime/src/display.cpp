@@ -1,12 +1,14 @@
 #include "lightshop/runtime/display.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
 
 #include "lightshop/input/read_file.h"
 #include "lightshop/runtime/accumulate.h"
+#include "lightshop/runtime/context.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/renderer.h"
 
@@ -180,6 +182,49 @@ Image render_panel(Renderer& renderer, const DisplayCalibration& calibration, in
   }
   renderer.set_display_subpixel(0);
   return panel;
+}
+
+int show_panel(Renderer& renderer, Context& window, const DisplayCalibration& calibration,
+               const std::function<bool()>& stop) {
+  const Gl& gl = window.gl();
+  const int w = calibration.screen_width, h = calibration.screen_height;
+  const auto start = std::chrono::steady_clock::now();
+  int shown = 0;
+  while (window.window_open() && !(stop && stop())) {
+    {
+      // Every frame is drawn afresh: after a swap the back buffer holds nothing to keep.
+      renderer.frame().time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      int ww = 0, wh = 0;
+      window.window_size(ww, wh);
+      gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+      gl.Viewport(0, 0, ww, wh);
+      gl.ClearColor(0, 0, 0, 1);
+      gl.Clear(GL_COLOR_BUFFER_BIT);
+      // The passes drawn into the renderer's frame through colour masks (a blit ignores them on
+      // some drivers, a draw never does): the first writes everything, the second green alone,
+      // the third blue alone, so the frame is the panel, then copied to the window as any frame.
+      for (int sub = 0; sub < 3; ++sub) {
+        renderer.set_display_subpixel(sub);
+        const bool all = sub == 0;
+        gl.ColorMask(all, all || sub == 1, all || sub == 2, all);
+        renderer.draw(w, h);
+      }
+      gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      if (ww == w && wh == h)
+        renderer.present_into(0, 0, w, h, w, h);
+      else
+        renderer.present_into(0, 0, ww, wh, w, h);
+      renderer.set_display_subpixel(0);
+    }
+    ++shown;
+    if (!window.present()) break;
+    // Escape ends it too: a fullscreen window has no title bar to close it by.
+    float mouse[4] = {0, 0, 0, 0};
+    uint32_t keys[8] = {};
+    window.input(w, h, mouse, keys);
+    if (keys[0] & (1u << 27)) break;
+  }
+  return shown;
 }
 
 }  // namespace lightshop::runtime

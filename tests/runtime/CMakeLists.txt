@@ -53,6 +53,11 @@ if(TARGET lsrender AND TARGET lsfield AND TARGET lsc)
                              DISPLAY_CALIBRATION="${PROJECT_SOURCE_DIR}/tests/data/display/visual.json")
   add_dependencies(lsrender_display_tests lsrender)
   gtest_discover_tests(lsrender_display_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+  # The panel's fullscreen window under Xvfb, grabbed and compared with the headless panel.
+  add_test(NAME runtime.display_window
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/display_window_test.sh $<TARGET_FILE:lsrender>
+                   ${PROJECT_SOURCE_DIR}/tests/data/display)
+  set_tests_properties(runtime.display_window PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 
 # The refocus benchmark still builds and runs (one frame; it asserts nothing about speed).

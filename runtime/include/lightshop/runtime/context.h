@@ -62,5 +62,9 @@ std::unique_ptr<Context> wrap_current_context(GetProcAddress get);
 // which step failed. `width`/`height`/`title` are only used for windows.
 std::unique_ptr<Context> create_context(Backend backend, int width = 512, int height = 512,
                                         const std::string& title = "LightShop");
+// A window filling monitor `monitor` (0 the primary, then as the system lists them) at its
+// current video mode: a light-field display's panel, shown pixel for pixel. Throws Error (R0001)
+// without an X server, or naming how many monitors there are when there is no such one.
+std::unique_ptr<Context> create_fullscreen_context(int monitor, const std::string& title = "LightShop");
 
 }  // namespace lightshop::runtime

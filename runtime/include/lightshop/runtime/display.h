@@ -8,6 +8,7 @@
 //   runtime::Image panel = runtime::render_panel(renderer, cal);            // screenW × screenH
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,6 +18,7 @@
 namespace lightshop::runtime {
 
 class Renderer;
+class Context;
 
 // At most this many subpixel cells (the vendor's shader holds 60 floats, 6 a cell).
 inline constexpr int kMaxDisplayCells = 10;
@@ -71,5 +73,13 @@ struct DisplayRays {
 // panel shows it. The renderer must have been given set_display() before its program was loaded.
 // A program that reads LiFrameIndex() is averaged over `frames` per subpixel (runtime/accumulate.h).
 Image render_panel(Renderer& renderer, const DisplayCalibration& calibration, int frames = 1);
+
+// Shows the panel in `window` (create_fullscreen_context on the display's monitor, the renderer's
+// own context) until the window closes, Escape, or `stop()` says so: the three subpixel passes
+// composed in the renderer's frame through colour masks, then copied to the window, pixel for pixel
+// from the lower-left when the window is the panel's size (scaled to fit otherwise). Every frame
+// is drawn afresh, LiTime() running from the start. Returns the frames shown.
+int show_panel(Renderer& renderer, Context& window, const DisplayCalibration& calibration,
+               const std::function<bool()>& stop);
 
 }  // namespace lightshop::runtime

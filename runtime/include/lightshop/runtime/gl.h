@@ -42,6 +42,7 @@ namespace lightshop::runtime {
   X(PFNGLVIEWPORTPROC, Viewport)                                      \
   X(PFNGLCLEARCOLORPROC, ClearColor)                                  \
   X(PFNGLCLEARPROC, Clear)                                            \
+  X(PFNGLCOLORMASKPROC, ColorMask)                                    \
   X(PFNGLENABLEPROC, Enable)                                          \
   X(PFNGLDISABLEPROC, Disable)                                        \
   X(PFNGLCREATESHADERPROC, CreateShader)                              \
