@@ -59,6 +59,40 @@ TEST(Writer, WritesEachLightFieldForItsLayoutAndValidatesThatText) {
   }
 }
 
+// Display rays (docs/glsl-interface.md, "Display rays"): with the option, the camera's lens moves
+// by ls_display_shift in both halves of the ray and main sets the pixel's view up first, on every
+// target; without it, nothing of it is written (the golden files hold the text without it).
+TEST(Writer, DisplayRaysMoveTheCameraInBothHalvesOfTheRayOnEveryTarget) {
+  for (Target target : {Target::Glsl330, Target::Glsl450, Target::GlslEs300, Target::SpirV}) {
+    SCOPED_TRACE(std::string(target_name(target)));
+    CompileOptions options;
+    options.target = target;
+    options.display_rays = true;
+    CompileOutput out = compile_text_with(kTwoLightFields, options, {}, "two.lsl");
+    ASSERT_TRUE(out.result.ok) << out.human;
+    const std::string& glsl = out.result.glsl;
+    EXPECT_NE(glsl.find("return toImage * ls_cameras[camera].focalScale - ls_display_shift(camera);"),
+              std::string::npos)
+        << glsl;
+    EXPECT_NE(glsl.find("ls_cameras[camera].position + lensOffset + ls_display_shift(camera)"), std::string::npos);
+    const size_t setup = glsl.find("  ls_display_setup(gl_FragCoord.xy - ls_viewport_origin);\n");
+    ASSERT_NE(setup, std::string::npos) << glsl;
+    EXPECT_LT(setup, glsl.find("  ls_fragColor = ls_main("));
+    EXPECT_TRUE(glslang_accepts(glsl, target));
+    CompileOptions plain;
+    plain.target = target;
+    CompileOutput without = compile_text_with(kTwoLightFields, plain, {}, "two.lsl");
+    ASSERT_TRUE(without.result.ok) << without.human;
+    EXPECT_EQ(without.result.glsl.find("ls_display"), std::string::npos);
+  }
+  // A program that makes no camera ray has nothing to move, and main sets nothing up.
+  CompileOptions options;
+  options.display_rays = true;
+  CompileOutput flat = compile_text_with("LtColor main(LtVec2 p) { return LtColor(1.0); }\n", options, {}, "flat.lsl");
+  ASSERT_TRUE(flat.result.ok) << flat.human;
+  EXPECT_EQ(flat.result.glsl.find("ls_display"), std::string::npos) << flat.result.glsl;
+}
+
 TEST(Writer, WithoutLayoutsTheUniformsDecideAndNothingIsDefined) {
   CompileOutput out = compile_text(kTwoLightFields);
   ASSERT_TRUE(out.result.ok) << out.human;
