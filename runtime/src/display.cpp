@@ -144,30 +144,6 @@ DisplayCalibration load_display_calibration(const std::filesystem::path& path) {
   return parse_display_calibration(read.text, path.string());
 }
 
-double display_view(const DisplayCalibration& c, int x, int y, int subpixel) {
-  const double u = (x + 0.5) / c.screen_width, v = (y + 0.5) / c.screen_height;
-  double a;
-  if (c.cells.empty()) {
-    a = u + subpixel * c.subpixel_step() + v * c.tilt();
-  } else {
-    int cell = 0;
-    if (c.cell_pattern == 1)
-      cell = (x % 2 == y % 2) ? 0 : 1;
-    else if (c.cell_pattern == 2)
-      cell = x % 2;
-    else if (c.cell_pattern == 3)
-      cell = (y + (x % 2) * 2) % 4;
-    else if (c.cell_pattern == 4)
-      cell = y % 2;
-    const auto& o = c.cells[static_cast<std::size_t>(cell) % c.cells.size()];
-    a = u + o[static_cast<std::size_t>(2 * subpixel)] / c.screen_width +
-        (v + o[static_cast<std::size_t>(2 * subpixel + 1)] / c.screen_height) * c.tilt();
-  }
-  a = a * c.lens_pitch() - c.center;
-  const double f = a - std::floor(a);
-  return c.inv_view ? 1.0 - f : f;
-}
-
 Image render_panel(Renderer& renderer, const DisplayCalibration& calibration, int frames) {
   const int w = calibration.screen_width, h = calibration.screen_height;
   Image panel;

@@ -74,7 +74,8 @@ TEST(Writer, DisplayRaysMoveTheCameraInBothHalvesOfTheRayOnEveryTarget) {
     EXPECT_NE(glsl.find("return toImage * ls_cameras[camera].focalScale - ls_display_shift(camera);"),
               std::string::npos)
         << glsl;
-    EXPECT_NE(glsl.find("ls_cameras[camera].position + lensOffset + ls_display_shift(camera)"), std::string::npos);
+    EXPECT_NE(glsl.find("ls_cameras[camera].position + lensOffset + ls_display_shift(camera)"),
+              std::string::npos);
     const size_t setup = glsl.find("  ls_display_setup(gl_FragCoord.xy - ls_viewport_origin);\n");
     ASSERT_NE(setup, std::string::npos) << glsl;
     EXPECT_LT(setup, glsl.find("  ls_fragColor = ls_main("));
@@ -88,7 +89,8 @@ TEST(Writer, DisplayRaysMoveTheCameraInBothHalvesOfTheRayOnEveryTarget) {
   // A program that makes no camera ray has nothing to move, and main sets nothing up.
   CompileOptions options;
   options.display_rays = true;
-  CompileOutput flat = compile_text_with("LtColor main(LtVec2 p) { return LtColor(1.0); }\n", options, {}, "flat.lsl");
+  CompileOutput flat =
+      compile_text_with("LtColor main(LtVec2 p) { return LtColor(1.0); }\n", options, {}, "flat.lsl");
   ASSERT_TRUE(flat.result.ok) << flat.human;
   EXPECT_EQ(flat.result.glsl.find("ls_display"), std::string::npos) << flat.result.glsl;
 }

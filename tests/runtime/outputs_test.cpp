@@ -220,7 +220,7 @@ TEST(LsrenderOutputs, QuiltNamesAndUsageErrors) {
   EXPECT_NE(out.find("--quilt must be CxR"), std::string::npos) << out;
   EXPECT_EQ(run(base + " --quilt 0x3 -o x.png", &out), 2);
   EXPECT_EQ(run(base + " --viewcone 20 -o x.png", &out), 2);
-  EXPECT_NE(out.find("--viewcone applies to --quilt only"), std::string::npos) << out;
+  EXPECT_NE(out.find("--viewcone applies to --quilt and --display only"), std::string::npos) << out;
   EXPECT_EQ(run(base + " --quilt 2x2 --viewcone 180 -o x.png", &out), 2);
   EXPECT_EQ(run(base + " --quilt 2x2 --bench 2", &out), 2);
   EXPECT_EQ(run(base + " --quilt 9x9 --size 2000x2000 -o x.png", &out), 2);

@@ -363,7 +363,7 @@ TEST(QuiltViewCone, FitNeedsACameraOnAPlane) {
                 &out),
             2)
       << out;
-  EXPECT_NE(out.find("--viewcone applies to --quilt only"), std::string::npos) << out;
+  EXPECT_NE(out.find("--viewcone applies to --quilt and --display only"), std::string::npos) << out;
 }
 
 }  // namespace

@@ -55,11 +55,6 @@ DisplayCalibration parse_display_calibration(std::string_view text, const std::s
 // Reads a regular file of at most 1 MiB (R0202, exit status 2, otherwise) and parses it.
 DisplayCalibration load_display_calibration(const std::filesystem::path& path);
 
-// The view of subpixel `subpixel` (0 R, 1 G, 2 B) of panel pixel (x, y), counted from the
-// lower-left, in [0, 1]: 0 is the leftmost camera of the view cone, 1 the rightmost. The same
-// arithmetic as the shader's (display_rays.part) and the vendor's, in double precision.
-double display_view(const DisplayCalibration& calibration, int x, int y, int subpixel);
-
 // What a renderer needs to draw display rays.
 struct DisplayRays {
   DisplayCalibration calibration;
