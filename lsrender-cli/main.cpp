@@ -297,6 +297,7 @@ int panel_window(const Options& o) {
                  monitor, ww, wh, cal.screen_width, cal.screen_height);
   if (!o.quiet)
     std::fprintf(stderr, "lsrender: the panel on monitor %d (%dx%d); Escape or Ctrl-C ends it\n", monitor, ww, wh);
+  renderer.frame().time = o.time;
   const int shown = runtime::show_panel(renderer, *context, cal, [] { return g_stop != 0; });
   if (!o.quiet) std::fprintf(stderr, "lsrender: showed %d frame%s of the panel\n", shown, shown == 1 ? "" : "s");
   return 0;

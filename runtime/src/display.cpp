@@ -165,11 +165,13 @@ int show_panel(Renderer& renderer, Context& window, const DisplayCalibration& ca
   const Gl& gl = window.gl();
   const int w = calibration.screen_width, h = calibration.screen_height;
   const auto start = std::chrono::steady_clock::now();
+  const double time0 = renderer.frame().time;
   int shown = 0;
   while (window.window_open() && !(stop && stop())) {
     {
       // Every frame is drawn afresh: after a swap the back buffer holds nothing to keep.
-      renderer.frame().time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      renderer.frame().time =
+          time0 + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       int ww = 0, wh = 0;
       window.window_size(ww, wh);
       gl.BindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -73,7 +73,7 @@ Image render_panel(Renderer& renderer, const DisplayCalibration& calibration, in
 // own context) until the window closes, Escape, or `stop()` says so: the three subpixel passes
 // composed in the renderer's frame through colour masks, then copied to the window, pixel for pixel
 // from the lower-left when the window is the panel's size (scaled to fit otherwise). Every frame
-// is drawn afresh, LiTime() running from the start. Returns the frames shown.
+// is drawn afresh, LiTime() running on from the renderer's frame time. Returns the frames shown.
 int show_panel(Renderer& renderer, Context& window, const DisplayCalibration& calibration,
                const std::function<bool()>& stop);
 
