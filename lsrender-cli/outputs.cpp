@@ -84,22 +84,21 @@ namespace {
 template <typename R>
 void focus_at(R& renderer, const OutputOptions& o, const runtime::CameraDepth& depth, int camera) {
   const auto [x, y] = *o.focus_at;
-  const double t = depth.at(renderer.scene(), camera, o.width, o.height, x, y);
   const std::string where = "--focus-at " + std::to_string(x) + "," + std::to_string(y);
-  if (!std::isfinite(t))
+  std::vector<scene::Camera> cameras = renderer.scene().cameras;
+  if (camera < 0 || camera >= static_cast<int>(cameras.size()))
+    throw runtime::Error(runtime::codes::camera, where + ": the scene has no camera to focus");
+  const std::optional<runtime::CameraDepth::Focus> focus =
+      depth.focus(cameras[size_t(camera)], o.width, o.height, x, y);
+  if (!focus)
     throw runtime::Error(runtime::codes::lightfield_depth,
                          where +
                              ": the camera's ray through that pixel meets no depth in the light fields the "
                              "program samples");
-  std::vector<scene::Camera> cameras = renderer.scene().cameras;
-  if (camera < 0 || camera >= static_cast<int>(cameras.size()))
-    throw runtime::Error(runtime::codes::camera, where + ": the scene has no camera to focus");
-  const double distance =
-      runtime::CameraDepth::focal_distance(renderer.scene(), camera, o.width, o.height, x, y, t);
-  runtime::set_focal_distance(cameras[size_t(camera)], distance);
   renderer.update_cameras(std::move(cameras));
   if (!o.quiet)
-    std::fprintf(stderr, "lsrender: %s: depth %.6g, focal distance %.6g\n", where.c_str(), t, distance);
+    std::fprintf(stderr, "lsrender: %s: depth %.6g, focal distance %.6g\n", where.c_str(), focus->depth,
+                 focus->distance);
 }
 
 // One frame's image, or its quilt (with the views' progress on a terminal).

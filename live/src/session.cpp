@@ -189,6 +189,7 @@ void Session::look_at_lightfields() {
     if (it->second.second == now) continue;
     it->second.second = now;
     renderer_.invalidate_lightfield(id);
+    depth_generation_ = -1;
     disk_changed_ = true;
   }
 }
@@ -568,6 +569,41 @@ runtime::PixelTrace Session::trace_pixel(int x, int y, int width, int height, do
   q.width = width;
   q.height = height;
   return runtime::trace_pixel(q);
+}
+
+Session::Focus Session::focus_at(const scene::Camera& camera, int x, int y, int width, int height) {
+  Focus out;
+  if (!ready_ || !renderer_.has_program()) {
+    out.error = "no program yet: nothing to focus at";
+    return out;
+  }
+  if (depth_generation_ != generation_) {
+    depth_.reset();
+    depth_error_.clear();
+    depth_generation_ = generation_;
+    DiagnosticList diagnostics;
+    depth_ =
+        runtime::CameraDepth::load(renderer_.scene(), renderer_.interface().lightfields_used, diagnostics);
+    if (!depth_ && !diagnostics.all().empty()) {
+      const Diagnostic& d = diagnostics.all().front();
+      depth_error_ = "error[" + d.code + "]: " + d.message;
+    }
+  }
+  if (!depth_) {
+    out.error = depth_error_;
+    return out;
+  }
+  scene::Camera focused = camera;
+  const std::optional<runtime::CameraDepth::Focus> f = depth_->focus(focused, width, height, x, y);
+  if (!f) {
+    out.error = "nothing to focus at: the ray through pixel (" + std::to_string(x) + ", " +
+                std::to_string(y) + ") meets no depth";
+    return out;
+  }
+  out.camera = focused;
+  out.depth = f->depth;
+  out.distance = f->distance;
+  return out;
 }
 
 }  // namespace lightshop::live

@@ -1,5 +1,5 @@
 // Keys and the mouse in the live window's view: camera navigation (orbit, pan, dolly), shortcuts,
-// and Ctrl+click, which traces a pixel into the Trace tab.
+// Ctrl+click, which traces a pixel into the Trace tab, and Shift+click, which focuses there.
 #include "window_state.h"
 
 namespace lightshop::live {
@@ -90,6 +90,33 @@ void Window::State::view_mouse() {
     move(dolly(*cam, std::pow(kDollyPerWheel, io.MouseWheel)));
   if (inside && !io.WantCaptureMouse && io.KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Left))
     trace_at(m.x, m.y);
+  // Shift+clicks, each where it was made, in order.
+  while (!focus_clicks.empty()) {
+    const auto [x, y] = focus_clicks.front();
+    focus_clicks.pop_front();
+    focus_at(x, y);
+  }
+}
+
+// Focuses the camera shown at the depth seen through the output pixel under window point (wx, wy),
+// as `lsrender --focus-at X,Y` would for the state shown. A point beside the frame does nothing.
+void Window::State::focus_at(double wx, double wy) {
+  const FrameFit fit = fit_frame(view_x, view_y, view_w, view_h, options.width, options.height);
+  std::optional<std::pair<int, int>> pixel = pixel_at(fit, options.width, options.height, wx, wy);
+  std::optional<scene::Camera> cam = view_camera();
+  if (!pixel || !cam) return;
+  const Session::Focus f =
+      session->focus_at(*cam, pixel->first, pixel->second, options.width, options.height);
+  if (!f.camera) {
+    message = f.error;
+    return;
+  }
+  move(f.camera);
+  focused = Focused{pixel->first, pixel->second, f.depth, f.distance};
+  char text[160];
+  std::snprintf(text, sizeof text, "focused at pixel (%d, %d): depth %.6g, focal distance %.6g", pixel->first,
+                pixel->second, f.depth, f.distance);
+  message = text;
 }
 
 // Traces the output pixel under window point (wx, wy), as `lsrender --trace X,Y` would for

@@ -302,6 +302,13 @@ json Window::State::state() const {
   j["last_capture"] = last_capture;
   j["message"] = message;
   j["trace"] = trace_text;
+  if (std::optional<scene::Camera> cam = view_camera())
+    j["focal_distance"] =
+        scene::camera_frame(*cam, static_cast<double>(options.width) / options.height).focal_distance;
+  j["focus"] = focused ? json{{"pixel", {focused->x, focused->y}},
+                              {"depth", focused->depth},
+                              {"distance", focused->distance}}
+                       : json();
   j["command"] = command(options.width, options.height);
   j["times"] = {{"ui_ms", times.ui}, {"render_ms", times.render}, {"present_ms", times.present}};
   return j;
@@ -323,6 +330,21 @@ void queue_character(GLFWwindow* window, unsigned int c) {
   if (!s) return;
   s->last_activity = Clock::now();
   s->keys.push({ui::KeyEvent::Character, 0, c});
+}
+// The mouse goes to Dear ImGui as it comes; a Shift+click of the left button (with no other
+// modifier) is also queued with its place, for click to focus.
+void mouse_button(GLFWwindow* window, int button, int action, int mods) {
+  ImGui_ImplGlfw_MouseButtonCallback(window, button, action, mods);
+  auto* s = static_cast<Window::State*>(glfwGetWindowUserPointer(window));
+  if (!s) return;
+  s->last_activity = Clock::now();
+  constexpr int others = GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER;
+  if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS && (mods & GLFW_MOD_SHIFT) &&
+      !(mods & others)) {
+    double x = 0, y = 0;
+    glfwGetCursorPos(window, &x, &y);
+    s->focus_clicks.emplace_back(x, y);
+  }
 }
 void add_character(void* io, uint32_t c) {
   static_cast<ImGuiIO*>(io)->AddInputCharacter(c);
@@ -369,6 +391,7 @@ Window::Window(WindowOptions options) : s_(std::make_unique<State>()) {
   // After the backend's own callbacks: keys and characters are queued, not applied as they come.
   glfwSetKeyCallback(s.window, queue_key);
   glfwSetCharCallback(s.window, queue_character);
+  glfwSetMouseButtonCallback(s.window, mouse_button);
   // Repeats are the window system's (GLFW_REPEAT, queued), never counted from a frame's length.
   io.KeyRepeatDelay = 1e6f;
   ImGui_ImplOpenGL3_Init("#version 330");

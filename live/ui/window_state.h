@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <iostream>
 #include <thread>
 
@@ -72,6 +73,15 @@ struct Window::State {
   std::optional<std::pair<int, int>> traced_pixel;
   std::string trace_text;
   bool show_trace = false;  // select the Trace tab at the next frame
+  // Click to focus: Shift+clicks (window points) in the order they came, each read with the
+  // modifiers of its own event, so that a burst faster than the frames loses none; and the last
+  // focus made (pixel from the lower-left, depth along the ray, focal distance).
+  std::deque<std::pair<double, double>> focus_clicks;
+  struct Focused {
+    int x = 0, y = 0;
+    double depth = 0, distance = 0;
+  };
+  std::optional<Focused> focused;
   std::string renderer_name;
   // Keys and characters in the order they came, applied one keystroke a UI pass (key_queue.h).
   ui::KeyQueue keys;
@@ -124,6 +134,7 @@ struct Window::State {
   void global_keys();
   void view_mouse();
   void trace_at(double wx, double wy);
+  void focus_at(double wx, double wy);
   void trace_marker();
   // The panels (panels.cpp).
   void editor_panel(float width, float height);

@@ -37,12 +37,14 @@ CameraRay camera_ray(const scene::CameraFrame& f, int width, int height, int x, 
   return r;
 }
 
-scene::CameraFrame frame_of(const scene::Scene& scene, int camera, int width, int height) {
-  scene::Camera fallback;
-  const scene::Camera& c = camera >= 0 && camera < static_cast<int>(scene.cameras.size())
-                               ? scene.cameras[size_t(camera)]
-                               : fallback;
-  return scene::camera_frame(c, static_cast<double>(width) / height);
+const scene::Camera& camera_of(const scene::Scene& scene, int camera) {
+  static const scene::Camera fallback;
+  return camera >= 0 && camera < static_cast<int>(scene.cameras.size()) ? scene.cameras[size_t(camera)]
+                                                                        : fallback;
+}
+
+scene::CameraFrame frame_of(const scene::Camera& camera, int width, int height) {
+  return scene::camera_frame(camera, static_cast<double>(width) / height);
 }
 
 lightfield::Vec3 apply(const scene::Mat4& m, const scene::Vec3& v, double w) {
@@ -92,7 +94,11 @@ std::optional<CameraDepth> CameraDepth::load(const scene::Scene& scene, const st
 }
 
 double CameraDepth::at(const scene::Scene& scene, int camera, int width, int height, int x, int y) const {
-  const CameraRay r = camera_ray(frame_of(scene, camera, width, height), width, height, x, y);
+  return at(camera_of(scene, camera), width, height, x, y);
+}
+
+double CameraDepth::at(const scene::Camera& camera, int width, int height, int x, int y) const {
+  const CameraRay r = camera_ray(frame_of(camera, width, height), width, height, x, y);
   double nearest = kNone;
   for (const Source& s : sources_) {
     const lightfield::Ray local{apply(s.to_local, r.pos, 1), apply(s.to_local, r.dir, 0)};
@@ -116,7 +122,12 @@ DepthImage CameraDepth::image(const scene::Scene& scene, int camera, int width, 
 
 double CameraDepth::focal_distance(const scene::Scene& scene, int camera, int width, int height, int x, int y,
                                    double depth) {
-  const scene::CameraFrame f = frame_of(scene, camera, width, height);
+  return focal_distance(camera_of(scene, camera), width, height, x, y, depth);
+}
+
+double CameraDepth::focal_distance(const scene::Camera& camera, int width, int height, int x, int y,
+                                   double depth) {
+  const scene::CameraFrame f = frame_of(camera, width, height);
   const CameraRay r = camera_ray(f, width, height, x, y);
   // The image plane's normal, toward the plane.
   scene::Vec3 n{f.right[1] * f.up[2] - f.right[2] * f.up[1], f.right[2] * f.up[0] - f.right[0] * f.up[2],
@@ -125,6 +136,15 @@ double CameraDepth::focal_distance(const scene::Scene& scene, int camera, int wi
                              f.lower_left[2] - f.position[2]};
   const double len = std::sqrt(dot(n, n)) * (dot(n, to_plane) < 0 ? -1.0 : 1.0);
   return depth * dot(r.dir, n) / len;
+}
+
+std::optional<CameraDepth::Focus> CameraDepth::focus(scene::Camera& camera, int width, int height, int x,
+                                                     int y) const {
+  const double t = at(camera, width, height, x, y);
+  if (!std::isfinite(t)) return std::nullopt;
+  const Focus f{t, focal_distance(camera, width, height, x, y, t)};
+  set_focal_distance(camera, f.distance);
+  return f;
 }
 
 void set_focal_distance(scene::Camera& camera, double distance) {

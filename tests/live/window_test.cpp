@@ -431,6 +431,109 @@ TEST(LiveWindow, EditTweakNavigateCapture) {
   fs::remove_all(dir);
 }
 
+// Click to focus (docs/live.md, "Focus where you click"): Shift+click sets the camera's focal
+// distance to the depth seen at that pixel. The light field is `lsfield synth refocus`, whose
+// exact depth puts three cards at z = -0.7, -1.0 and -1.6: 2.7, 3.0 and 3.6 along the axis of the
+// camera at z = 2 looking down -z. A burst of clicks sent without waiting for frames must be
+// applied each where it was made, in order.
+TEST(LiveWindow, ClickToFocus) {
+  if (!has_tools()) GTEST_SKIP() << "Xvfb or xdotool is not installed";
+  fs::path dir = fs::temp_directory_path() / ("live-focus-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  ASSERT_EQ(run(std::string(LSFIELD_PATH) + " synth refocus --views 5x5 --size 64x64 -q -o " +
+                (dir / "cards.lsf").string()),
+            0);
+  write_text(dir / "scene.toml",
+             "[[camera]]\nname = \"cam\"\nposition = [0.0, 0.0, 2.0]\nlower_left = [-0.2, -0.2, 1.0]\n"
+             "right = [0.4, 0.0, 0.0]\nup = [0.0, 0.4, 0.0]\nlens_width = 0.2\nlens_height = 0.2\n"
+             "focal_distance = 1.0\n\n[[lightfield]]\nname = \"lf\"\npath = \"cards.lsf\"\n");
+  write_text(dir / "s.lsl",
+             "LtColor main(LtVec2 p) { return LiSampleLF(lf, LiGetRay(0, p, LtVec2(0.0))); }\n");
+  LiveWindow w(dir, dir / "scene.toml", dir / "s.lsl", "96x96");
+  ASSERT_TRUE(w.ok()) << "Xvfb did not start";
+  json s =
+      w.wait([](const json& j) { return j["ready"] && j["draws"].get<int>() >= 1 && j["scale"] == 1.0; }, 90);
+  ASSERT_FALSE(s.is_null()) << "the window did not answer; log: " << w.log();
+  ASSERT_TRUE(s["ready"]) << w.log();
+  EXPECT_NEAR(s["focal_distance"].get<double>(), 1.0, 1e-9);
+  EXPECT_TRUE(s["focus"].is_null());
+
+  // Screen point of the middle of output pixel (x, y), from the lower-left.
+  const int vx0 = s["view"][0], vy0 = s["view"][1], vx1 = s["view"][2], vy1 = s["view"][3];
+  const double scale = std::min((vx1 - vx0) / 96.0, (vy1 - vy0) / 96.0);
+  ASSERT_GE(scale, 3) << "the view is too small to click one pixel";
+  const double ox = vx0 + (vx1 - vx0 - 96 * scale) / 2, oy = vy0 + (vy1 - vy0 - 96 * scale) / 2;
+  const int wx = s["window"][0], wy = s["window"][1];
+  auto at = [&](int x, int y) {
+    return std::to_string(wx + static_cast<int>(ox + (x + 0.5) * scale)) + " " +
+           std::to_string(wy + static_cast<int>(oy + (95 - y + 0.5) * scale));
+  };
+  auto pixel_is = [](const json& j, int x, int y) {
+    return !j["focus"].is_null() && j["focus"]["pixel"][0] == x && j["focus"]["pixel"][1] == y;
+  };
+  {
+    SCOPED_TRACE("Shift+click on the middle card focuses at 3");
+    w.xdotool("mousemove " + at(48, 48) + " keydown shift click 1 keyup shift");
+    s = w.wait([&](const json& j) { return pixel_is(j, 48, 48); }, 60);
+    ASSERT_TRUE(pixel_is(s, 48, 48)) << s.dump(1);
+    EXPECT_NEAR(s["focal_distance"].get<double>(), 3.0, 1e-3);
+    EXPECT_NEAR(s["focus"]["distance"].get<double>(), 3.0, 1e-3);
+    EXPECT_EQ(s["message"].get<std::string>().rfind("focused at pixel (48, 48): depth ", 0), 0u)
+        << s["message"];
+  }
+  {
+    SCOPED_TRACE("a burst: the near card, the far card, nothing, then a plain click, no frame waited for");
+    // Applied at the frame's cursor (the last point) the clicks would focus nowhere: each must be
+    // applied where it was made, in order. The click over nothing changes nothing; the plain one
+    // (no Shift) is the program's.
+    w.xdotool("mousemove " + at(11, 83) + " keydown shift click 1 mousemove " + at(88, 11) +
+              " click 1 mousemove " + at(95, 95) + " click 1 keyup shift mousemove " + at(11, 83) +
+              " click 1");
+    s = w.wait(
+        [&](const json& j) {
+          return pixel_is(j, 88, 11) &&
+                 j["message"].get<std::string>().find("meets no depth") != std::string::npos &&
+                 j["keys_queued"] == 0;
+        },
+        60);
+    ASSERT_TRUE(pixel_is(s, 88, 11)) << s.dump(1);
+    EXPECT_NE(s["message"].get<std::string>().find("nothing to focus at: the ray through pixel (95, 95)"),
+              std::string::npos)
+        << s["message"];
+    s = w.ask();
+    s = w.ask();  // frames after the plain click
+    EXPECT_TRUE(pixel_is(s, 88, 11)) << s["focus"].dump();
+    EXPECT_NEAR(s["focal_distance"].get<double>(), 3.6, 1e-3);
+    // The focus is in the command that reproduces the window, and is what lsrender --focus-at sets.
+    const std::string command = s["command"];
+    const size_t set = command.find("cam.focal_distance=");
+    ASSERT_NE(set, std::string::npos) << command;
+    EXPECT_NEAR(std::stod(command.substr(set + 19)), 3.6, 1e-3) << command;
+    std::string out;
+    const std::string headless = "MESA_SHADER_CACHE_DISABLE=true " + std::string(LSRENDER_PATH) + " " +
+                                 (dir / "scene.toml").string() + " " + (dir / "s.lsl").string() +
+                                 " --size 96x96 --focus-at 88,11 -o " + (dir / "f.png").string() + " 2>&1";
+    if (FILE* p = popen(headless.c_str(), "r")) {
+      char buf[512];
+      while (fgets(buf, sizeof buf, p)) out += buf;
+      EXPECT_EQ(pclose(p), 0) << out;
+    }
+    const size_t f = out.find("focal distance ");
+    ASSERT_NE(f, std::string::npos) << out;
+    EXPECT_NEAR(std::stod(out.substr(f + 15)), s["focus"]["distance"].get<double>(), 1e-5) << out;
+  }
+  {
+    SCOPED_TRACE("Shift+click beside the frame does nothing; the near card focuses at 2.7");
+    w.xdotool("mousemove " + std::to_string(wx + vx0 + 2) + " " + std::to_string(wy + vy0 + 2) +
+              " keydown shift click 1 mousemove " + at(11, 83) + " click 1 keyup shift");
+    s = w.wait([&](const json& j) { return pixel_is(j, 11, 83); }, 60);
+    ASSERT_TRUE(pixel_is(s, 11, 83)) << s.dump(1);
+    EXPECT_NEAR(s["focal_distance"].get<double>(), 2.7, 1e-3);
+  }
+  fs::remove_all(dir);
+}
+
 // The picture of the window for docs/live.md: the paper's toy scene (Figure 2's program).
 TEST(LiveWindow, ToySceneScreenshot) {
   if (!has_tools()) GTEST_SKIP() << "Xvfb or xdotool is not installed";

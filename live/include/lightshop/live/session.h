@@ -20,6 +20,7 @@
 
 #include "lightshop/diagnostics/diagnostics.h"
 #include "lightshop/live/parameters.h"
+#include "lightshop/runtime/camera_depth.h"
 #include "lightshop/runtime/cpu_renderer.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/image.h"
@@ -154,6 +155,17 @@ class Session {
   // `lsrender --trace X,Y` prints for that state (docs/debugging.md).
   runtime::PixelTrace trace_pixel(int x, int y, int width, int height, double time) const;
 
+  // Click to focus (docs/live.md, "Focus where you click"): `camera`, as shown, focused at the
+  // depth its centre ray through pixel (x, y), from the lower-left, of a width × height output
+  // meets — what `lsrender --focus-at X,Y` sets (runtime CameraDepth, one definition). The camera
+  // is returned, not moved: the caller moves it. The light fields' depth is read once a build.
+  struct Focus {
+    std::optional<scene::Camera> camera;  // nullopt: nothing to focus at, `error` says why
+    double depth = 0, distance = 0;       // along the ray; the focal distance set
+    std::string error;
+  };
+  Focus focus_at(const scene::Camera& camera, int x, int y, int width, int height);
+
  private:
   bool read(EditorDocument& d);  // from disk; false when missing
   void look_at_disk();
@@ -199,6 +211,11 @@ class Session {
   std::optional<Preview> preview_;
   uint64_t previewed_version_ = 0;  // the last shader text a preview was tried for
   int previews_ = 0;
+  // The depth click to focus reads: loaded at the first click after a build (or a light field
+  // read again), for that build.
+  std::optional<runtime::CameraDepth> depth_;
+  std::string depth_error_;
+  int depth_generation_ = -1;
 };
 
 }  // namespace lightshop::live

@@ -4,7 +4,8 @@
 // for lens sample (0, 0)), and the nearest depth in front of the camera that the light fields the
 // program samples put on it (each as LiSampleDepth reads it, with the scene's sampling, wrap and
 // transform). Light fields without depth are skipped; when none has depth it is R0008. Used by
-// `lsrender --focus-at`, `--aov depth` and `--rgbd`, on either backend.
+// `lsrender --focus-at`, `--aov depth` and `--rgbd`, on either backend, and by the live window's
+// click to focus.
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -33,11 +34,24 @@ class CameraDepth {
   // The depth at pixel (x, y), from the lower left, of a width × height output through scene
   // camera `camera`: the distance along the ray (+infinity: nothing).
   double at(const scene::Scene& scene, int camera, int width, int height, int x, int y) const;
+  // The same through `camera` itself (a camera as moved in a window, not yet in the scene).
+  double at(const scene::Camera& camera, int width, int height, int x, int y) const;
   DepthImage image(const scene::Scene& scene, int camera, int width, int height) const;
   // The focal distance (along the camera's axis, as scenes give it) that puts the point at depth
   // `depth` seen through pixel (x, y) on the focal plane.
   static double focal_distance(const scene::Scene& scene, int camera, int width, int height, int x, int y,
                                double depth);
+  static double focal_distance(const scene::Camera& camera, int width, int height, int x, int y,
+                               double depth);
+
+  // Focus where one looks (`lsrender --focus-at X,Y`, the live window's Shift+click): `camera`'s
+  // focal distance set to the depth its centre ray through pixel (x, y), from the lower left,
+  // meets. nullopt, and `camera` unchanged, where the ray meets no depth.
+  struct Focus {
+    double depth = 0;     // along the ray
+    double distance = 0;  // the focal distance set, along the camera's axis
+  };
+  std::optional<Focus> focus(scene::Camera& camera, int width, int height, int x, int y) const;
 
  private:
   struct Source {
