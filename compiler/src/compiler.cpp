@@ -52,6 +52,30 @@ FrontEnd run_front_end(const SourceManager& sources, FileId file, const CompileO
   return fe;
 }
 
+// Depth out (CompileOptions::depth_output): the program as if it also called LiGetRay on the
+// camera and LiSampleDepth on each light field, so that their library code, uniforms and
+// textures are there for main() to read (ids the program's scene lacks are left out).
+void add_depth_output(CheckedProgram& program, CompileOptions::DepthOutput& depth) {
+  const Library& library = program.library;
+  for (const char* name : {"LiGetRay", "LiSampleDepth"}) {
+    const std::vector<int>* overloads = library.find(name);
+    if (!overloads || overloads->empty()) throw std::logic_error(std::string("the library lacks ") + name);
+    const BuiltinOverload& o = library.overloads[size_t(overloads->front())];
+    if (!o.snippet.empty()) program.snippets.insert(o.snippet);
+    program.used_builtins.insert(overloads->front());
+  }
+  if (depth.camera < 0 || depth.camera >= program.num_cameras) depth.camera = 0;
+  program.camera_ids.insert(depth.camera);
+  std::vector<int> kept;
+  for (int id : depth.lightfields)
+    if (id >= 0 && id < program.num_lightfields) {
+      program.sample_lf_ids.insert(id);
+      program.depth_lf_ids.insert(id);
+      kept.push_back(id);
+    }
+  depth.lightfields = std::move(kept);
+}
+
 }  // namespace
 
 CompileResult compile(const SourceManager& sources, FileId file, const CompileOptions& options) {
@@ -60,14 +84,16 @@ CompileResult compile(const SourceManager& sources, FileId file, const CompileOp
   int64_t complexity = 0;
   if (!result.diagnostics.has_errors()) complexity = check_budgets(*fe.program, options, result.diagnostics);
   if (result.diagnostics.has_errors()) return result;
+  CompileOptions written = options;
+  if (written.depth_output) add_depth_output(*fe.program, *written.depth_output);
   const GlslNames names(*fe.program);
-  result.interface = program_interface(*fe.program, names, options);
+  result.interface = program_interface(*fe.program, names, written);
   result.interface.complexity = complexity;
   if (options.check_only && !options.validate) {
     result.ok = true;
     return result;
   }
-  WriterOutput out = write_glsl(*fe.module, *fe.program, names, sources.file(file), options);
+  WriterOutput out = write_glsl(*fe.module, *fe.program, names, sources.file(file), written);
   // The loop statuses the runtime decodes name the interface's loops.
   auto same_span = [](const Span& a, const Span& b) {
     return a.file == b.file && a.begin == b.begin && a.end == b.end;

@@ -349,10 +349,34 @@ void Writer::footer() {
     line("};");
     line("uniform ivec2 ls_loop_status_extent;");
   }
+  if (depth_output_) line("uniform mat4 ls_depth_view_projection;");
   line("void main() {");
   for (const std::string& copy : bool_uniforms_) line("  " + copy);
   for (const std::string& init : deferred_initialisers_) line("  " + init);
   line("  ls_fragColor = ls_main(gl_FragCoord.xy - ls_viewport_origin);");
+  if (depth_output_) {
+    // Depth out (CompileOptions::depth_output): the nearest depth in front of the camera that its
+    // centre ray meets, in the host's window depth; the fragment's own where there is none.
+    line("  LtRay ls_depth_ray = ls_get_ray(" + std::to_string(depth_output_->camera) +
+         ", gl_FragCoord.xy - ls_viewport_origin, vec2(0.0));");
+    line("  float ls_depth_t = ls_no_depth;");
+    for (int id : depth_output_->lightfields) {
+      const std::string t = "ls_depth_t" + std::to_string(id);
+      line("  float " + t + " = ls_sample_depth_" + std::to_string(id) + "(ls_depth_ray);");
+      line("  if (" + t + " > 0.0 && " + t + " < ls_depth_t) ls_depth_t = " + t + ";");
+    }
+    line("  gl_FragDepth = gl_FragCoord.z;");
+    line("  if (ls_depth_t < ls_no_depth) {");
+    line(
+        "    vec4 ls_clip = ls_depth_view_projection * vec4(ls_depth_ray.pos + ls_depth_t * "
+        "ls_depth_ray.dir, 1.0);");
+    line("    float ls_ndc = ls_clip.z / ls_clip.w;");
+    line(
+        "    gl_FragDepth = clamp(0.5 * (gl_DepthRange.diff * ls_ndc + gl_DepthRange.near + "
+        "gl_DepthRange.far), "
+        "0.0, 1.0);");
+    line("  }");
+  }
   if (loop_count_ > 0 && !to_buffer) line("  ls_loop_status_out = ls_loop_status;");
   if (loop_count_ > 0 && to_buffer) {
     line("  if (ls_loop_status != 0) {");

@@ -1,16 +1,24 @@
 // A host OpenGL program with light-field objects: the paper's game integration (its Vega Strike
 // demo), small. A ground plane, moving cubes and a flying camera are ordinary polygons; two light
 // fields are drawn into the same framebuffer through LightShop's C API (lightshop.h) as 3D
-// billboards, depth-tested against the polygons both ways.
+// billboards, depth-tested against the polygons both ways. With a third light field with depth
+// (`lsfield synth refocus`: three cards), a cube is pushed half into its nearest card, and the
+// light fields write their depth per pixel (LiDepthWrite), so the card cuts the cube where they
+// meet rather than at the billboard's one plane.
 //
-//   host STATUE.lsf FLOWER.lsf                      a window: WASD/arrows fly, Q/E up/down,
+//   host STATUE.lsf FLOWER.lsf [CARDS.lsf]           a window: WASD/arrows fly, Q/E up/down,
 //                                                   L toggles the light fields, Esc quits
 //   host STATUE.lsf FLOWER.lsf --bench 120          frame times with and without light fields
-//   host STATUE.lsf FLOWER.lsf --probe OUT          frames of the fixed test layout as PAM files
+//   host STATUE.lsf FLOWER.lsf [CARDS.lsf] --probe OUT
+//                                                   frames of the fixed test layout as PAM files
 //                                                   (what tests/host reads): OUT-polygons.pam,
 //                                                   OUT-lightfields.pam, OUT-both.pam, and the same
 //                                                   half-size view at two viewport origins,
-//                                                   OUT-corner.pam and OUT-inset.pam
+//                                                   OUT-corner.pam and OUT-inset.pam; with CARDS,
+//                                                   the pushed cube with per-pixel depth
+//                                                   (OUT-pushed.pam), at the billboard's plane
+//                                                   (OUT-pushed-plane.pam), and the layout's
+//                                                   numbers (OUT-pushed.txt)
 //
 // What it takes to embed LightShop, as the code below does:
 //   1. LiInit(glfwGetProcAddress) once the host's context is current.
@@ -21,6 +29,8 @@
 //   4. Per object and frame: its screen rectangle (the projected corners of its st rectangle) and
 //      its depth (the projected centre), then LiDraw after the opaque polygons, with blending for
 //      premultiplied colour.
+//   5. For occlusion per pixel, LiDepthWrite(1): each LiDraw writes the light field's own depth,
+//      projected with the camera's inverse_view_projection inverted (the host's projection).
 #include <GL/glcorearb.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -253,6 +263,16 @@ const char* kProgram =
     "uniform LtInt object = 0;\n"
     "LtColor main(LtVec2 p) { return LiSampleLF(object, LiGetRay(0, p, LtVec2(0, 0))); }\n";
 
+// The pushed cube: the cards light field placed here, a cube half through its nearest card
+// (synth refocus's card at local (-0.45, 0.35, -0.7), half-size 0.3, facing z), and the probe's
+// camera close in front of it.
+constexpr Vec3 kCardsAt{-1.8f, 0.05f, -1.2f};
+constexpr float kCardsScale = 0.45f;
+constexpr Vec3 kPushedCube{-1.8f - 0.45f * 0.45f, 0.05f + 0.45f * 0.35f, -1.2f - 0.45f * 0.7f};
+constexpr float kPushedSize = 0.16f, kPushedAngle = 0.1f;
+constexpr Vec3 kPushedEye{-1.125f, 0.275f, -0.75f};
+constexpr float kPushedFovy = 30.0f;
+
 struct Rect {
   int x = 0, y = 0, w = 0, h = 0;
   float depth = 0;
@@ -284,6 +304,7 @@ Rect billboard(const Object& o, const Mat4& view_projection, int vw, int vh) {
 
 struct Host {
   GLFWwindow* window = nullptr;
+  int cards = -1;  // the cards' light-field id, when given
   unsigned program = 0, vao = 0;
   int loc_vp = -1, loc_model = -1, loc_color = -1, loc_shape = -1;
   std::vector<Object> objects;
@@ -297,7 +318,8 @@ bool check(int result, const char* what) {
 }
 
 // One frame into the current viewport (vx, vy, vw, vh): polygons, then the light fields.
-bool draw_frame(Host& h, double t, int vx, int vy, int vw, int vh, bool polygons, bool lightfields) {
+bool draw_frame(Host& h, double t, int vx, int vy, int vw, int vh, bool polygons, bool lightfields,
+                bool with_cards = true) {
   gl::Viewport(vx, vy, vw, vh);
   const Vec3 forward{std::sin(h.yaw) * std::cos(h.pitch), std::sin(h.pitch), -std::cos(h.yaw) * std::cos(h.pitch)};
   const Mat4 view = look_at(h.eye, h.eye + forward, {0, 1, 0});
@@ -319,8 +341,12 @@ bool draw_frame(Host& h, double t, int vx, int vy, int vw, int vh, bool polygons
     gl::DrawArrays(GL_TRIANGLES, 0, 6);
     gl::Uniform1i(h.loc_shape, 0);
     int i = 0;
-    for (const Cube& c : cubes(t)) {
-      const Mat4 m = model(c.at, c.size, static_cast<float>(t) * 0.6f + static_cast<float>(i++));
+    std::vector<Cube> all = cubes(t);
+    if (h.cards >= 0 && with_cards) all.push_back({kPushedCube, kPushedSize, {0.1f, 0.85f, 0.15f}});
+    for (const Cube& c : all) {
+      const bool pushed = i >= static_cast<int>(cubes(t).size());
+      const Mat4 m = model(c.at, c.size, pushed ? kPushedAngle : static_cast<float>(t) * 0.6f + static_cast<float>(i));
+      ++i;
       gl::UniformMatrix4fv(h.loc_model, 1, GL_FALSE, m.data());
       const float color[3] = {c.color.x, c.color.y, c.color.z};
       gl::Uniform3fv(h.loc_color, 1, color);
@@ -338,7 +364,9 @@ bool draw_frame(Host& h, double t, int vx, int vy, int vw, int vh, bool polygons
   gl::Enable(GL_BLEND);
   gl::BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   std::vector<std::pair<Rect, int>> order;
-  for (size_t k = 0; k < h.objects.size(); ++k) order.push_back({billboard(h.objects[k], vp, vw, vh), static_cast<int>(k)});
+  for (size_t k = 0; k < h.objects.size(); ++k)
+    if (static_cast<int>(k) != h.cards || with_cards)
+      order.push_back({billboard(h.objects[k], vp, vw, vh), static_cast<int>(k)});
   std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first.depth > b.first.depth; });
   for (const auto& [rect, k] : order) {
     if (!rect.visible) continue;
@@ -348,6 +376,39 @@ bool draw_frame(Host& h, double t, int vx, int vy, int vw, int vh, bool polygons
   }
   gl::Disable(GL_BLEND);
   return true;
+}
+
+// The probe's pushed cube: the cube, then the cards over the whole viewport, from a camera close
+// in front, with the light field's depth per pixel or (per_pixel false) at its billboard's plane.
+bool draw_pushed(Host& h, int vw, int vh, bool per_pixel) {
+  gl::Viewport(0, 0, vw, vh);
+  const Mat4 vp = multiply(perspective(kPushedFovy, static_cast<float>(vw) / vh, 0.1f, 50.0f),
+                           look_at(kPushedEye, kPushedCube, {0, 1, 0}));
+  gl::Enable(GL_DEPTH_TEST);
+  gl::DepthFunc(GL_LESS);
+  gl::DepthMask(GL_TRUE);
+  gl::Disable(GL_BLEND);
+  gl::UseProgram(h.program);
+  gl::BindVertexArray(h.vao);
+  gl::UniformMatrix4fv(h.loc_vp, 1, GL_FALSE, vp.data());
+  gl::Uniform1i(h.loc_shape, 0);
+  const Mat4 m = model(kPushedCube, kPushedSize, kPushedAngle);
+  gl::UniformMatrix4fv(h.loc_model, 1, GL_FALSE, m.data());
+  const float green[3] = {0.1f, 0.85f, 0.15f};
+  gl::Uniform3fv(h.loc_color, 1, green);
+  gl::DrawArrays(GL_TRIANGLES, 0, 36);
+  const Mat4 inv = inverse(vp);
+  const float eye[3] = {kPushedEye.x, kPushedEye.y, kPushedEye.z};
+  if (!check(LiAttributeCam(0, "inverse_view_projection", inv.data(), 16), "camera") ||
+      !check(LiAttributeCam(0, "position", eye, 3), "camera") || !check(LiDepthWrite(per_pixel ? 1 : 0), "LiDepthWrite"))
+    return false;
+  gl::Enable(GL_BLEND);
+  gl::BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  const float id = static_cast<float>(h.cards);
+  const Rect r = billboard(h.objects[static_cast<size_t>(h.cards)], vp, vw, vh);
+  const bool ok = check(LiUniform("object", &id, 1), "uniform") && check(LiDraw(0, 0, vw, vh, r.depth), "LiDraw");
+  gl::Disable(GL_BLEND);
+  return ok && check(LiDepthWrite(0), "LiDepthWrite");
 }
 
 // Writes the back buffer's RGBA as a PAM file (P7, top row first): 8-bit, no library needed.
@@ -368,7 +429,8 @@ double median(std::vector<double> v) {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: host STATUE.lsf FLOWER.lsf [--size WxH] [--bench FRAMES | --probe OUT | --frames N]\n");
+               "usage: host STATUE.lsf FLOWER.lsf [CARDS.lsf] [--size WxH] [--bench FRAMES | --probe OUT | --frames "
+               "N]\n");
   return 2;
 }
 
@@ -387,7 +449,7 @@ int main(int argc, char** argv) {
     else if (!a.empty() && a[0] == '-') return usage();
     else paths.push_back(a);
   }
-  if (paths.size() < 2 || width < 16 || height < 16 || width > 4096 || height > 4096) return usage();
+  if (paths.size() < 2 || paths.size() > 3 || width < 16 || height < 16 || width > 4096 || height > 4096) return usage();
 
   if (!glfwInit()) {
     std::fprintf(stderr, "host: error: GLFW cannot start (no display?)\n");
@@ -423,6 +485,10 @@ int main(int argc, char** argv) {
   if (!check(LiInit(reinterpret_cast<LiGetProcAddress>(glfwGetProcAddress)), "LiInit")) return 1;
   LiCamera();
   h.objects = {{paths[0].c_str(), {-0.55f, 0.05f, 0.0f}, 0.45f}, {paths[1].c_str(), {0.6f, 0.05f, 0.0f}, 0.45f}};
+  if (paths.size() == 3) {
+    h.cards = static_cast<int>(h.objects.size());
+    h.objects.push_back({paths[2].c_str(), kCardsAt, kCardsScale});
+  }
   for (const Object& o : h.objects) {
     int id = LiLightField(o.path);
     const float at[3] = {o.at.x, o.at.y, o.at.z}, clamp = 1;
@@ -454,12 +520,33 @@ int main(int argc, char** argv) {
                    Pass{"both", true, true, 0, 0, fw, fh}, Pass{"corner", true, true, 0, 0, fw / 2, fh / 2},
                    Pass{"inset", true, true, fw / 4, fh / 4, fw / 2, fh / 2}}) {
       clear(p.polygons ? 1.0f : 0.0f);
-      if (!draw_frame(h, 0.0, p.vx, p.vy, p.vw, p.vh, p.polygons, p.lightfields)) status = 1;
+      if (!draw_frame(h, 0.0, p.vx, p.vy, p.vw, p.vh, p.polygons, p.lightfields, false)) status = 1;
       gl::Finish();
       if (!write_pam(probe + "-" + p.name + ".pam", fw, fh)) {
         std::fprintf(stderr, "host: error: cannot write %s-%s.pam\n", probe.c_str(), p.name);
         status = 1;
       }
+    }
+    // The pushed cube, per pixel and at the billboard's plane, and where everything is.
+    for (bool per_pixel : {true, false}) {
+      if (h.cards < 0) break;
+      clear(1.0f);
+      if (!draw_pushed(h, fw, fh, per_pixel)) status = 1;
+      gl::Finish();
+      const std::string name = probe + (per_pixel ? "-pushed.pam" : "-pushed-plane.pam");
+      if (!write_pam(name, fw, fh)) {
+        std::fprintf(stderr, "host: error: cannot write %s\n", name.c_str());
+        status = 1;
+      }
+    }
+    if (h.cards >= 0) {
+      std::ofstream out(probe + "-pushed.txt");
+      out << "size " << fw << " " << fh << "\neye " << kPushedEye.x << " " << kPushedEye.y << " " << kPushedEye.z
+          << "\ntarget " << kPushedCube.x << " " << kPushedCube.y << " " << kPushedCube.z << "\nfovy " << kPushedFovy
+          << "\ncards " << kCardsAt.x << " " << kCardsAt.y << " " << kCardsAt.z << " " << kCardsScale << "\ncube "
+          << kPushedCube.x << " " << kPushedCube.y << " " << kPushedCube.z << " " << kPushedSize << " " << kPushedAngle
+          << "\n";
+      if (!out) status = 1;
     }
   } else if (bench > 0) {
     // Frame time with and without the light fields, the same camera path; glFinish each frame so
@@ -482,7 +569,9 @@ int main(int argc, char** argv) {
                   median(ms), *std::min_element(ms.begin(), ms.end()), fw, fh, bench);
     }
   } else {
-    // The game loop: fly with WASD/arrows, Q/E; L toggles the light fields.
+    // The game loop: fly with WASD/arrows, Q/E; L toggles the light fields. The light fields
+    // occlude per pixel.
+    if (!check(LiDepthWrite(1), "LiDepthWrite")) return 1;
     bool show = true, l_was_down = false;
     double last = glfwGetTime(), report = last;
     std::vector<double> ms;

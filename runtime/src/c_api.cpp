@@ -1,8 +1,13 @@
 // The paper's C calls (include/lightshop/runtime/lightshop.h) over the C++ runtime: a scene built
 // call by call, one renderer on the host's context.
+#include <algorithm>
+#include <array>
 #include <exception>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lightshop/runtime/accumulate.h"
@@ -22,6 +27,9 @@ struct State {
   scene::Scene scene;
   bool scene_dirty = true;
   std::string error;
+  // LiDepthWrite: whether to, and each camera's last inverse_view_projection (column-major).
+  bool depth_write = false;
+  std::map<int, std::array<float, 16>> inverse_view_projections;
 };
 
 State& state() {
@@ -40,6 +48,19 @@ bool ready() {
   return false;
 }
 
+// The host's view-projection (column-major) from its inverse, as LiAttributeCam was given it.
+std::optional<std::array<float, 16>> host_view_projection(const std::array<float, 16>& inverse) {
+  scene::Mat4 m{};  // row-major
+  for (int row = 0; row < 4; ++row)
+    for (int col = 0; col < 4; ++col) m[row * 4 + col] = inverse[col * 4 + row];
+  std::optional<scene::Mat4> vp = scene::inverse(m);
+  if (!vp) return std::nullopt;
+  std::array<float, 16> out{};
+  for (int row = 0; row < 4; ++row)
+    for (int col = 0; col < 4; ++col) out[col * 4 + row] = static_cast<float>((*vp)[row * 4 + col]);
+  return out;
+}
+
 }  // namespace
 
 extern "C" {
@@ -56,6 +77,8 @@ int LiInit(LiGetProcAddress get_proc_address) {
       s.renderer->set_loop_status_output(compiler::LoopStatusOutput::StorageBuffer);
     s.scene = scene::Scene{};
     s.scene_dirty = true;
+    s.depth_write = false;
+    s.inverse_view_projections.clear();
     return 0;
   } catch (const std::exception& e) {
     return fail(e.what());
@@ -67,6 +90,8 @@ void LiShutdown(void) {
   s.renderer.reset();
   s.context.reset();
   s.scene = scene::Scene{};
+  s.depth_write = false;
+  s.inverse_view_projections.clear();
 }
 
 int LiCamera(void) {
@@ -86,6 +111,10 @@ int LiAttributeCam(int camera, const char* attribute, const float* v, int count)
   const std::vector<double> values(v, v + count);
   std::string error = scene::set_camera_attribute(s.scene.cameras[camera], attribute ? attribute : "", values);
   if (!error.empty()) return fail(error);
+  if (std::string_view(attribute) == "inverse_view_projection") {
+    std::array<float, 16>& m = s.inverse_view_projections[camera];
+    std::copy(v, v + 16, m.begin());
+  }
   s.scene_dirty = true;
   return 0;
 }
@@ -172,11 +201,31 @@ int LiDraw(int x, int y, int width, int height, float depth) {
         return fail(lightshop::render_human(diagnostics.all(), s.renderer->sources()));
       s.scene_dirty = false;
     }
+    std::optional<std::array<float, 16>> view_projection;
+    if (s.depth_write) {
+      const int camera = s.renderer->view_camera();
+      auto inverse = s.inverse_view_projections.find(camera);
+      if (inverse == s.inverse_view_projections.end())
+        return fail("LiDepthWrite: camera " + std::to_string(camera) +
+                    " has no inverse_view_projection, so the host's projection is unknown");
+      view_projection = host_view_projection(inverse->second);
+      if (!view_projection) return fail("LiDepthWrite: camera " + std::to_string(camera) +
+                                        "'s inverse_view_projection cannot be inverted");
+    }
+    lightshop::DiagnosticList diagnostics;
+    if (!s.renderer->set_depth_output(view_projection, diagnostics))
+      return fail(lightshop::render_human(diagnostics.all(), s.renderer->sources()));
     s.renderer->draw_into_current_framebuffer(x, y, width, height, depth);
     return 0;
   } catch (const std::exception& e) {
     return fail(e.what());
   }
+}
+
+int LiDepthWrite(int enable) {
+  if (!ready()) return -1;
+  state().depth_write = enable != 0;
+  return 0;
 }
 
 const char* LiGetError(void) { return state().error.c_str(); }

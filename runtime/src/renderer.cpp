@@ -170,6 +170,7 @@ bool Renderer::set_program_source(const std::string& name, std::string text, Dia
   context_.make_current();
   if (!ensure_lightfields(checked.interface.lightfields_used, checked.interface.lightfields_depth, diagnostics))
     return false;
+  checked_cameras_ = checked.interface.cameras_used;
   return compile_for_lightfields(checked.interface.lightfields_used, diagnostics);
 }
 
@@ -184,7 +185,16 @@ compiler::CompileOptions Renderer::program_options(const std::vector<int>& used)
 
 bool Renderer::compile_for_lightfields(const std::vector<int>& used, DiagnosticList& diagnostics) {
   const auto start = std::chrono::steady_clock::now();
-  compiler::CompileResult result = compiler::compile(*sources_, *program_file_, program_options(used));
+  compiler::CompileOptions options = program_options(used);
+  if (depth_view_projection_) {
+    // The view camera's slot (bindings::view_camera's rule) and the light fields with depth.
+    compiler::CompileOptions::DepthOutput out;
+    out.camera = checked_cameras_.size() == 1 ? checked_cameras_.front() : 0;
+    for (int id : used)
+      if (auto t = textures_.find(id); t != textures_.end() && t->second->has_depth) out.lightfields.push_back(id);
+    options.depth_output = std::move(out);
+  }
+  compiler::CompileResult result = compiler::compile(*sources_, *program_file_, options);
   times_.program_compile += ms_since(start);
   // The check before reported the program's warnings; only a failure here is news.
   if (!result.ok) {
@@ -390,6 +400,7 @@ bool Renderer::ensure_lightfields(const std::vector<int>& used, const std::vecto
       try {
         // The CPU copy goes out of scope after the upload: peak memory is one copy.
         upload(id, lf, with_depth);
+        textures_.at(id)->has_depth = bindings::depth_problem(lf).empty();
       } catch (const lightfield::Error& e) {
         Diagnostic& d = diagnostics.error(codes::lightfield, ref ? ref->path_span : Span{}, "cannot load light field " + name);
         d.notes.push_back({Span{}, false, e.what()});
@@ -755,6 +766,18 @@ LoopStatusBuffer& Renderer::loop_status_buffer() {
   return *loop_status_buffer_;
 }
 
+bool Renderer::set_depth_output(const std::optional<std::array<float, 16>>& view_projection,
+                                DiagnosticList& diagnostics) {
+  const bool was = depth_view_projection_.has_value();
+  depth_view_projection_ = view_projection;
+  if (was == view_projection.has_value() || !program_) return true;
+  if (!program_file_)
+    throw Error(codes::lightfield_depth,
+                "per-pixel depth needs a LightShop program: GLSL given as it is cannot be written again");
+  context_.make_current();
+  return compile_for_lightfields(interface_.lightfields_used, diagnostics);
+}
+
 void Renderer::draw_into_current_framebuffer(int x, int y, int width, int height, float depth) {
   if (!program_) throw Error(codes::gl, "no program to draw");
   GLint viewport[4] = {0, 0, 0, 0};
@@ -774,6 +797,9 @@ void Renderer::draw_into_current_framebuffer(int x, int y, int width, int height
   gl_.UseProgram(program_);
   bind_uniforms(viewport[2], viewport[3], viewport[0], viewport[1]);
   if (int loc = location("ls_depth"); loc >= 0) gl_.Uniform1fv(loc, 1, &depth);
+  if (depth_view_projection_)
+    if (int loc = location("ls_depth_view_projection"); loc >= 0)
+      gl_.UniformMatrix4fv(loc, 1, GL_FALSE, depth_view_projection_->data());
   gl_.BindVertexArray(vao_);
   // A host's draw buffer 1 is GL_NONE or its own: loops report through a storage buffer.
   const bool loops_to_buffer =

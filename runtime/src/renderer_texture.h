@@ -19,6 +19,7 @@ struct Renderer::Texture {
   // field's depth: a GL_RG32F 2D array of (depth · e, e) per view; 0 when there is none.
   unsigned depth_id = 0;
   int depth_unit = 0;
+  bool has_depth = false;  // the light field has depth and is two-plane (whether uploaded or not)
 };
 
 // Milliseconds since `start`, for StartupTimes.

@@ -375,6 +375,32 @@ TEST_F(CApi, TheFrameIndexAndCountReachTheProgram) {
   LiShutdown();
 }
 
+// LiDepthWrite projects with the host's projection, which only an inverse_view_projection gives:
+// without one LiDraw refuses (nothing drawn, the reason in LiGetError()); with one it draws, and
+// off again it draws as before. (Per-pixel occlusion itself: tests/host, by pixels.)
+TEST_F(CApi, LiDepthWriteNeedsTheHostsProjection) {
+  rt::Context& host = context();
+  HostTarget target(host.gl());
+  ASSERT_EQ(LiInit([](const char* name) -> LiProc { return eglGetProcAddress(name); }), 0) << LiGetError();
+  ASSERT_EQ(LiCamera(), 0);
+  ASSERT_EQ(set_cam("position", {0.0f, 0.0f, 1.0f}), 0) << LiGetError();
+  ASSERT_EQ(LiProgram("LtColor main(LtVec2 p) { return LtVec4(0.25, 0.5, 0.75, 1); }"), 0) << LiGetError();
+  ASSERT_EQ(LiDepthWrite(1), 0);
+  target.clear();
+  EXPECT_EQ(LiDraw(0, 0, HostTarget::W, HostTarget::H, 0.0f), -1);
+  EXPECT_NE(std::string(LiGetError()).find("has no inverse_view_projection"), std::string::npos) << LiGetError();
+  const std::vector<float> inverse = inverse_view_projection({0, 0, 1}, double(HostTarget::W) / HostTarget::H, 0.1, 10);
+  ASSERT_EQ(LiAttributeCam(0, "inverse_view_projection", inverse.data(), 16), 0) << LiGetError();
+  ASSERT_EQ(LiDraw(0, 0, HostTarget::W, HostTarget::H, 0.0f), 0) << LiGetError();
+  std::vector<float> px = target.read();
+  EXPECT_FLOAT_EQ(px[0], 0.25f);
+  ASSERT_EQ(LiDepthWrite(0), 0);
+  target.clear();
+  ASSERT_EQ(LiDraw(0, 0, HostTarget::W, HostTarget::H, 0.0f), 0) << LiGetError();
+  EXPECT_FLOAT_EQ(target.read()[2], 0.75f);
+  LiShutdown();
+}
+
 TEST_F(CApi, ViewportsNeedNotStartAtTheWindowsOrigin) {
   rt::Context& host = context();
   const rt::Gl& gl = host.gl();

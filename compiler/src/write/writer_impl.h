@@ -46,7 +46,8 @@ class Writer {
         target_(options.target),
         loop_status_(options.loop_status),
         lines_(options.line_directives),
-        layouts_(options.lightfield_layouts) {}
+        layouts_(options.lightfield_layouts),
+        depth_output_(options.depth_output) {}
   WriterOutput run();
 
  private:
@@ -151,6 +152,7 @@ class Writer {
   LoopStatusOutput loop_status_;
   bool lines_;
   const std::map<int, LightFieldLayout>& layouts_;  // by light-field id (CompileOptions)
+  std::optional<CompileOptions::DepthOutput> depth_output_;
   std::ostringstream out_;
   int indent_ = 0;
   int output_line_ = 0;  // lines written so far

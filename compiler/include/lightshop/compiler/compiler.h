@@ -49,6 +49,18 @@ struct CompileOptions {
   // it (Tint's writer options). Light fields without an entry are sampled through their uniforms.
   // glslang validates the text as written: what the driver compiles is exactly what was checked.
   std::map<int, LightFieldLayout> lightfield_layouts;
+  // Per-pixel depth out (docs/glsl-interface.md, "Depth out"): main() also writes gl_FragDepth,
+  // the nearest depth in front of the camera that the ray LiGetRay(camera, pixel, (0, 0)) meets in
+  // these light fields (read as LiSampleDepth reads it, so each counts as one the program reads
+  // the depth of), projected by `uniform mat4 ls_depth_view_projection` (world to clip space, the
+  // host's) into the depth range; where it meets none, the fragment's own depth. For hosts that
+  // occlude per pixel (the C API's LiDepthWrite).
+  struct DepthOutput {
+    int camera = 0;
+    std::vector<int> lightfields;
+    bool operator==(const DepthOutput&) const = default;
+  };
+  std::optional<DepthOutput> depth_output;
 };
 
 // Design metadata of a uniform, written after its declarator as in OSL:

@@ -67,6 +67,17 @@ int LiSetFrame(int index, int count);
  * whole viewport as its output. */
 int LiDraw(int x, int y, int width, int height, float depth);
 
+/* Per-pixel occlusion (docs/embedding.md, "Per-pixel depth"): with `enable` 1, each LiDraw writes
+ * every pixel's depth to the host's depth buffer (gl_FragDepth), so that the host's depth test
+ * hides the light field's objects behind its polygons and its polygons behind them pixel by
+ * pixel, not at one plane. The depth is the one the view camera's centre ray through the pixel
+ * meets in the light fields the program samples that have depth (the nearest in front, as
+ * `lsrender --aov depth` reads it), projected with the host's projection: the inverse of the
+ * last "inverse_view_projection" given to the view camera, which must have one. Where the ray meets no depth the
+ * pixel keeps LiDraw's `depth`. 0 (the default) turns it off. Turning it on or off writes the
+ * program again at the next LiDraw. */
+int LiDepthWrite(int enable);
+
 const char* LiGetError(void);
 
 #ifdef __cplusplus

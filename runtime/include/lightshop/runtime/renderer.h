@@ -12,6 +12,7 @@
 // program uses. Errors with a place in a file (a scene key, a shader line) become diagnostics in
 // the list the caller passes; failures without one throw runtime::Error.
 #include <filesystem>
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -196,6 +197,16 @@ class Renderer {
   // corner), and cameras map to the host's view. Blending and depth state are the host's: for
   // premultiplied output over the host's scene use glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA).
   void draw_into_current_framebuffer(int x, int y, int width, int height, float depth = 0.0f);
+  // Per-pixel depth for draw_into_current_framebuffer() (docs/glsl-interface.md, "Depth out"):
+  // with a matrix, every pixel drawn writes gl_FragDepth: the depth the view camera's centre ray
+  // through the pixel meets in the light fields the program samples that have depth (nearest in
+  // front, as runtime CameraDepth reads it), projected by `view_projection` (world to clip space,
+  // column-major as GL keeps it: the host's) into the depth range; where the ray meets none, the
+  // plane at `depth`. nullopt (the default): the plane everywhere. Turning it on or off writes
+  // the program again; false with diagnostics when that fails. GLSL given as it is cannot be
+  // written again: Error R0008.
+  bool set_depth_output(const std::optional<std::array<float, 16>>& view_projection, DiagnosticList& diagnostics);
+  bool depth_output() const { return depth_view_projection_.has_value(); }
 
   // Copies the last frame onto the current window's back buffer (sRGB-encoded, over black,
   // scaled to fit). Window contexts only.
@@ -277,6 +288,10 @@ class Renderer {
   TextureLayout layout_ = TextureLayout::Auto;
   TexelFormat texel_format_ = TexelFormat::Auto;
   StartupTimes times_;
+  // set_depth_output(): the host's view-projection, and the camera slot the program reads (its
+  // interface's, kept from the check before the program is written).
+  std::optional<std::array<float, 16>> depth_view_projection_;
+  std::vector<int> checked_cameras_;
 };
 
 }  // namespace lightshop::runtime
