@@ -59,6 +59,43 @@ TEST(Writer, WritesEachLightFieldForItsLayoutAndValidatesThatText) {
   }
 }
 
+// Depth out (docs/glsl-interface.md): main() writes gl_FragDepth from the named light fields'
+// depth along the named camera's centre ray, which are then read as LiSampleDepth reads them —
+// also in a program that calls neither LiGetRay nor LiSampleDepth itself.
+TEST(Writer, DepthOutputWritesFragDepthFromTheNamedLightFields) {
+  for (Target target : {Target::Glsl450, Target::GlslEs300}) {
+    SCOPED_TRACE(std::string(target_name(target)));
+    CompileOptions options;
+    options.target = target;
+    options.depth_output = CompileOptions::DepthOutput{0, {1}};
+    CompileOutput out = compile_text_with(kTwoLightFields, options, {}, "two.lsl");
+    ASSERT_TRUE(out.result.ok) << out.human;
+    const std::string& glsl = out.result.glsl;
+    EXPECT_NE(glsl.find("uniform mat4 ls_depth_view_projection;"), std::string::npos) << glsl;
+    EXPECT_NE(
+        glsl.find("LtRay ls_depth_ray = ls_get_ray(0, gl_FragCoord.xy - ls_viewport_origin, vec2(0.0));"),
+        std::string::npos)
+        << glsl;
+    EXPECT_NE(glsl.find("ls_sample_depth_1(ls_depth_ray)"), std::string::npos) << glsl;
+    EXPECT_EQ(glsl.find("ls_sample_depth_0"), std::string::npos) << glsl;
+    EXPECT_NE(glsl.find("gl_FragDepth = clamp("), std::string::npos) << glsl;
+    EXPECT_TRUE(glslang_accepts(glsl, target));
+    EXPECT_EQ(out.result.interface.lightfields_depth, std::vector<int>{1});
+
+    const char* plain = "LtColor main(LtVec2 p) { return LtVec4(p.x, 0.0, 0.0, 1.0); }\n";
+    options.depth_output = CompileOptions::DepthOutput{0, {0}};
+    CompileOutput bare = compile_text_with(plain, options, {}, "plain.lsl");
+    ASSERT_TRUE(bare.result.ok) << bare.human;
+    EXPECT_NE(bare.result.glsl.find("ls_sample_depth_0(ls_depth_ray)"), std::string::npos)
+        << bare.result.glsl;
+    EXPECT_TRUE(glslang_accepts(bare.result.glsl, target));
+  }
+  CompileOutput off = compile_text(kTwoLightFields);
+  ASSERT_TRUE(off.result.ok) << off.human;
+  EXPECT_EQ(off.result.glsl.find("gl_FragDepth"), std::string::npos);
+  EXPECT_TRUE(off.result.interface.lightfields_depth.empty());
+}
+
 TEST(Writer, WithoutLayoutsTheUniformsDecideAndNothingIsDefined) {
   CompileOutput out = compile_text(kTwoLightFields);
   ASSERT_TRUE(out.result.ok) << out.human;
