@@ -47,7 +47,8 @@ class Writer {
         loop_status_(options.loop_status),
         lines_(options.line_directives),
         layouts_(options.lightfield_layouts),
-        display_rays_(options.display_rays) {}
+        display_rays_(options.display_rays),
+        depth_output_(options.depth_output) {}
   WriterOutput run();
 
  private:
@@ -154,6 +155,7 @@ class Writer {
   const std::map<int, LightFieldLayout>& layouts_;  // by light-field id (CompileOptions)
   bool display_rays_ = false;                       // CompileOptions::display_rays
   bool display_setup_ = false;  // display_rays_ and the camera snippet is emitted: main sets the ray up
+  std::optional<CompileOptions::DepthOutput> depth_output_;
   std::ostringstream out_;
   int indent_ = 0;
   int output_line_ = 0;  // lines written so far
