@@ -1,7 +1,7 @@
 # Scene files (docs/scene-format.md): TOML in, cameras / light-field references / uniform values out.
 # No GL, no light-field data and no compiler (only its vocabulary and plain types, see
 # compiler/CMakeLists.txt): `lsc --scene` links it as well as the runtime.
-add_library(lightshop_scene STATIC src/scene.cpp src/camera_attributes.cpp src/attributes.cpp src/discovery.cpp)
+add_library(lightshop_scene STATIC src/scene.cpp src/camera_attributes.cpp src/attributes.cpp src/discovery.cpp src/animation.cpp)
 target_include_directories(lightshop_scene PUBLIC include)
 target_link_libraries(lightshop_scene PUBLIC lightshop_diagnostics lightshop_vocabulary PRIVATE lightshop_input lightshop_warnings tomlplusplus::tomlplusplus)
 

@@ -14,6 +14,7 @@
 #include "lightshop/compiler/vocabulary.h"
 #include "lightshop/input/read_file.h"
 #include "lightshop/input/toml_bounds.h"
+#include "lightshop/scene/animation.h"
 #include "lightshop/scene/camera_attributes.h"
 #include "vector_math.h"
 
@@ -236,7 +237,7 @@ class Parser {
     return ok;
   }
 
-  std::optional<Mat4> transform(const toml::table& table) {
+  std::optional<Mat4> transform(const toml::table& table, std::optional<LightFieldRef::Parts>& parts) {
     const toml::node* matrix = table.get("transform");
     const toml::node* translate = table.get("translate");
     const toml::node* rotate = table.get("rotate");
@@ -255,6 +256,7 @@ class Parser {
               "`transform` is singular (it has no inverse)");
         return std::nullopt;
       }
+      parts.reset();
       return *m;
     }
     Mat4 s = identity(), r = identity(), t = identity();
@@ -309,6 +311,7 @@ class Parser {
       t[7] = (*v)[1];
       t[11] = (*v)[2];
     }
+    parts = LightFieldRef::Parts{t, r, s};
     return multiply(t, multiply(r, s));
   }
 
@@ -381,7 +384,7 @@ class Parser {
                           lf.sampling) && ok;
     ok = choice<Wrap>(table, "wrap", {{"border", Wrap::Border}, {"clamp", Wrap::Clamp}, {"repeat", Wrap::Repeat}},
                       lf.wrap) && ok;
-    if (std::optional<Mat4> m = transform(table)) lf.transform = *m; else ok = false;
+    if (std::optional<Mat4> m = transform(table, lf.parts)) lf.transform = *m; else ok = false;
     return ok;
   }
 
@@ -430,6 +433,147 @@ class Parser {
           "uniform `" + u.name + "` must be a number, a boolean or an array of numbers, found " +
               std::string(type_name(node)));
     return false;
+  }
+
+  // Numbers as written, NaN and infinities included (check_track says what is wrong with them, with
+  // the track's codes); nullopt for anything but a number or an array of numbers.
+  std::optional<std::vector<double>> raw_numbers(const toml::node& node) {
+    std::vector<double> values;
+    auto one = [&](const toml::node& n) {
+      if (n.is_integer()) values.push_back(static_cast<double>(*n.value<int64_t>()));
+      else if (n.is_floating_point()) values.push_back(*n.value<double>());
+      else return false;
+      return true;
+    };
+    if (const toml::array* a = node.as_array()) {
+      if (a->size() > 16) return std::nullopt;  // no attribute has more
+      for (const toml::node& e : *a)
+        if (!one(e)) return std::nullopt;
+      return values;
+    }
+    if (!one(node)) return std::nullopt;
+    return values;
+  }
+
+  // A `[[track]]` table as a TrackSpec, for check_track (animation.cpp) to judge.
+  bool track(const toml::table& table, Scene& scene) {
+    static const std::vector<std::string_view> kKeys = {
+        "camera", "lightfield", "uniform", "attribute", "path", "interpolation", "keys", "start", "duration",
+        "center", "axis", "turns", "radius", "width", "height", "rows", "distance", "from", "to"};
+    if (!check_keys(table, "[[track]]", kKeys)) return false;
+    TrackSpec spec;
+    spec.declared_at = header_span(table);
+    spec.target_span = spec.declared_at;
+    bool ok = true;
+    for (std::string_view target : {"camera", "lightfield", "uniform"}) {
+      const toml::node* n = table.get(target);
+      if (!n) continue;
+      std::optional<std::string> name;
+      if (target == "camera" && n->is_integer()) name = std::to_string(*n->value<int64_t>());
+      else name = string(*n, target);
+      if (!name) {
+        ok = false;
+        continue;
+      }
+      if (spec.camera || spec.lightfield || spec.uniform) {
+        error(codes::kUnknownTrackTarget, span(n->source()),
+              "a track drives one thing: give one of `camera`, `lightfield` and `uniform`");
+        return false;
+      }
+      spec.target_span = span(n->source());
+      (target == "camera" ? spec.camera : target == "lightfield" ? spec.lightfield : spec.uniform) = *name;
+    }
+    auto text = [&](std::string_view key, std::string& out, Span& at) {
+      const toml::node* n = table.get(key);
+      if (!n) return;
+      at = span(n->source());
+      if (std::optional<std::string> s = string(*n, key)) out = *s;
+      else ok = false;
+    };
+    text("attribute", spec.attribute, spec.attribute_span);
+    text("path", spec.path, spec.path_span);
+    text("interpolation", spec.interpolation, spec.interpolation_span);
+    for (auto&& [key, node] : table) {
+      const std::string name(key.str());
+      if (name == "camera" || name == "lightfield" || name == "uniform" || name == "attribute" || name == "path" ||
+          name == "interpolation" || name == "keys")
+        continue;
+      std::optional<std::vector<double>> values = raw_numbers(node);
+      if (!values) {
+        error(codes::kInvalidPath, span(node.source()),
+              "`" + name + "` must be a number or an array of numbers, found " + std::string(type_name(node)));
+        ok = false;
+        continue;
+      }
+      spec.parameters[name] = {std::move(*values), span(node.source())};
+    }
+    if (const toml::node* keys = table.get("keys")) {
+      const toml::array* array = keys->as_array();
+      if (!array) {
+        error(codes::kInvalidKeyValue, span(keys->source()),
+              "`keys` must be an array of keyframes such as `[{time = 0, value = 1.0}, {time = 2, value = 3.0}]`, "
+              "found " + std::string(type_name(*keys)));
+        return false;
+      }
+      // The limit before any keyframe is read.
+      if (array->size() > kMaxKeyframes) {
+        error(codes::kLimit, span(keys->source()),
+              "too many keyframes: " + std::to_string(array->size()) + " (the limit is " +
+                  std::to_string(kMaxKeyframes) + " a track)");
+        return false;
+      }
+      spec.keys.reserve(array->size());
+      for (const toml::node& k : *array) {
+        const toml::table* key = k.as_table();
+        if (!key) {
+          error(codes::kInvalidKeyValue, span(k.source()),
+                "a keyframe must be a table `{time = T, value = V}`, found " + std::string(type_name(k)));
+          ok = false;
+          continue;
+        }
+        if (!check_keys(*key, "a keyframe", {"time", "value"})) {
+          ok = false;
+          continue;
+        }
+        TrackSpec::Key out;
+        out.span = span(k.source());
+        const toml::node* time = key->get("time");
+        const toml::node* value = key->get("value");
+        if (!time || !value) {
+          error(!time ? codes::kInvalidKeyTime : codes::kInvalidKeyValue, out.span,
+                std::string("a keyframe needs `") + (!time ? "time" : "value") + "`: `{time = T, value = V}`");
+          ok = false;
+          continue;
+        }
+        out.time_span = span(time->source());
+        out.value_span = span(value->source());
+        if (!time->is_number()) {
+          error(codes::kInvalidKeyTime, out.time_span,
+                "a keyframe's `time` must be a number of seconds, found " + std::string(type_name(*time)));
+          ok = false;
+          continue;
+        }
+        out.time = time->is_integer() ? static_cast<double>(*time->value<int64_t>()) : *time->value<double>();
+        std::optional<std::vector<double>> v = raw_numbers(*value);
+        if (!v) {
+          error(codes::kInvalidKeyValue, out.value_span,
+                "a keyframe's `value` must be a number or an array of 1 to 16 numbers, found " +
+                    std::string(value->is_array() ? "an array of " + std::to_string(value->as_array()->size()) +
+                                                        " that is not that"
+                                                  : std::string(type_name(*value))));
+          ok = false;
+          continue;
+        }
+        out.value = std::move(*v);
+        spec.keys.push_back(std::move(out));
+      }
+    }
+    if (!ok) return false;
+    if (std::optional<TrackProblem> problem = add_track(scene, spec)) {
+      error(problem->code, problem->at, problem->message);
+      return false;
+    }
+    return true;
   }
 
  private:
@@ -584,7 +728,7 @@ std::optional<Scene> parse_scene(const SourceManager& sources, FileId file,
   scene.file = file;
   scene.folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
 
-  parser.check_keys(root, "the scene", {"camera", "lightfield", "uniforms"});
+  parser.check_keys(root, "the scene", {"camera", "lightfield", "uniforms", "track"});
 
   auto tables = [&](std::string_view key, size_t limit) -> const toml::array* {
     const toml::node* node = root.get(key);
@@ -649,6 +793,14 @@ std::optional<Scene> parse_scene(const SourceManager& sources, FileId file,
                    "`uniforms` must be a table (write `[uniforms]`)");
     }
   }
+
+  // Tracks last: they name the cameras, light fields and uniforms above, and only when those read
+  // without errors (a track of a broken camera would only repeat its error).
+  if (diagnostics.error_count() == errors_before)
+    if (const toml::array* tracks = tables("track", kMaxTracks)) {
+      scene.tracks.reserve(tracks->size());
+      for (const toml::node& node : *tracks) parser.track(*node.as_table(), scene);
+    }
 
   if (diagnostics.error_count() > errors_before) return std::nullopt;
   return scene;

@@ -6,6 +6,7 @@
 #include <array>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -68,6 +69,65 @@ struct Camera : ImagePlaneGeometry {
   Span name_span;    // the name value (== declared_at when unnamed)
 };
 
+// Animation (docs/scene-format.md, "Animation"; animation.h has the functions).
+// Limits, checked before memory is spent: a scene's tracks, one track's keyframes, a
+// lawnmower's rows, and the range of key times in seconds (a day; a sequence of 100 000 frames
+// at 24 fps lasts 69 minutes).
+inline constexpr std::size_t kMaxTracks = 1024;
+inline constexpr std::size_t kMaxKeyframes = 4096;
+inline constexpr int kMaxLawnmowerRows = 1000;
+inline constexpr double kMaxTrackTime = 86400.0;
+
+// The track as written, before it is checked: what a `[[track]]` table holds, or what a host
+// (Python) gives. Spans are where the parser found each part (empty from a host).
+struct TrackSpec {
+  // What it drives: exactly one of camera, lightfield, uniform.
+  std::optional<std::string> camera;  // a camera's name or id
+  std::optional<std::string> lightfield;
+  std::optional<std::string> uniform;
+  std::string attribute;        // a camera key or translate/rotate/scale; "" for uniforms and paths
+  std::string path;             // "" (keyframes), orbit, circle, lawnmower, dolly, focus_pull
+  std::string interpolation;    // "" (the default: linear; smooth for focus_pull), linear, smooth
+  struct Key {
+    double time = 0;
+    std::vector<double> value;
+    Span time_span, value_span, span;
+  };
+  std::vector<Key> keys;
+  // A path's parameters by name (start, duration, center, axis, turns, radius, width, height,
+  // rows, distance, from, to), each with its span.
+  std::map<std::string, std::pair<std::vector<double>, Span>> parameters;
+  Span declared_at, target_span, attribute_span, path_span, interpolation_span;
+};
+
+enum class Interpolation { Linear, Smooth };
+
+// A checked track.
+struct Track {
+  enum class Target { Camera, LightField, Uniform };
+  enum class Path { Keys, Orbit, Circle, Lawnmower, Dolly };
+  Target target = Target::Camera;
+  int object = 0;          // the camera's or light field's id
+  std::string attribute;   // camera key, translate/rotate/scale, or the uniform's name
+  Path path = Path::Keys;
+  Interpolation interpolation = Interpolation::Linear;
+  struct Key {
+    double time = 0;
+    std::vector<double> value;
+  };
+  std::vector<Key> keys;  // strictly increasing times
+  // Paths: progress runs from 0 at `start` to 1 at `start + duration` (eased when smooth).
+  double start = 0, duration = 1;
+  Vec3 center{0, 0, 0}, axis{0, 1, 0};
+  double turns = 1, radius = 0, width = 0, height = 0, distance = 0;
+  int rows = 2;
+  // A path's camera as written: what the path moves from (its lens, its frame), so that evaluating
+  // at any time gives the same camera whatever was evaluated before.
+  Camera base;
+  Span declared_at;
+  std::string spec_text;  // the track as `--set` and messages name it: `camera0.focus_distance`, `orbit of camera0`
+};
+
 // The canonical frame of `camera` for an output of aspect ratio width/height (the look-at form's
 // horizontal extent follows the aspect; the image-plane form ignores it).
 CameraFrame camera_frame(const Camera& camera, double aspect);
@@ -89,6 +149,12 @@ struct LightFieldRef {
   Sampling sampling = Sampling::Quadralinear;
   Wrap wrap = Wrap::Border;
   Mat4 transform = identity();      // local-to-world
+  // The parts `translate`, `rotate` and `scale` gave (transform == t · r · s), which tracks of
+  // them animate; nullopt when `transform` was written as a matrix.
+  struct Parts {
+    Mat4 t = identity(), r = identity(), s = identity();
+  };
+  std::optional<Parts> parts = Parts{};
 
   Span declared_at;
   Span name_span;
@@ -110,6 +176,7 @@ struct Scene {
   std::vector<Camera> cameras;
   std::vector<LightFieldRef> lightfields;
   std::vector<UniformValue> uniforms;
+  std::vector<Track> tracks;
 
   const Camera* find_camera(std::string_view name) const;
   const LightFieldRef* find_lightfield(std::string_view name) const;
