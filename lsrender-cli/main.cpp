@@ -66,7 +66,7 @@ constexpr const char* kUsage =
     "                         BUTTONS 0-3 (1 left, 2 right, 3 both; default 0)\n"
     "  --key K                hold key K for LiKeyDown() in headless renders (repeatable): an\n"
     "                         LI_KEY_* name without the prefix: A, 7, SPACE, LEFT, SHIFT, ...\n"
-    "  --time T               seconds, for LiTime() (default 0)\n"
+    "  --time T               seconds, for LiTime() and the scene's [[track]]s (default 0)\n"
     "  --frames A-B           render frames A..B; frame N has time T + N/fps\n"
     "  --fps F                frames per second for --frames (default 24)\n"
     "  --overwrite            with --frames: re-render frames already on disk\n"
@@ -242,7 +242,7 @@ int render(R& renderer, const Options& o, const std::string& description) {
   if (!ok) return 1;
 
   if (o.bench > 0) {
-    renderer.frame().time = o.time;
+    lsrender::set_time(renderer, o.time);
     renderer.draw(o.width, o.height);  // warm-up: llvmpipe compiles the shader at the first draw
     std::vector<double> ms;
     for (int i = 0; i < o.bench; ++i) {
@@ -276,7 +276,7 @@ int run(const Options& o) {
     bool ok = prepare(renderer, o, diagnostics);
     print_diagnostics(diagnostics, renderer.sources(), o.color);
     if (!ok) return 1;
-    renderer.frame().time = o.time;
+    lsrender::set_time(renderer, o.time);
     lightshop::interp::Tracer t = renderer.trace(o.trace->first, o.trace->second, o.width, o.height);
     std::cout << (o.trace_json ? lightshop::interp::trace_json(t, renderer.sources())
                                : lightshop::interp::trace_text(t, renderer.sources(), isatty(STDOUT_FILENO)));

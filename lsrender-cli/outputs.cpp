@@ -142,7 +142,7 @@ int write_video(R& renderer, const OutputOptions& o, const fs::path& path,
                    last - first + 1, path.string().c_str());
       return 1;
     }
-    renderer.frame().time = o.time + frame / o.fps;
+    set_time(renderer, o.time + frame / o.fps);
     progress.done();  // a quilt's views draw their own line
     video.add(render_one(renderer, o).image);
     progress.update(frame - first + 1, last - first + 1);
@@ -154,6 +154,23 @@ int write_video(R& renderer, const OutputOptions& o, const fs::path& path,
 }
 
 }  // namespace
+
+template <typename R>
+void set_time(R& renderer, double t) {
+  lightshop::DiagnosticList diagnostics;
+  if (renderer.set_time(t, diagnostics) || diagnostics.all().empty()) return;
+  const lightshop::Diagnostic& d = diagnostics.all().front();
+  std::string location;
+  if (d.span.file < renderer.sources().size()) {
+    const lightshop::SourceFile& file = renderer.sources().file(d.span.file);
+    const auto at = file.position(d.span.begin);
+    location = file.path() + ":" + std::to_string(at.line) + ":" + std::to_string(at.column);
+  }
+  throw runtime::Error(d.code, location, d.message);
+}
+
+template void set_time(runtime::Renderer&, double);
+template void set_time(runtime::CpuRenderer&, double);
 
 Parsed parse_output_option(input::CommandLine& args, OutputOptions& o, std::string& error) {
   const std::string a = args.current();
@@ -463,12 +480,13 @@ int write_outputs(R& renderer, const OutputOptions& given, const std::function<b
     }
   }
   const int camera = renderer.view_camera();
+  set_time(renderer, o.time);  // --focus-at and the view cone see the scene at the first frame's time
   if (o.focus_at) focus_at(renderer, o, *depth, camera);
   if (o.quilt) check_view_cone(renderer, o);
   const std::vector<fs::path> paths = output_paths(o);
   if (video_output(o)) return write_video(renderer, o, paths.front(), stop);
   if (o.aov_depth || o.rgbd) {
-    renderer.frame().time = o.time;
+    set_time(renderer, o.time);
     const runtime::DepthImage map = depth->image(renderer.scene(), camera, o.width, o.height);
     if (o.aov_depth) {
       runtime::write_depth_image(map, paths.front());
@@ -480,7 +498,7 @@ int write_outputs(R& renderer, const OutputOptions& given, const std::function<b
     return 0;
   }
   if (!o.frames) {
-    renderer.frame().time = o.time;
+    set_time(renderer, o.time);
     write_one(renderer, o, paths.front());
     input::report_written("lsrender", paths.front(), o.quiet);
     return 0;
@@ -511,7 +529,7 @@ int write_outputs(R& renderer, const OutputOptions& given, const std::function<b
         throw runtime::Error(runtime::codes::image_write,
                              path.parent_path().string() + ": cannot make the folder: " + ec.message(), 2);
     }
-    renderer.frame().time = o.time + frame / o.fps;
+    set_time(renderer, o.time + frame / o.fps);
     write_one(renderer, o, path);
     ++done;
     if (!o.quiet) {

@@ -77,6 +77,12 @@ std::vector<std::filesystem::path> output_paths(const OutputOptions& o);
 // Renders and writes the image, quilt or sequence. `stop`: a signal asked to stop after the frame
 // in progress. Returns the exit status. Throws runtime::Error.
 // `R` is runtime::Renderer or runtime::CpuRenderer.
+// The time of the next frame, LiTime() and the scene's tracks (docs/animation.md): frame N of
+// `--frames` is at `--time` + N/`--fps`. Throws runtime::Error at the track when the tracks make
+// a camera impossible at `t`.
+template <typename R>
+void set_time(R& renderer, double t);
+
 template <typename R>
 int write_outputs(R& renderer, const OutputOptions& o, const std::function<bool()>& stop);
 

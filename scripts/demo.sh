@@ -31,6 +31,13 @@ render warp warp.lsl --time 0.5
 render orbit orbit.lsl --time 0.6
 render crossing crossing.lsl --camera back
 render all-in-focus all-in-focus.lsl
+# The focus pull (docs/animation.md): 25 frames over its two seconds, out/pull/00.png to 24.png.
+if ./build/lsrender-cli/lsrender examples/refocus/pull.toml examples/refocus/refocus.lsl --size 256x256 \
+    --frames 0-24 --fps 12 --overwrite -q -o 'out/pull/%02d.png'; then
+  echo "rendered examples/refocus/pull.toml -> out/pull/00.png ... 24.png"
+else
+  status=1
+fi
 if [ -d ../shared/data/hci-antinous-9x9-512 ]; then
   render hci-refocus refocus.lsl --camera near
 else

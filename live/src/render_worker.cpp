@@ -111,6 +111,16 @@ bool RenderWorker::draw_frame(double scale, int index, int count, std::unique_lo
   renderer_->frame() = frame_;
   renderer_->frame().frame_index = index;
   renderer_->frame().frame_count = count;
+  // The scene's tracks at the frame's time (scene/animation.h), as `lsrender --time` evaluates them.
+  DiagnosticList animated;
+  if (!renderer_->set_time(frame_.time, animated) && !animated.all().empty()) {
+    const Diagnostic& d = animated.all().front();
+    const runtime::Error e(d.code, d.message);
+    message_ = std::string("error[") + e.code() + "]: " + e.what();
+    session_->report_failure(e);
+    if (options_.wake) options_.wake();
+    return false;
+  }
   const bool refining = count > 1;
   const uint64_t asked = requests_;
   const auto t0 = Clock::now();

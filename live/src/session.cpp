@@ -513,10 +513,18 @@ std::vector<std::string> Session::lsrender_arguments(int width, int height, doub
     if (id >= 0 && id < static_cast<int>(cameras().size()))
       for (const std::string& a : camera_set_arguments(cameras()[static_cast<size_t>(id)]))
         args.insert(args.end(), {"--set", a});
+  // A uniform a track animates is left to the track (and `--time`) unless it was changed here.
+  const std::vector<scene::Track>& tracks = renderer_.scene().tracks;
+  auto animated = [&](const std::string& name) {
+    return std::any_of(tracks.begin(), tracks.end(), [&](const scene::Track& t) {
+      return t.target == scene::Track::Target::Uniform && t.attribute == name;
+    });
+  };
   for (const Parameter& p : parameters_.list())
-    args.insert(args.end(), {"--set", p.info.name + "=" + set_value(p)});
+    if (p.changed || !animated(p.info.name))
+      args.insert(args.end(), {"--set", p.info.name + "=" + set_value(p)});
   const compiler::ProgramInterface& i = renderer_.interface();
-  if (i.uses_time) args.insert(args.end(), {"--time", std::to_string(time)});
+  if (i.uses_time || !tracks.empty()) args.insert(args.end(), {"--time", std::to_string(time)});
   if (i.uses_frame)
     args.insert(args.end(), {"--accumulate", std::to_string(std::max(1, renderer_.frame().frame_count))});
   if (i.uses_mouse) {

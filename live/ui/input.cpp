@@ -10,6 +10,8 @@ namespace {
 constexpr double kOrbitPerPixel = 0.006, kOrbitPerKey = 0.03;
 constexpr double kPanPerPixel = 0.002, kPanPerKey = 0.02;
 constexpr double kDollyPerWheel = 0.9, kDollyPerKey = 0.97;
+// A step of the playback time: one frame of `lsrender --fps`'s default.
+constexpr double kPlaybackFps = 24.0;
 
 }  // namespace
 
@@ -57,6 +59,35 @@ void Window::State::global_keys() {
   if (down(GLFW_KEY_PAGE_UP)) move(dolly(*cam, kDollyPerKey));
   if (down(GLFW_KEY_PAGE_DOWN)) move(dolly(*cam, 1 / kDollyPerKey));
   if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) reset_camera(cam->id);
+}
+
+void Window::State::set_play_time(double t) {
+  if (playing)
+    start = Clock::now() -
+            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t - options.time));
+  else
+    paused_at = t;
+}
+
+// Alt+P plays or pauses the time (LiTime() and the scene's tracks), Alt+, and Alt+. step it a
+// frame (1/24 s) back and forth, with Shift a second, and Alt+0 puts it back to --time. Each press
+// counts, however fast they come (the key queue gives each its own pass).
+void Window::State::playback_keys() {
+  ImGuiIO& io = ImGui::GetIO();
+  if (!io.KeyAlt || io.WantCaptureKeyboard) return;
+  if (ImGui::IsKeyPressed(GLFW_KEY_P, false)) {
+    const double now = play_time();
+    playing = !playing;
+    set_play_time(now);
+    message = playing ? "playing" : "paused at " + std::to_string(now) + " s";
+  }
+  const double step = io.KeyShift ? 1.0 : 1.0 / kPlaybackFps;
+  double t = play_time();
+  bool stepped = false;
+  if (ImGui::IsKeyPressed(GLFW_KEY_PERIOD, false)) t += step, stepped = true;
+  if (ImGui::IsKeyPressed(GLFW_KEY_COMMA, false)) t -= step, stepped = true;
+  if (ImGui::IsKeyPressed(GLFW_KEY_0, false)) t = options.time, stepped = true;
+  if (stepped) set_play_time(std::max(std::min(0.0, options.time), t));
 }
 
 void Window::State::view_mouse() {

@@ -243,6 +243,7 @@ void Window::State::build_ui(float editor_w, float controls_h, float W, float H)
   if (input) last_activity = Clock::now();
   if (!options.draw_ui) return;
   global_keys();
+  playback_keys();
   view_mouse();
   editor_panel(editor_w, H);
   side_panel(editor_w, H - controls_h, W - editor_w, controls_h);
@@ -298,6 +299,8 @@ json Window::State::state() const {
   const runtime::FrameState& input = worker->frame_state();
   j["mouse"] = {input.mouse[0], input.mouse[1], input.mouse[2], input.mouse[3]};
   j["camera"] = session->view_camera();
+  j["time"] = input.time;  // of the next frame drawn: LiTime() and the scene's tracks
+  j["playing"] = playing;
   j["editor_active"] = editors[0].active || editors[1].active;
   j["last_capture"] = last_capture;
   j["message"] = message;
@@ -513,16 +516,20 @@ bool Window::frame() {
     if (io.WantCaptureMouse) mouse[2] = mouse[3] = 0;
   }
   const compiler::ProgramInterface& interface = s.renderer->interface();
-  const bool animated = interface.uses_time || interface.uses_keys || interface.uses_mouse;
+  const bool timed = interface.uses_time || !s.renderer->scene().tracks.empty();
+  const bool animated = timed || interface.uses_keys || interface.uses_mouse;
+  const double time = s.play_time();
   if (animated && s.renderer->has_program()) {
     bool input_changed = !std::equal(std::begin(keys), std::end(keys), std::begin(fs.keys)) ||
                          !std::equal(std::begin(mouse), std::end(mouse), std::begin(fs.mouse));
-    // Time moves on: the next frame is wanted when the renderer has finished the last one.
-    if (input_changed || (interface.uses_time && !s.worker->drawing())) s.worker->request_draw();
+    // Time moves on while playing: the next frame is wanted when the renderer has finished the
+    // last one; paused, only a step of the time (or other input) asks for one.
+    const bool moved = timed && (s.playing ? !s.worker->drawing() : time != fs.time);
+    if (input_changed || moved) s.worker->request_draw();
   }
   std::copy(std::begin(keys), std::end(keys), std::begin(fs.keys));
   std::copy(std::begin(mouse), std::end(mouse), std::begin(fs.mouse));
-  fs.time = s.options.time + std::chrono::duration<double>(Clock::now() - s.start).count();
+  fs.time = time;
 
   auto t_render_ui = Clock::now();
   ImGui::Render();

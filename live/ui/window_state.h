@@ -57,6 +57,14 @@ struct Window::State {
   std::optional<Document> select_tab;
   FrameTimes times;
   Clock::time_point start = Clock::now();
+  // Playback (docs/live.md, "Animation"): LiTime() and the scene's tracks run from --time while
+  // playing; paused, the time stays at `paused_at` and Alt+, / Alt+. step it.
+  bool playing = true;
+  double paused_at = 0;
+  double play_time() const {
+    return playing ? options.time + std::chrono::duration<double>(Clock::now() - start).count() : paused_at;
+  }
+  void set_play_time(double t);
   double shown_scale = 1.0;   // of the picture shown
   int frames = 0, draws = 0;  // window frames; pictures of the renderer shown whole
   double fps = 0;
@@ -122,6 +130,7 @@ struct Window::State {
   void draw_picture(const std::vector<ui::Rect>& dirty, int fb_w, int fb_h, int win_w, int win_h);
   // Keys and the mouse in the view (input.cpp).
   void global_keys();
+  void playback_keys();
   void view_mouse();
   void trace_at(double wx, double wy);
   void trace_marker();

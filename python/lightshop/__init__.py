@@ -336,6 +336,38 @@ class Scene:
         """A value for the program's ``uniform`` of that name (the scene file's ``[uniforms]``)."""
         self._native.set_uniform(name, value)
 
+    def add_track(self, *, camera: Optional[Union[int, str]] = None, lightfield: Optional[str] = None,
+                  uniform: Optional[str] = None, attribute: Optional[str] = None, path: Optional[str] = None,
+                  keys: Optional[Iterable[Tuple[float, Values]]] = None, interpolation: Optional[str] = None,
+                  **parameters: Values) -> None:
+        """A ``[[track]]`` (docs/scene-format.md, "Animation"): keyframes ``[(time, value), ...]`` of a
+        camera ``attribute``, a light field's ``translate``/``rotate``/``scale`` or a ``uniform``, or a
+        camera ``path`` (``orbit``, ``circle``, ``lawnmower``, ``dolly``, ``focus_pull``) with its
+        parameters as keywords (``duration=4.0, turns=1``). Checked as a scene file's track is: a
+        refused one raises :class:`SettingError` with its S code."""
+        self._native.add_track({"camera": camera, "lightfield": lightfield, "uniform": uniform,
+                                "attribute": attribute, "path": path, "interpolation": interpolation,
+                                "keys": None if keys is None else list(keys), **parameters})
+
+    def clear_tracks(self) -> None:
+        """Removes every track: the scene holds still."""
+        self._native.clear_tracks()
+
+    @property
+    def tracks(self) -> List[Dict[str, Any]]:
+        """Each track as :meth:`add_track` takes it (keys as ``(time, value)`` pairs; a snapshot)."""
+        return self._native.tracks
+
+    @property
+    def duration(self) -> float:
+        """Seconds until the last keyframe or path ends (0 without tracks)."""
+        return self._native.duration
+
+    def at(self, time: float) -> "Scene":
+        """The scene as its tracks make it at ``time`` (seconds), without tracks: what a renderer
+        draws at that time."""
+        return Scene(_native=self._native.at(time))
+
     @property
     def cameras(self) -> List[Dict[str, Any]]:
         """Each camera's id, name, form (``"image_plane"`` or ``"look_at"``) and the attributes of its
@@ -463,7 +495,8 @@ class Renderer:
 
     @property
     def time(self) -> float:
-        """Seconds, as ``LiTime()`` sees them."""
+        """Seconds, as ``LiTime()`` sees them; setting it also sets the scene's tracks to their
+        values at that time (docs/animation.md), as ``lsrender --time`` does."""
         return self._native.time
 
     @time.setter

@@ -95,7 +95,8 @@ class SettingError(RenderError, ValueError):
     """A uniform or camera value the renderer refuses, by the rule ``lsrender --set`` applies (one
     check in the C++ libraries for every entry point): ``code`` R0102 for a uniform's value (an
     ``LtInt`` set to 1.5, 2**31 or NaN), R0105 for a camera key its form lacks or a value it cannot
-    take. A ``ValueError`` too."""
+    take, and for a track :meth:`Scene.add_track` refuses the scene file's code (S0012–S0017,
+    docs/diagnostics.md). A ``ValueError`` too."""
 
 
 class UnknownNameError(RenderError, KeyError):

@@ -33,6 +33,7 @@
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/renderer.h"
 #include "lightshop/runtime/video.h"
+#include "lightshop/scene/animation.h"
 #include "lightshop/scene/camera_attributes.h"
 #include "lightshop/scene/contents.h"
 #include "lightshop/scene/scene.h"
@@ -248,6 +249,58 @@ struct PyScene {
     throw py::key_error("no light field `" + name + "`");
   }
 };
+
+// A track from Python keywords (Scene.add_track), checked by the scene library's one validator
+// (scene/animation.h) as a `[[track]]` table is: SettingError with its S code when refused.
+sc::TrackSpec track_spec(const py::dict& given) {
+  sc::TrackSpec spec;
+  auto text = [](py::handle v) { return py::str(v).cast<std::string>(); };
+  for (auto [key_handle, value] : given) {
+    const std::string key = text(key_handle);
+    if (value.is_none()) continue;
+    if (key == "camera") spec.camera = text(value);
+    else if (key == "lightfield") spec.lightfield = text(value);
+    else if (key == "uniform") spec.uniform = text(value);
+    else if (key == "attribute") spec.attribute = text(value);
+    else if (key == "path") spec.path = text(value);
+    else if (key == "interpolation") spec.interpolation = text(value);
+    else if (key == "keys") {
+      // The limit before any keyframe is converted.
+      const size_t count = py::len(value);
+      if (auto problem = sc::keyframe_count_problem(count)) raise_refused(std::string(problem->code), problem->message);
+      for (py::handle k : value) {
+        py::sequence pair = py::reinterpret_borrow<py::sequence>(k);
+        if (!py::isinstance<py::sequence>(k) || py::len(pair) != 2)
+          throw py::type_error("a keyframe is a pair (time, value)");
+        sc::TrackSpec::Key out;
+        out.time = pair[0].cast<double>();
+        out.value = numbers(pair[1]);
+        spec.keys.push_back(std::move(out));
+      }
+    } else {
+      spec.parameters[key] = {numbers(value), {}};
+    }
+  }
+  return spec;
+}
+
+py::dict track_dict(const sc::Track& track) {
+  const sc::TrackSpec& spec = track.spec;
+  py::dict d;
+  if (spec.camera) d["camera"] = *spec.camera;
+  if (spec.lightfield) d["lightfield"] = *spec.lightfield;
+  if (spec.uniform) d["uniform"] = *spec.uniform;
+  if (!spec.attribute.empty()) d["attribute"] = spec.attribute;
+  if (!spec.path.empty()) d["path"] = spec.path;
+  d["interpolation"] = track.interpolation == sc::Interpolation::Smooth ? "smooth" : "linear";
+  for (const auto& [name, value] : spec.parameters)
+    d[py::str(name)] = value.first.size() == 1 ? py::cast(value.first.front()) : py::cast(value.first);
+  py::list keys;
+  for (const sc::TrackSpec::Key& k : spec.keys)
+    keys.append(py::make_tuple(k.time, k.value.size() == 1 ? py::cast(k.value.front()) : py::cast(k.value)));
+  if (!spec.keys.empty()) d["keys"] = keys;
+  return d;
+}
 
 // A camera or light field added by the modeling API: the scene file's limit and name rule.
 void check_new_object(const PyScene& s, const std::optional<std::string>& name, std::size_t count, std::size_t limit,
@@ -745,6 +798,29 @@ PYBIND11_MODULE(_lightshop, m) {
         else s.scene.uniforms.push_back(u);
         s.edited();
       })
+      .def("add_track", [](PyScene& s, const py::dict& given) {
+        if (std::optional<sc::TrackProblem> problem = sc::add_track(s.scene, track_spec(given)))
+          raise_refused(std::string(problem->code), problem->message);
+        s.edited();
+      })
+      .def("clear_tracks", [](PyScene& s) {
+        s.scene.tracks.clear();
+        s.edited();
+      })
+      .def_property_readonly("tracks", [](const PyScene& s) {
+        py::list l;
+        for (const sc::Track& t : s.scene.tracks) l.append(track_dict(t));
+        return l;
+      })
+      .def_property_readonly("duration", [](const PyScene& s) { return sc::animation_end(s.scene); })
+      .def("at", [](const PyScene& s, double t) {
+        PyScene at = s;
+        if (std::optional<sc::TrackProblem> problem = sc::animate(at.scene, t))
+          raise_refused(std::string(problem->code), problem->message);
+        at.scene.tracks.clear();
+        at.edited();
+        return at;
+      })
       .def_property_readonly("cameras", [](const PyScene& s) {
         py::list l;
         for (const sc::Camera& c : s.scene.cameras) l.append(camera_dict(c));
@@ -793,7 +869,11 @@ PYBIND11_MODULE(_lightshop, m) {
         if (!r.renderer->set_view_camera(camera, d)) throw py::key_error(d.all().empty() ? camera : d.all()[0].message);
       })
       .def_property("time", [](PyRenderer& r) { return r.renderer->frame().time; },
-                    [](PyRenderer& r, double t) { r.renderer->frame().time = t; })
+                    [](PyRenderer& r, double t) {
+                      // LiTime() and the scene's tracks at `t`.
+                      lightshop::DiagnosticList d;
+                      if (!r.renderer->set_time(t, d)) r.fail_on(d, "RenderError");
+                    })
       .def("render", &PyRenderer::render)
       .def("draw", &PyRenderer::draw);
 }

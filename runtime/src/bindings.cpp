@@ -9,6 +9,7 @@
 
 #include "lightshop/compiler/tokens.h"
 #include "lightshop/input/read_file.h"
+#include "lightshop/scene/animation.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lsf.h"
@@ -223,6 +224,8 @@ std::optional<int> set_camera_attribute(SourceManager& sources, scene::Scene& sc
     return std::nullopt;
   }
   scene::set_camera_value(camera, *attribute, parsed.values);
+  // A value set by hand holds at every time: the tracks that drive it are dropped.
+  scene::pin_camera_attribute(scene, *id, key);
   return id;
 }
 
@@ -239,6 +242,7 @@ bool apply_sets(SourceManager& sources, scene::Scene& scene, const compiler::Pro
                 DiagnosticList& diagnostics) {
   bool ok = true;
   const std::vector<scene::Camera> before = scene.cameras;
+  const std::vector<scene::Track> tracks_before = scene.tracks;
   std::map<int, Span> changed;  // camera id -> the last value set on it
   for (const auto& [name, value] : sets) {
     if (name.find('.') == std::string::npos) {
@@ -265,6 +269,7 @@ bool apply_sets(SourceManager& sources, scene::Scene& scene, const compiler::Pro
     }
   if (!ok) {
     scene.cameras = before;
+    scene.tracks = tracks_before;
     return false;
   }
   if (interface) {

@@ -8,6 +8,7 @@
 #include "bindings.h"
 #include "lightshop/input/read_file.h"
 #include "lightshop/runtime/error.h"
+#include "lightshop/scene/animation.h"
 #include "loop_status.h"
 
 namespace lightshop::runtime {
@@ -27,6 +28,18 @@ void CpuRenderer::set_scene(scene::Scene s) {
   scene_ = std::move(s);
   has_scene_ = true;
   loaded_.clear();
+}
+
+bool CpuRenderer::set_time(double t, DiagnosticList& diagnostics) {
+  frame_.time = t;
+  if (!has_scene_ || scene_.tracks.empty()) return true;
+  // The interpreter reads cameras, transforms and values at each render: evaluating in place is
+  // all it needs (the result depends on `t` alone).
+  if (std::optional<scene::TrackProblem> problem = scene::animate(scene_, t)) {
+    diagnostics.error(problem->code, problem->at, problem->message);
+    return false;
+  }
+  return true;
 }
 
 void CpuRenderer::set_lightfield(int id, lightfield::LightField lightfield) {

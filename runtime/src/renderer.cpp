@@ -15,6 +15,7 @@
 #include "lightshop/lightfield/lsf.h"
 #include "lightshop/input/read_file.h"
 #include "lightshop/runtime/error.h"
+#include "lightshop/scene/animation.h"
 #include "bindings.h"
 #include "loop_status.h"
 #include "renderer_texture.h"
@@ -254,6 +255,21 @@ bool Renderer::update_scene(scene::Scene s, DiagnosticList& diagnostics) {
   context_.make_current();
   if (!ensure_lightfields(used, interface_.lightfields_depth, diagnostics)) return false;
   return compile_for_lightfields(used, diagnostics);
+}
+
+bool Renderer::set_time(double t, DiagnosticList& diagnostics) {
+  frame_.time = t;
+  if (!has_scene_ || scene_.tracks.empty()) return true;
+  scene::Scene s = scene_;
+  if (std::optional<scene::TrackProblem> problem = scene::animate(s, t)) {
+    diagnostics.error(problem->code, problem->at, problem->message);
+    return false;
+  }
+  // Only a transform that becomes or stops being the identity links the program again.
+  const std::map<int, int> bindings = camera_bindings_;
+  const bool ok = update_scene(std::move(s), diagnostics);
+  camera_bindings_ = bindings;
+  return ok;
 }
 
 bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface interface, DiagnosticList& diagnostics) {

@@ -234,12 +234,20 @@ const std::vector<std::string_view>& track_paths() {
   return names;
 }
 
+std::optional<TrackProblem> keyframe_count_problem(std::size_t count, Span at) {
+  if (count <= kMaxKeyframes) return std::nullopt;
+  return TrackProblem{codes::kLimit, at,
+                      "too many keyframes: " + std::to_string(count) + " (the limit is " +
+                          std::to_string(kMaxKeyframes) + " a track)"};
+}
+
 TrackResult check_track(const Scene& scene, const TrackSpec& spec) {
   auto fail = [](std::string_view code, Span at, std::string message) {
     return TrackResult{std::nullopt, TrackProblem{code, at, std::move(message)}};
   };
   Track track;
   track.declared_at = spec.declared_at;
+  track.spec = spec;
   const int targets =
       int(spec.camera.has_value()) + int(spec.lightfield.has_value()) + int(spec.uniform.has_value());
   if (targets != 1)
@@ -544,6 +552,7 @@ std::optional<TrackProblem> animate(Scene& scene, double t) {
   }
   // A light field's transform from its parts, the animated ones at `t`.
   for (size_t id = 0; id < placed.size(); ++id) {
+    // A light field placed since by a matrix (the modeling API) has no parts to animate.
     if (!placed[id] || !scene.lightfields[id].parts) continue;
     LightFieldRef::Parts parts = *scene.lightfields[id].parts;
     for (const Track& track : scene.tracks) {

@@ -1,5 +1,7 @@
 // The modeling API's attributes and the scene writer (scene.h): what the C API, the Python
 // package and scene files share, so that an attribute means one thing everywhere.
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -27,6 +29,32 @@ bool finite(std::span<const double> v) {
   for (double x : v)
     if (!std::isfinite(x)) return false;
   return true;
+}
+
+// A rotation matrix as `rotate`'s [angle, axis_x, axis_y, axis_z] in degrees.
+std::array<double, 4> axis_angle_degrees(const Mat4& r) {
+  const double cosine = std::clamp((r[0] + r[5] + r[10] - 1.0) / 2.0, -1.0, 1.0);
+  const double angle = std::acos(cosine);
+  Vec3 axis{r[9] - r[6], r[2] - r[8], r[4] - r[1]};
+  double l = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  if (l < 1e-9) {
+    // A half turn (or none): the axis from the diagonal, its signs from the symmetric part.
+    axis = {std::sqrt(std::max(0.0, (r[0] + 1) / 2)), std::sqrt(std::max(0.0, (r[5] + 1) / 2)),
+            std::sqrt(std::max(0.0, (r[10] + 1) / 2))};
+    if (axis[0] >= axis[1] && axis[0] >= axis[2]) {
+      if (r[1] < 0) axis[1] = -axis[1];
+      if (r[2] < 0) axis[2] = -axis[2];
+    } else if (axis[1] >= axis[2]) {
+      if (r[1] < 0) axis[0] = -axis[0];
+      if (r[6] < 0) axis[2] = -axis[2];
+    } else {
+      if (r[2] < 0) axis[0] = -axis[0];
+      if (r[6] < 0) axis[1] = -axis[1];
+    }
+    l = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+    if (l == 0) axis = {0, 0, 1}, l = 1;
+  }
+  return {angle * 180.0 / kPi, axis[0] / l, axis[1] / l, axis[2] / l};
 }
 
 }  // namespace
@@ -116,22 +144,26 @@ std::string set_lightfield_attribute(LightFieldRef& lf, std::string_view a, std:
     for (int i = 0; i < 16; ++i) m[i] = v[i];
     if (!inverse(m)) return "the transform is singular (it has no inverse)";
     lf.transform = m;
+    lf.parts.reset();  // a matrix: no parts for tracks to animate
   } else if (a == "translate") {
     if (v.size() != 3) return "light-field attribute `translate` needs 3 numbers" + count;
     m[3] = v[0], m[7] = v[1], m[11] = v[2];
     lf.transform = multiply(m, lf.transform);
+    if (lf.parts) lf.parts->t = multiply(m, lf.parts->t);  // T' · T · R · S: still its parts
   } else if (a == "scale") {
     if (v.size() != 1 && v.size() != 3) return "light-field attribute `scale` needs 1 or 3 numbers" + count;
     double x = v[0], y = v.size() == 3 ? v[1] : v[0], z = v.size() == 3 ? v[2] : v[0];
     if (x == 0 || y == 0 || z == 0) return "`scale` must not be zero (the transform would be singular)";
     m[0] = x, m[5] = y, m[10] = z;
     lf.transform = multiply(m, lf.transform);
+    lf.parts.reset();
   } else if (a == "rotate") {
     std::optional<Mat4> r = rotation(v);
     if (!r)
       return "`rotate` needs [x, y, z] Euler angles or [angle, axis_x, axis_y, axis_z] with a non-zero axis, in degrees" +
              count;
     lf.transform = multiply(*r, lf.transform);
+    lf.parts.reset();
   } else if (a == "sampling") {
     if (v.size() != 1 || (v[0] != 0 && v[0] != 1)) return "`sampling` is 0 (nearest) or 1 (quadralinear)";
     lf.sampling = v[0] == 0 ? Sampling::Nearest : Sampling::Quadralinear;
@@ -182,7 +214,14 @@ std::string to_toml(const Scene& scene, const std::filesystem::path& folder) {
     if (lf.format != ImportFormat::None) t.insert("format", std::string(to_string(lf.format)));
     t.insert("sampling", std::string(to_string(lf.sampling)));
     t.insert("wrap", std::string(to_string(lf.wrap)));
-    if (lf.transform != identity()) t.insert("transform", array(lf.transform));
+    if (lf.parts && multiply(lf.parts->t, multiply(lf.parts->r, lf.parts->s)) == lf.transform) {
+      // As translate, rotate and scale, which tracks animate.
+      if (lf.parts->t != identity()) t.insert("translate", array(std::array{lf.parts->t[3], lf.parts->t[7], lf.parts->t[11]}));
+      if (lf.parts->r != identity()) t.insert("rotate", array(axis_angle_degrees(lf.parts->r)));
+      if (lf.parts->s != identity()) t.insert("scale", array(std::array{lf.parts->s[0], lf.parts->s[5], lf.parts->s[10]}));
+    } else if (lf.transform != identity()) {
+      t.insert("transform", array(lf.transform));
+    }
     lightfields.push_back(std::move(t));
   }
   toml::table uniforms;
@@ -201,10 +240,38 @@ std::string to_toml(const Scene& scene, const std::filesystem::path& folder) {
       uniforms.insert(u.name, std::move(a));
     }
   }
+  toml::array tracks;
+  for (const Track& track : scene.tracks) {
+    const TrackSpec& spec = track.spec;
+    toml::table t;
+    if (spec.camera) t.insert("camera", *spec.camera);
+    if (spec.lightfield) t.insert("lightfield", *spec.lightfield);
+    if (spec.uniform) t.insert("uniform", *spec.uniform);
+    if (!spec.attribute.empty()) t.insert("attribute", spec.attribute);
+    if (!spec.path.empty()) t.insert("path", spec.path);
+    if (!spec.interpolation.empty()) t.insert("interpolation", spec.interpolation);
+    for (const auto& [name, value] : spec.parameters) {
+      if (value.first.size() == 1) t.insert(name, value.first.front());
+      else t.insert(name, array(value.first));
+    }
+    if (!spec.keys.empty()) {
+      toml::array keys;
+      for (const TrackSpec::Key& k : spec.keys) {
+        toml::table key;
+        key.insert("time", k.time);
+        if (k.value.size() == 1) key.insert("value", k.value.front());
+        else key.insert("value", array(k.value));
+        keys.push_back(std::move(key));
+      }
+      t.insert("keys", std::move(keys));
+    }
+    tracks.push_back(std::move(t));
+  }
   toml::table root;
   if (!cameras.empty()) root.insert("camera", std::move(cameras));
   if (!lightfields.empty()) root.insert("lightfield", std::move(lightfields));
   if (!uniforms.empty()) root.insert("uniforms", std::move(uniforms));
+  if (!tracks.empty()) root.insert("track", std::move(tracks));
   std::ostringstream out;
   out << root << "\n";
   return out.str();

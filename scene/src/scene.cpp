@@ -516,10 +516,8 @@ class Parser {
         return false;
       }
       // The limit before any keyframe is read.
-      if (array->size() > kMaxKeyframes) {
-        error(codes::kLimit, span(keys->source()),
-              "too many keyframes: " + std::to_string(array->size()) + " (the limit is " +
-                  std::to_string(kMaxKeyframes) + " a track)");
+      if (auto problem = keyframe_count_problem(array->size(), span(keys->source()))) {
+        error(problem->code, problem->at, problem->message);
         return false;
       }
       spec.keys.reserve(array->size());

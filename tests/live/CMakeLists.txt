@@ -30,8 +30,9 @@ if(TARGET lsrender)
   set_tests_properties(live.window_typing_busy PROPERTIES ENVIRONMENT "LIVE_TEST_LOAD=2")
   add_test(NAME live.window_refine COMMAND live_window_tests --gtest_filter=LiveWindow.RefinementReachesTheLoopsImage)
   add_test(NAME live.window_heavy COMMAND live_window_tests --gtest_filter=LiveWindow.HeavyFramesLeaveTheWindowAnswering)
+  add_test(NAME live.window_animation COMMAND live_window_tests --gtest_filter=LiveWindow.AnimationPlaysPausesAndScrubs)
   set_tests_properties(live.window live.window_toy live.window_typing live.window_typing_busy live.window_refine
-                       live.window_heavy PROPERTIES TIMEOUT 300)
+                       live.window_heavy live.window_animation PROPERTIES TIMEOUT 300)
   set_tests_properties(live.window_toy live.window_refine live.window_heavy PROPERTIES FIXTURES_REQUIRED
                        runtime_examples)
 endif()

@@ -674,3 +674,78 @@ TEST(LiveWindow, HeavyFramesLeaveTheWindowAnswering) {
   }
   fs::remove_all(dir);
 }
+
+// A scene's tracks in the window: Alt+P pauses, bursts of Alt+. and Alt+, step the time a frame
+// (1/24 s) each, every press counted however fast they come, Alt+Shift steps a second, Alt+0
+// goes back to --time; the picture follows the time (the gain track's value, the red channel) and
+// the window's command renders the same with lsrender.
+TEST(LiveWindow, AnimationPlaysPausesAndScrubs) {
+  if (!has_tools()) GTEST_SKIP() << "Xvfb or xdotool is not installed";
+  fs::path dir = fs::temp_directory_path() / ("live-anim-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_text(dir / "scene.toml", kScene + R"(
+[[track]]
+uniform = "gain"
+keys = [{time = 0, value = 0.0}, {time = 4, value = 1.0}]
+)");
+  write_text(dir / "s.lsl", kShader);
+  LiveWindow w(dir, dir / "scene.toml", dir / "s.lsl", "64x64");
+  ASSERT_TRUE(w.ok()) << "Xvfb did not start";
+  json s =
+      w.wait([](const json& j) { return j["ready"] && j["draws"].get<int>() >= 1 && j["scale"] == 1.0; }, 90);
+  ASSERT_TRUE(!s.is_null() && s["ready"]) << w.log();
+  EXPECT_TRUE(s["playing"]);
+  w.move(w.point(s, "view"));
+  w.xdotool("click 1");  // the keyboard to the view, away from the editor
+
+  w.xdotool("key alt+p");
+  s = w.wait([](const json& j) { return !j["playing"].get<bool>(); });
+  ASSERT_FALSE(s["playing"].get<bool>()) << w.log();
+  w.xdotool("key alt+0");
+  s = w.wait([](const json& j) { return j["time"].get<double>() == 0.0; });
+  ASSERT_EQ(s["time"].get<double>(), 0.0);
+
+  auto settled = [&](double t) {
+    return w.wait([&](const json& j) {
+      return j["keys_queued"] == 0 && std::abs(j["time"].get<double>() - t) < 1e-9 &&
+             !j["rendering"].get<bool>() && j["picture_complete"].get<bool>() && j["scale"] == 1.0 &&
+             j["command"].get<std::string>().find("--time " + std::to_string(t)) != std::string::npos;
+    });
+  };
+  {
+    SCOPED_TRACE("a burst of 30 Alt+. and 6 Alt+, 8 ms apart: 24 frames forward, one second");
+    std::string burst;
+    for (int i = 0; i < 30; ++i) burst += " alt+period";
+    for (int i = 0; i < 6; ++i) burst += " alt+comma";
+    w.xdotool("key --delay 8" + burst);
+    s = settled(1.0);
+    EXPECT_NEAR(s["time"].get<double>(), 1.0, 1e-9);
+    EXPECT_NEAR(view_centre(w, s)[0], 137, 2) << "gain 0.25 (the track at 1 s) in sRGB";
+  }
+  {
+    SCOPED_TRACE("Alt+Shift+. steps a second: gain 0.5 at 2 s");
+    w.xdotool("key alt+shift+period");
+    s = settled(2.0);
+    EXPECT_NEAR(view_centre(w, s)[0], 188, 2) << "gain 0.5 in sRGB";
+    // The window's command renders the same frame headless.
+    std::string command = s["command"].get<std::string>();
+    const size_t out = command.rfind(" -o ");
+    ASSERT_NE(out, std::string::npos) << command;
+    ASSERT_EQ(command.rfind("lsrender ", 0), 0u) << command;
+    command =
+        std::string(LSRENDER_PATH) + command.substr(8, out - 8) + " -o " + (dir / "headless.png").string();
+    ASSERT_EQ(run(command), 0) << command;
+    Png headless = read_png(dir / "headless.png");
+    ASSERT_FALSE(headless.rgb.empty());
+    EXPECT_NEAR(headless.at(32, 32)[0], view_centre(w, s)[0], 2) << command;
+  }
+  {
+    SCOPED_TRACE("Alt+P plays again: the time moves on from where it was");
+    w.xdotool("key alt+p");
+    s = w.wait([](const json& j) { return j["playing"].get<bool>() && j["time"].get<double>() > 2.2; });
+    EXPECT_TRUE(s["playing"].get<bool>());
+    EXPECT_GT(s["time"].get<double>(), 2.2);
+  }
+  fs::remove_all(dir);
+}

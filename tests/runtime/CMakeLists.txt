@@ -31,6 +31,14 @@ if(TARGET lsrender AND TARGET lsfield AND TARGET lsc)
   add_dependencies(lsrender_cli_tests lsrender lsc lsfield)
   gtest_discover_tests(lsrender_cli_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES FIXTURES_REQUIRED runtime_examples ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+  # Scene tracks and camera paths rendered (docs/animation.md).
+  add_executable(lsrender_animation_tests animation_test.cpp)
+  target_link_libraries(lsrender_animation_tests PRIVATE lightshop_test_support lightshop_warnings OpenImageIO::OpenImageIO GTest::gtest_main)
+  target_compile_definitions(lsrender_animation_tests PRIVATE LSRENDER_PATH="$<TARGET_FILE:lsrender>" LSC_PATH="$<TARGET_FILE:lsc>"
+                             EXAMPLES_BUILD_DIR="${examples_dir}" EXAMPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}/examples")
+  add_dependencies(lsrender_animation_tests lsrender)
+  gtest_discover_tests(lsrender_animation_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES FIXTURES_REQUIRED runtime_examples ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
   # Quilts, sample depths, shards (docs/quilts.md, docs/farm.md).
   add_executable(lsrender_output_tests outputs_test.cpp)
   target_link_libraries(lsrender_output_tests PRIVATE lightshop_test_support lightshop_warnings OpenImageIO::OpenImageIO GTest::gtest_main)

@@ -312,3 +312,38 @@ TEST(Animation, AHostsTrackIsCheckedAsAFilesIs) {
   EXPECT_FALSE(ls::scene::add_track(s, spec));
   EXPECT_NEAR(at(s, 0.5).cameras[0].aperture, 0.15, 1e-12);
 }
+
+TEST(Animation, TracksAndTheirLightFieldsPartsSurviveTheSceneWriter) {
+  auto p = parse(std::string(kLookAt) + R"(
+[[lightfield]]
+name = "lf"
+path = "lf.lsf"
+translate = [0.5, 0.0, -2.0]
+rotate = [180.0, 0.0, 1.0, 0.0]
+scale = [1.0, 2.0, 1.0]
+
+[[track]]
+lightfield = "lf"
+attribute = "translate"
+interpolation = "smooth"
+keys = [{time = 0, value = [0.0, 0.0, -2.0]}, {time = 2, value = [1.0, 0.0, -2.0]}]
+
+[[track]]
+camera = "view"
+path = "orbit"
+duration = 2.0
+turns = 0.5
+axis = [0.0, 1.0, 0.0]
+)");
+  ASSERT_TRUE(p->scene) << ls::render_human(p->diagnostics.all(), p->sources);
+  const std::string text = ls::scene::to_toml(*p->scene, "/scenes/anim");
+  auto again = parse(text);
+  ASSERT_TRUE(again->scene) << text << ls::render_human(again->diagnostics.all(), again->sources);
+  ASSERT_EQ(again->scene->tracks.size(), 2u) << text;
+  for (double t : {0.0, 0.7, 2.0}) {
+    const Scene a = at(*p->scene, t), b = at(*again->scene, t);
+    for (int i = 0; i < 16; ++i)
+      EXPECT_NEAR(a.lightfields[0].transform[i], b.lightfields[0].transform[i], 1e-12) << text;
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(a.cameras[0].eye[i], b.cameras[0].eye[i], 1e-12);
+  }
+}

@@ -65,6 +65,8 @@ class CpuRenderer {
   int view_camera() const;
   const scene::Scene& scene() const { return scene_; }
   FrameState& frame() { return frame_; }
+  // As Renderer's: LiTime() and the scene's tracks evaluated at `t`.
+  bool set_time(double t, DiagnosticList& diagnostics);
   const DiagnosticList& warnings() const { return warnings_; }
 
   // Renders on `threads` threads (0: one per core). Throws Error (R0006, at the loop) when a loop

@@ -152,6 +152,11 @@ class Renderer {
 
   FrameState& frame() { return frame_; }
   const FrameState& frame() const { return frame_; }
+  // The time of the next frame (LiTime()) and the scene's tracks evaluated at it
+  // (scene/animation.h): cameras, light-field transforms and uniform values as they are at `t`.
+  // `--camera` bindings stay. False, with diagnostics, when the tracks make a camera impossible
+  // at `t` or a light field cannot be loaded for a new transform.
+  bool set_time(double t, DiagnosticList& diagnostics);
 
   // Applies to light fields uploaded after the call (set it before load_program).
   void set_texture_layout(TextureLayout layout) { layout_ = layout; }

@@ -26,6 +26,10 @@ struct TrackResult {
 };
 TrackResult check_track(const Scene& scene, const TrackSpec& spec);
 
+// The limit on keyframes, asked before any is read (the parser, Python): S0012 at `at` when
+// `count` is over kMaxKeyframes.
+std::optional<TrackProblem> keyframe_count_problem(std::size_t count, Span at = {});
+
 // Checks `spec` and adds it to the scene's tracks (at most kMaxTracks, one track per attribute: a
 // path counts as driving the attributes it moves). Nullopt when added.
 std::optional<TrackProblem> add_track(Scene& scene, const TrackSpec& spec);

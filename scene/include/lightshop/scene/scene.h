@@ -124,6 +124,7 @@ struct Track {
   // A path's camera as written: what the path moves from (its lens, its frame), so that evaluating
   // at any time gives the same camera whatever was evaluated before.
   Camera base;
+  TrackSpec spec;  // as given: what to_toml writes back
   Span declared_at;
   std::string spec_text;  // the track as `--set` and messages name it: `camera0.focus_distance`, `orbit of camera0`
 };
