@@ -144,7 +144,10 @@ int LiUniform(const char* name, const float* v, int count) {
 
 int LiSetTime(float seconds) {
   if (!ready()) return -1;
-  state().renderer->frame().time = seconds;
+  // LiTime() and the scene's tracks (docs/animation.md), as lsrender --time evaluates them.
+  lightshop::DiagnosticList diagnostics;
+  if (!state().renderer->set_time(seconds, diagnostics))
+    return fail(lightshop::render_human(diagnostics.all(), state().renderer->sources()));
   return 0;
 }
 
@@ -168,7 +171,7 @@ int LiDraw(int x, int y, int width, int height, float depth) {
     // sampling or wrap, or a transform leaving the identity, links the program again.
     if (s.scene_dirty) {
       lightshop::DiagnosticList diagnostics;
-      if (!s.renderer->update_scene(s.scene, diagnostics))
+      if (!s.renderer->update_scene(s.scene, diagnostics) || !s.renderer->set_time(s.renderer->frame().time, diagnostics))
         return fail(lightshop::render_human(diagnostics.all(), s.renderer->sources()));
       s.scene_dirty = false;
     }

@@ -54,6 +54,8 @@ int LiProgram(const char* source);
  * cannot take (R0102: the wrong count, a non-finite value, an LtInt that is not an integer in
  * its range). */
 int LiUniform(const char* name, const float* values, int count);
+/* LiTime() for the next draws, and the scene's [[track]]s evaluated at it (docs/animation.md):
+ * -1 with the diagnostic in LiGetError() when they make a camera impossible at that time (S0017). */
 int LiSetTime(float seconds);
 /* LiFrameIndex() and LiFrameCount() for the next draws (docs/language.md, "Progressive
  * refinement"): a host refines a program that reads them by drawing index 0 … count − 1 and
