@@ -108,7 +108,7 @@ camera = "view"
 path = "orbit"
 duration = 4.0
 )");
-  // The ray's origin as the colour, linear in an EXR: the lens centre of the pinhole.
+  // The ray's origin as the colour, linear in a 32-bit float EXR: the lens centre of the pinhole.
   write(dir / "pos.lsl", R"(LtColor main(LtVec2 currentPixel)
 {
   LtRay ray = LiGetRay(0, currentPixel, LtVec2(0, 0));
@@ -117,7 +117,7 @@ duration = 4.0
 )");
   std::string out;
   ASSERT_EQ(run(kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "pos.lsl").string() +
-                    " --size 8x8 -q --frames 0-8 --fps 2 -o " + (dir / "o%d.exr").string(),
+                    " --size 8x8 -q --depth float --frames 0-8 --fps 2 -o " + (dir / "o%d.exr").string(),
                 &out),
             0)
       << out;
