@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "codes.h"
+#include "lightshop/compiler/vocabulary.h"
 #include "lightshop/scene/camera_attributes.h"
 #include "vector_math.h"
 
@@ -167,6 +168,12 @@ std::string camera_label(const Camera& c) {
   return c.name.empty() ? std::to_string(c.id) : c.name;
 }
 
+// "; did you mean `x`?" when one of `candidates` is close to `word`.
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::string best = compiler::closest_match(word, candidates);
+  return best.empty() ? std::string() : "; did you mean `" + best + "`?";
+}
+
 // The value checks of a keyframe, by what the track drives; "" when the value is allowed.
 std::string value_problem(const Scene& scene, const Track& track, const std::vector<double>& value,
                           size_t first_count) {
@@ -261,10 +268,15 @@ TrackResult check_track(const Scene& scene, const TrackSpec& spec) {
     camera = find_camera(scene, *spec.camera);
     if (!camera) {
       std::string known;
-      for (const Camera& c : scene.cameras) known += (known.empty() ? "" : ", ") + camera_label(c);
+      std::vector<std::string> names;
+      for (const Camera& c : scene.cameras) {
+        known += (known.empty() ? "" : ", ") + camera_label(c);
+        names.push_back(camera_label(c));
+      }
       return fail(codes::kUnknownTrackTarget, spec.target_span,
                   "the scene has no camera `" + *spec.camera + "`" +
-                      (known.empty() ? std::string(" (it has none)") : " (it has: " + known + ")"));
+                      (known.empty() ? std::string(" (it has none)") : " (it has: " + known + ")") +
+                      did_you_mean(*spec.camera, names));
     }
     track.target = Track::Target::Camera;
     track.object = camera->id;
@@ -293,7 +305,7 @@ TrackResult check_track(const Scene& scene, const TrackSpec& spec) {
     return fail(codes::kUnknownValue, spec.interpolation_span,
                 "unknown interpolation \"" + spec.interpolation + "\" (expected one of: linear, smooth)");
   track.interpolation = spec.interpolation == "smooth" ? Interpolation::Smooth : Interpolation::Linear;
-  std::vector<TrackSpec::Key> keys = spec.keys;
+  const std::vector<TrackSpec::Key>& keys = spec.keys;
   if (!spec.path.empty()) {
     auto known = std::find_if(path_parameters().begin(), path_parameters().end(),
                               [&](const auto& p) { return p.first == spec.path; });
@@ -399,12 +411,12 @@ TrackResult check_track(const Scene& scene, const TrackSpec& spec) {
       track.attribute = attribute;
       if (spec.interpolation.empty()) track.interpolation = Interpolation::Smooth;
       track.keys = {{track.start, {from}}, {track.start + track.duration, {to}}};
-      track.spec_text = "focus_pull of camera `" + camera_label(*camera) + "`";
+      track.spec_text = "the focus_pull path of camera `" + camera_label(*camera) + "`";
       return TrackResult{std::move(track), std::nullopt};
     }
     if (problem) return TrackResult{std::nullopt, problem};
     track.base = *camera;
-    track.spec_text = spec.path + " of camera `" + camera_label(*camera) + "`";
+    track.spec_text = "the " + spec.path + " path of camera `" + camera_label(*camera) + "`";
     // The camera must make sense along the whole path: checked at its ends and at 64 points between.
     for (int i = 0; i <= 64; ++i) {
       Camera moved = *camera;
@@ -426,8 +438,14 @@ TrackResult check_track(const Scene& scene, const TrackSpec& spec) {
                   "a track of a " + std::string(camera ? "camera" : "light field") +
                       " needs the `attribute` it animates, or a `path`");
     if (camera) {
-      if (std::optional<std::string> problem = camera_key_problem(*camera, spec.attribute))
-        return fail(codes::kUnknownTrackTarget, spec.attribute_span, *problem);
+      if (std::optional<std::string> problem = camera_key_problem(*camera, spec.attribute)) {
+        std::vector<std::string> known;
+        for (const CameraAttribute& a : camera_attributes())
+          if (!a.form || *a.form == camera->form) known.emplace_back(a.key);
+        return fail(
+            codes::kUnknownTrackTarget, spec.attribute_span,
+            *problem + (find_camera_attribute(spec.attribute) ? "" : did_you_mean(spec.attribute, known)));
+      }
     } else if (std::find(lightfield_track_attributes().begin(), lightfield_track_attributes().end(),
                          spec.attribute) == lightfield_track_attributes().end()) {
       return fail(codes::kUnknownTrackTarget, spec.attribute_span,
@@ -442,10 +460,8 @@ TrackResult check_track(const Scene& scene, const TrackSpec& spec) {
   if (keys.empty())
     return fail(codes::kInvalidKeyValue, spec.declared_at,
                 "a track needs `keys` (at least one keyframe) or a `path`");
-  if (keys.size() > kMaxKeyframes)
-    return fail(codes::kLimit, spec.declared_at,
-                "too many keyframes: " + std::to_string(keys.size()) + " (the limit is " +
-                    std::to_string(kMaxKeyframes) + " a track)");
+  if (auto problem = keyframe_count_problem(keys.size(), spec.declared_at))
+    return TrackResult{std::nullopt, problem};
   track.keys.reserve(keys.size());
   for (size_t i = 0; i < keys.size(); ++i) {
     const TrackSpec::Key& k = keys[i];
@@ -463,11 +479,11 @@ TrackResult check_track(const Scene& scene, const TrackSpec& spec) {
       return fail(codes::kInvalidKeyValue, k.value_span, problem);
     track.keys.push_back({k.time, k.value});
   }
-  track.spec_text =
-      camera ? "camera `" + camera_label(*camera) + "`." + track.attribute
-      : track.target == Track::Target::LightField
-          ? "light field `" + scene.lightfields[size_t(track.object)].name + "`." + track.attribute
-          : "uniform `" + track.attribute + "`";
+  track.spec_text = camera ? "the track of camera `" + camera_label(*camera) + "`." + track.attribute
+                    : track.target == Track::Target::LightField
+                        ? "the track of light field `" + scene.lightfields[size_t(track.object)].name + "`." +
+                              track.attribute
+                        : "the track of uniform `" + track.attribute + "`";
   return TrackResult{std::move(track), std::nullopt};
 }
 
@@ -492,7 +508,7 @@ std::optional<TrackProblem> add_track(Scene& scene, const TrackSpec& spec) {
       if (std::find(theirs.begin(), theirs.end(), a) != theirs.end())
         return TrackProblem{codes::kUnknownTrackTarget,
                             spec.path.empty() ? spec.attribute_span : spec.path_span,
-                            "`" + std::string(a) + "` is already driven by the track of " + other.spec_text +
+                            "`" + std::string(a) + "` is already driven by " + other.spec_text +
                                 " (one track per attribute)"};
   }
   // A uniform's track gives the scene the uniform, so that it is checked against the program as
