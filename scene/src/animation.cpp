@@ -540,6 +540,9 @@ std::vector<double> track_value(const Track& track, double t) {
 }
 
 std::optional<TrackProblem> animate(Scene& scene, double t) {
+  if (!std::isfinite(t))
+    return TrackProblem{codes::kInvalidKeyTime, Span{},
+                        "the time must be a finite number of seconds, found " + number_text(t)};
   std::vector<bool> moved(scene.cameras.size(), false), placed(scene.lightfields.size(), false);
   for (const Track& track : scene.tracks) {
     if (track.target == Track::Target::Uniform) {

@@ -256,6 +256,24 @@ keys = [{time = 0, value = [0.0, 0.0, 3.0]}, {time = 1, value = [0.0, 0.0, -3.0]
   EXPECT_NE(problem->message.find("at time 0.5 s"), std::string::npos) << problem->message;
 }
 
+TEST(Animation, TheTimeMustBeFinite) {
+  auto p = parse(std::string(kLookAt) + R"(
+[[track]]
+camera = "view"
+path = "dolly"
+distance = 1.0
+duration = 1.0
+)");
+  ASSERT_TRUE(p->scene);
+  Scene s = *p->scene;
+  for (double t : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    auto problem = ls::scene::animate(s, t);
+    ASSERT_TRUE(problem) << t;
+    EXPECT_EQ(problem->code, "S0016");
+  }
+  EXPECT_EQ(s.cameras[0].eye, p->scene->cameras[0].eye);  // nothing moved
+}
+
 TEST(Animation, PinningAnAttributeDropsTheTracksThatDriveIt) {
   auto p = parse(std::string(kLookAt) + R"(
 [[track]]
