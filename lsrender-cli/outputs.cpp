@@ -96,8 +96,16 @@ void focus_at(R& renderer, const OutputOptions& o, const runtime::CameraDepth& d
     throw runtime::Error(runtime::codes::camera, where + ": the scene has no camera to focus");
   const double distance =
       runtime::CameraDepth::focal_distance(renderer.scene(), camera, o.width, o.height, x, y, t);
-  runtime::set_focal_distance(cameras[size_t(camera)], distance);
-  renderer.update_cameras(std::move(cameras));
+  // As a --set of the camera's focus: it holds at every frame, over a track of it (a focus pull).
+  const std::string key =
+      cameras[size_t(camera)].form == scene::Camera::Form::LookAt ? "focus_distance" : "focal_distance";
+  char value[40];
+  std::snprintf(value, sizeof value, "%.17g", distance);
+  lightshop::DiagnosticList diagnostics;
+  if (!renderer.set_text(std::to_string(camera) + "." + key, value, diagnostics)) {
+    const lightshop::Diagnostic& d = diagnostics.all().front();
+    throw runtime::Error(d.code, where + ": " + d.message);
+  }
   if (!o.quiet)
     std::fprintf(stderr, "lsrender: %s: depth %.6g, focal distance %.6g\n", where.c_str(), t, distance);
 }

@@ -219,6 +219,34 @@ class DepthCli : public ::testing::Test {
   fs::path dir_;
 };
 
+// --focus-at holds the focus as `--set` does, over a focus pull of the scene (docs/animation.md):
+// through the corner of the lens, the frames of the pull differ, and with --focus-at they are one.
+TEST_F(DepthCli, FocusAtPinsAFocusPull) {
+  const fs::path file = scene("cards.lsf", 0.2);
+  std::ofstream(file, std::ios::app)
+      << "\n[[track]]\ncamera = \"cam\"\npath = \"focus_pull\"\nfrom = 1.0\nto = 5.0\n"
+         "duration = 1.0\n";
+  std::ofstream(dir_ / "shader.lsl")
+      << "LtColor main(LtVec2 p) { return LiSampleLF(lf, LiGetRay(0, p, LtVec2(1.0, 1.0))); }\n";
+  auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  std::string out;
+  ASSERT_EQ(
+      run(lsrender(file, "--size 64x64 -q --frames 0-2 --fps 2 -o " + (dir_ / "p%d.png").string()), &out), 0)
+      << out;
+  EXPECT_NE(bytes(dir_ / "p0.png"), bytes(dir_ / "p2.png"))
+      << "the pull changes nothing through the lens corner";
+  ASSERT_EQ(run(lsrender(file, "--size 64x64 -q --frames 0-2 --fps 2 --focus-at 32,32 -o " +
+                                   (dir_ / "q%d.png").string()),
+                &out),
+            0)
+      << out;
+  EXPECT_FALSE(bytes(dir_ / "q0.png").empty());
+  EXPECT_EQ(bytes(dir_ / "q0.png"), bytes(dir_ / "q2.png"));
+}
+
 TEST_F(DepthCli, FocusAtTheMiddleCard) {
   std::string out;
   // The centre pixel sees the middle card at z = -1: 3 along the axis from the camera at z = 2.
