@@ -59,3 +59,8 @@ target_link_libraries(lightshop_lightfield
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(lightshop_lightfield PRIVATE -Wno-restrict)
 endif()
+# The depth estimate's inner loops (rows of costs over the views) vectorise only with GCC's
+# dynamic cost model, which -O2 does not use (docs/depth.md, time figures).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/depth_estimate.cpp PROPERTIES COMPILE_OPTIONS -fvect-cost-model=dynamic)
+endif()

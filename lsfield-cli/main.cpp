@@ -353,13 +353,13 @@ int main(int argc, char** argv) {
   synth->add_option("--encoding", encoding, ".lsf output encoding");
 
   std::string disparity_range;
-  double depth_step = 0.05;
+  double depth_step = lf::DepthEstimateOptions{}.step;
   int threads = 0;
   auto* depth = app.add_subcommand("depth", "estimate depth: per-view depth (.lsf, folder) or the centre view's disparity (.pfm)");
   depth->add_option("SRC", src, "light field (two-plane, colour)")->required();
   depth->add_option("-o,--output", out, "output .lsf or folder (with depth), or .pfm (centre disparity, HCI convention)")->required();
   depth->add_option("--disparity", disparity_range, "MIN,MAX pixels per view step searched (default -4,4)");
-  depth->add_option("--step", depth_step, "disparity step between labels (default 0.05)");
+  depth->add_option("--step", depth_step, "disparity step between labels (default 0.1)");
   depth->add_option("--threads", threads, "worker threads (default: every core)");
   depth->add_option("--format", format, "import format for sources without a manifest")
       ->check(CLI::IsMember({"stanford", "hci", "quilt", "grid"}));

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <mutex>
+#include <numeric>
 #include <thread>
 
 #include "lightshop/lightfield/depth.h"
@@ -17,19 +19,23 @@ namespace {
 
 using Image = std::vector<float>;
 
-// Tuned on the HCI scene (docs/depth.md, "Estimating depth"): each was varied alone around the
-// others and kept where BadPix(0.07) and MSE were lowest together.
-constexpr int kGuidedRadius = 4;            // guided filter window (2r+1 pixels a side)
-constexpr float kGuidedEps = 1e-4f;         // its regulariser, in grey-value variance
-constexpr float kOcclusionMargin = 0.003f;  // grey-value difference a half-arm must win by
-constexpr int kMedianRadius = 6;            // weighted median window (2r+1 a side)
-constexpr float kMedianSigma = 0.05f;       // its grey-difference weight scale
-
-// One view of the cross: its image and its offset from the centre in camera steps.
-struct ArmView {
-  const float* image;
-  int dc, dr;
-};
+// Tuned on the HCI scene (docs/depth.md, "Estimating depth"): each was varied around the others
+// and kept where BadPix(0.07) and MSE were lowest together.
+constexpr float kGradientWeight = 0.9f;    // of the gradient term; the colour term has the rest
+constexpr float kColourTruncation = 0.1f;  // mean |dRGB| at which a view's colour cost stops growing
+// |d gradient| at which the gradient cost stops growing: the centre's 75th percentile of
+// |horizontal gradient|, at least this (the HCI scene's is 0.0045).
+constexpr float kGradientTruncation = 0.005f;
+constexpr float kOcclusionMargin = 0.001f;    // a half must match better by this to be taken alone
+constexpr int kGuidedRadius = 2;              // guided filter window (2r+1 pixels a side)
+constexpr float kGuidedEps = 1e-4f;           // its regulariser, in colour variance
+constexpr float kPenaltyStep = 0.00025f;      // semi-global P1: a one-label change between neighbours
+constexpr float kPenaltyJump = 0.0025f;       // P2: a larger jump (a quarter of it across colour edges)
+constexpr float kPenaltyEdge = 0.05f;         // mean |dRGB| between neighbours that makes a colour edge
+constexpr float kVisibilityTolerance = 0.3f;  // how much nearer a first-pass occluder must be
+constexpr double kRangePadding = 0.3;         // added to either end of the first pass's 0.1..99.9 %
+constexpr int kMedianRadius = 4;              // weighted median window (2r+1 a side)
+constexpr float kMedianSigma = 0.05f;         // its colour-difference weight scale
 
 // Mean over a (2r+1) square window, clamped at the borders (each pixel divides by its own
 // count), by running sums: O(1) per pixel whatever r.
@@ -62,98 +68,169 @@ void box_filter(const float* in, float* out, int w, int h, int r, std::vector<fl
   }
 }
 
-// He, Sun and Tang's guided filter (ECCV 2010) with a grey guide: the cost slice `p` smoothed
-// where the guide is smooth, kept apart across its edges.
-struct GuidedFilter {
+// He, Sun and Tang's guided filter (ECCV 2010, section 3.5) with a colour guide: the cost slice
+// `p` becomes, in each window, the affine function of the guide's three channels that fits it
+// best, averaged over the windows covering a pixel, so costs spread within surfaces of one
+// colour and stop at colour edges.
+struct ColourGuidedFilter {
   int w, h, r;
-  float eps;
-  Image mean_i, var_i;
-  GuidedFilter(const Image& guide, int w_, int h_, int r_, float eps_) : w(w_), h(h_), r(r_), eps(eps_) {
+  const float* guide[3];
+  Image mean[3], inv[6];  // the guide's window means, and (Σ + εI)⁻¹ as xx, xy, xz, yy, yz, zz
+  ColourGuidedFilter(const float* g0, const float* g1, const float* g2, int w_, int h_, int r_, float eps)
+      : w(w_), h(h_), r(r_), guide{g0, g1, g2} {
     const std::size_t n = static_cast<std::size_t>(w) * h;
     std::vector<float> tmp;
-    Image ii(n);
-    for (std::size_t i = 0; i < n; ++i) ii[i] = guide[i] * guide[i];
-    mean_i.resize(n);
-    var_i.resize(n);
-    box_filter(guide.data(), mean_i.data(), w, h, r, tmp);
-    box_filter(ii.data(), var_i.data(), w, h, r, tmp);
-    for (std::size_t i = 0; i < n; ++i) var_i[i] -= mean_i[i] * mean_i[i];
+    Image prod(n), cov[6];
+    for (int c = 0; c < 3; ++c) {
+      mean[c].resize(n);
+      box_filter(guide[c], mean[c].data(), w, h, r, tmp);
+    }
+    const int pairs[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
+    for (int k = 0; k < 6; ++k) {
+      const auto [a, b] = pairs[k];
+      for (std::size_t i = 0; i < n; ++i) prod[i] = guide[a][i] * guide[b][i];
+      cov[k].resize(n);
+      box_filter(prod.data(), cov[k].data(), w, h, r, tmp);
+      for (std::size_t i = 0; i < n; ++i) cov[k][i] -= mean[a][i] * mean[b][i];
+      inv[k].resize(n);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const double xx = cov[0][i] + eps, xy = cov[1][i], xz = cov[2][i], yy = cov[3][i] + eps, yz = cov[4][i],
+                   zz = cov[5][i] + eps;
+      const double c00 = yy * zz - yz * yz, c01 = xz * yz - xy * zz, c02 = xy * yz - xz * yy;
+      const double det = xx * c00 + xy * c01 + xz * c02;
+      const double k = 1.0 / det;
+      inv[0][i] = static_cast<float>(c00 * k);
+      inv[1][i] = static_cast<float>(c01 * k);
+      inv[2][i] = static_cast<float>(c02 * k);
+      inv[3][i] = static_cast<float>((xx * zz - xz * xz) * k);
+      inv[4][i] = static_cast<float>((xy * xz - xx * yz) * k);
+      inv[5][i] = static_cast<float>((xx * yy - xy * xy) * k);
+    }
   }
   struct Scratch {
-    Image ip, mean_p, mean_ip, a, b;
+    Image mp, prod, mip[3], a[3];
     std::vector<float> tmp;
   };
-  void apply(const Image& guide, Image& p, Scratch& s) const {
+  void apply(float* p, Scratch& s) const {
     const std::size_t n = static_cast<std::size_t>(w) * h;
-    s.ip.resize(n);
-    s.mean_p.resize(n);
-    s.mean_ip.resize(n);
-    s.a.resize(n);
-    s.b.resize(n);
-    for (std::size_t i = 0; i < n; ++i) s.ip[i] = guide[i] * p[i];
-    box_filter(p.data(), s.mean_p.data(), w, h, r, s.tmp);
-    box_filter(s.ip.data(), s.mean_ip.data(), w, h, r, s.tmp);
-    for (std::size_t i = 0; i < n; ++i) {
-      const float cov = s.mean_ip[i] - mean_i[i] * s.mean_p[i];
-      s.a[i] = cov / (var_i[i] + eps);
-      s.b[i] = s.mean_p[i] - s.a[i] * mean_i[i];
+    s.mp.resize(n);
+    s.prod.resize(n);
+    box_filter(p, s.mp.data(), w, h, r, s.tmp);
+    for (int c = 0; c < 3; ++c) {
+      for (std::size_t i = 0; i < n; ++i) s.prod[i] = guide[c][i] * p[i];
+      s.mip[c].resize(n);
+      s.a[c].resize(n);
+      box_filter(s.prod.data(), s.mip[c].data(), w, h, r, s.tmp);
     }
-    box_filter(s.a.data(), s.mean_p.data(), w, h, r, s.tmp);
-    box_filter(s.b.data(), s.mean_ip.data(), w, h, r, s.tmp);
-    for (std::size_t i = 0; i < n; ++i) p[i] = s.mean_p[i] * guide[i] + s.mean_ip[i];
+    for (std::size_t i = 0; i < n; ++i) {
+      const float c0 = s.mip[0][i] - mean[0][i] * s.mp[i], c1 = s.mip[1][i] - mean[1][i] * s.mp[i],
+                  c2 = s.mip[2][i] - mean[2][i] * s.mp[i];
+      const float a0 = inv[0][i] * c0 + inv[1][i] * c1 + inv[2][i] * c2;
+      const float a1 = inv[1][i] * c0 + inv[3][i] * c1 + inv[4][i] * c2;
+      const float a2 = inv[2][i] * c0 + inv[4][i] * c1 + inv[5][i] * c2;
+      s.a[0][i] = a0;
+      s.a[1][i] = a1;
+      s.a[2][i] = a2;
+      s.prod[i] = s.mp[i] - a0 * mean[0][i] - a1 * mean[1][i] - a2 * mean[2][i];
+    }
+    for (int c = 0; c < 3; ++c) box_filter(s.a[c].data(), s.mip[c].data(), w, h, r, s.tmp);
+    box_filter(s.prod.data(), s.mp.data(), w, h, r, s.tmp);
+    for (std::size_t i = 0; i < n; ++i)
+      p[i] = s.mip[0][i] * guide[0][i] + s.mip[1][i] * guide[1][i] + s.mip[2][i] * guide[2][i] + s.mp[i];
   }
 };
 
-// Grey value of a stored texel: the sRGB-encoded luma, so contrast is perceptual.
-Image grey_view(const LightField& lf, int view) {
-  const int w = lf.width(), h = lf.height();
-  Image out(static_cast<std::size_t>(w) * h);
-  std::span<const std::uint8_t> px = lf.rgba8();
-  const std::uint8_t* p = px.data() + static_cast<std::size_t>(view) * w * h * 4;
-  for (std::size_t i = 0; i < out.size(); ++i)
-    out[i] = (0.299f * p[4 * i] + 0.587f * p[4 * i + 1] + 0.114f * p[4 * i + 2]) / 255.0f;
+// A view's planes: R, G, B (sRGB-encoded, 0..1) and the grey gradient along the direction the
+// view's shift follows (its baseline to the centre).
+struct MatchView {
+  int dc, dr;
+  int direction;  // index into the centre's directional gradients
+  Image planes;   // 4 planes of w*h
+};
+
+// The colour planes of a view, box-averaged over factor × factor blocks (1: as stored).
+Image colour_planes(const LightField& lf, int view, int factor) {
+  const int W = lf.width(), H = lf.height(), w = W / factor, h = H / factor;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  const std::uint8_t* p = lf.rgba8().data() + static_cast<std::size_t>(view) * W * H * 4;
+  Image out(3 * n, 0.0f);
+  const float k = 1.0f / (255.0f * static_cast<float>(factor * factor));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c) {
+        int sum = 0;
+        for (int j = 0; j < factor; ++j)
+          for (int i = 0; i < factor; ++i)
+            sum += p[4 * (static_cast<std::size_t>(y * factor + j) * W + x * factor + i) + c];
+        out[c * n + static_cast<std::size_t>(y) * w + x] = static_cast<float>(sum) * k;
+      }
   return out;
 }
 
-// Sum over the views of |I_v(p + shift) - I_c(p)|, the shift -d (dc, ratio dr) along one axis:
-// the fractional part is the same for every pixel, so each row is a linear blend of two
-// shifted rows.
-void arm_cost(const Image& centre, const std::vector<ArmView>& views, double d, double ratio, int w, int h,
-              float* out) {
+// Grey gradient (central differences, one-sided at the borders) projected on (ux, uy).
+void directional_gradient(const float* rgb, int w, int h, double ux, double uy, float* out) {
   const std::size_t n = static_cast<std::size_t>(w) * h;
-  std::fill(out, out + n, 0.0f);
-  for (const ArmView& v : views) {
-    if (v.dr == 0) {
-      const double s = -d * v.dc;
-      const int i0 = static_cast<int>(std::floor(s));
-      const float f = static_cast<float>(s - i0);
-      for (int y = 0; y < h; ++y) {
-        const float* src = v.image + static_cast<std::size_t>(y) * w;
-        const float* c = centre.data() + static_cast<std::size_t>(y) * w;
-        float* o = out + static_cast<std::size_t>(y) * w;
-        for (int x = 0; x < w; ++x) {
-          const int xa = std::clamp(x + i0, 0, w - 1), xb = std::clamp(x + i0 + 1, 0, w - 1);
-          o[x] += std::abs((1 - f) * src[xa] + f * src[xb] - c[x]);
-        }
-      }
-    } else {
-      const double s = -d * ratio * v.dr;
-      const int i0 = static_cast<int>(std::floor(s));
-      const float f = static_cast<float>(s - i0);
-      for (int y = 0; y < h; ++y) {
-        const float* ra = v.image + static_cast<std::size_t>(std::clamp(y + i0, 0, h - 1)) * w;
-        const float* rb = v.image + static_cast<std::size_t>(std::clamp(y + i0 + 1, 0, h - 1)) * w;
-        const float* c = centre.data() + static_cast<std::size_t>(y) * w;
-        float* o = out + static_cast<std::size_t>(y) * w;
-        for (int x = 0; x < w; ++x) o[x] += std::abs((1 - f) * ra[x] + f * rb[x] - c[x]);
-      }
+  auto grey = [&](int x, int y) {
+    const std::size_t i = static_cast<std::size_t>(y) * w + x;
+    return 0.299f * rgb[i] + 0.587f * rgb[n + i] + 0.114f * rgb[2 * n + i];
+  };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int xa = std::max(0, x - 1), xb = std::min(w - 1, x + 1);
+      const int ya = std::max(0, y - 1), yb = std::min(h - 1, y + 1);
+      const float gx = (grey(xb, y) - grey(xa, y)) / static_cast<float>(std::max(1, xb - xa));
+      const float gy = (grey(x, yb) - grey(x, ya)) / static_cast<float>(std::max(1, yb - ya));
+      out[static_cast<std::size_t>(y) * w + x] = static_cast<float>(ux * gx + uy * gy);
     }
-  }
-  const float inv = 1.0f / static_cast<float>(std::max<std::size_t>(1, views.size()));
-  for (std::size_t i = 0; i < n; ++i) out[i] *= inv;
 }
 
-// Median of `values` weighted by `weights` (the value where the running weight passes half).
+// The matching input at one resolution: the centre's colour and directional gradients, and the
+// views matched against it.
+struct Level {
+  int w = 0, h = 0;
+  double scale = 1;  // this level's pixels per full-resolution pixel
+  double row_ratio = 1;
+  Image centre;  // R, G, B planes
+  std::vector<Image> centre_grad;
+  std::vector<MatchView> views;
+  int half_count[4] = {0, 0, 0, 0};  // left, right, up, down
+};
+
+Level make_level(const LightField& lf, const std::vector<std::pair<int, int>>& offsets, double row_ratio,
+                 int factor) {
+  Level L;
+  L.w = lf.width() / factor;
+  L.h = lf.height() / factor;
+  L.scale = 1.0 / factor;
+  L.row_ratio = row_ratio;
+  const std::size_t n = static_cast<std::size_t>(L.w) * L.h;
+  const int c0 = lf.cols() / 2, r0 = lf.rows() / 2;
+  L.centre = colour_planes(lf, r0 * lf.cols() + c0, factor);
+  std::vector<std::pair<int, int>> dirs;
+  for (auto [dc, dr] : offsets) {
+    const int g = std::gcd(std::abs(dc), std::abs(dr));
+    int a = dc / g, b = dr / g;
+    if (a < 0 || (a == 0 && b < 0)) a = -a, b = -b;
+    const double ux = a, uy = b * row_ratio, len = std::hypot(ux, uy);
+    int k = 0;
+    while (k < static_cast<int>(dirs.size()) && dirs[static_cast<std::size_t>(k)] != std::pair{a, b}) ++k;
+    if (k == static_cast<int>(dirs.size())) {
+      dirs.emplace_back(a, b);
+      L.centre_grad.emplace_back(n);
+      directional_gradient(L.centre.data(), L.w, L.h, ux / len, uy / len, L.centre_grad.back().data());
+    }
+    MatchView v{dc, dr, k, colour_planes(lf, (r0 + dr) * lf.cols() + c0 + dc, factor)};
+    v.planes.resize(4 * n);
+    directional_gradient(v.planes.data(), L.w, L.h, ux / len, uy / len, v.planes.data() + 3 * n);
+    if (dc != 0) ++L.half_count[dc < 0 ? 0 : 1];
+    if (dr != 0) ++L.half_count[dr < 0 ? 2 : 3];
+    L.views.push_back(std::move(v));
+  }
+  return L;
+}
+
+// Median of the values weighted by the weights (the value where the running weight passes half).
 float weighted_median(std::vector<std::pair<float, float>>& vw) {
   std::sort(vw.begin(), vw.end());
   double total = 0;
@@ -164,6 +241,225 @@ float weighted_median(std::vector<std::pair<float, float>>& vw) {
     if (run >= total / 2) return p.first;
   }
   return vw.back().first;
+}
+
+}  // namespace
+
+namespace {
+
+struct Params {
+  float alpha, tau_c, tau_g, margin;
+  int gf_radius;
+  float gf_eps, p1, p2, p2_edge;
+  float vis_tol;
+};
+
+// One label range matched at one level: the cost volume, its guided aggregation, semi-global
+// smoothing and the winner with its sub-label refinement. `visibility`, when given, holds per
+// view the largest disparity a first estimate puts at each of the view's pixels. The result is
+// in full-resolution disparity units, at the level's size.
+Image match(const Level& L, double dmin, double step, int labels, const Params& P,
+            const std::vector<Image>* visibility, int threads, const std::string& stage,
+            const std::function<void(const std::string&, int, int)>& progress) {
+  const int w = L.w, h = L.h;
+  const std::size_t n = static_cast<std::size_t>(w) * h, nl = static_cast<std::size_t>(labels);
+  const Image& centre = L.centre;
+  const ColourGuidedFilter gf(centre.data(), centre.data() + n, centre.data() + 2 * n, w, h, P.gf_radius,
+                              P.gf_eps);
+  int max_dc = 0;
+  for (const MatchView& v : L.views) max_dc = std::max(max_dc, std::abs(v.dc));
+  const double dmax = dmin + (labels - 1) * step;
+  const int pad =
+      static_cast<int>(std::ceil(std::max(std::abs(dmin), std::abs(dmax)) * L.scale * max_dc)) + 2;
+  const int nv = static_cast<int>(L.views.size());
+
+  // The cost volume, a pixel's labels contiguous (the aggregation walks pixels).
+  std::vector<float> volume(n * nl);
+  struct Scratch {
+    std::vector<float> rows[4], acc[7], cost, slice;
+    ColourGuidedFilter::Scratch gs;
+  };
+  std::vector<std::unique_ptr<Scratch>> pool;
+  std::mutex pool_mutex;
+  auto slice = [&](int l) {
+    std::unique_ptr<Scratch> s;
+    {
+      std::lock_guard lock(pool_mutex);
+      if (!pool.empty()) {
+        s = std::move(pool.back());
+        pool.pop_back();
+      }
+    }
+    if (!s) s = std::make_unique<Scratch>();
+    const double d = dmin + l * step;
+    for (auto& r : s->rows) r.assign(static_cast<std::size_t>(w + 2 * pad), 0.0f);
+    for (auto& a : s->acc) a.resize(static_cast<std::size_t>(w));
+    s->cost.resize(static_cast<std::size_t>(w));
+    s->slice.resize(n);
+    const float fd = static_cast<float>(d);
+    for (int y = 0; y < h; ++y) {
+      for (auto& a : s->acc) std::fill(a.begin(), a.end(), 0.0f);
+      const std::size_t yo = static_cast<std::size_t>(y) * w;
+      for (int vi = 0; vi < nv; ++vi) {
+        const MatchView& v = L.views[static_cast<std::size_t>(vi)];
+        const double sx = -d * L.scale * v.dc, sy = -d * L.scale * L.row_ratio * v.dr;
+        const int x0 = static_cast<int>(std::floor(sx)), y0 = static_cast<int>(std::floor(sy));
+        const float fx = static_cast<float>(sx - x0), fy = static_cast<float>(sy - y0);
+        const std::size_t ya = static_cast<std::size_t>(std::clamp(y + y0, 0, h - 1)) * w;
+        const std::size_t yb = static_cast<std::size_t>(std::clamp(y + y0 + 1, 0, h - 1)) * w;
+        for (int c = 0; c < 4; ++c) {
+          const float* pa = v.planes.data() + c * n + ya;
+          const float* pb = v.planes.data() + c * n + yb;
+          float* t = s->rows[c].data() + pad;
+          if (fy == 0.0f)
+            std::copy(pa, pa + w, t);
+          else
+            for (int x = 0; x < w; ++x) t[x] = pa[x] + fy * (pb[x] - pa[x]);
+          for (int k = 1; k <= pad; ++k) t[-k] = t[0], t[w - 1 + k] = t[w - 1];
+        }
+        const float* tr = s->rows[0].data() + pad + x0;
+        const float* tg = s->rows[1].data() + pad + x0;
+        const float* tb = s->rows[2].data() + pad + x0;
+        const float* td = s->rows[3].data() + pad + x0;
+        const float* cr = centre.data() + yo;
+        const float* cg = centre.data() + n + yo;
+        const float* cb = centre.data() + 2 * n + yo;
+        const float* cd = L.centre_grad[static_cast<std::size_t>(v.direction)].data() + yo;
+        float* cost = s->cost.data();
+        const float alpha = P.alpha, tau_c = P.tau_c, tau_g = P.tau_g;
+        for (int x = 0; x < w; ++x) {
+          const float r = tr[x] + fx * (tr[x + 1] - tr[x]);
+          const float g = tg[x] + fx * (tg[x + 1] - tg[x]);
+          const float b = tb[x] + fx * (tb[x + 1] - tb[x]);
+          const float gd = td[x] + fx * (td[x + 1] - td[x]);
+          const float cc =
+              std::min((std::abs(r - cr[x]) + std::abs(g - cg[x]) + std::abs(b - cb[x])) * (1.0f / 3), tau_c);
+          const float cgd = std::min(std::abs(gd - cd[x]), tau_g);
+          cost[x] = (1 - alpha) * cc + alpha * cgd;
+        }
+        float* all = s->acc[0].data();
+        for (int x = 0; x < w; ++x) all[x] += cost[x];
+        if (v.dc != 0) {
+          float* hz = s->acc[v.dc < 0 ? 1 : 2].data();
+          for (int x = 0; x < w; ++x) hz[x] += cost[x];
+        }
+        if (v.dr != 0) {
+          float* vt = s->acc[v.dr < 0 ? 3 : 4].data();
+          for (int x = 0; x < w; ++x) vt[x] += cost[x];
+        }
+        if (visibility) {
+          // Seen from this view unless the first estimate puts something nearer where it looks.
+          const int xz = static_cast<int>(std::lround(sx)), yz = static_cast<int>(std::lround(sy));
+          const float* z = (*visibility)[static_cast<std::size_t>(vi)].data() +
+                           static_cast<std::size_t>(std::clamp(y + yz, 0, h - 1)) * w;
+          float* vs = s->acc[5].data();
+          float* vc = s->acc[6].data();
+          const int lo = std::clamp(-xz, 0, w), hi = std::clamp(w - xz, 0, w);
+          for (int x = 0; x < w; ++x) {
+            const float zz = z[std::clamp(x + xz, 0, w - 1)];
+            const float seen = x >= lo && x < hi && fd >= zz - P.vis_tol ? 1.0f : 0.0f;
+            vs[x] += seen * cost[x];
+            vc[x] += seen;
+          }
+        }
+      }
+      // Occlusion: a point hidden from one side of the views is seen from the other. With a first
+      // estimate, the cost is the mean over the views that see the point (when at least a
+      // quarter do). Otherwise it is the mean over all views, unless one half (left, right,
+      // upper, lower) matches clearly better (by more than the margin): then the point is taken
+      // to be occluded in the rest.
+      float* out = s->slice.data() + yo;
+      const float inv_all = 1.0f / static_cast<float>(nv);
+      const float min_seen = 0.25f * static_cast<float>(nv);
+      for (int x = 0; x < w; ++x) {
+        float best = std::numeric_limits<float>::infinity();
+        for (int k = 0; k < 4; ++k)
+          if (L.half_count[k] > 0)
+            best = std::min(best,
+                            s->acc[static_cast<std::size_t>(k + 1)][x] / static_cast<float>(L.half_count[k]));
+        out[x] = std::min(s->acc[0][x] * inv_all, best + P.margin);
+        if (visibility && s->acc[6][x] >= min_seen) out[x] = s->acc[5][x] / s->acc[6][x];
+      }
+    }
+    gf.apply(s->slice.data(), s->gs);
+    for (std::size_t i = 0; i < n; ++i) volume[i * nl + static_cast<std::size_t>(l)] = s->slice[i];
+    std::lock_guard lock(pool_mutex);
+    pool.push_back(std::move(s));
+  };
+  detail::parallel_for(labels, threads, slice, [&](int done, int total) {
+    if (progress) progress(stage, done, total);
+  });
+  pool.clear();
+
+  // Semi-global aggregation (Hirschmüller, PAMI 2008) along 8 directions: each path adds P1 for
+  // a one-label step and P2 for a larger jump, P2 lowered across colour edges. The paths of one
+  // direction are independent lines; directions are summed in a fixed order.
+  std::vector<float> total(n * nl, 0.0f);
+  const int path_dirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
+  for (const auto& pd : path_dirs) {
+    const int dx = pd[0], dy = pd[1];
+    std::vector<std::pair<int, int>> starts;
+    auto consider = [&](int x, int y) {
+      const int px = x - dx, py = y - dy;
+      if (px < 0 || py < 0 || px >= w || py >= h) starts.emplace_back(x, y);
+    };
+    for (int x = 0; x < w; ++x) {
+      consider(x, 0);
+      if (h > 1) consider(x, h - 1);
+    }
+    for (int y = 1; y + 1 < h; ++y) {
+      consider(0, y);
+      if (w > 1) consider(w - 1, y);
+    }
+    std::sort(starts.begin(), starts.end());
+    starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
+    detail::parallel_for(static_cast<int>(starts.size()), threads, [&](int li) {
+      int x = starts[static_cast<std::size_t>(li)].first, y = starts[static_cast<std::size_t>(li)].second;
+      std::vector<float> prev(nl), cur(nl);
+      std::size_t p = static_cast<std::size_t>(y) * w + x;
+      std::copy_n(volume.data() + p * nl, nl, prev.data());
+      for (std::size_t l = 0; l < nl; ++l) total[p * nl + l] += prev[l];
+      for (;;) {
+        const int nx = x + dx, ny = y + dy;
+        if (nx < 0 || ny < 0 || nx >= w || ny >= h) break;
+        const std::size_t q = static_cast<std::size_t>(ny) * w + nx;
+        const float edge = (std::abs(centre[q] - centre[p]) + std::abs(centre[n + q] - centre[n + p]) +
+                            std::abs(centre[2 * n + q] - centre[2 * n + p])) *
+                           (1.0f / 3);
+        const float pen2 = std::max(P.p1, edge > P.p2_edge ? P.p2 * 0.25f : P.p2);
+        float mprev = prev[0];
+        for (std::size_t l = 1; l < nl; ++l) mprev = std::min(mprev, prev[l]);
+        const float* c = volume.data() + q * nl;
+        float* t = total.data() + q * nl;
+        for (std::size_t l = 0; l < nl; ++l) {
+          float m = std::min(prev[l], mprev + pen2);
+          if (l > 0) m = std::min(m, prev[l - 1] + P.p1);
+          if (l + 1 < nl) m = std::min(m, prev[l + 1] + P.p1);
+          cur[l] = c[l] + m - mprev;
+          t[l] += cur[l];
+        }
+        std::swap(prev, cur);
+        x = nx, y = ny, p = q;
+      }
+    });
+  }
+  volume = {};
+
+  Image out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* t = total.data() + i * nl;
+    std::size_t b = 0;
+    for (std::size_t l = 1; l < nl; ++l)
+      if (t[l] < t[b]) b = l;
+    double l = static_cast<double>(b);
+    // The parabola through the best label and its neighbours: its vertex, within half a label.
+    if (b > 0 && b + 1 < nl) {
+      const double den = t[b - 1] - 2.0 * t[b] + t[b + 1];
+      if (den > 1e-12) l += std::clamp(0.5 * (t[b - 1] - t[b + 1]) / den, -0.5, 0.5);
+    }
+    out[i] = static_cast<float>(dmin + l * step);
+  }
+  return out;
 }
 
 }  // namespace
@@ -187,16 +483,40 @@ DisparityMap estimate_disparity(const LightField& lf, const DepthEstimateOptions
   const int w = lf.width(), h = lf.height();
   const int cols = lf.cols(), rows = lf.rows();
   const int c0 = cols / 2, r0 = rows / 2;
-  const int centre_view = r0 * cols + c0;
   if (cols * rows < 2)
     throw Error(ErrorKind::data, codes::depth_estimate, "", "one view: nothing to compare it with");
 
-  // Memory, before any is spent: the cross's grey views, and per thread the four half-arm costs,
-  // two slices, the best-label records and the guided filter's scratch (about 16 maps).
-  const int threads = detail::thread_count(o.threads, labels);
+  Params P{kGradientWeight, kColourTruncation, kGradientTruncation, kOcclusionMargin, kGuidedRadius,
+           kGuidedEps,      kPenaltyStep,      kPenaltyJump,        kPenaltyEdge,     kVisibilityTolerance};
   {
-    const double maps = (cols + rows + 4) + 16.0 * threads;
-    const double bytes = maps * static_cast<double>(w) * h * sizeof(float);
+    // The gradient truncation follows the scene's contrast (a strongly textured scene needs a
+    // larger one than a natural photograph).
+    Image c = colour_planes(lf, r0 * cols + c0, 1), gx(static_cast<std::size_t>(w) * h);
+    directional_gradient(c.data(), w, h, 1, 0, gx.data());
+    for (float& v : gx) v = std::abs(v);
+    auto q = gx.begin() + static_cast<std::ptrdiff_t>(0.75 * static_cast<double>(gx.size() - 1));
+    std::nth_element(gx.begin(), q, gx.end());
+    P.tau_g = std::max(kGradientTruncation, *q);
+  }
+  const int med_r = kMedianRadius;
+  const float med_sigma = kMedianSigma;
+
+  std::vector<std::pair<int, int>> offsets;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      const int dc = c - c0, dr = r - r0;
+      if (dc == 0 && dr == 0) continue;
+      if (dc == 0 || dr == 0) offsets.emplace_back(dc, dr);
+    }
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  const int threads = detail::thread_count(o.threads, labels);
+  const double nv = static_cast<double>(offsets.size());
+  // Memory, before any is spent: per view four planes and a visibility map, the centre's
+  // planes, the cost volume and its aggregate (a float per pixel and label each), and per thread
+  // the slice's scratch (about 24 maps).
+  {
+    const double maps = 5.0 * nv + 16 + 24.0 * threads + 2.0 * labels;
+    const double bytes = maps * static_cast<double>(n) * sizeof(float);
     const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
     if (pages > 0 && page > 0 && bytes > static_cast<double>(pages) * static_cast<double>(page))
       throw Error(ErrorKind::data, codes::limit, "",
@@ -204,143 +524,90 @@ DisparityMap estimate_disparity(const LightField& lf, const DepthEstimateOptions
                       std::to_string(static_cast<long long>(bytes / (1 << 20))) +
                       " MiB, more than this machine's memory (fewer --threads need less)");
   }
-  // The cross: the centre row and the centre column, split into four half-arms.
-  Image centre = grey_view(lf, centre_view);
-  std::vector<Image> images;
-  images.reserve(static_cast<std::size_t>(cols + rows));
-  std::vector<ArmView> arms[4];  // left, right, up, down
-  for (int c = 0; c < cols; ++c)
-    if (c != c0) {
-      images.push_back(grey_view(lf, r0 * cols + c));
-      arms[c < c0 ? 0 : 1].push_back({images.back().data(), c - c0, 0});
-    }
-  for (int r = 0; r < rows; ++r)
-    if (r != r0) {
-      images.push_back(grey_view(lf, r * cols + c0));
-      arms[r < r0 ? 2 : 3].push_back({images.back().data(), 0, r - r0});
-    }
-  const std::size_t n = static_cast<std::size_t>(w) * h;
-  const GuidedFilter gf(centre, w, h, kGuidedRadius, kGuidedEps);
 
-  struct Best {
-    Image cost, before, after;
-    std::vector<int> label;
-  };
-  std::vector<Best> best(static_cast<std::size_t>(threads));
-  std::mutex progress_mutex;
-  int done = 0;
-  auto slice = [&](int l, Image& out, std::vector<Image>& arm_buf, GuidedFilter::Scratch& scratch) {
-    const double d = o.disparity_min + l * o.step;
-    for (int a = 0; a < 4; ++a) {
-      arm_buf[static_cast<std::size_t>(a)].resize(n);
-      if (!arms[a].empty())
-        arm_cost(centre, arms[a], d, dg.row_ratio, w, h, arm_buf[static_cast<std::size_t>(a)].data());
-    }
-    out.resize(n);
-    // Occlusion: a point hidden from one side of the cross is seen from the other. The cost is
-    // the mean over the whole cross, unless the better half of each axis matches clearly better
-    // (by more than kOcclusionMargin): then the point is taken to be occluded in the other half.
-    const bool hv = !arms[0].empty() || !arms[1].empty(), vv = !arms[2].empty() || !arms[3].empty();
-    for (std::size_t i = 0; i < n; ++i) {
-      auto axis = [&](int a, int b, bool& any) {
-        const bool ha = !arms[a].empty(), hb = !arms[b].empty();
-        any = ha || hb;
-        const float ca = arm_buf[static_cast<std::size_t>(a)][i],
-                    cb = arm_buf[static_cast<std::size_t>(b)][i];
-        const float mean = ha && hb ? 0.5f * (ca + cb) : ha ? ca : cb;
-        const float better = ha && hb ? std::min(ca, cb) : mean;
-        return std::pair{mean, better};
-      };
-      bool any_h = false, any_v = false;
-      auto [mh, bh] = axis(0, 1, any_h);
-      auto [mv, bv] = axis(2, 3, any_v);
-      const float k = hv && vv ? 0.5f : 1.0f;
-      const float all = k * ((any_h ? mh : 0) + (any_v ? mv : 0));
-      const float halves = k * ((any_h ? bh : 0) + (any_v ? bv : 0));
-      out[i] = std::min(all, halves + kOcclusionMargin);
-    }
-    gf.apply(centre, out, scratch);
-  };
-  auto worker = [&](int t) {
-    const int lo = labels * t / threads, hi = labels * (t + 1) / threads;
-    Best& b = best[static_cast<std::size_t>(t)];
-    b.cost.assign(n, std::numeric_limits<float>::infinity());
-    b.before.assign(n, std::numeric_limits<float>::infinity());
-    b.after.assign(n, std::numeric_limits<float>::infinity());
-    b.label.assign(n, -1);
-    std::vector<Image> arm_buf(4);
-    GuidedFilter::Scratch scratch;
-    Image prev, cur;
-    if (lo > 0) slice(lo - 1, prev, arm_buf, scratch);
-    for (int l = lo; l < hi + (hi < labels ? 1 : 0); ++l) {
-      slice(l, cur, arm_buf, scratch);
-      for (std::size_t i = 0; i < n; ++i) {
-        if (b.label[i] == l - 1) b.after[i] = cur[i];
-        if (l < hi && cur[i] < b.cost[i]) {
-          b.cost[i] = cur[i];
-          b.label[i] = l;
-          b.before[i] = prev.empty() ? std::numeric_limits<float>::infinity() : prev[i];
-          b.after[i] = std::numeric_limits<float>::infinity();
-        }
-      }
-      std::swap(prev, cur);
-      if (o.progress && l < hi) {
-        std::lock_guard lock(progress_mutex);
-        o.progress("cost", ++done, labels);
-      }
-    }
-  };
+  double lo = o.disparity_min, hi = o.disparity_max;
+  std::vector<Image> visibility;
   {
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-    worker(0);
-    for (auto& t : pool) t.join();
+    // First pass, at half resolution and twice the step: the range the scene occupies and what
+    // occludes what.
+    const int factor = w >= 64 && h >= 64 ? 2 : 1;
+    const double coarse_step = 2 * o.step;
+    const int coarse_labels = static_cast<int>(std::floor((hi - lo) / coarse_step + 1e-9)) + 1;
+    Image first;
+    int fw = 0, fh = 0;
+    {
+      Level coarse = make_level(lf, offsets, dg.row_ratio, factor);
+      fw = coarse.w;
+      fh = coarse.h;
+      Params pc = P;
+      pc.gf_radius = std::max(1, P.gf_radius / factor);
+      first = match(coarse, lo, coarse_step, std::max(2, coarse_labels), pc, nullptr, threads, "first pass",
+                    o.progress);
+    }
+    {
+      Image sorted = first;
+      std::sort(sorted.begin(), sorted.end());
+      const double q_lo = sorted[static_cast<std::size_t>(0.001 * static_cast<double>(sorted.size() - 1))];
+      const double q_hi = sorted[static_cast<std::size_t>(0.999 * static_cast<double>(sorted.size() - 1))];
+      const double margin_d = kRangePadding;
+      lo = std::max(o.disparity_min, q_lo - margin_d);
+      hi = std::min(o.disparity_max, q_hi + margin_d);
+      if (hi - lo < 2 * o.step)
+        lo = std::max(o.disparity_min, lo - o.step), hi = std::min(o.disparity_max, hi + o.step);
+    }
+    // Per view, the nearest disparity the first estimate projects onto each pixel.
+    visibility.assign(offsets.size(), Image(n, -std::numeric_limits<float>::infinity()));
+    detail::parallel_for(static_cast<int>(offsets.size()), threads, [&](int vi) {
+      const auto [dc, dr] = offsets[static_cast<std::size_t>(vi)];
+      Image& z = visibility[static_cast<std::size_t>(vi)];
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const float d = first[static_cast<std::size_t>(std::min(y / factor, fh - 1)) * fw +
+                                std::min(x / factor, fw - 1)];
+          const long tx = std::lround(x - d * dc), ty = std::lround(y - d * dg.row_ratio * dr);
+          if (tx < 0 || ty < 0 || tx >= w || ty >= h) continue;
+          float& t = z[static_cast<std::size_t>(ty) * w + static_cast<std::size_t>(tx)];
+          t = std::max(t, d);
+        }
+    });
   }
+  const int fine_labels = std::max(2, static_cast<int>(std::floor((hi - lo) / o.step + 1e-9)) + 1);
+  Level full = make_level(lf, offsets, dg.row_ratio, 1);
   DisparityMap out;
   out.width = w;
   out.height = h;
-  out.values.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Best* b = &best[0];
-    for (const Best& c : best)
-      if (c.cost[i] < b->cost[i]) b = &c;
-    double l = b->label[i];
-    const double c0v = b->before[i], c1 = b->cost[i], c2 = b->after[i];
-    // The parabola through the best label and its neighbours: its vertex, within half a label.
-    if (std::isfinite(c0v) && std::isfinite(c2)) {
-      const double den = c0v - 2 * c1 + c2;
-      if (den > 1e-12) l += std::clamp(0.5 * (c0v - c2) / den, -0.5, 0.5);
-    }
-    out.values[i] = static_cast<float>(o.disparity_min + l * o.step);
-  }
+  out.values = match(full, lo, o.step, fine_labels, P, &visibility, threads, "cost", o.progress);
+  visibility = {};
+  const Image& centre = full.centre;
 
-  // Edge-aware smoothing: a weighted median over a window, weights from the centre view's grey
-  // differences, keeps depth edges on colour edges and removes isolated wrong labels.
-  {
-    const int r = kMedianRadius;
-    const float sigma = kMedianSigma;
+  // Edge-aware smoothing: a weighted median over a window, weights from the centre view's
+  // colour differences, keeps depth edges on colour edges and removes isolated wrong labels.
+  if (med_r > 0) {
+    const int r = med_r;
+    const float sigma = med_sigma;
     Image smoothed(n);
-    std::mutex pm;
-    int rows_done = 0;
-    detail::parallel_for(h, o.threads, [&](int y) {
-      std::vector<std::pair<float, float>> vw;
-      vw.reserve(static_cast<std::size_t>((2 * r + 1) * (2 * r + 1)));
-      for (int x = 0; x < w; ++x) {
-        vw.clear();
-        const float g = centre[static_cast<std::size_t>(y) * w + x];
-        for (int yy = std::max(0, y - r); yy <= std::min(h - 1, y + r); ++yy)
-          for (int xx = std::max(0, x - r); xx <= std::min(w - 1, x + r); ++xx) {
-            const std::size_t j = static_cast<std::size_t>(yy) * w + xx;
-            const float dgrey = centre[j] - g;
-            vw.emplace_back(out.values[j], std::exp(-dgrey * dgrey / (2 * sigma * sigma)));
+    detail::parallel_for(
+        h, o.threads,
+        [&](int y) {
+          std::vector<std::pair<float, float>> vw;
+          vw.reserve(static_cast<std::size_t>((2 * r + 1) * (2 * r + 1)));
+          for (int x = 0; x < w; ++x) {
+            vw.clear();
+            const std::size_t i = static_cast<std::size_t>(y) * w + x;
+            for (int yy = std::max(0, y - r); yy <= std::min(h - 1, y + r); ++yy)
+              for (int xx = std::max(0, x - r); xx <= std::min(w - 1, x + r); ++xx) {
+                const std::size_t j = static_cast<std::size_t>(yy) * w + xx;
+                const float dc = (std::abs(centre[j] - centre[i]) + std::abs(centre[n + j] - centre[n + i]) +
+                                  std::abs(centre[2 * n + j] - centre[2 * n + i])) *
+                                 (1.0f / 3);
+                vw.emplace_back(out.values[j], std::exp(-dc * dc / (2 * sigma * sigma)));
+              }
+            smoothed[i] = weighted_median(vw);
           }
-        smoothed[static_cast<std::size_t>(y) * w + x] = weighted_median(vw);
-      }
-      if (o.progress) {
-        std::lock_guard lock(pm);
-        o.progress("smooth", ++rows_done, h);
-      }
-    });
+        },
+        [&](int done, int total_rows) {
+          if (o.progress) o.progress("smooth", done, total_rows);
+        });
     out.values.swap(smoothed);
   }
   return out;

@@ -346,6 +346,14 @@ TEST(Depth, EstimateOnASyntheticLightFieldIsNearTheTruth) {
     }
   ASSERT_GT(count, 1000);
   EXPECT_GT(static_cast<double>(near) / count, 0.9) << near << " of " << count;
+  // The estimate does not depend on how many threads compute it.
+  for (const char* t : {"1", "3"}) {
+    r = lftest::lsfield("depth " + lftest::quote((tmp / "s.lsf").string()) + " --threads " + t + " -o " +
+                        lftest::quote((tmp / "t.pfm").string()));
+    ASSERT_EQ(r.rc, 0) << r.output;
+    int tw = 0, th = 0;
+    EXPECT_EQ(read_pfm_by_hand(tmp / "t.pfm", tw, th), est) << t << " threads";
+  }
   // Per-view depth into a pack: every view gets some.
   r = lftest::lsfield("depth " + lftest::quote((tmp / "s.lsf").string()) + " -o " +
                       lftest::quote((tmp / "e.lsf").string()));
@@ -400,7 +408,8 @@ TEST(Depth, HciScoresAgainstTheGroundTruth) {
     }
   const double badpix = 100 * bad / n, mse100 = 100 * se / n;
   std::printf("HCI antinous: BadPix(0.07) %.2f %%, MSE x 100 %.3f\n", badpix, mse100);
-  // The plain cost volume of the issue scores 36.6 % and 66.8.
-  EXPECT_LT(badpix, 25.0);
-  EXPECT_LT(mse100, 40.0);
+  // The plain cost volume over the cross scores 36.6 % and 66.8; the estimate 4.86 % and 2.54
+  // (docs/depth.md), under the benchmark's goal of 10 % and 3.
+  EXPECT_LT(badpix, 6.5);
+  EXPECT_LT(mse100, 3.0);
 }

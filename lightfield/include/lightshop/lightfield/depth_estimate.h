@@ -1,7 +1,9 @@
 #pragma once
-// Depth from a two-plane light field's own views (docs/depth.md): a cost volume over the views
-// of the centre cross, guided aggregation, winner-take-all with sub-label refinement, and
-// edge-aware smoothing. CPU, std::thread.
+// Depth from a two-plane light field's own views (docs/depth.md): a colour and gradient cost
+// over the views of the centre cross, occlusion-aware (half-arms, then the views a first
+// half-resolution pass says see the point), guided aggregation, semi-global smoothing,
+// winner-take-all with sub-label refinement, and an edge-aware weighted median. CPU, std::thread;
+// the result does not depend on the thread count.
 
 #include <functional>
 #include <string>
@@ -13,11 +15,11 @@ namespace lightshop::lightfield {
 
 struct DepthEstimateOptions {
   // Disparity range searched, pixels per column step (depth.h): the HCI benchmark's scenes lie
-  // within -4..4.
+  // within -4..4. The first pass narrows it to what the scene occupies.
   double disparity_min = -4, disparity_max = 4;
-  double step = 0.05;  // between labels; the parabola through the best three refines it
-  int threads = 0;     // 0: every core
-  // (stage, done, total), serialised; stages "cost" and "smooth".
+  double step = 0.1;  // between labels; the parabola through the best three refines it
+  int threads = 0;    // 0: every core
+  // (stage, done, total), serialised; stages "first pass", "cost" and "smooth".
   std::function<void(const std::string&, int, int)> progress;
 };
 
