@@ -555,13 +555,18 @@ DisparityMap estimate_disparity(const LightField& lf, const DepthEstimateOptions
       if (hi - lo < 2 * o.step)
         lo = std::max(o.disparity_min, lo - o.step), hi = std::min(o.disparity_max, hi + o.step);
     }
-    // Per view, the nearest disparity the first estimate projects onto each pixel.
+    // Per view, the nearest disparity the first estimate projects onto each pixel. A transparent
+    // centre pixel (alpha 0) holds nothing: its first-pass disparity is a guess and occludes
+    // nothing.
+    const std::uint8_t* centre_rgba =
+        lf.rgba8().data() + static_cast<std::size_t>(r0 * cols + c0) * static_cast<std::size_t>(w) * h * 4;
     visibility.assign(offsets.size(), Image(n, -std::numeric_limits<float>::infinity()));
     detail::parallel_for(static_cast<int>(offsets.size()), threads, [&](int vi) {
       const auto [dc, dr] = offsets[static_cast<std::size_t>(vi)];
       Image& z = visibility[static_cast<std::size_t>(vi)];
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
+          if (centre_rgba[4 * (static_cast<std::size_t>(y) * w + x) + 3] == 0) continue;
           const float d = first[static_cast<std::size_t>(std::min(y / factor, fh - 1)) * fw +
                                 std::min(x / factor, fw - 1)];
           const long tx = std::lround(x - d * dc), ty = std::lround(y - d * dg.row_ratio * dr);
