@@ -19,6 +19,7 @@
 #include "lightshop/input/progress.h"
 #include "lightshop/lightfield/depth.h"
 #include "lightshop/lightfield/depth_estimate.h"
+#include "lightshop/compiler/vocabulary.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/import.h"
 #include "lightshop/lightfield/io.h"
@@ -32,6 +33,61 @@ namespace lf = lightshop::lightfield;
 namespace {
 
 bool g_quiet = false;  // -q: no progress and no `wrote FILE`
+
+// The help, laid out as lsc's and lsrender's are; the parser (CLI11) below takes the same options.
+constexpr const char* kUsage =
+    "usage: lsfield info PATH [--json] [--format F]\n"
+    "       lsfield import stanford|hci|quilt|grid SRC -o OUT [options]\n"
+    "       lsfield import rgbd PHOTO -o OUT [--depth D] [--views CxR] [options]\n"
+    "       lsfield pack SRC -o OUT.lsf [--encoding E] [--format F] [--fast]\n"
+    "       lsfield export quilt SRC -o OUT.png [--grid CxR] [--format F]\n"
+    "       lsfield synth NAME -o OUT [--views CxR] [--size WxH] [options] | synth --list\n"
+    "       lsfield warp sphere -o OUT [--ior N] [--radius R] [--center X,Y,Z] [--coverage K] [options]\n"
+    "       lsfield depth SRC -o OUT.lsf|OUT|OUT.pfm [--disparity MIN,MAX] [--step S] [--threads N]\n"
+    "\n"
+    "Imports, packs, inspects and synthesises light fields (docs/lightfield-format.md).\n"
+    "\n"
+    "options:\n"
+    "  -o, --output OUT       output folder or .lsf (pack: .lsf; export: an image, the _qs\n"
+    "                         suffix added)\n"
+    "  --json                 info: one JSON document on standard output\n"
+    "  --format F             stanford | hci | quilt | grid: how to read a source without a\n"
+    "                         manifest (info, pack, export)\n"
+    "  --grid CxR             import quilt|grid: the views; export: the quilt's tiles (default:\n"
+    "                         nearest to square)\n"
+    "  --pattern P            import grid: file names, e.g. img_{row:02}_{col:02}.png\n"
+    "  --parameters FILE      import hci: parameters.cfg (default: SRC/parameters.cfg)\n"
+    "  --viewcone DEG         import quilt: view cone in degrees (default 35; quilts LightShop\n"
+    "                         wrote carry their own geometry)\n"
+    "  --depth D              import rgbd: the depth map as its own image (default: the photo's\n"
+    "                         right half, white near)\n"
+    "  --baseline B           import rgbd: width and height of the camera rectangle (default 0.1)\n"
+    "  --fov DEG              import rgbd: the photo's horizontal field of view (default 60)\n"
+    "  --focus F              import rgbd: the zero-parallax distance (default: mid grey's depth)\n"
+    "  --near N, --far F      import rgbd: the depths white and black map to (default 0.75, 1.5)\n"
+    "  --depth-curve C        import rgbd: inverse (grey linear in 1/depth, default) | linear\n"
+    "  --encoding E           .lsf output: rgba8 | bc1 | bc3 | rgba16f | rgba32f\n"
+    "  --fast                 bc1/bc3: range fit, ~8x faster, ~2.6 dB lower PSNR\n"
+    "  --views CxR            synth, import rgbd (default 9x9), warp (default 8x8): the views\n"
+    "  --size WxH             synth, warp: each view's size (default 128x128)\n"
+    "  --parameterization P   synth: two-plane (default) | sphere-plane\n"
+    "  --samples N            synth: samples per pixel side (default 3)\n"
+    "  --list                 synth: list the scenes\n"
+    "  --ior N                warp: index of refraction (default 1.5)\n"
+    "  --radius R             warp: ball radius (default 1)\n"
+    "  --center X,Y,Z         warp: ball centre (default 0,0,0)\n"
+    "  --coverage K           warp: the table's reach in radii: its st plane, through the\n"
+    "                         centre, spans K radii each side, its uv plane 4 radii in front\n"
+    "                         1.6 K (default 1.25; from 1 to 16). Raise it for cameras closer\n"
+    "                         than about 4 radii, which see the ball cut by straight edges\n"
+    "  --disparity MIN,MAX    depth: disparities searched, pixels per view step (default -4,4)\n"
+    "  --step S               depth: spacing of the disparities searched (default 0.05)\n"
+    "  --threads N            depth: worker threads (default: every core)\n"
+    "  -q, --quiet            no progress and no `wrote OUT` line (before or after the command)\n"
+    "  -h, --help             show this help\n"
+    "  --version              show the version\n"
+    "\n"
+    "exit status: 0 success, 1 the light field has errors, 2 usage or I/O error\n";
 
 // Progress goes to stderr only when it is a terminal and the run is not quiet, so logs and tests
 // stay clean (input/progress.h, the reporter lsrender uses too).
@@ -309,10 +365,10 @@ int main(int argc, char** argv) {
   info->add_option("--format", format, "import format for sources without a manifest")
       ->check(CLI::IsMember({"stanford", "hci", "quilt", "grid"}));
 
-  auto* imp = app.add_subcommand("import", "convert a Stanford, HCI, quilt or image-grid source");
-  imp->add_option("FORMAT", format, "stanford | hci | quilt | grid")
+  auto* imp = app.add_subcommand("import", "convert a Stanford, HCI, quilt, image-grid or RGB-D source");
+  imp->add_option("FORMAT", format, "stanford | hci | quilt | grid | rgbd")
       ->required()
-      ->check(CLI::IsMember({"stanford", "hci", "quilt", "grid"}));
+      ->check(CLI::IsMember({"stanford", "hci", "quilt", "grid", "rgbd"}));
   imp->add_option("SRC", src, "source folder or image")->required();
   imp->add_option("-o,--output", out, "output folder or .lsf")->required();
   imp->add_option("--grid", grid, "views as CxR (quilt, grid)");
@@ -321,6 +377,20 @@ int main(int argc, char** argv) {
   imp->add_option("--viewcone", viewcone, "quilt: view cone in degrees (default 35; quilts LightShop wrote carry their own geometry)");
   imp->add_flag("--fast", g_fast_bc, "bc1/bc3: range fit, ~8x faster, ~2.6 dB lower PSNR");
   imp->add_option("--encoding", encoding, ".lsf output: rgba8 | bc1 | bc3 | rgba16f | rgba32f");
+  // rgbd (docs/depth.md, "RGB-D in"); the defaults are RgbdOptions'.
+  const lf::RgbdOptions rgbd_defaults;
+  std::string rgbd_depth, depth_curve;
+  double baseline = rgbd_defaults.baseline, fov = rgbd_defaults.fov_degrees, focus = rgbd_defaults.focus,
+         near_depth = rgbd_defaults.near_depth, far_depth = rgbd_defaults.far_depth;
+  imp->add_option("--depth", rgbd_depth, "rgbd: the depth map as its own image (default: the photo's right half)");
+  imp->add_option("--views", views, "rgbd: CxR views (default 9x9)");
+  imp->add_option("--baseline", baseline, "rgbd: width and height of the camera rectangle (default 0.1)");
+  imp->add_option("--fov", fov, "rgbd: the photo's horizontal field of view, degrees (default 60)");
+  imp->add_option("--focus", focus, "rgbd: distance of the zero-parallax plane (default: the depth of mid grey)");
+  imp->add_option("--near", near_depth, "rgbd: the depth white maps to (default 0.75)");
+  imp->add_option("--far", far_depth, "rgbd: the depth black maps to (default 1.5)");
+  imp->add_option("--depth-curve", depth_curve, "rgbd: inverse (grey linear in 1/depth, default) | linear")
+      ->check(CLI::IsMember({"inverse", "linear"}));
 
   auto* pack = app.add_subcommand("pack", "pack a light field into one .lsf file");
   pack->add_option("SRC", src, "light field")->required();
@@ -375,18 +445,31 @@ int main(int argc, char** argv) {
   warp->add_option("--views", views, "CxR (default 8x8)");
   warp->add_option("--size", size, "WxH (default 128x128)");
   warp->add_option("--encoding", encoding, ".lsf output: rgba16f (default) | rgba32f");
+  double coverage = lf::SphereWarpOptions{}.coverage;
+  warp->add_option("--coverage", coverage, "st half-width in radii (default 1.25)");
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << kUsage;
+    return 0;
+  } catch (const CLI::CallForAllHelp&) {
+    std::cout << kUsage;
+    return 0;
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::string msg = e.what();
-    std::fprintf(stderr, "lsfield: error[%s]: %s\nRun with --help for usage.\n", lf::codes::usage, msg.c_str());
+    // An option no subcommand knows: the closest one the help lists.
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a.size() > 1 && a[0] == '-' && msg.find(a) != std::string::npos) {
+        msg += lightshop::compiler::option_suggestion(a, kUsage);
+        break;
+      }
+    }
+    std::fprintf(stderr, "lsfield: error[%s]: %s\nTry 'lsfield --help' for more information.\n", lf::codes::usage,
+                 msg.c_str());
     return 2;
   }
 
@@ -399,8 +482,24 @@ int main(int argc, char** argv) {
       o.pattern = pattern;
       o.parameters = parameters;
       o.viewcone_degrees = viewcone;
+      if (format == "rgbd") {
+        if (imp->count("--focus") && focus == 0) usage_error("`--focus` must be a positive number");
+        o.rgbd.depth = rgbd_depth;
+        pair_option(views, "--views", o.rgbd.cols, o.rgbd.rows);
+        o.rgbd.baseline = baseline;
+        o.rgbd.fov_degrees = fov;
+        o.rgbd.focus = imp->count("--focus") ? focus : 0;
+        o.rgbd.near_depth = near_depth;
+        o.rgbd.far_depth = far_depth;
+        o.rgbd.linear = depth_curve == "linear";
+        refuse_overwriting(out, rgbd_depth);
+      } else {
+        for (const char* name : {"--depth", "--views", "--baseline", "--fov", "--focus", "--near", "--far", "--depth-curve"})
+          if (imp->count(name)) usage_error(std::string("`") + name + "` applies to `import rgbd` only");
+      }
       o.progress = progress_for("importing");
       lf::Imported r = lf::import_any(format, src, o);
+      for (const std::string& w : r.warnings) std::fprintf(stderr, "%s\n", w.c_str());
       write_output(r.lightfield, out, r.manifest, encoding);
       return 0;
     }
@@ -493,6 +592,7 @@ int main(int argc, char** argv) {
       pair_option(size, "--size", o.width, o.height);
       o.ior = ior;
       o.radius = radius;
+      o.coverage = coverage;
       if (!center.empty()) {
         double c[3];
         if (!parse_vec3(center, c)) usage_error("`--center` must look like x,y,z, found `" + center + "`");

@@ -108,8 +108,10 @@ class Renderer {
   // Loads light fields `ids` as a program load would and says how each is stored: the layouts a
   // program for them must be written for (docs/glsl-interface.md, "Specialisation"). nullopt,
   // with diagnostics, when one cannot be loaded.
+  // `depth`: those of them whose depth the program reads (ProgramInterface::lightfields_depth).
   std::optional<std::map<int, compiler::LightFieldLayout>> prepare_lightfields(const std::vector<int>& ids,
-                                                                               DiagnosticList& diagnostics);
+                                                                               DiagnosticList& diagnostics,
+                                                                               const std::vector<int>& depth = {});
   const std::string& glsl() const { return glsl_; }
   const compiler::ProgramInterface& interface() const { return interface_; }
   // The geometry of each colour light field (not a ray table) the current program samples, by id.
@@ -120,6 +122,9 @@ class Renderer {
   // these. `set_uniform_text` parses `--set` syntax: `0.5`, `true`, `1,2,3` or `[1, 2, 3]`.
   bool set_uniform_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics);
   void set_uniform(const std::string& name, std::vector<double> values);
+  // A host's values (the C API, the Python package), checked as `--set` values are: false with
+  // R0101 or R0102 in `diagnostics`, and nothing set.
+  bool set_uniform_values(const std::string& name, std::vector<double> values, DiagnosticList& diagnostics);
   void clear_uniform_overrides() { overrides_.clear(); }
   // The value `u` (of the current program) is drawn with: its default, the scene's, an override.
   std::vector<double> uniform_value(const compiler::UniformInfo& u) const;
@@ -129,6 +134,10 @@ class Renderer {
   // id). A camera value changes the loaded scene's camera: load_scene() starts afresh. R0104 for
   // an unknown camera, R0105 for an attribute the camera lacks or a value it cannot take.
   bool set_text(const std::string& name, const std::string& value, DiagnosticList& diagnostics);
+  // Every `--set` of a command line at once, in order: each value checked as set_text checks it,
+  // but a camera as a whole only after all of them, so two values that only together make a
+  // camera that makes sense are taken; a camera the program never reads gets a warning.
+  bool set_texts(const std::vector<std::pair<std::string, std::string>>& sets, DiagnosticList& diagnostics);
 
   // `--camera NAME` (after load_program): the camera the program reads becomes the named one
   // (name or id). A program that reads several cameras needs `OLD=NAME`, saying which to replace.
@@ -216,8 +225,12 @@ class Renderer {
   bool compile_for_lightfields(const std::vector<int>& used, DiagnosticList& diagnostics);
   bool finish_program(std::string glsl, compiler::ProgramInterface interface, DiagnosticList& diagnostics);
   bool map_driver_log(const std::string& log, DiagnosticList& diagnostics);
-  bool ensure_lightfields(const std::vector<int>& used, DiagnosticList& diagnostics);
-  void upload(int id, const lightfield::LightField& lf);
+  // Loads and uploads light fields `used` (and the depth textures of those in `depth`, which must
+  // have depth: R0008) and gives each its texture units.
+  bool ensure_lightfields(const std::vector<int>& used, const std::vector<int>& depth, DiagnosticList& diagnostics);
+  void upload(int id, const lightfield::LightField& lf, bool with_depth);
+  void upload_depth(const lightfield::LightField& lf, Texture& texture);
+  void delete_texture(Texture& texture);
   bool use_volume(const lightfield::LightField& lf) const;
   void upload_volume(const lightfield::LightField& lf, Texture& texture, scene::Wrap wrap);
   // The GL internal format for 8-bit colour data, and the bytes to upload (a converted copy for
