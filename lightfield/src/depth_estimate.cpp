@@ -364,21 +364,27 @@ Image match(const Level& L, double dmin, double step, int labels, const Params& 
         }
       }
       // Occlusion: a point hidden from one side of the views is seen from the other. With a first
-      // estimate, the cost is the mean over the views that see the point (when at least a
-      // quarter do). Otherwise it is the mean over all views, unless one half (left, right,
-      // upper, lower) matches clearly better (by more than the margin): then the point is taken
-      // to be occluded in the rest.
+      // estimate, the cost is the mean over the views that see the point when at least a
+      // quarter do, and the mean over all views where fewer do. (Most such labels lie well behind
+      // the first estimate, where the surface hides its own farther points; the half-arm
+      // minimum, the least of five means, would be biased low there and win over the labels
+      // the views do see.) Without one it is the mean over all views, unless one half (left,
+      // right, upper, lower) matches clearly better (by more than the margin): then the point is
+      // taken to be occluded in the rest.
       float* out = s->slice.data() + yo;
       const float inv_all = 1.0f / static_cast<float>(nv);
       const float min_seen = 0.25f * static_cast<float>(nv);
       for (int x = 0; x < w; ++x) {
+        if (visibility) {
+          out[x] = s->acc[6][x] >= min_seen ? s->acc[5][x] / s->acc[6][x] : s->acc[0][x] * inv_all;
+          continue;
+        }
         float best = std::numeric_limits<float>::infinity();
         for (int k = 0; k < 4; ++k)
           if (L.half_count[k] > 0)
             best = std::min(best,
                             s->acc[static_cast<std::size_t>(k + 1)][x] / static_cast<float>(L.half_count[k]));
         out[x] = std::min(s->acc[0][x] * inv_all, best + P.margin);
-        if (visibility && s->acc[6][x] >= min_seen) out[x] = s->acc[5][x] / s->acc[6][x];
       }
     }
     gf.apply(s->slice.data(), s->gs);
