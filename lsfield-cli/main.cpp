@@ -380,7 +380,7 @@ int main(int argc, char** argv) {
   // rgbd (docs/depth.md, "RGB-D in"); the defaults are RgbdOptions'.
   const lf::RgbdOptions rgbd_defaults;
   std::string rgbd_depth, depth_curve;
-  double baseline = rgbd_defaults.baseline, fov = rgbd_defaults.fov_degrees, focus = rgbd_defaults.focus,
+  double baseline = rgbd_defaults.baseline, fov = rgbd_defaults.fov_degrees, focus = 0,
          near_depth = rgbd_defaults.near_depth, far_depth = rgbd_defaults.far_depth;
   imp->add_option("--depth", rgbd_depth, "rgbd: the depth map as its own image (default: the photo's right half)");
   imp->add_option("--views", views, "rgbd: CxR views (default 9x9)");
@@ -389,8 +389,7 @@ int main(int argc, char** argv) {
   imp->add_option("--focus", focus, "rgbd: distance of the zero-parallax plane (default: the depth of mid grey)");
   imp->add_option("--near", near_depth, "rgbd: the depth white maps to (default 0.75)");
   imp->add_option("--far", far_depth, "rgbd: the depth black maps to (default 1.5)");
-  imp->add_option("--depth-curve", depth_curve, "rgbd: inverse (grey linear in 1/depth, default) | linear")
-      ->check(CLI::IsMember({"inverse", "linear"}));
+  imp->add_option("--depth-curve", depth_curve, "rgbd: inverse (grey linear in 1/depth, default) | linear");
 
   auto* pack = app.add_subcommand("pack", "pack a light field into one .lsf file");
   pack->add_option("SRC", src, "light field")->required();
@@ -483,15 +482,14 @@ int main(int argc, char** argv) {
       o.parameters = parameters;
       o.viewcone_degrees = viewcone;
       if (format == "rgbd") {
-        if (imp->count("--focus") && focus == 0) usage_error("`--focus` must be a positive number");
         o.rgbd.depth = rgbd_depth;
         pair_option(views, "--views", o.rgbd.cols, o.rgbd.rows);
         o.rgbd.baseline = baseline;
         o.rgbd.fov_degrees = fov;
-        o.rgbd.focus = imp->count("--focus") ? focus : 0;
+        if (imp->count("--focus")) o.rgbd.focus = focus;
         o.rgbd.near_depth = near_depth;
         o.rgbd.far_depth = far_depth;
-        o.rgbd.linear = depth_curve == "linear";
+        if (!depth_curve.empty()) o.rgbd.linear = lf::rgbd_depth_curve_linear(depth_curve);
         refuse_overwriting(out, rgbd_depth);
       } else {
         for (const char* name : {"--depth", "--views", "--baseline", "--fov", "--focus", "--near", "--far", "--depth-curve"})

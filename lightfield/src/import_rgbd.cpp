@@ -37,7 +37,7 @@ void check_options(const fs::path& src, const RgbdOptions& o) {
                    ", far " + num(o.far_depth) + ")");
   if (!(o.fov_degrees > 0 && o.fov_degrees < 180))
     usage(src, "the field of view must lie between 0 and 180 degrees");
-  if (!(o.focus == 0 || positive(o.focus))) usage(src, "the focus distance must be a positive number");
+  if (o.focus && !positive(*o.focus)) usage(src, "the focus distance must be a positive number");
   if (!std::isfinite(o.baseline) || o.baseline < 0 || ((o.cols > 1 || o.rows > 1) && !(o.baseline > 0)))
     usage(src, "the baseline must be a positive number (it may be 0 for a single view only)");
 }
@@ -83,6 +83,13 @@ std::vector<float> read_grey(const fs::path& path, int x0, int w, int h, int fil
 }
 
 }  // namespace
+
+bool rgbd_depth_curve_linear(const std::string& name) {
+  if (name == "inverse") return false;
+  if (name == "linear") return true;
+  throw Error(ErrorKind::io, codes::usage, "",
+              "the depth curve is `inverse` or `linear`, not `" + name + "`");
+}
 
 Imported import_rgbd(const fs::path& src, const ImportOptions& options) {
   const RgbdOptions& o = options.rgbd;
@@ -147,7 +154,7 @@ Imported import_rgbd(const fs::path& src, const ImportOptions& options) {
     return o.linear ? o.far_depth + g * (o.near_depth - o.far_depth)
                     : 1 / (inv_far + g * (inv_near - inv_far));
   };
-  const double focus = o.focus > 0 ? o.focus : depth_of(0.5);
+  const double focus = o.focus ? *o.focus : depth_of(0.5);
   Geometry g;
   g.cols = o.cols;
   g.rows = o.rows;

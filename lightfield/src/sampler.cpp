@@ -113,7 +113,11 @@ void sample_two_plane(const LightField& lf, const Ray& ray, Sampling sampling, W
   });
 }
 
-void sample_sphere(const LightField& lf, const Ray& ray, Sampling sampling, Wrap wrap, Acc& acc) {
+// Visits the 1 (nearest) or 2x2 (quadralinear) cameras of a sphere-plane light field around the
+// point where the ray's line enters the camera sphere, each with its weight, its frame, the
+// fractional texel where the ray meets its image plane and that plane's `dot(d, forward)`.
+template <typename F>
+void visit_sphere(const LightField& lf, const Ray& ray, Sampling sampling, Wrap wrap, F&& f) {
   const SpherePlane& s = lf.geometry().sphere;
   const Vec3& o = ray.pos;
   const Vec3& d = ray.dir;
@@ -147,8 +151,15 @@ void sample_sphere(const LightField& lf, const Ray& ray, Sampling sampling, Wrap
     double pa = dot(x, cam.right), pb = dot(x, cam.up);
     double xf = (pa / s.image_extent.x + 0.5) * lf.width() - 0.5;
     double yf = (0.5 - pb / s.image_extent.y) * lf.height() - 0.5;
-    fetch_image(lf, lf.layer_index(col, row), false, xf, yf, sampling, wrap, w, acc);
+    f(col, row, w, cam, denom, xf, yf);
   });
+}
+
+void sample_sphere(const LightField& lf, const Ray& ray, Sampling sampling, Wrap wrap, Acc& acc) {
+  visit_sphere(lf, ray, sampling, wrap,
+               [&](int col, int row, double w, const SphereCamera&, double, double xf, double yf) {
+                 fetch_image(lf, lf.layer_index(col, row), false, xf, yf, sampling, wrap, w, acc);
+               });
 }
 
 }  // namespace
@@ -164,10 +175,35 @@ Rgba sample(const LightField& lf, const Ray& ray, Sampling sampling, Wrap wrap) 
 
 double sample_depth(const LightField& lf, const Ray& ray, Sampling sampling, Wrap wrap) {
   constexpr double kNone = std::numeric_limits<double>::infinity();
-  if (!lf.has_depth() || lf.geometry().parameterization != Parameterization::two_plane) return kNone;
-  const TwoPlane& t = lf.geometry().two_plane;
+  if (!lf.has_depth()) return kNone;
+  // Per view, the blend of its texels' finite depths (their sum and weight, as colour is blended).
+  auto view_known = [&](int layer, double xf, double yf, double& sum, double& weight) {
+    std::span<const float> map = lf.view_depth(layer);
+    visit_grid(xf, yf, lf.width(), lf.height(), sampling, wrap, wrap, [&](int x, int y, double wx, double wy) {
+      const float z = map[static_cast<size_t>(y) * static_cast<size_t>(lf.width()) + static_cast<size_t>(x)];
+      if (!std::isfinite(z)) return;
+      sum += wx * wy * z;
+      weight += wx * wy;
+    });
+  };
   const Vec3& o = ray.pos;
   const Vec3& d = ray.dir;
+  if (lf.geometry().parameterization == Parameterization::sphere_plane) {
+    // Each camera's depth is along its own axis: a depth z puts the point on the plane
+    // dot(X - position, forward) = z, which the ray meets at t = (z + dot(position - o,
+    // forward)) / dot(d, forward). The views' t are blended with their weights.
+    double t_sum = 0, weight = 0;
+    visit_sphere(lf, ray, sampling, wrap,
+                 [&](int col, int row, double w, const SphereCamera& cam, double denom, double xf, double yf) {
+                   double sum = 0, known = 0;
+                   view_known(lf.layer_index(col, row), xf, yf, sum, known);
+                   if (known == 0) return;
+                   t_sum += w * (sum + known * dot(sub(cam.position, o), cam.forward)) / denom;
+                   weight += w * known;
+                 });
+    return weight >= 0.5 ? t_sum / weight : kNone;
+  }
+  const TwoPlane& t = lf.geometry().two_plane;
   if (d.z == 0) return kNone;
   // The coordinates of sample_two_plane.
   double tuv = (t.uv_z - o.z) / d.z, tst = (t.st_z - o.z) / d.z;
@@ -180,13 +216,10 @@ double sample_depth(const LightField& lf, const Ray& ray, Sampling sampling, Wra
   double yf = (t.st_max.y - tt) / (t.st_max.y - t.st_min.y) * lf.height() - 0.5;
   double sum = 0, weight = 0;
   visit_views(lf, cf, rf, sampling, wrap, false, [&](int c, int r, double w) {
-    std::span<const float> map = lf.view_depth(r * C + c);
-    visit_grid(xf, yf, lf.width(), lf.height(), sampling, wrap, wrap, [&](int x, int y, double wx, double wy) {
-      const float z = map[static_cast<size_t>(y) * static_cast<size_t>(lf.width()) + static_cast<size_t>(x)];
-      if (!std::isfinite(z)) return;
-      sum += w * wx * wy * z;
-      weight += w * wx * wy;
-    });
+    double vs = 0, vw = 0;
+    view_known(r * C + c, xf, yf, vs, vw);
+    sum += w * vs;
+    weight += w * vw;
   });
   if (!(weight >= 0.5)) return kNone;
   const double sign = t.st_z > t.uv_z ? 1.0 : t.st_z < t.uv_z ? -1.0 : 0.0;

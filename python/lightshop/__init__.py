@@ -156,11 +156,24 @@ class LightField:
 
     @staticmethod
     def import_source(format: str, source: PathLike, *, grid: Optional[Tuple[int, int]] = None, pattern: str = "",
-                      parameters: Optional[PathLike] = None, viewcone: float = 40.0) -> "LightField":
+                      parameters: Optional[PathLike] = None, viewcone: float = 40.0,
+                      depth: Optional[PathLike] = None, views: Optional[Tuple[int, int]] = None,
+                      baseline: Optional[float] = None, fov: Optional[float] = None, focus: Optional[float] = None,
+                      near: Optional[float] = None, far: Optional[float] = None,
+                      depth_curve: Optional[str] = None) -> "LightField":
         """Imports what other tools write (``lsfield import``): ``"stanford"``, ``"hci"``, ``"quilt"``
-        (``grid=(cols, rows)``, ``viewcone`` degrees) or ``"grid"`` (``grid``, ``pattern``)."""
+        (``grid=(cols, rows)``, ``viewcone`` degrees), ``"grid"`` (``grid``, ``pattern``) or
+        ``"rgbd"``: a photo with its depth map (docs/depth.md, "RGB-D in"), side by side or with
+        ``depth=`` its own image, and lsfield's options by the same names: ``views=(cols, rows)``,
+        ``baseline``, ``fov``, ``focus``, ``near``, ``far``, ``depth_curve`` ("inverse" or
+        "linear"); None keeps lsfield's default. The importer checks them as it does for lsfield
+        (``LightShopError`` LF503 for a bad value)."""
+        rgbd = {k: v for k, v in (("depth", os.fspath(depth) if depth is not None else None), ("views", views),
+                                  ("baseline", baseline), ("fov", fov), ("focus", focus), ("near", near),
+                                  ("far", far), ("depth_curve", depth_curve)) if v is not None}
         return LightField(_lightshop.LightField.import_source(format, os.fspath(source), grid, pattern,
-                                                              os.fspath(parameters) if parameters else "", viewcone))
+                                                              os.fspath(parameters) if parameters else "", viewcone,
+                                                              rgbd))
 
     @staticmethod
     def from_numpy(views: np.ndarray, geometry: Optional[TwoPlane] = None, *, copy: bool = False) -> "LightField":

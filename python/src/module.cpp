@@ -609,16 +609,36 @@ PYBIND11_MODULE(_lightshop, m) {
         return lfl::load(path, o);
       }, py::arg("path"), py::arg("format") = "", py::arg("threads") = 0)
       .def_static("import_source", [](const std::string& format, const fs::path& src, std::optional<std::pair<int, int>> grid,
-                                      const std::string& pattern, const fs::path& parameters, double viewcone) {
+                                      const std::string& pattern, const fs::path& parameters, double viewcone,
+                                      const py::dict& rgbd) {
         lfl::ImportOptions o;
         if (grid) o.grid_cols = grid->first, o.grid_rows = grid->second;
         o.pattern = pattern;
         o.parameters = parameters;
         o.viewcone_degrees = viewcone;
+        // import rgbd's options (docs/depth.md, "RGB-D in"), by lsfield's names; the importer
+        // checks their values, as it does for lsfield.
+        if (!rgbd.empty() && format != "rgbd")
+          throw py::value_error("the RGB-D options apply to the \"rgbd\" format only");
+        for (auto [key, value] : rgbd) {
+          const std::string k = py::str(key);
+          if (value.is_none()) continue;
+          if (k == "depth") o.rgbd.depth = value.cast<fs::path>();
+          else if (k == "views") {
+            auto v = value.cast<std::pair<int, int>>();
+            o.rgbd.cols = v.first, o.rgbd.rows = v.second;
+          } else if (k == "baseline") o.rgbd.baseline = value.cast<double>();
+          else if (k == "fov") o.rgbd.fov_degrees = value.cast<double>();
+          else if (k == "focus") o.rgbd.focus = value.cast<double>();
+          else if (k == "near") o.rgbd.near_depth = value.cast<double>();
+          else if (k == "far") o.rgbd.far_depth = value.cast<double>();
+          else if (k == "depth_curve") o.rgbd.linear = lfl::rgbd_depth_curve_linear(value.cast<std::string>());
+          else throw py::value_error("unknown RGB-D option `" + k + "`");
+        }
         py::gil_scoped_release release;
         return lfl::import_any(format, src, o).lightfield;
       }, py::arg("format"), py::arg("source"), py::arg("grid") = std::nullopt, py::arg("pattern") = "",
-         py::arg("parameters") = fs::path(), py::arg("viewcone") = 40.0)
+         py::arg("parameters") = fs::path(), py::arg("viewcone") = 40.0, py::arg("rgbd") = py::dict())
       .def_static("from_numpy", &lightfield_from_numpy, py::arg("views"), py::arg("geometry"), py::arg("copy") = false)
       .def_property_readonly("rows", &lfl::LightField::rows)
       .def_property_readonly("cols", &lfl::LightField::cols)

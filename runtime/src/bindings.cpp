@@ -389,8 +389,6 @@ CameraUniform camera_uniform(const scene::Scene* scene, int slot, const CameraBi
 std::string depth_problem(const lightfield::LightField& lf) {
   if (lf.content() != lightfield::Content::color) return "is a ray table: it has no depth";
   if (!lf.has_depth()) return "has no depth, but the program reads its depth";
-  if (lf.geometry().parameterization != lightfield::Parameterization::two_plane)
-    return "is sphere-plane: depth is read from two-plane light fields only";
   return "";
 }
 

@@ -111,7 +111,7 @@ compiler::SceneSymbols program_symbols(const scene::Scene& scene,
 std::optional<lightfield::LightField> load_lightfield(const scene::Scene* scene, int id,
                                                       DiagnosticList& diagnostics);
 
-// Why a program cannot read light field `lf`'s depth ("has no depth", "is sphere-plane: ..."), or
+// Why a program cannot read light field `lf`'s depth ("has no depth", "is a ray table: ..."), or
 // "" when it can (R0008; docs/depth.md, "Depth in programs").
 std::string depth_problem(const lightfield::LightField& lf);
 // The note R0008 carries: where depth comes from.

@@ -17,6 +17,12 @@ float ls_sample_depth_@ID@(LtRay ray) {
   int wrap = ls_lightfield_@ID@.wrap;
   bool identity = false;
 #endif
+#if defined(LS_LF_@ID@_SPHERE)
+  return ls_lf_sphere_depth(ls_lf_depth_@ID@, ls_lightfield_@ID@, ray, sampling, wrap);
+#else
+#if !defined(LS_LF_@ID@_SAMPLING) && !defined(LS_LF_@ID@_VOLUME)
+  if (ls_lightfield_@ID@.kind == 1) return ls_lf_sphere_depth(ls_lf_depth_@ID@, ls_lightfield_@ID@, ray, sampling, wrap);
+#endif
   bool ok;
   vec4 c = ls_lf_coords(ls_lightfield_@ID@, ray, identity, ok);
   vec2 known = ls_lf_blend(ls_lf_depth_@ID@, c.xy, c.zw, ls_lightfield_@ID@.viewsF, sampling, wrap, 0).xy;
@@ -28,4 +34,5 @@ float ls_sample_depth_@ID@(LtRay ray) {
   // Depth is measured from the uv plane toward the st plane, perpendicular to both.
   float z = planes.x + sign(planes.y - planes.x) * (known.x / known.y);
   return (z - p.z) / d.z;
+#endif
 }

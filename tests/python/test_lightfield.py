@@ -121,3 +121,44 @@ def test_depth_is_numpy_and_round_trips_through_a_pack(tmp_path):
         field.depth = depth[:, :, :2]
     field.depth = None
     assert field.depth is None
+
+
+def _rgbd_photo(path):
+    """A 16x12 side-by-side RGB-D photo: a colour ramp on the left, a depth ramp (white near) right."""
+    h, w = 12, 16
+    colour = np.zeros((h, w, 4), np.float32)
+    colour[..., 0] = np.linspace(0, 1, w)[None, :]
+    colour[..., 1] = np.linspace(0, 1, h)[:, None]
+    colour[..., 3] = 1
+    grey = np.repeat(np.linspace(0.2, 0.9, w)[None, :, None], h, axis=0)
+    depth = np.concatenate([grey, grey, grey, np.ones((h, w, 1))], axis=-1).astype(np.float32)
+    ls.write_image(np.concatenate([colour, depth], axis=1), path)
+
+
+def test_rgbd_import_takes_lsfields_options_and_its_checks(tmp_path, tool):
+    import subprocess
+    photo = tmp_path / "photo.png"
+    _rgbd_photo(photo)
+    options = dict(views=(3, 2), baseline=0.2, fov=50.0, focus=1.1, near=0.8, far=2.0, depth_curve="linear")
+    field = ls.LightField.import_source("rgbd", photo, **options)
+    assert (field.cols, field.rows, field.width, field.height) == (3, 2, 16, 12)
+    assert field.depth is not None
+    # The same import through lsfield, option for option: the same views and depth.
+    r = subprocess.run([tool("lsfield"), "import", "rgbd", str(photo), "--views", "3x2", "--baseline", "0.2",
+                        "--fov", "50", "--focus", "1.1", "--near", "0.8", "--far", "2", "--depth-curve", "linear",
+                        "-o", str(tmp_path / "cli.lsf"), "-q"], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    cli = ls.LightField.open(tmp_path / "cli.lsf")
+    np.testing.assert_array_equal(field.views, cli.views)
+    np.testing.assert_array_equal(field.depth, cli.depth)
+    # Defaults are lsfield's defaults.
+    plain = ls.LightField.import_source("rgbd", photo)
+    assert (plain.cols, plain.rows) == (9, 9)
+    # A value lsfield refuses is refused here, by the same check (LF503).
+    for bad in (dict(focus=0.0), dict(near=2.0, far=1.0), dict(fov=180.0), dict(baseline=0.0)):
+        with pytest.raises(ls.LightFieldError, match="LF503"):
+            ls.LightField.import_source("rgbd", photo, **bad)
+    with pytest.raises(ls.LightFieldError, match="LF503"):
+        ls.LightField.import_source("rgbd", photo, depth_curve="cubic")
+    with pytest.raises(ValueError):
+        ls.LightField.import_source("grid", photo, grid=(2, 1), near=1.0)

@@ -63,7 +63,8 @@ if(TARGET lsrender AND TARGET lsfield)
   add_executable(depth_lang_tests depth_lang_test.cpp)
   target_link_libraries(depth_lang_tests PRIVATE lightshop_runtime lightshop_test_support lightshop_warnings OpenGL::EGL
                         OpenImageIO::OpenImageIO GTest::gtest_main)
-  target_compile_definitions(depth_lang_tests PRIVATE LSRENDER_PATH="$<TARGET_FILE:lsrender>" LSFIELD_PATH="$<TARGET_FILE:lsfield>")
+  target_compile_definitions(depth_lang_tests PRIVATE LSRENDER_PATH="$<TARGET_FILE:lsrender>" LSFIELD_PATH="$<TARGET_FILE:lsfield>"
+                             EXAMPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}/examples")
   add_dependencies(depth_lang_tests lsrender lsfield)
   gtest_discover_tests(depth_lang_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 endif()

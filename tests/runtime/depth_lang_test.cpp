@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -131,6 +132,75 @@ TEST(DepthLanguage, CardsAgreeWithTheInterpreterAndTheMiddleCard) {
   EXPECT_EQ(b.cpu.pixel(31, 0)[1], 0.0f);
   EXPECT_EQ(b.gl.pixel(31, 0)[1], 0.0f);
   EXPECT_NEAR(b.cpu.pixel(0, 0)[0], plane_distance(0, 0, w, h) * 2.7 / 3.0, 1e-4);
+}
+
+// synth's plane as a sphere-plane light field: cameras every 15 degrees of longitude (column 12
+// at 0) and latitude (row 4 at 0) on the sphere of radius 3 around (0, 0, -1), the plane through
+// that centre; each view's exact depth is along its own camera's axis.
+lf::LightField sphere_plane_synth() {
+  lf::SynthOptions o;
+  o.parameterization = lf::Parameterization::sphere_plane;
+  o.cols = 24;
+  o.rows = 7;
+  o.width = o.height = 48;
+  o.samples = 1;
+  return lf::synthesize("plane", o);
+}
+
+TEST(DepthLanguage, SpherePlaneDepthAgreesWithTheInterpreterAndThePlane) {
+  const lf::LightField l = sphere_plane_synth();
+  // The pinhole sits on camera (12, 4) and looks along its axis: every ray enters the sphere
+  // there, so that camera alone is sampled, and its depth (3 over the whole plane) puts the
+  // point on the plane itself: the exact distance.
+  const int w = 16, h = 12;
+  Both b = render_both(one_lightfield(pinhole()), l, kDepthProgram, w, h);
+  ASSERT_EQ(b.gl_errors, "");
+  ASSERT_EQ(b.cpu_errors, "");
+  for (int row = 0; row < h; ++row)
+    for (int x = 0; x < w; ++x) {
+      EXPECT_NEAR(b.cpu.pixel(x, row)[0], plane_distance(x, row, w, h), 2e-5) << x << "," << row;
+      EXPECT_NEAR(b.gl.pixel(x, row)[0], plane_distance(x, row, w, h), 2e-4) << x << "," << row;
+    }
+  // From a point off the sphere, up and to the side, the rays enter it between cameras: four
+  // cameras are blended, each putting the point on the plane through its own texel's point
+  // perpendicular to its axis. GL and the interpreter agree; the result is near the plane.
+  scene::Camera c;
+  c.name = "cam";
+  c.position = {0.5, 0.4, 2.6};
+  c.lower_left = {0.161, 0.089, 1.6};  // one unit toward -z, a 0.4 square around the axis to (0, 0, -1)
+  c.right = {0.4, 0.0, 0.0};
+  c.up = {0.0, 0.4, 0.0};
+  Both o = render_both(one_lightfield(c), l, kDepthProgram, w, h);
+  ASSERT_EQ(o.gl_errors, "");
+  ASSERT_EQ(o.cpu_errors, "");
+  int near_plane = 0;
+  double worst = 0;
+  for (int row = 0; row < h; ++row)
+    for (int x = 0; x < w; ++x) {
+      // The ray through the pixel's centre and its exact distance to z = -1.
+      const double px = c.lower_left[0] + c.right[0] * (x + 0.5) / w - c.position[0];
+      const double py = c.lower_left[1] + c.up[1] * (h - 1 - row + 0.5) / h - c.position[1];
+      const double pz = c.lower_left[2] - c.position[2];
+      const double len = std::sqrt(px * px + py * py + pz * pz);
+      const double t = (-1.0 - c.position[2]) / (pz / len);
+      ASSERT_EQ(o.cpu.pixel(x, row)[1], 1.0f) << x << "," << row;
+      EXPECT_EQ(o.gl.pixel(x, row)[1], 1.0f) << x << "," << row;
+      EXPECT_NEAR(o.gl.pixel(x, row)[0], o.cpu.pixel(x, row)[0], 1e-3 * t) << x << "," << row;
+      near_plane += std::abs(o.cpu.pixel(x, row)[0] - t) < 0.01 * t;
+      worst = std::max(worst, std::abs(o.cpu.pixel(x, row)[0] - t) / t);
+    }
+  EXPECT_EQ(near_plane, w * h) << "worst relative error " << worst;
+  std::printf("off the sphere: worst relative distance to the plane %g\n", worst);
+  // A ray that misses the camera sphere meets nothing.
+  Both m = render_both(one_lightfield(pinhole()), l,
+                       "LtColor main(LtVec2 p) { LtRay r = LiGetRay(0, p, LtVec2(0.0));\n"
+                       "  r.pos = LtVec3(10.0, 0.0, 0.0); r.dir = LtVec3(0.0, 1.0, 0.0);\n"
+                       "  return LtColor(LiSampleDepth(lf, r) < LI_NO_DEPTH ? 1.0 : 0.0); }\n",
+                       4, 4);
+  ASSERT_EQ(m.gl_errors, "");
+  ASSERT_EQ(m.cpu_errors, "");
+  EXPECT_EQ(m.gl.pixel(1, 1)[0], 0.0f);
+  EXPECT_EQ(m.cpu.pixel(1, 1)[0], 0.0f);
 }
 
 TEST(DepthLanguage, OverByDepthSortsPerPixel) {
@@ -300,3 +370,137 @@ TEST_F(DepthCli, RgbdSideBySideNearWhite) {
 }
 
 }  // namespace
+
+// The crossing scene through lsrender (docs/depth.md, "Visibility that changes with the view"):
+// examples/crossing's two programs on GL (llvmpipe) from cameras all round, each pixel checked
+// against the cards' analytic geometry (computed here, not by the renderer). The depth-aware
+// program is right from every camera; the order-based one wherever a is the nearer and wrong
+// wherever b hides part of a.
+class CrossingLsrender : public DepthCli {};
+
+struct CrossingCard {
+  double x, y, z, half;
+};
+// docs/depth.md: a, a 0.9 square at (-0.2, 0.1, -0.75); b at (0.2, -0.1, -1.25); both facing z.
+constexpr CrossingCard kCardA{-0.2, 0.1, -0.75, 0.45}, kCardB{0.2, -0.1, -1.25, 0.45};
+
+double card_hit(const CrossingCard& c, const double o[3], const double d[3]) {
+  if (d[2] == 0) return INFINITY;
+  const double t = (c.z - o[2]) / d[2];
+  if (t <= 0) return INFINITY;
+  const double x = o[0] + t * d[0], y = o[1] + t * d[1];
+  return std::abs(x - c.x) <= c.half && std::abs(y - c.y) <= c.half ? t : INFINITY;
+}
+
+TEST_F(CrossingLsrender, DepthAwareIsRightFromEveryCameraOrderBasedWrongFromSome) {
+  for (const char* card : {"a", "b"})
+    ASSERT_EQ(run(std::string(LSFIELD_PATH) + " synth crossing-" + card +
+                  " --parameterization sphere-plane --views 24x5 --size 64x64 --samples 2 -o " +
+                  (dir_ / ("crossing_" + std::string(card) + ".lsf")).string() + " -q"),
+              0);
+  // Cameras on the capture sphere (radius 3 around (0, 0, -1)) at latitude 15, on capture
+  // cameras' longitudes, looking at its centre. examples/crossing's programs read camera
+  // `front`; --camera puts each of these in its place.
+  const double kDeg = 3.14159265358979323846 / 180, lat = 15 * kDeg, fov = 40;
+  const std::vector<int> longitudes = {0, 30, 150, 180, 210, 330};
+  std::ofstream toml(dir_ / "crossing.toml");
+  toml << "[[camera]]\nname = \"front\"\neye = [0.0, 0.0, 2.0]\ntarget = [0.0, 0.0, -1.0]\n";
+  std::vector<std::array<double, 3>> eyes;
+  for (int lon : longitudes) {
+    const std::array<double, 3> e = {3 * std::cos(lat) * std::sin(lon * kDeg), 3 * std::sin(lat),
+                                     -1 + 3 * std::cos(lat) * std::cos(lon * kDeg)};
+    eyes.push_back(e);
+    toml << "\n[[camera]]\nname = \"lon" << lon << "\"\neye = [" << e[0] << ", " << e[1] << ", " << e[2]
+         << "]\ntarget = [0.0, 0.0, -1.0]\nfov = " << fov << "\n";
+  }
+  for (const char* card : {"a", "b"})
+    toml << "\n[[lightfield]]\nname = \"" << card << "\"\npath = \""
+         << (dir_ / ("crossing_" + std::string(card) + ".lsf")).string() << "\"\n";
+  toml.close();
+  const int W = 64, H = 64;
+  const fs::path examples = fs::path(EXAMPLES_SOURCE_DIR) / "crossing";
+  auto render = [&](const std::string& program, int lon, const std::string& backend) {
+    const fs::path out = dir_ / (program + std::to_string(lon) + backend + ".exr");
+    std::string log;
+    EXPECT_EQ(
+        run(std::string(LSRENDER_PATH) + " " + (dir_ / "crossing.toml").string() + " " +
+                (examples / program).string() + " --camera lon" + std::to_string(lon) + " --size 64x64" +
+                (backend.empty() ? "" : " --backend " + backend) + " -o " + out.string(),
+            &log),
+        0)
+        << log;
+    std::vector<float> px(static_cast<size_t>(W) * H * 4, 0.0f);
+    auto in = OIIO::ImageInput::open(out.string());
+    EXPECT_TRUE(in) << out;
+    if (in) {
+      EXPECT_EQ(in->spec().nchannels, 4);
+      in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data());
+    }
+    return px;
+  };
+  // 0 nothing, 1 card a, 2 card b.
+  auto label = [](const float* c) { return c[3] < 0.5f ? 0 : c[0] > c[2] ? 1 : 2; };
+  long order_wrong_total = 0;
+  for (size_t k = 0; k < longitudes.size(); ++k) {
+    const int lon = longitudes[k];
+    const std::vector<float> depth = render("crossing-depth.lsl", lon, "");
+    const std::vector<float> order = render("crossing.lsl", lon, "");
+    // The look-at camera (docs/scene-format.md): f toward the target, r = f x up, u = r x f.
+    const double* e = eyes[k].data();
+    double f[3] = {-e[0], -e[1], -1 - e[2]};
+    const double fl = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+    for (double& v : f) v /= fl;
+    double r[3] = {-f[2], 0, f[0]};  // f x (0, 1, 0)
+    const double rl = std::sqrt(r[0] * r[0] + r[2] * r[2]);
+    r[0] /= rl, r[2] /= rl;
+    const double u[3] = {r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]};
+    const double h = 2 * std::tan(fov / 2 * kDeg);
+    // The nearer card along the ray through image point (px, py) (pixels, rows top first).
+    auto truth = [&](double px, double py, bool* both = nullptr) {
+      const double a = (px / W - 0.5) * h, b = (0.5 - py / H) * h;
+      const double d[3] = {f[0] + a * r[0] + b * u[0], f[1] + a * r[1] + b * u[1],
+                           f[2] + a * r[2] + b * u[2]};
+      const double ta = card_hit(kCardA, e, d), tb = card_hit(kCardB, e, d);
+      if (both) *both = std::isfinite(ta) && std::isfinite(tb);
+      return std::isinf(ta) && std::isinf(tb) ? 0 : ta < tb ? 1 : 2;
+    };
+    long pixels = 0, overlap_b_nearer = 0, overlap_a_nearer = 0, depth_wrong = 0, order_wrong = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        bool both = false;
+        const int want = truth(x + 0.5, y + 0.5, &both);
+        // Away from both cards' edges, hidden ones too: the same card, and both or not, 1.5
+        // pixels around (the views' blend of the silhouettes lies within it).
+        bool interior = true;
+        for (double dy : {-1.5, 1.5})
+          for (double dx : {-1.5, 1.5}) {
+            bool around = false;
+            interior = interior && truth(x + 0.5 + dx, y + 0.5 + dy, &around) == want && around == both;
+          }
+        if (!interior) continue;
+        ++pixels;
+        if (both) ++(want == 2 ? overlap_b_nearer : overlap_a_nearer);
+        const size_t i = (static_cast<size_t>(y) * W + x) * 4;
+        depth_wrong += label(&depth[i]) != want;
+        order_wrong += label(&order[i]) != want;
+      }
+    std::printf(
+        "longitude %d: %ld pixels, b nearer over a at %ld, a over b at %ld; wrong: by depth %ld, by order "
+        "%ld\n",
+        lon, pixels, overlap_b_nearer, overlap_a_nearer, depth_wrong, order_wrong);
+    EXPECT_GT(pixels, W * H / 4) << lon;
+    EXPECT_EQ(depth_wrong, 0) << lon;
+    // The order-based composite shows a wherever both are there: wrong exactly where b is nearer.
+    EXPECT_EQ(order_wrong, overlap_b_nearer) << lon;
+    order_wrong_total += order_wrong;
+    if (lon == 180) {
+      EXPECT_GT(overlap_b_nearer, pixels / 40);
+      // The reference interpreter draws the depth-aware program the same.
+      const std::vector<float> cpu = render("crossing-depth.lsl", lon, "cpu");
+      long differ = 0;
+      for (size_t i = 0; i < cpu.size(); i += 4) differ += label(&cpu[i]) != label(&depth[i]);
+      EXPECT_LE(differ, W * H / 100);
+    }
+  }
+  EXPECT_GT(order_wrong_total, 0);
+}

@@ -21,11 +21,14 @@ struct RgbdOptions {
   int cols = 9, rows = 9;
   double baseline = 0.1;     // the camera rectangle's width and height (each axis with > 1 camera)
   double fov_degrees = 60;   // the photo's horizontal field of view
-  double focus = 0;          // the st plane's distance (zero parallax); 0: where mid grey lies
+  std::optional<double> focus;  // the st plane's distance (zero parallax); none: where mid grey lies
   double near_depth = 0.75;  // the depth white (1) maps to
   double far_depth = 1.5;    // the depth black (0) maps to
   bool linear = false;       // grey linear in depth; by default linear in 1 / depth (disparity)
 };
+
+// `--depth-curve`'s names: "inverse" (false) or "linear" (true); any other is an Error (usage).
+bool rgbd_depth_curve_linear(const std::string& name);
 
 struct ImportOptions {
   int grid_cols = 0, grid_rows = 0;   // --grid CxR (quilt, grid)

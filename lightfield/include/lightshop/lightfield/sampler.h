@@ -27,9 +27,11 @@ RayLookup lookup_ray(const LightField& table, const Ray& ray,
 
 // The depth a ray meets (LiSampleDepth; docs/language.md, "Depth"): the ray parameter t of the
 // point the depth maps put on the ray, `ray.pos + t * ray.dir`, with the depths of the views and
-// texels `sample` blends blended with the same weights, over the finite ones only. +infinity where
-// less than half of the blend's weight has a finite depth, for rays parallel to the planes, and
-// for light fields without depth or not two-plane. The ray is in the light field's local frame.
+// texels `sample` blends blended with the same weights, over the finite ones only (sphere-plane:
+// each camera's depth, along its own axis, becomes the t where the ray meets the plane at that
+// depth, and those t are blended). +infinity where less than half of the blend's weight has a
+// finite depth, for rays parallel to the planes (two-plane), rays that miss the camera sphere
+// (sphere-plane), and for light fields without depth. The ray is in the light field's local frame.
 double sample_depth(const LightField& lf, const Ray& ray, Sampling sampling = Sampling::quadralinear,
                     Wrap wrap = Wrap::border);
 
