@@ -9,10 +9,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include "lightshop/lightfield/depth.h"
+#include "lightshop/lightfield/lsf.h"
 #include "lightshop/lightfield/synth.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/cpu_renderer.h"
@@ -503,4 +505,67 @@ TEST_F(CrossingLsrender, DepthAwareIsRightFromEveryCameraOrderBasedWrongFromSome
     }
   }
   EXPECT_GT(order_wrong_total, 0);
+}
+
+// examples/all-in-focus (docs/depth.md, "All in focus"): from the middle of the camera plane of a
+// 17x17 capture, every pixel's centre ray is the centre view's ray through a texel centre, so a
+// sharp all-in-focus image is that view. Inside each card the example's output is near it on
+// every card. The earlier program (8x8 lens samples between the views, every sample counted)
+// was off by 0.030, 0.0053 and 0.031 on the near, middle and far cards: blending neighbouring
+// views at one st blurs a card off the st plane by its parallax, and occluders mixed in.
+TEST_F(DepthCli, AllInFocusIsTheCentreViewOnEveryCard) {
+  const fs::path cards = dir_ / "cards17.lsf";
+  ASSERT_EQ(run(std::string(LSFIELD_PATH) + " synth refocus --views 17x17 --size 64x64 --samples 2 -o " +
+                cards.string() + " -q"),
+            0);
+  const fs::path example = fs::path(EXAMPLES_SOURCE_DIR) / "all-in-focus";
+  std::string toml;
+  {
+    std::ifstream in(example / "scene.toml");
+    toml.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::string from = "../refocus/data/cards.lsf";
+  ASSERT_NE(toml.find(from), std::string::npos);
+  toml.replace(toml.find(from), from.size(), cards.string());
+  std::ofstream(dir_ / "aif.toml") << toml;
+  const fs::path out = dir_ / "aif.exr";
+  std::string log;
+  ASSERT_EQ(
+      run(std::string(LSRENDER_PATH) + " " + (dir_ / "aif.toml").string() + " " +
+              (example / "all-in-focus.lsl").string() + " --set views=17 --size 64x64 -o " + out.string(),
+          &log),
+      0)
+      << log;
+  std::vector<float> px(64 * 64 * 4);
+  auto in = OIIO::ImageInput::open(out.string());
+  ASSERT_TRUE(in);
+  ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
+  const lf::LightField l = lf::load_lsf(cards);
+  const int centre = l.layer_index(8, 8);
+  const auto depth = l.view_depth(centre);
+  double error[3] = {0, 0, 0};
+  int count[3] = {0, 0, 0};
+  for (int y = 3; y < 61; ++y)
+    for (int x = 3; x < 61; ++x) {
+      const float z = depth[static_cast<size_t>(y) * 64 + x];
+      if (!std::isfinite(z)) continue;
+      // Away from the card's edges: the centre view's depth is the same 3 pixels around.
+      bool inside = true;
+      for (int dy = -3; dy <= 3 && inside; ++dy)
+        for (int dx = -3; dx <= 3; ++dx)
+          inside = inside && depth[static_cast<size_t>(y + dy) * 64 + x + dx] == z;
+      if (!inside) continue;
+      const int k = z < 0.8f ? 0 : z < 1.2f ? 1 : 2;  // near (0.7), middle (1.0), far (1.6)
+      const lf::Rgba c = l.texel(centre, x, y);
+      const float* o = &px[(static_cast<size_t>(y) * 64 + x) * 4];
+      error[k] += (std::abs(o[0] - c.r) + std::abs(o[1] - c.g) + std::abs(o[2] - c.b)) / 3;
+      ++count[k];
+    }
+  // What is left: each view's texels resampled bilinearly where it sees the point.
+  const double bound[3] = {0.025, 0.003, 0.015};
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_GT(count[k], 50) << k;
+    std::printf("card %d: %d pixels, mean |difference| %.4f\n", k, count[k], error[k] / count[k]);
+    EXPECT_LT(error[k] / count[k], bound[k]) << "card " << k;
+  }
 }
