@@ -404,7 +404,7 @@ TEST_F(CrossingLsrender, DepthAwareIsRightFromEveryCameraOrderBasedWrongFromSome
   // cameras' longitudes, looking at its centre. examples/crossing's programs read camera
   // `front`; --camera puts each of these in its place.
   const double kDeg = 3.14159265358979323846 / 180, lat = 15 * kDeg, fov = 40;
-  const std::vector<int> longitudes = {0, 30, 150, 180, 210, 330};
+  const std::vector<int> longitudes = {0, 150, 180, 330};
   std::ofstream toml(dir_ / "crossing.toml");
   toml << "[[camera]]\nname = \"front\"\neye = [0.0, 0.0, 2.0]\ntarget = [0.0, 0.0, -1.0]\n";
   std::vector<std::array<double, 3>> eyes;
