@@ -513,6 +513,29 @@ class Renderer:
             raise ValueError('dtype is "float32" (linear premultiplied) or "uint8" (sRGB, straight alpha)')
         return frame.view(Image)
 
+    def render_depth(self, width: Optional[int] = None, height: Optional[int] = None) -> np.ndarray:
+        """The depth the view camera's rays meet, ``[height, width]`` float32 (+inf where nothing),
+        as ``lsrender --aov depth`` writes it (docs/depth.md, "Depth out"): the light fields the
+        program samples that have depth, read from the scene's files; ``RenderError`` R0008 when
+        none has."""
+        return self._native.render_depth(width or self.width, height or self.height)
+
+    def render_rgbd(self, width: Optional[int] = None, height: Optional[int] = None, *, dtype: str = "float32",
+                    accumulate: Optional[int] = None) -> Image:
+        """Colour and depth side by side, ``[height, 2 * width, 4]``, as ``lsrender --rgbd`` writes
+        them (the Looking Glass RGB-D convention: the frame over black on the left, the depth in
+        grey on the right, near white; docs/depth.md, "Depth out"). ``dtype`` and ``accumulate``
+        as for :meth:`render`."""
+        frames = DEFAULT_FRAME_COUNT if accumulate is None else accumulate
+        if isinstance(frames, bool) or not isinstance(frames, int):
+            raise TypeError("accumulate is a number of frames")
+        frame = self._native.render_rgbd(width or self.width, height or self.height, frames)
+        if dtype == "uint8":
+            frame = to_srgb8(frame)
+        elif dtype != "float32":
+            raise ValueError('dtype is "float32" (linear premultiplied) or "uint8" (sRGB, straight alpha)')
+        return frame.view(Image)
+
     def render_sequence(self, frames: Union[int, Iterable[Mapping[str, Any]]], *, fps: float = 24.0,
                         width: Optional[int] = None, height: Optional[int] = None, dtype: str = "float32") -> np.ndarray:
         """Several frames as ``[n, height, width, 4]``: ``frames`` is a count (frame i at time i/fps,

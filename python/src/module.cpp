@@ -28,6 +28,7 @@
 #include "lightshop/lightfield/io.h"
 #include "lightshop/lightfield/lightfield.h"
 #include "lightshop/lightfield/lsf.h"
+#include "lightshop/runtime/camera_depth.h"
 #include "lightshop/runtime/accumulate.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/error.h"
@@ -453,6 +454,41 @@ struct PyRenderer {
     return py::array(py::dtype::of<float>(), shape, c_strides(shape, sizeof(float)), data->data(), base);
   }
 
+  // The depth the view camera's rays meet, as `lsrender --aov depth` writes it (runtime
+  // CameraDepth: the same light fields, rays and R0008), float32 [H, W] rows top first.
+  rt::DepthImage camera_depth(int w, int h) {
+    lightshop::DiagnosticList d;
+    std::optional<rt::CameraDepth> depth =
+        rt::CameraDepth::load(renderer->scene(), renderer->interface().lightfields_used, d);
+    if (!depth) {
+      fail_on(d, "RenderError");
+      throw std::runtime_error("no depth");
+    }
+    py::gil_scoped_release release;
+    return depth->image(renderer->scene(), renderer->view_camera(), w, h);
+  }
+  py::array render_depth(int w, int h) {
+    rt::DepthImage map = camera_depth(w, h);
+    std::vector<py::ssize_t> shape = {map.height, map.width};
+    py::array_t<float> out(shape);
+    std::copy(map.depth.begin(), map.depth.end(), out.mutable_data());
+    return out;
+  }
+  // Colour and depth side by side as `lsrender --rgbd` writes them (runtime rgbd_image).
+  py::array render_rgbd(int w, int h, int frames) {
+    rt::DepthImage map = camera_depth(w, h);
+    rt::Image image;
+    {
+      py::gil_scoped_release release;
+      image = rt::rgbd_image(rt::render_accumulated(*renderer, w, h, frames), map);
+    }
+    drawn = true;
+    std::vector<py::ssize_t> shape = {image.height, image.width, 4};
+    py::array_t<float> out(shape);
+    std::copy(image.rgba.begin(), image.rgba.end(), out.mutable_data());
+    return out;
+  }
+
   // The frame as the per-frame draw only (no read-back): what the per-frame overhead benchmark times.
   void draw(int w, int h) {
     py::gil_scoped_release release;
@@ -815,5 +851,7 @@ PYBIND11_MODULE(_lightshop, m) {
       .def_property("time", [](PyRenderer& r) { return r.renderer->frame().time; },
                     [](PyRenderer& r, double t) { r.renderer->frame().time = t; })
       .def("render", &PyRenderer::render)
+      .def("render_depth", &PyRenderer::render_depth)
+      .def("render_rgbd", &PyRenderer::render_rgbd)
       .def("draw", &PyRenderer::draw);
 }

@@ -158,3 +158,45 @@ def test_images_show_in_jupyter(renderer, tmp_path):
 def test_bad_backend():
     with pytest.raises(ValueError):
         ls.Renderer(backend="vulkan")
+
+
+def _read_pfm(path):
+    with open(path, "rb") as f:
+        assert f.readline().strip() == b"Pf"
+        w, h = map(int, f.readline().split())
+        scale = float(f.readline())
+        a = np.frombuffer(f.read(), dtype="<f4" if scale < 0 else ">f4").reshape(h, w)
+    return a[::-1]
+
+
+def test_depth_and_rgbd_are_lsrenders(tmp_path, tool):
+    """render_depth is `lsrender --aov depth`, render_rgbd `lsrender --rgbd`: one CameraDepth."""
+    import subprocess
+    lsf = tmp_path / "cards.lsf"
+    subprocess.run([tool("lsfield"), "synth", "refocus", "--views", "5x5", "--size", "32x32", "-o", str(lsf), "-q"],
+                   check=True, timeout=60)
+    (tmp_path / "scene.toml").write_text(
+        '[[camera]]\nname = "cam"\nposition = [0.0, 0.0, 2.0]\nlower_left = [-0.2, -0.2, 1.0]\n'
+        'right = [0.4, 0.0, 0.0]\nup = [0.0, 0.4, 0.0]\n\n[[lightfield]]\nname = "lf"\npath = "cards.lsf"\n')
+    program = "LtColor main(LtVec2 p) { return LiSampleLF(lf, LiGetRay(0, p, LtVec2(0.0))); }"
+    (tmp_path / "s.lsl").write_text(program + "\n")
+    r = ls.Renderer(ls.Scene.load(tmp_path / "scene.toml"), program, width=20, height=16)
+    depth = r.render_depth()
+    assert depth.shape == (16, 20) and depth.dtype == np.float32
+    subprocess.run([tool("lsrender"), str(tmp_path / "scene.toml"), str(tmp_path / "s.lsl"), "--size", "20x16",
+                    "--aov", "depth", "-o", str(tmp_path / "d.pfm"), "-q"], check=True, timeout=120)
+    np.testing.assert_array_equal(depth, _read_pfm(tmp_path / "d.pfm"))
+    assert np.isinf(depth[0, -1])  # the top-right corner sees past the cards
+    rgbd = r.render_rgbd(accumulate=1)
+    assert rgbd.shape == (16, 40, 4)
+    np.testing.assert_allclose(rgbd[:, :20, :3], r.render(accumulate=1)[:, :, :3], atol=1e-6)
+    grey = rgbd[:, 20:, 0]
+    finite = np.isfinite(depth)
+    assert grey[finite][np.argmin(depth[finite])] == pytest.approx(1.0)  # nearest white
+    assert np.all(grey[~finite] == 0)  # nothing: black
+    # No depth to read: R0008, as lsrender says.
+    plain = ls.Scene()
+    plain.add_camera()
+    plain.add_lightfield(ls.LightField.from_numpy(pattern_views(2, 2, 8, 8)), name="lf")
+    with pytest.raises(ls.RenderError, match="R0008|R0004"):
+        ls.Renderer(plain, program, width=4, height=4).render_depth()
