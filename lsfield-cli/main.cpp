@@ -389,7 +389,7 @@ int main(int argc, char** argv) {
   // rgbd (docs/depth.md, "RGB-D in"); the defaults are RgbdOptions'.
   const lf::RgbdOptions rgbd_defaults;
   std::string rgbd_depth, depth_curve;
-  double baseline = rgbd_defaults.baseline, fov = rgbd_defaults.fov_degrees, focus = rgbd_defaults.focus,
+  double baseline = rgbd_defaults.baseline, fov = rgbd_defaults.fov_degrees, focus = 0,
          near_depth = rgbd_defaults.near_depth, far_depth = rgbd_defaults.far_depth;
   imp->add_option("--depth", rgbd_depth,
                   "rgbd: the depth map as its own image (default: the photo's right half)");
@@ -400,8 +400,7 @@ int main(int argc, char** argv) {
                   "rgbd: distance of the zero-parallax plane (default: the depth of mid grey)");
   imp->add_option("--near", near_depth, "rgbd: the depth white maps to (default 0.75)");
   imp->add_option("--far", far_depth, "rgbd: the depth black maps to (default 1.5)");
-  imp->add_option("--depth-curve", depth_curve, "rgbd: inverse (grey linear in 1/depth, default) | linear")
-      ->check(CLI::IsMember({"inverse", "linear"}));
+  imp->add_option("--depth-curve", depth_curve, "rgbd: inverse (grey linear in 1/depth, default) | linear");
 
   auto* pack = app.add_subcommand("pack", "pack a light field into one .lsf file");
   pack->add_option("SRC", src, "light field")->required();
@@ -435,7 +434,7 @@ int main(int argc, char** argv) {
   synth->add_option("--encoding", encoding, ".lsf output encoding");
 
   std::string disparity_range;
-  double depth_step = 0.05;
+  double depth_step = lf::DepthEstimateOptions{}.step;
   int threads = 0;
   auto* depth = app.add_subcommand(
       "depth", "estimate depth: per-view depth (.lsf, folder) or the centre view's disparity (.pfm)");
@@ -445,7 +444,7 @@ int main(int argc, char** argv) {
                    "output .lsf or folder (with depth), or .pfm (centre disparity, HCI convention)")
       ->required();
   depth->add_option("--disparity", disparity_range, "MIN,MAX pixels per view step searched (default -4,4)");
-  depth->add_option("--step", depth_step, "disparity step between labels (default 0.05)");
+  depth->add_option("--step", depth_step, "disparity step between labels (default 0.1)");
   depth->add_option("--threads", threads, "worker threads (default: every core)");
   depth->add_option("--format", format, "import format for sources without a manifest")
       ->check(CLI::IsMember({"stanford", "hci", "quilt", "grid"}));
@@ -499,15 +498,14 @@ int main(int argc, char** argv) {
       o.parameters = parameters;
       o.viewcone_degrees = viewcone;
       if (format == "rgbd") {
-        if (imp->count("--focus") && focus == 0) usage_error("`--focus` must be a positive number");
         o.rgbd.depth = rgbd_depth;
         pair_option(views, "--views", o.rgbd.cols, o.rgbd.rows);
         o.rgbd.baseline = baseline;
         o.rgbd.fov_degrees = fov;
-        o.rgbd.focus = imp->count("--focus") ? focus : 0;
+        if (imp->count("--focus")) o.rgbd.focus = focus;
         o.rgbd.near_depth = near_depth;
         o.rgbd.far_depth = far_depth;
-        o.rgbd.linear = depth_curve == "linear";
+        if (!depth_curve.empty()) o.rgbd.linear = lf::rgbd_depth_curve_linear(depth_curve);
         refuse_overwriting(out, rgbd_depth);
       } else {
         for (const char* name :

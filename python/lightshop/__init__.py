@@ -156,11 +156,24 @@ class LightField:
 
     @staticmethod
     def import_source(format: str, source: PathLike, *, grid: Optional[Tuple[int, int]] = None, pattern: str = "",
-                      parameters: Optional[PathLike] = None, viewcone: float = 40.0) -> "LightField":
+                      parameters: Optional[PathLike] = None, viewcone: float = 40.0,
+                      depth: Optional[PathLike] = None, views: Optional[Tuple[int, int]] = None,
+                      baseline: Optional[float] = None, fov: Optional[float] = None, focus: Optional[float] = None,
+                      near: Optional[float] = None, far: Optional[float] = None,
+                      depth_curve: Optional[str] = None) -> "LightField":
         """Imports what other tools write (``lsfield import``): ``"stanford"``, ``"hci"``, ``"quilt"``
-        (``grid=(cols, rows)``, ``viewcone`` degrees) or ``"grid"`` (``grid``, ``pattern``)."""
+        (``grid=(cols, rows)``, ``viewcone`` degrees), ``"grid"`` (``grid``, ``pattern``) or
+        ``"rgbd"``: a photo with its depth map (docs/depth.md, "RGB-D in"), side by side or with
+        ``depth=`` its own image, and lsfield's options by the same names: ``views=(cols, rows)``,
+        ``baseline``, ``fov``, ``focus``, ``near``, ``far``, ``depth_curve`` ("inverse" or
+        "linear"); None keeps lsfield's default. The importer checks them as it does for lsfield
+        (``LightShopError`` LF503 for a bad value)."""
+        rgbd = {k: v for k, v in (("depth", os.fspath(depth) if depth is not None else None), ("views", views),
+                                  ("baseline", baseline), ("fov", fov), ("focus", focus), ("near", near),
+                                  ("far", far), ("depth_curve", depth_curve)) if v is not None}
         return LightField(_lightshop.LightField.import_source(format, os.fspath(source), grid, pattern,
-                                                              os.fspath(parameters) if parameters else "", viewcone))
+                                                              os.fspath(parameters) if parameters else "", viewcone,
+                                                              rgbd))
 
     @staticmethod
     def from_numpy(views: np.ndarray, geometry: Optional[TwoPlane] = None, *, copy: bool = False) -> "LightField":
@@ -527,6 +540,29 @@ class Renderer:
             raise TypeError("accumulate is a number of frames")
         frame = self._native.render(width or self.width, height or self.height, frames)
         self._last = frame
+        if dtype == "uint8":
+            frame = to_srgb8(frame)
+        elif dtype != "float32":
+            raise ValueError('dtype is "float32" (linear premultiplied) or "uint8" (sRGB, straight alpha)')
+        return frame.view(Image)
+
+    def render_depth(self, width: Optional[int] = None, height: Optional[int] = None) -> np.ndarray:
+        """The depth the view camera's rays meet, ``[height, width]`` float32 (+inf where nothing),
+        as ``lsrender --aov depth`` writes it (docs/depth.md, "Depth out"): the light fields the
+        program samples that have depth, read from the scene's files; ``RenderError`` R0008 when
+        none has."""
+        return self._native.render_depth(width or self.width, height or self.height)
+
+    def render_rgbd(self, width: Optional[int] = None, height: Optional[int] = None, *, dtype: str = "float32",
+                    accumulate: Optional[int] = None) -> Image:
+        """Colour and depth side by side, ``[height, 2 * width, 4]``, as ``lsrender --rgbd`` writes
+        them (the Looking Glass RGB-D convention: the frame over black on the left, the depth in
+        grey on the right, near white; docs/depth.md, "Depth out"). ``dtype`` and ``accumulate``
+        as for :meth:`render`."""
+        frames = DEFAULT_FRAME_COUNT if accumulate is None else accumulate
+        if isinstance(frames, bool) or not isinstance(frames, int):
+            raise TypeError("accumulate is a number of frames")
+        frame = self._native.render_rgbd(width or self.width, height or self.height, frames)
         if dtype == "uint8":
             frame = to_srgb8(frame)
         elif dtype != "float32":

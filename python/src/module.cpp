@@ -29,6 +29,7 @@
 #include "lightshop/lightfield/lightfield.h"
 #include "lightshop/lightfield/lsf.h"
 #include "lightshop/runtime/accumulate.h"
+#include "lightshop/runtime/camera_depth.h"
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/error.h"
 #include "lightshop/runtime/renderer.h"
@@ -547,6 +548,41 @@ struct PyRenderer {
     return py::array(py::dtype::of<float>(), shape, c_strides(shape, sizeof(float)), data->data(), base);
   }
 
+  // The depth the view camera's rays meet, as `lsrender --aov depth` writes it (runtime
+  // CameraDepth: the same light fields, rays and R0008), float32 [H, W] rows top first.
+  rt::DepthImage camera_depth(int w, int h) {
+    lightshop::DiagnosticList d;
+    std::optional<rt::CameraDepth> depth =
+        rt::CameraDepth::load(renderer->scene(), renderer->interface().lightfields_used, d);
+    if (!depth) {
+      fail_on(d, "RenderError");
+      throw std::runtime_error("no depth");
+    }
+    py::gil_scoped_release release;
+    return depth->image(renderer->scene(), renderer->view_camera(), w, h);
+  }
+  py::array render_depth(int w, int h) {
+    rt::DepthImage map = camera_depth(w, h);
+    std::vector<py::ssize_t> shape = {map.height, map.width};
+    py::array_t<float> out(shape);
+    std::copy(map.depth.begin(), map.depth.end(), out.mutable_data());
+    return out;
+  }
+  // Colour and depth side by side as `lsrender --rgbd` writes them (runtime rgbd_image).
+  py::array render_rgbd(int w, int h, int frames) {
+    rt::DepthImage map = camera_depth(w, h);
+    rt::Image image;
+    {
+      py::gil_scoped_release release;
+      image = rt::rgbd_image(rt::render_accumulated(*renderer, w, h, frames), map);
+    }
+    drawn = true;
+    std::vector<py::ssize_t> shape = {image.height, image.width, 4};
+    py::array_t<float> out(shape);
+    std::copy(image.rgba.begin(), image.rgba.end(), out.mutable_data());
+    return out;
+  }
+
   // The frame as the per-frame draw only (no read-back): what the per-frame overhead benchmark times.
   void draw(int w, int h) {
     py::gil_scoped_release release;
@@ -727,17 +763,44 @@ PYBIND11_MODULE(_lightshop, m) {
       .def_static(
           "import_source",
           [](const std::string& format, const fs::path& src, std::optional<std::pair<int, int>> grid,
-             const std::string& pattern, const fs::path& parameters, double viewcone) {
+             const std::string& pattern, const fs::path& parameters, double viewcone, const py::dict& rgbd) {
             lfl::ImportOptions o;
             if (grid) o.grid_cols = grid->first, o.grid_rows = grid->second;
             o.pattern = pattern;
             o.parameters = parameters;
             o.viewcone_degrees = viewcone;
+            // import rgbd's options (docs/depth.md, "RGB-D in"), by lsfield's names; the importer
+            // checks their values, as it does for lsfield.
+            if (!rgbd.empty() && format != "rgbd")
+              throw py::value_error("the RGB-D options apply to the \"rgbd\" format only");
+            for (auto [key, value] : rgbd) {
+              const std::string k = py::str(key);
+              if (value.is_none()) continue;
+              if (k == "depth")
+                o.rgbd.depth = value.cast<fs::path>();
+              else if (k == "views") {
+                auto v = value.cast<std::pair<int, int>>();
+                o.rgbd.cols = v.first, o.rgbd.rows = v.second;
+              } else if (k == "baseline")
+                o.rgbd.baseline = value.cast<double>();
+              else if (k == "fov")
+                o.rgbd.fov_degrees = value.cast<double>();
+              else if (k == "focus")
+                o.rgbd.focus = value.cast<double>();
+              else if (k == "near")
+                o.rgbd.near_depth = value.cast<double>();
+              else if (k == "far")
+                o.rgbd.far_depth = value.cast<double>();
+              else if (k == "depth_curve")
+                o.rgbd.linear = lfl::rgbd_depth_curve_linear(value.cast<std::string>());
+              else
+                throw py::value_error("unknown RGB-D option `" + k + "`");
+            }
             py::gil_scoped_release release;
             return lfl::import_any(format, src, o).lightfield;
           },
           py::arg("format"), py::arg("source"), py::arg("grid") = std::nullopt, py::arg("pattern") = "",
-          py::arg("parameters") = fs::path(), py::arg("viewcone") = 40.0)
+          py::arg("parameters") = fs::path(), py::arg("viewcone") = 40.0, py::arg("rgbd") = py::dict())
       .def_static("from_numpy", &lightfield_from_numpy, py::arg("views"), py::arg("geometry"),
                   py::arg("copy") = false)
       .def_property_readonly("rows", &lfl::LightField::rows)
@@ -1003,5 +1066,7 @@ PYBIND11_MODULE(_lightshop, m) {
             if (!r.renderer->set_time(t, d)) r.fail_on(d, "RenderError");
           })
       .def("render", &PyRenderer::render)
+      .def("render_depth", &PyRenderer::render_depth)
+      .def("render_rgbd", &PyRenderer::render_rgbd)
       .def("draw", &PyRenderer::draw);
 }
