@@ -30,6 +30,7 @@
 #include "lightshop/runtime/context.h"
 #include "lightshop/runtime/cpu_renderer.h"
 #include "lightshop/runtime/error.h"
+#include "lightshop/runtime/gpu.h"
 #include "lightshop/runtime/renderer.h"
 #include "lightshop/scene/discovery.h"
 #include "lightshop/scene/scene.h"
@@ -71,6 +72,10 @@ constexpr const char* kUsage =
     "  --fps F                frames per second for --frames (default 24)\n"
     "  --overwrite            with --frames: re-render frames already on disk\n"
     "  --backend B            egl (default) | osmesa | cpu (the reference interpreter, no GL)\n"
+    "  --gpu N                the EGL device to render on: auto (default: the first hardware\n"
+    "                         device, else Mesa's surfaceless llvmpipe) or an index of --list-gpus;\n"
+    "                         LIGHTSHOP_GPU=N when the option is not given\n"
+    "  --list-gpus            list the EGL devices (index, hardware|software, renderer) and exit\n"
     "  --trace X,Y            print what the program does for pixel X,Y (from the lower-left of\n"
     "                         the --size output) statement by statement, instead of rendering\n"
     "  --trace-format F       text (default) | json (for editors)\n"
@@ -81,6 +86,7 @@ constexpr const char* kUsage =
     "                         (needs an X display; -o is then optional: every full frame is written)\n"
     "  --captures DIR         with --watch: the folder for screenshots and recordings (default .)\n"
     "  --color WHEN           diagnostics in colour: auto (default) | always | never\n"
+    "  -v, --verbose          also print the renderer used (`lsrender: renderer ...`)\n"
     "  -q, --quiet            no progress lines\n"
     "  -h, --help             show this help\n"
     "  --version              show the version\n"
@@ -106,6 +112,8 @@ struct Options {
   bool overwrite = false;
   runtime::Backend backend = runtime::Backend::Egl;
   bool cpu = false;  // --backend cpu
+  std::optional<runtime::GpuChoice> gpu;  // --gpu; else LIGHTSHOP_GPU
+  bool verbose = false;
   std::optional<std::pair<int, int>> trace;
   bool trace_json = false;
   int bench = 0;
@@ -228,6 +236,7 @@ int watch(const Options& o) {
   w.output = o.output;
   w.depth = o.outputs.depth;
   w.quiet = o.quiet;
+  w.gpu = o.gpu;
   if (!o.captures.empty()) w.captures = o.captures;
   if (const char* probe = std::getenv("LIGHTSHOP_LIVE_PROBE")) w.probe = probe;
   return live::run_window(w, g_stop);
@@ -271,7 +280,10 @@ int run(const Options& o) {
   if (o.watch) return watch(o);
   if (o.cpu || o.trace) {
     runtime::CpuRenderer renderer;
-    if (!o.trace) return render(renderer, o, "cpu (reference interpreter)");
+    if (!o.trace) {
+      if (o.verbose) std::cerr << "lsrender: renderer cpu (reference interpreter)\n";
+      return render(renderer, o, "cpu (reference interpreter)");
+    }
     lightshop::DiagnosticList diagnostics;
     bool ok = prepare(renderer, o, diagnostics);
     print_diagnostics(diagnostics, renderer.sources(), o.color);
@@ -282,7 +294,8 @@ int run(const Options& o) {
                                : lightshop::interp::trace_text(t, renderer.sources(), isatty(STDOUT_FILENO)));
     return 0;
   }
-  auto context = runtime::create_context(o.backend);
+  auto context = runtime::create_context(o.backend, 512, 512, "LightShop", o.gpu);
+  if (o.verbose) std::cerr << "lsrender: renderer " << context->description() << "\n";
   runtime::Renderer renderer(*context);
   return render(renderer, o, context->description());
 }
@@ -357,6 +370,28 @@ int main(int argc, char** argv) {
       o.cpu = v == "cpu";
       if (!o.cpu && (!b || *b == runtime::Backend::Window)) return usage_error("unknown backend `" + v + "` (egl, osmesa or cpu)");
       if (b) o.backend = *b;
+    } else if (a == "--gpu") {
+      if (!value(v)) return usage_error("--gpu needs auto or a device index (`lsrender --list-gpus` lists them)");
+      std::string why;
+      o.gpu = runtime::parse_gpu(v, "--gpu", why);
+      if (!o.gpu) {
+        std::cerr << "lsrender: error[" << runtime::codes::gpu << "]: " << why << "\n";
+        return 2;
+      }
+    } else if (a == "--list-gpus") {
+      try {
+        const std::vector<runtime::GpuDevice> devices = runtime::list_gpus();
+        std::cout << runtime::describe_gpus(devices);
+        if (devices.empty())
+          std::cerr << "lsrender: EGL lists no devices here (it lacks EGL_EXT_device_enumeration); rendering uses "
+                       "Mesa's surfaceless platform\n";
+      } catch (const runtime::Error& e) {
+        std::cerr << "lsrender: error[" << e.code() << "]: " << e.what() << "\n";
+        return e.exit_code();
+      }
+      return 0;
+    } else if (a == "-v" || a == "--verbose") {
+      o.verbose = true;
     } else if (a == "--trace") {
       if (!value(v)) return usage_error("--trace needs X,Y");
       size_t comma = v.find(',');
@@ -431,6 +466,9 @@ int main(int argc, char** argv) {
     if (!o.output.empty() || o.frames || o.bench || o.watch)
       return usage_error("--trace prints one pixel's trace; it cannot be combined with -o, --frames, --bench or --watch");
   }
+  if (o.gpu && (o.cpu || o.backend != runtime::Backend::Egl))
+    return usage_error("--gpu picks an EGL device; it cannot be combined with --backend osmesa or cpu");
+  if (o.gpu && o.trace) return usage_error("--trace runs the reference interpreter; it cannot be combined with --gpu");
   if (o.cpu && o.watch) return usage_error("--watch needs a window: it cannot be combined with --backend cpu");
   if (o.output.empty() && o.bench == 0 && !o.watch && !o.trace) return usage_error("-o OUT is required");
   const bool video = !o.output.empty() && runtime::video_format(o.output);

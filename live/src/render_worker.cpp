@@ -194,7 +194,7 @@ bool RenderWorker::draw_frame(double scale, int index, int count, std::unique_lo
 void RenderWorker::run() {
   std::unique_lock<std::mutex> lock(mutex_);
   try {
-    context_ = runtime::create_context(options_.backend);
+    context_ = runtime::create_context(options_.backend, 512, 512, "LightShop", options_.gpu);
     renderer_ = std::make_unique<runtime::Renderer>(*context_);
     renderer_name_ = context_->description();
     session_ = std::make_unique<Session>(*renderer_, options_.session);

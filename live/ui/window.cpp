@@ -2,6 +2,7 @@
 // shows comes from the Session (lightshop_live); this file and its neighbours (window_state.h)
 // only lay it out and turn input into session calls. Here: the frame loop, captures and the
 // probe's view of the window.
+#include <cstdio>
 #include <fstream>
 
 #include "lightshop/lightfield/io.h"
@@ -348,6 +349,7 @@ Window::Window(WindowOptions options) : s_(std::make_unique<State>()) {
   w.output = s.options.output;
   w.depth = s.options.depth;
   w.refine = s.options.refine;
+  w.gpu = s.options.gpu;
   // glfwPostEmptyEvent may be called from any thread: the window's wait ends when a picture comes.
   w.wake = [] { glfwPostEmptyEvent(); };
   s.worker = std::make_unique<RenderWorker>(std::move(w));
@@ -355,6 +357,10 @@ Window::Window(WindowOptions options) : s_(std::make_unique<State>()) {
   s.renderer = &s.worker->renderer();
   s.probe = ui::Probe(s.options.probe);
   s.renderer_name = s.worker->renderer_name();
+  s.context->make_current();
+  if (!s.options.quiet)
+    std::fprintf(stderr, "lsrender: rendering on %s\nlsrender: window on %s\n", s.renderer_name.c_str(),
+                 s.context->description().c_str());
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();

@@ -30,7 +30,7 @@ __all__ = [
     "write_video", "DEFAULT_VIDEO_QUALITY",
     "LightShopError", "DiagnosticsError", "CompileError", "SceneError", "LightFieldError", "RenderError",
     "SettingError", "UnknownNameError",
-    "Diagnostic", "Note", "__version__", "DEFAULT_FRAME_COUNT", "MAX_FRAME_COUNT",
+    "Diagnostic", "Note", "__version__", "DEFAULT_FRAME_COUNT", "MAX_FRAME_COUNT", "gpus",
 ]
 
 __version__: str = _lightshop.version()
@@ -43,6 +43,22 @@ Values = Union[float, int, bool, Sequence[float], np.ndarray]
 TwoPlane = _lightshop.TwoPlane
 TwoPlane.__doc__ = """Two-plane geometry in the light field's local frame (docs/lightfield-format.md):
 the camera (uv) rectangle at z = uv_z and the image (st) rectangle at z = st_z."""
+
+
+def gpus() -> List[Dict[str, Any]]:
+    """The EGL devices a Renderer can be given as ``gpu=INDEX``, as ``lsrender --list-gpus`` lists
+    them: dicts of ``index``, ``kind`` ("hardware" or "software"), ``renderer`` and ``vendor``
+    (GL_RENDERER and GL_VENDOR of a context on it), ``drm_file`` ("" when none), ``usable`` and
+    ``problem`` (why not usable). Empty where EGL cannot enumerate devices."""
+    return list(_lightshop.gpus())
+
+
+def _gpu_text(gpu: Union[int, str, None]) -> Optional[str]:
+    if gpu is None:
+        return None
+    if isinstance(gpu, bool) or not isinstance(gpu, (int, str)):
+        raise SettingError(f"gpu= takes \"auto\" or a device index, not {gpu!r}", "R0109")
+    return str(gpu)
 
 
 # ----------------------------------------------------------------------------- images
@@ -368,14 +384,19 @@ class Renderer:
     """Renders a scene with a ray-shading program on a headless GL context (``backend`` "egl",
     the default, or "osmesa"), as ``lsrender`` does.
 
+    ``gpu`` picks the EGL device as ``lsrender --gpu`` does: ``"auto"`` (the first hardware
+    device, else Mesa's surfaceless llvmpipe) or an index of :func:`gpus`; ``None`` leaves the
+    choice to ``LIGHTSHOP_GPU``. A value refused there is refused here (``SettingError``, R0109).
+
     Frames are numpy arrays ``[height, width, 4]`` (rows top first): float32 linear premultiplied,
     or uint8 sRGB with straight alpha (``dtype="uint8"``). Uniforms, camera and light-field
     attributes and the time may change per frame; what is set stays set for later frames.
     """
 
     def __init__(self, scene: Union[Scene, PathLike, None] = None, program: Optional[str] = None, *,
-                 backend: str = "egl", width: int = 512, height: int = 512, program_name: str = "<program>"):
-        self._native = _lightshop.Renderer(backend, width, height)
+                 backend: str = "egl", width: int = 512, height: int = 512, program_name: str = "<program>",
+                 gpu: Union[int, str, None] = None):
+        self._native = _lightshop.Renderer(backend, width, height, _gpu_text(gpu))
         self._last: Optional[np.ndarray] = None
         self._scene: Optional[Scene] = None
         if scene is not None:
@@ -390,7 +411,8 @@ class Renderer:
 
     @property
     def device(self) -> str:
-        """The GL renderer and version, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6"."""
+        """The GL renderer, version and vendor, then the device, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) /
+        4.5 (Core Profile) Mesa 22.3.6 / Mesa; EGL surfaceless (Mesa)"."""
         return self._native.device
 
     @property

@@ -359,10 +359,23 @@ struct PyRenderer {
   int width = 512, height = 512;
   bool drawn = false;
 
-  PyRenderer(const std::string& backend, int w, int h) : width(w), height(h) {
+  // `gpu`: "auto" or a device index, as `lsrender --gpu` takes it; None: LIGHTSHOP_GPU's choice.
+  PyRenderer(const std::string& backend, int w, int h, const std::optional<std::string>& gpu) : width(w), height(h) {
     std::optional<rt::Backend> b = rt::parse_backend(backend);
     if (!b || *b == rt::Backend::Window) throw py::value_error("backend is \"egl\" or \"osmesa\"");
-    context = rt::create_context(*b);
+    std::optional<rt::GpuChoice> choice;
+    if (gpu) {
+      std::string why;
+      choice = rt::parse_gpu(*gpu, "gpu=", why);
+      if (!choice) raise_refused(rt::codes::gpu, why);
+      if (*b != rt::Backend::Egl) raise_refused(rt::codes::gpu, "gpu= picks an EGL device; backend \"osmesa\" has none");
+    }
+    try {
+      context = rt::create_context(*b, 512, 512, "LightShop", choice);
+    } catch (const rt::Error& e) {
+      if (e.code() == rt::codes::gpu) raise_refused(e.code(), e.message());
+      throw;
+    }
     renderer = std::make_unique<rt::Renderer>(*context);
   }
 
@@ -541,6 +554,21 @@ PYBIND11_MODULE(_lightshop, m) {
   });
 
   m.def("version", [] { return std::string(cc::version()); });
+  m.def("gpus", [] {
+    py::list out;
+    for (const rt::GpuDevice& d : rt::list_gpus()) {
+      py::dict g;
+      g["index"] = d.index;
+      g["kind"] = std::string(rt::gpu_kind(d));
+      g["renderer"] = d.renderer;
+      g["vendor"] = d.vendor;
+      g["drm_file"] = d.drm_file;
+      g["usable"] = d.usable;
+      g["problem"] = d.problem;
+      out.append(g);
+    }
+    return out;
+  });
   m.attr("DEFAULT_FRAME_COUNT") = rt::kDefaultFrameCount;
   m.attr("MAX_FRAME_COUNT") = rt::kMaxFrameCount;
   m.def("compile", &compile, py::arg("source"), py::arg("filename"), py::arg("scene"), py::arg("target"),
@@ -774,7 +802,8 @@ PYBIND11_MODULE(_lightshop, m) {
       });
 
   py::class_<PyRenderer>(m, "Renderer")
-      .def(py::init<const std::string&, int, int>(), py::arg("backend"), py::arg("width"), py::arg("height"))
+      .def(py::init<const std::string&, int, int, const std::optional<std::string>&>(), py::arg("backend"), py::arg("width"),
+           py::arg("height"), py::arg("gpu") = py::none())
       .def_readwrite("width", &PyRenderer::width)
       .def_readwrite("height", &PyRenderer::height)
       .def_property_readonly("backend", [](const PyRenderer& r) { return std::string(rt::backend_name(r.context->backend())); })

@@ -15,6 +15,7 @@ namespace {
 class GlfwContext final : public Context {
  public:
   GlfwContext(int width, int height, const std::string& title) : Context(Backend::Window) {
+    set_device("GLFW window");
     if (!glfwInit()) throw Error(codes::context, "window: glfwInit failed (is there an X server? try xvfb-run -a)");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);

@@ -12,6 +12,7 @@ namespace {
 class OsMesaContext final : public Context {
  public:
   OsMesaContext() : Context(Backend::OsMesa) {
+    set_device("OSMesa");
     context_ = osmesa::create_core_context();
     if (!context_) throw Error(codes::context, "osmesa: OSMesaCreateContextAttribs(OpenGL 4.5 core) failed");
     make_current();

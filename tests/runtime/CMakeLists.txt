@@ -24,7 +24,7 @@ if(TARGET lsrender AND TARGET lsfield AND TARGET lsc)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/prepare_examples.sh ${PROJECT_SOURCE_DIR}/examples ${examples_dir}
                    $<TARGET_FILE:lsfield>)
   set_tests_properties(runtime.prepare_examples PROPERTIES FIXTURES_SETUP runtime_examples)
-  add_executable(lsrender_cli_tests cli_test.cpp cli_rendering_test.cpp cli_cpu_backend_test.cpp)
+  add_executable(lsrender_cli_tests cli_test.cpp cli_rendering_test.cpp cli_cpu_backend_test.cpp cli_gpu_test.cpp)
   target_link_libraries(lsrender_cli_tests PRIVATE lightshop_test_support lightshop_warnings OpenImageIO::OpenImageIO GTest::gtest_main)
   target_compile_definitions(lsrender_cli_tests PRIVATE LSRENDER_PATH="$<TARGET_FILE:lsrender>" LSC_PATH="$<TARGET_FILE:lsc>"
                              EXAMPLES_BUILD_DIR="${examples_dir}" EXAMPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -33,7 +33,8 @@ namespace lightshop::live {
 struct WorkerOptions {
   SessionOptions session;
   runtime::Backend backend = runtime::Backend::Egl;
-  int width = 512, height = 512;  // the output at full resolution
+  std::optional<runtime::GpuChoice> gpu;  // the EGL device; LIGHTSHOP_GPU's choice when unset
+  int width = 512, height = 512;          // the output at full resolution
   // A frame is drawn in bands of about this many milliseconds each (the first band measures).
   double band_ms = 25;
   // A partial frame is handed over at most this often while a frame draws, and the running mean

@@ -5,10 +5,12 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "lightshop/live/session.h"
 #include "lightshop/runtime/accumulate.h"
+#include "lightshop/runtime/gpu.h"
 #include "lightshop/runtime/renderer.h"
 
 namespace lightshop::live {
@@ -24,6 +26,9 @@ struct WindowOptions {
   runtime::ImageDepth depth = runtime::ImageDepth::Default;
   std::filesystem::path captures = ".";  // where screenshots and recordings go
   bool quiet = false;
+  // The EGL device the program renders on (the window itself is on the display's GPU, which GLFW
+  // picks); LIGHTSHOP_GPU's choice when unset.
+  std::optional<runtime::GpuChoice> gpu;
   // A folder the window answers test requests in (LIGHTSHOP_LIVE_PROBE; docs/live.md, "Testing").
   std::filesystem::path probe;
   bool draw_ui = true;  // false: the frame alone (the UI benchmark's baseline)

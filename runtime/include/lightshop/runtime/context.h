@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "lightshop/runtime/gl.h"
+#include "lightshop/runtime/gpu.h"
 
 namespace lightshop::runtime {
 
@@ -24,8 +25,11 @@ class Context {
 
   const Gl& gl() const { return gl_; }
   Backend backend() const { return backend_; }
-  // "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6"
+  // The renderer: GL_RENDERER / GL_VERSION / GL_VENDOR, then the device it runs on,
+  // "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6 / Mesa; EGL surfaceless (Mesa)".
   std::string description() const;
+  // The device alone: "EGL device 0 (software)", "EGL surfaceless (Mesa)", "OSMesa", "GLFW window".
+  const std::string& device() const { return device_; }
   virtual void make_current() = 0;
 
   // Window contexts only: show the back buffer, poll events; false once the window was closed.
@@ -43,6 +47,7 @@ class Context {
 
  protected:
   explicit Context(Backend backend) : backend_(backend) {}
+  void set_device(std::string device) { device_ = std::move(device); }
   // Loads the table through `get`; throws Error naming the missing entry point.
   void load(GetProcAddress get);
   // The context that was made current last, of every backend: EGL and OSMesa share Mesa's one
@@ -52,6 +57,7 @@ class Context {
  private:
   Backend backend_;
   Gl gl_;
+  std::string device_;
 };
 
 // Wraps the host program's current GL context (embedding, docs/glsl-interface.md "Host engines"): LightShop loads its
@@ -59,8 +65,11 @@ class Context {
 std::unique_ptr<Context> wrap_current_context(GetProcAddress get);
 
 // Creates a GL 4.5 core context on `backend` and makes it current. Throws Error (R0001) saying
-// which step failed. `width`/`height`/`title` are only used for windows.
+// which step failed. `width`/`height`/`title` are only used for windows. `gpu` picks the EGL
+// device (runtime/gpu.h); without it, LIGHTSHOP_GPU does (R0109 when either names no device).
+// The other backends ignore both: OSMesa is software, and a window is on the display's GPU.
 std::unique_ptr<Context> create_context(Backend backend, int width = 512, int height = 512,
-                                        const std::string& title = "LightShop");
+                                        const std::string& title = "LightShop",
+                                        const std::optional<GpuChoice>& gpu = std::nullopt);
 
 }  // namespace lightshop::runtime
