@@ -42,3 +42,10 @@ if(TARGET lightshop_live_ui)
   add_executable(live_bench live_bench.cpp)
   target_link_libraries(live_bench PRIVATE lightshop_live_ui lightshop_warnings)
 endif()
+
+# The driver's compile: each example's first frame with Mesa's shader cache off, against the
+# hand-written refocus shader (bench/compile_bench.cpp).
+if(TARGET lightshop_runtime)
+  add_executable(compile_bench compile_bench.cpp)
+  target_link_libraries(compile_bench PRIVATE lightshop_runtime lightshop_warnings)
+endif()

@@ -344,6 +344,8 @@ int main(int argc, char** argv) {
     return p;
   };
 
+  // The device the children render on: the same choice (--gpu auto, or LIGHTSHOP_GPU) as here.
+  std::printf("renderer: %s\n", rt::create_context(rt::Backend::Egl, 1, 1)->description().c_str());
   const Run floor = median_of(self, write("constant.lsl", kConstant), rounds);
   if (!floor.ok) {
     std::cerr << "budget_bench: the constant-colour program did not run\n";

@@ -213,6 +213,7 @@ int responsiveness(const fs::path& examples, const std::string& mode) {
 int refinement(const fs::path& examples) {
   const fs::path refocus = examples / "refocus";
   auto context = runtime::create_context(runtime::Backend::Egl);
+  std::printf("renderer: %s\n", context->description().c_str());
   runtime::Renderer renderer(*context);
   DiagnosticList diagnostics;
   if (!renderer.load_scene(refocus / "scene.toml", diagnostics) ||
@@ -276,6 +277,7 @@ int main(int argc, char** argv) {
   if (headless) {
     // 2. Keystroke to new image, headless.
     auto context = runtime::create_context(runtime::Backend::Egl);
+    std::printf("renderer: %s\n", context->description().c_str());
     runtime::Renderer renderer(*context);
     // The window's preview settings (docs/live.md, "Previews").
     live::SessionOptions o = live::WindowOptions{}.session;

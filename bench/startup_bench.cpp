@@ -209,6 +209,8 @@ int main(int argc, char** argv) {
       }(),
       std::getenv("MESA_SHADER_CACHE_DISABLE") ? "Mesa's shader cache off" : "Mesa's shader cache as it is");
   std::printf("load average before: %s; %d rounds, medians\n", load_average().c_str(), rounds);
+  // The device the children render on: the same choice (--gpu auto, or LIGHTSHOP_GPU) as here.
+  std::printf("renderer: %s\n", rt::create_context(rt::Backend::Egl)->description().c_str());
 
   // The import cache: a folder of this run's own, filled once before the rounds (the warm case);
   // the first run's case gets an empty folder every round; the third case turns it off.

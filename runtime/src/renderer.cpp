@@ -80,6 +80,7 @@ Renderer::~Renderer() {
   if (vao_ && static_cast<unsigned>(current) == vao_) gl_.BindVertexArray(0);
   for (auto& [id, texture] : textures_) delete_texture(*texture);
   if (program_) gl_.DeleteProgram(program_);
+  for (const auto& [key, program] : retired_programs_) gl_.DeleteProgram(program);
   if (vao_) gl_.DeleteVertexArrays(1, &vao_);
   if (color_texture_) gl_.DeleteTextures(1, &color_texture_);
   if (status_texture_) gl_.DeleteTextures(1, &status_texture_);
@@ -278,6 +279,28 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
   const std::string& fragment = glsl;
   if (version.find(" es") != std::string::npos) version += "precision highp float;\nprecision highp int;\n";
   std::string vertex = version + kVertexShaderBody;
+  std::string key = vertex + '\0' + fragment;
+  // A program linked from these very texts before is used again: the driver's compile (and
+  // llvmpipe's machine code, kept with the program) is not repeated.
+  if (program_ && key == program_key_) {
+    times_.driver_compile = 0;
+    glsl_ = std::move(glsl);
+    interface_ = std::move(interface);
+    locations_.clear();
+    warnings_.clear();
+    return !has_scene_ || bindings::check_scene_uniforms(scene_, interface_, diagnostics, warnings_);
+  }
+  for (auto it = retired_programs_.begin(); it != retired_programs_.end(); ++it) {
+    if (it->first != key) continue;
+    const unsigned program = it->second;
+    retired_programs_.erase(it);
+    times_.driver_compile = 0;
+    use_program(program, std::move(key));
+    glsl_ = std::move(glsl);
+    interface_ = std::move(interface);
+    warnings_.clear();
+    return !has_scene_ || bindings::check_scene_uniforms(scene_, interface_, diagnostics, warnings_);
+  }
 
   // The shader, or 0 with the driver's log in `log`.
   auto compile_stage = [&](GLenum stage, const std::string& text, std::string& log) -> unsigned {
@@ -328,10 +351,7 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
     throw Error(codes::driver, "the GL driver could not link the generated program:\n" + log);
   }
   times_.driver_compile = ms_since(driver_start);
-  if (program_) gl_.DeleteProgram(program_);
-  program_ = program;
-  first_frame_pending_ = true;
-  locations_.clear();
+  use_program(program, std::move(key));
   glsl_ = std::move(glsl);
   interface_ = std::move(interface);
 
@@ -339,6 +359,21 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
   // one scene may serve several programs.
   warnings_.clear();
   return !has_scene_ || bindings::check_scene_uniforms(scene_, interface_, diagnostics, warnings_);
+}
+
+void Renderer::use_program(unsigned program, std::string key) {
+  if (program_) {
+    retired_programs_.emplace_front(std::move(program_key_), program_);
+    if (retired_programs_.size() > kRetiredPrograms) {
+      gl_.DeleteProgram(retired_programs_.back().second);
+      retired_programs_.pop_back();
+    }
+  }
+  program_ = program;
+  program_key_ = std::move(key);
+  // Drawn at one pixel first, also when used again (llvmpipe then finds its machine code).
+  first_frame_pending_ = true;
+  locations_.clear();
 }
 
 bool Renderer::ensure_lightfields(const std::vector<int>& used, const std::vector<int>& depth,

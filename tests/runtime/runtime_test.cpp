@@ -787,5 +787,42 @@ TEST(Accumulate, FrameCountsOutsideTheLimitAreRefusedAndTheMeanIsTheAverage) {
   EXPECT_EQ(sum.mean().rgba, (std::vector<float>{0.5f, 0.25f, 0.5f, 1.0f}));
 }
 
+// A program linked before is used again when its text comes back (an edit undone): the driver
+// does not compile it again, and it draws with the values set now, not those of its last use.
+TEST(ProgramReuse, AProgramThatComesBackIsNotCompiledAgainAndTakesTodaysValues) {
+  rt::Renderer r(context());
+  scene::Scene s;
+  s.cameras.emplace_back();
+  r.set_scene(s);
+  auto program = [](const std::string& channels) {
+    return "uniform LtFloat level = 0.25;\nLtColor main(LtVec2 p) { return LtVec4(" + channels + ", 1); }\n";
+  };
+  auto set = [&](const std::string& text) {
+    DiagnosticList d;
+    EXPECT_TRUE(r.set_program_source("p.lsl", text, d)) << render_human(d.all(), r.sources());
+  };
+  set(program("level, 0, 0"));
+  r.set_uniform("level", {0.5});
+  EXPECT_FLOAT_EQ(r.render(2, 2).rgba[0], 0.5f);
+  EXPECT_GT(r.startup_times().driver_compile, 0.0);
+  set(program("0, level, 0"));
+  EXPECT_GT(r.startup_times().driver_compile, 0.0);
+  EXPECT_FLOAT_EQ(r.render(2, 2).rgba[1], 0.5f);
+  set(program("level, 0, 0"));
+  EXPECT_EQ(r.startup_times().driver_compile, 0.0);
+  set(program("level, 0, 0"));  // the same text as the program in use
+  EXPECT_EQ(r.startup_times().driver_compile, 0.0);
+  r.set_uniform("level", {0.75});
+  const rt::Image again = r.render(2, 2);
+  EXPECT_FLOAT_EQ(again.rgba[0], 0.75f);
+  EXPECT_FLOAT_EQ(again.rgba[1], 0.0f);
+  // Only the last few are kept: after more distinct programs than that, it is compiled afresh.
+  for (const char* other : {"0, 0, level", "level, level, 0", "0, level, level", "level, 0, level", "level, level, level"})
+    set(program(other));
+  set(program("level, 0, 0"));
+  EXPECT_GT(r.startup_times().driver_compile, 0.0);
+  EXPECT_FLOAT_EQ(r.render(2, 2).rgba[0], 0.75f);
+}
+
 }  // namespace
 }  // namespace lightshop::test

@@ -11,6 +11,7 @@
 // Light fields are loaded and uploaded when a program first needs them, and only those the
 // program uses. Errors with a place in a file (a scene key, a shader line) become diagnostics in
 // the list the caller passes; failures without one throw runtime::Error.
+#include <deque>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -241,6 +242,9 @@ class Renderer {
   int location(const std::string& name);
   void check_gl(const char* what) const;
   std::string program_label() const;  // the program's file, for messages
+  // Makes `program` (linked from the texts `key`) current, the one it replaces retired.
+  void use_program(unsigned program, std::string key);
+  static constexpr size_t kRetiredPrograms = 4;
   LoopStatusBuffer& loop_status_buffer();  // made at its first use
   void compile_at_one_pixel(bool loops_to_buffer, int width);  // before a program's first frame
 
@@ -262,6 +266,11 @@ class Renderer {
   std::string glsl_;
   compiler::ProgramInterface interface_;
   unsigned program_ = 0;
+  std::string program_key_;  // the shader texts program_ was linked from
+  // Programs replaced since, newest first, by the texts they were linked from: a program that
+  // comes back (an edit undone in the live window, a parameter toggled back) is used again,
+  // compiled, instead of compiled again (docs/performance.md, "The driver's compile").
+  std::deque<std::pair<std::string, unsigned>> retired_programs_;
   bool first_frame_pending_ = false;  // the driver compiles to machine code at the first draw
   unsigned vao_ = 0;
   std::map<std::string, int> locations_;
