@@ -17,6 +17,7 @@ class GlfwContext final : public Context {
  public:
   // `monitor` >= 0: fullscreen on that monitor at its current mode (width and height unused).
   GlfwContext(int width, int height, const std::string& title, int monitor = -1) : Context(Backend::Window) {
+    set_device("GLFW window");
     if (!glfwInit())
       throw Error(codes::context, "window: glfwInit failed (is there an X server? try xvfb-run -a)");
     GLFWmonitor* on = nullptr;
