@@ -52,12 +52,7 @@ std::size_t layer_bytes(Encoding e, int w, int h) {
 
 void check_limits(const std::string& file, int cols, int rows, int w, int h, int layers_per_view) {
   auto fail = [&](const std::string& m) { throw Error(ErrorKind::data, codes::limit, file, m); };
-  if (cols < 1 || rows < 1 || cols > kMaxViewsPerSide || rows > kMaxViewsPerSide)
-    fail("view counts " + std::to_string(cols) + "x" + std::to_string(rows) +
-         " outside 1.." + std::to_string(kMaxViewsPerSide));
-  if (static_cast<long long>(cols) * rows * layers_per_view > kMaxViews)
-    fail(std::to_string(static_cast<long long>(cols) * rows) + " views exceed the limit of " +
-         std::to_string(kMaxViews));
+  if (std::string problem = view_count_problem(cols, rows, layers_per_view); !problem.empty()) fail(problem);
   if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
     fail("image size " + std::to_string(w) + "x" + std::to_string(h) + " outside 1.." +
          std::to_string(kMaxImageSide));

@@ -118,6 +118,20 @@ std::string fmt_string(const std::string& s) {
 
 }  // namespace
 
+// The view-count rule (lightfield.h); here for the same reason as geometry_problem below.
+std::string view_count_problem(long long cols, long long rows, int layers_per_view) {
+  if (cols < 1 || rows < 1 || cols > kMaxViewsPerSide || rows > kMaxViewsPerSide)
+    return "view counts " + std::to_string(cols) + "x" + std::to_string(rows) + " outside 1.." +
+           std::to_string(kMaxViewsPerSide);
+  if (cols * rows * layers_per_view <= kMaxViews) return "";
+  if (layers_per_view == 1)
+    return std::to_string(cols * rows) + " views exceed the limit of " + std::to_string(kMaxViews);
+  return std::to_string(cols * rows) + " views of a ray table (" + std::to_string(layers_per_view) +
+         " layers each, " + std::to_string(cols * rows * layers_per_view) + " in all) exceed the limit of " +
+         std::to_string(kMaxViews) + " layers: a ray table holds at most " +
+         std::to_string(kMaxViews / layers_per_view) + " views";
+}
+
 // The geometry rule every reader and writer applies (lightfield.h); here, with the manifest, because
 // the page's WebAssembly build compiles the manifest reader and not the rest of the library.
 std::optional<GeometryProblem> geometry_problem(const Geometry& g) {
@@ -203,10 +217,9 @@ Manifest parse_manifest(const std::string& text, const std::string& file, bool r
              "`views` " + std::string(i == 0 ? "columns" : "rows") + " = " +
                  std::to_string(vc[i]) + " outside 1.." + std::to_string(kMaxViewsPerSide));
   }
-  if (vc[0] * vc[1] > kMaxViews)
-    r.fail(codes::manifest_value, views,
-           "`views` " + std::to_string(vc[0]) + "x" + std::to_string(vc[1]) +
-               " exceeds the limit of " + std::to_string(kMaxViews) + " views");
+  if (std::string problem = view_count_problem(vc[0], vc[1], m.content == Content::color ? 1 : 2);
+      !problem.empty())
+    r.fail(codes::manifest_value, views, "`views` " + std::to_string(vc[0]) + "x" + std::to_string(vc[1]) + ": " + problem);
   g.cols = static_cast<int>(vc[0]);
   g.rows = static_cast<int>(vc[1]);
 

@@ -169,6 +169,28 @@ TEST(Hostile, InfoChecksEveryView) {
   expect_contains(r.output, "view (col 1, row 0) is 8x8, the first view 12x10");
 }
 
+// One view-count limit for info and pack (view_count_problem): a ray table of 40 000 views is
+// 80 000 layers, past the 65 536 a light field holds. `info` refuses it at its manifest, with the
+// code and words pack refuses it with, before looking at any of its 80 000 files.
+TEST(Hostile, InfoAndPackRefuseTooManyViewsByOneLimit) {
+  lftest::TempDir tmp;
+  fs::create_directories(tmp / "rt");
+  lftest::write_file(tmp / "rt" / "lightfield.toml",
+                     "parameterization = \"two-plane\"\ncontent = \"ray-table\"\nviews = [200, 200]\n"
+                     "images = \"{index}_{layer}.exr\"\n");
+  const std::string error = (tmp / "rt" / "lightfield.toml").string() +
+                            ":3:9: error[LF104]: `views` 200x200: 40000 views of a ray table (2 layers each, "
+                            "80000 in all) exceed the limit of 65536 layers";
+  auto info = lsfield("info " + quote((tmp / "rt").string()));
+  EXPECT_EQ(info.rc, 1) << info.output;
+  expect_contains(info.output, error);
+  EXPECT_EQ(info.output.find("LF201"), std::string::npos) << "info looked at the views";
+  auto pack = lsfield("pack " + quote((tmp / "rt").string()) + " -o " + quote((tmp / "rt.lsf").string()));
+  EXPECT_EQ(pack.rc, 1) << pack.output;
+  expect_contains(pack.output, error);
+  EXPECT_FALSE(fs::exists(tmp / "rt.lsf"));
+}
+
 TEST(Hostile, ImagesClaimingHugeSizesAreRefusedBeforeAllocation) {
   lftest::TempDir tmp;
   fs::create_directories(tmp / "liar");

@@ -118,7 +118,11 @@ TEST(Manifest, ErrorsNameFileLineAndKey) {
   const std::pair<const char*, const char*> after_head[] = {
       {"views = [0, 3]\n", "3:10: error[LF104]: `views` columns = 0 outside 1..1024"},
       {"views = [4, 3000000000]\n", "3:13: error[LF104]: `views` rows = 3000000000 outside 1..1024"},
-      {"views = [1000, 1000]\n", "3:9: error[LF104]: `views` 1000x1000 exceeds the limit of 65536 views"},
+      {"views = [1000, 1000]\n", "3:9: error[LF104]: `views` 1000x1000: 1000000 views exceed the limit of 65536"},
+      // A ray table's view is two layers (pos and dir): the limit counts layers, as pack does.
+      {"content = \"ray-table\"\nviews = [200, 200]\n",
+       "4:9: error[LF104]: `views` 200x200: 40000 views of a ray table (2 layers each, 80000 in all) exceed the "
+       "limit of 65536 layers: a ray table holds at most 32768 views"},
       {"views = [2, 2]\nst_z = \"far\"\n", "4:8: error[LF103]: `st_z` must be a number"},
       {"views = [2, 2]\nuv_min = [1]\n", "4:10: error[LF103]: `uv_min` must be an array of 2 numbers"},
       {"views = [2, 2]\ncolumns = 3\n", "4:11: error[LF102]: unknown key `columns`"},

@@ -39,6 +39,8 @@ bool parse_encoding(const std::string& text, Encoding& out);
 // measured on llvmpipe (docs/platform.md); 2048 is its array-layer limit, so larger light fields
 // could not be uploaded as one texture anyway, but the data tools accept up to 65536 views.
 inline constexpr int kMaxViewsPerSide = 1024;
+// Counted in layers: a view of colour is one, a ray table's view two (pos and dir), so a ray
+// table holds at most half as many views (view_count_problem).
 inline constexpr int kMaxViews = 65536;
 inline constexpr int kMaxImageSide = 16384;
 // An image file may not claim more pixels than this per byte of file: no format LightShop reads
@@ -88,6 +90,11 @@ struct GeometryProblem {
   std::string message;
 };
 std::optional<GeometryProblem> geometry_problem(const Geometry& g);
+
+// Why `cols` x `rows` views of `layers_per_view` layers each (1 colour, 2 a ray table) is beyond
+// kMaxViewsPerSide or kMaxViews, or "" when it is within: the one rule the manifest reader (so
+// `lsfield info`), the loaders and pack, and the writers apply (check_limits).
+std::string view_count_problem(long long cols, long long rows, int layers_per_view);
 
 // Camera frame of sphere-plane camera (col, row): position, unit right/up image-plane axes and
 // the unit forward axis (toward the centre).
