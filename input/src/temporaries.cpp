@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <system_error>
 
@@ -185,7 +186,11 @@ std::string replace_folder(const std::filesystem::path& temporary, const std::fi
   errno = ENOSYS;
   if (false) {
 #else
-  if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, folder.c_str(), RENAME_EXCHANGE) == 0) {
+  // The test hook (temporaries.h): as on a file system that cannot exchange.
+  const char* no_exchange = std::getenv("LIGHTSHOP_NO_RENAME_EXCHANGE");
+  const bool exchange = !no_exchange || std::strcmp(no_exchange, "1") != 0;
+  if (!exchange) errno = EINVAL;
+  if (exchange && ::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, folder.c_str(), RENAME_EXCHANGE) == 0) {
 #endif
     // The old folder now bears the temporary's name, which is still registered for removal.
     remove_now(temporary, TemporaryKind::folder);

@@ -188,3 +188,63 @@ TEST(Temporaries, LsfieldKilledWhileReplacingAFolderLeavesAnOutputAndNoTemporary
     }
   EXPECT_GT(caught_mid_write, 0) << "every run ended before its kill: the job is too small to test";
 }
+
+// The rename-aside path replace_folder takes where the file system cannot exchange two folders,
+// forced by its test hook (LIGHTSHOP_NO_RENAME_EXCHANGE=1, temporaries.h). That the hook takes it
+// shows where the two paths differ: only renaming aside needs the name `TEMPORARY.old` free. Then
+// a process replacing a folder over and over on that path, killed at many moments, leaves the
+// output whole every time (the old one or the new one, never missing) and no temporary.
+TEST(Temporaries, TheRenameAsidePathNeverLeavesTheOutputMissing) {
+  lftest::TempDir tmp;
+  const fs::path out = tmp / "out", fresh = tmp / ".out.tmp.h.1";
+  fs::create_directory(out);
+  touch(out / "lightfield.toml", "old");
+  touch(out / "views", "old");
+  fs::create_directories(tmp / ".out.tmp.h.1.old" / "occupied");
+  fs::create_directory(fresh);
+  touch(fresh / "lightfield.toml", "new");
+  ::setenv("LIGHTSHOP_NO_RENAME_EXCHANGE", "1", 1);
+  const std::string refused = replace_folder(fresh, out);
+  ::unsetenv("LIGHTSHOP_NO_RENAME_EXCHANGE");
+  EXPECT_NE(refused, "") << "the hook did not take the rename-aside path";
+  EXPECT_EQ(read(out / "lightfield.toml"), "old");  // on failure the old folder is where it was
+  EXPECT_EQ(replace_folder(fresh, out), "");        // the exchange needs no such name
+  EXPECT_EQ(read(out / "lightfield.toml"), "new");
+  fs::remove_all(tmp / ".out.tmp.h.1.old");
+
+  int replaced_before_kill = 0;
+  for (int round = 0; round < 24; ++round) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      for (int s : {SIGINT, SIGTERM, SIGHUP}) ::signal(s, SIG_DFL);
+      ::setenv("LIGHTSHOP_NO_RENAME_EXCHANGE", "1", 1);
+      try {
+        for (int i = 0;; ++i) {
+          Temporary t(tmp / (".out.tmp.h." + std::to_string(::getpid())), TemporaryKind::folder);
+          fs::create_directory(t.path());
+          touch(t.path() / "lightfield.toml", std::to_string(i));
+          touch(t.path() / "views", std::to_string(i));
+          if (replace_folder(t.path(), out) != "") ::_exit(3);
+          t.release();
+          if (i == 0) touch(tmp / "replaced");
+        }
+      } catch (...) {
+        ::_exit(4);
+      }
+    }
+    // A kill at a different moment each round: at once, or after the child's first replacements.
+    std::this_thread::sleep_for(std::chrono::microseconds(round * 700));
+    ::kill(child, round % 2 ? SIGTERM : SIGINT);
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "exit " << WEXITSTATUS(status);
+    replaced_before_kill += fs::exists(tmp / "replaced");
+    fs::remove(tmp / "replaced");
+    ASSERT_TRUE(fs::exists(out / "lightfield.toml")) << "round " << round << ": the output went missing";
+    EXPECT_TRUE(fs::exists(out / "views")) << "round " << round << ": the output is not whole";
+    EXPECT_EQ(read(out / "lightfield.toml"), read(out / "views")) << "round " << round;
+    EXPECT_TRUE(temporaries_in(tmp.path()).empty()) << "round " << round;
+  }
+  EXPECT_GT(replaced_before_kill, 0) << "every kill came before the first replacement";
+}

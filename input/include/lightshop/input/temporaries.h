@@ -51,6 +51,10 @@ inline constexpr int kMaxTemporaries = 64;
 // back (or removed, once the new one is in place) on a signal, so a kill between the two renames
 // still leaves an output. "" on success, else why not in the system's words; on failure the old
 // folder is where it was.
+//
+// Test hook: with the environment variable LIGHTSHOP_NO_RENAME_EXCHANGE=1, the exchange is not
+// tried and the rename-aside path is taken, as on a file system that refuses it, so that the
+// tests can show that path never leaves the output missing either.
 std::string replace_folder(const std::filesystem::path& temporary, const std::filesystem::path& folder);
 
 }  // namespace lightshop::input
