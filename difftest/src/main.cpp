@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -30,6 +31,7 @@
 #include "lightshop/difftest/reduce.h"
 #include "lightshop/input/command_line.h"
 #include "lightshop/input/read_file.h"
+#include "lightshop/input/temporaries.h"
 #include "lightshop/input/write_file.h"
 #include "lightshop/lightfield/synth.h"
 #include "lightshop/runtime/context.h"
@@ -172,14 +174,14 @@ class Tester {
  public:
   Tester(const Options& o)
       : o_(o), world_(make_world()), gl_([this] { return gl_job(); }, kGlTimeoutSeconds) {
-    tmp_ = fs::temp_directory_path() / ("lsdiff." + std::to_string(getpid()));
+    // Registered (input/temporaries.h) before it is made, so a SIGINT or SIGTERM removes it too.
+    scratch_ = std::make_unique<lightshop::input::Temporary>(
+        fs::temp_directory_path() / ("lsdiff." + std::to_string(getpid())),
+        lightshop::input::TemporaryKind::folder);
+    tmp_ = scratch_->path();
     fs::create_directories(tmp_);
     std::string probe = "command -v spirv-val >/dev/null 2>&1";
     have_spirv_val_ = o.spirv_env != "none" && std::system(probe.c_str()) == 0;
-  }
-  ~Tester() {
-    std::error_code ec;
-    fs::remove_all(tmp_, ec);
   }
   bool have_spirv_val() const { return have_spirv_val_; }
 
@@ -387,6 +389,7 @@ class Tester {
   Times times_;
   int loop_stops_ = 0;  // programs both stopped with the same loop-limit error
   difftest::GlWorker gl_;
+  std::unique_ptr<lightshop::input::Temporary> scratch_;  // the folder spirv-val's files go in
   fs::path tmp_;
   bool have_spirv_val_ = false;
 };
@@ -565,7 +568,6 @@ int lsdiff_main(int argc, char** argv) {
       if (made || !fs::is_directory(o.reduce_dir, made))
         throw runtime::Error(runtime::codes::image_write, "cannot make the folder " + o.reduce_dir, 2);
       const fs::path out = fs::path(o.reduce_dir) / fs::path(name).filename();
-      const fs::path temporary = out.string() + ".tmp";
       std::ostringstream f;
       f << "// reduced by lsdiff from " << origin << " (" << std::count(text.begin(), text.end(), '\n')
         << " lines, " << stats.trials << " candidates tried): " << now.detail << "\n"

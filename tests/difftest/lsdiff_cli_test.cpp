@@ -1,12 +1,16 @@
 // lsdiff as a process: hostile inputs end at once with a clear error, never a hang, an abort or
 // an uncaught exception; bad option values are usage errors (exit 2).
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "run_command.h"
 
@@ -83,6 +87,44 @@ TEST(LsdiffCli, AnUnknownOptionGetsTheClosestKnownOne) {
   std::string out;
   EXPECT_EQ(lsdiff("--sede 3", &out), 2) << out;
   EXPECT_NE(out.find("unknown argument `--sede`; did you mean `--seed`?"), std::string::npos) << out;
+}
+
+// lsdiff's scratch folder (where spirv-val's module and log go) is a registered temporary
+// (input/temporaries.h): a SIGTERM or SIGINT while it runs removes it, and the exit status is the
+// signal's.
+TEST(LsdiffCli, ASignalRemovesTheScratchFolder) {
+  for (int signal : {SIGTERM, SIGINT}) {
+    const fs::path dir = temp_dir() / ("scratch-" + std::to_string(signal));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      for (int s : {SIGINT, SIGTERM, SIGHUP}) ::signal(s, SIG_DFL);
+      ::setenv("TMPDIR", dir.c_str(), 1);
+      ::execl(kLsdiff.c_str(), kLsdiff.c_str(), "--no-reduce", "--quiet", "--count", "100000", nullptr);
+      ::_exit(127);
+    }
+    const fs::path scratch = dir / ("lsdiff." + std::to_string(child));
+    // Polls (no deadline asserted) until the folder is there or lsdiff ended.
+    int status = 0;
+    bool ended = false;
+    while (!fs::exists(scratch)) {
+      if (::waitpid(child, &status, WNOHANG) == child) {
+        ended = true;
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ASSERT_FALSE(ended) << "lsdiff ended before it made its scratch folder: exit " << WEXITSTATUS(status);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // into the run
+    ::kill(child, signal);
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "exit " << WEXITSTATUS(status);
+    EXPECT_EQ(WTERMSIG(status), signal);
+    EXPECT_FALSE(fs::exists(scratch)) << "the scratch folder was left behind";
+    fs::remove_all(dir);
+  }
 }
 
 }  // namespace
