@@ -30,6 +30,7 @@ struct SymbolInfo {
   bool constant_expression = false;
   double value = 0;
   bool used = false;
+  bool named = false;  // some expression names it (for a uniform, read-only: the program reads it)
   int function = -1;  // the function a local belongs to (symbol index), -1 for globals
   // Functions
   FunctionDecl* decl = nullptr;     // the definition (or the prototype when there is none)

@@ -446,7 +446,10 @@ class Renderer:
         return self._native.interface
 
     def set_uniform(self, name: str, value: Values) -> None:
-        """A uniform's value for the next frames (over the program's default and the scene's)."""
+        """A uniform's value for the next frames (over the program's default and the scene's).
+
+        A uniform the program declares but never reads is set with a ``UserWarning``
+        (``warning[R0101]``): the value changes nothing."""
         self._native.set_uniform(name, value)
 
     def set_camera(self, camera: Union[int, str], **attributes: Values) -> None:

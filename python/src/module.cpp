@@ -397,6 +397,11 @@ struct PyRenderer {
     lightshop::DiagnosticList d;
     if (!renderer->set_uniform_values(name, numbers(value), d))
       raise_refused(d.all().front().code, d.all().front().message);
+    // A uniform the program never reads: a Python warning, as lsrender --set warns.
+    for (const lightshop::Diagnostic& w : d.all()) {
+      const std::string text = "warning[" + w.code + "]: " + w.message;
+      if (PyErr_WarnEx(PyExc_UserWarning, text.c_str(), 1) != 0) throw py::error_already_set();
+    }
   }
 
   // Camera attributes for the next frames: {camera: {attribute: values}}, camera an id or a name.

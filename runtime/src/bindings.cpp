@@ -100,6 +100,22 @@ void set_override(Overrides& overrides, const std::string& name, std::vector<dou
   overrides.emplace_back(name, std::move(values));
 }
 
+namespace {
+
+// A value set for a uniform the program declares but never reads changes nothing: a warning, as
+// for a camera the program never reads (the value is still taken).
+void warn_if_unread(const compiler::UniformInfo& uniform, Span span, DiagnosticList& diagnostics) {
+  if (uniform.read) return;
+  Diagnostic d;
+  d.severity = Severity::Warning;
+  d.code = codes::unknown_uniform;
+  d.span = span;
+  d.message = "the program declares uniform `" + uniform.name + "` but never reads it, so this value changes nothing";
+  diagnostics.add(std::move(d));
+}
+
+}  // namespace
+
 std::optional<std::vector<double>> uniform_text(SourceManager& sources,
                                                 const compiler::ProgramInterface* interface,
                                                 const std::string& name, const std::string& value,
@@ -124,6 +140,7 @@ std::optional<std::vector<double>> uniform_text(SourceManager& sources,
       return std::nullopt;
     }
     if (!scene::check_uniform_value(*it, *values, value_span, diagnostics, parsed.is_bool)) return std::nullopt;
+    warn_if_unread(*it, Span{file, 6, static_cast<uint32_t>(6 + name.size())}, diagnostics);
   }
   return values;
 }
@@ -152,7 +169,9 @@ bool check_uniform_values(const compiler::ProgramInterface* interface, const std
     diagnostics.error(codes::unknown_uniform, Span{}, scene::unknown_uniform_message(*interface, name));
     return false;
   }
-  return scene::check_uniform_value(*it, values, Span{}, diagnostics);
+  if (!scene::check_uniform_value(*it, values, Span{}, diagnostics)) return false;
+  warn_if_unread(*it, Span{}, diagnostics);
+  return true;
 }
 
 std::optional<int> camera_id(const scene::Scene& scene, const std::string& name_or_id) {

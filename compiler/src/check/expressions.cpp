@@ -171,6 +171,7 @@ const Type* Checker::check_name(Expr* e) {
   }
   SymbolInfo& info = sym(s);
   info.used = true;
+  info.named = true;
   e->checked.symbol = s;
   reference(e->span, s);
   if (info.has_value)

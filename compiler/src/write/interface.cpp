@@ -35,6 +35,7 @@ ProgramInterface program_interface(const CheckedProgram& program, const GlslName
     u.metadata = s.metadata;
     u.is_color = s.is_color;
     u.declared_at = s.declared_at;
+    u.read = s.named;
     iface.uniforms.push_back(u);
   }
   if (program.dynamic_camera)

@@ -87,6 +87,9 @@ struct UniformInfo {
   bool is_color = false;  // declared LtColor, or `string widget = "color"`
   UniformMetadata metadata;
   Span declared_at;
+  // Whether the program reads it anywhere: a value set for one it never reads changes nothing
+  // (a warning where a value is set, R0101).
+  bool read = true;
 };
 
 // Loops (docs/language.md, "Loops and their limit"), the same on every driver. In one pixel,
