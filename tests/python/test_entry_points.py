@@ -165,6 +165,17 @@ def test_an_unknown_uniform_lists_the_uniforms_as_the_cli_does():
         r.set_uniform("counts", 1)
 
 
+def test_a_uniform_the_program_never_reads_is_set_with_a_warning_as_lsrender_warns():
+    program = "uniform LtFloat gain = 1;\nuniform LtFloat spare = 1;\nLtColor main(LtVec2 p) { return LtVec4(gain); }\n"
+    r = ls.Renderer(program=program, width=2, height=2)
+    with pytest.warns(UserWarning, match=r"warning\[R0101\]: the program declares uniform `spare` but never reads it"):
+        r.set_uniform("spare", 2)
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        r.set_uniform("gain", 0.5)  # read: no warning
+
+
 def test_a_look_at_cameras_focal_distance_is_refused_as_lsrender_set_refuses_it(tool):
     scene = "[[camera]]\nname = \"look\"\neye = [0, 0, 3]\ntarget = [0, 0, 0]\n"
     program = "LtColor main(LtVec2 p) { return LtVec4(LiGetRay(0, p, LtVec2(0, 0)).dir, 1); }\n"

@@ -346,6 +346,33 @@ LtColor main(LtVec2 p) {
   fs::remove_all(dir);
 }
 
+// A --set of a uniform the program declares but never reads is taken, with a warning (R0101) that
+// it changes nothing, on both backends; one it reads gets none.
+TEST(LsrenderCli, SetOfAUniformNeverReadWarns) {
+  fs::path dir = temp_dir("set-unread");
+  write(dir / "scene.toml", "[[camera]]\nname = \"view\"\n");
+  write(dir / "s.lsl",
+        "uniform LtFloat gain = 1;\nuniform LtFloat spare = 1;\n"
+        "LtColor main(LtVec2 p) { return LtVec4(gain, 0, 0, 1); }\n");
+  for (const char* backend : {"cpu", "egl"}) {
+    const std::string base = kLsrender + " " + (dir / "scene.toml").string() + " " +
+                             (dir / "s.lsl").string() + " --size 1x1 --backend " + backend + " -o " +
+                             (dir / "x.exr").string();
+    std::string out;
+    EXPECT_EQ(run(base + " --set spare=2", &out), 0) << out;
+    EXPECT_NE(
+        out.find(
+            "<command line>:1:7: warning[R0101]: the program declares uniform `spare` but never reads it, "
+            "so this value changes nothing"),
+        std::string::npos)
+        << backend << "\n"
+        << out;
+    EXPECT_EQ(run(base + " --set gain=0.5", &out), 0) << out;
+    EXPECT_EQ(out.find("warning"), std::string::npos) << backend << "\n" << out;
+  }
+  fs::remove_all(dir);
+}
+
 // A camera is checked as a whole once every --set is in: values that only together make a
 // camera that makes sense are taken; a camera the program never reads gets a warning.
 TEST(LsrenderCli, CameraValuesAreAppliedTogetherThenChecked) {
