@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <new>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -506,6 +507,14 @@ int main(int argc, char** argv) {
     else
       std::cerr << "lsrender: error[" << e.code() << "]: " << e.what() << "\n";
     return e.exit_code();
+  } catch (const std::bad_alloc&) {
+    // Not the allocator's words: what ran out, and how large the output is.
+    const long long w = o.outputs.quilt ? static_cast<long long>(o.outputs.quilt->cols) * o.width : o.width,
+                    h = o.outputs.quilt ? static_cast<long long>(o.outputs.quilt->rows) * o.height : o.height;
+    std::cerr << "lsrender: error[" << runtime::codes::memory << "]: out of memory: the process could not get the "
+              << "memory this render needs (its " << (o.outputs.quilt ? "quilt" : "image") << " of " << w << "x" << h
+              << " pixels is " << (w * h * 16) / (1 << 20) << " MiB as float RGBA)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "lsrender: error: " << e.what() << "\n";
     return 1;

@@ -317,6 +317,13 @@ std::string check_video(const OutputOptions& o) {
 }  // namespace
 
 std::string check_outputs(OutputOptions& o, bool interactive) {
+  if (o.frames) {
+    const long long count = static_cast<long long>(o.frames->second) - o.frames->first + 1;
+    if (count > runtime::kMaxSequenceFrames)
+      return "--frames " + std::to_string(o.frames->first) + "-" + std::to_string(o.frames->second) + " is " +
+             std::to_string(count) + " frames, more than the limit of " +
+             std::to_string(runtime::kMaxSequenceFrames) + " for one sequence";
+  }
   if ((o.viewcone || o.viewcone_fit) && !o.quilt) return "--viewcone applies to --quilt only";
   if (o.quilt) {
     if (interactive) return "--quilt cannot be combined with --bench or --watch";

@@ -4,9 +4,12 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <new>
 #include <optional>
+#include <string>
 
 #include "lightshop/runtime/accumulate.h"
+#include "lightshop/runtime/error.h"
 
 namespace lightshop::runtime {
 namespace {
@@ -71,7 +74,15 @@ Quilt render_quilt_with(R& renderer, int tile_width, int tile_height, const Quil
   Quilt quilt;
   quilt.image.width = layout.cols * tile_width;
   quilt.image.height = layout.rows * tile_height;
-  quilt.image.rgba.assign(static_cast<size_t>(quilt.image.width) * quilt.image.height * 4, 0.0f);
+  try {
+    quilt.image.rgba.assign(static_cast<size_t>(quilt.image.width) * quilt.image.height * 4, 0.0f);
+  } catch (const std::bad_alloc&) {
+    throw Error(codes::memory,
+                "out of memory: a quilt of " + std::to_string(quilt.image.width) + "x" +
+                    std::to_string(quilt.image.height) + " pixels needs " +
+                    std::to_string((static_cast<size_t>(quilt.image.width) * quilt.image.height * 16) >> 20) +
+                    " MiB (float RGBA), more than the process can get");
+  }
   struct Restore {
     R& r;
     const std::vector<scene::Camera>& cameras;

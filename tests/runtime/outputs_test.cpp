@@ -233,6 +233,34 @@ TEST(LsrenderOutputs, QuiltNamesAndUsageErrors) {
   EXPECT_TRUE(fs::exists(dir / "b_qs2x2a1.png"));
 }
 
+// Outputs past what memory or the limits allow end at once with a code, never the allocator's raw
+// `std::bad_alloc`: a 16384² quilt (4 GiB as float RGBA) under a 3 GiB address-space limit is
+// R0009 naming its size, and a --frames range past 10^6 frames is a usage error before any name is
+// listed.
+TEST(LsrenderOutputs, OutputsPastMemoryOrTheFrameLimitAreClearErrors) {
+  TempDir dir("out-of-memory");
+  write(dir / "scene.toml", "[[camera]]\neye = [0.0, 0.0, 2.0]\n");
+  write(dir / "plane.lsl", kPlaneShader);
+  const std::string base =
+      kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "plane.lsl").string();
+  std::string out;
+  EXPECT_EQ(run("ulimit -v 3000000; " + base + " --backend cpu --quilt 2x2 --size 8192x8192 -o " +
+                    (dir / "q.png").string(),
+                &out),
+            1);
+  EXPECT_NE(out.find("error[R0009]: out of memory: a quilt of 16384x16384 pixels needs 4096 MiB"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(out.find("bad_alloc"), std::string::npos) << out;
+  EXPECT_EQ(run(base + " --size 2x2 --frames 0-100000000 -o " + (dir / "f_%d.png").string(), &out), 2);
+  EXPECT_NE(
+      out.find("--frames 0-100000000 is 100000001 frames, more than the limit of 1000000 for one sequence"),
+      std::string::npos)
+      << out;
+  EXPECT_FALSE(fs::exists(dir / "q_qs2x2a1.png"));
+  EXPECT_FALSE(fs::exists(dir / "f_0.png"));
+}
+
 // Linear 0.2 in sRGB, from the sRGB definition (IEC 61966-2-1).
 double srgb(double linear) {
   return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;

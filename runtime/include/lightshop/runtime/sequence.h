@@ -17,6 +17,10 @@ struct Shard {
 };
 
 inline constexpr int kMaxShards = 1000000;
+// Frames one `--frames A-B` range may hold (B - A + 1), shards together: 11.5 hours at 24 frames
+// a second. Checked before anything is rendered, so that the names of a range of 10^8 frames are
+// never listed (each is checked on disk before the first frame).
+inline constexpr long long kMaxSequenceFrames = 1000000;
 
 // Looks up an environment variable (std::getenv by default; tests pass their own).
 using Environment = std::function<const char*(const char* name)>;
