@@ -203,6 +203,7 @@ TEST(Temporaries, TheRenameAsidePathNeverLeavesTheOutputMissing) {
   fs::create_directories(tmp / ".out.tmp.h.1.old" / "occupied");
   fs::create_directory(fresh);
   touch(fresh / "lightfield.toml", "new");
+  touch(fresh / "views", "new");
   ::setenv("LIGHTSHOP_NO_RENAME_EXCHANGE", "1", 1);
   const std::string refused = replace_folder(fresh, out);
   ::unsetenv("LIGHTSHOP_NO_RENAME_EXCHANGE");
