@@ -59,6 +59,8 @@ endif()
 if(LIGHTSHOP_FUZZ)
   # Coverage instrumentation for all code (not only the fuzz entry point), with the sanitizers.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer)
+  # libFuzzer's convention: the per-pixel loop and trace limits are lowered (docs/fuzzing.md).
+  add_compile_definitions(FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -1,9 +1,10 @@
 // Fuzz target: the CPU backend (`lsrender --backend cpu`). The input is a program, or a scene and
 // a program separated by a line `%%` (else a scene of one camera): the scene is parsed as
 // lsrender parses one, the program checked as lsrender checks it (every budget of docs/language.md
-// "Limits" applies), then a 2 × 2 output is rendered on the reference interpreter, one thread,
-// and one pixel traced. Nothing may crash, trip a sanitizer or throw anything but the runtime's
-// own errors.
+// "Limits" applies), then a 1 × 1 output is rendered on the reference interpreter, one thread,
+// and another pixel traced (the top right one of a 2 × 2 output, so the inputs that tell pixels
+// apart see two). Nothing may crash, trip a sanitizer or throw anything but the runtime's own
+// errors.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -31,8 +32,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!scene) return 0;
     r.set_scene(std::move(*scene));
     if (!r.set_program_source("/nonexistent/lightshop-fuzz/shader.lsl", program, diagnostics)) return 0;
-    (void)r.render(2, 2, 1);
-    (void)r.trace(1, 0, 2, 2);
+    (void)r.render(1, 1, 1);
+    (void)r.trace(1, 1, 2, 2);
   } catch (const runtime::Error&) {
     // A clean error (a light field the scene names that cannot be read, say).
   }

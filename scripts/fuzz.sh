@@ -15,7 +15,10 @@ limit=${1:--max_total_time=60}
 [[ "$limit" =~ ^[0-9]+$ ]] && limit="-max_total_time=$limit"
 ./scripts/install-deps.sh clang-14 libclang-rt-14-dev
 export CCACHE_BASEDIR="$PWD"
+# Line tables only: enough for the sanitizers' stack traces, at a fraction of full debug info's
+# compile time.
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIGHTSHOP_FUZZ=ON \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" \
   -DLIGHTSHOP_BUILD_TESTS=OFF >/dev/null
 cmake --build build-fuzz --parallel "$(nproc)" --target "${targets[@]/%/_fuzzer}"
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

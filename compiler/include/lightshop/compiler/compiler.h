@@ -100,9 +100,17 @@ struct UniformInfo {
 // iteration or pass past a limit ends the pixel's program and the render is an error naming
 // the loop. Programs with loops write a status per pixel to `ls_loop_status_out` (output
 // location 1): 0 when every loop finished, else loop_status_code() of the first that did not.
+#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
 inline constexpr int kLoopIterationLimit = 100000;
 // Below llvmpipe's 65 535 (which it enforces silently, for all loops of a shader together).
 inline constexpr int kLoopPassLimit = 65000;
+#else
+// The fuzz build (docs/fuzzing.md, "Limits in the fuzz build") stops loops a hundred times
+// sooner, so that an input whose loops run to their limit costs milliseconds, not a second: the
+// paths that stop a loop are the same, only reached sooner.
+inline constexpr int kLoopIterationLimit = 1000;
+inline constexpr int kLoopPassLimit = 650;
+#endif
 // A loop body (condition and step included, every call inlined) of at least this many units of
 // the complexity estimate is heavy: a loop with no loop inside makes two iterations a pass only
 // when its body is lighter. Any LiSampleLF or LiWarpRayLookup weighs this much.

@@ -31,7 +31,12 @@ inline constexpr int kTraceRecordedValues = 4096;
 // library.def, an array copied at its number of elements) one traced pixel may take; past it the
 // pixel's program is stopped and the record shows what ran until then. About a second of the
 // interpreter's time: a pixel that needs more than this is far beyond what a GL frame runs.
+#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
 inline constexpr int64_t kTraceStepLimit = 10'000'000;
+#else
+// The fuzz build's (docs/fuzzing.md, "Limits in the fuzz build"): a hundred times fewer.
+inline constexpr int64_t kTraceStepLimit = 100'000;
+#endif
 
 struct TracedValue {
   std::string label;  // `col`, `ray.dir`, `LiSampleLF(cards, …)`, `condition`
