@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lightshop/compiler/vocabulary.h"
@@ -28,19 +29,28 @@ bool is_digit(char c) {
   return c >= '0' && c <= '9';
 }
 
-// Damerau–Levenshtein (optimal string alignment); a case difference costs half.
+// Names compared: longer ones get no suggestion (closest_match).
+constexpr size_t kMaxCompared = 64;
+
+// Damerau–Levenshtein (optimal string alignment); a case difference costs half. Both at most
+// kMaxCompared characters: three rows on the stack, no allocation (a program of many unknown
+// names asks this for each against every name in scope).
 double edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::vector<double>> d(a.size() + 1, std::vector<double>(b.size() + 1));
-  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = double(i);
-  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = double(j);
-  for (size_t i = 1; i <= a.size(); ++i)
+  double rows[3][kMaxCompared + 1];
+  double *before = rows[0], *previous = rows[1], *current = rows[2];
+  for (size_t j = 0; j <= b.size(); ++j) previous[j] = double(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    current[0] = double(i);
     for (size_t j = 1; j <= b.size(); ++j) {
       double cost = a[i - 1] == b[j - 1] ? 0 : lower(a[i - 1]) == lower(b[j - 1]) ? 0.5 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      current[j] = std::min({previous[j] + 1, current[j - 1] + 1, previous[j - 1] + cost});
       if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        current[j] = std::min(current[j], before[j - 2] + 1);
     }
-  return d[a.size()][b.size()];
+    std::swap(before, previous);
+    std::swap(previous, current);
+  }
+  return previous[b.size()];
 }
 
 // Lower-case words of an identifier, split at `_`, at lower→upper and letter↔digit changes, and
@@ -111,12 +121,16 @@ size_t matched_words(const std::vector<std::string>& of, const std::vector<std::
 }  // namespace
 
 std::string closest_match(std::string_view name, const std::vector<std::string>& candidates) {
-  if (name.size() > 64) return {};
+  if (name.size() > kMaxCompared) return {};
   std::string best;
   double best_distance = 1e9;
   double limit = std::max(1.0, std::floor(double(name.size()) / 3.0));
   for (const std::string& c : candidates) {
-    if (c == name || c.size() > 64) continue;
+    if (c == name || c.size() > kMaxCompared) continue;
+    const bool prefixed = c == "Li" + std::string(name) || c == "Lt" + std::string(name);
+    // The distance is at least the difference in length: past the limit, not worth computing.
+    const double length_gap = std::abs(double(c.size()) - double(name.size()));
+    if (!prefixed && length_gap > limit) continue;
     double dist = edit_distance(name, c);
     // A missing library prefix (`SampleLF` for `LiSampleLF`) is a common slip: allow it.
     if ((c == "Li" + std::string(name)) || (c == "Lt" + std::string(name))) dist = std::min(dist, 1.0);
@@ -132,7 +146,7 @@ std::string closest_match(std::string_view name, const std::vector<std::string>&
   std::vector<std::string> name_words = words_of(name);
   size_t best_shared = 0;
   for (const std::string& c : candidates) {
-    if (c == name || c.size() > 64) continue;
+    if (c == name || c.size() > kMaxCompared) continue;
     std::vector<std::string> c_words = words_of(c);
     size_t c_content = 0, name_content = 0;
     // The candidate's namespace may be left out (`SampleLightField` for `LiSampleLF`).

@@ -174,6 +174,24 @@ TEST(Hostile, CallsWithVeryManyArgumentsAreOneError) {
   EXPECT_EQ(codes_of(writes), std::vector<std::string>{"E0320"}) << writes.human.substr(0, 2000);
 }
 
+// Each unknown name or function is compared with every name in scope for a "did you mean": a
+// program of 20 000 misspelt names (0.5 MB) took 17 s in `lsc --check`. Each is still an error
+// (the first 1 000 are kept, as for any program), but only the first 256 of a check get a
+// suggestion, and a name is compared only with names of a near length, without allocating.
+TEST(Hostile, ThousandsOfUnknownNamesGetSuggestionsForTheFirstOnly) {
+  std::string body;
+  for (int i = 0; i < 20000; ++i) body += "  radus = 1.0;\n";
+  CompileOutput out = compile_text("LtColor main(LtVec2 p) {\n  LtFloat radius = 0.0;\n" + body + "  return LtVec4(radius); }");
+  const std::vector<std::string> codes = codes_of(out);
+  EXPECT_EQ(codes.size(), 1000u);
+  for (const std::string& code : codes) EXPECT_EQ(code, "E0200");
+  size_t suggestions = 0;
+  for (size_t at = out.human.find("did you mean `radius`?"); at != std::string::npos;
+       at = out.human.find("did you mean `radius`?", at + 1))
+    ++suggestions;
+  EXPECT_EQ(suggestions, 256u);
+}
+
 TEST(Hostile, HugeAndOutOfRangeLiteralsAreUserErrors) {
   CompileOutput digits = compile_text("LtColor main(LtVec2 p) { LtFloat x = 1." + std::string(1100, '1') + "; return LtVec4(x); }");
   EXPECT_EQ(codes_of(digits), std::vector<std::string>{"E0007"}) << digits.human.substr(0, 2000);

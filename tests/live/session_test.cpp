@@ -433,3 +433,47 @@ TEST(LiveHighlight, ShaderColoursComeFromTheLexer) {
   EXPECT_EQ(toml[2].style, live::Style::Number);
   EXPECT_EQ(toml[3].style, live::Style::Comment);
 }
+
+// Hostile edits (each used to end the session): `INT_MIN / -1` builds and previews a value; a
+// chain of 3 000 calls and a program over the complexity budget are problems with their codes,
+// found before the preview or any driver runs them, and the last good frame stays.
+TEST(LiveSession, HostileEditsAreProblemsNotSignalsOrHangs) {
+  live::SessionOptions o;
+  o.preview_pixels = 8 * 8;
+  o.output_width = 8;
+  o.output_height = 8;
+  Fixture f("hostile", kScene, kShader, o);
+  ASSERT_TRUE(f.built());
+  auto& doc = f.session->document(live::Document::Shader);
+  auto t = live::Clock::now();
+
+  doc.text =
+      "LtColor main(LtVec2 p) {\n  LtInt a = -2147483647 - 1;\n  LtInt b = a / -1 + a % -1;\n"
+      "  return LtColor(b == a ? 1.0 : 0.0, 0, 0, 1);\n}\n";
+  f.session->edited(live::Document::Shader, t);
+  ASSERT_TRUE(f.session->poll(t + 100ms));
+  EXPECT_EQ(f.session->previews(), 1) << "the interpreter previewed it";
+  ASSERT_TRUE(f.session->poll(t + 100ms));
+  ASSERT_FALSE(f.session->stale()) << f.session->problems()[0].summary;
+  EXPECT_NEAR(f.centre()[0], 1.0, 1e-3) << "INT_MIN / -1 is INT_MIN, the rule of docs/language.md";
+
+  std::string chain = "LtFloat f0(LtFloat x) { return x + 1.0; }\n";
+  for (int i = 1; i < 3000; ++i)
+    chain +=
+        "LtFloat f" + std::to_string(i) + "(LtFloat x) { return f" + std::to_string(i - 1) + "(x) + 1.0; }\n";
+  chain += "LtColor main(LtVec2 p) { return LtColor(f2999(0.0), 0, 0, 1); }\n";
+  std::string doubling = "LtFloat g0(LtFloat x) { return sin(x) * cos(x); }\n";
+  for (int i = 1; i < 30; ++i)
+    doubling += "LtFloat g" + std::to_string(i) + "(LtFloat x) { return g" + std::to_string(i - 1) +
+                "(x) + g" + std::to_string(i - 1) + "(x + 1.0); }\n";
+  doubling += "LtColor main(LtVec2 p) { return LtColor(g29(p.x), 0, 0, 1); }\n";
+  for (const auto& [text, code] : {std::pair{chain, "E0502"}, std::pair{doubling, "E0500"}}) {
+    doc.text = text;
+    f.session->edited(live::Document::Shader, t);
+    ASSERT_TRUE(f.session->poll(t + 100ms));
+    EXPECT_TRUE(f.session->stale()) << code;
+    ASSERT_GE(f.session->error_count(), 1u) << code;
+    EXPECT_EQ(f.session->problems().front().code, code) << f.session->problems().front().summary;
+    EXPECT_NEAR(f.centre()[0], 1.0, 1e-3) << code << ": the last good program stays";
+  }
+}

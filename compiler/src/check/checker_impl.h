@@ -200,6 +200,10 @@ class Checker {
   std::set<int> reported_recursion_;
   std::vector<std::pair<int, OrderFacts>> order_bodies_;  // each checked body's, in source order
   int current_function_ = -1;
+  // "Did you mean" suggestions for unknown names and functions still to make in this check: each
+  // compares the name with every name in scope, so a program of thousands of unknown names gets
+  // suggestions for its first ones only (its errors are still reported).
+  int suggestions_left_ = 256;
   const Type* current_return_ = nullptr;
   int loop_depth_ = 0;
   bool parse_errors_ = false;                    // lexing or parsing already failed

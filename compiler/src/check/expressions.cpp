@@ -158,8 +158,9 @@ const Type* Checker::check_name(Expr* e) {
       return set(e, T.error());
     }
     Diagnostic* d = error(codes::kUnknownName, e->span, "unknown name " + q(e->text));
-    std::vector<std::string> names = visible_names();
-    std::string m = closest_match(e->text, names);
+    if (suggestions_left_ <= 0) return set(e, T.error());
+    --suggestions_left_;
+    std::string m = closest_match(e->text, visible_names());
     if (!m.empty())
       suggest(d, e->span, m);
     else if (!options_.scene)

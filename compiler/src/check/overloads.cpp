@@ -160,10 +160,13 @@ const Type* Checker::check_call(Expr* e) {
            "`LiSampleLF(lightField, ray)` (docs/language.md)");
       return set(e, T.error());
     }
-    std::vector<std::string> names = lib.names;
-    for (const auto& [n, i] : functions_) names.push_back(n);
-    std::string m = closest_match(e->text, names);
-    if (!m.empty()) suggest(d, e->name_span, m);
+    if (suggestions_left_ > 0) {
+      --suggestions_left_;
+      std::vector<std::string> names = lib.names;
+      for (const auto& [n, i] : functions_) names.push_back(n);
+      std::string m = closest_match(e->text, names);
+      if (!m.empty()) suggest(d, e->name_span, m);
+    }
     return set(e, T.error());
   }
   if (any_error) {
