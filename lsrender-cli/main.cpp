@@ -346,7 +346,7 @@ int main(int argc, char** argv) {
       int first = 0, last = 0;
       if (dash == std::string::npos || !parse_int(v.substr(0, dash), first) || !parse_int(v.substr(dash + 1), last) ||
           last < first)
-        return usage_error("--frames must be A-B with 0 <= A <= B (got `" + v + "`)");
+        return usage_error("--frames must be A-B, whole numbers with 0 <= A <= B <= 999999999 (got `" + v + "`)");
       o.frames = {first, last};
     } else if (a == "--fps") {
       if (!value(v) || !parse_double(v, o.fps) || o.fps <= 0) return usage_error("--fps needs a positive number");

@@ -257,6 +257,9 @@ TEST(LsrenderOutputs, OutputsPastMemoryOrTheFrameLimitAreClearErrors) {
       out.find("--frames 0-100000000 is 100000001 frames, more than the limit of 1000000 for one sequence"),
       std::string::npos)
       << out;
+  EXPECT_EQ(run(base + " --size 2x2 --frames 0-2000000000 -o " + (dir / "f_%d.png").string(), &out), 2);
+  EXPECT_NE(out.find("--frames must be A-B, whole numbers with 0 <= A <= B <= 999999999"), std::string::npos)
+      << out;
   EXPECT_FALSE(fs::exists(dir / "q_qs2x2a1.png"));
   EXPECT_FALSE(fs::exists(dir / "f_0.png"));
 }
