@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <new>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -409,7 +410,8 @@ int main(int argc, char** argv) {
       int first = 0, last = 0;
       if (dash == std::string::npos || !parse_int(v.substr(0, dash), first) ||
           !parse_int(v.substr(dash + 1), last) || last < first)
-        return usage_error("--frames must be A-B with 0 <= A <= B (got `" + v + "`)");
+        return usage_error("--frames must be A-B, whole numbers with 0 <= A <= B <= 999999999 (got `" + v +
+                           "`)");
       o.frames = {first, last};
     } else if (a == "--fps") {
       if (!value(v) || !parse_double(v, o.fps) || o.fps <= 0)
@@ -642,6 +644,15 @@ int main(int argc, char** argv) {
     else
       std::cerr << "lsrender: error[" << e.code() << "]: " << e.what() << "\n";
     return e.exit_code();
+  } catch (const std::bad_alloc&) {
+    // Not the allocator's words: what ran out, and how large the output is.
+    const long long w = o.outputs.quilt ? static_cast<long long>(o.outputs.quilt->cols) * o.width : o.width,
+                    h = o.outputs.quilt ? static_cast<long long>(o.outputs.quilt->rows) * o.height : o.height;
+    std::cerr << "lsrender: error[" << runtime::codes::memory
+              << "]: out of memory: the process could not get the "
+              << "memory this render needs (its " << (o.outputs.quilt ? "quilt" : "image") << " of " << w
+              << "x" << h << " pixels is " << (w * h * 16) / (1 << 20) << " MiB as float RGBA)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "lsrender: error: " << e.what() << "\n";
     return 1;

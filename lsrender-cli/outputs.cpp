@@ -358,6 +358,13 @@ std::string check_outputs(OutputOptions& o, bool interactive) {
     if (o.focus_at || o.aov_depth || o.rgbd)
       return "--display cannot be combined with --focus-at, --aov depth or --rgbd";
   }
+  if (o.frames) {
+    const long long count = static_cast<long long>(o.frames->second) - o.frames->first + 1;
+    if (count > runtime::kMaxSequenceFrames)
+      return "--frames " + std::to_string(o.frames->first) + "-" + std::to_string(o.frames->second) + " is " +
+             std::to_string(count) + " frames, more than the limit of " +
+             std::to_string(runtime::kMaxSequenceFrames) + " for one sequence";
+  }
   if ((o.viewcone || o.viewcone_fit) && !o.quilt && o.display.empty())
     return "--viewcone applies to --quilt and --display only";
   if (o.quilt) {
