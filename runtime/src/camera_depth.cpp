@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "bindings.h"
+#include "camera_ray.h"
 #include "lightshop/input/write_file.h"
 #include "lightshop/lightfield/color.h"
 #include "lightshop/lightfield/depth.h"
@@ -16,26 +17,9 @@
 namespace lightshop::runtime {
 namespace {
 
+using detail::camera_ray;
+using detail::CameraRay;
 constexpr double kNone = std::numeric_limits<double>::infinity();
-
-struct CameraRay {
-  scene::Vec3 pos, dir;  // dir unit length
-};
-
-double dot(const scene::Vec3& a, const scene::Vec3& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-// The ray LiGetRay gives for pixel centre (x + 0.5, y + 0.5) and lens sample (0, 0).
-CameraRay camera_ray(const scene::CameraFrame& f, int width, int height, int x, int y) {
-  const double px = (x + 0.5) / width, py = (y + 0.5) / height;
-  CameraRay r;
-  r.pos = f.position;
-  for (int i = 0; i < 3; ++i) r.dir[i] = f.lower_left[i] + px * f.right[i] + py * f.up[i] - f.position[i];
-  const double len = std::sqrt(dot(r.dir, r.dir));
-  for (double& d : r.dir) d = len > 0 ? d / len : 0;
-  return r;
-}
 
 const scene::Camera& camera_of(const scene::Scene& scene, int camera) {
   static const scene::Camera fallback;
@@ -123,19 +107,6 @@ DepthImage CameraDepth::image(const scene::Scene& scene, int camera, int width, 
 double CameraDepth::focal_distance(const scene::Scene& scene, int camera, int width, int height, int x, int y,
                                    double depth) {
   return focal_distance(camera_of(scene, camera), width, height, x, y, depth);
-}
-
-double CameraDepth::focal_distance(const scene::Camera& camera, int width, int height, int x, int y,
-                                   double depth) {
-  const scene::CameraFrame f = frame_of(camera, width, height);
-  const CameraRay r = camera_ray(f, width, height, x, y);
-  // The image plane's normal, toward the plane.
-  scene::Vec3 n{f.right[1] * f.up[2] - f.right[2] * f.up[1], f.right[2] * f.up[0] - f.right[0] * f.up[2],
-                f.right[0] * f.up[1] - f.right[1] * f.up[0]};
-  const scene::Vec3 to_plane{f.lower_left[0] - f.position[0], f.lower_left[1] - f.position[1],
-                             f.lower_left[2] - f.position[2]};
-  const double len = std::sqrt(dot(n, n)) * (dot(n, to_plane) < 0 ? -1.0 : 1.0);
-  return depth * dot(r.dir, n) / len;
 }
 
 std::optional<CameraDepth::Focus> CameraDepth::focus(scene::Camera& camera, int width, int height, int x,

@@ -30,3 +30,10 @@ set_tests_properties(web.display PROPERTIES FIXTURES_REQUIRED web_site SKIP_RETU
 add_test(NAME web.record
          COMMAND ${LIGHTSHOP_NODE} ${PROJECT_SOURCE_DIR}/web/tests/record.test.mjs ${site} ${CMAKE_BINARY_DIR}/web-record-test)
 set_tests_properties(web.record PROPERTIES FIXTURES_REQUIRED web_site SKIP_RETURN_CODE 77 TIMEOUT 300)
+# Click to focus in the page and LiSampleDepth there, on synth refocus's cards, against their exact
+# depths and lsrender --focus-at (docs/web.md, "Click to focus").
+add_test(NAME web.focus
+         COMMAND ${LIGHTSHOP_NODE} ${PROJECT_SOURCE_DIR}/web/tests/focus.test.mjs ${site} $<TARGET_FILE:lsfield>
+                 $<TARGET_FILE:lsrender> ${CMAKE_BINARY_DIR}/web-focus-test)
+set_tests_properties(web.focus PROPERTIES FIXTURES_REQUIRED web_site SKIP_RETURN_CODE 77 TIMEOUT 300
+                     ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")

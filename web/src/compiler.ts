@@ -157,6 +157,12 @@ export class Compiler {
   // The WebGL compiler's log for the program's shader, as diagnostics at the program's lines.
   mapDriverLog(source: string, log: string): Diagnostic[] { return this.call('ls_map_driver_log', source, log); }
   scene(sceneToml: string, aspect: number): SceneResult { return this.call('ls_scene', sceneToml, aspect); }
+  // The focal distance, along `camera`'s axis (a frame as scene() gives it), that puts the point at
+  // `depth` along the centre ray through pixel (x, y), from the lower left, of a width × height
+  // output on the focal plane: the runtime's CameraDepth::focal_distance, the live window's.
+  focalDistance(camera: SceneCamera, width: number, height: number, x: number, y: number, depth: number): number {
+    return this.m._ls_focal_distance(...camera.position, ...camera.lowerLeft, ...camera.right, ...camera.up, width, height, x, y, depth);
+  }
   parseManifest(text: string, name: string, requireImages: boolean): Manifest {
     return this.call('ls_parse_manifest', text, name, requireImages ? 1 : 0);
   }

@@ -18,6 +18,9 @@ export interface LightFieldData {
   // Layers tightly packed in layer order (docs/glsl-interface.md): rgba8 holds sRGB-encoded
   // premultiplied colour, bc1/bc3 the same compressed, rgba16f/rgba32f linear premultiplied.
   payload: Uint8Array;
+  // The depth per view (docs/lightfield-format.md, "Depth"), when the light field has it: one
+  // width × height map per view in view order, rows top first; NaN unknown, +Infinity nothing.
+  depth?: Float32Array;
 }
 
 export class LightFieldError extends Error {}
@@ -31,6 +34,9 @@ const kVersionWithoutDepth = 1;
 const kVersion = 2;
 const kPayloadAlignment = 4096;
 const kMaxMetadata = 1 << 20;
+const kFlagDepth = 1;
+const kDepthFieldsEnd = 104; // version 2: the depth offset and size at 88 and 96
+const kReservedOffset = 88; // version 1: bytes 88..127 reserved, zero
 const kMagic = [0x89, 0x4c, 0x53, 0x46, 0x0d, 0x0a, 0x1a, 0x0a];
 
 export function layerBytes(encoding: Encoding, w: number, h: number): number {
@@ -62,9 +68,9 @@ export function parseLsf(compiler: Compiler, name: string, buffer: ArrayBuffer):
   const version = u32(8), headerSize = u32(12), fileSize = u64(16);
   const metaOffset = u64(24), metaSize = u64(32), payloadOffset = u64(40), payloadSize = u64(48);
   const layerStride = u64(56), encodingIndex = u32(64), width = u32(68), height = u32(72);
-  const layers = u32(76), content = u32(80);
-  // Version 2 adds an optional depth plane after the payload (docs/lightfield-format.md, "Depth"),
-  // which the page does not read: programs that read depth are refused before any light field loads.
+  const layers = u32(76), content = u32(80), flags = u32(84);
+  const depthOffset = u64(88), depthSize = u64(96);
+  // Version 2 adds an optional depth plane after the payload (docs/lightfield-format.md, "Depth").
   if (version !== kVersionWithoutDepth && version !== kVersion)
     throw bad(`version ${version} is not supported (this build reads ${kVersionWithoutDepth} and ${kVersion})`);
   if (headerSize !== kHeaderSize) throw bad(`bad header size ${headerSize}`);
@@ -77,6 +83,13 @@ export function parseLsf(compiler: Compiler, name: string, buffer: ArrayBuffer):
     throw bad('payload outside the file or misaligned');
   if (encodingIndex >= kEncodings.length) throw bad(`unknown encoding ${encodingIndex}`);
   if (content > 1) throw bad(`unknown content ${content}`);
+  const v2 = version === kVersion;
+  if (flags & ~(v2 ? kFlagDepth : 0))
+    throw bad(`unknown flags ${flags} (version ${version} ${v2 ? 'defines only 1, depth' : 'defines none'})`);
+  const hasDepth = (flags & kFlagDepth) !== 0;
+  if (v2 && !hasDepth && (depthOffset !== 0 || depthSize !== 0)) throw bad('depth fields set without the depth flag');
+  for (let i = v2 ? kDepthFieldsEnd : kReservedOffset; i < kHeaderSize; ++i)
+    if (bytes[i] !== 0) throw bad(`reserved header byte ${i} is ${bytes[i]}, must be zero`);
   if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
     throw bad(`image size ${width}x${height} outside 1..${kMaxImageSide}`);
   if (layers < 1 || layers > kMaxViews) throw bad(`layer count ${layers} outside 1..${kMaxViews}`);
@@ -84,6 +97,18 @@ export function parseLsf(compiler: Compiler, name: string, buffer: ArrayBuffer):
   const lb = layerBytes(encoding, width, height);
   if (layerStride !== lb) throw bad(`layer stride ${layerStride}, expected ${lb}`);
   if (payloadSize !== lb * layers) throw bad(`payload is ${payloadSize} bytes, expected ${lb * layers}`);
+  let depth: Float32Array | undefined;
+  if (hasDepth) {
+    const expected = width * height * layers * 4;
+    if (content !== 0) throw bad('a ray table cannot carry a depth plane');
+    if (depthOffset % kPayloadAlignment !== 0 || !fits(depthOffset, depthSize) || depthOffset < payloadOffset + payloadSize)
+      throw bad('depth plane outside the file, misaligned or over the payload');
+    if (depthSize !== expected)
+      throw bad(`depth plane is ${depthSize} bytes, expected ${expected} (one float per pixel of every view)`);
+    // Little-endian float32 (every browser is little-endian), aligned by the 4096-byte offset.
+    depth = new Float32Array(buffer, depthOffset, depthSize / 4);
+    checkDepthValues(`${name}[depth]`, depth, width);
+  }
   const meta = new TextDecoder().decode(bytes.subarray(metaOffset, metaOffset + metaSize));
   const m = compiler.parseManifest(meta, `${name}[metadata]`, false);
   if (!m.ok) throw new LightFieldError(m.error);
@@ -93,8 +118,20 @@ export function parseLsf(compiler: Compiler, name: string, buffer: ArrayBuffer):
     throw bad(`metadata says ${m.geometry.cols}x${m.geometry.rows} views, the header ${layers} layers`);
   return {
     name, content: m.content, geometry: m.geometry, encoding, width, height, layers,
-    payload: bytes.subarray(payloadOffset, payloadOffset + payloadSize),
+    payload: bytes.subarray(payloadOffset, payloadOffset + payloadSize), depth,
   };
+}
+
+// lightfield::check_depth_values (LF603): a negative depth or -infinity is refused, naming the
+// first one's pixel; NaN (unknown) and +infinity (nothing there) pass.
+export function checkDepthValues(source: string, values: Float32Array, width: number) {
+  for (let i = 0; i < values.length; ++i) {
+    const v = values[i];
+    if (!(v < 0)) continue;
+    const where = width > 0 ? `pixel (${i % width}, ${Math.floor(i / width)})` : `value ${i}`;
+    throw new LightFieldError(`${source}: depth at ${where} is ${v === -Infinity ? '-inf' : v}: ` +
+      'a depth is a distance along the camera\'s axis (>= 0; NaN unknown, inf nothing there)');
+  }
 }
 
 // ---- colour (lightfield/src/color.cpp)

@@ -5,7 +5,8 @@ import type { EditorView } from '@codemirror/view';
 import { Compiler, type CompileResult, type Diagnostic, type LightFieldKinds, type ProgramInterface, type Scene, type SceneCamera, type UniformInfo } from './compiler';
 import { createEditor, showDiagnostics } from './editor';
 import { LightFieldError, loadFolder, loadQuilt, parseLsf, quiltLayout, type ImageDecoder, type LightFieldData } from './lightfield';
-import { encodeStraightSrgb8, Renderer } from './renderer';
+import { depthAt, depthProblem, kDepthHelp, type DepthSource } from './depth';
+import { encodeStraightSrgb8, invert, kIdentity, Renderer } from './renderer';
 
 interface Example { id: string; title: string; program: string; scene: string; size?: [number, number] }
 
@@ -35,6 +36,10 @@ class Page {
   fixedTime: number | null = null;
   startTime = performance.now();
   orbit = { yaw: 0, pitch: 0, zoom: 1 };
+  // The focal distance of camera 0 a Shift+click set (docs/web.md, "Click to focus"), and the
+  // last click's focus: the pixel (from the lower left), the depth along its ray, the distance.
+  focalDistance: number | null = null;
+  focus: { pixel: [number, number]; depth: number; distance: number } | null = null;
   errors: string[] = [];
   ready!: Promise<void>;
   // For tests and embedding experiments from the console.
@@ -98,6 +103,8 @@ class Page {
     [this.width, this.height] = example.size ?? [384, 384];
     this.sceneToml = toml;
     this.orbit = { yaw: 0, pitch: 0, zoom: 1 };
+    this.focalDistance = null;
+    this.focus = null;
     this.renderer.clearLightFields();
     this.renderer.clearUniforms();
     this.kinds = {};
@@ -356,7 +363,19 @@ class Page {
   setupCanvas() {
     const canvas = $<HTMLCanvasElement>('view');
     let dragging: { x: number; y: number } | null = null;
-    canvas.addEventListener('pointerdown', (e) => { dragging = { x: e.clientX, y: e.clientY }; canvas.setPointerCapture(e.pointerId); });
+    canvas.addEventListener('pointerdown', (e) => {
+      // Shift+click (the left button, Shift and no other modifier) focuses there, each click at
+      // its own event's place as it comes, so a burst faster than the frames loses none.
+      if (e.button === 0 && e.shiftKey && !e.ctrlKey && !e.altKey && !e.metaKey) {
+        const rect = canvas.getBoundingClientRect();
+        const x = Math.floor(((e.clientX - rect.left) / rect.width) * this.width);
+        const y = this.height - 1 - Math.floor(((e.clientY - rect.top) / rect.height) * this.height);
+        if (x >= 0 && x < this.width && y >= 0 && y < this.height) this.focusAt(x, y);
+        return;
+      }
+      dragging = { x: e.clientX, y: e.clientY };
+      canvas.setPointerCapture(e.pointerId);
+    });
     canvas.addEventListener('pointerup', () => { dragging = null; });
     canvas.addEventListener('pointermove', (e) => {
       const rect = canvas.getBoundingClientRect();
@@ -376,13 +395,51 @@ class Page {
       this.applyOrbit();
       this.render();
     }, { passive: false });
-    canvas.addEventListener('dblclick', () => { this.orbit = { yaw: 0, pitch: 0, zoom: 1 }; this.applyOrbit(); this.render(); });
+    canvas.addEventListener('dblclick', () => {
+      this.orbit = { yaw: 0, pitch: 0, zoom: 1 };
+      this.focalDistance = null;
+      this.applyOrbit();
+      this.render();
+    });
+  }
+
+  // Focus camera 0, as shown, at output pixel (x, y) from the lower left: its focal distance set
+  // to the depth its centre ray meets there in the light fields the program samples that have
+  // depth (depthAt, the runtime's CameraDepth::at), by the runtime's CameraDepth::focal_distance.
+  focusAt(x: number, y: number) {
+    const camera = this.renderer.viewCamera ?? this.scene?.cameras[0];
+    const iface = this.renderer.programInterface();
+    if (!camera || !iface || !this.scene) return;
+    const sources: DepthSource[] = [];
+    for (const id of iface.lightfields_used) {
+      const data = this.renderer.lightField(id);
+      const ref = this.scene.lightfields[id];
+      if (!data || depthProblem(data)) continue;
+      sources.push({ data, toLocal: (ref && invert(ref.transform)) || kIdentity, sampling: ref ? ref.sampling : 1, wrap: ref ? ref.wrap : 0 });
+    }
+    const status = $('status');
+    if (!sources.length) {
+      this.showError(`error[R0008]: no light field the program samples has depth, so there is no depth to focus at\n  note: ${kDepthHelp}`);
+      return;
+    }
+    const depth = depthAt(camera, this.width, this.height, x, y, sources);
+    if (!Number.isFinite(depth)) {
+      status.textContent = `nothing with depth at pixel (${x}, ${y}): the focus stays`;
+      return;
+    }
+    const distance = this.compiler.focalDistance(camera, this.width, this.height, x, y, depth);
+    this.focus = { pixel: [x, y], depth, distance };
+    this.focalDistance = distance;
+    this.applyOrbit();
+    status.textContent = `focused at pixel (${x}, ${y}): depth ${depth.toPrecision(6)}, focal distance ${distance.toPrecision(6)}`;
+    status.className = 'good';
+    this.render();
   }
 
   applyOrbit() {
     const base = this.scene?.cameras[0];
     if (!base || (this.orbit.yaw === 0 && this.orbit.pitch === 0 && this.orbit.zoom === 1)) {
-      this.renderer.viewCamera = null;
+      this.renderer.viewCamera = base && this.focalDistance !== null ? { ...base, focalDistance: this.focalDistance } : null;
       return;
     }
     // The pivot: the centre of the image plane carried out to the focal distance.
@@ -418,7 +475,7 @@ class Page {
       lowerLeft: lowerLeft.map((x, k) => x + moved[k]),
       right: turn(base.right),
       up: turn(base.up),
-      focalDistance: base.focalDistance * this.orbit.zoom,
+      focalDistance: this.focalDistance ?? base.focalDistance * this.orbit.zoom,
     };
     this.renderer.viewCamera = camera;
   }

@@ -10,6 +10,7 @@
 //   CPU into SRGB8_ALPHA8;
 // - RGBA32F filtering needs OES_texture_float_linear; without it float data is uploaded as RGBA16F.
 import type { LightFieldLayout, LightFieldLayouts, ProgramInterface, Scene, SceneCamera } from './compiler';
+import { depthProblem, kDepthHelp } from './depth';
 import { decodeBc, layerBytes, type LightFieldData } from './lightfield';
 
 export type TextureLayout = 'auto' | 'array' | 'volume';
@@ -33,6 +34,9 @@ interface Texture {
   sampling: number;
   wrap: number;
   unit: number;
+  // The depth (docs/glsl-interface.md, "Depth"), made only for programs that read it.
+  depth: WebGLTexture | null;
+  depthUnit: number;
 }
 
 // A full-screen triangle; `ls_depth` places it in depth for embedding (0 otherwise).
@@ -68,7 +72,7 @@ function columnMajor(m: number[]): Float32Array {
   return r;
 }
 
-function invert(m: number[]): number[] | null {
+export function invert(m: number[]): number[] | null {
   // General 4×4 inverse (row-major), by cofactors.
   const a = m, inv = new Array(16);
   inv[0] = a[5] * a[10] * a[15] - a[5] * a[11] * a[14] - a[9] * a[6] * a[15] + a[9] * a[7] * a[14] + a[13] * a[6] * a[11] - a[13] * a[7] * a[10];
@@ -92,7 +96,7 @@ function invert(m: number[]): number[] | null {
   return inv.map((x: number) => x / det);
 }
 
-const kIdentity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+export const kIdentity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 
 // IEEE half from float (round to nearest even), for float data without float filtering.
 const f32 = new Float32Array(1);
@@ -214,6 +218,7 @@ export class Renderer {
   private dropTexture(id: number) {
     const t = this.textures.get(id);
     if (t) this.gl.deleteTexture(t.texture);
+    if (t?.depth) this.gl.deleteTexture(t.depth);
     this.textures.delete(id);
   }
 
@@ -270,11 +275,18 @@ export class Renderer {
   // the program samples must have been supplied; each is uploaded on first use. The previous
   // program stays in use when this one fails.
   setProgram(glsl: string, iface: ProgramInterface): ProgramResult {
-    // The page uploads no depth textures yet: a program that reads depth is refused, not drawn
-    // with an unbound sampler (R0008's meaning, docs/depth.md).
-    if (iface.lightfields_depth?.length)
-      return { ok: false, log: '', error: 'error[R0008]: the page does not read light fields\' depth yet (LiSampleDepth); render the program with lsrender' };
-    for (const id of iface.lightfields_used) this.ensureTexture(id);
+    // Light fields whose depth the program reads must have it (R0008, as the runtime binds).
+    const depthIds = iface.lightfields_depth ?? [];
+    for (const id of depthIds) {
+      const data = this.supplied.get(id);
+      const problem = data ? depthProblem(data) : '';
+      if (problem) {
+        const ref = this.scene.lightfields[id];
+        const name = ref?.name ? `\`${ref.name}\`` : `#${id}`;
+        return { ok: false, log: '', error: `error[R0008]: light field ${name} ${problem}\n  note: ${kDepthHelp}` };
+      }
+    }
+    for (const id of iface.lightfields_used) this.ensureTexture(id, depthIds.includes(id));
     const stored = this.layouts();
     for (const id of iface.lightfields_used) {
       const written = iface.lightfield_layouts?.[id];
@@ -305,11 +317,14 @@ export class Renderer {
   hasProgram() { return this.program !== null; }
   programInterface() { return this.iface; }
 
-  private ensureTexture(id: number) {
-    if (this.textures.has(id)) return;
+  private ensureTexture(id: number, withDepth: boolean) {
+    const existing = this.textures.get(id);
+    if (existing && (!withDepth || existing.depth)) return;
+    // A texture made before the program read the light field's depth is made again with it.
+    if (existing) this.dropTexture(id);
     const data = this.supplied.get(id);
     if (!data) throw new Error(`light field #${id}${this.scene.lightfields[id] ? ` \`${this.scene.lightfields[id].name}\`` : ''} has no data`);
-    this.upload(id, data);
+    this.upload(id, data, withDepth);
   }
 
   private useVolume(lf: LightFieldData): boolean {
@@ -322,7 +337,7 @@ export class Renderer {
     return this.layout === 'volume' || (lf.width <= max3d && lf.height <= max3d && depth <= max3d);
   }
 
-  private upload(id: number, lf: LightFieldData) {
+  private upload(id: number, lf: LightFieldData, withDepth: boolean) {
     const gl = this.gl;
     const maxSize = gl.getParameter(gl.MAX_TEXTURE_SIZE) as number;
     const maxLayers = gl.getParameter(gl.MAX_ARRAY_TEXTURE_LAYERS) as number;
@@ -470,12 +485,48 @@ export class Renderer {
     gl.texParameteri(target, gl.TEXTURE_WRAP_T, mode);
     // The volume's depth never leaves its slices; the pads do the views' wrap.
     if (volume) gl.texParameteri(target, gl.TEXTURE_WRAP_R, gl.CLAMP_TO_EDGE);
+    const depth = withDepth ? this.uploadDepth(lf, pad, filter, mode) : null;
     const error = gl.getError();
     if (error !== gl.NO_ERROR) {
       gl.deleteTexture(texture);
+      if (depth) gl.deleteTexture(depth);
       throw new Error(`${name}: uploading the light field failed (WebGL error 0x${error.toString(16)})`);
     }
-    this.textures.set(id, { texture, target, kind, data: lf, pad, width: W, height: H, sampling, wrap, unit: 0 });
+    this.textures.set(id, { texture, target, kind, data: lf, pad, width: W, height: H, sampling, wrap, unit: 0, depth, depthUnit: 0 });
+  }
+
+  // The depth texture (runtime Renderer::upload_depth): a 2D array of one layer per view, each
+  // texel (depth · e, e) with e = 1 where the depth is finite, (0, 0) where unknown or nothing;
+  // the colour's filter and wrap, and its transparent margin for the border wrap (zero texels: no
+  // depth, as the runtime's border colour 0), so that the colour's stToTex addresses both. RG32F
+  // where float filtering exists, else RG16F (as the colour's float data).
+  private uploadDepth(lf: LightFieldData, pad: number, filter: number, mode: number): WebGLTexture {
+    const gl = this.gl, w = lf.width, h = lf.height, W = w + 2 * pad, H = h + 2 * pad;
+    const views = lf.geometry.cols * lf.geometry.rows;
+    const map = lf.depth!;
+    const texture = gl.createTexture()!;
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D_ARRAY, texture);
+    gl.texStorage3D(gl.TEXTURE_2D_ARRAY, 1, this.floatLinear ? gl.RG32F : gl.RG16F, W, H, views);
+    const view = new Float32Array(W * H * 2);
+    for (let v = 0; v < views; ++v) {
+      for (let y = 0; y < h; ++y) {
+        for (let x = 0; x < w; ++x) {
+          const z = map[(v * h + y) * w + x];
+          const known = Number.isFinite(z);
+          const o = ((y + pad) * W + x + pad) * 2;
+          view[o] = known ? z : 0;
+          view[o + 1] = known ? 1 : 0;
+        }
+      }
+      if (this.floatLinear) gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, v, W, H, 1, gl.RG, gl.FLOAT, view);
+      else gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, v, W, H, 1, gl.RG, gl.HALF_FLOAT, Uint16Array.from(view, toHalf));
+    }
+    gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MIN_FILTER, filter);
+    gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MAG_FILTER, filter);
+    gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_WRAP_S, mode);
+    gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_WRAP_T, mode);
+    return texture;
   }
 
   textureLayout(id: number): 'array' | 'volume' | undefined {
@@ -581,6 +632,13 @@ export class Renderer {
       for (const sampler of ['ls_lf_tex_', 'ls_rt_tex_', 'ls_lf_vol_']) if ((loc = L(sampler + id))) gl.uniform1i(loc, t.unit);
       gl.activeTexture(gl.TEXTURE0 + t.unit);
       gl.bindTexture(t.target, t.texture);
+      // The depth's unit after the colour's.
+      if (t.depth && iface.lightfields_depth?.includes(id)) {
+        t.depthUnit = unit++;
+        if ((loc = L('ls_lf_depth_' + id))) gl.uniform1i(loc, t.depthUnit);
+        gl.activeTexture(gl.TEXTURE0 + t.depthUnit);
+        gl.bindTexture(gl.TEXTURE_2D_ARRAY, t.depth);
+      }
     }
 
     // User uniforms: the program's default, then the scene's value, then the page's.

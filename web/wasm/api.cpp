@@ -18,6 +18,7 @@
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/ide/ide.h"
 #include "lightshop/lsp/line_index.h"
+#include "lightshop/runtime/camera_depth.h"
 #include "lightshop/scene/scene.h"
 
 namespace {
@@ -325,6 +326,21 @@ const char* ls_scene(const char* scene_toml, double aspect) {
   for (const scene::UniformValue& u : s.uniforms) uniforms[u.name] = u.values;
   j["scene"] = {{"cameras", cameras}, {"lightfields", lightfields}, {"uniforms", uniforms}};
   return give(j);
+}
+
+// Click to focus (docs/web.md): the focal distance, along the camera's axis, that puts the point
+// at `depth` along the centre ray through pixel (x, y), from the lower left, of a width × height
+// output on the focal plane; the camera given by its frame as ls_scene gives it (position, lower
+// left, right, up). lightshop::runtime::CameraDepth::focal_distance, the live window's.
+double ls_focal_distance(double px, double py, double pz, double lx, double ly, double lz, double rx,
+                         double ry, double rz, double ux, double uy, double uz, int width, int height, int x,
+                         int y, double depth) {
+  scene::CameraFrame f;
+  f.position = {px, py, pz};
+  f.lower_left = {lx, ly, lz};
+  f.right = {rx, ry, rz};
+  f.up = {ux, uy, uz};
+  return lightshop::runtime::CameraDepth::focal_distance(f, width, height, x, y, depth);
 }
 
 }  // extern "C"

@@ -43,6 +43,10 @@ class CameraDepth {
                                double depth);
   static double focal_distance(const scene::Camera& camera, int width, int height, int x, int y,
                                double depth);
+  // The same through a camera's frame for this output (scene::camera_frame), as the page has it
+  // (its WebAssembly module calls this one; runtime/src/focal_distance.cpp).
+  static double focal_distance(const scene::CameraFrame& frame, int width, int height, int x, int y,
+                               double depth);
 
   // Focus where one looks (`lsrender --focus-at X,Y`, the live window's Shift+click): `camera`'s
   // focal distance set to the depth its centre ray through pixel (x, y), from the lower left,
