@@ -49,7 +49,8 @@ gen "$ex/toy/data/glass_ball.lsf" warp sphere --center 0,0.05,-0.45 --radius 0.2
 index="["
 sep=""
 for entry in "toy|Figure 3: the toy scene" "refocus|Refocusing (§7.2)" "multifocal|Multi-focal composite (§7.2)" \
-             "relight|Relighting (§7.1)" "warp|A procedural warp (§7.1)"; do
+             "relight|Relighting (§7.1)" "warp|A procedural warp (§7.1)" \
+             "all-in-focus|All in focus (depth)"; do
   id=${entry%%|*}
   title=${entry#*|}
   # The program named as its folder (refocus/refocus.lsl), else the first.
