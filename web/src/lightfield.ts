@@ -107,7 +107,7 @@ export function parseLsf(compiler: Compiler, name: string, buffer: ArrayBuffer):
       throw bad(`depth plane is ${depthSize} bytes, expected ${expected} (one float per pixel of every view)`);
     // Little-endian float32 (every browser is little-endian), aligned by the 4096-byte offset.
     depth = new Float32Array(buffer, depthOffset, depthSize / 4);
-    checkDepthValues(`${name}[depth]`, depth, width);
+    checkDepthValues(`${name}[depth]`, depth, 0); // as LightField::set_depth: the value's index in the plane
   }
   const meta = new TextDecoder().decode(bytes.subarray(metaOffset, metaOffset + metaSize));
   const m = compiler.parseManifest(meta, `${name}[metadata]`, false);
@@ -129,7 +129,7 @@ export function checkDepthValues(source: string, values: Float32Array, width: nu
     const v = values[i];
     if (!(v < 0)) continue;
     const where = width > 0 ? `pixel (${i % width}, ${Math.floor(i / width)})` : `value ${i}`;
-    throw new LightFieldError(`${source}: depth at ${where} is ${v === -Infinity ? '-inf' : v}: ` +
+    throw new LightFieldError(`${source}: depth at ${where} is ${v === -Infinity ? '-inf' : v.toFixed(6)}: ` +
       'a depth is a distance along the camera\'s axis (>= 0; NaN unknown, inf nothing there)');
   }
 }

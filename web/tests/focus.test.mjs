@@ -136,6 +136,38 @@ await withBrowser(site, async ({ url, context }) => {
   await page.keyboard.up('Shift');
   s = await state();
   check('the near card focuses at 2.7', near(s.shown, 2.7, 1e-3), JSON.stringify(s));
+
+  // A light field without depth (the same file as version 1, its depth plane cut off) under a
+  // program that reads depth is R0008, as lsrender says; a negative depth is refused as the
+  // library refuses it (LF603's message).
+  const bytes = fs.readFileSync(path.join(out, 'cards.lsf'));
+  const payloadEnd = Number(bytes.readBigUInt64LE(40) + bytes.readBigUInt64LE(48));
+  const depthOffset = Number(bytes.readBigUInt64LE(88));
+  const v1 = Buffer.from(bytes.subarray(0, payloadEnd));
+  v1.writeUInt32LE(1, 8);
+  v1.writeBigUInt64LE(BigInt(payloadEnd), 16);
+  v1.fill(0, 84, 104);
+  const negative = Buffer.from(bytes);
+  negative.writeFloatLE(-1, depthOffset + 4 * (3 * 64 + 5));
+  const drop = (name, b64, program) => page.evaluate(async ({ name, b64, program }) => {
+    const lightshop = window.lightshop;
+    lightshop.errors = [];
+    const data = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+    try {
+      await lightshop.dropFiles([{ path: name, file: new File([data], name) }]);
+    } catch (e) {
+      lightshop.showError(e);
+    }
+    lightshop.editor.dispatch({ changes: { from: 0, to: lightshop.editor.state.doc.length, insert: program } });
+    lightshop.compileNow();
+    return lightshop.errors.slice();
+  }, { name, b64, program });
+  let errors = await drop('flat.lsf', v1.toString('base64'), kDepthProgram);
+  check('a program reading depth on a light field without it is R0008',
+        errors.some((e) => e.startsWith('error[R0008]: light field `lf` has no depth, but the program reads its depth')), errors.join('; '));
+  errors = await drop('negative.lsf', negative.toString('base64'), kProgram);
+  check('a negative depth is refused as the library refuses it',
+        errors.some((e) => e.startsWith('negative.lsf[depth]: depth at value 197 is -1.000000: a depth is a distance')), errors.join('; '));
   check('no console errors or exceptions', problems.length === 0, problems.join('; '));
 });
 console.log(`${passed} passed, ${failed} failed`);
