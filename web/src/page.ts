@@ -395,7 +395,8 @@ class Page {
       this.applyOrbit();
       this.render();
     }, { passive: false });
-    canvas.addEventListener('dblclick', () => {
+    canvas.addEventListener('dblclick', (e) => {
+      if (e.shiftKey) return; // two Shift+clicks in a row focus twice; they do not reset
       this.orbit = { yaw: 0, pitch: 0, zoom: 1 };
       this.focalDistance = null;
       this.applyOrbit();

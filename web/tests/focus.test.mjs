@@ -136,6 +136,12 @@ await withBrowser(site, async ({ url, context }) => {
   await page.keyboard.up('Shift');
   s = await state();
   check('the near card focuses at 2.7', near(s.shown, 2.7, 1e-3), JSON.stringify(s));
+  // Two Shift+clicks in a row at one place are a double-click too: they focus, not reset.
+  await page.keyboard.down('Shift');
+  { const [cx, cy] = at(48, 48); await page.mouse.dblclick(cx, cy); }
+  await page.keyboard.up('Shift');
+  s = await state();
+  check('a Shift+double-click focuses and does not reset', near(s.shown, 3, 1e-3), JSON.stringify(s));
 
   // A light field without depth (the same file as version 1, its depth plane cut off) under a
   // program that reads depth is R0008, as lsrender says; a negative depth is refused as the
