@@ -31,10 +31,12 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/lightfield.cmake)
 
 # The playground's compile, natively: web/wasm/api.cpp's ls_compile (bench/web_bench.mjs runs it
 # beside the WebAssembly build for the wasm/native ratio).
-if(TARGET lightshop_lightfield AND TARGET lightshop_ide)
+# (api.cpp's click-to-focus calls the runtime's CameraDepth::focal_distance.)
+if(TARGET lightshop_runtime AND TARGET lightshop_ide)
   add_executable(web_compile_bench web_compile_bench.cpp ${PROJECT_SOURCE_DIR}/web/wasm/api.cpp)
   target_link_libraries(web_compile_bench PRIVATE lightshop_ide lightshop_lsp_protocol lightshop_scene
-                        lightshop_compiler lightshop_lightfield nlohmann_json::nlohmann_json lightshop_warnings)
+                        lightshop_compiler lightshop_lightfield lightshop_runtime nlohmann_json::nlohmann_json
+                        lightshop_warnings)
 endif()
 
 # The live window: UI overhead, keystroke to image, fps in the window (bench/live_bench.cpp).
