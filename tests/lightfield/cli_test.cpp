@@ -158,7 +158,7 @@ TEST(Cli, ManifestWithZeroOrAbsurdViewCounts) {
   expect_contains(r.output, (f / "lightfield.toml").string() + ":3:10: error[LF104]: `views` columns = 0");
   r = with_views("[1024, 1024]");
   EXPECT_EQ(r.rc, 1);
-  expect_contains(r.output, "error[LF104]: `views` 1024x1024 exceeds the limit");
+  expect_contains(r.output, "error[LF104]: `views` 1024x1024: 1048576 views exceed the limit of 65536");
   // Within the limits but naming files that are not there: fails on the first missing one,
   // quickly and without allocating 1000 x 60 views.
   auto t0 = std::chrono::steady_clock::now();
