@@ -77,6 +77,7 @@ struct Expr {
     double constant_value = 0;           // scalar constants (ints exactly representable)
     bool is_lvalue = false;
     bool swizzle = false;
+    int field = -1;  // Member of a struct: the field's index
   } checked;
 };
 
@@ -170,6 +171,23 @@ struct FunctionDecl {
   int symbol = -1;
 };
 
+// `struct Name { LtFloat a; LtVec3 b[2]; };` at file scope.
+struct FieldDecl {
+  TypeSyntax type;
+  std::string_view name;
+  Span name_span;
+  Expr* array_size = nullptr;  // `b[2]`
+  bool is_array = false;
+};
+
+struct StructDecl {
+  std::string_view name;
+  Span name_span;
+  Span span;
+  std::vector<FieldDecl> fields;
+  const Type* type = nullptr;  // checker: the declared type (nullptr when refused)
+};
+
 enum class GlobalKind { Variable, Constant, Uniform };
 
 struct GlobalDecl {
@@ -178,10 +196,11 @@ struct GlobalDecl {
 };
 
 struct TopLevel {
-  enum Kind { Function, Global, Error } kind = Error;
+  enum Kind { Function, Global, Struct, Error } kind = Error;
   FunctionDecl* function = nullptr;
   GlobalDecl* global = nullptr;
   Span span;
+  StructDecl* structure = nullptr;
 };
 
 struct Module {
@@ -195,6 +214,7 @@ struct Module {
   std::pmr::deque<Stmt> stmts{&arena};
   std::deque<FunctionDecl> functions;
   std::deque<GlobalDecl> globals;
+  std::deque<StructDecl> structs;
   std::deque<Metadata> metadata;
   Expr* new_expr(ExprKind kind, Span span) {
     exprs.emplace_back(&arena);

@@ -16,6 +16,8 @@ std::unique_ptr<CheckedProgram> Checker::run() {
       check_global(*item.global);
     else if (item.kind == TopLevel::Function)
       collect_function(*item.function);
+    else if (item.kind == TopLevel::Struct)
+      check_struct(*item.structure);
   }
   size_t function_item = 0;
   for (TopLevel& item : module_.items) {

@@ -175,6 +175,11 @@ int64_t scalars_of(const Type* t) {
   if (!t) return 0;
   if (t->kind == TypeKind::Array) return int64_t(t->size) * scalars_of(t->element);
   if (t->kind == TypeKind::Ray) return 6;  // pos and dir
+  if (t->kind == TypeKind::Struct) {
+    int64_t n = 0;
+    for (const StructField& f : t->fields) n += scalars_of(f.type);
+    return n;
+  }
   return t->components();
 }
 

@@ -28,6 +28,11 @@ constexpr size_t kMaxLiteralLength = 256;
 // What the variables of a pixel hold in all is bounded by kVariableScalarLimit (E0503, compiler.h),
 // which a big array meets first.
 constexpr long long kMaxArraySize = 65536;
+// Structs (E0321): fields in one struct, and structs nested in structs (a struct holding no
+// struct is at depth 1). Both keep every walk over a struct value short; what a struct holds in
+// all is bounded, as for arrays, by kVariableScalarLimit where it is stored.
+constexpr size_t kMaxStructFields = 64;
+constexpr int kMaxStructDepth = 8;
 // After this many errors the checker stops adding more (they would only be cascades).
 constexpr size_t kMaxStoredErrors = 1000;
 // Comparisons of accesses the evaluation-order check makes in one expression (check/

@@ -256,8 +256,17 @@ void Writer::emit_dispatchers() {
 }
 
 void Writer::emit_globals() {
-  // Walk the module's global declarations in source order.
+  // Walk the module's structs and global declarations in source order.
   for (const TopLevel& item : module_.items) {
+    if (item.kind == TopLevel::Struct && item.structure->type) {
+      // Structs where the program declares them: a global or a later struct may hold one.
+      const Type* t = item.structure->type;
+      map_to_source(item.structure->span);
+      line("struct " + t->glsl + " {");
+      for (const StructField& f : t->fields) line("  " + declaration(f.type, glsl_field_name(f.name)) + ";");
+      line("};");
+      continue;
+    }
     if (item.kind != TopLevel::Global) continue;
     const GlobalDecl& g = *item.global;
     const Stmt* decl = g.declaration;

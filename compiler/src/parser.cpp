@@ -1,5 +1,6 @@
 // The parser's driver: parse(), errors and panic-mode recovery (parse/parser_impl.h says how the
 // parser is divided).
+#include <algorithm>
 #include <string>
 
 #include "parse/parser_impl.h"
@@ -47,6 +48,19 @@ Parser::Parser(const std::vector<Token>& tokens, std::string_view text, FileId f
     tokens_.push_back(Token{TokenKind::EndOfFile, Span{file, 0, 0}, {}});
   // A `/*` without `*/` swallowed the rest of the file: the lexer said so, and whatever it left
   // open (`}`, `)`) is the same mistake, not another one.
+  // A struct's name is a type name from its declaration on (as in GLSL), so the rest of the
+  // grammar reads `Name x;` and `Name(a, b)` as it reads `LtVec3 x;` and `LtVec3(a, b, c)`.
+  std::vector<std::string_view> struct_names;
+  for (size_t i = 0; i < tokens_.size(); ++i) {
+    Token& t = tokens_[i];
+    if (t.kind == TokenKind::Keyword && t.text == "struct" && i + 1 < tokens_.size() &&
+        tokens_[i + 1].kind == TokenKind::Identifier)
+      struct_names.push_back(tokens_[i + 1].text);
+    else if (t.kind == TokenKind::Identifier && !struct_names.empty() &&
+             std::find(struct_names.begin(), struct_names.end(), t.text) != struct_names.end() &&
+             !(i > 0 && tokens_[i - 1].kind == TokenKind::Punct && tokens_[i - 1].text == "."))
+      t.kind = TokenKind::TypeName;
+  }
   for (auto t = tokens.rbegin(); t != tokens.rend(); ++t) {
     if (t->kind == TokenKind::EndOfFile) continue;
     if (t->kind == TokenKind::BlockComment &&

@@ -17,6 +17,13 @@ int Type::components() const {
   }
 }
 
+bool Type::holds_array() const {
+  if (kind == TypeKind::Array) return true;
+  for (const StructField& f : fields)
+    if (f.type->holds_array()) return true;
+  return false;
+}
+
 namespace {
 int base_index(TypeKind k) {
   return k == TypeKind::Bool ? 0 : k == TypeKind::Int ? 1 : 2;
@@ -81,7 +88,18 @@ const Type* TypeTable::by_name(std::string_view name) const {
   if (name == "LtVoid" || name == "void") return void_type();
   for (const Type& t : shared_.storage)
     if (t.kind != TypeKind::Error && (t.name == name || t.glsl == name)) return &t;
+  for (const Type& t : structs_)
+    if (t.name == name) return &t;
   return nullptr;
+}
+
+Type* TypeTable::declare_struct(std::string name, std::string glsl) {
+  Type t;
+  t.kind = TypeKind::Struct;
+  t.scalar = TypeKind::Error;
+  t.name = std::move(name);
+  t.glsl = std::move(glsl);
+  return &structs_.emplace_back(std::move(t));
 }
 
 }  // namespace lightshop::compiler

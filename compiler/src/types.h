@@ -2,21 +2,40 @@
 // Interned types: each distinct type exists once, so type equality is pointer equality. The
 // scalars, vectors, matrices and LtRay are built once per process and shared by every TypeTable
 // (so the standard library's overloads, parsed once, name the same types as every compilation);
-// array types are interned per table.
+// array and struct types are interned per table.
 #include <deque>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace lightshop::compiler {
 
-enum class TypeKind { Error, Void, Bool, Int, Float, Vector, Matrix, Ray, Array };
+enum class TypeKind { Error, Void, Bool, Int, Float, Vector, Matrix, Ray, Array, Struct };
+
+struct Type;
+// One field of a struct type, in declaration order.
+struct StructField {
+  std::string name;
+  const Type* type = nullptr;
+};
 
 struct Type {
   TypeKind kind = TypeKind::Error;
   TypeKind scalar = TypeKind::Error;  // Vector: Bool, Int or Float; Matrix: Float; scalars: themselves
-  int size = 0;                       // Vector: 2..4; Matrix: 3 or 4 (square); Array: length
-  const Type* element = nullptr;      // Array: element type
-  std::string name;                   // LightShop spelling: "LtVec3", "LtFloat[4]"
-  std::string glsl;                   // GLSL spelling: "vec3", "float[4]"
+  int size = 0;  // Vector: 2..4; Matrix: 3 or 4 (square); Array: length; Struct: nesting depth
+  const Type* element = nullptr;    // Array: element type
+  std::string name;                 // LightShop spelling: "LtVec3", "LtFloat[4]"
+  std::string glsl;                 // GLSL spelling: "vec3", "float[4]"
+  std::vector<StructField> fields;  // Struct: the fields, in order
+
+  // Struct: the index of field `n`, or -1.
+  int field_index(std::string_view n) const {
+    for (size_t i = 0; i < fields.size(); ++i)
+      if (fields[i].name == n) return int(i);
+    return -1;
+  }
+  // Whether the type holds an array (itself, or a field at any depth).
+  bool holds_array() const;
 
   bool is_error() const { return kind == TypeKind::Error; }
   bool is_scalar() const {
@@ -46,8 +65,11 @@ class TypeTable {
   const Type* array(const Type* element, int length);
   // Same shape with another base (vec3 -> ivec3).
   const Type* with_base(const Type* t, TypeKind base) const;
-  // A LightShop or GLSL type name, or nullptr.
+  // A LightShop or GLSL type name (a struct this table declares included), or nullptr.
   const Type* by_name(std::string_view name) const;
+  // Declares the struct `name` (fields added by the caller, through the returned pointer, before
+  // any use); `glsl` is its GLSL spelling.
+  Type* declare_struct(std::string name, std::string glsl);
 
  private:
   // The types every table shares, built on first use and never changed after (so tables on
@@ -66,7 +88,8 @@ class TypeTable {
   };
   static const Shared& shared();
   const Shared& shared_;
-  std::deque<Type> arrays_;  // this table's array types
+  std::deque<Type> arrays_;   // this table's array types
+  std::deque<Type> structs_;  // this table's struct types
 };
 
 }  // namespace lightshop::compiler

@@ -247,6 +247,12 @@ struct Machine::Impl {
       case ExprKind::Construct:
         return construct(e);
       case ExprKind::Member: {
+        if (e->checked.field >= 0) {
+          // A field of a variable is read where it is, without a copy of the struct.
+          if (const Value* field = reference(e)) return *field;
+          Value base = eval(e->operands[0]);
+          return std::move(base.elements[size_t(e->checked.field)]);
+        }
         Value base = eval(e->operands[0]);
         Value out = make_value(e->checked.type);
         if (base.type->kind == TypeKind::Ray) {
@@ -312,6 +318,14 @@ struct Machine::Impl {
       if (!base) return nullptr;
       const int i = index_of(base->type, eval(e->operands[1]).lanes[0].i);
       return &base->elements[size_t(i)];
+    }
+    if (e->kind == ExprKind::Member && e->checked.field >= 0) {
+      const Expr* record = e->operands[0];
+      if (record->checked.converted_to && record->checked.converted_to != record->checked.type)
+        return nullptr;
+      const Value* base = reference(record);
+      if (!base) return nullptr;
+      return &base->elements[size_t(e->checked.field)];
     }
     return nullptr;
   }
@@ -485,6 +499,7 @@ struct Machine::Impl {
         return Place{&slots[size_t(e->checked.symbol)], -1, {}};
       case ExprKind::Member: {
         Place p = place(e->operands[0]);
+        if (e->checked.field >= 0) return Place{&p.value->elements[size_t(e->checked.field)], -1, {}};
         const Type* base = e->operands[0]->checked.type;
         std::array<int8_t, 16> sel{};
         int n = 0;
@@ -547,6 +562,11 @@ struct Machine::Impl {
     if (t->kind == TypeKind::Array) {
       for (size_t i = 0; i < e->operands.size() && i < out.elements.size(); ++i)
         out.elements[i] = convert(eval(e->operands[i]), t->element);
+      return out;
+    }
+    if (t->kind == TypeKind::Struct) {
+      for (size_t i = 0; i < e->operands.size() && i < out.elements.size(); ++i)
+        out.elements[i] = convert(eval(e->operands[i]), t->fields[i].type);
       return out;
     }
     std::vector<Value> args;
@@ -755,7 +775,9 @@ struct Machine::Impl {
   // whole array per step.
   const Value& read_back(const Expr* target) {
     while (target->kind == ExprKind::Member || target->kind == ExprKind::Index) {
-      if (target->kind == ExprKind::Member && target->operands[0]->checked.type->kind != TypeKind::Ray) break;
+      if (target->kind == ExprKind::Member && target->operands[0]->checked.type->kind != TypeKind::Ray &&
+          target->checked.field < 0)
+        break;
       target = target->operands[0];
     }
     if (target->kind == ExprKind::Name) return slots[size_t(target->checked.symbol)];

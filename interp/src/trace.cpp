@@ -59,6 +59,12 @@ nlohmann::json value_json(const Value& v) {
     for (const Value& e : v.elements) a.push_back(value_json(e));
     return a;
   }
+  if (v.type->kind == TypeKind::Struct) {
+    nlohmann::json o = nlohmann::json::object();
+    for (size_t i = 0; i < v.elements.size() && i < v.type->fields.size(); ++i)
+      o[v.type->fields[i].name] = value_json(v.elements[i]);
+    return o;
+  }
   if (v.type->kind == TypeKind::Ray) {
     auto vec = [&](int from) {
       nlohmann::json a = nlohmann::json::array();
@@ -113,6 +119,13 @@ std::string format_value(const Value& v) {
   if (!v.type) return "?";
   if (v.type->kind == TypeKind::Ray)
     return "ray(pos " + lanes_text(v, 0, 3) + ", dir " + lanes_text(v, 3, 3) + ")";
+  if (v.type->kind == TypeKind::Struct) {
+    std::string s = v.type->name + "(";
+    for (size_t i = 0; i < v.elements.size(); ++i) s += (i ? ", " : "") + format_value(v.elements[i]);
+    // A recorded struct may hold only its first fields (kTraceValueScalars).
+    if (v.elements.size() < v.type->fields.size()) s += ", …";
+    return s + ")";
+  }
   if (v.type->kind == TypeKind::Array) {
     std::string s = "[";
     for (size_t i = 0; i < v.elements.size(); ++i) {
@@ -141,7 +154,7 @@ namespace {
 // `value` as recorded: at most `budget` scalars, an array by its first elements. Sets
 // `truncated` when something was left out.
 Value bounded_copy(const Value& value, int& budget, bool& truncated) {
-  if (value.type->kind != TypeKind::Array) {
+  if (!holds_elements(value.type)) {
     budget -= std::max(1, lane_count(value.type));
     return value;
   }
@@ -160,14 +173,14 @@ Value bounded_copy(const Value& value, int& budget, bool& truncated) {
 // Whether `value`'s recorded part equals `recorded` (which bounded_copy made from a value of its
 // type); assign_recorded copies that part over `recorded`, element by element (no allocation).
 bool same_recorded(const Value& recorded, const Value& value) {
-  if (value.type->kind != TypeKind::Array) return lanes_equal(recorded, value);
+  if (!holds_elements(value.type)) return lanes_equal(recorded, value);
   for (size_t i = 0; i < recorded.elements.size() && i < value.elements.size(); ++i)
     if (!same_recorded(recorded.elements[i], value.elements[i])) return false;
   return true;
 }
 
 void assign_recorded(Value& recorded, const Value& value) {
-  if (value.type->kind != TypeKind::Array) {
+  if (!holds_elements(value.type)) {
     recorded = value;
     return;
   }

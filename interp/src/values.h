@@ -14,18 +14,27 @@ namespace lightshop::interp {
 using compiler::Type;
 using compiler::TypeKind;
 
+// Arrays and structs hold their elements (a struct one per field, in order), not lanes.
+inline bool holds_elements(const Type* t) {
+  return t->kind == TypeKind::Array || t->kind == TypeKind::Struct;
+}
+
 inline Value make_value(const Type* t) {
   Value v;
   v.type = t;
   if (t && t->kind == TypeKind::Array)
     v.elements.assign(static_cast<size_t>(t->size), make_value(t->element));
+  if (t && t->kind == TypeKind::Struct) {
+    v.elements.reserve(t->fields.size());
+    for (const compiler::StructField& f : t->fields) v.elements.push_back(make_value(f.type));
+  }
   return v;
 }
 
-// Lanes a type's values use (rays 6, arrays 0: they hold elements).
+// Lanes a type's values use (rays 6, arrays and structs 0: they hold elements).
 inline int lane_count(const Type* t) {
   if (t->kind == TypeKind::Ray) return 6;
-  if (t->kind == TypeKind::Array || t->kind == TypeKind::Void || t->kind == TypeKind::Error) return 0;
+  if (holds_elements(t) || t->kind == TypeKind::Void || t->kind == TypeKind::Error) return 0;
   return t->components();
 }
 
@@ -84,7 +93,7 @@ inline Lane convert_lane(Lane l, TypeKind from, TypeKind to) {
 }
 
 inline bool lanes_equal(const Value& a, const Value& b) {
-  if (a.type->kind == TypeKind::Array) {
+  if (holds_elements(a.type)) {
     for (size_t i = 0; i < a.elements.size(); ++i)
       if (!lanes_equal(a.elements[i], b.elements[i])) return false;
     return true;

@@ -132,6 +132,7 @@ class Checker {
   void warn_unused_locals(int function);
   void check_name_allowed(std::string_view name, Span at);
   void check_global(GlobalDecl& g);
+  void check_struct(StructDecl& s);
   void check_declaration(Stmt* decl, SymbolKind kind, bool global);
 
   // statements.cpp
@@ -198,6 +199,7 @@ class Checker {
   std::multimap<std::string, int> functions_;
   std::map<int, std::vector<std::pair<int, Span>>> calls_;
   std::set<int> reported_recursion_;
+  std::set<std::string, std::less<>> refused_structs_;    // declared, but refused (E0321 or a field's error)
   std::vector<std::pair<int, OrderFacts>> order_bodies_;  // each checked body's, in source order
   int current_function_ = -1;
   const Type* current_return_ = nullptr;

@@ -72,6 +72,7 @@ const Type* Checker::resolve_type(const TypeSyntax& syntax, bool declarator_arra
   TypeTable& T = program_->types;
   if (syntax.name.empty()) return T.error();
   const Type* t = T.by_name(syntax.name);
+  if (!t && refused_structs_.count(syntax.name)) return T.error();  // reported at the struct
   if (!t) {
     if (unsupported_type(syntax.name)) {
       Diagnostic* d = error(codes::kUnknownType, syntax.span,
@@ -269,6 +270,86 @@ void Checker::check_name_allowed(std::string_view name, Span at) {
   // A non-ASCII character in a name was reported where it is, by the lexer.
   if (std::string problem = user_name_problem(name); !problem.empty() && !has_non_ascii(name))
     error(codes::kReservedName, at, problem + "; rename " + q(name));
+}
+
+// ---------------------------------------------------------------- structs
+// A struct's fields are resolved in order; it is a type from its declaration on, and a field may
+// name only the structs declared above it (GLSL's rule), so no struct can hold itself through
+// another.
+void Checker::check_struct(StructDecl& sd) {
+  TypeTable& T = program_->types;
+  if (sd.name.empty()) return;
+  const std::string name(sd.name);
+  bool refused = false;
+  check_name_allowed(sd.name, sd.name_span);
+  if (const Type* existing = T.by_name(sd.name); existing || refused_structs_.count(sd.name)) {
+    Diagnostic* d = error(codes::kRedeclared, sd.name_span, q(sd.name) + " is already the name of a type");
+    for (const StructDecl& other : module_.structs) {
+      if (&other == &sd) break;
+      if (other.name == sd.name) note(d, other.name_span, "previous declaration here");
+    }
+    return;
+  }
+  if (int previous = lookup(sd.name); previous >= 0 || functions_.count(name)) {
+    Diagnostic* d =
+        error(codes::kRedeclared, sd.name_span, q(sd.name) + " is already declared in this scope");
+    if (previous >= 0) note(d, sym(previous).declared_at, "previous declaration here");
+    refused = true;
+  }
+  if (sd.fields.empty()) {
+    error(codes::kInvalidStruct, sd.name_span,
+          "the struct " + q(sd.name) + " has no fields; give it at least one");
+    refused = true;
+  } else if (sd.fields.size() > limits::kMaxStructFields) {
+    error(codes::kInvalidStruct, sd.name_span,
+          "the struct " + q(sd.name) + " has " + count_of(sd.fields.size(), "field") + "; the limit is " +
+              std::to_string(limits::kMaxStructFields));
+    refused = true;
+  }
+  std::vector<StructField> fields;
+  int depth = 1;
+  for (size_t i = 0; i < sd.fields.size() && !refused; ++i) {
+    FieldDecl& f = sd.fields[i];
+    if (f.type.name == sd.name) {
+      Diagnostic* d = error(codes::kInvalidStruct, f.type.span,
+                            "the struct " + q(sd.name) + " cannot hold itself (its size would be infinite)");
+      help(d, "an array of the struct, or a second struct, held where it is used, may be what is meant");
+      refused = true;
+      break;
+    }
+    const Type* t = resolve_type(f.type, f.is_array, f.array_size);
+    check_name_allowed(f.name, f.name_span);
+    for (size_t j = 0; j < i; ++j) {
+      if (sd.fields[j].name != f.name) continue;
+      Diagnostic* d = error(codes::kRedeclared, f.name_span,
+                            "the struct " + q(sd.name) + " already has a field " + q(f.name));
+      note(d, sd.fields[j].name_span, "previous declaration here");
+      refused = true;
+    }
+    if (t->is_error()) {
+      refused = true;
+      continue;
+    }
+    const Type* inner = t->kind == TypeKind::Array ? t->element : t;
+    if (inner->kind == TypeKind::Struct) depth = std::max(depth, inner->size + 1);
+    fields.push_back(StructField{std::string(f.name), t});
+  }
+  if (!refused && depth > limits::kMaxStructDepth) {
+    error(codes::kInvalidStruct, sd.name_span,
+          "the struct " + q(sd.name) + " nests structs " + std::to_string(depth) + " deep; the limit is " +
+              std::to_string(limits::kMaxStructDepth));
+    refused = true;
+  }
+  if (refused) {
+    refused_structs_.insert(name);
+    return;
+  }
+  // `lss_` + the name in GLSL: the namer gives no user symbol a name starting with `ls`, so a
+  // struct can share its name with nothing there.
+  Type* st = T.declare_struct(name, "lss_" + name);
+  st->fields = std::move(fields);
+  st->size = depth;
+  sd.type = st;
 }
 
 void Checker::check_global(GlobalDecl& g) {

@@ -442,6 +442,22 @@ const Type* Checker::check_construct(Expr* e) {
     mark_constant(e, false);
     return set(e, t);
   }
+  if (t->kind == TypeKind::Struct) {
+    if (e->operands.size() != t->fields.size()) {
+      std::string fields;
+      for (size_t i = 0; i < t->fields.size(); ++i)
+        fields += (i ? ", `" : "`") + t->fields[i].type->name + " " + t->fields[i].name + "`";
+      Diagnostic* d = error(codes::kInvalidConstructor, e->span,
+                            q(name) + " takes " + count_of(t->fields.size(), "argument") +
+                                ", one per field, found " + std::to_string(e->operands.size()));
+      help(d, "its fields are " + fields);
+      return set(e, T.error());
+    }
+    for (size_t i = 0; i < e->operands.size(); ++i)
+      coerce(e->operands[i], t->fields[i].type, "field " + q(t->fields[i].name) + " of " + q(name));
+    mark_constant(e, constant);
+    return set(e, t);
+  }
   if (t->kind == TypeKind::Array) {
     if (int(e->operands.size()) != t->size)
       return fail(q(t->name) + " needs " + std::to_string(t->size) + " elements, found " +
@@ -560,6 +576,27 @@ const Type* Checker::check_member(Expr* e) {
     mark_constant(e, base->checked.is_constant);
     if (field.size() == 1 && base->checked.has_value) set_value(e, base->checked.constant_value);
     return set(e, T.vector(t->base(), int(field.size())));
+  }
+  if (t->kind == TypeKind::Struct) {
+    int index = t->field_index(field);
+    if (index < 0) {
+      Diagnostic* d = error(codes::kUnknownField, e->name_span, q(t->name) + " has no field " + q(field));
+      std::vector<std::string> names;
+      for (const StructField& f : t->fields) names.push_back(f.name);
+      std::string m = closest_match(field, names);
+      if (!m.empty())
+        suggest(d, e->name_span, m);
+      else {
+        std::string list;
+        for (size_t i = 0; i < names.size(); ++i) list += (i ? ", `" : "`") + names[i] + "`";
+        help(d, "its fields are " + list);
+      }
+      return set(e, T.error());
+    }
+    e->checked.field = index;
+    e->checked.is_lvalue = base->checked.is_lvalue;
+    mark_constant(e, base->checked.is_constant);
+    return set(e, t->fields[size_t(index)].type);
   }
   error(codes::kUnknownField, e->name_span, q(t->name) + " has no fields");
   return set(e, T.error());

@@ -44,8 +44,12 @@ void Parser::parse_top_level() {
       parse_global(kind, first);
       return;
     }
-    if (k == "struct" || k == "precision" || k == "layout" || k == "attribute" || k == "varying" ||
-        k == "in" || k == "out" || k == "highp" || k == "mediump" || k == "lowp") {
+    if (k == "struct") {
+      parse_struct();
+      return;
+    }
+    if (k == "precision" || k == "layout" || k == "attribute" || k == "varying" || k == "in" || k == "out" ||
+        k == "highp" || k == "mediump" || k == "lowp") {
       error(codes::kUnsupported, first.span,
             "`" + std::string(k) + "` declarations are not part of LightShop; see docs/language.md");
       synchronize_top_level();
@@ -181,6 +185,66 @@ void Parser::parse_function() {
   }
   f->span = span_from(first);
   module_->items.push_back(TopLevel{TopLevel::Function, f, nullptr, f->span});
+}
+
+// `struct Name { TYPE field; TYPE field[N]; ... };`: kept as written; the checker resolves the
+// field types and applies the struct rules.
+void Parser::parse_struct() {
+  const Token& first = advance();  // struct
+  module_->structs.emplace_back();
+  StructDecl* sd = &module_->structs.back();
+  const Token& name = peek();
+  if (name.kind != TokenKind::Identifier && name.kind != TokenKind::TypeName) {
+    error(codes::kExpected, name.span, "expected the struct's name after `struct`, found " + describe(name));
+    synchronize_top_level();
+    return;
+  }
+  advance();
+  sd->name = name.text;
+  sd->name_span = name.span;
+  if (!expect_punct("{", "to open the struct's fields")) {
+    synchronize_top_level();
+    return;
+  }
+  while (!at_end() && !is_punct("}")) {
+    if (!(peek().kind == TokenKind::TypeName ||
+          (peek().kind == TokenKind::Identifier && peek(1).kind == TokenKind::Identifier))) {
+      error(codes::kExpected, peek().span,
+            "expected a field such as `LtFloat weight;`, found " + describe(peek()));
+      while (!at_end() && !is_punct(";") && !is_punct("}")) advance();
+      accept_punct(";");
+      panic_ = false;
+      continue;
+    }
+    FieldDecl f;
+    f.type = parse_type();
+    if (peek().kind != TokenKind::Identifier) {
+      error(codes::kExpected, peek().span, "expected the field's name, found " + describe(peek()));
+      while (!at_end() && !is_punct(";") && !is_punct("}")) advance();
+      accept_punct(";");
+      panic_ = false;
+      continue;
+    }
+    const Token& fname = advance();
+    f.name = fname.text;
+    f.name_span = fname.span;
+    if (accept_punct("[")) {
+      f.is_array = true;
+      if (!is_punct("]")) f.array_size = parse_expression();
+      expect_punct("]", "to close the array size");
+    }
+    sd->fields.push_back(f);
+    if (!expect_punct(";", "after the field")) {
+      while (!at_end() && !is_punct(";") && !is_punct("}")) advance();
+      accept_punct(";");
+      panic_ = false;
+    }
+  }
+  expect_punct("}", "to close the struct");
+  expect_punct(";", "after the struct's `}`");
+  sd->span = span_from(first);
+  module_->items.push_back(TopLevel{TopLevel::Struct, nullptr, nullptr, sd->span, sd});
+  if (panic_) synchronize_top_level();
 }
 
 // `[[ TYPE NAME = VALUE, ... ]]`: kept as written; metadata.cpp checks the names and types.

@@ -86,6 +86,7 @@ class Parser {
   void synchronize_top_level();
   void parse_global(GlobalKind kind, const Token& first);
   void parse_function();
+  void parse_struct();
   // ---- statements (parse/statements.cpp) ----
   Stmt* parse_block();
   bool starts_declaration() const;

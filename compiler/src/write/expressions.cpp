@@ -112,6 +112,8 @@ std::string Writer::raw_expr(const Expr* e) {
         if (e->text.size() == 1) return b;
         return e->checked.type->glsl + "(" + b + ")";
       }
+      if (base->checked.type && base->checked.type->kind == TypeKind::Struct)
+        return operand_unary(base) + "." + glsl_field_name(e->text);
       return operand_unary(base) + "." + std::string(e->text);
     }
     case ExprKind::Construct: {

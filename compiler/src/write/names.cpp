@@ -27,6 +27,20 @@ bool safe_name(const std::string& n) {
 
 }  // namespace
 
+namespace {
+std::string renamed(const std::string& name) {
+  std::string n = name;
+  for (size_t p = n.find("__"); p != std::string::npos; p = n.find("__", p)) n.replace(p, 2, "_x_");
+  if (!n.empty() && n.back() == '_') n += "x";
+  return "lsu_" + n;
+}
+}  // namespace
+
+std::string glsl_field_name(std::string_view name) {
+  std::string n(name);
+  return safe_name(n) ? n : renamed(n);
+}
+
 GlslNames::GlslNames(const CheckedProgram& program) : names_(program.symbols.size()) {
   std::set<std::string> library_names;
   for (const BuiltinOverload& o : program.library.overloads) library_names.insert(o.name);
@@ -43,10 +57,7 @@ GlslNames::GlslNames(const CheckedProgram& program) : names_(program.symbols.siz
     if (safe_name(s.name) && !library_names.count(s.name)) {
       glsl_name = s.name;
     } else {
-      std::string n = s.name;
-      for (size_t p = n.find("__"); p != std::string::npos; p = n.find("__", p)) n.replace(p, 2, "_x_");
-      if (!n.empty() && n.back() == '_') n += "x";
-      glsl_name = "lsu_" + n;
+      glsl_name = renamed(s.name);
     }
   }
 }

@@ -3,11 +3,16 @@
 // program, kept beside the checker's tables rather than in them, so that naming never changes
 // the program. The writer and the program interface both read it.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "../checker.h"
 
 namespace lightshop::compiler {
+
+// The GLSL name of a struct's field: its own, or `lsu_NAME` where the symbol namer would rename
+// a symbol of that name (a GLSL word, `__`, a trailing `_`).
+std::string glsl_field_name(std::string_view name);
 
 class GlslNames {
  public:

@@ -1,5 +1,5 @@
 // GLSL constructs LightShop leaves out.
-struct Light { LtVec3 position; }; //~ error[E0102]@1: `struct` declarations are not part of LightShop
+layout(std140); //~ error[E0102]@1: `layout` declarations are not part of LightShop
 LtColor main(LtVec2 currentPixel) {
   LtInt k = 1;
   switch (k) { } //~ error[E0102]@3: `switch` is not part of LightShop
