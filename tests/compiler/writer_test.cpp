@@ -59,6 +59,39 @@ TEST(Writer, WritesEachLightFieldForItsLayoutAndValidatesThatText) {
   }
 }
 
+// Structs (docs/language.md, "Structs"): declared where the program declares them, under `lss_`
+// names that nothing else in GLSL has, fields that are GLSL words renamed, arrays of structs and
+// structs of arrays, equality; glslang takes the text on every target.
+TEST(Writer, StructsAreWrittenForEveryTarget) {
+  const std::string program = R"(struct Layer { LtColor color; LtFloat weight; LtVec3 texture; };
+struct Stack { Layer layers[2]; LtFloat w[2]; };
+const Layer kClear = Layer(LtVec4(0.0), 0.0, LtVec3(1.0));
+Stack stacked(Layer a) { return Stack(Layer[2](a, kClear), LtFloat[2](1.0, 2.0)); }
+LtColor main(LtVec2 currentPixel) {
+  Stack s = stacked(Layer(LtVec4(currentPixel, 0.0, 1.0), 1, LtVec3(0.0)));
+  s.layers[1].texture.y = s.w[1];
+  Stack t = s;
+  return s == t && s.layers[0] != kClear ? s.layers[0].color * s.layers[1].texture.y : LtVec4(0.0);
+})";
+  for (Target target : {Target::Glsl330, Target::Glsl450, Target::GlslEs300, Target::SpirV}) {
+    SCOPED_TRACE(std::string(target_name(target)));
+    CompileOptions options;
+    options.target = target;
+    CompileOutput out = compile_text_with(program, options, {}, "structs.lsl");
+    ASSERT_TRUE(out.result.ok) << out.human;
+    const std::string& glsl = out.result.glsl;
+    EXPECT_NE(glsl.find("struct lss_Layer {\n  vec4 color;\n  float weight;\n  vec3 lsu_texture;\n};\n"),
+              std::string::npos)
+        << glsl;
+    EXPECT_NE(glsl.find("struct lss_Stack {\n  lss_Layer layers[2];\n  float w[2];\n};\n"),
+              std::string::npos);
+    EXPECT_LT(glsl.find("struct lss_Stack"), glsl.find("const lss_Layer kClear = lss_Layer("));
+    EXPECT_NE(glsl.find("s.layers[1].lsu_texture.y = s.w[1];"), std::string::npos);
+    EXPECT_NE(glsl.find("lss_Layer(vec4(currentPixel, 0.0, 1.0), 1.0, vec3(0.0))"), std::string::npos);
+    EXPECT_TRUE(glslang_accepts(glsl, target));
+  }
+}
+
 // Display rays (docs/glsl-interface.md, "Display rays"): with the option, the camera's lens moves
 // by ls_display_shift in both halves of the ray and main sets the pixel's view up first, on every
 // target; without it, nothing of it is written (the golden files hold the text without it).

@@ -274,6 +274,47 @@ TEST(Interpreter, ConstructorsAndArrays) {
          6.0f, 4.0f, 0.0f, 1.0f);
 }
 
+// Structs are values: copied on assignment and when passed, fields converted on construction,
+// compared field by field (arrays inside included).
+TEST(Interpreter, StructsAreValuesWithFields) {
+  expect(pixel(R"(struct Layer { LtColor color; LtFloat weight; };
+struct Stack { Layer layers[2]; LtInt count; };
+const Layer kClear = Layer(LtVec4(0.0), 0.0);
+Layer scaled(Layer l, LtFloat k) {
+  Layer r = l;
+  r.weight = l.weight * k;
+  r.color.rgb *= k;
+  return r;
+}
+void bump(inout Stack s) {
+  s.count += 1;
+  s.layers[1].weight = 4.0;
+}
+LtColor main(LtVec2 p) {
+  Stack s;
+  s.count = 1;
+  s.layers[0] = Layer(LtVec4(1.0, 0.5, 0.25, 1.0), 2);
+  s.layers[1] = scaled(s.layers[0], 0.5);
+  Stack copy = s;
+  bump(s);
+  copy.layers[0].color.r = 9.0;
+  LtBool eq = s.layers[0] == Layer(LtVec4(1.0, 0.5, 0.25, 1.0), 2.0) && copy != s && kClear.weight == 0.0;
+  return LtVec4(s.layers[1].color.g + s.layers[0].color.r, s.layers[1].weight,
+                LtFloat(s.count) + (eq ? 0.5 : 0.0), copy.layers[0].color.r);
+})"),
+         1.25f, 4.0f, 2.5f, 9.0f);
+  // Arrays of structs built whole, indexed at run time, and an `out` struct.
+  expect(pixel(R"(struct P { LtVec2 at; LtInt id[2]; };
+void make(out P p, LtInt k) { p = P(LtVec2(LtFloat(k)), LtInt[2](k, 2 * k)); }
+LtColor main(LtVec2 q) {
+  P ps[3] = P[3](P(LtVec2(0.0), LtInt[2](0, 0)), P(LtVec2(1.0), LtInt[2](1, 2)), P(LtVec2(2.0), LtInt[2](2, 4)));
+  P made;
+  make(made, 5);
+  return LtVec4(ps[1].at.y, LtFloat(ps[2].id[1]), made.at.x, LtFloat(made.id[1] + (made == ps[0] ? 100 : 0)));
+})"),
+         1.0f, 4.0f, 5.0f, 10.0f);
+}
+
 TEST(Interpreter, GlobalsStartOverAtEveryPixelAndThePixelIsItsCentre) {
   const std::string text =
       "LtFloat calls = 0.0;\nLtColor main(LtVec2 p) { calls += 1.0; return LtVec4(p, calls, 0); }";
