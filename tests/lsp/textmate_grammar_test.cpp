@@ -74,8 +74,8 @@ ordered_json grammar() {
   g["fileTypes"] = {"lsl"};
   g["patterns"] = ordered_json::array();
   for (const char* p :
-       {"#directive", "#comments", "#numbers", "#control", "#modifiers", "#booleans", "#types",
-        "#library-functions", "#library-constants", "#function-calls", "#operators"})
+       {"#directive", "#comments", "#numbers", "#struct-declarations", "#control", "#modifiers", "#booleans",
+        "#types", "#library-functions", "#library-constants", "#function-calls", "#operators"})
     g["patterns"].push_back({{"include", p}});
   ordered_json r;
   r["directive"] = {{"name", "meta.preprocessor.scene.lightshop"}, {"match", "\\A\\s*//\\s*lightshop:.*$"}};
@@ -88,6 +88,11 @@ ordered_json grammar() {
          {"match", "\\b(?:\\d+\\.\\d*|\\.\\d+|\\d+(?=[eE]))(?:[eE][+-]?\\d+)?[fF]?\\b|\\.\\d+\\b"}},
         {{"name", "constant.numeric.integer.lightshop"},
          {"match", "\\b(?:0[xX][0-9A-Fa-f]+|\\d+)[uU]?\\b"}}}}};
+  // `struct Name`: the keyword, and the name it declares as a type.
+  r["struct-declarations"] = {{"match", "\\b(struct)\\s+([A-Za-z_][A-Za-z0-9_]*)"},
+                              {"captures",
+                               {{"1", {{"name", "storage.type.struct.lightshop"}}},
+                                {"2", {{"name", "entity.name.type.struct.lightshop"}}}}}};
   r["control"] = {{"name", "keyword.control.lightshop"}, {"match", words(control)}};
   r["modifiers"] = {{"name", "storage.modifier.lightshop"}, {"match", words(modifiers)}};
   r["booleans"] = {{"name", "constant.language.boolean.lightshop"}, {"match", words(booleans)}};
