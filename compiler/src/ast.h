@@ -185,6 +185,7 @@ struct StructDecl {
   Span name_span;
   Span span;
   std::vector<FieldDecl> fields;
+  bool malformed = false;      // the parser reported an error inside it (the checker adds none)
   const Type* type = nullptr;  // checker: the declared type (nullptr when refused)
 };
 

@@ -280,6 +280,10 @@ void Checker::check_struct(StructDecl& sd) {
   TypeTable& T = program_->types;
   if (sd.name.empty()) return;
   const std::string name(sd.name);
+  if (sd.malformed) {  // the parser said what is wrong; its uses say nothing more
+    if (!T.by_name(sd.name)) refused_structs_.insert(name);
+    return;
+  }
   bool refused = false;
   check_name_allowed(sd.name, sd.name_span);
   if (const Type* existing = T.by_name(sd.name); existing || refused_structs_.count(sd.name)) {

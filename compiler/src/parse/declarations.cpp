@@ -87,7 +87,9 @@ void Parser::synchronize_top_level() {
       advance();
       break;
     }
-    if ((peek().kind == TokenKind::TypeName || is_keyword("uniform") || is_keyword("const")) && pos_ > 0)
+    if ((peek().kind == TokenKind::TypeName || is_keyword("uniform") || is_keyword("const") ||
+         is_keyword("struct")) &&
+        pos_ > 0)
       break;
     advance();
   }
@@ -193,6 +195,12 @@ void Parser::parse_struct() {
   const Token& first = advance();  // struct
   module_->structs.emplace_back();
   StructDecl* sd = &module_->structs.back();
+  const size_t errors_before = diagnostics_.error_count();
+  auto skip_field = [&] {
+    while (!at_end() && !is_punct(";") && !is_punct("}")) advance();
+    accept_punct(";");
+    panic_ = false;
+  };
   const Token& name = peek();
   if (name.kind != TokenKind::Identifier && name.kind != TokenKind::TypeName) {
     error(codes::kExpected, name.span, "expected the struct's name after `struct`, found " + describe(name));
@@ -203,6 +211,8 @@ void Parser::parse_struct() {
   sd->name = name.text;
   sd->name_span = name.span;
   if (!expect_punct("{", "to open the struct's fields")) {
+    sd->malformed = true;
+    module_->items.push_back(TopLevel{TopLevel::Struct, nullptr, nullptr, span_from(first), sd});
     synchronize_top_level();
     return;
   }
@@ -211,18 +221,14 @@ void Parser::parse_struct() {
           (peek().kind == TokenKind::Identifier && peek(1).kind == TokenKind::Identifier))) {
       error(codes::kExpected, peek().span,
             "expected a field such as `LtFloat weight;`, found " + describe(peek()));
-      while (!at_end() && !is_punct(";") && !is_punct("}")) advance();
-      accept_punct(";");
-      panic_ = false;
+      skip_field();
       continue;
     }
     FieldDecl f;
     f.type = parse_type();
     if (peek().kind != TokenKind::Identifier) {
       error(codes::kExpected, peek().span, "expected the field's name, found " + describe(peek()));
-      while (!at_end() && !is_punct(";") && !is_punct("}")) advance();
-      accept_punct(";");
-      panic_ = false;
+      skip_field();
       continue;
     }
     const Token& fname = advance();
@@ -234,14 +240,15 @@ void Parser::parse_struct() {
       expect_punct("]", "to close the array size");
     }
     sd->fields.push_back(f);
-    if (!expect_punct(";", "after the field")) {
-      while (!at_end() && !is_punct(";") && !is_punct("}")) advance();
-      accept_punct(";");
-      panic_ = false;
-    }
+    if (!expect_punct(";", "after the field")) skip_field();
   }
-  expect_punct("}", "to close the struct");
-  expect_punct(";", "after the struct's `}`");
+  if (expect_punct("}", "to close the struct")) {
+    // A missing `;` after the `}` is reported, and what follows parses afresh: it starts the
+    // next declaration.
+    expect_punct(";", "after the struct's `}`");
+    panic_ = false;
+  }
+  sd->malformed = diagnostics_.error_count() != errors_before;
   sd->span = span_from(first);
   module_->items.push_back(TopLevel{TopLevel::Struct, nullptr, nullptr, sd->span, sd});
   if (panic_) synchronize_top_level();
