@@ -774,10 +774,11 @@ struct Machine::Impl {
   // where it is: the trace records what it keeps of it (kTraceValueScalars), never a copy of a
   // whole array per step.
   const Value& read_back(const Expr* target) {
+    // A struct's field: the field, where it is (`l.weight = 2` records 2, not all of `l`).
+    if (target->kind == ExprKind::Member && target->checked.field >= 0)
+      if (const Value* field = reference(target)) return *field;
     while (target->kind == ExprKind::Member || target->kind == ExprKind::Index) {
-      if (target->kind == ExprKind::Member && target->operands[0]->checked.type->kind != TypeKind::Ray &&
-          target->checked.field < 0)
-        break;
+      if (target->kind == ExprKind::Member && target->operands[0]->checked.type->kind != TypeKind::Ray) break;
       target = target->operands[0];
     }
     if (target->kind == ExprKind::Name) return slots[size_t(target->checked.symbol)];

@@ -416,6 +416,29 @@ TEST(Trace, LoopsAreCondensedAndValuesKeptInSourceOrder) {
   EXPECT_NE(json.find("\"iterations\": 4"), std::string::npos) << json;
 }
 
+// A struct is traced by its fields: `Name(field, ...)` in the text, an object of its fields in
+// the JSON.
+TEST(Trace, AStructIsRecordedByItsFields) {
+  auto r = compile(R"(struct Layer { LtVec2 at; LtInt id; };
+LtColor main(LtVec2 p) {
+  Layer l = Layer(LtVec2(0.5, 2.0), 3);
+  l.id = 4;
+  return LtVec4(l.at, LtFloat(l.id), 1.0);
+})");
+  ASSERT_TRUE(r->program) << r->errors;
+  Inputs in;
+  Machine m(*r->program, in);
+  Tracer t;
+  m.run_pixel(0, 0, &t);
+  EXPECT_EQ(t.result.b, 4.0f);
+  const std::string text = trace_text(t, r->sources);
+  EXPECT_NE(text.find("l = Layer((0.5, 2), 3)"), std::string::npos) << text;
+  EXPECT_NE(text.find("l.id = 4\n"), std::string::npos) << text;
+  const std::string json = trace_json(t, r->sources);
+  EXPECT_NE(json.find("\"id\": 3"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"at\": ["), std::string::npos) << json;
+}
+
 // A recorded value keeps at most kTraceValueScalars scalars: filling a large local array in a loop
 // records its first elements (the last value is what they hold at the end), not the array per
 // step; the pixel's result is the program's, and the outputs say the value is cut.
