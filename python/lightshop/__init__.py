@@ -30,12 +30,13 @@ __all__ = [
     "write_video", "DEFAULT_VIDEO_QUALITY",
     "LightShopError", "DiagnosticsError", "CompileError", "SceneError", "LightFieldError", "RenderError",
     "SettingError", "UnknownNameError",
-    "Diagnostic", "Note", "__version__", "DEFAULT_FRAME_COUNT", "MAX_FRAME_COUNT", "gpus",
+    "Diagnostic", "Note", "__version__", "DEFAULT_FRAME_COUNT", "MAX_FRAME_COUNT", "QUILT_VIEWCONE_DEGREES", "gpus",
 ]
 
 __version__: str = _lightshop.version()
 # Progressive refinement's frame counts (docs/language.md), the runtime's own.
 DEFAULT_FRAME_COUNT: int = _lightshop.DEFAULT_FRAME_COUNT
+QUILT_VIEWCONE_DEGREES: float = _lightshop.QUILT_VIEWCONE_DEGREES
 MAX_FRAME_COUNT: int = _lightshop.MAX_FRAME_COUNT
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -172,13 +173,13 @@ class LightField:
 
     @staticmethod
     def import_source(format: str, source: PathLike, *, grid: Optional[Tuple[int, int]] = None, pattern: str = "",
-                      parameters: Optional[PathLike] = None, viewcone: float = 40.0,
+                      parameters: Optional[PathLike] = None, viewcone: Optional[float] = None,
                       depth: Optional[PathLike] = None, views: Optional[Tuple[int, int]] = None,
                       baseline: Optional[float] = None, fov: Optional[float] = None, focus: Optional[float] = None,
                       near: Optional[float] = None, far: Optional[float] = None,
                       depth_curve: Optional[str] = None) -> "LightField":
         """Imports what other tools write (``lsfield import``): ``"stanford"``, ``"hci"``, ``"quilt"``
-        (``grid=(cols, rows)``, ``viewcone`` degrees), ``"grid"`` (``grid``, ``pattern``) or
+        (``grid=(cols, rows)``, ``viewcone`` degrees, default ``QUILT_VIEWCONE_DEGREES``, lsfield's 35), ``"grid"`` (``grid``, ``pattern``) or
         ``"rgbd"``: a photo with its depth map (docs/depth.md, "RGB-D in"), side by side or with
         ``depth=`` its own image, and lsfield's options by the same names: ``views=(cols, rows)``,
         ``baseline``, ``fov``, ``focus``, ``near``, ``far``, ``depth_curve`` ("inverse" or
@@ -188,7 +189,8 @@ class LightField:
                                   ("baseline", baseline), ("fov", fov), ("focus", focus), ("near", near),
                                   ("far", far), ("depth_curve", depth_curve)) if v is not None}
         return LightField(_lightshop.LightField.import_source(format, os.fspath(source), grid, pattern,
-                                                              os.fspath(parameters) if parameters else "", viewcone,
+                                                              os.fspath(parameters) if parameters else "",
+                                                              QUILT_VIEWCONE_DEGREES if viewcone is None else viewcone,
                                                               rgbd))
 
     @staticmethod

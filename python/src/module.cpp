@@ -713,6 +713,7 @@ PYBIND11_MODULE(_lightshop, m) {
     return out;
   });
   m.attr("DEFAULT_FRAME_COUNT") = rt::kDefaultFrameCount;
+  m.attr("QUILT_VIEWCONE_DEGREES") = lfl::kQuiltViewConeDegrees;
   m.attr("MAX_FRAME_COUNT") = rt::kMaxFrameCount;
   m.def("compile", &compile, py::arg("source"), py::arg("filename"), py::arg("scene"), py::arg("target"),
         py::arg("validate"));
@@ -835,7 +836,8 @@ PYBIND11_MODULE(_lightshop, m) {
             return lfl::import_any(format, src, o).lightfield;
           },
           py::arg("format"), py::arg("source"), py::arg("grid") = std::nullopt, py::arg("pattern") = "",
-          py::arg("parameters") = fs::path(), py::arg("viewcone") = 40.0, py::arg("rgbd") = py::dict())
+          py::arg("parameters") = fs::path(), py::arg("viewcone") = lfl::ImportOptions{}.viewcone_degrees,
+          py::arg("rgbd") = py::dict())
       .def_static("from_numpy", &lightfield_from_numpy, py::arg("views"), py::arg("geometry"),
                   py::arg("copy") = false)
       .def_property_readonly("rows", &lfl::LightField::rows)

@@ -162,3 +162,16 @@ def test_rgbd_import_takes_lsfields_options_and_its_checks(tmp_path, tool):
         ls.LightField.import_source("rgbd", photo, depth_curve="cubic")
     with pytest.raises(ValueError):
         ls.LightField.import_source("grid", photo, grid=(2, 1), near=1.0)
+
+
+def test_quilt_view_cone_default_is_the_librarys(tmp_path):
+    # A 4x2 quilt of 8x8 tiles without a recorded geometry: the cameras span the view cone, so
+    # uv_max.x is tan(cone / 2) (docs/lightfield-format.md, "Quilts").
+    quilt = tmp_path / "q_qs4x2a1.png"
+    ls.write_image(np.full((16, 32, 4), 0.5, np.float32), quilt)
+    assert ls.QUILT_VIEWCONE_DEGREES == 35
+    field = ls.LightField.import_source("quilt", quilt)
+    assert field.cols == 8
+    assert field.geometry.uv_max[0] == pytest.approx(np.tan(np.radians(35 / 2)))
+    wide = ls.LightField.import_source("quilt", quilt, viewcone=60)
+    assert wide.geometry.uv_max[0] == pytest.approx(np.tan(np.radians(30)))
