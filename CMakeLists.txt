@@ -75,6 +75,7 @@ include(cmake/EmbedFiles.cmake)
 
 add_subdirectory(input)
 add_subdirectory(diagnostics)
+add_subdirectory(modes)
 add_subdirectory(stdlib)
 add_subdirectory(compiler)
 add_subdirectory(lsc-cli)

@@ -23,7 +23,7 @@ console.log(`load_average ${fs.readFileSync('/proc/loadavg', 'utf8').split(' ').
 console.log(`wasm_bytes=${wasm.length} wasm_gzip_bytes=${gz(wasm)} glue_gzip_bytes=${gz(glue)} page_js_gzip_bytes=${gz(page)}`);
 
 const toy = path.join(site, 'examples/toy');
-const kinds = JSON.stringify({ buddha: 'color', flower: 'color', glassBall: 'raytable', highlight: 'color' });
+const kinds = JSON.stringify({ buddha: 'color', flower: 'color', glassBall: 'ray-table', highlight: 'color' });
 let native = null;
 if (fs.existsSync(nativeBench)) {
   const out = execFileSync(nativeBench, [path.join(toy, 'toy.lsl'), path.join(toy, 'scene.toml'), kinds, String(runs)]).toString();

@@ -44,14 +44,14 @@ target_compile_definitions(lightshop_lightfield PRIVATE LIGHTSHOP_VERSION="${LIG
 find_package(PNG REQUIRED)
 add_library(lightshop_oiio MODULE oiio/oiio_module.cpp)
 target_include_directories(lightshop_oiio PRIVATE include src)
-target_link_libraries(lightshop_oiio PRIVATE lightshop_input lightshop_warnings OpenImageIO::OpenImageIO)
+target_link_libraries(lightshop_oiio PRIVATE lightshop_input lightshop_modes lightshop_warnings OpenImageIO::OpenImageIO)
 set_target_properties(lightshop_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 add_dependencies(lightshop_lightfield lightshop_oiio)
 set_source_files_properties(src/image_codec.cpp PROPERTIES COMPILE_DEFINITIONS
   "LIGHTSHOP_OIIO_MODULE_NAME=\"$<TARGET_FILE_NAME:lightshop_oiio>\";LIGHTSHOP_OIIO_MODULE_BUILT=\"$<TARGET_FILE:lightshop_oiio>\"")
 # Its codes (error.h) are named from the registry of lightshop_diagnostics.
 target_link_libraries(lightshop_lightfield
-  PUBLIC lightshop_diagnostics
+  PUBLIC lightshop_diagnostics lightshop_modes
   PRIVATE lightshop_input lightshop_warnings PNG::PNG ${CMAKE_DL_LIBS} lightshop::squish
           tomlplusplus::tomlplusplus Threads::Threads)
 # g++ 12 at -O2/-O3 reports false -Wrestrict errors inside std::string concatenation

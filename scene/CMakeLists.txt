@@ -3,7 +3,7 @@
 # compiler/CMakeLists.txt): `lsc --scene` links it as well as the runtime.
 add_library(lightshop_scene STATIC src/scene.cpp src/camera_attributes.cpp src/attributes.cpp src/discovery.cpp src/animation.cpp)
 target_include_directories(lightshop_scene PUBLIC include)
-target_link_libraries(lightshop_scene PUBLIC lightshop_diagnostics lightshop_vocabulary PRIVATE lightshop_input lightshop_warnings tomlplusplus::tomlplusplus)
+target_link_libraries(lightshop_scene PUBLIC lightshop_diagnostics lightshop_modes lightshop_vocabulary PRIVATE lightshop_input lightshop_warnings tomlplusplus::tomlplusplus)
 
 # The light-field library's answer to "what does this light field hold", as a ContentProbe
 # (contents.h); it needs the light-field library, so it is built with the runtime.

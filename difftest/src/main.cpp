@@ -128,7 +128,7 @@ World make_world() {
   scene::LightFieldRef flat;
   flat.name = "flat";
   flat.id = 2;
-  flat.wrap = scene::Wrap::Clamp;
+  flat.wrap = scene::Wrap::clamp;
   w.scene.lightfields = {cards, ball, flat};
   lightfield::SynthOptions so;
   so.cols = so.rows = 4;

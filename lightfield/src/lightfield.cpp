@@ -17,7 +17,7 @@ const char* to_string(Parameterization p) {
   return p == Parameterization::two_plane ? "two-plane" : "sphere-plane";
 }
 const char* to_string(Content c) {
-  return c == Content::color ? "color" : "ray-table";
+  return modes::name(c).data();  // the table's texts are string literals
 }
 const char* to_string(Encoding e) {
   switch (e) {

@@ -129,7 +129,8 @@ LsfInfo open_and_validate(const fs::path& path, Fd& fd) {
     throw bad(codes::lsf_truncated, "payload outside the file or misaligned");
   if (h.encoding > static_cast<std::uint32_t>(Encoding::rgba32f))
     throw bad(codes::lsf_header, "unknown encoding " + std::to_string(h.encoding));
-  if (h.content > 1) throw bad(codes::lsf_header, "unknown content " + std::to_string(h.content));
+  if (h.content > 0xffff || !modes::from_value<Content>(static_cast<int>(h.content)))
+    throw bad(codes::lsf_header, "unknown content " + std::to_string(h.content));
   // Version 1 defines no flags and no reserved field, version 2 the depth flag and its two
   // fields: a file that sets more was written by a newer or broken writer whose meaning this
   // reader would silently ignore.
@@ -162,7 +163,8 @@ LsfInfo open_and_validate(const fs::path& path, Fd& fd) {
                                         std::to_string(lb * h.layers));
   if (has_depth) {
     const std::uint64_t expected = static_cast<std::uint64_t>(h.width) * h.height * h.layers * 4;
-    if (h.content != 0) throw bad(codes::lsf_header, "a ray table cannot carry a depth plane");
+    if (static_cast<int>(h.content) != modes::value(Content::color))
+      throw bad(codes::lsf_header, "a ray table cannot carry a depth plane");
     if (h.depth_offset % kLsfPayloadAlignment != 0 || !fits(h.depth_offset, h.depth_size) ||
         h.depth_offset < h.payload_offset + h.payload_size)
       throw bad(codes::lsf_truncated, "depth plane outside the file, misaligned or over the payload");
@@ -177,7 +179,7 @@ LsfInfo open_and_validate(const fs::path& path, Fd& fd) {
   info.manifest = parse_manifest(meta, name + "[metadata]", false);
   const Manifest& m = info.manifest;
   int lpv = m.content == Content::ray_table ? 2 : 1;
-  if ((h.content == 1) != (m.content == Content::ray_table))
+  if (static_cast<int>(h.content) != modes::value(m.content))
     throw bad(codes::lsf_header, "header and metadata disagree on the content");
   if (static_cast<std::uint64_t>(m.geometry.view_count()) * lpv != h.layers)
     throw bad(codes::lsf_header, "metadata says " + std::to_string(m.geometry.cols) + "x" +
@@ -299,7 +301,7 @@ void save_lsf(const LightField& source, const fs::path& path, Encoding encoding,
   put<std::uint32_t>(h + 68, static_cast<std::uint32_t>(lf->width()));
   put<std::uint32_t>(h + 72, static_cast<std::uint32_t>(lf->height()));
   put<std::uint32_t>(h + 76, static_cast<std::uint32_t>(lf->layer_count()));
-  put<std::uint32_t>(h + 80, lf->content() == Content::ray_table ? 1u : 0u);
+  put<std::uint32_t>(h + 80, static_cast<std::uint32_t>(modes::value(lf->content())));
   if (depth) {
     put<std::uint32_t>(h + 84, kLsfFlagDepth);
     put<std::uint64_t>(h + 88, depth_off);

@@ -213,12 +213,10 @@ Manifest parse_manifest(const std::string& text, const std::string& file, bool r
   if (const toml::node* c = r.get("content")) {
     if (!c->is_string()) r.fail(codes::manifest_type, c, "`content` must be a string");
     std::string v = c->as_string()->get();
-    if (v == "color")
-      m.content = Content::color;
-    else if (v == "ray-table")
-      m.content = Content::ray_table;
+    if (std::optional<Content> content = modes::parse<Content>(v))
+      m.content = *content;
     else
-      r.fail(codes::manifest_value, c, "`content` must be \"color\" or \"ray-table\"");
+      r.fail(codes::manifest_value, c, "`content` must be " + modes::choices<Content>());
   }
 
   const toml::array* views = r.array("views", 2, true);

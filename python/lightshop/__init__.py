@@ -15,6 +15,7 @@ Everything here is a thin layer over the C++ libraries that ``lsc``, ``lsrender`
 """
 from __future__ import annotations
 
+import enum
 import os
 from dataclasses import dataclass, field
 from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
@@ -31,12 +32,26 @@ __all__ = [
     "LightShopError", "DiagnosticsError", "CompileError", "SceneError", "LightFieldError", "RenderError",
     "SettingError", "UnknownNameError",
     "Diagnostic", "Note", "__version__", "DEFAULT_FRAME_COUNT", "MAX_FRAME_COUNT", "QUILT_VIEWCONE_DEGREES", "gpus",
+    "Sampling", "Wrap", "Content",
 ]
 
 __version__: str = _lightshop.version()
 # Progressive refinement's frame counts (docs/language.md), the runtime's own.
 DEFAULT_FRAME_COUNT: int = _lightshop.DEFAULT_FRAME_COUNT
 QUILT_VIEWCONE_DEGREES: float = _lightshop.QUILT_VIEWCONE_DEGREES
+
+
+def _mode_enum(type_name: str) -> Any:
+    """One kind of light-field mode as a ``str`` enum, from the C++ table (modes/modes.def): each
+    member's value is the text scene files spell it with, so a member stands wherever that text does."""
+    members = [(name, text) for (kind, name, _, text) in _lightshop.modes() if kind == type_name]
+    return enum.Enum(type_name, members, type=str, module=__name__)
+
+
+# ``Sampling.nearest == "nearest"``; LightFieldRef attributes and ``Renderer.set_lightfield`` take either.
+Sampling = _mode_enum("Sampling")
+Wrap = _mode_enum("Wrap")
+Content = _mode_enum("Content")
 MAX_FRAME_COUNT: int = _lightshop.MAX_FRAME_COUNT
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -229,7 +244,7 @@ class LightField:
 
     @property
     def content(self) -> str:
-        """"color" or "ray_table"."""
+        """A ``Content`` value's text: "color" or "ray-table"."""
         return self._native.content
 
     @property
@@ -360,7 +375,7 @@ class Scene:
 
     def set_lightfield(self, lightfield: Union[int, str], attribute: str, values: Union[Values, str]) -> None:
         """``LiAttributeLF``: sets one attribute of a light field (``sampling`` and ``wrap`` also
-        take their scene-file words, e.g. ``"nearest"``, ``"clamp"``)."""
+        take their scene-file words, e.g. ``"nearest"``, ``"clamp"``, or ``Sampling``/``Wrap`` members)."""
         self._native.set_lightfield(lightfield, attribute, values)
 
     def set_uniform(self, name: str, value: Values) -> None:

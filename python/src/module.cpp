@@ -45,6 +45,7 @@ namespace lfl = lightshop::lightfield;
 namespace rt = lightshop::runtime;
 namespace sc = lightshop::scene;
 namespace cc = lightshop::compiler;
+namespace modes = lightshop::modes;
 
 namespace {
 
@@ -345,25 +346,14 @@ void set_camera(sc::Camera& c, const std::string& attribute, py::handle values) 
 }
 
 void set_lightfield(sc::LightFieldRef& l, const std::string& attribute, py::handle values) {
-  if (attribute == "sampling" && py::isinstance<py::str>(values)) {
-    std::string v = values.cast<std::string>();
-    if (v != "nearest" && v != "quadralinear")
-      throw py::value_error("sampling is \"nearest\" or \"quadralinear\"");
-    l.sampling = v == "nearest" ? sc::Sampling::Nearest : sc::Sampling::Quadralinear;
-    return;
-  }
-  if (attribute == "wrap" && py::isinstance<py::str>(values)) {
-    std::string v = values.cast<std::string>();
-    if (v == "border")
-      l.wrap = sc::Wrap::Border;
-    else if (v == "clamp")
-      l.wrap = sc::Wrap::Clamp;
-    else if (v == "repeat")
-      l.wrap = sc::Wrap::Repeat;
-    else
-      throw py::value_error("wrap is \"border\", \"clamp\" or \"repeat\"");
-    return;
-  }
+  // By name, as the scene file spells them (modes/modes.def).
+  auto by_name = [&]<class E>(E& out) {
+    std::optional<E> mode = modes::parse<E>(values.cast<std::string>());
+    if (!mode) throw py::value_error(attribute + " is " + modes::choices<E>());
+    out = *mode;
+  };
+  if (attribute == "sampling" && py::isinstance<py::str>(values)) return by_name(l.sampling);
+  if (attribute == "wrap" && py::isinstance<py::str>(values)) return by_name(l.wrap);
   std::string error = sc::set_lightfield_attribute(l, attribute, numbers(values));
   if (!error.empty()) throw py::value_error(error);
 }
@@ -392,8 +382,8 @@ py::dict lightfield_dict(const PyScene& s, const sc::LightFieldRef& l) {
   d["format"] = l.format == sc::ImportFormat::None
                     ? py::object(py::none())
                     : py::object(py::str(std::string(sc::to_string(l.format))));
-  d["sampling"] = std::string(sc::to_string(l.sampling));
-  d["wrap"] = std::string(sc::to_string(l.wrap));
+  d["sampling"] = std::string(modes::name(l.sampling));
+  d["wrap"] = std::string(modes::name(l.wrap));
   py::list m;
   for (double x : l.transform) m.append(x);
   d["transform"] = m;
@@ -714,6 +704,15 @@ PYBIND11_MODULE(_lightshop, m) {
   });
   m.attr("DEFAULT_FRAME_COUNT") = rt::kDefaultFrameCount;
   m.attr("QUILT_VIEWCONE_DEGREES") = lfl::kQuiltViewConeDegrees;
+  // The light-field mode table (modes/modes.def): (type, name, value, text) rows, from which the
+  // package makes its enums.
+  m.def("modes", [] {
+    py::list out;
+    for (const modes::ModeInfo& row : modes::kAll)
+      out.append(
+          py::make_tuple(std::string(row.type), std::string(row.name), row.value, std::string(row.text)));
+    return out;
+  });
   m.attr("MAX_FRAME_COUNT") = rt::kMaxFrameCount;
   m.def("compile", &compile, py::arg("source"), py::arg("filename"), py::arg("scene"), py::arg("target"),
         py::arg("validate"));

@@ -56,11 +56,8 @@ std::optional<CameraDepth> CameraDepth::load(const scene::Scene& scene, const st
     if (id >= 0 && id < static_cast<int>(scene.lightfields.size())) {
       const scene::LightFieldRef& ref = scene.lightfields[size_t(id)];
       s.to_local = scene::inverse(ref.transform).value_or(scene::identity());
-      s.sampling = ref.sampling == scene::Sampling::Nearest ? lightfield::Sampling::nearest
-                                                            : lightfield::Sampling::quadralinear;
-      s.wrap = ref.wrap == scene::Wrap::Clamp    ? lightfield::Wrap::clamp
-               : ref.wrap == scene::Wrap::Repeat ? lightfield::Wrap::repeat
-                                                 : lightfield::Wrap::border;
+      s.sampling = ref.sampling;
+      s.wrap = ref.wrap;
     } else {
       s.to_local = scene::identity();
     }

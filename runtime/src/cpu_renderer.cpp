@@ -187,11 +187,8 @@ interp::Inputs CpuRenderer::inputs(int width, int height) const {
       const scene::Mat4 to_local = scene::inverse(ref.transform).value_or(scene::identity());
       std::copy(ref.transform.begin(), ref.transform.end(), lf.local_to_world.begin());
       std::copy(to_local.begin(), to_local.end(), lf.world_to_local.begin());
-      lf.sampling = ref.sampling == scene::Sampling::Nearest ? lightfield::Sampling::nearest
-                                                             : lightfield::Sampling::quadralinear;
-      lf.wrap = ref.wrap == scene::Wrap::Clamp    ? lightfield::Wrap::clamp
-                : ref.wrap == scene::Wrap::Repeat ? lightfield::Wrap::repeat
-                                                  : lightfield::Wrap::border;
+      lf.sampling = ref.sampling;
+      lf.wrap = ref.wrap;
     }
     in.lightfields.emplace(id, lf);
   }

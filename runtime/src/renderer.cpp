@@ -240,12 +240,11 @@ std::map<int, compiler::LightFieldLayout> Renderer::layouts_for(const std::vecto
         has_scene_ && id >= 0 && id < static_cast<int>(scene_.lightfields.size()) ? &scene_.lightfields[id]
                                                                                   : nullptr;
     compiler::LightFieldLayout& l = layouts[id];
-    l.sampling = ref && ref->sampling == scene::Sampling::Nearest ? 0 : 1;
-    l.wrap = ref ? static_cast<int>(ref->wrap) : 0;
+    if (ref) l.sampling = ref->sampling, l.wrap = ref->wrap;
     l.identity = !ref || ref->transform == scene::identity();
     if (auto t = textures_.find(id); t != textures_.end()) {
       l.volume = t->second->target == GL_TEXTURE_3D;
-      l.sphere = t->second->kind == 1;
+      l.sphere = t->second->kind == modes::Kind::sphere_plane;
       l.decode = t->second->decode;
     }
   }
@@ -297,8 +296,9 @@ bool Renderer::finish_program(std::string glsl, compiler::ProgramInterface inter
   const auto stored = layouts_for(interface.lightfields_used);
   for (const auto& [id, layout] : stored) {
     auto written = interface.lightfield_layouts.find(id);
-    const bool fits = written != interface.lightfield_layouts.end() ? written->second == layout
-                                                                    : !layout.volume && layout.decode == 0;
+    const bool fits = written != interface.lightfield_layouts.end()
+                          ? written->second == layout
+                          : !layout.volume && layout.decode == modes::Decode::none;
     if (!fits)
       throw Error(codes::driver,
                   "the GLSL was not written for light field " + std::to_string(id) +
@@ -647,10 +647,11 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
     if (has_scene_ && id < static_cast<int>(scene_.lightfields.size()))
       to_world = scene_.lightfields[id].transform;
     scene::Mat4 to_local = scene::inverse(to_world).value_or(scene::identity());
-    int sampling = 1, wrap = 0;
+    scene::Sampling sampling = modes::Traits<scene::Sampling>::default_value;
+    scene::Wrap wrap = modes::Traits<scene::Wrap>::default_value;
     if (has_scene_ && id < static_cast<int>(scene_.lightfields.size())) {
-      sampling = scene_.lightfields[id].sampling == scene::Sampling::Nearest ? 0 : 1;
-      wrap = static_cast<int>(scene_.lightfields[id].wrap);
+      sampling = scene_.lightfields[id].sampling;
+      wrap = scene_.lightfields[id].wrap;
     }
     const double du = tp.uv_max.x - tp.uv_min.x, dv = tp.uv_max.y - tp.uv_min.y;
     const double ds = tp.st_max.x - tp.st_min.x, dt = tp.st_max.y - tp.st_min.y;
@@ -681,13 +682,13 @@ void Renderer::bind_uniforms(int width, int height, int origin_x, int origin_y) 
       if (int loc = location(prefix + "stRect"); loc >= 0) gl_.Uniform4fv(loc, 1, st_rect);
       if (int loc = location(prefix + "planeZ"); loc >= 0) gl_.Uniform2fv(loc, 1, plane_z);
       if (int loc = location(prefix + "views"); loc >= 0) gl_.Uniform2iv(loc, 1, views);
-      if (int loc = location(prefix + "sampling"); loc >= 0) gl_.Uniform1i(loc, sampling);
-      if (int loc = location(prefix + "wrap"); loc >= 0) gl_.Uniform1i(loc, wrap);
-      if (int loc = location(prefix + "kind"); loc >= 0) gl_.Uniform1i(loc, texture->kind);
+      if (int loc = location(prefix + "sampling"); loc >= 0) gl_.Uniform1i(loc, modes::value(sampling));
+      if (int loc = location(prefix + "wrap"); loc >= 0) gl_.Uniform1i(loc, modes::value(wrap));
+      if (int loc = location(prefix + "kind"); loc >= 0) gl_.Uniform1i(loc, modes::value(texture->kind));
       if (int loc = location(prefix + "uvToView"); loc >= 0) gl_.Uniform4fv(loc, 1, uv_to_view);
       if (int loc = location(prefix + "stToTex"); loc >= 0) gl_.Uniform4fv(loc, 1, st_to_tex);
       if (int loc = location(prefix + "viewsF"); loc >= 0) gl_.Uniform2fv(loc, 1, views_f);
-      if (texture->kind == 1) {
+      if (texture->kind == modes::Kind::sphere_plane) {
         // docs/lightfield-format.md, "Sphere-plane geometry", in radians.
         const lightfield::SpherePlane& sp = g.sphere;
         constexpr double kDeg = 3.14159265358979323846 / 180.0;
@@ -1012,7 +1013,8 @@ namespace lightshop::runtime {
 std::map<int, lightfield::Geometry> Renderer::sampled_colour_geometries() const {
   std::map<int, lightfield::Geometry> out;
   for (int id : interface_.lightfields_used)
-    if (auto found = textures_.find(id); found != textures_.end() && found->second->kind != 2)
+    if (auto found = textures_.find(id);
+        found != textures_.end() && found->second->kind != modes::Kind::ray_table)
       out.emplace(id, found->second->geometry);
   return out;
 }

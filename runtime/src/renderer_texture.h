@@ -9,10 +9,10 @@ namespace lightshop::runtime {
 
 struct Renderer::Texture {
   unsigned id = 0;
-  unsigned target = GL_TEXTURE_2D_ARRAY;  // or GL_TEXTURE_3D: the volume layout
-  int kind = 0;    // docs/glsl-interface.md: 0 two-plane colour, 1 sphere-plane colour, 2 ray table
-  int decode = 0;  // encoded bytes in plain GL_RGBA8 the program decodes per fetch (ls_lf_texel): 1 sRGB, 2
-                   // square root
+  unsigned target = GL_TEXTURE_2D_ARRAY;      // or GL_TEXTURE_3D: the volume layout
+  modes::Kind kind = modes::Kind::two_plane;  // the `kind` uniform (docs/glsl-interface.md)
+  // Encoded bytes in plain GL_RGBA8 the program decodes per fetch (ls_lf_texel).
+  modes::Decode decode = modes::Decode::none;
   lightfield::Geometry geometry;
   int unit = 0;
   // The depth texture (docs/glsl-interface.md, "Depth"), made when a program reads the light

@@ -75,9 +75,10 @@ void Renderer::upload(int id, const lightfield::LightField& lf, bool with_depth)
   auto texture = std::make_unique<Texture>();
   texture->geometry = lf.geometry();
   bool ray_table = lf.content() == lightfield::Content::ray_table;
-  texture->kind = ray_table                                                                      ? 2
-                  : lf.geometry().parameterization == lightfield::Parameterization::sphere_plane ? 1
-                                                                                                 : 0;
+  texture->kind = ray_table ? modes::Kind::ray_table
+                  : lf.geometry().parameterization == lightfield::Parameterization::sphere_plane
+                      ? modes::Kind::sphere_plane
+                      : modes::Kind::two_plane;
 
   const bool volume = !ray_table && use_volume(lf);
   texture->target = volume ? GL_TEXTURE_3D : GL_TEXTURE_2D_ARRAY;
@@ -109,7 +110,7 @@ void Renderer::upload(int id, const lightfield::LightField& lf, bool with_depth)
     gl_.TexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RGBA32F, w, h, layers);
     gl_.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, w, h, layers, GL_RGBA, GL_FLOAT, data.data());
   } else if (volume) {
-    upload_volume(lf, *texture, ref ? ref->wrap : scene::Wrap::Border);
+    upload_volume(lf, *texture, ref ? ref->wrap : scene::Wrap::border);
   } else {
     switch (lf.encoding()) {
       case lightfield::Encoding::rgba8: {
@@ -164,11 +165,11 @@ void Renderer::upload(int id, const lightfield::LightField& lf, bool with_depth)
         break;
     }
   }
-  scene::Sampling sampling = ref ? ref->sampling : scene::Sampling::Quadralinear;
-  scene::Wrap wrap = ref ? ref->wrap : scene::Wrap::Border;
-  GLint filter = sampling == scene::Sampling::Nearest ? GL_NEAREST : GL_LINEAR;
-  GLint mode = wrap == scene::Wrap::Clamp    ? GL_CLAMP_TO_EDGE
-               : wrap == scene::Wrap::Repeat ? GL_REPEAT
+  scene::Sampling sampling = ref ? ref->sampling : scene::Sampling::quadralinear;
+  scene::Wrap wrap = ref ? ref->wrap : scene::Wrap::border;
+  GLint filter = sampling == scene::Sampling::nearest ? GL_NEAREST : GL_LINEAR;
+  GLint mode = wrap == scene::Wrap::clamp    ? GL_CLAMP_TO_EDGE
+               : wrap == scene::Wrap::repeat ? GL_REPEAT
                                              : GL_CLAMP_TO_BORDER;
   const GLenum target = texture->target;
   gl_.TexParameteri(target, GL_TEXTURE_MIN_FILTER, filter);
@@ -264,10 +265,10 @@ void Renderer::upload_volume(const lightfield::LightField& lf, Texture& texture,
     for (int c = 0; c < cols; ++c) slice(base + 1 + c, layer(c, r));
     const void* left = zeros.data();
     const void* right = zeros.data();
-    if (wrap == scene::Wrap::Clamp) {
+    if (wrap == scene::Wrap::clamp) {
       left = layer(0, r);
       right = layer(cols - 1, r);
-    } else if (wrap == scene::Wrap::Repeat) {
+    } else if (wrap == scene::Wrap::repeat) {
       left = layer(cols - 1, r);
       right = layer(0, r);
     }
@@ -285,10 +286,10 @@ unsigned Renderer::rgba8_internal_format(Texture& texture) const {
     case TexelFormat::Raw:
       return GL_RGBA8;
     case TexelFormat::Square:
-      texture.decode = 2;
+      texture.decode = modes::Decode::square_root;
       return GL_RGBA8;
     case TexelFormat::Encoded:
-      texture.decode = 1;
+      texture.decode = modes::Decode::srgb;
       return GL_RGBA8;
   }
   return GL_RGBA8;

@@ -43,6 +43,28 @@ bool finite(std::span<const double> v) {
   return true;
 }
 
+// A mode set by its GLSL integer (LiAttributeLF's numbers): one value of the table's.
+template <modes::Mode E>
+bool mode_number(std::span<const double> v, E& out) {
+  if (v.size() != 1 || v[0] != std::floor(v[0]) || !(std::abs(v[0]) < 1e6)) return false;
+  std::optional<E> m = modes::from_value<E>(static_cast<int>(v[0]));
+  if (m) out = *m;
+  return m.has_value();
+}
+
+// `0 (nearest) or 1 (quadralinear)`, from the table.
+template <modes::Mode E>
+std::string mode_numbers() {
+  std::string out;
+  const auto all = modes::options<E>();
+  for (std::size_t i = 0; i < all.size(); ++i)
+    out += (i == 0                ? ""
+            : i + 1 == all.size() ? " or "
+                                  : ", ") +
+           std::to_string(modes::value(all[i].second)) + " (" + std::string(all[i].first) + ")";
+  return out;
+}
+
 // A rotation matrix as `rotate`'s [angle, axis_x, axis_y, axis_z] in degrees.
 std::array<double, 4> axis_angle_degrees(const Mat4& r) {
   const double cosine = std::clamp((r[0] + r[5] + r[10] - 1.0) / 2.0, -1.0, 1.0);
@@ -181,12 +203,9 @@ std::string set_lightfield_attribute(LightFieldRef& lf, std::string_view a, std:
     lf.transform = multiply(*r, lf.transform);
     lf.parts.reset();
   } else if (a == "sampling") {
-    if (v.size() != 1 || (v[0] != 0 && v[0] != 1)) return "`sampling` is 0 (nearest) or 1 (quadralinear)";
-    lf.sampling = v[0] == 0 ? Sampling::Nearest : Sampling::Quadralinear;
+    if (!mode_number(v, lf.sampling)) return "`sampling` is " + mode_numbers<Sampling>();
   } else if (a == "wrap") {
-    if (v.size() != 1 || (v[0] != 0 && v[0] != 1 && v[0] != 2))
-      return "`wrap` is 0 (border), 1 (clamp) or 2 (repeat)";
-    lf.wrap = static_cast<Wrap>(static_cast<int>(v[0]));
+    if (!mode_number(v, lf.wrap)) return "`wrap` is " + mode_numbers<Wrap>();
   } else {
     std::string known;
     for (std::string_view n : lightfield_attribute_names())
@@ -230,8 +249,8 @@ std::string to_toml(const Scene& scene, const std::filesystem::path& folder) {
     }
     t.insert("path", path.generic_string());
     if (lf.format != ImportFormat::None) t.insert("format", std::string(to_string(lf.format)));
-    t.insert("sampling", std::string(to_string(lf.sampling)));
-    t.insert("wrap", std::string(to_string(lf.wrap)));
+    t.insert("sampling", std::string(modes::name(lf.sampling)));
+    t.insert("wrap", std::string(modes::name(lf.wrap)));
     if (lf.parts && multiply(lf.parts->t, multiply(lf.parts->r, lf.parts->s)) == lf.transform) {
       // As translate, rotate and scale, which tracks animate.
       if (lf.parts->t != identity())

@@ -397,14 +397,8 @@ class Parser {
                                {"grid", ImportFormat::Grid}},
                               lf.format) &&
          ok;
-    ok = choice<Sampling>(table, "sampling",
-                          {{"quadralinear", Sampling::Quadralinear}, {"nearest", Sampling::Nearest}},
-                          lf.sampling) &&
-         ok;
-    ok =
-        choice<Wrap>(table, "wrap",
-                     {{"border", Wrap::Border}, {"clamp", Wrap::Clamp}, {"repeat", Wrap::Repeat}}, lf.wrap) &&
-        ok;
+    ok = choice<Sampling>(table, "sampling", modes::options<Sampling>(), lf.sampling) && ok;
+    ok = choice<Wrap>(table, "wrap", modes::options<Wrap>(), lf.wrap) && ok;
     if (std::optional<Mat4> m = transform(table, lf.parts))
       lf.transform = *m;
     else
@@ -708,19 +702,6 @@ CameraFrame camera_frame(const Camera& camera, double aspect) {
   return f;
 }
 
-std::string_view to_string(Sampling sampling) {
-  return sampling == Sampling::Nearest ? "nearest" : "quadralinear";
-}
-std::string_view to_string(Wrap wrap) {
-  switch (wrap) {
-    case Wrap::Clamp:
-      return "clamp";
-    case Wrap::Repeat:
-      return "repeat";
-    default:
-      return "border";
-  }
-}
 std::string_view to_string(ImportFormat format) {
   switch (format) {
     case ImportFormat::Stanford:

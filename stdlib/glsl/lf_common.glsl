@@ -53,7 +53,7 @@ vec4 ls_srgb_decode(vec4 c) {
 // What a fetch returns, per `decode` (a constant when the runtime specialises the program):
 // 0 linear texels as they are, 1 sRGB-encoded texels, 2 square-root-encoded texels (squared).
 vec4 ls_lf_texel(vec4 t, int decode) {
-  return decode == 1 ? ls_srgb_decode(t) : decode == 2 ? vec4(t.rgb * t.rgb, t.a) : t;
+  return decode == @DECODE_SRGB@ ? ls_srgb_decode(t) : decode == @DECODE_SQUARE_ROOT@ ? vec4(t.rgb * t.rgb, t.a) : t;
 }
 
 // Blends the views around the fractional view index `view` (quadralinear: the 2×2 nearest views,
@@ -61,7 +61,7 @@ vec4 ls_lf_texel(vec4 t, int decode) {
 // mode to view indices. The texture's own wrap and filter do the s,t half of the contract.
 vec4 ls_lf_blend(sampler2DArray tex, vec2 view, vec2 st, vec2 n, int sampling, int wrap, int decode) {
   // Nearest rounds the index and zeroes the fractions: one code path, no divergent branch.
-  float q = sampling == 1 ? 1.0 : 0.0;
+  float q = sampling == @SAMPLING_QUADRALINEAR@ ? 1.0 : 0.0;
   vec2 base = view + vec2(0.5 - 0.5 * q);
   vec2 i0 = floor(base);
   vec2 f = (base - i0) * q;
@@ -69,9 +69,9 @@ vec4 ls_lf_blend(sampler2DArray tex, vec2 view, vec2 st, vec2 n, int sampling, i
   vec4 nn = vec4(n, n);
   vec4 last = nn - vec4(1.0);
   // border: a view outside the data is transparent black (its weight is dropped, not renormalised)
-  vec4 valid = wrap == 0 ? step(vec4(0.0), idx) * step(idx, last) : vec4(1.0);
+  vec4 valid = wrap == @WRAP_BORDER@ ? step(vec4(0.0), idx) * step(idx, last) : vec4(1.0);
   // repeat: positive modulo, with +0.5 so that a rounded division cannot miss an exact multiple
-  idx = wrap == 2 ? idx - nn * floor((idx + vec4(0.5)) / nn) : clamp(idx, vec4(0.0), last);
+  idx = wrap == @WRAP_REPEAT@ ? idx - nn * floor((idx + vec4(0.5)) / nn) : clamp(idx, vec4(0.0), last);
   float wc0 = (1.0 - f.x) * valid.x;
   float wc1 = f.x * valid.z;
   float wr0 = (1.0 - f.y) * valid.y;
@@ -90,16 +90,16 @@ vec4 ls_lf_blend(sampler2DArray tex, vec2 view, vec2 st, vec2 n, int sampling, i
 // mode at the row's ends, so one trilinear fetch blends two neighbouring columns and a
 // quadralinear sample costs two fetches instead of four.
 vec4 ls_lf_blend_volume(sampler3D tex, vec2 view, vec2 st, vec2 n, int sampling, int wrap, int decode) {
-  float q = sampling == 1 ? 1.0 : 0.0;
+  float q = sampling == @SAMPLING_QUADRALINEAR@ ? 1.0 : 0.0;
   // Column: wrapped into the padded run; the texture unit interpolates (or, nearest, rounds).
-  float c = wrap == 2 ? view.x - n.x * floor(view.x / n.x) : clamp(view.x, -1.0, n.x);
+  float c = wrap == @WRAP_REPEAT@ ? view.x - n.x * floor(view.x / n.x) : clamp(view.x, -1.0, n.x);
   // Row: as in ls_lf_blend.
   float rb = view.y + 0.5 - 0.5 * q;
   float r0 = floor(rb);
   float fr = (rb - r0) * q;
   vec2 rows = vec2(r0, r0 + 1.0);
-  vec2 valid = wrap == 0 ? step(vec2(0.0), rows) * step(rows, vec2(n.y - 1.0)) : vec2(1.0);
-  rows = wrap == 2 ? rows - n.y * floor((rows + vec2(0.5)) / n.y) : clamp(rows, vec2(0.0), vec2(n.y - 1.0));
+  vec2 valid = wrap == @WRAP_BORDER@ ? step(vec2(0.0), rows) * step(rows, vec2(n.y - 1.0)) : vec2(1.0);
+  rows = wrap == @WRAP_REPEAT@ ? rows - n.y * floor((rows + vec2(0.5)) / n.y) : clamp(rows, vec2(0.0), vec2(n.y - 1.0));
   float run = n.x + 2.0;
   vec2 z = (rows * run + vec2(c + 1.5)) / (n.y * run);
   return ls_lf_texel(texture(tex, vec3(st, z.x)), decode) * ((1.0 - fr) * valid.x) +

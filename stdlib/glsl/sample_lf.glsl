@@ -19,7 +19,7 @@ vec4 ls_sample_lf_@ID@(LtRay ray) {
 #ifdef LS_LF_@ID@_DECODE
   const int decode = LS_LF_@ID@_DECODE;
 #else
-  const int decode = 0;
+  const int decode = @DECODE_NONE@;
 #endif
 #ifdef LS_LF_@ID@_SAMPLING
   const int sampling = LS_LF_@ID@_SAMPLING;
@@ -34,7 +34,7 @@ vec4 ls_sample_lf_@ID@(LtRay ray) {
   return ls_lf_sphere(ls_lf_tex_@ID@, ls_lightfield_@ID@, ray, sampling, wrap, decode);
 #else
 #if !defined(LS_LF_@ID@_SAMPLING) && !defined(LS_LF_@ID@_VOLUME)
-  if (ls_lightfield_@ID@.kind == 1) return ls_lf_sphere(ls_lf_tex_@ID@, ls_lightfield_@ID@, ray, sampling, wrap, decode);
+  if (ls_lightfield_@ID@.kind == @KIND_SPHERE_PLANE@) return ls_lf_sphere(ls_lf_tex_@ID@, ls_lightfield_@ID@, ray, sampling, wrap, decode);
 #endif
   bool ok;
   vec4 c = ls_lf_coords(ls_lightfield_@ID@, ray, identity, ok);

@@ -1,7 +1,9 @@
 #include "lightshop/stdlib/snippets.h"
 
 #include <algorithm>
+#include <cctype>
 #include <sstream>
+#include <utility>
 
 #include "lightshop/stdlib/embedded.h"
 
@@ -14,6 +16,36 @@ std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
   return s;
+}
+
+// The snippet text with every `@<TYPE>_<NAME>@` of the mode table (modes/modes.def) replaced by
+// the mode's integer: the GLSL library names the contract's constants, and the emitted GLSL holds
+// the plain integers the driver folds. Other `@...@` placeholders are left for instantiate().
+std::string mode_constants(std::string_view text) {
+  static const std::vector<std::pair<std::string, std::string>> names = [] {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const modes::ModeInfo& m : modes::kAll) {
+      std::string name = "@" + std::string(m.type) + "_" + std::string(m.name) + "@";
+      for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      out.emplace_back(std::move(name), std::to_string(m.value));
+    }
+    return out;
+  }();
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    bool replaced = false;
+    if (text[i] == '@')
+      for (const auto& [name, value] : names)
+        if (text.substr(i, name.size()) == name) {
+          out += value;
+          i += name.size();
+          replaced = true;
+          break;
+        }
+    if (!replaced) out += text[i++];
+  }
+  return out;
 }
 
 Snippet parse(const EmbeddedFile& file) {
@@ -40,7 +72,7 @@ Snippet parse(const EmbeddedFile& file) {
       snippet.per_lightfield = value == "lightfield";
     }
   }
-  snippet.body = rest;
+  snippet.body = mode_constants(rest);
   return snippet;
 }
 
@@ -72,12 +104,13 @@ const Snippet* find_snippet(std::string_view name) {
 // The defines a `@LAYOUT@` line stands for (docs/glsl-interface.md, "Specialisation").
 static std::string layout_defines(const LightFieldLayout* layout) {
   if (!layout) return "";
-  std::string d = "#define LS_LF_@ID@_SAMPLING " + std::to_string(layout->sampling) + "\n";
-  d += "#define LS_LF_@ID@_WRAP " + std::to_string(layout->wrap) + "\n";
+  std::string d = "#define LS_LF_@ID@_SAMPLING " + std::to_string(modes::value(layout->sampling)) + "\n";
+  d += "#define LS_LF_@ID@_WRAP " + std::to_string(modes::value(layout->wrap)) + "\n";
   d += std::string("#define LS_LF_@ID@_IDENTITY ") + (layout->identity ? "true" : "false") + "\n";
   if (layout->volume) d += "#define LS_LF_@ID@_VOLUME\n";
   if (layout->sphere) d += "#define LS_LF_@ID@_SPHERE\n";
-  if (layout->decode) d += "#define LS_LF_@ID@_DECODE " + std::to_string(layout->decode) + "\n";
+  if (layout->decode != modes::Decode::none)
+    d += "#define LS_LF_@ID@_DECODE " + std::to_string(modes::value(layout->decode)) + "\n";
   return d;
 }
 

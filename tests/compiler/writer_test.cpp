@@ -27,11 +27,11 @@ CompileOptions with_layouts(std::map<int, LightFieldLayout> layouts, Target targ
 
 TEST(Writer, WritesEachLightFieldForItsLayoutAndValidatesThatText) {
   LightFieldLayout volume;
-  volume.sampling = 0;
-  volume.wrap = 2;
+  volume.sampling = lightshop::modes::Sampling::nearest;
+  volume.wrap = lightshop::modes::Wrap::repeat;
   volume.identity = false;
   volume.volume = true;
-  volume.decode = 1;
+  volume.decode = lightshop::modes::Decode::srgb;
   const std::map<int, LightFieldLayout> layouts = {{0, volume}, {1, LightFieldLayout{}}};
   for (Target target : {Target::Glsl330, Target::Glsl450, Target::GlslEs300, Target::SpirV}) {
     SCOPED_TRACE(std::string(target_name(target)));

@@ -127,3 +127,21 @@ def test_scene_errors_print_like_lsrender(tmp_path):
     d = caught.value.diagnostics[0]
     assert d.code.startswith("S") and d.line == 2 and d.file == str(path)
     assert str(caught.value).startswith(f"{path}:2:1: error[")
+
+
+def test_the_modes_are_the_cpp_tables():
+    # modes/modes.def, in its order; each member stands where its text does.
+    assert [m.value for m in ls.Sampling] == ["nearest", "quadralinear"]
+    assert [m.value for m in ls.Wrap] == ["border", "clamp", "repeat"]
+    assert ls.Content.ray_table == "ray-table"
+    field = ls.LightField.from_numpy(np.zeros((2, 2, 4, 4, 4), np.float32))
+    assert field.content == ls.Content.color
+    scene = ls.Scene()
+    scene.add_lightfield(field, name="f", sampling=ls.Sampling.nearest, wrap=ls.Wrap.repeat)
+    assert (scene.lightfields[0]["sampling"], scene.lightfields[0]["wrap"]) == ("nearest", "repeat")
+    scene.set_lightfield("f", "wrap", 1)  # LiAttributeLF's number: the table's value for clamp
+    assert scene.lightfields[0]["wrap"] == "clamp"
+    with pytest.raises(ValueError, match='wrap is "border", "clamp" or "repeat"'):
+        scene.set_lightfield("f", "wrap", "mirror")
+    with pytest.raises(ValueError, match=r"`sampling` is 0 \(nearest\) or 1 \(quadralinear\)"):
+        scene.set_lightfield("f", "sampling", 0.5)

@@ -33,8 +33,8 @@ std::string lens_loop(int n) {
 }
 
 scene::Scene one_lightfield_scene(const scene::Camera& camera,
-                                  scene::Sampling sampling = scene::Sampling::Quadralinear,
-                                  scene::Wrap wrap = scene::Wrap::Border,
+                                  scene::Sampling sampling = scene::Sampling::quadralinear,
+                                  scene::Wrap wrap = scene::Wrap::border,
                                   scene::Mat4 transform = scene::identity()) {
   scene::Scene s;
   s.cameras.push_back(camera);
@@ -125,8 +125,8 @@ TEST(Render, PlaneOnTheStPlaneRendersExactlyFromAnywhereAndIsNotMirrored) {
   for (scene::Vec3 eye : {scene::Vec3{0, 0, 0}, scene::Vec3{0.31, -0.22, 0}, scene::Vec3{-0.2, 0.4, 1.5}}) {
     // Rays from a far eye cross the uv plane outside the views; every view of a plane on the st
     // plane is the same image, so clamping the view index keeps the answer exact.
-    scene::Scene s = one_lightfield_scene(camera_on_st(l.geometry(), eye), scene::Sampling::Quadralinear,
-                                          scene::Wrap::Clamp);
+    scene::Scene s = one_lightfield_scene(camera_on_st(l.geometry(), eye), scene::Sampling::quadralinear,
+                                          scene::Wrap::clamp);
     rt::Image image = render(s, l, kPinhole, 32, 32);
     double worst = 0;
     for (int y = 0; y < 32; ++y)
@@ -156,16 +156,16 @@ TEST(Render, MatchesTheCpuSamplerForEveryWrapAndSamplingMode) {
   c.aperture = 0.6;
   c.focus_distance = 1.8;
   for (auto layout : {rt::TextureLayout::Array, rt::TextureLayout::Volume})
-    for (auto sampling : {scene::Sampling::Quadralinear, scene::Sampling::Nearest})
-      for (auto wrap : {scene::Wrap::Border, scene::Wrap::Clamp, scene::Wrap::Repeat}) {
+    for (auto sampling : {scene::Sampling::quadralinear, scene::Sampling::nearest})
+      for (auto wrap : {scene::Wrap::border, scene::Wrap::clamp, scene::Wrap::repeat}) {
         SCOPED_TRACE(layout == rt::TextureLayout::Array ? "2D array layout" : "volume layout");
         scene::Scene s = one_lightfield_scene(c, sampling, wrap);
         rt::Image image = render(s, l, lens_loop(3), 48, 40, rt::Backend::Egl, layout);
         std::vector<float> expected = reference(
             s, l, 48, 40, 3,
-            sampling == scene::Sampling::Nearest ? lf::Sampling::nearest : lf::Sampling::quadralinear,
-            wrap == scene::Wrap::Border  ? lf::Wrap::border
-            : wrap == scene::Wrap::Clamp ? lf::Wrap::clamp
+            sampling == scene::Sampling::nearest ? lf::Sampling::nearest : lf::Sampling::quadralinear,
+            wrap == scene::Wrap::border  ? lf::Wrap::border
+            : wrap == scene::Wrap::clamp ? lf::Wrap::clamp
                                          : lf::Wrap::repeat);
         Difference d = compare(image, expected);
         // Float rounding at cell boundaries can pick a different nearest texel or view for a few
@@ -195,7 +195,7 @@ TEST(Render, TranslatedLightFieldAndCameraGiveTheSameImage) {
   c2.eye = {c.eye[0] + 3.0, c.eye[1] - 2.0, c.eye[2] + 5.0};
   c2.target = {c.target[0] + 3.0, c.target[1] - 2.0, c.target[2] + 5.0};
   rt::Image shifted =
-      render(one_lightfield_scene(c2, scene::Sampling::Quadralinear, scene::Wrap::Border, moved), l,
+      render(one_lightfield_scene(c2, scene::Sampling::quadralinear, scene::Wrap::border, moved), l,
              lens_loop(2), 32, 32);
   EXPECT_GT(compare(shifted, expected).psnr, 40);
 }
@@ -208,7 +208,7 @@ TEST(Render, ThinLensFocusedOnAPlaneGivesItSharp) {
   // Focused on the st plane (distance 1.5 from the lens): every lens ray meets the same point.
   c.focal_distance = 1.5;
   auto clamped = [](const scene::Camera& cam) {
-    return one_lightfield_scene(cam, scene::Sampling::Quadralinear, scene::Wrap::Clamp);
+    return one_lightfield_scene(cam, scene::Sampling::quadralinear, scene::Wrap::clamp);
   };
   rt::Image sharp = render(clamped(c), l, lens_loop(4), 32, 32);
   c.focal_distance = 0.7;
@@ -505,7 +505,7 @@ TEST(Data, HciRefocusIsSharpestWhereTheGroundTruthDisparitySays) {
 
   rt::Renderer r(context());
   scene::Scene s = one_lightfield_scene(camera_on_st(field.geometry(), {0, 0, tp.uv_z}),
-                                        scene::Sampling::Quadralinear, scene::Wrap::Clamp);
+                                        scene::Sampling::quadralinear, scene::Wrap::clamp);
   const int W = field.width(), H = field.height();
   std::array<std::vector<float>, 3> luminance;
   for (size_t k = 0; k < ds.size(); ++k) {
@@ -555,17 +555,17 @@ TEST(Render, SpherePlaneMatchesTheCpuSampler) {
   lf::LightField partial = full;
   partial.geometry().sphere.longitude = {-60, 60};
   for (const lf::LightField* l : {&full, &partial})
-    for (auto sampling : {scene::Sampling::Quadralinear, scene::Sampling::Nearest}) {
+    for (auto sampling : {scene::Sampling::quadralinear, scene::Sampling::nearest}) {
       scene::Camera c;
       c.form = scene::Camera::Form::LookAt;
       c.eye = {1.2, 0.6, 4.0};
       c.target = l->geometry().sphere.center.x == 0 ? scene::Vec3{0, 0, -1} : scene::Vec3{0, 0, 0};
       c.fov_degrees = 35;
-      scene::Scene s = one_lightfield_scene(c, sampling, scene::Wrap::Border);
+      scene::Scene s = one_lightfield_scene(c, sampling, scene::Wrap::border);
       rt::Image image = render(s, *l, kPinhole, 40, 40);
       std::vector<float> expected =
           reference(s, *l, 40, 40, 1,
-                    sampling == scene::Sampling::Nearest ? lf::Sampling::nearest : lf::Sampling::quadralinear,
+                    sampling == scene::Sampling::nearest ? lf::Sampling::nearest : lf::Sampling::quadralinear,
                     lf::Wrap::border);
       Difference d = compare(image, expected);
       EXPECT_GT(d.psnr, 38) << (l == &full ? "full circle " : "partial ") << to_string(sampling) << " max "
@@ -751,7 +751,7 @@ TEST(Render, CompressedPacksAreUploadedCompressedAndSampleLikeTheCpu) {
 TEST(Render, TheDriverCompilesExactlyTheTextTheCompilerValidated) {
   lf::LightField l = test_support::synthetic("plane", 5, 5, 32, 32);
   scene::Scene s = one_lightfield_scene(camera_on_st(l.geometry(), view_position(l.geometry(), 2, 2)),
-                                        scene::Sampling::Nearest, scene::Wrap::Clamp);
+                                        scene::Sampling::nearest, scene::Wrap::clamp);
   rt::Renderer r(context());
   r.set_texture_layout(rt::TextureLayout::Volume);
   r.set_scene(s);
@@ -766,7 +766,7 @@ TEST(Render, TheDriverCompilesExactlyTheTextTheCompilerValidated) {
   ASSERT_EQ(layouts.count(0), 1u);
   EXPECT_TRUE(layouts.at(0).volume);
   EXPECT_EQ(layouts.at(0).sampling, 0);
-  EXPECT_EQ(layouts.at(0).wrap, static_cast<int>(scene::Wrap::Clamp));
+  EXPECT_EQ(layouts.at(0).wrap, static_cast<int>(scene::Wrap::clamp));
   EXPECT_NE(r.glsl().find("#define LS_LF_0_VOLUME\n"), std::string::npos);
   // ...and the driver got the compiler's own, validated, text for those layouts, nothing added.
   SourceManager sources;
@@ -776,7 +776,7 @@ TEST(Render, TheDriverCompilesExactlyTheTextTheCompilerValidated) {
   ASSERT_TRUE(again.ok);
   EXPECT_EQ(r.glsl(), again.glsl);
   // A scene update that changes the layout writes the program again for the new one.
-  s.lightfields[0].sampling = scene::Sampling::Quadralinear;
+  s.lightfields[0].sampling = scene::Sampling::quadralinear;
   ASSERT_TRUE(r.update_scene(s, d)) << render_human(d.all(), r.sources());
   EXPECT_EQ(r.interface().lightfield_layouts.at(0).sampling, 1);
   EXPECT_NE(r.glsl().find("#define LS_LF_0_SAMPLING 1\n"), std::string::npos);

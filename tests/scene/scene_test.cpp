@@ -98,8 +98,8 @@ tint = [1.0, 0.5, 0.25]
   const auto& lf = s.lightfields[0];
   EXPECT_EQ(lf.path, std::filesystem::path("/scenes/demo/data/buddha"));
   EXPECT_EQ(lf.format, ls::scene::ImportFormat::Stanford);
-  EXPECT_EQ(lf.sampling, ls::scene::Sampling::Nearest);
-  EXPECT_EQ(lf.wrap, ls::scene::Wrap::Clamp);
+  EXPECT_EQ(lf.sampling, ls::scene::Sampling::nearest);
+  EXPECT_EQ(lf.wrap, ls::scene::Wrap::clamp);
   EXPECT_DOUBLE_EQ(lf.transform[3], 5.0);
 
   ASSERT_EQ(s.uniforms.size(), 4u);
@@ -123,8 +123,8 @@ TEST(Scene, DefaultsAndImagePlaneFocalDistance) {
   EXPECT_DOUBLE_EQ(f.focal_distance, 2.0);  // position z=1 to the default image plane z=-1
   const auto& lf = p->scene->lightfields[0];
   EXPECT_EQ(lf.path, std::filesystem::path("/abs/lf.lsf"));
-  EXPECT_EQ(lf.sampling, ls::scene::Sampling::Quadralinear);
-  EXPECT_EQ(lf.wrap, ls::scene::Wrap::Border);
+  EXPECT_EQ(lf.sampling, ls::scene::Sampling::quadralinear);
+  EXPECT_EQ(lf.wrap, ls::scene::Wrap::border);
   EXPECT_EQ(lf.transform, ls::scene::identity());
 }
 

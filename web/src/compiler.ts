@@ -1,5 +1,6 @@
 // The compiler in WebAssembly (web/wasm/api.cpp): the same C++ as lsc and the language server,
 // behind a small typed API. Positions are LSP's: 0-based lines, UTF-16 columns.
+import type { ContentText, Decode, Sampling, Wrap } from './modes';
 
 export interface Position { line: number; character: number }
 export interface Range { file: 'program' | 'scene'; from: Position; to: Position }
@@ -36,12 +37,12 @@ export interface UniformMetadata {
 // How a light field is stored and sampled (compiler::LightFieldLayout): the compile options carry
 // one per light field (CompileOptions::lightfield_layouts), and the text is written for them.
 export interface LightFieldLayout {
-  sampling: number; // 0 nearest, 1 quadralinear
-  wrap: number; // 0 border, 1 clamp, 2 repeat
+  sampling: Sampling;
+  wrap: Wrap;
   identity: boolean; // the scene transform is the identity
   volume: boolean; // a 3D texture, else a 2D array of views
   sphere: boolean; // a sphere-plane light field
-  decode: number; // 8-bit texels decoded per fetch: 0 none, 1 sRGB, 2 square root
+  decode: Decode; // how 8-bit texels are decoded per fetch
 }
 export type LightFieldLayouts = Record<string, LightFieldLayout>;
 export interface ProgramInterface {
@@ -83,7 +84,7 @@ export interface SceneCamera {
 }
 export interface SceneLightField {
   name: string; id: number; path: string; format: string;
-  sampling: number; wrap: number; transform: number[]; identity: boolean; pathRange: Range;
+  sampling: Sampling; wrap: Wrap; transform: number[]; identity: boolean; pathRange: Range;
 }
 export interface Scene { cameras: SceneCamera[]; lightfields: SceneLightField[]; uniforms: Record<string, number[]> }
 export interface SceneResult { ok: boolean; diagnostics: Diagnostic[]; scene?: Scene }
@@ -96,12 +97,12 @@ export interface Geometry {
 }
 export interface Manifest {
   ok: boolean; error?: string;
-  content: 'color' | 'raytable';
+  content: ContentText;
   images: string; premultiplied: boolean | null;
   geometry: Geometry;
   viewFiles: string[];
 }
-// What each light field of the scene holds, by name, once the page knows ("color" | "raytable").
+// What each light field of the scene holds, by name, once the page knows (a ContentText).
 export type LightFieldKinds = Record<string, string>;
 
 interface Module {

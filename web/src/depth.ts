@@ -7,6 +7,7 @@
 // the WebAssembly module (Compiler.focalDistance).
 import type { SceneCamera } from './compiler';
 import type { LightFieldData } from './lightfield';
+import { Sampling, Wrap } from './modes';
 
 // Why a program cannot read `lf`'s depth, or '' when it can (runtime bindings::depth_problem, R0008).
 export function depthProblem(lf: LightFieldData): string {
@@ -22,25 +23,25 @@ export const kDepthHelp = 'depth comes from `lsfield synth` (exact), `lsfield de
 export interface DepthSource {
   data: LightFieldData;
   toLocal: number[]; // row-major world-to-local (the inverse of the scene's transform)
-  sampling: number; // 0 nearest, 1 quadralinear
-  wrap: number; // 0 border, 1 clamp, 2 repeat
+  sampling: Sampling;
+  wrap: Wrap;
 }
 
 // An index under the wrap mode, or -1 outside (border).
-function wrapIndex(i: number, n: number, wrap: number): number {
+function wrapIndex(i: number, n: number, wrap: Wrap): number {
   if (i >= 0 && i < n) return i;
-  if (wrap === 1) return i < 0 ? 0 : n - 1;
-  if (wrap === 2) return ((i % n) + n) % n;
+  if (wrap === Wrap.clamp) return i < 0 ? 0 : n - 1;
+  if (wrap === Wrap.repeat) return ((i % n) + n) % n;
   return -1;
 }
 
 // The 1 (nearest) or up to 4 (bilinear) points of a W × H grid around (xf, yf), as f(x, y, weight).
-function visitGrid(xf: number, yf: number, W: number, H: number, sampling: number, wrap: number,
+function visitGrid(xf: number, yf: number, W: number, H: number, sampling: Sampling, wrap: Wrap,
                    f: (x: number, y: number, w: number) => void) {
   if (!Number.isFinite(xf) || !Number.isFinite(yf)) return;
   xf = Math.min(1e12, Math.max(-1e12, xf));
   yf = Math.min(1e12, Math.max(-1e12, yf));
-  if (sampling === 0) {
+  if (sampling === Sampling.nearest) {
     const x = wrapIndex(Math.floor(xf + 0.5), W, wrap), y = wrapIndex(Math.floor(yf + 0.5), H, wrap);
     if (x >= 0 && y >= 0) f(x, y, 1);
     return;

@@ -3,13 +3,14 @@
 // light-field library's own parser (in the WebAssembly module); images are decoded by the browser.
 // Every failure is a LightFieldError whose message names the file and what is wrong.
 import type { Compiler, Geometry } from './compiler';
+import { Content, ContentTexts, type ContentText } from './modes';
 
 export type Encoding = 'rgba8' | 'bc1' | 'bc3' | 'rgba16f' | 'rgba32f';
 const kEncodings: Encoding[] = ['rgba8', 'bc1', 'bc3', 'rgba16f', 'rgba32f'];
 
 export interface LightFieldData {
   name: string;
-  content: 'color' | 'raytable';
+  content: ContentText;
   geometry: Geometry;
   encoding: Encoding;
   width: number;
@@ -82,7 +83,7 @@ export function parseLsf(compiler: Compiler, name: string, buffer: ArrayBuffer):
   if (payloadOffset % kPayloadAlignment !== 0 || !fits(payloadOffset, payloadSize) || payloadOffset < metaOffset + metaSize)
     throw bad('payload outside the file or misaligned');
   if (encodingIndex >= kEncodings.length) throw bad(`unknown encoding ${encodingIndex}`);
-  if (content > 1) throw bad(`unknown content ${content}`);
+  if (!(content in ContentTexts)) throw bad(`unknown content ${content}`);
   const v2 = version === kVersion;
   if (flags & ~(v2 ? kFlagDepth : 0))
     throw bad(`unknown flags ${flags} (version ${version} ${v2 ? 'defines only 1, depth' : 'defines none'})`);
@@ -100,7 +101,7 @@ export function parseLsf(compiler: Compiler, name: string, buffer: ArrayBuffer):
   let depth: Float32Array | undefined;
   if (hasDepth) {
     const expected = width * height * layers * 4;
-    if (content !== 0) throw bad('a ray table cannot carry a depth plane');
+    if (content !== Content.color) throw bad('a ray table cannot carry a depth plane');
     if (depthOffset % kPayloadAlignment !== 0 || !fits(depthOffset, depthSize) || depthOffset < payloadOffset + payloadSize)
       throw bad('depth plane outside the file, misaligned or over the payload');
     if (depthSize !== expected)
@@ -112,8 +113,8 @@ export function parseLsf(compiler: Compiler, name: string, buffer: ArrayBuffer):
   const meta = new TextDecoder().decode(bytes.subarray(metaOffset, metaOffset + metaSize));
   const m = compiler.parseManifest(meta, `${name}[metadata]`, false);
   if (!m.ok) throw new LightFieldError(m.error);
-  const perView = m.content === 'raytable' ? 2 : 1;
-  if ((content === 1) !== (m.content === 'raytable')) throw bad('header and metadata disagree on the content');
+  const perView = m.content === ContentTexts[Content.ray_table] ? 2 : 1;
+  if (ContentTexts[content as Content] !== m.content) throw bad('header and metadata disagree on the content');
   if (m.geometry.cols * m.geometry.rows * perView !== layers)
     throw bad(`metadata says ${m.geometry.cols}x${m.geometry.rows} views, the header ${layers} layers`);
   return {

@@ -12,6 +12,7 @@
 import type { LightFieldLayout, LightFieldLayouts, ProgramInterface, Scene, SceneCamera } from './compiler';
 import { depthProblem, kDepthHelp } from './depth';
 import { decodeBc, layerBytes, type LightFieldData } from './lightfield';
+import { Content, ContentTexts, Decode, Kind, Sampling, Wrap, defaultSampling, defaultWrap } from './modes';
 
 export type TextureLayout = 'auto' | 'array' | 'volume';
 
@@ -26,13 +27,13 @@ export interface ProgramResult {
 interface Texture {
   texture: WebGLTexture;
   target: number;
-  kind: number; // 0 two-plane colour, 1 sphere-plane colour, 2 ray table
+  kind: Kind;
   data: LightFieldData;
   pad: number; // the transparent margin of the border wrap, in texels
   width: number; // padded
   height: number;
-  sampling: number;
-  wrap: number;
+  sampling: Sampling;
+  wrap: Wrap;
   unit: number;
   // The depth (docs/glsl-interface.md, "Depth"), made only for programs that read it.
   depth: WebGLTexture | null;
@@ -257,14 +258,14 @@ export class Renderer {
     this.scene.lightfields.forEach((ref, id) => {
       const t = this.textures.get(id);
       const data = t ? t.data : this.supplied.get(id);
-      const colour = !!data && data.content !== 'raytable';
+      const colour = !!data && data.content === ContentTexts[Content.color];
       layouts[id] = {
-        sampling: ref.sampling === 0 ? 0 : 1,
+        sampling: ref.sampling,
         wrap: ref.wrap,
         identity: ref.identity,
         volume: t ? t.target === this.gl.TEXTURE_3D : colour && this.useVolume(data!),
-        sphere: t ? t.kind === 1 : colour && data!.geometry.parameterization === 'sphere-plane',
-        decode: 0, // WebGL decodes sRGB in the texture unit (SRGB8_ALPHA8)
+        sphere: t ? t.kind === Kind.sphere_plane : colour && data!.geometry.parameterization === 'sphere-plane',
+        decode: Decode.none, // WebGL decodes sRGB in the texture unit (SRGB8_ALPHA8)
       };
     });
     return layouts;
@@ -294,7 +295,7 @@ export class Renderer {
       if (!layout) continue;
       const fits = written
         ? (Object.keys(layout) as (keyof LightFieldLayout)[]).every((k) => written[k] === layout[k])
-        : !layout.volume && layout.decode === 0;
+        : !layout.volume && layout.decode === Decode.none;
       if (!fits)
         throw new Error(`the GLSL was not written for light field ${id} as it is stored (its layout or modes differ); ` +
                         'compile it with Renderer.layouts()');
@@ -347,10 +348,10 @@ export class Renderer {
     if (lf.layers > maxLayers)
       throw new Error(`${name}: it has ${lf.layers} layers; this WebGL allows ${maxLayers} (MAX_ARRAY_TEXTURE_LAYERS)`);
     const ref = this.scene.lightfields[id];
-    const sampling = ref ? ref.sampling : 1;
-    const wrap = ref ? ref.wrap : 0;
-    const rayTable = lf.content === 'raytable';
-    const kind = rayTable ? 2 : lf.geometry.parameterization === 'sphere-plane' ? 1 : 0;
+    const sampling = ref ? ref.sampling : defaultSampling;
+    const wrap = ref ? ref.wrap : defaultWrap;
+    const rayTable = lf.content === ContentTexts[Content.ray_table];
+    const kind = rayTable ? Kind.ray_table : lf.geometry.parameterization === 'sphere-plane' ? Kind.sphere_plane : Kind.two_plane;
     const volume = !rayTable && this.useVolume(lf);
     let encoding = lf.encoding;
     let payload = lf.payload;
@@ -361,7 +362,7 @@ export class Renderer {
     }
     const stillCompressed = encoding === 'bc1' || encoding === 'bc3';
     // The border margin (sphere-plane light fields sample [0, 1] directly: clamp to edge there).
-    const pad = wrap === 0 && kind !== 1 ? (stillCompressed ? 4 : 1) : 0;
+    const pad = wrap === Wrap.border && kind !== Kind.sphere_plane ? (stillCompressed ? 4 : 1) : 0;
     const w = lf.width, h = lf.height, W = w + 2 * pad, H = h + 2 * pad;
 
     // Texel data of one layer in the upload's format, with the margin.
@@ -464,8 +465,8 @@ export class Renderer {
         const base = r * (cols + 2);
         for (let c = 0; c < cols; ++c) slice(base + 1 + c, uploadLayer(r * cols + c));
         let left: ArrayBufferView = zeros, right: ArrayBufferView = zeros;
-        if (wrap === 1) { left = uploadLayer(r * cols); right = uploadLayer(r * cols + cols - 1); }
-        if (wrap === 2) { left = uploadLayer(r * cols + cols - 1); right = uploadLayer(r * cols); }
+        if (wrap === Wrap.clamp) { left = uploadLayer(r * cols); right = uploadLayer(r * cols + cols - 1); }
+        if (wrap === Wrap.repeat) { left = uploadLayer(r * cols + cols - 1); right = uploadLayer(r * cols); }
         slice(base, left);
         slice(base + cols + 1, right);
       }
@@ -477,8 +478,8 @@ export class Renderer {
         else gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, layer, W, H, 1, format, type, data);
       }
     }
-    const filter = sampling === 0 ? gl.NEAREST : gl.LINEAR;
-    const mode = wrap === 2 ? gl.REPEAT : gl.CLAMP_TO_EDGE;
+    const filter = sampling === Sampling.nearest ? gl.NEAREST : gl.LINEAR;
+    const mode = wrap === Wrap.repeat ? gl.REPEAT : gl.CLAMP_TO_EDGE;
     gl.texParameteri(target, gl.TEXTURE_MIN_FILTER, filter);
     gl.texParameteri(target, gl.TEXTURE_MAG_FILTER, filter);
     gl.texParameteri(target, gl.TEXTURE_WRAP_S, mode);
@@ -616,7 +617,7 @@ export class Renderer {
         if ((loc = L(p + 'uvToView'))) gl.uniform4f(loc, ku, -kv, -g.uvMin[0] * ku, g.uvMax[1] * kv);
         if ((loc = L(p + 'stToTex'))) gl.uniform4fv(loc, stToTex);
         if ((loc = L(p + 'viewsF'))) gl.uniform2f(loc, g.cols, g.rows);
-        if (t.kind === 1) {
+        if (t.kind === Kind.sphere_plane) {
           // docs/lightfield-format.md, "Sphere-plane geometry", in radians.
           const sp = g.sphere, deg = Math.PI / 180;
           const circle = Math.abs(sp.longitude[1] - sp.longitude[0] - 360) < 1e-9;

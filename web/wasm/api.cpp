@@ -27,6 +27,7 @@ using nlohmann::json;
 namespace compiler = lightshop::compiler;
 namespace ide = lightshop::ide;
 namespace scene = lightshop::scene;
+namespace modes = lightshop::modes;
 using lightshop::lsp::LineIndex;
 
 constexpr const char* kProgramName = "program.lsl";
@@ -68,9 +69,10 @@ struct Unit {
         symbols = scene::symbols(*parsed, [&](const scene::LightFieldRef& ref) {
           auto it = kinds.find(ref.name);
           if (it == kinds.end() || !it->is_string()) return compiler::LightFieldContent::Unknown;
-          if (*it == "raytable") return compiler::LightFieldContent::RayTable;
-          if (*it == "color") return compiler::LightFieldContent::Color;
-          return compiler::LightFieldContent::Unknown;
+          std::optional<modes::Content> content = modes::parse<modes::Content>(it->get<std::string>());
+          if (!content) return compiler::LightFieldContent::Unknown;
+          return *content == modes::Content::ray_table ? compiler::LightFieldContent::RayTable
+                                                       : compiler::LightFieldContent::Color;
         });
     }
     for (size_t id = 0; id < sources.size(); ++id) lines.emplace_back(sources.file(id).text());
@@ -149,8 +151,12 @@ json diagnostics_json(const Unit& unit, const std::vector<lightshop::Diagnostic>
 
 // The layout of a light field as JSON: {sampling, wrap, identity, volume, sphere, decode}.
 json layout_object(const compiler::LightFieldLayout& l) {
-  return {{"sampling", l.sampling}, {"wrap", l.wrap},     {"identity", l.identity},
-          {"volume", l.volume},     {"sphere", l.sphere}, {"decode", l.decode}};
+  return {{"sampling", modes::value(l.sampling)},
+          {"wrap", modes::value(l.wrap)},
+          {"identity", l.identity},
+          {"volume", l.volume},
+          {"sphere", l.sphere},
+          {"decode", modes::value(l.decode)}};
 }
 
 // `{"ID": layout, ...}`: how the page stores each light field (renderer.ts, Renderer.layouts()),
@@ -175,12 +181,16 @@ std::map<int, compiler::LightFieldLayout> parse_layouts(const char* layouts_json
       return it != value.end() && it->is_boolean() ? it->get<bool>() : otherwise;
     };
     compiler::LightFieldLayout& l = layouts[std::stoi(key)];
-    l.sampling = number("sampling", 1) == 0 ? 0 : 1;
-    l.wrap = std::clamp(number("wrap", 0), 0, 2);
+    // A number outside the table is the mode's default.
+    auto mode = [&]<class E>(const char* name, E otherwise) {
+      return modes::from_value<E>(number(name, modes::value(otherwise))).value_or(otherwise);
+    };
+    l.sampling = mode("sampling", modes::Traits<modes::Sampling>::default_value);
+    l.wrap = mode("wrap", modes::Traits<modes::Wrap>::default_value);
     l.identity = flag("identity", true);
     l.volume = flag("volume", false);
     l.sphere = flag("sphere", false);
-    l.decode = std::clamp(number("decode", 0), 0, 2);
+    l.decode = mode("decode", modes::Decode::none);
   }
   return layouts;
 }
@@ -316,8 +326,8 @@ const char* ls_scene(const char* scene_toml, double aspect) {
                            {"id", l.id},
                            {"path", l.path_text},
                            {"format", scene::to_string(l.format)},
-                           {"sampling", l.sampling == scene::Sampling::Nearest ? 0 : 1},
-                           {"wrap", static_cast<int>(l.wrap)},
+                           {"sampling", modes::value(l.sampling)},
+                           {"wrap", modes::value(l.wrap)},
                            {"transform", l.transform},
                            {"identity", l.transform == scene::identity()},
                            {"pathRange", unit.range(l.path_span)}});

@@ -9,6 +9,7 @@
 #include "lightshop/lightfield/manifest.h"
 
 namespace lf = lightshop::lightfield;
+namespace modes = lightshop::modes;
 using lightshop::web::give;
 using nlohmann::json;
 
@@ -25,7 +26,7 @@ const char* ls_parse_manifest(const char* text, const char* name, int require_im
     const lf::TwoPlane& tp = g.two_plane;
     const lf::SpherePlane& sp = g.sphere;
     j["ok"] = true;
-    j["content"] = m.content == lf::Content::ray_table ? "raytable" : "color";
+    j["content"] = modes::name(m.content);
     j["images"] = m.images;
     j["premultiplied"] = m.premultiplied ? json(*m.premultiplied) : json(nullptr);
     j["geometry"] = {

@@ -17,11 +17,12 @@
 #include <vector>
 
 #include "lightshop/lightfield/types.h"
+#include "lightshop/modes/modes.h"
 
 namespace lightshop::lightfield {
 
 enum class Parameterization { two_plane, sphere_plane };
-enum class Content { color, ray_table };
+using Content = modes::Content;  // modes/modes.def: "color" or "ray-table"
 
 // How texels are stored. Colour is always premultiplied in linear light:
 // rgba8/bc1/bc3 hold sRGB-encoded values of the linear premultiplied colour (what an

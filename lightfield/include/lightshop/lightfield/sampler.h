@@ -4,11 +4,13 @@
 
 #include "lightshop/lightfield/lightfield.h"
 #include "lightshop/lightfield/types.h"
+#include "lightshop/modes/modes.h"
 
 namespace lightshop::lightfield {
 
-enum class Sampling { nearest, quadralinear };
-enum class Wrap { border, clamp, repeat };
+// The scene's own modes (modes/modes.def): one type from the scene file to the sampler.
+using Sampling = modes::Sampling;
+using Wrap = modes::Wrap;
 
 // The colour a ray sees, linear premultiplied. The ray is in the light field's local frame
 // (apply the inverse scene transform first); its direction need not be unit length.

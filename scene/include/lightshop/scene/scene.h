@@ -17,6 +17,7 @@
 #include "lightshop/compiler/scene_symbols.h"
 #include "lightshop/diagnostics/diagnostics.h"
 #include "lightshop/diagnostics/source.h"
+#include "lightshop/modes/modes.h"
 
 namespace lightshop::scene {
 
@@ -134,12 +135,12 @@ struct Track {
 // horizontal extent follows the aspect; the image-plane form ignores it).
 CameraFrame camera_frame(const Camera& camera, double aspect);
 
-enum class Sampling { Quadralinear, Nearest };
-enum class Wrap { Border, Clamp, Repeat };
+// A light field's sampling and wrap: the one table's enums (modes/modes.def), spelt as it spells
+// them (modes::name, modes::parse).
+using Sampling = modes::Sampling;
+using Wrap = modes::Wrap;
 enum class ImportFormat { None, Stanford, Hci, Quilt, Grid };
 
-std::string_view to_string(Sampling sampling);
-std::string_view to_string(Wrap wrap);
 std::string_view to_string(ImportFormat format);
 
 struct LightFieldRef {
@@ -148,8 +149,8 @@ struct LightFieldRef {
   std::string path_text;       // as written in the file
   std::filesystem::path path;  // resolved against the scene file's folder
   ImportFormat format = ImportFormat::None;
-  Sampling sampling = Sampling::Quadralinear;
-  Wrap wrap = Wrap::Border;
+  Sampling sampling = modes::Traits<Sampling>::default_value;
+  Wrap wrap = modes::Traits<Wrap>::default_value;
   Mat4 transform = identity();  // local-to-world
   // The parts `translate`, `rotate` and `scale` gave (transform == t · r · s), which tracks of
   // them animate; nullopt when `transform` was written as a matrix.

@@ -3,12 +3,15 @@
 // Format (docs/glsl-interface.md): a header of `//! key: value` lines, then GLSL text.
 //   //! requires: a b c     snippets emitted before this one
 //   //! per: lightfield     instantiated once per light-field id (`@ID@` replaced)
-// Anywhere, `@NUM_CAMERAS@` is replaced by the camera count; a line `@LAYOUT@` becomes the
-// light field's layout as `#define LS_LF_@ID@_*` lines (nothing without one).
+// Anywhere, `@NUM_CAMERAS@` is replaced by the camera count, and `@SAMPLING_NEAREST@`-style
+// names by the integers of the mode table (modes/modes.def: `@<TYPE>_<NAME>@`, upper case); a line `@LAYOUT@`
+// becomes the light field's layout as `#define LS_LF_@ID@_*` lines (nothing without one).
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "lightshop/modes/modes.h"
 
 namespace lightshop::stdlib {
 
@@ -16,7 +19,7 @@ struct Snippet {
   std::string name;                    // file name without ".glsl"
   std::vector<std::string> requires_;  // names of snippets this one needs
   bool per_lightfield = false;         // instantiated per light-field id
-  std::string_view body;               // the text after the header
+  std::string body;                    // the text after the header, the mode constants replaced
 };
 
 // All snippets, sorted by name. Parsed once from the embedded files.
@@ -31,12 +34,12 @@ const Snippet* find_snippet(std::string_view name);
 // sampling, wrap and kind from the light field's uniforms and expects the 2D-array layout and
 // texels that need no decoding.
 struct LightFieldLayout {
-  int sampling = 1;      // 0 nearest, 1 quadralinear
-  int wrap = 0;          // 0 border, 1 clamp, 2 repeat
+  modes::Sampling sampling = modes::Traits<modes::Sampling>::default_value;
+  modes::Wrap wrap = modes::Traits<modes::Wrap>::default_value;
   bool identity = true;  // the scene transform is the identity
-  bool volume = false;   // the volume layout (a 3D texture), else a 2D array of views
+  bool volume = false;   // the volume layout (a 3D texture, modes::Layout::volume), else a 2D array of views
   bool sphere = false;   // a sphere-plane light field
-  int decode = 0;        // 8-bit texels decoded per fetch: 0 none, 1 sRGB, 2 square root
+  modes::Decode decode = modes::Decode::none;  // how 8-bit texels are decoded per fetch
   bool operator==(const LightFieldLayout&) const = default;
 };
 
