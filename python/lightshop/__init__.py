@@ -45,7 +45,9 @@ def _mode_enum(type_name: str) -> Any:
     """One kind of light-field mode as a ``str`` enum, from the C++ table (modes/modes.def): each
     member's value is the text scene files spell it with, so a member stands wherever that text does."""
     members = [(name, text) for (kind, name, _, text) in _lightshop.modes() if kind == type_name]
-    return enum.Enum(type_name, members, type=str, module=__name__)
+    cls = enum.Enum(type_name, members, type=str, module=__name__)
+    cls.__doc__ = f"A light field's {type_name.lower()}: " + ", ".join(f'``"{text}"``' for _, text in members) + "."
+    return cls
 
 
 # ``Sampling.nearest == "nearest"``; LightFieldRef attributes and ``Renderer.set_lightfield`` take either.
