@@ -161,18 +161,13 @@ TEST(Render, MatchesTheCpuSamplerForEveryWrapAndSamplingMode) {
         SCOPED_TRACE(layout == rt::TextureLayout::Array ? "2D array layout" : "volume layout");
         scene::Scene s = one_lightfield_scene(c, sampling, wrap);
         rt::Image image = render(s, l, lens_loop(3), 48, 40, rt::Backend::Egl, layout);
-        std::vector<float> expected = reference(
-            s, l, 48, 40, 3,
-            sampling == scene::Sampling::nearest ? lf::Sampling::nearest : lf::Sampling::quadralinear,
-            wrap == scene::Wrap::border  ? lf::Wrap::border
-            : wrap == scene::Wrap::clamp ? lf::Wrap::clamp
-                                         : lf::Wrap::repeat);
+        std::vector<float> expected = reference(s, l, 48, 40, 3, sampling, wrap);
         Difference d = compare(image, expected);
         // Float rounding at cell boundaries can pick a different nearest texel or view for a few
         // rays; interpolation differs by the texture unit's weight precision.
-        EXPECT_GT(d.psnr, 40) << to_string(sampling) << " " << to_string(wrap) << " max " << d.max << " mean "
-                              << d.mean;
-        EXPECT_LT(d.mean, 2e-3) << to_string(sampling) << " " << to_string(wrap);
+        EXPECT_GT(d.psnr, 40) << modes::name(sampling) << " " << modes::name(wrap) << " max " << d.max
+                              << " mean " << d.mean;
+        EXPECT_LT(d.mean, 2e-3) << modes::name(sampling) << " " << modes::name(wrap);
       }
 }
 
@@ -563,12 +558,9 @@ TEST(Render, SpherePlaneMatchesTheCpuSampler) {
       c.fov_degrees = 35;
       scene::Scene s = one_lightfield_scene(c, sampling, scene::Wrap::border);
       rt::Image image = render(s, *l, kPinhole, 40, 40);
-      std::vector<float> expected =
-          reference(s, *l, 40, 40, 1,
-                    sampling == scene::Sampling::nearest ? lf::Sampling::nearest : lf::Sampling::quadralinear,
-                    lf::Wrap::border);
+      std::vector<float> expected = reference(s, *l, 40, 40, 1, sampling, lf::Wrap::border);
       Difference d = compare(image, expected);
-      EXPECT_GT(d.psnr, 38) << (l == &full ? "full circle " : "partial ") << to_string(sampling) << " max "
+      EXPECT_GT(d.psnr, 38) << (l == &full ? "full circle " : "partial ") << modes::name(sampling) << " max "
                             << d.max;
       double coverage = 0;
       for (size_t i = 3; i < expected.size(); i += 4) coverage += expected[i];
@@ -765,8 +757,8 @@ TEST(Render, TheDriverCompilesExactlyTheTextTheCompilerValidated) {
   const std::map<int, compiler::LightFieldLayout> layouts = r.interface().lightfield_layouts;
   ASSERT_EQ(layouts.count(0), 1u);
   EXPECT_TRUE(layouts.at(0).volume);
-  EXPECT_EQ(layouts.at(0).sampling, 0);
-  EXPECT_EQ(layouts.at(0).wrap, static_cast<int>(scene::Wrap::clamp));
+  EXPECT_EQ(layouts.at(0).sampling, scene::Sampling::nearest);
+  EXPECT_EQ(layouts.at(0).wrap, scene::Wrap::clamp);
   EXPECT_NE(r.glsl().find("#define LS_LF_0_VOLUME\n"), std::string::npos);
   // ...and the driver got the compiler's own, validated, text for those layouts, nothing added.
   SourceManager sources;
@@ -778,7 +770,7 @@ TEST(Render, TheDriverCompilesExactlyTheTextTheCompilerValidated) {
   // A scene update that changes the layout writes the program again for the new one.
   s.lightfields[0].sampling = scene::Sampling::quadralinear;
   ASSERT_TRUE(r.update_scene(s, d)) << render_human(d.all(), r.sources());
-  EXPECT_EQ(r.interface().lightfield_layouts.at(0).sampling, 1);
+  EXPECT_EQ(r.interface().lightfield_layouts.at(0).sampling, scene::Sampling::quadralinear);
   EXPECT_NE(r.glsl().find("#define LS_LF_0_SAMPLING 1\n"), std::string::npos);
   // GLSL given as it is that was not written for the volume layout is refused, not sampled wrong.
   EXPECT_THROW(r.set_program_glsl(assemble(kPinhole, {0}, 1), interface_for({0}, 1), d), rt::Error);
