@@ -15,6 +15,7 @@ Everything here is a thin layer over the C++ libraries that ``lsc``, ``lsrender`
 """
 from __future__ import annotations
 
+import enum
 import os
 from dataclasses import dataclass, field
 from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
@@ -30,12 +31,29 @@ __all__ = [
     "write_video", "DEFAULT_VIDEO_QUALITY",
     "LightShopError", "DiagnosticsError", "CompileError", "SceneError", "LightFieldError", "RenderError",
     "SettingError", "UnknownNameError",
-    "Diagnostic", "Note", "__version__", "DEFAULT_FRAME_COUNT", "MAX_FRAME_COUNT", "gpus",
+    "Diagnostic", "Note", "__version__", "DEFAULT_FRAME_COUNT", "MAX_FRAME_COUNT", "QUILT_VIEWCONE_DEGREES", "gpus",
+    "Sampling", "Wrap", "Content",
 ]
 
 __version__: str = _lightshop.version()
 # Progressive refinement's frame counts (docs/language.md), the runtime's own.
 DEFAULT_FRAME_COUNT: int = _lightshop.DEFAULT_FRAME_COUNT
+QUILT_VIEWCONE_DEGREES: float = _lightshop.QUILT_VIEWCONE_DEGREES
+
+
+def _mode_enum(type_name: str) -> Any:
+    """One kind of light-field mode as a ``str`` enum, from the C++ table (modes/modes.def): each
+    member's value is the text scene files spell it with, so a member stands wherever that text does."""
+    members = [(name, text) for (kind, name, _, text) in _lightshop.modes() if kind == type_name]
+    cls = enum.Enum(type_name, members, type=str, module=__name__)
+    cls.__doc__ = f"A light field's {type_name.lower()}: " + ", ".join(f'``"{text}"``' for _, text in members) + "."
+    return cls
+
+
+# ``Sampling.nearest == "nearest"``; LightFieldRef attributes and ``Renderer.set_lightfield`` take either.
+Sampling = _mode_enum("Sampling")
+Wrap = _mode_enum("Wrap")
+Content = _mode_enum("Content")
 MAX_FRAME_COUNT: int = _lightshop.MAX_FRAME_COUNT
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -172,13 +190,13 @@ class LightField:
 
     @staticmethod
     def import_source(format: str, source: PathLike, *, grid: Optional[Tuple[int, int]] = None, pattern: str = "",
-                      parameters: Optional[PathLike] = None, viewcone: float = 40.0,
+                      parameters: Optional[PathLike] = None, viewcone: Optional[float] = None,
                       depth: Optional[PathLike] = None, views: Optional[Tuple[int, int]] = None,
                       baseline: Optional[float] = None, fov: Optional[float] = None, focus: Optional[float] = None,
                       near: Optional[float] = None, far: Optional[float] = None,
                       depth_curve: Optional[str] = None) -> "LightField":
         """Imports what other tools write (``lsfield import``): ``"stanford"``, ``"hci"``, ``"quilt"``
-        (``grid=(cols, rows)``, ``viewcone`` degrees), ``"grid"`` (``grid``, ``pattern``) or
+        (``grid=(cols, rows)``, ``viewcone`` degrees, default ``QUILT_VIEWCONE_DEGREES``, lsfield's 35), ``"grid"`` (``grid``, ``pattern``) or
         ``"rgbd"``: a photo with its depth map (docs/depth.md, "RGB-D in"), side by side or with
         ``depth=`` its own image, and lsfield's options by the same names: ``views=(cols, rows)``,
         ``baseline``, ``fov``, ``focus``, ``near``, ``far``, ``depth_curve`` ("inverse" or
@@ -188,7 +206,8 @@ class LightField:
                                   ("baseline", baseline), ("fov", fov), ("focus", focus), ("near", near),
                                   ("far", far), ("depth_curve", depth_curve)) if v is not None}
         return LightField(_lightshop.LightField.import_source(format, os.fspath(source), grid, pattern,
-                                                              os.fspath(parameters) if parameters else "", viewcone,
+                                                              os.fspath(parameters) if parameters else "",
+                                                              QUILT_VIEWCONE_DEGREES if viewcone is None else viewcone,
                                                               rgbd))
 
     @staticmethod
@@ -227,7 +246,7 @@ class LightField:
 
     @property
     def content(self) -> str:
-        """"color" or "ray_table"."""
+        """A ``Content`` value's text: "color" or "ray-table"."""
         return self._native.content
 
     @property
@@ -358,7 +377,7 @@ class Scene:
 
     def set_lightfield(self, lightfield: Union[int, str], attribute: str, values: Union[Values, str]) -> None:
         """``LiAttributeLF``: sets one attribute of a light field (``sampling`` and ``wrap`` also
-        take their scene-file words, e.g. ``"nearest"``, ``"clamp"``)."""
+        take their scene-file words, e.g. ``"nearest"``, ``"clamp"``, or ``Sampling``/``Wrap`` members)."""
         self._native.set_lightfield(lightfield, attribute, values)
 
     def set_uniform(self, name: str, value: Values) -> None:
