@@ -6,6 +6,14 @@ if(TARGET lightshop_runtime)
   target_link_libraries(refocus_bench PRIVATE lightshop_runtime lightshop_warnings)
 endif()
 
+# Other program shapes (integer loops, LiOver, a matrix warp, a ray table) against hand-written GLSL
+# on the same data and texels (bench/shapes_bench.cpp, the programs in bench/shapes/).
+if(TARGET lightshop_runtime)
+  add_executable(shapes_bench shapes_bench.cpp)
+  target_compile_definitions(shapes_bench PRIVATE LIGHTSHOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(shapes_bench PRIVATE lightshop_runtime lightshop_warnings)
+endif()
+
 # Start-up: the HCI scene's first image, whole processes and where the time goes (bench/startup_bench.cpp).
 if(TARGET lightshop_runtime AND TARGET lsrender AND TARGET lsfield)
   add_executable(startup_bench startup_bench.cpp)
