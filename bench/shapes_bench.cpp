@@ -9,7 +9,8 @@
 //   ray-table    every lens ray looked up in the glass ball's ray table (LiWarpRayLookup)
 //
 //   shapes_bench DATA [--shapes a,b] [--samples 1,4,8,16] [--size WxH] [--pairs N] [--frames N]
-//                [--check-samples S] [--min-psnr DB] [--dump DIR] [--check-only]
+//                [--check-samples S] [--min-psnr DB] [--dump DIR] [--variant FILE]
+//                [--check-only]
 //
 // DATA holds the examples' data (refocus/data/cards.lsf, toy/data/{statue,flower,glass_ball}.lsf:
 // `ctest -R prepare_examples` makes build/tests/runtime/examples; examples/make-data.sh makes
@@ -19,8 +20,10 @@
 // First, in this process, each pair renders at one lens sample and at S (default 16) and the
 // PSNR of LightShop's image against the hand-written one is printed; under --min-psnr (default
 // 50 dB) the shape is reported as not the same image and the bench exits 1 after the rest (the
-// smoke test runs only this: --check-only). Then, per shape, N (default 5) pairs of processes,
-// one program each, the pair's order alternating, each drawing every lens count (a warm-up frame,
+// smoke test runs only this: --check-only). `--dump DIR` writes the GLSL LightShop compiled for
+// each shape as DIR/NAME.glsl; `--variant FILE` draws FILE (such a dump, edited) in its place, with
+// the compiled program's interface, for experiments on one shape. Then, per shape, N (default 5) pairs of
+// processes, one program each, the pair's order alternating, each drawing every lens count (a warm-up frame,
 // then F frames, median): per lens count the median wall and CPU ms a frame of each program and
 // the median of the pairs' ratios LightShop / hand-written, with the load average read before
 // and after the shape. llvmpipe's threads are left at their default; CPU time is the process's
@@ -155,7 +158,7 @@ compiler::ProgramInterface hand_interface(const std::string& shape, const sc::Sc
 
 // Makes the renderers `which` names ("lightshop", "hand" or both) for `shape`.
 Pair make_pair(rt::Context& context, const std::string& shape, const fs::path& data, int width, int height,
-               const std::string& which) {
+               const std::string& which, const std::string& variant = "") {
   Pair pair;
   lightshop::SourceManager scene_sources;
   const sc::Scene scene = load_shape_scene(shape, data, scene_sources);
@@ -169,6 +172,15 @@ Pair make_pair(rt::Context& context, const std::string& shape, const fs::path& d
     const fs::path program = shapes_dir() / (shape + ".lsl");
     if (!pair.lightshop->set_program_source(program.string(), read_text(program), diagnostics))
       throw std::runtime_error(lightshop::render_human(diagnostics.all(), pair.lightshop->sources()));
+    // An edited copy of the GLSL the compiler wrote (--dump), drawn in its place (--variant).
+    // LIGHTSHOP_BENCH_NO_STATUS=1 then leaves the loop status unattached and unread (for a
+    // variant that does not write it), as in refocus_bench.
+    if (!variant.empty()) {
+      compiler::ProgramInterface li = pair.lightshop->interface();
+      if (std::getenv("LIGHTSHOP_BENCH_NO_STATUS")) li.loops.clear();
+      if (!pair.lightshop->set_program_glsl(read_text(variant), li, diagnostics))
+        throw std::runtime_error(lightshop::render_human(diagnostics.all(), pair.lightshop->sources()));
+    }
   }
   if (which != "lightshop") {
     pair.hand = std::make_unique<rt::Renderer>(context);
@@ -210,14 +222,14 @@ struct Options {
   std::vector<int> sides{1, 4, 8, 16};
   int width = 512, height = 512, pairs = 5, frames = 3, check_side = 4;
   double min_psnr = 50;
-  std::string dump;
+  std::string dump, variant;
   bool check_only = false;
 };
 
 // The child: one program of one shape, every lens count; one line per count, "side wall cpu".
 int child(const Options& o, const std::string& shape, const std::string& which) {
   auto context = rt::create_context(rt::Backend::Egl);
-  Pair pair = make_pair(*context, shape, o.data, o.width, o.height, which);
+  Pair pair = make_pair(*context, shape, o.data, o.width, o.height, which, o.variant);
   rt::Renderer& r = which == "hand" ? *pair.hand : *pair.lightshop;
   for (int side : o.sides) {
     set_side(r, side);
@@ -278,7 +290,7 @@ std::map<int, std::pair<double, double>> spawn_child(const std::string& self, co
 
 // The in-process check that a pair draws the same image; returns the lower of the two PSNRs.
 double check(rt::Context& context, const Options& o, const std::string& shape) {
-  Pair pair = make_pair(context, shape, o.data, o.width, o.height, "both");
+  Pair pair = make_pair(context, shape, o.data, o.width, o.height, "both", o.variant);
   if (!o.dump.empty()) {
     std::ofstream(fs::path(o.dump) / (shape + ".glsl")) << pair.lightshop->glsl();
   }
@@ -287,9 +299,14 @@ double check(rt::Context& context, const Options& o, const std::string& shape) {
   for (int side : {1, o.check_side}) {
     set_side(*pair.lightshop, side);
     set_side(*pair.hand, side);
-    const double p = psnr(pair.lightshop->render(o.width, o.height), pair.hand->render(o.width, o.height));
-    std::printf("  %3d lens samples: %6.1f dB", side * side, p);
-    worst = std::min(worst, p);
+    const rt::Image ls = pair.lightshop->render(o.width, o.height);
+    const double p = psnr(ls, pair.hand->render(o.width, o.height));
+    // Two empty images would agree too: the mean colour shows that there is something to compare.
+    double mean = 0;
+    for (size_t i = 0; i < ls.rgba.size(); ++i) mean += i % 4 == 3 ? 0 : ls.rgba[i];
+    mean /= 0.75 * static_cast<double>(ls.rgba.size());
+    std::printf("  %3d lens samples: %6.1f dB (mean %.3f)", side * side, p, mean);
+    worst = std::min(worst, mean > 0.01 ? p : 0.0);
   }
   std::printf("%s\n", worst < o.min_psnr ? "  NOT THE SAME IMAGE" : "");
   std::fflush(stdout);
@@ -341,6 +358,8 @@ int main(int argc, char** argv) {
         o.min_psnr = std::atof(v.c_str());
       } else if (a == "--dump") {
         o.dump = v;
+      } else if (a == "--variant") {
+        o.variant = v;
       } else {
         std::cerr << "shapes_bench: unknown option " << a << "\n";
         return 2;
