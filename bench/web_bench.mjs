@@ -1,8 +1,10 @@
 // The playground's figures (docs/performance.md, "In the browser"), in headless Chromium with
 // WebGL2 on SwiftShader: compiling Figure 2 in the page against the same function native, the
 // WebAssembly module's size, page open to the toy example's first image, and the frame time of
-// every example. Prints figures; asserts nothing.
-// usage: node bench/web_bench.mjs [SITE] [NATIVE_BENCH]   (defaults: build/web, build/bench/web_compile_bench)
+// every example beside `lsrender --bench` on desktop llvmpipe (the same program, scene, light fields
+// and size). Prints figures; asserts nothing.
+// usage: node bench/web_bench.mjs [SITE] [NATIVE_BENCH] [LSRENDER]
+//        (defaults: build/web, build/bench/web_compile_bench, build/lsrender-cli/lsrender)
 import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
@@ -13,6 +15,7 @@ const here = path.dirname(fileURLToPath(import.meta.url));
 const { openPage, withBrowser } = await import(path.join(here, '../web/tests/harness.mjs'));
 const site = process.argv[2] || 'build/web';
 const nativeBench = process.argv[3] || 'build/bench/web_compile_bench';
+const lsrender = process.argv[4] || 'build/lsrender-cli/lsrender';
 const runs = 200;
 
 const wasm = fs.readFileSync(path.join(site, 'lightshop.wasm'));
@@ -32,6 +35,9 @@ if (fs.existsSync(nativeBench)) {
 } else {
   console.log(`(no ${nativeBench}: build it with scripts/build.sh for the native figure)`);
 }
+
+const examples = JSON.parse(fs.readFileSync(path.join(site, 'examples/index.json'), 'utf8'));
+if (!fs.existsSync(lsrender)) console.log(`(no ${lsrender}: the desktop llvmpipe frame times are left out)`);
 
 await withBrowser(site, async ({ url, context }) => {
   // Page open to first image: a fresh page each time, the median of three.
@@ -75,7 +81,18 @@ await withBrowser(site, async ({ url, context }) => {
       ms.sort((a, b) => a - b);
       return { median: ms[3], size: `${page.width}x${page.height}` };
     }, id);
-    console.log(`frame_ms example=${id} size=${frame.size} median=${frame.median.toFixed(1)}`);
+    // The same example on desktop llvmpipe: lsrender's own frame timing (one warm-up, 7 frames),
+    // in the example's folder of the site, so that program, scene and light fields are the page's.
+    let desktop = '';
+    const example = examples.find((e) => e.id === id);
+    if (example && fs.existsSync(lsrender)) {
+      const dir = path.join(site, 'examples', id);
+      const out = execFileSync(path.resolve(lsrender), [example.scene, example.program, '--size', frame.size, '--bench', '7'],
+                               { cwd: dir }).toString();
+      const median = Number(/frame_ms median=([0-9.]+)/.exec(out)[1]);
+      desktop = ` llvmpipe_median=${median.toFixed(1)} page/llvmpipe=${(frame.median / median).toFixed(2)}`;
+    }
+    console.log(`frame_ms example=${id} size=${frame.size} median=${frame.median.toFixed(1)}${desktop}`);
   }
   console.log(`load_average ${fs.readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' ')} (1, 5, 15 min)`);
   const caps = await p.evaluate(() => window.lightshop.renderer.capabilities());
