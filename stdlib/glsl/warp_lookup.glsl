@@ -3,15 +3,27 @@
 // Ray tables (docs/glsl-interface.md): layer 2k holds the warped ray's position and layer 2k+1
 // its direction, both multiplied by the existence flag w (stored in both .w) at upload, so that
 // filtering across the edge of the table's "no ray" region averages only rays that exist.
+// LS_RT_@ID@_SAMPLING, LS_RT_@ID@_WRAP and LS_RT_@ID@_IDENTITY, written from the layout in the
+// compile options (docs/glsl-interface.md, "Specialisation"), let the driver fold the modes and,
+// for an identity transform, both matrix products away. Without them the uniforms decide.
+@RT_LAYOUT@
 uniform LsLightField ls_raytable_@ID@;
 uniform sampler2DArray ls_rt_tex_@ID@;
 
 LtRay ls_warp_lookup_@ID@(LtRay ray) {
-  bool ok;
-  vec4 c = ls_lf_coords(ls_raytable_@ID@, ray, false, ok);
-  vec2 n = ls_raytable_@ID@.viewsF;
+#ifdef LS_RT_@ID@_SAMPLING
+  const int sampling = LS_RT_@ID@_SAMPLING;
+  const int wrap = LS_RT_@ID@_WRAP;
+  const bool identity = LS_RT_@ID@_IDENTITY;
+#else
+  int sampling = ls_raytable_@ID@.sampling;
   int wrap = ls_raytable_@ID@.wrap;
-  float q = ls_raytable_@ID@.sampling == 1 ? 1.0 : 0.0;
+  bool identity = false;
+#endif
+  bool ok;
+  vec4 c = ls_lf_coords(ls_raytable_@ID@, ray, identity, ok);
+  vec2 n = ls_raytable_@ID@.viewsF;
+  float q = sampling == 1 ? 1.0 : 0.0;
   vec2 base = c.xy + vec2(0.5 - 0.5 * q);
   vec2 i0 = floor(base);
   vec2 f = (base - i0) * q;
@@ -30,5 +42,6 @@ LtRay ls_warp_lookup_@ID@(LtRay ray) {
   if (!ok || dir.w < 0.5) return LtRay(vec3(0.0), vec3(0.0));
   vec3 p = pos.xyz / dir.w;
   vec3 d = normalize(dir.xyz);
+  if (identity) return LtRay(p, d);
   return LtRay((ls_raytable_@ID@.localToWorld * vec4(p, 1.0)).xyz, mat3(ls_raytable_@ID@.localToWorld) * d);
 }

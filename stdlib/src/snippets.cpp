@@ -69,12 +69,19 @@ const Snippet* find_snippet(std::string_view name) {
   return nullptr;
 }
 
-// The defines a `@LAYOUT@` line stands for (docs/glsl-interface.md, "Specialisation").
+// The defines a `@LAYOUT@` line stands for (docs/glsl-interface.md, "Specialisation"); a
+// `@RT_LAYOUT@` line, in the ray-table lookup, stands for the modes alone under LS_RT_ names, so
+// that one id may be both sampled and looked up.
+static std::string mode_defines(const LightFieldLayout& layout, const std::string& prefix) {
+  std::string d = "#define " + prefix + "@ID@_SAMPLING " + std::to_string(layout.sampling) + "\n";
+  d += "#define " + prefix + "@ID@_WRAP " + std::to_string(layout.wrap) + "\n";
+  d += "#define " + prefix + "@ID@_IDENTITY " + (layout.identity ? "true" : "false") + "\n";
+  return d;
+}
+
 static std::string layout_defines(const LightFieldLayout* layout) {
   if (!layout) return "";
-  std::string d = "#define LS_LF_@ID@_SAMPLING " + std::to_string(layout->sampling) + "\n";
-  d += "#define LS_LF_@ID@_WRAP " + std::to_string(layout->wrap) + "\n";
-  d += std::string("#define LS_LF_@ID@_IDENTITY ") + (layout->identity ? "true" : "false") + "\n";
+  std::string d = mode_defines(*layout, "LS_LF_");
   if (layout->volume) d += "#define LS_LF_@ID@_VOLUME\n";
   if (layout->sphere) d += "#define LS_LF_@ID@_SPHERE\n";
   if (layout->decode) d += "#define LS_LF_@ID@_DECODE " + std::to_string(layout->decode) + "\n";
@@ -84,6 +91,7 @@ static std::string layout_defines(const LightFieldLayout* layout) {
 std::string instantiate(const Snippet& snippet, const SnippetParameters& parameters) {
   std::string text(snippet.body);
   replace_all(text, "@LAYOUT@\n", layout_defines(parameters.layout));
+  replace_all(text, "@RT_LAYOUT@\n", parameters.layout ? mode_defines(*parameters.layout, "LS_RT_") : "");
   replace_all(text, "@ID@", std::to_string(parameters.lightfield_id));
   // Display rays (docs/glsl-interface.md, "Display rays"): without them the placeholders vanish
   // and the text is the camera snippet as it always was.

@@ -59,6 +59,37 @@ TEST(Writer, WritesEachLightFieldForItsLayoutAndValidatesThatText) {
   }
 }
 
+// A ray table's lookup is specialised as a sample is (docs/glsl-interface.md, "Specialisation"),
+// under LS_RT_ names: one id both looked up and sampled gets both blocks, and glslang takes them.
+TEST(Writer, WritesARayTableLookupForItsLayout) {
+  const char* program = R"(LtColor main(LtVec2 currentPixel) {
+  LtRay r = LiWarpRayLookup(0, LiGetRay(0, currentPixel, LtVec2(0.0)));
+  return LiSampleLF(0, r);
+})";
+  LightFieldLayout moved;
+  moved.sampling = 0;
+  moved.wrap = 1;
+  moved.identity = false;
+  for (Target target : {Target::Glsl330, Target::Glsl450, Target::GlslEs300, Target::SpirV}) {
+    SCOPED_TRACE(std::string(target_name(target)));
+    CompileOutput out = compile_text_with(program, with_layouts({{0, moved}}, target), {}, "table.lsl");
+    ASSERT_TRUE(out.result.ok) << out.human;
+    const std::string& glsl = out.result.glsl;
+    const size_t lookup = glsl.find("// library: warp_lookup for light field 0\n");
+    ASSERT_NE(lookup, std::string::npos) << glsl;
+    const size_t defines = glsl.find(
+        "#define LS_RT_0_SAMPLING 0\n#define LS_RT_0_WRAP 1\n#define LS_RT_0_IDENTITY false\n", lookup);
+    ASSERT_NE(defines, std::string::npos) << glsl;
+    EXPECT_LT(defines, glsl.find("LtRay ls_warp_lookup_0(", lookup));
+    EXPECT_NE(glsl.find("#define LS_LF_0_SAMPLING 0\n#define LS_LF_0_WRAP 1\n"), std::string::npos);
+    EXPECT_TRUE(glslang_accepts(glsl, target));
+    // Without layouts (lsc's output) the uniforms decide.
+    CompileOutput plain = compile_text_with(program, with_layouts({}, target), {}, "table.lsl");
+    ASSERT_TRUE(plain.result.ok) << plain.human;
+    EXPECT_EQ(plain.result.glsl.find("#define LS_RT_"), std::string::npos);
+  }
+}
+
 // Structs (docs/language.md, "Structs"): declared where the program declares them, under `lss_`
 // names that nothing else in GLSL has, fields that are GLSL words renamed, arrays of structs and
 // structs of arrays, equality; glslang takes the text on every target.
