@@ -421,6 +421,79 @@ vec4 user_main(vec2 pixel) {
   EXPECT_LT(worst_pos, 5e-3);
 }
 
+// The same lookup from a LightShop program, which the runtime specialises for the table's layout
+// (LS_RT_0_*: docs/glsl-interface.md, "Specialisation"), with the table where it was made and
+// moved by a translation: the CPU lookup of the ray in the table's frame, moved back.
+TEST(Render, SpecialisedRayTableLookupMatchesTheCpuLookup) {
+  lf::SphereWarpOptions o;
+  o.cols = 6;
+  o.rows = 6;
+  o.width = 48;
+  o.height = 48;
+  o.radius = 0.5;
+  o.center = {0.1, -0.05, -0.2};
+  const lf::LightField table = lf::warp_sphere(o);
+  scene::Camera c;
+  c.form = scene::Camera::Form::LookAt;
+  c.eye = {0.05, 0.0, 2.6};
+  c.target = {0.1, -0.05, -0.2};
+  c.fov_degrees = 30;
+  const std::string dir_program = R"(LtColor main(LtVec2 p) {
+  LtRay r = LiWarpRayLookup(0, LiGetRay(0, p, LtVec2(0, 0)));
+  if (r.dir != 0) return LtVec4(r.dir, 1);
+  return LtVec4(0, 0, 0, 0);
+})";
+  const std::string pos_program = R"(LtColor main(LtVec2 p) {
+  return LtVec4(LiWarpRayLookup(0, LiGetRay(0, p, LtVec2(0, 0))).pos, 1);
+})";
+  const int w = 40, h = 40;
+  for (const std::array<double, 3> t :
+       {std::array<double, 3>{0, 0, 0}, std::array<double, 3>{0.08, -0.05, 0.1}}) {
+    SCOPED_TRACE("translation " + std::to_string(t[0]) + "," + std::to_string(t[1]) + "," +
+                 std::to_string(t[2]));
+    scene::Mat4 m = scene::identity();
+    m[3] = t[0], m[7] = t[1], m[11] = t[2];
+    rt::Renderer r(context());
+    r.set_scene(one_lightfield_scene(c, scene::Sampling::Quadralinear, scene::Wrap::Border, m));
+    r.set_lightfield(0, table);
+    DiagnosticList d;
+    ASSERT_TRUE(r.set_program_source("dir.lsl", dir_program, d)) << render_human(d.all(), r.sources());
+    const bool identity = t == std::array<double, 3>{0, 0, 0};
+    EXPECT_NE(r.glsl().find(std::string("#define LS_RT_0_IDENTITY ") + (identity ? "true" : "false")),
+              std::string::npos);
+    rt::Image dirs = r.render(w, h);
+    ASSERT_TRUE(r.set_program_source("pos.lsl", pos_program, d)) << render_human(d.all(), r.sources());
+    rt::Image positions = r.render(w, h);
+    const scene::CameraFrame f = scene::camera_frame(c, 1.0);
+    int both = 0, disagree = 0;
+    double worst_dir = 0, worst_pos = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        lf::Ray ray = camera_ray(f, x + 0.5, (h - 1 - y) + 0.5, w, h);
+        ray.pos.x -= t[0], ray.pos.y -= t[1], ray.pos.z -= t[2];
+        const lf::RayLookup ref = lf::lookup_ray(table, ray);
+        const bool cpu = ref.valid >= 0.5f, gpu = dirs.pixel(x, y)[3] > 0.5f;
+        if (cpu != gpu) {
+          ++disagree;
+          continue;
+        }
+        if (!cpu) continue;
+        ++both;
+        const float* dv = dirs.pixel(x, y);
+        const float* pv = positions.pixel(x, y);
+        worst_dir = std::max({worst_dir, std::abs(dv[0] - ref.ray.dir.x), std::abs(dv[1] - ref.ray.dir.y),
+                              std::abs(dv[2] - ref.ray.dir.z)});
+        worst_pos =
+            std::max({worst_pos, std::abs(pv[0] - (ref.ray.pos.x + t[0])),
+                      std::abs(pv[1] - (ref.ray.pos.y + t[1])), std::abs(pv[2] - (ref.ray.pos.z + t[2]))});
+      }
+    EXPECT_GT(both, w * h / 5);
+    EXPECT_LE(disagree, w * h / 100);
+    EXPECT_LT(worst_dir, 5e-3);
+    EXPECT_LT(worst_pos, 5e-3);
+  }
+}
+
 // PFM (one channel): "Pf", width height, scale (negative: little-endian), rows bottom-up.
 std::vector<float> read_pfm(const std::filesystem::path& path, int& w, int& h) {
   std::ifstream in(path, std::ios::binary);
