@@ -77,15 +77,20 @@ if(TARGET refocus_bench AND TARGET lsfield)
                        ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 endif()
 
-# The shapes benchmark still builds and runs (tiny, one process pair, nothing timed is asserted);
-# it exits 1 unless each LightShop program draws the image of its hand-written counterpart
-# (PSNR >= 50 dB, not empty), and a threshold no pair can meet is reported as a mismatch.
+# The shapes benchmark: each LightShop program draws the image of its hand-written counterpart
+# (PSNR >= 50 dB, not empty; exit 1 otherwise), a threshold no pair can meet is reported as a
+# mismatch, and the timed path runs (tiny, one process pair; nothing timed is asserted).
 if(TARGET shapes_bench AND TARGET lsfield)
-  add_test(NAME runtime.shapes_bench_runs
-           COMMAND shapes_bench ${CMAKE_CURRENT_BINARY_DIR}/examples --size 32x32 --samples 1,2 --pairs 1 --frames 1)
+  add_test(NAME runtime.shapes_bench_images_agree
+           COMMAND shapes_bench ${CMAKE_CURRENT_BINARY_DIR}/examples --size 16x16 --check-only)
   add_test(NAME runtime.shapes_bench_reports_mismatch
-           COMMAND shapes_bench ${CMAKE_CURRENT_BINARY_DIR}/examples --size 16x16 --check-only --min-psnr 1000)
-  set_tests_properties(runtime.shapes_bench_runs runtime.shapes_bench_reports_mismatch PROPERTIES
+           COMMAND shapes_bench ${CMAKE_CURRENT_BINARY_DIR}/examples --shapes ray-table --size 16x16 --check-only
+                   --min-psnr 1000)
+  add_test(NAME runtime.shapes_bench_runs
+           COMMAND shapes_bench ${CMAKE_CURRENT_BINARY_DIR}/examples --shapes int-loop --size 16x16 --samples 1,2
+                   --pairs 1 --frames 1)
+  set_tests_properties(runtime.shapes_bench_images_agree runtime.shapes_bench_reports_mismatch
+                       runtime.shapes_bench_runs PROPERTIES
                        FIXTURES_REQUIRED runtime_examples ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
   set_tests_properties(runtime.shapes_bench_reports_mismatch PROPERTIES
                        PASS_REGULAR_EXPRESSION "ray-table .*NOT THE SAME IMAGE")
