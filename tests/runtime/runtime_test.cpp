@@ -449,7 +449,7 @@ TEST(Render, SpecialisedRayTableLookupMatchesTheCpuLookup) {
     scene::Mat4 m = scene::identity();
     m[3] = t[0], m[7] = t[1], m[11] = t[2];
     rt::Renderer r(context());
-    r.set_scene(one_lightfield_scene(c, scene::Sampling::Quadralinear, scene::Wrap::Border, m));
+    r.set_scene(one_lightfield_scene(c, scene::Sampling::quadralinear, scene::Wrap::border, m));
     r.set_lightfield(0, table);
     DiagnosticList d;
     ASSERT_TRUE(r.set_program_source("dir.lsl", dir_program, d)) << render_human(d.all(), r.sources());
