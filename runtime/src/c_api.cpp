@@ -27,6 +27,8 @@ struct State {
   scene::Scene scene;
   bool scene_dirty = true;
   std::string error;
+  // LiGetWarnings: the warnings of the last LiProgram or LiUniform, rendered.
+  std::string warnings;
   // LiDepthWrite: whether to, and each camera's last inverse_view_projection (column-major).
   bool depth_write = false;
   std::map<int, std::array<float, 16>> inverse_view_projections;
@@ -40,6 +42,19 @@ State& state() {
 int fail(std::string message) {
   state().error = std::move(message);
   return -1;
+}
+
+// The warnings among `diagnostics` (and `more`), in the compiler's format, as LiGetWarnings
+// returns them.
+void keep_warnings(const lightshop::DiagnosticList& diagnostics,
+                   const lightshop::DiagnosticList* more = nullptr) {
+  std::vector<lightshop::Diagnostic> warnings;
+  for (const lightshop::DiagnosticList* list : {&diagnostics, more})
+    if (list)
+      for (const lightshop::Diagnostic& d : list->all())
+        if (d.severity == lightshop::Severity::Warning) warnings.push_back(d);
+  state().warnings =
+      warnings.empty() ? std::string() : lightshop::render_human(warnings, state().renderer->sources());
 }
 
 bool ready() {
@@ -77,6 +92,7 @@ int LiInit(LiGetProcAddress get_proc_address) {
       s.renderer->set_loop_status_output(compiler::LoopStatusOutput::StorageBuffer);
     s.scene = scene::Scene{};
     s.scene_dirty = true;
+    s.warnings.clear();
     s.depth_write = false;
     s.inverse_view_projections.clear();
     return 0;
@@ -90,6 +106,7 @@ void LiShutdown(void) {
   s.renderer.reset();
   s.context.reset();
   s.scene = scene::Scene{};
+  s.warnings.clear();
   s.depth_write = false;
   s.inverse_view_projections.clear();
 }
@@ -155,9 +172,12 @@ int LiProgram(const char* source) {
     // since, like the first one.
     s.renderer->set_scene(s.scene);
     s.scene_dirty = false;
+    s.warnings.clear();
     lightshop::DiagnosticList diagnostics;
     if (!s.renderer->set_program_source("<program>", source ? source : "", diagnostics))
       return fail(lightshop::render_human(diagnostics.all(), s.renderer->sources()));
+    // The compiler's warnings (W0001 …) and the binding's, as lsrender prints them.
+    keep_warnings(diagnostics, &s.renderer->warnings());
     return 0;
   } catch (const std::exception& e) {
     return fail(e.what());
@@ -166,11 +186,14 @@ int LiProgram(const char* source) {
 
 int LiUniform(const char* name, const float* v, int count) {
   if (!ready()) return -1;
+  state().warnings.clear();
   if (!name || !v || count < 1 || count > 16) return fail("LiUniform needs a name and 1 to 16 values");
   // Checked as `lsrender --set` checks: an LtInt set to 1.5 is refused, not truncated.
   lightshop::DiagnosticList diagnostics;
   if (!state().renderer->set_uniform_values(name, std::vector<double>(v, v + count), diagnostics))
     return fail(lightshop::render_human(diagnostics.all(), state().renderer->sources()));
+  // A uniform the program never reads is set, with R0101's warning, as --set warns.
+  keep_warnings(diagnostics);
   return 0;
 }
 
@@ -239,6 +262,10 @@ int LiDepthWrite(int enable) {
 
 const char* LiGetError(void) {
   return state().error.c_str();
+}
+
+const char* LiGetWarnings(void) {
+  return state().warnings.c_str();
 }
 
 }  // extern "C"

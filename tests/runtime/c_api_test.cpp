@@ -567,5 +567,42 @@ TEST_F(CApi, LiUniformRefusesWhatLsrenderSetRefuses) {
   LiShutdown();
 }
 
+// LiGetWarnings is the C API's warnings channel: a value for a uniform the program declares but
+// never reads is set (LiUniform succeeds) with R0101's warning, as `lsrender --set` and Python's
+// Renderer.set_uniform warn; LiProgram's are the compiler's (W0001). A call without warnings
+// leaves it empty.
+TEST_F(CApi, LiGetWarningsSaysWhatWasAcceptedWithAWarning) {
+  rt::Context& host = context();
+  HostTarget target(host.gl());
+  ASSERT_EQ(LiInit([](const char* name) -> LiProc { return eglGetProcAddress(name); }), 0) << LiGetError();
+  EXPECT_STREQ(LiGetWarnings(), "");
+  ASSERT_EQ(LiCamera(), 0);
+  ASSERT_EQ(LiProgram("uniform LtFloat gain = 0.25;\n"
+                      "uniform LtFloat spare = 0.0;\n"
+                      "LtColor main(LtVec2 p) { LtFloat unused = 1.0; return LtVec4(gain, 0, 0, 1); }"),
+            0)
+      << LiGetError();
+  const std::string compiled = LiGetWarnings();
+  EXPECT_NE(compiled.find("warning[W0001]: variable `unused` is never used"), std::string::npos) << compiled;
+  const float half = 0.5f;
+  ASSERT_EQ(LiUniform("spare", &half, 1), 0) << LiGetError();
+  const std::string unread = LiGetWarnings();
+  EXPECT_NE(unread.find("warning[R0101]: the program declares uniform `spare` but never reads it, so this "
+                        "value changes nothing"),
+            std::string::npos)
+      << unread;
+  EXPECT_EQ(unread.find("W0001"), std::string::npos) << unread;  // the last call's only
+  ASSERT_EQ(LiUniform("gain", &half, 1), 0) << LiGetError();
+  EXPECT_STREQ(LiGetWarnings(), "");
+  // A refused value is an error, not a warning.
+  EXPECT_EQ(LiUniform("gains", &half, 1), -1);
+  EXPECT_STREQ(LiGetWarnings(), "");
+  target.clear();
+  ASSERT_EQ(LiDraw(0, 0, HostTarget::W, HostTarget::H, 0.0f), 0) << LiGetError();
+  EXPECT_FLOAT_EQ(target.read()[0], 0.5f);  // the value read is the one set; the unread one changed nothing
+  LiShutdown();
+  EXPECT_STREQ(LiGetWarnings(), "");
+}
+
 }  // namespace
 }  // namespace lightshop::test

@@ -28,7 +28,8 @@
  * sampling or wrap (or a transform that becomes or stops being the identity) links the program
  * again on the next draw.
  *
- * Every call returns 0 (or an id) on success and -1 on failure; LiGetError() says why. */
+ * Every call returns 0 (or an id) on success and -1 on failure; LiGetError() says why.
+ * LiGetWarnings() holds what LiProgram and LiUniform accepted with a warning. */
 #ifndef LIGHTSHOP_RUNTIME_LIGHTSHOP_H
 #define LIGHTSHOP_RUNTIME_LIGHTSHOP_H
 
@@ -82,6 +83,11 @@ int LiDraw(int x, int y, int width, int height, float depth);
 int LiDepthWrite(int enable);
 
 const char* LiGetError(void);
+/* The warnings of the last LiProgram or LiUniform call, in the compiler's format (one
+ * `warning[CODE]: ...` each, as lsrender prints them), or "" when it had none. A call that
+ * warns still succeeds: LiUniform of a uniform the program declares but never reads sets the
+ * value, with R0101 saying that it changes nothing; LiProgram's are the compiler's (W0001 …). */
+const char* LiGetWarnings(void);
 
 #ifdef __cplusplus
 }
