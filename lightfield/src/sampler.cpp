@@ -105,8 +105,11 @@ void visit_views(const LightField& lf, double cf, double rf, Sampling sampling, 
              [&](int c, int r, double wc, double wr) { f(c, r, wc * wr); });
 }
 
-void sample_two_plane(const LightField& lf, const Ray& ray, Sampling sampling, Wrap wrap, bool two,
-                      Acc& acc) {
+// Visits the 1 (nearest) or up to 4 (quadralinear) views of a two-plane light field around the
+// point where the ray meets the uv plane, each with its weight and the fractional texel where the
+// ray meets the st plane (the same for every view). A ray parallel to the planes visits none.
+template <typename F>
+void visit_two_plane(const LightField& lf, const Ray& ray, Sampling sampling, Wrap wrap, F&& f) {
   const TwoPlane& t = lf.geometry().two_plane;
   const Vec3& o = ray.pos;
   const Vec3& d = ray.dir;
@@ -119,7 +122,12 @@ void sample_two_plane(const LightField& lf, const Ray& ray, Sampling sampling, W
   double rf = R > 1 && t.uv_max.y > t.uv_min.y ? (t.uv_max.y - v) / (t.uv_max.y - t.uv_min.y) * (R - 1) : 0;
   double xf = (s - t.st_min.x) / (t.st_max.x - t.st_min.x) * lf.width() - 0.5;
   double yf = (t.st_max.y - tt) / (t.st_max.y - t.st_min.y) * lf.height() - 0.5;
-  visit_views(lf, cf, rf, sampling, wrap, false, [&](int c, int r, double w) {
+  visit_views(lf, cf, rf, sampling, wrap, false, [&](int c, int r, double w) { f(c, r, w, xf, yf); });
+}
+
+void sample_two_plane(const LightField& lf, const Ray& ray, Sampling sampling, Wrap wrap, bool two,
+                      Acc& acc) {
+  visit_two_plane(lf, ray, sampling, wrap, [&](int c, int r, double w, double xf, double yf) {
     fetch_image(lf, lf.layer_index(c, r), two, xf, yf, sampling, wrap, w, acc);
   });
 }
@@ -219,19 +227,10 @@ double sample_depth(const LightField& lf, const Ray& ray, Sampling sampling, Wra
   }
   const TwoPlane& t = lf.geometry().two_plane;
   if (d.z == 0) return kNone;
-  // The coordinates of sample_two_plane.
-  double tuv = (t.uv_z - o.z) / d.z, tst = (t.st_z - o.z) / d.z;
-  double u = o.x + tuv * d.x, v = o.y + tuv * d.y;
-  double s = o.x + tst * d.x, tt = o.y + tst * d.y;
-  const int C = lf.cols(), R = lf.rows();
-  double cf = C > 1 && t.uv_max.x > t.uv_min.x ? (u - t.uv_min.x) / (t.uv_max.x - t.uv_min.x) * (C - 1) : 0;
-  double rf = R > 1 && t.uv_max.y > t.uv_min.y ? (t.uv_max.y - v) / (t.uv_max.y - t.uv_min.y) * (R - 1) : 0;
-  double xf = (s - t.st_min.x) / (t.st_max.x - t.st_min.x) * lf.width() - 0.5;
-  double yf = (t.st_max.y - tt) / (t.st_max.y - t.st_min.y) * lf.height() - 0.5;
   double sum = 0, weight = 0;
-  visit_views(lf, cf, rf, sampling, wrap, false, [&](int c, int r, double w) {
+  visit_two_plane(lf, ray, sampling, wrap, [&](int c, int r, double w, double xf, double yf) {
     double vs = 0, vw = 0;
-    view_known(r * C + c, xf, yf, vs, vw);
+    view_known(r * lf.cols() + c, xf, yf, vs, vw);
     sum += w * vs;
     weight += w * vw;
   });

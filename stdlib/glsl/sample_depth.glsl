@@ -8,19 +8,11 @@
 uniform sampler2DArray ls_lf_depth_@ID@;
 
 float ls_sample_depth_@ID@(LtRay ray) {
-#ifdef LS_LF_@ID@_SAMPLING
-  const int sampling = LS_LF_@ID@_SAMPLING;
-  const int wrap = LS_LF_@ID@_WRAP;
-  const bool identity = LS_LF_@ID@_IDENTITY;
-#else
-  int sampling = ls_lightfield_@ID@.sampling;
-  int wrap = ls_lightfield_@ID@.wrap;
-  bool identity = false;
-#endif
+  LS_LF_@ID@_MODES;  // sample_lf's (and LS_LF_@ID@_BY_KIND)
 #if defined(LS_LF_@ID@_SPHERE)
   return ls_lf_sphere_depth(ls_lf_depth_@ID@, ls_lightfield_@ID@, ray, sampling, wrap);
 #else
-#if !defined(LS_LF_@ID@_SAMPLING) && !defined(LS_LF_@ID@_VOLUME)
+#ifdef LS_LF_@ID@_BY_KIND
   if (ls_lightfield_@ID@.kind == 1) return ls_lf_sphere_depth(ls_lf_depth_@ID@, ls_lightfield_@ID@, ray, sampling, wrap);
 #endif
   bool ok;

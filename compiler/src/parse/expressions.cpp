@@ -2,32 +2,20 @@
 // bounded (sized()), so a chain of 20 000 operators is one error, not a stack overflow.
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "parser_impl.h"
 
 namespace lightshop::compiler {
 namespace {
 
-// Precedences from operators.def: higher binds tighter. Assignment (1) and the conditional (2)
-// are handled separately.
-std::optional<Op> binary_op(const Token& t) {
+// The operator a punctuation token names in one role: `role` is one of operators.h's lookups
+// (binary_operator: precedences from operators.def, higher binds tighter; assignment_operator,
+// unary_operator, increment_operator). Assignment (1) and the conditional (2) are handled
+// separately from the binary operators.
+std::optional<Op> operator_of(const Token& t, std::optional<Op> (*role)(std::string_view)) {
   if (t.kind != TokenKind::Punct) return std::nullopt;
-  return binary_operator(t.text);
-}
-
-std::optional<Op> assignment_op(const Token& t) {
-  if (t.kind != TokenKind::Punct) return std::nullopt;
-  return assignment_operator(t.text);
-}
-
-std::optional<Op> prefix_op(const Token& t) {
-  if (t.kind != TokenKind::Punct) return std::nullopt;
-  return unary_operator(t.text);
-}
-
-std::optional<Op> increment_op(const Token& t) {
-  if (t.kind != TokenKind::Punct) return std::nullopt;
-  return increment_operator(t.text);
+  return role(t.text);
 }
 
 }  // namespace
@@ -73,7 +61,7 @@ Expr* Parser::parse_assignment() {
   DepthGuard guard(*this);
   if (guard.too_deep()) return too_deep_expression();
   Expr* lhs = parse_conditional();
-  if (std::optional<Op> compound = assignment_op(peek())) {
+  if (std::optional<Op> compound = operator_of(peek(), assignment_operator)) {
     const Token& op = advance();
     Expr* rhs = parse_assignment();
     Expr* e = module_->new_expr(ExprKind::Assign, Span{file_, lhs->span.begin, rhs->span.end});
@@ -103,7 +91,7 @@ Expr* Parser::parse_conditional() {
 Expr* Parser::parse_binary(int min_precedence) {
   Expr* lhs = parse_unary();
   while (true) {
-    const std::optional<Op> binary = binary_op(peek());
+    const std::optional<Op> binary = operator_of(peek(), binary_operator);
     const int prec = binary ? precedence(*binary) : -1;
     if (prec < min_precedence) return lhs;
     const Token& op = advance();
@@ -122,7 +110,7 @@ Expr* Parser::parse_unary() {
   DepthGuard guard(*this);
   if (guard.too_deep()) return too_deep_expression();
   const Token& t = peek();
-  if (std::optional<Op> prefix = prefix_op(t)) {
+  if (std::optional<Op> prefix = operator_of(t, unary_operator)) {
     advance();
     Expr* operand = parse_unary();
     Expr* e = module_->new_expr(ExprKind::Unary, Span{file_, t.span.begin, operand->span.end});
@@ -132,7 +120,7 @@ Expr* Parser::parse_unary() {
     e->operands = {operand};
     return sized(e);
   }
-  if (std::optional<Op> increment = increment_op(t)) {
+  if (std::optional<Op> increment = operator_of(t, increment_operator)) {
     advance();
     Expr* operand = parse_unary();
     Expr* e = module_->new_expr(ExprKind::PreIncrement, Span{file_, t.span.begin, operand->span.end});
@@ -189,7 +177,7 @@ Expr* Parser::parse_postfix(Expr* e) {
       Expr* i = module_->new_expr(ExprKind::Index, span_from(e->span));
       i->operands = {e, index};
       e = sized(i);
-    } else if (std::optional<Op> increment = increment_op(peek())) {
+    } else if (std::optional<Op> increment = operator_of(peek(), increment_operator)) {
       const Token& op = advance();
       Expr* p = module_->new_expr(ExprKind::PostIncrement, span_from(e->span));
       p->text = op.text;

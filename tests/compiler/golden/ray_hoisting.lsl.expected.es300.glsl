@@ -164,18 +164,31 @@ vec4 ls_lf_blend_volume(sampler3D tex, vec2 view, vec2 st, vec2 n, int sampling,
          ls_lf_texel(texture(tex, vec3(st, z.y)), decode) * (fr * valid.y);
 }
 
-// Sphere-plane sampling: the ray's line enters the camera sphere at a point whose longitude and
-// latitude give fractional camera indices; each of the 2×2 (or nearest) cameras is sampled where
-// the ray meets that camera's image plane (through the centre, facing the camera).
-vec4 ls_lf_sphere(sampler2DArray tex, LsLightField lf, LtRay ray, int sampling, int wrap, int decode) {
-  vec3 o = (lf.worldToLocal * vec4(ray.pos, 1.0)).xyz;
-  vec3 d = mat3(lf.worldToLocal) * ray.dir;
-  vec3 oc = o - lf.sphere.xyz;
-  float a = dot(d, d);
-  float b = dot(oc, d);
+// The cameras of a sphere-plane light field that a ray blends: the ray's line enters the camera
+// sphere at a point whose longitude and latitude give fractional camera indices, and the 2×2 (or,
+// nearest, the one) cameras around it are chosen with the wrap mode (columns always repeat where
+// the longitudes close the circle). lightfield::sample and sample_depth choose the same on the CPU.
+struct LsSphereCameras {
+  bool hit;       // false where the ray's line misses the sphere
+  vec3 o;         // the ray in the light field's frame
+  vec3 d;
+  vec4 idx;       // the cameras' columns and rows: c0, r0, c1, r1
+  vec4 weights;   // of column c0, c1, row r0, r1 (zero for one outside the data with the border wrap)
+};
+
+LsSphereCameras ls_sphere_cameras(LsLightField lf, LtRay ray, int sampling, int wrap) {
+  LsSphereCameras c;
+  c.o = (lf.worldToLocal * vec4(ray.pos, 1.0)).xyz;
+  c.d = mat3(lf.worldToLocal) * ray.dir;
+  c.idx = vec4(0.0);
+  c.weights = vec4(0.0);
+  vec3 oc = c.o - lf.sphere.xyz;
+  float a = dot(c.d, c.d);
+  float b = dot(oc, c.d);
   float disc = b * b - a * (dot(oc, oc) - lf.sphere.w * lf.sphere.w);
-  if (a == 0.0 || disc < 0.0) return vec4(0.0);
-  vec3 n = normalize(oc + ((-b - sqrt(disc)) / a) * d);
+  c.hit = !(a == 0.0 || disc < 0.0);
+  if (!c.hit) return c;
+  vec3 n = normalize(oc + ((-b - sqrt(disc)) / a) * c.d);
   float lat = asin(clamp(n.y, -1.0, 1.0));
   float lon = atan(n.x, n.z);
   // Within half a turn of the longitude range's middle, so ranges that cross ±180° work.
@@ -196,26 +209,56 @@ vec4 ls_lf_sphere(sampler2DArray tex, LsLightField lf, LtRay ray, int sampling, 
   bvec4 repeat = bvec4(wrap == 2 || lf.wrapsLongitude == 1, wrap == 2, wrap == 2 || lf.wrapsLongitude == 1, wrap == 2);
   bvec4 border = bvec4(wrap == 0 && lf.wrapsLongitude == 0, wrap == 0, wrap == 0 && lf.wrapsLongitude == 0, wrap == 0);
   vec4 valid = mix(vec4(1.0), step(vec4(0.0), idx) * step(idx, last), border);
-  idx = mix(clamp(idx, vec4(0.0), last), idx - nn * floor((idx + vec4(0.5)) / nn), repeat);
-  vec4 weights = vec4((1.0 - w.x) * valid.x, w.x * valid.z, (1.0 - w.y) * valid.y, w.y * valid.w);
+  c.idx = mix(clamp(idx, vec4(0.0), last), idx - nn * floor((idx + vec4(0.5)) / nn), repeat);
+  c.weights = vec4((1.0 - w.x) * valid.x, w.x * valid.z, (1.0 - w.y) * valid.y, w.y * valid.w);
+  return c;
+}
+
+// Camera k (0 … 3: columns c0, c1 by rows r0, r1) of those ls_sphere_cameras chose. Its frame:
+// n = (cos φ sin λ, sin φ, cos φ cos λ), forward -n, right the longitude tangent, up = right ×
+// forward; its image plane passes through the sphere's centre, facing the camera.
+struct LsSphereCamera {
+  float weight;  // 0 for one that does not count (the ray parallel to its image plane included)
+  float layer;   // in the texture
+  vec3 normal;   // n
+  float denom;   // dot(d, forward)
+  vec2 st;       // the texture coordinate where the ray meets its image plane
+};
+
+LsSphereCamera ls_sphere_camera(LsLightField lf, LsSphereCameras c, int k) {
+  float col = (k == 0 || k == 2) ? c.idx.x : c.idx.z;
+  float row = k < 2 ? c.idx.y : c.idx.w;
+  LsSphereCamera cam;
+  cam.weight = ((k == 0 || k == 2) ? c.weights.x : c.weights.y) * (k < 2 ? c.weights.z : c.weights.w);
+  cam.layer = row * lf.viewsF.x + col;
+  float lc = lf.angles.x + col * lf.angles.y;
+  float pc = lf.angles.z - row * lf.angles.w;
+  cam.normal = vec3(cos(pc) * sin(lc), sin(pc), cos(pc) * cos(lc));
+  vec3 forward = -cam.normal;
+  vec3 right = vec3(cos(lc), 0.0, -sin(lc));
+  vec3 up = cross(right, forward);
+  cam.denom = dot(c.d, forward);
+  cam.st = vec2(0.0);
+  if (cam.weight == 0.0 || cam.denom == 0.0) {
+    cam.weight = 0.0;
+    return cam;
+  }
+  vec3 x = c.o + (dot(lf.sphere.xyz - c.o, forward) / cam.denom) * c.d - lf.sphere.xyz;
+  cam.st = vec2(dot(x, right) / lf.extent.x + 0.5, 0.5 - dot(x, up) / lf.extent.y);
+  return cam;
+}
+
+// Sphere-plane sampling: each camera ls_sphere_cameras chooses is sampled where the ray meets
+// that camera's image plane.
+vec4 ls_lf_sphere(sampler2DArray tex, LsLightField lf, LtRay ray, int sampling, int wrap, int decode) {
+  LsSphereCameras c = ls_sphere_cameras(lf, ray, sampling, wrap);
+  if (!c.hit) return vec4(0.0);
   vec4 color = vec4(0.0);
   for (int k = 0; k < 4; ++k) {
-    float col = (k == 0 || k == 2) ? idx.x : idx.z;
-    float row = k < 2 ? idx.y : idx.w;
-    float weight = ((k == 0 || k == 2) ? weights.x : weights.y) * (k < 2 ? weights.z : weights.w);
-    // The camera's frame: n = (cos φ sin λ, sin φ, cos φ cos λ), forward -n, right the longitude
-    // tangent, up = right × forward.
-    float lc = lf.angles.x + col * lf.angles.y;
-    float pc = lf.angles.z - row * lf.angles.w;
-    vec3 forward = -vec3(cos(pc) * sin(lc), sin(pc), cos(pc) * cos(lc));
-    vec3 right = vec3(cos(lc), 0.0, -sin(lc));
-    vec3 up = cross(right, forward);
-    float denom = dot(d, forward);
-    if (weight == 0.0 || denom == 0.0) continue;
-    vec3 x = o + (dot(lf.sphere.xyz - o, forward) / denom) * d - lf.sphere.xyz;
-    vec2 st = vec2(dot(x, right) / lf.extent.x + 0.5, 0.5 - dot(x, up) / lf.extent.y);
+    LsSphereCamera cam = ls_sphere_camera(lf, c, k);
+    if (cam.weight == 0.0) continue;
     // explicit level: implicit derivatives are undefined in this non-uniform loop
-    color += weight * ls_lf_texel(textureLod(tex, vec3(st, row * n0 + col), 0.0), decode);
+    color += cam.weight * ls_lf_texel(textureLod(tex, vec3(cam.st, cam.layer), 0.0), decode);
   }
   return color;
 }
@@ -231,7 +274,19 @@ uniform sampler2DArray ls_lf_tex_0;
 
 // LS_LF_0_SAMPLING, LS_LF_0_WRAP and LS_LF_0_IDENTITY, written above from the layout in
 // the compile options (docs/glsl-interface.md, "Specialisation"), let the driver fold the mode
-// selection away. Without them the uniforms decide, with the same result.
+// selection away. Without them the uniforms decide, with the same result. LS_LF_0_MODES
+// declares `sampling`, `wrap` and `identity` so in each function of this light field (this one's
+// and sample_depth's). LS_LF_0_BY_KIND: no layout says whether the light field is sphere-plane
+// (the volume layout is two-plane only), so the uniform's kind does.
+#ifdef LS_LF_0_SAMPLING
+#define LS_LF_0_MODES const int sampling = LS_LF_0_SAMPLING; const int wrap = LS_LF_0_WRAP; const bool identity = LS_LF_0_IDENTITY
+#else
+#define LS_LF_0_MODES int sampling = ls_lightfield_0.sampling; int wrap = ls_lightfield_0.wrap; bool identity = false
+#endif
+#if !defined(LS_LF_0_SAMPLING) && !defined(LS_LF_0_VOLUME)
+#define LS_LF_0_BY_KIND
+#endif
+
 vec4 ls_sample_lf_0(LtRay ray) {
 // LS_LF_0_DECODE: the texels are encoded 8-bit values stored as plain GL_RGBA8, decoded per
 // fetch (1: sRGB, 2: square root; ls_lf_texel).
@@ -240,19 +295,11 @@ vec4 ls_sample_lf_0(LtRay ray) {
 #else
   const int decode = 0;
 #endif
-#ifdef LS_LF_0_SAMPLING
-  const int sampling = LS_LF_0_SAMPLING;
-  const int wrap = LS_LF_0_WRAP;
-  const bool identity = LS_LF_0_IDENTITY;
-#else
-  int sampling = ls_lightfield_0.sampling;
-  int wrap = ls_lightfield_0.wrap;
-  bool identity = false;
-#endif
+  LS_LF_0_MODES;
 #if defined(LS_LF_0_SPHERE)
   return ls_lf_sphere(ls_lf_tex_0, ls_lightfield_0, ray, sampling, wrap, decode);
 #else
-#if !defined(LS_LF_0_SAMPLING) && !defined(LS_LF_0_VOLUME)
+#ifdef LS_LF_0_BY_KIND
   if (ls_lightfield_0.kind == 1) return ls_lf_sphere(ls_lf_tex_0, ls_lightfield_0, ray, sampling, wrap, decode);
 #endif
   bool ok;
@@ -277,7 +324,19 @@ uniform sampler2DArray ls_lf_tex_1;
 
 // LS_LF_1_SAMPLING, LS_LF_1_WRAP and LS_LF_1_IDENTITY, written above from the layout in
 // the compile options (docs/glsl-interface.md, "Specialisation"), let the driver fold the mode
-// selection away. Without them the uniforms decide, with the same result.
+// selection away. Without them the uniforms decide, with the same result. LS_LF_1_MODES
+// declares `sampling`, `wrap` and `identity` so in each function of this light field (this one's
+// and sample_depth's). LS_LF_1_BY_KIND: no layout says whether the light field is sphere-plane
+// (the volume layout is two-plane only), so the uniform's kind does.
+#ifdef LS_LF_1_SAMPLING
+#define LS_LF_1_MODES const int sampling = LS_LF_1_SAMPLING; const int wrap = LS_LF_1_WRAP; const bool identity = LS_LF_1_IDENTITY
+#else
+#define LS_LF_1_MODES int sampling = ls_lightfield_1.sampling; int wrap = ls_lightfield_1.wrap; bool identity = false
+#endif
+#if !defined(LS_LF_1_SAMPLING) && !defined(LS_LF_1_VOLUME)
+#define LS_LF_1_BY_KIND
+#endif
+
 vec4 ls_sample_lf_1(LtRay ray) {
 // LS_LF_1_DECODE: the texels are encoded 8-bit values stored as plain GL_RGBA8, decoded per
 // fetch (1: sRGB, 2: square root; ls_lf_texel).
@@ -286,19 +345,11 @@ vec4 ls_sample_lf_1(LtRay ray) {
 #else
   const int decode = 0;
 #endif
-#ifdef LS_LF_1_SAMPLING
-  const int sampling = LS_LF_1_SAMPLING;
-  const int wrap = LS_LF_1_WRAP;
-  const bool identity = LS_LF_1_IDENTITY;
-#else
-  int sampling = ls_lightfield_1.sampling;
-  int wrap = ls_lightfield_1.wrap;
-  bool identity = false;
-#endif
+  LS_LF_1_MODES;
 #if defined(LS_LF_1_SPHERE)
   return ls_lf_sphere(ls_lf_tex_1, ls_lightfield_1, ray, sampling, wrap, decode);
 #else
-#if !defined(LS_LF_1_SAMPLING) && !defined(LS_LF_1_VOLUME)
+#ifdef LS_LF_1_BY_KIND
   if (ls_lightfield_1.kind == 1) return ls_lf_sphere(ls_lf_tex_1, ls_lightfield_1, ray, sampling, wrap, decode);
 #endif
   bool ok;
@@ -313,7 +364,7 @@ vec4 ls_sample_lf_1(LtRay ray) {
 }
 #line 4 1
 uniform float aperture;
-#line 317 0
+#line 368 0
 int ls_loop_status = 0;
 int ls_loop_passes = 0;
 int ls_n0 = 0, ls_n1 = 0, ls_n2 = 0, ls_n3 = 0, ls_n4 = 0;
@@ -427,7 +478,7 @@ vec4 ls_main(vec2 currentPixel) {
   col += ls_sample_lf_1(ls_lens_ray(0, ls_camera_focal(0, currentPixel), vec2(0), false));
   return col / 20.0;
 }
-#line 431 0
+#line 482 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
 layout(location = 1) out highp int ls_loop_status_out;
