@@ -1,9 +1,10 @@
 // Fuzz target: the language server's custom request `lightshop/tracePixel`, with the reference
 // interpreter plugged in as the executable plugs it. The first four bytes choose the request (the
 // pixel, the output's size, and now and then a pixel outside it or parameters of the wrong type),
-// the rest is the document's text: opened, traced, its inlay hints asked for, then changed and
-// traced again, then closed. Nothing may crash, trip a sanitizer or run without bound (the
-// trace's limits, docs/debugging.md); every request is answered.
+// the rest is the document's text: opened, traced, its inlay hints asked for, then (for half the
+// inputs, by the fourth byte's high bit) changed and traced again, then closed. Nothing may crash,
+// trip a sanitizer or run without bound (the trace's limits, docs/debugging.md); every request is
+// answered.
 //
 // One server serves every input, as one editor session serves many edits: each input opens the
 // document, and closes it at the end, which drops everything the server held for it (its
@@ -68,16 +69,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   json range = {{"start", {{"line", 0}, {"character", 0}}}, {"end", {{"line", 100000}, {"character", 0}}}};
   json hints = {{"textDocument", {{"uri", uri}}}, {"range", range}};
   s.handle({{"jsonrpc", "2.0"}, {"id", 2}, {"method", "textDocument/inlayHint"}, {"params", hints}}, now);
-  // An edit (the text's first half) drops the hints; the trace then runs on the new text.
-  json change = {{"textDocument", {{"uri", uri}, {"version", 2}}},
-                 {"contentChanges", json::array({json{{"text", text.substr(0, text.size() / 2)}}})}};
-  s.handle({{"jsonrpc", "2.0"}, {"method", "textDocument/didChange"}, {"params", change}}, now);
-  s.handle({{"jsonrpc", "2.0"}, {"id", 3}, {"method", "lightshop/tracePixel"}, {"params", params}}, now);
+  // For half the inputs (the fourth byte's high bit), an edit (the text's first half) drops the
+  // hints and the trace runs again on the new text: each check costs as much as the first, and the
+  // edit's path is the same for every input that takes it.
+  const bool edit = (data[3] & 0x80) != 0;
+  if (edit) {
+    json change = {{"textDocument", {{"uri", uri}, {"version", 2}}},
+                   {"contentChanges", json::array({json{{"text", text.substr(0, text.size() / 2)}}})}};
+    s.handle({{"jsonrpc", "2.0"}, {"method", "textDocument/didChange"}, {"params", change}}, now);
+    s.handle({{"jsonrpc", "2.0"}, {"id", 3}, {"method", "lightshop/tracePixel"}, {"params", params}}, now);
+  }
   (void)s.flush(now);
   s.handle({{"jsonrpc", "2.0"},
             {"method", "textDocument/didClose"},
             {"params", {{"textDocument", {{"uri", uri}}}}}},
            now);
-  if (answered != 3) __builtin_trap();  // every request is answered
+  if (answered != (edit ? 3 : 2)) __builtin_trap();  // every request is answered
   return 0;
 }

@@ -56,8 +56,9 @@ double edit_distance(std::string_view a, std::string_view b) {
 // Lower-case words of an identifier, split at `_`, at lower→upper and letter↔digit changes, and
 // before the last capital of a capital run followed by a lower-case letter:
 // `LiGetCameraRay` → li get camera ray, `LiSampleLF` → li sample lf, `HTTPServer` → http server.
-std::vector<std::string> words_of(std::string_view name) {
-  std::vector<std::string> words;
+// `words` is cleared and refilled, so that a caller comparing one name with many reuses one vector.
+void words_of(std::string_view name, std::vector<std::string>& words) {
+  words.clear();
   std::string word;
   auto flush = [&] {
     if (!word.empty()) words.push_back(word);
@@ -78,7 +79,13 @@ std::vector<std::string> words_of(std::string_view name) {
     word += lower(c);
   }
   flush();
-  return words;
+}
+
+// `candidate` is `name` with the library's prefix `prefix` (`LiSampleLF` for `SampleLF`), compared
+// without building the prefixed name (closest_match asks this of every candidate).
+bool is_prefixed(std::string_view candidate, std::string_view prefix, std::string_view name) {
+  return candidate.size() == prefix.size() + name.size() && candidate.substr(0, prefix.size()) == prefix &&
+         candidate.substr(prefix.size()) == name;
 }
 
 // The library's namespaces (`Li` functions, `Lt` types) say nothing about which name is meant.
@@ -127,13 +134,13 @@ std::string closest_match(std::string_view name, const std::vector<std::string>&
   double limit = std::max(1.0, std::floor(double(name.size()) / 3.0));
   for (const std::string& c : candidates) {
     if (c == name || c.size() > kMaxCompared) continue;
-    const bool prefixed = c == "Li" + std::string(name) || c == "Lt" + std::string(name);
+    const bool prefixed = is_prefixed(c, "Li", name) || is_prefixed(c, "Lt", name);
     // The distance is at least the difference in length: past the limit, not worth computing.
     const double length_gap = std::abs(double(c.size()) - double(name.size()));
     if (!prefixed && length_gap > limit) continue;
     double dist = edit_distance(name, c);
     // A missing library prefix (`SampleLF` for `LiSampleLF`) is a common slip: allow it.
-    if ((c == "Li" + std::string(name)) || (c == "Lt" + std::string(name))) dist = std::min(dist, 1.0);
+    if (prefixed) dist = std::min(dist, 1.0);
     if (dist <= limit && dist < best_distance) {
       best_distance = dist;
       best = c;
@@ -143,11 +150,12 @@ std::string closest_match(std::string_view name, const std::vector<std::string>&
 
   // No near spelling: look for a candidate made of the name's words, or containing all of them.
   // The one sharing the most meaningful words wins; ties go to the nearer spelling.
-  std::vector<std::string> name_words = words_of(name);
+  std::vector<std::string> name_words, c_words;
+  words_of(name, name_words);
   size_t best_shared = 0;
   for (const std::string& c : candidates) {
     if (c == name || c.size() > kMaxCompared) continue;
-    std::vector<std::string> c_words = words_of(c);
+    words_of(c, c_words);
     size_t c_content = 0, name_content = 0;
     // The candidate's namespace may be left out (`SampleLightField` for `LiSampleLF`).
     size_t c_namespace_words = size_t(std::count_if(c_words.begin(), c_words.end(), is_namespace_word));
