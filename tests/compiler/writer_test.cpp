@@ -67,8 +67,8 @@ TEST(Writer, WritesARayTableLookupForItsLayout) {
   return LiSampleLF(0, r);
 })";
   LightFieldLayout moved;
-  moved.sampling = 0;
-  moved.wrap = 1;
+  moved.sampling = lightshop::modes::Sampling::nearest;
+  moved.wrap = lightshop::modes::Wrap::clamp;
   moved.identity = false;
   for (Target target : {Target::Glsl330, Target::Glsl450, Target::GlslEs300, Target::SpirV}) {
     SCOPED_TRACE(std::string(target_name(target)));
