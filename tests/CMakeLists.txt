@@ -1,7 +1,7 @@
 # Each component's tests live in their own folder; data-driven suites read files beside them.
 set(test_dirs compiler scene lsp)
 if(LIGHTSHOP_WITH_RUNTIME)
-  list(APPEND test_dirs lightfield runtime live farm web python host interp difftest)
+  list(APPEND test_dirs lightfield runtime live farm web python host interp difftest lsl_library)
 endif()
 add_subdirectory(common)
 foreach(dir ${test_dirs})
