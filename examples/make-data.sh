@@ -21,6 +21,8 @@ gen "$out/toy/data/highlight.lsf" synth highlight --views 9x9 --size 192x192 --s
 gen "$out/toy/data/glass_ball.lsf" warp sphere --center 0,0.05,-0.45 --radius 0.28 --ior 1.3 --views 8x8 --size 128x128
 # Sphere-plane: cameras on a sphere of radius 3 around the figure (centre [0, 0, -1]).
 gen "$out/orbit/data/statue_sphere.lsf" synth statue --parameterization sphere-plane --views 24x5 --size 128x128 --samples 2
+# The cards at an eye's scale (examples/eye): a centre view where the pupil is, fine pixels.
+gen "$out/eye/data/cards-fine.lsf" synth refocus --views 3x3 --size 1024x1024 --samples 2
 # Two cards that pass in front of each other as the camera orbits, one light field each.
 gen "$out/crossing/data/crossing_a.lsf" synth crossing-a --parameterization sphere-plane --views 24x5 --size 128x128 --samples 2
 gen "$out/crossing/data/crossing_b.lsf" synth crossing-b --parameterization sphere-plane --views 24x5 --size 128x128 --samples 2
