@@ -67,6 +67,68 @@ OutlineKind outline_kind(SymbolKind kind) {
   }
 }
 
+// The structs declared at file scope, read from the tokens (a struct is a type, not a symbol of
+// the analysis): `struct Name { Type a; Type b[N], c; };` gives `Name` with the fields a, b, c
+// as children, each with its type (and array size) as the detail.
+void add_structs(const Analysis& analysis, FileId file, std::vector<OutlineSymbol>& out) {
+  std::vector<const compiler::Token*> tokens;
+  for (const compiler::Token& t : analysis.tokens)
+    if (t.kind != TokenKind::LineComment && t.kind != TokenKind::BlockComment &&
+        t.kind != TokenKind::EndOfFile && t.span.file == file)
+      tokens.push_back(&t);
+  int depth = 0;
+  for (size_t i = 0; i < tokens.size(); ++i) {
+    const compiler::Token& t = *tokens[i];
+    if (punct(t, "{")) ++depth;
+    if (punct(t, "}")) depth = std::max(0, depth - 1);
+    if (depth != 0 || t.kind != TokenKind::Keyword || t.text != "struct" || i + 2 >= tokens.size() ||
+        tokens[i + 1]->kind != TokenKind::Identifier || !punct(*tokens[i + 2], "{"))
+      continue;
+    OutlineSymbol s;
+    s.name = std::string(tokens[i + 1]->text);
+    s.detail = "struct";
+    s.kind = OutlineKind::Struct;
+    s.selection = tokens[i + 1]->span;
+    s.range = Span{file, t.span.begin, tokens[i + 2]->span.end};
+    std::string type;  // the current field declaration's type
+    size_t k = i + 3;
+    for (; k < tokens.size() && !punct(*tokens[k], "}"); ++k) {
+      const compiler::Token& f = *tokens[k];
+      if (punct(f, ";")) {
+        type.clear();
+        continue;
+      }
+      const bool named =
+          f.kind == TokenKind::Identifier && k + 1 < tokens.size() &&
+          (punct(*tokens[k + 1], ";") || punct(*tokens[k + 1], ",") || punct(*tokens[k + 1], "["));
+      if (!named) {
+        if (type.empty() && (f.kind == TokenKind::TypeName || f.kind == TokenKind::Identifier)) type = f.text;
+        continue;
+      }
+      OutlineSymbol field;
+      field.name = std::string(f.text);
+      field.detail = type;
+      field.kind = OutlineKind::Field;
+      field.selection = f.span;
+      field.range = f.span;
+      // An array field: its size belongs to the detail and the range.
+      while (k + 1 < tokens.size() && punct(*tokens[k + 1], "[")) {
+        field.detail += "[";
+        for (k += 2; k < tokens.size() && !punct(*tokens[k], "]"); ++k) field.detail += tokens[k]->text;
+        field.detail += "]";
+        if (k < tokens.size()) field.range.end = tokens[k]->span.end;
+      }
+      s.children.push_back(std::move(field));
+    }
+    if (k < tokens.size()) {
+      s.range.end = tokens[k]->span.end;
+      if (k + 1 < tokens.size() && punct(*tokens[k + 1], ";")) s.range.end = tokens[k + 1]->span.end;
+    }
+    out.push_back(std::move(s));
+    i = k;  // past the struct's closing brace: depth is 0 again
+  }
+}
+
 }  // namespace
 
 std::vector<OutlineSymbol> document_symbols(const Analysis& analysis, FileId file) {
@@ -93,6 +155,7 @@ std::vector<OutlineSymbol> document_symbols(const Analysis& analysis, FileId fil
       continue;
     out.push_back(make(static_cast<int>(i)));
   }
+  add_structs(analysis, file, out);
   std::stable_sort(out.begin(), out.end(), [](const OutlineSymbol& a, const OutlineSymbol& b) {
     return a.range.begin < b.range.begin;
   });

@@ -52,6 +52,10 @@ int symbol_kind(ide::OutlineKind kind) {
       return 13;
     case ide::OutlineKind::Parameter:
       return 13;
+    case ide::OutlineKind::Struct:
+      return 23;
+    case ide::OutlineKind::Field:
+      return 8;
   }
   return 13;
 }

@@ -86,14 +86,14 @@ std::optional<RenameTarget> prepare_rename(const Analysis& analysis, uint32_t of
 RenameResult rename(const Analysis& analysis, uint32_t offset, const std::string& new_name);
 
 // ---- document_symbols.cpp
-enum class OutlineKind { Function, Variable, Constant, Uniform, Parameter };
+enum class OutlineKind { Function, Variable, Constant, Uniform, Parameter, Struct, Field };
 struct OutlineSymbol {
   std::string name;
   std::string detail;  // the type or the signature
   OutlineKind kind = OutlineKind::Variable;
-  Span range;      // the whole declaration
-  Span selection;  // the name
-  std::vector<OutlineSymbol> children;
+  Span range;                           // the whole declaration
+  Span selection;                       // the name
+  std::vector<OutlineSymbol> children;  // a struct's fields
 };
 std::vector<OutlineSymbol> document_symbols(const Analysis& analysis, FileId file);
 
