@@ -84,6 +84,7 @@ E Generator::var_ref(Ty t, bool exact) {
   if (vars.empty()) return {"", false, 0, 0};
   const Var* v = rng_.pick(vars);
   note("variable read");
+  if (v->name.find('.') != std::string::npos) note("struct field");
   E e{v->name, v->exact, 64.0, v->exact ? 4 : 0};
   if (t.base != 'f') e.bound = t.base == 'i' ? 2147483648.0 : 1;
   if (v->array) {

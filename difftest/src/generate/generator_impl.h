@@ -70,7 +70,7 @@ inline int bits(const E& e) {
 }
 
 struct Var {
-  std::string name;
+  std::string name;  // a struct's field is `s3.a`
   Ty type;
   bool exact = true;
   bool writable = true;
@@ -85,6 +85,12 @@ struct Function {
   std::vector<int> qualifiers;  // 0 in, 1 out, 2 inout
   bool pure = true;             // no out parameters, no writes to globals, none through calls
 };
+
+// The variable an access names: `s3` for the field `s3.a`, which the evaluation-order rule
+// counts as its whole struct.
+inline std::string root_name(const std::string& name) {
+  return name.substr(0, name.find('.'));
+}
 
 inline const char* kSwizzle[3] = {"xyzw", "rgba", "stpq"};
 class Generator {
@@ -135,6 +141,7 @@ class Generator {
   Ty random_type();
   std::string value_for(const Var& v, int depth);
   std::string declaration(int depth);
+  std::string struct_declaration(int depth);
   const Var* writable_var(std::function<bool(const Var&)> ok = {});
   std::string target_of(const Var& v);
   std::string assignment(int depth);

@@ -33,7 +33,23 @@ std::string Generator::value_for(const Var& v, int depth) {
   return gen(v.type, true, depth).s;
 }
 
+// A local of the program's struct (generator.cpp declares `S0`), built by its constructor. Its
+// fields then serve as variables of their own (`s3.a`): read, assigned, swizzled, passed as `out`
+// arguments and folded into the result like any other.
+std::string Generator::struct_declaration(int depth) {
+  const std::string name = fresh("s");
+  std::vector<Var> fields = {{name + ".a", {'f', 3}, rng_.chance(50), true, 0},
+                             {name + ".b", {'f', 1}, rng_.chance(50), true, 0},
+                             {name + ".c", {'i', 1}, true, true, 0}};
+  std::string s = indent() + "S0 " + name + " = S0(";
+  for (size_t k = 0; k < fields.size(); ++k) s += (k ? ", " : "") + value_for(fields[k], depth);
+  note("struct constructor");
+  for (Var& f : fields) scopes_.back().push_back(std::move(f));
+  return s + ");\n";
+}
+
 std::string Generator::declaration(int depth) {
+  if (rng_.chance(8)) return struct_declaration(depth);
   Ty t = random_type();
   Var v{fresh("v"), t, t.base != 'f' || rng_.chance(50), true, 0};
   if (t.base == 'm' || t.base == 'r') v.exact = false;
@@ -301,8 +317,9 @@ std::string Generator::call_statement() {
       });
       if (!v) return assignment(o_.max_expression_depth);
       a = v->name;
+      // A field stands for its whole struct in the evaluation-order rule (docs/language.md).
       for (size_t j = 0; j < i; ++j)
-        if (args.find(v->name) != std::string::npos) return assignment(o_.max_expression_depth);
+        if (args.find(root_name(v->name)) != std::string::npos) return assignment(o_.max_expression_depth);
     }
     args += (i ? ", " : "") + a;
   }
@@ -310,7 +327,7 @@ std::string Generator::call_statement() {
   if (!f->is_void) {
     const Var* v = writable_var(
         [&](const Var& o) { return o.type == f->result && !o.array && (o.type.base != 'f' || !o.exact); });
-    if (v && args.find(v->name) == std::string::npos)
+    if (v && args.find(root_name(v->name)) == std::string::npos)
       return indent() + v->name + " = " + f->name + "(" + args + ");\n";
   }
   return indent() + f->name + "(" + args + ");\n";
