@@ -15,6 +15,7 @@
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
 #include "lightshop/compiler/format.h"
+#include "lightshop/compiler/import_files.h"
 #include "lightshop/compiler/tokens.h"
 #include "lightshop/compiler/vocabulary.h"
 #include "lightshop/input/command_line.h"
@@ -48,6 +49,13 @@ constexpr const char* kUsage =
     "                            scene the shader names on its first line, `// lightshop:\n"
     "                            scene=PATH`, else scene.toml beside it; lsc says which)\n"
     "  --no-scene                check without a scene, even where the shader names one\n"
+    "  --include-dir DIR         look for imported files in DIR too (repeatable; after the\n"
+    "                            importing file's folder, before the scene's include_dirs,\n"
+    "                            LIGHTSHOP_INCLUDE_PATH and the library)\n"
+    "  --deps                    print every file the program reads, one per line (itself\n"
+    "                            first, then each import), and nothing else\n"
+    "  --depfile FILE            with -o: also write a Make rule `OUT: FILES...` naming the\n"
+    "                            program's files and its scene\n"
     "  --target T                glsl330 | glsl450 (default) | glsles300 | spirv\n"
     "  -o OUT                    write the output here (default: standard output)\n"
     "  --check                   only check the program; write nothing\n"
@@ -125,13 +133,31 @@ int write_output(const std::string& path, const std::string& bytes) {
   return why.empty() ? 0 : output_error(path, why);
 }
 
+// A Make rule (`OUT: A B`), spaces, `#` and `$` escaped as Make reads them.
+std::string make_rule(const std::string& target, const std::vector<std::string>& files) {
+  auto escape = [](const std::string& path) {
+    std::string out;
+    for (char c : path) {
+      if (c == ' ' || c == '#' || c == '\\') out += '\\';
+      if (c == '$') out += '$';
+      out += c;
+    }
+    return out;
+  };
+  std::string rule = escape(target) + ":";
+  for (const std::string& f : files) rule += " \\\n  " + escape(f);
+  return rule + "\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string input, output, scene_path, interface_path, diagnostics_format = "human", color = "auto";
+  std::string input, output, scene_path, interface_path, depfile, diagnostics_format = "human",
+                                                                  color = "auto";
   compiler::CompileOptions options;
   size_t max_errors = 20;
-  bool format = false, in_place = false, no_scene = false;
+  bool format = false, in_place = false, no_scene = false, deps = false;
+  std::vector<fs::path> include_dirs;
   lightshop::input::CommandLine args(argc, argv);
   while (args.next()) {
     const std::string a = args.current();
@@ -149,6 +175,17 @@ int main(int argc, char** argv) {
       auto v = value("--scene");
       if (!v) return usage_error("--scene needs a file");
       scene_path = *v;
+    } else if (is("--include-dir")) {
+      auto v = value("--include-dir");
+      if (!v || v->empty()) return usage_error("--include-dir needs a folder");
+      if (!fs::is_directory(*v)) return usage_error("--include-dir '" + *v + "' is not a folder");
+      include_dirs.emplace_back(*v);
+    } else if (a == "--deps") {
+      deps = true;
+    } else if (is("--depfile")) {
+      auto v = value("--depfile");
+      if (!v || v->empty()) return usage_error("--depfile needs a file");
+      depfile = *v;
     } else if (is("--target")) {
       auto v = value("--target");
       if (!v) return usage_error("--target needs a value");
@@ -221,9 +258,19 @@ int main(int argc, char** argv) {
       if (same_file(*out, *in))
         return usage_error("the output '" + *out + "' is the input '" + *in + "'; refusing to overwrite it");
   if (same_file(output, interface_path)) return usage_error("-o and --interface name the same file");
+  if (deps &&
+      (format || options.check_only || !output.empty() || !interface_path.empty() || !depfile.empty()))
+    return usage_error("--deps prints the program's files and nothing else; drop the other outputs");
+  if (!depfile.empty() && (output.empty() || output == "-"))
+    return usage_error("--depfile names the rule's target by -o; give -o FILE");
+  if (!depfile.empty())
+    for (const std::string* other : {&input, &scene_path, &output, &interface_path})
+      if (same_file(depfile, *other) || depfile == *other)
+        return usage_error("--depfile '" + depfile +
+                           "' is another file of this run; refusing to overwrite it");
   // Before any work: a device, FIFO or folder at an output's path is found now, not after the
   // compile.
-  for (const std::string* out : {&output, &interface_path})
+  for (const std::string* out : {&output, &interface_path, &depfile})
     if (!out->empty() && *out != "-" && !options.check_only)
       if (std::string why = lightshop::input::output_problem(*out); !why.empty())
         return output_error(*out, why);
@@ -323,7 +370,20 @@ int main(int argc, char** argv) {
     options.scene = &symbols;
   }
 
+  // Imports: beside the importing file, then --include-dir, the scene's include_dirs,
+  // LIGHTSHOP_INCLUDE_PATH and the library (docs/language.md, "Imports").
+  if (scene) include_dirs.insert(include_dirs.end(), scene->include_dirs.begin(), scene->include_dirs.end());
+  compiler::FileImportLoader loader(compiler::import_search_path(include_dirs));
+  options.imports = &loader;
+  if (deps) {
+    options.check_only = true;
+    options.validate = false;
+  }
   compiler::CompileResult result = compiler::compile(sources, file, options);
+  if (deps) {
+    for (lightshop::FileId f : result.files) std::cout << sources.file(f).path() << "\n";
+    std::cout.flush();
+  }
   lightshop::DiagnosticList all = scene_diagnostics;
   all.append(result.diagnostics);
   if (result.ok && scene) {
@@ -358,5 +418,10 @@ int main(int argc, char** argv) {
     std::cout.flush();
     return std::cout ? 0 : 2;
   }
-  return write_output(output, bytes);
+  if (int status = write_output(output, bytes); status != 0) return status;
+  if (depfile.empty()) return 0;
+  std::vector<std::string> read;
+  for (lightshop::FileId f : result.files) read.push_back(sources.file(f).path());
+  if (!scene_path.empty()) read.push_back(scene_path);
+  return write_output(depfile, make_rule(output, read));
 }

@@ -236,6 +236,10 @@ struct Module {
 // `text` is the file's text (the parser looks at line breaks when it recovers).
 std::unique_ptr<Module> parse(const std::vector<Token>& tokens, std::string_view text, FileId file,
                               DiagnosticList& diagnostics);
+// Appends the file's declarations to `module`, which holds the files of one program (each file's
+// spans carry its id); `imported_types` are the struct names declared by the files it imports.
+void parse_into(Module& module, const std::vector<Token>& tokens, std::string_view text, FileId file,
+                const std::vector<std::string_view>& imported_types, DiagnosticList& diagnostics);
 // The same, parsing only the function body whose `{` is at offset `body_at`: the others are
 // empty blocks over their balanced braces (the declarations a body is checked against).
 std::unique_ptr<Module> parse_one_body(const std::vector<Token>& tokens, std::string_view text, FileId file,

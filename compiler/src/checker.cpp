@@ -31,6 +31,7 @@ std::unique_ptr<CheckedProgram> Checker::run() {
     check_function(*item.function);
   }
   check_main();
+  if (visibility_) check_imported_names();
   check_recursion_and_order();
   check_evaluation_order();
   finish_scene_counts();
@@ -82,9 +83,11 @@ Diagnostic BodyReplay::shift(Diagnostic d) const {
 
 std::unique_ptr<CheckedProgram> check(Module& module, const SourceFile& file, FileId id,
                                       const CompileOptions& options, DiagnosticList& diagnostics,
-                                      std::vector<FunctionFacts>* facts, const BodyReplay* replay) {
+                                      std::vector<FunctionFacts>* facts, const BodyReplay* replay,
+                                      const FileVisibility* visibility) {
   Checker checker(module, file, id, options, diagnostics);
   checker.record_facts(facts, replay);
+  checker.set_visibility(visibility);
   return checker.run();
 }
 

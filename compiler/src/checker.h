@@ -138,10 +138,15 @@ struct BodyReplay {
   Diagnostic shift(Diagnostic d) const;
 };
 
+// For a program of several files: each file's id with the files whose names it sees (its own and
+// those it imports, directly or not).
+using FileVisibility = std::vector<std::pair<FileId, std::set<FileId>>>;
+
 // `facts`, when given, receives one FunctionFacts per function item.
 std::unique_ptr<CheckedProgram> check(Module& module, const SourceFile& file, FileId id,
                                       const CompileOptions& options, DiagnosticList& diagnostics,
                                       std::vector<FunctionFacts>* facts = nullptr,
-                                      const BodyReplay* replay = nullptr);
+                                      const BodyReplay* replay = nullptr,
+                                      const FileVisibility* visibility = nullptr);
 
 }  // namespace lightshop::compiler

@@ -10,6 +10,7 @@
 #include "checker.h"
 #include "complexity.h"
 #include "diagnostic_codes.h"
+#include "front_end.h"
 #include "glsl_writer.h"
 #include "validate.h"
 
@@ -43,22 +44,6 @@ std::string_view version() {
 
 namespace {
 
-struct FrontEnd {
-  std::vector<Token> tokens;
-  std::unique_ptr<Module> module;
-  std::unique_ptr<CheckedProgram> program;
-};
-
-FrontEnd run_front_end(const SourceManager& sources, FileId file, const CompileOptions& options,
-                       DiagnosticList& diagnostics) {
-  FrontEnd fe;
-  const SourceFile& source = sources.file(file);
-  fe.tokens = lex(source, file, diagnostics);
-  fe.module = parse(fe.tokens, source.text(), file, diagnostics);
-  fe.program = check(*fe.module, source, file, options, diagnostics);
-  return fe;
-}
-
 // Depth out (CompileOptions::depth_output): the program as if it also called LiGetRay on the
 // camera and LiSampleDepth on each light field, so that their library code, uniforms and
 // textures are there for main() to read (ids the program's scene lacks are left out).
@@ -85,9 +70,11 @@ void add_depth_output(CheckedProgram& program, CompileOptions::DepthOutput& dept
 
 }  // namespace
 
-CompileResult compile(const SourceManager& sources, FileId file, const CompileOptions& options) {
+CompileResult compile(SourceManager& sources, FileId file, const CompileOptions& options) {
   CompileResult result;
   FrontEnd fe = run_front_end(sources, file, options, result.diagnostics);
+  result.files = fe.files.ids();
+  if (fe.files.imports_failed) return result;
   int64_t complexity = 0;
   if (!result.diagnostics.has_errors()) complexity = check_budgets(*fe.program, options, result.diagnostics);
   if (result.diagnostics.has_errors()) return result;
@@ -100,7 +87,7 @@ CompileResult compile(const SourceManager& sources, FileId file, const CompileOp
     result.ok = true;
     return result;
   }
-  WriterOutput out = write_glsl(*fe.module, *fe.program, names, sources.file(file), written);
+  WriterOutput out = write_glsl(*fe.module, *fe.program, names, sources, result.files, written);
   // The loop statuses the runtime decodes name the interface's loops.
   auto same_span = [](const Span& a, const Span& b) {
     return a.file == b.file && a.begin == b.begin && a.end == b.end;
@@ -128,8 +115,9 @@ CompileResult compile(const SourceManager& sources, FileId file, const CompileOp
   return result;
 }
 
-DiagnosticList map_driver_log(const std::string& log, const SourceManager& sources, FileId file) {
-  const SourceFile& source = sources.file(file);
+DiagnosticList map_driver_log(const std::string& log, const SourceManager& sources,
+                              const std::vector<FileId>& files) {
+  const FileId file = files.front();
   DiagnosticList out;
   // string:line(column) or string(line), as the drivers print them.
   static const std::regex location(
@@ -148,10 +136,12 @@ DiagnosticList map_driver_log(const std::string& log, const SourceManager& sourc
     int line_number = m[2].matched ? std::stoi(m[2]) : std::stoi(m[4]);
     int column = m[3].matched ? std::stoi(m[3]) : 0;
     std::string message = m[5];
-    if (string_number != 1) {
+    if (string_number < 1 || size_t(string_number) > files.size()) {
       unplaced.push_back("generated line " + std::to_string(line_number) + ": " + message);
       continue;
     }
+    const FileId at = files[size_t(string_number - 1)];
+    const SourceFile& source = sources.file(at);
     Diagnostic d;
     d.code = std::string(codes::kDriverRejected);
     d.severity = line.find("arning") != std::string::npos && line.find("rror") == std::string::npos
@@ -163,8 +153,7 @@ DiagnosticList map_driver_log(const std::string& log, const SourceManager& sourc
     std::string_view text = source.line_text(uint32_t(line_number));
     size_t indent = text.find_first_not_of(" \t");
     if (indent == std::string_view::npos) indent = 0;
-    d.span =
-        Span{file, begin + uint32_t(indent), begin + uint32_t(std::max<size_t>(text.size(), indent + 1))};
+    d.span = Span{at, begin + uint32_t(indent), begin + uint32_t(std::max<size_t>(text.size(), indent + 1))};
     d.notes.push_back(DiagnosticNote{Span{}, false,
                                      "reported by the driver at line " + std::to_string(line_number) +
                                          (column ? ", column " + std::to_string(column) : "")});

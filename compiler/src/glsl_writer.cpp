@@ -44,14 +44,19 @@ void Writer::raw(const std::string& text) {
   mapped_line_ += n;
 }
 
-// Points the driver's line numbers at the LightShop source (source string 1).
+// Points the driver's line numbers at the LightShop source: source string 1 is the program's
+// own file, 2 and on the files it imports, in the order of the program's files (`lsc --deps`).
 void Writer::map_to_source(Span span) {
   if (!lines_) return;
-  uint32_t l = file_.position(span.begin).line;
-  if (in_source_ && mapped_line_ == int(l)) return;
-  out_ << "#line " << l << " 1\n";
+  auto found = std::find(files_.begin(), files_.end(), span.file);
+  int string = found == files_.end() ? 1 : int(found - files_.begin()) + 1;
+  const SourceFile& file = found == files_.end() ? file_ : sources_.file(span.file);
+  uint32_t l = file.position(span.begin).line;
+  if (in_source_ && mapped_line_ == int(l) && mapped_string_ == string) return;
+  out_ << "#line " << l << " " << string << "\n";
   ++output_line_;
   mapped_line_ = int(l);
+  mapped_string_ = string;
   in_source_ = true;
 }
 
@@ -403,8 +408,9 @@ void Writer::footer() {
 }
 
 WriterOutput write_glsl(const Module& module, const CheckedProgram& program, const GlslNames& names,
-                        const SourceFile& file, const CompileOptions& options) {
-  return Writer(module, program, names, file, options).run();
+                        const SourceManager& sources, const std::vector<FileId>& files,
+                        const CompileOptions& options) {
+  return Writer(module, program, names, sources, files, options).run();
 }
 
 }  // namespace lightshop::compiler

@@ -16,8 +16,10 @@ struct WriterOutput {
 
 // Writes for options.target, with `#line` directives when options.line_directives, each light
 // field sampled as options.lightfield_layouts says. Changes nothing in `program`.
+// `files` are the program's files, its own first: the `#line` source string of files[i] is i + 1.
 WriterOutput write_glsl(const Module& module, const CheckedProgram& program, const GlslNames& names,
-                        const SourceFile& file, const CompileOptions& options);
+                        const SourceManager& sources, const std::vector<FileId>& files,
+                        const CompileOptions& options);
 
 // What a runtime binds for the checked program (uniforms, scene objects, light fields and
 // layouts, frame inputs, loops): a product of checking and naming, made without printing.

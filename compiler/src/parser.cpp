@@ -38,8 +38,12 @@ std::string describe(const Token& t) {
 }
 
 Parser::Parser(const std::vector<Token>& tokens, std::string_view text, FileId file,
-               DiagnosticList& diagnostics)
-    : diagnostics_(diagnostics), file_(file), text_(text), module_(std::make_unique<Module>()) {
+               DiagnosticList& diagnostics, Module* into, const std::vector<std::string_view>* imported_types)
+    : diagnostics_(diagnostics),
+      file_(file),
+      text_(text),
+      owned_(into ? nullptr : std::make_unique<Module>()),
+      module_(into ? into : owned_.get()) {
   tokens_.reserve(tokens.size());
   for (const Token& t : tokens)
     if (t.kind != TokenKind::LineComment && t.kind != TokenKind::BlockComment && !is_stray_bytes(t))
@@ -51,6 +55,7 @@ Parser::Parser(const std::vector<Token>& tokens, std::string_view text, FileId f
   // A struct's name is a type name from its declaration on (as in GLSL), so the rest of the
   // grammar reads `Name x;` and `Name(a, b)` as it reads `LtVec3 x;` and `LtVec3(a, b, c)`.
   std::vector<std::string_view> struct_names;
+  if (imported_types) struct_names = *imported_types;
   for (size_t i = 0; i < tokens_.size(); ++i) {
     Token& t = tokens_[i];
     if (t.kind == TokenKind::Keyword && t.text == "struct" && i + 1 < tokens_.size() &&
@@ -76,7 +81,7 @@ std::unique_ptr<Module> Parser::run() {
     parse_top_level();
     if (pos_ == before) advance();  // guarantees progress whatever went wrong
   }
-  return std::move(module_);
+  return std::move(owned_);
 }
 
 void Parser::error(std::string_view code, Span span, std::string message) {
@@ -190,6 +195,11 @@ void Parser::report_too_deep() {
 std::unique_ptr<Module> parse(const std::vector<Token>& tokens, std::string_view text, FileId file,
                               DiagnosticList& diagnostics) {
   return Parser(tokens, text, file, diagnostics).run();
+}
+
+void parse_into(Module& module, const std::vector<Token>& tokens, std::string_view text, FileId file,
+                const std::vector<std::string_view>& imported_types, DiagnosticList& diagnostics) {
+  Parser(tokens, text, file, diagnostics, &module, &imported_types).run();
 }
 
 std::unique_ptr<Module> parse_one_body(const std::vector<Token>& tokens, std::string_view text, FileId file,

@@ -44,7 +44,7 @@ Program::Program(const SourceManager& sources, std::unique_ptr<compiler::Checked
 
 Program::~Program() = default;
 
-std::unique_ptr<Program> Program::compile(const SourceManager& sources, FileId file,
+std::unique_ptr<Program> Program::compile(SourceManager& sources, FileId file,
                                           const compiler::CompileOptions& options,
                                           DiagnosticList& diagnostics) {
   auto tree = compiler::check_tree(sources, file, options, diagnostics);

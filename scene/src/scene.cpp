@@ -777,7 +777,7 @@ std::optional<Scene> parse_scene(const SourceManager& sources, FileId file, cons
   scene.file = file;
   scene.folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
 
-  parser.check_keys(root, "the scene", {"camera", "lightfield", "uniforms", "track"});
+  parser.check_keys(root, "the scene", {"camera", "lightfield", "uniforms", "track", "include_dirs"});
 
   auto tables = [&](std::string_view key, size_t limit) -> const toml::array* {
     const toml::node* node = root.get(key);
@@ -840,6 +840,24 @@ std::optional<Scene> parse_scene(const SourceManager& sources, FileId file, cons
     } else {
       parser.error(codes::kWrongType, parser.span(node->source()),
                    "`uniforms` must be a table (write `[uniforms]`)");
+    }
+  }
+
+  // Folders the program's imports are looked for in (docs/language.md, "Imports").
+  if (const toml::node* node = root.get("include_dirs")) {
+    const toml::array* dirs = node->as_array();
+    bool strings = dirs != nullptr;
+    if (dirs)
+      for (const toml::node& d : *dirs) strings = strings && d.is_string() && !d.as_string()->get().empty();
+    if (!strings) {
+      parser.error(codes::kWrongType, parser.span(node->source()),
+                   "`include_dirs` must be an array of folder names (`include_dirs = [\"lib\"]`)");
+    } else if (dirs->size() > kMaxIncludeDirs) {
+      parser.error(codes::kLimit, parser.span(node->source()),
+                   "too many `include_dirs`: " + std::to_string(dirs->size()) + " (the limit is " +
+                       std::to_string(kMaxIncludeDirs) + ")");
+    } else {
+      for (const toml::node& d : *dirs) scene.include_dirs.push_back(scene.folder / d.as_string()->get());
     }
   }
 

@@ -23,6 +23,7 @@
 
 namespace lightshop::compiler::testing {
 std::set<std::string> codes_exercised_by_fail_tests();
+std::set<std::string> codes_of_programs_of_several_files();  // imports_test.cpp
 
 namespace {
 
@@ -93,8 +94,9 @@ std::set<std::string> codes_expected_by_runtime_and_lightfield_tests() {
 
 TEST(Codes, EveryCodeIsProducedByATest) {
   std::set<std::string> seen = codes_exercised_by_fail_tests();
-  for (const std::set<std::string>& more : {codes_of_inputs_a_file_cannot_hold(), codes_of_scene_fail_files(),
-                                            codes_expected_by_runtime_and_lightfield_tests()})
+  for (const std::set<std::string>& more :
+       {codes_of_inputs_a_file_cannot_hold(), codes_of_scene_fail_files(),
+        codes_of_programs_of_several_files(), codes_expected_by_runtime_and_lightfield_tests()})
     seen.insert(more.begin(), more.end());
   for (const ::lightshop::codes::CodeInfo& info : ::lightshop::codes::kAll) {
     std::string code(info.code);

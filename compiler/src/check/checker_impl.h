@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../checker.h"
+#include "../diagnostic_codes.h"
 #include "../front_end_limits.h"
 #include "../integer_division.h"
 
@@ -41,6 +42,7 @@ class Checker {
     facts_ = facts;
     replay_ = replay;
   }
+  void set_visibility(const FileVisibility* visibility) { visibility_ = visibility; }
 
  private:
   using Scope = std::map<std::string, int, std::less<>>;
@@ -183,6 +185,13 @@ class Checker {
   // main_function.cpp
   void check_main();
 
+  // imports.cpp: a name of another file used where that file is not imported (E0706), and the
+  // code of a name declared twice: E0702 when the two declarations are in two files.
+  void check_imported_names();
+  std::string_view redeclared_code(Span previous, Span at) const {
+    return previous.file != at.file && visibility_ ? codes::kDefinedInTwoFiles : codes::kRedeclared;
+  }
+
   // evaluation_order.cpp
   void collect_evaluation_order(FunctionDecl& f);
   void replay_evaluation_order(int function, const OrderFacts& previous);
@@ -212,6 +221,7 @@ class Checker {
   std::vector<int> locals_;                      // the current function's local variables
   std::vector<FunctionFacts>* facts_ = nullptr;  // receives each body's facts (analyze_edit)
   const BodyReplay* replay_ = nullptr;           // the bodies not checked again
+  const FileVisibility* visibility_ = nullptr;   // a program of several files (imports)
 };
 
 }  // namespace lightshop::compiler

@@ -34,6 +34,13 @@ bool Checker::declare(std::string_view name, int symbol, Span at) {
         if (o && o->declared_at) note(d, *o->declared_at, "the scene declares it here");
       }
     } else {
+      if (redeclared_code(previous.declared_at, at) == codes::kDefinedInTwoFiles) {
+        Diagnostic* d = error(codes::kDefinedInTwoFiles, at,
+                              q(name) + " is already declared in another file of the program");
+        note(d, previous.declared_at, "declared here");
+        help(d, "rename one of them: the files of a program share one set of names");
+        return false;
+      }
       Diagnostic* d = error(codes::kRedeclared, at, q(name) + " is already declared in this scope");
       note(d, previous.declared_at, "previous declaration here");
     }
@@ -82,7 +89,7 @@ const Type* Checker::resolve_type(const TypeSyntax& syntax, bool declarator_arra
            "and LtRay");
       return T.error();
     }
-    Span s{id_, syntax.span.begin, syntax.span.begin + uint32_t(syntax.name.size())};
+    Span s{syntax.span.file, syntax.span.begin, syntax.span.begin + uint32_t(syntax.name.size())};
     Diagnostic* d = error(codes::kUnknownType, s, "unknown type " + q(syntax.name));
     std::string m = closest_match(syntax.name, type_names());
     if (!m.empty()) suggest(d, s, m);
@@ -157,9 +164,11 @@ void Checker::collect_function(FunctionDecl& f) {
     if (existing >= 0) {
       SymbolInfo& prev = sym(existing);
       if (prev.decl->body && f.body) {
-        Diagnostic* d = error(codes::kRedeclared, f.name_span,
-                              "function " + q(f.name) + " is already defined with these parameters");
-        note(d, prev.declared_at, "previous definition here");
+        bool two_files = redeclared_code(prev.declared_at, f.name_span) == codes::kDefinedInTwoFiles;
+        Diagnostic* d = error(redeclared_code(prev.declared_at, f.name_span), f.name_span,
+                              "function " + q(f.name) + " is already defined with these parameters" +
+                                  (two_files ? " in another file of the program" : ""));
+        note(d, prev.declared_at, two_files ? "defined here" : "previous definition here");
         f.symbol = -1;
         return;
       }
@@ -227,7 +236,7 @@ void Checker::check_function(FunctionDecl& f) {
   // After a syntax error the body may be cut short; its missing return is no news.
   if (!parse_errors_ && !fs.type->is_error() && fs.type->kind != TypeKind::Void && !always_returns(f.body)) {
     uint32_t end = f.body->span.end > 0 ? f.body->span.end - 1 : 0;
-    Diagnostic* d = error(codes::kMissingReturn, Span{id_, end, end + 1},
+    Diagnostic* d = error(codes::kMissingReturn, Span{f.body->span.file, end, end + 1},
                           "function " + q(f.name) + " can reach its end without returning a value");
     note(d, f.name_span, "declared to return " + q(fs.type->name) + " here");
   }
@@ -287,16 +296,22 @@ void Checker::check_struct(StructDecl& sd) {
   bool refused = false;
   check_name_allowed(sd.name, sd.name_span);
   if (const Type* existing = T.by_name(sd.name); existing || refused_structs_.count(sd.name)) {
-    Diagnostic* d = error(codes::kRedeclared, sd.name_span, q(sd.name) + " is already the name of a type");
+    const StructDecl* first = nullptr;
     for (const StructDecl& other : module_.structs) {
       if (&other == &sd) break;
-      if (other.name == sd.name) note(d, other.name_span, "previous declaration here");
+      if (other.name == sd.name && !first) first = &other;
     }
+    std::string_view code = first ? redeclared_code(first->name_span, sd.name_span) : codes::kRedeclared;
+    Diagnostic* d = error(code, sd.name_span,
+                          q(sd.name) + " is already the name of a type" +
+                              (code == codes::kDefinedInTwoFiles ? " in another file of the program" : ""));
+    if (first) note(d, first->name_span, "previous declaration here");
     return;
   }
   if (int previous = lookup(sd.name); previous >= 0 || functions_.count(name)) {
     Diagnostic* d =
-        error(codes::kRedeclared, sd.name_span, q(sd.name) + " is already declared in this scope");
+        error(previous >= 0 ? redeclared_code(sym(previous).declared_at, sd.name_span) : codes::kRedeclared,
+              sd.name_span, q(sd.name) + " is already declared in this scope");
     if (previous >= 0) note(d, sym(previous).declared_at, "previous declaration here");
     refused = true;
   }
@@ -410,8 +425,9 @@ void Checker::check_declaration(Stmt* decl, SymbolKind kind, bool global) {
       s.metadata = check_metadata(*d.metadata, *t, d.name, s.default_value, diagnostics_);
     if (s.kind == SymbolKind::Uniform)
       s.is_color = !t->is_error() && is_color_uniform(*t, s.type_spelling, s.metadata);
-    s.scope =
-        global ? Span{id_, 0, uint32_t(file_.text().size())} : Span{id_, d.name_span.begin, scope_end()};
+    s.scope = global ? Span{d.name_span.file, 0,
+                            d.name_span.file == id_ ? uint32_t(file_.text().size()) : UINT32_MAX}
+                     : Span{d.name_span.file, d.name_span.begin, scope_end()};
     check_name_allowed(d.name, d.name_span);
     int index = add_symbol(std::move(s));
     if (!global) locals_.push_back(index);

@@ -56,6 +56,10 @@ void Parser::parse_top_level() {
       return;
     }
   }
+  if (first.kind == TokenKind::Identifier && first.text == "import") {
+    parse_import();
+    return;
+  }
   if (is_punct("#")) {
     error(codes::kUnsupported, first.span, "preprocessor directives are not supported");
     // A directive runs to the end of its line.
@@ -75,6 +79,27 @@ void Parser::parse_top_level() {
   }
   error(codes::kExpected, first.span, "expected a function or a declaration, found " + describe(first));
   synchronize_top_level();
+}
+
+// The front end (imports.cpp) finds the same directives in the tokens and loads their files;
+// here they are only read past, and a malformed one is reported.
+void Parser::parse_import() {
+  advance();  // `import`
+  if (peek().kind != TokenKind::StringLiteral) {
+    error(codes::kImportNotAtFileScope, peek().span,
+          "expected the imported file's name in quotes after `import` (`import \"focus.lsl\";`), found " +
+              describe(peek()));
+    synchronize_top_level();
+    return;
+  }
+  advance();
+  if (!is_punct(";")) {
+    error(codes::kImportNotAtFileScope, Span{file_, previous().span.end, previous().span.end},
+          "expected `;` after the imported file's name, found " + describe(peek()));
+    synchronize_top_level();
+    return;
+  }
+  advance();
 }
 
 void Parser::synchronize_top_level() {

@@ -23,7 +23,10 @@ std::string describe(const Token& t);
 
 class Parser {
  public:
-  Parser(const std::vector<Token>& tokens, std::string_view text, FileId file, DiagnosticList& diagnostics);
+  // Parses into a module of its own, or, given `into`, appends to `into` (the files of a program
+  // share one module). `imported_types` are the struct names the file's imports declare.
+  Parser(const std::vector<Token>& tokens, std::string_view text, FileId file, DiagnosticList& diagnostics,
+         Module* into = nullptr, const std::vector<std::string_view>* imported_types = nullptr);
   std::unique_ptr<Module> run();
   // Parses only the function body whose `{` is at `offset`; every other body becomes an empty
   // block spanning its balanced braces (analyze_edit checks the spans against the last parse).
@@ -87,6 +90,7 @@ class Parser {
   void parse_global(GlobalKind kind, const Token& first);
   void parse_function();
   void parse_struct();
+  void parse_import();  // `import "file.lsl";` (the front end loads it; parse/declarations.cpp)
   // ---- statements (parse/statements.cpp) ----
   Stmt* parse_block();
   bool starts_declaration() const;
@@ -113,7 +117,8 @@ class Parser {
   DiagnosticList& diagnostics_;
   FileId file_;
   std::string_view text_;
-  std::unique_ptr<Module> module_;
+  std::unique_ptr<Module> owned_;
+  Module* module_;
   std::vector<Token> tokens_;
   size_t pos_ = 0;
   int depth_ = 0;

@@ -108,6 +108,13 @@ Stmt* Parser::parse_statement_inner() {
   const Token& first = peek();
   if (is_punct("{")) return parse_block();
   if (accept_punct(";")) return module_->new_stmt(StmtKind::Empty, first.span);
+  if (first.kind == TokenKind::Identifier && first.text == "import" &&
+      peek(1).kind == TokenKind::StringLiteral) {
+    error(codes::kImportNotAtFileScope, Span{file_, first.span.begin, peek(1).span.end},
+          "`import` is allowed only at file scope, outside every function; move it to the top of the file");
+    synchronize_statement();
+    return module_->new_stmt(StmtKind::Error, first.span);
+  }
   if (first.kind == TokenKind::Keyword) {
     std::string_view k = first.text;
     if (k == "if") return parse_if();

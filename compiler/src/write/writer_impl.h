@@ -37,12 +37,14 @@ namespace lightshop::compiler {
 
 class Writer {
  public:
-  Writer(const Module& module, const CheckedProgram& program, const GlslNames& names, const SourceFile& file,
-         const CompileOptions& options)
+  Writer(const Module& module, const CheckedProgram& program, const GlslNames& names,
+         const SourceManager& sources, const std::vector<FileId>& files, const CompileOptions& options)
       : module_(module),
         program_(program),
         names_(names),
-        file_(file),
+        sources_(sources),
+        files_(files),
+        file_(sources.file(files.front())),
         target_(options.target),
         loop_status_(options.loop_status),
         lines_(options.line_directives),
@@ -148,7 +150,9 @@ class Writer {
   const Module& module_;
   const CheckedProgram& program_;
   const GlslNames& names_;
-  const SourceFile& file_;
+  const SourceManager& sources_;
+  const std::vector<FileId>& files_;  // the program's files, by `#line` source string (1 first)
+  const SourceFile& file_;            // the program's own file
   Target target_;
   LoopStatusOutput loop_status_;
   bool lines_;
@@ -158,8 +162,9 @@ class Writer {
   std::optional<CompileOptions::DepthOutput> depth_output_;
   std::ostringstream out_;
   int indent_ = 0;
-  int output_line_ = 0;  // lines written so far
-  int mapped_line_ = 1;  // the line number the driver assigns to the next line
+  int output_line_ = 0;    // lines written so far
+  int mapped_line_ = 1;    // the line number the driver assigns to the next line
+  int mapped_string_ = 1;  // the source string of mapped lines (`#line L S`)
   bool in_source_ = false;
   std::vector<std::string> bool_uniforms_;  // SPIR-V: copies of LtBool uniforms, run first in main()
   // Globals whose constant initialiser is no GLSL constant expression (glsl_constant), set in

@@ -20,16 +20,17 @@ struct CheckedTree {
   CheckedTree(const CheckedTree&) = delete;
   CheckedTree& operator=(const CheckedTree&) = delete;
   FileId file = 0;
-  std::vector<Token> tokens;
+  std::vector<FileId> files;  // every file the program reads (CompileResult::files)
+  std::vector<Token> tokens;  // the program's own file's
   std::unique_ptr<Module> module;
   std::unique_ptr<CheckedProgram> program;
   ProgramInterface interface;  // what compile() reports for this program
 };
 
-// Lexes, parses and checks `file` as compile() does, budgets included (E0500 to E0503), so that
-// whatever runs the tree refuses what GL refuses. Returns nullptr when there were errors (all in
+// Lexes, parses and checks `file` and what it imports as compile() does, budgets included (E0500 to E0503),
+// so that whatever runs the tree refuses what GL refuses. Returns nullptr when there were errors (all in
 // `diagnostics`).
-std::unique_ptr<CheckedTree> check_tree(const SourceManager& sources, FileId file,
-                                        const CompileOptions& options, DiagnosticList& diagnostics);
+std::unique_ptr<CheckedTree> check_tree(SourceManager& sources, FileId file, const CompileOptions& options,
+                                        DiagnosticList& diagnostics);
 
 }  // namespace lightshop::compiler

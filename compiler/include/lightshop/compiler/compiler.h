@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "lightshop/compiler/imports.h"
 #include "lightshop/compiler/scene_symbols.h"
 #include "lightshop/diagnostics/diagnostics.h"
 #include "lightshop/diagnostics/source.h"
@@ -39,9 +40,12 @@ struct CompileOptions {
   Target target = Target::Glsl450;
   LoopStatusOutput loop_status = LoopStatusOutput::Attachment;
   const SceneSymbols* scene = nullptr;  // when set, scene names and constant ids are checked
-  bool line_directives = true;          // emit `#line` so driver messages map to LightShop lines
-  bool validate = true;                 // run glslang over the output (an internal error if it fails)
-  bool check_only = false;              // stop after checking
+  // Finds and reads the files the program imports (imports.h). Without one, an `import` is
+  // E0700: the program was given as text alone.
+  ImportLoader* imports = nullptr;
+  bool line_directives = true;  // emit `#line` so driver messages map to LightShop lines
+  bool validate = true;         // run glslang over the output (an internal error if it fails)
+  bool check_only = false;      // stop after checking
   // E0501, loops one after another and nested (docs/language.md). Off only to measure what a
   // driver does past the limit (bench/budget_bench); lsc, lsrender and the runtime keep it on.
   bool loop_limits = true;
@@ -206,17 +210,27 @@ struct CompileResult {
   std::vector<uint32_t> spirv;  // only for Target::SpirV
   ProgramInterface interface;
   DiagnosticList diagnostics;
+  // Every file the program reads: `file` first, then each file it imports, once, in the order
+  // first imported. The `#line` directives name files[i] as source string i + 1; `lsc --deps`
+  // lists them so. Filled as far as loading got, also on failure.
+  std::vector<FileId> files;
 };
 
-// Compiles the file `file` of `sources`. Diagnostics refer to `sources` (a scene file's spans
-// may appear in notes when options.scene carries them).
-CompileResult compile(const SourceManager& sources, FileId file, const CompileOptions& options);
+// Compiles the file `file` of `sources`; the files it imports (options.imports) are added to
+// `sources`. Diagnostics refer to `sources` (a scene file's spans may appear in notes when
+// options.scene carries them).
+CompileResult compile(SourceManager& sources, FileId file, const CompileOptions& options);
 
-// Turns a GL driver's compile or link log for a shader made from `file` into diagnostics at the
-// LightShop lines: the generated code's `#line L 1` directives make source string 1 the program's
-// own lines. Understands Mesa's `0:12(5): error: ...`, glslang's `ERROR: 1:12: ...` and
-// `1(12) : error ...` forms; other lines become notes of one E9001 diagnostic.
-DiagnosticList map_driver_log(const std::string& log, const SourceManager& sources, FileId file);
+// Turns a GL driver's compile or link log for a shader made from `files` (CompileResult::files,
+// the program's own first) into diagnostics at the LightShop lines: the generated code's
+// `#line L S` directives make source string S the lines of files[S - 1]. Understands Mesa's
+// `0:12(5): error: ...`, glslang's `ERROR: 1:12: ...` and `1(12) : error ...` forms; other lines
+// become notes of one E9001 diagnostic.
+DiagnosticList map_driver_log(const std::string& log, const SourceManager& sources,
+                              const std::vector<FileId>& files);
+inline DiagnosticList map_driver_log(const std::string& log, const SourceManager& sources, FileId file) {
+  return map_driver_log(log, sources, std::vector<FileId>{file});
+}
 
 // Interface reflection as JSON (`lsc --interface`).
 std::string interface_json(const ProgramInterface& interface);

@@ -87,7 +87,7 @@ class Tracer;
 class Program {
  public:
   // Checks the program (as compile() does). nullptr on errors, which are in `diagnostics`.
-  static std::unique_ptr<Program> compile(const SourceManager& sources, FileId file,
+  static std::unique_ptr<Program> compile(SourceManager& sources, FileId file,
                                           const compiler::CompileOptions& options,
                                           DiagnosticList& diagnostics);
   ~Program();

@@ -179,6 +179,9 @@ struct Scene {
   std::vector<LightFieldRef> lightfields;
   std::vector<UniformValue> uniforms;
   std::vector<Track> tracks;
+  // `include_dirs`: folders a program's imports are looked for in, resolved against `folder`,
+  // after the command line's and before LIGHTSHOP_INCLUDE_PATH's (docs/language.md, "Imports").
+  std::vector<std::filesystem::path> include_dirs;
 
   const Camera* find_camera(std::string_view name) const;
   const LightFieldRef* find_lightfield(std::string_view name) const;
@@ -189,6 +192,9 @@ struct Scene {
 // disk (for resolving relative paths). Returns nullopt when there were errors (all reported).
 std::optional<Scene> parse_scene(const SourceManager& sources, FileId file, const std::filesystem::path& path,
                                  DiagnosticList& diagnostics);
+
+// At most this many `include_dirs` (each is looked in for every import that is not found sooner).
+inline constexpr std::size_t kMaxIncludeDirs = 64;
 
 // A scene file is a few kilobytes; larger files are refused before they are read.
 inline constexpr std::size_t kMaxSceneBytes = 16u << 20;
