@@ -3,7 +3,8 @@
 
 - The built-in library: stdlib/library.def, the single source of its signatures and documentation,
   rendered between the `<!-- library:begin -->` and `<!-- library:end -->` markers.
-- The library written in LightShop: the files of stdlib/lsl/lightshop/, rendered between
+- The library written in LightShop: the files of stdlib/lsl/ (imported as `lightshop/NAME.lsl`),
+  rendered between
   `<!-- lsl-library:begin -->` and `<!-- lsl-library:end -->`. A file's leading `//!` lines
   describe the file; the `///` lines right before a struct or function describe it. Every struct
   and function at file scope must have them (an undocumented one is an error here).
@@ -88,8 +89,8 @@ def declaration(lines, i):
 def render_lsl():
     out = []
     errors = []
-    for path in sorted((LSL / "lightshop").glob("*.lsl")):
-        rel = path.relative_to(LSL).as_posix()
+    for path in sorted(LSL.glob("*.lsl")):
+        rel = "lightshop/" + path.name
         lines = path.read_text(encoding="utf-8").splitlines()
         intro = []
         i = 0

@@ -17,7 +17,7 @@
 namespace lsl_library_test {
 
 namespace fs = std::filesystem;
-inline const fs::path kLibrary = LSL_LIBRARY_DIR;  // the folder `import "lightshop/…"` names
+inline const fs::path kLibrary = LSL_LIBRARY_DIR;  // `import "lightshop/NAME"` is kLibrary / NAME
 
 inline std::string read_file(const fs::path& p) {
   std::ifstream in(p);
@@ -27,7 +27,8 @@ inline std::string read_file(const fs::path& p) {
 }
 
 // `text` with each `import "NAME";` line replaced by the file it names (relative to `dir`, else
-// under the library folder), once per file, as an import makes those names visible.
+// `lightshop/NAME` in the library folder), once per file, as an import makes those names visible:
+// the program as one text, which lsrender takes.
 inline std::string with_imports(const std::string& text, const fs::path& dir, std::set<fs::path>& seen) {
   static const std::regex import_line(R"re(^\s*import\s+"([^"]+)"\s*;\s*$)re");
   std::istringstream in(text);
@@ -38,8 +39,9 @@ inline std::string with_imports(const std::string& text, const fs::path& dir, st
       out += line + "\n";
       continue;
     }
-    fs::path target = dir / m[1].str();
-    if (!fs::exists(target)) target = kLibrary / m[1].str();
+    const std::string name = m[1].str();
+    fs::path target = dir / name;
+    if (!fs::exists(target) && name.rfind("lightshop/", 0) == 0) target = kLibrary / name.substr(10);
     EXPECT_TRUE(fs::exists(target)) << m[1].str();
     target = fs::weakly_canonical(target);
     if (!seen.insert(target).second) continue;

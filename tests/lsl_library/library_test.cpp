@@ -1,4 +1,4 @@
-// The library written in LightShop (stdlib/lsl/lightshop/) against references worked out here
+// The library written in LightShop (stdlib/lsl/) against references worked out here
 // independently, run by the reference interpreter: the OSA/ANSI Zernike polynomials from their
 // general formula, their gradients by central differences, the warps' matrices by Rodrigues'
 // formula in double precision, the compositing helpers by their definitions.

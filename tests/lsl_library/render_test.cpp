@@ -158,6 +158,28 @@ TEST(LslLibraryRender, RefocusOperatorsAreThePapersLoop) {
   fs::remove_all(dir);
 }
 
+// lsc finds the library by name on its search path: every file compiles imported together, and
+// the eye example reads eye.lsl and, through it, focus.lsl (`--deps`).
+TEST(LslLibraryRender, TheLibraryIsImportedByNameFromTheSearchPath) {
+  fs::path dir = temp_dir("lsl-imports");
+  write(
+      dir / "all.lsl",
+      "import \"lightshop/composite.lsl\";\nimport \"lightshop/eye.lsl\";\nimport \"lightshop/focus.lsl\";\n"
+      "import \"lightshop/warp.lsl\";\nLtColor main(LtVec2 p) { return LtVec4(lsZernike(4, p * 0.001)); }\n");
+  std::string out;
+  EXPECT_EQ(run(lsrender_cli_test::kLsc + " --check " + (dir / "all.lsl").string() + " 2>&1", &out), 0)
+      << out;
+  EXPECT_EQ(out, "");
+  EXPECT_EQ(run(lsrender_cli_test::kLsc + " --deps " +
+                    (lsrender_cli_test::kSourceExamples / "eye" / "eye.lsl").string() + " 2>/dev/null",
+                &out),
+            0)
+      << out;
+  EXPECT_NE(out.find((kLibrary / "eye.lsl").string()), std::string::npos) << out;
+  EXPECT_NE(out.find((kLibrary / "focus.lsl").string()), std::string::npos) << out;
+  fs::remove_all(dir);
+}
+
 struct Case {
   std::string example, name, program, options;
 };
