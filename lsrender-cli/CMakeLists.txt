@@ -1,2 +1,2 @@
 add_executable(lsrender main.cpp outputs.cpp)
-target_link_libraries(lsrender PRIVATE lightshop_runtime lightshop_input lightshop_live_ui lightshop_warnings)
+target_link_libraries(lsrender PRIVATE lightshop_runtime lightshop_import_files lightshop_input lightshop_live_ui lightshop_warnings)

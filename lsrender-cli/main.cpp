@@ -23,6 +23,7 @@
 
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
+#include "lightshop/compiler/import_files.h"
 #include "lightshop/compiler/tokens.h"
 #include "lightshop/compiler/vocabulary.h"
 #include "lightshop/input/command_line.h"
@@ -60,6 +61,8 @@ constexpr const char* kUsage =
     "  -o OUT                 output image; with --frames, a pattern holding %04d, or one video\n"
     "                         file (.mp4 H.264, .webm VP9, .gif; docs/animation.md)\n"
     "  --size WxH             output size in pixels (default 512x512)\n"
+    "  --include-dir DIR      look for the shader's imports in DIR too (repeatable; after the\n"
+    "                         importing file's folder, before the scene's include_dirs)\n"
     "  --camera NAME          render through this camera (its name or id) instead of the one the\n"
     "                         program reads; OLD=NAME when it reads several\n"
     "  --set NAME=VALUE       set a uniform (repeatable): 0.5, true, 1,0,0 or [1, 0, 0]\n"
@@ -111,6 +114,7 @@ struct Options {
   bool size_given = false;  // --size (the panel's size is the calibration's)
   int monitor = -1;         // --monitor: with --display --watch, the monitor the panel fills
   std::string camera;
+  std::vector<fs::path> include_dirs;  // --include-dir
   std::vector<std::pair<std::string, std::string>> sets;
   double time = 0;
   std::optional<std::pair<int, int>> frames;
@@ -199,6 +203,20 @@ std::map<FileIdentity, fs::path> input_files(const Options& o) {
   lightshop::SourceManager sources;
   lightshop::DiagnosticList ignored;
   std::optional<lightshop::scene::Scene> scene = lightshop::scene::load_scene(o.scene, sources, ignored);
+  // The files the shader imports, found as the render will find them.
+  lightshop::input::ReadResult shader =
+      lightshop::input::read_regular_file(o.shader, lightshop::input::kMaxTextFileBytes);
+  if (shader) {
+    std::vector<fs::path> dirs = o.include_dirs;
+    if (scene) dirs.insert(dirs.end(), scene->include_dirs.begin(), scene->include_dirs.end());
+    compiler::FileImportLoader loader(compiler::import_search_path(dirs));
+    compiler::CompileOptions check;
+    check.check_only = true;
+    check.validate = false;
+    check.imports = &loader;
+    const lightshop::FileId file = sources.add(o.shader.string(), std::move(shader.text));
+    for (lightshop::FileId f : compiler::compile(sources, file, check).files) add(sources.file(f).path());
+  }
   if (!scene) return files;
   for (const lightshop::scene::LightFieldRef& lf : scene->lightfields) {
     std::error_code ec;
@@ -222,6 +240,7 @@ void on_signal(int) {
 template <typename R>
 bool prepare(R& r, const Options& o, lightshop::DiagnosticList& diagnostics) {
   if (!r.load_scene(o.scene, diagnostics)) return false;
+  r.set_include_dirs(o.include_dirs);
   if (!r.load_program(o.shader, diagnostics)) return false;
   // After the program: --camera replaces the camera it reads.
   if (!o.camera.empty() && !r.set_view_camera(o.camera, diagnostics)) return false;
@@ -240,6 +259,7 @@ int watch(const Options& o) {
   w.session.shader = o.shader;
   w.session.sets = o.sets;
   w.session.camera = o.camera;
+  w.session.include_dirs = o.include_dirs;
   w.width = o.width;
   w.height = o.height;
   w.time = o.time;
@@ -402,6 +422,10 @@ int main(int argc, char** argv) {
         return usage_error("unknown key `" + v + "` (an LI_KEY_* name without the prefix: " + key_names() +
                            ")");
       o.keys.push_back(*code);
+    } else if (a == "--include-dir") {
+      if (!value(v) || v.empty()) return usage_error("--include-dir needs a folder");
+      if (!fs::is_directory(v)) return usage_error("--include-dir `" + v + "` is not a folder");
+      o.include_dirs.emplace_back(v);
     } else if (a == "--time") {
       if (!value(v) || !parse_double(v, o.time)) return usage_error("--time needs a number of seconds");
     } else if (a == "--frames") {

@@ -14,7 +14,7 @@ add_library(lightshop_runtime STATIC ${LIGHTSHOP_RUNTIME_SOURCES})
 target_include_directories(lightshop_runtime PUBLIC include)
 target_link_libraries(lightshop_runtime
   PUBLIC lightshop_compiler lightshop_scene lightshop_scene_contents lightshop_lightfield lightshop_interp
-  PRIVATE lightshop_input lightshop_warnings OpenGL::EGL PkgConfig::OSMesa glfw nlohmann_json::nlohmann_json)
+  PRIVATE lightshop_input lightshop_import_files lightshop_warnings OpenGL::EGL PkgConfig::OSMesa glfw nlohmann_json::nlohmann_json)
 
 # Video files (runtime/src/video.cpp) through FFmpeg's libraries, when they are installed: without
 # them the rest builds and a video output is refused with R0203. LIGHTSHOP_WITH_VIDEO=OFF leaves

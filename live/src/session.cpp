@@ -76,6 +76,7 @@ Session::Session(runtime::Renderer& renderer, SessionOptions options)
     : renderer_(renderer), options_(std::move(options)) {
   shader_.path = options_.shader;
   scene_.path = options_.scene;
+  renderer_.set_include_dirs(options_.include_dirs);
   for (Document d : kDocuments) {
     EditorDocument& doc = document(d);
     std::error_code ec;
@@ -194,11 +195,25 @@ void Session::look_at_lightfields() {
   }
 }
 
+// The program's files after its own (the renderer lists what the last build read, also when the
+// build failed, so that fixing a broken imported file rebuilds too).
+void Session::look_at_imports() {
+  const std::vector<fs::path>& files = renderer_.program_files();
+  std::map<std::string, std::string> now;
+  for (size_t i = 1; i < files.size(); ++i) now[files[i].string()] = stamp(files[i]);
+  for (const auto& [path, stamped] : now) {
+    auto it = import_stamps_.find(path);
+    if (it != import_stamps_.end() && it->second != stamped) disk_changed_ = true;
+  }
+  import_stamps_ = std::move(now);
+}
+
 bool Session::poll(Clock::time_point now) {
   if (now - last_disk_look_ >= options_.disk_poll) {
     last_disk_look_ = now;
     look_at_disk();
     look_at_lightfields();
+    look_at_imports();
     if (disk_changed_) {
       disk_changed_ = false;
       if (!build_due_ || *build_due_ > now) build_due_ = now;
@@ -252,6 +267,7 @@ bool Session::prepare_preview_scene() {
   if (preview_renderer_ && preview_scene_text_ == scene_.text) return true;
   preview_renderer_.reset();
   auto r = std::make_unique<runtime::CpuRenderer>();
+  r->set_include_dirs(options_.include_dirs);
   DiagnosticList diagnostics;
   const FileId file = r->sources().add(scene_.path.string(), scene_.text);
   std::optional<scene::Scene> s = scene::parse_scene(r->sources(), file, scene_.path, diagnostics);
@@ -352,6 +368,8 @@ bool Session::build() {
       renderer_.set_scene(std::move(*s));
       built_files_[static_cast<FileId>(sources.size())] = Document::Shader;
       ok = renderer_.set_program_source(shader_.path.string(), shader_.text, diagnostics);
+      import_stamps_.clear();
+      look_at_imports();  // what this build read, as it was read
     }
     if (ok) {
       ok = bind_view(renderer_, diagnostics);

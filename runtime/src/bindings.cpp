@@ -149,6 +149,20 @@ std::optional<std::vector<double>> uniform_text(SourceManager& sources,
   return values;
 }
 
+std::unique_ptr<compiler::FileImportLoader> import_loader(
+    const std::vector<std::filesystem::path>& include_dirs, const scene::Scene* scene) {
+  std::vector<std::filesystem::path> dirs = include_dirs;
+  if (scene) dirs.insert(dirs.end(), scene->include_dirs.begin(), scene->include_dirs.end());
+  return std::make_unique<compiler::FileImportLoader>(compiler::import_search_path(dirs));
+}
+
+std::vector<std::filesystem::path> file_paths(const SourceManager& sources,
+                                              const std::vector<FileId>& files) {
+  std::vector<std::filesystem::path> out;
+  for (FileId f : files) out.emplace_back(sources.file(f).path());
+  return out;
+}
+
 std::optional<std::string> read_program(SourceManager& sources, const std::filesystem::path& path,
                                         DiagnosticList& diagnostics) {
   // Bounded, regular files only, as lsc reads programs (a FIFO would hang the read).

@@ -5,12 +5,14 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "lightshop/compiler/compiler.h"
+#include "lightshop/compiler/import_files.h"
 #include "lightshop/lightfield/lightfield.h"
 #include "lightshop/scene/scene.h"
 
@@ -37,6 +39,15 @@ std::optional<std::vector<double>> uniform_text(SourceManager& sources,
                                                 const compiler::ProgramInterface* interface,
                                                 const std::string& name, const std::string& value,
                                                 DiagnosticList& diagnostics);
+
+// The loader a program's imports are read with, as lsc reads them: beside the importing file,
+// then `include_dirs` (a tool's --include-dir), the scene's include_dirs, LIGHTSHOP_INCLUDE_PATH
+// and the library (docs/language.md, "Imports").
+std::unique_ptr<compiler::FileImportLoader> import_loader(
+    const std::vector<std::filesystem::path>& include_dirs, const scene::Scene* scene);
+
+// The paths of a program's files (CompileResult::files): what a watch watches.
+std::vector<std::filesystem::path> file_paths(const SourceManager& sources, const std::vector<FileId>& files);
 
 // A program file's text, read as lsc reads it (a regular file of at most 16 MiB): nullopt with
 // E0005 in `diagnostics` for a larger one (the program's error, as the compiler reports it); an

@@ -62,7 +62,15 @@ bool CpuRenderer::set_program_source(const std::string& name, std::string text, 
     symbols = bindings::program_symbols(scene_, supplied_);
     options.scene = &symbols;
   }
+  std::unique_ptr<compiler::FileImportLoader> loader =
+      bindings::import_loader(include_dirs_, has_scene_ ? &scene_ : nullptr);
+  options.imports = loader.get();
+  size_t files_before = sources_->size();
   std::unique_ptr<interp::Program> program = interp::Program::compile(*sources_, file, options, diagnostics);
+  // The program's own file and every file its imports added (in the order they were read).
+  program_paths_ = {std::filesystem::path(sources_->file(file).path())};
+  for (size_t f = files_before; f < sources_->size(); ++f)
+    program_paths_.emplace_back(sources_->file(FileId(f)).path());
   if (!program) return false;
   // The light fields the program samples, loaded now as the GL renderer does (errors point at
   // the scene's `path`).

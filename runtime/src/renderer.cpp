@@ -162,12 +162,14 @@ bool Renderer::set_program_source(const std::string& name, std::string text, Dia
   // program is written and validated for them as they are stored: the text glslang checks is the
   // text the driver compiles.
   const auto start = std::chrono::steady_clock::now();
+  import_loader_ = bindings::import_loader(include_dirs_, has_scene_ ? &scene_ : nullptr);
   compiler::CompileOptions options = program_options({});
   options.check_only = true;
   options.validate = false;
   compiler::CompileResult checked = compiler::compile(*sources_, file, options);
   times_.program_compile = ms_since(start);
   diagnostics.append(checked.diagnostics);
+  program_paths_ = bindings::file_paths(*sources_, checked.files);
   if (!checked.ok) return false;
   context_.make_current();
   if (!ensure_lightfields(checked.interface.lightfields_used, checked.interface.lightfields_depth,
@@ -184,6 +186,7 @@ compiler::CompileOptions Renderer::program_options(const std::vector<int>& used)
   if (program_symbols_) options.scene = &*program_symbols_;
   options.lightfield_layouts = layouts_for(used);
   options.display_rays = display_.has_value();
+  options.imports = import_loader_.get();
   return options;
 }
 
@@ -206,12 +209,15 @@ bool Renderer::compile_for_lightfields(const std::vector<int>& used, DiagnosticL
     diagnostics.append(result.diagnostics);
     return false;
   }
+  program_files_ = result.files;
   return finish_program(std::move(result.glsl), std::move(result.interface), diagnostics);
 }
 
 bool Renderer::set_program_glsl(std::string glsl, compiler::ProgramInterface interface,
                                 DiagnosticList& diagnostics) {
   program_file_.reset();
+  program_files_.clear();
+  program_paths_.clear();
   program_symbols_.reset();
   return finish_program(std::move(glsl), std::move(interface), diagnostics);
 }
@@ -227,8 +233,9 @@ bool Renderer::map_driver_log(const std::string& log, DiagnosticList& diagnostic
   // GLSL given as it is (set_program_glsl) has no LightShop lines to point at: the driver's log
   // travels whole in the exception instead.
   if (!program_file_) return false;
-  // The compiler's mapping: `#line L 1` makes source string 1 the program's own lines.
-  DiagnosticList mapped = compiler::map_driver_log(log, *sources_, *program_file_);
+  // The compiler's mapping: `#line L S` makes source string S the lines of the program's S-th file.
+  DiagnosticList mapped = compiler::map_driver_log(
+      log, *sources_, program_files_.empty() ? std::vector<FileId>{*program_file_} : program_files_);
   diagnostics.append(mapped);
   return mapped.has_errors();
 }

@@ -173,6 +173,42 @@ TEST(LiveSession, SaveIsAtomicAndOutsideEditsReload) {
   EXPECT_EQ(doc.text, outside);
 }
 
+// `lsrender --watch` follows the shader's imports (docs/language.md, "Imports"): an imported file
+// edited on disk rebuilds, an error in it is a problem naming that file, and fixing it rebuilds.
+TEST(LiveSession, AnImportedFileChangedOnDiskRebuilds) {
+  const std::string shader =
+      "import \"level.lsl\";\nLtColor main(LtVec2 p) { return LtVec4(level(), 0.0, 0.0, 1.0); }\n";
+  // Found through the session's include folder (lsrender --include-dir).
+  const fs::path lib = temp_dir("imports-lib");
+  write(lib / "level.lsl", "LtFloat level() { return 0.25; }\n");
+  live::SessionOptions o;
+  o.include_dirs = {lib};
+  Fixture f("imports", kScene, shader, o);
+  ASSERT_TRUE(f.built());
+  ASSERT_FALSE(f.session->stale());
+  EXPECT_NEAR(f.centre()[0], 0.25, 1e-3);
+
+  write(lib / "level.lsl", "LtFloat level() { return 0.75; }\n");
+  fs::last_write_time(lib / "level.lsl", fs::file_time_type::clock::now() + 2s);
+  EXPECT_TRUE(f.built());
+  EXPECT_NEAR(f.centre()[0], 0.75, 1e-3);
+
+  write(lib / "level.lsl", "LtFloat level() { return undefined_name; }\n");
+  fs::last_write_time(lib / "level.lsl", fs::file_time_type::clock::now() + 4s);
+  EXPECT_TRUE(f.built());
+  bool named = false;
+  for (const live::Problem& p : f.session->problems())
+    named = named || (p.code == "E0200" && p.summary.find("level.lsl:1:") != std::string::npos);
+  EXPECT_TRUE(named) << "the error names the imported file";
+  EXPECT_NEAR(f.centre()[0], 0.75, 1e-3) << "the last good program keeps drawing";
+
+  write(lib / "level.lsl", "LtFloat level() { return 0.5; }\n");
+  fs::last_write_time(lib / "level.lsl", fs::file_time_type::clock::now() + 6s);
+  EXPECT_TRUE(f.built());
+  EXPECT_NEAR(f.centre()[0], 0.5, 1e-3);
+  fs::remove_all(lib);
+}
+
 TEST(LiveSession, DeletedFileIsReportedAndPickedUpAgain) {
   Fixture f("deleted");
   ASSERT_TRUE(f.built());

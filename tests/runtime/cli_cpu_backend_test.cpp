@@ -216,5 +216,45 @@ TEST(LsrenderCli, TraceShowsEachStatementOfOnePixel) {
             2);
 }
 
+// Imports (docs/language.md, "Imports"): the shader's imports are found beside it, in the scene's
+// include_dirs and in --include-dir, the same on both backends; an output over an imported file
+// is refused as one over the shader is.
+TEST(LsrenderCli, ShaderImportsAreFoundAsLscFindsThem) {
+  fs::path dir = temp_dir("imports");
+  fs::create_directories(dir / "lib");
+  fs::create_directories(dir / "other");
+  write(dir / "scene.toml",
+        "include_dirs = [\"lib\"]\n[[camera]]\nname = \"camera0\"\neye = [0.0, 0.0, 3.0]\n"
+        "target = [0.0, 0.0, 0.0]\nup = [0.0, 1.0, 0.0]\nfov = 40.0\n");
+  write(dir / "s.lsl",
+        "import \"level.lsl\";\nLtColor main(LtVec2 p) { return LtVec4(level(), 0.0, 0.0, 1.0); }\n");
+  write(dir / "lib" / "level.lsl", "LtFloat level() { return 0.25; }\n");
+  write(dir / "other" / "level.lsl", "LtFloat level() { return 0.75; }\n");
+  const std::string base = kLsrender + " " + (dir / "scene.toml").string() + " " + (dir / "s.lsl").string() +
+                           " --size 4x4 -q --depth float";
+  for (const std::string backend : {"", " --backend cpu"}) {
+    std::string out;
+    ASSERT_EQ(run(base + backend + " -o " + (dir / "a.exr").string(), &out), 0) << out;
+    int w = 0, h = 0;
+    EXPECT_NEAR(read_image(dir / "a.exr", w, h)[0], 0.25, 1e-4) << backend;
+    // --include-dir comes before the scene's folders.
+    ASSERT_EQ(
+        run(base + backend + " --include-dir " + (dir / "other").string() + " -o " + (dir / "b.exr").string(),
+            &out),
+        0)
+        << out;
+    EXPECT_NEAR(read_image(dir / "b.exr", w, h)[0], 0.75, 1e-4) << backend;
+  }
+  std::string out;
+  // Another name of the imported file (inputs are known by identity).
+  fs::create_symlink(dir / "lib" / "level.lsl", dir / "level.png");
+  EXPECT_EQ(run(base + " -o " + (dir / "level.png").string(), &out), 2) << out;
+  EXPECT_NE(out.find("is the input"), std::string::npos) << out;
+  write(dir / "lib" / "level.lsl", "LtFloat level() {\n  return nope;\n}\n");
+  EXPECT_EQ(run(base + " -o " + (dir / "c.exr").string(), &out), 1);
+  EXPECT_NE(out.find("level.lsl:2:10: error[E0200]"), std::string::npos) << out;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace lsrender_cli_test

@@ -60,6 +60,7 @@ struct SessionOptions {
   std::filesystem::path shader;
   std::vector<std::pair<std::string, std::string>> sets;  // --set, applied at every build
   std::string camera;                                     // --camera
+  std::vector<std::filesystem::path> include_dirs;        // --include-dir: where imports are looked for
   std::chrono::milliseconds debounce{40};                 // after the last keystroke
   std::chrono::milliseconds disk_poll{200};               // how often files are looked at
   // Previews (docs/live.md, "Previews"): a shader edit is first drawn by the reference interpreter
@@ -170,6 +171,8 @@ class Session {
   bool read(EditorDocument& d);  // from disk; false when missing
   void look_at_disk();
   void look_at_lightfields();
+  // The files the shader imports (docs/language.md, "Imports"): one that changes on disk rebuilds.
+  void look_at_imports();
   void add_problems(const DiagnosticList& diagnostics);
   // Draws the documents' text with the reference interpreter into preview_; false (and nothing
   // drawn) when it has errors, which the build that follows reports, or stops at a loop limit.
@@ -187,6 +190,7 @@ class Session {
   EditorDocument shader_, scene_;
   std::map<Document, std::filesystem::file_time_type> disk_times_;
   std::map<int, std::pair<std::string, std::string>> lightfield_stamps_;  // id -> (path, stamp)
+  std::map<std::string, std::string> import_stamps_;                      // imported file -> stamp
   std::optional<Clock::time_point> build_due_;
   Clock::time_point last_disk_look_{};
   bool disk_changed_ = true;

@@ -41,6 +41,9 @@ class CpuRenderer {
   void set_lightfield(int id, lightfield::LightField lightfield);
   bool load_program(const std::filesystem::path& path, DiagnosticList& diagnostics);
   bool set_program_source(const std::string& name, std::string text, DiagnosticList& diagnostics);
+  // As Renderer's.
+  void set_include_dirs(std::vector<std::filesystem::path> dirs) { include_dirs_ = std::move(dirs); }
+  const std::vector<std::filesystem::path>& program_files() const { return program_paths_; }
   bool has_program() const { return program_ != nullptr; }
   const compiler::ProgramInterface& interface() const;
   // The geometry of each colour light field (not a ray table) the current program samples, by id.
@@ -87,6 +90,8 @@ class CpuRenderer {
   std::map<int, lightfield::LightField> supplied_;
   std::map<int, lightfield::LightField> loaded_;
   std::unique_ptr<interp::Program> program_;
+  std::vector<std::filesystem::path> include_dirs_;
+  std::vector<std::filesystem::path> program_paths_;  // the last program's files (Renderer's)
   std::vector<std::pair<std::string, std::vector<double>>> overrides_;
   DiagnosticList warnings_;
   FrameState frame_;

@@ -48,7 +48,9 @@ int LiLightField(const char* path);
 int LiAttributeLF(int lightfield, const char* attribute, const float* values, int count);
 
 /* Compiles a ray-shading program against the cameras and light fields created so far and loads
- * the light fields it uses. Diagnostics are in LiGetError(), in the compiler's format. */
+ * the light fields it uses. Diagnostics are in LiGetError(), in the compiler's format. Its imports
+ * (`import "focus.lsl";`) are read as lsc reads them, the program named `<program>`: from the
+ * working folder, then LIGHTSHOP_INCLUDE_PATH and the library (docs/language.md, "Imports"). */
 int LiProgram(const char* source);
 /* A uniform's values, checked as `lsrender --set` checks them (one check for every entry point):
  * -1 with the diagnostic in LiGetError() for a uniform the program lacks (R0101) or values it

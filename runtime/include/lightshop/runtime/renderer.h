@@ -103,6 +103,12 @@ class Renderer {
   // scene's `path`).
   bool load_program(const std::filesystem::path& path, DiagnosticList& diagnostics);
   bool set_program_source(const std::string& name, std::string text, DiagnosticList& diagnostics);
+  // Folders a program's imports are looked for in after the importing file's own (a tool's
+  // --include-dir), before the scene's include_dirs (set it before load_program).
+  void set_include_dirs(std::vector<std::filesystem::path> dirs) { include_dirs_ = std::move(dirs); }
+  // Every file the last program compiled read (itself first, then its imports), also when it
+  // failed as far as it got: what `--watch` watches.
+  const std::vector<std::filesystem::path>& program_files() const { return program_paths_; }
   // Hand-written GLSL with the interface it implements (benchmarks, tests, host engines). The
   // text must follow docs/glsl-interface.md and is compiled as it is: it must be written for the
   // light fields as they are stored (interface.lightfield_layouts, from prepare_lightfields();
@@ -284,6 +290,10 @@ class Renderer {
   compiler::LoopStatusOutput loop_status_output_;  // own_frame_loop_status() unless set
   // The LightShop program behind the current shader (absent for raw GLSL): driver messages map to it.
   std::optional<FileId> program_file_;
+  std::vector<FileId> program_files_;  // CompileResult::files of the current program
+  std::vector<std::filesystem::path> program_paths_;
+  std::vector<std::filesystem::path> include_dirs_;
+  std::unique_ptr<compiler::ImportLoader> import_loader_;  // the current program's
   // The scene symbols it was checked against: it is written again for new layouts with these, so
   // a scene update changes how it samples, never whether it compiles.
   std::optional<compiler::SceneSymbols> program_symbols_;
