@@ -31,6 +31,7 @@ render warp warp.lsl --time 0.5
 render orbit orbit.lsl --time 0.6
 render crossing crossing.lsl --camera back
 render all-in-focus all-in-focus.lsl
+render eye eye.lsl
 # The focus pull (docs/animation.md): 25 frames over its two seconds, out/pull/00.png to 24.png.
 if ./build/lsrender-cli/lsrender examples/refocus/pull.toml examples/refocus/refocus.lsl --size 256x256 \
     --frames 0-24 --fps 12 --overwrite -q -o 'out/pull/%02d.png'; then

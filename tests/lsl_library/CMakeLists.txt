@@ -5,7 +5,7 @@ if(NOT (TARGET lsrender AND TARGET lsfield))
 endif()
 add_executable(lsl_library_tests library_test.cpp render_test.cpp)
 target_include_directories(lsl_library_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)
-target_link_libraries(lsl_library_tests PRIVATE lightshop_interp lightshop_test_support lightshop_warnings
+target_link_libraries(lsl_library_tests PRIVATE lightshop_interp lightshop_import_files lightshop_test_support lightshop_warnings
                       OpenImageIO::OpenImageIO GTest::gtest_main)
 target_compile_definitions(lsl_library_tests PRIVATE LSL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/stdlib/lsl"
                            LSRENDER_PATH="$<TARGET_FILE:lsrender>" LSC_PATH="$<TARGET_FILE:lsc>"

@@ -20,11 +20,12 @@ using lsrender_cli_test::run;
 using lsrender_cli_test::temp_dir;
 using lsrender_cli_test::write;
 
-// Renders `program` (imports resolved) with the scene of example `example`; returns the pixels.
+// Renders `program` (a file that lsrender reads, with its imports) with the scene of example
+// `example`; returns the pixels.
 std::vector<float> render(const fs::path& dir, const std::string& example, const std::string& name,
                           const std::string& program, const std::string& options, int& w, int& h) {
   const fs::path source = dir / (name + ".lsl"), image = dir / (name + ".exr");
-  write(source, with_imports(program));
+  write(source, program);
   std::string out;
   EXPECT_EQ(run(kLsrender + " " + (kExamples / example / "scene.toml").string() + " " + source.string() +
                     " -q " + options + " -o " + image.string() + " 2>&1",

@@ -127,7 +127,8 @@ TEST(LsrenderCli, EveryExampleRenders) {
   for (const Case& c :
        {Case{"refocus", "refocus.lsl", ""}, Case{"multifocal", "multifocal.lsl", "--set stepSize=1"},
         Case{"toy", "toy.lsl", ""}, Case{"relight", "relight.lsl", "--set keyWeight=0.5"},
-        Case{"warp", "warp.lsl", "--time 1"}, Case{"orbit", "orbit.lsl", "--time 2"}}) {
+        Case{"warp", "warp.lsl", "--time 1"}, Case{"orbit", "orbit.lsl", "--time 2"},
+        Case{"eye", "eye.lsl", "--set samples=3"}}) {
     SCOPED_TRACE(c.example);
     std::string out;
     fs::path image = dir / (std::string(c.example) + ".png");
