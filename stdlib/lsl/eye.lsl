@@ -91,7 +91,7 @@ LtVec2 lsZernikeGradient(LtInt j, LtVec2 rho)
   if (j == 9) return 2.8284271 * LtVec2(3.0 * x * x - 3.0 * y * y, -6.0 * x * y);
   if (j == 10) return 3.1622777 * LtVec2(12.0 * x * x * y - 4.0 * y * y * y, 4.0 * x * x * x - 12.0 * x * y * y);
   if (j == 11)
-    return 3.1622777 * LtVec2(24.0 * x * x * y + 8.0 * y * y * y - 6.0 * y, 8.0 * x * x * x + 24.0 * x * y * y - 6.0 * x);
+      return 3.1622777 * LtVec2(24.0 * x * x * y + 8.0 * y * y * y - 6.0 * y, 8.0 * x * x * x + 24.0 * x * y * y - 6.0 * x);
   if (j == 12) return 2.2360680 * (24.0 * r2 - 12.0) * LtVec2(x, y);
   if (j == 13) return 3.1622777 * LtVec2(16.0 * x * x * x - 6.0 * x, 6.0 * y - 16.0 * y * y * y);
   if (j == 14) return 3.1622777 * LtVec2(4.0 * x * x * x - 12.0 * x * y * y, 4.0 * y * y * y - 12.0 * x * x * y);

@@ -178,6 +178,11 @@ TEST(LslLibraryRender, TheLibraryIsImportedByNameFromTheSearchPath) {
       << out;
   EXPECT_NE(out.find((kLibrary / "eye.lsl").string()), std::string::npos) << out;
   EXPECT_NE(out.find((kLibrary / "focus.lsl").string()), std::string::npos) << out;
+  // The library is written as `lsc --format` writes LightShop.
+  for (const char* name : {"composite.lsl", "eye.lsl", "focus.lsl", "warp.lsl"}) {
+    EXPECT_EQ(run(lsrender_cli_test::kLsc + " --format " + (kLibrary / name).string(), &out), 0) << name;
+    EXPECT_EQ(out, lsrender_cli_test::read_text(kLibrary / name)) << name;
+  }
   fs::remove_all(dir);
 }
 
