@@ -24,7 +24,7 @@ target_include_directories(lightshop_lsp_server PUBLIC server/include)
 # Shaders are checked against their scene (the scene library finds and parses it).
 target_link_libraries(lightshop_lsp_server
   PUBLIC lightshop_lsp_protocol lightshop_compiler lightshop_scene
-  PRIVATE lightshop_ide lightshop_input lightshop_warnings Threads::Threads)
+  PRIVATE lightshop_ide lightshop_input lightshop_import_files lightshop_warnings Threads::Threads)
 # With the light-field library, scene light fields are checked for what they hold (E0401), as
 # lsrender checks them.
 if(LIGHTSHOP_WITH_RUNTIME)

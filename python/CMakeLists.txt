@@ -13,7 +13,7 @@ endif()
 # NO_EXTRAS: no link-time optimisation (the link stays quick in CI); symbols are hidden below.
 pybind11_add_module(_lightshop MODULE NO_EXTRAS src/module.cpp)
 set_target_properties(_lightshop PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_link_libraries(_lightshop PRIVATE lightshop_runtime lightshop_input lightshop_warnings)
+target_link_libraries(_lightshop PRIVATE lightshop_runtime lightshop_import_files lightshop_input lightshop_warnings)
 # The static libraries' symbols stay inside the module: only PyInit__lightshop is exported.
 target_link_options(_lightshop PRIVATE -Wl,--exclude-libs,ALL)
 # build/python is an importable tree: the module beside a copy of the package's files.

@@ -9,6 +9,7 @@
 #include "checker.h"
 #include "complexity.h"
 #include "lightshop/compiler/analysis.h"
+#include "program_files.h"
 
 namespace lightshop::compiler {
 
@@ -92,6 +93,86 @@ bool same_scene(const std::optional<SceneSymbols>& a, const SceneSymbols* b) {
       return false;
   }
   return true;
+}
+
+namespace {
+
+// A program of several files, for tools: the file's own tokens, references and types (tools
+// place them in its text), every symbol (a definition may be in an imported file), and each
+// diagnostic of an imported file shown at the import it comes through, its own place a note.
+Analysis analyze_program(SourceManager& sources, FileId file, const CompileOptions& options) {
+  Analysis a;
+  DiagnosticList all;
+  ProgramFiles program = load_program(sources, file, options.imports, all);
+  a.files = program.ids();
+  a.tokens = program.files.front().tokens;
+  std::unique_ptr<CheckedProgram> checked;
+  if (!program.imports_failed) {
+    const FileVisibility visibility = program.visibility();
+    checked = check(*program.module, sources.file(file), file, options, all, nullptr, nullptr,
+                    visibility.empty() ? nullptr : &visibility);
+    if (!all.has_errors()) check_budgets(*checked, options, all);
+  }
+  const std::vector<ImportDirective>& own = program.files.front().imports;
+  for (const Diagnostic& d : all.all()) {
+    if (d.span.file == file || d.span.file >= sources.size() ||
+        std::find(a.files.begin(), a.files.end(), d.span.file) == a.files.end()) {
+      a.diagnostics.add(d);
+      continue;
+    }
+    const ImportDirective* through = nullptr;
+    for (const ImportDirective& i : own)
+      if (i.target >= 0 && program.files[size_t(i.target)].visible.count(d.span.file)) {
+        through = &i;
+        break;
+      }
+    if (!through) {
+      a.diagnostics.add(d);
+      continue;
+    }
+    const SourceFile& there = sources.file(d.span.file);
+    LineColumn at = there.position(d.span.begin);
+    Diagnostic shown = d;
+    shown.span = through->span;
+    shown.message = "in `" + there.path() + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                    "`: " + d.message;
+    shown.notes.insert(shown.notes.begin(), DiagnosticNote{d.span, true, "here"});
+    shown.fixes.clear();  // they edit the other file
+    a.diagnostics.add(shown);
+  }
+  if (!checked) return a;
+  CheckedProgram& p = *checked;
+  a.symbols.reserve(p.symbols.size() + builtin_info().size());
+  for (const SymbolInfo& s : p.symbols) a.symbols.push_back(tool_symbol(s));
+  for (const Reference& r : p.references)
+    if (r.symbol >= 0 && size_t(r.symbol) < p.symbols.size() && r.span.file == file)
+      a.references.push_back(r);
+  for (const BuiltinInfo& b : builtin_info()) {
+    if (b.is_constant) continue;
+    Symbol s;
+    s.name = b.name;
+    s.kind = SymbolKind::BuiltinFunction;
+    s.type = b.signatures.empty() ? "" : b.signatures.front();
+    s.detail = b.doc;
+    a.symbols.push_back(s);
+  }
+  auto by_position = [](const Reference& x, const Reference& y) { return x.span.begin < y.span.begin; };
+  std::stable_sort(a.references.begin(), a.references.end(), by_position);
+  for (ExpressionType& t : p.expression_types)
+    if (!t.type.empty() && t.span.file == file) a.expression_types.push_back(std::move(t));
+  std::stable_sort(a.expression_types.begin(), a.expression_types.end(), outer_first);
+  return a;
+}
+
+}  // namespace
+
+Analysis analyze(SourceManager& sources, FileId file, const CompileOptions& options) {
+  if (options.imports) {
+    DiagnosticList ignored;
+    std::vector<Token> tokens = lex(sources.file(file), file, ignored);
+    if (!find_imports(tokens).empty()) return analyze_program(sources, file, options);
+  }
+  return analyze(static_cast<const SourceManager&>(sources), file, options);
 }
 
 Analysis analyze(const SourceManager& sources, FileId file, const CompileOptions& options) {

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass, field
-from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -133,23 +133,36 @@ class CompiledProgram:
     interface: Dict[str, Any]
     warnings: List[Diagnostic] = field(default_factory=list)
     warnings_text: str = ""
+    files: List[str] = field(default_factory=list)  # every file read: the program's, then each import
 
 
 def compile(source: str, scene: Union["Scene", PathLike, None] = None, target: str = "glsl450", *,
-            filename: str = "<program>", validate: bool = True) -> CompiledProgram:
+            filename: str = "<program>", validate: bool = True,
+            sources: Optional[Mapping[str, str]] = None, loader: Optional[Callable[[str], Optional[str]]] = None,
+            include_dirs: Sequence[PathLike] = ()) -> CompiledProgram:
     """Compiles a LightShop ray-shading program, as ``lsc`` does.
 
     ``scene`` (a :class:`Scene` or a scene file's path) lets the compiler check the names and ids
     of cameras and light fields. ``target`` is ``"glsl330"``, ``"glsl450"``, ``"glsles300"`` or
     ``"spirv"``. Raises :class:`CompileError` (or :class:`SceneError`) whose ``diagnostics`` hold
     code, file, line, column, message and notes, and whose ``str()`` is what ``lsc`` prints.
+
+    Imports (``import "focus.lsl";``) are found in ``sources``, a mapping of file names to texts
+    (``"lib/focus.lsl"``; an import is looked for relative to the importing file's name, then as
+    written); or through ``loader``, called with the imported file's name, relative to the
+    importing file's folder, that returns its text or ``None``; or else in files, as ``lsc``
+    finds them: beside ``filename``, in ``include_dirs``, the scene's ``include_dirs``,
+    ``LIGHTSHOP_INCLUDE_PATH`` and the library. ``files`` of the result lists every file read.
     """
     native_scene = None
     if scene is not None:
         native_scene = (scene if isinstance(scene, Scene) else Scene.load(scene))._native
-    r = _lightshop.compile(source, filename, native_scene, target, validate)
+    r = _lightshop.compile(source, filename, native_scene, target, validate,
+                           dict(sources) if sources is not None else None, loader,
+                           [os.fspath(d) for d in include_dirs])
     return CompiledProgram(glsl=r["glsl"], spirv=r["spirv"], interface=r["interface"],
-                           warnings=[Diagnostic.from_json(d) for d in r["warnings"]], warnings_text=r["warnings_text"])
+                           warnings=[Diagnostic.from_json(d) for d in r["warnings"]], warnings_text=r["warnings_text"],
+                           files=list(r["files"]))
 
 
 # ----------------------------------------------------------------------------- light fields

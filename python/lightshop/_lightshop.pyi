@@ -1,7 +1,7 @@
 """Type hints for the extension module; the documented interface is the `lightshop` package."""
 from __future__ import annotations
 
-from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -12,7 +12,9 @@ def gpus() -> List[Dict[str, Any]]: ...
 
 DEFAULT_FRAME_COUNT: int
 MAX_FRAME_COUNT: int
-def compile(source: str, filename: str, scene: Optional[Scene], target: str, validate: bool) -> Dict[str, Any]: ...
+def compile(source: str, filename: str, scene: Optional[Scene], target: str, validate: bool,
+            sources: Optional[Dict[str, str]] = ..., loader: Optional[Callable[[str], Optional[str]]] = ...,
+            include_dirs: List[str] = ...) -> Dict[str, Any]: ...
 def to_srgb8(image: np.ndarray) -> np.ndarray: ...
 def write_image(image: np.ndarray, path: str) -> None: ...
 def png_bytes(image: np.ndarray) -> bytes: ...

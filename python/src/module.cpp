@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "lightshop/compiler/compiler.h"
+#include "lightshop/compiler/import_files.h"
 #include "lightshop/input/read_file.h"
 #include "lightshop/input/write_file.h"
 #include "lightshop/lightfield/color.h"
@@ -405,8 +406,48 @@ py::dict interface_dict(const cc::ProgramInterface& i) {
   return py::module_::import("json").attr("loads")(cc::interface_json(i));
 }
 
+// Imports through a Python callable: `loader(name)` gets the imported file's name (the import
+// joined with the importing file's folder, `.` and `..` resolved) and returns its text, or None
+// when there is no such file. The compiler's limits apply to what it returns.
+class PyImportLoader : public cc::ImportLoader {
+ public:
+  explicit PyImportLoader(py::function loader) : loader_(std::move(loader)) {}
+  cc::ImportFound find(const std::string& importer, const std::string& spec) override {
+    cc::ImportFound found;
+    std::string name = cc::join_import_path(cc::import_folder(importer), spec);
+    found.looked_in.push_back(cc::import_folder(importer).empty() ? "." : cc::import_folder(importer));
+    if (!texts_.count(name)) {
+      py::object text = loader_(name);
+      if (text.is_none()) return found;
+      if (!py::isinstance<py::str>(text))
+        throw py::type_error("the loader must return a str or None for `" + name + "`");
+      texts_[name] = text.cast<std::string>();
+    }
+    found.status = cc::ImportFound::Status::Found;
+    found.path = found.key = name;
+    return found;
+  }
+  cc::ImportText read(const cc::ImportFound& file, size_t max_bytes) override {
+    cc::ImportText out;
+    const std::string& text = texts_.at(file.path);
+    if (text.size() > max_bytes) {
+      out.status = cc::ImportText::Status::TooLarge;
+      return out;
+    }
+    out.status = cc::ImportText::Status::Ok;
+    out.text = text;
+    return out;
+  }
+
+ private:
+  py::function loader_;
+  std::map<std::string, std::string> texts_;
+};
+
 py::dict compile(const std::string& source, const std::string& filename, const PyScene* scene,
-                 const std::string& target, bool validate) {
+                 const std::string& target, bool validate,
+                 std::optional<std::map<std::string, std::string>> sources_given,
+                 std::optional<py::function> loader, const std::vector<fs::path>& include_dirs) {
   std::optional<cc::Target> t = cc::parse_target(target);
   if (!t) throw py::value_error("unknown target `" + target + "` (glsl330, glsl450, glsles300, spirv)");
   lightshop::SourceManager sources;
@@ -425,10 +466,30 @@ py::dict compile(const std::string& source, const std::string& filename, const P
     });
     options.scene = &symbols;
   }
+  // Imports: from the texts given, through the callable, or else from files as lsc reads them.
+  std::unique_ptr<cc::ImportLoader> imports;
+  if (sources_given && loader) throw py::value_error("give either sources or loader, not both");
+  if (sources_given) {
+    imports = std::make_unique<cc::MemoryImportLoader>(*sources_given);
+  } else if (loader) {
+    imports = std::make_unique<PyImportLoader>(*loader);
+  } else {
+    std::vector<fs::path> dirs = include_dirs;
+    if (scene) {
+      lightshop::SourceManager scratch;
+      sc::Scene parsed = scene->parsed(scratch);
+      dirs.insert(dirs.end(), parsed.include_dirs.begin(), parsed.include_dirs.end());
+    }
+    imports = std::make_unique<cc::FileImportLoader>(cc::import_search_path(dirs));
+  }
+  options.imports = imports.get();
   lightshop::FileId file = sources.add(filename, source);
   cc::CompileResult r = cc::compile(sources, file, options);
   if (!r.ok) raise_diagnostics("CompileError", r.diagnostics.all(), sources);
   py::dict out;
+  py::list files;
+  for (lightshop::FileId f : r.files) files.append(sources.file(f).path());
+  out["files"] = files;
   out["glsl"] = r.glsl;
   out["spirv"] = py::bytes(reinterpret_cast<const char*>(r.spirv.data()), r.spirv.size() * sizeof(uint32_t));
   out["interface"] = interface_dict(r.interface);
@@ -715,7 +776,8 @@ PYBIND11_MODULE(_lightshop, m) {
   m.attr("DEFAULT_FRAME_COUNT") = rt::kDefaultFrameCount;
   m.attr("MAX_FRAME_COUNT") = rt::kMaxFrameCount;
   m.def("compile", &compile, py::arg("source"), py::arg("filename"), py::arg("scene"), py::arg("target"),
-        py::arg("validate"));
+        py::arg("validate"), py::arg("sources") = py::none(), py::arg("loader") = py::none(),
+        py::arg("include_dirs") = std::vector<fs::path>{});
   m.def("to_srgb8", &to_srgb8);
   m.def("write_image", &write_image);
   // Videos through the one encoder lsrender uses (runtime/video.h): it validates sizes, rates

@@ -437,6 +437,72 @@ TEST(ImportFiles, AnotherNameOfTheSameFileIsOneFile) {
   EXPECT_EQ(p.result.files.size(), 2u);
 }
 
+// ---------------------------------------------------------------- lsc
+TEST(LscImports, DepsPrintsEveryFileTheProgramReadsInLineOrder) {
+  TempDir t;
+  fs::create_directories(t.path / "lib");
+  fs::create_directories(t.path / "inc");
+  write_file(t.path / "main.lsl",
+             "import \"lib/b.lsl\";\nimport \"shared.lsl\";\n"
+             "LtColor main(LtVec2 p) { return LtVec4(fb() + fs()); }\n");
+  write_file(t.path / "lib" / "b.lsl", "import \"d.lsl\";\nLtFloat fb() { return fd(); }\n");
+  write_file(t.path / "lib" / "d.lsl", "LtFloat fd() { return 1.0; }\n");
+  write_file(t.path / "inc" / "shared.lsl", "import \"../lib/d.lsl\";\nLtFloat fs() { return fd(); }\n");
+  const std::string lsc = std::string(LSC_PATH) + " --no-scene ";
+  std::string out;
+  ASSERT_EQ(
+      run_command("cd " + t.path.string() + " && " + lsc + "--deps --include-dir inc main.lsl 2>/dev/null",
+                  &out),
+      0)
+      << out;
+  EXPECT_EQ(out, "main.lsl\nlib/b.lsl\nlib/d.lsl\ninc/shared.lsl\n");
+  // Without the folder the import is missing: E0700 on stderr, exit 1, the files read so far on stdout.
+  ASSERT_EQ(
+      run_command("cd " + t.path.string() + " && " + lsc + "--deps main.lsl 2>" + (t.path / "err").string(),
+                  &out),
+      1);
+  EXPECT_EQ(out, "main.lsl\nlib/b.lsl\nlib/d.lsl\n");
+  EXPECT_NE(read_file(t.path / "err").find("main.lsl:2:8: error[E0700]: cannot find `shared.lsl` to import"),
+            std::string::npos)
+      << read_file(t.path / "err");
+  // The environment's folders are on the search path too.
+  ASSERT_EQ(run_command("cd " + t.path.string() + " && LIGHTSHOP_INCLUDE_PATH=" + (t.path / "inc").string() +
+                            " " + lsc + "--deps main.lsl",
+                        &out),
+            0)
+      << out;
+  EXPECT_EQ(out, "main.lsl\nlib/b.lsl\nlib/d.lsl\n" + (t.path / "inc" / "shared.lsl").string() + "\n");
+  // The GLSL names each file by its line of --deps.
+  ASSERT_EQ(
+      run_command("cd " + t.path.string() + " && " + lsc + "--include-dir inc main.lsl -o out.glsl", &out), 0)
+      << out;
+  std::string glsl = read_file(t.path / "out.glsl");
+  EXPECT_NE(glsl.find("#line 1 3\nfloat fd()"), std::string::npos) << glsl;
+  EXPECT_NE(glsl.find("#line 2 4\nfloat fs()"), std::string::npos) << glsl;
+  EXPECT_EQ(count(glsl, "float fd()"), 1u);
+}
+
+TEST(LscImports, DepfileIsAMakeRuleWrittenBesideTheOutput) {
+  TempDir t;
+  fs::create_directories(t.path / "my lib");
+  write_file(t.path / "main.lsl",
+             "import \"my lib/b.lsl\";\nLtColor main(LtVec2 p) { return LtVec4(fb()); }\n");
+  write_file(t.path / "my lib" / "b.lsl", "LtFloat fb() { return 1.0; }\n");
+  std::string out;
+  const std::string lsc = std::string(LSC_PATH) + " --no-scene ";
+  ASSERT_EQ(
+      run_command("cd " + t.path.string() + " && " + lsc + "main.lsl -o out.glsl --depfile out.d", &out), 0)
+      << out;
+  EXPECT_EQ(read_file(t.path / "out.d"), "out.glsl: \\\n  main.lsl \\\n  my\\ lib/b.lsl\n");
+  EXPECT_EQ(run_command(lsc + (t.path / "main.lsl").string() + " --depfile x.d", &out), 2) << "needs -o";
+  EXPECT_EQ(run_command(lsc + (t.path / "main.lsl").string() + " --deps -o x.glsl", &out), 2);
+  EXPECT_EQ(run_command(lsc + "--include-dir " + (t.path / "main.lsl").string() + " " +
+                            (t.path / "main.lsl").string(),
+                        &out),
+            2)
+      << "--include-dir names a folder";
+}
+
 }  // namespace
 
 // For the coverage of every code (codes_test.cpp): the import codes, from programs of several

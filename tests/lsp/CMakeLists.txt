@@ -11,7 +11,7 @@ target_compile_definitions(lsp_format_test PRIVATE LIGHTSHOP_SOURCE_DIR="${PROJE
 add_test(NAME lsp.format COMMAND lsp_format_test)
 
 add_executable(lsp_workspace_test workspace_test.cpp)
-target_link_libraries(lsp_workspace_test PRIVATE lightshop_lsp_server GTest::gtest_main lightshop_warnings)
+target_link_libraries(lsp_workspace_test PRIVATE lightshop_lsp_server lightshop_compiler GTest::gtest_main lightshop_warnings)
 add_test(NAME lsp.workspace COMMAND lsp_workspace_test)
 
 # One test per transcript, so that a failure names its conversation.

@@ -74,14 +74,19 @@ ordered_json grammar() {
   g["fileTypes"] = {"lsl"};
   g["patterns"] = ordered_json::array();
   for (const char* p :
-       {"#directive", "#comments", "#numbers", "#struct-declarations", "#control", "#modifiers", "#booleans",
-        "#types", "#library-functions", "#library-constants", "#function-calls", "#operators"})
+       {"#directive", "#comments", "#imports", "#numbers", "#struct-declarations", "#control", "#modifiers",
+        "#booleans", "#types", "#library-functions", "#library-constants", "#function-calls", "#operators"})
     g["patterns"].push_back({{"include", p}});
   ordered_json r;
   r["directive"] = {{"name", "meta.preprocessor.scene.lightshop"}, {"match", "\\A\\s*//\\s*lightshop:.*$"}};
   r["comments"] = {{"patterns",
                     {{{"name", "comment.line.double-slash.lightshop"}, {"match", "//.*$"}},
                      {{"name", "comment.block.lightshop"}, {"begin", "/\\*"}, {"end", "\\*/"}}}}};
+  // `import "focus.lsl";` at file scope (docs/language.md, "Imports").
+  r["imports"] = {{"match", "^\\s*(import)\\s+(\"(?:[^\"\\\\]|\\\\.)*\")"},
+                  {"captures",
+                   {{"1", {{"name", "keyword.control.import.lightshop"}}},
+                    {"2", {{"name", "string.quoted.double.lightshop"}}}}}};
   r["numbers"] = {
       {"patterns",
        {{{"name", "constant.numeric.float.lightshop"},

@@ -3,6 +3,7 @@
 #include "lightshop/lsp/workspace.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -70,6 +71,43 @@ TEST(SceneDocuments, ByNameOrLanguage) {
   EXPECT_TRUE(is_scene_document(c));
   EXPECT_FALSE(is_scene_document(d));
   EXPECT_TRUE(is_scene_document(e));
+}
+
+// Imports in the editor (docs/editors.md): imported names are known, an imported file's error is
+// shown at the import it comes through, an open document is read in place of its file, and a
+// file-scope name of a program of several files is not renamed in one file.
+TEST(Imports, ImportedNamesDiagnosticsAtTheImportAndOpenDocuments) {
+  fs::path folder = fs::temp_directory_path() / ("lightshop-lsp-imports-" + std::to_string(::getpid()));
+  fs::create_directories(folder / "lib");
+  std::ofstream(folder / "lib" / "focus.lsl") << "LtFloat twice(LtFloat x) {\n  return 2.0 * x;\n}\n";
+  DocumentStore documents;
+  Workspace workspace(documents);
+  const std::string text =
+      "import \"lib/focus.lsl\";\nLtColor main(LtVec2 p) { return LtVec4(twice(p.x)); }\n";
+  Document& main = documents.open("file://" + (folder / "main.lsl").string(), "lightshop", 1, text);
+  const Checked& clean = workspace.check(main);
+  EXPECT_TRUE(clean.analysis.diagnostics.all().empty()) << clean.analysis.diagnostics.all().front().message;
+  ASSERT_EQ(clean.analysis.files.size(), 2u);
+  // The use of `twice` in main.lsl refers to its definition in lib/focus.lsl.
+  const compiler::Reference* use = clean.analysis.reference_at(uint32_t(text.find("twice(p.x)")));
+  ASSERT_TRUE(use);
+  const compiler::Symbol& twice = clean.analysis.symbols[size_t(use->symbol)];
+  ASSERT_TRUE(twice.declared_at);
+  EXPECT_EQ(clean.sources.file(twice.declared_at->file).path(), (folder / "lib" / "focus.lsl").string());
+
+  // The imported file open with an error: shown at the import in main.lsl, its place a note.
+  documents.open("file://" + (folder / "lib" / "focus.lsl").string(), "lightshop", 1,
+                 "LtFloat twice(LtFloat x) {\n  return nope;\n}\n");
+  const Checked& broken = workspace.check(main);
+  ASSERT_EQ(broken.analysis.diagnostics.all().size(), 1u);
+  const Diagnostic& d = broken.analysis.diagnostics.all().front();
+  EXPECT_EQ(d.code, "E0200");
+  EXPECT_EQ(d.span.file, broken.file);
+  EXPECT_EQ(d.span.begin, 0u);
+  EXPECT_NE(d.message.find("lib/focus.lsl:2:10"), std::string::npos) << d.message;
+  ASSERT_FALSE(d.notes.empty());
+  EXPECT_EQ(broken.sources.file(d.notes.front().span.file).path(), (folder / "lib" / "focus.lsl").string());
+  fs::remove_all(folder);
 }
 
 }  // namespace

@@ -75,3 +75,50 @@ def test_scene_names_are_checked(tmp_path):
 def test_a_bad_target_is_a_value_error():
     with pytest.raises(ValueError):
         ls.compile(PROGRAM, target="hlsl")
+
+
+# ----------------------------------------------------------------------------- imports
+MAIN_IMPORTING = 'import "lib/focus.lsl";\nLtColor main(LtVec2 p) { return LtVec4(twice(p.x)); }\n'
+FOCUS = "LtFloat twice(LtFloat x) { return 2.0 * x; }\n"
+
+
+def test_imports_from_sources():
+    r = ls.compile(MAIN_IMPORTING, filename="main.lsl", sources={"lib/focus.lsl": FOCUS})
+    assert "float twice(float x)" in r.glsl
+    assert r.files == ["main.lsl", "lib/focus.lsl"]
+
+
+def test_imports_through_a_loader():
+    asked = []
+
+    def loader(name):
+        asked.append(name)
+        return FOCUS if name == "src/lib/focus.lsl" else None
+
+    r = ls.compile(MAIN_IMPORTING, filename="src/main.lsl", loader=loader)
+    assert r.files == ["src/main.lsl", "src/lib/focus.lsl"]
+    assert asked == ["src/lib/focus.lsl"]
+    with pytest.raises(ls.CompileError) as e:
+        ls.compile(MAIN_IMPORTING, filename="main.lsl", loader=lambda name: None)
+    assert e.value.diagnostics[0].code == "E0700"
+
+
+def test_imports_from_files_as_lsc_reads_them(tmp_path):
+    (tmp_path / "inc").mkdir()
+    (tmp_path / "inc" / "lib").mkdir()
+    (tmp_path / "inc" / "lib" / "focus.lsl").write_text(FOCUS)
+    r = ls.compile(MAIN_IMPORTING, filename=str(tmp_path / "main.lsl"), include_dirs=[tmp_path / "inc"])
+    assert r.files[1] == str(tmp_path / "inc" / "lib" / "focus.lsl")
+    with pytest.raises(ls.CompileError) as e:
+        ls.compile(MAIN_IMPORTING, filename=str(tmp_path / "main.lsl"))
+    assert e.value.diagnostics[0].code == "E0700"
+
+
+def test_import_errors_name_the_imported_file():
+    with pytest.raises(ls.CompileError) as e:
+        ls.compile(MAIN_IMPORTING, filename="main.lsl",
+                   sources={"lib/focus.lsl": "LtFloat twice(LtFloat x) {\n  return nope;\n}\n"})
+    d = e.value.diagnostics[0]
+    assert (d.code, d.file, d.line) == ("E0200", "lib/focus.lsl", 2)
+    with pytest.raises(ValueError):
+        ls.compile(MAIN_IMPORTING, sources={}, loader=lambda n: None)

@@ -30,6 +30,12 @@ std::optional<RenameTarget> prepare_rename(const Analysis& analysis, uint32_t of
     return refuse("`" + s.name + "` is part of the standard library and cannot be renamed");
   if (s.kind == K::SceneCamera || s.kind == K::SceneLightField)
     return refuse("`" + s.name + "` is named by the scene file; rename it there");
+  // The files of a program share their file-scope names, and an edit here renames no other
+  // file's uses (docs/editors.md): an imported name, or one another file may use, is refused.
+  if (analysis.files.size() > 1 && s.parent < 0)
+    return refuse("`" + s.name +
+                  "` is a file-scope name of a program of several files (imports); renaming it here would "
+                  "break the files that use it");
   return RenameTarget{ref->span, s.name};
 }
 

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "lightshop/compiler/import_files.h"
 #include "lightshop/input/read_file.h"
 #include "lightshop/lsp/uri.h"
 #ifdef LIGHTSHOP_HAVE_LIGHT_FIELD_CONTENTS
@@ -60,12 +61,57 @@ bool Workspace::scene_is_stale(const Document& document) const {
   return scene_stamp(location) != it->second->scene_stamp;
 }
 
+namespace {
+
+// Imports as lsc reads them, an open document's text in place of its file (docs/language.md,
+// "Imports").
+class OpenDocumentLoader : public compiler::FileImportLoader {
+ public:
+  OpenDocumentLoader(std::vector<compiler::ImportFolder> search, const Workspace& workspace,
+                     const DocumentStore& documents)
+      : FileImportLoader(std::move(search)), workspace_(workspace), documents_(documents) {}
+  compiler::ImportText read(const compiler::ImportFound& file, size_t max_bytes) override {
+    const Document* open = documents_.find(workspace_.uri_for(file.path));
+    if (!open) return FileImportLoader::read(file, max_bytes);
+    compiler::ImportText out;
+    out.status = open->text().size() > max_bytes ? compiler::ImportText::Status::TooLarge
+                                                 : compiler::ImportText::Status::Ok;
+    if (out.status == compiler::ImportText::Status::Ok) out.text = open->text();
+    return out;
+  }
+
+ private:
+  const Workspace& workspace_;
+  const DocumentStore& documents_;
+};
+
+}  // namespace
+
+// The imported files of an analysis as they are now: an open document's version, a file's time.
+std::string Workspace::imports_stamp(const Checked& checked) const {
+  std::string stamp;
+  for (size_t i = 1; i < checked.analysis.files.size(); ++i) {
+    const std::string& path = checked.sources.file(checked.analysis.files[i]).path();
+    if (const Document* d = documents_.find(uri_for(path))) {
+      stamp += "open:" + path + "@" + std::to_string(d->version()) + ";";
+      continue;
+    }
+    std::error_code ec;
+    auto time = fs::last_write_time(path, ec);
+    stamp +=
+        path + "@" + (ec ? std::string("missing") : std::to_string(time.time_since_epoch().count())) + ";";
+  }
+  return stamp;
+}
+
 const Checked& Workspace::check(const Document& document) {
   std::optional<std::string> path = uri_to_path(document.uri());
   std::optional<SceneLocation> location = find_scene(document.text(), path);
   std::string stamp = scene_stamp(location);
   auto& slot = cache_[document.uri()];
-  if (slot && slot->version == document.version() && slot->scene_stamp == stamp) return *slot;
+  if (slot && slot->version == document.version() && slot->scene_stamp == stamp &&
+      slot->imports_stamp == imports_stamp(*slot))
+    return *slot;
 
   auto checked = std::make_unique<Checked>();
   checked->uri = document.uri();
@@ -77,6 +123,7 @@ const Checked& Workspace::check(const Document& document) {
   options.check_only = true;
   options.validate = false;
   options.line_directives = false;
+  std::vector<fs::path> include_dirs;
   if (location) {
     std::string scene_path = location->path.string();
     std::optional<std::string> text;
@@ -112,6 +159,7 @@ const Checked& Workspace::check(const Document& document) {
         checked->scene = scene::symbols(*parsed);
 #endif
         options.scene = &*checked->scene;
+        include_dirs = parsed->include_dirs;
       }
     } else {
       checked->scene_missing = true;
@@ -119,8 +167,12 @@ const Checked& Workspace::check(const Document& document) {
   }
   // After an edit inside one function body only that body is checked again (compiler::analyze_edit
   // falls back to the whole file for any other change).
+  OpenDocumentLoader loader(compiler::import_search_path(include_dirs), *this, documents_);
+  options.imports = &loader;
+  // A program of several files is analysed whole (analyze_edit knows one file).
+  const bool several_files = document.text().find("import") != std::string::npos;
   const Checked* before = slot.get();
-  if (before && !whole_file_ && before->scene_stamp == stamp &&
+  if (before && !whole_file_ && !several_files && before->scene_stamp == stamp &&
       before->scene_missing == checked->scene_missing) {
     const std::string& old_text = before->sources.file(before->file).text();
     compiler::TextEdit edit = compiler::text_edit_between(old_text, document.text());
@@ -130,6 +182,7 @@ const Checked& Workspace::check(const Document& document) {
     checked->analysis = compiler::analyze(checked->sources, checked->file, options);
   }
   checked->index = LineIndex(checked->sources.file(checked->file).text());
+  checked->imports_stamp = imports_stamp(*checked);
   slot = std::move(checked);
   return *slot;
 }

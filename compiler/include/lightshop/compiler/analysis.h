@@ -59,6 +59,10 @@ struct Analysis {
   std::vector<ExpressionType> expression_types;  // innermost-last for equal begins
   DiagnosticList diagnostics;
   std::shared_ptr<const AnalysisFacts> facts;
+  // A program of several files (imports): every file it reads, this one first. Its references
+  // and types are this file's; a diagnostic of an imported file is shown at the import it comes
+  // through (its own place a note); analyze_edit does not apply (analyze the whole program).
+  std::vector<FileId> files;
 
   // Symbols visible at `offset` (locals in scope, globals, built-ins, scene names).
   std::vector<int> visible_at(uint32_t offset) const;
@@ -66,7 +70,11 @@ struct Analysis {
   const Reference* reference_at(uint32_t offset) const;
 };
 
+// One file: imports are read past, and the names they would bring are unknown.
 Analysis analyze(const SourceManager& sources, FileId file, const CompileOptions& options);
+// With options.imports, a file that imports others is analysed with them (they are added to
+// `sources`); otherwise as above.
+Analysis analyze(SourceManager& sources, FileId file, const CompileOptions& options);
 
 // One change from the previous text to the current one: the bytes [begin, end) of the previous
 // text were replaced by `inserted` bytes.

@@ -35,7 +35,8 @@ struct Checked {
   bool scene_missing = false;                         // a directive names a file that is not there
   std::optional<SceneLocation> scene_location;
   compiler::Analysis analysis;
-  LineIndex index;  // of the shader's text as analysed
+  LineIndex index;            // of the shader's text as analysed
+  std::string imports_stamp;  // what the imported files were (open versions, disk times)
 };
 
 // A scene file's own errors (for the scene file open in an editor).
@@ -67,6 +68,7 @@ class Workspace {
 
  private:
   std::string scene_stamp(const std::optional<SceneLocation>& location) const;
+  std::string imports_stamp(const Checked& checked) const;
   DocumentStore& documents_;
   std::map<std::string, std::unique_ptr<Checked>> cache_;
   int scene_generation_ = 0;
