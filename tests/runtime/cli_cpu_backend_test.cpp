@@ -247,8 +247,8 @@ TEST(LsrenderCli, ShaderImportsAreFoundAsLscFindsThem) {
   }
   std::string out;
   // Another name of the imported file (inputs are known by identity).
-  fs::create_symlink(dir / "lib" / "level.lsl", dir / "level.png");
-  EXPECT_EQ(run(base + " -o " + (dir / "level.png").string(), &out), 2) << out;
+  fs::create_symlink(dir / "lib" / "level.lsl", dir / "level.exr");
+  EXPECT_EQ(run(base + " -o " + (dir / "level.exr").string(), &out), 2) << out;
   EXPECT_NE(out.find("is the input"), std::string::npos) << out;
   write(dir / "lib" / "level.lsl", "LtFloat level() {\n  return nope;\n}\n");
   EXPECT_EQ(run(base + " -o " + (dir / "c.exr").string(), &out), 1);
