@@ -11,6 +11,7 @@
 #include "complexity.h"
 #include "diagnostic_codes.h"
 #include "glsl_writer.h"
+#include "lightshop/compiler/shape/interface_write.h"
 #include "validate.h"
 
 namespace lightshop::compiler {
@@ -185,47 +186,43 @@ DiagnosticList map_driver_log(const std::string& log, const SourceManager& sourc
   return out;
 }
 
-std::string interface_json(const ProgramInterface& iface) {
-  nlohmann::json j;
-  nlohmann::json uniforms = nlohmann::json::array();
+shape::ProgramInterface interface_shape(const ProgramInterface& iface) {
+  shape::ProgramInterface out;
   for (const UniformInfo& u : iface.uniforms) {
-    nlohmann::json ju;
-    ju["name"] = u.name;
-    ju["glsl_name"] = u.glsl_name;
-    ju["type"] = u.type;
-    ju["components"] = u.components;
-    if (u.default_value.empty())
-      ju["default"] = nullptr;
-    else
-      ju["default"] = u.default_value;
-    ju["color"] = u.is_color;
+    shape::UniformInfo ju;
+    ju.name = u.name;
+    ju.glsl_name = u.glsl_name;
+    ju.type = u.type;
+    ju.components = u.components;
+    if (!u.default_value.empty()) ju.default_value = u.default_value;
+    ju.color = u.is_color;
     // Only what the program declares: a window picks its controls from this.
-    nlohmann::json m = nlohmann::json::object();
-    if (u.metadata.min) m["min"] = *u.metadata.min;
-    if (u.metadata.max) m["max"] = *u.metadata.max;
-    if (u.metadata.step) m["step"] = *u.metadata.step;
-    if (!u.metadata.label.empty()) m["label"] = u.metadata.label;
-    if (!u.metadata.help.empty()) m["help"] = u.metadata.help;
-    if (!u.metadata.widget.empty()) m["widget"] = u.metadata.widget;
-    ju["metadata"] = m;
-    uniforms.push_back(ju);
+    ju.metadata.min = u.metadata.min;
+    ju.metadata.max = u.metadata.max;
+    ju.metadata.step = u.metadata.step;
+    if (!u.metadata.label.empty()) ju.metadata.label = u.metadata.label;
+    if (!u.metadata.help.empty()) ju.metadata.help = u.metadata.help;
+    if (!u.metadata.widget.empty()) ju.metadata.widget = u.metadata.widget;
+    out.uniforms.push_back(std::move(ju));
   }
-  j["uniforms"] = uniforms;
-  j["cameras_used"] = iface.cameras_used;
-  j["lightfields_used"] = iface.lightfields_used;
-  j["lightfields_depth"] = iface.lightfields_depth;
-  j["num_cameras"] = iface.num_cameras;
-  j["uses_time"] = iface.uses_time;
-  j["uses_resolution"] = iface.uses_resolution;
-  j["uses_mouse"] = iface.uses_mouse;
-  j["uses_keys"] = iface.uses_keys;
-  j["uses_frame"] = iface.uses_frame;
-  nlohmann::json loops = nlohmann::json::array();
-  for (const Span& s : iface.loops) loops.push_back({{"begin", s.begin}, {"end", s.end}});
-  j["loops"] = loops;  // byte offsets of each loop statement, by ls_loop_status_out's index
+  out.cameras_used = iface.cameras_used;
+  out.lightfields_used = iface.lightfields_used;
+  out.lightfields_depth = iface.lightfields_depth;
+  out.num_cameras = iface.num_cameras;
+  out.uses_time = iface.uses_time;
+  out.uses_resolution = iface.uses_resolution;
+  out.uses_mouse = iface.uses_mouse;
+  out.uses_keys = iface.uses_keys;
+  out.uses_frame = iface.uses_frame;
+  for (const Span& s : iface.loops) out.loops.push_back({s.begin, s.end});
   if (!iface.spirv_locations.empty() || !iface.spirv_bindings.empty())
-    j["spirv"] = {{"locations", iface.spirv_locations}, {"bindings", iface.spirv_bindings}};
-  return j.dump(2) + "\n";
+    out.spirv = shape::SpirvLayout{{iface.spirv_locations.begin(), iface.spirv_locations.end()},
+                                   {iface.spirv_bindings.begin(), iface.spirv_bindings.end()}};
+  return out;
+}
+
+std::string interface_json(const ProgramInterface& iface) {
+  return nlohmann::json(interface_shape(iface)).dump(2) + "\n";
 }
 
 }  // namespace lightshop::compiler

@@ -64,6 +64,14 @@ const std::vector<std::string>& swizzle_sets() {
   return words;
 }
 
+const std::vector<ReservedPrefix>& reserved_prefixes() {
+  static const std::vector<ReservedPrefix> prefixes = {
+#define LIGHTSHOP_RESERVED_PREFIX(prefix, capital) {prefix, capital},
+#include "vocabulary.def"
+  };
+  return prefixes;
+}
+
 namespace {
 
 bool is_word_start(char c) {
@@ -92,17 +100,10 @@ std::string user_name_problem(std::string_view name) {
   }();
   if (auto word = is_keyword.find(name); word != is_keyword.end())
     return q + (word->second ? " is a keyword" : " is a type name");
-  struct Prefix {
-    std::string_view text;
-    bool capital;
-  };
-  static const Prefix prefixes[] = {
-#define LIGHTSHOP_RESERVED_PREFIX(prefix, capital) {prefix, capital},
-#include "vocabulary.def"
-  };
-  static const std::string reserved_prefix_rule = [] {
+  const std::vector<ReservedPrefix>& prefixes = reserved_prefixes();
+  static const std::string reserved_prefix_rule = [&prefixes] {
     std::string rule = "names beginning with ";
-    size_t n = std::size(prefixes);
+    size_t n = prefixes.size();
     for (size_t i = 0; i < n; ++i)
       rule += std::string(i == 0       ? ""
                           : i + 1 == n ? " or "
@@ -110,7 +111,7 @@ std::string user_name_problem(std::string_view name) {
               "`" + std::string(prefixes[i].text) + "`";
     return rule + " are reserved for the library";
   }();
-  for (const Prefix& p : prefixes) {
+  for (const ReservedPrefix& p : prefixes) {
     if (name.size() <= p.text.size() || name.substr(0, p.text.size()) != p.text) continue;
     char next = name[p.text.size()];
     if (!p.capital || (next >= 'A' && next <= 'Z')) return reserved_prefix_rule;

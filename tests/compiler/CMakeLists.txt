@@ -4,12 +4,13 @@
 add_executable(compiler_tests
   support.cpp lexer_test.cpp parser_test.cpp checker_test.cpp golden_test.cpp fail_test.cpp hostile_test.cpp
   codes_test.cpp lsc_cli_test.cpp vocabulary_test.cpp writer_test.cpp analyze_edit_test.cpp
-  evaluation_order_test.cpp)
+  evaluation_order_test.cpp shape_test.cpp)
 target_include_directories(compiler_tests PRIVATE ${PROJECT_SOURCE_DIR}/compiler/src)
 target_compile_definitions(compiler_tests PRIVATE
   LIGHTSHOP_COMPILER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   LSC_PATH="$<TARGET_FILE:lsc>")
 target_link_libraries(compiler_tests PRIVATE lightshop_compiler lightshop_scene lightshop_test_support lightshop_warnings GTest::gtest_main
+  nlohmann_json::nlohmann_json
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 add_dependencies(compiler_tests lsc)
 include(GoogleTest)

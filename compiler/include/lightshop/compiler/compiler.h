@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lightshop/compiler/scene_symbols.h"
+#include "lightshop/compiler/shape/interface.h"
 #include "lightshop/diagnostics/diagnostics.h"
 #include "lightshop/diagnostics/source.h"
 #include "lightshop/stdlib/snippets.h"
@@ -218,7 +219,9 @@ CompileResult compile(const SourceManager& sources, FileId file, const CompileOp
 // `1(12) : error ...` forms; other lines become notes of one E9001 diagnostic.
 DiagnosticList map_driver_log(const std::string& log, const SourceManager& sources, FileId file);
 
-// Interface reflection as JSON (`lsc --interface`).
+// Interface reflection as JSON (`lsc --interface`), and the shape that JSON is written from
+// (shape/interface.def, from which the page's TypeScript is generated too).
+shape::ProgramInterface interface_shape(const ProgramInterface& interface);
 std::string interface_json(const ProgramInterface& interface);
 
 std::string_view version();

@@ -23,6 +23,13 @@ const std::vector<std::string>& unsupported_type_names();
 const std::vector<std::string>& ray_members();
 const std::vector<std::string>& swizzle_sets();
 
+// A name prefix reserved for the library or GLSL; `capital`: only when an upper-case letter follows.
+struct ReservedPrefix {
+  std::string_view text;
+  bool capital = false;
+};
+const std::vector<ReservedPrefix>& reserved_prefixes();
+
 // Why `name` cannot name a variable, parameter, function or scene object, or "" when it can:
 // it must be an identifier, not a keyword or type name, and not start with a prefix the library
 // or GLSL owns (`Li`/`Lt` before a capital, `LI_`, `gl_`). Library functions and constants are
