@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Builds the browser playground as a static site into build/web/ (docs/web.md): the compiler in
-# WebAssembly (web/wasm, Emscripten), the page bundled by esbuild (npm packages pinned by
-# web/package-lock.json), and the examples with small light fields made by lsfield.
+# WebAssembly (web/wasm, Emscripten), the page type-checked by tsc (strict, web/tsconfig.json,
+# against the module's declarations the wasm build generates) and bundled by esbuild (npm
+# packages pinned by web/package-lock.json), and the examples with small light fields made by
+# lsfield. A type error stops the build.
 # Needs the native build for lsfield (scripts/build.sh). Serve with:
 #   python3 -m http.server -d build/web 8000     then open http://localhost:8000/
 set -euo pipefail
@@ -30,13 +32,25 @@ if [ ! -f "$stamp" ] || ! cmp -s web/package-lock.json "$stamp"; then
   cp web/package-lock.json "$stamp"
 fi
 
-# 3. The page.
+# 3. The type check: web/tsconfig.json, with the module's declarations from this wasm build
+#    (lightshop.d.ts, written by web/wasm/types.cpp from the C++ declarations).
+root=$PWD
+cat > "$wasm/tsconfig.json" <<EOF
+{
+  "extends": "$root/web/tsconfig.json",
+  "compilerOptions": { "paths": { "lightshop-wasm": ["./lightshop.d.ts"] } },
+  "include": ["$root/web/src/**/*.ts"]
+}
+EOF
+web/node_modules/.bin/tsc -p "$wasm/tsconfig.json"
+
+# 4. The page.
 mkdir -p "$out"
 web/node_modules/.bin/esbuild web/src/page.ts --bundle --format=esm --minify --sourcemap \
   --target=chrome110,firefox115,safari16 --outfile="$out/page.js" --log-level=warning
 cp web/index.html web/style.css "$wasm/lightshop.mjs" "$wasm/lightshop.wasm" "$out/"
 
-# 4. The examples: the programs and scenes of examples/, on light fields small enough to ship
+# 5. The examples: the programs and scenes of examples/, on light fields small enough to ship
 #    (a few MB in all). A light field is made once; delete build/web/examples to remake them.
 ex="$out/examples"
 gen_quiet=1

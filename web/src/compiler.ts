@@ -1,130 +1,43 @@
 // The compiler in WebAssembly (web/wasm/api.cpp): the same C++ as lsc and the language server,
 // behind a small typed API. Positions are LSP's: 0-based lines, UTF-16 columns.
 
-export interface Position { line: number; character: number }
-export interface Range { file: 'program' | 'scene'; from: Position; to: Position }
-export interface Edit extends Range { text: string }
-export interface QuickFix { title: string; edits: Edit[] }
-export interface Note { message: string; range?: Range }
-export interface Diagnostic extends Range {
-  severity: 'error' | 'warning' | 'note';
-  code: string;
-  message: string;
-  notes: Note[];
-  fixes: QuickFix[];
-}
-export interface UniformInfo {
-  name: string;
-  glsl_name: string;
-  type: string;
-  components: number;
-  default: number[] | null;
-  // Whether it shows as a colour: declared LtColor, or `string widget = "color"`
-  // (compiler::is_color_uniform).
-  color: boolean;
-  // Design metadata (docs/language.md), only the entries the program declares.
-  metadata: UniformMetadata;
-}
-export interface UniformMetadata {
-  min?: number;
-  max?: number;
-  step?: number;
-  label?: string;
-  help?: string;
-  widget?: 'slider' | 'number' | 'color';
-}
-// How a light field is stored and sampled (compiler::LightFieldLayout): the compile options carry
+// The types of what the module returns are generated from the C++ (web/wasm/types.cpp writes
+// build/wasm/lightshop.d.ts from exports.def, api_shape.def and the compiler's interface.def).
+import type {
+  CompileResult, Completion, CompletionItem, Diagnostic, Edit, Geometry, Hover, LightFieldLayout, LightShopCalls,
+  LightShopModule, Manifest, Note, Position, ProgramInterface, QuickFix, Range, Scene, SceneCamera, SceneLightField,
+  SceneResult, SignatureHelp, UniformInfo, UniformMetadata, Vocabulary,
+} from 'lightshop-wasm';
+
+export type {
+  CompileResult, Completion, CompletionItem, Diagnostic, Edit, Geometry, Hover, LightFieldLayout, Manifest, Note,
+  Position, ProgramInterface, QuickFix, Range, Scene, SceneCamera, SceneLightField, SceneResult, SignatureHelp,
+  UniformInfo, UniformMetadata, Vocabulary,
+};
+
+// How the page stores each light field, by id (Renderer.layouts()): the compile options carry
 // one per light field (CompileOptions::lightfield_layouts), and the text is written for them.
-export interface LightFieldLayout {
-  sampling: number; // 0 nearest, 1 quadralinear
-  wrap: number; // 0 border, 1 clamp, 2 repeat
-  identity: boolean; // the scene transform is the identity
-  volume: boolean; // a 3D texture, else a 2D array of views
-  sphere: boolean; // a sphere-plane light field
-  decode: number; // 8-bit texels decoded per fetch: 0 none, 1 sRGB, 2 square root
-}
 export type LightFieldLayouts = Record<string, LightFieldLayout>;
-export interface ProgramInterface {
-  uniforms: UniformInfo[];
-  cameras_used: number[];
-  lightfields_used: number[];
-  // Ids whose depth the program reads (LiSampleDepth; docs/glsl-interface.md, "Depth").
-  lightfields_depth?: number[];
-  // The layouts the text was written for, by light-field id (absent in an interface from an older
-  // lsc: then every light field is taken to be a 2D array of texels that need no decoding).
-  lightfield_layouts?: LightFieldLayouts;
-  num_cameras: number;
-  uses_time: boolean;
-  uses_resolution: boolean;
-  uses_mouse: boolean;
-  uses_keys: boolean;
-  // LiFrameIndex() or LiFrameCount(): drawn once per frame index and averaged (docs/language.md,
-  // "Progressive refinement").
-  uses_frame: boolean;
-}
-export interface CompileResult {
-  ok: boolean;
-  glsl: string;
-  diagnostics: Diagnostic[];
-  interface: ProgramInterface | null;
-}
-export interface Hover extends Range { markdown: string }
-export interface CompletionItem { label: string; kind: string; detail: string; documentation: string; sortText: string }
-export interface Completion extends Range { items: CompletionItem[] }
-export interface SignatureHelp {
-  signatures: { label: string; documentation: string; parameters: [number, number][] }[];
-  activeSignature: number;
-  activeParameter: number;
-}
-export interface SceneCamera {
-  name: string; id: number;
-  position: number[]; lowerLeft: number[]; right: number[]; up: number[];
-  lensSize: number[]; focalDistance: number;
-}
-export interface SceneLightField {
-  name: string; id: number; path: string; format: string;
-  sampling: number; wrap: number; transform: number[]; identity: boolean; pathRange: Range;
-}
-export interface Scene { cameras: SceneCamera[]; lightfields: SceneLightField[]; uniforms: Record<string, number[]> }
-export interface SceneResult { ok: boolean; diagnostics: Diagnostic[]; scene?: Scene }
-export interface Geometry {
-  parameterization: 'two-plane' | 'sphere-plane';
-  cols: number; rows: number;
-  uvMin: number[]; uvMax: number[]; uvZ: number;
-  stMin: number[]; stMax: number[]; stZ: number;
-  sphere: { center: number[]; radius: number; longitude: number[]; latitude: number[]; imageExtent: number[] };
-}
-export interface Manifest {
-  ok: boolean; error?: string;
-  content: 'color' | 'raytable';
-  images: string; premultiplied: boolean | null;
-  geometry: Geometry;
-  viewFiles: string[];
-}
 // What each light field of the scene holds, by name, once the page knows ("color" | "raytable").
 export type LightFieldKinds = Record<string, string>;
 
-interface Module {
-  _malloc(n: number): number;
-  _free(p: number): void;
-  lengthBytesUTF8(s: string): number;
-  stringToUTF8(s: string, p: number, n: number): void;
-  UTF8ToString(p: number): string;
-  [name: string]: any;
-}
+// The exported functions that return JSON text, and the call of one with the page's arguments.
+type JsonCall = { [K in keyof LightShopCalls]: LightShopCalls[K]['json'] extends true ? K : never }[keyof LightShopCalls];
+type Args<K extends keyof LightShopCalls> = LightShopCalls[K]['args'];
+type Result<K extends keyof LightShopCalls> = LightShopCalls[K]['result'];
 
 export class Compiler {
-  private constructor(private readonly m: Module) {}
+  private constructor(private readonly m: LightShopModule) {}
 
   // `moduleUrl`: where lightshop.mjs (and lightshop.wasm beside it) are served.
   static async load(moduleUrl: string): Promise<Compiler> {
-    const factory = (await import(/* @vite-ignore */ moduleUrl)).default;
-    return new Compiler(await factory());
+    const module = (await import(/* @vite-ignore */ moduleUrl)) as typeof import('lightshop-wasm');
+    return new Compiler(await module.default());
   }
 
-  private call(name: string, ...args: (string | number)[]): any {
+  private call<K extends JsonCall>(name: K, ...args: Args<K>): Result<K> {
     const allocated: number[] = [];
-    const converted = args.map((a) => {
+    const converted = (args as readonly (string | number)[]).map((a) => {
       if (typeof a !== 'string') return a;
       const n = this.m.lengthBytesUTF8(a) + 1;
       const p = this.m._malloc(n);
@@ -133,13 +46,16 @@ export class Compiler {
       return p;
     });
     try {
-      return JSON.parse(this.m.UTF8ToString(this.m['_' + name](...converted)));
+      const entry = this.m[`_${name}`] as (...pointers: number[]) => number;
+      return JSON.parse(this.m.UTF8ToString(entry(...converted))) as Result<K>;
     } finally {
       allocated.forEach((p) => this.m._free(p));
     }
   }
 
   version(): string { return this.m.UTF8ToString(this.m._ls_version()); }
+  // The language's words as the compiler's lexer knows them (vocabulary.def), for highlighting.
+  vocabulary(): Vocabulary { return this.call('ls_vocabulary'); }
   // `layouts`: how the renderer stores each light field (Renderer.layouts()), so that the text is
   // written for them and the renderer links it unchanged.
   compile(source: string, sceneToml = '', kinds: LightFieldKinds = {}, layouts: LightFieldLayouts = {}): CompileResult {

@@ -7,7 +7,7 @@ import { lintGutter, setDiagnostics, type Diagnostic as CmDiagnostic } from '@co
 import { EditorState, StateEffect, StateField, type Text } from '@codemirror/state';
 import { EditorView, highlightActiveLine, hoverTooltip, keymap, lineNumbers, showTooltip, type Tooltip } from '@codemirror/view';
 import { tags } from '@lezer/highlight';
-import type { Compiler, Diagnostic, LightFieldKinds, Position, SignatureHelp } from './compiler';
+import type { Compiler, Diagnostic, LightFieldKinds, Position, SignatureHelp, Vocabulary } from './compiler';
 
 // LSP position (0-based line, UTF-16 column) to a CodeMirror offset (UTF-16), clamped.
 export function offsetOf(doc: Text, p: Position): number {
@@ -19,27 +19,34 @@ export function positionOf(doc: Text, offset: number): Position {
   return { line: line.number - 1, character: offset - line.from };
 }
 
-// Highlighting only (the compiler's lexer decides what is valid): comments, numbers, keywords,
-// LightShop types (Lt*) and library names (Li*).
-const lightshopSyntax = StreamLanguage.define({
-  token(stream) {
-    if (stream.match('//')) { stream.skipToEnd(); return 'comment'; }
-    if (stream.match('/*')) {
-      while (!stream.eol()) { if (stream.match('*/')) return 'comment'; stream.next(); }
-      return 'comment';
-    }
-    if (stream.match(/^[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?|^\.[0-9]+/)) return 'number';
-    if (stream.match(/^[A-Za-z_][A-Za-z0-9_]*/)) {
-      const w = stream.current();
-      if (/^(if|else|for|while|do|return|break|continue|uniform|const|struct|in|out|inout|true|false|void)$/.test(w)) return 'keyword';
-      if (/^Lt[A-Z]/.test(w)) return 'typeName';
-      if (/^(Li[A-Z]|LI_)/.test(w)) return 'variableName.function';
-      return 'variableName';
-    }
-    stream.next();
-    return null;
-  },
-});
+// Highlighting only (the compiler's lexer decides what is valid): comments, numbers, and the
+// words of the compiler's own vocabulary (vocabulary.def, from the WebAssembly module): keywords,
+// type names, and names with a prefix the library reserves (library functions and constants).
+export function lightshopSyntax(vocabulary: Vocabulary) {
+  const keywords = new Set([...vocabulary.keywords, ...vocabulary.reservedKeywords]);
+  const types = new Set([...vocabulary.types, ...vocabulary.otherTypes]);
+  const library = (w: string) => vocabulary.reservedPrefixes.some(({ prefix, capital }) =>
+    w.length > prefix.length && w.startsWith(prefix) && (!capital || /[A-Z]/.test(w.charAt(prefix.length))));
+  return StreamLanguage.define({
+    token(stream) {
+      if (stream.match('//')) { stream.skipToEnd(); return 'comment'; }
+      if (stream.match('/*')) {
+        while (!stream.eol()) { if (stream.match('*/')) return 'comment'; stream.next(); }
+        return 'comment';
+      }
+      if (stream.match(/^[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?|^\.[0-9]+/)) return 'number';
+      if (stream.match(/^[A-Za-z_][A-Za-z0-9_]*/)) {
+        const w = stream.current();
+        if (keywords.has(w)) return 'keyword';
+        if (types.has(w)) return 'typeName';
+        if (library(w)) return 'variableName.function';
+        return 'variableName';
+      }
+      stream.next();
+      return null;
+    },
+  });
+}
 const highlight = HighlightStyle.define([
   { tag: tags.comment, color: '#6a9955' },
   { tag: tags.number, color: '#b5cea8' },
@@ -199,7 +206,7 @@ export function createEditor(parent: HTMLElement, text: string, ctx: EditorConte
       doc: text,
       extensions: [
         lineNumbers(), history(), highlightActiveLine(), bracketMatching(), indentOnInput(),
-        lightshopSyntax, syntaxHighlighting(highlight), lintGutter(), hover,
+        lightshopSyntax(ctx.compiler.vocabulary()), syntaxHighlighting(highlight), lintGutter(), hover,
         autocompletion({ override: [complete] }), signatureHelp(ctx),
         keymap.of([...defaultKeymap, ...historyKeymap, indentWithTab]),
         EditorView.updateListener.of((u) => { if (u.docChanged) ctx.onChange(u.state.doc.toString()); }),

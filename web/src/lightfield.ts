@@ -203,7 +203,7 @@ export async function pngText(bytes: Uint8Array, keyword: string): Promise<strin
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   const latin1 = (a: Uint8Array) => String.fromCharCode(...a);
   const inflate = async (data: Uint8Array) => {
-    const stream = new Blob([data]).stream().pipeThrough(new DecompressionStream('deflate'));
+    const stream = new Blob([data.slice()]).stream().pipeThrough(new DecompressionStream('deflate'));
     return new Uint8Array(await new Response(stream).arrayBuffer());
   };
   for (let at = 8; at + 12 <= bytes.length;) {

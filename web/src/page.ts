@@ -3,6 +3,10 @@
 // the examples, drag and drop of light fields, and share links.
 import type { EditorView } from '@codemirror/view';
 import { Compiler, type CompileResult, type Diagnostic, type LightFieldKinds, type ProgramInterface, type Scene, type SceneCamera, type UniformInfo } from './compiler';
+
+// A 3-vector from its components (the scene's camera vectors are tuples).
+type Vec3 = [number, number, number];
+const vec3 = (component: (k: 0 | 1 | 2) => number): Vec3 => [component(0), component(1), component(2)];
 import { createEditor, showDiagnostics } from './editor';
 import { LightFieldError, loadFolder, loadQuilt, parseLsf, quiltLayout, type ImageDecoder, type LightFieldData } from './lightfield';
 import { depthAt, depthProblem, kDepthHelp, type DepthSource } from './depth';
@@ -452,28 +456,28 @@ class Page {
     const nl = Math.hypot(...n);
     const imageDistance = Math.abs(toCentre[0] * n[0] + toCentre[1] * n[1] + toCentre[2] * n[2]) / nl;
     const reach = (base.focalDistance / imageDistance) * len;
-    const pivot = [0, 1, 2].map((k) => base.position[k] + forward[k] * reach);
-    const upAxis = base.up.map((x) => x / Math.hypot(...base.up));
-    const rightAxis = base.right.map((x) => x / Math.hypot(...base.right));
-    const rotate = (v: number[], axis: number[], angle: number) => {
+    const pivot = vec3((k) => base.position[k] + forward[k] * reach);
+    const upAxis = vec3((k) => base.up[k] / Math.hypot(...base.up));
+    const rightAxis = vec3((k) => base.right[k] / Math.hypot(...base.right));
+    const rotate = (v: Vec3, axis: Vec3, angle: number): Vec3 => {
       const c = Math.cos(angle), s = Math.sin(angle);
       const d = v[0] * axis[0] + v[1] * axis[1] + v[2] * axis[2];
-      const cross = [axis[1] * v[2] - axis[2] * v[1], axis[2] * v[0] - axis[0] * v[2], axis[0] * v[1] - axis[1] * v[0]];
-      return [0, 1, 2].map((k) => v[k] * c + cross[k] * s + axis[k] * d * (1 - c));
+      const cross: Vec3 = [axis[1] * v[2] - axis[2] * v[1], axis[2] * v[0] - axis[0] * v[2], axis[0] * v[1] - axis[1] * v[0]];
+      return vec3((k) => v[k] * c + cross[k] * s + axis[k] * d * (1 - c));
     };
-    const turn = (v: number[]) => rotate(rotate(v, upAxis, -this.orbit.yaw), rotate(rightAxis, upAxis, -this.orbit.yaw), -this.orbit.pitch);
-    const point = (p: number[]) => {
-      const rel = turn([0, 1, 2].map((k) => p[k] - pivot[k]));
-      return [0, 1, 2].map((k) => pivot[k] + rel[k]);
+    const turn = (v: Vec3): Vec3 => rotate(rotate(v, upAxis, -this.orbit.yaw), rotate(rightAxis, upAxis, -this.orbit.yaw), -this.orbit.pitch);
+    const point = (p: Vec3): Vec3 => {
+      const rel = turn(vec3((k) => p[k] - pivot[k]));
+      return vec3((k) => pivot[k] + rel[k]);
     };
     // Zoom moves the camera toward the pivot; the image plane keeps its place relative to the eye.
     const position = point(base.position);
     const lowerLeft = point(base.lowerLeft);
-    const moved = [0, 1, 2].map((k) => (pivot[k] - position[k]) * (1 - this.orbit.zoom));
+    const moved = vec3((k) => (pivot[k] - position[k]) * (1 - this.orbit.zoom));
     const camera: SceneCamera = {
       ...base,
-      position: position.map((x, k) => x + moved[k]),
-      lowerLeft: lowerLeft.map((x, k) => x + moved[k]),
+      position: vec3((k) => position[k] + moved[k]),
+      lowerLeft: vec3((k) => lowerLeft[k] + moved[k]),
       right: turn(base.right),
       up: turn(base.up),
       focalDistance: this.focalDistance ?? base.focalDistance * this.orbit.zoom,
@@ -662,7 +666,7 @@ class Page {
 
 const page = new Page();
 // For the tests and for people poking at the page from the console.
-(window as any).lightshop = page;
+(window as Window & { lightshop?: Page }).lightshop = page;
 page.ready = page.start().catch((e) => {
   page.showError(e);
   throw e;

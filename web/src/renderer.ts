@@ -99,6 +99,14 @@ export function invert(m: number[]): number[] | null {
 export const kIdentity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 
 // IEEE half from float (round to nearest even), for float data without float filtering.
+// The texel arrays a layer is uploaded from, and an empty one of the same kind.
+type TexelArray = Uint8Array | Uint16Array | Float32Array;
+function sameKind(like: TexelArray, length: number): TexelArray {
+  if (like instanceof Float32Array) return new Float32Array(length);
+  if (like instanceof Uint16Array) return new Uint16Array(length);
+  return new Uint8Array(length);
+}
+
 const f32 = new Float32Array(1);
 const u32 = new Uint32Array(f32.buffer);
 function toHalf(value: number): number {
@@ -146,7 +154,7 @@ export class Renderer {
   private frameHeight = 0;
   private present: WebGLProgram;
   private readonly frameFormat: number;
-  private readonly s3tcSrgb: any;
+  private readonly s3tcSrgb: WEBGL_compressed_texture_s3tc_srgb | null;
   private readonly floatLinear: boolean;
   layout: TextureLayout = 'auto';
   // Frame state (docs/glsl-interface.md, "Frame state").
@@ -367,7 +375,8 @@ export class Renderer {
     // Texel data of one layer in the upload's format, with the margin.
     let internal: number, format = gl.RGBA, type: number;
     let bytesPerTexel = 4;
-    let convert: ((layer: Uint8Array) => ArrayBufferView) | null = null;
+    // Float texels where the upload is half floats.
+    let toHalves = false;
     if (rayTable) {
       internal = this.floatLinear ? gl.RGBA32F : gl.RGBA16F;
       type = this.floatLinear ? gl.FLOAT : gl.HALF_FLOAT;
@@ -381,7 +390,7 @@ export class Renderer {
       type = this.floatLinear ? gl.FLOAT : gl.HALF_FLOAT;
       bytesPerTexel = 16;
     } else {
-      internal = encoding === 'bc1' ? this.s3tcSrgb.COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT : this.s3tcSrgb.COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT;
+      internal = encoding === 'bc1' ? this.s3tcSrgb!.COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT : this.s3tcSrgb!.COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT;
       type = 0;
     }
     const srcLayer = layerBytes(encoding, w, h);
@@ -414,11 +423,10 @@ export class Renderer {
       const l = layerData(index);
       return new Float32Array(l.buffer.slice(l.byteOffset, l.byteOffset + l.byteLength));
     };
-    if (type === gl.HALF_FLOAT && (rayTable || encoding === 'rgba32f'))
-      convert = (layer) => Uint16Array.from(layer as unknown as Float32Array, toHalf);
+    if (type === gl.HALF_FLOAT && (rayTable || encoding === 'rgba32f')) toHalves = true;
 
     // One layer as the upload's typed array, with the transparent margin.
-    const uploadLayer = (index: number): ArrayBufferView => {
+    const uploadLayer = (index: number): TexelArray => {
       if (stillCompressed) {
         const src = layerData(index);
         if (!pad) return src;
@@ -429,17 +437,17 @@ export class Renderer {
         for (let by = 0; by < bh; ++by) out.set(src.subarray(by * bw * block, (by + 1) * bw * block), ((by + 1) * BW + 1) * block);
         return out;
       }
-      let src: ArrayBufferView;
-      if (rayTable || encoding === 'rgba32f') src = floatLayer(index);
-      else if (encoding === 'rgba16f') { const l = layerData(index); src = new Uint16Array(l.buffer.slice(l.byteOffset, l.byteOffset + l.byteLength)); }
-      else src = layerData(index);
-      if (convert) src = convert(src as Uint8Array);
-      if (!pad) return src;
-      const Ctor = (src as any).constructor;
-      const perTexel = (src as any).length / (w * h);
-      const out = new Ctor(W * H * perTexel);
+      let texels: TexelArray;
+      if (rayTable || encoding === 'rgba32f') {
+        const floats = floatLayer(index);
+        texels = toHalves ? Uint16Array.from(floats, toHalf) : floats;
+      } else if (encoding === 'rgba16f') { const l = layerData(index); texels = new Uint16Array(l.buffer.slice(l.byteOffset, l.byteOffset + l.byteLength)); }
+      else texels = layerData(index);
+      if (!pad) return texels;
+      const perTexel = texels.length / (w * h);
+      const out = sameKind(texels, W * H * perTexel);
       for (let y = 0; y < h; ++y)
-        out.set((src as any).subarray(y * w * perTexel, (y + 1) * w * perTexel), ((y + pad) * W + pad) * perTexel);
+        out.set(texels.subarray(y * w * perTexel, (y + 1) * w * perTexel), ((y + pad) * W + pad) * perTexel);
       return out;
     };
     void bytesPerTexel;
@@ -458,7 +466,7 @@ export class Renderer {
       // view at the row's other end (repeat).
       const cols = lf.geometry.cols, rows = lf.geometry.rows;
       gl.texStorage3D(gl.TEXTURE_3D, 1, internal, W, H, rows * (cols + 2));
-      const zeros = (() => { const s = uploadLayer(0) as any; return new s.constructor(s.length); })();
+      const zeros = (() => { const s = uploadLayer(0); return sameKind(s, s.length); })();
       const slice = (z: number, data: ArrayBufferView) => gl.texSubImage3D(gl.TEXTURE_3D, 0, 0, 0, z, W, H, 1, format, type, data);
       for (let r = 0; r < rows; ++r) {
         const base = r * (cols + 2);

@@ -186,6 +186,31 @@ await withBrowser(site, async ({ url, context }) => {
     check('the last edit of the burst is drawn', settled);
   }
 
+  // ---- highlighting: every word of the compiler's vocabulary (compiler/src/vocabulary.def, read
+  // here, not through the page) in its colour, and names with a reserved prefix as library names
+  {
+    const def = fs.readFileSync(new URL('../../compiler/src/vocabulary.def', import.meta.url), 'utf8');
+    const words = (macro) => [...def.matchAll(new RegExp(`^${macro}\\("([^"]+)"\\)`, 'gm'))].map((m) => m[1]);
+    const expected = {};
+    for (const w of [...words('LIGHTSHOP_KEYWORD'), ...words('LIGHTSHOP_RESERVED_KEYWORD')]) expected[w] = 'keyword';
+    for (const w of [...words('LIGHTSHOP_TYPE'), ...words('LIGHTSHOP_GLSL_TYPE'), ...words('LIGHTSHOP_UNSUPPORTED_TYPE')]) expected[w] = 'type';
+    for (const w of ['LiSampleLF', 'LiGetRay', 'LI_PI', 'gl_FragCoord']) expected[w] = 'library';
+    for (const w of ['focus', 'Lie', 'LiveCount', 'gl']) expected[w] = 'name';
+    const colours = await page.evaluate(async (text) => {
+      const view = window.lightshop.editor;
+      view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text } });
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      const out = {};
+      const walker = document.createTreeWalker(view.contentDOM.querySelector('.cm-line'), NodeFilter.SHOW_TEXT);
+      for (let node = walker.nextNode(); node; node = walker.nextNode())
+        for (const word of node.textContent.split(' ').filter(Boolean)) out[word] = getComputedStyle(node.parentElement).color;
+      return out;
+    }, Object.keys(expected).join(' '));
+    const kind = { 'rgb(197, 134, 192)': 'keyword', 'rgb(78, 201, 176)': 'type', 'rgb(220, 220, 170)': 'library' };
+    const wrong = Object.entries(expected).filter(([w, k]) => (kind[colours[w]] ?? 'name') !== k).map(([w, k]) => `${w}: ${colours[w]} (want ${k})`);
+    check(`the editor highlights the compiler's ${Object.keys(expected).length - 8} words and reserved prefixes`, wrong.length === 0, wrong.join('; '));
+  }
+
   // ---- the page as a person sees it, for the README
   await page.evaluate(() => window.lightshop.loadExample('toy'));
   await page.screenshot({ path: path.join(out, 'playground.png') });

@@ -79,17 +79,43 @@ endforeach()
 # The focal distance of click to focus (CameraDepth::focal_distance, the live window's), from the
 # runtime's one file of it that needs no GL and no image library.
 add_executable(lightshop api.cpp manifest_api.cpp ${LIGHTSHOP_ROOT}/runtime/src/focal_distance.cpp)
-target_include_directories(lightshop PRIVATE ${LIGHTSHOP_ROOT}/runtime/include)
+target_include_directories(lightshop PRIVATE ${LIGHTSHOP_ROOT}/runtime/include ${CMAKE_CURRENT_SOURCE_DIR})
 set_source_files_properties(manifest_api.cpp PROPERTIES COMPILE_OPTIONS -sDISABLE_EXCEPTION_CATCHING=0)
 target_link_libraries(lightshop PRIVATE lightshop_ide lightshop_lsp_protocol lightshop_scene lightshop_compiler lightshop_manifest
                                         nlohmann_json::nlohmann_json lightshop_warnings)
-set(exported _malloc _free _ls_compile _ls_hover _ls_complete _ls_signature_help _ls_map_driver_log
-             _ls_scene _ls_parse_manifest _ls_focal_distance _ls_version)
+# The exported functions and runtime methods, declared once in exports.def (api.h declares the
+# functions from it, types.cpp writes their TypeScript).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.def)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/exports.def export_lines REGEX "^LIGHTSHOP_(EXPORT|RUNTIME)\\(")
+set(exported _malloc _free)
+set(runtime_methods)
+foreach(line ${export_lines})
+  if(line MATCHES "^LIGHTSHOP_EXPORT\\(([a-z_0-9]+),")
+    list(APPEND exported _${CMAKE_MATCH_1})
+  elseif(line MATCHES "^LIGHTSHOP_RUNTIME\\(([A-Za-z_0-9]+),")
+    list(APPEND runtime_methods ${CMAKE_MATCH_1})
+  endif()
+endforeach()
+list(JOIN runtime_methods "," runtime_methods)
 list(JOIN exported "," exported)
 target_link_options(lightshop PRIVATE
   -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createLightShop
   -sENVIRONMENT=web,worker,node -sALLOW_MEMORY_GROWTH=1 -sFILESYSTEM=0
   -sEXPORTED_FUNCTIONS=${exported}
-  -sEXPORTED_RUNTIME_METHODS=UTF8ToString,stringToUTF8,lengthBytesUTF8
+  -sEXPORTED_RUNTIME_METHODS=${runtime_methods}
   $<$<CONFIG:Release>:-O3>)
 set_target_properties(lightshop PROPERTIES SUFFIX ".mjs")
+
+# The module's TypeScript declarations (lightshop.d.ts, which the page's type check reads;
+# docs/web.md): written by types.cpp, run with Node.js, from exports.def, api_shape.def and the
+# compiler's shape/interface.def, so the page's calls and the JSON it reads are the C++'s.
+add_executable(lightshop_types types.cpp)
+target_include_directories(lightshop_types PRIVATE ${LIGHTSHOP_ROOT}/compiler/include ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lightshop_types PRIVATE lightshop_warnings)
+target_link_options(lightshop_types PRIVATE -sENVIRONMENT=node)
+set(typescript_out ${CMAKE_CURRENT_BINARY_DIR}/lightshop.d.ts)
+add_custom_command(OUTPUT ${typescript_out}
+                   COMMAND sh -c "\"$1\" \"$2\" > \"$3.tmp\" && mv \"$3.tmp\" \"$3\"" types
+                           ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:lightshop_types> ${typescript_out}
+                   DEPENDS lightshop_types VERBATIM)
+add_custom_target(lightshop_typescript ALL DEPENDS ${typescript_out})

@@ -7,15 +7,15 @@
 // Positions are LSP's: 0-based lines and UTF-16 columns, which is what a browser's strings and
 // CodeMirror count in. Each returned string stays valid until the next call. The manifest
 // parser's entry, ls_parse_manifest, is in manifest_api.cpp.
-#include "api.h"
-
 #include <algorithm>
 #include <map>
 #include <optional>
 #include <string>
 
+#include "api_write.h"
 #include "lightshop/compiler/analysis.h"
 #include "lightshop/compiler/compiler.h"
+#include "lightshop/compiler/vocabulary.h"
 #include "lightshop/ide/ide.h"
 #include "lightshop/lsp/line_index.h"
 #include "lightshop/runtime/camera_depth.h"
@@ -35,7 +35,7 @@ constexpr const char* kSceneName = "scene.toml";
 }  // namespace
 
 namespace lightshop::web {
-const char* give(const json& j) {
+const char* give_json(const json& j) {
   static std::string result;
   result = j.dump(-1, ' ', false, json::error_handler_t::replace);
   return result.c_str();
@@ -45,6 +45,7 @@ const char* give(const json& j) {
 namespace {
 
 using lightshop::web::give;
+namespace shape = lightshop::shape;
 
 // One compilation unit of the page: the program and (optionally) its scene, with the scene's
 // symbols; `kinds` says what each light field holds once the page has loaded it.
@@ -85,15 +86,24 @@ struct Unit {
     o.line_directives = !check_only;
     return o;
   }
-  json position(lightshop::FileId file, uint32_t offset) const {
+  shape::Position position(lightshop::FileId file, uint32_t offset) const {
     auto p = lines.at(file).position(offset);
-    return {{"line", p.line}, {"character", p.character}};
+    return {p.line, p.character};
   }
-  json range(const lightshop::Span& span) const {
+  shape::Range range(const lightshop::Span& span) const {
     lightshop::FileId file = span.file < sources.size() ? span.file : program;
-    return {{"file", file == program ? "program" : "scene"},
-            {"from", position(file, span.begin)},
-            {"to", position(file, span.end)}};
+    return {file == program ? shape::SourceFile::program : shape::SourceFile::scene,
+            position(file, span.begin), position(file, span.end)};
+  }
+  // `span`'s range as the start of a shape that extends Range (a diagnostic, a hover, ...).
+  template <class T>
+  T at(const lightshop::Span& span) const {
+    shape::Range r = range(span);
+    T out;
+    out.file = r.file;
+    out.from = r.from;
+    out.to = r.to;
+    return out;
   }
   uint32_t offset(int line, int character) const {
     return lines.at(program).offset(
@@ -101,56 +111,52 @@ struct Unit {
   }
 };
 
-const char* severity_name(lightshop::Severity s) {
+shape::Severity severity_of(lightshop::Severity s) {
   switch (s) {
     case lightshop::Severity::Error:
-      return "error";
+      return shape::Severity::error;
     case lightshop::Severity::Warning:
-      return "warning";
+      return shape::Severity::warning;
   }
-  return "error";
+  return shape::Severity::error;
 }
 
-json diagnostics_json(const Unit& unit, const std::vector<lightshop::Diagnostic>& diagnostics,
-                      const ide::Analysis* analysis) {
-  json out = json::array();
+std::vector<shape::Diagnostic> diagnostics_shape(const Unit& unit,
+                                                 const std::vector<lightshop::Diagnostic>& diagnostics,
+                                                 const ide::Analysis* analysis) {
+  std::vector<shape::Diagnostic> out;
   for (const lightshop::Diagnostic& d : diagnostics) {
-    json j = unit.range(d.span);
-    j["severity"] = severity_name(d.severity);
-    j["code"] = d.code;
-    j["message"] = d.message;
-    json notes = json::array();
+    auto j = unit.at<shape::Diagnostic>(d.span);
+    j.severity = severity_of(d.severity);
+    j.code = d.code;
+    j.message = d.message;
     for (const lightshop::DiagnosticNote& n : d.notes) {
-      json jn = {{"message", n.message}};
-      if (n.has_span) jn["range"] = unit.range(n.span);
-      notes.push_back(jn);
+      shape::Note note{n.message, std::nullopt};
+      if (n.has_span) note.range = unit.range(n.span);
+      j.notes.push_back(note);
     }
-    j["notes"] = notes;
-    json fixes = json::array();
     if (analysis && d.span.file == unit.program) {
       const lightshop::SourceFile& file = unit.sources.file(unit.program);
       for (const ide::QuickFix& fix :
            ide::quick_fixes(*analysis, file, unit.program, d.span.begin, d.span.end)) {
         if (fix.diagnostic_code != d.code || fix.diagnostic_span.begin != d.span.begin) continue;
-        json edits = json::array();
+        shape::QuickFix quick_fix{fix.title, {}};
         for (const ide::TextEdit& e : fix.edits) {
-          json je = unit.range(e.range);
-          je["text"] = e.text;
-          edits.push_back(je);
+          auto edit = unit.at<shape::Edit>(e.range);
+          edit.text = e.text;
+          quick_fix.edits.push_back(edit);
         }
-        fixes.push_back({{"title", fix.title}, {"edits", edits}});
+        j.fixes.push_back(quick_fix);
       }
     }
-    j["fixes"] = fixes;
     out.push_back(j);
   }
   return out;
 }
 
-// The layout of a light field as JSON: {sampling, wrap, identity, volume, sphere, decode}.
-json layout_object(const compiler::LightFieldLayout& l) {
-  return {{"sampling", l.sampling}, {"wrap", l.wrap},     {"identity", l.identity},
-          {"volume", l.volume},     {"sphere", l.sphere}, {"decode", l.decode}};
+// The layout of a light field as the page reads it.
+shape::LightFieldLayout layout_shape(const compiler::LightFieldLayout& l) {
+  return {l.sampling, l.wrap, l.identity, l.volume, l.sphere, l.decode};
 }
 
 // `{"ID": layout, ...}`: how the page stores each light field (renderer.ts, Renderer.layouts()),
@@ -186,18 +192,20 @@ std::map<int, compiler::LightFieldLayout> parse_layouts(const char* layouts_json
 }
 
 // The interface as lsc writes it, with the layouts the text was written for.
-json interface_object(const compiler::ProgramInterface& iface) {
-  json j = json::parse(compiler::interface_json(iface), nullptr, false);
-  if (j.is_discarded()) return json::object();
-  json layouts = json::object();
+shape::ProgramInterface page_interface(const compiler::ProgramInterface& iface) {
+  shape::ProgramInterface out = compiler::interface_shape(iface);
+  out.lightfield_layouts.emplace();
   for (const auto& [id, layout] : iface.lightfield_layouts)
-    layouts[std::to_string(id)] = layout_object(layout);
-  j["lightfield_layouts"] = layouts;
-  return j;
+    (*out.lightfield_layouts)[std::to_string(id)] = layout_shape(layout);
+  return out;
 }
 
-json vec(const std::array<double, 3>& v) {
-  return json::array({v[0], v[1], v[2]});
+shape::CompletionKind completion_kind(ide::CompletionKind kind) {
+  static const shape::CompletionKind kinds[] = {
+      shape::CompletionKind::keyword,  shape::CompletionKind::type,     shape::CompletionKind::function,
+      shape::CompletionKind::variable, shape::CompletionKind::constant, shape::CompletionKind::parameter,
+      shape::CompletionKind::field,    shape::CompletionKind::scene};
+  return kinds[static_cast<int>(kind)];
 }
 
 }  // namespace
@@ -206,6 +214,19 @@ extern "C" {
 
 const char* ls_version() {
   return compiler::version().data();
+}
+
+// The language's words (vocabulary.def), as the lexer knows them: what the editor highlights.
+const char* ls_vocabulary() {
+  shape::Vocabulary v;
+  v.keywords = compiler::keywords();
+  v.reservedKeywords = compiler::reserved_keywords();
+  v.types = compiler::type_names();
+  for (const std::string& name : compiler::lexer_type_names())
+    if (std::find(v.types.begin(), v.types.end(), name) == v.types.end()) v.otherTypes.push_back(name);
+  for (const compiler::ReservedPrefix& p : compiler::reserved_prefixes())
+    v.reservedPrefixes.push_back({std::string(p.text), p.capital});
+  return give<&ls_vocabulary>(v);
 }
 
 // {ok, glsl, diagnostics, interface}: the program compiled for WebGL2 (`#version 300 es`), for
@@ -223,12 +244,12 @@ const char* ls_compile(const char* source, const char* scene_toml, const char* k
   all.insert(all.end(), result.diagnostics.all().begin(), result.diagnostics.all().end());
   std::optional<compiler::Analysis> analysis;
   if (!all.empty()) analysis = compiler::analyze(unit.sources, unit.program, unit.options(true));
-  json j;
-  j["ok"] = result.ok && !unit.scene_diagnostics.has_errors();
-  j["glsl"] = result.glsl;
-  j["diagnostics"] = diagnostics_json(unit, all, analysis ? &*analysis : nullptr);
-  j["interface"] = result.ok ? interface_object(result.interface) : json(nullptr);
-  return give(j);
+  shape::CompileResult j;
+  j.ok = result.ok && !unit.scene_diagnostics.has_errors();
+  j.glsl = result.glsl;
+  j.diagnostics = diagnostics_shape(unit, all, analysis ? &*analysis : nullptr);
+  if (result.ok) j.program_interface = page_interface(result.interface);
+  return give<&ls_compile>(j);
 }
 
 // Turns the WebGL compiler's info log for the program's shader into diagnostics at the program's
@@ -236,7 +257,7 @@ const char* ls_compile(const char* source, const char* scene_toml, const char* k
 const char* ls_map_driver_log(const char* source, const char* log) {
   Unit unit(source, nullptr, nullptr);
   lightshop::DiagnosticList mapped = compiler::map_driver_log(log ? log : "", unit.sources, unit.program);
-  return give(diagnostics_json(unit, mapped.all(), nullptr));
+  return give<&ls_map_driver_log>(diagnostics_shape(unit, mapped.all(), nullptr));
 }
 
 const char* ls_hover(const char* source, const char* scene_toml, const char* kinds_json, int line,
@@ -245,10 +266,10 @@ const char* ls_hover(const char* source, const char* scene_toml, const char* kin
   compiler::Analysis analysis = compiler::analyze(unit.sources, unit.program, unit.options(true));
   auto h = ide::hover(analysis, unit.sources.file(unit.program), unit.offset(line, character),
                       unit.scene_symbols());
-  if (!h) return give(nullptr);
-  json j = unit.range(h->range);
-  j["markdown"] = h->markdown;
-  return give(j);
+  if (!h) return give<&ls_hover>(std::nullopt);
+  auto j = unit.at<shape::Hover>(h->range);
+  j.markdown = h->markdown;
+  return give<&ls_hover>(j);
 }
 
 const char* ls_complete(const char* source, const char* scene_toml, const char* kinds_json, int line,
@@ -257,18 +278,11 @@ const char* ls_complete(const char* source, const char* scene_toml, const char* 
   compiler::Analysis analysis = compiler::analyze(unit.sources, unit.program, unit.options(true));
   ide::Completion c = ide::complete(analysis, unit.sources.file(unit.program), unit.offset(line, character),
                                     unit.scene_symbols());
-  static const char* kKinds[] = {"keyword",  "type",      "function", "variable",
-                                 "constant", "parameter", "field",    "scene"};
-  json items = json::array();
+  auto j = unit.at<shape::Completion>(c.replace);
   for (const ide::CompletionItem& item : c.items)
-    items.push_back({{"label", item.label},
-                     {"kind", kKinds[static_cast<int>(item.kind)]},
-                     {"detail", item.detail},
-                     {"documentation", item.documentation},
-                     {"sortText", item.sort_text}});
-  json j = unit.range(c.replace);
-  j["items"] = items;
-  return give(j);
+    j.items.push_back(
+        {item.label, completion_kind(item.kind), item.detail, item.documentation, item.sort_text});
+  return give<&ls_complete>(j);
 }
 
 const char* ls_signature_help(const char* source, const char* scene_toml, const char* kinds_json, int line,
@@ -276,16 +290,17 @@ const char* ls_signature_help(const char* source, const char* scene_toml, const 
   Unit unit(source, scene_toml, kinds_json);
   compiler::Analysis analysis = compiler::analyze(unit.sources, unit.program, unit.options(true));
   auto help = ide::signature_help(analysis, unit.sources.file(unit.program), unit.offset(line, character));
-  if (!help) return give(nullptr);
-  json signatures = json::array();
+  if (!help) return give<&ls_signature_help>(std::nullopt);
+  shape::SignatureHelp j;
   for (const ide::Signature& s : help->signatures) {
-    json params = json::array();
-    for (const ide::SignatureParameter& p : s.parameters) params.push_back({p.label_begin, p.label_end});
-    signatures.push_back({{"label", s.label}, {"documentation", s.documentation}, {"parameters", params}});
+    shape::Signature signature{s.label, s.documentation, {}};
+    for (const ide::SignatureParameter& p : s.parameters)
+      signature.parameters.push_back({p.label_begin, p.label_end});
+    j.signatures.push_back(signature);
   }
-  return give({{"signatures", signatures},
-               {"activeSignature", help->active_signature},
-               {"activeParameter", help->active_parameter}});
+  j.activeSignature = help->active_signature;
+  j.activeParameter = help->active_parameter;
+  return give<&ls_signature_help>(j);
 }
 
 // The scene as the renderer needs it: every camera in the canonical frame for an output of
@@ -293,39 +308,35 @@ const char* ls_signature_help(const char* source, const char* scene_toml, const 
 // their sampling, wrap and transform, and the [uniforms] values. {ok, diagnostics, scene}.
 const char* ls_scene(const char* scene_toml, double aspect) {
   Unit unit("", scene_toml, nullptr);
-  json j;
-  j["ok"] = unit.parsed.has_value();
-  j["diagnostics"] = diagnostics_json(unit, unit.scene_diagnostics.all(), nullptr);
-  if (!unit.parsed) return give(j);
+  shape::SceneResult j;
+  j.ok = unit.parsed.has_value();
+  j.diagnostics = diagnostics_shape(unit, unit.scene_diagnostics.all(), nullptr);
+  if (!unit.parsed) return give<&ls_scene>(j);
   const scene::Scene& s = *unit.parsed;
-  json cameras = json::array();
+  shape::Scene& out = j.scene.emplace();
   for (const scene::Camera& c : s.cameras) {
     scene::CameraFrame f = scene::camera_frame(c, aspect);
-    cameras.push_back({{"name", c.name},
-                       {"id", c.id},
-                       {"position", vec(f.position)},
-                       {"lowerLeft", vec(f.lower_left)},
-                       {"right", vec(f.right)},
-                       {"up", vec(f.up)},
-                       {"lensSize", json::array({f.lens_width, f.lens_height})},
-                       {"focalDistance", f.focal_distance}});
+    out.cameras.push_back({c.name,
+                           c.id,
+                           f.position,
+                           f.lower_left,
+                           f.right,
+                           f.up,
+                           {f.lens_width, f.lens_height},
+                           f.focal_distance});
   }
-  json lightfields = json::array();
-  for (const scene::LightFieldRef& l : s.lightfields) {
-    lightfields.push_back({{"name", l.name},
-                           {"id", l.id},
-                           {"path", l.path_text},
-                           {"format", scene::to_string(l.format)},
-                           {"sampling", l.sampling == scene::Sampling::Nearest ? 0 : 1},
-                           {"wrap", static_cast<int>(l.wrap)},
-                           {"transform", l.transform},
-                           {"identity", l.transform == scene::identity()},
-                           {"pathRange", unit.range(l.path_span)}});
-  }
-  json uniforms = json::object();
-  for (const scene::UniformValue& u : s.uniforms) uniforms[u.name] = u.values;
-  j["scene"] = {{"cameras", cameras}, {"lightfields", lightfields}, {"uniforms", uniforms}};
-  return give(j);
+  for (const scene::LightFieldRef& l : s.lightfields)
+    out.lightfields.push_back({l.name,
+                               l.id,
+                               l.path_text,
+                               std::string(scene::to_string(l.format)),
+                               l.sampling == scene::Sampling::Nearest ? 0 : 1,
+                               static_cast<int>(l.wrap),
+                               {l.transform.begin(), l.transform.end()},
+                               l.transform == scene::identity(),
+                               unit.range(l.path_span)});
+  for (const scene::UniformValue& u : s.uniforms) out.uniforms[u.name] = u.values;
+  return give<&ls_scene>(j);
 }
 
 // Click to focus (docs/web.md): the focal distance, along the camera's axis, that puts the point

@@ -4,55 +4,53 @@
 // (web/wasm/CMakeLists.txt): elsewhere it would turn every call into a call through JavaScript.
 #include <string>
 
-#include "api.h"
+#include "api_write.h"
 #include "lightshop/lightfield/error.h"
 #include "lightshop/lightfield/manifest.h"
 
 namespace lf = lightshop::lightfield;
 using lightshop::web::give;
-using nlohmann::json;
+namespace shape = lightshop::shape;
 
 extern "C" {
 
 // A light-field manifest (lightfield.toml, or an .lsf file's metadata block), parsed and checked
-// by the light-field library: {ok, error, geometry, content, images, premultiplied}.
+// by the light-field library (api_shape.def's Manifest).
 const char* ls_parse_manifest(const char* text, const char* name, int require_images) {
-  json j;
+  shape::Manifest j;
   try {
     lf::Manifest m =
         lf::parse_manifest(text ? text : "", name ? name : "lightfield.toml", require_images != 0);
     const lf::Geometry& g = m.geometry;
     const lf::TwoPlane& tp = g.two_plane;
     const lf::SpherePlane& sp = g.sphere;
-    j["ok"] = true;
-    j["content"] = m.content == lf::Content::ray_table ? "raytable" : "color";
-    j["images"] = m.images;
-    j["premultiplied"] = m.premultiplied ? json(*m.premultiplied) : json(nullptr);
-    j["geometry"] = {
-        {"parameterization",
-         g.parameterization == lf::Parameterization::sphere_plane ? "sphere-plane" : "two-plane"},
-        {"cols", g.cols},
-        {"rows", g.rows},
-        {"uvMin", {tp.uv_min.x, tp.uv_min.y}},
-        {"uvMax", {tp.uv_max.x, tp.uv_max.y}},
-        {"uvZ", tp.uv_z},
-        {"stMin", {tp.st_min.x, tp.st_min.y}},
-        {"stMax", {tp.st_max.x, tp.st_max.y}},
-        {"stZ", tp.st_z},
-        {"sphere",
-         {{"center", {sp.center.x, sp.center.y, sp.center.z}},
-          {"radius", sp.radius},
-          {"longitude", {sp.longitude.x, sp.longitude.y}},
-          {"latitude", {sp.latitude.x, sp.latitude.y}},
-          {"imageExtent", {sp.image_extent.x, sp.image_extent.y}}}}};
-    json views = json::array();
+    j.ok = true;
+    j.content = m.content == lf::Content::ray_table ? shape::Content::raytable : shape::Content::color;
+    j.images = m.images;
+    if (m.premultiplied) j.premultiplied = *m.premultiplied;
+    j.geometry = {g.parameterization == lf::Parameterization::sphere_plane
+                      ? shape::Parameterization::sphere_plane
+                      : shape::Parameterization::two_plane,
+                  g.cols,
+                  g.rows,
+                  {tp.uv_min.x, tp.uv_min.y},
+                  {tp.uv_max.x, tp.uv_max.y},
+                  tp.uv_z,
+                  {tp.st_min.x, tp.st_min.y},
+                  {tp.st_max.x, tp.st_max.y},
+                  tp.st_z,
+                  {{sp.center.x, sp.center.y, sp.center.z},
+                   sp.radius,
+                   {sp.longitude.x, sp.longitude.y},
+                   {sp.latitude.x, sp.latitude.y},
+                   {sp.image_extent.x, sp.image_extent.y}}};
     for (int r = 0; r < g.rows && m.content == lf::Content::color && !m.images.empty(); ++r)
-      for (int c = 0; c < g.cols; ++c) views.push_back(lf::view_file_name(m, c, r));
-    j["viewFiles"] = views;
+      for (int c = 0; c < g.cols; ++c) j.viewFiles.push_back(lf::view_file_name(m, c, r));
   } catch (const lf::Error& e) {
-    j = {{"ok", false}, {"error", e.what()}};
+    j = shape::Manifest{};
+    j.error = e.what();
   }
-  return give(j);
+  return give<&ls_parse_manifest>(j);
 }
 
 }  // extern "C"
