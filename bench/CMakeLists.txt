@@ -34,6 +34,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/lightfield.cmake)
 # (api.cpp's click-to-focus calls the runtime's CameraDepth::focal_distance.)
 if(TARGET lightshop_runtime AND TARGET lightshop_ide)
   add_executable(web_compile_bench web_compile_bench.cpp ${PROJECT_SOURCE_DIR}/web/wasm/api.cpp)
+  # api.h: the functions as web/wasm/exports.def declares them, and their shapes (api_shape.def).
+  target_include_directories(web_compile_bench PRIVATE ${PROJECT_SOURCE_DIR}/web/wasm)
   target_link_libraries(web_compile_bench PRIVATE lightshop_ide lightshop_lsp_protocol lightshop_scene
                         lightshop_compiler lightshop_lightfield lightshop_runtime nlohmann_json::nlohmann_json
                         lightshop_warnings)
