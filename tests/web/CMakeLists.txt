@@ -37,3 +37,10 @@ add_test(NAME web.focus
                  $<TARGET_FILE:lsrender> ${CMAKE_BINARY_DIR}/web-focus-test)
 set_tests_properties(web.focus PROPERTIES FIXTURES_REQUIRED web_site SKIP_RETURN_CODE 77 TIMEOUT 300
                      ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+# The page's type check against drift from the C++ (docs/web.md, "Types"): uses of the module that
+# disagree with web/wasm/exports.def or the shapes of what it returns are refused by tsc, each at
+# its line, against the declarations web.site's wasm build generated (web/tests/types.test.mjs).
+add_test(NAME web.types
+         COMMAND ${LIGHTSHOP_NODE} ${PROJECT_SOURCE_DIR}/web/tests/types.test.mjs ${CMAKE_BINARY_DIR}/wasm
+                 ${CMAKE_BINARY_DIR}/web-types-test)
+set_tests_properties(web.types PROPERTIES FIXTURES_REQUIRED web_site TIMEOUT 120)
