@@ -112,10 +112,14 @@ set_target_properties(lightshop PROPERTIES SUFFIX ".mjs")
 add_executable(lightshop_types types.cpp)
 target_include_directories(lightshop_types PRIVATE ${LIGHTSHOP_ROOT}/compiler/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightshop_types PRIVATE lightshop_warnings)
-target_link_options(lightshop_types PRIVATE -sENVIRONMENT=node)
+# Instantiated synchronously: Emscripten 3.1.6 would fetch() the .wasm by its path, which Node.js 18+
+# has but cannot do for a file.
+target_link_options(lightshop_types PRIVATE -sENVIRONMENT=node -sWASM_ASYNC_COMPILATION=0)
+# The host's Node.js itself (the toolchain's emulator setting adds a flag this Node.js refuses).
+find_program(LIGHTSHOP_NODE NAMES node nodejs REQUIRED)
 set(typescript_out ${CMAKE_CURRENT_BINARY_DIR}/lightshop.d.ts)
 add_custom_command(OUTPUT ${typescript_out}
                    COMMAND sh -c "\"$1\" \"$2\" > \"$3.tmp\" && mv \"$3.tmp\" \"$3\"" types
-                           ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:lightshop_types> ${typescript_out}
+                           ${LIGHTSHOP_NODE} $<TARGET_FILE:lightshop_types> ${typescript_out}
                    DEPENDS lightshop_types VERBATIM)
 add_custom_target(lightshop_typescript ALL DEPENDS ${typescript_out})
