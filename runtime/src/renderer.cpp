@@ -564,19 +564,13 @@ void Renderer::bind_display(double aspect) {
     for (int k = 0; k < 3; ++k) axis[k] = static_cast<float>(cam.focal_distance * cam.right[k] / rl);
   if (int loc = location("ls_display_slot"); loc >= 0) gl_.Uniform1i(loc, slot);
   if (int loc = location("ls_display_axis"); loc >= 0) gl_.Uniform3fv(loc, 1, axis);
-  const float lens[4] = {static_cast<float>(c.lens_pitch()), static_cast<float>(c.tilt()),
-                         static_cast<float>(c.center), static_cast<float>(c.subpixel_step())};
-  if (int loc = location("ls_display_lens"); loc >= 0) gl_.Uniform4fv(loc, 1, lens);
-  const float screen[2] = {static_cast<float>(c.screen_width), static_cast<float>(c.screen_height)};
-  if (int loc = location("ls_display_screen"); loc >= 0) gl_.Uniform2fv(loc, 1, screen);
-  const int mode[4] = {display_->subpixel, c.inv_view ? 1 : 0, c.cell_pattern,
-                       static_cast<int>(c.cells.size())};
+  const DisplayUniforms u = display_uniforms(c);
+  if (int loc = location("ls_display_lens"); loc >= 0) gl_.Uniform4fv(loc, 1, u.lens.data());
+  if (int loc = location("ls_display_screen"); loc >= 0) gl_.Uniform2fv(loc, 1, u.screen.data());
+  const int mode[4] = {display_->subpixel, u.inv_view ? 1 : 0, u.cell_pattern, u.cell_count};
   if (int loc = location("ls_display_mode"); loc >= 0) gl_.Uniform4iv(loc, 1, mode);
-  float cells[6 * kMaxDisplayCells] = {};
-  for (size_t i = 0; i < c.cells.size() && i < static_cast<size_t>(kMaxDisplayCells); ++i)
-    for (size_t k = 0; k < 6; ++k)
-      cells[i * 6 + k] = static_cast<float>(c.cells[i][k] / (k % 2 == 0 ? c.screen_width : c.screen_height));
-  if (int loc = location("ls_display_cells[0]"); loc >= 0) gl_.Uniform1fv(loc, 6 * kMaxDisplayCells, cells);
+  if (int loc = location("ls_display_cells[0]"); loc >= 0)
+    gl_.Uniform1fv(loc, static_cast<int>(u.cells.size()), u.cells.data());
   const float cone = static_cast<float>(display_->view_cone_degrees * 3.14159265358979323846 / 180.0);
   if (int loc = location("ls_display_cone"); loc >= 0) gl_.Uniform1fv(loc, 1, &cone);
 }

@@ -7,6 +7,7 @@
 //   renderer.set_display(runtime::DisplayRays{cal, cal.view_cone_degrees});  // before load_program
 //   runtime::Image panel = runtime::render_panel(renderer, cal);            // screenW × screenH
 #include <array>
+#include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -22,6 +23,8 @@ class Context;
 
 // At most this many subpixel cells (the vendor's shader holds 60 floats, 6 a cell).
 inline constexpr int kMaxDisplayCells = 10;
+// The largest calibration file read (a visual.json is about 1 KiB).
+inline constexpr std::size_t kMaxCalibrationBytes = 1u << 20;
 // The largest panel side: the largest image lsrender writes.
 inline constexpr int kMaxDisplaySide = kMaxOutputSide;
 
@@ -47,6 +50,19 @@ struct DisplayCalibration {
   double tilt() const;
   double subpixel_step() const;
 };
+
+// The display rays' uniforms of a calibration (stdlib/glsl/display_rays.part), as the vendor's
+// shader derives them: what the runtime's renderer and the page's bind, from one definition.
+struct DisplayUniforms {
+  std::array<float, 4> lens{};    // ls_display_lens: lens_pitch(), tilt(), center, subpixel_step()
+  std::array<float, 2> screen{};  // ls_display_screen: screenW, screenH
+  bool inv_view = true;           // ls_display_mode.y
+  int cell_pattern = 0;           // ls_display_mode.z
+  int cell_count = 0;             // ls_display_mode.w
+  // ls_display_cells: per cell, the R, G and B offsets over the panel's width and height.
+  std::array<float, 6 * kMaxDisplayCells> cells{};
+};
+DisplayUniforms display_uniforms(const DisplayCalibration& calibration);
 
 // Parses and validates a calibration: the JSON object Looking Glass tools write, each number as
 // `{"value": N}` (a bare number is taken too). Throws Error (R0109, at FILE:LINE:COL for JSON
