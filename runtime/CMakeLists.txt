@@ -23,10 +23,14 @@ option(LIGHTSHOP_WITH_VIDEO "Encode MP4, WebM and GIF outputs through FFmpeg's l
 if(LIGHTSHOP_WITH_VIDEO)
   pkg_check_modules(FFmpeg IMPORTED_TARGET GLOBAL libavcodec libavformat libavutil libswscale)
 endif()
-if(FFmpeg_FOUND)
+# pkg_check_modules keeps FFmpeg_FOUND in the cache: a build folder configured with the option ON
+# and then OFF still has it, so the option is asked again here.
+if(LIGHTSHOP_WITH_VIDEO AND FFmpeg_FOUND)
   target_link_libraries(lightshop_runtime PRIVATE PkgConfig::FFmpeg)
   target_compile_definitions(lightshop_runtime PRIVATE LIGHTSHOP_HAVE_FFMPEG=1)
   message(STATUS "Video output: FFmpeg ${FFmpeg_libavcodec_VERSION}")
+elseif(NOT LIGHTSHOP_WITH_VIDEO)
+  message(STATUS "Video output: off (LIGHTSHOP_WITH_VIDEO=OFF)")
 else()
   message(STATUS "Video output: off (FFmpeg's libavcodec, libavformat, libswscale not found)")
 endif()
