@@ -42,6 +42,11 @@ std::optional<VideoFormat> video_format(const fs::path& path) {
 std::string video_support() {
 #ifdef LIGHTSHOP_HAVE_FFMPEG
   return "";
+#elif defined(LIGHTSHOP_VIDEO_OFF)
+  // The libraries may well be installed: what to change is the option, not the packages.
+  return "this build of LightShop has no video output: it was built without FFmpeg's libraries "
+         "(configured with -DLIGHTSHOP_WITH_VIDEO=OFF; configure with ON to encode video). Render a "
+         "sequence of images instead, e.g. -o 'frames/%04d.png' (docs/animation.md)";
 #else
   return "this build of LightShop has no video output: it was built without FFmpeg's libraries "
          "(libavcodec, libavformat, libswscale; scripts/install-deps.sh installs them). Render a "

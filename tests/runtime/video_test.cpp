@@ -267,6 +267,33 @@ TEST(Video, RefusedCombinationsWriteNothing) {
                          : std::vector<std::string>{"scene.toml", "wave.lsl"}));
 }
 
+// A build without FFmpeg (none installed, or -DLIGHTSHOP_WITH_VIDEO=OFF) refuses every video
+// output, a quilt video too, before anything renders: exit status 2, the reason and what to do
+// instead, and nothing written.
+TEST(Video, RefusedWithoutFfmpeg) {
+  if (video_built()) GTEST_SKIP() << "lsrender encodes video";
+  Wave w("novideo");
+  for (const std::string& output :
+       {std::string("--frames 0-3 -o v.mp4"), std::string("--frames 0-3 -o v.webm"),
+        std::string("--frames 0-3 -o v.gif"), std::string("-o v.mp4"),
+        std::string("--quilt 2x2 --frames 0-1 -o q.mp4")}) {
+    std::string args = output;
+    const size_t o = args.rfind("-o ");
+    args = args.substr(0, o + 3) + w.dir.str(args.substr(o + 3));
+    std::string out;
+    EXPECT_EQ(run(w.base + "--size 16x16 " + args, &out), 2) << output << ": " << out;
+    EXPECT_NE(out.find("lsrender: error: this build of LightShop has no video output: it was built without "
+                       "FFmpeg's libraries"),
+              std::string::npos)
+        << output << ": " << out;
+    EXPECT_NE(out.find("-o 'frames/%04d.png'"), std::string::npos) << out;
+  }
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(w.dir.path)) left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"scene.toml", "wave.lsl"}));
+}
+
 // Progress is drawn on a terminal only (`script` gives the run one) and never with -q.
 TEST(Video, ProgressOnATerminalOnly) {
   SKIP_WITHOUT_VIDEO();
