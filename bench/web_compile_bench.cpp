@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
-extern "C" const char* ls_compile(const char* source, const char* scene_toml, const char* kinds_json);
+// As web/wasm/api.cpp declares it: no layouts given, no display rays.
+extern "C" const char* ls_compile(const char* source, const char* scene_toml, const char* kinds_json,
+                                  const char* layouts_json, int display_rays);
 
 static std::string read(const char* path) {
   std::ifstream in(path, std::ios::binary);
@@ -31,7 +33,7 @@ int main(int argc, char** argv) {
   }
   const std::string source = read(argv[1]), scene = read(argv[2]);
   const int runs = argc > 4 ? std::max(1, std::atoi(argv[4])) : 200;
-  std::string first = ls_compile(source.c_str(), scene.c_str(), argv[3]);
+  std::string first = ls_compile(source.c_str(), scene.c_str(), argv[3], "{}", 0);
   if (first.find("\"ok\":true") == std::string::npos) {
     std::fprintf(stderr, "web_compile_bench: the program does not compile:\n%s\n", first.c_str());
     return 1;
@@ -39,7 +41,7 @@ int main(int argc, char** argv) {
   std::vector<double> ms;
   for (int i = 0; i < runs; ++i) {
     auto t0 = std::chrono::steady_clock::now();
-    ls_compile(source.c_str(), scene.c_str(), argv[3]);
+    ls_compile(source.c_str(), scene.c_str(), argv[3], "{}", 0);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(ms.begin(), ms.end());

@@ -85,7 +85,11 @@ export interface SceneLightField {
   name: string; id: number; path: string; format: string;
   sampling: number; wrap: number; transform: number[]; identity: boolean; pathRange: Range;
 }
-export interface Scene { cameras: SceneCamera[]; lightfields: SceneLightField[]; uniforms: Record<string, number[]> }
+export interface Scene {
+  cameras: SceneCamera[]; lightfields: SceneLightField[]; uniforms: Record<string, number[]>;
+  // The scene's [[track]]s, and the end of the last one in seconds (0 without tracks).
+  tracks: number; animationEnd: number;
+}
 export interface SceneResult { ok: boolean; diagnostics: Diagnostic[]; scene?: Scene }
 export interface Geometry {
   parameterization: 'two-plane' | 'sphere-plane';
@@ -101,6 +105,22 @@ export interface Manifest {
   geometry: Geometry;
   viewFiles: string[];
 }
+// A lenticular display's calibration (a Looking Glass visual.json) as the runtime parses it, with
+// the display rays' uniforms derived from it (runtime::display_uniforms).
+export interface DisplayCalibration {
+  serial: string;
+  screenW: number; screenH: number;
+  viewCone: number; // degrees
+  lens: [number, number, number, number]; // lenticules across the width, tilt, center, subpixel step
+  invView: boolean;
+  cellPattern: number;
+  cellCount: number;
+  cells: number[]; // 60: per cell, the R, G and B offsets over the panel's width and height
+}
+export type DisplayCalibrationResult =
+  | { ok: true; calibration: DisplayCalibration }
+  // `error` as lsrender prints it: `LOCATION: error[CODE]: MESSAGE`.
+  | { ok: false; code: string; error: string; location: string; message: string };
 // What each light field of the scene holds, by name, once the page knows ("color" | "raytable").
 export type LightFieldKinds = Record<string, string>;
 
@@ -142,8 +162,10 @@ export class Compiler {
   version(): string { return this.m.UTF8ToString(this.m._ls_version()); }
   // `layouts`: how the renderer stores each light field (Renderer.layouts()), so that the text is
   // written for them and the renderer links it unchanged.
-  compile(source: string, sceneToml = '', kinds: LightFieldKinds = {}, layouts: LightFieldLayouts = {}): CompileResult {
-    return this.call('ls_compile', source, sceneToml, JSON.stringify(kinds), JSON.stringify(layouts));
+  // `displayRays`: every pixel's ray a lenticular panel's subpixel's (lsrender --display).
+  compile(source: string, sceneToml = '', kinds: LightFieldKinds = {}, layouts: LightFieldLayouts = {},
+          displayRays = false): CompileResult {
+    return this.call('ls_compile', source, sceneToml, JSON.stringify(kinds), JSON.stringify(layouts), displayRays ? 1 : 0);
   }
   hover(source: string, sceneToml: string, kinds: LightFieldKinds, at: Position): Hover | null {
     return this.call('ls_hover', source, sceneToml, JSON.stringify(kinds), at.line, at.character);
@@ -156,7 +178,13 @@ export class Compiler {
   }
   // The WebGL compiler's log for the program's shader, as diagnostics at the program's lines.
   mapDriverLog(source: string, log: string): Diagnostic[] { return this.call('ls_map_driver_log', source, log); }
-  scene(sceneToml: string, aspect: number): SceneResult { return this.call('ls_scene', sceneToml, aspect); }
+  // The scene at `time` seconds: its tracks evaluated there by the scene library (scene::animate,
+  // the evaluator of lsrender --time and --frames).
+  scene(sceneToml: string, aspect: number, time = 0): SceneResult { return this.call('ls_scene', sceneToml, aspect, time); }
+  // A calibration file's text, parsed and checked by the runtime's parser (R0109 as lsrender).
+  displayCalibration(text: string, name: string): DisplayCalibrationResult {
+    return this.call('ls_display_calibration', text, name);
+  }
   // The focal distance, along `camera`'s axis (a frame as scene() gives it), that puts the point at
   // `depth` along the centre ray through pixel (x, y), from the lower left, of a width × height
   // output on the focal plane: the runtime's CameraDepth::focal_distance, the live window's.

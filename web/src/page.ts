@@ -2,7 +2,7 @@
 // kept while there are errors), controls for the program's uniforms, orbit and zoom, frame time,
 // the examples, drag and drop of light fields, and share links.
 import type { EditorView } from '@codemirror/view';
-import { Compiler, type CompileResult, type Diagnostic, type LightFieldKinds, type ProgramInterface, type Scene, type SceneCamera, type UniformInfo } from './compiler';
+import { Compiler, type CompileResult, type Diagnostic, type DisplayCalibration, type LightFieldKinds, type ProgramInterface, type Scene, type SceneCamera, type UniformInfo } from './compiler';
 import { createEditor, showDiagnostics } from './editor';
 import { LightFieldError, loadFolder, loadQuilt, parseLsf, quiltLayout, type ImageDecoder, type LightFieldData } from './lightfield';
 import { depthAt, depthProblem, kDepthHelp, type DepthSource } from './depth';
@@ -41,6 +41,14 @@ class Page {
   focalDistance: number | null = null;
   focus: { pixel: [number, number]; depth: number; distance: number } | null = null;
   errors: string[] = [];
+  // The panel render (docs/web.md, "Panel render"): the calibration loaded last, whether the
+  // canvas shows the panel (at the calibration's screenW × screenH), and the size to go back to.
+  calibration: DisplayCalibration | null = null;
+  panel = false;
+  private ordinarySize: [number, number] = [384, 384];
+  // The time the scene's tracks were evaluated at for the frame being drawn (docs/web.md,
+  // "Tracks"); null when the scene has none.
+  trackTime: number | null = null;
   ready!: Promise<void>;
   // For tests and embedding experiments from the console.
   modules = { encodeStraightSrgb8 };
@@ -67,6 +75,14 @@ class Page {
     this.setupDrop();
     $('share').onclick = () => this.share();
     $('record').onclick = () => (this.recording ? this.stopRecording() : this.startRecording());
+    $<HTMLInputElement>('open-calibration').onchange = (ev) => {
+      const input = ev.target as HTMLInputElement;
+      const file = input.files?.[0];
+      if (file) file.text().then((text) => this.loadCalibration(text, file.name)).catch((e) => this.showError(e));
+      input.value = '';
+    };
+    $<HTMLInputElement>('panel').onchange = (ev) => this.setPanel((ev.target as HTMLInputElement).checked);
+    this.setupTimeline();
     $<HTMLInputElement>('open-lsf').onchange = (ev) => {
       const files = (ev.target as HTMLInputElement).files;
       if (files && files.length) this.dropFiles([...files].map((f) => ({ path: f.name, file: f }))).catch((e) => this.showError(e));
@@ -100,7 +116,8 @@ class Page {
       fetch(new URL(example.program, this.sceneBase)).then((r) => r.text()),
       fetch(new URL(example.scene, this.sceneBase)).then((r) => r.text()),
     ]);
-    [this.width, this.height] = example.size ?? [384, 384];
+    this.ordinarySize = example.size ?? [384, 384];
+    [this.width, this.height] = this.panel && this.calibration ? [this.calibration.screenW, this.calibration.screenH] : this.ordinarySize;
     this.sceneToml = toml;
     this.orbit = { yaw: 0, pitch: 0, zoom: 1 };
     this.focalDistance = null;
@@ -124,15 +141,101 @@ class Page {
     this.compileNow();
   }
 
-  updateScene() {
-    const r = this.compiler.scene(this.sceneToml, this.width / this.height);
+  // The scene at the current time: its tracks evaluated in WebAssembly by the scene library's
+  // evaluator (scene::animate, lsrender's). False when it is refused (shown as an error).
+  updateScene(): boolean {
+    const time = this.currentTime();
+    const r = this.compiler.scene(this.sceneToml, this.width / this.height, time);
     if (!r.ok || !r.scene) {
-      this.showError(`scene.toml: ${r.diagnostics.map((d) => `${d.from.line + 1}:${d.from.character + 1}: ${d.message}`).join('; ')}`);
-      return;
+      this.showError(`scene.toml: ${r.diagnostics.map((d) => `${d.from.line + 1}:${d.from.character + 1}: error[${d.code}]: ${d.message}`).join('; ')}`);
+      return false;
     }
     this.scene = r.scene;
+    this.trackTime = r.scene.tracks > 0 ? time : null;
     this.renderer.setScene(r.scene);
     this.applyOrbit();
+    this.showTimeline();
+    return true;
+  }
+
+  // LiTime() and the tracks' time: fixed (paused, scrubbed, or set from the console), else the
+  // seconds since play started; a scene with tracks plays them over and over, from 0 to the end of
+  // the last.
+  currentTime(): number {
+    if (this.fixedTime !== null) return this.fixedTime;
+    const t = (performance.now() - this.startTime) / 1000;
+    const end = this.scene && this.scene.tracks > 0 ? this.scene.animationEnd : 0;
+    return end > 0 ? t % end : t;
+  }
+
+  // ---- tracks: play/pause and a scrubber over the scene's animation (docs/web.md, "Tracks")
+  setupTimeline() {
+    $('play').onclick = () => (this.fixedTime === null ? this.pause() : this.play());
+    $<HTMLInputElement>('scrub').oninput = (ev) => this.seek(Number((ev.target as HTMLInputElement).value));
+  }
+  showTimeline() {
+    const tracks = this.scene?.tracks ?? 0;
+    const box = $('timeline');
+    box.hidden = tracks === 0;
+    if (!tracks || !this.scene) return;
+    const scrub = $<HTMLInputElement>('scrub');
+    scrub.max = String(this.scene.animationEnd);
+    scrub.step = String(1 / 24);
+    const t = this.currentTime();
+    if (document.activeElement !== scrub) scrub.value = String(t);
+    $('play').textContent = this.fixedTime === null ? 'Pause' : 'Play';
+    $('time').textContent = `${t.toFixed(2)} s of ${this.scene.animationEnd.toFixed(2)} s`;
+  }
+  // Stops the clock where it is, and shows that time.
+  pause() {
+    this.fixedTime = this.currentTime();
+    this.animating = false;
+    this.showTimeline();
+    this.render();
+  }
+  // Runs the clock on from where it stands.
+  play() {
+    const from = this.fixedTime ?? 0;
+    this.fixedTime = null;
+    this.startTime = performance.now() - from * 1000;
+    this.render();
+  }
+  // Shows time `t` (seconds), paused there: LiTime() is `t` and the tracks are evaluated at `t`,
+  // as lsrender --time t renders it.
+  seek(t: number) {
+    this.fixedTime = Number.isFinite(t) ? Math.max(0, t) : 0;
+    this.render();
+  }
+
+  // ---- the panel render: a lenticular display's calibration (docs/web.md, "Panel render")
+  // Parses and checks `text` (a visual.json called `name`) with the runtime's parser; a refused
+  // one is shown with lsrender's words and leaves the page as it was. True when loaded; the
+  // canvas then shows the panel.
+  loadCalibration(text: string, name: string): boolean {
+    const r = this.compiler.displayCalibration(text, name);
+    if (!r.ok) {
+      this.showError(r.error);
+      return false;
+    }
+    this.clearError();
+    this.calibration = r.calibration;
+    const toggle = $<HTMLInputElement>('panel');
+    toggle.disabled = false;
+    $('panel-name').textContent = `${r.calibration.serial || name} (${r.calibration.screenW}×${r.calibration.screenH})`;
+    this.setPanel(true);
+    return true;
+  }
+  // The canvas shows the panel (the program compiled with display rays, drawn at the panel's size
+  // in three subpixel passes) or the ordinary view.
+  setPanel(on: boolean) {
+    const panel = on && this.calibration !== null;
+    $<HTMLInputElement>('panel').checked = panel;
+    if (panel && !this.panel) this.ordinarySize = [this.width, this.height];
+    this.panel = panel;
+    [this.width, this.height] = panel ? [this.calibration!.screenW, this.calibration!.screenH] : this.ordinarySize;
+    this.renderer.display = panel ? { calibration: this.calibration!, viewCone: this.calibration!.viewCone } : null;
+    this.updateScene();
+    this.compileNow();
   }
 
   scheduleCompile() {
@@ -150,7 +253,7 @@ class Page {
   compileNow() {
     const source = this.editor.state.doc.toString();
     const t0 = performance.now();
-    const result = this.compiler.compile(source, this.sceneToml, this.kinds, this.renderer.layouts());
+    const result = this.compiler.compile(source, this.sceneToml, this.kinds, this.renderer.layouts(), this.renderer.display !== null);
     this.compileMs = performance.now() - t0;
     let diagnostics = result.diagnostics;
     if (result.ok && result.interface) {
@@ -165,7 +268,7 @@ class Page {
           this.clearError();
           this.lastResult = result;
           this.buildControls(result.interface);
-          this.animating = result.interface.uses_time && this.fixedTime === null;
+          this.animating = (result.interface.uses_time || (this.scene?.tracks ?? 0) > 0) && this.fixedTime === null;
           this.render();
         }
       } catch (e) {
@@ -188,6 +291,17 @@ class Page {
 
   render() {
     if (!this.renderer.hasProgram()) return;
+    if (this.scene && this.scene.tracks > 0) {
+      // The scene at this frame's time. A light-field transform that becomes or stops being the
+      // identity changes the program's layouts: it is compiled again (which renders).
+      const before = JSON.stringify(this.renderer.layouts());
+      if (!this.updateScene()) return;
+      if (JSON.stringify(this.renderer.layouts()) !== before) {
+        this.compileNow();
+        return;
+      }
+      this.animating = this.fixedTime === null;
+    }
     const run = ++this.refinement;  // a newer picture abandons the one in progress
     this.drawing = false;
     if (this.lastResult?.interface?.uses_frame) {
@@ -264,7 +378,8 @@ class Page {
       canvas.width = this.width;
       canvas.height = this.height;
     }
-    this.renderer.time = this.fixedTime ?? (performance.now() - this.startTime) / 1000;
+    // The tracks' time when the scene has tracks (the scene was evaluated there), else the clock.
+    this.renderer.time = this.trackTime ?? this.currentTime();
     this.renderer.frameIndex = index;
     this.renderer.frameCount = count;
   }
@@ -408,6 +523,11 @@ class Page {
   // to the depth its centre ray meets there in the light fields the program samples that have
   // depth (depthAt, the runtime's CameraDepth::at), by the runtime's CameraDepth::focal_distance.
   focusAt(x: number, y: number) {
+    if (this.panel) {
+      // A panel pixel's three subpixels look along three different views: no one ray to focus on.
+      $('status').textContent = 'click to focus works in the ordinary view (untick Panel)';
+      return;
+    }
     const camera = this.renderer.viewCamera ?? this.scene?.cameras[0];
     const iface = this.renderer.programInterface();
     if (!camera || !iface || !this.scene) return;

@@ -9,7 +9,7 @@
 // - S3TC in sRGB needs WEBGL_compressed_texture_s3tc_srgb; without it BC1/BC3 are decoded on the
 //   CPU into SRGB8_ALPHA8;
 // - RGBA32F filtering needs OES_texture_float_linear; without it float data is uploaded as RGBA16F.
-import type { LightFieldLayout, LightFieldLayouts, ProgramInterface, Scene, SceneCamera } from './compiler';
+import type { DisplayCalibration, LightFieldLayout, LightFieldLayouts, ProgramInterface, Scene, SceneCamera } from './compiler';
 import { depthProblem, kDepthHelp } from './depth';
 import { decodeBc, layerBytes, type LightFieldData } from './lightfield';
 
@@ -138,7 +138,7 @@ export class Renderer {
   private locations = new Map<string, WebGLUniformLocation | null>();
   private textures = new Map<number, Texture>();
   private supplied = new Map<number, LightFieldData>();
-  private scene: Scene = { cameras: [], lightfields: [], uniforms: {} };
+  private scene: Scene = { cameras: [], lightfields: [], uniforms: {}, tracks: 0, animationEnd: 0 };
   private overrides = new Map<string, number[]>();
   private fbo: WebGLFramebuffer | null = null;
   private frame: WebGLTexture | null = null;
@@ -161,6 +161,11 @@ export class Renderer {
   private summed = 0;
   // Camera 0's frame, replaced (orbit, zoom) by the page; null: the scene's.
   viewCamera: SceneCamera | null = null;
+  // The panel render (docs/web.md, "Panel render"): a lenticular display's calibration and view
+  // cone (degrees), for a program compiled with display rays; every frame is then its three
+  // subpixel passes (runtime::render_panel's). null: ordinary frames.
+  display: { calibration: DisplayCalibration; viewCone: number } | null = null;
+  private displaySubpixel = 0;
 
   constructor(gl: WebGL2RenderingContext) {
     this.gl = gl;
@@ -579,6 +584,8 @@ export class Renderer {
       }
     }
 
+    if (this.display) this.bindDisplay();
+
     // Light fields: geometry, derived coefficients and the texture unit.
     let unit = 0;
     for (const id of iface.lightfields_used) {
@@ -659,6 +666,27 @@ export class Renderer {
     }
   }
 
+  // The display rays' uniforms (stdlib/glsl/display_rays.part), as the runtime's
+  // Renderer::bind_display sets them: the calibration's (derived by the runtime's
+  // display_uniforms, in WebAssembly), the subpixel drawn, and the axis the lens of the camera the
+  // program uses moves along, D · normalize(right) of that camera as drawn.
+  private bindDisplay() {
+    const gl = this.gl, iface = this.iface!, d = this.display!, c = d.calibration;
+    const L = (n: string) => this.location(n);
+    let loc: WebGLUniformLocation | null;
+    const slot = iface.cameras_used.length === 1 ? (iface.cameras_used[0] ?? 0) : 0;
+    const f: SceneCamera | undefined = (slot === 0 && this.viewCamera) || this.scene.cameras[slot];
+    const axis = new Float32Array(3);
+    if (f) axis.set(unit3(f.right).map((x) => x * f.focalDistance));
+    if ((loc = L('ls_display_slot'))) gl.uniform1i(loc, slot);
+    if ((loc = L('ls_display_axis'))) gl.uniform3fv(loc, axis);
+    if ((loc = L('ls_display_lens'))) gl.uniform4f(loc, c.lens[0], c.lens[1], c.lens[2], c.lens[3]);
+    if ((loc = L('ls_display_screen'))) gl.uniform2f(loc, c.screenW, c.screenH);
+    if ((loc = L('ls_display_mode'))) gl.uniform4i(loc, this.displaySubpixel, c.invView ? 1 : 0, c.cellPattern, c.cellCount);
+    if ((loc = L('ls_display_cells[0]'))) gl.uniform1fv(loc, Float32Array.from(c.cells));
+    if ((loc = L('ls_display_cone'))) gl.uniform1f(loc, (d.viewCone * Math.PI) / 180);
+  }
+
   // Draws one frame into the float frame buffer; returns the milliseconds until the GPU finished.
   draw(width: number, height: number): number {
     return this.drawBand(width, height, 0, height);
@@ -699,7 +727,27 @@ export class Renderer {
       gl.enable(gl.SCISSOR_TEST);
       gl.scissor(0, y, width, rows);
     }
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    if (this.display) {
+      // The panel: the three subpixel passes through colour masks, as the runtime's show_panel
+      // draws them (the first writes everything, the second green alone, the third blue alone),
+      // then alpha 1 over it, as render_panel composes the panel image.
+      for (let sub = 0; sub < 3; ++sub) {
+        this.displaySubpixel = sub;
+        const loc = this.location('ls_display_mode');
+        if (loc) gl.uniform4i(loc, sub, this.display.calibration.invView ? 1 : 0, this.display.calibration.cellPattern,
+                              this.display.calibration.cellCount);
+        const all = sub === 0;
+        gl.colorMask(all, all || sub === 1, all || sub === 2, all);
+        gl.drawArrays(gl.TRIANGLES, 0, 3);
+      }
+      this.displaySubpixel = 0;
+      gl.colorMask(false, false, false, true);
+      gl.clearColor(0, 0, 0, 1);
+      gl.clear(gl.COLOR_BUFFER_BIT);
+      gl.colorMask(true, true, true, true);
+    } else {
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }
     if (!whole) gl.disable(gl.SCISSOR_TEST);
     // A one-pixel read inside the band waits for it (finish() need not block in a browser).
     const probe = this.frameFormat === gl.RGBA32F ? new Float32Array(4) : new Uint8Array(4);

@@ -76,15 +76,18 @@ foreach(target ${EXCEPTION_CATCHING_TARGETS})
   target_compile_options(${target} PRIVATE -sDISABLE_EXCEPTION_CATCHING=0)
 endforeach()
 
-# The focal distance of click to focus (CameraDepth::focal_distance, the live window's), from the
-# runtime's one file of it that needs no GL and no image library.
-add_executable(lightshop api.cpp manifest_api.cpp ${LIGHTSHOP_ROOT}/runtime/src/focal_distance.cpp)
+# The focal distance of click to focus (CameraDepth::focal_distance, the live window's) and the
+# display calibration's parser and uniforms (the panel render's), from the runtime's files of them
+# that need no GL and no image library; the parser throws runtime::Error, caught in display_api.cpp.
+add_executable(lightshop api.cpp manifest_api.cpp display_api.cpp ${LIGHTSHOP_ROOT}/runtime/src/focal_distance.cpp
+                         ${LIGHTSHOP_ROOT}/runtime/src/display_calibration.cpp)
 target_include_directories(lightshop PRIVATE ${LIGHTSHOP_ROOT}/runtime/include)
-set_source_files_properties(manifest_api.cpp PROPERTIES COMPILE_OPTIONS -sDISABLE_EXCEPTION_CATCHING=0)
+set_source_files_properties(manifest_api.cpp display_api.cpp ${LIGHTSHOP_ROOT}/runtime/src/display_calibration.cpp
+                            PROPERTIES COMPILE_OPTIONS -sDISABLE_EXCEPTION_CATCHING=0)
 target_link_libraries(lightshop PRIVATE lightshop_ide lightshop_lsp_protocol lightshop_scene lightshop_compiler lightshop_manifest
                                         nlohmann_json::nlohmann_json lightshop_warnings)
 set(exported _malloc _free _ls_compile _ls_hover _ls_complete _ls_signature_help _ls_map_driver_log
-             _ls_scene _ls_parse_manifest _ls_focal_distance _ls_version)
+             _ls_scene _ls_parse_manifest _ls_focal_distance _ls_display_calibration _ls_version)
 list(JOIN exported "," exported)
 target_link_options(lightshop PRIVATE
   -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createLightShop

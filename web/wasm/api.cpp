@@ -19,6 +19,7 @@
 #include "lightshop/ide/ide.h"
 #include "lightshop/lsp/line_index.h"
 #include "lightshop/runtime/camera_depth.h"
+#include "lightshop/scene/animation.h"
 #include "lightshop/scene/scene.h"
 
 namespace {
@@ -212,12 +213,14 @@ const char* ls_version() {
 // the light fields as the page stores them (`layouts`, CompileOptions::lightfield_layouts, as the
 // native runtime compiles): the text the page links is the compiler's, unchanged. Diagnostics
 // come from the scene (its own errors) and the program; each carries the quick fixes the ide
-// layer offers for it.
+// layer offers for it. `display_rays` non-zero: every pixel's ray is a lenticular panel's subpixel's
+// (CompileOptions::display_rays, as lsrender --display compiles; the page binds the calibration).
 const char* ls_compile(const char* source, const char* scene_toml, const char* kinds_json,
-                       const char* layouts_json) {
+                       const char* layouts_json, int display_rays) {
   Unit unit(source, scene_toml, kinds_json);
   compiler::CompileOptions options = unit.options(false);
   options.lightfield_layouts = parse_layouts(layouts_json);
+  options.display_rays = display_rays != 0;
   compiler::CompileResult result = compiler::compile(unit.sources, unit.program, options);
   std::vector<lightshop::Diagnostic> all = unit.scene_diagnostics.all();
   all.insert(all.end(), result.diagnostics.all().begin(), result.diagnostics.all().end());
@@ -288,14 +291,23 @@ const char* ls_signature_help(const char* source, const char* scene_toml, const 
                {"activeParameter", help->active_parameter}});
 }
 
-// The scene as the renderer needs it: every camera in the canonical frame for an output of
-// aspect ratio `aspect` (scene::camera_frame, as lsrender computes it), the light fields with
-// their sampling, wrap and transform, and the [uniforms] values. {ok, diagnostics, scene}.
-const char* ls_scene(const char* scene_toml, double aspect) {
+// The scene as the renderer needs it at time `time` (seconds, LiTime()): its tracks evaluated
+// there by scene::animate (the evaluator of lsrender --time and --frames), then every camera in
+// the canonical frame for an output of aspect ratio `aspect` (scene::camera_frame, as lsrender
+// computes it), the light fields with their sampling, wrap and transform, the [uniforms] values,
+// and how many tracks there are and when the last ends. {ok, diagnostics, scene}.
+const char* ls_scene(const char* scene_toml, double aspect, double time) {
   Unit unit("", scene_toml, nullptr);
+  lightshop::DiagnosticList diagnostics = unit.scene_diagnostics;
+  if (unit.parsed && !unit.parsed->tracks.empty()) {
+    if (std::optional<scene::TrackProblem> problem = scene::animate(*unit.parsed, time)) {
+      diagnostics.error(problem->code, problem->at, problem->message);
+      unit.parsed.reset();
+    }
+  }
   json j;
   j["ok"] = unit.parsed.has_value();
-  j["diagnostics"] = diagnostics_json(unit, unit.scene_diagnostics.all(), nullptr);
+  j["diagnostics"] = diagnostics_json(unit, diagnostics.all(), nullptr);
   if (!unit.parsed) return give(j);
   const scene::Scene& s = *unit.parsed;
   json cameras = json::array();
@@ -324,7 +336,11 @@ const char* ls_scene(const char* scene_toml, double aspect) {
   }
   json uniforms = json::object();
   for (const scene::UniformValue& u : s.uniforms) uniforms[u.name] = u.values;
-  j["scene"] = {{"cameras", cameras}, {"lightfields", lightfields}, {"uniforms", uniforms}};
+  j["scene"] = {{"cameras", cameras},
+                {"lightfields", lightfields},
+                {"uniforms", uniforms},
+                {"tracks", s.tracks.size()},
+                {"animationEnd", scene::animation_end(s)}};
   return give(j);
 }
 
