@@ -37,3 +37,18 @@ add_test(NAME web.focus
                  $<TARGET_FILE:lsrender> ${CMAKE_BINARY_DIR}/web-focus-test)
 set_tests_properties(web.focus PROPERTIES FIXTURES_REQUIRED web_site SKIP_RETURN_CODE 77 TIMEOUT 300
                      ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+# The page's panel render against lsrender --display on the same scene, program and calibration,
+# and bad calibrations refused with lsrender's words (docs/web.md, "Panel render").
+add_test(NAME web.panel
+         COMMAND ${LIGHTSHOP_NODE} ${PROJECT_SOURCE_DIR}/web/tests/panel.test.mjs ${site} $<TARGET_FILE:lsrender>
+                 ${PROJECT_SOURCE_DIR}/tests/data/display/visual.json ${PROJECT_SOURCE_DIR}/tests/data/display/scene.toml
+                 ${PROJECT_SOURCE_DIR}/tests/data/display/spheres.lsl ${CMAKE_BINARY_DIR}/web-panel-test)
+set_tests_properties(web.panel PROPERTIES FIXTURES_REQUIRED web_site SKIP_RETURN_CODE 77 TIMEOUT 300
+                     ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+# The page playing a scene's tracks: frame t against lsrender --time t and --frames N-N
+# (docs/web.md, "Tracks").
+add_test(NAME web.tracks
+         COMMAND ${LIGHTSHOP_NODE} ${PROJECT_SOURCE_DIR}/web/tests/tracks.test.mjs ${site} $<TARGET_FILE:lsfield>
+                 $<TARGET_FILE:lsrender> ${CMAKE_BINARY_DIR}/web-tracks-test)
+set_tests_properties(web.tracks PROPERTIES FIXTURES_REQUIRED web_site SKIP_RETURN_CODE 77 TIMEOUT 300
+                     ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")

@@ -3,7 +3,7 @@
 // usage: node browser.test.mjs SITE LSRENDER LSFIELD OUT   (SITE: build/web from scripts/web.sh)
 import fs from 'node:fs';
 import path from 'node:path';
-import { openPage, spawnChecked, withBrowser } from './harness.mjs';
+import { openPage, psnrInPage, spawnChecked, withBrowser } from './harness.mjs';
 
 const [site, lsrender, lsfield, out] = process.argv.slice(2);
 if (!site || !lsrender || !lsfield || !out) {
@@ -18,66 +18,6 @@ const check = (name, ok, detail = '') => {
   ok ? ++passed : ++failed;
 };
 const wait = (ms) => new Promise((r) => setTimeout(r, ms));
-
-// PSNR (dB) of two straight-alpha sRGB8 images, each first composited over black so that the
-// colour of nearly transparent pixels (which un-premultiplication amplifies) weighs as it shows.
-const psnrInPage = `
-  window.lightshopTest = {
-    overBlack(rgba) {
-      const out = new Float64Array(rgba.length);
-      const lin = (c) => (c <= 0.04045 ? c / 12.92 : Math.pow((c + 0.055) / 1.055, 2.4));
-      const enc = (l) => (l <= 0.0031308 ? l * 12.92 : 1.055 * Math.pow(l, 1 / 2.4) - 0.055) * 255;
-      for (let i = 0; i < rgba.length; i += 4) {
-        const a = rgba[i + 3] / 255;
-        for (let k = 0; k < 3; ++k) out[i + k] = enc(lin(rgba[i + k] / 255) * a);
-        out[i + 3] = rgba[i + 3];
-      }
-      return out;
-    },
-    psnr(a, b) {
-      const x = this.overBlack(a), y = this.overBlack(b);
-      let se = 0;
-      for (let i = 0; i < x.length; ++i) se += (x[i] - y[i]) ** 2;
-      const mse = se / x.length;
-      return mse === 0 ? Infinity : 10 * Math.log10((255 * 255) / mse);
-    },
-    // The largest difference of one channel, in 8-bit steps, and how many pixels differ by more than 2.
-    maxDifference(a, b) {
-      const x = this.overBlack(a), y = this.overBlack(b);
-      let max = 0, over2 = 0;
-      for (let i = 0; i < x.length; i += 4) {
-        let m = 0;
-        for (let k = 0; k < 4; ++k) m = Math.max(m, Math.abs(x[i + k] - y[i + k]));
-        max = Math.max(max, m);
-        if (m > 2.5) ++over2;
-      }
-      return { max: Math.round(max), over2 };
-    },
-    async compareWith(pngBase64) {
-      const page = window.lightshop;
-      const bytes = Uint8Array.from(atob(pngBase64), (c) => c.charCodeAt(0));
-      const ref = await page.decodeImage(new Blob([bytes], { type: 'image/png' }), 'reference.png');
-      const frame = page.renderer.readBack();
-      if (ref.width !== frame.width || ref.height !== frame.height) return { psnr: -1, size: [ref.width, ref.height, frame.width, frame.height] };
-      const { encodeStraightSrgb8 } = page.modules;
-      const mine = encodeStraightSrgb8(frame.rgba);
-      return { psnr: this.psnr(mine, ref.rgba), difference: this.maxDifference(mine, ref.rgba) };
-    },
-    // The float frame kept, and the largest difference of a later frame from it.
-    keepFrame() { this.kept = window.lightshop.renderer.readBack().rgba.slice(); },
-    maxDifferenceFromKept() {
-      const frame = window.lightshop.renderer.readBack().rgba;
-      let m = 0;
-      for (let i = 0; i < frame.length; ++i) m = Math.max(m, Math.abs(frame[i] - this.kept[i]));
-      return m;
-    },
-    canvasDigest() {
-      const frame = window.lightshop.renderer.readBack().rgba;
-      let h = 0;
-      for (let i = 0; i < frame.length; i += 7) h = (h * 31 + Math.round(frame[i] * 4096)) | 0;
-      return h;
-    },
-  };`;
 
 await withBrowser(site, async ({ url, context }) => {
   const { page, problems } = await openPage(context, url);

@@ -114,3 +114,78 @@ export function spawnChecked(command, args) {
     child.on('close', (code) => (code === 0 ? resolve(output) : reject(new Error(`${command} ${args.join(' ')}: exit ${code}\n${output}`))));
   });
 }
+
+// Runs a program to its end, whatever its exit status: {code, stdout, stderr}. Ended with the
+// browser as spawnChecked's are.
+export function spawnOutput(command, args) {
+  return new Promise((resolve, reject) => {
+    const child = spawn(command, args, { stdio: ['ignore', 'pipe', 'pipe'] });
+    running.add(child);
+    child.on('exit', () => running.delete(child));
+    let stdout = '', stderr = '';
+    child.stdout.on('data', (d) => { stdout += d; });
+    child.stderr.on('data', (d) => { stderr += d; });
+    child.on('error', reject);
+    child.on('close', (code) => resolve({ code, stdout, stderr }));
+  });
+}
+
+// PSNR (dB) of two straight-alpha sRGB8 images, each first composited over black so that the
+// colour of nearly transparent pixels (which un-premultiplication amplifies) weighs as it shows.
+export const psnrInPage = `
+  window.lightshopTest = {
+    overBlack(rgba) {
+      const out = new Float64Array(rgba.length);
+      const lin = (c) => (c <= 0.04045 ? c / 12.92 : Math.pow((c + 0.055) / 1.055, 2.4));
+      const enc = (l) => (l <= 0.0031308 ? l * 12.92 : 1.055 * Math.pow(l, 1 / 2.4) - 0.055) * 255;
+      for (let i = 0; i < rgba.length; i += 4) {
+        const a = rgba[i + 3] / 255;
+        for (let k = 0; k < 3; ++k) out[i + k] = enc(lin(rgba[i + k] / 255) * a);
+        out[i + 3] = rgba[i + 3];
+      }
+      return out;
+    },
+    psnr(a, b) {
+      const x = this.overBlack(a), y = this.overBlack(b);
+      let se = 0;
+      for (let i = 0; i < x.length; ++i) se += (x[i] - y[i]) ** 2;
+      const mse = se / x.length;
+      return mse === 0 ? Infinity : 10 * Math.log10((255 * 255) / mse);
+    },
+    // The largest difference of one channel, in 8-bit steps, and how many pixels differ by more than 2.
+    maxDifference(a, b) {
+      const x = this.overBlack(a), y = this.overBlack(b);
+      let max = 0, over2 = 0;
+      for (let i = 0; i < x.length; i += 4) {
+        let m = 0;
+        for (let k = 0; k < 4; ++k) m = Math.max(m, Math.abs(x[i + k] - y[i + k]));
+        max = Math.max(max, m);
+        if (m > 2.5) ++over2;
+      }
+      return { max: Math.round(max), over2 };
+    },
+    async compareWith(pngBase64) {
+      const page = window.lightshop;
+      const bytes = Uint8Array.from(atob(pngBase64), (c) => c.charCodeAt(0));
+      const ref = await page.decodeImage(new Blob([bytes], { type: 'image/png' }), 'reference.png');
+      const frame = page.renderer.readBack();
+      if (ref.width !== frame.width || ref.height !== frame.height) return { psnr: -1, size: [ref.width, ref.height, frame.width, frame.height] };
+      const { encodeStraightSrgb8 } = page.modules;
+      const mine = encodeStraightSrgb8(frame.rgba);
+      return { psnr: this.psnr(mine, ref.rgba), difference: this.maxDifference(mine, ref.rgba) };
+    },
+    // The float frame kept, and the largest difference of a later frame from it.
+    keepFrame() { this.kept = window.lightshop.renderer.readBack().rgba.slice(); },
+    maxDifferenceFromKept() {
+      const frame = window.lightshop.renderer.readBack().rgba;
+      let m = 0;
+      for (let i = 0; i < frame.length; ++i) m = Math.max(m, Math.abs(frame[i] - this.kept[i]));
+      return m;
+    },
+    canvasDigest() {
+      const frame = window.lightshop.renderer.readBack().rgba;
+      let h = 0;
+      for (let i = 0; i < frame.length; i += 7) h = (h * 31 + Math.round(frame[i] * 4096)) | 0;
+      return h;
+    },
+  };`;
