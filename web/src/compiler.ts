@@ -4,13 +4,13 @@
 // The types of what the module returns are generated from the C++ (web/wasm/types.cpp writes
 // build/wasm/lightshop.d.ts from exports.def, api_shape.def and the compiler's interface.def).
 import type {
-  CompileResult, Completion, CompletionItem, Diagnostic, Edit, Geometry, Hover, LightFieldLayout, LightShopCalls,
+  CompileResult, Completion, CompletionItem, Diagnostic, DisplayCalibration, DisplayCalibrationResult, Edit, Geometry, Hover, LightFieldLayout, LightShopCalls,
   LightShopModule, Manifest, Note, Position, ProgramInterface, QuickFix, Range, Scene, SceneCamera, SceneLightField,
   SceneResult, SignatureHelp, UniformInfo, UniformMetadata, Vocabulary,
 } from 'lightshop-wasm';
 
 export type {
-  CompileResult, Completion, CompletionItem, Diagnostic, Edit, Geometry, Hover, LightFieldLayout, Manifest, Note,
+  CompileResult, Completion, CompletionItem, Diagnostic, DisplayCalibration, DisplayCalibrationResult, Edit, Geometry, Hover, LightFieldLayout, Manifest, Note,
   Position, ProgramInterface, QuickFix, Range, Scene, SceneCamera, SceneLightField, SceneResult, SignatureHelp,
   UniformInfo, UniformMetadata, Vocabulary,
 };
@@ -58,8 +58,10 @@ export class Compiler {
   vocabulary(): Vocabulary { return this.call('ls_vocabulary'); }
   // `layouts`: how the renderer stores each light field (Renderer.layouts()), so that the text is
   // written for them and the renderer links it unchanged.
-  compile(source: string, sceneToml = '', kinds: LightFieldKinds = {}, layouts: LightFieldLayouts = {}): CompileResult {
-    return this.call('ls_compile', source, sceneToml, JSON.stringify(kinds), JSON.stringify(layouts));
+  // `displayRays`: every pixel's ray a lenticular panel's subpixel's (lsrender --display).
+  compile(source: string, sceneToml = '', kinds: LightFieldKinds = {}, layouts: LightFieldLayouts = {},
+          displayRays = false): CompileResult {
+    return this.call('ls_compile', source, sceneToml, JSON.stringify(kinds), JSON.stringify(layouts), displayRays ? 1 : 0);
   }
   hover(source: string, sceneToml: string, kinds: LightFieldKinds, at: Position): Hover | null {
     return this.call('ls_hover', source, sceneToml, JSON.stringify(kinds), at.line, at.character);
@@ -72,7 +74,13 @@ export class Compiler {
   }
   // The WebGL compiler's log for the program's shader, as diagnostics at the program's lines.
   mapDriverLog(source: string, log: string): Diagnostic[] { return this.call('ls_map_driver_log', source, log); }
-  scene(sceneToml: string, aspect: number): SceneResult { return this.call('ls_scene', sceneToml, aspect); }
+  // The scene at `time` seconds: its tracks evaluated there by the scene library (scene::animate,
+  // the evaluator of lsrender --time and --frames).
+  scene(sceneToml: string, aspect: number, time = 0): SceneResult { return this.call('ls_scene', sceneToml, aspect, time); }
+  // A calibration file's text, parsed and checked by the runtime's parser (R0109 as lsrender).
+  displayCalibration(text: string, name: string): DisplayCalibrationResult {
+    return this.call('ls_display_calibration', text, name);
+  }
   // The focal distance, along `camera`'s axis (a frame as scene() gives it), that puts the point at
   // `depth` along the centre ray through pixel (x, y), from the lower left, of a width × height
   // output on the focal plane: the runtime's CameraDepth::focal_distance, the live window's.

@@ -25,7 +25,7 @@ const check = (name, ok, detail = '') => {
 // Each case: a use as the C++ declares it, and the same use drifted.
 const cases = [
   ['an argument of the wrong type', `c.scene('[camera]', 1.5);`, `c.scene('[camera]', '1.5');`],
-  ['an argument too many for the C function', `m._ls_scene(0, 1);`, `m._ls_scene(0, 1, 2);`],
+  ['an argument too many for the C function', `m._ls_map_driver_log(0, 1);`, `m._ls_map_driver_log(0, 1, 2);`],
   ['a key the C++ does not write', `c.compile('').interface?.uses_time;`, `c.compile('').interface?.uses_clock;`],
   ['a string the C++ never writes', `c.compile('').diagnostics[0]?.severity === 'warning';`, `c.compile('').diagnostics[0]?.severity === 'fatal';`],
   ['a nullable result used as present', `c.hover('', '', {}, { line: 0, character: 0 })?.markdown;`, `c.hover('', '', {}, { line: 0, character: 0 }).markdown;`],
