@@ -5,6 +5,7 @@
 #include "lightshop/compiler/shape/interface.h"
 
 namespace lightshop::shape {
+using Vec4 = std::array<double, 4>;  // the page's shapes' own tuple
 #define LIGHTSHOP_JSON_DEF "api_shape.def"
 #include "lightshop/compiler/shape/structs.inc"
 #undef LIGHTSHOP_JSON_DEF

@@ -12,9 +12,9 @@
 //       a struct written as an object, each member under its own name (LIGHTSHOP_JSON_NAMED_FIELD
 //       (NAME, TYPE, MEMBER, "KEY") for a key that is no C++ name)
 // Field types: bool, int, int64_t, double, std::string, an enum or object declared before,
-// std::vector<T>, std::array<T, N> through an alias (Vec2, Vec3, Vec4, IndexPair: a TypeScript tuple),
-// Record<T> (an object of T by string key), Nullable<T> (T or null) and std::optional<T> (the key left out
-// when empty). A user sets LIGHTSHOP_JSON_DEF to the .def's include path before including an .inc file.
+// std::vector<T>, std::array<T, N> through an alias (Vec2, Vec3, IndexPair: a TypeScript tuple), Record<T>
+// (an object of T by string key), Nullable<T> (T or null) and std::optional<T> (the key left out when empty).
+// A user sets LIGHTSHOP_JSON_DEF to the .def's include path before including an .inc file.
 #include <array>
 #include <cstdint>
 #include <map>
@@ -41,7 +41,6 @@ using Record = std::map<std::string, T>;
 
 using Vec2 = std::array<double, 2>;
 using Vec3 = std::array<double, 3>;
-using Vec4 = std::array<double, 4>;
 using IndexPair = std::array<int64_t, 2>;
 
 // The TypeScript spelling of a field's type.
