@@ -9,7 +9,7 @@
 // - S3TC in sRGB needs WEBGL_compressed_texture_s3tc_srgb; without it BC1/BC3 are decoded on the
 //   CPU into SRGB8_ALPHA8;
 // - RGBA32F filtering needs OES_texture_float_linear; without it float data is uploaded as RGBA16F.
-import type { LightFieldLayout, LightFieldLayouts, ProgramInterface, Scene, SceneCamera } from './compiler';
+import type { DisplayCalibration, LightFieldLayout, LightFieldLayouts, ProgramInterface, Scene, SceneCamera } from './compiler';
 import { depthProblem, kDepthHelp } from './depth';
 import { decodeBc, layerBytes, type LightFieldData } from './lightfield';
 import { Content, ContentTexts, Decode, Kind, Sampling, Wrap, defaultSampling, defaultWrap } from './modes';
@@ -100,6 +100,14 @@ export function invert(m: number[]): number[] | null {
 export const kIdentity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 
 // IEEE half from float (round to nearest even), for float data without float filtering.
+// The texel arrays a layer is uploaded from, and an empty one of the same kind.
+type TexelArray = Uint8Array | Uint16Array | Float32Array;
+function sameKind(like: TexelArray, length: number): TexelArray {
+  if (like instanceof Float32Array) return new Float32Array(length);
+  if (like instanceof Uint16Array) return new Uint16Array(length);
+  return new Uint8Array(length);
+}
+
 const f32 = new Float32Array(1);
 const u32 = new Uint32Array(f32.buffer);
 function toHalf(value: number): number {
@@ -139,7 +147,7 @@ export class Renderer {
   private locations = new Map<string, WebGLUniformLocation | null>();
   private textures = new Map<number, Texture>();
   private supplied = new Map<number, LightFieldData>();
-  private scene: Scene = { cameras: [], lightfields: [], uniforms: {} };
+  private scene: Scene = { cameras: [], lightfields: [], uniforms: {}, tracks: 0, animationEnd: 0 };
   private overrides = new Map<string, number[]>();
   private fbo: WebGLFramebuffer | null = null;
   private frame: WebGLTexture | null = null;
@@ -147,7 +155,7 @@ export class Renderer {
   private frameHeight = 0;
   private present: WebGLProgram;
   private readonly frameFormat: number;
-  private readonly s3tcSrgb: any;
+  private readonly s3tcSrgb: WEBGL_compressed_texture_s3tc_srgb | null;
   private readonly floatLinear: boolean;
   layout: TextureLayout = 'auto';
   // Frame state (docs/glsl-interface.md, "Frame state").
@@ -162,6 +170,11 @@ export class Renderer {
   private summed = 0;
   // Camera 0's frame, replaced (orbit, zoom) by the page; null: the scene's.
   viewCamera: SceneCamera | null = null;
+  // The panel render (docs/web.md, "Panel render"): a lenticular display's calibration and view
+  // cone (degrees), for a program compiled with display rays; every frame is then its three
+  // subpixel passes (runtime::render_panel's). null: ordinary frames.
+  display: { calibration: DisplayCalibration; viewCone: number } | null = null;
+  private displaySubpixel = 0;
 
   constructor(gl: WebGL2RenderingContext) {
     this.gl = gl;
@@ -368,7 +381,8 @@ export class Renderer {
     // Texel data of one layer in the upload's format, with the margin.
     let internal: number, format = gl.RGBA, type: number;
     let bytesPerTexel = 4;
-    let convert: ((layer: Uint8Array) => ArrayBufferView) | null = null;
+    // Float texels where the upload is half floats.
+    let toHalves = false;
     if (rayTable) {
       internal = this.floatLinear ? gl.RGBA32F : gl.RGBA16F;
       type = this.floatLinear ? gl.FLOAT : gl.HALF_FLOAT;
@@ -382,7 +396,7 @@ export class Renderer {
       type = this.floatLinear ? gl.FLOAT : gl.HALF_FLOAT;
       bytesPerTexel = 16;
     } else {
-      internal = encoding === 'bc1' ? this.s3tcSrgb.COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT : this.s3tcSrgb.COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT;
+      internal = encoding === 'bc1' ? this.s3tcSrgb!.COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT : this.s3tcSrgb!.COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT;
       type = 0;
     }
     const srcLayer = layerBytes(encoding, w, h);
@@ -415,11 +429,10 @@ export class Renderer {
       const l = layerData(index);
       return new Float32Array(l.buffer.slice(l.byteOffset, l.byteOffset + l.byteLength));
     };
-    if (type === gl.HALF_FLOAT && (rayTable || encoding === 'rgba32f'))
-      convert = (layer) => Uint16Array.from(layer as unknown as Float32Array, toHalf);
+    if (type === gl.HALF_FLOAT && (rayTable || encoding === 'rgba32f')) toHalves = true;
 
     // One layer as the upload's typed array, with the transparent margin.
-    const uploadLayer = (index: number): ArrayBufferView => {
+    const uploadLayer = (index: number): TexelArray => {
       if (stillCompressed) {
         const src = layerData(index);
         if (!pad) return src;
@@ -430,17 +443,17 @@ export class Renderer {
         for (let by = 0; by < bh; ++by) out.set(src.subarray(by * bw * block, (by + 1) * bw * block), ((by + 1) * BW + 1) * block);
         return out;
       }
-      let src: ArrayBufferView;
-      if (rayTable || encoding === 'rgba32f') src = floatLayer(index);
-      else if (encoding === 'rgba16f') { const l = layerData(index); src = new Uint16Array(l.buffer.slice(l.byteOffset, l.byteOffset + l.byteLength)); }
-      else src = layerData(index);
-      if (convert) src = convert(src as Uint8Array);
-      if (!pad) return src;
-      const Ctor = (src as any).constructor;
-      const perTexel = (src as any).length / (w * h);
-      const out = new Ctor(W * H * perTexel);
+      let texels: TexelArray;
+      if (rayTable || encoding === 'rgba32f') {
+        const floats = floatLayer(index);
+        texels = toHalves ? Uint16Array.from(floats, toHalf) : floats;
+      } else if (encoding === 'rgba16f') { const l = layerData(index); texels = new Uint16Array(l.buffer.slice(l.byteOffset, l.byteOffset + l.byteLength)); }
+      else texels = layerData(index);
+      if (!pad) return texels;
+      const perTexel = texels.length / (w * h);
+      const out = sameKind(texels, W * H * perTexel);
       for (let y = 0; y < h; ++y)
-        out.set((src as any).subarray(y * w * perTexel, (y + 1) * w * perTexel), ((y + pad) * W + pad) * perTexel);
+        out.set(texels.subarray(y * w * perTexel, (y + 1) * w * perTexel), ((y + pad) * W + pad) * perTexel);
       return out;
     };
     void bytesPerTexel;
@@ -459,7 +472,7 @@ export class Renderer {
       // view at the row's other end (repeat).
       const cols = lf.geometry.cols, rows = lf.geometry.rows;
       gl.texStorage3D(gl.TEXTURE_3D, 1, internal, W, H, rows * (cols + 2));
-      const zeros = (() => { const s = uploadLayer(0) as any; return new s.constructor(s.length); })();
+      const zeros = (() => { const s = uploadLayer(0); return sameKind(s, s.length); })();
       const slice = (z: number, data: ArrayBufferView) => gl.texSubImage3D(gl.TEXTURE_3D, 0, 0, 0, z, W, H, 1, format, type, data);
       for (let r = 0; r < rows; ++r) {
         const base = r * (cols + 2);
@@ -580,6 +593,8 @@ export class Renderer {
       }
     }
 
+    if (this.display) this.bindDisplay();
+
     // Light fields: geometry, derived coefficients and the texture unit.
     let unit = 0;
     for (const id of iface.lightfields_used) {
@@ -660,6 +675,27 @@ export class Renderer {
     }
   }
 
+  // The display rays' uniforms (stdlib/glsl/display_rays.part), as the runtime's
+  // Renderer::bind_display sets them: the calibration's (derived by the runtime's
+  // display_uniforms, in WebAssembly), the subpixel drawn, and the axis the lens of the camera the
+  // program uses moves along, D · normalize(right) of that camera as drawn.
+  private bindDisplay() {
+    const gl = this.gl, iface = this.iface!, d = this.display!, c = d.calibration;
+    const L = (n: string) => this.location(n);
+    let loc: WebGLUniformLocation | null;
+    const slot = iface.cameras_used.length === 1 ? (iface.cameras_used[0] ?? 0) : 0;
+    const f: SceneCamera | undefined = (slot === 0 && this.viewCamera) || this.scene.cameras[slot];
+    const axis = new Float32Array(3);
+    if (f) axis.set(unit3(f.right).map((x) => x * f.focalDistance));
+    if ((loc = L('ls_display_slot'))) gl.uniform1i(loc, slot);
+    if ((loc = L('ls_display_axis'))) gl.uniform3fv(loc, axis);
+    if ((loc = L('ls_display_lens'))) gl.uniform4f(loc, c.lens[0], c.lens[1], c.lens[2], c.lens[3]);
+    if ((loc = L('ls_display_screen'))) gl.uniform2f(loc, c.screenW, c.screenH);
+    if ((loc = L('ls_display_mode'))) gl.uniform4i(loc, this.displaySubpixel, c.invView ? 1 : 0, c.cellPattern, c.cellCount);
+    if ((loc = L('ls_display_cells[0]'))) gl.uniform1fv(loc, Float32Array.from(c.cells));
+    if ((loc = L('ls_display_cone'))) gl.uniform1f(loc, (d.viewCone * Math.PI) / 180);
+  }
+
   // Draws one frame into the float frame buffer; returns the milliseconds until the GPU finished.
   draw(width: number, height: number): number {
     return this.drawBand(width, height, 0, height);
@@ -700,7 +736,27 @@ export class Renderer {
       gl.enable(gl.SCISSOR_TEST);
       gl.scissor(0, y, width, rows);
     }
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    if (this.display) {
+      // The panel: the three subpixel passes through colour masks, as the runtime's show_panel
+      // draws them (the first writes everything, the second green alone, the third blue alone),
+      // then alpha 1 over it, as render_panel composes the panel image.
+      for (let sub = 0; sub < 3; ++sub) {
+        this.displaySubpixel = sub;
+        const loc = this.location('ls_display_mode');
+        if (loc) gl.uniform4i(loc, sub, this.display.calibration.invView ? 1 : 0, this.display.calibration.cellPattern,
+                              this.display.calibration.cellCount);
+        const all = sub === 0;
+        gl.colorMask(all, all || sub === 1, all || sub === 2, all);
+        gl.drawArrays(gl.TRIANGLES, 0, 3);
+      }
+      this.displaySubpixel = 0;
+      gl.colorMask(false, false, false, true);
+      gl.clearColor(0, 0, 0, 1);
+      gl.clear(gl.COLOR_BUFFER_BIT);
+      gl.colorMask(true, true, true, true);
+    } else {
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }
     if (!whole) gl.disable(gl.SCISSOR_TEST);
     // A one-pixel read inside the band waits for it (finish() need not block in a browser).
     const probe = this.frameFormat === gl.RGBA32F ? new Float32Array(4) : new Uint8Array(4);

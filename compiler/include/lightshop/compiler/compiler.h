@@ -11,6 +11,7 @@
 
 #include "lightshop/compiler/imports.h"
 #include "lightshop/compiler/scene_symbols.h"
+#include "lightshop/compiler/shape/interface.h"
 #include "lightshop/diagnostics/diagnostics.h"
 #include "lightshop/diagnostics/source.h"
 #include "lightshop/stdlib/snippets.h"
@@ -232,7 +233,9 @@ inline DiagnosticList map_driver_log(const std::string& log, const SourceManager
   return map_driver_log(log, sources, std::vector<FileId>{file});
 }
 
-// Interface reflection as JSON (`lsc --interface`).
+// Interface reflection as JSON (`lsc --interface`), and the shape that JSON is written from
+// (shape/interface.def, from which the page's TypeScript is generated too).
+shape::ProgramInterface interface_shape(const ProgramInterface& interface);
 std::string interface_json(const ProgramInterface& interface);
 
 std::string_view version();
