@@ -105,7 +105,8 @@ const Snippet* find_snippet(std::string_view name) {
 // `@RT_LAYOUT@` line, in the ray-table lookup, stands for the modes alone under LS_RT_ names, so
 // that one id may be both sampled and looked up.
 static std::string mode_defines(const LightFieldLayout& layout, const std::string& prefix) {
-  std::string d = "#define " + prefix + "@ID@_SAMPLING " + std::to_string(modes::value(layout.sampling)) + "\n";
+  std::string d =
+      "#define " + prefix + "@ID@_SAMPLING " + std::to_string(modes::value(layout.sampling)) + "\n";
   d += "#define " + prefix + "@ID@_WRAP " + std::to_string(modes::value(layout.wrap)) + "\n";
   d += "#define " + prefix + "@ID@_IDENTITY " + (layout.identity ? "true" : "false") + "\n";
   return d;

@@ -18,7 +18,7 @@ export type {
 // How the page stores each light field, by id (Renderer.layouts()): the compile options carry
 // one per light field (CompileOptions::lightfield_layouts), and the text is written for them.
 export type LightFieldLayouts = Record<string, LightFieldLayout>;
-// What each light field of the scene holds, by name, once the page knows ("color" | "raytable").
+// What each light field of the scene holds, by name, once the page knows ("color" | "ray-table").
 export type LightFieldKinds = Record<string, string>;
 
 // The exported functions that return JSON text, and the call of one with the page's arguments.

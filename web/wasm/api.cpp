@@ -159,7 +159,8 @@ std::vector<shape::Diagnostic> diagnostics_shape(const Unit& unit,
 
 // The layout of a light field as the page reads it.
 shape::LightFieldLayout layout_shape(const compiler::LightFieldLayout& l) {
-  return {modes::value(l.sampling), modes::value(l.wrap), l.identity, l.volume, l.sphere, modes::value(l.decode)};
+  return {modes::value(l.sampling), modes::value(l.wrap), l.identity, l.volume, l.sphere,
+          modes::value(l.decode)};
 }
 
 // `{"ID": layout, ...}`: how the page stores each light field (renderer.ts, Renderer.layouts()),
