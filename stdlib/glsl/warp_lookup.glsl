@@ -23,7 +23,7 @@ LtRay ls_warp_lookup_@ID@(LtRay ray) {
   bool ok;
   vec4 c = ls_lf_coords(ls_raytable_@ID@, ray, identity, ok);
   vec2 n = ls_raytable_@ID@.viewsF;
-  float q = sampling == 1 ? 1.0 : 0.0;
+  float q = sampling == @SAMPLING_QUADRALINEAR@ ? 1.0 : 0.0;
   vec2 base = c.xy + vec2(0.5 - 0.5 * q);
   vec2 i0 = floor(base);
   vec2 f = (base - i0) * q;

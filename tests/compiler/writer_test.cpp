@@ -199,7 +199,13 @@ TEST(Writer, DepthOutputWritesFragDepthFromTheNamedLightFields) {
 TEST(Writer, WithoutLayoutsTheUniformsDecideAndNothingIsDefined) {
   CompileOutput out = compile_text(kTwoLightFields);
   ASSERT_TRUE(out.result.ok) << out.human;
-  EXPECT_EQ(out.result.glsl.find("#define"), std::string::npos) << out.result.glsl;
+  // The only defines are the library's own mode declarations, which read the uniforms when no
+  // layout is given; no layout of any light field is defined.
+  for (const char* layout_define : {"_SAMPLING ", "_WRAP ", "_IDENTITY ", "_VOLUME", "_SPHERE", "_DECODE "})
+    for (const char* id : {"0", "1"})
+      EXPECT_EQ(out.result.glsl.find(std::string("#define LS_LF_") + id + layout_define), std::string::npos)
+          << layout_define << "\n" << out.result.glsl;
+  EXPECT_NE(out.result.glsl.find("int sampling = ls_lightfield_0.sampling;"), std::string::npos) << out.result.glsl;
   EXPECT_TRUE(out.result.interface.lightfield_layouts.empty());
 }
 

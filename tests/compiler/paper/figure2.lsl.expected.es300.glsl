@@ -420,15 +420,26 @@ vec4 ls_sample_lf_3(LtRay ray) {
 // Ray tables (docs/glsl-interface.md): layer 2k holds the warped ray's position and layer 2k+1
 // its direction, both multiplied by the existence flag w (stored in both .w) at upload, so that
 // filtering across the edge of the table's "no ray" region averages only rays that exist.
+// LS_RT_2_SAMPLING, LS_RT_2_WRAP and LS_RT_2_IDENTITY, written from the layout in the
+// compile options (docs/glsl-interface.md, "Specialisation"), let the driver fold the modes and,
+// for an identity transform, both matrix products away. Without them the uniforms decide.
 uniform LsLightField ls_raytable_2;
 uniform sampler2DArray ls_rt_tex_2;
 
 LtRay ls_warp_lookup_2(LtRay ray) {
-  bool ok;
-  vec4 c = ls_lf_coords(ls_raytable_2, ray, false, ok);
-  vec2 n = ls_raytable_2.viewsF;
+#ifdef LS_RT_2_SAMPLING
+  const int sampling = LS_RT_2_SAMPLING;
+  const int wrap = LS_RT_2_WRAP;
+  const bool identity = LS_RT_2_IDENTITY;
+#else
+  int sampling = ls_raytable_2.sampling;
   int wrap = ls_raytable_2.wrap;
-  float q = ls_raytable_2.sampling == 1 ? 1.0 : 0.0;
+  bool identity = false;
+#endif
+  bool ok;
+  vec4 c = ls_lf_coords(ls_raytable_2, ray, identity, ok);
+  vec2 n = ls_raytable_2.viewsF;
+  float q = sampling == 1 ? 1.0 : 0.0;
   vec2 base = c.xy + vec2(0.5 - 0.5 * q);
   vec2 i0 = floor(base);
   vec2 f = (base - i0) * q;
@@ -447,6 +458,7 @@ LtRay ls_warp_lookup_2(LtRay ray) {
   if (!ok || dir.w < 0.5) return LtRay(vec3(0.0), vec3(0.0));
   vec3 p = pos.xyz / dir.w;
   vec3 d = normalize(dir.xyz);
+  if (identity) return LtRay(p, d);
   return LtRay((ls_raytable_2.localToWorld * vec4(p, 1.0)).xyz, mat3(ls_raytable_2.localToWorld) * d);
 }
 #line 5 1
@@ -474,7 +486,7 @@ vec4 ls_main(vec2 currentPixel) {
   col = ls_over(highlight, col);
   return col;
 }
-#line 478 0
+#line 490 0
 layout(location = 0) out vec4 ls_fragColor;
 uniform vec2 ls_viewport_origin;
 void main() {
