@@ -204,8 +204,10 @@ TEST(Writer, WithoutLayoutsTheUniformsDecideAndNothingIsDefined) {
   for (const char* layout_define : {"_SAMPLING ", "_WRAP ", "_IDENTITY ", "_VOLUME", "_SPHERE", "_DECODE "})
     for (const char* id : {"0", "1"})
       EXPECT_EQ(out.result.glsl.find(std::string("#define LS_LF_") + id + layout_define), std::string::npos)
-          << layout_define << "\n" << out.result.glsl;
-  EXPECT_NE(out.result.glsl.find("int sampling = ls_lightfield_0.sampling;"), std::string::npos) << out.result.glsl;
+          << layout_define << "\n"
+          << out.result.glsl;
+  EXPECT_NE(out.result.glsl.find("int sampling = ls_lightfield_0.sampling;"), std::string::npos)
+      << out.result.glsl;
   EXPECT_TRUE(out.result.interface.lightfield_layouts.empty());
 }
 
