@@ -33,6 +33,19 @@ const Reference* Analysis::reference_at(uint32_t offset) const {
 
 namespace {
 
+// Library functions as symbols too (one per name), so hover and completion see them.
+void add_library_symbols(Analysis& a) {
+  for (const BuiltinInfo& b : builtin_info()) {
+    if (b.is_constant) continue;
+    Symbol s;
+    s.name = b.name;
+    s.kind = SymbolKind::BuiltinFunction;
+    s.type = b.signatures.empty() ? "" : b.signatures.front();
+    s.detail = b.doc;
+    a.symbols.push_back(s);
+  }
+}
+
 // A uniform's metadata as hover text: "**Focus**: Plane in focus. Range 0 to 4, step 0.01."
 std::string describe_metadata(const UniformMetadata& m, bool is_color) {
   std::ostringstream out;
@@ -147,15 +160,7 @@ Analysis analyze_program(SourceManager& sources, FileId file, const CompileOptio
   for (const Reference& r : p.references)
     if (r.symbol >= 0 && size_t(r.symbol) < p.symbols.size() && r.span.file == file)
       a.references.push_back(r);
-  for (const BuiltinInfo& b : builtin_info()) {
-    if (b.is_constant) continue;
-    Symbol s;
-    s.name = b.name;
-    s.kind = SymbolKind::BuiltinFunction;
-    s.type = b.signatures.empty() ? "" : b.signatures.front();
-    s.detail = b.doc;
-    a.symbols.push_back(s);
-  }
+  add_library_symbols(a);
   auto by_position = [](const Reference& x, const Reference& y) { return x.span.begin < y.span.begin; };
   std::stable_sort(a.references.begin(), a.references.end(), by_position);
   for (ExpressionType& t : p.expression_types)
@@ -206,16 +211,7 @@ Analysis analyze(const SourceManager& sources, FileId file, const CompileOptions
   for (const SymbolInfo& s : p.symbols) a.symbols.push_back(tool_symbol(s));
   for (const Reference& r : p.references)
     if (r.symbol >= 0 && size_t(r.symbol) < p.symbols.size()) a.references.push_back(r);
-  // Library functions as symbols too (one per name), so hover and completion see them.
-  for (const BuiltinInfo& b : builtin_info()) {
-    if (b.is_constant) continue;
-    Symbol s;
-    s.name = b.name;
-    s.kind = SymbolKind::BuiltinFunction;
-    s.type = b.signatures.empty() ? "" : b.signatures.front();
-    s.detail = b.doc;
-    a.symbols.push_back(s);
-  }
+  add_library_symbols(a);
   auto by_position = [](const Reference& x, const Reference& y) { return x.span.begin < y.span.begin; };
   if (!std::is_sorted(a.references.begin(), a.references.end(), by_position))
     std::stable_sort(a.references.begin(), a.references.end(), by_position);
